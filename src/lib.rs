@@ -1,0 +1,15 @@
+//! hotadvisor: hydraulic oscillator tool (HOT, "agitator") placement and tuning for slide
+//! drilling, from a hybrid-friction axial drillstring model.
+//!
+//! The data flow (see README): scenario file → [`scenario::Scenario`] (validated, SI) →
+//! [`survey::Survey`] and [`string::Drillstring`] → [`string::Mesh`] → [`statics`] (tension and
+//! normal force) → [`dynamics`] (explicit time stepping with a friction scheme) → metrics →
+//! [`modal`] and constraints → [`optimise`] → [`report`].
+//!
+//! Equation and section numbers in doc comments refer to `MODEL.md`.
+
+pub mod calibrate;
+pub mod friction;
+pub mod modal;
+pub mod report;
+pub mod survey;
