@@ -2,14 +2,20 @@
 //! drilling, from a hybrid-friction axial drillstring model.
 //!
 //! The data flow (see README): scenario file → [`scenario::Scenario`] (validated, SI) →
-//! [`survey::Survey`] and [`string::Drillstring`] → [`string::Mesh`] → [`statics`] (tension and
+//! [`survey::Survey`] and [`string::Section`]s → [`string::Mesh`] → [`statics`] (tension and
 //! normal force) → [`dynamics`] (explicit time stepping with a friction scheme) → metrics →
 //! [`modal`] and constraints → [`optimise`] → [`report`].
 //!
 //! Equation and section numbers in doc comments refer to `MODEL.md`.
 
 pub mod calibrate;
+pub mod dynamics;
 pub mod friction;
 pub mod modal;
 pub mod report;
+pub mod scenario;
+pub mod statics;
+pub mod string;
 pub mod survey;
+pub mod units;
+pub mod wellbore;

@@ -1,0 +1,100 @@
+//! Branch-free `exp` and `ln` that the compiler can vectorise in the node loops.
+//!
+//! Both are accurate to a few ulp over the whole f64 range used here, and both the fused
+//! stepper and the clear reference stepper call them, so the two agree to round-off.
+
+const LOG2_E: f64 = std::f64::consts::LOG2_E;
+const LN2_HI: f64 = 6.931_471_803_691_238_2e-1;
+const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+/// 1.5·2^52: adding it rounds to an integer held in the low mantissa bits.
+const ROUND_MAGIC: f64 = 6_755_399_441_055_744.0;
+
+/// `e^x` for `x ≤ 0` (and small positive x), branch-free; `x` below −700 gives ~1e-304.
+#[inline(always)]
+pub fn exp(x: f64) -> f64 {
+    let x = x.max(-700.0).min(700.0);
+    let kd = x * LOG2_E + ROUND_MAGIC;
+    let k_bits = kd.to_bits();
+    let k = kd - ROUND_MAGIC;
+    let r = (x - k * LN2_HI) - k * LN2_LO;
+    // Taylor series to r^13 on |r| ≤ ln2/2: truncation below 1e-17.
+    let mut p = 1.0 / 6_227_020_800.0;
+    p = p * r + 1.0 / 479_001_600.0;
+    p = p * r + 1.0 / 39_916_800.0;
+    p = p * r + 1.0 / 3_628_800.0;
+    p = p * r + 1.0 / 362_880.0;
+    p = p * r + 1.0 / 40_320.0;
+    p = p * r + 1.0 / 5_040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r + 1.0;
+    // 2^k from the integer in the low bits of kd.
+    let scale = f64::from_bits((k_bits.wrapping_add(1023)) << 52);
+    p * scale
+}
+
+/// Natural logarithm for positive, finite, normal `x`, branch-free.
+#[inline(always)]
+pub fn ln(x: f64) -> f64 {
+    let bits = x.to_bits();
+    // Split x = m·2^e with m in [√½, √2).
+    let offset = 0x3fe6_a09e_667f_3bcd_u64; // bits of √½
+    let shifted = bits.wrapping_sub(offset);
+    let e = ((shifted as i64) >> 52) as f64;
+    let m = f64::from_bits((shifted & 0x000f_ffff_ffff_ffff) + offset);
+    let s = (m - 1.0) / (m + 1.0);
+    let s2 = s * s;
+    // ln m = 2·atanh(s) = 2(s + s³/3 + s⁵/5 + …), |s| ≤ 0.1716: terms to s^23.
+    let mut p = 1.0 / 23.0;
+    p = p * s2 + 1.0 / 21.0;
+    p = p * s2 + 1.0 / 19.0;
+    p = p * s2 + 1.0 / 17.0;
+    p = p * s2 + 1.0 / 15.0;
+    p = p * s2 + 1.0 / 13.0;
+    p = p * s2 + 1.0 / 11.0;
+    p = p * s2 + 1.0 / 9.0;
+    p = p * s2 + 1.0 / 7.0;
+    p = p * s2 + 1.0 / 5.0;
+    p = p * s2 + 1.0 / 3.0;
+    p = p * s2 + 1.0;
+    let ln_m = 2.0 * s * p;
+    e * LN2_HI + (ln_m + e * LN2_LO)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ulps(a: f64, b: f64) -> f64 {
+        ((a - b) / b).abs() / f64::EPSILON
+    }
+
+    #[test]
+    fn exp_matches_std_to_a_few_ulp() {
+        let mut worst: f64 = 0.0;
+        for i in 0..200_000 {
+            let x = -60.0 + 65.0 * (i as f64) / 200_000.0;
+            worst = worst.max(ulps(exp(x), x.exp()));
+        }
+        assert!(worst < 4.0, "worst {worst} ulp");
+        assert_eq!(exp(0.0), 1.0);
+        assert!(exp(-1e6) >= 0.0 && exp(-1e6) < 1e-300);
+    }
+
+    #[test]
+    fn ln_matches_std_to_a_few_ulp() {
+        let mut worst: f64 = 0.0;
+        for i in 1..200_000 {
+            let x = 1e-6 * (1.0001f64).powi(i);
+            let exact = x.ln();
+            let err = if exact.abs() < 1e-3 { (ln(x) - exact).abs() / f64::EPSILON } else { ulps(ln(x), exact) };
+            worst = worst.max(err);
+        }
+        assert!(worst < 4.0, "worst {worst} ulp");
+        assert_eq!(ln(1.0), 0.0);
+    }
+}

@@ -1,0 +1,329 @@
+//! The hot path: one fused, branch-free pass over a contiguous run of nodes for one friction
+//! law (MODEL.md Sections 5–7). No allocation, no dynamic dispatch; the scheme picks the
+//! loop bodies once per run through the [`SchemeKernel`] trait, so every loop is
+//! monomorphised and vectorisable (forces from the previous displacement buffer, new
+//! displacements into the other buffer).
+
+use super::fastmath;
+
+/// Per-run node constants, already scaled by the time step.
+pub(crate) struct NodeConsts {
+    /// Element stiffness (N/m), N+1 entries (ghost 0 below the bit).
+    pub k: Vec<f64>,
+    /// dt/m (s/kg).
+    pub dt_over_m: Vec<f64>,
+    /// m/dt (kg/s), to turn a velocity correction back into a force.
+    pub m_over_dt: Vec<f64>,
+    /// Sliding friction capacity in velocity units, dt/m·μs·N (m/s).
+    pub stick_cap: Vec<f64>,
+    /// Dahl tangential stiffness Kt = μ0·N/δ0 (N/m).
+    pub dahl_kt: Vec<f64>,
+    /// dt/m·N (m/s per unit μ), for the rate-dependent D-R law.
+    pub normal_dt_over_m: Vec<f64>,
+}
+
+/// Per-run node variables (struct of arrays).
+pub(crate) struct NodeVars {
+    /// Displacement at t_n (m), N+2 entries (ghost 0 below the bit).
+    pub u: Vec<f64>,
+    /// Displacement at t_{n+1} being written (m), N+2 entries.
+    pub u_next: Vec<f64>,
+    /// Velocity at t_{n+½} (m/s).
+    pub v: Vec<f64>,
+    /// Dahl state δ (m).
+    pub delta: Vec<f64>,
+    /// Low-passed velocity v̄ (m/s) for the empirical zone.
+    pub vbar: Vec<f64>,
+    /// Lock-in accumulators Σ v·cos(ωt), Σ v·sin(ωt).
+    pub lock_re: Vec<f64>,
+    /// See `lock_re`.
+    pub lock_im: Vec<f64>,
+    /// Σ friction force over the averaging steps (N·steps).
+    pub friction_sum: Vec<f64>,
+    /// Applied force per node: axial weight + HOT + bit (N).
+    pub applied: Vec<f64>,
+}
+
+/// Vibrating-zone coefficients of the empirical law, refreshed each period.
+pub(crate) struct EmpiricalZone {
+    /// Mean friction magnitude μdf·N (N).
+    pub mean_force: Vec<f64>,
+    /// Equivalent damping ceq (N·s/m).
+    pub ceq: Vec<f64>,
+    /// dt/m·ceq.
+    pub ceq_dt_over_m: Vec<f64>,
+    /// 1/(1 + dt/m·ceq).
+    pub inv_one_plus: Vec<f64>,
+}
+
+/// Scalars of one step.
+#[derive(Clone, Copy)]
+pub(crate) struct StepScalars {
+    /// Time step (s).
+    pub dt: f64,
+    /// 1 − α·dt.
+    pub keep: f64,
+    /// α·dt·vs (m/s).
+    pub drift: f64,
+    /// cos(ω·t_{n+½}), sin(ω·t_{n+½}) of the lock-in.
+    pub cos_phase: f64,
+    /// See `cos_phase`.
+    pub sin_phase: f64,
+    /// dt/δ0 (1/m·s).
+    pub dt_over_delta0: f64,
+    /// δ0 (m).
+    pub delta0: f64,
+    /// 1 − e^(−dt·f), the v̄ low-pass gain.
+    pub lowpass: f64,
+    /// D-R parameters: μ*, a, b, c, V* (mm/s), ε (mm/s).
+    pub dr: [f64; 6],
+}
+
+/// Internal force at node j from the old displacements: `k_j(u_{j+1}−u_j) − k_{j−1}(u_j−u_{j−1})`.
+#[inline(always)]
+fn internal(k_lo: f64, k_hi: f64, um: f64, u0: f64, up: f64) -> f64 {
+    k_hi * (up - u0) - k_lo * (u0 - um)
+}
+
+/// Exact Dahl update over the slip v·dt (MODEL.md Section 6), branch-free.
+#[inline(always)]
+pub(crate) fn dahl_update(delta: f64, v: f64, s: &StepScalars) -> f64 {
+    let steady = s.delta0.copysign(v);
+    steady + (delta - steady) * fastmath::exp(-v.abs() * s.dt_over_delta0)
+}
+
+/// D-R steady-state coefficient at |v| (m/s), MODEL.md Eq. 11–12, branch-free.
+#[inline(always)]
+pub(crate) fn dr_mu(v: f64, s: &StepScalars) -> f64 {
+    let [mu_star, a, b, c, v_star, eps] = s.dr;
+    let x = v.abs() * 1e3 + eps;
+    mu_star + a * fastmath::ln(x / v_star) + b * fastmath::ln(c + v_star / x)
+}
+
+/// What a node run does besides its friction law.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Companion {
+    /// Nothing.
+    None,
+    /// Integrate the Dahl state (zonal `dr+dahl`: seamless entry into the zone).
+    Dahl,
+    /// Low-pass the velocity (zonal `dr+empirical`).
+    LowPass,
+}
+
+/// One fused pass over nodes `lo..hi`: internal force from the old displacements, trial
+/// velocity with damping on the departure from steady sliding, the law's `$body` (which
+/// turns the trial velocity `$vt` of run index `$i` into the new velocity), then the
+/// lock-in accumulators and the new displacement. Every array is sliced to the run first
+/// so the loop has no bounds checks and vectorises.
+macro_rules! node_run {
+    ($c:expr, $x:expr, $s:expr, $lo:expr, $hi:expr, |$vt:ident, $i:ident| $body:block) => {{
+        let (lo, hi, s): (usize, usize, &StepScalars) = ($lo, $hi, $s);
+        let n = hi - lo;
+        let k_lo = &$c.k[lo - 1..hi - 1];
+        let k_hi = &$c.k[lo..hi];
+        let um = &$x.u[lo - 1..hi - 1];
+        let u0 = &$x.u[lo..hi];
+        let up = &$x.u[lo + 1..hi + 1];
+        let applied = &$x.applied[lo..hi];
+        let dt_m = &$c.dt_over_m[lo..hi];
+        let v = &mut $x.v[lo..hi];
+        let u_next = &mut $x.u_next[lo..hi];
+        let re = &mut $x.lock_re[lo..hi];
+        let im = &mut $x.lock_im[lo..hi];
+        assert!(k_lo.len() == n && up.len() == n && re.len() == n && im.len() == n);
+        for $i in 0..n {
+            let f = internal(k_lo[$i], k_hi[$i], um[$i], u0[$i], up[$i]) + applied[$i];
+            let $vt = (v[$i] * s.keep + s.drift) + dt_m[$i] * f;
+            let vn: f64 = $body;
+            v[$i] = vn;
+            u_next[$i] = u0[$i] + s.dt * vn;
+            re[$i] += vn * s.cos_phase;
+            im[$i] += vn * s.sin_phase;
+        }
+    }};
+}
+
+/// The borrowed view of [`NodeVars`] that a node run moves, split from the law's own state.
+struct Moving<'a> {
+    u: &'a [f64],
+    u_next: &'a mut [f64],
+    v: &'a mut [f64],
+    lock_re: &'a mut [f64],
+    lock_im: &'a mut [f64],
+    applied: &'a [f64],
+}
+
+/// Law state borrowed beside [`Moving`].
+struct LawState<'a> {
+    delta: &'a mut [f64],
+    vbar: &'a mut [f64],
+    friction_sum: &'a mut [f64],
+}
+
+fn split(x: &mut NodeVars) -> (Moving<'_>, LawState<'_>) {
+    let NodeVars { u, u_next, v, delta, vbar, lock_re, lock_im, friction_sum, applied } = x;
+    (Moving { u, u_next, v, lock_re, lock_im, applied }, LawState { delta, vbar, friction_sum })
+}
+
+/// The friction laws of the schemes, as node-run loops.
+pub(crate) struct Kernels<'a> {
+    /// Constants.
+    pub c: &'a NodeConsts,
+    /// Empirical zone coefficients.
+    pub emp: &'a EmpiricalZone,
+}
+
+impl Kernels<'_> {
+    /// Coulomb with stick projection (μs), plus the companion state (MODEL.md Section 6).
+    #[inline(always)]
+    pub fn coulomb<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, companion: Companion, s: &StepScalars) {
+        let c = self.c;
+        let (mv, st) = split(x);
+        let (cap, m_dt) = (&c.stick_cap[lo..hi], &c.m_over_dt[lo..hi]);
+        let (delta, vbar, fsum) = (&mut st.delta[lo..hi], &mut st.vbar[lo..hi], &mut st.friction_sum[lo..hi]);
+        node_run!(c, mv, s, lo, hi, |vt, i| {
+            let held = vt.min(cap[i]).max(-cap[i]);
+            let vn = vt - held;
+            match companion {
+                Companion::Dahl => delta[i] = dahl_update(delta[i], vn, s),
+                Companion::LowPass => vbar[i] += s.lowpass * (vn - vbar[i]),
+                Companion::None => {}
+            }
+            if ACC {
+                fsum[i] -= held * m_dt[i];
+            }
+            vn
+        });
+    }
+
+    /// Dahl friction `−Kt·δ` with the exact state update (MODEL.md Section 6, law 3).
+    #[inline(always)]
+    pub fn dahl<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        let c = self.c;
+        let (mv, st) = split(x);
+        let (kt, dtm) = (&c.dahl_kt[lo..hi], &c.dt_over_m[lo..hi]);
+        let (delta, fsum) = (&mut st.delta[lo..hi], &mut st.friction_sum[lo..hi]);
+        node_run!(c, mv, s, lo, hi, |vt, i| {
+            let friction = -kt[i] * delta[i];
+            let vn = vt + dtm[i] * friction;
+            delta[i] = dahl_update(delta[i], vn, s);
+            if ACC {
+                fsum[i] += friction;
+            }
+            vn
+        });
+    }
+
+    /// Empirical zone: mean force `−μdf·N·sgn(v̄)` plus implicit equivalent damping
+    /// `−ceq·(v − v̄)` (MODEL.md Section 6, `dr+empirical`).
+    #[inline(always)]
+    pub fn empirical<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        let (c, e) = (self.c, self.emp);
+        let (mv, st) = split(x);
+        let (mean_force, ceq) = (&e.mean_force[lo..hi], &e.ceq[lo..hi]);
+        let (a, inv, dtm) = (&e.ceq_dt_over_m[lo..hi], &e.inv_one_plus[lo..hi], &c.dt_over_m[lo..hi]);
+        let (vbar, fsum) = (&mut st.vbar[lo..hi], &mut st.friction_sum[lo..hi]);
+        node_run!(c, mv, s, lo, hi, |vt, i| {
+            let mean = -mean_force[i].copysign(vbar[i]);
+            let trial = vt + dtm[i] * mean;
+            let vn = (trial + a[i] * vbar[i]) * inv[i];
+            if ACC {
+                fsum[i] += mean - ceq[i] * (vn - vbar[i]);
+            }
+            vbar[i] += s.lowpass * (vn - vbar[i]);
+            vn
+        });
+    }
+
+    /// Dieterich–Ruina at the trial velocity with stick projection (MODEL.md Section 6, `dr`).
+    #[inline(always)]
+    pub fn dieterich_ruina<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        let c = self.c;
+        let (mv, st) = split(x);
+        let (ndtm, m_dt) = (&c.normal_dt_over_m[lo..hi], &c.m_over_dt[lo..hi]);
+        let fsum = &mut st.friction_sum[lo..hi];
+        node_run!(c, mv, s, lo, hi, |vt, i| {
+            let cap = dr_mu(vt, s) * ndtm[i];
+            let held = vt.min(cap).max(-cap);
+            if ACC {
+                fsum[i] -= held * m_dt[i];
+            }
+            vt - held
+        });
+    }
+}
+
+/// A friction scheme as the pair of loops it runs outside and inside the vibrating zone.
+pub(crate) trait SchemeKernel {
+    /// Nodes outside the zone (or every node for non-zonal schemes).
+    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars);
+    /// Nodes inside the zone.
+    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars);
+}
+
+/// `coulomb`.
+pub(crate) struct CoulombScheme;
+/// `dahl`.
+pub(crate) struct DahlScheme;
+/// `dr+dahl`.
+pub(crate) struct DrDahlScheme;
+/// `dr+empirical`.
+pub(crate) struct DrEmpiricalScheme;
+/// `dr`.
+pub(crate) struct DrScheme;
+
+impl SchemeKernel for CoulombScheme {
+    #[inline(always)]
+    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        k.coulomb::<ACC>(x, lo, hi, Companion::None, s)
+    }
+    #[inline(always)]
+    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        k.coulomb::<ACC>(x, lo, hi, Companion::None, s)
+    }
+}
+
+impl SchemeKernel for DahlScheme {
+    #[inline(always)]
+    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        k.dahl::<ACC>(x, lo, hi, s)
+    }
+    #[inline(always)]
+    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        k.dahl::<ACC>(x, lo, hi, s)
+    }
+}
+
+impl SchemeKernel for DrDahlScheme {
+    #[inline(always)]
+    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        k.coulomb::<ACC>(x, lo, hi, Companion::Dahl, s)
+    }
+    #[inline(always)]
+    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        k.dahl::<ACC>(x, lo, hi, s)
+    }
+}
+
+impl SchemeKernel for DrEmpiricalScheme {
+    #[inline(always)]
+    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        k.coulomb::<ACC>(x, lo, hi, Companion::LowPass, s)
+    }
+    #[inline(always)]
+    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        k.empirical::<ACC>(x, lo, hi, s)
+    }
+}
+
+impl SchemeKernel for DrScheme {
+    #[inline(always)]
+    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        k.dieterich_ruina::<ACC>(x, lo, hi, s)
+    }
+    #[inline(always)]
+    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+        k.dieterich_ruina::<ACC>(x, lo, hi, s)
+    }
+}

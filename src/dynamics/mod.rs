@@ -1,0 +1,82 @@
+//! Axial dynamics of the drillstring (MODEL.md Sections 5–8): explicit central differences
+//! over the lumped mesh, starting from the static state, with a friction scheme chosen once
+//! per run.
+//!
+//! [`DynamicModel`] is the frozen model (built once per mesh), [`RunSpec`] says what one run
+//! does, [`simulate`] runs it and forms the [`SimulationResult`].
+
+mod config;
+mod fastmath;
+mod kernel;
+mod metrics;
+mod model;
+mod simulation;
+mod spec;
+
+pub use config::{BitMode, DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme, TimeStep};
+pub use metrics::{propagation, NodeProfile, Propagation, SimulationResult};
+pub use model::DynamicModel;
+pub use simulation::{choose_time_step, run, EnergyLedger, RawRun, Stats, Stepper, TimeSeries};
+pub use spec::{ReducedRun, RunSpec};
+
+/// Why a run stopped.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DynamicsError {
+    /// A given time step above the stability bound.
+    #[error("time step {dt_s:.3e} s is above the stability bound {bound_s:.3e} s (MODEL.md Section 7): use --dt auto or a step below the bound")]
+    UnstableTimeStep {
+        /// Requested step (s).
+        dt_s: f64,
+        /// Gershgorin bound (s).
+        bound_s: f64,
+    },
+    /// The step is so small a period would need more than 1e9 steps.
+    #[error("time step {dt_s:.3e} s would need more than 1e9 steps per excitation period of {period_s:.3e} s")]
+    TooManySteps {
+        /// Step (s).
+        dt_s: f64,
+        /// Period (s).
+        period_s: f64,
+    },
+    /// NaN or infinity appeared.
+    #[error("the simulation diverged (NaN or infinity) at t = {time_s:.3} s, node {node} ({md_m:.1} m MD): reduce the Courant factor or check the inputs")]
+    Diverged {
+        /// Simulated time (s).
+        time_s: f64,
+        /// Node index.
+        node: usize,
+        /// Node MD (m).
+        md_m: f64,
+    },
+    /// A velocity grew without bound.
+    #[error("runaway motion at t = {time_s:.3} s: node {node} ({md_m:.1} m MD) moves at {velocity_m_per_s:.3e} m/s; reduce the Courant factor or the HOT amplitude")]
+    Runaway {
+        /// Simulated time (s).
+        time_s: f64,
+        /// Node index.
+        node: usize,
+        /// Node MD (m).
+        md_m: f64,
+        /// Velocity (m/s).
+        velocity_m_per_s: f64,
+    },
+    /// A run input out of range.
+    #[error("{what}, found {value}")]
+    BadInput {
+        /// What is wrong.
+        what: String,
+        /// The value.
+        value: f64,
+    },
+}
+
+/// Run the HOT simulation and (for `dr`) the no-HOT baseline, and form the metrics.
+pub fn simulate(model: &DynamicModel, spec: &RunSpec, placement_m: f64, warnings: Vec<String>) -> Result<SimulationResult, DynamicsError> {
+    let hot = run(model, spec, Stepper::Fast)?;
+    let baseline = if spec.friction.scheme == FrictionScheme::DieterichRuina {
+        Some(run(model, &RunSpec { amplitude_n: 0.0, record_series: false, ..*spec }, Stepper::Fast)?)
+    } else {
+        None
+    };
+    Ok(metrics::metrics(model, spec, placement_m, hot, baseline.as_ref(), warnings))
+}

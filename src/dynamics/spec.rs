@@ -1,0 +1,95 @@
+//! What one simulation run is asked to do: HOT settings, friction, bit, numerics, run length.
+
+use super::{BitMode, ExcitationMode, FrictionParams, FrictionScheme, TimeStep};
+use crate::scenario::Scenario;
+use serde::Serialize;
+
+/// One run's inputs (SI).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RunSpec {
+    /// Friction scheme and law parameters.
+    pub friction: FrictionParams,
+    /// HOT force amplitude Fa (N).
+    pub amplitude_n: f64,
+    /// HOT frequency f (Hz); also the lock-in frequency, so it must be > 0 even when Fa = 0.
+    pub frequency_hz: f64,
+    /// How the HOT force enters.
+    pub excitation: ExcitationMode,
+    /// Bit boundary.
+    pub bit: BitMode,
+    /// Bit–rock spring kb (N/m).
+    pub bit_stiffness_n_per_m: f64,
+    /// Bit–rock dashpot cb (N·s/m).
+    pub bit_damping_n_s_per_m: f64,
+    /// Mass-proportional damping α (1/s).
+    pub damping_alpha_per_s: f64,
+    /// Time step choice.
+    pub time_step: TimeStep,
+    /// Courant factor for the automatic step.
+    pub courant: f64,
+    /// Simulated time (s).
+    pub duration_s: f64,
+    /// Averaging window at the end (s).
+    pub averaging_s: f64,
+    /// Keep decimated time series (for `simulate`); off inside the optimiser.
+    pub record_series: bool,
+}
+
+/// The reduced run length used inside the optimiser (MODEL.md Section 8): settle and
+/// averaging times for a scheme and bit mode, as measured on the reference well.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ReducedRun {
+    /// Settle time before averaging (s).
+    pub settle_s: f64,
+    /// Averaging window (s).
+    pub averaging_s: f64,
+}
+
+impl ReducedRun {
+    /// Defaults by scheme and bit mode (see README "Reduced-time runs" for the measurements).
+    pub fn default_for(scheme: FrictionScheme, bit: BitMode) -> ReducedRun {
+        let (settle_s, averaging_s) = match (scheme, bit) {
+            (FrictionScheme::DrEmpirical, BitMode::Rock) => (15.0, 3.0),
+            (FrictionScheme::DrEmpirical, BitMode::Force) => (60.0, 60.0),
+            (_, BitMode::Rock) => (5.0, 2.0),
+            (_, BitMode::Force) => (20.0, 2.0),
+        };
+        ReducedRun { settle_s, averaging_s }
+    }
+}
+
+impl RunSpec {
+    /// The scenario's full run (duration and averaging from `[dynamics]`).
+    pub fn full(scenario: &Scenario) -> RunSpec {
+        let d = &scenario.dynamics;
+        RunSpec {
+            friction: scenario.friction,
+            amplitude_n: scenario.hot.amplitude_n,
+            frequency_hz: scenario.hot.frequency_hz,
+            excitation: scenario.hot.excitation,
+            bit: d.bit,
+            bit_stiffness_n_per_m: d.bit_stiffness_n_per_m,
+            bit_damping_n_s_per_m: d.bit_damping_n_s_per_m,
+            damping_alpha_per_s: d.damping_alpha_per_s,
+            time_step: d.time_step,
+            courant: d.courant,
+            duration_s: d.duration_s,
+            averaging_s: d.averaging_s,
+            record_series: true,
+        }
+    }
+
+    /// The scenario's reduced run (used by the optimiser and sweeps).
+    pub fn reduced(scenario: &Scenario) -> RunSpec {
+        let d = &scenario.dynamics;
+        let defaults = ReducedRun::default_for(scenario.friction.scheme, d.bit);
+        let settle = d.reduced_settle_s.unwrap_or(defaults.settle_s);
+        let averaging = d.reduced_averaging_s.unwrap_or(defaults.averaging_s);
+        RunSpec { duration_s: settle + averaging, averaging_s: averaging, record_series: false, ..Self::full(scenario) }
+    }
+
+    /// The same run at other HOT settings.
+    pub fn with_hot(self, amplitude_n: f64, frequency_hz: f64) -> RunSpec {
+        RunSpec { amplitude_n, frequency_hz, ..self }
+    }
+}

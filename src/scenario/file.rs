@@ -1,0 +1,315 @@
+//! The scenario file as written (TOML, serde): every table rejects unknown keys, and every
+//! physical value is a [`Quantity`] (a bare number in the file's unit system, or a string with
+//! a unit). [`super::validate`] turns this into a validated, SI [`super::Scenario`].
+
+use serde::Deserialize;
+
+/// A physical value as written: `80000`, `80e3` or `"80 kN"`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum Quantity {
+    /// A bare number, read in the file's unit system.
+    Number(f64),
+    /// A number followed by a unit, e.g. `"12 m/h"`.
+    Text(String),
+}
+
+/// A section length: a quantity, or `"rest"` for the top section, which then reaches the
+/// surface from the bit depth given in `[operation]`.
+pub type LengthOrRest = Quantity;
+
+/// The whole scenario file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Scenario name; default: the file stem. Names the report folder.
+    pub name: Option<String>,
+    /// Free text shown in reports.
+    pub description: Option<String>,
+    /// Unit system for bare numbers: `"si"` (default) or `"oilfield"`.
+    #[serde(default)]
+    pub units: crate::units::UnitSystem,
+    /// Trajectory.
+    pub survey: SurveyTable,
+    /// Casing and open hole.
+    pub wellbore: WellboreTable,
+    /// String sections, from the bit upward (`[[string]]`).
+    pub string: Vec<SectionTable>,
+    /// Drilling fluid.
+    pub fluid: FluidTable,
+    /// Operating point.
+    pub operation: OperationTable,
+    /// HOT excitation and placement.
+    pub hot: HotTable,
+    /// Friction scheme and law parameters.
+    #[serde(default)]
+    pub friction: FrictionTable,
+    /// Solver and run-length settings.
+    #[serde(default)]
+    pub dynamics: DynamicsTable,
+    /// Optimiser search box and constraints.
+    #[serde(default)]
+    pub optimize: OptimizeTable,
+    /// Buckling: `"check"` (default: limits and warnings only) or `"contact"` (also add the
+    /// helical-buckling wall contact force to the normal force).
+    pub buckling: Option<String>,
+}
+
+/// `[survey]`: either inline stations or a CSV file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurveyTable {
+    /// Path of a survey CSV, relative to the scenario file.
+    pub csv: Option<String>,
+    /// Inline stations `[md, inclination_deg, azimuth_deg]`, MD in the file's length unit.
+    pub stations: Option<Vec<Vec<f64>>>,
+    /// Azimuth of the vertical section for the well-path chart (degrees); default: the
+    /// azimuth of the deepest point.
+    pub vertical_section_azimuth_deg: Option<f64>,
+}
+
+/// `[wellbore]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WellboreTable {
+    /// Open-hole diameter below the deepest casing shoe.
+    pub open_hole_diameter: Quantity,
+    /// Coulomb friction factor inside casing (default: `friction.coulomb_mu`).
+    pub friction_factor_cased: Option<f64>,
+    /// Coulomb friction factor in open hole (default: `friction.coulomb_mu`).
+    pub friction_factor_open_hole: Option<f64>,
+    /// Casing strings (`[[wellbore.casing]]`).
+    #[serde(default)]
+    pub casing: Vec<CasingTable>,
+}
+
+/// `[[wellbore.casing]]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CasingTable {
+    /// Label, e.g. `"9 5/8 in"`.
+    pub name: Option<String>,
+    /// Top of the casing string (MD); default 0.
+    pub top_md: Option<Quantity>,
+    /// Shoe depth (MD).
+    pub shoe_md: Quantity,
+    /// Inner diameter.
+    pub id: Quantity,
+}
+
+/// `[[string]]`: one section, listed from the bit upward (MODEL.md Section 2).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SectionTable {
+    /// Label, e.g. `"HWDP"`.
+    pub name: Option<String>,
+    /// bit, motor, mwd, nmhwdp, hwdp, dp, dc, hot, jar, stabilizer, other.
+    pub kind: String,
+    /// Length, or `"rest"` (top section only) to reach the surface.
+    pub length: LengthOrRest,
+    /// Outer diameter.
+    pub od: Quantity,
+    /// Inner diameter (0 or omitted for a solid component).
+    pub id: Option<Quantity>,
+    /// Linear mass including tool joints; default steel density × area.
+    pub linear_mass: Option<Quantity>,
+    /// Young's modulus; default 206 GPa.
+    pub youngs_modulus: Option<Quantity>,
+    /// Steel density; default 7850 kg/m³.
+    pub steel_density: Option<Quantity>,
+    /// Pipe joint length for placement snapping (dp/hwdp default 9.144 m).
+    pub joint_length: Option<Quantity>,
+}
+
+/// `[fluid]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FluidTable {
+    /// Mud density.
+    pub mud_density: Quantity,
+}
+
+/// `[operation]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OperationTable {
+    /// Bit depth (MD). Required when the top section's length is `"rest"`; otherwise it must
+    /// equal the sum of the section lengths if given.
+    pub bit_md: Option<Quantity>,
+    /// Weight on bit set point.
+    pub wob: Quantity,
+    /// Rate of penetration while sliding (the sliding velocity vs).
+    pub rop: Quantity,
+    /// Planned flow rate (ties the HOT to a tool curve).
+    pub flow_rate: Option<Quantity>,
+    /// Travelling-block weight added to hook loads; default 0.
+    pub block_weight: Option<Quantity>,
+}
+
+/// `[hot]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HotTable {
+    /// Excitation force amplitude Fa.
+    pub amplitude: Quantity,
+    /// Excitation frequency f.
+    pub frequency: Quantity,
+    /// Distance from the bit to the HOT's lower end (MODEL.md Section 11 rule); default: where
+    /// the `[[string]]` list puts the `hot` section.
+    pub placement: Option<Quantity>,
+    /// Equivalent spring stiffness κ; default 2e6 N/m.
+    pub stiffness: Option<Quantity>,
+    /// `"external"` (default) or `"pair"` (MODEL.md Section 5).
+    pub excitation: Option<String>,
+}
+
+/// `[friction]`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionTable {
+    /// coulomb, dr, dahl, dr+dahl (default), dr+empirical.
+    pub scheme: Option<String>,
+    /// Coulomb friction coefficient (default 0.25).
+    pub coulomb_mu: Option<f64>,
+    /// `[friction.dr]`.
+    pub dr: Option<DrTable>,
+    /// `[friction.dahl]`.
+    pub dahl: Option<DahlTable>,
+    /// `[friction.empirical]`.
+    pub empirical: Option<EmpiricalTable>,
+}
+
+/// `[friction.dr]`: Dieterich–Ruina parameters (velocities in mm/s).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DrTable {
+    /// μ*.
+    pub mu_star: Option<f64>,
+    /// V* (mm/s).
+    pub v_star_mm_s: Option<f64>,
+    /// a.
+    pub a: Option<f64>,
+    /// b.
+    pub b: Option<f64>,
+    /// c.
+    pub c: Option<f64>,
+    /// ε (mm/s).
+    pub eps_mm_s: Option<f64>,
+}
+
+/// `[friction.dahl]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DahlTable {
+    /// Pre-sliding distance δ0 (mm); default 0.1.
+    pub delta0_mm: Option<f64>,
+    /// μ0; default μs.
+    pub mu0: Option<f64>,
+}
+
+/// `[friction.empirical]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EmpiricalTable {
+    /// `"as-printed"` (default) or `"scaled"`: which fit of the lab table to use.
+    pub reading: Option<String>,
+    /// k (overrides the reading's value).
+    pub k: Option<f64>,
+    /// c (overrides the reading's value).
+    pub c: Option<f64>,
+}
+
+/// `[dynamics]`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DynamicsTable {
+    /// Target element length h; default 5 m.
+    pub element_length: Option<Quantity>,
+    /// Time step: `"auto"` (default) or a value in s.
+    pub dt: Option<Quantity>,
+    /// Courant factor for `dt = "auto"`; default 0.9.
+    pub courant: Option<f64>,
+    /// Full-run simulated time; default 120 s.
+    pub duration: Option<Quantity>,
+    /// Full-run settle time before averaging; default: duration − averaging.
+    pub settle: Option<Quantity>,
+    /// Full-run averaging window; default 20 s.
+    pub averaging: Option<Quantity>,
+    /// Mass-proportional damping α (1/s); default 0.5.
+    pub damping_alpha: Option<f64>,
+    /// `"rock"` (default) or `"force"`.
+    pub bit: Option<String>,
+    /// Bit–rock spring kb; default 5e7 N/m.
+    pub bit_stiffness: Option<Quantity>,
+    /// Bit–rock dashpot cb (N·s/m); default 0.
+    pub bit_damping: Option<f64>,
+    /// `[dynamics.reduced]`: run length used inside the optimiser.
+    pub reduced: Option<ReducedTable>,
+}
+
+/// `[dynamics.reduced]`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReducedTable {
+    /// Settle time of a reduced run.
+    pub settle: Option<Quantity>,
+    /// Averaging window of a reduced run.
+    pub averaging: Option<Quantity>,
+}
+
+/// `[optimize]`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OptimizeTable {
+    /// Amplitude search range `[min, max]`.
+    pub amplitude: Option<Vec<Quantity>>,
+    /// Frequency search range `[min, max]` (Hz).
+    pub frequency: Option<Vec<Quantity>>,
+    /// Placement search range `[min, max]` (distance from bit).
+    pub placement: Option<Vec<Quantity>>,
+    /// Placement snapping: `"element"` (default) or `"joint"`.
+    pub snap: Option<String>,
+    /// WOB fluctuation ratio limit; default 0.15.
+    pub wob_fluctuation_limit: Option<f64>,
+    /// Resonance relative margin; default 0.05.
+    pub resonance_margin: Option<f64>,
+    /// Resonance coupling threshold |φ(bit)|·|φ(HOT)|.
+    pub resonance_coupling: Option<f64>,
+    /// Random seed of the search; default 1.
+    pub seed: Option<u64>,
+    /// Evaluation budget of the search.
+    pub budget: Option<usize>,
+    /// How many recommendations to report; default 5.
+    pub top: Option<usize>,
+    /// `[optimize.uncertainty]`.
+    pub uncertainty: Option<UncertaintyTable>,
+    /// `[[optimize.tool_curve]]`: the HOT's frequency and amplitude against flow rate.
+    pub tool_curve: Option<Vec<ToolCurvePointTable>>,
+}
+
+/// `[optimize.uncertainty]`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UncertaintyTable {
+    /// Dahl δ0 values to re-evaluate (mm); default [0.05, 0.1, 0.2, 0.5].
+    pub delta0_mm: Option<Vec<f64>>,
+    /// Excitation modes to re-evaluate; default ["external", "pair"].
+    pub excitation: Option<Vec<String>>,
+    /// Empirical readings to re-evaluate (dr+empirical only); default both.
+    pub empirical_reading: Option<Vec<String>>,
+    /// How many top recommendations to re-evaluate; default 5.
+    pub recommendations: Option<usize>,
+}
+
+/// One `[[optimize.tool_curve]]` point.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ToolCurvePointTable {
+    /// Flow rate.
+    pub flow_rate: Quantity,
+    /// Excitation frequency at that flow rate.
+    pub frequency: Quantity,
+    /// Excitation force amplitude at that flow rate.
+    pub amplitude: Quantity,
+}
+

@@ -1,0 +1,250 @@
+//! The validated scenario (SI units throughout).
+
+use crate::dynamics::{DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme};
+use crate::friction::EmpiricalReading;
+use crate::statics::{self, StaticState, TripMode};
+use crate::string::{place_hot, Mesh, MeshError, PlacementError, Section};
+use crate::survey::Survey;
+use crate::units::UnitSystem;
+use crate::wellbore::Wellbore;
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// Drilling fluid.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Fluid {
+    /// Mud density ρm (kg/m³), same inside and outside the pipe.
+    pub mud_density_kg_per_m3: f64,
+}
+
+/// The operating point while sliding.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Operation {
+    /// Bit depth (m MD).
+    pub bit_md_m: f64,
+    /// WOB set point (N).
+    pub wob_n: f64,
+    /// Rate of penetration = sliding velocity vs (m/s).
+    pub rop_m_per_s: f64,
+    /// Planned flow rate (m³/s).
+    pub flow_rate_m3_per_s: Option<f64>,
+    /// Travelling-block weight added to hook loads (N).
+    pub block_weight_n: f64,
+}
+
+/// HOT excitation (MODEL.md Section 5); the tool's length and mass are its `hot` section.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Hot {
+    /// Force amplitude Fa (N).
+    pub amplitude_n: f64,
+    /// Frequency f (Hz).
+    pub frequency_hz: f64,
+    /// Distance from the bit to the tool's lower end D (m).
+    pub placement_from_bit_m: f64,
+    /// Equivalent spring stiffness κ (N/m).
+    pub stiffness_n_per_m: f64,
+    /// How the force enters the string.
+    pub excitation: ExcitationMode,
+}
+
+/// Where optimiser placements are snapped to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PlacementSnap {
+    /// Multiples of the element length h.
+    Element,
+    /// Pipe-joint boundaries of the section the tool sits in.
+    Joint,
+}
+
+/// One point of a HOT tool curve: what the tool delivers at a flow rate.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ToolCurvePoint {
+    /// Flow rate (m³/s).
+    pub flow_rate_m3_per_s: f64,
+    /// Excitation frequency (Hz).
+    pub frequency_hz: f64,
+    /// Force amplitude (N).
+    pub amplitude_n: f64,
+}
+
+/// What the model does not know, re-evaluated for the top recommendations.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Uncertainty {
+    /// Dahl pre-sliding distances δ0 to try (m).
+    pub presliding_distance_m: Vec<f64>,
+    /// Excitation modes to try.
+    pub excitation: Vec<ExcitationMode>,
+    /// Empirical-law readings to try (dr+empirical only).
+    pub empirical_reading: Vec<EmpiricalReading>,
+    /// How many top recommendations to re-evaluate.
+    pub recommendations: usize,
+}
+
+/// The optimiser's search box and constraints (MODEL.md Section 10).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OptimizeSettings {
+    /// Amplitude range (N).
+    pub amplitude_n: (f64, f64),
+    /// Frequency range (Hz).
+    pub frequency_hz: (f64, f64),
+    /// Placement range, distance from bit (m).
+    pub placement_m: (f64, f64),
+    /// Placement snapping.
+    pub snap: PlacementSnap,
+    /// WOB fluctuation ratio limit (default 0.15).
+    pub wob_fluctuation_limit: f64,
+    /// Resonance relative margin (default 0.05).
+    pub resonance_margin: f64,
+    /// Resonance coupling threshold, `None` = the modal module's default.
+    pub resonance_coupling: Option<f64>,
+    /// Random seed.
+    pub seed: u64,
+    /// Evaluation budget, `None` = automatic.
+    pub budget: Option<usize>,
+    /// Number of recommendations to report.
+    pub top: usize,
+    /// Model-uncertainty re-evaluation.
+    pub uncertainty: Uncertainty,
+    /// Tool curve, sorted by flow rate (empty = none).
+    pub tool_curve: Vec<ToolCurvePoint>,
+}
+
+/// How buckling enters the model (issue: buckling).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BucklingMode {
+    /// Limits and warnings only (default).
+    Check,
+    /// Also add the helical-buckling wall contact force to the normal force.
+    Contact,
+}
+
+/// A validated scenario in SI units.
+#[derive(Debug, Clone, Serialize)]
+pub struct Scenario {
+    /// Name; the report folder is `reports/<name>/`.
+    pub name: String,
+    /// Free text.
+    pub description: String,
+    /// The file it came from.
+    pub file: Option<PathBuf>,
+    /// SHA-256 of the scenario text (hex), recorded in every report.
+    pub sha256: String,
+    /// Unit system the file used for bare numbers.
+    pub units: UnitSystem,
+    /// Trajectory.
+    #[serde(skip)]
+    pub survey: Survey,
+    /// Azimuth of the vertical-section plane (rad), if given.
+    pub vertical_section_azimuth_rad: Option<f64>,
+    /// Casing and open hole.
+    pub wellbore: Wellbore,
+    /// Sections from the bit upward, with the HOT at `hot.placement_from_bit_m`.
+    pub sections: Vec<Section>,
+    /// Drilling fluid.
+    pub fluid: Fluid,
+    /// Operating point.
+    pub operation: Operation,
+    /// HOT excitation.
+    pub hot: Hot,
+    /// Friction scheme and law parameters.
+    pub friction: FrictionParams,
+    /// Solver settings.
+    pub dynamics: DynamicsSettings,
+    /// Optimiser settings.
+    pub optimize: OptimizeSettings,
+    /// Buckling treatment.
+    pub buckling: BucklingMode,
+}
+
+impl Scenario {
+    /// Load and validate a scenario file.
+    pub fn from_path(path: &std::path::Path) -> Result<Scenario, super::ScenarioError> {
+        let text = std::fs::read(path).map_err(|source| super::ScenarioError::Read { file: path.to_path_buf(), source })?;
+        let text = String::from_utf8(text).map_err(|e| super::ScenarioError::Syntax {
+            location: super::Location { file: path.to_path_buf(), line: None, column: None },
+            message: format!("the file is not UTF-8 text (invalid byte at offset {}): is this really a scenario TOML file?", e.utf8_error().valid_up_to()),
+        })?;
+        super::validate::from_text(&text, path)
+    }
+
+    /// Parse and validate scenario text; `path` names it in messages and anchors relative paths.
+    pub fn from_text(text: &str, path: &std::path::Path) -> Result<Scenario, super::ScenarioError> {
+        super::validate::from_text(text, path)
+    }
+
+    /// Sliding velocity vs = ROP (m/s).
+    pub fn sliding_velocity_m_per_s(&self) -> f64 {
+        self.operation.rop_m_per_s
+    }
+
+    /// The sliding coefficient μs (MODEL.md Section 6): the D-R steady state at vs for the
+    /// D-R based schemes, the Coulomb μ for `coulomb`.
+    pub fn sliding_mu(&self) -> f64 {
+        match self.friction.scheme {
+            FrictionScheme::Coulomb => self.friction.coulomb_mu,
+            _ => self.friction.dieterich_ruina.mu(self.sliding_velocity_m_per_s()),
+        }
+    }
+
+    /// Friction coefficient per element for the static state: the wellbore's cased/open-hole
+    /// Coulomb factors for `coulomb`, μs everywhere for the D-R based schemes.
+    pub fn element_mu(&self, mesh: &Mesh) -> Vec<f64> {
+        (0..mesh.elements())
+            .map(|e| match self.friction.scheme {
+                FrictionScheme::Coulomb => self.wellbore.coulomb_mu_at(mesh.element_mid_md_m(e)),
+                _ => self.sliding_mu(),
+            })
+            .collect()
+    }
+
+    /// The mesh of the scenario's string with the HOT at its scenario placement.
+    pub fn mesh(&self) -> Result<Mesh, MeshError> {
+        self.mesh_of(&self.sections, self.operation.bit_md_m, self.dynamics.element_length_m)
+    }
+
+    /// The mesh with the HOT moved to `placement_from_bit_m` (MODEL.md Section 11 rule).
+    pub fn mesh_with_hot_at(&self, placement_from_bit_m: f64) -> Result<Mesh, PlacementOrMeshError> {
+        let sections = place_hot(&self.sections, placement_from_bit_m)?;
+        Ok(self.mesh_of(&sections, self.operation.bit_md_m, self.dynamics.element_length_m)?)
+    }
+
+    /// The mesh with a different element length h.
+    pub fn mesh_with_element_length(&self, element_length_m: f64) -> Result<Mesh, MeshError> {
+        self.mesh_of(&self.sections, self.operation.bit_md_m, element_length_m)
+    }
+
+    /// The string with the bit at another depth: the top section shortened or lengthened
+    /// (how torque-and-drag tools build a drag chart). `None` when the top section would
+    /// vanish or the survey does not reach.
+    pub fn mesh_at_bit_depth(&self, bit_md_m: f64) -> Option<Mesh> {
+        let mut sections = self.sections.clone();
+        let top = sections.last_mut()?;
+        top.length_m += bit_md_m - self.operation.bit_md_m;
+        if top.length_m <= 0.0 {
+            return None;
+        }
+        self.mesh_of(&sections, bit_md_m, self.dynamics.element_length_m).ok()
+    }
+
+    fn mesh_of(&self, sections: &[Section], bit_md_m: f64, h: f64) -> Result<Mesh, MeshError> {
+        Mesh::build(sections, bit_md_m, &self.survey, h, self.hot.stiffness_n_per_m, self.fluid.mud_density_kg_per_m3)
+    }
+
+    /// Static state while sliding with WOB at the bit (MODEL.md Section 4).
+    pub fn sliding_state(&self, mesh: &Mesh) -> StaticState {
+        statics::solve(mesh, &self.element_mu(mesh), TripMode::Sliding { wob_n: self.operation.wob_n }, None)
+    }
+}
+
+/// A placement that is impossible, or a mesh that cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlacementOrMeshError {
+    /// The HOT cannot go there.
+    #[error(transparent)]
+    Placement(#[from] PlacementError),
+    /// The mesh cannot be built.
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
+}

@@ -1,0 +1,158 @@
+//! The soft-string balance, element by element from the bit up (MODEL.md Section 4).
+
+use crate::string::Mesh;
+use std::f64::consts::PI;
+
+/// What the string is doing, which sets the bit force and the sign of friction.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TripMode {
+    /// Sliding while drilling: moving downhole with `T(bit) = −WOB` (N).
+    Sliding {
+        /// Weight on bit (N).
+        wob_n: f64,
+    },
+    /// Slacking off, off bottom: moving downhole, `T(bit) = 0`.
+    SlackOff,
+    /// Picking up, off bottom: moving uphole, `T(bit) = 0`, friction acts downhole.
+    PickUp,
+    /// Off bottom without axial motion or friction (rotating-off-bottom weight).
+    FreeHanging,
+}
+
+impl TripMode {
+    /// Force at the bit node (N, tension positive).
+    pub fn bit_tension_n(self) -> f64 {
+        match self {
+            TripMode::Sliding { wob_n } => -wob_n,
+            _ => 0.0,
+        }
+    }
+
+    /// Sign of the friction term in `T_upper = T + W·cos θ̄ + sign·μ·Fn`.
+    fn friction_sign(self) -> f64 {
+        match self {
+            TripMode::Sliding { .. } | TripMode::SlackOff => -1.0,
+            TripMode::PickUp => 1.0,
+            TripMode::FreeHanging => 0.0,
+        }
+    }
+}
+
+/// An extra normal force per element from the element's lower-end tension, e.g. the helical
+/// buckling wall contact (issue: buckling). Returns N for element e at tension T (N).
+pub trait ContactAddition {
+    /// Extra normal force (N) on element `e` at lower-end tension `tension_n`.
+    fn extra_normal_force_n(&self, element: usize, tension_n: f64) -> f64;
+}
+
+/// Static state of the string: tension at every node, normal force on every element and node.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct StaticState {
+    /// Operation this state is for.
+    pub mode: TripMode,
+    /// Axial force at each node (N, tension positive), node 0 at the surface.
+    pub node_tension_n: Vec<f64>,
+    /// Normal contact force of each element `Fn` (N).
+    pub element_normal_force_n: Vec<f64>,
+    /// Node normal force `Nj`: half of each adjacent element's `Fn` (N).
+    pub node_normal_force_n: Vec<f64>,
+    /// Friction coefficient used on each element.
+    pub element_mu: Vec<f64>,
+}
+
+impl StaticState {
+    /// Static hook load: T at node 0 plus the block weight (N), MODEL.md Section 4.
+    pub fn hook_load_n(&self, block_weight_n: f64) -> f64 {
+        self.node_tension_n[0] + block_weight_n
+    }
+
+    /// Tension of the top element as the lumped dynamic model sees it: the mean of its end
+    /// tensions (N), MODEL.md Section 8.
+    pub fn top_element_tension_n(&self) -> f64 {
+        0.5 * (self.node_tension_n[0] + self.node_tension_n[1])
+    }
+
+    /// Tension of element e in the lumped model: the mean of its end tensions (N).
+    pub fn element_tension_n(&self, e: usize) -> f64 {
+        0.5 * (self.node_tension_n[e] + self.node_tension_n[e + 1])
+    }
+
+    /// Largest compression (N, positive) and the node where it occurs; (0, None) if none.
+    pub fn max_compression(&self) -> (f64, Option<usize>) {
+        self.node_tension_n
+            .iter()
+            .enumerate()
+            .filter(|(_, &t)| t < 0.0)
+            .map(|(j, &t)| (-t, Some(j)))
+            .fold((0.0, None), |best, c| if c.0 > best.0 { c } else { best })
+    }
+
+    /// Total friction (drag) force `Σ μ·Fn` over the string (N).
+    pub fn drag_n(&self) -> f64 {
+        self.element_mu.iter().zip(&self.element_normal_force_n).map(|(m, f)| m * f).sum()
+    }
+}
+
+/// Wrap an angle difference to (−π, π] so an azimuth crossing north is a small turn.
+pub fn wrap_angle_rad(angle: f64) -> f64 {
+    let mut a = angle % (2.0 * PI);
+    if a <= -PI {
+        a += 2.0 * PI;
+    } else if a > PI {
+        a -= 2.0 * PI;
+    }
+    a
+}
+
+/// Solve the soft-string balance (MODEL.md Section 4) for `mode` with friction coefficient
+/// `element_mu[e]` on each element. With `contact` the extra normal force is added to `Fn`
+/// and used for friction; the balance is explicit from the bit up, so one pass is exact.
+pub fn solve(mesh: &Mesh, element_mu: &[f64], mode: TripMode, contact: Option<&dyn ContactAddition>) -> StaticState {
+    let n = mesh.elements();
+    let mut tension = vec![0.0; n + 1];
+    let mut fn_element = vec![0.0; n];
+    tension[n] = mode.bit_tension_n();
+    let sign = mode.friction_sign();
+    for e in (0..n).rev() {
+        let t = tension[e + 1];
+        let (th_up, th_lo) = (mesh.node_inclination_rad[e], mesh.node_inclination_rad[e + 1]);
+        let d_theta = th_up - th_lo;
+        let d_phi = wrap_angle_rad(mesh.node_azimuth_rad[e] - mesh.node_azimuth_rad[e + 1]);
+        let mean = 0.5 * (th_up + th_lo);
+        let w = mesh.element_buoyed_weight_n[e];
+        let lateral = t * d_phi * mean.sin();
+        let vertical = t * d_theta + w * mean.sin();
+        let mut normal = lateral.hypot(vertical);
+        if let Some(extra) = contact {
+            normal += extra.extra_normal_force_n(e, t);
+        }
+        fn_element[e] = normal;
+        tension[e] = t + w * mean.cos() + sign * element_mu[e] * normal;
+    }
+    let mut node_normal = vec![0.0; n + 1];
+    for e in 0..n {
+        node_normal[e] += 0.5 * fn_element[e];
+        node_normal[e + 1] += 0.5 * fn_element[e];
+    }
+    StaticState {
+        mode,
+        node_tension_n: tension,
+        element_normal_force_n: fn_element,
+        node_normal_force_n: node_normal,
+        element_mu: element_mu.to_vec(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wraps_azimuth_difference() {
+        let d = wrap_angle_rad(1f64.to_radians() - 359f64.to_radians());
+        assert!((d - 2f64.to_radians()).abs() < 1e-12);
+        assert!((wrap_angle_rad(PI) - PI).abs() < 1e-15);
+        assert!((wrap_angle_rad(-PI) - PI).abs() < 1e-15);
+    }
+}

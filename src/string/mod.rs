@@ -1,0 +1,13 @@
+//! The drillstring: sections listed from the bit upward (MODEL.md Section 2), the HOT
+//! placement rule (Section 11) and the discretisation into a lumped axial mesh (Section 3).
+
+mod mesh;
+mod placement;
+mod section;
+
+pub use mesh::{Mesh, MeshError};
+pub use placement::{hot_index, hot_placement_m, place_hot, PlacementError};
+pub use section::{Section, SectionKind};
+
+/// Standard acceleration of gravity (m/s²), MODEL.md Sections 4 and 7.
+pub const GRAVITY_M_PER_S2: f64 = 9.80665;

@@ -1,0 +1,262 @@
+//! Physical quantities with units: SI inside, oilfield units accepted at the edges
+//! (MODEL.md Section 1).
+//!
+//! A quantity in a scenario file or on the command line is either a bare number, read in the
+//! file's default unit system, or a string with a unit, e.g. `"20 kN"`, `"4.5klbf"`,
+//! `"1300ft"`, `"12 m/h"`, `"10.2 ppg"`, `"26 L/s"`.
+
+use std::fmt;
+
+/// What a quantity measures; decides which units are accepted and the default unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dimension {
+    /// Measured depth, section length, distance (SI m; oilfield ft).
+    Length,
+    /// Pipe and hole diameters (SI m; oilfield in).
+    Diameter,
+    /// Small lengths such as the Dahl pre-sliding distance (SI m; oilfield in).
+    SmallLength,
+    /// Force: WOB, amplitude, hook load (SI N; oilfield lbf).
+    Force,
+    /// Mass per unit length (SI kg/m; oilfield lb/ft).
+    LinearMass,
+    /// Density (SI kg/m³; oilfield ppg).
+    Density,
+    /// Speed such as ROP (SI m/s; oilfield ft/h).
+    Speed,
+    /// Volumetric flow rate (SI m³/s; oilfield gpm).
+    FlowRate,
+    /// Frequency (Hz in both systems).
+    Frequency,
+    /// Spring stiffness (SI N/m; oilfield lbf/in).
+    Stiffness,
+    /// Mass (SI kg; oilfield lb).
+    Mass,
+    /// Pressure and elastic modulus (SI Pa; oilfield psi).
+    Pressure,
+    /// Time (s in both systems).
+    Time,
+}
+
+/// The unit system used for bare numbers in a file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum UnitSystem {
+    /// SI: m, kg, s, N, Pa (the default).
+    #[default]
+    Si,
+    /// Oilfield: ft, in, lb/ft, lbf, ppg, ft/h, gpm, lbf/in, lb, psi.
+    Oilfield,
+}
+
+/// Conversion factors to SI: `(unit spelling, factor)`, with SI value = number × factor.
+fn units_of(dimension: Dimension) -> &'static [(&'static str, f64)] {
+    use Dimension::*;
+    const LENGTH: &[(&str, f64)] = &[
+        ("m", 1.0),
+        ("km", 1e3),
+        ("cm", 1e-2),
+        ("mm", 1e-3),
+        ("ft", 0.3048),
+        ("in", 0.0254),
+    ];
+    match dimension {
+        Length | Diameter | SmallLength => LENGTH,
+        Force => &[
+            ("N", 1.0),
+            ("kN", 1e3),
+            ("MN", 1e6),
+            ("lbf", 4.448_221_615_260_5),
+            ("klbf", 4_448.221_615_260_5),
+            ("kgf", 9.806_65),
+            ("tf", 9_806.65),
+        ],
+        LinearMass => &[("kg/m", 1.0), ("lb/ft", 1.488_163_943_569_554), ("ppf", 1.488_163_943_569_554)],
+        Density => &[
+            ("kg/m3", 1.0),
+            ("kg/m³", 1.0),
+            ("g/cm3", 1e3),
+            ("g/cc", 1e3),
+            ("sg", 1e3),
+            ("ppg", 119.826_427_316_897),
+            ("lb/gal", 119.826_427_316_897),
+            ("lb/ft3", 16.018_463_373_960_1),
+        ],
+        Speed => &[
+            ("m/s", 1.0),
+            ("mm/s", 1e-3),
+            ("m/h", 1.0 / 3600.0),
+            ("m/min", 1.0 / 60.0),
+            ("ft/h", 0.3048 / 3600.0),
+            ("ft/hr", 0.3048 / 3600.0),
+            ("ft/min", 0.3048 / 60.0),
+            ("ft/s", 0.3048),
+        ],
+        FlowRate => &[
+            ("m3/s", 1.0),
+            ("m³/s", 1.0),
+            ("L/s", 1e-3),
+            ("l/s", 1e-3),
+            ("L/min", 1e-3 / 60.0),
+            ("lpm", 1e-3 / 60.0),
+            ("m3/h", 1.0 / 3600.0),
+            ("gpm", 6.309_019_640_344e-5),
+            ("bbl/min", 2.649_786_6e-3),
+        ],
+        Frequency => &[("Hz", 1.0), ("kHz", 1e3), ("rpm", 1.0 / 60.0)],
+        Stiffness => &[
+            ("N/m", 1.0),
+            ("kN/m", 1e3),
+            ("MN/m", 1e6),
+            ("kN/mm", 1e6),
+            ("N/mm", 1e3),
+            ("lbf/in", 175.126_835_246_476_8),
+            ("lbf/ft", 14.593_902_937_206_4),
+        ],
+        Mass => &[("kg", 1.0), ("t", 1e3), ("lb", 0.453_592_37), ("lbm", 0.453_592_37)],
+        Pressure => &[
+            ("Pa", 1.0),
+            ("kPa", 1e3),
+            ("MPa", 1e6),
+            ("GPa", 1e9),
+            ("bar", 1e5),
+            ("psi", 6_894.757_293_168_36),
+            ("ksi", 6_894_757.293_168_36),
+            ("Mpsi", 6_894_757_293.168_36),
+        ],
+        Time => &[("s", 1.0), ("ms", 1e-3), ("min", 60.0), ("h", 3600.0)],
+    }
+}
+
+/// The unit a bare number is read in, for a dimension and a unit system.
+pub fn default_unit(dimension: Dimension, system: UnitSystem) -> &'static str {
+    use Dimension::*;
+    match (system, dimension) {
+        (UnitSystem::Si, d) => units_of(d)[0].0,
+        (UnitSystem::Oilfield, Length) => "ft",
+        (UnitSystem::Oilfield, Diameter | SmallLength) => "in",
+        (UnitSystem::Oilfield, Force) => "lbf",
+        (UnitSystem::Oilfield, LinearMass) => "lb/ft",
+        (UnitSystem::Oilfield, Density) => "ppg",
+        (UnitSystem::Oilfield, Speed) => "ft/h",
+        (UnitSystem::Oilfield, FlowRate) => "gpm",
+        (UnitSystem::Oilfield, Stiffness) => "lbf/in",
+        (UnitSystem::Oilfield, Mass) => "lb",
+        (UnitSystem::Oilfield, Pressure) => "psi",
+        (UnitSystem::Oilfield, d @ (Frequency | Time)) => units_of(d)[0].0,
+    }
+}
+
+/// SI factor of a unit spelling for a dimension (case-sensitive first, then case-insensitive).
+pub fn unit_factor(dimension: Dimension, unit: &str) -> Option<f64> {
+    let table = units_of(dimension);
+    let unit = unit.trim();
+    table
+        .iter()
+        .find(|(name, _)| *name == unit)
+        .or_else(|| table.iter().find(|(name, _)| name.eq_ignore_ascii_case(unit)))
+        .map(|&(_, factor)| factor)
+}
+
+/// Why a quantity could not be read.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnitError {
+    /// The text that was given.
+    pub text: String,
+    /// What was expected, as a sentence fragment.
+    pub expected: String,
+}
+
+impl fmt::Display for UnitError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "expected {}, found `{}`", self.expected, self.text)
+    }
+}
+
+impl std::error::Error for UnitError {}
+
+/// The accepted unit spellings of a dimension, for error messages.
+pub fn accepted_units(dimension: Dimension) -> String {
+    units_of(dimension).iter().map(|(u, _)| *u).collect::<Vec<_>>().join(", ")
+}
+
+/// Convert a number given in the default unit of `system` to SI.
+pub fn number_to_si(value: f64, dimension: Dimension, system: UnitSystem) -> f64 {
+    let unit = default_unit(dimension, system);
+    value * unit_factor(dimension, unit).unwrap_or(1.0)
+}
+
+/// Parse `"20 kN"`, `"4.5klbf"`, `"1300ft"` or a bare number (read in `system`'s default
+/// unit) into an SI value. Rejects NaN and infinities.
+pub fn parse_quantity(text: &str, dimension: Dimension, system: UnitSystem) -> Result<f64, UnitError> {
+    let trimmed = text.trim();
+    let error = || UnitError {
+        text: text.to_string(),
+        expected: format!(
+            "a finite number, optionally followed by a unit ({}); a bare number is in {}",
+            accepted_units(dimension),
+            default_unit(dimension, system)
+        ),
+    };
+    let split = trimmed
+        .char_indices()
+        .find(|&(i, c)| {
+            !(c.is_ascii_digit() || c == '.' || c == '+' || c == '-' || c == '_')
+                && !((c == 'e' || c == 'E') && exponent_follows(&trimmed[i + 1..]))
+        })
+        .map(|(i, _)| i)
+        .unwrap_or(trimmed.len());
+    let (number, unit) = trimmed.split_at(split);
+    let value: f64 = number.replace('_', "").parse().map_err(|_| error())?;
+    if !value.is_finite() {
+        return Err(error());
+    }
+    let unit = unit.trim();
+    let factor = if unit.is_empty() {
+        unit_factor(dimension, default_unit(dimension, system)).unwrap_or(1.0)
+    } else {
+        unit_factor(dimension, unit).ok_or_else(error)?
+    };
+    Ok(value * factor)
+}
+
+fn exponent_follows(rest: &str) -> bool {
+    let rest = rest.strip_prefix(['+', '-']).unwrap_or(rest);
+    rest.starts_with(|c: char| c.is_ascii_digit())
+}
+
+/// Format a force for people: kN and klbf side by side, e.g. `"80.0 kN (17.98 klbf)"`.
+pub fn format_force(newtons: f64) -> String {
+    format!("{:.1} kN ({:.2} klbf)", newtons / 1e3, newtons / 4_448.221_615_260_5)
+}
+
+/// Format a length for people: m and ft side by side, e.g. `"400.0 m (1312 ft)"`.
+pub fn format_length(metres: f64) -> String {
+    format!("{:.1} m ({:.0} ft)", metres, metres / 0.3048)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_numbers_and_units() {
+        let si = UnitSystem::Si;
+        assert_eq!(parse_quantity("20kN", Dimension::Force, si).unwrap(), 20e3);
+        assert!((parse_quantity("4.5 klbf", Dimension::Force, si).unwrap() - 20_017.0).abs() < 0.1);
+        assert!((parse_quantity("1300ft", Dimension::Length, si).unwrap() - 396.24).abs() < 1e-9);
+        assert!((parse_quantity("12 m/h", Dimension::Speed, si).unwrap() - 12.0 / 3600.0).abs() < 1e-15);
+        assert_eq!(parse_quantity("2e6", Dimension::Stiffness, si).unwrap(), 2e6);
+        assert_eq!(parse_quantity("-1.5e-3 m", Dimension::Length, si).unwrap(), -1.5e-3);
+        assert!((parse_quantity("10", Dimension::Density, UnitSystem::Oilfield).unwrap() - 1198.26).abs() < 0.01);
+        assert!((parse_quantity("8.5", Dimension::Diameter, UnitSystem::Oilfield).unwrap() - 0.2159).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rejects_garbage_nan_and_wrong_units() {
+        for bad in ["", "abc", "NaN", "inf", "1e999", "20 kg", "20 k N x", "--3"] {
+            let err = parse_quantity(bad, Dimension::Force, UnitSystem::Si).unwrap_err();
+            assert!(err.to_string().contains("kN"), "{bad}: {err}");
+        }
+    }
+}
