@@ -1,23 +1,26 @@
-//! TEMPORARY stand-in, replaced by the survey module from its worktree.
-#[derive(Debug, Clone, Copy)]
-pub struct Station { pub md_m: f64, pub inclination_rad: f64, pub azimuth_rad: f64 }
-#[derive(Debug, Clone, Copy)]
-pub struct SurveyPoint { pub md_m: f64, pub inclination_rad: f64, pub azimuth_rad: f64, pub tvd_m: f64, pub north_m: f64, pub east_m: f64, pub dogleg_severity_rad_per_m: f64 }
-#[derive(Debug, Clone)]
-pub struct Survey { s: Vec<Station> }
-#[derive(Debug, thiserror::Error)]
-#[error("survey error")]
-pub struct SurveyError;
-pub enum LengthUnit { Metre, Foot }
-impl Survey {
-    pub fn new(s: Vec<Station>) -> Result<Survey, SurveyError> { Ok(Survey { s }) }
-    pub fn final_md_m(&self) -> f64 { self.s.last().unwrap().md_m }
-    pub fn stations(&self) -> &[Station] { &self.s }
-    pub fn at(&self, md: f64) -> SurveyPoint {
-        let i = self.s.iter().position(|x| x.md_m >= md).unwrap_or(self.s.len() - 1).max(1);
-        let (a, b) = (self.s[i - 1], self.s[i]);
-        let x = ((md - a.md_m) / (b.md_m - a.md_m)).clamp(0.0, 1.0);
-        SurveyPoint { md_m: md, inclination_rad: a.inclination_rad + x * (b.inclination_rad - a.inclination_rad), azimuth_rad: a.azimuth_rad, tvd_m: 0.0, north_m: 0.0, east_m: 0.0, dogleg_severity_rad_per_m: 0.0 }
-    }
-}
-pub fn read_csv(_p: &std::path::Path, _u: LengthUnit) -> Result<Vec<Station>, SurveyError> { Err(SurveyError) }
+//! Survey and trajectory (MODEL.md Sections 2–3): survey stations (MD, inclination, azimuth)
+//! read from CSV, validated, and joined by minimum-curvature arcs, so every MD along the
+//! string has a position (TVD, north, east), a direction and a dogleg severity.
+//!
+//! SI throughout (m, rad, rad/m); [`deg_per_30m`] and [`deg_per_100ft`] convert dogleg
+//! severities for display. Build a [`Survey`] with [`Survey::new`] or [`Survey::from_csv`],
+//! then ask it for points with [`Survey::at`].
+//!
+//! One file per job: station and point types, minimum-curvature geometry, the validation
+//! rules, CSV header recognition, the CSV reader, unit conversions, and the errors.
+
+mod columns;
+mod error;
+mod min_curvature;
+mod parse;
+mod station;
+mod trajectory;
+mod units;
+mod validate;
+
+pub use error::{Location, SurveyError};
+pub use min_curvature::{dogleg_angle_rad, ratio_factor};
+pub use parse::{parse_csv, parse_csv_bytes, read_csv};
+pub use station::{Station, SurveyPoint};
+pub use trajectory::Survey;
+pub use units::{deg_per_100ft, deg_per_30m, LengthUnit, FOOT_M};
