@@ -100,15 +100,15 @@ pub(crate) fn dr_mu(v: f64, s: &StepScalars) -> f64 {
     mu_star + a * fastmath::ln(x / v_star) + b * fastmath::ln(c + v_star / x)
 }
 
-/// What a node run does besides its friction law.
-#[derive(Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Companion {
+/// What a Coulomb node run does besides its friction law (a const parameter, so each
+/// variant is its own loop).
+pub(crate) mod companion {
     /// Nothing.
-    None,
+    pub const NONE: u8 = 0;
     /// Integrate the Dahl state (zonal `dr+dahl`: seamless entry into the zone).
-    Dahl,
+    pub const DAHL: u8 = 1;
     /// Low-pass the velocity (zonal `dr+empirical`).
-    LowPass,
+    pub const LOW_PASS: u8 = 2;
 }
 
 /// One fused pass over nodes `lo..hi`: internal force from the old displacements, trial
@@ -177,7 +177,7 @@ pub(crate) struct Kernels<'a> {
 impl Kernels<'_> {
     /// Coulomb with stick projection (μs), plus the companion state (MODEL.md Section 6).
     #[inline(always)]
-    pub fn coulomb<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, companion: Companion, s: &StepScalars) {
+    pub fn coulomb<const ACC: bool, const COMPANION: u8>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
         let c = self.c;
         let (mv, st) = split(x);
         let (cap, m_dt) = (&c.stick_cap[lo..hi], &c.m_over_dt[lo..hi]);
@@ -185,10 +185,10 @@ impl Kernels<'_> {
         node_run!(c, mv, s, lo, hi, |vt, i| {
             let held = vt.min(cap[i]).max(-cap[i]);
             let vn = vt - held;
-            match companion {
-                Companion::Dahl => delta[i] = dahl_update(delta[i], vn, s),
-                Companion::LowPass => vbar[i] += s.lowpass * (vn - vbar[i]),
-                Companion::None => {}
+            if COMPANION == companion::DAHL {
+                delta[i] = dahl_update(delta[i], vn, s);
+            } else if COMPANION == companion::LOW_PASS {
+                vbar[i] += s.lowpass * (vn - vbar[i]);
             }
             if ACC {
                 fsum[i] -= held * m_dt[i];
@@ -276,11 +276,11 @@ pub(crate) struct DrScheme;
 impl SchemeKernel for CoulombScheme {
     #[inline(always)]
     fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
-        k.coulomb::<ACC>(x, lo, hi, Companion::None, s)
+        k.coulomb::<ACC, { companion::NONE }>(x, lo, hi, s)
     }
     #[inline(always)]
     fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
-        k.coulomb::<ACC>(x, lo, hi, Companion::None, s)
+        k.coulomb::<ACC, { companion::NONE }>(x, lo, hi, s)
     }
 }
 
@@ -298,7 +298,7 @@ impl SchemeKernel for DahlScheme {
 impl SchemeKernel for DrDahlScheme {
     #[inline(always)]
     fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
-        k.coulomb::<ACC>(x, lo, hi, Companion::Dahl, s)
+        k.coulomb::<ACC, { companion::DAHL }>(x, lo, hi, s)
     }
     #[inline(always)]
     fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
@@ -309,7 +309,7 @@ impl SchemeKernel for DrDahlScheme {
 impl SchemeKernel for DrEmpiricalScheme {
     #[inline(always)]
     fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
-        k.coulomb::<ACC>(x, lo, hi, Companion::LowPass, s)
+        k.coulomb::<ACC, { companion::LOW_PASS }>(x, lo, hi, s)
     }
     #[inline(always)]
     fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {

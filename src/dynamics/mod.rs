@@ -8,12 +8,14 @@
 mod config;
 mod fastmath;
 mod kernel;
+mod lockin;
 mod metrics;
 mod model;
 mod simulation;
 mod spec;
 
 pub use config::{BitMode, DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme, TimeStep};
+pub use lockin::LockIn;
 pub use metrics::{propagation, NodeProfile, Propagation, SimulationResult};
 pub use model::DynamicModel;
 pub use simulation::{choose_time_step, run, EnergyLedger, RawRun, Stats, Stepper, TimeSeries};

@@ -6,6 +6,7 @@ use super::kernel::{
     CoulombScheme, DahlScheme, DrDahlScheme, DrEmpiricalScheme, DrScheme, EmpiricalZone, Kernels, NodeConsts, NodeVars,
     SchemeKernel, StepScalars,
 };
+use super::lockin::LockIn;
 use super::{BitMode, DynamicModel, DynamicsError, ExcitationMode, FrictionScheme, RunSpec, TimeStep};
 use std::f64::consts::PI;
 
@@ -184,8 +185,7 @@ struct Setup<'m> {
     total_periods: usize,
     averaging_periods: usize,
     sliding_mu: f64,
-    cos_table: Vec<f64>,
-    sin_table: Vec<f64>,
+    lock_in: LockIn,
     excitation_table: Vec<f64>,
     runs: Vec<(usize, usize, bool)>,
     in_zone: Vec<bool>,
@@ -266,8 +266,7 @@ impl<'m> Setup<'m> {
             dr: [dr.mu_star, dr.a, dr.b, dr.c, dr.v_star_mm_s, dr.eps_mm_s],
         };
         let omega = 2.0 * PI * spec.frequency_hz;
-        let cos_table = (0..steps_per_period).map(|k| (omega * (k as f64 + 0.5) * dt).cos()).collect();
-        let sin_table = (0..steps_per_period).map(|k| (omega * (k as f64 + 0.5) * dt).sin()).collect();
+        let lock_in = LockIn::new(spec.frequency_hz, dt, steps_per_period);
         let excitation_table = (0..steps_per_period).map(|k| spec.amplitude_n * (omega * k as f64 * dt).sin()).collect();
         let total_steps = (total_periods * steps_per_period) as u64;
         let series_stride = (total_steps / 20_000).max(1);
@@ -285,8 +284,7 @@ impl<'m> Setup<'m> {
             total_periods,
             averaging_periods,
             sliding_mu,
-            cos_table,
-            sin_table,
+            lock_in,
             excitation_table,
             runs: vec![(1, n + 1, false)],
             in_zone: vec![false; nodes],
@@ -363,8 +361,8 @@ impl<'m> Setup<'m> {
     fn step_fast<S: SchemeKernel>(&mut self, accumulate: bool) {
         let k_in_period = (self.step_index % self.steps_per_period as u64) as usize;
         self.apply_boundary_forces(k_in_period);
-        self.scalars.cos_phase = self.cos_table[k_in_period];
-        self.scalars.sin_phase = self.sin_table[k_in_period];
+        self.scalars.cos_phase = self.lock_in.cos[k_in_period];
+        self.scalars.sin_phase = self.lock_in.sin[k_in_period];
         let kernels = Kernels { c: &self.consts, emp: &self.emp };
         let s = self.scalars;
         for &(lo, hi, inside) in &self.runs {
@@ -384,7 +382,7 @@ impl<'m> Setup<'m> {
         use super::kernel::{dahl_update, dr_mu};
         let k_in_period = (self.step_index % self.steps_per_period as u64) as usize;
         self.apply_boundary_forces(k_in_period);
-        let s = StepScalars { cos_phase: self.cos_table[k_in_period], sin_phase: self.sin_table[k_in_period], ..self.scalars };
+        let s = StepScalars { cos_phase: self.lock_in.cos[k_in_period], sin_phase: self.lock_in.sin[k_in_period], ..self.scalars };
         let model = self.model;
         let c = &self.consts;
         let x = &mut self.vars;
@@ -500,13 +498,12 @@ impl<'m> Setup<'m> {
     fn end_period(&mut self, accumulate: bool, period: usize) -> Result<(), DynamicsError> {
         let n = self.model.bit_node();
         let vs = self.model.sliding_velocity_m_per_s;
-        let scale = 2.0 / self.steps_per_period as f64;
         let zonal = matches!(self.spec.friction.scheme, FrictionScheme::DrDahl | FrictionScheme::DrEmpirical);
         let mut zone_count = 0u32;
         let mut departure: f64 = 0.0;
         let mut stuck = false;
         for j in 1..=n {
-            let va = scale * self.vars.lock_re[j].hypot(self.vars.lock_im[j]);
+            let va = self.lock_in.amplitude(self.vars.lock_re[j], self.vars.lock_im[j]);
             self.vars.lock_re[j] = 0.0;
             self.vars.lock_im[j] = 0.0;
             if !va.is_finite() || !self.vars.v[j].is_finite() || !self.vars.u[j].is_finite() {
