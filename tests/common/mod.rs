@@ -1,0 +1,63 @@
+//! Shared helpers for the integration tests.
+#![allow(dead_code)]
+
+use hotadvisor::dynamics::DynamicModel;
+use hotadvisor::scenario::Scenario;
+use std::path::{Path, PathBuf};
+
+/// Path of a file in the repository.
+pub fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+/// The reference well.
+pub fn well_xx1() -> Scenario {
+    Scenario::from_path(&repo("scenarios/well-xx1.toml")).expect("well-xx1 loads")
+}
+
+/// A scenario from TOML text (relative paths resolve against the repository root).
+pub fn scenario_from(text: &str) -> Scenario {
+    Scenario::from_text(text, &repo("inline.toml")).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The sliding dynamic model of a scenario with the HOT where the scenario puts it.
+pub fn model_of(scenario: &Scenario) -> DynamicModel {
+    let mesh = scenario.mesh().expect("mesh");
+    let state = scenario.sliding_state(&mesh);
+    DynamicModel::new(&mesh, &state, scenario.operation.wob_n, scenario.operation.rop_m_per_s)
+}
+
+/// A uniform frictionless, weightless bar of `elements` elements over `length_m`, fixed at
+/// the hook (node 0) and free at the bit, with the excitation at the free end.
+/// E = 206 GPa, A = 2.46e-3 m², ρ = 7850 kg/m³ (c = sqrt(E/ρ)).
+pub fn uniform_bar(length_m: f64, elements: usize, sliding_velocity: f64) -> DynamicModel {
+    let (e, a, rho) = (206e9, 2.46e-3, 7850.0);
+    let h = length_m / elements as f64;
+    let element_mass = rho * a * h;
+    let mut mass = vec![element_mass; elements + 1];
+    mass[0] = 0.5 * element_mass;
+    mass[elements] = 0.5 * element_mass;
+    let mut stiffness = vec![e * a / h; elements];
+    stiffness.push(0.0);
+    DynamicModel {
+        node_md_m: (0..=elements).map(|j| j as f64 * h).collect(),
+        node_mass_kg: mass,
+        element_stiffness_n_per_m: stiffness,
+        node_axial_weight_n: vec![0.0; elements + 1],
+        node_normal_force_n: vec![0.0; elements + 1],
+        node_sliding_friction_n: vec![0.0; elements + 1],
+        initial_displacement_m: vec![0.0; elements + 1],
+        hot_upper_node: elements,
+        hot_lower_node: elements,
+        sliding_velocity_m_per_s: sliding_velocity,
+        wob_set_point_n: 0.0,
+        static_top_element_tension_n: 0.0,
+        static_hook_load_n: 0.0,
+        static_element_tension_n: vec![0.0; elements],
+    }
+}
+
+/// Bar wave speed of `uniform_bar` (m/s).
+pub fn uniform_bar_wave_speed() -> f64 {
+    (206e9f64 / 7850.0).sqrt()
+}
