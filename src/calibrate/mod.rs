@@ -1,1 +1,32 @@
-//! (module under construction)
+//! Friction calibration: fitting the friction laws of MODEL.md Section 6 to the lab tables of
+//! Section 12.
+//!
+//! - [`read_sliding_lab`] / [`read_vibration_lab`] (and `parse_*`): the two lab tables.
+//! - [`fit_dieterich_ruina`]: the D-R steady-state law on the steady-sliding table.
+//! - [`fit_empirical`]: the empirical power law `k·ξ^c` on the vibration table.
+//! - [`fit_dahl`]: the Dahl pre-sliding distance δ0 (and optionally μ0) on the vibration
+//!   table, by simulating each lab test.
+//!
+//! Every fit result is `Serialize`, gives a TOML fragment for a scenario
+//! (`scenario_fragment`) and chart data (`curve`, `data_points`).
+
+mod dahl;
+mod dr;
+mod empirical;
+mod error;
+mod fit_quality;
+mod lab_data;
+mod least_squares;
+mod serde_laws;
+mod toml_fragment;
+
+pub use dahl::{dahl_cycle_mean_coefficient, fit_dahl, DahlFit, DahlFitOptions, DahlTestResult};
+pub use dr::{dieterich_ruina_rmse, fit_dieterich_ruina, DrFit, DrFitOptions};
+pub use empirical::{fit_empirical, EmpiricalFit};
+pub use error::CalibrationError;
+pub use fit_quality::{r_squared, rmse, sum_squared_error};
+pub use lab_data::{
+    parse_sliding_lab, parse_vibration_lab, read_sliding_lab, read_vibration_lab, SlidingPoint,
+    VibrationPoint,
+};
+pub use least_squares::{linear_least_squares, minimize, MinimizeOptions, Minimum};

@@ -1,0 +1,142 @@
+//! Errors of the friction calibration (MODEL.md Section 12).
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong while reading lab data or fitting a friction law to it.
+///
+/// File errors name the source (a path or the name given to a `parse_*` function), the 1-based
+/// line and the column, and say what was expected there.
+#[derive(Debug, thiserror::Error)]
+pub enum CalibrationError {
+    /// A lab file could not be read from disk.
+    #[error("cannot read lab data file `{path}`: {source}")]
+    Io {
+        /// The file that could not be read.
+        path: PathBuf,
+        /// The operating-system error.
+        #[source]
+        source: std::io::Error,
+    },
+
+    /// The CSV layer could not split a line into fields (e.g. an unterminated quote).
+    #[error("{source_name}, line {line}: malformed CSV: {message}")]
+    Csv {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line number.
+        line: u64,
+        /// What the CSV reader reported.
+        message: String,
+    },
+
+    /// The text holds no header line (only blank or `#` comment lines, or nothing at all).
+    #[error("{source_name}: no header line found (the file is empty or holds only `#` comments); expected a header with columns {expected}")]
+    Empty {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// The required column names, comma separated.
+        expected: String,
+    },
+
+    /// The header holds no data rows below it.
+    #[error("{source_name}: no data rows after the header on line {header_line}")]
+    NoData {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line of the header.
+        header_line: u64,
+    },
+
+    /// A required column is missing from the header.
+    #[error(
+        "{source_name}, line {line}: missing column `{column}` in the header (found: {found})"
+    )]
+    MissingColumn {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line of the header.
+        line: u64,
+        /// The required column's name.
+        column: String,
+        /// The header's columns, comma separated.
+        found: String,
+    },
+
+    /// A data row has no field for a required column.
+    #[error("{source_name}, line {line}, column `{column}`: missing value (the row has {fields} fields, the column is field {position})")]
+    MissingField {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line number.
+        line: u64,
+        /// The column's name.
+        column: String,
+        /// Number of fields found on the row.
+        fields: usize,
+        /// 1-based position of the column in the header.
+        position: usize,
+    },
+
+    /// A field is not a number, not finite, or out of its physical range.
+    #[error("{source_name}, line {line}, column `{column}`: expected {expected}, found `{found}`")]
+    InvalidField {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line number.
+        line: u64,
+        /// The column's name.
+        column: String,
+        /// What the column must hold (e.g. "a positive finite number in mm/s").
+        expected: String,
+        /// The text found in the field.
+        found: String,
+    },
+
+    /// A point handed to a fit directly (not read from a file) has an invalid value.
+    #[error("point {index} (0-based), field `{field}`: expected {expected}, found {value}")]
+    InvalidPoint {
+        /// 0-based index of the point in the slice passed to the fit.
+        index: usize,
+        /// The struct field's name.
+        field: &'static str,
+        /// What the field must hold.
+        expected: &'static str,
+        /// The value found.
+        value: f64,
+    },
+
+    /// Fewer points (or distinct abscissae) than free parameters.
+    #[error("too few points to fit {law}: {parameters} free parameters need at least {needed} points with distinct {abscissa}, got {got}")]
+    TooFewPoints {
+        /// The law being fitted.
+        law: &'static str,
+        /// Number of free parameters.
+        parameters: usize,
+        /// Number of distinct abscissae required.
+        needed: usize,
+        /// Number of distinct abscissae found.
+        got: usize,
+        /// What must be distinct (e.g. "velocities").
+        abscissa: &'static str,
+    },
+
+    /// A fit option is out of range (e.g. a non-positive starting value).
+    #[error("invalid fit option `{option}`: expected {expected}, found {value}")]
+    InvalidOption {
+        /// The option's name.
+        option: &'static str,
+        /// What the option must hold.
+        expected: &'static str,
+        /// The value found.
+        value: f64,
+    },
+
+    /// The optimiser failed or found no finite optimum.
+    #[error("the {law} fit failed: {message}")]
+    Optimiser {
+        /// The law being fitted.
+        law: &'static str,
+        /// What went wrong.
+        message: String,
+    },
+}
