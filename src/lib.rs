@@ -9,7 +9,10 @@
 //! Equation and section numbers in doc comments refer to `MODEL.md`.
 
 pub mod calibrate;
+pub mod cli;
 pub mod dynamics;
+pub mod evaluate;
+pub mod guards;
 pub mod friction;
 pub mod modal;
 pub mod report;

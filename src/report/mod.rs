@@ -16,6 +16,8 @@ mod error;
 mod heatmap;
 mod html;
 mod json_out;
+pub mod provenance;
+pub mod static_page;
 mod svg_util;
 mod table;
 

@@ -12,5 +12,6 @@ mod validate;
 
 pub use error::{Location, ScenarioError};
 pub use model::{
+    PlacementOrMeshError,
     BucklingMode, Fluid, Hot, Operation, OptimizeSettings, PlacementSnap, Scenario, ToolCurvePoint, Uncertainty,
 };

@@ -1,0 +1,94 @@
+//! What every subcommand shares: loading a scenario, where reports go, `--json` output,
+//! progress bars that stay quiet when piped, and turning errors into exit codes.
+
+use anyhow::{Context, Result};
+use crate::scenario::Scenario;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// An error that should exit with a particular code (e.g. 130 after Ctrl-C).
+#[derive(Debug, thiserror::Error)]
+#[error("{message}")]
+pub struct Exit {
+    /// Process exit code.
+    pub code: u8,
+    /// Message for stderr.
+    pub message: String,
+}
+
+/// Print the error chain and pick the exit code.
+pub fn finish(outcome: Result<()>) -> ExitCode {
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            let code = e.downcast_ref::<Exit>().map_or(1, |x| x.code);
+            let mut message = format!("error: {e}");
+            for cause in e.chain().skip(1) {
+                message.push_str(&format!("\n  caused by: {cause}"));
+            }
+            eprintln!("{message}");
+            ExitCode::from(code)
+        }
+    }
+}
+
+/// Load and validate a scenario file.
+pub fn load_scenario(path: &Path) -> Result<Scenario> {
+    Ok(Scenario::from_path(path)?)
+}
+
+/// The report folder: `--out DIR`, or `reports/<scenario name>/` under the current directory.
+pub fn report_dir(out: &Option<PathBuf>, scenario: &Scenario) -> PathBuf {
+    out.clone().unwrap_or_else(|| Path::new("reports").join(&scenario.name))
+}
+
+/// Where human-readable output goes: stdout, or stderr when `--json -` owns stdout.
+pub struct Console {
+    to_stderr: bool,
+    quiet: bool,
+}
+
+impl Console {
+    /// A console for a command whose `--json` target is `json`.
+    pub fn new(json: &Option<String>, quiet: bool) -> Console {
+        Console { to_stderr: json.as_deref() == Some("-"), quiet }
+    }
+
+    /// Print a line of human output.
+    pub fn line(&self, text: impl AsRef<str>) {
+        if self.quiet {
+            return;
+        }
+        if self.to_stderr {
+            eprintln!("{}", text.as_ref());
+        } else {
+            println!("{}", text.as_ref());
+        }
+    }
+
+    /// Print a warning (always to stderr).
+    pub fn warn(&self, text: impl AsRef<str>) {
+        eprintln!("warning: {}", text.as_ref());
+    }
+}
+
+/// Write a JSON value to `--json PATH` (`-` = stdout), atomically for files.
+pub fn write_json(target: &str, value: &serde_json::Value) -> Result<()> {
+    crate::report::write_json_to(target, value).with_context(|| format!("writing --json {target}"))
+}
+
+/// A progress bar on a terminal; hidden when stderr is not a terminal (piped, CI).
+pub fn progress(total: u64, what: &str) -> indicatif::ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(total);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg:12} [{bar:40}] {pos}/{len} ({eta} left)")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar.set_message(what.to_string());
+    bar
+}

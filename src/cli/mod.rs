@@ -1,0 +1,52 @@
+//! The command line: parse flags, build a scenario, call one library function per
+//! subcommand and print what comes back. Exit codes: 0 ok, 1 failed run, 2 usage error,
+//! 130 interrupted.
+
+mod common;
+mod static_cmd;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Hydraulic oscillator (agitator) placement and tuning for slide drilling.
+///
+/// hotadvisor models the axial dynamics of the drillstring in a horizontal well with a
+/// hybrid friction law and recommends where to put the HOT and how to run it.
+#[derive(Debug, Parser)]
+#[command(name = "hotadvisor", version, about, long_about = None, propagate_version = true)]
+#[command(after_help = "Examples:\n  hotadvisor optimize scenarios/well-xx1.toml\n  hotadvisor static scenarios/volve-f5.toml --json -\n  hotadvisor simulate scenarios/well-xx1.toml --amplitude 25kN --frequency 15 --placement 400")]
+pub struct Cli {
+    /// Worker threads for parallel work (default: all cores). Results do not depend on it.
+    #[arg(long, global = true, value_name = "N")]
+    threads: Option<usize>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Static torque and drag: hook loads, compression, drag chart.
+    Static(static_cmd::StaticArgs),
+}
+
+/// Run the command line and return the process exit code.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    if let Some(n) = cli.threads {
+        if let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n.max(1)).build_global() {
+            eprintln!("error: cannot start {n} worker threads: {e}");
+            return ExitCode::from(1);
+        }
+    }
+    let outcome = match cli.command {
+        Command::Static(args) => static_cmd::run(args),
+    };
+    common::finish(outcome)
+}

@@ -1,0 +1,66 @@
+//! `hotadvisor static`: soft-string torque and drag of the scenario's string (MODEL.md
+//! Section 4): hook loads, compression, per-node CSV and charts.
+
+use super::common::{self, Console};
+use crate::report::{static_page, text_table, OutputSet};
+use crate::statics::StaticAnalysis;
+use crate::units::{format_force, format_length};
+use anyhow::Result;
+use clap::Args;
+use std::path::PathBuf;
+
+/// Static torque and drag: hook load while sliding, pick-up and slack-off, compression.
+#[derive(Debug, Args)]
+#[command(after_help = "Writes reports/<scenario>/static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg and static.json.\n\nExample:\n  hotadvisor static scenarios/well-xx1.toml --json -")]
+pub struct StaticArgs {
+    /// Scenario file (TOML).
+    pub scenario: PathBuf,
+    /// Write a JSON summary to PATH (`-` = stdout; then nothing else goes to stdout).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<String>,
+    /// Report folder [default: reports/<scenario name>/].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Friction factors of the drag (broomstick) chart, comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "0.1,0.2,0.3,0.4", value_name = "MU,...")]
+    pub friction_factors: Vec<f64>,
+}
+
+/// Run `static`.
+pub fn run(args: StaticArgs) -> Result<()> {
+    if let Some(bad) = args.friction_factors.iter().find(|m| !(m.is_finite() && **m >= 0.0 && **m <= 2.0)) {
+        anyhow::bail!("--friction-factors: each factor must be between 0 and 2, found {bad}");
+    }
+    let scenario = common::load_scenario(&args.scenario)?;
+    let console = Console::new(&args.json, false);
+    let analysis = StaticAnalysis::compute(&scenario, &args.friction_factors)?;
+    let s = &analysis.summary;
+    console.line(format!(
+        "Static torque and drag: {} (soft string, {} nodes, friction scheme {}, sliding μ {:.4})",
+        scenario.name,
+        s.nodes,
+        scenario.friction.scheme,
+        scenario.sliding_mu()
+    ));
+    let compression_at = s.max_compression_md_m.map_or("-".to_string(), format_length);
+    let rows = vec![
+        vec!["hook load, sliding with WOB".into(), format_force(s.hook_load_n)],
+        vec!["hook load, pick-up off bottom".into(), format_force(s.pickup_hook_load_n)],
+        vec!["hook load, slack-off off bottom".into(), format_force(s.slackoff_hook_load_n)],
+        vec!["hook load, free hanging".into(), format_force(s.free_hanging_hook_load_n)],
+        vec!["max compression (sliding)".into(), format!("{} at {}", format_force(s.max_compression_n), compression_at)],
+        vec!["bit force (WOB)".into(), format_force(s.bit_force_n)],
+        vec!["drag while sliding".into(), format_force(s.sliding_drag_n)],
+        vec!["nodes".into(), s.nodes.to_string()],
+    ];
+    console.line(text_table(&["quantity", "value"], &rows));
+    let mut files = OutputSet::new();
+    static_page::static_files(&scenario, &analysis, &mut files)?;
+    let dir = common::report_dir(&args.out, &scenario);
+    files.commit(&dir)?;
+    console.line(format!("report: {}/ (static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg, static.json)", dir.display()));
+    if let Some(target) = &args.json {
+        common::write_json(target, &static_page::static_json(&scenario, &analysis))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,119 @@
+//! The files of `hotadvisor static`: per-node CSV, well path, tension, normal force and the
+//! drag (broomstick) chart, and a JSON summary with provenance.
+
+use super::{csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::scenario::Scenario;
+use crate::statics::StaticAnalysis;
+
+const KN: f64 = 1e-3;
+
+/// The JSON summary (`static --json` and `static.json`).
+pub fn static_json(scenario: &Scenario, analysis: &StaticAnalysis) -> serde_json::Value {
+    let s = &analysis.summary;
+    serde_json::json!({
+        "scenario": scenario.name,
+        "hook_load_N": s.hook_load_n,
+        "pickup_hook_load_N": s.pickup_hook_load_n,
+        "slackoff_hook_load_N": s.slackoff_hook_load_n,
+        "free_hanging_hook_load_N": s.free_hanging_hook_load_n,
+        "max_compression_N": s.max_compression_n,
+        "max_compression_md_m": s.max_compression_md_m,
+        "bit_force_N": s.bit_force_n,
+        "sliding_drag_N": s.sliding_drag_n,
+        "buoyed_weight_N": s.buoyed_weight_n,
+        "block_weight_N": scenario.operation.block_weight_n,
+        "nodes": s.nodes,
+        "hook_load_definition": "axial force at node 0 (the surface) plus the block weight",
+        "provenance": provenance::provenance(scenario),
+    })
+}
+
+/// The well path in the vertical section (TVD down).
+pub fn well_path_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
+    let survey = &scenario.survey;
+    let last = survey.at(survey.final_md_m());
+    let azimuth = scenario.vertical_section_azimuth_rad.unwrap_or_else(|| last.east_m.atan2(last.north_m));
+    let steps = 400;
+    let path: Vec<(f64, f64)> = (0..=steps)
+        .map(|i| {
+            let md = survey.final_md_m() * i as f64 / steps as f64;
+            (survey.vertical_section_m(md, azimuth), survey.at(md).tvd_m)
+        })
+        .collect();
+    let string: Vec<(f64, f64)> = analysis.mesh.node_md_m.iter().map(|&md| (survey.vertical_section_m(md, azimuth), survey.at(md).tvd_m)).collect();
+    let mut chart = LineChart::new(
+        &format!("Well path: {} (vertical section at {:.1}° azimuth)", scenario.name, azimuth.to_degrees().rem_euclid(360.0)),
+        "Vertical section (m)",
+        "TVD (m)",
+    );
+    chart.y_inverted = true;
+    chart.series.push(Series::new("survey", path, SeriesStyle::Dashed));
+    chart.series.push(Series::line("string", string));
+    chart
+}
+
+/// Axial force along MD for sliding, pick-up and slack-off.
+pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
+    let md = &analysis.mesh.node_md_m;
+    let curve = |t: &[f64]| md.iter().zip(t).map(|(&m, &t)| (m, t * KN)).collect::<Vec<_>>();
+    let mut chart = LineChart::new(&format!("Axial force along the string: {}", scenario.name), "MD (m)", "Axial force (kN, tension +)");
+    chart.series.push(Series::line("sliding with WOB", curve(&analysis.sliding.node_tension_n)));
+    chart.series.push(Series::new("pick-up (off bottom)", curve(&analysis.pickup.node_tension_n), SeriesStyle::Dashed));
+    chart.series.push(Series::new("slack-off (off bottom)", curve(&analysis.slackoff.node_tension_n), SeriesStyle::Dashed));
+    chart.horizontal_markers.push(Marker::new(0.0, "neutral"));
+    if let Some(md) = analysis.summary.max_compression_md_m {
+        chart.vertical_markers.push(Marker::new(md, &format!("max compression {:.0} kN", analysis.summary.max_compression_n * KN)));
+    }
+    chart
+}
+
+/// Normal contact force per metre along MD while sliding.
+pub fn normal_force_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
+    let per_m = analysis.normal_force_per_metre(&analysis.sliding);
+    let points = analysis.mesh.node_md_m.iter().zip(&per_m).map(|(&m, &n)| (m, n)).collect();
+    let mut chart = LineChart::new(&format!("Normal contact force while sliding: {}", scenario.name), "MD (m)", "Normal force (N/m)");
+    chart.series.push(Series::line("sliding with WOB", points));
+    chart
+}
+
+/// Hook load against bit depth over several friction factors (broomstick).
+pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
+    let chart_data = &analysis.drag_chart;
+    let mut chart = LineChart::new(&format!("Drag chart (hook load vs bit depth): {}", scenario.name), "Bit depth (m MD)", "Hook load (kN)");
+    for curve in &chart_data.curves {
+        let points = chart_data.bit_md_m.iter().zip(&curve.hook_load_n).map(|(&d, &h)| (d, h * KN)).collect();
+        let style = if curve.label.starts_with("slack") { SeriesStyle::Dashed } else { SeriesStyle::Line };
+        chart.series.push(Series::new(&curve.label, points, style));
+    }
+    chart.vertical_markers.push(Marker::new(scenario.operation.bit_md_m, "bit depth"));
+    chart
+}
+
+/// All files of the static report.
+pub fn static_files(scenario: &Scenario, analysis: &StaticAnalysis, files: &mut OutputSet) -> Result<(), ReportError> {
+    let mesh = &analysis.mesh;
+    let per_m = analysis.normal_force_per_metre(&analysis.sliding);
+    let rows: Vec<Vec<f64>> = (0..mesh.node_md_m.len())
+        .map(|j| {
+            vec![
+                mesh.node_md_m[j],
+                mesh.node_tvd_m[j],
+                mesh.node_inclination_rad[j].to_degrees(),
+                analysis.sliding.node_tension_n[j],
+                analysis.pickup.node_tension_n[j],
+                analysis.slackoff.node_tension_n[j],
+                analysis.sliding.node_normal_force_n[j],
+                per_m[j],
+            ]
+        })
+        .collect();
+    let headers = ["md_m", "tvd_m", "inclination_deg", "tension_sliding_N", "tension_pickup_N", "tension_slackoff_N", "normal_force_N", "normal_force_N_per_m"];
+    files.add("static.csv", csv_text(&headers, &rows).into_bytes());
+    files.add("well-path.svg", well_path_chart(scenario, analysis).to_svg()?.into_bytes());
+    files.add("tension.svg", tension_chart(scenario, analysis).to_svg()?.into_bytes());
+    files.add("normal-force.svg", normal_force_chart(scenario, analysis).to_svg()?.into_bytes());
+    files.add("drag-chart.svg", drag_chart(scenario, analysis).to_svg()?.into_bytes());
+    let json = serde_json::to_vec_pretty(&static_json(scenario, analysis)).unwrap_or_default();
+    files.add("static.json", json);
+    Ok(())
+}
