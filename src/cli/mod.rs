@@ -2,7 +2,10 @@
 //! subcommand and print what comes back. Exit codes: 0 ok, 1 failed run, 2 usage error,
 //! 130 interrupted.
 
+mod bench;
 mod common;
+mod overrides;
+mod simulate;
 mod static_cmd;
 
 use clap::{Parser, Subcommand};
@@ -25,6 +28,10 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Solver speed: ns per node-step per friction scheme.
+    Bench(bench::BenchArgs),
+    /// Simulate the string with the HOT: drag reduction, propagation, hook load, WOB.
+    Simulate(simulate::SimulateArgs),
     /// Static torque and drag: hook loads, compression, drag chart.
     Static(static_cmd::StaticArgs),
 }
@@ -46,6 +53,8 @@ pub fn main() -> ExitCode {
         }
     }
     let outcome = match cli.command {
+        Command::Bench(args) => bench::run(args),
+        Command::Simulate(args) => simulate::run(args),
         Command::Static(args) => static_cmd::run(args),
     };
     common::finish(outcome)

@@ -12,7 +12,7 @@ const ROUND_MAGIC: f64 = 6_755_399_441_055_744.0;
 /// `e^x` for `x ≤ 0` (and small positive x), branch-free; `x` below −700 gives ~1e-304.
 #[inline(always)]
 pub fn exp(x: f64) -> f64 {
-    let x = x.max(-700.0).min(700.0);
+    let x = if x < -700.0 { -700.0 } else if x > 700.0 { 700.0 } else { x };
     let kd = x * LOG2_E + ROUND_MAGIC;
     let k_bits = kd.to_bits();
     let k = kd - ROUND_MAGIC;

@@ -85,6 +85,18 @@ fn internal(k_lo: f64, k_hi: f64, um: f64, u0: f64, up: f64) -> f64 {
     k_hi * (up - u0) - k_lo * (u0 - um)
 }
 
+/// `x` clamped to `[−cap, cap]` with plain compares (cheaper than `f64::min/max`, which
+/// also handle NaN; a NaN is caught at the period end anyway).
+#[inline(always)]
+pub(crate) fn clamp_symmetric(x: f64, cap: f64) -> f64 {
+    let upper = if x > cap { cap } else { x };
+    if upper < -cap {
+        -cap
+    } else {
+        upper
+    }
+}
+
 /// Exact Dahl update over the slip v·dt (MODEL.md Section 6), branch-free.
 #[inline(always)]
 pub(crate) fn dahl_update(delta: f64, v: f64, s: &StepScalars) -> f64 {
@@ -111,62 +123,212 @@ pub(crate) mod companion {
     pub const LOW_PASS: u8 = 2;
 }
 
-/// One fused pass over nodes `lo..hi`: internal force from the old displacements, trial
-/// velocity with damping on the departure from steady sliding, the law's `$body` (which
-/// turns the trial velocity `$vt` of run index `$i` into the new velocity), then the
-/// lock-in accumulators and the new displacement. Every array is sliced to the run first
-/// so the loop has no bounds checks and vectorises.
-macro_rules! node_run {
-    ($c:expr, $x:expr, $s:expr, $lo:expr, $hi:expr, |$vt:ident, $i:ident| $body:block) => {{
-        let (lo, hi, s): (usize, usize, &StepScalars) = ($lo, $hi, $s);
-        let n = hi - lo;
-        let k_lo = &$c.k[lo - 1..hi - 1];
-        let k_hi = &$c.k[lo..hi];
-        let um = &$x.u[lo - 1..hi - 1];
-        let u0 = &$x.u[lo..hi];
-        let up = &$x.u[lo + 1..hi + 1];
-        let applied = &$x.applied[lo..hi];
-        let dt_m = &$c.dt_over_m[lo..hi];
-        let v = &mut $x.v[lo..hi];
-        let u_next = &mut $x.u_next[lo..hi];
-        let re = &mut $x.lock_re[lo..hi];
-        let im = &mut $x.lock_im[lo..hi];
-        assert!(k_lo.len() == n && up.len() == n && re.len() == n && im.len() == n);
+/// One fused pass: internal force from the old displacements, trial velocity with damping
+/// on the departure from steady sliding, the law's `$body` (turning the trial velocity `$vt`
+/// of run index `$i` into the new velocity), then the lock-in sums and the new displacement.
+macro_rules! node_loop {
+    ($n:expr, $s:expr, [$k_lo:ident, $k_hi:ident, $um:ident, $u0:ident, $up:ident, $applied:ident, $dt_m:ident, $v:ident, $u_next:ident, $re:ident, $im:ident], |$vt:ident, $i:ident| $body:block) => {{
+        let n: usize = $n;
+        let s: &StepScalars = $s;
+        let ($k_lo, $k_hi, $um, $u0, $up, $applied, $dt_m) = (&$k_lo[..n], &$k_hi[..n], &$um[..n], &$u0[..n], &$up[..n], &$applied[..n], &$dt_m[..n]);
+        let ($v, $u_next, $re, $im) = (&mut $v[..n], &mut $u_next[..n], &mut $re[..n], &mut $im[..n]);
         for $i in 0..n {
-            let f = internal(k_lo[$i], k_hi[$i], um[$i], u0[$i], up[$i]) + applied[$i];
-            let $vt = (v[$i] * s.keep + s.drift) + dt_m[$i] * f;
+            let f = internal($k_lo[$i], $k_hi[$i], $um[$i], $u0[$i], $up[$i]) + $applied[$i];
+            let $vt = ($v[$i] * s.keep + s.drift) + $dt_m[$i] * f;
             let vn: f64 = $body;
-            v[$i] = vn;
-            u_next[$i] = u0[$i] + s.dt * vn;
-            re[$i] += vn * s.cos_phase;
-            im[$i] += vn * s.sin_phase;
+            $v[$i] = vn;
+            $u_next[$i] = $u0[$i] + s.dt * vn;
+            $re[$i] += vn * s.cos_phase;
+            $im[$i] += vn * s.sin_phase;
         }
     }};
 }
 
-/// The borrowed view of [`NodeVars`] that a node run moves, split from the law's own state.
-struct Moving<'a> {
-    u: &'a [f64],
-    u_next: &'a mut [f64],
-    v: &'a mut [f64],
-    lock_re: &'a mut [f64],
-    lock_im: &'a mut [f64],
+/// Every array a node run touches, sliced to the run `lo..hi` (displacements shifted by −1,
+/// 0, +1 nodes). The law loops take these as separate reference parameters so the compiler
+/// knows they do not alias and vectorises without run-time checks.
+struct Run<'a> {
+    n: usize,
+    k_lo: &'a [f64],
+    k_hi: &'a [f64],
+    um: &'a [f64],
+    u0: &'a [f64],
+    up: &'a [f64],
     applied: &'a [f64],
-}
-
-/// Law state borrowed beside [`Moving`].
-struct LawState<'a> {
+    dt_m: &'a [f64],
+    v: &'a mut [f64],
+    u_next: &'a mut [f64],
+    re: &'a mut [f64],
+    im: &'a mut [f64],
     delta: &'a mut [f64],
     vbar: &'a mut [f64],
-    friction_sum: &'a mut [f64],
+    fsum: &'a mut [f64],
 }
 
-fn split(x: &mut NodeVars) -> (Moving<'_>, LawState<'_>) {
+#[inline(always)]
+fn run_of<'a>(c: &'a NodeConsts, x: &'a mut NodeVars, lo: usize, hi: usize) -> Run<'a> {
     let NodeVars { u, u_next, v, delta, vbar, lock_re, lock_im, friction_sum, applied } = x;
-    (Moving { u, u_next, v, lock_re, lock_im, applied }, LawState { delta, vbar, friction_sum })
+    Run {
+        n: hi - lo,
+        k_lo: &c.k[lo - 1..hi - 1],
+        k_hi: &c.k[lo..hi],
+        um: &u[lo - 1..hi - 1],
+        u0: &u[lo..hi],
+        up: &u[lo + 1..hi + 1],
+        applied: &applied[lo..hi],
+        dt_m: &c.dt_over_m[lo..hi],
+        v: &mut v[lo..hi],
+        u_next: &mut u_next[lo..hi],
+        re: &mut lock_re[lo..hi],
+        im: &mut lock_im[lo..hi],
+        delta: &mut delta[lo..hi],
+        vbar: &mut vbar[lo..hi],
+        fsum: &mut friction_sum[lo..hi],
+    }
 }
 
-/// The friction laws of the schemes, as node-run loops.
+/// Coulomb with stick projection at capacity `cap` (dt/m·μs·N), plus the companion state.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn coulomb_loop<const ACC: bool, const COMPANION: u8>(
+    n: usize,
+    s: &StepScalars,
+    k_lo: &[f64],
+    k_hi: &[f64],
+    um: &[f64],
+    u0: &[f64],
+    up: &[f64],
+    applied: &[f64],
+    dt_m: &[f64],
+    v: &mut [f64],
+    u_next: &mut [f64],
+    re: &mut [f64],
+    im: &mut [f64],
+    cap: &[f64],
+    m_dt: &[f64],
+    delta: &mut [f64],
+    vbar: &mut [f64],
+    fsum: &mut [f64],
+) {
+    let (cap, m_dt, delta, vbar, fsum) = (&cap[..n], &m_dt[..n], &mut delta[..n], &mut vbar[..n], &mut fsum[..n]);
+    node_loop!(n, s, [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im], |vt, i| {
+        let held = clamp_symmetric(vt, cap[i]);
+        let vn = vt - held;
+        if COMPANION == companion::DAHL {
+            delta[i] = dahl_update(delta[i], vn, s);
+        } else if COMPANION == companion::LOW_PASS {
+            vbar[i] += s.lowpass * (vn - vbar[i]);
+        }
+        if ACC {
+            fsum[i] -= held * m_dt[i];
+        }
+        vn
+    });
+}
+
+/// Dahl friction `−Kt·δ` with the exact state update.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn dahl_loop<const ACC: bool>(
+    n: usize,
+    s: &StepScalars,
+    k_lo: &[f64],
+    k_hi: &[f64],
+    um: &[f64],
+    u0: &[f64],
+    up: &[f64],
+    applied: &[f64],
+    dt_m: &[f64],
+    v: &mut [f64],
+    u_next: &mut [f64],
+    re: &mut [f64],
+    im: &mut [f64],
+    kt: &[f64],
+    delta: &mut [f64],
+    fsum: &mut [f64],
+) {
+    let (kt, delta, fsum) = (&kt[..n], &mut delta[..n], &mut fsum[..n]);
+    node_loop!(n, s, [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im], |vt, i| {
+        let friction = -kt[i] * delta[i];
+        let vn = vt + dt_m[i] * friction;
+        delta[i] = dahl_update(delta[i], vn, s);
+        if ACC {
+            fsum[i] += friction;
+        }
+        vn
+    });
+}
+
+/// Empirical zone: mean force plus implicit equivalent damping.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn empirical_loop<const ACC: bool>(
+    n: usize,
+    s: &StepScalars,
+    k_lo: &[f64],
+    k_hi: &[f64],
+    um: &[f64],
+    u0: &[f64],
+    up: &[f64],
+    applied: &[f64],
+    dt_m: &[f64],
+    v: &mut [f64],
+    u_next: &mut [f64],
+    re: &mut [f64],
+    im: &mut [f64],
+    mean_force: &[f64],
+    ceq: &[f64],
+    a: &[f64],
+    inv: &[f64],
+    vbar: &mut [f64],
+    fsum: &mut [f64],
+) {
+    let (mean_force, ceq, a, inv, vbar, fsum) = (&mean_force[..n], &ceq[..n], &a[..n], &inv[..n], &mut vbar[..n], &mut fsum[..n]);
+    node_loop!(n, s, [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im], |vt, i| {
+        let mean = -mean_force[i].copysign(vbar[i]);
+        let trial = vt + dt_m[i] * mean;
+        let vn = (trial + a[i] * vbar[i]) * inv[i];
+        if ACC {
+            fsum[i] += mean - ceq[i] * (vn - vbar[i]);
+        }
+        vbar[i] += s.lowpass * (vn - vbar[i]);
+        vn
+    });
+}
+
+/// Dieterich–Ruina at the trial velocity with stick projection.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn dieterich_ruina_loop<const ACC: bool>(
+    n: usize,
+    s: &StepScalars,
+    k_lo: &[f64],
+    k_hi: &[f64],
+    um: &[f64],
+    u0: &[f64],
+    up: &[f64],
+    applied: &[f64],
+    dt_m: &[f64],
+    v: &mut [f64],
+    u_next: &mut [f64],
+    re: &mut [f64],
+    im: &mut [f64],
+    normal_dt_m: &[f64],
+    m_dt: &[f64],
+    fsum: &mut [f64],
+) {
+    let (normal_dt_m, m_dt, fsum) = (&normal_dt_m[..n], &m_dt[..n], &mut fsum[..n]);
+    node_loop!(n, s, [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im], |vt, i| {
+        let cap = dr_mu(vt, s) * normal_dt_m[i];
+        let held = clamp_symmetric(vt, cap);
+        if ACC {
+            fsum[i] -= held * m_dt[i];
+        }
+        vt - held
+    });
+}
+
+/// The friction laws of the schemes, as node-run loops over `lo..hi`.
 pub(crate) struct Kernels<'a> {
     /// Constants.
     pub c: &'a NodeConsts,
@@ -179,40 +341,16 @@ impl Kernels<'_> {
     #[inline(always)]
     pub fn coulomb<const ACC: bool, const COMPANION: u8>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
         let c = self.c;
-        let (mv, st) = split(x);
-        let (cap, m_dt) = (&c.stick_cap[lo..hi], &c.m_over_dt[lo..hi]);
-        let (delta, vbar, fsum) = (&mut st.delta[lo..hi], &mut st.vbar[lo..hi], &mut st.friction_sum[lo..hi]);
-        node_run!(c, mv, s, lo, hi, |vt, i| {
-            let held = vt.min(cap[i]).max(-cap[i]);
-            let vn = vt - held;
-            if COMPANION == companion::DAHL {
-                delta[i] = dahl_update(delta[i], vn, s);
-            } else if COMPANION == companion::LOW_PASS {
-                vbar[i] += s.lowpass * (vn - vbar[i]);
-            }
-            if ACC {
-                fsum[i] -= held * m_dt[i];
-            }
-            vn
-        });
+        let Run { n, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, delta, vbar, fsum } = run_of(c, x, lo, hi);
+        coulomb_loop::<ACC, COMPANION>(n, s, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, &c.stick_cap[lo..hi], &c.m_over_dt[lo..hi], delta, vbar, fsum);
     }
 
     /// Dahl friction `−Kt·δ` with the exact state update (MODEL.md Section 6, law 3).
     #[inline(always)]
     pub fn dahl<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
         let c = self.c;
-        let (mv, st) = split(x);
-        let (kt, dtm) = (&c.dahl_kt[lo..hi], &c.dt_over_m[lo..hi]);
-        let (delta, fsum) = (&mut st.delta[lo..hi], &mut st.friction_sum[lo..hi]);
-        node_run!(c, mv, s, lo, hi, |vt, i| {
-            let friction = -kt[i] * delta[i];
-            let vn = vt + dtm[i] * friction;
-            delta[i] = dahl_update(delta[i], vn, s);
-            if ACC {
-                fsum[i] += friction;
-            }
-            vn
-        });
+        let Run { n, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, delta, fsum, .. } = run_of(c, x, lo, hi);
+        dahl_loop::<ACC>(n, s, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, &c.dahl_kt[lo..hi], delta, fsum);
     }
 
     /// Empirical zone: mean force `−μdf·N·sgn(v̄)` plus implicit equivalent damping
@@ -220,37 +358,17 @@ impl Kernels<'_> {
     #[inline(always)]
     pub fn empirical<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
         let (c, e) = (self.c, self.emp);
-        let (mv, st) = split(x);
-        let (mean_force, ceq) = (&e.mean_force[lo..hi], &e.ceq[lo..hi]);
-        let (a, inv, dtm) = (&e.ceq_dt_over_m[lo..hi], &e.inv_one_plus[lo..hi], &c.dt_over_m[lo..hi]);
-        let (vbar, fsum) = (&mut st.vbar[lo..hi], &mut st.friction_sum[lo..hi]);
-        node_run!(c, mv, s, lo, hi, |vt, i| {
-            let mean = -mean_force[i].copysign(vbar[i]);
-            let trial = vt + dtm[i] * mean;
-            let vn = (trial + a[i] * vbar[i]) * inv[i];
-            if ACC {
-                fsum[i] += mean - ceq[i] * (vn - vbar[i]);
-            }
-            vbar[i] += s.lowpass * (vn - vbar[i]);
-            vn
-        });
+        let Run { n, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, vbar, fsum, .. } = run_of(c, x, lo, hi);
+        let (mf, ceq, a, inv) = (&e.mean_force[lo..hi], &e.ceq[lo..hi], &e.ceq_dt_over_m[lo..hi], &e.inv_one_plus[lo..hi]);
+        empirical_loop::<ACC>(n, s, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, mf, ceq, a, inv, vbar, fsum);
     }
 
     /// Dieterich–Ruina at the trial velocity with stick projection (MODEL.md Section 6, `dr`).
     #[inline(always)]
     pub fn dieterich_ruina<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
         let c = self.c;
-        let (mv, st) = split(x);
-        let (ndtm, m_dt) = (&c.normal_dt_over_m[lo..hi], &c.m_over_dt[lo..hi]);
-        let fsum = &mut st.friction_sum[lo..hi];
-        node_run!(c, mv, s, lo, hi, |vt, i| {
-            let cap = dr_mu(vt, s) * ndtm[i];
-            let held = vt.min(cap).max(-cap);
-            if ACC {
-                fsum[i] -= held * m_dt[i];
-            }
-            vt - held
-        });
+        let Run { n, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, fsum, .. } = run_of(c, x, lo, hi);
+        dieterich_ruina_loop::<ACC>(n, s, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, &c.normal_dt_over_m[lo..hi], &c.m_over_dt[lo..hi], fsum);
     }
 }
 

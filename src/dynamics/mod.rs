@@ -18,7 +18,7 @@ pub use config::{BitMode, DynamicsSettings, ExcitationMode, FrictionParams, Fric
 pub use lockin::LockIn;
 pub use metrics::{propagation, NodeProfile, Propagation, SimulationResult};
 pub use model::DynamicModel;
-pub use simulation::{choose_time_step, run, EnergyLedger, RawRun, Stats, Stepper, TimeSeries};
+pub use simulation::{simd_level, choose_time_step, run, EnergyLedger, RawRun, Stats, Stepper, TimeSeries};
 pub use spec::{ReducedRun, RunSpec};
 
 /// Why a run stopped.

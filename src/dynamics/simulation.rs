@@ -140,13 +140,27 @@ pub struct RawRun {
 pub fn run(model: &DynamicModel, spec: &RunSpec, stepper: Stepper) -> Result<RawRun, DynamicsError> {
     let mut sim = Setup::new(model, spec)?;
     match (stepper, spec.friction.scheme) {
-        (Stepper::Reference, _) => sim.drive(|s, acc| s.step_reference(acc)),
-        (Stepper::Fast, FrictionScheme::Coulomb) => sim.drive(|s, acc| s.step_fast::<CoulombScheme>(acc)),
-        (Stepper::Fast, FrictionScheme::Dahl) => sim.drive(|s, acc| s.step_fast::<DahlScheme>(acc)),
-        (Stepper::Fast, FrictionScheme::DrDahl) => sim.drive(|s, acc| s.step_fast::<DrDahlScheme>(acc)),
-        (Stepper::Fast, FrictionScheme::DrEmpirical) => sim.drive(|s, acc| s.step_fast::<DrEmpiricalScheme>(acc)),
-        (Stepper::Fast, FrictionScheme::DieterichRuina) => sim.drive(|s, acc| s.step_fast::<DrScheme>(acc)),
+        (Stepper::Reference, _) => sim.drive_reference(),
+        (Stepper::Fast, FrictionScheme::Coulomb) => sim.drive_fast::<CoulombScheme>(),
+        (Stepper::Fast, FrictionScheme::Dahl) => sim.drive_fast::<DahlScheme>(),
+        (Stepper::Fast, FrictionScheme::DrDahl) => sim.drive_fast::<DrDahlScheme>(),
+        (Stepper::Fast, FrictionScheme::DrEmpirical) => sim.drive_fast::<DrEmpiricalScheme>(),
+        (Stepper::Fast, FrictionScheme::DieterichRuina) => sim.drive_fast::<DrScheme>(),
     }
+}
+
+/// Which instruction set the fast kernels run with: `"avx2"` when the processor has AVX2
+/// and FMA (detected at run time, same results bit for bit), else `"baseline"`. Setting
+/// `HOTADVISOR_SIMD=baseline` forces the baseline path.
+pub fn simd_level() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let forced_off = std::env::var("HOTADVISOR_SIMD").is_ok_and(|v| v == "baseline");
+        if !forced_off && std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            return "avx2";
+        }
+    }
+    "baseline"
 }
 
 /// Choose the time step (MODEL.md Section 7): returns (dt, bound, steps per period).
@@ -305,7 +319,7 @@ impl<'m> Setup<'m> {
     }
 
     /// Forces that change every step: HOT excitation and the bit (MODEL.md Section 5).
-    #[inline]
+    #[inline(always)]
     fn apply_boundary_forces(&mut self, k_in_period: usize) {
         let m = self.model;
         let (hu, hl, n) = (m.hot_upper_node, m.hot_lower_node, m.bit_node());
@@ -337,6 +351,7 @@ impl<'m> Setup<'m> {
         self.hot_force_now = fe;
     }
 
+    #[inline(always)]
     fn finish_step(&mut self, accumulate: bool) {
         let m = self.model;
         let hook_load = m.element_stiffness_n_per_m[0] * (self.vars.u[1] - self.vars.u[0]);
@@ -358,6 +373,7 @@ impl<'m> Setup<'m> {
     }
 
     /// One step with the fused kernels of scheme `S`.
+    #[inline(always)]
     fn step_fast<S: SchemeKernel>(&mut self, accumulate: bool) {
         let k_in_period = (self.step_index % self.steps_per_period as u64) as usize;
         self.apply_boundary_forces(k_in_period);
@@ -379,7 +395,7 @@ impl<'m> Setup<'m> {
     /// One step of the clear reference: a plain loop over nodes, one friction law chosen per
     /// node by a `match`, and the energy ledger. Same arithmetic as the kernels.
     fn step_reference(&mut self, accumulate: bool) {
-        use super::kernel::{dahl_update, dr_mu};
+        use super::kernel::{clamp_symmetric, dahl_update, dr_mu};
         let k_in_period = (self.step_index % self.steps_per_period as u64) as usize;
         self.apply_boundary_forces(k_in_period);
         let s = StepScalars { cos_phase: self.lock_in.cos[k_in_period], sin_phase: self.lock_in.sin[k_in_period], ..self.scalars };
@@ -416,12 +432,12 @@ impl<'m> Setup<'m> {
                 }
                 (FrictionScheme::DieterichRuina, _) => {
                     let cap = dr_mu(trial, &s) * c.normal_dt_over_m[j];
-                    let held = trial.min(cap).max(-cap);
+                    let held = clamp_symmetric(trial, cap);
                     (trial - held, -held * c.m_over_dt[j])
                 }
                 (FrictionScheme::Coulomb | FrictionScheme::DrDahl | FrictionScheme::DrEmpirical, _) => {
                     let cap = c.stick_cap[j];
-                    let held = trial.min(cap).max(-cap);
+                    let held = clamp_symmetric(trial, cap);
                     let v_new = trial - held;
                     match scheme {
                         FrictionScheme::DrDahl => x.delta[j] = dahl_update(x.delta[j], v_new, &s),
@@ -463,19 +479,55 @@ impl<'m> Setup<'m> {
         self.finish_step(accumulate);
     }
 
-    /// Drive the whole run, one period at a time.
-    fn drive(&mut self, mut step: impl FnMut(&mut Self, bool)) -> Result<RawRun, DynamicsError> {
+    /// Drive the whole run with the fused kernels of scheme `S`, on the widest instruction
+    /// set the processor offers.
+    fn drive_fast<S: SchemeKernel>(&mut self) -> Result<RawRun, DynamicsError> {
+        #[cfg(target_arch = "x86_64")]
+        if simd_level() == "avx2" {
+            // SAFETY: the processor supports AVX2 and FMA (checked just above).
+            return unsafe { self.drive_fast_avx2::<S>() };
+        }
+        self.drive_fast_body::<S>()
+    }
+
+    /// The same loop compiled with AVX2 (vector width 4); results are bit-identical because
+    /// no floating-point operation is contracted or reordered.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn drive_fast_avx2<S: SchemeKernel>(&mut self) -> Result<RawRun, DynamicsError> {
+        self.drive_fast_body::<S>()
+    }
+
+    #[inline(always)]
+    fn drive_fast_body<S: SchemeKernel>(&mut self) -> Result<RawRun, DynamicsError> {
         let first_averaging = self.total_periods - self.averaging_periods;
         for period in 0..self.total_periods {
             let accumulate = period >= first_averaging;
             for _ in 0..self.steps_per_period {
-                step(self, accumulate);
+                self.step_fast::<S>(accumulate);
             }
-            self.end_period(accumulate, period)?;
+            self.end_period(accumulate)?;
         }
+        Ok(self.finish())
+    }
+
+    /// Drive the whole run with the clear reference stepper.
+    fn drive_reference(&mut self) -> Result<RawRun, DynamicsError> {
+        let first_averaging = self.total_periods - self.averaging_periods;
+        for period in 0..self.total_periods {
+            let accumulate = period >= first_averaging;
+            for _ in 0..self.steps_per_period {
+                self.step_reference(accumulate);
+            }
+            self.end_period(accumulate)?;
+        }
+        Ok(self.finish())
+    }
+
+    fn finish(&mut self) -> RawRun {
         let nodes = self.model.nodes();
         let avg_steps = (self.averaging_periods * self.steps_per_period) as f64;
-        Ok(RawRun {
+        RawRun {
             dt_s: self.dt,
             dt_bound_s: self.dt_bound,
             steps_per_period: self.steps_per_period,
@@ -490,12 +542,12 @@ impl<'m> Setup<'m> {
             stuck_fraction: self.stuck_snapshots as f64 / self.averaging_periods as f64,
             series: self.series.take(),
             energy: self.energy,
-        })
+        }
     }
 
     /// End of an excitation period: lock-in amplitudes, zone membership for the next period,
     /// empirical zone coefficients, divergence guard (MODEL.md Sections 6 and 7).
-    fn end_period(&mut self, accumulate: bool, period: usize) -> Result<(), DynamicsError> {
+    fn end_period(&mut self, accumulate: bool) -> Result<(), DynamicsError> {
         let n = self.model.bit_node();
         let vs = self.model.sliding_velocity_m_per_s;
         let zonal = matches!(self.spec.friction.scheme, FrictionScheme::DrDahl | FrictionScheme::DrEmpirical);
@@ -529,7 +581,6 @@ impl<'m> Setup<'m> {
             self.max_departure = self.max_departure.max(departure);
             self.stuck_snapshots += stuck as usize;
         }
-        let _ = period;
         self.zone_history.push(zone_count);
         if zonal {
             self.rebuild_runs();

@@ -1,0 +1,95 @@
+//! The solver benchmark behind `hotadvisor bench`: nanoseconds per node-step for each
+//! friction scheme on a scenario, and the wall time of the paper's full run
+//! (120 s at dt = 1e-4 s, h = 5 m).
+
+use crate::dynamics::{run, DynamicModel, FrictionScheme, RunSpec, Stepper, TimeStep};
+use crate::scenario::Scenario;
+use serde::Serialize;
+use std::time::Instant;
+
+/// One scheme's figure.
+#[derive(Debug, Clone, Serialize)]
+pub struct SchemeTiming {
+    /// Scheme.
+    pub scheme: FrictionScheme,
+    /// Best of the repeats: nanoseconds per node-step.
+    pub ns_per_node_step: f64,
+    /// Node-steps per repeat.
+    pub node_steps: f64,
+    /// Mean vibrating-zone size (nodes) during the run.
+    pub zone_nodes_mean: f64,
+}
+
+/// The benchmark's results.
+#[derive(Debug, Clone, Serialize)]
+pub struct BenchReport {
+    /// Scenario name.
+    pub scenario: String,
+    /// Nodes in the mesh.
+    pub nodes: usize,
+    /// Simulated seconds per repeat.
+    pub simulated_s: f64,
+    /// Repeats per scheme (the best is kept).
+    pub repeats: usize,
+    /// Per-scheme timings.
+    pub schemes: Vec<SchemeTiming>,
+    /// The paper's full run (120 s at 1e-4 s), `dr+dahl`, wall seconds; `None` when skipped.
+    pub paper_full_run_wall_s: Option<f64>,
+    /// Node-steps of that run.
+    pub paper_full_run_node_steps: Option<f64>,
+    /// Whether the AVX2 code path was used.
+    pub simd: &'static str,
+}
+
+/// Benchmark options.
+#[derive(Debug, Clone, Copy)]
+pub struct BenchOptions {
+    /// Simulated seconds per scheme run.
+    pub simulated_s: f64,
+    /// Repeats (best kept).
+    pub repeats: usize,
+    /// Also time the paper's full 120 s run at dt = 1e-4 s.
+    pub paper_run: bool,
+}
+
+/// Run the benchmark on one core (the caller decides the thread pool; this is serial).
+pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, crate::evaluate::EvaluationError> {
+    let (mesh, model): (_, DynamicModel) = crate::evaluate::model_at(scenario, scenario.hot.placement_from_bit_m)?;
+    let base = RunSpec { duration_s: options.simulated_s, averaging_s: options.simulated_s.min(1.0), record_series: false, ..RunSpec::full(scenario) };
+    let mut schemes = Vec::new();
+    for scheme in FrictionScheme::ALL {
+        let mut spec = base;
+        spec.friction.scheme = scheme;
+        let mut best = f64::INFINITY;
+        let mut node_steps = 0.0;
+        let mut zone = 0.0;
+        for _ in 0..options.repeats.max(1) {
+            let start = Instant::now();
+            let raw = run(&model, &spec, Stepper::Fast)?;
+            let wall = start.elapsed().as_secs_f64();
+            node_steps = raw.steps as f64 * (model.nodes() - 1) as f64;
+            best = best.min(wall * 1e9 / node_steps);
+            zone = raw.zone_nodes_per_period.iter().map(|&z| z as f64).sum::<f64>() / raw.zone_nodes_per_period.len() as f64;
+        }
+        schemes.push(SchemeTiming { scheme, ns_per_node_step: best, node_steps, zone_nodes_mean: zone });
+    }
+    let (paper_full_run_wall_s, paper_full_run_node_steps) = if options.paper_run {
+        let mut spec = RunSpec { duration_s: 120.0, averaging_s: 20.0, time_step: TimeStep::Fixed(1e-4), ..base };
+        spec.friction.scheme = FrictionScheme::DrDahl;
+        let start = Instant::now();
+        let raw = run(&model, &spec, Stepper::Fast)?;
+        (Some(start.elapsed().as_secs_f64()), Some(raw.steps as f64 * (model.nodes() - 1) as f64))
+    } else {
+        (None, None)
+    };
+    Ok(BenchReport {
+        scenario: scenario.name.clone(),
+        nodes: mesh.node_md_m.len(),
+        simulated_s: options.simulated_s,
+        repeats: options.repeats,
+        schemes,
+        paper_full_run_wall_s,
+        paper_full_run_node_steps,
+        simd: crate::dynamics::simd_level(),
+    })
+}

@@ -1,0 +1,56 @@
+//! `hotadvisor bench`: solver speed in ns per node-step for each friction scheme.
+
+use super::common::{self, Console};
+use crate::bench::{bench, BenchOptions};
+use crate::report::text_table;
+use anyhow::Result;
+use clap::Args;
+use std::path::PathBuf;
+
+/// Measure the solver: ns per node-step per friction scheme, and the paper's full run.
+#[derive(Debug, Args)]
+#[command(after_help = "Runs on one thread. Example:\n  hotadvisor bench scenarios/well-xx1.toml --paper-run")]
+pub struct BenchArgs {
+    /// Scenario file [default: scenarios/well-xx1.toml].
+    #[arg(default_value = "scenarios/well-xx1.toml")]
+    pub scenario: PathBuf,
+    /// Simulated seconds per scheme run.
+    #[arg(long, default_value_t = 10.0, value_name = "S")]
+    pub seconds: f64,
+    /// Repeats per scheme; the best is reported.
+    #[arg(long, default_value_t = 3, value_name = "N")]
+    pub repeats: usize,
+    /// Also time the paper's full run: 120 s at dt = 1e-4 s with `dr+dahl`.
+    #[arg(long)]
+    pub paper_run: bool,
+    /// Write the figures as JSON to PATH (`-` = stdout).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<String>,
+}
+
+/// Run `bench`.
+pub fn run(args: BenchArgs) -> Result<()> {
+    if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= 1e4) {
+        anyhow::bail!("--seconds must be between 0 and 10000, found {}", args.seconds);
+    }
+    let scenario = common::load_scenario(&args.scenario)?;
+    let console = Console::new(&args.json, false);
+    let report = bench(&scenario, BenchOptions { simulated_s: args.seconds, repeats: args.repeats, paper_run: args.paper_run })?;
+    console.line(format!(
+        "Solver benchmark: {} ({} nodes, {} s simulated per run, best of {}, one thread, {} kernels)",
+        report.scenario, report.nodes, report.simulated_s, report.repeats, report.simd
+    ));
+    let rows: Vec<Vec<String>> = report
+        .schemes
+        .iter()
+        .map(|s| vec![s.scheme.to_string(), format!("{:.2}", s.ns_per_node_step), format!("{:.3e}", s.node_steps), format!("{:.0}", s.zone_nodes_mean)])
+        .collect();
+    console.line(text_table(&["scheme", "ns/node-step", "node-steps", "zone nodes"], &rows));
+    if let (Some(wall), Some(steps)) = (report.paper_full_run_wall_s, report.paper_full_run_node_steps) {
+        console.line(format!("paper's full run (dr+dahl, 120 s at dt = 1e-4 s, h = 5 m): {wall:.2} s wall, {:.2} ns/node-step", wall * 1e9 / steps));
+    }
+    if let Some(target) = &args.json {
+        common::write_json(target, &serde_json::to_value(&report)?)?;
+    }
+    Ok(())
+}

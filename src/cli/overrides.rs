@@ -1,0 +1,85 @@
+//! Command-line overrides of a scenario's model settings, shared by `simulate`, `optimize`,
+//! `sweep` and `compare`.
+
+use crate::dynamics::{BitMode, ExcitationMode, FrictionScheme, TimeStep};
+use crate::scenario::Scenario;
+use crate::units::{parse_quantity, Dimension, UnitSystem};
+use anyhow::{bail, Result};
+use clap::Args;
+
+/// Model overrides (each replaces the scenario's value).
+#[derive(Debug, Clone, Args)]
+pub struct ModelOverrides {
+    /// Friction scheme: coulomb, dr, dahl, dr+dahl, dr+empirical [default: the scenario's].
+    #[arg(long, value_name = "SCHEME")]
+    pub scheme: Option<String>,
+    /// Bit boundary: rock (spring-dashpot, WOB fluctuates) or force (constant WOB).
+    #[arg(long, value_name = "MODE")]
+    pub bit: Option<String>,
+    /// HOT excitation: external (force on the tool's upper node) or pair (equal and opposite on both ends).
+    #[arg(long, value_name = "MODE")]
+    pub excitation: Option<String>,
+    /// Target element length h, m or with a unit (e.g. 5, 16ft).
+    #[arg(long, value_name = "LENGTH")]
+    pub element_length: Option<String>,
+    /// Time step: auto (Courant × stability bound) or seconds.
+    #[arg(long, value_name = "S|auto")]
+    pub dt: Option<String>,
+    /// Dahl pre-sliding distance δ0 in mm.
+    #[arg(long, value_name = "MM")]
+    pub delta0_mm: Option<f64>,
+}
+
+impl ModelOverrides {
+    /// Apply to a scenario.
+    pub fn apply(&self, scenario: &mut Scenario) -> Result<()> {
+        if let Some(s) = &self.scheme {
+            scenario.friction.scheme = FrictionScheme::parse(s).ok_or_else(|| anyhow::anyhow!("--scheme: expected one of {}, found `{s}`", FrictionScheme::NAMES))?;
+        }
+        if let Some(b) = &self.bit {
+            scenario.dynamics.bit = BitMode::parse(b).ok_or_else(|| anyhow::anyhow!("--bit: expected rock or force, found `{b}`"))?;
+        }
+        if let Some(e) = &self.excitation {
+            scenario.hot.excitation = ExcitationMode::parse(e).ok_or_else(|| anyhow::anyhow!("--excitation: expected external or pair, found `{e}`"))?;
+        }
+        if let Some(h) = &self.element_length {
+            let h = parse_quantity(h, Dimension::Length, UnitSystem::Si).map_err(|e| anyhow::anyhow!("--element-length: {e}"))?;
+            if !(h > 0.05 && h <= 100.0) {
+                bail!("--element-length: expected 0.05 to 100 m, found {h} m");
+            }
+            scenario.dynamics.element_length_m = h;
+        }
+        if let Some(dt) = &self.dt {
+            scenario.dynamics.time_step = if dt.trim().eq_ignore_ascii_case("auto") {
+                TimeStep::Auto
+            } else {
+                let v = parse_quantity(dt, Dimension::Time, UnitSystem::Si).map_err(|e| anyhow::anyhow!("--dt: {e} (or `auto`)"))?;
+                if v <= 0.0 {
+                    bail!("--dt: the time step must be positive, found {v} s");
+                }
+                TimeStep::Fixed(v)
+            };
+        }
+        if let Some(d) = self.delta0_mm {
+            if !(d.is_finite() && d > 0.0 && d < 1e3) {
+                bail!("--delta0-mm: expected a positive pre-sliding distance in mm, found {d}");
+            }
+            scenario.friction.dahl.presliding_distance_m = d * 1e-3;
+        }
+        Ok(())
+    }
+}
+
+/// Parse a force like `20kN`, `4.5klbf` or `20000` (N).
+pub fn force(flag: &str, text: &str) -> Result<f64> {
+    let v = parse_quantity(text, Dimension::Force, UnitSystem::Si).map_err(|e| anyhow::anyhow!("{flag}: {e}"))?;
+    if v < 0.0 {
+        bail!("{flag}: a force amplitude cannot be negative, found {text}");
+    }
+    Ok(v)
+}
+
+/// Parse a length like `400`, `400m` or `1300ft` (m).
+pub fn length(flag: &str, text: &str) -> Result<f64> {
+    parse_quantity(text, Dimension::Length, UnitSystem::Si).map_err(|e| anyhow::anyhow!("{flag}: {e}"))
+}

@@ -1,0 +1,113 @@
+//! `hotadvisor simulate`: one dynamic run of the scenario (MODEL.md Sections 5–8).
+
+use super::common::{self, Console};
+use super::overrides::{self, ModelOverrides};
+use crate::dynamics::RunSpec;
+use crate::evaluate::{evaluate, HotSetting};
+use crate::report::{simulate_page, text_table, OutputSet};
+use crate::units::{format_force, format_length};
+use anyhow::{bail, Result};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Simulate the string with the HOT: hook load, WOB, drag reduction, propagation.
+#[derive(Debug, Args)]
+#[command(after_help = "Writes reports/<scenario>/simulate-timeseries.csv, simulate-nodes.csv, simulate-hook-wob.svg,\nsimulate-amplitude.svg, simulate-friction.svg and simulate.json.\n\nExample:\n  hotadvisor simulate scenarios/well-xx1.toml --amplitude 20kN --frequency 15 --placement 400 --duration 30")]
+pub struct SimulateArgs {
+    /// Scenario file (TOML).
+    pub scenario: PathBuf,
+    /// HOT force amplitude Fa: N, or with a unit (20kN, 4.5klbf) [default: the scenario's].
+    #[arg(long, value_name = "FORCE")]
+    pub amplitude: Option<String>,
+    /// HOT frequency f in Hz [default: the scenario's].
+    #[arg(long, value_name = "HZ")]
+    pub frequency: Option<f64>,
+    /// Distance from the bit to the HOT's lower end: m, or with a unit (400, 1300ft).
+    #[arg(long, value_name = "LENGTH")]
+    pub placement: Option<String>,
+    /// Simulated time in s [default: the scenario's `dynamics.duration`, 120 s].
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Run the optimiser's reduced-time run instead of the full run.
+    #[arg(long, conflicts_with = "duration")]
+    pub reduced: bool,
+    #[command(flatten)]
+    pub model: ModelOverrides,
+    /// Write the summary as JSON to PATH (`-` = stdout; then nothing else goes to stdout).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<String>,
+    /// Report folder [default: reports/<scenario name>/].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Run `simulate`.
+pub fn run(args: SimulateArgs) -> Result<()> {
+    let mut scenario = common::load_scenario(&args.scenario)?;
+    args.model.apply(&mut scenario)?;
+    let console = Console::new(&args.json, false);
+    let mut setting = HotSetting { amplitude_n: scenario.hot.amplitude_n, frequency_hz: scenario.hot.frequency_hz, placement_m: scenario.hot.placement_from_bit_m };
+    if let Some(a) = &args.amplitude {
+        setting.amplitude_n = overrides::force("--amplitude", a)?;
+    }
+    if let Some(f) = args.frequency {
+        if !(f.is_finite() && f > 0.0 && f <= 1e3) {
+            bail!("--frequency: expected a frequency above 0 and at most 1000 Hz, found {f}");
+        }
+        setting.frequency_hz = f;
+    }
+    if let Some(p) = &args.placement {
+        setting.placement_m = overrides::length("--placement", p)?;
+    }
+    let mut spec = if args.reduced { RunSpec::reduced(&scenario) } else { RunSpec::full(&scenario) };
+    spec.record_series = true;
+    if let Some(d) = args.duration {
+        if !(d.is_finite() && d > 0.0 && d <= 1e5) {
+            bail!("--duration: expected a positive simulated time up to 1e5 s, found {d}");
+        }
+        spec.duration_s = d;
+        spec.averaging_s = spec.averaging_s.min(d / 2.0);
+    }
+    let result = evaluate(&scenario, setting, &spec)?;
+    for w in &result.warnings {
+        console.warn(w);
+    }
+    if result.stick_slip {
+        console.warn("with the D-R law at the planned ROP, steady sliding is unstable: the string stick-slips axially without the HOT (a real prediction of this friction law); D0 is the mean drag of a no-HOT run");
+    }
+    console.line(format!(
+        "Simulation: {} ({}, bit {:?}, excitation {}, {} nodes, dt {:.3e} s of bound {:.3e} s, {:.1} s simulated, averaged over the last {:.2} s)",
+        scenario.name,
+        result.scheme,
+        result.spec.bit,
+        result.spec.excitation.name(),
+        result.nodes,
+        result.dt_s,
+        result.dt_bound_s,
+        result.duration_s,
+        result.averaging_s
+    ));
+    let p = &result.propagation;
+    let rows = vec![
+        vec!["HOT amplitude, frequency".into(), format!("{}, {} Hz", format_force(result.spec.amplitude_n), result.spec.frequency_hz)],
+        vec!["HOT placement (lower end from bit)".into(), format_length(result.placement_m)],
+        vec!["drag reduction".into(), format!("{:.2} %", 100.0 * result.drag_reduction)],
+        vec!["drag without / with HOT".into(), format!("{} / {}", format_force(result.drag_without_hot_n), format_force(result.drag_with_hot_n))],
+        vec!["propagation length".into(), format!("{} ({:.0} m above, {:.0} m below)", format_length(p.length_m), p.above_m, p.below_m)],
+        vec!["hook load static / mean".into(), format!("{} / {}", format_force(result.hook_load_static_n), format_force(result.hook_load.mean))],
+        vec!["hook load min .. max".into(), format!("{} .. {}", format_force(result.hook_load.min), format_force(result.hook_load.max))],
+        vec!["WOB mean (gain)".into(), format!("{} ({:+.1} kN)", format_force(result.wob.mean), result.wob_gain_n / 1e3)],
+        vec!["WOB amplitude (fluctuation)".into(), format!("{} ({:.3})", format_force(result.wob_amplitude_n), result.wob_fluctuation_ratio)],
+        vec!["stick-slip without HOT".into(), if result.stick_slip { "yes".into() } else { "no".into() }],
+    ];
+    console.line(text_table(&["quantity", "value"], &rows));
+    let mut files = OutputSet::new();
+    simulate_page::simulate_files(&scenario, &result, &mut files)?;
+    let dir = common::report_dir(&args.out, &scenario);
+    files.commit(&dir)?;
+    console.line(format!("report: {}/simulate-*", dir.display()));
+    if let Some(target) = &args.json {
+        common::write_json(target, &simulate_page::simulate_json(&scenario, &result))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,117 @@
+//! The files of `hotadvisor simulate`: time series and per-node CSV, hook load and WOB
+//! against time, the vibration-amplitude profile with the propagation extent, the friction
+//! profile with and without the HOT, and the JSON summary.
+
+use super::{csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::dynamics::SimulationResult;
+use crate::scenario::Scenario;
+use serde_json::{json, Value};
+
+const KN: f64 = 1e-3;
+const MM_S: f64 = 1e3;
+
+/// The JSON summary of one simulation (keys named with units).
+pub fn simulate_json(scenario: &Scenario, r: &SimulationResult) -> Value {
+    json!({
+        "scenario": scenario.name,
+        "scheme": r.scheme.name(),
+        "amplitude_N": r.spec.amplitude_n,
+        "frequency_Hz": r.spec.frequency_hz,
+        "placement_m": r.placement_m,
+        "excitation": r.spec.excitation.name(),
+        "bit": r.spec.bit,
+        "drag_reduction": r.drag_reduction,
+        "drag_without_hot_N": r.drag_without_hot_n,
+        "drag_with_hot_N": r.drag_with_hot_n,
+        "propagation_length_m": r.propagation.length_m,
+        "propagation_above_m": r.propagation.above_m,
+        "propagation_below_m": r.propagation.below_m,
+        "propagation_top_md_m": r.propagation.top_md_m,
+        "propagation_bottom_md_m": r.propagation.bottom_md_m,
+        "other_nodes_above_threshold": r.propagation.other_nodes_above_threshold,
+        "hook_load_static_N": r.hook_load_static_n,
+        "hook_load_mean_N": r.hook_load.mean,
+        "hook_load_min_N": r.hook_load.min,
+        "hook_load_max_N": r.hook_load.max,
+        "hook_load_definition": "tension of the top element (mean of its end tensions), without block weight",
+        "wob_mean_N": r.wob.mean,
+        "wob_amplitude_N": r.wob_amplitude_n,
+        "wob_std_N": r.wob.std,
+        "wob_fluctuation_ratio": r.wob_fluctuation_ratio,
+        "wob_gain_N": r.wob_gain_n,
+        "zone_nodes_mean": r.zone_nodes_mean,
+        "stick_slip": r.stick_slip,
+        "dt_s": r.dt_s,
+        "dt_bound_s": r.dt_bound_s,
+        "duration_s": r.duration_s,
+        "averaging_s": r.averaging_s,
+        "nodes": r.nodes,
+        "steps": r.steps,
+        "warnings": r.warnings,
+        "provenance": provenance::provenance(scenario),
+    })
+}
+
+/// Hook load and WOB against time.
+pub fn time_chart(scenario: &Scenario, r: &SimulationResult) -> Option<LineChart> {
+    let series = r.series.as_ref()?;
+    let pts = |y: &[f64]| series.time_s.iter().zip(y).map(|(&t, &v)| (t, v * KN)).collect::<Vec<_>>();
+    let mut chart = LineChart::new(&format!("Hook load and WOB: {} ({}, Fa {:.1} kN, f {} Hz, D {:.0} m)", scenario.name, r.scheme, r.spec.amplitude_n * KN, r.spec.frequency_hz, r.placement_m), "Time (s)", "Force (kN)");
+    chart.series.push(Series::line("hook load (top element)", pts(&series.hook_load_n)));
+    chart.series.push(Series::line("WOB", pts(&series.wob_n)));
+    chart.horizontal_markers.push(Marker::new(r.hook_load_static_n * KN, "static hook load"));
+    chart.horizontal_markers.push(Marker::new(scenario.operation.wob_n * KN, "WOB set point"));
+    chart.shaded_x_ranges.push((r.duration_s - r.averaging_s, r.duration_s, "averaging window".into()));
+    Some(chart)
+}
+
+/// Vibration velocity amplitude against distance from the bit, with vs and the extent.
+pub fn amplitude_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
+    let p = &r.profile;
+    let points = p.distance_from_bit_m.iter().zip(&p.va_m_per_s).skip(1).map(|(&d, &va)| (d, va * MM_S)).collect();
+    let mut chart = LineChart::new(&format!("Vibration velocity amplitude: {} ({})", scenario.name, r.scheme), "Distance from bit (m)", "va (mm/s)");
+    chart.series.push(Series::line("va (lock-in at f)", points));
+    chart.horizontal_markers.push(Marker::new(scenario.sliding_velocity_m_per_s() * MM_S, "sliding velocity vs"));
+    let bit = scenario.operation.bit_md_m;
+    if r.propagation.length_m > 0.0 {
+        chart.shaded_x_ranges.push((bit - r.propagation.bottom_md_m, bit - r.propagation.top_md_m, format!("propagation {:.0} m", r.propagation.length_m)));
+    }
+    chart.vertical_markers.push(Marker::new(r.placement_m, "HOT"));
+    chart
+}
+
+/// Mean friction per node with and without the HOT.
+pub fn friction_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
+    let p = &r.profile;
+    let curve = |f: &[f64]| p.distance_from_bit_m.iter().zip(f).skip(1).map(|(&d, &f)| (d, f)).collect::<Vec<_>>();
+    let mut chart = LineChart::new(&format!("Mean friction per node: {} ({}, DR {:.1} %)", scenario.name, r.scheme, 100.0 * r.drag_reduction), "Distance from bit (m)", "Mean friction (N per node, uphole +)");
+    chart.series.push(Series::new("without HOT", curve(&p.friction_without_hot_n), SeriesStyle::Dashed));
+    chart.series.push(Series::line("with HOT", curve(&p.friction_with_hot_n)));
+    chart.vertical_markers.push(Marker::new(r.placement_m, "HOT"));
+    chart
+}
+
+/// Per-node CSV rows.
+pub fn nodes_csv(r: &SimulationResult) -> String {
+    let p = &r.profile;
+    let rows: Vec<Vec<f64>> = (0..p.md_m.len())
+        .map(|j| vec![p.md_m[j], p.distance_from_bit_m[j], p.va_m_per_s[j], p.friction_with_hot_n[j], p.friction_without_hot_n[j], p.static_tension_n[j], p.normal_force_n[j]])
+        .collect();
+    csv_text(&["md_m", "distance_from_bit_m", "va_m_per_s", "mean_friction_with_hot_N", "mean_friction_without_hot_N", "static_tension_N", "normal_force_N"], &rows)
+}
+
+/// All files of `simulate`.
+pub fn simulate_files(scenario: &Scenario, r: &SimulationResult, files: &mut OutputSet) -> Result<(), ReportError> {
+    if let Some(series) = &r.series {
+        let rows: Vec<Vec<f64>> = (0..series.time_s.len()).map(|i| vec![series.time_s[i], series.hook_load_n[i], series.wob_n[i], series.hot_force_n[i]]).collect();
+        files.add("simulate-timeseries.csv", csv_text(&["time_s", "hook_load_N", "wob_N", "hot_force_N"], &rows).into_bytes());
+    }
+    files.add("simulate-nodes.csv", nodes_csv(r).into_bytes());
+    if let Some(chart) = time_chart(scenario, r) {
+        files.add("simulate-hook-wob.svg", chart.to_svg()?.into_bytes());
+    }
+    files.add("simulate-amplitude.svg", amplitude_chart(scenario, r).to_svg()?.into_bytes());
+    files.add("simulate-friction.svg", friction_chart(scenario, r).to_svg()?.into_bytes());
+    files.add("simulate.json", serde_json::to_vec_pretty(&simulate_json(scenario, r)).unwrap_or_default());
+    Ok(())
+}
