@@ -8,6 +8,7 @@
 //!
 //! Equation and section numbers in doc comments refer to `MODEL.md`.
 
+pub mod buckling;
 pub mod calibrate;
 pub mod dynamics;
 pub mod friction;

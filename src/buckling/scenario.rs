@@ -1,0 +1,189 @@
+//! Buckling for a whole scenario: the limits, the sliding and slack-off assessments, the
+//! contact solve when the scenario asks for it (`buckling = "contact"`), and the HOT-placement
+//! check for the optimiser's recommendations. Free functions on `&Scenario` and `&Mesh`, for
+//! the CLI to call.
+
+use super::assessment::{assess, Assessment, BucklingInterval, BucklingKind};
+use super::contact::{solve_with_buckling, ContactOptions, ContactSolution};
+use super::limits::BucklingLimits;
+use crate::scenario::{BucklingMode, Scenario};
+use crate::statics::{solve, StaticState, TripMode};
+use crate::string::Mesh;
+
+/// Limits for `mesh` in the scenario's wellbore and mud.
+pub fn limits(scenario: &Scenario, mesh: &Mesh) -> BucklingLimits {
+    BucklingLimits::new(
+        mesh,
+        &scenario.wellbore,
+        scenario.fluid.mud_density_kg_per_m3,
+    )
+}
+
+/// Static state slacking off, off bottom (`T(bit) = 0`), with the scenario's friction.
+pub fn slack_off_state(scenario: &Scenario, mesh: &Mesh) -> StaticState {
+    solve(mesh, &scenario.element_mu(mesh), TripMode::SlackOff, None)
+}
+
+/// Sliding with the scenario's WOB, with the helical contact force (mean tension, iterated to
+/// 1 N): the state `buckling = "contact"` gives to statics and dynamics.
+pub fn sliding_state_with_buckling(scenario: &Scenario, mesh: &Mesh) -> ContactSolution {
+    let limits = limits(scenario, mesh);
+    solve_with_buckling(
+        mesh,
+        &scenario.element_mu(mesh),
+        TripMode::Sliding {
+            wob_n: scenario.operation.wob_n,
+        },
+        &limits,
+        &ContactOptions::default(),
+    )
+}
+
+/// The buckling picture of a scenario at one mesh (HOT placement).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ScenarioBuckling {
+    /// Treatment asked for by the scenario.
+    pub mode: BucklingMode,
+    /// Limits along the mesh.
+    pub limits: BucklingLimits,
+    /// Sliding with WOB, assessed on the state the model uses: the plain soft-string state
+    /// for `check`, the contact state for `contact`.
+    pub sliding: Assessment,
+    /// Slack-off, off bottom (no contact added: the check reading).
+    pub slack_off: Assessment,
+    /// The contact solve (only for `contact`).
+    pub contact: Option<ContactSolution>,
+    /// The plain soft-string sliding state (hook load without buckling contact).
+    pub plain_sliding_state: StaticState,
+}
+
+/// Assess a scenario at `mesh`: limits, sliding and slack-off, and the contact solve for
+/// `buckling = "contact"`.
+pub fn check(scenario: &Scenario, mesh: &Mesh) -> ScenarioBuckling {
+    let limits = limits(scenario, mesh);
+    let plain = scenario.sliding_state(mesh);
+    let slack = slack_off_state(scenario, mesh);
+    let slack_off = assess(mesh, &limits, &slack, false);
+    let (sliding, contact) = match scenario.buckling {
+        BucklingMode::Check => (assess(mesh, &limits, &plain, false), None),
+        BucklingMode::Contact => {
+            let solution = solve_with_buckling(
+                mesh,
+                &scenario.element_mu(mesh),
+                TripMode::Sliding {
+                    wob_n: scenario.operation.wob_n,
+                },
+                &limits,
+                &ContactOptions::default(),
+            );
+            (assess(mesh, &limits, &solution.state, true), Some(solution))
+        }
+    };
+    ScenarioBuckling {
+        mode: scenario.buckling,
+        limits,
+        sliding,
+        slack_off,
+        contact,
+        plain_sliding_state: plain,
+    }
+}
+
+impl ScenarioBuckling {
+    /// The sliding state the rest of the model should use: the contact state for `contact`
+    /// (its node normal forces feed the dynamic friction), the plain one for `check`.
+    pub fn sliding_state(&self) -> &StaticState {
+        self.contact
+            .as_ref()
+            .map_or(&self.plain_sliding_state, |c| &c.state)
+    }
+
+    /// All warnings: sliding, then slack-off, then the contact solve's own notes.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out = self.sliding.warnings();
+        // Clearance and stiffness notes are the same for both states: say them once.
+        let repeated = self.slack_off.no_clearance.len() + self.slack_off.no_stiffness.len();
+        let slack = self.slack_off.warnings();
+        let keep = slack.len().saturating_sub(repeated);
+        out.extend(slack.into_iter().take(keep));
+        if let Some(c) = &self.contact {
+            if !c.converged && c.finite {
+                out.push(format!(
+                    "buckling contact: the soft-string balance did not converge in {} passes (last change {:.0} N); results are from the last pass",
+                    c.iterations, c.last_change_n
+                ));
+            }
+        }
+        out
+    }
+}
+
+/// Whether a HOT placement sits in a buckled interval (for each optimiser recommendation).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct PlacementBuckling {
+    /// Distance from the bit to the HOT's lower end (m).
+    pub placement_from_bit_m: f64,
+    /// HOT upper end (m MD).
+    pub top_md_m: f64,
+    /// HOT lower end (m MD).
+    pub bottom_md_m: f64,
+    /// Worst buckling state over the tool.
+    pub kind: BucklingKind,
+    /// The buckled interval it sits in, if any.
+    pub interval: Option<BucklingInterval>,
+}
+
+impl PlacementBuckling {
+    /// One line for a recommendation, e.g. "HOT at 400 m from the bit (3374–3378 m MD) sits
+    /// in sinusoidal buckling 3100–3500 m MD" or "... is not in a buckled interval".
+    pub fn describe(&self) -> String {
+        let head = format!(
+            "HOT at {:.0} m from the bit ({:.0}–{:.0} m MD)",
+            self.placement_from_bit_m, self.top_md_m, self.bottom_md_m
+        );
+        match &self.interval {
+            Some(i) => format!(
+                "{head} sits in {} buckling {:.0}–{:.0} m MD",
+                self.kind.name(),
+                i.top_md_m,
+                i.bottom_md_m
+            ),
+            None => format!("{head} is not in a buckled interval"),
+        }
+    }
+}
+
+/// Check the HOT of `mesh` against `assessment` (which must be of the same mesh: the HOT's
+/// placement changes the string, so assess each recommendation's own mesh).
+pub fn hot_placement_buckling(assessment: &Assessment, mesh: &Mesh) -> PlacementBuckling {
+    let top_md_m = mesh
+        .node_md_m
+        .get(mesh.hot_upper_node())
+        .copied()
+        .unwrap_or(f64::NAN);
+    let bottom_md_m = mesh
+        .node_md_m
+        .get(mesh.hot_lower_node())
+        .copied()
+        .unwrap_or(f64::NAN);
+    let (kind, interval) = assessment.worst_in(top_md_m, bottom_md_m);
+    PlacementBuckling {
+        placement_from_bit_m: mesh.hot_placement_m(),
+        top_md_m,
+        bottom_md_m,
+        kind,
+        interval,
+    }
+}
+
+/// Check a HOT placement of a scenario (m from the bit to the tool's lower end): builds that
+/// mesh, assesses the model's sliding state there (contact if the scenario asks) and checks
+/// the tool. `None` when the placement is impossible.
+pub fn placement_buckling(
+    scenario: &Scenario,
+    placement_from_bit_m: f64,
+) -> Option<PlacementBuckling> {
+    let mesh = scenario.mesh_with_hot_at(placement_from_bit_m).ok()?;
+    let picture = check(scenario, &mesh);
+    Some(hot_placement_buckling(&picture.sliding, &mesh))
+}
