@@ -8,6 +8,7 @@
 //!
 //! Equation and section numbers in doc comments refer to `MODEL.md`.
 
+pub mod bench;
 pub mod buckling;
 pub mod calibrate;
 pub mod cli;
