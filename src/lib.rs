@@ -17,6 +17,7 @@ pub mod evaluate;
 pub mod guards;
 pub mod friction;
 pub mod modal;
+pub mod optimise;
 pub mod report;
 pub mod scenario;
 pub mod statics;

@@ -19,7 +19,7 @@ pub use lockin::LockIn;
 pub use metrics::{propagation, NodeProfile, Propagation, SimulationResult};
 pub use model::DynamicModel;
 pub use simulation::{simd_level, choose_time_step, run, EnergyLedger, RawRun, Stats, Stepper, TimeSeries};
-pub use spec::{Rebalance, ReducedRun, RunSpec};
+pub use spec::{ReducedRun, RunSpec};
 
 /// Why a run stopped.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -214,10 +214,7 @@ struct Setup<'m> {
     max_departure: f64,
     stuck_snapshots: usize,
     energy: Option<EnergyLedger>,
-    rebalance_period: Option<(usize, usize)>,
-    relative_u_sum: Vec<f64>,
     period_start_v: Vec<f64>,
-    window_active: bool,
     wob_now: f64,
     hot_force_now: f64,
 }
@@ -289,13 +286,7 @@ impl<'m> Setup<'m> {
         let total_steps = (total_periods * steps_per_period) as u64;
         let series_stride = (total_steps / 20_000).max(1);
         let rock_face0 = model.initial_displacement_m[n] - model.wob_set_point_n / spec.bit_stiffness_n_per_m;
-        // The re-balance acts at the end of period `at`, after a window of `window` periods,
-        // and only if the final averaging window starts after it.
-        let rebalance_period = spec.rebalance.and_then(|r| {
-            let at = ((r.at_s / period).round() as usize).max(1);
-            let window = ((r.window_s / period).round() as usize).clamp(1, at);
-            (at < total_periods - averaging_periods).then_some((at, window))
-        });
+
         Ok(Setup {
             model,
             spec: *spec,
@@ -324,10 +315,7 @@ impl<'m> Setup<'m> {
             max_departure: 0.0,
             stuck_snapshots: 0,
             energy: None,
-            rebalance_period,
-            relative_u_sum: vec![0.0; nodes],
             period_start_v: vec![vs; nodes],
-            window_active: false,
             wob_now: model.wob_set_point_n,
             hot_force_now: 0.0,
         })
@@ -381,10 +369,6 @@ impl<'m> Setup<'m> {
                 series.wob_n.push(self.wob_now);
                 series.hot_force_n.push(self.hot_force_now);
             }
-        }
-        if self.window_active {
-            let top = self.vars.u[0];
-            self.relative_u_sum.iter_mut().zip(&self.vars.u).for_each(|(sum, &u)| *sum += u - top);
         }
         self.step_index += 1;
         self.vars.u_next[0] = m.initial_displacement_m[0] + m.sliding_velocity_m_per_s * (self.step_index as f64 * self.dt);
@@ -541,51 +525,9 @@ impl<'m> Setup<'m> {
         Ok(self.finish())
     }
 
-    /// Whether friction is accumulated in `period`: the final averaging window, or the
-    /// window before a re-balance.
-    fn begin_period(&mut self, period: usize) -> bool {
-        self.window_active = matches!(self.rebalance_period, Some((at, window)) if period + window >= at && period < at);
-        period >= self.total_periods - self.averaging_periods || self.window_active
-    }
-
-    /// Quasi-static re-balance (see [`super::Rebalance`]): element tensions from the mean
-    /// forces of the window, bottom-up from the bit (MODEL.md Sections 4–5), the vibration
-    /// kept on top.
-    fn rebalance(&mut self, window_periods: usize) {
-        let m = self.model;
-        let n = m.bit_node();
-        let steps = (window_periods * self.steps_per_period) as f64;
-        let k = &m.element_stiffness_n_per_m;
-        // Tensions with zero WOB: T_{j−1} = T_j + g_j + F̄_j, and T below the bit = 0.
-        let mut tension = vec![0.0; n];
-        let mut below = 0.0;
-        for j in (1..=n).rev() {
-            let mean_friction = self.vars.friction_sum[j] / steps;
-            let t = below + m.node_axial_weight_n[j] + mean_friction;
-            tension[j - 1] = t;
-            below = t;
-        }
-        let compliance: f64 = (0..n).map(|e| 1.0 / k[e]).sum();
-        let stretch: f64 = (0..n).map(|e| tension[e] / k[e]).sum();
-        let top = self.vars.u[0];
-        let wob = match self.spec.bit {
-            BitMode::Force => m.wob_set_point_n,
-            BitMode::Rock => {
-                let face = self.rock_face0 + m.sliding_velocity_m_per_s * (self.step_index as f64 * self.dt);
-                let kb = self.spec.bit_stiffness_n_per_m;
-                (kb * (top - face + stretch) / (1.0 + kb * compliance)).max(0.0)
-            }
-        };
-        let mut mean_position = top;
-        for j in 1..=n {
-            mean_position += (tension[j - 1] - wob) / k[j - 1];
-            let oscillation = self.vars.u[j] - top - self.relative_u_sum[j] / steps;
-            self.vars.u[j] = mean_position + oscillation;
-        }
-        self.vars.friction_sum.iter_mut().for_each(|f| *f = 0.0);
-        self.relative_u_sum.iter_mut().for_each(|u| *u = 0.0);
-        self.hook = Accumulator::new();
-        self.wob = Accumulator::new();
+    /// Whether friction is accumulated in `period`: the final averaging window.
+    fn begin_period(&self, period: usize) -> bool {
+        period >= self.total_periods - self.averaging_periods
     }
 
     fn finish(&mut self) -> RawRun {
@@ -650,11 +592,6 @@ impl<'m> Setup<'m> {
         self.zone_history.push(zone_count);
         if zonal {
             self.rebuild_runs();
-        }
-        if let Some((at, window)) = self.rebalance_period {
-            if period + 1 == at {
-                self.rebalance(window);
-            }
         }
         Ok(())
     }

@@ -33,22 +33,6 @@ pub struct RunSpec {
     pub averaging_s: f64,
     /// Keep decimated time series (for `simulate`); off inside the optimiser.
     pub record_series: bool,
-    /// Quasi-static re-balance of the string part-way through the run (reduced runs).
-    pub rebalance: Option<Rebalance>,
-}
-
-/// A quasi-static re-balance of the string around the vibrating zone's mean friction
-/// (**Decision**, the reduced-run route of MODEL.md Section 8): after `at_s` of simulated
-/// time, the element tensions are set to the equilibrium of the mean forces measured over
-/// the preceding `window_s` (axial weight, mean friction per node, the bit), keeping the
-/// vibration on top. This replaces the slow creep by which the string would otherwise
-/// re-balance at ROP speed (tens of seconds), so a short run reaches the long run's state.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Rebalance {
-    /// When to re-balance (s of simulated time).
-    pub at_s: f64,
-    /// Averaging window of the mean friction before it (s).
-    pub window_s: f64,
 }
 
 /// The reduced run length used inside the optimiser (MODEL.md Section 8): settle and
@@ -67,8 +51,8 @@ impl ReducedRun {
         let (settle_s, averaging_s) = match (scheme, bit) {
             (FrictionScheme::DrEmpirical, BitMode::Rock) => (15.0, 3.0),
             (FrictionScheme::DrEmpirical, BitMode::Force) => (60.0, 60.0),
-            (_, BitMode::Rock) => (5.0, 2.0),
-            (_, BitMode::Force) => (20.0, 2.0),
+            (_, BitMode::Rock) => (8.0, 4.0),
+            (_, BitMode::Force) => (30.0, 6.0),
         };
         ReducedRun { settle_s, averaging_s }
     }
@@ -92,7 +76,6 @@ impl RunSpec {
             duration_s: d.duration_s,
             averaging_s: d.averaging_s,
             record_series: true,
-            rebalance: None,
         }
     }
 

@@ -1,0 +1,13 @@
+//! The optimiser (MODEL.md Section 10): maximise drag reduction over HOT amplitude,
+//! frequency and placement under the WOB-fluctuation and resonance constraints, then
+//! re-evaluate the top recommendations over what the model does not know.
+
+mod design;
+mod problem;
+mod run;
+mod search;
+
+pub use design::{latin_hypercube, SplitMix64};
+pub use problem::{Candidate, HotProblem, ResonanceSummary};
+pub use run::{optimise, OptimiseOptions, OptimiseResult, Recommendation, Sensitivity, UncertaintyRange};
+pub use search::{search, Objective, SearchLog, SearchSettings, Trial};

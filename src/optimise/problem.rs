@@ -1,0 +1,253 @@
+//! The HOT placement problem as an [`Objective`]: decision variables (amplitude,
+//! frequency, placement) in the scenario's search box, each evaluation a reduced-time run,
+//! and the constraints of MODEL.md Sections 9–10.
+
+use super::search::Objective;
+use crate::dynamics::{simulate, BitMode, DynamicModel, RunSpec};
+use crate::evaluate::{model_at, HotSetting};
+use crate::modal::{AxialChain, Mode, ResonanceRule};
+use crate::scenario::{PlacementSnap, Scenario};
+use crate::string::SectionKind;
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::sync::{Arc, Mutex};
+
+/// The resonance check of one candidate (MODEL.md Section 9).
+#[derive(Debug, Clone, Serialize)]
+pub struct ResonanceSummary {
+    /// Relative distance to the nearest strongly coupled mode, `min |f − fn|/fn` (∞ if none).
+    pub margin: f64,
+    /// That mode's frequency (Hz).
+    pub nearest_mode_hz: Option<f64>,
+    /// Its coupling |φ(bit)|·|φ(HOT)|.
+    pub coupling: f64,
+    /// Whether the frequency is inside the resonance margin.
+    pub violates: bool,
+}
+
+/// One evaluated HOT setting.
+#[derive(Debug, Clone, Serialize)]
+pub struct Candidate {
+    /// The setting (placement snapped).
+    pub setting: HotSetting,
+    /// Drag reduction rate.
+    pub drag_reduction: f64,
+    /// Propagation length (m).
+    pub propagation_length_m: f64,
+    /// Propagation above the tool (m).
+    pub propagation_above_m: f64,
+    /// Propagation below the tool (m).
+    pub propagation_below_m: f64,
+    /// WOB fluctuation ratio.
+    pub wob_fluctuation_ratio: f64,
+    /// Mean hook load minus the static hook load (N).
+    pub hook_load_change_n: f64,
+    /// Mean WOB minus the set point (N).
+    pub wob_gain_n: f64,
+    /// Resonance check.
+    pub resonance: ResonanceSummary,
+    /// Whether every constraint holds.
+    pub feasible: bool,
+    /// Why it is infeasible (empty when feasible).
+    pub rejections: Vec<String>,
+}
+
+/// The optimisation problem on one scenario.
+pub struct HotProblem<'a> {
+    scenario: &'a Scenario,
+    spec: RunSpec,
+    rule: ResonanceRule,
+    fixed_hot: Option<(f64, f64)>,
+    modes: Mutex<BTreeMap<u64, Arc<Vec<Mode>>>>,
+}
+
+impl<'a> HotProblem<'a> {
+    /// The problem with the scenario's box and constraints, evaluated with `spec` (normally
+    /// the reduced run). With a tool curve, amplitude and frequency are fixed to what the
+    /// tool delivers at the planned flow rate and only the placement is searched.
+    pub fn new(scenario: &'a Scenario, spec: RunSpec) -> Result<HotProblem<'a>, String> {
+        let o = &scenario.optimize;
+        let rule = ResonanceRule { relative_margin: o.resonance_margin, coupling_threshold: o.resonance_coupling.unwrap_or(ResonanceRule::DEFAULT_COUPLING) };
+        let fixed_hot = match o.tool_curve.as_slice() {
+            [] => None,
+            curve => {
+                let q = scenario.operation.flow_rate_m3_per_s.ok_or("the scenario has a tool curve but no planned flow rate: set operation.flow_rate")?;
+                let (lo, hi) = (curve[0].flow_rate_m3_per_s, curve[curve.len() - 1].flow_rate_m3_per_s);
+                if q < lo || q > hi {
+                    return Err(format!("the planned flow rate {:.1} L/s is outside the tool curve ({:.1}–{:.1} L/s)", q * 1e3, lo * 1e3, hi * 1e3));
+                }
+                let i = curve.windows(2).position(|w| q <= w[1].flow_rate_m3_per_s).unwrap_or(0);
+                let (a, b) = (curve[i], curve[i + 1]);
+                let t = (q - a.flow_rate_m3_per_s) / (b.flow_rate_m3_per_s - a.flow_rate_m3_per_s);
+                Some((a.amplitude_n + t * (b.amplitude_n - a.amplitude_n), a.frequency_hz + t * (b.frequency_hz - a.frequency_hz)))
+            }
+        };
+        Ok(HotProblem { scenario, spec, rule, fixed_hot, modes: Mutex::new(BTreeMap::new()) })
+    }
+
+    /// The resonance rule in force.
+    pub fn rule(&self) -> ResonanceRule {
+        self.rule
+    }
+
+    /// Amplitude and frequency fixed by the tool curve, if any.
+    pub fn fixed_hot(&self) -> Option<(f64, f64)> {
+        self.fixed_hot
+    }
+
+    /// The HOT setting of a point in the unit cube (snapped).
+    pub fn setting_of(&self, x: &[f64]) -> HotSetting {
+        let o = &self.scenario.optimize;
+        let lerp = |(lo, hi): (f64, f64), t: f64| lo + (hi - lo) * t.clamp(0.0, 1.0);
+        let (amplitude, frequency, placement) = match self.fixed_hot {
+            Some((a, f)) => (a, f, lerp(o.placement_m, x[0])),
+            None => (lerp(o.amplitude_n, x[0]), lerp(o.frequency_hz, x[1]), lerp(o.placement_m, x[2])),
+        };
+        HotSetting {
+            amplitude_n: if self.fixed_hot.is_some() { amplitude } else { (amplitude / 100.0).round() * 100.0 },
+            frequency_hz: if self.fixed_hot.is_some() { frequency } else { (frequency * 100.0).round() / 100.0 },
+            placement_m: self.snap_placement(placement),
+        }
+    }
+
+    /// A placement snapped to an element or pipe-joint position inside the box (m).
+    pub fn snap_placement(&self, placement_m: f64) -> f64 {
+        let o = &self.scenario.optimize;
+        let (origin, step) = match o.snap {
+            PlacementSnap::Element => (0.0, self.scenario.dynamics.element_length_m),
+            PlacementSnap::Joint => {
+                let sections = &self.scenario.sections;
+                let first = sections.iter().position(|s| s.joint_length_m.is_some() && s.kind != SectionKind::Hot);
+                match first {
+                    Some(i) => (sections[..i].iter().filter(|s| s.kind != SectionKind::Hot).map(|s| s.length_m).sum(), sections[i].joint_length_m.unwrap_or(9.144)),
+                    None => (0.0, self.scenario.dynamics.element_length_m),
+                }
+            }
+        };
+        let snapped = origin + ((placement_m - origin) / step).round() * step;
+        let (lo, hi) = o.placement_m;
+        if snapped < lo - 1e-9 {
+            snapped + step
+        } else if snapped > hi + 1e-9 {
+            snapped - step
+        } else {
+            snapped
+        }
+        .clamp(lo.min(hi), hi.max(lo))
+    }
+
+    fn unit(&self, setting: &HotSetting) -> Vec<f64> {
+        let o = &self.scenario.optimize;
+        let inv = |(lo, hi): (f64, f64), v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.0 };
+        match self.fixed_hot {
+            Some(_) => vec![inv(o.placement_m, setting.placement_m)],
+            None => vec![inv(o.amplitude_n, setting.amplitude_n), inv(o.frequency_hz, setting.frequency_hz), inv(o.placement_m, setting.placement_m)],
+        }
+    }
+
+    /// Axial modes of the string with the HOT at `placement_m`, in the band the box needs.
+    pub fn modes_at(&self, model: &DynamicModel, placement_m: f64) -> Arc<Vec<Mode>> {
+        let key = placement_m.to_bits();
+        if let Some(m) = self.modes.lock().ok().and_then(|c| c.get(&key).cloned()) {
+            return m;
+        }
+        let n = model.bit_node();
+        let chain = AxialChain {
+            node_mass_kg: &model.node_mass_kg,
+            element_stiffness_n_per_m: &model.element_stiffness_n_per_m[..n],
+            bit_spring_n_per_m: if self.spec.bit == BitMode::Rock { self.spec.bit_stiffness_n_per_m } else { 0.0 },
+        };
+        let top = self.fixed_hot.map_or(self.scenario.optimize.frequency_hz.1, |(_, f)| f);
+        let modes = Arc::new(chain.modes_in_band(0.0, top * (1.0 + self.rule.relative_margin) + 1.0).unwrap_or_default());
+        if let Ok(mut cache) = self.modes.lock() {
+            cache.insert(key, modes.clone());
+        }
+        modes
+    }
+
+    /// Evaluate one setting with a given run spec (the optimiser's, or another for the
+    /// uncertainty re-evaluation).
+    pub fn evaluate_setting(&self, setting: HotSetting, spec: &RunSpec) -> Candidate {
+        let limit = self.scenario.optimize.wob_fluctuation_limit;
+        let failed = |why: String| Candidate {
+            setting,
+            drag_reduction: f64::NAN,
+            propagation_length_m: f64::NAN,
+            propagation_above_m: f64::NAN,
+            propagation_below_m: f64::NAN,
+            wob_fluctuation_ratio: f64::NAN,
+            hook_load_change_n: f64::NAN,
+            wob_gain_n: f64::NAN,
+            resonance: ResonanceSummary { margin: f64::NAN, nearest_mode_hz: None, coupling: f64::NAN, violates: true },
+            feasible: false,
+            rejections: vec![why],
+        };
+        let (_, model) = match model_at(self.scenario, setting.placement_m) {
+            Ok(m) => m,
+            Err(e) => return failed(format!("cannot place the HOT: {e}")),
+        };
+        let run_spec = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
+        let result = match simulate(&model, &run_spec, setting.placement_m, Vec::new()) {
+            Ok(r) => r,
+            Err(e) => return failed(format!("the run failed: {e}")),
+        };
+        let modes = self.modes_at(&model, setting.placement_m);
+        let check = self.rule.check(setting.frequency_hz, &modes, model.hot_upper_node);
+        let mut rejections = Vec::new();
+        if result.wob_fluctuation_ratio > limit {
+            rejections.push(format!("WOB fluctuation {:.3} above the limit {limit}", result.wob_fluctuation_ratio));
+        }
+        if check.violates {
+            rejections.push(format!(
+                "{:.2} Hz is within {:.0} % of the {:.2} Hz mode that couples the HOT to the bit (coupling {:.2})",
+                setting.frequency_hz,
+                100.0 * self.rule.relative_margin,
+                check.nearest_strong_mode_hz.unwrap_or(f64::NAN),
+                check.nearest_strong_coupling
+            ));
+        }
+        Candidate {
+            setting,
+            drag_reduction: result.drag_reduction,
+            propagation_length_m: result.propagation.length_m,
+            propagation_above_m: result.propagation.above_m,
+            propagation_below_m: result.propagation.below_m,
+            wob_fluctuation_ratio: result.wob_fluctuation_ratio,
+            hook_load_change_n: result.hook_load.mean - result.hook_load_static_n,
+            wob_gain_n: result.wob_gain_n,
+            resonance: ResonanceSummary { margin: check.margin, nearest_mode_hz: check.nearest_strong_mode_hz, coupling: check.nearest_strong_coupling, violates: check.violates },
+            feasible: rejections.is_empty(),
+            rejections,
+        }
+    }
+}
+
+impl Objective for HotProblem<'_> {
+    type Output = Candidate;
+
+    fn dims(&self) -> usize {
+        if self.fixed_hot.is_some() {
+            1
+        } else {
+            3
+        }
+    }
+
+    fn snap(&self, x: &[f64]) -> Vec<f64> {
+        self.unit(&self.setting_of(x))
+    }
+
+    fn evaluate(&self, snapped: &[f64]) -> (Candidate, f64, bool) {
+        let candidate = self.evaluate_setting(self.setting_of(snapped), &self.spec);
+        let limit = self.scenario.optimize.wob_fluctuation_limit;
+        let mut score = if candidate.drag_reduction.is_finite() { candidate.drag_reduction } else { -1.0 };
+        if candidate.wob_fluctuation_ratio > limit {
+            score -= 0.2 + 2.0 * (candidate.wob_fluctuation_ratio - limit);
+        }
+        if candidate.resonance.violates && candidate.resonance.margin.is_finite() {
+            score -= 0.2 + (self.rule.relative_margin - candidate.resonance.margin);
+        }
+        let feasible = candidate.feasible;
+        (candidate, score, feasible)
+    }
+}

@@ -1,0 +1,309 @@
+//! The whole optimisation job behind `hotadvisor optimize`: search, rank, re-evaluate the
+//! top recommendations over the model's unknowns, and gather what the report shows.
+
+use super::problem::{Candidate, HotProblem};
+use super::search::{search, SearchSettings};
+use crate::dynamics::{simulate, ExcitationMode, FrictionScheme, RunSpec, SimulationResult};
+use crate::evaluate::{model_at, HotSetting};
+use crate::friction::{Empirical, EmpiricalReading};
+use crate::modal::Mode;
+use crate::scenario::Scenario;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
+
+/// Options of one optimisation.
+#[derive(Debug, Clone, Copy)]
+pub struct OptimiseOptions {
+    /// Evaluation budget of the search (start + refinements).
+    pub budget: usize,
+    /// Rank by the worst case over the model's unknowns instead of the nominal DR.
+    pub robust: bool,
+    /// Compute the report's DR map, DR-vs-frequency sweep and best-run series.
+    pub report_extras: bool,
+}
+
+/// The spread of one recommendation's DR over what the model does not know.
+#[derive(Debug, Clone, Serialize)]
+pub struct UncertaintyRange {
+    /// Lowest DR over the variants.
+    pub drag_reduction_min: f64,
+    /// Highest DR over the variants.
+    pub drag_reduction_max: f64,
+    /// Each variant: label and DR.
+    pub variants: Vec<(String, f64)>,
+}
+
+/// One ranked recommendation.
+#[derive(Debug, Clone, Serialize)]
+pub struct Recommendation {
+    /// Rank, 1 = best.
+    pub rank: usize,
+    /// The evaluated candidate.
+    pub candidate: Candidate,
+    /// DR range over the model's unknowns.
+    pub uncertainty: Option<UncertaintyRange>,
+    /// Whether the HOT placement sits in a buckled interval (and which).
+    pub buckling: Option<String>,
+}
+
+/// DR of the best candidate against one variable.
+#[derive(Debug, Clone, Serialize)]
+pub struct Sensitivity {
+    /// Variable name.
+    pub variable: String,
+    /// Step applied (SI units of the variable).
+    pub step: f64,
+    /// DR change for a step down and up (fractions).
+    pub drag_reduction_change: (f64, f64),
+}
+
+/// Everything the optimiser found.
+#[derive(Debug, Clone, Serialize)]
+pub struct OptimiseResult {
+    /// Ranked feasible recommendations, best first.
+    pub recommendations: Vec<Recommendation>,
+    /// Every evaluated candidate in evaluation order.
+    pub candidates: Vec<Candidate>,
+    /// Rejection reasons with counts.
+    pub rejections: Vec<(String, usize)>,
+    /// Search evaluations.
+    pub evaluations: usize,
+    /// All evaluations including re-evaluations and report extras.
+    pub total_evaluations: usize,
+    /// Best feasible DR after each search evaluation.
+    pub convergence: Vec<f64>,
+    /// The reduced run every evaluation used.
+    pub spec: RunSpec,
+    /// Amplitude and frequency fixed by the tool curve, if any.
+    pub tool_curve_setting: Option<(f64, f64)>,
+    /// Sensitivity of DR around the best point.
+    pub sensitivity: Vec<Sensitivity>,
+    /// DR map at the best frequency: placements (m), amplitudes (N), DR[amplitude][placement].
+    pub dr_map: Option<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>)>,
+    /// DR against frequency at the best amplitude and placement: (Hz, DR, feasible).
+    pub dr_vs_frequency: Vec<(f64, f64, bool)>,
+    /// Axial modes at the best placement: (Hz, coupling to the bit through the HOT).
+    pub modes_at_best: Vec<(f64, f64)>,
+    /// The best candidate's run with series and profile.
+    #[serde(skip)]
+    pub best_run: Option<SimulationResult>,
+    /// Stopped early by an interrupt.
+    pub interrupted: bool,
+    /// Wall time (s).
+    pub wall_s: f64,
+}
+
+fn tally(candidates: &[Candidate]) -> Vec<(String, usize)> {
+    let mut counts: Vec<(String, usize)> = Vec::new();
+    for c in candidates.iter().filter(|c| !c.feasible) {
+        for r in &c.rejections {
+            let kind = if r.starts_with("WOB") {
+                "WOB fluctuation above the limit"
+            } else if r.contains("mode") {
+                "frequency near a mode coupling the HOT to the bit"
+            } else {
+                "run or placement failed"
+            };
+            match counts.iter_mut().find(|(k, _)| k == kind) {
+                Some(entry) => entry.1 += 1,
+                None => counts.push((kind.to_string(), 1)),
+            }
+        }
+    }
+    counts
+}
+
+/// The variants of the model's unknowns for a scheme (MODEL.md Sections 6 and 12):
+/// (label, run spec).
+fn unknowns(scenario: &Scenario, spec: &RunSpec) -> Vec<(String, RunSpec)> {
+    let u = &scenario.optimize.uncertainty;
+    let mut out = Vec::new();
+    for &excitation in &u.excitation {
+        let base = RunSpec { excitation, ..*spec };
+        match spec.friction.scheme {
+            FrictionScheme::Dahl | FrictionScheme::DrDahl => {
+                for &d in &u.presliding_distance_m {
+                    let mut s = base;
+                    s.friction.dahl.presliding_distance_m = d;
+                    out.push((format!("δ0 {:.2} mm, {}", d * 1e3, excitation.name()), s));
+                }
+            }
+            FrictionScheme::DrEmpirical => {
+                for &reading in &u.empirical_reading {
+                    let mut s = base;
+                    s.friction.empirical = Empirical::for_reading(reading);
+                    s.friction.empirical_reading = reading;
+                    let name = if reading == EmpiricalReading::AsPrinted { "as printed" } else { "scaled" };
+                    out.push((format!("empirical {name}, {}", excitation.name()), s));
+                }
+            }
+            _ => out.push((excitation.name().to_string(), base)),
+        }
+    }
+    if !out.iter().any(|(_, s)| s.excitation == ExcitationMode::External) {
+        out.push(("nominal".into(), *spec));
+    }
+    out
+}
+
+/// Run the optimisation.
+pub fn optimise(scenario: &Scenario, options: OptimiseOptions, stop: &AtomicBool, progress: &(dyn Fn(usize) + Sync)) -> Result<OptimiseResult, String> {
+    let start = Instant::now();
+    let spec = RunSpec::reduced(scenario);
+    let problem = HotProblem::new(scenario, spec)?;
+    let budget = options.budget.max(8);
+    let initial = (budget * 3 / 10).max(6);
+    let refinements = 3;
+    let settings = SearchSettings {
+        seed: scenario.optimize.seed,
+        initial_points: initial,
+        refinements,
+        refinement_iterations: ((budget - initial) / refinements / 2).max(2) as u64,
+        simplex_size: 0.12,
+    };
+    let log = search(&problem, settings, stop, progress);
+    let convergence = log.convergence();
+    let candidates: Vec<Candidate> = log.trials.iter().map(|t| t.output.clone()).collect();
+    let evaluations = candidates.len();
+    let mut extra = 0usize;
+    // Distinct feasible candidates, best nominal DR first.
+    let mut feasible: Vec<&Candidate> = candidates.iter().filter(|c| c.feasible).collect();
+    feasible.sort_by(|a, b| b.drag_reduction.total_cmp(&a.drag_reduction));
+    let spacing = 2.0 * scenario.dynamics.element_length_m;
+    let mut distinct: Vec<Candidate> = Vec::new();
+    let pool = if options.robust { 2 * scenario.optimize.top } else { scenario.optimize.top };
+    for c in feasible {
+        if distinct.iter().all(|d| (d.setting.placement_m - c.setting.placement_m).abs() >= spacing || (d.setting.frequency_hz - c.setting.frequency_hz).abs() > 1.0) {
+            distinct.push(c.clone());
+        }
+        if distinct.len() == pool {
+            break;
+        }
+    }
+    // Re-evaluate over the model's unknowns.
+    let variants = unknowns(scenario, &spec);
+    let re_count = scenario.optimize.uncertainty.recommendations.max(if options.robust { pool } else { 0 });
+    let stopped = || stop.load(std::sync::atomic::Ordering::Relaxed);
+    let ranges: Vec<Option<UncertaintyRange>> = distinct
+        .par_iter()
+        .enumerate()
+        .map(|(i, c)| {
+            if i >= re_count || stopped() {
+                return None;
+            }
+            let mut values: Vec<(String, f64)> = variants.iter().map(|(label, s)| (label.clone(), problem.evaluate_setting(c.setting, s).drag_reduction)).collect();
+            values.push(("nominal".into(), c.drag_reduction));
+            let finite = values.iter().map(|v| v.1).filter(|v| v.is_finite());
+            let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+            Some(UncertaintyRange { drag_reduction_min: lo, drag_reduction_max: hi, variants: values })
+        })
+        .collect();
+    extra += ranges.iter().flatten().count() * variants.len();
+    let mut ranked: Vec<(Candidate, Option<UncertaintyRange>)> = distinct.into_iter().zip(ranges).collect();
+    if options.robust {
+        ranked.sort_by(|a, b| {
+            let worst = |x: &(Candidate, Option<UncertaintyRange>)| x.1.as_ref().map_or(x.0.drag_reduction, |u| u.drag_reduction_min);
+            worst(b).total_cmp(&worst(a))
+        });
+    }
+    ranked.truncate(scenario.optimize.top);
+    let recommendations: Vec<Recommendation> = ranked
+        .into_iter()
+        .enumerate()
+        .map(|(i, (candidate, uncertainty))| {
+            let buckling = crate::buckling::placement_buckling(scenario, candidate.setting.placement_m).map(|b| b.describe());
+            Recommendation { rank: i + 1, candidate, uncertainty, buckling }
+        })
+        .collect();
+    let mut result = OptimiseResult {
+        rejections: tally(&candidates),
+        recommendations,
+        candidates,
+        evaluations,
+        total_evaluations: evaluations,
+        convergence,
+        spec,
+        tool_curve_setting: problem.fixed_hot(),
+        sensitivity: Vec::new(),
+        dr_map: None,
+        dr_vs_frequency: Vec::new(),
+        modes_at_best: Vec::new(),
+        best_run: None,
+        interrupted: log.interrupted || stopped(),
+        wall_s: 0.0,
+    };
+    if let (Some(best), true) = (result.recommendations.first().map(|r| r.candidate.setting), options.report_extras && !stopped()) {
+        extra += report_extras(scenario, &problem, &spec, best, &mut result);
+    }
+    result.total_evaluations = evaluations + extra;
+    result.interrupted |= stopped();
+    result.wall_s = start.elapsed().as_secs_f64();
+    Ok(result)
+}
+
+/// Sensitivity, DR map, DR-vs-frequency sweep, modes and the best run's series.
+fn report_extras(scenario: &Scenario, problem: &HotProblem, spec: &RunSpec, best: HotSetting, result: &mut OptimiseResult) -> usize {
+    let o = &scenario.optimize;
+    let fixed = problem.fixed_hot().is_some();
+    let linspace = |(lo, hi): (f64, f64), n: usize| (0..n).map(|i| lo + (hi - lo) * i as f64 / (n - 1).max(1) as f64).collect::<Vec<f64>>();
+    let placements: Vec<f64> = {
+        let mut p: Vec<f64> = linspace(o.placement_m, 8).into_iter().map(|d| problem.snap_placement(d)).collect();
+        p.dedup();
+        p
+    };
+    let amplitudes = if fixed { vec![best.amplitude_n] } else { linspace(o.amplitude_n, 6) };
+    let frequencies = if fixed { vec![best.frequency_hz] } else { linspace(o.frequency_hz, 13) };
+    let h = scenario.dynamics.element_length_m;
+    let mut settings: Vec<HotSetting> = Vec::new();
+    for &a in &amplitudes {
+        for &d in &placements {
+            settings.push(HotSetting { amplitude_n: a, frequency_hz: best.frequency_hz, placement_m: d });
+        }
+    }
+    let map_len = settings.len();
+    for &f in &frequencies {
+        settings.push(HotSetting { frequency_hz: f, ..best });
+    }
+    let freq_len = frequencies.len();
+    let clamp = |v: f64, (lo, hi): (f64, f64)| v.clamp(lo, hi);
+    let steps = [
+        ("amplitude_N", 0.1 * best.amplitude_n),
+        ("frequency_Hz", 1.0),
+        ("placement_m", 4.0 * h),
+    ];
+    for (name, step) in steps {
+        for sign in [-1.0, 1.0] {
+            let mut s = best;
+            match name {
+                "amplitude_N" => s.amplitude_n = clamp(best.amplitude_n + sign * step, o.amplitude_n),
+                "frequency_Hz" => s.frequency_hz = clamp(best.frequency_hz + sign * step, o.frequency_hz),
+                _ => s.placement_m = problem.snap_placement(best.placement_m + sign * step),
+            }
+            settings.push(s);
+        }
+    }
+    let evaluated: Vec<Candidate> = settings.par_iter().map(|s| problem.evaluate_setting(*s, spec)).collect();
+    let best_dr = result.recommendations[0].candidate.drag_reduction;
+    let map: Vec<Vec<f64>> = (0..amplitudes.len()).map(|ia| (0..placements.len()).map(|ip| { let c = &evaluated[ia * placements.len() + ip]; if c.feasible { c.drag_reduction } else { f64::NAN } }).collect()).collect();
+    result.dr_map = (!fixed).then_some((placements.clone(), amplitudes.clone(), map));
+    result.dr_vs_frequency = evaluated[map_len..map_len + freq_len].iter().map(|c| (c.setting.frequency_hz, c.drag_reduction, c.feasible)).collect();
+    result.sensitivity = steps
+        .iter()
+        .enumerate()
+        .map(|(i, (name, step))| {
+            let down = &evaluated[map_len + freq_len + 2 * i];
+            let up = &evaluated[map_len + freq_len + 2 * i + 1];
+            Sensitivity { variable: name.to_string(), step: *step, drag_reduction_change: (down.drag_reduction - best_dr, up.drag_reduction - best_dr) }
+        })
+        .collect();
+    if let Ok((mesh, model)) = model_at(scenario, best.placement_m) {
+        let modes: std::sync::Arc<Vec<Mode>> = problem.modes_at(&model, best.placement_m);
+        result.modes_at_best = modes.iter().map(|m| (m.frequency_hz, m.bit_hot_coupling(model.hot_upper_node))).collect();
+        let series_spec = RunSpec { record_series: true, ..spec.with_hot(best.amplitude_n, best.frequency_hz) };
+        let warnings = crate::guards::run_warnings(scenario, &mesh, &series_spec);
+        result.best_run = simulate(&model, &series_spec, best.placement_m, warnings).ok();
+    }
+    settings.len() + 1
+}
