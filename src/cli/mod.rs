@@ -3,7 +3,10 @@
 //! 130 interrupted.
 
 mod common;
+mod merge;
 mod static_cmd;
+mod sweep;
+mod sweep_trend;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -27,6 +30,12 @@ pub struct Cli {
 enum Command {
     /// Static torque and drag: hook loads, compression, drag chart.
     Static(static_cmd::StaticArgs),
+    /// Parameter sweep over amplitude, frequency, placement and scheme (sharded, resumable).
+    Sweep(sweep::SweepArgs),
+    /// Join sweep shard outputs, reporting missing and duplicate points.
+    Merge(merge::MergeArgs),
+    /// Chart drag reduction across sweeps from `merge --history` files.
+    SweepTrend(sweep_trend::SweepTrendArgs),
 }
 
 /// Run the command line and return the process exit code.
@@ -47,6 +56,9 @@ pub fn main() -> ExitCode {
     }
     let outcome = match cli.command {
         Command::Static(args) => static_cmd::run(args),
+        Command::Sweep(args) => sweep::run(args),
+        Command::Merge(args) => merge::run(args),
+        Command::SweepTrend(args) => sweep_trend::run(args),
     };
     common::finish(outcome)
 }

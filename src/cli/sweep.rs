@@ -1,0 +1,191 @@
+//! `hotadvisor sweep`: a full-factorial or listed parameter sweep, sharded and resumable,
+//! one JSON-lines row per point (see `crate::sweep` and docs/sweeps.md).
+
+use super::common::{self, Console, Exit};
+use crate::interrupt;
+use crate::report::{text_table, write_atomic};
+use crate::sweep::{
+    self, trend, Grid, RunLength, Shard, SweepError, SweepFile, SweepPlan, SweepRow,
+};
+use anyhow::{Context, Result};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+/// Parameter sweep over HOT amplitude, frequency, placement and friction scheme.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Each point is a reduced-time run (as inside the optimiser). Rows are appended in point order and flushed as they finish, so a killed sweep keeps them: run it again with --resume. Ctrl-C or SIGTERM stops cleanly (exit code 130). Results do not depend on --threads.\n\nExamples:\n  hotadvisor sweep scenarios/well-xx1.toml --grid 'amplitude=10kN:40kN:4,frequency=10:25:4,placement=100:800:8'\n  hotadvisor sweep scenarios/well-xx1.toml --grid 'placement=100:800:8,scheme=dr+dahl;coulomb' --shard 2/4 --output shard-2.jsonl\n  hotadvisor merge shard-*.jsonl --output sweep.jsonl --csv sweep.csv"
+)]
+pub struct SweepArgs {
+    /// Scenario file (TOML).
+    pub scenario: PathBuf,
+    /// Full-factorial grid: comma-separated NAME=start:stop:count (inclusive, evenly spaced)
+    /// or NAME=a;b;c, for amplitude (N or with units, e.g. 20kN), frequency (Hz), placement
+    /// (m from the bit, or e.g. 1300ft) and scheme (coulomb, dr, dahl, dr+dahl, dr+empirical).
+    /// Unset dimensions take the scenario's value. Order: scheme outermost, placement innermost.
+    #[arg(long, value_name = "SPEC", conflicts_with = "points")]
+    pub grid: Option<String>,
+    /// Listed sweep: a CSV file with a header and any of the columns amplitude_N,
+    /// frequency_Hz, placement_m, scheme (missing columns take the scenario's value).
+    #[arg(long, value_name = "FILE.csv")]
+    pub points: Option<PathBuf>,
+    /// Run only shard K of N (1-based): the points whose index mod N is K-1. N must divide
+    /// the number of points (the error lists the divisors).
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    /// JSON-lines output [default: reports/<scenario>/sweep.jsonl, or
+    /// sweep-shard-K-of-N.jsonl with --shard].
+    #[arg(long, short = 'o', value_name = "FILE.jsonl")]
+    pub output: Option<PathBuf>,
+    /// Also write the rows as CSV, rewritten atomically from the JSON-lines file when the
+    /// sweep stops.
+    #[arg(long, value_name = "FILE.csv")]
+    pub csv: Option<PathBuf>,
+    /// Continue the sweep in --output: check it is the same sweep (scenario hash, grid,
+    /// shard, run length), drop a partial last line, skip the points it has. A missing file
+    /// starts afresh.
+    #[arg(long)]
+    pub resume: bool,
+    /// Run length per point: reduced (the optimiser's run for the scheme, MODEL.md
+    /// Section 8) or full (the scenario's [dynamics] duration).
+    #[arg(long, default_value = "reduced", value_name = "reduced|full")]
+    pub run: String,
+    /// Settle time per point (s), overriding --run; needs --averaging.
+    #[arg(long, value_name = "S")]
+    pub settle: Option<f64>,
+    /// Averaging window per point (s, whole periods are used), overriding --run; needs --settle.
+    #[arg(long, value_name = "S")]
+    pub averaging: Option<f64>,
+    /// Print nothing but errors.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// A sweep error as a CLI error: usage errors exit with code 2.
+pub(super) fn cli_error(e: SweepError) -> anyhow::Error {
+    if e.is_usage() {
+        anyhow::Error::new(Exit {
+            code: 2,
+            message: e.to_string(),
+        })
+    } else {
+        anyhow::Error::new(e)
+    }
+}
+
+/// Run `sweep`.
+pub fn run(args: SweepArgs) -> Result<()> {
+    let run_length =
+        RunLength::from_flags(&args.run, args.settle, args.averaging).map_err(cli_error)?;
+    let shard = args
+        .shard
+        .as_deref()
+        .map(Shard::parse)
+        .transpose()
+        .map_err(cli_error)?;
+    let scenario = common::load_scenario(&args.scenario)?;
+    let grid = match &args.points {
+        Some(path) => Grid::listed(path, &scenario),
+        None => Grid::factorial(args.grid.as_deref().unwrap_or(""), &scenario),
+    }
+    .map_err(cli_error)?;
+    let plan = SweepPlan::new(scenario, grid, shard, run_length).map_err(cli_error)?;
+    let output = args.output.clone().unwrap_or_else(|| {
+        let name = shard.map_or("sweep.jsonl".to_string(), |s| {
+            format!("sweep-shard-{}-of-{}.jsonl", s.k, s.n)
+        });
+        Path::new("reports").join(&plan.scenario.name).join(name)
+    });
+    let console = Console::new(&None, args.quiet);
+    if let Err(e) = interrupt::install() {
+        console.warn(format!(
+            "{e}; Ctrl-C will kill the sweep (rows already written are kept)"
+        ));
+    }
+    let todo = plan.shard_points().len();
+    console.line(format!(
+        "Sweep {}: {} of {} points{} ({}, run {}) → {}",
+        plan.scenario.name,
+        todo,
+        plan.grid.len(),
+        shard.map_or(String::new(), |s| format!(" in shard {s}")),
+        plan.grid.description,
+        plan.run.describe(),
+        output.display()
+    ));
+    let bar = common::progress(todo as u64, "sweep");
+    let outcome = sweep::run_sweep(&plan, &output, args.resume, interrupt::flag(), &mut |_| {
+        bar.inc(1)
+    });
+    bar.finish_and_clear();
+    let outcome = outcome?;
+    if let Some(line) = outcome.dropped_partial_line {
+        console.warn(format!(
+            "{}: dropped the partial last line {line} left by a killed sweep",
+            output.display()
+        ));
+    }
+    let rows: Vec<SweepRow> = {
+        let mut rows: Vec<SweepRow> = SweepFile::read(&output)?
+            .rows
+            .into_iter()
+            .map(|l| l.row)
+            .collect();
+        rows.sort_by_key(|r| r.index);
+        rows
+    };
+    if let Some(csv) = &args.csv {
+        write_atomic(csv, sweep::csv_text(&rows).as_bytes()).with_context(|| "writing --csv")?;
+    }
+    if outcome.interrupted {
+        return Err(Exit {
+            code: 130,
+            message: format!(
+                "interrupted: {} of {} points written to {}; run again with --resume",
+                outcome.rows_in_file(),
+                todo,
+                output.display()
+            ),
+        }
+        .into());
+    }
+    console.line(format!(
+        "{} points already present, {} computed",
+        outcome.already_present, outcome.written
+    ));
+    console.line(summary_table(&rows));
+    Ok(())
+}
+
+/// Best and mean DR per scheme, with failed points.
+pub(super) fn summary_table(rows: &[SweepRow]) -> String {
+    let table: Vec<Vec<String>> = trend::scheme_summaries(rows)
+        .iter()
+        .map(|s| {
+            vec![
+                s.scheme.clone(),
+                s.evaluated.to_string(),
+                s.failed.to_string(),
+                format!("{:.2}", 100.0 * s.best_dr),
+                format!("{:.2}", 100.0 * s.mean_dr),
+                format!(
+                    "{:.1} kN, {} Hz, {} m",
+                    s.best_setting[0] / 1e3,
+                    s.best_setting[1],
+                    s.best_setting[2]
+                ),
+            ]
+        })
+        .collect();
+    text_table(
+        &[
+            "scheme",
+            "points",
+            "failed",
+            "best DR %",
+            "mean DR %",
+            "best setting",
+        ],
+        &table,
+    )
+}

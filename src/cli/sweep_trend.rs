@@ -1,0 +1,77 @@
+//! `hotadvisor sweep-trend`: the DR trend across sweeps from `merge --history` files.
+
+use super::common::Console;
+use crate::report::{text_table, write_atomic};
+use crate::sweep::trend;
+use anyhow::{Context, Result};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Chart best and mean DR per scheme across sweeps, in date order.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Draws the entries of the newest entry's scenario and grid (others are counted in a note).\n\nExample:\n  hotadvisor sweep-trend reports/nightly/history.jsonl --output reports/nightly/trend.svg"
+)]
+pub struct SweepTrendArgs {
+    /// History files written by `hotadvisor merge --history`.
+    #[arg(required = true, value_name = "FILE")]
+    pub history: Vec<PathBuf>,
+    /// Chart file [default: trend.svg next to the first history file].
+    #[arg(long, short = 'o', value_name = "FILE.svg")]
+    pub output: Option<PathBuf>,
+    /// Print nothing but errors and warnings.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// Run `sweep-trend`.
+pub fn run(args: SweepTrendArgs) -> Result<()> {
+    let console = Console::new(&None, args.quiet);
+    let mut entries = Vec::new();
+    for path in &args.history {
+        entries.extend(trend::read_history(path)?);
+    }
+    if entries.is_empty() {
+        anyhow::bail!(
+            "{}: no history entries yet (append one with `hotadvisor merge --history`)",
+            args.history[0].display()
+        );
+    }
+    let (chart, note) = trend::trend_chart(&entries);
+    if let Some(note) = note {
+        console.warn(note);
+    }
+    let output = args
+        .output
+        .clone()
+        .unwrap_or_else(|| args.history[0].with_file_name("trend.svg"));
+    write_atomic(&output, chart.to_svg()?.as_bytes()).context("writing the trend chart")?;
+    let mut rows = Vec::new();
+    for e in &entries {
+        for s in &e.schemes {
+            rows.push(vec![
+                e.date.clone(),
+                e.label.clone().unwrap_or_default(),
+                e.sweep.scenario.clone(),
+                s.scheme.clone(),
+                s.evaluated.to_string(),
+                format!("{:.2}", 100.0 * s.best_dr),
+                format!("{:.2}", 100.0 * s.mean_dr),
+            ]);
+        }
+    }
+    console.line(text_table(
+        &[
+            "date",
+            "label",
+            "scenario",
+            "scheme",
+            "points",
+            "best DR %",
+            "mean DR %",
+        ],
+        &rows,
+    ));
+    console.line(format!("trend chart: {}", output.display()));
+    Ok(())
+}

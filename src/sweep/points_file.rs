@@ -1,0 +1,168 @@
+//! Listed sweeps: `--points FILE.csv` with a header naming any of the columns `amplitude_N`,
+//! `frequency_Hz`, `placement_m` and `scheme` (missing columns take the scenario's value;
+//! values may carry units). Points keep the file's order.
+
+use super::grid::{short_hash, Grid, SweepPoint};
+use super::SweepError;
+use crate::dynamics::FrictionScheme;
+use crate::evaluate::HotSetting;
+use crate::scenario::Scenario;
+use crate::units::{parse_quantity, Dimension, UnitSystem};
+use std::collections::HashMap;
+use std::path::Path;
+
+const COLUMNS: [&str; 4] = ["amplitude_N", "frequency_Hz", "placement_m", "scheme"];
+
+impl Grid {
+    /// Read a listed sweep from a CSV file. Errors name the file, line and column.
+    pub fn listed(path: &Path, scenario: &Scenario) -> Result<Grid, SweepError> {
+        let bytes = std::fs::read(path).map_err(|e| SweepError::io("read", path, e))?;
+        let at = |line: usize, message: String| SweepError::file(path, Some(line), message);
+        let mut reader = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .comment(Some(b'#'))
+            .from_reader(&bytes[..]);
+        let headers = reader
+            .headers()
+            .map_err(|e| at(1, format!("cannot read the header: {e}")))?
+            .clone();
+        let mut column = [None; 4];
+        for (i, h) in headers.iter().enumerate() {
+            let k = COLUMNS
+                .iter()
+                .position(|c| c.eq_ignore_ascii_case(h))
+                .ok_or_else(|| {
+                    at(
+                        1,
+                        format!("unknown column `{h}` (columns: {})", COLUMNS.join(", ")),
+                    )
+                })?;
+            if column[k].replace(i).is_some() {
+                return Err(at(1, format!("column `{h}` appears twice")));
+            }
+        }
+        let mut points = Vec::new();
+        let mut seen: HashMap<String, usize> = HashMap::new();
+        for record in reader.records() {
+            let record = record.map_err(|e| {
+                let line = e.position().map_or(0, |p| p.line() as usize);
+                at(line, format!("not valid CSV: {e}"))
+            })?;
+            let line = record.position().map_or(0, |p| p.line() as usize);
+            let cell = |k: usize| column[k].and_then(|i| record.get(i));
+            let number =
+                |k: usize, dimension: Dimension, default: f64| -> Result<f64, SweepError> {
+                    match cell(k) {
+                        None => Ok(default),
+                        Some(text) => {
+                            let v = parse_quantity(text, dimension, UnitSystem::Si)
+                                .map_err(|e| at(line, format!("column {}: {e}", COLUMNS[k])))?;
+                            let ok = if k == 1 { v > 0.0 } else { v >= 0.0 };
+                            if !ok {
+                                return Err(at(
+                                    line,
+                                    format!(
+                                        "column {}: the value must be {}, found `{text}`",
+                                        COLUMNS[k],
+                                        if k == 1 { "above 0" } else { "at least 0" }
+                                    ),
+                                ));
+                            }
+                            Ok(v)
+                        }
+                    }
+                };
+            let setting = HotSetting {
+                amplitude_n: number(0, Dimension::Force, scenario.hot.amplitude_n)?,
+                frequency_hz: number(1, Dimension::Frequency, scenario.hot.frequency_hz)?,
+                placement_m: number(2, Dimension::Length, scenario.hot.placement_from_bit_m)?,
+            };
+            let scheme = match cell(3) {
+                None => scenario.friction.scheme,
+                Some(name) => FrictionScheme::parse(name).ok_or_else(|| {
+                    at(
+                        line,
+                        format!(
+                            "column scheme: unknown friction scheme `{name}` (schemes: {})",
+                            FrictionScheme::NAMES
+                        ),
+                    )
+                })?,
+            };
+            let point = SweepPoint::new(points.len(), scheme, setting);
+            if let Some(first) = seen.insert(point.id.clone(), line) {
+                return Err(at(line, format!("the same point as line {first}")));
+            }
+            points.push(point);
+        }
+        if points.is_empty() {
+            return Err(SweepError::file(
+                path,
+                None,
+                "no points: add one line per point under the header",
+            ));
+        }
+        let description = format!(
+            "listed: {} points, sha256 {}",
+            points.len(),
+            short_hash(&bytes)
+        );
+        Ok(Grid::from_points(points, description))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scenario() -> Scenario {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/well-xx1.toml");
+        Scenario::from_path(&path).expect("well-xx1 loads")
+    }
+
+    #[test]
+    fn listed_points_keep_order_and_defaults() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("p.csv");
+        std::fs::write(
+            &path,
+            "placement_m,amplitude_N,scheme\n400,20kN,coulomb\n# skip\n100, 10000 ,dr+dahl\n",
+        )
+        .unwrap();
+        let g = Grid::listed(&path, &scenario()).unwrap();
+        assert_eq!(g.len(), 2);
+        assert_eq!(
+            g.points[0].setting,
+            HotSetting {
+                amplitude_n: 20e3,
+                frequency_hz: 16.0,
+                placement_m: 400.0
+            }
+        );
+        assert_eq!(g.points[1].scheme, FrictionScheme::DrDahl);
+        assert_eq!(g.points[1].index, 1);
+    }
+
+    #[test]
+    fn listed_errors_name_file_and_line() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("p.csv");
+        for (text, needle) in [
+            ("placement_m,depth\n1,2\n", "line 1: unknown column `depth`"),
+            ("placement_m\n100\nabc\n", "line 3: column placement_m"),
+            (
+                "placement_m\n100\n100\n",
+                "line 3: the same point as line 2",
+            ),
+            (
+                "frequency_Hz\n0\n",
+                "line 2: column frequency_Hz: the value must be above 0",
+            ),
+            ("placement_m\n", "no points"),
+        ] {
+            std::fs::write(&path, text).unwrap();
+            let e = Grid::listed(&path, &scenario()).unwrap_err().to_string();
+            assert!(e.contains("p.csv") && e.contains(needle), "{text:?}: {e}");
+        }
+    }
+}

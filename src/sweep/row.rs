@@ -1,0 +1,240 @@
+//! One sweep row: the point's inputs and the simulate metrics (or why the run failed), as a
+//! JSON line and as CSV.
+
+use super::SweepPoint;
+use crate::dynamics::SimulationResult;
+use crate::report::csv_field;
+use serde::{Deserialize, Serialize};
+
+/// The metrics of one run (MODEL.md Section 8), SI.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PointMetrics {
+    /// Drag reduction rate `1 − D1/D0`.
+    pub drag_reduction: f64,
+    /// Propagation length, tool included (m).
+    pub propagation_m: f64,
+    /// Propagation above the tool (m).
+    pub propagation_above_m: f64,
+    /// Propagation below the tool (m).
+    pub propagation_below_m: f64,
+    /// Mean hook load (N).
+    #[serde(rename = "hook_load_mean_N")]
+    pub hook_load_mean_n: f64,
+    /// Static hook load, top element (N).
+    #[serde(rename = "hook_load_static_N")]
+    pub hook_load_static_n: f64,
+    /// Mean WOB (N).
+    #[serde(rename = "wob_mean_N")]
+    pub wob_mean_n: f64,
+    /// WOB amplitude (N).
+    #[serde(rename = "wob_amplitude_N")]
+    pub wob_amplitude_n: f64,
+    /// WOB fluctuation ratio.
+    pub wob_fluctuation_ratio: f64,
+    /// Self-excited stick-slip without the HOT (`dr` only).
+    pub stick_slip: bool,
+    /// Time step (s).
+    pub dt_s: f64,
+    /// Steps of the HOT run.
+    pub steps: u64,
+    /// Nodes.
+    pub nodes: usize,
+    /// Simulated time (s).
+    pub duration_s: f64,
+    /// Averaging window used (s).
+    pub averaging_s: f64,
+}
+
+/// One line of a sweep file after the header.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SweepRow {
+    /// Point index in the grid.
+    pub index: usize,
+    /// Stable point id.
+    pub point_id: String,
+    /// Friction scheme name.
+    pub scheme: String,
+    /// HOT amplitude (N).
+    #[serde(rename = "amplitude_N")]
+    pub amplitude_n: f64,
+    /// HOT frequency (Hz).
+    #[serde(rename = "frequency_Hz")]
+    pub frequency_hz: f64,
+    /// HOT placement from the bit (m).
+    pub placement_m: f64,
+    /// The metrics, when the run succeeded.
+    #[serde(flatten)]
+    pub metrics: Option<PointMetrics>,
+    /// Why the run failed, when it did.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+impl SweepRow {
+    /// The row of `point` from the run's outcome. Non-finite metrics count as a failure.
+    pub fn new(point: &SweepPoint, outcome: Result<SimulationResult, String>) -> SweepRow {
+        let (metrics, error) = match outcome.map(|r| metrics_of(&r)) {
+            Ok(m) if finite(&m) => (Some(m), None),
+            Ok(_) => (
+                None,
+                Some("the run gave non-finite metrics (NaN or infinity)".to_string()),
+            ),
+            Err(e) => (None, Some(e)),
+        };
+        SweepRow {
+            index: point.index,
+            point_id: point.id.clone(),
+            scheme: point.scheme.name().to_string(),
+            amplitude_n: point.setting.amplitude_n,
+            frequency_hz: point.setting.frequency_hz,
+            placement_m: point.setting.placement_m,
+            metrics,
+            error,
+        }
+    }
+
+    /// The JSON line (without the newline).
+    pub fn to_line(&self) -> String {
+        // Plain data with finite floats: serialisation cannot fail.
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    /// Check a parsed row: exactly one of metrics and error.
+    pub fn check(&self) -> Result<(), String> {
+        match (&self.metrics, &self.error) {
+            (Some(_), None) | (None, Some(_)) => Ok(()),
+            (Some(_), Some(_)) => Err("the row has both metrics and an error".into()),
+            (None, None) => Err("the row has neither complete metrics nor an error".into()),
+        }
+    }
+}
+
+fn metrics_of(r: &SimulationResult) -> PointMetrics {
+    PointMetrics {
+        drag_reduction: r.drag_reduction,
+        propagation_m: r.propagation.length_m,
+        propagation_above_m: r.propagation.above_m,
+        propagation_below_m: r.propagation.below_m,
+        hook_load_mean_n: r.hook_load.mean,
+        hook_load_static_n: r.hook_load_static_n,
+        wob_mean_n: r.wob.mean,
+        wob_amplitude_n: r.wob_amplitude_n,
+        wob_fluctuation_ratio: r.wob_fluctuation_ratio,
+        stick_slip: r.stick_slip,
+        dt_s: r.dt_s,
+        steps: r.steps,
+        nodes: r.nodes,
+        duration_s: r.duration_s,
+        averaging_s: r.averaging_s,
+    }
+}
+
+fn finite(m: &PointMetrics) -> bool {
+    [
+        m.drag_reduction,
+        m.propagation_m,
+        m.propagation_above_m,
+        m.propagation_below_m,
+        m.hook_load_mean_n,
+        m.hook_load_static_n,
+        m.wob_mean_n,
+        m.wob_amplitude_n,
+        m.wob_fluctuation_ratio,
+        m.dt_s,
+        m.duration_s,
+        m.averaging_s,
+    ]
+    .iter()
+    .all(|v| v.is_finite())
+}
+
+const CSV_HEADER: &str = "index,point_id,scheme,amplitude_N,frequency_Hz,placement_m,drag_reduction,propagation_m,propagation_above_m,propagation_below_m,hook_load_mean_N,hook_load_static_N,wob_mean_N,wob_amplitude_N,wob_fluctuation_ratio,stick_slip,dt_s,steps,nodes,duration_s,averaging_s,error";
+
+/// CSV text of rows (header line, then one line per row in the given order; failed points
+/// have empty metric cells and the message in `error`).
+pub fn csv_text(rows: &[SweepRow]) -> String {
+    let mut out = String::from(CSV_HEADER);
+    out.push('\n');
+    for r in rows {
+        let mut cells = vec![
+            r.index.to_string(),
+            r.point_id.clone(),
+            csv_field(&r.scheme),
+            r.amplitude_n.to_string(),
+            r.frequency_hz.to_string(),
+            r.placement_m.to_string(),
+        ];
+        match &r.metrics {
+            Some(m) => cells.extend([
+                m.drag_reduction.to_string(),
+                m.propagation_m.to_string(),
+                m.propagation_above_m.to_string(),
+                m.propagation_below_m.to_string(),
+                m.hook_load_mean_n.to_string(),
+                m.hook_load_static_n.to_string(),
+                m.wob_mean_n.to_string(),
+                m.wob_amplitude_n.to_string(),
+                m.wob_fluctuation_ratio.to_string(),
+                m.stick_slip.to_string(),
+                m.dt_s.to_string(),
+                m.steps.to_string(),
+                m.nodes.to_string(),
+                m.duration_s.to_string(),
+                m.averaging_s.to_string(),
+            ]),
+            None => cells.extend(std::iter::repeat_n(String::new(), 15)),
+        }
+        cells.push(r.error.as_deref().map(csv_field).unwrap_or_default());
+        out.push_str(&cells.join(","));
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::FrictionScheme;
+    use crate::evaluate::HotSetting;
+
+    fn failed() -> SweepRow {
+        let p = SweepPoint::new(
+            3,
+            FrictionScheme::Dahl,
+            HotSetting {
+                amplitude_n: 1e4,
+                frequency_hz: 12.5,
+                placement_m: 9e3,
+            },
+        );
+        SweepRow::new(
+            &p,
+            Err("the HOT cannot go 9000 m from the bit, \"beyond\" the string".into()),
+        )
+    }
+
+    #[test]
+    fn error_rows_round_trip_and_csv_quotes() {
+        let row = failed();
+        let line = row.to_line();
+        assert!(line.starts_with("{\"index\":3,"), "{line}");
+        let back: SweepRow = serde_json::from_str(&line).unwrap();
+        assert_eq!(back, row);
+        assert!(back.check().is_ok());
+        let csv = csv_text(&[row]);
+        let fields = csv.lines().nth(1).unwrap();
+        assert!(
+            fields
+                .ends_with("\"the HOT cannot go 9000 m from the bit, \"\"beyond\"\" the string\""),
+            "{fields}"
+        );
+        assert_eq!(csv.lines().next().unwrap().split(',').count(), 22);
+    }
+
+    #[test]
+    fn rows_without_metrics_or_error_are_refused() {
+        let line = failed().to_line().replace(",\"error\":", ",\"note\":");
+        let row: SweepRow = serde_json::from_str(&line).unwrap();
+        assert!(row.check().is_err());
+    }
+}

@@ -1,0 +1,279 @@
+//! DR across sweeps: a history file of merged-sweep summaries (one JSON line per sweep,
+//! appended by `merge --history`) and the trend chart drawn from it.
+
+use super::{SweepError, SweepHeader, SweepRow};
+use crate::report::{LineChart, Series, SeriesStyle};
+use serde::{Deserialize, Serialize};
+use std::io::Write;
+use std::path::Path;
+
+/// DR over one scheme's points of a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SchemeSummary {
+    /// Scheme name.
+    pub scheme: String,
+    /// Points that ran.
+    pub evaluated: usize,
+    /// Points whose run failed.
+    pub failed: usize,
+    /// Best DR.
+    pub best_dr: f64,
+    /// Mean DR.
+    pub mean_dr: f64,
+    /// Id of the best point.
+    pub best_point_id: String,
+    /// The best point's amplitude (N), frequency (Hz) and placement (m).
+    pub best_setting: [f64; 3],
+}
+
+/// One history line: a merged sweep's summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrendEntry {
+    /// Date of the sweep, `YYYY-MM-DD`.
+    pub date: String,
+    /// Free label (e.g. the commit).
+    pub label: Option<String>,
+    /// The sweep's header.
+    pub sweep: SweepHeader,
+    /// Per scheme, in the grid's order.
+    pub schemes: Vec<SchemeSummary>,
+}
+
+/// Summarise merged rows for the history.
+pub fn summarise(
+    header: &SweepHeader,
+    rows: &[SweepRow],
+    date: &str,
+    label: Option<String>,
+) -> TrendEntry {
+    TrendEntry {
+        date: date.to_string(),
+        label,
+        sweep: header.clone(),
+        schemes: scheme_summaries(rows),
+    }
+}
+
+/// Best and mean DR per scheme, schemes in order of first appearance.
+pub fn scheme_summaries(rows: &[SweepRow]) -> Vec<SchemeSummary> {
+    let mut schemes: Vec<SchemeSummary> = Vec::new();
+    for r in rows {
+        let pos = match schemes.iter().position(|s| s.scheme == r.scheme) {
+            Some(p) => p,
+            None => {
+                schemes.push(SchemeSummary {
+                    scheme: r.scheme.clone(),
+                    evaluated: 0,
+                    failed: 0,
+                    best_dr: f64::NEG_INFINITY,
+                    mean_dr: 0.0,
+                    best_point_id: String::new(),
+                    best_setting: [0.0; 3],
+                });
+                schemes.len() - 1
+            }
+        };
+        let s = &mut schemes[pos];
+        let Some(m) = &r.metrics else {
+            s.failed += 1;
+            continue;
+        };
+        s.evaluated += 1;
+        s.mean_dr += m.drag_reduction;
+        if m.drag_reduction > s.best_dr {
+            s.best_dr = m.drag_reduction;
+            s.best_point_id = r.point_id.clone();
+            s.best_setting = [r.amplitude_n, r.frequency_hz, r.placement_m];
+        }
+    }
+    for s in &mut schemes {
+        s.mean_dr = if s.evaluated > 0 {
+            s.mean_dr / s.evaluated as f64
+        } else {
+            0.0
+        };
+        if s.evaluated == 0 {
+            s.best_dr = 0.0;
+        }
+    }
+    schemes
+}
+
+/// Append one entry to a history file (one complete line per write).
+pub fn append_history(path: &Path, entry: &TrendEntry) -> Result<(), SweepError> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| SweepError::io("create the directory for", path, e))?;
+    }
+    let mut line = serde_json::to_string(entry).unwrap_or_default();
+    line.push('\n');
+    let mut f = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .map_err(|e| SweepError::io("open", path, e))?;
+    f.write_all(line.as_bytes())
+        .and_then(|_| f.sync_data())
+        .map_err(|e| SweepError::io("append to", path, e))
+}
+
+/// Read a history file; a partial last line is ignored, any other bad line is an error.
+pub fn read_history(path: &Path) -> Result<Vec<TrendEntry>, SweepError> {
+    let text = std::fs::read_to_string(path).map_err(|e| SweepError::io("read", path, e))?;
+    let complete = text.rfind('\n').map_or("", |i| &text[..i]);
+    let mut out = Vec::new();
+    for (i, line) in complete
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+    {
+        let entry: TrendEntry = serde_json::from_str(line).map_err(|e| {
+            SweepError::file(path, Some(i + 1), format!("not a sweep history entry: {e}"))
+        })?;
+        days_of(&entry.date).ok_or_else(|| {
+            SweepError::file(
+                path,
+                Some(i + 1),
+                format!("bad date `{}` (expected YYYY-MM-DD)", entry.date),
+            )
+        })?;
+        out.push(entry);
+    }
+    Ok(out)
+}
+
+/// The trend chart: best and mean DR (%) per scheme against days since the first sweep, over
+/// the entries of the newest entry's scenario and grid (others are counted in the note).
+pub fn trend_chart(entries: &[TrendEntry]) -> (LineChart, Option<String>) {
+    let mut sorted: Vec<&TrendEntry> = entries.iter().collect();
+    sorted.sort_by_key(|e| days_of(&e.date).unwrap_or(0));
+    let newest = sorted
+        .last()
+        .map(|e| (e.sweep.scenario_sha256.clone(), e.sweep.grid_id.clone()));
+    let same: Vec<&TrendEntry> = sorted
+        .iter()
+        .copied()
+        .filter(|e| Some((e.sweep.scenario_sha256.clone(), e.sweep.grid_id.clone())) == newest)
+        .collect();
+    let skipped = sorted.len() - same.len();
+    let first_day = same.first().and_then(|e| days_of(&e.date)).unwrap_or(0);
+    let first_date = same.first().map_or(String::new(), |e| e.date.clone());
+    let scenario = same
+        .first()
+        .map_or(String::new(), |e| e.sweep.scenario.clone());
+    let mut chart = LineChart::new(
+        &format!("Drag reduction across sweeps: {scenario}"),
+        &format!("Days since {first_date}"),
+        "Drag reduction (%)",
+    );
+    let mut schemes: Vec<String> = Vec::new();
+    for e in &same {
+        for s in &e.schemes {
+            if !schemes.contains(&s.scheme) {
+                schemes.push(s.scheme.clone());
+            }
+        }
+    }
+    for scheme in &schemes {
+        let pick = |best: bool| -> Vec<(f64, f64)> {
+            same.iter()
+                .filter_map(|e| {
+                    let s = e
+                        .schemes
+                        .iter()
+                        .find(|s| &s.scheme == scheme && s.evaluated > 0)?;
+                    let x = (days_of(&e.date)? - first_day) as f64;
+                    Some((x, 100.0 * if best { s.best_dr } else { s.mean_dr }))
+                })
+                .collect()
+        };
+        chart.series.push(Series::new(
+            &format!("best DR, {scheme} (%)"),
+            pick(true),
+            SeriesStyle::Line,
+        ));
+        chart.series.push(Series::new(
+            &format!("mean DR, {scheme} (%)"),
+            pick(false),
+            SeriesStyle::Dashed,
+        ));
+    }
+    let note = (skipped > 0)
+        .then(|| format!("{skipped} history entr(ies) of other scenarios or grids are not drawn"));
+    (chart, note)
+}
+
+/// Days since 1970-01-01 of a `YYYY-MM-DD` date.
+pub fn days_of(date: &str) -> Option<i64> {
+    let mut it = date.trim().splitn(3, '-');
+    let (y, m, d): (i64, i64, i64) = (
+        it.next()?.parse().ok()?,
+        it.next()?.parse().ok()?,
+        it.next()?.parse().ok()?,
+    );
+    let month_days = [
+        31,
+        if (y % 4 == 0 && y % 100 != 0) || y % 400 == 0 {
+            29
+        } else {
+            28
+        },
+        31,
+        30,
+        31,
+        30,
+        31,
+        31,
+        30,
+        31,
+        30,
+        31,
+    ];
+    if !(1..=12).contains(&m)
+        || d < 1
+        || d > month_days[(m - 1) as usize]
+        || date.trim().len() != 10
+    {
+        return None;
+    }
+    // Days from civil (H. Hinnant's algorithm).
+    let y = if m <= 2 { y - 1 } else { y };
+    let era = y.div_euclid(400);
+    let yoe = y - era * 400;
+    let doy = (153 * ((m + 9) % 12) + 2) / 5 + d - 1;
+    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    Some(era * 146_097 + doe - 719_468)
+}
+
+/// Today's UTC date as `YYYY-MM-DD`.
+pub fn today_utc() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs() as i64);
+    let z = secs.div_euclid(86_400) + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + if m <= 2 { 1 } else { 0 };
+    format!("{y:04}-{m:02}-{d:02}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dates() {
+        assert_eq!(days_of("1970-01-01"), Some(0));
+        assert_eq!(days_of("2024-03-01"), Some(19_783));
+        assert_eq!(days_of("2024-02-29").map(|d| d + 1), days_of("2024-03-01"));
+        for bad in ["2023-02-29", "2024-13-01", "2024-1-1", "yesterday"] {
+            assert_eq!(days_of(bad), None, "{bad}");
+        }
+        assert!(days_of(&today_utc()).is_some());
+    }
+}
