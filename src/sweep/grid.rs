@@ -134,7 +134,7 @@ impl Grid {
         Ok(Grid::from_points(points, description))
     }
 
-    /// A grid of listed points, in the given order (see [`super::points_file`]).
+    /// A grid of the given points in the given order (listed sweeps: [`Grid::listed`]).
     pub fn from_points(points: Vec<SweepPoint>, description: String) -> Grid {
         let ids: Vec<&str> = points.iter().map(|p| p.id.as_str()).collect();
         let id = short_hash(ids.join(",").as_bytes());
