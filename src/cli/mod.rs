@@ -4,9 +4,12 @@
 
 mod bench;
 mod common;
+mod merge;
 mod overrides;
 mod simulate;
 mod static_cmd;
+mod sweep;
+mod sweep_trend;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -34,6 +37,12 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Static torque and drag: hook loads, compression, drag chart.
     Static(static_cmd::StaticArgs),
+    /// Parameter sweep over amplitude, frequency, placement and scheme (sharded, resumable).
+    Sweep(sweep::SweepArgs),
+    /// Join sweep shard outputs, reporting missing and duplicate points.
+    Merge(merge::MergeArgs),
+    /// Chart drag reduction across sweeps from `merge --history` files.
+    SweepTrend(sweep_trend::SweepTrendArgs),
 }
 
 /// Run the command line and return the process exit code.
@@ -56,6 +65,9 @@ pub fn main() -> ExitCode {
         Command::Bench(args) => bench::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Static(args) => static_cmd::run(args),
+        Command::Sweep(args) => sweep::run(args),
+        Command::Merge(args) => merge::run(args),
+        Command::SweepTrend(args) => sweep_trend::run(args),
     };
     common::finish(outcome)
 }
