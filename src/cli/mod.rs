@@ -5,6 +5,7 @@
 mod bench;
 mod common;
 mod merge;
+mod optimize;
 mod overrides;
 mod simulate;
 mod static_cmd;
@@ -33,6 +34,8 @@ pub struct Cli {
 enum Command {
     /// Solver speed: ns per node-step per friction scheme.
     Bench(bench::BenchArgs),
+    /// Recommend HOT amplitude, frequency and placement (the main job).
+    Optimize(optimize::OptimizeArgs),
     /// Simulate the string with the HOT: drag reduction, propagation, hook load, WOB.
     Simulate(simulate::SimulateArgs),
     /// Static torque and drag: hook loads, compression, drag chart.
@@ -63,6 +66,7 @@ pub fn main() -> ExitCode {
     }
     let outcome = match cli.command {
         Command::Bench(args) => bench::run(args),
+        Command::Optimize(args) => optimize::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Static(args) => static_cmd::run(args),
         Command::Sweep(args) => sweep::run(args),

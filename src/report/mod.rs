@@ -16,6 +16,7 @@ mod error;
 mod heatmap;
 mod html;
 mod json_out;
+pub mod optimize_page;
 pub mod provenance;
 pub mod simulate_page;
 pub mod static_page;

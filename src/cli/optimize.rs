@@ -1,0 +1,97 @@
+//! `hotadvisor optimize`: the main job. Recommend where and how to run the HOT.
+
+use super::common::{self, Console};
+use super::overrides::ModelOverrides;
+use crate::modal::ResonanceRule;
+use crate::optimise::{optimise, OptimiseOptions};
+use crate::report::{optimize_page, text_table, OutputSet};
+use anyhow::{anyhow, Result};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Recommend HOT amplitude, frequency and placement: maximise drag reduction under the
+/// WOB-fluctuation and resonance constraints, with the model's unknowns re-evaluated.
+#[derive(Debug, Args)]
+#[command(after_help = "Writes reports/<scenario>/index.html (open it in a browser) and optimize.json.\n\nExamples:\n  hotadvisor optimize scenarios/well-xx1.toml\n  hotadvisor optimize scenarios/well-xx1.toml --robust --json - > best.json")]
+pub struct OptimizeArgs {
+    /// Scenario file (TOML); its [optimize] table sets the search box and constraints.
+    pub scenario: PathBuf,
+    /// Rank by the worst DR over the model's unknowns (δ0, excitation mode, empirical reading) instead of the nominal DR.
+    #[arg(long)]
+    pub robust: bool,
+    /// Search evaluations (reduced-time runs) [default: the scenario's optimize.budget, else 120].
+    #[arg(long, value_name = "N")]
+    pub budget: Option<usize>,
+    /// Random seed of the space-filling start [default: the scenario's optimize.seed, else 1].
+    #[arg(long, value_name = "SEED")]
+    pub seed: Option<u64>,
+    /// Skip the report's extra evaluations (DR map, frequency sweep, sensitivity, best run series).
+    #[arg(long)]
+    pub no_extras: bool,
+    #[command(flatten)]
+    pub model: ModelOverrides,
+    /// Write the recommendations as JSON to PATH (`-` = stdout; then nothing else goes to stdout).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<String>,
+    /// Report folder [default: reports/<scenario name>/].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Run `optimize`.
+pub fn run(args: OptimizeArgs) -> Result<()> {
+    let mut scenario = common::load_scenario(&args.scenario)?;
+    args.model.apply(&mut scenario)?;
+    if let Some(seed) = args.seed {
+        scenario.optimize.seed = seed;
+    }
+    let budget = args.budget.or(scenario.optimize.budget).unwrap_or(120);
+    if !(8..=100_000).contains(&budget) {
+        anyhow::bail!("--budget: expected 8 to 100000 evaluations, found {budget}");
+    }
+    let console = Console::new(&args.json, false);
+    crate::interrupt::install().map_err(|e| anyhow!(e))?;
+    let bar = common::progress(budget as u64, "optimising");
+    let progress = |done: usize| bar.set_position(done as u64);
+    let result = optimise(&scenario, OptimiseOptions { budget, robust: args.robust, report_extras: !args.no_extras }, crate::interrupt::flag(), &progress).map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
+    bar.finish_and_clear();
+    console.line(format!(
+        "HOT recommendations: {} ({}, bit {:?}; {} search evaluations, {} in all, {:.1} s)",
+        scenario.name,
+        result.spec.friction.scheme,
+        result.spec.bit,
+        result.evaluations,
+        result.total_evaluations,
+        result.wall_s
+    ));
+    if let Some((a, f)) = result.tool_curve_setting {
+        console.line(format!("tool curve at the planned flow rate: amplitude {:.1} kN, frequency {:.2} Hz (placement searched)", a / 1e3, f));
+    }
+    if result.recommendations.is_empty() {
+        console.warn("no feasible setting in the search box: widen [optimize] amplitude/frequency/placement or relax wob_fluctuation_limit / resonance_margin");
+    } else {
+        console.line(text_table(&optimize_page::RECOMMENDATION_HEADERS, &optimize_page::recommendation_rows(&result.recommendations)));
+    }
+    if !result.rejections.is_empty() {
+        let why: Vec<String> = result.rejections.iter().map(|(k, n)| format!("{n} × {k}")).collect();
+        console.line(format!("rejected: {}", why.join("; ")));
+    }
+    if let Some(run) = &result.best_run {
+        for w in &run.warnings {
+            console.warn(w);
+        }
+    }
+    let threshold = scenario.optimize.resonance_coupling.unwrap_or(ResonanceRule::DEFAULT_COUPLING);
+    let mut files = OutputSet::new();
+    optimize_page::optimize_files(&scenario, &result, threshold, &mut files)?;
+    let dir = common::report_dir(&args.out, &scenario);
+    files.commit(&dir)?;
+    console.line(format!("report: {}", dir.join("index.html").display()));
+    if let Some(target) = &args.json {
+        common::write_json(target, &optimize_page::optimize_json(&scenario, &result))?;
+    }
+    if result.interrupted {
+        return Err(common::Exit { code: 130, message: format!("interrupted: the best results so far are in {}", dir.display()) }.into());
+    }
+    Ok(())
+}
