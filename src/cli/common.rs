@@ -43,27 +43,33 @@ pub fn report_dir(out: &Option<PathBuf>, scenario: &Scenario) -> PathBuf {
     out.clone().unwrap_or_else(|| Path::new("reports").join(&scenario.name))
 }
 
-/// Where human-readable output goes: stdout, or stderr when `--json -` owns stdout.
+/// Where human-readable output goes: stdout, or stderr when `--json -` owns stdout. A
+/// closed pipe (`hotadvisor ... | head`) silences it instead of failing the run.
 pub struct Console {
     to_stderr: bool,
     quiet: bool,
+    closed: std::cell::Cell<bool>,
 }
 
 impl Console {
     /// A console for a command whose `--json` target is `json`.
     pub fn new(json: &Option<String>, quiet: bool) -> Console {
-        Console { to_stderr: json.as_deref() == Some("-"), quiet }
+        Console { to_stderr: json.as_deref() == Some("-"), quiet, closed: std::cell::Cell::new(false) }
     }
 
     /// Print a line of human output.
     pub fn line(&self, text: impl AsRef<str>) {
-        if self.quiet {
+        use std::io::Write;
+        if self.quiet || self.closed.get() {
             return;
         }
-        if self.to_stderr {
-            eprintln!("{}", text.as_ref());
+        let written = if self.to_stderr {
+            writeln!(std::io::stderr().lock(), "{}", text.as_ref())
         } else {
-            println!("{}", text.as_ref());
+            writeln!(std::io::stdout().lock(), "{}", text.as_ref())
+        };
+        if written.is_err() {
+            self.closed.set(true);
         }
     }
 

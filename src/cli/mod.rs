@@ -5,6 +5,7 @@
 mod bench;
 mod common;
 mod merge;
+mod modes;
 mod optimize;
 mod overrides;
 mod simulate;
@@ -34,6 +35,8 @@ pub struct Cli {
 enum Command {
     /// Solver speed: ns per node-step per friction scheme.
     Bench(bench::BenchArgs),
+    /// Axial natural frequencies and bit participation of the string.
+    Modes(modes::ModesArgs),
     /// Recommend HOT amplitude, frequency and placement (the main job).
     Optimize(optimize::OptimizeArgs),
     /// Simulate the string with the HOT: drag reduction, propagation, hook load, WOB.
@@ -66,6 +69,7 @@ pub fn main() -> ExitCode {
     }
     let outcome = match cli.command {
         Command::Bench(args) => bench::run(args),
+        Command::Modes(args) => modes::run(args),
         Command::Optimize(args) => optimize::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Static(args) => static_cmd::run(args),
