@@ -6,6 +6,8 @@
 //! - [`fit_empirical`]: the empirical power law `k·ξ^c` on the vibration table.
 //! - [`fit_dahl`]: the Dahl pre-sliding distance δ0 (and optionally μ0) on the vibration
 //!   table, by simulating each lab test.
+//! - [`fit_friction_factor`]: the Coulomb friction factor (one, or cased and open hole) from
+//!   measured hook loads against bit depth (MODEL.md Section 4).
 //!
 //! Every fit result is `Serialize`, gives a TOML fragment for a scenario
 //! (`scenario_fragment`) and chart data (`curve`, `data_points`).
@@ -15,6 +17,7 @@ mod dr;
 mod empirical;
 mod error;
 mod fit_quality;
+mod friction_factor;
 mod lab_data;
 mod least_squares;
 mod serde_laws;
@@ -25,6 +28,10 @@ pub use dr::{dieterich_ruina_rmse, fit_dieterich_ruina, DrFit, DrFitOptions};
 pub use empirical::{fit_empirical, EmpiricalFit};
 pub use error::CalibrationError;
 pub use fit_quality::{r_squared, rmse, sum_squared_error};
+pub use friction_factor::{
+    fit_friction_factor, mean_relative_error, predict_hook_load_n, FrictionFactorError,
+    FrictionFactorFit, FrictionFactorPoint, HookLoadOperation,
+};
 pub use lab_data::{
     parse_sliding_lab, parse_vibration_lab, read_sliding_lab, read_vibration_lab, SlidingPoint,
     VibrationPoint,

@@ -2,8 +2,10 @@
 //! subcommand and print what comes back. Exit codes: 0 ok, 1 failed run, 2 usage error,
 //! 130 interrupted.
 
+mod calibrate;
 mod common;
 mod static_cmd;
+mod validate;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -27,6 +29,10 @@ pub struct Cli {
 enum Command {
     /// Static torque and drag: hook loads, compression, drag chart.
     Static(static_cmd::StaticArgs),
+    /// Calibrate friction: lab fits (dr, empirical, dahl) and the friction factor from hook loads.
+    Calibrate(calibrate::CalibrateArgs),
+    /// Predicted against measured hook load for every friction scheme: MRE, RMSE, chart.
+    Validate(validate::ValidateArgs),
 }
 
 /// Run the command line and return the process exit code.
@@ -47,6 +53,8 @@ pub fn main() -> ExitCode {
     }
     let outcome = match cli.command {
         Command::Static(args) => static_cmd::run(args),
+        Command::Calibrate(args) => calibrate::run(args),
+        Command::Validate(args) => validate::run(args),
     };
     common::finish(outcome)
 }

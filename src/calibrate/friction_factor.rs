@@ -1,0 +1,398 @@
+//! Coulomb friction factor fitted to measured hook loads against bit depth, as engineers
+//! calibrate torque-and-drag models (MODEL.md Section 4).
+//!
+//! At each measured bit depth the scenario's string is shortened or lengthened at its top
+//! section ([`Scenario::mesh_at_bit_depth`]) and the soft-string statics give the hook load
+//! (`T` at node 0 plus the block weight) for the operation: slack-off or pick-up off bottom,
+//! or sliding with the scenario's WOB. One factor μ on every element, or with `separate`
+//! one factor inside casing and one in open hole (by each element's mid-depth and the
+//! wellbore's casing programme). Least squares on the hook load: a deterministic grid on
+//! [0, 1] (21 values, or 11 × 11 with `separate`), then argmin's Nelder–Mead from the best
+//! grid point, with μ clamped to [0, 2] (the scenario's accepted range). The hook load is
+//! monotone and smooth in each factor, so the grid brackets the minimum and the polish
+//! converges to it.
+
+use rayon::prelude::*;
+
+use super::error::CalibrationError;
+use super::fit_quality::rmse;
+use super::least_squares::{minimize, MinimizeOptions};
+use super::toml_fragment::toml_float;
+use crate::measured::{LogKind, MeasuredLog};
+use crate::scenario::Scenario;
+use crate::statics::{solve, TripMode};
+use crate::string::Mesh;
+use crate::units::format_force;
+
+/// Accepted range of a friction factor (dimensionless), as in scenario validation.
+const MU_RANGE: (f64, f64) = (0.0, 2.0);
+
+/// What the string was doing while the hook loads were measured.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum HookLoadOperation {
+    /// Running in (slacking off) off bottom: friction acts uphole, no WOB.
+    SlackOff,
+    /// Pulling out (picking up) off bottom: friction acts downhole, no WOB.
+    PickUp,
+    /// Sliding on bottom with the scenario's WOB.
+    Sliding,
+}
+
+impl HookLoadOperation {
+    /// The name used on the command line and in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            HookLoadOperation::SlackOff => "slackoff",
+            HookLoadOperation::PickUp => "pickup",
+            HookLoadOperation::Sliding => "sliding",
+        }
+    }
+
+    /// The statics trip mode (MODEL.md Section 4), with `wob_n` (N) for sliding.
+    pub fn trip_mode(self, wob_n: f64) -> TripMode {
+        match self {
+            HookLoadOperation::SlackOff => TripMode::SlackOff,
+            HookLoadOperation::PickUp => TripMode::PickUp,
+            HookLoadOperation::Sliding => TripMode::Sliding { wob_n },
+        }
+    }
+}
+
+/// One measured depth: measured against predicted hook load at the fitted factors.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct FrictionFactorPoint {
+    /// Bit depth (m MD).
+    pub md_m: f64,
+    /// Measured hook load (N).
+    pub measured_n: f64,
+    /// Predicted hook load at the fitted factors (N).
+    pub predicted_n: f64,
+    /// 1-based line of the sample in the measured file.
+    pub line: u64,
+}
+
+/// The friction factors that best match a measured hook-load log (MODEL.md Section 4).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FrictionFactorFit {
+    /// The measured file.
+    pub source: String,
+    /// The operation the hook loads were measured in.
+    pub operation: HookLoadOperation,
+    /// The one-factor fit: μ on every element (dimensionless). Fitted in both modes.
+    pub friction_factor: f64,
+    /// Whether cased and open-hole factors were fitted separately.
+    pub separate: bool,
+    /// Factor inside casing (dimensionless); `friction_factor` unless `separate`.
+    pub cased: f64,
+    /// Factor in open hole (dimensionless); `friction_factor` unless `separate`.
+    pub open_hole: f64,
+    /// RMSE of the predicted hook loads at (`cased`, `open_hole`) (N).
+    pub rmse_n: f64,
+    /// Mean relative error `mean |pred − meas| / meas` at (`cased`, `open_hole`).
+    pub mre: f64,
+    /// RMSE of the one-factor fit (N), equal to `rmse_n` unless `separate`.
+    pub single_rmse_n: f64,
+    /// Block weight included in every predicted hook load (N).
+    pub block_weight_n: f64,
+    /// Per measured depth, in file order.
+    pub points: Vec<FrictionFactorPoint>,
+}
+
+impl FrictionFactorFit {
+    /// TOML to merge into a scenario: `[wellbore]` `friction_factor_cased` and
+    /// `friction_factor_open_hole`, and `[friction] coulomb_mu` (the one-factor fit).
+    pub fn scenario_fragment(&self) -> String {
+        let mode = if self.separate {
+            "cased and open hole separately"
+        } else {
+            "one factor"
+        };
+        format!(
+            "# Coulomb friction factor ({mode}) fitted to {} measured hook loads ({}) from {}:\n\
+             # RMSE {}, MRE {}. Merge into the scenario's [wellbore] and [friction] tables.\n\
+             [wellbore]\nfriction_factor_cased = {}\nfriction_factor_open_hole = {}\n\n\
+             [friction]\ncoulomb_mu = {}\n",
+            self.points.len(),
+            self.operation.name(),
+            self.source,
+            format_force(self.rmse_n),
+            toml_float(self.mre, 4),
+            toml_float(self.cased, 4),
+            toml_float(self.open_hole, 4),
+            toml_float(self.friction_factor, 4),
+        )
+    }
+}
+
+/// Why a friction-factor fit failed.
+#[derive(Debug, thiserror::Error)]
+pub enum FrictionFactorError {
+    /// The log has no depths (a time series).
+    #[error("{source_name}: the log has no bit depths (a time series); the friction-factor fit needs hook load against depth (a `md_m`/`md_ft` column or a DEPT/DMEA/DBTM curve)")]
+    NoDepth {
+        /// The measured file.
+        source_name: String,
+    },
+    /// Fewer distinct depths than free factors.
+    #[error("{source_name}: {factors} friction factor(s) need at least {factors} distinct measured depths, found {got}")]
+    TooFewPoints {
+        /// The measured file.
+        source_name: String,
+        /// Number of free factors.
+        factors: usize,
+        /// Distinct depths found.
+        got: usize,
+    },
+    /// The string cannot be built with the bit at a measured depth.
+    #[error("{source_name}, line {line}: cannot place the bit at {md_m:.1} m MD: the scenario's string reaches from {shallowest_m:.1} m (its top section shortened to nothing) to the survey's end at {deepest_m:.1} m")]
+    DepthOutOfRange {
+        /// The measured file.
+        source_name: String,
+        /// 1-based line of the sample.
+        line: u64,
+        /// The depth (m).
+        md_m: f64,
+        /// Shallowest bit depth the string allows (m).
+        shallowest_m: f64,
+        /// Deepest (m): the survey's final MD.
+        deepest_m: f64,
+    },
+    /// A separate factor cannot be determined from these depths.
+    #[error("{source_name}: the {which} friction factor cannot be fitted: {reason}; fit one factor (without --separate)")]
+    NotIdentifiable {
+        /// The measured file.
+        source_name: String,
+        /// "cased" or "open-hole".
+        which: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// The optimiser failed.
+    #[error(transparent)]
+    Optimiser(#[from] CalibrationError),
+}
+
+/// Predicted hook load (N): `T` at node 0 plus the block weight, for `operation` on `mesh`
+/// with factor `cased` on elements inside casing and `open_hole` elsewhere.
+pub fn predict_hook_load_n(
+    scenario: &Scenario,
+    mesh: &Mesh,
+    operation: HookLoadOperation,
+    cased: f64,
+    open_hole: f64,
+) -> f64 {
+    let mu: Vec<f64> = cased_mask(scenario, mesh)
+        .into_iter()
+        .map(|c| if c { cased } else { open_hole })
+        .collect();
+    let mode = operation.trip_mode(scenario.operation.wob_n);
+    solve(mesh, &mu, mode, None).hook_load_n(scenario.operation.block_weight_n)
+}
+
+/// Fits the Coulomb friction factor(s) that best match the measured hook loads of `log`
+/// against bit depth (see the module documentation).
+///
+/// Errors on a log without depths, too few distinct depths, a depth where the string cannot
+/// be built, or (with `separate`) depths that never put pipe in casing or in open hole.
+pub fn fit_friction_factor(
+    scenario: &Scenario,
+    log: &MeasuredLog,
+    operation: HookLoadOperation,
+    separate: bool,
+) -> Result<FrictionFactorFit, FrictionFactorError> {
+    let source_name = log.source.clone();
+    if log.kind() != LogKind::Depth {
+        return Err(FrictionFactorError::NoDepth { source_name });
+    }
+    let depths: Vec<f64> = log.points.iter().filter_map(|p| p.md_m).collect();
+    let factors = 1 + usize::from(separate);
+    let distinct = super::dr::distinct_count(depths.iter().copied());
+    if distinct < factors {
+        return Err(FrictionFactorError::TooFewPoints {
+            source_name,
+            factors,
+            got: distinct,
+        });
+    }
+    let meshes = meshes_at(scenario, log)?;
+    let masks: Vec<Vec<bool>> = meshes.iter().map(|m| cased_mask(scenario, m)).collect();
+    if separate {
+        identifiable(&masks, &source_name)?;
+    }
+    let measured = log.hook_loads_n();
+    let scale = measured.iter().map(|m| m * m).sum::<f64>();
+    let predict = |cased: f64, open: f64| -> Vec<f64> {
+        let mode = operation.trip_mode(scenario.operation.wob_n);
+        let block = scenario.operation.block_weight_n;
+        meshes
+            .par_iter()
+            .zip(&masks)
+            .map(|(mesh, mask)| {
+                let mu: Vec<f64> = mask.iter().map(|&c| if c { cased } else { open }).collect();
+                solve(mesh, &mu, mode, None).hook_load_n(block)
+            })
+            .collect()
+    };
+    let clamp = |x: f64| x.clamp(MU_RANGE.0, MU_RANGE.1);
+    // Relative sum of squares, so the simplex tolerance is scale-free.
+    let cost = |cased: f64, open: f64| {
+        let p = predict(clamp(cased), clamp(open));
+        p.iter()
+            .zip(&measured)
+            .map(|(p, m)| (p - m) * (p - m))
+            .sum::<f64>()
+            / scale
+    };
+    let single = fit_grid_then_polish(&|x: &[f64]| cost(x[0], x[0]), 1)?;
+    let single_mu = clamp(single[0]);
+    let (cased, open_hole) = if separate {
+        let both = fit_grid_then_polish(&|x: &[f64]| cost(x[0], x[1]), 2)?;
+        (clamp(both[0]), clamp(both[1]))
+    } else {
+        (single_mu, single_mu)
+    };
+    let predicted = predict(cased, open_hole);
+    let single_predicted = predict(single_mu, single_mu);
+    let points = log
+        .points
+        .iter()
+        .zip(&predicted)
+        .map(|(p, &predicted_n)| FrictionFactorPoint {
+            md_m: p.md_m.unwrap_or(f64::NAN),
+            measured_n: p.hook_load_n,
+            predicted_n,
+            line: p.line,
+        })
+        .collect();
+    Ok(FrictionFactorFit {
+        source: source_name,
+        operation,
+        friction_factor: single_mu,
+        separate,
+        cased,
+        open_hole,
+        rmse_n: rmse(&predicted, &measured),
+        mre: mean_relative_error(&predicted, &measured),
+        single_rmse_n: rmse(&single_predicted, &measured),
+        block_weight_n: scenario.operation.block_weight_n,
+        points,
+    })
+}
+
+/// Mean relative error `mean |pᵢ − mᵢ| / mᵢ` (dimensionless) of predictions against positive
+/// measurements, the paper's hook-load MRE (MODEL.md Section 11). 0 for empty input.
+pub fn mean_relative_error(predicted: &[f64], measured: &[f64]) -> f64 {
+    let n = predicted.len().min(measured.len());
+    if n == 0 {
+        return 0.0;
+    }
+    predicted
+        .iter()
+        .zip(measured)
+        .map(|(p, m)| (p - m).abs() / m)
+        .sum::<f64>()
+        / n as f64
+}
+
+/// Grid on [0, 1] per factor (21 values for one, 11 × 11 for two), then Nelder–Mead from the
+/// best grid point.
+fn fit_grid_then_polish(
+    cost: &dyn Fn(&[f64]) -> f64,
+    dims: usize,
+) -> Result<Vec<f64>, CalibrationError> {
+    let steps = if dims == 1 { 20 } else { 10 };
+    let axis: Vec<f64> = (0..=steps).map(|i| i as f64 / steps as f64).collect();
+    let grid: Vec<Vec<f64>> = if dims == 1 {
+        axis.iter().map(|&a| vec![a]).collect()
+    } else {
+        axis.iter()
+            .flat_map(|&a| axis.iter().map(move |&b| vec![a, b]))
+            .collect()
+    };
+    let best = grid
+        .iter()
+        .map(|x| (cost(x), x))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, x)| x.clone())
+        .unwrap_or_else(|| vec![0.25; dims]);
+    let step = vec![0.5 / steps as f64; dims];
+    let options = MinimizeOptions {
+        max_iters: 400,
+        sd_tolerance: 1e-24,
+        max_restarts: 3,
+    };
+    Ok(minimize(cost, &[best], &step, options)?.params)
+}
+
+/// The mesh at each measured depth, in log order (in parallel; deterministic).
+fn meshes_at(scenario: &Scenario, log: &MeasuredLog) -> Result<Vec<Mesh>, FrictionFactorError> {
+    let top = scenario.sections.last().map_or(0.0, |s| s.length_m);
+    log.points
+        .par_iter()
+        .map(|p| {
+            let md_m = p.md_m.unwrap_or(f64::NAN);
+            scenario
+                .mesh_at_bit_depth(md_m)
+                .ok_or_else(|| FrictionFactorError::DepthOutOfRange {
+                    source_name: log.source.clone(),
+                    line: p.line,
+                    md_m,
+                    shallowest_m: scenario.operation.bit_md_m - top,
+                    deepest_m: scenario.survey.final_md_m(),
+                })
+        })
+        .collect()
+}
+
+/// Per element: inside casing (by its mid-depth)?
+fn cased_mask(scenario: &Scenario, mesh: &Mesh) -> Vec<bool> {
+    (0..mesh.elements())
+        .map(|e| scenario.wellbore.is_cased_at(mesh.element_mid_md_m(e)))
+        .collect()
+}
+
+/// Both factors must act on some element at some depth.
+fn identifiable(masks: &[Vec<bool>], source_name: &str) -> Result<(), FrictionFactorError> {
+    let any_cased = masks.iter().any(|m| m.iter().any(|&c| c));
+    let any_open = masks.iter().any(|m| m.iter().any(|&c| !c));
+    let fail = |which, reason: &str| FrictionFactorError::NotIdentifiable {
+        source_name: source_name.to_string(),
+        which,
+        reason: reason.to_string(),
+    };
+    if !any_cased {
+        return Err(fail("cased", "no element of the string is inside casing at any measured depth (does the scenario's [wellbore] list casings?)"));
+    }
+    if !any_open {
+        return Err(fail(
+            "open-hole",
+            "every measured depth is inside casing, so no element is in open hole",
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mean_relative_error_of_simple_cases() {
+        assert_eq!(mean_relative_error(&[110.0, 90.0], &[100.0, 100.0]), 0.1);
+        assert_eq!(mean_relative_error(&[], &[]), 0.0);
+    }
+
+    #[test]
+    fn operation_names_and_modes() {
+        assert_eq!(HookLoadOperation::PickUp.name(), "pickup");
+        assert_eq!(
+            HookLoadOperation::Sliding.trip_mode(5.0),
+            TripMode::Sliding { wob_n: 5.0 }
+        );
+        assert_eq!(
+            HookLoadOperation::SlackOff.trip_mode(5.0),
+            TripMode::SlackOff
+        );
+    }
+}

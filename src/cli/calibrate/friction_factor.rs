@@ -1,0 +1,197 @@
+//! `calibrate friction-factor`: the Coulomb friction factor that best matches measured hook
+//! loads against bit depth (MODEL.md Section 4), over `crate::calibrate::fit_friction_factor`.
+
+use super::super::common::{self, Console};
+use super::finish_outputs;
+use crate::calibrate::{fit_friction_factor, FrictionFactorFit, HookLoadOperation};
+use crate::measured::read_measured;
+use crate::report::{provenance, text_table, LineChart, OutputSet, Series, SeriesStyle};
+use crate::units::{format_force, format_length};
+use anyhow::Result;
+use clap::{Args, ValueEnum};
+use serde_json::json;
+use std::path::PathBuf;
+
+/// The operation the hook loads were measured in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum OperationArg {
+    /// Running in off bottom (friction uphole, no WOB).
+    Slackoff,
+    /// Pulling out off bottom (friction downhole, no WOB).
+    Pickup,
+    /// Sliding on bottom with the scenario's WOB.
+    Sliding,
+}
+
+impl From<OperationArg> for HookLoadOperation {
+    fn from(o: OperationArg) -> Self {
+        match o {
+            OperationArg::Slackoff => HookLoadOperation::SlackOff,
+            OperationArg::Pickup => HookLoadOperation::PickUp,
+            OperationArg::Sliding => HookLoadOperation::Sliding,
+        }
+    }
+}
+
+/// Fit the Coulomb friction factor (one, or cased and open hole) to measured hook loads.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "At each measured bit depth the scenario's string is shortened or lengthened at its top section and the soft-string statics give the hook load (axial force at the surface plus the block weight).\nMeasured data: CSV with a depth column (md_m or md_ft) and a hook-load column (hook_load_N, hook_load_kN or hook_load_klbf), or LAS 2.0 with curves HKLD and DEPT/DMEA/DBTM.\nWrites reports/<scenario>/calibrate-friction-factor.svg, .json and .toml (a [wellbore] + [friction] fragment).\nJSON keys: friction_factor, friction_factor_cased, friction_factor_open_hole, rmse (N), rmse_N, mre.\n\nExample:\n  hotadvisor calibrate friction-factor scenarios/well-xx1.toml --measured slackoff.csv --operation slackoff --json -"
+)]
+pub struct FrictionFactorArgs {
+    /// Scenario file (TOML).
+    pub scenario: PathBuf,
+    /// Measured hook loads against bit depth (CSV or LAS 2.0).
+    #[arg(long, value_name = "FILE")]
+    pub measured: PathBuf,
+    /// What the string was doing while the hook loads were measured.
+    #[arg(long, value_enum)]
+    pub operation: OperationArg,
+    /// Fit the cased-hole and open-hole factors separately (needs casing in [wellbore]).
+    #[arg(long)]
+    pub separate: bool,
+    /// Write a JSON summary to PATH (`-` = stdout; then nothing else goes to stdout).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<String>,
+    /// Report folder [default: reports/<scenario name>/].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Run `calibrate friction-factor`.
+pub fn run(args: FrictionFactorArgs) -> Result<()> {
+    let scenario = common::load_scenario(&args.scenario)?;
+    let console = Console::new(&args.json, false);
+    let log = read_measured(&args.measured)?;
+    if log.skipped_rows > 0 {
+        console.warn(format!(
+            "{}: {} row(s) skipped (NULL or empty hook load or depth)",
+            log.source, log.skipped_rows
+        ));
+    }
+    let fit = fit_friction_factor(&scenario, &log, args.operation.into(), args.separate)?;
+    console.line(format!(
+        "Friction factor fitted to {} hook loads ({}) from {} on {}",
+        fit.points.len(),
+        fit.operation.name(),
+        fit.source,
+        scenario.name
+    ));
+    let mut rows = vec![vec![
+        "friction factor (one for all)".to_string(),
+        format!("{:.4}", fit.friction_factor),
+    ]];
+    if fit.separate {
+        rows.push(vec![
+            "friction factor, cased".to_string(),
+            format!("{:.4}", fit.cased),
+        ]);
+        rows.push(vec![
+            "friction factor, open hole".to_string(),
+            format!("{:.4}", fit.open_hole),
+        ]);
+        rows.push(vec![
+            "RMSE, one factor".to_string(),
+            format_force(fit.single_rmse_n),
+        ]);
+    }
+    rows.push(vec!["RMSE".to_string(), format_force(fit.rmse_n)]);
+    rows.push(vec!["MRE".to_string(), format!("{:.4}", fit.mre)]);
+    console.line(text_table(&["quantity", "value"], &rows));
+    let point_rows: Vec<Vec<String>> = fit
+        .points
+        .iter()
+        .map(|p| {
+            vec![
+                format_length(p.md_m),
+                format_force(p.measured_n),
+                format_force(p.predicted_n),
+            ]
+        })
+        .collect();
+    console.line(text_table(
+        &["bit depth", "measured", "predicted"],
+        &point_rows,
+    ));
+    let value = fit_json(&fit, &scenario);
+    let mut files = OutputSet::new();
+    files.add(
+        "calibrate-friction-factor.svg",
+        chart(&fit, &scenario.name).to_svg()?.into_bytes(),
+    );
+    files.add(
+        "calibrate-friction-factor.json",
+        format!("{}\n", serde_json::to_string_pretty(&value)?).into_bytes(),
+    );
+    files.add(
+        "calibrate-friction-factor.toml",
+        fit.scenario_fragment().into_bytes(),
+    );
+    console.line(format!("scenario fragment:\n{}", fit.scenario_fragment()));
+    finish_outputs(
+        &files,
+        &common::report_dir(&args.out, &scenario),
+        &console,
+        &args.json,
+        &value,
+    )
+}
+
+fn fit_json(fit: &FrictionFactorFit, scenario: &crate::scenario::Scenario) -> serde_json::Value {
+    let points: Vec<serde_json::Value> = fit.points.iter().map(|p| json!({ "md_m": p.md_m, "measured_N": p.measured_n, "predicted_N": p.predicted_n, "line": p.line })).collect();
+    json!({
+        "scenario": scenario.name,
+        "source": fit.source,
+        "operation": fit.operation.name(),
+        "friction_factor": fit.friction_factor,
+        "separate": fit.separate,
+        "friction_factor_cased": fit.cased,
+        "friction_factor_open_hole": fit.open_hole,
+        "rmse": fit.rmse_n,
+        "rmse_N": fit.rmse_n,
+        "mre": fit.mre,
+        "single_rmse_N": fit.single_rmse_n,
+        "block_weight_N": fit.block_weight_n,
+        "hook_load_definition": "axial force at node 0 (the surface) plus the block weight",
+        "points": points,
+        "provenance": provenance::provenance(scenario),
+    })
+}
+
+/// Measured and predicted hook load against bit depth (kN).
+fn chart(fit: &FrictionFactorFit, name: &str) -> LineChart {
+    let mut sorted = fit.points.clone();
+    sorted.sort_by(|a, b| a.md_m.total_cmp(&b.md_m));
+    let label = if fit.separate {
+        format!(
+            "predicted, μ cased {:.3}, open hole {:.3}",
+            fit.cased, fit.open_hole
+        )
+    } else {
+        format!("predicted, μ = {:.3}", fit.friction_factor)
+    };
+    let mut chart = LineChart::new(
+        &format!(
+            "Friction-factor calibration ({}): {name}",
+            fit.operation.name()
+        ),
+        "Bit depth (m MD)",
+        "Hook load (kN)",
+    );
+    chart.series.push(Series::new(
+        "measured",
+        sorted
+            .iter()
+            .map(|p| (p.md_m, p.measured_n * 1e-3))
+            .collect(),
+        SeriesStyle::Points,
+    ));
+    chart.series.push(Series::line(
+        &label,
+        sorted
+            .iter()
+            .map(|p| (p.md_m, p.predicted_n * 1e-3))
+            .collect(),
+    ));
+    chart
+}

@@ -1,0 +1,413 @@
+//! `calibrate dr`, `calibrate empirical` and `calibrate dahl`: the lab fits of MODEL.md
+//! Section 12 over the library in `crate::calibrate`.
+
+use super::super::common::Console;
+use super::{finish_outputs, lab_report_dir, LabOutput};
+use crate::calibrate::{
+    fit_dahl, fit_dieterich_ruina, fit_empirical, read_sliding_lab, read_vibration_lab,
+    CalibrationError, DahlFitOptions, DrFitOptions, EmpiricalFit,
+};
+use crate::friction::{DieterichRuina, EmpiricalReading};
+use crate::report::{text_table, LineChart, OutputSet, Series, SeriesStyle};
+use anyhow::{anyhow, Result};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+/// Points drawn on each fitted curve.
+const CURVE_POINTS: usize = 60;
+
+/// Fit the D-R steady-state law (MODEL.md Section 6 law 2) to a steady-sliding lab table.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "The table needs columns normal_load_N (N), velocity_mm_s (mm/s) and cosf or mu. V* = 0.3 mm/s and eps = 0.1 mm/s stay fixed unless freed; a, b >= 0 unless --unconstrained.\nWrites reports/<data file stem>/calibrate-dr.svg, calibrate-dr.json and calibrate-dr.toml (a [friction.dr] fragment).\nJSON keys: mu_star, v_star_mm_s, a, b, c, eps_mm_s, rmse, r_squared, paper_rmse.\n\nExample:\n  hotadvisor calibrate dr ../shared/data/lab-sliding-friction.csv --json -"
+)]
+pub struct DrArgs {
+    /// Steady-sliding lab table (CSV).
+    pub data: PathBuf,
+    /// Fit V* (mm/s) too [default: fixed at 0.3 mm/s]; it is not identifiable on its own.
+    #[arg(long)]
+    pub free_v_star: bool,
+    /// Fit ε (mm/s) too [default: fixed at 0.1 mm/s].
+    #[arg(long)]
+    pub free_eps: bool,
+    /// Let a and b go negative [default: a >= 0, b >= 0].
+    #[arg(long)]
+    pub unconstrained: bool,
+    /// `--json` and `--out`.
+    #[command(flatten)]
+    pub output: LabOutput,
+}
+
+/// Reading of the vibration table's sliding-velocity column (MODEL.md Section 12).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ReadingArg {
+    /// Velocities as printed (20–120 mm/s).
+    AsPrinted,
+    /// Velocities read 100× smaller (0.2–1.2 mm/s, as the paper's text says).
+    Scaled,
+}
+
+impl From<ReadingArg> for EmpiricalReading {
+    fn from(r: ReadingArg) -> Self {
+        match r {
+            ReadingArg::AsPrinted => EmpiricalReading::AsPrinted,
+            ReadingArg::Scaled => EmpiricalReading::Scaled,
+        }
+    }
+}
+
+/// Fit k and c of the empirical law μdf = k·ξ^c (MODEL.md Section 6 law 4), both readings.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "The table needs columns amplitude_mm, frequency_Hz, sliding_velocity_mm_s, normal_load_N, sliding_friction_N and mu_df. Both readings of the velocity column are fitted and printed; --reading picks the one for the chart, the fragment and the top-level JSON keys.\nWrites reports/<data file stem>/calibrate-empirical.svg, .json and .toml (a [friction.empirical] fragment).\nJSON keys: reading, k, c, rmse, r_squared, readings[].\n\nExample:\n  hotadvisor calibrate empirical ../shared/data/lab-vibration-friction.csv --reading scaled"
+)]
+pub struct EmpiricalArgs {
+    /// Vibration lab table (CSV).
+    pub data: PathBuf,
+    /// Reading for the chart, the fragment and the top-level JSON keys.
+    #[arg(long, value_enum, default_value = "as-printed")]
+    pub reading: ReadingArg,
+    /// `--json` and `--out`.
+    #[command(flatten)]
+    pub output: LabOutput,
+}
+
+/// Fit the Dahl pre-sliding distance δ0 (MODEL.md Section 6 law 3) by simulating each lab test.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Each test is one contact under imposed motion vs + 2*pi*f*Ua*cos(2*pi*f*t) with normal load FN; δ0 (and with --fit-mu0 one common μ0) is fitted so the simulated cycle-mean friction matches mu_df. Without --fit-mu0 each test's μ0 is its own sliding_friction_N / normal_load_N.\nWrites reports/<data file stem>/calibrate-dahl.svg, .json and .toml (a [friction.dahl] fragment).\nJSON keys: delta0_mm, mu0, rmse, r_squared, at_search_bound, tests[].\n\nExample:\n  hotadvisor calibrate dahl ../shared/data/lab-vibration-friction.csv --fit-mu0"
+)]
+pub struct DahlArgs {
+    /// Vibration lab table (CSV).
+    pub data: PathBuf,
+    /// Reading of the sliding-velocity column.
+    #[arg(long, value_enum, default_value = "as-printed")]
+    pub reading: ReadingArg,
+    /// Fit one common μ0 too [default: each test's own sliding coefficient].
+    #[arg(long)]
+    pub fit_mu0: bool,
+    /// Time steps per excitation period of each simulated test (at least 16).
+    #[arg(long, default_value_t = 2000, value_name = "N")]
+    pub steps_per_cycle: usize,
+    /// `--json` and `--out`.
+    #[command(flatten)]
+    pub output: LabOutput,
+}
+
+/// Prefix a fit error with the data file it came from.
+fn in_file(path: &Path) -> impl Fn(CalibrationError) -> anyhow::Error + '_ {
+    move |e| match e {
+        CalibrationError::Io { .. }
+        | CalibrationError::Csv { .. }
+        | CalibrationError::Empty { .. }
+        | CalibrationError::NoData { .. }
+        | CalibrationError::MissingColumn { .. }
+        | CalibrationError::MissingField { .. }
+        | CalibrationError::InvalidField { .. } => anyhow!(e),
+        _ => anyhow!("{}: {e}", path.display()),
+    }
+}
+
+fn svg(chart: &LineChart) -> Result<Vec<u8>> {
+    Ok(chart.to_svg()?.into_bytes())
+}
+
+fn json_bytes(value: &serde_json::Value) -> Result<Vec<u8>> {
+    let mut text = serde_json::to_string_pretty(value)?;
+    text.push('\n');
+    Ok(text.into_bytes())
+}
+
+/// Run `calibrate dr`.
+pub fn run_dr(args: DrArgs) -> Result<()> {
+    let console = Console::new(&args.output.json, false);
+    let points = read_sliding_lab(&args.data)?;
+    let options = DrFitOptions {
+        free_v_star: args.free_v_star,
+        free_eps: args.free_eps,
+        sign_constrained: !args.unconstrained,
+        ..DrFitOptions::default()
+    };
+    let fit = fit_dieterich_ruina(&points, options).map_err(in_file(&args.data))?;
+    let l = &fit.law;
+    console.line(format!(
+        "Dieterich-Ruina law fitted to {} ({} points, velocities {}–{} mm/s)",
+        args.data.display(),
+        fit.n_points,
+        fmt_range(&fit.data_points()).0,
+        fmt_range(&fit.data_points()).1
+    ));
+    let rows: Vec<Vec<String>> = [
+        ("mu_star", l.mu_star, DieterichRuina::PAPER.mu_star),
+        (
+            "v_star_mm_s",
+            l.v_star_mm_s,
+            DieterichRuina::PAPER.v_star_mm_s,
+        ),
+        ("a", l.a, DieterichRuina::PAPER.a),
+        ("b", l.b, DieterichRuina::PAPER.b),
+        ("c", l.c, DieterichRuina::PAPER.c),
+        ("eps_mm_s", l.eps_mm_s, DieterichRuina::PAPER.eps_mm_s),
+        ("RMSE", fit.rmse, fit.paper_rmse),
+    ]
+    .iter()
+    .map(|(name, fitted, paper)| {
+        vec![
+            name.to_string(),
+            format!("{fitted:.6}"),
+            format!("{paper:.6}"),
+        ]
+    })
+    .chain(std::iter::once(vec![
+        "R²".to_string(),
+        format!("{:.4}", fit.r_squared),
+        String::new(),
+    ]))
+    .collect();
+    console.line(text_table(
+        &["parameter", "fitted", "paper (MODEL.md §6)"],
+        &rows,
+    ));
+    if fit.c_at_bound {
+        console.line("note: c ended at the edge of its search range [1e-4, 1e4]: the table would pull it further (see MODEL.md Section 6: 0.3–2.1 mm/s fixes little more than a level and a log-slope)");
+    }
+    let value = json!({
+        "source": args.data.display().to_string(),
+        "mu_star": l.mu_star, "v_star_mm_s": l.v_star_mm_s, "a": l.a, "b": l.b, "c": l.c, "eps_mm_s": l.eps_mm_s,
+        "rmse": fit.rmse, "r_squared": fit.r_squared, "paper_rmse": fit.paper_rmse, "n_points": fit.n_points,
+        "free_v_star": fit.free_v_star, "free_eps": fit.free_eps, "sign_constrained": fit.sign_constrained, "c_at_bound": fit.c_at_bound,
+    });
+    let mut chart = LineChart::new(
+        &format!("Dieterich-Ruina fit: {}", file_name(&args.data)),
+        "Sliding velocity (mm/s)",
+        "Friction coefficient μ",
+    );
+    chart.series.push(Series::new(
+        "lab data",
+        fit.data_points(),
+        SeriesStyle::Points,
+    ));
+    chart.series.push(Series::line(
+        &format!("fitted law (RMSE {:.4})", fit.rmse),
+        fit.curve(CURVE_POINTS),
+    ));
+    let paper: Vec<(f64, f64)> = fit
+        .curve(CURVE_POINTS)
+        .iter()
+        .map(|&(v, _)| (v, DieterichRuina::PAPER.mu_mm_s(v)))
+        .collect();
+    chart.series.push(Series::new(
+        &format!("paper's law (RMSE {:.4})", fit.paper_rmse),
+        paper,
+        SeriesStyle::Dashed,
+    ));
+    let mut files = OutputSet::new();
+    files.add("calibrate-dr.svg", svg(&chart)?);
+    files.add("calibrate-dr.json", json_bytes(&value)?);
+    files.add("calibrate-dr.toml", fit.scenario_fragment().into_bytes());
+    console.line(format!("scenario fragment:\n{}", fit.scenario_fragment()));
+    finish_outputs(
+        &files,
+        &lab_report_dir(&args.output.out, &args.data),
+        &console,
+        &args.output.json,
+        &value,
+    )
+}
+
+fn empirical_json(fit: &EmpiricalFit) -> serde_json::Value {
+    json!({ "reading": reading_name(fit.reading), "k": fit.law.k, "c": fit.law.c, "rmse": fit.rmse, "r_squared": fit.r_squared, "rmse_log": fit.rmse_log })
+}
+
+/// Run `calibrate empirical`.
+pub fn run_empirical(args: EmpiricalArgs) -> Result<()> {
+    let console = Console::new(&args.output.json, false);
+    let points = read_vibration_lab(&args.data)?;
+    let fits = [EmpiricalReading::AsPrinted, EmpiricalReading::Scaled]
+        .map(|r| fit_empirical(&points, r).map_err(in_file(&args.data)));
+    let [printed, scaled] = fits;
+    let (printed, scaled) = (printed?, scaled?);
+    let primary = if EmpiricalReading::from(args.reading) == EmpiricalReading::Scaled {
+        &scaled
+    } else {
+        &printed
+    };
+    console.line(format!(
+        "Empirical law k·ξ^c fitted (least squares in ln μ) to {} ({} tests)",
+        args.data.display(),
+        primary.n_points
+    ));
+    let rows: Vec<Vec<String>> = [&printed, &scaled]
+        .iter()
+        .map(|f| {
+            vec![
+                reading_name(f.reading).to_string(),
+                format!("{:.4}", f.law.k),
+                format!("{:.4}", f.law.c),
+                format!("{:.4}", f.rmse),
+                format!("{:.4}", f.r_squared),
+            ]
+        })
+        .collect();
+    console.line(text_table(&["reading", "k", "c", "RMSE", "R²"], &rows));
+    let mut value = empirical_json(primary);
+    value["source"] = json!(args.data.display().to_string());
+    value["n_points"] = json!(primary.n_points);
+    value["readings"] = json!([empirical_json(&printed), empirical_json(&scaled)]);
+    let mut chart = LineChart::new(
+        &format!(
+            "Empirical law fit ({} velocities): {}",
+            reading_name(primary.reading),
+            file_name(&args.data)
+        ),
+        "Velocity ratio ξ = va/vs",
+        "Mean vibrating friction coefficient μdf",
+    );
+    chart.series.push(Series::new(
+        "lab data",
+        primary.data_points(),
+        SeriesStyle::Points,
+    ));
+    chart.series.push(Series::line(
+        &format!(
+            "k·ξ^c, k = {:.4}, c = {:.4} (RMSE {:.4})",
+            primary.law.k, primary.law.c, primary.rmse
+        ),
+        primary.curve(CURVE_POINTS),
+    ));
+    let mut files = OutputSet::new();
+    files.add("calibrate-empirical.svg", svg(&chart)?);
+    files.add("calibrate-empirical.json", json_bytes(&value)?);
+    files.add(
+        "calibrate-empirical.toml",
+        primary.scenario_fragment().into_bytes(),
+    );
+    console.line(format!(
+        "scenario fragment:\n{}",
+        primary.scenario_fragment()
+    ));
+    finish_outputs(
+        &files,
+        &lab_report_dir(&args.output.out, &args.data),
+        &console,
+        &args.output.json,
+        &value,
+    )
+}
+
+/// Run `calibrate dahl`.
+pub fn run_dahl(args: DahlArgs) -> Result<()> {
+    let console = Console::new(&args.output.json, false);
+    let points = read_vibration_lab(&args.data)?;
+    let options = DahlFitOptions {
+        reading: args.reading.into(),
+        fit_mu0: args.fit_mu0,
+        steps_per_cycle: args.steps_per_cycle,
+        ..DahlFitOptions::default()
+    };
+    let fit = fit_dahl(&points, options).map_err(in_file(&args.data))?;
+    console.line(format!(
+        "Dahl law fitted to {} ({} tests, {} velocities)",
+        args.data.display(),
+        fit.n_points,
+        reading_name(fit.reading)
+    ));
+    let mu0 = fit.mu0.map_or(
+        "per test (sliding_friction_N / normal_load_N)".to_string(),
+        |m| format!("{m:.4}"),
+    );
+    let rows = vec![
+        vec!["delta0_mm".to_string(), format!("{:.4}", fit.delta0_mm)],
+        vec!["mu0".to_string(), mu0],
+        vec!["RMSE".to_string(), format!("{:.4}", fit.rmse)],
+        vec!["R²".to_string(), format!("{:.4}", fit.r_squared)],
+    ];
+    console.line(text_table(&["parameter", "fitted"], &rows));
+    let test_rows: Vec<Vec<String>> = fit
+        .tests
+        .iter()
+        .map(|t| {
+            vec![
+                format!("{}", t.index + 1),
+                format!("{:.2}", t.velocity_ratio),
+                format!("{:.4}", t.measured_mu_df),
+                format!("{:.4}", t.simulated_mu_df),
+            ]
+        })
+        .collect();
+    console.line(text_table(
+        &["test", "ξ", "measured μdf", "simulated μdf"],
+        &test_rows,
+    ));
+    if fit.at_search_bound {
+        console.line("note: δ0 ended at the edge of its search range (1e-4 to 1e3 mm): the Dahl law cannot match this table (see the library documentation of DahlFit); keep the default δ0 = 0.1 mm or calibrate it from field data");
+    }
+    let value = json!({
+        "source": args.data.display().to_string(), "reading": reading_name(fit.reading),
+        "delta0_mm": fit.delta0_mm, "mu0": fit.mu0, "rmse": fit.rmse, "r_squared": fit.r_squared, "n_points": fit.n_points,
+        "at_search_bound": fit.at_search_bound, "steps_per_cycle": fit.steps_per_cycle, "tests": fit.tests,
+    });
+    let mut chart = LineChart::new(
+        &format!(
+            "Dahl fit, δ0 = {:.3} mm: {}",
+            fit.delta0_mm,
+            file_name(&args.data)
+        ),
+        "Velocity ratio ξ = va/vs",
+        "Mean vibrating friction coefficient μdf",
+    );
+    chart.series.push(Series::new(
+        "lab data",
+        fit.data_points(),
+        SeriesStyle::Points,
+    ));
+    let simulated: Vec<(f64, f64)> = fit
+        .tests
+        .iter()
+        .map(|t| (t.velocity_ratio, t.simulated_mu_df))
+        .collect();
+    chart.series.push(Series::new(
+        &format!("simulated tests (RMSE {:.4})", fit.rmse),
+        simulated,
+        SeriesStyle::Points,
+    ));
+    chart.series.push(Series::new(
+        "simulated, mean test",
+        fit.curve(CURVE_POINTS),
+        SeriesStyle::Dashed,
+    ));
+    let mut files = OutputSet::new();
+    files.add("calibrate-dahl.svg", svg(&chart)?);
+    files.add("calibrate-dahl.json", json_bytes(&value)?);
+    files.add("calibrate-dahl.toml", fit.scenario_fragment().into_bytes());
+    console.line(format!("scenario fragment:\n{}", fit.scenario_fragment()));
+    finish_outputs(
+        &files,
+        &lab_report_dir(&args.output.out, &args.data),
+        &console,
+        &args.output.json,
+        &value,
+    )
+}
+
+fn reading_name(reading: EmpiricalReading) -> &'static str {
+    match reading {
+        EmpiricalReading::AsPrinted => "as-printed",
+        EmpiricalReading::Scaled => "scaled",
+    }
+}
+
+fn file_name(path: &Path) -> String {
+    path.file_name().map_or_else(
+        || path.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
+}
+
+/// (min, max) of the x values, formatted.
+fn fmt_range(points: &[(f64, f64)]) -> (String, String) {
+    let lo = points.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
+    let hi = points.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max);
+    (format!("{lo}"), format!("{hi}"))
+}

@@ -1,0 +1,222 @@
+//! `hotadvisor validate`: predicted against measured hook load for every friction scheme
+//! (MODEL.md Sections 6, 8 and 11), the paper's MRE and RMSE, and a chart.
+
+use super::common::{self, Console};
+use crate::dynamics::FrictionScheme;
+use crate::measured::{read_measured, LogKind, MeasuredLog};
+use crate::report::{provenance, text_table, LineChart, OutputSet, Series, SeriesStyle};
+use crate::units::format_force;
+use crate::validate::{validate, ValidateOptions, Validation};
+use anyhow::{anyhow, Result};
+use clap::Args;
+use serde_json::json;
+use std::path::PathBuf;
+
+/// Predicted against measured hook load, per friction scheme: MRE, RMSE and a chart.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Against depth (the log has bit depths): at each compared depth the string is rebuilt with the bit there; coulomb is the static sliding state, the other schemes the mean hook load of a reduced-time dynamic run at the scenario's HOT setting. At most --max-points samples, evenly spaced, are compared.\nTime series (times, no depths): at the scenario's bit depth, each sample is compared with the simulated mean hook load.\nMRE = mean |pred - meas| / meas; RMSE in N. Writes reports/<scenario>/validate.svg and validate.json.\nJSON: schemes.<name>.mre and schemes.<name>.rmse_N.\n\nExample:\n  hotadvisor validate scenarios/well-xx1.toml --measured hookload.las --json -"
+)]
+pub struct ValidateArgs {
+    /// Scenario file (TOML).
+    pub scenario: PathBuf,
+    /// Measured hook loads against bit depth or time (CSV or LAS 2.0).
+    #[arg(long, value_name = "FILE")]
+    pub measured: PathBuf,
+    /// Most samples compared against depth (one dynamic run per scheme and sample).
+    #[arg(long, default_value_t = 10, value_name = "N")]
+    pub max_points: usize,
+    /// Friction schemes, comma-separated [default: coulomb,dr,dahl,dr+dahl,dr+empirical].
+    #[arg(long, value_delimiter = ',', value_name = "NAME,...")]
+    pub schemes: Vec<String>,
+    /// Write a JSON summary to PATH (`-` = stdout; then nothing else goes to stdout).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<String>,
+    /// Report folder [default: reports/<scenario name>/].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Run `validate`.
+pub fn run(args: ValidateArgs) -> Result<()> {
+    let schemes = if args.schemes.is_empty() {
+        FrictionScheme::ALL.to_vec()
+    } else {
+        args.schemes
+            .iter()
+            .map(|s| {
+                FrictionScheme::parse(s).ok_or_else(|| {
+                    anyhow!(
+                        "--schemes: unknown friction scheme `{s}`; expected {}",
+                        FrictionScheme::NAMES
+                    )
+                })
+            })
+            .collect::<Result<Vec<_>>>()?
+    };
+    if args.max_points == 0 {
+        anyhow::bail!("--max-points must be at least 1");
+    }
+    let scenario = common::load_scenario(&args.scenario)?;
+    let console = Console::new(&args.json, false);
+    let log = read_measured(&args.measured)?;
+    if log.skipped_rows > 0 {
+        console.warn(format!(
+            "{}: {} row(s) skipped (NULL or empty hook load or index)",
+            log.source, log.skipped_rows
+        ));
+    }
+    let v = validate(
+        &scenario,
+        &log,
+        &ValidateOptions {
+            max_points: args.max_points,
+            schemes,
+        },
+    )?;
+    let against = match v.kind {
+        LogKind::Depth => format!(
+            "{} of {} samples against bit depth",
+            v.compared_points, v.measured_points
+        ),
+        LogKind::Time => format!(
+            "{} samples of a time series at bit depth {:.1} m",
+            v.compared_points, scenario.operation.bit_md_m
+        ),
+    };
+    console.line(format!(
+        "Validation of {} against {} ({against})",
+        scenario.name, v.source
+    ));
+    let rows: Vec<Vec<String>> = v
+        .schemes
+        .iter()
+        .map(|s| match (s.mre, s.rmse_n) {
+            (Some(mre), Some(rmse)) => vec![
+                s.scheme.to_string(),
+                format!("{mre:.4}"),
+                format_force(rmse),
+                s.method.to_string(),
+            ],
+            _ => vec![
+                s.scheme.to_string(),
+                "-".into(),
+                "-".into(),
+                format!("failed: {}", s.error.as_deref().unwrap_or("?")),
+            ],
+        })
+        .collect();
+    console.line(text_table(&["scheme", "MRE", "RMSE", "prediction"], &rows));
+    // Each distinct warning once, with the schemes it came from.
+    let mut warnings: Vec<(&str, Vec<String>)> = Vec::new();
+    for s in &v.schemes {
+        for w in &s.warnings {
+            match warnings.iter_mut().find(|(text, _)| text == w) {
+                Some((_, schemes)) => schemes.push(s.scheme.to_string()),
+                None => warnings.push((w, vec![s.scheme.to_string()])),
+            }
+        }
+    }
+    for (text, schemes) in warnings {
+        console.warn(format!("{text} ({})", schemes.join(", ")));
+    }
+    let value = validation_json(&v, &scenario);
+    let mut files = OutputSet::new();
+    files.add(
+        "validate.svg",
+        chart(&v, &log, &scenario.name).to_svg()?.into_bytes(),
+    );
+    files.add(
+        "validate.json",
+        format!("{}\n", serde_json::to_string_pretty(&value)?).into_bytes(),
+    );
+    let dir = common::report_dir(&args.out, &scenario);
+    files.commit(&dir)?;
+    console.line(format!(
+        "report: {}/ (validate.svg, validate.json)",
+        dir.display()
+    ));
+    if let Some(target) = &args.json {
+        common::write_json(target, &value)?;
+    }
+    Ok(())
+}
+
+fn validation_json(v: &Validation, scenario: &crate::scenario::Scenario) -> serde_json::Value {
+    let schemes: serde_json::Map<String, serde_json::Value> = v
+        .schemes
+        .iter()
+        .map(|s| {
+            let points: Vec<serde_json::Value> = s.points.iter().map(|p| json!({ "md_m": p.md_m, "time_s": p.time_s, "measured_N": p.measured_n, "predicted_N": p.predicted_n })).collect();
+            let entry = json!({ "mre": s.mre, "rmse_N": s.rmse_n, "method": s.method, "predicted_std_N": s.predicted_std_n, "error": s.error, "warnings": s.warnings, "points": points });
+            (s.scheme.to_string(), entry)
+        })
+        .collect();
+    json!({
+        "scenario": scenario.name,
+        "source": v.source,
+        "kind": v.kind,
+        "measured_points": v.measured_points,
+        "compared_points": v.compared_points,
+        "bit_md_m": v.bit_md_m,
+        "measured_mean_N": v.measured_mean_n,
+        "measured_std_N": v.measured_std_n,
+        "hook_load_definition": v.hook_load_definition,
+        "metrics": "mre = mean |pred - meas| / meas; rmse_N = sqrt(mean (pred - meas)^2) in N",
+        "schemes": schemes,
+        "provenance": provenance::provenance(scenario),
+    })
+}
+
+/// Every measured hook load and each scheme's prediction (kN), against depth or time.
+fn chart(v: &Validation, log: &MeasuredLog, name: &str) -> LineChart {
+    let x = |md: Option<f64>, t: Option<f64>| match v.kind {
+        LogKind::Depth => md.unwrap_or(f64::NAN),
+        LogKind::Time => t.unwrap_or(f64::NAN),
+    };
+    let x_label = if v.kind == LogKind::Depth {
+        "Bit depth (m MD)"
+    } else {
+        "Time (s)"
+    };
+    let mut chart = LineChart::new(
+        &format!("Hook load, measured and predicted: {name}"),
+        x_label,
+        "Hook load (kN)",
+    );
+    let measured: Vec<(f64, f64)> = log
+        .points
+        .iter()
+        .map(|p| (x(p.md_m, p.time_s), p.hook_load_n * 1e-3))
+        .collect();
+    let label = format!(
+        "measured ({} samples, {} compared)",
+        log.points.len(),
+        v.compared_points
+    );
+    chart
+        .series
+        .push(Series::new(&label, measured, SeriesStyle::Points));
+    for s in v.schemes.iter().filter(|s| !s.points.is_empty()) {
+        let mut points: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .map(|p| (x(p.md_m, p.time_s), p.predicted_n * 1e-3))
+            .collect();
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        if v.kind == LogKind::Time {
+            points = vec![points[0], points[points.len() - 1]];
+        }
+        let label = format!("{} (MRE {:.4})", s.scheme, s.mre.unwrap_or(f64::NAN));
+        chart.series.push(Series::new(
+            &label,
+            points,
+            if v.kind == LogKind::Time {
+                SeriesStyle::Dashed
+            } else {
+                SeriesStyle::Line
+            },
+        ));
+    }
+    chart
+}

@@ -1,0 +1,130 @@
+//! Errors of reading measured drilling data (hook-load logs) from CSV or LAS files.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong while reading a measured log.
+///
+/// Every variant names the source (the file path, or the name given to a `parse_*`
+/// function); those about a place in the file give its 1-based line, and those about a value
+/// give the column (CSV) or curve mnemonic (LAS) and what was expected.
+#[derive(Debug, thiserror::Error)]
+pub enum MeasuredError {
+    /// The file could not be read from disk.
+    #[error("cannot read measured data file `{path}`: {source}")]
+    Io {
+        /// The file that could not be read.
+        path: PathBuf,
+        /// The operating-system error.
+        #[source]
+        source: std::io::Error,
+    },
+
+    /// The file is not text.
+    #[error("{source_name}: not a text file (invalid UTF-8 at byte {offset}); expected a CSV or LAS 2.0 text file")]
+    NotText {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// Byte offset of the first invalid byte.
+        offset: usize,
+    },
+
+    /// The text holds nothing but blank or comment lines.
+    #[error("{source_name}: the file is empty (no header line); expected {expected}")]
+    Empty {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// What the file should start with.
+        expected: String,
+    },
+
+    /// The CSV layer could not split a line into fields (e.g. an unterminated quote).
+    #[error("{source_name}, line {line}: malformed CSV: {message}")]
+    Csv {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line number.
+        line: u64,
+        /// What the CSV reader reported.
+        message: String,
+    },
+
+    /// A required column (CSV) or curve (LAS) is missing.
+    #[error("{source_name}, line {line}: no {what} (found: {found})")]
+    MissingColumn {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line of the CSV header or of the LAS `~Curve` section.
+        line: u64,
+        /// The column or curve wanted, with its accepted names.
+        what: String,
+        /// The columns or curve mnemonics present, comma separated.
+        found: String,
+    },
+
+    /// A data row has fewer fields than the header promises.
+    #[error("{source_name}, line {line}, column `{column}`: missing value (the row has {fields} fields, the column is field {position})")]
+    MissingField {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line number.
+        line: u64,
+        /// The column's name.
+        column: String,
+        /// Number of fields found on the row.
+        fields: usize,
+        /// 1-based position of the column in the header.
+        position: usize,
+    },
+
+    /// A value is not a number, not finite, or out of its physical range.
+    #[error("{source_name}, line {line}, column `{column}`: expected {expected}, found `{found}`")]
+    InvalidField {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line number.
+        line: u64,
+        /// The CSV column or LAS curve mnemonic.
+        column: String,
+        /// What the value must be.
+        expected: String,
+        /// The text found.
+        found: String,
+    },
+
+    /// A LAS curve or CSV column has a unit this reader does not know.
+    #[error("{source_name}, line {line}, curve `{mnemonic}`: unit `{unit}` is not accepted for {quantity}; expected one of {expected}")]
+    UnknownUnit {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line of the curve definition.
+        line: u64,
+        /// The curve's mnemonic.
+        mnemonic: String,
+        /// The unit as written.
+        unit: String,
+        /// What the curve measures (depth, time or hook load).
+        quantity: &'static str,
+        /// Accepted spellings.
+        expected: String,
+    },
+
+    /// The LAS file breaks the LAS 2.0 structure (sections, header lines, data layout).
+    #[error("{source_name}, line {line}: {message}")]
+    Las {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// 1-based line number.
+        line: u64,
+        /// What is wrong and what was expected.
+        message: String,
+    },
+
+    /// No usable data row (none at all, or every row has a NULL or empty value).
+    #[error("{source_name}: no usable data rows ({detail})")]
+    NoData {
+        /// File path or name of the parsed text.
+        source_name: String,
+        /// Why, e.g. "3 rows, all with a NULL hook load".
+        detail: String,
+    },
+}

@@ -1,0 +1,152 @@
+//! Measured drilling data: hook-load logs against bit depth or time, read from CSV or from
+//! LAS 2.0 well-log files, for `calibrate friction-factor` and `validate` (MODEL.md
+//! Sections 4, 8 and 11).
+//!
+//! - CSV ([`csv`]): a header with a depth column (`md_m` or `md_ft`) and/or a time column
+//!   (`time_s`, `time_min`, `time_h`), and a hook-load column (`hook_load_N`, `hook_load_kN`,
+//!   `hook_load_lbf` or `hook_load_klbf`); `#` comment lines and blank lines are skipped.
+//! - LAS 2.0 ([`las`]): hook load from curve `HKLD` (or `HKLA`), depth from `DBTM` (bit
+//!   depth), `DMEA`, `DEPT`, `DEPTH` or `MD`, time from `TIME`, `ETIM` or `ETIME`, with the
+//!   units of the `~Curve` section; rows with the file's `NULL` value are skipped.
+//!
+//! [`read_measured`] picks the format by extension (`.las` / `.csv`), else by content (a
+//! first line starting with `~` is LAS). Everything is converted to SI (m, s, N).
+
+mod csv;
+mod error;
+mod las;
+mod units;
+
+pub use self::csv::parse_csv;
+pub use error::MeasuredError;
+pub use las::parse_las;
+
+use std::path::Path;
+
+/// One measured sample (SI).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct MeasuredPoint {
+    /// Bit depth (m MD), when the log has a depth column or curve.
+    pub md_m: Option<f64>,
+    /// Time (s), when the log has a time column or curve.
+    pub time_s: Option<f64>,
+    /// Measured hook load (N), positive.
+    pub hook_load_n: f64,
+    /// 1-based line of the sample in its file (for messages).
+    pub line: u64,
+}
+
+/// The file format of a measured log.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LogFormat {
+    /// Comma-separated values with a named header.
+    Csv,
+    /// LAS 1.2/2.0 (Log ASCII Standard).
+    Las,
+}
+
+/// What a log is indexed by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LogKind {
+    /// Every sample has a bit depth: hook load against depth.
+    Depth,
+    /// Samples have a time and no depth: a time series at one bit depth.
+    Time,
+}
+
+/// A measured hook-load log (SI), in file order.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MeasuredLog {
+    /// File path or name the log came from.
+    pub source: String,
+    /// The format it was read as.
+    pub format: LogFormat,
+    /// The usable samples, in file order.
+    pub points: Vec<MeasuredPoint>,
+    /// Data rows skipped because a needed value was NULL (LAS) or empty (CSV).
+    pub skipped_rows: usize,
+}
+
+impl MeasuredLog {
+    /// Depth when every sample has a depth, else time when every sample has a time. The
+    /// readers guarantee one of the two.
+    pub fn kind(&self) -> LogKind {
+        if self.points.iter().all(|p| p.md_m.is_some()) {
+            LogKind::Depth
+        } else {
+            LogKind::Time
+        }
+    }
+
+    /// The measured hook loads (N), in file order.
+    pub fn hook_loads_n(&self) -> Vec<f64> {
+        self.points.iter().map(|p| p.hook_load_n).collect()
+    }
+}
+
+/// Reads a measured log from a CSV or LAS file (format by extension, else by content).
+pub fn read_measured(path: impl AsRef<Path>) -> Result<MeasuredLog, MeasuredError> {
+    let path = path.as_ref();
+    let source_name = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|source| MeasuredError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let text = String::from_utf8(bytes).map_err(|e| MeasuredError::NotText {
+        source_name: source_name.clone(),
+        offset: e.utf8_error().valid_up_to(),
+    })?;
+    let extension = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    let format = match extension.as_deref() {
+        Some("las") => LogFormat::Las,
+        Some("csv") => LogFormat::Csv,
+        _ => detect_format(&text),
+    };
+    parse_measured(&text, &source_name, format)
+}
+
+/// Parses a measured log from text in the given format; `source_name` names it in messages.
+pub fn parse_measured(
+    text: &str,
+    source_name: &str,
+    format: LogFormat,
+) -> Result<MeasuredLog, MeasuredError> {
+    match format {
+        LogFormat::Csv => parse_csv(text, source_name),
+        LogFormat::Las => parse_las(text, source_name),
+    }
+}
+
+/// LAS when the first non-blank line starts with `~` (a LAS section), else CSV.
+pub fn detect_format(text: &str) -> LogFormat {
+    let first = text
+        .trim_start_matches('\u{feff}')
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty());
+    match first {
+        Some(line) if line.starts_with('~') => LogFormat::Las,
+        _ => LogFormat::Csv,
+    }
+}
+
+/// Checks a hook load (N) read from a file: finite and positive.
+fn valid_hook_load(value: f64) -> bool {
+    value.is_finite() && value > 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn format_detection_by_content() {
+        assert_eq!(detect_format("\n ~VERSION\n"), LogFormat::Las);
+        assert_eq!(detect_format("md_m,hook_load_kN\n"), LogFormat::Csv);
+        assert_eq!(detect_format(""), LogFormat::Csv);
+    }
+}
