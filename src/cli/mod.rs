@@ -3,6 +3,7 @@
 //! 130 interrupted.
 
 mod bench;
+mod calibrate;
 mod common;
 mod merge;
 mod modes;
@@ -12,6 +13,7 @@ mod simulate;
 mod static_cmd;
 mod sweep;
 mod sweep_trend;
+mod validate;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -49,6 +51,10 @@ enum Command {
     Merge(merge::MergeArgs),
     /// Chart drag reduction across sweeps from `merge --history` files.
     SweepTrend(sweep_trend::SweepTrendArgs),
+    /// Calibrate friction: lab fits (dr, empirical, dahl) and the friction factor from hook loads.
+    Calibrate(calibrate::CalibrateArgs),
+    /// Predicted against measured hook load for every friction scheme: MRE, RMSE, chart.
+    Validate(validate::ValidateArgs),
 }
 
 /// Run the command line and return the process exit code.
@@ -76,6 +82,8 @@ pub fn main() -> ExitCode {
         Command::Sweep(args) => sweep::run(args),
         Command::Merge(args) => merge::run(args),
         Command::SweepTrend(args) => sweep_trend::run(args),
+        Command::Calibrate(args) => calibrate::run(args),
+        Command::Validate(args) => validate::run(args),
     };
     common::finish(outcome)
 }
