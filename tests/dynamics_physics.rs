@@ -49,6 +49,7 @@ fn a_wave_front_crosses_the_bar_at_the_bar_speed() {
     let threshold = 0.02 * 2.0 * 1e3;
     let arrival = series.time_s.iter().zip(&series.hook_load_n).find(|(_, h)| h.abs() > threshold).map(|(t, _)| *t).unwrap();
     let expected = length / uniform_bar_wave_speed();
+    println!("wave front arrival {arrival:.5} s, L/c {expected:.5} s, error {:+.3} %", 100.0 * (arrival / expected - 1.0));
     assert!(((arrival - expected) / expected).abs() < 0.01, "arrival {arrival} s, L/c {expected} s");
 }
 
@@ -86,6 +87,7 @@ fn a_fixed_free_bar_resonates_at_c_over_4l() {
         }
     }
     let peak = 0.5 * (a + b);
+    println!("fixed-free resonance {peak:.5} Hz, c/4L {expected:.5} Hz, error {:+.3} %", 100.0 * (peak / expected - 1.0));
     assert!(((peak - expected) / expected).abs() < 0.01, "peak {peak} Hz, c/4L {expected} Hz");
 }
 
@@ -127,6 +129,7 @@ fn coulomb_mean_friction_under_vibration_follows_the_arcsine_law() {
         let va = raw.mean_va_m_per_s[1];
         let measured = -raw.mean_friction_n[1] / friction;
         let expected = hotadvisor::friction::coulomb_mean_friction_ratio(vs, va);
+        println!("va/vs {:.3}: mean friction / μN {measured:.5}, (2/π)·asin(vs/va) {expected:.5}", va / vs);
         assert!((measured - expected).abs() < 0.01, "va/vs {:.3}: mean friction ratio {measured:.4}, (2/π)·asin(vs/va) = {expected:.4}", va / vs);
     }
 }
@@ -143,6 +146,7 @@ fn energy_balances_over_a_run() {
             let raw = run(&model, &spec, Stepper::Reference).unwrap();
             let e = raw.energy.unwrap();
             let scale = e.hot_work_j.abs() + e.gravity_work_j.abs();
+            println!("{scheme} {bit:?}: energy residual {:.2e} of {:.3e} J", e.residual_j() / scale, scale);
             assert!(e.residual_j().abs() < 0.01 * scale, "{scheme} {bit:?}: residual {:.3e} J of {:.3e} J ({e:?})", e.residual_j(), scale);
         }
     }
