@@ -40,6 +40,7 @@ pub fn model_at(scenario: &Scenario, placement_m: f64) -> Result<(Mesh, DynamicM
 pub fn evaluate(scenario: &Scenario, setting: HotSetting, spec: &RunSpec) -> Result<SimulationResult, EvaluationError> {
     let (mesh, model) = model_at(scenario, setting.placement_m)?;
     let spec = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
-    let warnings = crate::guards::run_warnings(scenario, &mesh, &spec);
+    let mut warnings = crate::guards::run_warnings(scenario, &mesh, &spec);
+    warnings.extend(crate::buckling::check(scenario, &mesh).warnings());
     Ok(dynamics::simulate(&model, &spec, mesh.hot_placement_m(), warnings)?)
 }

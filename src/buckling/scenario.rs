@@ -61,7 +61,7 @@ pub struct ScenarioBuckling {
 /// `buckling = "contact"`.
 pub fn check(scenario: &Scenario, mesh: &Mesh) -> ScenarioBuckling {
     let limits = limits(scenario, mesh);
-    let plain = scenario.sliding_state(mesh);
+    let plain = scenario.plain_sliding_state(mesh);
     let slack = slack_off_state(scenario, mesh);
     let slack_off = assess(mesh, &limits, &slack, false);
     let (sliding, contact) = match scenario.buckling {

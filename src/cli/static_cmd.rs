@@ -54,6 +54,9 @@ pub fn run(args: StaticArgs) -> Result<()> {
         vec!["nodes".into(), s.nodes.to_string()],
     ];
     console.line(text_table(&["quantity", "value"], &rows));
+    for w in analysis.buckling.warnings() {
+        console.warn(w);
+    }
     let mut files = OutputSet::new();
     static_page::static_files(&scenario, &analysis, &mut files)?;
     let dir = common::report_dir(&args.out, &scenario);

@@ -23,6 +23,10 @@ pub fn static_json(scenario: &Scenario, analysis: &StaticAnalysis) -> serde_json
         "buoyed_weight_N": s.buoyed_weight_n,
         "block_weight_N": scenario.operation.block_weight_n,
         "nodes": s.nodes,
+        "buckling_mode": scenario.buckling,
+        "buckling_sliding": analysis.buckling.sliding,
+        "buckling_slackoff": analysis.buckling.slack_off,
+        "buckling_warnings": analysis.buckling.warnings(),
         "hook_load_definition": "axial force at node 0 (the surface) plus the block weight",
         "provenance": provenance::provenance(scenario),
     })
@@ -60,6 +64,10 @@ pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChar
     chart.series.push(Series::line("sliding with WOB", curve(&analysis.sliding.node_tension_n)));
     chart.series.push(Series::new("pick-up (off bottom)", curve(&analysis.pickup.node_tension_n), SeriesStyle::Dashed));
     chart.series.push(Series::new("slack-off (off bottom)", curve(&analysis.slackoff.node_tension_n), SeriesStyle::Dashed));
+    let limits = analysis.buckling.limits.tension_curves();
+    let limit = |t: &[f64]| limits.md_m.iter().zip(t).map(|(&m, &t)| (m, t * KN)).collect::<Vec<_>>();
+    chart.series.push(Series::new("sinusoidal buckling limit", limit(&limits.sinusoidal_tension_n), SeriesStyle::Dashed));
+    chart.series.push(Series::new("helical buckling limit", limit(&limits.helical_tension_n), SeriesStyle::Dashed));
     chart.horizontal_markers.push(Marker::new(0.0, "neutral"));
     if let Some(md) = analysis.summary.max_compression_md_m {
         chart.vertical_markers.push(Marker::new(md, &format!("max compression {:.0} kN", analysis.summary.max_compression_n * KN)));
@@ -85,6 +93,10 @@ pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
         let style = if curve.label.starts_with("slack") { SeriesStyle::Dashed } else { SeriesStyle::Line };
         chart.series.push(Series::new(&curve.label, points, style));
     }
+    let onset = &analysis.buckling_onset;
+    let curve = |h: &[f64]| onset.bit_md_m.iter().zip(h).map(|(&d, &h)| (d, h * KN)).collect::<Vec<_>>();
+    chart.series.push(Series::new(&format!("sinusoidal buckling onset (μ={:.3})", onset.friction_factor), curve(&onset.sinusoidal_hook_load_n), SeriesStyle::Points));
+    chart.series.push(Series::new(&format!("helical buckling onset (μ={:.3})", onset.friction_factor), curve(&onset.helical_hook_load_n), SeriesStyle::Points));
     chart.vertical_markers.push(Marker::new(scenario.operation.bit_md_m, "bit depth"));
     chart
 }

@@ -232,8 +232,17 @@ impl Scenario {
         Mesh::build(sections, bit_md_m, &self.survey, h, self.hot.stiffness_n_per_m, self.fluid.mud_density_kg_per_m3)
     }
 
-    /// Static state while sliding with WOB at the bit (MODEL.md Section 4).
+    /// Static state while sliding with WOB at the bit (MODEL.md Section 4); with
+    /// `buckling = "contact"` the helical-buckling wall contact force is included.
     pub fn sliding_state(&self, mesh: &Mesh) -> StaticState {
+        match self.buckling {
+            BucklingMode::Check => self.plain_sliding_state(mesh),
+            BucklingMode::Contact => crate::buckling::sliding_state_with_buckling(self, mesh).state,
+        }
+    }
+
+    /// Soft-string sliding state without any buckling contact force.
+    pub fn plain_sliding_state(&self, mesh: &Mesh) -> StaticState {
         statics::solve(mesh, &self.element_mu(mesh), TripMode::Sliding { wob_n: self.operation.wob_n }, None)
     }
 }

@@ -48,6 +48,10 @@ pub struct StaticAnalysis {
     pub drag_chart_friction_factors: Vec<f64>,
     /// Summary figures.
     pub summary: StaticSummary,
+    /// Buckling limits and assessment (sliding and slack-off).
+    pub buckling: crate::buckling::ScenarioBuckling,
+    /// Slack-off hook load at which buckling starts, against bit depth (drag chart).
+    pub buckling_onset: crate::buckling::OnsetCurves,
 }
 
 impl StaticAnalysis {
@@ -78,7 +82,10 @@ impl StaticAnalysis {
             nodes: mesh.node_md_m.len(),
             buoyed_weight_n: mesh.buoyed_weight_n(),
         };
-        Ok(StaticAnalysis { mesh, sliding, pickup, slackoff, drag_chart: chart, drag_chart_friction_factors: friction_factors.to_vec(), summary })
+        let buckling = crate::buckling::check(scenario, &mesh);
+        let sliding_mu = scenario.sliding_mu();
+        let buckling_onset = crate::buckling::drag_chart_onsets(&depths, sliding_mu, block, &scenario.wellbore, scenario.fluid.mud_density_kg_per_m3, &|d| scenario.mesh_at_bit_depth(d));
+        Ok(StaticAnalysis { mesh, sliding, pickup, slackoff, drag_chart: chart, drag_chart_friction_factors: friction_factors.to_vec(), summary, buckling, buckling_onset })
     }
 
     /// Normal force per metre at each node (N/m): the node's share of element contact
