@@ -1,0 +1,109 @@
+//! Every bad scenario input of the foundation issue gives an error naming the file, the line
+//! or key, and what was expected; never a panic.
+
+mod common;
+
+use common::repo;
+use hotadvisor::scenario::Scenario;
+use std::path::Path;
+
+fn reference_text() -> String {
+    std::fs::read_to_string(repo("scenarios/well-xx1.toml")).unwrap()
+}
+
+/// Load `text` as `bad.toml` and return the error message.
+fn error_of(text: &str) -> String {
+    match Scenario::from_text(text, Path::new("bad.toml")) {
+        Ok(_) => panic!("expected an error"),
+        Err(e) => e.to_string(),
+    }
+}
+
+fn assert_mentions(message: &str, parts: &[&str]) {
+    for part in parts {
+        assert!(message.contains(part), "`{message}` should mention `{part}`");
+    }
+}
+
+#[test]
+fn missing_file() {
+    let e = Scenario::from_path(Path::new("no/such/scenario.toml")).unwrap_err().to_string();
+    assert_mentions(&e, &["no/such/scenario.toml", "check the path"]);
+}
+
+#[test]
+fn malformed_toml_names_the_line() {
+    let text = reference_text().replacen("[fluid]\nmud_density = 1200", "[fluid\nmud_density = 1200", 1);
+    let e = error_of(&text);
+    assert!(e.starts_with("bad.toml:"), "{e}");
+}
+
+#[test]
+fn unknown_key_is_rejected_with_its_line() {
+    let text = reference_text().replacen("mud_density = 1200", "mud_density = 1200\nmud_weight = 10", 1);
+    let line = text.lines().position(|l| l.starts_with("mud_weight")).unwrap() + 1;
+    let e = error_of(&text);
+    assert_mentions(&e, &[&format!("bad.toml:{line}"), "unknown field `mud_weight`"]);
+}
+
+#[test]
+fn zero_and_negative_lengths() {
+    for bad in ["length = 0.0", "length = -8.0"] {
+        let text = reference_text().replacen("length = 8.0", bad, 1);
+        let e = error_of(&text);
+        assert_mentions(&e, &["bad.toml:", "string[1].length", "greater than zero"]);
+    }
+}
+
+#[test]
+fn od_not_above_id() {
+    let text = reference_text().replacen("id = \"50 mm\"\nlinear_mass = 100\n\n[[string]]\nname = \"NMHWDP\"", "id = \"150 mm\"\nlinear_mass = 100\n\n[[string]]\nname = \"NMHWDP\"", 1);
+    let e = error_of(&text);
+    assert_mentions(&e, &["string[1].id", "smaller than the outer diameter"]);
+}
+
+#[test]
+fn md_not_strictly_increasing() {
+    let text = reference_text().replacen("    [60.0, 0.000000, 0.0],", "    [20.0, 0.000000, 0.0],", 1);
+    let e = error_of(&text);
+    assert_mentions(&e, &["survey.stations", "bad.toml:"]);
+}
+
+#[test]
+fn inclination_out_of_range() {
+    let text = reference_text().replacen("    [60.0, 0.000000, 0.0],", "    [60.0, 190.0, 0.0],", 1);
+    let e = error_of(&text);
+    assert_mentions(&e, &["survey.stations", "0–180°", "190"]);
+}
+
+#[test]
+fn string_longer_than_the_survey() {
+    let text = reference_text().replacen("bit_md = 3778.1", "bit_md = 4800", 1);
+    let e = error_of(&text);
+    assert_mentions(&e, &["operation.bit_md", "survey ends at 4550.0 m"]);
+}
+
+#[test]
+fn hot_outside_the_string() {
+    for bad in ["placement = -5", "placement = 5000"] {
+        let text = reference_text().replacen("placement = 206.3", bad, 1);
+        let e = error_of(&text);
+        assert_mentions(&e, &["hot.placement", "outside the string"]);
+    }
+}
+
+#[test]
+fn wrong_type_and_bad_unit() {
+    let e = error_of(&reference_text().replacen("wob = \"80 kN\"", "wob = \"80 kg\"", 1));
+    assert_mentions(&e, &["operation.wob", "kN", "klbf"]);
+    let e = error_of(&reference_text().replacen("frequency = 16", "frequency = true", 1));
+    assert!(e.starts_with("bad.toml:"), "{e}");
+}
+
+#[test]
+fn zero_frequency_and_mud_heavier_than_steel() {
+    let e = error_of(&reference_text().replacen("frequency = 16", "frequency = 0", 1));
+    assert_mentions(&e, &["hot.frequency", "greater than zero"]);
+    let e = error_of(&reference_text().replacen("mud_density = 1200", "mud_density = 9000", 1));
+    assert_mentions(&e, &["fluid.mud_density", "float"]);
+}
