@@ -1,0 +1,124 @@
+//! The command line end to end: JSON keys, report files, the HTML report and its SVGs,
+//! determinism across thread counts.
+
+mod common;
+
+use assert_cmd::Command;
+use common::repo;
+use serde_json::Value;
+use std::path::Path;
+
+fn hotadvisor(dir: &Path) -> Command {
+    let mut cmd = Command::cargo_bin("hotadvisor").unwrap();
+    cmd.current_dir(dir);
+    cmd
+}
+
+fn json_of(output: &[u8]) -> Value {
+    serde_json::from_slice(output).unwrap_or_else(|e| panic!("stdout is not JSON ({e}): {}", String::from_utf8_lossy(output)))
+}
+
+/// A copy of the reference well with a short reduced run and a small optimiser budget.
+fn quick_scenario(dir: &Path) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(repo("scenarios/well-xx1.toml")).unwrap();
+    let text = text.replace("bit_stiffness = 5e7\n", "bit_stiffness = 5e7\n\n[dynamics.reduced]\nsettle = 1.0\naveraging = 0.5\n").replace("seed = 1\n", "seed = 1\nbudget = 12\ntop = 3\n\n[optimize.uncertainty]\ndelta0_mm = [0.05, 0.2]\nexcitation = [\"external\"]\nrecommendations = 2\n");
+    let path = dir.join("quick.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn static_json_has_the_summary_keys_and_nothing_else_on_stdout() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = hotadvisor(dir.path()).args(["static", repo("scenarios/well-xx1.toml").to_str().unwrap(), "--json", "-"]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v = json_of(&out.stdout);
+    for key in ["hook_load_N", "pickup_hook_load_N", "slackoff_hook_load_N", "max_compression_N", "nodes"] {
+        assert!(v[key].is_number(), "missing {key}");
+    }
+    assert!((v["max_compression_N"].as_f64().unwrap() - 157.4e3).abs() < 1e3);
+    for file in ["static.csv", "well-path.svg", "tension.svg", "normal-force.svg", "drag-chart.svg", "static.json"] {
+        assert!(dir.path().join("reports/well-xx1").join(file).is_file(), "{file}");
+    }
+}
+
+#[test]
+fn simulate_json_has_the_metric_keys_and_is_the_same_for_any_thread_count() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = repo("scenarios/well-xx1.toml");
+    let run = |threads: &str| {
+        let out = hotadvisor(dir.path()).args(["--threads", threads, "simulate", scenario.to_str().unwrap(), "--duration", "3", "--amplitude", "4.5klbf", "--placement", "1300ft", "--json", "-"]).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        json_of(&out.stdout)
+    };
+    let (a, b) = (run("1"), run("2"));
+    assert_eq!(a, b);
+    for key in ["drag_reduction", "propagation_length_m", "propagation_above_m", "propagation_below_m", "hook_load_static_N", "hook_load_mean_N", "wob_mean_N", "wob_amplitude_N", "wob_fluctuation_ratio", "dt_s", "duration_s", "nodes", "steps"] {
+        assert!(a[key].is_number(), "missing {key}");
+    }
+    assert_eq!(a["scheme"], "dr+dahl");
+    assert_eq!(a["stick_slip"], false);
+    assert!((a["placement_m"].as_f64().unwrap() - 396.24).abs() < 1e-9);
+    assert!((a["amplitude_N"].as_f64().unwrap() - 20017.0).abs() < 1.0);
+}
+
+#[test]
+fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = quick_scenario(dir.path());
+    let run = |threads: &str| {
+        let out = hotadvisor(dir.path()).args(["--threads", threads, "optimize", scenario.to_str().unwrap(), "--json", "-"]).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let mut v = json_of(&out.stdout);
+        v.as_object_mut().unwrap().remove("wall_s");
+        v
+    };
+    let (a, b) = (run("1"), run("2"));
+    assert_eq!(a, b, "optimize JSON differs between 1 and 2 threads");
+    let recs = a["recommendations"].as_array().unwrap();
+    assert!(!recs.is_empty());
+    for r in recs {
+        for key in ["amplitude_N", "frequency_Hz", "placement_m", "drag_reduction", "propagation_length_m", "wob_fluctuation_ratio"] {
+            assert!(r[key].is_number(), "missing {key}");
+        }
+        assert_eq!(r["feasible"], true);
+        assert!(r["resonance_margin"].is_number() || r["resonance_margin"].is_null());
+    }
+    assert!(a["evaluations"].as_u64().unwrap() > 0);
+    // The HTML parses, and every inline SVG parses and carries its data series.
+    let html = std::fs::read_to_string(dir.path().join("reports/well-xx1/index.html")).unwrap();
+    let options = roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() };
+    let doc = roxmltree::Document::parse_with_options(&html, options).expect("index.html is well-formed");
+    let svgs: Vec<_> = doc.descendants().filter(|n| n.tag_name().name() == "svg").collect();
+    assert!(svgs.len() >= 6, "{} charts", svgs.len());
+    for svg in svgs {
+        let desc = svg.descendants().find(|n| n.tag_name().name() == "desc").and_then(|d| d.text()).unwrap_or("");
+        assert!(desc.contains("series") || desc.contains("grid="), "a chart without data series: {desc}");
+        assert!(svg.descendants().any(|n| matches!(n.tag_name().name(), "polyline" | "path" | "rect" | "circle")));
+    }
+    for needle in ["Recommendations", "Drag reduction map", "Frequency and the string", "Optimiser convergence", "The best candidate"] {
+        assert!(html.contains(needle), "report lacks `{needle}`");
+    }
+}
+
+#[test]
+fn modes_json_lists_frequencies_and_bit_participation() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = hotadvisor(dir.path()).args(["modes", repo("scenarios/well-xx1.toml").to_str().unwrap(), "--band", "0-40", "--json", "-"]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v = json_of(&out.stdout);
+    let modes = v["modes"].as_array().unwrap();
+    assert!(modes.len() > 40);
+    assert!(modes.windows(2).all(|w| w[0]["frequency_Hz"].as_f64() < w[1]["frequency_Hz"].as_f64()));
+    assert!(modes.iter().all(|m| (0.0..=1.0).contains(&m["bit_participation"].as_f64().unwrap())));
+}
+
+#[test]
+fn a_time_step_above_the_bound_is_refused_with_exit_1() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = hotadvisor(dir.path()).args(["simulate", repo("scenarios/well-xx1.toml").to_str().unwrap(), "--dt", "0.002", "--duration", "1"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("stability bound") && !err.contains("panicked"), "{err}");
+    assert!(!dir.path().join("reports").exists(), "nothing may be written for a refused run");
+}
