@@ -122,3 +122,29 @@ fn a_time_step_above_the_bound_is_refused_with_exit_1() {
     assert!(err.contains("stability bound") && !err.contains("panicked"), "{err}");
     assert!(!dir.path().join("reports").exists(), "nothing may be written for a refused run");
 }
+
+#[test]
+fn an_interrupted_optimize_stops_cleanly_with_complete_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = quick_scenario(dir.path());
+    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("hotadvisor"))
+        .current_dir(dir.path())
+        .args(["--threads", "1", "optimize", scenario.to_str().unwrap(), "--budget", "2000"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    assert!(std::process::Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap().success());
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("interrupted") && !stderr.contains("panicked"), "{stderr}");
+    let report = dir.path().join("reports/well-xx1");
+    let json: Value = serde_json::from_str(&std::fs::read_to_string(report.join("optimize.json")).unwrap()).unwrap();
+    assert_eq!(json["interrupted"], true);
+    let html = std::fs::read_to_string(report.join("index.html")).unwrap();
+    roxmltree::Document::parse_with_options(&html, roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() }).unwrap();
+    let leftovers: Vec<_> = std::fs::read_dir(&report).unwrap().filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().ends_with(".tmp")).collect();
+    assert!(leftovers.is_empty());
+}
