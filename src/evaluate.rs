@@ -41,6 +41,7 @@ pub fn evaluate(scenario: &Scenario, setting: HotSetting, spec: &RunSpec) -> Res
     let (mesh, model) = model_at(scenario, setting.placement_m)?;
     let spec = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
     let mut warnings = crate::guards::run_warnings(scenario, &mesh, &spec);
+    warnings.extend(crate::guards::resonance_warning(scenario, &model, &spec));
     warnings.extend(crate::buckling::check(scenario, &mesh).warnings());
     Ok(dynamics::simulate(&model, &spec, mesh.hot_placement_m(), warnings)?)
 }

@@ -1,7 +1,8 @@
 //! Physical and numerical sanity guards: warn when inputs leave the calibrated or sensible
 //! range instead of silently computing.
 
-use crate::dynamics::{FrictionScheme, RunSpec, TimeStep};
+use crate::dynamics::{BitMode, DynamicModel, FrictionScheme, RunSpec, TimeStep};
+use crate::modal::{AxialChain, ResonanceRule};
 use crate::friction::DieterichRuina;
 use crate::scenario::Scenario;
 use crate::string::Mesh;
@@ -36,4 +37,27 @@ pub fn run_warnings(scenario: &Scenario, mesh: &Mesh, spec: &RunSpec) -> Vec<Str
         ));
     }
     warnings
+}
+
+/// A warning when the HOT frequency lies within the resonance margin of an axial mode that
+/// couples the HOT to the bit (MODEL.md Section 9; the optimiser rejects such settings).
+pub fn resonance_warning(scenario: &Scenario, model: &DynamicModel, spec: &RunSpec) -> Option<String> {
+    let n = model.bit_node();
+    let kb = if spec.bit == BitMode::Rock { spec.bit_stiffness_n_per_m } else { 0.0 };
+    let chain = AxialChain { node_mass_kg: &model.node_mass_kg, element_stiffness_n_per_m: &model.element_stiffness_n_per_m[..n], bit_spring_n_per_m: kb };
+    let rule = ResonanceRule {
+        relative_margin: scenario.optimize.resonance_margin,
+        coupling_threshold: scenario.optimize.resonance_coupling.unwrap_or(ResonanceRule::DEFAULT_COUPLING),
+    };
+    let f = spec.frequency_hz;
+    let modes = chain.modes_in_band(0.0, f * (1.0 + rule.relative_margin) + 1.0).ok()?;
+    let check = rule.check(f, &modes, model.hot_upper_node);
+    check.violates.then(|| {
+        format!(
+            "the HOT frequency {f} Hz is within {:.0} % of the {:.2} Hz axial mode that couples the tool to the bit (coupling {:.2}): expect resonant WOB fluctuation; `hotadvisor modes` lists the modes",
+            100.0 * rule.relative_margin,
+            check.nearest_strong_mode_hz.unwrap_or(f64::NAN),
+            check.nearest_strong_coupling
+        )
+    })
 }

@@ -81,6 +81,11 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
             console.warn(w);
         }
     }
+    if let Ok(mesh) = scenario.mesh() {
+        for w in crate::buckling::check(&scenario, &mesh).warnings() {
+            console.warn(format!("{w} (HOT at the scenario's placement)"));
+        }
+    }
     let threshold = scenario.optimize.resonance_coupling.unwrap_or(ResonanceRule::DEFAULT_COUPLING);
     let mut files = OutputSet::new();
     optimize_page::optimize_files(&scenario, &result, threshold, &mut files)?;
