@@ -1,5 +1,5 @@
 //! `hotadvisor sweep`: a full-factorial or listed parameter sweep, sharded and resumable,
-//! one JSON-lines row per point (see `crate::sweep` and docs/sweeps.md).
+//! one JSON-lines row per point (see `crate::sweep` and the README section "Sweeps, CI and HPC").
 
 use super::common::{self, Console, Exit};
 use crate::interrupt;
