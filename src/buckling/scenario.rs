@@ -67,15 +67,7 @@ pub fn check(scenario: &Scenario, mesh: &Mesh) -> ScenarioBuckling {
     let (sliding, contact) = match scenario.buckling {
         BucklingMode::Check => (assess(mesh, &limits, &plain, false), None),
         BucklingMode::Contact => {
-            let solution = solve_with_buckling(
-                mesh,
-                &scenario.element_mu(mesh),
-                TripMode::Sliding {
-                    wob_n: scenario.operation.wob_n,
-                },
-                &limits,
-                &ContactOptions::default(),
-            );
+            let solution = sliding_state_with_buckling(scenario, mesh);
             (assess(mesh, &limits, &solution.state, true), Some(solution))
         }
     };
