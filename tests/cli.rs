@@ -148,3 +148,15 @@ fn an_interrupted_optimize_stops_cleanly_with_complete_files() {
     let leftovers: Vec<_> = std::fs::read_dir(&report).unwrap().filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().ends_with(".tmp")).collect();
     assert!(leftovers.is_empty());
 }
+
+#[test]
+fn an_unwritable_report_folder_is_a_clear_error_and_leaves_nothing_behind() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("not-a-dir"), "a file where the report folder should be").unwrap();
+    let out = hotadvisor(dir.path()).args(["static", repo("scenarios/well-xx1.toml").to_str().unwrap(), "--out", "not-a-dir/reports"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("not-a-dir") && err.contains("--out") && !err.contains("panicked"), "{err}");
+    let names: Vec<String> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    assert_eq!(names, vec!["not-a-dir".to_string()]);
+}
