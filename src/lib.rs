@@ -12,6 +12,7 @@ pub mod bench;
 pub mod buckling;
 pub mod calibrate;
 pub mod cli;
+pub mod compare;
 pub mod dynamics;
 pub mod evaluate;
 pub mod friction;

@@ -5,6 +5,7 @@
 mod bench;
 mod calibrate;
 mod common;
+mod compare;
 mod merge;
 mod modes;
 mod optimize;
@@ -51,6 +52,8 @@ enum Command {
     Merge(merge::MergeArgs),
     /// Chart drag reduction across sweeps from `merge --history` files.
     SweepTrend(sweep_trend::SweepTrendArgs),
+    /// Compare candidate BHAs side by side: DR, best placement, WOB fluctuation, hook load, propagation.
+    Compare(compare::CompareArgs),
     /// Calibrate friction: lab fits (dr, empirical, dahl) and the friction factor from hook loads.
     Calibrate(calibrate::CalibrateArgs),
     /// Predicted against measured hook load for every friction scheme: MRE, RMSE, chart.
@@ -82,6 +85,7 @@ pub fn main() -> ExitCode {
         Command::Sweep(args) => sweep::run(args),
         Command::Merge(args) => merge::run(args),
         Command::SweepTrend(args) => sweep_trend::run(args),
+        Command::Compare(args) => compare::run(args),
         Command::Calibrate(args) => calibrate::run(args),
         Command::Validate(args) => validate::run(args),
     };

@@ -53,6 +53,9 @@ pub struct ScenarioFile {
     /// Buckling: `"check"` (default: limits and warnings only) or `"contact"` (also add the
     /// helical-buckling wall contact force to the normal force).
     pub buckling: Option<String>,
+    /// Candidate BHAs to compare with this base case (`[[variant]]`, see [`VariantTable`]).
+    #[serde(default)]
+    pub variant: Vec<VariantTable>,
 }
 
 /// `[survey]`: either inline stations or a CSV file.
@@ -313,3 +316,82 @@ pub struct ToolCurvePointTable {
     pub amplitude: Quantity,
 }
 
+
+/// `[[variant]]`: a candidate BHA, the base scenario with its string (and optionally its HOT)
+/// changed, for `hotadvisor compare`. Everything else is the base scenario's.
+///
+/// ```toml
+/// [[variant]]
+/// name = "hwdp-216"                              # names the case (letters, digits, - _ .)
+/// description = "HWDP 216 m instead of 108 m"    # optional
+/// replace = [ { section = 7, length = 216 } ]    # change fields of base [[string]] sections
+///
+/// [[variant]]
+/// name = "heavier-hot"
+/// replace = [ { section = 5, length = 5.5, linear_mass = 95 } ]
+/// hot = { amplitude = "25 kN" }                  # change [hot] keys
+/// ```
+///
+/// `replace` entries name a base section by its 0-based index in the `[[string]]` list (0 =
+/// the first table, normally the bit; the same index error messages show as `string[N]`) and
+/// give only the keys to change. `string = [ { kind = "bit", ... }, ... ]` (or
+/// `[[variant.string]]` tables) replaces the whole list instead. A variant that changes the
+/// string puts the HOT where its own string lists the `hot` section unless it sets
+/// `hot.placement`; a `"rest"` top section absorbs any change in length.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VariantTable {
+    /// Case name, unique in the file and different from the scenario's name.
+    pub name: String,
+    /// Free text shown in the comparison.
+    pub description: Option<String>,
+    /// Field changes to base sections.
+    pub replace: Option<Vec<SectionPatch>>,
+    /// A complete string, bit first, in the `[[string]]` format (instead of `replace`).
+    pub string: Option<Vec<SectionTable>>,
+    /// Changes to `[hot]` (amplitude, frequency, placement, stiffness, excitation).
+    pub hot: Option<HotPatch>,
+}
+
+/// One `replace` entry of a `[[variant]]`: the base section `section` (0-based) with the keys
+/// given here changed; keys as in `[[string]]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SectionPatch {
+    /// 0-based index of the base `[[string]]` section to change.
+    pub section: usize,
+    /// New label.
+    pub name: Option<String>,
+    /// New kind.
+    pub kind: Option<String>,
+    /// New length (or `"rest"` for the top section).
+    pub length: Option<LengthOrRest>,
+    /// New outer diameter.
+    pub od: Option<Quantity>,
+    /// New inner diameter.
+    pub id: Option<Quantity>,
+    /// New linear mass.
+    pub linear_mass: Option<Quantity>,
+    /// New Young's modulus.
+    pub youngs_modulus: Option<Quantity>,
+    /// New steel density.
+    pub steel_density: Option<Quantity>,
+    /// New joint length.
+    pub joint_length: Option<Quantity>,
+}
+
+/// The `hot` table of a `[[variant]]`: the `[hot]` keys to change.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HotPatch {
+    /// New force amplitude.
+    pub amplitude: Option<Quantity>,
+    /// New frequency.
+    pub frequency: Option<Quantity>,
+    /// New placement (distance from the bit to the tool's lower end).
+    pub placement: Option<Quantity>,
+    /// New spring stiffness.
+    pub stiffness: Option<Quantity>,
+    /// New excitation mode.
+    pub excitation: Option<String>,
+}

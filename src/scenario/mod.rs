@@ -3,14 +3,19 @@
 //!
 //! [`file`] is the format as written (unknown keys rejected); [`Scenario`] is the validated,
 //! SI model every command works from. See the README for the format with units.
+//!
+//! A file may also list candidate BHAs as `[[variant]]` tables ([`file::VariantTable`]): each
+//! becomes a full scenario, validated like the base ([`Scenario::cases`], `hotadvisor compare`).
 
 mod error;
 pub mod file;
 mod locate;
 mod model;
 mod validate;
+mod variant;
 
 pub use error::{Location, ScenarioError};
+pub use variant::is_valid_name;
 pub use model::{
     PlacementOrMeshError,
     BucklingMode, Fluid, Hot, Operation, OptimizeSettings, PlacementSnap, Scenario, ToolCurvePoint, Uncertainty,

@@ -156,6 +156,10 @@ pub struct Scenario {
     pub optimize: OptimizeSettings,
     /// Buckling treatment.
     pub buckling: BucklingMode,
+    /// The file's `[[variant]]` cases, each a full scenario named after its variant (empty
+    /// for a variant itself).
+    #[serde(skip)]
+    pub variants: Vec<Scenario>,
 }
 
 impl Scenario {
@@ -172,6 +176,17 @@ impl Scenario {
     /// Parse and validate scenario text; `path` names it in messages and anchors relative paths.
     pub fn from_text(text: &str, path: &std::path::Path) -> Result<Scenario, super::ScenarioError> {
         super::validate::from_text(text, path)
+    }
+
+    /// The `[[variant]]` cases as (name, scenario), in file order.
+    pub fn variants(&self) -> Vec<(String, Scenario)> {
+        self.variants.iter().map(|v| (v.name.clone(), v.clone())).collect()
+    }
+
+    /// The base case followed by its variants, as (name, scenario).
+    pub fn cases(&self) -> Vec<(String, Scenario)> {
+        let base = Scenario { variants: Vec::new(), ..self.clone() };
+        std::iter::once((self.name.clone(), base)).chain(self.variants()).collect()
     }
 
     /// Sliding velocity vs = ROP (m/s).

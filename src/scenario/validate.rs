@@ -99,6 +99,14 @@ fn shown(q: &Quantity) -> String {
 /// Parse and validate scenario text.
 pub(super) fn from_text(text: &str, path: &Path) -> Result<Scenario> {
     let raw: ScenarioFile = toml::from_str(text).map_err(|e| syntax_error(e, text, path))?;
+    let mut scenario = from_raw(&raw, text, path)?;
+    scenario.variants = super::variant::variants_of(&raw, &scenario.name, text, path)?;
+    Ok(scenario)
+}
+
+/// Validate a parsed file (the base case, or a `[[variant]]` merged into it); its variants
+/// are left empty.
+pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Scenario> {
     let ctx = Ctx { file: path, text, units: raw.units };
     let name = match &raw.name {
         Some(n) if !n.trim().is_empty() && n.chars().all(|c| c.is_alphanumeric() || "-_.".contains(c)) => n.clone(),
@@ -143,6 +151,7 @@ pub(super) fn from_text(text: &str, path: &Path) -> Result<Scenario> {
         dynamics,
         optimize,
         buckling,
+        variants: Vec::new(),
     })
 }
 

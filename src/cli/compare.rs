@@ -1,0 +1,217 @@
+//! `hotadvisor compare`: candidate BHAs side by side (several scenario files, or one file's
+//! base case and its `[[variant]]`s).
+
+use super::common::{self, Console};
+use super::overrides::{self, ModelOverrides};
+use crate::compare::{check, compare, page, AtSetting, CompareMode};
+use crate::report::{text_table, OutputSet};
+use crate::scenario::{is_valid_name, Scenario};
+use crate::units::{parse_quantity, Dimension, UnitSystem};
+use anyhow::{anyhow, bail, Result};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+/// Compare candidate BHAs: for each case, the optimiser's best HOT setting (or one given
+/// setting with --at), side by side: DR, placement, WOB fluctuation, hook load, propagation.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Cases: each file's base case, then its [[variant]] tables (a variant is the base file with\n`replace = [ { section = 7, length = 216 } ]`, a whole `string = [...]` or `hot = {...}` changed).\nWrites reports/<name>/compare.html (open it in a browser) and compare.json.\n\nExamples:\n  hotadvisor compare scenarios/well-xx1-bhas.toml\n  hotadvisor compare scenarios/well-xx1-bhas.toml --at \"amplitude=20kN,frequency=15,placement=400\"\n  hotadvisor compare a.toml b.toml --budget 60 --name a-vs-b --json -"
+)]
+pub struct CompareArgs {
+    /// Scenario files (TOML); each contributes its base case and its [[variant]]s.
+    #[arg(required = true, value_name = "SCENARIO")]
+    pub scenarios: Vec<PathBuf>,
+    /// Evaluate this HOT setting on every case instead of optimising: `amplitude=20kN,frequency=15,placement=400`
+    /// (force N or with a unit, Hz, distance from the bit to the tool's lower end m or with a unit);
+    /// a key left out takes each case's [hot] value, `--at hot` takes them all from there.
+    #[arg(long, value_name = "SETTING")]
+    pub at: Option<String>,
+    /// With --at: run each case for the scenario's full [dynamics] duration instead of the optimiser's reduced run.
+    #[arg(long, requires = "at")]
+    pub full: bool,
+    /// Search evaluations per case (reduced-time runs) [default: the first scenario's optimize.budget, else 120].
+    #[arg(long, value_name = "N", conflicts_with = "at")]
+    pub budget: Option<usize>,
+    /// Report folder name under reports/ [default: the single scenario's name, else `compare`].
+    #[arg(long, value_name = "NAME")]
+    pub name: Option<String>,
+    #[command(flatten)]
+    pub model: ModelOverrides,
+    /// Write the comparison as JSON to PATH (`-` = stdout; then nothing else goes to stdout).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<String>,
+    /// Report folder [default: reports/<name>/].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Parse `--at`: `amplitude=20kN,frequency=15,placement=400`, any subset, or `hot`.
+pub fn parse_at(text: &str) -> Result<AtSetting> {
+    let mut at = AtSetting::default();
+    if text.trim().eq_ignore_ascii_case("hot") {
+        return Ok(at);
+    }
+    if text.trim().is_empty() {
+        bail!("--at: expected `amplitude=20kN,frequency=15,placement=400` (any of the three) or `hot`, found an empty value");
+    }
+    for part in text.split(',') {
+        let Some((key, value)) = part.split_once('=') else {
+            bail!(
+                "--at: expected key=value, found `{}` (keys: amplitude, frequency, placement)",
+                part.trim()
+            );
+        };
+        let (key, value) = (key.trim(), value.trim());
+        let slot = match key {
+            "amplitude" => &mut at.amplitude_n,
+            "frequency" => &mut at.frequency_hz,
+            "placement" => &mut at.placement_m,
+            _ => bail!("--at: unknown key `{key}`: expected amplitude, frequency or placement"),
+        };
+        if slot.is_some() {
+            bail!("--at: `{key}` is given twice");
+        }
+        *slot = Some(match key {
+            "amplitude" => overrides::force("--at amplitude", value)?,
+            "frequency" => {
+                let f = parse_quantity(value, Dimension::Frequency, UnitSystem::Si)
+                    .map_err(|e| anyhow!("--at frequency: {e}"))?;
+                if !(f > 0.0 && f <= 1e3) {
+                    bail!("--at frequency: expected above 0 and at most 1000 Hz, found {value}");
+                }
+                f
+            }
+            _ => {
+                let d = overrides::length("--at placement", value)?;
+                if d < 0.0 {
+                    bail!("--at placement: the distance from the bit cannot be negative, found {value}");
+                }
+                d
+            }
+        });
+    }
+    Ok(at)
+}
+
+/// Every case of every file, with the model overrides applied; case names must be unique.
+fn load_cases(args: &CompareArgs) -> Result<Vec<(String, Scenario)>> {
+    let mut cases: Vec<(String, Scenario)> = Vec::new();
+    for path in &args.scenarios {
+        let scenario = common::load_scenario(path)?;
+        for (name, mut case) in scenario.cases() {
+            args.model.apply(&mut case)?;
+            if let Some((_, other)) = cases.iter().find(|(n, _)| *n == name) {
+                let where_ = |s: &Scenario| {
+                    s.file
+                        .as_ref()
+                        .map_or_else(String::new, |p| p.display().to_string())
+                };
+                bail!(
+                    "two cases are named `{name}` ({} and {}): rename a scenario or a [[variant]]",
+                    where_(other),
+                    where_(&case)
+                );
+            }
+            cases.push((name, case));
+        }
+    }
+    if cases.len() < 2 {
+        bail!("{}: nothing to compare: give two or more scenario files, or add [[variant]] tables (see `hotadvisor compare --help`)", args.scenarios[0].display());
+    }
+    Ok(cases)
+}
+
+/// Refuse output targets that cannot be written, before any case runs.
+fn check_targets(dir: &Path, json: &Option<String>) -> Result<()> {
+    if dir.exists() && !dir.is_dir() {
+        bail!(
+            "the report folder {} exists and is not a folder: pass --out DIR",
+            dir.display()
+        );
+    }
+    if let Some(target) = json.as_deref().filter(|t| *t != "-") {
+        let path = Path::new(target);
+        let parent = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        if path.is_dir() {
+            bail!(
+                "--json {target}: that is a folder: give a file name, e.g. {}",
+                path.join("compare.json").display()
+            );
+        }
+        if !parent.is_dir() {
+            bail!(
+                "--json {target}: the folder {} does not exist",
+                parent.display()
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Run `compare`.
+pub fn run(args: CompareArgs) -> Result<()> {
+    let at = args.at.as_deref().map(parse_at).transpose()?;
+    if let Some(n) = args.name.as_deref().filter(|n| !is_valid_name(n)) {
+        bail!("--name: the name names the report folder: use letters, digits, `-`, `_` or `.`, found `{n}`");
+    }
+    let cases = load_cases(&args)?;
+    let name = args.name.clone().unwrap_or_else(|| {
+        if args.scenarios.len() == 1 {
+            cases[0].1.name.clone()
+        } else {
+            "compare".into()
+        }
+    });
+    let mode = match at {
+        Some(setting) => CompareMode::At {
+            setting,
+            full_run: args.full,
+        },
+        None => {
+            let budget = args.budget.or(cases[0].1.optimize.budget).unwrap_or(120);
+            if !(8..=100_000).contains(&budget) {
+                bail!("--budget: expected 8 to 100000 evaluations per case, found {budget}");
+            }
+            CompareMode::Optimise { budget }
+        }
+    };
+    check(&cases, mode).map_err(|e| anyhow!(e))?;
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| Path::new("reports").join(&name));
+    check_targets(&dir, &args.json)?;
+    let console = Console::new(&args.json, false);
+    crate::interrupt::install().map_err(|e| anyhow!(e))?;
+    let bar = common::progress(mode.work(cases.len()) as u64, "comparing");
+    let progress = |done: usize| bar.set_position(done as u64);
+    let result = compare(&cases, mode, crate::interrupt::flag(), &progress);
+    bar.finish_and_clear();
+    console.line(format!(
+        "BHA comparison: {name} ({} cases, {:.1} s)",
+        result.rows.len(),
+        result.wall_s
+    ));
+    console.line(text_table(&page::HEADERS, &page::table_rows(&result)));
+    let mut files = OutputSet::new();
+    page::compare_files(&name, &cases, &result, &mut files)?;
+    files.commit(&dir)?;
+    console.line(format!("report: {}", dir.join("compare.html").display()));
+    if let Some(target) = &args.json {
+        common::write_json(target, &page::compare_json(&cases, &result))?;
+    }
+    if result.interrupted {
+        return Err(common::Exit {
+            code: 130,
+            message: format!(
+                "interrupted: the cases done so far are in {}",
+                dir.display()
+            ),
+        }
+        .into());
+    }
+    Ok(())
+}

@@ -1,0 +1,293 @@
+//! Candidate BHAs side by side (`hotadvisor compare`): for each case, the optimiser's best
+//! setting or one given HOT setting, with drag reduction, WOB fluctuation, hook load and
+//! propagation. Cases are scenarios: several files, or a file's base case and its
+//! `[[variant]]`s ([`crate::scenario::Scenario::cases`]).
+
+pub mod page;
+
+use crate::dynamics::RunSpec;
+use crate::evaluate::{model_at, HotSetting};
+use crate::optimise::{optimise, Candidate, HotProblem, OptimiseOptions};
+use crate::scenario::Scenario;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::Instant;
+
+/// A HOT setting for [`CompareMode::At`]; a value left out is each case's own `[hot]` value.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct AtSetting {
+    /// Force amplitude Fa (N).
+    pub amplitude_n: Option<f64>,
+    /// Frequency f (Hz).
+    pub frequency_hz: Option<f64>,
+    /// Distance from the bit to the HOT's lower end D (m).
+    pub placement_m: Option<f64>,
+}
+
+impl AtSetting {
+    /// The setting on one case: the given values, the rest from its `[hot]`.
+    pub fn resolve(&self, scenario: &Scenario) -> HotSetting {
+        HotSetting {
+            amplitude_n: self.amplitude_n.unwrap_or(scenario.hot.amplitude_n),
+            frequency_hz: self.frequency_hz.unwrap_or(scenario.hot.frequency_hz),
+            placement_m: self
+                .placement_m
+                .unwrap_or(scenario.hot.placement_from_bit_m),
+        }
+    }
+}
+
+impl From<HotSetting> for AtSetting {
+    fn from(s: HotSetting) -> Self {
+        AtSetting {
+            amplitude_n: Some(s.amplitude_n),
+            frequency_hz: Some(s.frequency_hz),
+            placement_m: Some(s.placement_m),
+        }
+    }
+}
+
+/// What each case is run with.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CompareMode {
+    /// The optimiser with this search budget (reduced-time runs, no uncertainty re-runs).
+    Optimise {
+        /// Search evaluations per case (at least 8).
+        budget: usize,
+    },
+    /// One HOT setting per case, checked against the same constraints as the optimiser.
+    At {
+        /// The setting.
+        setting: AtSetting,
+        /// Use the scenario's full run (`[dynamics]` duration) instead of the reduced run.
+        full_run: bool,
+    },
+}
+
+impl CompareMode {
+    /// Progress units of a comparison of `cases` cases (search evaluations or runs).
+    pub fn work(&self, cases: usize) -> usize {
+        match self {
+            CompareMode::Optimise { budget } => cases * budget,
+            CompareMode::At { .. } => cases,
+        }
+    }
+}
+
+/// One case's result.
+#[derive(Debug, Clone, Serialize)]
+pub struct ComparisonRow {
+    /// Case name.
+    pub name: String,
+    /// SHA-256 of the scenario file text the case comes from.
+    pub scenario_sha256: String,
+    /// The HOT setting: the optimiser's best, or the one evaluated.
+    pub setting: HotSetting,
+    /// Drag reduction rate `1 − D1/D0`.
+    pub drag_reduction: f64,
+    /// Propagation length of the vibration (m).
+    pub propagation_length_m: f64,
+    /// WOB fluctuation ratio (amplitude / set point).
+    pub wob_fluctuation_ratio: f64,
+    /// Static hook load while sliding, as the dynamic model sees it (N, no block weight).
+    pub hook_load_static_n: f64,
+    /// Mean hook load with the HOT running (N, no block weight).
+    pub hook_load_mean_n: f64,
+    /// Whether the setting meets the WOB-fluctuation and resonance constraints.
+    pub feasible: bool,
+    /// Why it is infeasible, failed or interrupted, and buckling at the placement (empty if none).
+    pub note: String,
+}
+
+/// The comparison of all cases, in the order given.
+#[derive(Debug, Clone, Serialize)]
+pub struct Comparison {
+    /// What each case was run with.
+    pub mode: CompareMode,
+    /// One row per case run.
+    pub rows: Vec<ComparisonRow>,
+    /// Stopped by an interrupt: later cases are missing.
+    pub interrupted: bool,
+    /// Wall time (s).
+    pub wall_s: f64,
+}
+
+/// Check, before running anything, that every case can be run in `mode`: the HOT fits where
+/// `--at` puts it and the optimiser can be set up. The error names the case.
+pub fn check(cases: &[(String, Scenario)], mode: CompareMode) -> Result<(), String> {
+    for (name, scenario) in cases {
+        let spec = RunSpec::reduced(scenario);
+        HotProblem::new(scenario, spec).map_err(|e| format!("case `{name}`: {e}"))?;
+        if let CompareMode::At { setting, .. } = mode {
+            let s = setting.resolve(scenario);
+            scenario
+                .mesh_with_hot_at(s.placement_m)
+                .map_err(|e| format!("case `{name}`: {e}"))?;
+        }
+    }
+    Ok(())
+}
+
+/// Run every case: optimisations one after the other (each is parallel inside), single
+/// settings in parallel. Deterministic: the result does not depend on the thread count.
+/// `progress` receives the work done so far (see [`CompareMode::work`]).
+pub fn compare(
+    cases: &[(String, Scenario)],
+    mode: CompareMode,
+    stop: &AtomicBool,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Comparison {
+    let start = Instant::now();
+    let stopped = || stop.load(Ordering::Relaxed);
+    let rows: Vec<ComparisonRow> = match mode {
+        CompareMode::Optimise { budget } => {
+            let mut rows = Vec::with_capacity(cases.len());
+            for (i, (name, scenario)) in cases.iter().enumerate() {
+                if stopped() {
+                    break;
+                }
+                let offset = i * budget;
+                rows.push(optimised_row(name, scenario, budget, stop, &|done| {
+                    progress(offset + done.min(budget))
+                }));
+                progress(offset + budget);
+            }
+            rows
+        }
+        CompareMode::At { setting, full_run } => {
+            let done = AtomicUsize::new(0);
+            let rows: Vec<Option<ComparisonRow>> = cases
+                .par_iter()
+                .map(|(name, scenario)| {
+                    if stopped() {
+                        return None;
+                    }
+                    let row = evaluated_row(name, scenario, setting.resolve(scenario), full_run);
+                    progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                    Some(row)
+                })
+                .collect();
+            rows.into_iter().flatten().collect()
+        }
+    };
+    let interrupted =
+        rows.len() < cases.len() || (matches!(mode, CompareMode::Optimise { .. }) && stopped());
+    Comparison {
+        mode,
+        rows,
+        interrupted,
+        wall_s: start.elapsed().as_secs_f64(),
+    }
+}
+
+/// The optimiser's best setting on one case.
+fn optimised_row(
+    name: &str,
+    scenario: &Scenario,
+    budget: usize,
+    stop: &AtomicBool,
+    progress: &(dyn Fn(usize) + Sync),
+) -> ComparisonRow {
+    let mut quick = scenario.clone();
+    quick.optimize.uncertainty.recommendations = 0;
+    let result = match optimise(
+        &quick,
+        OptimiseOptions {
+            budget,
+            robust: false,
+            report_extras: false,
+        },
+        stop,
+        progress,
+    ) {
+        Ok(r) => r,
+        Err(e) => {
+            return failed_row(
+                name,
+                scenario,
+                format!("the optimiser could not start: {e}"),
+            )
+        }
+    };
+    let mut notes = Vec::new();
+    if result.interrupted {
+        notes.push("interrupted: best so far".to_string());
+    }
+    match result.recommendations.first() {
+        Some(best) => row_of(name, scenario, &best.candidate, notes),
+        None => {
+            notes.push(
+                "no feasible setting in the search box; the best infeasible one is shown".into(),
+            );
+            let best = result
+                .candidates
+                .iter()
+                .filter(|c| c.drag_reduction.is_finite())
+                .max_by(|a, b| a.drag_reduction.total_cmp(&b.drag_reduction));
+            match best {
+                Some(c) => row_of(name, scenario, c, notes),
+                None => failed_row(name, scenario, notes.join("; ")),
+            }
+        }
+    }
+}
+
+/// One given setting on one case, with the optimiser's constraints.
+fn evaluated_row(
+    name: &str,
+    scenario: &Scenario,
+    setting: HotSetting,
+    full_run: bool,
+) -> ComparisonRow {
+    let spec = if full_run {
+        RunSpec::full(scenario)
+    } else {
+        RunSpec::reduced(scenario)
+    };
+    match HotProblem::new(scenario, spec) {
+        Ok(problem) => {
+            let candidate = problem.evaluate_setting(setting, &spec);
+            row_of(name, scenario, &candidate, Vec::new())
+        }
+        Err(e) => failed_row(name, scenario, e),
+    }
+}
+
+fn row_of(name: &str, scenario: &Scenario, c: &Candidate, mut notes: Vec<String>) -> ComparisonRow {
+    let hook_load_static_n = model_at(scenario, c.setting.placement_m)
+        .map_or(f64::NAN, |(_, m)| m.static_top_element_tension_n);
+    let mut all = c.rejections.clone();
+    all.append(&mut notes);
+    let buckled = crate::buckling::placement_buckling(scenario, c.setting.placement_m)
+        .filter(|b| b.interval.is_some());
+    all.extend(buckled.map(|b| b.describe()));
+    ComparisonRow {
+        name: name.to_string(),
+        scenario_sha256: scenario.sha256.clone(),
+        setting: c.setting,
+        drag_reduction: c.drag_reduction,
+        propagation_length_m: c.propagation_length_m,
+        wob_fluctuation_ratio: c.wob_fluctuation_ratio,
+        hook_load_static_n,
+        hook_load_mean_n: hook_load_static_n + c.hook_load_change_n,
+        feasible: c.feasible,
+        note: all.join("; "),
+    }
+}
+
+fn failed_row(name: &str, scenario: &Scenario, note: String) -> ComparisonRow {
+    ComparisonRow {
+        name: name.to_string(),
+        scenario_sha256: scenario.sha256.clone(),
+        setting: AtSetting::default().resolve(scenario),
+        drag_reduction: f64::NAN,
+        propagation_length_m: f64::NAN,
+        wob_fluctuation_ratio: f64::NAN,
+        hook_load_static_n: f64::NAN,
+        hook_load_mean_n: f64::NAN,
+        feasible: false,
+        note,
+    }
+}

@@ -1,0 +1,258 @@
+//! The comparison report: `compare.html` (self-contained: table and bar charts inline) and
+//! `compare.json`, plus the table rows the terminal shows.
+
+use super::{CompareMode, Comparison, ComparisonRow};
+use crate::report::{provenance, BarChart, HtmlReport, Marker, OutputSet, ReportError};
+use crate::scenario::Scenario;
+use crate::string::SectionKind;
+use serde_json::{json, Value};
+
+/// Column headers of [`table_rows`].
+pub const HEADERS: [&str; 11] = [
+    "case",
+    "amplitude",
+    "frequency",
+    "HOT from bit",
+    "DR",
+    "WOB fluct.",
+    "hook load static",
+    "hook load mean",
+    "propagation",
+    "feasible",
+    "note",
+];
+
+fn fixed(x: f64, decimals: usize, unit: &str) -> String {
+    if x.is_finite() {
+        format!("{x:.decimals$}{unit}")
+    } else {
+        "–".into()
+    }
+}
+
+/// One table row per case (shared by the terminal and the HTML page).
+pub fn table_rows(c: &Comparison) -> Vec<Vec<String>> {
+    c.rows
+        .iter()
+        .map(|r| {
+            vec![
+                r.name.clone(),
+                fixed(r.setting.amplitude_n / 1e3, 1, " kN"),
+                fixed(r.setting.frequency_hz, 2, " Hz"),
+                fixed(r.setting.placement_m, 1, " m"),
+                fixed(100.0 * r.drag_reduction, 1, " %"),
+                fixed(r.wob_fluctuation_ratio, 3, ""),
+                fixed(r.hook_load_static_n / 1e3, 1, " kN"),
+                fixed(r.hook_load_mean_n / 1e3, 1, " kN"),
+                fixed(r.propagation_length_m, 0, " m"),
+                if r.feasible { "yes" } else { "no" }.into(),
+                r.note.clone(),
+            ]
+        })
+        .collect()
+}
+
+/// A finite number, or JSON null.
+fn num(x: f64) -> Value {
+    if x.is_finite() {
+        json!(x)
+    } else {
+        Value::Null
+    }
+}
+
+fn mode_json(mode: &CompareMode) -> Value {
+    match mode {
+        CompareMode::Optimise { budget } => json!({ "mode": "optimise", "budget": budget }),
+        CompareMode::At { setting, full_run } => json!({
+            "mode": "at",
+            "amplitude_N": setting.amplitude_n,
+            "frequency_Hz": setting.frequency_hz,
+            "placement_m": setting.placement_m,
+            "run": if *full_run { "full" } else { "reduced" },
+        }),
+    }
+}
+
+fn row_json(r: &ComparisonRow, scenario: Option<&Scenario>) -> Value {
+    json!({
+        "name": r.name,
+        "scenario_file": scenario.and_then(|s| s.file.as_ref()).map(|p| p.display().to_string()),
+        "scenario_sha256": r.scenario_sha256,
+        "amplitude_N": num(r.setting.amplitude_n),
+        "frequency_Hz": num(r.setting.frequency_hz),
+        "placement_m": num(r.setting.placement_m),
+        "drag_reduction": num(r.drag_reduction),
+        "propagation_length_m": num(r.propagation_length_m),
+        "wob_fluctuation_ratio": num(r.wob_fluctuation_ratio),
+        "hook_load_static_N": num(r.hook_load_static_n),
+        "hook_load_mean_N": num(r.hook_load_mean_n),
+        "feasible": r.feasible,
+        "note": r.note,
+        "string": scenario.map(string_summary),
+        "provenance": scenario.map(provenance::provenance),
+    })
+}
+
+/// The JSON export: `cases` holds one entry per case run, in order.
+pub fn compare_json(cases: &[(String, Scenario)], c: &Comparison) -> Value {
+    let scenario_of = |name: &str| cases.iter().find(|(n, _)| n == name).map(|(_, s)| s);
+    json!({
+        "tool": "hotadvisor",
+        "tool_version": env!("CARGO_PKG_VERSION"),
+        "run": mode_json(&c.mode),
+        "cases": c.rows.iter().map(|r| row_json(r, scenario_of(&r.name))).collect::<Vec<_>>(),
+        "interrupted": c.interrupted,
+        "wall_s": c.wall_s,
+    })
+}
+
+/// The string from the bit upward, e.g. `bit 0.3 m · motor 8.0 m · … · HOT 4.0 m · …`.
+pub fn string_summary(scenario: &Scenario) -> String {
+    let parts: Vec<String> = scenario
+        .sections
+        .iter()
+        .map(|s| {
+            let label = if s.kind == SectionKind::Hot {
+                "HOT".to_string()
+            } else {
+                s.name.clone()
+            };
+            format!(
+                "{label} {:.1} m ({:.1} kg/m)",
+                s.length_m, s.linear_mass_kg_per_m
+            )
+        })
+        .collect();
+    parts.join(" · ")
+}
+
+/// A chart group: legend name and the value of each row.
+type Group<'a> = (&'a str, fn(&ComparisonRow) -> f64);
+
+fn chart(c: &Comparison, title: &str, y_label: &str, groups: &[Group]) -> BarChart {
+    let mut bar = BarChart::new(title, y_label);
+    bar.x_label = "case".into();
+    bar.categories = c.rows.iter().map(|r| r.name.clone()).collect();
+    bar.groups = groups
+        .iter()
+        .map(|(name, value)| (name.to_string(), c.rows.iter().map(value).collect()))
+        .collect();
+    bar.height = 420;
+    bar
+}
+
+/// `compare.html` and `compare.json` for the comparison named `name`.
+pub fn compare_files(
+    name: &str,
+    cases: &[(String, Scenario)],
+    c: &Comparison,
+    files: &mut OutputSet,
+) -> Result<(), ReportError> {
+    let mut page = HtmlReport::new(&format!("BHA comparison: {name}"));
+    let run = match c.mode {
+        CompareMode::Optimise { budget } => format!("the optimiser's best setting for each case ({budget} reduced-time runs per case)"),
+        CompareMode::At { full_run, .. } => format!("one HOT setting per case ({} run); values not given on the command line are each case's [hot]", if full_run { "full" } else { "reduced-time" }),
+    };
+    page.key_values(&[
+        ("cases".into(), c.rows.len().to_string()),
+        ("each case runs".into(), run),
+        ("wall time".into(), format!("{:.1} s", c.wall_s)),
+    ]);
+    if c.interrupted {
+        page.note("The comparison was interrupted: cases not run are missing, and an interrupted optimisation shows its best so far.");
+    }
+    page.heading(2, "Side by side");
+    page.table(&HEADERS, &table_rows(c));
+    page.paragraph("DR is the drag reduction rate 1 − D1/D0. Feasible: WOB fluctuation within the scenario's limit and no strongly coupled axial mode within the resonance margin. Hook loads are the dynamic model's top-element tension (no block weight): static while sliding, and the mean with the HOT running.");
+    let limit = cases.first().map(|(_, s)| s.optimize.wob_fluctuation_limit);
+    let dr = chart(
+        c,
+        "Drag reduction",
+        "DR (%)",
+        &[("DR (%)", |r| 100.0 * r.drag_reduction)],
+    );
+    let placement_title = if matches!(c.mode, CompareMode::Optimise { .. }) {
+        "Best HOT placement"
+    } else {
+        "HOT placement"
+    };
+    let placement = chart(
+        c,
+        placement_title,
+        "distance from bit to HOT (m)",
+        &[("placement (m)", |r| r.setting.placement_m)],
+    );
+    let mut wob = chart(
+        c,
+        "WOB fluctuation",
+        "amplitude / set point",
+        &[("WOB fluctuation ratio", |r| r.wob_fluctuation_ratio)],
+    );
+    if let Some(l) = limit {
+        wob.horizontal_markers
+            .push(Marker::new(l, &format!("limit {l}")));
+    }
+    let hook = chart(
+        c,
+        "Hook load",
+        "hook load (kN)",
+        &[
+            ("static (kN)", |r| r.hook_load_static_n / 1e3),
+            ("mean with HOT (kN)", |r| r.hook_load_mean_n / 1e3),
+        ],
+    );
+    let propagation = chart(
+        c,
+        "Propagation of the vibration",
+        "length (m)",
+        &[("propagation (m)", |r| r.propagation_length_m)],
+    );
+    page.heading(2, "Charts");
+    page.svg("Drag reduction per case", &dr.to_svg()?);
+    page.svg(
+        &format!("{placement_title} per case (distance from the bit to the tool's lower end)"),
+        &placement.to_svg()?,
+    );
+    page.svg(
+        "WOB fluctuation ratio per case, with the limit",
+        &wob.to_svg()?,
+    );
+    page.svg(
+        "Hook load per case: static and mean with the HOT",
+        &hook.to_svg()?,
+    );
+    page.svg(
+        "Propagation length of the vibration per case",
+        &propagation.to_svg()?,
+    );
+    page.heading(2, "Cases");
+    let rows: Vec<Vec<String>> = cases
+        .iter()
+        .map(|(n, s)| {
+            vec![
+                n.clone(),
+                s.file
+                    .as_ref()
+                    .map_or_else(String::new, |p| p.display().to_string()),
+                s.description.clone(),
+                string_summary(s),
+            ]
+        })
+        .collect();
+    page.table(
+        &["case", "file", "description", "string from the bit upward"],
+        &rows,
+    );
+    for (n, s) in cases {
+        page.paragraph(&format!("{n}: {}", provenance::provenance_line(s)));
+    }
+    files.add("compare.html", page.to_html().into_bytes());
+    let json = compare_json(cases, c);
+    let text = serde_json::to_string_pretty(&json).map_err(|cause| ReportError::Json {
+        target: "compare.json".into(),
+        cause,
+    })?;
+    files.add("compare.json", text.into_bytes());
+    Ok(())
+}
