@@ -9,13 +9,13 @@ use std::path::PathBuf;
 
 /// Measure the solver: ns per node-step per friction scheme, and the paper's full run.
 #[derive(Debug, Args)]
-#[command(after_help = "Runs on one thread. Example:\n  hotadvisor bench scenarios/well-xx1.toml --paper-run")]
+#[command(after_help = "Runs on one thread; prints ns per node-step, node-steps and friction-zone nodes per scheme.\n\nExample:\n  hotadvisor bench scenarios/well-xx1.toml --seconds 5 --paper-run")]
 pub struct BenchArgs {
-    /// Scenario file [default: scenarios/well-xx1.toml].
+    /// Scenario file (TOML).
     #[arg(default_value = "scenarios/well-xx1.toml")]
     pub scenario: PathBuf,
-    /// Simulated seconds per scheme run.
-    #[arg(long, default_value_t = 10.0, value_name = "S")]
+    /// Simulated time per scheme run, in s (above 0, at most 10000).
+    #[arg(long, default_value_t = 10.0, value_name = "S", allow_negative_numbers = true)]
     pub seconds: f64,
     /// Repeats per scheme; the best is reported.
     #[arg(long, default_value_t = 3, value_name = "N")]
@@ -23,7 +23,7 @@ pub struct BenchArgs {
     /// Also time the paper's full run: 120 s at dt = 1e-4 s with `dr+dahl`.
     #[arg(long)]
     pub paper_run: bool,
-    /// Write the figures as JSON to PATH (`-` = stdout).
+    /// Write the figures as JSON to PATH (`-` = stdout) [default: no JSON].
     #[arg(long, value_name = "PATH")]
     pub json: Option<String>,
 }

@@ -21,20 +21,20 @@ pub struct MergeArgs {
     /// Merged JSON-lines output (written atomically; may be one of the inputs).
     #[arg(long, short = 'o', value_name = "FILE.jsonl")]
     pub output: PathBuf,
-    /// Also write the merged rows as CSV (atomically).
+    /// Also write the merged rows as CSV (atomically) [default: no CSV].
     #[arg(long, value_name = "FILE.csv")]
     pub csv: Option<PathBuf>,
     /// Write the merge even when points are missing (a warning lists them).
     #[arg(long)]
     pub allow_missing: bool,
     /// Append the merged sweep's summary (best and mean DR per scheme) to this history
-    /// file, for `hotadvisor sweep-trend`.
+    /// file, for `hotadvisor sweep-trend` [default: no history].
     #[arg(long, value_name = "FILE.jsonl")]
     pub history: Option<PathBuf>,
     /// Date of the history entry, YYYY-MM-DD [default: today, UTC].
     #[arg(long, value_name = "DATE", requires = "history")]
     pub date: Option<String>,
-    /// Label of the history entry, e.g. the commit hash.
+    /// Label of the history entry, e.g. the commit hash [default: none].
     #[arg(long, value_name = "TEXT", requires = "history")]
     pub label: Option<String>,
     /// Print nothing but errors and warnings.

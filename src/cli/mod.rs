@@ -4,6 +4,7 @@
 
 mod bench;
 mod common;
+mod init;
 mod merge;
 mod overrides;
 mod simulate;
@@ -43,6 +44,8 @@ enum Command {
     Merge(merge::MergeArgs),
     /// Chart drag reduction across sweeps from `merge --history` files.
     SweepTrend(sweep_trend::SweepTrendArgs),
+    /// Write a commented starter scenario to edit.
+    Init(init::InitArgs),
 }
 
 /// Run the command line and return the process exit code.
@@ -68,6 +71,7 @@ pub fn main() -> ExitCode {
         Command::Sweep(args) => sweep::run(args),
         Command::Merge(args) => merge::run(args),
         Command::SweepTrend(args) => sweep_trend::run(args),
+        Command::Init(args) => init::run(args),
     };
     common::finish(outcome)
 }

@@ -10,23 +10,29 @@ use clap::Args;
 /// Model overrides (each replaces the scenario's value).
 #[derive(Debug, Clone, Args)]
 pub struct ModelOverrides {
-    /// Friction scheme: coulomb, dr, dahl, dr+dahl, dr+empirical [default: the scenario's].
+    /// Friction scheme: coulomb, dr, dahl, dr+dahl, dr+empirical [default: the scenario's
+    /// `friction.scheme`, dr+dahl].
     #[arg(long, value_name = "SCHEME")]
     pub scheme: Option<String>,
-    /// Bit boundary: rock (spring-dashpot, WOB fluctuates) or force (constant WOB).
+    /// Bit boundary: rock (spring-dashpot, WOB fluctuates) or force (constant WOB)
+    /// [default: the scenario's `dynamics.bit`, rock].
     #[arg(long, value_name = "MODE")]
     pub bit: Option<String>,
-    /// HOT excitation: external (force on the tool's upper node) or pair (equal and opposite on both ends).
+    /// HOT excitation: external (force on the tool's upper node) or pair (equal and opposite on
+    /// both ends) [default: the scenario's `hot.excitation`, external].
     #[arg(long, value_name = "MODE")]
     pub excitation: Option<String>,
-    /// Target element length h, m or with a unit (e.g. 5, 16ft).
-    #[arg(long, value_name = "LENGTH")]
+    /// Target element length h, 0.05 to 100 m: m or with a unit (e.g. 5, 16ft)
+    /// [default: the scenario's `dynamics.element_length`, 5 m].
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
     pub element_length: Option<String>,
-    /// Time step: auto (Courant × stability bound) or seconds.
-    #[arg(long, value_name = "S|auto")]
+    /// Time step: auto (Courant factor × stability bound) or seconds, e.g. 1e-4 or 0.1ms
+    /// [default: the scenario's `dynamics.dt`, auto].
+    #[arg(long, value_name = "S|auto", allow_hyphen_values = true)]
     pub dt: Option<String>,
-    /// Dahl pre-sliding distance δ0 in mm.
-    #[arg(long, value_name = "MM")]
+    /// Dahl pre-sliding distance δ0 in mm, above 0 [default: the scenario's
+    /// `friction.dahl.delta0_mm`, 0.1 mm].
+    #[arg(long, value_name = "MM", allow_negative_numbers = true)]
     pub delta0_mm: Option<f64>,
 }
 

@@ -16,24 +16,28 @@ use std::path::PathBuf;
 pub struct SimulateArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
-    /// HOT force amplitude Fa: N, or with a unit (20kN, 4.5klbf) [default: the scenario's].
-    #[arg(long, value_name = "FORCE")]
+    /// HOT force amplitude Fa: N, or with a unit (20kN, 4.5klbf) [default: the scenario's
+    /// `hot.amplitude`].
+    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
     pub amplitude: Option<String>,
-    /// HOT frequency f in Hz [default: the scenario's].
-    #[arg(long, value_name = "HZ")]
+    /// HOT frequency f in Hz, above 0 and at most 1000 [default: the scenario's `hot.frequency`].
+    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub frequency: Option<f64>,
-    /// Distance from the bit to the HOT's lower end: m, or with a unit (400, 1300ft).
-    #[arg(long, value_name = "LENGTH")]
+    /// Distance from the bit to the HOT's lower end: m, or with a unit (400, 1300ft)
+    /// [default: the scenario's `hot.placement`].
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
     pub placement: Option<String>,
-    /// Simulated time in s [default: the scenario's `dynamics.duration`, 120 s].
-    #[arg(long, value_name = "S")]
+    /// Simulated time in s, up to 1e5 [default: the scenario's `dynamics.duration`, 120 s].
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,
-    /// Run the optimiser's reduced-time run instead of the full run.
+    /// Run the optimiser's reduced-time run (`dynamics.reduced`) instead of the full run
+    /// [default: the full run].
     #[arg(long, conflicts_with = "duration")]
     pub reduced: bool,
     #[command(flatten)]
     pub model: ModelOverrides,
-    /// Write the summary as JSON to PATH (`-` = stdout; then nothing else goes to stdout).
+    /// Write the summary as JSON to PATH (`-` = stdout; then nothing else goes to stdout)
+    /// [default: no JSON].
     #[arg(long, value_name = "PATH")]
     pub json: Option<String>,
     /// Report folder [default: reports/<scenario name>/].

@@ -15,13 +15,15 @@ use std::path::PathBuf;
 pub struct StaticArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
-    /// Write a JSON summary to PATH (`-` = stdout; then nothing else goes to stdout).
+    /// Write a JSON summary to PATH (`-` = stdout; then nothing else goes to stdout)
+    /// [default: no JSON].
     #[arg(long, value_name = "PATH")]
     pub json: Option<String>,
     /// Report folder [default: reports/<scenario name>/].
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Friction factors of the drag (broomstick) chart, comma-separated.
+    /// Coulomb friction factors (dimensionless, 0 to 2) of the drag (broomstick) chart,
+    /// comma-separated.
     #[arg(long, value_delimiter = ',', default_value = "0.1,0.2,0.3,0.4", value_name = "MU,...")]
     pub friction_factors: Vec<f64>,
 }

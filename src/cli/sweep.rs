@@ -19,10 +19,11 @@ use std::path::{Path, PathBuf};
 pub struct SweepArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
-    /// Full-factorial grid: comma-separated NAME=start:stop:count (inclusive, evenly spaced)
-    /// or NAME=a;b;c, for amplitude (N or with units, e.g. 20kN), frequency (Hz), placement
-    /// (m from the bit, or e.g. 1300ft) and scheme (coulomb, dr, dahl, dr+dahl, dr+empirical).
-    /// Unset dimensions take the scenario's value. Order: scheme outermost, placement innermost.
+    /// Full-factorial grid: comma-separated NAME=start:stop:count (inclusive, evenly spaced,
+    /// count 1 to 100000) or NAME=a;b;c, for amplitude (N or with units, e.g. 20kN), frequency
+    /// (Hz), placement (m from the bit, or e.g. 1300ft) and scheme (coulomb, dr, dahl,
+    /// dr+dahl, dr+empirical). Unset dimensions take the scenario's value [default: the
+    /// scenario's setting, one point]. Order: scheme outermost, placement innermost.
     #[arg(long, value_name = "SPEC", conflicts_with = "points")]
     pub grid: Option<String>,
     /// Listed sweep: a CSV file with a header and any of the columns amplitude_N,
@@ -30,7 +31,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FILE.csv")]
     pub points: Option<PathBuf>,
     /// Run only shard K of N (1-based): the points whose index mod N is K-1. N must divide
-    /// the number of points (the error lists the divisors).
+    /// the number of points (the error lists the divisors) [default: all points].
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
     /// JSON-lines output [default: reports/<scenario>/sweep.jsonl, or
@@ -38,7 +39,7 @@ pub struct SweepArgs {
     #[arg(long, short = 'o', value_name = "FILE.jsonl")]
     pub output: Option<PathBuf>,
     /// Also write the rows as CSV, rewritten atomically from the JSON-lines file when the
-    /// sweep stops.
+    /// sweep stops [default: no CSV].
     #[arg(long, value_name = "FILE.csv")]
     pub csv: Option<PathBuf>,
     /// Continue the sweep in --output: check it is the same sweep (scenario hash, grid,
@@ -50,13 +51,14 @@ pub struct SweepArgs {
     /// Section 8) or full (the scenario's [dynamics] duration).
     #[arg(long, default_value = "reduced", value_name = "reduced|full")]
     pub run: String,
-    /// Settle time per point (s), overriding --run; needs --averaging.
-    #[arg(long, value_name = "S")]
+    /// Settle time per point in s, overriding --run; needs --averaging [default: from --run].
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub settle: Option<f64>,
-    /// Averaging window per point (s, whole periods are used), overriding --run; needs --settle.
-    #[arg(long, value_name = "S")]
+    /// Averaging window per point in s (whole periods are used), overriding --run; needs
+    /// --settle [default: from --run].
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub averaging: Option<f64>,
-    /// Print nothing but errors.
+    /// Print nothing but errors [default: print progress and a summary].
     #[arg(long, short)]
     pub quiet: bool,
 }

@@ -63,6 +63,15 @@ impl Ctx<'_> {
         }
     }
 
+    /// `v` (SI, already checked finite) within `range`, else an error quoting `q` and the range in `unit`.
+    fn within(&self, key: &str, v: f64, q: &Quantity, range: (f64, f64), unit: &str, what: &str) -> Result<f64> {
+        if v >= range.0 && v <= range.1 {
+            Ok(v)
+        } else {
+            Err(self.err(key, format!("{what} must be within {} to {} {unit}, found {}", number(range.0), number(range.1), shown(q))))
+        }
+    }
+
     fn opt_positive(&self, key: &str, q: &Option<Quantity>, dim: Dimension, what: &str, default: f64) -> Result<f64> {
         q.as_ref().map_or(Ok(default), |q| self.positive(key, q, dim, what))
     }
@@ -91,10 +100,35 @@ impl Ctx<'_> {
 
 fn shown(q: &Quantity) -> String {
     match q {
-        Quantity::Number(x) => format!("{x}"),
+        Quantity::Number(x) => number(*x),
         Quantity::Text(t) => format!("`{t}`"),
     }
 }
+
+/// A number for a message: exponent form when huge or tiny, so 1e308 does not print 309 digits.
+fn number(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+/// Deepest bit and longest section accepted (m): beyond any well drilled (about 15 km), and it
+/// bounds the mesh size (a hostile 1e300 m would never finish).
+const MAX_MD_M: f64 = 25_000.0;
+
+/// Accepted element lengths h (m), as for `--element-length`.
+const ELEMENT_LENGTH_RANGE_M: (f64, f64) = (0.05, 100.0);
+
+/// Longest simulated time accepted (s), as for `--duration`.
+const MAX_DURATION_S: f64 = 1e5;
+
+/// Young's moduli accepted (Pa): from soft composites to tungsten carbide.
+const YOUNGS_MODULUS_RANGE_PA: (f64, f64) = (1e9, 1e12);
+
+/// Pipe material densities accepted (kg/m³): from composites to tungsten.
+const STEEL_DENSITY_RANGE_KG_PER_M3: (f64, f64) = (1000.0, 25_000.0);
 
 /// Parse and validate scenario text.
 pub(super) fn from_text(text: &str, path: &Path) -> Result<Scenario> {
@@ -161,6 +195,15 @@ fn syntax_error(e: toml::de::Error, text: &str, path: &Path) -> ScenarioError {
     if message.starts_with("unknown field") {
         message.push_str(" (check the spelling; see the README's scenario format)");
     }
+    if message.contains("untagged enum Quantity") {
+        message = "expected a number or a string with a unit, e.g. 80000 or \"80 kN\"".to_string();
+    }
+    let value_error = ["invalid type", "expected a number", "invalid floating-point", "number too large", "invalid integer"];
+    if let (Some(line), true) = (line, value_error.iter().any(|m| message.starts_with(m))) {
+        if let Some(key) = text.lines().nth(line - 1).and_then(|l| l.split_once('=')).map(|(k, _)| k.trim()).filter(|k| !k.is_empty()) {
+            message = format!("key `{key}`: {message}");
+        }
+    }
     ScenarioError::Syntax { location: Location { file: path.to_path_buf(), line, column }, message }
 }
 
@@ -175,7 +218,8 @@ fn survey_of(ctx: &Ctx, table: &file::SurveyTable) -> Result<Survey> {
                 UnitSystem::Si => LengthUnit::Metre,
                 UnitSystem::Oilfield => LengthUnit::Foot,
             };
-            survey::read_csv(&csv_path, unit).map_err(|e| ctx.err("survey.csv", e.to_string()))?
+            let stations = survey::read_csv(&csv_path, unit).map_err(|e| ctx.err("survey.csv", e.to_string()))?;
+            return Survey::with_source(stations, &csv_path.display().to_string()).map_err(|e| ctx.err("survey.csv", e.to_string()));
         }
         (None, Some(rows)) => rows
             .iter()
@@ -190,8 +234,7 @@ fn survey_of(ctx: &Ctx, table: &file::SurveyTable) -> Result<Survey> {
             })
             .collect::<Result<Vec<_>>>()?,
     };
-    let key = if table.csv.is_some() { "survey.csv" } else { "survey.stations" };
-    Survey::new(stations).map_err(|e| ctx.err(key, e.to_string()))
+    Survey::new(stations).map_err(|e| ctx.err("survey.stations", e.to_string()))
 }
 
 fn friction_of(ctx: &Ctx, t: &file::FrictionTable) -> Result<FrictionParams> {
@@ -284,7 +327,10 @@ fn sections_of(ctx: &Ctx, rows: &[file::SectionTable], mud_density: f64) -> Resu
                 rest = Some(i);
                 0.0
             }
-            q => ctx.positive(&key("length"), q, Dimension::Length, "a section length")?,
+            q => {
+                let v = ctx.positive(&key("length"), q, Dimension::Length, "a section length")?;
+                ctx.within(&key("length"), v, q, (0.0, MAX_MD_M), "m", "a section length")?
+            }
         };
         let od = ctx.positive(&key("od"), &r.od, Dimension::Diameter, "the outer diameter")?;
         let id = match &r.id {
@@ -295,7 +341,13 @@ fn sections_of(ctx: &Ctx, rows: &[file::SectionTable], mud_density: f64) -> Resu
             return Err(ctx.err(&key("id"), format!("the inner diameter ({:.4} m) must be smaller than the outer diameter ({od:.4} m)", id)));
         }
         let youngs = ctx.opt_positive(&key("youngs_modulus"), &r.youngs_modulus, Dimension::Pressure, "Young's modulus", Section::DEFAULT_YOUNGS_MODULUS_PA)?;
+        if let Some(q) = &r.youngs_modulus {
+            ctx.within(&key("youngs_modulus"), youngs, q, YOUNGS_MODULUS_RANGE_PA, "Pa (steel: 206 GPa)", "Young's modulus")?;
+        }
         let steel = ctx.opt_positive(&key("steel_density"), &r.steel_density, Dimension::Density, "the steel density", Section::DEFAULT_STEEL_DENSITY_KG_PER_M3)?;
+        if let Some(q) = &r.steel_density {
+            ctx.within(&key("steel_density"), steel, q, STEEL_DENSITY_RANGE_KG_PER_M3, "kg/m³ (steel: 7850)", "the steel density")?;
+        }
         if mud_density >= steel {
             return Err(ctx.err("fluid.mud_density", format!("mud density {mud_density:.0} kg/m³ is not below the steel density of section {} ({steel:.0} kg/m³): the pipe would float", i + 1)));
         }
@@ -324,7 +376,11 @@ fn sections_of(ctx: &Ctx, rows: &[file::SectionTable], mud_density: f64) -> Resu
 fn operation_of(ctx: &Ctx, t: &file::OperationTable, sections: &mut [Section], rest: Option<usize>, survey: &Survey) -> Result<Operation> {
     let listed: f64 = sections.iter().map(|s| s.length_m).sum();
     let bit_md_m = match (&t.bit_md, rest) {
-        (Some(q), _) => ctx.positive("operation.bit_md", q, Dimension::Length, "the bit depth")?,
+        (Some(q), _) => {
+            let v = ctx.positive("operation.bit_md", q, Dimension::Length, "the bit depth")?;
+            ctx.within("operation.bit_md", v, q, (0.0, MAX_MD_M), "m", "the bit depth")?
+        }
+        (None, None) if listed > MAX_MD_M => return Err(ctx.err("string", format!("the sections add up to {} m, beyond the deepest bit accepted ({MAX_MD_M} m)", number(listed)))),
         (None, None) => listed,
         (None, Some(_)) => return Err(ctx.err("operation.bit_md", "the top section's length is \"rest\", so give the bit depth `bit_md`")),
     };
@@ -393,9 +449,15 @@ fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
     let time_step = match &t.dt {
         None => TimeStep::Auto,
         Some(Quantity::Text(s)) if s.trim().eq_ignore_ascii_case("auto") => TimeStep::Auto,
-        Some(q) => TimeStep::Fixed(ctx.positive("dynamics.dt", q, Dimension::Time, "the time step")?),
+        Some(q) => {
+            let v = ctx.positive("dynamics.dt", q, Dimension::Time, "the time step")?;
+            TimeStep::Fixed(ctx.within("dynamics.dt", v, q, (1e-7, 1.0), "s (or \"auto\")", "the time step")?)
+        }
     };
     let duration_s = ctx.opt_positive("dynamics.duration", &t.duration, Dimension::Time, "the simulated time", 120.0)?;
+    if let Some(q) = &t.duration {
+        ctx.within("dynamics.duration", duration_s, q, (0.0, MAX_DURATION_S), "s", "the simulated time")?;
+    }
     let averaging_s = ctx.opt_positive("dynamics.averaging", &t.averaging, Dimension::Time, "the averaging window", 20.0_f64.min(duration_s / 2.0))?;
     let averaging_s = match &t.settle {
         Some(q) => {
@@ -412,7 +474,13 @@ fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
     }
     let reduced = t.reduced.clone().unwrap_or_default();
     Ok(DynamicsSettings {
-        element_length_m: ctx.opt_positive("dynamics.element_length", &t.element_length, Dimension::Length, "the element length", 5.0)?,
+        element_length_m: match &t.element_length {
+            None => 5.0,
+            Some(q) => {
+                let v = ctx.qty("dynamics.element_length", q, Dimension::Length)?;
+                ctx.within("dynamics.element_length", v, q, ELEMENT_LENGTH_RANGE_M, "m", "the element length")?
+            }
+        },
         time_step,
         courant: ctx.number_in("dynamics.courant", t.courant, 0.9, (1e-3, 1.0), "the Courant factor")?,
         duration_s,
@@ -425,11 +493,17 @@ fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
         bit_stiffness_n_per_m: ctx.opt_positive("dynamics.bit_stiffness", &t.bit_stiffness, Dimension::Stiffness, "the bit–rock stiffness", 5e7)?,
         bit_damping_n_s_per_m: ctx.number_in("dynamics.bit_damping", t.bit_damping, 0.0, (0.0, 1e12), "the bit–rock damping (N·s/m)")?,
         reduced_settle_s: match &reduced.settle {
-            Some(q) => Some(ctx.non_negative("dynamics.reduced.settle", q, Dimension::Time, "the reduced settle time")?),
+            Some(q) => {
+                let v = ctx.non_negative("dynamics.reduced.settle", q, Dimension::Time, "the reduced settle time")?;
+                Some(ctx.within("dynamics.reduced.settle", v, q, (0.0, MAX_DURATION_S), "s", "the reduced settle time")?)
+            }
             None => None,
         },
         reduced_averaging_s: match &reduced.averaging {
-            Some(q) => Some(ctx.positive("dynamics.reduced.averaging", q, Dimension::Time, "the reduced averaging window")?),
+            Some(q) => {
+                let v = ctx.positive("dynamics.reduced.averaging", q, Dimension::Time, "the reduced averaging window")?;
+                Some(ctx.within("dynamics.reduced.averaging", v, q, (0.0, MAX_DURATION_S), "s", "the reduced averaging window")?)
+            }
             None => None,
         },
     })

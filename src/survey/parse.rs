@@ -174,15 +174,21 @@ fn row(
     })
 }
 
-/// At most [`QUOTE_MAX_CHARS`] characters of a field, with `…` when cut.
+/// At most [`QUOTE_MAX_CHARS`] characters of a field, with `…` when cut, and control
+/// characters (NUL bytes, newlines inside quotes) escaped so the message stays one readable line.
 fn shorten(text: &str) -> String {
+    let escape = |c: char| -> String {
+        if c.is_control() {
+            c.escape_default().collect()
+        } else {
+            c.to_string()
+        }
+    };
+    let mut s: String = text.chars().take(QUOTE_MAX_CHARS).map(escape).collect();
     if text.chars().count() > QUOTE_MAX_CHARS {
-        let mut s: String = text.chars().take(QUOTE_MAX_CHARS).collect();
         s.push('…');
-        s
-    } else {
-        text.to_string()
     }
+    s
 }
 
 /// A CSV-reader error as [`SurveyError::Malformed`], with its line when known.

@@ -1,0 +1,277 @@
+//! `hotadvisor init`: write a commented starter scenario to edit, so a first run needs no
+//! hand-written TOML.
+
+use super::common::Exit;
+use crate::report::write_atomic;
+use anyhow::{Context, Result};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Write a commented starter scenario (a small horizontal well) to edit.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "The file documents every key with its meaning, unit and default, and runs as written.\n\nExample:\n  hotadvisor init my-well.toml\n  hotadvisor static my-well.toml"
+)]
+pub struct InitArgs {
+    /// Where to write the scenario (TOML) [default: scenario.toml in the current directory].
+    #[arg(default_value = "scenario.toml", value_name = "PATH")]
+    pub path: PathBuf,
+    /// Overwrite PATH if it exists (refused by default).
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// The starter scenario, as written by `hotadvisor init`.
+pub const STARTER_SCENARIO: &str = r#"# hotadvisor scenario: a starter file written by `hotadvisor init`. Edit it for your well.
+#
+# Every physical value is either a bare number in the file's unit system (`units` below) or a
+# string with a unit, e.g. "12 m/h", "80 kN", "8.5 in", "1300 ft", "10.2 ppg", "26 L/s".
+# Keys marked [optional] may be deleted; their default is then used.
+# Try it:   hotadvisor static scenario.toml
+#           hotadvisor simulate scenario.toml --duration 30
+
+# Scenario name: names the report folder reports/<name>/ (letters, digits, - _ .)
+# [optional; default: the file name without .toml].
+name = "starter-well"
+# Free text shown in reports [optional; default: empty].
+description = "Starter horizontal well: 8 1/2 in hole, 5 in drill pipe, HOT 20 kN at 16 Hz"
+# Unit system for bare numbers [optional; default "si"]:
+#   "si":       m, m (diameters), kg/m, kg/m³, N, m/s, m³/s, N/m, Pa, Hz, s
+#   "oilfield": ft, in (diameters), lb/ft, ppg, lbf, ft/h, gpm, lbf/in, psi, Hz, s
+# Strings with a unit ("8.5 in") are read the same in both systems.
+units = "si"
+
+[survey]
+# The trajectory: either inline stations or `csv = "survey.csv"` (a path relative to this
+# file, with columns md, inc, azi; MD in the file's length unit, angles in degrees).
+# Stations: [measured depth (m; ft with units = "oilfield"), inclination (deg), azimuth (deg)].
+# MD must increase strictly; inclination 0–180°. The survey must reach the bit.
+# Here: vertical to 300 m, build 10°/100 m to 90° at 1200 m, then horizontal to 2200 m.
+stations = [
+    [0.0, 0.0, 0.0],
+    [300.0, 0.0, 0.0],
+    [400.0, 10.0, 45.0],
+    [500.0, 20.0, 45.0],
+    [600.0, 30.0, 45.0],
+    [700.0, 40.0, 45.0],
+    [800.0, 50.0, 45.0],
+    [900.0, 60.0, 45.0],
+    [1000.0, 70.0, 45.0],
+    [1100.0, 80.0, 45.0],
+    [1200.0, 90.0, 45.0],
+    [1500.0, 90.0, 45.0],
+    [2000.0, 90.0, 45.0],
+    [2200.0, 90.0, 45.0],
+]
+# Azimuth of the vertical-section plane of the well-path chart (deg)
+# [optional; default: the azimuth of the deepest point].
+# vertical_section_azimuth_deg = 45.0
+
+[wellbore]
+# Hole diameter below the deepest casing shoe (m; in with units = "oilfield"). Required.
+open_hole_diameter = "8.5 in"
+# Coulomb friction factors (dimensionless) used by the `coulomb` scheme and the static drag
+# [optional; default: friction.coulomb_mu].
+friction_factor_cased = 0.20
+friction_factor_open_hole = 0.30
+
+# One [[wellbore.casing]] table per casing string [optional; default: open hole throughout].
+[[wellbore.casing]]
+name = "9 5/8 in"          # label [optional; default "casing 1"]
+top_md = 0.0               # top of the casing (m MD) [optional; default 0]
+shoe_md = 1000.0           # shoe depth (m MD). Required.
+id = "8.681 in"            # inner diameter (m; in with units = "oilfield"). Required.
+
+# The string, one [[string]] table per section, listed FROM THE BIT UPWARD.
+# Keys of a section:
+#   kind            bit, motor, mwd, nmhwdp, hwdp, dp, dc, hot, jar, stabilizer, other. Required.
+#   name            label [optional; default: the kind]
+#   length          section length (m; ft), or "rest" for the top section only: it then
+#                   reaches the surface from operation.bit_md. Required.
+#   od, id          outer / inner diameter (m; in); id [optional; default 0 = solid]; id < od.
+#   linear_mass     mass per length incl. tool joints (kg/m; lb/ft)
+#                   [optional; default: steel_density × cross-section area]
+#   youngs_modulus  (Pa; psi) [optional; default 206 GPa, i.e. "206 GPa"]
+#   steel_density   (kg/m³; ppg) [optional; default 7850 kg/m³]
+#   joint_length    pipe joint length for placement snapping (m; ft)
+#                   [optional; default 9.144 m for dp and hwdp, none otherwise]
+# Exactly one section must have kind = "hot": the hydraulic oscillator (its length and mass).
+[[string]]
+name = "bit"
+kind = "bit"
+length = 0.3
+od = "8.5 in"
+id = "2 in"
+linear_mass = 150
+
+[[string]]
+name = "motor"
+kind = "motor"
+length = 8.0
+od = "6.75 in"
+id = "2 in"
+linear_mass = 150
+
+[[string]]
+name = "MWD"
+kind = "mwd"
+length = 10.0
+od = "6.75 in"
+id = "3 in"
+linear_mass = 130
+
+[[string]]
+name = "HWDP"
+kind = "hwdp"
+length = 55.0
+od = "5 in"
+id = "3 in"
+linear_mass = "49.3 lb/ft"
+
+[[string]]
+name = "DP below HOT"
+kind = "dp"
+length = 150.0
+od = "5 in"
+id = "4.276 in"
+linear_mass = "21.9 lb/ft"
+
+[[string]]
+name = "HOT"
+kind = "hot"
+length = 4.0
+od = "6.75 in"
+id = "2.25 in"
+linear_mass = 120
+
+[[string]]
+name = "DP to surface"
+kind = "dp"
+length = "rest"            # fills up to the surface: bit_md minus the sections below
+od = "5 in"
+id = "4.276 in"
+linear_mass = "21.9 lb/ft"
+youngs_modulus = "206 GPa" # the default, shown for the form
+steel_density = 7850       # kg/m³, the default
+
+[fluid]
+# Mud density, inside and outside the pipe (kg/m³; ppg). Required; below the steel density.
+mud_density = "10 ppg"     # = 1198 kg/m³
+
+[operation]
+# Bit depth (m MD; ft). Required when the top section is "rest"; otherwise it must equal the
+# sum of the section lengths [optional then].
+bit_md = 2000.0
+# Weight on bit set point (N; lbf). Required.
+wob = "40 kN"
+# Rate of penetration while sliding = the sliding velocity (m/s; ft/h). Required.
+# A bare SI number is in m/s: write "12 m/h" rather than 12.
+rop = "12 m/h"
+# Planned flow rate (m³/s; gpm) [optional; ties the HOT to optimize.tool_curve].
+flow_rate = "26 L/s"
+# Travelling-block weight added to hook loads (N; lbf) [optional; default 0].
+block_weight = "0 kN"
+
+[hot]
+# Excitation force amplitude Fa (N; lbf). Required.
+amplitude = "20 kN"
+# Excitation frequency f (Hz in both systems; "900 rpm" also accepted). Required, above 0.
+frequency = 16
+# Distance from the bit to the HOT's lower end (m; ft), between 0 and the string length
+# without the tool [optional; default: where the [[string]] list puts the hot section].
+placement = 223.3
+# Equivalent spring stiffness κ of the tool (N/m; lbf/in) [optional; default 2e6 N/m].
+stiffness = 2e6
+# How the force enters the string: "external" (on the tool's upper node) or "pair" (equal
+# and opposite on both ends) [optional; default "external"].
+excitation = "external"
+
+[friction]
+# Friction scheme: coulomb, dr, dahl, dr+dahl, dr+empirical [optional; default "dr+dahl"].
+scheme = "dr+dahl"
+# Coulomb friction coefficient (dimensionless, 0–2) [optional; default 0.25].
+coulomb_mu = 0.25
+
+# Dieterich–Ruina rate-and-state law (dimensionless except the velocities, in mm/s)
+# [optional table; defaults: the paper's lab fit, shown here].
+[friction.dr]
+mu_star = 0.2988
+v_star_mm_s = 0.3
+a = 0.0821
+b = 0.1098
+c = 0.01
+eps_mm_s = 0.1
+
+# Dahl pre-sliding [optional table].
+[friction.dahl]
+delta0_mm = 0.1            # pre-sliding distance δ0 (mm) [default 0.1]
+# mu0 = 0.3                # μ0 [default: the sliding coefficient μs]
+
+# Empirical velocity law (scheme dr+empirical) [optional table].
+[friction.empirical]
+reading = "as-printed"     # "as-printed" or "scaled" [default "as-printed"]
+
+[dynamics]
+# Target element length h (m; ft) [optional; default 5 m]; 0.05–100 m.
+element_length = 5.0
+# Time step: "auto" (Courant factor × stability bound) or a value in s [default "auto"].
+dt = "auto"
+# Courant factor for dt = "auto" (0.001–1) [default 0.9].
+courant = 0.9
+# Full-run simulated time (s) [default 120 s].
+duration = 120
+# Averaging window at the end of the full run (s) [default 20 s]. Or give `settle` (s)
+# instead: averaging = duration − settle.
+averaging = 20
+# Mass-proportional damping α (1/s) [default 0.5].
+damping_alpha = 0.5
+# Bit boundary: "rock" (spring-dashpot, WOB fluctuates) or "force" (constant WOB)
+# [default "rock"].
+bit = "rock"
+# Bit–rock spring kb (N/m; lbf/in) [default 5e7 N/m] and dashpot cb (N·s/m) [default 0].
+bit_stiffness = 5e7
+bit_damping = 0.0
+
+# Run length inside the optimiser and sweeps [optional table; default: per scheme].
+# [dynamics.reduced]
+# settle = "8 s"
+# averaging = "4 s"
+
+[optimize]
+# Search box of `hotadvisor optimize` and defaults of sweeps: [min, max] each.
+amplitude = ["10 kN", "40 kN"]   # N; lbf [default 10–40 kN]
+frequency = [10, 25]             # Hz [default 10–25 Hz]
+placement = [100, 800]           # m from the bit; ft [default 100–800 m]
+# Placement snapping: "element" or "joint" (pipe joints) [default "element"].
+snap = "element"
+# WOB fluctuation ratio limit (dimensionless) [default 0.15].
+wob_fluctuation_limit = 0.15
+# Relative margin kept from axial resonances (dimensionless) [default 0.05].
+resonance_margin = 0.05
+# Random seed of the search [default 1].
+seed = 1
+# Number of recommendations to report [default 5].
+top = 5
+"#;
+
+/// Run `init`.
+pub fn run(args: InitArgs) -> Result<()> {
+    if args.path.exists() && !args.force {
+        return Err(Exit {
+            code: 2,
+            message: format!(
+                "{} already exists: choose another PATH or pass --force to overwrite it",
+                args.path.display()
+            ),
+        }
+        .into());
+    }
+    write_atomic(&args.path, STARTER_SCENARIO.as_bytes())
+        .with_context(|| format!("writing the starter scenario {}", args.path.display()))?;
+    println!(
+        "wrote {}: a commented starter scenario; next: hotadvisor static {}",
+        args.path.display(),
+        args.path.display()
+    );
+    Ok(())
+}
