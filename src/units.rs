@@ -217,7 +217,13 @@ pub fn parse_quantity(text: &str, dimension: Dimension, system: UnitSystem) -> R
     } else {
         unit_factor(dimension, unit).ok_or_else(error)?
     };
-    Ok(value * factor)
+    // A finite number can still overflow in the conversion: "1e308 MN".
+    let si = value * factor;
+    if si.is_finite() {
+        Ok(si)
+    } else {
+        Err(error())
+    }
 }
 
 fn exponent_follows(rest: &str) -> bool {
@@ -254,7 +260,7 @@ mod tests {
 
     #[test]
     fn rejects_garbage_nan_and_wrong_units() {
-        for bad in ["", "abc", "NaN", "inf", "1e999", "20 kg", "20 k N x", "--3"] {
+        for bad in ["", "abc", "NaN", "inf", "1e999", "20 kg", "20 k N x", "--3", "1e308 MN"] {
             let err = parse_quantity(bad, Dimension::Force, UnitSystem::Si).unwrap_err();
             assert!(err.to_string().contains("kN"), "{bad}: {err}");
         }
