@@ -13,7 +13,7 @@ use std::path::PathBuf;
     after_help = "The file documents every key with its meaning, unit and default, and runs as written.\n\nExample:\n  hotadvisor init my-well.toml\n  hotadvisor static my-well.toml"
 )]
 pub struct InitArgs {
-    /// Where to write the scenario (TOML) [default: scenario.toml in the current directory].
+    /// Where to write the scenario (TOML), relative to the current directory.
     #[arg(default_value = "scenario.toml", value_name = "PATH")]
     pub path: PathBuf,
     /// Overwrite PATH if it exists (refused by default).
