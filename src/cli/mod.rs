@@ -6,6 +6,7 @@ mod bench;
 mod calibrate;
 mod common;
 mod compare;
+mod init;
 mod merge;
 mod modes;
 mod optimize;
@@ -36,28 +37,30 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Solver speed: ns per node-step per friction scheme.
-    Bench(bench::BenchArgs),
-    /// Axial natural frequencies and bit participation of the string.
-    Modes(modes::ModesArgs),
     /// Recommend HOT amplitude, frequency and placement (the main job).
     Optimize(optimize::OptimizeArgs),
     /// Simulate the string with the HOT: drag reduction, propagation, hook load, WOB.
     Simulate(simulate::SimulateArgs),
     /// Static torque and drag: hook loads, compression, drag chart.
     Static(static_cmd::StaticArgs),
+    /// Axial natural frequencies and bit participation of the string.
+    Modes(modes::ModesArgs),
+    /// Compare candidate BHAs side by side: DR, best placement, WOB fluctuation, hook load, propagation.
+    Compare(compare::CompareArgs),
     /// Parameter sweep over amplitude, frequency, placement and scheme (sharded, resumable).
     Sweep(sweep::SweepArgs),
     /// Join sweep shard outputs, reporting missing and duplicate points.
     Merge(merge::MergeArgs),
     /// Chart drag reduction across sweeps from `merge --history` files.
     SweepTrend(sweep_trend::SweepTrendArgs),
-    /// Compare candidate BHAs side by side: DR, best placement, WOB fluctuation, hook load, propagation.
-    Compare(compare::CompareArgs),
     /// Calibrate friction: lab fits (dr, empirical, dahl) and the friction factor from hook loads.
     Calibrate(calibrate::CalibrateArgs),
     /// Predicted against measured hook load for every friction scheme: MRE, RMSE, chart.
     Validate(validate::ValidateArgs),
+    /// Solver speed: ns per node-step per friction scheme.
+    Bench(bench::BenchArgs),
+    /// Write a commented starter scenario to edit.
+    Init(init::InitArgs),
 }
 
 /// Run the command line and return the process exit code.
@@ -77,17 +80,18 @@ pub fn main() -> ExitCode {
         }
     }
     let outcome = match cli.command {
-        Command::Bench(args) => bench::run(args),
-        Command::Modes(args) => modes::run(args),
         Command::Optimize(args) => optimize::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Static(args) => static_cmd::run(args),
+        Command::Modes(args) => modes::run(args),
+        Command::Compare(args) => compare::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Merge(args) => merge::run(args),
         Command::SweepTrend(args) => sweep_trend::run(args),
-        Command::Compare(args) => compare::run(args),
         Command::Calibrate(args) => calibrate::run(args),
         Command::Validate(args) => validate::run(args),
+        Command::Bench(args) => bench::run(args),
+        Command::Init(args) => init::run(args),
     };
     common::finish(outcome)
 }
