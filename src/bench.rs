@@ -53,9 +53,18 @@ pub struct BenchOptions {
 }
 
 /// Run the benchmark on one core (the caller decides the thread pool; this is serial).
-pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, crate::evaluate::EvaluationError> {
-    let (mesh, model): (_, DynamicModel) = crate::evaluate::model_at(scenario, scenario.hot.placement_from_bit_m)?;
-    let base = RunSpec { duration_s: options.simulated_s, averaging_s: options.simulated_s.min(1.0), record_series: false, ..RunSpec::full(scenario) };
+pub fn bench(
+    scenario: &Scenario,
+    options: BenchOptions,
+) -> Result<BenchReport, crate::evaluate::EvaluationError> {
+    let (mesh, model): (_, DynamicModel) =
+        crate::evaluate::model_at(scenario, scenario.hot.placement_from_bit_m)?;
+    let base = RunSpec {
+        duration_s: options.simulated_s,
+        averaging_s: options.simulated_s.min(1.0),
+        record_series: false,
+        ..RunSpec::full(scenario)
+    };
     let mut schemes = Vec::new();
     for scheme in FrictionScheme::ALL {
         let mut spec = base;
@@ -69,16 +78,34 @@ pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, 
             let wall = start.elapsed().as_secs_f64();
             node_steps = raw.steps as f64 * (model.nodes() - 1) as f64;
             best = best.min(wall * 1e9 / node_steps);
-            zone = raw.zone_nodes_per_period.iter().map(|&z| z as f64).sum::<f64>() / raw.zone_nodes_per_period.len() as f64;
+            zone = raw
+                .zone_nodes_per_period
+                .iter()
+                .map(|&z| z as f64)
+                .sum::<f64>()
+                / raw.zone_nodes_per_period.len() as f64;
         }
-        schemes.push(SchemeTiming { scheme, ns_per_node_step: best, node_steps, zone_nodes_mean: zone });
+        schemes.push(SchemeTiming {
+            scheme,
+            ns_per_node_step: best,
+            node_steps,
+            zone_nodes_mean: zone,
+        });
     }
     let (paper_full_run_wall_s, paper_full_run_node_steps) = if options.paper_run {
-        let mut spec = RunSpec { duration_s: 120.0, averaging_s: 20.0, time_step: TimeStep::Fixed(1e-4), ..base };
+        let mut spec = RunSpec {
+            duration_s: 120.0,
+            averaging_s: 20.0,
+            time_step: TimeStep::Fixed(1e-4),
+            ..base
+        };
         spec.friction.scheme = FrictionScheme::DrDahl;
         let start = Instant::now();
         let raw = run(&model, &spec, Stepper::Fast)?;
-        (Some(start.elapsed().as_secs_f64()), Some(raw.steps as f64 * (model.nodes() - 1) as f64))
+        (
+            Some(start.elapsed().as_secs_f64()),
+            Some(raw.steps as f64 * (model.nodes() - 1) as f64),
+        )
     } else {
         (None, None)
     };

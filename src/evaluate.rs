@@ -29,19 +29,36 @@ pub enum EvaluationError {
 }
 
 /// The mesh and frozen dynamic model with the HOT at `placement_m`.
-pub fn model_at(scenario: &Scenario, placement_m: f64) -> Result<(Mesh, DynamicModel), EvaluationError> {
+pub fn model_at(
+    scenario: &Scenario,
+    placement_m: f64,
+) -> Result<(Mesh, DynamicModel), EvaluationError> {
     let mesh = scenario.mesh_with_hot_at(placement_m)?;
     let state = scenario.sliding_state(&mesh);
-    let model = DynamicModel::new(&mesh, &state, scenario.operation.wob_n, scenario.sliding_velocity_m_per_s());
+    let model = DynamicModel::new(
+        &mesh,
+        &state,
+        scenario.operation.wob_n,
+        scenario.sliding_velocity_m_per_s(),
+    );
     Ok((mesh, model))
 }
 
 /// Simulate `setting` on `scenario` with the run length and friction of `spec`.
-pub fn evaluate(scenario: &Scenario, setting: HotSetting, spec: &RunSpec) -> Result<SimulationResult, EvaluationError> {
+pub fn evaluate(
+    scenario: &Scenario,
+    setting: HotSetting,
+    spec: &RunSpec,
+) -> Result<SimulationResult, EvaluationError> {
     let (mesh, model) = model_at(scenario, setting.placement_m)?;
     let spec = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
     let mut warnings = crate::guards::run_warnings(scenario, &mesh, &spec);
     warnings.extend(crate::guards::resonance_warning(scenario, &model, &spec));
     warnings.extend(crate::buckling::check(scenario, &mesh).warnings());
-    Ok(dynamics::simulate(&model, &spec, mesh.hot_placement_m(), warnings)?)
+    Ok(dynamics::simulate(
+        &model,
+        &spec,
+        mesh.hot_placement_m(),
+        warnings,
+    )?)
 }

@@ -2,8 +2,8 @@
 //! range instead of silently computing.
 
 use crate::dynamics::{BitMode, DynamicModel, FrictionScheme, RunSpec, TimeStep};
-use crate::modal::{AxialChain, ResonanceRule};
 use crate::friction::DieterichRuina;
+use crate::modal::{AxialChain, ResonanceRule};
 use crate::scenario::Scenario;
 use crate::string::Mesh;
 
@@ -12,7 +12,9 @@ use crate::string::Mesh;
 pub fn run_warnings(scenario: &Scenario, mesh: &Mesh, spec: &RunSpec) -> Vec<String> {
     let mut warnings = Vec::new();
     let vs = scenario.sliding_velocity_m_per_s();
-    if spec.friction.scheme != FrictionScheme::Coulomb && !spec.friction.dieterich_ruina.is_calibrated_at(vs) {
+    if spec.friction.scheme != FrictionScheme::Coulomb
+        && !spec.friction.dieterich_ruina.is_calibrated_at(vs)
+    {
         warnings.push(format!(
             "the D-R law is used at {:.2} mm/s, outside its lab calibration range {}–{} mm/s: μs = {:.4} is an extrapolation",
             vs * 1e3,
@@ -22,7 +24,10 @@ pub fn run_warnings(scenario: &Scenario, mesh: &Mesh, spec: &RunSpec) -> Vec<Str
         ));
     }
     if spec.time_step == TimeStep::Auto && spec.courant > 0.95 {
-        warnings.push(format!("Courant factor {} is close to the stability limit 1; 0.9 is the default", spec.courant));
+        warnings.push(format!(
+            "Courant factor {} is close to the stability limit 1; 0.9 is the default",
+            spec.courant
+        ));
     }
     let shortest_wavelength = mesh
         .sections
@@ -41,16 +46,33 @@ pub fn run_warnings(scenario: &Scenario, mesh: &Mesh, spec: &RunSpec) -> Vec<Str
 
 /// A warning when the HOT frequency lies within the resonance margin of an axial mode that
 /// couples the HOT to the bit (MODEL.md Section 9; the optimiser rejects such settings).
-pub fn resonance_warning(scenario: &Scenario, model: &DynamicModel, spec: &RunSpec) -> Option<String> {
+pub fn resonance_warning(
+    scenario: &Scenario,
+    model: &DynamicModel,
+    spec: &RunSpec,
+) -> Option<String> {
     let n = model.bit_node();
-    let kb = if spec.bit == BitMode::Rock { spec.bit_stiffness_n_per_m } else { 0.0 };
-    let chain = AxialChain { node_mass_kg: &model.node_mass_kg, element_stiffness_n_per_m: &model.element_stiffness_n_per_m[..n], bit_spring_n_per_m: kb };
+    let kb = if spec.bit == BitMode::Rock {
+        spec.bit_stiffness_n_per_m
+    } else {
+        0.0
+    };
+    let chain = AxialChain {
+        node_mass_kg: &model.node_mass_kg,
+        element_stiffness_n_per_m: &model.element_stiffness_n_per_m[..n],
+        bit_spring_n_per_m: kb,
+    };
     let rule = ResonanceRule {
         relative_margin: scenario.optimize.resonance_margin,
-        coupling_threshold: scenario.optimize.resonance_coupling.unwrap_or(ResonanceRule::DEFAULT_COUPLING),
+        coupling_threshold: scenario
+            .optimize
+            .resonance_coupling
+            .unwrap_or(ResonanceRule::DEFAULT_COUPLING),
     };
     let f = spec.frequency_hz;
-    let modes = chain.modes_in_band(0.0, f * (1.0 + rule.relative_margin) + 1.0).ok()?;
+    let modes = chain
+        .modes_in_band(0.0, f * (1.0 + rule.relative_margin) + 1.0)
+        .ok()?;
     let check = rule.check(f, &modes, model.hot_upper_node);
     check.violates.then(|| {
         format!(

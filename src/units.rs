@@ -71,7 +71,11 @@ fn units_of(dimension: Dimension) -> &'static [(&'static str, f64)] {
             ("kgf", 9.806_65),
             ("tf", 9_806.65),
         ],
-        LinearMass => &[("kg/m", 1.0), ("lb/ft", 1.488_163_943_569_554), ("ppf", 1.488_163_943_569_554)],
+        LinearMass => &[
+            ("kg/m", 1.0),
+            ("lb/ft", 1.488_163_943_569_554),
+            ("ppf", 1.488_163_943_569_554),
+        ],
         Density => &[
             ("kg/m3", 1.0),
             ("kg/m³", 1.0),
@@ -113,7 +117,12 @@ fn units_of(dimension: Dimension) -> &'static [(&'static str, f64)] {
             ("lbf/in", 175.126_835_246_476_8),
             ("lbf/ft", 14.593_902_937_206_4),
         ],
-        Mass => &[("kg", 1.0), ("t", 1e3), ("lb", 0.453_592_37), ("lbm", 0.453_592_37)],
+        Mass => &[
+            ("kg", 1.0),
+            ("t", 1e3),
+            ("lb", 0.453_592_37),
+            ("lbm", 0.453_592_37),
+        ],
         Pressure => &[
             ("Pa", 1.0),
             ("kPa", 1e3),
@@ -154,7 +163,11 @@ pub fn unit_factor(dimension: Dimension, unit: &str) -> Option<f64> {
     table
         .iter()
         .find(|(name, _)| *name == unit)
-        .or_else(|| table.iter().find(|(name, _)| name.eq_ignore_ascii_case(unit)))
+        .or_else(|| {
+            table
+                .iter()
+                .find(|(name, _)| name.eq_ignore_ascii_case(unit))
+        })
         .map(|&(_, factor)| factor)
 }
 
@@ -177,7 +190,11 @@ impl std::error::Error for UnitError {}
 
 /// The accepted unit spellings of a dimension, for error messages.
 pub fn accepted_units(dimension: Dimension) -> String {
-    units_of(dimension).iter().map(|(u, _)| *u).collect::<Vec<_>>().join(", ")
+    units_of(dimension)
+        .iter()
+        .map(|(u, _)| *u)
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// Convert a number given in the default unit of `system` to SI.
@@ -188,7 +205,11 @@ pub fn number_to_si(value: f64, dimension: Dimension, system: UnitSystem) -> f64
 
 /// Parse `"20 kN"`, `"4.5klbf"`, `"1300ft"` or a bare number (read in `system`'s default
 /// unit) into an SI value. Rejects NaN and infinities.
-pub fn parse_quantity(text: &str, dimension: Dimension, system: UnitSystem) -> Result<f64, UnitError> {
+pub fn parse_quantity(
+    text: &str,
+    dimension: Dimension,
+    system: UnitSystem,
+) -> Result<f64, UnitError> {
     let trimmed = text.trim();
     let error = || UnitError {
         text: text.to_string(),
@@ -233,7 +254,11 @@ fn exponent_follows(rest: &str) -> bool {
 
 /// Format a force for people: kN and klbf side by side, e.g. `"80.0 kN (17.98 klbf)"`.
 pub fn format_force(newtons: f64) -> String {
-    format!("{:.1} kN ({:.2} klbf)", newtons / 1e3, newtons / 4_448.221_615_260_5)
+    format!(
+        "{:.1} kN ({:.2} klbf)",
+        newtons / 1e3,
+        newtons / 4_448.221_615_260_5
+    )
 }
 
 /// Format a length for people: m and ft side by side, e.g. `"400.0 m (1312 ft)"`.
@@ -251,16 +276,34 @@ mod tests {
         assert_eq!(parse_quantity("20kN", Dimension::Force, si).unwrap(), 20e3);
         assert!((parse_quantity("4.5 klbf", Dimension::Force, si).unwrap() - 20_017.0).abs() < 0.1);
         assert!((parse_quantity("1300ft", Dimension::Length, si).unwrap() - 396.24).abs() < 1e-9);
-        assert!((parse_quantity("12 m/h", Dimension::Speed, si).unwrap() - 12.0 / 3600.0).abs() < 1e-15);
-        assert_eq!(parse_quantity("2e6", Dimension::Stiffness, si).unwrap(), 2e6);
-        assert_eq!(parse_quantity("-1.5e-3 m", Dimension::Length, si).unwrap(), -1.5e-3);
-        assert!((parse_quantity("10", Dimension::Density, UnitSystem::Oilfield).unwrap() - 1198.26).abs() < 0.01);
-        assert!((parse_quantity("8.5", Dimension::Diameter, UnitSystem::Oilfield).unwrap() - 0.2159).abs() < 1e-12);
+        assert!(
+            (parse_quantity("12 m/h", Dimension::Speed, si).unwrap() - 12.0 / 3600.0).abs() < 1e-15
+        );
+        assert_eq!(
+            parse_quantity("2e6", Dimension::Stiffness, si).unwrap(),
+            2e6
+        );
+        assert_eq!(
+            parse_quantity("-1.5e-3 m", Dimension::Length, si).unwrap(),
+            -1.5e-3
+        );
+        assert!(
+            (parse_quantity("10", Dimension::Density, UnitSystem::Oilfield).unwrap() - 1198.26)
+                .abs()
+                < 0.01
+        );
+        assert!(
+            (parse_quantity("8.5", Dimension::Diameter, UnitSystem::Oilfield).unwrap() - 0.2159)
+                .abs()
+                < 1e-12
+        );
     }
 
     #[test]
     fn rejects_garbage_nan_and_wrong_units() {
-        for bad in ["", "abc", "NaN", "inf", "1e999", "20 kg", "20 k N x", "--3", "1e308 MN"] {
+        for bad in [
+            "", "abc", "NaN", "inf", "1e999", "20 kg", "20 k N x", "--3", "1e308 MN",
+        ] {
             let err = parse_quantity(bad, Dimension::Force, UnitSystem::Si).unwrap_err();
             assert!(err.to_string().contains("kN"), "{bad}: {err}");
         }

@@ -44,7 +44,8 @@ impl Wellbore {
 
     /// Borehole diameter the string sees at `md_m` (m): casing ID or open hole.
     pub fn hole_diameter_at(&self, md_m: f64) -> f64 {
-        self.casing_at(md_m).map_or(self.open_hole_diameter_m, |c| c.inner_diameter_m)
+        self.casing_at(md_m)
+            .map_or(self.open_hole_diameter_m, |c| c.inner_diameter_m)
     }
 
     /// Coulomb friction factor at `md_m` (cased or open hole).

@@ -15,7 +15,12 @@ fn hotadvisor(dir: &Path) -> Command {
 }
 
 fn json_of(output: &[u8]) -> Value {
-    serde_json::from_slice(output).unwrap_or_else(|e| panic!("stdout is not JSON ({e}): {}", String::from_utf8_lossy(output)))
+    serde_json::from_slice(output).unwrap_or_else(|e| {
+        panic!(
+            "stdout is not JSON ({e}): {}",
+            String::from_utf8_lossy(output)
+        )
+    })
 }
 
 /// A copy of the reference well with a short reduced run and a small optimiser budget.
@@ -30,15 +35,43 @@ fn quick_scenario(dir: &Path) -> std::path::PathBuf {
 #[test]
 fn static_json_has_the_summary_keys_and_nothing_else_on_stdout() {
     let dir = tempfile::tempdir().unwrap();
-    let out = hotadvisor(dir.path()).args(["static", repo("scenarios/well-xx1.toml").to_str().unwrap(), "--json", "-"]).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = hotadvisor(dir.path())
+        .args([
+            "static",
+            repo("scenarios/well-xx1.toml").to_str().unwrap(),
+            "--json",
+            "-",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v = json_of(&out.stdout);
-    for key in ["hook_load_N", "pickup_hook_load_N", "slackoff_hook_load_N", "max_compression_N", "nodes"] {
+    for key in [
+        "hook_load_N",
+        "pickup_hook_load_N",
+        "slackoff_hook_load_N",
+        "max_compression_N",
+        "nodes",
+    ] {
         assert!(v[key].is_number(), "missing {key}");
     }
     assert!((v["max_compression_N"].as_f64().unwrap() - 157.4e3).abs() < 1e3);
-    for file in ["static.csv", "well-path.svg", "tension.svg", "normal-force.svg", "drag-chart.svg", "static.json"] {
-        assert!(dir.path().join("reports/well-xx1").join(file).is_file(), "{file}");
+    for file in [
+        "static.csv",
+        "well-path.svg",
+        "tension.svg",
+        "normal-force.svg",
+        "drag-chart.svg",
+        "static.json",
+    ] {
+        assert!(
+            dir.path().join("reports/well-xx1").join(file).is_file(),
+            "{file}"
+        );
     }
 }
 
@@ -47,13 +80,47 @@ fn simulate_json_has_the_metric_keys_and_is_the_same_for_any_thread_count() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = repo("scenarios/well-xx1.toml");
     let run = |threads: &str| {
-        let out = hotadvisor(dir.path()).args(["--threads", threads, "simulate", scenario.to_str().unwrap(), "--duration", "3", "--amplitude", "4.5klbf", "--placement", "1300ft", "--json", "-"]).output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let out = hotadvisor(dir.path())
+            .args([
+                "--threads",
+                threads,
+                "simulate",
+                scenario.to_str().unwrap(),
+                "--duration",
+                "3",
+                "--amplitude",
+                "4.5klbf",
+                "--placement",
+                "1300ft",
+                "--json",
+                "-",
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         json_of(&out.stdout)
     };
     let (a, b) = (run("1"), run("2"));
     assert_eq!(a, b);
-    for key in ["drag_reduction", "propagation_length_m", "propagation_above_m", "propagation_below_m", "hook_load_static_N", "hook_load_mean_N", "wob_mean_N", "wob_amplitude_N", "wob_fluctuation_ratio", "dt_s", "duration_s", "nodes", "steps"] {
+    for key in [
+        "drag_reduction",
+        "propagation_length_m",
+        "propagation_above_m",
+        "propagation_below_m",
+        "hook_load_static_N",
+        "hook_load_mean_N",
+        "wob_mean_N",
+        "wob_amplitude_N",
+        "wob_fluctuation_ratio",
+        "dt_s",
+        "duration_s",
+        "nodes",
+        "steps",
+    ] {
         assert!(a[key].is_number(), "missing {key}");
     }
     assert_eq!(a["scheme"], "dr+dahl");
@@ -67,8 +134,22 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = quick_scenario(dir.path());
     let run = |threads: &str| {
-        let out = hotadvisor(dir.path()).args(["--threads", threads, "optimize", scenario.to_str().unwrap(), "--json", "-"]).output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let out = hotadvisor(dir.path())
+            .args([
+                "--threads",
+                threads,
+                "optimize",
+                scenario.to_str().unwrap(),
+                "--json",
+                "-",
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let mut v = json_of(&out.stdout);
         v.as_object_mut().unwrap().remove("wall_s");
         v
@@ -78,7 +159,14 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
     let recs = a["recommendations"].as_array().unwrap();
     assert!(!recs.is_empty());
     for r in recs {
-        for key in ["amplitude_N", "frequency_Hz", "placement_m", "drag_reduction", "propagation_length_m", "wob_fluctuation_ratio"] {
+        for key in [
+            "amplitude_N",
+            "frequency_Hz",
+            "placement_m",
+            "drag_reduction",
+            "propagation_length_m",
+            "wob_fluctuation_ratio",
+        ] {
             assert!(r[key].is_number(), "missing {key}");
         }
         assert_eq!(r["feasible"], true);
@@ -87,16 +175,38 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
     assert!(a["evaluations"].as_u64().unwrap() > 0);
     // The HTML parses, and every inline SVG parses and carries its data series.
     let html = std::fs::read_to_string(dir.path().join("reports/well-xx1/index.html")).unwrap();
-    let options = roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() };
-    let doc = roxmltree::Document::parse_with_options(&html, options).expect("index.html is well-formed");
-    let svgs: Vec<_> = doc.descendants().filter(|n| n.tag_name().name() == "svg").collect();
+    let options = roxmltree::ParsingOptions {
+        allow_dtd: true,
+        ..Default::default()
+    };
+    let doc =
+        roxmltree::Document::parse_with_options(&html, options).expect("index.html is well-formed");
+    let svgs: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.tag_name().name() == "svg")
+        .collect();
     assert!(svgs.len() >= 6, "{} charts", svgs.len());
     for svg in svgs {
-        let desc = svg.descendants().find(|n| n.tag_name().name() == "desc").and_then(|d| d.text()).unwrap_or("");
-        assert!(desc.contains("series") || desc.contains("grid="), "a chart without data series: {desc}");
-        assert!(svg.descendants().any(|n| matches!(n.tag_name().name(), "polyline" | "path" | "rect" | "circle")));
+        let desc = svg
+            .descendants()
+            .find(|n| n.tag_name().name() == "desc")
+            .and_then(|d| d.text())
+            .unwrap_or("");
+        assert!(
+            desc.contains("series") || desc.contains("grid="),
+            "a chart without data series: {desc}"
+        );
+        assert!(svg
+            .descendants()
+            .any(|n| matches!(n.tag_name().name(), "polyline" | "path" | "rect" | "circle")));
     }
-    for needle in ["Recommendations", "Drag reduction map", "Frequency and the string", "Optimiser convergence", "The best candidate"] {
+    for needle in [
+        "Recommendations",
+        "Drag reduction map",
+        "Frequency and the string",
+        "Optimiser convergence",
+        "The best candidate",
+    ] {
         assert!(html.contains(needle), "report lacks `{needle}`");
     }
 }
@@ -104,23 +214,57 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
 #[test]
 fn modes_json_lists_frequencies_and_bit_participation() {
     let dir = tempfile::tempdir().unwrap();
-    let out = hotadvisor(dir.path()).args(["modes", repo("scenarios/well-xx1.toml").to_str().unwrap(), "--band", "0-40", "--json", "-"]).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = hotadvisor(dir.path())
+        .args([
+            "modes",
+            repo("scenarios/well-xx1.toml").to_str().unwrap(),
+            "--band",
+            "0-40",
+            "--json",
+            "-",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v = json_of(&out.stdout);
     let modes = v["modes"].as_array().unwrap();
     assert!(modes.len() > 40);
-    assert!(modes.windows(2).all(|w| w[0]["frequency_Hz"].as_f64() < w[1]["frequency_Hz"].as_f64()));
-    assert!(modes.iter().all(|m| (0.0..=1.0).contains(&m["bit_participation"].as_f64().unwrap())));
+    assert!(modes
+        .windows(2)
+        .all(|w| w[0]["frequency_Hz"].as_f64() < w[1]["frequency_Hz"].as_f64()));
+    assert!(modes
+        .iter()
+        .all(|m| (0.0..=1.0).contains(&m["bit_participation"].as_f64().unwrap())));
 }
 
 #[test]
 fn a_time_step_above_the_bound_is_refused_with_exit_1() {
     let dir = tempfile::tempdir().unwrap();
-    let out = hotadvisor(dir.path()).args(["simulate", repo("scenarios/well-xx1.toml").to_str().unwrap(), "--dt", "0.002", "--duration", "1"]).output().unwrap();
+    let out = hotadvisor(dir.path())
+        .args([
+            "simulate",
+            repo("scenarios/well-xx1.toml").to_str().unwrap(),
+            "--dt",
+            "0.002",
+            "--duration",
+            "1",
+        ])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("stability bound") && !err.contains("panicked"), "{err}");
-    assert!(!dir.path().join("reports").exists(), "nothing may be written for a refused run");
+    assert!(
+        err.contains("stability bound") && !err.contains("panicked"),
+        "{err}"
+    );
+    assert!(
+        !dir.path().join("reports").exists(),
+        "nothing may be written for a refused run"
+    );
 }
 
 #[test]
@@ -129,34 +273,79 @@ fn an_interrupted_optimize_stops_cleanly_with_complete_files() {
     let scenario = quick_scenario(dir.path());
     let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("hotadvisor"))
         .current_dir(dir.path())
-        .args(["--threads", "1", "optimize", scenario.to_str().unwrap(), "--budget", "2000"])
+        .args([
+            "--threads",
+            "1",
+            "optimize",
+            scenario.to_str().unwrap(),
+            "--budget",
+            "2000",
+        ])
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1500));
-    assert!(std::process::Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap().success());
+    assert!(std::process::Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap()
+        .success());
     let output = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert_eq!(output.status.code(), Some(130), "{stderr}");
-    assert!(stderr.contains("interrupted") && !stderr.contains("panicked"), "{stderr}");
+    assert!(
+        stderr.contains("interrupted") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
     let report = dir.path().join("reports/well-xx1");
-    let json: Value = serde_json::from_str(&std::fs::read_to_string(report.join("optimize.json")).unwrap()).unwrap();
+    let json: Value =
+        serde_json::from_str(&std::fs::read_to_string(report.join("optimize.json")).unwrap())
+            .unwrap();
     assert_eq!(json["interrupted"], true);
     let html = std::fs::read_to_string(report.join("index.html")).unwrap();
-    roxmltree::Document::parse_with_options(&html, roxmltree::ParsingOptions { allow_dtd: true, ..Default::default() }).unwrap();
-    let leftovers: Vec<_> = std::fs::read_dir(&report).unwrap().filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().ends_with(".tmp")).collect();
+    roxmltree::Document::parse_with_options(
+        &html,
+        roxmltree::ParsingOptions {
+            allow_dtd: true,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let leftovers: Vec<_> = std::fs::read_dir(&report)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        .collect();
     assert!(leftovers.is_empty());
 }
 
 #[test]
 fn an_unwritable_report_folder_is_a_clear_error_and_leaves_nothing_behind() {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("not-a-dir"), "a file where the report folder should be").unwrap();
-    let out = hotadvisor(dir.path()).args(["static", repo("scenarios/well-xx1.toml").to_str().unwrap(), "--out", "not-a-dir/reports"]).output().unwrap();
+    std::fs::write(
+        dir.path().join("not-a-dir"),
+        "a file where the report folder should be",
+    )
+    .unwrap();
+    let out = hotadvisor(dir.path())
+        .args([
+            "static",
+            repo("scenarios/well-xx1.toml").to_str().unwrap(),
+            "--out",
+            "not-a-dir/reports",
+        ])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("not-a-dir") && err.contains("--out") && !err.contains("panicked"), "{err}");
-    let names: Vec<String> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    assert!(
+        err.contains("not-a-dir") && err.contains("--out") && !err.contains("panicked"),
+        "{err}"
+    );
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
     assert_eq!(names, vec!["not-a-dir".to_string()]);
 }

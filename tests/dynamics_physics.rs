@@ -9,14 +9,24 @@ use hotadvisor::dynamics::*;
 use std::f64::consts::PI;
 
 fn short(spec: RunSpec, duration_s: f64, averaging_s: f64) -> RunSpec {
-    RunSpec { duration_s, averaging_s, record_series: false, ..spec }
+    RunSpec {
+        duration_s,
+        averaging_s,
+        record_series: false,
+        ..spec
+    }
 }
 
 #[test]
 fn equilibrium_without_excitation_for_every_scheme_but_dr() {
     let scenario = well_xx1();
     let model = model_of(&scenario);
-    for scheme in [FrictionScheme::Coulomb, FrictionScheme::Dahl, FrictionScheme::DrDahl, FrictionScheme::DrEmpirical] {
+    for scheme in [
+        FrictionScheme::Coulomb,
+        FrictionScheme::Dahl,
+        FrictionScheme::DrDahl,
+        FrictionScheme::DrEmpirical,
+    ] {
         for bit in [BitMode::Rock, BitMode::Force] {
             let mut spec = short(RunSpec::full(&scenario), 6.0, 2.0).with_hot(0.0, 15.0);
             spec.friction.scheme = scheme;
@@ -24,9 +34,21 @@ fn equilibrium_without_excitation_for_every_scheme_but_dr() {
             let r = simulate(&model, &spec, 206.3, vec![]).unwrap();
             let hook = (r.hook_load.mean - r.hook_load_static_n) / r.hook_load_static_n;
             let wob = (r.wob.mean - scenario.operation.wob_n) / scenario.operation.wob_n;
-            assert!(hook.abs() < 1e-3, "{scheme} {bit:?}: hook load moved by {:.3e}", hook);
-            assert!(wob.abs() < 1e-3, "{scheme} {bit:?}: WOB moved by {:.3e}", wob);
-            assert!(r.drag_reduction.abs() < 1e-3, "{scheme} {bit:?}: DR {}", r.drag_reduction);
+            assert!(
+                hook.abs() < 1e-3,
+                "{scheme} {bit:?}: hook load moved by {:.3e}",
+                hook
+            );
+            assert!(
+                wob.abs() < 1e-3,
+                "{scheme} {bit:?}: WOB moved by {:.3e}",
+                wob
+            );
+            assert!(
+                r.drag_reduction.abs() < 1e-3,
+                "{scheme} {bit:?}: DR {}",
+                r.drag_reduction
+            );
             assert_eq!(r.propagation.length_m, 0.0);
         }
     }
@@ -47,10 +69,22 @@ fn a_wave_front_crosses_the_bar_at_the_bar_speed() {
     let series = raw.series.unwrap();
     // The fixed end doubles the stress: hook load = −2·Fa·sin(ω(t − L/c)) after arrival.
     let threshold = 0.02 * 2.0 * 1e3;
-    let arrival = series.time_s.iter().zip(&series.hook_load_n).find(|(_, h)| h.abs() > threshold).map(|(t, _)| *t).unwrap();
+    let arrival = series
+        .time_s
+        .iter()
+        .zip(&series.hook_load_n)
+        .find(|(_, h)| h.abs() > threshold)
+        .map(|(t, _)| *t)
+        .unwrap();
     let expected = length / uniform_bar_wave_speed();
-    println!("wave front arrival {arrival:.5} s, L/c {expected:.5} s, error {:+.3} %", 100.0 * (arrival / expected - 1.0));
-    assert!(((arrival - expected) / expected).abs() < 0.01, "arrival {arrival} s, L/c {expected} s");
+    println!(
+        "wave front arrival {arrival:.5} s, L/c {expected:.5} s, error {:+.3} %",
+        100.0 * (arrival / expected - 1.0)
+    );
+    assert!(
+        ((arrival - expected) / expected).abs() < 0.01,
+        "arrival {arrival} s, L/c {expected} s"
+    );
 }
 
 #[test]
@@ -87,8 +121,14 @@ fn a_fixed_free_bar_resonates_at_c_over_4l() {
         }
     }
     let peak = 0.5 * (a + b);
-    println!("fixed-free resonance {peak:.5} Hz, c/4L {expected:.5} Hz, error {:+.3} %", 100.0 * (peak / expected - 1.0));
-    assert!(((peak - expected) / expected).abs() < 0.01, "peak {peak} Hz, c/4L {expected} Hz");
+    println!(
+        "fixed-free resonance {peak:.5} Hz, c/4L {expected:.5} Hz, error {:+.3} %",
+        100.0 * (peak / expected - 1.0)
+    );
+    assert!(
+        ((peak - expected) / expected).abs() < 0.01,
+        "peak {peak} Hz, c/4L {expected} Hz"
+    );
 }
 
 /// One heavy node on a soft spring from the hook, sliding at vs with Coulomb friction μN and
@@ -129,8 +169,15 @@ fn coulomb_mean_friction_under_vibration_follows_the_arcsine_law() {
         let va = raw.mean_va_m_per_s[1];
         let measured = -raw.mean_friction_n[1] / friction;
         let expected = hotadvisor::friction::coulomb_mean_friction_ratio(vs, va);
-        println!("va/vs {:.3}: mean friction / μN {measured:.5}, (2/π)·asin(vs/va) {expected:.5}", va / vs);
-        assert!((measured - expected).abs() < 0.01, "va/vs {:.3}: mean friction ratio {measured:.4}, (2/π)·asin(vs/va) = {expected:.4}", va / vs);
+        println!(
+            "va/vs {:.3}: mean friction / μN {measured:.5}, (2/π)·asin(vs/va) {expected:.5}",
+            va / vs
+        );
+        assert!(
+            (measured - expected).abs() < 0.01,
+            "va/vs {:.3}: mean friction ratio {measured:.4}, (2/π)·asin(vs/va) = {expected:.4}",
+            va / vs
+        );
     }
 }
 
@@ -138,7 +185,11 @@ fn coulomb_mean_friction_under_vibration_follows_the_arcsine_law() {
 fn energy_balances_over_a_run() {
     let scenario = well_xx1();
     let model = model_of(&scenario);
-    for scheme in [FrictionScheme::Coulomb, FrictionScheme::DrDahl, FrictionScheme::DrEmpirical] {
+    for scheme in [
+        FrictionScheme::Coulomb,
+        FrictionScheme::DrDahl,
+        FrictionScheme::DrEmpirical,
+    ] {
         for bit in [BitMode::Rock, BitMode::Force] {
             let mut spec = short(RunSpec::full(&scenario), 4.0, 1.0).with_hot(30e3, 15.0);
             spec.friction.scheme = scheme;
@@ -146,8 +197,17 @@ fn energy_balances_over_a_run() {
             let raw = run(&model, &spec, Stepper::Reference).unwrap();
             let e = raw.energy.unwrap();
             let scale = e.hot_work_j.abs() + e.gravity_work_j.abs();
-            println!("{scheme} {bit:?}: energy residual {:.2e} of {:.3e} J", e.residual_j() / scale, scale);
-            assert!(e.residual_j().abs() < 0.01 * scale, "{scheme} {bit:?}: residual {:.3e} J of {:.3e} J ({e:?})", e.residual_j(), scale);
+            println!(
+                "{scheme} {bit:?}: energy residual {:.2e} of {:.3e} J",
+                e.residual_j() / scale,
+                scale
+            );
+            assert!(
+                e.residual_j().abs() < 0.01 * scale,
+                "{scheme} {bit:?}: residual {:.3e} J of {:.3e} J ({e:?})",
+                e.residual_j(),
+                scale
+            );
         }
     }
 }
@@ -162,11 +222,20 @@ fn fast_kernels_match_the_clear_reference_to_round_off() {
         let fast = run(&model, &spec, Stepper::Fast).unwrap();
         let reference = run(&model, &spec, Stepper::Reference).unwrap();
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (a.abs() + b.abs()) + 1e-12;
-        assert!(close(fast.hook_load.mean, reference.hook_load.mean), "{scheme}: hook load");
+        assert!(
+            close(fast.hook_load.mean, reference.hook_load.mean),
+            "{scheme}: hook load"
+        );
         assert!(close(fast.wob.mean, reference.wob.mean), "{scheme}: WOB");
         for j in 0..model.nodes() {
-            assert!(close(fast.mean_va_m_per_s[j], reference.mean_va_m_per_s[j]), "{scheme}: va at node {j}");
-            assert!(close(fast.mean_friction_n[j], reference.mean_friction_n[j]), "{scheme}: friction at node {j}");
+            assert!(
+                close(fast.mean_va_m_per_s[j], reference.mean_va_m_per_s[j]),
+                "{scheme}: va at node {j}"
+            );
+            assert!(
+                close(fast.mean_friction_n[j], reference.mean_friction_n[j]),
+                "{scheme}: friction at node {j}"
+            );
         }
     }
 }
@@ -181,10 +250,31 @@ fn zonal_schemes_gain_monotonically_with_amplitude_and_stay_inside_the_string() 
         let spec = RunSpec { ..spec };
         let mut last = (f64::NEG_INFINITY, f64::NEG_INFINITY);
         for amplitude in [5e3, 10e3, 20e3, 30e3, 40e3] {
-            let r = hotadvisor::evaluate::evaluate(&scenario, hotadvisor::evaluate::HotSetting { amplitude_n: amplitude, frequency_hz: 15.0, placement_m: 400.0 }, &spec).unwrap();
-            assert!(r.drag_reduction >= last.0 - 1e-4, "{scheme}: DR fell to {} at {amplitude} N", r.drag_reduction);
-            assert!(r.propagation.length_m >= last.1 - 5.0, "{scheme}: propagation fell to {} at {amplitude} N", r.propagation.length_m);
-            assert!(r.propagation.length_m < 0.6 * string_length, "{scheme}: zone ran away ({} m)", r.propagation.length_m);
+            let r = hotadvisor::evaluate::evaluate(
+                &scenario,
+                hotadvisor::evaluate::HotSetting {
+                    amplitude_n: amplitude,
+                    frequency_hz: 15.0,
+                    placement_m: 400.0,
+                },
+                &spec,
+            )
+            .unwrap();
+            assert!(
+                r.drag_reduction >= last.0 - 1e-4,
+                "{scheme}: DR fell to {} at {amplitude} N",
+                r.drag_reduction
+            );
+            assert!(
+                r.propagation.length_m >= last.1 - 5.0,
+                "{scheme}: propagation fell to {} at {amplitude} N",
+                r.propagation.length_m
+            );
+            assert!(
+                r.propagation.length_m < 0.6 * string_length,
+                "{scheme}: zone ran away ({} m)",
+                r.propagation.length_m
+            );
             last = (r.drag_reduction, r.propagation.length_m);
         }
     }
@@ -197,7 +287,10 @@ fn the_same_inputs_give_bit_identical_results() {
     let spec = short(RunSpec::full(&scenario), 3.0, 1.0);
     let a = simulate(&model, &spec, 206.3, vec![]).unwrap();
     let b = simulate(&model, &spec, 206.3, vec![]).unwrap();
-    assert_eq!(serde_json::to_string(&a).unwrap(), serde_json::to_string(&b).unwrap());
+    assert_eq!(
+        serde_json::to_string(&a).unwrap(),
+        serde_json::to_string(&b).unwrap()
+    );
     assert_eq!(a.profile.va_m_per_s, b.profile.va_m_per_s);
 }
 
@@ -208,7 +301,10 @@ fn dr_alone_stick_slips_at_the_planned_rop() {
     let mut spec = short(RunSpec::full(&scenario), 6.0, 2.0);
     spec.friction.scheme = FrictionScheme::DieterichRuina;
     let r = simulate(&model, &spec, 206.3, vec![]).unwrap();
-    assert!(r.stick_slip, "steady sliding with the velocity-weakening D-R law should be unstable");
+    assert!(
+        r.stick_slip,
+        "steady sliding with the velocity-weakening D-R law should be unstable"
+    );
 }
 
 #[test]
@@ -219,5 +315,9 @@ fn a_step_above_the_stability_bound_is_refused_with_the_bound() {
     spec.time_step = TimeStep::Fixed(2e-3);
     let err = run(&model, &spec, Stepper::Fast).unwrap_err();
     let text = err.to_string();
-    assert!(matches!(err, DynamicsError::UnstableTimeStep { .. }) && text.contains("stability bound 7.8"), "{text}");
+    assert!(
+        matches!(err, DynamicsError::UnstableTimeStep { .. })
+            && text.contains("stability bound 7.8"),
+        "{text}"
+    );
 }

@@ -7,7 +7,9 @@ mod common;
 use common::*;
 use hotadvisor::dynamics::RunSpec;
 use hotadvisor::evaluate::HotSetting;
-use hotadvisor::optimise::{optimise, search, HotProblem, Objective, OptimiseOptions, SearchSettings};
+use hotadvisor::optimise::{
+    optimise, search, HotProblem, Objective, OptimiseOptions, SearchSettings,
+};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
@@ -24,7 +26,9 @@ impl Objective for Analytic {
         x.iter().map(|v| (v * 1000.0).round() / 1000.0).collect()
     }
     fn evaluate(&self, x: &[f64]) -> (f64, f64, bool) {
-        let bump = |c: [f64; 3], w: f64| (-x.iter().zip(c).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / w).exp();
+        let bump = |c: [f64; 3], w: f64| {
+            (-x.iter().zip(c).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / w).exp()
+        };
         let value = bump([0.7, 0.3, 0.55], 0.08) + 0.6 * bump([0.2, 0.8, 0.2], 0.02);
         let feasible = x[0] + x[1] <= 1.2;
         (value, if feasible { value } else { value - 1.0 }, feasible)
@@ -33,10 +37,20 @@ impl Objective for Analytic {
 
 #[test]
 fn the_search_finds_the_known_optimum_of_an_analytic_function() {
-    let settings = SearchSettings { seed: 3, initial_points: 30, refinements: 3, refinement_iterations: 40, simplex_size: 0.12 };
+    let settings = SearchSettings {
+        seed: 3,
+        initial_points: 30,
+        refinements: 3,
+        refinement_iterations: 40,
+        simplex_size: 0.12,
+    };
     let log = search(&Analytic, settings, &AtomicBool::new(false), &|_| {});
     let best = log.best_feasible().unwrap();
-    assert!((best.output - 1.0).abs() < 1e-3, "best value {}", best.output);
+    assert!(
+        (best.output - 1.0).abs() < 1e-3,
+        "best value {}",
+        best.output
+    );
     for (x, target) in best.x.iter().zip([0.7, 0.3, 0.55]) {
         assert!((x - target).abs() < 0.02, "best point {:?}", best.x);
     }
@@ -44,10 +58,18 @@ fn the_search_finds_the_known_optimum_of_an_analytic_function() {
 
 #[test]
 fn the_search_is_reproducible_for_a_seed() {
-    let settings = SearchSettings { seed: 11, initial_points: 12, refinements: 2, refinement_iterations: 10, simplex_size: 0.1 };
+    let settings = SearchSettings {
+        seed: 11,
+        initial_points: 12,
+        refinements: 2,
+        refinement_iterations: 10,
+        simplex_size: 0.1,
+    };
     let a = search(&Analytic, settings, &AtomicBool::new(false), &|_| {});
     let b = search(&Analytic, settings, &AtomicBool::new(false), &|_| {});
-    let xs = |l: &hotadvisor::optimise::SearchLog<f64>| l.trials.iter().map(|t| t.x.clone()).collect::<Vec<_>>();
+    let xs = |l: &hotadvisor::optimise::SearchLog<f64>| {
+        l.trials.iter().map(|t| t.x.clone()).collect::<Vec<_>>()
+    };
     assert_eq!(xs(&a), xs(&b));
 }
 
@@ -57,31 +79,69 @@ fn the_optimiser_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_e
     let spec = RunSpec::reduced(&scenario);
     let problem = HotProblem::new(&scenario, spec).unwrap();
     let o = &scenario.optimize;
-    let levels = |(lo, hi): (f64, f64), n: usize| (0..n).map(move |i| lo + (hi - lo) * i as f64 / (n - 1) as f64);
+    let levels = |(lo, hi): (f64, f64), n: usize| {
+        (0..n).map(move |i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+    };
     let mut grid = Vec::new();
     for a in levels(o.amplitude_n, 7) {
         for f in levels(o.frequency_hz, 7) {
             for d in levels(o.placement_m, 15) {
-                grid.push(HotSetting { amplitude_n: a, frequency_hz: f, placement_m: problem.snap_placement(d) });
+                grid.push(HotSetting {
+                    amplitude_n: a,
+                    frequency_hz: f,
+                    placement_m: problem.snap_placement(d),
+                });
             }
         }
     }
     use rayon::prelude::*;
     let started = Instant::now();
-    let grid_best = grid.par_iter().map(|s| problem.evaluate_setting(*s, &spec)).filter(|c| c.feasible).map(|c| c.drag_reduction).fold(|| f64::NEG_INFINITY, f64::max).reduce(|| f64::NEG_INFINITY, f64::max);
+    let grid_best = grid
+        .par_iter()
+        .map(|s| problem.evaluate_setting(*s, &spec))
+        .filter(|c| c.feasible)
+        .map(|c| c.drag_reduction)
+        .fold(|| f64::NEG_INFINITY, f64::max)
+        .reduce(|| f64::NEG_INFINITY, f64::max);
     let grid_wall = started.elapsed().as_secs_f64();
     let started = Instant::now();
-    let result = optimise(&scenario, OptimiseOptions { budget: 120, robust: false, report_extras: false }, &AtomicBool::new(false), &|_| {}).unwrap();
+    let result = optimise(
+        &scenario,
+        OptimiseOptions {
+            budget: 120,
+            robust: false,
+            report_extras: false,
+        },
+        &AtomicBool::new(false),
+        &|_| {},
+    )
+    .unwrap();
     let wall = started.elapsed().as_secs_f64();
     let found = result.recommendations[0].candidate.drag_reduction;
-    println!("dense grid: {} evaluations, {grid_wall:.1} s, best feasible DR {:.2} %", grid.len(), 100.0 * grid_best);
+    println!(
+        "dense grid: {} evaluations, {grid_wall:.1} s, best feasible DR {:.2} %",
+        grid.len(),
+        100.0 * grid_best
+    );
     println!("optimiser: {} evaluations, {wall:.1} s (incl. uncertainty re-evaluation), best feasible DR {:.2} %", result.evaluations, 100.0 * found);
-    assert!(result.evaluations * 5 <= grid.len(), "{} evaluations is more than a fifth of {}", result.evaluations, grid.len());
-    assert!(found >= grid_best - 0.005, "optimiser {found} vs grid {grid_best}");
+    assert!(
+        result.evaluations * 5 <= grid.len(),
+        "{} evaluations is more than a fifth of {}",
+        result.evaluations,
+        grid.len()
+    );
+    assert!(
+        found >= grid_best - 0.005,
+        "optimiser {found} vs grid {grid_best}"
+    );
     // Every recommendation reported as feasible satisfies every constraint when re-simulated.
     for rec in &result.recommendations {
         let again = problem.evaluate_setting(rec.candidate.setting, &spec);
-        assert!(again.feasible, "rank {} re-simulated infeasible: {:?}", rec.rank, again.rejections);
+        assert!(
+            again.feasible,
+            "rank {} re-simulated infeasible: {:?}",
+            rec.rank, again.rejections
+        );
         assert!(again.wob_fluctuation_ratio <= o.wob_fluctuation_limit);
         assert!(!again.resonance.violates && again.resonance.margin >= o.resonance_margin);
         assert_eq!(again.drag_reduction, rec.candidate.drag_reduction);

@@ -26,17 +26,30 @@ const POINTS: [(f64, f64, f64); 8] = [
 fn worst_errors(bit: BitMode) -> (f64, f64, f64) {
     let mut scenario = well_xx1();
     scenario.dynamics.bit = bit;
-    let full = RunSpec { record_series: false, ..RunSpec::full(&scenario) };
+    let full = RunSpec {
+        record_series: false,
+        ..RunSpec::full(&scenario)
+    };
     let reduced = RunSpec::reduced(&scenario);
     let errors: Vec<(f64, f64)> = POINTS
         .par_iter()
         .map(|&(a, f, d)| {
-            let s = HotSetting { amplitude_n: a, frequency_hz: f, placement_m: d };
+            let s = HotSetting {
+                amplitude_n: a,
+                frequency_hz: f,
+                placement_m: d,
+            };
             let long = evaluate(&scenario, s, &full).unwrap();
             let short = evaluate(&scenario, s, &reduced).unwrap();
             let dr = (short.drag_reduction - long.drag_reduction).abs();
             let prop = (short.propagation.length_m / long.propagation.length_m - 1.0).abs();
-            println!("{bit:?} Fa {a} f {f} D {d}: DR {:.4} vs {:.4}, propagation {:.0} vs {:.0} m", short.drag_reduction, long.drag_reduction, short.propagation.length_m, long.propagation.length_m);
+            println!(
+                "{bit:?} Fa {a} f {f} D {d}: DR {:.4} vs {:.4}, propagation {:.0} vs {:.0} m",
+                short.drag_reduction,
+                long.drag_reduction,
+                short.propagation.length_m,
+                long.propagation.length_m
+            );
             (dr, prop)
         })
         .collect();
@@ -52,16 +65,33 @@ fn rock_bit_reduced_run_is_ten_times_cheaper_and_close_to_the_full_run() {
     let reduced = RunSpec::reduced(&scenario);
     assert!(RunSpec::full(&scenario).duration_s >= 10.0 * reduced.duration_s);
     let (dr, worst_prop, second_prop) = worst_errors(BitMode::Rock);
-    println!("rock: worst DR error {:.2} pp, worst propagation error {:.1} %, next {:.1} %", 100.0 * dr, 100.0 * worst_prop, 100.0 * second_prop);
+    println!(
+        "rock: worst DR error {:.2} pp, worst propagation error {:.1} %, next {:.1} %",
+        100.0 * dr,
+        100.0 * worst_prop,
+        100.0 * second_prop
+    );
     assert!(dr < 0.01, "worst DR error {:.2} pp", 100.0 * dr);
-    assert!(second_prop < 0.05, "propagation error {:.1} % on a second point", 100.0 * second_prop);
+    assert!(
+        second_prop < 0.05,
+        "propagation error {:.1} % on a second point",
+        100.0 * second_prop
+    );
     assert!(worst_prop < 0.15);
 }
 
 #[test]
 fn force_bit_reduced_run_meets_half_a_point_and_five_percent() {
     let (dr, worst_prop, _) = worst_errors(BitMode::Force);
-    println!("force: worst DR error {:.2} pp, worst propagation error {:.1} %", 100.0 * dr, 100.0 * worst_prop);
+    println!(
+        "force: worst DR error {:.2} pp, worst propagation error {:.1} %",
+        100.0 * dr,
+        100.0 * worst_prop
+    );
     assert!(dr < 0.005, "worst DR error {:.2} pp", 100.0 * dr);
-    assert!(worst_prop < 0.05, "worst propagation error {:.1} %", 100.0 * worst_prop);
+    assert!(
+        worst_prop < 0.05,
+        "worst propagation error {:.1} %",
+        100.0 * worst_prop
+    );
 }

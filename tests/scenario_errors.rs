@@ -21,29 +21,49 @@ fn error_of(text: &str) -> String {
 
 fn assert_mentions(message: &str, parts: &[&str]) {
     for part in parts {
-        assert!(message.contains(part), "`{message}` should mention `{part}`");
+        assert!(
+            message.contains(part),
+            "`{message}` should mention `{part}`"
+        );
     }
 }
 
 #[test]
 fn missing_file() {
-    let e = Scenario::from_path(Path::new("no/such/scenario.toml")).unwrap_err().to_string();
+    let e = Scenario::from_path(Path::new("no/such/scenario.toml"))
+        .unwrap_err()
+        .to_string();
     assert_mentions(&e, &["no/such/scenario.toml", "check the path"]);
 }
 
 #[test]
 fn malformed_toml_names_the_line() {
-    let text = reference_text().replacen("[fluid]\nmud_density = 1200", "[fluid\nmud_density = 1200", 1);
+    let text = reference_text().replacen(
+        "[fluid]\nmud_density = 1200",
+        "[fluid\nmud_density = 1200",
+        1,
+    );
     let e = error_of(&text);
     assert!(e.starts_with("bad.toml:"), "{e}");
 }
 
 #[test]
 fn unknown_key_is_rejected_with_its_line() {
-    let text = reference_text().replacen("mud_density = 1200", "mud_density = 1200\nmud_weight = 10", 1);
-    let line = text.lines().position(|l| l.starts_with("mud_weight")).unwrap() + 1;
+    let text = reference_text().replacen(
+        "mud_density = 1200",
+        "mud_density = 1200\nmud_weight = 10",
+        1,
+    );
+    let line = text
+        .lines()
+        .position(|l| l.starts_with("mud_weight"))
+        .unwrap()
+        + 1;
     let e = error_of(&text);
-    assert_mentions(&e, &[&format!("bad.toml:{line}"), "unknown field `mud_weight`"]);
+    assert_mentions(
+        &e,
+        &[&format!("bad.toml:{line}"), "unknown field `mud_weight`"],
+    );
 }
 
 #[test]
@@ -57,21 +77,30 @@ fn zero_and_negative_lengths() {
 
 #[test]
 fn od_not_above_id() {
-    let text = reference_text().replacen("id = \"50 mm\"\nlinear_mass = 100\n\n[[string]]\nname = \"NMHWDP\"", "id = \"150 mm\"\nlinear_mass = 100\n\n[[string]]\nname = \"NMHWDP\"", 1);
+    let text = reference_text().replacen(
+        "id = \"50 mm\"\nlinear_mass = 100\n\n[[string]]\nname = \"NMHWDP\"",
+        "id = \"150 mm\"\nlinear_mass = 100\n\n[[string]]\nname = \"NMHWDP\"",
+        1,
+    );
     let e = error_of(&text);
     assert_mentions(&e, &["string[1].id", "smaller than the outer diameter"]);
 }
 
 #[test]
 fn md_not_strictly_increasing() {
-    let text = reference_text().replacen("    [60.0, 0.000000, 0.0],", "    [20.0, 0.000000, 0.0],", 1);
+    let text = reference_text().replacen(
+        "    [60.0, 0.000000, 0.0],",
+        "    [20.0, 0.000000, 0.0],",
+        1,
+    );
     let e = error_of(&text);
     assert_mentions(&e, &["survey.stations", "bad.toml:"]);
 }
 
 #[test]
 fn inclination_out_of_range() {
-    let text = reference_text().replacen("    [60.0, 0.000000, 0.0],", "    [60.0, 190.0, 0.0],", 1);
+    let text =
+        reference_text().replacen("    [60.0, 0.000000, 0.0],", "    [60.0, 190.0, 0.0],", 1);
     let e = error_of(&text);
     assert_mentions(&e, &["survey.stations", "0–180°", "190"]);
 }

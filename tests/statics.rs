@@ -59,10 +59,21 @@ fn a_vertical_hanging_string_carries_its_buoyed_weight_linearly() {
     let buoyed = w * 2000.0;
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1.0);
     assert!(rel(analysis.summary.hook_load_n, buoyed) < 1e-12);
-    assert!(rel(analysis.summary.pickup_hook_load_n, buoyed) < 1e-12, "no friction in a vertical hole");
+    assert!(
+        rel(analysis.summary.pickup_hook_load_n, buoyed) < 1e-12,
+        "no friction in a vertical hole"
+    );
     assert!(rel(analysis.summary.slackoff_hook_load_n, buoyed) < 1e-12);
-    for (md, t) in analysis.mesh.node_md_m.iter().zip(&analysis.sliding.node_tension_n) {
-        assert!((t - w * (2000.0 - md)).abs() < 1e-6 * buoyed, "tension at {md} m");
+    for (md, t) in analysis
+        .mesh
+        .node_md_m
+        .iter()
+        .zip(&analysis.sliding.node_tension_n)
+    {
+        assert!(
+            (t - w * (2000.0 - md)).abs() < 1e-6 * buoyed,
+            "tension at {md} m"
+        );
     }
 }
 
@@ -76,7 +87,10 @@ fn a_straight_inclined_string_sliding_down_follows_the_inclined_plane() {
             let theta = inc.to_radians();
             let expected = -wob + w_total * (theta.cos() - 0.3 * theta.sin());
             let top = analysis.sliding.node_tension_n[0];
-            assert!((top - expected).abs() < 1e-9 * w_total, "θ {inc}°, WOB {wob}: T_top {top}, expected {expected}");
+            assert!(
+                (top - expected).abs() < 1e-9 * w_total,
+                "θ {inc}°, WOB {wob}: T_top {top}, expected {expected}"
+            );
             // Picking up, friction flips sign.
             let pickup = w_total * (theta.cos() + 0.3 * theta.sin());
             assert!((analysis.summary.pickup_hook_load_n - pickup).abs() < 1e-9 * w_total);
@@ -90,7 +104,19 @@ fn capstan_top_tension(h: f64, mu: f64, t2: f64) -> (f64, f64) {
     let radius = 1000.0;
     let (a, b) = (30f64.to_radians(), 90f64.to_radians());
     let arc = radius * (b - a);
-    let survey = Survey::new(vec![Station { md_m: 0.0, inclination_rad: a, azimuth_rad: 0.0 }, Station { md_m: arc, inclination_rad: b, azimuth_rad: 0.0 }]).unwrap();
+    let survey = Survey::new(vec![
+        Station {
+            md_m: 0.0,
+            inclination_rad: a,
+            azimuth_rad: 0.0,
+        },
+        Station {
+            md_m: arc,
+            inclination_rad: b,
+            azimuth_rad: 0.0,
+        },
+    ])
+    .unwrap();
     let pipe = Section {
         name: "dp".into(),
         kind: SectionKind::Dp,
@@ -104,7 +130,12 @@ fn capstan_top_tension(h: f64, mu: f64, t2: f64) -> (f64, f64) {
     };
     // Mud as dense as steel: buoyed weight zero.
     let mesh = Mesh::build(&[pipe], arc, &survey, h, 2e6, 7850.0).unwrap();
-    let state = solve(&mesh, &vec![mu; mesh.elements()], TripMode::Sliding { wob_n: -t2 }, None);
+    let state = solve(
+        &mesh,
+        &vec![mu; mesh.elements()],
+        TripMode::Sliding { wob_n: -t2 },
+        None,
+    );
     (state.node_tension_n[0], b - a)
 }
 

@@ -9,13 +9,20 @@ use std::path::PathBuf;
 
 /// Measure the solver: ns per node-step per friction scheme, and the paper's full run.
 #[derive(Debug, Args)]
-#[command(after_help = "Runs on one thread; prints ns per node-step, node-steps and friction-zone nodes per scheme.\n\nExample:\n  hotadvisor bench scenarios/well-xx1.toml --seconds 5 --paper-run")]
+#[command(
+    after_help = "Runs on one thread; prints ns per node-step, node-steps and friction-zone nodes per scheme.\n\nExample:\n  hotadvisor bench scenarios/well-xx1.toml --seconds 5 --paper-run"
+)]
 pub struct BenchArgs {
     /// Scenario file (TOML).
     #[arg(default_value = "scenarios/well-xx1.toml")]
     pub scenario: PathBuf,
     /// Simulated time per scheme run, in s (above 0, at most 10000).
-    #[arg(long, default_value_t = 10.0, value_name = "S", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 10.0,
+        value_name = "S",
+        allow_negative_numbers = true
+    )]
     pub seconds: f64,
     /// Repeats per scheme; the best is reported.
     #[arg(long, default_value_t = 3, value_name = "N")]
@@ -31,11 +38,21 @@ pub struct BenchArgs {
 /// Run `bench`.
 pub fn run(args: BenchArgs) -> Result<()> {
     if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= 1e4) {
-        anyhow::bail!("--seconds must be between 0 and 10000, found {}", args.seconds);
+        anyhow::bail!(
+            "--seconds must be between 0 and 10000, found {}",
+            args.seconds
+        );
     }
     let scenario = common::load_scenario(&args.scenario)?;
     let console = Console::new(&args.json, false);
-    let report = bench(&scenario, BenchOptions { simulated_s: args.seconds, repeats: args.repeats, paper_run: args.paper_run })?;
+    let report = bench(
+        &scenario,
+        BenchOptions {
+            simulated_s: args.seconds,
+            repeats: args.repeats,
+            paper_run: args.paper_run,
+        },
+    )?;
     console.line(format!(
         "Solver benchmark: {} ({} nodes, {} s simulated per run, best of {}, one thread, {} kernels)",
         report.scenario, report.nodes, report.simulated_s, report.repeats, report.simd
@@ -43,10 +60,23 @@ pub fn run(args: BenchArgs) -> Result<()> {
     let rows: Vec<Vec<String>> = report
         .schemes
         .iter()
-        .map(|s| vec![s.scheme.to_string(), format!("{:.2}", s.ns_per_node_step), format!("{:.3e}", s.node_steps), format!("{:.0}", s.zone_nodes_mean)])
+        .map(|s| {
+            vec![
+                s.scheme.to_string(),
+                format!("{:.2}", s.ns_per_node_step),
+                format!("{:.3e}", s.node_steps),
+                format!("{:.0}", s.zone_nodes_mean),
+            ]
+        })
         .collect();
-    console.line(text_table(&["scheme", "ns/node-step", "node-steps", "zone nodes"], &rows));
-    if let (Some(wall), Some(steps)) = (report.paper_full_run_wall_s, report.paper_full_run_node_steps) {
+    console.line(text_table(
+        &["scheme", "ns/node-step", "node-steps", "zone nodes"],
+        &rows,
+    ));
+    if let (Some(wall), Some(steps)) = (
+        report.paper_full_run_wall_s,
+        report.paper_full_run_node_steps,
+    ) {
         console.line(format!("paper's full run (dr+dahl, 120 s at dt = 1e-4 s, h = 5 m): {wall:.2} s wall, {:.2} ns/node-step", wall * 1e9 / steps));
     }
     if let Some(target) = &args.json {

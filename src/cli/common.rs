@@ -1,8 +1,8 @@
 //! What every subcommand shares: loading a scenario, where reports go, `--json` output,
 //! progress bars that stay quiet when piped, and turning errors into exit codes.
 
-use anyhow::{Context, Result};
 use crate::scenario::Scenario;
+use anyhow::{Context, Result};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -40,7 +40,8 @@ pub fn load_scenario(path: &Path) -> Result<Scenario> {
 
 /// The report folder: `--out DIR`, or `reports/<scenario name>/` under the current directory.
 pub fn report_dir(out: &Option<PathBuf>, scenario: &Scenario) -> PathBuf {
-    out.clone().unwrap_or_else(|| Path::new("reports").join(&scenario.name))
+    out.clone()
+        .unwrap_or_else(|| Path::new("reports").join(&scenario.name))
 }
 
 /// Where human-readable output goes: stdout, or stderr when `--json -` owns stdout. A
@@ -54,7 +55,11 @@ pub struct Console {
 impl Console {
     /// A console for a command whose `--json` target is `json`.
     pub fn new(json: &Option<String>, quiet: bool) -> Console {
-        Console { to_stderr: json.as_deref() == Some("-"), quiet, closed: std::cell::Cell::new(false) }
+        Console {
+            to_stderr: json.as_deref() == Some("-"),
+            quiet,
+            closed: std::cell::Cell::new(false),
+        }
     }
 
     /// Print a line of human output.

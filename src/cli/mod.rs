@@ -26,7 +26,9 @@ use std::process::ExitCode;
 /// hybrid friction law and recommends where to put the HOT and how to run it.
 #[derive(Debug, Parser)]
 #[command(name = "hotadvisor", version, about, long_about = None, propagate_version = true)]
-#[command(after_help = "Examples:\n  hotadvisor optimize scenarios/well-xx1.toml\n  hotadvisor static scenarios/volve-f5.toml --json -\n  hotadvisor simulate scenarios/well-xx1.toml --amplitude 25kN --frequency 15 --placement 400")]
+#[command(
+    after_help = "Examples:\n  hotadvisor optimize scenarios/well-xx1.toml\n  hotadvisor static scenarios/volve-f5.toml --json -\n  hotadvisor simulate scenarios/well-xx1.toml --amplitude 25kN --frequency 15 --placement 400"
+)]
 pub struct Cli {
     /// Worker threads for parallel work (default: all cores). Results do not depend on it.
     #[arg(long, global = true, value_name = "N")]
@@ -74,7 +76,10 @@ pub fn main() -> ExitCode {
         }
     };
     if let Some(n) = cli.threads {
-        if let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n.max(1)).build_global() {
+        if let Err(e) = rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build_global()
+        {
             eprintln!("error: cannot start {n} worker threads: {e}");
             return ExitCode::from(1);
         }

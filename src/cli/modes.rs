@@ -14,7 +14,9 @@ use std::path::PathBuf;
 
 /// Axial natural frequencies and their bit participation.
 #[derive(Debug, Args)]
-#[command(after_help = "Writes reports/<scenario>/modes.svg and modes.json.\n\nExample:\n  hotadvisor modes scenarios/well-xx1.toml --band 0-40")]
+#[command(
+    after_help = "Writes reports/<scenario>/modes.svg and modes.json.\n\nExample:\n  hotadvisor modes scenarios/well-xx1.toml --band 0-40"
+)]
 pub struct ModesArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
@@ -35,8 +37,14 @@ pub struct ModesArgs {
 }
 
 fn band(text: &str) -> Result<(f64, f64)> {
-    let (lo, hi) = text.split_once('-').ok_or_else(|| anyhow!("--band: expected LO-HI in Hz, e.g. 0-40, found `{text}`"))?;
-    let parse = |s: &str| s.trim().parse::<f64>().map_err(|_| anyhow!("--band: `{s}` is not a frequency in Hz"));
+    let (lo, hi) = text
+        .split_once('-')
+        .ok_or_else(|| anyhow!("--band: expected LO-HI in Hz, e.g. 0-40, found `{text}`"))?;
+    let parse = |s: &str| {
+        s.trim()
+            .parse::<f64>()
+            .map_err(|_| anyhow!("--band: `{s}` is not a frequency in Hz"))
+    };
     let (lo, hi) = (parse(lo)?, parse(hi)?);
     if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo && hi <= 1e4) {
         bail!("--band: expected 0 ≤ LO < HI ≤ 10000 Hz, found {lo}-{hi}");
@@ -56,26 +64,88 @@ pub fn run(args: ModesArgs) -> Result<()> {
     let console = Console::new(&args.json, false);
     let (_, model) = model_at(&scenario, placement)?;
     let n = model.bit_node();
-    let kb = if scenario.dynamics.bit == BitMode::Rock { scenario.dynamics.bit_stiffness_n_per_m } else { 0.0 };
-    let chain = AxialChain { node_mass_kg: &model.node_mass_kg, element_stiffness_n_per_m: &model.element_stiffness_n_per_m[..n], bit_spring_n_per_m: kb };
+    let kb = if scenario.dynamics.bit == BitMode::Rock {
+        scenario.dynamics.bit_stiffness_n_per_m
+    } else {
+        0.0
+    };
+    let chain = AxialChain {
+        node_mass_kg: &model.node_mass_kg,
+        element_stiffness_n_per_m: &model.element_stiffness_n_per_m[..n],
+        bit_spring_n_per_m: kb,
+    };
     let modes = chain.modes_in_band(lo, hi)?;
-    let threshold = scenario.optimize.resonance_coupling.unwrap_or(ResonanceRule::DEFAULT_COUPLING);
+    let threshold = scenario
+        .optimize
+        .resonance_coupling
+        .unwrap_or(ResonanceRule::DEFAULT_COUPLING);
     let hot = model.hot_upper_node;
-    console.line(format!("Axial modes: {} ({} nodes, HOT {:.0} m from the bit, bit {:?}, {} modes in {lo}–{hi} Hz)", scenario.name, model.nodes(), placement, scenario.dynamics.bit, modes.len()));
+    console.line(format!(
+        "Axial modes: {} ({} nodes, HOT {:.0} m from the bit, bit {:?}, {} modes in {lo}–{hi} Hz)",
+        scenario.name,
+        model.nodes(),
+        placement,
+        scenario.dynamics.bit,
+        modes.len()
+    ));
     let rows: Vec<Vec<String>> = modes
         .iter()
         .enumerate()
         .map(|(i, m)| {
             let c = m.bit_hot_coupling(hot);
-            vec![(i + 1).to_string(), format!("{:.3}", m.frequency_hz), format!("{:.3}", m.bit_participation()), format!("{c:.3}"), if c >= threshold { "strong".into() } else { String::new() }]
+            vec![
+                (i + 1).to_string(),
+                format!("{:.3}", m.frequency_hz),
+                format!("{:.3}", m.bit_participation()),
+                format!("{c:.3}"),
+                if c >= threshold {
+                    "strong".into()
+                } else {
+                    String::new()
+                },
+            ]
         })
         .collect();
-    console.line(text_table(&["mode", "frequency (Hz)", "bit participation", "bit·HOT coupling", ""], &rows));
-    let mut chart = LineChart::new(&format!("Axial modes: {} (HOT {:.0} m from bit)", scenario.name, placement), "Frequency (Hz)", "Participation (max |φ| = 1)");
-    chart.series.push(Series::new("bit participation", modes.iter().map(|m| (m.frequency_hz, m.bit_participation())).collect(), SeriesStyle::Points));
-    chart.series.push(Series::new("bit·HOT coupling", modes.iter().map(|m| (m.frequency_hz, m.bit_hot_coupling(hot))).collect(), SeriesStyle::Points));
-    chart.horizontal_markers.push(Marker::new(threshold, "resonance coupling threshold"));
-    chart.vertical_markers.push(Marker::new(scenario.hot.frequency_hz, "HOT frequency"));
+    console.line(text_table(
+        &[
+            "mode",
+            "frequency (Hz)",
+            "bit participation",
+            "bit·HOT coupling",
+            "",
+        ],
+        &rows,
+    ));
+    let mut chart = LineChart::new(
+        &format!(
+            "Axial modes: {} (HOT {:.0} m from bit)",
+            scenario.name, placement
+        ),
+        "Frequency (Hz)",
+        "Participation (max |φ| = 1)",
+    );
+    chart.series.push(Series::new(
+        "bit participation",
+        modes
+            .iter()
+            .map(|m| (m.frequency_hz, m.bit_participation()))
+            .collect(),
+        SeriesStyle::Points,
+    ));
+    chart.series.push(Series::new(
+        "bit·HOT coupling",
+        modes
+            .iter()
+            .map(|m| (m.frequency_hz, m.bit_hot_coupling(hot)))
+            .collect(),
+        SeriesStyle::Points,
+    ));
+    chart
+        .horizontal_markers
+        .push(Marker::new(threshold, "resonance coupling threshold"));
+    chart
+        .vertical_markers
+        .push(Marker::new(scenario.hot.frequency_hz, "HOT frequency"));
     let value = json!({
         "scenario": scenario.name,
         "placement_m": placement,

@@ -12,7 +12,9 @@ use std::path::PathBuf;
 /// Recommend HOT amplitude, frequency and placement: maximise drag reduction under the
 /// WOB-fluctuation and resonance constraints, with the model's unknowns re-evaluated.
 #[derive(Debug, Args)]
-#[command(after_help = "Writes reports/<scenario>/index.html (open it in a browser) and optimize.json.\n\nExamples:\n  hotadvisor optimize scenarios/well-xx1.toml\n  hotadvisor optimize scenarios/well-xx1.toml --robust --json - > best.json")]
+#[command(
+    after_help = "Writes reports/<scenario>/index.html (open it in a browser) and optimize.json.\n\nExamples:\n  hotadvisor optimize scenarios/well-xx1.toml\n  hotadvisor optimize scenarios/well-xx1.toml --robust --json - > best.json"
+)]
 pub struct OptimizeArgs {
     /// Scenario file (TOML); its [optimize] table sets the search box and constraints.
     pub scenario: PathBuf,
@@ -53,7 +55,17 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     crate::interrupt::install().map_err(|e| anyhow!(e))?;
     let bar = common::progress(budget as u64, "optimising");
     let progress = |done: usize| bar.set_position(done as u64);
-    let result = optimise(&scenario, OptimiseOptions { budget, robust: args.robust, report_extras: !args.no_extras }, crate::interrupt::flag(), &progress).map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
+    let result = optimise(
+        &scenario,
+        OptimiseOptions {
+            budget,
+            robust: args.robust,
+            report_extras: !args.no_extras,
+        },
+        crate::interrupt::flag(),
+        &progress,
+    )
+    .map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
     bar.finish_and_clear();
     console.line(format!(
         "HOT recommendations: {} ({}, bit {:?}; {} search evaluations, {} in all, {:.1} s)",
@@ -70,10 +82,17 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     if result.recommendations.is_empty() {
         console.warn("no feasible setting in the search box: widen [optimize] amplitude/frequency/placement or relax wob_fluctuation_limit / resonance_margin");
     } else {
-        console.line(text_table(&optimize_page::RECOMMENDATION_HEADERS, &optimize_page::recommendation_rows(&result.recommendations)));
+        console.line(text_table(
+            &optimize_page::RECOMMENDATION_HEADERS,
+            &optimize_page::recommendation_rows(&result.recommendations),
+        ));
     }
     if !result.rejections.is_empty() {
-        let why: Vec<String> = result.rejections.iter().map(|(k, n)| format!("{n} × {k}")).collect();
+        let why: Vec<String> = result
+            .rejections
+            .iter()
+            .map(|(k, n)| format!("{n} × {k}"))
+            .collect();
         console.line(format!("rejected: {}", why.join("; ")));
     }
     if let Some(run) = &result.best_run {
@@ -86,7 +105,10 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
             console.warn(format!("{w} (HOT at the scenario's placement)"));
         }
     }
-    let threshold = scenario.optimize.resonance_coupling.unwrap_or(ResonanceRule::DEFAULT_COUPLING);
+    let threshold = scenario
+        .optimize
+        .resonance_coupling
+        .unwrap_or(ResonanceRule::DEFAULT_COUPLING);
     let mut files = OutputSet::new();
     optimize_page::optimize_files(&scenario, &result, threshold, &mut files)?;
     let dir = common::report_dir(&args.out, &scenario);
@@ -96,7 +118,14 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         common::write_json(target, &optimize_page::optimize_json(&scenario, &result))?;
     }
     if result.interrupted {
-        return Err(common::Exit { code: 130, message: format!("interrupted: the best results so far are in {}", dir.display()) }.into());
+        return Err(common::Exit {
+            code: 130,
+            message: format!(
+                "interrupted: the best results so far are in {}",
+                dir.display()
+            ),
+        }
+        .into());
     }
     Ok(())
 }

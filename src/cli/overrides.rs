@@ -40,16 +40,25 @@ impl ModelOverrides {
     /// Apply to a scenario.
     pub fn apply(&self, scenario: &mut Scenario) -> Result<()> {
         if let Some(s) = &self.scheme {
-            scenario.friction.scheme = FrictionScheme::parse(s).ok_or_else(|| anyhow::anyhow!("--scheme: expected one of {}, found `{s}`", FrictionScheme::NAMES))?;
+            scenario.friction.scheme = FrictionScheme::parse(s).ok_or_else(|| {
+                anyhow::anyhow!(
+                    "--scheme: expected one of {}, found `{s}`",
+                    FrictionScheme::NAMES
+                )
+            })?;
         }
         if let Some(b) = &self.bit {
-            scenario.dynamics.bit = BitMode::parse(b).ok_or_else(|| anyhow::anyhow!("--bit: expected rock or force, found `{b}`"))?;
+            scenario.dynamics.bit = BitMode::parse(b)
+                .ok_or_else(|| anyhow::anyhow!("--bit: expected rock or force, found `{b}`"))?;
         }
         if let Some(e) = &self.excitation {
-            scenario.hot.excitation = ExcitationMode::parse(e).ok_or_else(|| anyhow::anyhow!("--excitation: expected external or pair, found `{e}`"))?;
+            scenario.hot.excitation = ExcitationMode::parse(e).ok_or_else(|| {
+                anyhow::anyhow!("--excitation: expected external or pair, found `{e}`")
+            })?;
         }
         if let Some(h) = &self.element_length {
-            let h = parse_quantity(h, Dimension::Length, UnitSystem::Si).map_err(|e| anyhow::anyhow!("--element-length: {e}"))?;
+            let h = parse_quantity(h, Dimension::Length, UnitSystem::Si)
+                .map_err(|e| anyhow::anyhow!("--element-length: {e}"))?;
             if !(h > 0.05 && h <= 100.0) {
                 bail!("--element-length: expected 0.05 to 100 m, found {h} m");
             }
@@ -59,7 +68,8 @@ impl ModelOverrides {
             scenario.dynamics.time_step = if dt.trim().eq_ignore_ascii_case("auto") {
                 TimeStep::Auto
             } else {
-                let v = parse_quantity(dt, Dimension::Time, UnitSystem::Si).map_err(|e| anyhow::anyhow!("--dt: {e} (or `auto`)"))?;
+                let v = parse_quantity(dt, Dimension::Time, UnitSystem::Si)
+                    .map_err(|e| anyhow::anyhow!("--dt: {e} (or `auto`)"))?;
                 if v <= 0.0 {
                     bail!("--dt: the time step must be positive, found {v} s");
                 }
@@ -78,7 +88,8 @@ impl ModelOverrides {
 
 /// Parse a force like `20kN`, `4.5klbf` or `20000` (N).
 pub fn force(flag: &str, text: &str) -> Result<f64> {
-    let v = parse_quantity(text, Dimension::Force, UnitSystem::Si).map_err(|e| anyhow::anyhow!("{flag}: {e}"))?;
+    let v = parse_quantity(text, Dimension::Force, UnitSystem::Si)
+        .map_err(|e| anyhow::anyhow!("{flag}: {e}"))?;
     if v < 0.0 {
         bail!("{flag}: a force amplitude cannot be negative, found {text}");
     }
@@ -87,5 +98,6 @@ pub fn force(flag: &str, text: &str) -> Result<f64> {
 
 /// Parse a length like `400`, `400m` or `1300ft` (m).
 pub fn length(flag: &str, text: &str) -> Result<f64> {
-    parse_quantity(text, Dimension::Length, UnitSystem::Si).map_err(|e| anyhow::anyhow!("{flag}: {e}"))
+    parse_quantity(text, Dimension::Length, UnitSystem::Si)
+        .map_err(|e| anyhow::anyhow!("{flag}: {e}"))
 }

@@ -12,7 +12,9 @@ use std::path::PathBuf;
 
 /// Simulate the string with the HOT: hook load, WOB, drag reduction, propagation.
 #[derive(Debug, Args)]
-#[command(after_help = "Writes reports/<scenario>/simulate-timeseries.csv, simulate-nodes.csv, simulate-hook-wob.svg,\nsimulate-amplitude.svg, simulate-friction.svg and simulate.json.\n\nExample:\n  hotadvisor simulate scenarios/well-xx1.toml --amplitude 20kN --frequency 15 --placement 400 --duration 30")]
+#[command(
+    after_help = "Writes reports/<scenario>/simulate-timeseries.csv, simulate-nodes.csv, simulate-hook-wob.svg,\nsimulate-amplitude.svg, simulate-friction.svg and simulate.json.\n\nExample:\n  hotadvisor simulate scenarios/well-xx1.toml --amplitude 20kN --frequency 15 --placement 400 --duration 30"
+)]
 pub struct SimulateArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
@@ -50,7 +52,11 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;
     let console = Console::new(&args.json, false);
-    let mut setting = HotSetting { amplitude_n: scenario.hot.amplitude_n, frequency_hz: scenario.hot.frequency_hz, placement_m: scenario.hot.placement_from_bit_m };
+    let mut setting = HotSetting {
+        amplitude_n: scenario.hot.amplitude_n,
+        frequency_hz: scenario.hot.frequency_hz,
+        placement_m: scenario.hot.placement_from_bit_m,
+    };
     if let Some(a) = &args.amplitude {
         setting.amplitude_n = overrides::force("--amplitude", a)?;
     }
@@ -63,7 +69,11 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     if let Some(p) = &args.placement {
         setting.placement_m = overrides::length("--placement", p)?;
     }
-    let mut spec = if args.reduced { RunSpec::reduced(&scenario) } else { RunSpec::full(&scenario) };
+    let mut spec = if args.reduced {
+        RunSpec::reduced(&scenario)
+    } else {
+        RunSpec::full(&scenario)
+    };
     spec.record_series = true;
     if let Some(d) = args.duration {
         if !(d.is_finite() && d > 0.0 && d <= 1e5) {
@@ -73,7 +83,9 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         spec.averaging_s = spec.averaging_s.min(d / 2.0);
     }
     let result = evaluate(&scenario, setting, &spec).map_err(|e| match (&e, &args.placement) {
-        (crate::evaluate::EvaluationError::Placement(_), Some(p)) => anyhow::anyhow!("--placement {p}: {e}"),
+        (crate::evaluate::EvaluationError::Placement(_), Some(p)) => {
+            anyhow::anyhow!("--placement {p}: {e}")
+        }
         _ => anyhow::Error::new(e),
     })?;
     for w in &result.warnings {
@@ -96,16 +108,79 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     ));
     let p = &result.propagation;
     let rows = vec![
-        vec!["HOT amplitude, frequency".into(), format!("{}, {} Hz", format_force(result.spec.amplitude_n), result.spec.frequency_hz)],
-        vec!["HOT placement (lower end from bit)".into(), format_length(result.placement_m)],
-        vec!["drag reduction".into(), format!("{:.2} %", 100.0 * result.drag_reduction)],
-        vec!["drag without / with HOT".into(), format!("{} / {}", format_force(result.drag_without_hot_n), format_force(result.drag_with_hot_n))],
-        vec!["propagation length".into(), format!("{} ({:.0} m above, {:.0} m below)", format_length(p.length_m), p.above_m, p.below_m)],
-        vec!["hook load static / mean".into(), format!("{} / {}", format_force(result.hook_load_static_n), format_force(result.hook_load.mean))],
-        vec!["hook load min .. max".into(), format!("{} .. {}", format_force(result.hook_load.min), format_force(result.hook_load.max))],
-        vec!["WOB mean (gain)".into(), format!("{} ({:+.1} kN)", format_force(result.wob.mean), result.wob_gain_n / 1e3)],
-        vec!["WOB amplitude (fluctuation)".into(), format!("{} ({:.3})", format_force(result.wob_amplitude_n), result.wob_fluctuation_ratio)],
-        vec!["stick-slip without HOT".into(), if result.stick_slip { "yes".into() } else { "no".into() }],
+        vec![
+            "HOT amplitude, frequency".into(),
+            format!(
+                "{}, {} Hz",
+                format_force(result.spec.amplitude_n),
+                result.spec.frequency_hz
+            ),
+        ],
+        vec![
+            "HOT placement (lower end from bit)".into(),
+            format_length(result.placement_m),
+        ],
+        vec![
+            "drag reduction".into(),
+            format!("{:.2} %", 100.0 * result.drag_reduction),
+        ],
+        vec![
+            "drag without / with HOT".into(),
+            format!(
+                "{} / {}",
+                format_force(result.drag_without_hot_n),
+                format_force(result.drag_with_hot_n)
+            ),
+        ],
+        vec![
+            "propagation length".into(),
+            format!(
+                "{} ({:.0} m above, {:.0} m below)",
+                format_length(p.length_m),
+                p.above_m,
+                p.below_m
+            ),
+        ],
+        vec![
+            "hook load static / mean".into(),
+            format!(
+                "{} / {}",
+                format_force(result.hook_load_static_n),
+                format_force(result.hook_load.mean)
+            ),
+        ],
+        vec![
+            "hook load min .. max".into(),
+            format!(
+                "{} .. {}",
+                format_force(result.hook_load.min),
+                format_force(result.hook_load.max)
+            ),
+        ],
+        vec![
+            "WOB mean (gain)".into(),
+            format!(
+                "{} ({:+.1} kN)",
+                format_force(result.wob.mean),
+                result.wob_gain_n / 1e3
+            ),
+        ],
+        vec![
+            "WOB amplitude (fluctuation)".into(),
+            format!(
+                "{} ({:.3})",
+                format_force(result.wob_amplitude_n),
+                result.wob_fluctuation_ratio
+            ),
+        ],
+        vec![
+            "stick-slip without HOT".into(),
+            if result.stick_slip {
+                "yes".into()
+            } else {
+                "no".into()
+            },
+        ],
     ];
     console.line(text_table(&["quantity", "value"], &rows));
     let mut files = OutputSet::new();

@@ -11,7 +11,9 @@ use std::path::PathBuf;
 
 /// Static torque and drag: hook load while sliding, pick-up and slack-off, compression.
 #[derive(Debug, Args)]
-#[command(after_help = "Writes reports/<scenario>/static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg and static.json.\n\nExample:\n  hotadvisor static scenarios/well-xx1.toml --json -")]
+#[command(
+    after_help = "Writes reports/<scenario>/static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg and static.json.\n\nExample:\n  hotadvisor static scenarios/well-xx1.toml --json -"
+)]
 pub struct StaticArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
@@ -24,13 +26,22 @@ pub struct StaticArgs {
     pub out: Option<PathBuf>,
     /// Coulomb friction factors (dimensionless, 0 to 2) of the drag (broomstick) chart,
     /// comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "0.1,0.2,0.3,0.4", value_name = "MU,...")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0.1,0.2,0.3,0.4",
+        value_name = "MU,..."
+    )]
     pub friction_factors: Vec<f64>,
 }
 
 /// Run `static`.
 pub fn run(args: StaticArgs) -> Result<()> {
-    if let Some(bad) = args.friction_factors.iter().find(|m| !(m.is_finite() && **m >= 0.0 && **m <= 2.0)) {
+    if let Some(bad) = args
+        .friction_factors
+        .iter()
+        .find(|m| !(m.is_finite() && **m >= 0.0 && **m <= 2.0))
+    {
         anyhow::bail!("--friction-factors: each factor must be between 0 and 2, found {bad}");
     }
     let scenario = common::load_scenario(&args.scenario)?;
@@ -44,13 +55,34 @@ pub fn run(args: StaticArgs) -> Result<()> {
         scenario.friction.scheme,
         scenario.sliding_mu()
     ));
-    let compression_at = s.max_compression_md_m.map_or("-".to_string(), format_length);
+    let compression_at = s
+        .max_compression_md_m
+        .map_or("-".to_string(), format_length);
     let rows = vec![
-        vec!["hook load, sliding with WOB".into(), format_force(s.hook_load_n)],
-        vec!["hook load, pick-up off bottom".into(), format_force(s.pickup_hook_load_n)],
-        vec!["hook load, slack-off off bottom".into(), format_force(s.slackoff_hook_load_n)],
-        vec!["hook load, free hanging".into(), format_force(s.free_hanging_hook_load_n)],
-        vec!["max compression (sliding)".into(), format!("{} at {}", format_force(s.max_compression_n), compression_at)],
+        vec![
+            "hook load, sliding with WOB".into(),
+            format_force(s.hook_load_n),
+        ],
+        vec![
+            "hook load, pick-up off bottom".into(),
+            format_force(s.pickup_hook_load_n),
+        ],
+        vec![
+            "hook load, slack-off off bottom".into(),
+            format_force(s.slackoff_hook_load_n),
+        ],
+        vec![
+            "hook load, free hanging".into(),
+            format_force(s.free_hanging_hook_load_n),
+        ],
+        vec![
+            "max compression (sliding)".into(),
+            format!(
+                "{} at {}",
+                format_force(s.max_compression_n),
+                compression_at
+            ),
+        ],
         vec!["bit force (WOB)".into(), format_force(s.bit_force_n)],
         vec!["drag while sliding".into(), format_force(s.sliding_drag_n)],
         vec!["nodes".into(), s.nodes.to_string()],

@@ -46,7 +46,9 @@ impl FrictionScheme {
 
     /// Parse a scheme name.
     pub fn parse(text: &str) -> Option<FrictionScheme> {
-        Self::ALL.into_iter().find(|s| s.name().eq_ignore_ascii_case(text.trim()))
+        Self::ALL
+            .into_iter()
+            .find(|s| s.name().eq_ignore_ascii_case(text.trim()))
     }
 
     /// Accepted names, for error messages.

@@ -69,7 +69,13 @@ fn estrin14(x: f64, c: &[f64; 14]) -> f64 {
 /// `e^x` for `x ≤ 0` (and small positive x), branch-free; `x` below −700 gives ~1e-304.
 #[inline(always)]
 pub fn exp(x: f64) -> f64 {
-    let x = if x < -700.0 { -700.0 } else if x > 700.0 { 700.0 } else { x };
+    let x = if x < -700.0 {
+        -700.0
+    } else if x > 700.0 {
+        700.0
+    } else {
+        x
+    };
     let kd = x * LOG2_E + ROUND_MAGIC;
     let k_bits = kd.to_bits();
     let k = kd - ROUND_MAGIC;
@@ -127,7 +133,11 @@ mod tests {
         for i in 1..200_000 {
             let x = 1e-6 * (1.0001f64).powi(i);
             let exact = x.ln();
-            let err = if exact.abs() < 1e-3 { (ln(x) - exact).abs() / f64::EPSILON } else { ulps(ln(x), exact) };
+            let err = if exact.abs() < 1e-3 {
+                (ln(x) - exact).abs() / f64::EPSILON
+            } else {
+                ulps(ln(x), exact)
+            };
             worst = worst.max(err);
         }
         assert!(worst < 4.0, "worst {worst} ulp");

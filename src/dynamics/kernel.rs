@@ -130,8 +130,21 @@ macro_rules! node_loop {
     ($n:expr, $s:expr, [$k_lo:ident, $k_hi:ident, $um:ident, $u0:ident, $up:ident, $applied:ident, $dt_m:ident, $v:ident, $u_next:ident, $re:ident, $im:ident], |$vt:ident, $i:ident| $body:block) => {{
         let n: usize = $n;
         let s: &StepScalars = $s;
-        let ($k_lo, $k_hi, $um, $u0, $up, $applied, $dt_m) = (&$k_lo[..n], &$k_hi[..n], &$um[..n], &$u0[..n], &$up[..n], &$applied[..n], &$dt_m[..n]);
-        let ($v, $u_next, $re, $im) = (&mut $v[..n], &mut $u_next[..n], &mut $re[..n], &mut $im[..n]);
+        let ($k_lo, $k_hi, $um, $u0, $up, $applied, $dt_m) = (
+            &$k_lo[..n],
+            &$k_hi[..n],
+            &$um[..n],
+            &$u0[..n],
+            &$up[..n],
+            &$applied[..n],
+            &$dt_m[..n],
+        );
+        let ($v, $u_next, $re, $im) = (
+            &mut $v[..n],
+            &mut $u_next[..n],
+            &mut $re[..n],
+            &mut $im[..n],
+        );
         for $i in 0..n {
             let f = internal($k_lo[$i], $k_hi[$i], $um[$i], $u0[$i], $up[$i]) + $applied[$i];
             let $vt = ($v[$i] * s.keep + s.drift) + $dt_m[$i] * f;
@@ -167,7 +180,17 @@ struct Run<'a> {
 
 #[inline(always)]
 fn run_of<'a>(c: &'a NodeConsts, x: &'a mut NodeVars, lo: usize, hi: usize) -> Run<'a> {
-    let NodeVars { u, u_next, v, delta, vbar, lock_re, lock_im, friction_sum, applied } = x;
+    let NodeVars {
+        u,
+        u_next,
+        v,
+        delta,
+        vbar,
+        lock_re,
+        lock_im,
+        friction_sum,
+        applied,
+    } = x;
     Run {
         n: hi - lo,
         k_lo: &c.k[lo - 1..hi - 1],
@@ -210,20 +233,31 @@ fn coulomb_loop<const ACC: bool, const COMPANION: u8>(
     vbar: &mut [f64],
     fsum: &mut [f64],
 ) {
-    let (cap, m_dt, delta, vbar, fsum) = (&cap[..n], &m_dt[..n], &mut delta[..n], &mut vbar[..n], &mut fsum[..n]);
-    node_loop!(n, s, [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im], |vt, i| {
-        let held = clamp_symmetric(vt, cap[i]);
-        let vn = vt - held;
-        if COMPANION == companion::DAHL {
-            delta[i] = dahl_update(delta[i], vn, s);
-        } else if COMPANION == companion::LOW_PASS {
-            vbar[i] += s.lowpass * (vn - vbar[i]);
+    let (cap, m_dt, delta, vbar, fsum) = (
+        &cap[..n],
+        &m_dt[..n],
+        &mut delta[..n],
+        &mut vbar[..n],
+        &mut fsum[..n],
+    );
+    node_loop!(
+        n,
+        s,
+        [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im],
+        |vt, i| {
+            let held = clamp_symmetric(vt, cap[i]);
+            let vn = vt - held;
+            if COMPANION == companion::DAHL {
+                delta[i] = dahl_update(delta[i], vn, s);
+            } else if COMPANION == companion::LOW_PASS {
+                vbar[i] += s.lowpass * (vn - vbar[i]);
+            }
+            if ACC {
+                fsum[i] -= held * m_dt[i];
+            }
+            vn
         }
-        if ACC {
-            fsum[i] -= held * m_dt[i];
-        }
-        vn
-    });
+    );
 }
 
 /// Dahl friction `−Kt·δ` with the exact state update.
@@ -248,15 +282,20 @@ fn dahl_loop<const ACC: bool>(
     fsum: &mut [f64],
 ) {
     let (kt, delta, fsum) = (&kt[..n], &mut delta[..n], &mut fsum[..n]);
-    node_loop!(n, s, [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im], |vt, i| {
-        let friction = -kt[i] * delta[i];
-        let vn = vt + dt_m[i] * friction;
-        delta[i] = dahl_update(delta[i], vn, s);
-        if ACC {
-            fsum[i] += friction;
+    node_loop!(
+        n,
+        s,
+        [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im],
+        |vt, i| {
+            let friction = -kt[i] * delta[i];
+            let vn = vt + dt_m[i] * friction;
+            delta[i] = dahl_update(delta[i], vn, s);
+            if ACC {
+                fsum[i] += friction;
+            }
+            vn
         }
-        vn
-    });
+    );
 }
 
 /// Empirical zone: mean force plus implicit equivalent damping.
@@ -283,17 +322,29 @@ fn empirical_loop<const ACC: bool>(
     vbar: &mut [f64],
     fsum: &mut [f64],
 ) {
-    let (mean_force, ceq, a, inv, vbar, fsum) = (&mean_force[..n], &ceq[..n], &a[..n], &inv[..n], &mut vbar[..n], &mut fsum[..n]);
-    node_loop!(n, s, [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im], |vt, i| {
-        let mean = -mean_force[i].copysign(vbar[i]);
-        let trial = vt + dt_m[i] * mean;
-        let vn = (trial + a[i] * vbar[i]) * inv[i];
-        if ACC {
-            fsum[i] += mean - ceq[i] * (vn - vbar[i]);
+    let (mean_force, ceq, a, inv, vbar, fsum) = (
+        &mean_force[..n],
+        &ceq[..n],
+        &a[..n],
+        &inv[..n],
+        &mut vbar[..n],
+        &mut fsum[..n],
+    );
+    node_loop!(
+        n,
+        s,
+        [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im],
+        |vt, i| {
+            let mean = -mean_force[i].copysign(vbar[i]);
+            let trial = vt + dt_m[i] * mean;
+            let vn = (trial + a[i] * vbar[i]) * inv[i];
+            if ACC {
+                fsum[i] += mean - ceq[i] * (vn - vbar[i]);
+            }
+            vbar[i] += s.lowpass * (vn - vbar[i]);
+            vn
         }
-        vbar[i] += s.lowpass * (vn - vbar[i]);
-        vn
-    });
+    );
 }
 
 /// Dieterich–Ruina at the trial velocity with stick projection.
@@ -318,14 +369,19 @@ fn dieterich_ruina_loop<const ACC: bool>(
     fsum: &mut [f64],
 ) {
     let (normal_dt_m, m_dt, fsum) = (&normal_dt_m[..n], &m_dt[..n], &mut fsum[..n]);
-    node_loop!(n, s, [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im], |vt, i| {
-        let cap = dr_mu(vt, s) * normal_dt_m[i];
-        let held = clamp_symmetric(vt, cap);
-        if ACC {
-            fsum[i] -= held * m_dt[i];
+    node_loop!(
+        n,
+        s,
+        [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im],
+        |vt, i| {
+            let cap = dr_mu(vt, s) * normal_dt_m[i];
+            let held = clamp_symmetric(vt, cap);
+            if ACC {
+                fsum[i] -= held * m_dt[i];
+            }
+            vt - held
         }
-        vt - held
-    });
+    );
 }
 
 /// The friction laws of the schemes, as node-run loops over `lo..hi`.
@@ -339,45 +395,199 @@ pub(crate) struct Kernels<'a> {
 impl Kernels<'_> {
     /// Coulomb with stick projection (μs), plus the companion state (MODEL.md Section 6).
     #[inline(always)]
-    pub fn coulomb<const ACC: bool, const COMPANION: u8>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    pub fn coulomb<const ACC: bool, const COMPANION: u8>(
+        &self,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         let c = self.c;
-        let Run { n, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, delta, vbar, fsum } = run_of(c, x, lo, hi);
-        coulomb_loop::<ACC, COMPANION>(n, s, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, &c.stick_cap[lo..hi], &c.m_over_dt[lo..hi], delta, vbar, fsum);
+        let Run {
+            n,
+            k_lo,
+            k_hi,
+            um,
+            u0,
+            up,
+            applied,
+            dt_m,
+            v,
+            u_next,
+            re,
+            im,
+            delta,
+            vbar,
+            fsum,
+        } = run_of(c, x, lo, hi);
+        coulomb_loop::<ACC, COMPANION>(
+            n,
+            s,
+            k_lo,
+            k_hi,
+            um,
+            u0,
+            up,
+            applied,
+            dt_m,
+            v,
+            u_next,
+            re,
+            im,
+            &c.stick_cap[lo..hi],
+            &c.m_over_dt[lo..hi],
+            delta,
+            vbar,
+            fsum,
+        );
     }
 
     /// Dahl friction `−Kt·δ` with the exact state update (MODEL.md Section 6, law 3).
     #[inline(always)]
     pub fn dahl<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
         let c = self.c;
-        let Run { n, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, delta, fsum, .. } = run_of(c, x, lo, hi);
-        dahl_loop::<ACC>(n, s, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, &c.dahl_kt[lo..hi], delta, fsum);
+        let Run {
+            n,
+            k_lo,
+            k_hi,
+            um,
+            u0,
+            up,
+            applied,
+            dt_m,
+            v,
+            u_next,
+            re,
+            im,
+            delta,
+            fsum,
+            ..
+        } = run_of(c, x, lo, hi);
+        dahl_loop::<ACC>(
+            n,
+            s,
+            k_lo,
+            k_hi,
+            um,
+            u0,
+            up,
+            applied,
+            dt_m,
+            v,
+            u_next,
+            re,
+            im,
+            &c.dahl_kt[lo..hi],
+            delta,
+            fsum,
+        );
     }
 
     /// Empirical zone: mean force `−μdf·N·sgn(v̄)` plus implicit equivalent damping
     /// `−ceq·(v − v̄)` (MODEL.md Section 6, `dr+empirical`).
     #[inline(always)]
-    pub fn empirical<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    pub fn empirical<const ACC: bool>(
+        &self,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         let (c, e) = (self.c, self.emp);
-        let Run { n, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, vbar, fsum, .. } = run_of(c, x, lo, hi);
-        let (mf, ceq, a, inv) = (&e.mean_force[lo..hi], &e.ceq[lo..hi], &e.ceq_dt_over_m[lo..hi], &e.inv_one_plus[lo..hi]);
-        empirical_loop::<ACC>(n, s, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, mf, ceq, a, inv, vbar, fsum);
+        let Run {
+            n,
+            k_lo,
+            k_hi,
+            um,
+            u0,
+            up,
+            applied,
+            dt_m,
+            v,
+            u_next,
+            re,
+            im,
+            vbar,
+            fsum,
+            ..
+        } = run_of(c, x, lo, hi);
+        let (mf, ceq, a, inv) = (
+            &e.mean_force[lo..hi],
+            &e.ceq[lo..hi],
+            &e.ceq_dt_over_m[lo..hi],
+            &e.inv_one_plus[lo..hi],
+        );
+        empirical_loop::<ACC>(
+            n, s, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, mf, ceq, a, inv, vbar,
+            fsum,
+        );
     }
 
     /// Dieterich–Ruina at the trial velocity with stick projection (MODEL.md Section 6, `dr`).
     #[inline(always)]
-    pub fn dieterich_ruina<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    pub fn dieterich_ruina<const ACC: bool>(
+        &self,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         let c = self.c;
-        let Run { n, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, fsum, .. } = run_of(c, x, lo, hi);
-        dieterich_ruina_loop::<ACC>(n, s, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, &c.normal_dt_over_m[lo..hi], &c.m_over_dt[lo..hi], fsum);
+        let Run {
+            n,
+            k_lo,
+            k_hi,
+            um,
+            u0,
+            up,
+            applied,
+            dt_m,
+            v,
+            u_next,
+            re,
+            im,
+            fsum,
+            ..
+        } = run_of(c, x, lo, hi);
+        dieterich_ruina_loop::<ACC>(
+            n,
+            s,
+            k_lo,
+            k_hi,
+            um,
+            u0,
+            up,
+            applied,
+            dt_m,
+            v,
+            u_next,
+            re,
+            im,
+            &c.normal_dt_over_m[lo..hi],
+            &c.m_over_dt[lo..hi],
+            fsum,
+        );
     }
 }
 
 /// A friction scheme as the pair of loops it runs outside and inside the vibrating zone.
 pub(crate) trait SchemeKernel {
     /// Nodes outside the zone (or every node for non-zonal schemes).
-    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars);
+    fn outside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    );
     /// Nodes inside the zone.
-    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars);
+    fn inside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    );
 }
 
 /// `coulomb`.
@@ -393,55 +603,115 @@ pub(crate) struct DrScheme;
 
 impl SchemeKernel for CoulombScheme {
     #[inline(always)]
-    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    fn outside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         k.coulomb::<ACC, { companion::NONE }>(x, lo, hi, s)
     }
     #[inline(always)]
-    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    fn inside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         k.coulomb::<ACC, { companion::NONE }>(x, lo, hi, s)
     }
 }
 
 impl SchemeKernel for DahlScheme {
     #[inline(always)]
-    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    fn outside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         k.dahl::<ACC>(x, lo, hi, s)
     }
     #[inline(always)]
-    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    fn inside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         k.dahl::<ACC>(x, lo, hi, s)
     }
 }
 
 impl SchemeKernel for DrDahlScheme {
     #[inline(always)]
-    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    fn outside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         k.coulomb::<ACC, { companion::DAHL }>(x, lo, hi, s)
     }
     #[inline(always)]
-    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    fn inside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         k.dahl::<ACC>(x, lo, hi, s)
     }
 }
 
 impl SchemeKernel for DrEmpiricalScheme {
     #[inline(always)]
-    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    fn outside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         k.coulomb::<ACC, { companion::LOW_PASS }>(x, lo, hi, s)
     }
     #[inline(always)]
-    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    fn inside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         k.empirical::<ACC>(x, lo, hi, s)
     }
 }
 
 impl SchemeKernel for DrScheme {
     #[inline(always)]
-    fn outside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    fn outside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         k.dieterich_ruina::<ACC>(x, lo, hi, s)
     }
     #[inline(always)]
-    fn inside<const ACC: bool>(k: &Kernels, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    fn inside<const ACC: bool>(
+        k: &Kernels,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         k.dieterich_ruina::<ACC>(x, lo, hi, s)
     }
 }

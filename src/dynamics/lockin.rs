@@ -32,7 +32,11 @@ impl LockIn {
             let t = (k as f64 + 0.5) / n;
             (c + t * phase(k).cos(), s + t * phase(k).sin())
         });
-        LockIn { cos: (0..steps_per_period).map(|k| phase(k).cos()).collect(), sin: (0..steps_per_period).map(|k| phase(k).sin()).collect(), ramp }
+        LockIn {
+            cos: (0..steps_per_period).map(|k| phase(k).cos()).collect(),
+            sin: (0..steps_per_period).map(|k| phase(k).sin()).collect(),
+            ramp,
+        }
     }
 
     /// Amplitude from the accumulated `Σ v·cos`, `Σ v·sin` over one whole period, with
@@ -49,7 +53,10 @@ impl LockIn {
     /// the sample just before the period (for tests and single signals; the solver
     /// accumulates the same sums node by node).
     pub fn amplitude_of(&self, previous: f64, samples: &[f64]) -> f64 {
-        let (re, im) = samples.iter().zip(self.cos.iter().zip(&self.sin)).fold((0.0, 0.0), |(re, im), (v, (c, s))| (re + v * c, im + v * s));
+        let (re, im) = samples
+            .iter()
+            .zip(self.cos.iter().zip(&self.sin))
+            .fold((0.0, 0.0), |(re, im), (v, (c, s))| (re + v * c, im + v * s));
         self.amplitude(re, im, samples.last().map_or(0.0, |last| last - previous))
     }
 }
@@ -64,7 +71,9 @@ mod tests {
         let dt = 1.0 / (f * steps as f64);
         let lock = LockIn::new(f, dt, steps);
         // Sliding offset + the sinusoid at f (phase 0.7) + a component at 2.5·f + at 3f.
-        let signal = |t: f64| 3.3e-3 + 0.02 * (2.0 * PI * f * t + 0.7).cos() + 0.05 * (2.0 * PI * 3.0 * f * t).sin();
+        let signal = |t: f64| {
+            3.3e-3 + 0.02 * (2.0 * PI * f * t + 0.7).cos() + 0.05 * (2.0 * PI * 3.0 * f * t).sin()
+        };
         let samples: Vec<f64> = (0..steps).map(|k| signal((k as f64 + 0.5) * dt)).collect();
         assert!((lock.amplitude_of(signal(-0.5 * dt), &samples) - 0.02).abs() < 1e-12);
     }

@@ -163,7 +163,14 @@ pub fn propagation(model: &DynamicModel, mean_va: &[f64]) -> Propagation {
 }
 
 /// Form the metrics of a HOT run, with the no-HOT baseline run for `dr`.
-pub fn metrics(model: &DynamicModel, spec: &RunSpec, placement_m: f64, run: RawRun, baseline: Option<&RawRun>, warnings: Vec<String>) -> SimulationResult {
+pub fn metrics(
+    model: &DynamicModel,
+    spec: &RunSpec,
+    placement_m: f64,
+    run: RawRun,
+    baseline: Option<&RawRun>,
+    warnings: Vec<String>,
+) -> SimulationResult {
     let nodes = model.nodes();
     let friction_with: Vec<f64> = run.mean_friction_n.iter().map(|f| -f).collect();
     let friction_without: Vec<f64> = match baseline {
@@ -175,10 +182,15 @@ pub fn metrics(model: &DynamicModel, spec: &RunSpec, placement_m: f64, run: RawR
     let wob_amplitude = 0.5 * (run.wob.max - run.wob.min);
     let set_point = model.wob_set_point_n;
     let averaging_periods = run.averaging_periods;
-    let zone_tail = &run.zone_nodes_per_period[run.zone_nodes_per_period.len() - averaging_periods..];
-    let zone_nodes_mean = zone_tail.iter().map(|&z| z as f64).sum::<f64>() / averaging_periods as f64;
+    let zone_tail =
+        &run.zone_nodes_per_period[run.zone_nodes_per_period.len() - averaging_periods..];
+    let zone_nodes_mean =
+        zone_tail.iter().map(|&z| z as f64).sum::<f64>() / averaging_periods as f64;
     let stick_slip = match baseline {
-        Some(b) => b.max_velocity_departure_m_per_s > 0.5 * model.sliding_velocity_m_per_s || b.stuck_fraction > 0.0,
+        Some(b) => {
+            b.max_velocity_departure_m_per_s > 0.5 * model.sliding_velocity_m_per_s
+                || b.stuck_fraction > 0.0
+        }
         None => false,
     };
     let bit_md = model.node_md_m[model.bit_node()];
@@ -196,7 +208,11 @@ pub fn metrics(model: &DynamicModel, spec: &RunSpec, placement_m: f64, run: RawR
         hook_load: run.hook_load,
         wob: run.wob,
         wob_amplitude_n: wob_amplitude,
-        wob_fluctuation_ratio: if set_point > 0.0 { wob_amplitude / set_point } else { 0.0 },
+        wob_fluctuation_ratio: if set_point > 0.0 {
+            wob_amplitude / set_point
+        } else {
+            0.0
+        },
         wob_gain_n: run.wob.mean - set_point,
         drag_without_hot_n: d0,
         drag_with_hot_n: d1,

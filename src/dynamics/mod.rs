@@ -14,11 +14,15 @@ mod model;
 mod simulation;
 mod spec;
 
-pub use config::{BitMode, DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme, TimeStep};
+pub use config::{
+    BitMode, DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme, TimeStep,
+};
 pub use lockin::LockIn;
 pub use metrics::{propagation, NodeProfile, Propagation, SimulationResult};
 pub use model::DynamicModel;
-pub use simulation::{simd_level, choose_time_step, run, EnergyLedger, RawRun, Stats, Stepper, TimeSeries};
+pub use simulation::{
+    choose_time_step, run, simd_level, EnergyLedger, RawRun, Stats, Stepper, TimeSeries,
+};
 pub use spec::{ReducedRun, RunSpec};
 
 /// Why a run stopped.
@@ -73,12 +77,32 @@ pub enum DynamicsError {
 }
 
 /// Run the HOT simulation and (for `dr`) the no-HOT baseline, and form the metrics.
-pub fn simulate(model: &DynamicModel, spec: &RunSpec, placement_m: f64, warnings: Vec<String>) -> Result<SimulationResult, DynamicsError> {
+pub fn simulate(
+    model: &DynamicModel,
+    spec: &RunSpec,
+    placement_m: f64,
+    warnings: Vec<String>,
+) -> Result<SimulationResult, DynamicsError> {
     let hot = run(model, spec, Stepper::Fast)?;
     let baseline = if spec.friction.scheme == FrictionScheme::DieterichRuina {
-        Some(run(model, &RunSpec { amplitude_n: 0.0, record_series: false, ..*spec }, Stepper::Fast)?)
+        Some(run(
+            model,
+            &RunSpec {
+                amplitude_n: 0.0,
+                record_series: false,
+                ..*spec
+            },
+            Stepper::Fast,
+        )?)
     } else {
         None
     };
-    Ok(metrics::metrics(model, spec, placement_m, hot, baseline.as_ref(), warnings))
+    Ok(metrics::metrics(
+        model,
+        spec,
+        placement_m,
+        hot,
+        baseline.as_ref(),
+        warnings,
+    ))
 }

@@ -42,7 +42,12 @@ pub struct DynamicModel {
 
 impl DynamicModel {
     /// Build from the mesh and the sliding static state, with the WOB set point and vs.
-    pub fn new(mesh: &Mesh, state: &StaticState, wob_set_point_n: f64, sliding_velocity_m_per_s: f64) -> DynamicModel {
+    pub fn new(
+        mesh: &Mesh,
+        state: &StaticState,
+        wob_set_point_n: f64,
+        sliding_velocity_m_per_s: f64,
+    ) -> DynamicModel {
         let n = mesh.elements();
         let mut stiffness = mesh.element_stiffness_n_per_m.clone();
         stiffness.push(0.0);
@@ -93,7 +98,11 @@ impl DynamicModel {
     /// Gershgorin stability bound of the explicit step (s), MODEL.md Section 7:
     /// `dt ≤ min_j 2·sqrt(mj / Rj)`, `Rj = 2·Σ k(adjacent elements) + k(ground springs)`,
     /// the ground springs being the bit–rock spring and, for Dahl, `Kt = μ0·Nj/δ0`.
-    pub fn stable_time_step_s(&self, bit_spring_n_per_m: f64, dahl_stiffness_per_node: Option<&dyn Fn(usize) -> f64>) -> f64 {
+    pub fn stable_time_step_s(
+        &self,
+        bit_spring_n_per_m: f64,
+        dahl_stiffness_per_node: Option<&dyn Fn(usize) -> f64>,
+    ) -> f64 {
         let n = self.bit_node();
         let k = &self.element_stiffness_n_per_m;
         (1..=n)

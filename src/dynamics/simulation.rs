@@ -3,11 +3,13 @@
 //! accumulations the metrics are made of (Section 8).
 
 use super::kernel::{
-    CoulombScheme, DahlScheme, DrDahlScheme, DrEmpiricalScheme, DrScheme, EmpiricalZone, Kernels, NodeConsts, NodeVars,
-    SchemeKernel, StepScalars,
+    CoulombScheme, DahlScheme, DrDahlScheme, DrEmpiricalScheme, DrScheme, EmpiricalZone, Kernels,
+    NodeConsts, NodeVars, SchemeKernel, StepScalars,
 };
 use super::lockin::LockIn;
-use super::{BitMode, DynamicModel, DynamicsError, ExcitationMode, FrictionScheme, RunSpec, TimeStep};
+use super::{
+    BitMode, DynamicModel, DynamicsError, ExcitationMode, FrictionScheme, RunSpec, TimeStep,
+};
 use std::f64::consts::PI;
 
 /// Decimated time series of a run (for charts and CSV).
@@ -47,7 +49,13 @@ struct Accumulator {
 
 impl Accumulator {
     fn new() -> Self {
-        Accumulator { n: 0.0, sum: 0.0, sum_sq: 0.0, min: f64::INFINITY, max: f64::NEG_INFINITY }
+        Accumulator {
+            n: 0.0,
+            sum: 0.0,
+            sum_sq: 0.0,
+            min: f64::INFINITY,
+            max: f64::NEG_INFINITY,
+        }
     }
     fn push(&mut self, x: f64) {
         self.n += 1.0;
@@ -58,7 +66,12 @@ impl Accumulator {
     }
     fn stats(&self) -> Stats {
         let mean = self.sum / self.n;
-        Stats { mean, min: self.min, max: self.max, std: (self.sum_sq / self.n - mean * mean).max(0.0).sqrt() }
+        Stats {
+            mean,
+            min: self.min,
+            max: self.max,
+            std: (self.sum_sq / self.n - mean * mean).max(0.0).sqrt(),
+        }
     }
 }
 
@@ -137,7 +150,11 @@ pub struct RawRun {
 }
 
 /// Run one simulation of `model` as `spec` asks, with the fast kernels or the reference.
-pub fn run(model: &DynamicModel, spec: &RunSpec, stepper: Stepper) -> Result<RawRun, DynamicsError> {
+pub fn run(
+    model: &DynamicModel,
+    spec: &RunSpec,
+    stepper: Stepper,
+) -> Result<RawRun, DynamicsError> {
     let mut sim = Setup::new(model, spec)?;
     match (stepper, spec.friction.scheme) {
         (Stepper::Reference, _) => sim.drive_reference(),
@@ -156,7 +173,10 @@ pub fn simd_level() -> &'static str {
     #[cfg(target_arch = "x86_64")]
     {
         let forced_off = std::env::var("HOTADVISOR_SIMD").is_ok_and(|v| v == "baseline");
-        if !forced_off && std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        if !forced_off
+            && std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+        {
             return "avx2";
         }
     }
@@ -164,9 +184,20 @@ pub fn simd_level() -> &'static str {
 }
 
 /// Choose the time step (MODEL.md Section 7): returns (dt, bound, steps per period).
-pub fn choose_time_step(model: &DynamicModel, spec: &RunSpec, dahl_kt: &[f64]) -> Result<(f64, f64, usize), DynamicsError> {
-    let kb = if spec.bit == BitMode::Rock { spec.bit_stiffness_n_per_m } else { 0.0 };
-    let uses_dahl = matches!(spec.friction.scheme, FrictionScheme::Dahl | FrictionScheme::DrDahl);
+pub fn choose_time_step(
+    model: &DynamicModel,
+    spec: &RunSpec,
+    dahl_kt: &[f64],
+) -> Result<(f64, f64, usize), DynamicsError> {
+    let kb = if spec.bit == BitMode::Rock {
+        spec.bit_stiffness_n_per_m
+    } else {
+        0.0
+    };
+    let uses_dahl = matches!(
+        spec.friction.scheme,
+        FrictionScheme::Dahl | FrictionScheme::DrDahl
+    );
     let kt = |j: usize| dahl_kt[j];
     let bound = model.stable_time_step_s(kb, if uses_dahl { Some(&kt) } else { None });
     let period = 1.0 / spec.frequency_hz;
@@ -174,14 +205,20 @@ pub fn choose_time_step(model: &DynamicModel, spec: &RunSpec, dahl_kt: &[f64]) -
         TimeStep::Auto => spec.courant * bound,
         TimeStep::Fixed(dt) => {
             if dt > bound {
-                return Err(DynamicsError::UnstableTimeStep { dt_s: dt, bound_s: bound });
+                return Err(DynamicsError::UnstableTimeStep {
+                    dt_s: dt,
+                    bound_s: bound,
+                });
             }
             dt
         }
     };
     let steps = (period / wanted - 1e-9).ceil().max(2.0);
     if !(steps.is_finite() && steps < 1e9) {
-        return Err(DynamicsError::TooManySteps { dt_s: wanted, period_s: period });
+        return Err(DynamicsError::TooManySteps {
+            dt_s: wanted,
+            period_s: period,
+        });
     }
     Ok((period / steps, bound, steps as usize))
 }
@@ -233,19 +270,32 @@ impl<'m> Setup<'m> {
         };
         let mu0_ratio = f.dahl.mu0.map_or(1.0, |mu0| mu0 / sliding_mu);
         let delta0 = f.dahl.presliding_distance_m;
-        let dahl_kt: Vec<f64> = model.node_sliding_friction_n.iter().map(|&cap| mu0_ratio * cap / delta0).collect();
+        let dahl_kt: Vec<f64> = model
+            .node_sliding_friction_n
+            .iter()
+            .map(|&cap| mu0_ratio * cap / delta0)
+            .collect();
         let (dt, dt_bound, steps_per_period) = choose_time_step(model, spec, &dahl_kt)?;
         let period = 1.0 / spec.frequency_hz;
         let total_periods = ((spec.duration_s / period) - 1e-9).ceil().max(1.0) as usize;
-        let averaging_periods = ((spec.averaging_s / period).round() as usize).clamp(1, total_periods);
+        let averaging_periods =
+            ((spec.averaging_s / period).round() as usize).clamp(1, total_periods);
         let m = &model.node_mass_kg;
         let consts = NodeConsts {
             k: model.element_stiffness_n_per_m.clone(),
             dt_over_m: m.iter().map(|&mj| dt / mj).collect(),
             m_over_dt: m.iter().map(|&mj| mj / dt).collect(),
-            stick_cap: m.iter().zip(&model.node_sliding_friction_n).map(|(&mj, &cap)| dt / mj * cap).collect(),
+            stick_cap: m
+                .iter()
+                .zip(&model.node_sliding_friction_n)
+                .map(|(&mj, &cap)| dt / mj * cap)
+                .collect(),
             dahl_kt,
-            normal_dt_over_m: m.iter().zip(&model.node_normal_force_n).map(|(&mj, &nj)| dt / mj * nj).collect(),
+            normal_dt_over_m: m
+                .iter()
+                .zip(&model.node_normal_force_n)
+                .map(|(&mj, &nj)| dt / mj * nj)
+                .collect(),
         };
         let mut u = model.initial_displacement_m.clone();
         u.push(0.0);
@@ -282,10 +332,13 @@ impl<'m> Setup<'m> {
         };
         let omega = 2.0 * PI * spec.frequency_hz;
         let lock_in = LockIn::new(spec.frequency_hz, dt, steps_per_period);
-        let excitation_table = (0..steps_per_period).map(|k| spec.amplitude_n * (omega * k as f64 * dt).sin()).collect();
+        let excitation_table = (0..steps_per_period)
+            .map(|k| spec.amplitude_n * (omega * k as f64 * dt).sin())
+            .collect();
         let total_steps = (total_periods * steps_per_period) as u64;
         let series_stride = (total_steps / 20_000).max(1);
-        let rock_face0 = model.initial_displacement_m[n] - model.wob_set_point_n / spec.bit_stiffness_n_per_m;
+        let rock_face0 =
+            model.initial_displacement_m[n] - model.wob_set_point_n / spec.bit_stiffness_n_per_m;
 
         Ok(Setup {
             model,
@@ -335,7 +388,9 @@ impl<'m> Setup<'m> {
                 let face = self.rock_face0 + m.sliding_velocity_m_per_s * t;
                 let u_bit = self.vars.u[n];
                 let v_bit = self.vars.v[n];
-                (self.spec.bit_stiffness_n_per_m * (u_bit - face) + self.spec.bit_damping_n_s_per_m * (v_bit - m.sliding_velocity_m_per_s)).max(0.0)
+                (self.spec.bit_stiffness_n_per_m * (u_bit - face)
+                    + self.spec.bit_damping_n_s_per_m * (v_bit - m.sliding_velocity_m_per_s))
+                    .max(0.0)
             }
         };
         let applied = &mut self.vars.applied;
@@ -371,7 +426,8 @@ impl<'m> Setup<'m> {
             }
         }
         self.step_index += 1;
-        self.vars.u_next[0] = m.initial_displacement_m[0] + m.sliding_velocity_m_per_s * (self.step_index as f64 * self.dt);
+        self.vars.u_next[0] = m.initial_displacement_m[0]
+            + m.sliding_velocity_m_per_s * (self.step_index as f64 * self.dt);
         std::mem::swap(&mut self.vars.u, &mut self.vars.u_next);
     }
 
@@ -382,7 +438,10 @@ impl<'m> Setup<'m> {
         self.apply_boundary_forces(k_in_period);
         self.scalars.cos_phase = self.lock_in.cos[k_in_period];
         self.scalars.sin_phase = self.lock_in.sin[k_in_period];
-        let kernels = Kernels { c: &self.consts, emp: &self.emp };
+        let kernels = Kernels {
+            c: &self.consts,
+            emp: &self.emp,
+        };
         let s = self.scalars;
         for &(lo, hi, inside) in &self.runs {
             match (inside, accumulate) {
@@ -401,7 +460,11 @@ impl<'m> Setup<'m> {
         use super::kernel::{clamp_symmetric, dahl_update, dr_mu};
         let k_in_period = (self.step_index % self.steps_per_period as u64) as usize;
         self.apply_boundary_forces(k_in_period);
-        let s = StepScalars { cos_phase: self.lock_in.cos[k_in_period], sin_phase: self.lock_in.sin[k_in_period], ..self.scalars };
+        let s = StepScalars {
+            cos_phase: self.lock_in.cos[k_in_period],
+            sin_phase: self.lock_in.sin[k_in_period],
+            ..self.scalars
+        };
         let model = self.model;
         let c = &self.consts;
         let x = &mut self.vars;
@@ -409,7 +472,9 @@ impl<'m> Setup<'m> {
         let vs = model.sliding_velocity_m_per_s;
         let n = model.bit_node();
         let ledger = self.energy.get_or_insert_with(EnergyLedger::default);
-        let elastic_before: f64 = (0..n).map(|e| 0.5 * c.k[e] * (x.u[e + 1] - x.u[e]).powi(2)).sum();
+        let elastic_before: f64 = (0..n)
+            .map(|e| 0.5 * c.k[e] * (x.u[e + 1] - x.u[e]).powi(2))
+            .sum();
         for j in 1..=n {
             let k_above = c.k[j - 1];
             let k_below = c.k[j];
@@ -428,7 +493,8 @@ impl<'m> Setup<'m> {
                 (FrictionScheme::DrEmpirical, true) => {
                     let mean = -self.emp.mean_force[j].copysign(x.vbar[j]);
                     let trial = trial + c.dt_over_m[j] * mean;
-                    let v_new = (trial + self.emp.ceq_dt_over_m[j] * x.vbar[j]) * self.emp.inv_one_plus[j];
+                    let v_new =
+                        (trial + self.emp.ceq_dt_over_m[j] * x.vbar[j]) * self.emp.inv_one_plus[j];
                     let friction = mean - self.emp.ceq[j] * (v_new - x.vbar[j]);
                     x.vbar[j] += s.lowpass * (v_new - x.vbar[j]);
                     (v_new, friction)
@@ -438,7 +504,10 @@ impl<'m> Setup<'m> {
                     let held = clamp_symmetric(trial, cap);
                     (trial - held, -held * c.m_over_dt[j])
                 }
-                (FrictionScheme::Coulomb | FrictionScheme::DrDahl | FrictionScheme::DrEmpirical, _) => {
+                (
+                    FrictionScheme::Coulomb | FrictionScheme::DrDahl | FrictionScheme::DrEmpirical,
+                    _,
+                ) => {
                     let cap = c.stick_cap[j];
                     let held = clamp_symmetric(trial, cap);
                     let v_new = trial - held;
@@ -463,9 +532,11 @@ impl<'m> Setup<'m> {
             let work = |f: f64| f * v_mid * s.dt;
             ledger.gravity_work_j += work(model.node_axial_weight_n[j]);
             ledger.friction_dissipation_j -= work(friction);
-            ledger.damping_dissipation_j -= work(-self.spec.damping_alpha_per_s * mass * (v_old - vs));
+            ledger.damping_dissipation_j -=
+                work(-self.spec.damping_alpha_per_s * mass * (v_old - vs));
             ledger.kinetic_change_j += 0.5 * mass * (v_new * v_new - v_old * v_old);
-            let excitation = x.applied[j] - model.node_axial_weight_n[j] + if j == n { self.wob_now } else { 0.0 };
+            let excitation = x.applied[j] - model.node_axial_weight_n[j]
+                + if j == n { self.wob_now } else { 0.0 };
             ledger.hot_work_j += work(excitation);
             if j == n {
                 ledger.bit_work_j += work(-self.wob_now);
@@ -473,7 +544,8 @@ impl<'m> Setup<'m> {
         }
         ledger.hook_work_j -= c.k[0] * (x.u[1] - x.u[0]) * vs * s.dt;
         let mut elastic_after = 0.0;
-        let u_top_next = model.initial_displacement_m[0] + vs * ((self.step_index + 1) as f64 * self.dt);
+        let u_top_next =
+            model.initial_displacement_m[0] + vs * ((self.step_index + 1) as f64 * self.dt);
         for e in 0..n {
             let upper = if e == 0 { u_top_next } else { x.u_next[e] };
             elastic_after += 0.5 * c.k[e] * (x.u_next[e + 1] - upper).powi(2);
@@ -541,8 +613,14 @@ impl<'m> Setup<'m> {
             averaging_periods: self.averaging_periods,
             hook_load: self.hook.stats(),
             wob: self.wob.stats(),
-            mean_va_m_per_s: self.va_sum.iter().map(|s| s / self.averaging_periods as f64).collect(),
-            mean_friction_n: (0..nodes).map(|j| self.vars.friction_sum[j] / avg_steps).collect(),
+            mean_va_m_per_s: self
+                .va_sum
+                .iter()
+                .map(|s| s / self.averaging_periods as f64)
+                .collect(),
+            mean_friction_n: (0..nodes)
+                .map(|j| self.vars.friction_sum[j] / avg_steps)
+                .collect(),
             zone_nodes_per_period: std::mem::take(&mut self.zone_history),
             max_velocity_departure_m_per_s: self.max_departure,
             stuck_fraction: self.stuck_snapshots as f64 / self.averaging_periods as f64,
@@ -557,21 +635,37 @@ impl<'m> Setup<'m> {
         let accumulate = period >= self.total_periods - self.averaging_periods;
         let n = self.model.bit_node();
         let vs = self.model.sliding_velocity_m_per_s;
-        let zonal = matches!(self.spec.friction.scheme, FrictionScheme::DrDahl | FrictionScheme::DrEmpirical);
+        let zonal = matches!(
+            self.spec.friction.scheme,
+            FrictionScheme::DrDahl | FrictionScheme::DrEmpirical
+        );
         let mut zone_count = 0u32;
         let mut departure: f64 = 0.0;
         let mut stuck = false;
         for j in 1..=n {
-            let va = self.lock_in.amplitude(self.vars.lock_re[j], self.vars.lock_im[j], self.vars.v[j] - self.period_start_v[j]);
+            let va = self.lock_in.amplitude(
+                self.vars.lock_re[j],
+                self.vars.lock_im[j],
+                self.vars.v[j] - self.period_start_v[j],
+            );
             self.period_start_v[j] = self.vars.v[j];
             self.vars.lock_re[j] = 0.0;
             self.vars.lock_im[j] = 0.0;
             if !va.is_finite() || !self.vars.v[j].is_finite() || !self.vars.u[j].is_finite() {
-                return Err(DynamicsError::Diverged { time_s: self.step_index as f64 * self.dt, node: j, md_m: self.model.node_md_m[j] });
+                return Err(DynamicsError::Diverged {
+                    time_s: self.step_index as f64 * self.dt,
+                    node: j,
+                    md_m: self.model.node_md_m[j],
+                });
             }
             let dv = (self.vars.v[j] - vs).abs();
             if dv > 1e3 * vs.max(1e-3) + 10.0 {
-                return Err(DynamicsError::Runaway { time_s: self.step_index as f64 * self.dt, node: j, md_m: self.model.node_md_m[j], velocity_m_per_s: self.vars.v[j] });
+                return Err(DynamicsError::Runaway {
+                    time_s: self.step_index as f64 * self.dt,
+                    node: j,
+                    md_m: self.model.node_md_m[j],
+                    velocity_m_per_s: self.vars.v[j],
+                });
             }
             departure = departure.max(dv);
             stuck |= self.vars.v[j] == 0.0;
@@ -601,7 +695,11 @@ impl<'m> Setup<'m> {
         let vs = self.model.sliding_velocity_m_per_s;
         let xi = va / vs;
         let cap = self.model.node_sliding_friction_n[j];
-        let mu_df = self.spec.friction.empirical.mean_coefficient(xi, self.sliding_mu);
+        let mu_df = self
+            .spec
+            .friction
+            .empirical
+            .mean_coefficient(xi, self.sliding_mu);
         let ceq = 4.0 * cap * (1.0 - 1.0 / (xi * xi)).max(0.0).sqrt() / (PI * va);
         let a = self.consts.dt_over_m[j] * ceq;
         self.emp.mean_force[j] = cap * mu_df / self.sliding_mu;
@@ -625,7 +723,12 @@ impl<'m> Setup<'m> {
 }
 
 fn spec_check(spec: &RunSpec) -> Result<(), DynamicsError> {
-    let bad = |what: &str, value: f64| Err(DynamicsError::BadInput { what: what.to_string(), value });
+    let bad = |what: &str, value: f64| {
+        Err(DynamicsError::BadInput {
+            what: what.to_string(),
+            value,
+        })
+    };
     if !(spec.frequency_hz.is_finite() && spec.frequency_hz > 0.0) {
         return bad("frequency (Hz) must be positive", spec.frequency_hz);
     }
@@ -639,10 +742,18 @@ fn spec_check(spec: &RunSpec) -> Result<(), DynamicsError> {
         return bad("averaging window (s) must be positive", spec.averaging_s);
     }
     if !(spec.bit_stiffness_n_per_m.is_finite() && spec.bit_stiffness_n_per_m > 0.0) {
-        return bad("bit stiffness (N/m) must be positive", spec.bit_stiffness_n_per_m);
+        return bad(
+            "bit stiffness (N/m) must be positive",
+            spec.bit_stiffness_n_per_m,
+        );
     }
-    if !(spec.friction.dahl.presliding_distance_m.is_finite() && spec.friction.dahl.presliding_distance_m > 0.0) {
-        return bad("Dahl pre-sliding distance (m) must be positive", spec.friction.dahl.presliding_distance_m);
+    if !(spec.friction.dahl.presliding_distance_m.is_finite()
+        && spec.friction.dahl.presliding_distance_m > 0.0)
+    {
+        return bad(
+            "Dahl pre-sliding distance (m) must be positive",
+            spec.friction.dahl.presliding_distance_m,
+        );
     }
     Ok(())
 }

@@ -54,7 +54,10 @@ impl ReducedRun {
             (_, BitMode::Rock) => (8.0, 4.0),
             (_, BitMode::Force) => (30.0, 6.0),
         };
-        ReducedRun { settle_s, averaging_s }
+        ReducedRun {
+            settle_s,
+            averaging_s,
+        }
     }
 }
 
@@ -85,11 +88,20 @@ impl RunSpec {
         let defaults = ReducedRun::default_for(scenario.friction.scheme, d.bit);
         let settle = d.reduced_settle_s.unwrap_or(defaults.settle_s);
         let averaging = d.reduced_averaging_s.unwrap_or(defaults.averaging_s);
-        RunSpec { duration_s: settle + averaging, averaging_s: averaging, record_series: false, ..Self::full(scenario) }
+        RunSpec {
+            duration_s: settle + averaging,
+            averaging_s: averaging,
+            record_series: false,
+            ..Self::full(scenario)
+        }
     }
 
     /// The same run at other HOT settings.
     pub fn with_hot(self, amplitude_n: f64, frequency_hz: f64) -> RunSpec {
-        RunSpec { amplitude_n, frequency_hz, ..self }
+        RunSpec {
+            amplitude_n,
+            frequency_hz,
+            ..self
+        }
     }
 }

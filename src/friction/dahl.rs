@@ -12,7 +12,10 @@ pub struct Dahl {
 
 impl Default for Dahl {
     fn default() -> Self {
-        Dahl { presliding_distance_m: 1e-4, mu0: None }
+        Dahl {
+            presliding_distance_m: 1e-4,
+            mu0: None,
+        }
     }
 }
 

@@ -39,7 +39,9 @@ impl DieterichRuina {
     #[inline]
     pub fn mu_mm_s(&self, velocity_mm_s: f64) -> f64 {
         let x = velocity_mm_s.abs() + self.eps_mm_s;
-        self.mu_star + self.a * (x / self.v_star_mm_s).ln() + self.b * (self.c + self.v_star_mm_s / x).ln()
+        self.mu_star
+            + self.a * (x / self.v_star_mm_s).ln()
+            + self.b * (self.c + self.v_star_mm_s / x).ln()
     }
 
     /// Friction coefficient at a velocity given in m/s.
@@ -51,7 +53,8 @@ impl DieterichRuina {
     /// Slope dμ/dv at a velocity in m/s (per m/s); negative where friction weakens with speed.
     pub fn dmu_dv(&self, velocity_m_per_s: f64) -> f64 {
         let x = velocity_m_per_s.abs() * 1e3 + self.eps_mm_s;
-        let dmu_dx = self.a / x - self.b * self.v_star_mm_s / (x * x * (self.c + self.v_star_mm_s / x));
+        let dmu_dx =
+            self.a / x - self.b * self.v_star_mm_s / (x * x * (self.c + self.v_star_mm_s / x));
         dmu_dx * 1e3 * velocity_m_per_s.signum()
     }
 

@@ -24,9 +24,15 @@ pub struct Empirical {
 
 impl Empirical {
     /// The fit to the lab table with velocities as printed.
-    pub const AS_PRINTED: Empirical = Empirical { k: 0.083, c: -0.062 };
+    pub const AS_PRINTED: Empirical = Empirical {
+        k: 0.083,
+        c: -0.062,
+    };
     /// The fit to the lab table with velocities read 100× smaller.
-    pub const SCALED: Empirical = Empirical { k: 0.110, c: -0.062 };
+    pub const SCALED: Empirical = Empirical {
+        k: 0.110,
+        c: -0.062,
+    };
 
     /// The fit for one reading of the lab table.
     pub fn for_reading(reading: EmpiricalReading) -> Empirical {

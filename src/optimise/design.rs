@@ -37,9 +37,16 @@ pub fn latin_hypercube(count: usize, dims: usize, seed: u64) -> Vec<Vec<f64>> {
             let j = (rng.next_u64() % (i as u64 + 1)) as usize;
             strata.swap(i, j);
         }
-        columns.push(strata.iter().map(|&s| (s as f64 + rng.next_f64()) / count as f64).collect());
+        columns.push(
+            strata
+                .iter()
+                .map(|&s| (s as f64 + rng.next_f64()) / count as f64)
+                .collect(),
+        );
     }
-    (0..count).map(|i| columns.iter().map(|c| c[i]).collect()).collect()
+    (0..count)
+        .map(|i| columns.iter().map(|c| c[i]).collect())
+        .collect()
 }
 
 #[cfg(test)]

@@ -9,5 +9,7 @@ mod search;
 
 pub use design::{latin_hypercube, SplitMix64};
 pub use problem::{Candidate, HotProblem, ResonanceSummary};
-pub use run::{optimise, OptimiseOptions, OptimiseResult, Recommendation, Sensitivity, UncertaintyRange};
+pub use run::{
+    optimise, OptimiseOptions, OptimiseResult, Recommendation, Sensitivity, UncertaintyRange,
+};
 pub use search::{search, Objective, SearchLog, SearchSettings, Trial};

@@ -67,22 +67,42 @@ impl<'a> HotProblem<'a> {
     /// tool delivers at the planned flow rate and only the placement is searched.
     pub fn new(scenario: &'a Scenario, spec: RunSpec) -> Result<HotProblem<'a>, String> {
         let o = &scenario.optimize;
-        let rule = ResonanceRule { relative_margin: o.resonance_margin, coupling_threshold: o.resonance_coupling.unwrap_or(ResonanceRule::DEFAULT_COUPLING) };
+        let rule = ResonanceRule {
+            relative_margin: o.resonance_margin,
+            coupling_threshold: o
+                .resonance_coupling
+                .unwrap_or(ResonanceRule::DEFAULT_COUPLING),
+        };
         let fixed_hot = match o.tool_curve.as_slice() {
             [] => None,
             curve => {
                 let q = scenario.operation.flow_rate_m3_per_s.ok_or("the scenario has a tool curve but no planned flow rate: set operation.flow_rate")?;
-                let (lo, hi) = (curve[0].flow_rate_m3_per_s, curve[curve.len() - 1].flow_rate_m3_per_s);
+                let (lo, hi) = (
+                    curve[0].flow_rate_m3_per_s,
+                    curve[curve.len() - 1].flow_rate_m3_per_s,
+                );
                 if q < lo || q > hi {
                     return Err(format!("the planned flow rate {:.1} L/s is outside the tool curve ({:.1}–{:.1} L/s)", q * 1e3, lo * 1e3, hi * 1e3));
                 }
-                let i = curve.windows(2).position(|w| q <= w[1].flow_rate_m3_per_s).unwrap_or(0);
+                let i = curve
+                    .windows(2)
+                    .position(|w| q <= w[1].flow_rate_m3_per_s)
+                    .unwrap_or(0);
                 let (a, b) = (curve[i], curve[i + 1]);
                 let t = (q - a.flow_rate_m3_per_s) / (b.flow_rate_m3_per_s - a.flow_rate_m3_per_s);
-                Some((a.amplitude_n + t * (b.amplitude_n - a.amplitude_n), a.frequency_hz + t * (b.frequency_hz - a.frequency_hz)))
+                Some((
+                    a.amplitude_n + t * (b.amplitude_n - a.amplitude_n),
+                    a.frequency_hz + t * (b.frequency_hz - a.frequency_hz),
+                ))
             }
         };
-        Ok(HotProblem { scenario, spec, rule, fixed_hot, modes: Mutex::new(BTreeMap::new()) })
+        Ok(HotProblem {
+            scenario,
+            spec,
+            rule,
+            fixed_hot,
+            modes: Mutex::new(BTreeMap::new()),
+        })
     }
 
     /// The resonance rule in force.
@@ -101,11 +121,23 @@ impl<'a> HotProblem<'a> {
         let lerp = |(lo, hi): (f64, f64), t: f64| lo + (hi - lo) * t.clamp(0.0, 1.0);
         let (amplitude, frequency, placement) = match self.fixed_hot {
             Some((a, f)) => (a, f, lerp(o.placement_m, x[0])),
-            None => (lerp(o.amplitude_n, x[0]), lerp(o.frequency_hz, x[1]), lerp(o.placement_m, x[2])),
+            None => (
+                lerp(o.amplitude_n, x[0]),
+                lerp(o.frequency_hz, x[1]),
+                lerp(o.placement_m, x[2]),
+            ),
         };
         HotSetting {
-            amplitude_n: if self.fixed_hot.is_some() { amplitude } else { (amplitude / 100.0).round() * 100.0 },
-            frequency_hz: if self.fixed_hot.is_some() { frequency } else { (frequency * 100.0).round() / 100.0 },
+            amplitude_n: if self.fixed_hot.is_some() {
+                amplitude
+            } else {
+                (amplitude / 100.0).round() * 100.0
+            },
+            frequency_hz: if self.fixed_hot.is_some() {
+                frequency
+            } else {
+                (frequency * 100.0).round() / 100.0
+            },
             placement_m: self.snap_placement(placement),
         }
     }
@@ -117,9 +149,18 @@ impl<'a> HotProblem<'a> {
             PlacementSnap::Element => (0.0, self.scenario.dynamics.element_length_m),
             PlacementSnap::Joint => {
                 let sections = &self.scenario.sections;
-                let first = sections.iter().position(|s| s.joint_length_m.is_some() && s.kind != SectionKind::Hot);
+                let first = sections
+                    .iter()
+                    .position(|s| s.joint_length_m.is_some() && s.kind != SectionKind::Hot);
                 match first {
-                    Some(i) => (sections[..i].iter().filter(|s| s.kind != SectionKind::Hot).map(|s| s.length_m).sum(), sections[i].joint_length_m.unwrap_or(9.144)),
+                    Some(i) => (
+                        sections[..i]
+                            .iter()
+                            .filter(|s| s.kind != SectionKind::Hot)
+                            .map(|s| s.length_m)
+                            .sum(),
+                        sections[i].joint_length_m.unwrap_or(9.144),
+                    ),
                     None => (0.0, self.scenario.dynamics.element_length_m),
                 }
             }
@@ -141,7 +182,11 @@ impl<'a> HotProblem<'a> {
         let inv = |(lo, hi): (f64, f64), v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.0 };
         match self.fixed_hot {
             Some(_) => vec![inv(o.placement_m, setting.placement_m)],
-            None => vec![inv(o.amplitude_n, setting.amplitude_n), inv(o.frequency_hz, setting.frequency_hz), inv(o.placement_m, setting.placement_m)],
+            None => vec![
+                inv(o.amplitude_n, setting.amplitude_n),
+                inv(o.frequency_hz, setting.frequency_hz),
+                inv(o.placement_m, setting.placement_m),
+            ],
         }
     }
 
@@ -155,10 +200,20 @@ impl<'a> HotProblem<'a> {
         let chain = AxialChain {
             node_mass_kg: &model.node_mass_kg,
             element_stiffness_n_per_m: &model.element_stiffness_n_per_m[..n],
-            bit_spring_n_per_m: if self.spec.bit == BitMode::Rock { self.spec.bit_stiffness_n_per_m } else { 0.0 },
+            bit_spring_n_per_m: if self.spec.bit == BitMode::Rock {
+                self.spec.bit_stiffness_n_per_m
+            } else {
+                0.0
+            },
         };
-        let top = self.fixed_hot.map_or(self.scenario.optimize.frequency_hz.1, |(_, f)| f);
-        let modes = Arc::new(chain.modes_in_band(0.0, top * (1.0 + self.rule.relative_margin) + 1.0).unwrap_or_default());
+        let top = self
+            .fixed_hot
+            .map_or(self.scenario.optimize.frequency_hz.1, |(_, f)| f);
+        let modes = Arc::new(
+            chain
+                .modes_in_band(0.0, top * (1.0 + self.rule.relative_margin) + 1.0)
+                .unwrap_or_default(),
+        );
         if let Ok(mut cache) = self.modes.lock() {
             cache.insert(key, modes.clone());
         }
@@ -178,7 +233,12 @@ impl<'a> HotProblem<'a> {
             wob_fluctuation_ratio: f64::NAN,
             hook_load_change_n: f64::NAN,
             wob_gain_n: f64::NAN,
-            resonance: ResonanceSummary { margin: f64::NAN, nearest_mode_hz: None, coupling: f64::NAN, violates: true },
+            resonance: ResonanceSummary {
+                margin: f64::NAN,
+                nearest_mode_hz: None,
+                coupling: f64::NAN,
+                violates: true,
+            },
             feasible: false,
             rejections: vec![why],
         };
@@ -192,10 +252,15 @@ impl<'a> HotProblem<'a> {
             Err(e) => return failed(format!("the run failed: {e}")),
         };
         let modes = self.modes_at(&model, setting.placement_m);
-        let check = self.rule.check(setting.frequency_hz, &modes, model.hot_upper_node);
+        let check = self
+            .rule
+            .check(setting.frequency_hz, &modes, model.hot_upper_node);
         let mut rejections = Vec::new();
         if result.wob_fluctuation_ratio > limit {
-            rejections.push(format!("WOB fluctuation {:.3} above the limit {limit}", result.wob_fluctuation_ratio));
+            rejections.push(format!(
+                "WOB fluctuation {:.3} above the limit {limit}",
+                result.wob_fluctuation_ratio
+            ));
         }
         if check.violates {
             rejections.push(format!(
@@ -215,7 +280,12 @@ impl<'a> HotProblem<'a> {
             wob_fluctuation_ratio: result.wob_fluctuation_ratio,
             hook_load_change_n: result.hook_load.mean - result.hook_load_static_n,
             wob_gain_n: result.wob_gain_n,
-            resonance: ResonanceSummary { margin: check.margin, nearest_mode_hz: check.nearest_strong_mode_hz, coupling: check.nearest_strong_coupling, violates: check.violates },
+            resonance: ResonanceSummary {
+                margin: check.margin,
+                nearest_mode_hz: check.nearest_strong_mode_hz,
+                coupling: check.nearest_strong_coupling,
+                violates: check.violates,
+            },
             feasible: rejections.is_empty(),
             rejections,
         }
@@ -240,7 +310,11 @@ impl Objective for HotProblem<'_> {
     fn evaluate(&self, snapped: &[f64]) -> (Candidate, f64, bool) {
         let candidate = self.evaluate_setting(self.setting_of(snapped), &self.spec);
         let limit = self.scenario.optimize.wob_fluctuation_limit;
-        let mut score = if candidate.drag_reduction.is_finite() { candidate.drag_reduction } else { -1.0 };
+        let mut score = if candidate.drag_reduction.is_finite() {
+            candidate.drag_reduction
+        } else {
+            -1.0
+        };
         if candidate.wob_fluctuation_ratio > limit {
             score -= 0.2 + 2.0 * (candidate.wob_fluctuation_ratio - limit);
         }

@@ -121,7 +121,10 @@ fn unknowns(scenario: &Scenario, spec: &RunSpec) -> Vec<(String, RunSpec)> {
     let u = &scenario.optimize.uncertainty;
     let mut out = Vec::new();
     for &excitation in &u.excitation {
-        let base = RunSpec { excitation, ..*spec };
+        let base = RunSpec {
+            excitation,
+            ..*spec
+        };
         match spec.friction.scheme {
             FrictionScheme::Dahl | FrictionScheme::DrDahl => {
                 for &d in &u.presliding_distance_m {
@@ -135,21 +138,33 @@ fn unknowns(scenario: &Scenario, spec: &RunSpec) -> Vec<(String, RunSpec)> {
                     let mut s = base;
                     s.friction.empirical = Empirical::for_reading(reading);
                     s.friction.empirical_reading = reading;
-                    let name = if reading == EmpiricalReading::AsPrinted { "as printed" } else { "scaled" };
+                    let name = if reading == EmpiricalReading::AsPrinted {
+                        "as printed"
+                    } else {
+                        "scaled"
+                    };
                     out.push((format!("empirical {name}, {}", excitation.name()), s));
                 }
             }
             _ => out.push((excitation.name().to_string(), base)),
         }
     }
-    if !out.iter().any(|(_, s)| s.excitation == ExcitationMode::External) {
+    if !out
+        .iter()
+        .any(|(_, s)| s.excitation == ExcitationMode::External)
+    {
         out.push(("nominal".into(), *spec));
     }
     out
 }
 
 /// Run the optimisation.
-pub fn optimise(scenario: &Scenario, options: OptimiseOptions, stop: &AtomicBool, progress: &(dyn Fn(usize) + Sync)) -> Result<OptimiseResult, String> {
+pub fn optimise(
+    scenario: &Scenario,
+    options: OptimiseOptions,
+    stop: &AtomicBool,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<OptimiseResult, String> {
     let start = Instant::now();
     let spec = RunSpec::reduced(scenario);
     let problem = HotProblem::new(scenario, spec)?;
@@ -173,9 +188,16 @@ pub fn optimise(scenario: &Scenario, options: OptimiseOptions, stop: &AtomicBool
     feasible.sort_by(|a, b| b.drag_reduction.total_cmp(&a.drag_reduction));
     let spacing = 2.0 * scenario.dynamics.element_length_m;
     let mut distinct: Vec<Candidate> = Vec::new();
-    let pool = if options.robust { 2 * scenario.optimize.top } else { scenario.optimize.top };
+    let pool = if options.robust {
+        2 * scenario.optimize.top
+    } else {
+        scenario.optimize.top
+    };
     for c in feasible {
-        if distinct.iter().all(|d| (d.setting.placement_m - c.setting.placement_m).abs() >= spacing || (d.setting.frequency_hz - c.setting.frequency_hz).abs() > 1.0) {
+        if distinct.iter().all(|d| {
+            (d.setting.placement_m - c.setting.placement_m).abs() >= spacing
+                || (d.setting.frequency_hz - c.setting.frequency_hz).abs() > 1.0
+        }) {
             distinct.push(c.clone());
         }
         if distinct.len() == pool {
@@ -184,7 +206,11 @@ pub fn optimise(scenario: &Scenario, options: OptimiseOptions, stop: &AtomicBool
     }
     // Re-evaluate over the model's unknowns.
     let variants = unknowns(scenario, &spec);
-    let re_count = scenario.optimize.uncertainty.recommendations.max(if options.robust { pool } else { 0 });
+    let re_count = scenario
+        .optimize
+        .uncertainty
+        .recommendations
+        .max(if options.robust { pool } else { 0 });
     let stopped = || stop.load(std::sync::atomic::Ordering::Relaxed);
     let ranges: Vec<Option<UncertaintyRange>> = distinct
         .par_iter()
@@ -193,18 +219,36 @@ pub fn optimise(scenario: &Scenario, options: OptimiseOptions, stop: &AtomicBool
             if i >= re_count || stopped() {
                 return None;
             }
-            let mut values: Vec<(String, f64)> = variants.iter().map(|(label, s)| (label.clone(), problem.evaluate_setting(c.setting, s).drag_reduction)).collect();
+            let mut values: Vec<(String, f64)> = variants
+                .iter()
+                .map(|(label, s)| {
+                    (
+                        label.clone(),
+                        problem.evaluate_setting(c.setting, s).drag_reduction,
+                    )
+                })
+                .collect();
             values.push(("nominal".into(), c.drag_reduction));
             let finite = values.iter().map(|v| v.1).filter(|v| v.is_finite());
-            let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
-            Some(UncertaintyRange { drag_reduction_min: lo, drag_reduction_max: hi, variants: values })
+            let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
+            Some(UncertaintyRange {
+                drag_reduction_min: lo,
+                drag_reduction_max: hi,
+                variants: values,
+            })
         })
         .collect();
     extra += ranges.iter().flatten().count() * variants.len();
-    let mut ranked: Vec<(Candidate, Option<UncertaintyRange>)> = distinct.into_iter().zip(ranges).collect();
+    let mut ranked: Vec<(Candidate, Option<UncertaintyRange>)> =
+        distinct.into_iter().zip(ranges).collect();
     if options.robust {
         ranked.sort_by(|a, b| {
-            let worst = |x: &(Candidate, Option<UncertaintyRange>)| x.1.as_ref().map_or(x.0.drag_reduction, |u| u.drag_reduction_min);
+            let worst = |x: &(Candidate, Option<UncertaintyRange>)| {
+                x.1.as_ref()
+                    .map_or(x.0.drag_reduction, |u| u.drag_reduction_min)
+            };
             worst(b).total_cmp(&worst(a))
         });
     }
@@ -213,8 +257,15 @@ pub fn optimise(scenario: &Scenario, options: OptimiseOptions, stop: &AtomicBool
         .into_iter()
         .enumerate()
         .map(|(i, (candidate, uncertainty))| {
-            let buckling = crate::buckling::placement_buckling(scenario, candidate.setting.placement_m).map(|b| b.describe());
-            Recommendation { rank: i + 1, candidate, uncertainty, buckling }
+            let buckling =
+                crate::buckling::placement_buckling(scenario, candidate.setting.placement_m)
+                    .map(|b| b.describe());
+            Recommendation {
+                rank: i + 1,
+                candidate,
+                uncertainty,
+                buckling,
+            }
         })
         .collect();
     let mut result = OptimiseResult {
@@ -234,7 +285,10 @@ pub fn optimise(scenario: &Scenario, options: OptimiseOptions, stop: &AtomicBool
         interrupted: log.interrupted || stopped(),
         wall_s: 0.0,
     };
-    if let (Some(best), true) = (result.recommendations.first().map(|r| r.candidate.setting), options.report_extras && !stopped()) {
+    if let (Some(best), true) = (
+        result.recommendations.first().map(|r| r.candidate.setting),
+        options.report_extras && !stopped(),
+    ) {
         extra += report_extras(scenario, &problem, &spec, best, &mut result);
     }
     result.total_evaluations = evaluations + extra;
@@ -244,27 +298,55 @@ pub fn optimise(scenario: &Scenario, options: OptimiseOptions, stop: &AtomicBool
 }
 
 /// Sensitivity, DR map, DR-vs-frequency sweep, modes and the best run's series.
-fn report_extras(scenario: &Scenario, problem: &HotProblem, spec: &RunSpec, best: HotSetting, result: &mut OptimiseResult) -> usize {
+fn report_extras(
+    scenario: &Scenario,
+    problem: &HotProblem,
+    spec: &RunSpec,
+    best: HotSetting,
+    result: &mut OptimiseResult,
+) -> usize {
     let o = &scenario.optimize;
     let fixed = problem.fixed_hot().is_some();
-    let linspace = |(lo, hi): (f64, f64), n: usize| (0..n).map(|i| lo + (hi - lo) * i as f64 / (n - 1).max(1) as f64).collect::<Vec<f64>>();
+    let linspace = |(lo, hi): (f64, f64), n: usize| {
+        (0..n)
+            .map(|i| lo + (hi - lo) * i as f64 / (n - 1).max(1) as f64)
+            .collect::<Vec<f64>>()
+    };
     let placements: Vec<f64> = {
-        let mut p: Vec<f64> = linspace(o.placement_m, 8).into_iter().map(|d| problem.snap_placement(d)).collect();
+        let mut p: Vec<f64> = linspace(o.placement_m, 8)
+            .into_iter()
+            .map(|d| problem.snap_placement(d))
+            .collect();
         p.dedup();
         p
     };
-    let amplitudes = if fixed { vec![best.amplitude_n] } else { linspace(o.amplitude_n, 6) };
-    let frequencies = if fixed { vec![best.frequency_hz] } else { linspace(o.frequency_hz, 13) };
+    let amplitudes = if fixed {
+        vec![best.amplitude_n]
+    } else {
+        linspace(o.amplitude_n, 6)
+    };
+    let frequencies = if fixed {
+        vec![best.frequency_hz]
+    } else {
+        linspace(o.frequency_hz, 13)
+    };
     let h = scenario.dynamics.element_length_m;
     let mut settings: Vec<HotSetting> = Vec::new();
     for &a in &amplitudes {
         for &d in &placements {
-            settings.push(HotSetting { amplitude_n: a, frequency_hz: best.frequency_hz, placement_m: d });
+            settings.push(HotSetting {
+                amplitude_n: a,
+                frequency_hz: best.frequency_hz,
+                placement_m: d,
+            });
         }
     }
     let map_len = settings.len();
     for &f in &frequencies {
-        settings.push(HotSetting { frequency_hz: f, ..best });
+        settings.push(HotSetting {
+            frequency_hz: f,
+            ..best
+        });
     }
     let freq_len = frequencies.len();
     let clamp = |v: f64, (lo, hi): (f64, f64)| v.clamp(lo, hi);
@@ -277,31 +359,64 @@ fn report_extras(scenario: &Scenario, problem: &HotProblem, spec: &RunSpec, best
         for sign in [-1.0, 1.0] {
             let mut s = best;
             match name {
-                "amplitude_N" => s.amplitude_n = clamp(best.amplitude_n + sign * step, o.amplitude_n),
-                "frequency_Hz" => s.frequency_hz = clamp(best.frequency_hz + sign * step, o.frequency_hz),
+                "amplitude_N" => {
+                    s.amplitude_n = clamp(best.amplitude_n + sign * step, o.amplitude_n)
+                }
+                "frequency_Hz" => {
+                    s.frequency_hz = clamp(best.frequency_hz + sign * step, o.frequency_hz)
+                }
                 _ => s.placement_m = problem.snap_placement(best.placement_m + sign * step),
             }
             settings.push(s);
         }
     }
-    let evaluated: Vec<Candidate> = settings.par_iter().map(|s| problem.evaluate_setting(*s, spec)).collect();
+    let evaluated: Vec<Candidate> = settings
+        .par_iter()
+        .map(|s| problem.evaluate_setting(*s, spec))
+        .collect();
     let best_dr = result.recommendations[0].candidate.drag_reduction;
-    let map: Vec<Vec<f64>> = (0..amplitudes.len()).map(|ia| (0..placements.len()).map(|ip| { let c = &evaluated[ia * placements.len() + ip]; if c.feasible { c.drag_reduction } else { f64::NAN } }).collect()).collect();
+    let map: Vec<Vec<f64>> = (0..amplitudes.len())
+        .map(|ia| {
+            (0..placements.len())
+                .map(|ip| {
+                    let c = &evaluated[ia * placements.len() + ip];
+                    if c.feasible {
+                        c.drag_reduction
+                    } else {
+                        f64::NAN
+                    }
+                })
+                .collect()
+        })
+        .collect();
     result.dr_map = (!fixed).then_some((placements.clone(), amplitudes.clone(), map));
-    result.dr_vs_frequency = evaluated[map_len..map_len + freq_len].iter().map(|c| (c.setting.frequency_hz, c.drag_reduction, c.feasible)).collect();
+    result.dr_vs_frequency = evaluated[map_len..map_len + freq_len]
+        .iter()
+        .map(|c| (c.setting.frequency_hz, c.drag_reduction, c.feasible))
+        .collect();
     result.sensitivity = steps
         .iter()
         .enumerate()
         .map(|(i, (name, step))| {
             let down = &evaluated[map_len + freq_len + 2 * i];
             let up = &evaluated[map_len + freq_len + 2 * i + 1];
-            Sensitivity { variable: name.to_string(), step: *step, drag_reduction_change: (down.drag_reduction - best_dr, up.drag_reduction - best_dr) }
+            Sensitivity {
+                variable: name.to_string(),
+                step: *step,
+                drag_reduction_change: (down.drag_reduction - best_dr, up.drag_reduction - best_dr),
+            }
         })
         .collect();
     if let Ok((mesh, model)) = model_at(scenario, best.placement_m) {
         let modes: std::sync::Arc<Vec<Mode>> = problem.modes_at(&model, best.placement_m);
-        result.modes_at_best = modes.iter().map(|m| (m.frequency_hz, m.bit_hot_coupling(model.hot_upper_node))).collect();
-        let series_spec = RunSpec { record_series: true, ..spec.with_hot(best.amplitude_n, best.frequency_hz) };
+        result.modes_at_best = modes
+            .iter()
+            .map(|m| (m.frequency_hz, m.bit_hot_coupling(model.hot_upper_node)))
+            .collect();
+        let series_spec = RunSpec {
+            record_series: true,
+            ..spec.with_hot(best.amplitude_n, best.frequency_hz)
+        };
         let warnings = crate::guards::run_warnings(scenario, &mesh, &series_spec);
         result.best_run = simulate(&model, &series_spec, best.placement_m, warnings).ok();
     }

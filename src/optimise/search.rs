@@ -67,7 +67,10 @@ pub struct SearchLog<T> {
 impl<T: Clone> SearchLog<T> {
     /// Best feasible trial, if any.
     pub fn best_feasible(&self) -> Option<&Trial<T>> {
-        self.trials.iter().filter(|t| t.feasible).max_by(|a, b| a.score.total_cmp(&b.score))
+        self.trials
+            .iter()
+            .filter(|t| t.feasible)
+            .max_by(|a, b| a.score.total_cmp(&b.score))
     }
 
     /// Best feasible score after each evaluation (NaN until one is feasible).
@@ -122,7 +125,13 @@ impl<O: Objective> CostFunction for Refinement<'_, O> {
                 let fresh = self.objective.evaluate(&snapped);
                 self.done.fetch_add(1, Ordering::Relaxed);
                 let score = fresh.1;
-                self.log.borrow_mut().push(Trial { x: snapped.clone(), output: fresh.0, score, feasible: fresh.2, phase: self.phase });
+                self.log.borrow_mut().push(Trial {
+                    x: snapped.clone(),
+                    output: fresh.0,
+                    score,
+                    feasible: fresh.2,
+                    phase: self.phase,
+                });
                 score
             }
         };
@@ -132,10 +141,18 @@ impl<O: Objective> CostFunction for Refinement<'_, O> {
 }
 
 /// Run the search. `progress` is called with the number of evaluations done so far.
-pub fn search<O: Objective>(objective: &O, settings: SearchSettings, stop: &AtomicBool, progress: &(dyn Fn(usize) + Sync)) -> SearchLog<O::Output> {
+pub fn search<O: Objective>(
+    objective: &O,
+    settings: SearchSettings,
+    stop: &AtomicBool,
+    progress: &(dyn Fn(usize) + Sync),
+) -> SearchLog<O::Output> {
     let dims = objective.dims();
     let done = AtomicUsize::new(0);
-    let mut starts: Vec<Vec<f64>> = latin_hypercube(settings.initial_points, dims, settings.seed).iter().map(|x| objective.snap(x)).collect();
+    let mut starts: Vec<Vec<f64>> = latin_hypercube(settings.initial_points, dims, settings.seed)
+        .iter()
+        .map(|x| objective.snap(x))
+        .collect();
     let mut seen = std::collections::HashSet::new();
     starts.retain(|x| seen.insert(key(x)));
     let first: Vec<Option<Trial<O::Output>>> = starts
@@ -146,13 +163,22 @@ pub fn search<O: Objective>(objective: &O, settings: SearchSettings, stop: &Atom
             }
             let (output, score, feasible) = objective.evaluate(x);
             progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-            Some(Trial { x: x.clone(), output, score, feasible, phase: 0 })
+            Some(Trial {
+                x: x.clone(),
+                output,
+                score,
+                feasible,
+                phase: 0,
+            })
         })
         .collect();
     let mut trials: Vec<Trial<O::Output>> = first.into_iter().flatten().collect();
     let interrupted = stop.load(Ordering::Relaxed);
     if interrupted || settings.refinements == 0 {
-        return SearchLog { trials, interrupted };
+        return SearchLog {
+            trials,
+            interrupted,
+        };
     }
     // Refinement starts: best scores first, at least a fifth of the cube apart.
     let mut order: Vec<usize> = (0..trials.len()).collect();
@@ -160,31 +186,59 @@ pub fn search<O: Objective>(objective: &O, settings: SearchSettings, stop: &Atom
     let mut chosen: Vec<Vec<f64>> = Vec::new();
     for i in order {
         let x = &trials[i].x;
-        if chosen.iter().all(|c| c.iter().zip(x).map(|(a, b)| (a - b).powi(2)).sum::<f64>().sqrt() > 0.2) {
+        if chosen.iter().all(|c| {
+            c.iter()
+                .zip(x)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>()
+                .sqrt()
+                > 0.2
+        }) {
             chosen.push(x.clone());
         }
         if chosen.len() == settings.refinements {
             break;
         }
     }
-    let known: HashMap<Vec<u64>, (O::Output, f64, bool)> = trials.iter().map(|t| (key(&t.x), (t.output.clone(), t.score, t.feasible))).collect();
+    let known: HashMap<Vec<u64>, (O::Output, f64, bool)> = trials
+        .iter()
+        .map(|t| (key(&t.x), (t.output.clone(), t.score, t.feasible)))
+        .collect();
     let refined: Vec<Vec<Trial<O::Output>>> = chosen
         .par_iter()
         .enumerate()
         .map(|(i, start)| {
-            let problem = Refinement { objective, phase: i + 1, known: &known, log: RefCell::new(Vec::new()), cache: RefCell::new(HashMap::new()), stop, done: &done };
+            let problem = Refinement {
+                objective,
+                phase: i + 1,
+                known: &known,
+                log: RefCell::new(Vec::new()),
+                cache: RefCell::new(HashMap::new()),
+                stop,
+                done: &done,
+            };
             let mut simplex = vec![start.clone()];
             for d in 0..dims {
                 let mut vertex = start.clone();
                 // Step inwards so the simplex stays in the cube.
-                vertex[d] += if start[d] + settings.simplex_size <= 1.0 { settings.simplex_size } else { -settings.simplex_size };
+                vertex[d] += if start[d] + settings.simplex_size <= 1.0 {
+                    settings.simplex_size
+                } else {
+                    -settings.simplex_size
+                };
                 simplex.push(vertex);
             }
             let solver = NelderMead::new(simplex);
-            let outcome = Executor::new(problem, solver).configure(|state| state.max_iters(settings.refinement_iterations)).run();
+            let outcome = Executor::new(problem, solver)
+                .configure(|state| state.max_iters(settings.refinement_iterations))
+                .run();
             progress(done.load(Ordering::Relaxed));
             match outcome {
-                Ok(result) => result.problem.problem.map(|p| p.log.into_inner()).unwrap_or_default(),
+                Ok(result) => result
+                    .problem
+                    .problem
+                    .map(|p| p.log.into_inner())
+                    .unwrap_or_default(),
                 Err(_) => Vec::new(),
             }
         })
@@ -192,5 +246,8 @@ pub fn search<O: Objective>(objective: &O, settings: SearchSettings, stop: &Atom
     for log in refined {
         trials.extend(log);
     }
-    SearchLog { trials, interrupted: stop.load(Ordering::Relaxed) }
+    SearchLog {
+        trials,
+        interrupted: stop.load(Ordering::Relaxed),
+    }
 }

@@ -2,7 +2,9 @@
 //! inline) and `optimize.json`.
 
 use super::simulate_page::{amplitude_chart, friction_chart, time_chart};
-use super::{provenance, HeatMap, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use super::{
+    provenance, HeatMap, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
+};
 use crate::optimise::{OptimiseResult, Recommendation};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
@@ -37,9 +39,19 @@ pub fn recommendation_rows(recommendations: &[Recommendation]) -> Vec<Vec<String
                 r.rank.to_string(),
                 kn(c.setting.amplitude_n),
                 format!("{:.2} Hz", c.setting.frequency_hz),
-                format!("{:.0} m ({:.0} ft)", c.setting.placement_m, c.setting.placement_m / 0.3048),
+                format!(
+                    "{:.0} m ({:.0} ft)",
+                    c.setting.placement_m,
+                    c.setting.placement_m / 0.3048
+                ),
                 pct(c.drag_reduction),
-                r.uncertainty.as_ref().map_or("–".into(), |u| format!("{:.1}–{:.1} %", 100.0 * u.drag_reduction_min, 100.0 * u.drag_reduction_max)),
+                r.uncertainty.as_ref().map_or("–".into(), |u| {
+                    format!(
+                        "{:.1}–{:.1} %",
+                        100.0 * u.drag_reduction_min,
+                        100.0 * u.drag_reduction_max
+                    )
+                }),
                 format!("{:.0} m", c.propagation_length_m),
                 format!("{:.3}", c.wob_fluctuation_ratio),
                 margin(c.resonance.margin),
@@ -51,7 +63,19 @@ pub fn recommendation_rows(recommendations: &[Recommendation]) -> Vec<Vec<String
 }
 
 /// Column headers of [`recommendation_rows`].
-pub const RECOMMENDATION_HEADERS: [&str; 11] = ["rank", "amplitude", "frequency", "HOT from bit", "DR", "DR range (unknowns)", "propagation", "WOB fluct.", "resonance margin", "hook-load change", "in buckled interval"];
+pub const RECOMMENDATION_HEADERS: [&str; 11] = [
+    "rank",
+    "amplitude",
+    "frequency",
+    "HOT from bit",
+    "DR",
+    "DR range (unknowns)",
+    "propagation",
+    "WOB fluct.",
+    "resonance margin",
+    "hook-load change",
+    "in buckled interval",
+];
 
 /// The JSON export of an optimisation.
 pub fn optimize_json(scenario: &Scenario, r: &OptimiseResult) -> Value {
@@ -104,51 +128,152 @@ fn dr_map_chart(r: &OptimiseResult, best_frequency: f64) -> Option<HeatMap> {
     let mut map = HeatMap::new(&format!("Drag reduction over placement × amplitude at {best_frequency:.2} Hz (grey: infeasible)"), "HOT distance from bit (m)", "Amplitude (kN)", "DR (%)");
     map.x = placements.clone();
     map.y = amplitudes.iter().map(|a| a / 1e3).collect();
-    map.values = values.iter().map(|row| row.iter().map(|v| 100.0 * v).collect()).collect();
-    map.highlight = r.recommendations.first().map(|b| (b.candidate.setting.placement_m, b.candidate.setting.amplitude_n / 1e3));
+    map.values = values
+        .iter()
+        .map(|row| row.iter().map(|v| 100.0 * v).collect())
+        .collect();
+    map.highlight = r.recommendations.first().map(|b| {
+        (
+            b.candidate.setting.placement_m,
+            b.candidate.setting.amplitude_n / 1e3,
+        )
+    });
     Some(map)
 }
 
 fn frequency_chart(r: &OptimiseResult, coupling_threshold: f64) -> LineChart {
-    let mut chart = LineChart::new("Drag reduction against frequency at the best amplitude and placement", "Frequency (Hz)", "DR (%)");
-    let feasible: Vec<(f64, f64)> = r.dr_vs_frequency.iter().filter(|p| p.2).map(|p| (p.0, 100.0 * p.1)).collect();
-    let rejected: Vec<(f64, f64)> = r.dr_vs_frequency.iter().filter(|p| !p.2).map(|p| (p.0, 100.0 * p.1)).collect();
-    chart.series.push(Series::line("DR (all)", r.dr_vs_frequency.iter().map(|p| (p.0, 100.0 * p.1)).collect()));
-    chart.series.push(Series::new("feasible", feasible, SeriesStyle::Points));
-    chart.series.push(Series::new("rejected", rejected, SeriesStyle::Points));
+    let mut chart = LineChart::new(
+        "Drag reduction against frequency at the best amplitude and placement",
+        "Frequency (Hz)",
+        "DR (%)",
+    );
+    let feasible: Vec<(f64, f64)> = r
+        .dr_vs_frequency
+        .iter()
+        .filter(|p| p.2)
+        .map(|p| (p.0, 100.0 * p.1))
+        .collect();
+    let rejected: Vec<(f64, f64)> = r
+        .dr_vs_frequency
+        .iter()
+        .filter(|p| !p.2)
+        .map(|p| (p.0, 100.0 * p.1))
+        .collect();
+    chart.series.push(Series::line(
+        "DR (all)",
+        r.dr_vs_frequency
+            .iter()
+            .map(|p| (p.0, 100.0 * p.1))
+            .collect(),
+    ));
+    chart
+        .series
+        .push(Series::new("feasible", feasible, SeriesStyle::Points));
+    chart
+        .series
+        .push(Series::new("rejected", rejected, SeriesStyle::Points));
     for (f, coupling) in &r.modes_at_best {
         if *coupling >= coupling_threshold {
-            chart.vertical_markers.push(Marker::new(*f, &format!("mode {f:.2} Hz")));
+            chart
+                .vertical_markers
+                .push(Marker::new(*f, &format!("mode {f:.2} Hz")));
         }
     }
     chart
 }
 
 fn convergence_chart(r: &OptimiseResult) -> LineChart {
-    let mut chart = LineChart::new("Optimiser convergence", "Evaluation", "Best feasible DR (%)");
-    chart.series.push(Series::new("best so far", r.convergence.iter().enumerate().filter(|(_, v)| v.is_finite()).map(|(i, v)| ((i + 1) as f64, 100.0 * v)).collect(), SeriesStyle::Step));
+    let mut chart = LineChart::new(
+        "Optimiser convergence",
+        "Evaluation",
+        "Best feasible DR (%)",
+    );
+    chart.series.push(Series::new(
+        "best so far",
+        r.convergence
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.is_finite())
+            .map(|(i, v)| ((i + 1) as f64, 100.0 * v))
+            .collect(),
+        SeriesStyle::Step,
+    ));
     chart.series.push(Series::new(
         "each evaluation (feasible)",
-        r.candidates.iter().enumerate().filter(|(_, c)| c.feasible).map(|(i, c)| ((i + 1) as f64, 100.0 * c.drag_reduction)).collect(),
+        r.candidates
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.feasible)
+            .map(|(i, c)| ((i + 1) as f64, 100.0 * c.drag_reduction))
+            .collect(),
         SeriesStyle::Points,
     ));
     chart
 }
 
 /// All files of the placement report.
-pub fn optimize_files(scenario: &Scenario, r: &OptimiseResult, coupling_threshold: f64, files: &mut OutputSet) -> Result<(), ReportError> {
+pub fn optimize_files(
+    scenario: &Scenario,
+    r: &OptimiseResult,
+    coupling_threshold: f64,
+    files: &mut OutputSet,
+) -> Result<(), ReportError> {
     let mut page = HtmlReport::new(&format!("HOT placement report: {}", scenario.name));
     if !scenario.description.is_empty() {
         page.paragraph(&scenario.description);
     }
     page.key_values(&[
-        ("friction scheme".into(), r.spec.friction.scheme.name().into()),
-        ("bit model".into(), format!("{:?}", r.spec.bit).to_lowercase()),
-        ("bit depth".into(), format!("{:.1} m MD", scenario.operation.bit_md_m)),
-        ("WOB set point, ROP".into(), format!("{}, {:.1} m/h", kn(scenario.operation.wob_n), scenario.operation.rop_m_per_s * 3600.0)),
-        ("search box".into(), format!("Fa {:.0}–{:.0} kN, f {}–{} Hz, D {:.0}–{:.0} m", scenario.optimize.amplitude_n.0 / 1e3, scenario.optimize.amplitude_n.1 / 1e3, scenario.optimize.frequency_hz.0, scenario.optimize.frequency_hz.1, scenario.optimize.placement_m.0, scenario.optimize.placement_m.1)),
-        ("constraints".into(), format!("WOB fluctuation ≤ {}, no strongly coupled mode within ±{:.0} % (coupling ≥ {})", scenario.optimize.wob_fluctuation_limit, 100.0 * scenario.optimize.resonance_margin, coupling_threshold)),
-        ("evaluations".into(), format!("{} search + {} re-evaluations, reduced runs of {:.0} s ({:.1} s wall)", r.evaluations, r.total_evaluations - r.evaluations, r.spec.duration_s, r.wall_s)),
+        (
+            "friction scheme".into(),
+            r.spec.friction.scheme.name().into(),
+        ),
+        (
+            "bit model".into(),
+            format!("{:?}", r.spec.bit).to_lowercase(),
+        ),
+        (
+            "bit depth".into(),
+            format!("{:.1} m MD", scenario.operation.bit_md_m),
+        ),
+        (
+            "WOB set point, ROP".into(),
+            format!(
+                "{}, {:.1} m/h",
+                kn(scenario.operation.wob_n),
+                scenario.operation.rop_m_per_s * 3600.0
+            ),
+        ),
+        (
+            "search box".into(),
+            format!(
+                "Fa {:.0}–{:.0} kN, f {}–{} Hz, D {:.0}–{:.0} m",
+                scenario.optimize.amplitude_n.0 / 1e3,
+                scenario.optimize.amplitude_n.1 / 1e3,
+                scenario.optimize.frequency_hz.0,
+                scenario.optimize.frequency_hz.1,
+                scenario.optimize.placement_m.0,
+                scenario.optimize.placement_m.1
+            ),
+        ),
+        (
+            "constraints".into(),
+            format!(
+                "WOB fluctuation ≤ {}, no strongly coupled mode within ±{:.0} % (coupling ≥ {})",
+                scenario.optimize.wob_fluctuation_limit,
+                100.0 * scenario.optimize.resonance_margin,
+                coupling_threshold
+            ),
+        ),
+        (
+            "evaluations".into(),
+            format!(
+                "{} search + {} re-evaluations, reduced runs of {:.0} s ({:.1} s wall)",
+                r.evaluations,
+                r.total_evaluations - r.evaluations,
+                r.spec.duration_s,
+                r.wall_s
+            ),
+        ),
     ]);
     if r.interrupted {
         page.note("The optimisation was interrupted: these are the best results found so far.");
@@ -157,26 +282,47 @@ pub fn optimize_files(scenario: &Scenario, r: &OptimiseResult, coupling_threshol
     if r.recommendations.is_empty() {
         page.note("No feasible setting was found in the search box: widen the box or relax the constraints.");
     } else {
-        page.table(&RECOMMENDATION_HEADERS, &recommendation_rows(&r.recommendations));
+        page.table(
+            &RECOMMENDATION_HEADERS,
+            &recommendation_rows(&r.recommendations),
+        );
         page.paragraph("DR is the drag reduction rate 1 − D1/D0 of a reduced-time run. The DR range re-evaluates each recommendation over what the model does not know: the Dahl pre-sliding distance δ0, the excitation mode (external force or pressure pair) and, for dr+empirical, the reading of the lab table.");
     }
     if !r.rejections.is_empty() {
         page.heading(2, "Rejected candidates");
-        page.table(&["reason", "candidates"], &r.rejections.iter().map(|(k, n)| vec![k.clone(), n.to_string()]).collect::<Vec<_>>());
+        page.table(
+            &["reason", "candidates"],
+            &r.rejections
+                .iter()
+                .map(|(k, n)| vec![k.clone(), n.to_string()])
+                .collect::<Vec<_>>(),
+        );
     }
     if let Some(best) = r.recommendations.first() {
         if let Some(map) = dr_map_chart(r, best.candidate.setting.frequency_hz) {
             page.heading(2, "Drag reduction map");
-            page.svg("DR over placement × amplitude at the best frequency", &map.to_svg()?);
+            page.svg(
+                "DR over placement × amplitude at the best frequency",
+                &map.to_svg()?,
+            );
         }
         if !r.dr_vs_frequency.is_empty() {
             page.heading(2, "Frequency and the string's axial modes");
-            page.svg("DR against frequency; vertical lines are modes that couple the HOT to the bit", &frequency_chart(r, coupling_threshold).to_svg()?);
+            page.svg(
+                "DR against frequency; vertical lines are modes that couple the HOT to the bit",
+                &frequency_chart(r, coupling_threshold).to_svg()?,
+            );
         }
         if let Some(run) = &r.best_run {
             page.heading(2, "The best candidate");
-            page.svg("Vibration velocity amplitude along the string", &amplitude_chart(scenario, run).to_svg()?);
-            page.svg("Mean friction per node with and without the HOT", &friction_chart(scenario, run).to_svg()?);
+            page.svg(
+                "Vibration velocity amplitude along the string",
+                &amplitude_chart(scenario, run).to_svg()?,
+            );
+            page.svg(
+                "Mean friction per node with and without the HOT",
+                &friction_chart(scenario, run).to_svg()?,
+            );
             if let Some(chart) = time_chart(scenario, run) {
                 page.svg("Hook load and WOB against time", &chart.to_svg()?);
             }
@@ -186,18 +332,49 @@ pub fn optimize_files(scenario: &Scenario, r: &OptimiseResult, coupling_threshol
         }
         if !r.sensitivity.is_empty() {
             page.heading(2, "Sensitivity around the best point");
-            let rows: Vec<Vec<String>> = r.sensitivity.iter().map(|s| vec![s.variable.clone(), format!("{}", s.step), format!("{:+.2} pp", 100.0 * s.drag_reduction_change.0), format!("{:+.2} pp", 100.0 * s.drag_reduction_change.1)]).collect();
-            page.table(&["variable", "step", "DR change, step down", "DR change, step up"], &rows);
+            let rows: Vec<Vec<String>> = r
+                .sensitivity
+                .iter()
+                .map(|s| {
+                    vec![
+                        s.variable.clone(),
+                        format!("{}", s.step),
+                        format!("{:+.2} pp", 100.0 * s.drag_reduction_change.0),
+                        format!("{:+.2} pp", 100.0 * s.drag_reduction_change.1),
+                    ]
+                })
+                .collect();
+            page.table(
+                &[
+                    "variable",
+                    "step",
+                    "DR change, step down",
+                    "DR change, step up",
+                ],
+                &rows,
+            );
         }
         if let Some(u) = &best.uncertainty {
             page.heading(2, "The best recommendation under the model's unknowns");
-            page.table(&["variant", "DR"], &u.variants.iter().map(|(l, v)| vec![l.clone(), pct(*v)]).collect::<Vec<_>>());
+            page.table(
+                &["variant", "DR"],
+                &u.variants
+                    .iter()
+                    .map(|(l, v)| vec![l.clone(), pct(*v)])
+                    .collect::<Vec<_>>(),
+            );
         }
     }
     page.heading(2, "Optimiser convergence");
-    page.svg("Best feasible DR against evaluations", &convergence_chart(r).to_svg()?);
+    page.svg(
+        "Best feasible DR against evaluations",
+        &convergence_chart(r).to_svg()?,
+    );
     page.paragraph(&provenance::provenance_line(scenario));
     files.add("index.html", page.to_html().into_bytes());
-    files.add("optimize.json", serde_json::to_vec_pretty(&optimize_json(scenario, r)).unwrap_or_default());
+    files.add(
+        "optimize.json",
+        serde_json::to_vec_pretty(&optimize_json(scenario, r)).unwrap_or_default(),
+    );
     Ok(())
 }

@@ -22,7 +22,10 @@ pub fn provenance_line(scenario: &Scenario) -> String {
     format!(
         "hotadvisor {} · scenario {} · sha256 {}",
         env!("CARGO_PKG_VERSION"),
-        scenario.file.as_ref().map_or_else(|| scenario.name.clone(), |p| p.display().to_string()),
+        scenario
+            .file
+            .as_ref()
+            .map_or_else(|| scenario.name.clone(), |p| p.display().to_string()),
         &scenario.sha256
     )
 }

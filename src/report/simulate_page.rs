@@ -55,39 +55,114 @@ pub fn simulate_json(scenario: &Scenario, r: &SimulationResult) -> Value {
 /// Hook load and WOB against time.
 pub fn time_chart(scenario: &Scenario, r: &SimulationResult) -> Option<LineChart> {
     let series = r.series.as_ref()?;
-    let pts = |y: &[f64]| series.time_s.iter().zip(y).map(|(&t, &v)| (t, v * KN)).collect::<Vec<_>>();
-    let mut chart = LineChart::new(&format!("Hook load and WOB: {} ({}, Fa {:.1} kN, f {} Hz, D {:.0} m)", scenario.name, r.scheme, r.spec.amplitude_n * KN, r.spec.frequency_hz, r.placement_m), "Time (s)", "Force (kN)");
-    chart.series.push(Series::line("hook load (top element)", pts(&series.hook_load_n)));
+    let pts = |y: &[f64]| {
+        series
+            .time_s
+            .iter()
+            .zip(y)
+            .map(|(&t, &v)| (t, v * KN))
+            .collect::<Vec<_>>()
+    };
+    let mut chart = LineChart::new(
+        &format!(
+            "Hook load and WOB: {} ({}, Fa {:.1} kN, f {} Hz, D {:.0} m)",
+            scenario.name,
+            r.scheme,
+            r.spec.amplitude_n * KN,
+            r.spec.frequency_hz,
+            r.placement_m
+        ),
+        "Time (s)",
+        "Force (kN)",
+    );
+    chart.series.push(Series::line(
+        "hook load (top element)",
+        pts(&series.hook_load_n),
+    ));
     chart.series.push(Series::line("WOB", pts(&series.wob_n)));
-    chart.horizontal_markers.push(Marker::new(r.hook_load_static_n * KN, "static hook load"));
-    chart.horizontal_markers.push(Marker::new(scenario.operation.wob_n * KN, "WOB set point"));
-    chart.shaded_x_ranges.push((r.duration_s - r.averaging_s, r.duration_s, "averaging window".into()));
+    chart
+        .horizontal_markers
+        .push(Marker::new(r.hook_load_static_n * KN, "static hook load"));
+    chart
+        .horizontal_markers
+        .push(Marker::new(scenario.operation.wob_n * KN, "WOB set point"));
+    chart.shaded_x_ranges.push((
+        r.duration_s - r.averaging_s,
+        r.duration_s,
+        "averaging window".into(),
+    ));
     Some(chart)
 }
 
 /// Vibration velocity amplitude against distance from the bit, with vs and the extent.
 pub fn amplitude_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
     let p = &r.profile;
-    let points = p.distance_from_bit_m.iter().zip(&p.va_m_per_s).skip(1).map(|(&d, &va)| (d, va * MM_S)).collect();
-    let mut chart = LineChart::new(&format!("Vibration velocity amplitude: {} ({})", scenario.name, r.scheme), "Distance from bit (m)", "va (mm/s)");
+    let points = p
+        .distance_from_bit_m
+        .iter()
+        .zip(&p.va_m_per_s)
+        .skip(1)
+        .map(|(&d, &va)| (d, va * MM_S))
+        .collect();
+    let mut chart = LineChart::new(
+        &format!(
+            "Vibration velocity amplitude: {} ({})",
+            scenario.name, r.scheme
+        ),
+        "Distance from bit (m)",
+        "va (mm/s)",
+    );
     chart.series.push(Series::line("va (lock-in at f)", points));
-    chart.horizontal_markers.push(Marker::new(scenario.sliding_velocity_m_per_s() * MM_S, "sliding velocity vs"));
+    chart.horizontal_markers.push(Marker::new(
+        scenario.sliding_velocity_m_per_s() * MM_S,
+        "sliding velocity vs",
+    ));
     let bit = scenario.operation.bit_md_m;
     if r.propagation.length_m > 0.0 {
-        chart.shaded_x_ranges.push((bit - r.propagation.bottom_md_m, bit - r.propagation.top_md_m, format!("propagation {:.0} m", r.propagation.length_m)));
+        chart.shaded_x_ranges.push((
+            bit - r.propagation.bottom_md_m,
+            bit - r.propagation.top_md_m,
+            format!("propagation {:.0} m", r.propagation.length_m),
+        ));
     }
-    chart.vertical_markers.push(Marker::new(r.placement_m, "HOT"));
+    chart
+        .vertical_markers
+        .push(Marker::new(r.placement_m, "HOT"));
     chart
 }
 
 /// Mean friction per node with and without the HOT.
 pub fn friction_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
     let p = &r.profile;
-    let curve = |f: &[f64]| p.distance_from_bit_m.iter().zip(f).skip(1).map(|(&d, &f)| (d, f)).collect::<Vec<_>>();
-    let mut chart = LineChart::new(&format!("Mean friction per node: {} ({}, DR {:.1} %)", scenario.name, r.scheme, 100.0 * r.drag_reduction), "Distance from bit (m)", "Mean friction (N per node, uphole +)");
-    chart.series.push(Series::new("without HOT", curve(&p.friction_without_hot_n), SeriesStyle::Dashed));
-    chart.series.push(Series::line("with HOT", curve(&p.friction_with_hot_n)));
-    chart.vertical_markers.push(Marker::new(r.placement_m, "HOT"));
+    let curve = |f: &[f64]| {
+        p.distance_from_bit_m
+            .iter()
+            .zip(f)
+            .skip(1)
+            .map(|(&d, &f)| (d, f))
+            .collect::<Vec<_>>()
+    };
+    let mut chart = LineChart::new(
+        &format!(
+            "Mean friction per node: {} ({}, DR {:.1} %)",
+            scenario.name,
+            r.scheme,
+            100.0 * r.drag_reduction
+        ),
+        "Distance from bit (m)",
+        "Mean friction (N per node, uphole +)",
+    );
+    chart.series.push(Series::new(
+        "without HOT",
+        curve(&p.friction_without_hot_n),
+        SeriesStyle::Dashed,
+    ));
+    chart
+        .series
+        .push(Series::line("with HOT", curve(&p.friction_with_hot_n)));
+    chart
+        .vertical_markers
+        .push(Marker::new(r.placement_m, "HOT"));
     chart
 }
 
@@ -95,23 +170,69 @@ pub fn friction_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
 pub fn nodes_csv(r: &SimulationResult) -> String {
     let p = &r.profile;
     let rows: Vec<Vec<f64>> = (0..p.md_m.len())
-        .map(|j| vec![p.md_m[j], p.distance_from_bit_m[j], p.va_m_per_s[j], p.friction_with_hot_n[j], p.friction_without_hot_n[j], p.static_tension_n[j], p.normal_force_n[j]])
+        .map(|j| {
+            vec![
+                p.md_m[j],
+                p.distance_from_bit_m[j],
+                p.va_m_per_s[j],
+                p.friction_with_hot_n[j],
+                p.friction_without_hot_n[j],
+                p.static_tension_n[j],
+                p.normal_force_n[j],
+            ]
+        })
         .collect();
-    csv_text(&["md_m", "distance_from_bit_m", "va_m_per_s", "mean_friction_with_hot_N", "mean_friction_without_hot_N", "static_tension_N", "normal_force_N"], &rows)
+    csv_text(
+        &[
+            "md_m",
+            "distance_from_bit_m",
+            "va_m_per_s",
+            "mean_friction_with_hot_N",
+            "mean_friction_without_hot_N",
+            "static_tension_N",
+            "normal_force_N",
+        ],
+        &rows,
+    )
 }
 
 /// All files of `simulate`.
-pub fn simulate_files(scenario: &Scenario, r: &SimulationResult, files: &mut OutputSet) -> Result<(), ReportError> {
+pub fn simulate_files(
+    scenario: &Scenario,
+    r: &SimulationResult,
+    files: &mut OutputSet,
+) -> Result<(), ReportError> {
     if let Some(series) = &r.series {
-        let rows: Vec<Vec<f64>> = (0..series.time_s.len()).map(|i| vec![series.time_s[i], series.hook_load_n[i], series.wob_n[i], series.hot_force_n[i]]).collect();
-        files.add("simulate-timeseries.csv", csv_text(&["time_s", "hook_load_N", "wob_N", "hot_force_N"], &rows).into_bytes());
+        let rows: Vec<Vec<f64>> = (0..series.time_s.len())
+            .map(|i| {
+                vec![
+                    series.time_s[i],
+                    series.hook_load_n[i],
+                    series.wob_n[i],
+                    series.hot_force_n[i],
+                ]
+            })
+            .collect();
+        files.add(
+            "simulate-timeseries.csv",
+            csv_text(&["time_s", "hook_load_N", "wob_N", "hot_force_N"], &rows).into_bytes(),
+        );
     }
     files.add("simulate-nodes.csv", nodes_csv(r).into_bytes());
     if let Some(chart) = time_chart(scenario, r) {
         files.add("simulate-hook-wob.svg", chart.to_svg()?.into_bytes());
     }
-    files.add("simulate-amplitude.svg", amplitude_chart(scenario, r).to_svg()?.into_bytes());
-    files.add("simulate-friction.svg", friction_chart(scenario, r).to_svg()?.into_bytes());
-    files.add("simulate.json", serde_json::to_vec_pretty(&simulate_json(scenario, r)).unwrap_or_default());
+    files.add(
+        "simulate-amplitude.svg",
+        amplitude_chart(scenario, r).to_svg()?.into_bytes(),
+    );
+    files.add(
+        "simulate-friction.svg",
+        friction_chart(scenario, r).to_svg()?.into_bytes(),
+    );
+    files.add(
+        "simulate.json",
+        serde_json::to_vec_pretty(&simulate_json(scenario, r)).unwrap_or_default(),
+    );
     Ok(())
 }

@@ -36,7 +36,9 @@ pub fn static_json(scenario: &Scenario, analysis: &StaticAnalysis) -> serde_json
 pub fn well_path_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
     let survey = &scenario.survey;
     let last = survey.at(survey.final_md_m());
-    let azimuth = scenario.vertical_section_azimuth_rad.unwrap_or_else(|| last.east_m.atan2(last.north_m));
+    let azimuth = scenario
+        .vertical_section_azimuth_rad
+        .unwrap_or_else(|| last.east_m.atan2(last.north_m));
     let steps = 400;
     let path: Vec<(f64, f64)> = (0..=steps)
         .map(|i| {
@@ -44,14 +46,25 @@ pub fn well_path_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineCh
             (survey.vertical_section_m(md, azimuth), survey.at(md).tvd_m)
         })
         .collect();
-    let string: Vec<(f64, f64)> = analysis.mesh.node_md_m.iter().map(|&md| (survey.vertical_section_m(md, azimuth), survey.at(md).tvd_m)).collect();
+    let string: Vec<(f64, f64)> = analysis
+        .mesh
+        .node_md_m
+        .iter()
+        .map(|&md| (survey.vertical_section_m(md, azimuth), survey.at(md).tvd_m))
+        .collect();
     let mut chart = LineChart::new(
-        &format!("Well path: {} (vertical section at {:.1}° azimuth)", scenario.name, azimuth.to_degrees().rem_euclid(360.0)),
+        &format!(
+            "Well path: {} (vertical section at {:.1}° azimuth)",
+            scenario.name,
+            azimuth.to_degrees().rem_euclid(360.0)
+        ),
         "Vertical section (m)",
         "TVD (m)",
     );
     chart.y_inverted = true;
-    chart.series.push(Series::new("survey", path, SeriesStyle::Dashed));
+    chart
+        .series
+        .push(Series::new("survey", path, SeriesStyle::Dashed));
     chart.series.push(Series::line("string", string));
     chart
 }
@@ -59,18 +72,59 @@ pub fn well_path_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineCh
 /// Axial force along MD for sliding, pick-up and slack-off.
 pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
     let md = &analysis.mesh.node_md_m;
-    let curve = |t: &[f64]| md.iter().zip(t).map(|(&m, &t)| (m, t * KN)).collect::<Vec<_>>();
-    let mut chart = LineChart::new(&format!("Axial force along the string: {}", scenario.name), "MD (m)", "Axial force (kN, tension +)");
-    chart.series.push(Series::line("sliding with WOB", curve(&analysis.sliding.node_tension_n)));
-    chart.series.push(Series::new("pick-up (off bottom)", curve(&analysis.pickup.node_tension_n), SeriesStyle::Dashed));
-    chart.series.push(Series::new("slack-off (off bottom)", curve(&analysis.slackoff.node_tension_n), SeriesStyle::Dashed));
+    let curve = |t: &[f64]| {
+        md.iter()
+            .zip(t)
+            .map(|(&m, &t)| (m, t * KN))
+            .collect::<Vec<_>>()
+    };
+    let mut chart = LineChart::new(
+        &format!("Axial force along the string: {}", scenario.name),
+        "MD (m)",
+        "Axial force (kN, tension +)",
+    );
+    chart.series.push(Series::line(
+        "sliding with WOB",
+        curve(&analysis.sliding.node_tension_n),
+    ));
+    chart.series.push(Series::new(
+        "pick-up (off bottom)",
+        curve(&analysis.pickup.node_tension_n),
+        SeriesStyle::Dashed,
+    ));
+    chart.series.push(Series::new(
+        "slack-off (off bottom)",
+        curve(&analysis.slackoff.node_tension_n),
+        SeriesStyle::Dashed,
+    ));
     let limits = analysis.buckling.limits.tension_curves();
-    let limit = |t: &[f64]| limits.md_m.iter().zip(t).map(|(&m, &t)| (m, t * KN)).collect::<Vec<_>>();
-    chart.series.push(Series::new("sinusoidal buckling limit", limit(&limits.sinusoidal_tension_n), SeriesStyle::Dashed));
-    chart.series.push(Series::new("helical buckling limit", limit(&limits.helical_tension_n), SeriesStyle::Dashed));
+    let limit = |t: &[f64]| {
+        limits
+            .md_m
+            .iter()
+            .zip(t)
+            .map(|(&m, &t)| (m, t * KN))
+            .collect::<Vec<_>>()
+    };
+    chart.series.push(Series::new(
+        "sinusoidal buckling limit",
+        limit(&limits.sinusoidal_tension_n),
+        SeriesStyle::Dashed,
+    ));
+    chart.series.push(Series::new(
+        "helical buckling limit",
+        limit(&limits.helical_tension_n),
+        SeriesStyle::Dashed,
+    ));
     chart.horizontal_markers.push(Marker::new(0.0, "neutral"));
     if let Some(md) = analysis.summary.max_compression_md_m {
-        chart.vertical_markers.push(Marker::new(md, &format!("max compression {:.0} kN", analysis.summary.max_compression_n * KN)));
+        chart.vertical_markers.push(Marker::new(
+            md,
+            &format!(
+                "max compression {:.0} kN",
+                analysis.summary.max_compression_n * KN
+            ),
+        ));
     }
     chart
 }
@@ -78,8 +132,18 @@ pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChar
 /// Normal contact force per metre along MD while sliding.
 pub fn normal_force_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
     let per_m = analysis.normal_force_per_metre(&analysis.sliding);
-    let points = analysis.mesh.node_md_m.iter().zip(&per_m).map(|(&m, &n)| (m, n)).collect();
-    let mut chart = LineChart::new(&format!("Normal contact force while sliding: {}", scenario.name), "MD (m)", "Normal force (N/m)");
+    let points = analysis
+        .mesh
+        .node_md_m
+        .iter()
+        .zip(&per_m)
+        .map(|(&m, &n)| (m, n))
+        .collect();
+    let mut chart = LineChart::new(
+        &format!("Normal contact force while sliding: {}", scenario.name),
+        "MD (m)",
+        "Normal force (N/m)",
+    );
     chart.series.push(Series::line("sliding with WOB", points));
     chart
 }
@@ -87,22 +151,56 @@ pub fn normal_force_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> Lin
 /// Hook load against bit depth over several friction factors (broomstick).
 pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
     let chart_data = &analysis.drag_chart;
-    let mut chart = LineChart::new(&format!("Drag chart (hook load vs bit depth): {}", scenario.name), "Bit depth (m MD)", "Hook load (kN)");
+    let mut chart = LineChart::new(
+        &format!("Drag chart (hook load vs bit depth): {}", scenario.name),
+        "Bit depth (m MD)",
+        "Hook load (kN)",
+    );
     for curve in &chart_data.curves {
-        let points = chart_data.bit_md_m.iter().zip(&curve.hook_load_n).map(|(&d, &h)| (d, h * KN)).collect();
-        let style = if curve.label.starts_with("slack") { SeriesStyle::Dashed } else { SeriesStyle::Line };
+        let points = chart_data
+            .bit_md_m
+            .iter()
+            .zip(&curve.hook_load_n)
+            .map(|(&d, &h)| (d, h * KN))
+            .collect();
+        let style = if curve.label.starts_with("slack") {
+            SeriesStyle::Dashed
+        } else {
+            SeriesStyle::Line
+        };
         chart.series.push(Series::new(&curve.label, points, style));
     }
     let onset = &analysis.buckling_onset;
-    let curve = |h: &[f64]| onset.bit_md_m.iter().zip(h).map(|(&d, &h)| (d, h * KN)).collect::<Vec<_>>();
-    chart.series.push(Series::new(&format!("sinusoidal buckling onset (μ={:.3})", onset.friction_factor), curve(&onset.sinusoidal_hook_load_n), SeriesStyle::Points));
-    chart.series.push(Series::new(&format!("helical buckling onset (μ={:.3})", onset.friction_factor), curve(&onset.helical_hook_load_n), SeriesStyle::Points));
-    chart.vertical_markers.push(Marker::new(scenario.operation.bit_md_m, "bit depth"));
+    let curve = |h: &[f64]| {
+        onset
+            .bit_md_m
+            .iter()
+            .zip(h)
+            .map(|(&d, &h)| (d, h * KN))
+            .collect::<Vec<_>>()
+    };
+    chart.series.push(Series::new(
+        &format!("sinusoidal buckling onset (μ={:.3})", onset.friction_factor),
+        curve(&onset.sinusoidal_hook_load_n),
+        SeriesStyle::Points,
+    ));
+    chart.series.push(Series::new(
+        &format!("helical buckling onset (μ={:.3})", onset.friction_factor),
+        curve(&onset.helical_hook_load_n),
+        SeriesStyle::Points,
+    ));
+    chart
+        .vertical_markers
+        .push(Marker::new(scenario.operation.bit_md_m, "bit depth"));
     chart
 }
 
 /// All files of the static report.
-pub fn static_files(scenario: &Scenario, analysis: &StaticAnalysis, files: &mut OutputSet) -> Result<(), ReportError> {
+pub fn static_files(
+    scenario: &Scenario,
+    analysis: &StaticAnalysis,
+    files: &mut OutputSet,
+) -> Result<(), ReportError> {
     let mesh = &analysis.mesh;
     let per_m = analysis.normal_force_per_metre(&analysis.sliding);
     let rows: Vec<Vec<f64>> = (0..mesh.node_md_m.len())
@@ -119,12 +217,35 @@ pub fn static_files(scenario: &Scenario, analysis: &StaticAnalysis, files: &mut 
             ]
         })
         .collect();
-    let headers = ["md_m", "tvd_m", "inclination_deg", "tension_sliding_N", "tension_pickup_N", "tension_slackoff_N", "normal_force_N", "normal_force_N_per_m"];
+    let headers = [
+        "md_m",
+        "tvd_m",
+        "inclination_deg",
+        "tension_sliding_N",
+        "tension_pickup_N",
+        "tension_slackoff_N",
+        "normal_force_N",
+        "normal_force_N_per_m",
+    ];
     files.add("static.csv", csv_text(&headers, &rows).into_bytes());
-    files.add("well-path.svg", well_path_chart(scenario, analysis).to_svg()?.into_bytes());
-    files.add("tension.svg", tension_chart(scenario, analysis).to_svg()?.into_bytes());
-    files.add("normal-force.svg", normal_force_chart(scenario, analysis).to_svg()?.into_bytes());
-    files.add("drag-chart.svg", drag_chart(scenario, analysis).to_svg()?.into_bytes());
+    files.add(
+        "well-path.svg",
+        well_path_chart(scenario, analysis).to_svg()?.into_bytes(),
+    );
+    files.add(
+        "tension.svg",
+        tension_chart(scenario, analysis).to_svg()?.into_bytes(),
+    );
+    files.add(
+        "normal-force.svg",
+        normal_force_chart(scenario, analysis)
+            .to_svg()?
+            .into_bytes(),
+    );
+    files.add(
+        "drag-chart.svg",
+        drag_chart(scenario, analysis).to_svg()?.into_bytes(),
+    );
     let json = serde_json::to_vec_pretty(&static_json(scenario, analysis)).unwrap_or_default();
     files.add("static.json", json);
     Ok(())

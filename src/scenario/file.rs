@@ -316,7 +316,6 @@ pub struct ToolCurvePointTable {
     pub amplitude: Quantity,
 }
 
-
 /// `[[variant]]`: a candidate BHA, the base scenario with its string (and optionally its HOT)
 /// changed, for `hotadvisor compare`. Everything else is the base scenario's.
 ///

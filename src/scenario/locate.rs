@@ -20,7 +20,9 @@ pub fn line_of(text: &str, key_path: &str) -> Option<usize> {
         } else if let Some(name) = line.strip_prefix('[').and_then(|l| l.split(']').next()) {
             current = name.trim().to_string();
         } else if current == table {
-            let Some((lhs, _)) = line.split_once('=') else { continue };
+            let Some((lhs, _)) = line.split_once('=') else {
+                continue;
+            };
             if lhs.trim().trim_matches('"') == key {
                 return Some(number + 1);
             }

@@ -15,8 +15,8 @@ mod validate;
 mod variant;
 
 pub use error::{Location, ScenarioError};
-pub use variant::is_valid_name;
 pub use model::{
-    PlacementOrMeshError,
-    BucklingMode, Fluid, Hot, Operation, OptimizeSettings, PlacementSnap, Scenario, ToolCurvePoint, Uncertainty,
+    BucklingMode, Fluid, Hot, Operation, OptimizeSettings, PlacementOrMeshError, PlacementSnap,
+    Scenario, ToolCurvePoint, Uncertainty,
 };
+pub use variant::is_valid_name;

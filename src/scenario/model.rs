@@ -165,7 +165,10 @@ pub struct Scenario {
 impl Scenario {
     /// Load and validate a scenario file.
     pub fn from_path(path: &std::path::Path) -> Result<Scenario, super::ScenarioError> {
-        let text = std::fs::read(path).map_err(|source| super::ScenarioError::Read { file: path.to_path_buf(), source })?;
+        let text = std::fs::read(path).map_err(|source| super::ScenarioError::Read {
+            file: path.to_path_buf(),
+            source,
+        })?;
         let text = String::from_utf8(text).map_err(|e| super::ScenarioError::Syntax {
             location: super::Location { file: path.to_path_buf(), line: None, column: None },
             message: format!("the file is not UTF-8 text (invalid byte at offset {}): is this really a scenario TOML file?", e.utf8_error().valid_up_to()),
@@ -180,13 +183,21 @@ impl Scenario {
 
     /// The `[[variant]]` cases as (name, scenario), in file order.
     pub fn variants(&self) -> Vec<(String, Scenario)> {
-        self.variants.iter().map(|v| (v.name.clone(), v.clone())).collect()
+        self.variants
+            .iter()
+            .map(|v| (v.name.clone(), v.clone()))
+            .collect()
     }
 
     /// The base case followed by its variants, as (name, scenario).
     pub fn cases(&self) -> Vec<(String, Scenario)> {
-        let base = Scenario { variants: Vec::new(), ..self.clone() };
-        std::iter::once((self.name.clone(), base)).chain(self.variants()).collect()
+        let base = Scenario {
+            variants: Vec::new(),
+            ..self.clone()
+        };
+        std::iter::once((self.name.clone(), base))
+            .chain(self.variants())
+            .collect()
     }
 
     /// Sliding velocity vs = ROP (m/s).
@@ -199,7 +210,10 @@ impl Scenario {
     pub fn sliding_mu(&self) -> f64 {
         match self.friction.scheme {
             FrictionScheme::Coulomb => self.friction.coulomb_mu,
-            _ => self.friction.dieterich_ruina.mu(self.sliding_velocity_m_per_s()),
+            _ => self
+                .friction
+                .dieterich_ruina
+                .mu(self.sliding_velocity_m_per_s()),
         }
     }
 
@@ -216,13 +230,24 @@ impl Scenario {
 
     /// The mesh of the scenario's string with the HOT at its scenario placement.
     pub fn mesh(&self) -> Result<Mesh, MeshError> {
-        self.mesh_of(&self.sections, self.operation.bit_md_m, self.dynamics.element_length_m)
+        self.mesh_of(
+            &self.sections,
+            self.operation.bit_md_m,
+            self.dynamics.element_length_m,
+        )
     }
 
     /// The mesh with the HOT moved to `placement_from_bit_m` (MODEL.md Section 11 rule).
-    pub fn mesh_with_hot_at(&self, placement_from_bit_m: f64) -> Result<Mesh, PlacementOrMeshError> {
+    pub fn mesh_with_hot_at(
+        &self,
+        placement_from_bit_m: f64,
+    ) -> Result<Mesh, PlacementOrMeshError> {
         let sections = place_hot(&self.sections, placement_from_bit_m)?;
-        Ok(self.mesh_of(&sections, self.operation.bit_md_m, self.dynamics.element_length_m)?)
+        Ok(self.mesh_of(
+            &sections,
+            self.operation.bit_md_m,
+            self.dynamics.element_length_m,
+        )?)
     }
 
     /// The mesh with a different element length h.
@@ -240,11 +265,19 @@ impl Scenario {
         if top.length_m <= 0.0 {
             return None;
         }
-        self.mesh_of(&sections, bit_md_m, self.dynamics.element_length_m).ok()
+        self.mesh_of(&sections, bit_md_m, self.dynamics.element_length_m)
+            .ok()
     }
 
     fn mesh_of(&self, sections: &[Section], bit_md_m: f64, h: f64) -> Result<Mesh, MeshError> {
-        Mesh::build(sections, bit_md_m, &self.survey, h, self.hot.stiffness_n_per_m, self.fluid.mud_density_kg_per_m3)
+        Mesh::build(
+            sections,
+            bit_md_m,
+            &self.survey,
+            h,
+            self.hot.stiffness_n_per_m,
+            self.fluid.mud_density_kg_per_m3,
+        )
     }
 
     /// Static state while sliding with WOB at the bit (MODEL.md Section 4); with
@@ -258,7 +291,14 @@ impl Scenario {
 
     /// Soft-string sliding state without any buckling contact force.
     pub fn plain_sliding_state(&self, mesh: &Mesh) -> StaticState {
-        statics::solve(mesh, &self.element_mu(mesh), TripMode::Sliding { wob_n: self.operation.wob_n }, None)
+        statics::solve(
+            mesh,
+            &self.element_mu(mesh),
+            TripMode::Sliding {
+                wob_n: self.operation.wob_n,
+            },
+            None,
+        )
     }
 }
 

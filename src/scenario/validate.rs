@@ -5,7 +5,9 @@ use super::error::{Location, ScenarioError};
 use super::file::{self, Quantity, ScenarioFile};
 use super::locate::line_of;
 use super::model::*;
-use crate::dynamics::{BitMode, DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme, TimeStep};
+use crate::dynamics::{
+    BitMode, DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme, TimeStep,
+};
 use crate::friction::{Dahl, DieterichRuina, Empirical, EmpiricalReading};
 use crate::string::{hot_index, hot_placement_m, place_hot, Section, SectionKind};
 use crate::survey::{self, LengthUnit, Station, Survey};
@@ -26,7 +28,11 @@ struct Ctx<'a> {
 impl Ctx<'_> {
     fn err(&self, key: &str, message: impl Into<String>) -> ScenarioError {
         ScenarioError::Invalid {
-            location: Location { file: self.file.to_path_buf(), line: line_of(self.text, key), column: None },
+            location: Location {
+                file: self.file.to_path_buf(),
+                line: line_of(self.text, key),
+                column: None,
+            },
             key: key.to_string(),
             message: message.into(),
         }
@@ -36,7 +42,8 @@ impl Ctx<'_> {
     fn qty(&self, key: &str, q: &Quantity, dim: Dimension) -> Result<f64> {
         let value = match q {
             Quantity::Number(x) => units::number_to_si(*x, dim, self.units),
-            Quantity::Text(t) => units::parse_quantity(t, dim, self.units).map_err(|e| self.err(key, e.to_string()))?,
+            Quantity::Text(t) => units::parse_quantity(t, dim, self.units)
+                .map_err(|e| self.err(key, e.to_string()))?,
         };
         if value.is_finite() {
             Ok(value)
@@ -50,7 +57,10 @@ impl Ctx<'_> {
         if v > 0.0 {
             Ok(v)
         } else {
-            Err(self.err(key, format!("{what} must be greater than zero, found {}", shown(q))))
+            Err(self.err(
+                key,
+                format!("{what} must be greater than zero, found {}", shown(q)),
+            ))
         }
     }
 
@@ -59,38 +69,93 @@ impl Ctx<'_> {
         if v >= 0.0 {
             Ok(v)
         } else {
-            Err(self.err(key, format!("{what} must not be negative, found {}", shown(q))))
+            Err(self.err(
+                key,
+                format!("{what} must not be negative, found {}", shown(q)),
+            ))
         }
     }
 
     /// `v` (SI, already checked finite) within `range`, else an error quoting `q` and the range in `unit`.
-    fn within(&self, key: &str, v: f64, q: &Quantity, range: (f64, f64), unit: &str, what: &str) -> Result<f64> {
+    fn within(
+        &self,
+        key: &str,
+        v: f64,
+        q: &Quantity,
+        range: (f64, f64),
+        unit: &str,
+        what: &str,
+    ) -> Result<f64> {
         if v >= range.0 && v <= range.1 {
             Ok(v)
         } else {
-            Err(self.err(key, format!("{what} must be within {} to {} {unit}, found {}", number(range.0), number(range.1), shown(q))))
+            Err(self.err(
+                key,
+                format!(
+                    "{what} must be within {} to {} {unit}, found {}",
+                    number(range.0),
+                    number(range.1),
+                    shown(q)
+                ),
+            ))
         }
     }
 
-    fn opt_positive(&self, key: &str, q: &Option<Quantity>, dim: Dimension, what: &str, default: f64) -> Result<f64> {
-        q.as_ref().map_or(Ok(default), |q| self.positive(key, q, dim, what))
+    fn opt_positive(
+        &self,
+        key: &str,
+        q: &Option<Quantity>,
+        dim: Dimension,
+        what: &str,
+        default: f64,
+    ) -> Result<f64> {
+        q.as_ref()
+            .map_or(Ok(default), |q| self.positive(key, q, dim, what))
     }
 
-    fn number_in(&self, key: &str, value: Option<f64>, default: f64, range: (f64, f64), what: &str) -> Result<f64> {
+    fn number_in(
+        &self,
+        key: &str,
+        value: Option<f64>,
+        default: f64,
+        range: (f64, f64),
+        what: &str,
+    ) -> Result<f64> {
         let v = value.unwrap_or(default);
         if v.is_finite() && v >= range.0 && v <= range.1 {
             Ok(v)
         } else {
-            Err(self.err(key, format!("{what} must be within {} to {}, found {v}", range.0, range.1)))
+            Err(self.err(
+                key,
+                format!(
+                    "{what} must be within {} to {}, found {v}",
+                    range.0, range.1
+                ),
+            ))
         }
     }
 
-    fn range(&self, key: &str, q: &Option<Vec<Quantity>>, dim: Dimension, default: (f64, f64)) -> Result<(f64, f64)> {
+    fn range(
+        &self,
+        key: &str,
+        q: &Option<Vec<Quantity>>,
+        dim: Dimension,
+        default: (f64, f64),
+    ) -> Result<(f64, f64)> {
         let Some(values) = q else { return Ok(default) };
         let [lo, hi] = values.as_slice() else {
-            return Err(self.err(key, format!("expected a two-element range [min, max], found {} values", values.len())));
+            return Err(self.err(
+                key,
+                format!(
+                    "expected a two-element range [min, max], found {} values",
+                    values.len()
+                ),
+            ));
         };
-        let (lo, hi) = (self.non_negative(key, lo, dim, "range bound")?, self.non_negative(key, hi, dim, "range bound")?);
+        let (lo, hi) = (
+            self.non_negative(key, lo, dim, "range bound")?,
+            self.non_negative(key, hi, dim, "range bound")?,
+        );
         if lo > hi {
             return Err(self.err(key, format!("range minimum {lo} is above its maximum {hi}")));
         }
@@ -141,7 +206,11 @@ pub(super) fn from_text(text: &str, path: &Path) -> Result<Scenario> {
 /// Validate a parsed file (the base case, or a `[[variant]]` merged into it); its variants
 /// are left empty.
 pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Scenario> {
-    let ctx = Ctx { file: path, text, units: raw.units };
+    let ctx = Ctx {
+        file: path,
+        text,
+        units: raw.units,
+    };
     let name = match &raw.name {
         Some(n) if !n.trim().is_empty() && n.chars().all(|c| c.is_alphanumeric() || "-_.".contains(c)) => n.clone(),
         Some(n) => return Err(ctx.err("name", format!("the name names the report folder: use letters, digits, `-`, `_` or `.`, found `{n}`"))),
@@ -150,22 +219,42 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
     let survey = survey_of(&ctx, &raw.survey)?;
     let friction = friction_of(&ctx, &raw.friction)?;
     let wellbore = wellbore_of(&ctx, &raw.wellbore, friction.coulomb_mu)?;
-    let fluid = Fluid { mud_density_kg_per_m3: ctx.non_negative("fluid.mud_density", &raw.fluid.mud_density, Dimension::Density, "mud density")? };
+    let fluid = Fluid {
+        mud_density_kg_per_m3: ctx.non_negative(
+            "fluid.mud_density",
+            &raw.fluid.mud_density,
+            Dimension::Density,
+            "mud density",
+        )?,
+    };
     let (mut sections, rest_index) = sections_of(&ctx, &raw.string, fluid.mud_density_kg_per_m3)?;
     let operation = operation_of(&ctx, &raw.operation, &mut sections, rest_index, &survey)?;
     let hot = hot_of(&ctx, &raw.hot, &mut sections)?;
     let dynamics = dynamics_of(&ctx, &raw.dynamics)?;
     let string_length: f64 = sections.iter().map(|s| s.length_m).sum();
-    let hot_length = sections.iter().find(|s| s.kind == SectionKind::Hot).map_or(0.0, |s| s.length_m);
+    let hot_length = sections
+        .iter()
+        .find(|s| s.kind == SectionKind::Hot)
+        .map_or(0.0, |s| s.length_m);
     let optimize = optimize_of(&ctx, &raw.optimize, string_length - hot_length)?;
     let buckling = match raw.buckling.as_deref() {
         None | Some("check") => BucklingMode::Check,
         Some("contact") => BucklingMode::Contact,
-        Some(other) => return Err(ctx.err("buckling", format!("expected \"check\" or \"contact\", found `{other}`"))),
+        Some(other) => {
+            return Err(ctx.err(
+                "buckling",
+                format!("expected \"check\" or \"contact\", found `{other}`"),
+            ))
+        }
     };
     let vertical_section_azimuth_rad = match raw.survey.vertical_section_azimuth_deg {
         Some(a) if a.is_finite() => Some(a.to_radians()),
-        Some(a) => return Err(ctx.err("survey.vertical_section_azimuth_deg", format!("expected degrees, found {a}"))),
+        Some(a) => {
+            return Err(ctx.err(
+                "survey.vertical_section_azimuth_deg",
+                format!("expected degrees, found {a}"),
+            ))
+        }
         None => None,
     };
     Ok(Scenario {
@@ -207,13 +296,32 @@ fn syntax_error(e: toml::de::Error, text: &str, path: &Path) -> ScenarioError {
     if message.contains("untagged enum Quantity") {
         message = "expected a number or a string with a unit, e.g. 80000 or \"80 kN\"".to_string();
     }
-    let value_error = ["invalid type", "expected a number", "invalid floating-point", "number too large", "invalid integer"];
+    let value_error = [
+        "invalid type",
+        "expected a number",
+        "invalid floating-point",
+        "number too large",
+        "invalid integer",
+    ];
     if let (Some(line), true) = (line, value_error.iter().any(|m| message.starts_with(m))) {
-        if let Some(key) = text.lines().nth(line - 1).and_then(|l| l.split_once('=')).map(|(k, _)| k.trim()).filter(|k| !k.is_empty()) {
+        if let Some(key) = text
+            .lines()
+            .nth(line - 1)
+            .and_then(|l| l.split_once('='))
+            .map(|(k, _)| k.trim())
+            .filter(|k| !k.is_empty())
+        {
             message = format!("key `{key}`: {message}");
         }
     }
-    ScenarioError::Syntax { location: Location { file: path.to_path_buf(), line, column }, message }
+    ScenarioError::Syntax {
+        location: Location {
+            file: path.to_path_buf(),
+            line,
+            column,
+        },
+        message,
+    }
 }
 
 fn survey_of(ctx: &Ctx, table: &file::SurveyTable) -> Result<Survey> {
@@ -249,31 +357,71 @@ fn survey_of(ctx: &Ctx, table: &file::SurveyTable) -> Result<Survey> {
 fn friction_of(ctx: &Ctx, t: &file::FrictionTable) -> Result<FrictionParams> {
     let scheme = match &t.scheme {
         None => FrictionScheme::DrDahl,
-        Some(s) => FrictionScheme::parse(s).ok_or_else(|| ctx.err("friction.scheme", format!("expected one of {}, found `{s}`", FrictionScheme::NAMES)))?,
+        Some(s) => FrictionScheme::parse(s).ok_or_else(|| {
+            ctx.err(
+                "friction.scheme",
+                format!("expected one of {}, found `{s}`", FrictionScheme::NAMES),
+            )
+        })?,
     };
-    let coulomb_mu = ctx.number_in("friction.coulomb_mu", t.coulomb_mu, 0.25, (0.0, 2.0), "the Coulomb friction coefficient")?;
+    let coulomb_mu = ctx.number_in(
+        "friction.coulomb_mu",
+        t.coulomb_mu,
+        0.25,
+        (0.0, 2.0),
+        "the Coulomb friction coefficient",
+    )?;
     let p = DieterichRuina::PAPER;
     let dieterich_ruina = match &t.dr {
         None => p,
         Some(d) => DieterichRuina {
-            mu_star: ctx.number_in("friction.dr.mu_star", d.mu_star, p.mu_star, (0.0, 2.0), "μ*")?,
-            v_star_mm_s: ctx.number_in("friction.dr.v_star_mm_s", d.v_star_mm_s, p.v_star_mm_s, (1e-9, 1e6), "V* (mm/s)")?,
+            mu_star: ctx.number_in(
+                "friction.dr.mu_star",
+                d.mu_star,
+                p.mu_star,
+                (0.0, 2.0),
+                "μ*",
+            )?,
+            v_star_mm_s: ctx.number_in(
+                "friction.dr.v_star_mm_s",
+                d.v_star_mm_s,
+                p.v_star_mm_s,
+                (1e-9, 1e6),
+                "V* (mm/s)",
+            )?,
             a: ctx.number_in("friction.dr.a", d.a, p.a, (-10.0, 10.0), "a")?,
             b: ctx.number_in("friction.dr.b", d.b, p.b, (-10.0, 10.0), "b")?,
             c: ctx.number_in("friction.dr.c", d.c, p.c, (0.0, 1e6), "c")?,
-            eps_mm_s: ctx.number_in("friction.dr.eps_mm_s", d.eps_mm_s, p.eps_mm_s, (0.0, 1e6), "ε (mm/s)")?,
+            eps_mm_s: ctx.number_in(
+                "friction.dr.eps_mm_s",
+                d.eps_mm_s,
+                p.eps_mm_s,
+                (0.0, 1e6),
+                "ε (mm/s)",
+            )?,
         },
     };
     if dieterich_ruina.c == 0.0 && dieterich_ruina.eps_mm_s == 0.0 {
-        return Err(ctx.err("friction.dr.eps_mm_s", "with c = 0 the D-R law needs ε > 0 to stay finite at zero velocity"));
+        return Err(ctx.err(
+            "friction.dr.eps_mm_s",
+            "with c = 0 the D-R law needs ε > 0 to stay finite at zero velocity",
+        ));
     }
     let dahl = match &t.dahl {
         None => Dahl::default(),
         Some(d) => Dahl {
-            presliding_distance_m: ctx.number_in("friction.dahl.delta0_mm", d.delta0_mm, 0.1, (1e-6, 1e3), "δ0 (mm)")? * 1e-3,
+            presliding_distance_m: ctx.number_in(
+                "friction.dahl.delta0_mm",
+                d.delta0_mm,
+                0.1,
+                (1e-6, 1e3),
+                "δ0 (mm)",
+            )? * 1e-3,
             mu0: match d.mu0 {
                 None => None,
-                Some(m) => Some(ctx.number_in("friction.dahl.mu0", Some(m), m, (1e-6, 2.0), "μ0")?),
+                Some(m) => {
+                    Some(ctx.number_in("friction.dahl.mu0", Some(m), m, (1e-6, 2.0), "μ0")?)
+                }
             },
         },
     };
@@ -283,7 +431,12 @@ fn friction_of(ctx: &Ctx, t: &file::FrictionTable) -> Result<FrictionParams> {
             let reading = match e.reading.as_deref() {
                 None | Some("as-printed") => EmpiricalReading::AsPrinted,
                 Some("scaled") => EmpiricalReading::Scaled,
-                Some(other) => return Err(ctx.err("friction.empirical.reading", format!("expected \"as-printed\" or \"scaled\", found `{other}`"))),
+                Some(other) => {
+                    return Err(ctx.err(
+                        "friction.empirical.reading",
+                        format!("expected \"as-printed\" or \"scaled\", found `{other}`"),
+                    ))
+                }
             };
             let base = Empirical::for_reading(reading);
             let k = ctx.number_in("friction.empirical.k", e.k, base.k, (1e-9, 10.0), "k")?;
@@ -291,11 +444,23 @@ fn friction_of(ctx: &Ctx, t: &file::FrictionTable) -> Result<FrictionParams> {
             (reading, Empirical { k, c })
         }
     };
-    Ok(FrictionParams { scheme, coulomb_mu, dieterich_ruina, dahl, empirical, empirical_reading })
+    Ok(FrictionParams {
+        scheme,
+        coulomb_mu,
+        dieterich_ruina,
+        dahl,
+        empirical,
+        empirical_reading,
+    })
 }
 
 fn wellbore_of(ctx: &Ctx, t: &file::WellboreTable, coulomb_mu: f64) -> Result<Wellbore> {
-    let open_hole_diameter_m = ctx.positive("wellbore.open_hole_diameter", &t.open_hole_diameter, Dimension::Diameter, "the open-hole diameter")?;
+    let open_hole_diameter_m = ctx.positive(
+        "wellbore.open_hole_diameter",
+        &t.open_hole_diameter,
+        Dimension::Diameter,
+        "the open-hole diameter",
+    )?;
     let mut casings = Vec::new();
     for (i, c) in t.casing.iter().enumerate() {
         let key = |k: &str| format!("wellbore.casing[{i}].{k}");
@@ -303,67 +468,156 @@ fn wellbore_of(ctx: &Ctx, t: &file::WellboreTable, coulomb_mu: f64) -> Result<We
             Some(q) => ctx.non_negative(&key("top_md"), q, Dimension::Length, "the casing top")?,
             None => 0.0,
         };
-        let shoe = ctx.positive(&key("shoe_md"), &c.shoe_md, Dimension::Length, "the shoe depth")?;
+        let shoe = ctx.positive(
+            &key("shoe_md"),
+            &c.shoe_md,
+            Dimension::Length,
+            "the shoe depth",
+        )?;
         if shoe <= top {
-            return Err(ctx.err(&key("shoe_md"), format!("the shoe ({shoe:.1} m) must be deeper than the casing top ({top:.1} m)")));
+            return Err(ctx.err(
+                &key("shoe_md"),
+                format!("the shoe ({shoe:.1} m) must be deeper than the casing top ({top:.1} m)"),
+            ));
         }
         let id = ctx.positive(&key("id"), &c.id, Dimension::Diameter, "the casing ID")?;
-        casings.push(Casing { name: c.name.clone().unwrap_or_else(|| format!("casing {}", i + 1)), top_md_m: top, shoe_md_m: shoe, inner_diameter_m: id });
+        casings.push(Casing {
+            name: c
+                .name
+                .clone()
+                .unwrap_or_else(|| format!("casing {}", i + 1)),
+            top_md_m: top,
+            shoe_md_m: shoe,
+            inner_diameter_m: id,
+        });
     }
     Ok(Wellbore {
         casings,
         open_hole_diameter_m,
-        friction_factor_cased: ctx.number_in("wellbore.friction_factor_cased", t.friction_factor_cased, coulomb_mu, (0.0, 2.0), "the cased-hole friction factor")?,
-        friction_factor_open_hole: ctx.number_in("wellbore.friction_factor_open_hole", t.friction_factor_open_hole, coulomb_mu, (0.0, 2.0), "the open-hole friction factor")?,
+        friction_factor_cased: ctx.number_in(
+            "wellbore.friction_factor_cased",
+            t.friction_factor_cased,
+            coulomb_mu,
+            (0.0, 2.0),
+            "the cased-hole friction factor",
+        )?,
+        friction_factor_open_hole: ctx.number_in(
+            "wellbore.friction_factor_open_hole",
+            t.friction_factor_open_hole,
+            coulomb_mu,
+            (0.0, 2.0),
+            "the open-hole friction factor",
+        )?,
     })
 }
 
 /// Sections bit first; the index of the `"rest"` section (length still 0) if any.
-fn sections_of(ctx: &Ctx, rows: &[file::SectionTable], mud_density: f64) -> Result<(Vec<Section>, Option<usize>)> {
+fn sections_of(
+    ctx: &Ctx,
+    rows: &[file::SectionTable],
+    mud_density: f64,
+) -> Result<(Vec<Section>, Option<usize>)> {
     if rows.is_empty() {
-        return Err(ctx.err("string", "the string has no sections: list them from the bit upward as [[string]] tables"));
+        return Err(ctx.err(
+            "string",
+            "the string has no sections: list them from the bit upward as [[string]] tables",
+        ));
     }
     let mut sections = Vec::with_capacity(rows.len());
     let mut rest = None;
     for (i, r) in rows.iter().enumerate() {
         let key = |k: &str| format!("string[{i}].{k}");
-        let kind = SectionKind::parse(&r.kind).ok_or_else(|| ctx.err(&key("kind"), format!("expected one of {}, found `{}`", SectionKind::NAMES, r.kind)))?;
+        let kind = SectionKind::parse(&r.kind).ok_or_else(|| {
+            ctx.err(
+                &key("kind"),
+                format!("expected one of {}, found `{}`", SectionKind::NAMES, r.kind),
+            )
+        })?;
         let length_m = match &r.length {
             Quantity::Text(t) if t.trim().eq_ignore_ascii_case("rest") => {
                 if i + 1 != rows.len() {
-                    return Err(ctx.err(&key("length"), "only the top (last) section may have length \"rest\""));
+                    return Err(ctx.err(
+                        &key("length"),
+                        "only the top (last) section may have length \"rest\"",
+                    ));
                 }
                 rest = Some(i);
                 0.0
             }
             q => {
                 let v = ctx.positive(&key("length"), q, Dimension::Length, "a section length")?;
-                ctx.within(&key("length"), v, q, (0.0, MAX_MD_M), "m", "a section length")?
+                ctx.within(
+                    &key("length"),
+                    v,
+                    q,
+                    (0.0, MAX_MD_M),
+                    "m",
+                    "a section length",
+                )?
             }
         };
         let od = ctx.positive(&key("od"), &r.od, Dimension::Diameter, "the outer diameter")?;
         let id = match &r.id {
-            Some(q) => ctx.non_negative(&key("id"), q, Dimension::Diameter, "the inner diameter")?,
+            Some(q) => {
+                ctx.non_negative(&key("id"), q, Dimension::Diameter, "the inner diameter")?
+            }
             None => 0.0,
         };
         if id >= od {
             return Err(ctx.err(&key("id"), format!("the inner diameter ({:.4} m) must be smaller than the outer diameter ({od:.4} m)", id)));
         }
-        let youngs = ctx.opt_positive(&key("youngs_modulus"), &r.youngs_modulus, Dimension::Pressure, "Young's modulus", Section::DEFAULT_YOUNGS_MODULUS_PA)?;
+        let youngs = ctx.opt_positive(
+            &key("youngs_modulus"),
+            &r.youngs_modulus,
+            Dimension::Pressure,
+            "Young's modulus",
+            Section::DEFAULT_YOUNGS_MODULUS_PA,
+        )?;
         if let Some(q) = &r.youngs_modulus {
-            ctx.within(&key("youngs_modulus"), youngs, q, YOUNGS_MODULUS_RANGE_PA, "Pa (steel: 206 GPa)", "Young's modulus")?;
+            ctx.within(
+                &key("youngs_modulus"),
+                youngs,
+                q,
+                YOUNGS_MODULUS_RANGE_PA,
+                "Pa (steel: 206 GPa)",
+                "Young's modulus",
+            )?;
         }
-        let steel = ctx.opt_positive(&key("steel_density"), &r.steel_density, Dimension::Density, "the steel density", Section::DEFAULT_STEEL_DENSITY_KG_PER_M3)?;
+        let steel = ctx.opt_positive(
+            &key("steel_density"),
+            &r.steel_density,
+            Dimension::Density,
+            "the steel density",
+            Section::DEFAULT_STEEL_DENSITY_KG_PER_M3,
+        )?;
         if let Some(q) = &r.steel_density {
-            ctx.within(&key("steel_density"), steel, q, STEEL_DENSITY_RANGE_KG_PER_M3, "kg/m³ (steel: 7850)", "the steel density")?;
+            ctx.within(
+                &key("steel_density"),
+                steel,
+                q,
+                STEEL_DENSITY_RANGE_KG_PER_M3,
+                "kg/m³ (steel: 7850)",
+                "the steel density",
+            )?;
         }
         if mud_density >= steel {
             return Err(ctx.err("fluid.mud_density", format!("mud density {mud_density:.0} kg/m³ is not below the steel density of section {} ({steel:.0} kg/m³): the pipe would float", i + 1)));
         }
         let area = std::f64::consts::PI / 4.0 * (od * od - id * id);
-        let linear_mass = ctx.opt_positive(&key("linear_mass"), &r.linear_mass, Dimension::LinearMass, "the linear mass", steel * area)?;
+        let linear_mass = ctx.opt_positive(
+            &key("linear_mass"),
+            &r.linear_mass,
+            Dimension::LinearMass,
+            "the linear mass",
+            steel * area,
+        )?;
         let joint = match &r.joint_length {
-            Some(q) => Some(ctx.positive(&key("joint_length"), q, Dimension::Length, "the joint length")?),
+            Some(q) => Some(ctx.positive(
+                &key("joint_length"),
+                q,
+                Dimension::Length,
+                "the joint length",
+            )?),
             None if matches!(kind, SectionKind::Dp | SectionKind::Hwdp) => Some(9.144),
             None => None,
         };
@@ -382,17 +636,42 @@ fn sections_of(ctx: &Ctx, rows: &[file::SectionTable], mud_density: f64) -> Resu
     Ok((sections, rest))
 }
 
-fn operation_of(ctx: &Ctx, t: &file::OperationTable, sections: &mut [Section], rest: Option<usize>, survey: &Survey) -> Result<Operation> {
+fn operation_of(
+    ctx: &Ctx,
+    t: &file::OperationTable,
+    sections: &mut [Section],
+    rest: Option<usize>,
+    survey: &Survey,
+) -> Result<Operation> {
     let listed: f64 = sections.iter().map(|s| s.length_m).sum();
-    let bit_md_m = match (&t.bit_md, rest) {
-        (Some(q), _) => {
-            let v = ctx.positive("operation.bit_md", q, Dimension::Length, "the bit depth")?;
-            ctx.within("operation.bit_md", v, q, (0.0, MAX_MD_M), "m", "the bit depth")?
-        }
-        (None, None) if listed > MAX_MD_M => return Err(ctx.err("string", format!("the sections add up to {} m, beyond the deepest bit accepted ({MAX_MD_M} m)", number(listed)))),
-        (None, None) => listed,
-        (None, Some(_)) => return Err(ctx.err("operation.bit_md", "the top section's length is \"rest\", so give the bit depth `bit_md`")),
-    };
+    let bit_md_m =
+        match (&t.bit_md, rest) {
+            (Some(q), _) => {
+                let v = ctx.positive("operation.bit_md", q, Dimension::Length, "the bit depth")?;
+                ctx.within(
+                    "operation.bit_md",
+                    v,
+                    q,
+                    (0.0, MAX_MD_M),
+                    "m",
+                    "the bit depth",
+                )?
+            }
+            (None, None) if listed > MAX_MD_M => return Err(ctx.err(
+                "string",
+                format!(
+                    "the sections add up to {} m, beyond the deepest bit accepted ({MAX_MD_M} m)",
+                    number(listed)
+                ),
+            )),
+            (None, None) => listed,
+            (None, Some(_)) => {
+                return Err(ctx.err(
+                    "operation.bit_md",
+                    "the top section's length is \"rest\", so give the bit depth `bit_md`",
+                ))
+            }
+        };
     match rest {
         Some(i) => {
             let fill = bit_md_m - listed;
@@ -409,7 +688,12 @@ fn operation_of(ctx: &Ctx, t: &file::OperationTable, sections: &mut [Section], r
     if bit_md_m > survey.final_md_m() + 1e-6 {
         return Err(ctx.err("operation.bit_md", format!("the string reaches {bit_md_m:.1} m MD but the survey ends at {:.1} m: extend the survey or shorten the string", survey.final_md_m())));
     }
-    let rop = ctx.positive("operation.rop", &t.rop, Dimension::Speed, "ROP (the sliding velocity)")?;
+    let rop = ctx.positive(
+        "operation.rop",
+        &t.rop,
+        Dimension::Speed,
+        "ROP (the sliding velocity)",
+    )?;
     if rop > 1.0 {
         return Err(ctx.err("operation.rop", format!("ROP {rop:.3} m/s ({:.0} m/h) is not a drilling rate; a bare number is in m/s, so write e.g. \"12 m/h\"", rop * 3600.0)));
     }
@@ -418,38 +702,78 @@ fn operation_of(ctx: &Ctx, t: &file::OperationTable, sections: &mut [Section], r
         wob_n: ctx.non_negative("operation.wob", &t.wob, Dimension::Force, "WOB")?,
         rop_m_per_s: rop,
         flow_rate_m3_per_s: match &t.flow_rate {
-            Some(q) => Some(ctx.non_negative("operation.flow_rate", q, Dimension::FlowRate, "the flow rate")?),
+            Some(q) => Some(ctx.non_negative(
+                "operation.flow_rate",
+                q,
+                Dimension::FlowRate,
+                "the flow rate",
+            )?),
             None => None,
         },
         block_weight_n: match &t.block_weight {
-            Some(q) => ctx.non_negative("operation.block_weight", q, Dimension::Force, "the block weight")?,
+            Some(q) => ctx.non_negative(
+                "operation.block_weight",
+                q,
+                Dimension::Force,
+                "the block weight",
+            )?,
             None => 0.0,
         },
     })
 }
 
 fn hot_of(ctx: &Ctx, t: &file::HotTable, sections: &mut Vec<Section>) -> Result<Hot> {
-    hot_index(sections).map_err(|e| ctx.err("string", format!("{e}: add the HOT as a [[string]] section with kind = \"hot\"")))?;
+    hot_index(sections).map_err(|e| {
+        ctx.err(
+            "string",
+            format!("{e}: add the HOT as a [[string]] section with kind = \"hot\""),
+        )
+    })?;
     let placement = match &t.placement {
         Some(q) => {
             let d = ctx.qty("hot.placement", q, Dimension::Length)?;
-            *sections = place_hot(sections, d).map_err(|e| ctx.err("hot.placement", e.to_string()))?;
+            *sections =
+                place_hot(sections, d).map_err(|e| ctx.err("hot.placement", e.to_string()))?;
             d
         }
         None => hot_placement_m(sections).map_err(|e| ctx.err("string", e.to_string()))?,
     };
-    let frequency_hz = ctx.positive("hot.frequency", &t.frequency, Dimension::Frequency, "the HOT frequency")?;
+    let frequency_hz = ctx.positive(
+        "hot.frequency",
+        &t.frequency,
+        Dimension::Frequency,
+        "the HOT frequency",
+    )?;
     if frequency_hz > 1e3 {
-        return Err(ctx.err("hot.frequency", format!("{frequency_hz} Hz is far above any hydraulic oscillator (5–30 Hz)")));
+        return Err(ctx.err(
+            "hot.frequency",
+            format!("{frequency_hz} Hz is far above any hydraulic oscillator (5–30 Hz)"),
+        ));
     }
     Ok(Hot {
-        amplitude_n: ctx.non_negative("hot.amplitude", &t.amplitude, Dimension::Force, "the HOT force amplitude")?,
+        amplitude_n: ctx.non_negative(
+            "hot.amplitude",
+            &t.amplitude,
+            Dimension::Force,
+            "the HOT force amplitude",
+        )?,
         frequency_hz,
         placement_from_bit_m: placement,
-        stiffness_n_per_m: ctx.opt_positive("hot.stiffness", &t.stiffness, Dimension::Stiffness, "the HOT spring stiffness", 2e6)?,
+        stiffness_n_per_m: ctx.opt_positive(
+            "hot.stiffness",
+            &t.stiffness,
+            Dimension::Stiffness,
+            "the HOT spring stiffness",
+            2e6,
+        )?,
         excitation: match &t.excitation {
             None => ExcitationMode::External,
-            Some(s) => ExcitationMode::parse(s).ok_or_else(|| ctx.err("hot.excitation", format!("expected \"external\" or \"pair\", found `{s}`")))?,
+            Some(s) => ExcitationMode::parse(s).ok_or_else(|| {
+                ctx.err(
+                    "hot.excitation",
+                    format!("expected \"external\" or \"pair\", found `{s}`"),
+                )
+            })?,
         },
     })
 }
@@ -460,26 +784,61 @@ fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
         Some(Quantity::Text(s)) if s.trim().eq_ignore_ascii_case("auto") => TimeStep::Auto,
         Some(q) => {
             let v = ctx.positive("dynamics.dt", q, Dimension::Time, "the time step")?;
-            TimeStep::Fixed(ctx.within("dynamics.dt", v, q, (1e-7, 1.0), "s (or \"auto\")", "the time step")?)
+            TimeStep::Fixed(ctx.within(
+                "dynamics.dt",
+                v,
+                q,
+                (1e-7, 1.0),
+                "s (or \"auto\")",
+                "the time step",
+            )?)
         }
     };
-    let duration_s = ctx.opt_positive("dynamics.duration", &t.duration, Dimension::Time, "the simulated time", 120.0)?;
+    let duration_s = ctx.opt_positive(
+        "dynamics.duration",
+        &t.duration,
+        Dimension::Time,
+        "the simulated time",
+        120.0,
+    )?;
     if let Some(q) = &t.duration {
-        ctx.within("dynamics.duration", duration_s, q, (0.0, MAX_DURATION_S), "s", "the simulated time")?;
+        ctx.within(
+            "dynamics.duration",
+            duration_s,
+            q,
+            (0.0, MAX_DURATION_S),
+            "s",
+            "the simulated time",
+        )?;
     }
-    let averaging_s = ctx.opt_positive("dynamics.averaging", &t.averaging, Dimension::Time, "the averaging window", 20.0_f64.min(duration_s / 2.0))?;
+    let averaging_s = ctx.opt_positive(
+        "dynamics.averaging",
+        &t.averaging,
+        Dimension::Time,
+        "the averaging window",
+        20.0_f64.min(duration_s / 2.0),
+    )?;
     let averaging_s = match &t.settle {
         Some(q) => {
-            let settle = ctx.non_negative("dynamics.settle", q, Dimension::Time, "the settle time")?;
+            let settle =
+                ctx.non_negative("dynamics.settle", q, Dimension::Time, "the settle time")?;
             if settle >= duration_s {
-                return Err(ctx.err("dynamics.settle", format!("settle time {settle} s must be shorter than the duration {duration_s} s")));
+                return Err(ctx.err(
+                    "dynamics.settle",
+                    format!(
+                        "settle time {settle} s must be shorter than the duration {duration_s} s"
+                    ),
+                ));
             }
             duration_s - settle
         }
         None => averaging_s,
     };
     if averaging_s > duration_s {
-        return Err(ctx.err("dynamics.averaging", format!("averaging window {averaging_s} s is longer than the duration {duration_s} s")));
+        return Err(ctx.err(
+            "dynamics.averaging",
+            format!("averaging window {averaging_s} s is longer than the duration {duration_s} s"),
+        ));
     }
     let reduced = t.reduced.clone().unwrap_or_default();
     Ok(DynamicsSettings {
@@ -487,57 +846,156 @@ fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
             None => 5.0,
             Some(q) => {
                 let v = ctx.qty("dynamics.element_length", q, Dimension::Length)?;
-                ctx.within("dynamics.element_length", v, q, ELEMENT_LENGTH_RANGE_M, "m", "the element length")?
+                ctx.within(
+                    "dynamics.element_length",
+                    v,
+                    q,
+                    ELEMENT_LENGTH_RANGE_M,
+                    "m",
+                    "the element length",
+                )?
             }
         },
         time_step,
-        courant: ctx.number_in("dynamics.courant", t.courant, 0.9, (1e-3, 1.0), "the Courant factor")?,
+        courant: ctx.number_in(
+            "dynamics.courant",
+            t.courant,
+            0.9,
+            (1e-3, 1.0),
+            "the Courant factor",
+        )?,
         duration_s,
         averaging_s,
-        damping_alpha_per_s: ctx.number_in("dynamics.damping_alpha", t.damping_alpha, 0.5, (0.0, 1e3), "the damping α (1/s)")?,
+        damping_alpha_per_s: ctx.number_in(
+            "dynamics.damping_alpha",
+            t.damping_alpha,
+            0.5,
+            (0.0, 1e3),
+            "the damping α (1/s)",
+        )?,
         bit: match &t.bit {
             None => BitMode::Rock,
-            Some(s) => BitMode::parse(s).ok_or_else(|| ctx.err("dynamics.bit", format!("expected \"rock\" or \"force\", found `{s}`")))?,
+            Some(s) => BitMode::parse(s).ok_or_else(|| {
+                ctx.err(
+                    "dynamics.bit",
+                    format!("expected \"rock\" or \"force\", found `{s}`"),
+                )
+            })?,
         },
-        bit_stiffness_n_per_m: ctx.opt_positive("dynamics.bit_stiffness", &t.bit_stiffness, Dimension::Stiffness, "the bit–rock stiffness", 5e7)?,
-        bit_damping_n_s_per_m: ctx.number_in("dynamics.bit_damping", t.bit_damping, 0.0, (0.0, 1e12), "the bit–rock damping (N·s/m)")?,
+        bit_stiffness_n_per_m: ctx.opt_positive(
+            "dynamics.bit_stiffness",
+            &t.bit_stiffness,
+            Dimension::Stiffness,
+            "the bit–rock stiffness",
+            5e7,
+        )?,
+        bit_damping_n_s_per_m: ctx.number_in(
+            "dynamics.bit_damping",
+            t.bit_damping,
+            0.0,
+            (0.0, 1e12),
+            "the bit–rock damping (N·s/m)",
+        )?,
         reduced_settle_s: match &reduced.settle {
             Some(q) => {
-                let v = ctx.non_negative("dynamics.reduced.settle", q, Dimension::Time, "the reduced settle time")?;
-                Some(ctx.within("dynamics.reduced.settle", v, q, (0.0, MAX_DURATION_S), "s", "the reduced settle time")?)
+                let v = ctx.non_negative(
+                    "dynamics.reduced.settle",
+                    q,
+                    Dimension::Time,
+                    "the reduced settle time",
+                )?;
+                Some(ctx.within(
+                    "dynamics.reduced.settle",
+                    v,
+                    q,
+                    (0.0, MAX_DURATION_S),
+                    "s",
+                    "the reduced settle time",
+                )?)
             }
             None => None,
         },
         reduced_averaging_s: match &reduced.averaging {
             Some(q) => {
-                let v = ctx.positive("dynamics.reduced.averaging", q, Dimension::Time, "the reduced averaging window")?;
-                Some(ctx.within("dynamics.reduced.averaging", v, q, (0.0, MAX_DURATION_S), "s", "the reduced averaging window")?)
+                let v = ctx.positive(
+                    "dynamics.reduced.averaging",
+                    q,
+                    Dimension::Time,
+                    "the reduced averaging window",
+                )?;
+                Some(ctx.within(
+                    "dynamics.reduced.averaging",
+                    v,
+                    q,
+                    (0.0, MAX_DURATION_S),
+                    "s",
+                    "the reduced averaging window",
+                )?)
             }
             None => None,
         },
     })
 }
 
-fn optimize_of(ctx: &Ctx, t: &file::OptimizeTable, max_placement_m: f64) -> Result<OptimizeSettings> {
-    let amplitude_n = ctx.range("optimize.amplitude", &t.amplitude, Dimension::Force, (10e3, 40e3))?;
-    let frequency_hz = ctx.range("optimize.frequency", &t.frequency, Dimension::Frequency, (10.0, 25.0))?;
+fn optimize_of(
+    ctx: &Ctx,
+    t: &file::OptimizeTable,
+    max_placement_m: f64,
+) -> Result<OptimizeSettings> {
+    let amplitude_n = ctx.range(
+        "optimize.amplitude",
+        &t.amplitude,
+        Dimension::Force,
+        (10e3, 40e3),
+    )?;
+    let frequency_hz = ctx.range(
+        "optimize.frequency",
+        &t.frequency,
+        Dimension::Frequency,
+        (10.0, 25.0),
+    )?;
     if frequency_hz.0 <= 0.0 {
-        return Err(ctx.err("optimize.frequency", "the frequency range must start above 0 Hz"));
+        return Err(ctx.err(
+            "optimize.frequency",
+            "the frequency range must start above 0 Hz",
+        ));
     }
-    let placement_m = ctx.range("optimize.placement", &t.placement, Dimension::Length, (100.0, 800.0_f64.min(max_placement_m)))?;
+    let placement_m = ctx.range(
+        "optimize.placement",
+        &t.placement,
+        Dimension::Length,
+        (100.0, 800.0_f64.min(max_placement_m)),
+    )?;
     if placement_m.1 > max_placement_m {
         return Err(ctx.err("optimize.placement", format!("the placement range reaches {:.1} m from the bit, beyond the string ({max_placement_m:.1} m without the tool)", placement_m.1)));
     }
     let u = t.uncertainty.clone().unwrap_or_default();
-    let presliding_distance_m = u.delta0_mm.clone().unwrap_or_else(|| vec![0.05, 0.1, 0.2, 0.5]);
-    if presliding_distance_m.is_empty() || presliding_distance_m.iter().any(|d| !(d.is_finite() && *d > 0.0)) {
-        return Err(ctx.err("optimize.uncertainty.delta0_mm", "expected a non-empty list of positive δ0 values in mm"));
+    let presliding_distance_m = u
+        .delta0_mm
+        .clone()
+        .unwrap_or_else(|| vec![0.05, 0.1, 0.2, 0.5]);
+    if presliding_distance_m.is_empty()
+        || presliding_distance_m
+            .iter()
+            .any(|d| !(d.is_finite() && *d > 0.0))
+    {
+        return Err(ctx.err(
+            "optimize.uncertainty.delta0_mm",
+            "expected a non-empty list of positive δ0 values in mm",
+        ));
     }
     let excitation = match &u.excitation {
         None => vec![ExcitationMode::External, ExcitationMode::Pair],
         Some(list) => list
             .iter()
-            .map(|s| ExcitationMode::parse(s).ok_or_else(|| ctx.err("optimize.uncertainty.excitation", format!("expected \"external\" or \"pair\", found `{s}`"))))
+            .map(|s| {
+                ExcitationMode::parse(s).ok_or_else(|| {
+                    ctx.err(
+                        "optimize.uncertainty.excitation",
+                        format!("expected \"external\" or \"pair\", found `{s}`"),
+                    )
+                })
+            })
             .collect::<Result<Vec<_>>>()?,
     };
     let empirical_reading = match &u.empirical_reading {
@@ -547,7 +1005,10 @@ fn optimize_of(ctx: &Ctx, t: &file::OptimizeTable, max_placement_m: f64) -> Resu
             .map(|s| match s.as_str() {
                 "as-printed" => Ok(EmpiricalReading::AsPrinted),
                 "scaled" => Ok(EmpiricalReading::Scaled),
-                _ => Err(ctx.err("optimize.uncertainty.empirical_reading", format!("expected \"as-printed\" or \"scaled\", found `{s}`"))),
+                _ => Err(ctx.err(
+                    "optimize.uncertainty.empirical_reading",
+                    format!("expected \"as-printed\" or \"scaled\", found `{s}`"),
+                )),
             })
             .collect::<Result<Vec<_>>>()?,
     };
@@ -555,16 +1016,40 @@ fn optimize_of(ctx: &Ctx, t: &file::OptimizeTable, max_placement_m: f64) -> Resu
     for (i, p) in t.tool_curve.iter().flatten().enumerate() {
         let key = |k: &str| format!("optimize.tool_curve[{i}].{k}");
         tool_curve.push(ToolCurvePoint {
-            flow_rate_m3_per_s: ctx.positive(&key("flow_rate"), &p.flow_rate, Dimension::FlowRate, "the flow rate")?,
-            frequency_hz: ctx.positive(&key("frequency"), &p.frequency, Dimension::Frequency, "the frequency")?,
-            amplitude_n: ctx.positive(&key("amplitude"), &p.amplitude, Dimension::Force, "the amplitude")?,
+            flow_rate_m3_per_s: ctx.positive(
+                &key("flow_rate"),
+                &p.flow_rate,
+                Dimension::FlowRate,
+                "the flow rate",
+            )?,
+            frequency_hz: ctx.positive(
+                &key("frequency"),
+                &p.frequency,
+                Dimension::Frequency,
+                "the frequency",
+            )?,
+            amplitude_n: ctx.positive(
+                &key("amplitude"),
+                &p.amplitude,
+                Dimension::Force,
+                "the amplitude",
+            )?,
         });
     }
     if tool_curve.len() == 1 {
-        return Err(ctx.err("optimize.tool_curve", "a tool curve needs at least two points"));
+        return Err(ctx.err(
+            "optimize.tool_curve",
+            "a tool curve needs at least two points",
+        ));
     }
-    if tool_curve.windows(2).any(|w| w[1].flow_rate_m3_per_s <= w[0].flow_rate_m3_per_s) {
-        return Err(ctx.err("optimize.tool_curve", "tool-curve flow rates must be strictly increasing"));
+    if tool_curve
+        .windows(2)
+        .any(|w| w[1].flow_rate_m3_per_s <= w[0].flow_rate_m3_per_s)
+    {
+        return Err(ctx.err(
+            "optimize.tool_curve",
+            "tool-curve flow rates must be strictly increasing",
+        ));
     }
     Ok(OptimizeSettings {
         amplitude_n,
@@ -573,17 +1058,45 @@ fn optimize_of(ctx: &Ctx, t: &file::OptimizeTable, max_placement_m: f64) -> Resu
         snap: match t.snap.as_deref() {
             None | Some("element") => PlacementSnap::Element,
             Some("joint") => PlacementSnap::Joint,
-            Some(s) => return Err(ctx.err("optimize.snap", format!("expected \"element\" or \"joint\", found `{s}`"))),
+            Some(s) => {
+                return Err(ctx.err(
+                    "optimize.snap",
+                    format!("expected \"element\" or \"joint\", found `{s}`"),
+                ))
+            }
         },
-        wob_fluctuation_limit: ctx.number_in("optimize.wob_fluctuation_limit", t.wob_fluctuation_limit, 0.15, (1e-6, 10.0), "the WOB fluctuation limit")?,
-        resonance_margin: ctx.number_in("optimize.resonance_margin", t.resonance_margin, 0.05, (0.0, 1.0), "the resonance margin")?,
+        wob_fluctuation_limit: ctx.number_in(
+            "optimize.wob_fluctuation_limit",
+            t.wob_fluctuation_limit,
+            0.15,
+            (1e-6, 10.0),
+            "the WOB fluctuation limit",
+        )?,
+        resonance_margin: ctx.number_in(
+            "optimize.resonance_margin",
+            t.resonance_margin,
+            0.05,
+            (0.0, 1.0),
+            "the resonance margin",
+        )?,
         resonance_coupling: match t.resonance_coupling {
             None => None,
-            Some(c) => Some(ctx.number_in("optimize.resonance_coupling", Some(c), c, (0.0, 1.0), "the resonance coupling threshold")?),
+            Some(c) => Some(ctx.number_in(
+                "optimize.resonance_coupling",
+                Some(c),
+                c,
+                (0.0, 1.0),
+                "the resonance coupling threshold",
+            )?),
         },
         seed: t.seed.unwrap_or(1),
         budget: match t.budget {
-            Some(0) => return Err(ctx.err("optimize.budget", "the evaluation budget must be at least 1")),
+            Some(0) => {
+                return Err(ctx.err(
+                    "optimize.budget",
+                    "the evaluation budget must be at least 1",
+                ))
+            }
             b => b,
         },
         top: match t.top {

@@ -56,7 +56,10 @@ pub struct StaticAnalysis {
 
 impl StaticAnalysis {
     /// Compute the static analysis; `friction_factors` are the drag chart's μ values.
-    pub fn compute(scenario: &Scenario, friction_factors: &[f64]) -> Result<StaticAnalysis, MeshError> {
+    pub fn compute(
+        scenario: &Scenario,
+        friction_factors: &[f64],
+    ) -> Result<StaticAnalysis, MeshError> {
         let mesh = scenario.mesh()?;
         let mu = scenario.element_mu(&mesh);
         let sliding = scenario.sliding_state(&mesh);
@@ -65,10 +68,22 @@ impl StaticAnalysis {
         let free = solve(&mesh, &mu, TripMode::FreeHanging, None);
         let block = scenario.operation.block_weight_n;
         let bit_md = scenario.operation.bit_md_m;
-        let shallowest = (bit_md * 0.1).max(mesh.sections.iter().rev().skip(1).map(|s| s.length_m).sum::<f64>() + 10.0);
+        let shallowest = (bit_md * 0.1).max(
+            mesh.sections
+                .iter()
+                .rev()
+                .skip(1)
+                .map(|s| s.length_m)
+                .sum::<f64>()
+                + 10.0,
+        );
         let count = 40;
-        let depths: Vec<f64> = (0..=count).map(|i| shallowest + (bit_md - shallowest) * i as f64 / count as f64).collect();
-        let chart = drag_chart(&depths, friction_factors, block, &|d| scenario.mesh_at_bit_depth(d));
+        let depths: Vec<f64> = (0..=count)
+            .map(|i| shallowest + (bit_md - shallowest) * i as f64 / count as f64)
+            .collect();
+        let chart = drag_chart(&depths, friction_factors, block, &|d| {
+            scenario.mesh_at_bit_depth(d)
+        });
         let (max_compression_n, at) = sliding.max_compression();
         let summary = StaticSummary {
             hook_load_n: sliding.hook_load_n(block),
@@ -84,8 +99,25 @@ impl StaticAnalysis {
         };
         let buckling = crate::buckling::check(scenario, &mesh);
         let sliding_mu = scenario.sliding_mu();
-        let buckling_onset = crate::buckling::drag_chart_onsets(&depths, sliding_mu, block, &scenario.wellbore, scenario.fluid.mud_density_kg_per_m3, &|d| scenario.mesh_at_bit_depth(d));
-        Ok(StaticAnalysis { mesh, sliding, pickup, slackoff, drag_chart: chart, drag_chart_friction_factors: friction_factors.to_vec(), summary, buckling, buckling_onset })
+        let buckling_onset = crate::buckling::drag_chart_onsets(
+            &depths,
+            sliding_mu,
+            block,
+            &scenario.wellbore,
+            scenario.fluid.mud_density_kg_per_m3,
+            &|d| scenario.mesh_at_bit_depth(d),
+        );
+        Ok(StaticAnalysis {
+            mesh,
+            sliding,
+            pickup,
+            slackoff,
+            drag_chart: chart,
+            drag_chart_friction_factors: friction_factors.to_vec(),
+            summary,
+            buckling,
+            buckling_onset,
+        })
     }
 
     /// Normal force per metre at each node (N/m): the node's share of element contact
@@ -94,8 +126,16 @@ impl StaticAnalysis {
         let n = self.mesh.elements();
         (0..=n)
             .map(|j| {
-                let above = if j > 0 { self.mesh.element_length_m[j - 1] } else { 0.0 };
-                let below = if j < n { self.mesh.element_length_m[j] } else { 0.0 };
+                let above = if j > 0 {
+                    self.mesh.element_length_m[j - 1]
+                } else {
+                    0.0
+                };
+                let below = if j < n {
+                    self.mesh.element_length_m[j]
+                } else {
+                    0.0
+                };
                 state.node_normal_force_n[j] / (0.5 * (above + below))
             })
             .collect()

@@ -40,16 +40,30 @@ pub fn drag_chart(
         let hook_load_n = meshes
             .iter()
             .map(|m| match m {
-                Some(mesh) => solve(mesh, &vec![mu; mesh.elements()], mode, None).hook_load_n(block_weight_n),
+                Some(mesh) => {
+                    solve(mesh, &vec![mu; mesh.elements()], mode, None).hook_load_n(block_weight_n)
+                }
                 None => f64::NAN,
             })
             .collect();
-        curves.push(DragCurve { label, friction_factor: mu, mode, hook_load_n });
+        curves.push(DragCurve {
+            label,
+            friction_factor: mu,
+            mode,
+            hook_load_n,
+        });
     };
-    curve("free hanging (no friction)".into(), 0.0, TripMode::FreeHanging);
+    curve(
+        "free hanging (no friction)".into(),
+        0.0,
+        TripMode::FreeHanging,
+    );
     for &mu in friction_factors {
         curve(format!("pick-up μ={mu}"), mu, TripMode::PickUp);
         curve(format!("slack-off μ={mu}"), mu, TripMode::SlackOff);
     }
-    DragChart { bit_md_m: bit_md_m.to_vec(), curves }
+    DragChart {
+        bit_md_m: bit_md_m.to_vec(),
+        curves,
+    }
 }

@@ -90,7 +90,11 @@ impl StaticState {
 
     /// Total friction (drag) force `Σ μ·Fn` over the string (N).
     pub fn drag_n(&self) -> f64 {
-        self.element_mu.iter().zip(&self.element_normal_force_n).map(|(m, f)| m * f).sum()
+        self.element_mu
+            .iter()
+            .zip(&self.element_normal_force_n)
+            .map(|(m, f)| m * f)
+            .sum()
     }
 }
 
@@ -108,7 +112,12 @@ pub fn wrap_angle_rad(angle: f64) -> f64 {
 /// Solve the soft-string balance (MODEL.md Section 4) for `mode` with friction coefficient
 /// `element_mu[e]` on each element. With `contact` the extra normal force is added to `Fn`
 /// and used for friction; the balance is explicit from the bit up, so one pass is exact.
-pub fn solve(mesh: &Mesh, element_mu: &[f64], mode: TripMode, contact: Option<&dyn ContactAddition>) -> StaticState {
+pub fn solve(
+    mesh: &Mesh,
+    element_mu: &[f64],
+    mode: TripMode,
+    contact: Option<&dyn ContactAddition>,
+) -> StaticState {
     let n = mesh.elements();
     let mut tension = vec![0.0; n + 1];
     let mut fn_element = vec![0.0; n];
@@ -116,7 +125,10 @@ pub fn solve(mesh: &Mesh, element_mu: &[f64], mode: TripMode, contact: Option<&d
     let sign = mode.friction_sign();
     for e in (0..n).rev() {
         let t = tension[e + 1];
-        let (th_up, th_lo) = (mesh.node_inclination_rad[e], mesh.node_inclination_rad[e + 1]);
+        let (th_up, th_lo) = (
+            mesh.node_inclination_rad[e],
+            mesh.node_inclination_rad[e + 1],
+        );
         let d_theta = th_up - th_lo;
         let d_phi = wrap_angle_rad(mesh.node_azimuth_rad[e] - mesh.node_azimuth_rad[e + 1]);
         let mean = 0.5 * (th_up + th_lo);

@@ -107,9 +107,17 @@ impl Mesh {
             return Err(MeshError::Empty);
         }
         if bit_md_m > survey.final_md_m() + 1e-6 {
-            return Err(MeshError::BeyondSurvey { bit_md_m, survey_end_m: survey.final_md_m() });
+            return Err(MeshError::BeyondSurvey {
+                bit_md_m,
+                survey_end_m: survey.final_md_m(),
+            });
         }
-        let pieces = Self::pieces(sections, element_length_m, hot_stiffness_n_per_m, mud_density_kg_per_m3);
+        let pieces = Self::pieces(
+            sections,
+            element_length_m,
+            hot_stiffness_n_per_m,
+            mud_density_kg_per_m3,
+        );
         let n_elements = pieces.len();
         let mut mesh = Mesh {
             sections: sections.to_vec(),
@@ -132,7 +140,8 @@ impl Mesh {
             md += piece.length_m;
             mesh.node_md_m.push(md);
             mesh.element_length_m.push(piece.length_m);
-            mesh.element_stiffness_n_per_m.push(1.0 / piece.compliance_m_per_n);
+            mesh.element_stiffness_n_per_m
+                .push(1.0 / piece.compliance_m_per_n);
             mesh.element_mass_kg.push(piece.mass_kg);
             mesh.element_buoyed_weight_n.push(piece.buoyed_weight_n);
             mesh.element_section.push(piece.section);
@@ -245,7 +254,8 @@ impl Mesh {
     pub fn node_axial_weight_n(&self) -> Vec<f64> {
         let mut g = vec![0.0; self.node_md_m.len()];
         for e in 0..self.elements() {
-            let share = 0.5 * self.element_buoyed_weight_n[e] * self.element_mean_inclination_rad(e).cos();
+            let share =
+                0.5 * self.element_buoyed_weight_n[e] * self.element_mean_inclination_rad(e).cos();
             g[e] += share;
             g[e + 1] += share;
         }

@@ -27,7 +27,12 @@ pub enum PlacementError {
 
 /// Index of the single HOT section.
 pub fn hot_index(sections: &[Section]) -> Result<usize, PlacementError> {
-    let hots: Vec<usize> = sections.iter().enumerate().filter(|(_, s)| s.kind == SectionKind::Hot).map(|(i, _)| i).collect();
+    let hots: Vec<usize> = sections
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.kind == SectionKind::Hot)
+        .map(|(i, _)| i)
+        .collect();
     match hots.as_slice() {
         [one] => Ok(*one),
         _ => Err(PlacementError::HotCount(hots.len())),
@@ -41,13 +46,24 @@ pub fn hot_placement_m(sections: &[Section]) -> Result<f64, PlacementError> {
 }
 
 /// The sections (bit first) with the HOT's lower end at `placement_from_bit_m` from the bit.
-pub fn place_hot(sections: &[Section], placement_from_bit_m: f64) -> Result<Vec<Section>, PlacementError> {
+pub fn place_hot(
+    sections: &[Section],
+    placement_from_bit_m: f64,
+) -> Result<Vec<Section>, PlacementError> {
     let i = hot_index(sections)?;
     let hot = sections[i].clone();
-    let rest: Vec<Section> = sections.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, s)| s.clone()).collect();
+    let rest: Vec<Section> = sections
+        .iter()
+        .enumerate()
+        .filter(|&(j, _)| j != i)
+        .map(|(_, s)| s.clone())
+        .collect();
     let rest_length: f64 = rest.iter().map(|s| s.length_m).sum();
     if !(placement_from_bit_m >= 0.0 && placement_from_bit_m <= rest_length) {
-        return Err(PlacementError::OutsideString { placement_m: placement_from_bit_m, max_m: rest_length });
+        return Err(PlacementError::OutsideString {
+            placement_m: placement_from_bit_m,
+            max_m: rest_length,
+        });
     }
     let mut placed = Vec::with_capacity(rest.len() + 2);
     let mut below = 0.0;
@@ -57,10 +73,16 @@ pub fn place_hot(sections: &[Section], placement_from_bit_m: f64) -> Result<Vec<
         if !inserted && placement_from_bit_m < top {
             let cut = placement_from_bit_m - below;
             if cut > 0.0 {
-                placed.push(Section { length_m: cut, ..section.clone() });
+                placed.push(Section {
+                    length_m: cut,
+                    ..section.clone()
+                });
             }
             placed.push(hot.clone());
-            placed.push(Section { length_m: top - placement_from_bit_m, ..section });
+            placed.push(Section {
+                length_m: top - placement_from_bit_m,
+                ..section
+            });
             inserted = true;
         } else {
             placed.push(section);
@@ -78,7 +100,9 @@ fn join_same_pipe(sections: Vec<Section>) -> Vec<Section> {
     let mut joined: Vec<Section> = Vec::with_capacity(sections.len());
     for section in sections {
         match joined.last_mut() {
-            Some(last) if last.same_pipe_as(&section) && section.kind != SectionKind::Hot => last.length_m += section.length_m,
+            Some(last) if last.same_pipe_as(&section) && section.kind != SectionKind::Hot => {
+                last.length_m += section.length_m
+            }
             _ => joined.push(section),
         }
     }
@@ -130,7 +154,13 @@ mod tests {
         let moved = place_hot(&reference(), 30.0).unwrap();
         assert_eq!(moved[1].kind, SectionKind::Hot);
         assert!((moved[0].length_m - 30.0).abs() < 1e-12);
-        assert!(matches!(place_hot(&reference(), -1.0), Err(PlacementError::OutsideString { .. })));
-        assert!(matches!(place_hot(&reference(), 5000.0), Err(PlacementError::OutsideString { .. })));
+        assert!(matches!(
+            place_hot(&reference(), -1.0),
+            Err(PlacementError::OutsideString { .. })
+        ));
+        assert!(matches!(
+            place_hot(&reference(), 5000.0),
+            Err(PlacementError::OutsideString { .. })
+        ));
     }
 }

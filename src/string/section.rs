@@ -51,7 +51,8 @@ impl SectionKind {
     }
 
     /// The accepted spellings, for error messages.
-    pub const NAMES: &'static str = "bit, motor, mwd, nmhwdp, hwdp, dp, dc, hot, jar, stabilizer, other";
+    pub const NAMES: &'static str =
+        "bit, motor, mwd, nmhwdp, hwdp, dp, dc, hot, jar, stabilizer, other";
 }
 
 /// A drillstring section (SI units).
@@ -95,7 +96,8 @@ impl Section {
 
     /// Bending stiffness E·I (N·m²), `I = π/64·(OD⁴ − ID⁴)`.
     pub fn bending_stiffness_n_m2(&self) -> f64 {
-        self.youngs_modulus_pa * PI / 64.0 * (self.outer_diameter_m.powi(4) - self.inner_diameter_m.powi(4))
+        self.youngs_modulus_pa * PI / 64.0
+            * (self.outer_diameter_m.powi(4) - self.inner_diameter_m.powi(4))
     }
 
     /// Buoyancy factor `1 − ρm/ρsteel` (MODEL.md Section 2).
@@ -105,7 +107,9 @@ impl Section {
 
     /// Buoyed weight per metre (N/m).
     pub fn buoyed_weight_n_per_m(&self, mud_density_kg_per_m3: f64) -> f64 {
-        self.linear_mass_kg_per_m * super::GRAVITY_M_PER_S2 * self.buoyancy_factor(mud_density_kg_per_m3)
+        self.linear_mass_kg_per_m
+            * super::GRAVITY_M_PER_S2
+            * self.buoyancy_factor(mud_density_kg_per_m3)
     }
 
     /// Axial bar wave speed `sqrt(E·A/m_lin)` (m/s), with the section's actual linear mass.

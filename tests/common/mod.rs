@@ -24,7 +24,12 @@ pub fn scenario_from(text: &str) -> Scenario {
 pub fn model_of(scenario: &Scenario) -> DynamicModel {
     let mesh = scenario.mesh().expect("mesh");
     let state = scenario.sliding_state(&mesh);
-    DynamicModel::new(&mesh, &state, scenario.operation.wob_n, scenario.operation.rop_m_per_s)
+    DynamicModel::new(
+        &mesh,
+        &state,
+        scenario.operation.wob_n,
+        scenario.operation.rop_m_per_s,
+    )
 }
 
 /// A uniform frictionless, weightless bar of `elements` elements over `length_m`, fixed at
