@@ -644,34 +644,35 @@ fn operation_of(
     survey: &Survey,
 ) -> Result<Operation> {
     let listed: f64 = sections.iter().map(|s| s.length_m).sum();
-    let bit_md_m =
-        match (&t.bit_md, rest) {
-            (Some(q), _) => {
-                let v = ctx.positive("operation.bit_md", q, Dimension::Length, "the bit depth")?;
-                ctx.within(
-                    "operation.bit_md",
-                    v,
-                    q,
-                    (0.0, MAX_MD_M),
-                    "m",
-                    "the bit depth",
-                )?
-            }
-            (None, None) if listed > MAX_MD_M => return Err(ctx.err(
+    let bit_md_m = match (&t.bit_md, rest) {
+        (Some(q), _) => {
+            let v = ctx.positive("operation.bit_md", q, Dimension::Length, "the bit depth")?;
+            ctx.within(
+                "operation.bit_md",
+                v,
+                q,
+                (0.0, MAX_MD_M),
+                "m",
+                "the bit depth",
+            )?
+        }
+        (None, None) if listed > MAX_MD_M => {
+            return Err(ctx.err(
                 "string",
                 format!(
                     "the sections add up to {} m, beyond the deepest bit accepted ({MAX_MD_M} m)",
                     number(listed)
                 ),
-            )),
-            (None, None) => listed,
-            (None, Some(_)) => {
-                return Err(ctx.err(
-                    "operation.bit_md",
-                    "the top section's length is \"rest\", so give the bit depth `bit_md`",
-                ))
-            }
-        };
+            ))
+        }
+        (None, None) => listed,
+        (None, Some(_)) => {
+            return Err(ctx.err(
+                "operation.bit_md",
+                "the top section's length is \"rest\", so give the bit depth `bit_md`",
+            ))
+        }
+    };
     match rest {
         Some(i) => {
             let fill = bit_md_m - listed;
