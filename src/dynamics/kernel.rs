@@ -75,7 +75,7 @@ pub(crate) struct StepScalars {
     pub delta0: f64,
     /// 1 − e^(−dt·f), the v̄ low-pass gain.
     pub lowpass: f64,
-    /// D-R parameters: μ*, a, b, c, V* (mm/s), ε (mm/s).
+    /// D-R parameters in the form [`dr_mu`] uses: μ* − a·ln V*, a − b, b, c, V* (mm/s), ε (mm/s).
     pub dr: [f64; 6],
 }
 
@@ -104,12 +104,15 @@ pub(crate) fn dahl_update(delta: f64, v: f64, s: &StepScalars) -> f64 {
     steady + (delta - steady) * fastmath::exp(-v.abs() * s.dt_over_delta0)
 }
 
-/// D-R steady-state coefficient at |v| (m/s), MODEL.md Eq. 11–12, branch-free.
+/// D-R steady-state coefficient at |v| (m/s), MODEL.md Eq. 11–12, branch-free, in the
+/// division-free form `μ = (μ* − a·ln V*) + (a − b)·ln x + b·ln(c·x + V*)`, `x = |v| + ε`
+/// in mm/s (the same law: `ln(c + V*/x) = ln(c·x + V*) − ln x`). `s.dr` holds
+/// `[μ* − a·ln V*, a − b, b, c, V*, ε]`.
 #[inline(always)]
 pub(crate) fn dr_mu(v: f64, s: &StepScalars) -> f64 {
-    let [mu_star, a, b, c, v_star, eps] = s.dr;
+    let [offset, a_minus_b, b, c, v_star, eps] = s.dr;
     let x = v.abs() * 1e3 + eps;
-    mu_star + a * fastmath::ln(x / v_star) + b * fastmath::ln(c + v_star / x)
+    offset + a_minus_b * fastmath::ln(x) + b * fastmath::ln(c * x + v_star)
 }
 
 /// What a Coulomb node run does besides its friction law (a const parameter, so each
@@ -713,5 +716,30 @@ impl SchemeKernel for DrScheme {
         s: &StepScalars,
     ) {
         k.dieterich_ruina::<ACC>(x, lo, hi, s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::friction::DieterichRuina;
+
+    #[test]
+    fn division_free_dr_form_is_the_law() {
+        let law = DieterichRuina::PAPER;
+        let s = StepScalars {
+            dt: 1e-3,
+            keep: 1.0,
+            drift: 0.0,
+            cos_phase: 1.0,
+            sin_phase: 0.0,
+            dt_over_delta0: 10.0,
+            delta0: 1e-4,
+            lowpass: 0.0,
+            dr: [law.mu_star - law.a * law.v_star_mm_s.ln(), law.a - law.b, law.b, law.c, law.v_star_mm_s, law.eps_mm_s],
+        };
+        for v in [0.0, 1e-5, 3.3e-3, -2e-3, 0.05, 1.0] {
+            assert!((dr_mu(v, &s) - law.mu(v)).abs() < 1e-14, "v {v}");
+        }
     }
 }
