@@ -736,7 +736,14 @@ mod tests {
             dt_over_delta0: 10.0,
             delta0: 1e-4,
             lowpass: 0.0,
-            dr: [law.mu_star - law.a * law.v_star_mm_s.ln(), law.a - law.b, law.b, law.c, law.v_star_mm_s, law.eps_mm_s],
+            dr: [
+                law.mu_star - law.a * law.v_star_mm_s.ln(),
+                law.a - law.b,
+                law.b,
+                law.c,
+                law.v_star_mm_s,
+                law.eps_mm_s,
+            ],
         };
         for v in [0.0, 1e-5, 3.3e-3, -2e-3, 0.05, 1.0] {
             assert!((dr_mu(v, &s) - law.mu(v)).abs() < 1e-14, "v {v}");

@@ -328,7 +328,14 @@ impl<'m> Setup<'m> {
             dt_over_delta0: dt / delta0,
             delta0,
             lowpass: 1.0 - (-dt * spec.frequency_hz).exp(),
-            dr: [dr.mu_star - dr.a * dr.v_star_mm_s.ln(), dr.a - dr.b, dr.b, dr.c, dr.v_star_mm_s, dr.eps_mm_s],
+            dr: [
+                dr.mu_star - dr.a * dr.v_star_mm_s.ln(),
+                dr.a - dr.b,
+                dr.b,
+                dr.c,
+                dr.v_star_mm_s,
+                dr.eps_mm_s,
+            ],
         };
         let omega = 2.0 * PI * spec.frequency_hz;
         let lock_in = LockIn::new(spec.frequency_hz, dt, steps_per_period);
