@@ -593,131 +593,56 @@ pub(crate) trait SchemeKernel {
     );
 }
 
-/// `coulomb`.
-pub(crate) struct CoulombScheme;
-/// `dahl`.
-pub(crate) struct DahlScheme;
-/// `dr+dahl`.
-pub(crate) struct DrDahlScheme;
-/// `dr+empirical`.
-pub(crate) struct DrEmpiricalScheme;
-/// `dr`.
-pub(crate) struct DrScheme;
+/// Declare a scheme: a unit type whose [`SchemeKernel`] runs `$outside` outside the zone
+/// and `$inside` inside it (both calls on the [`Kernels`] `k`).
+macro_rules! scheme {
+    ($(#[$doc:meta])* $name:ident, outside: |$k1:ident, $x1:ident, $lo1:ident, $hi1:ident, $s1:ident| $outside:expr, inside: |$k2:ident, $x2:ident, $lo2:ident, $hi2:ident, $s2:ident| $inside:expr) => {
+        $(#[$doc])*
+        pub(crate) struct $name;
 
-impl SchemeKernel for CoulombScheme {
-    #[inline(always)]
-    fn outside<const ACC: bool>(
-        k: &Kernels,
-        x: &mut NodeVars,
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        k.coulomb::<ACC, { companion::NONE }>(x, lo, hi, s)
-    }
-    #[inline(always)]
-    fn inside<const ACC: bool>(
-        k: &Kernels,
-        x: &mut NodeVars,
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        k.coulomb::<ACC, { companion::NONE }>(x, lo, hi, s)
-    }
+        impl SchemeKernel for $name {
+            #[inline(always)]
+            fn outside<const ACC: bool>($k1: &Kernels, $x1: &mut NodeVars, $lo1: usize, $hi1: usize, $s1: &StepScalars) {
+                $outside
+            }
+            #[inline(always)]
+            fn inside<const ACC: bool>($k2: &Kernels, $x2: &mut NodeVars, $lo2: usize, $hi2: usize, $s2: &StepScalars) {
+                $inside
+            }
+        }
+    };
 }
 
-impl SchemeKernel for DahlScheme {
-    #[inline(always)]
-    fn outside<const ACC: bool>(
-        k: &Kernels,
-        x: &mut NodeVars,
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        k.dahl::<ACC>(x, lo, hi, s)
-    }
-    #[inline(always)]
-    fn inside<const ACC: bool>(
-        k: &Kernels,
-        x: &mut NodeVars,
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        k.dahl::<ACC>(x, lo, hi, s)
-    }
-}
-
-impl SchemeKernel for DrDahlScheme {
-    #[inline(always)]
-    fn outside<const ACC: bool>(
-        k: &Kernels,
-        x: &mut NodeVars,
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        k.coulomb::<ACC, { companion::DAHL }>(x, lo, hi, s)
-    }
-    #[inline(always)]
-    fn inside<const ACC: bool>(
-        k: &Kernels,
-        x: &mut NodeVars,
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        k.dahl::<ACC>(x, lo, hi, s)
-    }
-}
-
-impl SchemeKernel for DrEmpiricalScheme {
-    #[inline(always)]
-    fn outside<const ACC: bool>(
-        k: &Kernels,
-        x: &mut NodeVars,
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        k.coulomb::<ACC, { companion::LOW_PASS }>(x, lo, hi, s)
-    }
-    #[inline(always)]
-    fn inside<const ACC: bool>(
-        k: &Kernels,
-        x: &mut NodeVars,
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        k.empirical::<ACC>(x, lo, hi, s)
-    }
-}
-
-impl SchemeKernel for DrScheme {
-    #[inline(always)]
-    fn outside<const ACC: bool>(
-        k: &Kernels,
-        x: &mut NodeVars,
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        k.dieterich_ruina::<ACC>(x, lo, hi, s)
-    }
-    #[inline(always)]
-    fn inside<const ACC: bool>(
-        k: &Kernels,
-        x: &mut NodeVars,
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        k.dieterich_ruina::<ACC>(x, lo, hi, s)
-    }
-}
+scheme!(
+    /// `coulomb`: Coulomb with stick projection everywhere.
+    CoulombScheme,
+    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::NONE }>(x, lo, hi, s),
+    inside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::NONE }>(x, lo, hi, s)
+);
+scheme!(
+    /// `dahl`: Dahl everywhere.
+    DahlScheme,
+    outside: |k, x, lo, hi, s| k.dahl::<ACC>(x, lo, hi, s),
+    inside: |k, x, lo, hi, s| k.dahl::<ACC>(x, lo, hi, s)
+);
+scheme!(
+    /// `dr+dahl`: Coulomb at μs outside (integrating the Dahl state), Dahl inside.
+    DrDahlScheme,
+    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::DAHL }>(x, lo, hi, s),
+    inside: |k, x, lo, hi, s| k.dahl::<ACC>(x, lo, hi, s)
+);
+scheme!(
+    /// `dr+empirical`: Coulomb at μs outside (low-passing v), empirical mean force + damping inside.
+    DrEmpiricalScheme,
+    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::LOW_PASS }>(x, lo, hi, s),
+    inside: |k, x, lo, hi, s| k.empirical::<ACC>(x, lo, hi, s)
+);
+scheme!(
+    /// `dr`: Dieterich–Ruina at the trial velocity everywhere.
+    DrScheme,
+    outside: |k, x, lo, hi, s| k.dieterich_ruina::<ACC>(x, lo, hi, s),
+    inside: |k, x, lo, hi, s| k.dieterich_ruina::<ACC>(x, lo, hi, s)
+);
 
 #[cfg(test)]
 mod tests {
