@@ -18,7 +18,7 @@
 //! b ≈ 0.033 and c at its lower bound (a pure log law, `DrFit::c_at_bound` is set), RMSE
 //! 0.00565 against the paper's 0.01145. The paper's a and b cannot be recovered from this table.
 
-use super::error::CalibrationError;
+use super::error::{check_positive_fields, CalibrationError};
 use super::fit_quality::{abscissae, r_squared, rmse, sum_squared_error};
 use super::lab_data::SlidingPoint;
 use super::least_squares::{linear_least_squares, minimize, MinimizeOptions};
@@ -390,21 +390,14 @@ fn predictions(law: &DieterichRuina, points: &[SlidingPoint]) -> (Vec<f64>, Vec<
 
 fn validate_points(points: &[SlidingPoint]) -> Result<(), CalibrationError> {
     for (index, p) in points.iter().enumerate() {
-        let checks = [
-            ("velocity_mm_s", p.velocity_mm_s),
-            ("normal_load_n", p.normal_load_n),
-            ("mu", p.mu),
-        ];
-        for (field, value) in checks {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(CalibrationError::InvalidPoint {
-                    index,
-                    field,
-                    expected: "a positive finite number",
-                    value,
-                });
-            }
-        }
+        check_positive_fields(
+            index,
+            &[
+                ("velocity_mm_s", p.velocity_mm_s),
+                ("normal_load_n", p.normal_load_n),
+                ("mu", p.mu),
+            ],
+        )?;
     }
     Ok(())
 }

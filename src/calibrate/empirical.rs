@@ -9,7 +9,7 @@
 //! `k_scaled = k_printed·100^(−c)`, since scaling vs scales every ξ by the same factor.
 
 use super::dr::{distinct_count, range};
-use super::error::CalibrationError;
+use super::error::{check_positive_fields, CalibrationError};
 use super::fit_quality::{abscissae, r_squared, rmse};
 use super::lab_data::VibrationPoint;
 use super::least_squares::linear_least_squares;
@@ -119,24 +119,17 @@ pub fn fit_empirical(
 /// Checks every field of every vibration point is finite and positive.
 pub(crate) fn validate_vibration_points(points: &[VibrationPoint]) -> Result<(), CalibrationError> {
     for (index, p) in points.iter().enumerate() {
-        let checks = [
-            ("amplitude_mm", p.amplitude_mm),
-            ("frequency_hz", p.frequency_hz),
-            ("sliding_velocity_mm_s", p.sliding_velocity_mm_s),
-            ("normal_load_n", p.normal_load_n),
-            ("sliding_friction_n", p.sliding_friction_n),
-            ("mu_df", p.mu_df),
-        ];
-        for (field, value) in checks {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(CalibrationError::InvalidPoint {
-                    index,
-                    field,
-                    expected: "a positive finite number",
-                    value,
-                });
-            }
-        }
+        check_positive_fields(
+            index,
+            &[
+                ("amplitude_mm", p.amplitude_mm),
+                ("frequency_hz", p.frequency_hz),
+                ("sliding_velocity_mm_s", p.sliding_velocity_mm_s),
+                ("normal_load_n", p.normal_load_n),
+                ("sliding_friction_n", p.sliding_friction_n),
+                ("mu_df", p.mu_df),
+            ],
+        )?;
     }
     Ok(())
 }

@@ -140,3 +140,23 @@ pub enum CalibrationError {
         message: String,
     },
 }
+
+/// Check that every `(field, value)` of point `index` is positive and finite
+/// ([`CalibrationError::InvalidPoint`] otherwise).
+pub(crate) fn check_positive_fields(
+    index: usize,
+    fields: &[(&'static str, f64)],
+) -> Result<(), CalibrationError> {
+    match fields
+        .iter()
+        .find(|(_, value)| !(value.is_finite() && *value > 0.0))
+    {
+        Some(&(field, value)) => Err(CalibrationError::InvalidPoint {
+            index,
+            field,
+            expected: "a positive finite number",
+            value,
+        }),
+        None => Ok(()),
+    }
+}

@@ -202,17 +202,14 @@ pub fn run_dr(args: DrArgs) -> Result<()> {
         paper,
         SeriesStyle::Dashed,
     ));
-    let mut files = OutputSet::new();
-    files.add("calibrate-dr.svg", svg(&chart)?);
-    files.add("calibrate-dr.json", json_bytes(&value)?);
-    files.add("calibrate-dr.toml", fit.scenario_fragment().into_bytes());
-    console.line(format!("scenario fragment:\n{}", fit.scenario_fragment()));
-    finish_outputs(
-        &files,
-        &lab_report_dir(&args.output.out, &args.data),
-        &console,
-        &args.output.json,
+    write_fit(
+        "dr",
+        &chart,
         &value,
+        &fit.scenario_fragment(),
+        &args.output,
+        &args.data,
+        &console,
     )
 }
 
@@ -276,23 +273,14 @@ pub fn run_empirical(args: EmpiricalArgs) -> Result<()> {
         ),
         primary.curve(CURVE_POINTS),
     ));
-    let mut files = OutputSet::new();
-    files.add("calibrate-empirical.svg", svg(&chart)?);
-    files.add("calibrate-empirical.json", json_bytes(&value)?);
-    files.add(
-        "calibrate-empirical.toml",
-        primary.scenario_fragment().into_bytes(),
-    );
-    console.line(format!(
-        "scenario fragment:\n{}",
-        primary.scenario_fragment()
-    ));
-    finish_outputs(
-        &files,
-        &lab_report_dir(&args.output.out, &args.data),
-        &console,
-        &args.output.json,
+    write_fit(
+        "empirical",
+        &chart,
         &value,
+        &primary.scenario_fragment(),
+        &args.output,
+        &args.data,
+        &console,
     )
 }
 
@@ -377,17 +365,42 @@ pub fn run_dahl(args: DahlArgs) -> Result<()> {
         fit.curve(CURVE_POINTS),
         SeriesStyle::Dashed,
     ));
+    write_fit(
+        "dahl",
+        &chart,
+        &value,
+        &fit.scenario_fragment(),
+        &args.output,
+        &args.data,
+        &console,
+    )
+}
+
+/// Write `calibrate-<law>.svg/.json/.toml` to the lab report folder (atomically), print the
+/// scenario fragment, and honour `--json`.
+fn write_fit(
+    law: &str,
+    chart: &LineChart,
+    value: &serde_json::Value,
+    fragment: &str,
+    output: &LabOutput,
+    data: &Path,
+    console: &Console,
+) -> Result<()> {
     let mut files = OutputSet::new();
-    files.add("calibrate-dahl.svg", svg(&chart)?);
-    files.add("calibrate-dahl.json", json_bytes(&value)?);
-    files.add("calibrate-dahl.toml", fit.scenario_fragment().into_bytes());
-    console.line(format!("scenario fragment:\n{}", fit.scenario_fragment()));
+    files.add(&format!("calibrate-{law}.svg"), svg(chart)?);
+    files.add(&format!("calibrate-{law}.json"), json_bytes(value)?);
+    files.add(
+        &format!("calibrate-{law}.toml"),
+        fragment.as_bytes().to_vec(),
+    );
+    console.line(format!("scenario fragment:\n{fragment}"));
     finish_outputs(
         &files,
-        &lab_report_dir(&args.output.out, &args.data),
-        &console,
-        &args.output.json,
-        &value,
+        &lab_report_dir(&output.out, data),
+        console,
+        &output.json,
+        value,
     )
 }
 
