@@ -3,16 +3,9 @@
 
 mod common;
 
-use assert_cmd::Command;
-use common::repo;
+use common::{hotadvisor, repo};
 use serde_json::Value;
 use std::path::Path;
-
-fn hotadvisor(dir: &Path) -> Command {
-    let mut cmd = Command::cargo_bin("hotadvisor").unwrap();
-    cmd.current_dir(dir);
-    cmd
-}
 
 fn json_of(output: &[u8]) -> Value {
     serde_json::from_slice(output).unwrap_or_else(|e| {

@@ -1,9 +1,12 @@
 //! End to end: `hotadvisor calibrate dr|empirical|dahl|friction-factor` and `hotadvisor
 //! validate`, run in a temporary folder so the reports land there.
 
+mod common;
+
+use common::hotadvisor;
+
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
 use hotadvisor::calibrate::{predict_hook_load_n, HookLoadOperation};
 use hotadvisor::scenario::Scenario;
 
@@ -19,12 +22,6 @@ fn lab_file(file: &str) -> PathBuf {
     } else {
         PathBuf::from("/work/shared/data").join(file)
     }
-}
-
-fn hotadvisor(dir: &Path) -> Command {
-    let mut cmd = Command::cargo_bin("hotadvisor").unwrap();
-    cmd.current_dir(dir);
-    cmd
 }
 
 /// Runs with `--json -` and returns the parsed JSON on stdout.

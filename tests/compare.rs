@@ -4,7 +4,6 @@
 
 mod common;
 
-use assert_cmd::Command;
 use common::*;
 use hotadvisor::compare::{compare, AtSetting, CompareMode};
 use hotadvisor::evaluate::HotSetting;
@@ -205,12 +204,6 @@ fn the_library_compares_cases_in_order_at_a_given_setting() {
         c.rows[1].hook_load_static_n > c.rows[0].hook_load_static_n + 5e3,
         "108 m more HWDP weighs on the hook"
     );
-}
-
-fn hotadvisor(dir: &Path) -> Command {
-    let mut cmd = Command::cargo_bin("hotadvisor").unwrap();
-    cmd.current_dir(dir);
-    cmd
 }
 
 fn json_of(path: &Path) -> serde_json::Value {

@@ -66,3 +66,10 @@ pub fn uniform_bar(length_m: f64, elements: usize, sliding_velocity: f64) -> Dyn
 pub fn uniform_bar_wave_speed() -> f64 {
     (206e9f64 / 7850.0).sqrt()
 }
+
+/// The `hotadvisor` binary, run in `dir` (so reports land there).
+pub fn hotadvisor(dir: &Path) -> assert_cmd::Command {
+    let mut cmd = assert_cmd::Command::cargo_bin("hotadvisor").unwrap();
+    cmd.current_dir(dir);
+    cmd
+}
