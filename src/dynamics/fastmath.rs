@@ -9,61 +9,57 @@ const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
 /// 1.5·2^52: adding it rounds to an integer held in the low mantissa bits.
 const ROUND_MAGIC: f64 = 6_755_399_441_055_744.0;
 
-/// Taylor coefficients of e^r, 1/i! for i = 0..=13.
-const EXP_TAYLOR: [f64; 14] = [
+/// e^r on |r| ≤ ln2/2 as a polynomial of degree 11: Chebyshev-fitted (near-minimax,
+/// error 3e-18), two degrees fewer than the Taylor series for the same accuracy.
+const EXP_POLY: [f64; 12] = [
     1.0,
     1.0,
-    0.5,
-    1.0 / 6.0,
-    1.0 / 24.0,
-    1.0 / 120.0,
-    1.0 / 720.0,
-    1.0 / 5_040.0,
-    1.0 / 40_320.0,
-    1.0 / 362_880.0,
-    1.0 / 3_628_800.0,
-    1.0 / 39_916_800.0,
-    1.0 / 479_001_600.0,
-    1.0 / 6_227_020_800.0,
+    0.500_000_000_000_001_9,
+    0.166_666_666_666_666_8,
+    0.041_666_666_666_488_1,
+    0.008_333_333_333_319_601,
+    0.001_388_888_895_231_477_5,
+    0.000_198_412_698_900_471_13,
+    2.480_148_548_232_849_4e-5,
+    2.755_724_091_857_897e-6,
+    2.763_263_963_904_103e-7,
+    2.511_003_760_596_377_7e-8,
 ];
 
-/// atanh(s)/s as a series in s²: 1/(2i+1) for i = 0..=13.
-const ATANH_SERIES: [f64; 14] = [
+/// atanh(s)/s as a polynomial of degree 7 in z = s² on z ≤ (3 − 2√2)² (|s| ≤ 0.1716):
+/// Chebyshev-fitted (near-minimax, error 1.2e-18), against fourteen terms of the series.
+const ATANH_POLY: [f64; 8] = [
     1.0,
-    1.0 / 3.0,
-    1.0 / 5.0,
-    1.0 / 7.0,
-    1.0 / 9.0,
-    1.0 / 11.0,
-    1.0 / 13.0,
-    1.0 / 15.0,
-    1.0 / 17.0,
-    1.0 / 19.0,
-    1.0 / 21.0,
-    1.0 / 23.0,
-    1.0 / 25.0,
-    1.0 / 27.0,
+    0.333_333_333_333_338_26,
+    0.199_999_999_996_511_7,
+    0.142_857_143_803_208_4,
+    0.111_110_985_283_630_24,
+    0.090_918_158_401_146_64,
+    0.076_562_640_741_820_95,
+    0.074_048_551_803_276_38,
 ];
 
-/// `Σ c[i]·x^i` for 14 coefficients by Estrin's scheme (pairs, then pairs of pairs).
+/// `Σ c[i]·x^i` by Estrin's scheme: pairs `c[2i] + c[2i+1]·x`, then pairs of pairs with x²,
+/// x⁴, …: a dependency depth of about 2·log2(N) operations instead of Horner's 2N, so the
+/// vectorised loops are not latency-bound. `N` is a constant, so the loops unroll fully.
 #[inline(always)]
-fn estrin14(x: f64, c: &[f64; 14]) -> f64 {
-    let x2 = x * x;
-    let x4 = x2 * x2;
-    let x8 = x4 * x4;
-    let q0 = c[0] + c[1] * x;
-    let q1 = c[2] + c[3] * x;
-    let q2 = c[4] + c[5] * x;
-    let q3 = c[6] + c[7] * x;
-    let q4 = c[8] + c[9] * x;
-    let q5 = c[10] + c[11] * x;
-    let q6 = c[12] + c[13] * x;
-    let s0 = q0 + q1 * x2;
-    let s1 = q2 + q3 * x2;
-    let s2 = q4 + q5 * x2;
-    let t0 = s0 + s1 * x4;
-    let t1 = s2 + q6 * x4;
-    t0 + t1 * x8
+fn estrin<const N: usize>(x: f64, c: &[f64; N]) -> f64 {
+    let mut level = *c;
+    let mut len = N;
+    let mut power = x;
+    while len > 1 {
+        let half = len.div_ceil(2);
+        for i in 0..half {
+            level[i] = if 2 * i + 1 < len {
+                level[2 * i] + level[2 * i + 1] * power
+            } else {
+                level[2 * i]
+            };
+        }
+        len = half;
+        power *= power;
+    }
+    level[0]
 }
 
 /// `e^x` for `x ≤ 0` (and small positive x), branch-free; `x` below −700 gives ~1e-304.
@@ -80,10 +76,7 @@ pub fn exp(x: f64) -> f64 {
     let k_bits = kd.to_bits();
     let k = kd - ROUND_MAGIC;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    // Taylor series to r^13 on |r| ≤ ln2/2 (truncation below 1e-17), evaluated with
-    // Estrin's scheme: a dependency depth of ~8 operations instead of Horner's 26, so the
-    // vectorised loop is not latency-bound.
-    let p = estrin14(r, &EXP_TAYLOR);
+    let p = estrin(r, &EXP_POLY);
     // 2^k from the integer in the low bits of kd.
     let scale = f64::from_bits((k_bits.wrapping_add(1023)) << 52);
     p * scale
@@ -100,9 +93,8 @@ pub fn ln(x: f64) -> f64 {
     let m = f64::from_bits((shifted & 0x000f_ffff_ffff_ffff) + offset);
     let s = (m - 1.0) / (m + 1.0);
     let s2 = s * s;
-    // ln m = 2·atanh(s) = 2(s + s³/3 + s⁵/5 + …), |s| ≤ 0.1716: terms to s^25, as a
-    // polynomial in s² (Estrin's scheme).
-    let p = estrin14(s2, &ATANH_SERIES);
+    // ln m = 2·atanh(s), |s| ≤ 0.1716.
+    let p = estrin(s2, &ATANH_POLY);
     let ln_m = 2.0 * s * p;
     e * LN2_HI + (ln_m + e * LN2_LO)
 }

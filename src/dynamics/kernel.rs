@@ -30,8 +30,14 @@ pub(crate) struct NodeVars {
     pub u_next: Vec<f64>,
     /// Velocity at t_{n+½} (m/s).
     pub v: Vec<f64>,
-    /// Dahl state δ (m).
+    /// Dahl state δ (m). Outside the zone of `dr+dahl` it is the anchor of a lazy update
+    /// (see [`dahl_materialise`]); everywhere else, and at every period end, the state itself.
     pub delta: Vec<f64>,
+    /// Outside the zone of `dr+dahl`: the slip since the anchor over δ0, Σ|v|·dt/δ0.
+    pub dahl_slip: Vec<f64>,
+    /// Outside the zone of `dr+dahl`: the steady state ±δ0 the slip since the anchor drives
+    /// δ toward (the sign of the velocity since the anchor).
+    pub dahl_steady: Vec<f64>,
     /// Low-passed velocity v̄ (m/s) for the empirical zone.
     pub vbar: Vec<f64>,
     /// Lock-in accumulators Σ v·cos(ωt), Σ v·sin(ωt).
@@ -104,6 +110,15 @@ pub(crate) fn dahl_update(delta: f64, v: f64, s: &StepScalars) -> f64 {
     steady + (delta - steady) * fastmath::exp(-v.abs() * s.dt_over_delta0)
 }
 
+/// The lazy form of [`dahl_update`] outside the zone: while v keeps one sign the exact updates
+/// compose, `δ = δss + (δa − δss)·exp(−Σ|v|·dt/δ0)`, so only the slip is summed per step and δ
+/// is formed from the anchor δa when v reverses and at every period end (where a node may
+/// enter the zone). Same law to round-off, one exp per reversal instead of one per node-step.
+#[inline(always)]
+pub(crate) fn dahl_materialise(anchor: f64, slip_over_delta0: f64, steady: f64) -> f64 {
+    steady + (anchor - steady) * fastmath::exp(-slip_over_delta0)
+}
+
 /// D-R steady-state coefficient at |v| (m/s), MODEL.md Eq. 11–12, branch-free, in the
 /// division-free form `μ = (μ* − a·ln V*) + (a − b)·ln x + b·ln(c·x + V*)`, `x = |v| + ε`
 /// in mm/s (the same law: `ln(c + V*/x) = ln(c·x + V*) − ln x`). `s.dr` holds
@@ -120,7 +135,8 @@ pub(crate) fn dr_mu(v: f64, s: &StepScalars) -> f64 {
 pub(crate) mod companion {
     /// Nothing.
     pub const NONE: u8 = 0;
-    /// Integrate the Dahl state (zonal `dr+dahl`: seamless entry into the zone).
+    /// Integrate the Dahl state, lazily (zonal `dr+dahl`: seamless entry into the zone; see
+    /// [`super::dahl_materialise`]).
     pub const DAHL: u8 = 1;
     /// Low-pass the velocity (zonal `dr+empirical`).
     pub const LOW_PASS: u8 = 2;
@@ -177,6 +193,8 @@ struct Run<'a> {
     re: &'a mut [f64],
     im: &'a mut [f64],
     delta: &'a mut [f64],
+    slip: &'a mut [f64],
+    steady: &'a mut [f64],
     vbar: &'a mut [f64],
     fsum: &'a mut [f64],
 }
@@ -188,6 +206,8 @@ fn run_of<'a>(c: &'a NodeConsts, x: &'a mut NodeVars, lo: usize, hi: usize) -> R
         u_next,
         v,
         delta,
+        dahl_slip,
+        dahl_steady,
         vbar,
         lock_re,
         lock_im,
@@ -208,12 +228,16 @@ fn run_of<'a>(c: &'a NodeConsts, x: &'a mut NodeVars, lo: usize, hi: usize) -> R
         re: &mut lock_re[lo..hi],
         im: &mut lock_im[lo..hi],
         delta: &mut delta[lo..hi],
+        slip: &mut dahl_slip[lo..hi],
+        steady: &mut dahl_steady[lo..hi],
         vbar: &mut vbar[lo..hi],
         fsum: &mut friction_sum[lo..hi],
     }
 }
 
 /// Coulomb with stick projection at capacity `cap` (dt/m·μs·N), plus the companion state.
+/// Returns non-zero when a node of the run reversed against its lazy Dahl segment (only with
+/// the `DAHL` companion), so the caller re-anchors it.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn coulomb_loop<const ACC: bool, const COMPANION: u8>(
@@ -232,17 +256,20 @@ fn coulomb_loop<const ACC: bool, const COMPANION: u8>(
     im: &mut [f64],
     cap: &[f64],
     m_dt: &[f64],
-    delta: &mut [f64],
+    slip: &mut [f64],
+    steady: &[f64],
     vbar: &mut [f64],
     fsum: &mut [f64],
-) {
-    let (cap, m_dt, delta, vbar, fsum) = (
+) -> u64 {
+    let (cap, m_dt, slip, steady, vbar, fsum) = (
         &cap[..n],
         &m_dt[..n],
-        &mut delta[..n],
+        &mut slip[..n],
+        &steady[..n],
         &mut vbar[..n],
         &mut fsum[..n],
     );
+    let mut reversed = 0u64;
     node_loop!(
         n,
         s,
@@ -251,7 +278,16 @@ fn coulomb_loop<const ACC: bool, const COMPANION: u8>(
             let held = clamp_symmetric(vt, cap[i]);
             let vn = vt - held;
             if COMPANION == companion::DAHL {
-                delta[i] = dahl_update(delta[i], vn, s);
+                // Sum the slip while v keeps the segment's sign; a reversal is re-anchored
+                // by the caller (`Kernels::coulomb`), which then counts this step's slip.
+                let against = vn * steady[i] < 0.0;
+                reversed |= against as u64;
+                let step_slip = vn.abs() * s.dt_over_delta0;
+                slip[i] = if against {
+                    slip[i]
+                } else {
+                    slip[i] + step_slip
+                };
             } else if COMPANION == companion::LOW_PASS {
                 vbar[i] += s.lowpass * (vn - vbar[i]);
             }
@@ -261,6 +297,26 @@ fn coulomb_loop<const ACC: bool, const COMPANION: u8>(
             vn
         }
     );
+    reversed
+}
+
+/// Re-anchor the lazy Dahl state of the nodes of a run whose velocity now opposes their
+/// segment: δ at the start of the step becomes the anchor, the new sign the steady state,
+/// and this step's slip the segment's first.
+fn dahl_reanchor(
+    v: &[f64],
+    delta: &mut [f64],
+    slip: &mut [f64],
+    steady: &mut [f64],
+    s: &StepScalars,
+) {
+    for (((&vn, delta), slip), steady) in v.iter().zip(delta).zip(slip).zip(steady) {
+        if vn * *steady < 0.0 {
+            *delta = dahl_materialise(*delta, *slip, *steady);
+            *steady = s.delta0.copysign(vn);
+            *slip = vn.abs() * s.dt_over_delta0;
+        }
+    }
 }
 
 /// Dahl friction `−Kt·δ` with the exact state update.
@@ -420,10 +476,12 @@ impl Kernels<'_> {
             re,
             im,
             delta,
+            slip,
+            steady,
             vbar,
             fsum,
         } = run_of(c, x, lo, hi);
-        coulomb_loop::<ACC, COMPANION>(
+        let reversed = coulomb_loop::<ACC, COMPANION>(
             n,
             s,
             k_lo,
@@ -439,10 +497,14 @@ impl Kernels<'_> {
             im,
             &c.stick_cap[lo..hi],
             &c.m_over_dt[lo..hi],
-            delta,
+            slip,
+            steady,
             vbar,
             fsum,
         );
+        if COMPANION == companion::DAHL && reversed != 0 {
+            dahl_reanchor(v, delta, slip, steady, s);
+        }
     }
 
     /// Dahl friction `−Kt·δ` with the exact state update (MODEL.md Section 6, law 3).
@@ -626,7 +688,7 @@ scheme!(
     inside: |k, x, lo, hi, s| k.dahl::<ACC>(x, lo, hi, s)
 );
 scheme!(
-    /// `dr+dahl`: Coulomb at μs outside (integrating the Dahl state), Dahl inside.
+    /// `dr+dahl`: Coulomb at μs outside (integrating the Dahl state lazily), Dahl inside.
     DrDahlScheme,
     outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::DAHL }>(x, lo, hi, s),
     inside: |k, x, lo, hi, s| k.dahl::<ACC>(x, lo, hi, s)

@@ -46,7 +46,7 @@ impl LockIn {
     pub fn amplitude(&self, sum_cos: f64, sum_sin: f64, velocity_change: f64) -> f64 {
         let re = sum_cos - velocity_change * self.ramp.0;
         let im = sum_sin - velocity_change * self.ramp.1;
-        2.0 / self.cos.len() as f64 * re.hypot(im)
+        2.0 / self.cos.len() as f64 * (re * re + im * im).sqrt()
     }
 
     /// Amplitude of one period of samples `v[k]` taken at the half steps, `previous` being

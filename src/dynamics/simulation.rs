@@ -305,6 +305,8 @@ impl<'m> Setup<'m> {
             u,
             v: vec![vs; nodes],
             delta: vec![delta_init; nodes],
+            dahl_slip: vec![0.0; nodes],
+            dahl_steady: vec![delta0.copysign(vs); nodes],
             vbar: vec![vs; nodes],
             lock_re: vec![0.0; nodes],
             lock_im: vec![0.0; nodes],
@@ -656,6 +658,7 @@ impl<'m> Setup<'m> {
                 self.vars.v[j] - self.period_start_v[j],
             );
             self.period_start_v[j] = self.vars.v[j];
+            self.materialise_dahl(j);
             self.vars.lock_re[j] = 0.0;
             self.vars.lock_im[j] = 0.0;
             if !va.is_finite() || !self.vars.v[j].is_finite() || !self.vars.u[j].is_finite() {
@@ -695,6 +698,19 @@ impl<'m> Setup<'m> {
             self.rebuild_runs();
         }
         Ok(())
+    }
+
+    /// Form node j's Dahl state from its lazy segment (outside the zone of `dr+dahl`, see
+    /// [`super::kernel::dahl_materialise`]) and start a new segment, so δ is exact at every
+    /// period end, where the node may enter the zone.
+    fn materialise_dahl(&mut self, j: usize) {
+        let x = &mut self.vars;
+        if x.dahl_slip[j] != 0.0 {
+            x.delta[j] =
+                super::kernel::dahl_materialise(x.delta[j], x.dahl_slip[j], x.dahl_steady[j]);
+            x.dahl_slip[j] = 0.0;
+        }
+        x.dahl_steady[j] = self.scalars.delta0.copysign(x.v[j]);
     }
 
     /// Mean force and equivalent damping of an empirical-zone node (MODEL.md Section 6).
