@@ -222,6 +222,13 @@ fn fast_kernels_match_the_clear_reference_to_round_off() {
         let fast = run(&model, &spec, Stepper::Fast).unwrap();
         let reference = run(&model, &spec, Stepper::Reference).unwrap();
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (a.abs() + b.abs()) + 1e-12;
+        let worst = (0..model.nodes())
+            .map(|j| {
+                let (a, b) = (fast.mean_friction_n[j], reference.mean_friction_n[j]);
+                (a - b).abs() / (a.abs() + b.abs()).max(1e-300)
+            })
+            .fold(0.0, f64::max);
+        println!("{scheme}: worst relative friction difference {worst:.1e}");
         assert!(
             close(fast.hook_load.mean, reference.hook_load.mean),
             "{scheme}: hook load"

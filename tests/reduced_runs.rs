@@ -1,14 +1,16 @@
 //! Reduced-time runs (used by the optimiser) against the full 120 s run on the reference
-//! well, over eight points spread through Fa 10–40 kN, f 10–25 Hz, D 100–800 m with `dr+dahl`
-//! (MODEL.md Section 8). The tolerances asserted are what the defaults reach (README,
-//! "Reduced-time runs"); the issue's target, 0.5 pp and 5 % at 10× cheaper, is met by the
+//! well, over eight points spread through Fa 10–40 kN, f 10–25 Hz, D 100–800 m (MODEL.md
+//! Section 8). The tolerances asserted are what the defaults reach (README, "Reduced-time
+//! runs"); the issue's target, 0.5 pp and 5 % at 10× cheaper, is met for `dr+dahl` by the
 //! force-bit default on DR and propagation but at 3.3× cheaper, and by the rock-bit default
-//! at 10× cheaper except one point at the zone's breathing edge.
+//! at 10× cheaper except one point where the zone edge breathes (its 4 s windows of the
+//! 120 s run itself spread ±10 %). `dr+empirical` meets 0.5 pp and 5 % at 5× (rock) and
+//! 1.3× (force: a slow limit cycle).
 
 mod common;
 
 use common::well_xx1;
-use hotadvisor::dynamics::{BitMode, RunSpec};
+use hotadvisor::dynamics::{BitMode, FrictionScheme, RunSpec};
 use hotadvisor::evaluate::{evaluate, HotSetting};
 use rayon::prelude::*;
 
@@ -23,9 +25,10 @@ const POINTS: [(f64, f64, f64); 8] = [
     (35e3, 24.0, 200.0),
 ];
 
-fn worst_errors(bit: BitMode) -> (f64, f64, f64) {
+fn worst_errors(scheme: FrictionScheme, bit: BitMode) -> (f64, f64, f64) {
     let mut scenario = well_xx1();
     scenario.dynamics.bit = bit;
+    scenario.friction.scheme = scheme;
     let full = RunSpec {
         record_series: false,
         ..RunSpec::full(&scenario)
@@ -44,7 +47,7 @@ fn worst_errors(bit: BitMode) -> (f64, f64, f64) {
             let dr = (short.drag_reduction - long.drag_reduction).abs();
             let prop = (short.propagation.length_m / long.propagation.length_m - 1.0).abs();
             println!(
-                "{bit:?} Fa {a} f {f} D {d}: DR {:.4} vs {:.4}, propagation {:.0} vs {:.0} m",
+                "{scheme} {bit:?} Fa {a} f {f} D {d}: DR {:.4} vs {:.4}, propagation {:.0} vs {:.0} m",
                 short.drag_reduction,
                 long.drag_reduction,
                 short.propagation.length_m,
@@ -64,7 +67,7 @@ fn rock_bit_reduced_run_is_ten_times_cheaper_and_close_to_the_full_run() {
     let scenario = well_xx1();
     let reduced = RunSpec::reduced(&scenario);
     assert!(RunSpec::full(&scenario).duration_s >= 10.0 * reduced.duration_s);
-    let (dr, worst_prop, second_prop) = worst_errors(BitMode::Rock);
+    let (dr, worst_prop, second_prop) = worst_errors(FrictionScheme::DrDahl, BitMode::Rock);
     println!(
         "rock: worst DR error {:.2} pp, worst propagation error {:.1} %, next {:.1} %",
         100.0 * dr,
@@ -82,7 +85,7 @@ fn rock_bit_reduced_run_is_ten_times_cheaper_and_close_to_the_full_run() {
 
 #[test]
 fn force_bit_reduced_run_meets_half_a_point_and_five_percent() {
-    let (dr, worst_prop, _) = worst_errors(BitMode::Force);
+    let (dr, worst_prop, _) = worst_errors(FrictionScheme::DrDahl, BitMode::Force);
     println!(
         "force: worst DR error {:.2} pp, worst propagation error {:.1} %",
         100.0 * dr,
@@ -94,4 +97,27 @@ fn force_bit_reduced_run_meets_half_a_point_and_five_percent() {
         "worst propagation error {:.1} %",
         100.0 * worst_prop
     );
+}
+
+#[test]
+fn empirical_zone_reduced_runs_meet_half_a_point_and_five_percent() {
+    for (bit, cheaper) in [(BitMode::Rock, 5.0), (BitMode::Force, 1.3)] {
+        let mut scenario = well_xx1();
+        scenario.friction.scheme = FrictionScheme::DrEmpirical;
+        scenario.dynamics.bit = bit;
+        let reduced = RunSpec::reduced(&scenario);
+        assert!(RunSpec::full(&scenario).duration_s >= cheaper * reduced.duration_s);
+        let (dr, worst_prop, _) = worst_errors(FrictionScheme::DrEmpirical, bit);
+        println!(
+            "dr+empirical {bit:?}: worst DR error {:.2} pp, worst propagation error {:.1} %",
+            100.0 * dr,
+            100.0 * worst_prop
+        );
+        assert!(dr < 0.005, "{bit:?}: worst DR error {:.2} pp", 100.0 * dr);
+        assert!(
+            worst_prop < 0.05,
+            "{bit:?}: worst propagation error {:.1} %",
+            100.0 * worst_prop
+        );
+    }
 }

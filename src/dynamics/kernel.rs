@@ -712,6 +712,52 @@ mod tests {
     use crate::friction::DieterichRuina;
 
     #[test]
+    fn lazy_dahl_update_is_the_stepwise_exact_update() {
+        let s = StepScalars {
+            dt: 7e-4,
+            keep: 1.0,
+            drift: 0.0,
+            cos_phase: 1.0,
+            sin_phase: 0.0,
+            dt_over_delta0: 7e-4 / 1e-4,
+            delta0: 1e-4,
+            lowpass: 0.0,
+            dr: [0.0; 6],
+        };
+        // A velocity history that slides, sticks, reverses and slides back, as a node near
+        // the zone edge does: v = vs + va·cos(ωt) with va slightly above vs.
+        let velocities: Vec<f64> = (0..400)
+            .map(|k| {
+                let v = 3.3e-3 + 3.6e-3 * (2.0 * std::f64::consts::PI * k as f64 / 57.0).cos();
+                if (100..110).contains(&k) {
+                    0.0
+                } else {
+                    v
+                }
+            })
+            .collect();
+        let mut eager = 0.3e-4;
+        let (mut anchor, mut slip, mut steady) = (eager, 0.0, s.delta0);
+        for &v in &velocities {
+            eager = dahl_update(eager, v, &s);
+            // One node of the fused loop, then its re-anchoring.
+            if v * steady < 0.0 {
+                dahl_reanchor(
+                    &[v],
+                    std::slice::from_mut(&mut anchor),
+                    std::slice::from_mut(&mut slip),
+                    std::slice::from_mut(&mut steady),
+                    &s,
+                );
+            } else {
+                slip += v.abs() * s.dt_over_delta0;
+            }
+            let lazy = dahl_materialise(anchor, slip, steady);
+            assert!((lazy - eager).abs() < 1e-12 * s.delta0, "{lazy} vs {eager}");
+        }
+    }
+
+    #[test]
     fn division_free_dr_form_is_the_law() {
         let law = DieterichRuina::PAPER;
         let s = StepScalars {

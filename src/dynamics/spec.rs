@@ -49,8 +49,8 @@ impl ReducedRun {
     /// Defaults by scheme and bit mode (see README "Reduced-time runs" for the measurements).
     pub fn default_for(scheme: FrictionScheme, bit: BitMode) -> ReducedRun {
         let (settle_s, averaging_s) = match (scheme, bit) {
-            (FrictionScheme::DrEmpirical, BitMode::Rock) => (15.0, 3.0),
-            (FrictionScheme::DrEmpirical, BitMode::Force) => (60.0, 60.0),
+            (FrictionScheme::DrEmpirical, BitMode::Rock) => (20.0, 4.0),
+            (FrictionScheme::DrEmpirical, BitMode::Force) => (60.0, 30.0),
             (_, BitMode::Rock) => (8.0, 4.0),
             (_, BitMode::Force) => (30.0, 6.0),
         };
