@@ -1,7 +1,9 @@
 //! Branch-free `exp` and `ln` that the compiler can vectorise in the node loops.
 //!
 //! Both are accurate to a few ulp over the whole f64 range used here, and both the fused
-//! stepper and the clear reference stepper call them, so the two agree to round-off.
+//! stepper and the clear reference stepper call them, so the two agree to round-off. `FMA`
+//! picks fused multiply-adds (the AVX2 + FMA kernels) or separate multiplies and adds (the
+//! baseline kernels, where a fused multiply-add would be a library call).
 
 const LOG2_E: f64 = std::f64::consts::LOG2_E;
 const LN2_HI: f64 = 6.931_471_803_691_238_2e-1;
@@ -39,11 +41,21 @@ const ATANH_POLY: [f64; 8] = [
     0.074_048_551_803_276_38,
 ];
 
+/// `a·b + c`, fused (one rounding) when `FMA`.
+#[inline(always)]
+fn mul_add<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FMA {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
+}
+
 /// `Σ c[i]·x^i` by Estrin's scheme: pairs `c[2i] + c[2i+1]·x`, then pairs of pairs with x²,
 /// x⁴, …: a dependency depth of about 2·log2(N) operations instead of Horner's 2N, so the
 /// vectorised loops are not latency-bound. `N` is a constant, so the loops unroll fully.
 #[inline(always)]
-fn estrin<const N: usize>(x: f64, c: &[f64; N]) -> f64 {
+fn estrin<const N: usize, const FMA: bool>(x: f64, c: &[f64; N]) -> f64 {
     let mut level = *c;
     let mut len = N;
     let mut power = x;
@@ -51,7 +63,7 @@ fn estrin<const N: usize>(x: f64, c: &[f64; N]) -> f64 {
         let half = len.div_ceil(2);
         for i in 0..half {
             level[i] = if 2 * i + 1 < len {
-                level[2 * i] + level[2 * i + 1] * power
+                mul_add::<FMA>(level[2 * i + 1], power, level[2 * i])
             } else {
                 level[2 * i]
             };
@@ -64,7 +76,7 @@ fn estrin<const N: usize>(x: f64, c: &[f64; N]) -> f64 {
 
 /// `e^x` for `x ≤ 0` (and small positive x), branch-free; `x` below −700 gives ~1e-304.
 #[inline(always)]
-pub fn exp(x: f64) -> f64 {
+pub fn exp<const FMA: bool>(x: f64) -> f64 {
     let x = if x < -700.0 {
         -700.0
     } else if x > 700.0 {
@@ -72,11 +84,11 @@ pub fn exp(x: f64) -> f64 {
     } else {
         x
     };
-    let kd = x * LOG2_E + ROUND_MAGIC;
+    let kd = mul_add::<FMA>(x, LOG2_E, ROUND_MAGIC);
     let k_bits = kd.to_bits();
     let k = kd - ROUND_MAGIC;
-    let r = (x - k * LN2_HI) - k * LN2_LO;
-    let p = estrin(r, &EXP_POLY);
+    let r = mul_add::<FMA>(-k, LN2_LO, mul_add::<FMA>(-k, LN2_HI, x));
+    let p = estrin::<12, FMA>(r, &EXP_POLY);
     // 2^k from the integer in the low bits of kd.
     let scale = f64::from_bits((k_bits.wrapping_add(1023)) << 52);
     p * scale
@@ -84,7 +96,7 @@ pub fn exp(x: f64) -> f64 {
 
 /// Natural logarithm for positive, finite, normal `x`, branch-free.
 #[inline(always)]
-pub fn ln(x: f64) -> f64 {
+pub fn ln<const FMA: bool>(x: f64) -> f64 {
     let bits = x.to_bits();
     // Split x = m·2^e with m in [√½, √2).
     let offset = 0x3fe6_a09e_667f_3bcd_u64; // bits of √½
@@ -94,9 +106,9 @@ pub fn ln(x: f64) -> f64 {
     let s = (m - 1.0) / (m + 1.0);
     let s2 = s * s;
     // ln m = 2·atanh(s), |s| ≤ 0.1716.
-    let p = estrin(s2, &ATANH_POLY);
+    let p = estrin::<8, FMA>(s2, &ATANH_POLY);
     let ln_m = 2.0 * s * p;
-    e * LN2_HI + (ln_m + e * LN2_LO)
+    mul_add::<FMA>(e, LN2_HI, mul_add::<FMA>(e, LN2_LO, ln_m))
 }
 
 #[cfg(test)]
@@ -107,32 +119,44 @@ mod tests {
         ((a - b) / b).abs() / f64::EPSILON
     }
 
-    #[test]
-    fn exp_matches_std_to_a_few_ulp() {
+    fn exp_worst_ulps<const FMA: bool>() -> f64 {
         let mut worst: f64 = 0.0;
         for i in 0..200_000 {
             let x = -60.0 + 65.0 * (i as f64) / 200_000.0;
-            worst = worst.max(ulps(exp(x), x.exp()));
+            worst = worst.max(ulps(exp::<FMA>(x), x.exp()));
         }
-        assert!(worst < 4.0, "worst {worst} ulp");
-        assert_eq!(exp(0.0), 1.0);
-        assert!(exp(-1e6) >= 0.0 && exp(-1e6) < 1e-300);
+        assert_eq!(exp::<FMA>(0.0), 1.0);
+        assert!(exp::<FMA>(-1e6) >= 0.0 && exp::<FMA>(-1e6) < 1e-300);
+        worst
     }
 
-    #[test]
-    fn ln_matches_std_to_a_few_ulp() {
+    fn ln_worst_ulps<const FMA: bool>() -> f64 {
         let mut worst: f64 = 0.0;
         for i in 1..200_000 {
             let x = 1e-6 * (1.0001f64).powi(i);
             let exact = x.ln();
             let err = if exact.abs() < 1e-3 {
-                (ln(x) - exact).abs() / f64::EPSILON
+                (ln::<FMA>(x) - exact).abs() / f64::EPSILON
             } else {
-                ulps(ln(x), exact)
+                ulps(ln::<FMA>(x), exact)
             };
             worst = worst.max(err);
         }
-        assert!(worst < 4.0, "worst {worst} ulp");
-        assert_eq!(ln(1.0), 0.0);
+        assert_eq!(ln::<FMA>(1.0), 0.0);
+        worst
+    }
+
+    #[test]
+    fn exp_matches_std_to_a_few_ulp() {
+        for worst in [exp_worst_ulps::<false>(), exp_worst_ulps::<true>()] {
+            assert!(worst < 4.0, "worst {worst} ulp");
+        }
+    }
+
+    #[test]
+    fn ln_matches_std_to_a_few_ulp() {
+        for worst in [ln_worst_ulps::<false>(), ln_worst_ulps::<true>()] {
+            assert!(worst < 4.0, "worst {worst} ulp");
+        }
     }
 }

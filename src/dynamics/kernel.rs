@@ -105,9 +105,9 @@ pub(crate) fn clamp_symmetric(x: f64, cap: f64) -> f64 {
 
 /// Exact Dahl update over the slip v·dt (MODEL.md Section 6), branch-free.
 #[inline(always)]
-pub(crate) fn dahl_update(delta: f64, v: f64, s: &StepScalars) -> f64 {
+pub(crate) fn dahl_update<const FMA: bool>(delta: f64, v: f64, s: &StepScalars) -> f64 {
     let steady = s.delta0.copysign(v);
-    steady + (delta - steady) * fastmath::exp(-v.abs() * s.dt_over_delta0)
+    steady + (delta - steady) * fastmath::exp::<FMA>(-v.abs() * s.dt_over_delta0)
 }
 
 /// The lazy form of [`dahl_update`] outside the zone: while v keeps one sign the exact updates
@@ -115,8 +115,12 @@ pub(crate) fn dahl_update(delta: f64, v: f64, s: &StepScalars) -> f64 {
 /// is formed from the anchor δa when v reverses and at every period end (where a node may
 /// enter the zone). Same law to round-off, one exp per reversal instead of one per node-step.
 #[inline(always)]
-pub(crate) fn dahl_materialise(anchor: f64, slip_over_delta0: f64, steady: f64) -> f64 {
-    steady + (anchor - steady) * fastmath::exp(-slip_over_delta0)
+pub(crate) fn dahl_materialise<const FMA: bool>(
+    anchor: f64,
+    slip_over_delta0: f64,
+    steady: f64,
+) -> f64 {
+    steady + (anchor - steady) * fastmath::exp::<FMA>(-slip_over_delta0)
 }
 
 /// D-R steady-state coefficient at |v| (m/s), MODEL.md Eq. 11–12, branch-free, in the
@@ -124,10 +128,10 @@ pub(crate) fn dahl_materialise(anchor: f64, slip_over_delta0: f64, steady: f64) 
 /// in mm/s (the same law: `ln(c + V*/x) = ln(c·x + V*) − ln x`). `s.dr` holds
 /// `[μ* − a·ln V*, a − b, b, c, V*, ε]`.
 #[inline(always)]
-pub(crate) fn dr_mu(v: f64, s: &StepScalars) -> f64 {
+pub(crate) fn dr_mu<const FMA: bool>(v: f64, s: &StepScalars) -> f64 {
     let [offset, a_minus_b, b, c, v_star, eps] = s.dr;
     let x = v.abs() * 1e3 + eps;
-    offset + a_minus_b * fastmath::ln(x) + b * fastmath::ln(c * x + v_star)
+    offset + a_minus_b * fastmath::ln::<FMA>(x) + b * fastmath::ln::<FMA>(c * x + v_star)
 }
 
 /// What a Coulomb node run does besides its friction law (a const parameter, so each
@@ -240,7 +244,7 @@ fn run_of<'a>(c: &'a NodeConsts, x: &'a mut NodeVars, lo: usize, hi: usize) -> R
 /// the `DAHL` companion), so the caller re-anchors it.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn coulomb_loop<const ACC: bool, const COMPANION: u8>(
+fn coulomb_loop<const ACC: bool, const COMPANION: u8, const FMA: bool>(
     n: usize,
     s: &StepScalars,
     k_lo: &[f64],
@@ -303,7 +307,7 @@ fn coulomb_loop<const ACC: bool, const COMPANION: u8>(
 /// Re-anchor the lazy Dahl state of the nodes of a run whose velocity now opposes their
 /// segment: δ at the start of the step becomes the anchor, the new sign the steady state,
 /// and this step's slip the segment's first.
-fn dahl_reanchor(
+fn dahl_reanchor<const FMA: bool>(
     v: &[f64],
     delta: &mut [f64],
     slip: &mut [f64],
@@ -312,7 +316,7 @@ fn dahl_reanchor(
 ) {
     for (((&vn, delta), slip), steady) in v.iter().zip(delta).zip(slip).zip(steady) {
         if vn * *steady < 0.0 {
-            *delta = dahl_materialise(*delta, *slip, *steady);
+            *delta = dahl_materialise::<FMA>(*delta, *slip, *steady);
             *steady = s.delta0.copysign(vn);
             *slip = vn.abs() * s.dt_over_delta0;
         }
@@ -322,7 +326,7 @@ fn dahl_reanchor(
 /// Dahl friction `−Kt·δ` with the exact state update.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn dahl_loop<const ACC: bool>(
+fn dahl_loop<const ACC: bool, const FMA: bool>(
     n: usize,
     s: &StepScalars,
     k_lo: &[f64],
@@ -348,7 +352,7 @@ fn dahl_loop<const ACC: bool>(
         |vt, i| {
             let friction = -kt[i] * delta[i];
             let vn = vt + dt_m[i] * friction;
-            delta[i] = dahl_update(delta[i], vn, s);
+            delta[i] = dahl_update::<FMA>(delta[i], vn, s);
             if ACC {
                 fsum[i] += friction;
             }
@@ -409,7 +413,7 @@ fn empirical_loop<const ACC: bool>(
 /// Dieterich–Ruina at the trial velocity with stick projection.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn dieterich_ruina_loop<const ACC: bool>(
+fn dieterich_ruina_loop<const ACC: bool, const FMA: bool>(
     n: usize,
     s: &StepScalars,
     k_lo: &[f64],
@@ -433,7 +437,7 @@ fn dieterich_ruina_loop<const ACC: bool>(
         s,
         [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im],
         |vt, i| {
-            let cap = dr_mu(vt, s) * normal_dt_m[i];
+            let cap = dr_mu::<FMA>(vt, s) * normal_dt_m[i];
             let held = clamp_symmetric(vt, cap);
             if ACC {
                 fsum[i] -= held * m_dt[i];
@@ -454,7 +458,7 @@ pub(crate) struct Kernels<'a> {
 impl Kernels<'_> {
     /// Coulomb with stick projection (μs), plus the companion state (MODEL.md Section 6).
     #[inline(always)]
-    pub fn coulomb<const ACC: bool, const COMPANION: u8>(
+    pub fn coulomb<const ACC: bool, const COMPANION: u8, const FMA: bool>(
         &self,
         x: &mut NodeVars,
         lo: usize,
@@ -481,7 +485,7 @@ impl Kernels<'_> {
             vbar,
             fsum,
         } = run_of(c, x, lo, hi);
-        let reversed = coulomb_loop::<ACC, COMPANION>(
+        let reversed = coulomb_loop::<ACC, COMPANION, FMA>(
             n,
             s,
             k_lo,
@@ -503,13 +507,19 @@ impl Kernels<'_> {
             fsum,
         );
         if COMPANION == companion::DAHL && reversed != 0 {
-            dahl_reanchor(v, delta, slip, steady, s);
+            dahl_reanchor::<FMA>(v, delta, slip, steady, s);
         }
     }
 
     /// Dahl friction `−Kt·δ` with the exact state update (MODEL.md Section 6, law 3).
     #[inline(always)]
-    pub fn dahl<const ACC: bool>(&self, x: &mut NodeVars, lo: usize, hi: usize, s: &StepScalars) {
+    pub fn dahl<const ACC: bool, const FMA: bool>(
+        &self,
+        x: &mut NodeVars,
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
         let c = self.c;
         let Run {
             n,
@@ -528,7 +538,7 @@ impl Kernels<'_> {
             fsum,
             ..
         } = run_of(c, x, lo, hi);
-        dahl_loop::<ACC>(
+        dahl_loop::<ACC, FMA>(
             n,
             s,
             k_lo,
@@ -590,7 +600,7 @@ impl Kernels<'_> {
 
     /// Dieterich–Ruina at the trial velocity with stick projection (MODEL.md Section 6, `dr`).
     #[inline(always)]
-    pub fn dieterich_ruina<const ACC: bool>(
+    pub fn dieterich_ruina<const ACC: bool, const FMA: bool>(
         &self,
         x: &mut NodeVars,
         lo: usize,
@@ -614,7 +624,7 @@ impl Kernels<'_> {
             fsum,
             ..
         } = run_of(c, x, lo, hi);
-        dieterich_ruina_loop::<ACC>(
+        dieterich_ruina_loop::<ACC, FMA>(
             n,
             s,
             k_lo,
@@ -638,7 +648,7 @@ impl Kernels<'_> {
 /// A friction scheme as the pair of loops it runs outside and inside the vibrating zone.
 pub(crate) trait SchemeKernel {
     /// Nodes outside the zone (or every node for non-zonal schemes).
-    fn outside<const ACC: bool>(
+    fn outside<const ACC: bool, const FMA: bool>(
         k: &Kernels,
         x: &mut NodeVars,
         lo: usize,
@@ -646,7 +656,7 @@ pub(crate) trait SchemeKernel {
         s: &StepScalars,
     );
     /// Nodes inside the zone.
-    fn inside<const ACC: bool>(
+    fn inside<const ACC: bool, const FMA: bool>(
         k: &Kernels,
         x: &mut NodeVars,
         lo: usize,
@@ -664,11 +674,11 @@ macro_rules! scheme {
 
         impl SchemeKernel for $name {
             #[inline(always)]
-            fn outside<const ACC: bool>($k1: &Kernels, $x1: &mut NodeVars, $lo1: usize, $hi1: usize, $s1: &StepScalars) {
+            fn outside<const ACC: bool, const FMA: bool>($k1: &Kernels, $x1: &mut NodeVars, $lo1: usize, $hi1: usize, $s1: &StepScalars) {
                 $outside
             }
             #[inline(always)]
-            fn inside<const ACC: bool>($k2: &Kernels, $x2: &mut NodeVars, $lo2: usize, $hi2: usize, $s2: &StepScalars) {
+            fn inside<const ACC: bool, const FMA: bool>($k2: &Kernels, $x2: &mut NodeVars, $lo2: usize, $hi2: usize, $s2: &StepScalars) {
                 $inside
             }
         }
@@ -678,32 +688,32 @@ macro_rules! scheme {
 scheme!(
     /// `coulomb`: Coulomb with stick projection everywhere.
     CoulombScheme,
-    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::NONE }>(x, lo, hi, s),
-    inside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::NONE }>(x, lo, hi, s)
+    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::NONE }, FMA>(x, lo, hi, s),
+    inside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::NONE }, FMA>(x, lo, hi, s)
 );
 scheme!(
     /// `dahl`: Dahl everywhere.
     DahlScheme,
-    outside: |k, x, lo, hi, s| k.dahl::<ACC>(x, lo, hi, s),
-    inside: |k, x, lo, hi, s| k.dahl::<ACC>(x, lo, hi, s)
+    outside: |k, x, lo, hi, s| k.dahl::<ACC, FMA>(x, lo, hi, s),
+    inside: |k, x, lo, hi, s| k.dahl::<ACC, FMA>(x, lo, hi, s)
 );
 scheme!(
     /// `dr+dahl`: Coulomb at μs outside (integrating the Dahl state lazily), Dahl inside.
     DrDahlScheme,
-    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::DAHL }>(x, lo, hi, s),
-    inside: |k, x, lo, hi, s| k.dahl::<ACC>(x, lo, hi, s)
+    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::DAHL }, FMA>(x, lo, hi, s),
+    inside: |k, x, lo, hi, s| k.dahl::<ACC, FMA>(x, lo, hi, s)
 );
 scheme!(
     /// `dr+empirical`: Coulomb at μs outside (low-passing v), empirical mean force + damping inside.
     DrEmpiricalScheme,
-    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::LOW_PASS }>(x, lo, hi, s),
+    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::LOW_PASS }, FMA>(x, lo, hi, s),
     inside: |k, x, lo, hi, s| k.empirical::<ACC>(x, lo, hi, s)
 );
 scheme!(
     /// `dr`: Dieterich–Ruina at the trial velocity everywhere.
     DrScheme,
-    outside: |k, x, lo, hi, s| k.dieterich_ruina::<ACC>(x, lo, hi, s),
-    inside: |k, x, lo, hi, s| k.dieterich_ruina::<ACC>(x, lo, hi, s)
+    outside: |k, x, lo, hi, s| k.dieterich_ruina::<ACC, FMA>(x, lo, hi, s),
+    inside: |k, x, lo, hi, s| k.dieterich_ruina::<ACC, FMA>(x, lo, hi, s)
 );
 
 #[cfg(test)]
@@ -739,10 +749,10 @@ mod tests {
         let mut eager = 0.3e-4;
         let (mut anchor, mut slip, mut steady) = (eager, 0.0, s.delta0);
         for &v in &velocities {
-            eager = dahl_update(eager, v, &s);
+            eager = dahl_update::<false>(eager, v, &s);
             // One node of the fused loop, then its re-anchoring.
             if v * steady < 0.0 {
-                dahl_reanchor(
+                dahl_reanchor::<false>(
                     &[v],
                     std::slice::from_mut(&mut anchor),
                     std::slice::from_mut(&mut slip),
@@ -752,7 +762,7 @@ mod tests {
             } else {
                 slip += v.abs() * s.dt_over_delta0;
             }
-            let lazy = dahl_materialise(anchor, slip, steady);
+            let lazy = dahl_materialise::<false>(anchor, slip, steady);
             assert!((lazy - eager).abs() < 1e-12 * s.delta0, "{lazy} vs {eager}");
         }
     }
@@ -779,7 +789,8 @@ mod tests {
             ],
         };
         for v in [0.0, 1e-5, 3.3e-3, -2e-3, 0.05, 1.0] {
-            assert!((dr_mu(v, &s) - law.mu(v)).abs() < 1e-14, "v {v}");
+            assert!((dr_mu::<false>(v, &s) - law.mu(v)).abs() < 1e-14, "v {v}");
+            assert!((dr_mu::<true>(v, &s) - law.mu(v)).abs() < 1e-14, "v {v}");
         }
     }
 }

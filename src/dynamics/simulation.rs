@@ -167,16 +167,29 @@ pub fn run(
 }
 
 /// Which instruction set the fast kernels run with: `"avx2"` when the processor has AVX2
-/// and FMA (detected at run time, same results bit for bit), else `"baseline"`. Setting
+/// and FMA (detected at run time; results agree with the baseline to round-off), else
+/// `"baseline"`. Setting
 /// `HOTADVISOR_SIMD=baseline` forces the baseline path.
 pub fn simd_level() -> &'static str {
     #[cfg(target_arch = "x86_64")]
     {
-        let forced_off = std::env::var("HOTADVISOR_SIMD").is_ok_and(|v| v == "baseline");
-        if !forced_off
-            && std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma")
+        let forced = std::env::var("HOTADVISOR_SIMD").ok();
+        let allow = |level: &str| match forced.as_deref() {
+            Some("baseline") => false,
+            Some("avx2") => level == "avx2",
+            _ => true,
+        };
+        let avx2 = std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma");
+        if allow("avx512")
+            && avx2
+            && std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512dq")
+            && std::arch::is_x86_feature_detected!("avx512vl")
         {
+            return "avx512";
+        }
+        if allow("avx2") && avx2 {
             return "avx2";
         }
     }
@@ -442,7 +455,7 @@ impl<'m> Setup<'m> {
 
     /// One step with the fused kernels of scheme `S`.
     #[inline(always)]
-    fn step_fast<S: SchemeKernel>(&mut self, accumulate: bool) {
+    fn step_fast<S: SchemeKernel, const FMA: bool>(&mut self, accumulate: bool) {
         let k_in_period = (self.step_index % self.steps_per_period as u64) as usize;
         self.apply_boundary_forces(k_in_period);
         self.scalars.cos_phase = self.lock_in.cos[k_in_period];
@@ -454,10 +467,10 @@ impl<'m> Setup<'m> {
         let s = self.scalars;
         for &(lo, hi, inside) in &self.runs {
             match (inside, accumulate) {
-                (false, false) => S::outside::<false>(&kernels, &mut self.vars, lo, hi, &s),
-                (false, true) => S::outside::<true>(&kernels, &mut self.vars, lo, hi, &s),
-                (true, false) => S::inside::<false>(&kernels, &mut self.vars, lo, hi, &s),
-                (true, true) => S::inside::<true>(&kernels, &mut self.vars, lo, hi, &s),
+                (false, false) => S::outside::<false, FMA>(&kernels, &mut self.vars, lo, hi, &s),
+                (false, true) => S::outside::<true, FMA>(&kernels, &mut self.vars, lo, hi, &s),
+                (true, false) => S::inside::<false, FMA>(&kernels, &mut self.vars, lo, hi, &s),
+                (true, true) => S::inside::<true, FMA>(&kernels, &mut self.vars, lo, hi, &s),
             }
         }
         self.finish_step(accumulate);
@@ -496,7 +509,7 @@ impl<'m> Setup<'m> {
                 (FrictionScheme::Dahl, _) | (FrictionScheme::DrDahl, true) => {
                     let friction = -c.dahl_kt[j] * x.delta[j];
                     let v_new = trial + c.dt_over_m[j] * friction;
-                    x.delta[j] = dahl_update(x.delta[j], v_new, &s);
+                    x.delta[j] = dahl_update::<false>(x.delta[j], v_new, &s);
                     (v_new, friction)
                 }
                 (FrictionScheme::DrEmpirical, true) => {
@@ -509,7 +522,7 @@ impl<'m> Setup<'m> {
                     (v_new, friction)
                 }
                 (FrictionScheme::DieterichRuina, _) => {
-                    let cap = dr_mu(trial, &s) * c.normal_dt_over_m[j];
+                    let cap = dr_mu::<false>(trial, &s) * c.normal_dt_over_m[j];
                     let held = clamp_symmetric(trial, cap);
                     (trial - held, -held * c.m_over_dt[j])
                 }
@@ -521,7 +534,9 @@ impl<'m> Setup<'m> {
                     let held = clamp_symmetric(trial, cap);
                     let v_new = trial - held;
                     match scheme {
-                        FrictionScheme::DrDahl => x.delta[j] = dahl_update(x.delta[j], v_new, &s),
+                        FrictionScheme::DrDahl => {
+                            x.delta[j] = dahl_update::<false>(x.delta[j], v_new, &s)
+                        }
                         FrictionScheme::DrEmpirical => x.vbar[j] += s.lowpass * (v_new - x.vbar[j]),
                         _ => {}
                     }
@@ -567,27 +582,41 @@ impl<'m> Setup<'m> {
     /// set the processor offers.
     fn drive_fast<S: SchemeKernel>(&mut self) -> Result<RawRun, DynamicsError> {
         #[cfg(target_arch = "x86_64")]
-        if simd_level() == "avx2" {
-            // SAFETY: the processor supports AVX2 and FMA (checked just above).
-            return unsafe { self.drive_fast_avx2::<S>() };
+        match simd_level() {
+            // SAFETY: the processor supports these instructions (checked by `simd_level`).
+            "avx512" => return unsafe { self.drive_fast_avx512::<S>() },
+            "avx2" => return unsafe { self.drive_fast_avx2::<S>() },
+            _ => {}
         }
-        self.drive_fast_body::<S>()
+        self.drive_fast_body::<S, false>()
     }
 
-    /// The same loop compiled with AVX2 (vector width 4); results are bit-identical because
-    /// no floating-point operation is contracted or reordered.
+    /// The same loop compiled with AVX2 (vector width 4), with fused multiply-adds in `exp`
+    /// and `ln`: results agree with the baseline path to round-off, not bit for bit (each path
+    /// is deterministic on its own).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn drive_fast_avx2<S: SchemeKernel>(&mut self) -> Result<RawRun, DynamicsError> {
-        self.drive_fast_body::<S>()
+        self.drive_fast_body::<S, true>()
     }
 
+    /// The same loop compiled with AVX-512 (vector width 8); the same arithmetic as the AVX2
+    /// path node by node, so the same results bit for bit.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
+    unsafe fn drive_fast_avx512<S: SchemeKernel>(&mut self) -> Result<RawRun, DynamicsError> {
+        self.drive_fast_body::<S, true>()
+    }
+
+    /// The run loop; `FMA` selects fused multiply-adds in the friction laws' `exp` and `ln`.
     #[inline(always)]
-    fn drive_fast_body<S: SchemeKernel>(&mut self) -> Result<RawRun, DynamicsError> {
+    fn drive_fast_body<S: SchemeKernel, const FMA: bool>(
+        &mut self,
+    ) -> Result<RawRun, DynamicsError> {
         for period in 0..self.total_periods {
             let accumulate = self.begin_period(period);
             for _ in 0..self.steps_per_period {
-                self.step_fast::<S>(accumulate);
+                self.step_fast::<S, FMA>(accumulate);
             }
             self.end_period(period)?;
         }
@@ -706,8 +735,11 @@ impl<'m> Setup<'m> {
     fn materialise_dahl(&mut self, j: usize) {
         let x = &mut self.vars;
         if x.dahl_slip[j] != 0.0 {
-            x.delta[j] =
-                super::kernel::dahl_materialise(x.delta[j], x.dahl_slip[j], x.dahl_steady[j]);
+            x.delta[j] = super::kernel::dahl_materialise::<false>(
+                x.delta[j],
+                x.dahl_slip[j],
+                x.dahl_steady[j],
+            );
             x.dahl_slip[j] = 0.0;
         }
         x.dahl_steady[j] = self.scalars.delta0.copysign(x.v[j]);
