@@ -83,41 +83,39 @@ fn rock_bit_reduced_run_is_ten_times_cheaper_and_close_to_the_full_run() {
     assert!(worst_prop < 0.15);
 }
 
-#[test]
-fn force_bit_reduced_run_meets_half_a_point_and_five_percent() {
-    let (dr, worst_prop, _) = worst_errors(FrictionScheme::DrDahl, BitMode::Force);
+/// The scheme's reduced run in `bit` mode is at least `cheaper` times shorter than the full
+/// run and within 0.5 pp of DR and 5 % of propagation on every point.
+fn assert_half_a_point_and_five_percent(scheme: FrictionScheme, bit: BitMode, cheaper: f64) {
+    let mut scenario = well_xx1();
+    scenario.friction.scheme = scheme;
+    scenario.dynamics.bit = bit;
+    let reduced = RunSpec::reduced(&scenario);
+    assert!(RunSpec::full(&scenario).duration_s >= cheaper * reduced.duration_s);
+    let (dr, worst_prop, _) = worst_errors(scheme, bit);
     println!(
-        "force: worst DR error {:.2} pp, worst propagation error {:.1} %",
+        "{scheme} {bit:?}: worst DR error {:.2} pp, worst propagation error {:.1} %",
         100.0 * dr,
         100.0 * worst_prop
     );
-    assert!(dr < 0.005, "worst DR error {:.2} pp", 100.0 * dr);
+    assert!(
+        dr < 0.005,
+        "{scheme} {bit:?}: worst DR error {:.2} pp",
+        100.0 * dr
+    );
     assert!(
         worst_prop < 0.05,
-        "worst propagation error {:.1} %",
+        "{scheme} {bit:?}: worst propagation error {:.1} %",
         100.0 * worst_prop
     );
 }
 
 #[test]
+fn force_bit_reduced_run_meets_half_a_point_and_five_percent() {
+    assert_half_a_point_and_five_percent(FrictionScheme::DrDahl, BitMode::Force, 3.3);
+}
+
+#[test]
 fn empirical_zone_reduced_runs_meet_half_a_point_and_five_percent() {
-    for (bit, cheaper) in [(BitMode::Rock, 5.0), (BitMode::Force, 1.3)] {
-        let mut scenario = well_xx1();
-        scenario.friction.scheme = FrictionScheme::DrEmpirical;
-        scenario.dynamics.bit = bit;
-        let reduced = RunSpec::reduced(&scenario);
-        assert!(RunSpec::full(&scenario).duration_s >= cheaper * reduced.duration_s);
-        let (dr, worst_prop, _) = worst_errors(FrictionScheme::DrEmpirical, bit);
-        println!(
-            "dr+empirical {bit:?}: worst DR error {:.2} pp, worst propagation error {:.1} %",
-            100.0 * dr,
-            100.0 * worst_prop
-        );
-        assert!(dr < 0.005, "{bit:?}: worst DR error {:.2} pp", 100.0 * dr);
-        assert!(
-            worst_prop < 0.05,
-            "{bit:?}: worst propagation error {:.1} %",
-            100.0 * worst_prop
-        );
-    }
+    assert_half_a_point_and_five_percent(FrictionScheme::DrEmpirical, BitMode::Rock, 5.0);
+    assert_half_a_point_and_five_percent(FrictionScheme::DrEmpirical, BitMode::Force, 1.3);
 }
