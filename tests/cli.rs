@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{hotadvisor, repo};
+use common::{failure, hotadvisor, repo};
 use serde_json::Value;
 use std::path::Path;
 
@@ -237,27 +237,19 @@ fn modes_json_lists_frequencies_and_bit_participation() {
 #[test]
 fn a_time_step_above_the_bound_is_refused_with_exit_1() {
     let dir = tempfile::tempdir().unwrap();
-    let out = hotadvisor(dir.path())
-        .args([
+    let well = repo("scenarios/well-xx1.toml");
+    let err = failure(
+        dir.path(),
+        &[
             "simulate",
-            repo("scenarios/well-xx1.toml").to_str().unwrap(),
+            well.to_str().unwrap(),
             "--dt",
             "0.002",
             "--duration",
             "1",
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains("stability bound") && !err.contains("panicked"),
-        "{err}"
+        ],
     );
-    assert!(
-        !dir.path().join("reports").exists(),
-        "nothing may be written for a refused run"
-    );
+    assert!(err.contains("stability bound"), "{err}");
 }
 
 #[test]
@@ -321,21 +313,17 @@ fn an_unwritable_report_folder_is_a_clear_error_and_leaves_nothing_behind() {
         "a file where the report folder should be",
     )
     .unwrap();
-    let out = hotadvisor(dir.path())
-        .args([
+    let well = repo("scenarios/well-xx1.toml");
+    let err = failure(
+        dir.path(),
+        &[
             "static",
-            repo("scenarios/well-xx1.toml").to_str().unwrap(),
+            well.to_str().unwrap(),
             "--out",
             "not-a-dir/reports",
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains("not-a-dir") && err.contains("--out") && !err.contains("panicked"),
-        "{err}"
+        ],
     );
+    assert!(err.contains("not-a-dir") && err.contains("--out"), "{err}");
     let names: Vec<String> = std::fs::read_dir(dir.path())
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())

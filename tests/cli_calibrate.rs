@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::hotadvisor;
+use common::{failure, hotadvisor};
 
 use std::path::{Path, PathBuf};
 
@@ -49,14 +49,6 @@ fn float(v: &serde_json::Value, key: &str) -> f64 {
     v[key]
         .as_f64()
         .unwrap_or_else(|| panic!("key `{key}` missing in {v}"))
-}
-
-/// Runs, expects exit code 1 and returns stderr; nothing may have been written.
-fn failure(dir: &Path, args: &[&str]) -> String {
-    let out = hotadvisor(dir).args(args).output().unwrap();
-    assert_eq!(out.status.code(), Some(1), "{args:?}");
-    assert!(!dir.join("reports").exists(), "{args:?} wrote reports");
-    String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
 #[test]

@@ -364,19 +364,9 @@ fn bad_input_is_a_clear_error_and_writes_nothing() {
         ),
     ];
     for (args, expected) in runs {
-        let out = hotadvisor(dir.path())
-            .arg("compare")
-            .args(&args)
-            .output()
-            .unwrap();
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
+        let args: Vec<&str> = std::iter::once("compare").chain(args).collect();
+        let stderr = failure(dir.path(), &args);
         assert!(stderr.contains(expected), "{args:?}: {stderr}");
-        assert!(!stderr.contains("panicked"), "{stderr}");
-        assert!(
-            !dir.path().join("reports").exists(),
-            "{args:?} wrote a report"
-        );
     }
     let out = hotadvisor(dir.path())
         .args([

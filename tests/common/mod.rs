@@ -73,3 +73,14 @@ pub fn hotadvisor(dir: &Path) -> assert_cmd::Command {
     cmd.current_dir(dir);
     cmd
 }
+
+/// Runs `hotadvisor args` in `dir`, expects exit code 1, a message and no panic, and nothing
+/// written under `dir/reports`; returns stderr.
+pub fn failure(dir: &Path, args: &[&str]) -> String {
+    let out = hotadvisor(dir).args(args).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    assert!(!dir.join("reports").exists(), "{args:?} wrote reports");
+    stderr
+}
