@@ -17,6 +17,17 @@ pub struct Exit {
     pub message: String,
 }
 
+impl Exit {
+    /// The exit after Ctrl-C (code 130), saying where the partial results are.
+    pub fn interrupted(message: String) -> anyhow::Error {
+        Exit {
+            code: 130,
+            message: format!("interrupted: {message}"),
+        }
+        .into()
+    }
+}
+
 /// Print the error chain and pick the exit code.
 pub fn finish(outcome: Result<()>) -> ExitCode {
     match outcome {

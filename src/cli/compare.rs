@@ -204,14 +204,10 @@ pub fn run(args: CompareArgs) -> Result<()> {
         common::write_json(target, &page::compare_json(&cases, &result))?;
     }
     if result.interrupted {
-        return Err(common::Exit {
-            code: 130,
-            message: format!(
-                "interrupted: the cases done so far are in {}",
-                dir.display()
-            ),
-        }
-        .into());
+        return Err(common::Exit::interrupted(format!(
+            "the cases done so far are in {}",
+            dir.display()
+        )));
     }
     Ok(())
 }

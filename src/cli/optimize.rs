@@ -118,14 +118,10 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         common::write_json(target, &optimize_page::optimize_json(&scenario, &result))?;
     }
     if result.interrupted {
-        return Err(common::Exit {
-            code: 130,
-            message: format!(
-                "interrupted: the best results so far are in {}",
-                dir.display()
-            ),
-        }
-        .into());
+        return Err(common::Exit::interrupted(format!(
+            "the best results so far are in {}",
+            dir.display()
+        )));
     }
     Ok(())
 }

@@ -140,16 +140,12 @@ pub fn run(args: SweepArgs) -> Result<()> {
         write_atomic(csv, sweep::csv_text(&rows).as_bytes()).with_context(|| "writing --csv")?;
     }
     if outcome.interrupted {
-        return Err(Exit {
-            code: 130,
-            message: format!(
-                "interrupted: {} of {} points written to {}; run again with --resume",
-                outcome.rows_in_file(),
-                todo,
-                output.display()
-            ),
-        }
-        .into());
+        return Err(Exit::interrupted(format!(
+            "{} of {} points written to {}; run again with --resume",
+            outcome.rows_in_file(),
+            todo,
+            output.display()
+        )));
     }
     console.line(format!(
         "{} points already present, {} computed",
