@@ -38,6 +38,25 @@ pub enum Dimension {
     Time,
 }
 
+impl Dimension {
+    /// Every dimension.
+    pub const ALL: [Dimension; 13] = [
+        Dimension::Length,
+        Dimension::Diameter,
+        Dimension::SmallLength,
+        Dimension::Force,
+        Dimension::LinearMass,
+        Dimension::Density,
+        Dimension::Speed,
+        Dimension::FlowRate,
+        Dimension::Frequency,
+        Dimension::Stiffness,
+        Dimension::Mass,
+        Dimension::Pressure,
+        Dimension::Time,
+    ];
+}
+
 /// The unit system used for bare numbers in a file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
 #[serde(rename_all = "lowercase")]

@@ -88,22 +88,7 @@ fn numbers(text: &str) -> Vec<(usize, usize)> {
 }
 
 fn dimensions() -> impl Strategy<Value = Dimension> {
-    use Dimension::*;
-    select(vec![
-        Length,
-        Diameter,
-        SmallLength,
-        Force,
-        LinearMass,
-        Density,
-        Speed,
-        FlowRate,
-        Frequency,
-        Stiffness,
-        Mass,
-        Pressure,
-        Time,
-    ])
+    select(Dimension::ALL.to_vec())
 }
 
 fn systems() -> impl Strategy<Value = UnitSystem> {
