@@ -306,7 +306,9 @@ fn coulomb_loop<const ACC: bool, const COMPANION: u8, const FMA: bool>(
 
 /// Re-anchor the lazy Dahl state of the nodes of a run whose velocity now opposes their
 /// segment: δ at the start of the step becomes the anchor, the new sign the steady state,
-/// and this step's slip the segment's first.
+/// and this step's slip the segment's first. Inlined, so it is compiled with the caller's
+/// instruction set (its `FMA` needs the fused instruction, not a library call).
+#[inline(always)]
 fn dahl_reanchor<const FMA: bool>(
     v: &[f64],
     delta: &mut [f64],
