@@ -330,3 +330,40 @@ fn an_unwritable_report_folder_is_a_clear_error_and_leaves_nothing_behind() {
         .collect();
     assert_eq!(names, vec!["not-a-dir".to_string()]);
 }
+
+#[test]
+fn the_kernel_paths_agree_avx_bit_for_bit_and_baseline_to_round_off() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = repo("scenarios/well-xx1.toml");
+    let run = |simd: Option<&str>| {
+        let mut cmd = hotadvisor(dir.path());
+        if let Some(level) = simd {
+            cmd.env("HOTADVISOR_SIMD", level);
+        } else {
+            cmd.env_remove("HOTADVISOR_SIMD");
+        }
+        let out = cmd
+            .args([
+                "simulate",
+                scenario.to_str().unwrap(),
+                "--duration",
+                "3",
+                "--json",
+                "-",
+            ])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        json_of(&out.stdout)
+    };
+    // The widest path this processor has (AVX-512 here), AVX2, and the baseline.
+    let (widest, avx2, baseline) = (run(None), run(Some("avx2")), run(Some("baseline")));
+    assert_eq!(widest, avx2);
+    for key in ["drag_reduction", "hook_load_mean_N", "propagation_length_m"] {
+        let (a, b) = (avx2[key].as_f64().unwrap(), baseline[key].as_f64().unwrap());
+        assert!(
+            (a - b).abs() <= 1e-8 * a.abs().max(1.0),
+            "{key}: {a} vs {b}"
+        );
+    }
+}

@@ -166,10 +166,10 @@ pub fn run(
     }
 }
 
-/// Which instruction set the fast kernels run with: `"avx2"` when the processor has AVX2
-/// and FMA (detected at run time; results agree with the baseline to round-off), else
-/// `"baseline"`. Setting
-/// `HOTADVISOR_SIMD=baseline` forces the baseline path.
+/// Which instruction set the fast kernels run with, detected at run time: `"avx512"`
+/// (AVX-512 F/DQ/VL with AVX2 and FMA), `"avx2"` (AVX2 and FMA), else `"baseline"`.
+/// `HOTADVISOR_SIMD=avx2` or `HOTADVISOR_SIMD=baseline` narrows the choice. The two AVX paths
+/// give the same results bit for bit; the baseline (no fused multiply-add) agrees to round-off.
 pub fn simd_level() -> &'static str {
     #[cfg(target_arch = "x86_64")]
     {
