@@ -687,7 +687,6 @@ impl<'m> Setup<'m> {
                 self.vars.v[j] - self.period_start_v[j],
             );
             self.period_start_v[j] = self.vars.v[j];
-            self.materialise_dahl(j);
             self.vars.lock_re[j] = 0.0;
             self.vars.lock_im[j] = 0.0;
             if !va.is_finite() || !self.vars.v[j].is_finite() || !self.vars.u[j].is_finite() {
@@ -712,6 +711,9 @@ impl<'m> Setup<'m> {
                 self.va_sum[j] += va;
             }
             let inside = zonal && va > vs;
+            if inside != self.in_zone[j] {
+                self.hand_over_dahl_state(j, inside);
+            }
             self.in_zone[j] = inside;
             zone_count += inside as u32;
             if inside && self.spec.friction.scheme == FrictionScheme::DrEmpirical {
@@ -729,20 +731,24 @@ impl<'m> Setup<'m> {
         Ok(())
     }
 
-    /// Form node j's Dahl state from its lazy segment (outside the zone of `dr+dahl`, see
-    /// [`super::kernel::dahl_materialise`]) and start a new segment, so δ is exact at every
-    /// period end, where the node may enter the zone.
-    fn materialise_dahl(&mut self, j: usize) {
+    /// Node j changes sides of the zone edge at this period end: one entering the zone gets
+    /// its Dahl state formed from its lazy segment (outside the zone of `dr+dahl`, see
+    /// [`super::kernel::dahl_materialise`]), because inside it is integrated every step; one
+    /// leaving starts a lazy segment from its current state in the direction it moves.
+    fn hand_over_dahl_state(&mut self, j: usize, entering: bool) {
         let x = &mut self.vars;
-        if x.dahl_slip[j] != 0.0 {
-            x.delta[j] = super::kernel::dahl_materialise::<false>(
-                x.delta[j],
-                x.dahl_slip[j],
-                x.dahl_steady[j],
-            );
-            x.dahl_slip[j] = 0.0;
+        if entering {
+            if x.dahl_slip[j] != 0.0 {
+                x.delta[j] = super::kernel::dahl_materialise::<false>(
+                    x.delta[j],
+                    x.dahl_slip[j],
+                    x.dahl_steady[j],
+                );
+                x.dahl_slip[j] = 0.0;
+            }
+        } else {
+            x.dahl_steady[j] = self.scalars.delta0.copysign(x.v[j]);
         }
-        x.dahl_steady[j] = self.scalars.delta0.copysign(x.v[j]);
     }
 
     /// Mean force and equivalent damping of an empirical-zone node (MODEL.md Section 6).
