@@ -31,7 +31,7 @@ pub(crate) struct NodeVars {
     /// Velocity at t_{n+½} (m/s).
     pub v: Vec<f64>,
     /// Dahl state δ (m). Outside the zone of `dr+dahl` it is the anchor of a lazy update
-    /// (see [`dahl_materialise`]); everywhere else, and at every period end, the state itself.
+    /// (see [`dahl_materialise`]); everywhere else the state itself.
     pub delta: Vec<f64>,
     /// Outside the zone of `dr+dahl`: the slip since the anchor over δ0, Σ|v|·dt/δ0.
     pub dahl_slip: Vec<f64>,
@@ -112,8 +112,8 @@ pub(crate) fn dahl_update<const FMA: bool>(delta: f64, v: f64, s: &StepScalars) 
 
 /// The lazy form of [`dahl_update`] outside the zone: while v keeps one sign the exact updates
 /// compose, `δ = δss + (δa − δss)·exp(−Σ|v|·dt/δ0)`, so only the slip is summed per step and δ
-/// is formed from the anchor δa when v reverses and at every period end (where a node may
-/// enter the zone). Same law to round-off, one exp per reversal instead of one per node-step.
+/// is formed from the anchor δa when v reverses and when the node enters the zone (at a period
+/// end). Same law to round-off, one exp per reversal instead of one per node-step.
 #[inline(always)]
 pub(crate) fn dahl_materialise<const FMA: bool>(
     anchor: f64,
