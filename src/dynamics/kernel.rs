@@ -33,11 +33,9 @@ pub(crate) struct NodeVars {
     /// Dahl state δ (m). Outside the zone of `dr+dahl` it is the anchor of a lazy update
     /// (see [`dahl_materialise`]); everywhere else the state itself.
     pub delta: Vec<f64>,
-    /// Outside the zone of `dr+dahl`: the slip since the anchor over δ0, Σ|v|·dt/δ0.
+    /// Outside the zone of `dr+dahl`: the signed slip since the anchor over δ0, Σv·dt/δ0 (v
+    /// keeps one sign within a segment, so its sign is the direction δ is driven).
     pub dahl_slip: Vec<f64>,
-    /// Outside the zone of `dr+dahl`: the steady state ±δ0 the slip since the anchor drives
-    /// δ toward (the sign of the velocity since the anchor).
-    pub dahl_steady: Vec<f64>,
     /// Low-passed velocity v̄ (m/s) for the empirical zone.
     pub vbar: Vec<f64>,
     /// Lock-in accumulators Σ v·cos(ωt), Σ v·sin(ωt).
@@ -111,16 +109,18 @@ pub(crate) fn dahl_update<const FMA: bool>(delta: f64, v: f64, s: &StepScalars) 
 }
 
 /// The lazy form of [`dahl_update`] outside the zone: while v keeps one sign the exact updates
-/// compose, `δ = δss + (δa − δss)·exp(−Σ|v|·dt/δ0)`, so only the slip is summed per step and δ
+/// compose, `δ = δss + (δa − δss)·exp(−|Σv·dt|/δ0)` with `δss = δ0·sgn(Σv·dt)`, so only the
+/// signed slip is summed per step and δ
 /// is formed from the anchor δa when v reverses and when the node enters the zone (at a period
 /// end). Same law to round-off, one exp per reversal instead of one per node-step.
 #[inline(always)]
 pub(crate) fn dahl_materialise<const FMA: bool>(
     anchor: f64,
-    slip_over_delta0: f64,
-    steady: f64,
+    signed_slip_over_delta0: f64,
+    delta0: f64,
 ) -> f64 {
-    steady + (anchor - steady) * fastmath::exp::<FMA>(-slip_over_delta0)
+    let steady = delta0.copysign(signed_slip_over_delta0);
+    steady + (anchor - steady) * fastmath::exp::<FMA>(-signed_slip_over_delta0.abs())
 }
 
 /// D-R steady-state coefficient at |v| (m/s), MODEL.md Eq. 11–12, branch-free, in the
@@ -198,7 +198,6 @@ struct Run<'a> {
     im: &'a mut [f64],
     delta: &'a mut [f64],
     slip: &'a mut [f64],
-    steady: &'a mut [f64],
     vbar: &'a mut [f64],
     fsum: &'a mut [f64],
 }
@@ -211,7 +210,6 @@ fn run_of<'a>(c: &'a NodeConsts, x: &'a mut NodeVars, lo: usize, hi: usize) -> R
         v,
         delta,
         dahl_slip,
-        dahl_steady,
         vbar,
         lock_re,
         lock_im,
@@ -233,7 +231,6 @@ fn run_of<'a>(c: &'a NodeConsts, x: &'a mut NodeVars, lo: usize, hi: usize) -> R
         im: &mut lock_im[lo..hi],
         delta: &mut delta[lo..hi],
         slip: &mut dahl_slip[lo..hi],
-        steady: &mut dahl_steady[lo..hi],
         vbar: &mut vbar[lo..hi],
         fsum: &mut friction_sum[lo..hi],
     }
@@ -261,15 +258,13 @@ fn coulomb_loop<const ACC: bool, const COMPANION: u8, const FMA: bool>(
     cap: &[f64],
     m_dt: &[f64],
     slip: &mut [f64],
-    steady: &[f64],
     vbar: &mut [f64],
     fsum: &mut [f64],
 ) -> u64 {
-    let (cap, m_dt, slip, steady, vbar, fsum) = (
+    let (cap, m_dt, slip, vbar, fsum) = (
         &cap[..n],
         &m_dt[..n],
         &mut slip[..n],
-        &steady[..n],
         &mut vbar[..n],
         &mut fsum[..n],
     );
@@ -284,9 +279,9 @@ fn coulomb_loop<const ACC: bool, const COMPANION: u8, const FMA: bool>(
             if COMPANION == companion::DAHL {
                 // Sum the slip while v keeps the segment's sign; a reversal is re-anchored
                 // by the caller (`Kernels::coulomb`), which then counts this step's slip.
-                let against = vn * steady[i] < 0.0;
+                let against = vn * slip[i] < 0.0;
                 reversed |= against as u64;
-                let step_slip = vn.abs() * s.dt_over_delta0;
+                let step_slip = vn * s.dt_over_delta0;
                 slip[i] = if against {
                     slip[i]
                 } else {
@@ -305,22 +300,15 @@ fn coulomb_loop<const ACC: bool, const COMPANION: u8, const FMA: bool>(
 }
 
 /// Re-anchor the lazy Dahl state of the nodes of a run whose velocity now opposes their
-/// segment: δ at the start of the step becomes the anchor, the new sign the steady state,
-/// and this step's slip the segment's first. Inlined, so it is compiled with the caller's
+/// segment: δ at the start of the step becomes the anchor and this step's slip the new
+/// segment's first. Inlined, so it is compiled with the caller's
 /// instruction set (its `FMA` needs the fused instruction, not a library call).
 #[inline(always)]
-fn dahl_reanchor<const FMA: bool>(
-    v: &[f64],
-    delta: &mut [f64],
-    slip: &mut [f64],
-    steady: &mut [f64],
-    s: &StepScalars,
-) {
-    for (((&vn, delta), slip), steady) in v.iter().zip(delta).zip(slip).zip(steady) {
-        if vn * *steady < 0.0 {
-            *delta = dahl_materialise::<FMA>(*delta, *slip, *steady);
-            *steady = s.delta0.copysign(vn);
-            *slip = vn.abs() * s.dt_over_delta0;
+fn dahl_reanchor<const FMA: bool>(v: &[f64], delta: &mut [f64], slip: &mut [f64], s: &StepScalars) {
+    for ((&vn, delta), slip) in v.iter().zip(delta).zip(slip) {
+        if vn * *slip < 0.0 {
+            *delta = dahl_materialise::<FMA>(*delta, *slip, s.delta0);
+            *slip = vn * s.dt_over_delta0;
         }
     }
 }
@@ -483,7 +471,6 @@ impl Kernels<'_> {
             im,
             delta,
             slip,
-            steady,
             vbar,
             fsum,
         } = run_of(c, x, lo, hi);
@@ -504,12 +491,11 @@ impl Kernels<'_> {
             &c.stick_cap[lo..hi],
             &c.m_over_dt[lo..hi],
             slip,
-            steady,
             vbar,
             fsum,
         );
         if COMPANION == companion::DAHL && reversed != 0 {
-            dahl_reanchor::<FMA>(v, delta, slip, steady, s);
+            dahl_reanchor::<FMA>(v, delta, slip, s);
         }
     }
 
@@ -749,22 +735,25 @@ mod tests {
             })
             .collect();
         let mut eager = 0.3e-4;
-        let (mut anchor, mut slip, mut steady) = (eager, 0.0, s.delta0);
+        let (mut anchor, mut slip) = (eager, 0.0);
         for &v in &velocities {
             eager = dahl_update::<false>(eager, v, &s);
             // One node of the fused loop, then its re-anchoring.
-            if v * steady < 0.0 {
+            if v * slip < 0.0 {
                 dahl_reanchor::<false>(
                     &[v],
                     std::slice::from_mut(&mut anchor),
                     std::slice::from_mut(&mut slip),
-                    std::slice::from_mut(&mut steady),
                     &s,
                 );
             } else {
-                slip += v.abs() * s.dt_over_delta0;
+                slip += v * s.dt_over_delta0;
             }
-            let lazy = dahl_materialise::<false>(anchor, slip, steady);
+            let lazy = if slip == 0.0 {
+                anchor
+            } else {
+                dahl_materialise::<false>(anchor, slip, s.delta0)
+            };
             assert!((lazy - eager).abs() < 1e-12 * s.delta0, "{lazy} vs {eager}");
         }
     }

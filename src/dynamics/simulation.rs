@@ -319,7 +319,6 @@ impl<'m> Setup<'m> {
             v: vec![vs; nodes],
             delta: vec![delta_init; nodes],
             dahl_slip: vec![0.0; nodes],
-            dahl_steady: vec![delta0.copysign(vs); nodes],
             vbar: vec![vs; nodes],
             lock_re: vec![0.0; nodes],
             lock_im: vec![0.0; nodes],
@@ -711,8 +710,8 @@ impl<'m> Setup<'m> {
                 self.va_sum[j] += va;
             }
             let inside = zonal && va > vs;
-            if inside != self.in_zone[j] {
-                self.hand_over_dahl_state(j, inside);
+            if inside && !self.in_zone[j] {
+                self.form_dahl_state(j);
             }
             self.in_zone[j] = inside;
             zone_count += inside as u32;
@@ -731,23 +730,19 @@ impl<'m> Setup<'m> {
         Ok(())
     }
 
-    /// Node j changes sides of the zone edge at this period end: one entering the zone gets
-    /// its Dahl state formed from its lazy segment (outside the zone of `dr+dahl`, see
-    /// [`super::kernel::dahl_materialise`]), because inside it is integrated every step; one
-    /// leaving starts a lazy segment from its current state in the direction it moves.
-    fn hand_over_dahl_state(&mut self, j: usize, entering: bool) {
+    /// Node j enters the zone at this period end: inside, its Dahl state is integrated every
+    /// step, so form it from its lazy segment (see [`super::kernel::dahl_materialise`]). A node
+    /// leaving the zone needs nothing: its slip is zero, so its lazy segment starts from its
+    /// current state.
+    fn form_dahl_state(&mut self, j: usize) {
         let x = &mut self.vars;
-        if entering {
-            if x.dahl_slip[j] != 0.0 {
-                x.delta[j] = super::kernel::dahl_materialise::<false>(
-                    x.delta[j],
-                    x.dahl_slip[j],
-                    x.dahl_steady[j],
-                );
-                x.dahl_slip[j] = 0.0;
-            }
-        } else {
-            x.dahl_steady[j] = self.scalars.delta0.copysign(x.v[j]);
+        if x.dahl_slip[j] != 0.0 {
+            x.delta[j] = super::kernel::dahl_materialise::<false>(
+                x.delta[j],
+                x.dahl_slip[j],
+                self.scalars.delta0,
+            );
+            x.dahl_slip[j] = 0.0;
         }
     }
 
