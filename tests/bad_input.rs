@@ -163,7 +163,7 @@ fn every_case_expects_the_input_named_and_names_are_unique() {
             case.name
         );
         assert!(
-            !(case.success && !case.expect.is_empty()),
+            !case.success || case.expect.is_empty(),
             "{}: a control lists no error substrings",
             case.name
         );

@@ -6,7 +6,7 @@
 //! baseline kernels, where a fused multiply-add would be a library call).
 
 const LOG2_E: f64 = std::f64::consts::LOG2_E;
-const LN2_HI: f64 = 6.931_471_803_691_238_2e-1;
+const LN2_HI: f64 = 6.931_471_803_691_238e-1;
 const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
 /// 1.5·2^52: adding it rounds to an integer held in the low mantissa bits.
 const ROUND_MAGIC: f64 = 6_755_399_441_055_744.0;
@@ -77,6 +77,8 @@ fn estrin<const N: usize, const FMA: bool>(x: f64, c: &[f64; N]) -> f64 {
 /// `e^x` for `x ≤ 0` (and small positive x), branch-free; `x` below −700 gives ~1e-304.
 #[inline(always)]
 pub fn exp<const FMA: bool>(x: f64) -> f64 {
+    // Plain compares, like `kernel::clamp_symmetric` (NaN passes through as with `clamp`).
+    #[allow(clippy::manual_clamp)]
     let x = if x < -700.0 {
         -700.0
     } else if x > 700.0 {

@@ -126,13 +126,14 @@ pub fn propagation(model: &DynamicModel, mean_va: &[f64]) -> Propagation {
             bottom = hu;
         }
     }
+    let other = |j: usize| above(j) && !(in_run && (top..=bottom).contains(&j));
     let mut others = Vec::new();
     let mut count = 0;
     let mut j = 1;
     while j <= n {
-        if above(j) && !(in_run && j >= top && j <= bottom) {
+        if other(j) {
             let start = j;
-            while j < n && above(j + 1) && !(in_run && j + 1 >= top && j + 1 <= bottom) {
+            while j < n && other(j + 1) {
                 j += 1;
             }
             count += j - start + 1;

@@ -59,6 +59,9 @@ pub struct Sensitivity {
     pub drag_reduction_change: (f64, f64),
 }
 
+/// DR map: placements (m), amplitudes (N), DR[amplitude][placement].
+pub type DrMap = (Vec<f64>, Vec<f64>, Vec<Vec<f64>>);
+
 /// Everything the optimiser found.
 #[derive(Debug, Clone, Serialize)]
 pub struct OptimiseResult {
@@ -80,8 +83,8 @@ pub struct OptimiseResult {
     pub tool_curve_setting: Option<(f64, f64)>,
     /// Sensitivity of DR around the best point.
     pub sensitivity: Vec<Sensitivity>,
-    /// DR map at the best frequency: placements (m), amplitudes (N), DR[amplitude][placement].
-    pub dr_map: Option<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>)>,
+    /// DR map at the best frequency.
+    pub dr_map: Option<DrMap>,
     /// DR against frequency at the best amplitude and placement: (Hz, DR, feasible).
     pub dr_vs_frequency: Vec<(f64, f64, bool)>,
     /// Axial modes at the best placement: (Hz, coupling to the bit through the HOT).

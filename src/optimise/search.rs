@@ -79,7 +79,12 @@ impl<T: Clone> SearchLog<T> {
         self.trials
             .iter()
             .map(|t| {
-                if t.feasible && !(t.score <= best) {
+                // Better, or the first feasible one (best is NaN until then).
+                let not_worse_or_equal = !matches!(
+                    t.score.partial_cmp(&best),
+                    Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+                );
+                if t.feasible && not_worse_or_equal {
                     best = t.score;
                 }
                 best

@@ -272,7 +272,7 @@ impl Mesh {
         let md = self.bit_md_m() - distance_m;
         match self.node_md_m.binary_search_by(|x| x.total_cmp(&md)) {
             Ok(i) => i,
-            Err(i) if i == 0 => 0,
+            Err(0) => 0,
             Err(i) if i >= self.node_md_m.len() => self.node_md_m.len() - 1,
             Err(i) => {
                 if md - self.node_md_m[i - 1] < self.node_md_m[i] - md {

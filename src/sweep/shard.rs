@@ -83,7 +83,7 @@ mod tests {
     #[test]
     fn shards_partition_the_grid() {
         for n in [1, 2, 3, 4, 6, 12] {
-            let mut count = vec![0; 12];
+            let mut count = [0; 12];
             for k in 1..=n {
                 (0..12)
                     .filter(|&i| Shard { k, n }.contains(i))
