@@ -3,18 +3,9 @@
 
 mod common;
 
-use common::{failure, hotadvisor, repo};
+use common::{failure, hotadvisor, json_stdout, repo};
 use serde_json::Value;
 use std::path::Path;
-
-fn json_of(output: &[u8]) -> Value {
-    serde_json::from_slice(output).unwrap_or_else(|e| {
-        panic!(
-            "stdout is not JSON ({e}): {}",
-            String::from_utf8_lossy(output)
-        )
-    })
-}
 
 /// A copy of the reference well with a short reduced run and a small optimiser budget.
 fn quick_scenario(dir: &Path) -> std::path::PathBuf {
@@ -28,21 +19,12 @@ fn quick_scenario(dir: &Path) -> std::path::PathBuf {
 #[test]
 fn static_json_has_the_summary_keys_and_nothing_else_on_stdout() {
     let dir = tempfile::tempdir().unwrap();
-    let out = hotadvisor(dir.path())
-        .args([
-            "static",
-            repo("scenarios/well-xx1.toml").to_str().unwrap(),
-            "--json",
-            "-",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v = json_of(&out.stdout);
+    let v = json_stdout(hotadvisor(dir.path()).args([
+        "static",
+        repo("scenarios/well-xx1.toml").to_str().unwrap(),
+        "--json",
+        "-",
+    ]));
     for key in [
         "hook_load_N",
         "pickup_hook_load_N",
@@ -73,29 +55,20 @@ fn simulate_json_has_the_metric_keys_and_is_the_same_for_any_thread_count() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = repo("scenarios/well-xx1.toml");
     let run = |threads: &str| {
-        let out = hotadvisor(dir.path())
-            .args([
-                "--threads",
-                threads,
-                "simulate",
-                scenario.to_str().unwrap(),
-                "--duration",
-                "3",
-                "--amplitude",
-                "4.5klbf",
-                "--placement",
-                "1300ft",
-                "--json",
-                "-",
-            ])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        json_of(&out.stdout)
+        json_stdout(hotadvisor(dir.path()).args([
+            "--threads",
+            threads,
+            "simulate",
+            scenario.to_str().unwrap(),
+            "--duration",
+            "3",
+            "--amplitude",
+            "4.5klbf",
+            "--placement",
+            "1300ft",
+            "--json",
+            "-",
+        ]))
     };
     let (a, b) = (run("1"), run("2"));
     assert_eq!(a, b);
@@ -127,23 +100,14 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = quick_scenario(dir.path());
     let run = |threads: &str| {
-        let out = hotadvisor(dir.path())
-            .args([
-                "--threads",
-                threads,
-                "optimize",
-                scenario.to_str().unwrap(),
-                "--json",
-                "-",
-            ])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let mut v = json_of(&out.stdout);
+        let mut v = json_stdout(hotadvisor(dir.path()).args([
+            "--threads",
+            threads,
+            "optimize",
+            scenario.to_str().unwrap(),
+            "--json",
+            "-",
+        ]));
         v.as_object_mut().unwrap().remove("wall_s");
         v
     };
@@ -207,23 +171,14 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
 #[test]
 fn modes_json_lists_frequencies_and_bit_participation() {
     let dir = tempfile::tempdir().unwrap();
-    let out = hotadvisor(dir.path())
-        .args([
-            "modes",
-            repo("scenarios/well-xx1.toml").to_str().unwrap(),
-            "--band",
-            "0-40",
-            "--json",
-            "-",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v = json_of(&out.stdout);
+    let v = json_stdout(hotadvisor(dir.path()).args([
+        "modes",
+        repo("scenarios/well-xx1.toml").to_str().unwrap(),
+        "--band",
+        "0-40",
+        "--json",
+        "-",
+    ]));
     let modes = v["modes"].as_array().unwrap();
     assert!(modes.len() > 40);
     assert!(modes
@@ -342,19 +297,14 @@ fn the_kernel_paths_agree_avx_bit_for_bit_and_baseline_to_round_off() {
         } else {
             cmd.env_remove("HOTADVISOR_SIMD");
         }
-        let out = cmd
-            .args([
-                "simulate",
-                scenario.to_str().unwrap(),
-                "--duration",
-                "3",
-                "--json",
-                "-",
-            ])
-            .output()
-            .unwrap();
-        assert!(out.status.success());
-        json_of(&out.stdout)
+        json_stdout(cmd.args([
+            "simulate",
+            scenario.to_str().unwrap(),
+            "--duration",
+            "3",
+            "--json",
+            "-",
+        ]))
     };
     // The widest path this processor has (AVX-512 here), AVX2, and the baseline.
     let (widest, avx2, baseline) = (run(None), run(Some("avx2")), run(Some("baseline")));

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{failure, hotadvisor};
+use common::{failure, hotadvisor, json_stdout};
 
 use std::path::{Path, PathBuf};
 
@@ -26,18 +26,7 @@ fn lab_file(file: &str) -> PathBuf {
 
 /// Runs with `--json -` and returns the parsed JSON on stdout.
 fn json_of(dir: &Path, args: &[&str]) -> serde_json::Value {
-    let out = hotadvisor(dir)
-        .args(args)
-        .args(["--json", "-"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout)
-        .unwrap_or_else(|e| panic!("{args:?}: stdout is not JSON: {e}"))
+    json_stdout(hotadvisor(dir).args(args).args(["--json", "-"]))
 }
 
 fn assert_svg(path: &Path) {

@@ -221,26 +221,16 @@ fn compare_at_writes_a_parseable_report_and_is_independent_of_threads() {
     let mut results = Vec::new();
     for threads in ["1", "2"] {
         let dir = tempfile::tempdir().unwrap();
-        let out = hotadvisor(dir.path())
-            .args([
-                "compare",
-                scenario.to_str().unwrap(),
-                "--at",
-                "amplitude=20kN,frequency=15,placement=400",
-                "--threads",
-                threads,
-                "--json",
-                "-",
-            ])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let stdout: serde_json::Value =
-            serde_json::from_slice(&out.stdout).expect("--json - keeps stdout clean");
+        let stdout = json_stdout(hotadvisor(dir.path()).args([
+            "compare",
+            scenario.to_str().unwrap(),
+            "--at",
+            "amplitude=20kN,frequency=15,placement=400",
+            "--threads",
+            threads,
+            "--json",
+            "-",
+        ]));
         let report = dir.path().join("reports/well-xx1-bhas");
         let html = std::fs::read_to_string(report.join("compare.html")).unwrap();
         let options = roxmltree::ParsingOptions {

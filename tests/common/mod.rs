@@ -84,3 +84,20 @@ pub fn failure(dir: &Path, args: &[&str]) -> String {
     assert!(!dir.join("reports").exists(), "{args:?} wrote reports");
     stderr
 }
+
+/// Runs `cmd`, expects success, and returns its stdout parsed as JSON (a command run with
+/// `--json -` writes nothing else there).
+pub fn json_stdout(cmd: &mut assert_cmd::Command) -> serde_json::Value {
+    let out = cmd.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!(
+            "stdout is not JSON ({e}): {}",
+            String::from_utf8_lossy(&out.stdout)
+        )
+    })
+}
