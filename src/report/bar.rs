@@ -5,8 +5,8 @@ use plotters::series::DashedLineSeries;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::svg_util::{
-    chart_err, clamp_size, clean_text, draw_boxed_label, format_tick, hex, insert_desc, ok,
-    text_width, tick_label_len, Extent, FONT, MARKER_COLOURS, PALETTE,
+    chart_err, clamp_size, clean_text, draw_boxed_label, format_tick, hex, insert_desc,
+    no_data_text, ok, text_width, tick_label_len, Extent, FONT, MARKER_COLOURS, PALETTE,
 };
 use super::{Marker, ReportError};
 
@@ -242,16 +242,8 @@ impl BarChart {
             }
 
             if n == 0 || ng == 0 {
-                let font = (FONT, 18)
-                    .into_font()
-                    .color(&RGBColor(120, 120, 120))
-                    .pos(Pos::new(HPos::Center, VPos::Center));
                 chart
-                    .draw_series(std::iter::once(Text::new(
-                        "no data",
-                        (xmax / 2.0, (lo + hi) / 2.0),
-                        font,
-                    )))
+                    .draw_series(std::iter::once(no_data_text((xmax / 2.0, (lo + hi) / 2.0))))
                     .map_err(&err)?;
             }
             if ng > 0 {

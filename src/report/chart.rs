@@ -3,13 +3,12 @@
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::series::DashedLineSeries;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::downsample::{downsample_min_max, MAX_DRAWN_POINTS};
 use super::svg_util::{
     chart_err, clamp_size, clean_text, corner, corner_ink, draw_boxed_label, format_tick, hex,
-    insert_desc, ok, text_width, tick_label_len, Extent, FONT, MARKER_COLOURS, PALETTE,
-    SHADE_COLOURS,
+    insert_desc, no_data_text, ok, text_width, tick_label_len, Extent, FONT, MARKER_COLOURS,
+    PALETTE, SHADE_COLOURS,
 };
 use super::ReportError;
 
@@ -400,16 +399,11 @@ impl LineChart {
             }
 
             if !has_data {
-                let font = (FONT, 18)
-                    .into_font()
-                    .color(&RGBColor(120, 120, 120))
-                    .pos(Pos::new(HPos::Center, VPos::Center));
                 chart
-                    .draw_series(std::iter::once(Text::new(
-                        "no data",
-                        ((x0 + x1) / 2.0, (y0 + y1) / 2.0),
-                        font,
-                    )))
+                    .draw_series(std::iter::once(no_data_text((
+                        (x0 + x1) / 2.0,
+                        (y0 + y1) / 2.0,
+                    ))))
                     .map_err(&err)?;
             }
             if !labels.is_empty() {

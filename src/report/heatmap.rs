@@ -4,7 +4,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::svg_util::{
-    chart_err, clamp_size, clean_text, format_tick, hex, insert_desc, ok, text_width,
+    chart_err, clamp_size, clean_text, format_tick, hex, insert_desc, no_data_text, ok, text_width,
     tick_label_len, Extent, FONT,
 };
 use super::ReportError;
@@ -221,16 +221,11 @@ impl HeatMap {
             }
             chart.draw_series(rects).map_err(&err)?;
             if cells == 0 {
-                let font = (FONT, 18)
-                    .into_font()
-                    .color(&RGBColor(120, 120, 120))
-                    .pos(Pos::new(HPos::Center, VPos::Center));
                 chart
-                    .draw_series(std::iter::once(Text::new(
-                        "no data",
-                        ((x0 + x1) / 2.0, (y0 + y1) / 2.0),
-                        font,
-                    )))
+                    .draw_series(std::iter::once(no_data_text((
+                        (x0 + x1) / 2.0,
+                        (y0 + y1) / 2.0,
+                    ))))
                     .map_err(&err)?;
             }
             if let Some(p) = best {

@@ -12,6 +12,15 @@ pub(crate) const FONT: &str = "sans-serif";
 /// Values with a larger magnitude are treated like non-finite ones (not plottable).
 pub(crate) const MAX_ABS: f64 = 1e100;
 
+/// The grey, centred "no data" label an empty chart shows at `at` (data coordinates).
+pub(crate) fn no_data_text(at: (f64, f64)) -> Text<'static, (f64, f64), &'static str> {
+    let font = (FONT, 18)
+        .into_font()
+        .color(&RGBColor(120, 120, 120))
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    Text::new("no data", at, font)
+}
+
 /// Series colours (Tableau 10), distinct on white and for most colour-blind readers.
 pub(crate) const PALETTE: [RGBColor; 10] = [
     RGBColor(0x1f, 0x77, 0xb4),
