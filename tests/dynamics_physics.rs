@@ -181,6 +181,39 @@ fn coulomb_mean_friction_under_vibration_follows_the_arcsine_law() {
     }
 }
 
+/// MODEL.md Section 6 (v4): in the empirical zone the mean force follows the sign of the
+/// node's mean velocity over the last whole period, so a node driven at `vs + va·cos ωt`
+/// feels a cycle-mean friction of μdf(ξ)·N for any ξ = va/vs, also far above the ξ ≈ 6.4 where
+/// a low-passed velocity would change sign within each cycle. Both steppers.
+#[test]
+fn empirical_zone_cycle_mean_friction_is_the_lab_mean_for_any_velocity_ratio() {
+    let (vs, friction, f) = (0.01, 25.0, 10.0);
+    let model = driven_node(vs, friction);
+    let scenario = well_xx1();
+    for ratio in [2.0, 5.0, 10.0, 30.0, 100.0] {
+        let amplitude = ratio * vs * 1000.0 * 2.0 * PI * f;
+        let mut spec = short(RunSpec::full(&scenario), 30.0, 10.0).with_hot(amplitude, f);
+        spec.friction.scheme = FrictionScheme::DrEmpirical;
+        spec.bit = BitMode::Force;
+        spec.time_step = TimeStep::Fixed(1e-4);
+        let sliding_mu = spec.friction.dieterich_ruina.mu(vs);
+        for stepper in [Stepper::Fast, Stepper::Reference] {
+            let raw = run(&model, &spec, stepper).unwrap();
+            let xi = raw.mean_va_m_per_s[1] / vs;
+            let expected = spec.friction.empirical.mean_coefficient(xi, sliding_mu) / sliding_mu;
+            let measured = -raw.mean_friction_n[1] / friction;
+            println!(
+                "{stepper:?} ξ {xi:.2}: mean friction / μdf·N {:.5}",
+                measured / expected
+            );
+            assert!(
+                (measured / expected - 1.0).abs() < 0.01,
+                "{stepper:?} ξ {xi:.2}: cycle-mean friction {measured:.5}·μs·N, μdf·N = {expected:.5}·μs·N"
+            );
+        }
+    }
+}
+
 #[test]
 fn energy_balances_over_a_run() {
     let scenario = well_xx1();

@@ -50,7 +50,8 @@ pub(crate) struct NodeVars {
 
 /// Vibrating-zone coefficients of the empirical law, refreshed each period.
 pub(crate) struct EmpiricalZone {
-    /// Mean friction magnitude μdf·N (N).
+    /// Signed mean friction force `−μdf·N·sgn(v̄T)` (N), v̄T the node's mean velocity over the
+    /// last complete period, held over the next one (MODEL.md Section 6, v4).
     pub mean_force: Vec<f64>,
     /// Equivalent damping ceq (N·s/m).
     pub ceq: Vec<f64>,
@@ -388,7 +389,7 @@ fn empirical_loop<const ACC: bool>(
         s,
         [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im],
         |vt, i| {
-            let mean = -mean_force[i].copysign(vbar[i]);
+            let mean = mean_force[i];
             let trial = vt + dt_m[i] * mean;
             let vn = (trial + a[i] * vbar[i]) * inv[i];
             if ACC {
@@ -546,8 +547,8 @@ impl Kernels<'_> {
         );
     }
 
-    /// Empirical zone: mean force `−μdf·N·sgn(v̄)` plus implicit equivalent damping
-    /// `−ceq·(v − v̄)` (MODEL.md Section 6, `dr+empirical`).
+    /// Empirical zone: mean force `−μdf·N·sgn(v̄T)` (v̄T held from the last period) plus
+    /// implicit equivalent damping `−ceq·(v − v̄)` (MODEL.md Section 6 v4, `dr+empirical`).
     #[inline(always)]
     pub fn empirical<const ACC: bool>(
         &self,

@@ -265,6 +265,9 @@ struct Setup<'m> {
     stuck_snapshots: usize,
     energy: Option<EnergyLedger>,
     period_start_v: Vec<f64>,
+    /// Displacement at the start of the current period (m): its change over the period is
+    /// the DC term of the lock-in window, the empirical zone's mean-force direction.
+    period_start_u: Vec<f64>,
     wob_now: f64,
     hot_force_now: f64,
 }
@@ -390,6 +393,7 @@ impl<'m> Setup<'m> {
             stuck_snapshots: 0,
             energy: None,
             period_start_v: vec![vs; nodes],
+            period_start_u: model.initial_displacement_m.clone(),
             wob_now: model.wob_set_point_n,
             hot_force_now: 0.0,
         })
@@ -512,7 +516,7 @@ impl<'m> Setup<'m> {
                     (v_new, friction)
                 }
                 (FrictionScheme::DrEmpirical, true) => {
-                    let mean = -self.emp.mean_force[j].copysign(x.vbar[j]);
+                    let mean = self.emp.mean_force[j];
                     let trial = trial + c.dt_over_m[j] * mean;
                     let v_new =
                         (trial + self.emp.ceq_dt_over_m[j] * x.vbar[j]) * self.emp.inv_one_plus[j];
@@ -686,6 +690,8 @@ impl<'m> Setup<'m> {
                 self.vars.v[j] - self.period_start_v[j],
             );
             self.period_start_v[j] = self.vars.v[j];
+            let period_mean_v = (self.vars.u[j] - self.period_start_u[j]) * self.spec.frequency_hz;
+            self.period_start_u[j] = self.vars.u[j];
             self.vars.lock_re[j] = 0.0;
             self.vars.lock_im[j] = 0.0;
             if !va.is_finite() || !self.vars.v[j].is_finite() || !self.vars.u[j].is_finite() {
@@ -716,7 +722,7 @@ impl<'m> Setup<'m> {
             self.in_zone[j] = inside;
             zone_count += inside as u32;
             if inside && self.spec.friction.scheme == FrictionScheme::DrEmpirical {
-                self.set_empirical_coefficients(j, va);
+                self.set_empirical_coefficients(j, va, period_mean_v);
             }
         }
         if accumulate {
@@ -746,8 +752,10 @@ impl<'m> Setup<'m> {
         }
     }
 
-    /// Mean force and equivalent damping of an empirical-zone node (MODEL.md Section 6).
-    fn set_empirical_coefficients(&mut self, j: usize, va: f64) {
+    /// Mean force and equivalent damping of an empirical-zone node for the next period
+    /// (MODEL.md Section 6): the mean force opposes `period_mean_v`, the node's mean velocity
+    /// over the period just ended (v4; at zone entry, the period that put it in the zone).
+    fn set_empirical_coefficients(&mut self, j: usize, va: f64, period_mean_v: f64) {
         let vs = self.model.sliding_velocity_m_per_s;
         let xi = va / vs;
         let cap = self.model.node_sliding_friction_n[j];
@@ -758,7 +766,7 @@ impl<'m> Setup<'m> {
             .mean_coefficient(xi, self.sliding_mu);
         let ceq = 4.0 * cap * (1.0 - 1.0 / (xi * xi)).max(0.0).sqrt() / (PI * va);
         let a = self.consts.dt_over_m[j] * ceq;
-        self.emp.mean_force[j] = cap * mu_df / self.sliding_mu;
+        self.emp.mean_force[j] = -(cap * mu_df / self.sliding_mu).copysign(period_mean_v);
         self.emp.ceq[j] = ceq;
         self.emp.ceq_dt_over_m[j] = a;
         self.emp.inv_one_plus[j] = 1.0 / (1.0 + a);
