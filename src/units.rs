@@ -280,6 +280,15 @@ pub fn format_force(newtons: f64) -> String {
     )
 }
 
+/// Format a torque for people: kN·m and kft·lbf side by side, e.g. `"12.3 kN·m (9.07 kft·lbf)"`.
+pub fn format_torque(newton_metres: f64) -> String {
+    format!(
+        "{:.2} kN·m ({:.2} kft·lbf)",
+        newton_metres / 1e3,
+        newton_metres / 1_355.817_948_331_4
+    )
+}
+
 /// Format a length for people: m and ft side by side, e.g. `"400.0 m (1312 ft)"`.
 pub fn format_length(metres: f64) -> String {
     format!("{:.1} m ({:.0} ft)", metres, metres / 0.3048)

@@ -29,6 +29,7 @@ fn dp(length_m: f64) -> Section {
         youngs_modulus_pa: 206e9,
         steel_density_kg_per_m3: 7850.0,
         joint_length_m: None,
+        tool_joint_od_m: None,
     }
 }
 

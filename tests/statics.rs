@@ -127,6 +127,7 @@ fn capstan_top_tension(h: f64, mu: f64, t2: f64) -> (f64, f64) {
         youngs_modulus_pa: 206e9,
         steel_density_kg_per_m3: 7850.0,
         joint_length_m: None,
+        tool_joint_od_m: None,
     };
     // Mud as dense as steel: buoyed weight zero.
     let mesh = Mesh::build(&[pipe], arc, &survey, h, 2e6, 7850.0).unwrap();

@@ -388,6 +388,9 @@ pub fn mode_label(mode: TripMode) -> String {
         TripMode::SlackOff => "slack-off (off bottom)".to_string(),
         TripMode::PickUp => "pick-up (off bottom)".to_string(),
         TripMode::FreeHanging => "free hanging".to_string(),
+        TripMode::RotatingOnBottom { wob_n } => {
+            format!("rotating on bottom with WOB {:.0} kN", wob_n / 1e3)
+        }
     }
 }
 

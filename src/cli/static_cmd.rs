@@ -4,7 +4,7 @@
 use super::common::{self, Console};
 use crate::report::{static_page, text_table, OutputSet};
 use crate::statics::StaticAnalysis;
-use crate::units::{format_force, format_length};
+use crate::units::{format_force, format_length, format_torque};
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
@@ -74,6 +74,22 @@ pub fn run(args: StaticArgs) -> Result<()> {
         vec![
             "hook load, free hanging".into(),
             format_force(s.free_hanging_hook_load_n),
+        ],
+        vec![
+            "hook load, rotating off bottom".into(),
+            format_force(s.rotating_off_hook_load_n),
+        ],
+        vec![
+            "hook load, rotating on bottom".into(),
+            format_force(s.rotating_on_hook_load_n),
+        ],
+        vec![
+            "surface torque, rotating off bottom".into(),
+            format_torque(s.torque_off_n_m),
+        ],
+        vec![
+            "surface torque, rotating on bottom".into(),
+            format_torque(s.torque_on_n_m),
         ],
         vec![
             "max compression (sliding)".into(),

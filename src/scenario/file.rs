@@ -50,6 +50,9 @@ pub struct ScenarioFile {
     /// Optimiser search box and constraints.
     #[serde(default)]
     pub optimize: OptimizeTable,
+    /// The section plan (MODEL.md Section 13): `[plan]`.
+    #[serde(default)]
+    pub plan: super::plan_table::PlanTable,
     /// Buckling: `"check"` (default: limits and warnings only) or `"contact"` (also add the
     /// helical-buckling wall contact force to the normal force).
     pub buckling: Option<String>,
@@ -122,6 +125,8 @@ pub struct SectionTable {
     pub steel_density: Option<Quantity>,
     /// Pipe joint length for placement snapping (dp/hwdp default 9.144 m).
     pub joint_length: Option<Quantity>,
+    /// Tool-joint OD: the contact radius for torque (MODEL.md Section 4.1); default the OD.
+    pub tool_joint_od: Option<Quantity>,
 }
 
 /// `[fluid]`.
@@ -147,6 +152,8 @@ pub struct OperationTable {
     pub flow_rate: Option<Quantity>,
     /// Travelling-block weight added to hook loads; default 0.
     pub block_weight: Option<Quantity>,
+    /// Bit torque while rotating on bottom (N·m); default 0 (MODEL.md Section 4.1).
+    pub bit_torque_n_m: Option<f64>,
 }
 
 /// `[hot]`.
@@ -174,6 +181,9 @@ pub struct FrictionTable {
     pub scheme: Option<String>,
     /// Coulomb friction coefficient (default 0.25).
     pub coulomb_mu: Option<f64>,
+    /// Rotating friction factor μr for torque and the rotating hook loads (MODEL.md Section
+    /// 4.1); default the sliding μ of each interval.
+    pub rotating_friction_factor: Option<f64>,
     /// `[friction.dr]`.
     pub dr: Option<DrTable>,
     /// `[friction.dahl]`.

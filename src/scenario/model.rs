@@ -30,6 +30,8 @@ pub struct Operation {
     pub flow_rate_m3_per_s: Option<f64>,
     /// Travelling-block weight added to hook loads (N).
     pub block_weight_n: f64,
+    /// Bit torque while rotating on bottom (N·m), MODEL.md Section 4.1.
+    pub bit_torque_n_m: f64,
 }
 
 /// HOT excitation (MODEL.md Section 5); the tool's length and mass are its `hot` section.
@@ -156,6 +158,11 @@ pub struct Scenario {
     pub optimize: OptimizeSettings,
     /// Buckling treatment.
     pub buckling: BucklingMode,
+    /// Rotating friction factor μr (MODEL.md Section 4.1); `None` = the sliding μ of each
+    /// interval.
+    pub rotating_friction_factor: Option<f64>,
+    /// The section plan's settings (`[plan]`, MODEL.md Section 13).
+    pub plan: super::plan_table::PlanSettings,
     /// The file's `[[variant]]` cases, each a full scenario named after its variant (empty
     /// for a variant itself).
     #[serde(skip)]
@@ -226,6 +233,65 @@ impl Scenario {
                 _ => self.sliding_mu(),
             })
             .collect()
+    }
+
+    /// Rotating friction factor μr per element (MODEL.md Section 4.1): the `[friction]`
+    /// rotating factor where given, else the sliding μ of the element (`element_mu`).
+    pub fn rotating_mu(&self, mesh: &Mesh) -> Vec<f64> {
+        match self.rotating_friction_factor {
+            Some(mu) => vec![mu; mesh.elements()],
+            None => self.element_mu(mesh),
+        }
+    }
+
+    /// Friction factor per element of a drag-chart line: `open_hole_mu` in the open hole, the
+    /// wellbore's cased factor held inside casing (MODEL.md Section 13).
+    pub fn line_mu(&self, mesh: &Mesh, open_hole_mu: f64) -> Vec<f64> {
+        (0..mesh.elements())
+            .map(|e| {
+                if self.wellbore.is_cased_at(mesh.element_mid_md_m(e)) {
+                    self.wellbore.friction_factor_cased
+                } else {
+                    open_hole_mu
+                }
+            })
+            .collect()
+    }
+
+    /// Hook loads and surface torques of the five drag-chart operations on `mesh` with the
+    /// sliding factors `sliding_mu` and rotating factors `rotating_mu` (MODEL.md Section 4.1).
+    pub fn operation_loads(
+        &self,
+        mesh: &Mesh,
+        sliding_mu: &[f64],
+        rotating_mu: &[f64],
+    ) -> statics::OperationLoads {
+        statics::operation_loads(
+            mesh,
+            statics::OperationInputs {
+                sliding_mu,
+                rotating_mu,
+                wob_n: self.operation.wob_n,
+                bit_torque_n_m: self.operation.bit_torque_n_m,
+                block_weight_n: self.operation.block_weight_n,
+            },
+        )
+    }
+
+    /// The scenario with its bit at `bit_md_m`: the top ("rest") section cut or lengthened
+    /// (MODEL.md Section 13); `None` when the top section would vanish.
+    pub fn at_bit_depth(&self, bit_md_m: f64) -> Option<Scenario> {
+        let mut at = Scenario {
+            variants: Vec::new(),
+            ..self.clone()
+        };
+        let top = at.sections.last_mut()?;
+        top.length_m += bit_md_m - self.operation.bit_md_m;
+        if top.length_m <= 0.0 {
+            return None;
+        }
+        at.operation.bit_md_m = bit_md_m;
+        Some(at)
     }
 
     /// The mesh of the scenario's string with the HOT at its scenario placement.

@@ -16,17 +16,17 @@ use crate::wellbore::{Casing, Wellbore};
 use sha2::{Digest, Sha256};
 use std::path::Path;
 
-type Result<T> = std::result::Result<T, ScenarioError>;
+pub(super) type Result<T> = std::result::Result<T, ScenarioError>;
 
 /// Validation context: the file, its text (for line numbers) and its unit system.
-struct Ctx<'a> {
+pub(super) struct Ctx<'a> {
     file: &'a Path,
     text: &'a str,
     units: UnitSystem,
 }
 
 impl Ctx<'_> {
-    fn err(&self, key: &str, message: impl Into<String>) -> ScenarioError {
+    pub(super) fn err(&self, key: &str, message: impl Into<String>) -> ScenarioError {
         ScenarioError::Invalid {
             location: Location {
                 file: self.file.to_path_buf(),
@@ -39,7 +39,7 @@ impl Ctx<'_> {
     }
 
     /// A quantity in SI, finite.
-    fn qty(&self, key: &str, q: &Quantity, dim: Dimension) -> Result<f64> {
+    pub(super) fn qty(&self, key: &str, q: &Quantity, dim: Dimension) -> Result<f64> {
         let value = match q {
             Quantity::Number(x) => units::number_to_si(*x, dim, self.units),
             Quantity::Text(t) => units::parse_quantity(t, dim, self.units)
@@ -52,7 +52,13 @@ impl Ctx<'_> {
         }
     }
 
-    fn positive(&self, key: &str, q: &Quantity, dim: Dimension, what: &str) -> Result<f64> {
+    pub(super) fn positive(
+        &self,
+        key: &str,
+        q: &Quantity,
+        dim: Dimension,
+        what: &str,
+    ) -> Result<f64> {
         let v = self.qty(key, q, dim)?;
         if v > 0.0 {
             Ok(v)
@@ -113,7 +119,7 @@ impl Ctx<'_> {
             .map_or(Ok(default), |q| self.positive(key, q, dim, what))
     }
 
-    fn number_in(
+    pub(super) fn number_in(
         &self,
         key: &str,
         value: Option<f64>,
@@ -219,6 +225,16 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
     let survey = survey_of(&ctx, &raw.survey)?;
     let friction = friction_of(&ctx, &raw.friction)?;
     let wellbore = wellbore_of(&ctx, &raw.wellbore, friction.coulomb_mu)?;
+    let rotating_friction_factor = match raw.friction.rotating_friction_factor {
+        Some(mu) => Some(ctx.number_in(
+            "friction.rotating_friction_factor",
+            Some(mu),
+            mu,
+            (0.0, 2.0),
+            "the rotating friction factor",
+        )?),
+        None => None,
+    };
     let fluid = Fluid {
         mud_density_kg_per_m3: ctx.non_negative(
             "fluid.mud_density",
@@ -274,6 +290,8 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         dynamics,
         optimize,
         buckling,
+        rotating_friction_factor,
+        plan: super::plan_table::plan_of(&ctx, &raw.plan)?,
         variants: Vec::new(),
     })
 }
@@ -621,6 +639,21 @@ fn sections_of(
             None if matches!(kind, SectionKind::Dp | SectionKind::Hwdp) => Some(9.144),
             None => None,
         };
+        let tool_joint_od_m = match &r.tool_joint_od {
+            Some(q) => {
+                let tj = ctx.positive(
+                    &key("tool_joint_od"),
+                    q,
+                    Dimension::Diameter,
+                    "the tool-joint OD",
+                )?;
+                if tj < od {
+                    return Err(ctx.err(&key("tool_joint_od"), format!("the tool-joint OD ({tj:.4} m) must not be smaller than the body OD ({od:.4} m)")));
+                }
+                Some(tj)
+            }
+            None => None,
+        };
         sections.push(Section {
             name: r.name.clone().unwrap_or_else(|| r.kind.clone()),
             kind,
@@ -631,6 +664,7 @@ fn sections_of(
             youngs_modulus_pa: youngs,
             steel_density_kg_per_m3: steel,
             joint_length_m: joint,
+            tool_joint_od_m,
         });
     }
     Ok((sections, rest))
@@ -699,6 +733,13 @@ fn operation_of(
         return Err(ctx.err("operation.rop", format!("ROP {rop:.3} m/s ({:.0} m/h) is not a drilling rate; a bare number is in m/s, so write e.g. \"12 m/h\"", rop * 3600.0)));
     }
     Ok(Operation {
+        bit_torque_n_m: ctx.number_in(
+            "operation.bit_torque_n_m",
+            t.bit_torque_n_m,
+            0.0,
+            (0.0, 1e6),
+            "the bit torque (N·m)",
+        )?,
         bit_md_m,
         wob_n: ctx.non_negative("operation.wob", &t.wob, Dimension::Force, "WOB")?,
         rop_m_per_s: rop,

@@ -29,6 +29,14 @@ pub struct StaticSummary {
     pub nodes: usize,
     /// Buoyed weight of the string (N).
     pub buoyed_weight_n: f64,
+    /// Rotating off bottom, hook load and surface torque (MODEL.md Section 4.1).
+    pub rotating_off_hook_load_n: f64,
+    /// Rotating on bottom with WOB, hook load (N).
+    pub rotating_on_hook_load_n: f64,
+    /// Surface torque rotating off bottom (N·m).
+    pub torque_off_n_m: f64,
+    /// Surface torque rotating on bottom, bit torque included (N·m).
+    pub torque_on_n_m: f64,
 }
 
 /// Everything `static` computes.
@@ -85,6 +93,7 @@ impl StaticAnalysis {
             scenario.mesh_at_bit_depth(d)
         });
         let (max_compression_n, at) = sliding.max_compression();
+        let loads = scenario.operation_loads(&mesh, &mu, &scenario.rotating_mu(&mesh));
         let summary = StaticSummary {
             hook_load_n: sliding.hook_load_n(block),
             pickup_hook_load_n: pickup.hook_load_n(block),
@@ -96,6 +105,10 @@ impl StaticAnalysis {
             sliding_drag_n: sliding.drag_n(),
             nodes: mesh.node_md_m.len(),
             buoyed_weight_n: mesh.buoyed_weight_n(),
+            rotating_off_hook_load_n: loads.rotating_off_n,
+            rotating_on_hook_load_n: loads.rotating_on_n,
+            torque_off_n_m: loads.torque_off_n_m,
+            torque_on_n_m: loads.torque_on_n_m,
         };
         let buckling = crate::buckling::check(scenario, &mesh);
         let sliding_mu = scenario.sliding_mu();

@@ -3,8 +3,10 @@
 
 mod analysis;
 mod drag_chart;
+mod operations;
 mod soft_string;
 
 pub use analysis::{StaticAnalysis, StaticSummary};
 pub use drag_chart::{drag_chart, DragChart, DragCurve};
+pub use operations::{operation_loads, surface_torque_n_m, OperationInputs, OperationLoads};
 pub use soft_string::{solve, ContactAddition, StaticState, TripMode};

@@ -18,13 +18,18 @@ pub enum TripMode {
     PickUp,
     /// Off bottom without axial motion or friction (rotating-off-bottom weight).
     FreeHanging,
+    /// Rotating on bottom (drilling): `T(bit) = −WOB`, no axial friction (MODEL.md 4.1).
+    RotatingOnBottom {
+        /// Weight on bit (N).
+        wob_n: f64,
+    },
 }
 
 impl TripMode {
     /// Force at the bit node (N, tension positive).
     pub fn bit_tension_n(self) -> f64 {
         match self {
-            TripMode::Sliding { wob_n } => -wob_n,
+            TripMode::Sliding { wob_n } | TripMode::RotatingOnBottom { wob_n } => -wob_n,
             _ => 0.0,
         }
     }
@@ -34,7 +39,7 @@ impl TripMode {
         match self {
             TripMode::Sliding { .. } | TripMode::SlackOff => -1.0,
             TripMode::PickUp => 1.0,
-            TripMode::FreeHanging => 0.0,
+            TripMode::FreeHanging | TripMode::RotatingOnBottom { .. } => 0.0,
         }
     }
 }

@@ -124,6 +124,7 @@ mod tests {
             youngs_modulus_pa: 206e9,
             steel_density_kg_per_m3: 7850.0,
             joint_length_m: None,
+            tool_joint_od_m: None,
         }
     }
 

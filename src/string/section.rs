@@ -76,6 +76,9 @@ pub struct Section {
     pub steel_density_kg_per_m3: f64,
     /// Pipe joint length for placement snapping (m), if the section is jointed pipe.
     pub joint_length_m: Option<f64>,
+    /// Tool-joint outer diameter (m), if given: the contact radius of torque is half of it
+    /// (MODEL.md Section 4.1), else half the body OD.
+    pub tool_joint_od_m: Option<f64>,
 }
 
 impl Section {
@@ -87,6 +90,12 @@ impl Section {
     /// Steel cross-section area `π/4·(OD² − ID²)` (m²), MODEL.md Section 3.
     pub fn area_m2(&self) -> f64 {
         PI / 4.0 * (self.outer_diameter_m.powi(2) - self.inner_diameter_m.powi(2))
+    }
+
+    /// Contact radius of the wall contact for torque (m): half the tool-joint OD where one is
+    /// given, else half the body OD (MODEL.md Section 4.1).
+    pub fn contact_radius_m(&self) -> f64 {
+        0.5 * self.tool_joint_od_m.unwrap_or(self.outer_diameter_m)
     }
 
     /// Axial rigidity E·A (N).
@@ -127,5 +136,6 @@ impl Section {
             && self.youngs_modulus_pa == other.youngs_modulus_pa
             && self.steel_density_kg_per_m3 == other.steel_density_kg_per_m3
             && self.joint_length_m == other.joint_length_m
+            && self.tool_joint_od_m == other.tool_joint_od_m
     }
 }

@@ -1,0 +1,153 @@
+//! Every drag-chart operation and the surface torque against closed forms (MODEL.md Section
+//! 4.1): a straight inclined pipe (hook loads of the five operations and `M = μr·W·sinθ·r`),
+//! a vertical pipe (no torque), and a weighted build (the capstan-like arc).
+
+mod common;
+
+use common::scenario_from;
+use hotadvisor::statics::{
+    operation_loads, solve, surface_torque_n_m, OperationInputs, StaticAnalysis, TripMode,
+};
+use hotadvisor::string::{Mesh, Section, SectionKind, GRAVITY_M_PER_S2};
+use hotadvisor::survey::{Station, Survey};
+
+/// One pipe (body OD 127 mm, tool joints 165.1 mm) in a straight hole at `inclination_deg`,
+/// bit at 2000 m, Coulomb μ 0.3 sliding and μr 0.2 rotating, bit torque 1500 N·m.
+fn straight(inclination_deg: f64) -> String {
+    let pipe = r#"od = 0.127
+id = 0.1086
+linear_mass = 29
+tool_joint_od = "6.5 in""#;
+    format!(
+        r#"
+[survey]
+stations = [[0, {inclination_deg}, 0], [3000, {inclination_deg}, 0]]
+[wellbore]
+open_hole_diameter = "8.5 in"
+[[string]]
+kind = "dp"
+length = 500
+{pipe}
+[[string]]
+kind = "hot"
+length = 5
+{pipe}
+[[string]]
+kind = "dp"
+length = "rest"
+{pipe}
+[fluid]
+mud_density = 1200
+[operation]
+bit_md = 2000
+wob = "50 kN"
+rop = "10 m/h"
+bit_torque_n_m = 1500
+[hot]
+amplitude = "10 kN"
+frequency = 15
+[friction]
+scheme = "coulomb"
+coulomb_mu = 0.3
+rotating_friction_factor = 0.2
+"#
+    )
+}
+
+const BUOYED_N_PER_M: f64 = 29.0 * GRAVITY_M_PER_S2 * (1.0 - 1200.0 / 7850.0);
+
+#[test]
+fn a_straight_inclined_pipe_gives_every_operation_and_the_torque_in_closed_form() {
+    let radius = 0.5 * 6.5 * 0.0254;
+    for inc in [30.0f64, 60.0, 89.0] {
+        let scenario = scenario_from(&straight(inc));
+        let s = StaticAnalysis::compute(&scenario, &[0.2]).unwrap().summary;
+        let w = BUOYED_N_PER_M * 2000.0;
+        let (c, sn) = (inc.to_radians().cos(), inc.to_radians().sin());
+        let close = |a: f64, b: f64, what: &str| {
+            assert!((a - b).abs() < 1e-9 * w, "θ {inc}°, {what}: {a} vs {b}")
+        };
+        close(s.pickup_hook_load_n, w * (c + 0.3 * sn), "trip out");
+        close(s.slackoff_hook_load_n, w * (c - 0.3 * sn), "trip in");
+        close(s.hook_load_n, -50e3 + w * (c - 0.3 * sn), "sliding");
+        close(s.rotating_off_hook_load_n, w * c, "rotating off bottom");
+        close(
+            s.rotating_on_hook_load_n,
+            w * c - 50e3,
+            "rotating on bottom",
+        );
+        let torque = 0.2 * w * sn * radius;
+        close(s.torque_off_n_m, torque, "torque off bottom");
+        close(
+            s.torque_on_n_m,
+            torque + 1500.0,
+            "torque on bottom (bit torque added)",
+        );
+    }
+}
+
+#[test]
+fn a_vertical_pipe_needs_no_torque_but_the_bit_torque() {
+    let scenario = scenario_from(&straight(0.0));
+    let s = StaticAnalysis::compute(&scenario, &[0.2]).unwrap().summary;
+    assert!(s.torque_off_n_m.abs() < 1e-9, "{}", s.torque_off_n_m);
+    assert!(
+        (s.torque_on_n_m - 1500.0).abs() < 1e-9,
+        "{}",
+        s.torque_on_n_m
+    );
+}
+
+/// Rotating off bottom on a circular build from θ1 = 30° to θ2 = 60° (radius R, bit at the
+/// arc's end): the tension is the weight below, `T = wR(sin θ2 − sin θ)`, so the contact force
+/// per metre is `w·|sin θ − T/(wR)| = w·(2 sin θ − sin θ2)` and
+/// `M = μr·r·w·R·[2(cos θ1 − cos θ2) − sin θ2·(θ2 − θ1)]`.
+#[test]
+fn a_build_rotated_off_bottom_gives_the_closed_form_torque() {
+    let (radius_of_curvature, mu_r, r) = (1000.0, 0.25, 0.08);
+    let (a, b) = (30f64.to_radians(), 60f64.to_radians());
+    let arc = radius_of_curvature * (b - a);
+    let station = |md_m: f64, inclination_rad: f64| Station {
+        md_m,
+        inclination_rad,
+        azimuth_rad: 0.0,
+    };
+    let survey = Survey::new(vec![station(0.0, a), station(arc, b)]).unwrap();
+    let pipe = Section {
+        name: "dp".into(),
+        kind: SectionKind::Dp,
+        length_m: arc,
+        outer_diameter_m: 0.127,
+        inner_diameter_m: 0.1086,
+        linear_mass_kg_per_m: 29.0,
+        youngs_modulus_pa: 206e9,
+        steel_density_kg_per_m3: 7850.0,
+        joint_length_m: None,
+        tool_joint_od_m: Some(2.0 * r),
+    };
+    let mesh = Mesh::build(&[pipe], arc, &survey, 1.0, 2e6, 1200.0).unwrap();
+    let mu = vec![mu_r; mesh.elements()];
+    let w = BUOYED_N_PER_M;
+    let exact =
+        mu_r * r * w * radius_of_curvature * (2.0 * (a.cos() - b.cos()) - b.sin() * (b - a));
+    let off = solve(&mesh, &mu, TripMode::FreeHanging, None);
+    let radii = vec![r; mesh.elements()];
+    let torque = surface_torque_n_m(&off, &mu, &radii, 0.0);
+    println!("build torque {torque:.2} N·m, closed form {exact:.2} N·m");
+    assert!((torque / exact - 1.0).abs() < 2e-3, "{torque} vs {exact}");
+    let loads = operation_loads(
+        &mesh,
+        OperationInputs {
+            sliding_mu: &mu,
+            rotating_mu: &mu,
+            wob_n: 0.0,
+            bit_torque_n_m: 0.0,
+            block_weight_n: 0.0,
+        },
+    );
+    assert_eq!(loads.torque_off_n_m, torque);
+    let hanging = w * radius_of_curvature * (b.sin() - a.sin());
+    assert!((loads.rotating_off_n / hanging - 1.0).abs() < 1e-4);
+    // Friction only adds to the pick-up and takes from the slack-off.
+    assert!(loads.trip_out_n > loads.rotating_off_n && loads.trip_in_n < loads.rotating_off_n);
+}
