@@ -21,6 +21,7 @@ pub mod interrupt;
 pub mod measured;
 pub mod modal;
 pub mod optimise;
+pub mod plan;
 pub mod report;
 pub mod scenario;
 pub mod statics;

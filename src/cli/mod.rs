@@ -11,6 +11,7 @@ mod merge;
 mod modes;
 mod optimize;
 mod overrides;
+mod plan;
 mod simulate;
 mod static_cmd;
 mod sweep;
@@ -41,6 +42,8 @@ pub struct Cli {
 enum Command {
     /// Recommend HOT amplitude, frequency and placement (the main job).
     Optimize(optimize::OptimizeArgs),
+    /// The section plan: one HOT placement from the shoe to TD, the roadmap and torque, the slide limit with and without the HOT.
+    Plan(plan::PlanArgs),
     /// Simulate the string with the HOT: drag reduction, propagation, hook load, WOB.
     Simulate(simulate::SimulateArgs),
     /// Static torque and drag: hook loads, compression, drag chart.
@@ -86,6 +89,7 @@ pub fn main() -> ExitCode {
     }
     let outcome = match cli.command {
         Command::Optimize(args) => optimize::run(args),
+        Command::Plan(args) => plan::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Static(args) => static_cmd::run(args),
         Command::Modes(args) => modes::run(args),

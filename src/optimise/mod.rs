@@ -9,6 +9,7 @@ mod search;
 
 pub use design::{latin_hypercube, SplitMix64};
 pub use problem::{Candidate, HotProblem, ResonanceSummary};
+pub(crate) use run::unknowns;
 pub use run::{
     optimise, OptimiseOptions, OptimiseResult, Recommendation, Sensitivity, UncertaintyRange,
 };

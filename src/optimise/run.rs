@@ -120,7 +120,7 @@ fn tally(candidates: &[Candidate]) -> Vec<(String, usize)> {
 
 /// The variants of the model's unknowns for a scheme (MODEL.md Sections 6 and 12):
 /// (label, run spec).
-fn unknowns(scenario: &Scenario, spec: &RunSpec) -> Vec<(String, RunSpec)> {
+pub(crate) fn unknowns(scenario: &Scenario, spec: &RunSpec) -> Vec<(String, RunSpec)> {
     let u = &scenario.optimize.uncertainty;
     let mut out = Vec::new();
     for &excitation in &u.excitation {

@@ -17,6 +17,7 @@ mod heatmap;
 mod html;
 mod json_out;
 pub mod optimize_page;
+pub mod plan_page;
 pub mod provenance;
 pub mod simulate_page;
 pub mod static_page;

@@ -1,0 +1,197 @@
+//! `hotadvisor plan`: the section plan (MODEL.md Section 13). One HOT placement for the
+//! section from the shoe to TD, the roadmap, torque, and how much further it lets you slide.
+
+use super::common::{self, Console, Exit};
+use super::overrides::ModelOverrides;
+use crate::measured::read_measured;
+use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
+use crate::report::{plan_page, text_table, OutputSet};
+use crate::scenario::PlanObjective;
+use anyhow::{anyhow, Result};
+use clap::Args;
+use std::path::PathBuf;
+
+/// The section plan: one HOT placement from the shoe to TD, the roadmap (every drag-chart
+/// operation and torque), and the slide limit with and without the HOT.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Writes reports/<scenario>/plan.html (open it in a browser) and plan.json.\n\nExamples:\n  hotadvisor plan scenarios/well-xx1.toml\n  hotadvisor plan scenarios/well-xx1.toml --from 2900 --to 3778.1 --depths 10 --json -"
+)]
+pub struct PlanArgs {
+    /// Scenario file (TOML); its [plan] table sets the defaults below.
+    pub scenario: PathBuf,
+    /// First bit depth (m MD, or with a unit: 9500ft) [default: plan.from_md, else the
+    /// deepest casing shoe, else 1000 m above the scenario's bit].
+    #[arg(long, value_name = "MD")]
+    pub from: Option<String>,
+    /// Last bit depth [default: plan.to_md, else the scenario's bit depth].
+    #[arg(long, value_name = "MD")]
+    pub to: Option<String>,
+    /// Number of bit depths, both ends included (≥ 2) [default: plan.depths, else 10].
+    #[arg(long, value_name = "N", conflicts_with = "step")]
+    pub depths: Option<usize>,
+    /// Distance between bit depths instead of --depths (m, or with a unit).
+    #[arg(long, value_name = "LENGTH")]
+    pub step: Option<String>,
+    /// Rank placements by the worst or the mean DR over the depths [default: plan.objective, else worst].
+    #[arg(long, value_name = "worst|mean")]
+    pub objective: Option<String>,
+    /// A measured hook-load log (CSV or LAS 2.0, as `validate` reads) drawn over the roadmap.
+    #[arg(long, value_name = "LOG")]
+    pub measured: Option<PathBuf>,
+    /// Search evaluations (each a reduced run at each search depth) [default: 48].
+    #[arg(long, value_name = "N")]
+    pub budget: Option<usize>,
+    /// Skip the uncertainty band (re-evaluation over the model's unknowns).
+    #[arg(long)]
+    pub no_band: bool,
+    #[command(flatten)]
+    pub model: ModelOverrides,
+    /// Write plan.json's content to PATH too (`-` = stdout; then nothing else goes to stdout).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<String>,
+    /// Report folder [default: reports/<scenario name>/].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+fn usage(message: String) -> anyhow::Error {
+    Exit { code: 2, message }.into()
+}
+
+fn length(flag: &str, text: &Option<String>) -> Result<Option<f64>> {
+    text.as_ref()
+        .map(|t| {
+            crate::units::parse_quantity(
+                t,
+                crate::units::Dimension::Length,
+                crate::units::UnitSystem::Si,
+            )
+            .map_err(|e| {
+                usage(format!(
+                    "{flag}: {e} (expected a measured depth, e.g. 2900 or 9500ft)"
+                ))
+            })
+        })
+        .transpose()
+}
+
+/// Run `plan`.
+pub fn run(args: PlanArgs) -> Result<()> {
+    let request = DepthRequest {
+        from_md_m: length("--from", &args.from)?,
+        to_md_m: length("--to", &args.to)?,
+        depths: args.depths,
+        step_m: length("--step", &args.step)?,
+    };
+    let budget = args.budget.unwrap_or(48);
+    if !(8..=100_000).contains(&budget) {
+        return Err(usage(format!(
+            "--budget: expected 8 to 100000 evaluations, found {budget}"
+        )));
+    }
+    let mut scenario = common::load_scenario(&args.scenario)?;
+    args.model.apply(&mut scenario)?;
+    let objective = match &args.objective {
+        Some(text) => PlanObjective::parse(text).ok_or_else(|| {
+            usage(format!(
+                "--objective: expected `worst` or `mean`, found `{text}`"
+            ))
+        })?,
+        None => scenario.plan.objective,
+    };
+    let depths = bit_depths(&scenario, request).map_err(|e| usage(e.to_string()))?;
+    let (from, to) = (depths[0], depths[depths.len() - 1]);
+    let measured: Vec<(f64, f64)> = match &args.measured {
+        None => Vec::new(),
+        Some(path) => {
+            let log = read_measured(path).map_err(|e| anyhow!("{e}"))?;
+            let inside: Vec<(f64, f64)> = log
+                .points
+                .iter()
+                .filter_map(|p| p.md_m.map(|md| (md, p.hook_load_n)))
+                .filter(|(md, _)| *md >= from && *md <= to)
+                .collect();
+            if inside.is_empty() {
+                anyhow::bail!(
+                    "{}: no sample with a bit depth between {from:.1} and {to:.1} m MD (the plan's interval): give a log that overlaps it, or change --from/--to",
+                    path.display()
+                );
+            }
+            inside
+        }
+    };
+    let console = Console::new(&args.json, false);
+    crate::interrupt::install().map_err(|e| anyhow!(e))?;
+    let bar = common::progress(budget as u64, "searching");
+    let progress = |stage: &str, done: usize, total: usize| {
+        bar.set_message(stage.to_string());
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    };
+    let plan = plan_section(
+        &scenario,
+        &depths,
+        &scenario.plan.friction_factors,
+        scenario.plan.h_min_n,
+        PlanOptions {
+            objective,
+            budget,
+            search_depths: 3,
+            recommendations: 3,
+            uncertainty: !args.no_band,
+        },
+        crate::interrupt::flag(),
+        &progress,
+    )
+    .map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
+    bar.finish_and_clear();
+    let md = |m: Option<f64>| m.map_or("beyond TD".to_string(), |m| format!("{m:.0} m MD"));
+    console.line(format!(
+        "Section plan: {} from {from:.1} to {to:.1} m MD, {} depths ({}, bit {:?}; {} runs, {:.1} s)",
+        scenario.name,
+        depths.len(),
+        plan.spec.friction.scheme,
+        plan.spec.bit,
+        plan.runs,
+        plan.wall_s
+    ));
+    console.line(format!(
+        "H_min {:.1} kN ({}); slide limit without the HOT: {}",
+        plan.h_min_n / 1e3,
+        plan.h_min_basis,
+        md(plan.slide_limit_md_without_hot)
+    ));
+    match plan.recommendations.first() {
+        None => console.warn("no setting meets the constraints at every depth: widen [optimize] amplitude/frequency/placement or relax wob_fluctuation_limit / resonance_margin"),
+        Some(best) => {
+            console.line(format!(
+                "slide limit with the HOT: {}; margin gained at TD {:.1} kN",
+                md(best.slide_limit_md_with_hot),
+                best.margin_gained_at_td_n / 1e3
+            ));
+            console.line(text_table(
+                &plan_page::RECOMMENDATION_HEADERS,
+                &plan_page::recommendation_rows(&plan.recommendations),
+            ));
+            console.line(text_table(&plan_page::PER_DEPTH_HEADERS, &plan_page::per_depth_rows(best)));
+        }
+    }
+    let mut files = OutputSet::new();
+    plan_page::plan_files(&scenario, &plan, &measured, &mut files)?;
+    let dir = common::report_dir(&args.out, &scenario);
+    files.commit(&dir)?;
+    console.line(format!("report: {}", dir.join("plan.html").display()));
+    if let Some(target) = &args.json {
+        let mut value = plan_page::plan_json(&scenario, &plan);
+        value["wall_s"] = serde_json::json!(plan.wall_s);
+        common::write_json(target, &value)?;
+    }
+    if plan.interrupted {
+        return Err(Exit::interrupted(format!(
+            "the best placement so far is in {}",
+            dir.display()
+        )));
+    }
+    Ok(())
+}

@@ -1,0 +1,114 @@
+//! The plan's bit depths (MODEL.md Section 13): from `from_md` to `to_md`, both ends, in N
+//! depths or steps of a length; the defaults and the checks of the interval.
+
+use crate::scenario::Scenario;
+
+/// What the caller asked for (flags over the `[plan]` table; `None` = default).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DepthRequest {
+    /// First bit depth (m MD).
+    pub from_md_m: Option<f64>,
+    /// Last bit depth (m MD).
+    pub to_md_m: Option<f64>,
+    /// Number of depths, both ends included.
+    pub depths: Option<usize>,
+    /// Or the distance between depths (m).
+    pub step_m: Option<f64>,
+}
+
+/// A plan interval that cannot be planned, naming the flag (or `[plan]` key) at fault.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{flag}: {message}")]
+pub struct PlanInputError {
+    /// The flag, e.g. `--from`.
+    pub flag: &'static str,
+    /// What was wrong and what was expected.
+    pub message: String,
+}
+
+fn bad(flag: &'static str, message: String) -> PlanInputError {
+    PlanInputError { flag, message }
+}
+
+/// The bit depths (m MD, increasing) of the plan of `scenario` (MODEL.md Section 13).
+/// Defaults: the deepest casing shoe (else 1000 m above the scenario's bit) to the
+/// scenario's bit depth, 10 depths.
+pub fn bit_depths(scenario: &Scenario, request: DepthRequest) -> Result<Vec<f64>, PlanInputError> {
+    let settings = &scenario.plan;
+    let bit = scenario.operation.bit_md_m;
+    let shoe = scenario.wellbore.deepest_shoe_md_m();
+    let to = request.to_md_m.or(settings.to_md_m).unwrap_or(bit);
+    let from = request
+        .from_md_m
+        .or(settings.from_md_m)
+        .unwrap_or(if shoe > 0.0 && shoe < to {
+            shoe
+        } else {
+            (to - 1000.0).max(0.0)
+        });
+    let survey_end = scenario.survey.final_md_m();
+    if !(from.is_finite() && from > 0.0) {
+        return Err(bad(
+            "--from",
+            format!("the first bit depth must be below the surface (> 0 m MD), found {from} m"),
+        ));
+    }
+    if !(to.is_finite() && to <= survey_end + 1e-9) {
+        return Err(bad("--to", format!("the last bit depth {to:.1} m is beyond the survey, which ends at {survey_end:.1} m MD")));
+    }
+    if from >= to {
+        return Err(bad(
+            "--from",
+            format!(
+                "the first bit depth ({from:.1} m) must be above the last one (--to {to:.1} m)"
+            ),
+        ));
+    }
+    let rest: f64 = scenario.sections[..scenario.sections.len() - 1]
+        .iter()
+        .map(|s| s.length_m)
+        .sum();
+    if from <= rest {
+        return Err(bad("--from", format!("at {from:.1} m MD the string below its top section ({rest:.1} m of BHA and pipe) does not fit: start deeper than {rest:.1} m")));
+    }
+    let count = match (request.depths, request.step_m) {
+        (Some(_), Some(_)) => {
+            return Err(bad(
+                "--depths",
+                "give either --depths or --step, not both".into(),
+            ))
+        }
+        (Some(n), None) => n,
+        (None, Some(step)) => step_count(from, to, step, "--step")?,
+        (None, None) => match settings.step_m {
+            Some(step) if settings.depths.is_none() => step_count(from, to, step, "[plan] step")?,
+            _ => settings.depths.unwrap_or(10),
+        },
+    };
+    if count < 2 {
+        return Err(bad(
+            "--depths",
+            format!("the plan needs at least 2 bit depths (both ends), found {count}"),
+        ));
+    }
+    if count > 1000 {
+        return Err(bad(
+            "--depths",
+            format!("at most 1000 bit depths, found {count}"),
+        ));
+    }
+    Ok((0..count)
+        .map(|i| from + (to - from) * i as f64 / (count - 1) as f64)
+        .collect())
+}
+
+/// Depths for a step: `ceil((to − from)/step) + 1`, evenly spaced so both ends are kept.
+fn step_count(from: f64, to: f64, step: f64, flag: &'static str) -> Result<usize, PlanInputError> {
+    if !(step.is_finite() && step > 0.0) {
+        return Err(bad(
+            flag,
+            format!("the step must be a positive length, found {step}"),
+        ));
+    }
+    Ok(((to - from) / step - 1e-9).ceil().max(1.0) as usize + 1)
+}

@@ -1,0 +1,56 @@
+//! One row of the roadmap (MODEL.md Sections 4.1 and 13): at a bit depth, every drag-chart
+//! operation for the scenario's friction factors and for each friction-factor line, the
+//! slide margin without the HOT and the helical lock-up check.
+
+use crate::buckling::{self, LockUpRisk};
+use crate::scenario::Scenario;
+use crate::statics::OperationLoads;
+use serde::Serialize;
+
+/// The static picture at one bit depth.
+#[derive(Debug, Clone, Serialize)]
+pub struct RoadmapRow {
+    /// Bit depth (m MD).
+    pub bit_md_m: f64,
+    /// The five operations with the scenario's friction factors.
+    #[serde(flatten)]
+    pub loads: OperationLoads,
+    /// The same for each friction-factor line (open hole; cased factor held), in order.
+    pub lines: Vec<OperationLoads>,
+    /// Buoyed weight of the string (N).
+    pub buoyed_weight_n: f64,
+    /// Available set-down weight minus helical-buckling drag while sliding (N): ≤ 0 is
+    /// helical lock-up.
+    pub lock_up_reserve_n: f64,
+    /// Whether helical lock-up is reported while sliding.
+    pub lock_up: bool,
+}
+
+/// The roadmap row of `scenario` with its bit at `bit_md_m` (`None` when the string does not
+/// reach there: the top section would vanish or the mesh cannot be built).
+pub fn roadmap_at(scenario: &Scenario, bit_md_m: f64, line_factors: &[f64]) -> Option<RoadmapRow> {
+    let at = scenario.at_bit_depth(bit_md_m)?;
+    let mesh = at.mesh().ok()?;
+    let rotating = at.rotating_mu(&mesh);
+    let loads = at.operation_loads(&mesh, &at.element_mu(&mesh), &rotating);
+    let lines = line_factors
+        .iter()
+        .map(|&mu| {
+            let line = at.line_mu(&mesh, mu);
+            let rotating_line = match at.rotating_friction_factor {
+                Some(_) => rotating.clone(),
+                None => line.clone(),
+            };
+            at.operation_loads(&mesh, &line, &rotating_line)
+        })
+        .collect();
+    let lock = buckling::check(&at, &mesh).sliding.lock_up;
+    Some(RoadmapRow {
+        bit_md_m,
+        loads,
+        lines,
+        buoyed_weight_n: mesh.buoyed_weight_n(),
+        lock_up_reserve_n: lock.available_n - lock.helical_drag_n,
+        lock_up: lock.risk == LockUpRisk::LockUp,
+    })
+}

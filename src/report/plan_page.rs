@@ -1,0 +1,471 @@
+//! The section plan's report (MODEL.md Section 13): `plan.html` (the roadmap with depth
+//! downward, the torque chart, DR and slide margin against bit depth with and without the
+//! HOT, the recommendation and per-depth tables) and `plan.json`.
+
+use super::{
+    provenance, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
+};
+use crate::plan::{PlanRecommendation, SectionPlan};
+use crate::scenario::Scenario;
+use serde_json::{json, Value};
+
+const KN: f64 = 1e-3;
+
+fn md_or_beyond(md: Option<f64>) -> String {
+    md.map_or("beyond TD".to_string(), |m| format!("{m:.0} m"))
+}
+
+/// Headers of the recommendation table (terminal and page).
+pub const RECOMMENDATION_HEADERS: [&str; 9] = [
+    "rank",
+    "placement",
+    "frequency",
+    "amplitude",
+    "worst DR (band)",
+    "mean DR",
+    "slide limit with HOT",
+    "margin gained at TD",
+    "binds at",
+];
+
+/// One row per recommendation.
+pub fn recommendation_rows(recommendations: &[PlanRecommendation]) -> Vec<Vec<String>> {
+    recommendations
+        .iter()
+        .map(|r| {
+            let band = r
+                .worst_drag_reduction_band
+                .map_or(String::new(), |(lo, hi)| {
+                    format!(" ({:.1}–{:.1})", 100.0 * lo, 100.0 * hi)
+                });
+            vec![
+                r.rank.to_string(),
+                format!("{:.1} m", r.setting.placement_m),
+                format!("{:.2} Hz", r.setting.frequency_hz),
+                format!("{:.1} kN", r.setting.amplitude_n * KN),
+                format!("{:.1} %{band}", 100.0 * r.worst_drag_reduction),
+                format!("{:.1} %", 100.0 * r.mean_drag_reduction),
+                md_or_beyond(r.slide_limit_md_with_hot),
+                format!("{:.1} kN", r.margin_gained_at_td_n * KN),
+                format!("{:.0} m: {}", r.binding_md_m, r.binding_constraint),
+            ]
+        })
+        .collect()
+}
+
+/// Headers of the per-depth table.
+pub const PER_DEPTH_HEADERS: [&str; 9] = [
+    "bit MD",
+    "DR",
+    "DR band",
+    "propagation",
+    "hook load with HOT",
+    "WOB fluct.",
+    "resonance margin",
+    "slide margin without",
+    "slide margin with",
+];
+
+/// One row per depth of a recommendation.
+pub fn per_depth_rows(rec: &PlanRecommendation) -> Vec<Vec<String>> {
+    rec.per_depth
+        .iter()
+        .map(|p| {
+            vec![
+                format!("{:.0} m", p.bit_md_m),
+                format!("{:.1} %", 100.0 * p.drag_reduction),
+                p.drag_reduction_band.map_or("-".into(), |(lo, hi)| {
+                    format!("{:.1}–{:.1} %", 100.0 * lo, 100.0 * hi)
+                }),
+                format!("{:.0} m", p.propagation_m),
+                format!("{:.1} kN", p.hook_load_with_hot_n * KN),
+                format!("{:.3}", p.wob_fluctuation_ratio),
+                if p.resonance_margin.is_finite() {
+                    format!("{:.1} %", 100.0 * p.resonance_margin)
+                } else {
+                    "no coupled mode".into()
+                },
+                format!("{:.1} kN", p.slide_margin_without_hot_n * KN),
+                format!("{:.1} kN", p.slide_margin_with_hot_n * KN),
+            ]
+        })
+        .collect()
+}
+
+/// The roadmap: hook load (x) against bit depth (y, downward), every operation, the
+/// friction-factor lines, the sliding hook load with the HOT and the measured log.
+pub fn roadmap_chart(
+    scenario: &Scenario,
+    plan: &SectionPlan,
+    measured: &[(f64, f64)],
+) -> LineChart {
+    let mut chart = LineChart::new(
+        &format!("Roadmap (hook load vs bit depth): {}", scenario.name),
+        "Hook load (kN)",
+        "Bit depth (m MD)",
+    );
+    chart.y_inverted = true;
+    chart.height = 640;
+    let curve = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
+        plan.depths_m
+            .iter()
+            .enumerate()
+            .map(|(i, &d)| (f(i) * KN, d))
+            .collect()
+    };
+    let r = &plan.roadmap;
+    chart
+        .series
+        .push(Series::line("trip out", curve(&|i| r[i].loads.trip_out_n)));
+    chart
+        .series
+        .push(Series::line("trip in", curve(&|i| r[i].loads.trip_in_n)));
+    chart.series.push(Series::line(
+        "sliding (planned WOB)",
+        curve(&|i| r[i].loads.sliding_n),
+    ));
+    chart.series.push(Series::line(
+        "rotating off bottom",
+        curve(&|i| r[i].loads.rotating_off_n),
+    ));
+    chart.series.push(Series::line(
+        "rotating on bottom",
+        curve(&|i| r[i].loads.rotating_on_n),
+    ));
+    for (k, mu) in plan.friction_factor_lines.iter().enumerate() {
+        chart.series.push(Series::new(
+            &format!("trip out / in, open hole μ={mu}"),
+            curve(&|i| r[i].lines[k].trip_out_n),
+            SeriesStyle::Dashed,
+        ));
+        chart.series.push(Series::new(
+            &format!("trip in, open hole μ={mu}"),
+            curve(&|i| r[i].lines[k].trip_in_n),
+            SeriesStyle::Dashed,
+        ));
+    }
+    if let Some(best) = plan.recommendations.first() {
+        chart.series.push(Series::new(
+            "sliding with the HOT (recommendation 1)",
+            best.per_depth
+                .iter()
+                .map(|p| (p.hook_load_with_hot_n * KN, p.bit_md_m))
+                .collect(),
+            SeriesStyle::Points,
+        ));
+    }
+    if !measured.is_empty() {
+        chart.series.push(Series::new(
+            "measured",
+            measured.iter().map(|&(d, h)| (h * KN, d)).collect(),
+            SeriesStyle::Points,
+        ));
+    }
+    chart
+        .vertical_markers
+        .push(Marker::new(plan.h_min_n * KN, "H_min"));
+    chart
+}
+
+/// Surface torque (x) against bit depth (y, downward), rotating off and on bottom.
+pub fn torque_chart(scenario: &Scenario, plan: &SectionPlan) -> LineChart {
+    let mut chart = LineChart::new(
+        &format!("Surface torque vs bit depth: {}", scenario.name),
+        "Surface torque (kN·m)",
+        "Bit depth (m MD)",
+    );
+    chart.y_inverted = true;
+    let r = &plan.roadmap;
+    let curve = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
+        plan.depths_m
+            .iter()
+            .enumerate()
+            .map(|(i, &d)| (f(i) * KN, d))
+            .collect()
+    };
+    chart.series.push(Series::line(
+        "rotating off bottom",
+        curve(&|i| r[i].loads.torque_off_n_m),
+    ));
+    chart.series.push(Series::line(
+        "rotating on bottom",
+        curve(&|i| r[i].loads.torque_on_n_m),
+    ));
+    for (k, mu) in plan.friction_factor_lines.iter().enumerate() {
+        chart.series.push(Series::new(
+            &format!("on bottom, open hole μ={mu}"),
+            curve(&|i| r[i].lines[k].torque_on_n_m),
+            SeriesStyle::Dashed,
+        ));
+    }
+    chart
+}
+
+/// DR against bit depth for each recommendation (with the band of the first).
+pub fn dr_chart(plan: &SectionPlan) -> LineChart {
+    let mut chart = LineChart::new("Drag reduction vs bit depth", "Bit depth (m MD)", "DR (%)");
+    for rec in &plan.recommendations {
+        chart.series.push(Series::line(
+            &format!(
+                "recommendation {} (D {:.0} m)",
+                rec.rank, rec.setting.placement_m
+            ),
+            rec.per_depth
+                .iter()
+                .map(|p| (p.bit_md_m, 100.0 * p.drag_reduction))
+                .collect(),
+        ));
+    }
+    if let Some(best) = plan.recommendations.first() {
+        for (name, pick) in [("lowest", 0usize), ("highest", 1)] {
+            chart.series.push(Series::new(
+                &format!("recommendation 1, {name} over the unknowns"),
+                best.per_depth
+                    .iter()
+                    .filter_map(|p| {
+                        p.drag_reduction_band
+                            .map(|b| (p.bit_md_m, 100.0 * if pick == 0 { b.0 } else { b.1 }))
+                    })
+                    .collect(),
+                SeriesStyle::Dashed,
+            ));
+        }
+    }
+    chart
+}
+
+/// Slide margin against bit depth without and with the HOT (recommendation 1).
+pub fn slide_margin_chart(plan: &SectionPlan) -> LineChart {
+    let mut chart = LineChart::new(
+        "Slide margin (sliding hook load − H_min) vs bit depth",
+        "Bit depth (m MD)",
+        "Slide margin (kN)",
+    );
+    chart.series.push(Series::line(
+        "without the HOT",
+        plan.roadmap
+            .iter()
+            .map(|r| (r.bit_md_m, (r.loads.sliding_n - plan.h_min_n) * KN))
+            .collect(),
+    ));
+    if let Some(best) = plan.recommendations.first() {
+        chart.series.push(Series::line(
+            "with the HOT (recommendation 1)",
+            best.per_depth
+                .iter()
+                .map(|p| (p.bit_md_m, p.slide_margin_with_hot_n * KN))
+                .collect(),
+        ));
+    }
+    chart
+        .horizontal_markers
+        .push(Marker::new(0.0, "slide limit"));
+    chart
+}
+
+/// `plan.json`.
+pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
+    let best = plan.recommendations.first();
+    json!({
+        "scenario": scenario.name,
+        "depths_m": plan.depths_m,
+        "roadmap": plan.roadmap.iter().map(|r| {
+            let mut row = serde_json::to_value(r.loads).unwrap_or(Value::Null);
+            if let Value::Object(map) = &mut row {
+                map.insert("bit_md_m".into(), json!(r.bit_md_m));
+                map.insert("lock_up".into(), json!(r.lock_up));
+                map.insert("lines".into(), json!(r.lines));
+            }
+            row
+        }).collect::<Vec<_>>(),
+        "friction_factor_lines": plan.friction_factor_lines,
+        "h_min_N": plan.h_min_n,
+        "h_min_basis": plan.h_min_basis,
+        "slide_limit_md_without_hot": plan.slide_limit_md_without_hot,
+        "slide_limit_md_with_hot": best.and_then(|b| b.slide_limit_md_with_hot),
+        "margin_gained_at_td_N": best.map(|b| b.margin_gained_at_td_n),
+        "objective": plan.objective,
+        "recommendations": plan.recommendations.iter().map(|r| json!({
+            "rank": r.rank,
+            "placement_m": r.setting.placement_m,
+            "frequency_Hz": r.setting.frequency_hz,
+            "amplitude_N": r.setting.amplitude_n,
+            "worst_drag_reduction": r.worst_drag_reduction,
+            "mean_drag_reduction": r.mean_drag_reduction,
+            "worst_drag_reduction_band": r.worst_drag_reduction_band,
+            "binding_md_m": r.binding_md_m,
+            "binding_constraint": r.binding_constraint,
+            "slide_limit_md_with_hot": r.slide_limit_md_with_hot,
+            "margin_gained_at_td_N": r.margin_gained_at_td_n,
+            "per_depth": r.per_depth,
+        })).collect::<Vec<_>>(),
+        "search_depths_m": plan.search_depths_m,
+        "hook_load_basis": plan.hook_load_basis,
+        "force_bit_check_at_td": plan.force_bit_check_n.map(|(rock, force)| json!({
+            "rock_bit_equivalent_hook_load_N": rock,
+            "force_bit_hook_load_N": force,
+        })),
+        "scheme": plan.spec.friction.scheme,
+        "bit": plan.spec.bit,
+        "run_duration_s": plan.spec.duration_s,
+        "run_averaging_s": plan.spec.averaging_s,
+        "evaluations": plan.evaluations,
+        "runs": plan.runs,
+        "interrupted": plan.interrupted,
+        "provenance": provenance::provenance(scenario),
+    })
+}
+
+/// `plan.html` and `plan.json` into `files`.
+pub fn plan_files(
+    scenario: &Scenario,
+    plan: &SectionPlan,
+    measured: &[(f64, f64)],
+    files: &mut OutputSet,
+) -> Result<(), ReportError> {
+    let mut page = HtmlReport::new(&format!("Section plan: {}", scenario.name));
+    let best = plan.recommendations.first();
+    page.key_values(&[
+        (
+            "bit depths".into(),
+            format!(
+                "{:.0} to {:.0} m MD, {} depths (search at {})",
+                plan.depths_m[0],
+                plan.depths_m[plan.depths_m.len() - 1],
+                plan.depths_m.len(),
+                plan.search_depths_m
+                    .iter()
+                    .map(|d| format!("{d:.0}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        ),
+        (
+            "H_min".into(),
+            format!("{:.1} kN: {}", plan.h_min_n * KN, plan.h_min_basis),
+        ),
+        (
+            "slide limit without the HOT".into(),
+            md_or_beyond(plan.slide_limit_md_without_hot),
+        ),
+        (
+            "slide limit with the HOT".into(),
+            best.map_or("no feasible placement".into(), |b| {
+                md_or_beyond(b.slide_limit_md_with_hot)
+            }),
+        ),
+        (
+            "margin gained at TD".into(),
+            best.map_or("-".into(), |b| {
+                format!("{:.1} kN", b.margin_gained_at_td_n * KN)
+            }),
+        ),
+        (
+            "hook load with the HOT".into(),
+            plan.hook_load_basis.clone(),
+        ),
+        (
+            "runs".into(),
+            format!(
+                "{} reduced runs ({} s + {} s, {}, bit {:?}), {} search evaluations",
+                plan.runs,
+                plan.spec.duration_s - plan.spec.averaging_s,
+                plan.spec.averaging_s,
+                plan.spec.friction.scheme,
+                plan.spec.bit,
+                plan.evaluations
+            ),
+        ),
+    ]);
+    if let Some((rock, force)) = plan.force_bit_check_n {
+        page.paragraph(&format!(
+            "Hook load with the HOT at TD, recommendation 1: {:.1} kN from the rock-bit run (mean hook load + WOB gain), {:.1} kN from a force-bit run at the planned WOB ({:+.1} %).",
+            rock * KN,
+            force * KN,
+            100.0 * (rock / force - 1.0)
+        ));
+    }
+    if plan.interrupted {
+        page.note("The search was interrupted: the best placement so far is shown, without the uncertainty band.");
+    }
+    page.heading(2, "Recommended placement for the section");
+    if plan.recommendations.is_empty() {
+        page.note("No setting in the search box meets the resonance and WOB-fluctuation constraints at every depth: widen [optimize] or relax the constraints.");
+    } else {
+        page.table(
+            &RECOMMENDATION_HEADERS,
+            &recommendation_rows(&plan.recommendations),
+        );
+    }
+    page.heading(2, "Roadmap");
+    page.svg("Hook load of every operation against bit depth (depth downward); dashed: friction-factor lines (open hole, cased factor held).", &roadmap_chart(scenario, plan, measured).to_svg()?);
+    page.svg(
+        "Surface torque rotating off and on bottom.",
+        &torque_chart(scenario, plan).to_svg()?,
+    );
+    let roadmap_rows: Vec<Vec<String>> = plan
+        .roadmap
+        .iter()
+        .map(|r| {
+            let l = &r.loads;
+            vec![
+                format!("{:.0} m", r.bit_md_m),
+                format!("{:.1}", l.trip_out_n * KN),
+                format!("{:.1}", l.trip_in_n * KN),
+                format!("{:.1}", l.sliding_n * KN),
+                format!("{:.1}", l.rotating_off_n * KN),
+                format!("{:.1}", l.rotating_on_n * KN),
+                format!("{:.2}", l.torque_off_n_m * KN),
+                format!("{:.2}", l.torque_on_n_m * KN),
+                if r.lock_up {
+                    "lock-up".into()
+                } else {
+                    "no".into()
+                },
+            ]
+        })
+        .collect();
+    page.table(
+        &[
+            "bit MD",
+            "trip out kN",
+            "trip in kN",
+            "sliding kN",
+            "rot. off kN",
+            "rot. on kN",
+            "torque off kN·m",
+            "torque on kN·m",
+            "helical lock-up",
+        ],
+        &roadmap_rows,
+    );
+    page.heading(2, "With and without the HOT");
+    page.svg(
+        "Drag reduction against bit depth.",
+        &dr_chart(plan).to_svg()?,
+    );
+    page.svg(
+        "Slide margin against bit depth: the slide limit is where it reaches 0.",
+        &slide_margin_chart(plan).to_svg()?,
+    );
+    for rec in &plan.recommendations {
+        page.heading(
+            3,
+            &format!(
+                "Recommendation {}: D {:.1} m, {:.2} Hz, {:.1} kN",
+                rec.rank,
+                rec.setting.placement_m,
+                rec.setting.frequency_hz,
+                rec.setting.amplitude_n * KN
+            ),
+        );
+        page.table(&PER_DEPTH_HEADERS, &per_depth_rows(rec));
+    }
+    page.paragraph(&provenance::provenance_line(scenario));
+    files.add("plan.html", page.to_html().into_bytes());
+    files.add(
+        "plan.json",
+        serde_json::to_vec_pretty(&plan_json(scenario, plan)).unwrap_or_default(),
+    );
+    Ok(())
+}
