@@ -26,6 +26,18 @@ pub struct RoadmapRow {
     pub lock_up: bool,
 }
 
+impl RoadmapRow {
+    /// What the slide limit interpolates (N): the slide margin, or where helical lock-up is
+    /// reported the lower of it and the lock-up reserve (≤ 0 there), so lock-up ends the slide.
+    pub fn limit_indicator_n(&self, slide_margin_n: f64) -> f64 {
+        if self.lock_up {
+            slide_margin_n.min(self.lock_up_reserve_n)
+        } else {
+            slide_margin_n
+        }
+    }
+}
+
 /// The roadmap row of `scenario` with its bit at `bit_md_m` (`None` when the string does not
 /// reach there: the top section would vanish or the mesh cannot be built).
 pub fn roadmap_at(scenario: &Scenario, bit_md_m: f64, line_factors: &[f64]) -> Option<RoadmapRow> {

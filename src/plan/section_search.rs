@@ -212,7 +212,7 @@ pub fn plan_section(
     };
     let margin_without: Vec<f64> = roadmap
         .iter()
-        .map(|r| (r.loads.sliding_n - h_min_n).min(r.lock_up_reserve_n))
+        .map(|r| r.limit_indicator_n(r.loads.sliding_n - h_min_n))
         .collect();
     let slide_limit_without = slide_limit_md(depths_m, &margin_without);
 
@@ -337,7 +337,7 @@ pub fn plan_section(
         let margin_with: Vec<f64> = per_depth
             .iter()
             .zip(&roadmap)
-            .map(|(p, row)| p.slide_margin_with_hot_n.min(row.lock_up_reserve_n))
+            .map(|(p, row)| row.limit_indicator_n(p.slide_margin_with_hot_n))
             .collect();
         let at_td = &per_depth[n - 1];
         recommendations.push(PlanRecommendation {

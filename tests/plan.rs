@@ -1,0 +1,299 @@
+//! The section plan (MODEL.md Section 13): the slide margin and slide limit against the
+//! closed-form soft string of a straight inclined hole, every recommendation's constraints
+//! re-simulated at every depth, the JSON keys, determinism over thread counts, and bad input.
+
+mod common;
+
+use common::*;
+use hotadvisor::dynamics::RunSpec;
+use hotadvisor::evaluate::evaluate;
+use hotadvisor::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
+use hotadvisor::scenario::PlanObjective;
+use hotadvisor::string::GRAVITY_M_PER_S2;
+use std::sync::atomic::AtomicBool;
+
+const OPTIONS: PlanOptions = PlanOptions {
+    objective: PlanObjective::Worst,
+    budget: 8,
+    search_depths: 2,
+    recommendations: 2,
+    uncertainty: false,
+};
+
+/// A straight hole at 80° (μ 0.6 Coulomb), one 127 mm pipe; a heavy block and a small H_min
+/// so the slide margin falls with depth and crosses 0 inside the plan.
+fn straight_hole() -> String {
+    let pipe = "od = 0.127\nid = 0.1086\nlinear_mass = 29";
+    format!(
+        r#"
+[survey]
+stations = [[0, 80, 0], [3000, 80, 0]]
+[wellbore]
+open_hole_diameter = "8.5 in"
+[[string]]
+kind = "dp"
+length = 300
+{pipe}
+[[string]]
+kind = "hot"
+length = 5
+{pipe}
+[[string]]
+kind = "dp"
+length = "rest"
+{pipe}
+[fluid]
+mud_density = 1200
+[operation]
+bit_md = 2000
+wob = "20 kN"
+rop = "10 m/h"
+block_weight = "150 kN"
+[hot]
+amplitude = "10 kN"
+frequency = 15
+[friction]
+scheme = "coulomb"
+coulomb_mu = 0.6
+[optimize]
+placement = [50, 250]
+[plan]
+h_min = "10 kN"
+"#
+    )
+}
+
+#[test]
+fn slide_margin_and_limit_follow_the_inclined_plane_closed_form() {
+    let scenario = scenario_from(&straight_hole());
+    let depths = [800.0, 1400.0, 2000.0];
+    let plan = plan_section(
+        &scenario,
+        &depths,
+        &[0.3],
+        scenario.plan.h_min_n,
+        OPTIONS,
+        &AtomicBool::new(false),
+        &|_, _, _| {},
+    )
+    .unwrap();
+    let w = 29.0 * GRAVITY_M_PER_S2 * (1.0 - 1200.0 / 7850.0);
+    let (c, s) = (80f64.to_radians().cos(), 80f64.to_radians().sin());
+    let margin = |l: f64| 150e3 + w * l * (c - 0.6 * s) - 20e3 - 10e3;
+    for row in &plan.roadmap {
+        let l = row.bit_md_m;
+        assert!((row.loads.sliding_n - 10e3 - margin(l)).abs() < 1e-6 * w * l);
+        assert!((row.loads.trip_out_n - 150e3 - w * l * (c + 0.6 * s)).abs() < 1e-6 * w * l);
+        assert!((row.loads.rotating_off_n - 150e3 - w * l * c).abs() < 1e-6 * w * l);
+    }
+    let exact = (150e3 - 20e3 - 10e3) / (w * (0.6 * s - c));
+    let limit = plan
+        .slide_limit_md_without_hot
+        .expect("the margin crosses 0");
+    println!("slide limit {limit:.2} m, closed form {exact:.2} m");
+    assert!((limit - exact).abs() < 1e-6 * exact, "{limit} vs {exact}");
+    for rec in &plan.recommendations {
+        for p in &rec.per_depth {
+            let row = plan
+                .roadmap
+                .iter()
+                .find(|r| r.bit_md_m == p.bit_md_m)
+                .unwrap();
+            assert!((p.slide_margin_without_hot_n - (row.loads.sliding_n - 10e3)).abs() < 1e-6);
+        }
+    }
+}
+
+#[test]
+fn every_recommendation_holds_its_constraints_at_every_depth_when_re_simulated() {
+    let scenario = well_xx1();
+    let depths = bit_depths(
+        &scenario,
+        DepthRequest {
+            from_md_m: Some(2900.0),
+            depths: Some(3),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(depths, vec![2900.0, 3339.05, 3778.1]);
+    let plan = plan_section(
+        &scenario,
+        &depths,
+        &scenario.plan.friction_factors,
+        None,
+        OPTIONS,
+        &AtomicBool::new(false),
+        &|_, _, _| {},
+    )
+    .unwrap();
+    assert!(!plan.recommendations.is_empty());
+    let limit = scenario.optimize.wob_fluctuation_limit;
+    for rec in &plan.recommendations {
+        let worst = rec
+            .per_depth
+            .iter()
+            .map(|p| p.drag_reduction)
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(worst, rec.worst_drag_reduction);
+        for p in &rec.per_depth {
+            let at = scenario.at_bit_depth(p.bit_md_m).unwrap();
+            let run = evaluate(&at, rec.setting, &RunSpec::reduced(&at)).unwrap();
+            assert_eq!(
+                run.drag_reduction, p.drag_reduction,
+                "DR at {} m",
+                p.bit_md_m
+            );
+            assert!(
+                run.wob_fluctuation_ratio <= limit,
+                "WOB fluctuation at {} m",
+                p.bit_md_m
+            );
+            assert!(p.feasible && p.rejections.is_empty());
+            assert!(!(p.resonance_margin < scenario.optimize.resonance_margin));
+        }
+    }
+    // The rock-bit equivalent hook load agrees with a force-bit run at TD.
+    let (rock, force) = plan.force_bit_check_n.unwrap();
+    println!(
+        "hook load with the HOT at TD: rock-bit equivalent {rock:.0} N, force bit {force:.0} N"
+    );
+    assert!((rock / force - 1.0).abs() < 0.02);
+}
+
+fn plan_args(threads: &str) -> Vec<String> {
+    let scenario = repo("scenarios/well-xx1.toml");
+    [
+        "--threads",
+        threads,
+        "plan",
+        scenario.to_str().unwrap(),
+        "--from",
+        "2900",
+        "--depths",
+        "3",
+        "--budget",
+        "8",
+        "--no-band",
+        "--out",
+        "out",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
+}
+
+#[test]
+fn plan_json_has_the_keys_and_is_the_same_for_any_thread_count() {
+    let mut files = Vec::new();
+    for threads in ["1", "2"] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = hotadvisor(dir.path())
+            .args(plan_args(threads))
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        files.push(std::fs::read(dir.path().join("out/plan.json")).unwrap());
+        assert!(dir.path().join("out/plan.html").exists());
+    }
+    assert!(
+        files[0] == files[1],
+        "plan.json differs between 1 and 2 threads"
+    );
+    let json: serde_json::Value = serde_json::from_slice(&files[0]).unwrap();
+    for key in [
+        "depths_m",
+        "roadmap",
+        "slide_limit_md_without_hot",
+        "slide_limit_md_with_hot",
+        "recommendations",
+    ] {
+        assert!(json.get(key).is_some(), "plan.json lacks {key}");
+    }
+    let row = &json["roadmap"][0];
+    for key in [
+        "trip_out_N",
+        "trip_in_N",
+        "sliding_N",
+        "rotating_off_N",
+        "rotating_on_N",
+        "torque_off_Nm",
+        "torque_on_Nm",
+    ] {
+        assert!(row[key].is_number(), "roadmap row lacks {key}");
+    }
+    let rec = &json["recommendations"][0];
+    for key in [
+        "placement_m",
+        "frequency_Hz",
+        "amplitude_N",
+        "worst_drag_reduction",
+        "mean_drag_reduction",
+    ] {
+        assert!(rec[key].is_number(), "recommendation lacks {key}");
+    }
+    assert_eq!(rec["per_depth"].as_array().unwrap().len(), 3);
+}
+
+/// Runs `hotadvisor args` in `dir`, expects `code`, no panic and no report folder.
+fn refused(dir: &std::path::Path, args: &[&str], code: i32) -> String {
+    let out = hotadvisor(dir).args(args).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(code), "{args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    assert!(!dir.join("reports").exists(), "{args:?} wrote reports");
+    stderr
+}
+
+#[test]
+fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = repo("scenarios/well-xx1.toml");
+    let s = scenario.to_str().unwrap();
+    for (args, needle) in [
+        (vec!["plan", s, "--from", "0"], "--from"),
+        (vec!["plan", s, "--from=-5"], "--from"),
+        (vec!["plan", s, "--from", "3500", "--to", "3000"], "--from"),
+        (vec!["plan", s, "--to", "4600"], "survey"),
+        (vec!["plan", s, "--from", "1500"], "does not fit"),
+        (
+            vec!["plan", s, "--from", "2900", "--depths", "1"],
+            "at least 2",
+        ),
+        (vec!["plan", s, "--from", "2900", "--step", "0"], "--step"),
+        (vec!["plan", s, "--objective", "best"], "--objective"),
+        (vec!["plan", s, "--from", "deep"], "--from"),
+    ] {
+        let stderr = refused(dir.path(), &args, 2);
+        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+    }
+    let table = dir.path().join("one-depth.toml");
+    let text = std::fs::read_to_string(&scenario).unwrap() + "\n[plan]\ndepths = 1\n";
+    std::fs::write(&table, text).unwrap();
+    let stderr = failure(dir.path(), &["plan", table.to_str().unwrap()]);
+    assert!(
+        stderr.contains("plan.depths") && stderr.contains("at least 2"),
+        "{stderr}"
+    );
+    let log = dir.path().join("shallow.csv");
+    std::fs::write(&log, "md_m,hook_load_kN\n100,50\n200,60\n").unwrap();
+    let stderr = failure(
+        dir.path(),
+        &[
+            "plan",
+            s,
+            "--from",
+            "2900",
+            "--measured",
+            log.to_str().unwrap(),
+        ],
+    );
+    assert!(
+        stderr.contains("shallow.csv") && stderr.contains("overlap"),
+        "{stderr}"
+    );
+}
