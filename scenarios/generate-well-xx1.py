@@ -160,6 +160,11 @@ placement = [100, 800]
 wob_fluctuation_limit = 0.15
 resonance_margin = 0.05
 seed = 1
+
+[plan]                 # the section plan (MODEL.md Section 13): bit from the end of the build to TD
+from_md = 2900
+to_md = 3778.1
+depths = 10
 '''
 out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "well-xx1.toml")
 with open(out, "w") as f:

@@ -7,6 +7,7 @@ use crate::measured::read_measured;
 use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
 use crate::report::{plan_page, text_table, OutputSet};
 use crate::scenario::PlanObjective;
+use crate::units::{parse_quantity, Dimension, UnitSystem};
 use anyhow::{anyhow, Result};
 use clap::Args;
 use std::path::PathBuf;
@@ -39,6 +40,10 @@ pub struct PlanArgs {
     /// A measured hook-load log (CSV or LAS 2.0, as `validate` reads) drawn over the roadmap.
     #[arg(long, value_name = "LOG")]
     pub measured: Option<PathBuf>,
+    /// Lowest surface hook load the driller can slide with (N, or with a unit: 250kN, 56klbf)
+    /// [default: plan.h_min, else the block weight + 10 % of the string's buoyed weight at TD].
+    #[arg(long, value_name = "FORCE")]
+    pub h_min: Option<String>,
     /// Search evaluations (each a reduced run at each search depth) [default: 48].
     #[arg(long, value_name = "N")]
     pub budget: Option<usize>,
@@ -59,21 +64,28 @@ fn usage(message: String) -> anyhow::Error {
     Exit { code: 2, message }.into()
 }
 
-fn length(flag: &str, text: &Option<String>) -> Result<Option<f64>> {
+/// A flag's quantity in SI (a bare number is SI), or a usage error naming the flag.
+fn quantity(
+    flag: &str,
+    text: &Option<String>,
+    dimension: Dimension,
+    example: &str,
+) -> Result<Option<f64>> {
     text.as_ref()
         .map(|t| {
-            crate::units::parse_quantity(
-                t,
-                crate::units::Dimension::Length,
-                crate::units::UnitSystem::Si,
-            )
-            .map_err(|e| {
-                usage(format!(
-                    "{flag}: {e} (expected a measured depth, e.g. 2900 or 9500ft)"
-                ))
-            })
+            parse_quantity(t, dimension, UnitSystem::Si)
+                .map_err(|e| usage(format!("{flag}: {e} (expected e.g. {example})")))
         })
         .transpose()
+}
+
+fn length(flag: &str, text: &Option<String>) -> Result<Option<f64>> {
+    quantity(
+        flag,
+        text,
+        Dimension::Length,
+        "a measured depth, 2900 or 9500ft",
+    )
 }
 
 /// Run `plan`.
@@ -89,6 +101,14 @@ pub fn run(args: PlanArgs) -> Result<()> {
         return Err(usage(format!(
             "--budget: expected 8 to 100000 evaluations, found {budget}"
         )));
+    }
+    let h_min_n = quantity("--h-min", &args.h_min, Dimension::Force, "250kN")?;
+    if let Some(h) = h_min_n {
+        if h <= 0.0 {
+            return Err(usage(format!(
+                "--h-min: the minimum hook load must be positive, found {h} N"
+            )));
+        }
     }
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;
@@ -133,7 +153,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
         &scenario,
         &depths,
         &scenario.plan.friction_factors,
-        scenario.plan.h_min_n,
+        h_min_n.or(scenario.plan.h_min_n),
         PlanOptions {
             objective,
             budget,

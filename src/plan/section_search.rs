@@ -82,6 +82,9 @@ pub struct PlanRecommendation {
     pub binding_md_m: f64,
     /// Which constraint binds there, and how close it is.
     pub binding_constraint: String,
+    /// The same in a few words (for tables), e.g. `resonance 5.0 %`.
+    #[serde(skip)]
+    pub binding_short: String,
     /// Slide limit depth with this placement (m MD), `None` = beyond TD.
     pub slide_limit_md_with_hot: Option<f64>,
     /// Slide margin gained at TD (N).
@@ -199,7 +202,7 @@ pub fn plan_section(
     let last = roadmap.last().ok_or("the plan has no depths")?;
     let block = scenario.operation.block_weight_n;
     let (h_min_n, h_min_basis) = match h_min_n {
-        Some(h) => (h, "given (plan.h_min)".to_string()),
+        Some(h) => (h, "given (--h-min or plan.h_min)".to_string()),
         None => (
             block + 0.1 * last.buoyed_weight_n,
             format!(
@@ -329,7 +332,7 @@ pub fn plan_section(
         if !per_depth.iter().all(|p| p.feasible) {
             continue;
         }
-        let (binding_md_m, binding_constraint) = binding(
+        let (binding_md_m, binding_constraint, binding_short) = binding(
             &per_depth,
             scenario.optimize.wob_fluctuation_limit,
             scenario.optimize.resonance_margin,
@@ -351,6 +354,7 @@ pub fn plan_section(
             worst_drag_reduction_band: None,
             binding_md_m,
             binding_constraint,
+            binding_short,
             slide_limit_md_with_hot: slide_limit_md(depths_m, &margin_with),
             margin_gained_at_td_n: at_td.slide_margin_with_hot_n - at_td.slide_margin_without_hot_n,
             per_depth,
@@ -452,9 +456,18 @@ pub fn plan_section(
 }
 
 /// The depth and constraint with the least relative slack: WOB fluctuation `1 − ratio/limit`,
-/// resonance `margin/required − 1`.
-fn binding(per_depth: &[DepthResult], wob_limit: f64, resonance_margin: f64) -> (f64, String) {
-    let mut best = (f64::INFINITY, per_depth[0].bit_md_m, String::new());
+/// resonance `margin/required − 1`. Returns (MD, the constraint in full, in a few words).
+fn binding(
+    per_depth: &[DepthResult],
+    wob_limit: f64,
+    resonance_margin: f64,
+) -> (f64, String, String) {
+    let mut best = (
+        f64::INFINITY,
+        per_depth[0].bit_md_m,
+        String::new(),
+        String::new(),
+    );
     for p in per_depth {
         let wob = 1.0 - p.wob_fluctuation_ratio / wob_limit;
         if wob < best.0 {
@@ -465,6 +478,7 @@ fn binding(per_depth: &[DepthResult], wob_limit: f64, resonance_margin: f64) -> 
                     "WOB fluctuation {:.3} of the limit {wob_limit}",
                     p.wob_fluctuation_ratio
                 ),
+                format!("WOB fluct. {:.3}", p.wob_fluctuation_ratio),
             );
         }
         let resonance = p.resonance_margin / resonance_margin - 1.0;
@@ -477,8 +491,9 @@ fn binding(per_depth: &[DepthResult], wob_limit: f64, resonance_margin: f64) -> 
                     100.0 * p.resonance_margin,
                     100.0 * resonance_margin
                 ),
+                format!("resonance {:.1} %", 100.0 * p.resonance_margin),
             );
         }
     }
-    (best.1, best.2)
+    (best.1, best.2, best.3)
 }

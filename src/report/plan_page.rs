@@ -47,7 +47,7 @@ pub fn recommendation_rows(recommendations: &[PlanRecommendation]) -> Vec<Vec<St
                 format!("{:.1} %", 100.0 * r.mean_drag_reduction),
                 md_or_beyond(r.slide_limit_md_with_hot),
                 format!("{:.1} kN", r.margin_gained_at_td_n * KN),
-                format!("{:.0} m: {}", r.binding_md_m, r.binding_constraint),
+                format!("{:.0} m, {}", r.binding_md_m, r.binding_short),
             ]
         })
         .collect()
@@ -134,7 +134,7 @@ pub fn roadmap_chart(
     ));
     for (k, mu) in plan.friction_factor_lines.iter().enumerate() {
         chart.series.push(Series::new(
-            &format!("trip out / in, open hole μ={mu}"),
+            &format!("trip out, open hole μ={mu}"),
             curve(&|i| r[i].lines[k].trip_out_n),
             SeriesStyle::Dashed,
         ));
