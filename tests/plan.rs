@@ -272,7 +272,9 @@ fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
         assert!(stderr.contains(needle), "{args:?}: {stderr}");
     }
     let table = dir.path().join("one-depth.toml");
-    let text = std::fs::read_to_string(&scenario).unwrap() + "\n[plan]\ndepths = 1\n";
+    let text = std::fs::read_to_string(&scenario)
+        .unwrap()
+        .replace("depths = 10", "depths = 1");
     std::fs::write(&table, text).unwrap();
     let stderr = failure(dir.path(), &["plan", table.to_str().unwrap()]);
     assert!(

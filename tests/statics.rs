@@ -3,10 +3,9 @@
 
 mod common;
 
-use common::scenario_from;
+use common::{arc_survey, drill_pipe, scenario_from};
 use hotadvisor::statics::{solve, StaticAnalysis, TripMode};
-use hotadvisor::string::{Mesh, Section, SectionKind, GRAVITY_M_PER_S2};
-use hotadvisor::survey::{Station, Survey};
+use hotadvisor::string::{Mesh, GRAVITY_M_PER_S2};
 
 /// A one-pipe string (with a HOT of the same pipe) in a straight hole at `inclination_deg`.
 fn straight_scenario(inclination_deg: f64, wob: &str, scheme: &str) -> String {
@@ -101,34 +100,9 @@ fn a_straight_inclined_string_sliding_down_follows_the_inclined_plane() {
 /// T_top for a weightless string on a circular arc from 30° to 90°, pulled with T2 at the bit
 /// while sliding downhole, with elements of about `h` metres.
 fn capstan_top_tension(h: f64, mu: f64, t2: f64) -> (f64, f64) {
-    let radius = 1000.0;
     let (a, b) = (30f64.to_radians(), 90f64.to_radians());
-    let arc = radius * (b - a);
-    let survey = Survey::new(vec![
-        Station {
-            md_m: 0.0,
-            inclination_rad: a,
-            azimuth_rad: 0.0,
-        },
-        Station {
-            md_m: arc,
-            inclination_rad: b,
-            azimuth_rad: 0.0,
-        },
-    ])
-    .unwrap();
-    let pipe = Section {
-        name: "dp".into(),
-        kind: SectionKind::Dp,
-        length_m: arc,
-        outer_diameter_m: 0.127,
-        inner_diameter_m: 0.1086,
-        linear_mass_kg_per_m: 29.0,
-        youngs_modulus_pa: 206e9,
-        steel_density_kg_per_m3: 7850.0,
-        joint_length_m: None,
-        tool_joint_od_m: None,
-    };
+    let (survey, arc) = arc_survey(a, b, 1000.0);
+    let pipe = drill_pipe(arc, None);
     // Mud as dense as steel: buoyed weight zero.
     let mesh = Mesh::build(&[pipe], arc, &survey, h, 2e6, 7850.0).unwrap();
     let state = solve(

@@ -4,12 +4,11 @@
 
 mod common;
 
-use common::scenario_from;
+use common::{arc_survey, drill_pipe, scenario_from};
 use hotadvisor::statics::{
     operation_loads, solve, surface_torque_n_m, OperationInputs, StaticAnalysis, TripMode,
 };
-use hotadvisor::string::{Mesh, Section, SectionKind, GRAVITY_M_PER_S2};
-use hotadvisor::survey::{Station, Survey};
+use hotadvisor::string::{Mesh, GRAVITY_M_PER_S2};
 
 /// One pipe (body OD 127 mm, tool joints 165.1 mm) in a straight hole at `inclination_deg`,
 /// bit at 2000 m, Coulomb μ 0.3 sliding and μr 0.2 rotating, bit torque 1500 N·m.
@@ -106,25 +105,8 @@ fn a_vertical_pipe_needs_no_torque_but_the_bit_torque() {
 fn a_build_rotated_off_bottom_gives_the_closed_form_torque() {
     let (radius_of_curvature, mu_r, r) = (1000.0, 0.25, 0.08);
     let (a, b) = (30f64.to_radians(), 60f64.to_radians());
-    let arc = radius_of_curvature * (b - a);
-    let station = |md_m: f64, inclination_rad: f64| Station {
-        md_m,
-        inclination_rad,
-        azimuth_rad: 0.0,
-    };
-    let survey = Survey::new(vec![station(0.0, a), station(arc, b)]).unwrap();
-    let pipe = Section {
-        name: "dp".into(),
-        kind: SectionKind::Dp,
-        length_m: arc,
-        outer_diameter_m: 0.127,
-        inner_diameter_m: 0.1086,
-        linear_mass_kg_per_m: 29.0,
-        youngs_modulus_pa: 206e9,
-        steel_density_kg_per_m3: 7850.0,
-        joint_length_m: None,
-        tool_joint_od_m: Some(2.0 * r),
-    };
+    let (survey, arc) = arc_survey(a, b, radius_of_curvature);
+    let pipe = drill_pipe(arc, Some(2.0 * r));
     let mesh = Mesh::build(&[pipe], arc, &survey, 1.0, 2e6, 1200.0).unwrap();
     let mu = vec![mu_r; mesh.elements()];
     let w = BUOYED_N_PER_M;

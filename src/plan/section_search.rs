@@ -280,21 +280,10 @@ pub fn plan_section(
     let pairs: Vec<(usize, usize)> = (0..settings_to_verify.len())
         .flat_map(|r| (0..depths_m.len()).map(move |d| (r, d)))
         .collect();
-    let total_verify = pairs.len();
-    let verified_done = AtomicUsize::new(0);
-    let verified: Vec<Candidate> = pairs
-        .par_iter()
-        .map(|&(r, d)| {
-            let c = all[d].evaluate_setting(settings_to_verify[r], &spec);
-            progress(
-                "verifying",
-                verified_done.fetch_add(1, Ordering::Relaxed) + 1,
-                total_verify,
-            );
-            c
-        })
-        .collect();
-    runs.fetch_add(total_verify, Ordering::Relaxed);
+    let verified: Vec<Candidate> =
+        parallel_runs(&pairs, "verifying", progress, &runs, |&(r, d)| {
+            all[d].evaluate_setting(settings_to_verify[r], &spec)
+        });
     let n = depths_m.len();
     let rock = spec.bit == BitMode::Rock;
     let with_hot_hook = |row: &RoadmapRow, c: &Candidate| {
@@ -374,23 +363,11 @@ pub fn plan_section(
         let jobs: Vec<(usize, usize, usize)> = (0..recommendations.len())
             .flat_map(|r| (0..n).flat_map(move |d| (0..m).map(move |v| (r, d, v))))
             .collect();
-        let total = jobs.len();
-        let done = AtomicUsize::new(0);
-        let band: Vec<f64> = jobs
-            .par_iter()
-            .map(|&(r, d, v)| {
-                let dr = all[d]
-                    .evaluate_setting(recommendations[r].setting, &variants[v].1)
-                    .drag_reduction;
-                progress(
-                    "uncertainty",
-                    done.fetch_add(1, Ordering::Relaxed) + 1,
-                    total,
-                );
-                dr
-            })
-            .collect();
-        runs.fetch_add(total, Ordering::Relaxed);
+        let band: Vec<f64> = parallel_runs(&jobs, "uncertainty", progress, &runs, |&(r, d, v)| {
+            all[d]
+                .evaluate_setting(recommendations[r].setting, &variants[v].1)
+                .drag_reduction
+        });
         for (r, rec) in recommendations.iter_mut().enumerate() {
             for (d, p) in rec.per_depth.iter_mut().enumerate() {
                 let values = &band[(r * n + d) * m..(r * n + d + 1) * m];
@@ -453,6 +430,28 @@ pub fn plan_section(
         interrupted,
         wall_s: start.elapsed().as_secs_f64(),
     })
+}
+
+/// Run `job` on every item of `jobs` in parallel (results in the jobs' order), reporting
+/// `stage` progress and counting the runs.
+fn parallel_runs<J: Sync, T: Send>(
+    jobs: &[J],
+    stage: &str,
+    progress: &(dyn Fn(&str, usize, usize) + Sync),
+    runs: &AtomicUsize,
+    job: impl Fn(&J) -> T + Sync,
+) -> Vec<T> {
+    let done = AtomicUsize::new(0);
+    let out = jobs
+        .par_iter()
+        .map(|j| {
+            let result = job(j);
+            progress(stage, done.fetch_add(1, Ordering::Relaxed) + 1, jobs.len());
+            result
+        })
+        .collect();
+    runs.fetch_add(jobs.len(), Ordering::Relaxed);
+    out
 }
 
 /// The depth and constraint with the least relative slack: WOB fluctuation `1 − ratio/limit`,

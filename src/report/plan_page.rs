@@ -92,6 +92,16 @@ pub fn per_depth_rows(rec: &PlanRecommendation) -> Vec<Vec<String>> {
         .collect()
 }
 
+/// `(f(i)·10⁻³, depth i)` for every depth of the plan: a kN or kN·m curve drawn with depth on
+/// the vertical axis.
+fn against_depth(plan: &SectionPlan, f: &dyn Fn(usize) -> f64) -> Vec<(f64, f64)> {
+    plan.depths_m
+        .iter()
+        .enumerate()
+        .map(|(i, &d)| (f(i) * KN, d))
+        .collect()
+}
+
 /// The roadmap: hook load (x) against bit depth (y, downward), every operation, the
 /// friction-factor lines, the sliding hook load with the HOT and the measured log.
 pub fn roadmap_chart(
@@ -106,13 +116,7 @@ pub fn roadmap_chart(
     );
     chart.y_inverted = true;
     chart.height = 640;
-    let curve = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
-        plan.depths_m
-            .iter()
-            .enumerate()
-            .map(|(i, &d)| (f(i) * KN, d))
-            .collect()
-    };
+    let curve = |f: &dyn Fn(usize) -> f64| against_depth(plan, f);
     let r = &plan.roadmap;
     chart
         .series
@@ -176,13 +180,7 @@ pub fn torque_chart(scenario: &Scenario, plan: &SectionPlan) -> LineChart {
     );
     chart.y_inverted = true;
     let r = &plan.roadmap;
-    let curve = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
-        plan.depths_m
-            .iter()
-            .enumerate()
-            .map(|(i, &d)| (f(i) * KN, d))
-            .collect()
-    };
+    let curve = |f: &dyn Fn(usize) -> f64| against_depth(plan, f);
     chart.series.push(Series::line(
         "rotating off bottom",
         curve(&|i| r[i].loads.torque_off_n_m),

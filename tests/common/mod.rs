@@ -101,3 +101,35 @@ pub fn json_stdout(cmd: &mut assert_cmd::Command) -> serde_json::Value {
         )
     })
 }
+
+/// A 127 mm drill pipe (ID 108.6 mm, 29 kg/m, steel) of `length_m`, with an optional
+/// tool-joint OD (m).
+pub fn drill_pipe(length_m: f64, tool_joint_od_m: Option<f64>) -> hotadvisor::string::Section {
+    hotadvisor::string::Section {
+        name: "dp".into(),
+        kind: hotadvisor::string::SectionKind::Dp,
+        length_m,
+        outer_diameter_m: 0.127,
+        inner_diameter_m: 0.1086,
+        linear_mass_kg_per_m: 29.0,
+        youngs_modulus_pa: 206e9,
+        steel_density_kg_per_m3: 7850.0,
+        joint_length_m: None,
+        tool_joint_od_m,
+    }
+}
+
+/// A circular arc in the vertical plane from inclination `from_rad` to `to_rad` (radius
+/// `radius_m`, starting at MD 0): the survey and the arc length (m).
+pub fn arc_survey(from_rad: f64, to_rad: f64, radius_m: f64) -> (hotadvisor::survey::Survey, f64) {
+    let arc = radius_m * (to_rad - from_rad);
+    let station = |md_m: f64, inclination_rad: f64| hotadvisor::survey::Station {
+        md_m,
+        inclination_rad,
+        azimuth_rad: 0.0,
+    };
+    let survey =
+        hotadvisor::survey::Survey::new(vec![station(0.0, from_rad), station(arc, to_rad)])
+            .unwrap();
+    (survey, arc)
+}
