@@ -150,7 +150,7 @@ fn every_recommendation_holds_its_constraints_at_every_depth_when_re_simulated()
                 p.bit_md_m
             );
             assert!(p.feasible && p.rejections.is_empty());
-            assert!(!(p.resonance_margin < scenario.optimize.resonance_margin));
+            assert!(p.resonance_margin >= scenario.optimize.resonance_margin);
         }
     }
     // The rock-bit equivalent hook load agrees with a force-bit run at TD.

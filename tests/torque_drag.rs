@@ -133,3 +133,30 @@ fn a_build_rotated_off_bottom_gives_the_closed_form_torque() {
     // Friction only adds to the pick-up and takes from the slack-off.
     assert!(loads.trip_out_n > loads.rotating_off_n && loads.trip_in_n < loads.rotating_off_n);
 }
+
+#[test]
+fn static_json_reports_the_rotating_hook_loads_and_torques() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = common::repo("scenarios/well-xx1.toml");
+    let json = common::json_stdout(common::hotadvisor(dir.path()).args([
+        "static",
+        scenario.to_str().unwrap(),
+        "--json",
+        "-",
+    ]));
+    for key in [
+        "rotating_off_hook_load_N",
+        "rotating_on_hook_load_N",
+        "torque_off_Nm",
+        "torque_on_Nm",
+    ] {
+        assert!(
+            json[key].as_f64().is_some_and(|v| v > 0.0),
+            "static --json lacks {key}"
+        );
+    }
+    // On bottom the WOB is carried by the bit: the hook load falls by it.
+    let off = json["rotating_off_hook_load_N"].as_f64().unwrap();
+    let on = json["rotating_on_hook_load_N"].as_f64().unwrap();
+    assert!((off - on - json["bit_force_N"].as_f64().unwrap()).abs() < 1e-6 * off);
+}
