@@ -23,28 +23,11 @@ const OPTIONS: PlanOptions = PlanOptions {
 /// A straight hole at 80° (μ 0.6 Coulomb), one 127 mm pipe; a heavy block and a small H_min
 /// so the slide margin falls with depth and crosses 0 inside the plan.
 fn straight_hole() -> String {
-    let pipe = "od = 0.127\nid = 0.1086\nlinear_mass = 29";
-    format!(
-        r#"
-[survey]
-stations = [[0, 80, 0], [3000, 80, 0]]
-[wellbore]
-open_hole_diameter = "8.5 in"
-[[string]]
-kind = "dp"
-length = 300
-{pipe}
-[[string]]
-kind = "hot"
-length = 5
-{pipe}
-[[string]]
-kind = "dp"
-length = "rest"
-{pipe}
-[fluid]
-mud_density = 1200
-[operation]
+    common::straight_hole(
+        80.0,
+        300.0,
+        "",
+        r#"[operation]
 bit_md = 2000
 wob = "20 kN"
 rop = "10 m/h"
@@ -59,7 +42,7 @@ coulomb_mu = 0.6
 placement = [50, 250]
 [plan]
 h_min = "10 kN"
-"#
+"#,
     )
 }
 

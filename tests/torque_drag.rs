@@ -13,31 +13,11 @@ use hotadvisor::string::{Mesh, GRAVITY_M_PER_S2};
 /// One pipe (body OD 127 mm, tool joints 165.1 mm) in a straight hole at `inclination_deg`,
 /// bit at 2000 m, Coulomb μ 0.3 sliding and μr 0.2 rotating, bit torque 1500 N·m.
 fn straight(inclination_deg: f64) -> String {
-    let pipe = r#"od = 0.127
-id = 0.1086
-linear_mass = 29
-tool_joint_od = "6.5 in""#;
-    format!(
-        r#"
-[survey]
-stations = [[0, {inclination_deg}, 0], [3000, {inclination_deg}, 0]]
-[wellbore]
-open_hole_diameter = "8.5 in"
-[[string]]
-kind = "dp"
-length = 500
-{pipe}
-[[string]]
-kind = "hot"
-length = 5
-{pipe}
-[[string]]
-kind = "dp"
-length = "rest"
-{pipe}
-[fluid]
-mud_density = 1200
-[operation]
+    common::straight_hole(
+        inclination_deg,
+        500.0,
+        r#"tool_joint_od = "6.5 in""#,
+        r#"[operation]
 bit_md = 2000
 wob = "50 kN"
 rop = "10 m/h"
@@ -49,7 +29,7 @@ frequency = 15
 scheme = "coulomb"
 coulomb_mu = 0.3
 rotating_friction_factor = 0.2
-"#
+"#,
     )
 }
 

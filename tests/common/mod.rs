@@ -133,3 +133,38 @@ pub fn arc_survey(from_rad: f64, to_rad: f64, radius_m: f64) -> (hotadvisor::sur
             .unwrap();
     (survey, arc)
 }
+
+/// A scenario text: a straight hole at `inclination_deg` to 3000 m (8.5 in open hole, mud
+/// 1200 kg/m³), a string of one 127 mm pipe (`pipe_extra` lines added to each section) with a
+/// 5 m HOT of the same pipe `hot_from_bit_m` above the bit, then `rest` (the `[operation]`,
+/// `[hot]`, `[friction]`… tables).
+pub fn straight_hole(
+    inclination_deg: f64,
+    hot_from_bit_m: f64,
+    pipe_extra: &str,
+    rest: &str,
+) -> String {
+    let pipe = format!("od = 0.127\nid = 0.1086\nlinear_mass = 29\n{pipe_extra}");
+    format!(
+        r#"
+[survey]
+stations = [[0, {inclination_deg}, 0], [3000, {inclination_deg}, 0]]
+[wellbore]
+open_hole_diameter = "8.5 in"
+[[string]]
+kind = "dp"
+length = {hot_from_bit_m}
+{pipe}
+[[string]]
+kind = "hot"
+length = 5
+{pipe}
+[[string]]
+kind = "dp"
+length = "rest"
+{pipe}
+[fluid]
+mud_density = 1200
+{rest}"#
+    )
+}
