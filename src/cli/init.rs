@@ -95,6 +95,8 @@ id = "8.681 in"            # inner diameter (m; in with units = "oilfield"). Req
 #   steel_density   (kg/m³; ppg) [optional; default 7850 kg/m³]
 #   joint_length    pipe joint length for placement snapping (m; ft)
 #                   [optional; default 9.144 m for dp and hwdp, none otherwise]
+#   tool_joint_od   tool-joint OD: torque's contact radius is half of it (m; in)
+#                   [optional; default the od]
 # Exactly one section must have kind = "hot": the hydraulic oscillator (its length and mass).
 [[string]]
 name = "bit"
@@ -171,6 +173,8 @@ rop = "12 m/h"
 flow_rate = "26 L/s"
 # Travelling-block weight added to hook loads (N; lbf) [optional; default 0].
 block_weight = "0 kN"
+# Bit torque rotating on bottom, a bare number in N·m [optional; default 0].
+# bit_torque_n_m = 0
 
 [hot]
 # Excitation force amplitude Fa (N; lbf). Required.
@@ -191,6 +195,9 @@ excitation = "external"
 scheme = "dr+dahl"
 # Coulomb friction coefficient (dimensionless, 0–2) [optional; default 0.25].
 coulomb_mu = 0.25
+# Rotating friction factor for torque and the rotating hook loads (dimensionless, 0–2)
+# [optional; default the sliding μ of each interval].
+# rotating_friction_factor = 0.25
 
 # Dieterich–Ruina rate-and-state law (dimensionless except the velocities, in mm/s)
 # [optional table; defaults: the paper's lab fit, shown here].
@@ -252,6 +259,16 @@ resonance_margin = 0.05
 seed = 1
 # Number of recommendations to report [default 5].
 top = 5
+
+# The section plan of `hotadvisor plan` (MODEL.md Section 13): one HOT placement for the bit
+# moving from from_md to to_md. Uncomment to set; the flags of `plan` override these.
+# [plan]
+# from_md = 1000          # first bit depth [default the deepest casing shoe, else 1000 m above the bit]
+# to_md = 2000            # last bit depth [default operation.bit_md]
+# depths = 10             # bit depths, both ends included [default 10]; or step = "100 m"
+# h_min = "100 kN"        # lowest hook load to slide with [default block weight + 10 % of the buoyed string]
+# friction_factors = [0.1, 0.2, 0.3, 0.4, 0.5]   # roadmap lines, open hole (cased factor held)
+# objective = "worst"     # "worst" or "mean" DR over the depths
 "#;
 
 /// Run `init`.
