@@ -5,7 +5,6 @@ use super::overrides::{self, ModelOverrides};
 use crate::dynamics::RunSpec;
 use crate::evaluate::{evaluate, HotSetting};
 use crate::report::{simulate_page, text_table, OutputSet};
-use crate::units::{format_force, format_length};
 use anyhow::{bail, Result};
 use clap::Args;
 use std::path::PathBuf;
@@ -13,7 +12,7 @@ use std::path::PathBuf;
 /// Simulate the string with the HOT: hook load, WOB, drag reduction, propagation.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Writes reports/<scenario>/simulate-timeseries.csv, simulate-nodes.csv, simulate-hook-wob.svg,\nsimulate-amplitude.svg, simulate-friction.svg and simulate.json.\n\nExample:\n  hotadvisor simulate scenarios/well-xx1.toml --amplitude 20kN --frequency 15 --placement 400 --duration 30"
+    after_help = "Writes reports/<scenario>/simulate.html (open it in a browser), simulate-timeseries.csv, simulate-nodes.csv, simulate-hook-wob.svg,\nsimulate-amplitude.svg, simulate-friction.svg and simulate.json.\n\nExample:\n  hotadvisor simulate scenarios/well-xx1.toml --amplitude 20kN --frequency 15 --placement 400 --duration 30"
 )]
 pub struct SimulateArgs {
     /// Scenario file (TOML).
@@ -92,7 +91,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         console.warn(w);
     }
     if result.stick_slip {
-        console.warn("with the D-R law at the planned ROP, steady sliding is unstable: the string stick-slips axially without the HOT (a real prediction of this friction law); D0 is the mean drag of a no-HOT run");
+        console.warn(simulate_page::STICK_SLIP_NOTE);
     }
     console.line(format!(
         "Simulation: {} ({}, bit {:?}, excitation {}, {} nodes, dt {:.3e} s of bound {:.3e} s, {:.1} s simulated, averaged over the last {:.2} s)",
@@ -106,88 +105,13 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         result.duration_s,
         result.averaging_s
     ));
-    let p = &result.propagation;
-    let rows = vec![
-        vec![
-            "HOT amplitude, frequency".into(),
-            format!(
-                "{}, {} Hz",
-                format_force(result.spec.amplitude_n),
-                result.spec.frequency_hz
-            ),
-        ],
-        vec![
-            "HOT placement (lower end from bit)".into(),
-            format_length(result.placement_m),
-        ],
-        vec![
-            "drag reduction".into(),
-            format!("{:.2} %", 100.0 * result.drag_reduction),
-        ],
-        vec![
-            "drag without / with HOT".into(),
-            format!(
-                "{} / {}",
-                format_force(result.drag_without_hot_n),
-                format_force(result.drag_with_hot_n)
-            ),
-        ],
-        vec![
-            "propagation length".into(),
-            format!(
-                "{} ({:.0} m above, {:.0} m below)",
-                format_length(p.length_m),
-                p.above_m,
-                p.below_m
-            ),
-        ],
-        vec![
-            "hook load static / mean".into(),
-            format!(
-                "{} / {}",
-                format_force(result.hook_load_static_n),
-                format_force(result.hook_load.mean)
-            ),
-        ],
-        vec![
-            "hook load min .. max".into(),
-            format!(
-                "{} .. {}",
-                format_force(result.hook_load.min),
-                format_force(result.hook_load.max)
-            ),
-        ],
-        vec![
-            "WOB mean (gain)".into(),
-            format!(
-                "{} ({:+.1} kN)",
-                format_force(result.wob.mean),
-                result.wob_gain_n / 1e3
-            ),
-        ],
-        vec![
-            "WOB amplitude (fluctuation)".into(),
-            format!(
-                "{} ({:.3})",
-                format_force(result.wob_amplitude_n),
-                result.wob_fluctuation_ratio
-            ),
-        ],
-        vec![
-            "stick-slip without HOT".into(),
-            if result.stick_slip {
-                "yes".into()
-            } else {
-                "no".into()
-            },
-        ],
-    ];
+    let rows = simulate_page::summary_rows(&result);
     console.line(text_table(&["quantity", "value"], &rows));
     let mut files = OutputSet::new();
     simulate_page::simulate_files(&scenario, &result, &mut files)?;
     let dir = common::report_dir(&args.out, &scenario);
     files.commit(&dir)?;
-    console.line(format!("report: {}/simulate-*", dir.display()));
+    console.line(format!("report: {}", dir.join("simulate.html").display()));
     if let Some(target) = &args.json {
         common::write_json(target, &simulate_page::simulate_json(&scenario, &result))?;
     }

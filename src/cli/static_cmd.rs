@@ -4,7 +4,6 @@
 use super::common::{self, Console};
 use crate::report::{static_page, text_table, OutputSet};
 use crate::statics::StaticAnalysis;
-use crate::units::{format_force, format_length};
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
@@ -55,38 +54,7 @@ pub fn run(args: StaticArgs) -> Result<()> {
         scenario.friction.scheme,
         scenario.sliding_mu()
     ));
-    let compression_at = s
-        .max_compression_md_m
-        .map_or("-".to_string(), format_length);
-    let rows = vec![
-        vec![
-            "hook load, sliding with WOB".into(),
-            format_force(s.hook_load_n),
-        ],
-        vec![
-            "hook load, pick-up off bottom".into(),
-            format_force(s.pickup_hook_load_n),
-        ],
-        vec![
-            "hook load, slack-off off bottom".into(),
-            format_force(s.slackoff_hook_load_n),
-        ],
-        vec![
-            "hook load, free hanging".into(),
-            format_force(s.free_hanging_hook_load_n),
-        ],
-        vec![
-            "max compression (sliding)".into(),
-            format!(
-                "{} at {}",
-                format_force(s.max_compression_n),
-                compression_at
-            ),
-        ],
-        vec!["bit force (WOB)".into(), format_force(s.bit_force_n)],
-        vec!["drag while sliding".into(), format_force(s.sliding_drag_n)],
-        vec!["nodes".into(), s.nodes.to_string()],
-    ];
+    let rows = static_page::summary_rows(&analysis);
     console.line(text_table(&["quantity", "value"], &rows));
     for w in analysis.buckling.warnings() {
         console.warn(w);
@@ -95,7 +63,7 @@ pub fn run(args: StaticArgs) -> Result<()> {
     static_page::static_files(&scenario, &analysis, &mut files)?;
     let dir = common::report_dir(&args.out, &scenario);
     files.commit(&dir)?;
-    console.line(format!("report: {}/ (static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg, static.json)", dir.display()));
+    console.line(format!("report: {}/ (static.html, static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg, static.json)", dir.display()));
     if let Some(target) = &args.json {
         common::write_json(target, &static_page::static_json(&scenario, &analysis))?;
     }

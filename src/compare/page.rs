@@ -149,7 +149,11 @@ pub fn compare_files(
     c: &Comparison,
     files: &mut OutputSet,
 ) -> Result<(), ReportError> {
-    let mut page = HtmlReport::new(&format!("BHA comparison: {name}"));
+    let mut page = HtmlReport::for_job(
+        &format!("BHA comparison: {name}"),
+        name,
+        &crate::sweep::trend::today_utc(),
+    );
     let run = match c.mode {
         CompareMode::Optimise { budget } => format!("the optimiser's best setting for each case ({budget} reduced-time runs per case)"),
         CompareMode::At { full_run, .. } => format!("one HOT setting per case ({} run); values not given on the command line are each case's [hot]", if full_run { "full" } else { "reduced-time" }),

@@ -44,8 +44,9 @@ pub struct Recommendation {
     pub candidate: Candidate,
     /// DR range over the model's unknowns.
     pub uncertainty: Option<UncertaintyRange>,
-    /// Whether the HOT placement sits in a buckled interval (and which).
-    pub buckling: Option<String>,
+    /// Whether the HOT placement sits in a buckled interval (and which); `None` when the
+    /// placement's string could not be meshed.
+    pub buckling: Option<crate::buckling::PlacementBuckling>,
 }
 
 /// DR of the best candidate against one variable.
@@ -261,8 +262,7 @@ pub fn optimise(
         .enumerate()
         .map(|(i, (candidate, uncertainty))| {
             let buckling =
-                crate::buckling::placement_buckling(scenario, candidate.setting.placement_m)
-                    .map(|b| b.describe());
+                crate::buckling::placement_buckling(scenario, candidate.setting.placement_m);
             Recommendation {
                 rank: i + 1,
                 candidate,

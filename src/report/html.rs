@@ -15,24 +15,46 @@ pub fn html_escape(text: &str) -> String {
 const CSS: &str = "
 body { font-family: system-ui, -apple-system, 'Segoe UI', Roboto, Helvetica, Arial, sans-serif;
   color: #1b1b1b; background: #fff; margin: 0; line-height: 1.45; }
-main { max-width: 1000px; margin: 0 auto; padding: 1.5rem 1.5rem 3rem; }
+main { max-width: 1180px; margin: 0 auto; padding: 1.5rem 1.5rem 3rem; }
+header.job { max-width: 1180px; margin: 0 auto; padding: 0.6rem 1.5rem 0; color: #666;
+  font-size: 0.8rem; display: flex; justify-content: space-between; gap: 1rem; }
 h1 { font-size: 1.7rem; border-bottom: 2px solid #1f77b4; padding-bottom: 0.3rem; }
 h2 { font-size: 1.35rem; margin-top: 2rem; border-bottom: 1px solid #ddd; }
 h3, h4, h5, h6 { margin-top: 1.4rem; }
-table { border-collapse: collapse; margin: 0.8rem 0; font-size: 0.92rem; }
-th, td { border: 1px solid #d0d0d0; padding: 0.25rem 0.6rem; text-align: left; vertical-align: top; }
+p { max-width: 60rem; }
+table { border-collapse: collapse; margin: 0.8rem 0; font-size: 0.9rem; }
+th, td { border: 1px solid #d0d0d0; padding: 0.25rem 0.5rem; text-align: left; vertical-align: top; }
 thead th { background: #f0f3f7; }
 tbody tr:nth-child(even) { background: #fafafa; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 table.kv th { background: #f6f6f6; font-weight: 600; white-space: nowrap; }
+ul.details { font-size: 0.9rem; color: #333; padding-left: 1.2rem; }
 .note { border-left: 5px solid #e0a000; background: #fff6dc; padding: 0.6rem 0.9rem; margin: 1rem 0; }
 .note p { margin: 0; }
 figure { margin: 1.2rem 0; }
 figure .chart svg { max-width: 100%; height: auto; display: block; }
 figcaption { font-size: 0.9rem; color: #555; margin-top: 0.3rem; }
 pre { background: #f5f5f5; padding: 0.6rem; overflow-x: auto; font-size: 0.85rem; }
-footer { max-width: 1000px; margin: 0 auto; padding: 0 1.5rem 2rem; color: #777; font-size: 0.8rem; }
-@media print { main { max-width: none; } figure { break-inside: avoid; } }
+footer { max-width: 1180px; margin: 0 auto; padding: 0 1.5rem 2rem; color: #777; font-size: 0.8rem; }
+@media print {
+  @page { size: A4; margin: 16mm 12mm 16mm 12mm;
+    @bottom-right { content: 'page ' counter(page) ' of ' counter(pages); font-size: 8pt; color: #666; } }
+  body { font-size: 9.5pt; line-height: 1.35; }
+  main, header.job, footer { max-width: none; padding-left: 0; padding-right: 0; }
+  main { padding-top: 0.3rem; padding-bottom: 0; }
+  header.job { padding-top: 0; border-bottom: 1px solid #999; font-size: 8.5pt; color: #333; }
+  h1 { font-size: 16pt; margin-top: 0.4rem; }
+  h2 { font-size: 13pt; break-before: page; break-after: avoid; }
+  h3, h4, h5, h6 { break-after: avoid; }
+  table { font-size: 7.5pt; break-inside: auto; }
+  thead { display: table-header-group; }
+  tr, figure, .note, pre, table.kv { break-inside: avoid; }
+  th, td { padding: 0.15rem 0.3rem; }
+  td.num { white-space: normal; }
+  tbody tr:nth-child(even), thead th, table.kv th { -webkit-print-color-adjust: exact; print-color-adjust: exact; }
+  figure .chart svg { max-width: 100%; max-height: 23cm; width: auto; }
+  pre { white-space: pre-wrap; }
+}
 ";
 
 /// A report page built block by block, then rendered with [`HtmlReport::to_html`].
@@ -43,6 +65,14 @@ footer { max-width: 1000px; margin: 0 auto; padding: 0 1.5rem 2rem; color: #777;
 pub struct HtmlReport {
     title: String,
     body: String,
+    job: Option<JobHeader>,
+}
+
+/// The header line of a job document: which scenario and when the report was made.
+#[derive(Debug, Clone, PartialEq)]
+struct JobHeader {
+    scenario: String,
+    date: String,
 }
 
 impl HtmlReport {
@@ -51,6 +81,20 @@ impl HtmlReport {
         HtmlReport {
             title: title.to_string(),
             body: format!("<h1>{}</h1>\n", html_escape(title)),
+            job: None,
+        }
+    }
+
+    /// A page of a job document: like [`HtmlReport::new`], with a header naming the
+    /// scenario (or comparison) and the date (`YYYY-MM-DD`) on screen and at the top of every
+    /// printed page.
+    pub fn for_job(title: &str, scenario: &str, date: &str) -> Self {
+        HtmlReport {
+            job: Some(JobHeader {
+                scenario: scenario.to_string(),
+                date: date.to_string(),
+            }),
+            ..HtmlReport::new(title)
         }
     }
 
@@ -128,22 +172,62 @@ impl HtmlReport {
         self.body.push_str(&t);
     }
 
+    /// A bulleted list of details (e.g. the sentences behind a table's short cells).
+    pub fn list(&mut self, items: &[String]) {
+        let mut t = String::from("<ul class=\"details\">\n");
+        for item in items {
+            t.push_str(&format!("<li>{}</li>\n", html_escape(item)));
+        }
+        t.push_str("</ul>\n");
+        self.body.push_str(&t);
+    }
+
     /// The complete page.
     pub fn to_html(&self) -> String {
+        let version = env!("CARGO_PKG_VERSION");
+        let (header, page_css) = match &self.job {
+            Some(job) => (
+                format!(
+                    "<header class=\"job\"><span>hotadvisor {version} · {}</span><span>scenario {} · {}</span></header>\n",
+                    html_escape(&self.title),
+                    html_escape(&job.scenario),
+                    html_escape(&job.date)
+                ),
+                format!(
+                    "\n@media print {{ @page {{ @top-left {{ content: {}; font-size: 8pt; color: #666; }} \
+                     @top-right {{ content: {}; font-size: 8pt; color: #666; }} }} }}\n",
+                    css_string(&format!("{} · {}", self.title, job.scenario)),
+                    css_string(&job.date)
+                ),
+            ),
+            None => (String::new(), String::new()),
+        };
         format!(
             "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n\
              <meta charset=\"utf-8\"/>\n\
              <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n\
-             <meta name=\"generator\" content=\"hotadvisor {}\"/>\n\
-             <title>{}</title>\n<style>{}</style>\n</head>\n<body>\n<main>\n{}</main>\n\
-             <footer><p>Generated by hotadvisor {}.</p></footer>\n</body>\n</html>\n",
-            env!("CARGO_PKG_VERSION"),
+             <meta name=\"generator\" content=\"hotadvisor {version}\"/>\n\
+             <title>{}</title>\n<style>{CSS}{page_css}</style>\n</head>\n<body>\n{header}<main>\n{}</main>\n\
+             <footer><p>Generated by hotadvisor {version}.</p></footer>\n</body>\n</html>\n",
             html_escape(&self.title),
-            CSS,
             self.body,
-            env!("CARGO_PKG_VERSION"),
         )
     }
+}
+
+/// `text` as a quoted CSS string that is also safe inside a `<style>` element of an XHTML
+/// page (quotes, backslashes, `<`, `>` and `&` as CSS escapes; control characters as spaces).
+fn css_string(text: &str) -> String {
+    let mut out = String::from("\"");
+    for c in text.chars() {
+        match c {
+            '"' | '\\' | '<' | '>' | '&' => out.push_str(&format!("\\{:x} ", c as u32)),
+            c if c.is_control() => out.push(' '),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
 }
 
 /// `svg` from its `<svg` element on (prolog, doctype and comments before it removed).
@@ -171,5 +255,16 @@ mod tests {
         let mut r = HtmlReport::new("T");
         r.heading(9, "x");
         assert!(r.to_html().contains("<h6>x</h6>"));
+        assert_eq!(css_string("a\"b</style>"), "\"a\\22 b\\3c /style\\3e \"");
+    }
+
+    #[test]
+    fn job_page_has_a_header_and_print_rules() {
+        let html = HtmlReport::for_job("Plan", "well <x>", "2026-01-02").to_html();
+        assert!(html.contains("<header class=\"job\">"));
+        assert!(html.contains("scenario well &lt;x&gt; · 2026-01-02"));
+        assert!(html.contains("@top-left { content: \"Plan · well \\3c x\\3e \""));
+        assert!(html.contains("@media print") && html.contains("size: A4"));
+        assert!(!HtmlReport::new("T").to_html().contains("<header"));
     }
 }

@@ -5,6 +5,7 @@ use super::simulate_page::{amplitude_chart, friction_chart, time_chart};
 use super::{
     provenance, HeatMap, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
 };
+use crate::buckling::PlacementBuckling;
 use crate::optimise::{OptimiseResult, Recommendation};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
@@ -27,6 +28,38 @@ fn margin(x: f64) -> String {
     } else {
         pct(x)
     }
+}
+
+/// The short buckling cell of a recommendation: `no`, or the buckled interval the HOT sits
+/// in, e.g. `sinusoidal 2880–3233 m MD` (`–` when the placement could not be assessed).
+/// The sentence behind it is in [`buckling_details`].
+pub fn buckling_cell(buckling: Option<&PlacementBuckling>) -> String {
+    match buckling {
+        None => "–".into(),
+        Some(b) => match &b.interval {
+            None => "no".into(),
+            Some(i) => format!(
+                "{} {:.0}–{:.0} m MD",
+                i.kind.name(),
+                i.top_md_m,
+                i.bottom_md_m
+            ),
+        },
+    }
+}
+
+/// One sentence per recommendation on where its HOT sits against the buckled intervals.
+pub fn buckling_details(recommendations: &[Recommendation]) -> Vec<String> {
+    recommendations
+        .iter()
+        .map(|r| match &r.buckling {
+            Some(b) => format!("Rank {}: {}.", r.rank, b.describe()),
+            None => format!(
+                "Rank {}: the string with the HOT at this placement could not be assessed for buckling.",
+                r.rank
+            ),
+        })
+        .collect()
 }
 
 /// Table rows of the recommendations (shared by the terminal and the HTML page).
@@ -56,7 +89,7 @@ pub fn recommendation_rows(recommendations: &[Recommendation]) -> Vec<Vec<String
                 format!("{:.3}", c.wob_fluctuation_ratio),
                 margin(c.resonance.margin),
                 format!("{:+.1} kN", c.hook_load_change_n / 1e3),
-                r.buckling.clone().unwrap_or_else(|| "no".into()),
+                buckling_cell(r.buckling.as_ref()),
             ]
         })
         .collect()
@@ -74,7 +107,7 @@ pub const RECOMMENDATION_HEADERS: [&str; 11] = [
     "WOB fluct.",
     "resonance margin",
     "hook-load change",
-    "in buckled interval",
+    "HOT in buckled interval",
 ];
 
 /// The JSON export of an optimisation.
@@ -101,7 +134,8 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimiseResult) -> Value {
                 "nearest_strong_mode_Hz": c.resonance.nearest_mode_hz,
                 "hook_load_change_N": c.hook_load_change_n,
                 "wob_gain_N": c.wob_gain_n,
-                "buckling": rec.buckling,
+                "buckling": rec.buckling.as_ref().map(|b| b.describe()),
+                "buckled_interval_md_m": rec.buckling.as_ref().and_then(|b| b.interval.as_ref()).map(|i| [i.top_md_m, i.bottom_md_m]),
                 "feasible": c.feasible,
             })
         })
@@ -218,7 +252,11 @@ pub fn optimize_files(
     coupling_threshold: f64,
     files: &mut OutputSet,
 ) -> Result<(), ReportError> {
-    let mut page = HtmlReport::new(&format!("HOT placement report: {}", scenario.name));
+    let mut page = HtmlReport::for_job(
+        &format!("HOT placement report: {}", scenario.name),
+        &scenario.name,
+        &crate::sweep::trend::today_utc(),
+    );
     if !scenario.description.is_empty() {
         page.paragraph(&scenario.description);
     }
@@ -286,6 +324,7 @@ pub fn optimize_files(
             &RECOMMENDATION_HEADERS,
             &recommendation_rows(&r.recommendations),
         );
+        page.list(&buckling_details(&r.recommendations));
         page.paragraph("DR is the drag reduction rate 1 − D1/D0 of a reduced-time run. The DR range re-evaluates each recommendation over what the model does not know: the Dahl pre-sliding distance δ0, the excitation mode (external force or pressure pair) and, for dr+empirical, the reading of the lab table.");
     }
     if !r.rejections.is_empty() {

@@ -2,9 +2,13 @@
 //! against time, the vibration-amplitude profile with the propagation extent, the friction
 //! profile with and without the HOT, and the JSON summary.
 
-use super::{csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use super::{
+    csv_text, provenance, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series,
+    SeriesStyle,
+};
 use crate::dynamics::SimulationResult;
 use crate::scenario::Scenario;
+use crate::units::{format_force, format_length};
 use serde_json::{json, Value};
 
 const KN: f64 = 1e-3;
@@ -50,6 +54,89 @@ pub fn simulate_json(scenario: &Scenario, r: &SimulationResult) -> Value {
         "warnings": r.warnings,
         "provenance": provenance::provenance(scenario),
     })
+}
+
+/// What the terminal and `simulate.html` say when the run stick-slips without the HOT.
+pub const STICK_SLIP_NOTE: &str = "with the D-R law at the planned ROP, steady sliding is unstable: the string stick-slips axially without the HOT (a real prediction of this friction law); D0 is the mean drag of a no-HOT run";
+
+/// The summary table (quantity, value) shown in the terminal and on `simulate.html`.
+pub fn summary_rows(result: &SimulationResult) -> Vec<Vec<String>> {
+    let p = &result.propagation;
+    vec![
+        vec![
+            "HOT amplitude, frequency".into(),
+            format!(
+                "{}, {} Hz",
+                format_force(result.spec.amplitude_n),
+                result.spec.frequency_hz
+            ),
+        ],
+        vec![
+            "HOT placement (lower end from bit)".into(),
+            format_length(result.placement_m),
+        ],
+        vec![
+            "drag reduction".into(),
+            format!("{:.2} %", 100.0 * result.drag_reduction),
+        ],
+        vec![
+            "drag without / with HOT".into(),
+            format!(
+                "{} / {}",
+                format_force(result.drag_without_hot_n),
+                format_force(result.drag_with_hot_n)
+            ),
+        ],
+        vec![
+            "propagation length".into(),
+            format!(
+                "{} ({:.0} m above, {:.0} m below)",
+                format_length(p.length_m),
+                p.above_m,
+                p.below_m
+            ),
+        ],
+        vec![
+            "hook load static / mean".into(),
+            format!(
+                "{} / {}",
+                format_force(result.hook_load_static_n),
+                format_force(result.hook_load.mean)
+            ),
+        ],
+        vec![
+            "hook load min .. max".into(),
+            format!(
+                "{} .. {}",
+                format_force(result.hook_load.min),
+                format_force(result.hook_load.max)
+            ),
+        ],
+        vec![
+            "WOB mean (gain)".into(),
+            format!(
+                "{} ({:+.1} kN)",
+                format_force(result.wob.mean),
+                result.wob_gain_n / 1e3
+            ),
+        ],
+        vec![
+            "WOB amplitude (fluctuation)".into(),
+            format!(
+                "{} ({:.3})",
+                format_force(result.wob_amplitude_n),
+                result.wob_fluctuation_ratio
+            ),
+        ],
+        vec![
+            "stick-slip without HOT".into(),
+            if result.stick_slip {
+                "yes".into()
+            } else {
+                "no".into()
+            },
+        ],
+    ]
 }
 
 /// Hook load and WOB against time.
@@ -219,17 +306,61 @@ pub fn simulate_files(
         );
     }
     files.add("simulate-nodes.csv", nodes_csv(r).into_bytes());
+    let mut charts = Vec::new();
     if let Some(chart) = time_chart(scenario, r) {
-        files.add("simulate-hook-wob.svg", chart.to_svg()?.into_bytes());
+        charts.push((
+            "simulate-hook-wob.svg",
+            "Hook load and WOB against time",
+            chart.to_svg()?,
+        ));
     }
-    files.add(
+    charts.push((
         "simulate-amplitude.svg",
-        amplitude_chart(scenario, r).to_svg()?.into_bytes(),
-    );
-    files.add(
+        "Vibration velocity amplitude along the string, with the propagation extent",
+        amplitude_chart(scenario, r).to_svg()?,
+    ));
+    charts.push((
         "simulate-friction.svg",
-        friction_chart(scenario, r).to_svg()?.into_bytes(),
+        "Mean friction per node with and without the HOT",
+        friction_chart(scenario, r).to_svg()?,
+    ));
+    let mut page = HtmlReport::for_job(
+        &format!("Simulation with the HOT: {}", scenario.name),
+        &scenario.name,
+        &crate::sweep::trend::today_utc(),
     );
+    if !scenario.description.is_empty() {
+        page.paragraph(&scenario.description);
+    }
+    page.key_values(&[
+        ("friction scheme".into(), r.scheme.name().into()),
+        ("bit model".into(), format!("{:?}", r.spec.bit).to_lowercase()),
+        ("excitation".into(), r.spec.excitation.name().into()),
+        (
+            "run".into(),
+            format!(
+                "{} nodes, dt {:.3e} s (bound {:.3e} s), {:.1} s simulated, averaged over the last {:.2} s",
+                r.nodes, r.dt_s, r.dt_bound_s, r.duration_s, r.averaging_s
+            ),
+        ),
+    ]);
+    page.heading(2, "Result");
+    page.table(&["quantity", "value"], &summary_rows(r));
+    if r.stick_slip {
+        page.note(STICK_SLIP_NOTE);
+    }
+    for w in &r.warnings {
+        page.note(w);
+    }
+    page.heading(2, "Charts");
+    for (_, caption, svg) in &charts {
+        page.svg(caption, svg);
+    }
+    page.paragraph(&provenance::provenance_line(scenario));
+    files.add("simulate.html", page.to_html().into_bytes());
+    for (file, _, svg) in charts {
+        files.add(file, svg.into_bytes());
+    }
     files.add(
         "simulate.json",
         serde_json::to_vec_pretty(&simulate_json(scenario, r)).unwrap_or_default(),

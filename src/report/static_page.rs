@@ -1,9 +1,13 @@
 //! The files of `hotadvisor static`: per-node CSV, well path, tension, normal force and the
 //! drag (broomstick) chart, and a JSON summary with provenance.
 
-use super::{csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use super::{
+    csv_text, provenance, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series,
+    SeriesStyle,
+};
 use crate::scenario::Scenario;
 use crate::statics::StaticAnalysis;
+use crate::units::{format_force, format_length};
 
 const KN: f64 = 1e-3;
 
@@ -30,6 +34,43 @@ pub fn static_json(scenario: &Scenario, analysis: &StaticAnalysis) -> serde_json
         "hook_load_definition": "axial force at node 0 (the surface) plus the block weight",
         "provenance": provenance::provenance(scenario),
     })
+}
+
+/// The summary table (quantity, value) shown in the terminal and on `static.html`.
+pub fn summary_rows(analysis: &StaticAnalysis) -> Vec<Vec<String>> {
+    let s = &analysis.summary;
+    let compression_at = s
+        .max_compression_md_m
+        .map_or("-".to_string(), format_length);
+    vec![
+        vec![
+            "hook load, sliding with WOB".into(),
+            format_force(s.hook_load_n),
+        ],
+        vec![
+            "hook load, pick-up off bottom".into(),
+            format_force(s.pickup_hook_load_n),
+        ],
+        vec![
+            "hook load, slack-off off bottom".into(),
+            format_force(s.slackoff_hook_load_n),
+        ],
+        vec![
+            "hook load, free hanging".into(),
+            format_force(s.free_hanging_hook_load_n),
+        ],
+        vec![
+            "max compression (sliding)".into(),
+            format!(
+                "{} at {}",
+                format_force(s.max_compression_n),
+                compression_at
+            ),
+        ],
+        vec!["bit force (WOB)".into(), format_force(s.bit_force_n)],
+        vec!["drag while sliding".into(), format_force(s.sliding_drag_n)],
+        vec!["nodes".into(), s.nodes.to_string()],
+    ]
 }
 
 /// The well path in the vertical section (TVD down).
@@ -228,24 +269,50 @@ pub fn static_files(
         "normal_force_N_per_m",
     ];
     files.add("static.csv", csv_text(&headers, &rows).into_bytes());
-    files.add(
-        "well-path.svg",
-        well_path_chart(scenario, analysis).to_svg()?.into_bytes(),
+    let charts = [
+        (
+            "well-path.svg",
+            "Well path in the vertical section, TVD down",
+            well_path_chart(scenario, analysis).to_svg()?,
+        ),
+        (
+            "tension.svg",
+            "Axial force along the string with the buckling limits",
+            tension_chart(scenario, analysis).to_svg()?,
+        ),
+        (
+            "normal-force.svg",
+            "Normal contact force per metre while sliding",
+            normal_force_chart(scenario, analysis).to_svg()?,
+        ),
+        (
+            "drag-chart.svg",
+            "Hook load against bit depth for several friction factors, with the buckling onset",
+            drag_chart(scenario, analysis).to_svg()?,
+        ),
+    ];
+    let mut page = HtmlReport::for_job(
+        &format!("Static torque and drag: {}", scenario.name),
+        &scenario.name,
+        &crate::sweep::trend::today_utc(),
     );
-    files.add(
-        "tension.svg",
-        tension_chart(scenario, analysis).to_svg()?.into_bytes(),
-    );
-    files.add(
-        "normal-force.svg",
-        normal_force_chart(scenario, analysis)
-            .to_svg()?
-            .into_bytes(),
-    );
-    files.add(
-        "drag-chart.svg",
-        drag_chart(scenario, analysis).to_svg()?.into_bytes(),
-    );
+    if !scenario.description.is_empty() {
+        page.paragraph(&scenario.description);
+    }
+    page.heading(2, "Hook loads and compression");
+    page.table(&["quantity", "value"], &summary_rows(analysis));
+    for w in analysis.buckling.warnings() {
+        page.note(&w);
+    }
+    page.heading(2, "Charts");
+    for (_, caption, svg) in &charts {
+        page.svg(caption, svg);
+    }
+    page.paragraph(&provenance::provenance_line(scenario));
+    files.add("static.html", page.to_html().into_bytes());
+    for (file, _, svg) in charts {
+        files.add(file, svg.into_bytes());
+    }
     let json = serde_json::to_vec_pretty(&static_json(scenario, analysis)).unwrap_or_default();
     files.add("static.json", json);
     Ok(())
