@@ -233,7 +233,7 @@ fn problems(m: &serde_json::Value) -> Vec<String> {
     out
 }
 
-/// Write the page, measure it, screenshot it and print it; return its problems.
+/// Write the page with its command, then check it in the browser.
 fn check_page(chromium: &Path, page: &Page, out: &Path) -> Vec<String> {
     let dir = out.join(page.name);
     let run = common::hotadvisor(&common::repo(""))
@@ -248,17 +248,24 @@ fn check_page(chromium: &Path, page: &Page, out: &Path) -> Vec<String> {
         page.args,
         String::from_utf8_lossy(&run.stderr)
     );
-    let file = dir.join(page.file);
-    let html = std::fs::read_to_string(&file)
-        .unwrap_or_else(|e| panic!("{:?} wrote no {}: {e}", page.args, page.file));
-    let probe = dir.join("browser-check.html");
+    check_html(chromium, page.name, &dir.join(page.file), out)
+        .into_iter()
+        .map(|p| format!("{} ({}): {p}", page.name, page.file))
+        .collect()
+}
+
+/// Measure the page `file`, screenshot it to `out/<name>.png` and print it to
+/// `out/<name>.pdf`; return its problems.
+fn check_html(chromium: &Path, name: &str, file: &Path, out: &Path) -> Vec<String> {
+    let html = std::fs::read_to_string(file)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", file.display()));
+    let probe = file.with_file_name(format!("{name}-browser-check.html"));
     std::fs::write(&probe, instrumented(&html)).unwrap();
-    let window = format!("--window-size={WINDOW_WIDTH_PX},1000");
     let measured = browse(
         chromium,
         &format!("file://{}", probe.display()),
         &[
-            window,
+            format!("--window-size={WINDOW_WIDTH_PX},1000"),
             "--virtual-time-budget=10000".into(),
             "--dump-dom".into(),
         ],
@@ -270,7 +277,7 @@ fn check_page(chromium: &Path, page: &Page, out: &Path) -> Vec<String> {
         .as_f64()
         .unwrap_or(1000.0)
         .clamp(600.0, 30000.0);
-    let png = out.join(format!("{}.png", page.name));
+    let png = out.join(format!("{name}.png"));
     let shot = browse(
         chromium,
         &url,
@@ -279,7 +286,7 @@ fn check_page(chromium: &Path, page: &Page, out: &Path) -> Vec<String> {
             format!("--screenshot={}", png.display()),
         ],
     );
-    let pdf = out.join(format!("{}.pdf", page.name));
+    let pdf = out.join(format!("{name}.pdf"));
     browse(
         chromium,
         &url,
@@ -295,35 +302,48 @@ fn check_page(chromium: &Path, page: &Page, out: &Path) -> Vec<String> {
                 .map(|l| format!("console: {l}")),
         );
     }
-    let png_bytes = std::fs::read(&png).unwrap_or_default();
-    if !png_bytes.starts_with(b"\x89PNG") {
+    if !std::fs::read(&png)
+        .unwrap_or_default()
+        .starts_with(b"\x89PNG")
+    {
         found.push(format!("no screenshot at {}", png.display()));
     }
     if !std::fs::read(&pdf).unwrap_or_default().starts_with(b"%PDF") {
         found.push(format!("no PDF at {}", pdf.display()));
     }
     found
-        .into_iter()
-        .map(|p| format!("{} ({}): {p}", page.name, page.file))
-        .collect()
 }
 
-#[test]
-fn every_page_loads_cleanly_draws_its_charts_and_fits_the_window() {
-    let Some(chromium) = chromium() else {
-        // Straight to the stderr handle, past the test harness's capture, so it shows.
+/// The browser's output folder, emptied.
+fn fresh_output(sub: &str) -> PathBuf {
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join(sub);
+    std::fs::remove_dir_all(&out).ok();
+    std::fs::create_dir_all(&out).unwrap();
+    out
+}
+
+/// Chromium, or `None` after saying on stderr (past the harness's capture) that `test` is
+/// skipped.
+fn chromium_or_skip(test: &str) -> Option<PathBuf> {
+    let found = chromium();
+    if found.is_none() {
         writeln!(
             std::io::stderr(),
-            "SKIPPED browser check (tests/browser.rs): no Chromium found ($HOTADVISOR_CHROMIUM, \
+            "SKIPPED {test} (tests/browser.rs): no Chromium found ($HOTADVISOR_CHROMIUM, \
              /usr/bin/chromium, chromium on PATH). Install Debian's `chromium` package \
              (.ci/run does) to run it."
         )
         .ok();
+    }
+    found
+}
+
+#[test]
+fn every_page_loads_cleanly_draws_its_charts_and_fits_the_window() {
+    let Some(chromium) = chromium_or_skip("browser check of every page") else {
         return;
     };
-    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("browser-check");
-    std::fs::remove_dir_all(&out).ok();
-    std::fs::create_dir_all(&out).unwrap();
+    let out = fresh_output("browser-check");
     let found: Vec<String> = PAGES
         .iter()
         .flat_map(|page| check_page(&chromium, page, &out))
@@ -335,4 +355,50 @@ fn every_page_loads_cleanly_draws_its_charts_and_fits_the_window() {
         out.display(),
         found.join("\n")
     );
+}
+
+/// The check itself finds what it is meant to find: on a page with an empty chart, a table
+/// wider than the window, a script error and no print rules, each is reported.
+#[test]
+fn the_check_reports_an_empty_chart_a_wide_table_and_a_console_error() {
+    use hotadvisor::report::{HtmlReport, LineChart, Series};
+    let Some(chromium) = chromium_or_skip("browser check's own test") else {
+        return;
+    };
+    let out = fresh_output("browser-check-broken");
+    let mut page = HtmlReport::new("A broken page");
+    let wide: Vec<String> = (0..40).map(|i| format!("{:.3}", 1e6 + i as f64)).collect();
+    let headers: Vec<&str> = (0..40).map(|_| "value").collect();
+    page.table(&headers, &[wide]);
+    let mut empty = LineChart::new("Nothing to draw", "x", "y");
+    empty
+        .series
+        .push(Series::line("all NaN", vec![(f64::NAN, f64::NAN); 3]));
+    page.svg("an empty chart", &empty.to_svg().unwrap());
+    let mut drawn = LineChart::new("A drawn line", "x", "y");
+    drawn.series.push(Series::line(
+        "ramp",
+        (0..10).map(|i| (i as f64, i as f64)).collect(),
+    ));
+    page.svg("a drawn chart", &drawn.to_svg().unwrap());
+    let html = page
+        .to_html()
+        .replace(
+            "</main>",
+            "<script>console.error('broken on purpose'); undefinedFunction();</script></main>",
+        )
+        .replace("@media print", "@media speech");
+    let file = out.join("broken.html");
+    std::fs::write(&file, html).unwrap();
+    let found = check_html(&chromium, "broken", &file, &out).join("\n");
+    for expected in [
+        "table starting with `value`",
+        "chart `Nothing to draw` renders empty",
+        "console.error: broken on purpose",
+        "undefinedFunction is not defined",
+        "no @media print rules",
+    ] {
+        assert!(found.contains(expected), "`{expected}` not in:\n{found}");
+    }
+    assert!(!found.contains("A drawn line"), "{found}");
 }
