@@ -3,11 +3,13 @@
 //! re-evaluate the top recommendations over what the model does not know.
 
 mod design;
+mod dr_map;
 mod problem;
 mod run;
 mod search;
 
 pub use design::{latin_hypercube, SplitMix64};
+pub use dr_map::{DrMap, MapGrid};
 pub use problem::{Candidate, HotProblem, ResonanceSummary};
 pub use run::{
     optimise, OptimiseOptions, OptimiseResult, Recommendation, Sensitivity, UncertaintyRange,

@@ -1,6 +1,7 @@
 //! The whole optimisation job behind `hotadvisor optimize`: search, rank, re-evaluate the
 //! top recommendations over the model's unknowns, and gather what the report shows.
 
+use super::dr_map::{even, DrMap, MapGrid};
 use super::problem::{Candidate, HotProblem};
 use super::search::{search, SearchSettings};
 use crate::dynamics::{simulate, ExcitationMode, FrictionScheme, RunSpec, SimulationResult};
@@ -60,9 +61,6 @@ pub struct Sensitivity {
     pub drag_reduction_change: (f64, f64),
 }
 
-/// DR map: placements (m), amplitudes (N), DR[amplitude][placement].
-pub type DrMap = (Vec<f64>, Vec<f64>, Vec<Vec<f64>>);
-
 /// Everything the optimiser found.
 #[derive(Debug, Clone, Serialize)]
 pub struct OptimiseResult {
@@ -84,8 +82,10 @@ pub struct OptimiseResult {
     pub tool_curve_setting: Option<(f64, f64)>,
     /// Sensitivity of DR around the best point.
     pub sensitivity: Vec<Sensitivity>,
-    /// DR map at the best frequency.
+    /// DR map over the whole search box at the best frequency, the best a grid node.
     pub dr_map: Option<DrMap>,
+    /// Finer DR map around the best point, at the best frequency.
+    pub dr_map_near_best: Option<DrMap>,
     /// DR against frequency at the best amplitude and placement: (Hz, DR, feasible).
     pub dr_vs_frequency: Vec<(f64, f64, bool)>,
     /// Axial modes at the best placement: (Hz, coupling to the bit through the HOT).
@@ -282,6 +282,7 @@ pub fn optimise(
         tool_curve_setting: problem.fixed_hot(),
         sensitivity: Vec::new(),
         dr_map: None,
+        dr_map_near_best: None,
         dr_vs_frequency: Vec::new(),
         modes_at_best: Vec::new(),
         best_run: None,
@@ -310,39 +311,23 @@ fn report_extras(
 ) -> usize {
     let o = &scenario.optimize;
     let fixed = problem.fixed_hot().is_some();
-    let linspace = |(lo, hi): (f64, f64), n: usize| {
-        (0..n)
-            .map(|i| lo + (hi - lo) * i as f64 / (n - 1).max(1) as f64)
-            .collect::<Vec<f64>>()
-    };
-    let placements: Vec<f64> = {
-        let mut p: Vec<f64> = linspace(o.placement_m, 8)
-            .into_iter()
-            .map(|d| problem.snap_placement(d))
-            .collect();
-        p.dedup();
-        p
-    };
-    let amplitudes = if fixed {
-        vec![best.amplitude_n]
-    } else {
-        linspace(o.amplitude_n, 6)
-    };
+    // The maps vary the amplitude: none when the tool curve fixes it.
+    let snap = |d: f64| problem.snap_placement(d);
+    let maps = (!fixed).then(|| {
+        [
+            MapGrid::whole_box(o.placement_m, o.amplitude_n, &best, &snap),
+            MapGrid::near_best(o.placement_m, o.amplitude_n, &best, &snap),
+        ]
+    });
     let frequencies = if fixed {
         vec![best.frequency_hz]
     } else {
-        linspace(o.frequency_hz, 13)
+        even(o.frequency_hz.0, o.frequency_hz.1, 13)
     };
     let h = scenario.dynamics.element_length_m;
     let mut settings: Vec<HotSetting> = Vec::new();
-    for &a in &amplitudes {
-        for &d in &placements {
-            settings.push(HotSetting {
-                amplitude_n: a,
-                frequency_hz: best.frequency_hz,
-                placement_m: d,
-            });
-        }
+    for grid in maps.iter().flatten() {
+        settings.extend(grid.settings(best.frequency_hz));
     }
     let map_len = settings.len();
     for &f in &frequencies {
@@ -378,21 +363,11 @@ fn report_extras(
         .map(|s| problem.evaluate_setting(*s, spec))
         .collect();
     let best_dr = result.recommendations[0].candidate.drag_reduction;
-    let map: Vec<Vec<f64>> = (0..amplitudes.len())
-        .map(|ia| {
-            (0..placements.len())
-                .map(|ip| {
-                    let c = &evaluated[ia * placements.len() + ip];
-                    if c.feasible {
-                        c.drag_reduction
-                    } else {
-                        f64::NAN
-                    }
-                })
-                .collect()
-        })
-        .collect();
-    result.dr_map = (!fixed).then_some((placements.clone(), amplitudes.clone(), map));
+    if let Some([whole, near]) = &maps {
+        let whole_len = whole.placements_m.len() * whole.amplitudes_n.len();
+        result.dr_map = Some(whole.map(&evaluated[..whole_len]));
+        result.dr_map_near_best = Some(near.map(&evaluated[whole_len..map_len]));
+    }
     result.dr_vs_frequency = evaluated[map_len..map_len + freq_len]
         .iter()
         .map(|c| (c.setting.frequency_hz, c.drag_reduction, c.feasible))

@@ -6,7 +6,7 @@ use super::{
     provenance, HeatMap, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
 };
 use crate::buckling::PlacementBuckling;
-use crate::optimise::{OptimiseResult, Recommendation};
+use crate::optimise::{DrMap, OptimiseResult, Recommendation};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
 
@@ -157,22 +157,26 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimiseResult) -> Value {
     })
 }
 
-fn dr_map_chart(r: &OptimiseResult, best_frequency: f64) -> Option<HeatMap> {
-    let (placements, amplitudes, values) = r.dr_map.as_ref()?;
-    let mut map = HeatMap::new(&format!("Drag reduction over placement × amplitude at {best_frequency:.2} Hz (grey: infeasible)"), "HOT distance from bit (m)", "Amplitude (kN)", "DR (%)");
-    map.x = placements.clone();
-    map.y = amplitudes.iter().map(|a| a / 1e3).collect();
-    map.values = values
+/// A DR map as a heat map (DR in %, amplitude in kN), the best point marked.
+fn dr_map_chart(map: &DrMap, title: &str, best: &Recommendation) -> HeatMap {
+    let (placements, amplitudes, values) = map;
+    let mut chart = HeatMap::new(
+        title,
+        "HOT distance from bit (m)",
+        "Amplitude (kN)",
+        "DR (%)",
+    );
+    chart.x = placements.clone();
+    chart.y = amplitudes.iter().map(|a| a / 1e3).collect();
+    chart.values = values
         .iter()
         .map(|row| row.iter().map(|v| 100.0 * v).collect())
         .collect();
-    map.highlight = r.recommendations.first().map(|b| {
-        (
-            b.candidate.setting.placement_m,
-            b.candidate.setting.amplitude_n / 1e3,
-        )
-    });
-    Some(map)
+    chart.highlight = Some((
+        best.candidate.setting.placement_m,
+        best.candidate.setting.amplitude_n / 1e3,
+    ));
+    chart
 }
 
 fn frequency_chart(r: &OptimiseResult, coupling_threshold: f64) -> LineChart {
@@ -338,12 +342,29 @@ pub fn optimize_files(
         );
     }
     if let Some(best) = r.recommendations.first() {
-        if let Some(map) = dr_map_chart(r, best.candidate.setting.frequency_hz) {
+        if let Some(map) = &r.dr_map {
+            let f = best.candidate.setting.frequency_hz;
             page.heading(2, "Drag reduction map");
-            page.svg(
-                "DR over placement × amplitude at the best frequency",
-                &map.to_svg()?,
+            let whole = dr_map_chart(
+                map,
+                &format!("Drag reduction over the search box at {f:.2} Hz (grey: infeasible)"),
+                best,
             );
+            page.svg(
+                "DR over placement × amplitude at the best frequency; the best's own placement and amplitude are a column and a row of the grid, so the marked cell is the best itself",
+                &whole.to_svg()?,
+            );
+            if let Some(near) = &r.dr_map_near_best {
+                let near = dr_map_chart(
+                    near,
+                    &format!("Drag reduction near the best point at {f:.2} Hz (grey: infeasible)"),
+                    best,
+                );
+                page.svg(
+                    "The same map resolved around the best point (half a grid step either side): the feasible island between the string's axial modes",
+                    &near.to_svg()?,
+                );
+            }
         }
         if !r.dr_vs_frequency.is_empty() {
             page.heading(2, "Frequency and the string's axial modes");
