@@ -3,6 +3,7 @@
 //! propagation. Cases are scenarios: several files, or a file's base case and its
 //! `[[variant]]`s ([`crate::scenario::Scenario::cases`]).
 
+pub mod diff;
 pub mod page;
 
 use crate::dynamics::RunSpec;

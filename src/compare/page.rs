@@ -1,10 +1,13 @@
 //! The comparison report: `compare.html` (self-contained: table and bar charts inline) and
 //! `compare.json`, plus the table rows the terminal shows.
 
+use super::diff::differences;
 use super::{CompareMode, Comparison, ComparisonRow};
-use crate::report::{provenance, BarChart, HtmlReport, Marker, OutputSet, ReportError};
+use crate::report::{
+    bha_strip_svg, provenance, BarChart, HtmlReport, Marker, OutputSet, ReportError,
+};
 use crate::scenario::Scenario;
-use crate::string::SectionKind;
+use crate::string::{place_hot, Section, SectionKind};
 use serde_json::{json, Value};
 
 /// Column headers of [`table_rows`].
@@ -127,6 +130,50 @@ pub fn string_summary(scenario: &Scenario) -> String {
     parts.join(" · ")
 }
 
+/// Rows of the differences table: case, where, field, base → candidate; one row saying so
+/// for a candidate that changes nothing. The first case is the base.
+pub fn difference_rows(cases: &[(String, Scenario)]) -> Vec<Vec<String>> {
+    let Some((_, base)) = cases.first() else {
+        return Vec::new();
+    };
+    cases[1..]
+        .iter()
+        .flat_map(|(name, s)| {
+            let diffs = differences(base, s);
+            if diffs.is_empty() {
+                return vec![vec![
+                    name.clone(),
+                    "–".into(),
+                    "–".into(),
+                    "no difference from the base case".into(),
+                    "".into(),
+                ]];
+            }
+            diffs
+                .into_iter()
+                .map(|d| vec![name.clone(), d.place, d.field, d.base, d.candidate])
+                .collect()
+        })
+        .collect()
+}
+
+/// The string each case runs with: its sections with the HOT at the case's placement (as
+/// listed if the placement does not fit).
+fn string_as_run(scenario: &Scenario, placement_m: f64) -> Vec<Section> {
+    place_hot(&scenario.sections, placement_m).unwrap_or_else(|_| scenario.sections.clone())
+}
+
+/// How far from the bit the strips' magnified rows reach (one scale for all cases): half as
+/// far again as the highest HOT top.
+fn strip_length_m(cases: &[(String, Scenario)], c: &Comparison) -> f64 {
+    let hot_tops = c.rows.iter().filter_map(|r| {
+        let (_, s) = cases.iter().find(|(n, _)| *n == r.name)?;
+        let hot = s.sections.iter().find(|x| x.kind == SectionKind::Hot)?;
+        Some(r.setting.placement_m + hot.length_m)
+    });
+    1.5 * hot_tops.fold(0.0, f64::max)
+}
+
 /// A chart group: legend name and the value of each row.
 type Group<'a> = (&'a str, fn(&ComparisonRow) -> f64);
 
@@ -169,6 +216,32 @@ pub fn compare_files(
     page.heading(2, "Side by side");
     page.table(&HEADERS, &table_rows(c));
     page.paragraph("DR is the drag reduction rate 1 − D1/D0. Feasible: WOB fluctuation within the scenario's limit and no strongly coupled axial mode within the resonance margin. Hook loads are the dynamic model's top-element tension (no block weight): static while sliding, and the mean with the HOT running.");
+    if cases.len() > 1 {
+        page.heading(2, "What each candidate changes from the base case");
+        page.paragraph(&format!(
+            "The base case is `{}`. Every effective parameter that differs, from the resolved scenarios (sections are numbered from 0 at the bit, as in the scenario file; the top section absorbs length changes).",
+            cases[0].0
+        ));
+        page.table(
+            &["case", "where", "field", "base", "candidate"],
+            &difference_rows(cases),
+        );
+    }
+    page.heading(2, "The strings");
+    page.paragraph("Each case's string as it runs in the comparison, the HOT where the comparison puts it: on top the whole string from the bit (left) to the surface, below it the lower string magnified (one scale for all cases). Box widths are to scale with length, heights with OD; hover a box for its details.");
+    let shown_m = strip_length_m(cases, c);
+    for r in &c.rows {
+        if let Some((_, s)) = cases.iter().find(|(n, _)| *n == r.name) {
+            let title = format!("{}: the string from the bit", r.name);
+            page.svg(
+                &format!(
+                    "{}: HOT at {:.1} m from the bit",
+                    r.name, r.setting.placement_m
+                ),
+                &bha_strip_svg(&title, &string_as_run(s, r.setting.placement_m), shown_m),
+            );
+        }
+    }
     let limit = cases.first().map(|(_, s)| s.optimize.wob_fluctuation_limit);
     let dr = chart(
         c,

@@ -9,6 +9,7 @@
 
 mod atomic;
 mod bar;
+mod bha_strip;
 mod chart;
 mod csv_out;
 mod downsample;
@@ -25,6 +26,7 @@ mod table;
 
 pub use atomic::{write_atomic, OutputSet};
 pub use bar::BarChart;
+pub use bha_strip::bha_strip_svg;
 pub use chart::{LineChart, Marker, Series, SeriesStyle};
 pub use csv_out::{csv_field, csv_text};
 pub use downsample::{downsample_min_max, MAX_DRAWN_POINTS};
