@@ -241,8 +241,8 @@ fn compare_at_writes_a_parseable_report_and_is_independent_of_threads() {
             .expect("compare.html is well-formed");
         assert_eq!(
             doc.descendants().filter(|n| n.has_tag_name("svg")).count(),
-            5,
-            "DR, placement, WOB, hook load and propagation charts"
+            5 + 4,
+            "DR, placement, WOB, hook load and propagation charts, and a strip per case"
         );
         for name in ["hwdp-216", "short-dp-below-hot", "heavier-hot"] {
             assert!(html.contains(name));
