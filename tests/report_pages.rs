@@ -189,6 +189,15 @@ fn the_comparison_lists_what_each_candidate_changes_and_draws_each_string() {
                 } else {
                     ""
                 };
+                let c = if class.is_empty() {
+                    c.to_string()
+                } else {
+                    c.replace(" m", "&#160;m")
+                        .replace(" ft", "&#160;ft")
+                        .replace(" kg", "&#160;kg")
+                        .replace(" kN", "&#160;kN")
+                        .replace(" klbf", "&#160;klbf")
+                };
                 format!("<td{class}>{c}</td>")
             })
             .collect();

@@ -38,13 +38,15 @@ pre { background: #f5f5f5; padding: 0.6rem; overflow-x: auto; font-size: 0.85rem
 footer { max-width: 1180px; margin: 0 auto; padding: 0 1.5rem 2rem; color: #777; font-size: 0.8rem; }
 @media print {
   @page { size: A4; margin: 16mm 12mm 16mm 12mm;
-    @bottom-right { content: 'page ' counter(page) ' of ' counter(pages); font-size: 8pt; color: #666; } }
+    @bottom-right { content: 'page ' counter(page) ' of ' counter(pages); font-family: sans-serif; font-size: 8pt; color: #666; } }
   body { font-size: 9.5pt; line-height: 1.35; }
   main, header.job, footer { max-width: none; padding-left: 0; padding-right: 0; }
   main { padding-top: 0.3rem; padding-bottom: 0; }
   header.job { padding-top: 0; border-bottom: 1px solid #999; font-size: 8.5pt; color: #333; }
   h1 { font-size: 16pt; margin-top: 0.4rem; }
   h2 { font-size: 13pt; break-before: page; break-after: avoid; }
+  h2:first-of-type { break-before: auto; }
+  figcaption, ul.details, .note { font-size: 8.5pt; }
   h3, h4, h5, h6 { break-after: avoid; }
   table { font-size: 7.5pt; break-inside: auto; }
   thead { display: table-header-group; }
@@ -125,7 +127,9 @@ impl HtmlReport {
             .push_str(&format!("<pre>{}</pre>\n", html_escape(text)));
     }
 
-    /// A table with a header row; cells that start with a number are right-aligned.
+    /// A table with a header row; cells that start with a number are right-aligned, and a
+    /// line may break in them only between a value and the next (`480 m (1575 ft)` breaks
+    /// before the parenthesis, never between a number and its unit).
     pub fn table(&mut self, headers: &[&str], rows: &[Vec<String>]) {
         let mut t = String::from("<table>\n<thead><tr>");
         for h in headers {
@@ -140,7 +144,12 @@ impl HtmlReport {
                 } else {
                     ""
                 };
-                t.push_str(&format!("<td{class}>{}</td>", html_escape(cell)));
+                let text = if class.is_empty() {
+                    html_escape(cell)
+                } else {
+                    keep_units_with_numbers(&html_escape(cell))
+                };
+                t.push_str(&format!("<td{class}>{text}</td>"));
             }
             t.push_str("</tr>\n");
         }
@@ -194,10 +203,10 @@ impl HtmlReport {
                     html_escape(&job.date)
                 ),
                 format!(
-                    "\n@media print {{ @page {{ @top-left {{ content: {}; font-size: 8pt; color: #666; }} \
-                     @top-right {{ content: {}; font-size: 8pt; color: #666; }} }} }}\n",
-                    css_string(&format!("{} · {}", self.title, job.scenario)),
-                    css_string(&job.date)
+                    "\n@media print {{ @page {{ @top-left {{ content: {}; font-family: sans-serif; font-size: 8pt; color: #666; }} \
+                     @top-right {{ content: {}; font-family: sans-serif; font-size: 8pt; color: #666; }} }} }}\n",
+                    css_string(&format!("hotadvisor · {}", self.title)),
+                    css_string(&format!("scenario {} · {}", job.scenario, job.date))
                 ),
             ),
             None => (String::new(), String::new()),
@@ -213,6 +222,25 @@ impl HtmlReport {
             self.body,
         )
     }
+}
+
+/// `text` with each space that follows a digit or `%` and precedes a unit or `%` made a
+/// no-break space, so a value never wraps away from its unit.
+fn keep_units_with_numbers(text: &str) -> String {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len());
+    for (i, &c) in chars.iter().enumerate() {
+        let after_value = i > 0 && (chars[i - 1].is_ascii_digit() || chars[i - 1] == '%');
+        let before_unit = chars
+            .get(i + 1)
+            .is_some_and(|n| n.is_alphabetic() || *n == '%');
+        if c == ' ' && after_value && before_unit {
+            out.push_str("&#160;");
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// `text` as a quoted CSS string that is also safe inside a `<style>` element of an XHTML
@@ -256,6 +284,10 @@ mod tests {
         r.heading(9, "x");
         assert!(r.to_html().contains("<h6>x</h6>"));
         assert_eq!(css_string("a\"b</style>"), "\"a\\22 b\\3c /style\\3e \"");
+        assert_eq!(
+            keep_units_with_numbers("480 m (1575 ft) 51.5–94.1 % +3 kN a b"),
+            "480&#160;m (1575&#160;ft) 51.5–94.1&#160;% +3&#160;kN a b"
+        );
     }
 
     #[test]
@@ -263,7 +295,7 @@ mod tests {
         let html = HtmlReport::for_job("Plan", "well <x>", "2026-01-02").to_html();
         assert!(html.contains("<header class=\"job\">"));
         assert!(html.contains("scenario well &lt;x&gt; · 2026-01-02"));
-        assert!(html.contains("@top-left { content: \"Plan · well \\3c x\\3e \""));
+        assert!(html.contains("@top-right { content: \"scenario well \\3c x\\3e  · 2026-01-02\""));
         assert!(html.contains("@media print") && html.contains("size: A4"));
         assert!(!HtmlReport::new("T").to_html().contains("<header"));
     }
