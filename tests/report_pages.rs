@@ -250,6 +250,23 @@ fn the_comparison_lists_what_each_candidate_changes_and_draws_each_string() {
         "1839.8 m (6036 ft)",
         "1731.8 m (5682 ft)",
     ])));
+    // The buckling column of the side-by-side table is short; the sentences go below it.
+    for case in [
+        "well-xx1-bhas",
+        "hwdp-216",
+        "short-dp-below-hot",
+        "heavier-hot",
+    ] {
+        assert!(
+            html.contains(&format!("<li>{case}: HOT at 400 m from the bit (")),
+            "no buckling sentence for {case}"
+        );
+    }
+    let side_by_side = &html[html
+        .find("<th scope=\"col\">HOT in buckled interval</th>")
+        .unwrap()..];
+    let side_by_side = &side_by_side[..side_by_side.find("</table>").unwrap()];
+    assert!(!side_by_side.contains("from the bit"), "{side_by_side}");
     // The base case is not listed against itself.
     assert!(!html.contains("<tr><td>well-xx1-bhas</td><td>section"));
 

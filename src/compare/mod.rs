@@ -98,7 +98,10 @@ pub struct ComparisonRow {
     pub hook_load_mean_n: f64,
     /// Whether the setting meets the WOB-fluctuation and resonance constraints.
     pub feasible: bool,
-    /// Why it is infeasible, failed or interrupted, and buckling at the placement (empty if none).
+    /// Where the HOT sits against the buckled intervals of the sliding string (`None` when
+    /// the placement could not be assessed).
+    pub buckling: Option<crate::buckling::PlacementBuckling>,
+    /// Why it is infeasible, failed or interrupted (empty if none).
     pub note: String,
 }
 
@@ -261,9 +264,6 @@ fn row_of(name: &str, scenario: &Scenario, c: &Candidate, mut notes: Vec<String>
         .map_or(f64::NAN, |(_, m)| m.static_top_element_tension_n);
     let mut all = c.rejections.clone();
     all.append(&mut notes);
-    let buckled = crate::buckling::placement_buckling(scenario, c.setting.placement_m)
-        .filter(|b| b.interval.is_some());
-    all.extend(buckled.map(|b| b.describe()));
     ComparisonRow {
         name: name.to_string(),
         scenario_sha256: scenario.sha256.clone(),
@@ -274,6 +274,7 @@ fn row_of(name: &str, scenario: &Scenario, c: &Candidate, mut notes: Vec<String>
         hook_load_static_n,
         hook_load_mean_n: hook_load_static_n + c.hook_load_change_n,
         feasible: c.feasible,
+        buckling: crate::buckling::placement_buckling(scenario, c.setting.placement_m),
         note: all.join("; "),
     }
 }
@@ -289,6 +290,7 @@ fn failed_row(name: &str, scenario: &Scenario, note: String) -> ComparisonRow {
         hook_load_static_n: f64::NAN,
         hook_load_mean_n: f64::NAN,
         feasible: false,
+        buckling: None,
         note,
     }
 }

@@ -3,6 +3,7 @@
 
 use super::diff::differences;
 use super::{CompareMode, Comparison, ComparisonRow};
+use crate::report::optimize_page::buckling_cell;
 use crate::report::{
     bha_strip_svg, provenance, BarChart, HtmlReport, Marker, OutputSet, ReportError,
 };
@@ -11,7 +12,7 @@ use crate::string::{place_hot, Section, SectionKind};
 use serde_json::{json, Value};
 
 /// Column headers of [`table_rows`].
-pub const HEADERS: [&str; 11] = [
+pub const HEADERS: [&str; 12] = [
     "case",
     "amplitude",
     "frequency",
@@ -22,6 +23,7 @@ pub const HEADERS: [&str; 11] = [
     "hook load mean",
     "propagation",
     "feasible",
+    "HOT in buckled interval",
     "note",
 ];
 
@@ -49,6 +51,7 @@ pub fn table_rows(c: &Comparison) -> Vec<Vec<String>> {
                 fixed(r.hook_load_mean_n / 1e3, 1, " kN"),
                 fixed(r.propagation_length_m, 0, " m"),
                 if r.feasible { "yes" } else { "no" }.into(),
+                buckling_cell(r.buckling.as_ref()),
                 r.note.clone(),
             ]
         })
@@ -91,6 +94,8 @@ fn row_json(r: &ComparisonRow, scenario: Option<&Scenario>) -> Value {
         "hook_load_static_N": num(r.hook_load_static_n),
         "hook_load_mean_N": num(r.hook_load_mean_n),
         "feasible": r.feasible,
+        "buckling": r.buckling.as_ref().map(|b| b.describe()),
+        "buckled_interval_md_m": r.buckling.as_ref().and_then(|b| b.interval.as_ref()).map(|i| [i.top_md_m, i.bottom_md_m]),
         "note": r.note,
         "string": scenario.map(string_summary),
         "provenance": scenario.map(provenance::provenance),
@@ -215,6 +220,12 @@ pub fn compare_files(
     }
     page.heading(2, "Side by side");
     page.table(&HEADERS, &table_rows(c));
+    page.list(
+        &c.rows
+            .iter()
+            .filter_map(|r| Some(format!("{}: {}.", r.name, r.buckling.as_ref()?.describe())))
+            .collect::<Vec<_>>(),
+    );
     page.paragraph("DR is the drag reduction rate 1 − D1/D0. Feasible: WOB fluctuation within the scenario's limit and no strongly coupled axial mode within the resonance margin. Hook loads are the dynamic model's top-element tension (no block weight): static while sliding, and the mean with the HOT running.");
     if cases.len() > 1 {
         page.heading(2, "What each candidate changes from the base case");
