@@ -236,18 +236,7 @@ fn problems(m: &serde_json::Value) -> Vec<String> {
 /// Write the page with its command, then check it in the browser.
 fn check_page(chromium: &Path, page: &Page, out: &Path) -> Vec<String> {
     let dir = out.join(page.name);
-    let run = common::hotadvisor(&common::repo(""))
-        .args(page.args)
-        .arg("--out")
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "{:?}: {}",
-        page.args,
-        String::from_utf8_lossy(&run.stderr)
-    );
+    common::report_run(page.args, &dir);
     check_html(chromium, page.name, &dir.join(page.file), out)
         .into_iter()
         .map(|p| format!("{} ({}): {p}", page.name, page.file))

@@ -101,16 +101,15 @@ fn the_buckling_column_holds_no_or_the_interval_and_the_sentences_go_below() {
     // On the optimize page: every cell of the column is `no` or an interval, one sentence
     // per recommendation below the table.
     let dir = tempfile::tempdir().unwrap();
-    let out = hotadvisor(&repo(""))
-        .args(["optimize", "scenarios/well-xx1.toml", "--budget", "24"])
-        .args(["--no-extras", "--out"])
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    report_run(
+        &[
+            "optimize",
+            "scenarios/well-xx1.toml",
+            "--budget",
+            "24",
+            "--no-extras",
+        ],
+        dir.path(),
     );
     let html = std::fs::read_to_string(dir.path().join("index.html")).unwrap();
     let json: serde_json::Value =
@@ -162,16 +161,14 @@ fn is_interval(cell: &str) -> bool {
 /// compare.html of the reference well's candidates, at one HOT setting (a quick run).
 fn compare_page() -> String {
     let dir = tempfile::tempdir().unwrap();
-    let out = hotadvisor(&repo(""))
-        .args(["compare", "scenarios/well-xx1-bhas.toml"])
-        .args(["--at", "amplitude=20kN,frequency=15,placement=400", "--out"])
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    report_run(
+        &[
+            "compare",
+            "scenarios/well-xx1-bhas.toml",
+            "--at",
+            "amplitude=20kN,frequency=15,placement=400",
+        ],
+        dir.path(),
     );
     std::fs::read_to_string(dir.path().join("compare.html")).unwrap()
 }
@@ -321,22 +318,11 @@ fn the_comparison_lists_what_each_candidate_changes_and_draws_each_string() {
 fn every_page_prints_as_a_job_document() {
     let html = compare_page();
     let dir = tempfile::tempdir().unwrap();
-    for args in [
-        vec!["static", "scenarios/well-xx1.toml"],
-        vec!["simulate", "scenarios/well-xx1.toml", "--duration", "2"],
-    ] {
-        let out = hotadvisor(&repo(""))
-            .args(&args)
-            .arg("--out")
-            .arg(dir.path())
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-    }
+    report_run(&["static", "scenarios/well-xx1.toml"], dir.path());
+    report_run(
+        &["simulate", "scenarios/well-xx1.toml", "--duration", "2"],
+        dir.path(),
+    );
     let pages = [
         ("well-xx1-bhas", html),
         (

@@ -2,9 +2,7 @@
 //! inline) and `optimize.json`.
 
 use super::simulate_page::{amplitude_chart, friction_chart, time_chart};
-use super::{
-    provenance, HeatMap, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
-};
+use super::{provenance, HeatMap, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::buckling::PlacementBuckling;
 use crate::optimise::{DrMap, OptimiseResult, Recommendation};
 use crate::scenario::Scenario;
@@ -256,14 +254,10 @@ pub fn optimize_files(
     coupling_threshold: f64,
     files: &mut OutputSet,
 ) -> Result<(), ReportError> {
-    let mut page = HtmlReport::for_job(
+    let mut page = super::job_page(
         &format!("HOT placement report: {}", scenario.name),
-        &scenario.name,
-        &crate::sweep::trend::today_utc(),
+        scenario,
     );
-    if !scenario.description.is_empty() {
-        page.paragraph(&scenario.description);
-    }
     page.key_values(&[
         (
             "friction scheme".into(),

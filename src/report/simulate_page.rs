@@ -2,10 +2,8 @@
 //! against time, the vibration-amplitude profile with the propagation extent, the friction
 //! profile with and without the HOT, and the JSON summary.
 
-use super::{
-    csv_text, provenance, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series,
-    SeriesStyle,
-};
+use super::job_page::{add_chart_page, job_page, PageChart};
+use super::{csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::dynamics::SimulationResult;
 use crate::scenario::Scenario;
 use crate::units::{format_force, format_length};
@@ -306,7 +304,7 @@ pub fn simulate_files(
         );
     }
     files.add("simulate-nodes.csv", nodes_csv(r).into_bytes());
-    let mut charts = Vec::new();
+    let mut charts: Vec<PageChart> = Vec::new();
     if let Some(chart) = time_chart(scenario, r) {
         charts.push((
             "simulate-hook-wob.svg",
@@ -324,14 +322,10 @@ pub fn simulate_files(
         "Mean friction per node with and without the HOT",
         friction_chart(scenario, r).to_svg()?,
     ));
-    let mut page = HtmlReport::for_job(
+    let mut page = job_page(
         &format!("Simulation with the HOT: {}", scenario.name),
-        &scenario.name,
-        &crate::sweep::trend::today_utc(),
+        scenario,
     );
-    if !scenario.description.is_empty() {
-        page.paragraph(&scenario.description);
-    }
     page.key_values(&[
         ("friction scheme".into(), r.scheme.name().into()),
         ("bit model".into(), format!("{:?}", r.spec.bit).to_lowercase()),
@@ -352,15 +346,7 @@ pub fn simulate_files(
     for w in &r.warnings {
         page.note(w);
     }
-    page.heading(2, "Charts");
-    for (_, caption, svg) in &charts {
-        page.svg(caption, svg);
-    }
-    page.paragraph(&provenance::provenance_line(scenario));
-    files.add("simulate.html", page.to_html().into_bytes());
-    for (file, _, svg) in charts {
-        files.add(file, svg.into_bytes());
-    }
+    add_chart_page(page, charts, scenario, "simulate.html", files);
     files.add(
         "simulate.json",
         serde_json::to_vec_pretty(&simulate_json(scenario, r)).unwrap_or_default(),

@@ -1,10 +1,8 @@
 //! The files of `hotadvisor static`: per-node CSV, well path, tension, normal force and the
 //! drag (broomstick) chart, and a JSON summary with provenance.
 
-use super::{
-    csv_text, provenance, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series,
-    SeriesStyle,
-};
+use super::job_page::{add_chart_page, job_page, PageChart};
+use super::{csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::statics::StaticAnalysis;
 use crate::units::{format_force, format_length};
@@ -269,7 +267,7 @@ pub fn static_files(
         "normal_force_N_per_m",
     ];
     files.add("static.csv", csv_text(&headers, &rows).into_bytes());
-    let charts = [
+    let charts: Vec<PageChart> = vec![
         (
             "well-path.svg",
             "Well path in the vertical section, TVD down",
@@ -291,28 +289,16 @@ pub fn static_files(
             drag_chart(scenario, analysis).to_svg()?,
         ),
     ];
-    let mut page = HtmlReport::for_job(
+    let mut page = job_page(
         &format!("Static torque and drag: {}", scenario.name),
-        &scenario.name,
-        &crate::sweep::trend::today_utc(),
+        scenario,
     );
-    if !scenario.description.is_empty() {
-        page.paragraph(&scenario.description);
-    }
     page.heading(2, "Hook loads and compression");
     page.table(&["quantity", "value"], &summary_rows(analysis));
     for w in analysis.buckling.warnings() {
         page.note(&w);
     }
-    page.heading(2, "Charts");
-    for (_, caption, svg) in &charts {
-        page.svg(caption, svg);
-    }
-    page.paragraph(&provenance::provenance_line(scenario));
-    files.add("static.html", page.to_html().into_bytes());
-    for (file, _, svg) in charts {
-        files.add(file, svg.into_bytes());
-    }
+    add_chart_page(page, charts, scenario, "static.html", files);
     let json = serde_json::to_vec_pretty(&static_json(scenario, analysis)).unwrap_or_default();
     files.add("static.json", json);
     Ok(())

@@ -74,6 +74,22 @@ pub fn hotadvisor(dir: &Path) -> assert_cmd::Command {
     cmd
 }
 
+/// Runs `hotadvisor args --out out` in the repository (scenario paths relative to it) and
+/// expects success.
+pub fn report_run(args: &[&str], out: &Path) {
+    let run = hotadvisor(&repo(""))
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+}
+
 /// Runs `hotadvisor args` in `dir`, expects exit code 1, a message and no panic, and nothing
 /// written under `dir/reports`; returns stderr.
 pub fn failure(dir: &Path, args: &[&str]) -> String {

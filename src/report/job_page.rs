@@ -1,0 +1,39 @@
+//! What the pages of a job on one scenario share: the opening (job header and description)
+//! and, for the chart pages of `static` and `simulate`, the charts section that ends the page
+//! and the standalone SVG files of the same charts.
+
+use super::{provenance, HtmlReport, OutputSet};
+use crate::scenario::Scenario;
+
+/// One chart of a page: its SVG file name, its caption on the page, and the SVG.
+pub(crate) type PageChart = (&'static str, &'static str, String);
+
+/// A report page of a job on `scenario`: titled `title`, with the job header (scenario name
+/// and today's UTC date, on screen and on every printed page) and the scenario's description.
+pub fn job_page(title: &str, scenario: &Scenario) -> HtmlReport {
+    let mut page = HtmlReport::for_job(title, &scenario.name, &crate::sweep::trend::today_utc());
+    if !scenario.description.is_empty() {
+        page.paragraph(&scenario.description);
+    }
+    page
+}
+
+/// End `page` with a "Charts" section of `charts` and the provenance line, and add it as
+/// `html_file` to `files`, with each chart also as its own SVG file.
+pub(crate) fn add_chart_page(
+    mut page: HtmlReport,
+    charts: Vec<PageChart>,
+    scenario: &Scenario,
+    html_file: &str,
+    files: &mut OutputSet,
+) {
+    page.heading(2, "Charts");
+    for (_, caption, svg) in &charts {
+        page.svg(caption, svg);
+    }
+    page.paragraph(&provenance::provenance_line(scenario));
+    files.add(html_file, page.to_html().into_bytes());
+    for (file, _, svg) in charts {
+        files.add(file, svg.into_bytes());
+    }
+}
