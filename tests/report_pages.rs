@@ -158,8 +158,9 @@ fn is_interval(cell: &str) -> bool {
         && matches!((a.parse::<f64>(), b.parse::<f64>()), (Ok(a), Ok(b)) if a < b)
 }
 
-/// compare.html of the reference well's candidates, at one HOT setting (a quick run).
-fn compare_page() -> String {
+/// compare.html and compare.json of the reference well's candidates, at one HOT setting (a
+/// quick run).
+fn compare_page() -> (String, serde_json::Value) {
     let dir = tempfile::tempdir().unwrap();
     report_run(
         &[
@@ -170,12 +171,36 @@ fn compare_page() -> String {
         ],
         dir.path(),
     );
-    std::fs::read_to_string(dir.path().join("compare.html")).unwrap()
+    let json = std::fs::read(dir.path().join("compare.json")).unwrap();
+    (
+        std::fs::read_to_string(dir.path().join("compare.html")).unwrap(),
+        serde_json::from_slice(&json).unwrap(),
+    )
 }
 
 #[test]
 fn the_comparison_lists_what_each_candidate_changes_and_draws_each_string() {
-    let html = compare_page();
+    let (html, json) = compare_page();
+    // In the JSON, in SI: the heavier HOT's 4 m → 5.5 m and 70 → 95 kg/m, each variant listed.
+    assert_eq!(json["base_case"], "well-xx1-bhas");
+    let changes = &json["changes_from_base"];
+    for case in ["hwdp-216", "short-dp-below-hot", "heavier-hot"] {
+        assert!(!changes[case].as_array().unwrap().is_empty(), "{case}");
+    }
+    let heavier = changes["heavier-hot"].as_array().unwrap();
+    let change = |field: &str| {
+        heavier
+            .iter()
+            .find(|d| d["section"] == 5 && d["field"] == field)
+            .map(|d| {
+                (
+                    d["base_value"].as_f64().unwrap(),
+                    d["candidate_value"].as_f64().unwrap(),
+                )
+            })
+    };
+    assert_eq!(change("length_m"), Some((4.0, 5.5)));
+    assert_eq!(change("linear_mass_kg_per_m"), Some((70.0, 95.0)));
     // The changes the scenario file's [[variant]] tables make, as table rows.
     let row = |cells: &[&str]| {
         let tds: String = cells
@@ -316,7 +341,7 @@ fn the_comparison_lists_what_each_candidate_changes_and_draws_each_string() {
 
 #[test]
 fn every_page_prints_as_a_job_document() {
-    let html = compare_page();
+    let (html, _) = compare_page();
     let dir = tempfile::tempdir().unwrap();
     report_run(&["static", "scenarios/well-xx1.toml"], dir.path());
     report_run(

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 /// Simulate the string with the HOT: hook load, WOB, drag reduction, propagation.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Writes reports/<scenario>/simulate.html (open it in a browser), simulate-timeseries.csv, simulate-nodes.csv, simulate-hook-wob.svg,\nsimulate-amplitude.svg, simulate-friction.svg and simulate.json.\n\nExample:\n  hotadvisor simulate scenarios/well-xx1.toml --amplitude 20kN --frequency 15 --placement 400 --duration 30"
+    after_help = "Writes reports/<scenario>/simulate.html (open it in a browser), simulate-timeseries.csv,\nsimulate-nodes.csv, simulate-hook-wob.svg, simulate-amplitude.svg, simulate-friction.svg and\nsimulate.json.\n\nExample:\n  hotadvisor simulate scenarios/well-xx1.toml --amplitude 20kN --frequency 15 --placement 400 --duration 30"
 )]
 pub struct SimulateArgs {
     /// Scenario file (TOML).

@@ -11,7 +11,7 @@ use std::path::PathBuf;
 /// Static torque and drag: hook load while sliding, pick-up and slack-off, compression.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Writes reports/<scenario>/static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg and static.json.\n\nExample:\n  hotadvisor static scenarios/well-xx1.toml --json -"
+    after_help = "Writes reports/<scenario>/static.html (open it in a browser), static.csv, well-path.svg,\ntension.svg, normal-force.svg, drag-chart.svg and static.json.\n\nExample:\n  hotadvisor static scenarios/well-xx1.toml --json -"
 )]
 pub struct StaticArgs {
     /// Scenario file (TOML).

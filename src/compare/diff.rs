@@ -22,6 +22,10 @@ pub struct Difference {
     pub base: String,
     /// The candidate's value, formatted with units.
     pub candidate: String,
+    /// The base case's value as the effective parameters hold it (SI, as `field` names).
+    pub base_value: Value,
+    /// The candidate's value as the effective parameters hold it (SI, as `field` names).
+    pub candidate_value: Value,
 }
 
 /// Keys that identify a case rather than describe the job.
@@ -68,6 +72,8 @@ pub fn differences(base: &Scenario, candidate: &Scenario) -> Vec<Difference> {
                 field: "section".into(),
                 base: section_summary(x),
                 candidate: "removed".into(),
+                base_value: x.clone(),
+                candidate_value: Value::Null,
             }),
             (None, Some(y)) => out.push(Difference {
                 section: Some(i),
@@ -75,6 +81,8 @@ pub fn differences(base: &Scenario, candidate: &Scenario) -> Vec<Difference> {
                 field: "section".into(),
                 base: "–".into(),
                 candidate: section_summary(y),
+                base_value: Value::Null,
+                candidate_value: y.clone(),
             }),
             (None, None) => {}
         }
@@ -129,6 +137,8 @@ fn compare_values(place: &str, path: &str, x: &Value, y: &Value, out: &mut Vec<D
                 field: field.to_string(),
                 base: format_value(field, x),
                 candidate: format_value(field, y),
+                base_value: x.clone(),
+                candidate_value: y.clone(),
             });
         }
     }

@@ -110,6 +110,13 @@ pub fn compare_json(cases: &[(String, Scenario)], c: &Comparison) -> Value {
         "tool_version": env!("CARGO_PKG_VERSION"),
         "run": mode_json(&c.mode),
         "cases": c.rows.iter().map(|r| row_json(r, scenario_of(&r.name))).collect::<Vec<_>>(),
+        "base_case": cases.first().map(|(n, _)| n),
+        "changes_from_base": cases.first().map(|(_, base)| {
+            cases[1..]
+                .iter()
+                .map(|(n, s)| (n.clone(), differences(base, s)))
+                .collect::<std::collections::BTreeMap<_, _>>()
+        }),
         "interrupted": c.interrupted,
         "wall_s": c.wall_s,
     })
@@ -230,7 +237,7 @@ pub fn compare_files(
     if cases.len() > 1 {
         page.heading(2, "What each candidate changes from the base case");
         page.paragraph(&format!(
-            "The base case is `{}`. Every effective parameter that differs, from the resolved scenarios (sections are numbered from 0 at the bit, as in the scenario file; the top section absorbs length changes).",
+            "The base case is `{}`. Every effective parameter that differs, from the resolved scenarios (sections are numbered from 0 at the bit, as in the scenario file; a `rest` top section absorbs length changes).",
             cases[0].0
         ));
         page.table(
