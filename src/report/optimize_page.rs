@@ -155,6 +155,17 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimiseResult) -> Value {
     })
 }
 
+/// The sensitivity table's variable and step in a drilling engineer's words and units
+/// (the optimiser names them by their SI keys, e.g. `amplitude_N`, 4000).
+fn sensitivity_step(variable: &str, step: f64) -> (String, String) {
+    match variable {
+        "amplitude_N" => ("amplitude".into(), format!("{:.1} kN", step / 1e3)),
+        "frequency_Hz" => ("frequency".into(), format!("{step:.2} Hz")),
+        "placement_m" => ("HOT distance from bit".into(), format!("{step:.1} m")),
+        other => (other.to_string(), format!("{step}")),
+    }
+}
+
 /// A DR map as a heat map (DR in %, amplitude in kN), the best point marked.
 fn dr_map_chart(map: &DrMap, title: &str, best: &Recommendation) -> HeatMap {
     let (placements, amplitudes, values) = map;
@@ -202,12 +213,13 @@ fn frequency_chart(r: &OptimiseResult, coupling_threshold: f64) -> LineChart {
             .map(|p| (p.0, 100.0 * p.1))
             .collect(),
     ));
-    chart
-        .series
-        .push(Series::new("feasible", feasible, SeriesStyle::Points));
+    // Rejected before feasible: the palette then draws them orange and green.
     chart
         .series
         .push(Series::new("rejected", rejected, SeriesStyle::Points));
+    chart
+        .series
+        .push(Series::new("feasible", feasible, SeriesStyle::Points));
     for (f, coupling) in &r.modes_at_best {
         if *coupling >= coupling_threshold {
             chart
@@ -390,9 +402,10 @@ pub fn optimize_files(
                 .sensitivity
                 .iter()
                 .map(|s| {
+                    let (variable, step) = sensitivity_step(&s.variable, s.step);
                     vec![
-                        s.variable.clone(),
-                        format!("{}", s.step),
+                        variable,
+                        step,
                         format!("{:+.2} pp", 100.0 * s.drag_reduction_change.0),
                         format!("{:+.2} pp", 100.0 * s.drag_reduction_change.1),
                     ]
