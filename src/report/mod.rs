@@ -9,12 +9,14 @@
 
 mod atomic;
 mod bar;
+mod bha_strip;
 mod chart;
 mod csv_out;
 mod downsample;
 mod error;
 mod heatmap;
 mod html;
+mod job_page;
 mod json_out;
 pub mod optimize_page;
 pub mod plan_page;
@@ -26,11 +28,13 @@ mod table;
 
 pub use atomic::{write_atomic, OutputSet};
 pub use bar::BarChart;
+pub use bha_strip::bha_strip_svg;
 pub use chart::{LineChart, Marker, Series, SeriesStyle};
 pub use csv_out::{csv_field, csv_text};
 pub use downsample::{downsample_min_max, MAX_DRAWN_POINTS};
 pub use error::ReportError;
 pub use heatmap::HeatMap;
 pub use html::{html_escape, HtmlReport};
+pub use job_page::job_page;
 pub use json_out::write_json_to;
 pub use table::text_table;

@@ -2,10 +2,9 @@
 //! inline) and `optimize.json`.
 
 use super::simulate_page::{amplitude_chart, friction_chart, time_chart};
-use super::{
-    provenance, HeatMap, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
-};
-use crate::optimise::{OptimiseResult, Recommendation};
+use super::{provenance, HeatMap, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::buckling::PlacementBuckling;
+use crate::optimise::{DrMap, OptimiseResult, Recommendation};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
 
@@ -27,6 +26,38 @@ fn margin(x: f64) -> String {
     } else {
         pct(x)
     }
+}
+
+/// The short buckling cell of a recommendation: `no`, or the buckled interval the HOT sits
+/// in, e.g. `sinusoidal 2880–3233 m MD` (`–` when the placement could not be assessed).
+/// The sentence behind it is in [`buckling_details`].
+pub fn buckling_cell(buckling: Option<&PlacementBuckling>) -> String {
+    match buckling {
+        None => "–".into(),
+        Some(b) => match &b.interval {
+            None => "no".into(),
+            Some(i) => format!(
+                "{} {:.0}–{:.0} m MD",
+                i.kind.name(),
+                i.top_md_m,
+                i.bottom_md_m
+            ),
+        },
+    }
+}
+
+/// One sentence per recommendation on where its HOT sits against the buckled intervals.
+pub fn buckling_details(recommendations: &[Recommendation]) -> Vec<String> {
+    recommendations
+        .iter()
+        .map(|r| match &r.buckling {
+            Some(b) => format!("Rank {}: {}.", r.rank, b.describe()),
+            None => format!(
+                "Rank {}: the string with the HOT at this placement could not be assessed for buckling.",
+                r.rank
+            ),
+        })
+        .collect()
 }
 
 /// Table rows of the recommendations (shared by the terminal and the HTML page).
@@ -56,7 +87,7 @@ pub fn recommendation_rows(recommendations: &[Recommendation]) -> Vec<Vec<String
                 format!("{:.3}", c.wob_fluctuation_ratio),
                 margin(c.resonance.margin),
                 format!("{:+.1} kN", c.hook_load_change_n / 1e3),
-                r.buckling.clone().unwrap_or_else(|| "no".into()),
+                buckling_cell(r.buckling.as_ref()),
             ]
         })
         .collect()
@@ -74,7 +105,7 @@ pub const RECOMMENDATION_HEADERS: [&str; 11] = [
     "WOB fluct.",
     "resonance margin",
     "hook-load change",
-    "in buckled interval",
+    "HOT in buckled interval",
 ];
 
 /// The JSON export of an optimisation.
@@ -101,7 +132,8 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimiseResult) -> Value {
                 "nearest_strong_mode_Hz": c.resonance.nearest_mode_hz,
                 "hook_load_change_N": c.hook_load_change_n,
                 "wob_gain_N": c.wob_gain_n,
-                "buckling": rec.buckling,
+                "buckling": rec.buckling.as_ref().map(|b| b.describe()),
+                "buckled_interval_md_m": rec.buckling.as_ref().and_then(|b| b.interval.as_ref()).map(|i| [i.top_md_m, i.bottom_md_m]),
                 "feasible": c.feasible,
             })
         })
@@ -123,22 +155,37 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimiseResult) -> Value {
     })
 }
 
-fn dr_map_chart(r: &OptimiseResult, best_frequency: f64) -> Option<HeatMap> {
-    let (placements, amplitudes, values) = r.dr_map.as_ref()?;
-    let mut map = HeatMap::new(&format!("Drag reduction over placement × amplitude at {best_frequency:.2} Hz (grey: infeasible)"), "HOT distance from bit (m)", "Amplitude (kN)", "DR (%)");
-    map.x = placements.clone();
-    map.y = amplitudes.iter().map(|a| a / 1e3).collect();
-    map.values = values
+/// The sensitivity table's variable and step in a drilling engineer's words and units
+/// (the optimiser names them by their SI keys, e.g. `amplitude_N`, 4000).
+fn sensitivity_step(variable: &str, step: f64) -> (String, String) {
+    match variable {
+        "amplitude_N" => ("amplitude".into(), format!("{:.1} kN", step / 1e3)),
+        "frequency_Hz" => ("frequency".into(), format!("{step:.2} Hz")),
+        "placement_m" => ("HOT distance from bit".into(), format!("{step:.1} m")),
+        other => (other.to_string(), format!("{step}")),
+    }
+}
+
+/// A DR map as a heat map (DR in %, amplitude in kN), the best point marked.
+fn dr_map_chart(map: &DrMap, title: &str, best: &Recommendation) -> HeatMap {
+    let (placements, amplitudes, values) = map;
+    let mut chart = HeatMap::new(
+        title,
+        "HOT distance from bit (m)",
+        "Amplitude (kN)",
+        "DR (%)",
+    );
+    chart.x = placements.clone();
+    chart.y = amplitudes.iter().map(|a| a / 1e3).collect();
+    chart.values = values
         .iter()
         .map(|row| row.iter().map(|v| 100.0 * v).collect())
         .collect();
-    map.highlight = r.recommendations.first().map(|b| {
-        (
-            b.candidate.setting.placement_m,
-            b.candidate.setting.amplitude_n / 1e3,
-        )
-    });
-    Some(map)
+    chart.highlight = Some((
+        best.candidate.setting.placement_m,
+        best.candidate.setting.amplitude_n / 1e3,
+    ));
+    chart
 }
 
 fn frequency_chart(r: &OptimiseResult, coupling_threshold: f64) -> LineChart {
@@ -166,12 +213,13 @@ fn frequency_chart(r: &OptimiseResult, coupling_threshold: f64) -> LineChart {
             .map(|p| (p.0, 100.0 * p.1))
             .collect(),
     ));
-    chart
-        .series
-        .push(Series::new("feasible", feasible, SeriesStyle::Points));
+    // Rejected before feasible: the palette then draws them orange and green.
     chart
         .series
         .push(Series::new("rejected", rejected, SeriesStyle::Points));
+    chart
+        .series
+        .push(Series::new("feasible", feasible, SeriesStyle::Points));
     for (f, coupling) in &r.modes_at_best {
         if *coupling >= coupling_threshold {
             chart
@@ -218,10 +266,10 @@ pub fn optimize_files(
     coupling_threshold: f64,
     files: &mut OutputSet,
 ) -> Result<(), ReportError> {
-    let mut page = HtmlReport::new(&format!("HOT placement report: {}", scenario.name));
-    if !scenario.description.is_empty() {
-        page.paragraph(&scenario.description);
-    }
+    let mut page = super::job_page(
+        &format!("HOT placement report: {}", scenario.name),
+        scenario,
+    );
     page.key_values(&[
         (
             "friction scheme".into(),
@@ -286,6 +334,7 @@ pub fn optimize_files(
             &RECOMMENDATION_HEADERS,
             &recommendation_rows(&r.recommendations),
         );
+        page.list(&buckling_details(&r.recommendations));
         page.paragraph("DR is the drag reduction rate 1 − D1/D0 of a reduced-time run. The DR range re-evaluates each recommendation over what the model does not know: the Dahl pre-sliding distance δ0, the excitation mode (external force or pressure pair) and, for dr+empirical, the reading of the lab table.");
     }
     if !r.rejections.is_empty() {
@@ -299,12 +348,29 @@ pub fn optimize_files(
         );
     }
     if let Some(best) = r.recommendations.first() {
-        if let Some(map) = dr_map_chart(r, best.candidate.setting.frequency_hz) {
+        if let Some(map) = &r.dr_map {
+            let f = best.candidate.setting.frequency_hz;
             page.heading(2, "Drag reduction map");
-            page.svg(
-                "DR over placement × amplitude at the best frequency",
-                &map.to_svg()?,
+            let whole = dr_map_chart(
+                map,
+                &format!("Drag reduction over the search box at {f:.2} Hz (grey: infeasible)"),
+                best,
             );
+            page.svg(
+                "DR over placement × amplitude at the best frequency; the best's own placement and amplitude are a column and a row of the grid, so the marked cell is the best itself",
+                &whole.to_svg()?,
+            );
+            if let Some(near) = &r.dr_map_near_best {
+                let near = dr_map_chart(
+                    near,
+                    &format!("Drag reduction near the best point at {f:.2} Hz (grey: infeasible)"),
+                    best,
+                );
+                page.svg(
+                    "The same map resolved around the best point (half a grid step either side): the feasible island between the string's axial modes",
+                    &near.to_svg()?,
+                );
+            }
         }
         if !r.dr_vs_frequency.is_empty() {
             page.heading(2, "Frequency and the string's axial modes");
@@ -336,9 +402,10 @@ pub fn optimize_files(
                 .sensitivity
                 .iter()
                 .map(|s| {
+                    let (variable, step) = sensitivity_step(&s.variable, s.step);
                     vec![
-                        s.variable.clone(),
-                        format!("{}", s.step),
+                        variable,
+                        step,
                         format!("{:+.2} pp", 100.0 * s.drag_reduction_change.0),
                         format!("{:+.2} pp", 100.0 * s.drag_reduction_change.1),
                     ]

@@ -2,9 +2,7 @@
 //! downward, the torque chart, DR and slide margin against bit depth with and without the
 //! HOT, the recommendation and per-depth tables) and `plan.json`.
 
-use super::{
-    provenance, HtmlReport, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
-};
+use super::{provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::plan::{PlanRecommendation, SectionPlan};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
@@ -321,7 +319,7 @@ pub fn plan_files(
     measured: &[(f64, f64)],
     files: &mut OutputSet,
 ) -> Result<(), ReportError> {
-    let mut page = HtmlReport::new(&format!("Section plan: {}", scenario.name));
+    let mut page = super::job_page(&format!("Section plan: {}", scenario.name), scenario);
     let best = plan.recommendations.first();
     page.key_values(&[
         (
