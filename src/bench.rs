@@ -27,9 +27,10 @@ pub struct BenchReport {
     pub scenario: String,
     /// Nodes in the mesh.
     pub nodes: usize,
-    /// Simulated seconds per repeat.
+    /// Simulated seconds per repeat, as run (whole excitation periods, so at least the
+    /// requested time).
     pub simulated_s: f64,
-    /// Repeats per scheme (the best is kept).
+    /// Repeats per scheme (the best is kept), as run.
     pub repeats: usize,
     /// Per-scheme timings.
     pub schemes: Vec<SchemeTiming>,
@@ -65,6 +66,9 @@ pub fn bench(
         record_series: false,
         ..RunSpec::full(scenario)
     };
+    // At least one timed run; the report says how many were made.
+    let repeats = options.repeats.max(1);
+    let mut simulated_s = options.simulated_s;
     let mut schemes = Vec::new();
     for scheme in FrictionScheme::ALL {
         let mut spec = base;
@@ -72,10 +76,12 @@ pub fn bench(
         let mut best = f64::INFINITY;
         let mut node_steps = 0.0;
         let mut zone = 0.0;
-        for _ in 0..options.repeats.max(1) {
+        for _ in 0..repeats {
             let start = Instant::now();
             let raw = run(&model, &spec, Stepper::Fast)?;
             let wall = start.elapsed().as_secs_f64();
+            // The run covers whole excitation periods: report the time it simulated.
+            simulated_s = raw.steps as f64 * raw.dt_s;
             node_steps = raw.steps as f64 * (model.nodes() - 1) as f64;
             best = best.min(wall * 1e9 / node_steps);
             zone = raw
@@ -112,8 +118,8 @@ pub fn bench(
     Ok(BenchReport {
         scenario: scenario.name.clone(),
         nodes: mesh.node_md_m.len(),
-        simulated_s: options.simulated_s,
-        repeats: options.repeats,
+        simulated_s,
+        repeats,
         schemes,
         paper_full_run_wall_s,
         paper_full_run_node_steps,

@@ -26,6 +26,17 @@ pub enum EvaluationError {
     /// The run stopped.
     #[error(transparent)]
     Dynamics(#[from] DynamicsError),
+    /// A setting the user gave made the run impossible: the error names where the value came
+    /// from (the scenario's line and key, or the flag) and what to change there.
+    #[error("{origin}: {error}: {fix}")]
+    Setting {
+        /// Where the value came from (`well.toml:53: dynamics.dt`, `--dt 0.01`).
+        origin: String,
+        /// What went wrong.
+        error: DynamicsError,
+        /// What to change.
+        fix: String,
+    },
 }
 
 /// The mesh and frozen dynamic model with the HOT at `placement_m`.
@@ -55,10 +66,27 @@ pub fn evaluate(
     let mut warnings = crate::guards::run_warnings(scenario, &mesh, &spec);
     warnings.extend(crate::guards::resonance_warning(scenario, &model, &spec));
     warnings.extend(crate::buckling::check(scenario, &mesh).warnings());
-    Ok(dynamics::simulate(
-        &model,
-        &spec,
-        mesh.hot_placement_m(),
-        warnings,
-    )?)
+    dynamics::simulate(&model, &spec, mesh.hot_placement_m(), warnings)
+        .map_err(|e| with_origin(scenario, e))
+}
+
+/// A run error caused by a setting, as [`EvaluationError::Setting`] naming where the value
+/// came from; other errors unchanged.
+fn with_origin(scenario: &Scenario, error: DynamicsError) -> EvaluationError {
+    match error {
+        DynamicsError::UnstableTimeStep { .. } => {
+            let origin = &scenario.time_step_origin;
+            let fix = origin.fix(
+                "set `dt = \"auto\"` in [dynamics] (the largest stable step) or a step below the bound",
+                "use --dt auto (the largest stable step) or a step below the bound",
+                "use an automatic time step",
+            );
+            EvaluationError::Setting {
+                origin: origin.to_string(),
+                error,
+                fix: fix.to_string(),
+            }
+        }
+        e => EvaluationError::Dynamics(e),
+    }
 }

@@ -37,7 +37,7 @@ pub fn run_warnings(scenario: &Scenario, mesh: &Mesh, spec: &RunSpec) -> Vec<Str
     let longest_element = mesh.element_length_m.iter().cloned().fold(0.0, f64::max);
     if shortest_wavelength / longest_element < 10.0 {
         warnings.push(format!(
-            "elements up to {longest_element:.1} m long resolve the {:.0} m wavelength at {} Hz with fewer than 10 elements: reduce --element-length",
+            "elements up to {longest_element:.1} m long resolve the {:.0} m wavelength at {} Hz with fewer than 10 elements: reduce the element length (`dynamics.element_length` or --element-length)",
             shortest_wavelength, spec.frequency_hz
         ));
     }

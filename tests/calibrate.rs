@@ -492,8 +492,8 @@ fn bad_files_name_file_line_and_column() {
         ("sliding-not-a-number.csv", "line 3, column `cosf`", "abc"),
         (
             "sliding-short-row.csv",
-            "line 4, column `cosf`",
-            "missing value",
+            "line 4: the row has 2 fields but the header",
+            "a value is missing",
         ),
         ("empty.csv", "empty.csv: no header line", "velocity_mm_s"),
     ];

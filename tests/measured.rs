@@ -139,7 +139,7 @@ fn bad_files_give_clear_errors() {
         ),
         (
             "short-row.csv",
-            "line 3, column `hook_load_kN`: missing value",
+            "line 3: malformed CSV: the row has 1 field but the header (line 1) has 2",
         ),
         ("empty.csv", "the file is empty"),
         (

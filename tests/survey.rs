@@ -540,7 +540,7 @@ fn csv_error_messages() {
         ),
         (
             "md_m,inc_deg,azi_deg\n0,0,0\n10,1\n",
-            &["line 3, column `azi_deg`", "2 field(s)"],
+            &["line 3: the row has 2 fields but the header (line 1) has 3"],
         ),
         (
             "md_m,inc_deg,azi_deg\n0,0,0\n\n# c\n100,1,0\n90,2,0\n",

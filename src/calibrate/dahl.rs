@@ -178,8 +178,9 @@ impl DahlFit {
 /// law with pre-sliding distance `delta0_mm` (mm) and coefficient `mu0`, in the periodic
 /// state (MODEL.md Section 12; see the module documentation for the method).
 ///
-/// `steps_per_cycle` is raised to at least 16. Invalid inputs (non-positive or non-finite
-/// amplitude, frequency, velocity or δ0) give NaN rather than a panic.
+/// Invalid inputs (non-positive or non-finite amplitude, frequency, velocity or δ0, or
+/// `steps_per_cycle` outside [`crate::limits::DAHL_STEPS_PER_CYCLE`]) give NaN rather than a
+/// panic or an unbounded allocation.
 pub fn dahl_cycle_mean_coefficient(
     point: &VibrationPoint,
     reading: EmpiricalReading,
@@ -195,14 +196,19 @@ pub fn dahl_cycle_mean_coefficient(
         point.normal_load_n,
         delta0_mm,
     ];
-    if inputs.iter().any(|x| !(x.is_finite() && *x > 0.0)) || !mu0.is_finite() {
+    if inputs.iter().any(|x| !(x.is_finite() && *x > 0.0))
+        || !mu0.is_finite()
+        || crate::limits::DAHL_STEPS_PER_CYCLE
+            .check(steps_per_cycle)
+            .is_err()
+    {
         return f64::NAN;
     }
     let law = Dahl {
         presliding_distance_m: delta0_mm * 1e-3,
         mu0: Some(mu0),
     };
-    let steps = steps_per_cycle.max(16);
+    let steps = steps_per_cycle;
     let omega = 2.0 * std::f64::consts::PI * point.frequency_hz;
     let dt = 1.0 / (point.frequency_hz * steps as f64);
     // Imposed displacement (m) at step k of a cycle.
@@ -278,7 +284,15 @@ pub fn fit_dahl(
         });
     }
     let reading = options.reading;
-    let steps = options.steps_per_cycle.max(16);
+    let limit = crate::limits::DAHL_STEPS_PER_CYCLE;
+    let steps = options.steps_per_cycle;
+    if limit.check(steps).is_err() {
+        return Err(CalibrationError::InvalidOption {
+            option: "steps_per_cycle",
+            expected: "16 to 100000 time steps per cycle (limits::DAHL_STEPS_PER_CYCLE)",
+            value: steps as f64,
+        });
+    }
     let measured: Vec<f64> = points.iter().map(|p| p.mu_df).collect();
 
     // Per test, the simulated mean divided by μ0, and the μ0 that goes with it.

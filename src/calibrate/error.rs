@@ -62,19 +62,15 @@ pub enum CalibrationError {
         found: String,
     },
 
-    /// A data row has no field for a required column.
-    #[error("{source_name}, line {line}, column `{column}`: missing value (the row has {fields} fields, the column is field {position})")]
-    MissingField {
+    /// A data row with more or fewer fields than the header.
+    #[error("{source_name}, line {line}: {width}")]
+    RowWidth {
         /// File path or name of the parsed text.
         source_name: String,
         /// 1-based line number.
         line: u64,
-        /// The column's name.
-        column: String,
-        /// Number of fields found on the row.
-        fields: usize,
-        /// 1-based position of the column in the header.
-        position: usize,
+        /// The row's and the header's field counts.
+        width: crate::row_width::RowWidth,
     },
 
     /// A field is not a number, not finite, or out of its physical range.

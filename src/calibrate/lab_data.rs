@@ -2,13 +2,14 @@
 //!
 //! Lines starting with `#` (after optional blanks) and blank lines are skipped. The first other
 //! line is the header; columns are found by name (case-insensitive, any order, extra columns
-//! ignored). Every value must be a finite positive number; errors name the source, the 1-based
+//! ignored). Every data row has as many fields as the header ([`crate::row_width`]). Every value must be a finite positive number; errors name the source, the 1-based
 //! line and the column.
 
 use std::path::Path;
 
 use super::error::CalibrationError;
 use crate::friction::EmpiricalReading;
+use crate::row_width::RowWidth;
 
 /// One steady-sliding lab test (MODEL.md Section 12, `lab-sliding-friction.csv`).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -190,8 +191,8 @@ fn parse_table(
     source_name: &str,
     columns: &[Column],
 ) -> Result<Vec<Vec<f64>>, CalibrationError> {
-    // (1-based line of the header, position of each required column in the header)
-    let mut header: Option<(u64, Vec<usize>)> = None;
+    // (1-based line of the header, its field count, position of each required column)
+    let mut header: Option<(u64, usize, Vec<usize>)> = None;
     let mut rows = Vec::new();
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     for (index, text_line) in text.lines().enumerate() {
@@ -202,8 +203,18 @@ fn parse_table(
         }
         let record = split_line(trimmed, line, source_name)?;
         match &header {
-            None => header = Some((line, locate_columns(&record, line, source_name, columns)?)),
-            Some((_, positions)) => {
+            None => {
+                let positions = locate_columns(&record, line, source_name, columns)?;
+                header = Some((line, record.len(), positions));
+            }
+            Some((header_line, header_fields, positions)) => {
+                RowWidth::check(record.len(), *header_fields, *header_line).map_err(|width| {
+                    CalibrationError::RowWidth {
+                        source_name: source_name.to_string(),
+                        line,
+                        width,
+                    }
+                })?;
                 rows.push(read_row(&record, line, source_name, columns, positions)?)
             }
         }
@@ -217,7 +228,7 @@ fn parse_table(
                 .collect::<Vec<_>>()
                 .join(", "),
         }),
-        Some((header_line, _)) if rows.is_empty() => Err(CalibrationError::NoData {
+        Some((header_line, ..)) if rows.is_empty() => Err(CalibrationError::NoData {
             source_name: source_name.to_string(),
             header_line,
         }),
@@ -280,15 +291,8 @@ fn read_row(
         .iter()
         .zip(positions)
         .map(|(column, &position)| {
-            let field = record
-                .get(position)
-                .ok_or_else(|| CalibrationError::MissingField {
-                    source_name: source_name.to_string(),
-                    line,
-                    column: column.name.to_string(),
-                    fields: record.len(),
-                    position: position + 1,
-                })?;
+            // The row has the header's width (checked by the caller), so the field is there.
+            let field = record.get(position).unwrap_or_default();
             match field.parse::<f64>() {
                 Ok(value) if value.is_finite() && value > 0.0 => Ok(value),
                 _ => Err(CalibrationError::InvalidField {

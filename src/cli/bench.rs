@@ -25,7 +25,13 @@ pub struct BenchArgs {
     )]
     pub seconds: f64,
     /// Repeats per scheme; the best is reported.
-    #[arg(long, default_value_t = 3, value_name = "N")]
+    #[arg(
+        long,
+        default_value_t = 3,
+        value_name = "N",
+        value_parser = crate::limits::BENCH_REPEATS.parser(),
+        help = crate::limits::BENCH_REPEATS.help("Repeats per scheme; the best is reported")
+    )]
     pub repeats: usize,
     /// Also time the paper's full run: 120 s at dt = 1e-4 s with `dr+dahl`.
     #[arg(long)]
@@ -38,10 +44,13 @@ pub struct BenchArgs {
 /// Run `bench`.
 pub fn run(args: BenchArgs) -> Result<()> {
     if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= 1e4) {
-        anyhow::bail!(
-            "--seconds must be between 0 and 10000, found {}",
-            args.seconds
-        );
+        return Err(common::usage(
+            "--seconds",
+            format!(
+                "expected above 0 and at most 10000 s, found {}",
+                args.seconds
+            ),
+        ));
     }
     let scenario = common::load_scenario(&args.scenario)?;
     let console = Console::new(&args.json, false);

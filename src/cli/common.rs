@@ -28,6 +28,15 @@ impl Exit {
     }
 }
 
+/// A usage error (exit code 2) naming the flag: `--duration: expected ...`.
+pub fn usage(flag: &str, message: impl std::fmt::Display) -> anyhow::Error {
+    Exit {
+        code: 2,
+        message: format!("{flag}: {message}"),
+    }
+    .into()
+}
+
 /// Print the error chain and pick the exit code.
 pub fn finish(outcome: Result<()>) -> ExitCode {
     match outcome {

@@ -30,7 +30,13 @@ pub struct CompareArgs {
     #[arg(long, requires = "at")]
     pub full: bool,
     /// Search evaluations per case (reduced-time runs) [default: the first scenario's optimize.budget, else 120].
-    #[arg(long, value_name = "N", conflicts_with = "at")]
+    #[arg(
+        long,
+        value_name = "N",
+        conflicts_with = "at",
+        value_parser = crate::limits::OPTIMISER_BUDGET.parser(),
+        help = crate::limits::OPTIMISER_BUDGET.help("Search evaluations per case (reduced-time runs) [default: the first scenario's optimize.budget, else 120]")
+    )]
     pub budget: Option<usize>,
     /// Report folder name under reports/ [default: the single scenario's name, else `compare`].
     #[arg(long, value_name = "NAME")]
@@ -52,7 +58,7 @@ pub fn parse_at(text: &str) -> Result<AtSetting> {
         return Ok(at);
     }
     if text.trim().is_empty() {
-        bail!("--at: expected `amplitude=20kN,frequency=15,placement=400` (any of the three) or `hot`, found an empty value");
+        return Err(super::common::usage("--at", "expected `amplitude=20kN,frequency=15,placement=400` (any of the three) or `hot`, found an empty value"));
     }
     for part in text.split(',') {
         let Some((key, value)) = part.split_once('=') else {
@@ -66,25 +72,39 @@ pub fn parse_at(text: &str) -> Result<AtSetting> {
             "amplitude" => &mut at.amplitude_n,
             "frequency" => &mut at.frequency_hz,
             "placement" => &mut at.placement_m,
-            _ => bail!("--at: unknown key `{key}`: expected amplitude, frequency or placement"),
+            _ => {
+                return Err(super::common::usage(
+                    "--at",
+                    format!("unknown key `{key}`: expected amplitude, frequency or placement"),
+                ))
+            }
         };
         if slot.is_some() {
-            bail!("--at: `{key}` is given twice");
+            return Err(super::common::usage(
+                "--at",
+                format!("`{key}` is given twice"),
+            ));
         }
         *slot = Some(match key {
             "amplitude" => overrides::force("--at amplitude", value)?,
             "frequency" => {
                 let f = parse_quantity(value, Dimension::Frequency, UnitSystem::Si)
-                    .map_err(|e| anyhow!("--at frequency: {e}"))?;
+                    .map_err(|e| super::common::usage("--at frequency", e))?;
                 if !(f > 0.0 && f <= 1e3) {
-                    bail!("--at frequency: expected above 0 and at most 1000 Hz, found {value}");
+                    return Err(super::common::usage(
+                        "--at frequency",
+                        format!("expected above 0 and at most 1000 Hz, found {value}"),
+                    ));
                 }
                 f
             }
             _ => {
                 let d = overrides::length("--at placement", value)?;
                 if d < 0.0 {
-                    bail!("--at placement: the distance from the bit cannot be negative, found {value}");
+                    return Err(super::common::usage(
+                        "--at placement",
+                        format!("the distance from the bit cannot be negative, found {value}"),
+                    ));
                 }
                 d
             }
@@ -155,7 +175,7 @@ fn check_targets(dir: &Path, json: &Option<String>) -> Result<()> {
 pub fn run(args: CompareArgs) -> Result<()> {
     let at = args.at.as_deref().map(parse_at).transpose()?;
     if let Some(n) = args.name.as_deref().filter(|n| !is_valid_name(n)) {
-        bail!("--name: the name names the report folder: use letters, digits, `-`, `_` or `.`, found `{n}`");
+        return Err(super::common::usage("--name", format!("the name names the report folder: use letters, digits, `-`, `_` or `.`, found `{n}`")));
     }
     let cases = load_cases(&args)?;
     let name = args.name.clone().unwrap_or_else(|| {
@@ -172,9 +192,6 @@ pub fn run(args: CompareArgs) -> Result<()> {
         },
         None => {
             let budget = args.budget.or(cases[0].1.optimize.budget).unwrap_or(120);
-            if !(8..=100_000).contains(&budget) {
-                bail!("--budget: expected 8 to 100000 evaluations per case, found {budget}");
-            }
             CompareMode::Optimise { budget }
         }
     };

@@ -3,16 +3,16 @@
 
 use super::common::{Console, Exit};
 use super::sweep::summary_table;
-use crate::report::write_atomic;
+use crate::report::write_all_atomic;
 use crate::sweep::{self, index_ranges, trend};
 use anyhow::{Context, Result};
 use clap::Args;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Join sweep shards (or any sweep files of the same sweep) into one file.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Inputs must come from the same sweep: same scenario hash, grid, run length and hotadvisor version (the error names the first file that differs). Rows are written in point order; duplicate rows with identical results are dropped with a note, conflicting ones are an error. Missing points are an error unless --allow-missing. Nothing is written on error.\n\nExample:\n  hotadvisor merge reports/well-xx1/sweep-shard-*-of-4.jsonl --output sweep.jsonl --csv sweep.csv --history nightly/history.jsonl"
+    after_help = "Inputs must come from the same sweep: same scenario hash, grid, run length and hotadvisor version (the error names the first file that differs). Rows are written in point order; duplicate rows with identical results are dropped with a note, conflicting ones are an error; every row must be the point of the grid its header claims. Missing points are an error unless --allow-missing. --output, --csv and --history are written all or none: nothing is written on error.\n\nExample:\n  hotadvisor merge reports/well-xx1/sweep-shard-*-of-4.jsonl --output sweep.jsonl --csv sweep.csv --history nightly/history.jsonl"
 )]
 pub struct MergeArgs {
     /// Sweep files (JSON lines) to join, e.g. every shard's output.
@@ -75,14 +75,24 @@ pub fn run(args: MergeArgs) -> Result<()> {
         }
         console.warn(what);
     }
-    write_atomic(&args.output, merged.text().as_bytes()).context("writing --output")?;
-    if let Some(csv) = &args.csv {
-        write_atomic(csv, sweep::csv_text(&merged.rows).as_bytes()).context("writing --csv")?;
+    // Every output is prepared first and written all or none (one temp file each, renamed
+    // only when all are written).
+    let csv_text = args.csv.as_ref().map(|_| sweep::csv_text(&merged.rows));
+    let history_text = match &args.history {
+        Some(history) => {
+            let entry = trend::summarise(&merged.header, &merged.rows, &date, args.label.clone());
+            Some(trend::history_with(history, &entry)?)
+        }
+        None => None,
+    };
+    let mut outputs: Vec<(&Path, &[u8])> = vec![(&args.output, merged.text().as_bytes())];
+    if let (Some(path), Some(text)) = (&args.csv, &csv_text) {
+        outputs.push((path, text.as_bytes()));
     }
-    if let Some(history) = &args.history {
-        let entry = trend::summarise(&merged.header, &merged.rows, &date, args.label.clone());
-        trend::append_history(history, &entry)?;
+    if let (Some(path), Some(text)) = (&args.history, &history_text) {
+        outputs.push((path, text.as_bytes()));
     }
+    write_all_atomic(&outputs).context("writing the merge (nothing was written)")?;
     console.line(format!(
         "Merged {} file(s): {} of {} points of {} ({}) → {}",
         args.files.len(),

@@ -31,7 +31,13 @@ use std::process::ExitCode;
 )]
 pub struct Cli {
     /// Worker threads for parallel work (default: all cores). Results do not depend on it.
-    #[arg(long, global = true, value_name = "N")]
+    #[arg(
+        long,
+        global = true,
+        value_name = "N",
+        value_parser = crate::limits::THREADS.parser(),
+        help = crate::limits::THREADS.help("Worker threads for parallel work (default: all cores). Results do not depend on it")
+    )]
     threads: Option<usize>,
     #[command(subcommand)]
     command: Command,
@@ -77,7 +83,7 @@ pub fn main() -> ExitCode {
     };
     if let Some(n) = cli.threads {
         if let Err(e) = rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
+            .num_threads(n)
             .build_global()
         {
             eprintln!("error: cannot start {n} worker threads: {e}");

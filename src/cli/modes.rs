@@ -7,7 +7,7 @@ use crate::dynamics::BitMode;
 use crate::evaluate::model_at;
 use crate::modal::{AxialChain, ResonanceRule};
 use crate::report::{provenance, text_table, LineChart, Marker, OutputSet, Series, SeriesStyle};
-use anyhow::{anyhow, bail, Result};
+use anyhow::Result;
 use clap::Args;
 use serde_json::json;
 use std::path::PathBuf;
@@ -37,17 +37,23 @@ pub struct ModesArgs {
 }
 
 fn band(text: &str) -> Result<(f64, f64)> {
-    let (lo, hi) = text
-        .split_once('-')
-        .ok_or_else(|| anyhow!("--band: expected LO-HI in Hz, e.g. 0-40, found `{text}`"))?;
+    let (lo, hi) = text.split_once('-').ok_or_else(|| {
+        super::common::usage(
+            "--band",
+            format!("expected LO-HI in Hz, e.g. 0-40, found `{text}`"),
+        )
+    })?;
     let parse = |s: &str| {
         s.trim()
             .parse::<f64>()
-            .map_err(|_| anyhow!("--band: `{s}` is not a frequency in Hz"))
+            .map_err(|_| super::common::usage("--band", format!("`{s}` is not a frequency in Hz")))
     };
     let (lo, hi) = (parse(lo)?, parse(hi)?);
     if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo && hi <= 1e4) {
-        bail!("--band: expected 0 ≤ LO < HI ≤ 10000 Hz, found {lo}-{hi}");
+        return Err(super::common::usage(
+            "--band",
+            format!("expected 0 ≤ LO < HI ≤ 10000 Hz, found {lo}-{hi}"),
+        ));
     }
     Ok((lo, hi))
 }

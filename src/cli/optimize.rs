@@ -22,7 +22,12 @@ pub struct OptimizeArgs {
     #[arg(long)]
     pub robust: bool,
     /// Search evaluations (reduced-time runs) [default: the scenario's optimize.budget, else 120].
-    #[arg(long, value_name = "N")]
+    #[arg(
+        long,
+        value_name = "N",
+        value_parser = crate::limits::OPTIMISER_BUDGET.parser(),
+        help = crate::limits::OPTIMISER_BUDGET.help("Search evaluations (reduced-time runs) [default: the scenario's optimize.budget, else 120]")
+    )]
     pub budget: Option<usize>,
     /// Random seed of the space-filling start [default: the scenario's optimize.seed, else 1].
     #[arg(long, value_name = "SEED")]
@@ -48,9 +53,6 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         scenario.optimize.seed = seed;
     }
     let budget = args.budget.or(scenario.optimize.budget).unwrap_or(120);
-    if !(8..=100_000).contains(&budget) {
-        anyhow::bail!("--budget: expected 8 to 100000 evaluations, found {budget}");
-    }
     let console = Console::new(&args.json, false);
     crate::interrupt::install().map_err(|e| anyhow!(e))?;
     let bar = common::progress(budget as u64, "optimising");

@@ -1,10 +1,12 @@
 //! Command-line overrides of a scenario's model settings, shared by `simulate`, `optimize`,
 //! `sweep` and `compare`.
 
+use super::common::usage;
 use crate::dynamics::{BitMode, ExcitationMode, FrictionScheme, TimeStep};
-use crate::scenario::Scenario;
+use crate::limits::ELEMENT_LENGTH_RANGE_M;
+use crate::scenario::{Origin, Scenario};
 use crate::units::{parse_quantity, Dimension, UnitSystem};
-use anyhow::{bail, Result};
+use anyhow::Result;
 use clap::Args;
 
 /// Model overrides (each replaces the scenario's value).
@@ -22,7 +24,7 @@ pub struct ModelOverrides {
     /// both ends) [default: the scenario's `hot.excitation`, external].
     #[arg(long, value_name = "MODE")]
     pub excitation: Option<String>,
-    /// Target element length h, 0.05 to 100 m: m or with a unit (e.g. 5, 16ft)
+    /// Target element length h, 0.05 to 100 m (limits::ELEMENT_LENGTH_RANGE_M): m or with a unit (e.g. 5, 16ft)
     /// [default: the scenario's `dynamics.element_length`, 5 m].
     #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
     pub element_length: Option<String>,
@@ -41,26 +43,33 @@ impl ModelOverrides {
     pub fn apply(&self, scenario: &mut Scenario) -> Result<()> {
         if let Some(s) = &self.scheme {
             scenario.friction.scheme = FrictionScheme::parse(s).ok_or_else(|| {
-                anyhow::anyhow!(
-                    "--scheme: expected one of {}, found `{s}`",
-                    FrictionScheme::NAMES
+                usage(
+                    "--scheme",
+                    format!("expected one of {}, found `{s}`", FrictionScheme::NAMES),
                 )
             })?;
         }
         if let Some(b) = &self.bit {
             scenario.dynamics.bit = BitMode::parse(b)
-                .ok_or_else(|| anyhow::anyhow!("--bit: expected rock or force, found `{b}`"))?;
+                .ok_or_else(|| usage("--bit", format!("expected rock or force, found `{b}`")))?;
         }
         if let Some(e) = &self.excitation {
             scenario.hot.excitation = ExcitationMode::parse(e).ok_or_else(|| {
-                anyhow::anyhow!("--excitation: expected external or pair, found `{e}`")
+                usage(
+                    "--excitation",
+                    format!("expected external or pair, found `{e}`"),
+                )
             })?;
         }
         if let Some(h) = &self.element_length {
             let h = parse_quantity(h, Dimension::Length, UnitSystem::Si)
-                .map_err(|e| anyhow::anyhow!("--element-length: {e}"))?;
-            if !(h > 0.05 && h <= 100.0) {
-                bail!("--element-length: expected 0.05 to 100 m, found {h} m");
+                .map_err(|e| usage("--element-length", e))?;
+            let (shortest, longest) = ELEMENT_LENGTH_RANGE_M;
+            if !(h > shortest && h <= longest) {
+                return Err(usage(
+                    "--element-length",
+                    format!("expected {shortest} to {longest} m, found {h} m"),
+                ));
             }
             scenario.dynamics.element_length_m = h;
         }
@@ -69,16 +78,26 @@ impl ModelOverrides {
                 TimeStep::Auto
             } else {
                 let v = parse_quantity(dt, Dimension::Time, UnitSystem::Si)
-                    .map_err(|e| anyhow::anyhow!("--dt: {e} (or `auto`)"))?;
+                    .map_err(|e| usage("--dt", format!("{e} (or `auto`)")))?;
                 if v <= 0.0 {
-                    bail!("--dt: the time step must be positive, found {v} s");
+                    return Err(usage(
+                        "--dt",
+                        format!("the time step must be positive, found {v} s"),
+                    ));
                 }
                 TimeStep::Fixed(v)
+            };
+            scenario.time_step_origin = Origin::Flag {
+                flag: "--dt",
+                value: dt.trim().to_string(),
             };
         }
         if let Some(d) = self.delta0_mm {
             if !(d.is_finite() && d > 0.0 && d < 1e3) {
-                bail!("--delta0-mm: expected a positive pre-sliding distance in mm, found {d}");
+                return Err(usage(
+                    "--delta0-mm",
+                    format!("expected a positive pre-sliding distance in mm, found {d}"),
+                ));
             }
             scenario.friction.dahl.presliding_distance_m = d * 1e-3;
         }
@@ -88,16 +107,17 @@ impl ModelOverrides {
 
 /// Parse a force like `20kN`, `4.5klbf` or `20000` (N).
 pub fn force(flag: &str, text: &str) -> Result<f64> {
-    let v = parse_quantity(text, Dimension::Force, UnitSystem::Si)
-        .map_err(|e| anyhow::anyhow!("{flag}: {e}"))?;
+    let v = parse_quantity(text, Dimension::Force, UnitSystem::Si).map_err(|e| usage(flag, e))?;
     if v < 0.0 {
-        bail!("{flag}: a force amplitude cannot be negative, found {text}");
+        return Err(usage(
+            flag,
+            format!("a force amplitude cannot be negative, found {text}"),
+        ));
     }
     Ok(v)
 }
 
 /// Parse a length like `400`, `400m` or `1300ft` (m).
 pub fn length(flag: &str, text: &str) -> Result<f64> {
-    parse_quantity(text, Dimension::Length, UnitSystem::Si)
-        .map_err(|e| anyhow::anyhow!("{flag}: {e}"))
+    parse_quantity(text, Dimension::Length, UnitSystem::Si).map_err(|e| usage(flag, e))
 }

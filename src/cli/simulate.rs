@@ -4,9 +4,10 @@ use super::common::{self, Console};
 use super::overrides::{self, ModelOverrides};
 use crate::dynamics::RunSpec;
 use crate::evaluate::{evaluate, HotSetting};
+use crate::limits::{MAX_DURATION_S, MAX_FREQUENCY_HZ};
 use crate::report::{simulate_page, text_table, OutputSet};
 use crate::units::{format_force, format_length};
-use anyhow::{bail, Result};
+use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -61,8 +62,13 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         setting.amplitude_n = overrides::force("--amplitude", a)?;
     }
     if let Some(f) = args.frequency {
-        if !(f.is_finite() && f > 0.0 && f <= 1e3) {
-            bail!("--frequency: expected a frequency above 0 and at most 1000 Hz, found {f}");
+        if !(f.is_finite() && f > 0.0 && f <= MAX_FREQUENCY_HZ) {
+            return Err(super::common::usage(
+                "--frequency",
+                format!(
+                    "expected a frequency above 0 and at most {MAX_FREQUENCY_HZ} Hz, found {f}"
+                ),
+            ));
         }
         setting.frequency_hz = f;
     }
@@ -76,8 +82,11 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     };
     spec.record_series = true;
     if let Some(d) = args.duration {
-        if !(d.is_finite() && d > 0.0 && d <= 1e5) {
-            bail!("--duration: expected a positive simulated time up to 1e5 s, found {d}");
+        if !(d.is_finite() && d > 0.0 && d <= MAX_DURATION_S) {
+            return Err(super::common::usage(
+                "--duration",
+                format!("expected a positive simulated time up to {MAX_DURATION_S} s, found {d}"),
+            ));
         }
         spec.duration_s = d;
         spec.averaging_s = spec.averaging_s.min(d / 2.0);
@@ -91,11 +100,26 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     for w in &result.warnings {
         console.warn(w);
     }
+    let requested = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
+    if requested.simulated_s() > requested.duration_s * (1.0 + 1e-9) {
+        let source = if args.duration.is_some() {
+            "--duration"
+        } else {
+            "the duration"
+        };
+        console.line(format!(
+            "{source} {} s rounded up to {} s: a run is a whole number of excitation periods ({} at {} Hz)",
+            requested.duration_s,
+            (requested.simulated_s() * 1e6).round() / 1e6,
+            requested.whole_periods(),
+            setting.frequency_hz
+        ));
+    }
     if result.stick_slip {
         console.warn("with the D-R law at the planned ROP, steady sliding is unstable: the string stick-slips axially without the HOT (a real prediction of this friction law); D0 is the mean drag of a no-HOT run");
     }
     console.line(format!(
-        "Simulation: {} ({}, bit {:?}, excitation {}, {} nodes, dt {:.3e} s of bound {:.3e} s, {:.1} s simulated, averaged over the last {:.2} s)",
+        "Simulation: {} ({}, bit {:?}, excitation {}, {} nodes, dt {:.3e} s of bound {:.3e} s, {} s simulated, averaged over the last {:.3} s)",
         scenario.name,
         result.scheme,
         result.spec.bit,
@@ -103,7 +127,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         result.nodes,
         result.dt_s,
         result.dt_bound_s,
-        result.duration_s,
+        (result.duration_s * 1e6).round() / 1e6,
         result.averaging_s
     ));
     let p = &result.propagation;

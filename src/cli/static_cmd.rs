@@ -42,7 +42,10 @@ pub fn run(args: StaticArgs) -> Result<()> {
         .iter()
         .find(|m| !(m.is_finite() && **m >= 0.0 && **m <= 2.0))
     {
-        anyhow::bail!("--friction-factors: each factor must be between 0 and 2, found {bad}");
+        return Err(super::common::usage(
+            "--friction-factors",
+            format!("each factor must be between 0 and 2, found {bad}"),
+        ));
     }
     let scenario = common::load_scenario(&args.scenario)?;
     let console = Console::new(&args.json, false);

@@ -24,7 +24,13 @@ pub struct ValidateArgs {
     #[arg(long, value_name = "FILE")]
     pub measured: PathBuf,
     /// Most samples compared against depth (one dynamic run per scheme and sample).
-    #[arg(long, default_value_t = 10, value_name = "N")]
+    #[arg(
+        long,
+        default_value_t = 10,
+        value_name = "N",
+        value_parser = crate::limits::VALIDATE_SAMPLES.parser(),
+        help = crate::limits::VALIDATE_SAMPLES.help("Most samples compared against depth (one dynamic run per scheme and sample)")
+    )]
     pub max_points: usize,
     /// Friction schemes, comma-separated [default: coulomb,dr,dahl,dr+dahl,dr+empirical].
     #[arg(long, value_delimiter = ',', value_name = "NAME,...")]
@@ -54,9 +60,6 @@ pub fn run(args: ValidateArgs) -> Result<()> {
             })
             .collect::<Result<Vec<_>>>()?
     };
-    if args.max_points == 0 {
-        anyhow::bail!("--max-points must be at least 1");
-    }
     let scenario = common::load_scenario(&args.scenario)?;
     let console = Console::new(&args.json, false);
     let log = read_measured(&args.measured)?;

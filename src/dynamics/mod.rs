@@ -29,7 +29,7 @@ pub use spec::{ReducedRun, RunSpec};
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DynamicsError {
     /// A given time step above the stability bound.
-    #[error("time step {dt_s:.3e} s is above the stability bound {bound_s:.3e} s (MODEL.md Section 7): use --dt auto or a step below the bound")]
+    #[error("the time step {dt_s:.3e} s is above the stability bound {bound_s:.3e} s of this mesh and friction scheme (MODEL.md Section 7)")]
     UnstableTimeStep {
         /// Requested step (s).
         dt_s: f64,
@@ -43,6 +43,19 @@ pub enum DynamicsError {
         dt_s: f64,
         /// Period (s).
         period_s: f64,
+    },
+    /// Duration × frequency beyond [`crate::limits::RUN_PERIODS`] (refused before any memory
+    /// is taken).
+    #[error("{duration_s} s at {frequency_hz} Hz is {periods:.3e} excitation periods, more than the {max} a run may have: shorten the run or lower the frequency")]
+    TooManyPeriods {
+        /// Requested simulated time (s).
+        duration_s: f64,
+        /// HOT frequency (Hz).
+        frequency_hz: f64,
+        /// Whole periods the run would need.
+        periods: f64,
+        /// The limit.
+        max: usize,
     },
     /// NaN or infinity appeared.
     #[error("the simulation diverged (NaN or infinity) at t = {time_s:.3} s, node {node} ({md_m:.1} m MD): reduce the Courant factor or check the inputs")]

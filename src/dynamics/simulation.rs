@@ -288,9 +288,19 @@ impl<'m> Setup<'m> {
             .iter()
             .map(|&cap| mu0_ratio * cap / delta0)
             .collect();
+        let periods = spec.whole_periods();
+        let limit = crate::limits::RUN_PERIODS;
+        if periods > limit.max as f64 {
+            return Err(DynamicsError::TooManyPeriods {
+                duration_s: spec.duration_s,
+                frequency_hz: spec.frequency_hz,
+                periods,
+                max: limit.max,
+            });
+        }
         let (dt, dt_bound, steps_per_period) = choose_time_step(model, spec, &dahl_kt)?;
         let period = 1.0 / spec.frequency_hz;
-        let total_periods = ((spec.duration_s / period) - 1e-9).ceil().max(1.0) as usize;
+        let total_periods = periods as usize;
         let averaging_periods =
             ((spec.averaging_s / period).round() as usize).clamp(1, total_periods);
         let m = &model.node_mass_kg;

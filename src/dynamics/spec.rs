@@ -62,6 +62,19 @@ impl ReducedRun {
 }
 
 impl RunSpec {
+    /// Whole excitation periods the run covers (MODEL.md Section 7: the run is a whole number
+    /// of periods, the duration rounded up), as a float so a hostile duration cannot wrap.
+    pub fn whole_periods(&self) -> f64 {
+        let period = 1.0 / self.frequency_hz;
+        ((self.duration_s / period) - 1e-9).ceil().max(1.0)
+    }
+
+    /// The simulated time as run (s): [`RunSpec::whole_periods`] periods, at least
+    /// `duration_s`.
+    pub fn simulated_s(&self) -> f64 {
+        self.whole_periods() / self.frequency_hz
+    }
+
     /// The scenario's full run (duration and averaging from `[dynamics]`).
     pub fn full(scenario: &Scenario) -> RunSpec {
         let d = &scenario.dynamics;

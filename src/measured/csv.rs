@@ -1,5 +1,6 @@
 //! Measured hook-load logs from CSV: columns found by name (case-insensitive, any order,
-//! extra columns ignored), the unit in the column name's suffix.
+//! extra columns ignored), the unit in the column name's suffix. Every data row has as many
+//! fields as the header ([`crate::row_width`]).
 //!
 //! A row whose hook-load field or index field (the depth, else the time) is empty is skipped and counted in
 //! [`MeasuredLog::skipped_rows`]; any other value that is not a finite number in range is an
@@ -7,6 +8,7 @@
 
 use super::error::MeasuredError;
 use super::{valid_hook_load, LogFormat, MeasuredLog, MeasuredPoint};
+use crate::row_width::RowWidth;
 
 /// A CSV column: accepted header name and SI factor of its unit.
 type Columns = &'static [(&'static str, f64)];
@@ -34,6 +36,7 @@ struct Located {
 pub fn parse_csv(text: &str, source_name: &str) -> Result<MeasuredLog, MeasuredError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut header: Option<(u64, Option<Located>, Option<Located>, Located)> = None;
+    let mut header_fields = 0;
     let mut points = Vec::new();
     let mut skipped_rows = 0;
     for (index, raw) in text.lines().enumerate() {
@@ -43,10 +46,18 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MeasuredLog, MeasuredE
             continue;
         }
         let record = split_line(trimmed, line, source_name)?;
-        let Some((_, depth, time, hook)) = &header else {
+        let Some((header_line, depth, time, hook)) = &header else {
             header = Some(locate(&record, line, source_name)?);
+            header_fields = record.len();
             continue;
         };
+        RowWidth::check(record.len(), header_fields, *header_line).map_err(|width| {
+            MeasuredError::Csv {
+                source_name: source_name.to_string(),
+                line,
+                message: width.to_string(),
+            }
+        })?;
         let field = |column: &Located| -> Result<Option<f64>, MeasuredError> {
             read_field(&record, column, line, source_name)
         };

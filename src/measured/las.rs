@@ -275,10 +275,22 @@ fn split_rows<'a>(
         ),
     };
     if header.wrapped {
-        let chunks = tokens.chunks(n);
-        let rows: Vec<Vec<(u64, &str)>> = chunks.map(<[_]>::to_vec).collect();
-        if let Some(last) = rows.last().filter(|r| r.len() < n) {
-            return Err(count_error(last[0].0, last.len()));
+        // A wrapped row spans whole lines (each depth step starts on a new line), so a
+        // missing or extra value is caught at the row it belongs to, not shifted along.
+        let mut rows = Vec::new();
+        let mut row: Vec<(u64, &str)> = Vec::with_capacity(n);
+        for (i, &(line, token)) in tokens.iter().enumerate() {
+            row.push((line, token));
+            if row.len() == n {
+                let rest_of_line = tokens[i + 1..].iter().take_while(|t| t.0 == line).count();
+                if rest_of_line > 0 {
+                    return Err(count_error(row[0].0, n + rest_of_line));
+                }
+                rows.push(std::mem::replace(&mut row, Vec::with_capacity(n)));
+            }
+        }
+        if let Some(&(line, _)) = row.first() {
+            return Err(count_error(line, row.len()));
         }
         return Ok(rows);
     }

@@ -1,4 +1,5 @@
-//! Atomic file writing: a single file ([`write_atomic`]) or a set of files ([`OutputSet`]).
+//! Atomic file writing: a single file ([`write_atomic`]), several files all or none
+//! ([`write_all_atomic`]) or a set of files in one directory ([`OutputSet`]).
 
 use std::fs::{self, OpenOptions};
 use std::io::Write;
@@ -16,6 +17,45 @@ static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
 /// (`.NAME.PID.N.tmp`), fsyncs it, then renames it over the target, so readers see either the
 /// old file or the complete new one. On any failure the temp file is removed.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
+    stage(path, bytes)?.commit()
+}
+
+/// Write several files, all or none: every file is first written to its temp file (as in
+/// [`write_atomic`]), and only when all are written are they renamed over their targets. If
+/// any temp file cannot be written, no target is touched and every temp file is removed.
+/// (A rename in the same directory failing after the first succeeded is the one case that
+/// leaves some targets new; the error names the file.)
+pub fn write_all_atomic(files: &[(&Path, &[u8])]) -> Result<(), ReportError> {
+    let mut staged = Vec::with_capacity(files.len());
+    for (path, bytes) in files {
+        match stage(path, bytes) {
+            Ok(s) => staged.push(s),
+            Err(e) => {
+                staged.into_iter().for_each(Staged::discard);
+                return Err(e);
+            }
+        }
+    }
+    let mut staged = staged.into_iter();
+    while let Some(s) = staged.next() {
+        if let Err(e) = s.commit() {
+            staged.for_each(Staged::discard);
+            return Err(e);
+        }
+    }
+    Ok(())
+}
+
+/// A complete, fsynced temp file waiting to be renamed over its target.
+struct Staged {
+    tmp: PathBuf,
+    path: PathBuf,
+    parent: PathBuf,
+}
+
+/// Write `bytes` to a temp file next to `path` (creating the directory); on failure the temp
+/// file is removed.
+fn stage(path: &Path, bytes: &[u8]) -> Result<Staged, ReportError> {
     let file_name = path
         .file_name()
         .ok_or_else(|| ReportError::InvalidFileName {
@@ -24,6 +64,10 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
         })?
         .to_string_lossy()
         .into_owned();
+    if path.is_dir() {
+        let e = std::io::Error::from(std::io::ErrorKind::IsADirectory);
+        return Err(ReportError::io("write", path, e));
+    }
     let parent = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
@@ -35,20 +79,43 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
     let result = (|| {
         let mut f = OpenOptions::new().write(true).create_new(true).open(&tmp)?;
         f.write_all(bytes)?;
-        f.sync_all()?;
-        drop(f);
-        fs::rename(&tmp, path)
+        f.sync_all()
     })();
-    if let Err(e) = result {
-        // The temp file may not exist (open failed); nothing else to do if removal fails.
-        let _ = fs::remove_file(&tmp);
-        return Err(ReportError::io("write", path, e));
+    let staged = Staged {
+        tmp,
+        path: path.to_path_buf(),
+        parent,
+    };
+    match result {
+        Ok(()) => Ok(staged),
+        Err(e) => {
+            staged.discard();
+            Err(ReportError::io("write", path, e))
+        }
     }
-    // Persist the rename itself; not every file system supports syncing a directory.
-    if let Ok(d) = fs::File::open(&parent) {
-        let _ = d.sync_all();
+}
+
+impl Staged {
+    /// Rename the temp file over the target and persist the rename; on failure the temp file
+    /// is removed.
+    fn commit(self) -> Result<(), ReportError> {
+        if let Err(e) = fs::rename(&self.tmp, &self.path) {
+            let path = self.path.clone();
+            self.discard();
+            return Err(ReportError::io("write", &path, e));
+        }
+        // Persist the rename itself; not every file system supports syncing a directory.
+        if let Ok(d) = fs::File::open(&self.parent) {
+            let _ = d.sync_all();
+        }
+        Ok(())
     }
-    Ok(())
+
+    /// Remove the temp file (it may not exist when opening it failed; nothing else to do if
+    /// removal fails).
+    fn discard(self) {
+        let _ = fs::remove_file(&self.tmp);
+    }
 }
 
 /// A set of output files prepared in memory, then committed together with [`OutputSet::commit`].

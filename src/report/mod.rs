@@ -23,7 +23,7 @@ pub mod static_page;
 mod svg_util;
 mod table;
 
-pub use atomic::{write_atomic, OutputSet};
+pub use atomic::{write_all_atomic, write_atomic, OutputSet};
 pub use bar::BarChart;
 pub use chart::{LineChart, Marker, Series, SeriesStyle};
 pub use csv_out::{csv_field, csv_text};

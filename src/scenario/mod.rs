@@ -11,6 +11,7 @@ mod error;
 pub mod file;
 mod locate;
 mod model;
+mod origin;
 mod validate;
 mod variant;
 
@@ -19,4 +20,5 @@ pub use model::{
     BucklingMode, Fluid, Hot, Operation, OptimizeSettings, PlacementOrMeshError, PlacementSnap,
     Scenario, ToolCurvePoint, Uncertainty,
 };
+pub use origin::Origin;
 pub use variant::is_valid_name;

@@ -152,6 +152,10 @@ pub struct Scenario {
     pub friction: FrictionParams,
     /// Solver settings.
     pub dynamics: DynamicsSettings,
+    /// Where `dynamics.time_step` came from, for the error of a step above the stability
+    /// bound.
+    #[serde(skip)]
+    pub time_step_origin: super::Origin,
     /// Optimiser settings.
     pub optimize: OptimizeSettings,
     /// Buckling treatment.

@@ -5,10 +5,12 @@ use super::error::{Location, ScenarioError};
 use super::file::{self, Quantity, ScenarioFile};
 use super::locate::line_of;
 use super::model::*;
+use super::Origin;
 use crate::dynamics::{
     BitMode, DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme, TimeStep,
 };
 use crate::friction::{Dahl, DieterichRuina, Empirical, EmpiricalReading};
+use crate::limits::{ELEMENT_LENGTH_RANGE_M, MAX_DURATION_S, MAX_FREQUENCY_HZ, OPTIMISER_BUDGET};
 use crate::string::{hot_index, hot_placement_m, place_hot, Section, SectionKind};
 use crate::survey::{self, LengthUnit, Station, Survey};
 use crate::units::{self, Dimension, UnitSystem};
@@ -183,12 +185,6 @@ fn number(x: f64) -> String {
 /// bounds the mesh size (a hostile 1e300 m would never finish).
 const MAX_MD_M: f64 = 25_000.0;
 
-/// Accepted element lengths h (m), as for `--element-length`.
-const ELEMENT_LENGTH_RANGE_M: (f64, f64) = (0.05, 100.0);
-
-/// Longest simulated time accepted (s), as for `--duration`.
-const MAX_DURATION_S: f64 = 1e5;
-
 /// Young's moduli accepted (Pa): from soft composites to tungsten carbide.
 const YOUNGS_MODULUS_RANGE_PA: (f64, f64) = (1e9, 1e12);
 
@@ -272,6 +268,17 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         hot,
         friction,
         dynamics,
+        time_step_origin: match dynamics.time_step {
+            TimeStep::Auto => Origin::Default,
+            TimeStep::Fixed(_) => Origin::File {
+                location: Location {
+                    file: path.to_path_buf(),
+                    line: line_of(text, "dynamics.dt"),
+                    column: None,
+                },
+                key: "dynamics.dt",
+            },
+        },
         optimize,
         buckling,
         variants: Vec::new(),
@@ -745,10 +752,10 @@ fn hot_of(ctx: &Ctx, t: &file::HotTable, sections: &mut Vec<Section>) -> Result<
         Dimension::Frequency,
         "the HOT frequency",
     )?;
-    if frequency_hz > 1e3 {
+    if frequency_hz > MAX_FREQUENCY_HZ {
         return Err(ctx.err(
             "hot.frequency",
-            format!("{frequency_hz} Hz is far above any hydraulic oscillator (5–30 Hz)"),
+            format!("{frequency_hz} Hz is far above any hydraulic oscillator (5–30 Hz; at most {MAX_FREQUENCY_HZ} Hz)"),
         ));
     }
     Ok(Hot {
@@ -1091,15 +1098,11 @@ fn optimize_of(
             )?),
         },
         seed: t.seed.unwrap_or(1),
-        budget: match t.budget {
-            Some(0) => {
-                return Err(ctx.err(
-                    "optimize.budget",
-                    "the evaluation budget must be at least 1",
-                ))
-            }
-            b => b,
-        },
+        budget: t
+            .budget
+            .map(|b| OPTIMISER_BUDGET.check(b))
+            .transpose()
+            .map_err(|m| ctx.err("optimize.budget", m))?,
         top: match t.top {
             Some(0) => return Err(ctx.err("optimize.top", "report at least one recommendation")),
             t => t.unwrap_or(5),

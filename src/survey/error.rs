@@ -132,13 +132,13 @@ pub enum SurveyError {
         /// The accepted units.
         accepted: &'static str,
     },
-    /// A data row ends before a required column.
-    #[error("{at}: the row has {fields} field(s), so this column is missing")]
-    MissingField {
-        /// The file, the line and the column.
+    /// A data row with more or fewer fields than the header.
+    #[error("{at}: {width}")]
+    RowWidth {
+        /// The file and the line.
         at: Box<Location>,
-        /// How many fields the row has.
-        fields: usize,
+        /// The row's and the header's field counts.
+        width: crate::row_width::RowWidth,
     },
     /// A field is not a finite number.
     #[error("{at}: expected {expected}, found {}", quoted(.found))]
@@ -233,7 +233,7 @@ impl SurveyError {
             | SurveyError::MissingColumns { at, .. }
             | SurveyError::DuplicateColumn { at, .. }
             | SurveyError::BadUnit { at, .. }
-            | SurveyError::MissingField { at, .. }
+            | SurveyError::RowWidth { at, .. }
             | SurveyError::BadNumber { at, .. }
             | SurveyError::Malformed { at, .. }
             | SurveyError::TooFewStations { at, .. }

@@ -3,13 +3,16 @@
 //! Format: a header row, then one station per row. Lines that are blank or start with `#` are
 //! skipped anywhere. The delimiter is a comma, or a semicolon or tab when the header has no
 //! comma (with a semicolon delimiter a decimal comma, `12,5`, is accepted). Column aliases and
-//! units: see [`parse_csv`]. Extra columns are ignored.
+//! units: see [`parse_csv`]. Extra columns are ignored; every data row has exactly as many
+//! fields as the header ([`crate::row_width`]), so a decimal comma in a comma-separated file
+//! is an error naming the line, not a shifted column.
 
 use super::columns::{layout, Column, Layout};
 use super::error::{Location, SurveyError};
 use super::station::Station;
 use super::units::LengthUnit;
 use super::validate::{check_station, ColumnNames};
+use crate::row_width::RowWidth;
 use std::path::Path;
 
 /// Longest field text quoted in an error message, characters.
@@ -66,27 +69,48 @@ pub fn parse_csv(
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let file = Location::source(source);
     let delimiter = detect_delimiter(text);
+    // Blank and `#` lines are dropped before the CSV reader sees the text, keeping each kept
+    // line's number: the reader would give a record after a comment the comment's line.
+    let kept: Vec<(usize, &str)> = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
+        .map(|(i, l)| (i + 1, l))
+        .collect();
+    let body = kept.iter().map(|(_, l)| *l).collect::<Vec<_>>().join("\n");
+    let line_in_file = |reader_line: u64| {
+        let index = (reader_line as usize).saturating_sub(1);
+        kept.get(index).map_or(0, |&(line, _)| line)
+    };
     let mut reader = ::csv::ReaderBuilder::new()
         .has_headers(false)
         .delimiter(delimiter)
-        .comment(Some(b'#'))
         .flexible(true)
         .trim(::csv::Trim::All)
-        .from_reader(text.as_bytes());
+        .from_reader(body.as_bytes());
 
-    let mut layout_found: Option<(Layout, usize)> = None;
+    // (columns, header line, header field count)
+    let mut layout_found: Option<(Layout, usize, usize)> = None;
     let mut stations: Vec<Station> = Vec::new();
     for record in reader.records() {
-        let record = record.map_err(|e| malformed(&file, &e))?;
-        let line = record.position().map_or(0, |p| p.line() as usize);
+        let record = record.map_err(|e| malformed(&file, &e, line_in_file))?;
+        let line = record.position().map_or(0, |p| line_in_file(p.line()));
         let fields: Vec<&str> = record.iter().collect();
         if skipped(&fields) {
             continue;
         }
         let at = file.clone().with_line(line);
         match &layout_found {
-            None => layout_found = Some((layout(&fields, &at, default_md_unit)?, line)),
-            Some((columns, _)) => {
+            None => {
+                layout_found = Some((layout(&fields, &at, default_md_unit)?, line, fields.len()))
+            }
+            Some((columns, header_line, header_fields)) => {
+                RowWidth::check(fields.len(), *header_fields, *header_line as u64).map_err(
+                    |width| SurveyError::RowWidth {
+                        at: Box::new(at.clone()),
+                        width,
+                    },
+                )?;
                 let station = row(&fields, columns, &at, delimiter)?;
                 let names = ColumnNames {
                     md: &columns.md.name,
@@ -101,7 +125,7 @@ pub fn parse_csv(
     }
     match layout_found {
         None => Err(SurveyError::Empty { at: Box::new(file) }),
-        Some((_, header_line)) if stations.is_empty() => Err(SurveyError::NoStations {
+        Some((_, header_line, _)) if stations.is_empty() => Err(SurveyError::NoStations {
             at: Box::new(file.with_line(header_line)),
         }),
         Some(_) => Ok(stations),
@@ -126,9 +150,9 @@ fn detect_delimiter(text: &str) -> u8 {
     }
 }
 
-/// A blank line or a comment (also one indented with spaces).
+/// A row of empty fields only (`,,`), skipped like a blank line.
 fn skipped(fields: &[&str]) -> bool {
-    fields.iter().all(|f| f.is_empty()) || fields.first().is_some_and(|f| f.starts_with('#'))
+    fields.iter().all(|f| f.is_empty())
 }
 
 /// The station of one data row, in SI, unchecked.
@@ -140,12 +164,8 @@ fn row(
 ) -> Result<Station, SurveyError> {
     let value = |c: &Column| -> Result<f64, SurveyError> {
         let here = || Box::new(at.clone().with_column(&c.name));
-        let Some(text) = fields.get(c.index) else {
-            return Err(SurveyError::MissingField {
-                at: here(),
-                fields: fields.len(),
-            });
-        };
+        // The row has the header's width (checked by the caller), so the column is there.
+        let text = fields.get(c.index).copied().unwrap_or_default();
         let owned;
         let text = if delimiter != b',' && text.contains(',') && !text.contains('.') {
             owned = text.replace(',', ".");
@@ -192,9 +212,13 @@ fn shorten(text: &str) -> String {
 }
 
 /// A CSV-reader error as [`SurveyError::Malformed`], with its line when known.
-fn malformed(file: &Location, e: &::csv::Error) -> SurveyError {
+fn malformed(
+    file: &Location,
+    e: &::csv::Error,
+    line_in_file: impl Fn(u64) -> usize,
+) -> SurveyError {
     let at = match e.position() {
-        Some(p) => file.clone().with_line(p.line() as usize),
+        Some(p) => file.clone().with_line(line_in_file(p.line())),
         None => file.clone(),
     };
     SurveyError::Malformed {

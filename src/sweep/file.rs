@@ -2,6 +2,7 @@
 //! and whether a partial last line (from a hard kill) was dropped.
 
 use super::{SweepError, SweepHeader, SweepRow};
+use crate::limits::SWEEP_POINTS;
 use std::path::{Path, PathBuf};
 
 /// One row as read: parsed, with its 1-based line number and its exact text.
@@ -70,11 +71,19 @@ impl SweepFile {
                 ),
             ));
         }
+        if SWEEP_POINTS.check(header.points).is_err() {
+            return Err(at(
+                1,
+                format!(
+                    "the header's `points` is {}: a sweep has {}",
+                    header.points,
+                    SWEEP_POINTS.help(SWEEP_POINTS.what)
+                ),
+            ));
+        }
         for (i, text) in rest.iter().enumerate() {
             let line = i + 2;
-            let row: SweepRow = serde_json::from_str(text)
-                .map_err(|e| at(line, format!("not a sweep row: {e}")))?;
-            row.check().map_err(|m| at(line, m))?;
+            let row = SweepRow::from_line(text).map_err(|m| at(line, m))?;
             if row.index >= header.points {
                 return Err(at(
                     line,

@@ -1,9 +1,10 @@
 //! Sweep grids: `--grid` specs (full factorial) and listed points, in a canonical order with a
 //! stable index and `point_id` per point.
 
-use super::SweepError;
+use super::{SweepError, SweepRow};
 use crate::dynamics::FrictionScheme;
 use crate::evaluate::HotSetting;
+use crate::limits::{GRID_RANGE_VALUES, MAX_FREQUENCY_HZ, SWEEP_POINTS};
 use crate::scenario::Scenario;
 use crate::units::{parse_quantity, Dimension, UnitSystem};
 use sha2::{Digest, Sha256};
@@ -37,6 +38,34 @@ impl SweepPoint {
             setting,
             id: short_hash(key.as_bytes()),
         }
+    }
+}
+
+impl SweepPoint {
+    /// The point a sweep row's parameters give (index, scheme, amplitude, frequency,
+    /// placement); an error when its id is not the row's `point_id` (an edited or corrupt
+    /// row).
+    pub fn of_row(row: &SweepRow) -> Result<SweepPoint, String> {
+        let scheme = FrictionScheme::parse(&row.scheme).ok_or_else(|| {
+            format!(
+                "unknown friction scheme `{}` (schemes: {})",
+                row.scheme,
+                FrictionScheme::NAMES
+            )
+        })?;
+        let setting = HotSetting {
+            amplitude_n: row.amplitude_n,
+            frequency_hz: row.frequency_hz,
+            placement_m: row.placement_m,
+        };
+        let point = SweepPoint::new(row.index, scheme, setting);
+        if point.id != row.point_id {
+            return Err(format!(
+                "point_id {} does not match the row's parameters ({}, {} N, {} Hz, {} m give {}): the row was edited or is corrupt",
+                row.point_id, row.scheme, row.amplitude_n, row.frequency_hz, row.placement_m, point.id
+            ));
+        }
+        Ok(point)
     }
 }
 
@@ -99,11 +128,68 @@ impl Grid {
         let a = a.unwrap_or_else(|| vec![scenario.hot.amplitude_n]);
         let f = f.unwrap_or_else(|| vec![scenario.hot.frequency_hz]);
         let d = d.unwrap_or_else(|| vec![scenario.hot.placement_from_bit_m]);
-        let mut points = Vec::with_capacity(schemes.len() * a.len() * f.len() * d.len());
-        for &scheme in &schemes {
-            for &amplitude_n in &a {
-                for &frequency_hz in &f {
-                    for &placement_m in &d {
+        Grid::full_factorial(&schemes, [&a, &f, &d]).map_err(bad)
+    }
+
+    /// The factorial grid a sweep file's header describes (its `grid`, as written by
+    /// [`Grid::factorial`]), or `None` for a listed sweep (`listed: ...`), whose points are
+    /// not in the header. An error says what in the description is wrong.
+    pub fn from_description(description: &str) -> Result<Option<Grid>, String> {
+        if description.starts_with("listed:") {
+            return Ok(None);
+        }
+        let mut schemes = None;
+        let mut values: [Option<Vec<f64>>; 3] = [None, None, None];
+        for part in description.split(',') {
+            let (name, body) = part
+                .split_once('=')
+                .ok_or_else(|| format!("`{part}` is not NAME=VALUES"))?;
+            let numbers = || {
+                body.split(';')
+                    .map(|v| v.parse::<f64>().ok().filter(|x| x.is_finite()))
+                    .collect::<Option<Vec<f64>>>()
+                    .ok_or_else(|| format!("`{part}`: expected numbers separated by `;`"))
+            };
+            match name {
+                "scheme" => {
+                    schemes = Some(
+                        body.split(';')
+                            .map(FrictionScheme::parse)
+                            .collect::<Option<Vec<_>>>()
+                            .ok_or_else(|| format!("`{part}`: unknown friction scheme"))?,
+                    )
+                }
+                "amplitude_N" => values[0] = Some(numbers()?),
+                "frequency_Hz" => values[1] = Some(numbers()?),
+                "placement_m" => values[2] = Some(numbers()?),
+                _ => return Err(format!("unknown dimension `{name}`")),
+            }
+        }
+        let (Some(schemes), [Some(a), Some(f), Some(d)]) = (schemes, values) else {
+            return Err("expected scheme, amplitude_N, frequency_Hz and placement_m".into());
+        };
+        Grid::full_factorial(&schemes, [&a, &f, &d]).map(Some)
+    }
+
+    /// Every combination of `schemes` and the amplitude, frequency and placement values, in
+    /// canonical order; more than [`SWEEP_POINTS`] points is refused before any is made.
+    fn full_factorial(schemes: &[FrictionScheme], [a, f, d]: [&[f64]; 3]) -> Result<Grid, String> {
+        let counts = [schemes.len(), a.len(), f.len(), d.len()];
+        let total = counts.iter().try_fold(1usize, |p, &n| p.checked_mul(n));
+        if total.is_none_or(|n| SWEEP_POINTS.check(n).is_err()) {
+            let product: Vec<String> = counts.iter().map(usize::to_string).collect();
+            return Err(format!(
+                "the grid has {} points (schemes × amplitudes × frequencies × placements), more than the {} {} a sweep may have; use fewer values, or split the sweep into several grids",
+                product.join(" × "),
+                SWEEP_POINTS.max,
+                SWEEP_POINTS.what
+            ));
+        }
+        let mut points = Vec::with_capacity(counts.iter().product());
+        for &scheme in schemes {
+            for &amplitude_n in a {
+                for &frequency_hz in f {
+                    for &placement_m in d {
                         let setting = HotSetting {
                             amplitude_n,
                             frequency_hz,
@@ -127,9 +213,9 @@ impl Grid {
                 .map(|s| s.name())
                 .collect::<Vec<_>>()
                 .join(";"),
-            list(&a),
-            list(&f),
-            list(&d)
+            list(a),
+            list(f),
+            list(d)
         );
         Ok(Grid::from_points(points, description))
     }
@@ -142,6 +228,34 @@ impl Grid {
             points,
             description,
             id,
+        }
+    }
+
+    /// Check that `row` is point `row.index` of this grid: its parameters give its
+    /// `point_id` and that point sits at that index.
+    pub fn check_row(&self, row: &SweepRow) -> Result<(), String> {
+        let point = SweepPoint::of_row(row)?;
+        match self.points.get(row.index) {
+            Some(p) if p.id == point.id => Ok(()),
+            Some(p) => Err(format!(
+                "point {} of the grid is {}, {} N, {} Hz, {} m (id {}), but the row has {}, {} N, {} Hz, {} m (id {})",
+                p.index,
+                p.scheme,
+                p.setting.amplitude_n,
+                p.setting.frequency_hz,
+                p.setting.placement_m,
+                p.id,
+                row.scheme,
+                row.amplitude_n,
+                row.frequency_hz,
+                row.placement_m,
+                row.point_id
+            )),
+            None => Err(format!(
+                "point index {} is outside the grid of {} points",
+                row.index,
+                self.len()
+            )),
         }
     }
 
@@ -188,17 +302,18 @@ fn parse_schemes(body: &str) -> Result<Vec<FrictionScheme>, SweepError> {
     Ok(out)
 }
 
-/// The dimension, its lower bound and whether the bound itself is allowed.
-fn dimension_of(name: &str) -> (Dimension, f64, bool) {
+/// The dimension, its lower bound, whether the bound itself is allowed, and the upper bound
+/// (inclusive).
+fn dimension_of(name: &str) -> (Dimension, f64, bool, f64) {
     match name {
-        "amplitude" => (Dimension::Force, 0.0, true),
-        "frequency" => (Dimension::Frequency, 0.0, false),
-        _ => (Dimension::Length, 0.0, true),
+        "amplitude" => (Dimension::Force, 0.0, true, f64::INFINITY),
+        "frequency" => (Dimension::Frequency, 0.0, false, MAX_FREQUENCY_HZ),
+        _ => (Dimension::Length, 0.0, true, f64::INFINITY),
     }
 }
 
 fn parse_values(name: &str, body: &str) -> Result<Vec<f64>, SweepError> {
-    let (dimension, low, inclusive) = dimension_of(name);
+    let (dimension, low, inclusive, high) = dimension_of(name);
     let quantity = |text: &str| {
         let v = parse_quantity(text, dimension, UnitSystem::Si)
             .map_err(|e| bad(format!("{name}: {e}")))?;
@@ -206,6 +321,12 @@ fn parse_values(name: &str, body: &str) -> Result<Vec<f64>, SweepError> {
             let rule = if inclusive { "at least" } else { "above" };
             return Err(bad(format!(
                 "{name}: each value must be {rule} {low}, found `{}`",
+                text.trim()
+            )));
+        }
+        if v > high {
+            return Err(bad(format!(
+                "{name}: each value must be at most {high}, found `{}`",
                 text.trim()
             )));
         }
@@ -223,10 +344,12 @@ fn parse_values(name: &str, body: &str) -> Result<Vec<f64>, SweepError> {
             .trim()
             .parse()
             .ok()
-            .filter(|&c| (1..=100_000).contains(&c))
+            .and_then(|c| GRID_RANGE_VALUES.check(c).ok())
             .ok_or_else(|| {
                 bad(format!(
-                    "{name}: the count must be a whole number from 1 to 100000, found `{}`",
+                    "{name}: the count must be a whole number from {} to {}, found `{}`",
+                    GRID_RANGE_VALUES.min,
+                    GRID_RANGE_VALUES.max,
                     count.trim()
                 ))
             })?;

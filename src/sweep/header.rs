@@ -1,6 +1,7 @@
 //! The first line of a sweep file: what the rows below were computed from.
 
 use super::SweepError;
+use crate::limits::MAX_DURATION_S;
 use serde::{Deserialize, Serialize};
 
 /// How long each point's run is.
@@ -28,16 +29,19 @@ impl RunLength {
     ) -> Result<RunLength, SweepError> {
         match (settle_s, averaging_s) {
             (Some(settle_s), Some(averaging_s)) => {
-                if !(settle_s.is_finite() && settle_s >= 0.0) {
+                if !(settle_s.is_finite() && (0.0..=MAX_DURATION_S).contains(&settle_s)) {
                     return Err(SweepError::usage(
                         "--settle",
-                        format!("must be a time of at least 0 s, found {settle_s}"),
+                        format!("must be a time from 0 to {MAX_DURATION_S} s, found {settle_s}"),
                     ));
                 }
-                if !(averaging_s.is_finite() && averaging_s > 0.0) {
+                if !(averaging_s.is_finite() && averaging_s > 0.0 && averaging_s <= MAX_DURATION_S)
+                {
                     return Err(SweepError::usage(
                         "--averaging",
-                        format!("must be a time above 0 s, found {averaging_s}"),
+                        format!(
+                            "must be a time above 0 and at most {MAX_DURATION_S} s, found {averaging_s}"
+                        ),
                     ));
                 }
                 Ok(RunLength::Custom {

@@ -1,8 +1,8 @@
 //! Joining shard outputs into one sweep in point order, checking that they are one sweep.
 
-use super::{SweepError, SweepFile, SweepHeader, SweepLine, SweepRow};
+use super::{Grid, SweepError, SweepFile, SweepHeader, SweepLine, SweepPoint, SweepRow};
 use std::collections::BTreeMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The merged sweep, ready to write.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,7 +26,10 @@ impl Merged {
 }
 
 /// Merge sweep files: same scenario hash, grid, run length and version (an error names the
-/// first file that differs), rows in point order. Identical duplicates are dropped with a
+/// first file that differs), rows in point order. Every row is checked against the grid its
+/// header claims ([`Grid::check_row`]; for a listed sweep, its parameters must give its
+/// `point_id`, and a complete merge must give the header's `grid_id`), so an edited row is an
+/// error naming its file and line. Identical duplicates are dropped with a
 /// note; duplicates with different results are an error naming both places. Missing points
 /// are listed in [`Merged::missing`] (the caller decides whether that is an error).
 pub fn merge(paths: &[PathBuf]) -> Result<Merged, SweepError> {
@@ -34,6 +37,8 @@ pub fn merge(paths: &[PathBuf]) -> Result<Merged, SweepError> {
     let mut notes = Vec::new();
     let mut by_index: BTreeMap<usize, (SweepLine, PathBuf)> = BTreeMap::new();
     let mut duplicates = 0;
+    // The grid of the headers' `grid` description (`None` for a listed sweep), built once.
+    let mut grid: Option<(String, Option<Grid>)> = None;
     for path in paths {
         let file = SweepFile::read(path)?;
         let Some(h) = file.header else {
@@ -45,6 +50,9 @@ pub fn merge(paths: &[PathBuf]) -> Result<Merged, SweepError> {
         };
         if let Some(line) = file.dropped_partial_line {
             notes.push(format!("{}: dropped the partial last line {line} (a killed sweep); rerun that shard with --resume to complete it", path.display()));
+        }
+        if grid.as_ref().is_none_or(|(text, _)| *text != h.grid) {
+            grid = Some((h.grid.clone(), claimed_grid(path, &h)?));
         }
         match &header {
             None => header = Some((h, path.clone())),
@@ -61,7 +69,13 @@ pub fn merge(paths: &[PathBuf]) -> Result<Merged, SweepError> {
                 }
             }
         }
+        let claimed = grid.as_ref().and_then(|(_, g)| g.as_ref());
         for l in file.rows {
+            match claimed {
+                Some(g) => g.check_row(&l.row),
+                None => SweepPoint::of_row(&l.row).map(|_| ()),
+            }
+            .map_err(|m| SweepError::file(path, Some(l.line), m))?;
             if let Some((seen, seen_path)) = by_index.get(&l.row.index) {
                 if seen.text != l.text {
                     return Err(SweepError::Inconsistent(format!(
@@ -92,6 +106,20 @@ pub fn merge(paths: &[PathBuf]) -> Result<Merged, SweepError> {
     let missing: Vec<usize> = (0..header.points)
         .filter(|i| !by_index.contains_key(i))
         .collect();
+    if missing.is_empty() {
+        let points = by_index
+            .values()
+            .map(|(l, _)| SweepPoint::of_row(&l.row))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(SweepError::Inconsistent)?;
+        let id = Grid::from_points(points, String::new()).id;
+        if id != header.grid_id {
+            return Err(SweepError::Inconsistent(format!(
+                "the rows' points give grid id {id}, but the headers say {}: a row was edited or the files are from another grid",
+                header.grid_id
+            )));
+        }
+    }
     let mut text = serde_json::to_string(&header).unwrap_or_default() + "\n";
     let mut rows = Vec::with_capacity(by_index.len());
     for (l, _) in by_index.into_values() {
@@ -106,6 +134,31 @@ pub fn merge(paths: &[PathBuf]) -> Result<Merged, SweepError> {
         notes,
         text,
     })
+}
+
+/// The factorial grid `header` describes, checked against its `grid_id` and `points`; `None`
+/// for a listed sweep.
+fn claimed_grid(path: &Path, header: &SweepHeader) -> Result<Option<Grid>, SweepError> {
+    let bad = |m: String| {
+        SweepError::file(
+            path,
+            Some(1),
+            format!("the header's grid `{}`: {m}", header.grid),
+        )
+    };
+    let Some(grid) = Grid::from_description(&header.grid).map_err(bad)? else {
+        return Ok(None);
+    };
+    if grid.id != header.grid_id || grid.len() != header.points {
+        return Err(bad(format!(
+            "it has {} points with grid id {}, but the header says {} points with grid id {} (an edited header?)",
+            grid.len(),
+            grid.id,
+            header.points,
+            header.grid_id
+        )));
+    }
+    Ok(Some(grid))
 }
 
 /// Compact text of sorted indices: `3, 7, 10-19`.

@@ -1,11 +1,14 @@
 //! Listed sweeps: `--points FILE.csv` with a header naming any of the columns `amplitude_N`,
 //! `frequency_Hz`, `placement_m` and `scheme` (missing columns take the scenario's value;
-//! values may carry units). Points keep the file's order.
+//! values may carry units). Points keep the file's order; every row has one field per header
+//! column ([`crate::row_width`]).
 
 use super::grid::{short_hash, Grid, SweepPoint};
 use super::SweepError;
 use crate::dynamics::FrictionScheme;
 use crate::evaluate::HotSetting;
+use crate::limits::{MAX_FREQUENCY_HZ, SWEEP_POINTS};
+use crate::row_width::RowWidth;
 use crate::scenario::Scenario;
 use crate::units::{parse_quantity, Dimension, UnitSystem};
 use std::collections::HashMap;
@@ -46,7 +49,15 @@ impl Grid {
         for record in reader.records() {
             let record = record.map_err(|e| {
                 let line = e.position().map_or(0, |p| p.line() as usize);
-                at(line, format!("not valid CSV: {e}"))
+                match e.kind() {
+                    csv::ErrorKind::UnequalLengths {
+                        expected_len, len, ..
+                    } => {
+                        let width = RowWidth::check(*len as usize, *expected_len as usize, 1);
+                        at(line, width.err().map_or(e.to_string(), |w| w.to_string()))
+                    }
+                    _ => at(line, format!("not valid CSV: {e}")),
+                }
             })?;
             let line = record.position().map_or(0, |p| p.line() as usize);
             let cell = |k: usize| column[k].and_then(|i| record.get(i));
@@ -57,14 +68,22 @@ impl Grid {
                         Some(text) => {
                             let v = parse_quantity(text, dimension, UnitSystem::Si)
                                 .map_err(|e| at(line, format!("column {}: {e}", COLUMNS[k])))?;
-                            let ok = if k == 1 { v > 0.0 } else { v >= 0.0 };
+                            let ok = if k == 1 {
+                                v > 0.0 && v <= MAX_FREQUENCY_HZ
+                            } else {
+                                v >= 0.0
+                            };
                             if !ok {
                                 return Err(at(
                                     line,
                                     format!(
                                         "column {}: the value must be {}, found `{text}`",
                                         COLUMNS[k],
-                                        if k == 1 { "above 0" } else { "at least 0" }
+                                        if k == 1 {
+                                            format!("above 0 and at most {MAX_FREQUENCY_HZ}")
+                                        } else {
+                                            "at least 0".to_string()
+                                        }
                                     ),
                                 ));
                             }
@@ -89,6 +108,16 @@ impl Grid {
                     )
                 })?,
             };
+            if points.len() == SWEEP_POINTS.max {
+                return Err(at(
+                    line,
+                    format!(
+                        "more than {} points: a sweep may have {}",
+                        SWEEP_POINTS.max,
+                        SWEEP_POINTS.help(SWEEP_POINTS.what)
+                    ),
+                ));
+            }
             let point = SweepPoint::new(points.len(), scheme, setting);
             if let Some(first) = seen.insert(point.id.clone(), line) {
                 return Err(at(line, format!("the same point as line {first}")));

@@ -99,6 +99,46 @@ impl SweepRow {
         serde_json::to_string(self).unwrap_or_default()
     }
 
+    /// Parse one JSON line of a sweep file: the fields are those of [`csv_text`]'s header
+    /// (an unknown field, a partial set of metrics or a missing point field is an error
+    /// naming them), with exactly one of metrics and error.
+    pub fn from_line(text: &str) -> Result<SweepRow, String> {
+        let map: serde_json::Map<String, serde_json::Value> =
+            serde_json::from_str(text).map_err(|e| format!("not a sweep row: {e}"))?;
+        let names: Vec<&str> = CSV_HEADER.split(',').collect();
+        let (point, rest) = names.split_at(POINT_FIELDS);
+        let metrics = &rest[..METRIC_FIELDS];
+        if let Some(k) = map.keys().find(|k| !names.contains(&k.as_str())) {
+            return Err(format!(
+                "unknown field `{k}` (a sweep row has the fields {CSV_HEADER})"
+            ));
+        }
+        let absent = |keys: &[&str]| -> Vec<String> {
+            keys.iter()
+                .filter(|k| !map.contains_key(**k))
+                .map(|k| format!("`{k}`"))
+                .collect()
+        };
+        let missing_point = absent(point);
+        if !missing_point.is_empty() {
+            return Err(format!(
+                "the row lacks the field(s) {}",
+                missing_point.join(", ")
+            ));
+        }
+        let missing_metrics = absent(metrics);
+        if !missing_metrics.is_empty() && missing_metrics.len() < METRIC_FIELDS {
+            return Err(format!(
+                "partial metrics: the row lacks {}",
+                missing_metrics.join(", ")
+            ));
+        }
+        let row: SweepRow = serde_json::from_value(serde_json::Value::Object(map))
+            .map_err(|e| format!("not a sweep row: {e}"))?;
+        row.check()?;
+        Ok(row)
+    }
+
     /// Check a parsed row: exactly one of metrics and error.
     pub fn check(&self) -> Result<(), String> {
         match (&self.metrics, &self.error) {
@@ -148,6 +188,11 @@ fn finite(m: &PointMetrics) -> bool {
     .all(|v| v.is_finite())
 }
 
+/// Fields naming the point (index, id, scheme, amplitude, frequency, placement).
+const POINT_FIELDS: usize = 6;
+/// Fields of [`PointMetrics`].
+const METRIC_FIELDS: usize = 15;
+
 const CSV_HEADER: &str = "index,point_id,scheme,amplitude_N,frequency_Hz,placement_m,drag_reduction,propagation_m,propagation_above_m,propagation_below_m,hook_load_mean_N,hook_load_static_N,wob_mean_N,wob_amplitude_N,wob_fluctuation_ratio,stick_slip,dt_s,steps,nodes,duration_s,averaging_s,error";
 
 /// CSV text of rows (header line, then one line per row in the given order; failed points
@@ -182,7 +227,7 @@ pub fn csv_text(rows: &[SweepRow]) -> String {
                 m.duration_s.to_string(),
                 m.averaging_s.to_string(),
             ]),
-            None => cells.extend(std::iter::repeat_n(String::new(), 15)),
+            None => cells.extend(std::iter::repeat_n(String::new(), METRIC_FIELDS)),
         }
         cells.push(r.error.as_deref().map(csv_field).unwrap_or_default());
         out.push_str(&cells.join(","));
@@ -236,5 +281,25 @@ mod tests {
         let line = failed().to_line().replace(",\"error\":", ",\"note\":");
         let row: SweepRow = serde_json::from_str(&line).unwrap();
         assert!(row.check().is_err());
+        let e = SweepRow::from_line(&line).unwrap_err();
+        assert!(e.contains("unknown field `note`"), "{e}");
+    }
+
+    #[test]
+    fn rows_need_every_point_field_and_all_or_no_metrics() {
+        let good = failed().to_line();
+        assert_eq!(SweepRow::from_line(&good).unwrap(), failed());
+        let no_id = good.replace("\"point_id\"", "\"id\"");
+        assert!(SweepRow::from_line(&no_id)
+            .unwrap_err()
+            .contains("unknown field `id`"));
+        let partial = good.replace("{\"index\":3,", "{\"index\":3,\"dt_s\":0.001,");
+        let e = SweepRow::from_line(&partial).unwrap_err();
+        assert!(
+            e.starts_with("partial metrics") && e.contains("`drag_reduction`"),
+            "{e}"
+        );
+        let e = SweepRow::from_line("{\"index\":3}").unwrap_err();
+        assert!(e.contains("`point_id`"), "{e}");
     }
 }

@@ -259,18 +259,15 @@ fn open_output(
             }
             keep = old.complete_len;
             for l in &old.rows {
-                let point = &plan.grid.points[l.row.index];
-                if point.id != l.row.point_id
-                    || plan.shard.is_some_and(|s| !s.contains(point.index))
-                {
-                    return Err(SweepError::file(
-                        path,
-                        Some(l.line),
-                        format!(
-                            "point {} (id {}) does not belong to this sweep's shard or grid",
-                            l.row.index, l.row.point_id
-                        ),
-                    ));
+                let not_ours = |why: String| {
+                    SweepError::file(path, Some(l.line), format!("cannot resume: {why}"))
+                };
+                plan.grid.check_row(&l.row).map_err(not_ours)?;
+                if let Some(s) = plan.shard.filter(|s| !s.contains(l.row.index)) {
+                    return Err(not_ours(format!(
+                        "point {} (id {}) does not belong to shard {s}",
+                        l.row.index, l.row.point_id
+                    )));
                 }
                 if !done.insert(l.row.index) {
                     return Err(SweepError::file(

@@ -4,7 +4,6 @@
 use super::{SweepError, SweepHeader, SweepRow};
 use crate::report::{LineChart, Series, SeriesStyle};
 use serde::{Deserialize, Serialize};
-use std::io::Write;
 use std::path::Path;
 
 /// DR over one scheme's points of a sweep.
@@ -99,22 +98,23 @@ pub fn scheme_summaries(rows: &[SweepRow]) -> Vec<SchemeSummary> {
     schemes
 }
 
-/// Append one entry to a history file (one complete line per write).
-pub fn append_history(path: &Path, entry: &TrendEntry) -> Result<(), SweepError> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| SweepError::io("create the directory for", path, e))?;
-    }
-    let mut line = serde_json::to_string(entry).unwrap_or_default();
-    line.push('\n');
-    let mut f = std::fs::OpenOptions::new()
-        .create(true)
-        .append(true)
-        .open(path)
-        .map_err(|e| SweepError::io("open", path, e))?;
-    f.write_all(line.as_bytes())
-        .and_then(|_| f.sync_data())
-        .map_err(|e| SweepError::io("append to", path, e))
+/// The text of the history file `path` with `entry` appended as one line, to be written
+/// atomically with the other outputs of a merge. The existing history must read back (a bad
+/// line is an error before anything is written; a partial last line is dropped); a missing
+/// file starts a new history.
+pub fn history_with(path: &Path, entry: &TrendEntry) -> Result<String, SweepError> {
+    let mut text = match std::fs::read_to_string(path) {
+        Ok(text) => {
+            read_history(path)?;
+            text.rfind('\n')
+                .map_or(String::new(), |i| text[..=i].to_string())
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
+        Err(e) => return Err(SweepError::io("read", path, e)),
+    };
+    text.push_str(&serde_json::to_string(entry).unwrap_or_default());
+    text.push('\n');
+    Ok(text)
 }
 
 /// Read a history file; a partial last line is ignored, any other bad line is an error.

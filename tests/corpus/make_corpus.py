@@ -4,7 +4,7 @@
 Each text file starts with a one-line comment naming the case; the command to run and the
 substrings the error must contain are in tests/corpus/EXPECTATIONS.toml (binary files cannot
 carry a comment)."""
-import os, random
+import hashlib, os, random, struct
 
 ROOT = os.path.dirname(os.path.abspath(__file__))
 
@@ -147,6 +147,7 @@ scenario('survey-csv-and-stations', sub('[survey]\n', '[survey]\ncsv = "x.csv"\n
 scenario('bad-name', sub('name = "corpus-base"', 'name = "../../etc"'), 'a name that would leave the report folder')
 scenario('deep-nesting', 'x = ' + '[' * 5000 + ']' * 5000 + '\n', 'arrays nested 5000 deep')
 scenario('long-line', 'name = "' + 'a' * 200000 + '"\n', 'a 200 kB key value, nothing else')
+scenario('dt-unstable', BASE + '\n[dynamics]\ndt = 0.01\n', 'a fixed time step far above the stability bound (issue 14)')
 
 # --- survey CSV ----------------------------------------------------------------------------
 def survey(name, csv, comment, csv_name=None):
@@ -172,27 +173,50 @@ survey('unbalanced-quote', GOOD.replace('1000,60,0', '1000,"60,0'), 'an unclosed
 survey('missing-csv', None, None, 'no-such-survey.csv')
 survey('binary-csv', None, None, '../binary/garbage.csv')
 survey('nul-csv', None, None, '../binary/nul.csv')
+survey('decimal-comma', 'md,inc,azi\n' + ''.join('%d,0,%d,0,0,0\n' % (md, inc) for md, inc in
+        [(0, 0), (500, 0), (1000, 60), (1500, 90), (2000, 90)]), 'decimal commas in a comma-separated file (issue 14)')
+survey('extra-field', GOOD.replace('1000,60,0', '1000,60,0,7'), 'a row with one field more than the header (issue 14)')
 
 # --- sweep JSON lines (merge) --------------------------------------------------------------
-HEADER = '{"hotadvisor_sweep":1,"tool_version":"%s","scenario":"corpus-base","scenario_sha256":"%s","grid":"placement=[100, 200]","grid_id":"00000000000000aa","points":2,"shard":%s,"run":"reduced"}'
-ROW = '{"index":%d,"point_id":"%016x","scheme":"dr+dahl","amplitude_N":20000.0,"frequency_Hz":16.0,"placement_m":%s,"error":"not computed: corpus row"}'
+def short_hash(text):
+    """16 hex digits of SHA-256, as src/sweep/grid.rs computes point and grid ids."""
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+def point_id(scheme, amplitude, frequency, placement):
+    bits = lambda x: '%016x' % struct.unpack('>Q', struct.pack('>d', x))[0]
+    return short_hash('|'.join([scheme, bits(amplitude), bits(frequency), bits(placement)]))
+
+# A real two-point grid (placement 100 and 200 m), so merge's row-against-grid checks pass.
+IDS = [point_id('dr+dahl', 20000.0, 16.0, d) for d in (100.0, 200.0)]
+HEADER = ('{"hotadvisor_sweep":1,"tool_version":"%s","scenario":"corpus-base","scenario_sha256":"%s",'
+          '"grid":"scheme=dr+dahl,amplitude_N=20000,frequency_Hz=16,placement_m=100;200","grid_id":"'
+          + short_hash(','.join(IDS)) + '","points":2,"shard":%s,"run":"reduced"}')
+ROW = '{"index":%d,"point_id":"%s","scheme":"dr+dahl","amplitude_N":20000.0,"frequency_Hz":16.0,"placement_m":%s,"error":"not computed: corpus row"}'
 VERSION = '0.1.0'
 SHA_A = 'a' * 64
 SHA_B = 'b' * 64
 def jsonl(name, text, comment=None):
     write(f'sweep/{name}.jsonl', text, None)
 
-jsonl('shard-1', HEADER % (VERSION, SHA_A, '"1/2"') + '\n' + ROW % (0, 1, '100.0') + '\n')
-jsonl('shard-2', HEADER % (VERSION, SHA_A, '"2/2"') + '\n' + ROW % (1, 2, '200.0') + '\n')
-jsonl('other-scenario', HEADER % (VERSION, SHA_B, '"2/2"') + '\n' + ROW % (1, 2, '200.0') + '\n')
-jsonl('corrupt-header', '{"hotadvisor_sweep":1,"tool_version":"0.1.0","scen\n' + ROW % (0, 1, '100.0') + '\n')
+jsonl('shard-1', HEADER % (VERSION, SHA_A, '"1/2"') + '\n' + ROW % (0, IDS[0], '100.0') + '\n')
+jsonl('shard-2', HEADER % (VERSION, SHA_A, '"2/2"') + '\n' + ROW % (1, IDS[1], '200.0') + '\n')
+jsonl('other-scenario', HEADER % (VERSION, SHA_B, '"2/2"') + '\n' + ROW % (1, IDS[1], '200.0') + '\n')
+jsonl('corrupt-header', '{"hotadvisor_sweep":1,"tool_version":"0.1.0","scen\n' + ROW % (0, IDS[0], '100.0') + '\n')
 jsonl('csv-not-jsonl', 'index,amplitude_N\n0,20000\n')
 jsonl('empty', '')
-jsonl('corrupt-row', HEADER % (VERSION, SHA_A, 'null') + '\n{"index":0,"point_id":\n' + ROW % (1, 2, '200.0') + '\n')
-jsonl('index-outside-grid', HEADER % (VERSION, SHA_A, 'null') + '\n' + ROW % (7, 1, '100.0') + '\n')
-jsonl('huge-number', HEADER % (VERSION, SHA_A, 'null') + '\n' + ROW % (0, 1, '1e400') + '\n')
+jsonl('corrupt-row', HEADER % (VERSION, SHA_A, 'null') + '\n{"index":0,"point_id":\n' + ROW % (1, IDS[1], '200.0') + '\n')
+jsonl('index-outside-grid', HEADER % (VERSION, SHA_A, 'null') + '\n' + ROW % (7, IDS[0], '100.0') + '\n')
+jsonl('huge-number', HEADER % (VERSION, SHA_A, 'null') + '\n' + ROW % (0, IDS[0], '1e400') + '\n')
 jsonl('format-2', HEADER.replace('"hotadvisor_sweep":1', '"hotadvisor_sweep":2') % (VERSION, SHA_A, 'null') + '\n')
-jsonl('conflict', HEADER % (VERSION, SHA_A, 'null') + '\n' + ROW.replace('corpus row', 'other') % (0, 1, '100.0') + '\n')
+# Rows edited so they are no longer points of the grid their header claims (issue 14).
+SHARD_2 = HEADER % (VERSION, SHA_A, '"2/2"') + '\n'
+jsonl('edited-placement', SHARD_2 + ROW % (1, IDS[1], '300.0') + '\n')
+jsonl('zeroed-point-id', SHARD_2 + ROW % (1, '0' * 16, '200.0') + '\n')
+jsonl('other-placement', SHARD_2 + ROW % (1, point_id('dr+dahl', 20000.0, 16.0, 300.0), '300.0') + '\n')
+jsonl('extra-field', SHARD_2 + ROW.replace('{', '{"note":"x",', 1) % (1, IDS[1], '200.0') + '\n')
+jsonl('grid-edited', (HEADER % (VERSION, SHA_A, '"2/2"')).replace('placement_m=100;200', 'placement_m=100;250') + '\n'
+      + ROW % (1, IDS[1], '200.0') + '\n')
+jsonl('conflict', HEADER % (VERSION, SHA_A, 'null') + '\n' + ROW.replace('corpus row', 'other') % (0, IDS[0], '100.0') + '\n')
 
 # --- binary garbage ------------------------------------------------------------------------
 rng = random.Random(7)

@@ -87,8 +87,14 @@ pub struct DahlArgs {
     /// Fit one common μ0 too [default: each test's own sliding coefficient].
     #[arg(long)]
     pub fit_mu0: bool,
-    /// Time steps per excitation period of each simulated test (at least 16).
-    #[arg(long, default_value_t = 2000, value_name = "N")]
+    /// Time steps per excitation period of each simulated test.
+    #[arg(
+        long,
+        default_value_t = 2000,
+        value_name = "N",
+        value_parser = crate::limits::DAHL_STEPS_PER_CYCLE.parser(),
+        help = crate::limits::DAHL_STEPS_PER_CYCLE.help("Time steps per excitation period of each simulated test")
+    )]
     pub steps_per_cycle: usize,
     /// `--json` and `--out`.
     #[command(flatten)]
@@ -103,7 +109,7 @@ fn in_file(path: &Path) -> impl Fn(CalibrationError) -> anyhow::Error + '_ {
         | CalibrationError::Empty { .. }
         | CalibrationError::NoData { .. }
         | CalibrationError::MissingColumn { .. }
-        | CalibrationError::MissingField { .. }
+        | CalibrationError::RowWidth { .. }
         | CalibrationError::InvalidField { .. } => anyhow!(e),
         _ => anyhow!("{}: {e}", path.display()),
     }
