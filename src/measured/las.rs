@@ -275,14 +275,26 @@ fn split_rows<'a>(
         ),
     };
     if header.wrapped {
-        // A wrapped row spans whole lines (each depth step starts on a new line), so a
-        // missing or extra value is caught at the row it belongs to, not shifted along.
+        // A wrapped row spans whole lines and starts with the index alone on its line (LAS
+        // 2.0), so a missing or extra value is caught at the row it belongs to instead of
+        // shifting every later value.
         let mut rows = Vec::new();
         let mut row: Vec<(u64, &str)> = Vec::with_capacity(n);
         for (i, &(line, token)) in tokens.iter().enumerate() {
+            let same_line = |t: &&(u64, &str)| t.0 == line;
+            if row.is_empty() && tokens[i + 1..].iter().take_while(same_line).count() > 0 {
+                return Err(MeasuredError::Las {
+                    source_name: source_name.to_string(),
+                    line,
+                    message: format!(
+                        "with WRAP YES each row starts with its index value alone on a line, found {} values here: is a value missing from the row above?",
+                        1 + tokens[i + 1..].iter().take_while(same_line).count()
+                    ),
+                });
+            }
             row.push((line, token));
             if row.len() == n {
-                let rest_of_line = tokens[i + 1..].iter().take_while(|t| t.0 == line).count();
+                let rest_of_line = tokens[i + 1..].iter().take_while(same_line).count();
                 if rest_of_line > 0 {
                     return Err(count_error(row[0].0, n + rest_of_line));
                 }

@@ -74,12 +74,16 @@ pub fn hotadvisor(dir: &Path) -> assert_cmd::Command {
     cmd
 }
 
-/// Runs `hotadvisor args` in `dir`, expects exit code 1, a message and no panic, and nothing
-/// written under `dir/reports`; returns stderr.
+/// Runs `hotadvisor args` in `dir`, expects exit code 1 (bad data) or 2 (a bad flag value), a
+/// message and no panic, and nothing written under `dir/reports`; returns stderr.
 pub fn failure(dir: &Path, args: &[&str]) -> String {
     let out = hotadvisor(dir).args(args).output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
+    assert!(
+        matches!(out.status.code(), Some(1 | 2)),
+        "{args:?}: {:?} {stderr}",
+        out.status.code()
+    );
     assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
     assert!(!dir.join("reports").exists(), "{args:?} wrote reports");
     stderr
