@@ -19,6 +19,16 @@ use std::time::{Duration, Instant};
 const GRID: &str = "amplitude=10kN:40kN:4,placement=100:800:16";
 const SHARDS: usize = 2;
 const SCENARIO: &str = "scenarios/well-xx1.toml";
+/// The Slurm commands the test runs, exactly as the README's Sweeps section shows them
+/// (`$JOB` and `$AGAIN` are the job ids sbatch printed; the test adds `--output=` to keep the
+/// job logs in its temporary directory).
+const SUBMIT_ARRAY: &str = "sbatch --parsable --array=1-2 --export=ALL,SHARDS=2 slurm/sweep.sbatch";
+const SUBMIT_MERGE: &str =
+    "sbatch --parsable --dependency=afterok:$JOB --export=ALL,SHARDS=2 slurm/merge.sbatch";
+const CANCEL_TASK: &str = "scancel ${JOB}_1";
+const RESUBMIT_TASK: &str = "sbatch --parsable --array=1 --export=ALL,SHARDS=2 slurm/sweep.sbatch";
+const MERGE_AFTER_RESUBMIT: &str =
+    "sbatch --parsable --dependency=afterok:$AGAIN --export=ALL,SHARDS=2 slurm/merge.sbatch";
 /// Longest wait for a job, or for the cluster to come up.
 const TIMEOUT: Duration = Duration::from_secs(180);
 
@@ -191,15 +201,19 @@ impl Cluster {
         Some(cluster)
     }
 
-    /// `sbatch --parsable ARGS` with the nightly environment; returns the job id.
-    fn sbatch(&self, out: &Path, args: &[&str]) -> String {
+    /// Run one of the README's `sbatch` lines (`$JOB`/`$AGAIN` replaced by `job`), with its
+    /// log in `log` and the nightly environment (output folder `out`); returns the job id.
+    fn sbatch(&self, line: &str, job: &str, log: &Path, out: &Path) -> String {
+        let line = line.replace("$JOB", job).replace("$AGAIN", job);
+        let words: Vec<&str> = line.split_whitespace().collect();
+        assert_eq!(words[..2], ["sbatch", "--parsable"]);
         let mut cmd = self.client("sbatch");
         cmd.arg("--parsable")
-            .args(args)
+            .arg(format!("--output={}", log.display()))
+            .args(&words[2..])
             .env("HOTADVISOR", env!("CARGO_BIN_EXE_hotadvisor"))
             .env("SCENARIO", SCENARIO)
             .env("GRID", GRID)
-            .env("SHARDS", SHARDS.to_string())
             .env("OUT", out)
             .env("DATE", "2026-01-01")
             .env("LABEL", "slurm-test")
@@ -285,14 +299,12 @@ fn nightly_sweep_as_a_slurm_job_array_merges_identical_to_the_unsharded_sweep() 
         "unsharded sweep",
     );
     let reference = std::fs::read(&reference).unwrap();
-    let log = |name: &str| format!("--output={}/{name}", work.path().display());
+    let log = |name: &str| work.path().join(name);
 
     // The array (one shard per task), then the merge after every task.
     let out = work.path().join("nightly");
-    let array = format!("--array=1-{SHARDS}");
-    let job = cluster.sbatch(&out, &[&array, &log("shard-%a.out"), "slurm/sweep.sbatch"]);
-    let after = format!("--dependency=afterok:{job}");
-    let merge = cluster.sbatch(&out, &[&after, &log("merge.out"), "slurm/merge.sbatch"]);
+    let job = cluster.sbatch(SUBMIT_ARRAY, "", &log("shard-%a.out"), &out);
+    let merge = cluster.sbatch(SUBMIT_MERGE, &job, &log("merge.out"), &out);
     assert_eq!(cluster.wait(&job), vec!["COMPLETED"; SHARDS]);
     assert_eq!(cluster.wait(&merge), vec!["COMPLETED"]);
     assert!(
@@ -305,16 +317,15 @@ fn nightly_sweep_as_a_slurm_job_array_merges_identical_to_the_unsharded_sweep() 
     let out = work.path().join("killed");
     let shard_rows = 64 / SHARDS;
     let shard_file = out.join(format!("shards/shard-1-of-{SHARDS}.jsonl"));
-    let job = cluster.sbatch(&out, &[&array, &log("killed-%a.out"), "slurm/sweep.sbatch"]);
+    let job = cluster.sbatch(SUBMIT_ARRAY, "", &log("killed-%a.out"), &out);
     let start = Instant::now();
     while lines(&shard_file) < 2 {
         assert!(start.elapsed() < TIMEOUT, "shard 1 wrote no row");
         std::thread::sleep(Duration::from_millis(10));
     }
-    checked(
-        cluster.client("scancel").arg(format!("{job}_1")).output(),
-        "scancel",
-    );
+    let cancel = CANCEL_TASK.replace("${JOB}", &job);
+    let words: Vec<&str> = cancel.split_whitespace().collect();
+    checked(cluster.client(words[0]).args(&words[1..]).output(), &cancel);
     let states = cluster.wait(&job);
     assert!(states.contains(&"CANCELLED".to_string()), "{states:?}");
     let kept = lines(&shard_file);
@@ -322,12 +333,8 @@ fn nightly_sweep_as_a_slurm_job_array_merges_identical_to_the_unsharded_sweep() 
         kept < 1 + shard_rows,
         "task 1 finished before scancel ({kept} lines)"
     );
-    let again = cluster.sbatch(
-        &out,
-        &["--array=1", &log("again-%a.out"), "slurm/sweep.sbatch"],
-    );
-    let after = format!("--dependency=afterok:{again}");
-    let merge = cluster.sbatch(&out, &[&after, &log("merge2.out"), "slurm/merge.sbatch"]);
+    let again = cluster.sbatch(RESUBMIT_TASK, "", &log("again-%a.out"), &out);
+    let merge = cluster.sbatch(MERGE_AFTER_RESUBMIT, &again, &log("merge2.out"), &out);
     assert_eq!(cluster.wait(&again), vec!["COMPLETED"]);
     assert_eq!(cluster.wait(&merge), vec!["COMPLETED"]);
     assert_eq!(lines(&shard_file), 1 + shard_rows);
@@ -335,4 +342,20 @@ fn nightly_sweep_as_a_slurm_job_array_merges_identical_to_the_unsharded_sweep() 
         std::fs::read(out.join("sweep.jsonl")).unwrap() == reference,
         "the merge after the resumed task differs from the unsharded sweep"
     );
+}
+
+#[test]
+fn readme_shows_the_slurm_commands_this_test_runs() {
+    let readme = std::fs::read_to_string(repo().join("README.md")).unwrap();
+    for line in [
+        format!("JOB=$({SUBMIT_ARRAY})"),
+        SUBMIT_MERGE.to_string(),
+        CANCEL_TASK.to_string(),
+        format!("AGAIN=$({RESUBMIT_TASK})"),
+        MERGE_AFTER_RESUBMIT.to_string(),
+        format!("export GRID='{GRID}'"),
+    ] {
+        assert!(readme.contains(&line), "README.md lacks `{line}`");
+    }
+    assert!(SUBMIT_ARRAY.contains(&format!("--array=1-{SHARDS} ")));
 }
