@@ -103,6 +103,14 @@ pub const OPTIMISER_BUDGET: CountLimit = CountLimit {
     max: 100_000,
 };
 
+/// `optimize.top` (recommendations reported) and `optimize.uncertainty.recommendations`
+/// (recommendations re-evaluated over the model's unknowns, several runs each).
+pub const RECOMMENDATIONS: CountLimit = CountLimit {
+    what: "recommendations",
+    min: 1,
+    max: 100,
+};
+
 /// `validate --max-points`: one dynamic run per scheme and sample.
 pub const VALIDATE_SAMPLES: CountLimit = CountLimit {
     what: "compared samples",

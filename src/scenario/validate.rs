@@ -10,7 +10,9 @@ use crate::dynamics::{
     BitMode, DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme, TimeStep,
 };
 use crate::friction::{Dahl, DieterichRuina, Empirical, EmpiricalReading};
-use crate::limits::{ELEMENT_LENGTH_RANGE_M, MAX_DURATION_S, MAX_FREQUENCY_HZ, OPTIMISER_BUDGET};
+use crate::limits::{
+    ELEMENT_LENGTH_RANGE_M, MAX_DURATION_S, MAX_FREQUENCY_HZ, OPTIMISER_BUDGET, RECOMMENDATIONS,
+};
 use crate::string::{hot_index, hot_placement_m, place_hot, Section, SectionKind};
 use crate::survey::{self, LengthUnit, Station, Survey};
 use crate::units::{self, Dimension, UnitSystem};
@@ -1103,15 +1105,16 @@ fn optimize_of(
             .map(|b| OPTIMISER_BUDGET.check(b))
             .transpose()
             .map_err(|m| ctx.err("optimize.budget", m))?,
-        top: match t.top {
-            Some(0) => return Err(ctx.err("optimize.top", "report at least one recommendation")),
-            t => t.unwrap_or(5),
-        },
+        top: RECOMMENDATIONS
+            .check(t.top.unwrap_or(5))
+            .map_err(|m| ctx.err("optimize.top", m))?,
         uncertainty: Uncertainty {
             presliding_distance_m: presliding_distance_m.iter().map(|d| d * 1e-3).collect(),
             excitation,
             empirical_reading,
-            recommendations: u.recommendations.unwrap_or(5).max(1),
+            recommendations: RECOMMENDATIONS
+                .check(u.recommendations.unwrap_or(5))
+                .map_err(|m| ctx.err("optimize.uncertainty.recommendations", m))?,
         },
         tool_curve,
     })

@@ -147,6 +147,7 @@ scenario('survey-csv-and-stations', sub('[survey]\n', '[survey]\ncsv = "x.csv"\n
 scenario('bad-name', sub('name = "corpus-base"', 'name = "../../etc"'), 'a name that would leave the report folder')
 scenario('deep-nesting', 'x = ' + '[' * 5000 + ']' * 5000 + '\n', 'arrays nested 5000 deep')
 scenario('long-line', 'name = "' + 'a' * 200000 + '"\n', 'a 200 kB key value, nothing else')
+scenario('recommendations-zero', BASE + '\n[optimize.uncertainty]\nrecommendations = 0\n', 'zero recommendations to re-evaluate: was silently raised to 1 (issue 14)')
 scenario('dt-unstable', BASE + '\n[dynamics]\ndt = 0.01\n', 'a fixed time step far above the stability bound (issue 14)')
 
 # --- survey CSV ----------------------------------------------------------------------------
