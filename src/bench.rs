@@ -3,6 +3,7 @@
 //! (120 s at dt = 1e-4 s, h = 5 m).
 
 use crate::dynamics::{run, DynamicModel, FrictionScheme, RunSpec, Stepper, TimeStep};
+use crate::evaluate::with_origin;
 use crate::scenario::Scenario;
 use serde::Serialize;
 use std::time::Instant;
@@ -78,7 +79,7 @@ pub fn bench(
         let mut zone = 0.0;
         for _ in 0..repeats {
             let start = Instant::now();
-            let raw = run(&model, &spec, Stepper::Fast)?;
+            let raw = run(&model, &spec, Stepper::Fast).map_err(|e| with_origin(scenario, e))?;
             let wall = start.elapsed().as_secs_f64();
             // The run covers whole excitation periods: report the time it simulated.
             simulated_s = raw.steps as f64 * raw.dt_s;

@@ -72,7 +72,7 @@ pub fn evaluate(
 
 /// A run error caused by a setting, as [`EvaluationError::Setting`] naming where the value
 /// came from; other errors unchanged.
-fn with_origin(scenario: &Scenario, error: DynamicsError) -> EvaluationError {
+pub fn with_origin(scenario: &Scenario, error: DynamicsError) -> EvaluationError {
     match error {
         DynamicsError::UnstableTimeStep { .. } => {
             let origin = &scenario.time_step_origin;

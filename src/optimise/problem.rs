@@ -249,7 +249,10 @@ impl<'a> HotProblem<'a> {
         let run_spec = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
         let result = match simulate(&model, &run_spec, setting.placement_m, Vec::new()) {
             Ok(r) => r,
-            Err(e) => return failed(format!("the run failed: {e}")),
+            Err(e) => {
+                let e = crate::evaluate::with_origin(self.scenario, e);
+                return failed(format!("the run failed: {e}"));
+            }
         };
         let modes = self.modes_at(&model, setting.placement_m);
         let check = self
