@@ -90,10 +90,13 @@ pub fn parse_at(text: &str) -> Result<AtSetting> {
             "frequency" => {
                 let f = parse_quantity(value, Dimension::Frequency, UnitSystem::Si)
                     .map_err(|e| super::common::usage("--at frequency", e))?;
-                if !(f > 0.0 && f <= 1e3) {
+                if !(f > 0.0 && f <= crate::limits::MAX_FREQUENCY_HZ) {
                     return Err(super::common::usage(
                         "--at frequency",
-                        format!("expected above 0 and at most 1000 Hz, found {value}"),
+                        format!(
+                            "expected above 0 and at most {} Hz, found {value}",
+                            crate::limits::MAX_FREQUENCY_HZ
+                        ),
                     ));
                 }
                 f

@@ -24,9 +24,16 @@ pub struct ModelOverrides {
     /// both ends) [default: the scenario's `hot.excitation`, external].
     #[arg(long, value_name = "MODE")]
     pub excitation: Option<String>,
-    /// Target element length h, 0.05 to 100 m (limits::ELEMENT_LENGTH_RANGE_M): m or with a unit (e.g. 5, 16ft)
-    /// [default: the scenario's `dynamics.element_length`, 5 m].
-    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    /// Target element length h (m; the `help` text gives the range).
+    #[arg(
+        long,
+        value_name = "LENGTH",
+        allow_hyphen_values = true,
+        help = format!(
+            "Target element length h, {} to {} m: m or with a unit (e.g. 5, 16ft) [default: the scenario's `dynamics.element_length`, 5 m]",
+            ELEMENT_LENGTH_RANGE_M.0, ELEMENT_LENGTH_RANGE_M.1
+        )
+    )]
     pub element_length: Option<String>,
     /// Time step: auto (Courant factor × stability bound) or seconds, e.g. 1e-4 or 0.1ms
     /// [default: the scenario's `dynamics.dt`, auto].

@@ -23,15 +23,25 @@ pub struct SimulateArgs {
     /// `hot.amplitude`].
     #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
     pub amplitude: Option<String>,
-    /// HOT frequency f in Hz, above 0 and at most 1000 [default: the scenario's `hot.frequency`].
-    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
+    /// HOT frequency f in Hz (the `help` text gives the range).
+    #[arg(
+        long,
+        value_name = "HZ",
+        allow_negative_numbers = true,
+        help = format!("HOT frequency f in Hz, above 0 and at most {MAX_FREQUENCY_HZ} [default: the scenario's `hot.frequency`]")
+    )]
     pub frequency: Option<f64>,
     /// Distance from the bit to the HOT's lower end: m, or with a unit (400, 1300ft)
     /// [default: the scenario's `hot.placement`].
     #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
     pub placement: Option<String>,
-    /// Simulated time in s, up to 1e5 [default: the scenario's `dynamics.duration`, 120 s].
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    /// Simulated time in s (the `help` text gives the range).
+    #[arg(
+        long,
+        value_name = "S",
+        allow_negative_numbers = true,
+        help = format!("Simulated time in s, up to {MAX_DURATION_S} (rounded up to whole excitation periods, and then printed) [default: the scenario's `dynamics.duration`, 120 s]")
+    )]
     pub duration: Option<f64>,
     /// Run the optimiser's reduced-time run (`dynamics.reduced`) instead of the full run
     /// [default: the full run].

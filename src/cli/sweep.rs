@@ -19,12 +19,19 @@ use std::path::{Path, PathBuf};
 pub struct SweepArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
-    /// Full-factorial grid: comma-separated NAME=start:stop:count (inclusive, evenly spaced,
-    /// count 1 to 100000) or NAME=a;b;c, for amplitude (N or with units, e.g. 20kN), frequency
-    /// (Hz), placement (m from the bit, or e.g. 1300ft) and scheme (coulomb, dr, dahl,
-    /// dr+dahl, dr+empirical). Unset dimensions take the scenario's value [default: the
-    /// scenario's setting, one point]. Order: scheme outermost, placement innermost.
-    #[arg(long, value_name = "SPEC", conflicts_with = "points")]
+    /// Full-factorial grid spec (the `help` text, with the limits of `crate::limits`).
+    #[arg(
+        long,
+        value_name = "SPEC",
+        conflicts_with = "points",
+        help = format!(
+            "Full-factorial grid: comma-separated NAME=start:stop:count (inclusive, evenly spaced, count {} to {}; at most {} points in all) or NAME=a;b;c, for amplitude (N or with units, e.g. 20kN), frequency (Hz, at most {}), placement (m from the bit, or e.g. 1300ft) and scheme (coulomb, dr, dahl, dr+dahl, dr+empirical). Unset dimensions take the scenario's value [default: the scenario's setting, one point]. Order: scheme outermost, placement innermost",
+            crate::limits::GRID_RANGE_VALUES.min,
+            crate::limits::GRID_RANGE_VALUES.max,
+            crate::limits::SWEEP_POINTS.max,
+            crate::limits::MAX_FREQUENCY_HZ
+        )
+    )]
     pub grid: Option<String>,
     /// Listed sweep: a CSV file with a header and any of the columns amplitude_N,
     /// frequency_Hz, placement_m, scheme (missing columns take the scenario's value).
