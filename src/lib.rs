@@ -29,6 +29,7 @@ pub mod statics;
 pub mod string;
 pub mod survey;
 pub mod sweep;
+pub mod table_lines;
 pub mod units;
 pub mod validate;
 pub mod wellbore;

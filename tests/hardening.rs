@@ -113,6 +113,12 @@ fn every_table_reader_checks_the_row_width() {
         e.contains("points.csv line 3: the row has 3 fields but the header (line 1) has 2"),
         "{e}"
     );
+    // Comment lines do not shift the line numbers.
+    std::fs::write(&points, "# listed\nplacement_m\n100\n# note\nabc\n").unwrap();
+    let e = Grid::listed(&points, &common::well_xx1())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("points.csv line 5: column placement_m"), "{e}");
 }
 
 /// Class 2: a grid whose counts are each within their limit but whose product is not is

@@ -13,6 +13,7 @@ use super::station::Station;
 use super::units::LengthUnit;
 use super::validate::{check_station, ColumnNames};
 use crate::row_width::RowWidth;
+use crate::table_lines::KeptLines;
 use std::path::Path;
 
 /// Longest field text quoted in an error message, characters.
@@ -69,25 +70,14 @@ pub fn parse_csv(
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let file = Location::source(source);
     let delimiter = detect_delimiter(text);
-    // Blank and `#` lines are dropped before the CSV reader sees the text, keeping each kept
-    // line's number: the reader would give a record after a comment the comment's line.
-    let kept: Vec<(usize, &str)> = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
-        .map(|(i, l)| (i + 1, l))
-        .collect();
-    let body = kept.iter().map(|(_, l)| *l).collect::<Vec<_>>().join("\n");
-    let line_in_file = |reader_line: u64| {
-        let index = (reader_line as usize).saturating_sub(1);
-        kept.get(index).map_or(0, |&(line, _)| line)
-    };
+    let kept = KeptLines::new(text);
+    let line_in_file = |reader_line: u64| kept.line_in_file(reader_line);
     let mut reader = ::csv::ReaderBuilder::new()
         .has_headers(false)
         .delimiter(delimiter)
         .flexible(true)
         .trim(::csv::Trim::All)
-        .from_reader(body.as_bytes());
+        .from_reader(kept.body.as_bytes());
 
     // (columns, header line, header field count)
     let mut layout_found: Option<(Layout, usize, usize)> = None;

@@ -10,6 +10,7 @@ use crate::evaluate::HotSetting;
 use crate::limits::{MAX_FREQUENCY_HZ, SWEEP_POINTS};
 use crate::row_width::RowWidth;
 use crate::scenario::Scenario;
+use crate::table_lines::KeptLines;
 use crate::units::{parse_quantity, Dimension, UnitSystem};
 use std::collections::HashMap;
 use std::path::Path;
@@ -21,13 +22,22 @@ impl Grid {
     pub fn listed(path: &Path, scenario: &Scenario) -> Result<Grid, SweepError> {
         let bytes = std::fs::read(path).map_err(|e| SweepError::io("read", path, e))?;
         let at = |line: usize, message: String| SweepError::file(path, Some(line), message);
+        let text = std::str::from_utf8(&bytes).map_err(|e| {
+            let offset = e.valid_up_to();
+            SweepError::file(
+                path,
+                None,
+                format!("not UTF-8 text (invalid byte at offset {offset})"),
+            )
+        })?;
+        let kept = KeptLines::new(text.strip_prefix('\u{feff}').unwrap_or(text));
+        let header_line = kept.line_in_file(1);
         let mut reader = csv::ReaderBuilder::new()
             .trim(csv::Trim::All)
-            .comment(Some(b'#'))
-            .from_reader(&bytes[..]);
+            .from_reader(kept.body.as_bytes());
         let headers = reader
             .headers()
-            .map_err(|e| at(1, format!("cannot read the header: {e}")))?
+            .map_err(|e| at(header_line, format!("cannot read the header: {e}")))?
             .clone();
         let mut column = [None; 4];
         for (i, h) in headers.iter().enumerate() {
@@ -36,30 +46,34 @@ impl Grid {
                 .position(|c| c.eq_ignore_ascii_case(h))
                 .ok_or_else(|| {
                     at(
-                        1,
+                        header_line,
                         format!("unknown column `{h}` (columns: {})", COLUMNS.join(", ")),
                     )
                 })?;
             if column[k].replace(i).is_some() {
-                return Err(at(1, format!("column `{h}` appears twice")));
+                return Err(at(header_line, format!("column `{h}` appears twice")));
             }
         }
         let mut points = Vec::new();
         let mut seen: HashMap<String, usize> = HashMap::new();
         for record in reader.records() {
             let record = record.map_err(|e| {
-                let line = e.position().map_or(0, |p| p.line() as usize);
+                let line = e.position().map_or(0, |p| kept.line_in_file(p.line()));
                 match e.kind() {
                     csv::ErrorKind::UnequalLengths {
                         expected_len, len, ..
                     } => {
-                        let width = RowWidth::check(*len as usize, *expected_len as usize, 1);
+                        let width = RowWidth::check(
+                            *len as usize,
+                            *expected_len as usize,
+                            header_line as u64,
+                        );
                         at(line, width.err().map_or(e.to_string(), |w| w.to_string()))
                     }
                     _ => at(line, format!("not valid CSV: {e}")),
                 }
             })?;
-            let line = record.position().map_or(0, |p| p.line() as usize);
+            let line = record.position().map_or(0, |p| kept.line_in_file(p.line()));
             let cell = |k: usize| column[k].and_then(|i| record.get(i));
             let number =
                 |k: usize, dimension: Dimension, default: f64| -> Result<f64, SweepError> {
