@@ -245,7 +245,7 @@ fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
         (vec!["plan", s, "--from", "1500"], "does not fit"),
         (
             vec!["plan", s, "--from", "2900", "--depths", "1"],
-            "at least 2",
+            "expected 2 to 1000 bit depths",
         ),
         (vec!["plan", s, "--from", "2900", "--step", "0"], "--step"),
         (vec!["plan", s, "--objective", "best"], "--objective"),
@@ -261,7 +261,7 @@ fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
     std::fs::write(&table, text).unwrap();
     let stderr = failure(dir.path(), &["plan", table.to_str().unwrap()]);
     assert!(
-        stderr.contains("plan.depths") && stderr.contains("at least 2"),
+        stderr.contains("plan.depths") && stderr.contains("expected 2 to 1000 bit depths"),
         "{stderr}"
     );
     let log = dir.path().join("shallow.csv");

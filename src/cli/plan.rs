@@ -44,8 +44,12 @@ pub struct PlanArgs {
     /// [default: plan.h_min, else the block weight + 10 % of the string's buoyed weight at TD].
     #[arg(long, value_name = "FORCE")]
     pub h_min: Option<String>,
-    /// Search evaluations (each a reduced run at each search depth) [default: 48].
-    #[arg(long, value_name = "N")]
+    #[arg(
+        long,
+        value_name = "N",
+        value_parser = crate::limits::OPTIMISER_BUDGET.parser(),
+        help = crate::limits::OPTIMISER_BUDGET.help("Search evaluations (each a reduced run at each search depth) [default: 48]")
+    )]
     pub budget: Option<usize>,
     /// Skip the uncertainty band (re-evaluation over the model's unknowns).
     #[arg(long)]
@@ -97,11 +101,6 @@ pub fn run(args: PlanArgs) -> Result<()> {
         step_m: length("--step", &args.step)?,
     };
     let budget = args.budget.unwrap_or(48);
-    if !(8..=100_000).contains(&budget) {
-        return Err(usage(format!(
-            "--budget: expected 8 to 100000 evaluations, found {budget}"
-        )));
-    }
     let h_min_n = quantity("--h-min", &args.h_min, Dimension::Force, "250kN")?;
     if let Some(h) = h_min_n {
         if h <= 0.0 {

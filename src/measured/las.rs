@@ -275,10 +275,34 @@ fn split_rows<'a>(
         ),
     };
     if header.wrapped {
-        let chunks = tokens.chunks(n);
-        let rows: Vec<Vec<(u64, &str)>> = chunks.map(<[_]>::to_vec).collect();
-        if let Some(last) = rows.last().filter(|r| r.len() < n) {
-            return Err(count_error(last[0].0, last.len()));
+        // A wrapped row spans whole lines and starts with the index alone on its line (LAS
+        // 2.0), so a missing or extra value is caught at the row it belongs to instead of
+        // shifting every later value.
+        let mut rows = Vec::new();
+        let mut row: Vec<(u64, &str)> = Vec::with_capacity(n);
+        for (i, &(line, token)) in tokens.iter().enumerate() {
+            let same_line = |t: &&(u64, &str)| t.0 == line;
+            if row.is_empty() && tokens[i + 1..].iter().take_while(same_line).count() > 0 {
+                return Err(MeasuredError::Las {
+                    source_name: source_name.to_string(),
+                    line,
+                    message: format!(
+                        "with WRAP YES each row starts with its index value alone on a line, found {} values here: is a value missing from the row above?",
+                        1 + tokens[i + 1..].iter().take_while(same_line).count()
+                    ),
+                });
+            }
+            row.push((line, token));
+            if row.len() == n {
+                let rest_of_line = tokens[i + 1..].iter().take_while(same_line).count();
+                if rest_of_line > 0 {
+                    return Err(count_error(row[0].0, n + rest_of_line));
+                }
+                rows.push(std::mem::replace(&mut row, Vec::with_capacity(n)));
+            }
+        }
+        if let Some(&(line, _)) = row.first() {
+            return Err(count_error(line, row.len()));
         }
         return Ok(rows);
     }

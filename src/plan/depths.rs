@@ -1,6 +1,7 @@
 //! The plan's bit depths (MODEL.md Section 13): from `from_md` to `to_md`, both ends, in N
 //! depths or steps of a length; the defaults and the checks of the interval.
 
+use crate::limits::PLAN_DEPTHS;
 use crate::scenario::Scenario;
 
 /// What the caller asked for (flags over the `[plan]` table; `None` = default).
@@ -85,18 +86,9 @@ pub fn bit_depths(scenario: &Scenario, request: DepthRequest) -> Result<Vec<f64>
             _ => settings.depths.unwrap_or(10),
         },
     };
-    if count < 2 {
-        return Err(bad(
-            "--depths",
-            format!("the plan needs at least 2 bit depths (both ends), found {count}"),
-        ));
-    }
-    if count > 1000 {
-        return Err(bad(
-            "--depths",
-            format!("at most 1000 bit depths, found {count}"),
-        ));
-    }
+    PLAN_DEPTHS
+        .check(count)
+        .map_err(|message| bad("--depths", message))?;
     Ok((0..count)
         .map(|i| from + (to - from) * i as f64 / (count - 1) as f64)
         .collect())

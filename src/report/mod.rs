@@ -26,7 +26,7 @@ pub mod static_page;
 mod svg_util;
 mod table;
 
-pub use atomic::{write_atomic, OutputSet};
+pub use atomic::{write_all_atomic, write_atomic, OutputSet};
 pub use bar::BarChart;
 pub use bha_strip::bha_strip_svg;
 pub use chart::{LineChart, Marker, Series, SeriesStyle};

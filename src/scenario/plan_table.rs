@@ -83,12 +83,9 @@ pub(super) fn plan_of(ctx: &Ctx, t: &PlanTable) -> Result<PlanSettings> {
         ));
     }
     if let Some(n) = t.depths {
-        if n < 2 {
-            return Err(ctx.err(
-                "plan.depths",
-                format!("the plan needs at least 2 bit depths (both ends), found {n}"),
-            ));
-        }
+        crate::limits::PLAN_DEPTHS
+            .check(n)
+            .map_err(|message| ctx.err("plan.depths", message))?;
     }
     let friction_factors = match &t.friction_factors {
         Some(list) => {
