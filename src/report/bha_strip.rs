@@ -248,6 +248,7 @@ mod tests {
             youngs_modulus_pa: Section::DEFAULT_YOUNGS_MODULUS_PA,
             steel_density_kg_per_m3: Section::DEFAULT_STEEL_DENSITY_KG_PER_M3,
             joint_length_m: None,
+            tool_joint_od_m: None,
         }
     }
 
