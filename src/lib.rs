@@ -30,3 +30,4 @@ pub mod sweep;
 pub mod units;
 pub mod validate;
 pub mod wellbore;
+pub mod witsml;

@@ -6,6 +6,7 @@ mod bench;
 mod calibrate;
 mod common;
 mod compare;
+mod import;
 mod init;
 mod merge;
 mod modes;
@@ -63,6 +64,8 @@ enum Command {
     Bench(bench::BenchArgs),
     /// Write a commented starter scenario to edit.
     Init(init::InitArgs),
+    /// Import well data (WITSML 1.4.1.1) into an editable scenario.
+    Import(import::ImportArgs),
 }
 
 /// Run the command line and return the process exit code.
@@ -97,6 +100,7 @@ pub fn main() -> ExitCode {
         Command::Validate(args) => validate::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Init(args) => init::run(args),
+        Command::Import(args) => import::run(args),
     };
     common::finish(outcome)
 }

@@ -127,4 +127,8 @@ pub enum MeasuredError {
         /// Why, e.g. "3 rows, all with a NULL hook load".
         detail: String,
     },
+
+    /// A WITSML log could not be read.
+    #[error(transparent)]
+    Witsml(#[from] crate::witsml::WitsmlError),
 }

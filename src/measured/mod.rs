@@ -9,12 +9,18 @@
 //!   depth), `DMEA`, `DEPT`, `DEPTH` or `MD`, time from `TIME`, `ETIM` or `ETIME`, with the
 //!   units of the `~Curve` section; rows with the file's `NULL` value are skipped.
 //!
-//! [`read_measured`] picks the format by extension (`.las` / `.csv`), else by content (a
-//! first line starting with `~` is LAS). Everything is converted to SI (m, s, N).
+//! - WITSML 1.4.1.1 `log` objects ([`crate::witsml`]): a depth log's rows, or a time log cut
+//!   into trips ([`trips`]); [`read_measured_files`] joins a log split over several files.
+//!
+//! [`read_measured`] picks the format by extension (`.las` / `.csv` / `.xml`), else by
+//! content (a first line starting with `~` is LAS, with `<` WITSML). Everything is converted
+//! to SI (m, s, N).
 
+pub mod bins;
 mod csv;
 mod error;
 mod las;
+pub mod trips;
 mod units;
 
 pub use self::csv::parse_csv;
@@ -44,6 +50,8 @@ pub enum LogFormat {
     Csv,
     /// LAS 1.2/2.0 (Log ASCII Standard).
     Las,
+    /// WITSML 1.4.1.1 `log` (XML).
+    Witsml,
 }
 
 /// What a log is indexed by.
@@ -104,6 +112,7 @@ pub fn read_measured(path: impl AsRef<Path>) -> Result<MeasuredLog, MeasuredErro
     let format = match extension.as_deref() {
         Some("las") => LogFormat::Las,
         Some("csv") => LogFormat::Csv,
+        Some("xml") => LogFormat::Witsml,
         _ => detect_format(&text),
     };
     parse_measured(&text, &source_name, format)
@@ -118,6 +127,50 @@ pub fn parse_measured(
     match format {
         LogFormat::Csv => parse_csv(text, source_name),
         LogFormat::Las => parse_las(text, source_name),
+        LogFormat::Witsml => match crate::witsml::parse_object(source_name, text)? {
+            crate::witsml::WitsmlObject::Log(log) => {
+                Ok(crate::witsml::measured::measured_log(&log)?)
+            }
+            _ => Err(crate::witsml::WitsmlError::File {
+                file: source_name.to_string(),
+                message:
+                    "a WITSML object that is not a log; a measured log is a WITSML <logs> file"
+                        .into(),
+            }
+            .into()),
+        },
+    }
+}
+
+/// Reads a measured log from one CSV or LAS file, or from WITSML files holding the parts of
+/// one log (any order; they are joined on the index).
+pub fn read_measured_files(paths: &[std::path::PathBuf]) -> Result<MeasuredLog, MeasuredError> {
+    match paths {
+        [one] if !is_witsml(one) => read_measured(one),
+        _ if paths.iter().all(|p| is_witsml(p)) => {
+            let log = crate::witsml::read_log_files(paths)?;
+            Ok(crate::witsml::measured::measured_log(&log)?)
+        }
+        _ => Err(MeasuredError::NoData {
+            source_name: paths
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", "),
+            detail: "several measured files are read only as the parts of one WITSML log; give one CSV or LAS file".into(),
+        }),
+    }
+}
+
+/// Whether a measured file is WITSML: extension `.xml`, else content starting with `<`.
+pub fn is_witsml(path: &Path) -> bool {
+    match path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+    {
+        Some(e) if e == "xml" => true,
+        Some(e) if e == "csv" || e == "las" => false,
+        _ => crate::witsml::looks_like_xml(path),
     }
 }
 
@@ -130,6 +183,7 @@ pub fn detect_format(text: &str) -> LogFormat {
         .find(|l| !l.is_empty());
     match first {
         Some(line) if line.starts_with('~') => LogFormat::Las,
+        Some(line) if line.starts_with('<') => LogFormat::Witsml,
         _ => LogFormat::Csv,
     }
 }

@@ -1,0 +1,448 @@
+//! The WITSML importer: an editable scenario (TOML) from a well folder's trajectory,
+//! wellbore geometry, tubular and bhaRun objects and its logs, with a comment at the top
+//! saying what came from which file and what was assumed.
+//!
+//! - Survey: the trajectory's stations (MD, inclination, azimuth), in degrees.
+//! - Casing: every wbGeometry section that is not open hole (riser, casing, liner) becomes a
+//!   `[[wellbore.casing]]` (top, shoe, ID); the open-hole section's ID is the open-hole
+//!   diameter (else the deepest casing's ID, stated).
+//! - String: the tubular named by `tubular` (uid or name), or the one its bhaRun had in the
+//!   hole at `at`; components bit end first (`sequence` 1 = bottom), the top one `"rest"`.
+//!   A component without `wtPerLen` gets the plain-pipe steel mass from OD and ID (no tool
+//!   joints or couplings: stated). The scenario needs a HOT: a 1 m `hot` section of the
+//!   bottom component's size, mass and zero amplitude is put at the bit end (no effect on
+//!   static hook loads, stated).
+//! - Mud density: the flag, else the median non-zero `MWIN` of the logs, else an assumed
+//!   1025 kg/m³ (seawater), stated. Block weight: the flag, else the empty-hook reading of the
+//!   time log with the most hook-load readings (stated).
+
+use super::error::WitsmlError;
+use super::log::IndexKind;
+use super::measured::hook_load_curve;
+use super::time::format_iso8601;
+use super::uom::UomQuantity;
+use super::{Tubular, TubularComponent, WellObjects};
+use crate::measured::bins::median;
+use crate::measured::trips::empty_hook_reading_n;
+
+/// Steel density assumed for a linear mass from OD and ID (kg/m³).
+pub const STEEL_DENSITY_KG_PER_M3: f64 = 7850.0;
+/// Mud density assumed when neither a flag nor a log gives one (kg/m³): seawater.
+pub const SEAWATER_DENSITY_KG_PER_M3: f64 = 1025.0;
+
+/// Which string to import.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StringChoice {
+    /// The tubular with this uid or name.
+    Tubular(String),
+    /// The tubular whose bhaRun was in the hole at this time (s since the Unix epoch).
+    At(f64),
+    /// The only tubular of the folder.
+    Only,
+}
+
+/// What the importer is told beyond the folder.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportOptions {
+    /// Scenario name.
+    pub name: String,
+    /// Which string.
+    pub string: StringChoice,
+    /// Mud density (kg/m³), if given.
+    pub mud_density_kg_per_m3: Option<f64>,
+    /// Block weight (N), if given.
+    pub block_weight_n: Option<f64>,
+}
+
+/// The scenario text and what it was made from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Imported {
+    /// The scenario (TOML).
+    pub toml: String,
+    /// One line per source or assumption (also the file's header comment).
+    pub notes: Vec<String>,
+}
+
+fn folder_error(objects: &WellObjects, message: String) -> WitsmlError {
+    WitsmlError::File {
+        file: objects.dir.display().to_string(),
+        message,
+    }
+}
+
+/// Builds the scenario (see the module documentation).
+pub fn import_scenario(
+    objects: &WellObjects,
+    options: &ImportOptions,
+) -> Result<Imported, WitsmlError> {
+    let trajectory = match objects.trajectories.as_slice() {
+        [t] => t,
+        [] => {
+            return Err(folder_error(
+                objects,
+                "no WITSML trajectory object in the folder".into(),
+            ))
+        }
+        many => {
+            return Err(folder_error(
+                objects,
+                format!(
+                    "{} trajectory objects ({}); keep one in the folder",
+                    many.len(),
+                    many.iter()
+                        .map(|t| t.file.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ))
+        }
+    };
+    let geometry = match objects.geometries.as_slice() {
+        [g] => g,
+        [] => {
+            return Err(folder_error(
+                objects,
+                "no WITSML wbGeometry object in the folder (the casing programme)".into(),
+            ))
+        }
+        many => {
+            return Err(folder_error(
+                objects,
+                format!("{} wbGeometry objects; keep one in the folder", many.len()),
+            ))
+        }
+    };
+    let (tubular, how) = choose_tubular(objects, &options.string)?;
+    let mut notes = vec![
+        format!(
+            "survey: {} (trajectory uid {}, {} stations, azimuth {})",
+            trajectory.file,
+            trajectory.uid,
+            trajectory.stations.len(),
+            trajectory
+                .azi_ref
+                .as_deref()
+                .unwrap_or("reference not given")
+        ),
+        format!(
+            "casing: {} (wbGeometry uid {})",
+            geometry.file, geometry.uid
+        ),
+        format!(
+            "string: {} (tubular uid {}, `{}`), {how}",
+            tubular.file, tubular.uid, tubular.name
+        ),
+    ];
+    let mut toml = String::new();
+    toml.push_str(&format!("name = \"{}\"\nunits = \"si\"\n\n[survey]\n# [MD m, inclination deg, azimuth deg] from the trajectory\nstations = [\n", options.name));
+    for s in &trajectory.stations {
+        toml.push_str(&format!(
+            "    [{:.4}, {:.6}, {:.6}],\n",
+            s.md_m,
+            s.incl_rad.to_degrees(),
+            s.azi_rad.to_degrees()
+        ));
+    }
+    toml.push_str("]\n\n[wellbore]\n");
+    let cased: Vec<_> = geometry.sections.iter().filter(|s| s.is_cased()).collect();
+    let open = geometry.sections.iter().find(|s| !s.is_cased());
+    let open_hole_m = match (open, cased.last()) {
+        (Some(o), _) => o.id_m,
+        (None, Some(c)) => {
+            notes.push(format!("open hole: the wbGeometry has no open-hole section; its diameter is set to the deepest casing ID {:.4} m", c.id_m));
+            c.id_m
+        }
+        (None, None) => {
+            return Err(folder_error(
+                objects,
+                "the wbGeometry has no sections".into(),
+            ))
+        }
+    };
+    toml.push_str(&format!("open_hole_diameter = \"{open_hole_m:.6} m\"\nfriction_factor_cased = 0.25       # to calibrate\nfriction_factor_open_hole = 0.25   # to calibrate\n"));
+    for c in &cased {
+        toml.push_str(&format!(
+            "\n[[wellbore.casing]]\nname = \"{} {:.3} in\"\ntop_md = \"{:.3} m\"\nshoe_md = \"{:.3} m\"\nid = \"{:.6} m\"\n",
+            c.type_hole_casing,
+            c.od_m.unwrap_or(c.id_m) / 0.0254,
+            c.md_top_m,
+            c.md_bottom_m,
+            c.id_m
+        ));
+    }
+    let (sections, string_notes) = string_tables(tubular)?;
+    notes.extend(string_notes);
+    toml.push_str(&sections);
+    let mud = match options.mud_density_kg_per_m3 {
+        Some(m) => {
+            notes.push(format!("mud density {m:.1} kg/m3: from --mud-density"));
+            m
+        }
+        None => match log_mud_density(objects) {
+            Some((m, file)) => {
+                notes.push(format!(
+                    "mud density {m:.1} kg/m3: median non-zero MWIN of {file}"
+                ));
+                m
+            }
+            None => {
+                notes.push(format!("mud density {SEAWATER_DENSITY_KG_PER_M3} kg/m3: ASSUMED (seawater); no --mud-density and no non-zero MWIN in the logs"));
+                SEAWATER_DENSITY_KG_PER_M3
+            }
+        },
+    };
+    let block = match options.block_weight_n {
+        Some(b) => {
+            notes.push(format!(
+                "block weight {:.1} kN: from --block-weight",
+                b * 1e-3
+            ));
+            b
+        }
+        None => {
+            match log_block_weight(objects) {
+                Some((b, file)) => {
+                    notes.push(format!("block weight {:.1} kN: the empty-hook reading (most common hook load) of {file}", b * 1e-3));
+                    b
+                }
+                None => {
+                    notes.push("block weight 0: ASSUMED; no --block-weight and no time log with a hook load".into());
+                    0.0
+                }
+            }
+        }
+    };
+    let bit_md_m = tubular.length_m();
+    toml.push_str(&format!(
+        "\n[fluid]\nmud_density = \"{mud:.1} kg/m3\"\n\n[operation]\nbit_md = \"{bit_md_m:.3} m\"   # the tubular's length\nwob = 0\nrop = \"1 m/h\"\nblock_weight = \"{:.1} kN\"\n\n[hot]\n# No HOT in the imported string: the 1 m `hot` section at the bit end is a placeholder.\namplitude = 0\nfrequency = 16\nexcitation = \"external\"\n\n[friction]\nscheme = \"coulomb\"\ncoulomb_mu = 0.25\n",
+        block * 1e-3
+    ));
+    let mut header = String::from(
+        "# Imported from WITSML 1.4.1.1 by `hotadvisor import witsml`; edit freely.\n",
+    );
+    for n in &notes {
+        header.push_str(&format!("# - {n}\n"));
+    }
+    header.push('\n');
+    Ok(Imported {
+        toml: header + &toml,
+        notes,
+    })
+}
+
+/// The `[[string]]` tables, bit end first, and the notes on what was assumed.
+fn string_tables(tubular: &Tubular) -> Result<(String, Vec<String>), WitsmlError> {
+    let mut notes = Vec::new();
+    let mut text = String::from("\n# String from the bit up (tubular components by sequence).\n");
+    let first = &tubular.components[0];
+    let (first_mass, _) = linear_mass(first, &tubular.file)?;
+    text.push_str(&format!(
+        "\n[[string]]\nname = \"HOT placeholder (none in the string)\"\nkind = \"hot\"\nlength = 1.0\nod = \"{:.6} m\"\nid = \"{:.6} m\"\nlinear_mass = {first_mass:.3}\n",
+        first.od_m,
+        first.id_m.unwrap_or(0.0)
+    ));
+    notes.push("HOT: none in the string; a 1 m placeholder `hot` section of the bottom component's size and mass, amplitude 0 (no effect on static hook loads)".into());
+    let last = tubular.components.len() - 1;
+    for (k, c) in tubular.components.iter().enumerate() {
+        let (mass, assumed) = linear_mass(c, &tubular.file)?;
+        if assumed {
+            notes.push(format!("{} (sequence {}): no wtPerLen; linear mass {mass:.2} kg/m ASSUMED from OD/ID at {STEEL_DENSITY_KG_PER_M3} kg/m3 (plain pipe: no tool joints or couplings)", c.kind, c.sequence));
+        }
+        let length = if k == last {
+            format!("\"rest\"   # {:.3} m in the tubular", c.len_m)
+        } else if k == 0 {
+            format!(
+                "{:.3}   # {:.3} m less the 1 m placeholder",
+                c.len_m - 1.0,
+                c.len_m
+            )
+        } else {
+            format!("{:.3}", c.len_m)
+        };
+        let joint = c
+            .joint_length_m
+            .map_or(String::new(), |j| format!("joint_length = {j:.3}\n"));
+        text.push_str(&format!(
+            "\n[[string]]\nname = \"{} (sequence {})\"\nkind = \"{}\"\nlength = {length}\nod = \"{:.6} m\"\nid = \"{:.6} m\"\nlinear_mass = {mass:.3}\n{joint}",
+            c.kind,
+            c.sequence,
+            section_kind(&c.kind),
+            c.od_m,
+            c.id_m.unwrap_or(0.0)
+        ));
+    }
+    Ok((text, notes))
+}
+
+/// The scenario's section kind for a WITSML `typeTubularComp`.
+fn section_kind(witsml: &str) -> &'static str {
+    match witsml.to_ascii_lowercase().as_str() {
+        "drill pipe" => "dp",
+        "heavy weight drill pipe" | "hwdp" => "hwdp",
+        "drill collar" | "non-magnetic drill collar" => "dc",
+        "bit" => "bit",
+        "jar" => "jar",
+        "stabilizer" | "near bit stabilizer" => "stabilizer",
+        "mwd tool" | "lwd tool" | "mwd" | "lwd" => "mwd",
+        "mud motor" | "motor" => "motor",
+        _ => "other",
+    }
+}
+
+/// The component's linear mass (kg/m) and whether it was assumed from OD/ID.
+fn linear_mass(c: &TubularComponent, file: &str) -> Result<(f64, bool), WitsmlError> {
+    if let Some(w) = c.wt_per_len_kg_per_m.filter(|w| *w > 0.0) {
+        return Ok((w, false));
+    }
+    let id = c.id_m.unwrap_or(0.0);
+    if id >= c.od_m {
+        return Err(WitsmlError::File {
+            file: file.to_string(),
+            message: format!(
+                "tubularComponent sequence {}: id {id} m is not below od {} m",
+                c.sequence, c.od_m
+            ),
+        });
+    }
+    let area = std::f64::consts::PI / 4.0 * (c.od_m * c.od_m - id * id);
+    Ok((STEEL_DENSITY_KG_PER_M3 * area, true))
+}
+
+fn choose_tubular<'a>(
+    objects: &'a WellObjects,
+    choice: &StringChoice,
+) -> Result<(&'a Tubular, String), WitsmlError> {
+    let list = || {
+        objects
+            .tubulars
+            .iter()
+            .map(|t| format!("{} `{}`", t.uid, t.name))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let find = |uid: &str| {
+        objects
+            .tubulars
+            .iter()
+            .find(|t| t.uid == uid || t.name == uid)
+    };
+    match choice {
+        StringChoice::Tubular(id) => find(id)
+            .map(|t| (t, "named by --tubular".to_string()))
+            .ok_or_else(|| {
+                folder_error(
+                    objects,
+                    format!(
+                        "no tubular with uid or name `{id}`; the folder has: {}",
+                        list()
+                    ),
+                )
+            }),
+        StringChoice::Only => match objects.tubulars.as_slice() {
+            [t] => Ok((t, "the folder's only tubular".into())),
+            [] => Err(folder_error(
+                objects,
+                "no WITSML tubular object in the folder".into(),
+            )),
+            _ => Err(folder_error(
+                objects,
+                format!(
+                    "{} tubulars ({}); pick one with --tubular ID or --at TIME",
+                    objects.tubulars.len(),
+                    list()
+                ),
+            )),
+        },
+        StringChoice::At(time_s) => {
+            let mut runs: Vec<_> = objects
+                .bha_runs
+                .iter()
+                .filter(|r| r.start_s.is_some())
+                .collect();
+            runs.sort_by(|a, b| {
+                a.start_s
+                    .unwrap_or(0.0)
+                    .total_cmp(&b.start_s.unwrap_or(0.0))
+            });
+            let at = format_iso8601(*time_s);
+            let run = runs
+                .iter()
+                .enumerate()
+                .filter(|(k, r)| {
+                    let start = r.start_s.unwrap_or(f64::INFINITY);
+                    let end = r
+                        .stop_s
+                        .or_else(|| runs.get(k + 1).and_then(|n| n.start_s))
+                        .unwrap_or(f64::INFINITY);
+                    start <= *time_s && *time_s < end
+                })
+                .map(|(_, r)| *r)
+                .next_back()
+                .ok_or_else(|| {
+                    let spans: Vec<String> = runs
+                        .iter()
+                        .map(|r| {
+                            format!(
+                                "{} from {}",
+                                r.name,
+                                format_iso8601(r.start_s.unwrap_or(0.0))
+                            )
+                        })
+                        .collect();
+                    folder_error(
+                        objects,
+                        format!(
+                            "{at} falls in no bhaRun (runs: {})",
+                            if spans.is_empty() {
+                                "none with a dTimStart".into()
+                            } else {
+                                spans.join(", ")
+                            }
+                        ),
+                    )
+                })?;
+            let tubular = find(&run.tubular_uid).ok_or_else(|| WitsmlError::File {
+                file: run.file.clone(),
+                message: format!("bhaRun `{}` (in the hole at {at}) runs tubular uid {}, which is not in the folder (tubulars: {})", run.name, run.tubular_uid, list()),
+            })?;
+            Ok((
+                tubular,
+                format!(
+                    "in the hole at {at} (bhaRun `{}`, {}, from {})",
+                    run.name,
+                    run.file,
+                    format_iso8601(run.start_s.unwrap_or(0.0))
+                ),
+            ))
+        }
+    }
+}
+
+fn log_mud_density(objects: &WellObjects) -> Option<(f64, String)> {
+    objects.logs.iter().find_map(|l| {
+        let (_, values) = l.curve_si(&["MWIN"], UomQuantity::Density).ok()??;
+        let mut nonzero: Vec<f64> = values
+            .into_iter()
+            .filter(|v| v.is_finite() && *v > 0.0)
+            .collect();
+        (!nonzero.is_empty()).then(|| (median(&mut nonzero), l.files.join(", ")))
+    })
+}
+
+fn log_block_weight(objects: &WellObjects) -> Option<(f64, String)> {
+    objects
+        .logs
+        .iter()
+        .filter(|l| l.index_kind == IndexKind::Time)
+        .filter_map(|l| {
+            let (_, hook) = hook_load_curve(l).ok()?;
+            let n = hook.iter().filter(|h| h.is_finite()).count();
+            Some((
+                n,
+                empty_hook_reading_n(&hook)?,
+                format!("log `{}` ({})", l.name, l.files.join(", ")),
+            ))
+        })
+        .max_by_key(|(n, _, _)| *n)
+        .map(|(_, b, f)| (b, f))
+}

@@ -1,0 +1,422 @@
+//! `log` objects: time- or depth-indexed curves from `<logData>` (`mnemonicList`,
+//! `unitList`, comma-separated `<data>` rows), and the joining of a log split over several
+//! files on its index.
+//!
+//! Values equal to the log's `nullValue` (or a curve's own), the sentinels −999.25 and 32767,
+//! and empty fields are missing (NaN). Units stay as written until a curve is asked for in a
+//! quantity ([`WitsmlLog::curve_si`]), so curves hotadvisor does not use never fail on a unit.
+
+use super::error::WitsmlError;
+use super::time::parse_iso8601_s;
+use super::uom::UomQuantity;
+use super::xml::{child, children, Ctx};
+use std::collections::HashMap;
+
+/// Values that mean "no reading" in rig data stores, besides the log's `nullValue`.
+pub const SENTINELS: [f64; 2] = [-999.25, 32767.0];
+
+/// What a log is indexed by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum IndexKind {
+    /// Date-time: the index is in s since the Unix epoch.
+    Time,
+    /// Measured depth: the index is in m.
+    Depth,
+}
+
+/// One curve, values as written (unit `unit`), NaN where missing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LogCurve {
+    /// The mnemonic.
+    pub mnemonic: String,
+    /// The unit as written in `unitList`.
+    pub unit: String,
+    /// One value per row (NaN = missing).
+    pub values: Vec<f64>,
+}
+
+/// A log (possibly joined from several files), rows in increasing index.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WitsmlLog {
+    /// The file(s) it came from, in index order.
+    pub files: Vec<String>,
+    /// `uid` of the log.
+    pub uid: String,
+    /// `<name>` (e.g. "GwdTime").
+    pub name: String,
+    /// `uidWell` attribute.
+    pub well_uid: String,
+    /// Time or depth index.
+    pub index_kind: IndexKind,
+    /// The index curve's mnemonic.
+    pub index_mnemonic: String,
+    /// Index of each row: s since the Unix epoch (time) or m (depth).
+    pub index: Vec<f64>,
+    /// Curves other than the index.
+    pub curves: Vec<LogCurve>,
+    /// Per row: (position in `files`, 1-based line of its `<data>` element).
+    pub row_origin: Vec<(usize, u32)>,
+    /// Rows dropped because their index repeated the previous row's (the last row of one
+    /// part is repeated as the first row of the next).
+    pub repeated_rows_dropped: usize,
+}
+
+impl WitsmlLog {
+    /// The curve called `mnemonic`.
+    pub fn curve(&self, mnemonic: &str) -> Option<&LogCurve> {
+        self.curves.iter().find(|c| c.mnemonic == mnemonic)
+    }
+
+    /// The first of `names` the log holds, converted to SI as `quantity`; `None` if the log
+    /// has none of them; an error for a unit not known for the quantity.
+    pub fn curve_si(
+        &self,
+        names: &[&str],
+        quantity: UomQuantity,
+    ) -> Result<Option<(String, Vec<f64>)>, WitsmlError> {
+        let Some(curve) = names.iter().find_map(|n| self.curve(n)) else {
+            return Ok(None);
+        };
+        let factor = quantity
+            .factor(&curve.unit)
+            .ok_or_else(|| WitsmlError::File {
+                file: self.files.join(", "),
+                message: format!(
+                    "log `{}`, curve {}: unit `{}` is not known for {}; expected one of {}",
+                    self.name,
+                    curve.mnemonic,
+                    curve.unit,
+                    quantity.name(),
+                    quantity.accepted()
+                ),
+            })?;
+        let values = curve.values.iter().map(|v| v * factor).collect();
+        Ok(Some((curve.mnemonic.clone(), values)))
+    }
+
+    /// "file:line" of row `row`, for messages.
+    pub fn row_place(&self, row: usize) -> String {
+        let (file, line) = self.row_origin[row];
+        format!("{}:{line}", self.files[file])
+    }
+
+    /// The mnemonics of every curve, comma separated.
+    pub fn mnemonics(&self) -> String {
+        self.curves
+            .iter()
+            .map(|c| c.mnemonic.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// Reads the `log` of a document.
+pub fn read_log(ctx: &Ctx, text: &str) -> Result<WitsmlLog, WitsmlError> {
+    let node = ctx.single_object("log")?;
+    let index_type = ctx.text(node, "indexType").unwrap_or("");
+    let index_kind = match index_type {
+        "date time" => IndexKind::Time,
+        "measured depth" | "vertical depth" | "length" => IndexKind::Depth,
+        other => {
+            let at = child(node, "indexType").unwrap_or(node);
+            return Err(ctx.err(
+                at,
+                format!(
+                    "indexType `{other}` is not read; expected `date time` or `measured depth`"
+                ),
+            ));
+        }
+    };
+    let index_mnemonic = ctx
+        .text(node, "indexCurve")
+        .ok_or_else(|| ctx.err(node, "missing <indexCurve>"))?
+        .to_string();
+    let log_null = ctx
+        .text(node, "nullValue")
+        .and_then(|t| t.parse::<f64>().ok());
+    let curve_info: HashMap<&str, (Option<f64>, bool)> = children(node, "logCurveInfo")
+        .filter_map(|c| {
+            let mnemonic = ctx.text(c, "mnemonic")?;
+            let null = ctx.text(c, "nullValue").and_then(|t| t.parse::<f64>().ok());
+            let numeric = !matches!(
+                ctx.text(c, "typeLogData"),
+                Some("string") | Some("date time")
+            );
+            Some((mnemonic, (null, numeric)))
+        })
+        .collect();
+    let data = ctx.required(node, "logData")?;
+    let list = |name: &str| -> Result<Vec<String>, WitsmlError> {
+        Ok(ctx
+            .text(data, name)
+            .ok_or_else(|| ctx.err(data, format!("missing <{name}>")))?
+            .split(',')
+            .map(|s| s.trim().to_string())
+            .collect())
+    };
+    let mnemonics = list("mnemonicList")?;
+    let units = list("unitList")?;
+    if units.len() != mnemonics.len() {
+        let at = child(data, "unitList").unwrap_or(data);
+        return Err(ctx.err(
+            at,
+            format!(
+                "{} units for {} mnemonics in mnemonicList",
+                units.len(),
+                mnemonics.len()
+            ),
+        ));
+    }
+    let index_col = mnemonics
+        .iter()
+        .position(|m| *m == index_mnemonic)
+        .ok_or_else(|| {
+            ctx.err(
+                data,
+                format!("the index curve `{index_mnemonic}` is not in mnemonicList"),
+            )
+        })?;
+    let index_factor = match index_kind {
+        IndexKind::Time => 1.0,
+        IndexKind::Depth => UomQuantity::Length
+            .factor(&units[index_col])
+            .ok_or_else(|| {
+                ctx.err(
+                    data,
+                    format!(
+                        "index unit `{}` is not known for a depth; expected one of {}",
+                        units[index_col],
+                        UomQuantity::Length.accepted()
+                    ),
+                )
+            })?,
+    };
+    let nulls: Vec<(Option<f64>, bool)> = mnemonics
+        .iter()
+        .map(|m| curve_info.get(m.as_str()).copied().unwrap_or((None, true)))
+        .collect();
+    let mut index = Vec::new();
+    let mut columns: Vec<Vec<f64>> = vec![Vec::new(); mnemonics.len()];
+    let mut row_origin = Vec::new();
+    let mut lines = LineCounter::new(text);
+    for row in children(data, "data") {
+        let line = lines.line_at(row.range().start);
+        let row_text = row.text().unwrap_or("");
+        let fields: Vec<&str> = row_text.split(',').collect();
+        if fields.len() != mnemonics.len() {
+            return Err(ctx.err(
+                row,
+                format!(
+                    "{} values on a row of a log with {} curves in mnemonicList",
+                    fields.len(),
+                    mnemonics.len()
+                ),
+            ));
+        }
+        for (col, field) in fields.iter().enumerate() {
+            let field = field.trim();
+            if col == index_col {
+                let value = match index_kind {
+                    IndexKind::Time => parse_iso8601_s(field),
+                    IndexKind::Depth => field.parse::<f64>().ok().map(|d| d * index_factor),
+                };
+                let value = value.filter(|v| v.is_finite()).ok_or_else(|| {
+                    ctx.err(
+                        row,
+                        format!(
+                            "index `{index_mnemonic}`: expected {}, found `{field}`",
+                            match index_kind {
+                                IndexKind::Time => "an ISO 8601 date-time",
+                                IndexKind::Depth => "a depth",
+                            }
+                        ),
+                    )
+                })?;
+                index.push(value);
+                columns[col].push(value);
+                continue;
+            }
+            let (curve_null, numeric) = nulls[col];
+            let value = if field.is_empty() {
+                f64::NAN
+            } else {
+                match field.parse::<f64>() {
+                    Ok(v) if is_missing(v, log_null, curve_null) => f64::NAN,
+                    Ok(v) => v,
+                    Err(_) if !numeric => f64::NAN,
+                    Err(_) => {
+                        return Err(ctx.err(
+                            row,
+                            format!(
+                                "curve {}: expected a number, found `{field}`",
+                                mnemonics[col]
+                            ),
+                        ))
+                    }
+                }
+            };
+            columns[col].push(value);
+        }
+        row_origin.push((0, line));
+    }
+    let curves = mnemonics
+        .into_iter()
+        .zip(units)
+        .zip(columns)
+        .enumerate()
+        .filter(|(col, _)| *col != index_col)
+        .map(|(_, ((mnemonic, unit), values))| LogCurve {
+            mnemonic,
+            unit,
+            values,
+        })
+        .collect();
+    Ok(WitsmlLog {
+        files: vec![ctx.file.to_string()],
+        uid: node.attribute("uid").unwrap_or("").to_string(),
+        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        well_uid: node.attribute("uidWell").unwrap_or("").to_string(),
+        index_kind,
+        index_mnemonic,
+        index,
+        curves,
+        row_origin,
+        repeated_rows_dropped: 0,
+    })
+}
+
+fn is_missing(v: f64, log_null: Option<f64>, curve_null: Option<f64>) -> bool {
+    !v.is_finite() || SENTINELS.contains(&v) || Some(v) == log_null || Some(v) == curve_null
+}
+
+/// 1-based line numbers of byte offsets visited in increasing order (one pass over the text).
+struct LineCounter<'a> {
+    bytes: &'a [u8],
+    offset: usize,
+    line: u32,
+}
+
+impl<'a> LineCounter<'a> {
+    fn new(text: &'a str) -> Self {
+        Self {
+            bytes: text.as_bytes(),
+            offset: 0,
+            line: 1,
+        }
+    }
+
+    fn line_at(&mut self, offset: usize) -> u32 {
+        let end = offset.min(self.bytes.len());
+        if end > self.offset {
+            self.line += self.bytes[self.offset..end]
+                .iter()
+                .filter(|&&b| b == b'\n')
+                .count() as u32;
+            self.offset = end;
+        }
+        self.line
+    }
+}
+
+/// Joins the parts of each log (same well and log `uid`) on the index: rows of all parts in
+/// increasing index, a row whose index equals the previous row's dropped. Curves are matched
+/// by mnemonic (the column order may differ between parts); a curve missing from a part is
+/// missing (NaN) on its rows. Logs come back in the order of their first file.
+pub fn join_logs(parts: Vec<WitsmlLog>) -> Result<Vec<WitsmlLog>, WitsmlError> {
+    let mut groups: Vec<Vec<WitsmlLog>> = Vec::new();
+    for part in parts {
+        match groups
+            .iter_mut()
+            .find(|g| g[0].uid == part.uid && g[0].well_uid == part.well_uid)
+        {
+            Some(g) => g.push(part),
+            None => groups.push(vec![part]),
+        }
+    }
+    groups.into_iter().map(join_group).collect()
+}
+
+fn join_group(mut parts: Vec<WitsmlLog>) -> Result<WitsmlLog, WitsmlError> {
+    parts.sort_by(|a, b| {
+        let first = |l: &WitsmlLog| l.index.first().copied().unwrap_or(f64::INFINITY);
+        first(a).total_cmp(&first(b))
+    });
+    let head = &parts[0];
+    let files: Vec<String> = parts.iter().map(|p| p.files[0].clone()).collect();
+    for p in &parts[1..] {
+        if p.index_kind != head.index_kind || p.index_mnemonic != head.index_mnemonic {
+            return Err(WitsmlError::File {
+                file: files.join(", "),
+                message: format!(
+                    "parts of log `{}` (uid {}) have different indexes",
+                    head.name, head.uid
+                ),
+            });
+        }
+    }
+    let mut mnemonics: Vec<(String, String)> = Vec::new();
+    for p in &parts {
+        for c in &p.curves {
+            match mnemonics.iter().find(|(m, _)| *m == c.mnemonic) {
+                Some((_, unit)) if *unit != c.unit => {
+                    return Err(WitsmlError::File {
+                        file: files.join(", "),
+                        message: format!(
+                            "curve {} of log `{}` is in `{unit}` in one part and `{}` in another",
+                            c.mnemonic, head.name, c.unit
+                        ),
+                    })
+                }
+                Some(_) => {}
+                None => mnemonics.push((c.mnemonic.clone(), c.unit.clone())),
+            }
+        }
+    }
+    // (part, row) in increasing index; stable, so a repeated stamp keeps its first row.
+    let mut order: Vec<(usize, usize)> = parts
+        .iter()
+        .enumerate()
+        .flat_map(|(p, l)| (0..l.index.len()).map(move |r| (p, r)))
+        .collect();
+    order.sort_by(|a, b| parts[a.0].index[a.1].total_cmp(&parts[b.0].index[b.1]));
+    let mut kept: Vec<(usize, usize)> = Vec::with_capacity(order.len());
+    for (p, r) in order {
+        match kept.last() {
+            Some(&(lp, lr)) if parts[lp].index[lr] == parts[p].index[r] => {}
+            _ => kept.push((p, r)),
+        }
+    }
+    let dropped = parts.iter().map(|p| p.index.len()).sum::<usize>() - kept.len();
+    let curves = mnemonics
+        .into_iter()
+        .map(|(mnemonic, unit)| {
+            let per_part: Vec<Option<&LogCurve>> =
+                parts.iter().map(|p| p.curve(&mnemonic)).collect();
+            let values = kept
+                .iter()
+                .map(|&(p, r)| per_part[p].map_or(f64::NAN, |c| c.values[r]))
+                .collect();
+            LogCurve {
+                mnemonic,
+                unit,
+                values,
+            }
+        })
+        .collect();
+    Ok(WitsmlLog {
+        files,
+        uid: head.uid.clone(),
+        name: head.name.clone(),
+        well_uid: head.well_uid.clone(),
+        index_kind: head.index_kind,
+        index_mnemonic: head.index_mnemonic.clone(),
+        index: kept.iter().map(|&(p, r)| parts[p].index[r]).collect(),
+        curves,
+        row_origin: kept
+            .iter()
+            .map(|&(p, r)| (p, parts[p].row_origin[r].1))
+            .collect(),
+        repeated_rows_dropped: dropped,
+    })
+}

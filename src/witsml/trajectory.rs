@@ -1,0 +1,71 @@
+//! `trajectory` objects: survey stations (MD, inclination, azimuth) with the file's own TVD
+//! and north/east displacements, SI.
+
+use super::error::WitsmlError;
+use super::uom::UomQuantity;
+use super::xml::{children, Ctx};
+
+/// One `trajectoryStation` (SI).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrajectoryStation {
+    /// Measured depth (m).
+    pub md_m: f64,
+    /// Inclination (rad).
+    pub incl_rad: f64,
+    /// Azimuth (rad), the file's `aziRef`.
+    pub azi_rad: f64,
+    /// True vertical depth as written in the file (m), if any.
+    pub tvd_m: Option<f64>,
+    /// North displacement as written in the file (m), if any.
+    pub disp_ns_m: Option<f64>,
+    /// East displacement as written in the file (m), if any.
+    pub disp_ew_m: Option<f64>,
+}
+
+/// A `trajectory` object: stations in increasing MD.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    /// The file it came from.
+    pub file: String,
+    /// `uid` attribute.
+    pub uid: String,
+    /// `<name>`.
+    pub name: String,
+    /// `<aziRef>` (e.g. "true north"), if given.
+    pub azi_ref: Option<String>,
+    /// Stations, sorted by MD.
+    pub stations: Vec<TrajectoryStation>,
+}
+
+/// Reads the `trajectory` of a document; at least two stations with MD, incl and azi.
+pub fn read_trajectory(ctx: &Ctx) -> Result<Trajectory, WitsmlError> {
+    let node = ctx.single_object("trajectory")?;
+    let mut stations = Vec::new();
+    for s in children(node, "trajectoryStation") {
+        stations.push(TrajectoryStation {
+            md_m: ctx.required_measure(s, "md", UomQuantity::Length)?,
+            incl_rad: ctx.required_measure(s, "incl", UomQuantity::Angle)?,
+            azi_rad: ctx.required_measure(s, "azi", UomQuantity::Angle)?,
+            tvd_m: ctx.measure(s, "tvd", UomQuantity::Length)?,
+            disp_ns_m: ctx.measure(s, "dispNs", UomQuantity::Length)?,
+            disp_ew_m: ctx.measure(s, "dispEw", UomQuantity::Length)?,
+        });
+    }
+    if stations.len() < 2 {
+        return Err(ctx.err(
+            node,
+            format!(
+                "{} trajectoryStation element(s); a well path needs at least two stations",
+                stations.len()
+            ),
+        ));
+    }
+    stations.sort_by(|a, b| a.md_m.total_cmp(&b.md_m));
+    Ok(Trajectory {
+        file: ctx.file.to_string(),
+        uid: node.attribute("uid").unwrap_or("").to_string(),
+        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        azi_ref: ctx.text(node, "aziRef").map(str::to_string),
+        stations,
+    })
+}

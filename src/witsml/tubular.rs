@@ -1,0 +1,144 @@
+//! `tubular` objects (the string's components, bit end first by `sequence`) and `bhaRun`
+//! objects (which tubular was in the hole from when), SI.
+
+use super::error::WitsmlError;
+use super::time::parse_iso8601_s;
+use super::uom::UomQuantity;
+use super::xml::{child, children, Ctx};
+
+/// One `tubularComponent` (SI).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TubularComponent {
+    /// `typeTubularComp`: "drill pipe", "tubing", "heavy weight drill pipe", "bit", …
+    pub kind: String,
+    /// `sequence`: 1 at the bottom (the bit end).
+    pub sequence: u32,
+    /// Outer diameter (m).
+    pub od_m: f64,
+    /// Inner diameter (m), if given.
+    pub id_m: Option<f64>,
+    /// Length (m).
+    pub len_m: f64,
+    /// Mass per length incl. connections (`wtPerLen`, kg/m), if given.
+    pub wt_per_len_kg_per_m: Option<f64>,
+    /// Average joint length (m), if given.
+    pub joint_length_m: Option<f64>,
+}
+
+/// A `tubular` object: components sorted by `sequence` (bit end first).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tubular {
+    /// The file it came from.
+    pub file: String,
+    /// `uid` attribute.
+    pub uid: String,
+    /// `<name>`.
+    pub name: String,
+    /// Components, bit end first.
+    pub components: Vec<TubularComponent>,
+}
+
+impl Tubular {
+    /// Total length of the components (m).
+    pub fn length_m(&self) -> f64 {
+        self.components.iter().map(|c| c.len_m).sum()
+    }
+}
+
+/// A `bhaRun` object: the tubular it ran and its start and stop times.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BhaRun {
+    /// The file it came from.
+    pub file: String,
+    /// `uid` attribute.
+    pub uid: String,
+    /// `<name>`.
+    pub name: String,
+    /// `uidRef` of `<tubular>`.
+    pub tubular_uid: String,
+    /// `dTimStart` (s since the Unix epoch), if given.
+    pub start_s: Option<f64>,
+    /// `dTimStop` (s since the Unix epoch), if given.
+    pub stop_s: Option<f64>,
+    /// `numStringRun`, if given.
+    pub string_run: Option<u32>,
+}
+
+/// Reads the `tubular` of a document; it must hold at least one component.
+pub fn read_tubular(ctx: &Ctx) -> Result<Tubular, WitsmlError> {
+    let node = ctx.single_object("tubular")?;
+    let mut components = Vec::new();
+    for c in children(node, "tubularComponent") {
+        let seq_node = ctx.required(c, "sequence")?;
+        let sequence: u32 = seq_node
+            .text()
+            .unwrap_or("")
+            .trim()
+            .parse()
+            .map_err(|_| ctx.err(seq_node, "expected a whole number ≥ 1 (1 = the bit end)"))?;
+        let od_m = ctx.required_measure(c, "od", UomQuantity::Length)?;
+        let len_m = ctx.required_measure(c, "len", UomQuantity::Length)?;
+        if od_m <= 0.0 || len_m <= 0.0 {
+            return Err(ctx.err(c, "od and len must be positive"));
+        }
+        let joint_length_m = match ctx.measure(c, "lenJointAv", UomQuantity::Length)? {
+            Some(l) if l > 0.0 => Some(l),
+            _ => None,
+        };
+        components.push(TubularComponent {
+            kind: ctx
+                .text(c, "typeTubularComp")
+                .unwrap_or("unknown")
+                .to_string(),
+            sequence,
+            od_m,
+            id_m: ctx.measure(c, "id", UomQuantity::Length)?,
+            len_m,
+            wt_per_len_kg_per_m: ctx.measure(c, "wtPerLen", UomQuantity::LinearMass)?,
+            joint_length_m,
+        });
+    }
+    if components.is_empty() {
+        return Err(ctx.err(
+            node,
+            "no tubularComponent element: a string needs at least one component",
+        ));
+    }
+    components.sort_by_key(|c| c.sequence);
+    Ok(Tubular {
+        file: ctx.file.to_string(),
+        uid: node.attribute("uid").unwrap_or("").to_string(),
+        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        components,
+    })
+}
+
+/// Reads the `bhaRun` of a document.
+pub fn read_bha_run(ctx: &Ctx) -> Result<BhaRun, WitsmlError> {
+    let node = ctx.single_object("bhaRun")?;
+    let tubular = ctx.required(node, "tubular")?;
+    let tubular_uid = tubular
+        .attribute("uidRef")
+        .ok_or_else(|| ctx.err(tubular, "no uidRef attribute naming the tubular"))?
+        .to_string();
+    let time = |name: &str| -> Result<Option<f64>, WitsmlError> {
+        match child(node, name) {
+            None => Ok(None),
+            Some(c) => {
+                let text = c.text().unwrap_or("").trim();
+                parse_iso8601_s(text).map(Some).ok_or_else(|| {
+                    ctx.err(c, format!("expected an ISO 8601 date-time, found `{text}`"))
+                })
+            }
+        }
+    };
+    Ok(BhaRun {
+        file: ctx.file.to_string(),
+        uid: node.attribute("uid").unwrap_or("").to_string(),
+        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        tubular_uid,
+        start_s: time("dTimStart")?,
+        stop_s: time("dTimStop")?,
+        string_run: ctx.text(node, "numStringRun").and_then(|t| t.parse().ok()),
+    })
+}
