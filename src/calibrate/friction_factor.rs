@@ -12,20 +12,23 @@
 //! monotone and smooth in each factor, so the grid brackets the minimum and the polish
 //! converges to it.
 
-use rayon::prelude::*;
-
 use super::error::CalibrationError;
 use super::fit_quality::rmse;
-use super::least_squares::{minimize, MinimizeOptions};
+use super::hook_load_fit::{
+    bin_hook_load_n, fit_hook_loads, start_params, Efficiency, HookLoadFitOptions, HookLoadParams,
+    SolveCounter,
+};
 use super::toml_fragment::toml_float;
+use super::trip_calibration::fit_bins;
 use crate::measured::{LogKind, MeasuredLog};
 use crate::scenario::Scenario;
 use crate::statics::{solve, TripMode};
 use crate::string::Mesh;
 use crate::units::format_force;
 
-/// Accepted range of a friction factor (dimensionless), as in scenario validation.
-const MU_RANGE: (f64, f64) = (0.0, 2.0);
+/// Width of the depth bins of a CSV or LAS log (m): samples closer than this in bit depth
+/// share one model solve (their median is fitted, weighted by their count).
+pub const BIN_WIDTH_M: f64 = 1.0;
 
 /// What the string was doing while the hook loads were measured.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -68,7 +71,9 @@ pub struct FrictionFactorPoint {
     pub measured_n: f64,
     /// Predicted hook load at the fitted factors (N).
     pub predicted_n: f64,
-    /// 1-based line of the sample in the measured file.
+    /// Samples in the bin (the measured value is their median).
+    pub count: usize,
+    /// 1-based line of the bin's first sample in the measured file.
     pub line: u64,
 }
 
@@ -95,7 +100,12 @@ pub struct FrictionFactorFit {
     pub single_rmse_n: f64,
     /// Block weight included in every predicted hook load (N).
     pub block_weight_n: f64,
-    /// Per measured depth, in file order.
+    /// Samples in the log.
+    pub samples: usize,
+    /// Soft-string solves the fit took (one per bin and trial parameter set, independent of
+    /// the number of samples).
+    pub model_solves: usize,
+    /// Per depth bin, in increasing depth.
     pub points: Vec<FrictionFactorPoint>,
 }
 
@@ -215,67 +225,78 @@ pub fn fit_friction_factor(
             got: distinct,
         });
     }
-    let meshes = meshes_at(scenario, log)?;
-    let masks: Vec<Vec<bool>> = meshes.iter().map(|m| cased_mask(scenario, m)).collect();
-    if separate {
-        identifiable(&masks, &source_name)?;
-    }
-    let measured = log.hook_loads_n();
-    let scale = measured.iter().map(|m| m * m).sum::<f64>();
-    let predict = |cased: f64, open: f64| -> Vec<f64> {
-        let mode = operation.trip_mode(scenario.operation.wob_n);
-        let block = scenario.operation.block_weight_n;
-        meshes
-            .par_iter()
-            .zip(&masks)
-            .map(|(mesh, mask)| {
-                let mu: Vec<f64> = mask.iter().map(|&c| if c { cased } else { open }).collect();
-                solve(mesh, &mu, mode, None).hook_load_n(block)
-            })
-            .collect()
-    };
-    let clamp = |x: f64| x.clamp(MU_RANGE.0, MU_RANGE.1);
-    // Relative sum of squares, so the simplex tolerance is scale-free.
-    let cost = |cased: f64, open: f64| {
-        let p = predict(clamp(cased), clamp(open));
-        p.iter()
-            .zip(&measured)
-            .map(|(p, m)| (p - m) * (p - m))
-            .sum::<f64>()
-            / scale
-    };
-    let single = fit_grid_then_polish(&|x: &[f64]| cost(x[0], x[0]), 1)?;
-    let single_mu = clamp(single[0]);
-    let (cased, open_hole) = if separate {
-        let both = fit_grid_then_polish(&|x: &[f64]| cost(x[0], x[1]), 2)?;
-        (clamp(both[0]), clamp(both[1]))
-    } else {
-        (single_mu, single_mu)
-    };
-    let predicted = predict(cased, open_hole);
-    let single_predicted = predict(single_mu, single_mu);
-    let points = log
+    let samples: Vec<(f64, f64, u64)> = log
         .points
         .iter()
+        .map(|p| (p.md_m.unwrap_or(f64::NAN), p.hook_load_n, p.line))
+        .collect();
+    let (bins, unreachable) = fit_bins(scenario, 0, operation, &samples, BIN_WIDTH_M);
+    if let Some(&(md_m, line)) = unreachable.first() {
+        let top = scenario.sections.last().map_or(0.0, |s| s.length_m);
+        return Err(FrictionFactorError::DepthOutOfRange {
+            source_name,
+            line,
+            md_m,
+            shallowest_m: scenario.operation.bit_md_m - top,
+            deepest_m: scenario.survey.final_md_m(),
+        });
+    }
+    if separate {
+        let masks: Vec<Vec<bool>> = bins.iter().map(|b| b.cased.clone()).collect();
+        identifiable(&masks, &source_name)?;
+    }
+    let counter = SolveCounter::default();
+    let wob = scenario.operation.wob_n;
+    let fit_with = |separate| {
+        let o = HookLoadFitOptions {
+            separate,
+            block_weight_n: scenario.operation.block_weight_n,
+            fit_block_weight: false,
+            efficiency: Efficiency::Fixed {
+                trip_out: 1.0,
+                trip_in: 1.0,
+            },
+        };
+        fit_hook_loads(&bins, &o, start_params(&o), wob, &counter)
+    };
+    let single = fit_with(false);
+    let both = if separate {
+        fit_with(true)
+    } else {
+        single.clone()
+    };
+    let predict = |params: &HookLoadParams| -> Vec<f64> {
+        bins.iter()
+            .map(|b| bin_hook_load_n(b, params, wob, &counter))
+            .collect()
+    };
+    let predicted = predict(&both.params);
+    let single_predicted = predict(&single.params);
+    let measured: Vec<f64> = bins.iter().map(|b| b.measured_n).collect();
+    let points = bins
+        .iter()
         .zip(&predicted)
-        .map(|(p, &predicted_n)| FrictionFactorPoint {
-            md_m: p.md_m.unwrap_or(f64::NAN),
-            measured_n: p.hook_load_n,
+        .map(|(b, &predicted_n)| FrictionFactorPoint {
+            md_m: b.md_m,
+            measured_n: b.measured_n,
             predicted_n,
-            line: p.line,
+            count: b.count,
+            line: b.line,
         })
         .collect();
     Ok(FrictionFactorFit {
         source: source_name,
         operation,
-        friction_factor: single_mu,
+        friction_factor: single.params.mu_cased,
         separate,
-        cased,
-        open_hole,
+        cased: both.params.mu_cased,
+        open_hole: both.params.mu_open,
         rmse_n: rmse(&predicted, &measured),
         mre: mean_relative_error(&predicted, &measured),
         single_rmse_n: rmse(&single_predicted, &measured),
         block_weight_n: scenario.operation.block_weight_n,
+        samples: log.points.len(),
+        model_solves: counter.get(),
         points,
     })
 }
@@ -293,56 +314,6 @@ pub fn mean_relative_error(predicted: &[f64], measured: &[f64]) -> f64 {
         .map(|(p, m)| (p - m).abs() / m)
         .sum::<f64>()
         / n as f64
-}
-
-/// Grid on [0, 1] per factor (21 values for one, 11 × 11 for two), then Nelder–Mead from the
-/// best grid point.
-fn fit_grid_then_polish(
-    cost: &dyn Fn(&[f64]) -> f64,
-    dims: usize,
-) -> Result<Vec<f64>, CalibrationError> {
-    let steps = if dims == 1 { 20 } else { 10 };
-    let axis: Vec<f64> = (0..=steps).map(|i| i as f64 / steps as f64).collect();
-    let grid: Vec<Vec<f64>> = if dims == 1 {
-        axis.iter().map(|&a| vec![a]).collect()
-    } else {
-        axis.iter()
-            .flat_map(|&a| axis.iter().map(move |&b| vec![a, b]))
-            .collect()
-    };
-    let best = grid
-        .iter()
-        .map(|x| (cost(x), x))
-        .min_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, x)| x.clone())
-        .unwrap_or_else(|| vec![0.25; dims]);
-    let step = vec![0.5 / steps as f64; dims];
-    let options = MinimizeOptions {
-        max_iters: 400,
-        sd_tolerance: 1e-24,
-        max_restarts: 3,
-    };
-    Ok(minimize(cost, &[best], &step, options)?.params)
-}
-
-/// The mesh at each measured depth, in log order (in parallel; deterministic).
-fn meshes_at(scenario: &Scenario, log: &MeasuredLog) -> Result<Vec<Mesh>, FrictionFactorError> {
-    let top = scenario.sections.last().map_or(0.0, |s| s.length_m);
-    log.points
-        .par_iter()
-        .map(|p| {
-            let md_m = p.md_m.unwrap_or(f64::NAN);
-            scenario
-                .mesh_at_bit_depth(md_m)
-                .ok_or_else(|| FrictionFactorError::DepthOutOfRange {
-                    source_name: log.source.clone(),
-                    line: p.line,
-                    md_m,
-                    shallowest_m: scenario.operation.bit_md_m - top,
-                    deepest_m: scenario.survey.final_md_m(),
-                })
-        })
-        .collect()
 }
 
 /// Per element: inside casing (by its mid-depth)?

@@ -18,10 +18,12 @@ mod empirical;
 mod error;
 mod fit_quality;
 mod friction_factor;
+pub mod hook_load_fit;
 mod lab_data;
 mod least_squares;
 mod serde_laws;
 mod toml_fragment;
+pub mod trip_calibration;
 
 pub use dahl::{dahl_cycle_mean_coefficient, fit_dahl, DahlFit, DahlFitOptions, DahlTestResult};
 pub use dr::{dieterich_ruina_rmse, fit_dieterich_ruina, DrFit, DrFitOptions};

@@ -3,10 +3,12 @@
 
 use super::super::common::{self, Console};
 use super::finish_outputs;
+use crate::calibrate::hook_load_fit::HookLoadFitOptions;
 use crate::calibrate::{fit_friction_factor, FrictionFactorFit, HookLoadOperation};
-use crate::measured::read_measured;
+use crate::measured::{is_witsml, read_measured_files};
 use crate::report::{provenance, text_table, LineChart, OutputSet, Series, SeriesStyle};
 use crate::units::{format_force, format_length};
+use crate::units::{parse_quantity, Dimension, UnitSystem};
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use serde_json::json;
@@ -36,17 +38,36 @@ impl From<OperationArg> for HookLoadOperation {
 /// Fit the Coulomb friction factor (one, or cased and open hole) to measured hook loads.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "At each measured bit depth the scenario's string is shortened or lengthened at its top section and the soft-string statics give the hook load (axial force at the surface plus the block weight).\nMeasured data: CSV with a depth column (md_m or md_ft) and a hook-load column (hook_load_N, hook_load_kN or hook_load_klbf), or LAS 2.0 with curves HKLD and DEPT/DMEA/DBTM.\nWrites reports/<scenario>/calibrate-friction-factor.svg, .json and .toml (a [wellbore] + [friction] fragment).\nJSON keys: friction_factor, friction_factor_cased, friction_factor_open_hole, rmse (N), rmse_N, mre.\n\nExample:\n  hotadvisor calibrate friction-factor scenarios/well-xx1.toml --measured slackoff.csv --operation slackoff --json -"
+    after_help = "At each measured bit depth the scenario's string is shortened or lengthened at its top section and the soft-string statics give the hook load (axial force at the surface plus the block weight).\nMeasured data: CSV with a depth column (md_m or md_ft) and a hook-load column (hook_load_N, hook_load_kN or hook_load_klbf), or LAS 2.0 with curves HKLD and DEPT/DMEA/DBTM.\nWrites reports/<scenario>/calibrate-friction-factor.svg, .json and .toml (a [wellbore] + [friction] fragment).\nJSON keys: friction_factor, friction_factor_cased, friction_factor_open_hole, rmse (N), rmse_N, mre, model_solves.\nSamples are binned by bit depth (1 m bins for CSV/LAS, --bin-width for WITSML; the median of each bin, weighted by its count), so the model is solved once per bin and trial parameter set, not per sample.\nWITSML time logs (several files = the parts of one log): the trips are found from the bit-depth rate (rows with flow, rotation above 5 rpm, in slips or a stationary bit dropped) and listed; --segments picks some. Joint fit of both directions plus per-direction friction factors, parameter correlation, RMS per segment, leave-one-segment-out; also writes calibrate-friction-factor.html. JSON adds block_weight_N, rms_N, by_direction.trip_out/trip_in, segments, leave_one_out, correlation.\n\nExamples:\n  hotadvisor calibrate friction-factor scenarios/well-xx1.toml --measured slackoff.csv --operation slackoff --json -\n  hotadvisor calibrate friction-factor scenarios/volve-f4-tubing-on-dp.toml --measured ../shared/data/volve-witsml/f4/log-gwdtime-*.xml --segments 2,3,4,5,6 --fit-block-weight"
 )]
 pub struct FrictionFactorArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
-    /// Measured hook loads against bit depth (CSV or LAS 2.0).
-    #[arg(long, value_name = "FILE")]
-    pub measured: PathBuf,
-    /// What the string was doing while the hook loads were measured.
+    /// Measured hook loads: one CSV or LAS 2.0 file against bit depth, or WITSML log files
+    /// (the parts of one log, any order).
+    #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
+    pub measured: Vec<PathBuf>,
+    /// What the string was doing while the hook loads were measured (CSV and LAS; a WITSML
+    /// time log is cut into trips and each trip's direction comes from the bit-depth rate).
     #[arg(long, value_enum)]
-    pub operation: OperationArg,
+    pub operation: Option<OperationArg>,
+    /// WITSML: the trip segments to fit, by number as listed (comma-separated) [default: all].
+    #[arg(long, value_delimiter = ',', value_name = "N,...")]
+    pub segments: Vec<usize>,
+    /// WITSML: fit the block weight too (else it is held).
+    #[arg(long)]
+    pub fit_block_weight: bool,
+    /// WITSML: block weight held (or the fit's start): a quantity, or `log` for the log's
+    /// empty-hook reading [default: the scenario's].
+    #[arg(long, value_name = "QTY|log")]
+    pub block_weight: Option<String>,
+    /// WITSML: hook-load factor per direction (deadline sensor and sheave efficiency):
+    /// `none`, `fit`, or `OUT,IN` [default: none].
+    #[arg(long, value_name = "none|fit|OUT,IN", default_value = "none")]
+    pub efficiency: String,
+    /// WITSML: depth bin width (m).
+    #[arg(long, value_name = "M", default_value_t = 20.0)]
+    pub bin_width: f64,
     /// Fit the cased-hole and open-hole factors separately (needs casing in [wellbore]).
     #[arg(long)]
     pub separate: bool,
@@ -58,18 +79,66 @@ pub struct FrictionFactorArgs {
     pub out: Option<PathBuf>,
 }
 
+fn usage(message: String) -> anyhow::Error {
+    super::super::common::Exit { code: 2, message }.into()
+}
+
 /// Run `calibrate friction-factor`.
 pub fn run(args: FrictionFactorArgs) -> Result<()> {
+    if !(args.bin_width.is_finite() && args.bin_width > 0.0 && args.bin_width <= 1000.0) {
+        return Err(usage(format!(
+            "--bin-width: expected more than 0 and at most 1000 m, found {}",
+            args.bin_width
+        )));
+    }
+    let efficiency =
+        super::trips::parse_efficiency(&args.efficiency).map_err(|e| usage(e.to_string()))?;
+    let witsml = args.measured.iter().any(|p| is_witsml(p));
+    let operation = match (args.operation, witsml) {
+        (Some(op), false) => op,
+        (None, false) => {
+            return Err(usage(
+                "--operation is required for a CSV or LAS log (slackoff, pickup or sliding)".into(),
+            ))
+        }
+        (_, true) => {
+            let scenario = common::load_scenario(&args.scenario)?;
+            let (block_weight_n, from_log) = match args.block_weight.as_deref() {
+                None => (scenario.operation.block_weight_n, false),
+                Some("log") => (0.0, true),
+                Some(q) => (
+                    parse_quantity(q, Dimension::Force, UnitSystem::Si)
+                        .map_err(|e| usage(format!("--block-weight: {e} (or `log`)")))?,
+                    false,
+                ),
+            };
+            return super::trips::run(super::trips::TripArgs {
+                scenario: &scenario,
+                measured: &args.measured,
+                segments: &args.segments,
+                bin_width_m: args.bin_width,
+                options: HookLoadFitOptions {
+                    separate: args.separate,
+                    block_weight_n,
+                    fit_block_weight: args.fit_block_weight,
+                    efficiency,
+                },
+                block_weight_from_log: from_log,
+                json: &args.json,
+                out: &args.out,
+            });
+        }
+    };
     let scenario = common::load_scenario(&args.scenario)?;
     let console = Console::new(&args.json, false);
-    let log = read_measured(&args.measured)?;
+    let log = read_measured_files(&args.measured)?;
     if log.skipped_rows > 0 {
         console.warn(format!(
             "{}: {} row(s) skipped (NULL or empty hook load or depth)",
             log.source, log.skipped_rows
         ));
     }
-    let fit = fit_friction_factor(&scenario, &log, args.operation.into(), args.separate)?;
+    let fit = fit_friction_factor(&scenario, &log, operation.into(), args.separate)?;
     console.line(format!(
         "Friction factor fitted to {} hook loads ({}) from {} on {}",
         fit.points.len(),
@@ -138,7 +207,7 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
 }
 
 fn fit_json(fit: &FrictionFactorFit, scenario: &crate::scenario::Scenario) -> serde_json::Value {
-    let points: Vec<serde_json::Value> = fit.points.iter().map(|p| json!({ "md_m": p.md_m, "measured_N": p.measured_n, "predicted_N": p.predicted_n, "line": p.line })).collect();
+    let points: Vec<serde_json::Value> = fit.points.iter().map(|p| json!({ "md_m": p.md_m, "measured_N": p.measured_n, "predicted_N": p.predicted_n, "count": p.count, "line": p.line })).collect();
     json!({
         "scenario": scenario.name,
         "source": fit.source,
@@ -149,6 +218,9 @@ fn fit_json(fit: &FrictionFactorFit, scenario: &crate::scenario::Scenario) -> se
         "friction_factor_open_hole": fit.open_hole,
         "rmse": fit.rmse_n,
         "rmse_N": fit.rmse_n,
+        "rms_N": fit.rmse_n,
+        "samples": fit.samples,
+        "model_solves": fit.model_solves,
         "mre": fit.mre,
         "single_rmse_N": fit.single_rmse_n,
         "block_weight_N": fit.block_weight_n,

@@ -4,6 +4,7 @@
 
 mod friction_factor;
 mod lab;
+mod trips;
 
 use super::common;
 use anyhow::Result;

@@ -1,0 +1,311 @@
+//! Friction factors from a tripping log cut into segments (issue 12 item 4): every segment's
+//! samples binned by bit depth, fitted jointly (both directions, one set of parameters) and
+//! per direction (friction factors only, the other parameters at the joint values), with the
+//! RMS error per segment and a leave-one-segment-out check (each segment predicted from a
+//! fit to the others). Bins where the scenario's string cannot reach are left out and
+//! listed.
+
+use super::friction_factor::{mean_relative_error, FrictionFactorError, HookLoadOperation};
+use super::hook_load_fit::{
+    bin_hook_load_n, fit_hook_loads, start_params, Efficiency, FitBin, HookLoadFit,
+    HookLoadFitOptions, SolveCounter,
+};
+use crate::measured::bins::bin_by_depth;
+use crate::measured::trips::{TripDirection, TripSegment};
+use crate::scenario::Scenario;
+use rayon::prelude::*;
+
+/// One segment at the joint fit.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SegmentFit {
+    /// The segment's number.
+    pub number: usize,
+    /// Its direction.
+    pub direction: TripDirection,
+    /// First kept sample's time (s since the Unix epoch).
+    pub start_s: f64,
+    /// Last kept sample's time (s since the Unix epoch).
+    pub end_s: f64,
+    /// Bit depth at the start (m MD).
+    pub bit_md_from_m: f64,
+    /// Bit depth at the end (m MD).
+    pub bit_md_to_m: f64,
+    /// Samples used (in bins the string reaches).
+    pub points: usize,
+    /// Bins used.
+    pub bins: usize,
+    /// Sample-weighted RMS error at the joint fit (N).
+    pub rms_n: f64,
+    /// Sample-weighted mean error, predicted − measured (N).
+    pub mean_error_n: f64,
+}
+
+/// One segment predicted from a fit to the other segments.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LeaveOneOut {
+    /// The segment left out.
+    pub number: usize,
+    /// Its direction.
+    pub direction: TripDirection,
+    /// Its samples.
+    pub points: usize,
+    /// Friction factor fitted without it (cased, or the one factor).
+    pub friction_factor: f64,
+    /// Sample-weighted mean error on it, predicted − measured (N).
+    pub mean_error_n: f64,
+    /// Sample-weighted RMS error on it (N).
+    pub rms_n: f64,
+    /// Mean relative error on its bins.
+    pub mre: f64,
+}
+
+/// One bin at the joint fit, for charts and JSON.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct BinFit {
+    /// Segment number.
+    pub segment: usize,
+    /// Direction.
+    pub direction: TripDirection,
+    /// Bit depth (m MD).
+    pub md_m: f64,
+    /// Median measured hook load (N).
+    pub measured_n: f64,
+    /// Predicted hook load at the joint fit (N).
+    pub predicted_n: f64,
+    /// Samples.
+    pub count: usize,
+}
+
+/// The calibration of a tripping log.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct TripCalibration {
+    /// Both directions, one parameter set.
+    pub joint: HookLoadFit,
+    /// Trip out only (friction factors fitted, the rest at the joint values), if any bins.
+    pub trip_out: Option<HookLoadFit>,
+    /// Trip in only, if any bins.
+    pub trip_in: Option<HookLoadFit>,
+    /// Per segment at the joint fit.
+    pub segments: Vec<SegmentFit>,
+    /// Leave-one-segment-out (with two or more segments).
+    pub leave_one_out: Vec<LeaveOneOut>,
+    /// Every bin at the joint fit.
+    pub bins: Vec<BinFit>,
+    /// Bins left out because the string cannot be built with the bit there: (segment, MD m).
+    pub unreachable_bins: Vec<(usize, f64)>,
+    /// Bin width used (m).
+    pub bin_width_m: f64,
+    /// Soft-string solves the whole calibration took.
+    pub model_solves: usize,
+}
+
+/// The operation of a direction.
+pub fn operation_of(direction: TripDirection) -> HookLoadOperation {
+    match direction {
+        TripDirection::TripOut => HookLoadOperation::PickUp,
+        TripDirection::TripIn => HookLoadOperation::SlackOff,
+    }
+}
+
+/// Bins of one group of (md, hook load, line) samples with their meshes; depths the string
+/// cannot reach come back separately.
+pub fn fit_bins(
+    scenario: &Scenario,
+    group: usize,
+    operation: HookLoadOperation,
+    samples: &[(f64, f64, u64)],
+    bin_width_m: f64,
+) -> (Vec<FitBin>, Vec<(f64, u64)>) {
+    let bins = bin_by_depth(samples, bin_width_m);
+    let built: Vec<(crate::measured::bins::DepthBin, Option<crate::string::Mesh>)> = bins
+        .into_par_iter()
+        .map(|b| {
+            let mesh = scenario.mesh_at_bit_depth(b.md_m);
+            (b, mesh)
+        })
+        .collect();
+    let mut fit = Vec::new();
+    let mut unreachable = Vec::new();
+    for (b, mesh) in built {
+        match mesh {
+            Some(mesh) => {
+                let cased = (0..mesh.elements())
+                    .map(|e| scenario.wellbore.is_cased_at(mesh.element_mid_md_m(e)))
+                    .collect();
+                fit.push(FitBin {
+                    group,
+                    operation,
+                    md_m: b.md_m,
+                    measured_n: b.hook_load_n,
+                    count: b.count,
+                    line: b.line,
+                    mesh,
+                    cased,
+                });
+            }
+            None => unreachable.push((b.md_m, b.line)),
+        }
+    }
+    (fit, unreachable)
+}
+
+/// Calibrates on `segments` (see the module documentation).
+pub fn calibrate_trips(
+    scenario: &Scenario,
+    segments: &[TripSegment],
+    bin_width_m: f64,
+    options: &HookLoadFitOptions,
+) -> Result<TripCalibration, FrictionFactorError> {
+    let counter = SolveCounter::default();
+    let wob = scenario.operation.wob_n;
+    let mut bins = Vec::new();
+    let mut unreachable_bins = Vec::new();
+    for s in segments {
+        let samples: Vec<(f64, f64, u64)> = s
+            .samples
+            .iter()
+            .map(|x| (x.bit_md_m, x.hook_load_n, x.row as u64))
+            .collect();
+        let (b, u) = fit_bins(
+            scenario,
+            s.number,
+            operation_of(s.direction),
+            &samples,
+            bin_width_m,
+        );
+        bins.extend(b);
+        unreachable_bins.extend(u.into_iter().map(|(md, _)| (s.number, md)));
+    }
+    if bins.len() < 1 + usize::from(options.separate) {
+        return Err(FrictionFactorError::TooFewPoints {
+            source_name: "the trip segments".into(),
+            factors: 1 + usize::from(options.separate),
+            got: bins.len(),
+        });
+    }
+    let joint = fit_hook_loads(&bins, options, start_params(options), wob, &counter);
+    let per_direction = |op: HookLoadOperation| -> Option<HookLoadFit> {
+        let sub: Vec<FitBin> = bins.iter().filter(|b| b.operation == op).cloned().collect();
+        if sub.is_empty() {
+            return None;
+        }
+        let held = HookLoadFitOptions {
+            fit_block_weight: false,
+            efficiency: Efficiency::Fixed {
+                trip_out: joint.params.efficiency_out,
+                trip_in: joint.params.efficiency_in,
+            },
+            block_weight_n: joint.params.block_weight_n,
+            ..*options
+        };
+        Some(fit_hook_loads(&sub, &held, joint.params, wob, &counter))
+    };
+    let trip_out = per_direction(HookLoadOperation::PickUp);
+    let trip_in = per_direction(HookLoadOperation::SlackOff);
+    let predicted: Vec<f64> = bins
+        .iter()
+        .map(|b| bin_hook_load_n(b, &joint.params, wob, &counter))
+        .collect();
+    let stats = |idx: &[usize], pred: &[f64]| -> (usize, f64, f64) {
+        let n: usize = idx.iter().map(|&i| bins[i].count).sum();
+        let w = |i: usize| bins[i].count as f64;
+        let mean = idx
+            .iter()
+            .map(|&i| w(i) * (pred[i] - bins[i].measured_n))
+            .sum::<f64>()
+            / n.max(1) as f64;
+        let rms = (idx
+            .iter()
+            .map(|&i| w(i) * (pred[i] - bins[i].measured_n).powi(2))
+            .sum::<f64>()
+            / n.max(1) as f64)
+            .sqrt();
+        (n, mean, rms)
+    };
+    let of_segment = |number: usize| -> Vec<usize> {
+        (0..bins.len())
+            .filter(|&i| bins[i].group == number)
+            .collect()
+    };
+    let segment_fits = segments
+        .iter()
+        .map(|s| {
+            let idx = of_segment(s.number);
+            let (points, mean_error_n, rms_n) = stats(&idx, &predicted);
+            SegmentFit {
+                number: s.number,
+                direction: s.direction,
+                start_s: s.start_s,
+                end_s: s.end_s,
+                bit_md_from_m: s.bit_md_from_m,
+                bit_md_to_m: s.bit_md_to_m,
+                points,
+                bins: idx.len(),
+                rms_n,
+                mean_error_n,
+            }
+        })
+        .collect();
+    let leave_one_out = if segments.len() < 2 {
+        Vec::new()
+    } else {
+        segments
+            .iter()
+            .filter_map(|s| {
+                let idx = of_segment(s.number);
+                let rest: Vec<FitBin> = bins
+                    .iter()
+                    .filter(|b| b.group != s.number)
+                    .cloned()
+                    .collect();
+                if idx.is_empty() || rest.is_empty() {
+                    return None;
+                }
+                let fit = fit_hook_loads(&rest, options, joint.params, wob, &counter);
+                let mut pred = vec![f64::NAN; bins.len()];
+                for &i in &idx {
+                    pred[i] = bin_hook_load_n(&bins[i], &fit.params, wob, &counter);
+                }
+                let (points, mean_error_n, rms_n) = stats(&idx, &pred);
+                let p: Vec<f64> = idx.iter().map(|&i| pred[i]).collect();
+                let m: Vec<f64> = idx.iter().map(|&i| bins[i].measured_n).collect();
+                Some(LeaveOneOut {
+                    number: s.number,
+                    direction: s.direction,
+                    points,
+                    friction_factor: fit.params.mu_cased,
+                    mean_error_n,
+                    rms_n,
+                    mre: mean_relative_error(&p, &m),
+                })
+            })
+            .collect()
+    };
+    let direction_of = |op: HookLoadOperation| match op {
+        HookLoadOperation::PickUp => TripDirection::TripOut,
+        _ => TripDirection::TripIn,
+    };
+    let bin_fits = bins
+        .iter()
+        .zip(&predicted)
+        .map(|(b, &p)| BinFit {
+            segment: b.group,
+            direction: direction_of(b.operation),
+            md_m: b.md_m,
+            measured_n: b.measured_n,
+            predicted_n: p,
+            count: b.count,
+        })
+        .collect();
+    Ok(TripCalibration {
+        joint,
+        trip_out,
+        trip_in,
+        segments: segment_fits,
+        leave_one_out,
+        bins: bin_fits,
+        unreachable_bins,
+        bin_width_m,
+        model_solves: counter.get(),
+    })
+}
