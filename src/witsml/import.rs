@@ -64,9 +64,19 @@ pub struct Imported {
 }
 
 fn folder_error(objects: &WellObjects, message: String) -> WitsmlError {
+    let skipped = if objects.skipped.is_empty() {
+        String::new()
+    } else {
+        let list: Vec<String> = objects
+            .skipped
+            .iter()
+            .map(|(f, why)| format!("{f}: {why}"))
+            .collect();
+        format!(" (files not read: {})", list.join("; "))
+    };
     WitsmlError::File {
         file: objects.dir.display().to_string(),
-        message,
+        message: format!("{message}{skipped}"),
     }
 }
 

@@ -1,0 +1,2 @@
+md_m,hook_load_kN
+1000,500

@@ -1,0 +1,10 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<trajectorys xmlns="http://www.witsml.org/schemas/1series" version="1.4.1.1">
+  <trajectory uidWell="w1" uidWellbore="b1" uid="t1">
+    <name>test trajectory</name>
+    <aziRef>true north</aziRef>
+    <trajectoryStation uid="s0"><md uom="m">0</md><tvd uom="m">0</tvd><incl uom="rad">0</incl><azi uom="rad">0</azi></trajectoryStation>
+    <trajectoryStation uid="s1"><md uom="ft">1640.41994750656</md><incl uom="dega">0</incl><azi uom="dega">0</azi></trajectoryStation>
+    <trajectoryStation uid="s2"><md uom="m">1500</md><incl uom="dega">30</incl><azi uom="dega">90</azi></trajectoryStation>
+  </trajectory>
+</trajectorys>
