@@ -3,7 +3,7 @@
 
 use super::common::{self, Console};
 use crate::dynamics::FrictionScheme;
-use crate::measured::{read_measured, LogKind, MeasuredLog};
+use crate::measured::{read_measured_files, LogKind, MeasuredLog};
 use crate::report::{provenance, text_table, LineChart, OutputSet, Series, SeriesStyle};
 use crate::units::format_force;
 use crate::validate::{validate, ValidateOptions, Validation};
@@ -20,9 +20,14 @@ use std::path::PathBuf;
 pub struct ValidateArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
-    /// Measured hook loads against bit depth or time (CSV or LAS 2.0).
-    #[arg(long, value_name = "FILE")]
-    pub measured: PathBuf,
+    /// Measured hook loads against bit depth or time (CSV or LAS 2.0), or WITSML log files
+    /// (the parts of one log; a time log's trip samples are compared against bit depth).
+    #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
+    pub measured: Vec<PathBuf>,
+    /// WITSML time log: the trip segments to compare, by number as `calibrate
+    /// friction-factor` lists them (comma-separated) [default: all].
+    #[arg(long, value_delimiter = ',', value_name = "N,...")]
+    pub segments: Vec<usize>,
     /// Most samples compared against depth (one dynamic run per scheme and sample).
     #[arg(long, default_value_t = 10, value_name = "N")]
     pub max_points: usize,
@@ -59,7 +64,22 @@ pub fn run(args: ValidateArgs) -> Result<()> {
     }
     let scenario = common::load_scenario(&args.scenario)?;
     let console = Console::new(&args.json, false);
-    let log = read_measured(&args.measured)?;
+    let log = if args.segments.is_empty() {
+        read_measured_files(&args.measured)?
+    } else {
+        let witsml = crate::witsml::read_log_files(&args.measured)?;
+        let trips = crate::witsml::measured::trip_log(
+            &witsml,
+            crate::measured::trips::TripOptions::with_block_weight(0.0),
+        )?;
+        let count = trips.segmentation.segments.len();
+        if let Some(k) = args.segments.iter().find(|&&k| k == 0 || k > count) {
+            anyhow::bail!(
+                "--segments: segment {k} does not exist; the log has {count} trip segment(s)"
+            );
+        }
+        trips.measured_log(&args.segments)
+    };
     if log.skipped_rows > 0 {
         console.warn(format!(
             "{}: {} row(s) skipped (NULL or empty hook load or index)",
