@@ -428,11 +428,14 @@ fn bad_witsml_files_name_file_and_element() {
 fn bad_witsml_logs_fail_cleanly_in_calibrate() {
     let work = tempfile::tempdir().unwrap();
     let scenario = repo("scenarios/well-xx1.toml");
-    for (file, what) in [
-        ("log-no-hookload.xml", "no hook-load curve"),
-        ("log-no-bitdepth.xml", "no bit-depth curve"),
-        ("log-bad-row.xml", "2 values on a row"),
-        ("not-xml.xml", "not well-formed XML"),
+    for (file, expected) in [
+        ("log-no-hookload.xml", &["no hook-load curve"][..]),
+        ("log-no-bitdepth.xml", &["no bit-depth curve"]),
+        (
+            "log-bad-row.xml",
+            &["2 values on a row", "log-bad-row.xml:7:", "<logData/data>"],
+        ),
+        ("not-xml.xml", &["not well-formed XML"]),
     ] {
         let path = fixture(file);
         let err = failure(
@@ -445,21 +448,43 @@ fn bad_witsml_logs_fail_cleanly_in_calibrate() {
                 path.to_str().unwrap(),
             ],
         );
-        assert!(err.contains(file) && err.contains(what), "{file}: {err}");
+        for e in expected {
+            assert!(
+                err.contains(file) && err.contains(e),
+                "{file}: `{e}` not in {err}"
+            );
+        }
     }
-    let path = fixture("log-bad-row.xml");
-    let err = failure(
-        work.path(),
-        &[
-            "calibrate",
-            "friction-factor",
-            scenario.to_str().unwrap(),
-            "--measured",
-            path.to_str().unwrap(),
-        ],
-    );
+}
+
+#[test]
+fn validate_on_f4_trips_and_separate_factors_refused_inside_casing() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut cmd = hotadvisor(dir.path());
+    cmd.arg("validate")
+        .arg(repo("scenarios/volve-f4-tubing-on-dp.toml"))
+        .arg("--measured")
+        .args(gwdtime())
+        .args(["--segments", "2,3,4,5,6", "--json", "-", "--out"])
+        .arg(dir.path().join("v"));
+    let v = json_stdout(&mut cmd);
+    assert_eq!(v["kind"], "trips");
+    assert_eq!(v["compared_points"], 246);
+    let mre = v["schemes"]["coulomb"]["mre"].as_f64().unwrap();
+    assert!(mre > 0.0 && mre < 0.1, "{mre}");
+    let scenario = repo("scenarios/volve-f4-tubing-on-dp.toml");
+    let mut args = vec![
+        "calibrate".to_string(),
+        "friction-factor".into(),
+        scenario.display().to_string(),
+        "--measured".into(),
+    ];
+    args.extend(gwdtime().iter().map(|p| p.display().to_string()));
+    args.extend(["--segments".into(), "3,5".into(), "--separate".into()]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let err = failure(dir.path(), &args);
     assert!(
-        err.contains("log-bad-row.xml:7:") && err.contains("<logData/data>"),
+        err.contains("open-hole friction factor cannot be fitted"),
         "{err}"
     );
 }

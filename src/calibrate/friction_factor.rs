@@ -324,7 +324,10 @@ fn cased_mask(scenario: &Scenario, mesh: &Mesh) -> Vec<bool> {
 }
 
 /// Both factors must act on some element at some depth.
-fn identifiable(masks: &[Vec<bool>], source_name: &str) -> Result<(), FrictionFactorError> {
+pub(super) fn identifiable(
+    masks: &[Vec<bool>],
+    source_name: &str,
+) -> Result<(), FrictionFactorError> {
     let any_cased = masks.iter().any(|m| m.iter().any(|&c| c));
     let any_open = masks.iter().any(|m| m.iter().any(|&c| !c));
     let fail = |which, reason: &str| FrictionFactorError::NotIdentifiable {

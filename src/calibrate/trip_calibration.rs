@@ -5,10 +5,12 @@
 //! fit to the others). Bins where the scenario's string cannot reach are left out and
 //! listed.
 
-use super::friction_factor::{mean_relative_error, FrictionFactorError, HookLoadOperation};
+use super::friction_factor::{
+    identifiable, mean_relative_error, FrictionFactorError, HookLoadOperation,
+};
 use super::hook_load_fit::{
     bin_hook_load_n, fit_hook_loads, start_params, Efficiency, FitBin, HookLoadFit,
-    HookLoadFitOptions, SolveCounter,
+    HookLoadFitOptions, HookLoadParams, SolveCounter,
 };
 use crate::measured::bins::bin_by_depth;
 use crate::measured::trips::{TripDirection, TripSegment};
@@ -149,17 +151,14 @@ pub fn fit_bins(
     (fit, unreachable)
 }
 
-/// Calibrates on `segments` (see the module documentation).
-pub fn calibrate_trips(
+/// The bins of every segment, and the (segment, MD) of bins the string cannot reach.
+fn segment_bins(
     scenario: &Scenario,
     segments: &[TripSegment],
     bin_width_m: f64,
-    options: &HookLoadFitOptions,
-) -> Result<TripCalibration, FrictionFactorError> {
-    let counter = SolveCounter::default();
-    let wob = scenario.operation.wob_n;
+) -> (Vec<FitBin>, Vec<(usize, f64)>) {
     let mut bins = Vec::new();
-    let mut unreachable_bins = Vec::new();
+    let mut unreachable = Vec::new();
     for s in segments {
         let samples: Vec<(f64, f64, u64)> = s
             .samples
@@ -174,14 +173,146 @@ pub fn calibrate_trips(
             bin_width_m,
         );
         bins.extend(b);
-        unreachable_bins.extend(u.into_iter().map(|(md, _)| (s.number, md)));
+        unreachable.extend(u.into_iter().map(|(md, _)| (s.number, md)));
     }
+    (bins, unreachable)
+}
+
+/// (samples, weighted mean error, weighted RMS error) of bins `idx` predicted as `pred`.
+fn error_stats(bins: &[FitBin], idx: &[usize], pred: &[f64]) -> (usize, f64, f64) {
+    let n: usize = idx.iter().map(|&i| bins[i].count).sum();
+    let w = |i: usize| bins[i].count as f64;
+    let mean = idx
+        .iter()
+        .map(|&i| w(i) * (pred[i] - bins[i].measured_n))
+        .sum::<f64>()
+        / n.max(1) as f64;
+    let rms = (idx
+        .iter()
+        .map(|&i| w(i) * (pred[i] - bins[i].measured_n).powi(2))
+        .sum::<f64>()
+        / n.max(1) as f64)
+        .sqrt();
+    (n, mean, rms)
+}
+
+fn of_segment(bins: &[FitBin], number: usize) -> Vec<usize> {
+    (0..bins.len())
+        .filter(|&i| bins[i].group == number)
+        .collect()
+}
+
+/// Per-segment figures and per-bin values of `bins` predicted as `predicted`.
+fn segment_figures(
+    bins: &[FitBin],
+    segments: &[TripSegment],
+    predicted: &[f64],
+) -> (Vec<SegmentFit>, Vec<BinFit>) {
+    let figures = segments
+        .iter()
+        .map(|s| {
+            let idx = of_segment(bins, s.number);
+            let (points, mean_error_n, rms_n) = error_stats(bins, &idx, predicted);
+            SegmentFit {
+                number: s.number,
+                direction: s.direction,
+                start_s: s.start_s,
+                end_s: s.end_s,
+                bit_md_from_m: s.bit_md_from_m,
+                bit_md_to_m: s.bit_md_to_m,
+                points,
+                bins: idx.len(),
+                rms_n,
+                mean_error_n,
+            }
+        })
+        .collect();
+    let bin_fits = bins
+        .iter()
+        .zip(predicted)
+        .map(|(b, &p)| BinFit {
+            segment: b.group,
+            direction: match b.operation {
+                HookLoadOperation::PickUp => TripDirection::TripOut,
+                _ => TripDirection::TripIn,
+            },
+            md_m: b.md_m,
+            measured_n: b.measured_n,
+            predicted_n: p,
+            count: b.count,
+        })
+        .collect();
+    (figures, bin_fits)
+}
+
+/// The model at given parameters against a tripping log (`validate` on trips).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct TripPrediction {
+    /// The parameters used.
+    pub params: HookLoadParams,
+    /// Per segment.
+    pub segments: Vec<SegmentFit>,
+    /// Every bin.
+    pub bins: Vec<BinFit>,
+    /// Sample-weighted RMS error over all bins (N).
+    pub rms_n: f64,
+    /// Mean relative error of the bin medians.
+    pub mre: f64,
+    /// Samples compared.
+    pub points: usize,
+    /// Bins left out because the string cannot be built with the bit there: (segment, MD m).
+    pub unreachable_bins: Vec<(usize, f64)>,
+}
+
+/// The model at `params` (pick-up for trip-out bins, slack-off for trip-in bins) against the
+/// binned segments.
+pub fn predict_trips(
+    scenario: &Scenario,
+    segments: &[TripSegment],
+    bin_width_m: f64,
+    params: &HookLoadParams,
+) -> TripPrediction {
+    let counter = SolveCounter::default();
+    let (bins, unreachable_bins) = segment_bins(scenario, segments, bin_width_m);
+    let predicted: Vec<f64> = bins
+        .par_iter()
+        .map(|b| bin_hook_load_n(b, params, scenario.operation.wob_n, &counter))
+        .collect();
+    let all: Vec<usize> = (0..bins.len()).collect();
+    let (points, _, rms_n) = error_stats(&bins, &all, &predicted);
+    let measured: Vec<f64> = bins.iter().map(|b| b.measured_n).collect();
+    let (segments, bins) = segment_figures(&bins, segments, &predicted);
+    TripPrediction {
+        params: *params,
+        segments,
+        bins,
+        rms_n,
+        mre: mean_relative_error(&predicted, &measured),
+        points,
+        unreachable_bins,
+    }
+}
+
+/// Calibrates on `segments` (see the module documentation).
+pub fn calibrate_trips(
+    scenario: &Scenario,
+    segments: &[TripSegment],
+    bin_width_m: f64,
+    options: &HookLoadFitOptions,
+) -> Result<TripCalibration, FrictionFactorError> {
+    let counter = SolveCounter::default();
+    let wob = scenario.operation.wob_n;
+    let (bins, unreachable_bins) = segment_bins(scenario, segments, bin_width_m);
     if bins.len() < 1 + usize::from(options.separate) {
         return Err(FrictionFactorError::TooFewPoints {
             source_name: "the trip segments".into(),
             factors: 1 + usize::from(options.separate),
             got: bins.len(),
         });
+    }
+    if options.separate {
+        let masks: Vec<Vec<bool>> = bins.iter().map(|b| b.cased.clone()).collect();
+        identifiable(&masks, "the trip segments")?;
     }
     let joint = fit_hook_loads(&bins, options, start_params(options), wob, &counter);
     let per_direction = |op: HookLoadOperation| -> Option<HookLoadFit> {
@@ -206,53 +337,14 @@ pub fn calibrate_trips(
         .iter()
         .map(|b| bin_hook_load_n(b, &joint.params, wob, &counter))
         .collect();
-    let stats = |idx: &[usize], pred: &[f64]| -> (usize, f64, f64) {
-        let n: usize = idx.iter().map(|&i| bins[i].count).sum();
-        let w = |i: usize| bins[i].count as f64;
-        let mean = idx
-            .iter()
-            .map(|&i| w(i) * (pred[i] - bins[i].measured_n))
-            .sum::<f64>()
-            / n.max(1) as f64;
-        let rms = (idx
-            .iter()
-            .map(|&i| w(i) * (pred[i] - bins[i].measured_n).powi(2))
-            .sum::<f64>()
-            / n.max(1) as f64)
-            .sqrt();
-        (n, mean, rms)
-    };
-    let of_segment = |number: usize| -> Vec<usize> {
-        (0..bins.len())
-            .filter(|&i| bins[i].group == number)
-            .collect()
-    };
-    let segment_fits = segments
-        .iter()
-        .map(|s| {
-            let idx = of_segment(s.number);
-            let (points, mean_error_n, rms_n) = stats(&idx, &predicted);
-            SegmentFit {
-                number: s.number,
-                direction: s.direction,
-                start_s: s.start_s,
-                end_s: s.end_s,
-                bit_md_from_m: s.bit_md_from_m,
-                bit_md_to_m: s.bit_md_to_m,
-                points,
-                bins: idx.len(),
-                rms_n,
-                mean_error_n,
-            }
-        })
-        .collect();
+    let (segment_fits, bin_fits) = segment_figures(&bins, segments, &predicted);
     let leave_one_out = if segments.len() < 2 {
         Vec::new()
     } else {
         segments
             .iter()
             .filter_map(|s| {
-                let idx = of_segment(s.number);
+                let idx = of_segment(&bins, s.number);
                 let rest: Vec<FitBin> = bins
                     .iter()
                     .filter(|b| b.group != s.number)
@@ -266,7 +358,7 @@ pub fn calibrate_trips(
                 for &i in &idx {
                     pred[i] = bin_hook_load_n(&bins[i], &fit.params, wob, &counter);
                 }
-                let (points, mean_error_n, rms_n) = stats(&idx, &pred);
+                let (points, mean_error_n, rms_n) = error_stats(&bins, &idx, &pred);
                 let p: Vec<f64> = idx.iter().map(|&i| pred[i]).collect();
                 let m: Vec<f64> = idx.iter().map(|&i| bins[i].measured_n).collect();
                 Some(LeaveOneOut {
@@ -281,22 +373,6 @@ pub fn calibrate_trips(
             })
             .collect()
     };
-    let direction_of = |op: HookLoadOperation| match op {
-        HookLoadOperation::PickUp => TripDirection::TripOut,
-        _ => TripDirection::TripIn,
-    };
-    let bin_fits = bins
-        .iter()
-        .zip(&predicted)
-        .map(|(b, &p)| BinFit {
-            segment: b.group,
-            direction: direction_of(b.operation),
-            md_m: b.md_m,
-            measured_n: b.measured_n,
-            predicted_n: p,
-            count: b.count,
-        })
-        .collect();
     Ok(TripCalibration {
         joint,
         trip_out,

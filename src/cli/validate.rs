@@ -3,7 +3,7 @@
 
 use super::common::{self, Console};
 use crate::dynamics::FrictionScheme;
-use crate::measured::{read_measured_files, LogKind, MeasuredLog};
+use crate::measured::{is_witsml, read_measured_files, LogKind, MeasuredLog};
 use crate::report::{provenance, text_table, LineChart, OutputSet, Series, SeriesStyle};
 use crate::units::format_force;
 use crate::validate::{validate, ValidateOptions, Validation};
@@ -64,22 +64,16 @@ pub fn run(args: ValidateArgs) -> Result<()> {
     }
     let scenario = common::load_scenario(&args.scenario)?;
     let console = Console::new(&args.json, false);
-    let log = if args.segments.is_empty() {
-        read_measured_files(&args.measured)?
-    } else {
+    if args.measured.iter().all(|p| is_witsml(p)) {
         let witsml = crate::witsml::read_log_files(&args.measured)?;
-        let trips = crate::witsml::measured::trip_log(
-            &witsml,
-            crate::measured::trips::TripOptions::with_block_weight(0.0),
-        )?;
-        let count = trips.segmentation.segments.len();
-        if let Some(k) = args.segments.iter().find(|&&k| k == 0 || k > count) {
-            anyhow::bail!(
-                "--segments: segment {k} does not exist; the log has {count} trip segment(s)"
-            );
+        if witsml.index_kind == crate::witsml::IndexKind::Time {
+            return run_trips(&args, &scenario, &console, &witsml);
         }
-        trips.measured_log(&args.segments)
-    };
+    }
+    if !args.segments.is_empty() {
+        anyhow::bail!("--segments: only a WITSML time log is cut into trip segments");
+    }
+    let log = read_measured_files(&args.measured)?;
     if log.skipped_rows > 0 {
         console.warn(format!(
             "{}: {} row(s) skipped (NULL or empty hook load or index)",
@@ -240,3 +234,115 @@ fn chart(v: &Validation, log: &MeasuredLog, name: &str) -> LineChart {
     }
     chart
 }
+
+/// `validate` on a WITSML time log: the static soft-string pick-up (trip-out bins) and
+/// slack-off (trip-in bins) hook loads at the scenario's friction factors and block weight,
+/// against the binned trip segments. The dynamic schemes model sliding with the HOT, not
+/// tripping, so they are not run.
+fn run_trips(
+    args: &ValidateArgs,
+    scenario: &crate::scenario::Scenario,
+    console: &Console,
+    log: &crate::witsml::WitsmlLog,
+) -> Result<()> {
+    use super::calibrate::trips::{choose_segments, overlay_chart};
+    let trips = crate::witsml::measured::trip_log(
+        log,
+        crate::measured::trips::TripOptions::with_block_weight(0.0),
+    )?;
+    let chosen = choose_segments(&trips.segmentation.segments, &args.segments)?;
+    if chosen.is_empty() {
+        anyhow::bail!("{}: no trip segment found in the log", trips.source);
+    }
+    let params = crate::calibrate::hook_load_fit::HookLoadParams {
+        mu_cased: scenario.wellbore.friction_factor_cased,
+        mu_open: scenario.wellbore.friction_factor_open_hole,
+        block_weight_n: scenario.operation.block_weight_n,
+        efficiency_out: 1.0,
+        efficiency_in: 1.0,
+    };
+    let p = crate::calibrate::trip_calibration::predict_trips(
+        scenario,
+        &chosen,
+        TRIP_BIN_WIDTH_M,
+        &params,
+    );
+    if p.points == 0 {
+        anyhow::bail!(
+            "{}: the scenario's string cannot reach any bit depth of the chosen segments",
+            trips.source
+        );
+    }
+    console.line(format!(
+        "Validation of {} against the trips of {} ({} samples in {} segment(s), {} m bins): static pick-up (trip out) and slack-off (trip in) at μ cased {:.4}, open hole {:.4}, block weight {}",
+        scenario.name, trips.source, p.points, chosen.len(), TRIP_BIN_WIDTH_M, params.mu_cased, params.mu_open, format_force(params.block_weight_n)
+    ));
+    if !p.unreachable_bins.is_empty() {
+        console.warn(format!(
+            "{} bin(s) left out: the scenario's string cannot put the bit there",
+            p.unreachable_bins.len()
+        ));
+    }
+    let rows: Vec<Vec<String>> = p
+        .segments
+        .iter()
+        .map(|s| {
+            vec![
+                s.number.to_string(),
+                s.direction.name().into(),
+                s.points.to_string(),
+                format_force(s.rms_n),
+                format_force(s.mean_error_n),
+            ]
+        })
+        .collect();
+    console.line(text_table(
+        &["segment", "direction", "points", "RMS", "mean error"],
+        &rows,
+    ));
+    console.line(format!(
+        "coulomb (static trip model): MRE {:.4}, RMSE {}",
+        p.mre,
+        format_force(p.rms_n)
+    ));
+    let value = json!({
+        "scenario": scenario.name,
+        "source": trips.source,
+        "kind": "trips",
+        "measured_points": p.points,
+        "compared_points": p.points,
+        "hook_load_definition": "axial force at node 0 (the surface) plus the block weight; pick-up for trip-out bins, slack-off for trip-in bins",
+        "metrics": "mre = mean |pred - meas| / meas over the bin medians; rmse_N = sample-weighted RMS of the bin medians in N",
+        "schemes": { "coulomb": { "mre": p.mre, "rmse_N": p.rms_n, "method": "static soft-string, pick-up / slack-off per trip direction" } },
+        "segments": p.segments,
+        "bins": p.bins,
+        "unreachable_bins": p.unreachable_bins,
+        "provenance": provenance::provenance(scenario),
+    });
+    let chart = overlay_chart(
+        &p.bins,
+        &format!(
+            "Hook load on trips, measured and predicted: {}",
+            scenario.name
+        ),
+    );
+    let mut files = OutputSet::new();
+    files.add("validate.svg", chart.to_svg()?.into_bytes());
+    files.add(
+        "validate.json",
+        format!("{}\n", serde_json::to_string_pretty(&value)?).into_bytes(),
+    );
+    let dir = common::report_dir(&args.out, scenario);
+    files.commit(&dir)?;
+    console.line(format!(
+        "report: {}/ (validate.svg, validate.json)",
+        dir.display()
+    ));
+    if let Some(target) = &args.json {
+        common::write_json(target, &value)?;
+    }
+    Ok(())
+}
+
+/// Depth bin width of `validate` on trips (m), as `calibrate friction-factor`'s default.
+const TRIP_BIN_WIDTH_M: f64 = 20.0;

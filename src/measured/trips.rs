@@ -370,9 +370,11 @@ mod tests {
             .iter()
             .map(|g| (g.direction, g.samples.len()))
             .collect();
+        // Out: rows 1–18 (row 0 has no backward rate, row 19 a stationary forward one); in:
+        // rows 30–48 (row 49 has no forward rate).
         assert_eq!(
             dirs,
-            vec![(TripDirection::TripOut, 18), (TripDirection::TripIn, 18)]
+            vec![(TripDirection::TripOut, 18), (TripDirection::TripIn, 19)]
         );
     }
 

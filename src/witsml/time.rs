@@ -6,10 +6,7 @@
 pub fn parse_iso8601_s(text: &str) -> Option<f64> {
     let t = text.trim();
     let (date, rest) = t.split_once('T').or_else(|| t.split_once(' '))?;
-    let mut d = date.splitn(3, '-');
-    let year: i64 = d.next()?.parse().ok()?;
-    let month: i64 = d.next()?.parse().ok()?;
-    let day: i64 = d.next()?.parse().ok()?;
+    let days = crate::sweep::trend::days_of(date)?;
     let (clock, offset_s) = split_zone(rest)?;
     let mut c = clock.splitn(3, ':');
     let hour: i64 = c.next()?.parse().ok()?;
@@ -18,15 +15,11 @@ pub fn parse_iso8601_s(text: &str) -> Option<f64> {
         Some(s) => s.parse().ok()?,
         None => 0.0,
     };
-    let valid = (1..=12).contains(&month)
-        && (1..=31).contains(&day)
-        && (0..=23).contains(&hour)
-        && (0..=59).contains(&minute)
-        && (0.0..61.0).contains(&second);
+    let valid =
+        (0..=23).contains(&hour) && (0..=59).contains(&minute) && (0.0..61.0).contains(&second);
     if !valid {
         return None;
     }
-    let days = days_from_civil(year, month, day);
     Some((days * 86_400 + hour * 3600 + minute * 60) as f64 + second - offset_s)
 }
 
@@ -46,17 +39,6 @@ fn split_zone(rest: &str) -> Option<(&str, f64)> {
         }
         None => Some((rest, 0.0)),
     }
-}
-
-/// Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's algorithm).
-fn days_from_civil(y: i64, m: i64, d: i64) -> i64 {
-    let y = if m <= 2 { y - 1 } else { y };
-    let era = y.div_euclid(400);
-    let yoe = y - era * 400;
-    let mp = (m + 9) % 12;
-    let doy = (153 * mp + 2) / 5 + d - 1;
-    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-    era * 146_097 + doe - 719_468
 }
 
 /// `YYYY-MM-DDTHH:MM:SSZ` (UTC, whole seconds) of seconds since the Unix epoch.

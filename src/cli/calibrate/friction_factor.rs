@@ -101,7 +101,8 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
                 "--operation is required for a CSV or LAS log (slackoff, pickup or sliding)".into(),
             ))
         }
-        (_, true) => {
+        (Some(_), true) => return Err(usage("--operation is not used with a WITSML log: each trip's direction comes from the bit-depth rate (pick segments with --segments)".into())),
+        (None, true) => {
             let scenario = common::load_scenario(&args.scenario)?;
             let (block_weight_n, from_log) = match args.block_weight.as_deref() {
                 None => (scenario.operation.block_weight_n, false),

@@ -4,7 +4,7 @@
 
 mod friction_factor;
 mod lab;
-mod trips;
+pub(super) mod trips;
 
 use super::common;
 use anyhow::Result;

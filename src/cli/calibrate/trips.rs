@@ -5,8 +5,8 @@
 use super::super::common::{self, Console};
 use super::finish_outputs;
 use crate::calibrate::hook_load_fit::{Efficiency, HookLoadFit, HookLoadFitOptions};
-use crate::calibrate::trip_calibration::{calibrate_trips, TripCalibration};
-use crate::measured::trips::{TripDirection, TripOptions};
+use crate::calibrate::trip_calibration::{calibrate_trips, BinFit, TripCalibration};
+use crate::measured::trips::{TripDirection, TripOptions, TripSegment};
 use crate::report::{
     provenance, text_table, HtmlReport, LineChart, OutputSet, Series, SeriesStyle,
 };
@@ -16,6 +16,20 @@ use crate::witsml::{format_iso8601, measured::trip_log, read_log_files};
 use anyhow::{bail, Result};
 use serde_json::json;
 use std::path::PathBuf;
+
+/// Columns of the fit table.
+const FIT_HEADERS: [&str; 7] = ["fit", "μ", "block weight", "e out", "e in", "RMS", "points"];
+/// Columns of the per-segment table.
+const SEGMENT_HEADERS: [&str; 8] = [
+    "segment",
+    "direction",
+    "points",
+    "RMS",
+    "mean error",
+    "μ without it",
+    "RMS left out",
+    "MRE left out",
+];
 
 /// The WITSML-specific choices of `calibrate friction-factor`.
 pub struct TripArgs<'a> {
@@ -47,16 +61,7 @@ pub fn run(args: TripArgs) -> Result<()> {
         options.block_weight_n = trips.empty_hook_n;
     }
     let all = &trips.segmentation.segments;
-    for &k in args.segments {
-        if k == 0 || k > all.len() {
-            bail!("--segments: segment {k} does not exist; the log has {} trip segment(s), numbered 1 to {}", all.len(), all.len());
-        }
-    }
-    let chosen: Vec<_> = all
-        .iter()
-        .filter(|s| args.segments.is_empty() || args.segments.contains(&s.number))
-        .cloned()
-        .collect();
+    let chosen = choose_segments(all, args.segments)?;
     console.line(format!(
         "{} ({} rows, {} repeated part-boundary rows dropped): {} trip segment(s); empty-hook reading {}",
         trips.source,
@@ -111,10 +116,7 @@ pub fn run(args: TripArgs) -> Result<()> {
             cal.unreachable_bins.iter().map(|(s, d)| format!("({s}, {d:.1})")).collect::<Vec<_>>().join(" ")
         ));
     }
-    console.line(text_table(
-        &["fit", "μ", "block weight", "e out", "e in", "RMS", "points"],
-        &fit_rows(&cal),
-    ));
+    console.line(text_table(&FIT_HEADERS, &fit_rows(&cal)));
     console.line(format!(
         "correlation ({}):\n{}",
         cal.joint.free.join(", "),
@@ -137,45 +139,21 @@ pub fn run(args: TripArgs) -> Result<()> {
             ]
         })
         .collect();
-    console.line(text_table(
-        &[
-            "segment",
-            "direction",
-            "points",
-            "RMS",
-            "mean error",
-            "μ without it",
-            "RMS left out",
-            "MRE left out",
-        ],
-        &seg_rows,
-    ));
+    console.line(text_table(&SEGMENT_HEADERS, &seg_rows));
     console.line(format!("{} soft-string solves", cal.model_solves));
     let value = calibration_json(&cal, args.scenario, &trips.source, &trips.segmentation);
-    let chart = overlay_chart(&cal, &args.scenario.name);
+    let chart = overlay_chart(
+        &cal.bins,
+        &format!("Drag chart, measured and fitted: {}", args.scenario.name),
+    );
     let svg = chart.to_svg()?;
     let mut page = HtmlReport::new(&format!(
         "Friction-factor calibration on {}: {}",
         trips.name, args.scenario.name
     ));
     page.paragraph(&format!("Measured hook loads from {} ({} segment(s) used), binned every {} m by bit depth (median), over the soft-string model at the fitted parameters.", trips.source, chosen.len(), args.bin_width_m));
-    page.table(
-        &["fit", "μ", "block weight", "e out", "e in", "RMS", "points"],
-        &fit_rows(&cal),
-    );
-    page.table(
-        &[
-            "segment",
-            "direction",
-            "points",
-            "RMS",
-            "mean error",
-            "μ without it",
-            "RMS left out",
-            "MRE left out",
-        ],
-        &seg_rows,
-    );
+    page.table(&FIT_HEADERS, &fit_rows(&cal));
+    page.table(&SEGMENT_HEADERS, &seg_rows);
     page.preformatted(&format!(
         "correlation ({}):\n{}",
         cal.joint.free.join(", "),
@@ -317,22 +295,30 @@ fn fragment(cal: &TripCalibration, source: &str) -> String {
     )
 }
 
+/// The segments numbered in `wanted` (all when empty); an error names a number not listed.
+pub fn choose_segments(all: &[TripSegment], wanted: &[usize]) -> Result<Vec<TripSegment>> {
+    if let Some(k) = wanted.iter().find(|&&k| k == 0 || k > all.len()) {
+        bail!(
+            "--segments: segment {k} does not exist; the log has {} trip segment(s), numbered 1 to {}",
+            all.len(),
+            all.len()
+        );
+    }
+    Ok(all
+        .iter()
+        .filter(|s| wanted.is_empty() || wanted.contains(&s.number))
+        .cloned()
+        .collect())
+}
+
 /// Measured bins over the model, trip out and trip in (kN against bit depth).
-fn overlay_chart(cal: &TripCalibration, name: &str) -> LineChart {
-    let mut chart = LineChart::new(
-        &format!("Drag chart, measured and fitted: {name}"),
-        "Bit depth (m MD)",
-        "Hook load (kN)",
-    );
+pub fn overlay_chart(bins: &[BinFit], title: &str) -> LineChart {
+    let mut chart = LineChart::new(title, "Bit depth (m MD)", "Hook load (kN)");
     for (direction, label) in [
         (TripDirection::TripOut, "trip out"),
         (TripDirection::TripIn, "trip in"),
     ] {
-        let mut bins: Vec<_> = cal
-            .bins
-            .iter()
-            .filter(|b| b.direction == direction)
-            .collect();
+        let mut bins: Vec<_> = bins.iter().filter(|b| b.direction == direction).collect();
         if bins.is_empty() {
             continue;
         }
