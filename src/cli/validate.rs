@@ -135,23 +135,32 @@ pub fn run(args: ValidateArgs) -> Result<()> {
         console.warn(format!("{text} ({})", schemes.join(", ")));
     }
     let value = validation_json(&v, &scenario);
+    let svg = chart(&v, &log, &scenario.name).to_svg()?;
+    write_report(&args, &scenario, &console, svg, &value)
+}
+
+/// Writes validate.svg and validate.json (all or nothing), then `--json`.
+fn write_report(
+    args: &ValidateArgs,
+    scenario: &crate::scenario::Scenario,
+    console: &Console,
+    svg: String,
+    value: &serde_json::Value,
+) -> Result<()> {
     let mut files = OutputSet::new();
-    files.add(
-        "validate.svg",
-        chart(&v, &log, &scenario.name).to_svg()?.into_bytes(),
-    );
+    files.add("validate.svg", svg.into_bytes());
     files.add(
         "validate.json",
-        format!("{}\n", serde_json::to_string_pretty(&value)?).into_bytes(),
+        format!("{}\n", serde_json::to_string_pretty(value)?).into_bytes(),
     );
-    let dir = common::report_dir(&args.out, &scenario);
+    let dir = common::report_dir(&args.out, scenario);
     files.commit(&dir)?;
     console.line(format!(
         "report: {}/ (validate.svg, validate.json)",
         dir.display()
     ));
     if let Some(target) = &args.json {
-        common::write_json(target, &value)?;
+        common::write_json(target, value)?;
     }
     Ok(())
 }
@@ -245,7 +254,7 @@ fn run_trips(
     console: &Console,
     log: &crate::witsml::WitsmlLog,
 ) -> Result<()> {
-    use super::calibrate::trips::{choose_segments, overlay_chart};
+    use super::calibrate::trips::{choose_segments, overlay_chart, segment_row};
     let trips = crate::witsml::measured::trip_log(
         log,
         crate::measured::trips::TripOptions::with_block_weight(0.0),
@@ -283,19 +292,7 @@ fn run_trips(
             p.unreachable_bins.len()
         ));
     }
-    let rows: Vec<Vec<String>> = p
-        .segments
-        .iter()
-        .map(|s| {
-            vec![
-                s.number.to_string(),
-                s.direction.name().into(),
-                s.points.to_string(),
-                format_force(s.rms_n),
-                format_force(s.mean_error_n),
-            ]
-        })
-        .collect();
+    let rows: Vec<Vec<String>> = p.segments.iter().map(segment_row).collect();
     console.line(text_table(
         &["segment", "direction", "points", "RMS", "mean error"],
         &rows,
@@ -326,22 +323,7 @@ fn run_trips(
             scenario.name
         ),
     );
-    let mut files = OutputSet::new();
-    files.add("validate.svg", chart.to_svg()?.into_bytes());
-    files.add(
-        "validate.json",
-        format!("{}\n", serde_json::to_string_pretty(&value)?).into_bytes(),
-    );
-    let dir = common::report_dir(&args.out, scenario);
-    files.commit(&dir)?;
-    console.line(format!(
-        "report: {}/ (validate.svg, validate.json)",
-        dir.display()
-    ));
-    if let Some(target) = &args.json {
-        common::write_json(target, &value)?;
-    }
-    Ok(())
+    write_report(args, scenario, console, chart.to_svg()?, &value)
 }
 
 /// Depth bin width of `validate` on trips (m), as `calibrate friction-factor`'s default.

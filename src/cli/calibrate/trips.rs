@@ -5,7 +5,7 @@
 use super::super::common::{self, Console};
 use super::finish_outputs;
 use crate::calibrate::hook_load_fit::{Efficiency, HookLoadFit, HookLoadFitOptions};
-use crate::calibrate::trip_calibration::{calibrate_trips, BinFit, TripCalibration};
+use crate::calibrate::trip_calibration::{calibrate_trips, BinFit, SegmentFit, TripCalibration};
 use crate::measured::trips::{TripDirection, TripOptions, TripSegment};
 use crate::report::{
     provenance, text_table, HtmlReport, LineChart, OutputSet, Series, SeriesStyle,
@@ -127,16 +127,13 @@ pub fn run(args: TripArgs) -> Result<()> {
         .iter()
         .map(|s| {
             let loo = cal.leave_one_out.iter().find(|l| l.number == s.number);
-            vec![
-                s.number.to_string(),
-                s.direction.name().into(),
-                s.points.to_string(),
-                format_force(s.rms_n),
-                format_force(s.mean_error_n),
+            let mut row = segment_row(s);
+            row.extend([
                 loo.map_or("-".into(), |l| format!("{:.4}", l.friction_factor)),
                 loo.map_or("-".into(), |l| format_force(l.rms_n)),
                 loo.map_or("-".into(), |l| format!("{:.4}", l.mre)),
-            ]
+            ]);
+            row
         })
         .collect();
     console.line(text_table(&SEGMENT_HEADERS, &seg_rows));
@@ -293,6 +290,17 @@ fn fragment(cal: &TripCalibration, source: &str) -> String {
         p.mu_open,
         p.block_weight_n * 1e-3
     )
+}
+
+/// Number, direction, points, RMS and mean error of a segment, as table cells.
+pub fn segment_row(s: &SegmentFit) -> Vec<String> {
+    vec![
+        s.number.to_string(),
+        s.direction.name().into(),
+        s.points.to_string(),
+        format_force(s.rms_n),
+        format_force(s.mean_error_n),
+    ]
 }
 
 /// The segments numbered in `wanted` (all when empty); an error names a number not listed.
