@@ -45,49 +45,59 @@ fn f4_scenario() -> Scenario {
         .expect("the F-4 scenario loads")
 }
 
-#[test]
-fn imported_survey_matches_the_files_own_positions() {
+/// Imports `well` with `flags` into a temporary scenario, checks the survey against the
+/// trajectory file's own TVD, north and east at every station (0.1 m), returns the scenario
+/// and its text.
+fn import_and_check_positions(well: &str, flags: &[&str]) -> (Scenario, String) {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("f4.toml");
+    let out = dir.path().join("imported.toml");
     hotadvisor(dir.path())
         .args(["import", "witsml"])
-        .arg(volve("f4"))
-        .args(["--at", "2016-10-05T07:00:00Z", "--out"])
+        .arg(volve(well))
+        .args(flags)
+        .arg("--out")
         .arg(&out)
         .assert()
         .success();
     let scenario = Scenario::from_path(&out).unwrap_or_else(|e| panic!("{e}"));
-    let WitsmlObject::Trajectory(t) = read_object(&volve("f4").join("trajectory.xml")).unwrap()
+    let WitsmlObject::Trajectory(t) = read_object(&volve(well).join("trajectory.xml")).unwrap()
     else {
         panic!("not a trajectory")
     };
-    assert_eq!(t.stations.len(), 87);
     for s in &t.stations {
         let p = scenario.survey.at(s.md_m);
         let (tvd, n, e) = (s.tvd_m.unwrap(), s.disp_ns_m.unwrap(), s.disp_ew_m.unwrap());
         assert!(
             (p.tvd_m - tvd).abs() < 0.1,
-            "TVD at {} m: {} vs {tvd}",
+            "{well} TVD at {} m: {} vs {tvd}",
             s.md_m,
             p.tvd_m
         );
         assert!(
             (p.north_m - n).abs() < 0.1,
-            "N at {} m: {} vs {n}",
+            "{well} N at {} m: {} vs {n}",
             s.md_m,
             p.north_m
         );
         assert!(
             (p.east_m - e).abs() < 0.1,
-            "E at {} m: {} vs {e}",
+            "{well} E at {} m: {} vs {e}",
             s.md_m,
             p.east_m
         );
     }
+    (scenario, std::fs::read_to_string(&out).unwrap())
+}
+
+#[test]
+fn imported_survey_matches_the_files_own_positions() {
+    // F-7, the near-vertical check: the spear assembly on drill pipe, 1030 kg/m3 from MWIN.
+    let (f7, _) = import_and_check_positions("f7", &["--tubular", "41VFNI35"]);
+    assert!((f7.fluid.mud_density_kg_per_m3 - 1030.0).abs() < 1e-9);
+    let (scenario, text) = import_and_check_positions("f4", &["--at", "2016-10-05T07:00:00Z"]);
     // The run-3 string: 2054 m of 7 in tubing under 562 m of 5 1/2 in drill pipe.
     assert!((scenario.operation.bit_md_m - 2616.0).abs() < 1e-6);
     assert!(scenario.wellbore.is_cased_at(2600.0) && !scenario.wellbore.is_cased_at(2700.0));
-    let text = std::fs::read_to_string(&out).unwrap();
     assert!(
         text.contains("ASSUMED from OD/ID") && text.contains("ASSUMED (seawater)"),
         "{text}"

@@ -251,16 +251,35 @@ fn string_tables(tubular: &Tubular) -> Result<(String, Vec<String>), WitsmlError
         first.od_m,
         first.id_m.unwrap_or(0.0)
     ));
-    notes.push("HOT: none in the string; a 1 m placeholder `hot` section of the bottom component's size and mass, amplitude 0 (no effect on static hook loads)".into());
     let last = tubular.components.len() - 1;
+    // The placeholder's metre comes out of the longest component below the top one when that
+    // is longer than 10 m, else out of the top ("rest") section.
+    let shortened = (0..last)
+        .filter(|&k| tubular.components[k].len_m > 10.0)
+        .max_by(|&a, &b| {
+            tubular.components[a]
+                .len_m
+                .total_cmp(&tubular.components[b].len_m)
+        });
+    notes.push(format!(
+        "HOT: none in the string; a 1 m placeholder `hot` section of the bottom component's size and mass at the bit end, amplitude 0 (no effect on static hook loads), its metre taken from {}",
+        match shortened {
+            Some(k) => format!("{} (sequence {})", tubular.components[k].kind, tubular.components[k].sequence),
+            None => "the top section".into(),
+        }
+    ));
     for (k, c) in tubular.components.iter().enumerate() {
         let (mass, assumed) = linear_mass(c, &tubular.file)?;
         if assumed {
             notes.push(format!("{} (sequence {}): no wtPerLen; linear mass {mass:.2} kg/m ASSUMED from OD/ID at {STEEL_DENSITY_KG_PER_M3} kg/m3 (plain pipe: no tool joints or couplings)", c.kind, c.sequence));
         }
+        let kind = section_kind(&c.kind);
+        if kind == "other" {
+            notes.push(format!("{} (sequence {}): written as kind \"other\" (its OD, ID, length and mass are kept; the kind only labels it)", c.kind, c.sequence));
+        }
         let length = if k == last {
             format!("\"rest\"   # {:.3} m in the tubular", c.len_m)
-        } else if k == 0 {
+        } else if Some(k) == shortened {
             format!(
                 "{:.3}   # {:.3} m less the 1 m placeholder",
                 c.len_m - 1.0,
@@ -276,7 +295,7 @@ fn string_tables(tubular: &Tubular) -> Result<(String, Vec<String>), WitsmlError
             "\n[[string]]\nname = \"{} (sequence {})\"\nkind = \"{}\"\nlength = {length}\nod = \"{:.6} m\"\nid = \"{:.6} m\"\nlinear_mass = {mass:.3}\n{joint}",
             c.kind,
             c.sequence,
-            section_kind(&c.kind),
+            kind,
             c.od_m,
             c.id_m.unwrap_or(0.0)
         ));
