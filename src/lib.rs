@@ -34,3 +34,4 @@ pub mod table_lines;
 pub mod units;
 pub mod validate;
 pub mod wellbore;
+pub mod witsml;

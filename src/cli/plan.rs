@@ -3,7 +3,7 @@
 
 use super::common::{self, Console, Exit};
 use super::overrides::ModelOverrides;
-use crate::measured::read_measured;
+use crate::measured::read_measured_files;
 use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
 use crate::report::{plan_page, text_table, OutputSet};
 use crate::scenario::PlanObjective;
@@ -37,9 +37,11 @@ pub struct PlanArgs {
     /// Rank placements by the worst or the mean DR over the depths [default: plan.objective, else worst].
     #[arg(long, value_name = "worst|mean")]
     pub objective: Option<String>,
-    /// A measured hook-load log (CSV or LAS 2.0, as `validate` reads) drawn over the roadmap.
-    #[arg(long, value_name = "LOG")]
-    pub measured: Option<PathBuf>,
+    /// A measured hook-load log drawn over the roadmap: one CSV or LAS 2.0 file, or the parts
+    /// of one WITSML log (a time log is cut into trips; their samples are drawn), as `validate`
+    /// reads.
+    #[arg(long, value_name = "LOG", num_args = 1..)]
+    pub measured: Vec<PathBuf>,
     /// Lowest surface hook load the driller can slide with (N, or with a unit: 250kN, 56klbf)
     /// [default: plan.h_min, else the block weight + 10 % of the string's buoyed weight at TD].
     #[arg(long, value_name = "FORCE")]
@@ -121,24 +123,23 @@ pub fn run(args: PlanArgs) -> Result<()> {
     };
     let depths = bit_depths(&scenario, request).map_err(|e| usage(e.to_string()))?;
     let (from, to) = (depths[0], depths[depths.len() - 1]);
-    let measured: Vec<(f64, f64)> = match &args.measured {
-        None => Vec::new(),
-        Some(path) => {
-            let log = read_measured(path).map_err(|e| anyhow!("{e}"))?;
-            let inside: Vec<(f64, f64)> = log
-                .points
-                .iter()
-                .filter_map(|p| p.md_m.map(|md| (md, p.hook_load_n)))
-                .filter(|(md, _)| *md >= from && *md <= to)
-                .collect();
-            if inside.is_empty() {
-                anyhow::bail!(
-                    "{}: no sample with a bit depth between {from:.1} and {to:.1} m MD (the plan's interval): give a log that overlaps it, or change --from/--to",
-                    path.display()
-                );
-            }
-            inside
+    let measured: Vec<(f64, f64)> = if args.measured.is_empty() {
+        Vec::new()
+    } else {
+        let log = read_measured_files(&args.measured).map_err(|e| anyhow!("{e}"))?;
+        let inside: Vec<(f64, f64)> = log
+            .points
+            .iter()
+            .filter_map(|p| p.md_m.map(|md| (md, p.hook_load_n)))
+            .filter(|(md, _)| *md >= from && *md <= to)
+            .collect();
+        if inside.is_empty() {
+            anyhow::bail!(
+                "{}: no sample with a bit depth between {from:.1} and {to:.1} m MD (the plan's interval): give a log that overlaps it, or change --from/--to",
+                log.source
+            );
         }
+        inside
     };
     let console = Console::new(&args.json, false);
     crate::interrupt::install().map_err(|e| anyhow!(e))?;

@@ -3,7 +3,7 @@
 
 use super::common::{self, Console};
 use crate::dynamics::FrictionScheme;
-use crate::measured::{read_measured, LogKind, MeasuredLog};
+use crate::measured::{is_witsml, read_measured_files, LogKind, MeasuredLog};
 use crate::report::{provenance, text_table, LineChart, OutputSet, Series, SeriesStyle};
 use crate::units::format_force;
 use crate::validate::{validate, ValidateOptions, Validation};
@@ -20,9 +20,14 @@ use std::path::PathBuf;
 pub struct ValidateArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
-    /// Measured hook loads against bit depth or time (CSV or LAS 2.0).
-    #[arg(long, value_name = "FILE")]
-    pub measured: PathBuf,
+    /// Measured hook loads against bit depth or time (CSV or LAS 2.0), or WITSML log files
+    /// (the parts of one log; a time log's trip samples are compared against bit depth).
+    #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
+    pub measured: Vec<PathBuf>,
+    /// WITSML time log: the trip segments to compare, by number as `calibrate
+    /// friction-factor` lists them (comma-separated) [default: all].
+    #[arg(long, value_delimiter = ',', value_name = "N,...")]
+    pub segments: Vec<usize>,
     /// Most samples compared against depth (one dynamic run per scheme and sample).
     #[arg(
         long,
@@ -62,7 +67,16 @@ pub fn run(args: ValidateArgs) -> Result<()> {
     };
     let scenario = common::load_scenario(&args.scenario)?;
     let console = Console::new(&args.json, false);
-    let log = read_measured(&args.measured)?;
+    if args.measured.iter().all(|p| is_witsml(p)) {
+        let witsml = crate::witsml::read_log_files(&args.measured)?;
+        if witsml.index_kind == crate::witsml::IndexKind::Time {
+            return run_trips(&args, &scenario, &console, &witsml);
+        }
+    }
+    if !args.segments.is_empty() {
+        anyhow::bail!("--segments: only a WITSML time log is cut into trip segments");
+    }
+    let log = read_measured_files(&args.measured)?;
     if log.skipped_rows > 0 {
         console.warn(format!(
             "{}: {} row(s) skipped (NULL or empty hook load or index)",
@@ -124,23 +138,32 @@ pub fn run(args: ValidateArgs) -> Result<()> {
         console.warn(format!("{text} ({})", schemes.join(", ")));
     }
     let value = validation_json(&v, &scenario);
+    let svg = chart(&v, &log, &scenario.name).to_svg()?;
+    write_report(&args, &scenario, &console, svg, &value)
+}
+
+/// Writes validate.svg and validate.json (all or nothing), then `--json`.
+fn write_report(
+    args: &ValidateArgs,
+    scenario: &crate::scenario::Scenario,
+    console: &Console,
+    svg: String,
+    value: &serde_json::Value,
+) -> Result<()> {
     let mut files = OutputSet::new();
-    files.add(
-        "validate.svg",
-        chart(&v, &log, &scenario.name).to_svg()?.into_bytes(),
-    );
+    files.add("validate.svg", svg.into_bytes());
     files.add(
         "validate.json",
-        format!("{}\n", serde_json::to_string_pretty(&value)?).into_bytes(),
+        format!("{}\n", serde_json::to_string_pretty(value)?).into_bytes(),
     );
-    let dir = common::report_dir(&args.out, &scenario);
+    let dir = common::report_dir(&args.out, scenario);
     files.commit(&dir)?;
     console.line(format!(
         "report: {}/ (validate.svg, validate.json)",
         dir.display()
     ));
     if let Some(target) = &args.json {
-        common::write_json(target, &value)?;
+        common::write_json(target, value)?;
     }
     Ok(())
 }
@@ -223,3 +246,88 @@ fn chart(v: &Validation, log: &MeasuredLog, name: &str) -> LineChart {
     }
     chart
 }
+
+/// `validate` on a WITSML time log: the static soft-string pick-up (trip-out bins) and
+/// slack-off (trip-in bins) hook loads at the scenario's friction factors and block weight,
+/// against the binned trip segments. The dynamic schemes model sliding with the HOT, not
+/// tripping, so they are not run.
+fn run_trips(
+    args: &ValidateArgs,
+    scenario: &crate::scenario::Scenario,
+    console: &Console,
+    log: &crate::witsml::WitsmlLog,
+) -> Result<()> {
+    use super::calibrate::trips::{choose_segments, overlay_chart, segment_row};
+    let trips = crate::witsml::measured::trip_log(
+        log,
+        crate::measured::trips::TripOptions::with_block_weight(0.0),
+    )?;
+    let chosen = choose_segments(&trips.segmentation.segments, &args.segments)?;
+    if chosen.is_empty() {
+        anyhow::bail!("{}: no trip segment found in the log", trips.source);
+    }
+    let params = crate::calibrate::hook_load_fit::HookLoadParams {
+        mu_cased: scenario.wellbore.friction_factor_cased,
+        mu_open: scenario.wellbore.friction_factor_open_hole,
+        block_weight_n: scenario.operation.block_weight_n,
+        efficiency_out: 1.0,
+        efficiency_in: 1.0,
+    };
+    let p = crate::calibrate::trip_calibration::predict_trips(
+        scenario,
+        &chosen,
+        TRIP_BIN_WIDTH_M,
+        &params,
+    );
+    if p.points == 0 {
+        anyhow::bail!(
+            "{}: the scenario's string cannot reach any bit depth of the chosen segments",
+            trips.source
+        );
+    }
+    console.line(format!(
+        "Validation of {} against the trips of {} ({} samples in {} segment(s), {} m bins): static pick-up (trip out) and slack-off (trip in) at μ cased {:.4}, open hole {:.4}, block weight {}",
+        scenario.name, trips.source, p.points, chosen.len(), TRIP_BIN_WIDTH_M, params.mu_cased, params.mu_open, format_force(params.block_weight_n)
+    ));
+    if !p.unreachable_bins.is_empty() {
+        console.warn(format!(
+            "{} bin(s) left out: the scenario's string cannot put the bit there",
+            p.unreachable_bins.len()
+        ));
+    }
+    let rows: Vec<Vec<String>> = p.segments.iter().map(segment_row).collect();
+    console.line(text_table(
+        &["segment", "direction", "points", "RMS", "mean error"],
+        &rows,
+    ));
+    console.line(format!(
+        "coulomb (static trip model): MRE {:.4}, RMSE {}",
+        p.mre,
+        format_force(p.rms_n)
+    ));
+    let value = json!({
+        "scenario": scenario.name,
+        "source": trips.source,
+        "kind": "trips",
+        "measured_points": p.points,
+        "compared_points": p.points,
+        "hook_load_definition": "axial force at node 0 (the surface) plus the block weight; pick-up for trip-out bins, slack-off for trip-in bins",
+        "metrics": "mre = mean |pred - meas| / meas over the bin medians; rmse_N = sample-weighted RMS of the bin medians in N",
+        "schemes": { "coulomb": { "mre": p.mre, "rmse_N": p.rms_n, "method": "static soft-string, pick-up / slack-off per trip direction" } },
+        "segments": p.segments,
+        "bins": p.bins,
+        "unreachable_bins": p.unreachable_bins,
+        "provenance": provenance::provenance(scenario),
+    });
+    let chart = overlay_chart(
+        &p.bins,
+        &format!(
+            "Hook load on trips, measured and predicted: {}",
+            scenario.name
+        ),
+    );
+    write_report(args, scenario, console, chart.to_svg()?, &value)
+}
+
+/// Depth bin width of `validate` on trips (m), as `calibrate friction-factor`'s default.
+const TRIP_BIN_WIDTH_M: f64 = 20.0;

@@ -4,6 +4,7 @@
 
 mod friction_factor;
 mod lab;
+pub(super) mod trips;
 
 use super::common;
 use anyhow::Result;
