@@ -1,12 +1,25 @@
 //! The solver benchmark behind `hotadvisor bench`: nanoseconds per node-step for each
-//! friction scheme on a scenario, and the wall time of the paper's full run
-//! (120 s at dt = 1e-4 s, h = 5 m).
+//! friction scheme on a scenario, the wall time of the paper's full run (120 s at
+//! dt = 1e-4 s, h = 5 m), and the wall time of the section plan (MODEL.md Section 13).
 
 use crate::dynamics::{run, DynamicModel, FrictionScheme, RunSpec, Stepper, TimeStep};
-use crate::evaluate::with_origin;
+use crate::evaluate::{with_origin, EvaluationError};
+use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
 use crate::scenario::Scenario;
 use serde::Serialize;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
+
+/// Why the benchmark could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum BenchError {
+    /// A solver run failed.
+    #[error(transparent)]
+    Run(#[from] EvaluationError),
+    /// The section plan could not be set up or run.
+    #[error("the section plan: {0}")]
+    Plan(String),
+}
 
 /// One scheme's figure.
 #[derive(Debug, Clone, Serialize)]
@@ -41,6 +54,23 @@ pub struct BenchReport {
     pub paper_full_run_node_steps: Option<f64>,
     /// Whether the AVX2 code path was used.
     pub simd: &'static str,
+    /// The section plan's timing; `None` when skipped.
+    pub plan: Option<PlanTiming>,
+}
+
+/// Wall time of the section plan (MODEL.md Section 13) as `hotadvisor plan` runs it.
+#[derive(Debug, Clone, Serialize)]
+pub struct PlanTiming {
+    /// Bit depths planned.
+    pub depths: usize,
+    /// Reduced-time runs made (search, verification, band, force-bit check).
+    pub runs: usize,
+    /// Worker threads of the pool it ran on.
+    pub threads: usize,
+    /// Best wall time over the repeats (s).
+    pub wall_s: f64,
+    /// Every repeat's wall time (s), in order.
+    pub wall_s_each: Vec<f64>,
 }
 
 /// Benchmark options.
@@ -52,13 +82,16 @@ pub struct BenchOptions {
     pub repeats: usize,
     /// Also time the paper's full 120 s run at dt = 1e-4 s.
     pub paper_run: bool,
+    /// Also time the section plan (`hotadvisor plan` at the scenario's `[plan]` depths and the
+    /// standard search, band included) on the caller's thread pool.
+    pub plan: bool,
 }
 
 /// Run the benchmark on one core (the caller decides the thread pool; this is serial).
 pub fn bench(
     scenario: &Scenario,
     options: BenchOptions,
-) -> Result<BenchReport, crate::evaluate::EvaluationError> {
+) -> Result<BenchReport, BenchError> {
     let (mesh, model): (_, DynamicModel) =
         crate::evaluate::model_at(scenario, scenario.hot.placement_from_bit_m)?;
     let base = RunSpec {
@@ -108,7 +141,7 @@ pub fn bench(
         };
         spec.friction.scheme = FrictionScheme::DrDahl;
         let start = Instant::now();
-        let raw = run(&model, &spec, Stepper::Fast)?;
+        let raw = run(&model, &spec, Stepper::Fast).map_err(EvaluationError::from)?;
         (
             Some(start.elapsed().as_secs_f64()),
             Some(raw.steps as f64 * (model.nodes() - 1) as f64),
@@ -116,7 +149,13 @@ pub fn bench(
     } else {
         (None, None)
     };
+    let plan = if options.plan {
+        Some(time_plan(scenario, repeats)?)
+    } else {
+        None
+    };
     Ok(BenchReport {
+        plan,
         scenario: scenario.name.clone(),
         nodes: mesh.node_md_m.len(),
         simulated_s,
@@ -125,5 +164,38 @@ pub fn bench(
         paper_full_run_wall_s,
         paper_full_run_node_steps,
         simd: crate::dynamics::simd_level(),
+    })
+}
+
+/// Times the section plan of `scenario` `repeats` times (its `[plan]` depths, the standard
+/// search of [`PlanOptions::standard`]); the plan's own errors come back as the message.
+fn time_plan(scenario: &Scenario, repeats: usize) -> Result<PlanTiming, BenchError> {
+    let failed = BenchError::Plan;
+    let depths = bit_depths(scenario, DepthRequest::default()).map_err(|e| failed(e.to_string()))?;
+    let options = PlanOptions::standard(scenario.plan.objective);
+    let stop = AtomicBool::new(false);
+    let mut wall_s_each = Vec::with_capacity(repeats);
+    let mut runs = 0;
+    for _ in 0..repeats {
+        let start = Instant::now();
+        let plan = plan_section(
+            scenario,
+            &depths,
+            &scenario.plan.friction_factors,
+            scenario.plan.h_min_n,
+            options,
+            &stop,
+            &|_, _, _| {},
+        )
+        .map_err(failed)?;
+        wall_s_each.push(start.elapsed().as_secs_f64());
+        runs = plan.runs;
+    }
+    Ok(PlanTiming {
+        depths: depths.len(),
+        runs,
+        threads: rayon::current_num_threads(),
+        wall_s: wall_s_each.iter().copied().fold(f64::INFINITY, f64::min),
+        wall_s_each,
     })
 }

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 /// Measure the solver: ns per node-step per friction scheme, and the paper's full run.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Runs on one thread; prints ns per node-step, node-steps and friction-zone nodes per scheme.\n\nExample:\n  hotadvisor bench scenarios/well-xx1.toml --seconds 5 --paper-run"
+    after_help = "The schemes run on one thread; prints ns per node-step, node-steps and friction-zone nodes per scheme. --plan times the whole section plan on every worker thread.\n\nExamples:\n  hotadvisor bench scenarios/well-xx1.toml --seconds 5 --paper-run\n  hotadvisor bench scenarios/well-xx1.toml --plan --repeats 3"
 )]
 pub struct BenchArgs {
     /// Scenario file (TOML).
@@ -36,6 +36,10 @@ pub struct BenchArgs {
     /// Also time the paper's full run: 120 s at dt = 1e-4 s with `dr+dahl`.
     #[arg(long)]
     pub paper_run: bool,
+    /// Also time the section plan as `hotadvisor plan SCENARIO` runs it (the [plan] depths,
+    /// the standard search, uncertainty band included), on all --threads, best of --repeats.
+    #[arg(long)]
+    pub plan: bool,
     /// Write the figures as JSON to PATH (`-` = stdout) [default: no JSON].
     #[arg(long, value_name = "PATH")]
     pub json: Option<String>,
@@ -60,6 +64,7 @@ pub fn run(args: BenchArgs) -> Result<()> {
             simulated_s: args.seconds,
             repeats: args.repeats,
             paper_run: args.paper_run,
+            plan: args.plan,
         },
     )?;
     console.line(format!(
@@ -87,6 +92,18 @@ pub fn run(args: BenchArgs) -> Result<()> {
         report.paper_full_run_node_steps,
     ) {
         console.line(format!("paper's full run (dr+dahl, 120 s at dt = 1e-4 s, h = 5 m): {wall:.2} s wall, {:.2} ns/node-step", wall * 1e9 / steps));
+    }
+    if let Some(p) = &report.plan {
+        let each: Vec<String> = p.wall_s_each.iter().map(|w| format!("{w:.2}")).collect();
+        console.line(format!(
+            "section plan ({} depths, {} reduced runs, {} threads): {:.2} s wall, best of {} ({} s)",
+            p.depths,
+            p.runs,
+            p.threads,
+            p.wall_s,
+            each.len(),
+            each.join(", ")
+        ));
     }
     if let Some(target) = &args.json {
         common::write_json(target, &serde_json::to_value(&report)?)?;

@@ -102,7 +102,9 @@ pub fn run(args: PlanArgs) -> Result<()> {
         depths: args.depths,
         step_m: length("--step", &args.step)?,
     };
-    let budget = args.budget.unwrap_or(48);
+    let budget = args
+        .budget
+        .unwrap_or(PlanOptions::standard(PlanObjective::Worst).budget);
     let h_min_n = quantity("--h-min", &args.h_min, Dimension::Force, "250kN")?;
     if let Some(h) = h_min_n {
         if h <= 0.0 {
@@ -155,11 +157,9 @@ pub fn run(args: PlanArgs) -> Result<()> {
         &scenario.plan.friction_factors,
         h_min_n.or(scenario.plan.h_min_n),
         PlanOptions {
-            objective,
             budget,
-            search_depths: 3,
-            recommendations: 3,
             uncertainty: !args.no_band,
+            ..PlanOptions::standard(objective)
         },
         crate::interrupt::flag(),
         &progress,

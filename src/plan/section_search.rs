@@ -30,6 +30,20 @@ pub struct PlanOptions {
     pub uncertainty: bool,
 }
 
+impl PlanOptions {
+    /// The search `hotadvisor plan` runs by default for `objective` (and `hotadvisor bench
+    /// --plan` times): 48 evaluations at 3 search depths, 3 recommendations, band included.
+    pub fn standard(objective: PlanObjective) -> Self {
+        PlanOptions {
+            objective,
+            budget: 48,
+            search_depths: 3,
+            recommendations: 3,
+            uncertainty: true,
+        }
+    }
+}
+
 /// One recommendation at one bit depth.
 #[derive(Debug, Clone, Serialize)]
 pub struct DepthResult {
