@@ -88,10 +88,7 @@ pub struct BenchOptions {
 }
 
 /// Run the benchmark on one core (the caller decides the thread pool; this is serial).
-pub fn bench(
-    scenario: &Scenario,
-    options: BenchOptions,
-) -> Result<BenchReport, BenchError> {
+pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, BenchError> {
     let (mesh, model): (_, DynamicModel) =
         crate::evaluate::model_at(scenario, scenario.hot.placement_from_bit_m)?;
     let base = RunSpec {
@@ -171,7 +168,8 @@ pub fn bench(
 /// search of [`PlanOptions::standard`]); the plan's own errors come back as the message.
 fn time_plan(scenario: &Scenario, repeats: usize) -> Result<PlanTiming, BenchError> {
     let failed = BenchError::Plan;
-    let depths = bit_depths(scenario, DepthRequest::default()).map_err(|e| failed(e.to_string()))?;
+    let depths =
+        bit_depths(scenario, DepthRequest::default()).map_err(|e| failed(e.to_string()))?;
     let options = PlanOptions::standard(scenario.plan.objective);
     let stop = AtomicBool::new(false);
     let mut wall_s_each = Vec::with_capacity(repeats);

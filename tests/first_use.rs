@@ -92,6 +92,7 @@ fn every_command_help_has_an_example_and_states_defaults() {
         "static",
         "simulate",
         "bench",
+        "plan",
         "sweep",
         "merge",
         "sweep-trend",

@@ -282,3 +282,39 @@ fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
         "{stderr}"
     );
 }
+
+#[test]
+fn bench_plan_times_what_plan_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = repo("scenarios/well-xx1.toml");
+    let bench = json_stdout(hotadvisor(dir.path()).args([
+        "bench",
+        scenario.to_str().unwrap(),
+        "--plan",
+        "--repeats",
+        "1",
+        "--seconds",
+        "0.5",
+        "--json",
+        "-",
+    ]));
+    let plan = &bench["plan"];
+    // The reference well's [plan] table: 10 depths; the standard search, band included.
+    assert_eq!(plan["depths"], 10, "{bench}");
+    assert_eq!(plan["wall_s_each"].as_array().unwrap().len(), 1);
+    assert!(plan["wall_s"].as_f64().unwrap() > 0.0);
+    let runs = plan["runs"].as_u64().unwrap();
+    let planned = json_stdout(hotadvisor(dir.path()).args([
+        "plan",
+        scenario.to_str().unwrap(),
+        "--out",
+        dir.path().join("p").to_str().unwrap(),
+        "--json",
+        "-",
+    ]));
+    assert_eq!(
+        planned["runs"].as_u64(),
+        Some(runs),
+        "bench runs the plan's search"
+    );
+}
