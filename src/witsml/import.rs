@@ -376,9 +376,14 @@ fn choose_tubular<'a>(
             _ => Err(folder_error(
                 objects,
                 format!(
-                    "{} tubulars ({}); pick one with --tubular ID or --at TIME",
+                    "{} tubulars ({}); pick one with --tubular ID{}",
                     objects.tubulars.len(),
-                    list()
+                    list(),
+                    if objects.bha_runs.iter().any(|r| r.start_s.is_some()) {
+                        " or --at TIME (the bhaRun in the hole then)"
+                    } else {
+                        " (the folder has no bhaRun with a start time, so --at cannot choose)"
+                    }
                 ),
             )),
         },
