@@ -111,6 +111,10 @@ pub const PLAN_DEPTHS: CountLimit = CountLimit {
     max: 1000,
 };
 
+/// The largest hook load a value may give (N): 20 MN (≈ 2000 t) is above the hoisting capacity
+/// of any rig, so a larger minimum hook load (`plan --h-min`, `plan.h_min`) is a typing error.
+pub const MAX_HOOK_LOAD_N: f64 = 2e7;
+
 /// `optimize.top` (recommendations reported) and `optimize.uncertainty.recommendations`
 /// (recommendations re-evaluated over the model's unknowns, several runs each).
 pub const RECOMMENDATIONS: CountLimit = CountLimit {

@@ -337,3 +337,12 @@ mod tests {
         }
     }
 }
+
+/// A number for a message: exponent form when huge or tiny, so 1e308 does not print 309 digits.
+pub fn number_text(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}

@@ -3,6 +3,7 @@
 
 use super::common::{self, Console, Exit};
 use super::overrides::ModelOverrides;
+use crate::limits::MAX_HOOK_LOAD_N;
 use crate::measured::read_measured_files;
 use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
 use crate::report::{plan_page, text_table, OutputSet};
@@ -23,16 +24,21 @@ pub struct PlanArgs {
     pub scenario: PathBuf,
     /// First bit depth (m MD, or with a unit: 9500ft) [default: plan.from_md, else the
     /// deepest casing shoe, else 1000 m above the scenario's bit].
-    #[arg(long, value_name = "MD")]
+    #[arg(long, value_name = "MD", allow_hyphen_values = true)]
     pub from: Option<String>,
     /// Last bit depth [default: plan.to_md, else the scenario's bit depth].
-    #[arg(long, value_name = "MD")]
+    #[arg(long, value_name = "MD", allow_hyphen_values = true)]
     pub to: Option<String>,
     /// Number of bit depths, both ends included (≥ 2) [default: plan.depths, else 10].
-    #[arg(long, value_name = "N", conflicts_with = "step")]
+    #[arg(
+        long,
+        value_name = "N",
+        conflicts_with = "step",
+        value_parser = crate::limits::PLAN_DEPTHS.parser()
+    )]
     pub depths: Option<usize>,
     /// Distance between bit depths instead of --depths (m, or with a unit).
-    #[arg(long, value_name = "LENGTH")]
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
     pub step: Option<String>,
     /// Rank placements by the worst or the mean DR over the depths [default: plan.objective, else worst].
     #[arg(long, value_name = "worst|mean")]
@@ -44,7 +50,7 @@ pub struct PlanArgs {
     pub measured: Vec<PathBuf>,
     /// Lowest surface hook load the driller can slide with (N, or with a unit: 250kN, 56klbf)
     /// [default: plan.h_min, else the block weight + 10 % of the string's buoyed weight at TD].
-    #[arg(long, value_name = "FORCE")]
+    #[arg(long, value_name = "FORCE", allow_hyphen_values = true)]
     pub h_min: Option<String>,
     #[arg(
         long,
@@ -107,9 +113,11 @@ pub fn run(args: PlanArgs) -> Result<()> {
         .unwrap_or(PlanOptions::standard(PlanObjective::Worst).budget);
     let h_min_n = quantity("--h-min", &args.h_min, Dimension::Force, "250kN")?;
     if let Some(h) = h_min_n {
-        if h <= 0.0 {
+        if !(h > 0.0 && h <= MAX_HOOK_LOAD_N) {
             return Err(usage(format!(
-                "--h-min: the minimum hook load must be positive, found {h} N"
+                "--h-min: the minimum hook load must be above 0 and at most {} kN (no rig lifts more), found {} kN",
+                MAX_HOOK_LOAD_N / 1e3,
+                crate::units::number_text(h / 1e3)
             )));
         }
     }

@@ -3,6 +3,7 @@
 
 use crate::limits::PLAN_DEPTHS;
 use crate::scenario::Scenario;
+use crate::units::number_text;
 
 /// What the caller asked for (flags over the `[plan]` table; `None` = default).
 #[derive(Debug, Clone, Copy, Default)]
@@ -51,11 +52,20 @@ pub fn bit_depths(scenario: &Scenario, request: DepthRequest) -> Result<Vec<f64>
     if !(from.is_finite() && from > 0.0) {
         return Err(bad(
             "--from",
-            format!("the first bit depth must be below the surface (> 0 m MD), found {from} m"),
+            format!(
+                "the first bit depth must be below the surface (> 0 m MD), found {} m",
+                number_text(from)
+            ),
         ));
     }
     if !(to.is_finite() && to <= survey_end + 1e-9) {
-        return Err(bad("--to", format!("the last bit depth {to:.1} m is beyond the survey, which ends at {survey_end:.1} m MD")));
+        return Err(bad(
+            "--to",
+            format!(
+                "the last bit depth {} m is beyond the survey, which ends at {survey_end:.1} m MD",
+                number_text(to)
+            ),
+        ));
     }
     if from >= to {
         return Err(bad(
@@ -99,7 +109,10 @@ fn step_count(from: f64, to: f64, step: f64, flag: &'static str) -> Result<usize
     if !(step.is_finite() && step > 0.0) {
         return Err(bad(
             flag,
-            format!("the step must be a positive length, found {step}"),
+            format!(
+                "the step must be a positive length, found {}",
+                number_text(step)
+            ),
         ));
     }
     Ok(((to - from) / step - 1e-9).ceil().max(1.0) as usize + 1)

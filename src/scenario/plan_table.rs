@@ -119,7 +119,18 @@ pub(super) fn plan_of(ctx: &Ctx, t: &PlanTable) -> Result<PlanSettings> {
         h_min_n: t
             .h_min
             .as_ref()
-            .map(|q| ctx.positive("plan.h_min", q, Dimension::Force, "the minimum hook load"))
+            .map(|q| {
+                let what = "the minimum hook load";
+                let v = ctx.positive("plan.h_min", q, Dimension::Force, what)?;
+                ctx.within(
+                    "plan.h_min",
+                    v,
+                    q,
+                    (0.0, crate::limits::MAX_HOOK_LOAD_N),
+                    "N",
+                    what,
+                )
+            })
             .transpose()?,
         friction_factors,
         objective,

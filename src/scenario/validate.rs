@@ -15,6 +15,7 @@ use crate::limits::{
 };
 use crate::string::{hot_index, hot_placement_m, place_hot, Section, SectionKind};
 use crate::survey::{self, LengthUnit, Station, Survey};
+use crate::units::number_text as number;
 use crate::units::{self, Dimension, UnitSystem};
 use crate::wellbore::{Casing, Wellbore};
 use sha2::{Digest, Sha256};
@@ -87,7 +88,7 @@ impl Ctx<'_> {
     }
 
     /// `v` (SI, already checked finite) within `range`, else an error quoting `q` and the range in `unit`.
-    fn within(
+    pub(super) fn within(
         &self,
         key: &str,
         v: f64,
@@ -177,15 +178,6 @@ fn shown(q: &Quantity) -> String {
     match q {
         Quantity::Number(x) => number(*x),
         Quantity::Text(t) => format!("`{t}`"),
-    }
-}
-
-/// A number for a message: exponent form when huge or tiny, so 1e308 does not print 309 digits.
-fn number(x: f64) -> String {
-    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
     }
 }
 
