@@ -231,3 +231,72 @@ fn merge_writes_every_output_or_none() {
         .collect();
     assert!(names.iter().all(|n| !n.ends_with(".tmp")), "{names:?}");
 }
+
+/// Loads and lengths given as flags: a negative value reaches the flag's own check (not clap's
+/// "unexpected argument"), and a hook or block load above any rig's capacity is refused.
+#[test]
+fn negative_and_absurd_loads_name_their_flag() {
+    let dir = tempfile::tempdir().unwrap();
+    let f4 = common::repo("scenarios/volve-f4-tubing-on-dp.toml");
+    let f4 = f4.to_str().unwrap();
+    let log = common::repo("../shared/data/volve-witsml/f4/log-gwdtime-1.xml");
+    let log = log.to_str().unwrap();
+    let witsml = common::repo("../shared/data/volve-witsml/f4");
+    let out = dir.path().join("x.toml");
+    for (args, needle) in [
+        (
+            vec![
+                "calibrate",
+                "friction-factor",
+                f4,
+                "--measured",
+                log,
+                "--block-weight",
+                "-5kN",
+            ],
+            "--block-weight",
+        ),
+        (
+            vec![
+                "calibrate",
+                "friction-factor",
+                f4,
+                "--measured",
+                log,
+                "--block-weight",
+                "1e30kN",
+            ],
+            "no rig lifts more",
+        ),
+        (
+            vec![
+                "calibrate",
+                "friction-factor",
+                f4,
+                "--measured",
+                log,
+                "--bin-width",
+                "-3",
+            ],
+            "--bin-width",
+        ),
+        (
+            vec![
+                "import",
+                "witsml",
+                witsml.to_str().unwrap(),
+                "--at",
+                "2016-10-05T07:00:00Z",
+                "--block-weight",
+                "1e9kN",
+                "--out",
+                out.to_str().unwrap(),
+            ],
+            "no rig lifts more",
+        ),
+    ] {
+        let stderr = common::failure(dir.path(), &args);
+        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        assert!(!out.exists(), "{args:?} wrote the scenario");
+    }
+}

@@ -44,10 +44,10 @@ pub struct WitsmlArgs {
     #[arg(long, value_name = "TIME")]
     pub at: Option<String>,
     /// Mud density, e.g. "1025 kg/m3" or "8.55 ppg" [default: the logs' MWIN, else 1025 kg/m3 seawater].
-    #[arg(long, value_name = "QTY")]
+    #[arg(long, value_name = "QTY", allow_hyphen_values = true)]
     pub mud_density: Option<String>,
     /// Travelling-block weight, e.g. "659 kN" [default: the time log's empty-hook reading].
-    #[arg(long, value_name = "QTY")]
+    #[arg(long, value_name = "QTY", allow_hyphen_values = true)]
     pub block_weight: Option<String>,
     /// Scenario name [default: the --out file stem].
     #[arg(long)]
@@ -97,6 +97,15 @@ fn run_witsml(args: WitsmlArgs) -> Result<()> {
         }
     }
     let block_weight_n = quantity("--block-weight", &args.block_weight, Dimension::Force)?;
+    if let Some(w) = block_weight_n {
+        if !(0.0..=crate::limits::MAX_HOOK_LOAD_N).contains(&w) {
+            return Err(usage(format!(
+                "--block-weight: expected 0 to {} kN (no rig lifts more), found {} kN",
+                crate::limits::MAX_HOOK_LOAD_N / 1e3,
+                crate::units::number_text(w / 1e3)
+            )));
+        }
+    }
     let string = match (&args.tubular, &args.at) {
         (Some(id), _) => StringChoice::Tubular(id.clone()),
         (None, Some(t)) => StringChoice::At(parse_iso8601_s(t).ok_or_else(|| {

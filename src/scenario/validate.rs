@@ -754,12 +754,12 @@ fn operation_of(
             None => None,
         },
         block_weight_n: match &t.block_weight {
-            Some(q) => ctx.non_negative(
-                "operation.block_weight",
-                q,
-                Dimension::Force,
-                "the block weight",
-            )?,
+            Some(q) => {
+                let what = "the block weight";
+                let key = "operation.block_weight";
+                let v = ctx.non_negative(key, q, Dimension::Force, what)?;
+                ctx.within(key, v, q, (0.0, crate::limits::MAX_HOOK_LOAD_N), "N", what)?
+            }
             None => 0.0,
         },
     })

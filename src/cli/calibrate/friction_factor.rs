@@ -59,14 +59,19 @@ pub struct FrictionFactorArgs {
     pub fit_block_weight: bool,
     /// WITSML: block weight held (or the fit's start): a quantity, or `log` for the log's
     /// empty-hook reading [default: the scenario's].
-    #[arg(long, value_name = "QTY|log")]
+    #[arg(long, value_name = "QTY|log", allow_hyphen_values = true)]
     pub block_weight: Option<String>,
     /// WITSML: hook-load factor per direction (deadline sensor and sheave efficiency):
     /// `none`, `fit`, or `OUT,IN` [default: none].
     #[arg(long, value_name = "none|fit|OUT,IN", default_value = "none")]
     pub efficiency: String,
     /// WITSML: depth bin width (m).
-    #[arg(long, value_name = "M", default_value_t = 20.0)]
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 20.0,
+        allow_negative_numbers = true
+    )]
     pub bin_width: f64,
     /// Fit the cased-hole and open-hole factors separately (needs casing in [wellbore]).
     #[arg(long)]
@@ -107,11 +112,17 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
             let (block_weight_n, from_log) = match args.block_weight.as_deref() {
                 None => (scenario.operation.block_weight_n, false),
                 Some("log") => (0.0, true),
-                Some(q) => (
-                    parse_quantity(q, Dimension::Force, UnitSystem::Si)
-                        .map_err(|e| usage(format!("--block-weight: {e} (or `log`)")))?,
-                    false,
-                ),
+                Some(q) => {
+                    let n = parse_quantity(q, Dimension::Force, UnitSystem::Si)
+                        .map_err(|e| usage(format!("--block-weight: {e} (or `log`)")))?;
+                    if !(0.0..=crate::limits::MAX_HOOK_LOAD_N).contains(&n) {
+                        return Err(usage(format!(
+                            "--block-weight: expected 0 to {} kN (no rig lifts more), found `{q}`",
+                            crate::limits::MAX_HOOK_LOAD_N / 1e3
+                        )));
+                    }
+                    (n, false)
+                }
             };
             return super::trips::run(super::trips::TripArgs {
                 scenario: &scenario,
