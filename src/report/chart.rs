@@ -151,7 +151,7 @@ impl LineChart {
     /// returned only if the plotting library itself fails.
     pub fn to_svg(&self) -> Result<String, ReportError> {
         let title = clean_text(&self.title);
-        let (w, h) = clamp_size(self.width, self.height);
+        let (w, mut h) = clamp_size(self.width, self.height);
         let inv = self.y_inverted;
         let tf = move |y: f64| if inv { -y } else { y };
         let series: Vec<Prepared> = self
@@ -195,7 +195,7 @@ impl LineChart {
             (text_width("0", LABEL_FONT) * tick_label_len(y0, y1, inv) as f64) as u32 + 46;
         let caption = if title.is_empty() { 0 } else { CAPTION_HEIGHT };
         let plot_w = w.saturating_sub(2 * MARGIN + y_area0).max(1) as f64;
-        let plot_h = h.saturating_sub(2 * MARGIN + caption + X_LABEL_AREA).max(1) as f64;
+        let mut plot_h = h.saturating_sub(2 * MARGIN + caption + X_LABEL_AREA).max(1) as f64;
 
         // Where the legend goes: the corner with the least ink.
         let mut labels: Vec<String> = series.iter().map(legend_label).collect();
@@ -245,7 +245,7 @@ impl LineChart {
                 ink.push((dx * k as f64 / 10.0, ny + 8.0 / plot_h));
             }
         }
-        let (bw, bh) = (legend_w / plot_w, legend_h / plot_h);
+        let (bw, mut bh) = (legend_w / plot_w, legend_h / plot_h);
         let mut all_ink = ink.clone();
         all_ink.extend_from_slice(&label_ink);
         let counts = corner_ink(&all_ink, bw, bh);
@@ -253,6 +253,14 @@ impl LineChart {
         if let Some(free) = counts.iter().position(|&c| c == 0) {
             legend_pos = corner(free);
         } else if !labels.is_empty() {
+            // A legend taller than the band can hold (45 % of the plot) makes the chart taller,
+            // so the band below (or above) the data holds it whole instead of covering curves.
+            if bh > 0.45 {
+                let grow = (legend_h / 0.45 - plot_h).ceil() as u32;
+                h = clamp_size(w, h + grow).1;
+                plot_h = h.saturating_sub(2 * MARGIN + caption + X_LABEL_AREA).max(1) as f64;
+                bh = legend_h / plot_h;
+            }
             // No free corner: extend the value axis so the legend sits in an empty band
             // (at the top, or at the deep end of an inverted axis), on the side with fewer
             // reference-line labels.
