@@ -10,6 +10,17 @@ pub fn repo(path: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
 }
 
+/// The shared data folder: `../shared/data` beside the crate (the repo at /work/main, or a
+/// worktree with the `shared` symlink), else `/work/shared/data`.
+pub fn shared_data_dir() -> PathBuf {
+    let beside = repo("../shared/data");
+    if beside.exists() {
+        beside
+    } else {
+        PathBuf::from("/work/shared/data")
+    }
+}
+
 /// The reference well.
 pub fn well_xx1() -> Scenario {
     Scenario::from_path(&repo("scenarios/well-xx1.toml")).expect("well-xx1 loads")
