@@ -58,6 +58,45 @@ pub fn load_scenario(path: &Path) -> Result<Scenario> {
     Ok(Scenario::from_path(path)?)
 }
 
+/// The two output flags of every scenario report command.
+#[derive(Debug, clap::Args)]
+pub struct ReportOutput {
+    /// Write the command's JSON summary to PATH too (`-` = stdout; then nothing else goes to
+    /// stdout) [default: no JSON].
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<String>,
+    /// Report folder [default: reports/<scenario name>/].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+impl ReportOutput {
+    /// The console for this command's output (human text to stderr when `--json -`).
+    pub fn console(&self) -> Console {
+        Console::new(&self.json, false)
+    }
+
+    /// Writes `files` into the report folder of `scenario` (all or none), prints
+    /// `report: <folder>/<shown>`, and writes `json()` to `--json` when one is given. Returns
+    /// the folder.
+    pub fn commit(
+        &self,
+        files: &crate::report::OutputSet,
+        scenario: &Scenario,
+        shown: &str,
+        console: &Console,
+        json: impl FnOnce() -> serde_json::Value,
+    ) -> Result<PathBuf> {
+        let dir = report_dir(&self.out, scenario);
+        files.commit(&dir)?;
+        console.line(format!("report: {}/{shown}", dir.display()));
+        if let Some(target) = &self.json {
+            write_json(target, &json())?;
+        }
+        Ok(dir)
+    }
+}
+
 /// The report folder: `--out DIR`, or `reports/<scenario name>/` under the current directory.
 pub fn report_dir(out: &Option<PathBuf>, scenario: &Scenario) -> PathBuf {
     out.clone()

@@ -1,7 +1,7 @@
 //! `hotadvisor modes`: axial natural frequencies of the string with the HOT spring and the
 //! bit boundary (MODEL.md Section 9).
 
-use super::common::{self, Console};
+use super::common;
 use super::overrides::{self, ModelOverrides};
 use crate::dynamics::BitMode;
 use crate::evaluate::model_at;
@@ -28,12 +28,8 @@ pub struct ModesArgs {
     pub placement: Option<String>,
     #[command(flatten)]
     pub model: ModelOverrides,
-    /// Write the modes as JSON to PATH (`-` = stdout; then nothing else goes to stdout).
-    #[arg(long, value_name = "PATH")]
-    pub json: Option<String>,
-    /// Report folder [default: reports/<scenario name>/].
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: common::ReportOutput,
 }
 
 fn band(text: &str) -> Result<(f64, f64)> {
@@ -67,7 +63,7 @@ pub fn run(args: ModesArgs) -> Result<()> {
         Some(p) => overrides::length("--placement", p)?,
         None => scenario.hot.placement_from_bit_m,
     };
-    let console = Console::new(&args.json, false);
+    let console = args.output.console();
     let (_, model) = model_at(&scenario, placement)?;
     let n = model.bit_node();
     let kb = if scenario.dynamics.bit == BitMode::Rock {
@@ -163,11 +159,9 @@ pub fn run(args: ModesArgs) -> Result<()> {
     let mut files = OutputSet::new();
     files.add("modes.svg", chart.to_svg()?.into_bytes());
     files.add("modes.json", serde_json::to_vec_pretty(&value)?);
-    let dir = common::report_dir(&args.out, &scenario);
-    files.commit(&dir)?;
-    console.line(format!("report: {}/modes.svg, modes.json", dir.display()));
-    if let Some(target) = &args.json {
-        common::write_json(target, &value)?;
-    }
+    args.output
+        .commit(&files, &scenario, "modes.svg, modes.json", &console, || {
+            value
+        })?;
     Ok(())
 }

@@ -1,6 +1,6 @@
 //! `hotadvisor optimize`: the main job. Recommend where and how to run the HOT.
 
-use super::common::{self, Console};
+use super::common;
 use super::overrides::ModelOverrides;
 use crate::modal::ResonanceRule;
 use crate::optimise::{optimise, OptimiseOptions};
@@ -37,12 +37,8 @@ pub struct OptimizeArgs {
     pub no_extras: bool,
     #[command(flatten)]
     pub model: ModelOverrides,
-    /// Write the recommendations as JSON to PATH (`-` = stdout; then nothing else goes to stdout).
-    #[arg(long, value_name = "PATH")]
-    pub json: Option<String>,
-    /// Report folder [default: reports/<scenario name>/].
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: common::ReportOutput,
 }
 
 /// Run `optimize`.
@@ -53,7 +49,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         scenario.optimize.seed = seed;
     }
     let budget = args.budget.or(scenario.optimize.budget).unwrap_or(120);
-    let console = Console::new(&args.json, false);
+    let console = args.output.console();
     crate::interrupt::install().map_err(|e| anyhow!(e))?;
     let bar = common::progress(budget as u64, "optimising");
     let progress = |done: usize| bar.set_position(done as u64);
@@ -113,12 +109,11 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         .unwrap_or(ResonanceRule::DEFAULT_COUPLING);
     let mut files = OutputSet::new();
     optimize_page::optimize_files(&scenario, &result, threshold, &mut files)?;
-    let dir = common::report_dir(&args.out, &scenario);
-    files.commit(&dir)?;
-    console.line(format!("report: {}", dir.join("index.html").display()));
-    if let Some(target) = &args.json {
-        common::write_json(target, &optimize_page::optimize_json(&scenario, &result))?;
-    }
+    let dir = args
+        .output
+        .commit(&files, &scenario, "index.html", &console, || {
+            optimize_page::optimize_json(&scenario, &result)
+        })?;
     if result.interrupted {
         return Err(common::Exit::interrupted(format!(
             "the best results so far are in {}",

@@ -1,7 +1,7 @@
 //! `hotadvisor plan`: the section plan (MODEL.md Section 13). One HOT placement for the
 //! section from the shoe to TD, the roadmap, torque, and how much further it lets you slide.
 
-use super::common::{self, Console, Exit};
+use super::common::{self, Exit};
 use super::overrides::ModelOverrides;
 use crate::limits::MAX_HOOK_LOAD_N;
 use crate::measured::read_measured_files;
@@ -64,12 +64,8 @@ pub struct PlanArgs {
     pub no_band: bool,
     #[command(flatten)]
     pub model: ModelOverrides,
-    /// Write plan.json's content to PATH too (`-` = stdout; then nothing else goes to stdout).
-    #[arg(long, value_name = "PATH")]
-    pub json: Option<String>,
-    /// Report folder [default: reports/<scenario name>/].
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: common::ReportOutput,
 }
 
 fn usage(message: String) -> anyhow::Error {
@@ -151,7 +147,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
         }
         inside
     };
-    let console = Console::new(&args.json, false);
+    let console = args.output.console();
     crate::interrupt::install().map_err(|e| anyhow!(e))?;
     let bar = common::progress(budget as u64, "searching");
     let progress = |stage: &str, done: usize, total: usize| {
@@ -207,14 +203,13 @@ pub fn run(args: PlanArgs) -> Result<()> {
     }
     let mut files = OutputSet::new();
     plan_page::plan_files(&scenario, &plan, &measured, &mut files)?;
-    let dir = common::report_dir(&args.out, &scenario);
-    files.commit(&dir)?;
-    console.line(format!("report: {}", dir.join("plan.html").display()));
-    if let Some(target) = &args.json {
-        let mut value = plan_page::plan_json(&scenario, &plan);
-        value["wall_s"] = serde_json::json!(plan.wall_s);
-        common::write_json(target, &value)?;
-    }
+    let dir = args
+        .output
+        .commit(&files, &scenario, "plan.html", &console, || {
+            let mut value = plan_page::plan_json(&scenario, &plan);
+            value["wall_s"] = serde_json::json!(plan.wall_s);
+            value
+        })?;
     if plan.interrupted {
         return Err(Exit::interrupted(format!(
             "the best placement so far is in {}",

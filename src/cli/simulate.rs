@@ -1,6 +1,6 @@
 //! `hotadvisor simulate`: one dynamic run of the scenario (MODEL.md Sections 5–8).
 
-use super::common::{self, Console};
+use super::common;
 use super::overrides::{self, ModelOverrides};
 use crate::dynamics::RunSpec;
 use crate::evaluate::{evaluate, HotSetting};
@@ -48,20 +48,15 @@ pub struct SimulateArgs {
     pub reduced: bool,
     #[command(flatten)]
     pub model: ModelOverrides,
-    /// Write the summary as JSON to PATH (`-` = stdout; then nothing else goes to stdout)
-    /// [default: no JSON].
-    #[arg(long, value_name = "PATH")]
-    pub json: Option<String>,
-    /// Report folder [default: reports/<scenario name>/].
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: common::ReportOutput,
 }
 
 /// Run `simulate`.
 pub fn run(args: SimulateArgs) -> Result<()> {
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;
-    let console = Console::new(&args.json, false);
+    let console = args.output.console();
     let mut setting = HotSetting {
         amplitude_n: scenario.hot.amplitude_n,
         frequency_hz: scenario.hot.frequency_hz,
@@ -143,11 +138,9 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     console.line(text_table(&["quantity", "value"], &rows));
     let mut files = OutputSet::new();
     simulate_page::simulate_files(&scenario, &result, &mut files)?;
-    let dir = common::report_dir(&args.out, &scenario);
-    files.commit(&dir)?;
-    console.line(format!("report: {}", dir.join("simulate.html").display()));
-    if let Some(target) = &args.json {
-        common::write_json(target, &simulate_page::simulate_json(&scenario, &result))?;
-    }
+    args.output
+        .commit(&files, &scenario, "simulate.html", &console, || {
+            simulate_page::simulate_json(&scenario, &result)
+        })?;
     Ok(())
 }

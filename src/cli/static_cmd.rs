@@ -1,7 +1,7 @@
 //! `hotadvisor static`: soft-string torque and drag of the scenario's string (MODEL.md
 //! Section 4): hook loads, compression, per-node CSV and charts.
 
-use super::common::{self, Console};
+use super::common;
 use crate::report::{static_page, text_table, OutputSet};
 use crate::statics::StaticAnalysis;
 use anyhow::Result;
@@ -16,13 +16,8 @@ use std::path::PathBuf;
 pub struct StaticArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
-    /// Write a JSON summary to PATH (`-` = stdout; then nothing else goes to stdout)
-    /// [default: no JSON].
-    #[arg(long, value_name = "PATH")]
-    pub json: Option<String>,
-    /// Report folder [default: reports/<scenario name>/].
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: common::ReportOutput,
     /// Coulomb friction factors (dimensionless, 0 to 2) of the drag (broomstick) chart,
     /// comma-separated.
     #[arg(
@@ -47,7 +42,7 @@ pub fn run(args: StaticArgs) -> Result<()> {
         ));
     }
     let scenario = common::load_scenario(&args.scenario)?;
-    let console = Console::new(&args.json, false);
+    let console = args.output.console();
     let analysis = StaticAnalysis::compute(&scenario, &args.friction_factors)?;
     let s = &analysis.summary;
     console.line(format!(
@@ -64,11 +59,12 @@ pub fn run(args: StaticArgs) -> Result<()> {
     }
     let mut files = OutputSet::new();
     static_page::static_files(&scenario, &analysis, &mut files)?;
-    let dir = common::report_dir(&args.out, &scenario);
-    files.commit(&dir)?;
-    console.line(format!("report: {}/ (static.html, static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg, static.json)", dir.display()));
-    if let Some(target) = &args.json {
-        common::write_json(target, &static_page::static_json(&scenario, &analysis))?;
-    }
+    args.output.commit(
+        &files,
+        &scenario,
+        " (static.html, static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg, static.json)",
+        &console,
+        || static_page::static_json(&scenario, &analysis),
+    )?;
     Ok(())
 }

@@ -40,12 +40,8 @@ pub struct ValidateArgs {
     /// Friction schemes, comma-separated [default: coulomb,dr,dahl,dr+dahl,dr+empirical].
     #[arg(long, value_delimiter = ',', value_name = "NAME,...")]
     pub schemes: Vec<String>,
-    /// Write a JSON summary to PATH (`-` = stdout; then nothing else goes to stdout).
-    #[arg(long, value_name = "PATH")]
-    pub json: Option<String>,
-    /// Report folder [default: reports/<scenario name>/].
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: common::ReportOutput,
 }
 
 /// Run `validate`.
@@ -66,7 +62,7 @@ pub fn run(args: ValidateArgs) -> Result<()> {
             .collect::<Result<Vec<_>>>()?
     };
     let scenario = common::load_scenario(&args.scenario)?;
-    let console = Console::new(&args.json, false);
+    let console = args.output.console();
     if args.measured.iter().all(|p| is_witsml(p)) {
         let witsml = crate::witsml::read_log_files(&args.measured)?;
         if witsml.index_kind == crate::witsml::IndexKind::Time {
@@ -156,13 +152,13 @@ fn write_report(
         "validate.json",
         format!("{}\n", serde_json::to_string_pretty(value)?).into_bytes(),
     );
-    let dir = common::report_dir(&args.out, scenario);
+    let dir = common::report_dir(&args.output.out, scenario);
     files.commit(&dir)?;
     console.line(format!(
         "report: {}/ (validate.svg, validate.json)",
         dir.display()
     ));
-    if let Some(target) = &args.json {
+    if let Some(target) = &args.output.json {
         common::write_json(target, value)?;
     }
     Ok(())

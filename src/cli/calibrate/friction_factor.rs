@@ -1,7 +1,7 @@
 //! `calibrate friction-factor`: the Coulomb friction factor that best matches measured hook
 //! loads against bit depth (MODEL.md Section 4), over `crate::calibrate::fit_friction_factor`.
 
-use super::super::common::{self, Console};
+use super::super::common;
 use super::finish_outputs;
 use crate::calibrate::hook_load_fit::HookLoadFitOptions;
 use crate::calibrate::{fit_friction_factor, FrictionFactorFit, HookLoadOperation};
@@ -76,12 +76,8 @@ pub struct FrictionFactorArgs {
     /// Fit the cased-hole and open-hole factors separately (needs casing in [wellbore]).
     #[arg(long)]
     pub separate: bool,
-    /// Write a JSON summary to PATH (`-` = stdout; then nothing else goes to stdout).
-    #[arg(long, value_name = "PATH")]
-    pub json: Option<String>,
-    /// Report folder [default: reports/<scenario name>/].
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: common::ReportOutput,
 }
 
 fn usage(message: String) -> anyhow::Error {
@@ -136,13 +132,13 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
                     efficiency,
                 },
                 block_weight_from_log: from_log,
-                json: &args.json,
-                out: &args.out,
+                json: &args.output.json,
+                out: &args.output.out,
             });
         }
     };
     let scenario = common::load_scenario(&args.scenario)?;
-    let console = Console::new(&args.json, false);
+    let console = args.output.console();
     let log = read_measured_files(&args.measured)?;
     if log.skipped_rows > 0 {
         console.warn(format!(
@@ -211,9 +207,9 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
     console.line(format!("scenario fragment:\n{}", fit.scenario_fragment()));
     finish_outputs(
         &files,
-        &common::report_dir(&args.out, &scenario),
+        &common::report_dir(&args.output.out, &scenario),
         &console,
-        &args.json,
+        &args.output.json,
         &value,
     )
 }
