@@ -294,6 +294,15 @@ pub fn format_length(metres: f64) -> String {
     format!("{:.1} m ({:.0} ft)", metres, metres / 0.3048)
 }
 
+/// A number for a message: exponent form when huge or tiny, so 1e308 does not print 309 digits.
+pub fn number_text(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -335,14 +344,5 @@ mod tests {
             let err = parse_quantity(bad, Dimension::Force, UnitSystem::Si).unwrap_err();
             assert!(err.to_string().contains("kN"), "{bad}: {err}");
         }
-    }
-}
-
-/// A number for a message: exponent form when huge or tiny, so 1e308 does not print 309 digits.
-pub fn number_text(x: f64) -> String {
-    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
     }
 }
