@@ -52,6 +52,23 @@ const PAGES: &[Page] = &[
         file: "plan.html",
     },
     Page {
+        name: "calibrate-friction-factor",
+        args: &[
+            "calibrate",
+            "friction-factor",
+            "scenarios/volve-f4-tubing-on-dp.toml",
+            "--measured",
+            "../shared/data/volve-witsml/f4/log-gwdtime-1.xml",
+            "../shared/data/volve-witsml/f4/log-gwdtime-2.xml",
+            "../shared/data/volve-witsml/f4/log-gwdtime-3.xml",
+            "../shared/data/volve-witsml/f4/log-gwdtime-4.xml",
+            "--segments",
+            "2,3,4,5,6",
+            "--fit-block-weight",
+        ],
+        file: "calibrate-friction-factor.html",
+    },
+    Page {
         name: "simulate",
         args: &["simulate", "scenarios/well-xx1.toml", "--duration", "4"],
         file: "simulate.html",

@@ -7,9 +7,7 @@ use super::finish_outputs;
 use crate::calibrate::hook_load_fit::{Efficiency, HookLoadFit, HookLoadFitOptions};
 use crate::calibrate::trip_calibration::{calibrate_trips, BinFit, SegmentFit, TripCalibration};
 use crate::measured::trips::{TripDirection, TripOptions, TripSegment};
-use crate::report::{
-    provenance, text_table, HtmlReport, LineChart, OutputSet, Series, SeriesStyle,
-};
+use crate::report::{provenance, text_table, LineChart, OutputSet, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::units::format_force;
 use crate::witsml::{format_iso8601, measured::trip_log, read_log_files};
@@ -144,10 +142,13 @@ pub fn run(args: TripArgs) -> Result<()> {
         &format!("Drag chart, measured and fitted: {}", args.scenario.name),
     );
     let svg = chart.to_svg()?;
-    let mut page = HtmlReport::new(&format!(
-        "Friction-factor calibration on {}: {}",
-        trips.name, args.scenario.name
-    ));
+    let mut page = crate::report::job_page(
+        &format!(
+            "Friction-factor calibration on {}: {}",
+            trips.name, args.scenario.name
+        ),
+        args.scenario,
+    );
     page.paragraph(&format!("Measured hook loads from {} ({} segment(s) used), binned every {} m by bit depth (median), over the soft-string model at the fitted parameters.", trips.source, chosen.len(), args.bin_width_m));
     page.table(&FIT_HEADERS, &fit_rows(&cal));
     page.table(&SEGMENT_HEADERS, &seg_rows);
@@ -321,7 +322,10 @@ pub fn choose_segments(all: &[TripSegment], wanted: &[usize]) -> Result<Vec<Trip
 
 /// Measured bins over the model, trip out and trip in (kN against bit depth).
 pub fn overlay_chart(bins: &[BinFit], title: &str) -> LineChart {
-    let mut chart = LineChart::new(title, "Bit depth (m MD)", "Hook load (kN)");
+    // Drawn as drag charts are: hook load across, bit depth downward.
+    let mut chart = LineChart::new(title, "Hook load (kN)", "Bit depth (m MD)");
+    chart.y_inverted = true;
+    chart.height = 640;
     for (direction, label) in [
         (TripDirection::TripOut, "trip out"),
         (TripDirection::TripIn, "trip in"),
@@ -333,13 +337,13 @@ pub fn overlay_chart(bins: &[BinFit], title: &str) -> LineChart {
         bins.sort_by(|a, b| a.md_m.total_cmp(&b.md_m));
         chart.series.push(Series::new(
             &format!("measured, {label} (bin medians)"),
-            bins.iter().map(|b| (b.md_m, b.measured_n * 1e-3)).collect(),
+            bins.iter().map(|b| (b.measured_n * 1e-3, b.md_m)).collect(),
             SeriesStyle::Points,
         ));
         chart.series.push(Series::line(
             &format!("model, {label}"),
             bins.iter()
-                .map(|b| (b.md_m, b.predicted_n * 1e-3))
+                .map(|b| (b.predicted_n * 1e-3, b.md_m))
                 .collect(),
         ));
     }
