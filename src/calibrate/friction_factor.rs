@@ -317,7 +317,7 @@ pub fn mean_relative_error(predicted: &[f64], measured: &[f64]) -> f64 {
 }
 
 /// Per element: inside casing (by its mid-depth)?
-fn cased_mask(scenario: &Scenario, mesh: &Mesh) -> Vec<bool> {
+pub(super) fn cased_mask(scenario: &Scenario, mesh: &Mesh) -> Vec<bool> {
     (0..mesh.elements())
         .map(|e| scenario.wellbore.is_cased_at(mesh.element_mid_md_m(e)))
         .collect()

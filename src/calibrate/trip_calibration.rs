@@ -6,7 +6,7 @@
 //! listed.
 
 use super::friction_factor::{
-    identifiable, mean_relative_error, FrictionFactorError, HookLoadOperation,
+    cased_mask, identifiable, mean_relative_error, FrictionFactorError, HookLoadOperation,
 };
 use super::hook_load_fit::{
     bin_hook_load_n, fit_hook_loads, start_params, Efficiency, FitBin, HookLoadFit,
@@ -131,9 +131,7 @@ pub fn fit_bins(
     for (b, mesh) in built {
         match mesh {
             Some(mesh) => {
-                let cased = (0..mesh.elements())
-                    .map(|e| scenario.wellbore.is_cased_at(mesh.element_mid_md_m(e)))
-                    .collect();
+                let cased = cased_mask(scenario, &mesh);
                 fit.push(FitBin {
                     group,
                     operation,
