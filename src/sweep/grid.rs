@@ -222,8 +222,7 @@ impl Grid {
 
     /// A grid of the given points in the given order (listed sweeps: [`Grid::listed`]).
     pub fn from_points(points: Vec<SweepPoint>, description: String) -> Grid {
-        let ids: Vec<&str> = points.iter().map(|p| p.id.as_str()).collect();
-        let id = short_hash(ids.join(",").as_bytes());
+        let id = grid_id(points.iter().map(|p| p.id.as_str()));
         Grid {
             points,
             description,
@@ -268,6 +267,12 @@ impl Grid {
     pub fn is_empty(&self) -> bool {
         self.points.is_empty()
     }
+}
+
+/// The id of a grid whose points have the ids `ids`, in point order.
+pub(super) fn grid_id<'a>(ids: impl Iterator<Item = &'a str>) -> String {
+    let ids: Vec<&str> = ids.collect();
+    short_hash(ids.join(",").as_bytes())
 }
 
 /// 16 hex digits of SHA-256.

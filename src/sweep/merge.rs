@@ -107,12 +107,8 @@ pub fn merge(paths: &[PathBuf]) -> Result<Merged, SweepError> {
         .filter(|i| !by_index.contains_key(i))
         .collect();
     if missing.is_empty() {
-        let points = by_index
-            .values()
-            .map(|(l, _)| SweepPoint::of_row(&l.row))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(SweepError::Inconsistent)?;
-        let id = Grid::from_points(points, String::new()).id;
+        // Every row's `point_id` was checked against its parameters above.
+        let id = super::grid::grid_id(by_index.values().map(|(l, _)| l.row.point_id.as_str()));
         if id != header.grid_id {
             return Err(SweepError::Inconsistent(format!(
                 "the rows' points give grid id {id}, but the headers say {}: a row was edited or the files are from another grid",
