@@ -105,7 +105,7 @@ pub fn scheme_summaries(rows: &[SweepRow]) -> Vec<SchemeSummary> {
 pub fn history_with(path: &Path, entry: &TrendEntry) -> Result<String, SweepError> {
     let mut text = match std::fs::read_to_string(path) {
         Ok(text) => {
-            read_history(path)?;
+            parse_history(path, &text)?;
             text.rfind('\n')
                 .map_or(String::new(), |i| text[..=i].to_string())
         }
@@ -120,6 +120,11 @@ pub fn history_with(path: &Path, entry: &TrendEntry) -> Result<String, SweepErro
 /// Read a history file; a partial last line is ignored, any other bad line is an error.
 pub fn read_history(path: &Path) -> Result<Vec<TrendEntry>, SweepError> {
     let text = std::fs::read_to_string(path).map_err(|e| SweepError::io("read", path, e))?;
+    parse_history(path, &text)
+}
+
+/// The entries of the history text read from `path` (see [`read_history`]).
+fn parse_history(path: &Path, text: &str) -> Result<Vec<TrendEntry>, SweepError> {
     let complete = text.rfind('\n').map_or("", |i| &text[..i]);
     let mut out = Vec::new();
     for (i, line) in complete
