@@ -145,7 +145,7 @@ pub struct SectionPlan {
 /// The placement search over a subset of depths: each evaluation runs every depth of the
 /// subset; the score is the worst (or mean) penalised per-depth score.
 struct SectionObjective<'a> {
-    problems: Vec<HotProblem<'a>>,
+    problems: Vec<&'a HotProblem<'a>>,
     objective: PlanObjective,
     runs: &'a AtomicUsize,
 }
@@ -235,15 +235,15 @@ pub fn plan_section(
 
     let spec = RunSpec::reduced(scenario);
     let runs = AtomicUsize::new(0);
-    let problems = |subset: &[usize]| -> Result<Vec<HotProblem>, String> {
-        subset
-            .iter()
-            .map(|&i| HotProblem::new(&cases[i], spec))
-            .collect()
-    };
+    // One problem per depth, shared by the search and the verification (its cache of modes
+    // carries over).
+    let all: Vec<HotProblem> = cases
+        .iter()
+        .map(|case| HotProblem::new(case, spec))
+        .collect::<Result<_, _>>()?;
     let subset = spread(depths_m.len(), options.search_depths);
     let objective = SectionObjective {
-        problems: problems(&subset)?,
+        problems: subset.iter().map(|&i| &all[i]).collect(),
         objective: options.objective,
         runs: &runs,
     };
@@ -290,7 +290,6 @@ pub fn plan_section(
     }
 
     // Verify at every depth (the subset's runs are recomputed: same inputs, same results).
-    let all = problems(&(0..depths_m.len()).collect::<Vec<_>>())?;
     let pairs: Vec<(usize, usize)> = (0..settings_to_verify.len())
         .flat_map(|r| (0..depths_m.len()).map(move |d| (r, d)))
         .collect();
