@@ -38,10 +38,10 @@ impl RoadmapRow {
     }
 }
 
-/// The roadmap row of `scenario` with its bit at `bit_md_m` (`None` when the string does not
-/// reach there: the top section would vanish or the mesh cannot be built).
-pub fn roadmap_at(scenario: &Scenario, bit_md_m: f64, line_factors: &[f64]) -> Option<RoadmapRow> {
-    let at = scenario.at_bit_depth(bit_md_m)?;
+/// The roadmap row of `at`, a scenario already moved to its bit depth by
+/// [`Scenario::at_bit_depth`] (`None` when the mesh cannot be built there).
+pub fn roadmap_at(at: &Scenario, line_factors: &[f64]) -> Option<RoadmapRow> {
+    let bit_md_m = at.operation.bit_md_m;
     let mesh = at.mesh().ok()?;
     let rotating = at.rotating_mu(&mesh);
     let loads = at.operation_loads(&mesh, &at.element_mu(&mesh), &rotating);
@@ -56,7 +56,7 @@ pub fn roadmap_at(scenario: &Scenario, bit_md_m: f64, line_factors: &[f64]) -> O
             at.operation_loads(&mesh, &line, &rotating_line)
         })
         .collect();
-    let lock = buckling::check(&at, &mesh).sliding.lock_up;
+    let lock = buckling::check(at, &mesh).sliding.lock_up;
     Some(RoadmapRow {
         bit_md_m,
         loads,

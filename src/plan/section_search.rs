@@ -208,9 +208,9 @@ pub fn plan_section(
                 .ok_or_else(|| format!("the string cannot be built with the bit at {d:.1} m MD"))
         })
         .collect::<Result<_, _>>()?;
-    let roadmap: Vec<RoadmapRow> = depths_m
+    let roadmap: Vec<RoadmapRow> = cases
         .par_iter()
-        .map(|&d| roadmap_at(scenario, d, line_factors))
+        .map(|at| roadmap_at(at, line_factors))
         .collect::<Option<Vec<_>>>()
         .ok_or("the string cannot be built at one of the plan's depths")?;
     let last = roadmap.last().ok_or("the plan has no depths")?;
