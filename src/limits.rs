@@ -111,10 +111,6 @@ pub const PLAN_DEPTHS: CountLimit = CountLimit {
     max: 1000,
 };
 
-/// The largest hook load a value may give (N): 20 MN (≈ 2000 t) is above the hoisting capacity
-/// of any rig, so a larger minimum hook load (`plan --h-min`, `plan.h_min`) is a typing error.
-pub const MAX_HOOK_LOAD_N: f64 = 2e7;
-
 /// `optimize.top` (recommendations reported) and `optimize.uncertainty.recommendations`
 /// (recommendations re-evaluated over the model's unknowns, several runs each).
 pub const RECOMMENDATIONS: CountLimit = CountLimit {
@@ -138,15 +134,215 @@ pub const RUN_PERIODS: CountLimit = CountLimit {
     max: 10_000_000,
 };
 
+/// A value a user gives, in a scenario file or on the command line: what it is, its SI unit,
+/// the values accepted and its default. Defined once here, each is read by the file check
+/// (`scenario`), the flag check and its `--help` text (the CLI) and `hotadvisor init`'s starter
+/// file, so the three cannot disagree.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ValueLimit {
+    /// What the value is, for messages (`the element length`).
+    pub what: &'static str,
+    /// SI unit of `min`, `max` and `default` (`m`, `s`, `N`; empty for a number).
+    pub unit: &'static str,
+    /// Smallest value accepted.
+    pub min: f64,
+    /// Whether `min` itself is refused (a value must be above it).
+    pub above_min: bool,
+    /// Largest value accepted.
+    pub max: f64,
+    /// The default where the key or flag is left out (`None`: required or derived).
+    pub default: Option<f64>,
+    /// Why the range ends there, added to the message (`no rig lifts more`; may be empty).
+    pub why: &'static str,
+}
+
+impl ValueLimit {
+    /// Whether `value` is accepted (finite and inside the range).
+    pub fn accepts(&self, value: f64) -> bool {
+        let above = if self.above_min {
+            value > self.min
+        } else {
+            value >= self.min
+        };
+        value.is_finite() && above && value <= self.max
+    }
+
+    /// `Ok(value)` when accepted, else "WHAT must be RANGE, found SHOWN", where `shown` is
+    /// the value as the user wrote it (`"2 cm"`, `0.01`).
+    pub fn check_shown(&self, value: f64, shown: &str) -> Result<f64, String> {
+        if self.accepts(value) {
+            Ok(value)
+        } else {
+            let why = if self.why.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", self.why)
+            };
+            Err(format!(
+                "{} must be {}, found {shown}{why}",
+                self.what,
+                self.range_text()
+            ))
+        }
+    }
+
+    /// [`ValueLimit::check_shown`] with the value shown in SI.
+    pub fn check(&self, value: f64) -> Result<f64, String> {
+        self.check_shown(value, &self.with_unit(value))
+    }
+
+    /// The accepted values in words: `within 0.05 to 100 m`, `above 0 and at most 1000 Hz`.
+    pub fn range_text(&self) -> String {
+        let (lo, hi) = (number_text(self.min), self.with_unit(self.max));
+        if self.above_min {
+            format!("above {lo} and at most {hi}")
+        } else {
+            format!("within {lo} to {hi}")
+        }
+    }
+
+    /// The default as text with its unit (`5 m`, `0.9`), or `none`.
+    pub fn default_text(&self) -> String {
+        self.default
+            .map_or_else(|| "none".to_string(), |d| self.with_unit(d))
+    }
+
+    /// `text`, the accepted range and the default, for a flag's `--help`:
+    /// `Target element length h, within 0.05 to 100 m [default: 5 m]`.
+    pub fn help(&self, text: &str) -> String {
+        match self.default {
+            Some(_) => format!(
+                "{text}, {} [default: {}]",
+                self.range_text(),
+                self.default_text()
+            ),
+            None => format!("{text}, {}", self.range_text()),
+        }
+    }
+
+    /// A value in SI followed by this limit's unit.
+    fn with_unit(&self, value: f64) -> String {
+        if self.unit.is_empty() {
+            number_text(value)
+        } else {
+            format!("{} {}", number_text(value), self.unit)
+        }
+    }
+}
+
 /// Longest simulated time accepted (s): `--duration`, `dynamics.duration`, sweep run lengths.
 pub const MAX_DURATION_S: f64 = 1e5;
 
-/// Accepted element lengths h (m): `--element-length` and `dynamics.element_length`; with the
-/// deepest bit accepted (25 km) they bound the mesh to 500000 elements.
-pub const ELEMENT_LENGTH_RANGE_M: (f64, f64) = (0.05, 100.0);
+/// Simulated time of a full run (`dynamics.duration`, `simulate --duration`); 120 s is the
+/// paper's run (MODEL.md Section 7).
+pub const DURATION_S: ValueLimit = ValueLimit {
+    what: "the simulated time",
+    unit: "s",
+    min: 0.0,
+    above_min: true,
+    max: MAX_DURATION_S,
+    default: Some(120.0),
+    why: "",
+};
 
-/// Highest HOT frequency accepted (Hz): far above any hydraulic oscillator (5–30 Hz).
-pub const MAX_FREQUENCY_HZ: f64 = 1e3;
+/// A settle time before averaging (`dynamics.reduced.settle`, `sweep --settle`).
+pub const SETTLE_S: ValueLimit = ValueLimit {
+    what: "the settle time",
+    unit: "s",
+    min: 0.0,
+    above_min: false,
+    max: MAX_DURATION_S,
+    default: None,
+    why: "",
+};
+
+/// An averaging window (`dynamics.reduced.averaging`, `sweep --averaging`).
+pub const AVERAGING_S: ValueLimit = ValueLimit {
+    what: "the averaging window",
+    unit: "s",
+    min: 0.0,
+    above_min: true,
+    max: MAX_DURATION_S,
+    default: None,
+    why: "",
+};
+
+/// Element length h (m): `--element-length` and `dynamics.element_length`; with the deepest
+/// bit accepted (25 km) the range bounds the mesh to 500000 elements.
+pub const ELEMENT_LENGTH_M: ValueLimit = ValueLimit {
+    what: "the element length",
+    unit: "m",
+    min: 0.05,
+    above_min: false,
+    max: 100.0,
+    default: Some(5.0),
+    why: "",
+};
+
+/// A fixed time step (s): `dynamics.dt` and `--dt` (the default is `auto`, the Courant factor
+/// times the stability bound).
+pub const TIME_STEP_S: ValueLimit = ValueLimit {
+    what: "the time step",
+    unit: "s",
+    min: 1e-7,
+    above_min: false,
+    max: 1.0,
+    default: None,
+    why: "",
+};
+
+/// HOT frequency (Hz): `hot.frequency`, `--frequency`, sweep and compare frequencies; the top
+/// is far above any hydraulic oscillator (5–30 Hz).
+pub const FREQUENCY_HZ: ValueLimit = ValueLimit {
+    what: "the HOT frequency",
+    unit: "Hz",
+    min: 0.0,
+    above_min: true,
+    max: 1e3,
+    default: None,
+    why: "far above any hydraulic oscillator, 5–30 Hz",
+};
+
+/// Dahl pre-sliding distance δ0 (mm): `friction.dahl.delta0_mm` and `--delta0-mm`; 0.1 mm is
+/// MODEL.md Section 3's value.
+pub const DAHL_DELTA0_MM: ValueLimit = ValueLimit {
+    what: "the Dahl pre-sliding distance δ0 (mm)",
+    unit: "",
+    min: 1e-6,
+    above_min: false,
+    max: 1e3,
+    default: Some(0.1),
+    why: "",
+};
+
+/// A hook load or block weight (N): 20 MN (≈ 2000 t) is above the hoisting capacity of any rig,
+/// so more is a typing error (`plan --h-min`, `plan.h_min`, `operation.block_weight`,
+/// `--block-weight`).
+pub const HOOK_LOAD_N: ValueLimit = ValueLimit {
+    what: "the hook load",
+    unit: "N",
+    min: 0.0,
+    above_min: false,
+    max: 2e7,
+    default: None,
+    why: "20 MN: no rig lifts more",
+};
+
+/// The travelling-block weight (N): `operation.block_weight`, `--block-weight`.
+pub const BLOCK_WEIGHT_N: ValueLimit = ValueLimit {
+    what: "the block weight",
+    ..HOOK_LOAD_N
+};
+
+/// The lowest hook load to slide with (N): `plan --h-min` and `plan.h_min` (MODEL.md
+/// Section 13); above 0, at most [`HOOK_LOAD_N`]'s top.
+pub const H_MIN_N: ValueLimit = ValueLimit {
+    what: "the minimum hook load",
+    above_min: true,
+    ..HOOK_LOAD_N
+};
+
+use crate::units::number_text;
 
 #[cfg(test)]
 mod tests {

@@ -90,16 +90,9 @@ pub fn parse_at(text: &str) -> Result<AtSetting> {
             "frequency" => {
                 let f = parse_quantity(value, Dimension::Frequency, UnitSystem::Si)
                     .map_err(|e| super::common::usage("--at frequency", e))?;
-                if !(f > 0.0 && f <= crate::limits::MAX_FREQUENCY_HZ) {
-                    return Err(super::common::usage(
-                        "--at frequency",
-                        format!(
-                            "expected above 0 and at most {} Hz, found {value}",
-                            crate::limits::MAX_FREQUENCY_HZ
-                        ),
-                    ));
-                }
-                f
+                crate::limits::FREQUENCY_HZ
+                    .check_shown(f, value)
+                    .map_err(|e| super::common::usage("--at frequency", e))?
             }
             _ => {
                 let d = overrides::length("--at placement", value)?;

@@ -98,13 +98,9 @@ fn run_witsml(args: WitsmlArgs) -> Result<()> {
     }
     let block_weight_n = quantity("--block-weight", &args.block_weight, Dimension::Force)?;
     if let Some(w) = block_weight_n {
-        if !(0.0..=crate::limits::MAX_HOOK_LOAD_N).contains(&w) {
-            return Err(usage(format!(
-                "--block-weight: expected 0 to {} kN (no rig lifts more), found {} kN",
-                crate::limits::MAX_HOOK_LOAD_N / 1e3,
-                crate::units::number_text(w / 1e3)
-            )));
-        }
+        crate::limits::BLOCK_WEIGHT_N
+            .check(w)
+            .map_err(|e| usage(format!("--block-weight: {e}")))?;
     }
     let string = match (&args.tubular, &args.at) {
         (Some(id), _) => StringChoice::Tubular(id.clone()),

@@ -21,8 +21,9 @@ pub struct InitArgs {
     pub force: bool,
 }
 
-/// The starter scenario, as written by `hotadvisor init`.
-pub const STARTER_SCENARIO: &str = r#"# hotadvisor scenario: a starter file written by `hotadvisor init`. Edit it for your well.
+/// The starter scenario as a template: `{…}` tokens are the defaults and ranges of
+/// [`crate::scenario::defaults`], filled in by [`starter_scenario`].
+const STARTER_TEMPLATE: &str = r#"# hotadvisor scenario: a starter file written by `hotadvisor init`. Edit it for your well.
 #
 # Every physical value is either a bare number in the file's unit system (`units` below) or a
 # string with a unit, e.g. "12 m/h", "80 kN", "8.5 in", "1300 ft", "10.2 ppg", "26 L/s".
@@ -173,19 +174,20 @@ rop = "12 m/h"
 flow_rate = "26 L/s"
 # Travelling-block weight added to hook loads (N; lbf) [optional; default 0].
 block_weight = "0 kN"
-# Bit torque rotating on bottom, a bare number in N·m [optional; default 0].
-# bit_torque_n_m = 0
+# Bit torque rotating on bottom, a bare number in N·m, {range operation.bit_torque_n_m}
+# [optional; default {default operation.bit_torque_n_m}].
+# bit_torque_n_m = {value operation.bit_torque_n_m}
 
 [hot]
 # Excitation force amplitude Fa (N; lbf). Required.
 amplitude = "20 kN"
-# Excitation frequency f (Hz in both systems; "900 rpm" also accepted). Required, above 0.
+# Excitation frequency f (Hz in both systems; "900 rpm" also accepted). Required, {range hot.frequency}.
 frequency = 16
 # Distance from the bit to the HOT's lower end (m; ft), between 0 and the string length
 # without the tool [optional; default: where the [[string]] list puts the hot section].
 placement = 223.3
-# Equivalent spring stiffness κ of the tool (N/m; lbf/in) [optional; default 2e6 N/m].
-stiffness = 2e6
+# Equivalent spring stiffness κ of the tool (N/m; lbf/in) [optional; default {default hot.stiffness}].
+stiffness = {value hot.stiffness}
 # How the force enters the string: "external" (on the tool's upper node) or "pair" (equal
 # and opposite on both ends) [optional; default "external"].
 excitation = "external"
@@ -193,8 +195,9 @@ excitation = "external"
 [friction]
 # Friction scheme: coulomb, dr, dahl, dr+dahl, dr+empirical [optional; default "dr+dahl"].
 scheme = "dr+dahl"
-# Coulomb friction coefficient (dimensionless, 0–2) [optional; default 0.25].
-coulomb_mu = 0.25
+# Coulomb friction coefficient (dimensionless, {range friction.coulomb_mu})
+# [optional; default {default friction.coulomb_mu}].
+coulomb_mu = {value friction.coulomb_mu}
 # Rotating friction factor for torque and the rotating hook loads (dimensionless, 0–2)
 # [optional; default the sliding μ of each interval].
 # rotating_friction_factor = 0.25
@@ -211,7 +214,7 @@ eps_mm_s = 0.1
 
 # Dahl pre-sliding [optional table].
 [friction.dahl]
-delta0_mm = 0.1            # pre-sliding distance δ0 (mm) [default 0.1]
+delta0_mm = {value friction.dahl.delta0_mm}            # pre-sliding distance δ0 (mm) [default {default friction.dahl.delta0_mm}]
 # mu0 = 0.3                # μ0 [default: the sliding coefficient μs]
 
 # Empirical velocity law (scheme dr+empirical) [optional table].
@@ -219,25 +222,26 @@ delta0_mm = 0.1            # pre-sliding distance δ0 (mm) [default 0.1]
 reading = "as-printed"     # "as-printed" or "scaled" [default "as-printed"]
 
 [dynamics]
-# Target element length h (m; ft) [optional; default 5 m]; 0.05–100 m.
-element_length = 5.0
+# Target element length h (m; ft) [optional; default {default dynamics.element_length}]; {range dynamics.element_length}.
+element_length = {value dynamics.element_length}
 # Time step: "auto" (Courant factor × stability bound) or a value in s [default "auto"].
 dt = "auto"
-# Courant factor for dt = "auto" (0.001–1) [default 0.9].
-courant = 0.9
-# Full-run simulated time (s) [default 120 s].
-duration = 120
+# Courant factor for dt = "auto" ({range dynamics.courant}) [default {default dynamics.courant}].
+courant = {value dynamics.courant}
+# Full-run simulated time (s), {range dynamics.duration} [default {default dynamics.duration}].
+duration = {value dynamics.duration}
 # Averaging window at the end of the full run (s) [default 20 s]. Or give `settle` (s)
 # instead: averaging = duration − settle.
 averaging = 20
-# Mass-proportional damping α (1/s) [default 0.5].
-damping_alpha = 0.5
+# Mass-proportional damping α (1/s) [default {default dynamics.damping_alpha}].
+damping_alpha = {value dynamics.damping_alpha}
 # Bit boundary: "rock" (spring-dashpot, WOB fluctuates) or "force" (constant WOB)
 # [default "rock"].
 bit = "rock"
-# Bit–rock spring kb (N/m; lbf/in) [default 5e7 N/m] and dashpot cb (N·s/m) [default 0].
-bit_stiffness = 5e7
-bit_damping = 0.0
+# Bit–rock spring kb (N/m; lbf/in) [default {default dynamics.bit_stiffness}] and dashpot cb (N·s/m)
+# [default {default dynamics.bit_damping}].
+bit_stiffness = {value dynamics.bit_stiffness}
+bit_damping = {value dynamics.bit_damping}
 
 # Run length inside the optimiser and sweeps [optional table; default: per scheme].
 # [dynamics.reduced]
@@ -246,19 +250,21 @@ bit_damping = 0.0
 
 [optimize]
 # Search box of `hotadvisor optimize` and defaults of sweeps: [min, max] each.
-amplitude = ["10 kN", "40 kN"]   # N; lbf [default 10–40 kN]
-frequency = [10, 25]             # Hz [default 10–25 Hz]
-placement = [100, 800]           # m from the bit; ft [default 100–800 m]
+amplitude = ["10 kN", "40 kN"]   # N; lbf [default {amplitude}]
+frequency = [10, 25]             # Hz [default {frequency}]
+placement = [100, 800]           # m from the bit; ft [default {placement}]
 # Placement snapping: "element" or "joint" (pipe joints) [default "element"].
 snap = "element"
-# WOB fluctuation ratio limit (dimensionless) [default 0.15].
-wob_fluctuation_limit = 0.15
-# Relative margin kept from axial resonances (dimensionless) [default 0.05].
-resonance_margin = 0.05
-# Random seed of the search [default 1].
-seed = 1
-# Number of recommendations to report [default 5].
-top = 5
+# WOB fluctuation ratio limit (dimensionless, {range optimize.wob_fluctuation_limit})
+# [default {default optimize.wob_fluctuation_limit}].
+wob_fluctuation_limit = {value optimize.wob_fluctuation_limit}
+# Relative margin kept from axial resonances (dimensionless, {range optimize.resonance_margin})
+# [default {default optimize.resonance_margin}].
+resonance_margin = {value optimize.resonance_margin}
+# Random seed of the search [default {seed}].
+seed = {seed}
+# Number of recommendations to report [default {top}].
+top = {top}
 
 # The section plan of `hotadvisor plan` (MODEL.md Section 13): one HOT placement for the bit
 # moving from from_md to to_md. Uncomment to set; the flags of `plan` override these.
@@ -270,6 +276,12 @@ top = 5
 # friction_factors = [0.1, 0.2, 0.3, 0.4, 0.5]   # roadmap lines, open hole (cased factor held)
 # objective = "worst"     # "worst" or "mean" DR over the depths
 "#;
+
+/// The starter scenario, as written by `hotadvisor init`, with every default and range taken
+/// from the one table the file checks read.
+pub fn starter_scenario() -> String {
+    crate::scenario::defaults::expand_defaults(STARTER_TEMPLATE)
+}
 
 /// Run `init`.
 pub fn run(args: InitArgs) -> Result<()> {
@@ -283,7 +295,7 @@ pub fn run(args: InitArgs) -> Result<()> {
         }
         .into());
     }
-    write_atomic(&args.path, STARTER_SCENARIO.as_bytes())
+    write_atomic(&args.path, starter_scenario().as_bytes())
         .with_context(|| format!("writing the starter scenario {}", args.path.display()))?;
     println!(
         "wrote {}: a commented starter scenario; next: hotadvisor static {}",
@@ -291,4 +303,62 @@ pub fn run(args: InitArgs) -> Result<()> {
         args.path.display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::defaults::key_default;
+    use crate::scenario::Scenario;
+
+    /// Every token is filled in, and the file loads to the defaults of the one table.
+    #[test]
+    fn starter_scenario_states_the_defaults_the_checks_use() {
+        let text = starter_scenario();
+        for token in ["{value ", "{default ", "{range ", "{amplitude}", "{top}"] {
+            assert!(
+                !text.contains(token),
+                "unfilled {token} in the starter file"
+            );
+        }
+        let s = Scenario::from_text(&text, std::path::Path::new("starter.toml")).unwrap();
+        let d = |key| key_default(key).unwrap();
+        assert_eq!(s.dynamics.element_length_m, d("dynamics.element_length"));
+        assert_eq!(s.dynamics.courant, d("dynamics.courant"));
+        assert_eq!(s.dynamics.duration_s, d("dynamics.duration"));
+        assert_eq!(s.dynamics.damping_alpha_per_s, d("dynamics.damping_alpha"));
+        assert_eq!(
+            s.dynamics.bit_stiffness_n_per_m,
+            d("dynamics.bit_stiffness")
+        );
+        assert_eq!(s.hot.stiffness_n_per_m, d("hot.stiffness"));
+        assert_eq!(s.friction.coulomb_mu, d("friction.coulomb_mu"));
+        assert_eq!(
+            s.friction.dahl.presliding_distance_m,
+            d("friction.dahl.delta0_mm") * 1e-3
+        );
+        assert_eq!(
+            s.optimize.wob_fluctuation_limit,
+            d("optimize.wob_fluctuation_limit")
+        );
+        assert_eq!(s.optimize.resonance_margin, d("optimize.resonance_margin"));
+        assert!(text.contains("[default 0.9]") && text.contains("within 0.05 to 100 m"));
+    }
+
+    /// A file that leaves the keys out gets the same defaults (the table is the one the
+    /// checks read, not a copy).
+    #[test]
+    fn left_out_keys_take_the_table_defaults() {
+        let text = starter_scenario()
+            .lines()
+            .filter(|l| !l.starts_with("courant") && !l.starts_with("element_length"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let s = Scenario::from_text(&text, std::path::Path::new("starter.toml")).unwrap();
+        assert_eq!(s.dynamics.courant, key_default("dynamics.courant").unwrap());
+        assert_eq!(
+            s.dynamics.element_length_m,
+            key_default("dynamics.element_length").unwrap()
+        );
+    }
 }

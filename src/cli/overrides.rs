@@ -3,7 +3,7 @@
 
 use super::common::usage;
 use crate::dynamics::{BitMode, ExcitationMode, FrictionScheme, TimeStep};
-use crate::limits::ELEMENT_LENGTH_RANGE_M;
+use crate::limits::{DAHL_DELTA0_MM, ELEMENT_LENGTH_M, TIME_STEP_S};
 use crate::scenario::{Origin, Scenario};
 use crate::units::{parse_quantity, Dimension, UnitSystem};
 use anyhow::Result;
@@ -30,8 +30,8 @@ pub struct ModelOverrides {
         value_name = "LENGTH",
         allow_hyphen_values = true,
         help = format!(
-            "Target element length h, {} to {} m: m or with a unit (e.g. 5, 16ft) [default: the scenario's `dynamics.element_length`, 5 m]",
-            ELEMENT_LENGTH_RANGE_M.0, ELEMENT_LENGTH_RANGE_M.1
+            "{}; the default is the scenario's `dynamics.element_length`",
+            ELEMENT_LENGTH_M.help("Target element length h: m or with a unit (e.g. 5, 16ft)")
         )
     )]
     pub element_length: Option<String>,
@@ -39,9 +39,16 @@ pub struct ModelOverrides {
     /// [default: the scenario's `dynamics.dt`, auto].
     #[arg(long, value_name = "S|auto", allow_hyphen_values = true)]
     pub dt: Option<String>,
-    /// Dahl pre-sliding distance δ0 in mm, above 0 [default: the scenario's
-    /// `friction.dahl.delta0_mm`, 0.1 mm].
-    #[arg(long, value_name = "MM", allow_negative_numbers = true)]
+    /// Dahl pre-sliding distance δ0 in mm (the `help` text gives the range).
+    #[arg(
+        long,
+        value_name = "MM",
+        allow_negative_numbers = true,
+        help = format!(
+            "{}; the default is the scenario's `friction.dahl.delta0_mm`",
+            DAHL_DELTA0_MM.help("Dahl pre-sliding distance δ0 in mm")
+        )
+    )]
     pub delta0_mm: Option<f64>,
 }
 
@@ -71,14 +78,9 @@ impl ModelOverrides {
         if let Some(h) = &self.element_length {
             let h = parse_quantity(h, Dimension::Length, UnitSystem::Si)
                 .map_err(|e| usage("--element-length", e))?;
-            let (shortest, longest) = ELEMENT_LENGTH_RANGE_M;
-            if !(h > shortest && h <= longest) {
-                return Err(usage(
-                    "--element-length",
-                    format!("expected {shortest} to {longest} m, found {h} m"),
-                ));
-            }
-            scenario.dynamics.element_length_m = h;
+            scenario.dynamics.element_length_m = ELEMENT_LENGTH_M
+                .check(h)
+                .map_err(|e| usage("--element-length", e))?;
         }
         if let Some(dt) = &self.dt {
             scenario.dynamics.time_step = if dt.trim().eq_ignore_ascii_case("auto") {
@@ -86,13 +88,11 @@ impl ModelOverrides {
             } else {
                 let v = parse_quantity(dt, Dimension::Time, UnitSystem::Si)
                     .map_err(|e| usage("--dt", format!("{e} (or `auto`)")))?;
-                if v <= 0.0 {
-                    return Err(usage(
-                        "--dt",
-                        format!("the time step must be positive, found {v} s"),
-                    ));
-                }
-                TimeStep::Fixed(v)
+                TimeStep::Fixed(
+                    TIME_STEP_S
+                        .check(v)
+                        .map_err(|e| usage("--dt", format!("{e} (or `auto`)")))?,
+                )
             };
             scenario.time_step_origin = Origin::Flag {
                 flag: "--dt",
@@ -100,13 +100,10 @@ impl ModelOverrides {
             };
         }
         if let Some(d) = self.delta0_mm {
-            if !(d.is_finite() && d > 0.0 && d < 1e3) {
-                return Err(usage(
-                    "--delta0-mm",
-                    format!("expected a positive pre-sliding distance in mm, found {d}"),
-                ));
-            }
-            scenario.friction.dahl.presliding_distance_m = d * 1e-3;
+            scenario.friction.dahl.presliding_distance_m = DAHL_DELTA0_MM
+                .check(d)
+                .map_err(|e| usage("--delta0-mm", e))?
+                * 1e-3;
         }
         Ok(())
     }

@@ -3,7 +3,7 @@
 
 use super::common::{self, Exit};
 use super::overrides::ModelOverrides;
-use crate::limits::MAX_HOOK_LOAD_N;
+use crate::limits::H_MIN_N;
 use crate::measured::read_measured_files;
 use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
 use crate::report::{plan_page, text_table, OutputSet};
@@ -109,13 +109,9 @@ pub fn run(args: PlanArgs) -> Result<()> {
         .unwrap_or(PlanOptions::standard(PlanObjective::Worst).budget);
     let h_min_n = quantity("--h-min", &args.h_min, Dimension::Force, "250kN")?;
     if let Some(h) = h_min_n {
-        if !(h > 0.0 && h <= MAX_HOOK_LOAD_N) {
-            return Err(usage(format!(
-                "--h-min: the minimum hook load must be above 0 and at most {} kN (no rig lifts more), found {} kN",
-                MAX_HOOK_LOAD_N / 1e3,
-                crate::units::number_text(h / 1e3)
-            )));
-        }
+        H_MIN_N
+            .check(h)
+            .map_err(|e| usage(format!("--h-min: {e}")))?;
     }
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;

@@ -4,7 +4,7 @@ use super::common;
 use super::overrides::{self, ModelOverrides};
 use crate::dynamics::RunSpec;
 use crate::evaluate::{evaluate, HotSetting};
-use crate::limits::{MAX_DURATION_S, MAX_FREQUENCY_HZ};
+use crate::limits::{DURATION_S, FREQUENCY_HZ};
 use crate::report::{simulate_page, text_table, OutputSet};
 use anyhow::Result;
 use clap::Args;
@@ -27,7 +27,7 @@ pub struct SimulateArgs {
         long,
         value_name = "HZ",
         allow_negative_numbers = true,
-        help = format!("HOT frequency f in Hz, above 0 and at most {MAX_FREQUENCY_HZ} [default: the scenario's `hot.frequency`]")
+        help = format!("{} [default: the scenario's `hot.frequency`]", FREQUENCY_HZ.help("HOT frequency f in Hz"))
     )]
     pub frequency: Option<f64>,
     /// Distance from the bit to the HOT's lower end: m, or with a unit (400, 1300ft)
@@ -39,7 +39,7 @@ pub struct SimulateArgs {
         long,
         value_name = "S",
         allow_negative_numbers = true,
-        help = format!("Simulated time in s, up to {MAX_DURATION_S} (rounded up to whole excitation periods, and then printed) [default: the scenario's `dynamics.duration`, 120 s]")
+        help = format!("{} (rounded up to whole excitation periods, and then printed); the default is the scenario's `dynamics.duration`", DURATION_S.help("Simulated time in s"))
     )]
     pub duration: Option<f64>,
     /// Run the optimiser's reduced-time run (`dynamics.reduced`) instead of the full run
@@ -66,15 +66,9 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         setting.amplitude_n = overrides::force("--amplitude", a)?;
     }
     if let Some(f) = args.frequency {
-        if !(f.is_finite() && f > 0.0 && f <= MAX_FREQUENCY_HZ) {
-            return Err(super::common::usage(
-                "--frequency",
-                format!(
-                    "expected a frequency above 0 and at most {MAX_FREQUENCY_HZ} Hz, found {f}"
-                ),
-            ));
-        }
-        setting.frequency_hz = f;
+        setting.frequency_hz = FREQUENCY_HZ
+            .check(f)
+            .map_err(|e| super::common::usage("--frequency", e))?;
     }
     if let Some(p) = &args.placement {
         setting.placement_m = overrides::length("--placement", p)?;
@@ -86,13 +80,9 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     };
     spec.record_series = true;
     if let Some(d) = args.duration {
-        if !(d.is_finite() && d > 0.0 && d <= MAX_DURATION_S) {
-            return Err(super::common::usage(
-                "--duration",
-                format!("expected a positive simulated time up to {MAX_DURATION_S} s, found {d}"),
-            ));
-        }
-        spec.duration_s = d;
+        spec.duration_s = DURATION_S
+            .check(d)
+            .map_err(|e| super::common::usage("--duration", e))?;
         spec.averaging_s = spec.averaging_s.min(d / 2.0);
     }
     let result = evaluate(&scenario, setting, &spec).map_err(|e| match (&e, &args.placement) {

@@ -29,7 +29,7 @@ pub struct SweepArgs {
             crate::limits::GRID_RANGE_VALUES.min,
             crate::limits::GRID_RANGE_VALUES.max,
             crate::limits::SWEEP_POINTS.max,
-            crate::limits::MAX_FREQUENCY_HZ
+            crate::limits::FREQUENCY_HZ.max
         )
     )]
     pub grid: Option<String>,

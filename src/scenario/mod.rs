@@ -7,6 +7,7 @@
 //! A file may also list candidate BHAs as `[[variant]]` tables ([`file::VariantTable`]): each
 //! becomes a full scenario, validated like the base ([`Scenario::cases`], `hotadvisor compare`).
 
+pub mod defaults;
 mod error;
 pub mod file;
 mod locate;

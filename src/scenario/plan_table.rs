@@ -90,12 +90,10 @@ pub(super) fn plan_of(ctx: &Ctx, t: &PlanTable) -> Result<PlanSettings> {
     let friction_factors = match &t.friction_factors {
         Some(list) => {
             for &mu in list {
-                ctx.number_in(
+                ctx.limited(
                     "plan.friction_factors",
                     Some(mu),
-                    mu,
-                    (0.0, 2.0),
-                    "a friction factor",
+                    &super::defaults::FRICTION_FACTOR,
                 )?;
             }
             list.clone()
@@ -120,15 +118,11 @@ pub(super) fn plan_of(ctx: &Ctx, t: &PlanTable) -> Result<PlanSettings> {
             .h_min
             .as_ref()
             .map(|q| {
-                let what = "the minimum hook load";
-                let v = ctx.positive("plan.h_min", q, Dimension::Force, what)?;
-                ctx.within(
+                ctx.quantity_limited(
                     "plan.h_min",
-                    v,
-                    q,
-                    (0.0, crate::limits::MAX_HOOK_LOAD_N),
-                    "N",
-                    what,
+                    &Some(q.clone()),
+                    Dimension::Force,
+                    &crate::limits::H_MIN_N,
                 )
             })
             .transpose()?,

@@ -1,6 +1,7 @@
 //! From the file as written ([`super::file`]) to the validated, SI [`Scenario`]: every value
 //! converted to SI and checked, every error naming the file, line and key.
 
+use super::defaults::*;
 use super::error::{Location, ScenarioError};
 use super::file::{self, Quantity, ScenarioFile};
 use super::locate::line_of;
@@ -11,7 +12,8 @@ use crate::dynamics::{
 };
 use crate::friction::{Dahl, DieterichRuina, Empirical, EmpiricalReading};
 use crate::limits::{
-    ELEMENT_LENGTH_RANGE_M, MAX_DURATION_S, MAX_FREQUENCY_HZ, OPTIMISER_BUDGET, RECOMMENDATIONS,
+    ValueLimit, AVERAGING_S, BLOCK_WEIGHT_N, DAHL_DELTA0_MM, DURATION_S, ELEMENT_LENGTH_M,
+    FREQUENCY_HZ, OPTIMISER_BUDGET, RECOMMENDATIONS, SETTLE_S, TIME_STEP_S,
 };
 use crate::string::{hot_index, hot_placement_m, place_hot, Section, SectionKind};
 use crate::survey::{self, LengthUnit, Station, Survey};
@@ -124,6 +126,32 @@ impl Ctx<'_> {
             .map_or(Ok(default), |q| self.positive(key, q, dim, what))
     }
 
+    /// A bare number checked against `limit`, its default where the key is left out.
+    pub(super) fn limited(&self, key: &str, value: Option<f64>, limit: &ValueLimit) -> Result<f64> {
+        let v = value.or(limit.default).unwrap_or(f64::NAN);
+        limit.check(v).map_err(|m| self.err(key, m))
+    }
+
+    /// A quantity (SI, with its unit) checked against `limit`, its default where the key is
+    /// left out; the error quotes the value as written.
+    pub(super) fn quantity_limited(
+        &self,
+        key: &str,
+        q: &Option<Quantity>,
+        dim: Dimension,
+        limit: &ValueLimit,
+    ) -> Result<f64> {
+        match q {
+            None => Ok(limit.default.unwrap_or(f64::NAN)),
+            Some(q) => {
+                let v = self.qty(key, q, dim)?;
+                limit
+                    .check_shown(v, &shown(q))
+                    .map_err(|m| self.err(key, m))
+            }
+        }
+    }
+
     pub(super) fn number_in(
         &self,
         key: &str,
@@ -216,12 +244,10 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
     let friction = friction_of(&ctx, &raw.friction)?;
     let wellbore = wellbore_of(&ctx, &raw.wellbore, friction.coulomb_mu)?;
     let rotating_friction_factor = match raw.friction.rotating_friction_factor {
-        Some(mu) => Some(ctx.number_in(
+        Some(mu) => Some(ctx.limited(
             "friction.rotating_friction_factor",
             Some(mu),
-            mu,
-            (0.0, 2.0),
-            "the rotating friction factor",
+            &FRICTION_FACTOR,
         )?),
         None => None,
     };
@@ -383,13 +409,7 @@ fn friction_of(ctx: &Ctx, t: &file::FrictionTable) -> Result<FrictionParams> {
             )
         })?,
     };
-    let coulomb_mu = ctx.number_in(
-        "friction.coulomb_mu",
-        t.coulomb_mu,
-        0.25,
-        (0.0, 2.0),
-        "the Coulomb friction coefficient",
-    )?;
+    let coulomb_mu = ctx.limited("friction.coulomb_mu", t.coulomb_mu, &COULOMB_MU)?;
     let p = DieterichRuina::PAPER;
     let dieterich_ruina = match &t.dr {
         None => p,
@@ -429,12 +449,10 @@ fn friction_of(ctx: &Ctx, t: &file::FrictionTable) -> Result<FrictionParams> {
     let dahl = match &t.dahl {
         None => Dahl::default(),
         Some(d) => Dahl {
-            presliding_distance_m: ctx.number_in(
+            presliding_distance_m: ctx.limited(
                 "friction.dahl.delta0_mm",
                 d.delta0_mm,
-                0.1,
-                (1e-6, 1e3),
-                "δ0 (mm)",
+                &DAHL_DELTA0_MM,
             )? * 1e-3,
             mu0: match d.mu0 {
                 None => None,
@@ -513,19 +531,15 @@ fn wellbore_of(ctx: &Ctx, t: &file::WellboreTable, coulomb_mu: f64) -> Result<We
     Ok(Wellbore {
         casings,
         open_hole_diameter_m,
-        friction_factor_cased: ctx.number_in(
+        friction_factor_cased: ctx.limited(
             "wellbore.friction_factor_cased",
-            t.friction_factor_cased,
-            coulomb_mu,
-            (0.0, 2.0),
-            "the cased-hole friction factor",
+            t.friction_factor_cased.or(Some(coulomb_mu)),
+            &FRICTION_FACTOR,
         )?,
-        friction_factor_open_hole: ctx.number_in(
+        friction_factor_open_hole: ctx.limited(
             "wellbore.friction_factor_open_hole",
-            t.friction_factor_open_hole,
-            coulomb_mu,
-            (0.0, 2.0),
-            "the open-hole friction factor",
+            t.friction_factor_open_hole.or(Some(coulomb_mu)),
+            &FRICTION_FACTOR,
         )?,
     })
 }
@@ -734,12 +748,10 @@ fn operation_of(
         return Err(ctx.err("operation.rop", format!("ROP {rop:.3} m/s ({:.0} m/h) is not a drilling rate; a bare number is in m/s, so write e.g. \"12 m/h\"", rop * 3600.0)));
     }
     Ok(Operation {
-        bit_torque_n_m: ctx.number_in(
+        bit_torque_n_m: ctx.limited(
             "operation.bit_torque_n_m",
             t.bit_torque_n_m,
-            0.0,
-            (0.0, 1e6),
-            "the bit torque (N·m)",
+            &BIT_TORQUE_N_M,
         )?,
         bit_md_m,
         wob_n: ctx.non_negative("operation.wob", &t.wob, Dimension::Force, "WOB")?,
@@ -755,10 +767,11 @@ fn operation_of(
         },
         block_weight_n: match &t.block_weight {
             Some(q) => {
-                let what = "the block weight";
                 let key = "operation.block_weight";
-                let v = ctx.non_negative(key, q, Dimension::Force, what)?;
-                ctx.within(key, v, q, (0.0, crate::limits::MAX_HOOK_LOAD_N), "N", what)?
+                let v = ctx.non_negative(key, q, Dimension::Force, "the block weight")?;
+                BLOCK_WEIGHT_N
+                    .check_shown(v, &shown(q))
+                    .map_err(|m| ctx.err(key, m))?
             }
             None => 0.0,
         },
@@ -787,12 +800,9 @@ fn hot_of(ctx: &Ctx, t: &file::HotTable, sections: &mut Vec<Section>) -> Result<
         Dimension::Frequency,
         "the HOT frequency",
     )?;
-    if frequency_hz > MAX_FREQUENCY_HZ {
-        return Err(ctx.err(
-            "hot.frequency",
-            format!("{frequency_hz} Hz is far above any hydraulic oscillator (5–30 Hz; at most {MAX_FREQUENCY_HZ} Hz)"),
-        ));
-    }
+    let frequency_hz = FREQUENCY_HZ
+        .check(frequency_hz)
+        .map_err(|m| ctx.err("hot.frequency", m))?;
     Ok(Hot {
         amplitude_n: ctx.non_negative(
             "hot.amplitude",
@@ -802,12 +812,11 @@ fn hot_of(ctx: &Ctx, t: &file::HotTable, sections: &mut Vec<Section>) -> Result<
         )?,
         frequency_hz,
         placement_from_bit_m: placement,
-        stiffness_n_per_m: ctx.opt_positive(
+        stiffness_n_per_m: ctx.quantity_limited(
             "hot.stiffness",
             &t.stiffness,
             Dimension::Stiffness,
-            "the HOT spring stiffness",
-            2e6,
+            &key_limit("hot.stiffness").unwrap_or(HOT_STIFFNESS_N_PER_M),
         )?,
         excitation: match &t.excitation {
             None => ExcitationMode::External,
@@ -827,33 +836,19 @@ fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
         Some(Quantity::Text(s)) if s.trim().eq_ignore_ascii_case("auto") => TimeStep::Auto,
         Some(q) => {
             let v = ctx.positive("dynamics.dt", q, Dimension::Time, "the time step")?;
-            TimeStep::Fixed(ctx.within(
-                "dynamics.dt",
-                v,
-                q,
-                (1e-7, 1.0),
-                "s (or \"auto\")",
-                "the time step",
-            )?)
+            TimeStep::Fixed(
+                TIME_STEP_S
+                    .check_shown(v, &shown(q))
+                    .map_err(|m| ctx.err("dynamics.dt", format!("{m} (or \"auto\")")))?,
+            )
         }
     };
-    let duration_s = ctx.opt_positive(
+    let duration_s = ctx.quantity_limited(
         "dynamics.duration",
         &t.duration,
         Dimension::Time,
-        "the simulated time",
-        120.0,
+        &DURATION_S,
     )?;
-    if let Some(q) = &t.duration {
-        ctx.within(
-            "dynamics.duration",
-            duration_s,
-            q,
-            (0.0, MAX_DURATION_S),
-            "s",
-            "the simulated time",
-        )?;
-    }
     let averaging_s = ctx.opt_positive(
         "dynamics.averaging",
         &t.averaging,
@@ -885,36 +880,20 @@ fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
     }
     let reduced = t.reduced.clone().unwrap_or_default();
     Ok(DynamicsSettings {
-        element_length_m: match &t.element_length {
-            None => 5.0,
-            Some(q) => {
-                let v = ctx.qty("dynamics.element_length", q, Dimension::Length)?;
-                ctx.within(
-                    "dynamics.element_length",
-                    v,
-                    q,
-                    ELEMENT_LENGTH_RANGE_M,
-                    "m",
-                    "the element length",
-                )?
-            }
-        },
-        time_step,
-        courant: ctx.number_in(
-            "dynamics.courant",
-            t.courant,
-            0.9,
-            (1e-3, 1.0),
-            "the Courant factor",
+        element_length_m: ctx.quantity_limited(
+            "dynamics.element_length",
+            &t.element_length,
+            Dimension::Length,
+            &ELEMENT_LENGTH_M,
         )?,
+        time_step,
+        courant: ctx.limited("dynamics.courant", t.courant, &COURANT)?,
         duration_s,
         averaging_s,
-        damping_alpha_per_s: ctx.number_in(
+        damping_alpha_per_s: ctx.limited(
             "dynamics.damping_alpha",
             t.damping_alpha,
-            0.5,
-            (0.0, 1e3),
-            "the damping α (1/s)",
+            &DAMPING_ALPHA_PER_S,
         )?,
         bit: match &t.bit {
             None => BitMode::Rock,
@@ -925,58 +904,33 @@ fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
                 )
             })?,
         },
-        bit_stiffness_n_per_m: ctx.opt_positive(
+        bit_stiffness_n_per_m: ctx.quantity_limited(
             "dynamics.bit_stiffness",
             &t.bit_stiffness,
             Dimension::Stiffness,
-            "the bit–rock stiffness",
-            5e7,
+            &BIT_STIFFNESS_N_PER_M,
         )?,
-        bit_damping_n_s_per_m: ctx.number_in(
+        bit_damping_n_s_per_m: ctx.limited(
             "dynamics.bit_damping",
             t.bit_damping,
-            0.0,
-            (0.0, 1e12),
-            "the bit–rock damping (N·s/m)",
+            &BIT_DAMPING_N_S_PER_M,
         )?,
-        reduced_settle_s: match &reduced.settle {
-            Some(q) => {
-                let v = ctx.non_negative(
-                    "dynamics.reduced.settle",
-                    q,
-                    Dimension::Time,
-                    "the reduced settle time",
-                )?;
-                Some(ctx.within(
-                    "dynamics.reduced.settle",
-                    v,
-                    q,
-                    (0.0, MAX_DURATION_S),
-                    "s",
-                    "the reduced settle time",
-                )?)
-            }
-            None => None,
-        },
-        reduced_averaging_s: match &reduced.averaging {
-            Some(q) => {
-                let v = ctx.positive(
-                    "dynamics.reduced.averaging",
-                    q,
-                    Dimension::Time,
-                    "the reduced averaging window",
-                )?;
-                Some(ctx.within(
-                    "dynamics.reduced.averaging",
-                    v,
-                    q,
-                    (0.0, MAX_DURATION_S),
-                    "s",
-                    "the reduced averaging window",
-                )?)
-            }
-            None => None,
-        },
+        reduced_settle_s: reduced
+            .settle
+            .as_ref()
+            .map(|q| {
+                let key = "dynamics.reduced.settle";
+                ctx.quantity_limited(key, &Some(q.clone()), Dimension::Time, &SETTLE_S)
+            })
+            .transpose()?,
+        reduced_averaging_s: reduced
+            .averaging
+            .as_ref()
+            .map(|q| {
+                let key = "dynamics.reduced.averaging";
+                ctx.quantity_limited(key, &Some(q.clone()), Dimension::Time, &AVERAGING_S)
+            })
+            .transpose()?,
     })
 }
 
@@ -989,13 +943,13 @@ fn optimize_of(
         "optimize.amplitude",
         &t.amplitude,
         Dimension::Force,
-        (10e3, 40e3),
+        AMPLITUDE_RANGE_N,
     )?;
     let frequency_hz = ctx.range(
         "optimize.frequency",
         &t.frequency,
         Dimension::Frequency,
-        (10.0, 25.0),
+        FREQUENCY_RANGE_HZ,
     )?;
     if frequency_hz.0 <= 0.0 {
         return Err(ctx.err(
@@ -1007,7 +961,10 @@ fn optimize_of(
         "optimize.placement",
         &t.placement,
         Dimension::Length,
-        (100.0, 800.0_f64.min(max_placement_m)),
+        (
+            PLACEMENT_RANGE_M.0,
+            PLACEMENT_RANGE_M.1.min(max_placement_m),
+        ),
     )?;
     if placement_m.1 > max_placement_m {
         return Err(ctx.err("optimize.placement", format!("the placement range reaches {:.1} m from the bit, beyond the string ({max_placement_m:.1} m without the tool)", placement_m.1)));
@@ -1016,7 +973,7 @@ fn optimize_of(
     let presliding_distance_m = u
         .delta0_mm
         .clone()
-        .unwrap_or_else(|| vec![0.05, 0.1, 0.2, 0.5]);
+        .unwrap_or_else(|| UNCERTAINTY_DELTA0_MM.to_vec());
     if presliding_distance_m.is_empty()
         || presliding_distance_m
             .iter()
@@ -1108,45 +1065,35 @@ fn optimize_of(
                 ))
             }
         },
-        wob_fluctuation_limit: ctx.number_in(
+        wob_fluctuation_limit: ctx.limited(
             "optimize.wob_fluctuation_limit",
             t.wob_fluctuation_limit,
-            0.15,
-            (1e-6, 10.0),
-            "the WOB fluctuation limit",
+            &WOB_FLUCTUATION_LIMIT,
         )?,
-        resonance_margin: ctx.number_in(
+        resonance_margin: ctx.limited(
             "optimize.resonance_margin",
             t.resonance_margin,
-            0.05,
-            (0.0, 1.0),
-            "the resonance margin",
+            &RESONANCE_MARGIN,
         )?,
-        resonance_coupling: match t.resonance_coupling {
-            None => None,
-            Some(c) => Some(ctx.number_in(
-                "optimize.resonance_coupling",
-                Some(c),
-                c,
-                (0.0, 1.0),
-                "the resonance coupling threshold",
-            )?),
-        },
-        seed: t.seed.unwrap_or(1),
+        resonance_coupling: t
+            .resonance_coupling
+            .map(|c| ctx.limited("optimize.resonance_coupling", Some(c), &RESONANCE_COUPLING))
+            .transpose()?,
+        seed: t.seed.unwrap_or(SEED),
         budget: t
             .budget
             .map(|b| OPTIMISER_BUDGET.check(b))
             .transpose()
             .map_err(|m| ctx.err("optimize.budget", m))?,
         top: RECOMMENDATIONS
-            .check(t.top.unwrap_or(5))
+            .check(t.top.unwrap_or(DEFAULT_RECOMMENDATIONS))
             .map_err(|m| ctx.err("optimize.top", m))?,
         uncertainty: Uncertainty {
             presliding_distance_m: presliding_distance_m.iter().map(|d| d * 1e-3).collect(),
             excitation,
             empirical_reading,
             recommendations: RECOMMENDATIONS
-                .check(u.recommendations.unwrap_or(5))
+                .check(u.recommendations.unwrap_or(DEFAULT_RECOMMENDATIONS))
                 .map_err(|m| ctx.err("optimize.uncertainty.recommendations", m))?,
         },
         tool_curve,

@@ -4,7 +4,7 @@
 use super::{SweepError, SweepRow};
 use crate::dynamics::FrictionScheme;
 use crate::evaluate::HotSetting;
-use crate::limits::{GRID_RANGE_VALUES, MAX_FREQUENCY_HZ, SWEEP_POINTS};
+use crate::limits::{FREQUENCY_HZ, GRID_RANGE_VALUES, SWEEP_POINTS};
 use crate::scenario::Scenario;
 use crate::units::{parse_quantity, Dimension, UnitSystem};
 use sha2::{Digest, Sha256};
@@ -312,7 +312,7 @@ fn parse_schemes(body: &str) -> Result<Vec<FrictionScheme>, SweepError> {
 fn dimension_of(name: &str) -> (Dimension, f64, bool, f64) {
     match name {
         "amplitude" => (Dimension::Force, 0.0, true, f64::INFINITY),
-        "frequency" => (Dimension::Frequency, 0.0, false, MAX_FREQUENCY_HZ),
+        "frequency" => (Dimension::Frequency, 0.0, false, FREQUENCY_HZ.max),
         _ => (Dimension::Length, 0.0, true, f64::INFINITY),
     }
 }

@@ -1,7 +1,7 @@
 //! The first line of a sweep file: what the rows below were computed from.
 
 use super::SweepError;
-use crate::limits::MAX_DURATION_S;
+use crate::limits::{AVERAGING_S, SETTLE_S};
 use serde::{Deserialize, Serialize};
 
 /// How long each point's run is.
@@ -29,21 +29,12 @@ impl RunLength {
     ) -> Result<RunLength, SweepError> {
         match (settle_s, averaging_s) {
             (Some(settle_s), Some(averaging_s)) => {
-                if !(settle_s.is_finite() && (0.0..=MAX_DURATION_S).contains(&settle_s)) {
-                    return Err(SweepError::usage(
-                        "--settle",
-                        format!("must be a time from 0 to {MAX_DURATION_S} s, found {settle_s}"),
-                    ));
-                }
-                if !(averaging_s.is_finite() && averaging_s > 0.0 && averaging_s <= MAX_DURATION_S)
-                {
-                    return Err(SweepError::usage(
-                        "--averaging",
-                        format!(
-                            "must be a time above 0 and at most {MAX_DURATION_S} s, found {averaging_s}"
-                        ),
-                    ));
-                }
+                SETTLE_S
+                    .check(settle_s)
+                    .map_err(|e| SweepError::usage("--settle", e))?;
+                AVERAGING_S
+                    .check(averaging_s)
+                    .map_err(|e| SweepError::usage("--averaging", e))?;
                 Ok(RunLength::Custom {
                     settle_s,
                     averaging_s,

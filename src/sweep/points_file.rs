@@ -7,7 +7,7 @@ use super::grid::{short_hash, Grid, SweepPoint};
 use super::SweepError;
 use crate::dynamics::FrictionScheme;
 use crate::evaluate::HotSetting;
-use crate::limits::{MAX_FREQUENCY_HZ, SWEEP_POINTS};
+use crate::limits::{FREQUENCY_HZ, SWEEP_POINTS};
 use crate::row_width::RowWidth;
 use crate::scenario::Scenario;
 use crate::table_lines::KeptLines;
@@ -83,7 +83,7 @@ impl Grid {
                             let v = parse_quantity(text, dimension, UnitSystem::Si)
                                 .map_err(|e| at(line, format!("column {}: {e}", COLUMNS[k])))?;
                             let ok = if k == 1 {
-                                v > 0.0 && v <= MAX_FREQUENCY_HZ
+                                FREQUENCY_HZ.accepts(v)
                             } else {
                                 v >= 0.0
                             };
@@ -94,7 +94,7 @@ impl Grid {
                                         "column {}: the value must be {}, found `{text}`",
                                         COLUMNS[k],
                                         if k == 1 {
-                                            format!("above 0 and at most {MAX_FREQUENCY_HZ}")
+                                            FREQUENCY_HZ.range_text()
                                         } else {
                                             "at least 0".to_string()
                                         }

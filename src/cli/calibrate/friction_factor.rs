@@ -111,12 +111,9 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
                 Some(q) => {
                     let n = parse_quantity(q, Dimension::Force, UnitSystem::Si)
                         .map_err(|e| usage(format!("--block-weight: {e} (or `log`)")))?;
-                    if !(0.0..=crate::limits::MAX_HOOK_LOAD_N).contains(&n) {
-                        return Err(usage(format!(
-                            "--block-weight: expected 0 to {} kN (no rig lifts more), found `{q}`",
-                            crate::limits::MAX_HOOK_LOAD_N / 1e3
-                        )));
-                    }
+                    crate::limits::BLOCK_WEIGHT_N
+                        .check_shown(n, &format!("`{q}`"))
+                        .map_err(|e| usage(format!("--block-weight: {e}")))?;
                     (n, false)
                 }
             };
