@@ -473,7 +473,7 @@ fn write_atomic_failures_name_the_path_and_clean_up() {
     let msg = err.to_string();
     assert!(msg.contains("blocker/static.csv"), "{msg}");
     assert!(
-        msg.contains("check the directory or pass --out DIR"),
+        msg.contains("check the directory or write the report elsewhere"),
         "{msg}"
     );
     // Target is a directory: the temp file is created, then the rename fails.

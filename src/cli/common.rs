@@ -44,6 +44,9 @@ pub fn finish(outcome: Result<()>) -> ExitCode {
         Err(e) => {
             let code = e.downcast_ref::<Exit>().map_or(1, |x| x.code);
             let mut message = format!("error: {e}");
+            if let Some(flag) = flag_hint(&e) {
+                message.push_str(&format!(" ({flag})"));
+            }
             for cause in e.chain().skip(1) {
                 message.push_str(&format!("\n  caused by: {cause}"));
             }
@@ -51,6 +54,17 @@ pub fn finish(outcome: Result<()>) -> ExitCode {
             ExitCode::from(code)
         }
     }
+}
+
+/// The flag that applies a library error's fix, where there is one: the library says what is
+/// wrong in its own terms ("write the report elsewhere"), the command line knows its flags.
+fn flag_hint(e: &anyhow::Error) -> Option<&'static str> {
+    e.chain().find_map(
+        |cause| match cause.downcast_ref::<crate::report::ReportError>() {
+            Some(crate::report::ReportError::Io { .. }) => Some("--out DIR"),
+            _ => None,
+        },
+    )
 }
 
 /// Load and validate a scenario file.
@@ -161,4 +175,20 @@ pub fn progress(total: u64, what: &str) -> indicatif::ProgressBar {
     );
     bar.set_message(what.to_string());
     bar
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A report-writing failure says the fix in library terms and the CLI adds its flag; other
+    /// errors get no hint.
+    #[test]
+    fn report_write_failures_get_the_out_flag() {
+        let io = std::io::Error::from(std::io::ErrorKind::PermissionDenied);
+        let e = anyhow::Error::from(crate::report::ReportError::io("write", "r/s.csv", io))
+            .context("writing the static report");
+        assert_eq!(flag_hint(&e), Some("--out DIR"));
+        assert_eq!(flag_hint(&anyhow::anyhow!("other")), None);
+    }
 }

@@ -5,7 +5,7 @@ use super::common::{self, Console, Exit};
 use crate::interrupt;
 use crate::report::{text_table, write_atomic};
 use crate::sweep::{
-    self, trend, Grid, RunLength, Shard, SweepError, SweepFile, SweepPlan, SweepRow,
+    self, trend, Grid, RunLength, Shard, SweepError, SweepFile, SweepInput, SweepPlan, SweepRow,
 };
 use anyhow::{Context, Result};
 use clap::Args;
@@ -70,15 +70,30 @@ pub struct SweepArgs {
     pub quiet: bool,
 }
 
-/// A sweep error as a CLI error: usage errors exit with code 2.
+/// A sweep error as a CLI error: usage errors name the flag of the input and exit with code 2;
+/// an existing sweep file names the flag that resumes it.
 pub(super) fn cli_error(e: SweepError) -> anyhow::Error {
-    if e.is_usage() {
-        anyhow::Error::new(Exit {
+    match e {
+        SweepError::Usage { input, message } => anyhow::Error::new(Exit {
             code: 2,
-            message: e.to_string(),
-        })
-    } else {
-        anyhow::Error::new(e)
+            message: format!("{}: {message}", flag_of(input)),
+        }),
+        SweepError::Exists(path) => anyhow::anyhow!(
+            "{}: the file already exists: pass --resume to continue that sweep, or remove the file to start again",
+            path.display()
+        ),
+        e => anyhow::Error::new(e),
+    }
+}
+
+/// The flag that gives a sweep input.
+fn flag_of(input: SweepInput) -> &'static str {
+    match input {
+        SweepInput::Grid => "--grid",
+        SweepInput::Run => "--run",
+        SweepInput::Settle => "--settle",
+        SweepInput::Averaging => "--averaging",
+        SweepInput::Shard => "--shard",
     }
 }
 
@@ -127,7 +142,7 @@ pub fn run(args: SweepArgs) -> Result<()> {
         bar.inc(1)
     });
     bar.finish_and_clear();
-    let outcome = outcome?;
+    let outcome = outcome.map_err(cli_error)?;
     if let Some(line) = outcome.dropped_partial_line {
         console.warn(format!(
             "{}: dropped the partial last line {line} left by a killed sweep",

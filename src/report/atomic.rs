@@ -227,7 +227,7 @@ mod tests {
         );
         assert_eq!(
             e.to_string(),
-            "cannot write reports/well-xx1/static.csv: permission denied; check the directory or pass --out DIR"
+            "cannot write reports/well-xx1/static.csv: permission denied; check the directory or write the report elsewhere"
         );
     }
 }

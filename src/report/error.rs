@@ -6,13 +6,13 @@ use std::path::PathBuf;
 /// Errors from writing reports, charts and output files.
 ///
 /// I/O failures carry the path and a short, lower-case reason, e.g.
-/// `cannot write reports/well-xx1/static.csv: permission denied; check the directory or pass --out DIR`.
+/// `cannot write reports/well-xx1/static.csv: permission denied; check the directory or write the report elsewhere`.
 /// The reason is part of the message, so the underlying `io::Error` is kept as a plain field
 /// (`cause`) rather than as an error source: chained printing (`{:#}`) does not repeat it.
 #[derive(thiserror::Error, Debug)]
 pub enum ReportError {
     /// A file or directory operation failed.
-    #[error("cannot {action} {}: {}; check the directory or pass --out DIR", .path.display(), io_reason(.cause))]
+    #[error("cannot {action} {}: {}; check the directory or write the report elsewhere", .path.display(), io_reason(.cause))]
     Io {
         /// What was being done, e.g. `write` or `create the directory for`.
         action: &'static str,

@@ -1,16 +1,44 @@
-//! The error type of sweeps: every message names the file (and line) or the flag, and what to
-//! do about it.
+//! The error type of sweeps: every message names the file (and line) or the input, and what
+//! to do about it. Inputs are named in the library's terms ([`SweepInput`]); the command line
+//! maps them to its flags.
 
 use std::path::PathBuf;
+
+/// A sweep input a usage error is about; the command line names each by its flag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SweepInput {
+    /// The grid of points (`amplitude=…,frequency=…`).
+    Grid,
+    /// The run length: `reduced` or `full`.
+    Run,
+    /// A custom settle time per point (s).
+    Settle,
+    /// A custom averaging window per point (s).
+    Averaging,
+    /// The shard `K/N` of the grid to run.
+    Shard,
+}
+
+impl std::fmt::Display for SweepInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            SweepInput::Grid => "the grid",
+            SweepInput::Run => "the run length",
+            SweepInput::Settle => "the settle time",
+            SweepInput::Averaging => "the averaging window",
+            SweepInput::Shard => "the shard",
+        })
+    }
+}
 
 /// Why a sweep, a resume or a merge cannot go on.
 #[derive(Debug, thiserror::Error)]
 pub enum SweepError {
-    /// A bad command-line value (`--grid`, `--shard`, run length): a usage error.
-    #[error("{flag}: {message}")]
+    /// A bad input value (the grid, the shard, the run length): a usage error.
+    #[error("{input}: {message}")]
     Usage {
-        /// The flag, e.g. `--grid`.
-        flag: &'static str,
+        /// The input at fault.
+        input: SweepInput,
         /// What is wrong.
         message: String,
     },
@@ -34,6 +62,9 @@ pub enum SweepError {
         /// The operating-system error.
         source: std::io::Error,
     },
+    /// The sweep file is already there and a new sweep would overwrite it.
+    #[error("{}: the file already exists: resume that sweep, or remove the file to start again", .0.display())]
+    Exists(PathBuf),
     /// Inputs that cannot go together (merging different sweeps, missing points).
     #[error("{0}")]
     Inconsistent(String),
@@ -43,10 +74,10 @@ pub enum SweepError {
 }
 
 impl SweepError {
-    /// A usage error for `flag`.
-    pub fn usage(flag: &'static str, message: impl Into<String>) -> SweepError {
+    /// A usage error about `input`.
+    pub fn usage(input: SweepInput, message: impl Into<String>) -> SweepError {
         SweepError::Usage {
-            flag,
+            input,
             message: message.into(),
         }
     }

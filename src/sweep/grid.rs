@@ -1,7 +1,7 @@
 //! Sweep grids: `--grid` specs (full factorial) and listed points, in a canonical order with a
 //! stable index and `point_id` per point.
 
-use super::{SweepError, SweepRow};
+use super::{SweepError, SweepInput, SweepRow};
 use crate::dynamics::FrictionScheme;
 use crate::evaluate::HotSetting;
 use crate::limits::{FREQUENCY_HZ, GRID_RANGE_VALUES, SWEEP_POINTS};
@@ -285,7 +285,7 @@ pub(super) fn short_hash(bytes: &[u8]) -> String {
 }
 
 fn bad(message: String) -> SweepError {
-    SweepError::usage("--grid", message)
+    SweepError::usage(SweepInput::Grid, message)
 }
 
 fn parse_schemes(body: &str) -> Result<Vec<FrictionScheme>, SweepError> {

@@ -1,6 +1,6 @@
 //! The first line of a sweep file: what the rows below were computed from.
 
-use super::SweepError;
+use super::{SweepError, SweepInput};
 use crate::limits::{AVERAGING_S, SETTLE_S};
 use serde::{Deserialize, Serialize};
 
@@ -31,24 +31,24 @@ impl RunLength {
             (Some(settle_s), Some(averaging_s)) => {
                 SETTLE_S
                     .check(settle_s)
-                    .map_err(|e| SweepError::usage("--settle", e))?;
+                    .map_err(|e| SweepError::usage(SweepInput::Settle, e))?;
                 AVERAGING_S
                     .check(averaging_s)
-                    .map_err(|e| SweepError::usage("--averaging", e))?;
+                    .map_err(|e| SweepError::usage(SweepInput::Averaging, e))?;
                 Ok(RunLength::Custom {
                     settle_s,
                     averaging_s,
                 })
             }
             (Some(_), None) | (None, Some(_)) => Err(SweepError::usage(
-                "--settle",
-                "give --settle and --averaging together",
+                SweepInput::Settle,
+                "give the settle time and the averaging window together",
             )),
             (None, None) => match run.trim().to_ascii_lowercase().as_str() {
                 "reduced" => Ok(RunLength::Reduced),
                 "full" => Ok(RunLength::Full),
                 _ => Err(SweepError::usage(
-                    "--run",
+                    SweepInput::Run,
                     format!("expected reduced or full, found `{run}`"),
                 )),
             },

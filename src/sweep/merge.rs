@@ -49,7 +49,7 @@ pub fn merge(paths: &[PathBuf]) -> Result<Merged, SweepError> {
             ));
         };
         if let Some(line) = file.dropped_partial_line {
-            notes.push(format!("{}: dropped the partial last line {line} (a killed sweep); rerun that shard with --resume to complete it", path.display()));
+            notes.push(format!("{}: dropped the partial last line {line} (a killed sweep); resume that shard's sweep to complete it", path.display()));
         }
         if grid.as_ref().is_none_or(|(text, _)| *text != h.grid) {
             grid = Some((h.grid.clone(), claimed_grid(path, &h)?));

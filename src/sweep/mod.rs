@@ -26,7 +26,7 @@ mod run;
 mod shard;
 pub mod trend;
 
-pub use error::SweepError;
+pub use error::{SweepError, SweepInput};
 pub use file::{SweepFile, SweepLine};
 pub use grid::{Grid, SweepPoint};
 pub use header::{RunLength, SweepHeader};

@@ -9,7 +9,9 @@
 //! `resume = true` ends byte-identical to an uninterrupted one.
 
 use super::header::FORMAT_VERSION;
-use super::{Grid, RunLength, Shard, SweepError, SweepFile, SweepHeader, SweepPoint, SweepRow};
+use super::{
+    Grid, RunLength, Shard, SweepError, SweepFile, SweepHeader, SweepInput, SweepPoint, SweepRow,
+};
 use crate::dynamics::{FrictionScheme, RunSpec};
 use crate::evaluate::evaluate;
 use crate::scenario::Scenario;
@@ -67,7 +69,10 @@ impl SweepPlan {
         run: RunLength,
     ) -> Result<SweepPlan, SweepError> {
         if grid.is_empty() {
-            return Err(SweepError::usage("--grid", "the grid has no points"));
+            return Err(SweepError::usage(
+                SweepInput::Grid,
+                "the grid has no points",
+            ));
         }
         if let Some(s) = &shard {
             s.check_divides(grid.len())?;
@@ -245,7 +250,7 @@ fn open_output(
     }
     let exists = path.exists();
     if exists && !resume {
-        return Err(SweepError::file(path, None, "the file already exists: pass --resume to continue that sweep, or remove the file to start again"));
+        return Err(SweepError::Exists(path.to_path_buf()));
     }
     let mut done = HashSet::new();
     let mut dropped = None;

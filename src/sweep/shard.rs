@@ -2,7 +2,7 @@
 //! `(i mod N) + 1`, so shards are balanced, interleaved across the grid (each sees every part
 //! of it) and deterministic. N must divide the point count, so every shard has the same size.
 
-use super::SweepError;
+use super::{SweepError, SweepInput};
 
 /// Shard K of N (1-based K).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -18,7 +18,7 @@ impl Shard {
     pub fn parse(text: &str) -> Result<Shard, SweepError> {
         let bad = || {
             SweepError::usage(
-                "--shard",
+                SweepInput::Shard,
                 format!("expected K/N with 1 ≤ K ≤ N (e.g. 2/4), found `{text}`"),
             )
         };
@@ -46,7 +46,7 @@ impl Shard {
             divisors.join(", ")
         };
         Err(SweepError::usage(
-            "--shard",
+            SweepInput::Shard,
             format!("{self}: the grid has {points} points, which {} shards do not divide; use a divisor of {points} ({shown})", self.n),
         ))
     }
@@ -100,7 +100,7 @@ mod tests {
             .check_divides(96)
             .unwrap_err()
             .to_string();
-        assert_eq!(e, "--shard: 3/7: the grid has 96 points, which 7 shards do not divide; use a divisor of 96 (1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 96)");
+        assert_eq!(e, "the shard: 3/7: the grid has 96 points, which 7 shards do not divide; use a divisor of 96 (1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 96)");
         assert!(Shard::parse("1/5").unwrap().check_divides(4).is_err());
         assert!(Shard::parse("4/4").unwrap().check_divides(8).is_ok());
     }
