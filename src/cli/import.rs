@@ -5,7 +5,7 @@ use super::common::Exit;
 use crate::report::write_atomic;
 use crate::scenario::Scenario;
 use crate::units::{parse_quantity, Dimension, UnitSystem};
-use crate::witsml::import::{import_scenario, ImportOptions, StringChoice};
+use crate::witsml::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
 use crate::witsml::{parse_iso8601_s, read_well_dir};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
@@ -127,6 +127,12 @@ fn run_witsml(args: WitsmlArgs) -> Result<()> {
             string,
             mud_density_kg_per_m3,
             block_weight_n,
+            names: OptionNames {
+                tubular: "--tubular ID",
+                at: "--at TIME",
+                mud_density: "--mud-density",
+                block_weight: "--block-weight",
+            },
         },
     )?;
     // The written file must load: check it before anything is written.

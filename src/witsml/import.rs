@@ -52,6 +52,22 @@ pub struct ImportOptions {
     pub mud_density_kg_per_m3: Option<f64>,
     /// Block weight (N), if given.
     pub block_weight_n: Option<f64>,
+    /// How the caller names these options, for the file's notes and the errors.
+    pub names: OptionNames,
+}
+
+/// How the caller names the import options (the command line: its flags), so the notes and
+/// errors tell the user what to give without the library knowing the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct OptionNames {
+    /// The choice of a tubular by uid or name (`--tubular ID`).
+    pub tubular: &'static str,
+    /// The choice of the tubular in the hole at a time (`--at TIME`).
+    pub at: &'static str,
+    /// The mud density (`--mud-density`).
+    pub mud_density: &'static str,
+    /// The block weight (`--block-weight`).
+    pub block_weight: &'static str,
 }
 
 /// The scenario text and what it was made from.
@@ -122,7 +138,7 @@ pub fn import_scenario(
             ))
         }
     };
-    let (tubular, how) = choose_tubular(objects, &options.string)?;
+    let (tubular, how) = choose_tubular(objects, &options.string, &options.names)?;
     let mut notes = vec![
         format!(
             "survey: {} (trajectory uid {}, {} stations, azimuth {})",
@@ -185,7 +201,10 @@ pub fn import_scenario(
     toml.push_str(&sections);
     let mud = match options.mud_density_kg_per_m3 {
         Some(m) => {
-            notes.push(format!("mud density {m:.1} kg/m3: from --mud-density"));
+            notes.push(format!(
+                "mud density {m:.1} kg/m3: from {}",
+                options.names.mud_density
+            ));
             m
         }
         None => match log_mud_density(objects) {
@@ -196,7 +215,7 @@ pub fn import_scenario(
                 m
             }
             None => {
-                notes.push(format!("mud density {SEAWATER_DENSITY_KG_PER_M3} kg/m3: ASSUMED (seawater); no --mud-density and no non-zero MWIN in the logs"));
+                notes.push(format!("mud density {SEAWATER_DENSITY_KG_PER_M3} kg/m3: ASSUMED (seawater); no {} and no non-zero MWIN in the logs", options.names.mud_density));
                 SEAWATER_DENSITY_KG_PER_M3
             }
         },
@@ -204,23 +223,25 @@ pub fn import_scenario(
     let block = match options.block_weight_n {
         Some(b) => {
             notes.push(format!(
-                "block weight {:.1} kN: from --block-weight",
-                b * 1e-3
+                "block weight {:.1} kN: from {}",
+                b * 1e-3,
+                options.names.block_weight
             ));
             b
         }
-        None => {
-            match log_block_weight(objects) {
-                Some((b, file)) => {
-                    notes.push(format!("block weight {:.1} kN: the empty-hook reading (most common hook load) of {file}", b * 1e-3));
-                    b
-                }
-                None => {
-                    notes.push("block weight 0: ASSUMED; no --block-weight and no time log with a hook load".into());
-                    0.0
-                }
+        None => match log_block_weight(objects) {
+            Some((b, file)) => {
+                notes.push(format!("block weight {:.1} kN: the empty-hook reading (most common hook load) of {file}", b * 1e-3));
+                b
             }
-        }
+            None => {
+                notes.push(format!(
+                    "block weight 0: ASSUMED; no {} and no time log with a hook load",
+                    options.names.block_weight
+                ));
+                0.0
+            }
+        },
     };
     let bit_md_m = tubular.length_m();
     toml.push_str(&format!(
@@ -340,6 +361,7 @@ fn linear_mass(c: &TubularComponent, file: &str) -> Result<(f64, bool), WitsmlEr
 fn choose_tubular<'a>(
     objects: &'a WellObjects,
     choice: &StringChoice,
+    names: &OptionNames,
 ) -> Result<(&'a Tubular, String), WitsmlError> {
     let list = || {
         objects
@@ -357,7 +379,7 @@ fn choose_tubular<'a>(
     };
     match choice {
         StringChoice::Tubular(id) => find(id)
-            .map(|t| (t, "named by --tubular".to_string()))
+            .map(|t| (t, format!("named by {}", names.tubular)))
             .ok_or_else(|| {
                 folder_error(
                     objects,
@@ -376,13 +398,17 @@ fn choose_tubular<'a>(
             _ => Err(folder_error(
                 objects,
                 format!(
-                    "{} tubulars ({}); pick one with --tubular ID{}",
+                    "{} tubulars ({}); pick one with {}{}",
                     objects.tubulars.len(),
                     list(),
+                    names.tubular,
                     if objects.bha_runs.iter().any(|r| r.start_s.is_some()) {
-                        " or --at TIME (the bhaRun in the hole then)"
+                        format!(" or {} (the bhaRun in the hole then)", names.at)
                     } else {
-                        " (the folder has no bhaRun with a start time, so --at cannot choose)"
+                        format!(
+                            " (the folder has no bhaRun with a start time, so {} cannot choose)",
+                            names.at.split(' ').next().unwrap_or(names.at)
+                        )
                     }
                 ),
             )),
