@@ -7,6 +7,7 @@
 //! A file may also list candidate BHAs as `[[variant]]` tables ([`file::VariantTable`]): each
 //! becomes a full scenario, validated like the base ([`Scenario::cases`], `hotadvisor compare`).
 
+mod checks;
 pub mod defaults;
 mod error;
 pub mod file;
@@ -14,7 +15,6 @@ mod locate;
 mod model;
 mod origin;
 mod plan_table;
-mod validate;
 mod variant;
 
 pub use error::{Location, ScenarioError};

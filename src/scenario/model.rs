@@ -174,7 +174,7 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// Load and validate a scenario file.
+    /// Load and check a scenario file.
     pub fn from_path(path: &std::path::Path) -> Result<Scenario, super::ScenarioError> {
         let text = std::fs::read(path).map_err(|source| super::ScenarioError::Read {
             file: path.to_path_buf(),
@@ -184,12 +184,12 @@ impl Scenario {
             location: super::Location { file: path.to_path_buf(), line: None, column: None },
             message: format!("the file is not UTF-8 text (invalid byte at offset {}): is this really a scenario TOML file?", e.utf8_error().valid_up_to()),
         })?;
-        super::validate::from_text(&text, path)
+        super::checks::from_text(&text, path)
     }
 
-    /// Parse and validate scenario text; `path` names it in messages and anchors relative paths.
+    /// Parse and check scenario text; `path` names it in messages and anchors relative paths.
     pub fn from_text(text: &str, path: &std::path::Path) -> Result<Scenario, super::ScenarioError> {
-        super::validate::from_text(text, path)
+        super::checks::from_text(text, path)
     }
 
     /// The `[[variant]]` cases as (name, scenario), in file order.

@@ -1,8 +1,8 @@
 //! The `[plan]` table: the section plan's bit-depth interval, the slide limit's minimum hook
 //! load, the drag chart's friction-factor lines and the objective (MODEL.md Section 13).
 
+use super::checks::{Ctx, Result};
 use super::file::Quantity;
-use super::validate::{Ctx, Result};
 use crate::units::Dimension;
 use serde::{Deserialize, Serialize};
 

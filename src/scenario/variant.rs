@@ -2,10 +2,10 @@
 //! string (and optionally `[hot]`) changed, validated with the same rules as the base, its
 //! errors keyed and located in the variant (`variant[1].replace[0].od`).
 
+use super::checks::from_raw;
 use super::error::{Location, ScenarioError};
 use super::file::{HotPatch, ScenarioFile, SectionPatch, VariantTable};
 use super::model::Scenario;
-use super::validate::from_raw;
 use std::path::Path;
 
 type Result<T> = std::result::Result<T, ScenarioError>;

@@ -159,13 +159,15 @@ pub fn read_log_files(paths: &[PathBuf]) -> Result<WitsmlLog, WitsmlError> {
     for path in paths {
         match read_object(path)? {
             WitsmlObject::Log(l) => parts.push(l),
-            other => return Err(WitsmlError::File {
-                file: path.display().to_string(),
-                message: format!(
+            other => {
+                return Err(WitsmlError::File {
+                    file: path.display().to_string(),
+                    message: format!(
                     "a WITSML {} object, not a log: a measured log must be a WITSML <logs> file",
                     object_name(&other)
                 ),
-            }),
+                })
+            }
         }
     }
     let mut logs = join_logs(parts)?;
