@@ -3,37 +3,35 @@
 
 mod common;
 
-use common::{failure, hotadvisor, json_stdout, repo};
-use serde_json::Value;
+use common::{
+    assert_numbers, fails_with, file_names, hotadvisor, json_run, parse_html, repo, sigterm,
+    write_file,
+};
 use std::path::Path;
 
 /// A copy of the reference well with a short reduced run and a small optimiser budget.
 fn quick_scenario(dir: &Path) -> std::path::PathBuf {
     let text = std::fs::read_to_string(repo("scenarios/well-xx1.toml")).unwrap();
     let text = text.replace("bit_stiffness = 5e7\n", "bit_stiffness = 5e7\n\n[dynamics.reduced]\nsettle = 1.0\naveraging = 0.5\n").replace("seed = 1\n", "seed = 1\nbudget = 12\ntop = 3\n\n[optimize.uncertainty]\ndelta0_mm = [0.05, 0.2]\nexcitation = [\"external\"]\nrecommendations = 2\n");
-    let path = dir.join("quick.toml");
-    std::fs::write(&path, text).unwrap();
-    path
+    write_file(dir, "quick.toml", &text)
 }
 
 #[test]
 fn static_json_has_the_summary_keys_and_nothing_else_on_stdout() {
     let dir = tempfile::tempdir().unwrap();
-    let v = json_stdout(hotadvisor(dir.path()).args([
-        "static",
-        repo("scenarios/well-xx1.toml").to_str().unwrap(),
-        "--json",
-        "-",
-    ]));
-    for key in [
-        "hook_load_N",
-        "pickup_hook_load_N",
-        "slackoff_hook_load_N",
-        "max_compression_N",
-        "nodes",
-    ] {
-        assert!(v[key].is_number(), "missing {key}");
-    }
+    let well = repo("scenarios/well-xx1.toml");
+    let v = json_run(dir.path(), &["static", well.to_str().unwrap()]);
+    assert_numbers(
+        &v,
+        &[
+            "hook_load_N",
+            "pickup_hook_load_N",
+            "slackoff_hook_load_N",
+            "max_compression_N",
+            "nodes",
+        ],
+        "static JSON",
+    );
     assert!((v["max_compression_N"].as_f64().unwrap() - 157.4e3).abs() < 1e3);
     for file in [
         "static.csv",
@@ -55,40 +53,43 @@ fn simulate_json_has_the_metric_keys_and_is_the_same_for_any_thread_count() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = repo("scenarios/well-xx1.toml");
     let run = |threads: &str| {
-        json_stdout(hotadvisor(dir.path()).args([
-            "--threads",
-            threads,
-            "simulate",
-            scenario.to_str().unwrap(),
-            "--duration",
-            "3",
-            "--amplitude",
-            "4.5klbf",
-            "--placement",
-            "1300ft",
-            "--json",
-            "-",
-        ]))
+        json_run(
+            dir.path(),
+            &[
+                "--threads",
+                threads,
+                "simulate",
+                scenario.to_str().unwrap(),
+                "--duration",
+                "3",
+                "--amplitude",
+                "4.5klbf",
+                "--placement",
+                "1300ft",
+            ],
+        )
     };
     let (a, b) = (run("1"), run("2"));
     assert_eq!(a, b);
-    for key in [
-        "drag_reduction",
-        "propagation_length_m",
-        "propagation_above_m",
-        "propagation_below_m",
-        "hook_load_static_N",
-        "hook_load_mean_N",
-        "wob_mean_N",
-        "wob_amplitude_N",
-        "wob_fluctuation_ratio",
-        "dt_s",
-        "duration_s",
-        "nodes",
-        "steps",
-    ] {
-        assert!(a[key].is_number(), "missing {key}");
-    }
+    assert_numbers(
+        &a,
+        &[
+            "drag_reduction",
+            "propagation_length_m",
+            "propagation_above_m",
+            "propagation_below_m",
+            "hook_load_static_N",
+            "hook_load_mean_N",
+            "wob_mean_N",
+            "wob_amplitude_N",
+            "wob_fluctuation_ratio",
+            "dt_s",
+            "duration_s",
+            "nodes",
+            "steps",
+        ],
+        "simulate JSON",
+    );
     assert_eq!(a["scheme"], "dr+dahl");
     assert_eq!(a["stick_slip"], false);
     assert!((a["placement_m"].as_f64().unwrap() - 396.24).abs() < 1e-9);
@@ -100,14 +101,10 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = quick_scenario(dir.path());
     let run = |threads: &str| {
-        let mut v = json_stdout(hotadvisor(dir.path()).args([
-            "--threads",
-            threads,
-            "optimize",
-            scenario.to_str().unwrap(),
-            "--json",
-            "-",
-        ]));
+        let mut v = json_run(
+            dir.path(),
+            &["--threads", threads, "optimize", scenario.to_str().unwrap()],
+        );
         v.as_object_mut().unwrap().remove("wall_s");
         v
     };
@@ -116,28 +113,25 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
     let recs = a["recommendations"].as_array().unwrap();
     assert!(!recs.is_empty());
     for r in recs {
-        for key in [
-            "amplitude_N",
-            "frequency_Hz",
-            "placement_m",
-            "drag_reduction",
-            "propagation_length_m",
-            "wob_fluctuation_ratio",
-        ] {
-            assert!(r[key].is_number(), "missing {key}");
-        }
+        assert_numbers(
+            r,
+            &[
+                "amplitude_N",
+                "frequency_Hz",
+                "placement_m",
+                "drag_reduction",
+                "propagation_length_m",
+                "wob_fluctuation_ratio",
+            ],
+            "a recommendation",
+        );
         assert_eq!(r["feasible"], true);
         assert!(r["resonance_margin"].is_number() || r["resonance_margin"].is_null());
     }
     assert!(a["evaluations"].as_u64().unwrap() > 0);
     // The HTML parses, and every inline SVG parses and carries its data series.
     let html = std::fs::read_to_string(dir.path().join("reports/well-xx1/index.html")).unwrap();
-    let options = roxmltree::ParsingOptions {
-        allow_dtd: true,
-        ..Default::default()
-    };
-    let doc =
-        roxmltree::Document::parse_with_options(&html, options).expect("index.html is well-formed");
+    let doc = parse_html(&html, "index.html");
     let svgs: Vec<_> = doc
         .descendants()
         .filter(|n| n.tag_name().name() == "svg")
@@ -171,14 +165,11 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
 #[test]
 fn modes_json_lists_frequencies_and_bit_participation() {
     let dir = tempfile::tempdir().unwrap();
-    let v = json_stdout(hotadvisor(dir.path()).args([
-        "modes",
-        repo("scenarios/well-xx1.toml").to_str().unwrap(),
-        "--band",
-        "0-40",
-        "--json",
-        "-",
-    ]));
+    let well = repo("scenarios/well-xx1.toml");
+    let v = json_run(
+        dir.path(),
+        &["modes", well.to_str().unwrap(), "--band", "0-40"],
+    );
     let modes = v["modes"].as_array().unwrap();
     assert!(modes.len() > 40);
     assert!(modes
@@ -193,7 +184,7 @@ fn modes_json_lists_frequencies_and_bit_participation() {
 fn a_time_step_above_the_bound_is_refused_with_exit_1() {
     let dir = tempfile::tempdir().unwrap();
     let well = repo("scenarios/well-xx1.toml");
-    let err = failure(
+    fails_with(
         dir.path(),
         &[
             "simulate",
@@ -203,8 +194,8 @@ fn a_time_step_above_the_bound_is_refused_with_exit_1() {
             "--duration",
             "1",
         ],
+        &["stability bound"],
     );
-    assert!(err.contains("stability bound"), "{err}");
 }
 
 #[test]
@@ -226,11 +217,7 @@ fn an_interrupted_optimize_stops_cleanly_with_complete_files() {
         .spawn()
         .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1500));
-    assert!(std::process::Command::new("kill")
-        .args(["-TERM", &child.id().to_string()])
-        .status()
-        .unwrap()
-        .success());
+    sigterm(&child);
     let output = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert_eq!(output.status.code(), Some(130), "{stderr}");
@@ -239,37 +226,24 @@ fn an_interrupted_optimize_stops_cleanly_with_complete_files() {
         "{stderr}"
     );
     let report = dir.path().join("reports/well-xx1");
-    let json: Value =
-        serde_json::from_str(&std::fs::read_to_string(report.join("optimize.json")).unwrap())
-            .unwrap();
+    let json = common::read_json(&report.join("optimize.json"));
     assert_eq!(json["interrupted"], true);
     let html = std::fs::read_to_string(report.join("index.html")).unwrap();
-    roxmltree::Document::parse_with_options(
-        &html,
-        roxmltree::ParsingOptions {
-            allow_dtd: true,
-            ..Default::default()
-        },
-    )
-    .unwrap();
-    let leftovers: Vec<_> = std::fs::read_dir(&report)
-        .unwrap()
-        .filter_map(|e| e.ok())
-        .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
-        .collect();
-    assert!(leftovers.is_empty());
+    parse_html(&html, "index.html");
+    let names = file_names(&report);
+    assert!(!names.iter().any(|n| n.ends_with(".tmp")), "{names:?}");
 }
 
 #[test]
 fn an_unwritable_report_folder_is_a_clear_error_and_leaves_nothing_behind() {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(
-        dir.path().join("not-a-dir"),
+    write_file(
+        dir.path(),
+        "not-a-dir",
         "a file where the report folder should be",
-    )
-    .unwrap();
+    );
     let well = repo("scenarios/well-xx1.toml");
-    let err = failure(
+    fails_with(
         dir.path(),
         &[
             "static",
@@ -277,13 +251,9 @@ fn an_unwritable_report_folder_is_a_clear_error_and_leaves_nothing_behind() {
             "--out",
             "not-a-dir/reports",
         ],
+        &["not-a-dir", "--out"],
     );
-    assert!(err.contains("not-a-dir") && err.contains("--out"), "{err}");
-    let names: Vec<String> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    assert_eq!(names, vec!["not-a-dir".to_string()]);
+    assert_eq!(file_names(dir.path()), vec!["not-a-dir".to_string()]);
 }
 
 #[test]
@@ -297,7 +267,7 @@ fn the_kernel_paths_agree_avx_bit_for_bit_and_baseline_to_round_off() {
         } else {
             cmd.env_remove("HOTADVISOR_SIMD");
         }
-        json_stdout(cmd.args([
+        common::json_stdout(cmd.args([
             "simulate",
             scenario.to_str().unwrap(),
             "--duration",

@@ -3,31 +3,12 @@
 
 mod common;
 
-use common::{failure, hotadvisor, json_stdout};
+use common::{fails_with, hotadvisor, json_run, repo, shared_data_dir, write_file};
 
 use std::path::{Path, PathBuf};
 
 use hotadvisor::calibrate::{predict_hook_load_n, HookLoadOperation};
 use hotadvisor::scenario::Scenario;
-
-fn repo(path: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
-}
-
-/// Shared lab data: beside the repository (`/work/main`), else `/work/shared/data/`.
-fn lab_file(file: &str) -> PathBuf {
-    let beside = repo("../shared/data").join(file);
-    if beside.exists() {
-        beside
-    } else {
-        PathBuf::from("/work/shared/data").join(file)
-    }
-}
-
-/// Runs with `--json -` and returns the parsed JSON on stdout.
-fn json_of(dir: &Path, args: &[&str]) -> serde_json::Value {
-    json_stdout(hotadvisor(dir).args(args).args(["--json", "-"]))
-}
 
 fn assert_svg(path: &Path) {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -40,11 +21,21 @@ fn float(v: &serde_json::Value, key: &str) -> f64 {
         .unwrap_or_else(|| panic!("key `{key}` missing in {v}"))
 }
 
+/// The number at `table.key` of the TOML fragment at `path`.
+fn fragment_value(path: &Path, table: &[&str], key: &str) -> f64 {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let fragment: toml::Value = toml::from_str(&text).unwrap();
+    let value = table.iter().fold(&fragment, |v, name| &v[name]);
+    value[key]
+        .as_float()
+        .unwrap_or_else(|| panic!("{}: no number {key}", path.display()))
+}
+
 #[test]
 fn calibrate_dr_beats_the_paper_parameters() {
     let dir = tempfile::tempdir().unwrap();
-    let data = lab_file("lab-sliding-friction.csv");
-    let v = json_of(dir.path(), &["calibrate", "dr", data.to_str().unwrap()]);
+    let data = shared_data_dir().join("lab-sliding-friction.csv");
+    let v = json_run(dir.path(), &["calibrate", "dr", data.to_str().unwrap()]);
     for key in [
         "mu_star",
         "a",
@@ -61,24 +52,20 @@ fn calibrate_dr_beats_the_paper_parameters() {
     assert!(rmse <= paper, "fit RMSE {rmse} > paper {paper}");
     let report = dir.path().join("reports/lab-sliding-friction");
     assert_svg(&report.join("calibrate-dr.svg"));
-    let fragment: toml::Value =
-        toml::from_str(&std::fs::read_to_string(report.join("calibrate-dr.toml")).unwrap())
-            .unwrap();
-    assert!(
-        (fragment["friction"]["dr"]["mu_star"].as_float().unwrap() - float(&v, "mu_star")).abs()
-            < 1e-5
+    let mu_star = fragment_value(
+        &report.join("calibrate-dr.toml"),
+        &["friction", "dr"],
+        "mu_star",
     );
-    let saved: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(report.join("calibrate-dr.json")).unwrap())
-            .unwrap();
-    assert_eq!(saved, v);
+    assert!((mu_star - float(&v, "mu_star")).abs() < 1e-5);
+    assert_eq!(common::read_json(&report.join("calibrate-dr.json")), v);
 }
 
 #[test]
 fn calibrate_empirical_and_dahl() {
     let dir = tempfile::tempdir().unwrap();
-    let data = lab_file("lab-vibration-friction.csv");
-    let v = json_of(
+    let data = shared_data_dir().join("lab-vibration-friction.csv");
+    let v = json_run(
         dir.path(),
         &["calibrate", "empirical", data.to_str().unwrap()],
     );
@@ -88,7 +75,7 @@ fn calibrate_empirical_and_dahl() {
     );
     assert!((float(&v["readings"][1], "k") - 0.110).abs() < 1e-3, "{v}");
     float(&v, "rmse");
-    let d = json_of(
+    let d = json_run(
         dir.path(),
         &[
             "calibrate",
@@ -114,31 +101,25 @@ fn calibrate_empirical_and_dahl() {
 fn bad_lab_data_fails_cleanly() {
     let dir = tempfile::tempdir().unwrap();
     let fixture = |f: &str| repo("tests/data/calibrate").join(f).display().to_string();
-    let err = failure(
-        dir.path(),
-        &["calibrate", "dr", &fixture("sliding-too-few.csv")],
-    );
-    assert!(
-        err.contains("sliding-too-few.csv") && err.contains("too few points"),
-        "{err}"
-    );
-    let err = failure(
-        dir.path(),
-        &["calibrate", "dr", &fixture("sliding-negative-velocity.csv")],
-    );
-    assert!(
-        err.contains("sliding-negative-velocity.csv, line") && err.contains("velocity_mm_s"),
-        "{err}"
-    );
-    let err = failure(
-        dir.path(),
-        &[
-            "calibrate",
+    for (fit, file, needles) in [
+        (
+            "dr",
+            "sliding-too-few.csv",
+            &["sliding-too-few.csv", "too few points"][..],
+        ),
+        (
+            "dr",
+            "sliding-negative-velocity.csv",
+            &["sliding-negative-velocity.csv, line", "velocity_mm_s"],
+        ),
+        (
             "empirical",
-            &fixture("sliding-missing-column.csv"),
-        ],
-    );
-    assert!(err.contains("missing column"), "{err}");
+            "sliding-missing-column.csv",
+            &["missing column"],
+        ),
+    ] {
+        fails_with(dir.path(), &["calibrate", fit, &fixture(file)], needles);
+    }
 }
 
 /// A synthetic slack-off log of the reference well with factor `mu`, as CSV in `dir`.
@@ -151,9 +132,7 @@ fn synthetic_log(dir: &Path, mu: f64) -> PathBuf {
         let h = predict_hook_load_n(&scenario, &mesh, HookLoadOperation::SlackOff, mu, mu);
         text.push_str(&format!("{d},{:.6}\n", h * 1e-3));
     }
-    let path = dir.join("slackoff.csv");
-    std::fs::write(&path, text).unwrap();
-    path
+    write_file(dir, "slackoff.csv", &text)
 }
 
 #[test]
@@ -170,23 +149,17 @@ fn calibrate_friction_factor_end_to_end() {
         "--operation",
         "slackoff",
     ];
-    let v = json_of(dir.path(), &args);
+    let v = json_run(dir.path(), &args);
     assert!((float(&v, "friction_factor") - 0.23).abs() < 1e-3, "{v}");
     assert!(float(&v, "rmse") < 1.0 && float(&v, "rmse_N") < 1.0, "{v}");
     let report = dir.path().join("reports/well-xx1");
     assert_svg(&report.join("calibrate-friction-factor.svg"));
-    let fragment: toml::Value = toml::from_str(
-        &std::fs::read_to_string(report.join("calibrate-friction-factor.toml")).unwrap(),
-    )
-    .unwrap();
-    assert!(
-        (fragment["wellbore"]["friction_factor_open_hole"]
-            .as_float()
-            .unwrap()
-            - 0.23)
-            .abs()
-            < 1e-3
+    let open_hole = fragment_value(
+        &report.join("calibrate-friction-factor.toml"),
+        &["wellbore"],
+        "friction_factor_open_hole",
     );
+    assert!((open_hole - 0.23).abs() < 1e-3);
 }
 
 #[test]
@@ -196,52 +169,28 @@ fn friction_factor_bad_input() {
     let missing = repo("tests/data/measured/missing-hook-load.csv")
         .display()
         .to_string();
-    let err = failure(
+    let fit = ["calibrate", "friction-factor", &scenario, "--measured"];
+    fails_with(
         dir.path(),
-        &[
-            "calibrate",
-            "friction-factor",
-            &scenario,
-            "--measured",
-            &missing,
-            "--operation",
-            "pickup",
-        ],
-    );
-    assert!(
-        err.contains("missing-hook-load.csv, line 1: no hook-load column"),
-        "{err}"
+        &[&fit[..], &[&missing, "--operation", "pickup"]].concat(),
+        &["missing-hook-load.csv, line 1: no hook-load column"],
     );
     let out = hotadvisor(dir.path())
-        .args([
-            "calibrate",
-            "friction-factor",
-            &scenario,
-            "--measured",
-            &missing,
-            "--operation",
-            "tripping",
-        ])
+        .args([&fit[..], &[&missing, "--operation", "tripping"]].concat())
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2), "usage error");
     let log = synthetic_log(dir.path(), 0.25);
-    let err = failure(
+    let separate = [
+        log.to_str().unwrap(),
+        "--operation",
+        "slackoff",
+        "--separate",
+    ];
+    fails_with(
         dir.path(),
-        &[
-            "calibrate",
-            "friction-factor",
-            &scenario,
-            "--measured",
-            log.to_str().unwrap(),
-            "--operation",
-            "slackoff",
-            "--separate",
-        ],
-    );
-    assert!(
-        err.contains("cased friction factor cannot be fitted"),
-        "{err}"
+        &[&fit[..], &separate].concat(),
+        &["cased friction factor cannot be fitted"],
     );
 }
 
@@ -250,18 +199,19 @@ fn validate_end_to_end() {
     let dir = tempfile::tempdir().unwrap();
     let log = synthetic_log(dir.path(), 0.25);
     let scenario = repo("scenarios/well-xx1.toml");
-    let v = json_of(
+    let validate = [
+        "validate",
+        scenario.to_str().unwrap(),
+        "--measured",
+        log.to_str().unwrap(),
+    ];
+    let v = json_run(
         dir.path(),
         &[
-            "validate",
-            scenario.to_str().unwrap(),
-            "--measured",
-            log.to_str().unwrap(),
-            "--max-points",
-            "2",
-            "--schemes",
-            "coulomb,dr+dahl",
-        ],
+            &validate[..],
+            &["--max-points", "2", "--schemes", "coulomb,dr+dahl"],
+        ]
+        .concat(),
     );
     assert_eq!(v["compared_points"], 2);
     for scheme in ["coulomb", "dr+dahl"] {
@@ -273,16 +223,9 @@ fn validate_end_to_end() {
     }
     assert_svg(&dir.path().join("reports/well-xx1/validate.svg"));
     let fresh = tempfile::tempdir().unwrap();
-    let err = failure(
+    fails_with(
         fresh.path(),
-        &[
-            "validate",
-            scenario.to_str().unwrap(),
-            "--measured",
-            log.to_str().unwrap(),
-            "--schemes",
-            "coulomb,bogus",
-        ],
+        &[&validate[..], &["--schemes", "coulomb,bogus"]].concat(),
+        &["unknown friction scheme `bogus`"],
     );
-    assert!(err.contains("unknown friction scheme `bogus`"), "{err}");
 }

@@ -9,7 +9,6 @@ use hotadvisor::compare::{compare, AtSetting, CompareMode};
 use hotadvisor::evaluate::HotSetting;
 use hotadvisor::scenario::{Scenario, ScenarioError};
 use hotadvisor::string::SectionKind;
-use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
 fn reference_text() -> String {
@@ -206,10 +205,6 @@ fn the_library_compares_cases_in_order_at_a_given_setting() {
     );
 }
 
-fn json_of(path: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
 /// The cases without the run-dependent wall time.
 fn cases_of(json: &serde_json::Value) -> serde_json::Value {
     json["cases"].clone()
@@ -221,24 +216,20 @@ fn compare_at_writes_a_parseable_report_and_is_independent_of_threads() {
     let mut results = Vec::new();
     for threads in ["1", "2"] {
         let dir = tempfile::tempdir().unwrap();
-        let stdout = json_stdout(hotadvisor(dir.path()).args([
-            "compare",
-            scenario.to_str().unwrap(),
-            "--at",
-            "amplitude=20kN,frequency=15,placement=400",
-            "--threads",
-            threads,
-            "--json",
-            "-",
-        ]));
+        let stdout = json_run(
+            dir.path(),
+            &[
+                "compare",
+                scenario.to_str().unwrap(),
+                "--at",
+                "amplitude=20kN,frequency=15,placement=400",
+                "--threads",
+                threads,
+            ],
+        );
         let report = dir.path().join("reports/well-xx1-bhas");
         let html = std::fs::read_to_string(report.join("compare.html")).unwrap();
-        let options = roxmltree::ParsingOptions {
-            allow_dtd: true,
-            ..Default::default()
-        };
-        let doc = roxmltree::Document::parse_with_options(&html, options)
-            .expect("compare.html is well-formed");
+        let doc = parse_html(&html, "compare.html");
         assert_eq!(
             doc.descendants().filter(|n| n.has_tag_name("svg")).count(),
             5 + 4,
@@ -247,7 +238,7 @@ fn compare_at_writes_a_parseable_report_and_is_independent_of_threads() {
         for name in ["hwdp-216", "short-dp-below-hot", "heavier-hot"] {
             assert!(html.contains(name));
         }
-        let json = json_of(&report.join("compare.json"));
+        let json = read_json(&report.join("compare.json"));
         assert_eq!(cases_of(&json), cases_of(&stdout));
         let cases = json["cases"].as_array().unwrap();
         assert_eq!(cases.len(), 4);
@@ -276,26 +267,18 @@ fn compare_optimises_each_case_of_several_files() {
     let dir = tempfile::tempdir().unwrap();
     let quick = "\n[dynamics.reduced]\nsettle = 3\naveraging = 1\n";
     let text = reference_text() + quick;
-    std::fs::write(
-        dir.path().join("a.toml"),
-        text.replace("name = \"well-xx1\"", "name = \"a\""),
-    )
-    .unwrap();
+    write_file(
+        dir.path(),
+        "a.toml",
+        &text.replace("name = \"well-xx1\"", "name = \"a\""),
+    );
     let b = text.replace("name = \"well-xx1\"", "name = \"b\"")
         + "\n[[variant]]\nname = \"b-long-hwdp\"\nreplace = [ { section = 3, length = 108 } ]\n";
-    std::fs::write(dir.path().join("b.toml"), b).unwrap();
-    let out = hotadvisor(dir.path())
-        .args([
-            "compare", "a.toml", "b.toml", "--budget", "8", "--name", "a-vs-b",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let json = json_of(&dir.path().join("reports/a-vs-b/compare.json"));
+    write_file(dir.path(), "b.toml", &b);
+    succeed(hotadvisor(dir.path()).args([
+        "compare", "a.toml", "b.toml", "--budget", "8", "--name", "a-vs-b",
+    ]));
+    let json = read_json(&dir.path().join("reports/a-vs-b/compare.json"));
     assert_eq!(json["run"]["mode"], "optimise");
     let names: Vec<&str> = json["cases"]
         .as_array()
@@ -321,7 +304,7 @@ fn bad_input_is_a_clear_error_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();
     let bad =
         reference_text() + "\n[[variant]]\nname = \"a\"\nreplace = [ { section = 3, od = -1 } ]\n";
-    std::fs::write(dir.path().join("bad.toml"), bad).unwrap();
+    write_file(dir.path(), "bad.toml", &bad);
     let base = repo("scenarios/well-xx1.toml");
     let bhas = repo("scenarios/well-xx1-bhas.toml");
     let runs: [(Vec<&str>, &str); 7] = [
@@ -355,8 +338,7 @@ fn bad_input_is_a_clear_error_and_writes_nothing() {
     ];
     for (args, expected) in runs {
         let args: Vec<&str> = std::iter::once("compare").chain(args).collect();
-        let stderr = failure(dir.path(), &args);
-        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+        fails_with(dir.path(), &args, &[expected]);
     }
     let out = hotadvisor(dir.path())
         .args([

@@ -1,7 +1,10 @@
 //! First use (issue 7): `hotadvisor init` writes a starter scenario that loads and runs as
 //! written, refuses to overwrite, and every command's help has an example.
 
+mod common;
+
 use assert_cmd::Command;
+use common::{file_names, succeed};
 use hotadvisor::scenario::Scenario;
 use std::time::Duration;
 
@@ -14,16 +17,7 @@ fn hotadvisor() -> Command {
 #[test]
 fn init_writes_a_starter_scenario_that_loads_and_runs_static() {
     let dir = tempfile::tempdir().unwrap();
-    let out = hotadvisor()
-        .arg("init")
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    succeed(hotadvisor().arg("init").current_dir(dir.path()));
     let path = dir.path().join("scenario.toml");
     let text = std::fs::read_to_string(&path).unwrap();
     for form in [
@@ -39,17 +33,12 @@ fn init_writes_a_starter_scenario_that_loads_and_runs_static() {
     let scenario = Scenario::from_path(&path).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(scenario.name, "starter-well");
     assert_eq!(scenario.units, hotadvisor::units::UnitSystem::Si);
-    let out = hotadvisor()
-        .args(["static", "scenario.toml", "--out", "out"])
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = succeed(
+        hotadvisor()
+            .args(["static", "scenario.toml", "--out", "out"])
+            .current_dir(dir.path()),
     );
+    let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("hook load, sliding with WOB"), "{stdout}");
     assert!(dir.path().join("out/static.json").is_file());
 }
@@ -78,11 +67,7 @@ fn init_refuses_to_overwrite_without_force() {
         .unwrap();
     assert!(out.status.success());
     assert!(Scenario::from_path(&path).is_ok());
-    let left: Vec<_> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .flatten()
-        .map(|e| e.file_name())
-        .collect();
+    let left = file_names(dir.path());
     assert_eq!(left.len(), 1, "no temp files left: {left:?}");
 }
 

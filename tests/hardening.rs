@@ -145,19 +145,18 @@ fn grid_size_is_bounded_before_allocation() {
 #[test]
 fn rounded_duration_is_reported() {
     let dir = tempfile::tempdir().unwrap();
-    let out = hotadvisor()
-        .args([
-            "simulate",
-            "scenarios/well-xx1.toml",
-            "--duration",
-            "0.2",
-            "--out",
-        ])
-        .arg(dir.path())
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out = common::succeed(
+        hotadvisor()
+            .args([
+                "simulate",
+                "scenarios/well-xx1.toml",
+                "--duration",
+                "0.2",
+                "--out",
+            ])
+            .arg(dir.path())
+            .current_dir(env!("CARGO_MANIFEST_DIR")),
+    );
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(
         text.contains("--duration 0.2 s rounded up to 0.25 s") && text.contains("0.25 s simulated"),
@@ -225,10 +224,7 @@ fn merge_writes_every_output_or_none() {
     let out = merge(&args);
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(merged.exists() && csv.exists() && history.exists());
-    let names: Vec<String> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
+    let names = common::file_names(dir.path());
     assert!(names.iter().all(|n| !n.ends_with(".tmp")), "{names:?}");
 }
 
@@ -243,43 +239,17 @@ fn negative_and_absurd_loads_name_their_flag() {
     let log = log.to_str().unwrap();
     let witsml = common::repo("../shared/data/volve-witsml/f4");
     let out = dir.path().join("x.toml");
+    let fit = ["calibrate", "friction-factor", f4, "--measured", log];
     for (args, needle) in [
         (
-            vec![
-                "calibrate",
-                "friction-factor",
-                f4,
-                "--measured",
-                log,
-                "--block-weight",
-                "-5kN",
-            ],
+            [&fit[..], &["--block-weight", "-5kN"]].concat(),
             "--block-weight",
         ),
         (
-            vec![
-                "calibrate",
-                "friction-factor",
-                f4,
-                "--measured",
-                log,
-                "--block-weight",
-                "1e30kN",
-            ],
+            [&fit[..], &["--block-weight", "1e30kN"]].concat(),
             "no rig lifts more",
         ),
-        (
-            vec![
-                "calibrate",
-                "friction-factor",
-                f4,
-                "--measured",
-                log,
-                "--bin-width",
-                "-3",
-            ],
-            "--bin-width",
-        ),
+        ([&fit[..], &["--bin-width", "-3"]].concat(), "--bin-width"),
         (
             vec![
                 "import",
@@ -295,8 +265,7 @@ fn negative_and_absurd_loads_name_their_flag() {
             "no rig lifts more",
         ),
     ] {
-        let stderr = common::failure(dir.path(), &args);
-        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        common::fails_with(dir.path(), &args, &[needle]);
         assert!(!out.exists(), "{args:?} wrote the scenario");
     }
 }

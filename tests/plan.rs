@@ -90,15 +90,12 @@ fn slide_margin_and_limit_follow_the_inclined_plane_closed_form() {
 #[test]
 fn every_recommendation_holds_its_constraints_at_every_depth_when_re_simulated() {
     let scenario = well_xx1();
-    let depths = bit_depths(
-        &scenario,
-        DepthRequest {
-            from_md_m: Some(2900.0),
-            depths: Some(3),
-            ..Default::default()
-        },
-    )
-    .unwrap();
+    let three_from_2900 = DepthRequest {
+        from_md_m: Some(2900.0),
+        depths: Some(3),
+        ..Default::default()
+    };
+    let depths = bit_depths(&scenario, three_from_2900).unwrap();
     assert_eq!(depths, vec![2900.0, 3339.05, 3778.1]);
     let plan = plan_section(
         &scenario,
@@ -171,15 +168,7 @@ fn plan_json_has_the_keys_and_is_the_same_for_any_thread_count() {
     let mut files = Vec::new();
     for threads in ["1", "2"] {
         let dir = tempfile::tempdir().unwrap();
-        let out = hotadvisor(dir.path())
-            .args(plan_args(threads))
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        succeed(hotadvisor(dir.path()).args(plan_args(threads)));
         files.push(std::fs::read(dir.path().join("out/plan.json")).unwrap());
         assert!(dir.path().join("out/plan.html").exists());
     }
@@ -197,28 +186,31 @@ fn plan_json_has_the_keys_and_is_the_same_for_any_thread_count() {
     ] {
         assert!(json.get(key).is_some(), "plan.json lacks {key}");
     }
-    let row = &json["roadmap"][0];
-    for key in [
-        "trip_out_N",
-        "trip_in_N",
-        "sliding_N",
-        "rotating_off_N",
-        "rotating_on_N",
-        "torque_off_Nm",
-        "torque_on_Nm",
-    ] {
-        assert!(row[key].is_number(), "roadmap row lacks {key}");
-    }
+    assert_numbers(
+        &json["roadmap"][0],
+        &[
+            "trip_out_N",
+            "trip_in_N",
+            "sliding_N",
+            "rotating_off_N",
+            "rotating_on_N",
+            "torque_off_Nm",
+            "torque_on_Nm",
+        ],
+        "roadmap row",
+    );
     let rec = &json["recommendations"][0];
-    for key in [
-        "placement_m",
-        "frequency_Hz",
-        "amplitude_N",
-        "worst_drag_reduction",
-        "mean_drag_reduction",
-    ] {
-        assert!(rec[key].is_number(), "recommendation lacks {key}");
-    }
+    assert_numbers(
+        rec,
+        &[
+            "placement_m",
+            "frequency_Hz",
+            "amplitude_N",
+            "worst_drag_reduction",
+            "mean_drag_reduction",
+        ],
+        "recommendation",
+    );
     assert_eq!(rec["per_depth"].as_array().unwrap().len(), 3);
 }
 
@@ -261,19 +253,21 @@ fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
         let stderr = refused(dir.path(), &args, 2);
         assert!(stderr.contains(needle), "{args:?}: {stderr}");
     }
-    let table = dir.path().join("one-depth.toml");
     let text = std::fs::read_to_string(&scenario)
         .unwrap()
         .replace("depths = 10", "depths = 1");
-    std::fs::write(&table, text).unwrap();
-    let stderr = failure(dir.path(), &["plan", table.to_str().unwrap()]);
-    assert!(
-        stderr.contains("plan.depths") && stderr.contains("expected 2 to 1000 bit depths"),
-        "{stderr}"
+    let table = write_file(dir.path(), "one-depth.toml", &text);
+    fails_with(
+        dir.path(),
+        &["plan", table.to_str().unwrap()],
+        &["plan.depths", "expected 2 to 1000 bit depths"],
     );
-    let log = dir.path().join("shallow.csv");
-    std::fs::write(&log, "md_m,hook_load_kN\n100,50\n200,60\n").unwrap();
-    let stderr = failure(
+    let log = write_file(
+        dir.path(),
+        "shallow.csv",
+        "md_m,hook_load_kN\n100,50\n200,60\n",
+    );
+    fails_with(
         dir.path(),
         &[
             "plan",
@@ -283,10 +277,7 @@ fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
             "--measured",
             log.to_str().unwrap(),
         ],
-    );
-    assert!(
-        stderr.contains("shallow.csv") && stderr.contains("overlap"),
-        "{stderr}"
+        &["shallow.csv", "overlap"],
     );
 }
 
@@ -294,31 +285,33 @@ fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
 fn bench_plan_times_what_plan_runs() {
     let dir = tempfile::tempdir().unwrap();
     let scenario = repo("scenarios/well-xx1.toml");
-    let bench = json_stdout(hotadvisor(dir.path()).args([
-        "bench",
-        scenario.to_str().unwrap(),
-        "--plan",
-        "--repeats",
-        "1",
-        "--seconds",
-        "0.5",
-        "--json",
-        "-",
-    ]));
+    let bench = json_run(
+        dir.path(),
+        &[
+            "bench",
+            scenario.to_str().unwrap(),
+            "--plan",
+            "--repeats",
+            "1",
+            "--seconds",
+            "0.5",
+        ],
+    );
     let plan = &bench["plan"];
     // The reference well's [plan] table: 10 depths; the standard search, band included.
     assert_eq!(plan["depths"], 10, "{bench}");
     assert_eq!(plan["wall_s_each"].as_array().unwrap().len(), 1);
     assert!(plan["wall_s"].as_f64().unwrap() > 0.0);
     let runs = plan["runs"].as_u64().unwrap();
-    let planned = json_stdout(hotadvisor(dir.path()).args([
-        "plan",
-        scenario.to_str().unwrap(),
-        "--out",
-        dir.path().join("p").to_str().unwrap(),
-        "--json",
-        "-",
-    ]));
+    let planned = json_run(
+        dir.path(),
+        &[
+            "plan",
+            scenario.to_str().unwrap(),
+            "--out",
+            dir.path().join("p").to_str().unwrap(),
+        ],
+    );
     assert_eq!(
         planned["runs"].as_u64(),
         Some(runs),

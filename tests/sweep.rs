@@ -24,13 +24,14 @@ fn hot() -> Command {
     Command::cargo_bin("hotadvisor").expect("binary builds")
 }
 
-/// Run `sweep` with the test grid and short runs, plus `extra`; returns the output path.
-fn sweep(dir: &Path, name: &str, extra: &[&str]) -> PathBuf {
+/// Runs `sweep` of `scenario` over `points` (`--grid …` or `--points FILE`) with short runs
+/// into `dir/name`, plus `extra`; returns the output path.
+fn sweep_of(scenario: &str, points: &[&str], dir: &Path, name: &str, extra: &[&str]) -> PathBuf {
     let out = dir.join(name);
     hot()
         .arg("sweep")
-        .arg(scenario())
-        .args(["--grid", GRID])
+        .arg(scenario)
+        .args(points)
         .args(FAST)
         .arg("-o")
         .arg(&out)
@@ -41,12 +42,25 @@ fn sweep(dir: &Path, name: &str, extra: &[&str]) -> PathBuf {
     out
 }
 
+/// Runs `sweep` of the reference well with the test grid and short runs, plus `extra`.
+fn sweep(dir: &Path, name: &str, extra: &[&str]) -> PathBuf {
+    sweep_of(&scenario(), &["--grid", GRID], dir, name, extra)
+}
+
 fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 fn stderr_of(assert: &assert_cmd::assert::Assert) -> String {
     String::from_utf8_lossy(&assert.get_output().stderr).into_owned()
+}
+
+/// The command's stderr contains every one of `needles`.
+fn assert_says(assert: &assert_cmd::assert::Assert, needles: &[&str]) {
+    let stderr = stderr_of(assert);
+    for needle in needles {
+        assert!(stderr.contains(needle), "`{needle}` not in {stderr}");
+    }
 }
 
 #[test]
@@ -192,11 +206,7 @@ fn sigterm_stops_cleanly_with_whole_lines_and_resume_completes() {
     while read_lines(&out) < 3 && start.elapsed() < Duration::from_secs(20) {
         std::thread::sleep(Duration::from_millis(5));
     }
-    let killed = std::process::Command::new("kill")
-        .args(["-TERM", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(killed.success());
+    common::sigterm(&child);
     let output = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert_eq!(output.status.code(), Some(130), "{stderr}");
@@ -280,48 +290,37 @@ fn merge_refuses_other_sweeps_and_reports_missing_and_duplicate_points() {
             .replace("description = \"", "description = \"copy: "),
     )
     .unwrap();
-    let o2 = d.join("o2.jsonl");
-    hot()
-        .arg("sweep")
-        .arg(&other)
-        .args(["--grid", GRID, "--shard", "2/2"])
-        .args(FAST)
-        .arg("-o")
-        .arg(&o2)
-        .arg("-q")
-        .assert()
-        .success();
+    let o2 = sweep_of(
+        other.to_str().unwrap(),
+        &["--grid", GRID],
+        d,
+        "o2.jsonl",
+        &["--shard", "2/2"],
+    );
     let a = merge(&[&s1, &o2], &[]).code(1);
-    assert!(
-        stderr_of(&a).contains("o2.jsonl line 1: not from the same sweep as")
-            && stderr_of(&a).contains("scenario sha256 differs"),
-        "{}",
-        stderr_of(&a)
+    assert_says(
+        &a,
+        &[
+            "o2.jsonl line 1: not from the same sweep as",
+            "scenario sha256 differs",
+        ],
     );
     // Another grid.
-    let g = d.join("g.jsonl");
-    hot()
-        .arg("sweep")
-        .arg(scenario())
-        .args(["--grid", "amplitude=10kN;30kN"])
-        .args(FAST)
-        .arg("-o")
-        .arg(&g)
-        .arg("-q")
-        .assert()
-        .success();
+    let g = sweep_of(
+        &scenario(),
+        &["--grid", "amplitude=10kN;30kN"],
+        d,
+        "g.jsonl",
+        &[],
+    );
     let a = merge(&[&s1, &g], &[]).code(1);
-    assert!(
-        stderr_of(&a).contains("g.jsonl line 1: not from the same sweep")
-            && stderr_of(&a).contains("grid id differs")
+    assert_says(
+        &a,
+        &["g.jsonl line 1: not from the same sweep", "grid id differs"],
     );
     // Missing points.
     let a = merge(&[&s1], &[]).code(1);
-    assert!(
-        stderr_of(&a).contains("6 of 12 points are missing: 1, 3, 5, 7, 9, 11"),
-        "{}",
-        stderr_of(&a)
-    );
+    assert_says(&a, &["6 of 12 points are missing: 1, 3, 5, 7, 9, 11"]);
     assert!(!out.exists(), "no output on error");
     merge(&[&s1], &["--allow-missing"]).success();
     assert_eq!(SweepFile::read(&out).unwrap().rows.len(), 6);
@@ -338,22 +337,21 @@ fn merge_refuses_other_sweeps_and_reports_missing_and_duplicate_points() {
     std::fs::write(&c, text.replacen(line, &changed, 1)).unwrap();
     std::fs::remove_file(&out).unwrap();
     let a = merge(&[&s1, &s2, &c], &[]).code(1);
-    assert!(
-        stderr_of(&a).contains("conflicting results for point 1")
-            && stderr_of(&a).contains("s2.jsonl line 2 and"),
-        "{}",
-        stderr_of(&a)
+    assert_says(
+        &a,
+        &["conflicting results for point 1", "s2.jsonl line 2 and"],
     );
     assert!(!out.exists());
     // A partial last line (hard kill) is dropped with a note, and its point is missing.
     let p = d.join("partial.jsonl");
     std::fs::write(&p, &text[..text.len() - 30]).unwrap();
     let a = merge(&[&s1, &p], &[]).code(1);
-    let e = stderr_of(&a);
-    assert!(
-        e.contains("partial.jsonl: dropped the partial last line 7")
-            && e.contains("1 of 12 points are missing: 11"),
-        "{e}"
+    assert_says(
+        &a,
+        &[
+            "partial.jsonl: dropped the partial last line 7",
+            "1 of 12 points are missing: 11",
+        ],
     );
     // Garbage in the middle of a file names the line.
     std::fs::write(&p, text.replacen(line, "{not json", 1)).unwrap();
@@ -367,7 +365,7 @@ fn history_and_trend_chart() {
     let d = dir.path();
     let s = sweep(d, "s.jsonl", &[]);
     let history = d.join("history.jsonl");
-    for date in ["2026-01-03", "2026-01-01"] {
+    let merge_into_history = |extra: &[&str]| {
         hot()
             .arg("merge")
             .arg(&s)
@@ -375,9 +373,11 @@ fn history_and_trend_chart() {
             .arg(d.join("m.jsonl"))
             .arg("--history")
             .arg(&history)
-            .args(["--date", date, "--label", "abc", "-q"])
+            .args(extra)
             .assert()
-            .success();
+    };
+    for date in ["2026-01-03", "2026-01-01"] {
+        merge_into_history(&["--date", date, "--label", "abc", "-q"]).success();
     }
     assert_eq!(read(&history).lines().count(), 2);
     let a = hot().arg("sweep-trend").arg(&history).assert().success();
@@ -392,40 +392,25 @@ fn history_and_trend_chart() {
         svg.contains("best DR, dr+dahl (%)") && svg.contains("points=2"),
         "desc lists both sweeps"
     );
-    let a = hot()
-        .arg("merge")
-        .arg(&s)
-        .arg("-o")
-        .arg(d.join("m.jsonl"))
-        .arg("--history")
-        .arg(&history)
-        .args(["--date", "2026-02-30"])
-        .assert()
-        .code(2);
-    assert!(stderr_of(&a).contains("--date: expected YYYY-MM-DD"));
+    let a = merge_into_history(&["--date", "2026-02-30"]).code(2);
+    assert_says(&a, &["--date: expected YYYY-MM-DD"]);
 }
 
 #[test]
 fn listed_points_sweep_keeps_the_file_order() {
     let dir = tempfile::tempdir().unwrap();
-    let points = dir.path().join("points.csv");
-    std::fs::write(
-        &points,
+    let points = common::write_file(
+        dir.path(),
+        "points.csv",
         "scheme,amplitude_N,placement_m\ncoulomb,20kN,300\ndr+dahl,10000,100\ncoulomb,20kN,99999\n",
-    )
-    .unwrap();
-    let out = dir.path().join("listed.jsonl");
-    hot()
-        .arg("sweep")
-        .arg(scenario())
-        .arg("--points")
-        .arg(&points)
-        .args(FAST)
-        .arg("-o")
-        .arg(&out)
-        .arg("-q")
-        .assert()
-        .success();
+    );
+    let out = sweep_of(
+        &scenario(),
+        &["--points", points.to_str().unwrap()],
+        dir.path(),
+        "listed.jsonl",
+        &[],
+    );
     let f = SweepFile::read(&out).unwrap();
     let rows: Vec<_> = f
         .rows

@@ -88,17 +88,7 @@ pub fn hotadvisor(dir: &Path) -> assert_cmd::Command {
 /// Runs `hotadvisor args --out out` in the repository (scenario paths relative to it) and
 /// expects success.
 pub fn report_run(args: &[&str], out: &Path) {
-    let run = hotadvisor(&repo(""))
-        .args(args)
-        .arg("--out")
-        .arg(out)
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    succeed(hotadvisor(&repo("")).args(args).arg("--out").arg(out));
 }
 
 /// Runs `hotadvisor args` in `dir`, expects exit code 1 (bad data) or 2 (a bad flag value), a
@@ -119,12 +109,7 @@ pub fn failure(dir: &Path, args: &[&str]) -> String {
 /// Runs `cmd`, expects success, and returns its stdout parsed as JSON (a command run with
 /// `--json -` writes nothing else there).
 pub fn json_stdout(cmd: &mut assert_cmd::Command) -> serde_json::Value {
-    let out = cmd.output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = succeed(cmd);
     serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
         panic!(
             "stdout is not JSON ({e}): {}",
@@ -198,4 +183,81 @@ length = "rest"
 mud_density = 1200
 {rest}"#
     )
+}
+
+/// Runs `cmd`, expects success (the message names the command and gives its stderr) and
+/// returns its output.
+pub fn succeed(cmd: &mut assert_cmd::Command) -> std::process::Output {
+    let out = cmd.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{cmd:?} exited with {:?}: {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// Runs `hotadvisor args --json -` in `dir`, expects success, and returns the JSON on stdout.
+pub fn json_run(dir: &Path, args: &[&str]) -> serde_json::Value {
+    json_stdout(hotadvisor(dir).args(args).args(["--json", "-"]))
+}
+
+/// Like [`failure`], and the message contains every one of `needles`; returns stderr.
+pub fn fails_with(dir: &Path, args: &[&str], needles: &[&str]) -> String {
+    let stderr = failure(dir, args);
+    for needle in needles {
+        assert!(
+            stderr.contains(needle),
+            "{args:?}: `{needle}` not in {stderr}"
+        );
+    }
+    stderr
+}
+
+/// Writes `text` to `dir/name` and returns the path.
+pub fn write_file(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    path
+}
+
+/// A JSON file, parsed.
+pub fn read_json(path: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// An HTML report parsed as XML (its `<!DOCTYPE html>` allowed); panics naming `what`.
+pub fn parse_html<'a>(html: &'a str, what: &str) -> roxmltree::Document<'a> {
+    let options = roxmltree::ParsingOptions {
+        allow_dtd: true,
+        ..Default::default()
+    };
+    roxmltree::Document::parse_with_options(html, options)
+        .unwrap_or_else(|e| panic!("{what} is not well-formed: {e}"))
+}
+
+/// The names of the entries of `dir`.
+pub fn file_names(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect()
+}
+
+/// Sends SIGTERM to `child` (as a scheduler or `kill` would) and expects `kill` to succeed.
+pub fn sigterm(child: &std::process::Child) {
+    let killed = std::process::Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success(), "kill -TERM {}", child.id());
+}
+
+/// Every one of `keys` of `v` is a JSON number (`what` names `v` in the message).
+pub fn assert_numbers(v: &serde_json::Value, keys: &[&str], what: &str) {
+    for key in keys {
+        assert!(v[key].is_number(), "{what} lacks the number {key}: {v}");
+    }
 }
