@@ -4,14 +4,14 @@
 mod common;
 
 use common::{
-    assert_numbers, fails_with, file_names, hotadvisor, json_run, parse_html, repo, sigterm,
-    write_file,
+    assert_numbers, fails_with, file_names, hotadvisor, json_run, parse_html, sigterm, write_file,
+    WELL_XX1_TOML,
 };
 use std::path::Path;
 
 /// A copy of the reference well with a short reduced run and a small optimiser budget.
 fn quick_scenario(dir: &Path) -> std::path::PathBuf {
-    let text = std::fs::read_to_string(repo("scenarios/well-xx1.toml")).unwrap();
+    let text = std::fs::read_to_string(WELL_XX1_TOML).unwrap();
     let text = text.replace("bit_stiffness = 5e7\n", "bit_stiffness = 5e7\n\n[dynamics.reduced]\nsettle = 1.0\naveraging = 0.5\n").replace("seed = 1\n", "seed = 1\nbudget = 12\ntop = 3\n\n[optimize.uncertainty]\ndelta0_mm = [0.05, 0.2]\nexcitation = [\"external\"]\nrecommendations = 2\n");
     write_file(dir, "quick.toml", &text)
 }
@@ -19,8 +19,7 @@ fn quick_scenario(dir: &Path) -> std::path::PathBuf {
 #[test]
 fn static_json_has_the_summary_keys_and_nothing_else_on_stdout() {
     let dir = tempfile::tempdir().unwrap();
-    let well = repo("scenarios/well-xx1.toml");
-    let v = json_run(dir.path(), &["static", well.to_str().unwrap()]);
+    let v = json_run(dir.path(), &["static", WELL_XX1_TOML]);
     assert_numbers(
         &v,
         &[
@@ -51,7 +50,6 @@ fn static_json_has_the_summary_keys_and_nothing_else_on_stdout() {
 #[test]
 fn simulate_json_has_the_metric_keys_and_is_the_same_for_any_thread_count() {
     let dir = tempfile::tempdir().unwrap();
-    let scenario = repo("scenarios/well-xx1.toml");
     let run = |threads: &str| {
         json_run(
             dir.path(),
@@ -59,7 +57,7 @@ fn simulate_json_has_the_metric_keys_and_is_the_same_for_any_thread_count() {
                 "--threads",
                 threads,
                 "simulate",
-                scenario.to_str().unwrap(),
+                WELL_XX1_TOML,
                 "--duration",
                 "3",
                 "--amplitude",
@@ -165,11 +163,7 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
 #[test]
 fn modes_json_lists_frequencies_and_bit_participation() {
     let dir = tempfile::tempdir().unwrap();
-    let well = repo("scenarios/well-xx1.toml");
-    let v = json_run(
-        dir.path(),
-        &["modes", well.to_str().unwrap(), "--band", "0-40"],
-    );
+    let v = json_run(dir.path(), &["modes", WELL_XX1_TOML, "--band", "0-40"]);
     let modes = v["modes"].as_array().unwrap();
     assert!(modes.len() > 40);
     assert!(modes
@@ -183,12 +177,11 @@ fn modes_json_lists_frequencies_and_bit_participation() {
 #[test]
 fn a_time_step_above_the_bound_is_refused_with_exit_1() {
     let dir = tempfile::tempdir().unwrap();
-    let well = repo("scenarios/well-xx1.toml");
     fails_with(
         dir.path(),
         &[
             "simulate",
-            well.to_str().unwrap(),
+            WELL_XX1_TOML,
             "--dt",
             "0.002",
             "--duration",
@@ -242,15 +235,9 @@ fn an_unwritable_report_folder_is_a_clear_error_and_leaves_nothing_behind() {
         "not-a-dir",
         "a file where the report folder should be",
     );
-    let well = repo("scenarios/well-xx1.toml");
     fails_with(
         dir.path(),
-        &[
-            "static",
-            well.to_str().unwrap(),
-            "--out",
-            "not-a-dir/reports",
-        ],
+        &["static", WELL_XX1_TOML, "--out", "not-a-dir/reports"],
         &["not-a-dir", "--out"],
     );
     assert_eq!(file_names(dir.path()), vec!["not-a-dir".to_string()]);
@@ -259,7 +246,6 @@ fn an_unwritable_report_folder_is_a_clear_error_and_leaves_nothing_behind() {
 #[test]
 fn the_kernel_paths_agree_avx_bit_for_bit_and_baseline_to_round_off() {
     let dir = tempfile::tempdir().unwrap();
-    let scenario = repo("scenarios/well-xx1.toml");
     let run = |simd: Option<&str>| {
         let mut cmd = hotadvisor(dir.path());
         if let Some(level) = simd {
@@ -267,14 +253,7 @@ fn the_kernel_paths_agree_avx_bit_for_bit_and_baseline_to_round_off() {
         } else {
             cmd.env_remove("HOTADVISOR_SIMD");
         }
-        common::json_stdout(cmd.args([
-            "simulate",
-            scenario.to_str().unwrap(),
-            "--duration",
-            "3",
-            "--json",
-            "-",
-        ]))
+        common::json_stdout(cmd.args(["simulate", WELL_XX1_TOML, "--duration", "3", "--json", "-"]))
     };
     // The widest path this processor has (AVX-512 here), AVX2, and the baseline.
     let (widest, avx2, baseline) = (run(None), run(Some("avx2")), run(Some("baseline")));

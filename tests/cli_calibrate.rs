@@ -3,12 +3,11 @@
 
 mod common;
 
-use common::{fails_with, hotadvisor, json_run, repo, shared_data_dir, write_file};
+use common::{fails_with, hotadvisor, json_run, repo, shared_data_dir, write_file, WELL_XX1_TOML};
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use hotadvisor::calibrate::{predict_hook_load_n, HookLoadOperation};
-use hotadvisor::scenario::Scenario;
 
 fn assert_svg(path: &Path) {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -65,10 +64,8 @@ fn calibrate_dr_beats_the_paper_parameters() {
 fn calibrate_empirical_and_dahl() {
     let dir = tempfile::tempdir().unwrap();
     let data = shared_data_dir().join("lab-vibration-friction.csv");
-    let v = json_run(
-        dir.path(),
-        &["calibrate", "empirical", data.to_str().unwrap()],
-    );
+    let data = data.to_str().unwrap();
+    let v = json_run(dir.path(), &["calibrate", "empirical", data]);
     assert!(
         (float(&v, "k") - 0.083).abs() < 1e-3 && (float(&v, "c") + 0.062).abs() < 1e-3,
         "{v}"
@@ -80,7 +77,7 @@ fn calibrate_empirical_and_dahl() {
         &[
             "calibrate",
             "dahl",
-            data.to_str().unwrap(),
+            data,
             "--fit-mu0",
             "--steps-per-cycle",
             "200",
@@ -122,9 +119,10 @@ fn bad_lab_data_fails_cleanly() {
     }
 }
 
-/// A synthetic slack-off log of the reference well with factor `mu`, as CSV in `dir`.
-fn synthetic_log(dir: &Path, mu: f64) -> PathBuf {
-    let scenario = Scenario::from_path(&repo("scenarios/well-xx1.toml")).unwrap();
+/// A synthetic slack-off log of the reference well with factor `mu`, as CSV in `dir`: its
+/// path, as a command-line argument.
+fn synthetic_log(dir: &Path, mu: f64) -> String {
+    let scenario = common::well_xx1();
     let mut text = String::from("md_m,hook_load_kN\n");
     for i in 0..6 {
         let d = 3000.0 + 150.0 * i as f64;
@@ -132,20 +130,19 @@ fn synthetic_log(dir: &Path, mu: f64) -> PathBuf {
         let h = predict_hook_load_n(&scenario, &mesh, HookLoadOperation::SlackOff, mu, mu);
         text.push_str(&format!("{d},{:.6}\n", h * 1e-3));
     }
-    write_file(dir, "slackoff.csv", &text)
+    write_file(dir, "slackoff.csv", &text).display().to_string()
 }
 
 #[test]
 fn calibrate_friction_factor_end_to_end() {
     let dir = tempfile::tempdir().unwrap();
     let log = synthetic_log(dir.path(), 0.23);
-    let scenario = repo("scenarios/well-xx1.toml");
     let args = [
         "calibrate",
         "friction-factor",
-        scenario.to_str().unwrap(),
+        WELL_XX1_TOML,
         "--measured",
-        log.to_str().unwrap(),
+        &log,
         "--operation",
         "slackoff",
     ];
@@ -165,11 +162,10 @@ fn calibrate_friction_factor_end_to_end() {
 #[test]
 fn friction_factor_bad_input() {
     let dir = tempfile::tempdir().unwrap();
-    let scenario = repo("scenarios/well-xx1.toml").display().to_string();
     let missing = repo("tests/data/measured/missing-hook-load.csv")
         .display()
         .to_string();
-    let fit = ["calibrate", "friction-factor", &scenario, "--measured"];
+    let fit = ["calibrate", "friction-factor", WELL_XX1_TOML, "--measured"];
     fails_with(
         dir.path(),
         &[&fit[..], &[&missing, "--operation", "pickup"]].concat(),
@@ -181,12 +177,7 @@ fn friction_factor_bad_input() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2), "usage error");
     let log = synthetic_log(dir.path(), 0.25);
-    let separate = [
-        log.to_str().unwrap(),
-        "--operation",
-        "slackoff",
-        "--separate",
-    ];
+    let separate = [&log, "--operation", "slackoff", "--separate"];
     fails_with(
         dir.path(),
         &[&fit[..], &separate].concat(),
@@ -198,13 +189,7 @@ fn friction_factor_bad_input() {
 fn validate_end_to_end() {
     let dir = tempfile::tempdir().unwrap();
     let log = synthetic_log(dir.path(), 0.25);
-    let scenario = repo("scenarios/well-xx1.toml");
-    let validate = [
-        "validate",
-        scenario.to_str().unwrap(),
-        "--measured",
-        log.to_str().unwrap(),
-    ];
+    let validate = ["validate", WELL_XX1_TOML, "--measured", &log];
     let v = json_run(
         dir.path(),
         &[

@@ -305,22 +305,13 @@ fn bad_input_is_a_clear_error_and_writes_nothing() {
     let bad =
         reference_text() + "\n[[variant]]\nname = \"a\"\nreplace = [ { section = 3, od = -1 } ]\n";
     write_file(dir.path(), "bad.toml", &bad);
-    let base = repo("scenarios/well-xx1.toml");
     let bhas = repo("scenarios/well-xx1-bhas.toml");
     let runs: [(Vec<&str>, &str); 7] = [
         (vec!["bad.toml", "--at", "hot"], "bad.toml:"),
         (vec!["bad.toml", "--at", "hot"], "variant[0].replace[0].od"),
+        (vec![WELL_XX1_TOML, "--at", "hot"], "nothing to compare"),
         (
-            vec![base.to_str().unwrap(), "--at", "hot"],
-            "nothing to compare",
-        ),
-        (
-            vec![
-                base.to_str().unwrap(),
-                base.to_str().unwrap(),
-                "--at",
-                "hot",
-            ],
+            vec![WELL_XX1_TOML, WELL_XX1_TOML, "--at", "hot"],
             "two cases are named `well-xx1`",
         ),
         (

@@ -142,12 +142,11 @@ fn every_recommendation_holds_its_constraints_at_every_depth_when_re_simulated()
 }
 
 fn plan_args(threads: &str) -> Vec<String> {
-    let scenario = repo("scenarios/well-xx1.toml");
     [
         "--threads",
         threads,
         "plan",
-        scenario.to_str().unwrap(),
+        WELL_XX1_TOML,
         "--from",
         "2900",
         "--depths",
@@ -227,8 +226,7 @@ fn refused(dir: &std::path::Path, args: &[&str], code: i32) -> String {
 #[test]
 fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();
-    let scenario = repo("scenarios/well-xx1.toml");
-    let s = scenario.to_str().unwrap();
+    let s = WELL_XX1_TOML;
     for (args, needle) in [
         (vec!["plan", s, "--from", "0"], "--from"),
         (vec!["plan", s, "--from=-5"], "--from"),
@@ -253,7 +251,7 @@ fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
         let stderr = refused(dir.path(), &args, 2);
         assert!(stderr.contains(needle), "{args:?}: {stderr}");
     }
-    let text = std::fs::read_to_string(&scenario)
+    let text = std::fs::read_to_string(WELL_XX1_TOML)
         .unwrap()
         .replace("depths = 10", "depths = 1");
     let table = write_file(dir.path(), "one-depth.toml", &text);
@@ -284,12 +282,11 @@ fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
 #[test]
 fn bench_plan_times_what_plan_runs() {
     let dir = tempfile::tempdir().unwrap();
-    let scenario = repo("scenarios/well-xx1.toml");
     let bench = json_run(
         dir.path(),
         &[
             "bench",
-            scenario.to_str().unwrap(),
+            WELL_XX1_TOML,
             "--plan",
             "--repeats",
             "1",
@@ -307,7 +304,7 @@ fn bench_plan_times_what_plan_runs() {
         dir.path(),
         &[
             "plan",
-            scenario.to_str().unwrap(),
+            WELL_XX1_TOML,
             "--out",
             dir.path().join("p").to_str().unwrap(),
         ],

@@ -14,12 +14,6 @@ const GRID: &str = "amplitude=10kN;20kN,placement=100:400:3,scheme=dr+dahl;coulo
 /// A very short run per point, so each point costs milliseconds.
 const FAST: [&str; 4] = ["--settle", "0.3", "--averaging", "0.2"];
 
-fn scenario() -> String {
-    common::repo("scenarios/well-xx1.toml")
-        .display()
-        .to_string()
-}
-
 fn hot() -> Command {
     Command::cargo_bin("hotadvisor").expect("binary builds")
 }
@@ -44,7 +38,7 @@ fn sweep_of(scenario: &str, points: &[&str], dir: &Path, name: &str, extra: &[&s
 
 /// Runs `sweep` of the reference well with the test grid and short runs, plus `extra`.
 fn sweep(dir: &Path, name: &str, extra: &[&str]) -> PathBuf {
-    sweep_of(&scenario(), &["--grid", GRID], dir, name, extra)
+    sweep_of(common::WELL_XX1_TOML, &["--grid", GRID], dir, name, extra)
 }
 
 fn read(path: &Path) -> String {
@@ -182,7 +176,7 @@ fn sigterm_stops_cleanly_with_whole_lines_and_resume_completes() {
     let args = |out: &Path| {
         let mut c = std::process::Command::new(assert_cmd::cargo::cargo_bin("hotadvisor"));
         c.arg("sweep")
-            .arg(scenario())
+            .arg(common::WELL_XX1_TOML)
             .args([
                 "--grid",
                 grid,
@@ -243,7 +237,7 @@ fn bad_sweep_inputs_are_clear_errors() {
     let run = |extra: &[&str]| {
         hot()
             .arg("sweep")
-            .arg(scenario())
+            .arg(common::WELL_XX1_TOML)
             .args(FAST)
             .arg("-o")
             .arg(&out)
@@ -286,7 +280,7 @@ fn merge_refuses_other_sweeps_and_reports_missing_and_duplicate_points() {
     let other = d.join("other.toml");
     std::fs::write(
         &other,
-        read(&common::repo("scenarios/well-xx1.toml"))
+        read(Path::new(common::WELL_XX1_TOML))
             .replace("description = \"", "description = \"copy: "),
     )
     .unwrap();
@@ -307,7 +301,7 @@ fn merge_refuses_other_sweeps_and_reports_missing_and_duplicate_points() {
     );
     // Another grid.
     let g = sweep_of(
-        &scenario(),
+        common::WELL_XX1_TOML,
         &["--grid", "amplitude=10kN;30kN"],
         d,
         "g.jsonl",
@@ -405,7 +399,7 @@ fn listed_points_sweep_keeps_the_file_order() {
         "scheme,amplitude_N,placement_m\ncoulomb,20kN,300\ndr+dahl,10000,100\ncoulomb,20kN,99999\n",
     );
     let out = sweep_of(
-        &scenario(),
+        common::WELL_XX1_TOML,
         &["--points", points.to_str().unwrap()],
         dir.path(),
         "listed.jsonl",

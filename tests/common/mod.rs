@@ -21,6 +21,9 @@ pub fn shared_data_dir() -> PathBuf {
     }
 }
 
+/// The reference well's scenario file, as a command-line argument.
+pub const WELL_XX1_TOML: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/well-xx1.toml");
+
 /// The reference well.
 pub fn well_xx1() -> Scenario {
     Scenario::from_path(&repo("scenarios/well-xx1.toml")).expect("well-xx1 loads")
