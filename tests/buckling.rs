@@ -4,10 +4,11 @@
 
 use hotadvisor::buckling::{
     self, assess, critical, drag_chart_onsets, hot_placement_buckling, onsets, solve_with_buckling,
-    BucklingKind, BucklingLimits, ContactOptions, ContactTension, LockUpRisk,
+    Assessment, BucklingKind, BucklingLimits, ContactOptions, ContactSolution, ContactTension,
+    LockUpRisk,
 };
 use hotadvisor::scenario::Scenario;
-use hotadvisor::statics::{solve, TripMode};
+use hotadvisor::statics::{solve, StaticState, TripMode};
 use hotadvisor::string::{Mesh, Section, SectionKind, GRAVITY_M_PER_S2};
 use hotadvisor::survey::{Station, Survey};
 use hotadvisor::wellbore::Wellbore;
@@ -68,6 +69,41 @@ fn straight_mesh(inclination_deg: f64, string_length_m: f64) -> Mesh {
     .expect("mesh")
 }
 
+/// The buckling limits of `mesh` in an open hole of `diameter_m` with friction factor `mu`.
+fn limits_in(mesh: &Mesh, diameter_m: f64, mu: f64) -> BucklingLimits {
+    BucklingLimits::new(mesh, &open_hole(diameter_m, mu), MUD)
+}
+
+/// The soft-string state of `mesh` in `mode` with friction factor `mu` on every element.
+fn solve_uniform(mesh: &Mesh, mu: f64, mode: TripMode) -> StaticState {
+    solve(mesh, &vec![mu; mesh.elements()], mode, None)
+}
+
+/// The buckling assessment of `mesh` sliding with `wob_n` (friction factor `mu` on every
+/// element, no contact solve).
+fn assess_sliding(mesh: &Mesh, limits: &BucklingLimits, mu: f64, wob_n: f64) -> Assessment {
+    let state = solve_uniform(mesh, mu, TripMode::Sliding { wob_n });
+    assess(mesh, limits, &state, false)
+}
+
+/// The contact solve of `mesh` sliding with `wob_n`, friction factor `mu` on every element.
+fn contact_sliding(
+    mesh: &Mesh,
+    limits: &BucklingLimits,
+    mu: f64,
+    wob_n: f64,
+    options: &ContactOptions,
+) -> ContactSolution {
+    let element_mu = vec![mu; mesh.elements()];
+    solve_with_buckling(
+        mesh,
+        &element_mu,
+        TripMode::Sliding { wob_n },
+        limits,
+        options,
+    )
+}
+
 fn reference() -> Scenario {
     Scenario::from_path(Path::new("scenarios/well-xx1.toml")).expect("reference scenario loads")
 }
@@ -125,7 +161,7 @@ fn dawson_paslay_matches_hand_calculation_for_straight_inclined_pipe() {
     );
     // Limits on a mesh of a straight 60° hole: every node at the hand value.
     let mesh = straight_mesh(60.0, 1000.0);
-    let limits = BucklingLimits::new(&mesh, &open_hole(HOLE, 0.25), MUD);
+    let limits = limits_in(&mesh, HOLE, 0.25);
     for &f in &limits.node_sinusoidal_n {
         assert!(close(f / 1e3, 103.37, 0.01), "{f}");
     }
@@ -172,23 +208,16 @@ fn helical_contact_force_matches_closed_form_for_constant_compression() {
     // Horizontal straight hole, no friction: the compression is the WOB everywhere along the
     // string, so each helically buckled element gets exactly r·F²/(4EI)·L on top of w·L.
     let mesh = straight_mesh(90.0, 500.0);
-    let limits = BucklingLimits::new(&mesh, &open_hole(HOLE, 0.0), MUD);
-    let mu = vec![0.0; mesh.elements()];
+    let limits = limits_in(&mesh, HOLE, 0.0);
     let f = 200e3; // above the 157.1 kN helical limit
     for tension in [ContactTension::LowerEnd, ContactTension::Mean] {
         let options = ContactOptions {
             tension,
             ..ContactOptions::default()
         };
-        let solution = solve_with_buckling(
-            &mesh,
-            &mu,
-            TripMode::Sliding { wob_n: f },
-            &limits,
-            &options,
-        );
+        let solution = contact_sliding(&mesh, &limits, 0.0, f, &options);
         assert!(solution.converged && solution.finite);
-        let plain = solve(&mesh, &mu, TripMode::Sliding { wob_n: f }, None);
+        let plain = solve_uniform(&mesh, 0.0, TripMode::Sliding { wob_n: f });
         let per_m = r * f * f / (4.0 * ei);
         let mut total_length = 0.0;
         for e in 0..mesh.elements() {
@@ -213,13 +242,7 @@ fn helical_contact_force_matches_closed_form_for_constant_compression() {
         ));
     }
     // Below the helical limit nothing is added.
-    let below = solve_with_buckling(
-        &mesh,
-        &mu,
-        TripMode::Sliding { wob_n: 150e3 },
-        &limits,
-        &ContactOptions::default(),
-    );
+    let below = contact_sliding(&mesh, &limits, 0.0, 150e3, &ContactOptions::default());
     assert_eq!(below.helical_contact_n, 0.0);
 }
 
@@ -249,13 +272,8 @@ fn no_buckling_reported_for_a_string_in_tension() {
     }
     // A vertical string hanging off bottom: tension everywhere, nothing reported.
     let mesh = straight_mesh(0.0, 1500.0);
-    let limits = BucklingLimits::new(&mesh, &open_hole(HOLE, 0.25), MUD);
-    let state = solve(
-        &mesh,
-        &vec![0.25; mesh.elements()],
-        TripMode::SlackOff,
-        None,
-    );
+    let limits = limits_in(&mesh, HOLE, 0.25);
+    let state = solve_uniform(&mesh, 0.25, TripMode::SlackOff);
     let a = assess(&mesh, &limits, &state, false);
     assert!(!a.is_buckled() && a.warnings().is_empty());
 }
@@ -267,14 +285,8 @@ fn buckling_reported_where_a_hand_calculation_says_so() {
     // is sinusoidally buckled from the bit up to x = (130 − 103.37) kN / (194.4·0.5 N/m) =
     // 274.0 m, i.e. 2726.0–3000 m MD; Chen's helical limit 146.19 kN is never reached.
     let mesh = straight_mesh(60.0, 3000.0);
-    let limits = BucklingLimits::new(&mesh, &open_hole(HOLE, 0.0), MUD);
-    let state = solve(
-        &mesh,
-        &vec![0.0; mesh.elements()],
-        TripMode::Sliding { wob_n: 130e3 },
-        None,
-    );
-    let a = assess(&mesh, &limits, &state, false);
+    let limits = limits_in(&mesh, HOLE, 0.0);
+    let a = assess_sliding(&mesh, &limits, 0.0, 130e3);
     let (_, w, _) = hand_pipe();
     let hand_top = 3000.0 - (130e3 - 103_371.27) / (w * 0.5);
     assert!(close(hand_top, 2726.0, 0.1));
@@ -300,13 +312,7 @@ fn buckling_reported_where_a_hand_calculation_says_so() {
         text[0]
     );
     // At 160 kN: helical from the bit up to x = (160 − 146.19) kN / 97.2 N/m = 142.1 m.
-    let state = solve(
-        &mesh,
-        &vec![0.0; mesh.elements()],
-        TripMode::Sliding { wob_n: 160e3 },
-        None,
-    );
-    let a = assess(&mesh, &limits, &state, false);
+    let a = assess_sliding(&mesh, &limits, 0.0, 160e3);
     assert_eq!(a.helical.len(), 1);
     let hand_helical_top = 3000.0 - (160e3 - 146_189.05) / (w * 0.5);
     assert!(
@@ -335,16 +341,8 @@ fn buckling_reported_where_a_hand_calculation_says_so() {
 fn horizontal_straight_hole_hand_limits() {
     // Horizontal, no friction: compression = WOB all along; 111.08 kN sinusoidal, 157.09 kN helical.
     let mesh = straight_mesh(90.0, 300.0);
-    let limits = BucklingLimits::new(&mesh, &open_hole(HOLE, 0.0), MUD);
-    let mu = vec![0.0; mesh.elements()];
-    let at = |wob_n: f64| {
-        assess(
-            &mesh,
-            &limits,
-            &solve(&mesh, &mu, TripMode::Sliding { wob_n }, None),
-            false,
-        )
-    };
+    let limits = limits_in(&mesh, HOLE, 0.0);
+    let at = |wob_n: f64| assess_sliding(&mesh, &limits, 0.0, wob_n);
     assert!(!at(110e3).is_buckled());
     let a = at(112e3);
     assert!(a.is_buckled() && a.helical.is_empty());
@@ -359,20 +357,14 @@ fn horizontal_straight_hole_hand_limits() {
 fn zero_clearance_and_degenerate_inputs_do_not_panic() {
     // Pipe OD equal to the hole: no clearance, nothing buckles, a note says so.
     let mesh = straight_mesh(90.0, 200.0);
-    let limits = BucklingLimits::new(&mesh, &open_hole(0.1016, 0.25), MUD);
+    let limits = limits_in(&mesh, 0.1016, 0.25);
     assert!(limits.node_sinusoidal_n.iter().all(|f| f.is_infinite()));
     assert!(limits
         .tension_curves()
         .sinusoidal_tension_n
         .iter()
         .all(|t| t.is_nan()));
-    let state = solve(
-        &mesh,
-        &vec![0.25; mesh.elements()],
-        TripMode::Sliding { wob_n: 500e3 },
-        None,
-    );
-    let a = assess(&mesh, &limits, &state, false);
+    let a = assess_sliding(&mesh, &limits, 0.25, 500e3);
     assert!(!a.is_buckled());
     assert_eq!(a.no_clearance.len(), 1);
     assert!(
@@ -380,27 +372,16 @@ fn zero_clearance_and_degenerate_inputs_do_not_panic() {
         "{:?}",
         a.warnings()
     );
-    let c = solve_with_buckling(
-        &mesh,
-        &vec![0.25; mesh.elements()],
-        TripMode::Sliding { wob_n: 500e3 },
-        &limits,
-        &ContactOptions::default(),
-    );
+    let c = contact_sliding(&mesh, &limits, 0.25, 500e3, &ContactOptions::default());
     assert_eq!(c.helical_contact_n, 0.0);
     // Pipe bigger than the hole, and an empty-ish zero-length options run.
-    let limits = BucklingLimits::new(&mesh, &open_hole(0.05, 0.25), MUD);
+    let limits = limits_in(&mesh, 0.05, 0.25);
     assert!(limits.element_helical_n.iter().all(|f| f.is_infinite()));
-    let c = solve_with_buckling(
-        &mesh,
-        &vec![0.25; mesh.elements()],
-        TripMode::Sliding { wob_n: 1e9 },
-        &limits,
-        &ContactOptions {
-            max_iterations: 0,
-            ..ContactOptions::default()
-        },
-    );
+    let no_iterations = ContactOptions {
+        max_iterations: 0,
+        ..ContactOptions::default()
+    };
+    let c = contact_sliding(&mesh, &limits, 0.25, 1e9, &no_iterations);
     assert!(c.iterations >= 1);
     // Zero E·I: limits 0, reported, no contact force (no division by zero).
     let mut soft = dp(200.0);
@@ -412,14 +393,8 @@ fn zero_clearance_and_degenerate_inputs_do_not_panic() {
     .expect("survey");
     let soft_mesh = Mesh::build(&[soft], 200.0, &survey, 5.0, 2e6, MUD);
     if let Ok(soft_mesh) = soft_mesh {
-        let limits = BucklingLimits::new(&soft_mesh, &open_hole(HOLE, 0.25), MUD);
-        let state = solve(
-            &soft_mesh,
-            &vec![0.25; soft_mesh.elements()],
-            TripMode::Sliding { wob_n: 10e3 },
-            None,
-        );
-        let a = assess(&soft_mesh, &limits, &state, false);
+        let limits = limits_in(&soft_mesh, HOLE, 0.25);
+        let a = assess_sliding(&soft_mesh, &limits, 0.25, 10e3);
         assert!(a
             .warnings()
             .iter()
@@ -428,14 +403,8 @@ fn zero_clearance_and_degenerate_inputs_do_not_panic() {
     }
     // Lock-up: a runaway contact state (huge WOB, friction) is finite or flagged, never a panic.
     let mesh = straight_mesh(90.0, 2000.0);
-    let limits = BucklingLimits::new(&mesh, &open_hole(HOLE, 0.3), MUD);
-    let c = solve_with_buckling(
-        &mesh,
-        &vec![0.3; mesh.elements()],
-        TripMode::Sliding { wob_n: 400e3 },
-        &limits,
-        &ContactOptions::default(),
-    );
+    let limits = limits_in(&mesh, HOLE, 0.3);
+    let c = contact_sliding(&mesh, &limits, 0.3, 400e3, &ContactOptions::default());
     let a = assess(&mesh, &limits, &c.state, true);
     assert_eq!(a.lock_up.risk, LockUpRisk::LockUp, "{:?}", a.lock_up);
     assert!(a.warnings().iter().any(|w| w.contains("LOCK-UP")));

@@ -6,6 +6,7 @@ mod common;
 
 use common::*;
 use hotadvisor::dynamics::*;
+use hotadvisor::scenario::Scenario;
 use std::f64::consts::PI;
 
 fn short(spec: RunSpec, duration_s: f64, averaging_s: f64) -> RunSpec {
@@ -17,40 +18,60 @@ fn short(spec: RunSpec, duration_s: f64, averaging_s: f64) -> RunSpec {
     }
 }
 
+/// A full-model run of `duration_s` (means over the last `averaging_s`, no series) with the
+/// HOT force `amplitude_n` at `frequency_hz`, friction `scheme` and bit `bit`.
+fn driven_run(
+    scenario: &Scenario,
+    (duration_s, averaging_s): (f64, f64),
+    (amplitude_n, frequency_hz): (f64, f64),
+    scheme: FrictionScheme,
+    bit: BitMode,
+) -> RunSpec {
+    let mut spec =
+        short(RunSpec::full(scenario), duration_s, averaging_s).with_hot(amplitude_n, frequency_hz);
+    spec.friction.scheme = scheme;
+    spec.bit = bit;
+    spec
+}
+
+/// Each of `schemes` with a rock bit and with a force bit.
+fn with_both_bits(schemes: &[FrictionScheme]) -> Vec<(FrictionScheme, BitMode)> {
+    schemes
+        .iter()
+        .flat_map(|&scheme| [(scheme, BitMode::Rock), (scheme, BitMode::Force)])
+        .collect()
+}
+
 #[test]
 fn equilibrium_without_excitation_for_every_scheme_but_dr() {
     let scenario = well_xx1();
     let model = model_of(&scenario);
-    for scheme in [
+    for (scheme, bit) in with_both_bits(&[
         FrictionScheme::Coulomb,
         FrictionScheme::Dahl,
         FrictionScheme::DrDahl,
         FrictionScheme::DrEmpirical,
-    ] {
-        for bit in [BitMode::Rock, BitMode::Force] {
-            let mut spec = short(RunSpec::full(&scenario), 6.0, 2.0).with_hot(0.0, 15.0);
-            spec.friction.scheme = scheme;
-            spec.bit = bit;
-            let r = simulate(&model, &spec, 206.3, vec![]).unwrap();
-            let hook = (r.hook_load.mean - r.hook_load_static_n) / r.hook_load_static_n;
-            let wob = (r.wob.mean - scenario.operation.wob_n) / scenario.operation.wob_n;
-            assert!(
-                hook.abs() < 1e-3,
-                "{scheme} {bit:?}: hook load moved by {:.3e}",
-                hook
-            );
-            assert!(
-                wob.abs() < 1e-3,
-                "{scheme} {bit:?}: WOB moved by {:.3e}",
-                wob
-            );
-            assert!(
-                r.drag_reduction.abs() < 1e-3,
-                "{scheme} {bit:?}: DR {}",
-                r.drag_reduction
-            );
-            assert_eq!(r.propagation.length_m, 0.0);
-        }
+    ]) {
+        let spec = driven_run(&scenario, (6.0, 2.0), (0.0, 15.0), scheme, bit);
+        let r = simulate(&model, &spec, 206.3, vec![]).unwrap();
+        let hook = (r.hook_load.mean - r.hook_load_static_n) / r.hook_load_static_n;
+        let wob = (r.wob.mean - scenario.operation.wob_n) / scenario.operation.wob_n;
+        assert!(
+            hook.abs() < 1e-3,
+            "{scheme} {bit:?}: hook load moved by {:.3e}",
+            hook
+        );
+        assert!(
+            wob.abs() < 1e-3,
+            "{scheme} {bit:?}: WOB moved by {:.3e}",
+            wob
+        );
+        assert!(
+            r.drag_reduction.abs() < 1e-3,
+            "{scheme} {bit:?}: DR {}",
+            r.drag_reduction
+        );
+        assert_eq!(r.propagation.length_m, 0.0);
     }
 }
 
@@ -60,9 +81,8 @@ fn a_wave_front_crosses_the_bar_at_the_bar_speed() {
     let length = 2000.0;
     let model = uniform_bar(length, 1000, 0.0);
     let scenario = well_xx1();
-    let mut spec = short(RunSpec::full(&scenario), 0.6, 0.05).with_hot(1e3, 20.0);
-    spec.friction.scheme = FrictionScheme::Coulomb;
-    spec.bit = BitMode::Force;
+    let coulomb = FrictionScheme::Coulomb;
+    let mut spec = driven_run(&scenario, (0.6, 0.05), (1e3, 20.0), coulomb, BitMode::Force);
     spec.damping_alpha_per_s = 0.0;
     spec.record_series = true;
     let raw = run(&model, &spec, Stepper::Fast).unwrap();
@@ -93,9 +113,8 @@ fn a_fixed_free_bar_resonates_at_c_over_4l() {
     let model = uniform_bar(length, 200, 0.0);
     let scenario = well_xx1();
     let response = |f: f64| {
-        let mut spec = short(RunSpec::full(&scenario), 30.0, 10.0).with_hot(100.0, f);
-        spec.friction.scheme = FrictionScheme::Coulomb;
-        spec.bit = BitMode::Force;
+        let coulomb = FrictionScheme::Coulomb;
+        let mut spec = driven_run(&scenario, (30.0, 10.0), (100.0, f), coulomb, BitMode::Force);
         spec.damping_alpha_per_s = 0.3;
         run(&model, &spec, Stepper::Fast).unwrap().mean_va_m_per_s[200]
     };
@@ -161,9 +180,14 @@ fn coulomb_mean_friction_under_vibration_follows_the_arcsine_law() {
     for ratio in [0.5, 0.9, 1.5, 2.0, 4.0, 8.0] {
         // Free-mass response va = Fa/(m·ω).
         let amplitude = ratio * vs * 1000.0 * 2.0 * PI * f;
-        let mut spec = short(RunSpec::full(&scenario), 60.0, 20.0).with_hot(amplitude, f);
-        spec.friction.scheme = FrictionScheme::Coulomb;
-        spec.bit = BitMode::Force;
+        let coulomb = FrictionScheme::Coulomb;
+        let mut spec = driven_run(
+            &scenario,
+            (60.0, 20.0),
+            (amplitude, f),
+            coulomb,
+            BitMode::Force,
+        );
         spec.time_step = TimeStep::Fixed(1e-4);
         let raw = run(&model, &spec, Stepper::Fast).unwrap();
         let va = raw.mean_va_m_per_s[1];
@@ -192,9 +216,14 @@ fn empirical_zone_cycle_mean_friction_is_the_lab_mean_for_any_velocity_ratio() {
     let scenario = well_xx1();
     for ratio in [2.0, 5.0, 10.0, 30.0, 100.0] {
         let amplitude = ratio * vs * 1000.0 * 2.0 * PI * f;
-        let mut spec = short(RunSpec::full(&scenario), 30.0, 10.0).with_hot(amplitude, f);
-        spec.friction.scheme = FrictionScheme::DrEmpirical;
-        spec.bit = BitMode::Force;
+        let empirical = FrictionScheme::DrEmpirical;
+        let mut spec = driven_run(
+            &scenario,
+            (30.0, 10.0),
+            (amplitude, f),
+            empirical,
+            BitMode::Force,
+        );
         spec.time_step = TimeStep::Fixed(1e-4);
         let sliding_mu = spec.friction.dieterich_ruina.mu(vs);
         for stepper in [Stepper::Fast, Stepper::Reference] {
@@ -218,30 +247,26 @@ fn empirical_zone_cycle_mean_friction_is_the_lab_mean_for_any_velocity_ratio() {
 fn energy_balances_over_a_run() {
     let scenario = well_xx1();
     let model = model_of(&scenario);
-    for scheme in [
+    for (scheme, bit) in with_both_bits(&[
         FrictionScheme::Coulomb,
         FrictionScheme::DrDahl,
         FrictionScheme::DrEmpirical,
-    ] {
-        for bit in [BitMode::Rock, BitMode::Force] {
-            let mut spec = short(RunSpec::full(&scenario), 4.0, 1.0).with_hot(30e3, 15.0);
-            spec.friction.scheme = scheme;
-            spec.bit = bit;
-            let raw = run(&model, &spec, Stepper::Reference).unwrap();
-            let e = raw.energy.unwrap();
-            let scale = e.hot_work_j.abs() + e.gravity_work_j.abs();
-            println!(
-                "{scheme} {bit:?}: energy residual {:.2e} of {:.3e} J",
-                e.residual_j() / scale,
-                scale
-            );
-            assert!(
-                e.residual_j().abs() < 0.01 * scale,
-                "{scheme} {bit:?}: residual {:.3e} J of {:.3e} J ({e:?})",
-                e.residual_j(),
-                scale
-            );
-        }
+    ]) {
+        let spec = driven_run(&scenario, (4.0, 1.0), (30e3, 15.0), scheme, bit);
+        let raw = run(&model, &spec, Stepper::Reference).unwrap();
+        let e = raw.energy.unwrap();
+        let scale = e.hot_work_j.abs() + e.gravity_work_j.abs();
+        println!(
+            "{scheme} {bit:?}: energy residual {:.2e} of {:.3e} J",
+            e.residual_j() / scale,
+            scale
+        );
+        assert!(
+            e.residual_j().abs() < 0.01 * scale,
+            "{scheme} {bit:?}: residual {:.3e} J of {:.3e} J ({e:?})",
+            e.residual_j(),
+            scale
+        );
     }
 }
 

@@ -14,16 +14,10 @@ use hotadvisor::dynamics::{BitMode, FrictionScheme, RunSpec};
 use hotadvisor::evaluate::{evaluate, HotSetting};
 use rayon::prelude::*;
 
-const POINTS: [(f64, f64, f64); 8] = [
-    (10e3, 10.0, 100.0),
-    (40e3, 25.0, 800.0),
-    (25e3, 15.0, 400.0),
-    (40e3, 12.0, 150.0),
-    (15e3, 22.0, 650.0),
-    (30e3, 18.0, 300.0),
-    (20e3, 11.0, 550.0),
-    (35e3, 24.0, 200.0),
-];
+/// The eight points, one column each: HOT force amplitude, frequency and placement.
+const AMPLITUDE_N: [f64; 8] = [10e3, 40e3, 25e3, 40e3, 15e3, 30e3, 20e3, 35e3];
+const FREQUENCY_HZ: [f64; 8] = [10.0, 25.0, 15.0, 12.0, 22.0, 18.0, 11.0, 24.0];
+const PLACEMENT_M: [f64; 8] = [100.0, 800.0, 400.0, 150.0, 650.0, 300.0, 550.0, 200.0];
 
 fn worst_errors(scheme: FrictionScheme, bit: BitMode) -> (f64, f64, f64) {
     let mut scenario = well_xx1();
@@ -34,9 +28,10 @@ fn worst_errors(scheme: FrictionScheme, bit: BitMode) -> (f64, f64, f64) {
         ..RunSpec::full(&scenario)
     };
     let reduced = RunSpec::reduced(&scenario);
-    let errors: Vec<(f64, f64)> = POINTS
-        .par_iter()
-        .map(|&(a, f, d)| {
+    let errors: Vec<(f64, f64)> = (0..AMPLITUDE_N.len())
+        .into_par_iter()
+        .map(|i| {
+            let (a, f, d) = (AMPLITUDE_N[i], FREQUENCY_HZ[i], PLACEMENT_M[i]);
             let s = HotSetting {
                 amplitude_n: a,
                 frequency_hz: f,

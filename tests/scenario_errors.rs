@@ -28,6 +28,11 @@ fn assert_mentions(message: &str, parts: &[&str]) {
     }
 }
 
+/// The error of the reference well with the first `from` replaced by `to`.
+fn error_replacing(from: &str, to: &str) -> String {
+    error_of(&reference_text().replacen(from, to, 1))
+}
+
 #[test]
 fn missing_file() {
     let e = Scenario::from_path(Path::new("no/such/scenario.toml"))
@@ -38,12 +43,7 @@ fn missing_file() {
 
 #[test]
 fn malformed_toml_names_the_line() {
-    let text = reference_text().replacen(
-        "[fluid]\nmud_density = 1200",
-        "[fluid\nmud_density = 1200",
-        1,
-    );
-    let e = error_of(&text);
+    let e = error_replacing("[fluid]\nmud_density = 1200", "[fluid\nmud_density = 1200");
     assert!(e.starts_with("bad.toml:"), "{e}");
 }
 
@@ -69,70 +69,58 @@ fn unknown_key_is_rejected_with_its_line() {
 #[test]
 fn zero_and_negative_lengths() {
     for bad in ["length = 0.0", "length = -8.0"] {
-        let text = reference_text().replacen("length = 8.0", bad, 1);
-        let e = error_of(&text);
+        let e = error_replacing("length = 8.0", bad);
         assert_mentions(&e, &["bad.toml:", "string[1].length", "greater than zero"]);
     }
 }
 
 #[test]
 fn od_not_above_id() {
-    let text = reference_text().replacen(
+    let e = error_replacing(
         "id = \"50 mm\"\nlinear_mass = 100\n\n[[string]]\nname = \"NMHWDP\"",
         "id = \"150 mm\"\nlinear_mass = 100\n\n[[string]]\nname = \"NMHWDP\"",
-        1,
     );
-    let e = error_of(&text);
     assert_mentions(&e, &["string[1].id", "smaller than the outer diameter"]);
 }
 
 #[test]
 fn md_not_strictly_increasing() {
-    let text = reference_text().replacen(
-        "    [60.0, 0.000000, 0.0],",
-        "    [20.0, 0.000000, 0.0],",
-        1,
-    );
-    let e = error_of(&text);
+    let e = error_replacing("    [60.0, 0.000000, 0.0],", "    [20.0, 0.000000, 0.0],");
     assert_mentions(&e, &["survey.stations", "bad.toml:"]);
 }
 
 #[test]
 fn inclination_out_of_range() {
-    let text =
-        reference_text().replacen("    [60.0, 0.000000, 0.0],", "    [60.0, 190.0, 0.0],", 1);
-    let e = error_of(&text);
+    let e = error_replacing("    [60.0, 0.000000, 0.0],", "    [60.0, 190.0, 0.0],");
     assert_mentions(&e, &["survey.stations", "0–180°", "190"]);
 }
 
 #[test]
 fn string_longer_than_the_survey() {
-    let text = reference_text().replacen("bit_md = 3778.1", "bit_md = 4800", 1);
-    let e = error_of(&text);
+    let e = error_replacing("bit_md = 3778.1", "bit_md = 4800");
     assert_mentions(&e, &["operation.bit_md", "survey ends at 4550.0 m"]);
 }
 
 #[test]
 fn hot_outside_the_string() {
     for bad in ["placement = -5", "placement = 5000"] {
-        let text = reference_text().replacen("placement = 206.3", bad, 1);
-        let e = error_of(&text);
+        let e = error_replacing("placement = 206.3", bad);
         assert_mentions(&e, &["hot.placement", "outside the string"]);
     }
 }
 
 #[test]
 fn wrong_type_and_bad_unit() {
-    let e = error_of(&reference_text().replacen("wob = \"80 kN\"", "wob = \"80 kg\"", 1));
+    let e = error_replacing("wob = \"80 kN\"", "wob = \"80 kg\"");
     assert_mentions(&e, &["operation.wob", "kN", "klbf"]);
-    let e = error_of(&reference_text().replacen("frequency = 16", "frequency = true", 1));
+    let e = error_replacing("frequency = 16", "frequency = true");
     assert!(e.starts_with("bad.toml:"), "{e}");
 }
 
 #[test]
 fn zero_frequency_and_mud_heavier_than_steel() {
-    let e = error_of(&reference_text().replacen("frequency = 16", "frequency = 0", 1));
+    let e = error_replacing("frequency = 16", "frequency = 0");
     assert_mentions(&e, &["hot.frequency", "greater than zero"]);
-    let e = error_of(&reference_text().replacen("mud_density = 1200", "mud_density = 9000", 1));
+    let e = error_replacing("mud_density = 1200", "mud_density = 9000");
     assert_mentions(&e, &["fluid.mud_density", "float"]);
 }

@@ -3,39 +3,19 @@
 
 mod common;
 
-use common::{arc_survey, drill_pipe, scenario_from};
+use common::{arc_survey, drill_pipe, scenario_from, straight_hole};
 use hotadvisor::statics::{solve, StaticAnalysis, TripMode};
 use hotadvisor::string::{Mesh, GRAVITY_M_PER_S2};
 
-/// A one-pipe string (with a HOT of the same pipe) in a straight hole at `inclination_deg`.
+/// A one-pipe string (with a HOT of the same pipe 500 m above the bit) in a straight hole at
+/// `inclination_deg`, bit at 2000 m, Coulomb μ 0.3 under `scheme`.
 fn straight_scenario(inclination_deg: f64, wob: &str, scheme: &str) -> String {
-    format!(
-        r#"
-[survey]
-stations = [[0, {inc}, 0], [3000, {inc}, 0]]
-[wellbore]
-open_hole_diameter = "8.5 in"
-[[string]]
-kind = "dp"
-length = 500
-od = 0.127
-id = 0.1086
-linear_mass = 29
-[[string]]
-kind = "hot"
-length = 5
-od = 0.127
-id = 0.1086
-linear_mass = 29
-[[string]]
-kind = "dp"
-length = "rest"
-od = 0.127
-id = 0.1086
-linear_mass = 29
-[fluid]
-mud_density = 1200
-[operation]
+    straight_hole(
+        inclination_deg,
+        500.0,
+        "",
+        &format!(
+            r#"[operation]
 bit_md = 2000
 wob = "{wob}"
 rop = "10 m/h"
@@ -45,8 +25,8 @@ frequency = 15
 [friction]
 scheme = "{scheme}"
 coulomb_mu = 0.3
-"#,
-        inc = inclination_deg
+"#
+        ),
     )
 }
 
