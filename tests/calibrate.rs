@@ -68,20 +68,35 @@ const SYNTHETIC_DR: DieterichRuina = DieterichRuina {
     eps_mm_s: 0.1,
 };
 
+/// The Dieterich–Ruina fit of `points` with the default options changed by `change`.
+fn fit_dr_with(
+    points: &[SlidingPoint],
+    change: impl FnOnce(&mut DrFitOptions),
+) -> hotadvisor::calibrate::DrFit {
+    let mut options = DrFitOptions::default();
+    change(&mut options);
+    fit_dieterich_ruina(points, options).unwrap()
+}
+
+/// μ*, a and b of `law` are within `tolerance` of `SYNTHETIC_DR`'s.
+fn assert_near_synthetic_dr(law: &DieterichRuina, tolerance: f64) {
+    for (name, got, truth) in [
+        ("mu_star", law.mu_star, SYNTHETIC_DR.mu_star),
+        ("a", law.a, SYNTHETIC_DR.a),
+        ("b", law.b, SYNTHETIC_DR.b),
+    ] {
+        assert!((got - truth).abs() < tolerance, "{name}: {law:?}");
+    }
+}
+
 // ---------------------------------------------------------------- synthetic recovery
 
 #[test]
 fn dr_recovers_exact_synthetic_parameters() {
-    let fit = fit_dieterich_ruina(
-        &synthetic_sliding(&SYNTHETIC_DR, 0.0),
-        DrFitOptions::default(),
-    )
-    .unwrap();
+    let fit = fit_dr_with(&synthetic_sliding(&SYNTHETIC_DR, 0.0), |_| {});
     let l = fit.law;
     assert!(fit.rmse < 1e-9, "rmse {}", fit.rmse);
-    assert!((l.mu_star - 0.31).abs() < 1e-6, "{l:?}");
-    assert!((l.a - 0.015).abs() < 1e-6, "{l:?}");
-    assert!((l.b - 0.045).abs() < 1e-6, "{l:?}");
+    assert_near_synthetic_dr(&l, 1e-6);
     assert!((l.c - 0.2).abs() < 1e-5, "{l:?}");
     assert_eq!((l.v_star_mm_s, l.eps_mm_s), (0.3, 0.1));
 }
@@ -90,16 +105,10 @@ fn dr_recovers_exact_synthetic_parameters() {
 fn dr_recovers_synthetic_parameters_under_small_noise() {
     // Noise amplitude 2e-4 (lab scatter is ~5e-3): the fit stays within the noise and the
     // parameters move by a few times 1e-4 (c, relative, by a few per cent).
-    let fit = fit_dieterich_ruina(
-        &synthetic_sliding(&SYNTHETIC_DR, 2e-4),
-        DrFitOptions::default(),
-    )
-    .unwrap();
+    let fit = fit_dr_with(&synthetic_sliding(&SYNTHETIC_DR, 2e-4), |_| {});
     let l = fit.law;
     assert!(fit.rmse < 2e-4, "rmse {}", fit.rmse);
-    assert!((l.mu_star - 0.31).abs() < 1e-3, "{l:?}");
-    assert!((l.a - 0.015).abs() < 1e-3, "{l:?}");
-    assert!((l.b - 0.045).abs() < 1e-3, "{l:?}");
+    assert_near_synthetic_dr(&l, 1e-3);
     assert!((l.c / 0.2 - 1.0).abs() < 0.05, "{l:?}");
 }
 
@@ -109,11 +118,7 @@ fn dr_recovers_free_eps() {
         eps_mm_s: 0.25,
         ..SYNTHETIC_DR
     };
-    let options = DrFitOptions {
-        free_eps: true,
-        ..DrFitOptions::default()
-    };
-    let fit = fit_dieterich_ruina(&synthetic_sliding(&truth, 0.0), options).unwrap();
+    let fit = fit_dr_with(&synthetic_sliding(&truth, 0.0), |o| o.free_eps = true);
     assert!(fit.rmse < 1e-8, "rmse {}", fit.rmse);
     assert!((fit.law.eps_mm_s - 0.25).abs() < 1e-4, "{:?}", fit.law);
     assert!((fit.law.a - 0.015).abs() < 1e-5, "{:?}", fit.law);
@@ -243,7 +248,7 @@ fn least_squares_helper_finds_known_minimum() {
 fn dr_on_lab_file_is_no_worse_than_the_paper() {
     let points = sliding_lab();
     assert_eq!(points.len(), 28);
-    let fit = fit_dieterich_ruina(&points, DrFitOptions::default()).unwrap();
+    let fit = fit_dr_with(&points, |_| {});
     // MODEL.md: the paper's parameters give RMSE 0.0115 on this table.
     assert!(
         (fit.paper_rmse - 0.0115).abs() < 5e-5,
@@ -273,15 +278,8 @@ fn dr_unconstrained_on_lab_file_runs_down_the_valley() {
     // Plain least squares (MODEL.md Section 12) lowers the RMSE a little by sending a and b
     // to large negative values, and the law goes negative at high speed.
     let points = sliding_lab();
-    let constrained = fit_dieterich_ruina(&points, DrFitOptions::default()).unwrap();
-    let free = fit_dieterich_ruina(
-        &points,
-        DrFitOptions {
-            sign_constrained: false,
-            ..DrFitOptions::default()
-        },
-    )
-    .unwrap();
+    let constrained = fit_dr_with(&points, |_| {});
+    let free = fit_dr_with(&points, |o| o.sign_constrained = false);
     assert!(
         free.rmse <= constrained.rmse && free.rmse > 0.0053,
         "{}",
@@ -294,15 +292,8 @@ fn dr_unconstrained_on_lab_file_runs_down_the_valley() {
 #[test]
 fn dr_free_v_star_and_eps_on_lab_file() {
     let points = sliding_lab();
-    let fixed = fit_dieterich_ruina(&points, DrFitOptions::default()).unwrap();
-    let free_v = fit_dieterich_ruina(
-        &points,
-        DrFitOptions {
-            free_v_star: true,
-            ..DrFitOptions::default()
-        },
-    )
-    .unwrap();
+    let fixed = fit_dr_with(&points, |_| {});
+    let free_v = fit_dr_with(&points, |o| o.free_v_star = true);
     // V* is redundant with μ* and c: freeing it cannot lower the RMSE.
     assert!(
         (free_v.rmse - fixed.rmse).abs() < 1e-6,
@@ -310,14 +301,7 @@ fn dr_free_v_star_and_eps_on_lab_file() {
         free_v.rmse,
         fixed.rmse
     );
-    let free_eps = fit_dieterich_ruina(
-        &points,
-        DrFitOptions {
-            free_eps: true,
-            ..DrFitOptions::default()
-        },
-    )
-    .unwrap();
+    let free_eps = fit_dr_with(&points, |o| o.free_eps = true);
     assert!(free_eps.rmse <= fixed.rmse + 1e-9);
     assert!(free_eps.law.eps_mm_s >= 0.0 && free_eps.law.v_star_mm_s > 0.0);
 }
