@@ -280,11 +280,8 @@ fn dr_unconstrained_on_lab_file_runs_down_the_valley() {
     let points = sliding_lab();
     let constrained = fit_dr_with(&points, |_| {});
     let free = fit_dr_with(&points, |o| o.sign_constrained = false);
-    assert!(
-        free.rmse <= constrained.rmse && free.rmse > 0.0053,
-        "{}",
-        free.rmse
-    );
+    let rmse = free.rmse;
+    assert!(rmse <= constrained.rmse && rmse > 0.0053, "{rmse}");
     assert!(free.law.a < 0.0 && free.law.b < 0.0, "{:?}", free.law);
     assert!(free.law.mu_mm_s(100.0) < 0.0);
 }

@@ -34,6 +34,20 @@ fn driven_run(
     spec
 }
 
+/// `measured` is within 1 % of the closed form `expected` (`formula`); both are printed in
+/// `unit` with the relative error.
+fn assert_within_one_percent(what: &str, measured: f64, formula: &str, expected: f64, unit: &str) {
+    let error = measured / expected - 1.0;
+    println!(
+        "{what} {measured:.5} {unit}, {formula} {expected:.5} {unit}, error {:+.3} %",
+        100.0 * error
+    );
+    assert!(
+        ((measured - expected) / expected).abs() < 0.01,
+        "{what} {measured} {unit}, {formula} {expected} {unit}"
+    );
+}
+
 /// Each of `schemes` with a rock bit and with a force bit.
 fn with_both_bits(schemes: &[FrictionScheme]) -> Vec<(FrictionScheme, BitMode)> {
     schemes
@@ -44,14 +58,10 @@ fn with_both_bits(schemes: &[FrictionScheme]) -> Vec<(FrictionScheme, BitMode)> 
 
 #[test]
 fn equilibrium_without_excitation_for_every_scheme_but_dr() {
+    use FrictionScheme::{Coulomb, Dahl, DrDahl, DrEmpirical};
     let scenario = well_xx1();
     let model = model_of(&scenario);
-    for (scheme, bit) in with_both_bits(&[
-        FrictionScheme::Coulomb,
-        FrictionScheme::Dahl,
-        FrictionScheme::DrDahl,
-        FrictionScheme::DrEmpirical,
-    ]) {
+    for (scheme, bit) in with_both_bits(&[Coulomb, Dahl, DrDahl, DrEmpirical]) {
         let spec = driven_run(&scenario, (6.0, 2.0), (0.0, 15.0), scheme, bit);
         let r = simulate(&model, &spec, 206.3, vec![]).unwrap();
         let hook = (r.hook_load.mean - r.hook_load_static_n) / r.hook_load_static_n;
@@ -97,14 +107,7 @@ fn a_wave_front_crosses_the_bar_at_the_bar_speed() {
         .map(|(t, _)| *t)
         .unwrap();
     let expected = length / uniform_bar_wave_speed();
-    println!(
-        "wave front arrival {arrival:.5} s, L/c {expected:.5} s, error {:+.3} %",
-        100.0 * (arrival / expected - 1.0)
-    );
-    assert!(
-        ((arrival - expected) / expected).abs() < 0.01,
-        "arrival {arrival} s, L/c {expected} s"
-    );
+    assert_within_one_percent("wave front arrival", arrival, "L/c", expected, "s");
 }
 
 #[test]
@@ -140,14 +143,7 @@ fn a_fixed_free_bar_resonates_at_c_over_4l() {
         }
     }
     let peak = 0.5 * (a + b);
-    println!(
-        "fixed-free resonance {peak:.5} Hz, c/4L {expected:.5} Hz, error {:+.3} %",
-        100.0 * (peak / expected - 1.0)
-    );
-    assert!(
-        ((peak - expected) / expected).abs() < 0.01,
-        "peak {peak} Hz, c/4L {expected} Hz"
-    );
+    assert_within_one_percent("fixed-free resonance", peak, "c/4L", expected, "Hz");
 }
 
 /// One heavy node on a soft spring from the hook, sliding at vs with Coulomb friction μN and
@@ -172,23 +168,34 @@ fn driven_node(vs: f64, friction_n: f64) -> DynamicModel {
     }
 }
 
+/// A run of `driven_node` sliding at `vs` under `scheme` (force bit, fixed 0.1 ms step), the
+/// HOT at `f` with the force that gives a free-mass response va = Fa/(m·ω) of `ratio`·vs.
+fn driven_node_run(
+    scenario: &Scenario,
+    scheme: FrictionScheme,
+    durations_s: (f64, f64),
+    (vs, ratio, f): (f64, f64, f64),
+) -> RunSpec {
+    let amplitude = ratio * vs * 1000.0 * 2.0 * PI * f;
+    let mut spec = driven_run(
+        scenario,
+        durations_s,
+        (amplitude, f),
+        scheme,
+        BitMode::Force,
+    );
+    spec.time_step = TimeStep::Fixed(1e-4);
+    spec
+}
+
 #[test]
 fn coulomb_mean_friction_under_vibration_follows_the_arcsine_law() {
     let (vs, friction, f) = (0.01, 25.0, 10.0);
     let model = driven_node(vs, friction);
     let scenario = well_xx1();
     for ratio in [0.5, 0.9, 1.5, 2.0, 4.0, 8.0] {
-        // Free-mass response va = Fa/(m·ω).
-        let amplitude = ratio * vs * 1000.0 * 2.0 * PI * f;
         let coulomb = FrictionScheme::Coulomb;
-        let mut spec = driven_run(
-            &scenario,
-            (60.0, 20.0),
-            (amplitude, f),
-            coulomb,
-            BitMode::Force,
-        );
-        spec.time_step = TimeStep::Fixed(1e-4);
+        let spec = driven_node_run(&scenario, coulomb, (60.0, 20.0), (vs, ratio, f));
         let raw = run(&model, &spec, Stepper::Fast).unwrap();
         let va = raw.mean_va_m_per_s[1];
         let measured = -raw.mean_friction_n[1] / friction;
@@ -215,16 +222,8 @@ fn empirical_zone_cycle_mean_friction_is_the_lab_mean_for_any_velocity_ratio() {
     let model = driven_node(vs, friction);
     let scenario = well_xx1();
     for ratio in [2.0, 5.0, 10.0, 30.0, 100.0] {
-        let amplitude = ratio * vs * 1000.0 * 2.0 * PI * f;
         let empirical = FrictionScheme::DrEmpirical;
-        let mut spec = driven_run(
-            &scenario,
-            (30.0, 10.0),
-            (amplitude, f),
-            empirical,
-            BitMode::Force,
-        );
-        spec.time_step = TimeStep::Fixed(1e-4);
+        let spec = driven_node_run(&scenario, empirical, (30.0, 10.0), (vs, ratio, f));
         let sliding_mu = spec.friction.dieterich_ruina.mu(vs);
         for stepper in [Stepper::Fast, Stepper::Reference] {
             let raw = run(&model, &spec, stepper).unwrap();
@@ -245,13 +244,10 @@ fn empirical_zone_cycle_mean_friction_is_the_lab_mean_for_any_velocity_ratio() {
 
 #[test]
 fn energy_balances_over_a_run() {
+    use FrictionScheme::{Coulomb, DrDahl, DrEmpirical};
     let scenario = well_xx1();
     let model = model_of(&scenario);
-    for (scheme, bit) in with_both_bits(&[
-        FrictionScheme::Coulomb,
-        FrictionScheme::DrDahl,
-        FrictionScheme::DrEmpirical,
-    ]) {
+    for (scheme, bit) in with_both_bits(&[Coulomb, DrDahl, DrEmpirical]) {
         let spec = driven_run(&scenario, (4.0, 1.0), (30e3, 15.0), scheme, bit);
         let raw = run(&model, &spec, Stepper::Reference).unwrap();
         let e = raw.energy.unwrap();

@@ -28,6 +28,9 @@ fn assert_mentions(message: &str, parts: &[&str]) {
     }
 }
 
+/// The reference well's second survey station, as written.
+const SECOND_STATION: &str = "    [60.0, 0.000000, 0.0],";
+
 /// The error of the reference well with the first `from` replaced by `to`.
 fn error_replacing(from: &str, to: &str) -> String {
     error_of(&reference_text().replacen(from, to, 1))
@@ -85,13 +88,13 @@ fn od_not_above_id() {
 
 #[test]
 fn md_not_strictly_increasing() {
-    let e = error_replacing("    [60.0, 0.000000, 0.0],", "    [20.0, 0.000000, 0.0],");
+    let e = error_replacing(SECOND_STATION, "    [20.0, 0.000000, 0.0],");
     assert_mentions(&e, &["survey.stations", "bad.toml:"]);
 }
 
 #[test]
 fn inclination_out_of_range() {
-    let e = error_replacing("    [60.0, 0.000000, 0.0],", "    [60.0, 190.0, 0.0],");
+    let e = error_replacing(SECOND_STATION, "    [60.0, 190.0, 0.0],");
     assert_mentions(&e, &["survey.stations", "0–180°", "190"]);
 }
 
