@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{fails_with, hotadvisor, json_run, repo, shared_data_dir, write_file, WELL_XX1_TOML};
+use common::{fails_with, json_run, repo, shared_data_dir, write_file, WELL_XX1_TOML};
 
 use std::path::Path;
 
@@ -171,11 +171,9 @@ fn friction_factor_bad_input() {
         &[&fit[..], &[&missing, "--operation", "pickup"]].concat(),
         &["missing-hook-load.csv, line 1: no hook-load column"],
     );
-    let out = hotadvisor(dir.path())
-        .args([&fit[..], &[&missing, "--operation", "tripping"]].concat())
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2), "usage error");
+    // An unknown operation is a usage error.
+    let tripping = [&fit[..], &[&missing, "--operation", "tripping"]].concat();
+    common::refused(dir.path(), &tripping, 2);
     let log = synthetic_log(dir.path(), 0.25);
     let separate = [&log, "--operation", "slackoff", "--separate"];
     fails_with(

@@ -331,20 +331,14 @@ fn bad_input_is_a_clear_error_and_writes_nothing() {
         let args: Vec<&str> = std::iter::once("compare").chain(args).collect();
         fails_with(dir.path(), &args, &[expected]);
     }
-    let out = hotadvisor(dir.path())
-        .args([
-            "compare",
-            bhas.to_str().unwrap(),
-            "--budget",
-            "8",
-            "--at",
-            "hot",
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(2),
-        "--budget with --at is a usage error"
-    );
+    // --budget with --at is a usage error.
+    let budget_at = [
+        "compare",
+        bhas.to_str().unwrap(),
+        "--budget",
+        "8",
+        "--at",
+        "hot",
+    ];
+    refused(dir.path(), &budget_at, 2);
 }

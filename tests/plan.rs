@@ -213,16 +213,6 @@ fn plan_json_has_the_keys_and_is_the_same_for_any_thread_count() {
     assert_eq!(rec["per_depth"].as_array().unwrap().len(), 3);
 }
 
-/// Runs `hotadvisor args` in `dir`, expects `code`, no panic and no report folder.
-fn refused(dir: &std::path::Path, args: &[&str], code: i32) -> String {
-    let out = hotadvisor(dir).args(args).output().unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert_eq!(out.status.code(), Some(code), "{args:?}: {stderr}");
-    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
-    assert!(!dir.join("reports").exists(), "{args:?} wrote reports");
-    stderr
-}
-
 #[test]
 fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();

@@ -97,10 +97,21 @@ pub fn report_run(args: &[&str], out: &Path) {
 /// Runs `hotadvisor args` in `dir`, expects exit code 1 (bad data) or 2 (a bad flag value), a
 /// message and no panic, and nothing written under `dir/reports`; returns stderr.
 pub fn failure(dir: &Path, args: &[&str]) -> String {
+    refused_where(dir, args, |code| matches!(code, Some(1 | 2)))
+}
+
+/// Like [`failure`], with exactly the exit code `code`.
+pub fn refused(dir: &Path, args: &[&str], code: i32) -> String {
+    refused_where(dir, args, |found| found == Some(code))
+}
+
+/// Runs `hotadvisor args` in `dir`, expects an exit code `expected` accepts, no panic, and
+/// nothing written under `dir/reports`; returns stderr.
+fn refused_where(dir: &Path, args: &[&str], expected: impl Fn(Option<i32>) -> bool) -> String {
     let out = hotadvisor(dir).args(args).output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     assert!(
-        matches!(out.status.code(), Some(1 | 2)),
+        expected(out.status.code()),
         "{args:?}: {:?} {stderr}",
         out.status.code()
     );
