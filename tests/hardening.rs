@@ -235,9 +235,9 @@ fn negative_and_absurd_loads_name_their_flag() {
     let dir = tempfile::tempdir().unwrap();
     let f4 = common::repo("scenarios/volve-f4-tubing-on-dp.toml");
     let f4 = f4.to_str().unwrap();
-    let log = common::repo("../shared/data/volve-witsml/f4/log-gwdtime-1.xml");
+    let witsml = common::shared_data_dir().join("volve-witsml/f4");
+    let log = witsml.join("log-gwdtime-1.xml");
     let log = log.to_str().unwrap();
-    let witsml = common::repo("../shared/data/volve-witsml/f4");
     let out = dir.path().join("x.toml");
     let fit = ["calibrate", "friction-factor", f4, "--measured", log];
     for (args, needle) in [

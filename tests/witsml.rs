@@ -17,15 +17,9 @@ use hotadvisor::witsml::{
 };
 use std::path::{Path, PathBuf};
 
-/// The Volve WITSML folder of a well: `../shared/data/volve-witsml/<well>` beside the crate,
-/// else `/work/shared/data/volve-witsml/<well>`.
+/// The Volve WITSML folder of a well, in the shared data folder.
 fn volve(well: &str) -> PathBuf {
-    let beside = repo("../shared/data/volve-witsml").join(well);
-    if beside.exists() {
-        beside
-    } else {
-        PathBuf::from("/work/shared/data/volve-witsml").join(well)
-    }
+    common::shared_data_dir().join("volve-witsml").join(well)
 }
 
 fn fixture(name: &str) -> PathBuf {
