@@ -42,8 +42,6 @@ pub(crate) struct NodeVars {
     pub lock_re: Vec<f64>,
     /// See `lock_re`.
     pub lock_im: Vec<f64>,
-    /// Σ friction force over the averaging steps (N·steps).
-    pub friction_sum: Vec<f64>,
     /// Applied force per node: axial weight + HOT + bit (N).
     pub applied: Vec<f64>,
 }
@@ -204,7 +202,13 @@ struct Run<'a> {
 }
 
 #[inline(always)]
-fn run_of<'a>(c: &'a NodeConsts, x: &'a mut NodeVars, lo: usize, hi: usize) -> Run<'a> {
+fn run_of<'a>(
+    c: &'a NodeConsts,
+    x: &'a mut NodeVars,
+    friction_sum: &'a mut [f64],
+    lo: usize,
+    hi: usize,
+) -> Run<'a> {
     let NodeVars {
         u,
         u_next,
@@ -214,7 +218,6 @@ fn run_of<'a>(c: &'a NodeConsts, x: &'a mut NodeVars, lo: usize, hi: usize) -> R
         vbar,
         lock_re,
         lock_im,
-        friction_sum,
         applied,
     } = x;
     Run {
@@ -452,6 +455,7 @@ impl Kernels<'_> {
     pub fn coulomb<const ACC: bool, const COMPANION: u8, const FMA: bool>(
         &self,
         x: &mut NodeVars,
+        fsum: &mut [f64],
         lo: usize,
         hi: usize,
         s: &StepScalars,
@@ -474,7 +478,7 @@ impl Kernels<'_> {
             slip,
             vbar,
             fsum,
-        } = run_of(c, x, lo, hi);
+        } = run_of(c, x, fsum, lo, hi);
         let reversed = coulomb_loop::<ACC, COMPANION, FMA>(
             n,
             s,
@@ -505,6 +509,7 @@ impl Kernels<'_> {
     pub fn dahl<const ACC: bool, const FMA: bool>(
         &self,
         x: &mut NodeVars,
+        fsum: &mut [f64],
         lo: usize,
         hi: usize,
         s: &StepScalars,
@@ -526,7 +531,7 @@ impl Kernels<'_> {
             delta,
             fsum,
             ..
-        } = run_of(c, x, lo, hi);
+        } = run_of(c, x, fsum, lo, hi);
         dahl_loop::<ACC, FMA>(
             n,
             s,
@@ -553,6 +558,7 @@ impl Kernels<'_> {
     pub fn empirical<const ACC: bool>(
         &self,
         x: &mut NodeVars,
+        fsum: &mut [f64],
         lo: usize,
         hi: usize,
         s: &StepScalars,
@@ -574,7 +580,7 @@ impl Kernels<'_> {
             vbar,
             fsum,
             ..
-        } = run_of(c, x, lo, hi);
+        } = run_of(c, x, fsum, lo, hi);
         let (mf, ceq, a, inv) = (
             &e.mean_force[lo..hi],
             &e.ceq[lo..hi],
@@ -592,6 +598,7 @@ impl Kernels<'_> {
     pub fn dieterich_ruina<const ACC: bool, const FMA: bool>(
         &self,
         x: &mut NodeVars,
+        fsum: &mut [f64],
         lo: usize,
         hi: usize,
         s: &StepScalars,
@@ -612,7 +619,7 @@ impl Kernels<'_> {
             im,
             fsum,
             ..
-        } = run_of(c, x, lo, hi);
+        } = run_of(c, x, fsum, lo, hi);
         dieterich_ruina_loop::<ACC, FMA>(
             n,
             s,
@@ -640,6 +647,7 @@ pub(crate) trait SchemeKernel {
     fn outside<const ACC: bool, const FMA: bool>(
         k: &Kernels,
         x: &mut NodeVars,
+        fsum: &mut [f64],
         lo: usize,
         hi: usize,
         s: &StepScalars,
@@ -648,6 +656,7 @@ pub(crate) trait SchemeKernel {
     fn inside<const ACC: bool, const FMA: bool>(
         k: &Kernels,
         x: &mut NodeVars,
+        fsum: &mut [f64],
         lo: usize,
         hi: usize,
         s: &StepScalars,
@@ -657,17 +666,17 @@ pub(crate) trait SchemeKernel {
 /// Declare a scheme: a unit type whose [`SchemeKernel`] runs `$outside` outside the zone
 /// and `$inside` inside it (both calls on the [`Kernels`] `k`).
 macro_rules! scheme {
-    ($(#[$doc:meta])* $name:ident, outside: |$k1:ident, $x1:ident, $lo1:ident, $hi1:ident, $s1:ident| $outside:expr, inside: |$k2:ident, $x2:ident, $lo2:ident, $hi2:ident, $s2:ident| $inside:expr) => {
+    ($(#[$doc:meta])* $name:ident, outside: |$k1:ident, $x1:ident, $f1:ident, $lo1:ident, $hi1:ident, $s1:ident| $outside:expr, inside: |$k2:ident, $x2:ident, $f2:ident, $lo2:ident, $hi2:ident, $s2:ident| $inside:expr) => {
         $(#[$doc])*
         pub(crate) struct $name;
 
         impl SchemeKernel for $name {
             #[inline(always)]
-            fn outside<const ACC: bool, const FMA: bool>($k1: &Kernels, $x1: &mut NodeVars, $lo1: usize, $hi1: usize, $s1: &StepScalars) {
+            fn outside<const ACC: bool, const FMA: bool>($k1: &Kernels, $x1: &mut NodeVars, $f1: &mut [f64], $lo1: usize, $hi1: usize, $s1: &StepScalars) {
                 $outside
             }
             #[inline(always)]
-            fn inside<const ACC: bool, const FMA: bool>($k2: &Kernels, $x2: &mut NodeVars, $lo2: usize, $hi2: usize, $s2: &StepScalars) {
+            fn inside<const ACC: bool, const FMA: bool>($k2: &Kernels, $x2: &mut NodeVars, $f2: &mut [f64], $lo2: usize, $hi2: usize, $s2: &StepScalars) {
                 $inside
             }
         }
@@ -677,32 +686,32 @@ macro_rules! scheme {
 scheme!(
     /// `coulomb`: Coulomb with stick projection everywhere.
     CoulombScheme,
-    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::NONE }, FMA>(x, lo, hi, s),
-    inside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::NONE }, FMA>(x, lo, hi, s)
+    outside: |k, x, f, lo, hi, s| k.coulomb::<ACC, { companion::NONE }, FMA>(x, f, lo, hi, s),
+    inside: |k, x, f, lo, hi, s| k.coulomb::<ACC, { companion::NONE }, FMA>(x, f, lo, hi, s)
 );
 scheme!(
     /// `dahl`: Dahl everywhere.
     DahlScheme,
-    outside: |k, x, lo, hi, s| k.dahl::<ACC, FMA>(x, lo, hi, s),
-    inside: |k, x, lo, hi, s| k.dahl::<ACC, FMA>(x, lo, hi, s)
+    outside: |k, x, f, lo, hi, s| k.dahl::<ACC, FMA>(x, f, lo, hi, s),
+    inside: |k, x, f, lo, hi, s| k.dahl::<ACC, FMA>(x, f, lo, hi, s)
 );
 scheme!(
     /// `dr+dahl`: Coulomb at μs outside (integrating the Dahl state lazily), Dahl inside.
     DrDahlScheme,
-    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::DAHL }, FMA>(x, lo, hi, s),
-    inside: |k, x, lo, hi, s| k.dahl::<ACC, FMA>(x, lo, hi, s)
+    outside: |k, x, f, lo, hi, s| k.coulomb::<ACC, { companion::DAHL }, FMA>(x, f, lo, hi, s),
+    inside: |k, x, f, lo, hi, s| k.dahl::<ACC, FMA>(x, f, lo, hi, s)
 );
 scheme!(
     /// `dr+empirical`: Coulomb at μs outside (low-passing v), empirical mean force + damping inside.
     DrEmpiricalScheme,
-    outside: |k, x, lo, hi, s| k.coulomb::<ACC, { companion::LOW_PASS }, FMA>(x, lo, hi, s),
-    inside: |k, x, lo, hi, s| k.empirical::<ACC>(x, lo, hi, s)
+    outside: |k, x, f, lo, hi, s| k.coulomb::<ACC, { companion::LOW_PASS }, FMA>(x, f, lo, hi, s),
+    inside: |k, x, f, lo, hi, s| k.empirical::<ACC>(x, f, lo, hi, s)
 );
 scheme!(
     /// `dr`: Dieterich–Ruina at the trial velocity everywhere.
     DrScheme,
-    outside: |k, x, lo, hi, s| k.dieterich_ruina::<ACC, FMA>(x, lo, hi, s),
-    inside: |k, x, lo, hi, s| k.dieterich_ruina::<ACC, FMA>(x, lo, hi, s)
+    outside: |k, x, f, lo, hi, s| k.dieterich_ruina::<ACC, FMA>(x, f, lo, hi, s),
+    inside: |k, x, f, lo, hi, s| k.dieterich_ruina::<ACC, FMA>(x, f, lo, hi, s)
 );
 
 #[cfg(test)]

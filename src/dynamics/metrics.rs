@@ -1,7 +1,7 @@
 //! Run metrics (MODEL.md Section 8): hook load, WOB and its fluctuation, drag and drag
 //! reduction, propagation of the vibration, and the per-node profile.
 
-use super::simulation::{RawRun, Stats, TimeSeries};
+use super::recorder::{RawRun, Stats, TimeSeries};
 use super::{DynamicModel, FrictionScheme, RunSpec};
 use serde::Serialize;
 

@@ -4,25 +4,39 @@
 //!
 //! [`DynamicModel`] is the frozen model (built once per mesh), [`RunSpec`] says what one run
 //! does, [`simulate`] runs it and forms the [`SimulationResult`].
+//!
+//! One run, as diffsol separates problem, method and state:
+//! - `constants`: what does not change in a run (time step, node constants, step scalars,
+//!   lock-in and excitation tables);
+//! - `state`: what the step changes (node variables, the vibrating zone, the clock);
+//! - `kernel` (fused, per friction law, chosen once per run) and `reference` (clear, with the
+//!   energy ledger): the step methods;
+//! - `recorder`: observes the state after each step and period, produces the [`RawRun`];
+//! - `simulation`: [`run`], a short loop over periods, each returning its outcome;
+//! - `metrics`: the [`SimulationResult`] from the raw runs.
 
 mod config;
+mod constants;
 mod fastmath;
 mod kernel;
 mod lockin;
 mod metrics;
 mod model;
+mod recorder;
+mod reference;
 mod simulation;
 mod spec;
+mod state;
 
 pub use config::{
     BitMode, DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme, TimeStep,
 };
+pub use constants::choose_time_step;
 pub use lockin::LockIn;
 pub use metrics::{propagation, NodeProfile, Propagation, SimulationResult};
 pub use model::DynamicModel;
-pub use simulation::{
-    choose_time_step, run, simd_level, EnergyLedger, RawRun, Stats, Stepper, TimeSeries,
-};
+pub use recorder::{EnergyLedger, RawRun, Stats, TimeSeries};
+pub use simulation::{run, simd_level, Stepper};
 pub use spec::{ReducedRun, RunSpec};
 
 /// Why a run stopped.
