@@ -240,44 +240,122 @@ fn run_of<'a>(
     }
 }
 
-/// Coulomb with stick projection at capacity `cap` (dt/m·μs·N), plus the companion state.
-/// Returns non-zero when a node of the run reversed against its lazy Dahl segment (only with
-/// the `DAHL` companion), so the caller re-anchors it.
+/// Re-anchor the lazy Dahl state of the nodes of a run whose velocity now opposes their
+/// segment: δ at the start of the step becomes the anchor and this step's slip the new
+/// segment's first. Inlined, so it is compiled with the caller's
+/// instruction set (its `FMA` needs the fused instruction, not a library call).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn coulomb_loop<const ACC: bool, const COMPANION: u8, const FMA: bool>(
-    n: usize,
-    s: &StepScalars,
-    k_lo: &[f64],
-    k_hi: &[f64],
-    um: &[f64],
-    u0: &[f64],
-    up: &[f64],
-    applied: &[f64],
-    dt_m: &[f64],
-    v: &mut [f64],
-    u_next: &mut [f64],
-    re: &mut [f64],
-    im: &mut [f64],
-    cap: &[f64],
-    m_dt: &[f64],
-    slip: &mut [f64],
-    vbar: &mut [f64],
-    fsum: &mut [f64],
-) -> u64 {
-    let (cap, m_dt, slip, vbar, fsum) = (
-        &cap[..n],
-        &m_dt[..n],
-        &mut slip[..n],
-        &mut vbar[..n],
-        &mut fsum[..n],
-    );
-    let mut reversed = 0u64;
-    node_loop!(
-        n,
-        s,
-        [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im],
-        |vt, i| {
+fn dahl_reanchor<const FMA: bool>(v: &[f64], delta: &mut [f64], slip: &mut [f64], s: &StepScalars) {
+    for ((&vn, delta), slip) in v.iter().zip(delta).zip(slip) {
+        if vn * *slip < 0.0 {
+            *delta = dahl_materialise::<FMA>(*delta, *slip, s.delta0);
+            *slip = vn * s.dt_over_delta0;
+        }
+    }
+}
+
+/// The friction laws of the schemes, as node-run loops over `lo..hi`.
+pub(crate) struct Kernels<'a> {
+    /// Constants.
+    pub c: &'a NodeConsts,
+    /// Empirical zone coefficients.
+    pub emp: &'a EmpiricalZone,
+}
+
+/// Declare a friction law's fused pass over the node run `lo..hi` as a [`Kernels`] method.
+/// The method slices the run's arrays ([`run_of`]) and hands them, with the law's own
+/// slices (`name: &[f64] = value`, the values in terms of the kernels `$k` and the run `$r`),
+/// to an inner loop function as separate reference parameters, so the compiler knows none
+/// alias and vectorises without run-time checks; the loop is [`node_loop!`] with the law's
+/// body, which turns the trial velocity `$vt` of run index `$i` into the new velocity. The
+/// optional `let mut $acc` is a counter the body may raise; the pass returns it.
+macro_rules! fused_law {
+    (
+        $(#[$doc:meta])*
+        $vis:vis fn $method:ident<$(const $g:ident: $gt:ty),*>($k:ident, $r:ident, $lo:ident, $hi:ident, $s:ident) $(-> $ret:ty)?
+        [$($arg:ident: &$($mutable:ident)? [f64] = $value:expr),* $(,)?]
+        $(let mut $acc:ident = $init:expr;)?
+        |$vt:ident, $i:ident, $dt_m:ident| $body:block
+    ) => {
+        $(#[$doc])*
+        #[inline(always)]
+        $vis fn $method<$(const $g: $gt),*>(
+            &self,
+            x: &mut NodeVars,
+            fsum: &mut [f64],
+            $lo: usize,
+            $hi: usize,
+            $s: &StepScalars,
+        ) $(-> $ret)? {
+            #[inline(always)]
+            #[allow(clippy::too_many_arguments)]
+            fn fused<$(const $g: $gt),*>(
+                n: usize,
+                $s: &StepScalars,
+                k_lo: &[f64],
+                k_hi: &[f64],
+                um: &[f64],
+                u0: &[f64],
+                up: &[f64],
+                applied: &[f64],
+                $dt_m: &[f64],
+                v: &mut [f64],
+                u_next: &mut [f64],
+                re: &mut [f64],
+                im: &mut [f64],
+                $($arg: &$($mutable)? [f64]),*
+            ) $(-> $ret)? {
+                $(let $arg = &$($mutable)? $arg[..n];)*
+                $(let mut $acc = $init;)?
+                node_loop!(n, $s, [k_lo, k_hi, um, u0, up, applied, $dt_m, v, u_next, re, im], |$vt, $i| $body);
+                $($acc)?
+            }
+            let $k = self;
+            let $r = run_of($k.c, x, fsum, $lo, $hi);
+            fused::<$($g),*>(
+                $r.n, $s, $r.k_lo, $r.k_hi, $r.um, $r.u0, $r.up, $r.applied, $r.dt_m, $r.v,
+                $r.u_next, $r.re, $r.im, $($value),*
+            )
+        }
+    };
+}
+
+impl Kernels<'_> {
+    /// Coulomb with stick projection (μs), plus the companion state (MODEL.md Section 6).
+    #[inline(always)]
+    pub fn coulomb<const ACC: bool, const COMPANION: u8, const FMA: bool>(
+        &self,
+        x: &mut NodeVars,
+        fsum: &mut [f64],
+        lo: usize,
+        hi: usize,
+        s: &StepScalars,
+    ) {
+        let reversed = self.coulomb_pass::<ACC, COMPANION, FMA>(x, fsum, lo, hi, s);
+        if COMPANION == companion::DAHL && reversed != 0 {
+            dahl_reanchor::<FMA>(
+                &x.v[lo..hi],
+                &mut x.delta[lo..hi],
+                &mut x.dahl_slip[lo..hi],
+                s,
+            );
+        }
+    }
+
+    fused_law! {
+        /// The pass of [`Kernels::coulomb`] at capacity `cap` (dt/m·μs·N). Returns non-zero
+        /// when a node of the run reversed against its lazy Dahl segment (only with the
+        /// `DAHL` companion), so the caller re-anchors it.
+        fn coulomb_pass<const ACC: bool, const COMPANION: u8, const FMA: bool>(k, r, lo, hi, s) -> u64
+        [
+            cap: &[f64] = &k.c.stick_cap[lo..hi],
+            m_dt: &[f64] = &k.c.m_over_dt[lo..hi],
+            slip: &mut [f64] = r.slip,
+            vbar: &mut [f64] = r.vbar,
+            fsum: &mut [f64] = r.fsum,
+        ]
+        let mut reversed = 0u64;
+        |vt, i, dt_m| {
             let held = clamp_symmetric(vt, cap[i]);
             let vn = vt - held;
             if COMPANION == companion::DAHL {
@@ -299,51 +377,17 @@ fn coulomb_loop<const ACC: bool, const COMPANION: u8, const FMA: bool>(
             }
             vn
         }
-    );
-    reversed
-}
-
-/// Re-anchor the lazy Dahl state of the nodes of a run whose velocity now opposes their
-/// segment: δ at the start of the step becomes the anchor and this step's slip the new
-/// segment's first. Inlined, so it is compiled with the caller's
-/// instruction set (its `FMA` needs the fused instruction, not a library call).
-#[inline(always)]
-fn dahl_reanchor<const FMA: bool>(v: &[f64], delta: &mut [f64], slip: &mut [f64], s: &StepScalars) {
-    for ((&vn, delta), slip) in v.iter().zip(delta).zip(slip) {
-        if vn * *slip < 0.0 {
-            *delta = dahl_materialise::<FMA>(*delta, *slip, s.delta0);
-            *slip = vn * s.dt_over_delta0;
-        }
     }
-}
 
-/// Dahl friction `−Kt·δ` with the exact state update.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn dahl_loop<const ACC: bool, const FMA: bool>(
-    n: usize,
-    s: &StepScalars,
-    k_lo: &[f64],
-    k_hi: &[f64],
-    um: &[f64],
-    u0: &[f64],
-    up: &[f64],
-    applied: &[f64],
-    dt_m: &[f64],
-    v: &mut [f64],
-    u_next: &mut [f64],
-    re: &mut [f64],
-    im: &mut [f64],
-    kt: &[f64],
-    delta: &mut [f64],
-    fsum: &mut [f64],
-) {
-    let (kt, delta, fsum) = (&kt[..n], &mut delta[..n], &mut fsum[..n]);
-    node_loop!(
-        n,
-        s,
-        [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im],
-        |vt, i| {
+    fused_law! {
+        /// Dahl friction `−Kt·δ` with the exact state update (MODEL.md Section 6, law 3).
+        pub fn dahl<const ACC: bool, const FMA: bool>(k, r, lo, hi, s)
+        [
+            kt: &[f64] = &k.c.dahl_kt[lo..hi],
+            delta: &mut [f64] = r.delta,
+            fsum: &mut [f64] = r.fsum,
+        ]
+        |vt, i, dt_m| {
             let friction = -kt[i] * delta[i];
             let vn = vt + dt_m[i] * friction;
             delta[i] = dahl_update::<FMA>(delta[i], vn, s);
@@ -352,46 +396,21 @@ fn dahl_loop<const ACC: bool, const FMA: bool>(
             }
             vn
         }
-    );
-}
+    }
 
-/// Empirical zone: mean force plus implicit equivalent damping.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn empirical_loop<const ACC: bool>(
-    n: usize,
-    s: &StepScalars,
-    k_lo: &[f64],
-    k_hi: &[f64],
-    um: &[f64],
-    u0: &[f64],
-    up: &[f64],
-    applied: &[f64],
-    dt_m: &[f64],
-    v: &mut [f64],
-    u_next: &mut [f64],
-    re: &mut [f64],
-    im: &mut [f64],
-    mean_force: &[f64],
-    ceq: &[f64],
-    a: &[f64],
-    inv: &[f64],
-    vbar: &mut [f64],
-    fsum: &mut [f64],
-) {
-    let (mean_force, ceq, a, inv, vbar, fsum) = (
-        &mean_force[..n],
-        &ceq[..n],
-        &a[..n],
-        &inv[..n],
-        &mut vbar[..n],
-        &mut fsum[..n],
-    );
-    node_loop!(
-        n,
-        s,
-        [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im],
-        |vt, i| {
+    fused_law! {
+        /// Empirical zone: mean force `−μdf·N·sgn(v̄T)` (v̄T held from the last period) plus
+        /// implicit equivalent damping `−ceq·(v − v̄)` (MODEL.md Section 6 v4, `dr+empirical`).
+        pub fn empirical<const ACC: bool>(k, r, lo, hi, s)
+        [
+            mean_force: &[f64] = &k.emp.mean_force[lo..hi],
+            ceq: &[f64] = &k.emp.ceq[lo..hi],
+            a: &[f64] = &k.emp.ceq_dt_over_m[lo..hi],
+            inv: &[f64] = &k.emp.inv_one_plus[lo..hi],
+            vbar: &mut [f64] = r.vbar,
+            fsum: &mut [f64] = r.fsum,
+        ]
+        |vt, i, dt_m| {
             let mean = mean_force[i];
             let trial = vt + dt_m[i] * mean;
             let vn = (trial + a[i] * vbar[i]) * inv[i];
@@ -401,36 +420,18 @@ fn empirical_loop<const ACC: bool>(
             vbar[i] += s.lowpass * (vn - vbar[i]);
             vn
         }
-    );
-}
+    }
 
-/// Dieterich–Ruina at the trial velocity with stick projection.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn dieterich_ruina_loop<const ACC: bool, const FMA: bool>(
-    n: usize,
-    s: &StepScalars,
-    k_lo: &[f64],
-    k_hi: &[f64],
-    um: &[f64],
-    u0: &[f64],
-    up: &[f64],
-    applied: &[f64],
-    dt_m: &[f64],
-    v: &mut [f64],
-    u_next: &mut [f64],
-    re: &mut [f64],
-    im: &mut [f64],
-    normal_dt_m: &[f64],
-    m_dt: &[f64],
-    fsum: &mut [f64],
-) {
-    let (normal_dt_m, m_dt, fsum) = (&normal_dt_m[..n], &m_dt[..n], &mut fsum[..n]);
-    node_loop!(
-        n,
-        s,
-        [k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im],
-        |vt, i| {
+    fused_law! {
+        /// Dieterich–Ruina at the trial velocity with stick projection (MODEL.md Section 6,
+        /// `dr`).
+        pub fn dieterich_ruina<const ACC: bool, const FMA: bool>(k, r, lo, hi, s)
+        [
+            normal_dt_m: &[f64] = &k.c.normal_dt_over_m[lo..hi],
+            m_dt: &[f64] = &k.c.m_over_dt[lo..hi],
+            fsum: &mut [f64] = r.fsum,
+        ]
+        |vt, i, dt_m| {
             let cap = dr_mu::<FMA>(vt, s) * normal_dt_m[i];
             let held = clamp_symmetric(vt, cap);
             if ACC {
@@ -438,206 +439,6 @@ fn dieterich_ruina_loop<const ACC: bool, const FMA: bool>(
             }
             vt - held
         }
-    );
-}
-
-/// The friction laws of the schemes, as node-run loops over `lo..hi`.
-pub(crate) struct Kernels<'a> {
-    /// Constants.
-    pub c: &'a NodeConsts,
-    /// Empirical zone coefficients.
-    pub emp: &'a EmpiricalZone,
-}
-
-impl Kernels<'_> {
-    /// Coulomb with stick projection (μs), plus the companion state (MODEL.md Section 6).
-    #[inline(always)]
-    pub fn coulomb<const ACC: bool, const COMPANION: u8, const FMA: bool>(
-        &self,
-        x: &mut NodeVars,
-        fsum: &mut [f64],
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        let c = self.c;
-        let Run {
-            n,
-            k_lo,
-            k_hi,
-            um,
-            u0,
-            up,
-            applied,
-            dt_m,
-            v,
-            u_next,
-            re,
-            im,
-            delta,
-            slip,
-            vbar,
-            fsum,
-        } = run_of(c, x, fsum, lo, hi);
-        let reversed = coulomb_loop::<ACC, COMPANION, FMA>(
-            n,
-            s,
-            k_lo,
-            k_hi,
-            um,
-            u0,
-            up,
-            applied,
-            dt_m,
-            v,
-            u_next,
-            re,
-            im,
-            &c.stick_cap[lo..hi],
-            &c.m_over_dt[lo..hi],
-            slip,
-            vbar,
-            fsum,
-        );
-        if COMPANION == companion::DAHL && reversed != 0 {
-            dahl_reanchor::<FMA>(v, delta, slip, s);
-        }
-    }
-
-    /// Dahl friction `−Kt·δ` with the exact state update (MODEL.md Section 6, law 3).
-    #[inline(always)]
-    pub fn dahl<const ACC: bool, const FMA: bool>(
-        &self,
-        x: &mut NodeVars,
-        fsum: &mut [f64],
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        let c = self.c;
-        let Run {
-            n,
-            k_lo,
-            k_hi,
-            um,
-            u0,
-            up,
-            applied,
-            dt_m,
-            v,
-            u_next,
-            re,
-            im,
-            delta,
-            fsum,
-            ..
-        } = run_of(c, x, fsum, lo, hi);
-        dahl_loop::<ACC, FMA>(
-            n,
-            s,
-            k_lo,
-            k_hi,
-            um,
-            u0,
-            up,
-            applied,
-            dt_m,
-            v,
-            u_next,
-            re,
-            im,
-            &c.dahl_kt[lo..hi],
-            delta,
-            fsum,
-        );
-    }
-
-    /// Empirical zone: mean force `−μdf·N·sgn(v̄T)` (v̄T held from the last period) plus
-    /// implicit equivalent damping `−ceq·(v − v̄)` (MODEL.md Section 6 v4, `dr+empirical`).
-    #[inline(always)]
-    pub fn empirical<const ACC: bool>(
-        &self,
-        x: &mut NodeVars,
-        fsum: &mut [f64],
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        let (c, e) = (self.c, self.emp);
-        let Run {
-            n,
-            k_lo,
-            k_hi,
-            um,
-            u0,
-            up,
-            applied,
-            dt_m,
-            v,
-            u_next,
-            re,
-            im,
-            vbar,
-            fsum,
-            ..
-        } = run_of(c, x, fsum, lo, hi);
-        let (mf, ceq, a, inv) = (
-            &e.mean_force[lo..hi],
-            &e.ceq[lo..hi],
-            &e.ceq_dt_over_m[lo..hi],
-            &e.inv_one_plus[lo..hi],
-        );
-        empirical_loop::<ACC>(
-            n, s, k_lo, k_hi, um, u0, up, applied, dt_m, v, u_next, re, im, mf, ceq, a, inv, vbar,
-            fsum,
-        );
-    }
-
-    /// Dieterich–Ruina at the trial velocity with stick projection (MODEL.md Section 6, `dr`).
-    #[inline(always)]
-    pub fn dieterich_ruina<const ACC: bool, const FMA: bool>(
-        &self,
-        x: &mut NodeVars,
-        fsum: &mut [f64],
-        lo: usize,
-        hi: usize,
-        s: &StepScalars,
-    ) {
-        let c = self.c;
-        let Run {
-            n,
-            k_lo,
-            k_hi,
-            um,
-            u0,
-            up,
-            applied,
-            dt_m,
-            v,
-            u_next,
-            re,
-            im,
-            fsum,
-            ..
-        } = run_of(c, x, fsum, lo, hi);
-        dieterich_ruina_loop::<ACC, FMA>(
-            n,
-            s,
-            k_lo,
-            k_hi,
-            um,
-            u0,
-            up,
-            applied,
-            dt_m,
-            v,
-            u_next,
-            re,
-            im,
-            &c.normal_dt_over_m[lo..hi],
-            &c.m_over_dt[lo..hi],
-            fsum,
-        );
     }
 }
 
@@ -780,14 +581,7 @@ mod tests {
             dt_over_delta0: 10.0,
             delta0: 1e-4,
             lowpass: 0.0,
-            dr: [
-                law.mu_star - law.a * law.v_star_mm_s.ln(),
-                law.a - law.b,
-                law.b,
-                law.c,
-                law.v_star_mm_s,
-                law.eps_mm_s,
-            ],
+            dr: StepScalars::dr_form(&law),
         };
         for v in [0.0, 1e-5, 3.3e-3, -2e-3, 0.05, 1.0] {
             assert!((dr_mu::<false>(v, &s) - law.mu(v)).abs() < 1e-14, "v {v}");

@@ -21,7 +21,6 @@ impl StepMethod for Reference {
         let k = &c.nodes;
         let wob_now = state.wob_n;
         let (x, zone, emp) = (&mut state.vars, &state.zone, &state.emp);
-        let friction_sum = &mut rec.friction_sum_n;
         let scheme = c.spec.friction.scheme;
         let vs = model.sliding_velocity_m_per_s;
         let n = model.bit_node();
@@ -79,7 +78,7 @@ impl StepMethod for Reference {
             x.lock_re[j] += v_new * s.cos_phase;
             x.lock_im[j] += v_new * s.sin_phase;
             if accumulate {
-                friction_sum[j] += friction;
+                rec.friction_sum_n[j] += friction;
             }
             // Work over the step with the mid-step velocity; forces at t_n.
             let mass = model.node_mass_kg[j];
