@@ -22,6 +22,7 @@ pub mod limits;
 pub mod measured;
 pub mod modal;
 pub mod optimise;
+pub mod pages;
 pub mod plan;
 pub mod report;
 pub mod row_width;

@@ -3,7 +3,8 @@
 
 use super::common::{self, Console};
 use super::overrides::{self, ModelOverrides};
-use crate::compare::{check, compare, page, AtSetting, CompareMode};
+use crate::compare::{check, compare, AtSetting, CompareMode};
+use crate::pages::compare as page;
 use crate::report::{text_table, OutputSet};
 use crate::scenario::{is_valid_name, Scenario};
 use crate::units::{parse_quantity, Dimension, UnitSystem};

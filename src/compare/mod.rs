@@ -4,7 +4,6 @@
 //! `[[variant]]`s ([`crate::scenario::Scenario::cases`]).
 
 pub mod diff;
-pub mod page;
 
 use crate::dynamics::RunSpec;
 use crate::evaluate::{model_at, HotSetting};

@@ -6,7 +6,7 @@ use super::{provenance, HtmlReport, OutputSet};
 use crate::scenario::Scenario;
 
 /// One chart of a page: its SVG file name, its caption on the page, and the SVG.
-pub(crate) type PageChart = (&'static str, &'static str, String);
+pub type PageChart = (&'static str, &'static str, String);
 
 /// A report page of a job on `scenario`: titled `title`, with the job header (scenario name
 /// and today's UTC date, on screen and on every printed page) and the scenario's description.
@@ -20,7 +20,7 @@ pub fn job_page(title: &str, scenario: &Scenario) -> HtmlReport {
 
 /// End `page` with a "Charts" section of `charts` and the provenance line, and add it as
 /// `html_file` to `files`, with each chart also as its own SVG file.
-pub(crate) fn add_chart_page(
+pub fn add_chart_page(
     mut page: HtmlReport,
     charts: Vec<PageChart>,
     scenario: &Scenario,

@@ -2,8 +2,8 @@
 //! downward, the torque chart, DR and slide margin against bit depth with and without the
 //! HOT, the recommendation and per-depth tables) and `plan.json`.
 
-use super::{provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::plan::{PlanRecommendation, SectionPlan};
+use crate::report::{provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
 
@@ -319,7 +319,7 @@ pub fn plan_files(
     measured: &[(f64, f64)],
     files: &mut OutputSet,
 ) -> Result<(), ReportError> {
-    let mut page = super::job_page(&format!("Section plan: {}", scenario.name), scenario);
+    let mut page = crate::report::job_page(&format!("Section plan: {}", scenario.name), scenario);
     let best = plan.recommendations.first();
     page.key_values(&[
         (

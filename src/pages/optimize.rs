@@ -1,10 +1,12 @@
 //! The placement report of `hotadvisor optimize`: `index.html` (self-contained, SVGs
 //! inline) and `optimize.json`.
 
-use super::simulate_page::{amplitude_chart, friction_chart, time_chart};
-use super::{provenance, HeatMap, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use super::simulate::{amplitude_chart, friction_chart, time_chart};
 use crate::buckling::PlacementBuckling;
 use crate::optimise::{DrMap, OptimiseResult, Recommendation};
+use crate::report::{
+    provenance, HeatMap, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
+};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
 
@@ -266,7 +268,7 @@ pub fn optimize_files(
     coupling_threshold: f64,
     files: &mut OutputSet,
 ) -> Result<(), ReportError> {
-    let mut page = super::job_page(
+    let mut page = crate::report::job_page(
         &format!("HOT placement report: {}", scenario.name),
         scenario,
     );

@@ -1,8 +1,10 @@
 //! The files of `hotadvisor static`: per-node CSV, well path, tension, normal force and the
 //! drag (broomstick) chart, and a JSON summary with provenance.
 
-use super::job_page::{add_chart_page, job_page, PageChart};
-use super::{csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::report::{add_chart_page, job_page, PageChart};
+use crate::report::{
+    csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
+};
 use crate::scenario::Scenario;
 use crate::statics::StaticAnalysis;
 use crate::units::{format_force, format_length, format_torque};

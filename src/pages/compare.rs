@@ -1,9 +1,9 @@
 //! The comparison report: `compare.html` (self-contained: table and bar charts inline) and
 //! `compare.json`, plus the table rows the terminal shows.
 
-use super::diff::differences;
-use super::{CompareMode, Comparison, ComparisonRow};
-use crate::report::optimize_page::buckling_cell;
+use super::optimize::buckling_cell;
+use crate::compare::diff::differences;
+use crate::compare::{CompareMode, Comparison, ComparisonRow};
 use crate::report::{
     bha_strip_svg, provenance, BarChart, HtmlReport, Marker, OutputSet, ReportError,
 };
