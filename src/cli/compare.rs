@@ -5,7 +5,7 @@ use super::common::{self, Console};
 use super::overrides::{self, ModelOverrides};
 use crate::compare::{check, compare, AtSetting, CompareMode};
 use crate::pages::compare as page;
-use crate::report::{text_table, OutputSet};
+use crate::report::text_table;
 use crate::scenario::{is_valid_name, Scenario};
 use crate::units::{parse_quantity, Dimension, UnitSystem};
 use anyhow::{anyhow, bail, Result};
@@ -217,12 +217,11 @@ pub fn run(args: CompareArgs) -> Result<()> {
         result.wall_s
     ));
     console.line(text_table(&page::HEADERS, &page::table_rows(&result)));
-    let mut files = OutputSet::new();
-    page::compare_files(&name, &cases, &result, &mut files)?;
-    files.commit(&dir)?;
+    let page = page::compare_page(&name, &cases, &result)?;
+    page.files.commit(&dir)?;
     console.line(format!("report: {}", dir.join("compare.html").display()));
     if let Some(target) = &args.json {
-        common::write_json(target, &page::compare_json(&cases, &result))?;
+        common::write_json(target, &page.json)?;
     }
     if result.interrupted {
         return Err(common::Exit::interrupted(format!(

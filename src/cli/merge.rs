@@ -53,7 +53,7 @@ pub fn run(args: MergeArgs) -> Result<()> {
             .into());
         }
         Some(d) => d.clone(),
-        None => trend::today_utc(),
+        None => crate::report::today_utc(),
     };
     let console = Console::new(&None, args.quiet);
     let merged = sweep::merge(&args.files)?;

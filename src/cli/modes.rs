@@ -6,10 +6,10 @@ use super::overrides::{self, ModelOverrides};
 use crate::dynamics::BitMode;
 use crate::evaluate::model_at;
 use crate::modal::{AxialChain, ResonanceRule};
-use crate::report::{provenance, text_table, LineChart, Marker, OutputSet, Series, SeriesStyle};
+use crate::pages::modes::{self as modes_page, ModesInBand};
+use crate::report::text_table;
 use anyhow::Result;
 use clap::Args;
-use serde_json::json;
 use std::path::PathBuf;
 
 /// Axial natural frequencies and their bit participation.
@@ -90,78 +90,24 @@ pub fn run(args: ModesArgs) -> Result<()> {
         scenario.dynamics.bit,
         modes.len()
     ));
-    let rows: Vec<Vec<String>> = modes
-        .iter()
-        .enumerate()
-        .map(|(i, m)| {
-            let c = m.bit_hot_coupling(hot);
-            vec![
-                (i + 1).to_string(),
-                format!("{:.3}", m.frequency_hz),
-                format!("{:.3}", m.bit_participation()),
-                format!("{c:.3}"),
-                if c >= threshold {
-                    "strong".into()
-                } else {
-                    String::new()
-                },
-            ]
-        })
-        .collect();
+    let table = ModesInBand {
+        modes: &modes,
+        placement_m: placement,
+        band_hz: (lo, hi),
+        hot_node: hot,
+        coupling_threshold: threshold,
+    };
     console.line(text_table(
-        &[
-            "mode",
-            "frequency (Hz)",
-            "bit participation",
-            "bit·HOT coupling",
-            "",
-        ],
-        &rows,
+        &modes_page::HEADERS,
+        &modes_page::mode_rows(&table),
     ));
-    let mut chart = LineChart::new(
-        &format!(
-            "Axial modes: {} (HOT {:.0} m from bit)",
-            scenario.name, placement
-        ),
-        "Frequency (Hz)",
-        "Participation (max |φ| = 1)",
-    );
-    chart.series.push(Series::new(
-        "bit participation",
-        modes
-            .iter()
-            .map(|m| (m.frequency_hz, m.bit_participation()))
-            .collect(),
-        SeriesStyle::Points,
-    ));
-    chart.series.push(Series::new(
-        "bit·HOT coupling",
-        modes
-            .iter()
-            .map(|m| (m.frequency_hz, m.bit_hot_coupling(hot)))
-            .collect(),
-        SeriesStyle::Points,
-    ));
-    chart
-        .horizontal_markers
-        .push(Marker::new(threshold, "resonance coupling threshold"));
-    chart
-        .vertical_markers
-        .push(Marker::new(scenario.hot.frequency_hz, "HOT frequency"));
-    let value = json!({
-        "scenario": scenario.name,
-        "placement_m": placement,
-        "band_Hz": [lo, hi],
-        "coupling_threshold": threshold,
-        "modes": modes.iter().map(|m| json!({"frequency_Hz": m.frequency_hz, "bit_participation": m.bit_participation(), "bit_hot_coupling": m.bit_hot_coupling(hot)})).collect::<Vec<_>>(),
-        "provenance": provenance::provenance(&scenario),
-    });
-    let mut files = OutputSet::new();
-    files.add("modes.svg", chart.to_svg()?.into_bytes());
-    files.add("modes.json", serde_json::to_vec_pretty(&value)?);
-    args.output
-        .commit(&files, &scenario, "modes.svg, modes.json", &console, || {
-            value
-        })?;
+    let page = modes_page::modes_page(&scenario, &table)?;
+    args.output.commit(
+        &page.files,
+        &scenario,
+        "modes.svg, modes.json",
+        &console,
+        || page.json,
+    )?;
     Ok(())
 }

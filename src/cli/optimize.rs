@@ -5,7 +5,7 @@ use super::overrides::ModelOverrides;
 use crate::modal::ResonanceRule;
 use crate::optimise::{optimise, OptimiseOptions};
 use crate::pages::optimize as optimize_page;
-use crate::report::{text_table, OutputSet};
+use crate::report::text_table;
 use anyhow::{anyhow, Result};
 use clap::Args;
 use std::path::PathBuf;
@@ -108,13 +108,10 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         .optimize
         .resonance_coupling
         .unwrap_or(ResonanceRule::DEFAULT_COUPLING);
-    let mut files = OutputSet::new();
-    optimize_page::optimize_files(&scenario, &result, threshold, &mut files)?;
+    let page = optimize_page::optimize_page(&scenario, &result, threshold)?;
     let dir = args
         .output
-        .commit(&files, &scenario, "index.html", &console, || {
-            optimize_page::optimize_json(&scenario, &result)
-        })?;
+        .commit(&page.files, &scenario, "index.html", &console, || page.json)?;
     if result.interrupted {
         return Err(common::Exit::interrupted(format!(
             "the best results so far are in {}",

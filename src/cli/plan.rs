@@ -7,7 +7,7 @@ use crate::limits::MAX_HOOK_LOAD_N;
 use crate::measured::read_measured_files;
 use crate::pages::plan as plan_page;
 use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
-use crate::report::{text_table, OutputSet};
+use crate::report::text_table;
 use crate::scenario::PlanObjective;
 use crate::units::{parse_quantity, Dimension, UnitSystem};
 use anyhow::{anyhow, Result};
@@ -202,15 +202,10 @@ pub fn run(args: PlanArgs) -> Result<()> {
             console.line(text_table(&plan_page::PER_DEPTH_HEADERS, &plan_page::per_depth_rows(best)));
         }
     }
-    let mut files = OutputSet::new();
-    plan_page::plan_files(&scenario, &plan, &measured, &mut files)?;
+    let page = plan_page::plan_page(&scenario, &plan, &measured)?;
     let dir = args
         .output
-        .commit(&files, &scenario, "plan.html", &console, || {
-            let mut value = plan_page::plan_json(&scenario, &plan);
-            value["wall_s"] = serde_json::json!(plan.wall_s);
-            value
-        })?;
+        .commit(&page.files, &scenario, "plan.html", &console, || page.json)?;
     if plan.interrupted {
         return Err(Exit::interrupted(format!(
             "the best placement so far is in {}",

@@ -6,7 +6,7 @@ use crate::dynamics::RunSpec;
 use crate::evaluate::{evaluate, HotSetting};
 use crate::limits::{MAX_DURATION_S, MAX_FREQUENCY_HZ};
 use crate::pages::simulate as simulate_page;
-use crate::report::{text_table, OutputSet};
+use crate::report::text_table;
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
@@ -137,11 +137,10 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     ));
     let rows = simulate_page::summary_rows(&result);
     console.line(text_table(&["quantity", "value"], &rows));
-    let mut files = OutputSet::new();
-    simulate_page::simulate_files(&scenario, &result, &mut files)?;
+    let page = simulate_page::simulate_page(&scenario, &result)?;
     args.output
-        .commit(&files, &scenario, "simulate.html", &console, || {
-            simulate_page::simulate_json(&scenario, &result)
+        .commit(&page.files, &scenario, "simulate.html", &console, || {
+            page.json
         })?;
     Ok(())
 }

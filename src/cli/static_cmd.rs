@@ -3,7 +3,7 @@
 
 use super::common;
 use crate::pages::static_page;
-use crate::report::{text_table, OutputSet};
+use crate::report::text_table;
 use crate::statics::StaticAnalysis;
 use anyhow::Result;
 use clap::Args;
@@ -58,14 +58,13 @@ pub fn run(args: StaticArgs) -> Result<()> {
     for w in analysis.buckling.warnings() {
         console.warn(w);
     }
-    let mut files = OutputSet::new();
-    static_page::static_files(&scenario, &analysis, &mut files)?;
+    let page = static_page::static_page(&scenario, &analysis)?;
     args.output.commit(
-        &files,
+        &page.files,
         &scenario,
         " (static.html, static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg, static.json)",
         &console,
-        || static_page::static_json(&scenario, &analysis),
+        || page.json,
     )?;
     Ok(())
 }

@@ -1,6 +1,7 @@
 //! `hotadvisor sweep-trend`: the DR trend across sweeps from `merge --history` files.
 
 use super::common::Console;
+use crate::pages::trend as trend_page;
 use crate::report::{text_table, write_atomic};
 use crate::sweep::trend;
 use anyhow::{Context, Result};
@@ -37,7 +38,7 @@ pub fn run(args: SweepTrendArgs) -> Result<()> {
             args.history[0].display()
         );
     }
-    let (chart, note) = trend::trend_chart(&entries);
+    let (chart, note) = trend_page::trend_chart(&entries);
     if let Some(note) = note {
         console.warn(note);
     }
@@ -46,31 +47,9 @@ pub fn run(args: SweepTrendArgs) -> Result<()> {
         .clone()
         .unwrap_or_else(|| args.history[0].with_file_name("trend.svg"));
     write_atomic(&output, chart.to_svg()?.as_bytes()).context("writing the trend chart")?;
-    let mut rows = Vec::new();
-    for e in &entries {
-        for s in &e.schemes {
-            rows.push(vec![
-                e.date.clone(),
-                e.label.clone().unwrap_or_default(),
-                e.sweep.scenario.clone(),
-                s.scheme.clone(),
-                s.evaluated.to_string(),
-                format!("{:.2}", 100.0 * s.best_dr),
-                format!("{:.2}", 100.0 * s.mean_dr),
-            ]);
-        }
-    }
     console.line(text_table(
-        &[
-            "date",
-            "label",
-            "scenario",
-            "scheme",
-            "points",
-            "best DR %",
-            "mean DR %",
-        ],
-        &rows,
+        &trend_page::HISTORY_HEADERS,
+        &trend_page::history_rows(&entries),
     ));
     console.line(format!("trend chart: {}", output.display()));
     Ok(())

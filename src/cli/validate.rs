@@ -3,13 +3,13 @@
 
 use super::common::{self, Console};
 use crate::dynamics::FrictionScheme;
-use crate::measured::{is_witsml, read_measured_files, LogKind, MeasuredLog};
-use crate::report::{provenance, text_table, LineChart, OutputSet, Series, SeriesStyle};
+use crate::measured::{is_witsml, read_measured_files, LogKind};
+use crate::pages::{validate as validate_page, Page};
+use crate::report::text_table;
 use crate::units::format_force;
-use crate::validate::{validate, ValidateOptions, Validation};
+use crate::validate::{validate, ValidateOptions};
 use anyhow::{anyhow, Result};
 use clap::Args;
-use serde_json::json;
 use std::path::PathBuf;
 
 /// Predicted against measured hook load, per friction scheme: MRE, RMSE and a chart.
@@ -101,25 +101,10 @@ pub fn run(args: ValidateArgs) -> Result<()> {
         "Validation of {} against {} ({against})",
         scenario.name, v.source
     ));
-    let rows: Vec<Vec<String>> = v
-        .schemes
-        .iter()
-        .map(|s| match (s.mre, s.rmse_n) {
-            (Some(mre), Some(rmse)) => vec![
-                s.scheme.to_string(),
-                format!("{mre:.4}"),
-                format_force(rmse),
-                s.method.to_string(),
-            ],
-            _ => vec![
-                s.scheme.to_string(),
-                "-".into(),
-                "-".into(),
-                format!("failed: {}", s.error.as_deref().unwrap_or("?")),
-            ],
-        })
-        .collect();
-    console.line(text_table(&["scheme", "MRE", "RMSE", "prediction"], &rows));
+    console.line(text_table(
+        &validate_page::SCHEME_HEADERS,
+        &validate_page::scheme_rows(&v),
+    ));
     // Each distinct warning once, with the schemes it came from.
     let mut warnings: Vec<(&str, Vec<String>)> = Vec::new();
     for s in &v.schemes {
@@ -133,9 +118,8 @@ pub fn run(args: ValidateArgs) -> Result<()> {
     for (text, schemes) in warnings {
         console.warn(format!("{text} ({})", schemes.join(", ")));
     }
-    let value = validation_json(&v, &scenario);
-    let svg = chart(&v, &log, &scenario.name).to_svg()?;
-    write_report(&args, &scenario, &console, svg, &value)
+    let page = validate_page::validation_page(&v, &log, &scenario)?;
+    write_report(&args, &scenario, &console, page)
 }
 
 /// Writes validate.svg and validate.json (all or nothing), then `--json`.
@@ -143,104 +127,18 @@ fn write_report(
     args: &ValidateArgs,
     scenario: &crate::scenario::Scenario,
     console: &Console,
-    svg: String,
-    value: &serde_json::Value,
+    page: Page,
 ) -> Result<()> {
-    let mut files = OutputSet::new();
-    files.add("validate.svg", svg.into_bytes());
-    files.add(
-        "validate.json",
-        format!("{}\n", serde_json::to_string_pretty(value)?).into_bytes(),
-    );
     let dir = common::report_dir(&args.output.out, scenario);
-    files.commit(&dir)?;
+    page.files.commit(&dir)?;
     console.line(format!(
         "report: {}/ (validate.svg, validate.json)",
         dir.display()
     ));
     if let Some(target) = &args.output.json {
-        common::write_json(target, value)?;
+        common::write_json(target, &page.json)?;
     }
     Ok(())
-}
-
-fn validation_json(v: &Validation, scenario: &crate::scenario::Scenario) -> serde_json::Value {
-    let schemes: serde_json::Map<String, serde_json::Value> = v
-        .schemes
-        .iter()
-        .map(|s| {
-            let points: Vec<serde_json::Value> = s.points.iter().map(|p| json!({ "md_m": p.md_m, "time_s": p.time_s, "measured_N": p.measured_n, "predicted_N": p.predicted_n })).collect();
-            let entry = json!({ "mre": s.mre, "rmse_N": s.rmse_n, "method": s.method, "predicted_std_N": s.predicted_std_n, "error": s.error, "warnings": s.warnings, "points": points });
-            (s.scheme.to_string(), entry)
-        })
-        .collect();
-    json!({
-        "scenario": scenario.name,
-        "source": v.source,
-        "kind": v.kind,
-        "measured_points": v.measured_points,
-        "compared_points": v.compared_points,
-        "bit_md_m": v.bit_md_m,
-        "measured_mean_N": v.measured_mean_n,
-        "measured_std_N": v.measured_std_n,
-        "hook_load_definition": v.hook_load_definition,
-        "metrics": "mre = mean |pred - meas| / meas; rmse_N = sqrt(mean (pred - meas)^2) in N",
-        "schemes": schemes,
-        "provenance": provenance::provenance(scenario),
-    })
-}
-
-/// Every measured hook load and each scheme's prediction (kN), against depth or time.
-fn chart(v: &Validation, log: &MeasuredLog, name: &str) -> LineChart {
-    let x = |md: Option<f64>, t: Option<f64>| match v.kind {
-        LogKind::Depth => md.unwrap_or(f64::NAN),
-        LogKind::Time => t.unwrap_or(f64::NAN),
-    };
-    let x_label = if v.kind == LogKind::Depth {
-        "Bit depth (m MD)"
-    } else {
-        "Time (s)"
-    };
-    let mut chart = LineChart::new(
-        &format!("Hook load, measured and predicted: {name}"),
-        x_label,
-        "Hook load (kN)",
-    );
-    let measured: Vec<(f64, f64)> = log
-        .points
-        .iter()
-        .map(|p| (x(p.md_m, p.time_s), p.hook_load_n * 1e-3))
-        .collect();
-    let label = format!(
-        "measured ({} samples, {} compared)",
-        log.points.len(),
-        v.compared_points
-    );
-    chart
-        .series
-        .push(Series::new(&label, measured, SeriesStyle::Points));
-    for s in v.schemes.iter().filter(|s| !s.points.is_empty()) {
-        let mut points: Vec<(f64, f64)> = s
-            .points
-            .iter()
-            .map(|p| (x(p.md_m, p.time_s), p.predicted_n * 1e-3))
-            .collect();
-        points.sort_by(|a, b| a.0.total_cmp(&b.0));
-        if v.kind == LogKind::Time {
-            points = vec![points[0], points[points.len() - 1]];
-        }
-        let label = format!("{} (MRE {:.4})", s.scheme, s.mre.unwrap_or(f64::NAN));
-        chart.series.push(Series::new(
-            &label,
-            points,
-            if v.kind == LogKind::Time {
-                SeriesStyle::Dashed
-            } else {
-                SeriesStyle::Line
-            },
-        ));
-    }
-    chart
 }
 
 /// `validate` on a WITSML time log: the static soft-string pick-up (trip-out bins) and
@@ -253,7 +151,8 @@ fn run_trips(
     console: &Console,
     log: &crate::witsml::WitsmlLog,
 ) -> Result<()> {
-    use super::calibrate::trips::{choose_segments, overlay_chart, segment_row};
+    use super::calibrate::trips::choose_segments;
+    use crate::pages::calibrate::trips::segment_row;
     let trips = crate::witsml::measured::trip_log(
         log,
         crate::measured::trips::TripOptions::with_block_weight(0.0),
@@ -301,28 +200,8 @@ fn run_trips(
         p.mre,
         format_force(p.rms_n)
     ));
-    let value = json!({
-        "scenario": scenario.name,
-        "source": trips.source,
-        "kind": "trips",
-        "measured_points": p.points,
-        "compared_points": p.points,
-        "hook_load_definition": "axial force at node 0 (the surface) plus the block weight; pick-up for trip-out bins, slack-off for trip-in bins",
-        "metrics": "mre = mean |pred - meas| / meas over the bin medians; rmse_N = sample-weighted RMS of the bin medians in N",
-        "schemes": { "coulomb": { "mre": p.mre, "rmse_N": p.rms_n, "method": "static soft-string, pick-up / slack-off per trip direction" } },
-        "segments": p.segments,
-        "bins": p.bins,
-        "unreachable_bins": p.unreachable_bins,
-        "provenance": provenance::provenance(scenario),
-    });
-    let chart = overlay_chart(
-        &p.bins,
-        &format!(
-            "Hook load on trips, measured and predicted: {}",
-            scenario.name
-        ),
-    );
-    write_report(args, scenario, console, chart.to_svg()?, &value)
+    let page = validate_page::trips_page(&p, scenario, &trips.source)?;
+    write_report(args, scenario, console, page)
 }
 
 /// Depth bin width of `validate` on trips (m), as `calibrate friction-factor`'s default.

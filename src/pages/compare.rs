@@ -2,6 +2,7 @@
 //! `compare.json`, plus the table rows the terminal shows.
 
 use super::optimize::buckling_cell;
+use super::Page;
 use crate::compare::diff::differences;
 use crate::compare::{CompareMode, Comparison, ComparisonRow};
 use crate::report::{
@@ -202,16 +203,16 @@ fn chart(c: &Comparison, title: &str, y_label: &str, groups: &[Group]) -> BarCha
 }
 
 /// `compare.html` and `compare.json` for the comparison named `name`.
-pub fn compare_files(
+pub fn compare_page(
     name: &str,
     cases: &[(String, Scenario)],
     c: &Comparison,
-    files: &mut OutputSet,
-) -> Result<(), ReportError> {
+) -> Result<Page, ReportError> {
+    let mut files = OutputSet::new();
     let mut page = HtmlReport::for_job(
         &format!("BHA comparison: {name}"),
         name,
-        &crate::sweep::trend::today_utc(),
+        &crate::report::today_utc(),
     );
     let run = match c.mode {
         CompareMode::Optimise { budget } => format!("the optimiser's best setting for each case ({budget} reduced-time runs per case)"),
@@ -344,10 +345,6 @@ pub fn compare_files(
     }
     files.add("compare.html", page.to_html().into_bytes());
     let json = compare_json(cases, c);
-    let text = serde_json::to_string_pretty(&json).map_err(|cause| ReportError::Json {
-        target: "compare.json".into(),
-        cause,
-    })?;
-    files.add("compare.json", text.into_bytes());
-    Ok(())
+    files.add("compare.json", super::json_bytes(&json));
+    Ok(Page { files, json })
 }

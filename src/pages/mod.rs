@@ -1,17 +1,54 @@
-//! The pages of every command: each takes the library's result types and returns the files
-//! of its report (SVG, HTML, CSV, JSON bytes) and its JSON value, built from the widgets of
-//! [`crate::report`]; the CLI only calls a page and writes its files atomically.
+//! The pages of every command: each takes the library's result types and returns a [`Page`]
+//! (the files of its report folder as bytes, and its JSON value), built from the widgets of
+//! [`crate::report`]; the CLI only calls a page, prints its console lines and writes the
+//! files atomically.
 //!
-//! - [`optimize`]: `index.html` and `optimize.json` of `optimize` (recommendations, DR map,
-//!   frequency sweep, the best candidate's run, sensitivity).
-//! - [`plan`]: `plan.html` and `plan.json` of `plan` (roadmap, torque, DR and slide margin
-//!   against bit depth).
-//! - [`simulate`]: the CSVs, charts, `simulate.html` and `simulate.json` of `simulate`.
-//! - [`static_page`]: the CSV, charts, `static.html` and `static.json` of `static`.
-//! - [`compare`]: `compare.html` and `compare.json` of `compare` (cases side by side).
+//! - [`optimize`]: `index.html` and `optimize.json` (recommendations, DR map, frequency
+//!   sweep, the best candidate's run, sensitivity).
+//! - [`plan`]: `plan.html` and `plan.json` (roadmap, torque, DR and slide margin against bit
+//!   depth, per-depth tables).
+//! - [`simulate`]: the time-series and per-node CSVs, charts, `simulate.html`, `simulate.json`.
+//! - [`static_page`]: `static.csv`, the well path, tension, normal-force and drag charts,
+//!   `static.html`, `static.json`.
+//! - [`compare`]: `compare.html` and `compare.json` (cases side by side, strings, bar charts).
+//! - [`validate`]: `validate.svg` and `validate.json` (predicted against measured hook load).
+//! - [`calibrate`]: `calibrate-<law>.svg/.json/.toml` of the lab fits, and
+//!   `calibrate-friction-factor.svg/.json/.toml` (`.html` on trips).
+//! - [`modes`]: `modes.svg` and `modes.json` (axial modes and their coupling).
+//! - [`trend`]: the DR trend chart across sweeps and the history table.
 
+pub mod calibrate;
 pub mod compare;
+pub mod modes;
 pub mod optimize;
 pub mod plan;
 pub mod simulate;
 pub mod static_page;
+pub mod trend;
+pub mod validate;
+
+use crate::report::OutputSet;
+use serde_json::Value;
+
+/// What a command writes: the files of its report folder and the JSON value it prints with
+/// `--json`.
+#[derive(Debug, Clone)]
+pub struct Page {
+    /// The report folder's files, by relative name, in the order written.
+    pub files: OutputSet,
+    /// The JSON summary (the same value as the page's `.json` file).
+    pub json: Value,
+}
+
+/// `value` as pretty JSON bytes (the `.json` files of `static`, `simulate`, `plan`, `modes`).
+fn json_bytes(value: &Value) -> Vec<u8> {
+    serde_json::to_vec_pretty(value).unwrap_or_default()
+}
+
+/// `value` as pretty JSON bytes ending in a newline (the `.json` files of `validate` and
+/// `calibrate`).
+fn json_line_bytes(value: &Value) -> Vec<u8> {
+    let mut bytes = json_bytes(value);
+    bytes.push(b'\n');
+    bytes
+}

@@ -2,6 +2,7 @@
 //! inline) and `optimize.json`.
 
 use super::simulate::{amplitude_chart, friction_chart, time_chart};
+use super::Page;
 use crate::buckling::PlacementBuckling;
 use crate::optimise::{DrMap, OptimiseResult, Recommendation};
 use crate::report::{
@@ -261,13 +262,13 @@ fn convergence_chart(r: &OptimiseResult) -> LineChart {
     chart
 }
 
-/// All files of the placement report.
-pub fn optimize_files(
+/// All files of the placement report (`index.html`, `optimize.json`).
+pub fn optimize_page(
     scenario: &Scenario,
     r: &OptimiseResult,
     coupling_threshold: f64,
-    files: &mut OutputSet,
-) -> Result<(), ReportError> {
+) -> Result<Page, ReportError> {
+    let mut files = OutputSet::new();
     let mut page = crate::report::job_page(
         &format!("HOT placement report: {}", scenario.name),
         scenario,
@@ -441,9 +442,7 @@ pub fn optimize_files(
     );
     page.paragraph(&provenance::provenance_line(scenario));
     files.add("index.html", page.to_html().into_bytes());
-    files.add(
-        "optimize.json",
-        serde_json::to_vec_pretty(&optimize_json(scenario, r)).unwrap_or_default(),
-    );
-    Ok(())
+    let json = optimize_json(scenario, r);
+    files.add("optimize.json", super::json_bytes(&json));
+    Ok(Page { files, json })
 }

@@ -2,6 +2,7 @@
 //! downward, the torque chart, DR and slide margin against bit depth with and without the
 //! HOT, the recommendation and per-depth tables) and `plan.json`.
 
+use super::Page;
 use crate::plan::{PlanRecommendation, SectionPlan};
 use crate::report::{provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
@@ -312,13 +313,13 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
     })
 }
 
-/// `plan.html` and `plan.json` into `files`.
-pub fn plan_files(
+/// `plan.html` and `plan.json`; the JSON of `--json` adds the wall time (`wall_s`).
+pub fn plan_page(
     scenario: &Scenario,
     plan: &SectionPlan,
     measured: &[(f64, f64)],
-    files: &mut OutputSet,
-) -> Result<(), ReportError> {
+) -> Result<Page, ReportError> {
+    let mut files = OutputSet::new();
     let mut page = crate::report::job_page(&format!("Section plan: {}", scenario.name), scenario);
     let best = plan.recommendations.first();
     page.key_values(&[
@@ -459,9 +460,8 @@ pub fn plan_files(
     }
     page.paragraph(&provenance::provenance_line(scenario));
     files.add("plan.html", page.to_html().into_bytes());
-    files.add(
-        "plan.json",
-        serde_json::to_vec_pretty(&plan_json(scenario, plan)).unwrap_or_default(),
-    );
-    Ok(())
+    let mut json = plan_json(scenario, plan);
+    files.add("plan.json", super::json_bytes(&json));
+    json["wall_s"] = json!(plan.wall_s);
+    Ok(Page { files, json })
 }

@@ -2,6 +2,7 @@
 //! against time, the vibration-amplitude profile with the propagation extent, the friction
 //! profile with and without the HOT, and the JSON summary.
 
+use super::Page;
 use crate::dynamics::SimulationResult;
 use crate::report::{add_chart_page, job_page, PageChart};
 use crate::report::{
@@ -284,11 +285,8 @@ pub fn nodes_csv(r: &SimulationResult) -> String {
 }
 
 /// All files of `simulate`.
-pub fn simulate_files(
-    scenario: &Scenario,
-    r: &SimulationResult,
-    files: &mut OutputSet,
-) -> Result<(), ReportError> {
+pub fn simulate_page(scenario: &Scenario, r: &SimulationResult) -> Result<Page, ReportError> {
+    let mut files = OutputSet::new();
     if let Some(series) = &r.series {
         let rows: Vec<Vec<f64>> = (0..series.time_s.len())
             .map(|i| {
@@ -348,10 +346,8 @@ pub fn simulate_files(
     for w in &r.warnings {
         page.note(w);
     }
-    add_chart_page(page, charts, scenario, "simulate.html", files);
-    files.add(
-        "simulate.json",
-        serde_json::to_vec_pretty(&simulate_json(scenario, r)).unwrap_or_default(),
-    );
-    Ok(())
+    add_chart_page(page, charts, scenario, "simulate.html", &mut files);
+    let json = simulate_json(scenario, r);
+    files.add("simulate.json", super::json_bytes(&json));
+    Ok(Page { files, json })
 }

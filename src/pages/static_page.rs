@@ -1,6 +1,7 @@
 //! The files of `hotadvisor static`: per-node CSV, well path, tension, normal force and the
 //! drag (broomstick) chart, and a JSON summary with provenance.
 
+use super::Page;
 use crate::report::{add_chart_page, job_page, PageChart};
 use crate::report::{
     csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
@@ -257,11 +258,8 @@ pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
 }
 
 /// All files of the static report.
-pub fn static_files(
-    scenario: &Scenario,
-    analysis: &StaticAnalysis,
-    files: &mut OutputSet,
-) -> Result<(), ReportError> {
+pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Page, ReportError> {
+    let mut files = OutputSet::new();
     let mesh = &analysis.mesh;
     let per_m = analysis.normal_force_per_metre(&analysis.sliding);
     let rows: Vec<Vec<f64>> = (0..mesh.node_md_m.len())
@@ -320,8 +318,8 @@ pub fn static_files(
     for w in analysis.buckling.warnings() {
         page.note(&w);
     }
-    add_chart_page(page, charts, scenario, "static.html", files);
-    let json = serde_json::to_vec_pretty(&static_json(scenario, analysis)).unwrap_or_default();
-    files.add("static.json", json);
-    Ok(())
+    add_chart_page(page, charts, scenario, "static.html", &mut files);
+    let json = static_json(scenario, analysis);
+    files.add("static.json", super::json_bytes(&json));
+    Ok(Page { files, json })
 }

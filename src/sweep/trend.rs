@@ -1,8 +1,8 @@
 //! DR across sweeps: a history file of merged-sweep summaries (one JSON line per sweep,
-//! appended by `merge --history`) and the trend chart drawn from it.
+//! appended by `merge --history`); the trend chart drawn from it is in
+//! [`crate::pages::trend`].
 
 use super::{SweepError, SweepHeader, SweepRow};
-use crate::report::{LineChart, Series, SeriesStyle};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -147,67 +147,6 @@ fn parse_history(path: &Path, text: &str) -> Result<Vec<TrendEntry>, SweepError>
     Ok(out)
 }
 
-/// The trend chart: best and mean DR (%) per scheme against days since the first sweep, over
-/// the entries of the newest entry's scenario and grid (others are counted in the note).
-pub fn trend_chart(entries: &[TrendEntry]) -> (LineChart, Option<String>) {
-    let mut sorted: Vec<&TrendEntry> = entries.iter().collect();
-    sorted.sort_by_key(|e| days_of(&e.date).unwrap_or(0));
-    let newest = sorted
-        .last()
-        .map(|e| (e.sweep.scenario_sha256.clone(), e.sweep.grid_id.clone()));
-    let same: Vec<&TrendEntry> = sorted
-        .iter()
-        .copied()
-        .filter(|e| Some((e.sweep.scenario_sha256.clone(), e.sweep.grid_id.clone())) == newest)
-        .collect();
-    let skipped = sorted.len() - same.len();
-    let first_day = same.first().and_then(|e| days_of(&e.date)).unwrap_or(0);
-    let first_date = same.first().map_or(String::new(), |e| e.date.clone());
-    let scenario = same
-        .first()
-        .map_or(String::new(), |e| e.sweep.scenario.clone());
-    let mut chart = LineChart::new(
-        &format!("Drag reduction across sweeps: {scenario}"),
-        &format!("Days since {first_date}"),
-        "Drag reduction (%)",
-    );
-    let mut schemes: Vec<String> = Vec::new();
-    for e in &same {
-        for s in &e.schemes {
-            if !schemes.contains(&s.scheme) {
-                schemes.push(s.scheme.clone());
-            }
-        }
-    }
-    for scheme in &schemes {
-        let pick = |best: bool| -> Vec<(f64, f64)> {
-            same.iter()
-                .filter_map(|e| {
-                    let s = e
-                        .schemes
-                        .iter()
-                        .find(|s| &s.scheme == scheme && s.evaluated > 0)?;
-                    let x = (days_of(&e.date)? - first_day) as f64;
-                    Some((x, 100.0 * if best { s.best_dr } else { s.mean_dr }))
-                })
-                .collect()
-        };
-        chart.series.push(Series::new(
-            &format!("best DR, {scheme} (%)"),
-            pick(true),
-            SeriesStyle::Line,
-        ));
-        chart.series.push(Series::new(
-            &format!("mean DR, {scheme} (%)"),
-            pick(false),
-            SeriesStyle::Dashed,
-        ));
-    }
-    let note = (skipped > 0)
-        .then(|| format!("{skipped} history entr(ies) of other scenarios or grids are not drawn"));
-    (chart, note)
-}
-
 /// Days since 1970-01-01 of a `YYYY-MM-DD` date.
 pub fn days_of(date: &str) -> Option<i64> {
     let mut it = date.trim().splitn(3, '-');
@@ -250,14 +189,6 @@ pub fn days_of(date: &str) -> Option<i64> {
     Some(era * 146_097 + doe - 719_468)
 }
 
-/// Today's UTC date as `YYYY-MM-DD`.
-pub fn today_utc() -> String {
-    let secs = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_secs() as i64);
-    crate::witsml::format_iso8601(secs as f64)[..10].to_string()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -270,6 +201,6 @@ mod tests {
         for bad in ["2023-02-29", "2024-13-01", "2024-1-1", "yesterday"] {
             assert_eq!(days_of(bad), None, "{bad}");
         }
-        assert!(days_of(&today_utc()).is_some());
+        assert!(days_of(&crate::report::today_utc()).is_some());
     }
 }

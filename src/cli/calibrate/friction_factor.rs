@@ -4,14 +4,13 @@
 use super::super::common;
 use super::finish_outputs;
 use crate::calibrate::hook_load_fit::HookLoadFitOptions;
-use crate::calibrate::{fit_friction_factor, FrictionFactorFit, HookLoadOperation};
+use crate::calibrate::{fit_friction_factor, HookLoadOperation};
 use crate::measured::{is_witsml, read_measured_files};
-use crate::report::{provenance, text_table, LineChart, OutputSet, Series, SeriesStyle};
-use crate::units::{format_force, format_length};
+use crate::pages::calibrate::friction_factor as ff_page;
+use crate::report::text_table;
 use crate::units::{parse_quantity, Dimension, UnitSystem};
 use anyhow::Result;
 use clap::{Args, ValueEnum};
-use serde_json::json;
 use std::path::PathBuf;
 
 /// The operation the hook loads were measured in.
@@ -154,124 +153,21 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
         fit.source,
         scenario.name
     ));
-    let mut rows = vec![vec![
-        "friction factor (one for all)".to_string(),
-        format!("{:.4}", fit.friction_factor),
-    ]];
-    if fit.separate {
-        rows.push(vec![
-            "friction factor, cased".to_string(),
-            format!("{:.4}", fit.cased),
-        ]);
-        rows.push(vec![
-            "friction factor, open hole".to_string(),
-            format!("{:.4}", fit.open_hole),
-        ]);
-        rows.push(vec![
-            "RMSE, one factor".to_string(),
-            format_force(fit.single_rmse_n),
-        ]);
-    }
-    rows.push(vec!["RMSE".to_string(), format_force(fit.rmse_n)]);
-    rows.push(vec!["MRE".to_string(), format!("{:.4}", fit.mre)]);
-    console.line(text_table(&["quantity", "value"], &rows));
-    let point_rows: Vec<Vec<String>> = fit
-        .points
-        .iter()
-        .map(|p| {
-            vec![
-                format_length(p.md_m),
-                format_force(p.measured_n),
-                format_force(p.predicted_n),
-            ]
-        })
-        .collect();
     console.line(text_table(
-        &["bit depth", "measured", "predicted"],
-        &point_rows,
+        &["quantity", "value"],
+        &ff_page::result_rows(&fit),
     ));
-    let value = fit_json(&fit, &scenario);
-    let mut files = OutputSet::new();
-    files.add(
-        "calibrate-friction-factor.svg",
-        chart(&fit, &scenario.name).to_svg()?.into_bytes(),
-    );
-    files.add(
-        "calibrate-friction-factor.json",
-        format!("{}\n", serde_json::to_string_pretty(&value)?).into_bytes(),
-    );
-    files.add(
-        "calibrate-friction-factor.toml",
-        fit.scenario_fragment().into_bytes(),
-    );
+    console.line(text_table(
+        &ff_page::POINT_HEADERS,
+        &ff_page::point_rows(&fit),
+    ));
+    let page = ff_page::fit_page(&fit, &scenario)?;
     console.line(format!("scenario fragment:\n{}", fit.scenario_fragment()));
     finish_outputs(
-        &files,
+        &page.files,
         &common::report_dir(&args.output.out, &scenario),
         &console,
         &args.output.json,
-        &value,
+        &page.json,
     )
-}
-
-fn fit_json(fit: &FrictionFactorFit, scenario: &crate::scenario::Scenario) -> serde_json::Value {
-    let points: Vec<serde_json::Value> = fit.points.iter().map(|p| json!({ "md_m": p.md_m, "measured_N": p.measured_n, "predicted_N": p.predicted_n, "count": p.count, "line": p.line })).collect();
-    json!({
-        "scenario": scenario.name,
-        "source": fit.source,
-        "operation": fit.operation.name(),
-        "friction_factor": fit.friction_factor,
-        "separate": fit.separate,
-        "friction_factor_cased": fit.cased,
-        "friction_factor_open_hole": fit.open_hole,
-        "rmse": fit.rmse_n,
-        "rmse_N": fit.rmse_n,
-        "rms_N": fit.rmse_n,
-        "samples": fit.samples,
-        "model_solves": fit.model_solves,
-        "mre": fit.mre,
-        "single_rmse_N": fit.single_rmse_n,
-        "block_weight_N": fit.block_weight_n,
-        "hook_load_definition": "axial force at node 0 (the surface) plus the block weight",
-        "points": points,
-        "provenance": provenance::provenance(scenario),
-    })
-}
-
-/// Measured and predicted hook load against bit depth (kN).
-fn chart(fit: &FrictionFactorFit, name: &str) -> LineChart {
-    let mut sorted = fit.points.clone();
-    sorted.sort_by(|a, b| a.md_m.total_cmp(&b.md_m));
-    let label = if fit.separate {
-        format!(
-            "predicted, μ cased {:.3}, open hole {:.3}",
-            fit.cased, fit.open_hole
-        )
-    } else {
-        format!("predicted, μ = {:.3}", fit.friction_factor)
-    };
-    let mut chart = LineChart::new(
-        &format!(
-            "Friction-factor calibration ({}): {name}",
-            fit.operation.name()
-        ),
-        "Bit depth (m MD)",
-        "Hook load (kN)",
-    );
-    chart.series.push(Series::new(
-        "measured",
-        sorted
-            .iter()
-            .map(|p| (p.md_m, p.measured_n * 1e-3))
-            .collect(),
-        SeriesStyle::Points,
-    ));
-    chart.series.push(Series::line(
-        &label,
-        sorted
-            .iter()
-            .map(|p| (p.md_m, p.predicted_n * 1e-3))
-            .collect(),
-    ));
-    chart
 }

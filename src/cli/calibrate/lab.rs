@@ -5,17 +5,15 @@ use super::super::common::Console;
 use super::{finish_outputs, lab_report_dir, LabOutput};
 use crate::calibrate::{
     fit_dahl, fit_dieterich_ruina, fit_empirical, read_sliding_lab, read_vibration_lab,
-    CalibrationError, DahlFitOptions, DrFitOptions, EmpiricalFit,
+    CalibrationError, DahlFitOptions, DrFitOptions,
 };
-use crate::friction::{DieterichRuina, EmpiricalReading};
-use crate::report::{text_table, LineChart, OutputSet, Series, SeriesStyle};
+use crate::friction::EmpiricalReading;
+use crate::pages::calibrate::lab as lab_page;
+use crate::pages::Page;
+use crate::report::text_table;
 use anyhow::{anyhow, Result};
 use clap::{Args, ValueEnum};
-use serde_json::json;
 use std::path::{Path, PathBuf};
-
-/// Points drawn on each fitted curve.
-const CURVE_POINTS: usize = 60;
 
 /// Fit the D-R steady-state law (MODEL.md Section 6 law 2) to a steady-sliding lab table.
 #[derive(Debug, Args)]
@@ -115,16 +113,6 @@ fn in_file(path: &Path) -> impl Fn(CalibrationError) -> anyhow::Error + '_ {
     }
 }
 
-fn svg(chart: &LineChart) -> Result<Vec<u8>> {
-    Ok(chart.to_svg()?.into_bytes())
-}
-
-fn json_bytes(value: &serde_json::Value) -> Result<Vec<u8>> {
-    let mut text = serde_json::to_string_pretty(value)?;
-    text.push('\n');
-    Ok(text.into_bytes())
-}
-
 /// Run `calibrate dr`.
 pub fn run_dr(args: DrArgs) -> Result<()> {
     let console = Console::new(&args.output.json, false);
@@ -136,7 +124,6 @@ pub fn run_dr(args: DrArgs) -> Result<()> {
         ..DrFitOptions::default()
     };
     let fit = fit_dieterich_ruina(&points, options).map_err(in_file(&args.data))?;
-    let l = &fit.law;
     console.line(format!(
         "Dieterich-Ruina law fitted to {} ({} points, velocities {}–{} mm/s)",
         args.data.display(),
@@ -144,83 +131,18 @@ pub fn run_dr(args: DrArgs) -> Result<()> {
         fmt_range(&fit.data_points()).0,
         fmt_range(&fit.data_points()).1
     ));
-    let rows: Vec<Vec<String>> = [
-        ("mu_star", l.mu_star, DieterichRuina::PAPER.mu_star),
-        (
-            "v_star_mm_s",
-            l.v_star_mm_s,
-            DieterichRuina::PAPER.v_star_mm_s,
-        ),
-        ("a", l.a, DieterichRuina::PAPER.a),
-        ("b", l.b, DieterichRuina::PAPER.b),
-        ("c", l.c, DieterichRuina::PAPER.c),
-        ("eps_mm_s", l.eps_mm_s, DieterichRuina::PAPER.eps_mm_s),
-        ("RMSE", fit.rmse, fit.paper_rmse),
-    ]
-    .iter()
-    .map(|(name, fitted, paper)| {
-        vec![
-            name.to_string(),
-            format!("{fitted:.6}"),
-            format!("{paper:.6}"),
-        ]
-    })
-    .chain(std::iter::once(vec![
-        "R²".to_string(),
-        format!("{:.4}", fit.r_squared),
-        String::new(),
-    ]))
-    .collect();
-    console.line(text_table(
-        &["parameter", "fitted", "paper (MODEL.md §6)"],
-        &rows,
-    ));
+    console.line(text_table(&lab_page::DR_HEADERS, &lab_page::dr_rows(&fit)));
     if fit.c_at_bound {
         console.line("note: c ended at the edge of its search range [1e-4, 1e4]: the table would pull it further (see MODEL.md Section 6: 0.3–2.1 mm/s fixes little more than a level and a log-slope)");
     }
-    let value = json!({
-        "source": args.data.display().to_string(),
-        "mu_star": l.mu_star, "v_star_mm_s": l.v_star_mm_s, "a": l.a, "b": l.b, "c": l.c, "eps_mm_s": l.eps_mm_s,
-        "rmse": fit.rmse, "r_squared": fit.r_squared, "paper_rmse": fit.paper_rmse, "n_points": fit.n_points,
-        "free_v_star": fit.free_v_star, "free_eps": fit.free_eps, "sign_constrained": fit.sign_constrained, "c_at_bound": fit.c_at_bound,
-    });
-    let mut chart = LineChart::new(
-        &format!("Dieterich-Ruina fit: {}", file_name(&args.data)),
-        "Sliding velocity (mm/s)",
-        "Friction coefficient μ",
-    );
-    chart.series.push(Series::new(
-        "lab data",
-        fit.data_points(),
-        SeriesStyle::Points,
-    ));
-    chart.series.push(Series::line(
-        &format!("fitted law (RMSE {:.4})", fit.rmse),
-        fit.curve(CURVE_POINTS),
-    ));
-    let paper: Vec<(f64, f64)> = fit
-        .curve(CURVE_POINTS)
-        .iter()
-        .map(|&(v, _)| (v, DieterichRuina::PAPER.mu_mm_s(v)))
-        .collect();
-    chart.series.push(Series::new(
-        &format!("paper's law (RMSE {:.4})", fit.paper_rmse),
-        paper,
-        SeriesStyle::Dashed,
-    ));
+    let page = lab_page::dr_page(&fit, &args.data)?;
     write_fit(
-        "dr",
-        &chart,
-        &value,
+        page,
         &fit.scenario_fragment(),
         &args.output,
         &args.data,
         &console,
     )
-}
-
-fn empirical_json(fit: &EmpiricalFit) -> serde_json::Value {
-    json!({ "reading": reading_name(fit.reading), "k": fit.law.k, "c": fit.law.c, "rmse": fit.rmse, "r_squared": fit.r_squared, "rmse_log": fit.rmse_log })
 }
 
 /// Run `calibrate empirical`.
@@ -241,48 +163,13 @@ pub fn run_empirical(args: EmpiricalArgs) -> Result<()> {
         args.data.display(),
         primary.n_points
     ));
-    let rows: Vec<Vec<String>> = [&printed, &scaled]
-        .iter()
-        .map(|f| {
-            vec![
-                reading_name(f.reading).to_string(),
-                format!("{:.4}", f.law.k),
-                format!("{:.4}", f.law.c),
-                format!("{:.4}", f.rmse),
-                format!("{:.4}", f.r_squared),
-            ]
-        })
-        .collect();
-    console.line(text_table(&["reading", "k", "c", "RMSE", "R²"], &rows));
-    let mut value = empirical_json(primary);
-    value["source"] = json!(args.data.display().to_string());
-    value["n_points"] = json!(primary.n_points);
-    value["readings"] = json!([empirical_json(&printed), empirical_json(&scaled)]);
-    let mut chart = LineChart::new(
-        &format!(
-            "Empirical law fit ({} velocities): {}",
-            reading_name(primary.reading),
-            file_name(&args.data)
-        ),
-        "Velocity ratio ξ = va/vs",
-        "Mean vibrating friction coefficient μdf",
-    );
-    chart.series.push(Series::new(
-        "lab data",
-        primary.data_points(),
-        SeriesStyle::Points,
+    console.line(text_table(
+        &lab_page::EMPIRICAL_HEADERS,
+        &lab_page::empirical_rows(&[&printed, &scaled]),
     ));
-    chart.series.push(Series::line(
-        &format!(
-            "k·ξ^c, k = {:.4}, c = {:.4} (RMSE {:.4})",
-            primary.law.k, primary.law.c, primary.rmse
-        ),
-        primary.curve(CURVE_POINTS),
-    ));
+    let page = lab_page::empirical_page(primary, [&printed, &scaled], &args.data)?;
     write_fit(
-        "empirical",
-        &chart,
-        &value,
+        page,
         &primary.scenario_fragment(),
         &args.output,
         &args.data,
@@ -305,76 +192,22 @@ pub fn run_dahl(args: DahlArgs) -> Result<()> {
         "Dahl law fitted to {} ({} tests, {} velocities)",
         args.data.display(),
         fit.n_points,
-        reading_name(fit.reading)
+        lab_page::reading_name(fit.reading)
     ));
-    let mu0 = fit.mu0.map_or(
-        "per test (sliding_friction_N / normal_load_N)".to_string(),
-        |m| format!("{m:.4}"),
-    );
-    let rows = vec![
-        vec!["delta0_mm".to_string(), format!("{:.4}", fit.delta0_mm)],
-        vec!["mu0".to_string(), mu0],
-        vec!["RMSE".to_string(), format!("{:.4}", fit.rmse)],
-        vec!["R²".to_string(), format!("{:.4}", fit.r_squared)],
-    ];
-    console.line(text_table(&["parameter", "fitted"], &rows));
-    let test_rows: Vec<Vec<String>> = fit
-        .tests
-        .iter()
-        .map(|t| {
-            vec![
-                format!("{}", t.index + 1),
-                format!("{:.2}", t.velocity_ratio),
-                format!("{:.4}", t.measured_mu_df),
-                format!("{:.4}", t.simulated_mu_df),
-            ]
-        })
-        .collect();
     console.line(text_table(
-        &["test", "ξ", "measured μdf", "simulated μdf"],
-        &test_rows,
+        &lab_page::DAHL_HEADERS,
+        &lab_page::dahl_rows(&fit),
+    ));
+    console.line(text_table(
+        &lab_page::DAHL_TEST_HEADERS,
+        &lab_page::dahl_test_rows(&fit),
     ));
     if fit.at_search_bound {
         console.line("note: δ0 ended at the edge of its search range (1e-4 to 1e3 mm): the Dahl law cannot match this table (see the library documentation of DahlFit); keep the default δ0 = 0.1 mm or calibrate it from field data");
     }
-    let value = json!({
-        "source": args.data.display().to_string(), "reading": reading_name(fit.reading),
-        "delta0_mm": fit.delta0_mm, "mu0": fit.mu0, "rmse": fit.rmse, "r_squared": fit.r_squared, "n_points": fit.n_points,
-        "at_search_bound": fit.at_search_bound, "steps_per_cycle": fit.steps_per_cycle, "tests": fit.tests,
-    });
-    let mut chart = LineChart::new(
-        &format!(
-            "Dahl fit, δ0 = {:.3} mm: {}",
-            fit.delta0_mm,
-            file_name(&args.data)
-        ),
-        "Velocity ratio ξ = va/vs",
-        "Mean vibrating friction coefficient μdf",
-    );
-    chart.series.push(Series::new(
-        "lab data",
-        fit.data_points(),
-        SeriesStyle::Points,
-    ));
-    let simulated: Vec<(f64, f64)> = fit
-        .tests
-        .iter()
-        .map(|t| (t.velocity_ratio, t.simulated_mu_df))
-        .collect();
-    chart.series.push(Series::new(
-        &format!("simulated tests (RMSE {:.4})", fit.rmse),
-        simulated,
-        SeriesStyle::Points,
-    ));
-    chart.series.push(Series::new(
-        "simulated, mean test",
-        fit.curve(CURVE_POINTS),
-        SeriesStyle::Dashed,
-    ));
+    let page = lab_page::dahl_page(&fit, &args.data)?;
     write_fit(
-        "dahl",
-        &chart,
-        &value,
+        page,
         &fit.scenario_fragment(),
         &args.output,
         &args.data,
@@ -382,45 +215,22 @@ pub fn run_dahl(args: DahlArgs) -> Result<()> {
     )
 }
 
-/// Write `calibrate-<law>.svg/.json/.toml` to the lab report folder (atomically), print the
-/// scenario fragment, and honour `--json`.
+/// Write the fit's `calibrate-<law>.svg/.json/.toml` to the lab report folder (atomically),
+/// print the scenario fragment, and honour `--json`.
 fn write_fit(
-    law: &str,
-    chart: &LineChart,
-    value: &serde_json::Value,
+    page: Page,
     fragment: &str,
     output: &LabOutput,
     data: &Path,
     console: &Console,
 ) -> Result<()> {
-    let mut files = OutputSet::new();
-    files.add(&format!("calibrate-{law}.svg"), svg(chart)?);
-    files.add(&format!("calibrate-{law}.json"), json_bytes(value)?);
-    files.add(
-        &format!("calibrate-{law}.toml"),
-        fragment.as_bytes().to_vec(),
-    );
     console.line(format!("scenario fragment:\n{fragment}"));
     finish_outputs(
-        &files,
+        &page.files,
         &lab_report_dir(&output.out, data),
         console,
         &output.json,
-        value,
-    )
-}
-
-fn reading_name(reading: EmpiricalReading) -> &'static str {
-    match reading {
-        EmpiricalReading::AsPrinted => "as-printed",
-        EmpiricalReading::Scaled => "scaled",
-    }
-}
-
-fn file_name(path: &Path) -> String {
-    path.file_name().map_or_else(
-        || path.display().to_string(),
-        |n| n.to_string_lossy().into_owned(),
+        &page.json,
     )
 }
 
