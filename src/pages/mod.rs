@@ -27,7 +27,7 @@ pub mod static_page;
 pub mod trend;
 pub mod validate;
 
-use crate::report::OutputSet;
+use crate::report::{HtmlReport, OutputSet};
 use serde_json::Value;
 
 /// What a command writes: the files of its report folder and the JSON value it prints with
@@ -38,6 +38,30 @@ pub struct Page {
     pub files: OutputSet,
     /// The JSON summary (the same value as the page's `.json` file).
     pub json: Value,
+}
+
+/// `(x[i], scale·y[i])` for each index both columns have: a chart curve with its values
+/// converted for display (e.g. `1e-3` for N → kN).
+fn curve(x: &[f64], y: &[f64], scale: f64) -> Vec<(f64, f64)> {
+    x.iter().zip(y).map(|(&x, &y)| (x, y * scale)).collect()
+}
+
+/// A section of `page`: a level-2 `heading`, then `rows` as a table under `headers`, or the
+/// `empty` note when there are none. Returns whether the table was drawn.
+fn table_section(
+    page: &mut HtmlReport,
+    heading: &str,
+    headers: &[&str],
+    rows: &[Vec<String>],
+    empty: &str,
+) -> bool {
+    page.heading(2, heading);
+    if rows.is_empty() {
+        page.note(empty);
+    } else {
+        page.table(headers, rows);
+    }
+    !rows.is_empty()
 }
 
 /// `value` as pretty JSON bytes (the `.json` files of `static`, `simulate`, `plan`, `modes`).

@@ -329,14 +329,13 @@ pub fn optimize_page(
     if r.interrupted {
         page.note("The optimisation was interrupted: these are the best results found so far.");
     }
-    page.heading(2, "Recommendations");
-    if r.recommendations.is_empty() {
-        page.note("No feasible setting was found in the search box: widen the box or relax the constraints.");
-    } else {
-        page.table(
-            &RECOMMENDATION_HEADERS,
-            &recommendation_rows(&r.recommendations),
-        );
+    if super::table_section(
+        &mut page,
+        "Recommendations",
+        &RECOMMENDATION_HEADERS,
+        &recommendation_rows(&r.recommendations),
+        "No feasible setting was found in the search box: widen the box or relax the constraints.",
+    ) {
         page.list(&buckling_details(&r.recommendations));
         page.paragraph("DR is the drag reduction rate 1 − D1/D0 of a reduced-time run. The DR range re-evaluates each recommendation over what the model does not know: the Dahl pre-sliding distance δ0, the excitation mode (external force or pressure pair) and, for dr+empirical, the reading of the lab table.");
     }

@@ -6,6 +6,7 @@ use super::Page;
 use crate::plan::{PlanRecommendation, SectionPlan};
 use crate::report::{provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
+use crate::statics::OperationLoads;
 use serde_json::{json, Value};
 
 const KN: f64 = 1e-3;
@@ -101,6 +102,34 @@ fn against_depth(plan: &SectionPlan, f: &dyn Fn(usize) -> f64) -> Vec<(f64, f64)
         .collect()
 }
 
+/// A load of one operation (N, or N·m for a torque), and its name on a chart.
+type Operation = (&'static str, fn(&OperationLoads) -> f64);
+
+/// Each of `operations` against bit depth (kN or kN·m across, depth down) as a line, then for
+/// each friction-factor line of the plan each of `lines`, dashed, named
+/// `<name>, open hole μ=<μ>`.
+fn add_operation_curves(
+    chart: &mut LineChart,
+    plan: &SectionPlan,
+    operations: &[Operation],
+    lines: &[Operation],
+) {
+    let r = &plan.roadmap;
+    for (name, load) in operations {
+        let points = against_depth(plan, &|i| load(&r[i].loads));
+        chart.series.push(Series::line(name, points));
+    }
+    for (k, mu) in plan.friction_factor_lines.iter().enumerate() {
+        for (name, load) in lines {
+            chart.series.push(Series::new(
+                &format!("{name}, open hole μ={mu}"),
+                against_depth(plan, &|i| load(&r[i].lines[k])),
+                SeriesStyle::Dashed,
+            ));
+        }
+    }
+}
+
 /// The roadmap: hook load (x) against bit depth (y, downward), every operation, the
 /// friction-factor lines, the sliding hook load with the HOT and the measured log.
 pub fn roadmap_chart(
@@ -115,38 +144,18 @@ pub fn roadmap_chart(
     );
     chart.y_inverted = true;
     chart.height = 640;
-    let curve = |f: &dyn Fn(usize) -> f64| against_depth(plan, f);
-    let r = &plan.roadmap;
-    chart
-        .series
-        .push(Series::line("trip out", curve(&|i| r[i].loads.trip_out_n)));
-    chart
-        .series
-        .push(Series::line("trip in", curve(&|i| r[i].loads.trip_in_n)));
-    chart.series.push(Series::line(
-        "sliding (planned WOB)",
-        curve(&|i| r[i].loads.sliding_n),
-    ));
-    chart.series.push(Series::line(
-        "rotating off bottom",
-        curve(&|i| r[i].loads.rotating_off_n),
-    ));
-    chart.series.push(Series::line(
-        "rotating on bottom",
-        curve(&|i| r[i].loads.rotating_on_n),
-    ));
-    for (k, mu) in plan.friction_factor_lines.iter().enumerate() {
-        chart.series.push(Series::new(
-            &format!("trip out, open hole μ={mu}"),
-            curve(&|i| r[i].lines[k].trip_out_n),
-            SeriesStyle::Dashed,
-        ));
-        chart.series.push(Series::new(
-            &format!("trip in, open hole μ={mu}"),
-            curve(&|i| r[i].lines[k].trip_in_n),
-            SeriesStyle::Dashed,
-        ));
-    }
+    add_operation_curves(
+        &mut chart,
+        plan,
+        &[
+            ("trip out", |l| l.trip_out_n),
+            ("trip in", |l| l.trip_in_n),
+            ("sliding (planned WOB)", |l| l.sliding_n),
+            ("rotating off bottom", |l| l.rotating_off_n),
+            ("rotating on bottom", |l| l.rotating_on_n),
+        ],
+        &[("trip out", |l| l.trip_out_n), ("trip in", |l| l.trip_in_n)],
+    );
     if let Some(best) = plan.recommendations.first() {
         chart.series.push(Series::new(
             "sliding with the HOT (recommendation 1)",
@@ -178,23 +187,15 @@ pub fn torque_chart(scenario: &Scenario, plan: &SectionPlan) -> LineChart {
         "Bit depth (m MD)",
     );
     chart.y_inverted = true;
-    let r = &plan.roadmap;
-    let curve = |f: &dyn Fn(usize) -> f64| against_depth(plan, f);
-    chart.series.push(Series::line(
-        "rotating off bottom",
-        curve(&|i| r[i].loads.torque_off_n_m),
-    ));
-    chart.series.push(Series::line(
-        "rotating on bottom",
-        curve(&|i| r[i].loads.torque_on_n_m),
-    ));
-    for (k, mu) in plan.friction_factor_lines.iter().enumerate() {
-        chart.series.push(Series::new(
-            &format!("on bottom, open hole μ={mu}"),
-            curve(&|i| r[i].lines[k].torque_on_n_m),
-            SeriesStyle::Dashed,
-        ));
-    }
+    add_operation_curves(
+        &mut chart,
+        plan,
+        &[
+            ("rotating off bottom", |l| l.torque_off_n_m),
+            ("rotating on bottom", |l| l.torque_on_n_m),
+        ],
+        &[("on bottom", |l| l.torque_on_n_m)],
+    );
     chart
 }
 
@@ -385,15 +386,13 @@ pub fn plan_page(
     if plan.interrupted {
         page.note("The search was interrupted: the best placement so far is shown, without the uncertainty band.");
     }
-    page.heading(2, "Recommended placement for the section");
-    if plan.recommendations.is_empty() {
-        page.note("No setting in the search box meets the resonance and WOB-fluctuation constraints at every depth: widen [optimize] or relax the constraints.");
-    } else {
-        page.table(
-            &RECOMMENDATION_HEADERS,
-            &recommendation_rows(&plan.recommendations),
-        );
-    }
+    super::table_section(
+        &mut page,
+        "Recommended placement for the section",
+        &RECOMMENDATION_HEADERS,
+        &recommendation_rows(&plan.recommendations),
+        "No setting in the search box meets the resonance and WOB-fluctuation constraints at every depth: widen [optimize] or relax the constraints.",
+    );
     page.heading(2, "Roadmap");
     page.svg("Hook load of every operation against bit depth (depth downward); dashed: friction-factor lines (open hole, cased factor held).", &roadmap_chart(scenario, plan, measured).to_svg()?);
     page.svg(

@@ -2,7 +2,7 @@
 //! against time, the vibration-amplitude profile with the propagation extent, the friction
 //! profile with and without the HOT, and the JSON summary.
 
-use super::Page;
+use super::{curve, Page};
 use crate::dynamics::SimulationResult;
 use crate::report::{add_chart_page, job_page, PageChart};
 use crate::report::{
@@ -60,6 +60,11 @@ pub fn simulate_json(scenario: &Scenario, r: &SimulationResult) -> Value {
 /// What the terminal and `simulate.html` say when the run stick-slips without the HOT.
 pub const STICK_SLIP_NOTE: &str = "with the D-R law at the planned ROP, steady sliding is unstable: the string stick-slips axially without the HOT (a real prediction of this friction law); D0 is the mean drag of a no-HOT run";
 
+/// Two forces (N) in kN and klbf, separated by `between`, e.g. `12.0 kN (2.70 klbf) / …`.
+fn forces(a_n: f64, between: &str, b_n: f64) -> String {
+    format!("{} {between} {}", format_force(a_n), format_force(b_n))
+}
+
 /// The summary table (quantity, value) shown in the terminal and on `simulate.html`.
 pub fn summary_rows(result: &SimulationResult) -> Vec<Vec<String>> {
     let p = &result.propagation;
@@ -82,11 +87,7 @@ pub fn summary_rows(result: &SimulationResult) -> Vec<Vec<String>> {
         ],
         vec![
             "drag without / with HOT".into(),
-            format!(
-                "{} / {}",
-                format_force(result.drag_without_hot_n),
-                format_force(result.drag_with_hot_n)
-            ),
+            forces(result.drag_without_hot_n, "/", result.drag_with_hot_n),
         ],
         vec![
             "propagation length".into(),
@@ -99,19 +100,11 @@ pub fn summary_rows(result: &SimulationResult) -> Vec<Vec<String>> {
         ],
         vec![
             "hook load static / mean".into(),
-            format!(
-                "{} / {}",
-                format_force(result.hook_load_static_n),
-                format_force(result.hook_load.mean)
-            ),
+            forces(result.hook_load_static_n, "/", result.hook_load.mean),
         ],
         vec![
             "hook load min .. max".into(),
-            format!(
-                "{} .. {}",
-                format_force(result.hook_load.min),
-                format_force(result.hook_load.max)
-            ),
+            forces(result.hook_load.min, "..", result.hook_load.max),
         ],
         vec![
             "WOB mean (gain)".into(),
@@ -143,14 +136,7 @@ pub fn summary_rows(result: &SimulationResult) -> Vec<Vec<String>> {
 /// Hook load and WOB against time.
 pub fn time_chart(scenario: &Scenario, r: &SimulationResult) -> Option<LineChart> {
     let series = r.series.as_ref()?;
-    let pts = |y: &[f64]| {
-        series
-            .time_s
-            .iter()
-            .zip(y)
-            .map(|(&t, &v)| (t, v * KN))
-            .collect::<Vec<_>>()
-    };
+    let pts = |y: &[f64]| curve(&series.time_s, y, KN);
     let mut chart = LineChart::new(
         &format!(
             "Hook load and WOB: {} ({}, Fa {:.1} kN, f {} Hz, D {:.0} m)",

@@ -1,7 +1,7 @@
 //! The files of `hotadvisor static`: per-node CSV, well path, tension, normal force and the
 //! drag (broomstick) chart, and a JSON summary with provenance.
 
-use super::Page;
+use super::{curve, Page};
 use crate::report::{add_chart_page, job_page, PageChart};
 use crate::report::{
     csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
@@ -134,12 +134,7 @@ pub fn well_path_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineCh
 /// Axial force along MD for sliding, pick-up and slack-off.
 pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
     let md = &analysis.mesh.node_md_m;
-    let curve = |t: &[f64]| {
-        md.iter()
-            .zip(t)
-            .map(|(&m, &t)| (m, t * KN))
-            .collect::<Vec<_>>()
-    };
+    let tension = |t: &[f64]| curve(md, t, KN);
     let mut chart = LineChart::new(
         &format!("Axial force along the string: {}", scenario.name),
         "MD (m)",
@@ -147,27 +142,20 @@ pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChar
     );
     chart.series.push(Series::line(
         "sliding with WOB",
-        curve(&analysis.sliding.node_tension_n),
+        tension(&analysis.sliding.node_tension_n),
     ));
     chart.series.push(Series::new(
         "pick-up (off bottom)",
-        curve(&analysis.pickup.node_tension_n),
+        tension(&analysis.pickup.node_tension_n),
         SeriesStyle::Dashed,
     ));
     chart.series.push(Series::new(
         "slack-off (off bottom)",
-        curve(&analysis.slackoff.node_tension_n),
+        tension(&analysis.slackoff.node_tension_n),
         SeriesStyle::Dashed,
     ));
     let limits = analysis.buckling.limits.tension_curves();
-    let limit = |t: &[f64]| {
-        limits
-            .md_m
-            .iter()
-            .zip(t)
-            .map(|(&m, &t)| (m, t * KN))
-            .collect::<Vec<_>>()
-    };
+    let limit = |t: &[f64]| curve(&limits.md_m, t, KN);
     chart.series.push(Series::new(
         "sinusoidal buckling limit",
         limit(&limits.sinusoidal_tension_n),
@@ -218,37 +206,25 @@ pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
         "Bit depth (m MD)",
         "Hook load (kN)",
     );
-    for curve in &chart_data.curves {
-        let points = chart_data
-            .bit_md_m
-            .iter()
-            .zip(&curve.hook_load_n)
-            .map(|(&d, &h)| (d, h * KN))
-            .collect();
-        let style = if curve.label.starts_with("slack") {
+    for drag in &chart_data.curves {
+        let points = curve(&chart_data.bit_md_m, &drag.hook_load_n, KN);
+        let style = if drag.label.starts_with("slack") {
             SeriesStyle::Dashed
         } else {
             SeriesStyle::Line
         };
-        chart.series.push(Series::new(&curve.label, points, style));
+        chart.series.push(Series::new(&drag.label, points, style));
     }
     let onset = &analysis.buckling_onset;
-    let curve = |h: &[f64]| {
-        onset
-            .bit_md_m
-            .iter()
-            .zip(h)
-            .map(|(&d, &h)| (d, h * KN))
-            .collect::<Vec<_>>()
-    };
+    let onset_curve = |h: &[f64]| curve(&onset.bit_md_m, h, KN);
     chart.series.push(Series::new(
         &format!("sinusoidal buckling onset (μ={:.3})", onset.friction_factor),
-        curve(&onset.sinusoidal_hook_load_n),
+        onset_curve(&onset.sinusoidal_hook_load_n),
         SeriesStyle::Points,
     ));
     chart.series.push(Series::new(
         &format!("helical buckling onset (μ={:.3})", onset.friction_factor),
-        curve(&onset.helical_hook_load_n),
+        onset_curve(&onset.helical_hook_load_n),
         SeriesStyle::Points,
     ));
     chart

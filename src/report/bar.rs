@@ -5,8 +5,9 @@ use plotters::series::DashedLineSeries;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::svg_util::{
-    chart_err, clamp_size, clean_text, draw_boxed_label, format_tick, hex, insert_desc,
-    no_data_text, ok, text_width, tick_label_len, Extent, FONT, MARKER_COLOURS, PALETTE,
+    chart_err, chart_frame, clamp_size, clean_text, draw_boxed_label, format_tick, hex,
+    insert_desc, no_data_text, ok, text_width, tick_label_len, Extent, FONT, MARKER_COLOURS,
+    PALETTE,
 };
 use super::{Marker, ReportError};
 
@@ -120,15 +121,7 @@ impl BarChart {
             let err = chart_err(&title);
             let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
             root.fill(&WHITE).map_err(&err)?;
-            let mut builder = ChartBuilder::on(&root);
-            builder
-                .margin(MARGIN)
-                .x_label_area_size(X_LABEL_AREA)
-                .y_label_area_size(y_area);
-            if !title.is_empty() {
-                builder.caption(&title, (FONT, 22).into_font().style(FontStyle::Bold));
-            }
-            let mut chart = builder
+            let mut chart = chart_frame(&root, &title, MARGIN, X_LABEL_AREA, y_area)
                 .build_cartesian_2d(0.0..xmax, lo..hi)
                 .map_err(&err)?;
             let yf = move |v: &f64| format_tick(*v, yspan);

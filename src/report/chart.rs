@@ -6,9 +6,9 @@ use plotters::series::DashedLineSeries;
 
 use super::downsample::{downsample_min_max, MAX_DRAWN_POINTS};
 use super::svg_util::{
-    chart_err, clamp_size, clean_text, corner, corner_ink, draw_boxed_label, format_tick, hex,
-    insert_desc, no_data_text, ok, text_width, tick_label_len, Extent, FONT, MARKER_COLOURS,
-    PALETTE, SHADE_COLOURS,
+    chart_err, chart_frame, clamp_size, clean_text, corner, corner_ink, draw_boxed_label,
+    format_tick, hex, insert_desc, label_axes, no_data_text, ok, text_width, tick_label_len,
+    Extent, FONT, MARKER_COLOURS, PALETTE, SHADE_COLOURS,
 };
 use super::ReportError;
 
@@ -282,32 +282,22 @@ impl LineChart {
             let err = chart_err(&title);
             let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
             root.fill(&WHITE).map_err(&err)?;
-            let mut builder = ChartBuilder::on(&root);
-            builder
-                .margin(MARGIN)
-                .x_label_area_size(X_LABEL_AREA)
-                .y_label_area_size(y_area);
-            if !title.is_empty() {
-                builder.caption(&title, (FONT, 22).into_font().style(FontStyle::Bold));
-            }
-            let mut chart = builder.build_cartesian_2d(x0..x1, y0..y1).map_err(&err)?;
+            let mut chart = chart_frame(&root, &title, MARGIN, X_LABEL_AREA, y_area)
+                .build_cartesian_2d(x0..x1, y0..y1)
+                .map_err(&err)?;
             let xf = move |v: &f64| format_tick(*v, xspan);
             let yf = move |v: &f64| format_tick(tf(*v), yspan);
-            chart
-                .configure_mesh()
-                .x_desc(clean_text(&self.x_label))
-                .y_desc(clean_text(&self.y_label))
-                .x_label_formatter(&xf)
-                .y_label_formatter(&yf)
-                .x_labels(10)
-                .y_labels(8)
-                .label_style((FONT, LABEL_FONT))
-                .axis_desc_style((FONT, 15))
-                .bold_line_style(RGBColor(205, 205, 205))
-                .light_line_style(RGBColor(244, 244, 244))
-                .axis_style(RGBColor(60, 60, 60))
-                .draw()
-                .map_err(&err)?;
+            label_axes(
+                &mut chart.configure_mesh(),
+                &self.x_label,
+                &self.y_label,
+                &xf,
+                &yf,
+            )
+            .bold_line_style(RGBColor(205, 205, 205))
+            .light_line_style(RGBColor(244, 244, 244))
+            .draw()
+            .map_err(&err)?;
 
             for (k, (a, b, label)) in shaded.iter().enumerate() {
                 let fill = SHADE_COLOURS[k % SHADE_COLOURS.len()].mix(0.22).filled();

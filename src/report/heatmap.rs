@@ -4,8 +4,8 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::svg_util::{
-    chart_err, clamp_size, clean_text, format_tick, hex, insert_desc, no_data_text, ok, text_width,
-    tick_label_len, Extent, FONT,
+    chart_err, clamp_size, clean_text, format_tick, hex, insert_desc, label_axes, no_data_text, ok,
+    text_width, tick_label_len, Extent, FONT,
 };
 use super::ReportError;
 
@@ -187,20 +187,15 @@ impl HeatMap {
                 .map_err(&err)?;
             let xf = move |v: &f64| format_tick(*v, xspan);
             let yf = move |v: &f64| format_tick(*v, yspan);
-            chart
-                .configure_mesh()
-                .disable_mesh()
-                .x_desc(clean_text(&self.x_label))
-                .y_desc(clean_text(&self.y_label))
-                .x_label_formatter(&xf)
-                .y_label_formatter(&yf)
-                .x_labels(10)
-                .y_labels(8)
-                .label_style((FONT, 13))
-                .axis_desc_style((FONT, 15))
-                .axis_style(RGBColor(60, 60, 60))
-                .draw()
-                .map_err(&err)?;
+            label_axes(
+                chart.configure_mesh().disable_mesh(),
+                &self.x_label,
+                &self.y_label,
+                &xf,
+                &yf,
+            )
+            .draw()
+            .map_err(&err)?;
             let mut rects = Vec::with_capacity(cells);
             for (ky, &iy) in ay.order.iter().enumerate() {
                 for (kx, &ix) in ax.order.iter().enumerate() {

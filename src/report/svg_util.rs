@@ -1,6 +1,8 @@
 //! Helpers shared by the charts: colours, text cleaning, ranges, tick labels, `<desc>` embedding.
 
+use plotters::chart::MeshStyle;
 use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::RGBColor;
@@ -11,6 +13,48 @@ use super::ReportError;
 pub(crate) const FONT: &str = "sans-serif";
 /// Values with a larger magnitude are treated like non-finite ones (not plottable).
 pub(crate) const MAX_ABS: f64 = 1e100;
+
+/// The frame of a cartesian chart on `root`: `margin` pixels round it, label areas of
+/// `x_area` pixels below and `y_area` pixels left of the plot, and `title` in bold above
+/// (no caption when it is empty).
+pub(crate) fn chart_frame<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    margin: u32,
+    x_area: u32,
+    y_area: u32,
+) -> ChartBuilder<'a, 'static, DB> {
+    let mut builder = ChartBuilder::on(root);
+    builder
+        .margin(margin)
+        .x_label_area_size(x_area)
+        .y_label_area_size(y_area);
+    if !title.is_empty() {
+        builder.caption(title, (FONT, 22).into_font().style(FontStyle::Bold));
+    }
+    builder
+}
+
+/// The labelled axes of a chart with numeric ticks on both: the axis titles, the tick
+/// formatters `xf` and `yf`, 10 ticks across and 8 up, 13 px tick labels, 15 px titles and a
+/// dark axis line.
+pub(crate) fn label_axes<'m, 'a, 'b, X: Ranged, Y: Ranged, DB: DrawingBackend>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+    x_label: &str,
+    y_label: &str,
+    xf: &'b dyn Fn(&X::ValueType) -> String,
+    yf: &'b dyn Fn(&Y::ValueType) -> String,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB> {
+    mesh.x_desc(clean_text(x_label))
+        .y_desc(clean_text(y_label))
+        .x_label_formatter(xf)
+        .y_label_formatter(yf)
+        .x_labels(10)
+        .y_labels(8)
+        .label_style((FONT, 13))
+        .axis_desc_style((FONT, 15))
+        .axis_style(RGBColor(60, 60, 60))
+}
 
 /// The grey, centred "no data" label an empty chart shows at `at` (data coordinates).
 pub(crate) fn no_data_text(at: (f64, f64)) -> Text<'static, (f64, f64), &'static str> {
