@@ -4,7 +4,8 @@
 //! The data flow (see README): scenario file → [`scenario::Scenario`] (validated, SI) →
 //! [`survey::Survey`] and [`string::Section`]s → [`string::Mesh`] → [`statics`] (tension and
 //! normal force) → [`dynamics`] (explicit time stepping with a friction scheme) → metrics →
-//! [`modal`] and constraints → [`optimise`] → [`report`].
+//! [`modal`] and constraints → [`optimise`] → [`pages`] (one per command, built from the
+//! widgets of [`report`]).
 //!
 //! Equation and section numbers in doc comments refer to `MODEL.md`.
 

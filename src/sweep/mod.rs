@@ -9,7 +9,8 @@
 //! - [`SweepFile`]: read a sweep file back (a partial last line from a hard kill is dropped).
 //! - [`merge`]: join shard files, checking scenario and grid, reporting missing and duplicate
 //!   points.
-//! - [`trend`]: a history of merged-sweep summaries and the DR trend chart.
+//! - [`trend`]: a history of merged-sweep summaries (the DR trend chart drawn from it is
+//!   [`crate::pages::trend`]).
 //!
 //! File format: line 1 is a [`SweepHeader`] object (`"hotadvisor_sweep": 1`), then one
 //! [`SweepRow`] object per line. No timestamps or timings are stored, so equal inputs give
