@@ -6,12 +6,12 @@ use super::{provenance, HtmlReport, OutputSet};
 use crate::scenario::Scenario;
 
 /// One chart of a page: its SVG file name, its caption on the page, and the SVG.
-pub(crate) type PageChart = (&'static str, &'static str, String);
+pub type PageChart = (&'static str, &'static str, String);
 
 /// A report page of a job on `scenario`: titled `title`, with the job header (scenario name
 /// and today's UTC date, on screen and on every printed page) and the scenario's description.
 pub fn job_page(title: &str, scenario: &Scenario) -> HtmlReport {
-    let mut page = HtmlReport::for_job(title, &scenario.name, &crate::sweep::trend::today_utc());
+    let mut page = HtmlReport::for_job(title, &scenario.name, &today_utc());
     if !scenario.description.is_empty() {
         page.paragraph(&scenario.description);
     }
@@ -20,7 +20,7 @@ pub fn job_page(title: &str, scenario: &Scenario) -> HtmlReport {
 
 /// End `page` with a "Charts" section of `charts` and the provenance line, and add it as
 /// `html_file` to `files`, with each chart also as its own SVG file.
-pub(crate) fn add_chart_page(
+pub fn add_chart_page(
     mut page: HtmlReport,
     charts: Vec<PageChart>,
     scenario: &Scenario,
@@ -36,4 +36,12 @@ pub(crate) fn add_chart_page(
     for (file, _, svg) in charts {
         files.add(file, svg.into_bytes());
     }
+}
+
+/// Today's UTC date as `YYYY-MM-DD`.
+pub fn today_utc() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs() as i64);
+    crate::witsml::format_iso8601(secs as f64)[..10].to_string()
 }

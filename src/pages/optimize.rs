@@ -1,10 +1,13 @@
 //! The placement report of `hotadvisor optimize`: `index.html` (self-contained, SVGs
 //! inline) and `optimize.json`.
 
-use super::simulate_page::{amplitude_chart, friction_chart, time_chart};
-use super::{provenance, HeatMap, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use super::simulate::{amplitude_chart, friction_chart, time_chart};
+use super::Page;
 use crate::buckling::PlacementBuckling;
 use crate::optimise::{DrMap, OptimiseResult, Recommendation};
+use crate::report::{
+    provenance, HeatMap, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
+};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
 
@@ -259,14 +262,14 @@ fn convergence_chart(r: &OptimiseResult) -> LineChart {
     chart
 }
 
-/// All files of the placement report.
-pub fn optimize_files(
+/// All files of the placement report (`index.html`, `optimize.json`).
+pub fn optimize_page(
     scenario: &Scenario,
     r: &OptimiseResult,
     coupling_threshold: f64,
-    files: &mut OutputSet,
-) -> Result<(), ReportError> {
-    let mut page = super::job_page(
+) -> Result<Page, ReportError> {
+    let mut files = OutputSet::new();
+    let mut page = crate::report::job_page(
         &format!("HOT placement report: {}", scenario.name),
         scenario,
     );
@@ -326,14 +329,13 @@ pub fn optimize_files(
     if r.interrupted {
         page.note("The optimisation was interrupted: these are the best results found so far.");
     }
-    page.heading(2, "Recommendations");
-    if r.recommendations.is_empty() {
-        page.note("No feasible setting was found in the search box: widen the box or relax the constraints.");
-    } else {
-        page.table(
-            &RECOMMENDATION_HEADERS,
-            &recommendation_rows(&r.recommendations),
-        );
+    if super::table_section(
+        &mut page,
+        "Recommendations",
+        &RECOMMENDATION_HEADERS,
+        &recommendation_rows(&r.recommendations),
+        "No feasible setting was found in the search box: widen the box or relax the constraints.",
+    ) {
         page.list(&buckling_details(&r.recommendations));
         page.paragraph("DR is the drag reduction rate 1 − D1/D0 of a reduced-time run. The DR range re-evaluates each recommendation over what the model does not know: the Dahl pre-sliding distance δ0, the excitation mode (external force or pressure pair) and, for dr+empirical, the reading of the lab table.");
     }
@@ -439,9 +441,7 @@ pub fn optimize_files(
     );
     page.paragraph(&provenance::provenance_line(scenario));
     files.add("index.html", page.to_html().into_bytes());
-    files.add(
-        "optimize.json",
-        serde_json::to_vec_pretty(&optimize_json(scenario, r)).unwrap_or_default(),
-    );
-    Ok(())
+    let json = optimize_json(scenario, r);
+    files.add("optimize.json", super::json_bytes(&json));
+    Ok(Page { files, json })
 }
