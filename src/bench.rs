@@ -2,8 +2,8 @@
 //! friction scheme on a scenario, the wall time of the paper's full run (120 s at
 //! dt = 1e-4 s, h = 5 m), and the wall time of the section plan (MODEL.md Section 13).
 
+use crate::analysis::{with_origin, EvaluationError};
 use crate::dynamics::{run, DynamicModel, FrictionScheme, RunSpec, Stepper, TimeStep};
-use crate::evaluate::{with_origin, EvaluationError};
 use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
 use crate::scenario::Scenario;
 use serde::Serialize;
@@ -90,7 +90,7 @@ pub struct BenchOptions {
 /// Run the benchmark on one core (the caller decides the thread pool; this is serial).
 pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, BenchError> {
     let (mesh, model): (_, DynamicModel) =
-        crate::evaluate::model_at(scenario, scenario.hot.placement_from_bit_m)?;
+        crate::analysis::model_at(scenario, scenario.hot.placement_from_bit_m)?;
     let base = RunSpec {
         duration_s: options.simulated_s,
         averaging_s: options.simulated_s.min(1.0),

@@ -2,21 +2,21 @@
 //! drilling, from a hybrid-friction axial drillstring model.
 //!
 //! The data flow (see README): scenario file → [`scenario::Scenario`] (validated, SI) →
+//! [`analysis`] (the scenario turned into the physics modules' plain inputs) →
 //! [`survey::Survey`] and [`string::Section`]s → [`string::Mesh`] → [`statics`] (tension and
 //! normal force) → [`dynamics`] (explicit time stepping with a friction scheme) → metrics →
 //! [`modal`] and constraints → [`optimise`] → [`report`].
 //!
 //! Equation and section numbers in doc comments refer to `MODEL.md`.
 
+pub mod analysis;
 pub mod bench;
 pub mod buckling;
 pub mod calibrate;
 pub mod cli;
 pub mod compare;
 pub mod dynamics;
-pub mod evaluate;
 pub mod friction;
-pub mod guards;
 pub mod interrupt;
 pub mod limits;
 pub mod measured;

@@ -30,9 +30,9 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::analysis::{evaluate, HotSetting};
 use crate::calibrate::{mean_relative_error, rmse};
 use crate::dynamics::{FrictionScheme, RunSpec};
-use crate::evaluate::{evaluate, HotSetting};
 use crate::measured::{LogKind, MeasuredLog, MeasuredPoint};
 use crate::scenario::Scenario;
 use crate::statics::{solve, TripMode};

@@ -227,7 +227,7 @@ fn helical_contact_force_matches_closed_form_for_constant_compression() {
 fn no_buckling_reported_for_a_string_in_tension() {
     let sc = reference();
     let mesh = sc.mesh().expect("mesh");
-    let limits = buckling::limits(&sc, &mesh);
+    let limits = hotadvisor::analysis::limits(&sc, &mesh);
     // (Free hanging is not all tension here: the lateral climbs to 95°, so its own weight
     // pushes the pipe below it into compression.)
     {
@@ -445,7 +445,7 @@ fn zero_clearance_and_degenerate_inputs_do_not_panic() {
 fn reference_well_sliding_and_slack_off() {
     let sc = reference();
     let mesh = sc.mesh().expect("mesh");
-    let picture = buckling::check(&sc, &mesh);
+    let picture = hotadvisor::analysis::check(&sc, &mesh);
     let a = &picture.sliding;
     let (fmax, md) = a.max_compression;
     println!("max compression {:.1} kN at {md:.1} m MD", fmax / 1e3);
@@ -560,7 +560,7 @@ fn reference_well_contact_option() {
     let sc = reference();
     let mesh = sc.mesh().expect("mesh");
     let plain = sc.sliding_state(&mesh);
-    let c = buckling::sliding_state_with_buckling(&sc, &mesh);
+    let c = hotadvisor::analysis::sliding_state_with_buckling(&sc, &mesh);
     assert!(
         c.converged && c.finite,
         "{} passes, last change {}",
@@ -573,7 +573,7 @@ fn reference_well_contact_option() {
         TripMode::Sliding {
             wob_n: sc.operation.wob_n,
         },
-        &buckling::limits(&sc, &mesh),
+        &hotadvisor::analysis::limits(&sc, &mesh),
         &ContactOptions {
             tension: ContactTension::LowerEnd,
             ..ContactOptions::default()
@@ -599,7 +599,12 @@ fn reference_well_contact_option() {
     let extra: f64 = c.state.node_normal_force_n.iter().sum::<f64>()
         - plain.node_normal_force_n.iter().sum::<f64>();
     assert!(extra > 0.0);
-    let a = assess(&mesh, &buckling::limits(&sc, &mesh), &c.state, true);
+    let a = assess(
+        &mesh,
+        &hotadvisor::analysis::limits(&sc, &mesh),
+        &c.state,
+        true,
+    );
     println!("contact lock-up {:?}", a.lock_up);
     for w in a.warnings() {
         println!("contact warning: {w}");
@@ -636,12 +641,12 @@ fn drag_chart_onset_curve_is_defined_on_the_reference_well() {
 fn placement_check_for_recommendations() {
     let sc = reference();
     for placement in [100.0, 206.3, 400.0, 800.0] {
-        let p = buckling::placement_buckling(&sc, placement).expect("placement");
+        let p = hotadvisor::analysis::placement_buckling(&sc, placement).expect("placement");
         println!("{}", p.describe());
         assert!(close(p.placement_from_bit_m, placement, 5.0));
         assert_eq!(p.kind == BucklingKind::None, p.interval.is_none());
     }
-    assert!(buckling::placement_buckling(&sc, 1e6).is_none());
+    assert!(hotadvisor::analysis::placement_buckling(&sc, 1e6).is_none());
 }
 
 /// Measurement (run with `--ignored --nocapture`): drag reduction with and without the
@@ -655,7 +660,7 @@ fn measure_drag_reduction_with_contact() {
     for placement in [100.0, 206.3, 300.0, 400.0, 500.0, 600.0, 700.0, 800.0] {
         let mesh = sc.mesh_with_hot_at(placement).expect("mesh");
         let plain = sc.sliding_state(&mesh);
-        let contact = buckling::sliding_state_with_buckling(&sc, &mesh).state;
+        let contact = hotadvisor::analysis::sliding_state_with_buckling(&sc, &mesh).state;
         let mut row = format!("D = {placement:6.1} m");
         for state in [&plain, &contact] {
             let model = DynamicModel::new(

@@ -5,8 +5,8 @@
 mod common;
 
 use common::*;
+use hotadvisor::analysis::HotSetting;
 use hotadvisor::compare::{compare, AtSetting, CompareMode};
-use hotadvisor::evaluate::HotSetting;
 use hotadvisor::scenario::{Scenario, ScenarioError};
 use hotadvisor::string::SectionKind;
 use std::path::Path;

@@ -290,9 +290,9 @@ fn zonal_schemes_gain_monotonically_with_amplitude_and_stay_inside_the_string() 
         let spec = RunSpec { ..spec };
         let mut last = (f64::NEG_INFINITY, f64::NEG_INFINITY);
         for amplitude in [5e3, 10e3, 20e3, 30e3, 40e3] {
-            let r = hotadvisor::evaluate::evaluate(
+            let r = hotadvisor::analysis::evaluate(
                 &scenario,
-                hotadvisor::evaluate::HotSetting {
+                hotadvisor::analysis::HotSetting {
                     amplitude_n: amplitude,
                     frequency_hz: 15.0,
                     placement_m: 400.0,

@@ -5,8 +5,8 @@
 mod common;
 
 use common::*;
+use hotadvisor::analysis::HotSetting;
 use hotadvisor::dynamics::RunSpec;
-use hotadvisor::evaluate::HotSetting;
 use hotadvisor::optimise::{
     optimise, search, HotProblem, Objective, OptimiseOptions, SearchSettings,
 };

@@ -5,8 +5,8 @@
 mod common;
 
 use common::*;
+use hotadvisor::analysis::evaluate;
 use hotadvisor::dynamics::RunSpec;
-use hotadvisor::evaluate::evaluate;
 use hotadvisor::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
 use hotadvisor::scenario::PlanObjective;
 use hotadvisor::string::GRAVITY_M_PER_S2;

@@ -10,8 +10,8 @@
 mod common;
 
 use common::well_xx1;
+use hotadvisor::analysis::{evaluate, HotSetting};
 use hotadvisor::dynamics::{BitMode, FrictionScheme, RunSpec};
-use hotadvisor::evaluate::{evaluate, HotSetting};
 use rayon::prelude::*;
 
 const POINTS: [(f64, f64, f64); 8] = [

@@ -6,7 +6,7 @@
 mod common;
 
 use common::*;
-use hotadvisor::buckling::placement_buckling;
+use hotadvisor::analysis::placement_buckling;
 use hotadvisor::optimise::{optimise, DrMap, OptimiseOptions};
 use hotadvisor::report::optimize_page::buckling_cell;
 use hotadvisor::scenario::Scenario;

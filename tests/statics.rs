@@ -4,7 +4,8 @@
 mod common;
 
 use common::{arc_survey, drill_pipe, scenario_from};
-use hotadvisor::statics::{solve, StaticAnalysis, TripMode};
+use hotadvisor::analysis::StaticAnalysis;
+use hotadvisor::statics::{solve, TripMode};
 use hotadvisor::string::{Mesh, GRAVITY_M_PER_S2};
 
 /// A one-pipe string (with a HOT of the same pipe) in a straight hole at `inclination_deg`.

@@ -5,9 +5,8 @@
 mod common;
 
 use common::{arc_survey, drill_pipe, scenario_from};
-use hotadvisor::statics::{
-    operation_loads, solve, surface_torque_n_m, OperationInputs, StaticAnalysis, TripMode,
-};
+use hotadvisor::analysis::StaticAnalysis;
+use hotadvisor::statics::{operation_loads, solve, surface_torque_n_m, OperationInputs, TripMode};
 use hotadvisor::string::{Mesh, GRAVITY_M_PER_S2};
 
 /// One pipe (body OD 127 mm, tool joints 165.1 mm) in a straight hole at `inclination_deg`,

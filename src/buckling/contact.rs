@@ -106,6 +106,13 @@ pub struct ContactSolution {
     pub helical_contact_n: f64,
 }
 
+#[cfg(test)]
+thread_local! {
+    /// Contact solves run on this thread (test builds only): the analysis layer's tests
+    /// count them to check one evaluation solves the contact state once.
+    pub(crate) static CONTACT_SOLVES: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
 /// Solve the soft-string balance for `mode` with friction `element_mu`, adding the helical
 /// contact force (module doc). Never panics; a run-away (non-finite) state stops the
 /// iteration and is returned with `finite = false`.
@@ -116,6 +123,8 @@ pub fn solve_with_buckling(
     limits: &BucklingLimits,
     options: &ContactOptions,
 ) -> ContactSolution {
+    #[cfg(test)]
+    CONTACT_SOLVES.with(|n| n.set(n.get() + 1));
     let first = HelicalContact {
         limits,
         element_length_m: &mesh.element_length_m,

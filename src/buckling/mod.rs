@@ -14,8 +14,11 @@
 //!   balance (`buckling = "contact"`), iterated to a fixed point;
 //! - [`onsets`] / [`drag_chart_onsets`]: the WOB and hook load at which buckling starts, the
 //!   buckling-limit curve of the drag chart;
-//! - [`check`], [`sliding_state_with_buckling`], [`placement_buckling`]: the same for a
-//!   [`crate::scenario::Scenario`].
+//! - [`hot_placement_buckling`] / [`PlacementBuckling`]: whether the HOT sits in a buckled
+//!   interval.
+//!
+//! Plain typed inputs only (mesh, wellbore, mud density, friction per element); the same for a
+//! whole scenario is in `crate::analysis`.
 //!
 //! Units SI; loads are compressions in N (positive), except the chart curves, which are
 //! tensions (negative) as the tension chart draws them. Clearance uses the pipe body OD
@@ -26,19 +29,18 @@ mod contact;
 pub mod critical;
 mod limits;
 mod onset;
-mod scenario;
+mod placement;
 
 pub use assessment::{
     assess, mode_label, Assessment, BucklingInterval, BucklingKind, LockUp, LockUpRisk,
     NoClearance, NodeBuckling, HIGH_LOCK_UP_RATIO,
 };
+#[cfg(test)]
+pub(crate) use contact::CONTACT_SOLVES;
 pub use contact::{
     solve_with_buckling, ContactOptions, ContactSolution, ContactTension, HelicalContact,
 };
 pub use critical::{critical_loads, CriticalLoads, PipeInHole};
 pub use limits::{BucklingLimits, LimitCurves};
 pub use onset::{drag_chart_onsets, onset, onsets, BucklingOnset, OnsetCurves, Onsets};
-pub use scenario::{
-    check, hot_placement_buckling, limits, placement_buckling, slack_off_state,
-    sliding_state_with_buckling, PlacementBuckling, ScenarioBuckling,
-};
+pub use placement::{hot_placement_buckling, PlacementBuckling};

@@ -3,9 +3,8 @@
 
 use super::common;
 use super::overrides::{self, ModelOverrides};
-use crate::dynamics::BitMode;
-use crate::evaluate::model_at;
-use crate::modal::{AxialChain, ResonanceRule};
+use crate::analysis::{axial_chain, model_at, resonance_rule};
+use crate::dynamics::RunSpec;
 use crate::report::{provenance, text_table, LineChart, Marker, OutputSet, Series, SeriesStyle};
 use anyhow::Result;
 use clap::Args;
@@ -65,22 +64,8 @@ pub fn run(args: ModesArgs) -> Result<()> {
     };
     let console = args.output.console();
     let (_, model) = model_at(&scenario, placement)?;
-    let n = model.bit_node();
-    let kb = if scenario.dynamics.bit == BitMode::Rock {
-        scenario.dynamics.bit_stiffness_n_per_m
-    } else {
-        0.0
-    };
-    let chain = AxialChain {
-        node_mass_kg: &model.node_mass_kg,
-        element_stiffness_n_per_m: &model.element_stiffness_n_per_m[..n],
-        bit_spring_n_per_m: kb,
-    };
-    let modes = chain.modes_in_band(lo, hi)?;
-    let threshold = scenario
-        .optimize
-        .resonance_coupling
-        .unwrap_or(ResonanceRule::DEFAULT_COUPLING);
+    let modes = axial_chain(&model, &RunSpec::full(&scenario)).modes_in_band(lo, hi)?;
+    let threshold = resonance_rule(&scenario).coupling_threshold;
     let hot = model.hot_upper_node;
     console.line(format!(
         "Axial modes: {} ({} nodes, HOT {:.0} m from the bit, bit {:?}, {} modes in {lo}–{hi} Hz)",

@@ -2,7 +2,6 @@
 
 use super::common;
 use super::overrides::ModelOverrides;
-use crate::modal::ResonanceRule;
 use crate::optimise::{optimise, OptimiseOptions};
 use crate::report::{optimize_page, text_table, OutputSet};
 use anyhow::{anyhow, Result};
@@ -99,14 +98,11 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         }
     }
     if let Ok(mesh) = scenario.mesh() {
-        for w in crate::buckling::check(&scenario, &mesh).warnings() {
+        for w in crate::analysis::check(&scenario, &mesh).warnings() {
             console.warn(format!("{w} (HOT at the scenario's placement)"));
         }
     }
-    let threshold = scenario
-        .optimize
-        .resonance_coupling
-        .unwrap_or(ResonanceRule::DEFAULT_COUPLING);
+    let threshold = crate::analysis::resonance_rule(&scenario).coupling_threshold;
     let mut files = OutputSet::new();
     optimize_page::optimize_files(&scenario, &result, threshold, &mut files)?;
     let dir = args

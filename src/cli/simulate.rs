@@ -2,8 +2,8 @@
 
 use super::common;
 use super::overrides::{self, ModelOverrides};
+use crate::analysis::{evaluate, HotSetting};
 use crate::dynamics::RunSpec;
-use crate::evaluate::{evaluate, HotSetting};
 use crate::limits::{MAX_DURATION_S, MAX_FREQUENCY_HZ};
 use crate::report::{simulate_page, text_table, OutputSet};
 use anyhow::Result;
@@ -96,7 +96,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         spec.averaging_s = spec.averaging_s.min(d / 2.0);
     }
     let result = evaluate(&scenario, setting, &spec).map_err(|e| match (&e, &args.placement) {
-        (crate::evaluate::EvaluationError::Placement(_), Some(p)) => {
+        (crate::analysis::EvaluationError::Placement(_), Some(p)) => {
             anyhow::anyhow!("--placement {p}: {e}")
         }
         _ => anyhow::Error::new(e),

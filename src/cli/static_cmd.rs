@@ -2,8 +2,8 @@
 //! Section 4): hook loads, compression, per-node CSV and charts.
 
 use super::common;
+use crate::analysis::StaticAnalysis;
 use crate::report::{static_page, text_table, OutputSet};
-use crate::statics::StaticAnalysis;
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;

@@ -6,8 +6,8 @@
 pub mod diff;
 pub mod page;
 
+use crate::analysis::{model_at, HotSetting};
 use crate::dynamics::RunSpec;
-use crate::evaluate::{model_at, HotSetting};
 use crate::optimise::{optimise, Candidate, HotProblem, OptimiseOptions};
 use crate::scenario::Scenario;
 use rayon::prelude::*;
@@ -274,7 +274,7 @@ fn row_of(name: &str, scenario: &Scenario, c: &Candidate, mut notes: Vec<String>
         hook_load_static_n,
         hook_load_mean_n: hook_load_static_n + c.hook_load_change_n,
         feasible: c.feasible,
-        buckling: crate::buckling::placement_buckling(scenario, c.setting.placement_m),
+        buckling: crate::analysis::placement_buckling(scenario, c.setting.placement_m),
         note: all.join("; "),
     }
 }

@@ -142,6 +142,18 @@ pub struct FrictionParams {
     pub empirical_reading: EmpiricalReading,
 }
 
+impl FrictionParams {
+    /// The sliding coefficient μs at the sliding velocity `vs` (m/s), dimensionless (MODEL.md
+    /// Section 6): the D-R steady state at vs for the D-R based schemes, the Coulomb μ for
+    /// `coulomb`. The statics use it, and the node capacities of the dynamics carry it.
+    pub fn sliding_mu(&self, sliding_velocity_m_per_s: f64) -> f64 {
+        match self.scheme {
+            FrictionScheme::Coulomb => self.coulomb_mu,
+            _ => self.dieterich_ruina.mu(sliding_velocity_m_per_s),
+        }
+    }
+}
+
 /// Solver settings (MODEL.md Sections 5, 7, 8).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct DynamicsSettings {

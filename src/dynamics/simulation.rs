@@ -202,11 +202,7 @@ pub fn choose_time_step(
     spec: &RunSpec,
     dahl_kt: &[f64],
 ) -> Result<(f64, f64, usize), DynamicsError> {
-    let kb = if spec.bit == BitMode::Rock {
-        spec.bit_stiffness_n_per_m
-    } else {
-        0.0
-    };
+    let kb = spec.bit_spring_n_per_m();
     let uses_dahl = matches!(
         spec.friction.scheme,
         FrictionScheme::Dahl | FrictionScheme::DrDahl
@@ -280,10 +276,7 @@ impl<'m> Setup<'m> {
         let vs = model.sliding_velocity_m_per_s;
         let f = &spec.friction;
         // μs: the sliding coefficient the statics used (the node capacities carry it).
-        let sliding_mu = match f.scheme {
-            FrictionScheme::Coulomb => f.coulomb_mu,
-            _ => f.dieterich_ruina.mu(vs),
-        };
+        let sliding_mu = f.sliding_mu(vs);
         let mu0_ratio = f.dahl.mu0.map_or(1.0, |mu0| mu0 / sliding_mu);
         let delta0 = f.dahl.presliding_distance_m;
         let dahl_kt: Vec<f64> = model

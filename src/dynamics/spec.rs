@@ -1,7 +1,6 @@
 //! What one simulation run is asked to do: HOT settings, friction, bit, numerics, run length.
 
 use super::{BitMode, ExcitationMode, FrictionParams, FrictionScheme, TimeStep};
-use crate::scenario::Scenario;
 use serde::Serialize;
 
 /// One run's inputs (SI).
@@ -75,37 +74,12 @@ impl RunSpec {
         self.whole_periods() / self.frequency_hz
     }
 
-    /// The scenario's full run (duration and averaging from `[dynamics]`).
-    pub fn full(scenario: &Scenario) -> RunSpec {
-        let d = &scenario.dynamics;
-        RunSpec {
-            friction: scenario.friction,
-            amplitude_n: scenario.hot.amplitude_n,
-            frequency_hz: scenario.hot.frequency_hz,
-            excitation: scenario.hot.excitation,
-            bit: d.bit,
-            bit_stiffness_n_per_m: d.bit_stiffness_n_per_m,
-            bit_damping_n_s_per_m: d.bit_damping_n_s_per_m,
-            damping_alpha_per_s: d.damping_alpha_per_s,
-            time_step: d.time_step,
-            courant: d.courant,
-            duration_s: d.duration_s,
-            averaging_s: d.averaging_s,
-            record_series: true,
-        }
-    }
-
-    /// The scenario's reduced run (used by the optimiser and sweeps).
-    pub fn reduced(scenario: &Scenario) -> RunSpec {
-        let d = &scenario.dynamics;
-        let defaults = ReducedRun::default_for(scenario.friction.scheme, d.bit);
-        let settle = d.reduced_settle_s.unwrap_or(defaults.settle_s);
-        let averaging = d.reduced_averaging_s.unwrap_or(defaults.averaging_s);
-        RunSpec {
-            duration_s: settle + averaging,
-            averaging_s: averaging,
-            record_series: false,
-            ..Self::full(scenario)
+    /// The ground spring at the bit (N/m): the bit–rock spring kb for a rock bit, 0 for a
+    /// force-controlled bit (MODEL.md Section 5).
+    pub fn bit_spring_n_per_m(&self) -> f64 {
+        match self.bit {
+            BitMode::Rock => self.bit_stiffness_n_per_m,
+            BitMode::Force => 0.0,
         }
     }
 

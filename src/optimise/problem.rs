@@ -3,9 +3,9 @@
 //! and the constraints of MODEL.md Sections 9–10.
 
 use super::search::Objective;
-use crate::dynamics::{simulate, BitMode, DynamicModel, RunSpec};
-use crate::evaluate::{model_at, HotSetting};
-use crate::modal::{AxialChain, Mode, ResonanceRule};
+use crate::analysis::{axial_chain, model_at, resonance_rule, HotSetting};
+use crate::dynamics::{simulate, DynamicModel, RunSpec};
+use crate::modal::{Mode, ResonanceRule};
 use crate::scenario::{PlacementSnap, Scenario};
 use crate::string::SectionKind;
 use serde::Serialize;
@@ -67,12 +67,7 @@ impl<'a> HotProblem<'a> {
     /// tool delivers at the planned flow rate and only the placement is searched.
     pub fn new(scenario: &'a Scenario, spec: RunSpec) -> Result<HotProblem<'a>, String> {
         let o = &scenario.optimize;
-        let rule = ResonanceRule {
-            relative_margin: o.resonance_margin,
-            coupling_threshold: o
-                .resonance_coupling
-                .unwrap_or(ResonanceRule::DEFAULT_COUPLING),
-        };
+        let rule = resonance_rule(scenario);
         let fixed_hot = match o.tool_curve.as_slice() {
             [] => None,
             curve => {
@@ -196,16 +191,7 @@ impl<'a> HotProblem<'a> {
         if let Some(m) = self.modes.lock().ok().and_then(|c| c.get(&key).cloned()) {
             return m;
         }
-        let n = model.bit_node();
-        let chain = AxialChain {
-            node_mass_kg: &model.node_mass_kg,
-            element_stiffness_n_per_m: &model.element_stiffness_n_per_m[..n],
-            bit_spring_n_per_m: if self.spec.bit == BitMode::Rock {
-                self.spec.bit_stiffness_n_per_m
-            } else {
-                0.0
-            },
-        };
+        let chain = axial_chain(model, &self.spec);
         let top = self
             .fixed_hot
             .map_or(self.scenario.optimize.frequency_hz.1, |(_, f)| f);
@@ -250,7 +236,7 @@ impl<'a> HotProblem<'a> {
         let result = match simulate(&model, &run_spec, setting.placement_m, Vec::new()) {
             Ok(r) => r,
             Err(e) => {
-                let e = crate::evaluate::with_origin(self.scenario, e);
+                let e = crate::analysis::with_origin(self.scenario, e);
                 return failed(format!("the run failed: {e}"));
             }
         };

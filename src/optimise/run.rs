@@ -4,8 +4,8 @@
 use super::dr_map::{even, DrMap, MapGrid};
 use super::problem::{Candidate, HotProblem};
 use super::search::{search, SearchSettings};
+use crate::analysis::{model_at, HotSetting};
 use crate::dynamics::{simulate, ExcitationMode, FrictionScheme, RunSpec, SimulationResult};
-use crate::evaluate::{model_at, HotSetting};
 use crate::friction::{Empirical, EmpiricalReading};
 use crate::modal::Mode;
 use crate::scenario::Scenario;
@@ -262,7 +262,7 @@ pub fn optimise(
         .enumerate()
         .map(|(i, (candidate, uncertainty))| {
             let buckling =
-                crate::buckling::placement_buckling(scenario, candidate.setting.placement_m);
+                crate::analysis::placement_buckling(scenario, candidate.setting.placement_m);
             Recommendation {
                 rank: i + 1,
                 candidate,
@@ -395,7 +395,7 @@ fn report_extras(
             record_series: true,
             ..spec.with_hot(best.amplitude_n, best.frequency_hz)
         };
-        let warnings = crate::guards::run_warnings(scenario, &mesh, &series_spec);
+        let warnings = crate::analysis::guards::run_warnings(scenario, &mesh, &series_spec);
         result.best_run = simulate(&model, &series_spec, best.placement_m, warnings).ok();
     }
     settings.len() + 1

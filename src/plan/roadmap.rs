@@ -2,7 +2,7 @@
 //! operation for the scenario's friction factors and for each friction-factor line, the
 //! slide margin without the HOT and the helical lock-up check.
 
-use crate::buckling::{self, LockUpRisk};
+use crate::buckling::LockUpRisk;
 use crate::scenario::Scenario;
 use crate::statics::OperationLoads;
 use serde::Serialize;
@@ -56,7 +56,7 @@ pub fn roadmap_at(at: &Scenario, line_factors: &[f64]) -> Option<RoadmapRow> {
             at.operation_loads(&mesh, &line, &rotating_line)
         })
         .collect();
-    let lock = buckling::check(at, &mesh).sliding.lock_up;
+    let lock = crate::analysis::check(at, &mesh).sliding.lock_up;
     Some(RoadmapRow {
         bit_md_m,
         loads,

@@ -6,8 +6,8 @@
 
 use super::roadmap::{roadmap_at, RoadmapRow};
 use super::slide_limit::slide_limit_md;
+use crate::analysis::HotSetting;
 use crate::dynamics::{BitMode, RunSpec};
-use crate::evaluate::HotSetting;
 use crate::optimise::{search, Candidate, HotProblem, Objective, SearchSettings};
 use crate::scenario::{PlanObjective, Scenario};
 use rayon::prelude::*;

@@ -3,8 +3,8 @@
 
 use super::job_page::{add_chart_page, job_page, PageChart};
 use super::{csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::analysis::StaticAnalysis;
 use crate::scenario::Scenario;
-use crate::statics::StaticAnalysis;
 use crate::units::{format_force, format_length, format_torque};
 
 const KN: f64 = 1e-3;

@@ -6,6 +6,9 @@
 //!
 //! A file may also list candidate BHAs as `[[variant]]` tables ([`file::VariantTable`]): each
 //! becomes a full scenario, validated like the base ([`Scenario::cases`], `hotadvisor compare`).
+//!
+//! The scenario is input only: its mesh, friction per element, sliding state and run specs
+//! are built by [`crate::analysis`].
 
 mod error;
 pub mod file;
@@ -18,8 +21,8 @@ mod variant;
 
 pub use error::{Location, ScenarioError};
 pub use model::{
-    BucklingMode, Fluid, Hot, Operation, OptimizeSettings, PlacementOrMeshError, PlacementSnap,
-    Scenario, ToolCurvePoint, Uncertainty,
+    BucklingMode, Fluid, Hot, Operation, OptimizeSettings, PlacementSnap, Scenario, ToolCurvePoint,
+    Uncertainty,
 };
 pub use origin::Origin;
 pub use plan_table::{PlanObjective, PlanSettings};

@@ -1,9 +1,8 @@
 //! The validated scenario (SI units throughout).
 
-use crate::dynamics::{DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme};
+use crate::dynamics::{DynamicsSettings, ExcitationMode, FrictionParams};
 use crate::friction::EmpiricalReading;
-use crate::statics::{self, StaticState, TripMode};
-use crate::string::{place_hot, Mesh, MeshError, PlacementError, Section};
+use crate::string::Section;
 use crate::survey::Survey;
 use crate::units::UnitSystem;
 use crate::wellbore::Wellbore;
@@ -216,72 +215,6 @@ impl Scenario {
         self.operation.rop_m_per_s
     }
 
-    /// The sliding coefficient μs (MODEL.md Section 6): the D-R steady state at vs for the
-    /// D-R based schemes, the Coulomb μ for `coulomb`.
-    pub fn sliding_mu(&self) -> f64 {
-        match self.friction.scheme {
-            FrictionScheme::Coulomb => self.friction.coulomb_mu,
-            _ => self
-                .friction
-                .dieterich_ruina
-                .mu(self.sliding_velocity_m_per_s()),
-        }
-    }
-
-    /// Friction coefficient per element for the static state: the wellbore's cased/open-hole
-    /// Coulomb factors for `coulomb`, μs everywhere for the D-R based schemes.
-    pub fn element_mu(&self, mesh: &Mesh) -> Vec<f64> {
-        (0..mesh.elements())
-            .map(|e| match self.friction.scheme {
-                FrictionScheme::Coulomb => self.wellbore.coulomb_mu_at(mesh.element_mid_md_m(e)),
-                _ => self.sliding_mu(),
-            })
-            .collect()
-    }
-
-    /// Rotating friction factor μr per element (MODEL.md Section 4.1): the `[friction]`
-    /// rotating factor where given, else the sliding μ of the element (`element_mu`).
-    pub fn rotating_mu(&self, mesh: &Mesh) -> Vec<f64> {
-        match self.rotating_friction_factor {
-            Some(mu) => vec![mu; mesh.elements()],
-            None => self.element_mu(mesh),
-        }
-    }
-
-    /// Friction factor per element of a drag-chart line: `open_hole_mu` in the open hole, the
-    /// wellbore's cased factor held inside casing (MODEL.md Section 13).
-    pub fn line_mu(&self, mesh: &Mesh, open_hole_mu: f64) -> Vec<f64> {
-        (0..mesh.elements())
-            .map(|e| {
-                if self.wellbore.is_cased_at(mesh.element_mid_md_m(e)) {
-                    self.wellbore.friction_factor_cased
-                } else {
-                    open_hole_mu
-                }
-            })
-            .collect()
-    }
-
-    /// Hook loads and surface torques of the five drag-chart operations on `mesh` with the
-    /// sliding factors `sliding_mu` and rotating factors `rotating_mu` (MODEL.md Section 4.1).
-    pub fn operation_loads(
-        &self,
-        mesh: &Mesh,
-        sliding_mu: &[f64],
-        rotating_mu: &[f64],
-    ) -> statics::OperationLoads {
-        statics::operation_loads(
-            mesh,
-            statics::OperationInputs {
-                sliding_mu,
-                rotating_mu,
-                wob_n: self.operation.wob_n,
-                bit_torque_n_m: self.operation.bit_torque_n_m,
-                block_weight_n: self.operation.block_weight_n,
-            },
-        )
-    }
-
     /// The scenario with its bit at `bit_md_m`: the top ("rest") section cut or lengthened
     /// (MODEL.md Section 13); `None` when the top section would vanish.
     pub fn at_bit_depth(&self, bit_md_m: f64) -> Option<Scenario> {
@@ -297,88 +230,4 @@ impl Scenario {
         at.operation.bit_md_m = bit_md_m;
         Some(at)
     }
-
-    /// The mesh of the scenario's string with the HOT at its scenario placement.
-    pub fn mesh(&self) -> Result<Mesh, MeshError> {
-        self.mesh_of(
-            &self.sections,
-            self.operation.bit_md_m,
-            self.dynamics.element_length_m,
-        )
-    }
-
-    /// The mesh with the HOT moved to `placement_from_bit_m` (MODEL.md Section 11 rule).
-    pub fn mesh_with_hot_at(
-        &self,
-        placement_from_bit_m: f64,
-    ) -> Result<Mesh, PlacementOrMeshError> {
-        let sections = place_hot(&self.sections, placement_from_bit_m)?;
-        Ok(self.mesh_of(
-            &sections,
-            self.operation.bit_md_m,
-            self.dynamics.element_length_m,
-        )?)
-    }
-
-    /// The mesh with a different element length h.
-    pub fn mesh_with_element_length(&self, element_length_m: f64) -> Result<Mesh, MeshError> {
-        self.mesh_of(&self.sections, self.operation.bit_md_m, element_length_m)
-    }
-
-    /// The string with the bit at another depth: the top section shortened or lengthened
-    /// (how torque-and-drag tools build a drag chart). `None` when the top section would
-    /// vanish or the survey does not reach.
-    pub fn mesh_at_bit_depth(&self, bit_md_m: f64) -> Option<Mesh> {
-        let mut sections = self.sections.clone();
-        let top = sections.last_mut()?;
-        top.length_m += bit_md_m - self.operation.bit_md_m;
-        if top.length_m <= 0.0 {
-            return None;
-        }
-        self.mesh_of(&sections, bit_md_m, self.dynamics.element_length_m)
-            .ok()
-    }
-
-    fn mesh_of(&self, sections: &[Section], bit_md_m: f64, h: f64) -> Result<Mesh, MeshError> {
-        Mesh::build(
-            sections,
-            bit_md_m,
-            &self.survey,
-            h,
-            self.hot.stiffness_n_per_m,
-            self.fluid.mud_density_kg_per_m3,
-        )
-    }
-
-    /// Static state while sliding with WOB at the bit (MODEL.md Section 4); with
-    /// `buckling = "contact"` the helical-buckling wall contact force is included.
-    pub fn sliding_state(&self, mesh: &Mesh) -> StaticState {
-        match self.buckling {
-            BucklingMode::Check => self.plain_sliding_state(mesh),
-            BucklingMode::Contact => crate::buckling::sliding_state_with_buckling(self, mesh).state,
-        }
-    }
-
-    /// Soft-string sliding state without any buckling contact force.
-    pub fn plain_sliding_state(&self, mesh: &Mesh) -> StaticState {
-        statics::solve(
-            mesh,
-            &self.element_mu(mesh),
-            TripMode::Sliding {
-                wob_n: self.operation.wob_n,
-            },
-            None,
-        )
-    }
-}
-
-/// A placement that is impossible, or a mesh that cannot be built.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum PlacementOrMeshError {
-    /// The HOT cannot go there.
-    #[error(transparent)]
-    Placement(#[from] PlacementError),
-    /// The mesh cannot be built.
-    #[error(transparent)]
-    Mesh(#[from] MeshError),
 }

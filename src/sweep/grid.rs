@@ -2,8 +2,8 @@
 //! stable index and `point_id` per point.
 
 use super::{SweepError, SweepRow};
+use crate::analysis::HotSetting;
 use crate::dynamics::FrictionScheme;
-use crate::evaluate::HotSetting;
 use crate::limits::{GRID_RANGE_VALUES, MAX_FREQUENCY_HZ, SWEEP_POINTS};
 use crate::scenario::Scenario;
 use crate::units::{parse_quantity, Dimension, UnitSystem};

@@ -5,8 +5,8 @@
 
 use super::grid::{short_hash, Grid, SweepPoint};
 use super::SweepError;
+use crate::analysis::HotSetting;
 use crate::dynamics::FrictionScheme;
-use crate::evaluate::HotSetting;
 use crate::limits::{MAX_FREQUENCY_HZ, SWEEP_POINTS};
 use crate::row_width::RowWidth;
 use crate::scenario::Scenario;

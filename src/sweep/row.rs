@@ -239,8 +239,8 @@ pub fn csv_text(rows: &[SweepRow]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::HotSetting;
     use crate::dynamics::FrictionScheme;
-    use crate::evaluate::HotSetting;
 
     fn failed() -> SweepRow {
         let p = SweepPoint::new(

@@ -10,8 +10,8 @@
 
 use super::header::FORMAT_VERSION;
 use super::{Grid, RunLength, Shard, SweepError, SweepFile, SweepHeader, SweepPoint, SweepRow};
+use crate::analysis::evaluate;
 use crate::dynamics::{FrictionScheme, RunSpec};
-use crate::evaluate::evaluate;
 use crate::scenario::Scenario;
 use std::collections::{BTreeMap, HashSet};
 use std::fs::{File, OpenOptions};

@@ -1,8 +1,8 @@
 //! The static analysis of a scenario behind `hotadvisor static`: sliding with WOB, pick-up
 //! and slack-off off bottom, the drag chart, and the summary figures.
 
-use super::{drag_chart, solve, DragChart, StaticState, TripMode};
 use crate::scenario::Scenario;
+use crate::statics::{drag_chart, solve, DragChart, StaticState, TripMode};
 use crate::string::{Mesh, MeshError};
 use serde::Serialize;
 
@@ -57,7 +57,7 @@ pub struct StaticAnalysis {
     /// Summary figures.
     pub summary: StaticSummary,
     /// Buckling limits and assessment (sliding and slack-off).
-    pub buckling: crate::buckling::ScenarioBuckling,
+    pub buckling: super::ScenarioBuckling,
     /// Slack-off hook load at which buckling starts, against bit depth (drag chart).
     pub buckling_onset: crate::buckling::OnsetCurves,
 }
@@ -70,7 +70,8 @@ impl StaticAnalysis {
     ) -> Result<StaticAnalysis, MeshError> {
         let mesh = scenario.mesh()?;
         let mu = scenario.element_mu(&mesh);
-        let sliding = scenario.sliding_state(&mesh);
+        let buckling = super::check(scenario, &mesh);
+        let sliding = buckling.sliding_state().clone();
         let pickup = solve(&mesh, &mu, TripMode::PickUp, None);
         let slackoff = solve(&mesh, &mu, TripMode::SlackOff, None);
         let free = solve(&mesh, &mu, TripMode::FreeHanging, None);
@@ -110,7 +111,6 @@ impl StaticAnalysis {
             torque_off_n_m: loads.torque_off_n_m,
             torque_on_n_m: loads.torque_on_n_m,
         };
-        let buckling = crate::buckling::check(scenario, &mesh);
         let sliding_mu = scenario.sliding_mu();
         let buckling_onset = crate::buckling::drag_chart_onsets(
             &depths,

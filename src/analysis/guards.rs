@@ -1,9 +1,9 @@
 //! Physical and numerical sanity guards: warn when inputs leave the calibrated or sensible
 //! range instead of silently computing.
 
-use crate::dynamics::{BitMode, DynamicModel, FrictionScheme, RunSpec, TimeStep};
+use super::modes::{axial_chain, resonance_rule};
+use crate::dynamics::{DynamicModel, FrictionScheme, RunSpec, TimeStep};
 use crate::friction::DieterichRuina;
-use crate::modal::{AxialChain, ResonanceRule};
 use crate::scenario::Scenario;
 use crate::string::Mesh;
 
@@ -20,7 +20,7 @@ pub fn run_warnings(scenario: &Scenario, mesh: &Mesh, spec: &RunSpec) -> Vec<Str
             vs * 1e3,
             DieterichRuina::CALIBRATED_MIN_MM_S,
             DieterichRuina::CALIBRATED_MAX_MM_S,
-            spec.friction.dieterich_ruina.mu(vs)
+            spec.friction.sliding_mu(vs)
         ));
     }
     if spec.time_step == TimeStep::Auto && spec.courant > 0.95 {
@@ -51,24 +51,8 @@ pub fn resonance_warning(
     model: &DynamicModel,
     spec: &RunSpec,
 ) -> Option<String> {
-    let n = model.bit_node();
-    let kb = if spec.bit == BitMode::Rock {
-        spec.bit_stiffness_n_per_m
-    } else {
-        0.0
-    };
-    let chain = AxialChain {
-        node_mass_kg: &model.node_mass_kg,
-        element_stiffness_n_per_m: &model.element_stiffness_n_per_m[..n],
-        bit_spring_n_per_m: kb,
-    };
-    let rule = ResonanceRule {
-        relative_margin: scenario.optimize.resonance_margin,
-        coupling_threshold: scenario
-            .optimize
-            .resonance_coupling
-            .unwrap_or(ResonanceRule::DEFAULT_COUPLING),
-    };
+    let chain = axial_chain(model, spec);
+    let rule = resonance_rule(scenario);
     let f = spec.frequency_hz;
     let modes = chain
         .modes_in_band(0.0, f * (1.0 + rule.relative_margin) + 1.0)

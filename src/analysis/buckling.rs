@@ -1,11 +1,11 @@
 //! Buckling for a whole scenario: the limits, the sliding and slack-off assessments, the
 //! contact solve when the scenario asks for it (`buckling = "contact"`), and the HOT-placement
-//! check for the optimiser's recommendations. Free functions on `&Scenario` and `&Mesh`, for
-//! the CLI to call.
+//! check for the optimiser's recommendations. Free functions on `&Scenario` and `&Mesh`.
 
-use super::assessment::{assess, Assessment, BucklingInterval, BucklingKind};
-use super::contact::{solve_with_buckling, ContactOptions, ContactSolution};
-use super::limits::BucklingLimits;
+use crate::buckling::{
+    assess, hot_placement_buckling, solve_with_buckling, Assessment, BucklingLimits,
+    ContactOptions, ContactSolution, PlacementBuckling,
+};
 use crate::scenario::{BucklingMode, Scenario};
 use crate::statics::{solve, StaticState, TripMode};
 use crate::string::Mesh;
@@ -27,14 +27,17 @@ pub fn slack_off_state(scenario: &Scenario, mesh: &Mesh) -> StaticState {
 /// Sliding with the scenario's WOB, with the helical contact force (mean tension, iterated to
 /// 1 N): the state `buckling = "contact"` gives to statics and dynamics.
 pub fn sliding_state_with_buckling(scenario: &Scenario, mesh: &Mesh) -> ContactSolution {
-    let limits = limits(scenario, mesh);
+    contact_solve(scenario, mesh, &limits(scenario, mesh))
+}
+
+fn contact_solve(scenario: &Scenario, mesh: &Mesh, limits: &BucklingLimits) -> ContactSolution {
     solve_with_buckling(
         mesh,
         &scenario.element_mu(mesh),
         TripMode::Sliding {
             wob_n: scenario.operation.wob_n,
         },
-        &limits,
+        limits,
         &ContactOptions::default(),
     )
 }
@@ -58,7 +61,8 @@ pub struct ScenarioBuckling {
 }
 
 /// Assess a scenario at `mesh`: limits, sliding and slack-off, and the contact solve for
-/// `buckling = "contact"`.
+/// `buckling = "contact"` (solved once: [`ScenarioBuckling::sliding_state`] is the state the
+/// rest of the evaluation uses).
 pub fn check(scenario: &Scenario, mesh: &Mesh) -> ScenarioBuckling {
     let limits = limits(scenario, mesh);
     let plain = scenario.plain_sliding_state(mesh);
@@ -67,7 +71,7 @@ pub fn check(scenario: &Scenario, mesh: &Mesh) -> ScenarioBuckling {
     let (sliding, contact) = match scenario.buckling {
         BucklingMode::Check => (assess(mesh, &limits, &plain, false), None),
         BucklingMode::Contact => {
-            let solution = sliding_state_with_buckling(scenario, mesh);
+            let solution = contact_solve(scenario, mesh, &limits);
             (assess(mesh, &limits, &solution.state, true), Some(solution))
         }
     };
@@ -107,64 +111,6 @@ impl ScenarioBuckling {
             }
         }
         out
-    }
-}
-
-/// Whether a HOT placement sits in a buckled interval (for each optimiser recommendation).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct PlacementBuckling {
-    /// Distance from the bit to the HOT's lower end (m).
-    pub placement_from_bit_m: f64,
-    /// HOT upper end (m MD).
-    pub top_md_m: f64,
-    /// HOT lower end (m MD).
-    pub bottom_md_m: f64,
-    /// Worst buckling state over the tool.
-    pub kind: BucklingKind,
-    /// The buckled interval it sits in, if any.
-    pub interval: Option<BucklingInterval>,
-}
-
-impl PlacementBuckling {
-    /// One line for a recommendation, e.g. "HOT at 400 m from the bit (3374–3378 m MD) sits
-    /// in sinusoidal buckling 3100–3500 m MD" or "... is not in a buckled interval".
-    pub fn describe(&self) -> String {
-        let head = format!(
-            "HOT at {:.0} m from the bit ({:.0}–{:.0} m MD)",
-            self.placement_from_bit_m, self.top_md_m, self.bottom_md_m
-        );
-        match &self.interval {
-            Some(i) => format!(
-                "{head} sits in {} buckling {:.0}–{:.0} m MD",
-                self.kind.name(),
-                i.top_md_m,
-                i.bottom_md_m
-            ),
-            None => format!("{head} is not in a buckled interval"),
-        }
-    }
-}
-
-/// Check the HOT of `mesh` against `assessment` (which must be of the same mesh: the HOT's
-/// placement changes the string, so assess each recommendation's own mesh).
-pub fn hot_placement_buckling(assessment: &Assessment, mesh: &Mesh) -> PlacementBuckling {
-    let top_md_m = mesh
-        .node_md_m
-        .get(mesh.hot_upper_node())
-        .copied()
-        .unwrap_or(f64::NAN);
-    let bottom_md_m = mesh
-        .node_md_m
-        .get(mesh.hot_lower_node())
-        .copied()
-        .unwrap_or(f64::NAN);
-    let (kind, interval) = assessment.worst_in(top_md_m, bottom_md_m);
-    PlacementBuckling {
-        placement_from_bit_m: mesh.hot_placement_m(),
-        top_md_m,
-        bottom_md_m,
-        kind,
-        interval,
     }
 }
 

@@ -1,0 +1,164 @@
+//! One evaluation of a HOT setting on a scenario: move the tool, rebuild the mesh and the
+//! static state, run the dynamics. Shared by `simulate`, the optimiser and sweeps.
+
+use super::PlacementOrMeshError;
+use crate::dynamics::{self, DynamicModel, DynamicsError, RunSpec, SimulationResult};
+use crate::scenario::Scenario;
+use crate::statics::StaticState;
+use crate::string::Mesh;
+use serde::{Deserialize, Serialize};
+
+/// A HOT setting: amplitude, frequency and placement (SI).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HotSetting {
+    /// Force amplitude Fa (N).
+    pub amplitude_n: f64,
+    /// Frequency f (Hz).
+    pub frequency_hz: f64,
+    /// Distance from the bit to the tool's lower end D (m).
+    pub placement_m: f64,
+}
+
+/// Why an evaluation failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum EvaluationError {
+    /// The tool cannot go there or the mesh cannot be built.
+    #[error(transparent)]
+    Placement(#[from] PlacementOrMeshError),
+    /// The run stopped.
+    #[error(transparent)]
+    Dynamics(#[from] DynamicsError),
+    /// A setting the user gave made the run impossible: the error names where the value came
+    /// from (the scenario's line and key, or the flag) and what to change there.
+    #[error("{origin}: {error}: {fix}")]
+    Setting {
+        /// Where the value came from (`well.toml:53: dynamics.dt`, `--dt 0.01`).
+        origin: String,
+        /// What went wrong.
+        error: DynamicsError,
+        /// What to change.
+        fix: String,
+    },
+}
+
+/// The mesh and frozen dynamic model with the HOT at `placement_m`.
+pub fn model_at(
+    scenario: &Scenario,
+    placement_m: f64,
+) -> Result<(Mesh, DynamicModel), EvaluationError> {
+    let mesh = scenario.mesh_with_hot_at(placement_m)?;
+    let model = frozen_model(scenario, &mesh, &scenario.sliding_state(&mesh));
+    Ok((mesh, model))
+}
+
+/// The dynamic model of `mesh` frozen on the static sliding `state` (MODEL.md Section 5).
+fn frozen_model(scenario: &Scenario, mesh: &Mesh, state: &StaticState) -> DynamicModel {
+    DynamicModel::new(
+        mesh,
+        state,
+        scenario.operation.wob_n,
+        scenario.sliding_velocity_m_per_s(),
+    )
+}
+
+/// Simulate `setting` on `scenario` with the run length and friction of `spec`. The sliding
+/// state is solved once: the buckling check's state (the contact solve for `buckling =
+/// "contact"`) freezes the dynamic model and gives the warnings.
+pub fn evaluate(
+    scenario: &Scenario,
+    setting: HotSetting,
+    spec: &RunSpec,
+) -> Result<SimulationResult, EvaluationError> {
+    let mesh = scenario.mesh_with_hot_at(setting.placement_m)?;
+    let buckling = super::check(scenario, &mesh);
+    let model = frozen_model(scenario, &mesh, buckling.sliding_state());
+    let spec = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
+    let mut warnings = super::guards::run_warnings(scenario, &mesh, &spec);
+    warnings.extend(super::guards::resonance_warning(scenario, &model, &spec));
+    warnings.extend(buckling.warnings());
+    dynamics::simulate(&model, &spec, mesh.hot_placement_m(), warnings)
+        .map_err(|e| with_origin(scenario, e))
+}
+
+/// A run error caused by a setting, as [`EvaluationError::Setting`] naming where the value
+/// came from; other errors unchanged.
+pub fn with_origin(scenario: &Scenario, error: DynamicsError) -> EvaluationError {
+    match error {
+        DynamicsError::UnstableTimeStep { .. } => {
+            let origin = &scenario.time_step_origin;
+            let fix = origin.fix(
+                "set `dt = \"auto\"` in [dynamics] (the largest stable step) or a step below the bound",
+                "use --dt auto (the largest stable step) or a step below the bound",
+                "use an automatic time step",
+            );
+            EvaluationError::Setting {
+                origin: origin.to_string(),
+                error,
+                fix: fix.to_string(),
+            }
+        }
+        e => EvaluationError::Dynamics(e),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::buckling::CONTACT_SOLVES;
+    use crate::scenario::BucklingMode;
+
+    /// The reference scenario with the helical contact in the model, a run of a few
+    /// excitation periods, and the scenario's own HOT setting.
+    fn contact_case() -> (Scenario, RunSpec, HotSetting) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/well-xx1.toml");
+        let mut scenario = Scenario::from_path(&path).expect("reference scenario");
+        scenario.buckling = BucklingMode::Contact;
+        let spec = RunSpec {
+            duration_s: 0.4,
+            averaging_s: 0.2,
+            ..RunSpec::reduced(&scenario)
+        };
+        let setting = HotSetting {
+            amplitude_n: scenario.hot.amplitude_n,
+            frequency_hz: scenario.hot.frequency_hz,
+            placement_m: scenario.hot.placement_from_bit_m,
+        };
+        (scenario, spec, setting)
+    }
+
+    fn contact_solves_of(work: impl FnOnce()) -> usize {
+        CONTACT_SOLVES.with(|n| n.set(0));
+        work();
+        CONTACT_SOLVES.with(|n| n.get())
+    }
+
+    #[test]
+    fn one_evaluation_solves_the_contact_state_once() {
+        let (scenario, spec, setting) = contact_case();
+        let solves = contact_solves_of(|| {
+            let run = evaluate(&scenario, setting, &spec).expect("run");
+            assert!(run.drag_reduction.is_finite());
+        });
+        assert_eq!(solves, 1);
+    }
+
+    #[test]
+    fn the_static_analysis_solves_the_contact_state_once() {
+        let (scenario, _, _) = contact_case();
+        let solves = contact_solves_of(|| {
+            let analysis = super::super::StaticAnalysis::compute(&scenario, &[0.2]).expect("mesh");
+            assert!(analysis.buckling.contact.is_some());
+        });
+        assert_eq!(solves, 1);
+    }
+
+    #[test]
+    fn check_mode_makes_no_contact_solve() {
+        let (mut scenario, spec, setting) = contact_case();
+        scenario.buckling = BucklingMode::Check;
+        let solves = contact_solves_of(|| {
+            evaluate(&scenario, setting, &spec).expect("run");
+        });
+        assert_eq!(solves, 0);
+    }
+}

@@ -1,0 +1,34 @@
+//! The analysis layer: turns a validated [`crate::scenario::Scenario`] into the plain typed
+//! inputs of the physics modules (survey, string, statics, friction, dynamics, modal,
+//! buckling), which never see the scenario, and owns what is derived from it once.
+//!
+//! - [`mesh`]: the scenario's mesh (the HOT at its placement or at another D, another bit
+//!   depth or element length), the friction factor per element (sliding μ, rotating μr,
+//!   drag-chart lines), the drag-chart operation loads and the sliding state;
+//! - [`run_spec`]: the full and the reduced run of a scenario ([`crate::dynamics::RunSpec`]);
+//! - [`modes`]: the axial chain with the bit spring, and the scenario's resonance rule;
+//! - [`buckling`]: limits, assessments and the contact solve of a scenario (solved once per
+//!   evaluation), the HOT-placement check;
+//! - [`evaluate()`]: one HOT setting on a scenario (mesh, static state, dynamics, warnings);
+//! - [`guards`]: the run warnings (calibration range, Courant factor, wavelength, resonance);
+//! - [`StaticAnalysis`]: everything `hotadvisor static` computes.
+//!
+//! The optimiser, the section plan, comparisons, sweeps and the model-vs-log checks call this
+//! layer; SI units throughout.
+
+pub mod buckling;
+pub mod evaluate;
+pub mod guards;
+pub mod mesh;
+pub mod modes;
+pub mod run_spec;
+mod statics;
+
+pub use buckling::{
+    check, limits, placement_buckling, slack_off_state, sliding_state_with_buckling,
+    ScenarioBuckling,
+};
+pub use evaluate::{evaluate, model_at, with_origin, EvaluationError, HotSetting};
+pub use mesh::PlacementOrMeshError;
+pub use modes::{axial_chain, resonance_rule};
+pub use statics::{StaticAnalysis, StaticSummary};
