@@ -192,16 +192,19 @@ fn the_library_compares_cases_in_order_at_a_given_setting() {
     assert_eq!(c.rows[0].name, "well-xx1-bhas");
     for r in &c.rows {
         assert_eq!(r.setting, setting);
-        assert!(r.drag_reduction > 0.0 && r.drag_reduction < 1.0, "{r:?}");
         assert!(
-            r.hook_load_static_n > 100e3
-                && r.hook_load_mean_n.is_finite()
-                && r.propagation_length_m > 0.0,
+            r.metrics.drag_reduction > 0.0 && r.metrics.drag_reduction < 1.0,
+            "{r:?}"
+        );
+        assert!(
+            r.metrics.hook_load_static_n > 100e3
+                && r.metrics.hook_load_mean_n.is_finite()
+                && r.metrics.propagation_m > 0.0,
             "{r:?}"
         );
     }
     assert!(
-        c.rows[1].hook_load_static_n > c.rows[0].hook_load_static_n + 5e3,
+        c.rows[1].metrics.hook_load_static_n > c.rows[0].metrics.hook_load_static_n + 5e3,
         "108 m more HWDP weighs on the hook"
     );
 }

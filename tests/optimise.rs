@@ -100,7 +100,7 @@ fn the_optimiser_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_e
         .par_iter()
         .map(|s| problem.evaluate_setting(*s, &spec))
         .filter(|c| c.feasible)
-        .map(|c| c.drag_reduction)
+        .map(|c| c.metrics.drag_reduction)
         .fold(|| f64::NEG_INFINITY, f64::max)
         .reduce(|| f64::NEG_INFINITY, f64::max);
     let grid_wall = started.elapsed().as_secs_f64();
@@ -117,7 +117,7 @@ fn the_optimiser_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_e
     )
     .unwrap();
     let wall = started.elapsed().as_secs_f64();
-    let found = result.recommendations[0].candidate.drag_reduction;
+    let found = result.recommendations[0].candidate.metrics.drag_reduction;
     println!(
         "dense grid: {} evaluations, {grid_wall:.1} s, best feasible DR {:.2} %",
         grid.len(),
@@ -142,8 +142,11 @@ fn the_optimiser_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_e
             "rank {} re-simulated infeasible: {:?}",
             rec.rank, again.rejections
         );
-        assert!(again.wob_fluctuation_ratio <= o.wob_fluctuation_limit);
+        assert!(again.metrics.wob_fluctuation_ratio <= o.wob_fluctuation_limit);
         assert!(!again.resonance.violates && again.resonance.margin >= o.resonance_margin);
-        assert_eq!(again.drag_reduction, rec.candidate.drag_reduction);
+        assert_eq!(
+            again.metrics.drag_reduction,
+            rec.candidate.metrics.drag_reduction
+        );
     }
 }

@@ -49,9 +49,9 @@ fn the_best_point_sits_on_its_own_feasible_cell_of_both_dr_maps() {
             "{name}: the best's cell is infeasible (grey)"
         );
         assert!(
-            (v - best.drag_reduction).abs() < 1e-12,
+            (v - best.metrics.drag_reduction).abs() < 1e-12,
             "{name}: the best's cell shows DR {v}, the best has {}",
-            best.drag_reduction
+            best.metrics.drag_reduction
         );
     }
     // The whole-box map spans the search box; the near map is finer and lies around the best.

@@ -6,6 +6,7 @@
 //!   depth or element length), the friction factor per element (sliding μ, rotating μr,
 //!   drag-chart lines), the drag-chart operation loads and the sliding state;
 //! - [`run_spec`]: the full and the reduced run of a scenario ([`crate::dynamics::RunSpec`]);
+//! - [`RunMetrics`]: what the optimiser, plan, comparisons and sweeps keep of a run;
 //! - [`modes`]: the axial chain with the bit spring, and the scenario's resonance rule;
 //! - [`buckling`]: limits, assessments and the contact solve of a scenario (solved once per
 //!   evaluation), the HOT-placement check;
@@ -21,6 +22,7 @@ pub mod evaluate;
 pub mod guards;
 pub mod mesh;
 pub mod modes;
+pub mod run_metrics;
 pub mod run_spec;
 mod statics;
 
@@ -31,4 +33,5 @@ pub use buckling::{
 pub use evaluate::{evaluate, model_at, with_origin, EvaluationError, HotSetting};
 pub use mesh::PlacementOrMeshError;
 pub use modes::{axial_chain, resonance_rule};
+pub use run_metrics::RunMetrics;
 pub use statics::{StaticAnalysis, StaticSummary};

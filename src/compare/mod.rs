@@ -6,7 +6,7 @@
 pub mod diff;
 pub mod page;
 
-use crate::analysis::{model_at, HotSetting};
+use crate::analysis::{HotSetting, RunMetrics};
 use crate::dynamics::RunSpec;
 use crate::optimise::{optimise, Candidate, HotProblem, OptimiseOptions};
 use crate::scenario::Scenario;
@@ -86,16 +86,9 @@ pub struct ComparisonRow {
     pub scenario_sha256: String,
     /// The HOT setting: the optimiser's best, or the one evaluated.
     pub setting: HotSetting,
-    /// Drag reduction rate `1 − D1/D0`.
-    pub drag_reduction: f64,
-    /// Propagation length of the vibration (m).
-    pub propagation_length_m: f64,
-    /// WOB fluctuation ratio (amplitude / set point).
-    pub wob_fluctuation_ratio: f64,
-    /// Static hook load while sliding, as the dynamic model sees it (N, no block weight).
-    pub hook_load_static_n: f64,
-    /// Mean hook load with the HOT running (N, no block weight).
-    pub hook_load_mean_n: f64,
+    /// The run's metrics (NaN when the case could not be run); hook loads as the dynamic
+    /// model sees them (no block weight).
+    pub metrics: RunMetrics,
     /// Whether the setting meets the WOB-fluctuation and resonance constraints.
     pub feasible: bool,
     /// Where the HOT sits against the buckled intervals of the sliding string (`None` when
@@ -228,8 +221,12 @@ fn optimised_row(
             let best = result
                 .candidates
                 .iter()
-                .filter(|c| c.drag_reduction.is_finite())
-                .max_by(|a, b| a.drag_reduction.total_cmp(&b.drag_reduction));
+                .filter(|c| c.metrics.drag_reduction.is_finite())
+                .max_by(|a, b| {
+                    a.metrics
+                        .drag_reduction
+                        .total_cmp(&b.metrics.drag_reduction)
+                });
             match best {
                 Some(c) => row_of(name, scenario, c, notes),
                 None => failed_row(name, scenario, notes.join("; ")),
@@ -260,19 +257,13 @@ fn evaluated_row(
 }
 
 fn row_of(name: &str, scenario: &Scenario, c: &Candidate, mut notes: Vec<String>) -> ComparisonRow {
-    let hook_load_static_n = model_at(scenario, c.setting.placement_m)
-        .map_or(f64::NAN, |(_, m)| m.static_top_element_tension_n);
-    let mut all = c.rejections.clone();
+    let mut all: Vec<String> = c.rejections.iter().map(ToString::to_string).collect();
     all.append(&mut notes);
     ComparisonRow {
         name: name.to_string(),
         scenario_sha256: scenario.sha256.clone(),
         setting: c.setting,
-        drag_reduction: c.drag_reduction,
-        propagation_length_m: c.propagation_length_m,
-        wob_fluctuation_ratio: c.wob_fluctuation_ratio,
-        hook_load_static_n,
-        hook_load_mean_n: hook_load_static_n + c.hook_load_change_n,
+        metrics: c.metrics.clone(),
         feasible: c.feasible,
         buckling: crate::analysis::placement_buckling(scenario, c.setting.placement_m),
         note: all.join("; "),
@@ -284,11 +275,7 @@ fn failed_row(name: &str, scenario: &Scenario, note: String) -> ComparisonRow {
         name: name.to_string(),
         scenario_sha256: scenario.sha256.clone(),
         setting: AtSetting::default().resolve(scenario),
-        drag_reduction: f64::NAN,
-        propagation_length_m: f64::NAN,
-        wob_fluctuation_ratio: f64::NAN,
-        hook_load_static_n: f64::NAN,
-        hook_load_mean_n: f64::NAN,
+        metrics: RunMetrics::not_run(),
         feasible: false,
         buckling: None,
         note,

@@ -45,11 +45,11 @@ pub fn table_rows(c: &Comparison) -> Vec<Vec<String>> {
                 fixed(r.setting.amplitude_n / 1e3, 1, " kN"),
                 fixed(r.setting.frequency_hz, 2, " Hz"),
                 fixed(r.setting.placement_m, 1, " m"),
-                fixed(100.0 * r.drag_reduction, 1, " %"),
-                fixed(r.wob_fluctuation_ratio, 3, ""),
-                fixed(r.hook_load_static_n / 1e3, 1, " kN"),
-                fixed(r.hook_load_mean_n / 1e3, 1, " kN"),
-                fixed(r.propagation_length_m, 0, " m"),
+                fixed(100.0 * r.metrics.drag_reduction, 1, " %"),
+                fixed(r.metrics.wob_fluctuation_ratio, 3, ""),
+                fixed(r.metrics.hook_load_static_n / 1e3, 1, " kN"),
+                fixed(r.metrics.hook_load_mean_n / 1e3, 1, " kN"),
+                fixed(r.metrics.propagation_m, 0, " m"),
                 if r.feasible { "yes" } else { "no" }.into(),
                 buckling_cell(r.buckling.as_ref()),
                 r.note.clone(),
@@ -88,11 +88,11 @@ fn row_json(r: &ComparisonRow, scenario: Option<&Scenario>) -> Value {
         "amplitude_N": num(r.setting.amplitude_n),
         "frequency_Hz": num(r.setting.frequency_hz),
         "placement_m": num(r.setting.placement_m),
-        "drag_reduction": num(r.drag_reduction),
-        "propagation_length_m": num(r.propagation_length_m),
-        "wob_fluctuation_ratio": num(r.wob_fluctuation_ratio),
-        "hook_load_static_N": num(r.hook_load_static_n),
-        "hook_load_mean_N": num(r.hook_load_mean_n),
+        "drag_reduction": num(r.metrics.drag_reduction),
+        "propagation_length_m": num(r.metrics.propagation_m),
+        "wob_fluctuation_ratio": num(r.metrics.wob_fluctuation_ratio),
+        "hook_load_static_N": num(r.metrics.hook_load_static_n),
+        "hook_load_mean_N": num(r.metrics.hook_load_mean_n),
         "feasible": r.feasible,
         "buckling": r.buckling.as_ref().map(|b| b.describe()),
         "buckled_interval_md_m": r.buckling.as_ref().and_then(|b| b.interval.as_ref()).map(|i| [i.top_md_m, i.bottom_md_m]),
@@ -265,7 +265,7 @@ pub fn compare_files(
         c,
         "Drag reduction",
         "DR (%)",
-        &[("DR (%)", |r| 100.0 * r.drag_reduction)],
+        &[("DR (%)", |r| 100.0 * r.metrics.drag_reduction)],
     );
     let placement_title = if matches!(c.mode, CompareMode::Optimise { .. }) {
         "Best HOT placement"
@@ -282,7 +282,7 @@ pub fn compare_files(
         c,
         "WOB fluctuation",
         "amplitude / set point",
-        &[("WOB fluctuation ratio", |r| r.wob_fluctuation_ratio)],
+        &[("WOB fluctuation ratio", |r| r.metrics.wob_fluctuation_ratio)],
     );
     if let Some(l) = limit {
         wob.horizontal_markers
@@ -293,15 +293,15 @@ pub fn compare_files(
         "Hook load",
         "hook load (kN)",
         &[
-            ("static (kN)", |r| r.hook_load_static_n / 1e3),
-            ("mean with HOT (kN)", |r| r.hook_load_mean_n / 1e3),
+            ("static (kN)", |r| r.metrics.hook_load_static_n / 1e3),
+            ("mean with HOT (kN)", |r| r.metrics.hook_load_mean_n / 1e3),
         ],
     );
     let propagation = chart(
         c,
         "Propagation of the vibration",
         "length (m)",
-        &[("propagation (m)", |r| r.propagation_length_m)],
+        &[("propagation (m)", |r| r.metrics.propagation_m)],
     );
     page.heading(2, "Charts");
     page.svg("Drag reduction per case", &dr.to_svg()?);

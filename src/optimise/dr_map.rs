@@ -150,7 +150,7 @@ impl MapGrid {
                 row.iter()
                     .map(|c| {
                         if c.feasible {
-                            c.drag_reduction
+                            c.metrics.drag_reduction
                         } else {
                             f64::NAN
                         }

@@ -5,12 +5,14 @@
 mod design;
 mod dr_map;
 mod problem;
+mod rejection;
 mod run;
 mod search;
 
 pub use design::{latin_hypercube, SplitMix64};
 pub use dr_map::{DrMap, MapGrid};
 pub use problem::{Candidate, HotProblem, ResonanceSummary};
+pub use rejection::{Rejection, RejectionKind};
 pub(crate) use run::unknowns;
 pub use run::{
     optimise, OptimiseOptions, OptimiseResult, Recommendation, Sensitivity, UncertaintyRange,

@@ -3,7 +3,8 @@
 //! and the constraints of MODEL.md Sections 9–10.
 
 use super::search::Objective;
-use crate::analysis::{axial_chain, model_at, resonance_rule, HotSetting};
+use super::Rejection;
+use crate::analysis::{axial_chain, model_at, resonance_rule, HotSetting, RunMetrics};
 use crate::dynamics::{simulate, DynamicModel, RunSpec};
 use crate::modal::{Mode, ResonanceRule};
 use crate::scenario::{PlacementSnap, Scenario};
@@ -30,18 +31,8 @@ pub struct ResonanceSummary {
 pub struct Candidate {
     /// The setting (placement snapped).
     pub setting: HotSetting,
-    /// Drag reduction rate.
-    pub drag_reduction: f64,
-    /// Propagation length (m).
-    pub propagation_length_m: f64,
-    /// Propagation above the tool (m).
-    pub propagation_above_m: f64,
-    /// Propagation below the tool (m).
-    pub propagation_below_m: f64,
-    /// WOB fluctuation ratio.
-    pub wob_fluctuation_ratio: f64,
-    /// Mean hook load minus the static hook load (N).
-    pub hook_load_change_n: f64,
+    /// The run's metrics (NaN when the setting could not be run).
+    pub metrics: RunMetrics,
     /// Mean WOB minus the set point (N).
     pub wob_gain_n: f64,
     /// Resonance check.
@@ -49,7 +40,7 @@ pub struct Candidate {
     /// Whether every constraint holds.
     pub feasible: bool,
     /// Why it is infeasible (empty when feasible).
-    pub rejections: Vec<String>,
+    pub rejections: Vec<Rejection>,
 }
 
 /// The optimisation problem on one scenario.
@@ -210,14 +201,9 @@ impl<'a> HotProblem<'a> {
     /// uncertainty re-evaluation).
     pub fn evaluate_setting(&self, setting: HotSetting, spec: &RunSpec) -> Candidate {
         let limit = self.scenario.optimize.wob_fluctuation_limit;
-        let failed = |why: String| Candidate {
+        let failed = |why: Rejection| Candidate {
             setting,
-            drag_reduction: f64::NAN,
-            propagation_length_m: f64::NAN,
-            propagation_above_m: f64::NAN,
-            propagation_below_m: f64::NAN,
-            wob_fluctuation_ratio: f64::NAN,
-            hook_load_change_n: f64::NAN,
+            metrics: RunMetrics::not_run(),
             wob_gain_n: f64::NAN,
             resonance: ResonanceSummary {
                 margin: f64::NAN,
@@ -230,14 +216,16 @@ impl<'a> HotProblem<'a> {
         };
         let (_, model) = match model_at(self.scenario, setting.placement_m) {
             Ok(m) => m,
-            Err(e) => return failed(format!("cannot place the HOT: {e}")),
+            Err(e) => return failed(Rejection::Placement(e)),
         };
         let run_spec = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
         let result = match simulate(&model, &run_spec, setting.placement_m, Vec::new()) {
             Ok(r) => r,
             Err(e) => {
-                let e = crate::analysis::with_origin(self.scenario, e);
-                return failed(format!("the run failed: {e}"));
+                return failed(Rejection::Run(crate::analysis::with_origin(
+                    self.scenario,
+                    e,
+                )));
             }
         };
         let modes = self.modes_at(&model, setting.placement_m);
@@ -246,28 +234,22 @@ impl<'a> HotProblem<'a> {
             .check(setting.frequency_hz, &modes, model.hot_upper_node);
         let mut rejections = Vec::new();
         if result.wob_fluctuation_ratio > limit {
-            rejections.push(format!(
-                "WOB fluctuation {:.3} above the limit {limit}",
-                result.wob_fluctuation_ratio
-            ));
+            rejections.push(Rejection::WobFluctuation {
+                ratio: result.wob_fluctuation_ratio,
+                limit,
+            });
         }
         if check.violates {
-            rejections.push(format!(
-                "{:.2} Hz is within {:.0} % of the {:.2} Hz mode that couples the HOT to the bit (coupling {:.2})",
-                setting.frequency_hz,
-                100.0 * self.rule.relative_margin,
-                check.nearest_strong_mode_hz.unwrap_or(f64::NAN),
-                check.nearest_strong_coupling
-            ));
+            rejections.push(Rejection::Resonance {
+                frequency_hz: setting.frequency_hz,
+                relative_margin: self.rule.relative_margin,
+                mode_hz: check.nearest_strong_mode_hz,
+                coupling: check.nearest_strong_coupling,
+            });
         }
         Candidate {
             setting,
-            drag_reduction: result.drag_reduction,
-            propagation_length_m: result.propagation.length_m,
-            propagation_above_m: result.propagation.above_m,
-            propagation_below_m: result.propagation.below_m,
-            wob_fluctuation_ratio: result.wob_fluctuation_ratio,
-            hook_load_change_n: result.hook_load.mean - result.hook_load_static_n,
+            metrics: RunMetrics::of(&result),
             wob_gain_n: result.wob_gain_n,
             resonance: ResonanceSummary {
                 margin: check.margin,
@@ -299,13 +281,13 @@ impl Objective for HotProblem<'_> {
     fn evaluate(&self, snapped: &[f64]) -> (Candidate, f64, bool) {
         let candidate = self.evaluate_setting(self.setting_of(snapped), &self.spec);
         let limit = self.scenario.optimize.wob_fluctuation_limit;
-        let mut score = if candidate.drag_reduction.is_finite() {
-            candidate.drag_reduction
+        let mut score = if candidate.metrics.drag_reduction.is_finite() {
+            candidate.metrics.drag_reduction
         } else {
             -1.0
         };
-        if candidate.wob_fluctuation_ratio > limit {
-            score -= 0.2 + 2.0 * (candidate.wob_fluctuation_ratio - limit);
+        if candidate.metrics.wob_fluctuation_ratio > limit {
+            score -= 0.2 + 2.0 * (candidate.metrics.wob_fluctuation_ratio - limit);
         }
         if candidate.resonance.violates && candidate.resonance.margin.is_finite() {
             score -= 0.2 + (self.rule.relative_margin - candidate.resonance.margin);

@@ -4,6 +4,7 @@
 use super::dr_map::{even, DrMap, MapGrid};
 use super::problem::{Candidate, HotProblem};
 use super::search::{search, SearchSettings};
+use super::{Rejection, RejectionKind};
 use crate::analysis::{model_at, HotSetting};
 use crate::dynamics::{simulate, ExcitationMode, FrictionScheme, RunSpec, SimulationResult};
 use crate::friction::{Empirical, EmpiricalReading};
@@ -68,8 +69,8 @@ pub struct OptimiseResult {
     pub recommendations: Vec<Recommendation>,
     /// Every evaluated candidate in evaluation order.
     pub candidates: Vec<Candidate>,
-    /// Rejection reasons with counts.
-    pub rejections: Vec<(String, usize)>,
+    /// Rejection kinds with counts, in order of first appearance.
+    pub rejections: Vec<(RejectionKind, usize)>,
     /// Search evaluations.
     pub evaluations: usize,
     /// All evaluations including re-evaluations and report extras.
@@ -99,20 +100,13 @@ pub struct OptimiseResult {
     pub wall_s: f64,
 }
 
-fn tally(candidates: &[Candidate]) -> Vec<(String, usize)> {
-    let mut counts: Vec<(String, usize)> = Vec::new();
+fn tally(candidates: &[Candidate]) -> Vec<(RejectionKind, usize)> {
+    let mut counts: Vec<(RejectionKind, usize)> = Vec::new();
     for c in candidates.iter().filter(|c| !c.feasible) {
-        for r in &c.rejections {
-            let kind = if r.starts_with("WOB") {
-                "WOB fluctuation above the limit"
-            } else if r.contains("mode") {
-                "frequency near a mode coupling the HOT to the bit"
-            } else {
-                "run or placement failed"
-            };
-            match counts.iter_mut().find(|(k, _)| k == kind) {
+        for kind in c.rejections.iter().map(Rejection::kind) {
+            match counts.iter_mut().find(|(k, _)| *k == kind) {
                 Some(entry) => entry.1 += 1,
-                None => counts.push((kind.to_string(), 1)),
+                None => counts.push((kind, 1)),
             }
         }
     }
@@ -189,7 +183,11 @@ pub fn optimise(
     let mut extra = 0usize;
     // Distinct feasible candidates, best nominal DR first.
     let mut feasible: Vec<&Candidate> = candidates.iter().filter(|c| c.feasible).collect();
-    feasible.sort_by(|a, b| b.drag_reduction.total_cmp(&a.drag_reduction));
+    feasible.sort_by(|a, b| {
+        b.metrics
+            .drag_reduction
+            .total_cmp(&a.metrics.drag_reduction)
+    });
     let spacing = 2.0 * scenario.dynamics.element_length_m;
     let mut distinct: Vec<Candidate> = Vec::new();
     let pool = if options.robust {
@@ -228,11 +226,14 @@ pub fn optimise(
                 .map(|(label, s)| {
                     (
                         label.clone(),
-                        problem.evaluate_setting(c.setting, s).drag_reduction,
+                        problem
+                            .evaluate_setting(c.setting, s)
+                            .metrics
+                            .drag_reduction,
                     )
                 })
                 .collect();
-            values.push(("nominal".into(), c.drag_reduction));
+            values.push(("nominal".into(), c.metrics.drag_reduction));
             let finite = values.iter().map(|v| v.1).filter(|v| v.is_finite());
             let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
                 (lo.min(v), hi.max(v))
@@ -251,7 +252,7 @@ pub fn optimise(
         ranked.sort_by(|a, b| {
             let worst = |x: &(Candidate, Option<UncertaintyRange>)| {
                 x.1.as_ref()
-                    .map_or(x.0.drag_reduction, |u| u.drag_reduction_min)
+                    .map_or(x.0.metrics.drag_reduction, |u| u.drag_reduction_min)
             };
             worst(b).total_cmp(&worst(a))
         });
@@ -362,7 +363,7 @@ fn report_extras(
         .par_iter()
         .map(|s| problem.evaluate_setting(*s, spec))
         .collect();
-    let best_dr = result.recommendations[0].candidate.drag_reduction;
+    let best_dr = result.recommendations[0].candidate.metrics.drag_reduction;
     if let Some([whole, near]) = &maps {
         let whole_len = whole.placements_m.len() * whole.amplitudes_n.len();
         result.dr_map = Some(whole.map(&evaluated[..whole_len]));
@@ -370,7 +371,7 @@ fn report_extras(
     }
     result.dr_vs_frequency = evaluated[map_len..map_len + freq_len]
         .iter()
-        .map(|c| (c.setting.frequency_hz, c.drag_reduction, c.feasible))
+        .map(|c| (c.setting.frequency_hz, c.metrics.drag_reduction, c.feasible))
         .collect();
     result.sensitivity = steps
         .iter()
@@ -381,7 +382,10 @@ fn report_extras(
             Sensitivity {
                 variable: name.to_string(),
                 step: *step,
-                drag_reduction_change: (down.drag_reduction - best_dr, up.drag_reduction - best_dr),
+                drag_reduction_change: (
+                    down.metrics.drag_reduction - best_dr,
+                    up.metrics.drag_reduction - best_dr,
+                ),
             }
         })
         .collect();

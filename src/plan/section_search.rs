@@ -8,7 +8,7 @@ use super::roadmap::{roadmap_at, RoadmapRow};
 use super::slide_limit::slide_limit_md;
 use crate::analysis::HotSetting;
 use crate::dynamics::{BitMode, RunSpec};
-use crate::optimise::{search, Candidate, HotProblem, Objective, SearchSettings};
+use crate::optimise::{search, Candidate, HotProblem, Objective, Rejection, SearchSettings};
 use crate::scenario::{PlanObjective, Scenario};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -74,7 +74,7 @@ pub struct DepthResult {
     /// Whether every constraint holds at this depth.
     pub feasible: bool,
     /// The constraints violated here (empty when feasible).
-    pub rejections: Vec<String>,
+    pub rejections: Vec<Rejection>,
 }
 
 /// One recommended placement for the section.
@@ -300,7 +300,7 @@ pub fn plan_section(
     let n = depths_m.len();
     let rock = spec.bit == BitMode::Rock;
     let with_hot_hook = |row: &RoadmapRow, c: &Candidate| {
-        row.loads.sliding_n + c.hook_load_change_n + if rock { c.wob_gain_n } else { 0.0 }
+        row.loads.sliding_n + c.metrics.hook_load_change_n() + if rock { c.wob_gain_n } else { 0.0 }
     };
     let objective_of = |per: &[DepthResult]| match options.objective {
         PlanObjective::Worst => per
@@ -318,11 +318,11 @@ pub fn plan_section(
                 let hook = with_hot_hook(row, c);
                 DepthResult {
                     bit_md_m: depths_m[d],
-                    drag_reduction: c.drag_reduction,
+                    drag_reduction: c.metrics.drag_reduction,
                     drag_reduction_band: None,
-                    propagation_m: c.propagation_length_m,
+                    propagation_m: c.metrics.propagation_m,
                     hook_load_with_hot_n: hook,
-                    wob_fluctuation_ratio: c.wob_fluctuation_ratio,
+                    wob_fluctuation_ratio: c.metrics.wob_fluctuation_ratio,
                     resonance_margin: c.resonance.margin,
                     slide_margin_without_hot_n: row.loads.sliding_n - h_min_n,
                     slide_margin_with_hot_n: hook - h_min_n,
@@ -379,6 +379,7 @@ pub fn plan_section(
         let band: Vec<f64> = parallel_runs(&jobs, "uncertainty", progress, &runs, |&(r, d, v)| {
             all[d]
                 .evaluate_setting(recommendations[r].setting, &variants[v].1)
+                .metrics
                 .drag_reduction
         });
         for (r, rec) in recommendations.iter_mut().enumerate() {
@@ -415,7 +416,7 @@ pub fn plan_section(
             runs.fetch_add(1, Ordering::Relaxed);
             Some((
                 best.per_depth[n - 1].hook_load_with_hot_n,
-                roadmap[n - 1].loads.sliding_n + c.hook_load_change_n,
+                roadmap[n - 1].loads.sliding_n + c.metrics.hook_load_change_n(),
             ))
         }
         _ => None,

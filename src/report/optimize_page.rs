@@ -75,7 +75,7 @@ pub fn recommendation_rows(recommendations: &[Recommendation]) -> Vec<Vec<String
                     c.setting.placement_m,
                     c.setting.placement_m / 0.3048
                 ),
-                pct(c.drag_reduction),
+                pct(c.metrics.drag_reduction),
                 r.uncertainty.as_ref().map_or("–".into(), |u| {
                     format!(
                         "{:.1}–{:.1} %",
@@ -83,10 +83,10 @@ pub fn recommendation_rows(recommendations: &[Recommendation]) -> Vec<Vec<String
                         100.0 * u.drag_reduction_max
                     )
                 }),
-                format!("{:.0} m", c.propagation_length_m),
-                format!("{:.3}", c.wob_fluctuation_ratio),
+                format!("{:.0} m", c.metrics.propagation_m),
+                format!("{:.3}", c.metrics.wob_fluctuation_ratio),
                 margin(c.resonance.margin),
-                format!("{:+.1} kN", c.hook_load_change_n / 1e3),
+                format!("{:+.1} kN", c.metrics.hook_load_change_n() / 1e3),
                 buckling_cell(r.buckling.as_ref()),
             ]
         })
@@ -120,17 +120,17 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimiseResult) -> Value {
                 "amplitude_N": c.setting.amplitude_n,
                 "frequency_Hz": c.setting.frequency_hz,
                 "placement_m": c.setting.placement_m,
-                "drag_reduction": c.drag_reduction,
+                "drag_reduction": c.metrics.drag_reduction,
                 "drag_reduction_min": rec.uncertainty.as_ref().map(|u| u.drag_reduction_min),
                 "drag_reduction_max": rec.uncertainty.as_ref().map(|u| u.drag_reduction_max),
                 "uncertainty_variants": rec.uncertainty.as_ref().map(|u| &u.variants),
-                "propagation_length_m": c.propagation_length_m,
-                "propagation_above_m": c.propagation_above_m,
-                "propagation_below_m": c.propagation_below_m,
-                "wob_fluctuation_ratio": c.wob_fluctuation_ratio,
+                "propagation_length_m": c.metrics.propagation_m,
+                "propagation_above_m": c.metrics.propagation_above_m,
+                "propagation_below_m": c.metrics.propagation_below_m,
+                "wob_fluctuation_ratio": c.metrics.wob_fluctuation_ratio,
                 "resonance_margin": if c.resonance.margin.is_finite() { json!(c.resonance.margin) } else { Value::Null },
                 "nearest_strong_mode_Hz": c.resonance.nearest_mode_hz,
-                "hook_load_change_N": c.hook_load_change_n,
+                "hook_load_change_N": c.metrics.hook_load_change_n(),
                 "wob_gain_N": c.wob_gain_n,
                 "buckling": rec.buckling.as_ref().map(|b| b.describe()),
                 "buckled_interval_md_m": rec.buckling.as_ref().and_then(|b| b.interval.as_ref()).map(|i| [i.top_md_m, i.bottom_md_m]),
@@ -252,7 +252,7 @@ fn convergence_chart(r: &OptimiseResult) -> LineChart {
             .iter()
             .enumerate()
             .filter(|(_, c)| c.feasible)
-            .map(|(i, c)| ((i + 1) as f64, 100.0 * c.drag_reduction))
+            .map(|(i, c)| ((i + 1) as f64, 100.0 * c.metrics.drag_reduction))
             .collect(),
         SeriesStyle::Points,
     ));
@@ -343,7 +343,7 @@ pub fn optimize_files(
             &["reason", "candidates"],
             &r.rejections
                 .iter()
-                .map(|(k, n)| vec![k.clone(), n.to_string()])
+                .map(|(k, n)| vec![k.to_string(), n.to_string()])
                 .collect::<Vec<_>>(),
         );
     }

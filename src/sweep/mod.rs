@@ -31,6 +31,6 @@ pub use file::{SweepFile, SweepLine};
 pub use grid::{Grid, SweepPoint};
 pub use header::{RunLength, SweepHeader};
 pub use merge::{index_ranges, merge, Merged};
-pub use row::{csv_text, PointMetrics, SweepRow};
+pub use row::{csv_text, SweepRow};
 pub use run::{run_sweep, SweepOutcome, SweepPlan};
 pub use shard::Shard;

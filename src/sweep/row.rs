@@ -2,48 +2,10 @@
 //! JSON line and as CSV.
 
 use super::SweepPoint;
+use crate::analysis::RunMetrics;
 use crate::dynamics::SimulationResult;
 use crate::report::csv_field;
 use serde::{Deserialize, Serialize};
-
-/// The metrics of one run (MODEL.md Section 8), SI.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct PointMetrics {
-    /// Drag reduction rate `1 − D1/D0`.
-    pub drag_reduction: f64,
-    /// Propagation length, tool included (m).
-    pub propagation_m: f64,
-    /// Propagation above the tool (m).
-    pub propagation_above_m: f64,
-    /// Propagation below the tool (m).
-    pub propagation_below_m: f64,
-    /// Mean hook load (N).
-    #[serde(rename = "hook_load_mean_N")]
-    pub hook_load_mean_n: f64,
-    /// Static hook load, top element (N).
-    #[serde(rename = "hook_load_static_N")]
-    pub hook_load_static_n: f64,
-    /// Mean WOB (N).
-    #[serde(rename = "wob_mean_N")]
-    pub wob_mean_n: f64,
-    /// WOB amplitude (N).
-    #[serde(rename = "wob_amplitude_N")]
-    pub wob_amplitude_n: f64,
-    /// WOB fluctuation ratio.
-    pub wob_fluctuation_ratio: f64,
-    /// Self-excited stick-slip without the HOT (`dr` only).
-    pub stick_slip: bool,
-    /// Time step (s).
-    pub dt_s: f64,
-    /// Steps of the HOT run.
-    pub steps: u64,
-    /// Nodes.
-    pub nodes: usize,
-    /// Simulated time (s).
-    pub duration_s: f64,
-    /// Averaging window used (s).
-    pub averaging_s: f64,
-}
 
 /// One line of a sweep file after the header.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -64,7 +26,7 @@ pub struct SweepRow {
     pub placement_m: f64,
     /// The metrics, when the run succeeded.
     #[serde(flatten)]
-    pub metrics: Option<PointMetrics>,
+    pub metrics: Option<RunMetrics>,
     /// Why the run failed, when it did.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub error: Option<String>,
@@ -73,8 +35,8 @@ pub struct SweepRow {
 impl SweepRow {
     /// The row of `point` from the run's outcome. Non-finite metrics count as a failure.
     pub fn new(point: &SweepPoint, outcome: Result<SimulationResult, String>) -> SweepRow {
-        let (metrics, error) = match outcome.map(|r| metrics_of(&r)) {
-            Ok(m) if finite(&m) => (Some(m), None),
+        let (metrics, error) = match outcome.map(|r| RunMetrics::of(&r)) {
+            Ok(m) if m.is_finite() => (Some(m), None),
             Ok(_) => (
                 None,
                 Some("the run gave non-finite metrics (NaN or infinity)".to_string()),
@@ -149,48 +111,9 @@ impl SweepRow {
     }
 }
 
-fn metrics_of(r: &SimulationResult) -> PointMetrics {
-    PointMetrics {
-        drag_reduction: r.drag_reduction,
-        propagation_m: r.propagation.length_m,
-        propagation_above_m: r.propagation.above_m,
-        propagation_below_m: r.propagation.below_m,
-        hook_load_mean_n: r.hook_load.mean,
-        hook_load_static_n: r.hook_load_static_n,
-        wob_mean_n: r.wob.mean,
-        wob_amplitude_n: r.wob_amplitude_n,
-        wob_fluctuation_ratio: r.wob_fluctuation_ratio,
-        stick_slip: r.stick_slip,
-        dt_s: r.dt_s,
-        steps: r.steps,
-        nodes: r.nodes,
-        duration_s: r.duration_s,
-        averaging_s: r.averaging_s,
-    }
-}
-
-fn finite(m: &PointMetrics) -> bool {
-    [
-        m.drag_reduction,
-        m.propagation_m,
-        m.propagation_above_m,
-        m.propagation_below_m,
-        m.hook_load_mean_n,
-        m.hook_load_static_n,
-        m.wob_mean_n,
-        m.wob_amplitude_n,
-        m.wob_fluctuation_ratio,
-        m.dt_s,
-        m.duration_s,
-        m.averaging_s,
-    ]
-    .iter()
-    .all(|v| v.is_finite())
-}
-
 /// Fields naming the point (index, id, scheme, amplitude, frequency, placement).
 const POINT_FIELDS: usize = 6;
-/// Fields of [`PointMetrics`].
+/// Fields of [`RunMetrics`].
 const METRIC_FIELDS: usize = 15;
 
 const CSV_HEADER: &str = "index,point_id,scheme,amplitude_N,frequency_Hz,placement_m,drag_reduction,propagation_m,propagation_above_m,propagation_below_m,hook_load_mean_N,hook_load_static_N,wob_mean_N,wob_amplitude_N,wob_fluctuation_ratio,stick_slip,dt_s,steps,nodes,duration_s,averaging_s,error";
