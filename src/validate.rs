@@ -30,7 +30,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::analysis::{evaluate, HotSetting};
+use crate::analysis::{evaluate, BitDepthOutOfRange, HotSetting};
 use crate::calibrate::{mean_relative_error, rmse};
 use crate::dynamics::{FrictionScheme, RunSpec};
 use crate::measured::{LogKind, MeasuredLog, MeasuredPoint};
@@ -119,19 +119,8 @@ pub enum ValidateError {
     #[error("invalid validation option: {0}")]
     BadOption(String),
     /// The string cannot be built with the bit at a measured depth.
-    #[error("{source_name}, line {line}: cannot place the bit at {md_m:.1} m MD: the scenario's string reaches from {shallowest_m:.1} m (its top section shortened to nothing) to the survey's end at {deepest_m:.1} m")]
-    DepthOutOfRange {
-        /// The measured file.
-        source_name: String,
-        /// 1-based line of the sample.
-        line: u64,
-        /// The depth (m).
-        md_m: f64,
-        /// Shallowest bit depth (m).
-        shallowest_m: f64,
-        /// Survey's final MD (m).
-        deepest_m: f64,
-    },
+    #[error(transparent)]
+    DepthOutOfRange(#[from] crate::analysis::BitDepthOutOfRange),
 }
 
 /// Definition of the hook load in every prediction.
@@ -300,24 +289,11 @@ fn scenario_at_depth(
     line: u64,
     source: &str,
 ) -> Result<Scenario, ValidateError> {
-    let mut s = scenario.clone();
-    let shift = md_m - scenario.operation.bit_md_m;
-    let top = s.sections.last().map_or(0.0, |t| t.length_m);
-    let out_of_range = || ValidateError::DepthOutOfRange {
-        source_name: source.to_string(),
-        line,
-        md_m,
-        shallowest_m: scenario.operation.bit_md_m - top,
-        deepest_m: scenario.survey.final_md_m(),
-    };
+    let out_of_range = || BitDepthOutOfRange::new(scenario, source, line, md_m).into();
     if scenario.mesh_at_bit_depth(md_m).is_none() {
         return Err(out_of_range());
     }
-    if let Some(t) = s.sections.last_mut() {
-        t.length_m += shift;
-    }
-    s.operation.bit_md_m = md_m;
-    Ok(s)
+    scenario.at_bit_depth(md_m).ok_or_else(out_of_range)
 }
 
 /// The predicted hook load of one scheme on a scenario (see the module documentation).

@@ -1,11 +1,10 @@
 //! One evaluation of a HOT setting on a scenario: move the tool, rebuild the mesh and the
 //! static state, run the dynamics. Shared by `simulate`, the optimiser and sweeps.
 
-use super::PlacementOrMeshError;
 use crate::dynamics::{self, DynamicModel, DynamicsError, RunSpec, SimulationResult};
 use crate::scenario::Scenario;
 use crate::statics::StaticState;
-use crate::string::Mesh;
+use crate::string::{Mesh, MeshError, PlacementError};
 use serde::{Deserialize, Serialize};
 
 /// A HOT setting: amplitude, frequency and placement (SI).
@@ -22,9 +21,12 @@ pub struct HotSetting {
 /// Why an evaluation failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EvaluationError {
-    /// The tool cannot go there or the mesh cannot be built.
+    /// The tool cannot go there (MODEL.md Section 11 rule).
     #[error(transparent)]
-    Placement(#[from] PlacementOrMeshError),
+    Placement(#[from] PlacementError),
+    /// The mesh with the tool there cannot be built.
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
     /// The run stopped.
     #[error(transparent)]
     Dynamics(#[from] DynamicsError),

@@ -6,10 +6,11 @@
 //! These are methods of [`Scenario`] defined here, in the analysis layer, so the scenario
 //! module stays the validated input and nothing more.
 
+use super::EvaluationError;
 use crate::dynamics::FrictionScheme;
 use crate::scenario::{BucklingMode, Scenario};
 use crate::statics::{self, StaticState, TripMode};
-use crate::string::{place_hot, Mesh, MeshError, PlacementError, Section};
+use crate::string::{place_hot, Mesh, MeshError, Section};
 
 impl Scenario {
     /// The sliding coefficient μs (MODEL.md Section 6): the D-R steady state at vs for the
@@ -82,10 +83,7 @@ impl Scenario {
     }
 
     /// The mesh with the HOT moved to `placement_from_bit_m` (MODEL.md Section 11 rule).
-    pub fn mesh_with_hot_at(
-        &self,
-        placement_from_bit_m: f64,
-    ) -> Result<Mesh, PlacementOrMeshError> {
+    pub fn mesh_with_hot_at(&self, placement_from_bit_m: f64) -> Result<Mesh, EvaluationError> {
         let sections = place_hot(&self.sections, placement_from_bit_m)?;
         Ok(self.mesh_of(
             &sections,
@@ -146,13 +144,33 @@ impl Scenario {
     }
 }
 
-/// A placement that is impossible, or a mesh that cannot be built.
+/// A bit depth the scenario's string cannot be moved to (a measured log's sample): the top
+/// section would vanish, or the survey does not reach.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum PlacementOrMeshError {
-    /// The HOT cannot go there.
-    #[error(transparent)]
-    Placement(#[from] PlacementError),
-    /// The mesh cannot be built.
-    #[error(transparent)]
-    Mesh(#[from] MeshError),
+#[error("{source_name}, line {line}: cannot place the bit at {md_m:.1} m MD: the scenario's string reaches from {shallowest_m:.1} m (its top section shortened to nothing) to the survey's end at {deepest_m:.1} m")]
+pub struct BitDepthOutOfRange {
+    /// The measured file.
+    pub source_name: String,
+    /// 1-based line of the sample.
+    pub line: u64,
+    /// The depth (m MD).
+    pub md_m: f64,
+    /// Shallowest bit depth the string allows (m MD).
+    pub shallowest_m: f64,
+    /// Deepest (m MD): the survey's final MD.
+    pub deepest_m: f64,
+}
+
+impl BitDepthOutOfRange {
+    /// The error for the sample at `line` of `source_name`, bit at `md_m` (m MD).
+    pub fn new(scenario: &Scenario, source_name: &str, line: u64, md_m: f64) -> Self {
+        let top = scenario.sections.last().map_or(0.0, |t| t.length_m);
+        BitDepthOutOfRange {
+            source_name: source_name.to_string(),
+            line,
+            md_m,
+            shallowest_m: scenario.operation.bit_md_m - top,
+            deepest_m: scenario.survey.final_md_m(),
+        }
+    }
 }

@@ -20,6 +20,7 @@ use super::hook_load_fit::{
 };
 use super::toml_fragment::toml_float;
 use super::trip_calibration::fit_bins;
+use crate::analysis::BitDepthOutOfRange;
 use crate::measured::{LogKind, MeasuredLog};
 use crate::scenario::Scenario;
 use crate::statics::{solve, TripMode};
@@ -155,19 +156,8 @@ pub enum FrictionFactorError {
         got: usize,
     },
     /// The string cannot be built with the bit at a measured depth.
-    #[error("{source_name}, line {line}: cannot place the bit at {md_m:.1} m MD: the scenario's string reaches from {shallowest_m:.1} m (its top section shortened to nothing) to the survey's end at {deepest_m:.1} m")]
-    DepthOutOfRange {
-        /// The measured file.
-        source_name: String,
-        /// 1-based line of the sample.
-        line: u64,
-        /// The depth (m).
-        md_m: f64,
-        /// Shallowest bit depth the string allows (m).
-        shallowest_m: f64,
-        /// Deepest (m): the survey's final MD.
-        deepest_m: f64,
-    },
+    #[error(transparent)]
+    DepthOutOfRange(#[from] crate::analysis::BitDepthOutOfRange),
     /// A separate factor cannot be determined from these depths.
     #[error("{source_name}: the {which} friction factor cannot be fitted: {reason}; fit one factor (without --separate)")]
     NotIdentifiable {
@@ -232,14 +222,7 @@ pub fn fit_friction_factor(
         .collect();
     let (bins, unreachable) = fit_bins(scenario, 0, operation, &samples, BIN_WIDTH_M);
     if let Some(&(md_m, line)) = unreachable.first() {
-        let top = scenario.sections.last().map_or(0.0, |s| s.length_m);
-        return Err(FrictionFactorError::DepthOutOfRange {
-            source_name,
-            line,
-            md_m,
-            shallowest_m: scenario.operation.bit_md_m - top,
-            deepest_m: scenario.survey.final_md_m(),
-        });
+        return Err(BitDepthOutOfRange::new(scenario, &source_name, line, md_m).into());
     }
     if separate {
         let masks: Vec<Vec<bool>> = bins.iter().map(|b| b.cased.clone()).collect();

@@ -96,7 +96,11 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         spec.averaging_s = spec.averaging_s.min(d / 2.0);
     }
     let result = evaluate(&scenario, setting, &spec).map_err(|e| match (&e, &args.placement) {
-        (crate::analysis::EvaluationError::Placement(_), Some(p)) => {
+        (
+            crate::analysis::EvaluationError::Placement(_)
+            | crate::analysis::EvaluationError::Mesh(_),
+            Some(p),
+        ) => {
             anyhow::anyhow!("--placement {p}: {e}")
         }
         _ => anyhow::Error::new(e),

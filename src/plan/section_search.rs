@@ -389,19 +389,15 @@ pub fn plan_section(
                 let hi = values.iter().copied().fold(p.drag_reduction, f64::max);
                 p.drag_reduction_band = Some((lo, hi));
             }
-            let lo = rec
-                .per_depth
-                .iter()
-                .filter_map(|p| p.drag_reduction_band)
-                .map(|b| b.0)
-                .fold(f64::INFINITY, f64::min);
-            let hi = rec
-                .per_depth
-                .iter()
-                .filter_map(|p| p.drag_reduction_band)
-                .map(|b| b.1)
-                .fold(f64::INFINITY, f64::min);
-            rec.worst_drag_reduction_band = Some((lo, hi));
+            // The worst case of each end of the band over the depths.
+            rec.worst_drag_reduction_band = Some(
+                rec.per_depth
+                    .iter()
+                    .filter_map(|p| p.drag_reduction_band)
+                    .fold((f64::INFINITY, f64::INFINITY), |(lo, hi), b| {
+                        (lo.min(b.0), hi.min(b.1))
+                    }),
+            );
         }
     }
 
