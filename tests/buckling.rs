@@ -3,7 +3,7 @@
 //! so, degenerate inputs, and the figures on the reference well (`scenarios/well-xx1.toml`).
 
 use hotadvisor::buckling::{
-    self, assess, critical, drag_chart_onsets, hot_placement_buckling, onsets, solve_with_buckling,
+    assess, critical, drag_chart_onsets, hot_placement_buckling, onsets, solve_with_buckling,
     BucklingKind, BucklingLimits, ContactOptions, ContactTension, LockUpRisk,
 };
 use hotadvisor::scenario::Scenario;
