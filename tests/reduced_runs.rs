@@ -10,8 +10,8 @@
 mod common;
 
 use common::well_xx1;
+use hotadvisor::analysis::{evaluate, HotSetting};
 use hotadvisor::dynamics::{BitMode, FrictionScheme, RunSpec};
-use hotadvisor::evaluate::{evaluate, HotSetting};
 use rayon::prelude::*;
 
 /// The eight points, one column each: HOT force amplitude, frequency and placement.

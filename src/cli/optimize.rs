@@ -2,7 +2,6 @@
 
 use super::common;
 use super::overrides::ModelOverrides;
-use crate::modal::ResonanceRule;
 use crate::optimise::{optimise, OptimiseOptions};
 use crate::pages::optimize as optimize_page;
 use crate::report::text_table;
@@ -100,14 +99,11 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         }
     }
     if let Ok(mesh) = scenario.mesh() {
-        for w in crate::buckling::check(&scenario, &mesh).warnings() {
+        for w in crate::analysis::check(&scenario, &mesh).warnings() {
             console.warn(format!("{w} (HOT at the scenario's placement)"));
         }
     }
-    let threshold = scenario
-        .optimize
-        .resonance_coupling
-        .unwrap_or(ResonanceRule::DEFAULT_COUPLING);
+    let threshold = crate::analysis::resonance_rule(&scenario).coupling_threshold;
     let page = optimize_page::optimize_page(&scenario, &result, threshold)?;
     let dir = args
         .output

@@ -2,9 +2,9 @@
 //! Section 4): hook loads, compression, per-node CSV and charts.
 
 use super::common;
+use crate::analysis::StaticAnalysis;
 use crate::pages::static_page;
 use crate::report::text_table;
-use crate::statics::StaticAnalysis;
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;

@@ -8,7 +8,7 @@
 //! the best that resolves the island.
 
 use super::problem::Candidate;
-use crate::evaluate::HotSetting;
+use crate::analysis::HotSetting;
 
 /// DR map: placements (m), amplitudes (N), DR[amplitude][placement] (NaN where infeasible).
 pub type DrMap = (Vec<f64>, Vec<f64>, Vec<Vec<f64>>);
@@ -150,7 +150,7 @@ impl MapGrid {
                 row.iter()
                     .map(|c| {
                         if c.feasible {
-                            c.drag_reduction
+                            c.metrics.drag_reduction
                         } else {
                             f64::NAN
                         }

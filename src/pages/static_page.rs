@@ -2,12 +2,12 @@
 //! drag (broomstick) chart, and a JSON summary with provenance.
 
 use super::{curve, Page};
+use crate::analysis::StaticAnalysis;
 use crate::report::{add_chart_page, job_page, PageChart};
 use crate::report::{
     csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
 };
 use crate::scenario::Scenario;
-use crate::statics::StaticAnalysis;
 use crate::units::{format_force, format_length, format_torque};
 
 const KN: f64 = 1e-3;

@@ -6,9 +6,9 @@
 
 use super::roadmap::{roadmap_at, RoadmapRow};
 use super::slide_limit::slide_limit_md;
+use crate::analysis::HotSetting;
 use crate::dynamics::{BitMode, RunSpec};
-use crate::evaluate::HotSetting;
-use crate::optimise::{search, Candidate, HotProblem, Objective, SearchSettings};
+use crate::optimise::{search, Candidate, HotProblem, Objective, Rejection, SearchSettings};
 use crate::scenario::{PlanObjective, Scenario};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -74,7 +74,7 @@ pub struct DepthResult {
     /// Whether every constraint holds at this depth.
     pub feasible: bool,
     /// The constraints violated here (empty when feasible).
-    pub rejections: Vec<String>,
+    pub rejections: Vec<Rejection>,
 }
 
 /// One recommended placement for the section.
@@ -300,7 +300,7 @@ pub fn plan_section(
     let n = depths_m.len();
     let rock = spec.bit == BitMode::Rock;
     let with_hot_hook = |row: &RoadmapRow, c: &Candidate| {
-        row.loads.sliding_n + c.hook_load_change_n + if rock { c.wob_gain_n } else { 0.0 }
+        row.loads.sliding_n + c.metrics.hook_load_change_n() + if rock { c.wob_gain_n } else { 0.0 }
     };
     let objective_of = |per: &[DepthResult]| match options.objective {
         PlanObjective::Worst => per
@@ -318,11 +318,11 @@ pub fn plan_section(
                 let hook = with_hot_hook(row, c);
                 DepthResult {
                     bit_md_m: depths_m[d],
-                    drag_reduction: c.drag_reduction,
+                    drag_reduction: c.metrics.drag_reduction,
                     drag_reduction_band: None,
-                    propagation_m: c.propagation_length_m,
+                    propagation_m: c.metrics.propagation_m,
                     hook_load_with_hot_n: hook,
-                    wob_fluctuation_ratio: c.wob_fluctuation_ratio,
+                    wob_fluctuation_ratio: c.metrics.wob_fluctuation_ratio,
                     resonance_margin: c.resonance.margin,
                     slide_margin_without_hot_n: row.loads.sliding_n - h_min_n,
                     slide_margin_with_hot_n: hook - h_min_n,
@@ -379,6 +379,7 @@ pub fn plan_section(
         let band: Vec<f64> = parallel_runs(&jobs, "uncertainty", progress, &runs, |&(r, d, v)| {
             all[d]
                 .evaluate_setting(recommendations[r].setting, &variants[v].1)
+                .metrics
                 .drag_reduction
         });
         for (r, rec) in recommendations.iter_mut().enumerate() {
@@ -388,19 +389,15 @@ pub fn plan_section(
                 let hi = values.iter().copied().fold(p.drag_reduction, f64::max);
                 p.drag_reduction_band = Some((lo, hi));
             }
-            let lo = rec
-                .per_depth
-                .iter()
-                .filter_map(|p| p.drag_reduction_band)
-                .map(|b| b.0)
-                .fold(f64::INFINITY, f64::min);
-            let hi = rec
-                .per_depth
-                .iter()
-                .filter_map(|p| p.drag_reduction_band)
-                .map(|b| b.1)
-                .fold(f64::INFINITY, f64::min);
-            rec.worst_drag_reduction_band = Some((lo, hi));
+            // The worst case of each end of the band over the depths.
+            rec.worst_drag_reduction_band = Some(
+                rec.per_depth
+                    .iter()
+                    .filter_map(|p| p.drag_reduction_band)
+                    .fold((f64::INFINITY, f64::INFINITY), |(lo, hi), b| {
+                        (lo.min(b.0), hi.min(b.1))
+                    }),
+            );
         }
     }
 
@@ -415,7 +412,7 @@ pub fn plan_section(
             runs.fetch_add(1, Ordering::Relaxed);
             Some((
                 best.per_depth[n - 1].hook_load_with_hot_n,
-                roadmap[n - 1].loads.sliding_n + c.hook_load_change_n,
+                roadmap[n - 1].loads.sliding_n + c.metrics.hook_load_change_n(),
             ))
         }
         _ => None,
