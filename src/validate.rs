@@ -151,7 +151,7 @@ pub fn validate(
 ) -> Result<Validation, ValidateError> {
     if options.max_points == 0 {
         return Err(ValidateError::BadOption(
-            "--max-points must be at least 1".to_string(),
+            "at least one sample must be compared".to_string(),
         ));
     }
     if options.schemes.is_empty() {

@@ -90,13 +90,13 @@ pub fn with_origin(scenario: &Scenario, error: DynamicsError) -> EvaluationError
             let origin = &scenario.time_step_origin;
             let fix = origin.fix(
                 "set `dt = \"auto\"` in [dynamics] (the largest stable step) or a step below the bound",
-                "use --dt auto (the largest stable step) or a step below the bound",
+                |flag| format!("use {flag} auto (the largest stable step) or a step below the bound"),
                 "use an automatic time step",
             );
             EvaluationError::Setting {
                 origin: origin.to_string(),
                 error,
-                fix: fix.to_string(),
+                fix,
             }
         }
         e => EvaluationError::Dynamics(e),

@@ -159,7 +159,7 @@ pub enum FrictionFactorError {
     #[error(transparent)]
     DepthOutOfRange(#[from] crate::analysis::BitDepthOutOfRange),
     /// A separate factor cannot be determined from these depths.
-    #[error("{source_name}: the {which} friction factor cannot be fitted: {reason}; fit one factor (without --separate)")]
+    #[error("{source_name}: the {which} friction factor cannot be fitted: {reason}; fit one factor for cased and open hole together")]
     NotIdentifiable {
         /// The measured file.
         source_name: String,

@@ -59,12 +59,19 @@ pub fn finish(outcome: Result<()>) -> ExitCode {
 /// The flag that applies a library error's fix, where there is one: the library says what is
 /// wrong in its own terms ("write the report elsewhere"), the command line knows its flags.
 fn flag_hint(e: &anyhow::Error) -> Option<&'static str> {
-    e.chain().find_map(
-        |cause| match cause.downcast_ref::<crate::report::ReportError>() {
-            Some(crate::report::ReportError::Io { .. }) => Some("--out DIR"),
-            _ => None,
-        },
-    )
+    use crate::calibrate::FrictionFactorError;
+    use crate::report::ReportError;
+    e.chain().find_map(|cause| {
+        if let Some(ReportError::Io { .. }) = cause.downcast_ref::<ReportError>() {
+            Some("--out DIR")
+        } else if let Some(FrictionFactorError::NotIdentifiable { .. }) =
+            cause.downcast_ref::<FrictionFactorError>()
+        {
+            Some("without --separate")
+        } else {
+            None
+        }
+    })
 }
 
 /// Load and validate a scenario file.

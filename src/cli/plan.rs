@@ -6,7 +6,7 @@ use super::overrides::ModelOverrides;
 use crate::limits::H_MIN_N;
 use crate::measured::read_measured_files;
 use crate::pages::plan as plan_page;
-use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
+use crate::plan::{bit_depths, plan_section, DepthRequest, PlanInput, PlanOptions};
 use crate::report::text_table;
 use crate::scenario::PlanObjective;
 use crate::units::{parse_quantity, Dimension, UnitSystem};
@@ -124,7 +124,21 @@ pub fn run(args: PlanArgs) -> Result<()> {
         })?,
         None => scenario.plan.objective,
     };
-    let depths = bit_depths(&scenario, request).map_err(|e| usage(e.to_string()))?;
+    let depths = bit_depths(&scenario, request).map_err(|e| {
+        // The flag where the flag gave the value (and for a clash of two flags), else the
+        // `[plan]` key of the scenario file.
+        let flag = match e.input {
+            PlanInput::From if args.from.is_some() => Some("--from"),
+            PlanInput::To if args.to.is_some() => Some("--to"),
+            PlanInput::Depths if args.depths.is_some() => Some("--depths"),
+            PlanInput::Step if args.step.is_some() => Some("--step"),
+            _ => None,
+        };
+        match flag {
+            Some(flag) => usage(format!("{flag}: {}", e.message)),
+            None => usage(format!("{}: {e}", args.scenario.display())),
+        }
+    })?;
     let (from, to) = (depths[0], depths[depths.len() - 1]);
     let measured: Vec<(f64, f64)> = if args.measured.is_empty() {
         Vec::new()

@@ -18,18 +18,43 @@ pub struct DepthRequest {
     pub step_m: Option<f64>,
 }
 
-/// A plan interval that cannot be planned, naming the flag (or `[plan]` key) at fault.
+/// The input of the plan's interval an error is about; its text is the `[plan]` key, and the
+/// command line names it by its flag where the flag gave it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlanInput {
+    /// The first bit depth (`plan.from_md`).
+    From,
+    /// The last bit depth (`plan.to_md`).
+    To,
+    /// The number of bit depths (`plan.depths`).
+    Depths,
+    /// The distance between bit depths (`plan.step`).
+    Step,
+}
+
+impl std::fmt::Display for PlanInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            PlanInput::From => "plan.from_md",
+            PlanInput::To => "plan.to_md",
+            PlanInput::Depths => "plan.depths",
+            PlanInput::Step => "plan.step",
+        })
+    }
+}
+
+/// A plan interval that cannot be planned, naming the input at fault.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{flag}: {message}")]
+#[error("{input}: {message}")]
 pub struct PlanInputError {
-    /// The flag, e.g. `--from`.
-    pub flag: &'static str,
+    /// The input at fault.
+    pub input: PlanInput,
     /// What was wrong and what was expected.
     pub message: String,
 }
 
-fn bad(flag: &'static str, message: String) -> PlanInputError {
-    PlanInputError { flag, message }
+fn bad(input: PlanInput, message: String) -> PlanInputError {
+    PlanInputError { input, message }
 }
 
 /// The bit depths (m MD, increasing) of the plan of `scenario` (MODEL.md Section 13).
@@ -51,7 +76,7 @@ pub fn bit_depths(scenario: &Scenario, request: DepthRequest) -> Result<Vec<f64>
     let survey_end = scenario.survey.final_md_m();
     if !(from.is_finite() && from > 0.0) {
         return Err(bad(
-            "--from",
+            PlanInput::From,
             format!(
                 "the first bit depth must be below the surface (> 0 m MD), found {} m",
                 number_text(from)
@@ -60,7 +85,7 @@ pub fn bit_depths(scenario: &Scenario, request: DepthRequest) -> Result<Vec<f64>
     }
     if !(to.is_finite() && to <= survey_end + 1e-9) {
         return Err(bad(
-            "--to",
+            PlanInput::To,
             format!(
                 "the last bit depth {} m is beyond the survey, which ends at {survey_end:.1} m MD",
                 number_text(to)
@@ -69,10 +94,8 @@ pub fn bit_depths(scenario: &Scenario, request: DepthRequest) -> Result<Vec<f64>
     }
     if from >= to {
         return Err(bad(
-            "--from",
-            format!(
-                "the first bit depth ({from:.1} m) must be above the last one (--to {to:.1} m)"
-            ),
+            PlanInput::From,
+            format!("the first bit depth ({from:.1} m) must be above the last one ({to:.1} m)"),
         ));
     }
     let rest: f64 = scenario.sections[..scenario.sections.len() - 1]
@@ -80,35 +103,35 @@ pub fn bit_depths(scenario: &Scenario, request: DepthRequest) -> Result<Vec<f64>
         .map(|s| s.length_m)
         .sum();
     if from <= rest {
-        return Err(bad("--from", format!("at {from:.1} m MD the string below its top section ({rest:.1} m of BHA and pipe) does not fit: start deeper than {rest:.1} m")));
+        return Err(bad(PlanInput::From, format!("at {from:.1} m MD the string below its top section ({rest:.1} m of BHA and pipe) does not fit: start deeper than {rest:.1} m")));
     }
     let count = match (request.depths, request.step_m) {
         (Some(_), Some(_)) => {
             return Err(bad(
-                "--depths",
-                "give either --depths or --step, not both".into(),
+                PlanInput::Depths,
+                "give either the number of bit depths or the step between them, not both".into(),
             ))
         }
         (Some(n), None) => n,
-        (None, Some(step)) => step_count(from, to, step, "--step")?,
+        (None, Some(step)) => step_count(from, to, step)?,
         (None, None) => match settings.step_m {
-            Some(step) if settings.depths.is_none() => step_count(from, to, step, "[plan] step")?,
+            Some(step) if settings.depths.is_none() => step_count(from, to, step)?,
             _ => settings.depths.unwrap_or(10),
         },
     };
     PLAN_DEPTHS
         .check(count)
-        .map_err(|message| bad("--depths", message))?;
+        .map_err(|message| bad(PlanInput::Depths, message))?;
     Ok((0..count)
         .map(|i| from + (to - from) * i as f64 / (count - 1) as f64)
         .collect())
 }
 
 /// Depths for a step: `ceil((to − from)/step) + 1`, evenly spaced so both ends are kept.
-fn step_count(from: f64, to: f64, step: f64, flag: &'static str) -> Result<usize, PlanInputError> {
+fn step_count(from: f64, to: f64, step: f64) -> Result<usize, PlanInputError> {
     if !(step.is_finite() && step > 0.0) {
         return Err(bad(
-            flag,
+            PlanInput::Step,
             format!(
                 "the step must be a positive length, found {}",
                 number_text(step)

@@ -8,7 +8,7 @@ mod roadmap;
 mod section_search;
 mod slide_limit;
 
-pub use depths::{bit_depths, DepthRequest, PlanInputError};
+pub use depths::{bit_depths, DepthRequest, PlanInput, PlanInputError};
 pub use roadmap::{roadmap_at, RoadmapRow};
 pub use section_search::{plan_section, DepthResult, PlanOptions, PlanRecommendation, SectionPlan};
 pub use slide_limit::slide_limit_md;

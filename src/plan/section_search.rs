@@ -216,7 +216,7 @@ pub fn plan_section(
     let last = roadmap.last().ok_or("the plan has no depths")?;
     let block = scenario.operation.block_weight_n;
     let (h_min_n, h_min_basis) = match h_min_n {
-        Some(h) => (h, "given (--h-min or plan.h_min)".to_string()),
+        Some(h) => (h, "given".to_string()),
         None => (
             block + 0.1 * last.buoyed_weight_n,
             format!(

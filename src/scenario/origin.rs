@@ -26,13 +26,18 @@ pub enum Origin {
 }
 
 impl Origin {
-    /// What to change: `file_fix` for a file key, `flag_fix` for a flag, `default_fix` when
-    /// the value was not given.
-    pub fn fix<'a>(&self, file_fix: &'a str, flag_fix: &'a str, default_fix: &'a str) -> &'a str {
+    /// What to change: `file_fix` for a file key, `flag_fix` of the flag's name (as the caller
+    /// named it) for a flag, `default_fix` when the value was not given.
+    pub fn fix(
+        &self,
+        file_fix: &str,
+        flag_fix: impl FnOnce(&str) -> String,
+        default_fix: &str,
+    ) -> String {
         match self {
-            Origin::Default => default_fix,
-            Origin::File { .. } => file_fix,
-            Origin::Flag { .. } => flag_fix,
+            Origin::Default => default_fix.to_string(),
+            Origin::File { .. } => file_fix.to_string(),
+            Origin::Flag { flag, .. } => flag_fix(flag),
         }
     }
 }
