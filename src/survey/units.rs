@@ -1,8 +1,7 @@
 //! Length units and dogleg-severity conversions (MODEL.md Section 1: SI inside, oilfield
 //! units accepted at the edges).
 
-/// One international foot, m (MODEL.md Section 1: oilfield input units).
-pub const FOOT_M: f64 = 0.3048;
+pub use crate::units::FOOT_M;
 
 /// The unit of a measured-depth column in a survey file (MODEL.md Section 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -4,6 +4,19 @@
 //! A quantity in a scenario file or on the command line is either a bare number, read in the
 //! file's default unit system, or a string with a unit, e.g. `"20 kN"`, `"4.5klbf"`,
 //! `"1300ft"`, `"12 m/h"`, `"10.2 ppg"`, `"26 L/s"`.
+//!
+//! - [`table`]: the one unit table — every unit once, by [`QuantityKind`], with its spellings
+//!   and SI factor; every reader (scenario, survey, lab and measured columns, LAS, WITSML
+//!   `uom`) looks units up there.
+//! - this file: the scenario front — [`Dimension`] (a kind plus its oilfield default unit),
+//!   [`parse_quantity`] and the formatting helpers for people.
+
+pub mod table;
+
+pub use table::{
+    QuantityKind, Unit, DEGREE_RAD, FOOT_M, INCH_M, KILOFOOT_POUND_FORCE_NM, KILOGRAM_FORCE_N,
+    KILOPOUND_FORCE_N, POUND_FORCE_N, POUND_KG, US_GALLON_M3,
+};
 
 use std::fmt;
 
@@ -68,91 +81,24 @@ pub enum UnitSystem {
     Oilfield,
 }
 
-/// Conversion factors to SI: `(unit spelling, factor)`, with SI value = number × factor.
-fn units_of(dimension: Dimension) -> &'static [(&'static str, f64)] {
-    use Dimension::*;
-    const LENGTH: &[(&str, f64)] = &[
-        ("m", 1.0),
-        ("km", 1e3),
-        ("cm", 1e-2),
-        ("mm", 1e-3),
-        ("ft", 0.3048),
-        ("in", 0.0254),
-    ];
-    match dimension {
-        Length | Diameter | SmallLength => LENGTH,
-        Force => &[
-            ("N", 1.0),
-            ("kN", 1e3),
-            ("MN", 1e6),
-            ("lbf", 4.448_221_615_260_5),
-            ("klbf", 4_448.221_615_260_5),
-            ("kgf", 9.806_65),
-            ("tf", 9_806.65),
-        ],
-        LinearMass => &[
-            ("kg/m", 1.0),
-            ("lb/ft", 1.488_163_943_569_554),
-            ("ppf", 1.488_163_943_569_554),
-        ],
-        Density => &[
-            ("kg/m3", 1.0),
-            ("kg/m³", 1.0),
-            ("g/cm3", 1e3),
-            ("g/cc", 1e3),
-            ("sg", 1e3),
-            ("ppg", 119.826_427_316_897),
-            ("lb/gal", 119.826_427_316_897),
-            ("lb/ft3", 16.018_463_373_960_1),
-        ],
-        Speed => &[
-            ("m/s", 1.0),
-            ("mm/s", 1e-3),
-            ("m/h", 1.0 / 3600.0),
-            ("m/min", 1.0 / 60.0),
-            ("ft/h", 0.3048 / 3600.0),
-            ("ft/hr", 0.3048 / 3600.0),
-            ("ft/min", 0.3048 / 60.0),
-            ("ft/s", 0.3048),
-        ],
-        FlowRate => &[
-            ("m3/s", 1.0),
-            ("m³/s", 1.0),
-            ("L/s", 1e-3),
-            ("l/s", 1e-3),
-            ("L/min", 1e-3 / 60.0),
-            ("lpm", 1e-3 / 60.0),
-            ("m3/h", 1.0 / 3600.0),
-            ("gpm", 6.309_019_640_344e-5),
-            ("bbl/min", 2.649_786_6e-3),
-        ],
-        Frequency => &[("Hz", 1.0), ("kHz", 1e3), ("rpm", 1.0 / 60.0)],
-        Stiffness => &[
-            ("N/m", 1.0),
-            ("kN/m", 1e3),
-            ("MN/m", 1e6),
-            ("kN/mm", 1e6),
-            ("N/mm", 1e3),
-            ("lbf/in", 175.126_835_246_476_8),
-            ("lbf/ft", 14.593_902_937_206_4),
-        ],
-        Mass => &[
-            ("kg", 1.0),
-            ("t", 1e3),
-            ("lb", 0.453_592_37),
-            ("lbm", 0.453_592_37),
-        ],
-        Pressure => &[
-            ("Pa", 1.0),
-            ("kPa", 1e3),
-            ("MPa", 1e6),
-            ("GPa", 1e9),
-            ("bar", 1e5),
-            ("psi", 6_894.757_293_168_36),
-            ("ksi", 6_894_757.293_168_36),
-            ("Mpsi", 6_894_757_293.168_36),
-        ],
-        Time => &[("s", 1.0), ("ms", 1e-3), ("min", 60.0), ("h", 3600.0)],
+impl Dimension {
+    /// The kind of quantity this dimension is, which decides the units of the one table
+    /// ([`table`]) it accepts.
+    pub fn kind(self) -> QuantityKind {
+        use Dimension::*;
+        match self {
+            Length | Diameter | SmallLength => QuantityKind::Length,
+            Force => QuantityKind::Force,
+            LinearMass => QuantityKind::LinearMass,
+            Density => QuantityKind::Density,
+            Speed => QuantityKind::Velocity,
+            FlowRate => QuantityKind::FlowRate,
+            Frequency => QuantityKind::Frequency,
+            Stiffness => QuantityKind::Stiffness,
+            Mass => QuantityKind::Mass,
+            Pressure => QuantityKind::Pressure,
+            Time => QuantityKind::Time,
+        }
     }
 }
 
@@ -160,7 +106,7 @@ fn units_of(dimension: Dimension) -> &'static [(&'static str, f64)] {
 pub fn default_unit(dimension: Dimension, system: UnitSystem) -> &'static str {
     use Dimension::*;
     match (system, dimension) {
-        (UnitSystem::Si, d) => units_of(d)[0].0,
+        (UnitSystem::Si, d) => d.kind().si_unit().symbols[0],
         (UnitSystem::Oilfield, Length) => "ft",
         (UnitSystem::Oilfield, Diameter | SmallLength) => "in",
         (UnitSystem::Oilfield, Force) => "lbf",
@@ -171,23 +117,13 @@ pub fn default_unit(dimension: Dimension, system: UnitSystem) -> &'static str {
         (UnitSystem::Oilfield, Stiffness) => "lbf/in",
         (UnitSystem::Oilfield, Mass) => "lb",
         (UnitSystem::Oilfield, Pressure) => "psi",
-        (UnitSystem::Oilfield, d @ (Frequency | Time)) => units_of(d)[0].0,
+        (UnitSystem::Oilfield, d @ (Frequency | Time)) => d.kind().si_unit().symbols[0],
     }
 }
 
 /// SI factor of a unit spelling for a dimension (case-sensitive first, then case-insensitive).
 pub fn unit_factor(dimension: Dimension, unit: &str) -> Option<f64> {
-    let table = units_of(dimension);
-    let unit = unit.trim();
-    table
-        .iter()
-        .find(|(name, _)| *name == unit)
-        .or_else(|| {
-            table
-                .iter()
-                .find(|(name, _)| name.eq_ignore_ascii_case(unit))
-        })
-        .map(|&(_, factor)| factor)
+    dimension.kind().factor(unit)
 }
 
 /// Why a quantity could not be read.
@@ -207,13 +143,9 @@ impl fmt::Display for UnitError {
 
 impl std::error::Error for UnitError {}
 
-/// The accepted unit spellings of a dimension, for error messages.
+/// The accepted units of a dimension (main symbols), for error messages.
 pub fn accepted_units(dimension: Dimension) -> String {
-    units_of(dimension)
-        .iter()
-        .map(|(u, _)| *u)
-        .collect::<Vec<_>>()
-        .join(", ")
+    dimension.kind().accepted()
 }
 
 /// Convert a number given in the default unit of `system` to SI.
@@ -276,7 +208,7 @@ pub fn format_force(newtons: f64) -> String {
     format!(
         "{:.1} kN ({:.2} klbf)",
         newtons / 1e3,
-        newtons / 4_448.221_615_260_5
+        newtons / KILOPOUND_FORCE_N
     )
 }
 
@@ -285,13 +217,13 @@ pub fn format_torque(newton_metres: f64) -> String {
     format!(
         "{:.2} kN·m ({:.2} kft·lbf)",
         newton_metres / 1e3,
-        newton_metres / 1_355.817_948_331_4
+        newton_metres / KILOFOOT_POUND_FORCE_NM
     )
 }
 
 /// Format a length for people: m and ft side by side, e.g. `"400.0 m (1312 ft)"`.
 pub fn format_length(metres: f64) -> String {
-    format!("{:.1} m ({:.0} ft)", metres, metres / 0.3048)
+    format!("{:.1} m ({:.0} ft)", metres, metres / FOOT_M)
 }
 
 /// A number for a message: exponent form when huge or tiny, so 1e308 does not print 309 digits.

@@ -78,9 +78,8 @@ impl WitsmlLog {
         let Some(curve) = names.iter().find_map(|n| self.curve(n)) else {
             return Ok(None);
         };
-        let factor = quantity
-            .factor(&curve.unit)
-            .ok_or_else(|| WitsmlError::File {
+        let factor =
+            super::uom::factor(quantity, &curve.unit).ok_or_else(|| WitsmlError::File {
                 file: self.files.join(", "),
                 message: format!(
                     "log `{}`, curve {}: unit `{}` is not known for {}; expected one of {}",
@@ -179,9 +178,8 @@ pub fn read_log(ctx: &Ctx, text: &str) -> Result<WitsmlLog, WitsmlError> {
         })?;
     let index_factor = match index_kind {
         IndexKind::Time => 1.0,
-        IndexKind::Depth => UomQuantity::Length
-            .factor(&units[index_col])
-            .ok_or_else(|| {
+        IndexKind::Depth => {
+            super::uom::factor(UomQuantity::Length, &units[index_col]).ok_or_else(|| {
                 ctx.err(
                     data,
                     format!(
@@ -190,7 +188,8 @@ pub fn read_log(ctx: &Ctx, text: &str) -> Result<WitsmlLog, WitsmlError> {
                         UomQuantity::Length.accepted()
                     ),
                 )
-            })?,
+            })?
+        }
     };
     let nulls: Vec<(Option<f64>, bool)> = mnemonics
         .iter()

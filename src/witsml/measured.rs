@@ -106,7 +106,7 @@ pub fn trip_log(log: &WitsmlLog, options: TripOptions) -> Result<TripLog, Witsml
         .curve_si(&BIT_DEPTH_CURVES, UomQuantity::Length)?
         .ok_or_else(|| missing(log, "bit-depth", &BIT_DEPTH_CURVES))?;
     let flow = log.curve_si(&["FLOWIN", "TFLO"], UomQuantity::FlowRate)?;
-    let rotary = log.curve_si(&["SURF_RPM", "RPM"], UomQuantity::RotaryFrequency)?;
+    let rotary = log.curve_si(&["SURF_RPM", "RPM"], UomQuantity::Frequency)?;
     let slips = log.curve("INSLIPS_STATUS").map(|c| c.values.clone());
     let empty_hook_n = empty_hook_reading_n(&hook).ok_or_else(|| WitsmlError::File {
         file: file.clone(),

@@ -157,7 +157,7 @@ impl<'a, 'input> Ctx<'a, 'input> {
                 ),
             )
         })?;
-        let factor = quantity.factor(uom).ok_or_else(|| {
+        let factor = super::uom::factor(quantity, uom).ok_or_else(|| {
             self.err(
                 c,
                 format!(
