@@ -30,6 +30,7 @@ pub mod statics;
 pub mod string;
 pub mod survey;
 pub mod sweep;
+pub mod table;
 pub mod table_lines;
 pub mod units;
 pub mod validate;

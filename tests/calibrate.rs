@@ -486,7 +486,7 @@ fn bad_files_name_file_line_and_column() {
         ),
         (
             "sliding-missing-column.csv",
-            "line 2: missing column `velocity_mm_s`",
+            "line 2: no column `velocity_mm_s` in the header",
             "speed",
         ),
         ("sliding-not-a-number.csv", "line 3, column `cosf`", "abc"),

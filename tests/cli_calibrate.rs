@@ -138,7 +138,7 @@ fn bad_lab_data_fails_cleanly() {
             &fixture("sliding-missing-column.csv"),
         ],
     );
-    assert!(err.contains("missing column"), "{err}");
+    assert!(err.contains("no column"), "{err}");
 }
 
 /// A synthetic slack-off log of the reference well with factor `mu`, as CSV in `dir`.

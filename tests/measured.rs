@@ -135,11 +135,11 @@ fn bad_files_give_clear_errors() {
         ),
         (
             "not-a-number.csv",
-            "line 3, column `hook_load_kN`: expected a finite number, found `4O1`",
+            "line 3, column `hook_load_kN`: expected a finite number (kilonewtons), found `4O1`",
         ),
         (
             "short-row.csv",
-            "line 3: malformed CSV: the row has 1 field but the header (line 1) has 2",
+            "line 3: the row has 1 field but the header (line 1) has 2",
         ),
         ("empty.csv", "the file is empty"),
         (

@@ -18,75 +18,10 @@ pub enum CalibrationError {
         source: std::io::Error,
     },
 
-    /// The CSV layer could not split a line into fields (e.g. an unterminated quote).
-    #[error("{source_name}, line {line}: malformed CSV: {message}")]
-    Csv {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// 1-based line number.
-        line: u64,
-        /// What the CSV reader reported.
-        message: String,
-    },
-
-    /// The text holds no header line (only blank or `#` comment lines, or nothing at all).
-    #[error("{source_name}: no header line found (the file is empty or holds only `#` comments); expected a header with columns {expected}")]
-    Empty {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// The required column names, comma separated.
-        expected: String,
-    },
-
-    /// The header holds no data rows below it.
-    #[error("{source_name}: no data rows after the header on line {header_line}")]
-    NoData {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// 1-based line of the header.
-        header_line: u64,
-    },
-
-    /// A required column is missing from the header.
-    #[error(
-        "{source_name}, line {line}: missing column `{column}` in the header (found: {found})"
-    )]
-    MissingColumn {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// 1-based line of the header.
-        line: u64,
-        /// The required column's name.
-        column: String,
-        /// The header's columns, comma separated.
-        found: String,
-    },
-
-    /// A data row with more or fewer fields than the header.
-    #[error("{source_name}, line {line}: {width}")]
-    RowWidth {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// 1-based line number.
-        line: u64,
-        /// The row's and the header's field counts.
-        width: crate::row_width::RowWidth,
-    },
-
-    /// A field is not a number, not finite, or out of its physical range.
-    #[error("{source_name}, line {line}, column `{column}`: expected {expected}, found `{found}`")]
-    InvalidField {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// 1-based line number.
-        line: u64,
-        /// The column's name.
-        column: String,
-        /// What the column must hold (e.g. "a positive finite number in mm/s").
-        expected: String,
-        /// The text found in the field.
-        found: String,
-    },
+    /// The lab table breaks the table rules: header, columns, units, row width, values (see
+    /// [`crate::table::TableError`]).
+    #[error(transparent)]
+    Table(#[from] crate::table::TableError),
 
     /// A point handed to a fit directly (not read from a file) has an invalid value.
     #[error("point {index} (0-based), field `{field}`: expected {expected}, found {value}")]

@@ -1,15 +1,19 @@
 //! Lab friction tables (MODEL.md Section 12, paper Tables 1 and 2) read from CSV.
 //!
-//! Lines starting with `#` (after optional blanks) and blank lines are skipped. The first other
-//! line is the header; columns are found by name (case-insensitive, any order, extra columns
-//! ignored). Every data row has as many fields as the header ([`crate::row_width`]). Every value must be a finite positive number; errors name the source, the 1-based
-//! line and the column.
+//! Read by the one table reader ([`crate::table`]): lines starting with `#` and blank lines
+//! are skipped; the first other line is the header; columns are found by name
+//! (case-insensitive, any order, extra columns ignored) with the unit in the suffix
+//! (`normal_load_N`, `normal_load_kN`, `velocity_mm_s`, `amplitude_mm`, `frequency_Hz`) and
+//! converted to the unit the fits use. Every data row has as many fields as the header
+//! ([`crate::row_width`]). Every value must be a finite positive number; errors name the
+//! source, the 1-based line and the column.
 
 use std::path::Path;
 
 use super::error::CalibrationError;
 use crate::friction::EmpiricalReading;
-use crate::row_width::RowWidth;
+use crate::table::{self, ColumnSpec};
+use crate::units::QuantityKind;
 
 /// One steady-sliding lab test (MODEL.md Section 12, `lab-sliding-friction.csv`).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -65,62 +69,67 @@ impl VibrationPoint {
     }
 }
 
-/// A required column: its canonical name, accepted header spellings and what it holds.
-struct Column {
+/// A column of a lab table, in the unit the fits use (`unit`).
+const fn column(
     name: &'static str,
     aliases: &'static [&'static str],
-    expected: &'static str,
+    kind: Option<QuantityKind>,
+    unit: Option<&'static str>,
+) -> ColumnSpec {
+    ColumnSpec {
+        name,
+        aliases,
+        kind,
+        unit,
+        default_unit: None,
+    }
 }
 
-const SLIDING_COLUMNS: [Column; 3] = [
-    Column {
-        name: "normal_load_N",
-        aliases: &["normal_load_n"],
-        expected: "a positive finite number (normal load, N)",
-    },
-    Column {
-        name: "velocity_mm_s",
-        aliases: &["velocity_mm_s"],
-        expected: "a positive finite number (sliding velocity, mm/s)",
-    },
-    Column {
-        name: "cosf",
-        aliases: &["cosf", "mu"],
-        expected: "a positive finite number (friction coefficient)",
-    },
+const NORMAL_LOAD: ColumnSpec = column(
+    "normal_load_N",
+    &["normal_load"],
+    Some(QuantityKind::Force),
+    Some("N"),
+);
+
+const SLIDING_COLUMNS: [ColumnSpec; 3] = [
+    NORMAL_LOAD,
+    column(
+        "velocity_mm_s",
+        &["velocity"],
+        Some(QuantityKind::Velocity),
+        Some("mm/s"),
+    ),
+    column("cosf", &["cosf", "mu"], None, None),
 ];
 
-const VIBRATION_COLUMNS: [Column; 6] = [
-    Column {
-        name: "amplitude_mm",
-        aliases: &["amplitude_mm"],
-        expected: "a positive finite number (vibration amplitude, mm)",
-    },
-    Column {
-        name: "frequency_Hz",
-        aliases: &["frequency_hz"],
-        expected: "a positive finite number (vibration frequency, Hz)",
-    },
-    Column {
-        name: "sliding_velocity_mm_s",
-        aliases: &["sliding_velocity_mm_s"],
-        expected: "a positive finite number (sliding velocity, mm/s)",
-    },
-    Column {
-        name: "normal_load_N",
-        aliases: &["normal_load_n"],
-        expected: "a positive finite number (normal load, N)",
-    },
-    Column {
-        name: "sliding_friction_N",
-        aliases: &["sliding_friction_n"],
-        expected: "a positive finite number (pure-sliding friction force, N)",
-    },
-    Column {
-        name: "mu_df",
-        aliases: &["mu_df"],
-        expected: "a positive finite number (vibrating friction coefficient)",
-    },
+const VIBRATION_COLUMNS: [ColumnSpec; 6] = [
+    column(
+        "amplitude_mm",
+        &["amplitude"],
+        Some(QuantityKind::Length),
+        Some("mm"),
+    ),
+    column(
+        "frequency_Hz",
+        &["frequency"],
+        Some(QuantityKind::Frequency),
+        Some("Hz"),
+    ),
+    column(
+        "sliding_velocity_mm_s",
+        &["sliding_velocity"],
+        Some(QuantityKind::Velocity),
+        Some("mm/s"),
+    ),
+    NORMAL_LOAD,
+    column(
+        "sliding_friction_N",
+        &["sliding_friction"],
+        Some(QuantityKind::Force),
+        Some("N"),
+    ),
+    column("mu_df", &["mu_df"], None, None),
 ];
 
 /// Reads the steady-sliding table (MODEL.md Section 12) from a CSV file.
@@ -184,127 +193,31 @@ fn read_text(path: &Path) -> Result<String, CalibrationError> {
     })
 }
 
-/// Splits `text` into records and returns, per data row, the required columns' values in the
-/// order of `columns`.
+/// Reads `text` with the one table reader and returns, per data row, the columns' values
+/// (in their `unit`) in the order of `columns`; every value must be positive and finite.
 fn parse_table(
     text: &str,
     source_name: &str,
-    columns: &[Column],
+    columns: &[ColumnSpec],
 ) -> Result<Vec<Vec<f64>>, CalibrationError> {
-    // (1-based line of the header, its field count, position of each required column)
-    let mut header: Option<(u64, usize, Vec<usize>)> = None;
-    let mut rows = Vec::new();
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    for (index, text_line) in text.lines().enumerate() {
-        let line = index as u64 + 1;
-        let trimmed = text_line.trim();
-        if trimmed.is_empty() || trimmed.starts_with('#') {
-            continue;
-        }
-        let record = split_line(trimmed, line, source_name)?;
-        match &header {
-            None => {
-                let positions = locate_columns(&record, line, source_name, columns)?;
-                header = Some((line, record.len(), positions));
-            }
-            Some((header_line, header_fields, positions)) => {
-                RowWidth::check(record.len(), *header_fields, *header_line).map_err(|width| {
-                    CalibrationError::RowWidth {
-                        source_name: source_name.to_string(),
-                        line,
-                        width,
-                    }
-                })?;
-                rows.push(read_row(&record, line, source_name, columns, positions)?)
-            }
-        }
-    }
-    match header {
-        None => Err(CalibrationError::Empty {
-            source_name: source_name.to_string(),
-            expected: columns
-                .iter()
-                .map(|c| c.name)
-                .collect::<Vec<_>>()
-                .join(", "),
-        }),
-        Some((header_line, ..)) if rows.is_empty() => Err(CalibrationError::NoData {
-            source_name: source_name.to_string(),
-            header_line,
-        }),
-        Some(_) => Ok(rows),
-    }
-}
-
-/// Splits one line into trimmed fields (CSV quoting allowed within the line).
-fn split_line(
-    text_line: &str,
-    line: u64,
-    source_name: &str,
-) -> Result<csv::StringRecord, CalibrationError> {
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .trim(csv::Trim::All)
-        .from_reader(text_line.as_bytes());
-    let mut record = csv::StringRecord::new();
-    match reader.read_record(&mut record) {
-        Ok(_) => Ok(record),
-        Err(e) => Err(CalibrationError::Csv {
-            source_name: source_name.to_string(),
-            line,
-            message: e.to_string(),
-        }),
-    }
-}
-
-fn locate_columns(
-    record: &csv::StringRecord,
-    line: u64,
-    source_name: &str,
-    columns: &[Column],
-) -> Result<Vec<usize>, CalibrationError> {
-    columns
+    let table = table::read(text, source_name, columns)?;
+    let located = columns
         .iter()
-        .map(|column| {
-            record
-                .iter()
-                .position(|h| column.aliases.iter().any(|a| h.eq_ignore_ascii_case(a)))
-                .ok_or_else(|| CalibrationError::MissingColumn {
-                    source_name: source_name.to_string(),
-                    line,
-                    column: column.name.to_string(),
-                    found: record.iter().collect::<Vec<_>>().join(", "),
-                })
-        })
-        .collect()
-}
-
-fn read_row(
-    record: &csv::StringRecord,
-    line: u64,
-    source_name: &str,
-    columns: &[Column],
-    positions: &[usize],
-) -> Result<Vec<f64>, CalibrationError> {
-    columns
-        .iter()
-        .zip(positions)
-        .map(|(column, &position)| {
-            // The row has the header's width (checked by the caller), so the field is there.
-            let field = record.get(position).unwrap_or_default();
-            match field.parse::<f64>() {
-                Ok(value) if value.is_finite() && value > 0.0 => Ok(value),
-                _ => Err(CalibrationError::InvalidField {
-                    source_name: source_name.to_string(),
-                    line,
-                    column: column.name.to_string(),
-                    expected: column.expected.to_string(),
-                    found: field.to_string(),
-                }),
-            }
-        })
-        .collect()
+        .enumerate()
+        .map(|(i, c)| table.require(i, &format!("column `{}`", c.name)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut rows = Vec::with_capacity(table.rows.len());
+    for row in &table.rows {
+        let values = located
+            .iter()
+            .map(|column| match table.number(row, column) {
+                Ok(Some(value)) if value > 0.0 => Ok(value),
+                _ => Err(table.invalid(row, column, "a positive finite number")),
+            })
+            .collect::<Result<Vec<f64>, _>>()?;
+        rows.push(values);
+    }
+    Ok(rows)
 }
 
 #[cfg(test)]

@@ -28,70 +28,12 @@ pub enum MeasuredError {
         offset: usize,
     },
 
-    /// The text holds nothing but blank or comment lines.
-    #[error("{source_name}: the file is empty (no header line); expected {expected}")]
-    Empty {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// What the file should start with.
-        expected: String,
-    },
+    /// A CSV table (or a LAS curve list or value) breaks the table rules: header, columns,
+    /// units, row width, field values (see [`crate::table::TableError`]).
+    #[error(transparent)]
+    Table(#[from] crate::table::TableError),
 
-    /// The CSV layer could not split a line into fields (e.g. an unterminated quote).
-    #[error("{source_name}, line {line}: malformed CSV: {message}")]
-    Csv {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// 1-based line number.
-        line: u64,
-        /// What the CSV reader reported.
-        message: String,
-    },
-
-    /// A required column (CSV) or curve (LAS) is missing.
-    #[error("{source_name}, line {line}: no {what} (found: {found})")]
-    MissingColumn {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// 1-based line of the CSV header or of the LAS `~Curve` section.
-        line: u64,
-        /// The column or curve wanted, with its accepted names.
-        what: String,
-        /// The columns or curve mnemonics present, comma separated.
-        found: String,
-    },
-
-    /// A data row has fewer fields than the header promises.
-    #[error("{source_name}, line {line}, column `{column}`: missing value (the row has {fields} fields, the column is field {position})")]
-    MissingField {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// 1-based line number.
-        line: u64,
-        /// The column's name.
-        column: String,
-        /// Number of fields found on the row.
-        fields: usize,
-        /// 1-based position of the column in the header.
-        position: usize,
-    },
-
-    /// A value is not a number, not finite, or out of its physical range.
-    #[error("{source_name}, line {line}, column `{column}`: expected {expected}, found `{found}`")]
-    InvalidField {
-        /// File path or name of the parsed text.
-        source_name: String,
-        /// 1-based line number.
-        line: u64,
-        /// The CSV column or LAS curve mnemonic.
-        column: String,
-        /// What the value must be.
-        expected: String,
-        /// The text found.
-        found: String,
-    },
-
-    /// A LAS curve or CSV column has a unit this reader does not know.
+    /// A LAS curve has a unit this reader does not know.
     #[error("{source_name}, line {line}, curve `{mnemonic}`: unit `{unit}` is not accepted for {quantity}; expected one of {expected}")]
     UnknownUnit {
         /// File path or name of the parsed text.

@@ -17,6 +17,7 @@
 use super::error::MeasuredError;
 use super::units::Quantity;
 use super::{valid_hook_load, LogFormat, MeasuredLog, MeasuredPoint};
+use crate::table::TableError;
 
 /// Hook-load curve mnemonics, in order of preference.
 const HOOK_LOAD_CURVES: &[&str] = &["HKLD", "HKLA"];
@@ -188,13 +189,7 @@ fn read_data(
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| MeasuredError::InvalidField {
-                    source_name: source_name.to_string(),
-                    line: row[c.position].0,
-                    column: c.mnemonic.clone(),
-                    expected: "a finite number".to_string(),
-                    found: text.to_string(),
-                })?;
+                .ok_or_else(|| invalid(source_name, row[c.position], c, "a finite number"))?;
             let is_null = header
                 .null
                 .is_some_and(|null| (v - null).abs() <= 1e-9 * null.abs().max(1.0));
@@ -202,21 +197,13 @@ fn read_data(
         };
         let md_m = depth.as_ref().map(value).transpose()?.flatten();
         let time_s = time.as_ref().map(value).transpose()?.flatten();
-        let index_missing = if depth.is_some() {
-            md_m.is_none()
-        } else {
-            time_s.is_none()
-        };
+        let index_missing = super::index_missing(depth.is_some(), md_m, time_s);
         let Some(hook_load_n) = value(&hook)?.filter(|_| !index_missing) else {
             skipped_rows += 1;
             continue;
         };
-        let bad = |c: &Chosen, expected: &str| MeasuredError::InvalidField {
-            source_name: source_name.to_string(),
-            line: row[c.position].0,
-            column: c.mnemonic.clone(),
-            expected: expected.to_string(),
-            found: row[c.position].1.to_string(),
+        let bad = |c: &Chosen, expected: &str| -> MeasuredError {
+            invalid(source_name, row[c.position], c, expected).into()
         };
         if !valid_hook_load(hook_load_n) {
             return Err(bad(&hook, "a positive hook load"));
@@ -357,10 +344,21 @@ fn choose(
     }))
 }
 
-fn missing(header: &Header, source_name: &str, what: &str) -> MeasuredError {
-    MeasuredError::MissingColumn {
+/// The error for a value of curve `c` that is not `expected`, at its `(line, text)`.
+fn invalid(source_name: &str, (line, text): (u64, &str), c: &Chosen, expected: &str) -> TableError {
+    TableError::InvalidField {
         source_name: source_name.to_string(),
-        line: header.curve_section_line,
+        line: line as usize,
+        column: c.mnemonic.clone(),
+        expected: expected.to_string(),
+        found: crate::table::shorten(text),
+    }
+}
+
+fn missing(header: &Header, source_name: &str, what: &str) -> MeasuredError {
+    TableError::MissingColumn {
+        source_name: source_name.to_string(),
+        line: header.curve_section_line as usize,
         what: what.to_string(),
         found: header
             .curves
@@ -369,6 +367,7 @@ fn missing(header: &Header, source_name: &str, what: &str) -> MeasuredError {
             .collect::<Vec<_>>()
             .join(", "),
     }
+    .into()
 }
 
 #[cfg(test)]

@@ -2,9 +2,10 @@
 //! LAS 2.0 well-log files, for `calibrate friction-factor` and `validate` (MODEL.md
 //! Sections 4, 8 and 11).
 //!
-//! - CSV ([`csv`]): a header with a depth column (`md_m` or `md_ft`) and/or a time column
-//!   (`time_s`, `time_min`, `time_h`), and a hook-load column (`hook_load_N`, `hook_load_kN`,
-//!   `hook_load_lbf` or `hook_load_klbf`); `#` comment lines and blank lines are skipped.
+//! - CSV ([`csv`], read by [`crate::table`]): a header with a depth column (`md_m`, `md_ft`)
+//!   and/or a time column (`time_s`, `time_min`, `time_h`), and a hook-load column
+//!   (`hook_load_N`, `hook_load_kN`, `hook_load_klbf`, `hook_load_kip`, `hook_load_daN`, …:
+//!   any unit of [`crate::units::table`]); `#` comment lines and blank lines are skipped.
 //! - LAS 2.0 ([`las`]): hook load from curve `HKLD` (or `HKLA`), depth from `DBTM` (bit
 //!   depth), `DMEA`, `DEPT`, `DEPTH` or `MD`, time from `TIME`, `ETIM` or `ETIME`, with the
 //!   units of the `~Curve` section; rows with the file's `NULL` value are skipped.
@@ -185,6 +186,16 @@ pub fn detect_format(text: &str) -> LogFormat {
         Some(line) if line.starts_with('~') => LogFormat::Las,
         Some(line) if line.starts_with('<') => LogFormat::Witsml,
         _ => LogFormat::Csv,
+    }
+}
+
+/// Whether a row lacks its index: the depth when the log has a depth column or curve, else
+/// the time.
+fn index_missing(has_depth: bool, md_m: Option<f64>, time_s: Option<f64>) -> bool {
+    if has_depth {
+        md_m.is_none()
+    } else {
+        time_s.is_none()
     }
 }
 

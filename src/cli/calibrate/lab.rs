@@ -104,13 +104,7 @@ pub struct DahlArgs {
 /// Prefix a fit error with the data file it came from.
 fn in_file(path: &Path) -> impl Fn(CalibrationError) -> anyhow::Error + '_ {
     move |e| match e {
-        CalibrationError::Io { .. }
-        | CalibrationError::Csv { .. }
-        | CalibrationError::Empty { .. }
-        | CalibrationError::NoData { .. }
-        | CalibrationError::MissingColumn { .. }
-        | CalibrationError::RowWidth { .. }
-        | CalibrationError::InvalidField { .. } => anyhow!(e),
+        CalibrationError::Io { .. } | CalibrationError::Table(_) => anyhow!(e),
         _ => anyhow!("{}: {e}", path.display()),
     }
 }
