@@ -31,7 +31,7 @@ fn survey_rows_must_match_the_header() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.starts_with("w.csv line 2: the row has 6 fields but the header (line 1) has 3")
+        e.starts_with("w.csv, line 2: the row has 6 fields but the header (line 1) has 3")
             && e.contains("decimal comma"),
         "{e}"
     );
@@ -50,7 +50,7 @@ fn survey_rows_must_match_the_header() {
     .unwrap_err()
     .to_string();
     assert!(
-        e.starts_with("w.csv line 5: the row has 2 fields but the header (line 2) has 3"),
+        e.starts_with("w.csv, line 5: the row has 2 fields but the header (line 2) has 3"),
         "{e}"
     );
 }

@@ -487,7 +487,7 @@ fn csv_bad_number_names_file_line_column() {
     let e = err_text(parse_csv(&text, "volve.csv", LengthUnit::Metre));
     assert_eq!(
         e,
-        "volve.csv line 12, column `inc_deg`: expected a number (degrees), found `abc`"
+        "volve.csv, line 12, column `inc_deg`: expected a number (degrees), found `abc`"
     );
 }
 
@@ -498,12 +498,12 @@ fn csv_error_messages() {
         ("# only a comment\n\n   \n", &["w.csv", "empty"]),
         (
             "md_m,inc_deg,azi_deg\n# nothing\n",
-            &["w.csv line 1", "no survey stations"],
+            &["w.csv, line 1", "no survey stations"],
         ),
         (
             "md_m,azi_deg\n0,0\n",
             &[
-                "w.csv line 1",
+                "w.csv, line 1",
                 "missing column",
                 "inclination",
                 "inc_deg",
@@ -521,7 +521,7 @@ fn csv_error_messages() {
         ),
         (
             "md_m,inc_deg,azi_deg\n0,0,0\n10,NaN,0\n",
-            &["w.csv line 3, column `inc_deg`: expected a finite number (degrees), found `NaN`"],
+            &["w.csv, line 3, column `inc_deg`: expected a finite number (degrees), found `NaN`"],
         ),
         (
             "md_m,inc_deg,azi_deg\n0,0,0\n10,1,inf\n",
@@ -545,13 +545,13 @@ fn csv_error_messages() {
         (
             "md_m,inc_deg,azi_deg\n0,0,0\n\n# c\n100,1,0\n90,2,0\n",
             &[
-                "w.csv line 6, column `md_m`",
+                "w.csv, line 6, column `md_m`",
                 "station 1 is at 100 m and station 2 at 90 m",
             ],
         ),
         (
             "md_m,inc_deg,azi_deg\n0,0,0\n10,190,0\n",
-            &["w.csv line 3, column `inc_deg`: inclination must be within 0–180°, found 190°"],
+            &["w.csv, line 3, column `inc_deg`: inclination must be within 0–180°, found 190°"],
         ),
         (
             "md_m,inc_rad,azi_deg\n0,0,0\n10,4,0\n",
@@ -567,13 +567,13 @@ fn csv_error_messages() {
         ),
         (
             "md_deg,inc,azi\n0,0,0\n",
-            &["line 1, column `md_deg`", "unit `deg`", "m or ft"],
+            &["line 1, column `md_deg`", "unit `deg`", "m, km, cm, mm, ft"],
         ),
         (
-            "MD (km),inc,azi\n0,0,0\n",
-            &["column `MD (km)`", "unit `km`"],
+            "MD (furlong),inc,azi\n0,0,0\n",
+            &["column `MD (furlong)`", "unit `furlong`"],
         ),
-        ("md,inc_ft,azi\n0,0,0\n", &["column `inc_ft`", "deg or rad"]),
+        ("md,inc_ft,azi\n0,0,0\n", &["column `inc_ft`", "rad, deg"]),
     ];
     for (text, needles) in cases {
         let e = err_text(parse_csv(text, "w.csv", LengthUnit::Metre));
@@ -589,7 +589,7 @@ fn csv_binary_garbage_and_files() {
     bytes.extend_from_slice(&[0xff, 0xfe, 0x00, 0x81]);
     let e = err_text(parse_csv_bytes(&bytes, "bin.csv", LengthUnit::Metre));
     assert!(
-        e.contains("bin.csv line 3") && e.contains("not UTF-8"),
+        e.contains("bin.csv, line 3") && e.contains("not UTF-8"),
         "{e}"
     );
 
@@ -695,5 +695,15 @@ proptest! {
             let r = (p.tvd_m.powi(2) + p.north_m.powi(2) + p.east_m.powi(2)).sqrt();
             prop_assert!(r <= p.md_m * (1.0 + 1e-12) + 1e-9);
         }
+    }
+}
+
+/// Any length unit of the one unit table reads as an MD column's unit (issue 11).
+#[test]
+fn md_columns_take_any_length_unit_of_the_unit_table() {
+    for (header, metres_per_unit) in [("MD (km)", 1000.0), ("md_in", 0.0254), ("md_feet", 0.3048)] {
+        let text = format!("{header},inc,azi\n0,0,0\n2,1,0\n");
+        let stations = parse_csv(&text, "u.csv", LengthUnit::Metre).unwrap();
+        assert_eq!(stations[1].md_m, 2.0 * metres_per_unit, "{header}");
     }
 }

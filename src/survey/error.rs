@@ -52,12 +52,12 @@ impl Location {
 }
 
 impl fmt::Display for Location {
-    /// `volve.csv line 12, column `inc_deg`` or `stations: station 3` (the station index is
+    /// `volve.csv, line 12, column `inc_deg`` or `stations: station 3` (the station index is
     /// shown only when there is no line number).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.file)?;
         match (self.line, self.station) {
-            (Some(line), _) => write!(f, " line {line}")?,
+            (Some(line), _) => write!(f, ", line {line}")?,
             (None, Some(station)) => write!(f, " station {station}")?,
             (None, None) => {}
         }
@@ -108,55 +108,15 @@ pub enum SurveyError {
         /// The header's columns as written.
         found: String,
     },
-    /// Two header columns both give the same quantity.
-    #[error("{at}: columns `{first}` and `{second}` both give the {quantity}; keep one")]
-    DuplicateColumn {
-        /// The file and the header line.
-        at: Box<Location>,
-        /// `measured depth`, `inclination` or `azimuth`.
-        quantity: &'static str,
-        /// The first column name as written.
-        first: String,
-        /// The second column name as written.
-        second: String,
-    },
-    /// A recognised column carries a unit that does not fit its quantity.
-    #[error("{at}: unit `{unit}` is not accepted for the {quantity}; use {accepted}")]
-    BadUnit {
-        /// The file, the header line and the column.
-        at: Box<Location>,
-        /// `measured depth`, `inclination` or `azimuth`.
-        quantity: &'static str,
-        /// The unit as written.
-        unit: String,
-        /// The accepted units.
-        accepted: &'static str,
-    },
-    /// A data row with more or fewer fields than the header.
-    #[error("{at}: {width}")]
-    RowWidth {
-        /// The file and the line.
-        at: Box<Location>,
-        /// The row's and the header's field counts.
-        width: crate::row_width::RowWidth,
-    },
-    /// A field is not a finite number.
-    #[error("{at}: expected {expected}, found {}", quoted(.found))]
-    BadNumber {
-        /// The file, the line and the column.
-        at: Box<Location>,
-        /// What was expected, e.g. `a number (degrees)`.
-        expected: String,
-        /// The text found (shortened if long).
-        found: String,
-    },
-    /// The CSV structure itself is broken (reported by the CSV reader).
-    #[error("{at}: malformed CSV: {message}")]
-    Malformed {
+    /// The table breaks the table rules: duplicate column, unit, row width, a field that is
+    /// not a number, malformed CSV (see [`crate::table::TableError`]).
+    #[error("{error}")]
+    Table {
         /// The file and, when known, the line.
         at: Box<Location>,
-        /// The reader's description.
-        message: String,
+        /// What is wrong, with file, line and column.
+        #[source]
+        error: crate::table::TableError,
     },
     /// Fewer than two stations.
     #[error("{at}: a survey needs at least 2 stations, found {count}")]
@@ -231,17 +191,27 @@ impl SurveyError {
             | SurveyError::Empty { at }
             | SurveyError::NoStations { at }
             | SurveyError::MissingColumns { at, .. }
-            | SurveyError::DuplicateColumn { at, .. }
-            | SurveyError::BadUnit { at, .. }
-            | SurveyError::RowWidth { at, .. }
-            | SurveyError::BadNumber { at, .. }
-            | SurveyError::Malformed { at, .. }
+            | SurveyError::Table { at, .. }
             | SurveyError::TooFewStations { at, .. }
             | SurveyError::NonFinite { at, .. }
             | SurveyError::NegativeMd { at, .. }
             | SurveyError::MdNotIncreasing { at, .. }
             | SurveyError::InclinationOutOfRange { at, .. }
             | SurveyError::Reversal { at, .. } => at.as_ref(),
+        }
+    }
+}
+
+impl SurveyError {
+    /// A table-reader error of `file`, located at its line.
+    pub(crate) fn table(file: &Location, error: crate::table::TableError) -> SurveyError {
+        let at = match error.line() {
+            Some(line) => file.clone().with_line(line),
+            None => file.clone(),
+        };
+        SurveyError::Table {
+            at: Box::new(at),
+            error,
         }
     }
 }
@@ -257,14 +227,5 @@ fn short(x: f64) -> String {
         "0".to_string()
     } else {
         s.to_string()
-    }
-}
-
-/// A field's text for a message: `` `abc` ``, or `an empty field`.
-fn quoted(found: &str) -> String {
-    if found.is_empty() {
-        "an empty field".to_string()
-    } else {
-        format!("`{found}`")
     }
 }

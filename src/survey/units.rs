@@ -21,6 +21,14 @@ impl LengthUnit {
         }
     }
 
+    /// The unit's symbol in the unit table: `m` or `ft`.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            LengthUnit::Metre => "m",
+            LengthUnit::Foot => "ft",
+        }
+    }
+
     /// The unit's name for messages: `metres` or `feet` (MODEL.md Section 1).
     pub fn name(self) -> &'static str {
         match self {

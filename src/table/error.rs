@@ -107,6 +107,22 @@ pub enum TableError {
     },
 }
 
+impl TableError {
+    /// The 1-based line the error is on, when it is about one.
+    pub fn line(&self) -> Option<usize> {
+        match self {
+            TableError::Empty { .. } => None,
+            TableError::NoRows { header_line, .. } => Some(*header_line),
+            TableError::Malformed { line, .. }
+            | TableError::MissingColumn { line, .. }
+            | TableError::DuplicateColumn { line, .. }
+            | TableError::BadUnit { line, .. }
+            | TableError::RowWidth { line, .. }
+            | TableError::InvalidField { line, .. } => Some(*line),
+        }
+    }
+}
+
 /// A field's text for a message: `` `abc` ``, or `an empty field`.
 fn quoted(found: &str) -> String {
     if found.is_empty() {

@@ -191,7 +191,8 @@ impl Table {
         };
         match text.parse::<f64>() {
             Ok(v) if v.is_finite() => Ok(Some(v * column.factor)),
-            _ => Err(self.invalid(row, column, "a finite number")),
+            Ok(_) => Err(self.invalid(row, column, "a finite number")),
+            Err(_) => Err(self.invalid(row, column, "a number")),
         }
     }
 
