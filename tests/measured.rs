@@ -135,7 +135,7 @@ fn bad_files_give_clear_errors() {
         ),
         (
             "not-a-number.csv",
-            "line 3, column `hook_load_kN`: expected a finite number (kilonewtons), found `4O1`",
+            "line 3, column `hook_load_kN`: expected a number (kilonewtons), found `4O1`",
         ),
         (
             "short-row.csv",

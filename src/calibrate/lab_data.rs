@@ -136,8 +136,7 @@ const VIBRATION_COLUMNS: [ColumnSpec; 6] = [
 ///
 /// Required columns: `normal_load_N` (N), `velocity_mm_s` (mm/s), `cosf` or `mu`.
 pub fn read_sliding_lab(path: impl AsRef<Path>) -> Result<Vec<SlidingPoint>, CalibrationError> {
-    let path = path.as_ref();
-    parse_sliding_lab(&read_text(path)?, &path.display().to_string())
+    read_lab(path.as_ref(), parse_sliding_lab)
 }
 
 /// Parses the steady-sliding table (MODEL.md Section 12) from CSV text; `source_name` names
@@ -146,15 +145,11 @@ pub fn parse_sliding_lab(
     text: &str,
     source_name: &str,
 ) -> Result<Vec<SlidingPoint>, CalibrationError> {
-    let rows = parse_table(text, source_name, &SLIDING_COLUMNS)?;
-    Ok(rows
-        .iter()
-        .map(|r| SlidingPoint {
-            normal_load_n: r[0],
-            velocity_mm_s: r[1],
-            mu: r[2],
-        })
-        .collect())
+    parse_table(text, source_name, &SLIDING_COLUMNS, |r| SlidingPoint {
+        normal_load_n: r[0],
+        velocity_mm_s: r[1],
+        mu: r[2],
+    })
 }
 
 /// Reads the vibration + sliding table (MODEL.md Section 12) from a CSV file.
@@ -162,8 +157,7 @@ pub fn parse_sliding_lab(
 /// Required columns: `amplitude_mm`, `frequency_Hz`, `sliding_velocity_mm_s` (as printed),
 /// `normal_load_N`, `sliding_friction_N`, `mu_df`.
 pub fn read_vibration_lab(path: impl AsRef<Path>) -> Result<Vec<VibrationPoint>, CalibrationError> {
-    let path = path.as_ref();
-    parse_vibration_lab(&read_text(path)?, &path.display().to_string())
+    read_lab(path.as_ref(), parse_vibration_lab)
 }
 
 /// Parses the vibration + sliding table (MODEL.md Section 12) from CSV text; `source_name`
@@ -172,34 +166,37 @@ pub fn parse_vibration_lab(
     text: &str,
     source_name: &str,
 ) -> Result<Vec<VibrationPoint>, CalibrationError> {
-    let rows = parse_table(text, source_name, &VIBRATION_COLUMNS)?;
-    Ok(rows
-        .iter()
-        .map(|r| VibrationPoint {
-            amplitude_mm: r[0],
-            frequency_hz: r[1],
-            sliding_velocity_mm_s: r[2],
-            normal_load_n: r[3],
-            sliding_friction_n: r[4],
-            mu_df: r[5],
-        })
-        .collect())
-}
-
-fn read_text(path: &Path) -> Result<String, CalibrationError> {
-    std::fs::read_to_string(path).map_err(|source| CalibrationError::Io {
-        path: path.to_path_buf(),
-        source,
+    parse_table(text, source_name, &VIBRATION_COLUMNS, |r| VibrationPoint {
+        amplitude_mm: r[0],
+        frequency_hz: r[1],
+        sliding_velocity_mm_s: r[2],
+        normal_load_n: r[3],
+        sliding_friction_n: r[4],
+        mu_df: r[5],
     })
 }
 
-/// Reads `text` with the one table reader and returns, per data row, the columns' values
-/// (in their `unit`) in the order of `columns`; every value must be positive and finite.
-fn parse_table(
+/// Reads a lab file and parses it with `parse`, naming it as the path was given.
+fn read_lab<T>(
+    path: &Path,
+    parse: fn(&str, &str) -> Result<T, CalibrationError>,
+) -> Result<T, CalibrationError> {
+    let text = std::fs::read_to_string(path).map_err(|source| CalibrationError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    parse(&text, &path.display().to_string())
+}
+
+/// Reads `text` with the one table reader and builds one point per data row from the
+/// columns' values (in their `unit`, in the order of `columns`); every value must be
+/// positive and finite.
+fn parse_table<T>(
     text: &str,
     source_name: &str,
     columns: &[ColumnSpec],
-) -> Result<Vec<Vec<f64>>, CalibrationError> {
+    point: impl Fn(&[f64]) -> T,
+) -> Result<Vec<T>, CalibrationError> {
     let table = table::read(text, source_name, columns)?;
     let located = columns
         .iter()
@@ -215,7 +212,7 @@ fn parse_table(
                 _ => Err(table.invalid(row, column, "a positive finite number")),
             })
             .collect::<Result<Vec<f64>, _>>()?;
-        rows.push(values);
+        rows.push(point(&values));
     }
     Ok(rows)
 }
