@@ -63,9 +63,8 @@ pub fn read(text: &str, source_name: &str, specs: &[ColumnSpec]) -> Result<Table
         .trim(csv::Trim::All)
         .from_reader(kept.body.as_bytes());
     let mut table: Option<Table> = None;
-    let mut record = csv::StringRecord::new();
-    loop {
-        let more = reader.read_record(&mut record).map_err(|e| {
+    for record in reader.records() {
+        let record = record.map_err(|e| {
             let line = e.position().map_or(0, |p| kept.line_in_file(p.line()));
             TableError::Malformed {
                 source_name: source_name.to_string(),
@@ -73,9 +72,6 @@ pub fn read(text: &str, source_name: &str, specs: &[ColumnSpec]) -> Result<Table
                 message: e.to_string(),
             }
         })?;
-        if !more {
-            break;
-        }
         let line = record.position().map_or(0, |p| kept.line_in_file(p.line()));
         if record.iter().all(str::is_empty) {
             continue;
@@ -92,7 +88,7 @@ pub fn read(text: &str, source_name: &str, specs: &[ColumnSpec]) -> Result<Table
                 )?;
                 t.rows.push(Row {
                     line,
-                    fields: record.clone(),
+                    fields: record,
                 });
             }
         }
