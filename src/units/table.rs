@@ -170,14 +170,10 @@ use QuantityKind as K;
 
 /// Every unit, grouped by kind, SI unit first in each kind. Factors that are not exact by
 /// definition keep the digits the scenario parser has always used, so results do not move.
+#[rustfmt::skip]
 pub const UNITS: &[Unit] = &[
     // Length [m]. `F` is the usual LAS abbreviation of feet; `ftUS` the US survey foot.
-    unit(
-        K::Length,
-        &["m", "metre", "metres", "meter", "meters"],
-        "metres",
-        1.0,
-    ),
+    unit(K::Length, &["m", "metre", "metres", "meter", "meters"], "metres", 1.0),
     unit(K::Length, &["km"], "kilometres", 1e3),
     unit(K::Length, &["cm"], "centimetres", 1e-2),
     unit(K::Length, &["mm"], "millimetres", 1e-3),
@@ -191,110 +187,35 @@ pub const UNITS: &[Unit] = &[
     unit(K::Force, &["kdaN"], "kilodecanewtons", 1e4),
     unit(K::Force, &["MN"], "meganewtons", 1e6),
     unit(K::Force, &["lbf"], "pounds-force", POUND_FORCE_N),
-    unit(
-        K::Force,
-        &["klbf", "klb", "kip", "kips"],
-        "kilopounds-force",
-        KILOPOUND_FORCE_N,
-    ),
+    unit(K::Force, &["klbf", "klb", "kip", "kips"], "kilopounds-force", KILOPOUND_FORCE_N),
     unit(K::Force, &["kgf"], "kilograms-force", KILOGRAM_FORCE_N),
-    unit(
-        K::Force,
-        &["tf", "tonne", "mt", "kkgf"],
-        "tonnes-force",
-        9_806.65,
-    ),
+    unit(K::Force, &["tf", "tonne", "mt", "kkgf"], "tonnes-force", 9_806.65),
     // Mass per length [kg/m].
     unit(K::LinearMass, &["kg/m"], "kilograms per metre", 1.0),
-    unit(
-        K::LinearMass,
-        &["lb/ft", "ppf", "lbm/ft"],
-        "pounds per foot",
-        1.488_163_943_569_554,
-    ),
+    unit(K::LinearMass, &["lb/ft", "ppf", "lbm/ft"], "pounds per foot", 1.488_163_943_569_554),
     // Density [kg/m³].
-    unit(
-        K::Density,
-        &["kg/m3", "kg/m³"],
-        "kilograms per cubic metre",
-        1.0,
-    ),
-    unit(
-        K::Density,
-        &["g/cm3", "g/cc", "g/cm³"],
-        "grams per cubic centimetre",
-        1e3,
-    ),
+    unit(K::Density, &["kg/m3", "kg/m³"], "kilograms per cubic metre", 1.0),
+    unit(K::Density, &["g/cm3", "g/cc", "g/cm³"], "grams per cubic centimetre", 1e3),
     unit(K::Density, &["sg"], "specific gravity", 1e3),
-    unit(
-        K::Density,
-        &["ppg", "lb/gal", "lbm/gal"],
-        "pounds per US gallon",
-        119.826_427_316_897,
-    ),
-    unit(
-        K::Density,
-        &["lb/ft3", "pcf"],
-        "pounds per cubic foot",
-        16.018_463_373_960_1,
-    ),
+    unit(K::Density, &["ppg", "lb/gal", "lbm/gal"], "pounds per US gallon", 119.826_427_316_897),
+    unit(K::Density, &["lb/ft3", "pcf"], "pounds per cubic foot", 16.018_463_373_960_1),
     // Velocity [m/s].
     unit(K::Velocity, &["m/s"], "metres per second", 1.0),
     unit(K::Velocity, &["mm/s"], "millimetres per second", 1e-3),
-    unit(
-        K::Velocity,
-        &["m/h", "m/hr"],
-        "metres per hour",
-        1.0 / 3600.0,
-    ),
+    unit(K::Velocity, &["m/h", "m/hr"], "metres per hour", 1.0 / 3600.0),
     unit(K::Velocity, &["m/min"], "metres per minute", 1.0 / 60.0),
-    unit(
-        K::Velocity,
-        &["ft/h", "ft/hr"],
-        "feet per hour",
-        FOOT_M / 3600.0,
-    ),
+    unit(K::Velocity, &["ft/h", "ft/hr"], "feet per hour", FOOT_M / 3600.0),
     unit(K::Velocity, &["ft/min"], "feet per minute", FOOT_M / 60.0),
     unit(K::Velocity, &["ft/s"], "feet per second", FOOT_M),
     // Flow rate [m³/s].
-    unit(
-        K::FlowRate,
-        &["m3/s", "m³/s"],
-        "cubic metres per second",
-        1.0,
-    ),
-    unit(
-        K::FlowRate,
-        &["m3/min", "m³/min"],
-        "cubic metres per minute",
-        1.0 / 60.0,
-    ),
-    unit(
-        K::FlowRate,
-        &["m3/h", "m³/h"],
-        "cubic metres per hour",
-        1.0 / 3600.0,
-    ),
+    unit(K::FlowRate, &["m3/s", "m³/s"], "cubic metres per second", 1.0),
+    unit(K::FlowRate, &["m3/min", "m³/min"], "cubic metres per minute", 1.0 / 60.0),
+    unit(K::FlowRate, &["m3/h", "m³/h"], "cubic metres per hour", 1.0 / 3600.0),
     unit(K::FlowRate, &["L/s", "l/s"], "litres per second", 1e-3),
-    unit(
-        K::FlowRate,
-        &["L/min", "lpm"],
-        "litres per minute",
-        1e-3 / 60.0,
-    ),
+    unit(K::FlowRate, &["L/min", "lpm"], "litres per minute", 1e-3 / 60.0),
     // 5e-11 below the exact 3.785411784e-3/60: kept, the golden outputs pin it.
-    unit(
-        K::FlowRate,
-        &["gpm", "gal/min"],
-        "US gallons per minute",
-        6.309_019_640_344e-5,
-    ),
-    unit(
-        K::FlowRate,
-        &["bbl/min", "bpm"],
-        "barrels per minute",
-        42.0 * US_GALLON_M3 / 60.0,
-    ),
+    unit(K::FlowRate, &["gpm", "gal/min"], "US gallons per minute", 6.309_019_640_344e-5),
+    unit(K::FlowRate, &["bbl/min", "bpm"], "barrels per minute", 42.0 * US_GALLON_M3 / 60.0),
     // Pressure [Pa].
     unit(K::Pressure, &["Pa"], "pascals", 1.0),
     unit(K::Pressure, &["kPa"], "kilopascals", 1e3),
@@ -306,64 +227,19 @@ pub const UNITS: &[Unit] = &[
     unit(K::Pressure, &["Mpsi"], "Mpsi", 6_894_757_293.168_36),
     // Torque [N·m].
     unit(K::Torque, &["N.m", "N·m", "Nm"], "newton-metres", 1.0),
-    unit(
-        K::Torque,
-        &["kN.m", "kN·m", "kNm"],
-        "kilonewton-metres",
-        1e3,
-    ),
-    unit(
-        K::Torque,
-        &["ft.lbf", "ft·lbf", "ft-lbf", "lbf.ft"],
-        "foot-pounds-force",
-        1.355_817_948_331_4,
-    ),
-    unit(
-        K::Torque,
-        &["kft.lbf", "kft·lbf", "kft-lbf", "klbf.ft"],
-        "kilofoot-pounds-force",
-        KILOFOOT_POUND_FORCE_NM,
-    ),
+    unit(K::Torque, &["kN.m", "kN·m", "kNm"], "kilonewton-metres", 1e3),
+    unit(K::Torque, &["ft.lbf", "ft·lbf", "ft-lbf", "lbf.ft"], "foot-pounds-force", 1.355_817_948_331_4),
+    unit(K::Torque, &["kft.lbf", "kft·lbf", "kft-lbf", "klbf.ft"], "kilofoot-pounds-force", KILOFOOT_POUND_FORCE_NM),
     // Angle [rad].
     unit(K::Angle, &["rad", "radian", "radians"], "radians", 1.0),
-    unit(
-        K::Angle,
-        &["deg", "degree", "degrees", "°"],
-        "degrees",
-        DEGREE_RAD,
-    ),
+    unit(K::Angle, &["deg", "degree", "degrees", "°"], "degrees", DEGREE_RAD),
     // Angle per length [rad/m].
     unit(K::AnglePerLength, &["rad/m"], "radians per metre", 1.0),
-    unit(
-        K::AnglePerLength,
-        &["deg/m"],
-        "degrees per metre",
-        DEGREE_RAD,
-    ),
-    unit(
-        K::AnglePerLength,
-        &["deg/30m"],
-        "degrees per 30 m",
-        DEGREE_RAD / 30.0,
-    ),
-    unit(
-        K::AnglePerLength,
-        &["deg/100ft"],
-        "degrees per 100 ft",
-        DEGREE_RAD / (100.0 * FOOT_M),
-    ),
-    unit(
-        K::AnglePerLength,
-        &["deg/30ft"],
-        "degrees per 30 ft",
-        DEGREE_RAD / (30.0 * FOOT_M),
-    ),
-    unit(
-        K::AnglePerLength,
-        &["deg/ft"],
-        "degrees per foot",
-        DEGREE_RAD / FOOT_M,
-    ),
+    unit(K::AnglePerLength, &["deg/m"], "degrees per metre", DEGREE_RAD),
+    unit(K::AnglePerLength, &["deg/30m"], "degrees per 30 m", DEGREE_RAD / 30.0),
+    unit(K::AnglePerLength, &["deg/100ft"], "degrees per 100 ft", DEGREE_RAD / (100.0 * FOOT_M)),
+    unit(K::AnglePerLength, &["deg/30ft"], "degrees per 30 ft", DEGREE_RAD / (30.0 * FOOT_M)),
+    unit(K::AnglePerLength, &["deg/ft"], "degrees per foot", DEGREE_RAD / FOOT_M),
     // Time [s].
     unit(K::Time, &["s", "sec"], "seconds", 1.0),
     unit(K::Time, &["ms"], "milliseconds", 1e-3),
@@ -372,36 +248,16 @@ pub const UNITS: &[Unit] = &[
     // Frequency and rotary speed [Hz = cycles or revolutions per second].
     unit(K::Frequency, &["Hz", "c/s"], "hertz", 1.0),
     unit(K::Frequency, &["kHz"], "kilohertz", 1e3),
-    unit(
-        K::Frequency,
-        &["rpm", "c/min"],
-        "revolutions per minute",
-        1.0 / 60.0,
-    ),
-    unit(
-        K::Frequency,
-        &["rad/s"],
-        "radians per second",
-        1.0 / (2.0 * PI),
-    ),
+    unit(K::Frequency, &["rpm", "c/min"], "revolutions per minute", 1.0 / 60.0),
+    unit(K::Frequency, &["rad/s"], "radians per second", 1.0 / (2.0 * PI)),
     // Stiffness [N/m].
     unit(K::Stiffness, &["N/m"], "newtons per metre", 1.0),
     unit(K::Stiffness, &["kN/m"], "kilonewtons per metre", 1e3),
     unit(K::Stiffness, &["MN/m"], "meganewtons per metre", 1e6),
     unit(K::Stiffness, &["kN/mm"], "kilonewtons per millimetre", 1e6),
     unit(K::Stiffness, &["N/mm"], "newtons per millimetre", 1e3),
-    unit(
-        K::Stiffness,
-        &["lbf/in"],
-        "pounds-force per inch",
-        175.126_835_246_476_8,
-    ),
-    unit(
-        K::Stiffness,
-        &["lbf/ft"],
-        "pounds-force per foot",
-        14.593_902_937_206_4,
-    ),
+    unit(K::Stiffness, &["lbf/in"], "pounds-force per inch", 175.126_835_246_476_8),
+    unit(K::Stiffness, &["lbf/ft"], "pounds-force per foot", 14.593_902_937_206_4),
     // Mass [kg].
     unit(K::Mass, &["kg"], "kilograms", 1.0),
     unit(K::Mass, &["t", "tonne"], "tonnes", 1e3),
