@@ -112,7 +112,7 @@ fn bad_lab_data_fails_cleanly() {
         (
             "empirical",
             "sliding-missing-column.csv",
-            &["missing column"],
+            &["no column"],
         ),
     ] {
         fails_with(dir.path(), &["calibrate", fit, &fixture(file)], needles);
