@@ -34,8 +34,3 @@ pub fn install() -> Result<(), String> {
 pub fn flag() -> &'static AtomicBool {
     &STOP
 }
-
-/// Whether an interruption was requested.
-pub fn requested() -> bool {
-    STOP.load(Ordering::SeqCst)
-}

@@ -8,17 +8,18 @@
 //! [`modal`] and constraints → [`optimise`] → [`pages`] (one per command, built from the
 //! widgets of [`report`]).
 //!
+//! The command line (flags, progress bars, Ctrl-C, exit codes) is the `hotadvisor` binary's,
+//! not the library's: see `docs/architecture.md` for the layers.
+//!
 //! Equation and section numbers in doc comments refer to `MODEL.md`.
 
 pub mod analysis;
 pub mod bench;
 pub mod buckling;
 pub mod calibrate;
-pub mod cli;
 pub mod compare;
 pub mod dynamics;
 pub mod friction;
-pub mod interrupt;
 pub mod limits;
 pub mod measured;
 pub mod modal;

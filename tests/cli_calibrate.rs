@@ -109,11 +109,7 @@ fn bad_lab_data_fails_cleanly() {
             "sliding-negative-velocity.csv",
             &["sliding-negative-velocity.csv, line", "velocity_mm_s"],
         ),
-        (
-            "empirical",
-            "sliding-missing-column.csv",
-            &["no column"],
-        ),
+        ("empirical", "sliding-missing-column.csv", &["no column"]),
     ] {
         fails_with(dir.path(), &["calibrate", fit, &fixture(file)], needles);
     }

@@ -6,8 +6,17 @@
 
 mod common;
 
+// The command line is the binary's own module, so the test compiles the same source: every
+// command line below is parsed by the real CLI definition.
+#[allow(dead_code)]
+#[path = "../src/cli/mod.rs"]
+mod cli;
+#[allow(dead_code)]
+#[path = "../src/interrupt.rs"]
+mod interrupt;
+
 use clap::Parser;
-use hotadvisor::cli::Cli;
+use cli::Cli;
 use hotadvisor::sweep::{Grid, Shard};
 use std::path::Path;
 

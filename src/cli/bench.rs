@@ -1,10 +1,10 @@
 //! `hotadvisor bench`: solver speed in ns per node-step for each friction scheme.
 
 use super::common::{self, Console};
-use crate::bench::{bench, BenchOptions};
-use crate::report::text_table;
 use anyhow::Result;
 use clap::Args;
+use hotadvisor::bench::{bench, BenchOptions};
+use hotadvisor::report::text_table;
 use std::path::PathBuf;
 
 /// Measure the solver: ns per node-step per friction scheme, and the paper's full run.
@@ -29,8 +29,8 @@ pub struct BenchArgs {
         long,
         default_value_t = 3,
         value_name = "N",
-        value_parser = crate::limits::BENCH_REPEATS.parser(),
-        help = crate::limits::BENCH_REPEATS.help("Repeats per scheme; the best is reported")
+        value_parser = hotadvisor::limits::BENCH_REPEATS.parser(),
+        help = hotadvisor::limits::BENCH_REPEATS.help("Repeats per scheme; the best is reported")
     )]
     pub repeats: usize,
     /// Also time the paper's full run: 120 s at dt = 1e-4 s with `dr+dahl`.

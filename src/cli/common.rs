@@ -1,8 +1,8 @@
 //! What every subcommand shares: loading a scenario, where reports go, `--json` output,
 //! progress bars that stay quiet when piped, and turning errors into exit codes.
 
-use crate::scenario::Scenario;
 use anyhow::{Context, Result};
+use hotadvisor::scenario::Scenario;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -59,8 +59,8 @@ pub fn finish(outcome: Result<()>) -> ExitCode {
 /// The flag that applies a library error's fix, where there is one: the library says what is
 /// wrong in its own terms ("write the report elsewhere"), the command line knows its flags.
 fn flag_hint(e: &anyhow::Error) -> Option<&'static str> {
-    use crate::calibrate::FrictionFactorError;
-    use crate::report::ReportError;
+    use hotadvisor::calibrate::FrictionFactorError;
+    use hotadvisor::report::ReportError;
     e.chain().find_map(|cause| {
         if let Some(ReportError::Io { .. }) = cause.downcast_ref::<ReportError>() {
             Some("--out DIR")
@@ -102,7 +102,7 @@ impl ReportOutput {
     /// the folder.
     pub fn commit(
         &self,
-        files: &crate::report::OutputSet,
+        files: &hotadvisor::report::OutputSet,
         scenario: &Scenario,
         shown: &str,
         console: &Console,
@@ -166,7 +166,8 @@ impl Console {
 
 /// Write a JSON value to `--json PATH` (`-` = stdout), atomically for files.
 pub fn write_json(target: &str, value: &serde_json::Value) -> Result<()> {
-    crate::report::write_json_to(target, value).with_context(|| format!("writing --json {target}"))
+    hotadvisor::report::write_json_to(target, value)
+        .with_context(|| format!("writing --json {target}"))
 }
 
 /// A progress bar on a terminal; hidden when stderr is not a terminal (piped, CI).
@@ -193,7 +194,7 @@ mod tests {
     #[test]
     fn report_write_failures_get_the_out_flag() {
         let io = std::io::Error::from(std::io::ErrorKind::PermissionDenied);
-        let e = anyhow::Error::from(crate::report::ReportError::io("write", "r/s.csv", io))
+        let e = anyhow::Error::from(hotadvisor::report::ReportError::io("write", "r/s.csv", io))
             .context("writing the static report");
         assert_eq!(flag_hint(&e), Some("--out DIR"));
         assert_eq!(flag_hint(&anyhow::anyhow!("other")), None);

@@ -3,13 +3,13 @@
 
 use super::common::{self, Console};
 use super::overrides::{self, ModelOverrides};
-use crate::compare::{check, compare, AtSetting, CompareMode};
-use crate::pages::compare as page;
-use crate::report::text_table;
-use crate::scenario::{is_valid_name, Scenario};
-use crate::units::{parse_quantity, Dimension, UnitSystem};
 use anyhow::{anyhow, bail, Result};
 use clap::Args;
+use hotadvisor::compare::{check, compare, AtSetting, CompareMode};
+use hotadvisor::pages::compare as page;
+use hotadvisor::report::text_table;
+use hotadvisor::scenario::{is_valid_name, Scenario};
+use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 use std::path::{Path, PathBuf};
 
 /// Compare candidate BHAs: for each case, the optimiser's best HOT setting (or one given
@@ -35,8 +35,8 @@ pub struct CompareArgs {
         long,
         value_name = "N",
         conflicts_with = "at",
-        value_parser = crate::limits::OPTIMISER_BUDGET.parser(),
-        help = crate::limits::OPTIMISER_BUDGET.help("Search evaluations per case (reduced-time runs) [default: the first scenario's optimize.budget, else 120]")
+        value_parser = hotadvisor::limits::OPTIMISER_BUDGET.parser(),
+        help = hotadvisor::limits::OPTIMISER_BUDGET.help("Search evaluations per case (reduced-time runs) [default: the first scenario's optimize.budget, else 120]")
     )]
     pub budget: Option<usize>,
     /// Report folder name under reports/ [default: the single scenario's name, else `compare`].
@@ -91,7 +91,7 @@ pub fn parse_at(text: &str) -> Result<AtSetting> {
             "frequency" => {
                 let f = parse_quantity(value, Dimension::Frequency, UnitSystem::Si)
                     .map_err(|e| super::common::usage("--at frequency", e))?;
-                crate::limits::FREQUENCY_HZ
+                hotadvisor::limits::FREQUENCY_HZ
                     .check_shown(f, value)
                     .map_err(|e| super::common::usage("--at frequency", e))?
             }

@@ -1,14 +1,14 @@
 //! `hotadvisor import witsml DIR --out SCENARIO.toml`: an editable scenario from a WITSML
-//! 1.4.1.1 well folder, over [`crate::witsml::import::import_scenario`].
+//! 1.4.1.1 well folder, over [`hotadvisor::witsml::import::import_scenario`].
 
 use super::common::Exit;
-use crate::report::write_atomic;
-use crate::scenario::Scenario;
-use crate::units::{parse_quantity, Dimension, UnitSystem};
-use crate::witsml::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
-use crate::witsml::{parse_iso8601_s, read_well_dir};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
+use hotadvisor::report::write_atomic;
+use hotadvisor::scenario::Scenario;
+use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
+use hotadvisor::witsml::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
+use hotadvisor::witsml::{parse_iso8601_s, read_well_dir};
 use std::path::PathBuf;
 
 /// Import well data into a scenario.
@@ -98,7 +98,7 @@ fn run_witsml(args: WitsmlArgs) -> Result<()> {
     }
     let block_weight_n = quantity("--block-weight", &args.block_weight, Dimension::Force)?;
     if let Some(w) = block_weight_n {
-        crate::limits::BLOCK_WEIGHT_N
+        hotadvisor::limits::BLOCK_WEIGHT_N
             .check(w)
             .map_err(|e| usage(format!("--block-weight: {e}")))?;
     }

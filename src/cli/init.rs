@@ -2,9 +2,9 @@
 //! hand-written TOML.
 
 use super::common::Exit;
-use crate::report::write_atomic;
 use anyhow::{Context, Result};
 use clap::Args;
+use hotadvisor::report::write_atomic;
 use std::path::PathBuf;
 
 /// Write a commented starter scenario (a small horizontal well) to edit.
@@ -22,7 +22,7 @@ pub struct InitArgs {
 }
 
 /// The starter scenario as a template: `{…}` tokens are the defaults and ranges of
-/// [`crate::scenario::defaults`], filled in by [`starter_scenario`].
+/// [`hotadvisor::scenario::defaults`], filled in by [`starter_scenario`].
 const STARTER_TEMPLATE: &str = r#"# hotadvisor scenario: a starter file written by `hotadvisor init`. Edit it for your well.
 #
 # Every physical value is either a bare number in the file's unit system (`units` below) or a
@@ -280,7 +280,7 @@ top = {top}
 /// The starter scenario, as written by `hotadvisor init`, with every default and range taken
 /// from the one table the file checks read.
 pub fn starter_scenario() -> String {
-    crate::scenario::defaults::expand_defaults(STARTER_TEMPLATE)
+    hotadvisor::scenario::defaults::expand_defaults(STARTER_TEMPLATE)
 }
 
 /// Run `init`.
@@ -308,8 +308,8 @@ pub fn run(args: InitArgs) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::defaults::key_default;
-    use crate::scenario::Scenario;
+    use hotadvisor::scenario::defaults::key_default;
+    use hotadvisor::scenario::Scenario;
 
     /// Every token is filled in, and the file loads to the defaults of the one table.
     #[test]

@@ -3,10 +3,10 @@
 
 use super::common::{Console, Exit};
 use super::sweep::summary_table;
-use crate::report::write_all_atomic;
-use crate::sweep::{self, index_ranges, trend};
 use anyhow::{Context, Result};
 use clap::Args;
+use hotadvisor::report::write_all_atomic;
+use hotadvisor::sweep::{self, index_ranges, trend};
 use std::path::{Path, PathBuf};
 
 /// Join sweep shards (or any sweep files of the same sweep) into one file.
@@ -53,7 +53,7 @@ pub fn run(args: MergeArgs) -> Result<()> {
             .into());
         }
         Some(d) => d.clone(),
-        None => crate::report::today_utc(),
+        None => hotadvisor::report::today_utc(),
     };
     let console = Console::new(&None, args.quiet);
     let merged = sweep::merge(&args.files)?;

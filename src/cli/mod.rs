@@ -37,8 +37,8 @@ pub struct Cli {
         long,
         global = true,
         value_name = "N",
-        value_parser = crate::limits::THREADS.parser(),
-        help = crate::limits::THREADS.help("Worker threads for parallel work (default: all cores). Results do not depend on it")
+        value_parser = hotadvisor::limits::THREADS.parser(),
+        help = hotadvisor::limits::THREADS.help("Worker threads for parallel work (default: all cores). Results do not depend on it")
     )]
     threads: Option<usize>,
     #[command(subcommand)]

@@ -3,12 +3,12 @@
 
 use super::common;
 use super::overrides::{self, ModelOverrides};
-use crate::analysis::{axial_chain, model_at, resonance_rule};
-use crate::dynamics::RunSpec;
-use crate::pages::modes::{self as modes_page, ModesInBand};
-use crate::report::text_table;
 use anyhow::Result;
 use clap::Args;
+use hotadvisor::analysis::{axial_chain, model_at, resonance_rule};
+use hotadvisor::dynamics::RunSpec;
+use hotadvisor::pages::modes::{self as modes_page, ModesInBand};
+use hotadvisor::report::text_table;
 use std::path::PathBuf;
 
 /// Axial natural frequencies and their bit participation.

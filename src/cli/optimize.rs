@@ -2,11 +2,11 @@
 
 use super::common;
 use super::overrides::ModelOverrides;
-use crate::optimise::{optimise, OptimiseOptions};
-use crate::pages::optimize as optimize_page;
-use crate::report::text_table;
 use anyhow::{anyhow, Result};
 use clap::Args;
+use hotadvisor::optimise::{optimise, OptimiseOptions};
+use hotadvisor::pages::optimize as optimize_page;
+use hotadvisor::report::text_table;
 use std::path::PathBuf;
 
 /// Recommend HOT amplitude, frequency and placement: maximise drag reduction under the
@@ -25,8 +25,8 @@ pub struct OptimizeArgs {
     #[arg(
         long,
         value_name = "N",
-        value_parser = crate::limits::OPTIMISER_BUDGET.parser(),
-        help = crate::limits::OPTIMISER_BUDGET.help("Search evaluations (reduced-time runs) [default: the scenario's optimize.budget, else 120]")
+        value_parser = hotadvisor::limits::OPTIMISER_BUDGET.parser(),
+        help = hotadvisor::limits::OPTIMISER_BUDGET.help("Search evaluations (reduced-time runs) [default: the scenario's optimize.budget, else 120]")
     )]
     pub budget: Option<usize>,
     /// Random seed of the space-filling start [default: the scenario's optimize.seed, else 1].
@@ -99,11 +99,11 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         }
     }
     if let Ok(mesh) = scenario.mesh() {
-        for w in crate::analysis::check(&scenario, &mesh).warnings() {
+        for w in hotadvisor::analysis::check(&scenario, &mesh).warnings() {
             console.warn(format!("{w} (HOT at the scenario's placement)"));
         }
     }
-    let threshold = crate::analysis::resonance_rule(&scenario).coupling_threshold;
+    let threshold = hotadvisor::analysis::resonance_rule(&scenario).coupling_threshold;
     let page = optimize_page::optimize_page(&scenario, &result, threshold)?;
     let dir = args
         .output

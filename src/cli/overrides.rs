@@ -2,12 +2,12 @@
 //! `sweep` and `compare`.
 
 use super::common::usage;
-use crate::dynamics::{BitMode, ExcitationMode, FrictionScheme, TimeStep};
-use crate::limits::{DAHL_DELTA0_MM, ELEMENT_LENGTH_M, TIME_STEP_S};
-use crate::scenario::{Origin, Scenario};
-use crate::units::{parse_quantity, Dimension, UnitSystem};
 use anyhow::Result;
 use clap::Args;
+use hotadvisor::dynamics::{BitMode, ExcitationMode, FrictionScheme, TimeStep};
+use hotadvisor::limits::{DAHL_DELTA0_MM, ELEMENT_LENGTH_M, TIME_STEP_S};
+use hotadvisor::scenario::{Origin, Scenario};
+use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 
 /// Model overrides (each replaces the scenario's value).
 #[derive(Debug, Clone, Args)]

@@ -3,15 +3,15 @@
 
 use super::common::{self, Exit};
 use super::overrides::ModelOverrides;
-use crate::limits::H_MIN_N;
-use crate::measured::read_measured_files;
-use crate::pages::plan as plan_page;
-use crate::plan::{bit_depths, plan_section, DepthRequest, PlanInput, PlanOptions};
-use crate::report::text_table;
-use crate::scenario::PlanObjective;
-use crate::units::{parse_quantity, Dimension, UnitSystem};
 use anyhow::{anyhow, Result};
 use clap::Args;
+use hotadvisor::limits::H_MIN_N;
+use hotadvisor::measured::read_measured_files;
+use hotadvisor::pages::plan as plan_page;
+use hotadvisor::plan::{bit_depths, plan_section, DepthRequest, PlanInput, PlanOptions};
+use hotadvisor::report::text_table;
+use hotadvisor::scenario::PlanObjective;
+use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 use std::path::PathBuf;
 
 /// The section plan: one HOT placement from the shoe to TD, the roadmap (every drag-chart
@@ -35,7 +35,7 @@ pub struct PlanArgs {
         long,
         value_name = "N",
         conflicts_with = "step",
-        value_parser = crate::limits::PLAN_DEPTHS.parser()
+        value_parser = hotadvisor::limits::PLAN_DEPTHS.parser()
     )]
     pub depths: Option<usize>,
     /// Distance between bit depths instead of --depths (m, or with a unit).
@@ -56,8 +56,8 @@ pub struct PlanArgs {
     #[arg(
         long,
         value_name = "N",
-        value_parser = crate::limits::OPTIMISER_BUDGET.parser(),
-        help = crate::limits::OPTIMISER_BUDGET.help("Search evaluations (each a reduced run at each search depth) [default: 48]")
+        value_parser = hotadvisor::limits::OPTIMISER_BUDGET.parser(),
+        help = hotadvisor::limits::OPTIMISER_BUDGET.help("Search evaluations (each a reduced run at each search depth) [default: 48]")
     )]
     pub budget: Option<usize>,
     /// Skip the uncertainty band (re-evaluation over the model's unknowns).

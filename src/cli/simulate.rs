@@ -2,13 +2,13 @@
 
 use super::common;
 use super::overrides::{self, ModelOverrides};
-use crate::analysis::{evaluate, HotSetting};
-use crate::dynamics::RunSpec;
-use crate::limits::{DURATION_S, FREQUENCY_HZ};
-use crate::pages::simulate as simulate_page;
-use crate::report::text_table;
 use anyhow::Result;
 use clap::Args;
+use hotadvisor::analysis::{evaluate, HotSetting};
+use hotadvisor::dynamics::RunSpec;
+use hotadvisor::limits::{DURATION_S, FREQUENCY_HZ};
+use hotadvisor::pages::simulate as simulate_page;
+use hotadvisor::report::text_table;
 use std::path::PathBuf;
 
 /// Simulate the string with the HOT: hook load, WOB, drag reduction, propagation.
@@ -88,8 +88,8 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     }
     let result = evaluate(&scenario, setting, &spec).map_err(|e| match (&e, &args.placement) {
         (
-            crate::analysis::EvaluationError::Placement(_)
-            | crate::analysis::EvaluationError::Mesh(_),
+            hotadvisor::analysis::EvaluationError::Placement(_)
+            | hotadvisor::analysis::EvaluationError::Mesh(_),
             Some(p),
         ) => {
             anyhow::anyhow!("--placement {p}: {e}")

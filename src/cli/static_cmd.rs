@@ -2,11 +2,11 @@
 //! Section 4): hook loads, compression, per-node CSV and charts.
 
 use super::common;
-use crate::analysis::StaticAnalysis;
-use crate::pages::static_page;
-use crate::report::text_table;
 use anyhow::Result;
 use clap::Args;
+use hotadvisor::analysis::StaticAnalysis;
+use hotadvisor::pages::static_page;
+use hotadvisor::report::text_table;
 use std::path::PathBuf;
 
 /// Static torque and drag: hook load while sliding, pick-up and slack-off, compression.

@@ -1,14 +1,14 @@
 //! `hotadvisor sweep`: a full-factorial or listed parameter sweep, sharded and resumable,
-//! one JSON-lines row per point (see `crate::sweep` and the README section "Sweeps, CI and HPC").
+//! one JSON-lines row per point (see `hotadvisor::sweep` and the README section "Sweeps, CI and HPC").
 
 use super::common::{self, Console, Exit};
 use crate::interrupt;
-use crate::report::{text_table, write_atomic};
-use crate::sweep::{
-    self, trend, Grid, RunLength, Shard, SweepError, SweepFile, SweepInput, SweepPlan, SweepRow,
-};
 use anyhow::{Context, Result};
 use clap::Args;
+use hotadvisor::report::{text_table, write_atomic};
+use hotadvisor::sweep::{
+    self, trend, Grid, RunLength, Shard, SweepError, SweepFile, SweepInput, SweepPlan, SweepRow,
+};
 use std::path::{Path, PathBuf};
 
 /// Parameter sweep over HOT amplitude, frequency, placement and friction scheme.
@@ -19,17 +19,17 @@ use std::path::{Path, PathBuf};
 pub struct SweepArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
-    /// Full-factorial grid spec (the `help` text, with the limits of `crate::limits`).
+    /// Full-factorial grid spec (the `help` text, with the limits of `hotadvisor::limits`).
     #[arg(
         long,
         value_name = "SPEC",
         conflicts_with = "points",
         help = format!(
             "Full-factorial grid: comma-separated NAME=start:stop:count (inclusive, evenly spaced, count {} to {}; at most {} points in all) or NAME=a;b;c, for amplitude (N or with units, e.g. 20kN), frequency (Hz, at most {}), placement (m from the bit, or e.g. 1300ft) and scheme (coulomb, dr, dahl, dr+dahl, dr+empirical). Unset dimensions take the scenario's value [default: the scenario's setting, one point]. Order: scheme outermost, placement innermost",
-            crate::limits::GRID_RANGE_VALUES.min,
-            crate::limits::GRID_RANGE_VALUES.max,
-            crate::limits::SWEEP_POINTS.max,
-            crate::limits::FREQUENCY_HZ.max
+            hotadvisor::limits::GRID_RANGE_VALUES.min,
+            hotadvisor::limits::GRID_RANGE_VALUES.max,
+            hotadvisor::limits::SWEEP_POINTS.max,
+            hotadvisor::limits::FREQUENCY_HZ.max
         )
     )]
     pub grid: Option<String>,

@@ -1,11 +1,11 @@
 //! `hotadvisor sweep-trend`: the DR trend across sweeps from `merge --history` files.
 
 use super::common::Console;
-use crate::pages::trend as trend_page;
-use crate::report::{text_table, write_atomic};
-use crate::sweep::trend;
 use anyhow::{Context, Result};
 use clap::Args;
+use hotadvisor::pages::trend as trend_page;
+use hotadvisor::report::{text_table, write_atomic};
+use hotadvisor::sweep::trend;
 use std::path::PathBuf;
 
 /// Chart best and mean DR per scheme across sweeps, in date order.

@@ -2,14 +2,14 @@
 //! (MODEL.md Sections 6, 8 and 11), the paper's MRE and RMSE, and a chart.
 
 use super::common::{self, Console};
-use crate::dynamics::FrictionScheme;
-use crate::measured::{is_witsml, read_measured_files, LogKind};
-use crate::pages::{validate as validate_page, Page};
-use crate::report::text_table;
-use crate::units::format_force;
-use crate::validate::{validate, ValidateOptions};
 use anyhow::{anyhow, Result};
 use clap::Args;
+use hotadvisor::dynamics::FrictionScheme;
+use hotadvisor::measured::{is_witsml, read_measured_files, LogKind};
+use hotadvisor::pages::{validate as validate_page, Page};
+use hotadvisor::report::text_table;
+use hotadvisor::units::format_force;
+use hotadvisor::validate::{validate, ValidateOptions};
 use std::path::PathBuf;
 
 /// Predicted against measured hook load, per friction scheme: MRE, RMSE and a chart.
@@ -33,8 +33,8 @@ pub struct ValidateArgs {
         long,
         default_value_t = 10,
         value_name = "N",
-        value_parser = crate::limits::VALIDATE_SAMPLES.parser(),
-        help = crate::limits::VALIDATE_SAMPLES.help("Most samples compared against depth (one dynamic run per scheme and sample)")
+        value_parser = hotadvisor::limits::VALIDATE_SAMPLES.parser(),
+        help = hotadvisor::limits::VALIDATE_SAMPLES.help("Most samples compared against depth (one dynamic run per scheme and sample)")
     )]
     pub max_points: usize,
     /// Friction schemes, comma-separated [default: coulomb,dr,dahl,dr+dahl,dr+empirical].
@@ -64,8 +64,8 @@ pub fn run(args: ValidateArgs) -> Result<()> {
     let scenario = common::load_scenario(&args.scenario)?;
     let console = args.output.console();
     if args.measured.iter().all(|p| is_witsml(p)) {
-        let witsml = crate::witsml::read_log_files(&args.measured)?;
-        if witsml.index_kind == crate::witsml::IndexKind::Time {
+        let witsml = hotadvisor::witsml::read_log_files(&args.measured)?;
+        if witsml.index_kind == hotadvisor::witsml::IndexKind::Time {
             return run_trips(&args, &scenario, &console, &witsml);
         }
     }
@@ -125,7 +125,7 @@ pub fn run(args: ValidateArgs) -> Result<()> {
 /// Writes validate.svg and validate.json (all or nothing), then `--json`.
 fn write_report(
     args: &ValidateArgs,
-    scenario: &crate::scenario::Scenario,
+    scenario: &hotadvisor::scenario::Scenario,
     console: &Console,
     page: Page,
 ) -> Result<()> {
@@ -147,28 +147,28 @@ fn write_report(
 /// tripping, so they are not run.
 fn run_trips(
     args: &ValidateArgs,
-    scenario: &crate::scenario::Scenario,
+    scenario: &hotadvisor::scenario::Scenario,
     console: &Console,
-    log: &crate::witsml::WitsmlLog,
+    log: &hotadvisor::witsml::WitsmlLog,
 ) -> Result<()> {
     use super::calibrate::trips::choose_segments;
-    use crate::pages::calibrate::trips::segment_row;
-    let trips = crate::witsml::measured::trip_log(
+    use hotadvisor::pages::calibrate::trips::segment_row;
+    let trips = hotadvisor::witsml::measured::trip_log(
         log,
-        crate::measured::trips::TripOptions::with_block_weight(0.0),
+        hotadvisor::measured::trips::TripOptions::with_block_weight(0.0),
     )?;
     let chosen = choose_segments(&trips.segmentation.segments, &args.segments)?;
     if chosen.is_empty() {
         anyhow::bail!("{}: no trip segment found in the log", trips.source);
     }
-    let params = crate::calibrate::hook_load_fit::HookLoadParams {
+    let params = hotadvisor::calibrate::hook_load_fit::HookLoadParams {
         mu_cased: scenario.wellbore.friction_factor_cased,
         mu_open: scenario.wellbore.friction_factor_open_hole,
         block_weight_n: scenario.operation.block_weight_n,
         efficiency_out: 1.0,
         efficiency_in: 1.0,
     };
-    let p = crate::calibrate::trip_calibration::predict_trips(
+    let p = hotadvisor::calibrate::trip_calibration::predict_trips(
         scenario,
         &chosen,
         TRIP_BIN_WIDTH_M,

@@ -1,16 +1,16 @@
 //! `calibrate friction-factor`: the Coulomb friction factor that best matches measured hook
-//! loads against bit depth (MODEL.md Section 4), over `crate::calibrate::fit_friction_factor`.
+//! loads against bit depth (MODEL.md Section 4), over `hotadvisor::calibrate::fit_friction_factor`.
 
 use super::super::common;
 use super::finish_outputs;
-use crate::calibrate::hook_load_fit::HookLoadFitOptions;
-use crate::calibrate::{fit_friction_factor, HookLoadOperation};
-use crate::measured::{is_witsml, read_measured_files};
-use crate::pages::calibrate::friction_factor as ff_page;
-use crate::report::text_table;
-use crate::units::{parse_quantity, Dimension, UnitSystem};
 use anyhow::Result;
 use clap::{Args, ValueEnum};
+use hotadvisor::calibrate::hook_load_fit::HookLoadFitOptions;
+use hotadvisor::calibrate::{fit_friction_factor, HookLoadOperation};
+use hotadvisor::measured::{is_witsml, read_measured_files};
+use hotadvisor::pages::calibrate::friction_factor as ff_page;
+use hotadvisor::report::text_table;
+use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 use std::path::PathBuf;
 
 /// The operation the hook loads were measured in.
@@ -110,7 +110,7 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
                 Some(q) => {
                     let n = parse_quantity(q, Dimension::Force, UnitSystem::Si)
                         .map_err(|e| usage(format!("--block-weight: {e} (or `log`)")))?;
-                    crate::limits::BLOCK_WEIGHT_N
+                    hotadvisor::limits::BLOCK_WEIGHT_N
                         .check_shown(n, &format!("`{q}`"))
                         .map_err(|e| usage(format!("--block-weight: {e}")))?;
                     (n, false)

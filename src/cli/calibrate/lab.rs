@@ -1,18 +1,18 @@
 //! `calibrate dr`, `calibrate empirical` and `calibrate dahl`: the lab fits of MODEL.md
-//! Section 12 over the library in `crate::calibrate`.
+//! Section 12 over the library in `hotadvisor::calibrate`.
 
 use super::super::common::Console;
 use super::{finish_outputs, lab_report_dir, LabOutput};
-use crate::calibrate::{
+use anyhow::{anyhow, Result};
+use clap::{Args, ValueEnum};
+use hotadvisor::calibrate::{
     fit_dahl, fit_dieterich_ruina, fit_empirical, read_sliding_lab, read_vibration_lab,
     CalibrationError, DahlFitOptions, DrFitOptions,
 };
-use crate::friction::EmpiricalReading;
-use crate::pages::calibrate::lab as lab_page;
-use crate::pages::Page;
-use crate::report::text_table;
-use anyhow::{anyhow, Result};
-use clap::{Args, ValueEnum};
+use hotadvisor::friction::EmpiricalReading;
+use hotadvisor::pages::calibrate::lab as lab_page;
+use hotadvisor::pages::Page;
+use hotadvisor::report::text_table;
 use std::path::{Path, PathBuf};
 
 /// Fit the D-R steady-state law (MODEL.md Section 6 law 2) to a steady-sliding lab table.
@@ -90,8 +90,8 @@ pub struct DahlArgs {
         long,
         default_value_t = 2000,
         value_name = "N",
-        value_parser = crate::limits::DAHL_STEPS_PER_CYCLE.parser(),
-        help = crate::limits::DAHL_STEPS_PER_CYCLE.help("Time steps per excitation period of each simulated test")
+        value_parser = hotadvisor::limits::DAHL_STEPS_PER_CYCLE.parser(),
+        help = hotadvisor::limits::DAHL_STEPS_PER_CYCLE.help("Time steps per excitation period of each simulated test")
     )]
     pub steps_per_cycle: usize,
     /// `--json` and `--out`.

@@ -68,7 +68,7 @@ fn lab_report_dir(out: &Option<PathBuf>, data: &Path) -> PathBuf {
 
 /// Commit the report files, print where they went, then write `--json`.
 fn finish_outputs(
-    files: &crate::report::OutputSet,
+    files: &hotadvisor::report::OutputSet,
     dir: &Path,
     console: &common::Console,
     json: &Option<String>,

@@ -1,18 +1,18 @@
 //! `calibrate friction-factor` on a WITSML time log: trips found, picked (`--segments`),
-//! binned and fitted ([`crate::calibrate::trip_calibration`]); tables, JSON, the drag-chart
+//! binned and fitted ([`hotadvisor::calibrate::trip_calibration`]); tables, JSON, the drag-chart
 //! overlay (SVG) and an HTML page.
 
 use super::super::common::{self, Console};
 use super::finish_outputs;
-use crate::calibrate::hook_load_fit::{Efficiency, HookLoadFitOptions};
-use crate::calibrate::trip_calibration::calibrate_trips;
-use crate::measured::trips::{TripOptions, TripSegment};
-use crate::pages::calibrate::trips as trips_page;
-use crate::report::text_table;
-use crate::scenario::Scenario;
-use crate::units::format_force;
-use crate::witsml::{measured::trip_log, read_log_files};
 use anyhow::{bail, Result};
+use hotadvisor::calibrate::hook_load_fit::{Efficiency, HookLoadFitOptions};
+use hotadvisor::calibrate::trip_calibration::calibrate_trips;
+use hotadvisor::measured::trips::{TripOptions, TripSegment};
+use hotadvisor::pages::calibrate::trips as trips_page;
+use hotadvisor::report::text_table;
+use hotadvisor::scenario::Scenario;
+use hotadvisor::units::format_force;
+use hotadvisor::witsml::{measured::trip_log, read_log_files};
 use std::path::PathBuf;
 
 /// The WITSML-specific choices of `calibrate friction-factor`.
