@@ -1,4 +1,4 @@
-//! Clean interruption of long runs (sweeps, the optimiser): Ctrl-C (SIGINT) and SIGTERM set
+//! Clean interruption of long runs (sweeps, the optimizer): Ctrl-C (SIGINT) and SIGTERM set
 //! a process-wide flag that workers poll between units of work, so they stop taking new work,
 //! finish and write what is in flight, and the command exits with code 130.
 //!

@@ -5,7 +5,7 @@
 //! [`analysis`] (the scenario turned into the physics modules' plain inputs) →
 //! [`survey::Survey`] and [`string::Section`]s → [`string::Mesh`] → [`statics`] (tension and
 //! normal force) → [`dynamics`] (explicit time stepping with a friction scheme) → metrics →
-//! [`modal`] and constraints → [`optimise`] → [`pages`] (one per command, built from the
+//! [`modal`] and constraints → [`optimize`] → [`pages`] (one per command, built from the
 //! widgets of [`report`]).
 //!
 //! The command line (flags, progress bars, Ctrl-C, exit codes) is the `hotadvisor` binary's,
@@ -23,7 +23,7 @@ pub mod friction;
 pub mod limits;
 pub mod measured;
 pub mod modal;
-pub mod optimise;
+pub mod optimize;
 pub mod pages;
 pub mod plan;
 pub mod report;

@@ -97,7 +97,7 @@ pub const BENCH_REPEATS: CountLimit = CountLimit {
 
 /// `optimize --budget`, `compare --budget` and the scenario's `optimize.budget`: the search
 /// needs 8 evaluations to start (MODEL.md Section 10).
-pub const OPTIMISER_BUDGET: CountLimit = CountLimit {
+pub const OPTIMIZER_BUDGET: CountLimit = CountLimit {
     what: "evaluations",
     min: 8,
     max: 100_000,

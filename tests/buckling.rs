@@ -619,7 +619,7 @@ fn placement_check_for_recommendations() {
 }
 
 /// Measurement (run with `--ignored --nocapture`): drag reduction with and without the
-/// helical contact over the optimiser's placement range, reduced runs at the scenario's HOT.
+/// helical contact over the optimizer's placement range, reduced runs at the scenario's HOT.
 #[test]
 #[ignore]
 fn measure_drag_reduction_with_contact() {

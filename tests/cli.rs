@@ -9,7 +9,7 @@ use common::{
 };
 use std::path::Path;
 
-/// A copy of the reference well with a short reduced run and a small optimiser budget.
+/// A copy of the reference well with a short reduced run and a small optimizer budget.
 fn quick_scenario(dir: &Path) -> std::path::PathBuf {
     let text = std::fs::read_to_string(WELL_XX1_TOML).unwrap();
     let text = text.replace("bit_stiffness = 5e7\n", "bit_stiffness = 5e7\n\n[dynamics.reduced]\nsettle = 1.0\naveraging = 0.5\n").replace("seed = 1\n", "seed = 1\nbudget = 12\ntop = 3\n\n[optimize.uncertainty]\ndelta0_mm = [0.05, 0.2]\nexcitation = [\"external\"]\nrecommendations = 2\n");
@@ -153,7 +153,7 @@ fn optimize_writes_a_report_that_parses_and_is_the_same_for_any_thread_count() {
         "Recommendations",
         "Drag reduction map",
         "Frequency and the string",
-        "Optimiser convergence",
+        "Optimizer convergence",
         "The best candidate",
     ] {
         assert!(html.contains(needle), "report lacks `{needle}`");

@@ -266,7 +266,7 @@ fn compare_at_writes_a_parseable_report_and_is_independent_of_threads() {
 }
 
 #[test]
-fn compare_optimises_each_case_of_several_files() {
+fn compare_optimizes_each_case_of_several_files() {
     let dir = tempfile::tempdir().unwrap();
     let quick = "\n[dynamics.reduced]\nsettle = 3\naveraging = 1\n";
     let text = reference_text() + quick;
@@ -282,7 +282,7 @@ fn compare_optimises_each_case_of_several_files() {
         "compare", "a.toml", "b.toml", "--budget", "8", "--name", "a-vs-b",
     ]));
     let json = read_json(&dir.path().join("reports/a-vs-b/compare.json"));
-    assert_eq!(json["run"]["mode"], "optimise");
+    assert_eq!(json["run"]["mode"], "optimise"); // the JSON value as pinned by tests/golden
     let names: Vec<&str> = json["cases"]
         .as_array()
         .unwrap()

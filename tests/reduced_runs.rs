@@ -1,4 +1,4 @@
-//! Reduced-time runs (used by the optimiser) against the full 120 s run on the reference
+//! Reduced-time runs (used by the optimizer) against the full 120 s run on the reference
 //! well, over eight points spread through Fa 10–40 kN, f 10–25 Hz, D 100–800 m (MODEL.md
 //! Section 8). The tolerances asserted are what the defaults reach (README, "Reduced-time
 //! runs"); the issue's target, 0.5 pp and 5 % at 10× cheaper, is met for `dr+dahl` by the

@@ -394,7 +394,7 @@ fn html_report_is_self_contained_and_well_formed() {
             vec!["B".into(), "41".into()],
         ],
     );
-    r.preformatted("hotadvisor optimise xx1.toml --out reports/");
+    r.preformatted("hotadvisor optimize xx1.toml --out reports/");
     let line = sample_chart().to_svg().unwrap();
     r.svg(
         "Tension & limits",

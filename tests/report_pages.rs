@@ -7,7 +7,7 @@ mod common;
 
 use common::*;
 use hotadvisor::analysis::placement_buckling;
-use hotadvisor::optimise::{optimise, DrMap, OptimiseOptions};
+use hotadvisor::optimize::{optimize, DrMap, OptimizeOptions};
 use hotadvisor::pages::optimize::buckling_cell;
 use hotadvisor::scenario::Scenario;
 use std::sync::atomic::AtomicBool;
@@ -27,9 +27,9 @@ fn cell_at(map: &DrMap, placement_m: f64, amplitude_n: f64) -> f64 {
 #[test]
 fn the_best_point_sits_on_its_own_feasible_cell_of_both_dr_maps() {
     let scenario = well_xx1();
-    let r = optimise(
+    let r = optimize(
         &scenario,
-        OptimiseOptions {
+        OptimizeOptions {
             budget: 40,
             robust: false,
             report_extras: true,

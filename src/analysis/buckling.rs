@@ -1,6 +1,6 @@
 //! Buckling for a whole scenario: the limits, the sliding and slack-off assessments, the
 //! contact solve when the scenario asks for it (`buckling = "contact"`), and the HOT-placement
-//! check for the optimiser's recommendations. Free functions on `&Scenario` and `&Mesh`.
+//! check for the optimizer's recommendations. Free functions on `&Scenario` and `&Mesh`.
 
 use crate::buckling::{
     assess, hot_placement_buckling, solve_with_buckling, Assessment, BucklingLimits,

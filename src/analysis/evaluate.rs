@@ -1,5 +1,5 @@
 //! One evaluation of a HOT setting on a scenario: move the tool, rebuild the mesh and the
-//! static state, run the dynamics. Shared by `simulate`, the optimiser and sweeps.
+//! static state, run the dynamics. Shared by `simulate`, the optimizer and sweeps.
 
 use crate::dynamics::{self, DynamicModel, DynamicsError, RunSpec, SimulationResult};
 use crate::scenario::Scenario;

@@ -45,7 +45,7 @@ pub fn run_warnings(scenario: &Scenario, mesh: &Mesh, spec: &RunSpec) -> Vec<Str
 }
 
 /// A warning when the HOT frequency lies within the resonance margin of an axial mode that
-/// couples the HOT to the bit (MODEL.md Section 9; the optimiser rejects such settings).
+/// couples the HOT to the bit (MODEL.md Section 9; the optimizer rejects such settings).
 pub fn resonance_warning(
     scenario: &Scenario,
     model: &DynamicModel,

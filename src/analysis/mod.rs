@@ -6,7 +6,7 @@
 //!   depth or element length), the friction factor per element (sliding μ, rotating μr,
 //!   drag-chart lines), the drag-chart operation loads and the sliding state;
 //! - [`run_spec`]: the full and the reduced run of a scenario ([`crate::dynamics::RunSpec`]);
-//! - [`RunMetrics`]: what the optimiser, plan, comparisons and sweeps keep of a run;
+//! - [`RunMetrics`]: what the optimizer, plan, comparisons and sweeps keep of a run;
 //! - [`modes`]: the axial chain with the bit spring, and the scenario's resonance rule;
 //! - [`buckling`]: limits, assessments and the contact solve of a scenario (solved once per
 //!   evaluation), the HOT-placement check;
@@ -14,7 +14,7 @@
 //! - [`guards`]: the run warnings (calibration range, Courant factor, wavelength, resonance);
 //! - [`StaticAnalysis`]: everything `hotadvisor static` computes.
 //!
-//! The optimiser, the section plan, comparisons, sweeps and the model-vs-log checks call this
+//! The optimizer, the section plan, comparisons, sweeps and the model-vs-log checks call this
 //! layer; SI units throughout.
 
 pub mod buckling;

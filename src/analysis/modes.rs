@@ -1,6 +1,6 @@
 //! The axial modes a scenario's run sees (MODEL.md Section 9): the axial chain of the frozen
 //! model with the bit spring of the run, and the resonance rule of the scenario's `[optimize]`
-//! settings. Built here once for the run warnings, the optimiser and `hotadvisor modes`.
+//! settings. Built here once for the run warnings, the optimizer and `hotadvisor modes`.
 
 use crate::dynamics::{DynamicModel, RunSpec};
 use crate::modal::{AxialChain, ResonanceRule};

@@ -1,10 +1,10 @@
-//! The metrics of one run as the optimiser, the section plan, comparisons and sweeps keep
+//! The metrics of one run as the optimizer, the section plan, comparisons and sweeps keep
 //! them (MODEL.md Section 8): one type, one spelling of each quantity.
 
 use crate::dynamics::SimulationResult;
 use serde::{Deserialize, Serialize};
 
-/// The metrics of one run (MODEL.md Section 8), SI: what the optimiser, the section plan,
+/// The metrics of one run (MODEL.md Section 8), SI: what the optimizer, the section plan,
 /// comparisons and sweeps keep of a [`SimulationResult`]. The keys are those of a sweep row.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunMetrics {

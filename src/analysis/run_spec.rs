@@ -1,4 +1,4 @@
-//! The runs a scenario asks for: the full run (`simulate`) and the reduced run the optimiser,
+//! The runs a scenario asks for: the full run (`simulate`) and the reduced run the optimizer,
 //! sweeps, plans and comparisons use (MODEL.md Section 8). [`RunSpec`] itself is the
 //! dynamics' plain input; its constructors from a scenario live here.
 
@@ -26,7 +26,7 @@ impl RunSpec {
         }
     }
 
-    /// The scenario's reduced run (used by the optimiser and sweeps).
+    /// The scenario's reduced run (used by the optimizer and sweeps).
     pub fn reduced(scenario: &Scenario) -> RunSpec {
         let d = &scenario.dynamics;
         let defaults = ReducedRun::default_for(scenario.friction.scheme, d.bit);

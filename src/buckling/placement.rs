@@ -4,7 +4,7 @@
 use super::assessment::{Assessment, BucklingInterval, BucklingKind};
 use crate::string::Mesh;
 
-/// Whether a HOT placement sits in a buckled interval (for each optimiser recommendation).
+/// Whether a HOT placement sits in a buckled interval (for each optimizer recommendation).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PlacementBuckling {
     /// Distance from the bit to the HOT's lower end (m).

@@ -339,7 +339,7 @@ pub fn fit_dahl(
         .map(|i| vec![grid[i].ln()])
         .collect();
     if starts.is_empty() {
-        return Err(CalibrationError::Optimiser {
+        return Err(CalibrationError::Optimizer {
             law: "Dahl",
             message: "no finite simulated friction on the δ0 grid".to_string(),
         });

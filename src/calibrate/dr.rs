@@ -175,7 +175,7 @@ pub fn fit_dieterich_ruina(
     )?;
     let (c, v_star, eps) = layout.nonlinear(&stage1.params);
     let (linear, _) = project(points, c, v_star, eps, layout.sign_constrained)
-        .ok_or_else(|| optimiser("singular fit"))?;
+        .ok_or_else(|| optimizer("singular fit"))?;
 
     // Stage 2: polish over all free parameters at once.
     let full_cost = |p: &[f64]| {
@@ -195,7 +195,7 @@ pub fn fit_dieterich_ruina(
 
     let (predicted, measured) = predictions(&law, points);
     if predicted.iter().any(|p| !p.is_finite()) {
-        return Err(optimiser("the fitted law is not finite on the data"));
+        return Err(optimizer("the fitted law is not finite on the data"));
     }
     Ok(DrFit {
         law,
@@ -443,8 +443,8 @@ pub(crate) fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
         .unwrap_or((0.0, 0.0))
 }
 
-fn optimiser(message: &str) -> CalibrationError {
-    CalibrationError::Optimiser {
+fn optimizer(message: &str) -> CalibrationError {
+    CalibrationError::Optimizer {
         law: "Dieterich-Ruina",
         message: message.to_string(),
     }

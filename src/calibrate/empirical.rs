@@ -94,7 +94,7 @@ pub fn fit_empirical(
     }
     let design: Vec<Vec<f64>> = xi.iter().map(|x| vec![1.0, x.ln()]).collect();
     let log_mu: Vec<f64> = points.iter().map(|p| p.mu_df.ln()).collect();
-    let x = linear_least_squares(&design, &log_mu).ok_or_else(|| CalibrationError::Optimiser {
+    let x = linear_least_squares(&design, &log_mu).ok_or_else(|| CalibrationError::Optimizer {
         law: "empirical",
         message: "the log-linear regression is singular".to_string(),
     })?;

@@ -62,9 +62,9 @@ pub enum CalibrationError {
         value: f64,
     },
 
-    /// The optimiser failed or found no finite optimum.
+    /// The optimizer failed or found no finite optimum.
     #[error("the {law} fit failed: {message}")]
-    Optimiser {
+    Optimizer {
         /// The law being fitted.
         law: &'static str,
         /// What went wrong.

@@ -168,9 +168,9 @@ pub enum FrictionFactorError {
         /// Why.
         reason: String,
     },
-    /// The optimiser failed.
+    /// The optimizer failed.
     #[error(transparent)]
-    Optimiser(#[from] CalibrationError),
+    Optimizer(#[from] CalibrationError),
 }
 
 /// Predicted hook load (N): `T` at node 0 plus the block weight, for `operation` on `mesh`

@@ -64,7 +64,7 @@ impl CostFunction for ClosureCost<'_> {
 /// stops falling (at most `options.max_restarts` times). Deterministic.
 ///
 /// `step` gives one simplex edge per parameter (same length as each start). Errors
-/// ([`CalibrationError::Optimiser`]) when `starts` is empty, lengths disagree, or no finite
+/// ([`CalibrationError::Optimizer`]) when `starts` is empty, lengths disagree, or no finite
 /// cost is found.
 pub fn minimize(
     f: &dyn Fn(&[f64]) -> f64,
@@ -104,7 +104,7 @@ pub fn minimize(
 }
 
 fn failure(message: &str) -> CalibrationError {
-    CalibrationError::Optimiser {
+    CalibrationError::Optimizer {
         law: "Nelder-Mead",
         message: message.to_string(),
     }

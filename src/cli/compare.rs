@@ -12,7 +12,7 @@ use hotadvisor::scenario::{is_valid_name, Scenario};
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 use std::path::{Path, PathBuf};
 
-/// Compare candidate BHAs: for each case, the optimiser's best HOT setting (or one given
+/// Compare candidate BHAs: for each case, the optimizer's best HOT setting (or one given
 /// setting with --at), side by side: DR, placement, WOB fluctuation, hook load, propagation.
 #[derive(Debug, Args)]
 #[command(
@@ -22,12 +22,12 @@ pub struct CompareArgs {
     /// Scenario files (TOML); each contributes its base case and its [[variant]]s.
     #[arg(required = true, value_name = "SCENARIO")]
     pub scenarios: Vec<PathBuf>,
-    /// Evaluate this HOT setting on every case instead of optimising: `amplitude=20kN,frequency=15,placement=400`
+    /// Evaluate this HOT setting on every case instead of optimizing: `amplitude=20kN,frequency=15,placement=400`
     /// (force N or with a unit, Hz, distance from the bit to the tool's lower end m or with a unit);
     /// a key left out takes each case's [hot] value, `--at hot` takes them all from there.
     #[arg(long, value_name = "SETTING")]
     pub at: Option<String>,
-    /// With --at: run each case for the scenario's full [dynamics] duration instead of the optimiser's reduced run.
+    /// With --at: run each case for the scenario's full [dynamics] duration instead of the optimizer's reduced run.
     #[arg(long, requires = "at")]
     pub full: bool,
     /// Search evaluations per case (reduced-time runs) [default: the first scenario's optimize.budget, else 120].
@@ -35,8 +35,8 @@ pub struct CompareArgs {
         long,
         value_name = "N",
         conflicts_with = "at",
-        value_parser = hotadvisor::limits::OPTIMISER_BUDGET.parser(),
-        help = hotadvisor::limits::OPTIMISER_BUDGET.help("Search evaluations per case (reduced-time runs) [default: the first scenario's optimize.budget, else 120]")
+        value_parser = hotadvisor::limits::OPTIMIZER_BUDGET.parser(),
+        help = hotadvisor::limits::OPTIMIZER_BUDGET.help("Search evaluations per case (reduced-time runs) [default: the first scenario's optimize.budget, else 120]")
     )]
     pub budget: Option<usize>,
     /// Report folder name under reports/ [default: the single scenario's name, else `compare`].
@@ -189,7 +189,7 @@ pub fn run(args: CompareArgs) -> Result<()> {
         },
         None => {
             let budget = args.budget.or(cases[0].1.optimize.budget).unwrap_or(120);
-            CompareMode::Optimise { budget }
+            CompareMode::Optimize { budget }
         }
     };
     check(&cases, mode).map_err(|e| anyhow!(e))?;

@@ -243,7 +243,7 @@ bit = "rock"
 bit_stiffness = {value dynamics.bit_stiffness}
 bit_damping = {value dynamics.bit_damping}
 
-# Run length inside the optimiser and sweeps [optional table; default: per scheme].
+# Run length inside the optimizer and sweeps [optional table; default: per scheme].
 # [dynamics.reduced]
 # settle = "8 s"
 # averaging = "4 s"

@@ -4,7 +4,7 @@ use super::common;
 use super::overrides::ModelOverrides;
 use anyhow::{anyhow, Result};
 use clap::Args;
-use hotadvisor::optimise::{optimise, OptimiseOptions};
+use hotadvisor::optimize::{optimize, OptimizeOptions};
 use hotadvisor::pages::optimize as optimize_page;
 use hotadvisor::report::text_table;
 use std::path::PathBuf;
@@ -25,8 +25,8 @@ pub struct OptimizeArgs {
     #[arg(
         long,
         value_name = "N",
-        value_parser = hotadvisor::limits::OPTIMISER_BUDGET.parser(),
-        help = hotadvisor::limits::OPTIMISER_BUDGET.help("Search evaluations (reduced-time runs) [default: the scenario's optimize.budget, else 120]")
+        value_parser = hotadvisor::limits::OPTIMIZER_BUDGET.parser(),
+        help = hotadvisor::limits::OPTIMIZER_BUDGET.help("Search evaluations (reduced-time runs) [default: the scenario's optimize.budget, else 120]")
     )]
     pub budget: Option<usize>,
     /// Random seed of the space-filling start [default: the scenario's optimize.seed, else 1].
@@ -51,11 +51,11 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     let budget = args.budget.or(scenario.optimize.budget).unwrap_or(120);
     let console = args.output.console();
     crate::interrupt::install().map_err(|e| anyhow!(e))?;
-    let bar = common::progress(budget as u64, "optimising");
+    let bar = common::progress(budget as u64, "optimizing");
     let progress = |done: usize| bar.set_position(done as u64);
-    let result = optimise(
+    let result = optimize(
         &scenario,
-        OptimiseOptions {
+        OptimizeOptions {
             budget,
             robust: args.robust,
             report_extras: !args.no_extras,

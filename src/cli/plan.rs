@@ -56,8 +56,8 @@ pub struct PlanArgs {
     #[arg(
         long,
         value_name = "N",
-        value_parser = hotadvisor::limits::OPTIMISER_BUDGET.parser(),
-        help = hotadvisor::limits::OPTIMISER_BUDGET.help("Search evaluations (each a reduced run at each search depth) [default: 48]")
+        value_parser = hotadvisor::limits::OPTIMIZER_BUDGET.parser(),
+        help = hotadvisor::limits::OPTIMIZER_BUDGET.help("Search evaluations (each a reduced run at each search depth) [default: 48]")
     )]
     pub budget: Option<usize>,
     /// Skip the uncertainty band (re-evaluation over the model's unknowns).

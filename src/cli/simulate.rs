@@ -43,7 +43,7 @@ pub struct SimulateArgs {
         help = format!("{} (rounded up to whole excitation periods, and then printed); the default is the scenario's `dynamics.duration`", DURATION_S.help("Simulated time in s"))
     )]
     pub duration: Option<f64>,
-    /// Run the optimiser's reduced-time run (`dynamics.reduced`) instead of the full run
+    /// Run the optimizer's reduced-time run (`dynamics.reduced`) instead of the full run
     /// [default: the full run].
     #[arg(long, conflicts_with = "duration")]
     pub reduced: bool,

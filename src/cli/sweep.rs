@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 /// Parameter sweep over HOT amplitude, frequency, placement and friction scheme.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Each point is a reduced-time run (as inside the optimiser). Rows are appended in point order and flushed as they finish, so a killed sweep keeps them: run it again with --resume. Ctrl-C or SIGTERM stops cleanly (exit code 130). Results do not depend on --threads.\n\nExamples:\n  hotadvisor sweep scenarios/well-xx1.toml --grid 'amplitude=10kN:40kN:4,frequency=10:25:4,placement=100:800:8'\n  hotadvisor sweep scenarios/well-xx1.toml --grid 'placement=100:800:8,scheme=dr+dahl;coulomb' --shard 2/4 --output shard-2.jsonl\n  hotadvisor merge shard-*.jsonl --output sweep.jsonl --csv sweep.csv"
+    after_help = "Each point is a reduced-time run (as inside the optimizer). Rows are appended in point order and flushed as they finish, so a killed sweep keeps them: run it again with --resume. Ctrl-C or SIGTERM stops cleanly (exit code 130). Results do not depend on --threads.\n\nExamples:\n  hotadvisor sweep scenarios/well-xx1.toml --grid 'amplitude=10kN:40kN:4,frequency=10:25:4,placement=100:800:8'\n  hotadvisor sweep scenarios/well-xx1.toml --grid 'placement=100:800:8,scheme=dr+dahl;coulomb' --shard 2/4 --output shard-2.jsonl\n  hotadvisor merge shard-*.jsonl --output sweep.jsonl --csv sweep.csv"
 )]
 pub struct SweepArgs {
     /// Scenario file (TOML).
@@ -54,7 +54,7 @@ pub struct SweepArgs {
     /// starts afresh.
     #[arg(long)]
     pub resume: bool,
-    /// Run length per point: reduced (the optimiser's run for the scheme, MODEL.md
+    /// Run length per point: reduced (the optimizer's run for the scheme, MODEL.md
     /// Section 8) or full (the scenario's [dynamics] duration).
     #[arg(long, default_value = "reduced", value_name = "reduced|full")]
     pub run: String,

@@ -1,4 +1,4 @@
-//! Candidate BHAs side by side (`hotadvisor compare`): for each case, the optimiser's best
+//! Candidate BHAs side by side (`hotadvisor compare`): for each case, the optimizer's best
 //! setting or one given HOT setting, with drag reduction, WOB fluctuation, hook load and
 //! propagation. Cases are scenarios: several files, or a file's base case and its
 //! `[[variant]]`s ([`crate::scenario::Scenario::cases`]).
@@ -7,7 +7,7 @@ pub mod diff;
 
 use crate::analysis::{HotSetting, RunMetrics};
 use crate::dynamics::RunSpec;
-use crate::optimise::{optimise, Candidate, HotProblem, OptimiseOptions};
+use crate::optimize::{optimize, Candidate, HotProblem, OptimizeOptions};
 use crate::scenario::Scenario;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -52,12 +52,12 @@ impl From<HotSetting> for AtSetting {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum CompareMode {
-    /// The optimiser with this search budget (reduced-time runs, no uncertainty re-runs).
-    Optimise {
+    /// The optimizer with this search budget (reduced-time runs, no uncertainty re-runs).
+    Optimize {
         /// Search evaluations per case (at least 8).
         budget: usize,
     },
-    /// One HOT setting per case, checked against the same constraints as the optimiser.
+    /// One HOT setting per case, checked against the same constraints as the optimizer.
     At {
         /// The setting.
         setting: AtSetting,
@@ -70,7 +70,7 @@ impl CompareMode {
     /// Progress units of a comparison of `cases` cases (search evaluations or runs).
     pub fn work(&self, cases: usize) -> usize {
         match self {
-            CompareMode::Optimise { budget } => cases * budget,
+            CompareMode::Optimize { budget } => cases * budget,
             CompareMode::At { .. } => cases,
         }
     }
@@ -83,7 +83,7 @@ pub struct ComparisonRow {
     pub name: String,
     /// SHA-256 of the scenario file text the case comes from.
     pub scenario_sha256: String,
-    /// The HOT setting: the optimiser's best, or the one evaluated.
+    /// The HOT setting: the optimizer's best, or the one evaluated.
     pub setting: HotSetting,
     /// The run's metrics (NaN when the case could not be run); hook loads as the dynamic
     /// model sees them (no block weight).
@@ -111,7 +111,7 @@ pub struct Comparison {
 }
 
 /// Check, before running anything, that every case can be run in `mode`: the HOT fits where
-/// `--at` puts it and the optimiser can be set up. The error names the case.
+/// `--at` puts it and the optimizer can be set up. The error names the case.
 pub fn check(cases: &[(String, Scenario)], mode: CompareMode) -> Result<(), String> {
     for (name, scenario) in cases {
         let spec = RunSpec::reduced(scenario);
@@ -126,7 +126,7 @@ pub fn check(cases: &[(String, Scenario)], mode: CompareMode) -> Result<(), Stri
     Ok(())
 }
 
-/// Run every case: optimisations one after the other (each is parallel inside), single
+/// Run every case: optimizations one after the other (each is parallel inside), single
 /// settings in parallel. Deterministic: the result does not depend on the thread count.
 /// `progress` receives the work done so far (see [`CompareMode::work`]).
 pub fn compare(
@@ -138,14 +138,14 @@ pub fn compare(
     let start = Instant::now();
     let stopped = || stop.load(Ordering::Relaxed);
     let rows: Vec<ComparisonRow> = match mode {
-        CompareMode::Optimise { budget } => {
+        CompareMode::Optimize { budget } => {
             let mut rows = Vec::with_capacity(cases.len());
             for (i, (name, scenario)) in cases.iter().enumerate() {
                 if stopped() {
                     break;
                 }
                 let offset = i * budget;
-                rows.push(optimised_row(name, scenario, budget, stop, &|done| {
+                rows.push(optimized_row(name, scenario, budget, stop, &|done| {
                     progress(offset + done.min(budget))
                 }));
                 progress(offset + budget);
@@ -169,7 +169,7 @@ pub fn compare(
         }
     };
     let interrupted =
-        rows.len() < cases.len() || (matches!(mode, CompareMode::Optimise { .. }) && stopped());
+        rows.len() < cases.len() || (matches!(mode, CompareMode::Optimize { .. }) && stopped());
     Comparison {
         mode,
         rows,
@@ -178,8 +178,8 @@ pub fn compare(
     }
 }
 
-/// The optimiser's best setting on one case.
-fn optimised_row(
+/// The optimizer's best setting on one case.
+fn optimized_row(
     name: &str,
     scenario: &Scenario,
     budget: usize,
@@ -188,9 +188,9 @@ fn optimised_row(
 ) -> ComparisonRow {
     let mut quick = scenario.clone();
     quick.optimize.uncertainty.recommendations = 0;
-    let result = match optimise(
+    let result = match optimize(
         &quick,
-        OptimiseOptions {
+        OptimizeOptions {
             budget,
             robust: false,
             report_extras: false,
@@ -203,7 +203,7 @@ fn optimised_row(
             return failed_row(
                 name,
                 scenario,
-                format!("the optimiser could not start: {e}"),
+                format!("the optimizer could not start: {e}"),
             )
         }
     };
@@ -234,7 +234,7 @@ fn optimised_row(
     }
 }
 
-/// One given setting on one case, with the optimiser's constraints.
+/// One given setting on one case, with the optimizer's constraints.
 fn evaluated_row(
     name: &str,
     scenario: &Scenario,

@@ -175,7 +175,7 @@ pub struct DynamicsSettings {
     pub bit_stiffness_n_per_m: f64,
     /// Bit–rock dashpot cb (N·s/m).
     pub bit_damping_n_s_per_m: f64,
-    /// Reduced run (inside the optimiser): settle time (s); `None` = the default for the
+    /// Reduced run (inside the optimizer): settle time (s); `None` = the default for the
     /// scheme and bit mode (see [`crate::dynamics::ReducedRun`]).
     pub reduced_settle_s: Option<f64>,
     /// Reduced run: averaging window (s); `None` = the default for the scheme and bit mode.

@@ -30,11 +30,11 @@ pub struct RunSpec {
     pub duration_s: f64,
     /// Averaging window at the end (s).
     pub averaging_s: f64,
-    /// Keep decimated time series (for `simulate`); off inside the optimiser.
+    /// Keep decimated time series (for `simulate`); off inside the optimizer.
     pub record_series: bool,
 }
 
-/// The reduced run length used inside the optimiser (MODEL.md Section 8): settle and
+/// The reduced run length used inside the optimizer (MODEL.md Section 8): settle and
 /// averaging times for a scheme and bit mode, as measured on the reference well.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ReducedRun {

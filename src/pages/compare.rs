@@ -70,7 +70,9 @@ fn num(x: f64) -> Value {
 
 fn mode_json(mode: &CompareMode) -> Value {
     match mode {
-        CompareMode::Optimise { budget } => json!({ "mode": "optimise", "budget": budget }),
+        // The one old spelling left: compare.json's `mode` value, kept so the format (pinned by
+        // tests/golden) does not change.
+        CompareMode::Optimize { budget } => json!({ "mode": "optimise", "budget": budget }),
         CompareMode::At { setting, full_run } => json!({
             "mode": "at",
             "amplitude_N": setting.amplitude_n,
@@ -215,7 +217,7 @@ pub fn compare_page(
         &crate::report::today_utc(),
     );
     let run = match c.mode {
-        CompareMode::Optimise { budget } => format!("the optimiser's best setting for each case ({budget} reduced-time runs per case)"),
+        CompareMode::Optimize { budget } => format!("the optimizer's best setting for each case ({budget} reduced-time runs per case)"),
         CompareMode::At { full_run, .. } => format!("one HOT setting per case ({} run); values not given on the command line are each case's [hot]", if full_run { "full" } else { "reduced-time" }),
     };
     page.key_values(&[
@@ -224,7 +226,7 @@ pub fn compare_page(
         ("wall time".into(), format!("{:.1} s", c.wall_s)),
     ]);
     if c.interrupted {
-        page.note("The comparison was interrupted: cases not run are missing, and an interrupted optimisation shows its best so far.");
+        page.note("The comparison was interrupted: cases not run are missing, and an interrupted optimization shows its best so far.");
     }
     page.heading(2, "Side by side");
     page.table(&HEADERS, &table_rows(c));
@@ -268,7 +270,7 @@ pub fn compare_page(
         "DR (%)",
         &[("DR (%)", |r| 100.0 * r.metrics.drag_reduction)],
     );
-    let placement_title = if matches!(c.mode, CompareMode::Optimise { .. }) {
+    let placement_title = if matches!(c.mode, CompareMode::Optimize { .. }) {
         "Best HOT placement"
     } else {
         "HOT placement"

@@ -4,7 +4,7 @@
 use super::simulate::{amplitude_chart, friction_chart, time_chart};
 use super::Page;
 use crate::buckling::PlacementBuckling;
-use crate::optimise::{DrMap, OptimiseResult, Recommendation};
+use crate::optimize::{DrMap, OptimizeResult, Recommendation};
 use crate::report::{
     provenance, HeatMap, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
 };
@@ -111,8 +111,8 @@ pub const RECOMMENDATION_HEADERS: [&str; 11] = [
     "HOT in buckled interval",
 ];
 
-/// The JSON export of an optimisation.
-pub fn optimize_json(scenario: &Scenario, r: &OptimiseResult) -> Value {
+/// The JSON export of an optimization.
+pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
     let recs: Vec<Value> = r
         .recommendations
         .iter()
@@ -159,7 +159,7 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimiseResult) -> Value {
 }
 
 /// The sensitivity table's variable and step in a drilling engineer's words and units
-/// (the optimiser names them by their SI keys, e.g. `amplitude_N`, 4000).
+/// (the optimizer names them by their SI keys, e.g. `amplitude_N`, 4000).
 fn sensitivity_step(variable: &str, step: f64) -> (String, String) {
     match variable {
         "amplitude_N" => ("amplitude".into(), format!("{:.1} kN", step / 1e3)),
@@ -191,7 +191,7 @@ fn dr_map_chart(map: &DrMap, title: &str, best: &Recommendation) -> HeatMap {
     chart
 }
 
-fn frequency_chart(r: &OptimiseResult, coupling_threshold: f64) -> LineChart {
+fn frequency_chart(r: &OptimizeResult, coupling_threshold: f64) -> LineChart {
     let mut chart = LineChart::new(
         "Drag reduction against frequency at the best amplitude and placement",
         "Frequency (Hz)",
@@ -233,9 +233,9 @@ fn frequency_chart(r: &OptimiseResult, coupling_threshold: f64) -> LineChart {
     chart
 }
 
-fn convergence_chart(r: &OptimiseResult) -> LineChart {
+fn convergence_chart(r: &OptimizeResult) -> LineChart {
     let mut chart = LineChart::new(
-        "Optimiser convergence",
+        "Optimizer convergence",
         "Evaluation",
         "Best feasible DR (%)",
     );
@@ -265,7 +265,7 @@ fn convergence_chart(r: &OptimiseResult) -> LineChart {
 /// All files of the placement report (`index.html`, `optimize.json`).
 pub fn optimize_page(
     scenario: &Scenario,
-    r: &OptimiseResult,
+    r: &OptimizeResult,
     coupling_threshold: f64,
 ) -> Result<Page, ReportError> {
     let mut files = OutputSet::new();
@@ -327,7 +327,7 @@ pub fn optimize_page(
         ),
     ]);
     if r.interrupted {
-        page.note("The optimisation was interrupted: these are the best results found so far.");
+        page.note("The optimization was interrupted: these are the best results found so far.");
     }
     if super::table_section(
         &mut page,
@@ -434,7 +434,7 @@ pub fn optimize_page(
             );
         }
     }
-    page.heading(2, "Optimiser convergence");
+    page.heading(2, "Optimizer convergence");
     page.svg(
         "Best feasible DR against evaluations",
         &convergence_chart(r).to_svg()?,

@@ -8,7 +8,7 @@ use super::roadmap::{roadmap_at, RoadmapRow};
 use super::slide_limit::slide_limit_md;
 use crate::analysis::HotSetting;
 use crate::dynamics::{BitMode, RunSpec};
-use crate::optimise::{search, Candidate, HotProblem, Objective, Rejection, SearchSettings};
+use crate::optimize::{search, Candidate, HotProblem, Objective, Rejection, SearchSettings};
 use crate::scenario::{PlanObjective, Scenario};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -371,7 +371,7 @@ pub fn plan_section(
 
     // The uncertainty band: every recommendation at every depth over the model's unknowns.
     if options.uncertainty && !interrupted && !recommendations.is_empty() {
-        let variants = crate::optimise::unknowns(scenario, &spec);
+        let variants = crate::optimize::unknowns(scenario, &spec);
         let m = variants.len();
         let jobs: Vec<(usize, usize, usize)> = (0..recommendations.len())
             .flat_map(|r| (0..n).flat_map(move |d| (0..m).map(move |v| (r, d, v))))

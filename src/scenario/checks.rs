@@ -13,7 +13,7 @@ use crate::dynamics::{
 use crate::friction::{Dahl, DieterichRuina, Empirical, EmpiricalReading};
 use crate::limits::{
     ValueLimit, AVERAGING_S, BLOCK_WEIGHT_N, DAHL_DELTA0_MM, DURATION_S, ELEMENT_LENGTH_M,
-    FREQUENCY_HZ, OPTIMISER_BUDGET, RECOMMENDATIONS, SETTLE_S, TIME_STEP_S,
+    FREQUENCY_HZ, OPTIMIZER_BUDGET, RECOMMENDATIONS, SETTLE_S, TIME_STEP_S,
 };
 use crate::string::{hot_index, hot_placement_m, place_hot, Section, SectionKind};
 use crate::survey::{self, LengthUnit, Station, Survey};
@@ -1082,7 +1082,7 @@ fn optimize_of(
         seed: t.seed.unwrap_or(SEED),
         budget: t
             .budget
-            .map(|b| OPTIMISER_BUDGET.check(b))
+            .map(|b| OPTIMIZER_BUDGET.check(b))
             .transpose()
             .map_err(|m| ctx.err("optimize.budget", m))?,
         top: RECOMMENDATIONS

@@ -47,7 +47,7 @@ pub struct ScenarioFile {
     /// Solver and run-length settings.
     #[serde(default)]
     pub dynamics: DynamicsTable,
-    /// Optimiser search box and constraints.
+    /// Optimizer search box and constraints.
     #[serde(default)]
     pub optimize: OptimizeTable,
     /// The section plan (MODEL.md Section 13): `[plan]`.
@@ -256,7 +256,7 @@ pub struct DynamicsTable {
     pub bit_stiffness: Option<Quantity>,
     /// Bit–rock dashpot cb (N·s/m); default 0.
     pub bit_damping: Option<f64>,
-    /// `[dynamics.reduced]`: run length used inside the optimiser.
+    /// `[dynamics.reduced]`: run length used inside the optimizer.
     pub reduced: Option<ReducedTable>,
 }
 

@@ -1,5 +1,5 @@
 //! Scenario files (TOML): one file describes a job: survey, wellbore, string, fluid,
-//! operation, HOT, friction, numerics and the optimiser's search box.
+//! operation, HOT, friction, numerics and the optimizer's search box.
 //!
 //! [`file`] is the format as written (unknown keys rejected); [`Scenario`] is the validated,
 //! SI model every command works from. See the README for the format with units.

@@ -48,7 +48,7 @@ pub struct Hot {
     pub excitation: ExcitationMode,
 }
 
-/// Where optimiser placements are snapped to.
+/// Where optimizer placements are snapped to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum PlacementSnap {
@@ -82,7 +82,7 @@ pub struct Uncertainty {
     pub recommendations: usize,
 }
 
-/// The optimiser's search box and constraints (MODEL.md Section 10).
+/// The optimizer's search box and constraints (MODEL.md Section 10).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OptimizeSettings {
     /// Amplitude range (N).
@@ -157,7 +157,7 @@ pub struct Scenario {
     /// bound.
     #[serde(skip)]
     pub time_step_origin: super::Origin,
-    /// Optimiser settings.
+    /// Optimizer settings.
     pub optimize: OptimizeSettings,
     /// Buckling treatment.
     pub buckling: BucklingMode,

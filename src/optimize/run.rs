@@ -1,4 +1,4 @@
-//! The whole optimisation job behind `hotadvisor optimize`: search, rank, re-evaluate the
+//! The whole optimization job behind `hotadvisor optimize`: search, rank, re-evaluate the
 //! top recommendations over the model's unknowns, and gather what the report shows.
 
 use super::dr_map::{even, DrMap, MapGrid};
@@ -15,9 +15,9 @@ use serde::Serialize;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
-/// Options of one optimisation.
+/// Options of one optimization.
 #[derive(Debug, Clone, Copy)]
-pub struct OptimiseOptions {
+pub struct OptimizeOptions {
     /// Evaluation budget of the search (start + refinements).
     pub budget: usize,
     /// Rank by the worst case over the model's unknowns instead of the nominal DR.
@@ -62,9 +62,9 @@ pub struct Sensitivity {
     pub drag_reduction_change: (f64, f64),
 }
 
-/// Everything the optimiser found.
+/// Everything the optimizer found.
 #[derive(Debug, Clone, Serialize)]
-pub struct OptimiseResult {
+pub struct OptimizeResult {
     /// Ranked feasible recommendations, best first.
     pub recommendations: Vec<Recommendation>,
     /// Every evaluated candidate in evaluation order.
@@ -156,13 +156,13 @@ pub(crate) fn unknowns(scenario: &Scenario, spec: &RunSpec) -> Vec<(String, RunS
     out
 }
 
-/// Run the optimisation.
-pub fn optimise(
+/// Run the optimization.
+pub fn optimize(
     scenario: &Scenario,
-    options: OptimiseOptions,
+    options: OptimizeOptions,
     stop: &AtomicBool,
     progress: &(dyn Fn(usize) + Sync),
-) -> Result<OptimiseResult, String> {
+) -> Result<OptimizeResult, String> {
     let start = Instant::now();
     let spec = RunSpec::reduced(scenario);
     let problem = HotProblem::new(scenario, spec)?;
@@ -272,7 +272,7 @@ pub fn optimise(
             }
         })
         .collect();
-    let mut result = OptimiseResult {
+    let mut result = OptimizeResult {
         rejections: tally(&candidates),
         recommendations,
         candidates,
@@ -308,7 +308,7 @@ fn report_extras(
     problem: &HotProblem,
     spec: &RunSpec,
     best: HotSetting,
-    result: &mut OptimiseResult,
+    result: &mut OptimizeResult,
 ) -> usize {
     let o = &scenario.optimize;
     let fixed = problem.fixed_hot().is_some();

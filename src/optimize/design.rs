@@ -1,4 +1,4 @@
-//! Deterministic space-filling designs for the optimiser's start (Latin hypercube from a
+//! Deterministic space-filling designs for the optimizer's start (Latin hypercube from a
 //! seeded SplitMix64 generator: the same seed gives the same points on any machine).
 
 /// SplitMix64: a small, fast, well-mixed deterministic generator.

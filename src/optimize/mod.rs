@@ -1,4 +1,4 @@
-//! The optimiser (MODEL.md Section 10): maximise drag reduction over HOT amplitude,
+//! The optimizer (MODEL.md Section 10): maximise drag reduction over HOT amplitude,
 //! frequency and placement under the WOB-fluctuation and resonance constraints, then
 //! re-evaluate the top recommendations over what the model does not know.
 
@@ -15,6 +15,6 @@ pub use problem::{Candidate, HotProblem, ResonanceSummary};
 pub use rejection::{Rejection, RejectionKind};
 pub(crate) use run::unknowns;
 pub use run::{
-    optimise, OptimiseOptions, OptimiseResult, Recommendation, Sensitivity, UncertaintyRange,
+    optimize, OptimizeOptions, OptimizeResult, Recommendation, Sensitivity, UncertaintyRange,
 };
 pub use search::{search, Objective, SearchLog, SearchSettings, Trial};

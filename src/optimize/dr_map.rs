@@ -67,8 +67,8 @@ fn around(
 
 impl MapGrid {
     /// The whole search box (`placement_box_m`, `amplitude_box_n`) on an even grid, plus the
-    /// best's own placement and amplitude. Placements go through `snap` (the optimiser's
-    /// placement snap), so every one is a placement the optimiser could choose.
+    /// best's own placement and amplitude. Placements go through `snap` (the optimizer's
+    /// placement snap), so every one is a placement the optimizer could choose.
     pub fn whole_box(
         placement_box_m: (f64, f64),
         amplitude_box_n: (f64, f64),

@@ -1,4 +1,4 @@
-//! Why a candidate HOT setting is infeasible (MODEL.md Sections 9–10), as data: the optimiser
+//! Why a candidate HOT setting is infeasible (MODEL.md Sections 9–10), as data: the optimizer
 //! counts rejections by kind, the pages print them with [`std::fmt::Display`].
 
 use crate::analysis::EvaluationError;
@@ -33,7 +33,7 @@ pub enum Rejection {
     },
 }
 
-/// The kinds the optimiser counts rejections by, in the words of its summary.
+/// The kinds the optimizer counts rejections by, in the words of its summary.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RejectionKind {
     /// [`Rejection::WobFluctuation`].

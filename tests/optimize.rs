@@ -1,4 +1,4 @@
-//! The optimiser: a known optimum of an analytic function through the same search code,
+//! The optimizer: a known optimum of an analytic function through the same search code,
 //! search quality against a dense grid on the reference well, feasibility of every
 //! recommendation when re-simulated, determinism, and the HTML report.
 
@@ -7,8 +7,8 @@ mod common;
 use common::*;
 use hotadvisor::analysis::HotSetting;
 use hotadvisor::dynamics::RunSpec;
-use hotadvisor::optimise::{
-    optimise, search, HotProblem, Objective, OptimiseOptions, SearchSettings,
+use hotadvisor::optimize::{
+    optimize, search, HotProblem, Objective, OptimizeOptions, SearchSettings,
 };
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
@@ -67,14 +67,14 @@ fn the_search_is_reproducible_for_a_seed() {
     };
     let a = search(&Analytic, settings, &AtomicBool::new(false), &|_| {});
     let b = search(&Analytic, settings, &AtomicBool::new(false), &|_| {});
-    let xs = |l: &hotadvisor::optimise::SearchLog<f64>| {
+    let xs = |l: &hotadvisor::optimize::SearchLog<f64>| {
         l.trials.iter().map(|t| t.x.clone()).collect::<Vec<_>>()
     };
     assert_eq!(xs(&a), xs(&b));
 }
 
 #[test]
-fn the_optimiser_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_evaluations() {
+fn the_optimizer_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_evaluations() {
     let scenario = well_xx1();
     let spec = RunSpec::reduced(&scenario);
     let problem = HotProblem::new(&scenario, spec).unwrap();
@@ -105,9 +105,9 @@ fn the_optimiser_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_e
         .reduce(|| f64::NEG_INFINITY, f64::max);
     let grid_wall = started.elapsed().as_secs_f64();
     let started = Instant::now();
-    let result = optimise(
+    let result = optimize(
         &scenario,
-        OptimiseOptions {
+        OptimizeOptions {
             budget: 120,
             robust: false,
             report_extras: false,
@@ -123,7 +123,7 @@ fn the_optimiser_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_e
         grid.len(),
         100.0 * grid_best
     );
-    println!("optimiser: {} evaluations, {wall:.1} s (incl. uncertainty re-evaluation), best feasible DR {:.2} %", result.evaluations, 100.0 * found);
+    println!("optimizer: {} evaluations, {wall:.1} s (incl. uncertainty re-evaluation), best feasible DR {:.2} %", result.evaluations, 100.0 * found);
     assert!(
         result.evaluations * 5 <= grid.len(),
         "{} evaluations is more than a fifth of {}",
@@ -132,7 +132,7 @@ fn the_optimiser_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_e
     );
     assert!(
         found >= grid_best - 0.005,
-        "optimiser {found} vs grid {grid_best}"
+        "optimizer {found} vs grid {grid_best}"
     );
     // Every recommendation reported as feasible satisfies every constraint when re-simulated.
     for rec in &result.recommendations {

@@ -43,7 +43,7 @@ pub struct Candidate {
     pub rejections: Vec<Rejection>,
 }
 
-/// The optimisation problem on one scenario.
+/// The optimization problem on one scenario.
 pub struct HotProblem<'a> {
     scenario: &'a Scenario,
     spec: RunSpec,
@@ -197,7 +197,7 @@ impl<'a> HotProblem<'a> {
         modes
     }
 
-    /// Evaluate one setting with a given run spec (the optimiser's, or another for the
+    /// Evaluate one setting with a given run spec (the optimizer's, or another for the
     /// uncertainty re-evaluation).
     pub fn evaluate_setting(&self, setting: HotSetting, spec: &RunSpec) -> Candidate {
         let limit = self.scenario.optimize.wob_fluctuation_limit;
