@@ -141,15 +141,26 @@ impl Ctx<'_> {
         dim: Dimension,
         limit: &ValueLimit,
     ) -> Result<f64> {
-        match q {
-            None => Ok(limit.default.unwrap_or(f64::NAN)),
-            Some(q) => {
+        let v = self.optional_limited(key, q, dim, limit)?;
+        Ok(v.or(limit.default).unwrap_or(f64::NAN))
+    }
+
+    /// A quantity (SI) checked against `limit` where the key is given; `None` where it is not.
+    pub(super) fn optional_limited(
+        &self,
+        key: &str,
+        q: &Option<Quantity>,
+        dim: Dimension,
+        limit: &ValueLimit,
+    ) -> Result<Option<f64>> {
+        q.as_ref()
+            .map(|q| {
                 let v = self.qty(key, q, dim)?;
                 limit
                     .check_shown(v, &shown(q))
                     .map_err(|m| self.err(key, m))
-            }
-        }
+            })
+            .transpose()
     }
 
     pub(super) fn number_in(
@@ -915,22 +926,18 @@ fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
             t.bit_damping,
             &BIT_DAMPING_N_S_PER_M,
         )?,
-        reduced_settle_s: reduced
-            .settle
-            .as_ref()
-            .map(|q| {
-                let key = "dynamics.reduced.settle";
-                ctx.quantity_limited(key, &Some(q.clone()), Dimension::Time, &SETTLE_S)
-            })
-            .transpose()?,
-        reduced_averaging_s: reduced
-            .averaging
-            .as_ref()
-            .map(|q| {
-                let key = "dynamics.reduced.averaging";
-                ctx.quantity_limited(key, &Some(q.clone()), Dimension::Time, &AVERAGING_S)
-            })
-            .transpose()?,
+        reduced_settle_s: ctx.optional_limited(
+            "dynamics.reduced.settle",
+            &reduced.settle,
+            Dimension::Time,
+            &SETTLE_S,
+        )?,
+        reduced_averaging_s: ctx.optional_limited(
+            "dynamics.reduced.averaging",
+            &reduced.averaging,
+            Dimension::Time,
+            &AVERAGING_S,
+        )?,
     })
 }
 

@@ -114,18 +114,12 @@ pub(super) fn plan_of(ctx: &Ctx, t: &PlanTable) -> Result<PlanSettings> {
         to_md_m: md("plan.to_md", &t.to_md, "the last bit depth")?,
         depths: t.depths,
         step_m: md("plan.step", &t.step, "the step between bit depths")?,
-        h_min_n: t
-            .h_min
-            .as_ref()
-            .map(|q| {
-                ctx.quantity_limited(
-                    "plan.h_min",
-                    &Some(q.clone()),
-                    Dimension::Force,
-                    &crate::limits::H_MIN_N,
-                )
-            })
-            .transpose()?,
+        h_min_n: ctx.optional_limited(
+            "plan.h_min",
+            &t.h_min,
+            Dimension::Force,
+            &crate::limits::H_MIN_N,
+        )?,
         friction_factors,
         objective,
     })
