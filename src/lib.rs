@@ -13,6 +13,11 @@
 //!
 //! Equation and section numbers in doc comments refer to `MODEL.md`.
 
+// Error values carry what a message needs (file, line, column, the value as written, what was
+// expected); they are built only on the failure path of reading an input, never in the time
+// stepping, so their size costs nothing where speed matters.
+#![allow(clippy::result_large_err)]
+
 pub mod analysis;
 pub mod bench;
 pub mod buckling;

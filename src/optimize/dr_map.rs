@@ -10,7 +10,7 @@
 use super::problem::Candidate;
 use crate::analysis::HotSetting;
 
-/// DR map: placements (m), amplitudes (N), DR[amplitude][placement] (NaN where infeasible).
+/// DR map: placements (m), amplitudes (N), `DR[amplitude][placement]` (NaN where infeasible).
 pub type DrMap = (Vec<f64>, Vec<f64>, Vec<Vec<f64>>);
 
 /// Placements across the search box on the whole-box map (before the best's is added).

@@ -1,7 +1,7 @@
 //! Scenario files (TOML): one file describes a job: survey, wellbore, string, fluid,
 //! operation, HOT, friction, numerics and the optimizer's search box.
 //!
-//! [`file`] is the format as written (unknown keys rejected); [`Scenario`] is the validated,
+//! [`file`](mod@file) is the format as written (unknown keys rejected); [`Scenario`] is the validated,
 //! SI model every command works from. See the README for the format with units.
 //!
 //! A file may also list candidate BHAs as `[[variant]]` tables ([`file::VariantTable`]): each

@@ -3,8 +3,8 @@
 //! brackets via the one unit table, the row-width rule ([`crate::row_width`]), and the file's
 //! own line numbers in every error ([`crate::table_lines`]).
 //!
-//! - [`header`]: which header cell is which column, in which unit.
-//! - [`error`]: [`TableError`], each naming the source, the line and the column.
+//! - `header`: which header cell is which column, in which unit.
+//! - `error`: [`TableError`], each naming the source, the line and the column.
 //! - this file: [`read`], giving a [`Table`] whose rows the caller turns into its own records.
 //!
 //! Format: lines that are blank or start with `#` are skipped anywhere; the first other line
@@ -227,7 +227,7 @@ fn detect_delimiter(text: &str) -> u8 {
     }
 }
 
-/// At most [`QUOTE_MAX_CHARS`] characters of a field, with `…` when cut, and control
+/// At most `QUOTE_MAX_CHARS` characters of a field, with `…` when cut, and control
 /// characters (NUL bytes, newlines inside quotes) escaped so the message stays one line.
 pub fn shorten(text: &str) -> String {
     let escape = |c: char| -> String {

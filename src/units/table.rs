@@ -32,33 +32,33 @@ pub const DEGREE_RAD: f64 = PI / 180.0;
 /// What a quantity measures: decides which units it accepts. The SI unit is in brackets.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum QuantityKind {
-    /// Depth, length, diameter [m].
+    /// Depth, length, diameter (m).
     Length,
-    /// Force: WOB, amplitude, hook load [N].
+    /// Force: WOB, amplitude, hook load (N).
     Force,
-    /// Mass per unit length of pipe [kg/m].
+    /// Mass per unit length of pipe (kg/m).
     LinearMass,
-    /// Density [kg/m³].
+    /// Density (kg/m³).
     Density,
-    /// Speed such as ROP or a sliding velocity [m/s].
+    /// Speed such as ROP or a sliding velocity (m/s).
     Velocity,
-    /// Volumetric flow rate [m³/s].
+    /// Volumetric flow rate (m³/s).
     FlowRate,
-    /// Pressure, elastic modulus, yield strength [Pa].
+    /// Pressure, elastic modulus, yield strength (Pa).
     Pressure,
-    /// Torque [N·m].
+    /// Torque (N·m).
     Torque,
-    /// Inclination, azimuth [rad].
+    /// Inclination, azimuth (rad).
     Angle,
-    /// Dogleg severity, build and turn rates [rad/m].
+    /// Dogleg severity, build and turn rates (rad/m).
     AnglePerLength,
-    /// Time [s].
+    /// Time (s).
     Time,
-    /// Frequency and rotary speed [Hz = rev/s].
+    /// Frequency and rotary speed (Hz = rev/s).
     Frequency,
-    /// Spring stiffness [N/m].
+    /// Spring stiffness (N/m).
     Stiffness,
-    /// Mass [kg].
+    /// Mass (kg).
     Mass,
 }
 
