@@ -157,7 +157,7 @@ fn f4_trip_windows_are_found_with_their_directions() {
             .segmentation
             .segments
             .iter()
-            .filter(|s| s.start_s >= a && s.end_s <= b)
+            .filter(|s| s.span.start_s >= a && s.span.end_s <= b)
             .collect();
         assert_eq!(
             inside.len(),
@@ -167,10 +167,10 @@ fn f4_trip_windows_are_found_with_their_directions() {
                 .segmentation
                 .segments
                 .iter()
-                .map(|s| (s.number, s.start_s))
+                .map(|s| (s.span.number, s.span.start_s))
                 .collect::<Vec<_>>()
         );
-        assert_eq!(inside[0].direction, direction, "window {start}");
+        assert_eq!(inside[0].span.direction, direction, "window {start}");
         assert!(
             inside[0].samples.len() >= 30,
             "window {start}: {} points",
@@ -189,7 +189,7 @@ fn f4_calibration_is_repeatable_and_the_directions_agree_only_with_the_block_wei
         .segmentation
         .segments
         .iter()
-        .filter(|s| (2..=6).contains(&s.number))
+        .filter(|s| (2..=6).contains(&s.span.number))
         .cloned()
         .collect();
     let scenario = f4_scenario();

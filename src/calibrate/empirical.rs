@@ -64,10 +64,7 @@ impl EmpiricalFit {
 
     /// The lab tests as `(ξ, μdf)` under the fit's reading.
     pub fn data_points(&self) -> Vec<(f64, f64)> {
-        self.points
-            .iter()
-            .map(|p| (p.velocity_ratio(self.reading), p.mu_df))
-            .collect()
+        VibrationPoint::xi_mu_points(&self.points, self.reading)
     }
 }
 

@@ -67,6 +67,15 @@ impl VibrationPoint {
     pub fn sliding_mu(&self) -> f64 {
         self.sliding_friction_n / self.normal_load_n
     }
+
+    /// The tests as `(ξ, measured μdf)` under one reading: the data points of every vibration
+    /// fit's chart.
+    pub fn xi_mu_points(points: &[VibrationPoint], reading: EmpiricalReading) -> Vec<(f64, f64)> {
+        points
+            .iter()
+            .map(|p| (p.velocity_ratio(reading), p.mu_df))
+            .collect()
+    }
 }
 
 /// A column of a lab table, in the unit the fits use (`unit`).

@@ -13,25 +13,16 @@ use super::hook_load_fit::{
     HookLoadFitOptions, HookLoadParams, SolveCounter,
 };
 use crate::measured::bins::bin_by_depth;
-use crate::measured::trips::{TripDirection, TripSegment};
+use crate::measured::trips::{TripDirection, TripSegment, TripSpan};
 use crate::scenario::Scenario;
 use rayon::prelude::*;
 
 /// One segment at the joint fit.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SegmentFit {
-    /// The segment's number.
-    pub number: usize,
-    /// Its direction.
-    pub direction: TripDirection,
-    /// First kept sample's time (s since the Unix epoch).
-    pub start_s: f64,
-    /// Last kept sample's time (s since the Unix epoch).
-    pub end_s: f64,
-    /// Bit depth at the start (m MD).
-    pub bit_md_from_m: f64,
-    /// Bit depth at the end (m MD).
-    pub bit_md_to_m: f64,
+    /// The segment's number, direction and spans.
+    #[serde(flatten)]
+    pub span: TripSpan,
     /// Samples used (in bins the string reaches).
     pub points: usize,
     /// Bins used.
@@ -165,13 +156,13 @@ fn segment_bins(
             .collect();
         let (b, u) = fit_bins(
             scenario,
-            s.number,
-            operation_of(s.direction),
+            s.span.number,
+            operation_of(s.span.direction),
             &samples,
             bin_width_m,
         );
         bins.extend(b);
-        unreachable.extend(u.into_iter().map(|(md, _)| (s.number, md)));
+        unreachable.extend(u.into_iter().map(|(md, _)| (s.span.number, md)));
     }
     (bins, unreachable)
 }
@@ -209,15 +200,10 @@ fn segment_figures(
     let figures = segments
         .iter()
         .map(|s| {
-            let idx = of_segment(bins, s.number);
+            let idx = of_segment(bins, s.span.number);
             let (points, mean_error_n, rms_n) = error_stats(bins, &idx, predicted);
             SegmentFit {
-                number: s.number,
-                direction: s.direction,
-                start_s: s.start_s,
-                end_s: s.end_s,
-                bit_md_from_m: s.bit_md_from_m,
-                bit_md_to_m: s.bit_md_to_m,
+                span: s.span,
                 points,
                 bins: idx.len(),
                 rms_n,
@@ -342,10 +328,10 @@ pub fn calibrate_trips(
         segments
             .iter()
             .filter_map(|s| {
-                let idx = of_segment(&bins, s.number);
+                let idx = of_segment(&bins, s.span.number);
                 let rest: Vec<FitBin> = bins
                     .iter()
-                    .filter(|b| b.group != s.number)
+                    .filter(|b| b.group != s.span.number)
                     .cloned()
                     .collect();
                 if idx.is_empty() || rest.is_empty() {
@@ -360,8 +346,8 @@ pub fn calibrate_trips(
                 let p: Vec<f64> = idx.iter().map(|&i| pred[i]).collect();
                 let m: Vec<f64> = idx.iter().map(|&i| bins[i].measured_n).collect();
                 Some(LeaveOneOut {
-                    number: s.number,
-                    direction: s.direction,
+                    number: s.span.number,
+                    direction: s.span.direction,
                     points,
                     friction_factor: fit.params.mu_cased,
                     mean_error_n,

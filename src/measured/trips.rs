@@ -116,21 +116,30 @@ pub struct TripSample {
     pub hook_load_n: f64,
 }
 
-/// One trip: kept rows of one direction.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct TripSegment {
-    /// 1-based number, in time order (what `--segments` picks).
+/// What names a trip: its number, direction, and time and bit-depth span (shared by the
+/// segment and by every result about it).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TripSpan {
+    /// 1-based number, in time order (how a caller picks segments).
     pub number: usize,
     /// Direction.
     pub direction: TripDirection,
-    /// First kept row's time (s).
+    /// First kept row's time (s since the Unix epoch).
     pub start_s: f64,
-    /// Last kept row's time (s).
+    /// Last kept row's time (s since the Unix epoch).
     pub end_s: f64,
     /// Bit depth at the start (m MD).
     pub bit_md_from_m: f64,
     /// Bit depth at the end (m MD).
     pub bit_md_to_m: f64,
+}
+
+/// One trip: kept rows of one direction.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct TripSegment {
+    /// Number, direction and spans.
+    #[serde(flatten)]
+    pub span: TripSpan,
     /// The kept rows, in time order.
     pub samples: Vec<TripSample>,
 }
@@ -269,12 +278,14 @@ pub fn segment_trips(ch: &TripChannels, opt: &TripOptions) -> Segmentation {
                 })
                 .collect();
             TripSegment {
-                number: k + 1,
-                direction: rows[0].1,
-                start_s: samples[0].time_s,
-                end_s: samples[samples.len() - 1].time_s,
-                bit_md_from_m: samples[0].bit_md_m,
-                bit_md_to_m: samples[samples.len() - 1].bit_md_m,
+                span: TripSpan {
+                    number: k + 1,
+                    direction: rows[0].1,
+                    start_s: samples[0].time_s,
+                    end_s: samples[samples.len() - 1].time_s,
+                    bit_md_from_m: samples[0].bit_md_m,
+                    bit_md_to_m: samples[samples.len() - 1].bit_md_m,
+                },
                 samples,
             }
         })
@@ -368,7 +379,7 @@ mod tests {
         let dirs: Vec<_> = s
             .segments
             .iter()
-            .map(|g| (g.direction, g.samples.len()))
+            .map(|g| (g.span.direction, g.samples.len()))
             .collect();
         // Out: rows 1–18 (row 0 has no backward rate, row 19 a stationary forward one); in:
         // rows 30–48 (row 49 has no forward rate).

@@ -47,7 +47,7 @@ impl TripLog {
             .segmentation
             .segments
             .iter()
-            .filter(|s| segments.is_empty() || segments.contains(&s.number))
+            .filter(|s| segments.is_empty() || segments.contains(&s.span.number))
             .flat_map(|s| s.samples.iter())
             .map(|s| MeasuredPoint {
                 md_m: Some(s.bit_md_m),

@@ -104,7 +104,7 @@ pub fn choose_segments(all: &[TripSegment], wanted: &[usize]) -> Result<Vec<Trip
     }
     Ok(all
         .iter()
-        .filter(|s| wanted.is_empty() || wanted.contains(&s.number))
+        .filter(|s| wanted.is_empty() || wanted.contains(&s.span.number))
         .cloned()
         .collect())
 }

@@ -44,13 +44,13 @@ pub fn segment_list_rows(all: &[TripSegment], chosen: &[TripSegment]) -> Vec<Vec
     all.iter()
         .map(|s| {
             vec![
-                s.number.to_string(),
-                s.direction.name().into(),
-                format_iso8601(s.start_s),
-                format_iso8601(s.end_s),
-                format!("{:.1} → {:.1}", s.bit_md_from_m, s.bit_md_to_m),
+                s.span.number.to_string(),
+                s.span.direction.name().into(),
+                format_iso8601(s.span.start_s),
+                format_iso8601(s.span.end_s),
+                format!("{:.1} → {:.1}", s.span.bit_md_from_m, s.span.bit_md_to_m),
                 s.samples.len().to_string(),
-                if chosen.iter().any(|c| c.number == s.number) {
+                if chosen.iter().any(|c| c.span.number == s.span.number) {
                     "yes"
                 } else {
                     "no"
@@ -89,7 +89,7 @@ pub fn segment_rows(cal: &TripCalibration) -> Vec<Vec<String>> {
     cal.segments
         .iter()
         .map(|s| {
-            let loo = cal.leave_one_out.iter().find(|l| l.number == s.number);
+            let loo = cal.leave_one_out.iter().find(|l| l.number == s.span.number);
             let mut row = segment_row(s);
             row.extend([
                 loo.map_or("-".into(), |l| format!("{:.4}", l.friction_factor)),
@@ -104,8 +104,8 @@ pub fn segment_rows(cal: &TripCalibration) -> Vec<Vec<String>> {
 /// Number, direction, points, RMS and mean error of a segment, as table cells.
 pub fn segment_row(s: &SegmentFit) -> Vec<String> {
     vec![
-        s.number.to_string(),
-        s.direction.name().into(),
+        s.span.number.to_string(),
+        s.span.direction.name().into(),
         s.points.to_string(),
         format_force(s.rms_n),
         format_force(s.mean_error_n),
@@ -207,7 +207,7 @@ pub fn calibration_json(cal: &TripCalibration, scenario: &Scenario, trips: &Trip
         "std_errors": j.std_errors,
         "correlation": j.correlation,
         "by_direction": { "trip_out": direction_json(&cal.trip_out), "trip_in": direction_json(&cal.trip_in) },
-        "segments": cal.segments.iter().map(|s| json!({ "number": s.number, "direction": s.direction.name(), "start": format_iso8601(s.start_s), "end": format_iso8601(s.end_s), "bit_md_from_m": s.bit_md_from_m, "bit_md_to_m": s.bit_md_to_m, "points": s.points, "bins": s.bins, "rms_N": s.rms_n, "mean_error_N": s.mean_error_n })).collect::<Vec<_>>(),
+        "segments": cal.segments.iter().map(|s| json!({ "number": s.span.number, "direction": s.span.direction.name(), "start": format_iso8601(s.span.start_s), "end": format_iso8601(s.span.end_s), "bit_md_from_m": s.span.bit_md_from_m, "bit_md_to_m": s.span.bit_md_to_m, "points": s.points, "bins": s.bins, "rms_N": s.rms_n, "mean_error_N": s.mean_error_n })).collect::<Vec<_>>(),
         "leave_one_out": { "segments": cal.leave_one_out, "mean_error_N": loo_mean, "rms_N": loo_rms, "mre": loo_mre },
         "bins": cal.bins,
         "bin_width_m": cal.bin_width_m,
