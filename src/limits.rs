@@ -193,7 +193,7 @@ impl ValueLimit {
 
     /// The accepted values in words: `within 0.05 to 100 m`, `above 0 and at most 1000 Hz`.
     pub fn range_text(&self) -> String {
-        let (lo, hi) = (number_text(self.min), self.with_unit(self.max));
+        let (lo, hi) = (compact_number(self.min), self.with_unit(self.max));
         if self.above_min {
             format!("above {lo} and at most {hi}")
         } else {
@@ -207,26 +207,34 @@ impl ValueLimit {
             .map_or_else(|| "none".to_string(), |d| self.with_unit(d))
     }
 
-    /// `text`, the accepted range and the default, for a flag's `--help`:
-    /// `Target element length h, within 0.05 to 100 m [default: 5 m]`.
-    pub fn help(&self, text: &str) -> String {
-        match self.default {
-            Some(_) => format!(
-                "{text}, {} [default: {}]",
-                self.range_text(),
-                self.default_text()
-            ),
-            None => format!("{text}, {}", self.range_text()),
-        }
+    /// `text`, the accepted range and the default, for the `--help` of a flag that overrides
+    /// the scenario key `key`: `Target element length h, within 0.05 to 100 m [default: the
+    /// scenario's `dynamics.element_length`, else 5 m]`.
+    pub fn help_for_key(&self, text: &str, key: &str) -> String {
+        let default = match self.default {
+            Some(_) => format!("the scenario's `{key}`, else {}", self.default_text()),
+            None => format!("the scenario's `{key}`"),
+        };
+        format!("{text}, {} [default: {default}]", self.range_text())
     }
 
     /// A value in SI followed by this limit's unit.
     fn with_unit(&self, value: f64) -> String {
         if self.unit.is_empty() {
-            number_text(value)
+            compact_number(value)
         } else {
-            format!("{} {}", number_text(value), self.unit)
+            format!("{} {}", compact_number(value), self.unit)
         }
+    }
+}
+
+/// A number as a person writes it in a file: `5`, `0.9`, and powers of ten for the large and
+/// the small (`2e6`, `5e7`, `1e-7`), so a default or a bound reads as it would be typed.
+pub fn compact_number(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-3..1e5).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
     }
 }
 
@@ -341,8 +349,6 @@ pub const H_MIN_N: ValueLimit = ValueLimit {
     above_min: true,
     ..HOOK_LOAD_N
 };
-
-use crate::units::number_text;
 
 #[cfg(test)]
 mod tests {

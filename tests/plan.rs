@@ -225,7 +225,7 @@ fn bad_plan_input_names_the_flag_or_file_and_writes_nothing() {
             vec!["plan", s, "--to", "1e308"],
             "1e308 m is beyond the survey",
         ),
-        (vec!["plan", s, "--h-min", "1e30N"], "at most 20000000 N"),
+        (vec!["plan", s, "--h-min", "1e30N"], "at most 2e7 N"),
         (vec!["plan", s, "--h-min", "-1kN"], "--h-min"),
         (vec!["plan", s, "--from", "3500", "--to", "3000"], "--from"),
         (vec!["plan", s, "--to", "4600"], "survey"),

@@ -29,9 +29,9 @@ pub struct ModelOverrides {
         long,
         value_name = "LENGTH",
         allow_hyphen_values = true,
-        help = format!(
-            "{}; the default is the scenario's `dynamics.element_length`",
-            ELEMENT_LENGTH_M.help("Target element length h: m or with a unit (e.g. 5, 16ft)")
+        help = ELEMENT_LENGTH_M.help_for_key(
+            "Target element length h: m or with a unit (e.g. 5, 16ft)",
+            "dynamics.element_length"
         )
     )]
     pub element_length: Option<String>,
@@ -44,10 +44,8 @@ pub struct ModelOverrides {
         long,
         value_name = "MM",
         allow_negative_numbers = true,
-        help = format!(
-            "{}; the default is the scenario's `friction.dahl.delta0_mm`",
-            DAHL_DELTA0_MM.help("Dahl pre-sliding distance δ0 in mm")
-        )
+        help = DAHL_DELTA0_MM
+            .help_for_key("Dahl pre-sliding distance δ0 in mm", "friction.dahl.delta0_mm")
     )]
     pub delta0_mm: Option<f64>,
 }

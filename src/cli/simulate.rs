@@ -28,7 +28,7 @@ pub struct SimulateArgs {
         long,
         value_name = "HZ",
         allow_negative_numbers = true,
-        help = format!("{} [default: the scenario's `hot.frequency`]", FREQUENCY_HZ.help("HOT frequency f in Hz"))
+        help = FREQUENCY_HZ.help_for_key("HOT frequency f in Hz", "hot.frequency")
     )]
     pub frequency: Option<f64>,
     /// Distance from the bit to the HOT's lower end: m, or with a unit (400, 1300ft)
@@ -40,7 +40,7 @@ pub struct SimulateArgs {
         long,
         value_name = "S",
         allow_negative_numbers = true,
-        help = format!("{} (rounded up to whole excitation periods, and then printed); the default is the scenario's `dynamics.duration`", DURATION_S.help("Simulated time in s"))
+        help = DURATION_S.help_for_key("Simulated time in s, rounded up to whole excitation periods (and then printed)", "dynamics.duration")
     )]
     pub duration: Option<f64>,
     /// Run the optimizer's reduced-time run (`dynamics.reduced`) instead of the full run

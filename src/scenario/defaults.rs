@@ -170,7 +170,7 @@ pub fn expand_defaults(text: &str) -> String {
 
 /// The text of one `{…}` token, `None` if it is not one.
 fn token(inside: &str) -> Option<String> {
-    use crate::units::number_text as n;
+    use crate::limits::compact_number as n;
     let range = |(lo, hi): (f64, f64), scale: f64, unit: &str| {
         format!("{}–{} {unit}", n(lo / scale), n(hi / scale))
     };
