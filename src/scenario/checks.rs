@@ -163,6 +163,46 @@ impl Ctx<'_> {
             .transpose()
     }
 
+    /// One of a key's words (`"rock"`, `"force"`; case and surrounding blanks ignored), its
+    /// default where the key is left out, else an error listing the words.
+    pub(super) fn choice<T: Copy>(
+        &self,
+        key: &str,
+        text: Option<&str>,
+        words: &[(&str, T)],
+        default: T,
+    ) -> Result<T> {
+        let Some(text) = text else { return Ok(default) };
+        words
+            .iter()
+            .find(|(w, _)| text.trim().eq_ignore_ascii_case(w))
+            .map(|&(_, v)| v)
+            .ok_or_else(|| {
+                let listed: Vec<String> = words.iter().map(|(w, _)| format!("\"{w}\"")).collect();
+                self.err(
+                    key,
+                    format!("expected {}, found `{text}`", listed.join(" or ")),
+                )
+            })
+    }
+
+    /// A list of a key's words ([`Ctx::choice`] each), `default` where the key is left out.
+    fn choices<T: Copy>(
+        &self,
+        key: &str,
+        list: &Option<Vec<String>>,
+        words: &[(&str, T)],
+        default: &[T],
+    ) -> Result<Vec<T>> {
+        match list {
+            None => Ok(default.to_vec()),
+            Some(list) => list
+                .iter()
+                .map(|s| self.choice(key, Some(s), words, words[0].1))
+                .collect(),
+        }
+    }
+
     pub(super) fn number_in(
         &self,
         key: &str,
@@ -230,6 +270,18 @@ const YOUNGS_MODULUS_RANGE_PA: (f64, f64) = (1e9, 1e12);
 /// Pipe material densities accepted (kg/m³): from composites to tungsten.
 const STEEL_DENSITY_RANGE_KG_PER_M3: (f64, f64) = (1000.0, 25_000.0);
 
+/// The words of an excitation mode.
+const EXCITATIONS: [(&str, ExcitationMode); 2] = [
+    ("external", ExcitationMode::External),
+    ("pair", ExcitationMode::Pair),
+];
+
+/// The words of a reading of the empirical law's lab velocities (MODEL.md Section 12).
+const READINGS: [(&str, EmpiricalReading); 2] = [
+    ("as-printed", EmpiricalReading::AsPrinted),
+    ("scaled", EmpiricalReading::Scaled),
+];
+
 /// Parse and validate scenario text.
 pub(super) fn from_text(text: &str, path: &Path) -> Result<Scenario> {
     let raw: ScenarioFile = toml::from_str(text).map_err(|e| syntax_error(e, text, path))?;
@@ -280,16 +332,15 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         .find(|s| s.kind == SectionKind::Hot)
         .map_or(0.0, |s| s.length_m);
     let optimize = optimize_of(&ctx, &raw.optimize, string_length - hot_length)?;
-    let buckling = match raw.buckling.as_deref() {
-        None | Some("check") => BucklingMode::Check,
-        Some("contact") => BucklingMode::Contact,
-        Some(other) => {
-            return Err(ctx.err(
-                "buckling",
-                format!("expected \"check\" or \"contact\", found `{other}`"),
-            ))
-        }
-    };
+    let buckling = ctx.choice(
+        "buckling",
+        raw.buckling.as_deref(),
+        &[
+            ("check", BucklingMode::Check),
+            ("contact", BucklingMode::Contact),
+        ],
+        BucklingMode::Check,
+    )?;
     let vertical_section_azimuth_rad = match raw.survey.vertical_section_azimuth_deg {
         Some(a) if a.is_finite() => Some(a.to_radians()),
         Some(a) => {
@@ -476,16 +527,12 @@ fn friction_of(ctx: &Ctx, t: &file::FrictionTable) -> Result<FrictionParams> {
     let (empirical_reading, empirical) = match &t.empirical {
         None => (EmpiricalReading::AsPrinted, Empirical::AS_PRINTED),
         Some(e) => {
-            let reading = match e.reading.as_deref() {
-                None | Some("as-printed") => EmpiricalReading::AsPrinted,
-                Some("scaled") => EmpiricalReading::Scaled,
-                Some(other) => {
-                    return Err(ctx.err(
-                        "friction.empirical.reading",
-                        format!("expected \"as-printed\" or \"scaled\", found `{other}`"),
-                    ))
-                }
-            };
+            let reading = ctx.choice(
+                "friction.empirical.reading",
+                e.reading.as_deref(),
+                &READINGS,
+                EmpiricalReading::AsPrinted,
+            )?;
             let base = Empirical::for_reading(reading);
             let k = ctx.number_in("friction.empirical.k", e.k, base.k, (1e-9, 10.0), "k")?;
             let c = ctx.number_in("friction.empirical.c", e.c, base.c, (-10.0, 10.0), "c")?;
@@ -829,15 +876,12 @@ fn hot_of(ctx: &Ctx, t: &file::HotTable, sections: &mut Vec<Section>) -> Result<
             Dimension::Stiffness,
             &key_limit("hot.stiffness").unwrap_or(HOT_STIFFNESS_N_PER_M),
         )?,
-        excitation: match &t.excitation {
-            None => ExcitationMode::External,
-            Some(s) => ExcitationMode::parse(s).ok_or_else(|| {
-                ctx.err(
-                    "hot.excitation",
-                    format!("expected \"external\" or \"pair\", found `{s}`"),
-                )
-            })?,
-        },
+        excitation: ctx.choice(
+            "hot.excitation",
+            t.excitation.as_deref(),
+            &EXCITATIONS,
+            ExcitationMode::External,
+        )?,
     })
 }
 
@@ -906,15 +950,12 @@ fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
             t.damping_alpha,
             &DAMPING_ALPHA_PER_S,
         )?,
-        bit: match &t.bit {
-            None => BitMode::Rock,
-            Some(s) => BitMode::parse(s).ok_or_else(|| {
-                ctx.err(
-                    "dynamics.bit",
-                    format!("expected \"rock\" or \"force\", found `{s}`"),
-                )
-            })?,
-        },
+        bit: ctx.choice(
+            "dynamics.bit",
+            t.bit.as_deref(),
+            &[("rock", BitMode::Rock), ("force", BitMode::Force)],
+            BitMode::Rock,
+        )?,
         bit_stiffness_n_per_m: ctx.quantity_limited(
             "dynamics.bit_stiffness",
             &t.bit_stiffness,
@@ -991,34 +1032,18 @@ fn optimize_of(
             "expected a non-empty list of positive δ0 values in mm",
         ));
     }
-    let excitation = match &u.excitation {
-        None => vec![ExcitationMode::External, ExcitationMode::Pair],
-        Some(list) => list
-            .iter()
-            .map(|s| {
-                ExcitationMode::parse(s).ok_or_else(|| {
-                    ctx.err(
-                        "optimize.uncertainty.excitation",
-                        format!("expected \"external\" or \"pair\", found `{s}`"),
-                    )
-                })
-            })
-            .collect::<Result<Vec<_>>>()?,
-    };
-    let empirical_reading = match &u.empirical_reading {
-        None => vec![EmpiricalReading::AsPrinted, EmpiricalReading::Scaled],
-        Some(list) => list
-            .iter()
-            .map(|s| match s.as_str() {
-                "as-printed" => Ok(EmpiricalReading::AsPrinted),
-                "scaled" => Ok(EmpiricalReading::Scaled),
-                _ => Err(ctx.err(
-                    "optimize.uncertainty.empirical_reading",
-                    format!("expected \"as-printed\" or \"scaled\", found `{s}`"),
-                )),
-            })
-            .collect::<Result<Vec<_>>>()?,
-    };
+    let excitation = ctx.choices(
+        "optimize.uncertainty.excitation",
+        &u.excitation,
+        &EXCITATIONS,
+        &[ExcitationMode::External, ExcitationMode::Pair],
+    )?;
+    let empirical_reading = ctx.choices(
+        "optimize.uncertainty.empirical_reading",
+        &u.empirical_reading,
+        &READINGS,
+        &[EmpiricalReading::AsPrinted, EmpiricalReading::Scaled],
+    )?;
     let mut tool_curve = Vec::new();
     for (i, p) in t.tool_curve.iter().flatten().enumerate() {
         let key = |k: &str| format!("optimize.tool_curve[{i}].{k}");
@@ -1062,16 +1087,15 @@ fn optimize_of(
         amplitude_n,
         frequency_hz,
         placement_m,
-        snap: match t.snap.as_deref() {
-            None | Some("element") => PlacementSnap::Element,
-            Some("joint") => PlacementSnap::Joint,
-            Some(s) => {
-                return Err(ctx.err(
-                    "optimize.snap",
-                    format!("expected \"element\" or \"joint\", found `{s}`"),
-                ))
-            }
-        },
+        snap: ctx.choice(
+            "optimize.snap",
+            t.snap.as_deref(),
+            &[
+                ("element", PlacementSnap::Element),
+                ("joint", PlacementSnap::Joint),
+            ],
+            PlacementSnap::Element,
+        )?,
         wob_fluctuation_limit: ctx.limited(
             "optimize.wob_fluctuation_limit",
             t.wob_fluctuation_limit,
