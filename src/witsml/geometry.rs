@@ -1,6 +1,7 @@
 //! `wbGeometry` objects: the casing programme and hole sections, SI.
 
 use super::error::WitsmlError;
+use super::source::ObjectSource;
 use super::uom::UomQuantity;
 use super::xml::{children, Ctx};
 
@@ -29,10 +30,8 @@ impl GeometrySection {
 /// A `wbGeometry` object: sections sorted by top MD.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WbGeometry {
-    /// The file it came from.
-    pub file: String,
-    /// `uid` attribute.
-    pub uid: String,
+    /// The file it came from and its `uid`.
+    pub source: ObjectSource,
     /// `<mdBottom>` of the wellbore (m), if given.
     pub md_bottom_m: Option<f64>,
     /// Sections in increasing top MD.
@@ -72,8 +71,7 @@ pub fn read_geometry(ctx: &Ctx) -> Result<WbGeometry, WitsmlError> {
     }
     sections.sort_by(|a, b| a.md_top_m.total_cmp(&b.md_top_m));
     Ok(WbGeometry {
-        file: ctx.file.to_string(),
-        uid: node.attribute("uid").unwrap_or("").to_string(),
+        source: ctx.source(node),
         md_bottom_m: ctx.measure(node, "mdBottom", UomQuantity::Length)?,
         sections,
     })

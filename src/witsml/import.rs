@@ -116,7 +116,7 @@ pub fn import_scenario(
                     "{} trajectory objects ({}); keep one in the folder",
                     many.len(),
                     many.iter()
-                        .map(|t| t.file.as_str())
+                        .map(|t| t.source.file.as_str())
                         .collect::<Vec<_>>()
                         .join(", ")
                 ),
@@ -142,8 +142,8 @@ pub fn import_scenario(
     let mut notes = vec![
         format!(
             "survey: {} (trajectory uid {}, {} stations, azimuth {})",
-            trajectory.file,
-            trajectory.uid,
+            trajectory.source.file,
+            trajectory.source.uid,
             trajectory.stations.len(),
             trajectory
                 .azi_ref
@@ -152,11 +152,11 @@ pub fn import_scenario(
         ),
         format!(
             "casing: {} (wbGeometry uid {})",
-            geometry.file, geometry.uid
+            geometry.source.file, geometry.source.uid
         ),
         format!(
             "string: {} (tubular uid {}, `{}`), {how}",
-            tubular.file, tubular.uid, tubular.name
+            tubular.source.file, tubular.source.uid, tubular.name
         ),
     ];
     let mut toml = String::new();
@@ -266,7 +266,7 @@ fn string_tables(tubular: &Tubular) -> Result<(String, Vec<String>), WitsmlError
     let mut notes = Vec::new();
     let mut text = String::from("\n# String from the bit up (tubular components by sequence).\n");
     let first = &tubular.components[0];
-    let (first_mass, _) = linear_mass(first, &tubular.file)?;
+    let (first_mass, _) = linear_mass(first, &tubular.source.file)?;
     text.push_str(&format!(
         "\n[[string]]\nname = \"HOT placeholder (none in the string)\"\nkind = \"hot\"\nlength = 1.0\nod = \"{:.6} m\"\nid = \"{:.6} m\"\nlinear_mass = {first_mass:.3}\n",
         first.od_m,
@@ -290,7 +290,7 @@ fn string_tables(tubular: &Tubular) -> Result<(String, Vec<String>), WitsmlError
         }
     ));
     for (k, c) in tubular.components.iter().enumerate() {
-        let (mass, assumed) = linear_mass(c, &tubular.file)?;
+        let (mass, assumed) = linear_mass(c, &tubular.source.file)?;
         if assumed {
             notes.push(format!("{} (sequence {}): no wtPerLen; linear mass {mass:.2} kg/m ASSUMED from OD/ID at {STEEL_DENSITY_KG_PER_M3} kg/m3 (plain pipe: no tool joints or couplings)", c.kind, c.sequence));
         }
@@ -367,7 +367,7 @@ fn choose_tubular<'a>(
         objects
             .tubulars
             .iter()
-            .map(|t| format!("{} `{}`", t.uid, t.name))
+            .map(|t| format!("{} `{}`", t.source.uid, t.name))
             .collect::<Vec<_>>()
             .join(", ")
     };
@@ -375,7 +375,7 @@ fn choose_tubular<'a>(
         objects
             .tubulars
             .iter()
-            .find(|t| t.uid == uid || t.name == uid)
+            .find(|t| t.source.uid == uid || t.name == uid)
     };
     match choice {
         StringChoice::Tubular(id) => find(id)
@@ -462,7 +462,7 @@ fn choose_tubular<'a>(
                     )
                 })?;
             let tubular = find(&run.tubular_uid).ok_or_else(|| WitsmlError::File {
-                file: run.file.clone(),
+                file: run.source.file.clone(),
                 message: format!("bhaRun `{}` (in the hole at {at}) runs tubular uid {}, which is not in the folder (tubulars: {})", run.name, run.tubular_uid, list()),
             })?;
             Ok((
@@ -470,7 +470,7 @@ fn choose_tubular<'a>(
                 format!(
                     "in the hole at {at} (bhaRun `{}`, {}, from {})",
                     run.name,
-                    run.file,
+                    run.source.file,
                     format_iso8601(run.start_s.unwrap_or(0.0))
                 ),
             ))

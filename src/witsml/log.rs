@@ -7,6 +7,7 @@
 //! quantity ([`WitsmlLog::curve_si`]), so curves hotadvisor does not use never fail on a unit.
 
 use super::error::WitsmlError;
+use super::source::ObjectSource;
 use super::time::parse_iso8601_s;
 use super::uom::UomQuantity;
 use super::xml::{child, children, Ctx};
@@ -259,6 +260,7 @@ pub fn read_log(ctx: &Ctx, text: &str) -> Result<WitsmlLog, WitsmlError> {
         }
         row_origin.push((0, line));
     }
+    let ObjectSource { file, uid } = ctx.source(node);
     let curves = mnemonics
         .into_iter()
         .zip(units)
@@ -272,9 +274,9 @@ pub fn read_log(ctx: &Ctx, text: &str) -> Result<WitsmlLog, WitsmlError> {
         })
         .collect();
     Ok(WitsmlLog {
-        files: vec![ctx.file.to_string()],
-        uid: node.attribute("uid").unwrap_or("").to_string(),
-        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        files: vec![file],
+        uid,
+        name: ctx.object_name(node),
         well_uid: node.attribute("uidWell").unwrap_or("").to_string(),
         index_kind,
         index_mnemonic,

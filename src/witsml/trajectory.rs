@@ -2,6 +2,7 @@
 //! and north/east displacements, SI.
 
 use super::error::WitsmlError;
+use super::source::ObjectSource;
 use super::uom::UomQuantity;
 use super::xml::{children, Ctx};
 
@@ -25,10 +26,8 @@ pub struct TrajectoryStation {
 /// A `trajectory` object: stations in increasing MD.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory {
-    /// The file it came from.
-    pub file: String,
-    /// `uid` attribute.
-    pub uid: String,
+    /// The file it came from and its `uid`.
+    pub source: ObjectSource,
     /// `<name>`.
     pub name: String,
     /// `<aziRef>` (e.g. "true north"), if given.
@@ -62,9 +61,8 @@ pub fn read_trajectory(ctx: &Ctx) -> Result<Trajectory, WitsmlError> {
     }
     stations.sort_by(|a, b| a.md_m.total_cmp(&b.md_m));
     Ok(Trajectory {
-        file: ctx.file.to_string(),
-        uid: node.attribute("uid").unwrap_or("").to_string(),
-        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        source: ctx.source(node),
+        name: ctx.object_name(node),
         azi_ref: ctx.text(node, "aziRef").map(str::to_string),
         stations,
     })

@@ -2,6 +2,7 @@
 //! objects (which tubular was in the hole from when), SI.
 
 use super::error::WitsmlError;
+use super::source::ObjectSource;
 use super::time::parse_iso8601_s;
 use super::uom::UomQuantity;
 use super::xml::{child, children, Ctx};
@@ -28,10 +29,8 @@ pub struct TubularComponent {
 /// A `tubular` object: components sorted by `sequence` (bit end first).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tubular {
-    /// The file it came from.
-    pub file: String,
-    /// `uid` attribute.
-    pub uid: String,
+    /// The file it came from and its `uid`.
+    pub source: ObjectSource,
     /// `<name>`.
     pub name: String,
     /// Components, bit end first.
@@ -48,10 +47,8 @@ impl Tubular {
 /// A `bhaRun` object: the tubular it ran and its start and stop times.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BhaRun {
-    /// The file it came from.
-    pub file: String,
-    /// `uid` attribute.
-    pub uid: String,
+    /// The file it came from and its `uid`.
+    pub source: ObjectSource,
     /// `<name>`.
     pub name: String,
     /// `uidRef` of `<tubular>`.
@@ -106,9 +103,8 @@ pub fn read_tubular(ctx: &Ctx) -> Result<Tubular, WitsmlError> {
     }
     components.sort_by_key(|c| c.sequence);
     Ok(Tubular {
-        file: ctx.file.to_string(),
-        uid: node.attribute("uid").unwrap_or("").to_string(),
-        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        source: ctx.source(node),
+        name: ctx.object_name(node),
         components,
     })
 }
@@ -133,9 +129,8 @@ pub fn read_bha_run(ctx: &Ctx) -> Result<BhaRun, WitsmlError> {
         }
     };
     Ok(BhaRun {
-        file: ctx.file.to_string(),
-        uid: node.attribute("uid").unwrap_or("").to_string(),
-        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        source: ctx.source(node),
+        name: ctx.object_name(node),
         tubular_uid,
         start_s: time("dTimStart")?,
         stop_s: time("dTimStop")?,

@@ -3,6 +3,7 @@
 //! the file, element, line and column.
 
 use super::error::WitsmlError;
+use super::source::ObjectSource;
 use super::uom::UomQuantity;
 use roxmltree::{Document, Node};
 
@@ -111,6 +112,19 @@ impl<'a, 'input> Ctx<'a, 'input> {
             ));
         }
         Ok(first)
+    }
+
+    /// The file and `uid` attribute of the object `node`.
+    pub fn source(&self, node: Node) -> ObjectSource {
+        ObjectSource {
+            file: self.file.to_string(),
+            uid: node.attribute("uid").unwrap_or("").to_string(),
+        }
+    }
+
+    /// The `<name>` of the object `node` (empty if absent).
+    pub fn object_name(&self, node: Node<'a, 'input>) -> String {
+        self.text(node, "name").unwrap_or("").to_string()
     }
 
     /// The first child element called `name`, or an error at `node`.
