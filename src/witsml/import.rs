@@ -79,6 +79,21 @@ pub struct Imported {
     pub notes: Vec<String>,
 }
 
+/// The one object of a kind in the folder; a folder error saying `none` when there is none,
+/// or `many(found)` when there are several.
+fn only_one<'a, T>(
+    objects: &WellObjects,
+    found: &'a [T],
+    none: &str,
+    many: impl FnOnce(&[T]) -> String,
+) -> Result<&'a T, WitsmlError> {
+    match found {
+        [one] => Ok(one),
+        [] => Err(folder_error(objects, none.to_string())),
+        several => Err(folder_error(objects, many(several))),
+    }
+}
+
 fn folder_error(objects: &WellObjects, message: String) -> WitsmlError {
     let skipped = if objects.skipped.is_empty() {
         String::new()
@@ -101,43 +116,27 @@ pub fn import_scenario(
     objects: &WellObjects,
     options: &ImportOptions,
 ) -> Result<Imported, WitsmlError> {
-    let trajectory = match objects.trajectories.as_slice() {
-        [t] => t,
-        [] => {
-            return Err(folder_error(
-                objects,
-                "no WITSML trajectory object in the folder".into(),
-            ))
-        }
-        many => {
-            return Err(folder_error(
-                objects,
-                format!(
-                    "{} trajectory objects ({}); keep one in the folder",
-                    many.len(),
-                    many.iter()
-                        .map(|t| t.source.file.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
-            ))
-        }
-    };
-    let geometry = match objects.geometries.as_slice() {
-        [g] => g,
-        [] => {
-            return Err(folder_error(
-                objects,
-                "no WITSML wbGeometry object in the folder (the casing programme)".into(),
-            ))
-        }
-        many => {
-            return Err(folder_error(
-                objects,
-                format!("{} wbGeometry objects; keep one in the folder", many.len()),
-            ))
-        }
-    };
+    let trajectory = only_one(
+        objects,
+        &objects.trajectories,
+        "no WITSML trajectory object in the folder",
+        |many| {
+            format!(
+                "{} trajectory objects ({}); keep one in the folder",
+                many.len(),
+                many.iter()
+                    .map(|t| t.source.file.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        },
+    )?;
+    let geometry = only_one(
+        objects,
+        &objects.geometries,
+        "no WITSML wbGeometry object in the folder (the casing programme)",
+        |many| format!("{} wbGeometry objects; keep one in the folder", many.len()),
+    )?;
     let (tubular, how) = choose_tubular(objects, &options.string, &options.names)?;
     let mut notes = vec![
         format!(
