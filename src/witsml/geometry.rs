@@ -3,7 +3,7 @@
 use super::error::WitsmlError;
 use super::source::ObjectSource;
 use super::uom::UomQuantity;
-use super::xml::{children, Ctx};
+use super::xml::Ctx;
 
 /// One `wbGeometrySection` (SI).
 #[derive(Debug, Clone, PartialEq)]
@@ -40,9 +40,7 @@ pub struct WbGeometry {
 
 /// Reads the `wbGeometry` of a document.
 pub fn read_geometry(ctx: &Ctx) -> Result<WbGeometry, WitsmlError> {
-    let node = ctx.single_object("wbGeometry")?;
-    let mut sections = Vec::new();
-    for s in children(node, "wbGeometrySection") {
+    let (node, mut sections) = ctx.object_items("wbGeometry", "wbGeometrySection", |s| {
         let md_top_m = ctx.required_measure(s, "mdTop", UomQuantity::Length)?;
         let md_bottom_m = ctx.required_measure(s, "mdBottom", UomQuantity::Length)?;
         if md_bottom_m <= md_top_m {
@@ -55,7 +53,7 @@ pub fn read_geometry(ctx: &Ctx) -> Result<WbGeometry, WitsmlError> {
         if id_m <= 0.0 {
             return Err(ctx.err(s, "idSection must be positive"));
         }
-        sections.push(GeometrySection {
+        Ok(GeometrySection {
             type_hole_casing: ctx
                 .text(s, "typeHoleCasing")
                 .unwrap_or("casing")
@@ -64,8 +62,8 @@ pub fn read_geometry(ctx: &Ctx) -> Result<WbGeometry, WitsmlError> {
             md_bottom_m,
             id_m,
             od_m: ctx.measure(s, "odSection", UomQuantity::Length)?,
-        });
-    }
+        })
+    })?;
     if sections.is_empty() {
         return Err(ctx.err(node, "no wbGeometrySection element"));
     }

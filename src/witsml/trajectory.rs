@@ -4,7 +4,7 @@
 use super::error::WitsmlError;
 use super::source::ObjectSource;
 use super::uom::UomQuantity;
-use super::xml::{children, Ctx};
+use super::xml::Ctx;
 
 /// One `trajectoryStation` (SI).
 #[derive(Debug, Clone, PartialEq)]
@@ -38,18 +38,16 @@ pub struct Trajectory {
 
 /// Reads the `trajectory` of a document; at least two stations with MD, incl and azi.
 pub fn read_trajectory(ctx: &Ctx) -> Result<Trajectory, WitsmlError> {
-    let node = ctx.single_object("trajectory")?;
-    let mut stations = Vec::new();
-    for s in children(node, "trajectoryStation") {
-        stations.push(TrajectoryStation {
+    let (node, mut stations) = ctx.object_items("trajectory", "trajectoryStation", |s| {
+        Ok(TrajectoryStation {
             md_m: ctx.required_measure(s, "md", UomQuantity::Length)?,
             incl_rad: ctx.required_measure(s, "incl", UomQuantity::Angle)?,
             azi_rad: ctx.required_measure(s, "azi", UomQuantity::Angle)?,
             tvd_m: ctx.measure(s, "tvd", UomQuantity::Length)?,
             disp_ns_m: ctx.measure(s, "dispNs", UomQuantity::Length)?,
             disp_ew_m: ctx.measure(s, "dispEw", UomQuantity::Length)?,
-        });
-    }
+        })
+    })?;
     if stations.len() < 2 {
         return Err(ctx.err(
             node,

@@ -5,7 +5,7 @@ use super::error::WitsmlError;
 use super::source::ObjectSource;
 use super::time::parse_iso8601_s;
 use super::uom::UomQuantity;
-use super::xml::{child, children, Ctx};
+use super::xml::{child, Ctx};
 
 /// One `tubularComponent` (SI).
 #[derive(Debug, Clone, PartialEq)]
@@ -63,38 +63,35 @@ pub struct BhaRun {
 
 /// Reads the `tubular` of a document; it must hold at least one component.
 pub fn read_tubular(ctx: &Ctx) -> Result<Tubular, WitsmlError> {
-    let node = ctx.single_object("tubular")?;
-    let mut components = Vec::new();
-    for c in children(node, "tubularComponent") {
-        let seq_node = ctx.required(c, "sequence")?;
-        let sequence: u32 = seq_node
-            .text()
-            .unwrap_or("")
-            .trim()
-            .parse()
-            .map_err(|_| ctx.err(seq_node, "expected a whole number ≥ 1 (1 = the bit end)"))?;
-        let od_m = ctx.required_measure(c, "od", UomQuantity::Length)?;
-        let len_m = ctx.required_measure(c, "len", UomQuantity::Length)?;
-        if od_m <= 0.0 || len_m <= 0.0 {
-            return Err(ctx.err(c, "od and len must be positive"));
-        }
-        let joint_length_m = match ctx.measure(c, "lenJointAv", UomQuantity::Length)? {
-            Some(l) if l > 0.0 => Some(l),
-            _ => None,
-        };
-        components.push(TubularComponent {
-            kind: ctx
-                .text(c, "typeTubularComp")
-                .unwrap_or("unknown")
-                .to_string(),
-            sequence,
-            od_m,
-            id_m: ctx.measure(c, "id", UomQuantity::Length)?,
-            len_m,
-            wt_per_len_kg_per_m: ctx.measure(c, "wtPerLen", UomQuantity::LinearMass)?,
-            joint_length_m,
-        });
-    }
+    let (node, mut components) =
+        ctx.object_items("tubular", "tubularComponent", |c| {
+            let seq_node = ctx.required(c, "sequence")?;
+            let sequence: u32 =
+                seq_node.text().unwrap_or("").trim().parse().map_err(|_| {
+                    ctx.err(seq_node, "expected a whole number ≥ 1 (1 = the bit end)")
+                })?;
+            let od_m = ctx.required_measure(c, "od", UomQuantity::Length)?;
+            let len_m = ctx.required_measure(c, "len", UomQuantity::Length)?;
+            if od_m <= 0.0 || len_m <= 0.0 {
+                return Err(ctx.err(c, "od and len must be positive"));
+            }
+            let joint_length_m = match ctx.measure(c, "lenJointAv", UomQuantity::Length)? {
+                Some(l) if l > 0.0 => Some(l),
+                _ => None,
+            };
+            Ok(TubularComponent {
+                kind: ctx
+                    .text(c, "typeTubularComp")
+                    .unwrap_or("unknown")
+                    .to_string(),
+                sequence,
+                od_m,
+                id_m: ctx.measure(c, "id", UomQuantity::Length)?,
+                len_m,
+                wt_per_len_kg_per_m: ctx.measure(c, "wtPerLen", UomQuantity::LinearMass)?,
+                joint_length_m,
+            })
+        })?;
     if components.is_empty() {
         return Err(ctx.err(
             node,

@@ -114,6 +114,19 @@ impl<'a, 'input> Ctx<'a, 'input> {
         Ok(first)
     }
 
+    /// The single object `singular` (see [`Ctx::single_object`]) and its child elements
+    /// called `item`, each read by `read`, in document order; the first error stops.
+    pub fn object_items<T>(
+        &self,
+        singular: &'static str,
+        item: &'static str,
+        read: impl FnMut(Node<'a, 'input>) -> Result<T, WitsmlError>,
+    ) -> Result<(Node<'a, 'input>, Vec<T>), WitsmlError> {
+        let node = self.single_object(singular)?;
+        let items = children(node, item).map(read).collect::<Result<_, _>>()?;
+        Ok((node, items))
+    }
+
     /// The file and `uid` attribute of the object `node`.
     pub fn source(&self, node: Node) -> ObjectSource {
         ObjectSource {
