@@ -1,8 +1,9 @@
 //! `wbGeometry` objects: the casing programme and hole sections, SI.
 
 use super::error::WitsmlError;
+use super::source::ObjectSource;
 use super::uom::UomQuantity;
-use super::xml::{children, Ctx};
+use super::xml::Ctx;
 
 /// One `wbGeometrySection` (SI).
 #[derive(Debug, Clone, PartialEq)]
@@ -29,10 +30,8 @@ impl GeometrySection {
 /// A `wbGeometry` object: sections sorted by top MD.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WbGeometry {
-    /// The file it came from.
-    pub file: String,
-    /// `uid` attribute.
-    pub uid: String,
+    /// The file it came from and its `uid`.
+    pub source: ObjectSource,
     /// `<mdBottom>` of the wellbore (m), if given.
     pub md_bottom_m: Option<f64>,
     /// Sections in increasing top MD.
@@ -41,9 +40,7 @@ pub struct WbGeometry {
 
 /// Reads the `wbGeometry` of a document.
 pub fn read_geometry(ctx: &Ctx) -> Result<WbGeometry, WitsmlError> {
-    let node = ctx.single_object("wbGeometry")?;
-    let mut sections = Vec::new();
-    for s in children(node, "wbGeometrySection") {
+    let (node, mut sections) = ctx.object_items("wbGeometry", "wbGeometrySection", |s| {
         let md_top_m = ctx.required_measure(s, "mdTop", UomQuantity::Length)?;
         let md_bottom_m = ctx.required_measure(s, "mdBottom", UomQuantity::Length)?;
         if md_bottom_m <= md_top_m {
@@ -56,7 +53,7 @@ pub fn read_geometry(ctx: &Ctx) -> Result<WbGeometry, WitsmlError> {
         if id_m <= 0.0 {
             return Err(ctx.err(s, "idSection must be positive"));
         }
-        sections.push(GeometrySection {
+        Ok(GeometrySection {
             type_hole_casing: ctx
                 .text(s, "typeHoleCasing")
                 .unwrap_or("casing")
@@ -65,15 +62,14 @@ pub fn read_geometry(ctx: &Ctx) -> Result<WbGeometry, WitsmlError> {
             md_bottom_m,
             id_m,
             od_m: ctx.measure(s, "odSection", UomQuantity::Length)?,
-        });
-    }
+        })
+    })?;
     if sections.is_empty() {
         return Err(ctx.err(node, "no wbGeometrySection element"));
     }
     sections.sort_by(|a, b| a.md_top_m.total_cmp(&b.md_top_m));
     Ok(WbGeometry {
-        file: ctx.file.to_string(),
-        uid: node.attribute("uid").unwrap_or("").to_string(),
+        source: ctx.source(node),
         md_bottom_m: ctx.measure(node, "mdBottom", UomQuantity::Length)?,
         sections,
     })

@@ -79,6 +79,21 @@ pub struct Imported {
     pub notes: Vec<String>,
 }
 
+/// The one object of a kind in the folder; a folder error saying `none` when there is none,
+/// or `many(found)` when there are several.
+fn only_one<'a, T>(
+    objects: &WellObjects,
+    found: &'a [T],
+    none: &str,
+    many: impl FnOnce(&[T]) -> String,
+) -> Result<&'a T, WitsmlError> {
+    match found {
+        [one] => Ok(one),
+        [] => Err(folder_error(objects, none.to_string())),
+        several => Err(folder_error(objects, many(several))),
+    }
+}
+
 fn folder_error(objects: &WellObjects, message: String) -> WitsmlError {
     let skipped = if objects.skipped.is_empty() {
         String::new()
@@ -101,49 +116,33 @@ pub fn import_scenario(
     objects: &WellObjects,
     options: &ImportOptions,
 ) -> Result<Imported, WitsmlError> {
-    let trajectory = match objects.trajectories.as_slice() {
-        [t] => t,
-        [] => {
-            return Err(folder_error(
-                objects,
-                "no WITSML trajectory object in the folder".into(),
-            ))
-        }
-        many => {
-            return Err(folder_error(
-                objects,
-                format!(
-                    "{} trajectory objects ({}); keep one in the folder",
-                    many.len(),
-                    many.iter()
-                        .map(|t| t.file.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
-            ))
-        }
-    };
-    let geometry = match objects.geometries.as_slice() {
-        [g] => g,
-        [] => {
-            return Err(folder_error(
-                objects,
-                "no WITSML wbGeometry object in the folder (the casing programme)".into(),
-            ))
-        }
-        many => {
-            return Err(folder_error(
-                objects,
-                format!("{} wbGeometry objects; keep one in the folder", many.len()),
-            ))
-        }
-    };
+    let trajectory = only_one(
+        objects,
+        &objects.trajectories,
+        "no WITSML trajectory object in the folder",
+        |many| {
+            format!(
+                "{} trajectory objects ({}); keep one in the folder",
+                many.len(),
+                many.iter()
+                    .map(|t| t.source.file.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        },
+    )?;
+    let geometry = only_one(
+        objects,
+        &objects.geometries,
+        "no WITSML wbGeometry object in the folder (the casing programme)",
+        |many| format!("{} wbGeometry objects; keep one in the folder", many.len()),
+    )?;
     let (tubular, how) = choose_tubular(objects, &options.string, &options.names)?;
     let mut notes = vec![
         format!(
             "survey: {} (trajectory uid {}, {} stations, azimuth {})",
-            trajectory.file,
-            trajectory.uid,
+            trajectory.source.file,
+            trajectory.source.uid,
             trajectory.stations.len(),
             trajectory
                 .azi_ref
@@ -152,11 +151,11 @@ pub fn import_scenario(
         ),
         format!(
             "casing: {} (wbGeometry uid {})",
-            geometry.file, geometry.uid
+            geometry.source.file, geometry.source.uid
         ),
         format!(
             "string: {} (tubular uid {}, `{}`), {how}",
-            tubular.file, tubular.uid, tubular.name
+            tubular.source.file, tubular.source.uid, tubular.name
         ),
     ];
     let mut toml = String::new();
@@ -266,7 +265,7 @@ fn string_tables(tubular: &Tubular) -> Result<(String, Vec<String>), WitsmlError
     let mut notes = Vec::new();
     let mut text = String::from("\n# String from the bit up (tubular components by sequence).\n");
     let first = &tubular.components[0];
-    let (first_mass, _) = linear_mass(first, &tubular.file)?;
+    let (first_mass, _) = linear_mass(first, &tubular.source.file)?;
     text.push_str(&format!(
         "\n[[string]]\nname = \"HOT placeholder (none in the string)\"\nkind = \"hot\"\nlength = 1.0\nod = \"{:.6} m\"\nid = \"{:.6} m\"\nlinear_mass = {first_mass:.3}\n",
         first.od_m,
@@ -290,7 +289,7 @@ fn string_tables(tubular: &Tubular) -> Result<(String, Vec<String>), WitsmlError
         }
     ));
     for (k, c) in tubular.components.iter().enumerate() {
-        let (mass, assumed) = linear_mass(c, &tubular.file)?;
+        let (mass, assumed) = linear_mass(c, &tubular.source.file)?;
         if assumed {
             notes.push(format!("{} (sequence {}): no wtPerLen; linear mass {mass:.2} kg/m ASSUMED from OD/ID at {STEEL_DENSITY_KG_PER_M3} kg/m3 (plain pipe: no tool joints or couplings)", c.kind, c.sequence));
         }
@@ -367,7 +366,7 @@ fn choose_tubular<'a>(
         objects
             .tubulars
             .iter()
-            .map(|t| format!("{} `{}`", t.uid, t.name))
+            .map(|t| format!("{} `{}`", t.source.uid, t.name))
             .collect::<Vec<_>>()
             .join(", ")
     };
@@ -375,7 +374,7 @@ fn choose_tubular<'a>(
         objects
             .tubulars
             .iter()
-            .find(|t| t.uid == uid || t.name == uid)
+            .find(|t| t.source.uid == uid || t.name == uid)
     };
     match choice {
         StringChoice::Tubular(id) => find(id)
@@ -462,7 +461,7 @@ fn choose_tubular<'a>(
                     )
                 })?;
             let tubular = find(&run.tubular_uid).ok_or_else(|| WitsmlError::File {
-                file: run.file.clone(),
+                file: run.source.file.clone(),
                 message: format!("bhaRun `{}` (in the hole at {at}) runs tubular uid {}, which is not in the folder (tubulars: {})", run.name, run.tubular_uid, list()),
             })?;
             Ok((
@@ -470,7 +469,7 @@ fn choose_tubular<'a>(
                 format!(
                     "in the hole at {at} (bhaRun `{}`, {}, from {})",
                     run.name,
-                    run.file,
+                    run.source.file,
                     format_iso8601(run.start_s.unwrap_or(0.0))
                 ),
             ))

@@ -2,8 +2,9 @@
 //! and north/east displacements, SI.
 
 use super::error::WitsmlError;
+use super::source::ObjectSource;
 use super::uom::UomQuantity;
-use super::xml::{children, Ctx};
+use super::xml::Ctx;
 
 /// One `trajectoryStation` (SI).
 #[derive(Debug, Clone, PartialEq)]
@@ -25,10 +26,8 @@ pub struct TrajectoryStation {
 /// A `trajectory` object: stations in increasing MD.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory {
-    /// The file it came from.
-    pub file: String,
-    /// `uid` attribute.
-    pub uid: String,
+    /// The file it came from and its `uid`.
+    pub source: ObjectSource,
     /// `<name>`.
     pub name: String,
     /// `<aziRef>` (e.g. "true north"), if given.
@@ -39,18 +38,16 @@ pub struct Trajectory {
 
 /// Reads the `trajectory` of a document; at least two stations with MD, incl and azi.
 pub fn read_trajectory(ctx: &Ctx) -> Result<Trajectory, WitsmlError> {
-    let node = ctx.single_object("trajectory")?;
-    let mut stations = Vec::new();
-    for s in children(node, "trajectoryStation") {
-        stations.push(TrajectoryStation {
+    let (node, mut stations) = ctx.object_items("trajectory", "trajectoryStation", |s| {
+        Ok(TrajectoryStation {
             md_m: ctx.required_measure(s, "md", UomQuantity::Length)?,
             incl_rad: ctx.required_measure(s, "incl", UomQuantity::Angle)?,
             azi_rad: ctx.required_measure(s, "azi", UomQuantity::Angle)?,
             tvd_m: ctx.measure(s, "tvd", UomQuantity::Length)?,
             disp_ns_m: ctx.measure(s, "dispNs", UomQuantity::Length)?,
             disp_ew_m: ctx.measure(s, "dispEw", UomQuantity::Length)?,
-        });
-    }
+        })
+    })?;
     if stations.len() < 2 {
         return Err(ctx.err(
             node,
@@ -62,9 +59,8 @@ pub fn read_trajectory(ctx: &Ctx) -> Result<Trajectory, WitsmlError> {
     }
     stations.sort_by(|a, b| a.md_m.total_cmp(&b.md_m));
     Ok(Trajectory {
-        file: ctx.file.to_string(),
-        uid: node.attribute("uid").unwrap_or("").to_string(),
-        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        source: ctx.source(node),
+        name: ctx.object_name(node),
         azi_ref: ctx.text(node, "aziRef").map(str::to_string),
         stations,
     })

@@ -2,9 +2,10 @@
 //! objects (which tubular was in the hole from when), SI.
 
 use super::error::WitsmlError;
+use super::source::ObjectSource;
 use super::time::parse_iso8601_s;
 use super::uom::UomQuantity;
-use super::xml::{child, children, Ctx};
+use super::xml::{child, Ctx};
 
 /// One `tubularComponent` (SI).
 #[derive(Debug, Clone, PartialEq)]
@@ -28,10 +29,8 @@ pub struct TubularComponent {
 /// A `tubular` object: components sorted by `sequence` (bit end first).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tubular {
-    /// The file it came from.
-    pub file: String,
-    /// `uid` attribute.
-    pub uid: String,
+    /// The file it came from and its `uid`.
+    pub source: ObjectSource,
     /// `<name>`.
     pub name: String,
     /// Components, bit end first.
@@ -48,10 +47,8 @@ impl Tubular {
 /// A `bhaRun` object: the tubular it ran and its start and stop times.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BhaRun {
-    /// The file it came from.
-    pub file: String,
-    /// `uid` attribute.
-    pub uid: String,
+    /// The file it came from and its `uid`.
+    pub source: ObjectSource,
     /// `<name>`.
     pub name: String,
     /// `uidRef` of `<tubular>`.
@@ -66,38 +63,35 @@ pub struct BhaRun {
 
 /// Reads the `tubular` of a document; it must hold at least one component.
 pub fn read_tubular(ctx: &Ctx) -> Result<Tubular, WitsmlError> {
-    let node = ctx.single_object("tubular")?;
-    let mut components = Vec::new();
-    for c in children(node, "tubularComponent") {
-        let seq_node = ctx.required(c, "sequence")?;
-        let sequence: u32 = seq_node
-            .text()
-            .unwrap_or("")
-            .trim()
-            .parse()
-            .map_err(|_| ctx.err(seq_node, "expected a whole number ≥ 1 (1 = the bit end)"))?;
-        let od_m = ctx.required_measure(c, "od", UomQuantity::Length)?;
-        let len_m = ctx.required_measure(c, "len", UomQuantity::Length)?;
-        if od_m <= 0.0 || len_m <= 0.0 {
-            return Err(ctx.err(c, "od and len must be positive"));
-        }
-        let joint_length_m = match ctx.measure(c, "lenJointAv", UomQuantity::Length)? {
-            Some(l) if l > 0.0 => Some(l),
-            _ => None,
-        };
-        components.push(TubularComponent {
-            kind: ctx
-                .text(c, "typeTubularComp")
-                .unwrap_or("unknown")
-                .to_string(),
-            sequence,
-            od_m,
-            id_m: ctx.measure(c, "id", UomQuantity::Length)?,
-            len_m,
-            wt_per_len_kg_per_m: ctx.measure(c, "wtPerLen", UomQuantity::LinearMass)?,
-            joint_length_m,
-        });
-    }
+    let (node, mut components) =
+        ctx.object_items("tubular", "tubularComponent", |c| {
+            let seq_node = ctx.required(c, "sequence")?;
+            let sequence: u32 =
+                seq_node.text().unwrap_or("").trim().parse().map_err(|_| {
+                    ctx.err(seq_node, "expected a whole number ≥ 1 (1 = the bit end)")
+                })?;
+            let od_m = ctx.required_measure(c, "od", UomQuantity::Length)?;
+            let len_m = ctx.required_measure(c, "len", UomQuantity::Length)?;
+            if od_m <= 0.0 || len_m <= 0.0 {
+                return Err(ctx.err(c, "od and len must be positive"));
+            }
+            let joint_length_m = match ctx.measure(c, "lenJointAv", UomQuantity::Length)? {
+                Some(l) if l > 0.0 => Some(l),
+                _ => None,
+            };
+            Ok(TubularComponent {
+                kind: ctx
+                    .text(c, "typeTubularComp")
+                    .unwrap_or("unknown")
+                    .to_string(),
+                sequence,
+                od_m,
+                id_m: ctx.measure(c, "id", UomQuantity::Length)?,
+                len_m,
+                wt_per_len_kg_per_m: ctx.measure(c, "wtPerLen", UomQuantity::LinearMass)?,
+                joint_length_m,
+            })
+        })?;
     if components.is_empty() {
         return Err(ctx.err(
             node,
@@ -106,9 +100,8 @@ pub fn read_tubular(ctx: &Ctx) -> Result<Tubular, WitsmlError> {
     }
     components.sort_by_key(|c| c.sequence);
     Ok(Tubular {
-        file: ctx.file.to_string(),
-        uid: node.attribute("uid").unwrap_or("").to_string(),
-        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        source: ctx.source(node),
+        name: ctx.object_name(node),
         components,
     })
 }
@@ -133,9 +126,8 @@ pub fn read_bha_run(ctx: &Ctx) -> Result<BhaRun, WitsmlError> {
         }
     };
     Ok(BhaRun {
-        file: ctx.file.to_string(),
-        uid: node.attribute("uid").unwrap_or("").to_string(),
-        name: ctx.text(node, "name").unwrap_or("").to_string(),
+        source: ctx.source(node),
+        name: ctx.object_name(node),
         tubular_uid,
         start_s: time("dTimStart")?,
         stop_s: time("dTimStop")?,
