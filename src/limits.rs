@@ -4,6 +4,8 @@
 //! ([`CountLimit::help`]) all read these constants, and the README's "Limits" table lists
 //! them.
 
+use crate::units::compact_number;
+
 /// An inclusive range of a count a user gives, with what it counts (for messages).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct CountLimit {
@@ -225,16 +227,6 @@ impl ValueLimit {
         } else {
             format!("{} {}", compact_number(value), self.unit)
         }
-    }
-}
-
-/// A number as a person writes it in a file: `5`, `0.9`, and powers of ten for the large and
-/// the small (`2e6`, `5e7`, `1e-7`), so a default or a bound reads as it would be typed.
-pub fn compact_number(x: f64) -> String {
-    if x != 0.0 && x.is_finite() && !(1e-3..1e5).contains(&x.abs()) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
     }
 }
 

@@ -874,7 +874,7 @@ fn hot_of(ctx: &Ctx, t: &file::HotTable, sections: &mut Vec<Section>) -> Result<
             "hot.stiffness",
             &t.stiffness,
             Dimension::Stiffness,
-            &key_limit("hot.stiffness").unwrap_or(HOT_STIFFNESS_N_PER_M),
+            &HOT_STIFFNESS_N_PER_M,
         )?,
         excitation: ctx.choice(
             "hot.excitation",

@@ -62,11 +62,9 @@ pub const BIT_DAMPING_N_S_PER_M: ValueLimit = ValueLimit {
 /// `hot.stiffness`: the HOT's equivalent spring κ (N/m), MODEL.md Section 5.
 pub const HOT_STIFFNESS_N_PER_M: ValueLimit = ValueLimit {
     what: "the HOT spring stiffness",
+    default: Some(2e6),
     ..BIT_STIFFNESS_N_PER_M
 };
-
-/// `hot.stiffness` default (N/m).
-const HOT_STIFFNESS_DEFAULT_N_PER_M: f64 = 2e6;
 
 /// `operation.bit_torque_n_m`: bit torque rotating on bottom (N·m), MODEL.md Section 4.1.
 pub const BIT_TORQUE_N_M: ValueLimit = ValueLimit {
@@ -120,13 +118,7 @@ const KEYS: [(&str, ValueLimit); 13] = [
     ("operation.bit_torque_n_m", BIT_TORQUE_N_M),
     ("optimize.wob_fluctuation_limit", WOB_FLUCTUATION_LIMIT),
     ("optimize.resonance_margin", RESONANCE_MARGIN),
-    (
-        "hot.stiffness",
-        ValueLimit {
-            default: Some(HOT_STIFFNESS_DEFAULT_N_PER_M),
-            ..HOT_STIFFNESS_N_PER_M
-        },
-    ),
+    ("hot.stiffness", HOT_STIFFNESS_N_PER_M),
 ];
 
 /// The [`ValueLimit`] of a scenario key with a default (`dynamics.courant`), if it has one.
@@ -170,7 +162,7 @@ pub fn expand_defaults(text: &str) -> String {
 
 /// The text of one `{…}` token, `None` if it is not one.
 fn token(inside: &str) -> Option<String> {
-    use crate::limits::compact_number as n;
+    use crate::units::compact_number as n;
     let range = |(lo, hi): (f64, f64), scale: f64, unit: &str| {
         format!("{}–{} {unit}", n(lo / scale), n(hi / scale))
     };

@@ -231,7 +231,19 @@ pub fn format_length(metres: f64) -> String {
 
 /// A number for a message: exponent form when huge or tiny, so 1e308 does not print 309 digits.
 pub fn number_text(x: f64) -> String {
-    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
+    exponent_outside(x, 1e-4, 1e9)
+}
+
+/// A number as a person writes it in a file: `5`, `0.9`, and powers of ten for the large and
+/// the small (`2e6`, `5e7`, `1e-7`), so a default or a bound reads as it would be typed.
+pub fn compact_number(x: f64) -> String {
+    exponent_outside(x, 1e-3, 1e5)
+}
+
+/// `x` plainly when its magnitude is in `lo..hi` (or it is 0 or not finite), else in exponent
+/// form.
+fn exponent_outside(x: f64, lo: f64, hi: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(lo..hi).contains(&x.abs()) {
         format!("{x:e}")
     } else {
         format!("{x}")
