@@ -32,6 +32,7 @@ pub mod optimize;
 pub mod pages;
 pub mod plan;
 pub mod report;
+pub mod rng;
 pub mod row_width;
 pub mod scenario;
 pub mod statics;

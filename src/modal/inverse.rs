@@ -9,6 +9,7 @@
 //! by modified Gram–Schmidt.
 
 use super::tridiag::SymTridiag;
+use crate::rng::SplitMix64;
 
 /// Neighbouring eigenvalues closer than this fraction of `‖A‖` form a cluster (as in `dstein`).
 const CLUSTER_FRACTION: f64 = 1e-3;
@@ -101,21 +102,6 @@ impl PivotedLu {
     }
 }
 
-/// A small deterministic generator (SplitMix64) for start vectors in (−1, 1).
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next_unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        // 53 random bits mapped to [0, 1), then to (−1, 1).
-        2.0 * ((z >> 11) as f64 / (1u64 << 53) as f64) - 1.0
-    }
-}
-
 fn norm2(x: &[f64]) -> f64 {
     x.iter().map(|v| v * v).sum::<f64>().sqrt()
 }
@@ -151,8 +137,8 @@ pub(crate) fn eigenvectors(t: &SymTridiag, lambdas: &[f64]) -> Vec<Vec<f64>> {
         prev_shift = shift;
         let lu = PivotedLu::new(t, shift, pivot_tol);
         let residual_tol = (1e3 * eps).max(1e-11 * shift.abs());
-        let mut rng = SplitMix64(0x5EED_0000_0000_0000 ^ (j as u64).wrapping_mul(0x2545_F491));
-        let mut x: Vec<f64> = (0..n).map(|_| rng.next_unit()).collect();
+        let mut rng = SplitMix64::new(0x5EED_0000_0000_0000 ^ (j as u64).wrapping_mul(0x2545_F491));
+        let mut x: Vec<f64> = (0..n).map(|_| rng.next_signed_unit()).collect();
         let mut passed = 0;
         for _ in 0..MAX_SOLVES {
             let nx = norm2(&x);
@@ -225,15 +211,6 @@ mod tests {
         lu.solve(&mut x);
         for (a, b) in times(&t, sigma, &x).iter().zip(rhs) {
             assert!((a - b).abs() < 1e-12, "{a} vs {b}");
-        }
-    }
-
-    #[test]
-    fn start_vectors_lie_in_the_open_unit_interval() {
-        let mut rng = SplitMix64(1);
-        for _ in 0..1000 {
-            let v = rng.next_unit();
-            assert!((-1.0..1.0).contains(&v));
         }
     }
 }

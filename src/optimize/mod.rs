@@ -9,7 +9,7 @@ mod rejection;
 mod run;
 mod search;
 
-pub use design::{latin_hypercube, SplitMix64};
+pub use design::latin_hypercube;
 pub use dr_map::{DrMap, MapGrid};
 pub use problem::{Candidate, HotProblem, ResonanceSummary};
 pub use rejection::{Rejection, RejectionKind};

@@ -16,7 +16,7 @@ mod parse;
 mod station;
 mod trajectory;
 mod units;
-mod validate;
+mod station_checks;
 
 pub use error::{Location, SurveyError};
 pub use min_curvature::{dogleg_angle_rad, ratio_factor};

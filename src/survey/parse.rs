@@ -11,7 +11,7 @@ use super::columns::{specs, ACCEPTED};
 use super::error::{Location, SurveyError};
 use super::station::Station;
 use super::units::LengthUnit;
-use super::validate::{check_station, ColumnNames};
+use super::station_checks::{check_station, ColumnNames};
 use crate::table::{self, Located, Table, TableError};
 use std::path::Path;
 

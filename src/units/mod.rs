@@ -13,9 +13,6 @@
 
 pub mod table;
 
-#[cfg(test)]
-mod every_reader;
-
 pub use table::{
     QuantityKind, Unit, DEGREE_RAD, FOOT_M, INCH_M, KILOFOOT_POUND_FORCE_NM, KILOGRAM_FORCE_N,
     KILOPOUND_FORCE_N, POUND_FORCE_N, POUND_KG, US_GALLON_M3,

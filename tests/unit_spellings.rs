@@ -1,11 +1,11 @@
 //! Every spelling of every depth, time and force unit, read through every reader that reads
 //! that kind (scenario quantity, survey CSV, measured CSV, LAS, WITSML `uom`), gives the one
-//! table's factor, and that factor matches an independent definition (issue 11 item 4).
+//! table's factor, and that factor matches an independent definition.
 
-use super::table::{QuantityKind, Unit};
-use super::{parse_quantity, Dimension, UnitSystem};
-use crate::measured::{parse_csv, parse_las};
-use crate::survey::LengthUnit;
+use hotadvisor::measured::{parse_csv, parse_las};
+use hotadvisor::survey::LengthUnit;
+use hotadvisor::units::table::{QuantityKind, Unit};
+use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 
 /// Independent definitions of the factors, SI per unit, written out here.
 fn independent(unit: &Unit) -> f64 {
@@ -51,7 +51,7 @@ fn every_spelling_reads_the_same_in_every_reader() {
             for symbol in unit.symbols {
                 let scenario = parse_quantity(&format!("2 {symbol}"), dimension, UnitSystem::Si);
                 assert_eq!(scenario, Ok(2.0 * unit.factor_to_si), "scenario `{symbol}`");
-                let witsml = crate::witsml::uom::factor(kind, symbol);
+                let witsml = hotadvisor::witsml::uom::factor(kind, symbol);
                 assert_eq!(witsml, Some(unit.factor_to_si), "uom `{symbol}`");
                 // Measured CSV and LAS: the unit on the column or curve, hook load 1 N.
                 let (csv, las) = match kind {
@@ -76,7 +76,7 @@ fn every_spelling_reads_the_same_in_every_reader() {
                 }
                 if kind == QuantityKind::Length {
                     let text = format!("md_{symbol},inc,azi\n0,0,0\n2,1,0\n");
-                    let stations = crate::survey::parse_csv(&text, "u.csv", LengthUnit::Metre)
+                    let stations = hotadvisor::survey::parse_csv(&text, "u.csv", LengthUnit::Metre)
                         .unwrap_or_else(|e| panic!("survey `{symbol}`: {e}"));
                     assert_eq!(
                         stations[1].md_m,
