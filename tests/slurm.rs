@@ -19,7 +19,7 @@ use std::time::{Duration, Instant};
 const GRID: &str = "amplitude=10kN:40kN:4,placement=100:800:16";
 const SHARDS: usize = 2;
 const SCENARIO: &str = "scenarios/well-xx1.toml";
-/// The Slurm commands the test runs, exactly as the README's Sweeps section shows them
+/// The Slurm commands the test runs, exactly as the Sweeps guide (docs/sweeps.md) shows them
 /// (`$JOB` and `$AGAIN` are the job ids sbatch printed; the test adds `--output=` to keep the
 /// job logs in its temporary directory).
 const SUBMIT_ARRAY: &str = "sbatch --parsable --array=1-2 --export=ALL,SHARDS=2 slurm/sweep.sbatch";
@@ -201,7 +201,7 @@ impl Cluster {
         Some(cluster)
     }
 
-    /// Run one of the README's `sbatch` lines (`$JOB`/`$AGAIN` replaced by `job`), with its
+    /// Run one of docs/sweeps.md's `sbatch` lines (`$JOB`/`$AGAIN` replaced by `job`), with its
     /// log in `log` and the nightly environment (output folder `out`); returns the job id.
     fn sbatch(&self, line: &str, job: &str, log: &Path, out: &Path) -> String {
         let line = line.replace("$JOB", job).replace("$AGAIN", job);
@@ -346,7 +346,7 @@ fn nightly_sweep_as_a_slurm_job_array_merges_identical_to_the_unsharded_sweep() 
 
 #[test]
 fn readme_shows_the_slurm_commands_this_test_runs() {
-    let readme = std::fs::read_to_string(repo().join("README.md")).unwrap();
+    let readme = std::fs::read_to_string(repo().join("docs/sweeps.md")).unwrap();
     for line in [
         format!("JOB=$({SUBMIT_ARRAY})"),
         SUBMIT_MERGE.to_string(),
@@ -355,7 +355,7 @@ fn readme_shows_the_slurm_commands_this_test_runs() {
         MERGE_AFTER_RESUBMIT.to_string(),
         format!("export GRID='{GRID}'"),
     ] {
-        assert!(readme.contains(&line), "README.md lacks `{line}`");
+        assert!(readme.contains(&line), "docs/sweeps.md lacks `{line}`");
     }
     assert!(SUBMIT_ARRAY.contains(&format!("--array=1-{SHARDS} ")));
 }

@@ -45,7 +45,7 @@ pub struct ReducedRun {
 }
 
 impl ReducedRun {
-    /// Defaults by scheme and bit mode (see README "Reduced-time runs" for the measurements).
+    /// Defaults by scheme and bit mode (see docs/performance.md, "Reduced-time runs", for the measurements).
     pub fn default_for(scheme: FrictionScheme, bit: BitMode) -> ReducedRun {
         let (settle_s, averaging_s) = match (scheme, bit) {
             (FrictionScheme::DrEmpirical, BitMode::Rock) => (20.0, 4.0),

@@ -398,7 +398,7 @@ fn syntax_error(e: toml::de::Error, text: &str, path: &Path) -> ScenarioError {
     };
     let mut message = e.message().trim().to_string();
     if message.starts_with("unknown field") {
-        message.push_str(" (check the spelling; see the README's scenario format)");
+        message.push_str(" (check the spelling; see docs/scenario-format.md)");
     }
     if message.contains("untagged enum Quantity") {
         message = "expected a number or a string with a unit, e.g. 80000 or \"80 kN\"".to_string();
