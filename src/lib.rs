@@ -41,6 +41,7 @@ pub mod survey;
 pub mod sweep;
 pub mod table;
 pub mod table_lines;
+pub mod time;
 pub mod units;
 pub mod validate;
 pub mod wellbore;

@@ -15,13 +15,10 @@ use std::path::Path;
 /// Upward imports that exist today: (importing module as the layer table names it, imported
 /// module). Each is a known defect of the layering, to be removed.
 const KNOWN_UPWARD: &[(&str, &str)] = &[
-    // A reader uses the sweep job's calendar arithmetic and the measured-log types.
-    ("witsml", "sweep"),
     // Drilling-aware page scaffolding (the job page, provenance, the BHA strip) still lives in
     // report/, the widgets.
     ("report", "scenario"),
     ("report", "string"),
-    ("report", "witsml"),
     // The lab-table reader names which reading of the vibration table it was asked for with
     // the friction law's type.
     ("calibrate/lab_data", "friction"),

@@ -45,7 +45,7 @@ pub struct MergeArgs {
 /// Run `merge`.
 pub fn run(args: MergeArgs) -> Result<()> {
     let date = match &args.date {
-        Some(d) if trend::days_of(d).is_none() => {
+        Some(d) if hotadvisor::time::days_of(d).is_none() => {
             return Err(Exit {
                 code: 2,
                 message: format!("--date: expected YYYY-MM-DD, found `{d}`"),
@@ -53,7 +53,7 @@ pub fn run(args: MergeArgs) -> Result<()> {
             .into());
         }
         Some(d) => d.clone(),
-        None => hotadvisor::report::today_utc(),
+        None => hotadvisor::time::today_utc(),
     };
     let console = Console::new(&None, args.quiet);
     let merged = sweep::merge(&args.files)?;

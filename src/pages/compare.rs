@@ -214,7 +214,7 @@ pub fn compare_page(
     let mut page = HtmlReport::for_job(
         &format!("BHA comparison: {name}"),
         name,
-        &crate::report::today_utc(),
+        &crate::time::today_utc(),
     );
     let run = match c.mode {
         CompareMode::Optimize { budget } => format!("the optimizer's best setting for each case ({budget} reduced-time runs per case)"),

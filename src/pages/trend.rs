@@ -2,7 +2,8 @@
 //! files of `merge --history`) and the table of every history entry.
 
 use crate::report::{LineChart, Series, SeriesStyle};
-use crate::sweep::trend::{days_of, TrendEntry};
+use crate::sweep::trend::TrendEntry;
+use crate::time::days_of;
 
 /// Column headers of [`history_rows`].
 pub const HISTORY_HEADERS: [&str; 7] = [

@@ -11,7 +11,7 @@ pub type PageChart = (&'static str, &'static str, String);
 /// A report page of a job on `scenario`: titled `title`, with the job header (scenario name
 /// and today's UTC date, on screen and on every printed page) and the scenario's description.
 pub fn job_page(title: &str, scenario: &Scenario) -> HtmlReport {
-    let mut page = HtmlReport::for_job(title, &scenario.name, &today_utc());
+    let mut page = HtmlReport::for_job(title, &scenario.name, &crate::time::today_utc());
     if !scenario.description.is_empty() {
         page.paragraph(&scenario.description);
     }
@@ -36,12 +36,4 @@ pub fn add_chart_page(
     for (file, _, svg) in charts {
         files.add(file, svg.into_bytes());
     }
-}
-
-/// Today's UTC date as `YYYY-MM-DD`.
-pub fn today_utc() -> String {
-    let secs = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_secs() as i64);
-    crate::witsml::format_iso8601(secs as f64)[..10].to_string()
 }

@@ -31,6 +31,6 @@ pub use downsample::{downsample_min_max, MAX_DRAWN_POINTS};
 pub use error::ReportError;
 pub use heatmap::HeatMap;
 pub use html::{html_escape, HtmlReport};
-pub use job_page::{add_chart_page, job_page, today_utc, PageChart};
+pub use job_page::{add_chart_page, job_page, PageChart};
 pub use json_out::write_json_to;
 pub use table::text_table;

@@ -3,6 +3,7 @@
 //! [`crate::pages::trend`].
 
 use super::{SweepError, SweepHeader, SweepRow};
+use crate::time::days_of;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -147,60 +148,3 @@ fn parse_history(path: &Path, text: &str) -> Result<Vec<TrendEntry>, SweepError>
     Ok(out)
 }
 
-/// Days since 1970-01-01 of a `YYYY-MM-DD` date.
-pub fn days_of(date: &str) -> Option<i64> {
-    let mut it = date.trim().splitn(3, '-');
-    let (y, m, d): (i64, i64, i64) = (
-        it.next()?.parse().ok()?,
-        it.next()?.parse().ok()?,
-        it.next()?.parse().ok()?,
-    );
-    let month_days = [
-        31,
-        if (y % 4 == 0 && y % 100 != 0) || y % 400 == 0 {
-            29
-        } else {
-            28
-        },
-        31,
-        30,
-        31,
-        30,
-        31,
-        31,
-        30,
-        31,
-        30,
-        31,
-    ];
-    if !(1..=12).contains(&m)
-        || d < 1
-        || d > month_days[(m - 1) as usize]
-        || date.trim().len() != 10
-    {
-        return None;
-    }
-    // Days from civil (H. Hinnant's algorithm).
-    let y = if m <= 2 { y - 1 } else { y };
-    let era = y.div_euclid(400);
-    let yoe = y - era * 400;
-    let doy = (153 * ((m + 9) % 12) + 2) / 5 + d - 1;
-    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-    Some(era * 146_097 + doe - 719_468)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn dates() {
-        assert_eq!(days_of("1970-01-01"), Some(0));
-        assert_eq!(days_of("2024-03-01"), Some(19_783));
-        assert_eq!(days_of("2024-02-29").map(|d| d + 1), days_of("2024-03-01"));
-        for bad in ["2023-02-29", "2024-13-01", "2024-1-1", "yesterday"] {
-            assert_eq!(days_of(bad), None, "{bad}");
-        }
-        assert!(days_of(&crate::report::today_utc()).is_some());
-    }
-}

@@ -19,7 +19,7 @@
 use super::error::WitsmlError;
 use super::log::IndexKind;
 use super::measured::hook_load_curve;
-use super::time::format_iso8601;
+use crate::time::format_iso8601;
 use super::uom::UomQuantity;
 use super::{Tubular, TubularComponent, WellObjects};
 use crate::measured::bins::median;

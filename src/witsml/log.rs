@@ -8,7 +8,7 @@
 
 use super::error::WitsmlError;
 use super::source::ObjectSource;
-use super::time::parse_iso8601_s;
+use crate::time::parse_iso8601_s;
 use super::uom::UomQuantity;
 use super::xml::{child, children, Ctx};
 use std::collections::HashMap;

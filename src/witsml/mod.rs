@@ -14,7 +14,6 @@ pub mod import;
 mod log;
 pub mod measured;
 mod source;
-mod time;
 mod trajectory;
 mod tubular;
 pub mod uom;
@@ -24,7 +23,8 @@ pub use error::WitsmlError;
 pub use geometry::{GeometrySection, WbGeometry};
 pub use log::{join_logs, IndexKind, LogCurve, WitsmlLog, SENTINELS};
 pub use source::ObjectSource;
-pub use time::{format_iso8601, parse_iso8601_s};
+/// WITSML's date-times, read and written by the one time module.
+pub use crate::time::{format_iso8601, parse_iso8601_s};
 pub use trajectory::{Trajectory, TrajectoryStation};
 pub use tubular::{BhaRun, Tubular, TubularComponent};
 pub use xml::ObjectKind;

@@ -3,7 +3,7 @@
 
 use super::error::WitsmlError;
 use super::source::ObjectSource;
-use super::time::parse_iso8601_s;
+use crate::time::parse_iso8601_s;
 use super::uom::UomQuantity;
 use super::xml::{child, Ctx};
 
