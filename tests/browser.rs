@@ -5,7 +5,8 @@
 //! (`<name>.png`, 1280 px wide, the whole page) and printed to PDF (`<name>.pdf`, A4) under
 //! `target/tmp/browser-check/`.
 //!
-//! Skipped, saying so on stderr, only where no Chromium is found.
+//! Ignored (listed as such in the test summary) where `build.rs` finds no Chromium, unless
+//! `HOTADVISOR_REQUIRE_TOOLS` names `chromium`: then a missing Chromium fails the tests.
 
 mod common;
 
@@ -340,27 +341,23 @@ fn fresh_output(sub: &str) -> PathBuf {
     out
 }
 
-/// Chromium, or `None` after saying on stderr (past the harness's capture) that `test` is
-/// skipped.
-fn chromium_or_skip(test: &str) -> Option<PathBuf> {
-    let found = chromium();
-    if found.is_none() {
-        writeln!(
-            std::io::stderr(),
-            "SKIPPED {test} (tests/browser.rs): no Chromium found ($HOTADVISOR_CHROMIUM, \
-             /usr/bin/chromium, chromium on PATH). Install Debian's `chromium` package \
-             (.ci/run does) to run it."
+/// Chromium; a failure where none is found. The test is marked ignored where `build.rs` found
+/// no Chromium (cfg `no_chromium`), so it reaches here without one only when
+/// `HOTADVISOR_REQUIRE_TOOLS` names `chromium` (as `.ci/run` does): then it must fail.
+fn chromium_required(test: &str) -> PathBuf {
+    chromium().unwrap_or_else(|| {
+        panic!(
+            "{test} (tests/browser.rs): no Chromium found ($HOTADVISOR_CHROMIUM, \
+             /usr/bin/chromium, chromium on PATH) and HOTADVISOR_REQUIRE_TOOLS requires it. \
+             Install Debian's `chromium` package (.ci/run does)."
         )
-        .ok();
-    }
-    found
+    })
 }
 
 #[test]
+#[cfg_attr(no_chromium, ignore = "chromium not installed: apt-get install chromium")]
 fn every_page_loads_cleanly_draws_its_charts_and_fits_the_window() {
-    let Some(chromium) = chromium_or_skip("browser check of every page") else {
-        return;
-    };
+    let chromium = chromium_required("browser check of every page");
     let out = fresh_output("browser-check");
     let found: Vec<String> = PAGES
         .iter()
@@ -378,11 +375,10 @@ fn every_page_loads_cleanly_draws_its_charts_and_fits_the_window() {
 /// The check itself finds what it is meant to find: on a page with an empty chart, a table
 /// wider than the window, a script error and no print rules, each is reported.
 #[test]
+#[cfg_attr(no_chromium, ignore = "chromium not installed: apt-get install chromium")]
 fn the_check_reports_an_empty_chart_a_wide_table_and_a_console_error() {
     use hotadvisor::report::{HtmlReport, LineChart, Series};
-    let Some(chromium) = chromium_or_skip("browser check's own test") else {
-        return;
-    };
+    let chromium = chromium_required("browser check's own test");
     let out = fresh_output("browser-check-broken");
     let mut page = HtmlReport::new("A broken page");
     let wide: Vec<String> = (0..40).map(|i| format!("{:.3}", 1e6 + i as f64)).collect();

@@ -6,8 +6,9 @@
 //! `scancel`, resubmits that task alone (it resumes its shard file) and checks the merge is
 //! still identical. The daemons are shut down at the end, also when the test fails.
 //!
-//! Skipped, with a message, only where the Slurm or munge programs are not installed (`.ci/run`
-//! installs them with apt-get when it can).
+//! Ignored (listed as such in the test summary) where `build.rs` finds no Slurm daemons or
+//! munge, unless `HOTADVISOR_REQUIRE_TOOLS` names `slurm` (as `.ci/run` does, after installing
+//! them): then a missing program fails the test.
 
 use std::io::Read;
 use std::os::unix::fs::PermissionsExt;
@@ -100,8 +101,8 @@ impl Cluster {
         cmd
     }
 
-    /// Start munged, slurmctld and slurmd; `None` when a program is missing.
-    fn start() -> Option<Cluster> {
+    /// Start munged, slurmctld and slurmd; a failure naming a missing program.
+    fn start() -> Cluster {
         let programs: Vec<Option<PathBuf>> = PROGRAMS.iter().map(|p| find(p)).collect();
         let missing: Vec<&str> = PROGRAMS
             .iter()
@@ -109,13 +110,11 @@ impl Cluster {
             .filter(|(_, p)| p.is_none())
             .map(|(name, _)| *name)
             .collect();
-        if !missing.is_empty() {
-            eprintln!(
-                "SKIPPED tests/slurm.rs: {} not installed; install Debian's slurm-wlm and munge (`apt-get install slurm-wlm munge`, which .ci/run does when it can)",
-                missing.join(", ")
-            );
-            return None;
-        }
+        assert!(
+            missing.is_empty(),
+            "tests/slurm.rs: {} not installed; install Debian's slurm-wlm and munge (`apt-get install slurm-wlm munge`, which .ci/run does)",
+            missing.join(", ")
+        );
         let cluster = Cluster {
             dir: tempfile::tempdir().expect("temp dir"),
             programs: programs.into_iter().flatten().collect(),
@@ -198,7 +197,7 @@ impl Cluster {
             );
             std::thread::sleep(Duration::from_millis(200));
         }
-        Some(cluster)
+        cluster
     }
 
     /// Run one of the README's `sbatch` lines (`$JOB`/`$AGAIN` replaced by `job`), with its
@@ -284,10 +283,12 @@ fn lines(path: &Path) -> usize {
 }
 
 #[test]
+#[cfg_attr(
+    no_slurm,
+    ignore = "slurm not installed: apt-get install slurm-wlm munge"
+)]
 fn nightly_sweep_as_a_slurm_job_array_merges_identical_to_the_unsharded_sweep() {
-    let Some(cluster) = Cluster::start() else {
-        return;
-    };
+    let cluster = Cluster::start();
     let work = tempfile::tempdir().unwrap();
     let reference = work.path().join("unsharded.jsonl");
     checked(

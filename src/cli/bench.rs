@@ -57,6 +57,13 @@ pub fn run(args: BenchArgs) -> Result<()> {
         ));
     }
     let scenario = common::load_scenario(&args.scenario)?;
+    let json_file: Vec<(&str, &std::path::Path)> = args
+        .json
+        .iter()
+        .filter(|t| *t != "-")
+        .map(|t| ("--json", std::path::Path::new(t)))
+        .collect();
+    let targets = common::file_targets(&scenario.input_files(), &json_file)?;
     let console = Console::new(&args.json, false);
     let report = bench(
         &scenario,
@@ -105,8 +112,13 @@ pub fn run(args: BenchArgs) -> Result<()> {
             each.join(", ")
         ));
     }
-    if let Some(target) = &args.json {
-        common::write_json(target, &serde_json::to_value(&report)?)?;
+    match args.json.as_deref() {
+        Some("-") => common::write_json("-", &serde_json::to_value(&report)?)?,
+        Some(target) => {
+            let text = hotadvisor::report::json_text(target, &serde_json::to_value(&report)?)?;
+            common::commit(&targets, &[("--json", target.into(), text.as_bytes())])?;
+        }
+        None => {}
     }
     Ok(())
 }

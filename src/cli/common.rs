@@ -2,6 +2,7 @@
 //! progress bars that stay quiet when piped, and turning errors into exit codes.
 
 use anyhow::{Context, Result};
+use hotadvisor::report::OutputPlan;
 use hotadvisor::scenario::Scenario;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -97,25 +98,104 @@ impl ReportOutput {
         Console::new(&self.json, false)
     }
 
-    /// Writes `files` into the report folder of `scenario` (all or none), prints
-    /// `report: <folder>/<shown>`, and writes `json()` to `--json` when one is given. Returns
-    /// the folder.
+    /// The report folder of `scenario` and `--json`, checked now, before any work, against
+    /// the scenario's files and `inputs` (see [`ReportTargets`]).
+    pub fn targets(&self, scenario: &Scenario, inputs: &[&Path]) -> Result<ReportTargets> {
+        let mut read: Vec<&Path> = scenario.input_files();
+        read.extend_from_slice(inputs);
+        ReportTargets::check(&read, report_dir(&self.out, scenario), &self.json)
+    }
+}
+
+/// Where a command's report goes (its folder and `--json`), checked before the command works
+/// and written together at its end, so a failing command writes nothing and none overwrites
+/// one of its inputs ([`OutputPlan`]).
+pub struct ReportTargets {
+    plan: OutputPlan,
+    dir: PathBuf,
+    json: Option<String>,
+}
+
+impl ReportTargets {
+    /// Checks the report folder `dir` (`--out DIR`) and `json` (`--json`) against `inputs`.
+    pub fn check(inputs: &[&Path], dir: PathBuf, json: &Option<String>) -> Result<ReportTargets> {
+        let mut plan = OutputPlan::new();
+        plan.read_all(inputs.iter().copied()).folder("--out DIR", &dir);
+        if let Some(target) = json.as_deref().filter(|t| *t != "-") {
+            plan.file("--json", Path::new(target));
+        }
+        checked(&plan)?;
+        Ok(ReportTargets {
+            plan,
+            dir,
+            json: json.clone(),
+        })
+    }
+
+    /// The report folder.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    /// Writes `files` into the report folder and `json()` to `--json`, all or none, then prints
+    /// `report: <folder>/<shown>` (and the JSON when `--json -`).
     pub fn commit(
         &self,
         files: &hotadvisor::report::OutputSet,
-        scenario: &Scenario,
         shown: &str,
         console: &Console,
         json: impl FnOnce() -> serde_json::Value,
-    ) -> Result<PathBuf> {
-        let dir = report_dir(&self.out, scenario);
-        files.commit(&dir)?;
-        console.line(format!("report: {}/{shown}", dir.display()));
-        if let Some(target) = &self.json {
-            write_json(target, &json())?;
+    ) -> Result<()> {
+        let mut writes = files.in_folder("--out DIR", &self.dir)?;
+        let value = self.json.as_ref().map(|_| json());
+        let text = match (&self.json, &value) {
+            (Some(target), Some(v)) => Some(hotadvisor::report::json_text(target, v)?),
+            _ => None,
+        };
+        if let (Some(target), Some(text)) = (self.json.as_deref().filter(|t| *t != "-"), &text) {
+            writes.push(("--json", PathBuf::from(target), text.as_bytes()));
         }
-        Ok(dir)
+        commit(&self.plan, &writes)?;
+        console.line(format!("report: {}/{shown}", self.dir.display()));
+        if let (Some("-"), Some(v)) = (self.json.as_deref(), &value) {
+            write_json("-", v)?;
+        }
+        Ok(())
     }
+}
+
+/// Checks `plan` before any work: an output it refuses is a usage error (exit code 2).
+pub fn checked(plan: &OutputPlan) -> Result<()> {
+    plan.check().map_err(usage_error)
+}
+
+/// The plan of a command that writes single files (no report folder): `inputs` read and
+/// `outputs` (flag, path) written, checked now, before any work.
+pub fn file_targets(inputs: &[&Path], outputs: &[(&str, &Path)]) -> Result<OutputPlan> {
+    let mut plan = OutputPlan::new();
+    plan.read_all(inputs.iter().copied());
+    for (flag, path) in outputs {
+        plan.file(flag, path);
+    }
+    checked(&plan)?;
+    Ok(plan)
+}
+
+/// Writes `files` all or none after checking them against `plan` (a refused path is a usage
+/// error, exit code 2).
+pub fn commit(plan: &OutputPlan, files: &[hotadvisor::report::OutputFile]) -> Result<()> {
+    plan.commit(files).map_err(|e| match e {
+        hotadvisor::report::ReportError::Target { .. } => usage_error(e),
+        other => anyhow::Error::new(other).context("writing the outputs (nothing was written)"),
+    })
+}
+
+fn usage_error(e: hotadvisor::report::ReportError) -> anyhow::Error {
+    Exit {
+        code: 2,
+        message: e.to_string(),
+    }
+    .into()
 }
 
 /// The report folder: `--out DIR`, or `reports/<scenario name>/` under the current directory.

@@ -138,36 +138,6 @@ fn load_cases(args: &CompareArgs) -> Result<Vec<(String, Scenario)>> {
     Ok(cases)
 }
 
-/// Refuse output targets that cannot be written, before any case runs.
-fn check_targets(dir: &Path, json: &Option<String>) -> Result<()> {
-    if dir.exists() && !dir.is_dir() {
-        bail!(
-            "the report folder {} exists and is not a folder: pass --out DIR",
-            dir.display()
-        );
-    }
-    if let Some(target) = json.as_deref().filter(|t| *t != "-") {
-        let path = Path::new(target);
-        let parent = path
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        if path.is_dir() {
-            bail!(
-                "--json {target}: that is a folder: give a file name, e.g. {}",
-                path.join("compare.json").display()
-            );
-        }
-        if !parent.is_dir() {
-            bail!(
-                "--json {target}: the folder {} does not exist",
-                parent.display()
-            );
-        }
-    }
-    Ok(())
-}
-
 /// Run `compare`.
 pub fn run(args: CompareArgs) -> Result<()> {
     let at = args.at.as_deref().map(parse_at).transpose()?;
@@ -197,7 +167,8 @@ pub fn run(args: CompareArgs) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| Path::new("reports").join(&name));
-    check_targets(&dir, &args.json)?;
+    let inputs: Vec<&Path> = cases.iter().flat_map(|(_, c)| c.input_files()).collect();
+    let targets = common::ReportTargets::check(&inputs, dir, &args.json)?;
     let console = Console::new(&args.json, false);
     crate::interrupt::install().map_err(|e| anyhow!(e))?;
     let bar = common::progress(mode.work(cases.len()) as u64, "comparing");
@@ -211,15 +182,11 @@ pub fn run(args: CompareArgs) -> Result<()> {
     ));
     console.line(text_table(&page::HEADERS, &page::table_rows(&result)));
     let page = page::compare_page(&name, &cases, &result)?;
-    page.files.commit(&dir)?;
-    console.line(format!("report: {}", dir.join("compare.html").display()));
-    if let Some(target) = &args.json {
-        common::write_json(target, &page.json)?;
-    }
+    targets.commit(&page.files, "compare.html", &console, || page.json)?;
     if result.interrupted {
         return Err(common::Exit::interrupted(format!(
             "the cases done so far are in {}",
-            dir.display()
+            targets.dir().display()
         )));
     }
     Ok(())

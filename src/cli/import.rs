@@ -4,7 +4,6 @@
 use super::common::Exit;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
-use hotadvisor::report::write_atomic;
 use hotadvisor::scenario::Scenario;
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 use hotadvisor::witsml::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
@@ -69,6 +68,8 @@ pub fn run(args: ImportArgs) -> Result<()> {
 }
 
 fn run_witsml(args: WitsmlArgs) -> Result<()> {
+    // Never one of the folder's files, whatever --force says.
+    let targets = super::common::file_targets(&[&args.dir], &[("--out", &args.out)])?;
     if args.out.exists() && !args.force {
         return Err(usage(format!(
             "{} already exists: choose another --out or pass --force to overwrite it",
@@ -142,8 +143,10 @@ fn run_witsml(args: WitsmlArgs) -> Result<()> {
             args.out.display()
         )
     })?;
-    write_atomic(&args.out, imported.toml.as_bytes())
-        .with_context(|| format!("writing {}", args.out.display()))?;
+    super::common::commit(
+        &targets,
+        &[("--out", args.out.clone(), imported.toml.as_bytes())],
+    )?;
     println!("wrote {} from {}:", args.out.display(), args.dir.display());
     for n in &imported.notes {
         println!("  - {n}");

@@ -1,11 +1,10 @@
 //! `hotadvisor merge`: join sweep shard outputs into one sweep in point order, reporting
 //! missing and duplicate points; optionally append its summary to a trend history.
 
-use super::common::{Console, Exit};
+use super::common::{self, Console, Exit};
 use super::sweep::summary_table;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
-use hotadvisor::report::write_all_atomic;
 use hotadvisor::sweep::{self, index_ranges, trend};
 use std::path::{Path, PathBuf};
 
@@ -56,6 +55,11 @@ pub fn run(args: MergeArgs) -> Result<()> {
         None => hotadvisor::report::today_utc(),
     };
     let console = Console::new(&None, args.quiet);
+    let mut outputs: Vec<(&str, &Path)> = vec![("--output", &args.output)];
+    outputs.extend(args.csv.as_deref().map(|p| ("--csv", p)));
+    outputs.extend(args.history.as_deref().map(|p| ("--history", p)));
+    let inputs: Vec<&Path> = args.files.iter().map(PathBuf::as_path).collect();
+    let targets = common::file_targets(&inputs, &outputs)?;
     let merged = sweep::merge(&args.files)?;
     for note in &merged.notes {
         console.warn(note);
@@ -85,14 +89,15 @@ pub fn run(args: MergeArgs) -> Result<()> {
         }
         None => None,
     };
-    let mut outputs: Vec<(&Path, &[u8])> = vec![(&args.output, merged.text().as_bytes())];
+    let merged_text = merged.text();
+    let mut files = vec![("--output", args.output.clone(), merged_text.as_bytes())];
     if let (Some(path), Some(text)) = (&args.csv, &csv_text) {
-        outputs.push((path, text.as_bytes()));
+        files.push(("--csv", path.clone(), text.as_bytes()));
     }
     if let (Some(path), Some(text)) = (&args.history, &history_text) {
-        outputs.push((path, text.as_bytes()));
+        files.push(("--history", path.clone(), text.as_bytes()));
     }
-    write_all_atomic(&outputs).context("writing the merge (nothing was written)")?;
+    common::commit(&targets, &files)?;
     console.line(format!(
         "Merged {} file(s): {} of {} points of {} ({}) → {}",
         args.files.len(),

@@ -62,6 +62,7 @@ pub fn run(args: ModesArgs) -> Result<()> {
         Some(p) => overrides::length("--placement", p)?,
         None => scenario.hot.placement_from_bit_m,
     };
+    let targets = args.output.targets(&scenario, &[])?;
     let console = args.output.console();
     let (_, model) = model_at(&scenario, placement)?;
     let modes = axial_chain(&model, &RunSpec::full(&scenario)).modes_in_band(lo, hi)?;
@@ -87,9 +88,8 @@ pub fn run(args: ModesArgs) -> Result<()> {
         &modes_page::mode_rows(&table),
     ));
     let page = modes_page::modes_page(&scenario, &table)?;
-    args.output.commit(
+    targets.commit(
         &page.files,
-        &scenario,
         "modes.svg, modes.json",
         &console,
         || page.json,

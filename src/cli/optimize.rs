@@ -49,6 +49,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         scenario.optimize.seed = seed;
     }
     let budget = args.budget.or(scenario.optimize.budget).unwrap_or(120);
+    let targets = args.output.targets(&scenario, &[])?;
     let console = args.output.console();
     crate::interrupt::install().map_err(|e| anyhow!(e))?;
     let bar = common::progress(budget as u64, "optimizing");
@@ -105,9 +106,8 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     }
     let threshold = hotadvisor::analysis::resonance_rule(&scenario).coupling_threshold;
     let page = optimize_page::optimize_page(&scenario, &result, threshold)?;
-    let dir = args
-        .output
-        .commit(&page.files, &scenario, "index.html", &console, || page.json)?;
+    targets.commit(&page.files, "index.html", &console, || page.json)?;
+    let dir = targets.dir();
     if result.interrupted {
         return Err(common::Exit::interrupted(format!(
             "the best results so far are in {}",

@@ -124,6 +124,8 @@ pub fn run(args: PlanArgs) -> Result<()> {
         })?,
         None => scenario.plan.objective,
     };
+    let measured_files: Vec<&std::path::Path> = args.measured.iter().map(PathBuf::as_path).collect();
+    let targets = args.output.targets(&scenario, &measured_files)?;
     let depths = bit_depths(&scenario, request).map_err(|e| {
         // The flag where the flag gave the value (and for a clash of two flags), else the
         // `[plan]` key of the scenario file.
@@ -213,9 +215,8 @@ pub fn run(args: PlanArgs) -> Result<()> {
         }
     }
     let page = plan_page::plan_page(&scenario, &plan, &measured)?;
-    let dir = args
-        .output
-        .commit(&page.files, &scenario, "plan.html", &console, || page.json)?;
+    targets.commit(&page.files, "plan.html", &console, || page.json)?;
+    let dir = targets.dir();
     if plan.interrupted {
         return Err(Exit::interrupted(format!(
             "the best placement so far is in {}",

@@ -57,6 +57,7 @@ pub struct SimulateArgs {
 pub fn run(args: SimulateArgs) -> Result<()> {
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;
+    let targets = args.output.targets(&scenario, &[])?;
     let console = args.output.console();
     let mut setting = HotSetting {
         amplitude_n: scenario.hot.amplitude_n,
@@ -132,9 +133,6 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     let rows = simulate_page::summary_rows(&result);
     console.line(text_table(&["quantity", "value"], &rows));
     let page = simulate_page::simulate_page(&scenario, &result)?;
-    args.output
-        .commit(&page.files, &scenario, "simulate.html", &console, || {
-            page.json
-        })?;
+    targets.commit(&page.files, "simulate.html", &console, || page.json)?;
     Ok(())
 }

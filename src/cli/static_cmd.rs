@@ -43,6 +43,7 @@ pub fn run(args: StaticArgs) -> Result<()> {
         ));
     }
     let scenario = common::load_scenario(&args.scenario)?;
+    let targets = args.output.targets(&scenario, &[])?;
     let console = args.output.console();
     let analysis = StaticAnalysis::compute(&scenario, &args.friction_factors)?;
     let s = &analysis.summary;
@@ -59,9 +60,8 @@ pub fn run(args: StaticArgs) -> Result<()> {
         console.warn(w);
     }
     let page = static_page::static_page(&scenario, &analysis)?;
-    args.output.commit(
+    targets.commit(
         &page.files,
-        &scenario,
         " (static.html, static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg, static.json)",
         &console,
         || page.json,

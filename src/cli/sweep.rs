@@ -3,9 +3,9 @@
 
 use super::common::{self, Console, Exit};
 use crate::interrupt;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
-use hotadvisor::report::{text_table, write_atomic};
+use hotadvisor::report::text_table;
 use hotadvisor::sweep::{
     self, trend, Grid, RunLength, Shard, SweepError, SweepFile, SweepInput, SweepPlan, SweepRow,
 };
@@ -120,6 +120,11 @@ pub fn run(args: SweepArgs) -> Result<()> {
         });
         Path::new("reports").join(&plan.scenario.name).join(name)
     });
+    let mut outputs: Vec<(&str, &Path)> = vec![("--output", &output)];
+    outputs.extend(args.csv.as_deref().map(|p| ("--csv", p)));
+    let mut inputs = plan.scenario.input_files();
+    inputs.extend(args.points.as_deref());
+    let targets = common::file_targets(&inputs, &outputs)?;
     let console = Console::new(&None, args.quiet);
     if let Err(e) = interrupt::install() {
         console.warn(format!(
@@ -159,7 +164,8 @@ pub fn run(args: SweepArgs) -> Result<()> {
         rows
     };
     if let Some(csv) = &args.csv {
-        write_atomic(csv, sweep::csv_text(&rows).as_bytes()).with_context(|| "writing --csv")?;
+        let text = sweep::csv_text(&rows);
+        common::commit(&targets, &[("--csv", csv.clone(), text.as_bytes())])?;
     }
     if outcome.interrupted {
         return Err(Exit::interrupted(format!(

@@ -1,12 +1,12 @@
 //! `hotadvisor sweep-trend`: the DR trend across sweeps from `merge --history` files.
 
-use super::common::Console;
-use anyhow::{Context, Result};
+use super::common::{self, Console};
+use anyhow::Result;
 use clap::Args;
 use hotadvisor::pages::trend as trend_page;
-use hotadvisor::report::{text_table, write_atomic};
+use hotadvisor::report::text_table;
 use hotadvisor::sweep::trend;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Chart best and mean DR per scheme across sweeps, in date order.
 #[derive(Debug, Args)]
@@ -28,6 +28,12 @@ pub struct SweepTrendArgs {
 /// Run `sweep-trend`.
 pub fn run(args: SweepTrendArgs) -> Result<()> {
     let console = Console::new(&None, args.quiet);
+    let output = args
+        .output
+        .clone()
+        .unwrap_or_else(|| args.history[0].with_file_name("trend.svg"));
+    let inputs: Vec<&Path> = args.history.iter().map(PathBuf::as_path).collect();
+    let targets = common::file_targets(&inputs, &[("--output", &output)])?;
     let mut entries = Vec::new();
     for path in &args.history {
         entries.extend(trend::read_history(path)?);
@@ -42,11 +48,8 @@ pub fn run(args: SweepTrendArgs) -> Result<()> {
     if let Some(note) = note {
         console.warn(note);
     }
-    let output = args
-        .output
-        .clone()
-        .unwrap_or_else(|| args.history[0].with_file_name("trend.svg"));
-    write_atomic(&output, chart.to_svg()?.as_bytes()).context("writing the trend chart")?;
+    let svg = chart.to_svg()?;
+    common::commit(&targets, &[("--output", output.clone(), svg.as_bytes())])?;
     console.line(text_table(
         &trend_page::HISTORY_HEADERS,
         &trend_page::history_rows(&entries),

@@ -62,11 +62,13 @@ pub fn run(args: ValidateArgs) -> Result<()> {
             .collect::<Result<Vec<_>>>()?
     };
     let scenario = common::load_scenario(&args.scenario)?;
+    let measured: Vec<&std::path::Path> = args.measured.iter().map(PathBuf::as_path).collect();
+    let targets = args.output.targets(&scenario, &measured)?;
     let console = args.output.console();
     if args.measured.iter().all(|p| is_witsml(p)) {
         let witsml = hotadvisor::witsml::read_log_files(&args.measured)?;
         if witsml.index_kind == hotadvisor::witsml::IndexKind::Time {
-            return run_trips(&args, &scenario, &console, &witsml);
+            return run_trips(&args, &scenario, &console, &witsml, &targets);
         }
     }
     if !args.segments.is_empty() {
@@ -119,26 +121,12 @@ pub fn run(args: ValidateArgs) -> Result<()> {
         console.warn(format!("{text} ({})", schemes.join(", ")));
     }
     let page = validate_page::validation_page(&v, &log, &scenario)?;
-    write_report(&args, &scenario, &console, page)
+    write_report(&targets, &console, page)
 }
 
-/// Writes validate.svg and validate.json (all or nothing), then `--json`.
-fn write_report(
-    args: &ValidateArgs,
-    scenario: &hotadvisor::scenario::Scenario,
-    console: &Console,
-    page: Page,
-) -> Result<()> {
-    let dir = common::report_dir(&args.output.out, scenario);
-    page.files.commit(&dir)?;
-    console.line(format!(
-        "report: {}/ (validate.svg, validate.json)",
-        dir.display()
-    ));
-    if let Some(target) = &args.output.json {
-        common::write_json(target, &page.json)?;
-    }
-    Ok(())
+/// Writes validate.svg, validate.json and `--json`, all or nothing.
+fn write_report(targets: &common::ReportTargets, console: &Console, page: Page) -> Result<()> {
+    targets.commit(&page.files, " (validate.svg, validate.json)", console, || page.json)
 }
 
 /// `validate` on a WITSML time log: the static soft-string pick-up (trip-out bins) and
@@ -150,6 +138,7 @@ fn run_trips(
     scenario: &hotadvisor::scenario::Scenario,
     console: &Console,
     log: &hotadvisor::witsml::WitsmlLog,
+    targets: &common::ReportTargets,
 ) -> Result<()> {
     use super::calibrate::trips::choose_segments;
     use hotadvisor::pages::calibrate::trips::segment_row;
@@ -201,7 +190,7 @@ fn run_trips(
         format_force(p.rms_n)
     ));
     let page = validate_page::trips_page(&p, scenario, &trips.source)?;
-    write_report(args, scenario, console, page)
+    write_report(targets, console, page)
 }
 
 /// Depth bin width of `validate` on trips (m), as `calibrate friction-factor`'s default.

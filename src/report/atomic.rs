@@ -144,6 +144,23 @@ impl OutputSet {
         self.files.iter().map(|(n, _)| n.as_str()).collect()
     }
 
+    /// Every file as it would be written into `dir`, tagged with `flag` (the flag naming the
+    /// folder), for [`super::OutputPlan::commit`]; the names are checked as in
+    /// [`OutputSet::commit`].
+    pub fn in_folder<'a>(
+        &'a self,
+        flag: &'a str,
+        dir: &Path,
+    ) -> Result<Vec<super::OutputFile<'a>>, ReportError> {
+        self.files
+            .iter()
+            .map(|(name, bytes)| {
+                check_name(name)?;
+                Ok((flag, dir.join(name), bytes.as_slice()))
+            })
+            .collect()
+    }
+
     /// Write every file into `dir` (created if missing), each atomically, in the order added.
     ///
     /// All names are checked before anything is written (no absolute paths, no `..`). If one

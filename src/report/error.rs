@@ -45,6 +45,17 @@ pub enum ReportError {
         /// Why it was rejected.
         reason: &'static str,
     },
+    /// An output path a command must not or cannot write (see [`OutputPlan`](super::OutputPlan)):
+    /// an input of the command, a folder, a path under a file, or the same file twice.
+    #[error("{flag} {}: {reason}", .path.display())]
+    Target {
+        /// The flag that named the path, e.g. `--json` or `--out DIR`.
+        flag: String,
+        /// The path as given.
+        path: PathBuf,
+        /// Why it is refused and what to do.
+        reason: String,
+    },
     /// The plotting library failed while drawing a chart (a bug: please report it).
     #[error(
         "cannot draw chart {title:?}: {message}; this is a bug in hotadvisor, please report it"

@@ -14,11 +14,7 @@ pub fn write_json_to(target: &str, value: &serde_json::Value) -> Result<(), Repo
             reason: "the JSON output path is empty (use - for stdout)",
         });
     }
-    let mut text = serde_json::to_string_pretty(value).map_err(|cause| ReportError::Json {
-        target: target.to_string(),
-        cause,
-    })?;
-    text.push('\n');
+    let text = json_text(target, value)?;
     if target == "-" {
         let mut out = std::io::stdout().lock();
         out.write_all(text.as_bytes())
@@ -30,4 +26,14 @@ pub fn write_json_to(target: &str, value: &serde_json::Value) -> Result<(), Repo
     } else {
         write_atomic(Path::new(target), text.as_bytes())
     }
+}
+
+/// `value` as the text [`write_json_to`] writes to `target`: pretty JSON and a newline.
+pub fn json_text(target: &str, value: &serde_json::Value) -> Result<String, ReportError> {
+    let mut text = serde_json::to_string_pretty(value).map_err(|cause| ReportError::Json {
+        target: target.to_string(),
+        cause,
+    })?;
+    text.push('\n');
+    Ok(text)
 }

@@ -355,6 +355,7 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         name,
         description: raw.description.clone().unwrap_or_default(),
         file: Some(path.to_path_buf()),
+        survey_file: raw.survey.csv.as_ref().map(|csv| path.parent().unwrap_or_else(|| Path::new(".")).join(csv)),
         sha256: format!("{:x}", Sha256::digest(text.as_bytes())),
         units: raw.units,
         survey,

@@ -130,6 +130,9 @@ pub struct Scenario {
     pub description: String,
     /// The file it came from.
     pub file: Option<PathBuf>,
+    /// The survey CSV it reads (`survey.csv`), if any.
+    #[serde(skip)]
+    pub survey_file: Option<PathBuf>,
     /// SHA-256 of the scenario text (hex), recorded in every report.
     pub sha256: String,
     /// Unit system the file used for bare numbers.
@@ -197,6 +200,12 @@ impl Scenario {
             .iter()
             .map(|v| (v.name.clone(), v.clone()))
             .collect()
+    }
+
+    /// Every file the scenario was read from (its own file and its survey CSV): the inputs a
+    /// command on it must not overwrite.
+    pub fn input_files(&self) -> Vec<&std::path::Path> {
+        self.file.iter().chain(&self.survey_file).map(PathBuf::as_path).collect()
     }
 
     /// The base case followed by its variants, as (name, scenario).

@@ -94,6 +94,7 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
     let efficiency =
         super::trips::parse_efficiency(&args.efficiency).map_err(|e| usage(e.to_string()))?;
     let witsml = args.measured.iter().any(|p| is_witsml(p));
+    let measured: Vec<&std::path::Path> = args.measured.iter().map(PathBuf::as_path).collect();
     let operation = match (args.operation, witsml) {
         (Some(op), false) => op,
         (None, false) => {
@@ -104,6 +105,7 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
         (Some(_), true) => return Err(usage("--operation is not used with a WITSML log: each trip's direction comes from the bit-depth rate (pick segments with --segments)".into())),
         (None, true) => {
             let scenario = common::load_scenario(&args.scenario)?;
+            let targets = args.output.targets(&scenario, &measured)?;
             let (block_weight_n, from_log) = match args.block_weight.as_deref() {
                 None => (scenario.operation.block_weight_n, false),
                 Some("log") => (0.0, true),
@@ -129,11 +131,12 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
                 },
                 block_weight_from_log: from_log,
                 json: &args.output.json,
-                out: &args.output.out,
+                targets: &targets,
             });
         }
     };
     let scenario = common::load_scenario(&args.scenario)?;
+    let targets = args.output.targets(&scenario, &measured)?;
     let console = args.output.console();
     let log = read_measured_files(&args.measured)?;
     if log.skipped_rows > 0 {
@@ -160,11 +163,5 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
     ));
     let page = ff_page::fit_page(&fit, &scenario)?;
     console.line(format!("scenario fragment:\n{}", fit.scenario_fragment()));
-    finish_outputs(
-        &page.files,
-        &common::report_dir(&args.output.out, &scenario),
-        &console,
-        &args.output.json,
-        &page.json,
-    )
+    finish_outputs(&targets, &page.files, &console, &page.json)
 }

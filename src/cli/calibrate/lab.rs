@@ -1,8 +1,8 @@
 //! `calibrate dr`, `calibrate empirical` and `calibrate dahl`: the lab fits of MODEL.md
 //! Section 12 over the library in `hotadvisor::calibrate`.
 
-use super::super::common::Console;
-use super::{finish_outputs, lab_report_dir, LabOutput};
+use super::super::common::{self, Console};
+use super::{finish_outputs, lab_targets, LabOutput};
 use anyhow::{anyhow, Result};
 use clap::{Args, ValueEnum};
 use hotadvisor::calibrate::{
@@ -109,6 +109,7 @@ fn in_file(path: &Path) -> impl Fn(CalibrationError) -> anyhow::Error + '_ {
 
 /// Run `calibrate dr`.
 pub fn run_dr(args: DrArgs) -> Result<()> {
+    let targets = lab_targets(&args.output, &args.data)?;
     let console = Console::new(&args.output.json, false);
     let points = read_sliding_lab(&args.data)?;
     let options = DrFitOptions {
@@ -130,17 +131,12 @@ pub fn run_dr(args: DrArgs) -> Result<()> {
         console.line("note: c ended at the edge of its search range [1e-4, 1e4]: the table would pull it further (see MODEL.md Section 6: 0.3–2.1 mm/s fixes little more than a level and a log-slope)");
     }
     let page = lab_page::dr_page(&fit, &args.data)?;
-    write_fit(
-        page,
-        &fit.scenario_fragment(),
-        &args.output,
-        &args.data,
-        &console,
-    )
+    write_fit(&targets, page, &fit.scenario_fragment(), &console)
 }
 
 /// Run `calibrate empirical`.
 pub fn run_empirical(args: EmpiricalArgs) -> Result<()> {
+    let targets = lab_targets(&args.output, &args.data)?;
     let console = Console::new(&args.output.json, false);
     let points = read_vibration_lab(&args.data)?;
     let fits = [EmpiricalReading::AsPrinted, EmpiricalReading::Scaled]
@@ -162,17 +158,12 @@ pub fn run_empirical(args: EmpiricalArgs) -> Result<()> {
         &lab_page::empirical_rows(&[&printed, &scaled]),
     ));
     let page = lab_page::empirical_page(primary, [&printed, &scaled], &args.data)?;
-    write_fit(
-        page,
-        &primary.scenario_fragment(),
-        &args.output,
-        &args.data,
-        &console,
-    )
+    write_fit(&targets, page, &primary.scenario_fragment(), &console)
 }
 
 /// Run `calibrate dahl`.
 pub fn run_dahl(args: DahlArgs) -> Result<()> {
+    let targets = lab_targets(&args.output, &args.data)?;
     let console = Console::new(&args.output.json, false);
     let points = read_vibration_lab(&args.data)?;
     let options = DahlFitOptions {
@@ -200,32 +191,19 @@ pub fn run_dahl(args: DahlArgs) -> Result<()> {
         console.line("note: δ0 ended at the edge of its search range (1e-4 to 1e3 mm): the Dahl law cannot match this table (see the library documentation of DahlFit); keep the default δ0 = 0.1 mm or calibrate it from field data");
     }
     let page = lab_page::dahl_page(&fit, &args.data)?;
-    write_fit(
-        page,
-        &fit.scenario_fragment(),
-        &args.output,
-        &args.data,
-        &console,
-    )
+    write_fit(&targets, page, &fit.scenario_fragment(), &console)
 }
 
 /// Write the fit's `calibrate-<law>.svg/.json/.toml` to the lab report folder (atomically),
 /// print the scenario fragment, and honour `--json`.
 fn write_fit(
+    targets: &common::ReportTargets,
     page: Page,
     fragment: &str,
-    output: &LabOutput,
-    data: &Path,
     console: &Console,
 ) -> Result<()> {
     console.line(format!("scenario fragment:\n{fragment}"));
-    finish_outputs(
-        &page.files,
-        &lab_report_dir(&output.out, data),
-        console,
-        &output.json,
-        &page.json,
-    )
+    finish_outputs(targets, &page.files, console, &page.json)
 }
 
 /// (min, max) of the x values, formatted.

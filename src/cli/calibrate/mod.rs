@@ -56,32 +56,27 @@ pub fn run(args: CalibrateArgs) -> Result<()> {
     }
 }
 
-/// The report folder of a lab calibration: `--out DIR`, or `reports/<data file stem>/`.
-fn lab_report_dir(out: &Option<PathBuf>, data: &Path) -> PathBuf {
+/// The report folder of a lab calibration (`--out DIR`, or `reports/<data file stem>/`) and
+/// `--json`, checked against the lab table `data` before the fit.
+fn lab_targets(output: &LabOutput, data: &Path) -> Result<common::ReportTargets> {
     let stem = data.file_stem().map_or_else(
         || "calibration".into(),
         |s| s.to_string_lossy().into_owned(),
     );
-    out.clone()
-        .unwrap_or_else(|| Path::new("reports").join(stem))
+    let dir = output
+        .out
+        .clone()
+        .unwrap_or_else(|| Path::new("reports").join(stem));
+    common::ReportTargets::check(&[data], dir, &output.json)
 }
 
-/// Commit the report files, print where they went, then write `--json`.
+/// Write the report files and `--json` together, and print where they went.
 fn finish_outputs(
+    targets: &common::ReportTargets,
     files: &hotadvisor::report::OutputSet,
-    dir: &Path,
     console: &common::Console,
-    json: &Option<String>,
     value: &serde_json::Value,
 ) -> Result<()> {
-    files.commit(dir)?;
-    console.line(format!(
-        "report: {}/ ({})",
-        dir.display(),
-        files.names().join(", ")
-    ));
-    if let Some(target) = json {
-        common::write_json(target, value)?;
-    }
-    Ok(())
+    let shown = format!(" ({})", files.names().join(", "));
+    targets.commit(files, &shown, console, || value.clone())
 }

@@ -31,8 +31,8 @@ pub struct TripArgs<'a> {
     pub block_weight_from_log: bool,
     /// `--json`.
     pub json: &'a Option<String>,
-    /// `--out`.
-    pub out: &'a Option<PathBuf>,
+    /// The report folder and `--json`, checked before the fit.
+    pub targets: &'a common::ReportTargets,
 }
 
 /// Run the calibration on a WITSML log.
@@ -84,13 +84,7 @@ pub fn run(args: TripArgs) -> Result<()> {
     ));
     console.line(format!("{} soft-string solves", cal.model_solves));
     let page = trips_page::calibration_page(&cal, args.scenario, &trips, chosen.len())?;
-    finish_outputs(
-        &page.files,
-        &common::report_dir(args.out, args.scenario),
-        &console,
-        args.json,
-        &page.json,
-    )
+    finish_outputs(args.targets, &page.files, &console, &page.json)
 }
 
 /// The segments numbered in `wanted` (all when empty); an error names a number not listed.
