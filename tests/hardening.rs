@@ -190,10 +190,11 @@ fn merge_writes_every_output_or_none() {
     let history = dir.path().join("history.jsonl");
     let p = |path: &Path| path.display().to_string();
 
-    // A --csv path that is a directory: the merged file is not written either.
+    // A --csv path that is a directory: refused before any shard is read (issue 23), so the
+    // merged file is not written either.
     let out = merge(&["-o", &p(&merged), "--csv", &p(dir.path())]);
-    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
-    assert!(stderr(&out).contains("nothing was written"));
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("that is a folder"), "{}", stderr(&out));
     assert!(!merged.exists());
 
     // A corrupt history: neither the merged file nor the CSV is written.

@@ -13,7 +13,7 @@ use hotadvisor::measured::trips::{TripDirection, TripOptions};
 use hotadvisor::measured::{parse_measured, LogFormat};
 use hotadvisor::scenario::Scenario;
 use hotadvisor::witsml::{
-    measured::trip_log, parse_iso8601_s, read_log_files, read_object, read_well_dir, WitsmlObject,
+    measured::trip_log, parse_iso8601_s, read_log_files, read_objects, read_well_dir, WitsmlObject,
 };
 use std::path::{Path, PathBuf};
 
@@ -54,7 +54,8 @@ fn import_and_check_positions(well: &str, flags: &[&str]) -> (Scenario, String) 
         .assert()
         .success();
     let scenario = Scenario::from_path(&out).unwrap_or_else(|e| panic!("{e}"));
-    let WitsmlObject::Trajectory(t) = read_object(&volve(well).join("trajectory.xml")).unwrap()
+    let Ok([WitsmlObject::Trajectory(t)]) =
+        read_objects(&volve(well).join("trajectory.xml")).as_deref()
     else {
         panic!("not a trajectory")
     };
@@ -406,7 +407,7 @@ fn bad_witsml_files_name_file_and_element() {
         ("tubular-empty.xml", "no tubularComponent", &["<tubular>"]),
     ];
     for (file, what, places) in cases {
-        let err = read_object(&fixture(file)).unwrap_err().to_string();
+        let err = read_objects(&fixture(file)).unwrap_err().to_string();
         assert!(err.contains(file) && err.contains(what), "{file}: {err}");
         for p in places {
             assert!(err.contains(p), "{file}: `{p}` not in {err}");

@@ -103,13 +103,16 @@ pub fn read_measured(path: impl AsRef<Path>) -> Result<MeasuredLog, MeasuredErro
         path: path.to_path_buf(),
         source,
     })?;
-    let text = String::from_utf8(bytes).map_err(|e| MeasuredError::NotText {
-        source_name: source_name.clone(),
-        offset: e.utf8_error().valid_up_to(),
-    })?;
     let extension = path
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    let text = match extension.as_deref() {
+        Some("xml") => crate::witsml::text::decode(&source_name, bytes)?,
+        _ => String::from_utf8(bytes).map_err(|e| MeasuredError::NotText {
+            source_name: source_name.clone(),
+            offset: e.utf8_error().valid_up_to(),
+        })?,
+    };
     let format = match extension.as_deref() {
         Some("las") => LogFormat::Las,
         Some("csv") => LogFormat::Csv,
@@ -128,18 +131,10 @@ pub fn parse_measured(
     match format {
         LogFormat::Csv => parse_csv(text, source_name),
         LogFormat::Las => parse_las(text, source_name),
-        LogFormat::Witsml => match crate::witsml::parse_object(source_name, text)? {
-            crate::witsml::WitsmlObject::Log(log) => {
-                Ok(crate::witsml::measured::measured_log(&log)?)
-            }
-            _ => Err(crate::witsml::WitsmlError::File {
-                file: source_name.to_string(),
-                message:
-                    "a WITSML object that is not a log; a measured log is a WITSML <logs> file"
-                        .into(),
-            }
-            .into()),
-        },
+        LogFormat::Witsml => {
+            let log = crate::witsml::parse_log(source_name, text)?;
+            Ok(crate::witsml::measured::measured_log(&log)?)
+        }
     }
 }
 

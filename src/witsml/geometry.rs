@@ -1,9 +1,10 @@
 //! `wbGeometry` objects: the casing programme and hole sections, SI.
 
 use super::error::WitsmlError;
-use super::source::ObjectSource;
+use super::source::{ItemPlace, ObjectSource};
 use super::uom::UomQuantity;
 use super::xml::Ctx;
+use roxmltree::Node;
 
 /// One `wbGeometrySection` (SI).
 #[derive(Debug, Clone, PartialEq)]
@@ -18,6 +19,8 @@ pub struct GeometrySection {
     pub id_m: f64,
     /// Outer diameter (m), if given.
     pub od_m: Option<f64>,
+    /// Where the section is in its file.
+    pub place: ItemPlace,
 }
 
 impl GeometrySection {
@@ -38,20 +41,26 @@ pub struct WbGeometry {
     pub sections: Vec<GeometrySection>,
 }
 
-/// Reads the `wbGeometry` of a document.
-pub fn read_geometry(ctx: &Ctx) -> Result<WbGeometry, WitsmlError> {
-    let (node, mut sections) = ctx.object_items("wbGeometry", "wbGeometrySection", |s| {
+/// Reads the `wbGeometry` object `node`: sections sorted by top MD, each with mdBottom below
+/// mdTop, a positive idSection and an odSection (where given) above it.
+pub fn read_geometry(ctx: &Ctx, node: Node) -> Result<WbGeometry, WitsmlError> {
+    let mut sections = ctx.items(node, "wbGeometrySection", |s, place| {
         let md_top_m = ctx.required_measure(s, "mdTop", UomQuantity::Length)?;
         let md_bottom_m = ctx.required_measure(s, "mdBottom", UomQuantity::Length)?;
         if md_bottom_m <= md_top_m {
-            return Err(ctx.err(
-                s,
-                format!("mdBottom {md_bottom_m} m is not below mdTop {md_top_m} m"),
-            ));
+            return Err(place.err(format!(
+                "mdBottom {md_bottom_m} m is not below mdTop {md_top_m} m"
+            )));
         }
         let id_m = ctx.required_measure(s, "idSection", UomQuantity::Length)?;
         if id_m <= 0.0 {
-            return Err(ctx.err(s, "idSection must be positive"));
+            return Err(place.err("idSection must be positive"));
+        }
+        let od_m = ctx.measure(s, "odSection", UomQuantity::Length)?;
+        if let Some(od) = od_m.filter(|od| *od <= id_m) {
+            return Err(place.err(format!(
+                "idSection {id_m} m is not below odSection {od} m: a pipe's inner diameter is smaller than its outer"
+            )));
         }
         Ok(GeometrySection {
             type_hole_casing: ctx
@@ -61,7 +70,8 @@ pub fn read_geometry(ctx: &Ctx) -> Result<WbGeometry, WitsmlError> {
             md_top_m,
             md_bottom_m,
             id_m,
-            od_m: ctx.measure(s, "odSection", UomQuantity::Length)?,
+            od_m,
+            place,
         })
     })?;
     if sections.is_empty() {

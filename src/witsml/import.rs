@@ -138,6 +138,7 @@ pub fn import_scenario(
         |many| format!("{} wbGeometry objects; keep one in the folder", many.len()),
     )?;
     let (tubular, how) = choose_tubular(objects, &options.string, &options.names)?;
+    let checked = super::consistency::check_well(trajectory, geometry, tubular)?;
     let mut notes = vec![
         format!(
             "survey: {} (trajectory uid {}, {} stations, azimuth {})",
@@ -158,6 +159,7 @@ pub fn import_scenario(
             tubular.source.file, tubular.source.uid, tubular.name
         ),
     ];
+    notes.extend(checked);
     let mut toml = String::new();
     toml.push_str(&format!("name = \"{}\"\nunits = \"si\"\n\n[survey]\n# [MD m, inclination deg, azimuth deg] from the trajectory\nstations = [\n", options.name));
     for s in &trajectory.stations {
@@ -265,7 +267,7 @@ fn string_tables(tubular: &Tubular) -> Result<(String, Vec<String>), WitsmlError
     let mut notes = Vec::new();
     let mut text = String::from("\n# String from the bit up (tubular components by sequence).\n");
     let first = &tubular.components[0];
-    let (first_mass, _) = linear_mass(first, &tubular.source.file)?;
+    let (first_mass, _) = linear_mass(first);
     text.push_str(&format!(
         "\n[[string]]\nname = \"HOT placeholder (none in the string)\"\nkind = \"hot\"\nlength = 1.0\nod = \"{:.6} m\"\nid = \"{:.6} m\"\nlinear_mass = {first_mass:.3}\n",
         first.od_m,
@@ -289,7 +291,7 @@ fn string_tables(tubular: &Tubular) -> Result<(String, Vec<String>), WitsmlError
         }
     ));
     for (k, c) in tubular.components.iter().enumerate() {
-        let (mass, assumed) = linear_mass(c, &tubular.source.file)?;
+        let (mass, assumed) = linear_mass(c);
         if assumed {
             notes.push(format!("{} (sequence {}): no wtPerLen; linear mass {mass:.2} kg/m ASSUMED from OD/ID at {STEEL_DENSITY_KG_PER_M3} kg/m3 (plain pipe: no tool joints or couplings)", c.kind, c.sequence));
         }
@@ -338,23 +340,15 @@ fn section_kind(witsml: &str) -> &'static str {
     }
 }
 
-/// The component's linear mass (kg/m) and whether it was assumed from OD/ID.
-fn linear_mass(c: &TubularComponent, file: &str) -> Result<(f64, bool), WitsmlError> {
+/// The component's linear mass (kg/m) and whether it was assumed from OD/ID (the reader
+/// checked the ID is below the OD).
+fn linear_mass(c: &TubularComponent) -> (f64, bool) {
     if let Some(w) = c.wt_per_len_kg_per_m.filter(|w| *w > 0.0) {
-        return Ok((w, false));
+        return (w, false);
     }
     let id = c.id_m.unwrap_or(0.0);
-    if id >= c.od_m {
-        return Err(WitsmlError::File {
-            file: file.to_string(),
-            message: format!(
-                "tubularComponent sequence {}: id {id} m is not below od {} m",
-                c.sequence, c.od_m
-            ),
-        });
-    }
     let area = std::f64::consts::PI / 4.0 * (c.od_m * c.od_m - id * id);
-    Ok((STEEL_DENSITY_KG_PER_M3 * area, true))
+    (STEEL_DENSITY_KG_PER_M3 * area, true)
 }
 
 fn choose_tubular<'a>(
@@ -370,24 +364,38 @@ fn choose_tubular<'a>(
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let find = |uid: &str| {
-        objects
-            .tubulars
-            .iter()
-            .find(|t| t.source.uid == uid || t.name == uid)
+    // The one tubular of this uid (else of this name): several are an error, never the
+    // first in file order.
+    let find = |id: &str, named_by: &str| -> Result<&'a Tubular, WitsmlError> {
+        let by_uid: Vec<&Tubular> = objects.tubulars.iter().filter(|t| t.source.uid == id).collect();
+        let found = if by_uid.is_empty() {
+            objects.tubulars.iter().filter(|t| t.name == id).collect()
+        } else {
+            by_uid
+        };
+        match found.as_slice() {
+            [one] => Ok(one),
+            [] => Err(folder_error(
+                objects,
+                format!("no tubular with uid or name `{id}` ({named_by}); the folder has: {}", list()),
+            )),
+            several => Err(folder_error(
+                objects,
+                format!(
+                    "{} tubulars have uid or name `{id}` ({named_by}): {}; give each tubular its own uid",
+                    several.len(),
+                    several
+                        .iter()
+                        .map(|t| format!("`{}` in {}", t.name, t.source.file))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            )),
+        }
     };
     match choice {
-        StringChoice::Tubular(id) => find(id)
-            .map(|t| (t, format!("named by {}", names.tubular)))
-            .ok_or_else(|| {
-                folder_error(
-                    objects,
-                    format!(
-                        "no tubular with uid or name `{id}`; the folder has: {}",
-                        list()
-                    ),
-                )
-            }),
+        StringChoice::Tubular(id) => find(id, names.tubular)
+            .map(|t| (t, format!("named by {}", names.tubular))),
         StringChoice::Only => match objects.tubulars.as_slice() {
             [t] => Ok((t, "the folder's only tubular".into())),
             [] => Err(folder_error(
@@ -460,10 +468,13 @@ fn choose_tubular<'a>(
                         ),
                     )
                 })?;
-            let tubular = find(&run.tubular_uid).ok_or_else(|| WitsmlError::File {
-                file: run.source.file.clone(),
-                message: format!("bhaRun `{}` (in the hole at {at}) runs tubular uid {}, which is not in the folder (tubulars: {})", run.name, run.tubular_uid, list()),
-            })?;
+            let tubular = find(
+                &run.tubular_uid,
+                &format!(
+                    "the tubular uidRef of bhaRun `{}` in {}, in the hole at {at}",
+                    run.name, run.source.file
+                ),
+            )?;
             Ok((
                 tubular,
                 format!(

@@ -111,9 +111,8 @@ impl WitsmlLog {
     }
 }
 
-/// Reads the `log` of a document.
-pub fn read_log(ctx: &Ctx, text: &str) -> Result<WitsmlLog, WitsmlError> {
-    let node = ctx.single_object("log")?;
+/// Reads the `log` object `node` of a document (`text`, for row line numbers).
+pub fn read_log(ctx: &Ctx, node: roxmltree::Node, text: &str) -> Result<WitsmlLog, WitsmlError> {
     let index_type = ctx.text(node, "indexType").unwrap_or("");
     let index_kind = match index_type {
         "date time" => IndexKind::Time,

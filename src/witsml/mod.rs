@@ -8,12 +8,14 @@
 //! XML is parsed with roxmltree (a read-only DOM that keeps node positions, so every error
 //! names the file, element, line and column).
 
+mod consistency;
 mod error;
 mod geometry;
 pub mod import;
 mod log;
 pub mod measured;
 mod source;
+pub mod text;
 mod time;
 mod trajectory;
 mod tubular;
@@ -23,7 +25,8 @@ mod xml;
 pub use error::WitsmlError;
 pub use geometry::{GeometrySection, WbGeometry};
 pub use log::{join_logs, IndexKind, LogCurve, WitsmlLog, SENTINELS};
-pub use source::ObjectSource;
+pub use source::{ItemPlace, ObjectSource};
+pub use text::looks_like_xml;
 pub use time::{format_iso8601, parse_iso8601_s};
 pub use trajectory::{Trajectory, TrajectoryStation};
 pub use tubular::{BhaRun, Tubular, TubularComponent};
@@ -48,53 +51,47 @@ pub enum WitsmlObject {
     Other(String),
 }
 
-/// Reads the WITSML object in `text` (the contents of `file`).
-pub fn parse_object(file: &str, text: &str) -> Result<WitsmlObject, WitsmlError> {
+/// Reads every WITSML object in `text` (the contents of `file`), in file order: a file holds
+/// one or more objects of one type under its plural root (`<tubulars>` may hold several
+/// `<tubular>`), or one `Other` for a root hotadvisor does not read.
+pub fn parse_objects(file: &str, text: &str) -> Result<Vec<WitsmlObject>, WitsmlError> {
     let doc = xml::parse(file, text)?;
     let ctx = xml::Ctx { file, doc: &doc };
-    Ok(match ctx.object_kind()? {
-        ObjectKind::Trajectory => WitsmlObject::Trajectory(trajectory::read_trajectory(&ctx)?),
-        ObjectKind::WbGeometry => WitsmlObject::WbGeometry(geometry::read_geometry(&ctx)?),
-        ObjectKind::Tubular => WitsmlObject::Tubular(tubular::read_tubular(&ctx)?),
-        ObjectKind::BhaRun => WitsmlObject::BhaRun(tubular::read_bha_run(&ctx)?),
-        ObjectKind::Log => WitsmlObject::Log(log::read_log(&ctx, text)?),
-        ObjectKind::Other(name) => WitsmlObject::Other(name),
-    })
+    type Reader = fn(&xml::Ctx, roxmltree::Node, &str) -> Result<WitsmlObject, WitsmlError>;
+    let (singular, read): (&str, Reader) = match ctx.object_kind()? {
+        ObjectKind::Trajectory => ("trajectory", |c, n, _| {
+            Ok(WitsmlObject::Trajectory(trajectory::read_trajectory(c, n)?))
+        }),
+        ObjectKind::WbGeometry => ("wbGeometry", |c, n, _| {
+            Ok(WitsmlObject::WbGeometry(geometry::read_geometry(c, n)?))
+        }),
+        ObjectKind::Tubular => ("tubular", |c, n, _| {
+            Ok(WitsmlObject::Tubular(tubular::read_tubular(c, n)?))
+        }),
+        ObjectKind::BhaRun => ("bhaRun", |c, n, _| {
+            Ok(WitsmlObject::BhaRun(tubular::read_bha_run(c, n)?))
+        }),
+        ObjectKind::Log => ("log", |c, n, text| {
+            Ok(WitsmlObject::Log(log::read_log(c, n, text)?))
+        }),
+        ObjectKind::Other(name) => return Ok(vec![WitsmlObject::Other(name)]),
+    };
+    ctx.objects(singular)?
+        .into_iter()
+        .map(|node| read(&ctx, node, text))
+        .collect()
 }
 
-/// Reads the WITSML object in the file at `path`.
-pub fn read_object(path: &Path) -> Result<WitsmlObject, WitsmlError> {
-    let text = read_text(path)?;
-    parse_object(&path.display().to_string(), &text)
-}
-
-fn read_text(path: &Path) -> Result<String, WitsmlError> {
+/// Reads every WITSML object in the file at `path` (UTF-8, or UTF-16 with or without a byte
+/// order mark, see [`text::decode`]).
+pub fn read_objects(path: &Path) -> Result<Vec<WitsmlObject>, WitsmlError> {
     let bytes = std::fs::read(path).map_err(|source| WitsmlError::Io {
         path: path.to_path_buf(),
         source,
     })?;
-    String::from_utf8(bytes).map_err(|e| WitsmlError::NotXml {
-        file: path.display().to_string(),
-        line: 1,
-        column: 1,
-        message: format!(
-            "not UTF-8 text (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
-        ),
-    })
-}
-
-/// Whether a file's first non-blank character is `<` (an XML file), read from its start.
-pub fn looks_like_xml(path: &Path) -> bool {
-    use std::io::Read;
-    let mut head = [0u8; 256];
-    let n = std::fs::File::open(path)
-        .and_then(|mut f| f.read(&mut head))
-        .unwrap_or(0);
-    let text = String::from_utf8_lossy(&head[..n]);
-    text.trim_start_matches('\u{feff}')
-        .trim_start()
-        .starts_with('<')
+    let file = path.display().to_string();
+    let text = text::decode(&file, bytes)?;
+    parse_objects(&file, &text)
 }
 
 /// Every object of a well folder, by type; logs joined.
@@ -141,34 +138,60 @@ pub fn read_well_dir(dir: &Path) -> Result<WellObjects, WitsmlError> {
             set.skipped.push((name, "not XML".into()));
             continue;
         }
-        match read_object(&path)? {
-            WitsmlObject::Trajectory(t) => set.trajectories.push(t),
-            WitsmlObject::WbGeometry(g) => set.geometries.push(g),
-            WitsmlObject::Tubular(t) => set.tubulars.push(t),
-            WitsmlObject::BhaRun(b) => set.bha_runs.push(b),
-            WitsmlObject::Log(l) => log_parts.push(l),
-            WitsmlObject::Other(root) => set.skipped.push((name, format!("<{root}> not used"))),
+        for object in read_objects(&path)? {
+            match object {
+                WitsmlObject::Trajectory(t) => set.trajectories.push(t),
+                WitsmlObject::WbGeometry(g) => set.geometries.push(g),
+                WitsmlObject::Tubular(t) => set.tubulars.push(t),
+                WitsmlObject::BhaRun(b) => set.bha_runs.push(b),
+                WitsmlObject::Log(l) => log_parts.push(l),
+                WitsmlObject::Other(root) => {
+                    set.skipped.push((name.clone(), format!("<{root}> not used")))
+                }
+            }
         }
     }
     set.logs = join_logs(log_parts)?;
     Ok(set)
 }
 
-/// Reads log files (the parts of one log, in any order) and joins them; every file must be a
-/// WITSML `log`, and together they must make exactly one log.
+/// Reads log files (the parts of one log, in any order) and joins them; every file must hold
+/// WITSML `log` objects only, and together they must make exactly one log.
 pub fn read_log_files(paths: &[PathBuf]) -> Result<WitsmlLog, WitsmlError> {
+    let files: Vec<(String, Vec<WitsmlObject>)> = paths
+        .iter()
+        .map(|p| Ok((p.display().to_string(), read_objects(p)?)))
+        .collect::<Result<_, WitsmlError>>()?;
+    one_log(files)
+}
+
+/// The one log of WITSML `text` (the contents of `file`), its parts joined.
+pub fn parse_log(file: &str, text: &str) -> Result<WitsmlLog, WitsmlError> {
+    one_log(vec![(file.to_string(), parse_objects(file, text)?)])
+}
+
+/// The objects of `files` (file, its objects) as one log: each object a log, all parts of the
+/// same log (log uid and well uid).
+fn one_log(files: Vec<(String, Vec<WitsmlObject>)>) -> Result<WitsmlLog, WitsmlError> {
+    let label = files
+        .iter()
+        .map(|(f, _)| f.as_str())
+        .collect::<Vec<_>>()
+        .join(", ");
     let mut parts = Vec::new();
-    for path in paths {
-        match read_object(path)? {
-            WitsmlObject::Log(l) => parts.push(l),
-            other => {
-                return Err(WitsmlError::File {
-                    file: path.display().to_string(),
-                    message: format!(
-                    "a WITSML {} object, not a log: a measured log must be a WITSML <logs> file",
-                    object_name(&other)
-                ),
-                })
+    for (file, objects) in files {
+        for object in objects {
+            match object {
+                WitsmlObject::Log(l) => parts.push(l),
+                other => {
+                    return Err(WitsmlError::File {
+                        file,
+                        message: format!(
+                        "a WITSML {} object, not a log: a measured log must be a WITSML <logs> file",
+                        object_name(&other)
+                    ),
+                    })
+                }
             }
         }
     }
@@ -176,17 +199,29 @@ pub fn read_log_files(paths: &[PathBuf]) -> Result<WitsmlLog, WitsmlError> {
     if logs.len() != 1 {
         let names: Vec<String> = logs
             .iter()
-            .map(|l| format!("`{}` (uid {}: {})", l.name, l.uid, l.files.join(", ")))
+            .map(|l| {
+                format!(
+                    "`{}` (uid {}, uidWell {}: {})",
+                    l.name,
+                    l.uid,
+                    l.well_uid,
+                    l.files.join(", ")
+                )
+            })
             .collect();
-        return Err(WitsmlError::File {
-            file: paths
-                .iter()
-                .map(|p| p.display().to_string())
-                .collect::<Vec<_>>()
-                .join(", "),
-            message: format!(
-                "the files hold {} different logs ({}); give the parts of one log",
+        let what = if logs.iter().all(|l| l.uid == logs[0].uid) {
+            format!(
+                "{} logs of the same uid {} whose uidWell differs, i.e. logs of different wells",
                 logs.len(),
+                logs[0].uid
+            )
+        } else {
+            format!("{} different logs", logs.len())
+        };
+        return Err(WitsmlError::File {
+            file: label,
+            message: format!(
+                "the files hold {what} ({}); give the parts of one log of one well",
                 names.join("; ")
             ),
         });

@@ -2,10 +2,11 @@
 //! objects (which tubular was in the hole from when), SI.
 
 use super::error::WitsmlError;
-use super::source::ObjectSource;
+use super::source::{ItemPlace, ObjectSource};
 use super::time::parse_iso8601_s;
 use super::uom::UomQuantity;
 use super::xml::{child, Ctx};
+use roxmltree::Node;
 
 /// One `tubularComponent` (SI).
 #[derive(Debug, Clone, PartialEq)]
@@ -24,6 +25,8 @@ pub struct TubularComponent {
     pub wt_per_len_kg_per_m: Option<f64>,
     /// Average joint length (m), if given.
     pub joint_length_m: Option<f64>,
+    /// Where the component is in its file.
+    pub place: ItemPlace,
 }
 
 /// A `tubular` object: components sorted by `sequence` (bit end first).
@@ -61,37 +64,47 @@ pub struct BhaRun {
     pub string_run: Option<u32>,
 }
 
-/// Reads the `tubular` of a document; it must hold at least one component.
-pub fn read_tubular(ctx: &Ctx) -> Result<Tubular, WitsmlError> {
-    let (node, mut components) =
-        ctx.object_items("tubular", "tubularComponent", |c| {
-            let seq_node = ctx.required(c, "sequence")?;
-            let sequence: u32 =
-                seq_node.text().unwrap_or("").trim().parse().map_err(|_| {
-                    ctx.err(seq_node, "expected a whole number ≥ 1 (1 = the bit end)")
-                })?;
-            let od_m = ctx.required_measure(c, "od", UomQuantity::Length)?;
-            let len_m = ctx.required_measure(c, "len", UomQuantity::Length)?;
-            if od_m <= 0.0 || len_m <= 0.0 {
-                return Err(ctx.err(c, "od and len must be positive"));
-            }
-            let joint_length_m = match ctx.measure(c, "lenJointAv", UomQuantity::Length)? {
-                Some(l) if l > 0.0 => Some(l),
-                _ => None,
-            };
-            Ok(TubularComponent {
-                kind: ctx
-                    .text(c, "typeTubularComp")
-                    .unwrap_or("unknown")
-                    .to_string(),
-                sequence,
-                od_m,
-                id_m: ctx.measure(c, "id", UomQuantity::Length)?,
-                len_m,
-                wt_per_len_kg_per_m: ctx.measure(c, "wtPerLen", UomQuantity::LinearMass)?,
-                joint_length_m,
-            })
-        })?;
+/// Reads the `tubular` object `node`: at least one component, each with a positive od and
+/// len and an id (where given) from 0 up to below the od, no `sequence` twice; sorted by
+/// `sequence`.
+pub fn read_tubular(ctx: &Ctx, node: Node) -> Result<Tubular, WitsmlError> {
+    let mut components = ctx.items(node, "tubularComponent", |c, place| {
+        let seq_node = ctx.required(c, "sequence")?;
+        let sequence: u32 = seq_node
+            .text()
+            .unwrap_or("")
+            .trim()
+            .parse()
+            .map_err(|_| ctx.err(seq_node, "expected a whole number ≥ 1 (1 = the bit end)"))?;
+        let od_m = ctx.required_measure(c, "od", UomQuantity::Length)?;
+        let len_m = ctx.required_measure(c, "len", UomQuantity::Length)?;
+        if od_m <= 0.0 || len_m <= 0.0 {
+            return Err(place.err("od and len must be positive"));
+        }
+        let id_m = ctx.measure(c, "id", UomQuantity::Length)?;
+        if let Some(id) = id_m.filter(|id| *id < 0.0 || *id >= od_m) {
+            return Err(place.err(format!(
+                "id {id} m is not from 0 up to below od {od_m} m: a pipe's inner diameter is smaller than its outer"
+            )));
+        }
+        let joint_length_m = match ctx.measure(c, "lenJointAv", UomQuantity::Length)? {
+            Some(l) if l > 0.0 => Some(l),
+            _ => None,
+        };
+        Ok(TubularComponent {
+            kind: ctx
+                .text(c, "typeTubularComp")
+                .unwrap_or("unknown")
+                .to_string(),
+            sequence,
+            od_m,
+            id_m,
+            len_m,
+            wt_per_len_kg_per_m: ctx.measure(c, "wtPerLen", UomQuantity::LinearMass)?,
+            joint_length_m,
+            place,
+        })
+    })?;
     if components.is_empty() {
         return Err(ctx.err(
             node,
@@ -99,6 +112,13 @@ pub fn read_tubular(ctx: &Ctx) -> Result<Tubular, WitsmlError> {
         ));
     }
     components.sort_by_key(|c| c.sequence);
+    if let Some(pair) = components.windows(2).find(|w| w[0].sequence == w[1].sequence) {
+        return Err(pair[1].place.err(format!(
+            "sequence {} is also the sequence of {}: the order of the string is ambiguous",
+            pair[1].sequence,
+            pair[0].place.describe()
+        )));
+    }
     Ok(Tubular {
         source: ctx.source(node),
         name: ctx.object_name(node),
@@ -106,9 +126,8 @@ pub fn read_tubular(ctx: &Ctx) -> Result<Tubular, WitsmlError> {
     })
 }
 
-/// Reads the `bhaRun` of a document.
-pub fn read_bha_run(ctx: &Ctx) -> Result<BhaRun, WitsmlError> {
-    let node = ctx.single_object("bhaRun")?;
+/// Reads the `bhaRun` object `node`.
+pub fn read_bha_run(ctx: &Ctx, node: Node) -> Result<BhaRun, WitsmlError> {
     let tubular = ctx.required(node, "tubular")?;
     let tubular_uid = tubular
         .attribute("uidRef")

@@ -3,7 +3,7 @@
 //! the file, element, line and column.
 
 use super::error::WitsmlError;
-use super::source::ObjectSource;
+use super::source::{ItemPlace, ObjectSource};
 use super::uom::UomQuantity;
 use roxmltree::{Document, Node};
 
@@ -98,33 +98,40 @@ impl<'a, 'input> Ctx<'a, 'input> {
         })
     }
 
-    /// The single object under the plural root (`<trajectorys><trajectory>…`).
-    pub fn single_object(&self, singular: &'static str) -> Result<Node<'a, 'input>, WitsmlError> {
+    /// Every object `singular` under the plural root (`<trajectorys><trajectory>…`), in file
+    /// order; a WITSML file may hold several. An error when there is none.
+    pub fn objects(&self, singular: &'a str) -> Result<Vec<Node<'a, 'input>>, WitsmlError> {
         let root = self.doc.root_element();
-        let mut objects = children(root, singular);
-        let first = objects
-            .next()
-            .ok_or_else(|| self.err(root, format!("no <{singular}> element in the file")))?;
-        if let Some(second) = objects.next() {
-            return Err(self.err(
-                second,
-                format!("a second <{singular}> in one file; hotadvisor reads one object per file"),
-            ));
+        let objects: Vec<Node> = children(root, singular).collect();
+        if objects.is_empty() {
+            return Err(self.err(root, format!("no <{singular}> element in the file")));
         }
-        Ok(first)
+        Ok(objects)
     }
 
-    /// The single object `singular` (see [`Ctx::single_object`]) and its child elements
-    /// called `item`, each read by `read`, in document order; the first error stops.
-    pub fn object_items<T>(
+    /// The child elements `item` of `object`, each read by `read` with its place (1-based
+    /// number, uid, line), in document order; the first error stops.
+    pub fn items<T>(
         &self,
-        singular: &'static str,
+        object: Node<'a, 'input>,
         item: &'static str,
-        read: impl FnMut(Node<'a, 'input>) -> Result<T, WitsmlError>,
-    ) -> Result<(Node<'a, 'input>, Vec<T>), WitsmlError> {
-        let node = self.single_object(singular)?;
-        let items = children(node, item).map(read).collect::<Result<_, _>>()?;
-        Ok((node, items))
+        mut read: impl FnMut(Node<'a, 'input>, ItemPlace) -> Result<T, WitsmlError>,
+    ) -> Result<Vec<T>, WitsmlError> {
+        children(object, item)
+            .enumerate()
+            .map(|(k, node)| {
+                let pos = self.doc.text_pos_at(node.range().start);
+                let place = ItemPlace {
+                    file: self.file.to_string(),
+                    line: pos.row,
+                    column: pos.col,
+                    element: item,
+                    number: k + 1,
+                    uid: node.attribute("uid").unwrap_or("").to_string(),
+                };
+                read(node, place)
+            })
+            .collect()
     }
 
     /// The file and `uid` attribute of the object `node`.
