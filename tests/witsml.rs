@@ -54,9 +54,8 @@ fn import_and_check_positions(well: &str, flags: &[&str]) -> (Scenario, String) 
         .assert()
         .success();
     let scenario = Scenario::from_path(&out).unwrap_or_else(|e| panic!("{e}"));
-    let Ok([WitsmlObject::Trajectory(t)]) =
-        read_objects(&volve(well).join("trajectory.xml")).as_deref()
-    else {
+    let objects = read_objects(&volve(well).join("trajectory.xml")).unwrap();
+    let [WitsmlObject::Trajectory(t)] = objects.as_slice() else {
         panic!("not a trajectory")
     };
     for s in &t.stations {

@@ -164,6 +164,17 @@ impl ReportTargets {
     }
 }
 
+/// Prints a log's warnings and records them in the command's `json` as `log_warnings` (only
+/// when there are some: a clean log's JSON is unchanged).
+pub fn record_log_warnings(console: &Console, warnings: &[String], json: &mut serde_json::Value) {
+    for w in warnings {
+        console.warn(w);
+    }
+    if let (false, Some(map)) = (warnings.is_empty(), json.as_object_mut()) {
+        map.insert("log_warnings".into(), serde_json::json!(warnings));
+    }
+}
+
 /// Checks `plan` before any work: an output it refuses is a usage error (exit code 2).
 pub fn checked(plan: &OutputPlan) -> Result<()> {
     plan.check().map_err(usage_error)

@@ -138,14 +138,25 @@ pub fn run(args: PlanArgs) -> Result<()> {
         };
         match flag {
             Some(flag) => usage(format!("{flag}: {}", e.message)),
-            None => usage(format!("{}: {e}", args.scenario.display())),
+            // The scenario's `[plan]` key, at its line where the file sets it.
+            None => {
+                let line = std::fs::read_to_string(&args.scenario)
+                    .ok()
+                    .and_then(|text| hotadvisor::scenario::line_of(&text, &e.input.to_string()));
+                match line {
+                    Some(line) => usage(format!("{}:{line}: {e}", args.scenario.display())),
+                    None => usage(format!("{}: {e}", args.scenario.display())),
+                }
+            }
         }
     })?;
     let (from, to) = (depths[0], depths[depths.len() - 1]);
+    let mut log_warnings = Vec::new();
     let measured: Vec<(f64, f64)> = if args.measured.is_empty() {
         Vec::new()
     } else {
         let log = read_measured_files(&args.measured).map_err(|e| anyhow!("{e}"))?;
+        log_warnings.clone_from(&log.warnings);
         let inside: Vec<(f64, f64)> = log
             .points
             .iter()
@@ -214,7 +225,8 @@ pub fn run(args: PlanArgs) -> Result<()> {
             console.line(text_table(&plan_page::PER_DEPTH_HEADERS, &plan_page::per_depth_rows(best)));
         }
     }
-    let page = plan_page::plan_page(&scenario, &plan, &measured)?;
+    let mut page = plan_page::plan_page(&scenario, &plan, &measured)?;
+    common::record_log_warnings(&console, &log_warnings, &mut page.json);
     targets.commit(&page.files, "plan.html", &console, || page.json)?;
     let dir = targets.dir();
     if plan.interrupted {

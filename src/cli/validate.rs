@@ -120,7 +120,8 @@ pub fn run(args: ValidateArgs) -> Result<()> {
     for (text, schemes) in warnings {
         console.warn(format!("{text} ({})", schemes.join(", ")));
     }
-    let page = validate_page::validation_page(&v, &log, &scenario)?;
+    let mut page = validate_page::validation_page(&v, &log, &scenario)?;
+    common::record_log_warnings(&console, &log.warnings, &mut page.json);
     write_report(&targets, &console, page)
 }
 
@@ -189,7 +190,8 @@ fn run_trips(
         p.mre,
         format_force(p.rms_n)
     ));
-    let page = validate_page::trips_page(&p, scenario, &trips.source)?;
+    let mut page = validate_page::trips_page(&p, scenario, &trips.source)?;
+    common::record_log_warnings(console, &trips.warnings, &mut page.json);
     write_report(targets, console, page)
 }
 

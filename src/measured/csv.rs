@@ -98,6 +98,7 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MeasuredLog, MeasuredE
         format: LogFormat::Csv,
         points,
         skipped_rows,
+        warnings: Vec::new(),
     })
 }
 

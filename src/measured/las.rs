@@ -235,6 +235,7 @@ fn read_data(
         format: LogFormat::Las,
         points,
         skipped_rows,
+        warnings: Vec::new(),
     })
 }
 

@@ -76,6 +76,10 @@ pub struct MeasuredLog {
     pub points: Vec<MeasuredPoint>,
     /// Data rows skipped because a needed value was NULL (LAS) or empty (CSV).
     pub skipped_rows: usize,
+    /// What the reader read as missing or merged, with counts (a WITSML log's
+    /// [`crate::witsml::WitsmlLog::warnings`]); printed and recorded in the JSON.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
 impl MeasuredLog {

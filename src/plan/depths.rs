@@ -105,23 +105,32 @@ pub fn bit_depths(scenario: &Scenario, request: DepthRequest) -> Result<Vec<f64>
     if from <= rest {
         return Err(bad(PlanInput::From, format!("at {from:.1} m MD the string below its top section ({rest:.1} m of BHA and pipe) does not fit: start deeper than {rest:.1} m")));
     }
-    let count = match (request.depths, request.step_m) {
+    // The count and the input that gave it: a step's count is blamed on the step.
+    let (count, step) = match (request.depths, request.step_m) {
         (Some(_), Some(_)) => {
             return Err(bad(
                 PlanInput::Depths,
                 "give either the number of bit depths or the step between them, not both".into(),
             ))
         }
-        (Some(n), None) => n,
-        (None, Some(step)) => step_count(from, to, step)?,
+        (Some(n), None) => (n, None),
+        (None, Some(step)) => (step_count(from, to, step)?, Some(step)),
         (None, None) => match settings.step_m {
-            Some(step) if settings.depths.is_none() => step_count(from, to, step)?,
-            _ => settings.depths.unwrap_or(10),
+            Some(step) if settings.depths.is_none() => (step_count(from, to, step)?, Some(step)),
+            _ => (settings.depths.unwrap_or(10), None),
         },
     };
-    PLAN_DEPTHS
-        .check(count)
-        .map_err(|message| bad(PlanInput::Depths, message))?;
+    PLAN_DEPTHS.check(count).map_err(|message| match step {
+        None => bad(PlanInput::Depths, message),
+        Some(step) => bad(
+            PlanInput::Step,
+            format!(
+                "a step of {} m from {from:.1} to {to:.1} m MD gives {count} bit depths, but {message}: give a step of at least {} m",
+                number_text(step),
+                number_text((to - from) / (PLAN_DEPTHS.max - 1) as f64)
+            ),
+        ),
+    })?;
     Ok((0..count)
         .map(|i| from + (to - from) * i as f64 / (count - 1) as f64)
         .collect())

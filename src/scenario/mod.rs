@@ -15,6 +15,7 @@ pub mod defaults;
 mod error;
 pub mod file;
 mod locate;
+pub use locate::line_of;
 mod model;
 mod origin;
 mod plan_table;

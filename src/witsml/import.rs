@@ -160,6 +160,7 @@ pub fn import_scenario(
         ),
     ];
     notes.extend(checked);
+    notes.extend(objects.logs.iter().flat_map(|l| l.warnings.iter().map(|w| format!("log: {w}"))));
     let mut toml = String::new();
     toml.push_str(&format!("name = \"{}\"\nunits = \"si\"\n\n[survey]\n# [MD m, inclination deg, azimuth deg] from the trajectory\nstations = [\n", options.name));
     for s in &trajectory.stations {

@@ -58,9 +58,12 @@ pub struct WitsmlLog {
     pub curves: Vec<LogCurve>,
     /// Per row: (position in `files`, 1-based line of its `<data>` element).
     pub row_origin: Vec<(usize, u32)>,
-    /// Rows dropped because their index repeated the previous row's (the last row of one
-    /// part is repeated as the first row of the next).
+    /// Rows dropped because their index repeated another row's with no value differing (the
+    /// last row of one part is repeated as the first row of the next).
     pub repeated_rows_dropped: usize,
+    /// What was read as missing or merged, each with its count, for the user to see (printed
+    /// and recorded in the JSON of the commands that use the log).
+    pub warnings: Vec<String>,
 }
 
 impl WitsmlLog {
@@ -155,6 +158,19 @@ pub fn read_log(ctx: &Ctx, node: roxmltree::Node, text: &str) -> Result<WitsmlLo
             .collect())
     };
     let mnemonics = list("mnemonicList")?;
+    for (k, m) in mnemonics.iter().enumerate() {
+        if let Some(first) = mnemonics[..k].iter().position(|other| other == m) {
+            let at = child(data, "mnemonicList").unwrap_or(data);
+            return Err(ctx.err(
+                at,
+                format!(
+                    "mnemonic {m} is listed twice (columns {} and {}): which column is the curve is ambiguous; remove one",
+                    first + 1,
+                    k + 1
+                ),
+            ));
+        }
+    }
     let units = list("unitList")?;
     if units.len() != mnemonics.len() {
         let at = child(data, "unitList").unwrap_or(data);
@@ -195,12 +211,33 @@ pub fn read_log(ctx: &Ctx, node: roxmltree::Node, text: &str) -> Result<WitsmlLo
         .iter()
         .map(|m| curve_info.get(m.as_str()).copied().unwrap_or((None, true)))
         .collect();
-    let mut index = Vec::new();
+    let decreasing = ctx.text(node, "direction") == Some("decreasing");
+    let direction = if decreasing { "decreasing" } else { "increasing" };
+    let mut index: Vec<f64> = Vec::new();
     let mut columns: Vec<Vec<f64>> = vec![Vec::new(); mnemonics.len()];
-    let mut row_origin = Vec::new();
+    let mut non_finite: Vec<(usize, u32)> = vec![(0, 0); mnemonics.len()];
+    let mut row_origin: Vec<(usize, u32)> = Vec::new();
     let mut lines = LineCounter::new(text);
     for row in children(data, "data") {
         let line = lines.line_at(row.range().start);
+        // The rows must follow the declared direction: a row out of order is refused (it is
+        // never re-sorted silently).
+        if let (Some(&before), Some(&(_, before_line))) = (index.last(), row_origin.last()) {
+            let field = row.text().unwrap_or("").split(',').nth(index_col).unwrap_or("").trim();
+            let value = match index_kind {
+                IndexKind::Time => parse_iso8601_s(field),
+                IndexKind::Depth => field.parse::<f64>().ok().map(|d| d * index_factor),
+            };
+            if value.is_some_and(|v| if decreasing { v > before } else { v < before }) {
+                return Err(ctx.err(
+                    row,
+                    format!(
+                        "rows out of order in a log whose direction is {direction}: this row's {index_mnemonic} `{field}` comes after line {before_line}'s {}; sort the rows or fix the direction",
+                        index_text(index_kind, before)
+                    ),
+                ));
+            }
+        }
         let row_text = row.text().unwrap_or("");
         let fields: Vec<&str> = row_text.split(',').collect();
         if fields.len() != mnemonics.len() {
@@ -241,6 +278,14 @@ pub fn read_log(ctx: &Ctx, node: roxmltree::Node, text: &str) -> Result<WitsmlLo
                 f64::NAN
             } else {
                 match field.parse::<f64>() {
+                    Ok(v) if !v.is_finite() => {
+                        let (count, first_line) = &mut non_finite[col];
+                        if *count == 0 {
+                            *first_line = line;
+                        }
+                        *count += 1;
+                        f64::NAN
+                    }
                     Ok(v) if is_missing(v, log_null, curve_null) => f64::NAN,
                     Ok(v) => v,
                     Err(_) if !numeric => f64::NAN,
@@ -260,6 +305,14 @@ pub fn read_log(ctx: &Ctx, node: roxmltree::Node, text: &str) -> Result<WitsmlLo
         row_origin.push((0, line));
     }
     let ObjectSource { file, uid } = ctx.source(node);
+    let warnings = non_finite
+        .iter()
+        .zip(&mnemonics)
+        .filter(|((count, _), _)| *count > 0)
+        .map(|((count, first_line), m)| {
+            format!("{file}: {count} NaN/INF value(s) of curve {m} (the first at line {first_line}) read as missing")
+        })
+        .collect();
     let curves = mnemonics
         .into_iter()
         .zip(units)
@@ -283,11 +336,20 @@ pub fn read_log(ctx: &Ctx, node: roxmltree::Node, text: &str) -> Result<WitsmlLo
         curves,
         row_origin,
         repeated_rows_dropped: 0,
+        warnings,
     })
 }
 
 fn is_missing(v: f64, log_null: Option<f64>, curve_null: Option<f64>) -> bool {
-    !v.is_finite() || SENTINELS.contains(&v) || Some(v) == log_null || Some(v) == curve_null
+    SENTINELS.contains(&v) || Some(v) == log_null || Some(v) == curve_null
+}
+
+/// An index value as a user reads it: the date-time, or the depth in m.
+fn index_text(kind: IndexKind, value: f64) -> String {
+    match kind {
+        IndexKind::Time => super::time::format_iso8601(value),
+        IndexKind::Depth => format!("{value} m"),
+    }
 }
 
 /// 1-based line numbers of byte offsets visited in increasing order (one pass over the text).
@@ -373,37 +435,58 @@ fn join_group(mut parts: Vec<WitsmlLog>) -> Result<WitsmlLog, WitsmlError> {
             }
         }
     }
-    // (part, row) in increasing index; stable, so a repeated stamp keeps its first row.
+    // (part, row) in increasing index, then the rows of one index value merged: a curve's
+    // readings on those rows must agree (missing ones aside); values that differ are refused,
+    // never resolved by file order.
     let mut order: Vec<(usize, usize)> = parts
         .iter()
         .enumerate()
         .flat_map(|(p, l)| (0..l.index.len()).map(move |r| (p, r)))
         .collect();
     order.sort_by(|a, b| parts[a.0].index[a.1].total_cmp(&parts[b.0].index[b.1]));
-    let mut kept: Vec<(usize, usize)> = Vec::with_capacity(order.len());
-    for (p, r) in order {
-        match kept.last() {
-            Some(&(lp, lr)) if parts[lp].index[lr] == parts[p].index[r] => {}
-            _ => kept.push((p, r)),
-        }
+    let at = |&(p, r): &(usize, usize)| parts[p].index[r];
+    let mut groups: Vec<&[(usize, usize)]> = Vec::new();
+    let mut rest = order.as_slice();
+    while let Some(first) = rest.first() {
+        let n = rest.iter().take_while(|row| at(row) == at(first)).count();
+        groups.push(&rest[..n]);
+        rest = &rest[n..];
     }
-    let dropped = parts.iter().map(|p| p.index.len()).sum::<usize>() - kept.len();
-    let curves = mnemonics
-        .into_iter()
-        .map(|(mnemonic, unit)| {
-            let per_part: Vec<Option<&LogCurve>> =
-                parts.iter().map(|p| p.curve(&mnemonic)).collect();
-            let values = kept
-                .iter()
-                .map(|&(p, r)| per_part[p].map_or(f64::NAN, |c| c.values[r]))
-                .collect();
-            LogCurve {
-                mnemonic,
-                unit,
-                values,
+    let dropped = order.len() - groups.len();
+    let mut curves = Vec::with_capacity(mnemonics.len());
+    for (mnemonic, unit) in mnemonics {
+        let per_part: Vec<Option<&LogCurve>> = parts.iter().map(|p| p.curve(&mnemonic)).collect();
+        let value = |&(p, r): &(usize, usize)| per_part[p].map_or(f64::NAN, |c| c.values[r]);
+        let mut values = Vec::with_capacity(groups.len());
+        for group in &groups {
+            let readings: Vec<&(usize, usize)> =
+                group.iter().filter(|row| !value(row).is_nan()).collect();
+            if let Some(b) = readings.iter().find(|row| value(row) != value(readings[0])) {
+                let a = readings[0];
+                let place = |&(p, r): &(usize, usize)| format!("{}:{}", files[p], parts[p].row_origin[r].1);
+                return Err(WitsmlError::File {
+                    file: files.join(", "),
+                    message: format!(
+                        "log `{}`: the rows at {} ({}) give curve {mnemonic} as {} at {} and {} at {}; which is right is not known: remove one of the rows",
+                        head.name,
+                        index_text(head.index_kind, at(a)),
+                        head.index_mnemonic,
+                        value(a),
+                        place(a),
+                        value(b),
+                        place(b)
+                    ),
+                });
             }
-        })
-        .collect();
+            values.push(readings.first().map_or(f64::NAN, |row| value(row)));
+        }
+        curves.push(LogCurve {
+            mnemonic,
+            unit,
+            values,
+        });
+    }
+    let kept: Vec<(usize, usize)> = groups.iter().map(|g| g[0]).collect();
     Ok(WitsmlLog {
         files,
         uid: head.uid.clone(),
@@ -418,5 +501,6 @@ fn join_group(mut parts: Vec<WitsmlLog>) -> Result<WitsmlLog, WitsmlError> {
             .map(|&(p, r)| (p, parts[p].row_origin[r].1))
             .collect(),
         repeated_rows_dropped: dropped,
+        warnings: parts.iter().flat_map(|p| p.warnings.iter().cloned()).collect(),
     })
 }

@@ -37,6 +37,8 @@ pub struct TripLog {
     row_lines: Vec<u64>,
     /// Rows repeated at part boundaries, dropped when the parts were joined.
     pub repeated_rows_dropped: usize,
+    /// The log's warnings ([`WitsmlLog::warnings`]).
+    pub warnings: Vec<String>,
 }
 
 impl TripLog {
@@ -68,6 +70,7 @@ impl TripLog {
                     .iter()
                     .map(|s| s.samples.len())
                     .sum::<usize>(),
+            warnings: self.warnings.clone(),
         }
     }
 }
@@ -105,6 +108,24 @@ pub fn trip_log(log: &WitsmlLog, options: TripOptions) -> Result<TripLog, Witsml
     let (depth_name, depth) = log
         .curve_si(&BIT_DEPTH_CURVES, UomQuantity::Length)?
         .ok_or_else(|| missing(log, "bit-depth", &BIT_DEPTH_CURVES))?;
+    for (role, name, values) in [("hook-load", &hook_name, &hook), ("bit-depth", &depth_name, &depth)] {
+        if !values.iter().any(|v| v.is_finite()) {
+            return Err(WitsmlError::File {
+                file,
+                message: format!(
+                    "log `{}`: its {role} curve {name} has no reading on any of its {} rows (every value null, empty or NaN); curves with readings: {}",
+                    log.name,
+                    values.len(),
+                    log.curves
+                        .iter()
+                        .filter(|c| c.values.iter().any(|v| v.is_finite()))
+                        .map(|c| c.mnemonic.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            });
+        }
+    }
     let flow = log.curve_si(&["FLOWIN", "TFLO"], UomQuantity::FlowRate)?;
     let rotary = log.curve_si(&["SURF_RPM", "RPM"], UomQuantity::Frequency)?;
     let slips = log.curve("INSLIPS_STATUS").map(|c| c.values.clone());
@@ -148,6 +169,7 @@ pub fn trip_log(log: &WitsmlLog, options: TripOptions) -> Result<TripLog, Witsml
         segmentation,
         row_lines: log.row_origin.iter().map(|&(_, l)| u64::from(l)).collect(),
         repeated_rows_dropped: log.repeated_rows_dropped,
+        warnings: log.warnings.clone(),
     })
 }
 
@@ -178,6 +200,7 @@ pub fn measured_log(log: &WitsmlLog) -> Result<MeasuredLog, WitsmlError> {
                 format: LogFormat::Witsml,
                 skipped_rows: log.index.len() - points.len(),
                 points,
+                warnings: log.warnings.clone(),
             })
         }
     }

@@ -106,7 +106,10 @@ fn station_error(stations: &[TrajectoryStation], k: usize, e: SurveyError) -> Wi
         ),
         SurveyError::InclinationOutOfRange {
             inclination_deg, ..
-        } => format!("at MD {md:.2} m: incl {inclination_deg}° is outside 0 to 180°"),
+        } => format!(
+            "at MD {md:.2} m: incl {}° is outside 0 to 180°",
+            (inclination_deg * 1e6).round() / 1e6
+        ),
         SurveyError::Reversal { dogleg_deg, .. } => format!(
             "at MD {md:.2} m: the dogleg from {} is {dogleg_deg:.1}°, a reversal: no minimum-curvature arc joins the two stations",
             before()

@@ -47,7 +47,7 @@ pub fn run(args: TripArgs) -> Result<()> {
     let all = &trips.segmentation.segments;
     let chosen = choose_segments(all, args.segments)?;
     console.line(format!(
-        "{} ({} rows, {} repeated part-boundary rows dropped): {} trip segment(s); empty-hook reading {}",
+        "{} ({} rows, {} repeated rows of the same time and values merged): {} trip segment(s); empty-hook reading {}",
         trips.source,
         trips.segmentation.rows,
         trips.repeated_rows_dropped,
@@ -83,7 +83,8 @@ pub fn run(args: TripArgs) -> Result<()> {
         &trips_page::segment_rows(&cal),
     ));
     console.line(format!("{} soft-string solves", cal.model_solves));
-    let page = trips_page::calibration_page(&cal, args.scenario, &trips, chosen.len())?;
+    let mut page = trips_page::calibration_page(&cal, args.scenario, &trips, chosen.len())?;
+    common::record_log_warnings(&console, &trips.warnings, &mut page.json);
     finish_outputs(args.targets, &page.files, &console, &page.json)
 }
 
