@@ -124,6 +124,8 @@ pub fn run(args: PlanArgs) -> Result<()> {
         })?,
         None => scenario.plan.objective,
     };
+    let measured_files: Vec<&std::path::Path> = args.measured.iter().map(PathBuf::as_path).collect();
+    let targets = args.output.targets(&scenario, &measured_files)?;
     let depths = bit_depths(&scenario, request).map_err(|e| {
         // The flag where the flag gave the value (and for a clash of two flags), else the
         // `[plan]` key of the scenario file.
@@ -136,14 +138,25 @@ pub fn run(args: PlanArgs) -> Result<()> {
         };
         match flag {
             Some(flag) => usage(format!("{flag}: {}", e.message)),
-            None => usage(format!("{}: {e}", args.scenario.display())),
+            // The scenario's `[plan]` key, at its line where the file sets it.
+            None => {
+                let line = std::fs::read_to_string(&args.scenario)
+                    .ok()
+                    .and_then(|text| hotadvisor::scenario::line_of(&text, &e.input.to_string()));
+                match line {
+                    Some(line) => usage(format!("{}:{line}: {e}", args.scenario.display())),
+                    None => usage(format!("{}: {e}", args.scenario.display())),
+                }
+            }
         }
     })?;
     let (from, to) = (depths[0], depths[depths.len() - 1]);
+    let mut log_warnings = Vec::new();
     let measured: Vec<(f64, f64)> = if args.measured.is_empty() {
         Vec::new()
     } else {
         let log = read_measured_files(&args.measured).map_err(|e| anyhow!("{e}"))?;
+        log_warnings.clone_from(&log.warnings);
         let inside: Vec<(f64, f64)> = log
             .points
             .iter()
@@ -212,10 +225,10 @@ pub fn run(args: PlanArgs) -> Result<()> {
             console.line(text_table(&plan_page::PER_DEPTH_HEADERS, &plan_page::per_depth_rows(best)));
         }
     }
-    let page = plan_page::plan_page(&scenario, &plan, &measured)?;
-    let dir = args
-        .output
-        .commit(&page.files, &scenario, "plan.html", &console, || page.json)?;
+    let mut page = plan_page::plan_page(&scenario, &plan, &measured)?;
+    common::record_log_warnings(&console, &log_warnings, &mut page.json);
+    targets.commit(&page.files, "plan.html", &console, || page.json)?;
+    let dir = targets.dir();
     if plan.interrupted {
         return Err(Exit::interrupted(format!(
             "the best placement so far is in {}",
