@@ -212,10 +212,10 @@ fn coulomb_mean_friction_under_vibration_follows_the_arcsine_law() {
     }
 }
 
-/// MODEL.md Section 6 (v4): in the empirical zone the mean force follows the sign of the
-/// node's mean velocity over the last whole period, so a node driven at `vs + va·cos ωt`
-/// feels a cycle-mean friction of μdf(ξ)·N for any ξ = va/vs, also far above the ξ ≈ 6.4 where
-/// a low-passed velocity would change sign within each cycle. Both steppers.
+/// MODEL.md Section 6 (v5): in the empirical zone the mean force opposes the commanded
+/// sliding direction sgn(vs), fixed for the run, so a node driven at `vs + va·cos ωt` feels a
+/// cycle-mean friction of μdf(ξ)·N for any ξ = va/vs, also far above the ξ ≈ 6.4 where a
+/// low-passed velocity would change sign within each cycle. Both steppers.
 #[test]
 fn empirical_zone_cycle_mean_friction_is_the_lab_mean_for_any_velocity_ratio() {
     let (vs, friction, f) = (0.01, 25.0, 10.0);
@@ -240,6 +240,62 @@ fn empirical_zone_cycle_mean_friction_is_the_lab_mean_for_any_velocity_ratio() {
             );
         }
     }
+}
+
+/// MODEL.md Section 6 (v5): with no slide the empirical law has no direction, so the run is
+/// refused with that reason (both steppers), before any step.
+#[test]
+fn empirical_zone_without_a_slide_is_refused() {
+    let model = driven_node(0.0, 25.0);
+    let scenario = well_xx1();
+    let spec = driven_node_run(&scenario, FrictionScheme::DrEmpirical, (1.0, 0.5), (0.0, 0.0, 10.0));
+    for stepper in [Stepper::Fast, Stepper::Reference] {
+        let error = run(&model, &spec, stepper).unwrap_err();
+        assert!(
+            matches!(error, DynamicsError::EmpiricalWithoutSlide { .. }),
+            "{error}"
+        );
+        assert!(error.to_string().contains("sgn(vs)"), "{error}");
+    }
+}
+
+/// MODEL.md Section 6 (v5), on the reference well's base case (20 kN, 15 Hz, 400 m): in the
+/// settled run every empirical-zone node's mean friction points uphole (negative, the string
+/// sliding downhole) and carries the lab mean μdf(ξ)·N to within 2 % (the damping term
+/// `ceq·(v − v̄)` averages out; under v4 a block 414–838 m above the bit carried 1/3 of it).
+#[test]
+fn settled_empirical_zone_never_pushes_downhole() {
+    let mut scenario = well_xx1();
+    scenario.friction.scheme = FrictionScheme::DrEmpirical;
+    let mesh = scenario.mesh_with_hot_at(400.0).unwrap();
+    let state = scenario.sliding_state(&mesh);
+    let model = DynamicModel::new(
+        &mesh,
+        &state,
+        scenario.operation.wob_n,
+        scenario.sliding_velocity_m_per_s(),
+    );
+    let spec = driven_run(&scenario, (25.0, 5.0), (20e3, 15.0), FrictionScheme::DrEmpirical, BitMode::Rock);
+    let raw = run(&model, &spec, Stepper::Fast).unwrap();
+    let vs = model.sliding_velocity_m_per_s;
+    let sliding_mu = spec.friction.dieterich_ruina.mu(vs);
+    let mut zone_nodes = 0;
+    let mut worst: f64 = 0.0;
+    for j in 1..model.nodes() {
+        let xi = raw.mean_va_m_per_s[j] / vs;
+        if xi < 1.5 {
+            continue;
+        }
+        zone_nodes += 1;
+        let friction = raw.mean_friction_n[j];
+        let lab = spec.friction.empirical.mean_coefficient(xi, sliding_mu) / sliding_mu
+            * model.node_sliding_friction_n[j];
+        assert!(friction < 0.0, "node {j} ({:.0} m MD), ξ {xi:.1}: mean friction {friction} N points downhole", model.node_md_m[j]);
+        worst = worst.max((-friction / lab - 1.0).abs());
+    }
+    println!("{zone_nodes} zone nodes, worst |mean friction / μdf·N − 1| = {worst:.4}");
+    assert!(zone_nodes > 20, "only {zone_nodes} zone nodes");
+    assert!(worst < 0.02, "worst departure from μdf·N {worst:.4}");
 }
 
 #[test]

@@ -127,3 +127,16 @@ fn zero_frequency_and_mud_heavier_than_steel() {
     let e = error_replacing("mud_density = 1200", "mud_density = 9000");
     assert_mentions(&e, &["fluid.mud_density", "float"]);
 }
+
+/// MODEL.md Section 6 (v5): the empirical zone's mean force opposes the commanded sliding
+/// direction, so `dr+empirical` without a slide is refused with that reason.
+#[test]
+fn empirical_scheme_without_a_slide_is_refused_with_the_reason() {
+    let text = reference_text()
+        .replacen("rop = \"12 m/h\"", "rop = \"0 m/h\"", 1)
+        .replacen("scheme = \"dr+dahl\"", "scheme = \"dr+empirical\"", 1);
+    assert_mentions(
+        &error_of(&text),
+        &["bad.toml", "operation.rop", "greater than zero", "dr+empirical", "commanded sliding direction"],
+    );
+}

@@ -47,6 +47,11 @@ impl<'m> RunConstants<'m> {
         spec_check(spec)?;
         let n = model.bit_node();
         let vs = model.sliding_velocity_m_per_s;
+        if spec.friction.scheme == FrictionScheme::DrEmpirical && !(vs != 0.0 && vs.is_finite()) {
+            return Err(DynamicsError::EmpiricalWithoutSlide {
+                sliding_velocity_m_per_s: vs,
+            });
+        }
         let f = &spec.friction;
         // μs: the sliding coefficient the statics used (the node capacities carry it).
         let sliding_mu = f.sliding_mu(vs);

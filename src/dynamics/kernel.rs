@@ -48,8 +48,9 @@ pub(crate) struct NodeVars {
 
 /// Vibrating-zone coefficients of the empirical law, refreshed each period.
 pub(crate) struct EmpiricalZone {
-    /// Signed mean friction force `−μdf·N·sgn(v̄T)` (N), v̄T the node's mean velocity over the
-    /// last complete period, held over the next one (MODEL.md Section 6, v4).
+    /// Signed mean friction force `−μdf·N·sgn(vs)` (N): its size from the node's ξ over the
+    /// last complete period, its direction the commanded slide's, fixed for the run (MODEL.md
+    /// Section 6, v5).
     pub mean_force: Vec<f64>,
     /// Equivalent damping ceq (N·s/m).
     pub ceq: Vec<f64>,
@@ -399,8 +400,9 @@ impl Kernels<'_> {
     }
 
     fused_law! {
-        /// Empirical zone: mean force `−μdf·N·sgn(v̄T)` (v̄T held from the last period) plus
-        /// implicit equivalent damping `−ceq·(v − v̄)` (MODEL.md Section 6 v4, `dr+empirical`).
+        /// Empirical zone: mean force `−μdf·N·sgn(vs)` (size refreshed each period, direction
+        /// fixed for the run) plus implicit equivalent damping `−ceq·(v − v̄)` (MODEL.md
+        /// Section 6 v5, `dr+empirical`).
         pub fn empirical<const ACC: bool>(k, r, lo, hi, s)
         [
             mean_force: &[f64] = &k.emp.mean_force[lo..hi],

@@ -93,6 +93,13 @@ pub enum DynamicsError {
         /// Velocity (m/s).
         velocity_m_per_s: f64,
     },
+    /// `dr+empirical` without a slide: its mean force opposes the commanded sliding direction
+    /// `sgn(vs)` (MODEL.md Section 6, v5), and at vs = 0 there is none.
+    #[error("the dr+empirical scheme needs a slide: its mean force opposes the commanded sliding direction sgn(vs) (MODEL.md Section 6, v5), and the sliding velocity is {sliding_velocity_m_per_s} m/s, so the law has no direction; give a ROP or choose another scheme")]
+    EmpiricalWithoutSlide {
+        /// The model's sliding velocity vs (m/s).
+        sliding_velocity_m_per_s: f64,
+    },
     /// A run input out of range.
     #[error("{what}, found {value}")]
     BadInput {

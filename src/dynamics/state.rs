@@ -18,9 +18,6 @@ pub(crate) struct Zone {
     /// Velocity at the end of the previous period (m/s): its change over the period is the
     /// trend the lock-in removes.
     period_start_v: Vec<f64>,
-    /// Displacement at the start of the current period (m): its change over the period is
-    /// the DC term of the lock-in window, the empirical zone's mean-force direction.
-    period_start_u: Vec<f64>,
 }
 
 /// The state of one run.
@@ -73,7 +70,6 @@ impl RunState {
                 runs: vec![(1, n + 1, false)],
                 period_va_m_per_s: vec![0.0; nodes],
                 period_start_v: vec![vs; nodes],
-                period_start_u: model.initial_displacement_m.clone(),
             },
             step_index: 0,
             period: 0,
@@ -152,8 +148,6 @@ impl RunState {
                 c.lock_in
                     .amplitude(x.lock_re[j], x.lock_im[j], x.v[j] - zone.period_start_v[j]);
             zone.period_start_v[j] = x.v[j];
-            let period_mean_v = (x.u[j] - zone.period_start_u[j]) * c.spec.frequency_hz;
-            zone.period_start_u[j] = x.u[j];
             zone.period_va_m_per_s[j] = va;
             x.lock_re[j] = 0.0;
             x.lock_im[j] = 0.0;
@@ -180,7 +174,7 @@ impl RunState {
             self.zone.inside[j] = inside;
             zone_count += inside as u32;
             if inside && scheme == FrictionScheme::DrEmpirical {
-                self.set_empirical_coefficients(c, j, va, period_mean_v);
+                self.set_empirical_coefficients(c, j, va);
             }
         }
         if zonal {
@@ -202,22 +196,17 @@ impl RunState {
     }
 
     /// Mean force and equivalent damping of an empirical-zone node for the next period
-    /// (MODEL.md Section 6): the mean force opposes `period_mean_v`, the node's mean velocity
-    /// over the period just ended (v4; at zone entry, the period that put it in the zone).
-    fn set_empirical_coefficients(
-        &mut self,
-        c: &RunConstants,
-        j: usize,
-        va: f64,
-        period_mean_v: f64,
-    ) {
+    /// (MODEL.md Section 6, "Direction of the mean force", v5): the mean force
+    /// `−μdf(ξ)·N·sgn(vs)` opposes the commanded sliding direction, fixed for the run (the
+    /// run refuses vs = 0, see [`super::constants`]); only its size follows the node's ξ.
+    fn set_empirical_coefficients(&mut self, c: &RunConstants, j: usize, va: f64) {
         let vs = c.model.sliding_velocity_m_per_s;
         let xi = va / vs;
         let cap = c.model.node_sliding_friction_n[j];
         let mu_df = c.spec.friction.empirical.mean_coefficient(xi, c.sliding_mu);
         let ceq = 4.0 * cap * (1.0 - 1.0 / (xi * xi)).max(0.0).sqrt() / (PI * va);
         let a = c.nodes.dt_over_m[j] * ceq;
-        self.emp.mean_force[j] = -(cap * mu_df / c.sliding_mu).copysign(period_mean_v);
+        self.emp.mean_force[j] = -(cap * mu_df / c.sliding_mu).copysign(vs);
         self.emp.ceq[j] = ceq;
         self.emp.ceq_dt_over_m[j] = a;
         self.emp.inv_one_plus[j] = 1.0 / (1.0 + a);

@@ -323,7 +323,7 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         )?,
     };
     let (mut sections, rest_index) = sections_of(&ctx, &raw.string, fluid.mud_density_kg_per_m3)?;
-    let operation = operation_of(&ctx, &raw.operation, &mut sections, rest_index, &survey)?;
+    let operation = operation_of(&ctx, &raw.operation, &mut sections, rest_index, &survey, friction.scheme)?;
     let hot = hot_of(&ctx, &raw.hot, &mut sections)?;
     let dynamics = dynamics_of(&ctx, &raw.dynamics)?;
     let string_length: f64 = sections.iter().map(|s| s.length_m).sum();
@@ -749,6 +749,7 @@ fn operation_of(
     sections: &mut [Section],
     rest: Option<usize>,
     survey: &Survey,
+    scheme: FrictionScheme,
 ) -> Result<Operation> {
     let listed: f64 = sections.iter().map(|s| s.length_m).sum();
     let bit_md_m = match (&t.bit_md, rest) {
@@ -800,7 +801,11 @@ fn operation_of(
         "operation.rop",
         &t.rop,
         Dimension::Speed,
-        "ROP (the sliding velocity)",
+        if scheme == FrictionScheme::DrEmpirical {
+            "ROP (the sliding velocity; under dr+empirical the vibrating zone's mean force opposes the commanded sliding direction, MODEL.md Section 6 v5, so without a slide the scheme has no direction)"
+        } else {
+            "ROP (the sliding velocity)"
+        },
     )?;
     if rop > 1.0 {
         return Err(ctx.err("operation.rop", format!("ROP {rop:.3} m/s ({:.0} m/h) is not a drilling rate; a bare number is in m/s, so write e.g. \"12 m/h\"", rop * 3600.0)));
