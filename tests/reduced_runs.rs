@@ -4,8 +4,9 @@
 //! runs"); the issue's target, 0.5 pp and 5 % at 10× cheaper, is met for `dr+dahl` by the
 //! force-bit default on DR and propagation but at 3.3× cheaper, and by the rock-bit default
 //! at 10× cheaper except one point where the zone edge breathes (its 4 s windows of the
-//! 120 s run itself spread ±10 %). `dr+empirical` (MODEL.md v4 mean-force direction) meets
-//! 0.5 pp and 5 % at 5× (rock) and 1.5× (force: a slow limit cycle).
+//! 120 s run itself spread ±10 %). `dr+empirical` (MODEL.md v5: the mean force opposes
+//! sgn(vs)) meets 0.5 pp and 5 % at 5× (rock, 20 s + 4 s: 0.23 pp, 0.9 %) and 1.2× (force,
+//! 80 s + 20 s: 0.31 pp, 2.8 %; 70 s + 10 s, the v4 default, misses at 1.10 pp).
 
 mod common;
 
@@ -112,5 +113,5 @@ fn force_bit_reduced_run_meets_half_a_point_and_five_percent() {
 #[test]
 fn empirical_zone_reduced_runs_meet_half_a_point_and_five_percent() {
     assert_half_a_point_and_five_percent(FrictionScheme::DrEmpirical, BitMode::Rock, 5.0);
-    assert_half_a_point_and_five_percent(FrictionScheme::DrEmpirical, BitMode::Force, 1.5);
+    assert_half_a_point_and_five_percent(FrictionScheme::DrEmpirical, BitMode::Force, 1.2);
 }

@@ -49,7 +49,7 @@ impl ReducedRun {
     pub fn default_for(scheme: FrictionScheme, bit: BitMode) -> ReducedRun {
         let (settle_s, averaging_s) = match (scheme, bit) {
             (FrictionScheme::DrEmpirical, BitMode::Rock) => (20.0, 4.0),
-            (FrictionScheme::DrEmpirical, BitMode::Force) => (70.0, 10.0),
+            (FrictionScheme::DrEmpirical, BitMode::Force) => (80.0, 20.0),
             (_, BitMode::Rock) => (8.0, 4.0),
             (_, BitMode::Force) => (30.0, 6.0),
         };
