@@ -22,10 +22,19 @@ pub struct Wellbore {
     pub casings: Vec<Casing>,
     /// Open-hole diameter below the deepest shoe (m).
     pub open_hole_diameter_m: f64,
-    /// Coulomb friction factor inside casing (dimensionless).
+    /// Coulomb friction factor inside casing (dimensionless): the scenario's
+    /// `friction_factor_cased`, else `coulomb_mu`.
     pub friction_factor_cased: f64,
-    /// Coulomb friction factor in open hole (dimensionless).
+    /// Coulomb friction factor in open hole (dimensionless): the scenario's
+    /// `friction_factor_open_hole`, else `coulomb_mu`.
     pub friction_factor_open_hole: f64,
+    /// Whether the scenario gives `friction_factor_cased` (a field factor every scheme uses,
+    /// MODEL.md Section 6 v5) or it is the default.
+    #[serde(skip)]
+    pub friction_factor_cased_given: bool,
+    /// Whether the scenario gives `friction_factor_open_hole`.
+    #[serde(skip)]
+    pub friction_factor_open_hole_given: bool,
 }
 
 impl Wellbore {
@@ -55,6 +64,11 @@ impl Wellbore {
         } else {
             self.friction_factor_open_hole
         }
+    }
+
+    /// Every casing shoe (m MD), where the mesh splits its elements (MODEL.md Section 6 v5).
+    pub fn shoe_md_m(&self) -> Vec<f64> {
+        self.casings.iter().map(|c| c.shoe_md_m).collect()
     }
 
     /// Depth of the deepest casing shoe (m MD), 0 when there is no casing.

@@ -48,6 +48,8 @@ fn open_hole(diameter_m: f64, mu: f64) -> Wellbore {
         open_hole_diameter_m: diameter_m,
         friction_factor_cased: mu,
         friction_factor_open_hole: mu,
+        friction_factor_cased_given: true,
+        friction_factor_open_hole_given: true,
     }
 }
 

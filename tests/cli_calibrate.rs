@@ -208,3 +208,62 @@ fn validate_end_to_end() {
         &["unknown friction scheme `bogus`"],
     );
 }
+
+/// MODEL.md Section 6 (v5): the fragment `calibrate friction-factor` writes, merged into the
+/// scenario, reaches the HOT advice under the default `dr+dahl` (before v5 only `coulomb`
+/// read the factors): the no-HOT drag scales with the fitted factor over μDR(vs) and the
+/// advised setting's DR moves.
+#[test]
+fn calibrated_fragment_merged_into_the_scenario_moves_the_hot_advice() {
+    use hotadvisor::analysis::{evaluate, HotSetting};
+    use hotadvisor::dynamics::RunSpec;
+    let dir = tempfile::tempdir().unwrap();
+    let log = synthetic_log(dir.path(), 0.32);
+    let args = ["calibrate", "friction-factor", WELL_XX1_TOML, "--measured", &log, "--operation", "slackoff"];
+    json_run(dir.path(), &args);
+    let fragment_path = dir.path().join("reports/well-xx1/calibrate-friction-factor.toml");
+    let fragment: toml::Table =
+        toml::from_str(&std::fs::read_to_string(&fragment_path).unwrap()).unwrap();
+    let base_text = std::fs::read_to_string(repo(WELL_XX1_TOML)).unwrap();
+    let mut merged: toml::Table = toml::from_str(&base_text).unwrap();
+    for (table, keys) in &fragment {
+        let into = merged[table].as_table_mut().unwrap();
+        for (key, value) in keys.as_table().unwrap() {
+            into.insert(key.clone(), value.clone());
+        }
+    }
+    let merged_text = toml::to_string(&merged).unwrap();
+    let base = common::well_xx1();
+    let calibrated = hotadvisor::scenario::Scenario::from_text(&merged_text, &repo("scenarios/merged.toml"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let open = calibrated.field_factor(false);
+    assert!((open.mu - 0.32).abs() < 1e-3, "{open:?}");
+    assert_eq!(open.source, hotadvisor::analysis::FactorSource::ScenarioKey);
+    let setting = HotSetting {
+        amplitude_n: 20e3,
+        frequency_hz: 15.0,
+        placement_m: 400.0,
+    };
+    let run = |s: &hotadvisor::scenario::Scenario| evaluate(s, setting, &RunSpec::reduced(s)).unwrap();
+    let (before, after) = (run(&base), run(&calibrated));
+    let drag_ratio = after.drag_without_hot_n / before.drag_without_hot_n;
+    let mu_ratio = open.mu / base.sliding_mu();
+    println!(
+        "no-HOT drag {:.1} → {:.1} kN (×{drag_ratio:.4}, μf/μDR(vs) = {mu_ratio:.4}); DR {:.2} % → {:.2} %; static hook load {:.1} → {:.1} kN",
+        before.drag_without_hot_n / 1e3,
+        after.drag_without_hot_n / 1e3,
+        100.0 * before.drag_reduction,
+        100.0 * after.drag_reduction,
+        before.hook_load_static_n / 1e3,
+        after.hook_load_static_n / 1e3
+    );
+    // The drag scales with μf (to 2 %: Fn itself moves a little with the friction-carried
+    // tension in the builds).
+    assert!((drag_ratio / mu_ratio - 1.0).abs() < 0.02, "drag ×{drag_ratio}, μ ×{mu_ratio}");
+    assert!(
+        (after.drag_reduction - before.drag_reduction).abs() > 0.005,
+        "DR {} → {}",
+        before.drag_reduction,
+        after.drag_reduction
+    );
+}

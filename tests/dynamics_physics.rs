@@ -156,6 +156,7 @@ fn driven_node(vs: f64, friction_n: f64) -> DynamicModel {
         element_stiffness_n_per_m: vec![k, 0.0],
         node_axial_weight_n: vec![0.0, 0.0],
         node_normal_force_n: vec![0.0, friction_n / 0.25],
+        node_dr_normal_force_n: vec![0.0, friction_n / 0.25],
         node_sliding_friction_n: vec![0.0, friction_n],
         initial_displacement_m: vec![0.0, -friction_n / k],
         hot_upper_node: 1,
@@ -267,14 +268,7 @@ fn empirical_zone_without_a_slide_is_refused() {
 fn settled_empirical_zone_never_pushes_downhole() {
     let mut scenario = well_xx1();
     scenario.friction.scheme = FrictionScheme::DrEmpirical;
-    let mesh = scenario.mesh_with_hot_at(400.0).unwrap();
-    let state = scenario.sliding_state(&mesh);
-    let model = DynamicModel::new(
-        &mesh,
-        &state,
-        scenario.operation.wob_n,
-        scenario.sliding_velocity_m_per_s(),
-    );
+    let (_, model) = hotadvisor::analysis::model_at(&scenario, 400.0).unwrap();
     let spec = driven_run(&scenario, (25.0, 5.0), (20e3, 15.0), FrictionScheme::DrEmpirical, BitMode::Rock);
     let raw = run(&model, &spec, Stepper::Fast).unwrap();
     let vs = model.sliding_velocity_m_per_s;

@@ -55,12 +55,9 @@ pub fn model_at(
 
 /// The dynamic model of `mesh` frozen on the static sliding `state` (MODEL.md Section 5).
 fn frozen_model(scenario: &Scenario, mesh: &Mesh, state: &StaticState) -> DynamicModel {
-    DynamicModel::new(
-        mesh,
-        state,
-        scenario.operation.wob_n,
-        scenario.sliding_velocity_m_per_s(),
-    )
+    let vs = scenario.sliding_velocity_m_per_s();
+    DynamicModel::new(mesh, state, scenario.operation.wob_n, vs)
+        .scaled_to_field_factors(state, scenario.friction.dieterich_ruina.mu(vs))
 }
 
 /// Simulate `setting` on `scenario` with the run length and friction of `spec`. The sliding

@@ -11,21 +11,101 @@ use crate::dynamics::FrictionScheme;
 use crate::scenario::{BucklingMode, Scenario};
 use crate::statics::{self, StaticState, TripMode};
 use crate::string::{place_hot, Mesh, MeshError, Section};
+use serde::Serialize;
+
+/// Where an interval's field friction factor comes from (MODEL.md Section 6 v5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FactorSource {
+    /// The scenario's key (`wellbore.friction_factor_cased` / `…_open_hole`).
+    ScenarioKey,
+    /// Not given, D-R based scheme: the D-R steady state at the sliding velocity, `μDR(vs)`
+    /// (scale s = 1, the lab laws as fitted).
+    DrAtSlidingVelocity,
+    /// Not given, `coulomb` scheme: `friction.coulomb_mu`.
+    CoulombMu,
+}
+
+/// The field friction factor μf of one interval (cased or open hole) and its source.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FieldFactor {
+    /// `"cased"` or `"open hole"`.
+    pub interval: &'static str,
+    /// The factor μf (dimensionless).
+    pub mu: f64,
+    /// Where it came from.
+    pub source: FactorSource,
+    /// The scenario key that sets it.
+    pub key: &'static str,
+}
+
+impl FieldFactor {
+    /// One phrase for consoles: `open hole μ 0.2432 (default: μDR(vs) at 3.33 mm/s)`.
+    pub fn describe(&self, sliding_velocity_m_per_s: f64) -> String {
+        let from = match self.source {
+            FactorSource::ScenarioKey => self.key.to_string(),
+            FactorSource::DrAtSlidingVelocity => format!(
+                "default: μDR(vs) at {:.2} mm/s; set {} to scale the lab laws",
+                sliding_velocity_m_per_s * 1e3,
+                self.key
+            ),
+            FactorSource::CoulombMu => "default: friction.coulomb_mu".to_string(),
+        };
+        format!("{} μ {:.4} ({from})", self.interval, self.mu)
+    }
+}
 
 impl Scenario {
-    /// The sliding coefficient μs (MODEL.md Section 6): the D-R steady state at vs for the
-    /// D-R based schemes, the Coulomb μ for `coulomb`.
+    /// The sliding coefficient μs of the lab law (MODEL.md Section 6): the D-R steady state at
+    /// vs for the D-R based schemes, the Coulomb μ for `coulomb`. The field factors scale the
+    /// laws from it (`s = μf/μDR(vs)`, see [`Scenario::field_factor`]).
     pub fn sliding_mu(&self) -> f64 {
         self.friction.sliding_mu(self.sliding_velocity_m_per_s())
     }
 
-    /// Friction coefficient per element for the static state: the wellbore's cased/open-hole
-    /// Coulomb factors for `coulomb`, μs everywhere for the D-R based schemes.
+    /// The field friction factor of the cased (`true`) or open-hole interval under the
+    /// scenario's scheme (MODEL.md Section 6 v5): the scenario's key where given, else
+    /// `μDR(vs)` under the D-R based schemes and `coulomb_mu` under `coulomb`, each interval
+    /// on its own.
+    pub fn field_factor(&self, cased: bool) -> FieldFactor {
+        let w = &self.wellbore;
+        let (interval, key, given, value) = if cased {
+            ("cased", "wellbore.friction_factor_cased", w.friction_factor_cased_given, w.friction_factor_cased)
+        } else {
+            ("open hole", "wellbore.friction_factor_open_hole", w.friction_factor_open_hole_given, w.friction_factor_open_hole)
+        };
+        let (mu, source) = match (given, self.friction.scheme) {
+            (true, _) => (value, FactorSource::ScenarioKey),
+            (false, FrictionScheme::Coulomb) => (self.friction.coulomb_mu, FactorSource::CoulombMu),
+            (false, _) => (self.sliding_mu(), FactorSource::DrAtSlidingVelocity),
+        };
+        FieldFactor { interval, mu, source, key }
+    }
+
+    /// The factors of both intervals, cased first (for reports).
+    pub fn field_factors(&self) -> [FieldFactor; 2] {
+        [self.field_factor(true), self.field_factor(false)]
+    }
+
+    /// The field factors as one console line: `friction factors: cased μ … (…); open hole μ … (…)`.
+    pub fn field_factor_line(&self) -> String {
+        let vs = self.sliding_velocity_m_per_s();
+        let [cased, open] = self.field_factors();
+        format!("friction factors: {}; {}", cased.describe(vs), open.describe(vs))
+    }
+
+    /// Friction coefficient per element for every static operation and the state the
+    /// dynamics start from: the field factor μf of the element's interval, cased or open hole
+    /// (MODEL.md Section 6 v5; the mesh splits elements at the shoes, so each lies in one).
     pub fn element_mu(&self, mesh: &Mesh) -> Vec<f64> {
+        let [cased, open] = self.field_factors();
         (0..mesh.elements())
-            .map(|e| match self.friction.scheme {
-                FrictionScheme::Coulomb => self.wellbore.coulomb_mu_at(mesh.element_mid_md_m(e)),
-                _ => self.sliding_mu(),
+            .map(|e| {
+                if self.wellbore.is_cased_at(mesh.element_mid_md_m(e)) {
+                    cased.mu
+                } else {
+                    open.mu
+                }
             })
             .collect()
     }
@@ -40,12 +120,13 @@ impl Scenario {
     }
 
     /// Friction factor per element of a drag-chart line: `open_hole_mu` in the open hole, the
-    /// wellbore's cased factor held inside casing (MODEL.md Section 13).
+    /// cased field factor held inside casing (MODEL.md Sections 13 and 6 v5).
     pub fn line_mu(&self, mesh: &Mesh, open_hole_mu: f64) -> Vec<f64> {
+        let cased_mu = self.field_factor(true).mu;
         (0..mesh.elements())
             .map(|e| {
                 if self.wellbore.is_cased_at(mesh.element_mid_md_m(e)) {
-                    self.wellbore.friction_factor_cased
+                    cased_mu
                 } else {
                     open_hole_mu
                 }
@@ -111,14 +192,16 @@ impl Scenario {
             .ok()
     }
 
+    /// The mesh, split at every casing shoe (MODEL.md Section 6 v5).
     fn mesh_of(&self, sections: &[Section], bit_md_m: f64, h: f64) -> Result<Mesh, MeshError> {
-        Mesh::build(
+        Mesh::build_split_at(
             sections,
             bit_md_m,
             &self.survey,
             h,
             self.hot.stiffness_n_per_m,
             self.fluid.mud_density_kg_per_m3,
+            &self.wellbore.shoe_md_m(),
         )
     }
 

@@ -31,7 +31,7 @@ pub use buckling::{
     ScenarioBuckling,
 };
 pub use evaluate::{evaluate, model_at, with_origin, EvaluationError, HotSetting};
-pub use mesh::BitDepthOutOfRange;
+pub use mesh::{BitDepthOutOfRange, FactorSource, FieldFactor};
 pub use modes::{axial_chain, resonance_rule};
 pub use run_metrics::RunMetrics;
 pub use statics::{StaticAnalysis, StaticSummary};

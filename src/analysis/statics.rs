@@ -111,7 +111,8 @@ impl StaticAnalysis {
             torque_off_n_m: loads.torque_off_n_m,
             torque_on_n_m: loads.torque_on_n_m,
         };
-        let sliding_mu = scenario.sliding_mu();
+        // The onset curves use one factor along the string: the open hole's (MODEL.md 6 v5).
+        let sliding_mu = scenario.field_factor(false).mu;
         let buckling_onset = crate::buckling::drag_chart_onsets(
             &depths,
             sliding_mu,

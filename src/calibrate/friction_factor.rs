@@ -120,7 +120,8 @@ impl FrictionFactorFit {
             "one factor"
         };
         format!(
-            "# Coulomb friction factor ({mode}) fitted to {} measured hook loads ({}) from {}:\n\
+            "# Field friction factor ({mode}) fitted to {} measured hook loads ({}) from {}: every\n\
+             # friction scheme uses it (MODEL.md Section 6 v5).\n\
              # RMSE {}, MRE {}. Merge into the scenario's [wellbore] and [friction] tables.\n\
              [wellbore]\nfriction_factor_cased = {}\nfriction_factor_open_hole = {}\n\n\
              [friction]\ncoulomb_mu = {}\n",

@@ -74,6 +74,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         result.total_evaluations,
         result.wall_s
     ));
+    console.line(scenario.field_factor_line());
     if let Some((a, f)) = result.tool_curve_setting {
         console.line(format!("tool curve at the planned flow rate: amplitude {:.1} kN, frequency {:.2} Hz (placement searched)", a / 1e3, f));
     }

@@ -191,6 +191,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
         plan.runs,
         plan.wall_s
     ));
+    console.line(scenario.field_factor_line());
     console.line(format!(
         "H_min {:.1} kN ({}); slide limit without the HOT: {}",
         plan.h_min_n / 1e3,

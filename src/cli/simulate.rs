@@ -129,6 +129,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         (result.duration_s * 1e6).round() / 1e6,
         result.averaging_s
     ));
+    console.line(scenario.field_factor_line());
     let rows = simulate_page::summary_rows(&result);
     console.line(text_table(&["quantity", "value"], &rows));
     let page = simulate_page::simulate_page(&scenario, &result)?;

@@ -47,12 +47,12 @@ pub fn run(args: StaticArgs) -> Result<()> {
     let analysis = StaticAnalysis::compute(&scenario, &args.friction_factors)?;
     let s = &analysis.summary;
     console.line(format!(
-        "Static torque and drag: {} (soft string, {} nodes, friction scheme {}, sliding μ {:.4})",
+        "Static torque and drag: {} (soft string, {} nodes, friction scheme {})",
         scenario.name,
         s.nodes,
         scenario.friction.scheme,
-        scenario.sliding_mu()
     ));
+    console.line(scenario.field_factor_line());
     let rows = static_page::summary_rows(&analysis);
     console.line(text_table(&["quantity", "value"], &rows));
     for w in analysis.buckling.warnings() {

@@ -162,8 +162,8 @@ fn run_trips(
         anyhow::bail!("{}: no trip segment found in the log", trips.source);
     }
     let params = hotadvisor::calibrate::hook_load_fit::HookLoadParams {
-        mu_cased: scenario.wellbore.friction_factor_cased,
-        mu_open: scenario.wellbore.friction_factor_open_hole,
+        mu_cased: scenario.field_factor(true).mu,
+        mu_open: scenario.field_factor(false).mu,
         block_weight_n: scenario.operation.block_weight_n,
         efficiency_out: 1.0,
         efficiency_in: 1.0,

@@ -90,7 +90,7 @@ impl<'m> RunConstants<'m> {
             dahl_kt,
             normal_dt_over_m: m
                 .iter()
-                .zip(&model.node_normal_force_n)
+                .zip(&model.node_dr_normal_force_n)
                 .map(|(&mj, &nj)| dt / mj * nj)
                 .collect(),
         };

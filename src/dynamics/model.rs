@@ -19,9 +19,15 @@ pub struct DynamicModel {
     pub node_axial_weight_n: Vec<f64>,
     /// Frozen static normal force at each node `Nj` (N).
     pub node_normal_force_n: Vec<f64>,
-    /// Sliding friction at each node `Σ ½·μe·Fn,e` over adjacent elements (N): `μs·Nj` for
-    /// the D-R based schemes; with the cased/open-hole factors for `coulomb`.
+    /// Sliding friction at each node `Σ ½·μe·Fn,e` over adjacent elements (N), μe the field
+    /// factor μf of the element's interval (MODEL.md Section 6 v5; `μs·Nj` without factors).
+    /// Every law's level follows it: Coulomb and the zones' μs, Dahl's `Kt = s·μ0·N/δ0`, the
+    /// empirical `s·k`.
     pub node_sliding_friction_n: Vec<f64>,
+    /// Normal force the rate-dependent D-R law multiplies at each node, `Σ ½·s_e·Fn,e` with
+    /// `s_e = μf,e/μDR(vs)` (N), so the `dr` scheme's friction is `s·μDR(v)·N` (MODEL.md
+    /// Section 6 v5); equal to `node_normal_force_n` where no factor is given (s = 1).
+    pub node_dr_normal_force_n: Vec<f64>,
     /// Initial displacement reproducing the static tensions (m), MODEL.md Section 5.
     pub initial_displacement_m: Vec<f64>,
     /// Node at the HOT's upper end.
@@ -68,6 +74,7 @@ impl DynamicModel {
             element_stiffness_n_per_m: stiffness,
             node_axial_weight_n: mesh.node_axial_weight_n(),
             node_normal_force_n: state.node_normal_force_n.clone(),
+            node_dr_normal_force_n: state.node_normal_force_n.clone(),
             node_sliding_friction_n: sliding,
             initial_displacement_m: u,
             hot_upper_node: mesh.hot_upper_node(),
@@ -78,6 +85,21 @@ impl DynamicModel {
             static_hook_load_n: state.node_tension_n[0],
             static_element_tension_n: element_tension,
         }
+    }
+
+    /// The model with the D-R law scaled to the field factors the static `state` used
+    /// (MODEL.md Section 6 v5): `node_dr_normal_force_n = Σ ½·(μe/μDR(vs))·Fn,e`, with
+    /// `dr_sliding_mu` = μDR(vs). Where μe = μDR(vs) the scale is exactly 1.
+    pub fn scaled_to_field_factors(mut self, state: &StaticState, dr_sliding_mu: f64) -> Self {
+        let n = state.element_normal_force_n.len();
+        let mut normal = vec![0.0; n + 1];
+        for e in 0..n {
+            let half = 0.5 * (state.element_mu[e] / dr_sliding_mu) * state.element_normal_force_n[e];
+            normal[e] += half;
+            normal[e + 1] += half;
+        }
+        self.node_dr_normal_force_n = normal;
+        self
     }
 
     /// Number of nodes N+1.

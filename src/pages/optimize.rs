@@ -154,6 +154,7 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
         "tool_curve_setting": r.tool_curve_setting.map(|(a, f)| json!({"amplitude_N": a, "frequency_Hz": f})),
         "sensitivity": r.sensitivity,
         "convergence": r.convergence.iter().map(|v| if v.is_finite() { json!(v) } else { Value::Null }).collect::<Vec<_>>(),
+        "friction_factors": scenario.field_factors(),
         "provenance": provenance::provenance(scenario),
     })
 }

@@ -310,6 +310,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         "evaluations": plan.evaluations,
         "runs": plan.runs,
         "interrupted": plan.interrupted,
+        "friction_factors": scenario.field_factors(),
         "provenance": provenance::provenance(scenario),
     })
 }

@@ -53,6 +53,7 @@ pub fn simulate_json(scenario: &Scenario, r: &SimulationResult) -> Value {
         "nodes": r.nodes,
         "steps": r.steps,
         "warnings": r.warnings,
+        "friction_factors": scenario.field_factors(),
         "provenance": provenance::provenance(scenario),
     })
 }

@@ -37,6 +37,7 @@ pub fn static_json(scenario: &Scenario, analysis: &StaticAnalysis) -> serde_json
         "buckling_slackoff": analysis.buckling.slack_off,
         "buckling_warnings": analysis.buckling.warnings(),
         "hook_load_definition": "axial force at node 0 (the surface) plus the block weight",
+        "friction_factors": scenario.field_factors(),
         "provenance": provenance::provenance(scenario),
     })
 }

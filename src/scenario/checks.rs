@@ -599,6 +599,8 @@ fn wellbore_of(ctx: &Ctx, t: &file::WellboreTable, coulomb_mu: f64) -> Result<We
             t.friction_factor_open_hole.or(Some(coulomb_mu)),
             &FRICTION_FACTOR,
         )?,
+        friction_factor_cased_given: t.friction_factor_cased.is_some(),
+        friction_factor_open_hole_given: t.friction_factor_open_hole.is_some(),
     })
 }
 

@@ -100,6 +100,32 @@ impl Mesh {
         hot_stiffness_n_per_m: f64,
         mud_density_kg_per_m3: f64,
     ) -> Result<Mesh, MeshError> {
+        Self::build_split_at(
+            sections,
+            bit_md_m,
+            survey,
+            element_length_m,
+            hot_stiffness_n_per_m,
+            mud_density_kg_per_m3,
+            &[],
+        )
+    }
+
+    /// [`Mesh::build`], with the sections also split at the depths `split_md_m` (m MD, the
+    /// casing shoes: MODEL.md Section 6 v5, elements never straddle a shoe) as at section
+    /// boundaries. **Decision**: a split closer than h/2 to a section end (or to a kept split)
+    /// is not made, as a section shorter than h/2 is not an element of its own (Section 3):
+    /// a short element would cut the stable time step. The shoe then lies within h/2 of a node
+    /// and the elements are told cased or open by their mid-depth.
+    pub fn build_split_at(
+        sections: &[Section],
+        bit_md_m: f64,
+        survey: &Survey,
+        element_length_m: f64,
+        hot_stiffness_n_per_m: f64,
+        mud_density_kg_per_m3: f64,
+        split_md_m: &[f64],
+    ) -> Result<Mesh, MeshError> {
         if !(element_length_m.is_finite() && element_length_m > 0.0) {
             return Err(MeshError::ElementLength(element_length_m));
         }
@@ -112,11 +138,14 @@ impl Mesh {
                 survey_end_m: survey.final_md_m(),
             });
         }
+        let mut splits_from_bit_m: Vec<f64> = split_md_m.iter().map(|md| bit_md_m - md).collect();
+        splits_from_bit_m.sort_by(f64::total_cmp);
         let pieces = Self::pieces(
             sections,
             element_length_m,
             hot_stiffness_n_per_m,
             mud_density_kg_per_m3,
+            &splits_from_bit_m,
         );
         let n_elements = pieces.len();
         let mut mesh = Mesh {
@@ -164,8 +193,33 @@ impl Mesh {
         Ok(mesh)
     }
 
-    /// Elements from the bit upward, with short sections merged (MODEL.md Section 3 Decision).
-    fn pieces(sections: &[Section], h: f64, kappa: f64, mud_density: f64) -> Vec<Piece> {
+    /// The lengths a regular section of `length_m` starting `from_bit_m` above the bit is cut
+    /// into at the splits (distances from the bit, sorted), none shorter than h/2.
+    fn split_lengths(from_bit_m: f64, length_m: f64, h: f64, splits_from_bit_m: &[f64]) -> Vec<f64> {
+        let mut parts = Vec::new();
+        let mut done_m = 0.0;
+        for &z in splits_from_bit_m {
+            let at_m = z - from_bit_m;
+            if at_m - done_m >= 0.5 * h && length_m - at_m >= 0.5 * h {
+                parts.push(at_m - done_m);
+                done_m = at_m;
+            }
+        }
+        // Without a split the section keeps its exact length.
+        parts.push(if parts.is_empty() { length_m } else { length_m - done_m });
+        parts
+    }
+
+    /// Elements from the bit upward, with short sections merged (MODEL.md Section 3 Decision)
+    /// and regular sections split at `splits_from_bit_m` (see [`Mesh::build_split_at`]).
+    fn pieces(
+        sections: &[Section],
+        h: f64,
+        kappa: f64,
+        mud_density: f64,
+        splits_from_bit_m: &[f64],
+    ) -> Vec<Piece> {
+        let mut from_bit_m = 0.0;
         let mut pieces: Vec<Piece> = Vec::new();
         let mut pending: Vec<Piece> = Vec::new();
         // Merge pending short pieces into the nearest regular element below, or make them one.
@@ -184,6 +238,8 @@ impl Mesh {
             pending.clear();
         }
         for (index, section) in sections.iter().enumerate() {
+            let start_m = from_bit_m;
+            from_bit_m += section.length_m;
             if section.kind == SectionKind::Hot {
                 flush_down(&mut pieces, &mut pending);
                 let mut hot = Piece::of(section, index, section.length_m, mud_density);
@@ -196,14 +252,14 @@ impl Mesh {
                 pending.push(Piece::of(section, index, section.length_m, mud_density));
                 continue;
             }
-            let count = ((section.length_m / h) - 1e-9).ceil().max(1.0) as usize;
-            let length = section.length_m / count as f64;
-            for k in 0..count {
-                let mut piece = Piece::of(section, index, length, mud_density);
-                if k == 0 {
+            for part_m in Self::split_lengths(start_m, section.length_m, h, splits_from_bit_m) {
+                let count = ((part_m / h) - 1e-9).ceil().max(1.0) as usize;
+                let length = part_m / count as f64;
+                for _ in 0..count {
+                    let mut piece = Piece::of(section, index, length, mud_density);
                     pending.drain(..).for_each(|p| piece.absorb(&p));
+                    pieces.push(piece);
                 }
-                pieces.push(piece);
             }
         }
         flush_down(&mut pieces, &mut pending);

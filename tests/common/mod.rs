@@ -38,12 +38,9 @@ pub fn scenario_from(text: &str) -> Scenario {
 pub fn model_of(scenario: &Scenario) -> DynamicModel {
     let mesh = scenario.mesh().expect("mesh");
     let state = scenario.sliding_state(&mesh);
-    DynamicModel::new(
-        &mesh,
-        &state,
-        scenario.operation.wob_n,
-        scenario.operation.rop_m_per_s,
-    )
+    let vs = scenario.operation.rop_m_per_s;
+    DynamicModel::new(&mesh, &state, scenario.operation.wob_n, vs)
+        .scaled_to_field_factors(&state, scenario.friction.dieterich_ruina.mu(vs))
 }
 
 /// A uniform frictionless, weightless bar of `elements` elements over `length_m`, fixed at
@@ -64,6 +61,7 @@ pub fn uniform_bar(length_m: f64, elements: usize, sliding_velocity: f64) -> Dyn
         element_stiffness_n_per_m: stiffness,
         node_axial_weight_n: vec![0.0; elements + 1],
         node_normal_force_n: vec![0.0; elements + 1],
+        node_dr_normal_force_n: vec![0.0; elements + 1],
         node_sliding_friction_n: vec![0.0; elements + 1],
         initial_displacement_m: vec![0.0; elements + 1],
         hot_upper_node: elements,
