@@ -114,6 +114,22 @@ pub fn wrap_angle_rad(angle: f64) -> f64 {
     a
 }
 
+/// The balance of an element over its arc pieces (bottom first, see
+/// [`crate::string::ArcPiece`]): each piece is the Section 4 balance with its share of the
+/// weight `weight_n`, from the tension `lower_tension_n` at the element's lower end up, with
+/// the signed friction coefficient `signed_mu`. Returns (the element's `Fn` = Σ pieces', the
+/// tension at its upper end).
+fn pieced_balance(pieces: &[crate::string::ArcPiece], lower_tension_n: f64, weight_n: f64, signed_mu: f64) -> (f64, f64) {
+    pieces.iter().fold((0.0, lower_tension_n), |(normal_sum, t), p| {
+        let [th_up, th_lo] = p.inclination_rad;
+        let d_phi = wrap_angle_rad(p.azimuth_rad[0] - p.azimuth_rad[1]);
+        let mean = 0.5 * (th_up + th_lo);
+        let w = weight_n * p.length_fraction;
+        let normal = (t * d_phi * mean.sin()).hypot(t * (th_up - th_lo) + w * mean.sin());
+        (normal_sum + normal, t + w * mean.cos() + signed_mu * normal)
+    })
+}
+
 /// Solve the soft-string balance (MODEL.md Section 4) for `mode` with friction coefficient
 /// `element_mu[e]` on each element. With `contact` the extra normal force is added to `Fn`
 /// and used for friction; the balance is explicit from the bit up, so one pass is exact.
@@ -130,6 +146,14 @@ pub fn solve(
     let sign = mode.friction_sign();
     for e in (0..n).rev() {
         let t = tension[e + 1];
+        let pieces = &mesh.element_arc_pieces[e];
+        if !pieces.is_empty() {
+            let (normal, upper) = pieced_balance(pieces, t, mesh.element_buoyed_weight_n[e], sign * element_mu[e]);
+            let extra = contact.map_or(0.0, |c| c.extra_normal_force_n(e, t));
+            fn_element[e] = normal + extra;
+            tension[e] = upper + sign * element_mu[e] * extra;
+            continue;
+        }
         let (th_up, th_lo) = (
             mesh.node_inclination_rad[e],
             mesh.node_inclination_rad[e + 1],

@@ -56,6 +56,10 @@ pub struct Mesh {
     pub element_section: Vec<usize>,
     /// Index of the HOT element (joining nodes `hot_element` and `hot_element + 1`).
     pub hot_element: usize,
+    /// The arc pieces between survey stations of each element whose end tangents under-count
+    /// its dogleg (a change of plane or sense at a station inside it), bottom first; empty for
+    /// the others (see [`super::arc_pieces`], MODEL.md Section 4).
+    pub element_arc_pieces: Vec<Vec<super::ArcPiece>>,
 }
 
 /// One element while building, bottom-up.
@@ -161,6 +165,7 @@ impl Mesh {
             element_buoyed_weight_n: Vec::with_capacity(n_elements),
             element_section: Vec::with_capacity(n_elements),
             hot_element: 0,
+            element_arc_pieces: Vec::new(),
         };
         let total_length: f64 = pieces.iter().map(|p| p.length_m).sum();
         let mut md = bit_md_m - total_length;
@@ -190,6 +195,14 @@ impl Mesh {
             mesh.node_azimuth_rad.push(point.azimuth_rad);
             mesh.node_tvd_m.push(point.tvd_m);
         }
+        let directions: Vec<(f64, f64)> = mesh
+            .node_inclination_rad
+            .iter()
+            .zip(&mesh.node_azimuth_rad)
+            .map(|(&i, &a)| (i, a))
+            .collect();
+        mesh.element_arc_pieces =
+            super::arc_pieces::element_arc_pieces(survey, &mesh.node_md_m, &directions);
         Ok(mesh)
     }
 

@@ -1,10 +1,12 @@
 //! The drillstring: sections listed from the bit upward (MODEL.md Section 2), the HOT
 //! placement rule (Section 11) and the discretisation into a lumped axial mesh (Section 3).
 
+mod arc_pieces;
 mod mesh;
 mod placement;
 mod section;
 
+pub use arc_pieces::ArcPiece;
 pub use mesh::{Mesh, MeshError};
 pub use placement::{hot_index, hot_placement_m, place_hot, PlacementError};
 pub use section::{Section, SectionKind};
