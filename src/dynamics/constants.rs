@@ -47,6 +47,11 @@ impl<'m> RunConstants<'m> {
         spec_check(spec)?;
         let n = model.bit_node();
         let vs = model.sliding_velocity_m_per_s;
+        if spec.friction.scheme == FrictionScheme::DrEmpirical && !(vs != 0.0 && vs.is_finite()) {
+            return Err(DynamicsError::EmpiricalWithoutSlide {
+                sliding_velocity_m_per_s: vs,
+            });
+        }
         let f = &spec.friction;
         // μs: the sliding coefficient the statics used (the node capacities carry it).
         let sliding_mu = f.sliding_mu(vs);
@@ -85,7 +90,7 @@ impl<'m> RunConstants<'m> {
             dahl_kt,
             normal_dt_over_m: m
                 .iter()
-                .zip(&model.node_normal_force_n)
+                .zip(&model.node_dr_normal_force_n)
                 .map(|(&mj, &nj)| dt / mj * nj)
                 .collect(),
         };
