@@ -112,6 +112,12 @@ linear_mass = 27.4
 
 [fluid]
 mud_density = 1200
+# Rheology (MODEL.md Section 14; not in the paper, an assumption): a typical 10 ppg
+# water-based mud's Fann dial readings at 600, 300, 100 and 3 rpm.
+fann_600 = 48
+fann_300 = 30
+fann_100 = 20
+fann_3 = 4
 
 [operation]
 bit_md = 3778.1
@@ -165,6 +171,46 @@ seed = 1
 from_md = 2900
 to_md = 3778.1
 depths = 10
+
+# Hydraulics (MODEL.md Section 14). The paper gives only the flow rate (26 L/s) and the
+# field setting (20 kN at 16 Hz): everything below is a plausible assumption for a 6 3/4 in
+# lateral with 4 in drill pipe, chosen so the catalogue tool gives that setting at 26 L/s.
+[bit]
+nozzles = "3x13, 2x12"  # 32nds of an inch (TFA 0.61 in2); Cd defaults to 0.95
+
+[motor]                  # a 5 in high-flow motor's sheet (assumed)
+no_load_pressure_drop = "1.0 MPa"
+no_load_flow_rate = "26 L/s"
+differential_pressure = "3.5 MPa"   # at the planned 80 kN WOB
+flow_range = ["19 L/s", "28.4 L/s"]
+
+[mwd]                    # mud-pulse MWD (assumed)
+pressure_drop = "1.0 MPa"
+flow_rate = "26 L/s"
+
+[surface]                # standpipe, hose, swivel and top drive (assumed)
+pressure_drop = "0.7 MPa"
+flow_rate = "26 L/s"
+
+[[hot_tool]]             # the HOT: 5 MPa at 26 L/s and 16 Hz; Fa = Apo*zeta*dP = 0.008*0.5*5e6 = 20 kN
+name = "agitator 4.75 in"
+reference_flow_rate = "26 L/s"
+reference_density = 1200
+reference_pressure_drop = "5 MPa"
+reference_frequency = 16
+pump_open_area = "0.008 m2"   # shock tool (12.4 in2)
+pulse_ratio = 0.5
+flow_range = ["18 L/s", "30 L/s"]
+
+[pump]                   # one 1600 hp triplex; surface lines rated 5000 psi, used to 95 %
+max_pressure = "5000 psi"
+safety_factor = 0.95
+power = "1600 hp"
+efficiency = 0.85
+
+[hydraulic_limits]
+min_flow_rate = "22 L/s"      # hole cleaning in the 6 3/4 in lateral (assumed)
+max_ecd = "1450 kg/m3"        # below the assumed fracture gradient (12.1 ppg)
 '''
 out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "well-xx1.toml")
 with open(out, "w") as f:

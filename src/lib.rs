@@ -25,6 +25,7 @@ pub mod calibrate;
 pub mod compare;
 pub mod dynamics;
 pub mod friction;
+pub mod hydraulics;
 pub mod limits;
 pub mod measured;
 pub mod modal;

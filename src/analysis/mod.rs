@@ -20,6 +20,7 @@
 pub mod buckling;
 pub mod evaluate;
 pub mod guards;
+pub mod hydraulics;
 pub mod mesh;
 pub mod modes;
 pub mod run_metrics;
@@ -30,6 +31,7 @@ pub use buckling::{
     check, limits, placement_buckling, slack_off_state, sliding_state_with_buckling,
     ScenarioBuckling,
 };
+pub use hydraulics::{HydraulicsAnalysis, HydraulicsError};
 pub use evaluate::{evaluate, model_at, with_origin, EvaluationError, HotSetting};
 pub use mesh::BitDepthOutOfRange;
 pub use modes::{axial_chain, resonance_rule};

@@ -37,6 +37,15 @@ pub fn usage(flag: &str, message: impl std::fmt::Display) -> anyhow::Error {
     .into()
 }
 
+/// An input error (exit code 2) whose message names the file and key itself.
+pub fn exit_2(message: impl std::fmt::Display) -> anyhow::Error {
+    Exit {
+        code: 2,
+        message: message.to_string(),
+    }
+    .into()
+}
+
 /// Print the error chain and pick the exit code.
 pub fn finish(outcome: Result<()>) -> ExitCode {
     match outcome {

@@ -6,6 +6,7 @@ mod bench;
 mod calibrate;
 mod common;
 mod compare;
+mod hydraulics;
 mod import;
 mod init;
 mod merge;
@@ -55,6 +56,8 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Static torque and drag: hook loads, compression, drag chart.
     Static(static_cmd::StaticArgs),
+    /// The pressure budget: SPP, ECD, constraints with margins, the operating window of flow rates.
+    Hydraulics(hydraulics::HydraulicsArgs),
     /// Axial natural frequencies and bit participation of the string.
     Modes(modes::ModesArgs),
     /// Compare candidate BHAs side by side: DR, best placement, WOB fluctuation, hook load, propagation.
@@ -101,6 +104,7 @@ pub fn main() -> ExitCode {
         Command::Plan(args) => plan::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Static(args) => static_cmd::run(args),
+        Command::Hydraulics(args) => hydraulics::run(args),
         Command::Modes(args) => modes::run(args),
         Command::Compare(args) => compare::run(args),
         Command::Sweep(args) => sweep::run(args),

@@ -14,11 +14,14 @@
 //! - [`validate`]: `validate.svg` and `validate.json` (predicted against measured hook load).
 //! - [`calibrate`]: `calibrate-<law>.svg/.json/.toml` of the lab fits, and
 //!   `calibrate-friction-factor.svg/.json/.toml` (`.html` on trips).
+//! - [`hydraulics`]: `hydraulics.html`, `spp-flow.svg` and `hydraulics.json` (the pressure
+//!   budget, constraints and the operating window).
 //! - [`modes`]: `modes.svg` and `modes.json` (axial modes and their coupling).
 //! - [`trend`]: the DR trend chart across sweeps and the history table.
 
 pub mod calibrate;
 pub mod compare;
+pub mod hydraulics;
 pub mod modes;
 pub mod optimize;
 pub mod plan;

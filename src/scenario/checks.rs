@@ -203,6 +203,7 @@ impl Ctx<'_> {
         }
     }
 
+    /// A bare number within `range`, `default` where the key is left out.
     pub(super) fn number_in(
         &self,
         key: &str,
@@ -381,6 +382,7 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         buckling,
         rotating_friction_factor,
         plan: super::plan_table::plan_of(&ctx, &raw.plan)?,
+        hydraulics: super::hydraulics_table::hydraulics_of(&ctx, raw, fluid.mud_density_kg_per_m3)?,
         variants: Vec::new(),
     })
 }

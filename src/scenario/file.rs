@@ -59,6 +59,21 @@ pub struct ScenarioFile {
     /// Candidate BHAs to compare with this base case (`[[variant]]`, see [`VariantTable`]).
     #[serde(default)]
     pub variant: Vec<VariantTable>,
+    /// The bit's nozzles (`[bit]`, MODEL.md Section 14).
+    pub bit: Option<super::hydraulics_table::BitTable>,
+    /// The motor's sheet (`[motor]`).
+    pub motor: Option<super::hydraulics_table::MotorTable>,
+    /// The MWD's pressure-drop datum (`[mwd]`).
+    pub mwd: Option<super::hydraulics_table::DatumTable>,
+    /// The surface equipment's pressure-drop datum (`[surface]`).
+    pub surface: Option<super::hydraulics_table::DatumTable>,
+    /// The HOT catalogue (`[[hot_tool]]`).
+    #[serde(default)]
+    pub hot_tool: Vec<super::hydraulics_table::HotToolTable>,
+    /// Pump and line limits (`[pump]`).
+    pub pump: Option<super::hydraulics_table::PumpTable>,
+    /// Hole cleaning and the ECD limit (`[hydraulic_limits]`).
+    pub hydraulic_limits: Option<super::hydraulics_table::HydraulicLimitsTable>,
 }
 
 /// `[survey]`: either inline stations or a CSV file.
@@ -135,6 +150,18 @@ pub struct SectionTable {
 pub struct FluidTable {
     /// Mud density.
     pub mud_density: Quantity,
+    /// Fann dial reading at 600 rpm (degrees, numerically lbf/100ft²; MODEL.md Section 14).
+    pub fann_600: Option<f64>,
+    /// Fann dial reading at 300 rpm.
+    pub fann_300: Option<f64>,
+    /// Fann dial reading at 100 rpm.
+    pub fann_100: Option<f64>,
+    /// Fann dial reading at 3 rpm.
+    pub fann_3: Option<f64>,
+    /// Or the Bingham plastic viscosity (e.g. `"20 cP"`).
+    pub plastic_viscosity: Option<Quantity>,
+    /// And yield point (e.g. `"16 lbf/100ft2"`).
+    pub yield_point: Option<Quantity>,
 }
 
 /// `[operation]`.

@@ -14,6 +14,7 @@ mod checks;
 pub mod defaults;
 mod error;
 pub mod file;
+mod hydraulics_table;
 mod locate;
 mod model;
 mod origin;
@@ -21,10 +22,12 @@ mod plan_table;
 mod variant;
 
 pub use error::{Location, ScenarioError};
+pub use locate::key_error;
 pub use model::{
     BucklingMode, Fluid, Hot, Operation, OptimizeSettings, PlacementSnap, Scenario, ToolCurvePoint,
     Uncertainty,
 };
 pub use origin::Origin;
+pub use hydraulics_table::HydraulicsInputs;
 pub use plan_table::{PlanObjective, PlanSettings};
 pub use variant::is_valid_name;

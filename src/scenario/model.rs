@@ -166,6 +166,11 @@ pub struct Scenario {
     pub rotating_friction_factor: Option<f64>,
     /// The section plan's settings (`[plan]`, MODEL.md Section 13).
     pub plan: super::plan_table::PlanSettings,
+    /// The circulating system's inputs (MODEL.md Section 14), `None` without hydraulics
+    /// tables. Left out of the serialized scenario (the provenance of every report), which
+    /// the hydraulics outputs carry in their own terms.
+    #[serde(skip)]
+    pub hydraulics: Option<super::HydraulicsInputs>,
     /// The file's `[[variant]]` cases, each a full scenario named after its variant (empty
     /// for a variant itself).
     #[serde(skip)]

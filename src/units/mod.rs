@@ -52,11 +52,19 @@ pub enum Dimension {
     Pressure,
     /// Time (s in both systems).
     Time,
+    /// Area such as a nozzle TFA or a pump-open area (SI m²; oilfield in²).
+    Area,
+    /// Dynamic viscosity such as a plastic viscosity (SI Pa·s; oilfield cP).
+    Viscosity,
+    /// Power such as a pump rating (SI W; oilfield hp).
+    Power,
+    /// A mud's yield point (SI Pa; oilfield lbf/100ft²).
+    YieldStress,
 }
 
 impl Dimension {
     /// Every dimension.
-    pub const ALL: [Dimension; 13] = [
+    pub const ALL: [Dimension; 17] = [
         Dimension::Length,
         Dimension::Diameter,
         Dimension::SmallLength,
@@ -70,6 +78,10 @@ impl Dimension {
         Dimension::Mass,
         Dimension::Pressure,
         Dimension::Time,
+        Dimension::Area,
+        Dimension::Viscosity,
+        Dimension::Power,
+        Dimension::YieldStress,
     ];
 }
 
@@ -80,7 +92,7 @@ pub enum UnitSystem {
     /// SI: m, kg, s, N, Pa (the default).
     #[default]
     Si,
-    /// Oilfield: ft, in, lb/ft, lbf, ppg, ft/h, gpm, lbf/in, lb, psi.
+    /// Oilfield: ft, in, lb/ft, lbf, ppg, ft/h, gpm, lbf/in, lb, psi, in², cP, hp, lbf/100ft².
     Oilfield,
 }
 
@@ -99,8 +111,11 @@ impl Dimension {
             Frequency => QuantityKind::Frequency,
             Stiffness => QuantityKind::Stiffness,
             Mass => QuantityKind::Mass,
-            Pressure => QuantityKind::Pressure,
+            Pressure | YieldStress => QuantityKind::Pressure,
             Time => QuantityKind::Time,
+            Area => QuantityKind::Area,
+            Viscosity => QuantityKind::Viscosity,
+            Power => QuantityKind::Power,
         }
     }
 }
@@ -120,6 +135,10 @@ pub fn default_unit(dimension: Dimension, system: UnitSystem) -> &'static str {
         (UnitSystem::Oilfield, Stiffness) => "lbf/in",
         (UnitSystem::Oilfield, Mass) => "lb",
         (UnitSystem::Oilfield, Pressure) => "psi",
+        (UnitSystem::Oilfield, Area) => "in2",
+        (UnitSystem::Oilfield, Viscosity) => "cP",
+        (UnitSystem::Oilfield, Power) => "hp",
+        (UnitSystem::Oilfield, YieldStress) => "lbf/100ft2",
         (UnitSystem::Oilfield, d @ (Frequency | Time)) => d.kind().si_unit().symbols[0],
     }
 }
@@ -227,6 +246,16 @@ pub fn format_torque(newton_metres: f64) -> String {
 /// Format a length for people: m and ft side by side, e.g. `"400.0 m (1312 ft)"`.
 pub fn format_length(metres: f64) -> String {
     format!("{:.1} m ({:.0} ft)", metres, metres / FOOT_M)
+}
+
+/// Format a pressure for people: MPa and psi side by side, e.g. `"8.06 MPa (1169 psi)"`.
+pub fn format_pressure(pascals: f64) -> String {
+    format!("{:.2} MPa ({:.0} psi)", pascals / 1e6, pascals / 6_894.757_293_168_36)
+}
+
+/// Format a flow rate for people: L/s and gpm side by side, e.g. `"26.0 L/s (412 gpm)"`.
+pub fn format_flow_rate(m3_per_s: f64) -> String {
+    format!("{:.1} L/s ({:.0} gpm)", m3_per_s * 1e3, m3_per_s / US_GALLON_M3 * 60.0)
 }
 
 /// A number for a message: exponent form when huge or tiny, so 1e308 does not print 309 digits.

@@ -60,11 +60,17 @@ pub enum QuantityKind {
     Stiffness,
     /// Mass (kg).
     Mass,
+    /// Area, e.g. a nozzle total flow area (m²).
+    Area,
+    /// Dynamic viscosity, e.g. a mud's plastic viscosity (Pa·s).
+    Viscosity,
+    /// Power, e.g. a pump rating (W).
+    Power,
 }
 
 impl QuantityKind {
     /// Every kind, in table order.
-    pub const ALL: [QuantityKind; 14] = [
+    pub const ALL: [QuantityKind; 17] = [
         QuantityKind::Length,
         QuantityKind::Force,
         QuantityKind::LinearMass,
@@ -79,6 +85,9 @@ impl QuantityKind {
         QuantityKind::Frequency,
         QuantityKind::Stiffness,
         QuantityKind::Mass,
+        QuantityKind::Area,
+        QuantityKind::Viscosity,
+        QuantityKind::Power,
     ];
 
     /// The kind for messages, with its article: `a length`, `a force`.
@@ -98,6 +107,9 @@ impl QuantityKind {
             QuantityKind::Frequency => "a frequency or rotary speed",
             QuantityKind::Stiffness => "a stiffness",
             QuantityKind::Mass => "a mass",
+            QuantityKind::Area => "an area",
+            QuantityKind::Viscosity => "a viscosity",
+            QuantityKind::Power => "a power",
         }
     }
 
@@ -225,6 +237,8 @@ pub const UNITS: &[Unit] = &[
     unit(K::Pressure, &["psi"], "psi", 6_894.757_293_168_36),
     unit(K::Pressure, &["ksi"], "ksi", 6_894_757.293_168_36),
     unit(K::Pressure, &["Mpsi"], "Mpsi", 6_894_757_293.168_36),
+    // A mud's yield point and gel strengths: 1 lbf per 100 ft².
+    unit(K::Pressure, &["lbf/100ft2", "lbf/100ft²", "lbf/100 ft2"], "pounds-force per 100 square feet", POUND_FORCE_N / (100.0 * FOOT_M * FOOT_M)),
     // Torque [N·m].
     unit(K::Torque, &["N.m", "N·m", "Nm"], "newton-metres", 1.0),
     unit(K::Torque, &["kN.m", "kN·m", "kNm"], "kilonewton-metres", 1e3),
@@ -262,6 +276,19 @@ pub const UNITS: &[Unit] = &[
     unit(K::Mass, &["kg"], "kilograms", 1.0),
     unit(K::Mass, &["t", "tonne"], "tonnes", 1e3),
     unit(K::Mass, &["lb", "lbm"], "pounds", POUND_KG),
+    // Area [m²].
+    unit(K::Area, &["m2", "m²"], "square metres", 1.0),
+    unit(K::Area, &["cm2", "cm²"], "square centimetres", 1e-4),
+    unit(K::Area, &["mm2", "mm²"], "square millimetres", 1e-6),
+    unit(K::Area, &["in2", "in²", "sq in"], "square inches", INCH_M * INCH_M),
+    // Viscosity [Pa·s].
+    unit(K::Viscosity, &["Pa.s", "Pa·s"], "pascal-seconds", 1.0),
+    unit(K::Viscosity, &["cP", "mPa.s", "mPa·s"], "centipoise", 1e-3),
+    // Power [W]; hp is the mechanical horsepower (550 ft·lbf/s).
+    unit(K::Power, &["W"], "watts", 1.0),
+    unit(K::Power, &["kW"], "kilowatts", 1e3),
+    unit(K::Power, &["MW"], "megawatts", 1e6),
+    unit(K::Power, &["hp"], "horsepower", 550.0 * FOOT_M * POUND_FORCE_N),
 ];
 
 #[cfg(test)]
@@ -347,6 +374,11 @@ mod tests {
             (K::Stiffness, "lbf/ft", lbf / ft),
             (K::Mass, "lb", 0.45359237),
             (K::Mass, "tonne", 1000.0),
+            (K::Pressure, "lbf/100ft2", 0.4788025898),
+            (K::Area, "in2", 6.4516e-4),
+            (K::Viscosity, "cP", 1e-3),
+            (K::Power, "hp", 745.6998716),
+            (K::Power, "kW", 1e3),
         ];
         for &(kind, spelling, expected) in cases {
             let factor = kind.factor(spelling).unwrap_or(f64::NAN);

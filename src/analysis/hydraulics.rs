@@ -1,0 +1,207 @@
+//! The scenario's circulating system (MODEL.md Section 14): the string's IDs and ODs, the hole
+//! and casing, the bit depth and TVD turned into a [`CirculatingSystem`], and the pressure
+//! budget, constraints and operating window of one flow rate.
+
+use crate::hydraulics::{
+    evaluate_constraints, operating_window, CirculatingSystem, Conduit, Constraint, HotTool,
+    Interval, MdSpan, OperatingWindow, Placed, PressureBudget, ToolError, WindowError,
+};
+use crate::scenario::{HydraulicsInputs, Scenario};
+use crate::string::SectionKind;
+
+/// Why the hydraulics of a scenario cannot be evaluated.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum HydraulicsError {
+    /// The scenario has no hydraulics tables.
+    #[error("the scenario has no hydraulics inputs: add the mud's rheology to [fluid] (fann_600 ... or plastic_viscosity and yield_point), [bit] nozzles, and optionally [motor], [mwd], [surface], [[hot_tool]], [pump] and [hydraulic_limits] (see docs/hydraulics.md)")]
+    NoInputs,
+    /// No catalogue tool of that name.
+    #[error("there is no tool `{name}` in the [[hot_tool]] catalogue; the tools are: {known}")]
+    UnknownTool {
+        /// The name asked for.
+        name: String,
+        /// The catalogue's names, comma separated.
+        known: String,
+    },
+    /// A flow rate outside a range of the motor or a tool.
+    #[error("the flow rate {flow_m3_s:.5} m³/s ({flow_gpm:.0} gpm) is outside the {what} flow range {lo:.5} to {hi:.5} m³/s")]
+    FlowOutsideRange {
+        /// The flow (m³/s).
+        flow_m3_s: f64,
+        /// The same in gpm.
+        flow_gpm: f64,
+        /// Whose range (`motor`, `tool X`).
+        what: String,
+        /// Range bottom (m³/s).
+        lo: f64,
+        /// Range top (m³/s).
+        hi: f64,
+    },
+    /// No flow rate satisfies every constraint, or a tool curve fails.
+    #[error(transparent)]
+    Window(#[from] WindowError),
+    /// A tool curve does not reach the flow.
+    #[error(transparent)]
+    Tool(#[from] ToolError),
+}
+
+/// The circuit of `scenario` (at its own bit depth) with `tool` in the HOT's place: each
+/// section from the bit up becomes the bit, the motor, the MWD, the tool or a pipe interval,
+/// and its annulus is split where the casing programme changes the hole.
+pub fn circulating_system(scenario: &Scenario, inputs: &HydraulicsInputs, tool: Option<&HotTool>) -> CirculatingSystem {
+    let bit_md_m = scenario.operation.bit_md_m;
+    let mut pipe = Vec::new();
+    let mut annulus = Vec::new();
+    let (mut motor, mut mwd, mut tools) = (None, None, Vec::new());
+    let mut bit_span = MdSpan { md_from_m: bit_md_m, md_to_m: bit_md_m };
+    let mut bottom = bit_md_m;
+    for section in &scenario.sections {
+        let span = MdSpan { md_from_m: (bottom - section.length_m).max(0.0), md_to_m: bottom };
+        bottom = span.md_from_m;
+        let as_pipe = |pipe: &mut Vec<Interval>| {
+            if section.inner_diameter_m > 0.0 {
+                pipe.push(Interval { name: section.name.clone(), span, conduit: Conduit::Pipe { inner_diameter_m: section.inner_diameter_m } });
+            }
+        };
+        match section.kind {
+            SectionKind::Bit => bit_span = span,
+            SectionKind::Motor => match inputs.motor {
+                Some(m) if motor.is_none() => motor = Some(Placed { span, item: m }),
+                _ => as_pipe(&mut pipe),
+            },
+            SectionKind::Mwd => match inputs.mwd {
+                Some(d) if mwd.is_none() => mwd = Some(Placed { span, item: d }),
+                _ => as_pipe(&mut pipe),
+            },
+            SectionKind::Hot => match tool {
+                Some(t) => tools.push(Placed { span, item: t.clone() }),
+                None => as_pipe(&mut pipe),
+            },
+            _ => as_pipe(&mut pipe),
+        }
+        // **Decision**: no annulus across the bit (the mud returns through its junk slots) nor
+        // where a section fills the hole.
+        if section.kind != SectionKind::Bit {
+            annulus.extend(annulus_of(scenario, &section.name, section.outer_diameter_m, span));
+        }
+    }
+    // **Decision**: an MWD datum without an `mwd` section sits at the top of the motor (or the
+    // bit): its drop counts, its place only orders the budget.
+    if let (None, Some(d)) = (&mwd, inputs.mwd) {
+        let at = motor.as_ref().map_or(bit_span.md_from_m, |m: &Placed<_>| m.span.md_from_m);
+        mwd = Some(Placed { span: MdSpan { md_from_m: at, md_to_m: at }, item: d });
+    }
+    pipe.reverse();
+    CirculatingSystem {
+        density_kg_m3: scenario.fluid.mud_density_kg_per_m3,
+        rheology: inputs.rheology,
+        surface: inputs.surface,
+        pipe,
+        motor,
+        mwd,
+        tools,
+        bit: Placed { span: bit_span, item: inputs.bit },
+        annulus,
+        bit_tvd_m: scenario.survey.at(bit_md_m).tvd_m,
+    }
+}
+
+/// The annulus of one section, split at the casing tops and shoes inside its span.
+fn annulus_of(scenario: &Scenario, name: &str, od_m: f64, span: MdSpan) -> Vec<Interval> {
+    let wellbore = &scenario.wellbore;
+    let mut cuts: Vec<f64> = wellbore
+        .casings
+        .iter()
+        .flat_map(|c| [c.top_md_m, c.shoe_md_m])
+        .filter(|&md| md > span.md_from_m && md < span.md_to_m)
+        .collect();
+    cuts.push(span.md_from_m);
+    cuts.push(span.md_to_m);
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    cuts.windows(2)
+        .rev()
+        .filter(|w| wellbore.hole_diameter_at(0.5 * (w[0] + w[1])) > od_m)
+        .map(|w| {
+            let mid = 0.5 * (w[0] + w[1]);
+            let where_ = if wellbore.is_cased_at(mid) { "annulus, cased" } else { "annulus, open hole" };
+            Interval {
+                name: format!("{name} ({where_})"),
+                span: MdSpan { md_from_m: w[0], md_to_m: w[1] },
+                conduit: Conduit::Annulus { hole_diameter_m: wellbore.hole_diameter_at(mid), pipe_outer_diameter_m: od_m },
+            }
+        })
+        .collect()
+}
+
+/// The catalogue tool named `name`, or the first entry when `name` is `None` (`None` for an
+/// empty catalogue).
+pub fn catalogue_tool<'a>(inputs: &'a HydraulicsInputs, name: Option<&str>) -> Result<Option<&'a HotTool>, HydraulicsError> {
+    match name {
+        None => Ok(inputs.tools.first()),
+        Some(name) => inputs.tools.iter().find(|t| t.name == name).map(Some).ok_or_else(|| HydraulicsError::UnknownTool {
+            name: name.to_string(),
+            known: inputs.tools.iter().map(|t| format!("`{}`", t.name)).collect::<Vec<_>>().join(", "),
+        }),
+    }
+}
+
+/// The hydraulics of one flow rate: the circuit, its budget, every constraint and the window.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HydraulicsAnalysis {
+    /// The circuit.
+    pub system: CirculatingSystem,
+    /// The budget at the flow.
+    pub budget: PressureBudget,
+    /// Every constraint at the flow.
+    pub constraints: Vec<Constraint>,
+    /// The operating window.
+    pub window: OperatingWindow,
+    /// SPP against flow rate across and around the window, (m³/s, Pa), for the chart.
+    pub spp_curve: Vec<(f64, f64)>,
+    /// The limits.
+    pub limits: crate::hydraulics::HydraulicLimits,
+}
+
+/// Points of the SPP-against-flow chart.
+const CURVE_POINTS: usize = 61;
+
+impl HydraulicsAnalysis {
+    /// The hydraulics of `scenario` (at its bit depth) at `flow_rate_m3_s` with the catalogue
+    /// tool `tool` (default the first). A flow outside the motor's or a tool's range and an
+    /// empty window are errors.
+    pub fn compute(scenario: &Scenario, flow_rate_m3_s: f64, tool: Option<&str>) -> Result<HydraulicsAnalysis, HydraulicsError> {
+        let inputs = scenario.hydraulics.as_ref().ok_or(HydraulicsError::NoInputs)?;
+        let system = circulating_system(scenario, inputs, catalogue_tool(inputs, tool)?);
+        let ranges = system.motor.iter().map(|m| ("motor".to_string(), m.item.flow_range_m3_s))
+            .chain(system.tools.iter().map(|t| (format!("tool `{}`", t.item.name), t.item.flow_range_m3_s)));
+        for (what, (lo, hi)) in ranges {
+            if flow_rate_m3_s < lo || flow_rate_m3_s > hi {
+                return Err(HydraulicsError::FlowOutsideRange { flow_m3_s: flow_rate_m3_s, flow_gpm: flow_rate_m3_s / crate::units::US_GALLON_M3 * 60.0, what, lo, hi });
+            }
+        }
+        let limits = inputs.limits;
+        let window = operating_window(&system, &limits)?;
+        let budget = system.budget(flow_rate_m3_s)?;
+        let constraints = evaluate_constraints(&system, &limits, &budget);
+        let (lo, hi) = chart_span(&system, &window, flow_rate_m3_s);
+        let spp_curve = (0..CURVE_POINTS)
+            .map(|i| lo + (hi - lo) * i as f64 / (CURVE_POINTS - 1) as f64)
+            .map(|q| system.budget(q).map(|b| (q, b.spp_pa)))
+            .collect::<Result<_, _>>()?;
+        Ok(HydraulicsAnalysis { system, budget, constraints, window, spp_curve, limits })
+    }
+}
+
+/// The flow span of the chart: half the window's bottom to 1.3 × its top (and the flow), kept
+/// within every tool curve (never extrapolated).
+fn chart_span(system: &CirculatingSystem, window: &OperatingWindow, flow: f64) -> (f64, f64) {
+    let (mut lo, mut hi) = (0.5 * window.q_min_m3_s.min(flow), 1.3 * window.q_max_m3_s.max(flow));
+    for tool in &system.tools {
+        if let crate::hydraulics::ToolModel::Curve { rows, .. } = &tool.item.model {
+            lo = lo.max(rows[0].flow_rate_m3_s);
+            hi = hi.min(rows[rows.len() - 1].flow_rate_m3_s);
+        }
+    }
+    (lo, hi)
+}

@@ -1,0 +1,370 @@
+//! The hydraulics tables (MODEL.md Section 14): the mud's rheology keys of `[fluid]`, `[bit]`,
+//! `[motor]`, `[mwd]`, `[surface]`, the `[[hot_tool]]` catalogue, `[pump]` and
+//! `[hydraulic_limits]`, checked into a [`crate::hydraulics`] input set.
+
+use super::checks::{Ctx, Result};
+use super::file::{FluidTable, Quantity, ScenarioFile};
+use crate::hydraulics::bit::DEFAULT_DISCHARGE_COEFFICIENT;
+use crate::hydraulics::constraints::{DEFAULT_PRESSURE_SAFETY_FACTOR, DEFAULT_PUMP_EFFICIENCY};
+use crate::hydraulics::datum::{ORIFICE_FLOW_EXPONENT, SURFACE_FLOW_EXPONENT};
+use crate::hydraulics::tool::DEFAULT_PULSE_RATIO;
+use crate::hydraulics::{
+    parse_nozzles, Bit, FannReadings, FlowDatum, HotTool, HydraulicLimits, Motor, Rheology,
+    RheologyError, ToolCurveRow, ToolModel, ToolReference,
+};
+use crate::units::Dimension;
+use serde::{Deserialize, Serialize};
+
+/// `[bit]`: the nozzles (`nozzles = "3x13, 2x12"`, sizes in 32nds of an inch) or the total flow
+/// area (`tfa`), and the discharge coefficient.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BitTable {
+    /// Nozzle sizes in 32nds of an inch, `count x size` separated by commas.
+    pub nozzles: Option<String>,
+    /// Or the total flow area.
+    pub tfa: Option<Quantity>,
+    /// Discharge coefficient Cd; default 0.95.
+    pub discharge_coefficient: Option<f64>,
+}
+
+/// `[mwd]` or `[surface]`: a pressure drop at a flow rate (and mud density).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DatumTable {
+    /// The drop at the datum.
+    pub pressure_drop: Quantity,
+    /// The datum's flow rate (required).
+    pub flow_rate: Option<Quantity>,
+    /// The datum's mud density; default the scenario's mud density.
+    pub density: Option<Quantity>,
+}
+
+/// `[motor]`: the no-load drop datum, the differential pressure of the planned WOB, the flow
+/// range.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorTable {
+    /// No-load drop at `no_load_flow_rate`.
+    pub no_load_pressure_drop: Quantity,
+    /// The flow rate of the no-load datum (required).
+    pub no_load_flow_rate: Option<Quantity>,
+    /// The mud density of the no-load datum; default the scenario's mud density.
+    pub no_load_density: Option<Quantity>,
+    /// Differential pressure at the planned WOB (motor sheet, typically 2–5.5 MPa).
+    pub differential_pressure: Quantity,
+    /// `[min, max]` flow rate.
+    pub flow_range: Vec<Quantity>,
+}
+
+/// `[[hot_tool]]`: one HOT of the catalogue, by reference point or measured curve.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HotToolTable {
+    /// The tool's name.
+    pub name: String,
+    /// `[min, max]` flow rate; default (curve only) the curve's span.
+    pub flow_range: Option<Vec<Quantity>>,
+    /// Reference flow rate Qref.
+    pub reference_flow_rate: Option<Quantity>,
+    /// Reference mud density ρref; default the scenario's mud density.
+    pub reference_density: Option<Quantity>,
+    /// Pressure drop at the reference point ΔPref.
+    pub reference_pressure_drop: Option<Quantity>,
+    /// Frequency at the reference point fref.
+    pub reference_frequency: Option<Quantity>,
+    /// The shock tool's pump-open area Apo.
+    pub pump_open_area: Option<Quantity>,
+    /// ζ, the pulse's half-range over the mean drop; default 0.5.
+    pub pulse_ratio: Option<f64>,
+    /// Or a measured curve: rows `[flow rate, pressure drop, frequency, amplitude]`.
+    pub curve: Option<Vec<Vec<Quantity>>>,
+    /// The curve's mud density; default the scenario's mud density.
+    pub curve_density: Option<Quantity>,
+}
+
+/// `[pump]`: the pump and line limits.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PumpTable {
+    /// Pump or surface-line pressure rating.
+    pub max_pressure: Option<Quantity>,
+    /// Safety factor on the rating (0 to 1); default 1.
+    pub safety_factor: Option<f64>,
+    /// Rated pump power.
+    pub power: Option<Quantity>,
+    /// Pump efficiency (0 to 1); default 0.85.
+    pub efficiency: Option<f64>,
+}
+
+/// `[hydraulic_limits]`: hole cleaning and the ECD limit.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HydraulicLimitsTable {
+    /// Minimum flow rate for hole cleaning.
+    pub min_flow_rate: Option<Quantity>,
+    /// Or a minimum annular velocity in the largest annulus.
+    pub min_annular_velocity: Option<Quantity>,
+    /// ECD limit at the bit, as an equivalent density.
+    pub max_ecd: Option<Quantity>,
+}
+
+/// The scenario's circulating-system inputs (SI), made of [`crate::hydraulics`] types.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HydraulicsInputs {
+    /// The mud's power laws.
+    pub rheology: Rheology,
+    /// The bit's nozzles.
+    pub bit: Bit,
+    /// The motor's sheet, if given.
+    pub motor: Option<Motor>,
+    /// The MWD datum, if given.
+    pub mwd: Option<FlowDatum>,
+    /// The surface equipment datum, if given.
+    pub surface: Option<FlowDatum>,
+    /// The HOT catalogue (empty: the HOT section is a plain pipe in the budget).
+    pub tools: Vec<HotTool>,
+    /// The constraints' limits.
+    pub limits: HydraulicLimits,
+}
+
+/// Whether the file has any hydraulics input at all.
+fn has_any(raw: &ScenarioFile) -> bool {
+    let f = &raw.fluid;
+    raw.bit.is_some()
+        || raw.motor.is_some()
+        || raw.mwd.is_some()
+        || raw.surface.is_some()
+        || !raw.hot_tool.is_empty()
+        || raw.pump.is_some()
+        || raw.hydraulic_limits.is_some()
+        || [f.fann_600, f.fann_300, f.fann_100, f.fann_3].iter().any(Option::is_some)
+        || f.plastic_viscosity.is_some()
+        || f.yield_point.is_some()
+}
+
+/// The checked hydraulics inputs, `None` when the file has none; once any is given, `[bit]`
+/// and the rheology are required.
+pub(super) fn hydraulics_of(ctx: &Ctx, raw: &ScenarioFile, mud_density_kg_m3: f64) -> Result<Option<HydraulicsInputs>> {
+    if !has_any(raw) {
+        return Ok(None);
+    }
+    let rheology = rheology_of(ctx, &raw.fluid)?;
+    let Some(bit) = &raw.bit else {
+        return Err(ctx.err("bit", "the hydraulics need the bit's nozzles: add [bit] with nozzles = \"3x13, 2x12\" (32nds of an inch) or tfa = \"0.39 in2\""));
+    };
+    let density = |key: &str, q: &Option<Quantity>| -> Result<f64> {
+        q.as_ref().map_or(Ok(mud_density_kg_m3), |q| ctx.positive(key, q, Dimension::Density, "the datum's mud density"))
+    };
+    let datum = |table: &str, t: &DatumTable, flow_exponent: f64| -> Result<FlowDatum> {
+        Ok(FlowDatum {
+            pressure_drop_pa: ctx.positive(&format!("{table}.pressure_drop"), &t.pressure_drop, Dimension::Pressure, "the datum's pressure drop")?,
+            flow_rate_m3_s: required_flow(ctx, &format!("{table}.flow_rate"), &t.flow_rate, "the pressure drop")?,
+            density_kg_m3: density(&format!("{table}.density"), &t.density)?,
+            flow_exponent,
+        })
+    };
+    let motor = match &raw.motor {
+        None => None,
+        Some(m) => Some(Motor {
+            no_load: FlowDatum {
+                pressure_drop_pa: ctx.positive("motor.no_load_pressure_drop", &m.no_load_pressure_drop, Dimension::Pressure, "the no-load pressure drop")?,
+                flow_rate_m3_s: required_flow(ctx, "motor.no_load_flow_rate", &m.no_load_flow_rate, "the no-load pressure drop")?,
+                density_kg_m3: density("motor.no_load_density", &m.no_load_density)?,
+                flow_exponent: ORIFICE_FLOW_EXPONENT,
+            },
+            differential_pressure_pa: ctx.qty("motor.differential_pressure", &m.differential_pressure, Dimension::Pressure)
+                .and_then(|v| if v >= 0.0 { Ok(v) } else { Err(ctx.err("motor.differential_pressure", "the differential pressure must not be negative")) })?,
+            flow_range_m3_s: flow_range(ctx, "motor.flow_range", &m.flow_range)?,
+        }),
+    };
+    let mwd = raw.mwd.as_ref().map(|t| datum("mwd", t, ORIFICE_FLOW_EXPONENT)).transpose()?;
+    let surface = raw.surface.as_ref().map(|t| datum("surface", t, SURFACE_FLOW_EXPONENT)).transpose()?;
+    let mut tools = Vec::with_capacity(raw.hot_tool.len());
+    for (i, t) in raw.hot_tool.iter().enumerate() {
+        let tool = tool_of(ctx, i, t, mud_density_kg_m3)?;
+        if tools.iter().any(|other: &HotTool| other.name == tool.name) {
+            return Err(ctx.err(&format!("hot_tool[{i}].name"), format!("two tools are named `{}`: give each catalogue entry its own name", tool.name)));
+        }
+        tools.push(tool);
+    }
+    Ok(Some(HydraulicsInputs {
+        rheology,
+        bit: bit_of(ctx, bit)?,
+        motor,
+        mwd,
+        surface,
+        tools,
+        limits: limits_of(ctx, raw)?,
+    }))
+}
+
+/// A datum's flow rate, which a drop needs: an error naming `key` when it is left out.
+fn required_flow(ctx: &Ctx, key: &str, q: &Option<Quantity>, of: &str) -> Result<f64> {
+    match q {
+        Some(q) => ctx.positive(key, q, Dimension::FlowRate, "the datum's flow rate"),
+        None => Err(ctx.err(key, format!("{of} is a datum and needs the flow rate it was measured at: add `{}`", key.rsplit('.').next().unwrap_or(key)))),
+    }
+}
+
+/// A `[min, max]` flow range, 0 ≤ min < max.
+fn flow_range(ctx: &Ctx, key: &str, values: &[Quantity]) -> Result<(f64, f64)> {
+    let [lo, hi] = values else {
+        return Err(ctx.err(key, format!("expected a two-element range [min, max], found {} values", values.len())));
+    };
+    let (lo, hi) = (ctx.qty(key, lo, Dimension::FlowRate)?, ctx.qty(key, hi, Dimension::FlowRate)?);
+    if lo < 0.0 || hi <= lo {
+        return Err(ctx.err(key, format!("expected 0 ≤ min < max, found [{lo}, {hi}] m³/s")));
+    }
+    Ok((lo, hi))
+}
+
+/// The power laws from `[fluid]`: Fann readings, or PV and YP.
+fn rheology_of(ctx: &Ctx, f: &FluidTable) -> Result<Rheology> {
+    let fann = [f.fann_600, f.fann_300, f.fann_100, f.fann_3];
+    let bingham = f.plastic_viscosity.is_some() || f.yield_point.is_some();
+    if fann.iter().any(Option::is_some) && bingham {
+        return Err(ctx.err("fluid.plastic_viscosity", "give either the Fann readings or plastic_viscosity and yield_point, not both"));
+    }
+    if bingham {
+        let (Some(pv), Some(yp)) = (&f.plastic_viscosity, &f.yield_point) else {
+            let missing = if f.plastic_viscosity.is_none() { "fluid.plastic_viscosity" } else { "fluid.yield_point" };
+            return Err(ctx.err(missing, "a Bingham mud needs both plastic_viscosity (e.g. \"20 cP\") and yield_point (e.g. \"16 lbf/100ft2\")"));
+        };
+        let pv = ctx.qty("fluid.plastic_viscosity", pv, Dimension::Viscosity)?;
+        let yp = ctx.qty("fluid.yield_point", yp, Dimension::YieldStress)?;
+        return Rheology::from_bingham(pv, yp).map_err(|e| {
+            let key = match e {
+                RheologyError::NotPositive { what: "the yield point", .. } => "fluid.yield_point",
+                _ => "fluid.plastic_viscosity",
+            };
+            ctx.err(key, e.to_string())
+        });
+    }
+    let [Some(theta600), Some(theta300), Some(theta100), Some(theta3)] = fann else {
+        let names = ["fluid.fann_600", "fluid.fann_300", "fluid.fann_100", "fluid.fann_3"];
+        let missing = names.iter().zip(fann).find(|(_, v)| v.is_none()).map_or("fluid.fann_600", |(n, _)| *n);
+        return Err(ctx.err(missing, "the hydraulics need the mud's rheology: give the Fann dial readings fann_600, fann_300, fann_100 and fann_3, or plastic_viscosity and yield_point"));
+    };
+    Rheology::from_fann(&FannReadings { theta600, theta300, theta100, theta3 }).map_err(|e| {
+        let key = match &e {
+            RheologyError::OutOfOrder { high_rpm: 600, .. } => "fluid.fann_600",
+            RheologyError::OutOfOrder { high_rpm: 300, .. } => "fluid.fann_300",
+            RheologyError::OutOfOrder { .. } => "fluid.fann_3",
+            RheologyError::NotPositive { what, .. } => match *what {
+                "θ600" => "fluid.fann_600",
+                "θ300" => "fluid.fann_300",
+                "θ100" => "fluid.fann_100",
+                _ => "fluid.fann_3",
+            },
+            RheologyError::IndexOutOfRange { geometry: "pipe", .. } => "fluid.fann_600",
+            RheologyError::IndexOutOfRange { .. } => "fluid.fann_3",
+        };
+        ctx.err(key, e.to_string())
+    })
+}
+
+fn bit_of(ctx: &Ctx, t: &BitTable) -> Result<Bit> {
+    let total_flow_area_m2 = match (&t.nozzles, &t.tfa) {
+        (Some(_), Some(_)) => return Err(ctx.err("bit.tfa", "give either bit.nozzles or bit.tfa, not both")),
+        (None, None) => return Err(ctx.err("bit", "give the nozzles (nozzles = \"3x13, 2x12\", 32nds of an inch) or the total flow area (tfa = \"0.39 in2\")")),
+        (Some(text), None) => parse_nozzles(text).map_err(|e| ctx.err("bit.nozzles", e.to_string()))?,
+        (None, Some(q)) => ctx.positive("bit.tfa", q, Dimension::Area, "the total flow area")?,
+    };
+    let discharge_coefficient = ctx.number_in("bit.discharge_coefficient", t.discharge_coefficient, DEFAULT_DISCHARGE_COEFFICIENT, (0.5, 1.0), "the discharge coefficient")?;
+    Ok(Bit { total_flow_area_m2, discharge_coefficient })
+}
+
+fn tool_of(ctx: &Ctx, i: usize, t: &HotToolTable, mud_density_kg_m3: f64) -> Result<HotTool> {
+    let key = |k: &str| format!("hot_tool[{i}].{k}");
+    let reference = [&t.reference_flow_rate, &t.reference_pressure_drop, &t.reference_frequency, &t.pump_open_area];
+    let density = |k: &str, q: &Option<Quantity>| -> Result<f64> {
+        q.as_ref().map_or(Ok(mud_density_kg_m3), |q| ctx.positive(&key(k), q, Dimension::Density, "the tool's mud density"))
+    };
+    let (model, span) = match &t.curve {
+        Some(_) if reference.iter().any(|q| q.is_some()) => {
+            return Err(ctx.err(&key("curve"), "give either the reference point (reference_flow_rate, reference_pressure_drop, reference_frequency, pump_open_area) or a curve, not both"));
+        }
+        Some(rows) => {
+            let rows = curve_of(ctx, &key("curve"), rows)?;
+            let span = (rows[0].flow_rate_m3_s, rows[rows.len() - 1].flow_rate_m3_s);
+            (ToolModel::Curve { density_kg_m3: density("curve_density", &t.curve_density)?, rows }, Some(span))
+        }
+        None => {
+            let need = |k: &str, q: &Option<Quantity>, dim: Dimension, what: &str| -> Result<f64> {
+                match q {
+                    Some(q) => ctx.positive(&key(k), q, dim, what),
+                    None => Err(ctx.err(&key(k), format!("the tool needs {what} (or a measured `curve`): add `{k}`"))),
+                }
+            };
+            let reference_flow = match (&t.reference_pressure_drop, &t.reference_flow_rate) {
+                (Some(_), None) => return Err(ctx.err(&key("reference_flow_rate"), "the reference pressure drop is a datum and needs the flow rate it was measured at: add `reference_flow_rate`")),
+                _ => need("reference_flow_rate", &t.reference_flow_rate, Dimension::FlowRate, "its reference flow rate")?,
+            };
+            let r = ToolReference {
+                flow_rate_m3_s: reference_flow,
+                density_kg_m3: density("reference_density", &t.reference_density)?,
+                pressure_drop_pa: need("reference_pressure_drop", &t.reference_pressure_drop, Dimension::Pressure, "its pressure drop at the reference flow")?,
+                frequency_hz: need("reference_frequency", &t.reference_frequency, Dimension::Frequency, "its frequency at the reference flow")?,
+                pump_open_area_m2: need("pump_open_area", &t.pump_open_area, Dimension::Area, "the shock tool's pump-open area")?,
+                pulse_ratio: ctx.number_in(&key("pulse_ratio"), t.pulse_ratio, DEFAULT_PULSE_RATIO, (0.01, 1.0), "ζ (the pulse's half-range over the mean drop)")?,
+            };
+            (ToolModel::Reference(r), None)
+        }
+    };
+    let flow_range_m3_s = match (&t.flow_range, span) {
+        (Some(values), _) => {
+            let range = flow_range(ctx, &key("flow_range"), values)?;
+            if let Some((lo, hi)) = span {
+                if range.0 < lo || range.1 > hi {
+                    return Err(ctx.err(&key("flow_range"), format!("the flow range [{}, {}] m³/s reaches beyond the curve's [{lo}, {hi}] m³/s: a tool curve is never extrapolated", range.0, range.1)));
+                }
+            }
+            range
+        }
+        (None, Some(span)) => span,
+        (None, None) => return Err(ctx.err(&key("flow_range"), "the tool needs its allowed flow range: add `flow_range = [min, max]`")),
+    };
+    Ok(HotTool { name: t.name.clone(), model, flow_range_m3_s })
+}
+
+/// Curve rows `[Q, ΔP, f, Fa]`, at least two, flow rising, every value positive.
+fn curve_of(ctx: &Ctx, key: &str, rows: &[Vec<Quantity>]) -> Result<Vec<ToolCurveRow>> {
+    if rows.len() < 2 {
+        return Err(ctx.err(key, "a tool curve needs at least two rows [flow rate, pressure drop, frequency, amplitude]"));
+    }
+    let mut out: Vec<ToolCurveRow> = Vec::with_capacity(rows.len());
+    for (j, row) in rows.iter().enumerate() {
+        let [q, dp, f, fa] = row.as_slice() else {
+            return Err(ctx.err(key, format!("row {} has {} values: expected [flow rate, pressure drop, frequency, amplitude]", j + 1, row.len())));
+        };
+        let r = ToolCurveRow {
+            flow_rate_m3_s: ctx.positive(key, q, Dimension::FlowRate, "a curve flow rate")?,
+            pressure_drop_pa: ctx.positive(key, dp, Dimension::Pressure, "a curve pressure drop")?,
+            frequency_hz: ctx.positive(key, f, Dimension::Frequency, "a curve frequency")?,
+            amplitude_n: ctx.positive(key, fa, Dimension::Force, "a curve amplitude")?,
+        };
+        if out.last().is_some_and(|prev| prev.flow_rate_m3_s >= r.flow_rate_m3_s) {
+            return Err(ctx.err(key, format!("row {}: the flow rates must rise from row to row", j + 1)));
+        }
+        out.push(r);
+    }
+    Ok(out)
+}
+
+fn limits_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<HydraulicLimits> {
+    let pump = raw.pump.clone().unwrap_or_default();
+    let hole = raw.hydraulic_limits.clone().unwrap_or_default();
+    let opt = |key: &str, q: &Option<Quantity>, dim: Dimension, what: &str| -> Result<Option<f64>> {
+        q.as_ref().map(|q| ctx.positive(key, q, dim, what)).transpose()
+    };
+    Ok(HydraulicLimits {
+        max_pressure_pa: opt("pump.max_pressure", &pump.max_pressure, Dimension::Pressure, "the pressure rating")?,
+        pressure_safety_factor: ctx.number_in("pump.safety_factor", pump.safety_factor, DEFAULT_PRESSURE_SAFETY_FACTOR, (0.01, 1.0), "the safety factor on the pressure rating")?,
+        pump_power_w: opt("pump.power", &pump.power, Dimension::Power, "the pump power")?,
+        pump_efficiency: ctx.number_in("pump.efficiency", pump.efficiency, DEFAULT_PUMP_EFFICIENCY, (0.01, 1.0), "the pump efficiency")?,
+        min_flow_rate_m3_s: opt("hydraulic_limits.min_flow_rate", &hole.min_flow_rate, Dimension::FlowRate, "the minimum flow rate")?,
+        min_annular_velocity_m_s: opt("hydraulic_limits.min_annular_velocity", &hole.min_annular_velocity, Dimension::Speed, "the minimum annular velocity")?,
+        max_ecd_kg_m3: opt("hydraulic_limits.max_ecd", &hole.max_ecd, Dimension::Density, "the ECD limit")?,
+    })
+}
