@@ -69,6 +69,11 @@ const PAGES: &[Page] = &[
         file: "calibrate-friction-factor.html",
     },
     Page {
+        name: "hydraulics",
+        args: &["hydraulics", "scenarios/well-xx1.toml"],
+        file: "hydraulics.html",
+    },
+    Page {
         name: "simulate",
         args: &["simulate", "scenarios/well-xx1.toml", "--duration", "4"],
         file: "simulate.html",

@@ -164,7 +164,15 @@ pub fn spp_chart(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> LineChar
     let limits = &analysis.limits;
     if let Some(power) = limits.pump_power_w {
         let hydraulic = power * limits.pump_efficiency;
-        let curve = analysis.spp_curve.iter().filter(|(q, _)| *q > 0.0).map(|&(q, _)| (q * 1e3, hydraulic / q / 1e6)).collect();
+        // Drawn up to 1.3 × the highest SPP or pressure limit, so the low-flow end of the
+        // hyperbola does not flatten the SPP curve.
+        let top = analysis.spp_curve.iter().map(|&(_, p)| p).fold(limits.max_pressure_pa.unwrap_or(0.0), f64::max) * 1.3;
+        let curve = analysis
+            .spp_curve
+            .iter()
+            .filter(|&&(q, _)| q > 0.0 && hydraulic / q <= top)
+            .map(|&(q, _)| (q * 1e3, hydraulic / q / 1e6))
+            .collect();
         chart.series.push(Series::new("pump power limit η·P/Q", curve, SeriesStyle::Dashed));
     }
     if let Some(p) = limits.max_pressure_pa {
