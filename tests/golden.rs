@@ -105,7 +105,7 @@ const CASES: &[Case] = &[
     ),
     stdout(
         "optimize-well-xx1",
-        "optimize {repo}/scenarios/well-xx1.toml --budget 24 --no-extras",
+        "optimize {repo}/scenarios/well-xx1.toml --budget 24 --no-extras --free-box",
     ),
     Case {
         name: "sweep-well-xx1",
@@ -125,7 +125,7 @@ const CASES: &[Case] = &[
     ),
     stdout(
         "plan-well-xx1",
-        "plan {repo}/scenarios/well-xx1.toml --depths 3 --budget 12",
+        "plan {repo}/scenarios/well-xx1.toml --depths 3 --budget 12 --free-box",
     ),
     stdout("modes-well-xx1", "modes {repo}/scenarios/well-xx1.toml"),
     stdout(

@@ -205,3 +205,70 @@ fn chart_span(system: &CirculatingSystem, window: &OperatingWindow, flow: f64) -
     }
     (lo, hi)
 }
+
+/// A catalogue tool and the operating window of flow rates with it in the string.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ToolWindow {
+    /// Its index in the `[[hot_tool]]` catalogue.
+    pub tool_index: usize,
+    /// The tool.
+    pub tool: HotTool,
+    /// Where every constraint of MODEL.md Section 14 holds (m³/s).
+    pub window: OperatingWindow,
+}
+
+/// Each catalogue tool's window at the scenario's bit depth, `None` without a catalogue; a
+/// tool whose window is empty is left out, and when every tool's is, the last conflict is the
+/// error.
+pub fn tool_windows(scenario: &Scenario) -> Result<Option<Vec<ToolWindow>>, HydraulicsError> {
+    let Some(inputs) = scenario.hydraulics.as_ref().filter(|h| !h.tools.is_empty()) else {
+        return Ok(None);
+    };
+    let mut out = Vec::new();
+    let mut last_error = None;
+    for (tool_index, tool) in inputs.tools.iter().enumerate() {
+        match operating_window(&circulating_system(scenario, inputs, Some(tool)), &inputs.limits) {
+            Ok(window) => out.push(ToolWindow { tool_index, tool: tool.clone(), window }),
+            Err(e) => last_error = Some(e),
+        }
+    }
+    match (out.is_empty(), last_error) {
+        (true, Some(e)) => Err(e.into()),
+        _ => Ok(Some(out)),
+    }
+}
+
+/// The windows that hold at every one of `per_depth` (the same tools at each bit depth of a
+/// plan, MODEL.md Section 14: the constraints hold at every depth); a tool whose windows do not
+/// overlap is left out.
+pub fn common_windows(per_depth: &[Vec<ToolWindow>]) -> Vec<ToolWindow> {
+    let Some(first) = per_depth.first() else { return Vec::new() };
+    first
+        .iter()
+        .filter_map(|w| {
+            let mut common = w.clone();
+            for depth in &per_depth[1..] {
+                let other = depth.iter().find(|o| o.tool_index == w.tool_index)?;
+                if other.window.q_min_m3_s > common.window.q_min_m3_s {
+                    common.window.q_min_m3_s = other.window.q_min_m3_s;
+                    common.window.binding.q_min.clone_from(&other.window.binding.q_min);
+                }
+                if other.window.q_max_m3_s < common.window.q_max_m3_s {
+                    common.window.q_max_m3_s = other.window.q_max_m3_s;
+                    common.window.binding.q_max.clone_from(&other.window.binding.q_max);
+                }
+            }
+            (common.window.q_min_m3_s <= common.window.q_max_m3_s).then_some(common)
+        })
+        .collect()
+}
+
+/// The hydraulics of a recommendation: the HOT at `placement_m` from the bit (the string
+/// rebuilt as the mesh is), at `flow_rate_m3_s` with the catalogue tool `tool`.
+pub fn at_placement(scenario: &Scenario, placement_m: f64, flow_rate_m3_s: f64, tool: &str) -> Result<HydraulicsAnalysis, HydraulicsError> {
+    let mut at = scenario.clone();
+    if let Ok(sections) = crate::string::place_hot(&scenario.sections, placement_m) {
+        at.sections = sections;
+    }
+    HydraulicsAnalysis::compute(&at, flow_rate_m3_s, Some(tool))
+}

@@ -88,6 +88,14 @@ pub fn load_scenario(path: &Path) -> Result<Scenario> {
     Ok(Scenario::from_path(path)?)
 }
 
+/// `--free-box`: the scenario's `[[hot_tool]]` catalogue set aside, so the search runs over
+/// the free (Fa, f) box of `[optimize]` (a study, MODEL.md Section 10).
+pub fn set_catalogue_aside(scenario: &mut Scenario) {
+    if let Some(h) = scenario.hydraulics.as_mut() {
+        h.tools.clear();
+    }
+}
+
 /// The two output flags of every scenario report command.
 #[derive(Debug, clap::Args)]
 pub struct ReportOutput {

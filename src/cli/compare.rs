@@ -39,6 +39,10 @@ pub struct CompareArgs {
         help = hotadvisor::limits::OPTIMIZER_BUDGET.help("Search evaluations per case (reduced-time runs) [default: the first scenario's optimize.budget, else 120]")
     )]
     pub budget: Option<usize>,
+    /// Search the free (Fa, f) box of [optimize] even when the scenario has a [[hot_tool]]
+    /// catalogue (a study: amplitude and frequency as knobs, no hydraulics).
+    #[arg(long)]
+    pub free_box: bool,
     /// Report folder name under reports/ [default: the single scenario's name, else `compare`].
     #[arg(long, value_name = "NAME")]
     pub name: Option<String>,
@@ -117,6 +121,9 @@ fn load_cases(args: &CompareArgs) -> Result<Vec<(String, Scenario)>> {
         let scenario = common::load_scenario(path)?;
         for (name, mut case) in scenario.cases() {
             args.model.apply(&mut case)?;
+            if args.free_box {
+                common::set_catalogue_aside(&mut case);
+            }
             if let Some((_, other)) = cases.iter().find(|(n, _)| *n == name) {
                 let where_ = |s: &Scenario| {
                     s.file

@@ -32,6 +32,10 @@ pub struct OptimizeArgs {
     /// Random seed of the space-filling start [default: the scenario's optimize.seed, else 1].
     #[arg(long, value_name = "SEED")]
     pub seed: Option<u64>,
+    /// Search the free (Fa, f) box of [optimize] even when the scenario has a [[hot_tool]]
+    /// catalogue (a study: amplitude and frequency as knobs, no hydraulics).
+    #[arg(long)]
+    pub free_box: bool,
     /// Skip the report's extra evaluations (DR map, frequency sweep, sensitivity, best run series).
     #[arg(long)]
     pub no_extras: bool,
@@ -45,6 +49,9 @@ pub struct OptimizeArgs {
 pub fn run(args: OptimizeArgs) -> Result<()> {
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;
+    if args.free_box {
+        common::set_catalogue_aside(&mut scenario);
+    }
     if let Some(seed) = args.seed {
         scenario.optimize.seed = seed;
     }
@@ -74,6 +81,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         result.total_evaluations,
         result.wall_s
     ));
+    console.line(format!("search: {}", result.search_box));
     if let Some((a, f)) = result.tool_curve_setting {
         console.line(format!("tool curve at the planned flow rate: amplitude {:.1} kN, frequency {:.2} Hz (placement searched)", a / 1e3, f));
     }
@@ -84,6 +92,10 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
             &optimize_page::RECOMMENDATION_HEADERS,
             &optimize_page::recommendation_rows(&result.recommendations),
         ));
+        if let (Some(h), Some(flow)) = (&result.recommendations[0].hydraulics, &result.recommendations[0].candidate.flow) {
+            console.line(format!("recommendation 1: tool `{}` at {}; its pressure budget:", flow.tool, hotadvisor::units::format_flow_rate(flow.flow_rate_m3_s)));
+            console.line(text_table(&["quantity", "value"], &hotadvisor::pages::hydraulics::summary_rows(h)));
+        }
     }
     if !result.rejections.is_empty() {
         let why: Vec<String> = result

@@ -60,6 +60,10 @@ pub struct PlanArgs {
         help = hotadvisor::limits::OPTIMIZER_BUDGET.help("Search evaluations (each a reduced run at each search depth) [default: 48]")
     )]
     pub budget: Option<usize>,
+    /// Search the free (Fa, f) box of [optimize] even when the scenario has a [[hot_tool]]
+    /// catalogue (a study: amplitude and frequency as knobs, no hydraulics).
+    #[arg(long)]
+    pub free_box: bool,
     /// Skip the uncertainty band (re-evaluation over the model's unknowns).
     #[arg(long)]
     pub no_band: bool,
@@ -116,6 +120,9 @@ pub fn run(args: PlanArgs) -> Result<()> {
     }
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;
+    if args.free_box {
+        common::set_catalogue_aside(&mut scenario);
+    }
     let objective = match &args.objective {
         Some(text) => PlanObjective::parse(text).ok_or_else(|| {
             usage(format!(

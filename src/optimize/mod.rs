@@ -11,7 +11,7 @@ mod search;
 
 pub use design::{latin_hypercube, SplitMix64};
 pub use dr_map::{DrMap, MapGrid};
-pub use problem::{Candidate, HotProblem, ResonanceSummary};
+pub use problem::{Candidate, FlowChoice, HotProblem, ResonanceSummary, SearchBox};
 pub use rejection::{Rejection, RejectionKind};
 pub(crate) use run::unknowns;
 pub use run::{

@@ -4,6 +4,7 @@
 
 use super::search::Objective;
 use super::Rejection;
+use crate::analysis::hydraulics::ToolWindow;
 use crate::analysis::{axial_chain, model_at, resonance_rule, HotSetting, RunMetrics};
 use crate::dynamics::{simulate, DynamicModel, RunSpec};
 use crate::modal::{Mode, ResonanceRule};
@@ -26,6 +27,44 @@ pub struct ResonanceSummary {
     pub violates: bool,
 }
 
+/// The flow rate and catalogue tool of a candidate searched on the flow (MODEL.md Section 14):
+/// its amplitude and frequency are what the tool delivers at this flow.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FlowChoice {
+    /// Flow rate Q (m³/s), inside the tool's operating window.
+    pub flow_rate_m3_s: f64,
+    /// The tool's index in the `[[hot_tool]]` catalogue.
+    pub tool_index: usize,
+    /// The tool's name.
+    pub tool: String,
+}
+
+/// What the optimizer's decision variables are.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SearchBox {
+    /// The free (Fa, f) box of MODEL.md Section 10 and the placement: for studies.
+    Free,
+    /// Fa and f fixed by `[[optimize.tool_curve]]` at the planned flow; the placement only.
+    ToolCurve(f64, f64),
+    /// The flow rate within each catalogue tool's window, the tool and the placement; Fa and
+    /// f follow from the flow (MODEL.md Sections 10 and 14).
+    Flow(Vec<ToolWindow>),
+}
+
+impl SearchBox {
+    /// The label of the search in pages and JSON.
+    pub fn label(&self) -> &'static str {
+        match self {
+            SearchBox::Free => "free (Fa, f) box (study)",
+            SearchBox::ToolCurve(..) => "tool curve at the planned flow rate",
+            SearchBox::Flow(_) => "flow rate, tool and placement (Fa and f follow from the flow)",
+        }
+    }
+}
+
+/// Flow rates searched are rounded to this (m³/s, 0.01 L/s).
+const FLOW_STEP_M3_S: f64 = 1e-5;
+
 /// One evaluated HOT setting.
 #[derive(Debug, Clone, Serialize)]
 pub struct Candidate {
@@ -41,6 +80,9 @@ pub struct Candidate {
     pub feasible: bool,
     /// Why it is infeasible (empty when feasible).
     pub rejections: Vec<Rejection>,
+    /// The flow rate and tool, when the search is on the flow.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flow: Option<FlowChoice>,
 }
 
 /// The optimization problem on one scenario.
@@ -49,14 +91,24 @@ pub struct HotProblem<'a> {
     spec: RunSpec,
     rule: ResonanceRule,
     fixed_hot: Option<(f64, f64)>,
+    search_box: SearchBox,
     modes: Mutex<BTreeMap<u64, Arc<Vec<Mode>>>>,
 }
 
 impl<'a> HotProblem<'a> {
     /// The problem with the scenario's box and constraints, evaluated with `spec` (normally
     /// the reduced run). With a tool curve, amplitude and frequency are fixed to what the
-    /// tool delivers at the planned flow rate and only the placement is searched.
+    /// tool delivers at the planned flow rate and only the placement is searched; with a
+    /// `[[hot_tool]]` catalogue the flow rate (within each tool's window at the scenario's bit
+    /// depth), the tool and the placement are.
     pub fn new(scenario: &'a Scenario, spec: RunSpec) -> Result<HotProblem<'a>, String> {
+        let windows = crate::analysis::hydraulics::tool_windows(scenario).map_err(|e| e.to_string())?;
+        Self::with_windows(scenario, spec, windows)
+    }
+
+    /// [`HotProblem::new`] with the tools' flow windows given (a plan's, common to every
+    /// depth); `None` = the free box (or the tool curve).
+    pub fn with_windows(scenario: &'a Scenario, spec: RunSpec, windows: Option<Vec<ToolWindow>>) -> Result<HotProblem<'a>, String> {
         let o = &scenario.optimize;
         let rule = resonance_rule(scenario);
         let fixed_hot = match o.tool_curve.as_slice() {
@@ -82,11 +134,18 @@ impl<'a> HotProblem<'a> {
                 ))
             }
         };
+        let search_box = match (fixed_hot, windows) {
+            (Some((a, f)), _) => SearchBox::ToolCurve(a, f),
+            (None, Some(w)) if !w.is_empty() => SearchBox::Flow(w),
+            (None, Some(_)) => return Err("no catalogue tool has a flow rate at which every hydraulic constraint holds".into()),
+            (None, None) => SearchBox::Free,
+        };
         Ok(HotProblem {
             scenario,
             spec,
             rule,
             fixed_hot,
+            search_box,
             modes: Mutex::new(BTreeMap::new()),
         })
     }
@@ -101,9 +160,38 @@ impl<'a> HotProblem<'a> {
         self.fixed_hot
     }
 
+    /// What the search varies.
+    pub fn search_box(&self) -> &SearchBox {
+        &self.search_box
+    }
+
+    /// The flow rate and tool of a point of the unit cube (flow search only): x[0] the flow
+    /// within the tool's window, x[2] the tool when the catalogue has several.
+    pub fn flow_of(&self, x: &[f64]) -> Option<FlowChoice> {
+        let SearchBox::Flow(windows) = &self.search_box else { return None };
+        let pick = x.get(2).map_or(0, |&t| ((t.clamp(0.0, 1.0) * windows.len() as f64) as usize).min(windows.len() - 1));
+        let w = &windows[pick];
+        let (lo, hi) = (w.window.q_min_m3_s, w.window.q_max_m3_s);
+        let q = lo + (hi - lo) * x[0].clamp(0.0, 1.0);
+        // Rounded to the step, inside the window.
+        let q = ((q / FLOW_STEP_M3_S).round() * FLOW_STEP_M3_S).clamp(lo, hi);
+        Some(FlowChoice { flow_rate_m3_s: q, tool_index: w.tool_index, tool: w.tool.name.clone() })
+    }
+
     /// The HOT setting of a point in the unit cube (snapped).
     pub fn setting_of(&self, x: &[f64]) -> HotSetting {
         let o = &self.scenario.optimize;
+        if let Some(flow) = self.flow_of(x) {
+            let windows = match &self.search_box {
+                SearchBox::Flow(w) => w,
+                _ => unreachable!("flow_of is Some only for a flow search"),
+            };
+            let w = windows.iter().find(|w| w.tool_index == flow.tool_index).unwrap_or(&windows[0]);
+            let at = w.tool.at(self.scenario.fluid.mud_density_kg_per_m3, flow.flow_rate_m3_s);
+            let (amplitude_n, frequency_hz) = at.map_or((f64::NAN, f64::NAN), |p| (p.amplitude_n, p.frequency_hz));
+            let lerp = |(lo, hi): (f64, f64), t: f64| lo + (hi - lo) * t.clamp(0.0, 1.0);
+            return HotSetting { amplitude_n, frequency_hz, placement_m: self.snap_placement(lerp(o.placement_m, x[1])) };
+        }
         let lerp = |(lo, hi): (f64, f64), t: f64| lo + (hi - lo) * t.clamp(0.0, 1.0);
         let (amplitude, frequency, placement) = match self.fixed_hot {
             Some((a, f)) => (a, f, lerp(o.placement_m, x[0])),
@@ -163,9 +251,18 @@ impl<'a> HotProblem<'a> {
         .clamp(lo.min(hi), hi.max(lo))
     }
 
-    fn unit(&self, setting: &HotSetting) -> Vec<f64> {
+    fn unit(&self, setting: &HotSetting, flow: Option<&FlowChoice>) -> Vec<f64> {
         let o = &self.scenario.optimize;
         let inv = |(lo, hi): (f64, f64), v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.0 };
+        if let (SearchBox::Flow(windows), Some(flow)) = (&self.search_box, flow) {
+            let pick = windows.iter().position(|w| w.tool_index == flow.tool_index).unwrap_or(0);
+            let w = &windows[pick].window;
+            let mut unit = vec![inv((w.q_min_m3_s, w.q_max_m3_s), flow.flow_rate_m3_s), inv(o.placement_m, setting.placement_m)];
+            if windows.len() > 1 {
+                unit.push((pick as f64 + 0.5) / windows.len() as f64);
+            }
+            return unit;
+        }
         match self.fixed_hot {
             Some(_) => vec![inv(o.placement_m, setting.placement_m)],
             None => vec![
@@ -183,9 +280,15 @@ impl<'a> HotProblem<'a> {
             return m;
         }
         let chain = axial_chain(model, &self.spec);
-        let top = self
-            .fixed_hot
-            .map_or(self.scenario.optimize.frequency_hz.1, |(_, f)| f);
+        let rho = self.scenario.fluid.mud_density_kg_per_m3;
+        let top = match &self.search_box {
+            SearchBox::Flow(windows) => windows
+                .iter()
+                .filter_map(|w| w.tool.at(rho, w.window.q_max_m3_s).ok())
+                .map(|p| p.frequency_hz)
+                .fold(0.0, f64::max),
+            _ => self.fixed_hot.map_or(self.scenario.optimize.frequency_hz.1, |(_, f)| f),
+        };
         let modes = Arc::new(
             chain
                 .modes_in_band(0.0, top * (1.0 + self.rule.relative_margin) + 1.0)
@@ -213,6 +316,7 @@ impl<'a> HotProblem<'a> {
             },
             feasible: false,
             rejections: vec![why],
+            flow: None,
         };
         let (_, model) = match model_at(self.scenario, setting.placement_m) {
             Ok(m) => m,
@@ -259,6 +363,7 @@ impl<'a> HotProblem<'a> {
             },
             feasible: rejections.is_empty(),
             rejections,
+            flow: None,
         }
     }
 }
@@ -267,19 +372,20 @@ impl Objective for HotProblem<'_> {
     type Output = Candidate;
 
     fn dims(&self) -> usize {
-        if self.fixed_hot.is_some() {
-            1
-        } else {
-            3
+        match &self.search_box {
+            SearchBox::ToolCurve(..) => 1,
+            SearchBox::Free => 3,
+            SearchBox::Flow(windows) => 2 + usize::from(windows.len() > 1),
         }
     }
 
     fn snap(&self, x: &[f64]) -> Vec<f64> {
-        self.unit(&self.setting_of(x))
+        self.unit(&self.setting_of(x), self.flow_of(x).as_ref())
     }
 
     fn evaluate(&self, snapped: &[f64]) -> (Candidate, f64, bool) {
-        let candidate = self.evaluate_setting(self.setting_of(snapped), &self.spec);
+        let mut candidate = self.evaluate_setting(self.setting_of(snapped), &self.spec);
+        candidate.flow = self.flow_of(snapped);
         let limit = self.scenario.optimize.wob_fluctuation_limit;
         let mut score = if candidate.metrics.drag_reduction.is_finite() {
             candidate.metrics.drag_reduction

@@ -49,6 +49,9 @@ pub struct Recommendation {
     /// Whether the HOT placement sits in a buckled interval (and which); `None` when the
     /// placement's string could not be meshed.
     pub buckling: Option<crate::buckling::PlacementBuckling>,
+    /// The pressure budget at the recommended flow, tool and placement (flow search only).
+    #[serde(skip)]
+    pub hydraulics: Option<crate::analysis::HydraulicsAnalysis>,
 }
 
 /// DR of the best candidate against one variable.
@@ -81,6 +84,8 @@ pub struct OptimizeResult {
     pub spec: RunSpec,
     /// Amplitude and frequency fixed by the tool curve, if any.
     pub tool_curve_setting: Option<(f64, f64)>,
+    /// What the search varied ([`super::SearchBox::label`]).
+    pub search_box: &'static str,
     /// Sensitivity of DR around the best point.
     pub sensitivity: Vec<Sensitivity>,
     /// DR map over the whole search box at the best frequency, the best a grid node.
@@ -264,11 +269,15 @@ pub fn optimize(
         .map(|(i, (candidate, uncertainty))| {
             let buckling =
                 crate::analysis::placement_buckling(scenario, candidate.setting.placement_m);
+            let hydraulics = candidate.flow.as_ref().and_then(|f| {
+                crate::analysis::hydraulics::at_placement(scenario, candidate.setting.placement_m, f.flow_rate_m3_s, &f.tool).ok()
+            });
             Recommendation {
                 rank: i + 1,
                 candidate,
                 uncertainty,
                 buckling,
+                hydraulics,
             }
         })
         .collect();
@@ -281,6 +290,7 @@ pub fn optimize(
         convergence,
         spec,
         tool_curve_setting: problem.fixed_hot(),
+        search_box: problem.search_box().label(),
         sensitivity: Vec::new(),
         dr_map: None,
         dr_map_near_best: None,

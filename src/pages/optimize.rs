@@ -111,6 +111,18 @@ pub const RECOMMENDATION_HEADERS: [&str; 11] = [
     "HOT in buckled interval",
 ];
 
+/// Each flow-searched recommendation's pressure budget and constraints (MODEL.md Section 14).
+fn hydraulics_sections(page: &mut crate::report::HtmlReport, recommendations: &[Recommendation]) {
+    use super::hydraulics as h;
+    for rec in recommendations {
+        let (Some(analysis), Some(flow)) = (&rec.hydraulics, &rec.candidate.flow) else { continue };
+        page.heading(2, &format!("Recommendation {}: pressure budget ({}, {})", rec.rank, flow.tool, crate::units::format_flow_rate(flow.flow_rate_m3_s)));
+        page.table(&["quantity", "value"], &h::summary_rows(analysis));
+        page.table(&h::BUDGET_HEADERS, &h::budget_rows(analysis));
+        page.table(&h::CONSTRAINT_HEADERS, &h::constraint_rows(&analysis.constraints));
+    }
+}
+
 /// The JSON export of an optimization.
 pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
     let recs: Vec<Value> = r
@@ -138,11 +150,15 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
                 "buckling": rec.buckling.as_ref().map(|b| b.describe()),
                 "buckled_interval_md_m": rec.buckling.as_ref().and_then(|b| b.interval.as_ref()).map(|i| [i.top_md_m, i.bottom_md_m]),
                 "feasible": c.feasible,
+                "flow_rate_m3_s": c.flow.as_ref().map(|f| f.flow_rate_m3_s),
+                "tool": c.flow.as_ref().map(|f| &f.tool),
+                "hydraulics": rec.hydraulics.as_ref().map(super::hydraulics::hydraulics_object),
             })
         })
         .collect();
     json!({
         "scenario": scenario.name,
+        "search_box": r.search_box,
         "scheme": r.spec.friction.scheme.name(),
         "recommendations": recs,
         "rejections": r.rejections,
@@ -329,6 +345,7 @@ pub fn optimize_page(
     if r.interrupted {
         page.note("The optimization was interrupted: these are the best results found so far.");
     }
+    page.paragraph(&format!("Search: {}.", r.search_box));
     if super::table_section(
         &mut page,
         "Recommendations",
@@ -339,6 +356,7 @@ pub fn optimize_page(
         page.list(&buckling_details(&r.recommendations));
         page.paragraph("DR is the drag reduction rate 1 − D1/D0 of a reduced-time run. The DR range re-evaluates each recommendation over what the model does not know: the Dahl pre-sliding distance δ0, the excitation mode (external force or pressure pair) and, for dr+empirical, the reading of the lab table.");
     }
+    hydraulics_sections(&mut page, &r.recommendations);
     if !r.rejections.is_empty() {
         page.heading(2, "Rejected candidates");
         page.table(

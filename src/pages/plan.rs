@@ -261,6 +261,24 @@ pub fn slide_margin_chart(plan: &SectionPlan) -> LineChart {
     chart
 }
 
+/// SPP against bit depth at a recommendation's flow, with the pressure limit (MODEL.md
+/// Section 14: in a plan, SPP against depth).
+fn spp_depth_chart(plan: &SectionPlan, rec: &crate::plan::PlanRecommendation) -> LineChart {
+    let mut chart = LineChart::new(
+        &format!("Standpipe pressure against bit depth (recommendation {})", rec.rank),
+        "Bit depth (m MD)",
+        "SPP (MPa)",
+    );
+    let points = plan.depths_m.iter().zip(&rec.hydraulics).map(|(&md, h)| (md, h.budget.spp_pa / 1e6)).collect();
+    chart.series.push(Series::line("SPP at the recommended flow", points));
+    if let Some(limits) = rec.hydraulics.first().map(|h| h.limits) {
+        if let Some(p) = limits.max_pressure_pa {
+            chart.horizontal_markers.push(Marker::new(p * limits.pressure_safety_factor / 1e6, "pressure limit Pmax·safety"));
+        }
+    }
+    chart
+}
+
 /// `plan.json`.
 pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
     let best = plan.recommendations.first();
@@ -296,7 +314,12 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
             "slide_limit_md_with_hot": r.slide_limit_md_with_hot,
             "margin_gained_at_td_N": r.margin_gained_at_td_n,
             "per_depth": r.per_depth,
+            "flow_rate_m3_s": r.flow.as_ref().map(|f| f.flow_rate_m3_s),
+            "tool": r.flow.as_ref().map(|f| &f.tool),
+            "hydraulics": r.hydraulics.last().map(super::hydraulics::hydraulics_object),
+            "spp_by_depth": r.hydraulics.iter().zip(&plan.depths_m).map(|(h, md)| json!({"bit_md_m": md, "spp_Pa": h.budget.spp_pa, "ecd_kg_m3": h.budget.ecd_kg_m3})).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
+        "search_box": plan.search_box,
         "search_depths_m": plan.search_depths_m,
         "hook_load_basis": plan.hook_load_basis,
         "force_bit_check_at_td": plan.force_bit_check_n.map(|(rock, force)| json!({
@@ -456,6 +479,17 @@ pub fn plan_page(
             ),
         );
         page.table(&PER_DEPTH_HEADERS, &per_depth_rows(rec));
+        if let (Some(flow), Some(at_td)) = (&rec.flow, rec.hydraulics.last()) {
+            page.paragraph(&format!(
+                "Tool `{}` at {}: the pressure budget at TD ({:.1} m MD); every hydraulic constraint holds at every depth.",
+                flow.tool,
+                crate::units::format_flow_rate(flow.flow_rate_m3_s),
+                plan.depths_m[plan.depths_m.len() - 1]
+            ));
+            page.table(&super::hydraulics::BUDGET_HEADERS, &super::hydraulics::budget_rows(at_td));
+            page.table(&super::hydraulics::CONSTRAINT_HEADERS, &super::hydraulics::constraint_rows(&at_td.constraints));
+            page.svg("Standpipe pressure against bit depth at the recommended flow, with the pressure limit.", &spp_depth_chart(plan, rec).to_svg()?);
+        }
     }
     page.paragraph(&provenance::provenance_line(scenario));
     files.add("plan.html", page.to_html().into_bytes());

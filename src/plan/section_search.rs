@@ -6,9 +6,10 @@
 
 use super::roadmap::{roadmap_at, RoadmapRow};
 use super::slide_limit::slide_limit_md;
-use crate::analysis::HotSetting;
+use crate::analysis::hydraulics::{at_placement, common_windows, tool_windows, ToolWindow};
+use crate::analysis::{HotSetting, HydraulicsAnalysis};
 use crate::dynamics::{BitMode, RunSpec};
-use crate::optimize::{search, Candidate, HotProblem, Objective, Rejection, SearchSettings};
+use crate::optimize::{search, Candidate, FlowChoice, HotProblem, Objective, Rejection, SearchSettings};
 use crate::scenario::{PlanObjective, Scenario};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -84,6 +85,12 @@ pub struct PlanRecommendation {
     pub rank: usize,
     /// The setting.
     pub setting: HotSetting,
+    /// The flow rate and tool, when the plan searched the flow (MODEL.md Section 14).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flow: Option<FlowChoice>,
+    /// The pressure budget at each depth at that flow (empty for the free box).
+    #[serde(skip)]
+    pub hydraulics: Vec<HydraulicsAnalysis>,
     /// Lowest DR over the depths.
     pub worst_drag_reduction: f64,
     /// Mean DR over the depths.
@@ -110,6 +117,8 @@ pub struct PlanRecommendation {
 pub struct SectionPlan {
     /// Bit depths (m MD).
     pub depths_m: Vec<f64>,
+    /// What the search varied ([`crate::optimize::SearchBox::label`]).
+    pub search_box: &'static str,
     /// The roadmap at each depth.
     pub roadmap: Vec<RoadmapRow>,
     /// Open-hole friction factors of the roadmap's lines.
@@ -237,9 +246,25 @@ pub fn plan_section(
     let runs = AtomicUsize::new(0);
     // One problem per depth, shared by the search and the verification (its cache of modes
     // carries over).
+    // With a tool catalogue the flow windows are the ones that hold at every depth (MODEL.md
+    // Section 14: the hydraulics hold at every bit depth of a plan; TD usually binds).
+    let per_depth_windows: Vec<Option<Vec<ToolWindow>>> = cases
+        .iter()
+        .map(|case| tool_windows(case).map_err(|e| format!("the hydraulics with the bit at {:.1} m MD: {e}", case.operation.bit_md_m)))
+        .collect::<Result<_, _>>()?;
+    let windows = match per_depth_windows.iter().cloned().collect::<Option<Vec<_>>>() {
+        Some(per_depth) => {
+            let common = common_windows(&per_depth);
+            if common.is_empty() {
+                return Err("no catalogue tool has a flow rate at which every hydraulic constraint holds at every depth of the plan".into());
+            }
+            Some(common)
+        }
+        None => None,
+    };
     let all: Vec<HotProblem> = cases
         .iter()
-        .map(|case| HotProblem::new(case, spec))
+        .map(|case| HotProblem::with_windows(case, spec, windows.clone()))
         .collect::<Result<_, _>>()?;
     let subset = spread(depths_m.len(), options.search_depths);
     let objective = SectionObjective {
@@ -274,6 +299,7 @@ pub fn plan_section(
     });
     let spacing = 2.0 * scenario.dynamics.element_length_m;
     let mut settings_to_verify: Vec<HotSetting> = Vec::new();
+    let mut flows_to_verify: Vec<Option<FlowChoice>> = Vec::new();
     for i in order {
         let s = log.trials[i].output[0].setting;
         let distinct = settings_to_verify.iter().all(|t| {
@@ -283,6 +309,7 @@ pub fn plan_section(
         });
         if distinct {
             settings_to_verify.push(s);
+            flows_to_verify.push(log.trials[i].output[0].flow.clone());
         }
         if settings_to_verify.len() >= 2 * options.recommendations.max(1) {
             break;
@@ -345,9 +372,20 @@ pub fn plan_section(
             .map(|(p, row)| row.limit_indicator_n(p.slide_margin_with_hot_n))
             .collect();
         let at_td = &per_depth[n - 1];
+        let flow = flows_to_verify[r].clone();
+        let hydraulics = match &flow {
+            Some(f) => cases
+                .iter()
+                .map(|case| at_placement(case, setting.placement_m, f.flow_rate_m3_s, &f.tool))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| format!("the hydraulics of the recommended flow: {e}"))?,
+            None => Vec::new(),
+        };
         recommendations.push(PlanRecommendation {
             rank: 0,
             setting: *setting,
+            flow,
+            hydraulics,
             worst_drag_reduction: per_depth
                 .iter()
                 .map(|p| p.drag_reduction)
@@ -423,6 +461,7 @@ pub fn plan_section(
         "force bit: the run's mean hook load at the planned WOB".to_string()
     };
     Ok(SectionPlan {
+        search_box: all[0].search_box().label(),
         depths_m: depths_m.to_vec(),
         roadmap,
         friction_factor_lines: line_factors.to_vec(),
