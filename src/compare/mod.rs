@@ -95,6 +95,15 @@ pub struct ComparisonRow {
     pub buckling: Option<crate::buckling::PlacementBuckling>,
     /// Why it is infeasible, failed or interrupted (empty if none).
     pub note: String,
+    /// What the optimizer searched ([`crate::optimize::SearchBox::label`]); `None` for a
+    /// given setting.
+    pub search_box: Option<&'static str>,
+    /// The flow rate and tool of a flow-searched best setting (MODEL.md Section 14).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flow: Option<crate::optimize::FlowChoice>,
+    /// Its pressure budget.
+    #[serde(skip)]
+    pub hydraulics: Option<crate::analysis::HydraulicsAnalysis>,
 }
 
 /// The comparison of all cases, in the order given.
@@ -211,8 +220,8 @@ fn optimized_row(
     if result.interrupted {
         notes.push("interrupted: best so far".to_string());
     }
-    match result.recommendations.first() {
-        Some(best) => row_of(name, scenario, &best.candidate, notes),
+    let row = match result.recommendations.first() {
+        Some(best) => ComparisonRow { hydraulics: best.hydraulics.clone(), ..row_of(name, scenario, &best.candidate, notes) },
         None => {
             notes.push(
                 "no feasible setting in the search box; the best infeasible one is shown".into(),
@@ -231,7 +240,8 @@ fn optimized_row(
                 None => failed_row(name, scenario, notes.join("; ")),
             }
         }
-    }
+    };
+    ComparisonRow { search_box: Some(result.search_box), ..row }
 }
 
 /// One given setting on one case, with the optimizer's constraints.
@@ -266,6 +276,9 @@ fn row_of(name: &str, scenario: &Scenario, c: &Candidate, mut notes: Vec<String>
         feasible: c.feasible,
         buckling: crate::analysis::placement_buckling(scenario, c.setting.placement_m),
         note: all.join("; "),
+        search_box: None,
+        flow: c.flow.clone(),
+        hydraulics: None,
     }
 }
 
@@ -278,5 +291,8 @@ fn failed_row(name: &str, scenario: &Scenario, note: String) -> ComparisonRow {
         feasible: false,
         buckling: None,
         note,
+        search_box: None,
+        flow: None,
+        hydraulics: None,
     }
 }

@@ -100,6 +100,10 @@ fn row_json(r: &ComparisonRow, scenario: Option<&Scenario>) -> Value {
         "buckling": r.buckling.as_ref().map(|b| b.describe()),
         "buckled_interval_md_m": r.buckling.as_ref().and_then(|b| b.interval.as_ref()).map(|i| [i.top_md_m, i.bottom_md_m]),
         "note": r.note,
+        "search_box": r.search_box,
+        "flow_rate_m3_s": r.flow.as_ref().map(|f| f.flow_rate_m3_s),
+        "tool": r.flow.as_ref().map(|f| &f.tool),
+        "hydraulics": r.hydraulics.as_ref().map(super::hydraulics::hydraulics_object),
         "string": scenario.map(string_summary),
         "provenance": scenario.map(provenance::provenance),
     })
@@ -247,6 +251,13 @@ pub fn compare_page(
             &["case", "where", "field", "base", "candidate"],
             &difference_rows(cases),
         );
+    }
+    for r in &c.rows {
+        if let (Some(h), Some(flow)) = (&r.hydraulics, &r.flow) {
+            page.heading(2, &format!("{}: pressure budget ({}, {})", r.name, flow.tool, crate::units::format_flow_rate(flow.flow_rate_m3_s)));
+            page.table(&["quantity", "value"], &super::hydraulics::summary_rows(h));
+            page.table(&super::hydraulics::CONSTRAINT_HEADERS, &super::hydraulics::constraint_rows(&h.constraints));
+        }
     }
     page.heading(2, "The strings");
     page.paragraph("Each case's string as it runs in the comparison, the HOT where the comparison puts it: on top the whole string from the bit (left) to the surface, below it the lower string magnified (one scale for all cases). Box widths are to scale with length, heights with OD; hover a box for its details.");
