@@ -38,6 +38,15 @@ pub fn usage(flag: &str, message: impl std::fmt::Display) -> anyhow::Error {
     .into()
 }
 
+/// An input error (exit code 2) whose message names the file and key itself.
+pub fn exit_2(message: impl std::fmt::Display) -> anyhow::Error {
+    Exit {
+        code: 2,
+        message: message.to_string(),
+    }
+    .into()
+}
+
 /// Print the error chain and pick the exit code.
 pub fn finish(outcome: Result<()>) -> ExitCode {
     match outcome {
@@ -78,6 +87,14 @@ fn flag_hint(e: &anyhow::Error) -> Option<&'static str> {
 /// Load and validate a scenario file.
 pub fn load_scenario(path: &Path) -> Result<Scenario> {
     Ok(Scenario::from_path(path)?)
+}
+
+/// `--free-box`: the scenario's `[[hot_tool]]` catalogue set aside, so the search runs over
+/// the free (Fa, f) box of `[optimize]` (a study, MODEL.md Section 10).
+pub fn set_catalogue_aside(scenario: &mut Scenario) {
+    if let Some(h) = scenario.hydraulics.as_mut() {
+        h.tools.clear();
+    }
 }
 
 /// The two output flags of every scenario report command.
