@@ -28,6 +28,7 @@ pub mod friction;
 pub mod limits;
 pub mod measured;
 pub mod modal;
+pub mod monitor;
 pub mod optimize;
 pub mod pages;
 pub mod plan;

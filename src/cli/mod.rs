@@ -10,6 +10,7 @@ mod import;
 mod init;
 mod merge;
 mod modes;
+mod monitor;
 mod optimize;
 mod overrides;
 mod plan;
@@ -67,6 +68,8 @@ enum Command {
     SweepTrend(sweep_trend::SweepTrendArgs),
     /// Calibrate friction: lab fits (dr, empirical, dahl) and the friction factor from hook loads.
     Calibrate(calibrate::CalibrateArgs),
+    /// Watch a well's rig log against the roadmap: rig states, friction factor per stand, alarms, plan update.
+    Monitor(monitor::MonitorArgs),
     /// Predicted against measured hook load for every friction scheme: MRE, RMSE, chart.
     Validate(validate::ValidateArgs),
     /// Solver speed: ns per node-step per friction scheme.
@@ -108,6 +111,7 @@ pub fn main() -> ExitCode {
         Command::SweepTrend(args) => sweep_trend::run(args),
         Command::Calibrate(args) => calibrate::run(args),
         Command::Validate(args) => validate::run(args),
+        Command::Monitor(args) => monitor::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Init(args) => init::run(args),
         Command::Import(args) => import::run(args),

@@ -70,6 +70,16 @@ pub enum MeasuredError {
         detail: String,
     },
 
+    /// A row of a rig time log that breaks the log's order or belongs to another log: a time
+    /// going backwards inside one file or part, a part of another well.
+    #[error("{place}: {message}")]
+    Row {
+        /// "file, line N" (or the files) of the row.
+        place: String,
+        /// What is wrong and what was expected.
+        message: String,
+    },
+
     /// A WITSML log could not be read.
     #[error(transparent)]
     Witsml(#[from] crate::witsml::WitsmlError),

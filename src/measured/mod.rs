@@ -21,6 +21,7 @@ pub mod bins;
 mod csv;
 mod error;
 mod las;
+pub mod rig_log;
 pub mod trips;
 mod units;
 

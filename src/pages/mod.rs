@@ -20,6 +20,7 @@
 pub mod calibrate;
 pub mod compare;
 pub mod modes;
+pub mod monitor;
 pub mod optimize;
 pub mod plan;
 pub mod simulate;

@@ -191,6 +191,14 @@ impl HtmlReport {
         self.body.push_str(&t);
     }
 
+    /// The blocks added so far, without the title's `<h1>` (a part of a page that a live
+    /// page replaces as it changes).
+    pub fn blocks_html(&self) -> String {
+        self.body
+            .split_once("</h1>\n")
+            .map_or_else(|| self.body.clone(), |(_, blocks)| blocks.to_string())
+    }
+
     /// The complete page.
     pub fn to_html(&self) -> String {
         let version = env!("CARGO_PKG_VERSION");

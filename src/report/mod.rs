@@ -18,6 +18,7 @@ mod heatmap;
 mod html;
 mod job_page;
 mod json_out;
+pub mod jsonl;
 pub mod provenance;
 mod svg_util;
 mod table;

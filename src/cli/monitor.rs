@@ -1,0 +1,288 @@
+//! `hotadvisor monitor`: watch a well's rig log against the scenario's roadmap (MODEL.md
+//! Section 16): rig states, readings and their friction factors, alarms, the plan update.
+//! `readings.jsonl` and `alarms.jsonl` in the report folder are append-only and resumed
+//! (a restarted monitor re-derives the readings and writes only those not yet written, after
+//! checking the written ones match); `monitor.html` and `monitor.json` are written atomically
+//! at the end. `--replay SPEED` plays a finished log as if live; `--follow` polls the files
+//! (and the folder) for new rows and parts until Ctrl-C.
+
+use super::common::{self, Console, Exit};
+use anyhow::Result;
+use hotadvisor::measured::rig_log::{read_rig_log, RigLog};
+use hotadvisor::monitor::json::{alarm_json, reading_json};
+use hotadvisor::monitor::{Monitor, MonitorOptions};
+use hotadvisor::report::jsonl::JsonlFile;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant, SystemTime};
+
+/// Flags of `monitor`.
+#[derive(Debug, clap::Args)]
+pub struct MonitorArgs {
+    /// Scenario file (TOML).
+    pub scenario: PathBuf,
+    /// The rig log: one CSV file, the WITSML parts of one time log (any order), or a folder.
+    #[arg(long, value_name = "FILES|DIR", num_args = 1.., required = true)]
+    pub log: Vec<PathBuf>,
+    /// Keep watching the files and folder for new rows and parts (until Ctrl-C).
+    #[arg(long)]
+    pub follow: bool,
+    /// Play a finished log as if live, SPEED log seconds per second (600 = ten minutes a second).
+    #[arg(long, value_name = "SPEED")]
+    pub replay: Option<f64>,
+    /// Seconds between polls with --follow.
+    #[arg(long, value_name = "S", default_value_t = 1.0)]
+    pub poll: f64,
+    /// Width of the state window (s).
+    #[arg(long, value_name = "S", default_value_t = MonitorOptions::default().window_s)]
+    pub window: f64,
+    /// Fewest samples of a reading.
+    #[arg(long, value_name = "N", default_value_t = MonitorOptions::default().min_samples)]
+    pub min_samples: usize,
+    /// Stand length (m): the plan is updated at most once per stand.
+    #[arg(long, value_name = "M", default_value_t = MonitorOptions::default().stand_length_m)]
+    pub stand_length: f64,
+    /// Output flags.
+    #[command(flatten)]
+    pub output: common::ReportOutput,
+}
+
+fn bad_input(e: impl std::fmt::Display) -> anyhow::Error {
+    Exit {
+        code: 2,
+        message: e.to_string(),
+    }
+    .into()
+}
+
+/// The append-only outputs: lines already written are checked against this run's.
+struct Journals {
+    readings: JsonlFile,
+    alarms: JsonlFile,
+    existing_readings: Vec<String>,
+    existing_alarms: Vec<String>,
+}
+
+impl Journals {
+    fn open(dir: &Path, console: &Console) -> Result<Journals> {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| anyhow::anyhow!("cannot create the report folder {}: {e}", dir.display()))?;
+        let (readings, r) = JsonlFile::open(&dir.join("readings.jsonl"))?;
+        let (alarms, a) = JsonlFile::open(&dir.join("alarms.jsonl"))?;
+        for (name, torn) in [("readings.jsonl", r.torn_bytes), ("alarms.jsonl", a.torn_bytes)] {
+            if torn > 0 {
+                console.warn(format!("{name}: a torn last line ({torn} bytes) was cut off; it is written again"));
+            }
+        }
+        if !r.lines.is_empty() {
+            console.line(format!(
+                "resuming: {} reading(s) and {} alarm(s) already in {}",
+                r.lines.len(),
+                a.lines.len(),
+                dir.display()
+            ));
+        }
+        Ok(Journals {
+            readings,
+            alarms,
+            existing_readings: r.lines,
+            existing_alarms: a.lines,
+        })
+    }
+
+    /// Writes the readings and alarms of `m` not yet in the files.
+    fn write(&mut self, m: &Monitor) -> Result<()> {
+        for r in &m.readings[self.readings.lines.min(m.readings.len())..] {
+            self.readings.append(&reading_json(r).to_string())?;
+        }
+        for a in &m.alarms[self.alarms.lines.min(m.alarms.len())..] {
+            self.alarms.append(&alarm_json(a).to_string())?;
+        }
+        Ok(())
+    }
+}
+
+/// Checks the lines already written against this run's, up to what this run has.
+fn check_existing(existing: &[String], produced: &[String], name: &str) -> Result<()> {
+    for (k, (old, new)) in existing.iter().zip(produced).enumerate() {
+        if old != new {
+            return Err(bad_input(format!(
+                "{name}, line {}: written by another run (another log, scenario or thresholds): expected {new}, found {old}; write to another --out folder",
+                k + 1
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Run the monitor.
+pub fn run(args: MonitorArgs) -> Result<()> {
+    let console = args.output.console();
+    let scenario = common::load_scenario(&args.scenario)?;
+    if let Some(speed) = args.replay {
+        if !(speed.is_finite() && speed > 0.0) {
+            return Err(common::usage("--replay", format!("expected a speed > 0 (log seconds per second), found {speed}")));
+        }
+        if args.follow {
+            return Err(common::usage("--replay", "plays a finished log; it is not used with --follow"));
+        }
+    }
+    if !(args.window.is_finite() && args.window > 0.0) {
+        return Err(common::usage("--window", format!("expected a window > 0 s, found {}", args.window)));
+    }
+    if !(args.poll.is_finite() && (0.01..=60.0).contains(&args.poll)) {
+        return Err(common::usage("--poll", format!("expected 0.01 to 60 s, found {}", args.poll)));
+    }
+    let options = MonitorOptions {
+        window_s: args.window,
+        min_samples: args.min_samples.max(1),
+        stand_length_m: args.stand_length,
+        ..MonitorOptions::default()
+    };
+    let log = read_rig_log(&args.log).map_err(bad_input)?;
+    report_curves(&console, &log);
+    crate::interrupt::install().map_err(|e| anyhow::anyhow!(e))?;
+    let stop = crate::interrupt::flag();
+    let dir = common::report_dir(&args.output.out, &scenario);
+    let mut journals = Journals::open(&dir, &console)?;
+    let start = Instant::now();
+    let mut m = Monitor::new(&scenario, options);
+    if let Some(speed) = args.replay {
+        replay(&mut m, &log, speed, &mut journals, stop)?;
+    } else {
+        m.push(&log, 0..log.len());
+        if args.follow {
+            follow(&mut m, &args.log, args.poll, &mut journals, stop, &console)?;
+        } else {
+            m.advance(true, stop);
+            write_checked(&mut journals, &m)?;
+        }
+    }
+    summary(&console, &m, start.elapsed().as_secs_f64());
+    let page = hotadvisor::pages::monitor::monitor_page(&scenario, &m, false);
+    page.files.commit(&dir)?;
+    console.line(format!("report: {}/ (monitor.html, monitor.json, readings.jsonl, alarms.jsonl)", dir.display()));
+    if let Some(target) = &args.output.json {
+        common::write_json(target, &page.json)?;
+    }
+    if stop.load(Ordering::Relaxed) && !args.follow {
+        return Err(Exit::interrupted(format!("the readings so far are in {}", dir.display())));
+    }
+    Ok(())
+}
+
+/// Checks what the files already hold against this run, then appends the rest.
+fn write_checked(journals: &mut Journals, m: &Monitor) -> Result<()> {
+    let n = journals.existing_readings.len().min(m.readings.len());
+    let produced: Vec<String> = m.readings[..n].iter().map(|r| reading_json(r).to_string()).collect();
+    check_existing(&journals.existing_readings, &produced, "readings.jsonl")?;
+    let n = journals.existing_alarms.len().min(m.alarms.len());
+    let produced: Vec<String> = m.alarms[..n].iter().map(|a| alarm_json(a).to_string()).collect();
+    check_existing(&journals.existing_alarms, &produced, "alarms.jsonl")?;
+    journals.write(m)
+}
+
+fn report_curves(console: &Console, log: &RigLog) {
+    let found: Vec<String> = log.sources.iter().map(|(c, n)| format!("{} ← {n}", c.name())).collect();
+    console.line(format!("{}: {} rows; curves {}", log.source(), log.len(), found.join(", ")));
+    let missing: Vec<&str> = hotadvisor::measured::rig_log::RigCurve::ALL
+        .iter()
+        .filter(|c| log.curve(**c).is_none())
+        .map(|c| c.name())
+        .collect();
+    if !missing.is_empty() {
+        console.warn(format!("missing curve(s): {}; states that need them are reported as unknown", missing.join(", ")));
+    }
+}
+
+fn summary(console: &Console, m: &Monitor, wall_s: f64) {
+    console.line(format!(
+        "{} rows, {} state intervals, {} readings ({} with a friction factor), {} alarms, {} plan update(s) in {wall_s:.2} s",
+        m.log.len(),
+        m.intervals.len() + usize::from(m.open_interval().is_some()),
+        m.readings.len(),
+        m.readings.iter().filter(|r| r.friction_factor.is_some()).count(),
+        m.alarms.len(),
+        m.plan_updates.len()
+    ));
+    for op in hotadvisor::monitor::TREND_OPERATIONS {
+        if let Some(mu) = m.trend.smoothed(op) {
+            console.line(format!("  {} friction factor (smoothed, latest): {mu:.3} from {} readings", op.name(), m.trend.points(op).len()));
+        }
+    }
+    if let Some(p) = m.plan_updates.last() {
+        console.line(format!("  plan update: {}", p.hot_recommendation));
+    }
+}
+
+/// Plays `log` at `speed` log seconds per wall second.
+fn replay(m: &mut Monitor, log: &RigLog, speed: f64, journals: &mut Journals, stop: &AtomicBool) -> Result<()> {
+    let Some(&t0) = log.time_s.first() else {
+        return Ok(());
+    };
+    let start = Instant::now();
+    let mut next = 0;
+    while next < log.len() && !stop.load(Ordering::Relaxed) {
+        let due = t0 + start.elapsed().as_secs_f64() * speed;
+        let upto = next + log.time_s[next..].partition_point(|&t| t <= due);
+        if upto > next {
+            m.push(log, next..upto);
+            next = upto;
+            m.advance(false, stop);
+            write_checked(journals, m)?;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    if next == log.len() {
+        m.advance(true, stop);
+    }
+    write_checked(journals, m)
+}
+
+/// (length, modification time) of every file of `paths` (folders expanded).
+fn signature(paths: &[PathBuf]) -> Vec<(PathBuf, u64, Option<SystemTime>)> {
+    hotadvisor::measured::rig_log::expand(paths)
+        .unwrap_or_default()
+        .into_iter()
+        .map(|p| {
+            let meta = std::fs::metadata(&p).ok();
+            let len = meta.as_ref().map_or(0, |m| m.len());
+            let modified = meta.and_then(|m| m.modified().ok());
+            (p, len, modified)
+        })
+        .collect()
+}
+
+/// Polls the files every `poll` s for new rows and parts until `stop`.
+fn follow(
+    m: &mut Monitor,
+    paths: &[PathBuf],
+    poll: f64,
+    journals: &mut Journals,
+    stop: &AtomicBool,
+    console: &Console,
+) -> Result<()> {
+    m.advance(false, stop);
+    write_checked(journals, m)?;
+    let mut seen = signature(paths);
+    console.line("following; Ctrl-C to stop");
+    while !stop.load(Ordering::Relaxed) {
+        // Sleep in short steps so Ctrl-C is honoured within 0.1 s.
+        let wake = Instant::now() + Duration::from_secs_f64(poll);
+        while Instant::now() < wake && !stop.load(Ordering::Relaxed) {
+            std::thread::sleep(Duration::from_millis(100).min(wake - Instant::now()));
+        }
+        let now = signature(paths);
+        if now == seen {
+            continue;
+        }
+        seen = now;
+        let log = read_rig_log(paths).map_err(bad_input)?;
+        let last = m.log.time_s.last().copied().unwrap_or(f64::NEG_INFINITY);
+        let from = log.time_s.partition_point(|&t| t <= last);
+        m.push(&log, from..log.len());
+        m.advance(false, stop);
+        write_checked(journals, m)?;
+    }
+    Ok(())
+}

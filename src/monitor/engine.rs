@@ -1,0 +1,172 @@
+//! The monitor as a machine fed with rows (MODEL.md Section 16): rows are appended as they
+//! arrive; a row's state is final once the log reaches half a window past it (or the log is
+//! finished); a state interval closes when the next final state differs, and then gives its
+//! readings, their factors, alarms, the trend and (at most once per stand) the plan update.
+//!
+//! Everything a closed interval gives depends only on the rows up to the end of its window,
+//! so the readings and alarms of a log fed in any batches, or replayed after a restart, are
+//! the same list in the same order: a prefix while the log grows, the whole list when it is
+//! finished. That is what lets a restarted monitor skip the lines it already wrote.
+
+use super::alarms::{reading_alarms, Alarm};
+use super::factor::{evaluate, ModelAt, Reading};
+use super::options::MonitorOptions;
+use super::plan_update::{plan_update, PlanUpdate};
+use super::readings::{readings_of, Operation};
+use super::states::{sample_state, SampleState, StateInterval};
+use super::trend::Trend;
+use crate::measured::rig_log::{RigCurve, RigLog};
+use crate::scenario::Scenario;
+
+/// The monitor's state and everything it found so far.
+pub struct Monitor<'a> {
+    scenario: &'a Scenario,
+    /// The thresholds.
+    pub options: MonitorOptions,
+    /// The rows received.
+    pub log: RigLog,
+    final_rows: usize,
+    open: Option<StateInterval>,
+    /// Closed state intervals, in time order.
+    pub intervals: Vec<StateInterval>,
+    /// Readings, in the order their intervals closed.
+    pub readings: Vec<Reading>,
+    /// Alarms, in order.
+    pub alarms: Vec<Alarm>,
+    /// The trend per operation.
+    pub trend: Trend,
+    /// Plan updates, in order (the last is current).
+    pub plan_updates: Vec<PlanUpdate>,
+    deepest_bit_md_m: f64,
+}
+
+impl<'a> Monitor<'a> {
+    /// A monitor of `scenario` with `options`, no rows yet.
+    pub fn new(scenario: &'a Scenario, options: MonitorOptions) -> Self {
+        Monitor {
+            scenario,
+            options,
+            log: RigLog::default(),
+            final_rows: 0,
+            open: None,
+            intervals: Vec::new(),
+            readings: Vec::new(),
+            alarms: Vec::new(),
+            trend: Trend::default(),
+            plan_updates: Vec::new(),
+            deepest_bit_md_m: f64::NEG_INFINITY,
+        }
+    }
+
+    /// Appends the rows `rows` of `source` (rows not later than the last received are
+    /// skipped).
+    pub fn push(&mut self, source: &RigLog, rows: std::ops::Range<usize>) {
+        self.log.append_rows(source, rows);
+    }
+
+    /// The state of the latest row with a final state, if any.
+    pub fn current(&self) -> Option<&StateInterval> {
+        self.open.as_ref().or(self.intervals.last())
+    }
+
+    /// The interval still open (its state continues until another is final).
+    pub fn open_interval(&self) -> Option<&StateInterval> {
+        self.open.as_ref()
+    }
+
+    /// Finalises the states the rows allow (all of them when `finished`) and processes the
+    /// intervals that close; `stop` is polled between intervals.
+    pub fn advance(&mut self, finished: bool, stop: &std::sync::atomic::AtomicBool) {
+        let n = self.log.len();
+        let last_time = self.log.time_s.last().copied().unwrap_or(f64::NEG_INFINITY);
+        let half = 0.5 * self.options.window_s;
+        while self.final_rows < n {
+            let i = self.final_rows;
+            if !finished && self.log.time_s[i] + half >= last_time {
+                break;
+            }
+            let s = sample_state(
+                &self.log,
+                i,
+                &self.options,
+                self.scenario.operation.block_weight_n,
+            );
+            self.final_row(i, s);
+            self.final_rows += 1;
+            if stop.load(std::sync::atomic::Ordering::Relaxed) {
+                return;
+            }
+        }
+        if finished && self.final_rows == n {
+            if let Some(open) = self.open.take() {
+                self.close(open);
+            }
+        }
+    }
+
+    fn final_row(&mut self, i: usize, s: SampleState) {
+        let d = self.log.value(RigCurve::BitDepth, i);
+        if d.is_finite() {
+            self.deepest_bit_md_m = self.deepest_bit_md_m.max(d);
+        }
+        match self.open.as_mut() {
+            Some(open) if open.continues(s) => open.extend(&self.log, i),
+            _ => {
+                let next = StateInterval::start(&self.log, i, s);
+                if let Some(done) = self.open.replace(next) {
+                    self.close(done);
+                }
+            }
+        }
+    }
+
+    fn close(&mut self, interval: StateInterval) {
+        let scenario = self.scenario;
+        let compliance =
+            |md: f64| ModelAt::new(scenario, md).map(|m| m.compliance_m_per_n());
+        let raws = readings_of(&self.log, &interval, &self.options, &compliance);
+        for raw in raws {
+            let reading = evaluate(scenario, raw, &self.options);
+            let h_min = scenario.plan.h_min_n.or_else(|| {
+                reading
+                    .buoyed_weight_n
+                    .map(|w| scenario.operation.block_weight_n + 0.1 * w)
+            });
+            self.alarms.extend(reading_alarms(&reading, h_min));
+            if let Some(alarm) = self.trend.add(&reading, &self.options) {
+                self.alarms.push(alarm);
+            }
+            let has_factor = reading.friction_factor.is_some();
+            self.readings.push(reading);
+            if has_factor {
+                self.maybe_update_plan(raw.time_s);
+            }
+        }
+        self.intervals.push(interval);
+    }
+
+    /// A plan update when none was made yet or the bit went a stand deeper since the last.
+    fn maybe_update_plan(&mut self, time_s: f64) {
+        let due = self.plan_updates.last().is_none_or(|p| {
+            self.deepest_bit_md_m >= p.bit_md_m + self.options.stand_length_m
+        });
+        if !due {
+            return;
+        }
+        let (mu, basis) = match (
+            self.trend.smoothed(Operation::SlackOff),
+            self.trend.smoothed(Operation::PickUp),
+        ) {
+            (Some(mu), _) => (mu, "slack_off"),
+            (None, Some(mu)) => (mu, "pick_up"),
+            (None, None) => return,
+        };
+        self.plan_updates.push(plan_update(
+            self.scenario,
+            time_s,
+            self.deepest_bit_md_m,
+            mu,
+            basis,
+        ));
+    }
+}

@@ -1,0 +1,246 @@
+//! The friction factor of a reading (MODEL.md Section 16): the factor for which the model's
+//! hook load (pick-up, slack-off; Section 4) or off-bottom torque (Section 4.1) at the
+//! reading's bit depth equals the reading, by a bracketed one-dimensional root on [0, 1]. The
+//! factor varied is the open-hole one with the cased factor held, or the cased one while the
+//! bit is inside casing (then every element is cased). None, with the reason, when no factor
+//! in [0, 1] explains the reading. The expected band is the model at the planned factor ±
+//! `band_half_width`.
+
+use super::options::MonitorOptions;
+use super::readings::{Operation, RawReading};
+use crate::scenario::Scenario;
+use crate::statics::{solve, surface_torque_n_m, TripMode};
+use crate::string::Mesh;
+use crate::units::format_force;
+
+/// A reading with the model applied.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reading {
+    /// The measured reading.
+    pub raw: RawReading,
+    /// The friction factor that explains it, if one in [0, 1] does.
+    pub friction_factor: Option<f64>,
+    /// Why there is none.
+    pub reason: Option<String>,
+    /// The model at the planned factors (N or N·m), where the string can be built.
+    pub model: Option<f64>,
+    /// Lowest value of the expected band (N or N·m).
+    pub expected_low: Option<f64>,
+    /// Highest value of the expected band (N or N·m).
+    pub expected_high: Option<f64>,
+    /// Buoyed weight of the string at the reading's depth (N), where it can be built.
+    pub buoyed_weight_n: Option<f64>,
+}
+
+/// The string at one bit depth with what the model needs.
+pub struct ModelAt<'a> {
+    scenario: &'a Scenario,
+    mesh: Mesh,
+    cased: Vec<bool>,
+    bit_in_casing: bool,
+    radius_m: Vec<f64>,
+}
+
+impl<'a> ModelAt<'a> {
+    /// The string of `scenario` with the bit at `bit_md_m`, `None` when it cannot be built.
+    pub fn new(scenario: &'a Scenario, bit_md_m: f64) -> Option<Self> {
+        let mesh = scenario.mesh_at_bit_depth(bit_md_m)?;
+        let cased: Vec<bool> = (0..mesh.elements())
+            .map(|e| scenario.wellbore.is_cased_at(mesh.element_mid_md_m(e)))
+            .collect();
+        let radius_m = mesh
+            .element_section
+            .iter()
+            .map(|&s| mesh.sections[s].contact_radius_m())
+            .collect();
+        Some(ModelAt {
+            bit_in_casing: scenario.wellbore.is_cased_at(bit_md_m),
+            scenario,
+            mesh,
+            cased,
+            radius_m,
+        })
+    }
+
+    /// The string's axial compliance ΣL/(EA) (m/N).
+    pub fn compliance_m_per_n(&self) -> f64 {
+        self.mesh
+            .element_stiffness_n_per_m
+            .iter()
+            .map(|k| 1.0 / k)
+            .sum()
+    }
+
+    /// The planned factor of the elements the reading's factor varies: the cased factor
+    /// while the bit is in casing, else the open-hole one.
+    pub fn planned_factor(&self, operation: Operation) -> f64 {
+        let w = &self.scenario.wellbore;
+        match (operation, self.scenario.rotating_friction_factor) {
+            (Operation::OffBottomTorque, Some(mu)) => mu,
+            _ if self.bit_in_casing => w.friction_factor_cased,
+            _ => w.friction_factor_open_hole,
+        }
+    }
+
+    /// Per element: `varied` where the factor varies, the held cased factor elsewhere.
+    fn mu(&self, operation: Operation, varied: f64) -> Vec<f64> {
+        let held = match (operation, self.scenario.rotating_friction_factor) {
+            (Operation::OffBottomTorque, Some(mu)) => mu,
+            _ => self.scenario.wellbore.friction_factor_cased,
+        };
+        self.cased
+            .iter()
+            .map(|&c| if c && !self.bit_in_casing { held } else { varied })
+            .collect()
+    }
+
+    /// The model's value of `operation` with the varied factor `mu` (N or N·m): the hook
+    /// load (block weight included) or the off-bottom surface torque.
+    pub fn value(&self, operation: Operation, mu: f64, wob_n: f64) -> f64 {
+        let block = self.scenario.operation.block_weight_n;
+        let mus = self.mu(operation, mu);
+        let hook = |mode| solve(&self.mesh, &mus, mode, None).hook_load_n(block);
+        match operation {
+            Operation::PickUp => hook(TripMode::PickUp),
+            Operation::SlackOff => hook(TripMode::SlackOff),
+            Operation::FreeRotating => hook(TripMode::FreeHanging),
+            Operation::Slide => hook(TripMode::Sliding { wob_n }),
+            Operation::OffBottomTorque => {
+                let state = solve(&self.mesh, &mus, TripMode::FreeHanging, None);
+                surface_torque_n_m(&state, &mus, &self.radius_m, 0.0)
+            }
+        }
+    }
+
+    /// The buoyed weight of the string (N).
+    pub fn buoyed_weight_n(&self) -> f64 {
+        self.mesh.buoyed_weight_n()
+    }
+}
+
+/// The root of `f` on `[lo, hi]` by bisection to `tol`, when `f(lo)` and `f(hi)` bracket it;
+/// else `Err((f(lo), f(hi)))`.
+pub fn bracketed_root(
+    f: impl Fn(f64) -> f64,
+    lo: f64,
+    hi: f64,
+    tol: f64,
+) -> Result<f64, (f64, f64)> {
+    let (mut a, mut b) = (lo, hi);
+    let (mut fa, fb) = (f(a), f(b));
+    if fa == 0.0 {
+        return Ok(a);
+    }
+    if fb == 0.0 {
+        return Ok(b);
+    }
+    if !(fa.is_finite() && fb.is_finite()) || fa.signum() == fb.signum() {
+        return Err((fa, fb));
+    }
+    while b - a > tol {
+        let m = 0.5 * (a + b);
+        let fm = f(m);
+        if fm == 0.0 {
+            return Ok(m);
+        }
+        if fm.signum() == fa.signum() {
+            a = m;
+            fa = fm;
+        } else {
+            b = m;
+        }
+    }
+    Ok(0.5 * (a + b))
+}
+
+fn quantity_text(operation: Operation, value: f64) -> String {
+    match operation {
+        Operation::OffBottomTorque => format!("{:.2} kN.m", value / 1e3),
+        _ => format_force(value),
+    }
+}
+
+/// The reading with its factor, model value and band (see the module documentation).
+pub fn evaluate(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) -> Reading {
+    let at = ModelAt::new(scenario, raw.bit_md_m);
+    let buoyed_weight_n = at.as_ref().map(ModelAt::buoyed_weight_n);
+    let none = |reason: String, model: Option<f64>, band: Option<(f64, f64)>| Reading {
+        raw,
+        friction_factor: None,
+        reason: Some(reason),
+        model,
+        expected_low: band.map(|b| b.0),
+        expected_high: band.map(|b| b.1),
+        buoyed_weight_n,
+    };
+    let Some(at) = at else {
+        return none(
+            format!(
+                "the scenario's string cannot put the bit at {:.1} m MD",
+                raw.bit_md_m
+            ),
+            None,
+            None,
+        );
+    };
+    let op = raw.operation;
+    let wob_n = raw.wob_n.unwrap_or(scenario.operation.wob_n);
+    let planned = at.planned_factor(op);
+    let model = at.value(op, planned, wob_n);
+    match op {
+        Operation::FreeRotating => {
+            let tol = options.free_rotating_tolerance_n;
+            none(
+                format!(
+                    "a free-rotating weight has no friction in it: it checks the block weight and buoyancy (model {})",
+                    format_force(model)
+                ),
+                Some(model),
+                Some((model - tol, model + tol)),
+            )
+        }
+        Operation::Slide => none(
+            "a slide reading gives no factor without the bit's WOB (a downhole WOB or the motor's differential pressure); with the surface WOB it gives the slide drag against the model".into(),
+            Some(model),
+            None,
+        ),
+        Operation::PickUp | Operation::SlackOff | Operation::OffBottomTorque => {
+            let lo = at.value(op, (planned - options.band_half_width).max(0.0), wob_n);
+            let hi = at.value(op, planned + options.band_half_width, wob_n);
+            let band = Some((lo.min(hi), lo.max(hi)));
+            match bracketed_root(|mu| at.value(op, mu, wob_n) - raw.value, 0.0, 1.0, 1e-5) {
+                Ok(mu) => Reading {
+                    raw,
+                    friction_factor: Some(mu),
+                    reason: None,
+                    model: Some(model),
+                    expected_low: band.map(|b| b.0),
+                    expected_high: band.map(|b| b.1),
+                    buoyed_weight_n,
+                },
+                Err((at0, at1)) => none(
+                    format!(
+                        "the reading {} is outside what a factor in [0, 1] explains ({} at 0, {} at 1)",
+                        quantity_text(op, raw.value),
+                        quantity_text(op, at0 + raw.value),
+                        quantity_text(op, at1 + raw.value)
+                    ),
+                    Some(model),
+                    band,
+                ),
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::bracketed_root;
+
+    #[test]
+    fn bisection_finds_a_bracketed_root_and_refuses_an_unbracketed_one() {
+        let r = bracketed_root(|x| x * x - 0.09, 0.0, 1.0, 1e-9).unwrap();
+        assert!((r - 0.3).abs() < 1e-8);
+        assert!(bracketed_root(|x| x + 1.0, 0.0, 1.0, 1e-9).is_err());
+    }
+}

@@ -1,0 +1,119 @@
+//! The monitor's JSON: one object per reading and per alarm (the lines of `readings.jsonl`
+//! and `alarms.jsonl`), and the whole result (`--json`): `states[]`, `readings[]`,
+//! `alarms[]`, `trend` per operation and `plan_update`. Times are ISO 8601 UTC text (`time`,
+//! `start`, `end`) with the seconds beside them (`time_s`, …).
+
+use super::alarms::Alarm;
+use super::engine::Monitor;
+use super::factor::Reading;
+use super::states::StateInterval;
+use super::trend::TREND_OPERATIONS;
+use crate::witsml::format_iso8601;
+use serde_json::{json, Value};
+
+/// A finite number, or null.
+fn num(v: f64) -> Value {
+    if v.is_finite() {
+        json!(v)
+    } else {
+        Value::Null
+    }
+}
+
+fn opt(v: Option<f64>) -> Value {
+    v.map_or(Value::Null, num)
+}
+
+/// One reading.
+pub fn reading_json(r: &Reading) -> Value {
+    let raw = &r.raw;
+    json!({
+        "time": format_iso8601(raw.time_s),
+        "time_s": raw.time_s,
+        "bit_md_m": num(raw.bit_md_m),
+        "operation": raw.operation.name(),
+        "value": num(raw.value),
+        "unit": raw.operation.unit(),
+        "samples": raw.samples,
+        "pumps_on": raw.pumps_on,
+        "wob_N": opt(raw.wob_n),
+        "friction_factor": opt(r.friction_factor),
+        "reason": r.reason,
+        "model": opt(r.model),
+        "expected_low": opt(r.expected_low),
+        "expected_high": opt(r.expected_high),
+    })
+}
+
+/// One alarm.
+pub fn alarm_json(a: &Alarm) -> Value {
+    json!({
+        "time": format_iso8601(a.time_s),
+        "time_s": a.time_s,
+        "bit_md_m": num(a.bit_md_m),
+        "kind": a.kind.name(),
+        "operation": a.operation.name(),
+        "value": num(a.value),
+        "expected_low": num(a.expected_low),
+        "expected_high": num(a.expected_high),
+        "reason": a.reason,
+    })
+}
+
+/// One state interval.
+pub fn state_json(s: &StateInterval) -> Value {
+    json!({
+        "start": format_iso8601(s.start_s),
+        "end": format_iso8601(s.end_s),
+        "start_s": s.start_s,
+        "end_s": s.end_s,
+        "state": s.state.name(),
+        "bit_md_from_m": num(s.bit_md_from_m),
+        "bit_md_to_m": num(s.bit_md_to_m),
+        "pumps_on": s.pumps_on,
+        "rotating": s.rotating,
+        "missing": s.missing,
+    })
+}
+
+/// The whole result so far.
+pub fn monitor_json(m: &Monitor) -> Value {
+    let mut states: Vec<Value> = m.intervals.iter().map(state_json).collect();
+    if let Some(open) = m.open_interval() {
+        states.push(state_json(open));
+    }
+    let trend: serde_json::Map<String, Value> = TREND_OPERATIONS
+        .iter()
+        .map(|&op| {
+            let points = m.trend.points(op);
+            (
+                op.name().to_string(),
+                json!({
+                    "points": points.iter().map(|p| json!({
+                        "time": format_iso8601(p.time_s),
+                        "bit_md_m": p.bit_md_m,
+                        "friction_factor": p.friction_factor,
+                        "pumps_on": p.pumps_on,
+                        "used": p.used,
+                        "smoothed": p.smoothed,
+                    })).collect::<Vec<_>>(),
+                    "smoothed": opt(m.trend.smoothed(op)),
+                }),
+            )
+        })
+        .collect();
+    json!({
+        "source": m.log.source(),
+        "rows": m.log.len(),
+        "curves": m.log.sources.iter().map(|(c, name)| json!({"curve": c.name(), "from": name})).collect::<Vec<_>>(),
+        "missing_curves": crate::measured::rig_log::RigCurve::ALL.iter().filter(|c| m.log.curve(**c).is_none()).map(|c| c.name()).collect::<Vec<_>>(),
+        "options": m.options,
+        "current_state": m.current().map(state_json),
+        "states": states,
+        "readings": m.readings.iter().map(reading_json).collect::<Vec<_>>(),
+        "alarms": m.alarms.iter().map(alarm_json).collect::<Vec<_>>(),
+        "trend": trend,
+        "plan_update": m.plan_updates.last(),
+        "plan_updates": m.plan_updates.len(),
+    })
+}

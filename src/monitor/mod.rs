@@ -1,0 +1,58 @@
+//! Watching a well while it is drilled (MODEL.md Section 16): rig states per sample, readings
+//! at each stand (pick-up, slack-off, free-rotating weight, off-bottom torque, slide), the
+//! friction factor of each by the model at its bit depth, the trend with its smoothed line,
+//! alarms, and the plan update at most once per stand.
+//!
+//! - `options`: every threshold, with its default.
+//! - `states`: the rig state of a sample from windowed flags, and state intervals.
+//! - `readings`: the readings of a closed interval.
+//! - `factor`: the friction factor of a reading (a bracketed root on the model), its band.
+//! - `alarms`, `trend`, `plan_update`: what the readings raise and change.
+//! - `engine`: [`Monitor`], fed with rows as they arrive (follow, replay, resume).
+//! - `json`: the JSON of readings, alarms and the whole result.
+
+mod alarms;
+mod engine;
+mod factor;
+pub mod json;
+mod options;
+mod plan_update;
+mod readings;
+mod states;
+mod trend;
+
+pub use alarms::{Alarm, AlarmKind};
+pub use engine::Monitor;
+pub use factor::{bracketed_root, ModelAt, Reading};
+pub use options::MonitorOptions;
+pub use plan_update::PlanUpdate;
+pub use readings::{Operation, RawReading};
+pub use states::{sample_state, window_of, RigState, SampleState, StateInterval};
+pub use trend::{Trend, TrendPoint, TREND_OPERATIONS};
+
+use crate::measured::rig_log::RigLog;
+use crate::scenario::Scenario;
+use std::sync::atomic::AtomicBool;
+
+/// Monitors a finished log in one go: every row, then every interval closed. `progress(done,
+/// total)` reports rows in batches; `stop` ends it early (what was found so far is returned).
+pub fn monitor_log<'a>(
+    scenario: &'a Scenario,
+    log: &RigLog,
+    options: MonitorOptions,
+    stop: &AtomicBool,
+    progress: &dyn Fn(usize, usize),
+) -> Monitor<'a> {
+    let mut m = Monitor::new(scenario, options);
+    const BATCH: usize = 4096;
+    let mut from = 0;
+    while from < log.len() && !stop.load(std::sync::atomic::Ordering::Relaxed) {
+        let to = (from + BATCH).min(log.len());
+        m.push(log, from..to);
+        m.advance(false, stop);
+        from = to;
+        progress(from, log.len());
+    }
+    m.advance(true, stop);
+    m
+}

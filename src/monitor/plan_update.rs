@@ -1,0 +1,133 @@
+//! The plan update (MODEL.md Section 16): the remaining section's sliding hook load, slide
+//! margin and slide limit depth (Section 13) with the friction factor measured so far, at
+//! most once per stand.
+//!
+//! **Decisions**: the measured sliding factor is the smoothed slack-off factor (the string
+//! moves downhole, as when sliding), else the pick-up one; it replaces the cased factor while
+//! the bit is in casing, else the open-hole one. The update is static (Section 4): the HOT's
+//! share of the slide limit needs the dynamic section plan, so with a HOT in the scenario the
+//! update gives the factor to re-plan with (`hotadvisor plan`) rather than a re-placed tool.
+
+use crate::plan::{bit_depths, slide_limit_md, DepthRequest};
+use crate::scenario::Scenario;
+use crate::statics::{solve, TripMode};
+use serde::Serialize;
+
+/// The remaining section with the measured factor.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlanUpdate {
+    /// Time of the reading that triggered it (s).
+    pub time_s: f64,
+    /// Deepest bit depth logged so far (m MD).
+    pub bit_md_m: f64,
+    /// The measured sliding friction factor applied.
+    pub friction_factor: f64,
+    /// `cased` or `open_hole`: which factor it replaces.
+    pub applies_to: &'static str,
+    /// Where the factor comes from (`slack_off` or `pick_up` trend).
+    pub basis: &'static str,
+    /// The remaining bit depths (m MD).
+    pub depths_m: Vec<f64>,
+    /// Static sliding hook load at each (N).
+    #[serde(rename = "sliding_hook_load_N")]
+    pub sliding_hook_load_n: Vec<f64>,
+    /// Slide margin, sliding hook load − H_min (N).
+    #[serde(rename = "slide_margin_N")]
+    pub slide_margin_n: Vec<f64>,
+    /// H_min (N).
+    #[serde(rename = "h_min_N")]
+    pub h_min_n: f64,
+    /// Slide limit without the HOT (m MD); `None` = beyond TD.
+    pub slide_limit_md_without_hot: Option<f64>,
+    /// What to do about the HOT.
+    pub hot_recommendation: String,
+    /// Why the remaining section is empty, when it is.
+    pub note: Option<String>,
+}
+
+/// The update after the reading at `time_s`, with the bit's deepest depth `bit_md_m` so far
+/// and the measured factor `mu` (from `basis`).
+pub fn plan_update(
+    scenario: &Scenario,
+    time_s: f64,
+    bit_md_m: f64,
+    mu: f64,
+    basis: &'static str,
+) -> PlanUpdate {
+    let mut at = scenario.clone();
+    let in_casing = scenario.wellbore.is_cased_at(bit_md_m);
+    let applies_to = if in_casing {
+        at.wellbore.friction_factor_cased = mu;
+        "cased"
+    } else {
+        at.wellbore.friction_factor_open_hole = mu;
+        "open_hole"
+    };
+    let which = if in_casing {
+        "friction_factor_cased"
+    } else {
+        "friction_factor_open_hole"
+    };
+    let request = DepthRequest {
+        from_md_m: Some(bit_md_m),
+        ..DepthRequest::default()
+    };
+    let (depths_m, note) = match bit_depths(&at, request) {
+        Ok(d) => (d, None),
+        Err(e) => (
+            Vec::new(),
+            Some(format!(
+                "no remaining section from {bit_md_m:.1} m: {}",
+                e.message
+            )),
+        ),
+    };
+    let wob = scenario.operation.wob_n;
+    let block = scenario.operation.block_weight_n;
+    let loads: Vec<(f64, f64)> = depths_m
+        .iter()
+        .map(|&d| match at.mesh_at_bit_depth(d) {
+            Some(mesh) => {
+                let mus = at.line_mu(&mesh, at.wellbore.friction_factor_open_hole);
+                let hook = solve(&mesh, &mus, TripMode::Sliding { wob_n: wob }, None)
+                    .hook_load_n(block);
+                (hook, mesh.buoyed_weight_n())
+            }
+            None => (f64::NAN, f64::NAN),
+        })
+        .collect();
+    let h_min_n = scenario.plan.h_min_n.unwrap_or_else(|| {
+        block + 0.1 * loads.last().map_or(0.0, |l| l.1).max(0.0)
+    });
+    let sliding_hook_load_n: Vec<f64> = loads.iter().map(|l| l.0).collect();
+    let slide_margin_n: Vec<f64> = sliding_hook_load_n.iter().map(|h| h - h_min_n).collect();
+    let slide_limit = slide_limit_md(&depths_m, &slide_margin_n);
+    let limit_text = match slide_limit {
+        Some(md) => format!("the slide limit without a HOT is {md:.1} m MD"),
+        None => "the section slides to TD without a HOT".to_string(),
+    };
+    let hot_recommendation = if scenario.hot.amplitude_n > 0.0 {
+        format!(
+            "{limit_text}; re-run `hotadvisor plan` with {which} = {mu:.3} to re-check the HOT at {:.0} m from the bit for the rest of the section",
+            scenario.hot.placement_from_bit_m
+        )
+    } else if slide_limit.is_some() {
+        format!("{limit_text}: a HOT is needed beyond it; run `hotadvisor plan` with {which} = {mu:.3} to place one")
+    } else {
+        format!("{limit_text}: no HOT needed at {which} = {mu:.3}")
+    };
+    PlanUpdate {
+        time_s,
+        bit_md_m,
+        friction_factor: mu,
+        applies_to,
+        basis,
+        depths_m,
+        sliding_hook_load_n,
+        slide_margin_n,
+        h_min_n,
+        slide_limit_md_without_hot: slide_limit,
+        hot_recommendation,
+        note,
+    }
+}

@@ -1,0 +1,239 @@
+//! The report of `hotadvisor monitor` (MODEL.md Section 16): `monitor.html` and
+//! `monitor.json`. The page shows the current state, the plan update (slide limit and HOT
+//! recommendation for the rest of the section), the alarms, the roadmap with the readings
+//! coloured by operation, the friction-factor trend with its smoothed line, and the rig
+//! states as a band against time.
+
+use super::Page;
+use crate::monitor::json::monitor_json;
+use crate::monitor::{ModelAt, Monitor, Operation, RigState, TREND_OPERATIONS};
+use crate::report::{html_escape, job_page, provenance, LineChart, OutputSet, Series, SeriesStyle};
+use crate::scenario::Scenario;
+use crate::units::format_force;
+use crate::witsml::format_iso8601;
+
+/// Colours of the state band, one per [`RigState::ALL`].
+const STATE_COLOURS: [&str; 11] = [
+    "#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#1f78b4", "#a6761d", "#e6ab02",
+    "#bbbbbb", "#444444", "#ff0000",
+];
+
+/// The rig states against time as a band of coloured intervals with a legend (SVG).
+pub fn state_band_svg(m: &Monitor) -> String {
+    let (w, h, band) = (900.0, 120.0, 40.0);
+    let mut intervals: Vec<_> = m.intervals.iter().collect();
+    if let Some(open) = m.open_interval() {
+        intervals.push(open);
+    }
+    let (t0, t1) = match (intervals.first(), intervals.last()) {
+        (Some(a), Some(b)) if b.end_s > a.start_s => (a.start_s, b.end_s),
+        _ => (0.0, 1.0),
+    };
+    let x = |t: f64| 10.0 + (w - 20.0) * (t - t0) / (t1 - t0);
+    let mut svg = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\"><desc>Rig states against time</desc>"
+    );
+    for s in &intervals {
+        let k = RigState::ALL.iter().position(|&r| r == s.state).unwrap_or(10);
+        let width = (x(s.end_s) - x(s.start_s)).max(0.5);
+        svg.push_str(&format!(
+            "<rect x=\"{:.2}\" y=\"10\" width=\"{width:.2}\" height=\"{band}\" fill=\"{}\"><title>{} {} to {}</title></rect>",
+            x(s.start_s),
+            STATE_COLOURS[k],
+            s.state.name(),
+            format_iso8601(s.start_s),
+            format_iso8601(s.end_s)
+        ));
+    }
+    svg.push_str(&format!(
+        "<text x=\"10\" y=\"64\" font-size=\"11\" font-family=\"sans-serif\">{}</text><text x=\"{}\" y=\"64\" font-size=\"11\" font-family=\"sans-serif\" text-anchor=\"end\">{}</text>",
+        format_iso8601(t0),
+        w - 10.0,
+        format_iso8601(t1)
+    ));
+    for (k, state) in RigState::ALL.iter().enumerate() {
+        let (lx, ly) = (10.0 + (k % 6) as f64 * 148.0, 82.0 + (k / 6) as f64 * 18.0);
+        svg.push_str(&format!(
+            "<rect x=\"{lx}\" y=\"{ly}\" width=\"12\" height=\"12\" fill=\"{}\"/><text x=\"{}\" y=\"{}\" font-size=\"11\" font-family=\"sans-serif\">{}</text>",
+            STATE_COLOURS[k],
+            lx + 16.0,
+            ly + 10.0,
+            state.name()
+        ));
+    }
+    svg.push_str("</svg>");
+    svg
+}
+
+/// The roadmap over the logged depths: pick-up and slack-off at the planned factor and at the
+/// band's ends, with every hook-load reading as points coloured by operation (kN).
+pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
+    let mut chart = LineChart::new(
+        "Roadmap: hook load against bit depth, readings by operation",
+        "Bit depth (m MD)",
+        "Hook load (kN)",
+    );
+    let depths: Vec<f64> = m.readings.iter().map(|r| r.raw.bit_md_m).filter(|d| d.is_finite()).collect();
+    let (lo, hi) = depths
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &d| (a.min(d), b.max(d)));
+    if lo < hi {
+        let grid: Vec<f64> = (0..=20).map(|k| lo + (hi - lo) * k as f64 / 20.0).collect();
+        let models: Vec<Option<ModelAt>> = grid.iter().map(|&d| ModelAt::new(scenario, d)).collect();
+        let band = m.options.band_half_width;
+        for op in [Operation::PickUp, Operation::SlackOff] {
+            for (offset, style) in [(0.0, SeriesStyle::Line), (-band, SeriesStyle::Dashed), (band, SeriesStyle::Dashed)] {
+                let points: Vec<(f64, f64)> = grid
+                    .iter()
+                    .zip(&models)
+                    .filter_map(|(&d, at)| {
+                        let at = at.as_ref()?;
+                        let mu = (at.planned_factor(op) + offset).max(0.0);
+                        Some((d, at.value(op, mu, 0.0) / 1e3))
+                    })
+                    .collect();
+                let mu = models.iter().flatten().next().map_or(0.0, |a| (a.planned_factor(op) + offset).max(0.0));
+                chart.series.push(Series::new(
+                    &format!("{} model μ={mu:.2}", op.name().replace('_', "-")),
+                    points,
+                    style,
+                ));
+            }
+        }
+    }
+    for op in [Operation::PickUp, Operation::SlackOff, Operation::FreeRotating, Operation::Slide] {
+        let points: Vec<(f64, f64)> = m
+            .readings
+            .iter()
+            .filter(|r| r.raw.operation == op)
+            .map(|r| (r.raw.bit_md_m, r.raw.value / 1e3))
+            .collect();
+        if !points.is_empty() {
+            chart.series.push(Series::new(&format!("{} readings", op.name().replace('_', "-")), points, SeriesStyle::Points));
+        }
+    }
+    chart
+}
+
+/// The friction factor of each reading against depth per operation, with the smoothed line.
+pub fn trend_chart(m: &Monitor) -> LineChart {
+    let mut chart = LineChart::new(
+        "Friction factor per reading and its smoothed trend",
+        "Bit depth (m MD)",
+        "Friction factor",
+    );
+    for op in TREND_OPERATIONS {
+        let points = m.trend.points(op);
+        if points.is_empty() {
+            continue;
+        }
+        let name = op.name().replace('_', "-");
+        chart.series.push(Series::new(
+            &format!("{name} readings"),
+            points.iter().map(|p| (p.bit_md_m, p.friction_factor)).collect(),
+            SeriesStyle::Points,
+        ));
+        chart.series.push(Series::line(
+            &format!("{name} smoothed"),
+            points.iter().map(|p| (p.bit_md_m, p.smoothed)).collect(),
+        ));
+    }
+    chart
+}
+
+fn opt_text(v: Option<f64>, f: impl Fn(f64) -> String) -> String {
+    v.map_or("-".into(), f)
+}
+
+/// The page body that changes as the log grows (the live page swaps it in).
+pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
+    let mut page = crate::report::HtmlReport::new("live");
+    page.heading(2, "Current state");
+    match m.current() {
+        Some(s) => page.key_values(&[
+            ("state".into(), s.state.name().to_string() + s.missing.map(|c| format!(" (missing curve: {c})")).unwrap_or_default().as_str()),
+            ("since".into(), format_iso8601(s.start_s)),
+            ("bit depth".into(), format!("{:.1} m", s.bit_md_to_m)),
+            ("pumps".into(), if s.pumps_on { "on" } else { "off" }.into()),
+            ("rows".into(), m.log.len().to_string()),
+        ]),
+        None => page.note("no rows yet"),
+    }
+    page.heading(2, "Plan update (rest of the section)");
+    match m.plan_updates.last() {
+        Some(p) => page.key_values(&[
+            ("measured factor".into(), format!("{:.3} ({} trend, applied to the {} factor)", p.friction_factor, p.basis, p.applies_to)),
+            ("slide limit without HOT".into(), opt_text(p.slide_limit_md_without_hot, |d| format!("{d:.1} m MD")).replace('-', "beyond TD")),
+            ("H_min".into(), format_force(p.h_min_n)),
+            ("HOT recommendation".into(), p.hot_recommendation.clone()),
+            ("note".into(), p.note.clone().unwrap_or_else(|| "-".into())),
+        ]),
+        None => page.note("no friction-factor reading yet"),
+    }
+    page.heading(2, "Alarms");
+    let rows: Vec<Vec<String>> = m
+        .alarms
+        .iter()
+        .rev()
+        .take(50)
+        .map(|a| vec![format_iso8601(a.time_s), format!("{:.1}", a.bit_md_m), a.kind.name().into(), a.reason.clone()])
+        .collect();
+    if rows.is_empty() {
+        page.note("none");
+    } else {
+        page.table(&["time (UTC)", "bit depth (m)", "kind", "reason"], &rows);
+    }
+    page.heading(2, "Charts");
+    let svg = |c: LineChart| c.to_svg().unwrap_or_else(|e| format!("<p>{}</p>", html_escape(&e.to_string())));
+    page.svg("Roadmap with the readings coloured by operation", &svg(roadmap_chart(scenario, m)));
+    page.svg("Friction-factor trend", &svg(trend_chart(m)));
+    page.svg("Rig states against time", &state_band_svg(m));
+    page.heading(2, "Latest readings");
+    let rows: Vec<Vec<String>> = m
+        .readings
+        .iter()
+        .rev()
+        .take(30)
+        .map(|r| {
+            vec![
+                format_iso8601(r.raw.time_s),
+                format!("{:.1}", r.raw.bit_md_m),
+                r.raw.operation.name().into(),
+                match r.raw.operation {
+                    Operation::OffBottomTorque => format!("{:.2} kN.m", r.raw.value / 1e3),
+                    _ => format_force(r.raw.value),
+                },
+                r.raw.samples.to_string(),
+                if r.raw.pumps_on { "on" } else { "off" }.into(),
+                opt_text(r.friction_factor, |f| format!("{f:.3}")),
+                r.reason.clone().unwrap_or_default(),
+            ]
+        })
+        .collect();
+    page.table(&["time (UTC)", "bit depth (m)", "operation", "value", "samples", "pumps", "friction factor", "reason"], &rows);
+    page.blocks_html()
+}
+
+/// The page and JSON of the monitor so far; with `live_script`, the page listens to
+/// `/events` and swaps its live part in on each message.
+pub fn monitor_page(scenario: &Scenario, m: &Monitor, live_script: bool) -> Page {
+    let json = monitor_json(m);
+    let mut page = job_page("Monitor: the well against the roadmap", scenario);
+    page.paragraph(&format!("Log: {} ({} rows).", m.log.source(), m.log.len()));
+    let mut html = page.to_html();
+    let live = format!("<div id=\"live\">{}</div>", live_html(scenario, m));
+    let script = if live_script {
+        "<script>const es=new EventSource('/events');es.onmessage=e=>{document.getElementById('live').innerHTML=JSON.parse(e.data);};</script>"
+    } else {
+        ""
+    };
+    let tail = format!("{live}<p>{}</p>{script}", html_escape(&provenance::provenance_line(scenario)));
+    match html.rfind("</main>") {
+        Some(p) => html.insert_str(p, &tail),
+        None => html.push_str(&tail),
+    }
+    let mut files = OutputSet::new();
+    files.add("monitor.html", html.into_bytes());
+    files.add("monitor.json", super::json_line_bytes(&json));
+    Page { files, json }
+}
