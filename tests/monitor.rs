@@ -1,0 +1,272 @@
+//! `hotadvisor monitor` (MODEL.md Section 16): a synthetic log written from the model at known
+//! friction factors gives them back and its state intervals; the Volve F-4 trips give the
+//! factors the trip calibration gives; a monitor killed with SIGKILL and restarted writes the
+//! same readings.jsonl; bad input is refused clearly.
+
+mod common;
+
+use common::{fails_with, hotadvisor, repo, shared_data_dir, write_file};
+use hotadvisor::calibrate::hook_load_fit::{Efficiency, HookLoadFitOptions};
+use hotadvisor::calibrate::trip_calibration::calibrate_trips;
+use hotadvisor::measured::rig_log::{read_rig_log, RigCurve, RigLog};
+use hotadvisor::measured::trips::TripOptions;
+use hotadvisor::monitor::{monitor_log, ModelAt, MonitorOptions, Operation, RigState};
+use hotadvisor::scenario::Scenario;
+use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+
+const F4: &str = "scenarios/volve-f4-tubing-on-dp.toml";
+
+fn f4() -> Scenario {
+    Scenario::from_path(&repo(F4)).unwrap()
+}
+
+fn gwdtime() -> Vec<PathBuf> {
+    (1..=4)
+        .map(|k| shared_data_dir().join(format!("volve-witsml/f4/log-gwdtime-{k}.xml")))
+        .collect()
+}
+
+/// A deterministic noise in [-1, 1].
+struct Noise(u64);
+impl Noise {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+}
+
+/// One segment of the synthetic program: state, duration (s), bit speed (m/s, + down), rpm,
+/// flow (L/min).
+struct Segment(RigState, f64, f64, f64, f64);
+
+const MU: f64 = 0.22;
+const DT: f64 = 2.0;
+const WINDOW: f64 = 10.0;
+
+/// Writes the synthetic log: at each of four stands a connection in slips, a pick-up with the
+/// string's stretch and a break-over peak (and a 0.3 rpm rotation creep), a circulating stop,
+/// a pump-off, rotating off bottom, a slack-off, all at friction factor `MU`, hook-load noise
+/// ±4 kN and torque noise ±0.2 kN·m. Returns the log and the true segments (start, end, state).
+fn synthetic(scenario: &Scenario) -> (RigLog, Vec<(f64, f64, RigState, bool)>) {
+    let block = scenario.operation.block_weight_n;
+    let mut noise = Noise(7);
+    let mut log = RigLog {
+        files: vec!["synthetic".into()],
+        ..RigLog::default()
+    };
+    for c in [RigCurve::BitDepth, RigCurve::HoleDepth, RigCurve::HookLoad, RigCurve::Rpm, RigCurve::Torque, RigCurve::Flow] {
+        log.curves[c as usize] = Some(Vec::new());
+        log.sources.push((c, c.name().into()));
+    }
+    let mut truth = Vec::new();
+    let mut t = 0.0;
+    let mut depth = 2200.0;
+    for stand in 0..4 {
+        let top = 2200.0 + 28.0 * stand as f64;
+        let program = [
+            Segment(RigState::InSlips, 120.0, 0.0, 0.0, 0.0),
+            Segment(RigState::TrippingOut, 60.0, -0.3, 0.3, 0.0),
+            Segment(RigState::StationaryOffBottom, 60.0, 0.0, 0.0, 1500.0),
+            Segment(RigState::StationaryOffBottom, 60.0, 0.0, 0.0, 0.0),
+            Segment(RigState::RotatingOffBottom, 120.0, 0.0, 60.0, 1500.0),
+            Segment(RigState::TrippingIn, 60.0, 0.3, 0.0, 0.0),
+        ];
+        for seg in &program {
+            let start = t;
+            let steps = (seg.1 / DT).round() as usize;
+            if seg.0 == RigState::InSlips {
+                depth = top;
+            }
+            let start_depth = depth;
+            let at = ModelAt::new(scenario, depth).unwrap();
+            let compliance = at.compliance_m_per_n();
+            let steady = match seg.0 {
+                RigState::TrippingOut => Operation::PickUp,
+                RigState::TrippingIn => Operation::SlackOff,
+                _ => Operation::FreeRotating,
+            };
+            let start_hook = match seg.0 {
+                RigState::TrippingOut => block,
+                _ => at.value(Operation::FreeRotating, MU, 0.0),
+            };
+            for _ in 0..steps {
+                let moved = (depth - start_depth).abs();
+                let here = ModelAt::new(scenario, depth).unwrap();
+                let target = here.value(steady, MU, 0.0);
+                let stretch = (target - start_hook).abs() * compliance;
+                let hook = match seg.0 {
+                    RigState::InSlips => block,
+                    RigState::TrippingOut | RigState::TrippingIn if moved < stretch => {
+                        start_hook + (target - start_hook) * moved / stretch
+                    }
+                    RigState::TrippingOut if moved < stretch + 0.6 => target + 30e3,
+                    _ => target,
+                } + 4e3 * noise.next();
+                let torque = if seg.0 == RigState::RotatingOffBottom {
+                    here.value(Operation::OffBottomTorque, MU, 0.0) + 200.0 * noise.next()
+                } else {
+                    0.0
+                };
+                log.time_s.push(t);
+                log.row_origin.push((0, log.time_s.len() as u32));
+                let values = [depth, 3000.0, hook, seg.3 / 60.0, torque, seg.4 * 1e-3 / 60.0];
+                for (c, v) in [RigCurve::BitDepth, RigCurve::HoleDepth, RigCurve::HookLoad, RigCurve::Rpm, RigCurve::Torque, RigCurve::Flow].iter().zip(values) {
+                    log.curves[*c as usize].as_mut().unwrap().push(v);
+                }
+                t += DT;
+                depth += seg.2 * DT;
+            }
+            truth.push((start, t - DT, seg.0, seg.4 > 0.0));
+        }
+    }
+    (log, truth)
+}
+
+#[test]
+fn synthetic_log_gives_back_its_factors_and_state_intervals() {
+    let scenario = f4();
+    let (log, truth) = synthetic(&scenario);
+    let options = MonitorOptions {
+        window_s: WINDOW,
+        ..MonitorOptions::default()
+    };
+    let m = monitor_log(&scenario, &log, options, &AtomicBool::new(false), &|_, _| {});
+    let mut intervals: Vec<_> = m.intervals.clone();
+    intervals.extend(m.open_interval().cloned());
+    // Detected intervals of the true segment's state and pumps flag that overlap it.
+    let tolerance = 0.5 * WINDOW + DT;
+    for (start, end, state, pumps) in &truth {
+        let found = intervals
+            .iter()
+            .filter(|i| i.state == *state && i.pumps_on == *pumps && i.end_s >= *start && i.start_s <= *end)
+            .fold(None, |acc: Option<(f64, f64)>, i| match acc {
+                None => Some((i.start_s, i.end_s)),
+                Some((a, b)) => Some((a.min(i.start_s), b.max(i.end_s))),
+            });
+        let (a, b) = found.unwrap_or_else(|| panic!("{state:?} at {start} s not found"));
+        assert!((a - start).abs() <= tolerance, "{state:?} starts at {a}, truth {start}");
+        assert!((b - end).abs() <= tolerance, "{state:?} ends at {b}, truth {end}");
+    }
+    for op in [Operation::PickUp, Operation::SlackOff, Operation::OffBottomTorque] {
+        let factors: Vec<f64> = m
+            .readings
+            .iter()
+            .filter(|r| r.raw.operation == op)
+            .map(|r| r.friction_factor.expect("a factor"))
+            .collect();
+        assert_eq!(factors.len(), 4, "{op:?}: {factors:?}");
+        for f in factors {
+            assert!((f - MU).abs() < 0.01, "{op:?}: {f} against {MU}");
+        }
+    }
+    // The pump-off: rotating readings were circulating, the slack-offs were not.
+    assert!(m.readings.iter().filter(|r| r.raw.operation == Operation::OffBottomTorque).all(|r| r.raw.pumps_on));
+    assert!(m.readings.iter().filter(|r| r.raw.operation == Operation::SlackOff).all(|r| !r.raw.pumps_on));
+    // The free-rotating weight matches the model: no alarm of that kind.
+    assert!(m.alarms.iter().all(|a| a.kind != hotadvisor::monitor::AlarmKind::FreeRotatingOffModel));
+    assert!(!m.plan_updates.is_empty());
+}
+
+/// The F-4 trips made with the scenario's string (2 to 6) give the factors the trip
+/// calibration fits to the same trips, per direction.
+#[test]
+fn volve_f4_readings_agree_with_the_trip_calibration() {
+    let scenario = f4();
+    let log = read_rig_log(&gwdtime()).unwrap();
+    let m = monitor_log(&scenario, &log, MonitorOptions::default(), &AtomicBool::new(false), &|_, _| {});
+    let witsml = hotadvisor::witsml::read_log_files(&gwdtime()).unwrap();
+    let trips = hotadvisor::witsml::measured::trip_log(&witsml, TripOptions::with_block_weight(0.0)).unwrap();
+    let same_string: Vec<_> = trips.segmentation.segments.iter().filter(|s| (2..=6).contains(&s.span.number)).cloned().collect();
+    let options = HookLoadFitOptions {
+        separate: false,
+        block_weight_n: scenario.operation.block_weight_n,
+        fit_block_weight: false,
+        efficiency: Efficiency::Fixed { trip_out: 1.0, trip_in: 1.0 },
+    };
+    let cal = calibrate_trips(&scenario, &same_string, 20.0, &options).unwrap();
+    for (op, fit) in [(Operation::PickUp, cal.trip_out.unwrap()), (Operation::SlackOff, cal.trip_in.unwrap())] {
+        let mut factors: Vec<f64> = m
+            .readings
+            .iter()
+            .filter(|r| r.raw.operation == op)
+            .filter(|r| same_string.iter().any(|s| r.raw.time_s >= s.span.start_s - 60.0 && r.raw.time_s <= s.span.end_s + 60.0))
+            .filter_map(|r| r.friction_factor)
+            .collect();
+        assert!(factors.len() >= 5, "{op:?}: {factors:?}");
+        let median = hotadvisor::measured::bins::median(&mut factors);
+        let calibrated = fit.params.mu_cased;
+        assert!((median - calibrated).abs() < 0.03, "{op:?}: readings {median:.3}, calibration {calibrated:.3}");
+    }
+}
+
+/// A monitor killed with SIGKILL in the middle of a replay and run again writes the same
+/// readings.jsonl as one uninterrupted run.
+#[test]
+fn resume_after_kill_gives_identical_readings() {
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = repo(F4);
+    let log = shared_data_dir().join("volve-witsml/f4");
+    let run = |out: &std::path::Path, replay: bool| {
+        let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_hotadvisor"));
+        cmd.arg("monitor").arg(&scenario).arg("--log").arg(&log).arg("--out").arg(out);
+        if replay {
+            cmd.args(["--replay", "20000"]);
+        }
+        cmd.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null());
+        cmd
+    };
+    let whole = tmp.path().join("whole");
+    assert!(run(&whole, false).status().unwrap().success());
+    let killed = tmp.path().join("killed");
+    let mut child = run(&killed, true).spawn().unwrap();
+    let lines = |p: &std::path::Path| std::fs::read_to_string(p.join("readings.jsonl")).map_or(0, |t| t.lines().count());
+    let started = std::time::Instant::now();
+    while lines(&killed) < 10 && started.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().unwrap(); // SIGKILL
+    child.wait().unwrap();
+    let partial = lines(&killed);
+    let total = lines(&whole);
+    assert!(partial >= 10 && partial < total, "killed after {partial} of {total} lines");
+    assert!(run(&killed, false).status().unwrap().success());
+    for name in ["readings.jsonl", "alarms.jsonl"] {
+        assert_eq!(
+            std::fs::read_to_string(killed.join(name)).unwrap(),
+            std::fs::read_to_string(whole.join(name)).unwrap(),
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn missing_curves_make_states_unknown_and_bad_rows_are_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = repo(F4).display().to_string();
+    let mut csv = String::from("time,bit_depth_m,hole_depth_m,hook_load_kN,flow_L_min\n");
+    for k in 0..40 {
+        csv.push_str(&format!("{},{},3000,{},0\n", 15 * k, 2000.0 - 0.3 * 15.0 * k as f64, 1400));
+    }
+    let path = write_file(tmp.path(), "no-rpm.csv", &csv);
+    let out = tmp.path().join("out");
+    let json = common::json_stdout(hotadvisor(tmp.path()).args(["monitor", &scenario, "--log"]).arg(&path).arg("--out").arg(&out).args(["--json", "-"]));
+    let states = json["states"].as_array().unwrap();
+    assert!(!states.is_empty());
+    assert!(states.iter().all(|s| s["state"] == "unknown" && s["missing"] == "rpm"), "{states:?}");
+
+    let back = write_file(tmp.path(), "back.csv", "time_s,bit_depth_m,hook_load_kN\n0,1000,800\n15,1001,800\n10,1002,800\n");
+    fails_with(tmp.path(), &["monitor", &scenario, "--log", back.to_str().unwrap()], &["back.csv, line 4", "goes back"]);
+
+    let dir = tmp.path().join("parts");
+    std::fs::create_dir_all(&dir).unwrap();
+    for (k, part) in gwdtime().iter().take(2).enumerate() {
+        let mut text = std::fs::read_to_string(part).unwrap();
+        if k == 1 {
+            let at = text.find("uidWell=\"").unwrap() + "uidWell=\"".len();
+            text.insert_str(at, "OTHER-");
+        }
+        std::fs::write(dir.join(format!("part-{k}.xml")), text).unwrap();
+    }
+    fails_with(tmp.path(), &["monitor", &scenario, "--log", dir.to_str().unwrap()], &["part-1.xml", "of well `OTHER-"]);
+}
