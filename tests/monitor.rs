@@ -125,7 +125,9 @@ fn synthetic(scenario: &Scenario) -> (RigLog, Vec<(f64, f64, RigState, bool)>) {
 
 #[test]
 fn synthetic_log_gives_back_its_factors_and_state_intervals() {
-    let scenario = f4();
+    let mut scenario = f4();
+    // The synthetic log's clock starts at 0 s, outside the F-4 string's time window.
+    scenario.operation.string_in_hole_s = None;
     let (log, truth) = synthetic(&scenario);
     let options = MonitorOptions {
         window_s: WINDOW,
@@ -269,4 +271,127 @@ fn missing_curves_make_states_unknown_and_bad_rows_are_refused() {
         std::fs::write(dir.join(format!("part-{k}.xml")), text).unwrap();
     }
     fails_with(tmp.path(), &["monitor", &scenario, "--log", dir.to_str().unwrap()], &["part-1.xml", "of well `OTHER-"]);
+}
+
+/// A free local port (bound, then released).
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+}
+
+/// During a replay the served page's event stream pushes a changing live part, Chromium renders
+/// the page (screenshot); a second monitor on the same port is refused (exit 2); a client that
+/// goes away does not stop the monitor.
+#[test]
+#[cfg_attr(no_chromium, ignore = "chromium not installed")]
+fn served_page_pushes_updates_and_renders_in_chromium() {
+    use std::io::{Read, Write};
+    let tmp = tempfile::tempdir().unwrap();
+    let port = free_port();
+    let address = format!("127.0.0.1:{port}");
+    let log = shared_data_dir().join("volve-witsml/f4");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_hotadvisor"))
+        .arg("monitor")
+        .arg(repo(F4))
+        .arg("--log")
+        .arg(&log)
+        .args(["--replay", "20000", "--serve", &address, "--out"])
+        .arg(tmp.path().join("out"))
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    let connect = || std::net::TcpStream::connect(&address);
+    while connect().is_err() && started.elapsed().as_secs() < 30 {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    // A raw event-stream client: two events with different contents, then it hangs up.
+    let mut stream = connect().unwrap();
+    stream.write_all(b"GET /events HTTP/1.1\r\nHost: x\r\n\r\n").unwrap();
+    stream.set_read_timeout(Some(std::time::Duration::from_secs(10))).unwrap();
+    let mut text = String::new();
+    let mut buf = [0u8; 65536];
+    while text.matches("\n\ndata: ").count() < 2 {
+        let n = stream.read(&mut buf).unwrap();
+        assert!(n > 0, "the event stream closed");
+        text.push_str(&String::from_utf8_lossy(&buf[..n]));
+    }
+    assert!(text.starts_with("HTTP/1.1 200") && text.contains("text/event-stream"));
+    let events: Vec<&str> = text.split("\n\ndata: ").skip(1).collect();
+    assert_ne!(events[0], events[1], "the pushed live part changes as the replay goes on");
+    drop(stream);
+    // The same port again: refused with exit 2.
+    let second = std::process::Command::new(env!("CARGO_BIN_EXE_hotadvisor"))
+        .arg("monitor")
+        .arg(repo(F4))
+        .arg("--log")
+        .arg(&log)
+        .args(["--serve", &address, "--out"])
+        .arg(tmp.path().join("second"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&second.stderr);
+    assert_eq!(second.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("--serve") && stderr.contains("cannot listen"), "{stderr}");
+    // Chromium loads the page, and its script swaps in the pushed updates.
+    let chromium = "/usr/bin/chromium";
+    let browse = |extra: &[&str]| {
+        let profile = tempfile::tempdir().unwrap();
+        std::process::Command::new(chromium)
+            .args(["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking", "--hide-scrollbars", "--timeout=6000"])
+            .arg(format!("--user-data-dir={}", profile.path().display()))
+            .args(extra)
+            .arg(format!("http://{address}/"))
+            .output()
+            .unwrap()
+    };
+    // Chromium renders the served page (the pushed updates are checked on the raw stream
+    // above: headless Chromium's DOM dump is taken at the load event, before any event).
+    let dom = String::from_utf8_lossy(&browse(&["--dump-dom"]).stdout).into_owned();
+    assert!(dom.contains("id=\"live\"") && dom.contains("Current state"), "{}", &dom[..dom.len().min(400)]);
+    let png = tmp.path().join("live.png");
+    browse(&["--window-size=1200,2600", &format!("--screenshot={}", png.display())]);
+    let shot = std::fs::read(&png).unwrap();
+    assert!(shot.starts_with(b"\x89PNG") && shot.len() > 20_000, "{} bytes", shot.len());
+    if let Ok(dir) = std::env::var("HOTADVISOR_SCREENSHOT_DIR") {
+        std::fs::copy(&png, std::path::Path::new(&dir).join("monitor-live.png")).unwrap();
+    }
+    assert!(child.try_wait().unwrap().is_none(), "the monitor stopped when a client left");
+    common::sigterm(&child);
+    assert!(child.wait().unwrap().success());
+    assert!(tmp.path().join("out/monitor.html").exists());
+}
+
+/// Item 5: the F-4 scenario records its string's time window (as `import witsml` writes it);
+/// `calibrate friction-factor` and `validate` skip the trips made with another string by
+/// default (trip 1: run 2, the tubing alone; trip 7: after the spear was released) and list
+/// them with the reason; `--segments` overrides; `monitor` gives no factor outside the window.
+#[test]
+fn trips_made_with_another_string_are_skipped_by_default() {
+    let tmp = tempfile::tempdir().unwrap();
+    let scenario = f4();
+    let window = scenario.operation.string_in_hole_s.expect("the window is in the scenario");
+    assert_eq!(hotadvisor::witsml::format_iso8601(window.0), "2016-10-05T00:15:00Z");
+    assert_eq!(hotadvisor::witsml::format_iso8601(window.1), "2016-10-06T01:07:00Z");
+    let parts: Vec<String> = gwdtime().iter().map(|p| p.display().to_string()).collect();
+    let run = |command: &[&str], extra: &[&str], out: &str| {
+        let mut cmd = hotadvisor(tmp.path());
+        cmd.args(command).arg(repo(F4)).arg("--measured").args(&parts).args(extra);
+        cmd.arg("--out").arg(tmp.path().join(out));
+        String::from_utf8_lossy(&common::succeed(&mut cmd).stdout).into_owned()
+    };
+    for command in [&["calibrate", "friction-factor"][..], &["validate"][..]] {
+        let text = run(command, &[], command[0]);
+        for trip in ["skipped trip 1 (trip_out): made with another string", "skipped trip 7 (trip_out): made with another string"] {
+            assert!(text.contains(trip), "{command:?}: `{trip}` not in {text}");
+        }
+        assert_eq!(text.matches("skipped trip").count(), 2, "{command:?}: {text}");
+    }
+    let text = run(&["calibrate", "friction-factor"], &["--segments", "1,2"], "chosen");
+    assert!(!text.contains("skipped trip"), "{text}");
+    let log = read_rig_log(&gwdtime()).unwrap();
+    let m = monitor_log(&scenario, &log, MonitorOptions::default(), &AtomicBool::new(false), &|_, _| {});
+    let outside: Vec<_> = m.readings.iter().filter(|r| r.raw.time_s < window.0 || r.raw.time_s > window.1).collect();
+    assert!(!outside.is_empty());
+    assert!(outside.iter().all(|r| r.friction_factor.is_none() && r.reason.as_deref().unwrap_or("").contains("another string")));
 }

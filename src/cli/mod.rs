@@ -11,6 +11,7 @@ mod init;
 mod merge;
 mod modes;
 mod monitor;
+mod monitor_serve;
 mod optimize;
 mod overrides;
 mod plan;

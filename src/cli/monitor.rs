@@ -7,6 +7,7 @@
 //! (and the folder) for new rows and parts until Ctrl-C.
 
 use super::common::{self, Console, Exit};
+use super::monitor_serve::LiveServer;
 use anyhow::Result;
 use hotadvisor::measured::rig_log::{read_rig_log, RigLog};
 use hotadvisor::monitor::json::{alarm_json, reading_json};
@@ -30,6 +31,10 @@ pub struct MonitorArgs {
     /// Play a finished log as if live, SPEED log seconds per second (600 = ten minutes a second).
     #[arg(long, value_name = "SPEED")]
     pub replay: Option<f64>,
+    /// Serve the page live at ADDR (e.g. 127.0.0.1:8080), pushed by server-sent events; after a
+    /// finished log or a replay it keeps serving until Ctrl-C.
+    #[arg(long, value_name = "ADDR")]
+    pub serve: Option<String>,
     /// Seconds between polls with --follow.
     #[arg(long, value_name = "S", default_value_t = 1.0)]
     pub poll: f64,
@@ -140,6 +145,16 @@ pub fn run(args: MonitorArgs) -> Result<()> {
         ..MonitorOptions::default()
     };
     let log = read_rig_log(&args.log).map_err(bad_input)?;
+    let mut live = match &args.serve {
+        Some(address) => {
+            let server = LiveServer::bind(address).map_err(|e| {
+                common::usage("--serve", format!("cannot listen on `{address}`: {e}"))
+            })?;
+            console.line(format!("serving the live page at http://{}/", server.address));
+            Some(server)
+        }
+        None => None,
+    };
     report_curves(&console, &log);
     crate::interrupt::install().map_err(|e| anyhow::anyhow!(e))?;
     let stop = crate::interrupt::flag();
@@ -148,24 +163,32 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     let start = Instant::now();
     let mut m = Monitor::new(&scenario, options);
     if let Some(speed) = args.replay {
-        replay(&mut m, &log, speed, &mut journals, stop)?;
+        replay(&mut m, &log, speed, &mut journals, stop, &mut live)?;
     } else {
         m.push(&log, 0..log.len());
         if args.follow {
-            follow(&mut m, &args.log, args.poll, &mut journals, stop, &console)?;
+            follow(&mut m, &args.log, args.poll, &mut journals, stop, &console, &mut live)?;
         } else {
             m.advance(true, stop);
             write_checked(&mut journals, &m)?;
         }
     }
+    if let Some(server) = live.as_mut().filter(|_| !args.follow) {
+        console.line("the log is done; serving until Ctrl-C");
+        server.tick(&m, true);
+        while !stop.load(Ordering::Relaxed) {
+            server.tick(&m, false);
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
     summary(&console, &m, start.elapsed().as_secs_f64());
-    let page = hotadvisor::pages::monitor::monitor_page(&scenario, &m, false);
+    let page = hotadvisor::pages::monitor::monitor_page(&scenario, &m);
     page.files.commit(&dir)?;
     console.line(format!("report: {}/ (monitor.html, monitor.json, readings.jsonl, alarms.jsonl)", dir.display()));
     if let Some(target) = &args.output.json {
         common::write_json(target, &page.json)?;
     }
-    if stop.load(Ordering::Relaxed) && !args.follow {
+    if stop.load(Ordering::Relaxed) && !args.follow && live.is_none() {
         return Err(Exit::interrupted(format!("the readings so far are in {}", dir.display())));
     }
     Ok(())
@@ -216,7 +239,14 @@ fn summary(console: &Console, m: &Monitor, wall_s: f64) {
 }
 
 /// Plays `log` at `speed` log seconds per wall second.
-fn replay(m: &mut Monitor, log: &RigLog, speed: f64, journals: &mut Journals, stop: &AtomicBool) -> Result<()> {
+fn replay(
+    m: &mut Monitor,
+    log: &RigLog,
+    speed: f64,
+    journals: &mut Journals,
+    stop: &AtomicBool,
+    live: &mut Option<LiveServer>,
+) -> Result<()> {
     let Some(&t0) = log.time_s.first() else {
         return Ok(());
     };
@@ -230,6 +260,9 @@ fn replay(m: &mut Monitor, log: &RigLog, speed: f64, journals: &mut Journals, st
             next = upto;
             m.advance(false, stop);
             write_checked(journals, m)?;
+        }
+        if let Some(server) = live.as_mut() {
+            server.tick(m, false);
         }
         std::thread::sleep(Duration::from_millis(50));
     }
@@ -261,6 +294,7 @@ fn follow(
     journals: &mut Journals,
     stop: &AtomicBool,
     console: &Console,
+    live: &mut Option<LiveServer>,
 ) -> Result<()> {
     m.advance(false, stop);
     write_checked(journals, m)?;
@@ -270,7 +304,10 @@ fn follow(
         // Sleep in short steps so Ctrl-C is honoured within 0.1 s.
         let wake = Instant::now() + Duration::from_secs_f64(poll);
         while Instant::now() < wake && !stop.load(Ordering::Relaxed) {
-            std::thread::sleep(Duration::from_millis(100).min(wake - Instant::now()));
+            if let Some(server) = live.as_mut() {
+                server.tick(m, false);
+            }
+            std::thread::sleep(Duration::from_millis(100).min(wake.saturating_duration_since(Instant::now())));
         }
         let now = signature(paths);
         if now == seen {

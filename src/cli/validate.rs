@@ -157,7 +157,12 @@ fn run_trips(
         log,
         hotadvisor::measured::trips::TripOptions::with_block_weight(0.0),
     )?;
-    let chosen = choose_segments(&trips.segmentation.segments, &args.segments)?;
+    let chosen = choose_segments(
+        &trips.segmentation.segments,
+        &args.segments,
+        scenario.operation.string_in_hole_s,
+        console,
+    )?;
     if chosen.is_empty() {
         anyhow::bail!("{}: no trip segment found in the log", trips.source);
     }

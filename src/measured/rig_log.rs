@@ -6,7 +6,7 @@
 //! - CSV through the one table reader ([`crate::table`]): `time` (ISO 8601, or a number in
 //!   the header's time unit, default s), `bit_depth`, `hole_depth`, `hook_load`, `rpm`,
 //!   `torque`, `flow`, `spp`, optional `in_slips` (1 = in slips) and `wob`, each with its unit
-//!   as a suffix or in brackets (`bit_depth_m`, `hook_load_kN`, `flow_L_min`, `torque_kN.m`,
+//!   as a suffix or in brackets (`bit_depth_m`, `hook_load_kN`, `flow_L_min`, `torque_kNm`,
 //!   `spp_kPa`); a column the file lacks is a missing curve, never a guessed one.
 //! - WITSML 1.4.1.1 time logs: the parts of one log in any order, or a folder (the time log
 //!   with the most of these curves is used). Curves: bit depth `BITDEP`, `DBTM`, `Depth`;

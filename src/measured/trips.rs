@@ -174,6 +174,20 @@ pub struct Segmentation {
     pub options: TripOptions,
 }
 
+/// Why the trip `span` was not made with the scenario's string, if it was not: a trip counts
+/// as made with the string in the hole when it lies wholly inside the string's time window
+/// `(start, end)` (s since the Unix epoch; the scenario's `operation.string_in_hole`).
+pub fn other_string_reason(span: &TripSpan, window: (f64, f64)) -> Option<String> {
+    let inside = span.start_s >= window.0 && span.end_s <= window.1;
+    (!inside).then(|| {
+        format!(
+            "made with another string: outside the scenario's string_in_hole window {} to {}",
+            crate::witsml::format_iso8601(window.0),
+            crate::witsml::format_iso8601(window.1)
+        )
+    })
+}
+
 /// Finds the trips of a time log (see the module documentation).
 pub fn segment_trips(ch: &TripChannels, opt: &TripOptions) -> Segmentation {
     let n = ch.time_s.len();

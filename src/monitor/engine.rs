@@ -69,6 +69,11 @@ impl<'a> Monitor<'a> {
         self.open.as_ref().or(self.intervals.last())
     }
 
+    /// The scenario monitored.
+    pub fn scenario(&self) -> &'a Scenario {
+        self.scenario
+    }
+
     /// The interval still open (its state continues until another is final).
     pub fn open_interval(&self) -> Option<&StateInterval> {
         self.open.as_ref()

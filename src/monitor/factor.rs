@@ -173,6 +173,19 @@ pub fn evaluate(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) 
         expected_high: band.map(|b| b.1),
         buoyed_weight_n,
     };
+    if let Some((start, end)) = scenario.operation.string_in_hole_s {
+        if raw.time_s < start || raw.time_s > end {
+            return none(
+                format!(
+                    "made with another string: outside the scenario's string_in_hole window {} to {}",
+                    crate::witsml::format_iso8601(start),
+                    crate::witsml::format_iso8601(end)
+                ),
+                None,
+                None,
+            );
+        }
+    }
     let Some(at) = at else {
         return none(
             format!(

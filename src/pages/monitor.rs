@@ -214,16 +214,15 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
     page.blocks_html()
 }
 
-/// The page and JSON of the monitor so far; with `live_script`, the page listens to
-/// `/events` and swaps its live part in on each message.
-pub fn monitor_page(scenario: &Scenario, m: &Monitor, live_script: bool) -> Page {
-    let json = monitor_json(m);
+/// The page of the monitor so far; with `live_script`, it listens to `/events` and swaps its
+/// live part in on each message.
+pub fn monitor_html(scenario: &Scenario, m: &Monitor, live_script: bool) -> String {
     let mut page = job_page("Monitor: the well against the roadmap", scenario);
     page.paragraph(&format!("Log: {} ({} rows).", m.log.source(), m.log.len()));
     let mut html = page.to_html();
     let live = format!("<div id=\"live\">{}</div>", live_html(scenario, m));
     let script = if live_script {
-        "<script>const es=new EventSource('/events');es.onmessage=e=>{document.getElementById('live').innerHTML=JSON.parse(e.data);};</script>"
+        "<script>const es=new EventSource('/events');es.onmessage=e=>{const l=document.getElementById('live');l.innerHTML=JSON.parse(e.data);l.dataset.updates=String(Number(l.dataset.updates||0)+1);};</script>"
     } else {
         ""
     };
@@ -232,8 +231,14 @@ pub fn monitor_page(scenario: &Scenario, m: &Monitor, live_script: bool) -> Page
         Some(p) => html.insert_str(p, &tail),
         None => html.push_str(&tail),
     }
+    html
+}
+
+/// The files (`monitor.html`, `monitor.json`) and JSON of the monitor so far.
+pub fn monitor_page(scenario: &Scenario, m: &Monitor) -> Page {
+    let json = monitor_json(m);
     let mut files = OutputSet::new();
-    files.add("monitor.html", html.into_bytes());
+    files.add("monitor.html", monitor_html(scenario, m, false).into_bytes());
     files.add("monitor.json", super::json_line_bytes(&json));
     Page { files, json }
 }

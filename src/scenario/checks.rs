@@ -833,7 +833,29 @@ fn operation_of(
             }
             None => 0.0,
         },
+        string_in_hole_s: match &t.string_in_hole {
+            Some(window) => Some(string_window(ctx, window)?),
+            None => None,
+        },
     })
+}
+
+/// `operation.string_in_hole`: two ISO 8601 date-times, the first before the second.
+fn string_window(ctx: &Ctx, window: &[String]) -> Result<(f64, f64)> {
+    let key = "operation.string_in_hole";
+    let times: Vec<Option<f64>> = window
+        .iter()
+        .map(|t| crate::witsml::parse_iso8601_s(t))
+        .collect();
+    match times.as_slice() {
+        [Some(a), Some(b)] if a < b => Ok((*a, *b)),
+        _ => Err(ctx.err(
+            key,
+            format!(
+                "expected [START, END], two ISO 8601 date-times with START before END (e.g. [\"2016-10-05T00:15:00Z\", \"2016-10-06T01:07:00Z\"]), found {window:?}"
+            ),
+        )),
+    }
 }
 
 fn hot_of(ctx: &Ctx, t: &file::HotTable, sections: &mut Vec<Section>) -> Result<Hot> {

@@ -154,6 +154,9 @@ pub struct OperationTable {
     pub block_weight: Option<Quantity>,
     /// Bit torque while rotating on bottom (N·m); default 0 (MODEL.md Section 4.1).
     pub bit_torque_n_m: Option<f64>,
+    /// `[START, END]` (ISO 8601): when the string was in the hole (the bhaRun's time window,
+    /// written by `import witsml`); measured trips outside it were made with another string.
+    pub string_in_hole: Option<Vec<String>>,
 }
 
 /// `[hot]`.

@@ -31,6 +31,10 @@ pub struct Operation {
     pub block_weight_n: f64,
     /// Bit torque while rotating on bottom (N·m), MODEL.md Section 4.1.
     pub bit_torque_n_m: f64,
+    /// When the string was in the hole (s since the Unix epoch): (start, end); measured trips
+    /// outside it were made with another string.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub string_in_hole_s: Option<(f64, f64)>,
 }
 
 /// HOT excitation (MODEL.md Section 5); the tool's length and mass are its `hot` section.

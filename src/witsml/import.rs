@@ -244,8 +244,9 @@ pub fn import_scenario(
     };
     let bit_md_m = tubular.length_m();
     toml.push_str(&format!(
-        "\n[fluid]\nmud_density = \"{mud:.1} kg/m3\"\n\n[operation]\nbit_md = \"{bit_md_m:.3} m\"   # the tubular's length\nwob = 0\nrop = \"1 m/h\"\nblock_weight = \"{:.1} kN\"\n\n[hot]\n# No HOT in the imported string: the 1 m `hot` section at the bit end is a placeholder.\namplitude = 0\nfrequency = 16\nexcitation = \"external\"\n\n[friction]\nscheme = \"coulomb\"\ncoulomb_mu = 0.25\n",
-        block * 1e-3
+        "\n[fluid]\nmud_density = \"{mud:.1} kg/m3\"\n\n[operation]\nbit_md = \"{bit_md_m:.3} m\"   # the tubular's length\nwob = 0\nrop = \"1 m/h\"\nblock_weight = \"{:.1} kN\"\n{}\n[hot]\n# No HOT in the imported string: the 1 m `hot` section at the bit end is a placeholder.\namplitude = 0\nfrequency = 16\nexcitation = \"external\"\n\n[friction]\nscheme = \"coulomb\"\ncoulomb_mu = 0.25\n",
+        block * 1e-3,
+        super::bha_window::string_window_line(&objects.bha_runs, &tubular.source.uid)
     ));
     let mut header = String::from(
         "# Imported from WITSML 1.4.1.1 by `hotadvisor import witsml`; edit freely.\n",

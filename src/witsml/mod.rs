@@ -8,6 +8,7 @@
 //! XML is parsed with roxmltree (a read-only DOM that keeps node positions, so every error
 //! names the file, element, line and column).
 
+mod bha_window;
 mod error;
 mod geometry;
 pub mod import;
@@ -20,6 +21,7 @@ mod tubular;
 pub mod uom;
 mod xml;
 
+pub use bha_window::string_window;
 pub use error::WitsmlError;
 pub use geometry::{GeometrySection, WbGeometry};
 pub use log::{join_logs, IndexKind, LogCurve, WitsmlLog, SENTINELS};

@@ -7,7 +7,7 @@ use super::finish_outputs;
 use anyhow::{bail, Result};
 use hotadvisor::calibrate::hook_load_fit::{Efficiency, HookLoadFitOptions};
 use hotadvisor::calibrate::trip_calibration::calibrate_trips;
-use hotadvisor::measured::trips::{TripOptions, TripSegment};
+use hotadvisor::measured::trips::{other_string_reason, TripOptions, TripSegment};
 use hotadvisor::pages::calibrate::trips as trips_page;
 use hotadvisor::report::text_table;
 use hotadvisor::scenario::Scenario;
@@ -45,7 +45,12 @@ pub fn run(args: TripArgs) -> Result<()> {
         options.block_weight_n = trips.empty_hook_n;
     }
     let all = &trips.segmentation.segments;
-    let chosen = choose_segments(all, args.segments)?;
+    let chosen = choose_segments(
+        all,
+        args.segments,
+        args.scenario.operation.string_in_hole_s,
+        &console,
+    )?;
     console.line(format!(
         "{} ({} rows, {} repeated part-boundary rows dropped): {} trip segment(s); empty-hook reading {}",
         trips.source,
@@ -93,8 +98,29 @@ pub fn run(args: TripArgs) -> Result<()> {
     )
 }
 
-/// The segments numbered in `wanted` (all when empty); an error names a number not listed.
-pub fn choose_segments(all: &[TripSegment], wanted: &[usize]) -> Result<Vec<TripSegment>> {
+/// The segments numbered in `wanted`; when none are, those made with the scenario's string
+/// (inside its `string_in_hole` window, when it has one), the others listed as skipped with
+/// the reason. An error names a number not listed.
+pub fn choose_segments(
+    all: &[TripSegment],
+    wanted: &[usize],
+    window: Option<(f64, f64)>,
+    console: &Console,
+) -> Result<Vec<TripSegment>> {
+    if let (true, Some(window)) = (wanted.is_empty(), window) {
+        let mut kept = Vec::new();
+        for s in all {
+            match other_string_reason(&s.span, window) {
+                Some(reason) => console.line(format!(
+                    "skipped trip {} ({}): {reason} (--segments overrides)",
+                    s.span.number,
+                    s.span.direction.name()
+                )),
+                None => kept.push(s.clone()),
+            }
+        }
+        return Ok(kept);
+    }
     if let Some(k) = wanted.iter().find(|&&k| k == 0 || k > all.len()) {
         bail!(
             "--segments: segment {k} does not exist; the log has {} trip segment(s), numbered 1 to {}",
