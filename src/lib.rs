@@ -29,6 +29,7 @@ pub mod hydraulics;
 pub mod limits;
 pub mod measured;
 pub mod modal;
+pub mod monitor;
 pub mod optimize;
 pub mod pages;
 pub mod plan;
