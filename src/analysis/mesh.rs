@@ -9,8 +9,9 @@
 use super::EvaluationError;
 use crate::dynamics::FrictionScheme;
 use crate::scenario::{BucklingMode, Scenario};
-use crate::statics::{self, StaticState, TripMode};
+use crate::statics::{self, StaticState, StaticsModel, TripMode};
 use crate::string::{place_hot, Mesh, MeshError, Section};
+use std::sync::Arc;
 
 impl Scenario {
     /// The sliding coefficient μs (MODEL.md Section 6): the D-R steady state at vs for the
@@ -111,15 +112,22 @@ impl Scenario {
             .ok()
     }
 
+    /// The mesh of `sections` with the bit at `bit_md_m` and element length `h`, carrying the
+    /// survey path when `statics.model = "stiff"` so every static solve on it is the stiff
+    /// string (MODEL.md Section 4.2).
     fn mesh_of(&self, sections: &[Section], bit_md_m: f64, h: f64) -> Result<Mesh, MeshError> {
-        Mesh::build(
+        let mesh = Mesh::build(
             sections,
             bit_md_m,
             &self.survey,
             h,
             self.hot.stiffness_n_per_m,
             self.fluid.mud_density_kg_per_m3,
-        )
+        )?;
+        Ok(match self.statics_model {
+            StaticsModel::Soft => mesh,
+            StaticsModel::Stiff => mesh.with_stiff_path(Some(Arc::new(self.survey.clone()))),
+        })
     }
 
     /// Static state while sliding with WOB at the bit (MODEL.md Section 4); with

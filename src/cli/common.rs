@@ -76,7 +76,14 @@ fn flag_hint(e: &anyhow::Error) -> Option<&'static str> {
 
 /// Load and validate a scenario file.
 pub fn load_scenario(path: &Path) -> Result<Scenario> {
-    Ok(Scenario::from_path(path)?)
+    // A scenario the checks refuse is bad input: exit code 2, like a bad flag.
+    Scenario::from_path(path).map_err(|e| {
+        Exit {
+            code: 2,
+            message: e.to_string(),
+        }
+        .into()
+    })
 }
 
 /// The two output flags of every scenario report command.

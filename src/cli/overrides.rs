@@ -1,5 +1,6 @@
 //! Command-line overrides of a scenario's model settings, shared by `simulate`, `optimize`,
-//! `sweep` and `compare`.
+//! `plan`, `modes` and `compare`; `--statics` also by `static`, `sweep`, `validate` and
+//! `calibrate friction-factor`.
 
 use super::common::usage;
 use anyhow::Result;
@@ -7,11 +8,44 @@ use clap::Args;
 use hotadvisor::dynamics::{BitMode, ExcitationMode, FrictionScheme, TimeStep};
 use hotadvisor::limits::{DAHL_DELTA0_MM, ELEMENT_LENGTH_M, TIME_STEP_S};
 use hotadvisor::scenario::{Origin, Scenario};
+use hotadvisor::statics::StaticsModel;
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
+
+/// `--statics soft|stiff`: the static model (MODEL.md Section 4.2) of every command that
+/// builds a static state.
+#[derive(Debug, Clone, Args)]
+pub struct StaticsFlag {
+    /// Static model: soft (the soft string, a cable on the hole's path) or stiff (with each
+    /// section's bending stiffness EI, MODEL.md 4.2) [default: the scenario's
+    /// `statics.model`, soft].
+    #[arg(long, value_name = "soft|stiff")]
+    pub statics: Option<String>,
+}
+
+impl StaticsFlag {
+    /// Apply to a scenario.
+    pub fn apply(&self, scenario: &mut Scenario) -> Result<()> {
+        if let Some(word) = &self.statics {
+            scenario.statics_model = StaticsModel::CHOICES
+                .iter()
+                .find(|(w, _)| word.trim().eq_ignore_ascii_case(w))
+                .map(|&(_, m)| m)
+                .ok_or_else(|| {
+                    usage(
+                        "--statics",
+                        format!("expected soft or stiff, found `{word}`"),
+                    )
+                })?;
+        }
+        Ok(())
+    }
+}
 
 /// Model overrides (each replaces the scenario's value).
 #[derive(Debug, Clone, Args)]
 pub struct ModelOverrides {
+    #[command(flatten)]
+    pub statics: StaticsFlag,
     /// Friction scheme: coulomb, dr, dahl, dr+dahl, dr+empirical [default: the scenario's
     /// `friction.scheme`, dr+dahl].
     #[arg(long, value_name = "SCHEME")]
@@ -53,6 +87,7 @@ pub struct ModelOverrides {
 impl ModelOverrides {
     /// Apply to a scenario.
     pub fn apply(&self, scenario: &mut Scenario) -> Result<()> {
+        self.statics.apply(scenario)?;
         if let Some(s) = &self.scheme {
             scenario.friction.scheme = FrictionScheme::parse(s).ok_or_else(|| {
                 usage(

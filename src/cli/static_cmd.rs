@@ -18,6 +18,8 @@ pub struct StaticArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
     #[command(flatten)]
+    pub statics: super::overrides::StaticsFlag,
+    #[command(flatten)]
     pub output: common::ReportOutput,
     /// Coulomb friction factors (dimensionless, 0 to 2) of the drag (broomstick) chart,
     /// comma-separated.
@@ -42,7 +44,8 @@ pub fn run(args: StaticArgs) -> Result<()> {
             format!("each factor must be between 0 and 2, found {bad}"),
         ));
     }
-    let scenario = common::load_scenario(&args.scenario)?;
+    let mut scenario = common::load_scenario(&args.scenario)?;
+    args.statics.apply(&mut scenario)?;
     let console = args.output.console();
     let analysis = StaticAnalysis::compute(&scenario, &args.friction_factors)?;
     let s = &analysis.summary;

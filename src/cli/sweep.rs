@@ -19,6 +19,8 @@ use std::path::{Path, PathBuf};
 pub struct SweepArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
+    #[command(flatten)]
+    pub statics: super::overrides::StaticsFlag,
     /// Full-factorial grid spec (the `help` text, with the limits of `hotadvisor::limits`).
     #[arg(
         long,
@@ -107,7 +109,8 @@ pub fn run(args: SweepArgs) -> Result<()> {
         .map(Shard::parse)
         .transpose()
         .map_err(cli_error)?;
-    let scenario = common::load_scenario(&args.scenario)?;
+    let mut scenario = common::load_scenario(&args.scenario)?;
+    args.statics.apply(&mut scenario)?;
     let grid = match &args.points {
         Some(path) => Grid::listed(path, &scenario),
         None => Grid::factorial(args.grid.as_deref().unwrap_or(""), &scenario),

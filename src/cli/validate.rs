@@ -20,6 +20,8 @@ use std::path::PathBuf;
 pub struct ValidateArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
+    #[command(flatten)]
+    pub statics: super::overrides::StaticsFlag,
     /// Measured hook loads against bit depth or time (CSV or LAS 2.0), or WITSML log files
     /// (the parts of one log; a time log's trip samples are compared against bit depth).
     #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
@@ -61,7 +63,8 @@ pub fn run(args: ValidateArgs) -> Result<()> {
             })
             .collect::<Result<Vec<_>>>()?
     };
-    let scenario = common::load_scenario(&args.scenario)?;
+    let mut scenario = common::load_scenario(&args.scenario)?;
+    args.statics.apply(&mut scenario)?;
     let console = args.output.console();
     if args.measured.iter().all(|p| is_witsml(p)) {
         let witsml = hotadvisor::witsml::read_log_files(&args.measured)?;

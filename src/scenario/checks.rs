@@ -15,6 +15,7 @@ use crate::limits::{
     ValueLimit, AVERAGING_S, BLOCK_WEIGHT_N, DAHL_DELTA0_MM, DURATION_S, ELEMENT_LENGTH_M,
     FREQUENCY_HZ, OPTIMIZER_BUDGET, RECOMMENDATIONS, SETTLE_S, TIME_STEP_S,
 };
+use crate::statics::StaticsModel;
 use crate::string::{hot_index, hot_placement_m, place_hot, Section, SectionKind};
 use crate::survey::{self, LengthUnit, Station, Survey};
 use crate::units::number_text as number;
@@ -341,6 +342,12 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         ],
         BucklingMode::Check,
     )?;
+    let statics_model = ctx.choice(
+        "statics.model",
+        raw.statics.model.as_deref(),
+        &StaticsModel::CHOICES,
+        StaticsModel::Soft,
+    )?;
     let vertical_section_azimuth_rad = match raw.survey.vertical_section_azimuth_deg {
         Some(a) if a.is_finite() => Some(a.to_radians()),
         Some(a) => {
@@ -379,6 +386,7 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         },
         optimize,
         buckling,
+        statics_model,
         rotating_friction_factor,
         plan: super::plan_table::plan_of(&ctx, &raw.plan)?,
         variants: Vec::new(),

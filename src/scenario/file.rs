@@ -56,9 +56,20 @@ pub struct ScenarioFile {
     /// Buckling: `"check"` (default: limits and warnings only) or `"contact"` (also add the
     /// helical-buckling wall contact force to the normal force).
     pub buckling: Option<String>,
+    /// The static model (MODEL.md Section 4.2): `[statics]`.
+    #[serde(default)]
+    pub statics: StaticsTable,
     /// Candidate BHAs to compare with this base case (`[[variant]]`, see [`VariantTable`]).
     #[serde(default)]
     pub variant: Vec<VariantTable>,
+}
+
+/// `[statics]`: `model = "soft"` (default, MODEL.md Section 4) or `"stiff"` (Section 4.2).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StaticsTable {
+    /// `"soft"` or `"stiff"`.
+    pub model: Option<String>,
 }
 
 /// `[survey]`: either inline stations or a CSV file.

@@ -161,6 +161,8 @@ pub struct Scenario {
     pub optimize: OptimizeSettings,
     /// Buckling treatment.
     pub buckling: BucklingMode,
+    /// Static model, soft or stiff string (`statics.model`, MODEL.md Section 4.2).
+    pub statics_model: crate::statics::StaticsModel,
     /// Rotating friction factor μr (MODEL.md Section 4.1); `None` = the sliding μ of each
     /// interval.
     pub rotating_friction_factor: Option<f64>,

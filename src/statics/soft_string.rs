@@ -35,7 +35,7 @@ impl TripMode {
     }
 
     /// Sign of the friction term in `T_upper = T + W·cos θ̄ + sign·μ·Fn`.
-    fn friction_sign(self) -> f64 {
+    pub(super) fn friction_sign(self) -> f64 {
         match self {
             TripMode::Sliding { .. } | TripMode::SlackOff => -1.0,
             TripMode::PickUp => 1.0,
@@ -114,6 +114,59 @@ pub fn wrap_angle_rad(angle: f64) -> f64 {
     a
 }
 
+/// One element's soft-string balance at its lower-end tension (MODEL.md Section 4), N.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct ElementBalance {
+    /// Lateral (azimuthal) part of `Fn`: `T·Δφ·sin θ̄` (N).
+    pub lateral_n: f64,
+    /// Vertical (high-side) part of `Fn`: `T·Δθ + W·sin θ̄` (N).
+    pub vertical_n: f64,
+    /// Axial weight term `W·cos θ̄` of `T_upper` (N).
+    pub axial_weight_n: f64,
+}
+
+/// The soft-string balance of element `e` at lower-end tension `t` (N), MODEL.md Section 4.
+pub(super) fn element_balance(mesh: &Mesh, e: usize, t: f64) -> ElementBalance {
+    let (th_up, th_lo) = (
+        mesh.node_inclination_rad[e],
+        mesh.node_inclination_rad[e + 1],
+    );
+    let d_theta = th_up - th_lo;
+    let d_phi = wrap_angle_rad(mesh.node_azimuth_rad[e] - mesh.node_azimuth_rad[e + 1]);
+    let mean = 0.5 * (th_up + th_lo);
+    let w = mesh.element_buoyed_weight_n[e];
+    ElementBalance {
+        lateral_n: t * d_phi * mean.sin(),
+        vertical_n: t * d_theta + w * mean.sin(),
+        axial_weight_n: w * mean.cos(),
+    }
+}
+
+impl StaticState {
+    /// The state of `mode` from its node tensions and element normal forces, each node
+    /// taking half of each adjacent element's `Fn` (MODEL.md Section 4).
+    pub(super) fn from_elements(
+        mode: TripMode,
+        node_tension_n: Vec<f64>,
+        element_normal_force_n: Vec<f64>,
+        element_mu: &[f64],
+    ) -> StaticState {
+        let n = element_normal_force_n.len();
+        let mut node_normal = vec![0.0; n + 1];
+        for (e, f) in element_normal_force_n.iter().enumerate() {
+            node_normal[e] += 0.5 * f;
+            node_normal[e + 1] += 0.5 * f;
+        }
+        StaticState {
+            mode,
+            node_tension_n,
+            element_normal_force_n,
+            node_normal_force_n: node_normal,
+            element_mu: element_mu.to_vec(),
+        }
+    }
+}
+
 /// Solve the soft-string balance (MODEL.md Section 4) for `mode` with friction coefficient
 /// `element_mu[e]` on each element. With `contact` the extra normal force is added to `Fn`
 /// and used for friction; the balance is explicit from the bit up, so one pass is exact.
@@ -130,35 +183,15 @@ pub fn solve(
     let sign = mode.friction_sign();
     for e in (0..n).rev() {
         let t = tension[e + 1];
-        let (th_up, th_lo) = (
-            mesh.node_inclination_rad[e],
-            mesh.node_inclination_rad[e + 1],
-        );
-        let d_theta = th_up - th_lo;
-        let d_phi = wrap_angle_rad(mesh.node_azimuth_rad[e] - mesh.node_azimuth_rad[e + 1]);
-        let mean = 0.5 * (th_up + th_lo);
-        let w = mesh.element_buoyed_weight_n[e];
-        let lateral = t * d_phi * mean.sin();
-        let vertical = t * d_theta + w * mean.sin();
-        let mut normal = lateral.hypot(vertical);
+        let balance = element_balance(mesh, e, t);
+        let mut normal = balance.lateral_n.hypot(balance.vertical_n);
         if let Some(extra) = contact {
             normal += extra.extra_normal_force_n(e, t);
         }
         fn_element[e] = normal;
-        tension[e] = t + w * mean.cos() + sign * element_mu[e] * normal;
+        tension[e] = t + balance.axial_weight_n + sign * element_mu[e] * normal;
     }
-    let mut node_normal = vec![0.0; n + 1];
-    for e in 0..n {
-        node_normal[e] += 0.5 * fn_element[e];
-        node_normal[e + 1] += 0.5 * fn_element[e];
-    }
-    StaticState {
-        mode,
-        node_tension_n: tension,
-        element_normal_force_n: fn_element,
-        node_normal_force_n: node_normal,
-        element_mu: element_mu.to_vec(),
-    }
+    StaticState::from_elements(mode, tension, fn_element, element_mu)
 }
 
 #[cfg(test)]

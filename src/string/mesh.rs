@@ -9,6 +9,7 @@
 
 use super::{Section, SectionKind};
 use crate::survey::Survey;
+use std::sync::Arc;
 
 /// Why a mesh cannot be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -56,6 +57,9 @@ pub struct Mesh {
     pub element_section: Vec<usize>,
     /// Index of the HOT element (joining nodes `hot_element` and `hot_element + 1`).
     pub hot_element: usize,
+    /// The hole's path when the string is solved as a stiff string (MODEL.md Section 4.2);
+    /// `None`: the soft string of Section 4 (what [`Mesh::build`] gives).
+    pub stiff_path: Option<Arc<Survey>>,
 }
 
 /// One element while building, bottom-up.
@@ -132,6 +136,7 @@ impl Mesh {
             element_buoyed_weight_n: Vec::with_capacity(n_elements),
             element_section: Vec::with_capacity(n_elements),
             hot_element: 0,
+            stiff_path: None,
         };
         let total_length: f64 = pieces.iter().map(|p| p.length_m).sum();
         let mut md = bit_md_m - total_length;
@@ -208,6 +213,15 @@ impl Mesh {
         }
         flush_down(&mut pieces, &mut pending);
         pieces
+    }
+
+    /// The same mesh solved as a stiff string on `path` (MODEL.md Section 4.2), or as the
+    /// soft string with `None`.
+    pub fn with_stiff_path(self, path: Option<Arc<Survey>>) -> Mesh {
+        Mesh {
+            stiff_path: path,
+            ..self
+        }
     }
 
     /// Number of elements.

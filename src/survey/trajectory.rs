@@ -211,6 +211,28 @@ impl Survey {
         }
     }
 
+    /// Unit tangent (north, east, down) of the minimum-curvature path at `md_m` (m): the
+    /// direction of [`Survey::at`] without the position, for the stiff string's curvature
+    /// windows (MODEL.md Section 4.2). Straight beyond the last station, clamped above the
+    /// first.
+    pub fn tangent_at(&self, md_m: f64) -> [f64; 3] {
+        let last = self.stations.len() - 1;
+        if !(md_m > self.stations[0].md_m) {
+            return self.tangents[0];
+        }
+        if md_m >= self.stations[last].md_m {
+            return self.tangents[last];
+        }
+        let i = self.stations.partition_point(|s| s.md_m <= md_m) - 1;
+        let (a, b) = (self.stations[i].md_m, self.stations[i + 1].md_m);
+        slerp(
+            self.tangents[i],
+            self.tangents[i + 1],
+            self.doglegs[i],
+            (md_m - a) / (b - a),
+        )
+    }
+
     /// Horizontal displacement at `md_m` (m) projected on the vertical-section azimuth
     /// `azimuth_rad` (rad from north), m: `north·cos(az) + east·sin(az)`, from [`Survey::at`]
     /// (MODEL.md Section 2).

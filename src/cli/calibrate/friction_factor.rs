@@ -42,6 +42,8 @@ impl From<OperationArg> for HookLoadOperation {
 pub struct FrictionFactorArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
+    #[command(flatten)]
+    pub statics: super::super::overrides::StaticsFlag,
     /// Measured hook loads: one CSV or LAS 2.0 file against bit depth, or WITSML log files
     /// (the parts of one log, any order).
     #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
@@ -103,7 +105,8 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
         }
         (Some(_), true) => return Err(usage("--operation is not used with a WITSML log: each trip's direction comes from the bit-depth rate (pick segments with --segments)".into())),
         (None, true) => {
-            let scenario = common::load_scenario(&args.scenario)?;
+            let mut scenario = common::load_scenario(&args.scenario)?;
+            args.statics.apply(&mut scenario)?;
             let (block_weight_n, from_log) = match args.block_weight.as_deref() {
                 None => (scenario.operation.block_weight_n, false),
                 Some("log") => (0.0, true),
@@ -133,7 +136,8 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
             });
         }
     };
-    let scenario = common::load_scenario(&args.scenario)?;
+    let mut scenario = common::load_scenario(&args.scenario)?;
+    args.statics.apply(&mut scenario)?;
     let console = args.output.console();
     let log = read_measured_files(&args.measured)?;
     if log.skipped_rows > 0 {
