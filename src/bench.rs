@@ -1,13 +1,17 @@
 //! The solver benchmark behind `hotadvisor bench`: nanoseconds per node-step for each
 //! friction scheme on a scenario, the wall time of the paper's full run (120 s at
-//! dt = 1e-4 s, h = 5 m), and the wall time of the section plan (MODEL.md Section 13).
+//! dt = 1e-4 s, h = 5 m), the wall time of one static solve, soft and stiff string (MODEL.md
+//! Sections 4, 4.2), and the wall time of the section plan (MODEL.md Section 13).
 
 use crate::analysis::{with_origin, EvaluationError};
 use crate::dynamics::{run, DynamicModel, FrictionScheme, RunSpec, Stepper, TimeStep};
 use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
 use crate::scenario::Scenario;
+use crate::statics::{solve, TripMode};
+use crate::string::Mesh;
 use serde::Serialize;
 use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Why the benchmark could not run.
@@ -56,6 +60,23 @@ pub struct BenchReport {
     pub simd: &'static str,
     /// The section plan's timing; `None` when skipped.
     pub plan: Option<PlanTiming>,
+    /// The static solve's timing, soft and stiff string.
+    pub statics: StaticsTiming,
+}
+
+/// Wall time of one static solve of the sliding state on the scenario's mesh (MODEL.md
+/// Sections 4 and 4.2), best of the repeats.
+#[derive(Debug, Clone, Serialize)]
+pub struct StaticsTiming {
+    /// Solves per timed batch.
+    pub solves_per_batch: usize,
+    /// Soft string, microseconds per solve.
+    pub soft_us: f64,
+    /// Stiff string (its soft-string pass for the bending length included), microseconds
+    /// per solve.
+    pub stiff_us: f64,
+    /// `stiff_us / soft_us`.
+    pub stiff_over_soft: f64,
 }
 
 /// Wall time of the section plan (MODEL.md Section 13) as `hotadvisor plan` runs it.
@@ -153,6 +174,7 @@ pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, 
     };
     Ok(BenchReport {
         plan,
+        statics: time_statics(scenario, &mesh, repeats),
         scenario: scenario.name.clone(),
         nodes: mesh.node_md_m.len(),
         simulated_s,
@@ -162,6 +184,38 @@ pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, 
         paper_full_run_node_steps,
         simd: crate::dynamics::simd_level(),
     })
+}
+
+/// Times the sliding static solve on `mesh`, soft and stiff string: the best of `repeats`
+/// batches (at least 5) of 200 solves each.
+fn time_statics(scenario: &Scenario, mesh: &Mesh, repeats: usize) -> StaticsTiming {
+    const BATCH: usize = 200;
+    let soft = mesh.clone().with_stiff_path(None);
+    let stiff = soft
+        .clone()
+        .with_stiff_path(Some(Arc::new(scenario.survey.clone())));
+    let mu = scenario.element_mu(&soft);
+    let mode = TripMode::Sliding {
+        wob_n: scenario.operation.wob_n,
+    };
+    let best_us = |m: &Mesh| {
+        (0..repeats.max(5))
+            .map(|_| {
+                let start = Instant::now();
+                for _ in 0..BATCH {
+                    std::hint::black_box(solve(std::hint::black_box(m), &mu, mode, None));
+                }
+                start.elapsed().as_secs_f64() * 1e6 / BATCH as f64
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let (soft_us, stiff_us) = (best_us(&soft), best_us(&stiff));
+    StaticsTiming {
+        solves_per_batch: BATCH,
+        soft_us,
+        stiff_us,
+        stiff_over_soft: stiff_us / soft_us,
+    }
 }
 
 /// Times the section plan of `scenario` `repeats` times (its `[plan]` depths, the standard

@@ -2,7 +2,10 @@
 //! and slack-off off bottom, the drag chart, and the summary figures.
 
 use crate::scenario::Scenario;
-use crate::statics::{drag_chart, solve, DragChart, StaticState, TripMode};
+use crate::statics::{
+    drag_chart, element_bending_stiffness_n_m2, solve, CurvatureField, DragChart, StaticState,
+    StaticsModel, TripMode,
+};
 use crate::string::{Mesh, MeshError};
 use serde::Serialize;
 
@@ -60,6 +63,16 @@ pub struct StaticAnalysis {
     pub buckling: super::ScenarioBuckling,
     /// Slack-off hook load at which buckling starts, against bit depth (drag chart).
     pub buckling_onset: crate::buckling::OnsetCurves,
+    /// The static model used (`statics.model`, MODEL.md Section 4.2).
+    pub model: StaticsModel,
+    /// The path's curvature smoothed around each node for the sliding state (MODEL.md 4.2):
+    /// the stiff string's field, and the pipe curvature of the bending stress in both models.
+    pub curvature: CurvatureField,
+    /// Bending stress `σb = E·κ̄·OD/2` at each node while sliding (Pa), MODEL.md 4.2.
+    pub node_bending_stress_pa: Vec<f64>,
+    /// With the stiff string: the soft-string analysis of the same scenario, the baseline each
+    /// result is reported against.
+    pub soft: Option<Box<StaticAnalysis>>,
 }
 
 impl StaticAnalysis {
@@ -111,6 +124,28 @@ impl StaticAnalysis {
             torque_off_n_m: loads.torque_off_n_m,
             torque_on_n_m: loads.torque_on_n_m,
         };
+        let soft_mesh = mesh.clone().with_stiff_path(None);
+        let curvature = CurvatureField::smoothed(
+            &mesh,
+            &scenario.survey,
+            &element_bending_stiffness_n_m2(&mesh),
+            &solve(&soft_mesh, &mu, sliding.mode, None).node_tension_n,
+        );
+        let node_bending_stress_pa = curvature.node_bending_stress_pa(&mesh);
+        let soft = match scenario.statics_model {
+            StaticsModel::Soft => None,
+            StaticsModel::Stiff => {
+                let soft_scenario = Scenario {
+                    statics_model: StaticsModel::Soft,
+                    variants: Vec::new(),
+                    ..scenario.clone()
+                };
+                Some(Box::new(StaticAnalysis::compute(
+                    &soft_scenario,
+                    friction_factors,
+                )?))
+            }
+        };
         let sliding_mu = scenario.sliding_mu();
         let buckling_onset = crate::buckling::drag_chart_onsets(
             &depths,
@@ -130,7 +165,71 @@ impl StaticAnalysis {
             summary,
             buckling,
             buckling_onset,
+            model: scenario.statics_model,
+            curvature,
+            node_bending_stress_pa,
+            soft,
         })
+    }
+
+    /// Largest bending stress while sliding (Pa) and its MD (m).
+    pub fn max_bending_stress(&self) -> (f64, f64) {
+        self.node_bending_stress_pa
+            .iter()
+            .zip(&self.mesh.node_md_m)
+            .fold((0.0, self.mesh.node_md_m[0]), |best, (&s, &md)| {
+                if s > best.0 {
+                    (s, md)
+                } else {
+                    best
+                }
+            })
+    }
+
+    /// The range of the smoothing window `Ls` over the nodes (m), MODEL.md 4.2.
+    pub fn smoothing_window_range_m(&self) -> (f64, f64) {
+        let w = &self.curvature.node_window_m;
+        (
+            w.iter().copied().fold(f64::INFINITY, f64::min),
+            w.iter().copied().fold(0.0, f64::max),
+        )
+    }
+
+    /// With the stiff string, the largest change of the sliding normal force per metre
+    /// against the soft string: (MD m, soft N/m, stiff N/m).
+    pub fn largest_contact_change(&self) -> Option<(f64, f64, f64)> {
+        let soft = self.soft.as_ref()?;
+        let stiff = self.normal_force_per_metre(&self.sliding);
+        let base = soft.normal_force_per_metre(&soft.sliding);
+        (0..stiff.len())
+            .max_by(|&a, &b| (stiff[a] - base[a]).abs().total_cmp(&(stiff[b] - base[b]).abs()))
+            .map(|j| (self.mesh.node_md_m[j], base[j], stiff[j]))
+    }
+
+    /// The stiff string's coarse-mesh warning (MODEL.md 4.2): where the element is more than
+    /// twice the bending length `sqrt(EI/|T|)` over more than a quarter of the string, the
+    /// window is the element and the smoothing coarser than the pipe bends.
+    pub fn statics_warnings(&self) -> Vec<String> {
+        if self.model != StaticsModel::Stiff {
+            return Vec::new();
+        }
+        let mesh = &self.mesh;
+        let ell = &self.curvature.node_bending_length_m;
+        let coarse: f64 = (0..mesh.elements())
+            .filter(|&e| mesh.element_length_m[e] > 2.0 * ell[e].min(ell[e + 1]))
+            .map(|e| mesh.element_length_m[e])
+            .sum();
+        let total: f64 = mesh.element_length_m.iter().sum();
+        if coarse <= 0.25 * total {
+            return Vec::new();
+        }
+        let shortest = ell.iter().copied().fold(f64::INFINITY, f64::min);
+        let h = mesh.element_length_m.iter().copied().fold(0.0, f64::max);
+        vec![format!(
+            "stiff string: the elements (up to {h:.2} m) are more than twice the bending length sqrt(EI/|T|) over {:.0} % of the string (down to {shortest:.2} m): the curvature is smoothed over the element there, coarser than the pipe bends; refine with --element-length {:.1} (dynamics.element_length)",
+            100.0 * coarse / total,
+            (0.5 * shortest).max(crate::limits::ELEMENT_LENGTH_M.min)
+        )]
     }
 
     /// Normal force per metre at each node (N/m): the node's share of element contact

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 /// Measure the solver: ns per node-step per friction scheme, and the paper's full run.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "The schemes run on one thread; prints ns per node-step, node-steps and friction-zone nodes per scheme. --plan times the whole section plan on every worker thread.\n\nExamples:\n  hotadvisor bench scenarios/well-xx1.toml --seconds 5 --paper-run\n  hotadvisor bench scenarios/well-xx1.toml --plan --repeats 3"
+    after_help = "The schemes run on one thread; prints ns per node-step, node-steps and friction-zone nodes per scheme. --plan times the whole section plan on every worker thread (with --statics stiff, on the stiff string). Every run also times one static solve, soft and stiff string.\n\nExamples:\n  hotadvisor bench scenarios/well-xx1.toml --seconds 5 --paper-run\n  hotadvisor bench scenarios/well-xx1.toml --plan --repeats 3"
 )]
 pub struct BenchArgs {
     /// Scenario file (TOML).
@@ -40,6 +40,8 @@ pub struct BenchArgs {
     /// the standard search, uncertainty band included), on all --threads, best of --repeats.
     #[arg(long)]
     pub plan: bool,
+    #[command(flatten)]
+    pub statics: super::overrides::StaticsFlag,
     /// Write the figures as JSON to PATH (`-` = stdout) [default: no JSON].
     #[arg(long, value_name = "PATH")]
     pub json: Option<String>,
@@ -56,7 +58,8 @@ pub fn run(args: BenchArgs) -> Result<()> {
             ),
         ));
     }
-    let scenario = common::load_scenario(&args.scenario)?;
+    let mut scenario = common::load_scenario(&args.scenario)?;
+    args.statics.apply(&mut scenario)?;
     let console = Console::new(&args.json, false);
     let report = bench(
         &scenario,
@@ -93,6 +96,11 @@ pub fn run(args: BenchArgs) -> Result<()> {
     ) {
         console.line(format!("paper's full run (dr+dahl, 120 s at dt = 1e-4 s, h = 5 m): {wall:.2} s wall, {:.2} ns/node-step", wall * 1e9 / steps));
     }
+    let st = &report.statics;
+    console.line(format!(
+        "static solve (sliding, best of batches of {}): soft string {:.1} µs, stiff string {:.1} µs ({:.2}x)",
+        st.solves_per_batch, st.soft_us, st.stiff_us, st.stiff_over_soft
+    ));
     if let Some(p) = &report.plan {
         let each: Vec<String> = p.wall_s_each.iter().map(|w| format!("{w:.2}")).collect();
         console.line(format!(

@@ -1,5 +1,5 @@
-//! `hotadvisor static`: soft-string torque and drag of the scenario's string (MODEL.md
-//! Section 4): hook loads, compression, per-node CSV and charts.
+//! `hotadvisor static`: soft- or stiff-string torque and drag of the scenario's string
+//! (MODEL.md Sections 4, 4.2): hook loads, compression, per-node CSV and charts.
 
 use super::common;
 use anyhow::Result;
@@ -12,7 +12,7 @@ use std::path::PathBuf;
 /// Static torque and drag: hook load while sliding, pick-up and slack-off, compression.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Writes reports/<scenario>/static.html (open it in a browser), static.csv, well-path.svg,\ntension.svg, normal-force.svg, drag-chart.svg and static.json.\n\nExample:\n  hotadvisor static scenarios/well-xx1.toml --json -"
+    after_help = "Writes reports/<scenario>/static.html (open it in a browser), static.csv, well-path.svg,\ntension.svg, normal-force.svg, bending-stress.svg, drag-chart.svg and static.json.\nWith --statics stiff (or statics.model = \"stiff\"), the stiff string of MODEL.md 4.2: each hook load and torque beside the soft string's and the difference, the curvature smoothing window used, and the JSON keys statics_model, element_length_m, smoothing_window_m, max_bending_stress_Pa, max_bending_stress_md_m, soft_string, stiff_minus_soft, largest_contact_change.\n\nExample:\n  hotadvisor static scenarios/well-xx1.toml --json -"
 )]
 pub struct StaticArgs {
     /// Scenario file (TOML).
@@ -50,22 +50,28 @@ pub fn run(args: StaticArgs) -> Result<()> {
     let analysis = StaticAnalysis::compute(&scenario, &args.friction_factors)?;
     let s = &analysis.summary;
     console.line(format!(
-        "Static torque and drag: {} (soft string, {} nodes, friction scheme {}, sliding μ {:.4})",
+        "Static torque and drag: {} ({} string, {} nodes, friction scheme {}, sliding μ {:.4})",
         scenario.name,
+        scenario.statics_model.name(),
         s.nodes,
         scenario.friction.scheme,
         scenario.sliding_mu()
     ));
     let rows = static_page::summary_rows(&analysis);
-    console.line(text_table(&["quantity", "value"], &rows));
-    for w in analysis.buckling.warnings() {
+    console.line(text_table(&static_page::summary_headers(&analysis), &rows));
+    for w in analysis
+        .buckling
+        .warnings()
+        .into_iter()
+        .chain(analysis.statics_warnings())
+    {
         console.warn(w);
     }
     let page = static_page::static_page(&scenario, &analysis)?;
     args.output.commit(
         &page.files,
         &scenario,
-        " (static.html, static.csv, well-path.svg, tension.svg, normal-force.svg, drag-chart.svg, static.json)",
+        " (static.html, static.csv, well-path.svg, tension.svg, normal-force.svg, bending-stress.svg, drag-chart.svg, static.json)",
         &console,
         || page.json,
     )?;

@@ -2,7 +2,7 @@
 //! drag (broomstick) chart, and a JSON summary with provenance.
 
 use super::{curve, Page};
-use crate::analysis::StaticAnalysis;
+use crate::analysis::{StaticAnalysis, StaticSummary};
 use crate::report::{add_chart_page, job_page, PageChart};
 use crate::report::{
     csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
@@ -15,7 +15,7 @@ const KN: f64 = 1e-3;
 /// The JSON summary (`static --json` and `static.json`).
 pub fn static_json(scenario: &Scenario, analysis: &StaticAnalysis) -> serde_json::Value {
     let s = &analysis.summary;
-    serde_json::json!({
+    let mut json = serde_json::json!({
         "scenario": scenario.name,
         "hook_load_N": s.hook_load_n,
         "pickup_hook_load_N": s.pickup_hook_load_n,
@@ -38,60 +38,148 @@ pub fn static_json(scenario: &Scenario, analysis: &StaticAnalysis) -> serde_json
         "buckling_warnings": analysis.buckling.warnings(),
         "hook_load_definition": "axial force at node 0 (the surface) plus the block weight",
         "provenance": provenance::provenance(scenario),
-    })
+    });
+    if let Some(soft) = &analysis.soft {
+        add_stiff_keys(&mut json, analysis, soft);
+    }
+    json
 }
 
-/// The summary table (quantity, value) shown in the terminal and on `static.html`.
+/// The hook loads and torques of a summary as (JSON key, value in SI), in report order.
+fn load_figures(s: &StaticSummary) -> [(&'static str, f64); 8] {
+    [
+        ("hook_load_N", s.hook_load_n),
+        ("pickup_hook_load_N", s.pickup_hook_load_n),
+        ("slackoff_hook_load_N", s.slackoff_hook_load_n),
+        ("free_hanging_hook_load_N", s.free_hanging_hook_load_n),
+        ("rotating_off_hook_load_N", s.rotating_off_hook_load_n),
+        ("rotating_on_hook_load_N", s.rotating_on_hook_load_n),
+        ("torque_off_Nm", s.torque_off_n_m),
+        ("torque_on_Nm", s.torque_on_n_m),
+    ]
+}
+
+/// The stiff string's keys (MODEL.md 4.2): the model, the element length and smoothing
+/// window, the largest bending stress, and each hook load and torque of the soft string with
+/// the difference (stiff − soft); only with `statics.model = "stiff"`, so the soft string's
+/// JSON stays as it was.
+fn add_stiff_keys(json: &mut serde_json::Value, analysis: &StaticAnalysis, soft: &StaticAnalysis) {
+    let (stress, stress_md) = analysis.max_bending_stress();
+    let (window_min, window_max) = analysis.smoothing_window_range_m();
+    let stiff_figures = load_figures(&analysis.summary);
+    let soft_figures = load_figures(&soft.summary);
+    let soft_values: serde_json::Map<String, serde_json::Value> =
+        soft_figures.iter().map(|(k, v)| (k.to_string(), (*v).into())).collect();
+    let differences: serde_json::Map<String, serde_json::Value> = stiff_figures
+        .iter()
+        .zip(&soft_figures)
+        .map(|((k, a), (_, b))| (k.to_string(), (a - b).into()))
+        .collect();
+    let contact = analysis.largest_contact_change().map(|(md, soft_n, stiff_n)| {
+        serde_json::json!({"md_m": md, "soft_N_per_m": soft_n, "stiff_N_per_m": stiff_n})
+    });
+    let extra = serde_json::json!({
+        "statics_model": analysis.model,
+        "element_length_m": analysis.mesh.element_length_m.iter().copied().fold(0.0, f64::max),
+        "smoothing_window_m": {"min": window_min, "max": window_max},
+        "max_bending_stress_Pa": stress,
+        "max_bending_stress_md_m": stress_md,
+        "soft_string": soft_values,
+        "stiff_minus_soft": differences,
+        "largest_contact_change": contact,
+        "statics_warnings": analysis.statics_warnings(),
+    });
+    if let (Some(map), serde_json::Value::Object(extra)) = (json.as_object_mut(), extra) {
+        map.extend(extra);
+    }
+}
+
+/// The columns of [`summary_rows`]: the value alone, or with the stiff string the value, the
+/// soft string's and the difference.
+pub fn summary_headers(analysis: &StaticAnalysis) -> Vec<&'static str> {
+    match analysis.soft {
+        None => vec!["quantity", "value"],
+        Some(_) => vec!["quantity", "stiff string", "soft string", "stiff − soft"],
+    }
+}
+
+/// The summary table shown in the terminal and on `static.html` (columns:
+/// [`summary_headers`]); with the stiff string each hook load and torque has the soft
+/// string's value and the difference beside it, and the bending rows follow.
 pub fn summary_rows(analysis: &StaticAnalysis) -> Vec<Vec<String>> {
     let s = &analysis.summary;
     let compression_at = s
         .max_compression_md_m
         .map_or("-".to_string(), format_length);
-    vec![
-        vec![
-            "hook load, sliding with WOB".into(),
-            format_force(s.hook_load_n),
-        ],
-        vec![
-            "hook load, pick-up off bottom".into(),
-            format_force(s.pickup_hook_load_n),
-        ],
-        vec![
-            "hook load, slack-off off bottom".into(),
-            format_force(s.slackoff_hook_load_n),
-        ],
-        vec![
-            "hook load, free hanging".into(),
-            format_force(s.free_hanging_hook_load_n),
-        ],
-        vec![
-            "hook load, rotating off bottom".into(),
-            format_force(s.rotating_off_hook_load_n),
-        ],
-        vec![
-            "hook load, rotating on bottom".into(),
-            format_force(s.rotating_on_hook_load_n),
-        ],
-        vec![
-            "surface torque, rotating off bottom".into(),
-            format_torque(s.torque_off_n_m),
-        ],
-        vec![
-            "surface torque, rotating on bottom".into(),
-            format_torque(s.torque_on_n_m),
-        ],
-        vec![
-            "max compression (sliding)".into(),
-            format!(
-                "{} at {}",
-                format_force(s.max_compression_n),
-                compression_at
-            ),
-        ],
-        vec!["bit force (WOB)".into(), format_force(s.bit_force_n)],
-        vec!["drag while sliding".into(), format_force(s.sliding_drag_n)],
-        vec!["nodes".into(), s.nodes.to_string()],
-    ]
+    let labels = [
+        "hook load, sliding with WOB",
+        "hook load, pick-up off bottom",
+        "hook load, slack-off off bottom",
+        "hook load, free hanging",
+        "hook load, rotating off bottom",
+        "hook load, rotating on bottom",
+        "surface torque, rotating off bottom",
+        "surface torque, rotating on bottom",
+    ];
+    let soft = analysis.soft.as_ref().map(|a| load_figures(&a.summary));
+    let mut rows: Vec<Vec<String>> = labels
+        .iter()
+        .zip(load_figures(s))
+        .enumerate()
+        .map(|(i, (label, (_, value)))| {
+            let text = |v: f64| {
+                if i < 6 {
+                    format_force(v)
+                } else {
+                    format_torque(v)
+                }
+            };
+            let mut row = vec![label.to_string(), text(value)];
+            if let Some(soft) = &soft {
+                row.push(text(soft[i].1));
+                row.push(text(value - soft[i].1));
+            }
+            row
+        })
+        .collect();
+    let blank = |row: Vec<String>| -> Vec<String> {
+        let width = if soft.is_some() { 4 } else { 2 };
+        let mut row = row;
+        row.resize(width, String::new());
+        row
+    };
+    rows.push(blank(vec![
+        "max compression (sliding)".into(),
+        format!(
+            "{} at {}",
+            format_force(s.max_compression_n),
+            compression_at
+        ),
+    ]));
+    rows.push(blank(vec!["bit force (WOB)".into(), format_force(s.bit_force_n)]));
+    rows.push(blank(vec!["drag while sliding".into(), format_force(s.sliding_drag_n)]));
+    rows.push(blank(vec!["nodes".into(), s.nodes.to_string()]));
+    let (stress, stress_md) = analysis.max_bending_stress();
+    rows.push(blank(vec![
+        "max bending stress (sliding)".into(),
+        format!("{:.1} MPa at {}", stress * 1e-6, format_length(stress_md)),
+    ]));
+    if analysis.soft.is_some() {
+        let (low, high) = analysis.smoothing_window_range_m();
+        rows.push(blank(vec![
+            "curvature smoothing window Ls".into(),
+            format!("{low:.2} to {high:.2} m"),
+        ]));
+        if let Some((md, soft_n, stiff_n)) = analysis.largest_contact_change() {
+            rows.push(vec![
+                "largest contact-force change (sliding)".into(),
+                format!("{stiff_n:.0} N/m at {}", format_length(md)),
+                format!("{soft_n:.0} N/m"),
+                format!("{:+.0} N/m", stiff_n - soft_n),
+            ]);
+        }
+    }
+    rows
 }
 
 /// The well path in the vertical section (TVD down).
@@ -179,22 +267,45 @@ pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChar
     chart
 }
 
-/// Normal contact force per metre along MD while sliding.
+/// Normal contact force per metre along MD while sliding; with the stiff string, the soft
+/// string's beside it.
 pub fn normal_force_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
-    let per_m = analysis.normal_force_per_metre(&analysis.sliding);
-    let points = analysis
-        .mesh
-        .node_md_m
-        .iter()
-        .zip(&per_m)
-        .map(|(&m, &n)| (m, n))
-        .collect();
+    let along = |a: &StaticAnalysis| -> Vec<(f64, f64)> {
+        let per_m = a.normal_force_per_metre(&a.sliding);
+        a.mesh.node_md_m.iter().copied().zip(per_m).collect()
+    };
     let mut chart = LineChart::new(
         &format!("Normal contact force while sliding: {}", scenario.name),
         "MD (m)",
         "Normal force (N/m)",
     );
-    chart.series.push(Series::line("sliding with WOB", points));
+    match &analysis.soft {
+        None => chart.series.push(Series::line("sliding with WOB", along(analysis))),
+        Some(soft) => {
+            chart
+                .series
+                .push(Series::line("stiff string, sliding with WOB", along(analysis)));
+            chart.series.push(Series::new(
+                "soft string, sliding with WOB",
+                along(soft),
+                SeriesStyle::Dashed,
+            ));
+        }
+    }
+    chart
+}
+
+/// Bending stress `σb = E·κ̄·OD/2` along the string while sliding (MPa), MODEL.md 4.2.
+pub fn bending_stress_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
+    let mut chart = LineChart::new(
+        &format!("Bending stress while sliding: {}", scenario.name),
+        "MD (m)",
+        "Bending stress (MPa)",
+    );
+    chart.series.push(Series::line(
+        "σb = E·κ·OD/2, curvature smoothed over Ls",
+        curve(&analysis.mesh.node_md_m, &analysis.node_bending_stress_pa, 1e-6),
+    ));
     chart
 }
 
@@ -249,6 +360,7 @@ pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Pag
                 analysis.slackoff.node_tension_n[j],
                 analysis.sliding.node_normal_force_n[j],
                 per_m[j],
+                analysis.node_bending_stress_pa[j],
             ]
         })
         .collect();
@@ -261,6 +373,7 @@ pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Pag
         "tension_slackoff_N",
         "normal_force_N",
         "normal_force_N_per_m",
+        "bending_stress_Pa",
     ];
     files.add("static.csv", csv_text(&headers, &rows).into_bytes());
     let charts: Vec<PageChart> = vec![
@@ -280,6 +393,11 @@ pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Pag
             normal_force_chart(scenario, analysis).to_svg()?,
         ),
         (
+            "bending-stress.svg",
+            "Bending stress along the string while sliding (the curvature smoothed over the bending length)",
+            bending_stress_chart(scenario, analysis).to_svg()?,
+        ),
+        (
             "drag-chart.svg",
             "Hook load against bit depth for several friction factors, with the buckling onset",
             drag_chart(scenario, analysis).to_svg()?,
@@ -290,8 +408,11 @@ pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Pag
         scenario,
     );
     page.heading(2, "Hook loads and compression");
-    page.table(&["quantity", "value"], &summary_rows(analysis));
+    page.table(&summary_headers(analysis), &summary_rows(analysis));
     for w in analysis.buckling.warnings() {
+        page.note(&w);
+    }
+    for w in analysis.statics_warnings() {
         page.note(&w);
     }
     add_chart_page(page, charts, scenario, "static.html", &mut files);

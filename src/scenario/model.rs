@@ -161,7 +161,9 @@ pub struct Scenario {
     pub optimize: OptimizeSettings,
     /// Buckling treatment.
     pub buckling: BucklingMode,
-    /// Static model, soft or stiff string (`statics.model`, MODEL.md Section 4.2).
+    /// Static model, soft or stiff string (`statics.model`, MODEL.md Section 4.2); left out of
+    /// the effective parameters when soft, so the soft string's reports stay as they were.
+    #[serde(skip_serializing_if = "crate::statics::StaticsModel::is_soft")]
     pub statics_model: crate::statics::StaticsModel,
     /// Rotating friction factor μr (MODEL.md Section 4.1); `None` = the sliding μ of each
     /// interval.

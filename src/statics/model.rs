@@ -24,6 +24,11 @@ impl StaticsModel {
     pub const CHOICES: [(&'static str, StaticsModel); 2] =
         [("soft", StaticsModel::Soft), ("stiff", StaticsModel::Stiff)];
 
+    /// True for the soft string (the default).
+    pub fn is_soft(&self) -> bool {
+        *self == StaticsModel::Soft
+    }
+
     /// The model's word.
     pub fn name(self) -> &'static str {
         match self {
