@@ -40,6 +40,11 @@ const PAGES: &[Page] = &[
         file: "static.html",
     },
     Page {
+        name: "static-stiff",
+        args: &["static", "scenarios/well-xx1.toml", "--statics", "stiff"],
+        file: "static.html",
+    },
+    Page {
         name: "plan",
         args: &[
             "plan",

@@ -65,6 +65,8 @@ pub struct StaticAnalysis {
     pub buckling_onset: crate::buckling::OnsetCurves,
     /// The static model used (`statics.model`, MODEL.md Section 4.2).
     pub model: StaticsModel,
+    /// The target element length h of the mesh (m), MODEL.md Section 3.
+    pub element_length_m: f64,
     /// The path's curvature smoothed around each node for the sliding state (MODEL.md 4.2):
     /// the stiff string's field, and the pipe curvature of the bending stress in both models.
     pub curvature: CurvatureField,
@@ -166,6 +168,7 @@ impl StaticAnalysis {
             buckling,
             buckling_onset,
             model: scenario.statics_model,
+            element_length_m: scenario.dynamics.element_length_m,
             curvature,
             node_bending_stress_pa,
             soft,

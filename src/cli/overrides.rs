@@ -41,6 +41,37 @@ impl StaticsFlag {
     }
 }
 
+/// `--element-length`: the target element length h (MODEL.md Section 3), shared by the model
+/// overrides and `static` (whose stiff string asks for it where the mesh is coarse).
+#[derive(Debug, Clone, Args)]
+pub struct ElementLengthFlag {
+    /// Target element length h (m; the `help` text gives the range).
+    #[arg(
+        long,
+        value_name = "LENGTH",
+        allow_hyphen_values = true,
+        help = ELEMENT_LENGTH_M.help_for_key(
+            "Target element length h: m or with a unit (e.g. 5, 16ft)",
+            "dynamics.element_length"
+        )
+    )]
+    pub element_length: Option<String>,
+}
+
+impl ElementLengthFlag {
+    /// Apply to a scenario.
+    pub fn apply(&self, scenario: &mut Scenario) -> Result<()> {
+        if let Some(h) = &self.element_length {
+            let h = parse_quantity(h, Dimension::Length, UnitSystem::Si)
+                .map_err(|e| usage("--element-length", e))?;
+            scenario.dynamics.element_length_m = ELEMENT_LENGTH_M
+                .check(h)
+                .map_err(|e| usage("--element-length", e))?;
+        }
+        Ok(())
+    }
+}
+
 /// Model overrides (each replaces the scenario's value).
 #[derive(Debug, Clone, Args)]
 pub struct ModelOverrides {
@@ -58,17 +89,8 @@ pub struct ModelOverrides {
     /// both ends) [default: the scenario's `hot.excitation`, external].
     #[arg(long, value_name = "MODE")]
     pub excitation: Option<String>,
-    /// Target element length h (m; the `help` text gives the range).
-    #[arg(
-        long,
-        value_name = "LENGTH",
-        allow_hyphen_values = true,
-        help = ELEMENT_LENGTH_M.help_for_key(
-            "Target element length h: m or with a unit (e.g. 5, 16ft)",
-            "dynamics.element_length"
-        )
-    )]
-    pub element_length: Option<String>,
+    #[command(flatten)]
+    pub element_length: ElementLengthFlag,
     /// Time step: auto (Courant factor × stability bound) or seconds, e.g. 1e-4 or 0.1ms
     /// [default: the scenario's `dynamics.dt`, auto].
     #[arg(long, value_name = "S|auto", allow_hyphen_values = true)]
@@ -108,13 +130,7 @@ impl ModelOverrides {
                 )
             })?;
         }
-        if let Some(h) = &self.element_length {
-            let h = parse_quantity(h, Dimension::Length, UnitSystem::Si)
-                .map_err(|e| usage("--element-length", e))?;
-            scenario.dynamics.element_length_m = ELEMENT_LENGTH_M
-                .check(h)
-                .map_err(|e| usage("--element-length", e))?;
-        }
+        self.element_length.apply(scenario)?;
         if let Some(dt) = &self.dt {
             scenario.dynamics.time_step = if dt.trim().eq_ignore_ascii_case("auto") {
                 TimeStep::Auto

@@ -20,6 +20,8 @@ pub struct StaticArgs {
     #[command(flatten)]
     pub statics: super::overrides::StaticsFlag,
     #[command(flatten)]
+    pub element_length: super::overrides::ElementLengthFlag,
+    #[command(flatten)]
     pub output: common::ReportOutput,
     /// Coulomb friction factors (dimensionless, 0 to 2) of the drag (broomstick) chart,
     /// comma-separated.
@@ -46,6 +48,7 @@ pub fn run(args: StaticArgs) -> Result<()> {
     }
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.statics.apply(&mut scenario)?;
+    args.element_length.apply(&mut scenario)?;
     let console = args.output.console();
     let analysis = StaticAnalysis::compute(&scenario, &args.friction_factors)?;
     let s = &analysis.summary;

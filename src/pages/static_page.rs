@@ -80,7 +80,7 @@ fn add_stiff_keys(json: &mut serde_json::Value, analysis: &StaticAnalysis, soft:
     });
     let extra = serde_json::json!({
         "statics_model": analysis.model,
-        "element_length_m": analysis.mesh.element_length_m.iter().copied().fold(0.0, f64::max),
+        "element_length_m": analysis.element_length_m,
         "smoothing_window_m": {"min": window_min, "max": window_max},
         "max_bending_stress_Pa": stress,
         "max_bending_stress_md_m": stress_md,

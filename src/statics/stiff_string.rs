@@ -91,17 +91,21 @@ impl CurvatureField {
             node_bending_load_per_m3: vec![[0.0; 3]; nodes],
         };
         let mut k_bar = Vec::with_capacity(nodes);
+        let (mut at_a, mut at_node, mut at_b) = (0, 0, 0);
         for (j, &md) in mesh.node_md_m.iter().enumerate() {
             let ell = (node_max(ei_n_m2, j) / node_tension_n[j].abs()).sqrt();
             let window = node_max(&mesh.element_length_m, j)
                 .max(ell)
                 .min(MAX_SMOOTHING_WINDOW_M);
             let (a, b) = ((md - 0.5 * window).max(top), (md + 0.5 * window).min(bit));
-            let k = scale(sub(path.tangent_at(b), path.tangent_at(a)), 1.0 / (b - a));
+            let k = scale(
+                sub(path.tangent_near(b, &mut at_b), path.tangent_near(a, &mut at_a)),
+                1.0 / (b - a),
+            );
             field.node_window_m.push(window);
             field.node_bending_length_m.push(ell);
             field.node_curvature_rad_per_m.push(dot(k, k).sqrt());
-            field.node_tangent.push(path.tangent_at(md));
+            field.node_tangent.push(path.tangent_near(md, &mut at_node));
             k_bar.push(k);
         }
         let s = &mesh.node_md_m;
@@ -166,7 +170,7 @@ impl CurvatureField {
         let mean = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
         let mean = scale(mean, 1.0 / dot(mean, mean).sqrt());
         // Lateral e_φ = down × t normalised; along a vertical hole, from the azimuth.
-        let horizontal = mean[0].hypot(mean[1]);
+        let horizontal = (mean[0] * mean[0] + mean[1] * mean[1]).sqrt();
         let lateral = if horizontal > 1e-9 {
             [-mean[1] / horizontal, mean[0] / horizontal, 0.0]
         } else {
@@ -215,8 +219,11 @@ pub fn solve_stiff(
         } else {
             let force = field.element_bending_force_n(mesh, e, ei[e]);
             let (high_side, lateral) = field.element_frame(mesh, e);
-            let normal = (balance.lateral_n + dot(force, lateral))
-                .hypot(balance.vertical_n + dot(force, high_side));
+            let (lateral_n, vertical_n) = (
+                balance.lateral_n + dot(force, lateral),
+                balance.vertical_n + dot(force, high_side),
+            );
+            let normal = (lateral_n * lateral_n + vertical_n * vertical_n).sqrt();
             (
                 normal,
                 0.5 * ei[e] * (kappa[e + 1] * kappa[e + 1] - kappa[e] * kappa[e]),

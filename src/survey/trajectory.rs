@@ -26,6 +26,9 @@ pub struct Survey {
     tangents: Vec<Vec3>,
     /// Dogleg angle of interval `i` (station `i` to `i + 1`), rad.
     doglegs: Vec<f64>,
+    /// Unit vector of interval `i`'s arc plane perpendicular to its upper tangent, so that
+    /// `t(x) = cos(x·β)·t_i + sin(x·β)·u_i` (zero for a straight interval).
+    arc_normals: Vec<Vec3>,
 }
 
 impl Survey {
@@ -99,6 +102,22 @@ impl Survey {
             .windows(2)
             .map(|w| angle_between(w[0], w[1]))
             .collect();
+        let arc_normals = tangents
+            .windows(2)
+            .zip(&doglegs)
+            .map(|(w, &beta)| {
+                if beta > 0.0 {
+                    let (sin, cos) = beta.sin_cos();
+                    [
+                        (w[1][0] - cos * w[0][0]) / sin,
+                        (w[1][1] - cos * w[0][1]) / sin,
+                        (w[1][2] - cos * w[0][2]) / sin,
+                    ]
+                } else {
+                    [0.0; 3]
+                }
+            })
+            .collect();
         let mut points = Vec::with_capacity(stations.len());
         let mut position: Vec3 = [0.0; 3];
         for (i, s) in stations.iter().enumerate() {
@@ -124,6 +143,7 @@ impl Survey {
             points,
             tangents,
             doglegs,
+            arc_normals,
         }
     }
 
@@ -214,8 +234,9 @@ impl Survey {
     /// Unit tangent (north, east, down) of the minimum-curvature path at `md_m` (m): the
     /// direction of [`Survey::at`] without the position, for the stiff string's curvature
     /// windows (MODEL.md Section 4.2). Straight beyond the last station, clamped above the
-    /// first.
-    pub fn tangent_at(&self, md_m: f64) -> [f64; 3] {
+    /// first. `interval` is a search hint (any value works) and comes back as the interval
+    /// found, so nearby depths in turn cost a step or two instead of a search.
+    pub fn tangent_near(&self, md_m: f64, interval: &mut usize) -> [f64; 3] {
         let last = self.stations.len() - 1;
         if !(md_m > self.stations[0].md_m) {
             return self.tangents[0];
@@ -223,14 +244,22 @@ impl Survey {
         if md_m >= self.stations[last].md_m {
             return self.tangents[last];
         }
-        let i = self.stations.partition_point(|s| s.md_m <= md_m) - 1;
+        let mut i = (*interval).min(last - 1);
+        while md_m < self.stations[i].md_m {
+            i -= 1;
+        }
+        while md_m >= self.stations[i + 1].md_m {
+            i += 1;
+        }
+        *interval = i;
         let (a, b) = (self.stations[i].md_m, self.stations[i + 1].md_m);
-        slerp(
-            self.tangents[i],
-            self.tangents[i + 1],
-            self.doglegs[i],
-            (md_m - a) / (b - a),
-        )
+        let (sin, cos) = ((md_m - a) / (b - a) * self.doglegs[i]).sin_cos();
+        let (t, u) = (self.tangents[i], self.arc_normals[i]);
+        [
+            cos * t[0] + sin * u[0],
+            cos * t[1] + sin * u[1],
+            cos * t[2] + sin * u[2],
+        ]
     }
 
     /// Horizontal displacement at `md_m` (m) projected on the vertical-section azimuth
