@@ -6,8 +6,9 @@
 //! `scancel`, resubmits that task alone (it resumes its shard file) and checks the merge is
 //! still identical. The daemons are shut down at the end, also when the test fails.
 //!
-//! Skipped, with a message, only where the Slurm or munge programs are not installed (`.ci/run`
-//! installs them with apt-get when it can).
+//! Ignored (listed as such in the test summary) where `build.rs` finds no Slurm daemons or
+//! munge, unless `HOTADVISOR_REQUIRE_TOOLS` names `slurm` (as `.ci/run` does, after installing
+//! them): then a missing program fails the test.
 
 use std::io::Read;
 use std::os::unix::fs::PermissionsExt;
@@ -19,7 +20,7 @@ use std::time::{Duration, Instant};
 const GRID: &str = "amplitude=10kN:40kN:4,placement=100:800:16";
 const SHARDS: usize = 2;
 const SCENARIO: &str = "scenarios/well-xx1.toml";
-/// The Slurm commands the test runs, exactly as the README's Sweeps section shows them
+/// The Slurm commands the test runs, exactly as the Sweeps guide (docs/sweeps.md) shows them
 /// (`$JOB` and `$AGAIN` are the job ids sbatch printed; the test adds `--output=` to keep the
 /// job logs in its temporary directory).
 const SUBMIT_ARRAY: &str = "sbatch --parsable --array=1-2 --export=ALL,SHARDS=2 slurm/sweep.sbatch";
@@ -100,8 +101,8 @@ impl Cluster {
         cmd
     }
 
-    /// Start munged, slurmctld and slurmd; `None` when a program is missing.
-    fn start() -> Option<Cluster> {
+    /// Start munged, slurmctld and slurmd; a failure naming a missing program.
+    fn start() -> Cluster {
         let programs: Vec<Option<PathBuf>> = PROGRAMS.iter().map(|p| find(p)).collect();
         let missing: Vec<&str> = PROGRAMS
             .iter()
@@ -109,13 +110,11 @@ impl Cluster {
             .filter(|(_, p)| p.is_none())
             .map(|(name, _)| *name)
             .collect();
-        if !missing.is_empty() {
-            eprintln!(
-                "SKIPPED tests/slurm.rs: {} not installed; install Debian's slurm-wlm and munge (`apt-get install slurm-wlm munge`, which .ci/run does when it can)",
-                missing.join(", ")
-            );
-            return None;
-        }
+        assert!(
+            missing.is_empty(),
+            "tests/slurm.rs: {} not installed; install Debian's slurm-wlm and munge (`apt-get install slurm-wlm munge`, which .ci/run does)",
+            missing.join(", ")
+        );
         let cluster = Cluster {
             dir: tempfile::tempdir().expect("temp dir"),
             programs: programs.into_iter().flatten().collect(),
@@ -198,10 +197,10 @@ impl Cluster {
             );
             std::thread::sleep(Duration::from_millis(200));
         }
-        Some(cluster)
+        cluster
     }
 
-    /// Run one of the README's `sbatch` lines (`$JOB`/`$AGAIN` replaced by `job`), with its
+    /// Run one of docs/sweeps.md's `sbatch` lines (`$JOB`/`$AGAIN` replaced by `job`), with its
     /// log in `log` and the nightly environment (output folder `out`); returns the job id.
     fn sbatch(&self, line: &str, job: &str, log: &Path, out: &Path) -> String {
         let line = line.replace("$JOB", job).replace("$AGAIN", job);
@@ -284,10 +283,12 @@ fn lines(path: &Path) -> usize {
 }
 
 #[test]
+#[cfg_attr(
+    no_slurm,
+    ignore = "slurm not installed: apt-get install slurm-wlm munge"
+)]
 fn nightly_sweep_as_a_slurm_job_array_merges_identical_to_the_unsharded_sweep() {
-    let Some(cluster) = Cluster::start() else {
-        return;
-    };
+    let cluster = Cluster::start();
     let work = tempfile::tempdir().unwrap();
     let reference = work.path().join("unsharded.jsonl");
     checked(
@@ -346,7 +347,7 @@ fn nightly_sweep_as_a_slurm_job_array_merges_identical_to_the_unsharded_sweep() 
 
 #[test]
 fn readme_shows_the_slurm_commands_this_test_runs() {
-    let readme = std::fs::read_to_string(repo().join("README.md")).unwrap();
+    let readme = std::fs::read_to_string(repo().join("docs/sweeps.md")).unwrap();
     for line in [
         format!("JOB=$({SUBMIT_ARRAY})"),
         SUBMIT_MERGE.to_string(),
@@ -355,7 +356,7 @@ fn readme_shows_the_slurm_commands_this_test_runs() {
         MERGE_AFTER_RESUBMIT.to_string(),
         format!("export GRID='{GRID}'"),
     ] {
-        assert!(readme.contains(&line), "README.md lacks `{line}`");
+        assert!(readme.contains(&line), "docs/sweeps.md lacks `{line}`");
     }
     assert!(SUBMIT_ARRAY.contains(&format!("--array=1-{SHARDS} ")));
 }

@@ -362,6 +362,7 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         name,
         description: raw.description.clone().unwrap_or_default(),
         file: Some(path.to_path_buf()),
+        survey_file: raw.survey.csv.as_ref().map(|csv| path.parent().unwrap_or_else(|| Path::new(".")).join(csv)),
         sha256: format!("{:x}", Sha256::digest(text.as_bytes())),
         units: raw.units,
         survey,
@@ -406,7 +407,7 @@ fn syntax_error(e: toml::de::Error, text: &str, path: &Path) -> ScenarioError {
     };
     let mut message = e.message().trim().to_string();
     if message.starts_with("unknown field") {
-        message.push_str(" (check the spelling; see the README's scenario format)");
+        message.push_str(" (check the spelling; see docs/scenario-format.md)");
     }
     if message.contains("untagged enum Quantity") {
         message = "expected a number or a string with a unit, e.g. 80000 or \"80 kN\"".to_string();

@@ -31,8 +31,8 @@ pub struct TripArgs<'a> {
     pub block_weight_from_log: bool,
     /// `--json`.
     pub json: &'a Option<String>,
-    /// `--out`.
-    pub out: &'a Option<PathBuf>,
+    /// The report folder and `--json`, checked before the fit.
+    pub targets: &'a common::ReportTargets,
 }
 
 /// Run the calibration on a WITSML log.
@@ -47,7 +47,7 @@ pub fn run(args: TripArgs) -> Result<()> {
     let all = &trips.segmentation.segments;
     let chosen = choose_segments(all, args.segments)?;
     console.line(format!(
-        "{} ({} rows, {} repeated part-boundary rows dropped): {} trip segment(s); empty-hook reading {}",
+        "{} ({} rows, {} repeated rows of the same time and values merged): {} trip segment(s); empty-hook reading {}",
         trips.source,
         trips.segmentation.rows,
         trips.repeated_rows_dropped,
@@ -83,14 +83,9 @@ pub fn run(args: TripArgs) -> Result<()> {
         &trips_page::segment_rows(&cal),
     ));
     console.line(format!("{} soft-string solves", cal.model_solves));
-    let page = trips_page::calibration_page(&cal, args.scenario, &trips, chosen.len())?;
-    finish_outputs(
-        &page.files,
-        &common::report_dir(args.out, args.scenario),
-        &console,
-        args.json,
-        &page.json,
-    )
+    let mut page = trips_page::calibration_page(&cal, args.scenario, &trips, chosen.len())?;
+    common::record_log_warnings(&console, &trips.warnings, &mut page.json);
+    finish_outputs(args.targets, &page.files, &console, &page.json)
 }
 
 /// The segments numbered in `wanted` (all when empty); an error names a number not listed.
