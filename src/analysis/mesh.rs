@@ -9,9 +9,10 @@
 use super::EvaluationError;
 use crate::dynamics::FrictionScheme;
 use crate::scenario::{BucklingMode, Scenario};
-use crate::statics::{self, StaticState, TripMode};
+use crate::statics::{self, StaticState, StaticsModel, TripMode};
 use crate::string::{place_hot, Mesh, MeshError, Section};
 use serde::Serialize;
+use std::sync::Arc;
 
 /// Where an interval's field friction factor comes from (MODEL.md Section 6 v5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -192,9 +193,12 @@ impl Scenario {
             .ok()
     }
 
-    /// The mesh, split at every casing shoe (MODEL.md Section 6 v5).
+    /// The mesh of `sections` with the bit at `bit_md_m` and element length `h`, split at
+    /// every casing shoe (MODEL.md Section 6 v5), carrying the survey path when
+    /// `statics.model = "stiff"` so every static solve on it is the stiff string (MODEL.md
+    /// Section 4.2).
     fn mesh_of(&self, sections: &[Section], bit_md_m: f64, h: f64) -> Result<Mesh, MeshError> {
-        Mesh::build_split_at(
+        let mesh = Mesh::build_split_at(
             sections,
             bit_md_m,
             &self.survey,
@@ -202,7 +206,11 @@ impl Scenario {
             self.hot.stiffness_n_per_m,
             self.fluid.mud_density_kg_per_m3,
             &self.wellbore.shoe_md_m(),
-        )
+        )?;
+        Ok(match self.statics_model {
+            StaticsModel::Soft => mesh,
+            StaticsModel::Stiff => mesh.with_stiff_path(Some(Arc::new(self.survey.clone()))),
+        })
     }
 
     /// Static state while sliding with WOB at the bit (MODEL.md Section 4); with

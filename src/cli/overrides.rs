@@ -1,5 +1,6 @@
 //! Command-line overrides of a scenario's model settings, shared by `simulate`, `optimize`,
-//! `sweep` and `compare`.
+//! `plan`, `modes` and `compare`; `--statics` also by `static`, `sweep`, `validate` and
+//! `calibrate friction-factor`.
 
 use super::common::usage;
 use anyhow::Result;
@@ -7,11 +8,75 @@ use clap::Args;
 use hotadvisor::dynamics::{BitMode, ExcitationMode, FrictionScheme, TimeStep};
 use hotadvisor::limits::{DAHL_DELTA0_MM, ELEMENT_LENGTH_M, TIME_STEP_S};
 use hotadvisor::scenario::{Origin, Scenario};
+use hotadvisor::statics::StaticsModel;
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
+
+/// `--statics soft|stiff`: the static model (MODEL.md Section 4.2) of every command that
+/// builds a static state.
+#[derive(Debug, Clone, Args)]
+pub struct StaticsFlag {
+    /// Static model: soft (the soft string, a cable on the hole's path) or stiff (with each
+    /// section's bending stiffness EI, MODEL.md 4.2) [default: the scenario's
+    /// `statics.model`, soft].
+    #[arg(long, value_name = "soft|stiff")]
+    pub statics: Option<String>,
+}
+
+impl StaticsFlag {
+    /// Apply to a scenario.
+    pub fn apply(&self, scenario: &mut Scenario) -> Result<()> {
+        if let Some(word) = &self.statics {
+            scenario.statics_model = StaticsModel::CHOICES
+                .iter()
+                .find(|(w, _)| word.trim().eq_ignore_ascii_case(w))
+                .map(|&(_, m)| m)
+                .ok_or_else(|| {
+                    usage(
+                        "--statics",
+                        format!("expected soft or stiff, found `{word}`"),
+                    )
+                })?;
+        }
+        Ok(())
+    }
+}
+
+/// `--element-length`: the target element length h (MODEL.md Section 3), shared by the model
+/// overrides and `static` (whose stiff string asks for it where the mesh is coarse).
+#[derive(Debug, Clone, Args)]
+pub struct ElementLengthFlag {
+    /// Target element length h (m; the `help` text gives the range).
+    #[arg(
+        long,
+        value_name = "LENGTH",
+        allow_hyphen_values = true,
+        help = ELEMENT_LENGTH_M.help_for_key(
+            "Target element length h: m or with a unit (e.g. 5, 16ft)",
+            "dynamics.element_length"
+        )
+    )]
+    pub element_length: Option<String>,
+}
+
+impl ElementLengthFlag {
+    /// Apply to a scenario.
+    pub fn apply(&self, scenario: &mut Scenario) -> Result<()> {
+        if let Some(h) = &self.element_length {
+            let h = parse_quantity(h, Dimension::Length, UnitSystem::Si)
+                .map_err(|e| usage("--element-length", e))?;
+            scenario.dynamics.element_length_m = ELEMENT_LENGTH_M
+                .check(h)
+                .map_err(|e| usage("--element-length", e))?;
+        }
+        Ok(())
+    }
+}
 
 /// Model overrides (each replaces the scenario's value).
 #[derive(Debug, Clone, Args)]
 pub struct ModelOverrides {
+    #[command(flatten)]
+    pub statics: StaticsFlag,
     /// Friction scheme: coulomb, dr, dahl, dr+dahl, dr+empirical [default: the scenario's
     /// `friction.scheme`, dr+dahl].
     #[arg(long, value_name = "SCHEME")]
@@ -24,17 +89,8 @@ pub struct ModelOverrides {
     /// both ends) [default: the scenario's `hot.excitation`, external].
     #[arg(long, value_name = "MODE")]
     pub excitation: Option<String>,
-    /// Target element length h (m; the `help` text gives the range).
-    #[arg(
-        long,
-        value_name = "LENGTH",
-        allow_hyphen_values = true,
-        help = ELEMENT_LENGTH_M.help_for_key(
-            "Target element length h: m or with a unit (e.g. 5, 16ft)",
-            "dynamics.element_length"
-        )
-    )]
-    pub element_length: Option<String>,
+    #[command(flatten)]
+    pub element_length: ElementLengthFlag,
     /// Time step: auto (Courant factor × stability bound) or seconds, e.g. 1e-4 or 0.1ms
     /// [default: the scenario's `dynamics.dt`, auto].
     #[arg(long, value_name = "S|auto", allow_hyphen_values = true)]
@@ -53,6 +109,7 @@ pub struct ModelOverrides {
 impl ModelOverrides {
     /// Apply to a scenario.
     pub fn apply(&self, scenario: &mut Scenario) -> Result<()> {
+        self.statics.apply(scenario)?;
         if let Some(s) = &self.scheme {
             scenario.friction.scheme = FrictionScheme::parse(s).ok_or_else(|| {
                 usage(
@@ -73,13 +130,7 @@ impl ModelOverrides {
                 )
             })?;
         }
-        if let Some(h) = &self.element_length {
-            let h = parse_quantity(h, Dimension::Length, UnitSystem::Si)
-                .map_err(|e| usage("--element-length", e))?;
-            scenario.dynamics.element_length_m = ELEMENT_LENGTH_M
-                .check(h)
-                .map_err(|e| usage("--element-length", e))?;
-        }
+        self.element_length.apply(scenario)?;
         if let Some(dt) = &self.dt {
             scenario.dynamics.time_step = if dt.trim().eq_ignore_ascii_case("auto") {
                 TimeStep::Auto

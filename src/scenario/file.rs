@@ -56,6 +56,9 @@ pub struct ScenarioFile {
     /// Buckling: `"check"` (default: limits and warnings only) or `"contact"` (also add the
     /// helical-buckling wall contact force to the normal force).
     pub buckling: Option<String>,
+    /// The static model (MODEL.md Section 4.2): `[statics]`.
+    #[serde(default)]
+    pub statics: StaticsTable,
     /// Candidate BHAs to compare with this base case (`[[variant]]`, see [`VariantTable`]).
     #[serde(default)]
     pub variant: Vec<VariantTable>,
@@ -74,6 +77,14 @@ pub struct ScenarioFile {
     pub pump: Option<super::hydraulics_table::PumpTable>,
     /// Hole cleaning and the ECD limit (`[hydraulic_limits]`).
     pub hydraulic_limits: Option<super::hydraulics_table::HydraulicLimitsTable>,
+}
+
+/// `[statics]`: `model = "soft"` (default, MODEL.md Section 4) or `"stiff"` (Section 4.2).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StaticsTable {
+    /// `"soft"` or `"stiff"`.
+    pub model: Option<String>,
 }
 
 /// `[survey]`: either inline stations or a CSV file.

@@ -35,7 +35,7 @@ impl TripMode {
     }
 
     /// Sign of the friction term in `T_upper = T + W·cos θ̄ + sign·μ·Fn`.
-    fn friction_sign(self) -> f64 {
+    pub(super) fn friction_sign(self) -> f64 {
         match self {
             TripMode::Sliding { .. } | TripMode::SlackOff => -1.0,
             TripMode::PickUp => 1.0,
@@ -128,6 +128,79 @@ fn pieced_balance(pieces: &[crate::string::ArcPiece], lower_tension_n: f64, weig
         let normal = (t * d_phi * mean.sin()).hypot(t * (th_up - th_lo) + w * mean.sin());
         (normal_sum + normal, t + w * mean.cos() + signed_mu * normal)
     })
+/// One element's soft-string balance at its lower-end tension (MODEL.md Section 4), N.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct ElementBalance {
+    /// Lateral (azimuthal) part of `Fn`: `T·Δφ·sin θ̄` (N).
+    pub lateral_n: f64,
+    /// Vertical (high-side) part of `Fn`: `T·Δθ + W·sin θ̄` (N).
+    pub vertical_n: f64,
+    /// Axial weight term `W·cos θ̄` of `T_upper` (N).
+    pub axial_weight_n: f64,
+}
+
+/// The soft-string balance of element `e` at lower-end tension `t` (N), MODEL.md Section 4.
+pub(super) fn element_balance(mesh: &Mesh, e: usize, t: f64) -> ElementBalance {
+    let (th_up, th_lo) = (
+        mesh.node_inclination_rad[e],
+        mesh.node_inclination_rad[e + 1],
+    );
+    let d_theta = th_up - th_lo;
+    let d_phi = wrap_angle_rad(mesh.node_azimuth_rad[e] - mesh.node_azimuth_rad[e + 1]);
+    let mean = 0.5 * (th_up + th_lo);
+    let w = mesh.element_buoyed_weight_n[e];
+    ElementBalance {
+        lateral_n: t * d_phi * mean.sin(),
+        vertical_n: t * d_theta + w * mean.sin(),
+        axial_weight_n: w * mean.cos(),
+    }
+}
+
+impl StaticState {
+    /// The state of `mode` from its node tensions and element normal forces, each node
+    /// taking half of each adjacent element's `Fn` (MODEL.md Section 4).
+    pub(super) fn from_elements(
+        mode: TripMode,
+        node_tension_n: Vec<f64>,
+        element_normal_force_n: Vec<f64>,
+        element_mu: &[f64],
+    ) -> StaticState {
+        let n = element_normal_force_n.len();
+        let mut node_normal = vec![0.0; n + 1];
+        for (e, f) in element_normal_force_n.iter().enumerate() {
+            node_normal[e] += 0.5 * f;
+            node_normal[e + 1] += 0.5 * f;
+        }
+        StaticState {
+            mode,
+            node_tension_n,
+            element_normal_force_n,
+            node_normal_force_n: node_normal,
+            element_mu: element_mu.to_vec(),
+        }
+    }
+}
+
+/// One element of the soft-string balance from the bit up (MODEL.md Section 4): at its
+/// lower-end tension `t` (N), with the signed friction coefficient `signed_mu` (`sign·μ`) and
+/// the `contact` addition, the element's `Fn` and its upper-end tension (N). An element that
+/// spans a station where the path changes plane or curvature is balanced over its arc pieces.
+pub(super) fn soft_element_step(
+    mesh: &Mesh,
+    e: usize,
+    t: f64,
+    signed_mu: f64,
+    contact: Option<&dyn ContactAddition>,
+) -> (f64, f64) {
+    let extra = contact.map_or(0.0, |c| c.extra_normal_force_n(e, t));
+    let pieces = &mesh.element_arc_pieces[e];
+    if !pieces.is_empty() {
+        let (normal, upper) = pieced_balance(pieces, t, mesh.element_buoyed_weight_n[e], signed_mu);
+        return (normal + extra, upper + signed_mu * extra);
+    }
+    let balance = element_balance(mesh, e, t);
+    let normal = balance.lateral_n.hypot(balance.vertical_n) + extra;
+    (normal, t + balance.axial_weight_n + signed_mu * normal)
 }
 
 /// Solve the soft-string balance (MODEL.md Section 4) for `mode` with friction coefficient
@@ -145,44 +218,12 @@ pub fn solve(
     tension[n] = mode.bit_tension_n();
     let sign = mode.friction_sign();
     for e in (0..n).rev() {
-        let t = tension[e + 1];
-        let pieces = &mesh.element_arc_pieces[e];
-        if !pieces.is_empty() {
-            let (normal, upper) = pieced_balance(pieces, t, mesh.element_buoyed_weight_n[e], sign * element_mu[e]);
-            let extra = contact.map_or(0.0, |c| c.extra_normal_force_n(e, t));
-            fn_element[e] = normal + extra;
-            tension[e] = upper + sign * element_mu[e] * extra;
-            continue;
-        }
-        let (th_up, th_lo) = (
-            mesh.node_inclination_rad[e],
-            mesh.node_inclination_rad[e + 1],
-        );
-        let d_theta = th_up - th_lo;
-        let d_phi = wrap_angle_rad(mesh.node_azimuth_rad[e] - mesh.node_azimuth_rad[e + 1]);
-        let mean = 0.5 * (th_up + th_lo);
-        let w = mesh.element_buoyed_weight_n[e];
-        let lateral = t * d_phi * mean.sin();
-        let vertical = t * d_theta + w * mean.sin();
-        let mut normal = lateral.hypot(vertical);
-        if let Some(extra) = contact {
-            normal += extra.extra_normal_force_n(e, t);
-        }
+        let (normal, upper) =
+            soft_element_step(mesh, e, tension[e + 1], sign * element_mu[e], contact);
         fn_element[e] = normal;
-        tension[e] = t + w * mean.cos() + sign * element_mu[e] * normal;
+        tension[e] = upper;
     }
-    let mut node_normal = vec![0.0; n + 1];
-    for e in 0..n {
-        node_normal[e] += 0.5 * fn_element[e];
-        node_normal[e + 1] += 0.5 * fn_element[e];
-    }
-    StaticState {
-        mode,
-        node_tension_n: tension,
-        element_normal_force_n: fn_element,
-        node_normal_force_n: node_normal,
-        element_mu: element_mu.to_vec(),
-    }
+    StaticState::from_elements(mode, tension, fn_element, element_mu)
 }
 
 #[cfg(test)]

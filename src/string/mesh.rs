@@ -9,6 +9,7 @@
 
 use super::{Section, SectionKind};
 use crate::survey::Survey;
+use std::sync::Arc;
 
 /// Why a mesh cannot be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -60,6 +61,9 @@ pub struct Mesh {
     /// its dogleg (a change of plane or sense at a station inside it), bottom first; empty for
     /// the others (see [`super::arc_pieces`], MODEL.md Section 4).
     pub element_arc_pieces: Vec<Vec<super::ArcPiece>>,
+    /// The hole's path when the string is solved as a stiff string (MODEL.md Section 4.2);
+    /// `None`: the soft string of Section 4 (what [`Mesh::build`] gives).
+    pub stiff_path: Option<Arc<Survey>>,
 }
 
 /// One element while building, bottom-up.
@@ -166,6 +170,7 @@ impl Mesh {
             element_section: Vec::with_capacity(n_elements),
             hot_element: 0,
             element_arc_pieces: Vec::new(),
+            stiff_path: None,
         };
         let total_length: f64 = pieces.iter().map(|p| p.length_m).sum();
         let mut md = bit_md_m - total_length;
@@ -277,6 +282,15 @@ impl Mesh {
         }
         flush_down(&mut pieces, &mut pending);
         pieces
+    }
+
+    /// The same mesh solved as a stiff string on `path` (MODEL.md Section 4.2), or as the
+    /// soft string with `None`.
+    pub fn with_stiff_path(self, path: Option<Arc<Survey>>) -> Mesh {
+        Mesh {
+            stiff_path: path,
+            ..self
+        }
     }
 
     /// Number of elements.
