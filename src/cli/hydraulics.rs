@@ -55,6 +55,7 @@ pub fn run(args: HydraulicsArgs) -> Result<()> {
     let Some(flow) = flow_flag.or(scenario.operation.flow_rate_m3_per_s) else {
         return Err(usage("--flow", "give the flow rate (or operation.flow_rate in the scenario)"));
     };
+    let targets = args.output.targets(&scenario, &[])?;
     let analysis = HydraulicsAnalysis::compute(&scenario, flow, args.tool.as_deref()).map_err(|e| fix_for(e, &args, flow_flag.is_some()))?;
     let console = args.output.console();
     console.line(format!("Hydraulics: {} (bit at {:.1} m MD, {:.1} m TVD)", scenario.name, scenario.operation.bit_md_m, analysis.system.bit_tvd_m));
@@ -65,7 +66,7 @@ pub fn run(args: HydraulicsArgs) -> Result<()> {
         console.warn(format!("constraint `{}` is violated at this flow (margin {:.4e} {})", c.name, c.margin, c.unit));
     }
     let page = page::hydraulics_page(&scenario, &analysis)?;
-    args.output.commit(&page.files, &scenario, " (hydraulics.html, spp-flow.svg, hydraulics.json)", &console, || page.json)?;
+    targets.commit(&page.files, " (hydraulics.html, spp-flow.svg, hydraulics.json)", &console, || page.json)?;
     Ok(())
 }
 

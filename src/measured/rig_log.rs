@@ -21,7 +21,7 @@
 use super::error::MeasuredError;
 use crate::table::{self, ColumnSpec};
 use crate::units::QuantityKind;
-use crate::witsml::{read_object, IndexKind, WitsmlLog, WitsmlObject};
+use crate::witsml::{read_objects, IndexKind, WitsmlLog, WitsmlObject};
 use std::path::{Path, PathBuf};
 
 /// A curve of the rig log.
@@ -286,10 +286,12 @@ fn read_text(path: &Path) -> Result<String, MeasuredError> {
 fn read_witsml_parts(files: &[PathBuf]) -> Result<RigLog, MeasuredError> {
     let mut parts: Vec<WitsmlLog> = Vec::new();
     for path in files {
-        if let WitsmlObject::Log(log) = read_object(path)? {
-            if log.index_kind == IndexKind::Time {
-                check_part_order(&log)?;
-                parts.push(log);
+        for object in read_objects(path)? {
+            if let WitsmlObject::Log(log) = object {
+                if log.index_kind == IndexKind::Time {
+                    check_part_order(&log)?;
+                    parts.push(log);
+                }
             }
         }
     }

@@ -128,6 +128,8 @@ fn pieced_balance(pieces: &[crate::string::ArcPiece], lower_tension_n: f64, weig
         let normal = (t * d_phi * mean.sin()).hypot(t * (th_up - th_lo) + w * mean.sin());
         (normal_sum + normal, t + w * mean.cos() + signed_mu * normal)
     })
+}
+
 /// One element's soft-string balance at its lower-end tension (MODEL.md Section 4), N.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct ElementBalance {

@@ -2,7 +2,7 @@
 //! bhaRun that ran the tubular to its `dTimStop`, else to the next bhaRun's `dTimStart` (the
 //! next string went in), as the `[operation] string_in_hole` key of an imported scenario.
 
-use super::time::format_iso8601;
+use crate::time::format_iso8601;
 use super::BhaRun;
 
 /// (start, end) in s since the Unix epoch of the bhaRun running tubular `tubular_uid`;
