@@ -75,7 +75,11 @@ fn the_search_is_reproducible_for_a_seed() {
 
 #[test]
 fn the_optimizer_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_evaluations() {
-    let scenario = well_xx1();
+    // The free (Fa, f, D) box against a dense grid of it: the tool catalogue set aside.
+    let mut scenario = well_xx1();
+    if let Some(h) = scenario.hydraulics.as_mut() {
+        h.tools.clear();
+    }
     let spec = RunSpec::reduced(&scenario);
     let problem = HotProblem::new(&scenario, spec).unwrap();
     let o = &scenario.optimize;
