@@ -1,9 +1,11 @@
 //! The HOT as a catalogue entry, MODEL.md Section 14 "The tool". **Decision** (an orifice-like
 //! valve driven by a positive-displacement power section):
 //!
-//!     ΔPhot(Q, ρ) = ΔPref·(ρ/ρref)·(Q/Qref)²
-//!     f(Q)        = fref·Q/Qref
-//!     Fa(Q, ρ)    = Apo·ζ·ΔPhot(Q, ρ)
+//! ```text
+//! ΔPhot(Q, ρ) = ΔPref·(ρ/ρref)·(Q/Qref)²
+//! f(Q)        = fref·Q/Qref
+//! Fa(Q, ρ)    = Apo·ζ·ΔPhot(Q, ρ)
+//! ```
 //!
 //! or a measured curve (Q against ΔP, f and Fa) interpolated linearly and never extrapolated;
 //! the curve's ΔP and Fa scale with ρ/ρcurve (the same orifice reasoning), its f does not.
