@@ -8,6 +8,8 @@ use hotadvisor::scenario::Scenario;
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 use hotadvisor::witsml::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
 use hotadvisor::witsml::{parse_iso8601_s, read_well_dir};
+use hotadvisor::survey::{Station, Survey, SurveyError};
+use hotadvisor::witsml::{Trajectory, WitsmlError};
 use std::path::PathBuf;
 
 /// Import well data into a scenario.
@@ -121,6 +123,9 @@ fn run_witsml(args: WitsmlArgs) -> Result<()> {
         bail!("--name: a name without quotes or backslashes, found `{name}`");
     }
     let objects = read_well_dir(&args.dir)?;
+    for t in &objects.trajectories {
+        check_survey(t)?;
+    }
     let imported = import_scenario(
         &objects,
         &ImportOptions {
@@ -157,4 +162,47 @@ fn run_witsml(args: WitsmlArgs) -> Result<()> {
         objects.skipped.len()
     );
     Ok(())
+}
+
+/// The trajectory's stations checked by the survey's rules (MODEL.md Section 2: MD ≥ 0 and
+/// strictly increasing, inclination 0–180°, no reversal), a breach named at its station's
+/// element (file, line, 1-based number, uid) with its MD, never in the scenario not written.
+fn check_survey(trajectory: &Trajectory) -> Result<(), WitsmlError> {
+    let stations: Vec<Station> = trajectory
+        .stations
+        .iter()
+        .map(|s| Station {
+            md_m: s.md_m,
+            inclination_rad: s.incl_rad,
+            azimuth_rad: s.azi_rad,
+        })
+        .collect();
+    let Err(e) = Survey::new(stations) else {
+        return Ok(());
+    };
+    let k = e.location().station.unwrap_or(0).min(trajectory.stations.len() - 1);
+    let here = &trajectory.stations[k];
+    let md = here.md_m;
+    let before = || trajectory.stations[k.saturating_sub(1)].place.describe();
+    let message = match e {
+        SurveyError::NegativeMd { md_m, .. } => {
+            format!("md {md_m} m is negative; expected 0 m or deeper")
+        }
+        SurveyError::MdNotIncreasing { .. } => format!(
+            "md {md} m is the MD of {} too: two stations at one depth; remove one",
+            before()
+        ),
+        SurveyError::InclinationOutOfRange {
+            inclination_deg, ..
+        } => format!(
+            "at MD {md:.2} m: incl {}° is outside 0 to 180°",
+            (inclination_deg * 1e6).round() / 1e6
+        ),
+        SurveyError::Reversal { dogleg_deg, .. } => format!(
+            "at MD {md:.2} m: the dogleg from {} is {dogleg_deg:.1}°, a reversal: no minimum-curvature arc joins the two stations",
+            before()
+        ),
+        other => format!("at MD {md:.2} m: {other}"),
+    };
+    Err(here.place.err(message))
 }

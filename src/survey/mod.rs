@@ -19,7 +19,6 @@ mod units;
 mod station_checks;
 
 pub use error::{Location, SurveyError};
-pub(crate) use validate::check_station;
 pub use min_curvature::{dogleg_angle_rad, ratio_factor};
 pub use parse::{parse_csv, parse_csv_bytes, read_csv};
 pub use station::{Station, SurveyPoint};

@@ -5,7 +5,6 @@ use super::error::WitsmlError;
 use super::source::{ItemPlace, ObjectSource};
 use super::uom::UomQuantity;
 use super::xml::Ctx;
-use crate::survey::{check_station, Location, Station, SurveyError};
 use roxmltree::Node;
 
 /// One `trajectoryStation` (SI).
@@ -41,8 +40,8 @@ pub struct Trajectory {
 }
 
 /// Reads the `trajectory` object `node`: at least two stations with MD, incl and azi, sorted
-/// by MD and checked by the survey's rules (MODEL.md Section 2: MD ≥ 0 and strictly
-/// increasing, inclination 0–180°, no reversal), each error at the station's element.
+/// by MD (the survey's rules are checked where a survey is built from them: `import witsml`
+/// names each breach at the station's [`ItemPlace`]).
 pub fn read_trajectory(ctx: &Ctx, node: Node) -> Result<Trajectory, WitsmlError> {
     let mut stations = ctx.items(node, "trajectoryStation", |s, place| {
         Ok(TrajectoryStation {
@@ -65,23 +64,6 @@ pub fn read_trajectory(ctx: &Ctx, node: Node) -> Result<Trajectory, WitsmlError>
         ));
     }
     stations.sort_by(|a, b| a.md_m.total_cmp(&b.md_m));
-    let survey_station = |s: &TrajectoryStation| Station {
-        md_m: s.md_m,
-        inclination_rad: s.incl_rad,
-        azimuth_rad: s.azi_rad,
-    };
-    let mut previous: Option<Station> = None;
-    for (k, s) in stations.iter().enumerate() {
-        let checked = check_station(
-            k,
-            &survey_station(s),
-            previous.as_ref(),
-            &Location::source(ctx.file),
-            None,
-        )
-        .map_err(|e| station_error(&stations, k, e))?;
-        previous = Some(checked);
-    }
     Ok(Trajectory {
         source: ctx.source(node),
         name: ctx.object_name(node),
@@ -90,31 +72,3 @@ pub fn read_trajectory(ctx: &Ctx, node: Node) -> Result<Trajectory, WitsmlError>
     })
 }
 
-/// A survey-rule breach at station `k` (of the MD-sorted stations) as an error at its element,
-/// naming the station before it where the rule compares two.
-fn station_error(stations: &[TrajectoryStation], k: usize, e: SurveyError) -> WitsmlError {
-    let here = &stations[k];
-    let md = here.md_m;
-    let before = || stations[k.saturating_sub(1)].place.describe();
-    let message = match e {
-        SurveyError::NegativeMd { md_m, .. } => {
-            format!("md {md_m} m is negative; expected 0 m or deeper")
-        }
-        SurveyError::MdNotIncreasing { .. } => format!(
-            "md {md} m is the MD of {} too: two stations at one depth; remove one",
-            before()
-        ),
-        SurveyError::InclinationOutOfRange {
-            inclination_deg, ..
-        } => format!(
-            "at MD {md:.2} m: incl {}° is outside 0 to 180°",
-            (inclination_deg * 1e6).round() / 1e6
-        ),
-        SurveyError::Reversal { dogleg_deg, .. } => format!(
-            "at MD {md:.2} m: the dogleg from {} is {dogleg_deg:.1}°, a reversal: no minimum-curvature arc joins the two stations",
-            before()
-        ),
-        other => format!("at MD {md:.2} m: {other}"),
-    };
-    here.place.err(message)
-}
