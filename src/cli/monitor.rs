@@ -173,7 +173,10 @@ pub fn run(args: MonitorArgs) -> Result<()> {
             write_checked(&mut journals, &m)?;
         }
     }
-    if let Some(server) = live.as_mut().filter(|_| !args.follow) {
+    if let Some(server) = live
+        .as_mut()
+        .filter(|_| !args.follow && !stop.load(Ordering::Relaxed))
+    {
         console.line("the log is done; serving until Ctrl-C");
         server.tick(&m, true);
         while !stop.load(Ordering::Relaxed) {

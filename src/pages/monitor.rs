@@ -73,7 +73,10 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
         "Bit depth (m MD)",
         "Hook load (kN)",
     );
-    let depths: Vec<f64> = m.readings.iter().map(|r| r.raw.bit_md_m).filter(|d| d.is_finite()).collect();
+    // Readings the model could be applied to (the string reaches them, with the scenario's
+    // string in the hole): the depth axis spans these, not the survey.
+    let modelled: Vec<_> = m.readings.iter().filter(|r| r.model.is_some()).collect();
+    let depths: Vec<f64> = modelled.iter().map(|r| r.raw.bit_md_m).collect();
     let (lo, hi) = depths
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &d| (a.min(d), b.max(d)));
@@ -102,8 +105,7 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
         }
     }
     for op in [Operation::PickUp, Operation::SlackOff, Operation::FreeRotating, Operation::Slide] {
-        let points: Vec<(f64, f64)> = m
-            .readings
+        let points: Vec<(f64, f64)> = modelled
             .iter()
             .filter(|r| r.raw.operation == op)
             .map(|r| (r.raw.bit_md_m, r.raw.value / 1e3))
