@@ -325,16 +325,7 @@ fn fast_kernels_match_the_clear_reference_to_round_off() {
         spec.friction.scheme = scheme;
         let fast = run(&model, &spec, Stepper::Fast).unwrap();
         let reference = run(&model, &spec, Stepper::Reference).unwrap();
-        // The AVX paths use fused multiply-adds in `exp` and `ln` (the reference has none); the
-        // run amplifies that round-off: `dr` stick-slips by itself (MODEL.md Section 6), a
-        // chaotic motion, to ~4e-7 over these 3 s on the reference well, `dr+dahl` to ~2e-9.
-        // On the baseline path every scheme agrees to 1e-10 (`dr` bit for bit).
-        let tolerance = match (scheme, simd_level()) {
-            (_, "baseline") => 1e-9,
-            (FrictionScheme::DieterichRuina, _) => 1e-6,
-            _ => 1e-8,
-        };
-        let close = |a: f64, b: f64| (a - b).abs() <= tolerance * (a.abs() + b.abs()) + 1e-12;
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (a.abs() + b.abs()) + 1e-12;
         let worst = (0..model.nodes())
             .map(|j| {
                 let (a, b) = (fast.mean_friction_n[j], reference.mean_friction_n[j]);
