@@ -192,8 +192,10 @@ impl CurvatureField {
 /// window's bending length comes from the soft-string solve of the same operation. From the
 /// bit up, element e at lower-end tension T:
 ///
-///     Fn      = |soft-string Fn vector + EI·L·(κ̄²·k̄ + (k̄″)⊥)|
-///     T_upper = T + W·cos θ̄ + ½·EI·(κ̄²_lower − κ̄²_upper) + sign·μ·Fn
+/// ```text
+/// Fn      = |soft-string Fn vector + EI·L·(κ̄²·k̄ + (k̄″)⊥)|
+/// T_upper = T + W·cos θ̄ + ½·EI·(κ̄²_lower − κ̄²_upper) + sign·μ·Fn
+/// ```
 ///
 /// An element with `EI = 0` takes the soft-string branch unchanged.
 pub fn solve_stiff(
