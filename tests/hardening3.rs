@@ -267,6 +267,8 @@ fn no_command_writes_over_its_input_whatever_the_flags() {
         vec!["compare", b, "--json", b],
         vec!["bench", s, "--json", s],
         vec!["calibrate", "dr", l, "--json", l],
+        vec!["hydraulics", s, "--json", s],
+        vec!["monitor", s, "--log", l, "--json", l],
         vec!["sweep", s, "--output", s],
         vec!["sweep", s, "--csv", s],
         vec!["merge", sh, "--output", sh],

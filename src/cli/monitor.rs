@@ -144,6 +144,10 @@ pub fn run(args: MonitorArgs) -> Result<()> {
         stand_length_m: args.stand_length,
         ..MonitorOptions::default()
     };
+    // Every output is checked against the inputs (the scenario, the logs) before any work,
+    // so no output lands on an input, whatever the flags.
+    let log_inputs: Vec<&std::path::Path> = args.log.iter().map(PathBuf::as_path).collect();
+    let targets = args.output.targets(&scenario, &log_inputs)?;
     let log = read_rig_log(&args.log).map_err(bad_input)?;
     let mut live = match &args.serve {
         Some(address) => {
@@ -158,7 +162,7 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     report_curves(&console, &log);
     crate::interrupt::install().map_err(|e| anyhow::anyhow!(e))?;
     let stop = crate::interrupt::flag();
-    let dir = common::report_dir(&args.output.out, &scenario);
+    let dir = targets.dir().to_path_buf();
     let mut journals = Journals::open(&dir, &console)?;
     let start = Instant::now();
     let mut m = Monitor::new(&scenario, options);
@@ -186,11 +190,7 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     }
     summary(&console, &m, start.elapsed().as_secs_f64());
     let page = hotadvisor::pages::monitor::monitor_page(&scenario, &m);
-    page.files.commit(&dir)?;
-    console.line(format!("report: {}/ (monitor.html, monitor.json, readings.jsonl, alarms.jsonl)", dir.display()));
-    if let Some(target) = &args.output.json {
-        common::write_json(target, &page.json)?;
-    }
+    targets.commit(&page.files, " (monitor.html, monitor.json, readings.jsonl, alarms.jsonl)", &console, || page.json)?;
     if stop.load(Ordering::Relaxed) && !args.follow && live.is_none() {
         return Err(Exit::interrupted(format!("the readings so far are in {}", dir.display())));
     }
