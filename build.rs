@@ -20,7 +20,11 @@ const TOOLS: [(&str, &[&str]); 2] = [
     ("chromium", &["/usr/bin/chromium"]),
     (
         "slurm",
-        &["/usr/sbin/slurmctld", "/usr/sbin/slurmd", "/usr/sbin/munged"],
+        &[
+            "/usr/sbin/slurmctld",
+            "/usr/sbin/slurmd",
+            "/usr/sbin/munged",
+        ],
     ),
 ];
 

@@ -365,7 +365,10 @@ fn chromium_required(test: &str) -> PathBuf {
 }
 
 #[test]
-#[cfg_attr(no_chromium, ignore = "chromium not installed: apt-get install chromium")]
+#[cfg_attr(
+    no_chromium,
+    ignore = "chromium not installed: apt-get install chromium"
+)]
 fn every_page_loads_cleanly_draws_its_charts_and_fits_the_window() {
     let chromium = chromium_required("browser check of every page");
     let out = fresh_output("browser-check");
@@ -385,7 +388,10 @@ fn every_page_loads_cleanly_draws_its_charts_and_fits_the_window() {
 /// The check itself finds what it is meant to find: on a page with an empty chart, a table
 /// wider than the window, a script error and no print rules, each is reported.
 #[test]
-#[cfg_attr(no_chromium, ignore = "chromium not installed: apt-get install chromium")]
+#[cfg_attr(
+    no_chromium,
+    ignore = "chromium not installed: apt-get install chromium"
+)]
 fn the_check_reports_an_empty_chart_a_wide_table_and_a_console_error() {
     use hotadvisor::report::{HtmlReport, LineChart, Series};
     let chromium = chromium_required("browser check's own test");

@@ -219,9 +219,19 @@ fn calibrated_fragment_merged_into_the_scenario_moves_the_hot_advice() {
     use hotadvisor::dynamics::RunSpec;
     let dir = tempfile::tempdir().unwrap();
     let log = synthetic_log(dir.path(), 0.32);
-    let args = ["calibrate", "friction-factor", WELL_XX1_TOML, "--measured", &log, "--operation", "slackoff"];
+    let args = [
+        "calibrate",
+        "friction-factor",
+        WELL_XX1_TOML,
+        "--measured",
+        &log,
+        "--operation",
+        "slackoff",
+    ];
     json_run(dir.path(), &args);
-    let fragment_path = dir.path().join("reports/well-xx1/calibrate-friction-factor.toml");
+    let fragment_path = dir
+        .path()
+        .join("reports/well-xx1/calibrate-friction-factor.toml");
     let fragment: toml::Table =
         toml::from_str(&std::fs::read_to_string(&fragment_path).unwrap()).unwrap();
     let base_text = std::fs::read_to_string(repo(WELL_XX1_TOML)).unwrap();
@@ -234,8 +244,9 @@ fn calibrated_fragment_merged_into_the_scenario_moves_the_hot_advice() {
     }
     let merged_text = toml::to_string(&merged).unwrap();
     let base = common::well_xx1();
-    let calibrated = hotadvisor::scenario::Scenario::from_text(&merged_text, &repo("scenarios/merged.toml"))
-        .unwrap_or_else(|e| panic!("{e}"));
+    let calibrated =
+        hotadvisor::scenario::Scenario::from_text(&merged_text, &repo("scenarios/merged.toml"))
+            .unwrap_or_else(|e| panic!("{e}"));
     let open = calibrated.field_factor(false);
     assert!((open.mu - 0.32).abs() < 1e-3, "{open:?}");
     assert_eq!(open.source, hotadvisor::analysis::FactorSource::ScenarioKey);
@@ -244,7 +255,8 @@ fn calibrated_fragment_merged_into_the_scenario_moves_the_hot_advice() {
         frequency_hz: 15.0,
         placement_m: 400.0,
     };
-    let run = |s: &hotadvisor::scenario::Scenario| evaluate(s, setting, &RunSpec::reduced(s)).unwrap();
+    let run =
+        |s: &hotadvisor::scenario::Scenario| evaluate(s, setting, &RunSpec::reduced(s)).unwrap();
     let (before, after) = (run(&base), run(&calibrated));
     let drag_ratio = after.drag_without_hot_n / before.drag_without_hot_n;
     let mu_ratio = open.mu / base.sliding_mu();
@@ -259,7 +271,10 @@ fn calibrated_fragment_merged_into_the_scenario_moves_the_hot_advice() {
     );
     // The drag scales with μf (to 2 %: Fn itself moves a little with the friction-carried
     // tension in the builds).
-    assert!((drag_ratio / mu_ratio - 1.0).abs() < 0.02, "drag ×{drag_ratio}, μ ×{mu_ratio}");
+    assert!(
+        (drag_ratio / mu_ratio - 1.0).abs() < 0.02,
+        "drag ×{drag_ratio}, μ ×{mu_ratio}"
+    );
     assert!(
         (after.drag_reduction - before.drag_reduction).abs() > 0.005,
         "DR {} → {}",

@@ -113,7 +113,10 @@ fn commands_in(text: &str) -> Vec<(usize, String)> {
 }
 
 fn is_synopsis(command: &str) -> bool {
-    command.contains('[') || command.contains('|') || command.contains("...") || command.contains('…')
+    command.contains('[')
+        || command.contains('|')
+        || command.contains("...")
+        || command.contains('…')
 }
 
 #[test]
@@ -139,7 +142,10 @@ fn every_command_in_the_readme_and_docs_parses() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     // The README alone shows the quick start, the workflow and the benchmark.
-    assert!(checked >= 10, "only {checked} command lines found in the docs");
+    assert!(
+        checked >= 10,
+        "only {checked} command lines found in the docs"
+    );
 }
 
 #[test]
@@ -149,7 +155,10 @@ fn the_readme_has_the_two_commands_and_stays_short() {
     assert!(readme.contains("cargo test --release"));
     assert!(readme.contains("cargo install --path ."));
     let lines = readme.lines().count();
-    assert!(lines <= 200, "README.md has {lines} lines; depth goes to docs/");
+    assert!(
+        lines <= 200,
+        "README.md has {lines} lines; depth goes to docs/"
+    );
     // Every linked document exists.
     for part in readme.split("](").skip(1) {
         let target = part.split(')').next().unwrap();
@@ -157,7 +166,10 @@ fn the_readme_has_the_two_commands_and_stays_short() {
             continue;
         }
         let path = target.split('#').next().unwrap();
-        assert!(common::repo(path).exists(), "README links to missing {path}");
+        assert!(
+            common::repo(path).exists(),
+            "README links to missing {path}"
+        );
     }
 }
 

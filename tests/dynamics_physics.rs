@@ -249,7 +249,12 @@ fn empirical_zone_cycle_mean_friction_is_the_lab_mean_for_any_velocity_ratio() {
 fn empirical_zone_without_a_slide_is_refused() {
     let model = driven_node(0.0, 25.0);
     let scenario = well_xx1();
-    let spec = driven_node_run(&scenario, FrictionScheme::DrEmpirical, (1.0, 0.5), (0.0, 0.0, 10.0));
+    let spec = driven_node_run(
+        &scenario,
+        FrictionScheme::DrEmpirical,
+        (1.0, 0.5),
+        (0.0, 0.0, 10.0),
+    );
     for stepper in [Stepper::Fast, Stepper::Reference] {
         let error = run(&model, &spec, stepper).unwrap_err();
         assert!(
@@ -269,7 +274,13 @@ fn settled_empirical_zone_never_pushes_downhole() {
     let mut scenario = well_xx1();
     scenario.friction.scheme = FrictionScheme::DrEmpirical;
     let (_, model) = hotadvisor::analysis::model_at(&scenario, 400.0).unwrap();
-    let spec = driven_run(&scenario, (25.0, 5.0), (20e3, 15.0), FrictionScheme::DrEmpirical, BitMode::Rock);
+    let spec = driven_run(
+        &scenario,
+        (25.0, 5.0),
+        (20e3, 15.0),
+        FrictionScheme::DrEmpirical,
+        BitMode::Rock,
+    );
     let raw = run(&model, &spec, Stepper::Fast).unwrap();
     let vs = model.sliding_velocity_m_per_s;
     let sliding_mu = spec.friction.dieterich_ruina.mu(vs);
@@ -284,7 +295,11 @@ fn settled_empirical_zone_never_pushes_downhole() {
         let friction = raw.mean_friction_n[j];
         let lab = spec.friction.empirical.mean_coefficient(xi, sliding_mu) / sliding_mu
             * model.node_sliding_friction_n[j];
-        assert!(friction < 0.0, "node {j} ({:.0} m MD), ξ {xi:.1}: mean friction {friction} N points downhole", model.node_md_m[j]);
+        assert!(
+            friction < 0.0,
+            "node {j} ({:.0} m MD), ξ {xi:.1}: mean friction {friction} N points downhole",
+            model.node_md_m[j]
+        );
         worst = worst.max((-friction / lab - 1.0).abs());
     }
     println!("{zone_nodes} zone nodes, worst |mean friction / μdf·N − 1| = {worst:.4}");

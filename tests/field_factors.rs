@@ -41,8 +41,13 @@ fn factors_and_their_source_are_resolved_per_interval() {
     let mut coulomb = common::well_xx1();
     coulomb.friction.scheme = FrictionScheme::Coulomb;
     let open = coulomb.field_factor(false);
-    assert_eq!((open.mu, open.source), (coulomb.friction.coulomb_mu, FactorSource::CoulombMu));
-    assert!(s.field_factor_line().contains("open hole μ 0.3000 (wellbore.friction_factor_open_hole)"));
+    assert_eq!(
+        (open.mu, open.source),
+        (coulomb.friction.coulomb_mu, FactorSource::CoulombMu)
+    );
+    assert!(s
+        .field_factor_line()
+        .contains("open hole μ 0.3000 (wellbore.friction_factor_open_hole)"));
 }
 
 #[test]
@@ -50,14 +55,23 @@ fn the_mesh_splits_at_the_casing_shoe() {
     let s = with_factors(FrictionScheme::DrDahl);
     let mesh = s.mesh().unwrap();
     assert!(
-        mesh.node_md_m.iter().any(|&md| (md - SHOE_MD_M).abs() < 1e-6),
+        mesh.node_md_m
+            .iter()
+            .any(|&md| (md - SHOE_MD_M).abs() < 1e-6),
         "no node at the shoe"
     );
     let mu = s.element_mu(&mesh);
     for e in 0..mesh.elements() {
         let (top, bottom) = (mesh.node_md_m[e], mesh.node_md_m[e + 1]);
-        assert!(!(top < SHOE_MD_M - 1e-6 && bottom > SHOE_MD_M + 1e-6), "element {e} straddles the shoe");
-        let expected = if bottom <= SHOE_MD_M + 1e-6 { 0.20 } else { 0.30 };
+        assert!(
+            !(top < SHOE_MD_M - 1e-6 && bottom > SHOE_MD_M + 1e-6),
+            "element {e} straddles the shoe"
+        );
+        let expected = if bottom <= SHOE_MD_M + 1e-6 {
+            0.20
+        } else {
+            0.30
+        };
         assert_eq!(mu[e], expected, "element {e} at {top:.1}–{bottom:.1} m");
         assert!(mesh.element_length_m[e] <= 5.0 + 1e-9);
     }
@@ -68,7 +82,10 @@ fn every_scheme_gives_the_coulomb_static_hook_loads_with_the_same_factors() {
     let coulomb = StaticAnalysis::compute(&with_factors(FrictionScheme::Coulomb), &[0.2]).unwrap();
     let unscaled = StaticAnalysis::compute(&common::well_xx1(), &[0.2]).unwrap();
     let drag_change = coulomb.summary.sliding_drag_n / unscaled.summary.sliding_drag_n - 1.0;
-    assert!(drag_change > 0.05, "the factors should move the sliding drag: {drag_change:+.4}");
+    assert!(
+        drag_change > 0.05,
+        "the factors should move the sliding drag: {drag_change:+.4}"
+    );
     for scheme in FrictionScheme::ALL {
         let s = with_factors(scheme);
         let a = StaticAnalysis::compute(&s, &[0.2]).unwrap();
@@ -77,7 +94,11 @@ fn every_scheme_gives_the_coulomb_static_hook_loads_with_the_same_factors() {
             ("sliding", x.hook_load_n, c.hook_load_n),
             ("pick-up", x.pickup_hook_load_n, c.pickup_hook_load_n),
             ("slack-off", x.slackoff_hook_load_n, c.slackoff_hook_load_n),
-            ("rotating on bottom", x.rotating_on_hook_load_n, c.rotating_on_hook_load_n),
+            (
+                "rotating on bottom",
+                x.rotating_on_hook_load_n,
+                c.rotating_on_hook_load_n,
+            ),
             ("torque off bottom", x.torque_off_n_m, c.torque_off_n_m),
             ("torque on bottom", x.torque_on_n_m, c.torque_on_n_m),
         ] {
@@ -87,12 +108,18 @@ fn every_scheme_gives_the_coulomb_static_hook_loads_with_the_same_factors() {
         // s·μDR(vs)·N is the node's sliding friction μf·N.
         let (_, model) = model_at(&s, 400.0).unwrap();
         let (_, reference) = model_at(&with_factors(FrictionScheme::Coulomb), 400.0).unwrap();
-        assert_eq!(model.static_hook_load_n, reference.static_hook_load_n, "{scheme}");
+        assert_eq!(
+            model.static_hook_load_n, reference.static_hook_load_n,
+            "{scheme}"
+        );
         let mu_dr = s.friction.dieterich_ruina.mu(s.sliding_velocity_m_per_s());
         for j in 0..model.nodes() {
             let scaled = mu_dr * model.node_dr_normal_force_n[j];
             let friction = model.node_sliding_friction_n[j];
-            assert!((scaled - friction).abs() <= 1e-12 * friction.abs().max(1.0), "{scheme} node {j}: {scaled} vs {friction}");
+            assert!(
+                (scaled - friction).abs() <= 1e-12 * friction.abs().max(1.0),
+                "{scheme} node {j}: {scaled} vs {friction}"
+            );
         }
     }
 }
@@ -115,9 +142,16 @@ fn with_factors_the_string_stays_in_equilibrium_without_the_hot() {
             let r = simulate(&model, &spec, 206.3, vec![]).unwrap();
             let hook = (r.hook_load.mean - r.hook_load_static_n) / r.hook_load_static_n;
             let wob = (r.wob.mean - s.operation.wob_n) / s.operation.wob_n;
-            assert!(hook.abs() < 1e-3, "{scheme} {bit:?}: hook load moved by {hook:.3e}");
+            assert!(
+                hook.abs() < 1e-3,
+                "{scheme} {bit:?}: hook load moved by {hook:.3e}"
+            );
             assert!(wob.abs() < 1e-3, "{scheme} {bit:?}: WOB moved by {wob:.3e}");
-            assert!(r.drag_reduction.abs() < 1e-3, "{scheme} {bit:?}: DR {}", r.drag_reduction);
+            assert!(
+                r.drag_reduction.abs() < 1e-3,
+                "{scheme} {bit:?}: DR {}",
+                r.drag_reduction
+            );
         }
     }
 }

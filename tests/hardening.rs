@@ -194,7 +194,11 @@ fn merge_writes_every_output_or_none() {
     // merged file is not written either.
     let out = merge(&["-o", &p(&merged), "--csv", &p(dir.path())]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    assert!(stderr(&out).contains("that is a folder"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("that is a folder"),
+        "{}",
+        stderr(&out)
+    );
     assert!(!merged.exists());
 
     // A corrupt history: neither the merged file nor the CSV is written.

@@ -23,7 +23,12 @@ fn fixture(name: &str) -> PathBuf {
 /// (the text `from` must be in the file).
 fn well(edits: &[(&str, &str, &str)]) -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
-    for f in ["trajectory.xml", "wbgeometry.xml", "tubular.xml", "bharun.xml"] {
+    for f in [
+        "trajectory.xml",
+        "wbgeometry.xml",
+        "tubular.xml",
+        "bharun.xml",
+    ] {
         let mut text = std::fs::read_to_string(fixture(f)).unwrap();
         for (_, from, to) in edits.iter().filter(|(file, _, _)| *file == f) {
             assert!(text.contains(from), "{f} lacks `{from}`");
@@ -39,11 +44,20 @@ fn well(edits: &[(&str, &str, &str)]) -> tempfile::TempDir {
 fn import_refused(dir: &Path, extra: &[&str]) -> String {
     let work = tempfile::tempdir().unwrap();
     let out = work.path().join("s.toml");
-    let mut args = vec!["import", "witsml", dir.to_str().unwrap(), "--out", out.to_str().unwrap()];
+    let mut args = vec![
+        "import",
+        "witsml",
+        dir.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
     args.extend_from_slice(extra);
     let stderr = common::failure(work.path(), &args);
     assert!(!out.exists(), "{args:?} wrote {}", out.display());
-    assert!(!stderr.contains(".toml:"), "blames the unwritten scenario: {stderr}");
+    assert!(
+        !stderr.contains(".toml:"),
+        "blames the unwritten scenario: {stderr}"
+    );
     stderr
 }
 
@@ -79,41 +93,96 @@ fn a_contradictory_well_is_refused_at_its_element() {
     let cases: Vec<(Vec<(&str, &str, &str)>, Vec<&str>)> = vec![
         // The casing shoe below TD (1500 m).
         (
-            vec![(geometry, c1_bottom, r#"<mdBottom uom="m">1600</mdBottom><idSection uom="in">8.535</idSection>"#)],
-            vec!["wbgeometry.xml:4:", "wbGeometrySection 1 (uid c1)", "shoe (mdBottom 1600.00 m) lies below TD 1500.00 m", "trajectoryStation 3 (uid s2)"],
+            vec![(
+                geometry,
+                c1_bottom,
+                r#"<mdBottom uom="m">1600</mdBottom><idSection uom="in">8.535</idSection>"#,
+            )],
+            vec![
+                "wbgeometry.xml:4:",
+                "wbGeometrySection 1 (uid c1)",
+                "shoe (mdBottom 1600.00 m) lies below TD 1500.00 m",
+                "trajectoryStation 3 (uid s2)",
+            ],
         ),
         // Casing ID above its OD.
         (
-            vec![(geometry, r#"<idSection uom="in">8.535</idSection>"#, r#"<idSection uom="in">10</idSection>"#)],
+            vec![(
+                geometry,
+                r#"<idSection uom="in">8.535</idSection>"#,
+                r#"<idSection uom="in">10</idSection>"#,
+            )],
             vec!["wbgeometry.xml:4:", "uid c1", "is not below odSection"],
         ),
         // A component's ID above its OD.
         (
             vec![(tubular, r#"<id uom="in">3</id>"#, r#"<id uom="in">6</id>"#)],
-            vec!["tubular.xml:6:", "tubularComponent 2 (uid k1)", "is not from 0 up to below od"],
+            vec![
+                "tubular.xml:6:",
+                "tubularComponent 2 (uid k1)",
+                "is not from 0 up to below od",
+            ],
         ),
         // A liner overlapping the casing, wider than its ID.
         (
             vec![
-                (geometry, open, r#"<mdTop uom="m">1400</mdTop><mdBottom uom="m">1500</mdBottom>"#),
-                (geometry, "</wbGeometry>", r#"<wbGeometrySection uid="l1"><typeHoleCasing>liner</typeHoleCasing><mdTop uom="m">1000</mdTop><mdBottom uom="m">1400</mdBottom><idSection uom="in">8</idSection><odSection uom="in">9</odSection></wbGeometrySection></wbGeometry>"#),
+                (
+                    geometry,
+                    open,
+                    r#"<mdTop uom="m">1400</mdTop><mdBottom uom="m">1500</mdBottom>"#,
+                ),
+                (
+                    geometry,
+                    "</wbGeometry>",
+                    r#"<wbGeometrySection uid="l1"><typeHoleCasing>liner</typeHoleCasing><mdTop uom="m">1000</mdTop><mdBottom uom="m">1400</mdBottom><idSection uom="in">8</idSection><odSection uom="in">9</odSection></wbGeometrySection></wbGeometry>"#,
+                ),
             ],
-            vec!["wbgeometry.xml:6:", "(uid l1)", "its OD 0.2286 m is not below the ID 0.2168 m of the casing above it", "overlaps from 1000.00 to 1200.00 m"],
+            vec![
+                "wbgeometry.xml:6:",
+                "(uid l1)",
+                "its OD 0.2286 m is not below the ID 0.2168 m of the casing above it",
+                "overlaps from 1000.00 to 1200.00 m",
+            ],
         ),
         // The open hole above the shoe: sections out of order.
         (
-            vec![(geometry, open, r#"<mdTop uom="m">100</mdTop><mdBottom uom="m">1000</mdBottom>"#)],
-            vec!["wbgeometry.xml:5:", "(uid o1)", "not below the deepest shoe at 1200.00 m", "out of order"],
+            vec![(
+                geometry,
+                open,
+                r#"<mdTop uom="m">100</mdTop><mdBottom uom="m">1000</mdBottom>"#,
+            )],
+            vec![
+                "wbgeometry.xml:5:",
+                "(uid o1)",
+                "not below the deepest shoe at 1200.00 m",
+                "out of order",
+            ],
         ),
         // The string deeper than the trajectory.
         (
-            vec![(tubular, r#"<len uom="m">1100</len>"#, r#"<len uom="m">1300</len>"#)],
-            vec!["tubular.xml", "tubular uid tub1 is 1600.00 m long, deeper than TD 1500.00 m of trajectory uid t1"],
+            vec![(
+                tubular,
+                r#"<len uom="m">1100</len>"#,
+                r#"<len uom="m">1300</len>"#,
+            )],
+            vec![
+                "tubular.xml",
+                "tubular uid tub1 is 1600.00 m long, deeper than TD 1500.00 m of trajectory uid t1",
+            ],
         ),
         // A pipe wider than the casing it hangs in.
         (
-            vec![(tubular, r#"<od uom="in">5</od><len uom="m">1100</len>"#, r#"<od uom="in">9</od><len uom="m">1100</len>"#)],
-            vec!["tubular.xml:5:", "tubularComponent 1 (uid k2)", "wider than the ID 0.2168 m of the casing there", "(uid c1)"],
+            vec![(
+                tubular,
+                r#"<od uom="in">5</od><len uom="m">1100</len>"#,
+                r#"<od uom="in">9</od><len uom="m">1100</len>"#,
+            )],
+            vec![
+                "tubular.xml:5:",
+                "tubularComponent 1 (uid k2)",
+                "wider than the ID 0.2168 m of the casing there",
+                "(uid c1)",
+            ],
         ),
     ];
     for (edits, needles) in cases {
@@ -122,11 +191,25 @@ fn a_contradictory_well_is_refused_at_its_element() {
     }
     // Benign: a string that only meets a narrower one above it is kept, and the header says so.
     let dir = well(&[
-        (geometry, open, r#"<mdTop uom="m">1300</mdTop><mdBottom uom="m">1500</mdBottom>"#),
-        (geometry, "</wbGeometry>", r#"<wbGeometrySection uid="l1"><typeHoleCasing>liner</typeHoleCasing><mdTop uom="m">1200</mdTop><mdBottom uom="m">1300</mdBottom><idSection uom="in">8</idSection><odSection uom="in">9</odSection></wbGeometrySection></wbGeometry>"#),
+        (
+            geometry,
+            open,
+            r#"<mdTop uom="m">1300</mdTop><mdBottom uom="m">1500</mdBottom>"#,
+        ),
+        (
+            geometry,
+            "</wbGeometry>",
+            r#"<wbGeometrySection uid="l1"><typeHoleCasing>liner</typeHoleCasing><mdTop uom="m">1200</mdTop><mdBottom uom="m">1300</mdBottom><idSection uom="in">8</idSection><odSection uom="in">9</odSection></wbGeometrySection></wbGeometry>"#,
+        ),
     ]);
     let toml = import_ok(dir.path(), &[]);
-    assert_all(&toml, &["# - casing: wbGeometrySection 3 (uid l1)", "the sections only meet at 1200.00 m, so they are kept as given"]);
+    assert_all(
+        &toml,
+        &[
+            "# - casing: wbGeometrySection 3 (uid l1)",
+            "the sections only meet at 1200.00 m, so they are kept as given",
+        ],
+    );
 }
 
 // ------------------------------------------------- class 2: errors name the WITSML source
@@ -137,15 +220,27 @@ fn imported_data_errors_name_the_witsml_file_element_uid_and_md() {
     for (to, needles) in [
         (
             r#"<md uom="m">1500</md><incl uom="dega">189</incl>"#,
-            vec!["trajectory.xml:8:", "<trajectoryStation 3 (uid s2)>", "at MD 1500.00 m: incl 189° is outside 0 to 180°"],
+            vec![
+                "trajectory.xml:8:",
+                "<trajectoryStation 3 (uid s2)>",
+                "at MD 1500.00 m: incl 189° is outside 0 to 180°",
+            ],
         ),
         (
             r#"<md uom="m">0</md><incl uom="dega">30</incl>"#,
-            vec!["trajectory.xml:8:", "trajectoryStation 3 (uid s2)", "md 0 m is the MD of trajectoryStation 1 (uid s0) too"],
+            vec![
+                "trajectory.xml:8:",
+                "trajectoryStation 3 (uid s2)",
+                "md 0 m is the MD of trajectoryStation 1 (uid s0) too",
+            ],
         ),
         (
             r#"<md uom="m">-5</md><incl uom="dega">30</incl>"#,
-            vec!["trajectory.xml:8:", "trajectoryStation 3 (uid s2)", "md -5 m is negative"],
+            vec![
+                "trajectory.xml:8:",
+                "trajectoryStation 3 (uid s2)",
+                "md -5 m is negative",
+            ],
         ),
     ] {
         let dir = well(&[("trajectory.xml", incl, to)]);
@@ -162,23 +257,50 @@ fn several_objects_in_one_file_are_read_and_picked_by_uid() {
     let second = r#"<tubular uidWell="w1" uidWellbore="b1" uid="tub2"><name>second string</name><tubularComponent uid="m1"><typeTubularComp>drill pipe</typeTubularComp><sequence>1</sequence><id uom="in">4.276</id><od uom="in">5</od><len uom="m">900</len><wtPerLen uom="kg/m">31.5</wtPerLen></tubularComponent></tubular></tubulars>"#;
     let dir = well(&[("tubular.xml", "</tubulars>", second)]);
     let objects = read_well_dir(dir.path()).unwrap();
-    let uids: Vec<&str> = objects.tubulars.iter().map(|t| t.source.uid.as_str()).collect();
+    let uids: Vec<&str> = objects
+        .tubulars
+        .iter()
+        .map(|t| t.source.uid.as_str())
+        .collect();
     assert_eq!(uids, ["tub1", "tub2"]);
     let toml = import_ok(dir.path(), &["--tubular", "tub2"]);
-    assert_all(&toml, &["tubular uid tub2, `second string`", "linear_mass = 31.500", "bit_md = \"900.000 m\""]);
+    assert_all(
+        &toml,
+        &[
+            "tubular uid tub2, `second string`",
+            "linear_mass = 31.500",
+            "bit_md = \"900.000 m\"",
+        ],
+    );
     let toml = import_ok(dir.path(), &["--tubular", "test string"]);
     assert_all(&toml, &["tubular uid tub1"]);
     // Without a choice: both listed; the bhaRun still picks tub1 by its uidRef.
-    assert_all(&import_refused(dir.path(), &[]), &["2 tubulars (tub1 `test string`, tub2 `second string`)"]);
-    assert_all(&import_ok(dir.path(), &["--at", "2016-10-05T12:00:00Z"]), &["tubular uid tub1"]);
+    assert_all(
+        &import_refused(dir.path(), &[]),
+        &["2 tubulars (tub1 `test string`, tub2 `second string`)"],
+    );
+    assert_all(
+        &import_ok(dir.path(), &["--at", "2016-10-05T12:00:00Z"]),
+        &["tubular uid tub1"],
+    );
     // Two with one uid: refused, never the first in file order.
     let twin = second.replace("uid=\"tub2\"", "uid=\"tub1\"");
     let dir = well(&[("tubular.xml", "</tubulars>", &twin)]);
-    assert_all(&import_refused(dir.path(), &["--tubular", "tub1"]), &["2 tubulars have uid or name `tub1`", "give each tubular its own uid"]);
+    assert_all(
+        &import_refused(dir.path(), &["--tubular", "tub1"]),
+        &[
+            "2 tubulars have uid or name `tub1`",
+            "give each tubular its own uid",
+        ],
+    );
     // Two trajectories in one file: counted as two, as in two files.
     let traj = std::fs::read_to_string(fixture("trajectory.xml")).unwrap();
     let body = &traj[traj.find("<trajectory ").unwrap()..traj.find("</trajectorys>").unwrap()];
-    let dir = well(&[("trajectory.xml", "</trajectorys>", &format!("{}</trajectorys>", body.replace("uid=\"t1\"", "uid=\"t2\"")))]);
+    let dir = well(&[(
+        "trajectory.xml",
+        "</trajectorys>",
+        &format!("{}</trajectorys>", body.replace("uid=\"t1\"", "uid=\"t2\"")),
+    )]);
     assert_all(&import_refused(dir.path(), &[]), &["2 trajectory objects"]);
 }
 
@@ -190,7 +312,10 @@ fn the_parts_of_a_log_in_one_file_are_joined() {
     let both = text.replace("</logs>", &format!("{later}</logs>"));
     let joined = parse_log("two.xml", &both).unwrap();
     assert_eq!(joined.index.len(), 4);
-    assert_eq!(joined.curve("HKLD").unwrap().values, [700.0, 701.0, 700.0, 701.0]);
+    assert_eq!(
+        joined.curve("HKLD").unwrap().values,
+        [700.0, 701.0, 700.0, 701.0]
+    );
 }
 
 /// `text` as UTF-16, little- or big-endian, with or without a byte order mark.
@@ -199,28 +324,48 @@ fn utf16(text: &str, little: bool, mark: bool) -> Vec<u8> {
     prefix
         .encode_utf16()
         .chain(text.encode_utf16())
-        .flat_map(|u| if little { u.to_le_bytes() } else { u.to_be_bytes() })
+        .flat_map(|u| {
+            if little {
+                u.to_le_bytes()
+            } else {
+                u.to_be_bytes()
+            }
+        })
         .collect()
 }
 
 #[test]
 fn utf16_files_read_as_utf8_and_broken_ones_are_refused_by_name() {
     let reference = import_ok(well(&[]).path(), &[]);
-    let strip = |t: &str| t.lines().filter(|l| !l.starts_with("# -")).collect::<Vec<_>>().join("\n");
+    let strip = |t: &str| {
+        t.lines()
+            .filter(|l| !l.starts_with("# -"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
     for (little, mark) in [(true, true), (false, true), (true, false), (false, false)] {
         let dir = well(&[]);
         for f in ["trajectory.xml", "wbgeometry.xml", "tubular.xml"] {
-            let text = std::fs::read_to_string(dir.path().join(f)).unwrap().replace("UTF-8", "UTF-16");
+            let text = std::fs::read_to_string(dir.path().join(f))
+                .unwrap()
+                .replace("UTF-8", "UTF-16");
             std::fs::write(dir.path().join(f), utf16(&text, little, mark)).unwrap();
         }
-        assert_eq!(strip(&import_ok(dir.path(), &[])), strip(&reference), "little {little} mark {mark}");
+        assert_eq!(
+            strip(&import_ok(dir.path(), &[])),
+            strip(&reference),
+            "little {little} mark {mark}"
+        );
     }
     let dir = well(&[]);
     let text = std::fs::read_to_string(dir.path().join("trajectory.xml")).unwrap();
     let mut odd = utf16(&text, true, true);
     odd.pop();
     std::fs::write(dir.path().join("trajectory.xml"), odd).unwrap();
-    assert_all(&import_refused(dir.path(), &[]), &["trajectory.xml:1:1", "UTF-16", "convert it to UTF-8"]);
+    assert_all(
+        &import_refused(dir.path(), &[]),
+        &["trajectory.xml:1:1", "UTF-16", "convert it to UTF-8"],
+    );
 }
 
 // ------------------------------------------------- class 4: no command overwrites an input
@@ -232,11 +377,22 @@ fn no_command_writes_over_its_input_whatever_the_flags() {
     let before = std::fs::read(&trajectory).unwrap();
     let link = dir.path().join("link.xml");
     std::os::unix::fs::symlink(&trajectory, &link).unwrap();
-    let dotdot = dir.path().join("../").join(dir.path().file_name().unwrap()).join("trajectory.xml");
+    let dotdot = dir
+        .path()
+        .join("../")
+        .join(dir.path().file_name().unwrap())
+        .join("trajectory.xml");
     for out in [&trajectory, &link, &dotdot] {
         let stderr = common::refused(
             dir.path(),
-            &["import", "witsml", dir.path().to_str().unwrap(), "--out", out.to_str().unwrap(), "--force"],
+            &[
+                "import",
+                "witsml",
+                dir.path().to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+                "--force",
+            ],
             2,
         );
         assert_all(&stderr, &["--out", "--force never overwrites an input"]);
@@ -252,7 +408,11 @@ fn no_command_writes_over_its_input_whatever_the_flags() {
     std::fs::copy(repo("scenarios/well-xx1-bhas.toml"), &bhas).unwrap();
     let b = bhas.to_str().unwrap();
     let lab = work.path().join("lab.csv");
-    std::fs::copy(common::shared_data_dir().join("lab-sliding-friction.csv"), &lab).unwrap();
+    std::fs::copy(
+        common::shared_data_dir().join("lab-sliding-friction.csv"),
+        &lab,
+    )
+    .unwrap();
     let l = lab.to_str().unwrap();
     let shard = repo("tests/corpus/sweep/shard-1.jsonl");
     let shard_copy = work.path().join("shard-1.jsonl");
@@ -279,10 +439,16 @@ fn no_command_writes_over_its_input_whatever_the_flags() {
     let scenario_text = std::fs::read(&scenario).unwrap();
     for args in cases {
         let stderr = common::refused(work.path(), &args, 2);
-        assert!(stderr.contains("--force never overwrites an input"), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains("--force never overwrites an input"),
+            "{args:?}: {stderr}"
+        );
     }
     assert_eq!(std::fs::read(&scenario).unwrap(), scenario_text);
-    assert_eq!(std::fs::read(&shard_copy).unwrap(), std::fs::read(&shard).unwrap());
+    assert_eq!(
+        std::fs::read(&shard_copy).unwrap(),
+        std::fs::read(&shard).unwrap()
+    );
 
     // A report folder holding the input under a name the report writes: refused before
     // anything is written, the input unchanged.
@@ -290,8 +456,20 @@ fn no_command_writes_over_its_input_whatever_the_flags() {
     std::fs::create_dir(&folder).unwrap();
     let inside = folder.join("static.csv");
     std::fs::copy(WELL_XX1_TOML, &inside).unwrap();
-    let stderr = common::refused(work.path(), &["static", inside.to_str().unwrap(), "--out", folder.to_str().unwrap()], 2);
-    assert_all(&stderr, &["--out DIR", "static.csv", "an input of this command"]);
+    let stderr = common::refused(
+        work.path(),
+        &[
+            "static",
+            inside.to_str().unwrap(),
+            "--out",
+            folder.to_str().unwrap(),
+        ],
+        2,
+    );
+    assert_all(
+        &stderr,
+        &["--out DIR", "static.csv", "an input of this command"],
+    );
     assert_eq!(common::file_names(&folder), ["static.csv"]);
     assert_eq!(std::fs::read(&inside).unwrap(), scenario_text);
 }
@@ -314,7 +492,16 @@ fn a_bad_output_path_is_refused_before_any_work_and_nothing_is_written() {
     for json in [folder.to_str().unwrap(), under.to_str().unwrap()] {
         for args in [
             vec!["static", s, "--out", o, "--json", json],
-            vec!["simulate", s, "--out", o, "--json", json, "--duration", "0.2"],
+            vec![
+                "simulate",
+                s,
+                "--out",
+                o,
+                "--json",
+                json,
+                "--duration",
+                "0.2",
+            ],
             vec!["modes", s, "--out", o, "--json", json],
             vec!["optimize", s, "--out", o, "--json", json],
             vec!["plan", s, "--out", o, "--json", json],
@@ -329,7 +516,11 @@ fn a_bad_output_path_is_refused_before_any_work_and_nothing_is_written() {
     }
     // A report folder that is a file, and one under a file.
     for dir in [file.clone(), file.join("r")] {
-        let stderr = common::refused(work.path(), &["static", s, "--out", dir.to_str().unwrap()], 2);
+        let stderr = common::refused(
+            work.path(),
+            &["static", s, "--out", dir.to_str().unwrap()],
+            2,
+        );
         assert!(stderr.contains("--out DIR"), "{stderr}");
     }
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "x");
@@ -340,8 +531,15 @@ fn a_bad_output_path_is_refused_before_any_work_and_nothing_is_written() {
 /// A time log file with curves `mnemonics` (after Time) and `rows` (time, values), and a
 /// `<direction>` when given.
 fn time_log(uid_well: &str, direction: Option<&str>, mnemonics: &str, rows: &[&str]) -> String {
-    let units = mnemonics.split(',').map(|m| if m == "HKLD" { "kN" } else { "m" }).collect::<Vec<_>>().join(",");
-    let data: String = rows.iter().map(|r| format!("      <data>{r}</data>\n")).collect();
+    let units = mnemonics
+        .split(',')
+        .map(|m| if m == "HKLD" { "kN" } else { "m" })
+        .collect::<Vec<_>>()
+        .join(",");
+    let data: String = rows
+        .iter()
+        .map(|r| format!("      <data>{r}</data>\n"))
+        .collect();
     format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<logs xmlns=\"http://www.witsml.org/schemas/1series\" version=\"1.4.1.1\">\n  <log uidWell=\"{uid_well}\" uidWellbore=\"b1\" uid=\"L1\">\n    <name>TestTime</name><indexType>date time</indexType>{}<indexCurve>Time</indexCurve><nullValue>-999.25</nullValue>\n    <logData><mnemonicList>Time,{mnemonics}</mnemonicList><unitList>unitless,{units}</unitList>\n{data}    </logData>\n  </log>\n</logs>\n",
         direction.map_or(String::new(), |d| format!("<direction>{d}</direction>"))
@@ -356,36 +554,140 @@ const T2: &str = "2016-10-05T01:00:30.000Z";
 fn log_inconsistencies_are_refused_naming_file_rows_and_mnemonic() {
     // Rows out of order in an increasing part (and with no direction, the WITSML default).
     for direction in [Some("increasing"), None] {
-        let text = time_log("w1", direction, "HKLD,BITDEP", &[&format!("{T0},700,100"), &format!("{T2},700,110"), &format!("{T1},700,105")]);
+        let text = time_log(
+            "w1",
+            direction,
+            "HKLD,BITDEP",
+            &[
+                &format!("{T0},700,100"),
+                &format!("{T2},700,110"),
+                &format!("{T1},700,105"),
+            ],
+        );
         let e = parse_log("a.xml", &text).unwrap_err().to_string();
-        assert_all(&e, &["a.xml:8:", "<logData/data>", "rows out of order in a log whose direction is increasing", "Time `2016-10-05T01:00:15.000Z` comes after line 7's 2016-10-05T01:00:30"]);
+        assert_all(
+            &e,
+            &[
+                "a.xml:8:",
+                "<logData/data>",
+                "rows out of order in a log whose direction is increasing",
+                "Time `2016-10-05T01:00:15.000Z` comes after line 7's 2016-10-05T01:00:30",
+            ],
+        );
     }
     // A decreasing part in decreasing order is read (and sorted); out of order it is refused.
-    let down = time_log("w1", Some("decreasing"), "HKLD,BITDEP", &[&format!("{T2},700,110"), &format!("{T1},700,105"), &format!("{T0},700,100")]);
-    assert_eq!(parse_log("d.xml", &down).unwrap().curve("BITDEP").unwrap().values, [100.0, 105.0, 110.0]);
-    let wrong = time_log("w1", Some("decreasing"), "HKLD,BITDEP", &[&format!("{T0},700,100"), &format!("{T1},700,105")]);
-    assert_all(&parse_log("d.xml", &wrong).unwrap_err().to_string(), &["d.xml:7:", "direction is decreasing"]);
+    let down = time_log(
+        "w1",
+        Some("decreasing"),
+        "HKLD,BITDEP",
+        &[
+            &format!("{T2},700,110"),
+            &format!("{T1},700,105"),
+            &format!("{T0},700,100"),
+        ],
+    );
+    assert_eq!(
+        parse_log("d.xml", &down)
+            .unwrap()
+            .curve("BITDEP")
+            .unwrap()
+            .values,
+        [100.0, 105.0, 110.0]
+    );
+    let wrong = time_log(
+        "w1",
+        Some("decreasing"),
+        "HKLD,BITDEP",
+        &[&format!("{T0},700,100"), &format!("{T1},700,105")],
+    );
+    assert_all(
+        &parse_log("d.xml", &wrong).unwrap_err().to_string(),
+        &["d.xml:7:", "direction is decreasing"],
+    );
 
     // A duplicated mnemonic.
-    let dup = time_log("w1", None, "HKLD,BITDEP,HKLD", &[&format!("{T0},700,100,650")]);
-    assert_all(&parse_log("m.xml", &dup).unwrap_err().to_string(), &["m.xml:5:", "<logData/mnemonicList>", "mnemonic HKLD is listed twice (columns 2 and 4)"]);
+    let dup = time_log(
+        "w1",
+        None,
+        "HKLD,BITDEP,HKLD",
+        &[&format!("{T0},700,100,650")],
+    );
+    assert_all(
+        &parse_log("m.xml", &dup).unwrap_err().to_string(),
+        &[
+            "m.xml:5:",
+            "<logData/mnemonicList>",
+            "mnemonic HKLD is listed twice (columns 2 and 4)",
+        ],
+    );
 
     // Two parts sharing a stamp: the same values are merged (and counted); different ones are
     // refused naming both rows, in either order of the files.
     let dir = tempfile::tempdir().unwrap();
-    let first = write_file(dir.path(), "p1.xml", &time_log("w1", None, "HKLD,BITDEP", &[&format!("{T0},700,100"), &format!("{T1},701,105")]));
-    let same = write_file(dir.path(), "p2.xml", &time_log("w1", None, "HKLD,BITDEP", &[&format!("{T1},701,105"), &format!("{T2},702,110")]));
+    let first = write_file(
+        dir.path(),
+        "p1.xml",
+        &time_log(
+            "w1",
+            None,
+            "HKLD,BITDEP",
+            &[&format!("{T0},700,100"), &format!("{T1},701,105")],
+        ),
+    );
+    let same = write_file(
+        dir.path(),
+        "p2.xml",
+        &time_log(
+            "w1",
+            None,
+            "HKLD,BITDEP",
+            &[&format!("{T1},701,105"), &format!("{T2},702,110")],
+        ),
+    );
     let joined = hotadvisor::witsml::read_log_files(&[same.clone(), first.clone()]).unwrap();
     assert_eq!(joined.index.len(), 3);
     assert_eq!(joined.repeated_rows_dropped, 1);
     // A reading missing in one part is no conflict: the other part's reading is kept.
-    let gap = write_file(dir.path(), "p3.xml", &time_log("w1", None, "HKLD,BITDEP", &[&format!("{T1},-999.25,105"), &format!("{T2},702,110")]));
+    let gap = write_file(
+        dir.path(),
+        "p3.xml",
+        &time_log(
+            "w1",
+            None,
+            "HKLD,BITDEP",
+            &[&format!("{T1},-999.25,105"), &format!("{T2},702,110")],
+        ),
+    );
     let joined = hotadvisor::witsml::read_log_files(&[gap, first.clone()]).unwrap();
     assert_eq!(joined.curve("HKLD").unwrap().values, [700.0, 701.0, 702.0]);
-    let other = write_file(dir.path(), "p4.xml", &time_log("w1", None, "HKLD,BITDEP", &[&format!("{T1},720,105"), &format!("{T2},702,110")]));
-    for files in [[first.clone(), other.clone()], [other.clone(), first.clone()]] {
-        let e = hotadvisor::witsml::read_log_files(&files).unwrap_err().to_string();
-        assert_all(&e, &["curve HKLD as 701 at", "p1.xml:7", "720 at", "p4.xml:6", "2016-10-05T01:00:15", "remove one of the rows"]);
+    let other = write_file(
+        dir.path(),
+        "p4.xml",
+        &time_log(
+            "w1",
+            None,
+            "HKLD,BITDEP",
+            &[&format!("{T1},720,105"), &format!("{T2},702,110")],
+        ),
+    );
+    for files in [
+        [first.clone(), other.clone()],
+        [other.clone(), first.clone()],
+    ] {
+        let e = hotadvisor::witsml::read_log_files(&files)
+            .unwrap_err()
+            .to_string();
+        assert_all(
+            &e,
+            &[
+                "curve HKLD as 701 at",
+                "p1.xml:7",
+                "720 at",
+                "p4.xml:6",
+                "2016-10-05T01:00:15",
+                "remove one of the rows",
+            ],
+        );
     }
 }
 
@@ -408,25 +710,68 @@ fn nan_and_inf_readings_are_counted_printed_and_recorded_in_the_json() {
         .collect();
     let text = depth_log(&rows);
     let log = parse_log("n.xml", &text).unwrap();
-    assert_eq!(log.warnings, ["n.xml: 2 NaN/INF value(s) of curve HKLD (the first at line 8) read as missing"]);
+    assert_eq!(
+        log.warnings,
+        ["n.xml: 2 NaN/INF value(s) of curve HKLD (the first at line 8) read as missing"]
+    );
     let dir = tempfile::tempdir().unwrap();
     let path = write_file(dir.path(), "n.xml", &text);
     let out = dir.path().join("v");
     let v = json_run(
         dir.path(),
-        &["validate", WELL_XX1_TOML, "--measured", path.to_str().unwrap(), "--schemes", "coulomb", "--out", out.to_str().unwrap()],
+        &[
+            "validate",
+            WELL_XX1_TOML,
+            "--measured",
+            path.to_str().unwrap(),
+            "--schemes",
+            "coulomb",
+            "--out",
+            out.to_str().unwrap(),
+        ],
     );
-    let warnings = v["log_warnings"].as_array().unwrap_or_else(|| panic!("no log_warnings: {v}"));
+    let warnings = v["log_warnings"]
+        .as_array()
+        .unwrap_or_else(|| panic!("no log_warnings: {v}"));
     assert_eq!(warnings.len(), 1);
-    assert!(warnings[0].as_str().unwrap().contains("2 NaN/INF value(s) of curve HKLD"));
-    let printed = common::succeed(
-        hotadvisor(dir.path()).args(["validate", WELL_XX1_TOML, "--measured", path.to_str().unwrap(), "--schemes", "coulomb", "--out", out.to_str().unwrap()]),
-    );
+    assert!(warnings[0]
+        .as_str()
+        .unwrap()
+        .contains("2 NaN/INF value(s) of curve HKLD"));
+    let printed = common::succeed(hotadvisor(dir.path()).args([
+        "validate",
+        WELL_XX1_TOML,
+        "--measured",
+        path.to_str().unwrap(),
+        "--schemes",
+        "coulomb",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
     let stderr = String::from_utf8_lossy(&printed.stderr).into_owned();
-    assert!(stderr.contains("n.xml: 2 NaN/INF value(s) of curve HKLD"), "not printed: {stderr}");
+    assert!(
+        stderr.contains("n.xml: 2 NaN/INF value(s) of curve HKLD"),
+        "not printed: {stderr}"
+    );
     // A clean log has no such key (so clean runs' JSON is unchanged).
-    let clean = write_file(dir.path(), "c.xml", &depth_log(&rows.replace("NaN", "750").replace("INF", "735")));
-    let v = json_run(dir.path(), &["validate", WELL_XX1_TOML, "--measured", clean.to_str().unwrap(), "--schemes", "coulomb", "--out", out.to_str().unwrap()]);
+    let clean = write_file(
+        dir.path(),
+        "c.xml",
+        &depth_log(&rows.replace("NaN", "750").replace("INF", "735")),
+    );
+    let v = json_run(
+        dir.path(),
+        &[
+            "validate",
+            WELL_XX1_TOML,
+            "--measured",
+            clean.to_str().unwrap(),
+            "--schemes",
+            "coulomb",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    );
     assert!(v.get("log_warnings").is_none(), "{v}");
 }
 
@@ -436,34 +781,90 @@ fn nan_and_inf_readings_are_counted_printed_and_recorded_in_the_json() {
 fn messages_name_the_right_cause() {
     let dir = tempfile::tempdir().unwrap();
     // A bit-depth curve with no reading: named, with the curves that have readings.
-    let nulls = write_file(dir.path(), "nulls.xml", &time_log("w1", None, "HKLD,BITDEP,FLOWIN", &[&format!("{T0},700,-999.25,0"), &format!("{T1},701,-999.25,0")]));
+    let nulls = write_file(
+        dir.path(),
+        "nulls.xml",
+        &time_log(
+            "w1",
+            None,
+            "HKLD,BITDEP,FLOWIN",
+            &[
+                &format!("{T0},700,-999.25,0"),
+                &format!("{T1},701,-999.25,0"),
+            ],
+        ),
+    );
     fails_with(
         dir.path(),
-        &["calibrate", "friction-factor", WELL_XX1_TOML, "--measured", nulls.to_str().unwrap()],
-        &["nulls.xml", "its bit-depth curve BITDEP has no reading on any of its 2 rows", "curves with readings: HKLD, FLOWIN"],
+        &[
+            "calibrate",
+            "friction-factor",
+            WELL_XX1_TOML,
+            "--measured",
+            nulls.to_str().unwrap(),
+        ],
+        &[
+            "nulls.xml",
+            "its bit-depth curve BITDEP has no reading on any of its 2 rows",
+            "curves with readings: HKLD, FLOWIN",
+        ],
     );
     // Two parts of one log uid from different wells.
-    let a = write_file(dir.path(), "a.xml", &time_log("well-A", None, "HKLD,BITDEP", &[&format!("{T0},700,100")]));
-    let b = write_file(dir.path(), "b.xml", &time_log("well-B", None, "HKLD,BITDEP", &[&format!("{T1},700,100")]));
+    let a = write_file(
+        dir.path(),
+        "a.xml",
+        &time_log("well-A", None, "HKLD,BITDEP", &[&format!("{T0},700,100")]),
+    );
+    let b = write_file(
+        dir.path(),
+        "b.xml",
+        &time_log("well-B", None, "HKLD,BITDEP", &[&format!("{T1},700,100")]),
+    );
     fails_with(
         dir.path(),
-        &["calibrate", "friction-factor", WELL_XX1_TOML, "--measured", a.to_str().unwrap(), b.to_str().unwrap()],
+        &[
+            "calibrate",
+            "friction-factor",
+            WELL_XX1_TOML,
+            "--measured",
+            a.to_str().unwrap(),
+            b.to_str().unwrap(),
+        ],
         &["whose uidWell differs", "uidWell well-A", "uidWell well-B"],
     );
     // The plan's step, by flag and by key with its line, and the count it would give.
     fails_with(
         dir.path(),
         &["plan", WELL_XX1_TOML, "--from", "2900", "--step", "1e-9"],
-        &["--step: a step of ", "gives 878", "bit depths", "give a step of at least"],
+        &[
+            "--step: a step of ",
+            "gives 878",
+            "bit depths",
+            "give a step of at least",
+        ],
     );
     let text = std::fs::read_to_string(WELL_XX1_TOML).unwrap();
-    assert!(text.contains("depths = 10"), "well-xx1 has no `depths = 10` line");
-    let stepped = write_file(dir.path(), "step.toml", &text.replace("depths = 10", "step = 0.5"));
-    let line = text.lines().position(|l| l.trim_start().starts_with("depths = 10")).unwrap() + 1;
+    assert!(
+        text.contains("depths = 10"),
+        "well-xx1 has no `depths = 10` line"
+    );
+    let stepped = write_file(
+        dir.path(),
+        "step.toml",
+        &text.replace("depths = 10", "step = 0.5"),
+    );
+    let line = text
+        .lines()
+        .position(|l| l.trim_start().starts_with("depths = 10"))
+        .unwrap()
+        + 1;
     let stderr = fails_with(
         dir.path(),
         &["plan", stepped.to_str().unwrap()],
-        &[&format!("step.toml:{line}: plan.step: a step of 0.5 m"), "bit depths"],
+        &[
+            &format!("step.toml:{line}: plan.step: a step of 0.5 m"),
+            "bit depths",
+        ],
     );
     assert!(!stderr.contains("plan.depths"), "{stderr}");
 }

@@ -19,7 +19,11 @@ fn f(v: &Value) -> f64 {
 }
 
 fn assert_budget_holds(h: &Value, q: f64) {
-    assert!((f(&h["flow_rate_m3_s"]) - q).abs() < 1e-15, "{}", h["flow_rate_m3_s"]);
+    assert!(
+        (f(&h["flow_rate_m3_s"]) - q).abs() < 1e-15,
+        "{}",
+        h["flow_rate_m3_s"]
+    );
     for c in h["constraints"].as_array().unwrap() {
         assert_eq!(c["ok"], true, "{c}");
     }
@@ -28,21 +32,52 @@ fn assert_budget_holds(h: &Value, q: f64) {
 #[test]
 fn optimize_searches_the_flow_and_each_recommendation_carries_its_budget() {
     let dir = tempfile::tempdir().unwrap();
-    let v = json_run(dir.path(), &["optimize", common::WELL_XX1_TOML, "--budget", "10", "--no-extras", "--out", "out"]);
-    assert!(v["search_box"].as_str().unwrap().starts_with("flow rate"), "{}", v["search_box"]);
+    let v = json_run(
+        dir.path(),
+        &[
+            "optimize",
+            common::WELL_XX1_TOML,
+            "--budget",
+            "10",
+            "--no-extras",
+            "--out",
+            "out",
+        ],
+    );
+    assert!(
+        v["search_box"].as_str().unwrap().starts_with("flow rate"),
+        "{}",
+        v["search_box"]
+    );
     let recs = v["recommendations"].as_array().unwrap();
     assert!(!recs.is_empty());
     for r in recs {
         let q = f(&r["flow_rate_m3_s"]);
         assert_eq!(r["tool"], "agitator 4.75 in");
         let (hz, fa) = tool_at(q);
-        assert!((f(&r["frequency_Hz"]) - hz).abs() < 1e-9 && (f(&r["amplitude_N"]) / fa - 1.0).abs() < 1e-12, "{r}");
+        assert!(
+            (f(&r["frequency_Hz"]) - hz).abs() < 1e-9
+                && (f(&r["amplitude_N"]) / fa - 1.0).abs() < 1e-12,
+            "{r}"
+        );
         let h = &r["hydraulics"];
         assert_budget_holds(h, q);
         let w = &h["window"];
         assert!(f(&w["q_min_m3_s"]) <= q && q <= f(&w["q_max_m3_s"]));
     }
-    let free = json_run(dir.path(), &["optimize", common::WELL_XX1_TOML, "--budget", "8", "--no-extras", "--free-box", "--out", "free"]);
+    let free = json_run(
+        dir.path(),
+        &[
+            "optimize",
+            common::WELL_XX1_TOML,
+            "--budget",
+            "8",
+            "--no-extras",
+            "--free-box",
+            "--out",
+            "free",
+        ],
+    );
     assert_eq!(free["search_box"], "free (Fa, f) box (study)");
     assert!(free["recommendations"][0]["hydraulics"].is_null());
 }
@@ -50,7 +85,20 @@ fn optimize_searches_the_flow_and_each_recommendation_carries_its_budget() {
 #[test]
 fn a_plan_searches_one_flow_that_holds_at_every_depth() {
     let dir = tempfile::tempdir().unwrap();
-    let v = json_run(dir.path(), &["plan", common::WELL_XX1_TOML, "--depths", "3", "--budget", "8", "--no-band", "--out", "out"]);
+    let v = json_run(
+        dir.path(),
+        &[
+            "plan",
+            common::WELL_XX1_TOML,
+            "--depths",
+            "3",
+            "--budget",
+            "8",
+            "--no-band",
+            "--out",
+            "out",
+        ],
+    );
     assert!(v["search_box"].as_str().unwrap().starts_with("flow rate"));
     let r = &v["recommendations"][0];
     let q = f(&r["flow_rate_m3_s"]);
@@ -63,7 +111,9 @@ fn a_plan_searches_one_flow_that_holds_at_every_depth() {
         assert!(f(&pair[1]["spp_Pa"]) > f(&pair[0]["spp_Pa"]));
     }
     assert!(spp.iter().all(|p| f(&p["spp_Pa"]) <= limit));
-    assert!(std::fs::read_to_string(dir.path().join("out/plan.html")).unwrap().contains("Standpipe pressure against bit depth"));
+    assert!(std::fs::read_to_string(dir.path().join("out/plan.html"))
+        .unwrap()
+        .contains("Standpipe pressure against bit depth"));
 }
 
 /// Issue 19 item 5: the hydraulics of one evaluation cost under 1 % of a reduced dynamic run.
@@ -94,9 +144,18 @@ fn the_hydraulics_of_an_evaluation_cost_under_one_percent_of_a_reduced_run() {
     assert!(spp > 0.0);
     let spec = RunSpec::reduced(&scenario);
     let start = Instant::now();
-    let setting = HotSetting { amplitude_n: 20e3, frequency_hz: 16.0, placement_m: 206.3 };
+    let setting = HotSetting {
+        amplitude_n: 20e3,
+        frequency_hz: 16.0,
+        placement_m: 206.3,
+    };
     evaluate(&scenario, setting, &spec).unwrap();
     let run_s = start.elapsed().as_secs_f64();
-    eprintln!("hydraulics of one evaluation {:.2} µs, reduced run {:.3} s: {:.2e} of a run", hydraulics_s * 1e6, run_s, hydraulics_s / run_s);
+    eprintln!(
+        "hydraulics of one evaluation {:.2} µs, reduced run {:.3} s: {:.2e} of a run",
+        hydraulics_s * 1e6,
+        run_s,
+        hydraulics_s / run_s
+    );
     assert!(hydraulics_s < 0.01 * run_s, "{hydraulics_s} s vs {run_s} s");
 }

@@ -50,7 +50,10 @@ fn layers() -> Vec<Layer> {
             .split('`')
             .skip(1)
             .step_by(2)
-            .filter(|m| m.chars().all(|c| c.is_ascii_lowercase() || c == '_' || c == '/'))
+            .filter(|m| {
+                m.chars()
+                    .all(|c| c.is_ascii_lowercase() || c == '_' || c == '/')
+            })
             .map(str::to_string)
             .collect();
         out.push(Layer {
@@ -98,7 +101,11 @@ fn library_files() -> Vec<(String, std::path::PathBuf)> {
     files
         .into_iter()
         .filter_map(|path| {
-            let rel = path.strip_prefix(&src).unwrap().to_string_lossy().to_string();
+            let rel = path
+                .strip_prefix(&src)
+                .unwrap()
+                .to_string_lossy()
+                .to_string();
             let module = rel
                 .trim_end_matches(".rs")
                 .trim_end_matches("/mod")
@@ -205,6 +212,9 @@ fn the_path_reader_finds_crate_paths_outside_comments_and_tests() {
     let text = "use crate::units::table::Unit;\n// crate::pages in a comment\nlet x = crate::survey::parse::read(1);\n#[cfg(test)]\nuse crate::scenario::Scenario;\n";
     assert_eq!(
         crate_paths(text),
-        [(1, "units/table".to_string()), (3, "survey/parse".to_string())]
+        [
+            (1, "units/table".to_string()),
+            (3, "survey/parse".to_string())
+        ]
     );
 }

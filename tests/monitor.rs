@@ -31,7 +31,10 @@ fn gwdtime() -> Vec<PathBuf> {
 struct Noise(u64);
 impl Noise {
     fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     }
 }
@@ -55,7 +58,14 @@ fn synthetic(scenario: &Scenario) -> (RigLog, Vec<(f64, f64, RigState, bool)>) {
         files: vec!["synthetic".into()],
         ..RigLog::default()
     };
-    for c in [RigCurve::BitDepth, RigCurve::HoleDepth, RigCurve::HookLoad, RigCurve::Rpm, RigCurve::Torque, RigCurve::Flow] {
+    for c in [
+        RigCurve::BitDepth,
+        RigCurve::HoleDepth,
+        RigCurve::HookLoad,
+        RigCurve::Rpm,
+        RigCurve::Torque,
+        RigCurve::Flow,
+    ] {
         log.curves[c as usize] = Some(Vec::new());
         log.sources.push((c, c.name().into()));
     }
@@ -110,8 +120,25 @@ fn synthetic(scenario: &Scenario) -> (RigLog, Vec<(f64, f64, RigState, bool)>) {
                 };
                 log.time_s.push(t);
                 log.row_origin.push((0, log.time_s.len() as u32));
-                let values = [depth, 3000.0, hook, seg.3 / 60.0, torque, seg.4 * 1e-3 / 60.0];
-                for (c, v) in [RigCurve::BitDepth, RigCurve::HoleDepth, RigCurve::HookLoad, RigCurve::Rpm, RigCurve::Torque, RigCurve::Flow].iter().zip(values) {
+                let values = [
+                    depth,
+                    3000.0,
+                    hook,
+                    seg.3 / 60.0,
+                    torque,
+                    seg.4 * 1e-3 / 60.0,
+                ];
+                for (c, v) in [
+                    RigCurve::BitDepth,
+                    RigCurve::HoleDepth,
+                    RigCurve::HookLoad,
+                    RigCurve::Rpm,
+                    RigCurve::Torque,
+                    RigCurve::Flow,
+                ]
+                .iter()
+                .zip(values)
+                {
                     log.curves[*c as usize].as_mut().unwrap().push(v);
                 }
                 t += DT;
@@ -133,7 +160,13 @@ fn synthetic_log_gives_back_its_factors_and_state_intervals() {
         window_s: WINDOW,
         ..MonitorOptions::default()
     };
-    let m = monitor_log(&scenario, &log, options, &AtomicBool::new(false), &|_, _| {});
+    let m = monitor_log(
+        &scenario,
+        &log,
+        options,
+        &AtomicBool::new(false),
+        &|_, _| {},
+    );
     let mut intervals: Vec<_> = m.intervals.clone();
     intervals.extend(m.open_interval().cloned());
     // Detected intervals of the true segment's state and pumps flag that overlap it.
@@ -141,16 +174,28 @@ fn synthetic_log_gives_back_its_factors_and_state_intervals() {
     for (start, end, state, pumps) in &truth {
         let found = intervals
             .iter()
-            .filter(|i| i.state == *state && i.pumps_on == *pumps && i.end_s >= *start && i.start_s <= *end)
+            .filter(|i| {
+                i.state == *state && i.pumps_on == *pumps && i.end_s >= *start && i.start_s <= *end
+            })
             .fold(None, |acc: Option<(f64, f64)>, i| match acc {
                 None => Some((i.start_s, i.end_s)),
                 Some((a, b)) => Some((a.min(i.start_s), b.max(i.end_s))),
             });
         let (a, b) = found.unwrap_or_else(|| panic!("{state:?} at {start} s not found"));
-        assert!((a - start).abs() <= tolerance, "{state:?} starts at {a}, truth {start}");
-        assert!((b - end).abs() <= tolerance, "{state:?} ends at {b}, truth {end}");
+        assert!(
+            (a - start).abs() <= tolerance,
+            "{state:?} starts at {a}, truth {start}"
+        );
+        assert!(
+            (b - end).abs() <= tolerance,
+            "{state:?} ends at {b}, truth {end}"
+        );
     }
-    for op in [Operation::PickUp, Operation::SlackOff, Operation::OffBottomTorque] {
+    for op in [
+        Operation::PickUp,
+        Operation::SlackOff,
+        Operation::OffBottomTorque,
+    ] {
         let factors: Vec<f64> = m
             .readings
             .iter()
@@ -163,10 +208,21 @@ fn synthetic_log_gives_back_its_factors_and_state_intervals() {
         }
     }
     // The pump-off: rotating readings were circulating, the slack-offs were not.
-    assert!(m.readings.iter().filter(|r| r.raw.operation == Operation::OffBottomTorque).all(|r| r.raw.pumps_on));
-    assert!(m.readings.iter().filter(|r| r.raw.operation == Operation::SlackOff).all(|r| !r.raw.pumps_on));
+    assert!(m
+        .readings
+        .iter()
+        .filter(|r| r.raw.operation == Operation::OffBottomTorque)
+        .all(|r| r.raw.pumps_on));
+    assert!(m
+        .readings
+        .iter()
+        .filter(|r| r.raw.operation == Operation::SlackOff)
+        .all(|r| !r.raw.pumps_on));
     // The free-rotating weight matches the model: no alarm of that kind.
-    assert!(m.alarms.iter().all(|a| a.kind != hotadvisor::monitor::AlarmKind::FreeRotatingOffModel));
+    assert!(m
+        .alarms
+        .iter()
+        .all(|a| a.kind != hotadvisor::monitor::AlarmKind::FreeRotatingOffModel));
     assert!(!m.plan_updates.is_empty());
 }
 
@@ -176,29 +232,56 @@ fn synthetic_log_gives_back_its_factors_and_state_intervals() {
 fn volve_f4_readings_agree_with_the_trip_calibration() {
     let scenario = f4();
     let log = read_rig_log(&gwdtime()).unwrap();
-    let m = monitor_log(&scenario, &log, MonitorOptions::default(), &AtomicBool::new(false), &|_, _| {});
+    let m = monitor_log(
+        &scenario,
+        &log,
+        MonitorOptions::default(),
+        &AtomicBool::new(false),
+        &|_, _| {},
+    );
     let witsml = hotadvisor::witsml::read_log_files(&gwdtime()).unwrap();
-    let trips = hotadvisor::witsml::measured::trip_log(&witsml, TripOptions::with_block_weight(0.0)).unwrap();
-    let same_string: Vec<_> = trips.segmentation.segments.iter().filter(|s| (2..=6).contains(&s.span.number)).cloned().collect();
+    let trips =
+        hotadvisor::witsml::measured::trip_log(&witsml, TripOptions::with_block_weight(0.0))
+            .unwrap();
+    let same_string: Vec<_> = trips
+        .segmentation
+        .segments
+        .iter()
+        .filter(|s| (2..=6).contains(&s.span.number))
+        .cloned()
+        .collect();
     let options = HookLoadFitOptions {
         separate: false,
         block_weight_n: scenario.operation.block_weight_n,
         fit_block_weight: false,
-        efficiency: Efficiency::Fixed { trip_out: 1.0, trip_in: 1.0 },
+        efficiency: Efficiency::Fixed {
+            trip_out: 1.0,
+            trip_in: 1.0,
+        },
     };
     let cal = calibrate_trips(&scenario, &same_string, 20.0, &options).unwrap();
-    for (op, fit) in [(Operation::PickUp, cal.trip_out.unwrap()), (Operation::SlackOff, cal.trip_in.unwrap())] {
+    for (op, fit) in [
+        (Operation::PickUp, cal.trip_out.unwrap()),
+        (Operation::SlackOff, cal.trip_in.unwrap()),
+    ] {
         let mut factors: Vec<f64> = m
             .readings
             .iter()
             .filter(|r| r.raw.operation == op)
-            .filter(|r| same_string.iter().any(|s| r.raw.time_s >= s.span.start_s - 60.0 && r.raw.time_s <= s.span.end_s + 60.0))
+            .filter(|r| {
+                same_string.iter().any(|s| {
+                    r.raw.time_s >= s.span.start_s - 60.0 && r.raw.time_s <= s.span.end_s + 60.0
+                })
+            })
             .filter_map(|r| r.friction_factor)
             .collect();
         assert!(factors.len() >= 5, "{op:?}: {factors:?}");
         let median = hotadvisor::measured::bins::median(&mut factors);
         let calibrated = fit.params.mu_cased;
-        assert!((median - calibrated).abs() < 0.03, "{op:?}: readings {median:.3}, calibration {calibrated:.3}");
+        assert!(
+            (median - calibrated).abs() < 0.03,
+            "{op:?}: readings {median:.3}, calibration {calibrated:.3}"
+        );
     }
 }
 
@@ -211,18 +294,26 @@ fn resume_after_kill_gives_identical_readings() {
     let log = shared_data_dir().join("volve-witsml/f4");
     let run = |out: &std::path::Path, replay: bool| {
         let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_hotadvisor"));
-        cmd.arg("monitor").arg(&scenario).arg("--log").arg(&log).arg("--out").arg(out);
+        cmd.arg("monitor")
+            .arg(&scenario)
+            .arg("--log")
+            .arg(&log)
+            .arg("--out")
+            .arg(out);
         if replay {
             cmd.args(["--replay", "20000"]);
         }
-        cmd.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null());
+        cmd.stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null());
         cmd
     };
     let whole = tmp.path().join("whole");
     assert!(run(&whole, false).status().unwrap().success());
     let killed = tmp.path().join("killed");
     let mut child = run(&killed, true).spawn().unwrap();
-    let lines = |p: &std::path::Path| std::fs::read_to_string(p.join("readings.jsonl")).map_or(0, |t| t.lines().count());
+    let lines = |p: &std::path::Path| {
+        std::fs::read_to_string(p.join("readings.jsonl")).map_or(0, |t| t.lines().count())
+    };
     let started = std::time::Instant::now();
     while lines(&killed) < 10 && started.elapsed().as_secs() < 60 {
         std::thread::sleep(std::time::Duration::from_millis(20));
@@ -231,7 +322,10 @@ fn resume_after_kill_gives_identical_readings() {
     child.wait().unwrap();
     let partial = lines(&killed);
     let total = lines(&whole);
-    assert!(partial >= 10 && partial < total, "killed after {partial} of {total} lines");
+    assert!(
+        partial >= 10 && partial < total,
+        "killed after {partial} of {total} lines"
+    );
     assert!(run(&killed, false).status().unwrap().success());
     for name in ["readings.jsonl", "alarms.jsonl"] {
         assert_eq!(
@@ -248,17 +342,42 @@ fn missing_curves_make_states_unknown_and_bad_rows_are_refused() {
     let scenario = repo(F4).display().to_string();
     let mut csv = String::from("time,bit_depth_m,hole_depth_m,hook_load_kN,flow_L_min\n");
     for k in 0..40 {
-        csv.push_str(&format!("{},{},3000,{},0\n", 15 * k, 2000.0 - 0.3 * 15.0 * k as f64, 1400));
+        csv.push_str(&format!(
+            "{},{},3000,{},0\n",
+            15 * k,
+            2000.0 - 0.3 * 15.0 * k as f64,
+            1400
+        ));
     }
     let path = write_file(tmp.path(), "no-rpm.csv", &csv);
     let out = tmp.path().join("out");
-    let json = common::json_stdout(hotadvisor(tmp.path()).args(["monitor", &scenario, "--log"]).arg(&path).arg("--out").arg(&out).args(["--json", "-"]));
+    let json = common::json_stdout(
+        hotadvisor(tmp.path())
+            .args(["monitor", &scenario, "--log"])
+            .arg(&path)
+            .arg("--out")
+            .arg(&out)
+            .args(["--json", "-"]),
+    );
     let states = json["states"].as_array().unwrap();
     assert!(!states.is_empty());
-    assert!(states.iter().all(|s| s["state"] == "unknown" && s["missing"] == "rpm"), "{states:?}");
+    assert!(
+        states
+            .iter()
+            .all(|s| s["state"] == "unknown" && s["missing"] == "rpm"),
+        "{states:?}"
+    );
 
-    let back = write_file(tmp.path(), "back.csv", "time_s,bit_depth_m,hook_load_kN\n0,1000,800\n15,1001,800\n10,1002,800\n");
-    fails_with(tmp.path(), &["monitor", &scenario, "--log", back.to_str().unwrap()], &["back.csv, line 4", "goes back"]);
+    let back = write_file(
+        tmp.path(),
+        "back.csv",
+        "time_s,bit_depth_m,hook_load_kN\n0,1000,800\n15,1001,800\n10,1002,800\n",
+    );
+    fails_with(
+        tmp.path(),
+        &["monitor", &scenario, "--log", back.to_str().unwrap()],
+        &["back.csv, line 4", "goes back"],
+    );
 
     let dir = tmp.path().join("parts");
     std::fs::create_dir_all(&dir).unwrap();
@@ -270,12 +389,20 @@ fn missing_curves_make_states_unknown_and_bad_rows_are_refused() {
         }
         std::fs::write(dir.join(format!("part-{k}.xml")), text).unwrap();
     }
-    fails_with(tmp.path(), &["monitor", &scenario, "--log", dir.to_str().unwrap()], &["part-1.xml", "of well `OTHER-"]);
+    fails_with(
+        tmp.path(),
+        &["monitor", &scenario, "--log", dir.to_str().unwrap()],
+        &["part-1.xml", "of well `OTHER-"],
+    );
 }
 
 /// A free local port (bound, then released).
 fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
 }
 
 /// During a replay the served page's event stream pushes a changing live part, Chromium renders
@@ -307,8 +434,12 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
     }
     // A raw event-stream client: two events with different contents, then it hangs up.
     let mut stream = connect().unwrap();
-    stream.write_all(b"GET /events HTTP/1.1\r\nHost: x\r\n\r\n").unwrap();
-    stream.set_read_timeout(Some(std::time::Duration::from_secs(10))).unwrap();
+    stream
+        .write_all(b"GET /events HTTP/1.1\r\nHost: x\r\n\r\n")
+        .unwrap();
+    stream
+        .set_read_timeout(Some(std::time::Duration::from_secs(10)))
+        .unwrap();
     let mut text = String::new();
     let mut buf = [0u8; 65536];
     while text.matches("\n\ndata: ").count() < 2 {
@@ -318,7 +449,10 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
     }
     assert!(text.starts_with("HTTP/1.1 200") && text.contains("text/event-stream"));
     let events: Vec<&str> = text.split("\n\ndata: ").skip(1).collect();
-    assert_ne!(events[0], events[1], "the pushed live part changes as the replay goes on");
+    assert_ne!(
+        events[0], events[1],
+        "the pushed live part changes as the replay goes on"
+    );
     drop(stream);
     // The same port again: refused with exit 2.
     let second = std::process::Command::new(env!("CARGO_BIN_EXE_hotadvisor"))
@@ -332,13 +466,24 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
         .unwrap();
     let stderr = String::from_utf8_lossy(&second.stderr);
     assert_eq!(second.status.code(), Some(2), "{stderr}");
-    assert!(stderr.contains("--serve") && stderr.contains("cannot listen"), "{stderr}");
+    assert!(
+        stderr.contains("--serve") && stderr.contains("cannot listen"),
+        "{stderr}"
+    );
     // Chromium loads the page, and its script swaps in the pushed updates.
     let chromium = "/usr/bin/chromium";
     let browse = |extra: &[&str]| {
         let profile = tempfile::tempdir().unwrap();
         std::process::Command::new(chromium)
-            .args(["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking", "--hide-scrollbars", "--timeout=6000"])
+            .args([
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--no-first-run",
+                "--disable-background-networking",
+                "--hide-scrollbars",
+                "--timeout=6000",
+            ])
             .arg(format!("--user-data-dir={}", profile.path().display()))
             .args(extra)
             .arg(format!("http://{address}/"))
@@ -348,15 +493,29 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
     // Chromium renders the served page (the pushed updates are checked on the raw stream
     // above: headless Chromium's DOM dump is taken at the load event, before any event).
     let dom = String::from_utf8_lossy(&browse(&["--dump-dom"]).stdout).into_owned();
-    assert!(dom.contains("id=\"live\"") && dom.contains("Current state"), "{}", &dom[..dom.len().min(400)]);
+    assert!(
+        dom.contains("id=\"live\"") && dom.contains("Current state"),
+        "{}",
+        &dom[..dom.len().min(400)]
+    );
     let png = tmp.path().join("live.png");
-    browse(&["--window-size=1200,2600", &format!("--screenshot={}", png.display())]);
+    browse(&[
+        "--window-size=1200,2600",
+        &format!("--screenshot={}", png.display()),
+    ]);
     let shot = std::fs::read(&png).unwrap();
-    assert!(shot.starts_with(b"\x89PNG") && shot.len() > 20_000, "{} bytes", shot.len());
+    assert!(
+        shot.starts_with(b"\x89PNG") && shot.len() > 20_000,
+        "{} bytes",
+        shot.len()
+    );
     if let Ok(dir) = std::env::var("HOTADVISOR_SCREENSHOT_DIR") {
         std::fs::copy(&png, std::path::Path::new(&dir).join("monitor-live.png")).unwrap();
     }
-    assert!(child.try_wait().unwrap().is_none(), "the monitor stopped when a client left");
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "the monitor stopped when a client left"
+    );
     common::sigterm(&child);
     assert!(child.wait().unwrap().success());
     assert!(tmp.path().join("out/monitor.html").exists());
@@ -370,28 +529,63 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
 fn trips_made_with_another_string_are_skipped_by_default() {
     let tmp = tempfile::tempdir().unwrap();
     let scenario = f4();
-    let window = scenario.operation.string_in_hole_s.expect("the window is in the scenario");
-    assert_eq!(hotadvisor::witsml::format_iso8601(window.0), "2016-10-05T00:15:00Z");
-    assert_eq!(hotadvisor::witsml::format_iso8601(window.1), "2016-10-06T01:07:00Z");
+    let window = scenario
+        .operation
+        .string_in_hole_s
+        .expect("the window is in the scenario");
+    assert_eq!(
+        hotadvisor::witsml::format_iso8601(window.0),
+        "2016-10-05T00:15:00Z"
+    );
+    assert_eq!(
+        hotadvisor::witsml::format_iso8601(window.1),
+        "2016-10-06T01:07:00Z"
+    );
     let parts: Vec<String> = gwdtime().iter().map(|p| p.display().to_string()).collect();
     let run = |command: &[&str], extra: &[&str], out: &str| {
         let mut cmd = hotadvisor(tmp.path());
-        cmd.args(command).arg(repo(F4)).arg("--measured").args(&parts).args(extra);
+        cmd.args(command)
+            .arg(repo(F4))
+            .arg("--measured")
+            .args(&parts)
+            .args(extra);
         cmd.arg("--out").arg(tmp.path().join(out));
         String::from_utf8_lossy(&common::succeed(&mut cmd).stdout).into_owned()
     };
     for command in [&["calibrate", "friction-factor"][..], &["validate"][..]] {
         let text = run(command, &[], command[0]);
-        for trip in ["skipped trip 1 (trip_out): made with another string", "skipped trip 7 (trip_out): made with another string"] {
+        for trip in [
+            "skipped trip 1 (trip_out): made with another string",
+            "skipped trip 7 (trip_out): made with another string",
+        ] {
             assert!(text.contains(trip), "{command:?}: `{trip}` not in {text}");
         }
-        assert_eq!(text.matches("skipped trip").count(), 2, "{command:?}: {text}");
+        assert_eq!(
+            text.matches("skipped trip").count(),
+            2,
+            "{command:?}: {text}"
+        );
     }
-    let text = run(&["calibrate", "friction-factor"], &["--segments", "1,2"], "chosen");
+    let text = run(
+        &["calibrate", "friction-factor"],
+        &["--segments", "1,2"],
+        "chosen",
+    );
     assert!(!text.contains("skipped trip"), "{text}");
     let log = read_rig_log(&gwdtime()).unwrap();
-    let m = monitor_log(&scenario, &log, MonitorOptions::default(), &AtomicBool::new(false), &|_, _| {});
-    let outside: Vec<_> = m.readings.iter().filter(|r| r.raw.time_s < window.0 || r.raw.time_s > window.1).collect();
+    let m = monitor_log(
+        &scenario,
+        &log,
+        MonitorOptions::default(),
+        &AtomicBool::new(false),
+        &|_, _| {},
+    );
+    let outside: Vec<_> = m
+        .readings
+        .iter()
+        .filter(|r| r.raw.time_s < window.0 || r.raw.time_s > window.1)
+        .collect();
     assert!(!outside.is_empty());
-    assert!(outside.iter().all(|r| r.friction_factor.is_none() && r.reason.as_deref().unwrap_or("").contains("another string")));
+    assert!(outside.iter().all(|r| r.friction_factor.is_none()
+        && r.reason.as_deref().unwrap_or("").contains("another string")));
 }

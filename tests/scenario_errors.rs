@@ -137,6 +137,12 @@ fn empirical_scheme_without_a_slide_is_refused_with_the_reason() {
         .replacen("scheme = \"dr+dahl\"", "scheme = \"dr+empirical\"", 1);
     assert_mentions(
         &error_of(&text),
-        &["bad.toml", "operation.rop", "greater than zero", "dr+empirical", "commanded sliding direction"],
+        &[
+            "bad.toml",
+            "operation.rop",
+            "greater than zero",
+            "dr+empirical",
+            "commanded sliding direction",
+        ],
     );
 }

@@ -28,7 +28,11 @@ fn norm(a: V3) -> f64 {
 }
 
 fn combine(wa: f64, a: V3, wb: f64, b: V3) -> V3 {
-    [wa * a[0] + wb * b[0], wa * a[1] + wb * b[1], wa * a[2] + wb * b[2]]
+    [
+        wa * a[0] + wb * b[0],
+        wa * a[1] + wb * b[1],
+        wa * a[2] + wb * b[2],
+    ]
 }
 
 /// The exact minimum-curvature path of a list of stations: arcs between stations, straight
@@ -109,7 +113,12 @@ impl StringLine {
             .iter()
             .map(|s| {
                 let top = bottom - s.length_m;
-                let piece = (top, bottom, s.buoyed_weight_n_per_m(mud_density), s.contact_radius_m());
+                let piece = (
+                    top,
+                    bottom,
+                    s.buoyed_weight_n_per_m(mud_density),
+                    s.contact_radius_m(),
+                );
                 bottom = top;
                 piece
             })
@@ -145,7 +154,11 @@ fn integrate(
             .iter()
             .find(|p| p.0 <= mid && mid <= p.1)
             .unwrap();
-        let mu = if scenario.wellbore.is_cased_at(mid) { cased.mu } else { open.mu };
+        let mu = if scenario.wellbore.is_cased_at(mid) {
+            cased.mu
+        } else {
+            open.mu
+        };
         let mu_r = rotating.unwrap_or(mu);
         // y = (T, M) as functions of the MD s; returns d y / d(−s).
         let rate = |s: f64, t_n: f64| -> (f64, f64) {
@@ -179,7 +192,9 @@ fn continuous_loads(scenario: &Scenario, max_step_m: f64) -> OperationLoads {
     );
     let op = &scenario.operation;
     let block = op.block_weight_n;
-    let run = |bit_t: f64, sigma: f64, bit_m: f64| integrate(scenario, &path, &line, bit_t, sigma, bit_m, max_step_m);
+    let run = |bit_t: f64, sigma: f64, bit_m: f64| {
+        integrate(scenario, &path, &line, bit_t, sigma, bit_m, max_step_m)
+    };
     let off = run(0.0, 0.0, 0.0);
     let on = run(-op.wob_n, 0.0, op.bit_torque_n_m);
     OperationLoads {
@@ -222,7 +237,11 @@ fn rows(l: &OperationLoads) -> [(&'static str, f64); 7] {
 /// errors, in the order of [`rows`].
 fn errors_against_the_continuous_integration(scenario: &Scenario, h: f64) -> Vec<f64> {
     let mesh = scenario.mesh_with_element_length(h).unwrap();
-    let mesh_loads = scenario.operation_loads(&mesh, &scenario.element_mu(&mesh), &scenario.rotating_mu(&mesh));
+    let mesh_loads = scenario.operation_loads(
+        &mesh,
+        &scenario.element_mu(&mesh),
+        &scenario.rotating_mu(&mesh),
+    );
     let exact = continuous_loads(scenario, 0.02);
     let coarse = continuous_loads(scenario, 0.04);
     rows(&mesh_loads)
@@ -248,8 +267,15 @@ fn errors_against_the_continuous_integration(scenario: &Scenario, h: f64) -> Vec
 #[test]
 fn volve_f5_soft_string_matches_the_continuous_integration() {
     let scenario = Scenario::from_path(&common::repo("scenarios/volve-f5.toml")).unwrap();
-    for (error, what) in errors_against_the_continuous_integration(&scenario, 5.0).into_iter().zip(NAMES) {
-        assert!(error.abs() < 1e-3, "volve-f5: {what} {:+.3} % off the continuous answer", 100.0 * error);
+    for (error, what) in errors_against_the_continuous_integration(&scenario, 5.0)
+        .into_iter()
+        .zip(NAMES)
+    {
+        assert!(
+            error.abs() < 1e-3,
+            "volve-f5: {what} {:+.3} % off the continuous answer",
+            100.0 * error
+        );
     }
 }
 
@@ -260,13 +286,29 @@ fn volve_f5_soft_string_matches_the_continuous_integration() {
 #[test]
 fn reference_well_soft_string_matches_the_continuous_integration() {
     let scenario = common::well_xx1();
-    assert!(scenario.mesh().unwrap().element_arc_pieces.iter().all(|p| p.is_empty()));
+    assert!(scenario
+        .mesh()
+        .unwrap()
+        .element_arc_pieces
+        .iter()
+        .all(|p| p.is_empty()));
     let at_5 = errors_against_the_continuous_integration(&scenario, 5.0);
     let at_2_5 = errors_against_the_continuous_integration(&scenario, 2.5);
     for (i, what) in NAMES.into_iter().enumerate() {
-        let limit = if what.starts_with("torque") { 1.5e-3 } else { 1e-3 };
-        assert!(at_5[i].abs() < limit, "well-xx1: {what} {:+.3} % off the continuous answer", 100.0 * at_5[i]);
-        assert!(at_2_5[i].abs() < 0.6 * at_5[i].abs() + 2e-5, "well-xx1: {what} does not converge at first order");
+        let limit = if what.starts_with("torque") {
+            1.5e-3
+        } else {
+            1e-3
+        };
+        assert!(
+            at_5[i].abs() < limit,
+            "well-xx1: {what} {:+.3} % off the continuous answer",
+            100.0 * at_5[i]
+        );
+        assert!(
+            at_2_5[i].abs() < 0.6 * at_5[i].abs() + 2e-5,
+            "well-xx1: {what} does not converge at first order"
+        );
     }
 }
 
@@ -293,7 +335,12 @@ fn two_plane_dogleg_with_a_station_inside_an_element() {
     for h in [5.0, 2.5, 1.25] {
         let pipe = common::drill_pipe(length, None);
         let mesh = Mesh::build(&[pipe], length, &survey, h, 2e6, 7850.0).unwrap();
-        let state = solve(&mesh, &vec![mu; mesh.elements()], TripMode::Sliding { wob_n: -force }, None);
+        let state = solve(
+            &mesh,
+            &vec![mu; mesh.elements()],
+            TripMode::Sliding { wob_n: -force },
+            None,
+        );
         let top = state.node_tension_n[0];
         let error = top / closed - 1.0;
         let e = mesh.node_md_m.partition_point(|&m| m <= station_md) - 1;
@@ -301,8 +348,16 @@ fn two_plane_dogleg_with_a_station_inside_an_element() {
         let dogleg = |a: f64, b: f64| {
             let (p, q) = (survey.at(a), survey.at(b));
             hotadvisor::survey::dogleg_angle_rad(
-                &Station { md_m: a, inclination_rad: p.inclination_rad, azimuth_rad: p.azimuth_rad },
-                &Station { md_m: b, inclination_rad: q.inclination_rad, azimuth_rad: q.azimuth_rad },
+                &Station {
+                    md_m: a,
+                    inclination_rad: p.inclination_rad,
+                    azimuth_rad: p.azimuth_rad,
+                },
+                &Station {
+                    md_m: b,
+                    inclination_rad: q.inclination_rad,
+                    azimuth_rad: q.azimuth_rad,
+                },
             )
         };
         let (up, down) = (mesh.node_md_m[e], mesh.node_md_m[e + 1]);
@@ -315,12 +370,22 @@ fn two_plane_dogleg_with_a_station_inside_an_element() {
             ends.to_degrees(),
             pieces.to_degrees()
         );
-        assert!(ends < pieces * (1.0 - 1e-3), "the element should straddle a change of plane");
+        assert!(
+            ends < pieces * (1.0 - 1e-3),
+            "the element should straddle a change of plane"
+        );
         assert!((ratio - 1.0).abs() < 0.01, "h {h}: Fn / (T·Σβ) = {ratio}");
         // First order in h (the explicit element balance), and small at the default length.
-        assert!(error.abs() < 0.01 * h / 5.0, "h {h}: {:+.4} %", 100.0 * error);
+        assert!(
+            error.abs() < 0.01 * h / 5.0,
+            "h {h}: {:+.4} %",
+            100.0 * error
+        );
         if last_error.is_finite() {
-            assert!(error.abs() < 0.6 * last_error.abs(), "no convergence at h {h}");
+            assert!(
+                error.abs() < 0.6 * last_error.abs(),
+                "no convergence at h {h}"
+            );
         }
         last_error = error;
     }

@@ -83,7 +83,10 @@ fn zero_bending_stiffness_is_the_soft_string_to_round_off() {
             let a = solve(&soft_mesh, &mu, mode, None);
             let b = solve(&stiff_mesh, &mu, mode, None);
             assert_eq!(a.node_tension_n, b.node_tension_n, "{mode:?}");
-            assert_eq!(a.element_normal_force_n, b.element_normal_force_n, "{mode:?}");
+            assert_eq!(
+                a.element_normal_force_n, b.element_normal_force_n,
+                "{mode:?}"
+            );
         }
     }
 }
@@ -185,7 +188,10 @@ fn from_straight_to_straight_the_arc_costs_half_ei_kappa_squared() {
     let with_ramps = above - ramp_ends(above);
     let soft_top = soft(&mesh, mu, mode).node_tension_n[0];
     println!("closed form {closed} N, with the ramp-end forces {with_ramps} N, stiff {top} N, soft {soft_top} N");
-    assert!(((top - with_ramps) / with_ramps).abs() < 0.05, "{top} vs {with_ramps}");
+    assert!(
+        ((top - with_ramps) / with_ramps).abs() < 0.05,
+        "{top} vs {with_ramps}"
+    );
 }
 
 /// Test 3: a helix of radius r and pitch p under constant compression F, stations every p/40
@@ -209,7 +215,11 @@ fn a_helix_under_compression_has_the_helical_contact_force() {
     // Axis along east; z the axial coordinate, s = z·stretch.
     let tangent = |s: f64| {
         let z = s / stretch;
-        let t = [r * beta * (beta * z).cos(), 1.0, r * beta * (beta * z).sin()];
+        let t = [
+            r * beta * (beta * z).cos(),
+            1.0,
+            r * beta * (beta * z).sin(),
+        ];
         let n = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
         [t[0] / n, t[1] / n, t[2] / n]
     };
@@ -239,7 +249,8 @@ fn a_helix_under_compression_has_the_helical_contact_force() {
     let window = solution.curvature.node_window_m[mesh.node_md_m.len() / 2];
     let x = 0.5 * omega * window;
     let kappa_bar = kappa * x.sin() / x;
-    let expected = kappa * force - ei * kappa_bar * (tau * tau + kappa * kappa - kappa_bar * kappa_bar);
+    let expected =
+        kappa * force - ei * kappa_bar * (tau * tau + kappa * kappa - kappa_bar * kappa_bar);
     let model_v5 = kappa_bar * (force - ei * tau * tau);
     let mitchell = r * force * force / (4.0 * ei);
     // Mean over whole pitches in the middle, away from the clipped windows at the ends.
@@ -258,7 +269,10 @@ fn a_helix_under_compression_has_the_helical_contact_force() {
         (ei / force).sqrt()
     );
     assert!(((mean - expected) / expected).abs() < 0.01);
-    assert!(spread / mean < 0.02, "the contact force is uniform along the helix");
+    assert!(
+        spread / mean < 0.02,
+        "the contact force is uniform along the helix"
+    );
     assert!(((expected - mitchell) / mitchell).abs() < 0.025);
     assert!(((expected - model_v5) / model_v5).abs() < 0.05);
 }
@@ -291,7 +305,8 @@ fn a_sinusoidal_curvature_path_converges_at_second_order() {
             if !(40.0..=length - 40.0).contains(&md) {
                 continue;
             }
-            let change = (stiff_state.node_normal_force_n[j] - soft_state.node_normal_force_n[j]) / h;
+            let change =
+                (stiff_state.node_normal_force_n[j] - soft_state.node_normal_force_n[j]) / h;
             let k = kappa(md);
             let expected = -ei * (kappa_pp(md) + 0.5 * k.powi(3) - 0.5 * k_bit * k_bit * k);
             worst = worst.max((change - expected).abs() / (ei * ka * q * q));
@@ -315,7 +330,11 @@ fn a_curvature_step_under_tension_adds_delta_kappa_sqrt_ei_t() {
     let survey = Survey::new(vec![
         Station::from_degrees(0.0, 60.0, 0.0),
         Station::from_degrees(step_md, 60.0, 0.0),
-        Station::from_degrees(length, 60.0 + (build * (length - step_md)).to_degrees(), 0.0),
+        Station::from_degrees(
+            length,
+            60.0 + (build * (length - step_md)).to_degrees(),
+            0.0,
+        ),
     ])
     .unwrap();
     let pipe = drill_pipe(length, None);
@@ -359,7 +378,13 @@ fn an_unknown_static_model_is_refused_with_file_line_and_key() {
     let line = text.lines().count();
     let path = write_file(dir.path(), "bendy.toml", &text);
     let stderr = refused(dir.path(), &["static", path.to_str().unwrap()], 2);
-    for needle in ["bendy.toml", &format!(":{line}:"), "statics.model", "\"soft\" or \"stiff\"", "bendy"] {
+    for needle in [
+        "bendy.toml",
+        &format!(":{line}:"),
+        "statics.model",
+        "\"soft\" or \"stiff\"",
+        "bendy",
+    ] {
         assert!(stderr.contains(needle), "`{needle}` not in {stderr}");
     }
     let stderr = refused(
@@ -367,7 +392,10 @@ fn an_unknown_static_model_is_refused_with_file_line_and_key() {
         &["static", common::WELL_XX1_TOML, "--statics", "rigid"],
         2,
     );
-    assert!(stderr.contains("--statics") && stderr.contains("soft or stiff"), "{stderr}");
+    assert!(
+        stderr.contains("--statics") && stderr.contains("soft or stiff"),
+        "{stderr}"
+    );
 }
 
 #[test]
@@ -385,7 +413,12 @@ fn a_section_without_bending_stiffness_is_refused_for_the_stiff_string() {
     let line = text[..first_id + 1].lines().count() + 1;
     let path = write_file(dir.path(), "hollow.toml", &text);
     let stderr = refused(dir.path(), &["static", path.to_str().unwrap()], 2);
-    for needle in ["hollow.toml", &format!(":{line}:"), "string[0].id", "smaller than the outer diameter"] {
+    for needle in [
+        "hollow.toml",
+        &format!(":{line}:"),
+        "string[0].id",
+        "smaller than the outer diameter",
+    ] {
         assert!(stderr.contains(needle), "`{needle}` not in {stderr}");
     }
 }

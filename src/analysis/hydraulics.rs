@@ -48,19 +48,35 @@ pub enum HydraulicsError {
 /// The circuit of `scenario` (at its own bit depth) with `tool` in the HOT's place: each
 /// section from the bit up becomes the bit, the motor, the MWD, the tool or a pipe interval,
 /// and its annulus is split where the casing programme changes the hole.
-pub fn circulating_system(scenario: &Scenario, inputs: &HydraulicsInputs, tool: Option<&HotTool>) -> CirculatingSystem {
+pub fn circulating_system(
+    scenario: &Scenario,
+    inputs: &HydraulicsInputs,
+    tool: Option<&HotTool>,
+) -> CirculatingSystem {
     let bit_md_m = scenario.operation.bit_md_m;
     let mut pipe = Vec::new();
     let mut annulus = Vec::new();
     let (mut motor, mut mwd, mut tools) = (None, None, Vec::new());
-    let mut bit_span = MdSpan { md_from_m: bit_md_m, md_to_m: bit_md_m };
+    let mut bit_span = MdSpan {
+        md_from_m: bit_md_m,
+        md_to_m: bit_md_m,
+    };
     let mut bottom = bit_md_m;
     for section in &scenario.sections {
-        let span = MdSpan { md_from_m: (bottom - section.length_m).max(0.0), md_to_m: bottom };
+        let span = MdSpan {
+            md_from_m: (bottom - section.length_m).max(0.0),
+            md_to_m: bottom,
+        };
         bottom = span.md_from_m;
         let as_pipe = |pipe: &mut Vec<Interval>| {
             if section.inner_diameter_m > 0.0 {
-                pipe.push(Interval { name: section.name.clone(), span, conduit: Conduit::Pipe { inner_diameter_m: section.inner_diameter_m } });
+                pipe.push(Interval {
+                    name: section.name.clone(),
+                    span,
+                    conduit: Conduit::Pipe {
+                        inner_diameter_m: section.inner_diameter_m,
+                    },
+                });
             }
         };
         match section.kind {
@@ -74,7 +90,10 @@ pub fn circulating_system(scenario: &Scenario, inputs: &HydraulicsInputs, tool: 
                 _ => as_pipe(&mut pipe),
             },
             SectionKind::Hot => match tool {
-                Some(t) => tools.push(Placed { span, item: t.clone() }),
+                Some(t) => tools.push(Placed {
+                    span,
+                    item: t.clone(),
+                }),
                 None => as_pipe(&mut pipe),
             },
             _ => as_pipe(&mut pipe),
@@ -82,14 +101,27 @@ pub fn circulating_system(scenario: &Scenario, inputs: &HydraulicsInputs, tool: 
         // **Decision**: no annulus across the bit (the mud returns through its junk slots) nor
         // where a section fills the hole.
         if section.kind != SectionKind::Bit {
-            annulus.extend(annulus_of(scenario, &section.name, section.outer_diameter_m, span));
+            annulus.extend(annulus_of(
+                scenario,
+                &section.name,
+                section.outer_diameter_m,
+                span,
+            ));
         }
     }
     // **Decision**: an MWD datum without an `mwd` section sits at the top of the motor (or the
     // bit): its drop counts, its place only orders the budget.
     if let (None, Some(d)) = (&mwd, inputs.mwd) {
-        let at = motor.as_ref().map_or(bit_span.md_from_m, |m: &Placed<_>| m.span.md_from_m);
-        mwd = Some(Placed { span: MdSpan { md_from_m: at, md_to_m: at }, item: d });
+        let at = motor
+            .as_ref()
+            .map_or(bit_span.md_from_m, |m: &Placed<_>| m.span.md_from_m);
+        mwd = Some(Placed {
+            span: MdSpan {
+                md_from_m: at,
+                md_to_m: at,
+            },
+            item: d,
+        });
     }
     pipe.reverse();
     CirculatingSystem {
@@ -100,7 +132,10 @@ pub fn circulating_system(scenario: &Scenario, inputs: &HydraulicsInputs, tool: 
         motor,
         mwd,
         tools,
-        bit: Placed { span: bit_span, item: inputs.bit },
+        bit: Placed {
+            span: bit_span,
+            item: inputs.bit,
+        },
         annulus,
         bit_tvd_m: scenario.survey.at(bit_md_m).tvd_m,
     }
@@ -124,11 +159,21 @@ fn annulus_of(scenario: &Scenario, name: &str, od_m: f64, span: MdSpan) -> Vec<I
         .filter(|w| wellbore.hole_diameter_at(0.5 * (w[0] + w[1])) > od_m)
         .map(|w| {
             let mid = 0.5 * (w[0] + w[1]);
-            let where_ = if wellbore.is_cased_at(mid) { "annulus, cased" } else { "annulus, open hole" };
+            let where_ = if wellbore.is_cased_at(mid) {
+                "annulus, cased"
+            } else {
+                "annulus, open hole"
+            };
             Interval {
                 name: format!("{name} ({where_})"),
-                span: MdSpan { md_from_m: w[0], md_to_m: w[1] },
-                conduit: Conduit::Annulus { hole_diameter_m: wellbore.hole_diameter_at(mid), pipe_outer_diameter_m: od_m },
+                span: MdSpan {
+                    md_from_m: w[0],
+                    md_to_m: w[1],
+                },
+                conduit: Conduit::Annulus {
+                    hole_diameter_m: wellbore.hole_diameter_at(mid),
+                    pipe_outer_diameter_m: od_m,
+                },
             }
         })
         .collect()
@@ -136,13 +181,26 @@ fn annulus_of(scenario: &Scenario, name: &str, od_m: f64, span: MdSpan) -> Vec<I
 
 /// The catalogue tool named `name`, or the first entry when `name` is `None` (`None` for an
 /// empty catalogue).
-pub fn catalogue_tool<'a>(inputs: &'a HydraulicsInputs, name: Option<&str>) -> Result<Option<&'a HotTool>, HydraulicsError> {
+pub fn catalogue_tool<'a>(
+    inputs: &'a HydraulicsInputs,
+    name: Option<&str>,
+) -> Result<Option<&'a HotTool>, HydraulicsError> {
     match name {
         None => Ok(inputs.tools.first()),
-        Some(name) => inputs.tools.iter().find(|t| t.name == name).map(Some).ok_or_else(|| HydraulicsError::UnknownTool {
-            name: name.to_string(),
-            known: inputs.tools.iter().map(|t| format!("`{}`", t.name)).collect::<Vec<_>>().join(", "),
-        }),
+        Some(name) => inputs
+            .tools
+            .iter()
+            .find(|t| t.name == name)
+            .map(Some)
+            .ok_or_else(|| HydraulicsError::UnknownTool {
+                name: name.to_string(),
+                known: inputs
+                    .tools
+                    .iter()
+                    .map(|t| format!("`{}`", t.name))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            }),
     }
 }
 
@@ -170,14 +228,35 @@ impl HydraulicsAnalysis {
     /// The hydraulics of `scenario` (at its bit depth) at `flow_rate_m3_s` with the catalogue
     /// tool `tool` (default the first). A flow outside the motor's or a tool's range and an
     /// empty window are errors.
-    pub fn compute(scenario: &Scenario, flow_rate_m3_s: f64, tool: Option<&str>) -> Result<HydraulicsAnalysis, HydraulicsError> {
-        let inputs = scenario.hydraulics.as_ref().ok_or(HydraulicsError::NoInputs)?;
+    pub fn compute(
+        scenario: &Scenario,
+        flow_rate_m3_s: f64,
+        tool: Option<&str>,
+    ) -> Result<HydraulicsAnalysis, HydraulicsError> {
+        let inputs = scenario
+            .hydraulics
+            .as_ref()
+            .ok_or(HydraulicsError::NoInputs)?;
         let system = circulating_system(scenario, inputs, catalogue_tool(inputs, tool)?);
-        let ranges = system.motor.iter().map(|m| ("motor".to_string(), m.item.flow_range_m3_s))
-            .chain(system.tools.iter().map(|t| (format!("tool `{}`", t.item.name), t.item.flow_range_m3_s)));
+        let ranges = system
+            .motor
+            .iter()
+            .map(|m| ("motor".to_string(), m.item.flow_range_m3_s))
+            .chain(
+                system
+                    .tools
+                    .iter()
+                    .map(|t| (format!("tool `{}`", t.item.name), t.item.flow_range_m3_s)),
+            );
         for (what, (lo, hi)) in ranges {
             if flow_rate_m3_s < lo || flow_rate_m3_s > hi {
-                return Err(HydraulicsError::FlowOutsideRange { flow_m3_s: flow_rate_m3_s, flow_gpm: flow_rate_m3_s / crate::units::US_GALLON_M3 * 60.0, what, lo, hi });
+                return Err(HydraulicsError::FlowOutsideRange {
+                    flow_m3_s: flow_rate_m3_s,
+                    flow_gpm: flow_rate_m3_s / crate::units::US_GALLON_M3 * 60.0,
+                    what,
+                    lo,
+                    hi,
+                });
             }
         }
         let limits = inputs.limits;
@@ -189,14 +268,24 @@ impl HydraulicsAnalysis {
             .map(|i| lo + (hi - lo) * i as f64 / (CURVE_POINTS - 1) as f64)
             .map(|q| system.budget(q).map(|b| (q, b.spp_pa)))
             .collect::<Result<_, _>>()?;
-        Ok(HydraulicsAnalysis { system, budget, constraints, window, spp_curve, limits })
+        Ok(HydraulicsAnalysis {
+            system,
+            budget,
+            constraints,
+            window,
+            spp_curve,
+            limits,
+        })
     }
 }
 
 /// The flow span of the chart: half the window's bottom to 1.3 × its top (and the flow), kept
 /// within every tool curve (never extrapolated).
 fn chart_span(system: &CirculatingSystem, window: &OperatingWindow, flow: f64) -> (f64, f64) {
-    let (mut lo, mut hi) = (0.5 * window.q_min_m3_s.min(flow), 1.3 * window.q_max_m3_s.max(flow));
+    let (mut lo, mut hi) = (
+        0.5 * window.q_min_m3_s.min(flow),
+        1.3 * window.q_max_m3_s.max(flow),
+    );
     for tool in &system.tools {
         if let crate::hydraulics::ToolModel::Curve { rows, .. } = &tool.item.model {
             lo = lo.max(rows[0].flow_rate_m3_s);
@@ -227,8 +316,15 @@ pub fn tool_windows(scenario: &Scenario) -> Result<Option<Vec<ToolWindow>>, Hydr
     let mut out = Vec::new();
     let mut last_error = None;
     for (tool_index, tool) in inputs.tools.iter().enumerate() {
-        match operating_window(&circulating_system(scenario, inputs, Some(tool)), &inputs.limits) {
-            Ok(window) => out.push(ToolWindow { tool_index, tool: tool.clone(), window }),
+        match operating_window(
+            &circulating_system(scenario, inputs, Some(tool)),
+            &inputs.limits,
+        ) {
+            Ok(window) => out.push(ToolWindow {
+                tool_index,
+                tool: tool.clone(),
+                window,
+            }),
             Err(e) => last_error = Some(e),
         }
     }
@@ -242,7 +338,9 @@ pub fn tool_windows(scenario: &Scenario) -> Result<Option<Vec<ToolWindow>>, Hydr
 /// plan, MODEL.md Section 14: the constraints hold at every depth); a tool whose windows do not
 /// overlap is left out.
 pub fn common_windows(per_depth: &[Vec<ToolWindow>]) -> Vec<ToolWindow> {
-    let Some(first) = per_depth.first() else { return Vec::new() };
+    let Some(first) = per_depth.first() else {
+        return Vec::new();
+    };
     first
         .iter()
         .filter_map(|w| {
@@ -251,11 +349,19 @@ pub fn common_windows(per_depth: &[Vec<ToolWindow>]) -> Vec<ToolWindow> {
                 let other = depth.iter().find(|o| o.tool_index == w.tool_index)?;
                 if other.window.q_min_m3_s > common.window.q_min_m3_s {
                     common.window.q_min_m3_s = other.window.q_min_m3_s;
-                    common.window.binding.q_min.clone_from(&other.window.binding.q_min);
+                    common
+                        .window
+                        .binding
+                        .q_min
+                        .clone_from(&other.window.binding.q_min);
                 }
                 if other.window.q_max_m3_s < common.window.q_max_m3_s {
                     common.window.q_max_m3_s = other.window.q_max_m3_s;
-                    common.window.binding.q_max.clone_from(&other.window.binding.q_max);
+                    common
+                        .window
+                        .binding
+                        .q_max
+                        .clone_from(&other.window.binding.q_max);
                 }
             }
             (common.window.q_min_m3_s <= common.window.q_max_m3_s).then_some(common)
@@ -265,7 +371,12 @@ pub fn common_windows(per_depth: &[Vec<ToolWindow>]) -> Vec<ToolWindow> {
 
 /// The hydraulics of a recommendation: the HOT at `placement_m` from the bit (the string
 /// rebuilt as the mesh is), at `flow_rate_m3_s` with the catalogue tool `tool`.
-pub fn at_placement(scenario: &Scenario, placement_m: f64, flow_rate_m3_s: f64, tool: &str) -> Result<HydraulicsAnalysis, HydraulicsError> {
+pub fn at_placement(
+    scenario: &Scenario,
+    placement_m: f64,
+    flow_rate_m3_s: f64,
+    tool: &str,
+) -> Result<HydraulicsAnalysis, HydraulicsError> {
     let mut at = scenario.clone();
     if let Ok(sections) = crate::string::place_hot(&scenario.sections, placement_m) {
         at.sections = sections;

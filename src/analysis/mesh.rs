@@ -71,16 +71,31 @@ impl Scenario {
     pub fn field_factor(&self, cased: bool) -> FieldFactor {
         let w = &self.wellbore;
         let (interval, key, given, value) = if cased {
-            ("cased", "wellbore.friction_factor_cased", w.friction_factor_cased_given, w.friction_factor_cased)
+            (
+                "cased",
+                "wellbore.friction_factor_cased",
+                w.friction_factor_cased_given,
+                w.friction_factor_cased,
+            )
         } else {
-            ("open hole", "wellbore.friction_factor_open_hole", w.friction_factor_open_hole_given, w.friction_factor_open_hole)
+            (
+                "open hole",
+                "wellbore.friction_factor_open_hole",
+                w.friction_factor_open_hole_given,
+                w.friction_factor_open_hole,
+            )
         };
         let (mu, source) = match (given, self.friction.scheme) {
             (true, _) => (value, FactorSource::ScenarioKey),
             (false, FrictionScheme::Coulomb) => (self.friction.coulomb_mu, FactorSource::CoulombMu),
             (false, _) => (self.sliding_mu(), FactorSource::DrAtSlidingVelocity),
         };
-        FieldFactor { interval, mu, source, key }
+        FieldFactor {
+            interval,
+            mu,
+            source,
+            key,
+        }
     }
 
     /// The factors of both intervals, cased first (for reports).
@@ -92,7 +107,11 @@ impl Scenario {
     pub fn field_factor_line(&self) -> String {
         let vs = self.sliding_velocity_m_per_s();
         let [cased, open] = self.field_factors();
-        format!("friction factors: {}; {}", cased.describe(vs), open.describe(vs))
+        format!(
+            "friction factors: {}; {}",
+            cased.describe(vs),
+            open.describe(vs)
+        )
     }
 
     /// Friction coefficient per element for every static operation and the state the

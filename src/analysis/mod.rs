@@ -31,8 +31,8 @@ pub use buckling::{
     check, limits, placement_buckling, slack_off_state, sliding_state_with_buckling,
     ScenarioBuckling,
 };
-pub use hydraulics::{HydraulicsAnalysis, HydraulicsError};
 pub use evaluate::{evaluate, model_at, with_origin, EvaluationError, HotSetting};
+pub use hydraulics::{HydraulicsAnalysis, HydraulicsError};
 pub use mesh::{BitDepthOutOfRange, FactorSource, FieldFactor};
 pub use modes::{axial_chain, resonance_rule};
 pub use run_metrics::RunMetrics;

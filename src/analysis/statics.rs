@@ -206,7 +206,11 @@ impl StaticAnalysis {
         let stiff = self.normal_force_per_metre(&self.sliding);
         let base = soft.normal_force_per_metre(&soft.sliding);
         (0..stiff.len())
-            .max_by(|&a, &b| (stiff[a] - base[a]).abs().total_cmp(&(stiff[b] - base[b]).abs()))
+            .max_by(|&a, &b| {
+                (stiff[a] - base[a])
+                    .abs()
+                    .total_cmp(&(stiff[b] - base[b]).abs())
+            })
             .map(|j| (self.mesh.node_md_m[j], base[j], stiff[j]))
     }
 

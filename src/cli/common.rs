@@ -144,7 +144,8 @@ impl ReportTargets {
     /// Checks the report folder `dir` (`--out DIR`) and `json` (`--json`) against `inputs`.
     pub fn check(inputs: &[&Path], dir: PathBuf, json: &Option<String>) -> Result<ReportTargets> {
         let mut plan = OutputPlan::new();
-        plan.read_all(inputs.iter().copied()).folder("--out DIR", &dir);
+        plan.read_all(inputs.iter().copied())
+            .folder("--out DIR", &dir);
         if let Some(target) = json.as_deref().filter(|t| *t != "-") {
             plan.file("--json", Path::new(target));
         }

@@ -39,7 +39,16 @@ pub fn run(args: HydraulicsArgs) -> Result<()> {
         Some(text) => Some(
             parse_quantity(text, Dimension::FlowRate, UnitSystem::Si)
                 .map_err(|e| usage("--flow", e))
-                .and_then(|q| if q > 0.0 { Ok(q) } else { Err(usage("--flow", format!("the flow rate must be positive, found {text}"))) })?,
+                .and_then(|q| {
+                    if q > 0.0 {
+                        Ok(q)
+                    } else {
+                        Err(usage(
+                            "--flow",
+                            format!("the flow rate must be positive, found {text}"),
+                        ))
+                    }
+                })?,
         ),
         None => None,
     };
@@ -48,25 +57,57 @@ pub fn run(args: HydraulicsArgs) -> Result<()> {
     let scenario = match &args.bit_depth {
         None => scenario,
         Some(text) => {
-            let md = parse_quantity(text, Dimension::Length, UnitSystem::Si).map_err(|e| usage("--bit-depth", e))?;
-            scenario.at_bit_depth(md).ok_or_else(|| usage("--bit-depth", format!("at {md} m the top section would vanish: give a depth the string reaches")))?
+            let md = parse_quantity(text, Dimension::Length, UnitSystem::Si)
+                .map_err(|e| usage("--bit-depth", e))?;
+            scenario.at_bit_depth(md).ok_or_else(|| {
+                usage(
+                    "--bit-depth",
+                    format!(
+                        "at {md} m the top section would vanish: give a depth the string reaches"
+                    ),
+                )
+            })?
         }
     };
     let Some(flow) = flow_flag.or(scenario.operation.flow_rate_m3_per_s) else {
-        return Err(usage("--flow", "give the flow rate (or operation.flow_rate in the scenario)"));
+        return Err(usage(
+            "--flow",
+            "give the flow rate (or operation.flow_rate in the scenario)",
+        ));
     };
     let targets = args.output.targets(&scenario, &[])?;
-    let analysis = HydraulicsAnalysis::compute(&scenario, flow, args.tool.as_deref()).map_err(|e| fix_for(e, &args, flow_flag.is_some()))?;
+    let analysis = HydraulicsAnalysis::compute(&scenario, flow, args.tool.as_deref())
+        .map_err(|e| fix_for(e, &args, flow_flag.is_some()))?;
     let console = args.output.console();
-    console.line(format!("Hydraulics: {} (bit at {:.1} m MD, {:.1} m TVD)", scenario.name, scenario.operation.bit_md_m, analysis.system.bit_tvd_m));
-    console.line(text_table(&["quantity", "value"], &page::summary_rows(&analysis)));
-    console.line(text_table(&page::BUDGET_HEADERS, &page::budget_rows(&analysis)));
-    console.line(text_table(&page::CONSTRAINT_HEADERS, &page::constraint_rows(&analysis.constraints)));
+    console.line(format!(
+        "Hydraulics: {} (bit at {:.1} m MD, {:.1} m TVD)",
+        scenario.name, scenario.operation.bit_md_m, analysis.system.bit_tvd_m
+    ));
+    console.line(text_table(
+        &["quantity", "value"],
+        &page::summary_rows(&analysis),
+    ));
+    console.line(text_table(
+        &page::BUDGET_HEADERS,
+        &page::budget_rows(&analysis),
+    ));
+    console.line(text_table(
+        &page::CONSTRAINT_HEADERS,
+        &page::constraint_rows(&analysis.constraints),
+    ));
     for c in analysis.constraints.iter().filter(|c| !c.ok) {
-        console.warn(format!("constraint `{}` is violated at this flow (margin {:.4e} {})", c.name, c.margin, c.unit));
+        console.warn(format!(
+            "constraint `{}` is violated at this flow (margin {:.4e} {})",
+            c.name, c.margin, c.unit
+        ));
     }
     let page = page::hydraulics_page(&scenario, &analysis)?;
-    targets.commit(&page.files, " (hydraulics.html, spp-flow.svg, hydraulics.json)", &console, || page.json)?;
+    targets.commit(
+        &page.files,
+        " (hydraulics.html, spp-flow.svg, hydraulics.json)",
+        &console,
+        || page.json,
+    )?;
     Ok(())
 }
 
@@ -74,8 +115,14 @@ pub fn run(args: HydraulicsArgs) -> Result<()> {
 fn fix_for(e: HydraulicsError, args: &HydraulicsArgs, flow_from_flag: bool) -> anyhow::Error {
     match e {
         HydraulicsError::UnknownTool { .. } => usage("--tool", e),
-        HydraulicsError::FlowOutsideRange { .. } | HydraulicsError::Tool(_) if flow_from_flag => usage("--flow", e),
-        HydraulicsError::FlowOutsideRange { .. } | HydraulicsError::Tool(_) => common::exit_2(key_error(&args.scenario, "operation.flow_rate", e.to_string())),
-        HydraulicsError::NoInputs | HydraulicsError::Window(_) => common::exit_2(format!("{}: {e}", args.scenario.display())),
+        HydraulicsError::FlowOutsideRange { .. } | HydraulicsError::Tool(_) if flow_from_flag => {
+            usage("--flow", e)
+        }
+        HydraulicsError::FlowOutsideRange { .. } | HydraulicsError::Tool(_) => common::exit_2(
+            key_error(&args.scenario, "operation.flow_rate", e.to_string()),
+        ),
+        HydraulicsError::NoInputs | HydraulicsError::Window(_) => {
+            common::exit_2(format!("{}: {e}", args.scenario.display()))
+        }
     }
 }

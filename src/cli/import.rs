@@ -5,10 +5,10 @@ use super::common::Exit;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use hotadvisor::scenario::Scenario;
+use hotadvisor::survey::{Station, Survey, SurveyError};
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 use hotadvisor::witsml::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
 use hotadvisor::witsml::{parse_iso8601_s, read_well_dir};
-use hotadvisor::survey::{Station, Survey, SurveyError};
 use hotadvisor::witsml::{Trajectory, WitsmlError};
 use std::path::PathBuf;
 
@@ -180,7 +180,11 @@ fn check_survey(trajectory: &Trajectory) -> Result<(), WitsmlError> {
     let Err(e) = Survey::new(stations) else {
         return Ok(());
     };
-    let k = e.location().station.unwrap_or(0).min(trajectory.stations.len() - 1);
+    let k = e
+        .location()
+        .station
+        .unwrap_or(0)
+        .min(trajectory.stations.len() - 1);
     let here = &trajectory.stations[k];
     let md = here.md_m;
     let before = || trajectory.stations[k.saturating_sub(1)].place.describe();

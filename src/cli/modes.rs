@@ -88,11 +88,6 @@ pub fn run(args: ModesArgs) -> Result<()> {
         &modes_page::mode_rows(&table),
     ));
     let page = modes_page::modes_page(&scenario, &table)?;
-    targets.commit(
-        &page.files,
-        "modes.svg, modes.json",
-        &console,
-        || page.json,
-    )?;
+    targets.commit(&page.files, "modes.svg, modes.json", &console, || page.json)?;
     Ok(())
 }

@@ -70,13 +70,19 @@ struct Journals {
 
 impl Journals {
     fn open(dir: &Path, console: &Console) -> Result<Journals> {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| anyhow::anyhow!("cannot create the report folder {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir).map_err(|e| {
+            anyhow::anyhow!("cannot create the report folder {}: {e}", dir.display())
+        })?;
         let (readings, r) = JsonlFile::open(&dir.join("readings.jsonl"))?;
         let (alarms, a) = JsonlFile::open(&dir.join("alarms.jsonl"))?;
-        for (name, torn) in [("readings.jsonl", r.torn_bytes), ("alarms.jsonl", a.torn_bytes)] {
+        for (name, torn) in [
+            ("readings.jsonl", r.torn_bytes),
+            ("alarms.jsonl", a.torn_bytes),
+        ] {
             if torn > 0 {
-                console.warn(format!("{name}: a torn last line ({torn} bytes) was cut off; it is written again"));
+                console.warn(format!(
+                    "{name}: a torn last line ({torn} bytes) was cut off; it is written again"
+                ));
             }
         }
         if !r.lines.is_empty() {
@@ -126,17 +132,29 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     let scenario = common::load_scenario(&args.scenario)?;
     if let Some(speed) = args.replay {
         if !(speed.is_finite() && speed > 0.0) {
-            return Err(common::usage("--replay", format!("expected a speed > 0 (log seconds per second), found {speed}")));
+            return Err(common::usage(
+                "--replay",
+                format!("expected a speed > 0 (log seconds per second), found {speed}"),
+            ));
         }
         if args.follow {
-            return Err(common::usage("--replay", "plays a finished log; it is not used with --follow"));
+            return Err(common::usage(
+                "--replay",
+                "plays a finished log; it is not used with --follow",
+            ));
         }
     }
     if !(args.window.is_finite() && args.window > 0.0) {
-        return Err(common::usage("--window", format!("expected a window > 0 s, found {}", args.window)));
+        return Err(common::usage(
+            "--window",
+            format!("expected a window > 0 s, found {}", args.window),
+        ));
     }
     if !(args.poll.is_finite() && (0.01..=60.0).contains(&args.poll)) {
-        return Err(common::usage("--poll", format!("expected 0.01 to 60 s, found {}", args.poll)));
+        return Err(common::usage(
+            "--poll",
+            format!("expected 0.01 to 60 s, found {}", args.poll),
+        ));
     }
     let options = MonitorOptions {
         window_s: args.window,
@@ -154,7 +172,10 @@ pub fn run(args: MonitorArgs) -> Result<()> {
             let server = LiveServer::bind(address).map_err(|e| {
                 common::usage("--serve", format!("cannot listen on `{address}`: {e}"))
             })?;
-            console.line(format!("serving the live page at http://{}/", server.address));
+            console.line(format!(
+                "serving the live page at http://{}/",
+                server.address
+            ));
             Some(server)
         }
         None => None,
@@ -171,7 +192,15 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     } else {
         m.push(&log, 0..log.len());
         if args.follow {
-            follow(&mut m, &args.log, args.poll, &mut journals, stop, &console, &mut live)?;
+            follow(
+                &mut m,
+                &args.log,
+                args.poll,
+                &mut journals,
+                stop,
+                &console,
+                &mut live,
+            )?;
         } else {
             m.advance(true, stop);
             write_checked(&mut journals, &m)?;
@@ -190,9 +219,17 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     }
     summary(&console, &m, start.elapsed().as_secs_f64());
     let page = hotadvisor::pages::monitor::monitor_page(&scenario, &m);
-    targets.commit(&page.files, " (monitor.html, monitor.json, readings.jsonl, alarms.jsonl)", &console, || page.json)?;
+    targets.commit(
+        &page.files,
+        " (monitor.html, monitor.json, readings.jsonl, alarms.jsonl)",
+        &console,
+        || page.json,
+    )?;
     if stop.load(Ordering::Relaxed) && !args.follow && live.is_none() {
-        return Err(Exit::interrupted(format!("the readings so far are in {}", dir.display())));
+        return Err(Exit::interrupted(format!(
+            "the readings so far are in {}",
+            dir.display()
+        )));
     }
     Ok(())
 }
@@ -200,24 +237,42 @@ pub fn run(args: MonitorArgs) -> Result<()> {
 /// Checks what the files already hold against this run, then appends the rest.
 fn write_checked(journals: &mut Journals, m: &Monitor) -> Result<()> {
     let n = journals.existing_readings.len().min(m.readings.len());
-    let produced: Vec<String> = m.readings[..n].iter().map(|r| reading_json(r).to_string()).collect();
+    let produced: Vec<String> = m.readings[..n]
+        .iter()
+        .map(|r| reading_json(r).to_string())
+        .collect();
     check_existing(&journals.existing_readings, &produced, "readings.jsonl")?;
     let n = journals.existing_alarms.len().min(m.alarms.len());
-    let produced: Vec<String> = m.alarms[..n].iter().map(|a| alarm_json(a).to_string()).collect();
+    let produced: Vec<String> = m.alarms[..n]
+        .iter()
+        .map(|a| alarm_json(a).to_string())
+        .collect();
     check_existing(&journals.existing_alarms, &produced, "alarms.jsonl")?;
     journals.write(m)
 }
 
 fn report_curves(console: &Console, log: &RigLog) {
-    let found: Vec<String> = log.sources.iter().map(|(c, n)| format!("{} ← {n}", c.name())).collect();
-    console.line(format!("{}: {} rows; curves {}", log.source(), log.len(), found.join(", ")));
+    let found: Vec<String> = log
+        .sources
+        .iter()
+        .map(|(c, n)| format!("{} ← {n}", c.name()))
+        .collect();
+    console.line(format!(
+        "{}: {} rows; curves {}",
+        log.source(),
+        log.len(),
+        found.join(", ")
+    ));
     let missing: Vec<&str> = hotadvisor::measured::rig_log::RigCurve::ALL
         .iter()
         .filter(|c| log.curve(**c).is_none())
         .map(|c| c.name())
         .collect();
     if !missing.is_empty() {
-        console.warn(format!("missing curve(s): {}; states that need them are reported as unknown", missing.join(", ")));
+        console.warn(format!(
+            "missing curve(s): {}; states that need them are reported as unknown",
+            missing.join(", ")
+        ));
     }
 }
 
@@ -233,7 +288,11 @@ fn summary(console: &Console, m: &Monitor, wall_s: f64) {
     ));
     for op in hotadvisor::monitor::TREND_OPERATIONS {
         if let Some(mu) = m.trend.smoothed(op) {
-            console.line(format!("  {} friction factor (smoothed, latest): {mu:.3} from {} readings", op.name(), m.trend.points(op).len()));
+            console.line(format!(
+                "  {} friction factor (smoothed, latest): {mu:.3} from {} readings",
+                op.name(),
+                m.trend.points(op).len()
+            ));
         }
     }
     if let Some(p) = m.plan_updates.last() {
@@ -310,7 +369,9 @@ fn follow(
             if let Some(server) = live.as_mut() {
                 server.tick(m, false);
             }
-            std::thread::sleep(Duration::from_millis(100).min(wake.saturating_duration_since(Instant::now())));
+            std::thread::sleep(
+                Duration::from_millis(100).min(wake.saturating_duration_since(Instant::now())),
+            );
         }
         let now = signature(paths);
         if now == seen {

@@ -45,20 +45,29 @@ impl LiveServer {
             match path.as_str() {
                 "/" | "/index.html" | "/monitor.html" => {
                     let html = hotadvisor::pages::monitor::monitor_html(scenario, m, true);
-                    let header = tiny_http::Header::from_bytes("Content-Type", "text/html; charset=utf-8")
-                        .expect("a valid header");
-                    let _ = request.respond(tiny_http::Response::from_data(html).with_header(header));
+                    let header =
+                        tiny_http::Header::from_bytes("Content-Type", "text/html; charset=utf-8")
+                            .expect("a valid header");
+                    let _ =
+                        request.respond(tiny_http::Response::from_data(html).with_header(header));
                 }
                 "/events" => {
                     let mut writer = request.into_writer();
                     let head = "HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nCache-Control: no-cache\r\nConnection: keep-alive\r\n\r\n";
                     let first = event(scenario, m);
-                    if writer.write_all(head.as_bytes()).and_then(|()| writer.write_all(first.as_bytes())).and_then(|()| writer.flush()).is_ok() {
+                    if writer
+                        .write_all(head.as_bytes())
+                        .and_then(|()| writer.write_all(first.as_bytes()))
+                        .and_then(|()| writer.flush())
+                        .is_ok()
+                    {
                         self.clients.push(writer);
                     }
                 }
                 _ => {
-                    let _ = request.respond(tiny_http::Response::from_string("not found").with_status_code(404));
+                    let _ = request.respond(
+                        tiny_http::Response::from_string("not found").with_status_code(404),
+                    );
                 }
             }
         }
@@ -66,8 +75,11 @@ impl LiveServer {
         let due = self.last_push.elapsed() >= Duration::from_secs_f64(MIN_PUSH);
         if (changed || force) && due && !self.clients.is_empty() {
             let text = event(scenario, m);
-            self.clients
-                .retain_mut(|c| c.write_all(text.as_bytes()).and_then(|()| c.flush()).is_ok());
+            self.clients.retain_mut(|c| {
+                c.write_all(text.as_bytes())
+                    .and_then(|()| c.flush())
+                    .is_ok()
+            });
             self.pushed_rows = Some(m.log.len());
             self.last_push = Instant::now();
         }

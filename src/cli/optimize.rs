@@ -94,9 +94,19 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
             &optimize_page::RECOMMENDATION_HEADERS,
             &optimize_page::recommendation_rows(&result.recommendations),
         ));
-        if let (Some(h), Some(flow)) = (&result.recommendations[0].hydraulics, &result.recommendations[0].candidate.flow) {
-            console.line(format!("recommendation 1: tool `{}` at {}; its pressure budget:", flow.tool, hotadvisor::units::format_flow_rate(flow.flow_rate_m3_s)));
-            console.line(text_table(&["quantity", "value"], &hotadvisor::pages::hydraulics::summary_rows(h)));
+        if let (Some(h), Some(flow)) = (
+            &result.recommendations[0].hydraulics,
+            &result.recommendations[0].candidate.flow,
+        ) {
+            console.line(format!(
+                "recommendation 1: tool `{}` at {}; its pressure budget:",
+                flow.tool,
+                hotadvisor::units::format_flow_rate(flow.flow_rate_m3_s)
+            ));
+            console.line(text_table(
+                &["quantity", "value"],
+                &hotadvisor::pages::hydraulics::summary_rows(h),
+            ));
         }
     }
     if !result.rejections.is_empty() {

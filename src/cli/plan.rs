@@ -131,7 +131,8 @@ pub fn run(args: PlanArgs) -> Result<()> {
         })?,
         None => scenario.plan.objective,
     };
-    let measured_files: Vec<&std::path::Path> = args.measured.iter().map(PathBuf::as_path).collect();
+    let measured_files: Vec<&std::path::Path> =
+        args.measured.iter().map(PathBuf::as_path).collect();
     let targets = args.output.targets(&scenario, &measured_files)?;
     let depths = bit_depths(&scenario, request).map_err(|e| {
         // The flag where the flag gave the value (and for a clash of two flags), else the

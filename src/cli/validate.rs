@@ -130,7 +130,12 @@ pub fn run(args: ValidateArgs) -> Result<()> {
 
 /// Writes validate.svg, validate.json and `--json`, all or nothing.
 fn write_report(targets: &common::ReportTargets, console: &Console, page: Page) -> Result<()> {
-    targets.commit(&page.files, " (validate.svg, validate.json)", console, || page.json)
+    targets.commit(
+        &page.files,
+        " (validate.svg, validate.json)",
+        console,
+        || page.json,
+    )
 }
 
 /// `validate` on a WITSML time log: the static soft-string pick-up (trip-out bins) and

@@ -221,7 +221,10 @@ fn optimized_row(
         notes.push("interrupted: best so far".to_string());
     }
     let row = match result.recommendations.first() {
-        Some(best) => ComparisonRow { hydraulics: best.hydraulics.clone(), ..row_of(name, scenario, &best.candidate, notes) },
+        Some(best) => ComparisonRow {
+            hydraulics: best.hydraulics.clone(),
+            ..row_of(name, scenario, &best.candidate, notes)
+        },
         None => {
             notes.push(
                 "no feasible setting in the search box; the best infeasible one is shown".into(),
@@ -241,7 +244,10 @@ fn optimized_row(
             }
         }
     };
-    ComparisonRow { search_box: Some(result.search_box), ..row }
+    ComparisonRow {
+        search_box: Some(result.search_box),
+        ..row
+    }
 }
 
 /// One given setting on one case, with the optimizer's constraints.

@@ -94,7 +94,8 @@ impl DynamicModel {
         let n = state.element_normal_force_n.len();
         let mut normal = vec![0.0; n + 1];
         for e in 0..n {
-            let half = 0.5 * (state.element_mu[e] / dr_sliding_mu) * state.element_normal_force_n[e];
+            let half =
+                0.5 * (state.element_mu[e] / dr_sliding_mu) * state.element_normal_force_n[e];
             normal[e] += half;
             normal[e + 1] += half;
         }

@@ -44,7 +44,10 @@ pub struct NozzleError {
 /// The total flow area (m²) of a nozzle string such as `3x13, 2x12` (count × size in 32nds of
 /// an inch; a bare size is one nozzle; `×` and `X` also separate).
 pub fn parse_nozzles(text: &str) -> Result<f64, NozzleError> {
-    let error = |item: &str| NozzleError { text: text.to_string(), item: item.trim().to_string() };
+    let error = |item: &str| NozzleError {
+        text: text.to_string(),
+        item: item.trim().to_string(),
+    };
     let mut area_m2 = 0.0;
     for item in text.split([',', ';']) {
         let normalised = item.replace(['×', 'X'], "x");
@@ -77,7 +80,9 @@ mod tests {
 
     #[test]
     fn strings_that_do_not_parse_are_refused() {
-        for bad in ["", "3x", "x13", "3x13,", "thirteen", "0x13", "3x0", "3x13.5.1", "3x100"] {
+        for bad in [
+            "", "3x", "x13", "3x13,", "thirteen", "0x13", "3x0", "3x13.5.1", "3x100",
+        ] {
             assert!(parse_nozzles(bad).is_err(), "`{bad}`");
         }
     }

@@ -30,8 +30,13 @@ impl Conduit {
     /// Flow area (m²).
     pub fn area_m2(&self) -> f64 {
         match *self {
-            Conduit::Pipe { inner_diameter_m: d } => PI / 4.0 * d * d,
-            Conduit::Annulus { hole_diameter_m: h, pipe_outer_diameter_m: od } => PI / 4.0 * (h * h - od * od),
+            Conduit::Pipe {
+                inner_diameter_m: d,
+            } => PI / 4.0 * d * d,
+            Conduit::Annulus {
+                hole_diameter_m: h,
+                pipe_outer_diameter_m: od,
+            } => PI / 4.0 * (h * h - od * od),
         }
     }
 
@@ -39,7 +44,10 @@ impl Conduit {
     pub fn diameter_m(&self) -> f64 {
         match *self {
             Conduit::Pipe { inner_diameter_m } => inner_diameter_m,
-            Conduit::Annulus { hole_diameter_m, pipe_outer_diameter_m } => hole_diameter_m - pipe_outer_diameter_m,
+            Conduit::Annulus {
+                hole_diameter_m,
+                pipe_outer_diameter_m,
+            } => hole_diameter_m - pipe_outer_diameter_m,
         }
     }
 
@@ -80,7 +88,8 @@ impl Conduit {
             wall_shear_stress_pa,
             reynolds,
             fanning,
-            pressure_gradient_pa_per_m: 2.0 * fanning * density_kg_m3 * velocity_m_s * velocity_m_s / diameter_m,
+            pressure_gradient_pa_per_m: 2.0 * fanning * density_kg_m3 * velocity_m_s * velocity_m_s
+                / diameter_m,
         }
     }
 }

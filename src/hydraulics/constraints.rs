@@ -111,7 +111,15 @@ impl Check {
             Side::Upper => self.limit - value,
             Side::Lower => value - self.limit,
         };
-        Constraint { name: self.name.clone(), value, limit: self.limit, margin, ok: margin >= 0.0, unit: self.unit, side: self.side }
+        Constraint {
+            name: self.name.clone(),
+            value,
+            limit: self.limit,
+            margin,
+            ok: margin >= 0.0,
+            unit: self.unit,
+            side: self.side,
+        }
     }
 
     /// The flow rate at which a check on the flow itself binds (m³/s), `None` for the others.
@@ -125,34 +133,88 @@ impl Check {
 }
 
 fn check(name: &str, unit: &'static str, side: Side, limit: f64, measure: Measure) -> Check {
-    Check { name: name.to_string(), unit, side, limit, measure }
+    Check {
+        name: name.to_string(),
+        unit,
+        side,
+        limit,
+        measure,
+    }
 }
 
 /// Every check that applies to `system` under `limits`.
 pub(super) fn checks(system: &CirculatingSystem, limits: &HydraulicLimits) -> Vec<Check> {
     let mut out = Vec::new();
     if let Some(p) = limits.max_pressure_pa {
-        out.push(check("spp", "Pa", Side::Upper, p * limits.pressure_safety_factor, Measure::Spp));
+        out.push(check(
+            "spp",
+            "Pa",
+            Side::Upper,
+            p * limits.pressure_safety_factor,
+            Measure::Spp,
+        ));
     }
     if let Some(w) = limits.pump_power_w {
-        out.push(check("hydraulic_power", "W", Side::Upper, w * limits.pump_efficiency, Measure::HydraulicPower));
+        out.push(check(
+            "hydraulic_power",
+            "W",
+            Side::Upper,
+            w * limits.pump_efficiency,
+            Measure::HydraulicPower,
+        ));
     }
     if let Some(q) = limits.min_flow_rate_m3_s {
-        out.push(check("hole_cleaning_flow", "m3/s", Side::Lower, q, Measure::Flow));
+        out.push(check(
+            "hole_cleaning_flow",
+            "m3/s",
+            Side::Lower,
+            q,
+            Measure::Flow,
+        ));
     }
     if let Some(v) = limits.min_annular_velocity_m_s {
         let area = system.largest_annulus_area_m2();
-        out.push(check("annular_velocity", "m/s", Side::Lower, v, Measure::AnnularVelocity(area)));
+        out.push(check(
+            "annular_velocity",
+            "m/s",
+            Side::Lower,
+            v,
+            Measure::AnnularVelocity(area),
+        ));
     }
     if let Some(motor) = &system.motor {
         let (lo, hi) = motor.item.flow_range_m3_s;
-        out.push(check("motor_flow_min", "m3/s", Side::Lower, lo, Measure::Flow));
-        out.push(check("motor_flow_max", "m3/s", Side::Upper, hi, Measure::Flow));
+        out.push(check(
+            "motor_flow_min",
+            "m3/s",
+            Side::Lower,
+            lo,
+            Measure::Flow,
+        ));
+        out.push(check(
+            "motor_flow_max",
+            "m3/s",
+            Side::Upper,
+            hi,
+            Measure::Flow,
+        ));
     }
     for tool in &system.tools {
         let (lo, hi) = tool.item.flow_range_m3_s;
-        out.push(check(&format!("tool_flow_min ({})", tool.item.name), "m3/s", Side::Lower, lo, Measure::Flow));
-        out.push(check(&format!("tool_flow_max ({})", tool.item.name), "m3/s", Side::Upper, hi, Measure::Flow));
+        out.push(check(
+            &format!("tool_flow_min ({})", tool.item.name),
+            "m3/s",
+            Side::Lower,
+            lo,
+            Measure::Flow,
+        ));
+        out.push(check(
+            &format!("tool_flow_max ({})", tool.item.name),
+            "m3/s",
+            Side::Upper,
+            hi,
+            Measure::Flow,
+        ));
     }
     if let Some(ecd) = limits.max_ecd_kg_m3 {
         out.push(check("ecd", "kg/m3", Side::Upper, ecd, Measure::Ecd));
@@ -161,6 +223,13 @@ pub(super) fn checks(system: &CirculatingSystem, limits: &HydraulicLimits) -> Ve
 }
 
 /// Every constraint of `system` under `limits` at `budget` (MODEL.md Section 14).
-pub fn evaluate(system: &CirculatingSystem, limits: &HydraulicLimits, budget: &PressureBudget) -> Vec<Constraint> {
-    checks(system, limits).iter().map(|c| c.at(budget)).collect()
+pub fn evaluate(
+    system: &CirculatingSystem,
+    limits: &HydraulicLimits,
+    budget: &PressureBudget,
+) -> Vec<Constraint> {
+    checks(system, limits)
+        .iter()
+        .map(|c| c.at(budget))
+        .collect()
 }

@@ -23,7 +23,8 @@ pub struct FlowDatum {
 impl FlowDatum {
     /// The drop (Pa) at `flow_rate_m3_s` of density `density_kg_m3`.
     pub fn pressure_drop_at(&self, density_kg_m3: f64, flow_rate_m3_s: f64) -> f64 {
-        self.pressure_drop_pa * (density_kg_m3 / self.density_kg_m3)
+        self.pressure_drop_pa
+            * (density_kg_m3 / self.density_kg_m3)
             * (flow_rate_m3_s / self.flow_rate_m3_s).powf(self.flow_exponent)
     }
 }

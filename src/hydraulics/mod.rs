@@ -23,13 +23,15 @@ pub mod window;
 
 pub use bit::{parse_nozzles, Bit, NozzleError};
 pub use conduit::{Conduit, ConduitFlow};
+pub use constraints::{evaluate as evaluate_constraints, Side};
 pub use constraints::{Constraint, HydraulicLimits};
 pub use datum::{FlowDatum, Motor};
 pub use rheology::{FannReadings, PowerLaw, Rheology, RheologyError};
-pub use system::{CirculatingSystem, Component, ComponentKind, Interval, MdSpan, Placed, PressureBudget};
+pub use system::{
+    CirculatingSystem, Component, ComponentKind, Interval, MdSpan, Placed, PressureBudget,
+};
 pub use tool::{HotTool, ToolCurveRow, ToolError, ToolModel, ToolOperatingPoint, ToolReference};
 pub use window::{operating_window, EmptyWindow, OperatingWindow, WindowBinding, WindowError};
-pub use constraints::{evaluate as evaluate_constraints, Side};
 
 /// Standard gravity g (m/s²), for the ECD (MODEL.md Section 14).
 pub const GRAVITY_M_PER_S2: f64 = 9.80665;

@@ -40,7 +40,9 @@ pub struct FannReadings {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RheologyError {
     /// Readings not rising with the rotary speed.
-    #[error("Fann readings must rise with speed: θ{high_rpm} = {high} is below θ{low_rpm} = {low}")]
+    #[error(
+        "Fann readings must rise with speed: θ{high_rpm} = {high} is below θ{low_rpm} = {low}"
+    )]
     OutOfOrder {
         /// The higher speed (rpm) and its reading.
         high_rpm: u32,
@@ -104,7 +106,12 @@ fn positive(what: &'static str, value: f64) -> Result<f64, RheologyError> {
 
 fn rising(high_rpm: u32, high: f64, low_rpm: u32, low: f64) -> Result<(), RheologyError> {
     if high < low {
-        Err(RheologyError::OutOfOrder { high_rpm, high, low_rpm, low })
+        Err(RheologyError::OutOfOrder {
+            high_rpm,
+            high,
+            low_rpm,
+            low,
+        })
     } else {
         Ok(())
     }
@@ -121,19 +128,30 @@ impl Rheology {
         rising(300, r.theta300, 100, r.theta100)?;
         rising(100, r.theta100, 3, r.theta3)?;
         let pipe = fit((r.theta600, r.theta300), 3.32, (r.theta300, 511.0), "pipe")?;
-        let annulus = fit((r.theta100, r.theta3), 0.657, (r.theta100, 170.2), "annulus")?;
+        let annulus = fit(
+            (r.theta100, r.theta3),
+            0.657,
+            (r.theta100, 170.2),
+            "annulus",
+        )?;
         Ok(Rheology { pipe, annulus })
     }
 
     /// From Bingham plastic viscosity (Pa·s) and yield point (Pa): `θ600 = 2·PV + YP`,
     /// `θ300 = PV + YP` with PV in cP and YP in lbf/100ft², and the pipe's law in the annulus
     /// too (MODEL.md Section 14).
-    pub fn from_bingham(plastic_viscosity_pa_s: f64, yield_point_pa: f64) -> Result<Rheology, RheologyError> {
+    pub fn from_bingham(
+        plastic_viscosity_pa_s: f64,
+        yield_point_pa: f64,
+    ) -> Result<Rheology, RheologyError> {
         let pv_cp = positive("the plastic viscosity", plastic_viscosity_pa_s)? * 1e3;
         let yp = positive("the yield point", yield_point_pa)? / LBF_PER_100FT2_PA;
         let (theta600, theta300) = (2.0 * pv_cp + yp, pv_cp + yp);
         let pipe = fit((theta600, theta300), 3.32, (theta300, 511.0), "pipe")?;
-        Ok(Rheology { pipe, annulus: pipe })
+        Ok(Rheology {
+            pipe,
+            annulus: pipe,
+        })
     }
 }
 
@@ -142,7 +160,12 @@ mod tests {
     use super::*;
 
     fn fann(theta600: f64, theta300: f64, theta100: f64, theta3: f64) -> FannReadings {
-        FannReadings { theta600, theta300, theta100, theta3 }
+        FannReadings {
+            theta600,
+            theta300,
+            theta100,
+            theta3,
+        }
     }
 
     /// API RP 13D worked numbers: θ600 = 56, θ300 = 36 gives np = 3.32·log10(56/36) = 0.6371
@@ -156,7 +179,9 @@ mod tests {
         assert!((r.pipe.consistency_pa_sn - 0.1 * 5.11 * 36.0 / 511f64.powf(np)).abs() < 1e-12);
         let na = 0.657 * (25.0f64 / 4.0).log10();
         assert!((r.annulus.flow_behaviour_index - na).abs() < 1e-12);
-        assert!((r.annulus.consistency_pa_sn - 0.1 * 5.11 * 25.0 / 170.2f64.powf(na)).abs() < 1e-12);
+        assert!(
+            (r.annulus.consistency_pa_sn - 0.1 * 5.11 * 25.0 / 170.2f64.powf(na)).abs() < 1e-12
+        );
     }
 
     #[test]
@@ -172,21 +197,35 @@ mod tests {
     fn readings_out_of_order_and_indices_out_of_range_are_refused() {
         assert!(matches!(
             Rheology::from_fann(&fann(30.0, 36.0, 25.0, 4.0)),
-            Err(RheologyError::OutOfOrder { high_rpm: 600, low_rpm: 300, .. })
+            Err(RheologyError::OutOfOrder {
+                high_rpm: 600,
+                low_rpm: 300,
+                ..
+            })
         ));
         assert!(matches!(
             Rheology::from_fann(&fann(56.0, 36.0, 3.0, 4.0)),
-            Err(RheologyError::OutOfOrder { high_rpm: 100, low_rpm: 3, .. })
+            Err(RheologyError::OutOfOrder {
+                high_rpm: 100,
+                low_rpm: 3,
+                ..
+            })
         ));
         // θ600 = 2.2·θ300: n = 1.14 > 1.
         assert!(matches!(
             Rheology::from_fann(&fann(79.2, 36.0, 25.0, 4.0)),
-            Err(RheologyError::IndexOutOfRange { geometry: "pipe", .. })
+            Err(RheologyError::IndexOutOfRange {
+                geometry: "pipe",
+                ..
+            })
         ));
         // θ100 ≈ θ3: n ≈ 0.
         assert!(matches!(
             Rheology::from_fann(&fann(56.0, 36.0, 4.1, 4.0)),
-            Err(RheologyError::IndexOutOfRange { geometry: "annulus", .. })
+            Err(RheologyError::IndexOutOfRange {
+                geometry: "annulus",
+                ..
+            })
         ));
     }
 }

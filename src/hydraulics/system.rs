@@ -169,7 +169,11 @@ pub struct PressureBudget {
 impl PressureBudget {
     /// The sum of the drops of the components of `kind` (Pa).
     pub fn drop_of(&self, kind: ComponentKind) -> f64 {
-        self.components.iter().filter(|c| c.kind == kind).map(|c| c.pressure_drop_pa).sum()
+        self.components
+            .iter()
+            .filter(|c| c.kind == kind)
+            .map(|c| c.pressure_drop_pa)
+            .sum()
     }
 }
 
@@ -178,10 +182,19 @@ impl CirculatingSystem {
     /// reach this flow.
     pub fn budget(&self, flow_rate_m3_s: f64) -> Result<PressureBudget, ToolError> {
         let (rho, q) = (self.density_kg_m3, flow_rate_m3_s);
-        let mut components = Vec::with_capacity(self.pipe.len() + self.annulus.len() + 4 + self.tools.len());
+        let mut components =
+            Vec::with_capacity(self.pipe.len() + self.annulus.len() + 4 + self.tools.len());
         if let Some(surface) = &self.surface {
-            let at_surface = MdSpan { md_from_m: 0.0, md_to_m: 0.0 };
-            components.push(Component::lumped("surface equipment", ComponentKind::Surface, at_surface, surface.pressure_drop_at(rho, q)));
+            let at_surface = MdSpan {
+                md_from_m: 0.0,
+                md_to_m: 0.0,
+            };
+            components.push(Component::lumped(
+                "surface equipment",
+                ComponentKind::Surface,
+                at_surface,
+                surface.pressure_drop_at(rho, q),
+            ));
         }
         let interval = |i: &Interval, kind: ComponentKind| {
             let law = match kind {
@@ -196,21 +209,45 @@ impl CirculatingSystem {
                 k_pa_sn: Some(law.consistency_pa_sn),
                 reynolds: Some(flow.reynolds),
                 fanning: Some(flow.fanning),
-                ..Component::lumped(&i.name, kind, i.span, flow.pressure_gradient_pa_per_m * i.span.length_m())
+                ..Component::lumped(
+                    &i.name,
+                    kind,
+                    i.span,
+                    flow.pressure_gradient_pa_per_m * i.span.length_m(),
+                )
             }
         };
-        let mut inside: Vec<Component> = self.pipe.iter().map(|i| interval(i, ComponentKind::Pipe)).collect();
+        let mut inside: Vec<Component> = self
+            .pipe
+            .iter()
+            .map(|i| interval(i, ComponentKind::Pipe))
+            .collect();
         let mut tools = Vec::with_capacity(self.tools.len());
         for tool in &self.tools {
             let point = tool.item.at(rho, q)?;
-            inside.push(Component::lumped(&tool.item.name, ComponentKind::Hot, tool.span, point.pressure_drop_pa));
+            inside.push(Component::lumped(
+                &tool.item.name,
+                ComponentKind::Hot,
+                tool.span,
+                point.pressure_drop_pa,
+            ));
             tools.push(point);
         }
         if let Some(mwd) = &self.mwd {
-            inside.push(Component::lumped("MWD", ComponentKind::Mwd, mwd.span, mwd.item.pressure_drop_at(rho, q)));
+            inside.push(Component::lumped(
+                "MWD",
+                ComponentKind::Mwd,
+                mwd.span,
+                mwd.item.pressure_drop_at(rho, q),
+            ));
         }
         if let Some(motor) = &self.motor {
-            inside.push(Component::lumped("motor", ComponentKind::Motor, motor.span, motor.item.pressure_drop_at(rho, q)));
+            inside.push(Component::lumped(
+                "motor",
+                ComponentKind::Motor,
+                motor.span,
+                motor.item.pressure_drop_at(rho, q),
+            ));
         }
         // In the mud's path: down the string, top first.
         inside.sort_by(|a, b| a.md_from_m.total_cmp(&b.md_from_m));
@@ -220,9 +257,18 @@ impl CirculatingSystem {
             velocity_m_s: Some(bit.nozzle_velocity_m_s(q)),
             tfa_m2: Some(bit.total_flow_area_m2),
             cd: Some(bit.discharge_coefficient),
-            ..Component::lumped("bit nozzles", ComponentKind::Bit, self.bit.span, bit.pressure_drop_pa(rho, q))
+            ..Component::lumped(
+                "bit nozzles",
+                ComponentKind::Bit,
+                self.bit.span,
+                bit.pressure_drop_pa(rho, q),
+            )
         });
-        components.extend(self.annulus.iter().map(|i| interval(i, ComponentKind::Annulus)));
+        components.extend(
+            self.annulus
+                .iter()
+                .map(|i| interval(i, ComponentKind::Annulus)),
+        );
         let mut budget = PressureBudget {
             flow_rate_m3_s: q,
             mud_density_kg_m3: rho,
@@ -233,12 +279,16 @@ impl CirculatingSystem {
             ecd_kg_m3: rho,
         };
         budget.annulus_pressure_drop_pa = budget.drop_of(ComponentKind::Annulus);
-        budget.ecd_kg_m3 = rho + budget.annulus_pressure_drop_pa / (GRAVITY_M_PER_S2 * self.bit_tvd_m);
+        budget.ecd_kg_m3 =
+            rho + budget.annulus_pressure_drop_pa / (GRAVITY_M_PER_S2 * self.bit_tvd_m);
         Ok(budget)
     }
 
     /// The largest annulus flow area (m²): where the annular velocity is lowest (hole cleaning).
     pub fn largest_annulus_area_m2(&self) -> f64 {
-        self.annulus.iter().map(|i| i.conduit.area_m2()).fold(0.0, f64::max)
+        self.annulus
+            .iter()
+            .map(|i| i.conduit.area_m2())
+            .fold(0.0, f64::max)
     }
 }

@@ -101,14 +101,25 @@ pub struct ToolError {
 
 impl HotTool {
     /// The tool's drop, frequency and force at `flow_rate_m3_s` of density `density_kg_m3`.
-    pub fn at(&self, density_kg_m3: f64, flow_rate_m3_s: f64) -> Result<ToolOperatingPoint, ToolError> {
+    pub fn at(
+        &self,
+        density_kg_m3: f64,
+        flow_rate_m3_s: f64,
+    ) -> Result<ToolOperatingPoint, ToolError> {
         let (frequency_hz, amplitude_n, pressure_drop_pa) = match &self.model {
             ToolModel::Reference(r) => {
                 let ratio = flow_rate_m3_s / r.flow_rate_m3_s;
                 let drop = r.pressure_drop_pa * (density_kg_m3 / r.density_kg_m3) * ratio * ratio;
-                (r.frequency_hz * ratio, r.pump_open_area_m2 * r.pulse_ratio * drop, drop)
+                (
+                    r.frequency_hz * ratio,
+                    r.pump_open_area_m2 * r.pulse_ratio * drop,
+                    drop,
+                )
             }
-            ToolModel::Curve { density_kg_m3: curve_density, rows } => {
+            ToolModel::Curve {
+                density_kg_m3: curve_density,
+                rows,
+            } => {
                 let row = interpolate(rows, flow_rate_m3_s).ok_or_else(|| ToolError {
                     tool: self.name.clone(),
                     flow_rate_m3_s,
@@ -116,10 +127,19 @@ impl HotTool {
                     high: rows.last().map_or(f64::NAN, |r| r.flow_rate_m3_s),
                 })?;
                 let scale = density_kg_m3 / curve_density;
-                (row.frequency_hz, row.amplitude_n * scale, row.pressure_drop_pa * scale)
+                (
+                    row.frequency_hz,
+                    row.amplitude_n * scale,
+                    row.pressure_drop_pa * scale,
+                )
             }
         };
-        Ok(ToolOperatingPoint { name: self.name.clone(), frequency_hz, amplitude_n, pressure_drop_pa })
+        Ok(ToolOperatingPoint {
+            name: self.name.clone(),
+            frequency_hz,
+            amplitude_n,
+            pressure_drop_pa,
+        })
     }
 }
 

@@ -65,9 +65,16 @@ pub enum WindowError {
 }
 
 /// The operating window of `system` under `limits`.
-pub fn operating_window(system: &CirculatingSystem, limits: &HydraulicLimits) -> Result<OperatingWindow, WindowError> {
+pub fn operating_window(
+    system: &CirculatingSystem,
+    limits: &HydraulicLimits,
+) -> Result<OperatingWindow, WindowError> {
     let all = checks(system, limits);
-    let fixed = |side: Side| all.iter().filter(move |c| c.side == side).filter_map(|c| c.flow_bound_m3_s().map(|q| (c.name.clone(), q)));
+    let fixed = |side: Side| {
+        all.iter()
+            .filter(move |c| c.side == side)
+            .filter_map(|c| c.flow_bound_m3_s().map(|q| (c.name.clone(), q)))
+    };
     let (mut lower_name, mut q_lo) = (NO_LOWER_LIMIT.to_string(), 0.0);
     for (name, q) in fixed(Side::Lower) {
         if q > q_lo {
@@ -80,17 +87,33 @@ pub fn operating_window(system: &CirculatingSystem, limits: &HydraulicLimits) ->
             (upper_name, q_hi) = (name, q);
         }
     }
-    let empty = |upper: &str, upper_needs: String| EmptyWindow { lower: lower_name.clone(), lower_q_m3_s: q_lo, upper: upper.to_string(), upper_needs };
+    let empty = |upper: &str, upper_needs: String| EmptyWindow {
+        lower: lower_name.clone(),
+        lower_q_m3_s: q_lo,
+        upper: upper.to_string(),
+        upper_needs,
+    };
     if q_lo > q_hi {
         return Err(empty(&upper_name, format!("allows at most {q_hi:.5} m³/s")).into());
     }
-    let rising: Vec<&Check> = all.iter().filter(|c| c.side == Side::Upper && c.flow_bound_m3_s().is_none()).collect();
+    let rising: Vec<&Check> = all
+        .iter()
+        .filter(|c| c.side == Side::Upper && c.flow_bound_m3_s().is_none())
+        .collect();
     let mut q_max = q_hi;
     for c in rising {
-        let excess = |q: f64| -> Result<f64, ToolError> { Ok(c.value(&system.budget(q)?) - c.limit) };
+        let excess =
+            |q: f64| -> Result<f64, ToolError> { Ok(c.value(&system.budget(q)?) - c.limit) };
         if excess(q_lo)? > 0.0 {
             let at = c.at(&system.budget(q_lo)?);
-            return Err(empty(&c.name, format!("is already {:.4e} {} against its limit {:.4e} {} there", at.value, at.unit, at.limit, at.unit)).into());
+            return Err(empty(
+                &c.name,
+                format!(
+                    "is already {:.4e} {} against its limit {:.4e} {} there",
+                    at.value, at.unit, at.limit, at.unit
+                ),
+            )
+            .into());
         }
         if excess(q_max)? <= 0.0 {
             continue;
@@ -106,5 +129,12 @@ pub fn operating_window(system: &CirculatingSystem, limits: &HydraulicLimits) ->
         }
         (upper_name, q_max) = (c.name.clone(), ok);
     }
-    Ok(OperatingWindow { q_min_m3_s: q_lo, q_max_m3_s: q_max, binding: WindowBinding { q_min: lower_name, q_max: upper_name } })
+    Ok(OperatingWindow {
+        q_min_m3_s: q_lo,
+        q_max_m3_s: q_max,
+        binding: WindowBinding {
+            q_min: lower_name,
+            q_max: upper_name,
+        },
+    })
 }

@@ -462,6 +462,9 @@ mod tests {
     fn time_going_back_names_the_line() {
         let text = "time_s,hook_load_kN\n0,800\n10,800\n5,800\n";
         let e = parse_rig_csv(text, "b.csv").unwrap_err().to_string();
-        assert!(e.contains("b.csv, line 4") && e.contains("goes back"), "{e}");
+        assert!(
+            e.contains("b.csv, line 4") && e.contains("goes back"),
+            "{e}"
+        );
     }
 }

@@ -127,8 +127,7 @@ impl<'a> Monitor<'a> {
 
     fn close(&mut self, interval: StateInterval) {
         let scenario = self.scenario;
-        let compliance =
-            |md: f64| ModelAt::new(scenario, md).map(|m| m.compliance_m_per_n());
+        let compliance = |md: f64| ModelAt::new(scenario, md).map(|m| m.compliance_m_per_n());
         let raws = readings_of(&self.log, &interval, &self.options, &compliance);
         for raw in raws {
             let reading = evaluate(scenario, raw, &self.options);
@@ -152,9 +151,10 @@ impl<'a> Monitor<'a> {
 
     /// A plan update when none was made yet or the bit went a stand deeper since the last.
     fn maybe_update_plan(&mut self, time_s: f64) {
-        let due = self.plan_updates.last().is_none_or(|p| {
-            self.deepest_bit_md_m >= p.bit_md_m + self.options.stand_length_m
-        });
+        let due = self
+            .plan_updates
+            .last()
+            .is_none_or(|p| self.deepest_bit_md_m >= p.bit_md_m + self.options.stand_length_m);
         if !due {
             return;
         }

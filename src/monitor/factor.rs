@@ -90,7 +90,13 @@ impl<'a> ModelAt<'a> {
         };
         self.cased
             .iter()
-            .map(|&c| if c && !self.bit_in_casing { held } else { varied })
+            .map(|&c| {
+                if c && !self.bit_in_casing {
+                    held
+                } else {
+                    varied
+                }
+            })
             .collect()
     }
 

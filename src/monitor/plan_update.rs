@@ -89,16 +89,17 @@ pub fn plan_update(
         .map(|&d| match at.mesh_at_bit_depth(d) {
             Some(mesh) => {
                 let mus = at.line_mu(&mesh, at.wellbore.friction_factor_open_hole);
-                let hook = solve(&mesh, &mus, TripMode::Sliding { wob_n: wob }, None)
-                    .hook_load_n(block);
+                let hook =
+                    solve(&mesh, &mus, TripMode::Sliding { wob_n: wob }, None).hook_load_n(block);
                 (hook, mesh.buoyed_weight_n())
             }
             None => (f64::NAN, f64::NAN),
         })
         .collect();
-    let h_min_n = scenario.plan.h_min_n.unwrap_or_else(|| {
-        block + 0.1 * loads.last().map_or(0.0, |l| l.1).max(0.0)
-    });
+    let h_min_n = scenario
+        .plan
+        .h_min_n
+        .unwrap_or_else(|| block + 0.1 * loads.last().map_or(0.0, |l| l.1).max(0.0));
     let sliding_hook_load_n: Vec<f64> = loads.iter().map(|l| l.0).collect();
     let slide_margin_n: Vec<f64> = sliding_hook_load_n.iter().map(|h| h - h_min_n).collect();
     let slide_limit = slide_limit_md(&depths_m, &slide_margin_n);

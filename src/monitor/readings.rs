@@ -162,7 +162,12 @@ pub fn readings_of(
                 let mut m: Vec<f64> = with_torque.iter().map(|&i| torque(i)).collect();
                 let value = median(&mut m.clone());
                 if spread(&mut m) <= options.steady_torque_fraction * value.abs() {
-                    out.push(reading(Operation::OffBottomTorque, &with_torque, value, None));
+                    out.push(reading(
+                        Operation::OffBottomTorque,
+                        &with_torque,
+                        value,
+                        None,
+                    ));
                 }
             }
         }

@@ -182,9 +182,10 @@ pub fn sample_state(
     let Some(rate) = w.rate() else {
         return unknown(RigCurve::BitDepth.name());
     };
-    let Some(off_bottom_m) = w.mean(RigCurve::HoleDepth, |v| v).map(|hole| {
-        hole - w.mean(RigCurve::BitDepth, |v| v).unwrap_or(f64::NAN)
-    }) else {
+    let Some(off_bottom_m) = w
+        .mean(RigCurve::HoleDepth, |v| v)
+        .map(|hole| hole - w.mean(RigCurve::BitDepth, |v| v).unwrap_or(f64::NAN))
+    else {
         return unknown(RigCurve::HoleDepth.name());
     };
     let on_bottom = off_bottom_m < options.on_bottom_m;

@@ -102,13 +102,18 @@ impl<'a> HotProblem<'a> {
     /// `[[hot_tool]]` catalogue the flow rate (within each tool's window at the scenario's bit
     /// depth), the tool and the placement are.
     pub fn new(scenario: &'a Scenario, spec: RunSpec) -> Result<HotProblem<'a>, String> {
-        let windows = crate::analysis::hydraulics::tool_windows(scenario).map_err(|e| e.to_string())?;
+        let windows =
+            crate::analysis::hydraulics::tool_windows(scenario).map_err(|e| e.to_string())?;
         Self::with_windows(scenario, spec, windows)
     }
 
     /// [`HotProblem::new`] with the tools' flow windows given (a plan's, common to every
     /// depth); `None` = the free box (or the tool curve).
-    pub fn with_windows(scenario: &'a Scenario, spec: RunSpec, windows: Option<Vec<ToolWindow>>) -> Result<HotProblem<'a>, String> {
+    pub fn with_windows(
+        scenario: &'a Scenario,
+        spec: RunSpec,
+        windows: Option<Vec<ToolWindow>>,
+    ) -> Result<HotProblem<'a>, String> {
         let o = &scenario.optimize;
         let rule = resonance_rule(scenario);
         let fixed_hot = match o.tool_curve.as_slice() {
@@ -134,12 +139,16 @@ impl<'a> HotProblem<'a> {
                 ))
             }
         };
-        let search_box = match (fixed_hot, windows) {
-            (Some((a, f)), _) => SearchBox::ToolCurve(a, f),
-            (None, Some(w)) if !w.is_empty() => SearchBox::Flow(w),
-            (None, Some(_)) => return Err("no catalogue tool has a flow rate at which every hydraulic constraint holds".into()),
-            (None, None) => SearchBox::Free,
-        };
+        let search_box =
+            match (fixed_hot, windows) {
+                (Some((a, f)), _) => SearchBox::ToolCurve(a, f),
+                (None, Some(w)) if !w.is_empty() => SearchBox::Flow(w),
+                (None, Some(_)) => return Err(
+                    "no catalogue tool has a flow rate at which every hydraulic constraint holds"
+                        .into(),
+                ),
+                (None, None) => SearchBox::Free,
+            };
         Ok(HotProblem {
             scenario,
             spec,
@@ -168,14 +177,22 @@ impl<'a> HotProblem<'a> {
     /// The flow rate and tool of a point of the unit cube (flow search only): x[0] the flow
     /// within the tool's window, x[2] the tool when the catalogue has several.
     pub fn flow_of(&self, x: &[f64]) -> Option<FlowChoice> {
-        let SearchBox::Flow(windows) = &self.search_box else { return None };
-        let pick = x.get(2).map_or(0, |&t| ((t.clamp(0.0, 1.0) * windows.len() as f64) as usize).min(windows.len() - 1));
+        let SearchBox::Flow(windows) = &self.search_box else {
+            return None;
+        };
+        let pick = x.get(2).map_or(0, |&t| {
+            ((t.clamp(0.0, 1.0) * windows.len() as f64) as usize).min(windows.len() - 1)
+        });
         let w = &windows[pick];
         let (lo, hi) = (w.window.q_min_m3_s, w.window.q_max_m3_s);
         let q = lo + (hi - lo) * x[0].clamp(0.0, 1.0);
         // Rounded to the step, inside the window.
         let q = ((q / FLOW_STEP_M3_S).round() * FLOW_STEP_M3_S).clamp(lo, hi);
-        Some(FlowChoice { flow_rate_m3_s: q, tool_index: w.tool_index, tool: w.tool.name.clone() })
+        Some(FlowChoice {
+            flow_rate_m3_s: q,
+            tool_index: w.tool_index,
+            tool: w.tool.name.clone(),
+        })
     }
 
     /// The HOT setting of a point in the unit cube (snapped).
@@ -186,11 +203,22 @@ impl<'a> HotProblem<'a> {
                 SearchBox::Flow(w) => w,
                 _ => unreachable!("flow_of is Some only for a flow search"),
             };
-            let w = windows.iter().find(|w| w.tool_index == flow.tool_index).unwrap_or(&windows[0]);
-            let at = w.tool.at(self.scenario.fluid.mud_density_kg_per_m3, flow.flow_rate_m3_s);
-            let (amplitude_n, frequency_hz) = at.map_or((f64::NAN, f64::NAN), |p| (p.amplitude_n, p.frequency_hz));
+            let w = windows
+                .iter()
+                .find(|w| w.tool_index == flow.tool_index)
+                .unwrap_or(&windows[0]);
+            let at = w.tool.at(
+                self.scenario.fluid.mud_density_kg_per_m3,
+                flow.flow_rate_m3_s,
+            );
+            let (amplitude_n, frequency_hz) =
+                at.map_or((f64::NAN, f64::NAN), |p| (p.amplitude_n, p.frequency_hz));
             let lerp = |(lo, hi): (f64, f64), t: f64| lo + (hi - lo) * t.clamp(0.0, 1.0);
-            return HotSetting { amplitude_n, frequency_hz, placement_m: self.snap_placement(lerp(o.placement_m, x[1])) };
+            return HotSetting {
+                amplitude_n,
+                frequency_hz,
+                placement_m: self.snap_placement(lerp(o.placement_m, x[1])),
+            };
         }
         let lerp = |(lo, hi): (f64, f64), t: f64| lo + (hi - lo) * t.clamp(0.0, 1.0);
         let (amplitude, frequency, placement) = match self.fixed_hot {
@@ -255,9 +283,15 @@ impl<'a> HotProblem<'a> {
         let o = &self.scenario.optimize;
         let inv = |(lo, hi): (f64, f64), v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.0 };
         if let (SearchBox::Flow(windows), Some(flow)) = (&self.search_box, flow) {
-            let pick = windows.iter().position(|w| w.tool_index == flow.tool_index).unwrap_or(0);
+            let pick = windows
+                .iter()
+                .position(|w| w.tool_index == flow.tool_index)
+                .unwrap_or(0);
             let w = &windows[pick].window;
-            let mut unit = vec![inv((w.q_min_m3_s, w.q_max_m3_s), flow.flow_rate_m3_s), inv(o.placement_m, setting.placement_m)];
+            let mut unit = vec![
+                inv((w.q_min_m3_s, w.q_max_m3_s), flow.flow_rate_m3_s),
+                inv(o.placement_m, setting.placement_m),
+            ];
             if windows.len() > 1 {
                 unit.push((pick as f64 + 0.5) / windows.len() as f64);
             }
@@ -287,7 +321,9 @@ impl<'a> HotProblem<'a> {
                 .filter_map(|w| w.tool.at(rho, w.window.q_max_m3_s).ok())
                 .map(|p| p.frequency_hz)
                 .fold(0.0, f64::max),
-            _ => self.fixed_hot.map_or(self.scenario.optimize.frequency_hz.1, |(_, f)| f),
+            _ => self
+                .fixed_hot
+                .map_or(self.scenario.optimize.frequency_hz.1, |(_, f)| f),
         };
         let modes = Arc::new(
             chain

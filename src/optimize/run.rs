@@ -270,7 +270,13 @@ pub fn optimize(
             let buckling =
                 crate::analysis::placement_buckling(scenario, candidate.setting.placement_m);
             let hydraulics = candidate.flow.as_ref().and_then(|f| {
-                crate::analysis::hydraulics::at_placement(scenario, candidate.setting.placement_m, f.flow_rate_m3_s, &f.tool).ok()
+                crate::analysis::hydraulics::at_placement(
+                    scenario,
+                    candidate.setting.placement_m,
+                    f.flow_rate_m3_s,
+                    &f.tool,
+                )
+                .ok()
             });
             Recommendation {
                 rank: i + 1,

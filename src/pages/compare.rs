@@ -254,9 +254,20 @@ pub fn compare_page(
     }
     for r in &c.rows {
         if let (Some(h), Some(flow)) = (&r.hydraulics, &r.flow) {
-            page.heading(2, &format!("{}: pressure budget ({}, {})", r.name, flow.tool, crate::units::format_flow_rate(flow.flow_rate_m3_s)));
+            page.heading(
+                2,
+                &format!(
+                    "{}: pressure budget ({}, {})",
+                    r.name,
+                    flow.tool,
+                    crate::units::format_flow_rate(flow.flow_rate_m3_s)
+                ),
+            );
             page.table(&["quantity", "value"], &super::hydraulics::summary_rows(h));
-            page.table(&super::hydraulics::CONSTRAINT_HEADERS, &super::hydraulics::constraint_rows(&h.constraints));
+            page.table(
+                &super::hydraulics::CONSTRAINT_HEADERS,
+                &super::hydraulics::constraint_rows(&h.constraints),
+            );
         }
     }
     page.heading(2, "The strings");

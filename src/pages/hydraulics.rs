@@ -5,7 +5,9 @@
 use super::{json_bytes, Page};
 use crate::analysis::hydraulics::HydraulicsAnalysis;
 use crate::hydraulics::{Component, ComponentKind, Constraint, ToolModel};
-use crate::report::{job_page, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::report::{
+    job_page, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
+};
 use crate::scenario::Scenario;
 use crate::units::{format_flow_rate, format_pressure};
 use serde_json::{json, Value};
@@ -82,8 +84,15 @@ fn optional(x: Option<f64>, scale: f64, digits: usize) -> String {
 pub fn budget_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
     let b = &analysis.budget;
     let row = |c: &Component| {
-        let kind = serde_json::to_value(c.kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
-        let md = if c.kind == ComponentKind::Surface { "-".into() } else { format!("{:.1}–{:.1}", c.md_from_m, c.md_to_m) };
+        let kind = serde_json::to_value(c.kind)
+            .ok()
+            .and_then(|v| v.as_str().map(String::from))
+            .unwrap_or_default();
+        let md = if c.kind == ComponentKind::Surface {
+            "-".into()
+        } else {
+            format!("{:.1}–{:.1}", c.md_from_m, c.md_to_m)
+        };
         vec![
             c.name.clone(),
             kind,
@@ -97,19 +106,41 @@ pub fn budget_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
     };
     let mut rows: Vec<Vec<String>> = b.components.iter().map(row).collect();
     let blank = || "".to_string();
-    rows.push(vec!["SPP (standpipe pressure)".into(), blank(), blank(), blank(), blank(), blank(), blank(), format_pressure(b.spp_pa)]);
+    rows.push(vec![
+        "SPP (standpipe pressure)".into(),
+        blank(),
+        blank(),
+        blank(),
+        blank(),
+        blank(),
+        blank(),
+        format_pressure(b.spp_pa),
+    ]);
     rows
 }
 
 /// The headers of [`budget_rows`].
-pub const BUDGET_HEADERS: [&str; 8] = ["component", "kind", "MD m", "D or Dh mm", "V m/s", "Re", "Fanning f", "pressure drop"];
+pub const BUDGET_HEADERS: [&str; 8] = [
+    "component",
+    "kind",
+    "MD m",
+    "D or Dh mm",
+    "V m/s",
+    "Re",
+    "Fanning f",
+    "pressure drop",
+];
 
 /// The constraints table, each value in the unit a driller reads it in.
 pub fn constraint_rows(constraints: &[Constraint]) -> Vec<Vec<String>> {
     constraints
         .iter()
         .map(|c| {
-            let side = if c.side == crate::hydraulics::Side::Upper { "≤" } else { "≥" };
+            let side = if c.side == crate::hydraulics::Side::Upper {
+                "≤"
+            } else {
+                "≥"
+            };
             let (scale, unit, digits) = match c.unit {
                 "Pa" => (1e-6, "MPa", 2),
                 "W" => (1e-3, "kW", 0),
@@ -130,7 +161,8 @@ pub fn constraint_rows(constraints: &[Constraint]) -> Vec<Vec<String>> {
 }
 
 /// The headers of [`constraint_rows`].
-pub const CONSTRAINT_HEADERS: [&str; 6] = ["constraint", "value", "limit", "margin", "unit", "status"];
+pub const CONSTRAINT_HEADERS: [&str; 6] =
+    ["constraint", "value", "limit", "margin", "unit", "status"];
 
 /// The summary lines: flow, SPP, ECD, window, tools.
 pub fn summary_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
@@ -139,14 +171,36 @@ pub fn summary_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
     let mut rows = vec![
         vec!["flow rate".into(), format_flow_rate(b.flow_rate_m3_s)],
         vec!["standpipe pressure (SPP)".into(), format_pressure(b.spp_pa)],
-        vec!["ECD at the bit".into(), format!("{:.1} kg/m³ ({:.2} ppg; mud {:.1} kg/m³)", b.ecd_kg_m3, b.ecd_kg_m3 / 119.826_427_316_897, b.mud_density_kg_m3)],
+        vec![
+            "ECD at the bit".into(),
+            format!(
+                "{:.1} kg/m³ ({:.2} ppg; mud {:.1} kg/m³)",
+                b.ecd_kg_m3,
+                b.ecd_kg_m3 / 119.826_427_316_897,
+                b.mud_density_kg_m3
+            ),
+        ],
         vec![
             "operating window".into(),
-            format!("{} to {} (bound by {} / {})", format_flow_rate(w.q_min_m3_s), format_flow_rate(w.q_max_m3_s), w.binding.q_min, w.binding.q_max),
+            format!(
+                "{} to {} (bound by {} / {})",
+                format_flow_rate(w.q_min_m3_s),
+                format_flow_rate(w.q_max_m3_s),
+                w.binding.q_min,
+                w.binding.q_max
+            ),
         ],
     ];
     for t in &b.tools {
-        rows.push(vec![format!("tool `{}`", t.name), format!("{:.2} Hz, Fa {:.1} kN, ΔP {}", t.frequency_hz, t.amplitude_n / 1e3, format_pressure(t.pressure_drop_pa))]);
+        rows.push(vec![
+            format!("tool `{}`", t.name),
+            format!(
+                "{:.2} Hz, Fa {:.1} kN, ΔP {}",
+                t.frequency_hz,
+                t.amplitude_n / 1e3,
+                format_pressure(t.pressure_drop_pa)
+            ),
+        ]);
     }
     rows
 }
@@ -155,37 +209,69 @@ pub fn summary_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
 /// `η·Ppump/Q` and the flow of the report.
 pub fn spp_chart(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> LineChart {
     let mut chart = LineChart::new(
-        &format!("Standpipe pressure against flow rate: {} (bit at {:.0} m MD)", scenario.name, scenario.operation.bit_md_m),
+        &format!(
+            "Standpipe pressure against flow rate: {} (bit at {:.0} m MD)",
+            scenario.name, scenario.operation.bit_md_m
+        ),
         "Flow rate (L/s)",
         "SPP (MPa)",
     );
-    let points = analysis.spp_curve.iter().map(|&(q, p)| (q * 1e3, p / 1e6)).collect();
+    let points = analysis
+        .spp_curve
+        .iter()
+        .map(|&(q, p)| (q * 1e3, p / 1e6))
+        .collect();
     chart.series.push(Series::line("SPP", points));
     let limits = &analysis.limits;
     if let Some(power) = limits.pump_power_w {
         let hydraulic = power * limits.pump_efficiency;
         // Drawn up to 1.3 × the highest SPP or pressure limit, so the low-flow end of the
         // hyperbola does not flatten the SPP curve.
-        let top = analysis.spp_curve.iter().map(|&(_, p)| p).fold(limits.max_pressure_pa.unwrap_or(0.0), f64::max) * 1.3;
+        let top = analysis
+            .spp_curve
+            .iter()
+            .map(|&(_, p)| p)
+            .fold(limits.max_pressure_pa.unwrap_or(0.0), f64::max)
+            * 1.3;
         let curve = analysis
             .spp_curve
             .iter()
             .filter(|&&(q, _)| q > 0.0 && hydraulic / q <= top)
             .map(|&(q, _)| (q * 1e3, hydraulic / q / 1e6))
             .collect();
-        chart.series.push(Series::new("pump power limit η·P/Q", curve, SeriesStyle::Dashed));
+        chart.series.push(Series::new(
+            "pump power limit η·P/Q",
+            curve,
+            SeriesStyle::Dashed,
+        ));
     }
     if let Some(p) = limits.max_pressure_pa {
-        chart.horizontal_markers.push(Marker::new(p * limits.pressure_safety_factor / 1e6, "pressure limit Pmax·safety"));
+        chart.horizontal_markers.push(Marker::new(
+            p * limits.pressure_safety_factor / 1e6,
+            "pressure limit Pmax·safety",
+        ));
     }
     let w = &analysis.window;
-    chart.shaded_x_ranges.push((w.q_min_m3_s * 1e3, w.q_max_m3_s * 1e3, format!("operating window ({} / {})", w.binding.q_min, w.binding.q_max)));
-    chart.vertical_markers.push(Marker::new(analysis.budget.flow_rate_m3_s * 1e3, &format!("flow {:.1} L/s", analysis.budget.flow_rate_m3_s * 1e3)));
+    chart.shaded_x_ranges.push((
+        w.q_min_m3_s * 1e3,
+        w.q_max_m3_s * 1e3,
+        format!(
+            "operating window ({} / {})",
+            w.binding.q_min, w.binding.q_max
+        ),
+    ));
+    chart.vertical_markers.push(Marker::new(
+        analysis.budget.flow_rate_m3_s * 1e3,
+        &format!("flow {:.1} L/s", analysis.budget.flow_rate_m3_s * 1e3),
+    ));
     chart
 }
 
 /// All files of the hydraulics report.
-pub fn hydraulics_page(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> Result<Page, ReportError> {
+pub fn hydraulics_page(
+    scenario: &Scenario,
+    analysis: &HydraulicsAnalysis,
+) -> Result<Page, ReportError> {
     let mut files = OutputSet::new();
     let json = hydraulics_json(scenario, analysis);
     let svg = spp_chart(scenario, analysis).to_svg()?;
@@ -196,7 +282,10 @@ pub fn hydraulics_page(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> Re
     page.heading(2, "Constraints");
     page.table(&CONSTRAINT_HEADERS, &constraint_rows(&analysis.constraints));
     page.heading(2, "SPP against flow rate");
-    page.svg("Standpipe pressure against flow rate, the operating window shaded, the limits dashed.", &svg);
+    page.svg(
+        "Standpipe pressure against flow rate, the operating window shaded, the limits dashed.",
+        &svg,
+    );
     page.heading(2, "Assumptions");
     page.list(&assumptions(analysis));
     page.paragraph(&provenance::provenance_line(scenario));

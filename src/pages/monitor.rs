@@ -34,7 +34,10 @@ pub fn state_band_svg(m: &Monitor) -> String {
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\"><desc>Rig states against time</desc>"
     );
     for s in &intervals {
-        let k = RigState::ALL.iter().position(|&r| r == s.state).unwrap_or(10);
+        let k = RigState::ALL
+            .iter()
+            .position(|&r| r == s.state)
+            .unwrap_or(10);
         let width = (x(s.end_s) - x(s.start_s)).max(0.5);
         svg.push_str(&format!(
             "<rect x=\"{:.2}\" y=\"10\" width=\"{width:.2}\" height=\"{band}\" fill=\"{}\"><title>{} {} to {}</title></rect>",
@@ -79,13 +82,20 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
     let depths: Vec<f64> = modelled.iter().map(|r| r.raw.bit_md_m).collect();
     let (lo, hi) = depths
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &d| (a.min(d), b.max(d)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &d| {
+            (a.min(d), b.max(d))
+        });
     if lo < hi {
         let grid: Vec<f64> = (0..=20).map(|k| lo + (hi - lo) * k as f64 / 20.0).collect();
-        let models: Vec<Option<ModelAt>> = grid.iter().map(|&d| ModelAt::new(scenario, d)).collect();
+        let models: Vec<Option<ModelAt>> =
+            grid.iter().map(|&d| ModelAt::new(scenario, d)).collect();
         let band = m.options.band_half_width;
         for op in [Operation::PickUp, Operation::SlackOff] {
-            for (offset, style) in [(0.0, SeriesStyle::Line), (-band, SeriesStyle::Dashed), (band, SeriesStyle::Dashed)] {
+            for (offset, style) in [
+                (0.0, SeriesStyle::Line),
+                (-band, SeriesStyle::Dashed),
+                (band, SeriesStyle::Dashed),
+            ] {
                 let points: Vec<(f64, f64)> = grid
                     .iter()
                     .zip(&models)
@@ -95,7 +105,11 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
                         Some((d, at.value(op, mu, 0.0) / 1e3))
                     })
                     .collect();
-                let mu = models.iter().flatten().next().map_or(0.0, |a| (a.planned_factor(op) + offset).max(0.0));
+                let mu = models
+                    .iter()
+                    .flatten()
+                    .next()
+                    .map_or(0.0, |a| (a.planned_factor(op) + offset).max(0.0));
                 chart.series.push(Series::new(
                     &format!("{} model μ={mu:.2}", op.name().replace('_', "-")),
                     points,
@@ -104,14 +118,23 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
             }
         }
     }
-    for op in [Operation::PickUp, Operation::SlackOff, Operation::FreeRotating, Operation::Slide] {
+    for op in [
+        Operation::PickUp,
+        Operation::SlackOff,
+        Operation::FreeRotating,
+        Operation::Slide,
+    ] {
         let points: Vec<(f64, f64)> = modelled
             .iter()
             .filter(|r| r.raw.operation == op)
             .map(|r| (r.raw.bit_md_m, r.raw.value / 1e3))
             .collect();
         if !points.is_empty() {
-            chart.series.push(Series::new(&format!("{} readings", op.name().replace('_', "-")), points, SeriesStyle::Points));
+            chart.series.push(Series::new(
+                &format!("{} readings", op.name().replace('_', "-")),
+                points,
+                SeriesStyle::Points,
+            ));
         }
     }
     chart
@@ -132,7 +155,10 @@ pub fn trend_chart(m: &Monitor) -> LineChart {
         let name = op.name().replace('_', "-");
         chart.series.push(Series::new(
             &format!("{name} readings"),
-            points.iter().map(|p| (p.bit_md_m, p.friction_factor)).collect(),
+            points
+                .iter()
+                .map(|p| (p.bit_md_m, p.friction_factor))
+                .collect(),
             SeriesStyle::Points,
         ));
         chart.series.push(Series::line(
@@ -153,7 +179,14 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
     page.heading(2, "Current state");
     match m.current() {
         Some(s) => page.key_values(&[
-            ("state".into(), s.state.name().to_string() + s.missing.map(|c| format!(" (missing curve: {c})")).unwrap_or_default().as_str()),
+            (
+                "state".into(),
+                s.state.name().to_string()
+                    + s.missing
+                        .map(|c| format!(" (missing curve: {c})"))
+                        .unwrap_or_default()
+                        .as_str(),
+            ),
             ("since".into(), format_iso8601(s.start_s)),
             ("bit depth".into(), format!("{:.1} m", s.bit_md_to_m)),
             ("pumps".into(), if s.pumps_on { "on" } else { "off" }.into()),
@@ -164,8 +197,18 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
     page.heading(2, "Plan update (rest of the section)");
     match m.plan_updates.last() {
         Some(p) => page.key_values(&[
-            ("measured factor".into(), format!("{:.3} ({} trend, applied to the {} factor)", p.friction_factor, p.basis, p.applies_to)),
-            ("slide limit without HOT".into(), opt_text(p.slide_limit_md_without_hot, |d| format!("{d:.1} m MD")).replace('-', "beyond TD")),
+            (
+                "measured factor".into(),
+                format!(
+                    "{:.3} ({} trend, applied to the {} factor)",
+                    p.friction_factor, p.basis, p.applies_to
+                ),
+            ),
+            (
+                "slide limit without HOT".into(),
+                opt_text(p.slide_limit_md_without_hot, |d| format!("{d:.1} m MD"))
+                    .replace('-', "beyond TD"),
+            ),
             ("H_min".into(), format_force(p.h_min_n)),
             ("HOT recommendation".into(), p.hot_recommendation.clone()),
             ("note".into(), p.note.clone().unwrap_or_else(|| "-".into())),
@@ -178,7 +221,14 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
         .iter()
         .rev()
         .take(50)
-        .map(|a| vec![format_iso8601(a.time_s), format!("{:.1}", a.bit_md_m), a.kind.name().into(), a.reason.clone()])
+        .map(|a| {
+            vec![
+                format_iso8601(a.time_s),
+                format!("{:.1}", a.bit_md_m),
+                a.kind.name().into(),
+                a.reason.clone(),
+            ]
+        })
         .collect();
     if rows.is_empty() {
         page.note("none");
@@ -186,8 +236,14 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
         page.table(&["time (UTC)", "bit depth (m)", "kind", "reason"], &rows);
     }
     page.heading(2, "Charts");
-    let svg = |c: LineChart| c.to_svg().unwrap_or_else(|e| format!("<p>{}</p>", html_escape(&e.to_string())));
-    page.svg("Roadmap with the readings coloured by operation", &svg(roadmap_chart(scenario, m)));
+    let svg = |c: LineChart| {
+        c.to_svg()
+            .unwrap_or_else(|e| format!("<p>{}</p>", html_escape(&e.to_string())))
+    };
+    page.svg(
+        "Roadmap with the readings coloured by operation",
+        &svg(roadmap_chart(scenario, m)),
+    );
     page.svg("Friction-factor trend", &svg(trend_chart(m)));
     page.svg("Rig states against time", &state_band_svg(m));
     page.heading(2, "Latest readings");
@@ -212,7 +268,19 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
             ]
         })
         .collect();
-    page.table(&["time (UTC)", "bit depth (m)", "operation", "value", "samples", "pumps", "friction factor", "reason"], &rows);
+    page.table(
+        &[
+            "time (UTC)",
+            "bit depth (m)",
+            "operation",
+            "value",
+            "samples",
+            "pumps",
+            "friction factor",
+            "reason",
+        ],
+        &rows,
+    );
     page.blocks_html()
 }
 
@@ -228,7 +296,10 @@ pub fn monitor_html(scenario: &Scenario, m: &Monitor, live_script: bool) -> Stri
     } else {
         ""
     };
-    let tail = format!("{live}<p>{}</p>{script}", html_escape(&provenance::provenance_line(scenario)));
+    let tail = format!(
+        "{live}<p>{}</p>{script}",
+        html_escape(&provenance::provenance_line(scenario))
+    );
     match html.rfind("</main>") {
         Some(p) => html.insert_str(p, &tail),
         None => html.push_str(&tail),
@@ -240,7 +311,10 @@ pub fn monitor_html(scenario: &Scenario, m: &Monitor, live_script: bool) -> Stri
 pub fn monitor_page(scenario: &Scenario, m: &Monitor) -> Page {
     let json = monitor_json(m);
     let mut files = OutputSet::new();
-    files.add("monitor.html", monitor_html(scenario, m, false).into_bytes());
+    files.add(
+        "monitor.html",
+        monitor_html(scenario, m, false).into_bytes(),
+    );
     files.add("monitor.json", super::json_line_bytes(&json));
     Page { files, json }
 }

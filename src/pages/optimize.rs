@@ -115,11 +115,24 @@ pub const RECOMMENDATION_HEADERS: [&str; 11] = [
 fn hydraulics_sections(page: &mut crate::report::HtmlReport, recommendations: &[Recommendation]) {
     use super::hydraulics as h;
     for rec in recommendations {
-        let (Some(analysis), Some(flow)) = (&rec.hydraulics, &rec.candidate.flow) else { continue };
-        page.heading(2, &format!("Recommendation {}: pressure budget ({}, {})", rec.rank, flow.tool, crate::units::format_flow_rate(flow.flow_rate_m3_s)));
+        let (Some(analysis), Some(flow)) = (&rec.hydraulics, &rec.candidate.flow) else {
+            continue;
+        };
+        page.heading(
+            2,
+            &format!(
+                "Recommendation {}: pressure budget ({}, {})",
+                rec.rank,
+                flow.tool,
+                crate::units::format_flow_rate(flow.flow_rate_m3_s)
+            ),
+        );
         page.table(&["quantity", "value"], &h::summary_rows(analysis));
         page.table(&h::BUDGET_HEADERS, &h::budget_rows(analysis));
-        page.table(&h::CONSTRAINT_HEADERS, &h::constraint_rows(&analysis.constraints));
+        page.table(
+            &h::CONSTRAINT_HEADERS,
+            &h::constraint_rows(&analysis.constraints),
+        );
     }
 }
 

@@ -265,15 +265,28 @@ pub fn slide_margin_chart(plan: &SectionPlan) -> LineChart {
 /// Section 14: in a plan, SPP against depth).
 fn spp_depth_chart(plan: &SectionPlan, rec: &crate::plan::PlanRecommendation) -> LineChart {
     let mut chart = LineChart::new(
-        &format!("Standpipe pressure against bit depth (recommendation {})", rec.rank),
+        &format!(
+            "Standpipe pressure against bit depth (recommendation {})",
+            rec.rank
+        ),
         "Bit depth (m MD)",
         "SPP (MPa)",
     );
-    let points = plan.depths_m.iter().zip(&rec.hydraulics).map(|(&md, h)| (md, h.budget.spp_pa / 1e6)).collect();
-    chart.series.push(Series::line("SPP at the recommended flow", points));
+    let points = plan
+        .depths_m
+        .iter()
+        .zip(&rec.hydraulics)
+        .map(|(&md, h)| (md, h.budget.spp_pa / 1e6))
+        .collect();
+    chart
+        .series
+        .push(Series::line("SPP at the recommended flow", points));
     if let Some(limits) = rec.hydraulics.first().map(|h| h.limits) {
         if let Some(p) = limits.max_pressure_pa {
-            chart.horizontal_markers.push(Marker::new(p * limits.pressure_safety_factor / 1e6, "pressure limit Pmax·safety"));
+            chart.horizontal_markers.push(Marker::new(
+                p * limits.pressure_safety_factor / 1e6,
+                "pressure limit Pmax·safety",
+            ));
         }
     }
     chart
@@ -487,8 +500,14 @@ pub fn plan_page(
                 crate::units::format_flow_rate(flow.flow_rate_m3_s),
                 plan.depths_m[plan.depths_m.len() - 1]
             ));
-            page.table(&super::hydraulics::BUDGET_HEADERS, &super::hydraulics::budget_rows(at_td));
-            page.table(&super::hydraulics::CONSTRAINT_HEADERS, &super::hydraulics::constraint_rows(&at_td.constraints));
+            page.table(
+                &super::hydraulics::BUDGET_HEADERS,
+                &super::hydraulics::budget_rows(at_td),
+            );
+            page.table(
+                &super::hydraulics::CONSTRAINT_HEADERS,
+                &super::hydraulics::constraint_rows(&at_td.constraints),
+            );
             page.svg("Standpipe pressure against bit depth at the recommended flow, with the pressure limit.", &spp_depth_chart(plan, rec).to_svg()?);
         }
     }

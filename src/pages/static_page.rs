@@ -69,8 +69,10 @@ fn add_stiff_keys(json: &mut serde_json::Value, analysis: &StaticAnalysis, soft:
     let (window_min, window_max) = analysis.smoothing_window_range_m();
     let stiff_figures = load_figures(&analysis.summary);
     let soft_figures = load_figures(&soft.summary);
-    let soft_values: serde_json::Map<String, serde_json::Value> =
-        soft_figures.iter().map(|(k, v)| (k.to_string(), (*v).into())).collect();
+    let soft_values: serde_json::Map<String, serde_json::Value> = soft_figures
+        .iter()
+        .map(|(k, v)| (k.to_string(), (*v).into()))
+        .collect();
     let differences: serde_json::Map<String, serde_json::Value> = stiff_figures
         .iter()
         .zip(&soft_figures)
@@ -157,8 +159,14 @@ pub fn summary_rows(analysis: &StaticAnalysis) -> Vec<Vec<String>> {
             compression_at
         ),
     ]));
-    rows.push(blank(vec!["bit force (WOB)".into(), format_force(s.bit_force_n)]));
-    rows.push(blank(vec!["drag while sliding".into(), format_force(s.sliding_drag_n)]));
+    rows.push(blank(vec![
+        "bit force (WOB)".into(),
+        format_force(s.bit_force_n),
+    ]));
+    rows.push(blank(vec![
+        "drag while sliding".into(),
+        format_force(s.sliding_drag_n),
+    ]));
     rows.push(blank(vec!["nodes".into(), s.nodes.to_string()]));
     let (stress, stress_md) = analysis.max_bending_stress();
     rows.push(blank(vec![
@@ -281,11 +289,14 @@ pub fn normal_force_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> Lin
         "Normal force (N/m)",
     );
     match &analysis.soft {
-        None => chart.series.push(Series::line("sliding with WOB", along(analysis))),
+        None => chart
+            .series
+            .push(Series::line("sliding with WOB", along(analysis))),
         Some(soft) => {
-            chart
-                .series
-                .push(Series::line("stiff string, sliding with WOB", along(analysis)));
+            chart.series.push(Series::line(
+                "stiff string, sliding with WOB",
+                along(analysis),
+            ));
             chart.series.push(Series::new(
                 "soft string, sliding with WOB",
                 along(soft),
@@ -305,7 +316,11 @@ pub fn bending_stress_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> L
     );
     chart.series.push(Series::line(
         "σb = E·κ·OD/2, curvature smoothed over Ls",
-        curve(&analysis.mesh.node_md_m, &analysis.node_bending_stress_pa, 1e-6),
+        curve(
+            &analysis.mesh.node_md_m,
+            &analysis.node_bending_stress_pa,
+            1e-6,
+        ),
     ));
     chart
 }

@@ -9,7 +9,9 @@ use super::slide_limit::slide_limit_md;
 use crate::analysis::hydraulics::{at_placement, common_windows, tool_windows, ToolWindow};
 use crate::analysis::{HotSetting, HydraulicsAnalysis};
 use crate::dynamics::{BitMode, RunSpec};
-use crate::optimize::{search, Candidate, FlowChoice, HotProblem, Objective, Rejection, SearchSettings};
+use crate::optimize::{
+    search, Candidate, FlowChoice, HotProblem, Objective, Rejection, SearchSettings,
+};
 use crate::scenario::{PlanObjective, Scenario};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -250,9 +252,20 @@ pub fn plan_section(
     // Section 14: the hydraulics hold at every bit depth of a plan; TD usually binds).
     let per_depth_windows: Vec<Option<Vec<ToolWindow>>> = cases
         .iter()
-        .map(|case| tool_windows(case).map_err(|e| format!("the hydraulics with the bit at {:.1} m MD: {e}", case.operation.bit_md_m)))
+        .map(|case| {
+            tool_windows(case).map_err(|e| {
+                format!(
+                    "the hydraulics with the bit at {:.1} m MD: {e}",
+                    case.operation.bit_md_m
+                )
+            })
+        })
         .collect::<Result<_, _>>()?;
-    let windows = match per_depth_windows.iter().cloned().collect::<Option<Vec<_>>>() {
+    let windows = match per_depth_windows
+        .iter()
+        .cloned()
+        .collect::<Option<Vec<_>>>()
+    {
         Some(per_depth) => {
             let common = common_windows(&per_depth);
             if common.is_empty() {

@@ -65,7 +65,8 @@ impl OutputPlan {
 
     /// Records an output folder named by `flag` (files go in it at [`OutputPlan::commit`]).
     pub fn folder(&mut self, flag: &str, dir: &Path) -> &mut Self {
-        self.targets.push((flag.to_string(), dir.to_path_buf(), true));
+        self.targets
+            .push((flag.to_string(), dir.to_path_buf(), true));
         self
     }
 
@@ -139,7 +140,10 @@ fn check_folder(flag: &str, dir: &Path) -> Result<(), ReportError> {
         target_error(
             flag,
             dir,
-            format!("it lies under {}, which is a file, not a folder", file.display()),
+            format!(
+                "it lies under {}, which is a file, not a folder",
+                file.display()
+            ),
         )
     })
 }
@@ -244,17 +248,32 @@ mod tests {
         std::fs::write(&file, "a").unwrap();
         let mut plan = OutputPlan::new();
         plan.file("--json", dir.path());
-        assert!(plan.check().unwrap_err().to_string().contains("that is a folder"));
+        assert!(plan
+            .check()
+            .unwrap_err()
+            .to_string()
+            .contains("that is a folder"));
         let mut plan = OutputPlan::new();
         plan.file("--json", &file.join("x.json"));
-        assert!(plan.check().unwrap_err().to_string().contains("which is a file"));
+        assert!(plan
+            .check()
+            .unwrap_err()
+            .to_string()
+            .contains("which is a file"));
         let mut plan = OutputPlan::new();
         plan.folder("--out", &file);
-        assert!(plan.check().unwrap_err().to_string().contains("not a folder"));
+        assert!(plan
+            .check()
+            .unwrap_err()
+            .to_string()
+            .contains("not a folder"));
         let mut plan = OutputPlan::new();
         plan.file("--output", &dir.path().join("s.jsonl"))
             .file("--csv", &dir.path().join("./s.jsonl"));
         let e = plan.check().unwrap_err().to_string();
-        assert!(e.starts_with("--csv ") && e.contains("the same file as --output"), "{e}");
+        assert!(
+            e.starts_with("--csv ") && e.contains("the same file as --output"),
+            "{e}"
+        );
     }
 }

@@ -325,7 +325,14 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         )?,
     };
     let (mut sections, rest_index) = sections_of(&ctx, &raw.string, fluid.mud_density_kg_per_m3)?;
-    let operation = operation_of(&ctx, &raw.operation, &mut sections, rest_index, &survey, friction.scheme)?;
+    let operation = operation_of(
+        &ctx,
+        &raw.operation,
+        &mut sections,
+        rest_index,
+        &survey,
+        friction.scheme,
+    )?;
     let hot = hot_of(&ctx, &raw.hot, &mut sections)?;
     let dynamics = dynamics_of(&ctx, &raw.dynamics)?;
     let string_length: f64 = sections.iter().map(|s| s.length_m).sum();
@@ -363,7 +370,11 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         name,
         description: raw.description.clone().unwrap_or_default(),
         file: Some(path.to_path_buf()),
-        survey_file: raw.survey.csv.as_ref().map(|csv| path.parent().unwrap_or_else(|| Path::new(".")).join(csv)),
+        survey_file: raw
+            .survey
+            .csv
+            .as_ref()
+            .map(|csv| path.parent().unwrap_or_else(|| Path::new(".")).join(csv)),
         sha256: format!("{:x}", Sha256::digest(text.as_bytes())),
         units: raw.units,
         survey,

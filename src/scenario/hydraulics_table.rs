@@ -138,14 +138,20 @@ fn has_any(raw: &ScenarioFile) -> bool {
         || !raw.hot_tool.is_empty()
         || raw.pump.is_some()
         || raw.hydraulic_limits.is_some()
-        || [f.fann_600, f.fann_300, f.fann_100, f.fann_3].iter().any(Option::is_some)
+        || [f.fann_600, f.fann_300, f.fann_100, f.fann_3]
+            .iter()
+            .any(Option::is_some)
         || f.plastic_viscosity.is_some()
         || f.yield_point.is_some()
 }
 
 /// The checked hydraulics inputs, `None` when the file has none; once any is given, `[bit]`
 /// and the rheology are required.
-pub(super) fn hydraulics_of(ctx: &Ctx, raw: &ScenarioFile, mud_density_kg_m3: f64) -> Result<Option<HydraulicsInputs>> {
+pub(super) fn hydraulics_of(
+    ctx: &Ctx,
+    raw: &ScenarioFile,
+    mud_density_kg_m3: f64,
+) -> Result<Option<HydraulicsInputs>> {
     if !has_any(raw) {
         return Ok(None);
     }
@@ -154,12 +160,24 @@ pub(super) fn hydraulics_of(ctx: &Ctx, raw: &ScenarioFile, mud_density_kg_m3: f6
         return Err(ctx.err("bit", "the hydraulics need the bit's nozzles: add [bit] with nozzles = \"3x13, 2x12\" (32nds of an inch) or tfa = \"0.39 in2\""));
     };
     let density = |key: &str, q: &Option<Quantity>| -> Result<f64> {
-        q.as_ref().map_or(Ok(mud_density_kg_m3), |q| ctx.positive(key, q, Dimension::Density, "the datum's mud density"))
+        q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
+            ctx.positive(key, q, Dimension::Density, "the datum's mud density")
+        })
     };
     let datum = |table: &str, t: &DatumTable, flow_exponent: f64| -> Result<FlowDatum> {
         Ok(FlowDatum {
-            pressure_drop_pa: ctx.positive(&format!("{table}.pressure_drop"), &t.pressure_drop, Dimension::Pressure, "the datum's pressure drop")?,
-            flow_rate_m3_s: required_flow(ctx, &format!("{table}.flow_rate"), &t.flow_rate, "the pressure drop")?,
+            pressure_drop_pa: ctx.positive(
+                &format!("{table}.pressure_drop"),
+                &t.pressure_drop,
+                Dimension::Pressure,
+                "the datum's pressure drop",
+            )?,
+            flow_rate_m3_s: required_flow(
+                ctx,
+                &format!("{table}.flow_rate"),
+                &t.flow_rate,
+                "the pressure drop",
+            )?,
             density_kg_m3: density(&format!("{table}.density"), &t.density)?,
             flow_exponent,
         })
@@ -168,23 +186,61 @@ pub(super) fn hydraulics_of(ctx: &Ctx, raw: &ScenarioFile, mud_density_kg_m3: f6
         None => None,
         Some(m) => Some(Motor {
             no_load: FlowDatum {
-                pressure_drop_pa: ctx.positive("motor.no_load_pressure_drop", &m.no_load_pressure_drop, Dimension::Pressure, "the no-load pressure drop")?,
-                flow_rate_m3_s: required_flow(ctx, "motor.no_load_flow_rate", &m.no_load_flow_rate, "the no-load pressure drop")?,
+                pressure_drop_pa: ctx.positive(
+                    "motor.no_load_pressure_drop",
+                    &m.no_load_pressure_drop,
+                    Dimension::Pressure,
+                    "the no-load pressure drop",
+                )?,
+                flow_rate_m3_s: required_flow(
+                    ctx,
+                    "motor.no_load_flow_rate",
+                    &m.no_load_flow_rate,
+                    "the no-load pressure drop",
+                )?,
                 density_kg_m3: density("motor.no_load_density", &m.no_load_density)?,
                 flow_exponent: ORIFICE_FLOW_EXPONENT,
             },
-            differential_pressure_pa: ctx.qty("motor.differential_pressure", &m.differential_pressure, Dimension::Pressure)
-                .and_then(|v| if v >= 0.0 { Ok(v) } else { Err(ctx.err("motor.differential_pressure", "the differential pressure must not be negative")) })?,
+            differential_pressure_pa: ctx
+                .qty(
+                    "motor.differential_pressure",
+                    &m.differential_pressure,
+                    Dimension::Pressure,
+                )
+                .and_then(|v| {
+                    if v >= 0.0 {
+                        Ok(v)
+                    } else {
+                        Err(ctx.err(
+                            "motor.differential_pressure",
+                            "the differential pressure must not be negative",
+                        ))
+                    }
+                })?,
             flow_range_m3_s: flow_range(ctx, "motor.flow_range", &m.flow_range)?,
         }),
     };
-    let mwd = raw.mwd.as_ref().map(|t| datum("mwd", t, ORIFICE_FLOW_EXPONENT)).transpose()?;
-    let surface = raw.surface.as_ref().map(|t| datum("surface", t, SURFACE_FLOW_EXPONENT)).transpose()?;
+    let mwd = raw
+        .mwd
+        .as_ref()
+        .map(|t| datum("mwd", t, ORIFICE_FLOW_EXPONENT))
+        .transpose()?;
+    let surface = raw
+        .surface
+        .as_ref()
+        .map(|t| datum("surface", t, SURFACE_FLOW_EXPONENT))
+        .transpose()?;
     let mut tools = Vec::with_capacity(raw.hot_tool.len());
     for (i, t) in raw.hot_tool.iter().enumerate() {
         let tool = tool_of(ctx, i, t, mud_density_kg_m3)?;
         if tools.iter().any(|other: &HotTool| other.name == tool.name) {
-            return Err(ctx.err(&format!("hot_tool[{i}].name"), format!("two tools are named `{}`: give each catalogue entry its own name", tool.name)));
+            return Err(ctx.err(
+                &format!("hot_tool[{i}].name"),
+                format!(
+                    "two tools are named `{}`: give each catalogue entry its own name",
+                    tool.name
+                ),
+            ));
         }
         tools.push(tool);
     }
@@ -203,18 +259,36 @@ pub(super) fn hydraulics_of(ctx: &Ctx, raw: &ScenarioFile, mud_density_kg_m3: f6
 fn required_flow(ctx: &Ctx, key: &str, q: &Option<Quantity>, of: &str) -> Result<f64> {
     match q {
         Some(q) => ctx.positive(key, q, Dimension::FlowRate, "the datum's flow rate"),
-        None => Err(ctx.err(key, format!("{of} is a datum and needs the flow rate it was measured at: add `{}`", key.rsplit('.').next().unwrap_or(key)))),
+        None => Err(ctx.err(
+            key,
+            format!(
+                "{of} is a datum and needs the flow rate it was measured at: add `{}`",
+                key.rsplit('.').next().unwrap_or(key)
+            ),
+        )),
     }
 }
 
 /// A `[min, max]` flow range, 0 ≤ min < max.
 fn flow_range(ctx: &Ctx, key: &str, values: &[Quantity]) -> Result<(f64, f64)> {
     let [lo, hi] = values else {
-        return Err(ctx.err(key, format!("expected a two-element range [min, max], found {} values", values.len())));
+        return Err(ctx.err(
+            key,
+            format!(
+                "expected a two-element range [min, max], found {} values",
+                values.len()
+            ),
+        ));
     };
-    let (lo, hi) = (ctx.qty(key, lo, Dimension::FlowRate)?, ctx.qty(key, hi, Dimension::FlowRate)?);
+    let (lo, hi) = (
+        ctx.qty(key, lo, Dimension::FlowRate)?,
+        ctx.qty(key, hi, Dimension::FlowRate)?,
+    );
     if lo < 0.0 || hi <= lo {
-        return Err(ctx.err(key, format!("expected 0 ≤ min < max, found [{lo}, {hi}] m³/s")));
+        return Err(ctx.err(
+            key,
+            format!("expected 0 ≤ min < max, found [{lo}, {hi}] m³/s"),
+        ));
     }
     Ok((lo, hi))
 }
@@ -224,29 +298,54 @@ fn rheology_of(ctx: &Ctx, f: &FluidTable) -> Result<Rheology> {
     let fann = [f.fann_600, f.fann_300, f.fann_100, f.fann_3];
     let bingham = f.plastic_viscosity.is_some() || f.yield_point.is_some();
     if fann.iter().any(Option::is_some) && bingham {
-        return Err(ctx.err("fluid.plastic_viscosity", "give either the Fann readings or plastic_viscosity and yield_point, not both"));
+        return Err(ctx.err(
+            "fluid.plastic_viscosity",
+            "give either the Fann readings or plastic_viscosity and yield_point, not both",
+        ));
     }
     if bingham {
         let (Some(pv), Some(yp)) = (&f.plastic_viscosity, &f.yield_point) else {
-            let missing = if f.plastic_viscosity.is_none() { "fluid.plastic_viscosity" } else { "fluid.yield_point" };
+            let missing = if f.plastic_viscosity.is_none() {
+                "fluid.plastic_viscosity"
+            } else {
+                "fluid.yield_point"
+            };
             return Err(ctx.err(missing, "a Bingham mud needs both plastic_viscosity (e.g. \"20 cP\") and yield_point (e.g. \"16 lbf/100ft2\")"));
         };
         let pv = ctx.qty("fluid.plastic_viscosity", pv, Dimension::Viscosity)?;
         let yp = ctx.qty("fluid.yield_point", yp, Dimension::YieldStress)?;
         return Rheology::from_bingham(pv, yp).map_err(|e| {
             let key = match e {
-                RheologyError::NotPositive { what: "the yield point", .. } => "fluid.yield_point",
+                RheologyError::NotPositive {
+                    what: "the yield point",
+                    ..
+                } => "fluid.yield_point",
                 _ => "fluid.plastic_viscosity",
             };
             ctx.err(key, e.to_string())
         });
     }
     let [Some(theta600), Some(theta300), Some(theta100), Some(theta3)] = fann else {
-        let names = ["fluid.fann_600", "fluid.fann_300", "fluid.fann_100", "fluid.fann_3"];
-        let missing = names.iter().zip(fann).find(|(_, v)| v.is_none()).map_or("fluid.fann_600", |(n, _)| *n);
+        let names = [
+            "fluid.fann_600",
+            "fluid.fann_300",
+            "fluid.fann_100",
+            "fluid.fann_3",
+        ];
+        let missing = names
+            .iter()
+            .zip(fann)
+            .find(|(_, v)| v.is_none())
+            .map_or("fluid.fann_600", |(n, _)| *n);
         return Err(ctx.err(missing, "the hydraulics need the mud's rheology: give the Fann dial readings fann_600, fann_300, fann_100 and fann_3, or plastic_viscosity and yield_point"));
     };
-    Rheology::from_fann(&FannReadings { theta600, theta300, theta100, theta3 }).map_err(|e| {
+    Rheology::from_fann(&FannReadings {
+        theta600,
+        theta300,
+        theta100,
+        theta3,
+    })
+    .map_err(|e| {
         let key = match &e {
             RheologyError::OutOfOrder { high_rpm: 600, .. } => "fluid.fann_600",
             RheologyError::OutOfOrder { high_rpm: 300, .. } => "fluid.fann_300",
@@ -257,7 +356,9 @@ fn rheology_of(ctx: &Ctx, f: &FluidTable) -> Result<Rheology> {
                 "θ100" => "fluid.fann_100",
                 _ => "fluid.fann_3",
             },
-            RheologyError::IndexOutOfRange { geometry: "pipe", .. } => "fluid.fann_600",
+            RheologyError::IndexOutOfRange {
+                geometry: "pipe", ..
+            } => "fluid.fann_600",
             RheologyError::IndexOutOfRange { .. } => "fluid.fann_3",
         };
         ctx.err(key, e.to_string())
@@ -271,15 +372,31 @@ fn bit_of(ctx: &Ctx, t: &BitTable) -> Result<Bit> {
         (Some(text), None) => parse_nozzles(text).map_err(|e| ctx.err("bit.nozzles", e.to_string()))?,
         (None, Some(q)) => ctx.positive("bit.tfa", q, Dimension::Area, "the total flow area")?,
     };
-    let discharge_coefficient = ctx.number_in("bit.discharge_coefficient", t.discharge_coefficient, DEFAULT_DISCHARGE_COEFFICIENT, (0.5, 1.0), "the discharge coefficient")?;
-    Ok(Bit { total_flow_area_m2, discharge_coefficient })
+    let discharge_coefficient = ctx.number_in(
+        "bit.discharge_coefficient",
+        t.discharge_coefficient,
+        DEFAULT_DISCHARGE_COEFFICIENT,
+        (0.5, 1.0),
+        "the discharge coefficient",
+    )?;
+    Ok(Bit {
+        total_flow_area_m2,
+        discharge_coefficient,
+    })
 }
 
 fn tool_of(ctx: &Ctx, i: usize, t: &HotToolTable, mud_density_kg_m3: f64) -> Result<HotTool> {
     let key = |k: &str| format!("hot_tool[{i}].{k}");
-    let reference = [&t.reference_flow_rate, &t.reference_pressure_drop, &t.reference_frequency, &t.pump_open_area];
+    let reference = [
+        &t.reference_flow_rate,
+        &t.reference_pressure_drop,
+        &t.reference_frequency,
+        &t.pump_open_area,
+    ];
     let density = |k: &str, q: &Option<Quantity>| -> Result<f64> {
-        q.as_ref().map_or(Ok(mud_density_kg_m3), |q| ctx.positive(&key(k), q, Dimension::Density, "the tool's mud density"))
+        q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
+            ctx.positive(&key(k), q, Dimension::Density, "the tool's mud density")
+        })
     };
     let (model, span) = match &t.curve {
         Some(_) if reference.iter().any(|q| q.is_some()) => {
@@ -288,13 +405,22 @@ fn tool_of(ctx: &Ctx, i: usize, t: &HotToolTable, mud_density_kg_m3: f64) -> Res
         Some(rows) => {
             let rows = curve_of(ctx, &key("curve"), rows)?;
             let span = (rows[0].flow_rate_m3_s, rows[rows.len() - 1].flow_rate_m3_s);
-            (ToolModel::Curve { density_kg_m3: density("curve_density", &t.curve_density)?, rows }, Some(span))
+            (
+                ToolModel::Curve {
+                    density_kg_m3: density("curve_density", &t.curve_density)?,
+                    rows,
+                },
+                Some(span),
+            )
         }
         None => {
             let need = |k: &str, q: &Option<Quantity>, dim: Dimension, what: &str| -> Result<f64> {
                 match q {
                     Some(q) => ctx.positive(&key(k), q, dim, what),
-                    None => Err(ctx.err(&key(k), format!("the tool needs {what} (or a measured `curve`): add `{k}`"))),
+                    None => Err(ctx.err(
+                        &key(k),
+                        format!("the tool needs {what} (or a measured `curve`): add `{k}`"),
+                    )),
                 }
             };
             let reference_flow = match (&t.reference_pressure_drop, &t.reference_flow_rate) {
@@ -304,10 +430,31 @@ fn tool_of(ctx: &Ctx, i: usize, t: &HotToolTable, mud_density_kg_m3: f64) -> Res
             let r = ToolReference {
                 flow_rate_m3_s: reference_flow,
                 density_kg_m3: density("reference_density", &t.reference_density)?,
-                pressure_drop_pa: need("reference_pressure_drop", &t.reference_pressure_drop, Dimension::Pressure, "its pressure drop at the reference flow")?,
-                frequency_hz: need("reference_frequency", &t.reference_frequency, Dimension::Frequency, "its frequency at the reference flow")?,
-                pump_open_area_m2: need("pump_open_area", &t.pump_open_area, Dimension::Area, "the shock tool's pump-open area")?,
-                pulse_ratio: ctx.number_in(&key("pulse_ratio"), t.pulse_ratio, DEFAULT_PULSE_RATIO, (0.01, 1.0), "ζ (the pulse's half-range over the mean drop)")?,
+                pressure_drop_pa: need(
+                    "reference_pressure_drop",
+                    &t.reference_pressure_drop,
+                    Dimension::Pressure,
+                    "its pressure drop at the reference flow",
+                )?,
+                frequency_hz: need(
+                    "reference_frequency",
+                    &t.reference_frequency,
+                    Dimension::Frequency,
+                    "its frequency at the reference flow",
+                )?,
+                pump_open_area_m2: need(
+                    "pump_open_area",
+                    &t.pump_open_area,
+                    Dimension::Area,
+                    "the shock tool's pump-open area",
+                )?,
+                pulse_ratio: ctx.number_in(
+                    &key("pulse_ratio"),
+                    t.pulse_ratio,
+                    DEFAULT_PULSE_RATIO,
+                    (0.01, 1.0),
+                    "ζ (the pulse's half-range over the mean drop)",
+                )?,
             };
             (ToolModel::Reference(r), None)
         }
@@ -323,15 +470,27 @@ fn tool_of(ctx: &Ctx, i: usize, t: &HotToolTable, mud_density_kg_m3: f64) -> Res
             range
         }
         (None, Some(span)) => span,
-        (None, None) => return Err(ctx.err(&key("flow_range"), "the tool needs its allowed flow range: add `flow_range = [min, max]`")),
+        (None, None) => {
+            return Err(ctx.err(
+                &key("flow_range"),
+                "the tool needs its allowed flow range: add `flow_range = [min, max]`",
+            ))
+        }
     };
-    Ok(HotTool { name: t.name.clone(), model, flow_range_m3_s })
+    Ok(HotTool {
+        name: t.name.clone(),
+        model,
+        flow_range_m3_s,
+    })
 }
 
 /// Curve rows `[Q, ΔP, f, Fa]`, at least two, flow rising, every value positive.
 fn curve_of(ctx: &Ctx, key: &str, rows: &[Vec<Quantity>]) -> Result<Vec<ToolCurveRow>> {
     if rows.len() < 2 {
-        return Err(ctx.err(key, "a tool curve needs at least two rows [flow rate, pressure drop, frequency, amplitude]"));
+        return Err(ctx.err(
+            key,
+            "a tool curve needs at least two rows [flow rate, pressure drop, frequency, amplitude]",
+        ));
     }
     let mut out: Vec<ToolCurveRow> = Vec::with_capacity(rows.len());
     for (j, row) in rows.iter().enumerate() {
@@ -340,12 +499,23 @@ fn curve_of(ctx: &Ctx, key: &str, rows: &[Vec<Quantity>]) -> Result<Vec<ToolCurv
         };
         let r = ToolCurveRow {
             flow_rate_m3_s: ctx.positive(key, q, Dimension::FlowRate, "a curve flow rate")?,
-            pressure_drop_pa: ctx.positive(key, dp, Dimension::Pressure, "a curve pressure drop")?,
+            pressure_drop_pa: ctx.positive(
+                key,
+                dp,
+                Dimension::Pressure,
+                "a curve pressure drop",
+            )?,
             frequency_hz: ctx.positive(key, f, Dimension::Frequency, "a curve frequency")?,
             amplitude_n: ctx.positive(key, fa, Dimension::Force, "a curve amplitude")?,
         };
-        if out.last().is_some_and(|prev| prev.flow_rate_m3_s >= r.flow_rate_m3_s) {
-            return Err(ctx.err(key, format!("row {}: the flow rates must rise from row to row", j + 1)));
+        if out
+            .last()
+            .is_some_and(|prev| prev.flow_rate_m3_s >= r.flow_rate_m3_s)
+        {
+            return Err(ctx.err(
+                key,
+                format!("row {}: the flow rates must rise from row to row", j + 1),
+            ));
         }
         out.push(r);
     }
@@ -355,16 +525,56 @@ fn curve_of(ctx: &Ctx, key: &str, rows: &[Vec<Quantity>]) -> Result<Vec<ToolCurv
 fn limits_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<HydraulicLimits> {
     let pump = raw.pump.clone().unwrap_or_default();
     let hole = raw.hydraulic_limits.clone().unwrap_or_default();
-    let opt = |key: &str, q: &Option<Quantity>, dim: Dimension, what: &str| -> Result<Option<f64>> {
-        q.as_ref().map(|q| ctx.positive(key, q, dim, what)).transpose()
-    };
+    let opt =
+        |key: &str, q: &Option<Quantity>, dim: Dimension, what: &str| -> Result<Option<f64>> {
+            q.as_ref()
+                .map(|q| ctx.positive(key, q, dim, what))
+                .transpose()
+        };
     Ok(HydraulicLimits {
-        max_pressure_pa: opt("pump.max_pressure", &pump.max_pressure, Dimension::Pressure, "the pressure rating")?,
-        pressure_safety_factor: ctx.number_in("pump.safety_factor", pump.safety_factor, DEFAULT_PRESSURE_SAFETY_FACTOR, (0.01, 1.0), "the safety factor on the pressure rating")?,
-        pump_power_w: opt("pump.power", &pump.power, Dimension::Power, "the pump power")?,
-        pump_efficiency: ctx.number_in("pump.efficiency", pump.efficiency, DEFAULT_PUMP_EFFICIENCY, (0.01, 1.0), "the pump efficiency")?,
-        min_flow_rate_m3_s: opt("hydraulic_limits.min_flow_rate", &hole.min_flow_rate, Dimension::FlowRate, "the minimum flow rate")?,
-        min_annular_velocity_m_s: opt("hydraulic_limits.min_annular_velocity", &hole.min_annular_velocity, Dimension::Speed, "the minimum annular velocity")?,
-        max_ecd_kg_m3: opt("hydraulic_limits.max_ecd", &hole.max_ecd, Dimension::Density, "the ECD limit")?,
+        max_pressure_pa: opt(
+            "pump.max_pressure",
+            &pump.max_pressure,
+            Dimension::Pressure,
+            "the pressure rating",
+        )?,
+        pressure_safety_factor: ctx.number_in(
+            "pump.safety_factor",
+            pump.safety_factor,
+            DEFAULT_PRESSURE_SAFETY_FACTOR,
+            (0.01, 1.0),
+            "the safety factor on the pressure rating",
+        )?,
+        pump_power_w: opt(
+            "pump.power",
+            &pump.power,
+            Dimension::Power,
+            "the pump power",
+        )?,
+        pump_efficiency: ctx.number_in(
+            "pump.efficiency",
+            pump.efficiency,
+            DEFAULT_PUMP_EFFICIENCY,
+            (0.01, 1.0),
+            "the pump efficiency",
+        )?,
+        min_flow_rate_m3_s: opt(
+            "hydraulic_limits.min_flow_rate",
+            &hole.min_flow_rate,
+            Dimension::FlowRate,
+            "the minimum flow rate",
+        )?,
+        min_annular_velocity_m_s: opt(
+            "hydraulic_limits.min_annular_velocity",
+            &hole.min_annular_velocity,
+            Dimension::Speed,
+            "the minimum annular velocity",
+        )?,
+        max_ecd_kg_m3: opt(
+            "hydraulic_limits.max_ecd",
+            &hole.max_ecd,
+            Dimension::Density,
+            "the ECD limit",
+        )?,
     })
 }

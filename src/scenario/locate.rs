@@ -39,10 +39,18 @@ pub fn line_of(text: &str, key_path: &str) -> Option<usize> {
 
 /// An error at `key` of the scenario file `file` (its line found by reading the file again),
 /// for a check made after loading, e.g. a flow rate outside the tools' ranges.
-pub fn key_error(file: &std::path::Path, key: &str, message: impl Into<String>) -> super::ScenarioError {
+pub fn key_error(
+    file: &std::path::Path,
+    key: &str,
+    message: impl Into<String>,
+) -> super::ScenarioError {
     let text = std::fs::read_to_string(file).unwrap_or_default();
     super::ScenarioError::Invalid {
-        location: super::Location { file: file.to_path_buf(), line: line_of(&text, key), column: None },
+        location: super::Location {
+            file: file.to_path_buf(),
+            line: line_of(&text, key),
+            column: None,
+        },
         key: key.to_string(),
         message: message.into(),
     }

@@ -23,12 +23,12 @@ mod plan_table;
 mod variant;
 
 pub use error::{Location, ScenarioError};
+pub use hydraulics_table::HydraulicsInputs;
 pub use locate::key_error;
 pub use model::{
     BucklingMode, Fluid, Hot, Operation, OptimizeSettings, PlacementSnap, Scenario, ToolCurvePoint,
     Uncertainty,
 };
 pub use origin::Origin;
-pub use hydraulics_table::HydraulicsInputs;
 pub use plan_table::{PlanObjective, PlanSettings};
 pub use variant::is_valid_name;

@@ -218,7 +218,11 @@ impl Scenario {
     /// Every file the scenario was read from (its own file and its survey CSV): the inputs a
     /// command on it must not overwrite.
     pub fn input_files(&self) -> Vec<&std::path::Path> {
-        self.file.iter().chain(&self.survey_file).map(PathBuf::as_path).collect()
+        self.file
+            .iter()
+            .chain(&self.survey_file)
+            .map(PathBuf::as_path)
+            .collect()
     }
 
     /// The base case followed by its variants, as (name, scenario).

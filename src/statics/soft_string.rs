@@ -119,15 +119,22 @@ pub fn wrap_angle_rad(angle: f64) -> f64 {
 /// weight `weight_n`, from the tension `lower_tension_n` at the element's lower end up, with
 /// the signed friction coefficient `signed_mu`. Returns (the element's `Fn` = Σ pieces', the
 /// tension at its upper end).
-fn pieced_balance(pieces: &[crate::string::ArcPiece], lower_tension_n: f64, weight_n: f64, signed_mu: f64) -> (f64, f64) {
-    pieces.iter().fold((0.0, lower_tension_n), |(normal_sum, t), p| {
-        let [th_up, th_lo] = p.inclination_rad;
-        let d_phi = wrap_angle_rad(p.azimuth_rad[0] - p.azimuth_rad[1]);
-        let mean = 0.5 * (th_up + th_lo);
-        let w = weight_n * p.length_fraction;
-        let normal = (t * d_phi * mean.sin()).hypot(t * (th_up - th_lo) + w * mean.sin());
-        (normal_sum + normal, t + w * mean.cos() + signed_mu * normal)
-    })
+fn pieced_balance(
+    pieces: &[crate::string::ArcPiece],
+    lower_tension_n: f64,
+    weight_n: f64,
+    signed_mu: f64,
+) -> (f64, f64) {
+    pieces
+        .iter()
+        .fold((0.0, lower_tension_n), |(normal_sum, t), p| {
+            let [th_up, th_lo] = p.inclination_rad;
+            let d_phi = wrap_angle_rad(p.azimuth_rad[0] - p.azimuth_rad[1]);
+            let mean = 0.5 * (th_up + th_lo);
+            let w = weight_n * p.length_fraction;
+            let normal = (t * d_phi * mean.sin()).hypot(t * (th_up - th_lo) + w * mean.sin());
+            (normal_sum + normal, t + w * mean.cos() + signed_mu * normal)
+        })
 }
 
 /// One element's soft-string balance at its lower-end tension (MODEL.md Section 4), N.

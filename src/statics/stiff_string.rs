@@ -99,7 +99,10 @@ impl CurvatureField {
                 .min(MAX_SMOOTHING_WINDOW_M);
             let (a, b) = ((md - 0.5 * window).max(top), (md + 0.5 * window).min(bit));
             let k = scale(
-                sub(path.tangent_near(b, &mut at_b), path.tangent_near(a, &mut at_a)),
+                sub(
+                    path.tangent_near(b, &mut at_b),
+                    path.tangent_near(a, &mut at_a),
+                ),
                 1.0 / (b - a),
             );
             field.node_window_m.push(window);

@@ -47,7 +47,10 @@ pub(crate) fn element_arc_pieces(
             if points.len() == 2 {
                 return Vec::new();
             }
-            let pieces_dogleg: f64 = points.windows(2).map(|p| dogleg_angle_rad(&p[0], &p[1])).sum();
+            let pieces_dogleg: f64 = points
+                .windows(2)
+                .map(|p| dogleg_angle_rad(&p[0], &p[1]))
+                .sum();
             let ends_dogleg = dogleg_angle_rad(&points[0], &points[points.len() - 1]);
             if pieces_dogleg <= ends_dogleg * (1.0 + 1e-9) + 1e-12 {
                 return Vec::new();

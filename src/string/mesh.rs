@@ -213,7 +213,12 @@ impl Mesh {
 
     /// The lengths a regular section of `length_m` starting `from_bit_m` above the bit is cut
     /// into at the splits (distances from the bit, sorted), none shorter than h/2.
-    fn split_lengths(from_bit_m: f64, length_m: f64, h: f64, splits_from_bit_m: &[f64]) -> Vec<f64> {
+    fn split_lengths(
+        from_bit_m: f64,
+        length_m: f64,
+        h: f64,
+        splits_from_bit_m: &[f64],
+    ) -> Vec<f64> {
         let mut parts = Vec::new();
         let mut done_m = 0.0;
         for &z in splits_from_bit_m {
@@ -224,7 +229,11 @@ impl Mesh {
             }
         }
         // Without a split the section keeps its exact length.
-        parts.push(if parts.is_empty() { length_m } else { length_m - done_m });
+        parts.push(if parts.is_empty() {
+            length_m
+        } else {
+            length_m - done_m
+        });
         parts
     }
 

@@ -14,9 +14,9 @@ mod error;
 mod min_curvature;
 mod parse;
 mod station;
+mod station_checks;
 mod trajectory;
 mod units;
-mod station_checks;
 
 pub use error::{Location, SurveyError};
 pub use min_curvature::{dogleg_angle_rad, ratio_factor};

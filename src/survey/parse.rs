@@ -10,8 +10,8 @@
 use super::columns::{specs, ACCEPTED};
 use super::error::{Location, SurveyError};
 use super::station::Station;
-use super::units::LengthUnit;
 use super::station_checks::{check_station, ColumnNames};
+use super::units::LengthUnit;
 use crate::table::{self, Located, Table, TableError};
 use std::path::Path;
 

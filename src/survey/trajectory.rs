@@ -7,8 +7,8 @@ use super::min_curvature::{
 };
 use super::parse::{parse_csv, read_csv};
 use super::station::{Station, SurveyPoint};
-use super::units::LengthUnit;
 use super::station_checks::check_station;
+use super::units::LengthUnit;
 use std::path::Path;
 
 /// Source name used in errors for stations passed to [`Survey::new`].

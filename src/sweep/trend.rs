@@ -147,4 +147,3 @@ fn parse_history(path: &Path, text: &str) -> Result<Vec<TrendEntry>, SweepError>
     }
     Ok(out)
 }
-

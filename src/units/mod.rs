@@ -247,12 +247,20 @@ pub fn format_length(metres: f64) -> String {
 
 /// Format a pressure for people: MPa and psi side by side, e.g. `"8.06 MPa (1169 psi)"`.
 pub fn format_pressure(pascals: f64) -> String {
-    format!("{:.2} MPa ({:.0} psi)", pascals / 1e6, pascals / 6_894.757_293_168_36)
+    format!(
+        "{:.2} MPa ({:.0} psi)",
+        pascals / 1e6,
+        pascals / 6_894.757_293_168_36
+    )
 }
 
 /// Format a flow rate for people: L/s and gpm side by side, e.g. `"26.0 L/s (412 gpm)"`.
 pub fn format_flow_rate(m3_per_s: f64) -> String {
-    format!("{:.1} L/s ({:.0} gpm)", m3_per_s * 1e3, m3_per_s / US_GALLON_M3 * 60.0)
+    format!(
+        "{:.1} L/s ({:.0} gpm)",
+        m3_per_s * 1e3,
+        m3_per_s / US_GALLON_M3 * 60.0
+    )
 }
 
 /// A number for a message: exponent form when huge or tiny, so 1e308 does not print 309 digits.

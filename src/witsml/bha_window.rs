@@ -2,8 +2,8 @@
 //! bhaRun that ran the tubular to its `dTimStop`, else to the next bhaRun's `dTimStart` (the
 //! next string went in), as the `[operation] string_in_hole` key of an imported scenario.
 
-use crate::time::format_iso8601;
 use super::BhaRun;
+use crate::time::format_iso8601;
 
 /// (start, end) in s since the Unix epoch of the bhaRun running tubular `tubular_uid`;
 /// `None` without such a run with a start and an end.

@@ -19,11 +19,11 @@
 use super::error::WitsmlError;
 use super::log::IndexKind;
 use super::measured::hook_load_curve;
-use crate::time::format_iso8601;
 use super::uom::UomQuantity;
 use super::{Tubular, TubularComponent, WellObjects};
 use crate::measured::bins::median;
 use crate::measured::trips::empty_hook_reading_n;
+use crate::time::format_iso8601;
 
 /// Steel density assumed for a linear mass from OD and ID (kg/m³).
 pub const STEEL_DENSITY_KG_PER_M3: f64 = 7850.0;
@@ -160,7 +160,12 @@ pub fn import_scenario(
         ),
     ];
     notes.extend(checked);
-    notes.extend(objects.logs.iter().flat_map(|l| l.warnings.iter().map(|w| format!("log: {w}"))));
+    notes.extend(
+        objects
+            .logs
+            .iter()
+            .flat_map(|l| l.warnings.iter().map(|w| format!("log: {w}"))),
+    );
     let mut toml = String::new();
     toml.push_str(&format!("name = \"{}\"\nunits = \"si\"\n\n[survey]\n# [MD m, inclination deg, azimuth deg] from the trajectory\nstations = [\n", options.name));
     for s in &trajectory.stations {
@@ -369,7 +374,11 @@ fn choose_tubular<'a>(
     // The one tubular of this uid (else of this name): several are an error, never the
     // first in file order.
     let find = |id: &str, named_by: &str| -> Result<&'a Tubular, WitsmlError> {
-        let by_uid: Vec<&Tubular> = objects.tubulars.iter().filter(|t| t.source.uid == id).collect();
+        let by_uid: Vec<&Tubular> = objects
+            .tubulars
+            .iter()
+            .filter(|t| t.source.uid == id)
+            .collect();
         let found = if by_uid.is_empty() {
             objects.tubulars.iter().filter(|t| t.name == id).collect()
         } else {
@@ -396,8 +405,9 @@ fn choose_tubular<'a>(
         }
     };
     match choice {
-        StringChoice::Tubular(id) => find(id, names.tubular)
-            .map(|t| (t, format!("named by {}", names.tubular))),
+        StringChoice::Tubular(id) => {
+            find(id, names.tubular).map(|t| (t, format!("named by {}", names.tubular)))
+        }
         StringChoice::Only => match objects.tubulars.as_slice() {
             [t] => Ok((t, "the folder's only tubular".into())),
             [] => Err(folder_error(

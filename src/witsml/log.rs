@@ -8,9 +8,9 @@
 
 use super::error::WitsmlError;
 use super::source::ObjectSource;
-use crate::time::parse_iso8601_s;
 use super::uom::UomQuantity;
 use super::xml::{child, children, Ctx};
+use crate::time::parse_iso8601_s;
 use std::collections::HashMap;
 
 /// Values that mean "no reading" in rig data stores, besides the log's `nullValue`.
@@ -212,7 +212,11 @@ pub fn read_log(ctx: &Ctx, node: roxmltree::Node, text: &str) -> Result<WitsmlLo
         .map(|m| curve_info.get(m.as_str()).copied().unwrap_or((None, true)))
         .collect();
     let decreasing = ctx.text(node, "direction") == Some("decreasing");
-    let direction = if decreasing { "decreasing" } else { "increasing" };
+    let direction = if decreasing {
+        "decreasing"
+    } else {
+        "increasing"
+    };
     let mut index: Vec<f64> = Vec::new();
     let mut columns: Vec<Vec<f64>> = vec![Vec::new(); mnemonics.len()];
     let mut non_finite: Vec<(usize, u32)> = vec![(0, 0); mnemonics.len()];
@@ -223,7 +227,13 @@ pub fn read_log(ctx: &Ctx, node: roxmltree::Node, text: &str) -> Result<WitsmlLo
         // The rows must follow the declared direction: a row out of order is refused (it is
         // never re-sorted silently).
         if let (Some(&before), Some(&(_, before_line))) = (index.last(), row_origin.last()) {
-            let field = row.text().unwrap_or("").split(',').nth(index_col).unwrap_or("").trim();
+            let field = row
+                .text()
+                .unwrap_or("")
+                .split(',')
+                .nth(index_col)
+                .unwrap_or("")
+                .trim();
             let value = match index_kind {
                 IndexKind::Time => parse_iso8601_s(field),
                 IndexKind::Depth => field.parse::<f64>().ok().map(|d| d * index_factor),
@@ -463,7 +473,8 @@ fn join_group(mut parts: Vec<WitsmlLog>) -> Result<WitsmlLog, WitsmlError> {
                 group.iter().filter(|row| !value(row).is_nan()).collect();
             if let Some(b) = readings.iter().find(|row| value(row) != value(readings[0])) {
                 let a = readings[0];
-                let place = |&(p, r): &(usize, usize)| format!("{}:{}", files[p], parts[p].row_origin[r].1);
+                let place =
+                    |&(p, r): &(usize, usize)| format!("{}:{}", files[p], parts[p].row_origin[r].1);
                 return Err(WitsmlError::File {
                     file: files.join(", "),
                     message: format!(
@@ -501,6 +512,9 @@ fn join_group(mut parts: Vec<WitsmlLog>) -> Result<WitsmlLog, WitsmlError> {
             .map(|&(p, r)| (p, parts[p].row_origin[r].1))
             .collect(),
         repeated_rows_dropped: dropped,
-        warnings: parts.iter().flat_map(|p| p.warnings.iter().cloned()).collect(),
+        warnings: parts
+            .iter()
+            .flat_map(|p| p.warnings.iter().cloned())
+            .collect(),
     })
 }

@@ -108,7 +108,10 @@ pub fn trip_log(log: &WitsmlLog, options: TripOptions) -> Result<TripLog, Witsml
     let (depth_name, depth) = log
         .curve_si(&BIT_DEPTH_CURVES, UomQuantity::Length)?
         .ok_or_else(|| missing(log, "bit-depth", &BIT_DEPTH_CURVES))?;
-    for (role, name, values) in [("hook-load", &hook_name, &hook), ("bit-depth", &depth_name, &depth)] {
+    for (role, name, values) in [
+        ("hook-load", &hook_name, &hook),
+        ("bit-depth", &depth_name, &depth),
+    ] {
         if !values.iter().any(|v| v.is_finite()) {
             return Err(WitsmlError::File {
                 file,

@@ -22,14 +22,14 @@ mod tubular;
 pub mod uom;
 mod xml;
 
+/// WITSML's date-times, read and written by the one time module.
+pub use crate::time::{format_iso8601, parse_iso8601_s};
 pub use bha_window::string_window;
 pub use error::WitsmlError;
 pub use geometry::{GeometrySection, WbGeometry};
 pub use log::{join_logs, IndexKind, LogCurve, WitsmlLog, SENTINELS};
 pub use source::{ItemPlace, ObjectSource};
 pub use text::looks_like_xml;
-/// WITSML's date-times, read and written by the one time module.
-pub use crate::time::{format_iso8601, parse_iso8601_s};
 pub use trajectory::{Trajectory, TrajectoryStation};
 pub use tubular::{BhaRun, Tubular, TubularComponent};
 pub use xml::ObjectKind;
@@ -147,9 +147,9 @@ pub fn read_well_dir(dir: &Path) -> Result<WellObjects, WitsmlError> {
                 WitsmlObject::Tubular(t) => set.tubulars.push(t),
                 WitsmlObject::BhaRun(b) => set.bha_runs.push(b),
                 WitsmlObject::Log(l) => log_parts.push(l),
-                WitsmlObject::Other(root) => {
-                    set.skipped.push((name.clone(), format!("<{root}> not used")))
-                }
+                WitsmlObject::Other(root) => set
+                    .skipped
+                    .push((name.clone(), format!("<{root}> not used"))),
             }
         }
     }

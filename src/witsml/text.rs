@@ -101,7 +101,9 @@ mod tests {
 
     fn utf16(text: &str, order: Utf16, mark: bool) -> Vec<u8> {
         let mut bytes = Vec::new();
-        let units = if mark { "\u{feff}" } else { "" }.encode_utf16().chain(text.encode_utf16());
+        let units = if mark { "\u{feff}" } else { "" }
+            .encode_utf16()
+            .chain(text.encode_utf16());
         for u in units {
             bytes.extend(match order {
                 Utf16::Little => u.to_le_bytes(),
@@ -119,7 +121,10 @@ mod tests {
                 assert_eq!(decode("f.xml", utf16(xml, order, mark)).unwrap(), xml);
             }
         }
-        assert_eq!(decode("f.xml", format!("\u{feff}{xml}").into_bytes()).unwrap(), xml);
+        assert_eq!(
+            decode("f.xml", format!("\u{feff}{xml}").into_bytes()).unwrap(),
+            xml
+        );
     }
 
     #[test]
@@ -127,7 +132,10 @@ mod tests {
         let mut odd = utf16("<logs/>", Utf16::Little, true);
         odd.pop();
         let e = decode("f.xml", odd).unwrap_err().to_string();
-        assert!(e.contains("f.xml:1:1") && e.contains("UTF-16") && e.contains("convert it to UTF-8"), "{e}");
+        assert!(
+            e.contains("f.xml:1:1") && e.contains("UTF-16") && e.contains("convert it to UTF-8"),
+            "{e}"
+        );
         let mut lone = utf16("<a>", Utf16::Little, false);
         lone.extend(0xD800u16.to_le_bytes());
         let e = decode("f.xml", lone).unwrap_err().to_string();

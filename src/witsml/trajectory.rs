@@ -71,4 +71,3 @@ pub fn read_trajectory(ctx: &Ctx, node: Node) -> Result<Trajectory, WitsmlError>
         stations,
     })
 }
-

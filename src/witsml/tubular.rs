@@ -3,9 +3,9 @@
 
 use super::error::WitsmlError;
 use super::source::{ItemPlace, ObjectSource};
-use crate::time::parse_iso8601_s;
 use super::uom::UomQuantity;
 use super::xml::{child, Ctx};
+use crate::time::parse_iso8601_s;
 use roxmltree::Node;
 
 /// One `tubularComponent` (SI).
@@ -112,7 +112,10 @@ pub fn read_tubular(ctx: &Ctx, node: Node) -> Result<Tubular, WitsmlError> {
         ));
     }
     components.sort_by_key(|c| c.sequence);
-    if let Some(pair) = components.windows(2).find(|w| w[0].sequence == w[1].sequence) {
+    if let Some(pair) = components
+        .windows(2)
+        .find(|w| w[0].sequence == w[1].sequence)
+    {
         return Err(pair[1].place.err(format!(
             "sequence {} is also the sequence of {}: the order of the string is ambiguous",
             pair[1].sequence,

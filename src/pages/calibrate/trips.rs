@@ -9,8 +9,8 @@ use crate::calibrate::trip_calibration::{BinFit, SegmentFit, TripCalibration};
 use crate::measured::trips::{TripDirection, TripSegment};
 use crate::report::{job_page, provenance, LineChart, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
-use crate::units::format_force;
 use crate::time::format_iso8601;
+use crate::units::format_force;
 use crate::witsml::measured::TripLog;
 use serde_json::{json, Value};
 
