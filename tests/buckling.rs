@@ -65,7 +65,7 @@ fn straight_mesh(inclination_deg: f64, string_length_m: f64) -> Mesh {
         string_length_m,
         &survey,
         5.0,
-        2e6,
+        &[2e6],
         MUD,
     )
     .expect("mesh")
@@ -393,7 +393,7 @@ fn zero_clearance_and_degenerate_inputs_do_not_panic() {
         Station::from_degrees(400.0, 90.0, 0.0),
     ])
     .expect("survey");
-    let soft_mesh = Mesh::build(&[soft], 200.0, &survey, 5.0, 2e6, MUD);
+    let soft_mesh = Mesh::build(&[soft], 200.0, &survey, 5.0, &[2e6], MUD);
     if let Ok(soft_mesh) = soft_mesh {
         let limits = limits_in(&soft_mesh, HOLE, 0.25);
         let a = assess_sliding(&soft_mesh, &limits, 0.25, 10e3);

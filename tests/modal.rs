@@ -384,17 +384,17 @@ fn resonance_rule_on_a_fixed_free_bar() {
     }
     let rule = ResonanceRule::default();
     // Exactly at a strongly coupled mode: violates, margin 0.
-    let at = rule.check(f[0], &modes, hot);
+    let at = rule.check(f[0], &modes, &[hot]);
     assert!(at.violates);
     assert!(at.margin < 1e-12);
     assert_eq!(at.nearest_strong_mode_hz, Some(f[0]));
     assert!((at.nearest_strong_coupling - 0.75_f64.sqrt()).abs() < 1e-9);
     // Midway between modes 3 and 4: margin min(1/5, 1/7)-ish, no violation.
-    let mid = rule.check(0.5 * (f[2] + f[3]), &modes, hot);
+    let mid = rule.check(0.5 * (f[2] + f[3]), &modes, &[hot]);
     assert!(!mid.violates);
     assert!((mid.margin - (0.5 * (f[2] + f[3]) - f[3]).abs() / f[3]).abs() < 1e-12);
     // At mode 2, whose node line is at the HOT: ignored, nearest strong is mode 3 (40 % away).
-    let node = rule.check(f[1], &modes, hot);
+    let node = rule.check(f[1], &modes, &[hot]);
     assert!(!node.violates);
     assert_eq!(node.nearest_strong_mode_hz, Some(f[2]));
     assert!((node.margin - 0.4).abs() < 1e-3);
@@ -403,31 +403,31 @@ fn resonance_rule_on_a_fixed_free_bar() {
         coupling_threshold: 0.9,
         ..rule
     };
-    let none = strict.check(f[0], &modes, hot);
+    let none = strict.check(f[0], &modes, &[hot]);
     assert!(!none.violates && none.margin.is_infinite() && none.nearest_strong_mode_hz.is_none());
     // Invalid inputs are never feasible, and try_check names them.
-    assert!(rule.check(f64::NAN, &modes, hot).violates);
+    assert!(rule.check(f64::NAN, &modes, &[hot]).violates);
     assert!(
         ResonanceRule {
             relative_margin: -1.0,
             ..rule
         }
-        .check(1.0, &modes, hot)
+        .check(1.0, &modes, &[hot])
         .violates
     );
     assert!(matches!(
-        rule.try_check(1.0, &modes, 0),
+        rule.try_check(1.0, &modes, &[0]),
         Err(ModalError::BadHotNode { .. })
     ));
     assert!(matches!(
-        rule.try_check(1.0, &modes, n + 1),
+        rule.try_check(1.0, &modes, &[n + 1]),
         Err(ModalError::BadHotNode { .. })
     ));
     assert!(matches!(
-        rule.try_check(f64::INFINITY, &modes, hot),
+        rule.try_check(f64::INFINITY, &modes, &[hot]),
         Err(ModalError::BadFrequency(_))
     ));
-    assert!(rule.try_check(f[0], &modes, hot).unwrap().violates);
+    assert!(rule.try_check(f[0], &modes, &[hot]).unwrap().violates);
     assert_eq!(modes[0].bit_hot_coupling(n + 5), 0.0);
 }
 
@@ -486,23 +486,23 @@ fn default_coupling_threshold_on_a_reference_like_well() {
     for m in &modes {
         if m.bit_hot_coupling(hot) > 0.09 {
             assert!(
-                rule.check(m.frequency_hz, &modes, hot).violates,
+                rule.check(m.frequency_hz, &modes, &[hot]).violates,
                 "{} Hz",
                 m.frequency_hz
             );
         }
     }
     // So does each bit-bounce mode, although its max-normalised coupling is only ~0.05.
-    assert!(rule.check(16.51, &modes, hot).violates);
-    assert!(rule.check(16.77, &modes, hot).violates);
+    assert!(rule.check(16.51, &modes, &[hot]).violates);
+    assert!(rule.check(16.77, &modes, &[hot]).violates);
     // The field frequency 16 Hz sits in that band and violates; 11.5 Hz and 22 Hz are free, and
     // so is the paper's base case 15 Hz (6 % below the 15.96 Hz mode).
-    assert!(rule.check(16.0, &modes, hot).violates);
-    let base = rule.check(15.0, &modes, hot);
+    assert!(rule.check(16.0, &modes, &[hot]).violates);
+    let base = rule.check(15.0, &modes, &[hot]);
     assert!(!base.violates && base.margin > 0.055, "{base:?}");
-    assert!(rule.check(16.6, &modes, hot).violates);
-    assert!(!rule.check(11.5, &modes, hot).violates);
-    assert!(!rule.check(22.0, &modes, hot).violates);
+    assert!(rule.check(16.6, &modes, &[hot]).violates);
+    assert!(!rule.check(11.5, &modes, &[hot]).violates);
+    assert!(!rule.check(22.0, &modes, &[hot]).violates);
 }
 
 #[test]

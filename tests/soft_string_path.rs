@@ -334,7 +334,7 @@ fn two_plane_dogleg_with_a_station_inside_an_element() {
     let mut last_error = f64::NAN;
     for h in [5.0, 2.5, 1.25] {
         let pipe = common::drill_pipe(length, None);
-        let mesh = Mesh::build(&[pipe], length, &survey, h, 2e6, 7850.0).unwrap();
+        let mesh = Mesh::build(&[pipe], length, &survey, h, &[2e6], 7850.0).unwrap();
         let state = solve(
             &mesh,
             &vec![mu; mesh.elements()],

@@ -85,7 +85,7 @@ fn capstan_top_tension(h: f64, mu: f64, t2: f64) -> (f64, f64) {
     let (survey, arc) = arc_survey(a, b, 1000.0);
     let pipe = drill_pipe(arc, None);
     // Mud as dense as steel: buoyed weight zero.
-    let mesh = Mesh::build(&[pipe], arc, &survey, h, 2e6, 7850.0).unwrap();
+    let mesh = Mesh::build(&[pipe], arc, &survey, h, &[2e6], 7850.0).unwrap();
     let state = solve(
         &mesh,
         &vec![mu; mesh.elements()],

@@ -19,7 +19,7 @@ const WEIGHTLESS_MUD: f64 = 7850.0;
 /// A single-section weightless string of `pipe` ending at the survey's `bit_md_m`, element
 /// length about `h`, solved as a stiff string on `survey`.
 fn stiff_mesh(pipe: Section, survey: &Survey, bit_md_m: f64, h: f64) -> Mesh {
-    Mesh::build(&[pipe], bit_md_m, survey, h, 2e6, WEIGHTLESS_MUD)
+    Mesh::build(&[pipe], bit_md_m, survey, h, &[2e6], WEIGHTLESS_MUD)
         .unwrap()
         .with_stiff_path(Some(Arc::new(survey.clone())))
 }

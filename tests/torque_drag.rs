@@ -86,7 +86,7 @@ fn a_build_rotated_off_bottom_gives_the_closed_form_torque() {
     let (a, b) = (30f64.to_radians(), 60f64.to_radians());
     let (survey, arc) = arc_survey(a, b, radius_of_curvature);
     let pipe = drill_pipe(arc, Some(2.0 * r));
-    let mesh = Mesh::build(&[pipe], arc, &survey, 1.0, 2e6, 1200.0).unwrap();
+    let mesh = Mesh::build(&[pipe], arc, &survey, 1.0, &[2e6], 1200.0).unwrap();
     let mu = vec![mu_r; mesh.elements()];
     let w = BUOYED_N_PER_M;
     let exact =

@@ -57,7 +57,7 @@ pub fn resonance_warning(
     let modes = chain
         .modes_in_band(0.0, f * (1.0 + rule.relative_margin) + 1.0)
         .ok()?;
-    let check = rule.check(f, &modes, model.hot_upper_node);
+    let check = rule.check(f, &modes, &model.hot_force_nodes());
     check.violates.then(|| {
         format!(
             "the HOT frequency {f} Hz is within {:.0} % of the {:.2} Hz axial mode that couples the tool to the bit (coupling {:.2}): expect resonant WOB fluctuation; `hotadvisor modes` lists the modes",

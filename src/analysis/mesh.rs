@@ -10,7 +10,7 @@ use super::EvaluationError;
 use crate::dynamics::FrictionScheme;
 use crate::scenario::{BucklingMode, Scenario};
 use crate::statics::{self, StaticState, StaticsModel, TripMode};
-use crate::string::{place_hot, Mesh, MeshError, Section};
+use crate::string::{place_hot, place_hots, Mesh, MeshError, Section};
 use serde::Serialize;
 use std::sync::Arc;
 
@@ -193,6 +193,20 @@ impl Scenario {
         )?)
     }
 
+    /// The mesh with each HOT moved to its distance from the bit, bit first (MODEL.md
+    /// Section 15; the Section 11 rule once per tool).
+    pub fn mesh_with_hots_at(
+        &self,
+        placements_from_bit_m: &[f64],
+    ) -> Result<Mesh, EvaluationError> {
+        let sections = place_hots(&self.sections, placements_from_bit_m)?;
+        Ok(self.mesh_of(
+            &sections,
+            self.operation.bit_md_m,
+            self.dynamics.element_length_m,
+        )?)
+    }
+
     /// The mesh with a different element length h.
     pub fn mesh_with_element_length(&self, element_length_m: f64) -> Result<Mesh, MeshError> {
         self.mesh_of(&self.sections, self.operation.bit_md_m, element_length_m)
@@ -222,7 +236,7 @@ impl Scenario {
             bit_md_m,
             &self.survey,
             h,
-            self.hot.stiffness_n_per_m,
+            &self.hot.stiffnesses_n_per_m(),
             self.fluid.mud_density_kg_per_m3,
             &self.wellbore.shoe_md_m(),
         )?;

@@ -23,6 +23,7 @@ impl RunSpec {
             duration_s: d.duration_s,
             averaging_s: d.averaging_s,
             record_series: true,
+            extra_sources: crate::dynamics::ExtraSources::default(),
         }
     }
 

@@ -35,8 +35,8 @@ pub(crate) struct RunConstants<'m> {
     pub dahl_initial_m: f64,
     /// Lock-in phase tables of one period.
     pub lock_in: LockIn,
-    /// HOT force Fe at each step of a period (N).
-    pub excitation_n: Vec<f64>,
+    /// The excitation sources: tool 1's, then the spec's extra ones (MODEL.md Sections 5, 15).
+    pub sources: Vec<SourceForce>,
     /// Rock-face position at t = 0 (m): where the bit spring carries the WOB set point.
     pub rock_face_initial_m: f64,
 }
@@ -120,9 +120,7 @@ impl<'m> RunConstants<'m> {
             sliding_mu,
             dahl_initial_m: delta0 / mu0_ratio,
             lock_in: LockIn::new(spec.frequency_hz, dt, steps_per_period),
-            excitation_n: (0..steps_per_period)
-                .map(|k| spec.amplitude_n * (omega * k as f64 * dt).sin())
-                .collect(),
+            sources: sources(model, spec, omega, dt, steps_per_period)?,
             rock_face_initial_m: model.initial_displacement_m[n]
                 - model.wob_set_point_n / spec.bit_stiffness_n_per_m,
         })
@@ -164,6 +162,85 @@ impl StepScalars {
             law.eps_mm_s,
         ]
     }
+}
+
+/// One excitation source of a run: the nodes it acts on and its force.
+pub(crate) struct SourceForce {
+    /// The tool's upper node (where the `external` force acts).
+    pub upper_node: usize,
+    /// The tool's lower node.
+    pub lower_node: usize,
+    /// Force at each step of a period (N) for a source at the run's frequency; empty for
+    /// one at another frequency, whose force is formed at each step.
+    per_step_n: Vec<f64>,
+    /// Amplitude (N), angular frequency (rad/s) and phase (rad) of the latter.
+    drifting: (f64, f64, f64),
+}
+
+impl SourceForce {
+    /// The force at step `k_in_period` of a period, time `t_s` (N).
+    #[inline(always)]
+    pub fn at(&self, k_in_period: usize, t_s: f64) -> f64 {
+        match self.per_step_n.get(k_in_period) {
+            Some(&f) => f,
+            None => {
+                let (amplitude, omega, phase) = self.drifting;
+                amplitude * (omega * t_s + phase).sin()
+            }
+        }
+    }
+}
+
+/// Tool 1's source `Fa·sin(ωt)` and the spec's extra sources `Fa·sin(r·ω·t + φ)`, each on its
+/// tool's nodes (MODEL.md Section 15).
+fn sources(
+    model: &DynamicModel,
+    spec: &RunSpec,
+    omega: f64,
+    dt: f64,
+    steps_per_period: usize,
+) -> Result<Vec<SourceForce>, DynamicsError> {
+    let first = super::Source {
+        tool: 0,
+        amplitude_n: spec.amplitude_n,
+        relative_phase_rad: 0.0,
+        frequency_ratio: 1.0,
+    };
+    std::iter::once(&first)
+        .chain(spec.extra_sources.iter())
+        .map(|s| {
+            let &(upper_node, lower_node) =
+                model
+                    .hot_nodes
+                    .get(s.tool)
+                    .ok_or(DynamicsError::NoSuchTool {
+                        tool: s.tool + 1,
+                        tools: model.hot_nodes.len(),
+                    })?;
+            if !(s.amplitude_n.is_finite() && s.amplitude_n >= 0.0)
+                || !s.relative_phase_rad.is_finite()
+                || !(s.frequency_ratio.is_finite() && s.frequency_ratio > 0.0)
+            {
+                return Err(DynamicsError::BadInput {
+                    what: "an extra source needs a finite amplitude ≥ 0, a finite phase and a frequency ratio > 0: amplitude (N)".into(),
+                    value: s.amplitude_n,
+                });
+            }
+            let locked = s.frequency_ratio == 1.0;
+            Ok(SourceForce {
+                upper_node,
+                lower_node,
+                per_step_n: if locked {
+                    (0..steps_per_period)
+                        .map(|k| s.amplitude_n * (omega * k as f64 * dt + s.relative_phase_rad).sin())
+                        .collect()
+                } else {
+                    Vec::new()
+                },
+                drifting: (s.amplitude_n, omega * s.frequency_ratio, s.relative_phase_rad),
+            })
+        })
+        .collect()
 }
 
 /// Choose the time step (MODEL.md Section 7): returns (dt, bound, steps per period).

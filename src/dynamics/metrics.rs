@@ -83,8 +83,11 @@ pub struct SimulationResult {
     pub drag_with_hot_n: f64,
     /// Drag reduction rate `1 − D1/D0`.
     pub drag_reduction: f64,
-    /// Propagation of the vibration.
+    /// Propagation of the vibration around tool 1.
     pub propagation: Propagation,
+    /// Each tool's zone, bit first, with several tools (MODEL.md Section 15); empty for one.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub tool_zones: Vec<Propagation>,
     /// Self-excited stick-slip of steady sliding without the HOT (`dr` only).
     pub stick_slip: bool,
     /// Mean nodes in the vibrating zone over the averaging periods.
@@ -101,12 +104,30 @@ pub struct SimulationResult {
     pub series: Option<TimeSeries>,
 }
 
-/// Propagation from the mean va profile (MODEL.md Section 8).
+/// Propagation from the mean va profile (MODEL.md Section 8), around tool 1.
 pub fn propagation(model: &DynamicModel, mean_va: &[f64]) -> Propagation {
+    propagation_around(model, mean_va, model.hot_nodes[0])
+}
+
+/// Each tool's zone, bit first (MODEL.md Section 15): the run of nodes above threshold that
+/// contains the tool; two tools whose zones are one run share it (the zones merge).
+pub fn tool_zones(model: &DynamicModel, mean_va: &[f64]) -> Vec<Propagation> {
+    model
+        .hot_nodes
+        .iter()
+        .map(|&nodes| propagation_around(model, mean_va, nodes))
+        .collect()
+}
+
+/// Propagation around the tool of nodes `(hu, hl)`.
+fn propagation_around(
+    model: &DynamicModel,
+    mean_va: &[f64],
+    (hu, hl): (usize, usize),
+) -> Propagation {
     let vs = model.sliding_velocity_m_per_s;
     let md = &model.node_md_m;
     let above = |j: usize| mean_va[j] > vs;
-    let (hu, hl) = (model.hot_upper_node, model.hot_lower_node);
     let n = model.bit_node();
     let (mut top, mut bottom) = (hu, hl);
     let in_run = above(hu) || above(hl);
@@ -219,6 +240,10 @@ pub fn metrics(
         drag_with_hot_n: d1,
         drag_reduction: if d0 > 0.0 { 1.0 - d1 / d0 } else { 0.0 },
         propagation: propagation(model, &run.mean_va_m_per_s),
+        tool_zones: match model.hot_nodes.len() {
+            1 => Vec::new(),
+            _ => tool_zones(model, &run.mean_va_m_per_s),
+        },
         stick_slip,
         zone_nodes_mean,
         zone_nodes_per_period: run.zone_nodes_per_period.clone(),

@@ -37,7 +37,7 @@ pub use metrics::{propagation, NodeProfile, Propagation, SimulationResult};
 pub use model::DynamicModel;
 pub use recorder::{EnergyLedger, RawRun, Stats, TimeSeries};
 pub use simulation::{run, simd_level, Stepper};
-pub use spec::{ReducedRun, RunSpec};
+pub use spec::{ExtraSources, ReducedRun, RunSpec, Source, MAX_EXTRA_SOURCES};
 
 /// Why a run stopped.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -100,6 +100,14 @@ pub enum DynamicsError {
         /// The model's sliding velocity vs (m/s).
         sliding_velocity_m_per_s: f64,
     },
+    /// An extra source on a tool the model does not have.
+    #[error("an excitation source drives tool {tool}, but the string has {tools} HOT(s)")]
+    NoSuchTool {
+        /// 1-based tool number asked for.
+        tool: usize,
+        /// Tools in the model.
+        tools: usize,
+    },
     /// A run input out of range.
     #[error("{what}, found {value}")]
     BadInput {
@@ -119,15 +127,7 @@ pub fn simulate(
 ) -> Result<SimulationResult, DynamicsError> {
     let hot = run(model, spec, Stepper::Fast)?;
     let baseline = if spec.friction.scheme == FrictionScheme::DieterichRuina {
-        Some(run(
-            model,
-            &RunSpec {
-                amplitude_n: 0.0,
-                record_series: false,
-                ..*spec
-            },
-            Stepper::Fast,
-        )?)
+        Some(run(model, &spec.without_hot(), Stepper::Fast)?)
     } else {
         None
     };

@@ -30,10 +30,8 @@ pub struct DynamicModel {
     pub node_dr_normal_force_n: Vec<f64>,
     /// Initial displacement reproducing the static tensions (m), MODEL.md Section 5.
     pub initial_displacement_m: Vec<f64>,
-    /// Node at the HOT's upper end.
-    pub hot_upper_node: usize,
-    /// Node at the HOT's lower end.
-    pub hot_lower_node: usize,
+    /// Upper and lower node of each HOT, bit first (tool 1 first), MODEL.md Section 15.
+    pub hot_nodes: Vec<(usize, usize)>,
     /// Sliding velocity vs (m/s).
     pub sliding_velocity_m_per_s: f64,
     /// WOB set point (N).
@@ -77,8 +75,10 @@ impl DynamicModel {
             node_dr_normal_force_n: state.node_normal_force_n.clone(),
             node_sliding_friction_n: sliding,
             initial_displacement_m: u,
-            hot_upper_node: mesh.hot_upper_node(),
-            hot_lower_node: mesh.hot_lower_node(),
+            hot_nodes: match mesh.hot_nodes() {
+                nodes if nodes.is_empty() => vec![(mesh.hot_upper_node(), mesh.hot_lower_node())],
+                nodes => nodes,
+            },
             sliding_velocity_m_per_s,
             wob_set_point_n,
             static_top_element_tension_n: state.top_element_tension_n(),
@@ -101,6 +101,22 @@ impl DynamicModel {
         }
         self.node_dr_normal_force_n = normal;
         self
+    }
+
+    /// Node at the upper end of tool 1, the HOT nearest the bit.
+    pub fn hot_upper_node(&self) -> usize {
+        self.hot_nodes[0].0
+    }
+
+    /// Node at the lower end of tool 1.
+    pub fn hot_lower_node(&self) -> usize {
+        self.hot_nodes[0].1
+    }
+
+    /// The node each tool's force acts on in the `external` mode (its upper node), bit first:
+    /// the nodes the resonance coupling looks at (MODEL.md Sections 9 and 15).
+    pub fn hot_force_nodes(&self) -> Vec<usize> {
+        self.hot_nodes.iter().map(|&(upper, _)| upper).collect()
     }
 
     /// Number of nodes N+1.

@@ -32,6 +32,66 @@ pub struct RunSpec {
     pub averaging_s: f64,
     /// Keep decimated time series (for `simulate`); off inside the optimizer.
     pub record_series: bool,
+    /// Excitation sources beside tool 1's `Fa·sin(ωt)` (MODEL.md Section 15): the further
+    /// tools, each at its relative phase; none for one tool.
+    #[serde(skip_serializing_if = "ExtraSources::is_empty")]
+    pub extra_sources: ExtraSources,
+}
+
+/// Most excitation sources beside tool 1's a run may have.
+pub const MAX_EXTRA_SOURCES: usize = 3;
+
+/// One more excitation source (MODEL.md Section 15): `Fa·sin(r·ω·t + φ)` on a tool of the
+/// model, ω = 2π·f the run's frequency.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Source {
+    /// The tool it drives: index into [`super::DynamicModel::hot_nodes`], bit first (0 is
+    /// tool 1; a source on tool 1 adds to its force).
+    pub tool: usize,
+    /// Force amplitude Fa (N).
+    pub amplitude_n: f64,
+    /// Relative phase φ to tool 1's force (rad).
+    pub relative_phase_rad: f64,
+    /// Its frequency over the run's, r (1: one frequency; the diagnostic of a tool running
+    /// 2 % faster, 1.02). The lock-in stays at the run's frequency.
+    pub frequency_ratio: f64,
+}
+
+/// The extra sources of a run: up to [`MAX_EXTRA_SOURCES`], in a fixed array so a
+/// [`RunSpec`] stays `Copy`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ExtraSources {
+    sources: [Option<Source>; MAX_EXTRA_SOURCES],
+}
+
+impl ExtraSources {
+    /// The sources given, at most [`MAX_EXTRA_SOURCES`] (`None` beyond that).
+    pub fn new(sources: &[Source]) -> Option<ExtraSources> {
+        if sources.len() > MAX_EXTRA_SOURCES {
+            return None;
+        }
+        let mut out = ExtraSources::default();
+        for (slot, s) in out.sources.iter_mut().zip(sources) {
+            *slot = Some(*s);
+        }
+        Some(out)
+    }
+
+    /// The sources, in order.
+    pub fn iter(&self) -> impl Iterator<Item = &Source> {
+        self.sources.iter().flatten()
+    }
+
+    /// No extra source.
+    pub fn is_empty(&self) -> bool {
+        self.sources[0].is_none()
+    }
+}
+
+impl Serialize for ExtraSources {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.iter())
+    }
 }
 
 /// The reduced run length used inside the optimizer (MODEL.md Section 8): settle and
@@ -88,6 +148,16 @@ impl RunSpec {
         RunSpec {
             amplitude_n,
             frequency_hz,
+            ..self
+        }
+    }
+
+    /// The same run with no HOT force at all (the no-HOT baseline, MODEL.md Section 8).
+    pub fn without_hot(self) -> RunSpec {
+        RunSpec {
+            amplitude_n: 0.0,
+            extra_sources: ExtraSources::default(),
+            record_series: false,
             ..self
         }
     }

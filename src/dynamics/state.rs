@@ -34,7 +34,7 @@ pub(crate) struct RunState {
     pub period: usize,
     /// WOB of the current step (N).
     pub wob_n: f64,
-    /// HOT force Fe of the current step (N).
+    /// Tool 1's HOT force Fe of the current step (N).
     pub hot_force_n: f64,
 }
 
@@ -84,14 +84,14 @@ impl RunState {
         (self.step_index % c.steps_per_period as u64) as usize
     }
 
-    /// Forces that change every step: HOT excitation and the bit (MODEL.md Section 5).
+    /// Forces that change every step: the HOT excitation of every source and the bit
+    /// (MODEL.md Sections 5 and 15).
     #[inline(always)]
     pub fn apply_boundary_forces(&mut self, c: &RunConstants, k_in_period: usize) {
         let m = c.model;
         let spec = &c.spec;
-        let (hu, hl, n) = (m.hot_upper_node, m.hot_lower_node, m.bit_node());
+        let n = m.bit_node();
         let g = &m.node_axial_weight_n;
-        let fe = c.excitation_n[k_in_period];
         let t = self.step_index as f64 * c.dt_s;
         let wob = match spec.bit {
             BitMode::Force => m.wob_set_point_n,
@@ -105,19 +105,28 @@ impl RunState {
             }
         };
         let applied = &mut self.vars.applied;
-        applied[hu] = g[hu];
-        applied[hl] = g[hl];
+        for s in &c.sources {
+            applied[s.upper_node] = g[s.upper_node];
+            applied[s.lower_node] = g[s.lower_node];
+        }
         applied[n] = g[n];
-        match spec.excitation {
-            ExcitationMode::External => applied[hu] += fe,
-            ExcitationMode::Pair => {
-                applied[hu] -= fe;
-                applied[hl] += fe;
+        let mut tool_1_force = 0.0;
+        for (i, s) in c.sources.iter().enumerate() {
+            let fe = s.at(k_in_period, t);
+            if i == 0 {
+                tool_1_force = fe;
+            }
+            match spec.excitation {
+                ExcitationMode::External => applied[s.upper_node] += fe,
+                ExcitationMode::Pair => {
+                    applied[s.upper_node] -= fe;
+                    applied[s.lower_node] += fe;
+                }
             }
         }
         applied[n] -= wob;
         self.wob_n = wob;
-        self.hot_force_n = fe;
+        self.hot_force_n = tool_1_force;
     }
 
     /// After the nodes are stepped: the clock moves on, the hook moves at vs and the new

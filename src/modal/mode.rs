@@ -52,4 +52,13 @@ impl Mode {
             .get(hot_node)
             .map_or(0.0, |v| v.abs() * self.bit_participation())
     }
+
+    /// The coupling of several tools (MODEL.md Section 15): the largest participation over
+    /// them, `|φ(bit)|·maxᵢ|φ(HOTᵢ)|` (0 for none).
+    pub fn bit_tools_coupling(&self, hot_nodes: &[usize]) -> f64 {
+        hot_nodes
+            .iter()
+            .map(|&j| self.bit_hot_coupling(j))
+            .fold(0.0, f64::max)
+    }
 }

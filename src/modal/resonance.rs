@@ -84,10 +84,12 @@ impl ResonanceRule {
 
     /// Applies the rule to a HOT frequency `frequency_hz` (Hz) given the modes of the chain
     /// (typically [`super::AxialChain::modes_in_band`] over a band wider than the candidate
-    /// frequencies by the margin) and the node where the HOT force acts. Modes with a
-    /// non-positive or non-finite frequency are skipped; a `hot_node` outside a mode's shape
-    /// gives that mode no coupling (use [`Self::try_check`] to have it reported).
-    pub fn check(&self, frequency_hz: f64, modes: &[Mode], hot_node: usize) -> ResonanceCheck {
+    /// frequencies by the margin) and the nodes where the HOT forces act, one per tool
+    /// (MODEL.md Section 15: the coupling is the largest over the tools,
+    /// `|φ(bit)|·maxᵢ|φ(HOTᵢ)|`). Modes with a non-positive or non-finite frequency are
+    /// skipped; a node outside a mode's shape gives that mode no coupling (use
+    /// [`Self::try_check`] to have it reported).
+    pub fn check(&self, frequency_hz: f64, modes: &[Mode], hot_nodes: &[usize]) -> ResonanceCheck {
         if self.validate().is_err() || !(frequency_hz.is_finite() && frequency_hz >= 0.0) {
             return ResonanceCheck {
                 margin: f64::NAN,
@@ -104,7 +106,7 @@ impl ResonanceRule {
         };
         for mode in modes {
             let fn_hz = mode.frequency_hz;
-            let coupling = mode.bit_hot_coupling(hot_node);
+            let coupling = mode.bit_tools_coupling(hot_nodes);
             if !(fn_hz.is_finite() && fn_hz > 0.0) || coupling <= self.coupling_threshold {
                 continue;
             }
@@ -120,27 +122,29 @@ impl ResonanceRule {
     }
 
     /// [`Self::check`] that refuses an invalid rule, a non-finite or negative frequency, and a
-    /// `hot_node` that is not a free node (`1..=n`) of every mode's shape.
+    /// HOT node that is not a free node (`1..=n`) of every mode's shape.
     pub fn try_check(
         &self,
         frequency_hz: f64,
         modes: &[Mode],
-        hot_node: usize,
+        hot_nodes: &[usize],
     ) -> Result<ResonanceCheck, ModalError> {
         self.validate()?;
         if !(frequency_hz.is_finite() && frequency_hz >= 0.0) {
             return Err(ModalError::BadFrequency(frequency_hz));
         }
-        if let Some(mode) = modes
-            .iter()
-            .find(|m| hot_node == 0 || hot_node > m.bit_node())
-        {
-            return Err(ModalError::BadHotNode {
-                hot_node,
-                n: mode.bit_node(),
-            });
+        for &hot_node in hot_nodes {
+            if let Some(mode) = modes
+                .iter()
+                .find(|m| hot_node == 0 || hot_node > m.bit_node())
+            {
+                return Err(ModalError::BadHotNode {
+                    hot_node,
+                    n: mode.bit_node(),
+                });
+            }
         }
-        Ok(self.check(frequency_hz, modes, hot_node))
+        Ok(self.check(frequency_hz, modes, hot_nodes))
     }
 }
 

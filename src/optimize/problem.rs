@@ -371,7 +371,7 @@ impl<'a> HotProblem<'a> {
         let modes = self.modes_at(&model, setting.placement_m);
         let check = self
             .rule
-            .check(setting.frequency_hz, &modes, model.hot_upper_node);
+            .check(setting.frequency_hz, &modes, &model.hot_force_nodes());
         let mut rejections = Vec::new();
         if result.wob_fluctuation_ratio > limit {
             rejections.push(Rejection::WobFluctuation {

@@ -409,7 +409,12 @@ fn report_extras(
         let modes: std::sync::Arc<Vec<Mode>> = problem.modes_at(&model, best.placement_m);
         result.modes_at_best = modes
             .iter()
-            .map(|m| (m.frequency_hz, m.bit_hot_coupling(model.hot_upper_node)))
+            .map(|m| {
+                (
+                    m.frequency_hz,
+                    m.bit_tools_coupling(&model.hot_force_nodes()),
+                )
+            })
             .collect();
         let series_spec = RunSpec {
             record_series: true,

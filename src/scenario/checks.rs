@@ -13,10 +13,10 @@ use crate::dynamics::{
 use crate::friction::{Dahl, DieterichRuina, Empirical, EmpiricalReading};
 use crate::limits::{
     ValueLimit, AVERAGING_S, BLOCK_WEIGHT_N, DAHL_DELTA0_MM, DURATION_S, ELEMENT_LENGTH_M,
-    FREQUENCY_HZ, OPTIMIZER_BUDGET, RECOMMENDATIONS, SETTLE_S, TIME_STEP_S,
+    OPTIMIZER_BUDGET, RECOMMENDATIONS, SETTLE_S, TIME_STEP_S,
 };
 use crate::statics::StaticsModel;
-use crate::string::{hot_index, hot_placement_m, place_hot, Section, SectionKind};
+use crate::string::{Section, SectionKind};
 use crate::survey::{self, LengthUnit, Station, Survey};
 use crate::units::number_text as number;
 use crate::units::{self, Dimension, UnitSystem};
@@ -78,7 +78,13 @@ impl Ctx<'_> {
         }
     }
 
-    fn non_negative(&self, key: &str, q: &Quantity, dim: Dimension, what: &str) -> Result<f64> {
+    pub(super) fn non_negative(
+        &self,
+        key: &str,
+        q: &Quantity,
+        dim: Dimension,
+        what: &str,
+    ) -> Result<f64> {
         let v = self.qty(key, q, dim)?;
         if v >= 0.0 {
             Ok(v)
@@ -273,7 +279,7 @@ const YOUNGS_MODULUS_RANGE_PA: (f64, f64) = (1e9, 1e12);
 const STEEL_DENSITY_RANGE_KG_PER_M3: (f64, f64) = (1000.0, 25_000.0);
 
 /// The words of an excitation mode.
-const EXCITATIONS: [(&str, ExcitationMode); 2] = [
+pub(super) const EXCITATIONS: [(&str, ExcitationMode); 2] = [
     ("external", ExcitationMode::External),
     ("pair", ExcitationMode::Pair),
 ];
@@ -333,13 +339,14 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         &survey,
         friction.scheme,
     )?;
-    let hot = hot_of(&ctx, &raw.hot, &mut sections)?;
+    let hot = super::hot_table::hot_of(&ctx, &raw.hot, &mut sections)?;
     let dynamics = dynamics_of(&ctx, &raw.dynamics)?;
     let string_length: f64 = sections.iter().map(|s| s.length_m).sum();
-    let hot_length = sections
+    let hot_length: f64 = sections
         .iter()
-        .find(|s| s.kind == SectionKind::Hot)
-        .map_or(0.0, |s| s.length_m);
+        .filter(|s| s.kind == SectionKind::Hot)
+        .map(|s| s.length_m)
+        .sum();
     let optimize = optimize_of(&ctx, &raw.optimize, string_length - hot_length)?;
     let buckling = ctx.choice(
         "buckling",
@@ -885,55 +892,6 @@ fn string_window(ctx: &Ctx, window: &[String]) -> Result<(f64, f64)> {
             ),
         )),
     }
-}
-
-fn hot_of(ctx: &Ctx, t: &file::HotTable, sections: &mut Vec<Section>) -> Result<Hot> {
-    hot_index(sections).map_err(|e| {
-        ctx.err(
-            "string",
-            format!("{e}: add the HOT as a [[string]] section with kind = \"hot\""),
-        )
-    })?;
-    let placement = match &t.placement {
-        Some(q) => {
-            let d = ctx.qty("hot.placement", q, Dimension::Length)?;
-            *sections =
-                place_hot(sections, d).map_err(|e| ctx.err("hot.placement", e.to_string()))?;
-            d
-        }
-        None => hot_placement_m(sections).map_err(|e| ctx.err("string", e.to_string()))?,
-    };
-    let frequency_hz = ctx.positive(
-        "hot.frequency",
-        &t.frequency,
-        Dimension::Frequency,
-        "the HOT frequency",
-    )?;
-    let frequency_hz = FREQUENCY_HZ
-        .check(frequency_hz)
-        .map_err(|m| ctx.err("hot.frequency", m))?;
-    Ok(Hot {
-        amplitude_n: ctx.non_negative(
-            "hot.amplitude",
-            &t.amplitude,
-            Dimension::Force,
-            "the HOT force amplitude",
-        )?,
-        frequency_hz,
-        placement_from_bit_m: placement,
-        stiffness_n_per_m: ctx.quantity_limited(
-            "hot.stiffness",
-            &t.stiffness,
-            Dimension::Stiffness,
-            &HOT_STIFFNESS_N_PER_M,
-        )?,
-        excitation: ctx.choice(
-            "hot.excitation",
-            t.excitation.as_deref(),
-            &EXCITATIONS,
-            ExcitationMode::External,
-        )?,
-    })
 }
 
 fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {

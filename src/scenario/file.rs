@@ -197,21 +197,43 @@ pub struct OperationTable {
     pub string_in_hole: Option<Vec<String>>,
 }
 
-/// `[hot]`.
+/// One value, or one per HOT bit first (`placement = [206.3, 606.3]`, MODEL.md Section 15).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum QuantityList {
+    /// One value: tool 1's (the placement) or every tool's (amplitude, stiffness, frequency).
+    One(Quantity),
+    /// One value per tool, bit first.
+    Many(Vec<Quantity>),
+}
+
+impl QuantityList {
+    /// The values as a slice, one or many.
+    pub fn values(&self) -> &[Quantity] {
+        match self {
+            QuantityList::One(q) => std::slice::from_ref(q),
+            QuantityList::Many(v) => v,
+        }
+    }
+}
+
+/// `[hot]`: the tool, or each of up to three tools bit first (MODEL.md Sections 5, 11, 15).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HotTable {
-    /// Excitation force amplitude Fa.
-    pub amplitude: Quantity,
-    /// Excitation frequency f.
-    pub frequency: Quantity,
-    /// Distance from the bit to the HOT's lower end (MODEL.md Section 11 rule); default: where
-    /// the `[[string]]` list puts the `hot` section.
-    pub placement: Option<Quantity>,
-    /// Equivalent spring stiffness κ; default 2e6 N/m.
-    pub stiffness: Option<Quantity>,
+    /// Excitation force amplitude Fa: one for every tool, or one per tool.
+    pub amplitude: QuantityList,
+    /// Excitation frequency f; one frequency for every tool (v5 refuses different ones).
+    pub frequency: QuantityList,
+    /// Distance from the bit to each HOT's lower end (MODEL.md Section 11 rule); default: where
+    /// the `[[string]]` list puts the `hot` sections.
+    pub placement: Option<QuantityList>,
+    /// Equivalent spring stiffness κ, one for every tool or one per tool; default 2e6 N/m.
+    pub stiffness: Option<QuantityList>,
     /// `"external"` (default) or `"pair"` (MODEL.md Section 5).
     pub excitation: Option<String>,
+    /// Least distance between the lower ends of two tools (default 30 m, MODEL.md Section 15).
+    pub min_spacing: Option<Quantity>,
 }
 
 /// `[friction]`.
@@ -435,13 +457,13 @@ pub struct SectionPatch {
 #[serde(deny_unknown_fields)]
 pub struct HotPatch {
     /// New force amplitude.
-    pub amplitude: Option<Quantity>,
+    pub amplitude: Option<QuantityList>,
     /// New frequency.
-    pub frequency: Option<Quantity>,
+    pub frequency: Option<QuantityList>,
     /// New placement (distance from the bit to the tool's lower end).
-    pub placement: Option<Quantity>,
+    pub placement: Option<QuantityList>,
     /// New spring stiffness.
-    pub stiffness: Option<Quantity>,
+    pub stiffness: Option<QuantityList>,
     /// New excitation mode.
     pub excitation: Option<String>,
 }

@@ -14,6 +14,7 @@ mod checks;
 pub mod defaults;
 mod error;
 pub mod file;
+mod hot_table;
 mod hydraulics_table;
 mod locate;
 pub use locate::line_of;
@@ -26,8 +27,8 @@ pub use error::{Location, ScenarioError};
 pub use hydraulics_table::HydraulicsInputs;
 pub use locate::key_error;
 pub use model::{
-    BucklingMode, Fluid, Hot, Operation, OptimizeSettings, PlacementSnap, Scenario, ToolCurvePoint,
-    Uncertainty,
+    BucklingMode, Fluid, FurtherTool, Hot, Operation, OptimizeSettings, PlacementSnap, Scenario,
+    ToolCurvePoint, Uncertainty,
 };
 pub use origin::Origin;
 pub use plan_table::{PlanObjective, PlanSettings};

@@ -38,18 +38,64 @@ pub struct Operation {
 }
 
 /// HOT excitation (MODEL.md Section 5); the tool's length and mass are its `hot` section.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// With several tools (MODEL.md Section 15) the fields are tool 1's, the one nearest the bit,
+/// and `further` holds the tools above it, bit first.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Hot {
-    /// Force amplitude Fa (N).
+    /// Force amplitude Fa of tool 1 (N).
     pub amplitude_n: f64,
-    /// Frequency f (Hz).
+    /// Frequency f, every tool's (Hz).
     pub frequency_hz: f64,
-    /// Distance from the bit to the tool's lower end D (m).
+    /// Distance from the bit to tool 1's lower end D (m).
     pub placement_from_bit_m: f64,
-    /// Equivalent spring stiffness κ (N/m).
+    /// Equivalent spring stiffness κ of tool 1 (N/m).
     pub stiffness_n_per_m: f64,
     /// How the force enters the string.
     pub excitation: ExcitationMode,
+    /// Tools 2 and 3, bit first (empty for one tool).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub further: Vec<FurtherTool>,
+    /// Least distance between the lower ends of two tools (m), MODEL.md Section 15.
+    pub min_spacing_m: f64,
+}
+
+/// A HOT above tool 1 (MODEL.md Section 15).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FurtherTool {
+    /// Force amplitude Fa (N).
+    pub amplitude_n: f64,
+    /// Distance from the bit to the tool's lower end (m).
+    pub placement_from_bit_m: f64,
+    /// Equivalent spring stiffness κ (N/m).
+    pub stiffness_n_per_m: f64,
+}
+
+impl Hot {
+    /// Number of tools in the string (1 to 3).
+    pub fn tool_count(&self) -> usize {
+        1 + self.further.len()
+    }
+
+    /// Each tool's distance from the bit to its lower end (m), bit first.
+    pub fn placements_m(&self) -> Vec<f64> {
+        std::iter::once(self.placement_from_bit_m)
+            .chain(self.further.iter().map(|t| t.placement_from_bit_m))
+            .collect()
+    }
+
+    /// Each tool's force amplitude (N), bit first.
+    pub fn amplitudes_n(&self) -> Vec<f64> {
+        std::iter::once(self.amplitude_n)
+            .chain(self.further.iter().map(|t| t.amplitude_n))
+            .collect()
+    }
+
+    /// Each tool's spring stiffness κ (N/m), bit first.
+    pub fn stiffnesses_n_per_m(&self) -> Vec<f64> {
+        std::iter::once(self.stiffness_n_per_m)
+            .chain(self.further.iter().map(|t| t.stiffness_n_per_m))
+            .collect()
+    }
 }
 
 /// Where optimizer placements are snapped to.

@@ -4,8 +4,8 @@
 //! e (upper) and e+1 (lower). Each section is split into `ceil(L/h)` equal elements so no
 //! element straddles a section boundary. A section shorter than h/2 (the 0.3 m bit) is merged
 //! into the nearest element above it (series compliance, summed mass); when the element above
-//! is the HOT, into the nearest element below instead. The HOT is always exactly one element,
-//! of stiffness κ.
+//! is the HOT, into the nearest element below instead. Each HOT (one to three, MODEL.md
+//! Section 15) is exactly one element, of its own stiffness κ.
 
 use super::{Section, SectionKind};
 use crate::survey::Survey;
@@ -55,8 +55,9 @@ pub struct Mesh {
     pub element_buoyed_weight_n: Vec<f64>,
     /// Index into `sections` of the section an element belongs to.
     pub element_section: Vec<usize>,
-    /// Index of the HOT element (joining nodes `hot_element` and `hot_element + 1`).
-    pub hot_element: usize,
+    /// Index of each HOT element, bit first (element e joins nodes e and e + 1); tool 1, the
+    /// one nearest the bit, first.
+    pub hot_elements: Vec<usize>,
     /// The arc pieces between survey stations of each element whose end tangents under-count
     /// its dogleg (a change of plane or sense at a station inside it), bottom first; empty for
     /// the others (see [`super::arc_pieces`], MODEL.md Section 4).
@@ -99,13 +100,15 @@ impl Piece {
 
 impl Mesh {
     /// Build the mesh for `sections` (bit first) with the bit at `bit_md_m`, target element
-    /// length `element_length_m` (h) and HOT stiffness `hot_stiffness_n_per_m` (κ).
+    /// length `element_length_m` (h) and HOT stiffnesses `hot_stiffness_n_per_m` (κ, N/m):
+    /// one per HOT section bit first, the last value serving every tool beyond the list (so
+    /// one value is every tool's).
     pub fn build(
         sections: &[Section],
         bit_md_m: f64,
         survey: &Survey,
         element_length_m: f64,
-        hot_stiffness_n_per_m: f64,
+        hot_stiffness_n_per_m: &[f64],
         mud_density_kg_per_m3: f64,
     ) -> Result<Mesh, MeshError> {
         Self::build_split_at(
@@ -130,7 +133,7 @@ impl Mesh {
         bit_md_m: f64,
         survey: &Survey,
         element_length_m: f64,
-        hot_stiffness_n_per_m: f64,
+        hot_stiffness_n_per_m: &[f64],
         mud_density_kg_per_m3: f64,
         split_md_m: &[f64],
     ) -> Result<Mesh, MeshError> {
@@ -168,7 +171,7 @@ impl Mesh {
             element_mass_kg: Vec::with_capacity(n_elements),
             element_buoyed_weight_n: Vec::with_capacity(n_elements),
             element_section: Vec::with_capacity(n_elements),
-            hot_element: 0,
+            hot_elements: Vec::new(),
             element_arc_pieces: Vec::new(),
             stiff_path: None,
         };
@@ -187,9 +190,11 @@ impl Mesh {
             mesh.node_mass_kg[e] += 0.5 * piece.mass_kg;
             mesh.node_mass_kg[e + 1] += 0.5 * piece.mass_kg;
             if piece.is_hot {
-                mesh.hot_element = e;
+                mesh.hot_elements.push(e);
             }
         }
+        // Found from the surface down: bit first as the sections list them.
+        mesh.hot_elements.reverse();
         // Guard the accumulated round-off so the bit sits exactly at bit_md_m.
         if let Some(last) = mesh.node_md_m.last_mut() {
             *last = bit_md_m;
@@ -242,13 +247,14 @@ impl Mesh {
     fn pieces(
         sections: &[Section],
         h: f64,
-        kappa: f64,
+        kappa: &[f64],
         mud_density: f64,
         splits_from_bit_m: &[f64],
     ) -> Vec<Piece> {
         let mut from_bit_m = 0.0;
         let mut pieces: Vec<Piece> = Vec::new();
         let mut pending: Vec<Piece> = Vec::new();
+        let mut tools = 0usize;
         // Merge pending short pieces into the nearest regular element below, or make them one.
         fn flush_down(pieces: &mut Vec<Piece>, pending: &mut Vec<Piece>) {
             if pending.is_empty() {
@@ -270,7 +276,13 @@ impl Mesh {
             if section.kind == SectionKind::Hot {
                 flush_down(&mut pieces, &mut pending);
                 let mut hot = Piece::of(section, index, section.length_m, mud_density);
-                hot.compliance_m_per_n = 1.0 / kappa;
+                let k = kappa
+                    .get(tools)
+                    .or(kappa.last())
+                    .copied()
+                    .unwrap_or(f64::NAN);
+                hot.compliance_m_per_n = 1.0 / k;
+                tools += 1;
                 hot.is_hot = true;
                 pieces.push(hot);
                 continue;
@@ -312,14 +324,28 @@ impl Mesh {
         self.element_length_m.len()
     }
 
-    /// Node at the HOT's upper end (where the `external` excitation acts).
+    /// Node at the upper end of tool 1, the HOT nearest the bit (where the `external`
+    /// excitation acts); node 0 for a string without a HOT.
     pub fn hot_upper_node(&self) -> usize {
-        self.hot_element
+        self.hot_elements.first().copied().unwrap_or(0)
     }
 
-    /// Node at the HOT's lower end.
+    /// Node at the lower end of tool 1.
     pub fn hot_lower_node(&self) -> usize {
-        self.hot_element + 1
+        self.hot_upper_node() + 1
+    }
+
+    /// Upper and lower node of each HOT, bit first.
+    pub fn hot_nodes(&self) -> Vec<(usize, usize)> {
+        self.hot_elements.iter().map(|&e| (e, e + 1)).collect()
+    }
+
+    /// Distance from the bit to each HOT's lower end (m), bit first.
+    pub fn hot_placements_m(&self) -> Vec<f64> {
+        self.hot_elements
+            .iter()
+            .map(|&e| self.bit_md_m() - self.node_md_m[e + 1])
+            .collect()
     }
 
     /// Bit depth (m MD).

@@ -8,7 +8,10 @@ mod section;
 
 pub use arc_pieces::ArcPiece;
 pub use mesh::{Mesh, MeshError};
-pub use placement::{hot_index, hot_placement_m, place_hot, PlacementError};
+pub use placement::{
+    hot_index, hot_indices, hot_placement_m, hot_placements_m, place_hot, place_hots,
+    PlacementError, MAX_TOOLS,
+};
 pub use section::{Section, SectionKind};
 
 /// Standard acceleration of gravity (m/s²), MODEL.md Sections 4 and 7.
