@@ -254,6 +254,7 @@ fn calibrated_fragment_merged_into_the_scenario_moves_the_hot_advice() {
         amplitude_n: 20e3,
         frequency_hz: 15.0,
         placement_m: 400.0,
+        further_placements_m: Default::default(),
     };
     let run =
         |s: &hotadvisor::scenario::Scenario| evaluate(s, setting, &RunSpec::reduced(s)).unwrap();

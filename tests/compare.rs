@@ -180,6 +180,7 @@ fn the_library_compares_cases_in_order_at_a_given_setting() {
         amplitude_n: 20e3,
         frequency_hz: 15.0,
         placement_m: 400.0,
+        further_placements_m: Default::default(),
     };
     let mode = CompareMode::At {
         setting: AtSetting::from(setting),

@@ -381,6 +381,7 @@ fn zonal_schemes_gain_monotonically_with_amplitude_and_stay_inside_the_string() 
                     amplitude_n: amplitude,
                     frequency_hz: 15.0,
                     placement_m: 400.0,
+                    further_placements_m: Default::default(),
                 },
                 &spec,
             )

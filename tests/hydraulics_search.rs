@@ -148,6 +148,7 @@ fn the_hydraulics_of_an_evaluation_cost_under_one_percent_of_a_reduced_run() {
         amplitude_n: 20e3,
         frequency_hz: 16.0,
         placement_m: 206.3,
+        further_placements_m: Default::default(),
     };
     evaluate(&scenario, setting, &spec).unwrap();
     let run_s = start.elapsed().as_secs_f64();

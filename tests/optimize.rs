@@ -94,6 +94,7 @@ fn the_optimizer_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_e
                     amplitude_n: a,
                     frequency_hz: f,
                     placement_m: problem.snap_placement(d),
+                    further_placements_m: Default::default(),
                 });
             }
         }

@@ -36,8 +36,7 @@ fn worst_errors(scheme: FrictionScheme, bit: BitMode) -> (f64, f64, f64) {
             let s = HotSetting {
                 amplitude_n: a,
                 frequency_hz: f,
-                placement_m: d,
-            };
+                placement_m: d, further_placements_m: Default::default() };
             let long = evaluate(&scenario, s, &full).unwrap();
             let short = evaluate(&scenario, s, &reduced).unwrap();
             let dr = (short.drag_reduction - long.drag_reduction).abs();

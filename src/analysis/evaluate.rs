@@ -7,7 +7,9 @@ use crate::statics::StaticState;
 use crate::string::{Mesh, MeshError, PlacementError};
 use serde::{Deserialize, Serialize};
 
-/// A HOT setting: amplitude, frequency and placement (SI).
+/// A HOT setting: amplitude, frequency and placement (SI). With several tools (MODEL.md
+/// Section 15) the amplitude is every tool's, `placement_m` is tool 1's and
+/// `further_placements_m` the others', bit first.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct HotSetting {
     /// Force amplitude Fa (N).
@@ -16,6 +18,76 @@ pub struct HotSetting {
     pub frequency_hz: f64,
     /// Distance from the bit to the tool's lower end D (m).
     pub placement_m: f64,
+    /// Distance from the bit to the lower end of tools 2 and 3 (m); empty for one tool.
+    #[serde(default, skip_serializing_if = "FurtherPlacements::is_empty")]
+    pub further_placements_m: FurtherPlacements,
+}
+
+/// The placements of tools 2 and 3 (m from the bit), kept in a fixed array so a
+/// [`HotSetting`] stays `Copy`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(try_from = "Vec<f64>", into = "Vec<f64>")]
+pub struct FurtherPlacements([Option<f64>; 2]);
+
+impl FurtherPlacements {
+    /// The placements given (at most two; `None` beyond that).
+    pub fn new(placements_m: &[f64]) -> Option<FurtherPlacements> {
+        let mut out = [None; 2];
+        if placements_m.len() > out.len() {
+            return None;
+        }
+        for (slot, &d) in out.iter_mut().zip(placements_m) {
+            *slot = Some(d);
+        }
+        Some(FurtherPlacements(out))
+    }
+
+    /// The placements, bit first.
+    pub fn to_vec(&self) -> Vec<f64> {
+        self.0.iter().flatten().copied().collect()
+    }
+
+    /// No further tool.
+    pub fn is_empty(&self) -> bool {
+        self.0[0].is_none()
+    }
+}
+
+impl TryFrom<Vec<f64>> for FurtherPlacements {
+    type Error = String;
+    fn try_from(v: Vec<f64>) -> Result<Self, String> {
+        FurtherPlacements::new(&v).ok_or_else(|| {
+            format!(
+                "{} further placements: a string carries at most three HOTs",
+                v.len()
+            )
+        })
+    }
+}
+
+impl From<FurtherPlacements> for Vec<f64> {
+    fn from(p: FurtherPlacements) -> Vec<f64> {
+        p.to_vec()
+    }
+}
+
+impl HotSetting {
+    /// One tool's setting.
+    pub fn single(amplitude_n: f64, frequency_hz: f64, placement_m: f64) -> HotSetting {
+        HotSetting {
+            amplitude_n,
+            frequency_hz,
+            placement_m,
+            further_placements_m: FurtherPlacements::default(),
+        }
+    }
+
+    /// Every tool's placement (m from the bit), bit first.
+    pub fn placements_m(&self) -> Vec<f64> {
+        std::iter::once(self.placement_m)
+            .chain(self.further_placements_m.to_vec())
+            .collect()
+    }
 }
 
 /// Why an evaluation failed.
@@ -48,7 +120,16 @@ pub fn model_at(
     scenario: &Scenario,
     placement_m: f64,
 ) -> Result<(Mesh, DynamicModel), EvaluationError> {
-    let mesh = scenario.mesh_with_hot_at(placement_m)?;
+    model_with_tools_at(scenario, &[placement_m])
+}
+
+/// The mesh and frozen dynamic model with each HOT at its placement, bit first (MODEL.md
+/// Section 15).
+pub fn model_with_tools_at(
+    scenario: &Scenario,
+    placements_m: &[f64],
+) -> Result<(Mesh, DynamicModel), EvaluationError> {
+    let mesh = scenario.mesh_with_hots_at(placements_m)?;
     let model = frozen_model(scenario, &mesh, &scenario.sliding_state(&mesh));
     Ok((mesh, model))
 }
@@ -121,6 +202,7 @@ mod tests {
             amplitude_n: scenario.hot.amplitude_n,
             frequency_hz: scenario.hot.frequency_hz,
             placement_m: scenario.hot.placement_from_bit_m,
+            further_placements_m: Default::default(),
         };
         (scenario, spec, setting)
     }

@@ -369,16 +369,17 @@ pub fn common_windows(per_depth: &[Vec<ToolWindow>]) -> Vec<ToolWindow> {
         .collect()
 }
 
-/// The hydraulics of a recommendation: the HOT at `placement_m` from the bit (the string
-/// rebuilt as the mesh is), at `flow_rate_m3_s` with the catalogue tool `tool`.
+/// The hydraulics of a recommendation: each HOT at its placement from the bit, bit first
+/// (the string rebuilt as the mesh is), at `flow_rate_m3_s` with the catalogue tool `tool`
+/// in every HOT's place (MODEL.md Sections 14 and 15: every tool's drop counts).
 pub fn at_placement(
     scenario: &Scenario,
-    placement_m: f64,
+    placements_m: &[f64],
     flow_rate_m3_s: f64,
     tool: &str,
 ) -> Result<HydraulicsAnalysis, HydraulicsError> {
     let mut at = scenario.clone();
-    if let Ok(sections) = crate::string::place_hot(&scenario.sections, placement_m) {
+    if let Ok(sections) = crate::string::place_hots(&scenario.sections, placements_m) {
         at.sections = sections;
     }
     HydraulicsAnalysis::compute(&at, flow_rate_m3_s, Some(tool))

@@ -31,7 +31,10 @@ pub use buckling::{
     check, limits, placement_buckling, slack_off_state, sliding_state_with_buckling,
     ScenarioBuckling,
 };
-pub use evaluate::{evaluate, model_at, with_origin, EvaluationError, HotSetting};
+pub use evaluate::{
+    evaluate, model_at, model_with_tools_at, with_origin, EvaluationError, FurtherPlacements,
+    HotSetting,
+};
 pub use hydraulics::{HydraulicsAnalysis, HydraulicsError};
 pub use mesh::{BitDepthOutOfRange, FactorSource, FieldFactor};
 pub use modes::{axial_chain, resonance_rule};

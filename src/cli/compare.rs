@@ -48,6 +48,8 @@ pub struct CompareArgs {
     pub name: Option<String>,
     #[command(flatten)]
     pub model: ModelOverrides,
+    #[command(flatten)]
+    pub tools: super::tools::ToolsFlags,
     /// Write the comparison as JSON to PATH (`-` = stdout; then nothing else goes to stdout).
     #[arg(long, value_name = "PATH")]
     pub json: Option<String>,
@@ -121,6 +123,7 @@ fn load_cases(args: &CompareArgs) -> Result<Vec<(String, Scenario)>> {
         let scenario = common::load_scenario(path)?;
         for (name, mut case) in scenario.cases() {
             args.model.apply(&mut case)?;
+            args.tools.apply(&mut case)?;
             if args.free_box {
                 common::set_catalogue_aside(&mut case);
             }

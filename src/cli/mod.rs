@@ -20,6 +20,7 @@ mod simulate;
 mod static_cmd;
 mod sweep;
 mod sweep_trend;
+mod tools;
 mod validate;
 
 use clap::{Parser, Subcommand};

@@ -42,6 +42,8 @@ pub struct OptimizeArgs {
     #[command(flatten)]
     pub model: ModelOverrides,
     #[command(flatten)]
+    pub tools: super::tools::ToolsFlags,
+    #[command(flatten)]
     pub output: common::ReportOutput,
 }
 
@@ -49,6 +51,7 @@ pub struct OptimizeArgs {
 pub fn run(args: OptimizeArgs) -> Result<()> {
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;
+    args.tools.apply(&mut scenario)?;
     if args.free_box {
         common::set_catalogue_aside(&mut scenario);
     }
@@ -106,6 +109,27 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
             console.line(text_table(
                 &["quantity", "value"],
                 &hotadvisor::pages::hydraulics::summary_rows(h),
+            ));
+        }
+    }
+    if let Some(several) = &result.several {
+        console.line(format!(
+            "{} tools, DR = {} over {} relative phases; {}",
+            several.tools,
+            several.objective.name(),
+            several.phase_set_rad.len(),
+            several.left_out
+        ));
+        let rows = optimize_page::versus_single_rows(&result.recommendations);
+        if !rows.is_empty() {
+            console.line(text_table(&optimize_page::VERSUS_SINGLE_HEADERS, &rows));
+        }
+        if let Some(d) = &several.diagnostic {
+            console.line(format!(
+                "diagnostic: tool 2 running {:.0} % faster gives DR {:.1} % (phase mean {:.1} %)",
+                100.0 * (d.frequency_ratio - 1.0),
+                100.0 * d.drag_reduction,
+                100.0 * d.drag_reduction_phase_mean
             ));
         }
     }

@@ -63,6 +63,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         amplitude_n: scenario.hot.amplitude_n,
         frequency_hz: scenario.hot.frequency_hz,
         placement_m: scenario.hot.placement_from_bit_m,
+        further_placements_m: Default::default(),
     };
     if let Some(a) = &args.amplitude {
         setting.amplitude_n = overrides::force("--amplitude", a)?;

@@ -34,6 +34,7 @@ impl AtSetting {
             placement_m: self
                 .placement_m
                 .unwrap_or(scenario.hot.placement_from_bit_m),
+            further_placements_m: Default::default(),
         }
     }
 }

@@ -88,6 +88,9 @@ pub struct SimulationResult {
     /// Each tool's zone, bit first, with several tools (MODEL.md Section 15); empty for one.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub tool_zones: Vec<Propagation>,
+    /// Each tool's distance from the bit to its lower end (m), bit first, with several tools.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub tool_placements_m: Vec<f64>,
     /// Self-excited stick-slip of steady sliding without the HOT (`dr` only).
     pub stick_slip: bool,
     /// Mean nodes in the vibrating zone over the averaging periods.
@@ -243,6 +246,14 @@ pub fn metrics(
         tool_zones: match model.hot_nodes.len() {
             1 => Vec::new(),
             _ => tool_zones(model, &run.mean_va_m_per_s),
+        },
+        tool_placements_m: match model.hot_nodes.len() {
+            1 => Vec::new(),
+            _ => model
+                .hot_nodes
+                .iter()
+                .map(|&(_, lower)| bit_md - model.node_md_m[lower])
+                .collect(),
         },
         stick_slip,
         zone_nodes_mean,

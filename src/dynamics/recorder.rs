@@ -129,6 +129,10 @@ pub struct RawRun {
     pub max_velocity_departure_m_per_s: f64,
     /// Fraction of period-end snapshots in the averaging window with a node at rest.
     pub stuck_fraction: f64,
+    /// Node displacements u at the end of the run (m), hook to bit.
+    pub final_displacement_m: Vec<f64>,
+    /// Node velocities v at the end of the run (m/s), hook to bit.
+    pub final_velocity_m_per_s: Vec<f64>,
     /// Decimated series when asked for.
     pub series: Option<TimeSeries>,
     /// Energy ledger (reference stepper only).
@@ -230,6 +234,8 @@ impl Recorder {
             zone_nodes_per_period: self.zone_history,
             max_velocity_departure_m_per_s: self.max_departure,
             stuck_fraction: self.stuck_snapshots as f64 / averaging,
+            final_displacement_m: x.vars.u[..c.model.nodes()].to_vec(),
+            final_velocity_m_per_s: x.vars.v[..c.model.nodes()].to_vec(),
             series: self.series,
             energy: self.energy,
         }

@@ -134,6 +134,7 @@ impl MapGrid {
                         amplitude_n,
                         frequency_hz,
                         placement_m,
+                        further_placements_m: Default::default(),
                     })
             })
             .collect()
@@ -171,6 +172,7 @@ mod tests {
             amplitude_n: 40e3,
             frequency_hz: 23.4,
             placement_m: 480.0,
+            further_placements_m: Default::default(),
         }
     }
 

@@ -4,10 +4,12 @@
 
 mod design;
 mod dr_map;
+pub mod phases;
 mod problem;
 mod rejection;
 mod run;
 mod search;
+pub mod versus_single;
 
 pub use design::latin_hypercube;
 pub use dr_map::{DrMap, MapGrid};

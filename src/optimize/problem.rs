@@ -2,14 +2,16 @@
 //! frequency, placement) in the scenario's search box, each evaluation a reduced-time run,
 //! and the constraints of MODEL.md Sections 9–10.
 
+use super::phases::{self, PhaseObjective, PhaseOutcome};
 use super::search::Objective;
 use super::Rejection;
 use crate::analysis::hydraulics::ToolWindow;
-use crate::analysis::{axial_chain, model_at, resonance_rule, HotSetting, RunMetrics};
-use crate::dynamics::{simulate, DynamicModel, RunSpec};
+use crate::analysis::{axial_chain, model_with_tools_at, resonance_rule, HotSetting, RunMetrics};
+use crate::dynamics::{simulate, DynamicModel, RunSpec, SimulationResult};
 use crate::modal::{Mode, ResonanceRule};
 use crate::scenario::{PlacementSnap, Scenario};
 use crate::string::SectionKind;
+use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex};
@@ -83,6 +85,16 @@ pub struct Candidate {
     /// The flow rate and tool, when the search is on the flow.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub flow: Option<FlowChoice>,
+    /// Every tool's placement (m from the bit), bit first, with several tools.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub placements_m: Vec<f64>,
+    /// Each relative phase's outcome, with several tools (MODEL.md Section 15).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub phases: Vec<PhaseOutcome>,
+    /// What `metrics.drag_reduction` is over the phases (`mean` or `worst`), with several
+    /// tools.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub objective: Option<PhaseObjective>,
 }
 
 /// The optimization problem on one scenario.
@@ -92,7 +104,9 @@ pub struct HotProblem<'a> {
     rule: ResonanceRule,
     fixed_hot: Option<(f64, f64)>,
     search_box: SearchBox,
-    modes: Mutex<BTreeMap<u64, Arc<Vec<Mode>>>>,
+    modes: Mutex<BTreeMap<Vec<u64>, Arc<Vec<Mode>>>>,
+    tools: usize,
+    phase_objective: PhaseObjective,
 }
 
 impl<'a> HotProblem<'a> {
@@ -149,6 +163,15 @@ impl<'a> HotProblem<'a> {
                 ),
                 (None, None) => SearchBox::Free,
             };
+        let tools = scenario.hot.tool_count();
+        let (lo, hi) = o.placement_m;
+        let spread_m = (tools - 1) as f64 * scenario.hot.min_spacing_m;
+        if spread_m > hi - lo + 1e-9 {
+            return Err(format!(
+                "the placement box optimize.placement [{lo:.1}, {hi:.1}] m cannot hold {tools} tools {:.1} m apart (hot.min_spacing): widen optimize.placement to at least {spread_m:.1} m, lower hot.min_spacing or run fewer tools",
+                scenario.hot.min_spacing_m
+            ));
+        }
         Ok(HotProblem {
             scenario,
             spec,
@@ -156,7 +179,50 @@ impl<'a> HotProblem<'a> {
             fixed_hot,
             search_box,
             modes: Mutex::new(BTreeMap::new()),
+            tools,
+            phase_objective: scenario.optimize.phase_objective,
         })
+    }
+
+    /// Number of tools searched (the scenario's HOT sections).
+    pub fn tools(&self) -> usize {
+        self.tools
+    }
+
+    /// The placement box of tool `i` (0 = tool 1) given the tool below at `below_m`: tool 1
+    /// leaves room above it for the others at the least spacing; tool i+1 starts one spacing
+    /// above tool i (MODEL.md Section 15).
+    fn tool_box(&self, i: usize, below_m: f64) -> (f64, f64) {
+        let (lo, hi) = self.scenario.optimize.placement_m;
+        let s = self.scenario.hot.min_spacing_m;
+        let hi_i = hi - (self.tools - 1 - i) as f64 * s;
+        match i {
+            0 => (lo, hi_i),
+            _ => (below_m + s, hi_i.max(below_m + s)),
+        }
+    }
+
+    /// Decision variables of the tool-1 search (flow or Fa, f, and tool 1's placement).
+    fn base_dims(&self) -> usize {
+        match &self.search_box {
+            SearchBox::ToolCurve(..) => 1,
+            SearchBox::Free => 3,
+            SearchBox::Flow(windows) => 2 + usize::from(windows.len() > 1),
+        }
+    }
+
+    /// The further tools' placements of a point of the unit cube, tool 1 at `placement_m`:
+    /// each in its box above the one below, snapped.
+    fn further_of(&self, x: &[f64], placement_m: f64) -> crate::analysis::FurtherPlacements {
+        let mut below = placement_m;
+        let mut out = Vec::new();
+        for i in 1..self.tools {
+            let t = x.get(self.base_dims() + i - 1).copied().unwrap_or(0.0);
+            let (lo, hi) = self.tool_box(i, below);
+            below = self.snap_in(lo + (hi - lo) * t.clamp(0.0, 1.0), (lo, hi));
+            out.push(below);
+        }
+        crate::analysis::FurtherPlacements::new(&out).unwrap_or_default()
     }
 
     /// The resonance rule in force.
@@ -214,21 +280,26 @@ impl<'a> HotProblem<'a> {
             let (amplitude_n, frequency_hz) =
                 at.map_or((f64::NAN, f64::NAN), |p| (p.amplitude_n, p.frequency_hz));
             let lerp = |(lo, hi): (f64, f64), t: f64| lo + (hi - lo) * t.clamp(0.0, 1.0);
+            let placement_m =
+                self.snap_in(lerp(self.tool_box(0, 0.0), x[1]), self.tool_box(0, 0.0));
             return HotSetting {
                 amplitude_n,
                 frequency_hz,
-                placement_m: self.snap_placement(lerp(o.placement_m, x[1])),
+                placement_m,
+                further_placements_m: self.further_of(x, placement_m),
             };
         }
         let lerp = |(lo, hi): (f64, f64), t: f64| lo + (hi - lo) * t.clamp(0.0, 1.0);
+        let tool_1 = self.tool_box(0, 0.0);
         let (amplitude, frequency, placement) = match self.fixed_hot {
-            Some((a, f)) => (a, f, lerp(o.placement_m, x[0])),
+            Some((a, f)) => (a, f, lerp(tool_1, x[0])),
             None => (
                 lerp(o.amplitude_n, x[0]),
                 lerp(o.frequency_hz, x[1]),
-                lerp(o.placement_m, x[2]),
+                lerp(tool_1, x[2]),
             ),
         };
+        let placement_m = self.snap_in(placement, tool_1);
         HotSetting {
             amplitude_n: if self.fixed_hot.is_some() {
                 amplitude
@@ -240,12 +311,18 @@ impl<'a> HotProblem<'a> {
             } else {
                 (frequency * 100.0).round() / 100.0
             },
-            placement_m: self.snap_placement(placement),
+            placement_m,
+            further_placements_m: self.further_of(x, placement_m),
         }
     }
 
     /// A placement snapped to an element or pipe-joint position inside the box (m).
     pub fn snap_placement(&self, placement_m: f64) -> f64 {
+        self.snap_in(placement_m, self.scenario.optimize.placement_m)
+    }
+
+    /// A placement snapped to an element or pipe-joint position inside `(lo, hi)` (m).
+    fn snap_in(&self, placement_m: f64, (lo, hi): (f64, f64)) -> f64 {
         let o = &self.scenario.optimize;
         let (origin, step) = match o.snap {
             PlacementSnap::Element => (0.0, self.scenario.dynamics.element_length_m),
@@ -268,7 +345,6 @@ impl<'a> HotProblem<'a> {
             }
         };
         let snapped = origin + ((placement_m - origin) / step).round() * step;
-        let (lo, hi) = o.placement_m;
         if snapped < lo - 1e-9 {
             snapped + step
         } else if snapped > hi + 1e-9 {
@@ -280,7 +356,29 @@ impl<'a> HotProblem<'a> {
     }
 
     fn unit(&self, setting: &HotSetting, flow: Option<&FlowChoice>) -> Vec<f64> {
+        let mut unit = self.tool_1_unit(setting, flow);
+        let mut below = setting.placement_m;
+        for (i, d) in setting
+            .further_placements_m
+            .to_vec()
+            .into_iter()
+            .enumerate()
+        {
+            let (lo, hi) = self.tool_box(i + 1, below);
+            unit.push(if hi > lo {
+                ((d - lo) / (hi - lo)).clamp(0.0, 1.0)
+            } else {
+                0.0
+            });
+            below = d;
+        }
+        unit
+    }
+
+    /// The tool-1 coordinates of a setting in the unit cube.
+    fn tool_1_unit(&self, setting: &HotSetting, flow: Option<&FlowChoice>) -> Vec<f64> {
         let o = &self.scenario.optimize;
+        let tool_1 = self.tool_box(0, 0.0);
         let inv = |(lo, hi): (f64, f64), v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.0 };
         if let (SearchBox::Flow(windows), Some(flow)) = (&self.search_box, flow) {
             let pick = windows
@@ -290,7 +388,7 @@ impl<'a> HotProblem<'a> {
             let w = &windows[pick].window;
             let mut unit = vec![
                 inv((w.q_min_m3_s, w.q_max_m3_s), flow.flow_rate_m3_s),
-                inv(o.placement_m, setting.placement_m),
+                inv(tool_1, setting.placement_m),
             ];
             if windows.len() > 1 {
                 unit.push((pick as f64 + 0.5) / windows.len() as f64);
@@ -298,18 +396,19 @@ impl<'a> HotProblem<'a> {
             return unit;
         }
         match self.fixed_hot {
-            Some(_) => vec![inv(o.placement_m, setting.placement_m)],
+            Some(_) => vec![inv(tool_1, setting.placement_m)],
             None => vec![
                 inv(o.amplitude_n, setting.amplitude_n),
                 inv(o.frequency_hz, setting.frequency_hz),
-                inv(o.placement_m, setting.placement_m),
+                inv(tool_1, setting.placement_m),
             ],
         }
     }
 
-    /// Axial modes of the string with the HOT at `placement_m`, in the band the box needs.
-    pub fn modes_at(&self, model: &DynamicModel, placement_m: f64) -> Arc<Vec<Mode>> {
-        let key = placement_m.to_bits();
+    /// Axial modes of the string with the HOTs at `placements_m` (the model's), in the band
+    /// the box needs; shared by every phase of a candidate.
+    pub fn modes_at(&self, model: &DynamicModel, placements_m: &[f64]) -> Arc<Vec<Mode>> {
+        let key: Vec<u64> = placements_m.iter().map(|d| d.to_bits()).collect();
         if let Some(m) = self.modes.lock().ok().and_then(|c| c.get(&key).cloned()) {
             return m;
         }
@@ -353,13 +452,29 @@ impl<'a> HotProblem<'a> {
             feasible: false,
             rejections: vec![why],
             flow: None,
+            placements_m: Vec::new(),
+            phases: Vec::new(),
+            objective: None,
         };
-        let (_, model) = match model_at(self.scenario, setting.placement_m) {
+        let placements = setting.placements_m();
+        let (_, model) = match model_with_tools_at(self.scenario, &placements) {
             Ok(m) => m,
             Err(e) => return failed(Rejection::Placement(e)),
         };
         let run_spec = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
-        let result = match simulate(&model, &run_spec, setting.placement_m, Vec::new()) {
+        // Every phase on the one model (MODEL.md Section 15); one tool: one run.
+        let phase_set = phases::phase_set(self.tools);
+        let runs: Result<Vec<SimulationResult>, _> = phase_set
+            .par_iter()
+            .map(|phase| {
+                let spec = RunSpec {
+                    extra_sources: phases::extra_sources(setting.amplitude_n, phase, 1.0),
+                    ..run_spec
+                };
+                simulate(&model, &spec, setting.placement_m, Vec::new())
+            })
+            .collect();
+        let runs = match runs {
             Ok(r) => r,
             Err(e) => {
                 return failed(Rejection::Run(crate::analysis::with_origin(
@@ -368,14 +483,20 @@ impl<'a> HotProblem<'a> {
                 )));
             }
         };
-        let modes = self.modes_at(&model, setting.placement_m);
+        let several = self.tools > 1;
+        let metrics = match several {
+            true => phases::metrics_over_phases(&runs, self.phase_objective),
+            false => RunMetrics::of(&runs[0]),
+        };
+        let wob_gain_n = runs.iter().map(|r| r.wob_gain_n).sum::<f64>() / runs.len() as f64;
+        let modes = self.modes_at(&model, &placements);
         let check = self
             .rule
             .check(setting.frequency_hz, &modes, &model.hot_force_nodes());
         let mut rejections = Vec::new();
-        if result.wob_fluctuation_ratio > limit {
+        if metrics.wob_fluctuation_ratio > limit {
             rejections.push(Rejection::WobFluctuation {
-                ratio: result.wob_fluctuation_ratio,
+                ratio: metrics.wob_fluctuation_ratio,
                 limit,
             });
         }
@@ -389,8 +510,8 @@ impl<'a> HotProblem<'a> {
         }
         Candidate {
             setting,
-            metrics: RunMetrics::of(&result),
-            wob_gain_n: result.wob_gain_n,
+            metrics,
+            wob_gain_n,
             resonance: ResonanceSummary {
                 margin: check.margin,
                 nearest_mode_hz: check.nearest_strong_mode_hz,
@@ -400,6 +521,16 @@ impl<'a> HotProblem<'a> {
             feasible: rejections.is_empty(),
             rejections,
             flow: None,
+            placements_m: if several { placements } else { Vec::new() },
+            phases: match several {
+                true => phase_set
+                    .iter()
+                    .zip(&runs)
+                    .map(|(phase, run)| phases::outcome(phase, run))
+                    .collect(),
+                false => Vec::new(),
+            },
+            objective: several.then_some(self.phase_objective),
         }
     }
 }
@@ -408,11 +539,7 @@ impl Objective for HotProblem<'_> {
     type Output = Candidate;
 
     fn dims(&self) -> usize {
-        match &self.search_box {
-            SearchBox::ToolCurve(..) => 1,
-            SearchBox::Free => 3,
-            SearchBox::Flow(windows) => 2 + usize::from(windows.len() > 1),
-        }
+        self.base_dims() + self.tools - 1
     }
 
     fn snap(&self, x: &[f64]) -> Vec<f64> {

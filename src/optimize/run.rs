@@ -5,7 +5,7 @@ use super::dr_map::{even, DrMap, MapGrid};
 use super::problem::{Candidate, HotProblem};
 use super::search::{search, SearchSettings};
 use super::{Rejection, RejectionKind};
-use crate::analysis::{model_at, HotSetting};
+use crate::analysis::{model_with_tools_at, HotSetting};
 use crate::dynamics::{simulate, ExcitationMode, FrictionScheme, RunSpec, SimulationResult};
 use crate::friction::{Empirical, EmpiricalReading};
 use crate::modal::Mode;
@@ -46,6 +46,8 @@ pub struct Recommendation {
     pub candidate: Candidate,
     /// DR range over the model's unknowns.
     pub uncertainty: Option<UncertaintyRange>,
+    /// With several tools: against the best single tool at the same flow (MODEL.md 15).
+    pub versus_single: Option<super::versus_single::VersusSingle>,
     /// Whether the HOT placement sits in a buckled interval (and which); `None` when the
     /// placement's string could not be meshed.
     pub buckling: Option<crate::buckling::PlacementBuckling>,
@@ -99,6 +101,9 @@ pub struct OptimizeResult {
     /// The best candidate's run with series and profile.
     #[serde(skip)]
     pub best_run: Option<SimulationResult>,
+    /// With several tools: the phase set, the objective, what is left out and the
+    /// diagnostic (MODEL.md Section 15).
+    pub several: Option<super::versus_single::SeveralTools>,
     /// Stopped early by an interrupt.
     pub interrupted: bool,
     /// Wall time (s).
@@ -159,6 +164,29 @@ pub(crate) fn unknowns(scenario: &Scenario, spec: &RunSpec) -> Vec<(String, RunS
         out.push(("nominal".into(), *spec));
     }
     out
+}
+
+/// Recommendations compared against the best single tool (each costs a placement sweep).
+const VERSUS_SINGLE_COUNT: usize = 3;
+
+/// A several-tools candidate against the best single tool at its flow and setting.
+fn versus_single(
+    scenario: &Scenario,
+    spec: &RunSpec,
+    candidate: &Candidate,
+) -> Option<super::versus_single::VersusSingle> {
+    let single = scenario.with_tool_count(1).ok()?;
+    let best = super::versus_single::best_single(&single, spec, &candidate.setting)?;
+    Some(super::versus_single::VersusSingle {
+        placement_m: best.setting.placement_m,
+        drag_reduction_single: best.metrics.drag_reduction,
+        drag_reduction: candidate.metrics.drag_reduction,
+        slide_limit_md_single: None,
+        slide_limit_md: None,
+        slide_margin_at_td_single_n: None,
+        slide_margin_at_td_n: None,
+        extra_pressure_drop_pa: super::versus_single::extra_pressure_drop_pa(scenario, candidate),
+    })
 }
 
 /// Run the optimization.
@@ -272,14 +300,18 @@ pub fn optimize(
             let hydraulics = candidate.flow.as_ref().and_then(|f| {
                 crate::analysis::hydraulics::at_placement(
                     scenario,
-                    candidate.setting.placement_m,
+                    &candidate.setting.placements_m(),
                     f.flow_rate_m3_s,
                     &f.tool,
                 )
                 .ok()
             });
+            let versus_single = (problem.tools() > 1 && i < VERSUS_SINGLE_COUNT && !stopped())
+                .then(|| versus_single(scenario, &spec, &candidate))
+                .flatten();
             Recommendation {
                 rank: i + 1,
+                versus_single,
                 candidate,
                 uncertainty,
                 buckling,
@@ -303,6 +335,7 @@ pub fn optimize(
         dr_vs_frequency: Vec::new(),
         modes_at_best: Vec::new(),
         best_run: None,
+        several: None,
         interrupted: log.interrupted || stopped(),
         wall_s: 0.0,
     };
@@ -311,6 +344,10 @@ pub fn optimize(
         options.report_extras && !stopped(),
     ) {
         extra += report_extras(scenario, &problem, &spec, best, &mut result);
+    }
+    if problem.tools() > 1 {
+        let best = result.recommendations.first().map(|r| &r.candidate);
+        result.several = Some(super::versus_single::several_tools(scenario, &spec, best));
     }
     result.total_evaluations = evaluations + extra;
     result.interrupted |= stopped();
@@ -326,6 +363,12 @@ fn report_extras(
     best: HotSetting,
     result: &mut OptimizeResult,
 ) -> usize {
+    if problem.tools() > 1 {
+        // The maps, the frequency sweep and the sensitivity vary one tool's setting: with
+        // several tools only the best run and the modes are formed.
+        best_run_and_modes(scenario, problem, spec, best, result);
+        return 1;
+    }
     let o = &scenario.optimize;
     let fixed = problem.fixed_hot().is_some();
     // The maps vary the amplitude: none when the tool curve fixes it.
@@ -405,8 +448,22 @@ fn report_extras(
             }
         })
         .collect();
-    if let Ok((mesh, model)) = model_at(scenario, best.placement_m) {
-        let modes: std::sync::Arc<Vec<Mode>> = problem.modes_at(&model, best.placement_m);
+    best_run_and_modes(scenario, problem, spec, best, result);
+    settings.len() + 1
+}
+
+/// The best candidate's modes and its run with series (with several tools, at relative
+/// phase 0).
+fn best_run_and_modes(
+    scenario: &Scenario,
+    problem: &HotProblem,
+    spec: &RunSpec,
+    best: HotSetting,
+    result: &mut OptimizeResult,
+) {
+    let placements = best.placements_m();
+    if let Ok((mesh, model)) = model_with_tools_at(scenario, &placements) {
+        let modes: std::sync::Arc<Vec<Mode>> = problem.modes_at(&model, &placements);
         result.modes_at_best = modes
             .iter()
             .map(|m| {
@@ -416,12 +473,13 @@ fn report_extras(
                 )
             })
             .collect();
+        let phase_0 = vec![0.0; placements.len() - 1];
         let series_spec = RunSpec {
             record_series: true,
+            extra_sources: super::phases::extra_sources(best.amplitude_n, &phase_0, 1.0),
             ..spec.with_hot(best.amplitude_n, best.frequency_hz)
         };
         let warnings = crate::analysis::guards::run_warnings(scenario, &mesh, &series_spec);
         result.best_run = simulate(&model, &series_spec, best.placement_m, warnings).ok();
     }
-    settings.len() + 1
 }

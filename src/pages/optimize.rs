@@ -73,11 +73,7 @@ pub fn recommendation_rows(recommendations: &[Recommendation]) -> Vec<Vec<String
                 r.rank.to_string(),
                 kn(c.setting.amplitude_n),
                 format!("{:.2} Hz", c.setting.frequency_hz),
-                format!(
-                    "{:.0} m ({:.0} ft)",
-                    c.setting.placement_m,
-                    c.setting.placement_m / 0.3048
-                ),
+                placements_cell(&c.setting),
                 pct(c.metrics.drag_reduction),
                 r.uncertainty.as_ref().map_or("–".into(), |u| {
                     format!(
@@ -94,6 +90,33 @@ pub fn recommendation_rows(recommendations: &[Recommendation]) -> Vec<Vec<String
             ]
         })
         .collect()
+}
+
+/// Each tool's distance from the bit, `330 m (1083 ft)` or `110 + 560 m (361 + 1837 ft)`.
+pub fn placements_cell(setting: &crate::analysis::HotSetting) -> String {
+    let d = setting.placements_m();
+    let join = |f: &dyn Fn(f64) -> String| d.iter().map(|&x| f(x)).collect::<Vec<_>>().join(" + ");
+    format!(
+        "{} m ({} ft)",
+        join(&|x| format!("{x:.0}")),
+        join(&|x| format!("{:.0}", x / 0.3048))
+    )
+}
+
+/// The several-tools keys of a recommendation's JSON (MODEL.md Section 15): `placements_m`,
+/// `phases`, `objective`, `versus_single`; nothing for one tool.
+pub fn several_tools_json(
+    candidate: &super::super::optimize::Candidate,
+    versus: Option<&crate::optimize::versus_single::VersusSingle>,
+) -> serde_json::Map<String, Value> {
+    let mut m = serde_json::Map::new();
+    if candidate.placements_m.len() > 1 {
+        m.insert("placements_m".into(), json!(candidate.placements_m));
+        m.insert("phases".into(), json!(candidate.phases));
+        m.insert("objective".into(), json!(candidate.objective));
+        m.insert("versus_single".into(), json!(versus));
+    }
+    m
 }
 
 /// Column headers of [`recommendation_rows`].
@@ -136,6 +159,125 @@ fn hydraulics_sections(page: &mut crate::report::HtmlReport, recommendations: &[
     }
 }
 
+/// Rows of what the extra tools buy, per recommendation (MODEL.md Section 15).
+pub fn versus_single_rows(recommendations: &[Recommendation]) -> Vec<Vec<String>> {
+    recommendations
+        .iter()
+        .filter_map(|r| r.versus_single.as_ref().map(|v| (r, v)))
+        .map(|(r, v)| {
+            vec![
+                r.rank.to_string(),
+                placements_cell(&r.candidate.setting),
+                pct(v.drag_reduction),
+                format!("{:.0} m", v.placement_m),
+                pct(v.drag_reduction_single),
+                format!(
+                    "{:+.1} pp",
+                    100.0 * (v.drag_reduction - v.drag_reduction_single)
+                ),
+                v.extra_pressure_drop_pa.map_or("–".into(), |p| {
+                    format!("{:.2} MPa ({:.0} psi)", p / 1e6, p / 6894.757)
+                }),
+            ]
+        })
+        .collect()
+}
+
+/// Headers of [`versus_single_rows`].
+pub const VERSUS_SINGLE_HEADERS: [&str; 7] = [
+    "rank",
+    "tools from bit",
+    "DR (tools)",
+    "best single tool at the same flow",
+    "DR (single)",
+    "gain",
+    "extra pressure drop",
+];
+
+/// Rows of each relative phase of a candidate: phase, DR, WOB fluctuation, zones, merges.
+pub fn phase_rows(phases: &[crate::optimize::phases::PhaseOutcome]) -> Vec<Vec<String>> {
+    phases
+        .iter()
+        .map(|p| {
+            vec![
+                p.relative_phase_rad.degrees(),
+                pct(p.drag_reduction),
+                format!("{:.3}", p.wob_fluctuation),
+                p.zones
+                    .iter()
+                    .map(|z| {
+                        format!(
+                            "tool {}: {:.0}–{:.0} m MD",
+                            z.tool, z.top_md_m, z.bottom_md_m
+                        )
+                    })
+                    .collect::<Vec<_>>()
+                    .join("; "),
+                match p.zones_merge.as_slice() {
+                    [] => "separate".into(),
+                    m => m
+                        .iter()
+                        .map(|z| {
+                            format!(
+                                "tools {}–{} at {:.0} m MD",
+                                z.lower_tool,
+                                z.lower_tool + 1,
+                                z.md_m
+                            )
+                        })
+                        .collect::<Vec<_>>()
+                        .join("; "),
+                },
+            ]
+        })
+        .collect()
+}
+
+/// Headers of [`phase_rows`].
+pub const PHASE_HEADERS: [&str; 5] = ["relative phase", "DR", "WOB fluct.", "zones", "zones merge"];
+
+/// The several-tools section of the page: what is left out, what the tools buy, the best's
+/// phases and the diagnostic (MODEL.md Section 15).
+fn several_tools_section(page: &mut crate::report::HtmlReport, r: &OptimizeResult) {
+    let Some(several) = &r.several else {
+        return;
+    };
+    page.heading(
+        2,
+        &format!(
+            "{} tools: relative phase and what the extra tools buy",
+            several.tools
+        ),
+    );
+    page.note(&format!(
+        "Each candidate is run at {} relative phases of the tools; DR is their {} ({}). Every constraint holds at every phase. Left out: {}.",
+        several.phase_set_rad.len(),
+        several.objective.name(),
+        if several.objective == crate::scenario::PhaseObjective::Mean {
+            "what tools whose phase drifts give over time"
+        } else {
+            "the worst phase"
+        },
+        several.left_out
+    ));
+    let rows = versus_single_rows(&r.recommendations);
+    if !rows.is_empty() {
+        page.table(&VERSUS_SINGLE_HEADERS, &rows);
+    }
+    if let Some(best) = r.recommendations.first() {
+        page.heading(3, "The best recommendation at each relative phase");
+        page.table(&PHASE_HEADERS, &phase_rows(&best.candidate.phases));
+    }
+    if let Some(d) = &several.diagnostic {
+        page.paragraph(&format!(
+            "Diagnostic (not optimised): with tool 2 running {:.0} % faster, so the phase drifts through the run, DR is {} against the phase mean {}.",
+            100.0 * (d.frequency_ratio - 1.0),
+            pct(d.drag_reduction),
+            pct(d.drag_reduction_phase_mean)
+        ));
+    }
+}
+
 /// The JSON export of an optimization.
 pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
     let recs: Vec<Value> = r
@@ -143,7 +285,7 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
         .iter()
         .map(|rec| {
             let c = &rec.candidate;
-            json!({
+            let mut v = json!({
                 "rank": rec.rank,
                 "amplitude_N": c.setting.amplitude_n,
                 "frequency_Hz": c.setting.frequency_hz,
@@ -166,10 +308,14 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
                 "flow_rate_m3_s": c.flow.as_ref().map(|f| f.flow_rate_m3_s),
                 "tool": c.flow.as_ref().map(|f| &f.tool),
                 "hydraulics": rec.hydraulics.as_ref().map(super::hydraulics::hydraulics_object),
-            })
+            });
+            if let Value::Object(o) = &mut v {
+                o.extend(several_tools_json(c, rec.versus_single.as_ref()));
+            }
+            v
         })
         .collect();
-    json!({
+    let mut out = json!({
         "scenario": scenario.name,
         "search_box": r.search_box,
         "scheme": r.spec.friction.scheme.name(),
@@ -185,7 +331,11 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
         "convergence": r.convergence.iter().map(|v| if v.is_finite() { json!(v) } else { Value::Null }).collect::<Vec<_>>(),
         "friction_factors": scenario.field_factors(),
         "provenance": provenance::provenance(scenario),
-    })
+    });
+    if let (Value::Object(o), Some(several)) = (&mut out, &r.several) {
+        o.insert("several_tools".into(), json!(several));
+    }
+    out
 }
 
 /// The sensitivity table's variable and step in a drilling engineer's words and units
@@ -370,6 +520,7 @@ pub fn optimize_page(
         page.list(&buckling_details(&r.recommendations));
         page.paragraph("DR is the drag reduction rate 1 − D1/D0 of a reduced-time run. The DR range re-evaluates each recommendation over what the model does not know: the Dahl pre-sliding distance δ0, the excitation mode (external force or pressure pair) and, for dr+empirical, the reading of the lab table.");
     }
+    several_tools_section(&mut page, r);
     hydraulics_sections(&mut page, &r.recommendations);
     if !r.rejections.is_empty() {
         page.heading(2, "Rejected candidates");

@@ -40,7 +40,7 @@ pub fn recommendation_rows(recommendations: &[PlanRecommendation]) -> Vec<Vec<St
                 });
             vec![
                 r.rank.to_string(),
-                format!("{:.1} m", r.setting.placement_m),
+                placements_text(&r.setting),
                 format!("{:.2} Hz", r.setting.frequency_hz),
                 format!("{:.1} kN", r.setting.amplitude_n * KN),
                 format!("{:.1} %{band}", 100.0 * r.worst_drag_reduction),
@@ -314,7 +314,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         "slide_limit_md_with_hot": best.and_then(|b| b.slide_limit_md_with_hot),
         "margin_gained_at_td_N": best.map(|b| b.margin_gained_at_td_n),
         "objective": plan.objective,
-        "recommendations": plan.recommendations.iter().map(|r| json!({
+        "recommendations": plan.recommendations.iter().map(|r| { let mut v = json!({
             "rank": r.rank,
             "placement_m": r.setting.placement_m,
             "frequency_Hz": r.setting.frequency_hz,
@@ -331,7 +331,15 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
             "tool": r.flow.as_ref().map(|f| &f.tool),
             "hydraulics": r.hydraulics.last().map(super::hydraulics::hydraulics_object),
             "spp_by_depth": r.hydraulics.iter().zip(&plan.depths_m).map(|(h, md)| json!({"bit_md_m": md, "spp_Pa": h.budget.spp_pa, "ecd_kg_m3": h.budget.ecd_kg_m3})).collect::<Vec<_>>(),
-        })).collect::<Vec<_>>(),
+        });
+        if let (Value::Object(o), true) = (&mut v, plan.several.is_some()) {
+            o.insert("placements_m".into(), json!(r.setting.placements_m()));
+            o.insert("phases_at_td".into(), json!(r.per_depth.last().map(|p| &p.phases)));
+            o.insert("phases".into(), json!(r.per_depth.last().map(|p| &p.phases)));
+            o.insert("objective".into(), json!(plan.several.as_ref().map(|s| s.objective)));
+            o.insert("versus_single".into(), json!(r.versus_single));
+        }
+        v }).collect::<Vec<_>>(),
         "search_box": plan.search_box,
         "search_depths_m": plan.search_depths_m,
         "hook_load_basis": plan.hook_load_basis,
@@ -348,7 +356,98 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         "interrupted": plan.interrupted,
         "friction_factors": scenario.field_factors(),
         "provenance": provenance::provenance(scenario),
+        "several_tools": plan.several,
     })
+}
+
+/// Each tool's distance from the bit: `420.0 m` or `130.0 + 560.0 m`.
+fn placements_text(setting: &crate::analysis::HotSetting) -> String {
+    let d: Vec<String> = setting
+        .placements_m()
+        .iter()
+        .map(|x| format!("{x:.1}"))
+        .collect();
+    format!("{} m", d.join(" + "))
+}
+
+/// The several-tools section of the plan page (MODEL.md Section 15).
+fn several_tools_section(page: &mut crate::report::HtmlReport, plan: &SectionPlan) {
+    let Some(several) = &plan.several else {
+        return;
+    };
+    page.heading(
+        2,
+        &format!(
+            "{} tools: relative phase and what the extra tools buy",
+            several.tools
+        ),
+    );
+    page.note(&format!(
+        "Each candidate runs at {} relative phases at every depth; DR is their {}; every constraint holds at every phase. Left out: {}.",
+        several.phase_set_rad.len(),
+        several.objective.name(),
+        several.left_out
+    ));
+    if let Some(best) = plan.recommendations.first() {
+        if let Some(v) = &best.versus_single {
+            let limit =
+                |x: Option<f64>| x.map_or("beyond TD".to_string(), |m| format!("{m:.0} m MD"));
+            let margin =
+                |x: Option<f64>| x.map_or("–".to_string(), |n| format!("{:.1} kN", n / 1e3));
+            page.table(
+                &["", "tools", "best single tool at the same flow"],
+                &[
+                    vec![
+                        "placement".into(),
+                        placements_text(&best.setting),
+                        format!("{:.1} m", v.placement_m),
+                    ],
+                    vec![
+                        format!("{:?} DR over the section", plan.objective).to_lowercase(),
+                        format!("{:.1} %", 100.0 * v.drag_reduction),
+                        format!("{:.1} %", 100.0 * v.drag_reduction_single),
+                    ],
+                    vec![
+                        "slide limit".into(),
+                        limit(v.slide_limit_md),
+                        limit(v.slide_limit_md_single),
+                    ],
+                    vec![
+                        "slide margin at TD".into(),
+                        margin(v.slide_margin_at_td_n),
+                        margin(v.slide_margin_at_td_single_n),
+                    ],
+                    vec![
+                        "extra pressure drop".into(),
+                        v.extra_pressure_drop_pa
+                            .map_or("–".into(), |p| format!("{:.2} MPa", p / 1e6)),
+                        "0".into(),
+                    ],
+                ],
+            );
+        }
+        if let Some(td) = best.per_depth.last() {
+            page.heading(
+                3,
+                &format!(
+                    "The first recommendation at each relative phase, bit at {:.0} m MD",
+                    td.bit_md_m
+                ),
+            );
+            page.table(
+                &super::optimize::PHASE_HEADERS,
+                &super::optimize::phase_rows(&td.phases),
+            );
+        }
+    }
+    if let Some(d) = &several.diagnostic {
+        page.paragraph(&format!(
+            "Diagnostic at TD (not optimised): with tool 2 running {:.0} % faster, DR is {:.1} % against the phase mean {:.1} %.",
+            100.0 * (d.frequency_ratio - 1.0),
+            100.0 * d.drag_reduction,
+            100.0 * d.drag_reduction_phase_mean
+        ));
+    }
 }
 
 /// `plan.html` and `plan.json`; the JSON of `--json` adds the wall time (`wall_s`).
@@ -430,6 +529,7 @@ pub fn plan_page(
         &recommendation_rows(&plan.recommendations),
         "No setting in the search box meets the resonance and WOB-fluctuation constraints at every depth: widen [optimize] or relax the constraints.",
     );
+    several_tools_section(&mut page, plan);
     page.heading(2, "Roadmap");
     page.svg("Hook load of every operation against bit depth (depth downward); dashed: friction-factor lines (open hole, cased factor held).", &roadmap_chart(scenario, plan, measured).to_svg()?);
     page.svg(

@@ -193,16 +193,33 @@ pub fn amplitude_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
         "sliding velocity vs",
     ));
     let bit = scenario.operation.bit_md_m;
-    if r.propagation.length_m > 0.0 {
-        chart.shaded_x_ranges.push((
-            bit - r.propagation.bottom_md_m,
-            bit - r.propagation.top_md_m,
-            format!("propagation {:.0} m", r.propagation.length_m),
-        ));
+    if r.tool_zones.is_empty() {
+        if r.propagation.length_m > 0.0 {
+            chart.shaded_x_ranges.push((
+                bit - r.propagation.bottom_md_m,
+                bit - r.propagation.top_md_m,
+                format!("propagation {:.0} m", r.propagation.length_m),
+            ));
+        }
+        chart
+            .vertical_markers
+            .push(Marker::new(r.placement_m, "HOT"));
+        return chart;
     }
-    chart
-        .vertical_markers
-        .push(Marker::new(r.placement_m, "HOT"));
+    // Several tools (MODEL.md Section 15): each tool and its zone.
+    for (i, (zone, &d)) in r.tool_zones.iter().zip(&r.tool_placements_m).enumerate() {
+        let shaded = (bit - zone.bottom_md_m, bit - zone.top_md_m);
+        if zone.length_m > 0.0 && !chart.shaded_x_ranges.iter().any(|s| (s.0, s.1) == shaded) {
+            chart.shaded_x_ranges.push((
+                shaded.0,
+                shaded.1,
+                format!("zone of tool {} ({:.0} m)", i + 1, zone.length_m),
+            ));
+        }
+        chart
+            .vertical_markers
+            .push(Marker::new(d, &format!("HOT {}", i + 1)));
+    }
     chart
 }
 

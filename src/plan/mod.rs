@@ -6,6 +6,7 @@
 mod depths;
 mod roadmap;
 mod section_search;
+mod several;
 mod slide_limit;
 
 pub use depths::{bit_depths, DepthRequest, PlanInput, PlanInputError};

@@ -76,6 +76,9 @@ pub struct DepthResult {
     pub slide_margin_with_hot_n: f64,
     /// Whether every constraint holds at this depth.
     pub feasible: bool,
+    /// Each relative phase's outcome at this depth, with several tools (MODEL.md 15).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub phases: Vec<crate::optimize::phases::PhaseOutcome>,
     /// The constraints violated here (empty when feasible).
     pub rejections: Vec<Rejection>,
 }
@@ -112,6 +115,8 @@ pub struct PlanRecommendation {
     pub slide_limit_md_with_hot: Option<f64>,
     /// Slide margin gained at TD (N).
     pub margin_gained_at_td_n: f64,
+    /// With several tools: against the best single tool at the same flow (MODEL.md 15).
+    pub versus_single: Option<crate::optimize::versus_single::VersusSingle>,
 }
 
 /// The plan of a section.
@@ -149,6 +154,9 @@ pub struct SectionPlan {
     pub runs: usize,
     /// Whether the stop flag cut the search short.
     pub interrupted: bool,
+    /// With several tools: the phase set, the objective, what is left out and the
+    /// diagnostic at TD (MODEL.md Section 15).
+    pub several: Option<crate::optimize::versus_single::SeveralTools>,
     /// Wall time (s).
     pub wall_s: f64,
 }
@@ -367,6 +375,7 @@ pub fn plan_section(
                     slide_margin_without_hot_n: row.loads.sliding_n - h_min_n,
                     slide_margin_with_hot_n: hook - h_min_n,
                     feasible: c.feasible,
+                    phases: c.phases.clone(),
                     rejections: c.rejections.clone(),
                 }
             })
@@ -389,7 +398,7 @@ pub fn plan_section(
         let hydraulics = match &flow {
             Some(f) => cases
                 .iter()
-                .map(|case| at_placement(case, setting.placement_m, f.flow_rate_m3_s, &f.tool))
+                .map(|case| at_placement(case, &setting.placements_m(), f.flow_rate_m3_s, &f.tool))
                 .collect::<Result<Vec<_>, _>>()
                 .map_err(|e| format!("the hydraulics of the recommended flow: {e}"))?,
             None => Vec::new(),
@@ -410,6 +419,7 @@ pub fn plan_section(
             binding_short,
             slide_limit_md_with_hot: slide_limit_md(depths_m, &margin_with),
             margin_gained_at_td_n: at_td.slide_margin_with_hot_n - at_td.slide_margin_without_hot_n,
+            versus_single: None,
             per_depth,
         });
     }
@@ -473,7 +483,16 @@ pub fn plan_section(
     } else {
         "force bit: the run's mean hook load at the planned WOB".to_string()
     };
-    Ok(SectionPlan {
+    let several = (all[0].tools() > 1).then(|| {
+        let best = recommendations.first();
+        let at_td = best.map(|b| (b, all[n - 1].evaluate_setting(b.setting, &spec)));
+        crate::optimize::versus_single::several_tools(
+            &cases[n - 1],
+            &spec,
+            at_td.as_ref().map(|(_, c)| c),
+        )
+    });
+    let mut plan = SectionPlan {
         search_box: all[0].search_box().label(),
         depths_m: depths_m.to_vec(),
         roadmap,
@@ -490,8 +509,14 @@ pub fn plan_section(
         evaluations,
         runs: runs.load(Ordering::Relaxed),
         interrupted,
+        several,
         wall_s: start.elapsed().as_secs_f64(),
-    })
+    };
+    if plan.several.is_some() && !plan.interrupted {
+        super::several::versus_single(scenario, depths_m, line_factors, options, stop, &mut plan)?;
+    }
+    plan.wall_s = start.elapsed().as_secs_f64();
+    Ok(plan)
 }
 
 /// Run `job` on every item of `jobs` in parallel (results in the jobs' order), reporting

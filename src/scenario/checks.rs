@@ -1092,7 +1092,17 @@ fn optimize_of(
             "tool-curve flow rates must be strictly increasing",
         ));
     }
+    let phase_objective = match t.phase.as_deref() {
+        None => PhaseObjective::Mean,
+        Some(word) => PhaseObjective::parse(word).ok_or_else(|| {
+            ctx.err(
+                "optimize.phase",
+                format!("expected \"mean\" or \"worst\" (the objective over the tools' relative phase, MODEL.md Section 15), found \"{word}\""),
+            )
+        })?,
+    };
     Ok(OptimizeSettings {
+        phase_objective,
         amplitude_n,
         frequency_hz,
         placement_m,

@@ -345,6 +345,8 @@ pub struct OptimizeTable {
     pub placement: Option<Vec<Quantity>>,
     /// Placement snapping: `"element"` (default) or `"joint"`.
     pub snap: Option<String>,
+    /// Several tools' objective over their relative phase: `"mean"` (default) or `"worst"`.
+    pub phase: Option<String>,
     /// WOB fluctuation ratio limit; default 0.15.
     pub wob_fluctuation_limit: Option<f64>,
     /// Resonance relative margin; default 0.05.

@@ -27,8 +27,8 @@ pub use error::{Location, ScenarioError};
 pub use hydraulics_table::HydraulicsInputs;
 pub use locate::key_error;
 pub use model::{
-    BucklingMode, Fluid, FurtherTool, Hot, Operation, OptimizeSettings, PlacementSnap, Scenario,
-    ToolCurvePoint, Uncertainty,
+    BucklingMode, Fluid, FurtherTool, Hot, Operation, OptimizeSettings, PhaseObjective,
+    PlacementSnap, Scenario, ToolCurvePoint, Uncertainty,
 };
 pub use origin::Origin;
 pub use plan_table::{PlanObjective, PlanSettings};

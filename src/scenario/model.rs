@@ -98,6 +98,44 @@ impl Hot {
     }
 }
 
+/// What a candidate with several tools is ranked by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum PhaseObjective {
+    /// The mean over the phase set: what drifting tools give over time (the default).
+    #[default]
+    Mean,
+    /// The worst phase.
+    Worst,
+}
+
+impl PhaseObjective {
+    /// `mean` or `worst`.
+    pub fn name(self) -> &'static str {
+        match self {
+            PhaseObjective::Mean => "mean",
+            PhaseObjective::Worst => "worst",
+        }
+    }
+
+    /// Parse `mean` or `worst`.
+    pub fn parse(text: &str) -> Option<PhaseObjective> {
+        match text.trim().to_ascii_lowercase().as_str() {
+            "mean" => Some(PhaseObjective::Mean),
+            "worst" => Some(PhaseObjective::Worst),
+            _ => None,
+        }
+    }
+
+    /// The objective of per-phase values: their mean, or their least.
+    pub fn of(self, values: &[f64]) -> f64 {
+        match self {
+            PhaseObjective::Mean => values.iter().sum::<f64>() / values.len() as f64,
+            PhaseObjective::Worst => values.iter().copied().fold(f64::INFINITY, f64::min),
+        }
+    }
+}
+
 /// Where optimizer placements are snapped to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -141,6 +179,10 @@ pub struct OptimizeSettings {
     pub frequency_hz: (f64, f64),
     /// Placement range, distance from bit (m).
     pub placement_m: (f64, f64),
+    /// What several tools are ranked by over their relative phase (MODEL.md Section 15):
+    /// `optimize.phase` or `--phase`, default the mean.
+    #[serde(skip)]
+    pub phase_objective: PhaseObjective,
     /// Placement snapping.
     pub snap: PlacementSnap,
     /// WOB fluctuation ratio limit (default 0.15).
@@ -285,6 +327,60 @@ impl Scenario {
     /// Sliding velocity vs = ROP (m/s).
     pub fn sliding_velocity_m_per_s(&self) -> f64 {
         self.operation.rop_m_per_s
+    }
+
+    /// The scenario with `tools` HOTs (MODEL.md Section 15, `--tools`): tools beyond the count
+    /// are taken out; missing ones are copies of tool 1 (its section, amplitude and spring),
+    /// each one least spacing above the tool below. The top section gives or takes their
+    /// length, so the bit stays where it is. The reason when the string cannot hold them.
+    pub fn with_tool_count(&self, tools: usize) -> Result<Scenario, String> {
+        use crate::string::{hot_indices, hot_placements_m, place_hots, MAX_TOOLS};
+        if !(1..=MAX_TOOLS).contains(&tools) {
+            return Err(format!(
+                "{tools} tools: a string carries one to {MAX_TOOLS} HOTs (MODEL.md Section 15)"
+            ));
+        }
+        let mut at = self.clone();
+        let indices = hot_indices(&at.sections).map_err(|e| e.to_string())?;
+        let have = indices.len();
+        if tools == have {
+            return Ok(at);
+        }
+        let tool_1 = at.sections[indices[0]].clone();
+        let top = at.sections.len() - 1;
+        if tools < have {
+            let removed: f64 = indices[tools..]
+                .iter()
+                .map(|&i| at.sections[i].length_m)
+                .sum();
+            for &i in indices[tools..].iter().rev() {
+                at.sections.remove(i);
+            }
+            if let Some(top) = at.sections.last_mut() {
+                top.length_m += removed;
+            }
+            at.hot.further.truncate(tools - 1);
+            return Ok(at);
+        }
+        let mut placements = hot_placements_m(&at.sections).map_err(|e| e.to_string())?;
+        let step = self.hot.min_spacing_m.max(tool_1.length_m);
+        for _ in have..tools {
+            let d = placements[placements.len() - 1] + step;
+            placements.push(d);
+            at.hot.further.push(FurtherTool {
+                amplitude_n: self.hot.amplitude_n,
+                placement_from_bit_m: d,
+                stiffness_n_per_m: self.hot.stiffness_n_per_m,
+            });
+            at.sections[top].length_m -= tool_1.length_m;
+            at.sections.insert(top, tool_1.clone());
+        }
+        if at.sections.last().is_none_or(|t| t.length_m <= 0.0) {
+            return Err(format!("the string is too short for {tools} tools"));
+        }
+        at.sections = place_hots(&at.sections, &placements)
+            .map_err(|e| format!("{tools} tools do not fit in the string: {e}"))?;
+        Ok(at)
     }
 
     /// The scenario with its bit at `bit_md_m`: the top ("rest") section cut or lengthened

@@ -57,6 +57,7 @@ impl SweepPoint {
             amplitude_n: row.amplitude_n,
             frequency_hz: row.frequency_hz,
             placement_m: row.placement_m,
+            further_placements_m: Default::default(),
         };
         let point = SweepPoint::new(row.index, scheme, setting);
         if point.id != row.point_id {
@@ -194,6 +195,7 @@ impl Grid {
                             amplitude_n,
                             frequency_hz,
                             placement_m,
+                            further_placements_m: Default::default(),
                         };
                         points.push(SweepPoint::new(points.len(), scheme, setting));
                     }
@@ -413,7 +415,8 @@ mod tests {
             HotSetting {
                 amplitude_n: 10e3,
                 frequency_hz: 16.0,
-                placement_m: 100.0
+                placement_m: 100.0,
+                further_placements_m: Default::default()
             }
         );
         assert_eq!(g.points[1].setting.placement_m, 200.0);

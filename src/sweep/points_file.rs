@@ -109,6 +109,7 @@ impl Grid {
                 amplitude_n: number(0, Dimension::Force, scenario.hot.amplitude_n)?,
                 frequency_hz: number(1, Dimension::Frequency, scenario.hot.frequency_hz)?,
                 placement_m: number(2, Dimension::Length, scenario.hot.placement_from_bit_m)?,
+                further_placements_m: Default::default(),
             };
             let scheme = match cell(3) {
                 None => scenario.friction.scheme,
@@ -179,7 +180,8 @@ mod tests {
             HotSetting {
                 amplitude_n: 20e3,
                 frequency_hz: 16.0,
-                placement_m: 400.0
+                placement_m: 400.0,
+                further_placements_m: Default::default()
             }
         );
         assert_eq!(g.points[1].scheme, FrictionScheme::DrDahl);

@@ -173,6 +173,7 @@ mod tests {
                 amplitude_n: 1e4,
                 frequency_hz: 12.5,
                 placement_m: 9e3,
+                further_placements_m: Default::default(),
             },
         );
         SweepRow::new(

@@ -1,0 +1,88 @@
+//! What the extra tools buy over the section (MODEL.md Section 15): the section plan of the
+//! best single tool at the recommended tools' flow and setting, its slide limit and margin at
+//! TD against the tools'.
+
+use super::section_search::{plan_section, PlanOptions, SectionPlan};
+use crate::optimize::versus_single::{extra_pressure_drop_pa, VersusSingle};
+use crate::optimize::{Candidate, ResonanceSummary};
+use crate::scenario::Scenario;
+use std::sync::atomic::AtomicBool;
+
+/// Fill the first recommendation's `versus_single` of a plan with several tools: the
+/// one-tool plan of `scenario`, its flow (or Fa and f) pinned to the recommendation's, only
+/// the placement searched.
+pub(super) fn versus_single(
+    scenario: &Scenario,
+    depths_m: &[f64],
+    line_factors: &[f64],
+    options: PlanOptions,
+    stop: &AtomicBool,
+    plan: &mut SectionPlan,
+) -> Result<(), String> {
+    let Some(best) = plan.recommendations.first() else {
+        return Ok(());
+    };
+    let mut single = scenario.with_tool_count(1)?;
+    let s = best.setting;
+    match (&best.flow, single.hydraulics.as_mut()) {
+        (Some(flow), Some(h)) => {
+            let mut tool = h.tools[flow.tool_index].clone();
+            tool.flow_range_m3_s = (flow.flow_rate_m3_s, flow.flow_rate_m3_s);
+            h.tools = vec![tool];
+        }
+        _ => {
+            single.optimize.amplitude_n = (s.amplitude_n, s.amplitude_n);
+            single.optimize.frequency_hz = (s.frequency_hz, s.frequency_hz);
+        }
+    }
+    let one = plan_section(
+        &single,
+        depths_m,
+        line_factors,
+        Some(plan.h_min_n),
+        PlanOptions {
+            uncertainty: false,
+            recommendations: 1,
+            ..options
+        },
+        stop,
+        &|_, _, _| {},
+    )?;
+    let Some(alone) = one.recommendations.first() else {
+        return Ok(());
+    };
+    let objective = |r: &super::PlanRecommendation| match plan.objective {
+        crate::scenario::PlanObjective::Worst => r.worst_drag_reduction,
+        crate::scenario::PlanObjective::Mean => r.mean_drag_reduction,
+    };
+    let as_candidate = Candidate {
+        setting: s,
+        metrics: crate::analysis::RunMetrics::not_run(),
+        wob_gain_n: 0.0,
+        resonance: ResonanceSummary {
+            margin: f64::NAN,
+            nearest_mode_hz: None,
+            coupling: f64::NAN,
+            violates: false,
+        },
+        feasible: true,
+        rejections: Vec::new(),
+        flow: best.flow.clone(),
+        placements_m: s.placements_m(),
+        phases: Vec::new(),
+        objective: None,
+    };
+    let versus = VersusSingle {
+        placement_m: alone.setting.placement_m,
+        drag_reduction_single: objective(alone),
+        drag_reduction: objective(best),
+        slide_limit_md_single: alone.slide_limit_md_with_hot,
+        slide_limit_md: best.slide_limit_md_with_hot,
+        slide_margin_at_td_single_n: alone.per_depth.last().map(|p| p.slide_margin_with_hot_n),
+        slide_margin_at_td_n: best.per_depth.last().map(|p| p.slide_margin_with_hot_n),
+        extra_pressure_drop_pa: extra_pressure_drop_pa(scenario, &as_candidate),
+    };
+    plan.runs += one.runs;
+    plan.recommendations[0].versus_single = Some(versus);
+    Ok(())
+}
