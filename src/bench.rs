@@ -20,8 +20,8 @@ pub enum BenchError {
     /// A solver run failed.
     #[error(transparent)]
     Run(#[from] EvaluationError),
-    /// The section plan could not be set up or run.
-    #[error("the section plan: {0}")]
+    /// The section plan or the optimization could not be set up or run.
+    #[error("the section plan or optimization: {0}")]
     Plan(String),
 }
 
@@ -60,6 +60,8 @@ pub struct BenchReport {
     pub simd: &'static str,
     /// The section plan's timing; `None` when skipped.
     pub plan: Option<PlanTiming>,
+    /// The optimization's timing; `None` when skipped.
+    pub optimize: Option<OptimizeTiming>,
     /// The static solve's timing, soft and stiff string.
     pub statics: StaticsTiming,
 }
@@ -106,6 +108,28 @@ pub struct BenchOptions {
     /// Also time the section plan (`hotadvisor plan` at the scenario's `[plan]` depths and the
     /// standard search, band included) on the caller's thread pool.
     pub plan: bool,
+    /// Also time the optimization (`hotadvisor optimize` with the scenario's budget, report
+    /// extras included) on the caller's thread pool.
+    pub optimize: bool,
+    /// HOTs in the string for the plan and optimization timings (MODEL.md Section 15); with
+    /// more than one the one-tool optimization is timed too, for the ratio.
+    pub tools: usize,
+}
+
+/// Wall time of the optimization as `hotadvisor optimize` runs it, with `tools` HOTs and, for
+/// several, with one.
+#[derive(Debug, Clone, Serialize)]
+pub struct OptimizeTiming {
+    /// HOTs in the string.
+    pub tools: usize,
+    /// Search evaluations (each runs every relative phase).
+    pub evaluations: usize,
+    /// Worker threads of the pool it ran on.
+    pub threads: usize,
+    /// Best wall time over the repeats (s).
+    pub wall_s: f64,
+    /// The one-tool optimization's best wall time (s), when `tools` > 1.
+    pub single_tool_wall_s: Option<f64>,
 }
 
 /// Run the benchmark on one core (the caller decides the thread pool; this is serial).
@@ -167,13 +191,32 @@ pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, 
     } else {
         (None, None)
     };
+    let with_tools = scenario
+        .with_tool_count(options.tools)
+        .map_err(BenchError::Plan)?;
     let plan = if options.plan {
-        Some(time_plan(scenario, repeats)?)
+        Some(time_plan(&with_tools, repeats)?)
+    } else {
+        None
+    };
+    let optimize = if options.optimize {
+        let (evaluations, wall_s) = time_optimize(&with_tools, repeats)?;
+        Some(OptimizeTiming {
+            tools: options.tools,
+            evaluations,
+            threads: rayon::current_num_threads(),
+            wall_s,
+            single_tool_wall_s: match options.tools {
+                1 => None,
+                _ => Some(time_optimize(scenario, repeats)?.1),
+            },
+        })
     } else {
         None
     };
     Ok(BenchReport {
         plan,
+        optimize,
         statics: time_statics(scenario, &mesh, repeats),
         scenario: scenario.name.clone(),
         nodes: mesh.node_md_m.len(),
@@ -216,6 +259,27 @@ fn time_statics(scenario: &Scenario, mesh: &Mesh, repeats: usize) -> StaticsTimi
         stiff_us,
         stiff_over_soft: stiff_us / soft_us,
     }
+}
+
+/// Times the optimization of `scenario` `repeats` times as `hotadvisor optimize` runs it:
+/// (search evaluations, best wall time in s).
+fn time_optimize(scenario: &Scenario, repeats: usize) -> Result<(usize, f64), BenchError> {
+    let stop = AtomicBool::new(false);
+    let options = crate::optimize::OptimizeOptions {
+        budget: scenario.optimize.budget.unwrap_or(120),
+        robust: false,
+        report_extras: true,
+    };
+    let mut best = f64::INFINITY;
+    let mut evaluations = 0;
+    for _ in 0..repeats {
+        let start = Instant::now();
+        let result = crate::optimize::optimize(scenario, options, &stop, &|_| {})
+            .map_err(BenchError::Plan)?;
+        best = best.min(start.elapsed().as_secs_f64());
+        evaluations = result.evaluations;
+    }
+    Ok((evaluations, best))
 }
 
 /// Times the section plan of `scenario` `repeats` times (its `[plan]` depths, the standard

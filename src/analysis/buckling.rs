@@ -114,14 +114,14 @@ impl ScenarioBuckling {
     }
 }
 
-/// Check a HOT placement of a scenario (m from the bit to the tool's lower end): builds that
-/// mesh, assesses the model's sliding state there (contact if the scenario asks) and checks
-/// the tool. `None` when the placement is impossible.
+/// Check a HOT placement of a scenario (m from the bit to each tool's lower end, bit first):
+/// builds that mesh, assesses the model's sliding state there (contact if the scenario asks)
+/// and checks tool 1, the one nearest the bit. `None` when the placement is impossible.
 pub fn placement_buckling(
     scenario: &Scenario,
-    placement_from_bit_m: f64,
+    placements_from_bit_m: &[f64],
 ) -> Option<PlacementBuckling> {
-    let mesh = scenario.mesh_with_hot_at(placement_from_bit_m).ok()?;
+    let mesh = scenario.mesh_with_hots_at(placements_from_bit_m).ok()?;
     let picture = check(scenario, &mesh);
     Some(hot_placement_buckling(&picture.sliding, &mesh))
 }

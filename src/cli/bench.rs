@@ -40,6 +40,13 @@ pub struct BenchArgs {
     /// the standard search, uncertainty band included), on all --threads, best of --repeats.
     #[arg(long)]
     pub plan: bool,
+    /// Also time the optimization as `hotadvisor optimize SCENARIO` runs it, on all
+    /// --threads, best of --repeats; with --tools 2|3 the one-tool optimization too.
+    #[arg(long)]
+    pub optimize: bool,
+    /// HOTs in the string for --plan and --optimize (1 to 3, MODEL.md Section 15).
+    #[arg(long, value_name = "1|2|3", default_value_t = 1)]
+    pub tools: usize,
     #[command(flatten)]
     pub statics: super::overrides::StaticsFlag,
     /// Write the figures as JSON to PATH (`-` = stdout) [default: no JSON].
@@ -75,8 +82,16 @@ pub fn run(args: BenchArgs) -> Result<()> {
             repeats: args.repeats,
             paper_run: args.paper_run,
             plan: args.plan,
+            optimize: args.optimize,
+            tools: args.tools,
         },
-    )?;
+    )
+    .map_err(|e| match e {
+        hotadvisor::bench::BenchError::Plan(m) if m.contains("tools") => {
+            common::usage("--tools", m)
+        }
+        e => e.into(),
+    })?;
     console.line(format!(
         "Solver benchmark: {} ({} nodes, {} s simulated per run, best of {}, one thread, {} kernels)",
         report.scenario, report.nodes, report.simulated_s, report.repeats, report.simd
@@ -118,6 +133,15 @@ pub fn run(args: BenchArgs) -> Result<()> {
             p.wall_s,
             each.len(),
             each.join(", ")
+        ));
+    }
+    if let Some(o) = &report.optimize {
+        let ratio = o.single_tool_wall_s.map_or(String::new(), |w| {
+            format!("; one tool {w:.2} s, ratio {:.2}", o.wall_s / w)
+        });
+        console.line(format!(
+            "optimize ({} tool(s), {} search evaluations, {} threads): {:.2} s wall, best of {}{ratio}",
+            o.tools, o.evaluations, o.threads, o.wall_s, report.repeats
         ));
     }
     match args.json.as_deref() {

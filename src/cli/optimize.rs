@@ -114,7 +114,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     }
     if let Some(several) = &result.several {
         console.line(format!(
-            "{} tools, DR = {} over {} relative phases; {}",
+            "{} tools, DR = {} over {} relative phases; left out: {}",
             several.tools,
             several.objective.name(),
             several.phase_set_rad.len(),

@@ -281,7 +281,7 @@ fn row_of(name: &str, scenario: &Scenario, c: &Candidate, mut notes: Vec<String>
         setting: c.setting,
         metrics: c.metrics.clone(),
         feasible: c.feasible,
-        buckling: crate::analysis::placement_buckling(scenario, c.setting.placement_m),
+        buckling: crate::analysis::placement_buckling(scenario, &c.setting.placements_m()),
         note: all.join("; "),
         search_box: None,
         flow: c.flow.clone(),

@@ -12,7 +12,7 @@ use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;
 
 /// What every output with several tools says (MODEL.md Section 15).
-pub const MUD_COUPLING_LEFT_OUT: &str = "the coupling of the tools through the mud's pressure pulses (an upper tool's shock sub also feels the valves below) is left out (MODEL.md Section 15, v5)";
+pub const MUD_COUPLING_LEFT_OUT: &str = "the coupling of the tools through the mud's pressure pulses (an upper tool's shock sub also feels the valves below; MODEL.md Section 15, v5)";
 
 pub use crate::scenario::PhaseObjective;
 
@@ -125,21 +125,24 @@ pub fn outcome(phases_rad: &[f64], run: &SimulationResult) -> PhaseOutcome {
         })
         .collect();
     let p = &run.profile;
-    let zones_merge = zones
+    let zones_merge = run
+        .tool_zones
         .windows(2)
-        .filter(|w| w[0].length_m > 0.0 && w[1].length_m > 0.0 && w[0].top_md_m <= w[1].bottom_md_m)
-        .map(|w| {
-            // The weakest node between the two tools (tool i+1 is the shallower).
-            let (shallow, deep) = (
-                w[1].bottom_md_m.min(w[0].top_md_m),
-                w[0].top_md_m.max(w[1].bottom_md_m),
-            );
+        .enumerate()
+        .filter(|(_, w)| {
+            w[0].length_m > 0.0 && w[1].length_m > 0.0 && w[0].top_md_m <= w[1].bottom_md_m
+        })
+        .map(|(i, w)| {
+            // The weakest node between the two tools: below tool i+2's lower end, above tool
+            // i+1's upper end (tool i+2 is the shallower).
+            let shallow = w[1].bottom_md_m - w[1].below_m;
+            let deep = w[0].top_md_m + w[0].above_m;
             let md_m = (0..p.md_m.len())
                 .filter(|&j| p.md_m[j] >= shallow - 1e-9 && p.md_m[j] <= deep + 1e-9)
                 .min_by(|&a, &b| p.va_m_per_s[a].total_cmp(&p.va_m_per_s[b]))
                 .map_or(0.5 * (shallow + deep), |j| p.md_m[j]);
             ZoneMerge {
-                lower_tool: w[0].tool,
+                lower_tool: i + 1,
                 md_m,
             }
         })

@@ -296,7 +296,7 @@ pub fn optimize(
         .enumerate()
         .map(|(i, (candidate, uncertainty))| {
             let buckling =
-                crate::analysis::placement_buckling(scenario, candidate.setting.placement_m);
+                crate::analysis::placement_buckling(scenario, &candidate.setting.placements_m());
             let hydraulics = candidate.flow.as_ref().and_then(|f| {
                 crate::analysis::hydraulics::at_placement(
                     scenario,

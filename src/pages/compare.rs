@@ -9,7 +9,7 @@ use crate::report::{
     bha_strip_svg, provenance, BarChart, HtmlReport, Marker, OutputSet, ReportError,
 };
 use crate::scenario::Scenario;
-use crate::string::{place_hot, Section, SectionKind};
+use crate::string::{place_hots, Section, SectionKind};
 use serde_json::{json, Value};
 
 /// Column headers of [`table_rows`].
@@ -176,10 +176,10 @@ pub fn difference_rows(cases: &[(String, Scenario)]) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// The string each case runs with: its sections with the HOT at the case's placement (as
-/// listed if the placement does not fit).
-fn string_as_run(scenario: &Scenario, placement_m: f64) -> Vec<Section> {
-    place_hot(&scenario.sections, placement_m).unwrap_or_else(|_| scenario.sections.clone())
+/// The string each case runs with: its sections with each HOT at the case's placement, bit
+/// first (as listed if the placements do not fit).
+pub fn string_as_run(scenario: &Scenario, placements_m: &[f64]) -> Vec<Section> {
+    place_hots(&scenario.sections, placements_m).unwrap_or_else(|_| scenario.sections.clone())
 }
 
 /// How far from the bit the strips' magnified rows reach (one scale for all cases): half as
@@ -278,10 +278,15 @@ pub fn compare_page(
             let title = format!("{}: the string from the bit", r.name);
             page.svg(
                 &format!(
-                    "{}: HOT at {:.1} m from the bit",
-                    r.name, r.setting.placement_m
+                    "{}: HOT at {} from the bit",
+                    r.name,
+                    super::optimize::placements_cell(&r.setting)
                 ),
-                &bha_strip_svg(&title, &string_as_run(s, r.setting.placement_m), shown_m),
+                &bha_strip_svg(
+                    &title,
+                    &string_as_run(s, &r.setting.placements_m()),
+                    shown_m,
+                ),
             );
         }
     }

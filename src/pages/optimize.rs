@@ -238,7 +238,11 @@ pub const PHASE_HEADERS: [&str; 5] = ["relative phase", "DR", "WOB fluct.", "zon
 
 /// The several-tools section of the page: what is left out, what the tools buy, the best's
 /// phases and the diagnostic (MODEL.md Section 15).
-fn several_tools_section(page: &mut crate::report::HtmlReport, r: &OptimizeResult) {
+fn several_tools_section(
+    page: &mut crate::report::HtmlReport,
+    scenario: &Scenario,
+    r: &OptimizeResult,
+) {
     let Some(several) = &r.several else {
         return;
     };
@@ -265,6 +269,20 @@ fn several_tools_section(page: &mut crate::report::HtmlReport, r: &OptimizeResul
         page.table(&VERSUS_SINGLE_HEADERS, &rows);
     }
     if let Some(best) = r.recommendations.first() {
+        let placements = best.candidate.setting.placements_m();
+        let sections = super::compare::string_as_run(scenario, &placements);
+        let top = placements.iter().copied().fold(0.0, f64::max);
+        page.svg(
+            &format!(
+                "The string with the tools at {} from the bit",
+                placements_cell(&best.candidate.setting)
+            ),
+            &crate::report::bha_strip_svg(
+                "The string from the bit, each HOT where the best recommendation runs it",
+                &sections,
+                1.5 * top + 50.0,
+            ),
+        );
         page.heading(3, "The best recommendation at each relative phase");
         page.table(&PHASE_HEADERS, &phase_rows(&best.candidate.phases));
     }
@@ -520,7 +538,7 @@ pub fn optimize_page(
         page.list(&buckling_details(&r.recommendations));
         page.paragraph("DR is the drag reduction rate 1 − D1/D0 of a reduced-time run. The DR range re-evaluates each recommendation over what the model does not know: the Dahl pre-sliding distance δ0, the excitation mode (external force or pressure pair) and, for dr+empirical, the reading of the lab table.");
     }
-    several_tools_section(&mut page, r);
+    several_tools_section(&mut page, scenario, r);
     hydraulics_sections(&mut page, &r.recommendations);
     if !r.rejections.is_empty() {
         page.heading(2, "Rejected candidates");

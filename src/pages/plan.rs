@@ -295,7 +295,7 @@ fn spp_depth_chart(plan: &SectionPlan, rec: &crate::plan::PlanRecommendation) ->
 /// `plan.json`.
 pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
     let best = plan.recommendations.first();
-    json!({
+    let mut out = json!({
         "scenario": scenario.name,
         "depths_m": plan.depths_m,
         "roadmap": plan.roadmap.iter().map(|r| {
@@ -356,8 +356,11 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         "interrupted": plan.interrupted,
         "friction_factors": scenario.field_factors(),
         "provenance": provenance::provenance(scenario),
-        "several_tools": plan.several,
-    })
+    });
+    if let (Value::Object(o), Some(several)) = (&mut out, &plan.several) {
+        o.insert("several_tools".into(), json!(several));
+    }
+    out
 }
 
 /// Each tool's distance from the bit: `420.0 m` or `130.0 + 560.0 m`.
@@ -403,7 +406,13 @@ fn several_tools_section(page: &mut crate::report::HtmlReport, plan: &SectionPla
                         format!("{:.1} m", v.placement_m),
                     ],
                     vec![
-                        format!("{:?} DR over the section", plan.objective).to_lowercase(),
+                        format!(
+                            "{} DR over the section",
+                            match plan.objective {
+                                crate::scenario::PlanObjective::Worst => "worst",
+                                crate::scenario::PlanObjective::Mean => "mean",
+                            }
+                        ),
                         format!("{:.1} %", 100.0 * v.drag_reduction),
                         format!("{:.1} %", 100.0 * v.drag_reduction_single),
                     ],
