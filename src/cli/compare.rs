@@ -191,6 +191,12 @@ pub fn run(args: CompareArgs) -> Result<()> {
         result.wall_s
     ));
     console.line(text_table(&page::HEADERS, &page::table_rows(&result)));
+    if page::several_tools(&cases) {
+        console.line(format!(
+            "several HOTs: DR is the mean over the tools' relative phase; left out: {}",
+            hotadvisor::optimize::phases::MUD_COUPLING_LEFT_OUT
+        ));
+    }
     let page = page::compare_page(&name, &cases, &result)?;
     targets.commit(&page.files, "compare.html", &console, || page.json)?;
     if result.interrupted {

@@ -235,6 +235,23 @@ pub fn run(args: PlanArgs) -> Result<()> {
                 &plan_page::recommendation_rows(&plan.recommendations),
             ));
             console.line(text_table(&plan_page::PER_DEPTH_HEADERS, &plan_page::per_depth_rows(best)));
+            if let (Some(several), Some(v)) = (&plan.several, &best.versus_single) {
+                console.line(format!(
+                    "{} tools, DR = {} over {} relative phases; against the best single tool at the same flow ({:.1} m): DR {:.1} % vs {:.1} %, slide margin at TD {} vs {}, extra pressure drop {}",
+                    several.tools,
+                    several.objective.name(),
+                    several.phase_set_rad.len(),
+                    v.placement_m,
+                    100.0 * v.drag_reduction,
+                    100.0 * v.drag_reduction_single,
+                    v.slide_margin_at_td_n.map_or("–".into(), |n| format!("{:.1} kN", n / 1e3)),
+                    v.slide_margin_at_td_single_n.map_or("–".into(), |n| format!("{:.1} kN", n / 1e3)),
+                    v.extra_pressure_drop_pa.map_or("–".into(), |p| format!("{:.2} MPa", p / 1e6)),
+                ));
+            }
+            if let Some(several) = &plan.several {
+                console.line(format!("left out: {}", several.left_out));
+            }
         }
     }
     let mut page = plan_page::plan_page(&scenario, &plan, &measured)?;

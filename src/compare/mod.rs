@@ -28,13 +28,21 @@ pub struct AtSetting {
 impl AtSetting {
     /// The setting on one case: the given values, the rest from its `[hot]`.
     pub fn resolve(&self, scenario: &Scenario) -> HotSetting {
+        let hot = &scenario.hot;
+        let placement_m = self.placement_m.unwrap_or(hot.placement_from_bit_m);
+        // With several tools the others move with tool 1, keeping the case's spacing.
+        let shift_m = placement_m - hot.placement_from_bit_m;
+        let further: Vec<f64> = hot
+            .further
+            .iter()
+            .map(|t| t.placement_from_bit_m + shift_m)
+            .collect();
         HotSetting {
-            amplitude_n: self.amplitude_n.unwrap_or(scenario.hot.amplitude_n),
-            frequency_hz: self.frequency_hz.unwrap_or(scenario.hot.frequency_hz),
-            placement_m: self
-                .placement_m
-                .unwrap_or(scenario.hot.placement_from_bit_m),
-            further_placements_m: Default::default(),
+            amplitude_n: self.amplitude_n.unwrap_or(hot.amplitude_n),
+            frequency_hz: self.frequency_hz.unwrap_or(hot.frequency_hz),
+            placement_m,
+            further_placements_m: crate::analysis::FurtherPlacements::new(&further)
+                .unwrap_or_default(),
         }
     }
 }
@@ -129,7 +137,7 @@ pub fn check(cases: &[(String, Scenario)], mode: CompareMode) -> Result<(), Stri
         if let CompareMode::At { setting, .. } = mode {
             let s = setting.resolve(scenario);
             scenario
-                .mesh_with_hot_at(s.placement_m)
+                .mesh_with_hots_at(&s.placements_m())
                 .map_err(|e| format!("case `{name}`: {e}"))?;
         }
     }

@@ -45,7 +45,10 @@ pub fn table_rows(c: &Comparison) -> Vec<Vec<String>> {
                 r.name.clone(),
                 fixed(r.setting.amplitude_n / 1e3, 1, " kN"),
                 fixed(r.setting.frequency_hz, 2, " Hz"),
-                fixed(r.setting.placement_m, 1, " m"),
+                match r.setting.further_placements_m.is_empty() {
+                    true => fixed(r.setting.placement_m, 1, " m"),
+                    false => super::optimize::placements_cell(&r.setting),
+                },
                 fixed(100.0 * r.metrics.drag_reduction, 1, " %"),
                 fixed(r.metrics.wob_fluctuation_ratio, 3, ""),
                 fixed(r.metrics.hook_load_static_n / 1e3, 1, " kN"),
@@ -84,7 +87,7 @@ fn mode_json(mode: &CompareMode) -> Value {
 }
 
 fn row_json(r: &ComparisonRow, scenario: Option<&Scenario>) -> Value {
-    json!({
+    let mut v = json!({
         "name": r.name,
         "scenario_file": scenario.and_then(|s| s.file.as_ref()).map(|p| p.display().to_string()),
         "scenario_sha256": r.scenario_sha256,
@@ -106,13 +109,22 @@ fn row_json(r: &ComparisonRow, scenario: Option<&Scenario>) -> Value {
         "hydraulics": r.hydraulics.as_ref().map(super::hydraulics::hydraulics_object),
         "string": scenario.map(string_summary),
         "provenance": scenario.map(provenance::provenance),
-    })
+    });
+    if let (Value::Object(o), false) = (&mut v, r.setting.further_placements_m.is_empty()) {
+        o.insert("placements_m".into(), json!(r.setting.placements_m()));
+    }
+    v
+}
+
+/// Whether a case runs several HOTs.
+pub fn several_tools(cases: &[(String, Scenario)]) -> bool {
+    cases.iter().any(|(_, s)| s.hot.tool_count() > 1)
 }
 
 /// The JSON export: `cases` holds one entry per case run, in order.
 pub fn compare_json(cases: &[(String, Scenario)], c: &Comparison) -> Value {
     let scenario_of = |name: &str| cases.iter().find(|(n, _)| n == name).map(|(_, s)| s);
-    json!({
+    let mut out = json!({
         "tool": "hotadvisor",
         "tool_version": env!("CARGO_PKG_VERSION"),
         "run": mode_json(&c.mode),
@@ -126,7 +138,11 @@ pub fn compare_json(cases: &[(String, Scenario)], c: &Comparison) -> Value {
         }),
         "interrupted": c.interrupted,
         "wall_s": c.wall_s,
-    })
+    });
+    if let (Value::Object(o), true) = (&mut out, several_tools(cases)) {
+        o.insert("left_out".into(), json!(crate::optimize::phases::MUD_COUPLING_LEFT_OUT));
+    }
+    out
 }
 
 /// The string from the bit upward, e.g. `bit 0.3 m · motor 8.0 m · … · HOT 4.0 m · …`.
@@ -188,7 +204,8 @@ fn strip_length_m(cases: &[(String, Scenario)], c: &Comparison) -> f64 {
     let hot_tops = c.rows.iter().filter_map(|r| {
         let (_, s) = cases.iter().find(|(n, _)| *n == r.name)?;
         let hot = s.sections.iter().find(|x| x.kind == SectionKind::Hot)?;
-        Some(r.setting.placement_m + hot.length_m)
+        let highest = r.setting.placements_m().into_iter().fold(0.0, f64::max);
+        Some(highest + hot.length_m)
     });
     1.5 * hot_tops.fold(0.0, f64::max)
 }
@@ -231,6 +248,12 @@ pub fn compare_page(
     ]);
     if c.interrupted {
         page.note("The comparison was interrupted: cases not run are missing, and an interrupted optimization shows its best so far.");
+    }
+    if several_tools(cases) {
+        page.note(&format!(
+            "Several HOTs: each candidate runs at every relative phase of the tools and DR is the phase mean (MODEL.md Section 15); left out: {}.",
+            crate::optimize::phases::MUD_COUPLING_LEFT_OUT
+        ));
     }
     page.heading(2, "Side by side");
     page.table(&HEADERS, &table_rows(c));
