@@ -31,6 +31,33 @@ const PAGES: &[Page] = &[
         file: "index.html",
     },
     Page {
+        name: "optimize-two-tools",
+        args: &[
+            "optimize",
+            "scenarios/well-xx1.toml",
+            "--tools",
+            "2",
+            "--budget",
+            "12",
+        ],
+        file: "index.html",
+    },
+    Page {
+        name: "plan-two-tools",
+        args: &[
+            "plan",
+            "scenarios/well-xx1.toml",
+            "--tools",
+            "2",
+            "--depths",
+            "2",
+            "--budget",
+            "8",
+            "--no-band",
+        ],
+        file: "plan.html",
+    },
+    Page {
         name: "compare",
         args: &["compare", "scenarios/well-xx1-bhas.toml", "--budget", "8"],
         file: "compare.html",

@@ -400,25 +400,62 @@ fn bad_several_tool_inputs_are_refused_with_their_key() {
 fn plan_and_compare_with_two_tools() {
     let dir = tempfile::tempdir().unwrap();
     let plan = json_stdout(hotadvisor(dir.path()).args([
-        "plan", WELL_XX1_TOML, "--tools", "2", "--depths", "2", "--budget", "8", "--no-band", "--json", "-",
+        "plan",
+        WELL_XX1_TOML,
+        "--tools",
+        "2",
+        "--depths",
+        "2",
+        "--budget",
+        "8",
+        "--no-band",
+        "--json",
+        "-",
     ]));
     let rec = &plan["recommendations"][0];
     assert_eq!(rec["placements_m"].as_array().unwrap().len(), 2);
     assert_eq!(rec["phases"].as_array().unwrap().len(), 4);
     let vs = &rec["versus_single"];
-    assert_numbers(vs, &["placement_m", "drag_reduction_single", "drag_reduction", "slide_margin_at_td_single_N", "slide_margin_at_td_N", "extra_pressure_drop_Pa"], "plan versus_single");
+    assert_numbers(
+        vs,
+        &[
+            "placement_m",
+            "drag_reduction_single",
+            "drag_reduction",
+            "slide_margin_at_td_single_N",
+            "slide_margin_at_td_N",
+            "extra_pressure_drop_Pa",
+        ],
+        "plan versus_single",
+    );
     for key in ["slide_limit_md_single", "slide_limit_md"] {
         assert!(vs.get(key).is_some(), "{key} present (null = beyond TD)");
     }
-    assert!(plan["several_tools"]["left_out"].as_str().unwrap().contains("pressure pulses"));
+    assert!(plan["several_tools"]["left_out"]
+        .as_str()
+        .unwrap()
+        .contains("pressure pulses"));
     let compare = json_stdout(hotadvisor(dir.path()).args([
-        "compare", WELL_XX1_TOML, &repo("scenarios/well-xx1-bhas.toml").display().to_string(), "--tools", "2",
-        "--at", "amplitude=20kN,frequency=16,placement=200", "--json", "-",
+        "compare",
+        WELL_XX1_TOML,
+        &repo("scenarios/well-xx1-bhas.toml").display().to_string(),
+        "--tools",
+        "2",
+        "--at",
+        "amplitude=20kN,frequency=16,placement=200",
+        "--json",
+        "-",
     ]));
-    assert!(compare["left_out"].as_str().unwrap().contains("pressure pulses"));
+    assert!(compare["left_out"]
+        .as_str()
+        .unwrap()
+        .contains("pressure pulses"));
     for case in compare["cases"].as_array().unwrap() {
         let d = case["placements_m"].as_array().expect("placements_m");
         assert_eq!(d[0].as_f64(), Some(200.0));
-        assert!(case["drag_reduction"].as_f64().unwrap().is_finite(), "{case}");
+        assert!(
+            case["drag_reduction"].as_f64().unwrap().is_finite(),
+            "{case}"
+        );
     }
 }

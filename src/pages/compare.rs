@@ -140,7 +140,10 @@ pub fn compare_json(cases: &[(String, Scenario)], c: &Comparison) -> Value {
         "wall_s": c.wall_s,
     });
     if let (Value::Object(o), true) = (&mut out, several_tools(cases)) {
-        o.insert("left_out".into(), json!(crate::optimize::phases::MUD_COUPLING_LEFT_OUT));
+        o.insert(
+            "left_out".into(),
+            json!(crate::optimize::phases::MUD_COUPLING_LEFT_OUT),
+        );
     }
     out
 }

@@ -209,12 +209,23 @@ pub fn amplitude_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
     // Several tools (MODEL.md Section 15): each tool and its zone.
     for (i, (zone, &d)) in r.tool_zones.iter().zip(&r.tool_placements_m).enumerate() {
         let shaded = (bit - zone.bottom_md_m, bit - zone.top_md_m);
+        let sharing: Vec<String> = (0..r.tool_zones.len())
+            .filter(|&k| {
+                let z = &r.tool_zones[k];
+                (bit - z.bottom_md_m, bit - z.top_md_m) == shaded
+            })
+            .map(|k| (k + 1).to_string())
+            .collect();
         if zone.length_m > 0.0 && !chart.shaded_x_ranges.iter().any(|s| (s.0, s.1) == shaded) {
-            chart.shaded_x_ranges.push((
-                shaded.0,
-                shaded.1,
-                format!("zone of tool {} ({:.0} m)", i + 1, zone.length_m),
-            ));
+            let label = match sharing.len() {
+                1 => format!("zone of tool {} ({:.0} m)", i + 1, zone.length_m),
+                _ => format!(
+                    "zone of tools {}, merged ({:.0} m)",
+                    sharing.join(" and "),
+                    zone.length_m
+                ),
+            };
+            chart.shaded_x_ranges.push((shaded.0, shaded.1, label));
         }
         chart
             .vertical_markers

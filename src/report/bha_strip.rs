@@ -63,6 +63,12 @@ impl Row {
         let mut out = String::new();
         let mut labels_right_px = f64::NEG_INFINITY;
         let mut below_m = 0.0;
+        // Several HOTs (MODEL.md Section 15): numbered, each label a line higher.
+        let tools = sections
+            .iter()
+            .filter(|s| s.kind == SectionKind::Hot)
+            .count();
+        let mut tool = 0usize;
         for s in sections {
             let (from_m, to_m) = (below_m, below_m + s.length_m);
             below_m = to_m;
@@ -108,15 +114,20 @@ impl Row {
             ));
             let cx = x + w / 2.0;
             if is_hot {
+                let number = match tools {
+                    1 => String::new(),
+                    _ => format!(" {}", tool + 1),
+                };
                 let text = format!(
-                    "HOT {:.1} m from the bit ({:.1} m, OD {:.1} mm)",
+                    "HOT{number} {:.1} m from the bit ({:.1} m, OD {:.1} mm)",
                     from_m,
                     s.length_m,
                     s.outer_diameter_m * 1e3
                 );
                 let half = CHAR_PX * text.chars().count() as f64 / 2.0;
                 let tx = cx.clamp(LEFT_PX + half, WIDTH_PX - RIGHT_PX - half);
-                let top = self.centre_y - self.max_box_px / 2.0;
+                let top = self.centre_y - self.max_box_px / 2.0 - 15.0 * (tools - 1 - tool) as f64;
+                tool += 1;
                 out.push_str(&format!(
                     "<line x1=\"{cx:.2}\" y1=\"{:.1}\" x2=\"{cx:.2}\" y2=\"{:.2}\" stroke=\"#a04000\" stroke-width=\"1.2\"/>\n\
                      <text x=\"{tx:.2}\" y=\"{:.1}\" text-anchor=\"middle\" font-size=\"12\" font-weight=\"bold\" fill=\"#a04000\">{}</text>\n",
