@@ -612,12 +612,12 @@ fn drag_chart_onset_curve_is_defined_on_the_reference_well() {
 fn placement_check_for_recommendations() {
     let sc = reference();
     for placement in [100.0, 206.3, 400.0, 800.0] {
-        let p = hotadvisor::analysis::placement_buckling(&sc, placement).expect("placement");
+        let p = hotadvisor::analysis::placement_buckling(&sc, &[placement]).expect("placement");
         println!("{}", p.describe());
         assert!(close(p.placement_from_bit_m, placement, 5.0));
         assert_eq!(p.kind == BucklingKind::None, p.interval.is_none());
     }
-    assert!(hotadvisor::analysis::placement_buckling(&sc, 1e6).is_none());
+    assert!(hotadvisor::analysis::placement_buckling(&sc, &[1e6]).is_none());
 }
 
 /// Measurement (run with `--ignored --nocapture`): drag reduction with and without the

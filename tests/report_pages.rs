@@ -82,7 +82,7 @@ fn the_buckling_column_holds_no_or_the_interval_and_the_sentences_go_below() {
         .into_iter()
         .find(|(n, _)| n == "hwdp-216")
         .unwrap();
-    let buckled = placement_buckling(&hwdp, 620.0).unwrap();
+    let buckled = placement_buckling(&hwdp, &[620.0]).unwrap();
     let interval = buckled
         .interval
         .as_ref()
@@ -94,7 +94,7 @@ fn the_buckling_column_holds_no_or_the_interval_and_the_sentences_go_below() {
             interval.top_md_m, interval.bottom_md_m
         )
     );
-    let free = placement_buckling(&hwdp, 100.0).unwrap();
+    let free = placement_buckling(&hwdp, &[100.0]).unwrap();
     assert!(free.interval.is_none());
     assert_eq!(buckling_cell(Some(&free)), "no");
 

@@ -459,3 +459,40 @@ fn plan_and_compare_with_two_tools() {
         );
     }
 }
+
+/// `simulate` on a scenario with two tools runs both (relative phase 0): each tool's zone in
+/// the JSON, and tool 2's force changes the run.
+#[test]
+fn simulate_runs_every_tool_of_the_scenario() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = write_file(dir.path(), "two.toml", &two_tool_text());
+    let args = |amplitude: &str| {
+        json_stdout(hotadvisor(dir.path()).args([
+            "simulate",
+            path.to_str().unwrap(),
+            "--duration",
+            "3",
+            "--amplitude",
+            amplitude,
+            "--json",
+            "-",
+        ]))
+    };
+    let both = args("20kN");
+    let d: Vec<f64> = both["placements_m"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert!(
+        (d[0] - 206.3).abs() < 1e-6 && (d[1] - 610.3).abs() < 1e-6,
+        "{d:?}"
+    );
+    assert_eq!(both["tool_zones"].as_array().unwrap().len(), 2);
+    assert_eq!(both["relative_phase_rad"], 0.0);
+    // No force on either tool: the no-HOT drag is the drag.
+    let none = args("0kN");
+    assert!(none["drag_reduction"].as_f64().unwrap().abs() < 1e-9);
+    assert!(both["drag_reduction"].as_f64().unwrap() > 0.05);
+}

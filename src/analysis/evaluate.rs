@@ -1,7 +1,9 @@
 //! One evaluation of a HOT setting on a scenario: move the tool, rebuild the mesh and the
 //! static state, run the dynamics. Shared by `simulate`, the optimizer and sweeps.
 
-use crate::dynamics::{self, DynamicModel, DynamicsError, RunSpec, SimulationResult};
+use crate::dynamics::{
+    self, DynamicModel, DynamicsError, ExtraSources, RunSpec, SimulationResult, Source,
+};
 use crate::scenario::Scenario;
 use crate::statics::StaticState;
 use crate::string::{Mesh, MeshError, PlacementError};
@@ -141,7 +143,45 @@ fn frozen_model(scenario: &Scenario, mesh: &Mesh, state: &StaticState) -> Dynami
         .scaled_to_field_factors(state, scenario.friction.dieterich_ruina.mu(vs))
 }
 
-/// Simulate `setting` on `scenario` with the run length and friction of `spec`. The sliding
+/// The amplitudes of tools 2.. of `scenario` when tool 1 runs at `amplitude_n` (N): the
+/// scenario's own, scaled as tool 1's is (MODEL.md Section 15; the scenario's own where tool
+/// 1's is zero). `tools` is the count run.
+pub fn further_amplitudes_n(scenario: &Scenario, amplitude_n: f64, tools: usize) -> Vec<f64> {
+    let own = scenario.hot.amplitudes_n();
+    let scale = if own[0] > 0.0 {
+        amplitude_n / own[0]
+    } else {
+        1.0
+    };
+    (1..tools)
+        .map(|i| own.get(i).copied().unwrap_or(own[0]) * scale)
+        .collect()
+}
+
+/// The excitation sources of tools 2.. (MODEL.md Section 15): tool i+2 at `amplitudes_n[i]`
+/// (N) and relative phase `phases_rad[i]` (rad); tool 2 at `frequency_ratio` × the run's
+/// frequency (1 but for the 2 % diagnostic), the others at the run's.
+pub fn extra_sources(
+    amplitudes_n: &[f64],
+    phases_rad: &[f64],
+    frequency_ratio: f64,
+) -> ExtraSources {
+    let sources: Vec<Source> = amplitudes_n
+        .iter()
+        .zip(phases_rad)
+        .enumerate()
+        .map(|(i, (&amplitude_n, &phase))| Source {
+            tool: i + 1,
+            amplitude_n,
+            relative_phase_rad: phase,
+            frequency_ratio: if i == 0 { frequency_ratio } else { 1.0 },
+        })
+        .collect();
+    ExtraSources::new(&sources).unwrap_or_default()
+}
+
+/// Simulate `setting` on `scenario` with the run length and friction of `spec`; with several
+/// tools at relative phase 0, each at the scenario's amplitude scaled as tool 1's. The sliding
 /// state is solved once: the buckling check's state (the contact solve for `buckling =
 /// "contact"`) freezes the dynamic model and gives the warnings.
 pub fn evaluate(
@@ -149,10 +189,15 @@ pub fn evaluate(
     setting: HotSetting,
     spec: &RunSpec,
 ) -> Result<SimulationResult, EvaluationError> {
-    let mesh = scenario.mesh_with_hot_at(setting.placement_m)?;
+    let placements = setting.placements_m();
+    let mesh = scenario.mesh_with_hots_at(&placements)?;
     let buckling = super::check(scenario, &mesh);
     let model = frozen_model(scenario, &mesh, buckling.sliding_state());
-    let spec = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
+    let further = further_amplitudes_n(scenario, setting.amplitude_n, placements.len());
+    let spec = RunSpec {
+        extra_sources: extra_sources(&further, &vec![0.0; further.len()], 1.0),
+        ..spec.with_hot(setting.amplitude_n, setting.frequency_hz)
+    };
     let mut warnings = super::guards::run_warnings(scenario, &mesh, &spec);
     warnings.extend(super::guards::resonance_warning(scenario, &model, &spec));
     warnings.extend(buckling.warnings());

@@ -32,8 +32,8 @@ pub use buckling::{
     ScenarioBuckling,
 };
 pub use evaluate::{
-    evaluate, model_at, model_with_tools_at, with_origin, EvaluationError, FurtherPlacements,
-    HotSetting,
+    evaluate, extra_sources, further_amplitudes_n, model_at, model_with_tools_at, with_origin,
+    EvaluationError, FurtherPlacements, HotSetting,
 };
 pub use hydraulics::{HydraulicsAnalysis, HydraulicsError};
 pub use mesh::{BitDepthOutOfRange, FactorSource, FieldFactor};

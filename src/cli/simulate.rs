@@ -4,7 +4,7 @@ use super::common;
 use super::overrides::{self, ModelOverrides};
 use anyhow::Result;
 use clap::Args;
-use hotadvisor::analysis::{evaluate, HotSetting};
+use hotadvisor::analysis::evaluate;
 use hotadvisor::dynamics::RunSpec;
 use hotadvisor::limits::{DURATION_S, FREQUENCY_HZ};
 use hotadvisor::pages::simulate as simulate_page;
@@ -59,22 +59,33 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     args.model.apply(&mut scenario)?;
     let targets = args.output.targets(&scenario, &[])?;
     let console = args.output.console();
-    let mut setting = HotSetting {
-        amplitude_n: scenario.hot.amplitude_n,
-        frequency_hz: scenario.hot.frequency_hz,
-        placement_m: scenario.hot.placement_from_bit_m,
-        further_placements_m: Default::default(),
-    };
-    if let Some(a) = &args.amplitude {
-        setting.amplitude_n = overrides::force("--amplitude", a)?;
+    // With several tools the others move with tool 1 (`--placement`), keeping the spacing.
+    let setting = hotadvisor::compare::AtSetting {
+        amplitude_n: match &args.amplitude {
+            Some(a) => Some(overrides::force("--amplitude", a)?),
+            None => None,
+        },
+        frequency_hz: match args.frequency {
+            Some(f) => Some(
+                FREQUENCY_HZ
+                    .check(f)
+                    .map_err(|e| super::common::usage("--frequency", e))?,
+            ),
+            None => None,
+        },
+        placement_m: match &args.placement {
+            Some(p) => Some(overrides::length("--placement", p)?),
+            None => None,
+        },
     }
-    if let Some(f) = args.frequency {
-        setting.frequency_hz = FREQUENCY_HZ
-            .check(f)
-            .map_err(|e| super::common::usage("--frequency", e))?;
-    }
-    if let Some(p) = &args.placement {
-        setting.placement_m = overrides::length("--placement", p)?;
+    .resolve(&scenario);
+    if scenario.hot.tool_count() > 1 {
+        console.line(format!(
+            "{} tools at {} from the bit, run at relative phase 0 (optimize and plan average over phase); left out: {}",
+            scenario.hot.tool_count(),
+            hotadvisor::pages::optimize::placements_cell(&setting),
+            hotadvisor::optimize::phases::MUD_COUPLING_LEFT_OUT
+        ));
     }
     let mut spec = if args.reduced {
         RunSpec::reduced(&scenario)

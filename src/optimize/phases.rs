@@ -7,7 +7,7 @@
 //! left out ([`MUD_COUPLING_LEFT_OUT`], said in every output).
 
 use crate::analysis::RunMetrics;
-use crate::dynamics::{ExtraSources, Propagation, SimulationResult, Source};
+use crate::dynamics::{ExtraSources, Propagation, SimulationResult};
 use serde::Serialize;
 use std::f64::consts::FRAC_PI_2;
 
@@ -30,20 +30,15 @@ pub fn phase_set(tools: usize) -> Vec<Vec<f64>> {
     }
 }
 
-/// The extra sources of one phase: tool i+2 at `amplitude_n`, phase `phases_rad[i]`, and a
-/// frequency ratio (1 but for the 2 % diagnostic).
+/// The extra sources of one phase: every further tool at `amplitude_n` (one model at one
+/// flow), at `phases_rad`, tool 2 at `frequency_ratio` (see
+/// [`crate::analysis::extra_sources`]).
 pub fn extra_sources(amplitude_n: f64, phases_rad: &[f64], frequency_ratio: f64) -> ExtraSources {
-    let sources: Vec<Source> = phases_rad
-        .iter()
-        .enumerate()
-        .map(|(i, &phase)| Source {
-            tool: i + 1,
-            amplitude_n,
-            relative_phase_rad: phase,
-            frequency_ratio: if i == 0 { frequency_ratio } else { 1.0 },
-        })
-        .collect();
-    ExtraSources::new(&sources).unwrap_or_default()
+    crate::analysis::extra_sources(
+        &vec![amplitude_n; phases_rad.len()],
+        phases_rad,
+        frequency_ratio,
+    )
 }
 
 /// One tool's vibrating zone in one phase.

@@ -17,7 +17,7 @@ const MM_S: f64 = 1e3;
 
 /// The JSON summary of one simulation (keys named with units).
 pub fn simulate_json(scenario: &Scenario, r: &SimulationResult) -> Value {
-    json!({
+    let mut out = json!({
         "scenario": scenario.name,
         "scheme": r.scheme.name(),
         "amplitude_N": r.spec.amplitude_n,
@@ -55,7 +55,18 @@ pub fn simulate_json(scenario: &Scenario, r: &SimulationResult) -> Value {
         "warnings": r.warnings,
         "friction_factors": scenario.field_factors(),
         "provenance": provenance::provenance(scenario),
-    })
+    });
+    if let (Value::Object(o), false) = (&mut out, r.tool_zones.is_empty()) {
+        // Several tools (MODEL.md Section 15), run at relative phase 0.
+        o.insert("placements_m".into(), json!(r.tool_placements_m));
+        o.insert("tool_zones".into(), json!(r.tool_zones));
+        o.insert("relative_phase_rad".into(), json!(0.0));
+        o.insert(
+            "left_out".into(),
+            json!(crate::optimize::phases::MUD_COUPLING_LEFT_OUT),
+        );
+    }
+    out
 }
 
 /// What the terminal and `simulate.html` say when the run stick-slips without the HOT.
