@@ -621,3 +621,45 @@ fn text_table_aligns() {
     assert!(lines[2].ends_with("  32.5           120"), "{t}");
     assert!(lines.iter().all(|l| !l.ends_with(' ')));
 }
+
+/// A family of lines shares one legend entry and one colour; each line's end label is drawn
+/// at its last point (how a drag chart reads: the friction factor at each line's end).
+#[test]
+fn a_family_of_lines_has_one_legend_entry_and_end_labels() {
+    let mut c = LineChart::new("Roadmap", "Hook load (kN)", "Bit depth (m MD)");
+    c.y_inverted = true;
+    c.series.push(Series::line(
+        "trip out",
+        vec![(300.0, 2900.0), (400.0, 3800.0)],
+    ));
+    for (k, mu) in [0.1, 0.2, 0.3].into_iter().enumerate() {
+        let line = Series::new(
+            "trip out, open hole μ lines",
+            vec![
+                (250.0 + 100.0 * k as f64, 2900.0),
+                (350.0 + 120.0 * k as f64, 3800.0),
+            ],
+            SeriesStyle::Dashed,
+        )
+        .coloured_as(0)
+        .labelled_at_end(&format!("{mu}"));
+        c.series.push(if k == 0 { line } else { line.unlisted() });
+    }
+    let svg = c.to_svg().unwrap();
+    let (doc, desc) = parse_svg(&svg);
+    let text = all_text(&doc);
+    assert_eq!(
+        text.matches("trip out, open hole μ lines").count(),
+        1,
+        "one legend entry"
+    );
+    for mu in ["0.1", "0.2", "0.3"] {
+        assert!(
+            doc.descendants()
+                .any(|n| n.has_tag_name("text") && n.text().map(str::trim) == Some(mu)),
+            "end label {mu}"
+        );
+    }
+    let colour = desc_field(&desc, "trip out", "colour");
+    assert!(!colour.is_empty());
+}

@@ -91,6 +91,9 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
             grid.iter().map(|&d| ModelAt::new(scenario, d)).collect();
         let band = m.options.band_half_width;
         for op in [Operation::PickUp, Operation::SlackOff] {
+            // One legend entry per operation; the band's lines in its colour, each μ at its
+            // end, as a drag chart reads.
+            let model_line = chart.series.len();
             for (offset, style) in [
                 (0.0, SeriesStyle::Line),
                 (-band, SeriesStyle::Dashed),
@@ -110,11 +113,20 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
                     .flatten()
                     .next()
                     .map_or(0.0, |a| (a.planned_factor(op) + offset).max(0.0));
-                chart.series.push(Series::new(
-                    &format!("{} model μ={mu:.2}", op.name().replace('_', "-")),
+                let line = Series::new(
+                    &format!(
+                        "{} model μ={mu:.2} (dashed: the alarm band)",
+                        op.name().replace('_', "-")
+                    ),
                     points,
                     style,
-                ));
+                )
+                .coloured_as(model_line)
+                .labelled_at_end(&format!("{mu:.2}"));
+                chart.series.push(match style {
+                    SeriesStyle::Line => line,
+                    _ => line.unlisted(),
+                });
             }
         }
     }

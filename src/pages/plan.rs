@@ -106,8 +106,9 @@ fn against_depth(plan: &SectionPlan, f: &dyn Fn(usize) -> f64) -> Vec<(f64, f64)
 type Operation = (&'static str, fn(&OperationLoads) -> f64);
 
 /// Each of `operations` against bit depth (kN or kN·m across, depth down) as a line, then for
-/// each friction-factor line of the plan each of `lines`, dashed, named
-/// `<name>, open hole μ=<μ>`.
+/// each friction-factor line of the plan each of `lines`, dashed in its operation's colour and
+/// labelled with its μ at its deep end, as a drag chart reads; the legend has one entry per
+/// operation's family of lines, `<name>, open hole μ lines (μ at each end)`.
 fn add_operation_curves(
     chart: &mut LineChart,
     plan: &SectionPlan,
@@ -115,17 +116,27 @@ fn add_operation_curves(
     lines: &[Operation],
 ) {
     let r = &plan.roadmap;
+    let first = chart.series.len();
     for (name, load) in operations {
         let points = against_depth(plan, &|i| load(&r[i].loads));
         chart.series.push(Series::line(name, points));
     }
-    for (k, mu) in plan.friction_factor_lines.iter().enumerate() {
-        for (name, load) in lines {
-            chart.series.push(Series::new(
-                &format!("{name}, open hole μ={mu}"),
+    for (name, load) in lines {
+        let colour = operations
+            .iter()
+            .position(|(n, _)| n == name)
+            .map_or(chart.series.len(), |i| first + i);
+        for (k, mu) in plan.friction_factor_lines.iter().enumerate() {
+            let line = Series::new(
+                &format!("{name}, open hole μ lines (μ at each end)"),
                 against_depth(plan, &|i| load(&r[i].lines[k])),
                 SeriesStyle::Dashed,
-            ));
+            )
+            .coloured_as(colour)
+            .labelled_at_end(&format!("{mu}"));
+            chart
+                .series
+                .push(if k == 0 { line } else { line.unlisted() });
         }
     }
 }
@@ -194,7 +205,7 @@ pub fn torque_chart(scenario: &Scenario, plan: &SectionPlan) -> LineChart {
             ("rotating off bottom", |l| l.torque_off_n_m),
             ("rotating on bottom", |l| l.torque_on_n_m),
         ],
-        &[("on bottom", |l| l.torque_on_n_m)],
+        &[("rotating on bottom", |l| l.torque_on_n_m)],
     );
     chart
 }

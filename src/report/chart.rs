@@ -3,6 +3,7 @@
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::series::DashedLineSeries;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::downsample::{downsample_min_max, MAX_DRAWN_POINTS};
 use super::svg_util::{
@@ -52,6 +53,12 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// How the series is drawn.
     pub style: SeriesStyle,
+    /// Whether it has its own legend entry (a family of lines can share one).
+    pub in_legend: bool,
+    /// Draw it in the colour of the series at this index instead of its own.
+    pub colour_of: Option<usize>,
+    /// Text written at its last point (a drag chart's friction factor at each line's end).
+    pub end_label: Option<String>,
 }
 
 impl Series {
@@ -61,6 +68,33 @@ impl Series {
             name: name.to_string(),
             points,
             style,
+            in_legend: true,
+            colour_of: None,
+            end_label: None,
+        }
+    }
+
+    /// The same series without a legend entry of its own.
+    pub fn unlisted(self) -> Self {
+        Series {
+            in_legend: false,
+            ..self
+        }
+    }
+
+    /// The same series in the colour of the series at `index`.
+    pub fn coloured_as(self, index: usize) -> Self {
+        Series {
+            colour_of: Some(index),
+            ..self
+        }
+    }
+
+    /// The same series with `text` written at its last point.
+    pub fn labelled_at_end(self, text: &str) -> Self {
+        Series {
+            end_label: Some(text.to_string()),
+            ..self
         }
     }
 
@@ -122,6 +156,8 @@ struct Prepared {
     name: String,
     colour: RGBColor,
     style: SeriesStyle,
+    in_legend: bool,
+    end_label: Option<String>,
     input: usize,
     finite: usize,
     /// Drawn vertices, in chart coordinates (y negated when the axis is inverted).
@@ -198,7 +234,11 @@ impl LineChart {
         let mut plot_h = h.saturating_sub(2 * MARGIN + caption + X_LABEL_AREA).max(1) as f64;
 
         // Where the legend goes: the corner with the least ink.
-        let mut labels: Vec<String> = series.iter().map(legend_label).collect();
+        let mut labels: Vec<String> = series
+            .iter()
+            .filter(|s| s.in_legend)
+            .map(legend_label)
+            .collect();
         labels.extend(shaded.iter().map(|s| s.2.clone()));
         let legend_w = labels
             .iter()
@@ -313,36 +353,49 @@ impl LineChart {
                 let stroke = c.stroke_width(2);
                 let label = legend_label(s);
                 let pts = s.points.iter().copied();
+                let listed = s.in_legend;
                 match s.style {
                     SeriesStyle::Line | SeriesStyle::Step => {
-                        chart
+                        let drawn = chart
                             .draw_series(LineSeries::new(pts, stroke))
-                            .map_err(&err)?
-                            .label(label)
-                            .legend(move |(x, y)| {
+                            .map_err(&err)?;
+                        if listed {
+                            drawn.label(label).legend(move |(x, y)| {
                                 PathElement::new(vec![(x, y), (x + 20, y)], stroke)
                             });
+                        }
                     }
                     SeriesStyle::Dashed => {
-                        chart
+                        let drawn = chart
                             .draw_series(DashedLineSeries::new(pts, 8, 5, stroke))
-                            .map_err(&err)?
-                            .label(label)
-                            .legend(move |(x, y)| {
+                            .map_err(&err)?;
+                        if listed {
+                            drawn.label(label).legend(move |(x, y)| {
                                 DashedPathElement::new(vec![(x, y), (x + 20, y)], 6, 4, stroke)
                             });
+                        }
                     }
                     SeriesStyle::Points => {
-                        chart
+                        let drawn = chart
                             .draw_series(pts.map(|p| Circle::new(p, 3, c.filled())))
-                            .map_err(&err)?
-                            .label(label)
-                            .legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
+                            .map_err(&err)?;
+                        if listed {
+                            drawn
+                                .label(label)
+                                .legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
+                        }
                     }
                 }
                 if s.points.len() == 1 && s.style != SeriesStyle::Points {
                     chart
                         .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, c.filled())))
+                        .map_err(&err)?;
+                }
+                if let (Some(text), Some(&end)) = (&s.end_label, s.points.last()) {
+                    let font = (FONT, LABEL_FONT - 1.0).into_font().color(&c);
+                    let style = font.pos(Pos::new(HPos::Center, VPos::Top));
+                    chart
+                        .draw_series(std::iter::once(Text::new(text.clone(), end, style)))
                         .map_err(&err)?;
                 }
             }
@@ -499,8 +552,10 @@ fn prepare(i: usize, s: &Series, inv: bool) -> Prepared {
     };
     Prepared {
         name: clean_text(&s.name),
-        colour: PALETTE[i % PALETTE.len()],
+        colour: PALETTE[s.colour_of.unwrap_or(i) % PALETTE.len()],
         style: s.style,
+        in_legend: s.in_legend,
+        end_label: s.end_label.as_deref().map(clean_text),
         input: s.points.len(),
         finite: finite.len(),
         points,
