@@ -84,6 +84,26 @@ impl HotSetting {
         }
     }
 
+    /// The setting with the scenario's further tools where it gives none (MODEL.md Section
+    /// 15): they move with tool 1, keeping the scenario's spacing. One-tool scenarios and
+    /// settings that place every tool are unchanged.
+    pub fn with_scenario_tools(self, scenario: &Scenario) -> HotSetting {
+        let hot = &scenario.hot;
+        if !self.further_placements_m.is_empty() || hot.further.is_empty() {
+            return self;
+        }
+        let shift_m = self.placement_m - hot.placement_from_bit_m;
+        let further: Vec<f64> = hot
+            .further
+            .iter()
+            .map(|t| t.placement_from_bit_m + shift_m)
+            .collect();
+        HotSetting {
+            further_placements_m: FurtherPlacements::new(&further).unwrap_or_default(),
+            ..self
+        }
+    }
+
     /// Every tool's placement (m from the bit), bit first.
     pub fn placements_m(&self) -> Vec<f64> {
         std::iter::once(self.placement_m)
@@ -117,12 +137,14 @@ pub enum EvaluationError {
     },
 }
 
-/// The mesh and frozen dynamic model with the HOT at `placement_m`.
+/// The mesh and frozen dynamic model with the HOT at `placement_m` (with several tools, tool
+/// 1 there and the others moved with it, [`HotSetting::with_scenario_tools`]).
 pub fn model_at(
     scenario: &Scenario,
     placement_m: f64,
 ) -> Result<(Mesh, DynamicModel), EvaluationError> {
-    model_with_tools_at(scenario, &[placement_m])
+    let setting = HotSetting::single(f64::NAN, f64::NAN, placement_m).with_scenario_tools(scenario);
+    model_with_tools_at(scenario, &setting.placements_m())
 }
 
 /// The mesh and frozen dynamic model with each HOT at its placement, bit first (MODEL.md
@@ -189,6 +211,7 @@ pub fn evaluate(
     setting: HotSetting,
     spec: &RunSpec,
 ) -> Result<SimulationResult, EvaluationError> {
+    let setting = setting.with_scenario_tools(scenario);
     let placements = setting.placements_m();
     let mesh = scenario.mesh_with_hots_at(&placements)?;
     let buckling = super::check(scenario, &mesh);

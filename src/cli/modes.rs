@@ -67,7 +67,6 @@ pub fn run(args: ModesArgs) -> Result<()> {
     let (_, model) = model_at(&scenario, placement)?;
     let modes = axial_chain(&model, &RunSpec::full(&scenario)).modes_in_band(lo, hi)?;
     let threshold = resonance_rule(&scenario).coupling_threshold;
-    let hot = model.hot_upper_node();
     console.line(format!(
         "Axial modes: {} ({} nodes, HOT {:.0} m from the bit, bit {:?}, {} modes in {lo}–{hi} Hz)",
         scenario.name,
@@ -80,7 +79,7 @@ pub fn run(args: ModesArgs) -> Result<()> {
         modes: &modes,
         placement_m: placement,
         band_hz: (lo, hi),
-        hot_node: hot,
+        hot_nodes: &model.hot_force_nodes(),
         coupling_threshold: threshold,
     };
     console.line(text_table(

@@ -29,21 +29,13 @@ impl AtSetting {
     /// The setting on one case: the given values, the rest from its `[hot]`.
     pub fn resolve(&self, scenario: &Scenario) -> HotSetting {
         let hot = &scenario.hot;
-        let placement_m = self.placement_m.unwrap_or(hot.placement_from_bit_m);
         // With several tools the others move with tool 1, keeping the case's spacing.
-        let shift_m = placement_m - hot.placement_from_bit_m;
-        let further: Vec<f64> = hot
-            .further
-            .iter()
-            .map(|t| t.placement_from_bit_m + shift_m)
-            .collect();
-        HotSetting {
-            amplitude_n: self.amplitude_n.unwrap_or(hot.amplitude_n),
-            frequency_hz: self.frequency_hz.unwrap_or(hot.frequency_hz),
-            placement_m,
-            further_placements_m: crate::analysis::FurtherPlacements::new(&further)
-                .unwrap_or_default(),
-        }
+        HotSetting::single(
+            self.amplitude_n.unwrap_or(hot.amplitude_n),
+            self.frequency_hz.unwrap_or(hot.frequency_hz),
+            self.placement_m.unwrap_or(hot.placement_from_bit_m),
+        )
+        .with_scenario_tools(scenario)
     }
 }
 

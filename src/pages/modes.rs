@@ -16,8 +16,9 @@ pub struct ModesInBand<'a> {
     pub placement_m: f64,
     /// The band searched, (low, high) in Hz.
     pub band_hz: (f64, f64),
-    /// Node of the HOT's upper end (for the bit·HOT coupling).
-    pub hot_node: usize,
+    /// Node of each HOT's upper end, bit first (the bit·HOT coupling is the largest over the
+    /// tools, MODEL.md Section 15).
+    pub hot_nodes: &'a [usize],
     /// Coupling at or above which a mode counts as strong.
     pub coupling_threshold: f64,
 }
@@ -37,7 +38,7 @@ pub fn mode_rows(m: &ModesInBand) -> Vec<Vec<String>> {
         .iter()
         .enumerate()
         .map(|(i, mode)| {
-            let c = mode.bit_hot_coupling(m.hot_node);
+            let c = mode.bit_tools_coupling(m.hot_nodes);
             vec![
                 (i + 1).to_string(),
                 format!("{:.3}", mode.frequency_hz),
@@ -55,13 +56,13 @@ pub fn mode_rows(m: &ModesInBand) -> Vec<Vec<String>> {
 
 /// `modes.json` (and `--json`).
 pub fn modes_json(scenario: &Scenario, m: &ModesInBand) -> Value {
-    let hot = m.hot_node;
+    let hot = m.hot_nodes;
     json!({
         "scenario": scenario.name,
         "placement_m": m.placement_m,
         "band_Hz": [m.band_hz.0, m.band_hz.1],
         "coupling_threshold": m.coupling_threshold,
-        "modes": m.modes.iter().map(|m| json!({"frequency_Hz": m.frequency_hz, "bit_participation": m.bit_participation(), "bit_hot_coupling": m.bit_hot_coupling(hot)})).collect::<Vec<_>>(),
+        "modes": m.modes.iter().map(|m| json!({"frequency_Hz": m.frequency_hz, "bit_participation": m.bit_participation(), "bit_hot_coupling": m.bit_tools_coupling(hot)})).collect::<Vec<_>>(),
         "provenance": provenance::provenance(scenario),
     })
 }
@@ -89,7 +90,7 @@ pub fn modes_chart(scenario: &Scenario, m: &ModesInBand) -> LineChart {
         "bit·HOT coupling",
         m.modes
             .iter()
-            .map(|mode| (mode.frequency_hz, mode.bit_hot_coupling(m.hot_node)))
+            .map(|mode| (mode.frequency_hz, mode.bit_tools_coupling(m.hot_nodes)))
             .collect(),
         SeriesStyle::Points,
     ));
