@@ -1,7 +1,6 @@
 //! The soft-string balance, element by element from the bit up (MODEL.md Section 4).
 
-use crate::string::Mesh;
-use std::f64::consts::PI;
+use crate::string::{wrap_angle_rad, ElementTurn, Mesh};
 
 /// What the string is doing, which sets the bit force and the sign of friction.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -103,17 +102,6 @@ impl StaticState {
     }
 }
 
-/// Wrap an angle difference to (−π, π] so an azimuth crossing north is a small turn.
-pub fn wrap_angle_rad(angle: f64) -> f64 {
-    let mut a = angle % (2.0 * PI);
-    if a <= -PI {
-        a += 2.0 * PI;
-    } else if a > PI {
-        a -= 2.0 * PI;
-    }
-    a
-}
-
 /// The balance of an element over its arc pieces (bottom first, see
 /// [`crate::string::ArcPiece`]): each piece is the Section 4 balance with its share of the
 /// weight `weight_n`, from the tension `lower_tension_n` at the element's lower end up, with
@@ -148,20 +136,14 @@ pub(super) struct ElementBalance {
     pub axial_weight_n: f64,
 }
 
-/// The soft-string balance of element `e` at lower-end tension `t` (N), MODEL.md Section 4.
-pub(super) fn element_balance(mesh: &Mesh, e: usize, t: f64) -> ElementBalance {
-    let (th_up, th_lo) = (
-        mesh.node_inclination_rad[e],
-        mesh.node_inclination_rad[e + 1],
-    );
-    let d_theta = th_up - th_lo;
-    let d_phi = wrap_angle_rad(mesh.node_azimuth_rad[e] - mesh.node_azimuth_rad[e + 1]);
-    let mean = 0.5 * (th_up + th_lo);
+/// The soft-string balance of element `e` at lower-end tension `t` (N) with the element's
+/// `turn`, MODEL.md Section 4.
+pub(super) fn element_balance(mesh: &Mesh, e: usize, t: f64, turn: &ElementTurn) -> ElementBalance {
     let w = mesh.element_buoyed_weight_n[e];
     ElementBalance {
-        lateral_n: t * d_phi * mean.sin(),
-        vertical_n: t * d_theta + w * mean.sin(),
-        axial_weight_n: w * mean.cos(),
+        lateral_n: t * turn.azimuth_change_rad * turn.mean_inclination_sin,
+        vertical_n: t * turn.inclination_change_rad + w * turn.mean_inclination_sin,
+        axial_weight_n: w * turn.mean_inclination_cos,
     }
 }
 
@@ -193,13 +175,15 @@ impl StaticState {
 /// One element of the soft-string balance from the bit up (MODEL.md Section 4): at its
 /// lower-end tension `t` (N), with the signed friction coefficient `signed_mu` (`sign·μ`) and
 /// the `contact` addition, the element's `Fn` and its upper-end tension (N). An element that
-/// spans a station where the path changes plane or curvature is balanced over its arc pieces.
+/// spans a station where the path changes plane or curvature is balanced over its arc pieces;
+/// the others with their `turn(e)`.
 pub(super) fn soft_element_step(
     mesh: &Mesh,
     e: usize,
     t: f64,
     signed_mu: f64,
     contact: Option<&dyn ContactAddition>,
+    turn: impl Fn(usize) -> ElementTurn,
 ) -> (f64, f64) {
     let extra = contact.map_or(0.0, |c| c.extra_normal_force_n(e, t));
     let pieces = &mesh.element_arc_pieces[e];
@@ -207,7 +191,7 @@ pub(super) fn soft_element_step(
         let (normal, upper) = pieced_balance(pieces, t, mesh.element_buoyed_weight_n[e], signed_mu);
         return (normal + extra, upper + signed_mu * extra);
     }
-    let balance = element_balance(mesh, e, t);
+    let balance = element_balance(mesh, e, t, &turn(e));
     let normal = balance.lateral_n.hypot(balance.vertical_n) + extra;
     (normal, t + balance.axial_weight_n + signed_mu * normal)
 }
@@ -221,29 +205,36 @@ pub fn solve(
     mode: TripMode,
     contact: Option<&dyn ContactAddition>,
 ) -> StaticState {
+    solve_with_turns(mesh, element_mu, mode, contact, |e| {
+        ElementTurn::of(mesh, e)
+    })
+}
+
+/// [`solve`] with each element's turn from `turn(e)` (the stiff string's, kept in its
+/// [`crate::string::PathGeometry`]).
+pub(super) fn solve_with_turns(
+    mesh: &Mesh,
+    element_mu: &[f64],
+    mode: TripMode,
+    contact: Option<&dyn ContactAddition>,
+    turn: impl Fn(usize) -> ElementTurn,
+) -> StaticState {
     let n = mesh.elements();
     let mut tension = vec![0.0; n + 1];
     let mut fn_element = vec![0.0; n];
     tension[n] = mode.bit_tension_n();
     let sign = mode.friction_sign();
     for e in (0..n).rev() {
-        let (normal, upper) =
-            soft_element_step(mesh, e, tension[e + 1], sign * element_mu[e], contact);
+        let (normal, upper) = soft_element_step(
+            mesh,
+            e,
+            tension[e + 1],
+            sign * element_mu[e],
+            contact,
+            &turn,
+        );
         fn_element[e] = normal;
         tension[e] = upper;
     }
     StaticState::from_elements(mode, tension, fn_element, element_mu)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn wraps_azimuth_difference() {
-        let d = wrap_angle_rad(1f64.to_radians() - 359f64.to_radians());
-        assert!((d - 2f64.to_radians()).abs() < 1e-12);
-        assert!((wrap_angle_rad(PI) - PI).abs() < 1e-15);
-        assert!((wrap_angle_rad(-PI) - PI).abs() < 1e-15);
-    }
 }

@@ -10,16 +10,14 @@
 //! path's change against an `EI = 0` run is `EI·(κ″ + ½κ³)` with no smoothing bias in the
 //! tension term (test 4). See docs/stiff-string.md for what this does to test 3.
 
-use super::soft_string::{element_balance, soft_element_step, solve as soft_solve};
+use super::soft_string::{element_balance, soft_element_step, solve_with_turns};
 use super::{ContactAddition, StaticState, TripMode};
-use crate::string::Mesh;
+use crate::string::{dot, node_max, scale, sub, window_curvature_per_m, Mesh, PathGeometry, Vec3};
 use crate::survey::Survey;
 
 /// Longest curvature-smoothing window `Ls` (m), MODEL.md Section 4.2 (caps it near the
 /// neutral point, where `sqrt(EI/|T|)` grows without limit).
 pub const MAX_SMOOTHING_WINDOW_M: f64 = 30.0;
-
-type Vec3 = [f64; 3];
 
 /// A stiff-string solve: the static state and the smoothed curvature field it used.
 #[derive(Debug, Clone)]
@@ -41,8 +39,6 @@ pub struct CurvatureField {
     pub node_bending_length_m: Vec<f64>,
     /// Magnitude of the smoothed curvature `κ̄ = |k̄|` at each node (rad/m).
     pub node_curvature_rad_per_m: Vec<f64>,
-    /// Unit tangent of the path at each node (north, east, down).
-    node_tangent: Vec<Vec3>,
     /// `κ̄²·k̄ + (k̄″)⊥` at each node (1/m³): the bending contact force per length over EI.
     node_bending_load_per_m3: Vec<Vec3>,
 }
@@ -55,25 +51,6 @@ pub fn element_bending_stiffness_n_m2(mesh: &Mesh) -> Vec<f64> {
         .collect()
 }
 
-/// Largest of the values of the elements on either side of node `j`.
-fn node_max(values: &[f64], j: usize) -> f64 {
-    let above = if j > 0 { values[j - 1] } else { f64::MIN };
-    let below = values.get(j).copied().unwrap_or(f64::MIN);
-    above.max(below)
-}
-
-fn sub(a: Vec3, b: Vec3) -> Vec3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn scale(a: Vec3, k: f64) -> Vec3 {
-    [a[0] * k, a[1] * k, a[2] * k]
-}
-
-fn dot(a: Vec3, b: Vec3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
 impl CurvatureField {
     /// The field on `mesh` along `path`, with node tensions `node_tension_n` (N, the soft
     /// string's) setting the bending length `ℓ = sqrt(EI/|T|)` and the window
@@ -81,34 +58,47 @@ impl CurvatureField {
     /// `k̄ = (t(s + Ls/2) − t(s − Ls/2))/Ls` is the exact mean of the path's curvature vector
     /// over the window (clipped to the string's ends); `k̄″` is its three-point difference.
     pub fn smoothed(mesh: &Mesh, path: &Survey, ei_n_m2: &[f64], node_tension_n: &[f64]) -> Self {
+        Self::smoothed_on(
+            mesh,
+            path,
+            &mesh.path_geometry(path),
+            ei_n_m2,
+            node_tension_n,
+        )
+    }
+
+    /// [`CurvatureField::smoothed`] with the nodes' `geometry` on `path` given: a node whose
+    /// window is its element length takes the geometry's mean curvature, the others sample
+    /// the path's tangent at their window's ends.
+    fn smoothed_on(
+        mesh: &Mesh,
+        path: &Survey,
+        geometry: &PathGeometry,
+        ei_n_m2: &[f64],
+        node_tension_n: &[f64],
+    ) -> Self {
         let nodes = mesh.node_md_m.len();
-        let (top, bit) = (mesh.node_md_m[0], mesh.bit_md_m());
+        let ends = (mesh.node_md_m[0], mesh.bit_md_m());
         let mut field = CurvatureField {
             node_window_m: Vec::with_capacity(nodes),
             node_bending_length_m: Vec::with_capacity(nodes),
             node_curvature_rad_per_m: Vec::with_capacity(nodes),
-            node_tangent: Vec::with_capacity(nodes),
             node_bending_load_per_m3: vec![[0.0; 3]; nodes],
         };
         let mut k_bar = Vec::with_capacity(nodes);
-        let (mut at_a, mut at_node, mut at_b) = (0, 0, 0);
+        let (mut at_a, mut at_b) = (0, 0);
         for (j, &md) in mesh.node_md_m.iter().enumerate() {
             let ell = (node_max(ei_n_m2, j) / node_tension_n[j].abs()).sqrt();
-            let window = node_max(&mesh.element_length_m, j)
-                .max(ell)
-                .min(MAX_SMOOTHING_WINDOW_M);
-            let (a, b) = ((md - 0.5 * window).max(top), (md + 0.5 * window).min(bit));
-            let k = scale(
-                sub(
-                    path.tangent_near(b, &mut at_b),
-                    path.tangent_near(a, &mut at_a),
-                ),
-                1.0 / (b - a),
-            );
+            let element_window = geometry.node_element_window_m[j];
+            let window = element_window.max(ell).min(MAX_SMOOTHING_WINDOW_M);
+            let k = if window == element_window {
+                geometry.node_element_window_curvature_per_m[j]
+            } else {
+                window_curvature_per_m(path, md, window, ends, (&mut at_a, &mut at_b))
+            };
             field.node_window_m.push(window);
             field.node_bending_length_m.push(ell);
             field.node_curvature_rad_per_m.push(dot(k, k).sqrt());
-            field.node_tangent.push(path.tangent_near(md, &mut at_node));
             k_bar.push(k);
         }
         let s = &mesh.node_md_m;
@@ -126,7 +116,7 @@ impl CurvatureField {
         for j in 0..nodes {
             // End nodes take their neighbour's second difference (k̄′ linear there).
             let kpp = second[j.clamp(1, nodes - 2) - 1];
-            let t = field.node_tangent[j];
+            let t = geometry.node_tangent[j];
             let kpp_perp = sub(kpp, scale(t, dot(kpp, t)));
             let kappa2 = dot(k_bar[j], k_bar[j]);
             field.node_bending_load_per_m3[j] = [
@@ -165,29 +155,6 @@ impl CurvatureField {
             0.5 * ei * mesh.element_length_m[e],
         )
     }
-
-    /// The high-side and lateral unit vectors of element `e` (north-east-down): the
-    /// directions of the soft string's vertical and lateral `Fn` parts (MODEL.md Section 4).
-    fn element_frame(&self, mesh: &Mesh, e: usize) -> (Vec3, Vec3) {
-        let (a, b) = (self.node_tangent[e], self.node_tangent[e + 1]);
-        let mean = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-        let mean = scale(mean, 1.0 / dot(mean, mean).sqrt());
-        // Lateral e_φ = down × t normalised; along a vertical hole, from the azimuth.
-        let horizontal = (mean[0] * mean[0] + mean[1] * mean[1]).sqrt();
-        let lateral = if horizontal > 1e-9 {
-            [-mean[1] / horizontal, mean[0] / horizontal, 0.0]
-        } else {
-            let phi = mesh.node_azimuth_rad[e + 1];
-            [-phi.sin(), phi.cos(), 0.0]
-        };
-        // High side e_θ = e_φ × t.
-        let high_side = [
-            lateral[1] * mean[2] - lateral[2] * mean[1],
-            lateral[2] * mean[0] - lateral[0] * mean[2],
-            lateral[0] * mean[1] - lateral[1] * mean[0],
-        ];
-        (high_side, lateral)
-    }
 }
 
 /// Solve the stiff string (MODEL.md Section 4.2) for `mode` on `mesh` along `path`, with
@@ -209,8 +176,10 @@ pub fn solve_stiff(
     contact: Option<&dyn ContactAddition>,
 ) -> StiffSolution {
     let ei = element_bending_stiffness_n_m2(mesh);
-    let soft = soft_solve(mesh, element_mu, mode, contact);
-    let field = CurvatureField::smoothed(mesh, path, &ei, &soft.node_tension_n);
+    let geometry = mesh.path_geometry(path);
+    let turn = |e: usize| geometry.element_turn[e];
+    let soft = solve_with_turns(mesh, element_mu, mode, contact, turn);
+    let field = CurvatureField::smoothed_on(mesh, path, &geometry, &ei, &soft.node_tension_n);
     let n = mesh.elements();
     let mut tension = soft.node_tension_n;
     let mut fn_element = soft.element_normal_force_n;
@@ -220,7 +189,8 @@ pub fn solve_stiff(
         let t = tension[e + 1];
         if ei[e] == 0.0 {
             // The soft-string branch unchanged, arc pieces included (MODEL.md 4.2 test 1).
-            let (normal, upper) = soft_element_step(mesh, e, t, sign * element_mu[e], contact);
+            let (normal, upper) =
+                soft_element_step(mesh, e, t, sign * element_mu[e], contact, turn);
             fn_element[e] = normal;
             tension[e] = upper;
             continue;
@@ -228,9 +198,9 @@ pub fn solve_stiff(
         // The bending terms use the element's end tangents and the smoothed curvature field;
         // an element spanning a change of plane at a station is not pieced here (the window
         // already averages the curvature over the station).
-        let balance = element_balance(mesh, e, t);
+        let balance = element_balance(mesh, e, t, &geometry.element_turn[e]);
         let force = field.element_bending_force_n(mesh, e, ei[e]);
-        let (high_side, lateral) = field.element_frame(mesh, e);
+        let (high_side, lateral) = (geometry.element_high_side[e], geometry.element_lateral[e]);
         let (lateral_n, vertical_n) = (
             balance.lateral_n + dot(force, lateral),
             balance.vertical_n + dot(force, high_side),

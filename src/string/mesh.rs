@@ -7,7 +7,7 @@
 //! is the HOT, into the nearest element below instead. Each HOT (one to three, MODEL.md
 //! Section 15) is exactly one element, of its own stiffness κ.
 
-use super::{Section, SectionKind};
+use super::{PathGeometry, Section, SectionKind};
 use crate::survey::Survey;
 use std::sync::Arc;
 
@@ -65,6 +65,9 @@ pub struct Mesh {
     /// The hole's path when the string is solved as a stiff string (MODEL.md Section 4.2);
     /// `None`: the soft string of Section 4 (what [`Mesh::build`] gives).
     pub stiff_path: Option<Arc<Survey>>,
+    /// The nodes' geometry on `stiff_path`, computed with it by [`Mesh::with_stiff_path`] so
+    /// that a stiff solve only runs the force recursion; `None` with the soft string.
+    pub stiff_geometry: Option<Arc<PathGeometry>>,
 }
 
 /// One element while building, bottom-up.
@@ -174,6 +177,7 @@ impl Mesh {
             hot_elements: Vec::new(),
             element_arc_pieces: Vec::new(),
             stiff_path: None,
+            stiff_geometry: None,
         };
         let total_length: f64 = pieces.iter().map(|p| p.length_m).sum();
         let mut md = bit_md_m - total_length;
@@ -305,12 +309,25 @@ impl Mesh {
         pieces
     }
 
-    /// The same mesh solved as a stiff string on `path` (MODEL.md Section 4.2), or as the
-    /// soft string with `None`.
+    /// The same mesh solved as a stiff string on `path` (MODEL.md Section 4.2), its nodes'
+    /// geometry on the path computed once here, or as the soft string with `None`.
     pub fn with_stiff_path(self, path: Option<Arc<Survey>>) -> Mesh {
+        let stiff_geometry = path
+            .as_deref()
+            .map(|p| Arc::new(PathGeometry::new(&self, p)));
         Mesh {
             stiff_path: path,
+            stiff_geometry,
             ..self
+        }
+    }
+
+    /// The nodes' geometry on `path`: the one kept with the mesh's own stiff path when `path`
+    /// is it, else computed now.
+    pub fn path_geometry(&self, path: &Survey) -> Arc<PathGeometry> {
+        match (&self.stiff_path, &self.stiff_geometry) {
+            (Some(own), Some(geometry)) if std::ptr::eq(&**own, path) => Arc::clone(geometry),
+            _ => Arc::new(PathGeometry::new(self, path)),
         }
     }
 

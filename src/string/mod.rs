@@ -3,11 +3,14 @@
 
 mod arc_pieces;
 mod mesh;
+mod path_geometry;
 mod placement;
 mod section;
 
 pub use arc_pieces::ArcPiece;
 pub use mesh::{Mesh, MeshError};
+pub(crate) use path_geometry::{dot, node_max, scale, sub, window_curvature_per_m};
+pub use path_geometry::{wrap_angle_rad, ElementTurn, PathGeometry, Vec3};
 pub use placement::{
     hot_index, hot_indices, hot_placement_m, hot_placements_m, place_hot, place_hots,
     PlacementError, MAX_TOOLS,
