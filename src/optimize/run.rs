@@ -185,7 +185,11 @@ fn versus_single(
         slide_limit_md: None,
         slide_margin_at_td_single_n: None,
         slide_margin_at_td_n: None,
-        extra_pressure_drop_pa: super::versus_single::extra_pressure_drop_pa(scenario, candidate),
+        extra_pressure_drop_pa: super::versus_single::extra_pressure_drop_pa(
+            scenario,
+            &candidate.setting,
+            candidate.flow.as_ref(),
+        ),
     })
 }
 
@@ -346,7 +350,10 @@ pub fn optimize(
         extra += report_extras(scenario, &problem, &spec, best, &mut result);
     }
     if problem.tools() > 1 {
-        let best = result.recommendations.first().map(|r| &r.candidate);
+        let best = result
+            .recommendations
+            .first()
+            .map(|r| (&r.candidate.setting, r.candidate.phases.as_slice()));
         result.several = Some(super::versus_single::several_tools(scenario, &spec, best));
     }
     result.total_evaluations = evaluations + extra;

@@ -2,8 +2,8 @@
 //! setting, searched over the placement box, against the recommended tools; and the
 //! diagnostic run of the recommended tools with tool 2 running 2 % faster.
 
-use super::phases::{self, PhaseObjective, MUD_COUPLING_LEFT_OUT};
-use super::problem::{Candidate, HotProblem};
+use super::phases::{self, PhaseObjective, PhaseOutcome, MUD_COUPLING_LEFT_OUT};
+use super::problem::{Candidate, FlowChoice, HotProblem};
 use crate::analysis::{model_with_tools_at, HotSetting};
 use crate::dynamics::{simulate, RunSpec};
 use crate::scenario::Scenario;
@@ -105,19 +105,29 @@ pub fn best_single(single: &Scenario, spec: &RunSpec, setting: &HotSetting) -> O
     best(true).or_else(|| best(false))
 }
 
-/// Pressure drop of every tool beyond the first at the candidate's flow (Pa).
-pub fn extra_pressure_drop_pa(scenario: &Scenario, candidate: &Candidate) -> Option<f64> {
-    let flow = candidate.flow.as_ref()?;
+/// Pressure drop of every tool beyond the first of `setting` at `flow` (Pa); `None` without
+/// a flow or its catalogue tool.
+pub fn extra_pressure_drop_pa(
+    scenario: &Scenario,
+    setting: &HotSetting,
+    flow: Option<&FlowChoice>,
+) -> Option<f64> {
+    let flow = flow?;
     let tool = scenario.hydraulics.as_ref()?.tools.get(flow.tool_index)?;
     let at = tool
         .at(scenario.fluid.mud_density_kg_per_m3, flow.flow_rate_m3_s)
         .ok()?;
-    Some((candidate.setting.placements_m().len() - 1) as f64 * at.pressure_drop_pa)
+    Some((setting.placements_m().len() - 1) as f64 * at.pressure_drop_pa)
 }
 
-/// The diagnostic of MODEL.md Section 15 for the best candidate.
-pub fn diagnostic(scenario: &Scenario, spec: &RunSpec, best: &Candidate) -> Option<Diagnostic> {
-    let s = &best.setting;
+/// The diagnostic of MODEL.md Section 15 for the best `setting`, whose runs at the phase set
+/// gave `phases` (their mean is reported beside it; they are not run again).
+pub fn diagnostic(
+    scenario: &Scenario,
+    spec: &RunSpec,
+    s: &HotSetting,
+    phases: &[PhaseOutcome],
+) -> Option<Diagnostic> {
     let placements = s.placements_m();
     let (_, model) = model_with_tools_at(scenario, &placements).ok()?;
     let phase_0 = vec![0.0; placements.len() - 1];
@@ -126,7 +136,7 @@ pub fn diagnostic(scenario: &Scenario, spec: &RunSpec, best: &Candidate) -> Opti
         ..spec.with_hot(s.amplitude_n, s.frequency_hz)
     };
     let run = simulate(&model, &run_spec, s.placement_m, Vec::new()).ok()?;
-    let mean: Vec<f64> = best.phases.iter().map(|p| p.drag_reduction).collect();
+    let mean: Vec<f64> = phases.iter().map(|p| p.drag_reduction).collect();
     Some(Diagnostic {
         frequency_ratio: DIAGNOSTIC_FREQUENCY_RATIO,
         drag_reduction: run.drag_reduction,
@@ -135,11 +145,12 @@ pub fn diagnostic(scenario: &Scenario, spec: &RunSpec, best: &Candidate) -> Opti
     })
 }
 
-/// The several-tools summary of a search on `scenario`.
+/// The several-tools summary of a search on `scenario`, the diagnostic of `best` (its setting
+/// and its phases' outcomes).
 pub fn several_tools(
     scenario: &Scenario,
     spec: &RunSpec,
-    best: Option<&Candidate>,
+    best: Option<(&HotSetting, &[PhaseOutcome])>,
 ) -> SeveralTools {
     let tools = scenario.hot.tool_count();
     SeveralTools {
@@ -147,6 +158,6 @@ pub fn several_tools(
         objective: scenario.optimize.phase_objective,
         phase_set_rad: phases::phase_set(tools),
         left_out: MUD_COUPLING_LEFT_OUT,
-        diagnostic: best.and_then(|b| diagnostic(scenario, spec, b)),
+        diagnostic: best.and_then(|(s, p)| diagnostic(scenario, spec, s, p)),
     }
 }

@@ -236,6 +236,47 @@ pub fn phase_rows(phases: &[crate::optimize::phases::PhaseOutcome]) -> Vec<Vec<S
 /// Headers of [`phase_rows`].
 pub const PHASE_HEADERS: [&str; 5] = ["relative phase", "DR", "WOB fluct.", "zones", "zones merge"];
 
+/// The heading and note a page's several-tools section opens with (MODEL.md Section 15):
+/// the phases run (`where_run`, e.g. ` at every depth`), the objective and what is left out.
+pub(super) fn several_tools_intro(
+    page: &mut crate::report::HtmlReport,
+    several: &crate::optimize::versus_single::SeveralTools,
+    where_run: &str,
+) {
+    page.heading(
+        2,
+        &format!(
+            "{} tools: relative phase and what the extra tools buy",
+            several.tools
+        ),
+    );
+    page.note(&format!(
+        "Each candidate is run at {} relative phases of the tools{where_run}; DR is their {} ({}). Every constraint holds at every phase. Left out: {}.",
+        several.phase_set_rad.len(),
+        several.objective.name(),
+        if several.objective == crate::scenario::PhaseObjective::Mean {
+            "what tools whose phase drifts give over time"
+        } else {
+            "the worst phase"
+        },
+        several.left_out
+    ));
+}
+
+/// The diagnostic's sentence (MODEL.md Section 15), `at` where it was run (e.g. ` at TD`).
+pub(super) fn diagnostic_paragraph(
+    page: &mut crate::report::HtmlReport,
+    d: &crate::optimize::versus_single::Diagnostic,
+    at: &str,
+) {
+    page.paragraph(&format!(
+        "Diagnostic{at} (not optimised): with tool 2 running {:.0} % faster, so the phase drifts through the run, DR is {} against the phase mean {}.",
+        100.0 * (d.frequency_ratio - 1.0),
+        pct(d.drag_reduction),
+        pct(d.drag_reduction_phase_mean)
+    ));
+}
+
 /// The several-tools section of the page: what is left out, what the tools buy, the best's
 /// phases and the diagnostic (MODEL.md Section 15).
 fn several_tools_section(
@@ -246,24 +287,7 @@ fn several_tools_section(
     let Some(several) = &r.several else {
         return;
     };
-    page.heading(
-        2,
-        &format!(
-            "{} tools: relative phase and what the extra tools buy",
-            several.tools
-        ),
-    );
-    page.note(&format!(
-        "Each candidate is run at {} relative phases of the tools; DR is their {} ({}). Every constraint holds at every phase. Left out: {}.",
-        several.phase_set_rad.len(),
-        several.objective.name(),
-        if several.objective == crate::scenario::PhaseObjective::Mean {
-            "what tools whose phase drifts give over time"
-        } else {
-            "the worst phase"
-        },
-        several.left_out
-    ));
+    several_tools_intro(page, several, "");
     let rows = versus_single_rows(&r.recommendations);
     if !rows.is_empty() {
         page.table(&VERSUS_SINGLE_HEADERS, &rows);
@@ -287,12 +311,7 @@ fn several_tools_section(
         page.table(&PHASE_HEADERS, &phase_rows(&best.candidate.phases));
     }
     if let Some(d) = &several.diagnostic {
-        page.paragraph(&format!(
-            "Diagnostic (not optimised): with tool 2 running {:.0} % faster, so the phase drifts through the run, DR is {} against the phase mean {}.",
-            100.0 * (d.frequency_ratio - 1.0),
-            pct(d.drag_reduction),
-            pct(d.drag_reduction_phase_mean)
-        ));
+        diagnostic_paragraph(page, d, "");
     }
 }
 

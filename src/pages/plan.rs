@@ -389,19 +389,7 @@ fn several_tools_section(page: &mut crate::report::HtmlReport, plan: &SectionPla
     let Some(several) = &plan.several else {
         return;
     };
-    page.heading(
-        2,
-        &format!(
-            "{} tools: relative phase and what the extra tools buy",
-            several.tools
-        ),
-    );
-    page.note(&format!(
-        "Each candidate runs at {} relative phases at every depth; DR is their {}; every constraint holds at every phase. Left out: {}.",
-        several.phase_set_rad.len(),
-        several.objective.name(),
-        several.left_out
-    ));
+    super::optimize::several_tools_intro(page, several, " at every depth");
     if let Some(best) = plan.recommendations.first() {
         if let Some(v) = &best.versus_single {
             let limit =
@@ -461,12 +449,7 @@ fn several_tools_section(page: &mut crate::report::HtmlReport, plan: &SectionPla
         }
     }
     if let Some(d) = &several.diagnostic {
-        page.paragraph(&format!(
-            "Diagnostic at TD (not optimised): with tool 2 running {:.0} % faster, DR is {:.1} % against the phase mean {:.1} %.",
-            100.0 * (d.frequency_ratio - 1.0),
-            100.0 * d.drag_reduction,
-            100.0 * d.drag_reduction_phase_mean
-        ));
+        super::optimize::diagnostic_paragraph(page, d, " at TD");
     }
 }
 

@@ -483,14 +483,12 @@ pub fn plan_section(
     } else {
         "force bit: the run's mean hook load at the planned WOB".to_string()
     };
+    // The diagnostic at TD, beside the phases the verification ran there.
     let several = (all[0].tools() > 1).then(|| {
-        let best = recommendations.first();
-        let at_td = best.map(|b| (b, all[n - 1].evaluate_setting(b.setting, &spec)));
-        crate::optimize::versus_single::several_tools(
-            &cases[n - 1],
-            &spec,
-            at_td.as_ref().map(|(_, c)| c),
-        )
+        let best = recommendations
+            .first()
+            .map(|b| (&b.setting, b.per_depth[n - 1].phases.as_slice()));
+        crate::optimize::versus_single::several_tools(&cases[n - 1], &spec, best)
     });
     let mut plan = SectionPlan {
         search_box: all[0].search_box().label(),

@@ -4,7 +4,6 @@
 
 use super::section_search::{plan_section, PlanOptions, SectionPlan};
 use crate::optimize::versus_single::{extra_pressure_drop_pa, VersusSingle};
-use crate::optimize::{Candidate, ResonanceSummary};
 use crate::scenario::Scenario;
 use std::sync::atomic::AtomicBool;
 
@@ -55,23 +54,6 @@ pub(super) fn versus_single(
         crate::scenario::PlanObjective::Worst => r.worst_drag_reduction,
         crate::scenario::PlanObjective::Mean => r.mean_drag_reduction,
     };
-    let as_candidate = Candidate {
-        setting: s,
-        metrics: crate::analysis::RunMetrics::not_run(),
-        wob_gain_n: 0.0,
-        resonance: ResonanceSummary {
-            margin: f64::NAN,
-            nearest_mode_hz: None,
-            coupling: f64::NAN,
-            violates: false,
-        },
-        feasible: true,
-        rejections: Vec::new(),
-        flow: best.flow.clone(),
-        placements_m: s.placements_m(),
-        phases: Vec::new(),
-        objective: None,
-    };
     let versus = VersusSingle {
         placement_m: alone.setting.placement_m,
         drag_reduction_single: objective(alone),
@@ -80,7 +62,7 @@ pub(super) fn versus_single(
         slide_limit_md: best.slide_limit_md_with_hot,
         slide_margin_at_td_single_n: alone.per_depth.last().map(|p| p.slide_margin_with_hot_n),
         slide_margin_at_td_n: best.per_depth.last().map(|p| p.slide_margin_with_hot_n),
-        extra_pressure_drop_pa: extra_pressure_drop_pa(scenario, &as_candidate),
+        extra_pressure_drop_pa: extra_pressure_drop_pa(scenario, &s, best.flow.as_ref()),
     };
     plan.runs += one.runs;
     plan.recommendations[0].versus_single = Some(versus);
