@@ -145,10 +145,7 @@ fn a_sweep_stopped_midway_and_resumed_gives_the_same_rows() {
         }
     })
     .unwrap();
-    assert!(
-        first.interrupted && (2..6).contains(&first.written),
-        "{first:?}"
-    );
+    assert!(first.interrupted && first.written == 2, "{first:?}");
     let text = read(&path);
     assert!(text.ends_with('\n'));
     let next_row = read(&reference)

@@ -158,7 +158,9 @@ impl SweepPlan {
 /// Without `resume` the file must not exist. With `resume`, an existing file must have been
 /// written by the same sweep (scenario hash, grid, shard, run length, version) and its rows
 /// are kept; a partial last line is cut off first; a missing file starts afresh. `stop` is
-/// polled before each new point; `on_row` is called after each row is written.
+/// polled before each new point and after each row written: once it is set no further row is
+/// written, and points already running are dropped (a resume runs them again). `on_row` is
+/// called after each row is written.
 pub fn run_sweep(
     plan: &SweepPlan,
     path: &Path,
@@ -220,8 +222,13 @@ pub fn run_sweep(
                 }
                 outcome.written += 1;
                 on_row(&row);
+                if stop.load(Ordering::SeqCst) {
+                    break;
+                }
             }
-            if failure.is_some() {
+            // A stop writes nothing more: rows finished out of order or still running are
+            // dropped (resume runs them again), so a stop after n rows leaves exactly n.
+            if failure.is_some() || stop.load(Ordering::SeqCst) {
                 break;
             }
         }
