@@ -1,8 +1,9 @@
 //! Alarms (MODEL.md Section 16), each with time, bit depth, reading, expected band and
 //! reason: a reading outside the band of the planned friction factors, a friction-factor
 //! trend rising by more than a set amount over the last readings (hole cleaning), a
-//! free-rotating weight off the model (block weight, mud density or a string mistake), and a
-//! slide hook load below `H_min` (Section 13).
+//! free-rotating weight off the model (block weight, mud density or a string mistake), a
+//! slide hook load below `H_min` (Section 13), and, with a HOT, a slide drag nearer the model
+//! without the tool than with it ([`super::hot_check`]).
 
 use super::factor::Reading;
 use super::readings::Operation;
@@ -21,6 +22,8 @@ pub enum AlarmKind {
     FreeRotatingOffModel,
     /// The slide hook load is below `H_min`.
     SlideBelowHMin,
+    /// The slide drag is nearer the model without the HOT than with it.
+    HotNotReducingDrag,
 }
 
 impl AlarmKind {
@@ -31,6 +34,7 @@ impl AlarmKind {
             AlarmKind::RisingTrend => "rising_trend",
             AlarmKind::FreeRotatingOffModel => "free_rotating_off_model",
             AlarmKind::SlideBelowHMin => "slide_below_h_min",
+            AlarmKind::HotNotReducingDrag => "hot_not_reducing_drag",
         }
     }
 }
@@ -63,8 +67,9 @@ fn value_text(operation: Operation, v: f64) -> String {
     }
 }
 
-/// The alarms a reading raises by itself; `h_min_n` is the slide limit's minimum hook load.
-pub fn reading_alarms(r: &Reading, h_min_n: Option<f64>) -> Vec<Alarm> {
+/// The alarms a reading raises by itself; `h_min_n` is the slide limit's minimum hook load,
+/// `min_drag_reduction` the least drag reduction the HOT check needs.
+pub fn reading_alarms(r: &Reading, h_min_n: Option<f64>, min_drag_reduction: f64) -> Vec<Alarm> {
     let op = r.raw.operation;
     let alarm = |kind, low: f64, high: f64, reason: String| Alarm {
         time_s: r.raw.time_s,
@@ -90,6 +95,30 @@ pub fn reading_alarms(r: &Reading, h_min_n: Option<f64>) -> Vec<Alarm> {
                         format_force(h_min)
                     ),
                 ));
+            }
+            if let Some(drag) = &r.slide_drag {
+                if let Some(limit) = drag
+                    .working_limit_n(min_drag_reduction)
+                    .filter(|&limit| drag.measured_n > limit)
+                {
+                    out.push(Alarm {
+                        value: drag.measured_n,
+                        ..alarm(
+                            AlarmKind::HotNotReducingDrag,
+                            0.0,
+                            limit,
+                            format!(
+                                "slide drag {} is nearer the model without the HOT ({}) than with it ({}, drag reduction {:.0} %, sliding factor {:.2} {}): is the tool working (flow through it, tool failure)?",
+                                format_force(drag.measured_n),
+                                format_force(drag.model_without_hot_n),
+                                format_force(drag.model_with_hot_n.unwrap_or(f64::NAN)),
+                                100.0 * drag.drag_reduction.unwrap_or(f64::NAN),
+                                drag.sliding_factor,
+                                drag.sliding_factor_basis.replace('_', "-"),
+                            ),
+                        )
+                    });
+                }
             }
         }
         (Operation::FreeRotating, Some(lo), Some(hi)) if r.raw.value < lo || r.raw.value > hi => {

@@ -10,6 +10,7 @@
 
 use super::alarms::{reading_alarms, Alarm};
 use super::factor::{evaluate, ModelAt, Reading};
+use super::hot_check::{slide_drag, DragReductions};
 use super::options::MonitorOptions;
 use super::plan_update::{plan_update, PlanUpdate};
 use super::readings::{readings_of, Operation};
@@ -38,6 +39,7 @@ pub struct Monitor<'a> {
     /// Plan updates, in order (the last is current).
     pub plan_updates: Vec<PlanUpdate>,
     deepest_bit_md_m: f64,
+    drag_reductions: DragReductions,
 }
 
 impl<'a> Monitor<'a> {
@@ -55,6 +57,7 @@ impl<'a> Monitor<'a> {
             trend: Trend::default(),
             plan_updates: Vec::new(),
             deepest_bit_md_m: f64::NEG_INFINITY,
+            drag_reductions: DragReductions::default(),
         }
     }
 
@@ -130,13 +133,24 @@ impl<'a> Monitor<'a> {
         let compliance = |md: f64| ModelAt::new(scenario, md).map(|m| m.compliance_m_per_n());
         let raws = readings_of(&self.log, &interval, &self.options, &compliance);
         for raw in raws {
-            let reading = evaluate(scenario, raw, &self.options);
+            let mut reading = evaluate(scenario, raw, &self.options);
+            reading.slide_drag = slide_drag(
+                scenario,
+                &reading,
+                self.trend.smoothed(Operation::SlackOff),
+                &mut self.drag_reductions,
+                &self.options,
+            );
             let h_min = scenario.plan.h_min_n.or_else(|| {
                 reading
                     .buoyed_weight_n
                     .map(|w| scenario.operation.block_weight_n + 0.1 * w)
             });
-            self.alarms.extend(reading_alarms(&reading, h_min));
+            self.alarms.extend(reading_alarms(
+                &reading,
+                h_min,
+                self.options.hot_check_min_drag_reduction,
+            ));
             if let Some(alarm) = self.trend.add(&reading, &self.options) {
                 self.alarms.push(alarm);
             }

@@ -6,6 +6,7 @@
 //! in [0, 1] explains the reading. The expected band is the model at the planned factor ±
 //! `band_half_width`.
 
+use super::hot_check::SlideDrag;
 use super::options::MonitorOptions;
 use super::readings::{Operation, RawReading};
 use crate::scenario::Scenario;
@@ -30,6 +31,9 @@ pub struct Reading {
     pub expected_high: Option<f64>,
     /// Buoyed weight of the string at the reading's depth (N), where it can be built.
     pub buoyed_weight_n: Option<f64>,
+    /// A slide reading's drag against the model with and without the HOT (set by the
+    /// engine, [`super::hot_check`]); `None` for the other operations.
+    pub slide_drag: Option<SlideDrag>,
 }
 
 /// The string at one bit depth with what the model needs.
@@ -118,6 +122,20 @@ impl<'a> ModelAt<'a> {
         }
     }
 
+    /// The model's slide drag (N) with the varied factor `mu` and the bit's WOB `wob_n`: the
+    /// frictionless hook load at that WOB less the sliding hook load (MODEL.md Section 16).
+    pub fn slide_drag_n(&self, mu: f64, wob_n: f64) -> f64 {
+        self.frictionless_hook_load_n(wob_n) - self.value(Operation::Slide, mu, wob_n)
+    }
+
+    /// The hook load (N, block weight included) with the bit at `wob_n` and no friction
+    /// anywhere: the reference the slide drags are measured from.
+    pub fn frictionless_hook_load_n(&self, wob_n: f64) -> f64 {
+        let mus = vec![0.0; self.cased.len()];
+        solve(&self.mesh, &mus, TripMode::RotatingOnBottom { wob_n }, None)
+            .hook_load_n(self.scenario.operation.block_weight_n)
+    }
+
     /// The buoyed weight of the string (N).
     pub fn buoyed_weight_n(&self) -> f64 {
         self.mesh.buoyed_weight_n()
@@ -178,6 +196,7 @@ pub fn evaluate(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) 
         expected_low: band.map(|b| b.0),
         expected_high: band.map(|b| b.1),
         buoyed_weight_n,
+        slide_drag: None,
     };
     if let Some((start, end)) = scenario.operation.string_in_hole_s {
         if raw.time_s < start || raw.time_s > end {
@@ -236,6 +255,7 @@ pub fn evaluate(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) 
                     expected_low: band.map(|b| b.0),
                     expected_high: band.map(|b| b.1),
                     buoyed_weight_n,
+                    slide_drag: None,
                 },
                 Err((at0, at1)) => none(
                     format!(

@@ -42,6 +42,15 @@ pub fn reading_json(r: &Reading) -> Value {
         "model": opt(r.model),
         "expected_low": opt(r.expected_low),
         "expected_high": opt(r.expected_high),
+        "slide_drag": r.slide_drag.as_ref().map(|d| json!({
+            "measured_N": num(d.measured_n),
+            "model_without_hot_N": num(d.model_without_hot_n),
+            "model_with_hot_N": opt(d.model_with_hot_n),
+            "drag_reduction": opt(d.drag_reduction),
+            "sliding_factor": num(d.sliding_factor),
+            "sliding_factor_basis": d.sliding_factor_basis,
+            "note": d.note,
+        })),
     })
 }
 

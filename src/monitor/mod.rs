@@ -7,6 +7,7 @@
 //! - `states`: the rig state of a sample from windowed flags, and state intervals.
 //! - `readings`: the readings of a closed interval.
 //! - `factor`: the friction factor of a reading (a bracketed root on the model), its band.
+//! - `hot_check`: a slide reading's drag against the model with and without the HOT.
 //! - `alarms`, `trend`, `plan_update`: what the readings raise and change.
 //! - `engine`: [`Monitor`], fed with rows as they arrive (follow, replay, resume).
 //! - `json`: the JSON of readings, alarms and the whole result.
@@ -14,6 +15,7 @@
 mod alarms;
 mod engine;
 mod factor;
+mod hot_check;
 pub mod json;
 mod options;
 mod plan_update;
@@ -24,8 +26,9 @@ mod trend;
 pub use alarms::{Alarm, AlarmKind};
 pub use engine::Monitor;
 pub use factor::{bracketed_root, ModelAt, Reading};
+pub use hot_check::{DragReductions, SlideDrag};
 pub use options::MonitorOptions;
-pub use plan_update::PlanUpdate;
+pub use plan_update::{plan_update, PlanUpdate};
 pub use readings::{Operation, RawReading};
 pub use states::{sample_state, window_of, RigState, SampleState, StateInterval};
 pub use trend::{Trend, TrendPoint, TREND_OPERATIONS};

@@ -40,8 +40,13 @@ pub struct MonitorOptions {
     pub trend_rise: f64,
     /// Readings the rise is measured over; default 5.
     pub trend_readings: usize,
-    /// Length of a stand (m): the plan is updated at most once per stand; default 28 m.
+    /// Length of a stand (m): the plan is updated at most once per stand, and the HOT's
+    /// drag reduction of the slide check is run at most once per stand; default 28 m.
     pub stand_length_m: f64,
+    /// The HOT check of a slide reading is made only where the model's drag reduction is at
+    /// least this (below it the models with and without the tool cannot be told apart);
+    /// default 0.05.
+    pub hot_check_min_drag_reduction: f64,
 }
 
 impl Default for MonitorOptions {
@@ -64,6 +69,7 @@ impl Default for MonitorOptions {
             trend_rise: 0.05,
             trend_readings: 5,
             stand_length_m: 28.0,
+            hot_check_min_drag_reduction: 0.05,
         }
     }
 }

@@ -4,13 +4,20 @@
 //!
 //! **Decisions**: the measured sliding factor is the smoothed slack-off factor (the string
 //! moves downhole, as when sliding), else the pick-up one; it replaces the cased factor while
-//! the bit is in casing, else the open-hole one. The update is static (Section 4): the HOT's
-//! share of the slide limit needs the dynamic section plan, so with a HOT in the scenario the
-//! update gives the factor to re-plan with (`hotadvisor plan`) rather than a re-placed tool.
+//! the bit is in casing, else the open-hole one. Without the HOT the update is static
+//! (Section 4). With a HOT in the scenario the tool's setting is checked over the remaining
+//! depths: a reduced dynamic run at each (the measured factor in), the sliding hook load with
+//! the HOT as the section plan takes it (Section 13), and the slide limit with the tool. The
+//! update does not search a new placement (the section plan's search takes minutes, a stand
+//! takes less): where the tool no longer slides the section to TD it says to re-run
+//! `hotadvisor plan` with the measured factor.
 
-use crate::plan::{bit_depths, slide_limit_md, DepthRequest};
+use crate::analysis::{evaluate, HotSetting, RunMetrics};
+use crate::dynamics::RunSpec;
+use crate::plan::{bit_depths, slide_limit_md, sliding_hook_load_with_hot_n, DepthRequest};
 use crate::scenario::Scenario;
 use crate::statics::{solve, TripMode};
+use rayon::prelude::*;
 use serde::Serialize;
 
 /// The remaining section with the measured factor.
@@ -39,6 +46,15 @@ pub struct PlanUpdate {
     pub h_min_n: f64,
     /// Slide limit without the HOT (m MD); `None` = beyond TD.
     pub slide_limit_md_without_hot: Option<f64>,
+    /// With a HOT: the sliding hook load with the tool at its setting at each depth (N; NaN
+    /// where the run failed), empty without a tool.
+    #[serde(rename = "sliding_hook_load_with_hot_N")]
+    pub sliding_hook_load_with_hot_n: Vec<f64>,
+    /// With a HOT: the slide margin with it (N).
+    #[serde(rename = "slide_margin_with_hot_N")]
+    pub slide_margin_with_hot_n: Vec<f64>,
+    /// With a HOT: its slide limit (m MD); `None` = beyond TD (or no tool).
+    pub slide_limit_md_with_hot: Option<f64>,
     /// What to do about the HOT.
     pub hot_recommendation: String,
     /// Why the remaining section is empty, when it is.
@@ -107,11 +123,26 @@ pub fn plan_update(
         Some(md) => format!("the slide limit without a HOT is {md:.1} m MD"),
         None => "the section slides to TD without a HOT".to_string(),
     };
-    let hot_recommendation = if scenario.hot.amplitude_n > 0.0 {
-        format!(
-            "{limit_text}; re-run `hotadvisor plan` with {which} = {mu:.3} to re-check the HOT at {:.0} m from the bit for the rest of the section",
-            scenario.hot.placement_from_bit_m
-        )
+    let with_hot = if scenario.hot.amplitude_n > 0.0 {
+        sliding_with_hot(&at, &depths_m, &sliding_hook_load_n)
+    } else {
+        Vec::new()
+    };
+    let slide_margin_with_hot_n: Vec<f64> = with_hot.iter().map(|h| h - h_min_n).collect();
+    let slide_limit_with_hot = slide_limit_md(&depths_m, &slide_margin_with_hot_n);
+    let hot = &scenario.hot;
+    let hot_recommendation = if hot.amplitude_n > 0.0 {
+        let setting = format!(
+            "the HOT at {:.0} m from the bit ({:.1} kN, {:.1} Hz)",
+            hot.placement_from_bit_m,
+            hot.amplitude_n / 1e3,
+            hot.frequency_hz
+        );
+        match (slide_limit_with_hot, with_hot.iter().any(|h| !h.is_finite())) {
+            (_, true) => format!("{limit_text}; a run of {setting} failed at a remaining depth: re-run `hotadvisor plan` with {which} = {mu:.3}"),
+            (None, false) => format!("{limit_text}; with {setting} the section slides to TD at {which} = {mu:.3}: keep the tool's setting"),
+            (Some(md), false) => format!("{limit_text}; with {setting} the slide limit is {md:.1} m MD at {which} = {mu:.3}: re-run `hotadvisor plan` with it to re-place the tool"),
+        }
     } else if slide_limit.is_some() {
         format!("{limit_text}: a HOT is needed beyond it; run `hotadvisor plan` with {which} = {mu:.3} to place one")
     } else {
@@ -128,7 +159,37 @@ pub fn plan_update(
         slide_margin_n,
         h_min_n,
         slide_limit_md_without_hot: slide_limit,
+        sliding_hook_load_with_hot_n: with_hot,
+        slide_margin_with_hot_n,
+        slide_limit_md_with_hot: slide_limit_with_hot,
         hot_recommendation,
         note,
     }
+}
+
+/// The sliding hook load with `at`'s HOT at its own setting at each of `depths_m` (N, NaN
+/// where the run fails), from a reduced run there and the static sliding hook load
+/// `static_sliding_n` (MODEL.md Section 13). The runs are independent: run in parallel, kept
+/// in depth order.
+fn sliding_with_hot(at: &Scenario, depths_m: &[f64], static_sliding_n: &[f64]) -> Vec<f64> {
+    let hot = &at.hot;
+    let setting = HotSetting::single(hot.amplitude_n, hot.frequency_hz, hot.placement_from_bit_m);
+    depths_m
+        .par_iter()
+        .zip(static_sliding_n)
+        .map(|(&d, &static_n)| {
+            let Some(here) = at.at_bit_depth(d) else {
+                return f64::NAN;
+            };
+            match evaluate(&here, setting, &RunSpec::reduced(&here)) {
+                Ok(run) => sliding_hook_load_with_hot_n(
+                    static_n,
+                    &RunMetrics::of(&run),
+                    run.wob_gain_n,
+                    here.dynamics.bit,
+                ),
+                Err(_) => f64::NAN,
+            }
+        })
+        .collect()
 }

@@ -221,6 +221,15 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
                 opt_text(p.slide_limit_md_without_hot, |d| format!("{d:.1} m MD"))
                     .replace('-', "beyond TD"),
             ),
+            (
+                "slide limit with the HOT".into(),
+                if p.sliding_hook_load_with_hot_n.is_empty() {
+                    "no HOT in the string".into()
+                } else {
+                    opt_text(p.slide_limit_md_with_hot, |d| format!("{d:.1} m MD"))
+                        .replace('-', "beyond TD")
+                },
+            ),
             ("H_min".into(), format_force(p.h_min_n)),
             ("HOT recommendation".into(), p.hot_recommendation.clone()),
             ("note".into(), p.note.clone().unwrap_or_else(|| "-".into())),

@@ -12,4 +12,4 @@ mod slide_limit;
 pub use depths::{bit_depths, DepthRequest, PlanInput, PlanInputError};
 pub use roadmap::{roadmap_at, RoadmapRow};
 pub use section_search::{plan_section, DepthResult, PlanOptions, PlanRecommendation, SectionPlan};
-pub use slide_limit::slide_limit_md;
+pub use slide_limit::{slide_limit_md, sliding_hook_load_with_hot_n};

@@ -5,7 +5,7 @@
 //! uncertainty band over the model's unknowns, and the slide margins and limits.
 
 use super::roadmap::{roadmap_at, RoadmapRow};
-use super::slide_limit::slide_limit_md;
+use super::slide_limit::{slide_limit_md, sliding_hook_load_with_hot_n};
 use crate::analysis::hydraulics::{at_placement, common_windows, tool_windows, ToolWindow};
 use crate::analysis::{HotSetting, HydraulicsAnalysis};
 use crate::dynamics::{BitMode, RunSpec};
@@ -348,7 +348,7 @@ pub fn plan_section(
     let n = depths_m.len();
     let rock = spec.bit == BitMode::Rock;
     let with_hot_hook = |row: &RoadmapRow, c: &Candidate| {
-        row.loads.sliding_n + c.metrics.hook_load_change_n() + if rock { c.wob_gain_n } else { 0.0 }
+        sliding_hook_load_with_hot_n(row.loads.sliding_n, &c.metrics, c.wob_gain_n, spec.bit)
     };
     let objective_of = |per: &[DepthResult]| match options.objective {
         PlanObjective::Worst => per
