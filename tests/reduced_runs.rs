@@ -1,12 +1,13 @@
 //! Reduced-time runs (used by the optimizer) against the full 120 s run on the reference
 //! well, over eight points spread through Fa 10–40 kN, f 10–25 Hz, D 100–800 m (MODEL.md
-//! Section 8). The tolerances asserted are what the defaults reach (README, "Reduced-time
-//! runs"); the issue's target, 0.5 pp and 5 % at 10× cheaper, is met for `dr+dahl` by the
-//! force-bit default on DR and propagation but at 3.3× cheaper, and by the rock-bit default
-//! at 10× cheaper except one point where the zone edge breathes (its 4 s windows of the
-//! 120 s run itself spread ±10 %). `dr+empirical` (MODEL.md v5: the mean force opposes
-//! sgn(vs)) meets 0.5 pp and 5 % at 5× (rock, 20 s + 4 s: 0.23 pp, 0.9 %) and 1.2× (force,
-//! 80 s + 20 s: 0.31 pp, 2.8 %; 70 s + 10 s, the v4 default, misses at 1.10 pp).
+//! Section 8). The tolerances asserted are what the defaults reach (docs/performance.md,
+//! "Reduced-time runs"); the issue's target, 0.5 pp and 5 % at 10× cheaper, is met by the
+//! rock-bit default at 10× cheaper except one point where the zone edge breathes (its 4 s
+//! windows of the 120 s run itself spread ±10 %). With the force bit the mean motion settles
+//! slowly (a dashpot through the vibrating zone): `dr+dahl` needs 60 s + 10 s (0.14 pp,
+//! 4.3 %, 1.7× cheaper; at (30 kN, 18 Hz, 300 m) the DR is still climbing at 50 s), and
+//! `dr+empirical` (MODEL.md v5: the mean force opposes sgn(vs)) 80 s + 24 s (0.41 pp, 1.3 %,
+//! 1.15×); its rock bit meets both at 5× (20 s + 4 s: 0.24 pp, 0.9 %).
 
 mod common;
 
@@ -106,11 +107,11 @@ fn assert_half_a_point_and_five_percent(scheme: FrictionScheme, bit: BitMode, ch
 
 #[test]
 fn force_bit_reduced_run_meets_half_a_point_and_five_percent() {
-    assert_half_a_point_and_five_percent(FrictionScheme::DrDahl, BitMode::Force, 3.3);
+    assert_half_a_point_and_five_percent(FrictionScheme::DrDahl, BitMode::Force, 1.7);
 }
 
 #[test]
 fn empirical_zone_reduced_runs_meet_half_a_point_and_five_percent() {
     assert_half_a_point_and_five_percent(FrictionScheme::DrEmpirical, BitMode::Rock, 5.0);
-    assert_half_a_point_and_five_percent(FrictionScheme::DrEmpirical, BitMode::Force, 1.2);
+    assert_half_a_point_and_five_percent(FrictionScheme::DrEmpirical, BitMode::Force, 1.15);
 }

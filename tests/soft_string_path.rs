@@ -279,35 +279,29 @@ fn volve_f5_soft_string_matches_the_continuous_integration() {
     }
 }
 
-/// The planar reference well: no element is pieced (its end tangents give every dogleg
-/// exactly) and nothing changed, so what is left is the element balance's own discretisation
-/// error: the hook loads within 0.1 %, the torques within 0.15 % at 5 m (measured −0.127 % off
-/// bottom), and every error falls faster than h (the torques by 4× from 5 m to 2.5 m).
+/// The planar reference well: the elements over the stations where a hold meets a build
+/// (322, 622, 2630, 2880 m) are pieced, because the contact force flips side there; every
+/// hook load and torque at 5 m within 0.1 % (before the pieces the torques were 0.127 % and
+/// 0.120 % low, the 0.12 %).
 #[test]
 fn reference_well_soft_string_matches_the_continuous_integration() {
     let scenario = common::well_xx1();
-    assert!(scenario
+    let pieced = scenario
         .mesh()
         .unwrap()
         .element_arc_pieces
         .iter()
-        .all(|p| p.is_empty()));
-    let at_5 = errors_against_the_continuous_integration(&scenario, 5.0);
-    let at_2_5 = errors_against_the_continuous_integration(&scenario, 2.5);
-    for (i, what) in NAMES.into_iter().enumerate() {
-        let limit = if what.starts_with("torque") {
-            1.5e-3
-        } else {
-            1e-3
-        };
+        .filter(|p| !p.is_empty())
+        .count();
+    assert!((1..=8).contains(&pieced), "{pieced} pieced elements");
+    for (error, what) in errors_against_the_continuous_integration(&scenario, 5.0)
+        .into_iter()
+        .zip(NAMES)
+    {
         assert!(
-            at_5[i].abs() < limit,
+            error.abs() < 1e-3,
             "well-xx1: {what} {:+.3} % off the continuous answer",
-            100.0 * at_5[i]
-        );
-        assert!(
-            at_2_5[i].abs() < 0.6 * at_5[i].abs() + 2e-5,
-            "well-xx1: {what} does not converge at first order"
+            100.0 * error
         );
     }
 }

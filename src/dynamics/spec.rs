@@ -109,9 +109,9 @@ impl ReducedRun {
     pub fn default_for(scheme: FrictionScheme, bit: BitMode) -> ReducedRun {
         let (settle_s, averaging_s) = match (scheme, bit) {
             (FrictionScheme::DrEmpirical, BitMode::Rock) => (20.0, 4.0),
-            (FrictionScheme::DrEmpirical, BitMode::Force) => (80.0, 20.0),
+            (FrictionScheme::DrEmpirical, BitMode::Force) => (80.0, 24.0),
             (_, BitMode::Rock) => (8.0, 4.0),
-            (_, BitMode::Force) => (30.0, 6.0),
+            (_, BitMode::Force) => (60.0, 10.0),
         };
         ReducedRun {
             settle_s,

@@ -3,8 +3,11 @@
 //! element's end tangents is its dogleg exactly while it lies in one interval, and also when
 //! it spans stations whose arcs turn in one plane and one sense (a planar well). Where the turn
 //! changes plane or sense at a station inside the element, the end tangents under-count the
-//! dogleg (a build then a turn: about √(β1² + β2²) instead of β1 + β2); the soft-string balance
-//! then sums the element over its pieces between the stations.
+//! dogleg (a build then a turn: about √(β1² + β2²) instead of β1 + β2). Where only the
+//! curvature's size changes (a hold then a build), the dogleg is exact but the contact force
+//! `T·κ + w·g⊥` may flip to the other side of the hole at the station, and one element's
+//! `|Σ|` then under-counts `Σ|·|`. In both cases the soft-string balance sums the element over
+//! its pieces between the stations.
 
 use crate::survey::{dogleg_angle_rad, Station, Survey};
 
@@ -19,10 +22,12 @@ pub struct ArcPiece {
     pub azimuth_rad: [f64; 2],
 }
 
-/// The pieces of each element, bottom first, for the elements whose end tangents under-count
-/// their dogleg (the sum of the pieces' doglegs above the end-to-end angle by more than
-/// round-off); empty for every other element, whose balance stays the one-piece form.
-/// `node_direction_rad[j]` is (inclination, azimuth) at node j.
+/// The pieces of each element, bottom first, for the elements that span a station where the
+/// hole's curvature changes: its plane or sense (the sum of the pieces' doglegs above the
+/// end-to-end angle by more than round-off) or its size (the dogleg severities of the two
+/// survey intervals meeting there differ by more than 1e-3 relative); empty for every other
+/// element, whose balance stays the one-piece form. `node_direction_rad[j]` is (inclination,
+/// azimuth) at node j.
 pub(crate) fn element_arc_pieces(
     survey: &Survey,
     node_md_m: &[f64],
@@ -38,21 +43,23 @@ pub(crate) fn element_arc_pieces(
         .map(|e| {
             let (top, bottom) = (node_md_m[e], node_md_m[e + 1]);
             let from = stations.partition_point(|s| s.md_m <= top + 1e-9);
-            let inside = stations[from..]
+            let count = stations[from..]
                 .iter()
-                .take_while(|s| s.md_m < bottom - 1e-9);
-            let mut points = vec![at(top, node_direction_rad[e])];
-            points.extend(inside.copied());
-            points.push(at(bottom, node_direction_rad[e + 1]));
-            if points.len() == 2 {
+                .take_while(|s| s.md_m < bottom - 1e-9)
+                .count();
+            if count == 0 {
                 return Vec::new();
             }
+            let mut points = vec![at(top, node_direction_rad[e])];
+            points.extend_from_slice(&stations[from..from + count]);
+            points.push(at(bottom, node_direction_rad[e + 1]));
             let pieces_dogleg: f64 = points
                 .windows(2)
                 .map(|p| dogleg_angle_rad(&p[0], &p[1]))
                 .sum();
             let ends_dogleg = dogleg_angle_rad(&points[0], &points[points.len() - 1]);
-            if pieces_dogleg <= ends_dogleg * (1.0 + 1e-9) + 1e-12 {
+            let turns = pieces_dogleg > ends_dogleg * (1.0 + 1e-9) + 1e-12;
+            if !turns && !(from..from + count).any(|k| severity_changes_at(stations, k)) {
                 return Vec::new();
             }
             let length = bottom - top;
@@ -67,4 +74,17 @@ pub(crate) fn element_arc_pieces(
                 .collect()
         })
         .collect()
+}
+
+/// Whether the dogleg severity (rad/m) of the survey intervals before and after station `k`
+/// differs by more than 1e-3 relative (station round-off of a constant rate stays far below;
+/// a station at either end of the survey: no).
+fn severity_changes_at(stations: &[Station], k: usize) -> bool {
+    if k == 0 || k + 1 >= stations.len() {
+        return false;
+    }
+    let severity = |a: &Station, b: &Station| dogleg_angle_rad(a, b) / (b.md_m - a.md_m);
+    let before = severity(&stations[k - 1], &stations[k]);
+    let after = severity(&stations[k], &stations[k + 1]);
+    (before - after).abs() > 1e-3 * before.max(after) + 1e-12
 }
