@@ -190,7 +190,7 @@ fn read_lab<T>(
     path: &Path,
     parse: fn(&str, &str) -> Result<T, CalibrationError>,
 ) -> Result<T, CalibrationError> {
-    let text = std::fs::read_to_string(path).map_err(|source| CalibrationError::Io {
+    let text = crate::input_file::read_input_text(path).map_err(|source| CalibrationError::Io {
         path: path.to_path_buf(),
         source,
     })?;

@@ -104,7 +104,7 @@ impl MeasuredLog {
 pub fn read_measured(path: impl AsRef<Path>) -> Result<MeasuredLog, MeasuredError> {
     let path = path.as_ref();
     let source_name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| MeasuredError::Io {
+    let bytes = crate::input_file::read_input(path).map_err(|source| MeasuredError::Io {
         path: path.to_path_buf(),
         source,
     })?;

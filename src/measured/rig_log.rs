@@ -271,7 +271,7 @@ fn joined(paths: &[PathBuf]) -> String {
 }
 
 fn read_text(path: &Path) -> Result<String, MeasuredError> {
-    let bytes = std::fs::read(path).map_err(|source| MeasuredError::Io {
+    let bytes = crate::input_file::read_input(path).map_err(|source| MeasuredError::Io {
         path: path.to_path_buf(),
         source,
     })?;

@@ -279,10 +279,11 @@ pub struct Scenario {
 impl Scenario {
     /// Load and check a scenario file.
     pub fn from_path(path: &std::path::Path) -> Result<Scenario, super::ScenarioError> {
-        let text = std::fs::read(path).map_err(|source| super::ScenarioError::Read {
-            file: path.to_path_buf(),
-            source,
-        })?;
+        let text =
+            crate::input_file::read_input(path).map_err(|source| super::ScenarioError::Read {
+                file: path.to_path_buf(),
+                source,
+            })?;
         let text = String::from_utf8(text).map_err(|e| super::ScenarioError::Syntax {
             location: super::Location { file: path.to_path_buf(), line: None, column: None },
             message: format!("the file is not UTF-8 text (invalid byte at offset {}): is this really a scenario TOML file?", e.utf8_error().valid_up_to()),

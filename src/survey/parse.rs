@@ -19,7 +19,7 @@ use std::path::Path;
 /// [`parse_csv`] for the format); errors name the file as `path` was given. Invalid UTF-8 (binary data) is an error, not a panic.
 pub fn read_csv(path: &Path, default_md_unit: LengthUnit) -> Result<Vec<Station>, SurveyError> {
     let source = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|cause| SurveyError::Io {
+    let bytes = crate::input_file::read_input(path).map_err(|cause| SurveyError::Io {
         at: Box::new(Location::source(&source)),
         cause,
     })?;

@@ -35,7 +35,8 @@ impl SweepFile {
     /// Read and check a sweep file. A partial last line is dropped (and reported in
     /// `dropped_partial_line`); any other unreadable line is an error naming the line.
     pub fn read(path: &Path) -> Result<SweepFile, SweepError> {
-        let bytes = std::fs::read(path).map_err(|e| SweepError::io("read", path, e))?;
+        let bytes =
+            crate::input_file::read_input(path).map_err(|e| SweepError::io("read", path, e))?;
         let complete_len = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
         let at = |line: usize, message: String| SweepError::file(path, Some(line), message);
         let text = std::str::from_utf8(&bytes[..complete_len]).map_err(|e| {

@@ -20,7 +20,8 @@ const COLUMNS: [&str; 4] = ["amplitude_N", "frequency_Hz", "placement_m", "schem
 impl Grid {
     /// Read a listed sweep from a CSV file. Errors name the file, line and column.
     pub fn listed(path: &Path, scenario: &Scenario) -> Result<Grid, SweepError> {
-        let bytes = std::fs::read(path).map_err(|e| SweepError::io("read", path, e))?;
+        let bytes =
+            crate::input_file::read_input(path).map_err(|e| SweepError::io("read", path, e))?;
         let at = |line: usize, message: String| SweepError::file(path, Some(line), message);
         let text = std::str::from_utf8(&bytes).map_err(|e| {
             let offset = e.valid_up_to();

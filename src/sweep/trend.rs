@@ -104,7 +104,7 @@ pub fn scheme_summaries(rows: &[SweepRow]) -> Vec<SchemeSummary> {
 /// line is an error before anything is written; a partial last line is dropped); a missing
 /// file starts a new history.
 pub fn history_with(path: &Path, entry: &TrendEntry) -> Result<String, SweepError> {
-    let mut text = match std::fs::read_to_string(path) {
+    let mut text = match crate::input_file::read_input_text(path) {
         Ok(text) => {
             parse_history(path, &text)?;
             text.rfind('\n')
@@ -120,7 +120,8 @@ pub fn history_with(path: &Path, entry: &TrendEntry) -> Result<String, SweepErro
 
 /// Read a history file; a partial last line is ignored, any other bad line is an error.
 pub fn read_history(path: &Path) -> Result<Vec<TrendEntry>, SweepError> {
-    let text = std::fs::read_to_string(path).map_err(|e| SweepError::io("read", path, e))?;
+    let text =
+        crate::input_file::read_input_text(path).map_err(|e| SweepError::io("read", path, e))?;
     parse_history(path, &text)
 }
 

@@ -87,7 +87,7 @@ pub fn parse_objects(file: &str, text: &str) -> Result<Vec<WitsmlObject>, Witsml
 /// Reads every WITSML object in the file at `path` (UTF-8, or UTF-16 with or without a byte
 /// order mark, see [`text::decode`]).
 pub fn read_objects(path: &Path) -> Result<Vec<WitsmlObject>, WitsmlError> {
-    let bytes = std::fs::read(path).map_err(|source| WitsmlError::Io {
+    let bytes = crate::input_file::read_input(path).map_err(|source| WitsmlError::Io {
         path: path.to_path_buf(),
         source,
     })?;

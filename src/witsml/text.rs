@@ -79,6 +79,10 @@ fn units(body: &[u8], order: Utf16) -> impl Iterator<Item = u16> + '_ {
 /// from its start.
 pub fn looks_like_xml(path: &Path) -> bool {
     use std::io::Read;
+    // Only a regular file is opened: a FIFO in the folder would block the open.
+    if !std::fs::metadata(path).is_ok_and(|m| m.is_file()) {
+        return false;
+    }
     let mut head = [0u8; 256];
     let n = std::fs::File::open(path)
         .and_then(|mut f| f.read(&mut head))
