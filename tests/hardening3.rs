@@ -120,7 +120,7 @@ fn a_contradictory_well_is_refused_at_its_element() {
             vec![
                 "tubular.xml:6:",
                 "tubularComponent 2 (uid k1)",
-                "is not from 0 up to below od",
+                "is not from 0 up to od",
             ],
         ),
         // A liner overlapping the casing, wider than its ID.
@@ -247,6 +247,69 @@ fn imported_data_errors_name_the_witsml_file_element_uid_and_md() {
         let stderr = import_refused(dir.path(), &[]);
         assert_all(&stderr, &needles);
         assert!(!stderr.contains("station 2:"), "0-based index: {stderr}");
+    }
+}
+
+/// Values the scenario's own checks would refuse, or that the scenario written would round
+/// into a breach (an ID within a micrometre of the OD, a component of a few micrometres), are
+/// refused at their WITSML element, never at a line of the scenario that was not written: a
+/// wall under 1 mm, a component under 1 cm, a diameter over 2 m, a wtPerLen that is not
+/// positive or is more than twice a solid steel bar of the OD.
+#[test]
+fn values_the_scenario_would_refuse_are_refused_at_their_witsml_element() {
+    let dp = r#"<id uom="in">4.276</id><od uom="in">5</od><len uom="m">1100</len><wtPerLen uom="kg/m">29.0</wtPerLen>"#;
+    let open_hole = r#"<idSection uom="in">8.5</idSection>"#;
+    for (file, from, to, needles) in [
+        (
+            "tubular.xml",
+            dp,
+            r#"<id uom="in">4.99999</id><od uom="in">5</od><len uom="m">1100</len>"#,
+            vec!["tubularComponent 1 (uid k2)", "less 1 mm"],
+        ),
+        (
+            "tubular.xml",
+            dp,
+            r#"<id uom="in">4.276</id><od uom="in">5</od><len uom="m">1e-300</len>"#,
+            vec!["(uid k2)", "len 1e-300 m is shorter than 1 cm"],
+        ),
+        (
+            "tubular.xml",
+            dp,
+            r#"<id uom="in">4.276</id><od uom="m">5</od><len uom="m">1100</len>"#,
+            vec!["(uid k2)", "od 5 m is wider than 2 m"],
+        ),
+        (
+            "tubular.xml",
+            dp,
+            r#"<id uom="in">4.276</id><od uom="in">5</od><len uom="m">1100</len><wtPerLen uom="kg/m">-29</wtPerLen>"#,
+            vec!["(uid k2)", "wtPerLen -29 kg/m is not above 0"],
+        ),
+        (
+            "tubular.xml",
+            dp,
+            r#"<id uom="in">4.276</id><od uom="in">5</od><len uom="m">1100</len><wtPerLen uom="kg/m">290</wtPerLen>"#,
+            vec!["(uid k2)", "twice a solid steel bar"],
+        ),
+        (
+            "wbgeometry.xml",
+            open_hole,
+            r#"<idSection uom="m">8.5</idSection>"#,
+            vec![
+                "wbGeometrySection 2 (uid o1)",
+                "idSection 8.5 m is wider than 2 m",
+            ],
+        ),
+        (
+            "wbgeometry.xml",
+            r#"<idSection uom="in">8.535</idSection><odSection uom="in">9.625</odSection>"#,
+            r#"<idSection uom="in">8.535</idSection><odSection uom="in">8.5351</odSection>"#,
+            vec!["(uid c1)", "is not below odSection"],
+        ),
+    ] {
+        let dir = well(&[(file, from, to)]);
+        let stderr = import_refused(dir.path(), &[]);
+        assert_all(&stderr, &needles);
+        assert!(stderr.contains(file), "{stderr}");
     }
 }
 

@@ -2,6 +2,7 @@
 
 use super::error::WitsmlError;
 use super::source::{ItemPlace, ObjectSource};
+use super::tubular::{check_diameter, MIN_WALL_M};
 use super::uom::UomQuantity;
 use super::xml::Ctx;
 use roxmltree::Node;
@@ -56,10 +57,15 @@ pub fn read_geometry(ctx: &Ctx, node: Node) -> Result<WbGeometry, WitsmlError> {
         if id_m <= 0.0 {
             return Err(place.err("idSection must be positive"));
         }
+        check_diameter(&place, "idSection", id_m)?;
         let od_m = ctx.measure(s, "odSection", UomQuantity::Length)?;
-        if let Some(od) = od_m.filter(|od| *od <= id_m) {
+        if let Some(od) = od_m {
+            check_diameter(&place, "odSection", od)?;
+        }
+        if let Some(od) = od_m.filter(|od| *od < id_m + MIN_WALL_M) {
             return Err(place.err(format!(
-                "idSection {id_m} m is not below odSection {od} m: a pipe's inner diameter is smaller than its outer"
+                "idSection {id_m} m is not below odSection {od} m by {} mm: a pipe's inner diameter is smaller than its outer by two walls",
+                MIN_WALL_M * 1e3
             )));
         }
         Ok(GeometrySection {

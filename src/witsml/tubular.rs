@@ -2,10 +2,12 @@
 //! objects (which tubular was in the hole from when), SI.
 
 use super::error::WitsmlError;
+use super::import::STEEL_DENSITY_KG_PER_M3;
 use super::source::{ItemPlace, ObjectSource};
 use super::uom::UomQuantity;
 use super::xml::{child, Ctx};
 use crate::time::parse_iso8601_s;
+use crate::units::compact_number;
 use roxmltree::Node;
 
 /// One `tubularComponent` (SI).
@@ -64,6 +66,26 @@ pub struct BhaRun {
     pub string_run: Option<u32>,
 }
 
+/// The shortest string component accepted (m): 1 cm (a sub or crossover is 0.1 m and more);
+/// below it the scenario written would round the component away.
+pub const MIN_COMPONENT_LENGTH_M: f64 = 0.01;
+/// The thinnest wall accepted, as od − id (m): 1 mm (two 0.5 mm walls); below it the scenario
+/// written (diameters to the micrometre) may round the ID up to the OD.
+pub const MIN_WALL_M: f64 = 1e-3;
+/// The widest diameter of a pipe or hole accepted (m): 2 m (a 42 in conductor is 1.07 m).
+pub const MAX_DIAMETER_M: f64 = 2.0;
+
+/// `value_m` of the element at `place`'s `key` within [`MAX_DIAMETER_M`].
+pub fn check_diameter(place: &ItemPlace, key: &str, value_m: f64) -> Result<(), WitsmlError> {
+    if value_m > MAX_DIAMETER_M {
+        return Err(place.err(format!(
+            "{key} {} m is wider than {MAX_DIAMETER_M} m, which no pipe or hole is: a diameter in another unit?",
+            compact_number(value_m)
+        )));
+    }
+    Ok(())
+}
+
 /// Reads the `tubular` object `node`: at least one component, each with a positive od and
 /// len and an id (where given) from 0 up to below the od, no `sequence` twice; sorted by
 /// `sequence`.
@@ -81,10 +103,28 @@ pub fn read_tubular(ctx: &Ctx, node: Node) -> Result<Tubular, WitsmlError> {
         if od_m <= 0.0 || len_m <= 0.0 {
             return Err(place.err("od and len must be positive"));
         }
-        let id_m = ctx.measure(c, "id", UomQuantity::Length)?;
-        if let Some(id) = id_m.filter(|id| *id < 0.0 || *id >= od_m) {
+        check_diameter(&place, "od", od_m)?;
+        if len_m < MIN_COMPONENT_LENGTH_M {
             return Err(place.err(format!(
-                "id {id} m is not from 0 up to below od {od_m} m: a pipe's inner diameter is smaller than its outer"
+                "len {} m is shorter than {} cm, which no string component is: a length in another unit?",
+                compact_number(len_m),
+                MIN_COMPONENT_LENGTH_M * 100.0
+            )));
+        }
+        let id_m = ctx.measure(c, "id", UomQuantity::Length)?;
+        if let Some(id) = id_m.filter(|id| *id < 0.0 || *id > od_m - MIN_WALL_M) {
+            return Err(place.err(format!(
+                "id {id} m is not from 0 up to od {od_m} m less {} mm: a pipe's inner diameter is smaller than its outer by two walls",
+                MIN_WALL_M * 1e3
+            )));
+        }
+        let wt_per_len_kg_per_m = ctx.measure(c, "wtPerLen", UomQuantity::LinearMass)?;
+        // Twice a solid steel bar of the od: tool joints and heavy collars stay far below.
+        let heaviest = 2.0 * STEEL_DENSITY_KG_PER_M3 * std::f64::consts::PI / 4.0 * od_m * od_m;
+        if let Some(w) = wt_per_len_kg_per_m.filter(|w| *w <= 0.0 || *w > heaviest) {
+            return Err(place.err(format!(
+                "wtPerLen {} kg/m is not above 0 and at most {heaviest:.1} kg/m (twice a solid steel bar of od {od_m} m): a mass in another unit?",
+                compact_number(w)
             )));
         }
         let joint_length_m = match ctx.measure(c, "lenJointAv", UomQuantity::Length)? {
@@ -100,7 +140,7 @@ pub fn read_tubular(ctx: &Ctx, node: Node) -> Result<Tubular, WitsmlError> {
             od_m,
             id_m,
             len_m,
-            wt_per_len_kg_per_m: ctx.measure(c, "wtPerLen", UomQuantity::LinearMass)?,
+            wt_per_len_kg_per_m,
             joint_length_m,
             place,
         })
