@@ -14,11 +14,17 @@ pub struct KeptLines<'a> {
 impl<'a> KeptLines<'a> {
     /// Drop the blank and `#` lines of `text`.
     pub fn new(text: &'a str) -> KeptLines<'a> {
+        KeptLines::starting_at(text, 1)
+    }
+
+    /// Drop the blank and `#` lines of `text`, whose first line is the file's 1-based line
+    /// `first_line` (text appended to a growing file).
+    pub fn starting_at(text: &'a str, first_line: usize) -> KeptLines<'a> {
         let lines: Vec<(usize, &str)> = text
             .lines()
             .enumerate()
             .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
-            .map(|(i, l)| (i + 1, l))
+            .map(|(i, l)| (i + first_line, l))
             .collect();
         let body = lines.iter().map(|(_, l)| *l).collect::<Vec<_>>().join("\n");
         KeptLines { lines, body }

@@ -396,6 +396,203 @@ fn missing_curves_make_states_unknown_and_bad_rows_are_refused() {
     );
 }
 
+/// The synthetic log written as CSV and as LAS 2.0 text with the same numbers (kN, kN·m,
+/// L/min, rpm), row `null_row` without its torque (an empty CSV field, the LAS `NULL`).
+fn csv_and_las_of(log: &RigLog, null_row: usize) -> (String, String) {
+    let columns = [
+        (RigCurve::BitDepth, "bit_depth_m", "DBTM.M", 1.0),
+        (RigCurve::HoleDepth, "hole_depth_m", "DMEA.M", 1.0),
+        (RigCurve::HookLoad, "hook_load_kN", "HKLD.KN", 1e-3),
+        (RigCurve::Rpm, "rpm", "RPM.RPM", 60.0),
+        (RigCurve::Torque, "torque_kNm", "TQA.KN.M", 1e-3),
+        (RigCurve::Flow, "flow_L_min", "TFLO.L/MIN", 6e4),
+    ];
+    let mut csv = String::from("time_s");
+    let mut las = String::from(
+        "~VERSION INFORMATION\n VERS.   2.0 : CWLS LAS 2.0\n WRAP.   NO  : one line per time step\n\
+         ~WELL INFORMATION\n STRT.S  0 : start\n NULL.   -999.25 : null value\n\
+         ~CURVE INFORMATION\n TIME.S : elapsed time\n",
+    );
+    for (_, name, mnemonic, _) in &columns {
+        csv.push_str(&format!(",{name}"));
+        las.push_str(&format!(" {mnemonic} : rig curve\n"));
+    }
+    csv.push('\n');
+    las.push_str("~PARAMETER INFORMATION\n RIG . X : rig\n~A TIME DBTM DMEA HKLD RPM TQA TFLO\n");
+    for row in 0..log.len() {
+        csv.push_str(&format!("{}", log.time_s[row]));
+        las.push_str(&format!("{}", log.time_s[row]));
+        for (curve, _, _, factor) in &columns {
+            let v = format!("{}", log.value(*curve, row) * factor);
+            let missing = row == null_row && *curve == RigCurve::Torque;
+            csv.push_str(&format!(",{}", if missing { "" } else { &v }));
+            las.push_str(&format!(" {}", if missing { "-999.25" } else { &v }));
+        }
+        csv.push('\n');
+        las.push('\n');
+    }
+    (csv, las)
+}
+
+/// The monitor's whole JSON without the source names (file and curve names).
+fn result_json(m: &hotadvisor::monitor::Monitor) -> serde_json::Value {
+    let mut json = hotadvisor::monitor::json::monitor_json(m);
+    let map = json.as_object_mut().unwrap();
+    map.remove("source");
+    map.remove("curves");
+    json
+}
+
+/// Item 3, LAS input: a LAS time log written with the numbers of a CSV one reads as the same
+/// rig log (a `NULL` is a missing sample of its curve alone) and gives the same monitor
+/// result; ISO 8601 times are read as in CSV.
+#[test]
+fn las_rig_log_reads_as_the_csv_it_was_written_from() {
+    use hotadvisor::measured::rig_log::{parse_rig_csv, parse_rig_las};
+    let mut scenario = f4();
+    scenario.operation.string_in_hole_s = None;
+    let (log, _) = synthetic(&scenario);
+    let (csv, las) = csv_and_las_of(&log, 5);
+    let from_csv = parse_rig_csv(&csv, "log.csv").unwrap();
+    let from_las = parse_rig_las(&las, "log.las").unwrap();
+    assert_eq!(from_las.len(), log.len());
+    assert_eq!(from_las.time_s, from_csv.time_s);
+    for curve in RigCurve::ALL {
+        let bits = |l: &RigLog| l.curve(curve).map(|c| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+        assert_eq!(bits(&from_las), bits(&from_csv), "{curve:?}");
+    }
+    assert!(from_las.value(RigCurve::Torque, 5).is_nan());
+    assert!(from_las.value(RigCurve::HookLoad, 5).is_finite(), "the other curves of the NULL row stay");
+    // The first data row is on line 18 of the LAS text.
+    assert_eq!(from_las.row_origin[0], (0, 18));
+    let options = MonitorOptions {
+        window_s: WINDOW,
+        ..MonitorOptions::default()
+    };
+    let run = |l: &RigLog| monitor_log(&scenario, l, options, &AtomicBool::new(false), &|_, _| {});
+    let (a, b) = (run(&from_csv), run(&from_las));
+    assert!(a.readings.len() >= 12, "{} readings", a.readings.len());
+    assert_eq!(result_json(&a), result_json(&b));
+
+    let iso_csv = "time,bit_depth_m,hook_load_kN\n2016-10-05T00:00:00Z,1000,800\n2016-10-05T00:00:10.5Z,1001,801\n";
+    let iso_las = "~V\n VERS. 2.0 :\n WRAP. NO :\n~W\n NULL. -999.25 :\n~C\n TIME. : date-time\n BITDEP.M :\n HKLA.KN :\n~A\n2016-10-05T00:00:00Z 1000 800\n2016-10-05T00:00:10.5Z 1001 801\n";
+    let (c, l) = (parse_rig_csv(iso_csv, "i.csv").unwrap(), parse_rig_las(iso_las, "i.las").unwrap());
+    assert_eq!(c.time_s, l.time_s);
+    assert_eq!(l.time_s[1] - l.time_s[0], 10.5);
+    assert_eq!(l.curve(RigCurve::HookLoad), c.curve(RigCurve::HookLoad));
+}
+
+/// Item 3 and 8, hostile LAS time logs: each a clear error naming the file, the line and
+/// what was expected; never a panic.
+#[test]
+fn hostile_las_rig_logs_are_refused_clearly() {
+    use hotadvisor::measured::rig_log::parse_rig_las;
+    let head = "~VERSION\n VERS. 2.0 :\n WRAP. NO :\n~WELL\n NULL. -999.25 :\n~CURVE\n TIME.S :\n BITDEP.M :\n HKLD.KN :\n";
+    let data = |rows: &str| format!("{head}~A\n{rows}");
+    let huge = format!("0 1000 {}\n", "9".repeat(2_000_000));
+    let many = format!("0 {}\n", "1 ".repeat(500_000));
+    let cases: Vec<(String, Vec<&str>)> = vec![
+        (head.to_string(), vec!["bad.las, line 9", "no ~A (data) section"]),
+        (data("0 1000 800\n1 1000\n"), vec!["bad.las, line 12", "expected 3 values per row", "TIME, BITDEP, HKLD", "found 2"]),
+        (data("0 1000 800\n1 1000 8x0\n"), vec!["bad.las, line 12", "`HKLD`", "finite number", "8x0"]),
+        (data("0 1000 800\n10 1000 800\n5 1000 800\n"), vec!["bad.las, line 13", "goes back"]),
+        (data("0 1000 800\n-999.25 1000 800\n"), vec!["bad.las, line 12", "`TIME`", "may not be NULL"]),
+        (data("0 1000 800\n00:15:00 1000 800\n"), vec!["bad.las, line 12", "`TIME`", "ISO 8601"]),
+        (data(&huge), vec!["bad.las, line 11", "`HKLD`", "…"]),
+        (data(&many), vec!["bad.las, line 11", "expected 3 values per row", "found 500001"]),
+        (head.replace("HKLD.KN", "HKLD.TON") + "~A\n0 1 1\n", vec!["bad.las, line 9", "`HKLD`", "unit `TON`", "kN"]),
+        (head.replace("TIME.S", "ETIM.FORTNIGHT") + "~A\n0 1 1\n", vec!["bad.las, line 7", "`ETIM`", "unit `FORTNIGHT`"]),
+        (head.replace("TIME.S", "DEPT.M") + "~A\n0 1 1\n", vec!["bad.las, line 6", "time curve `TIME`"]),
+        (data("0 1000 800\n~O other\n"), vec!["bad.las, line 12", "section after ~A"]),
+        (format!("~V\n {}\n", "X".repeat(100_000)), vec!["bad.las, line 2", "malformed ~V line", "…"]),
+    ];
+    for (text, needles) in cases {
+        let e = parse_rig_las(&text, "bad.las").unwrap_err().to_string();
+        for needle in needles {
+            assert!(e.contains(needle), "`{needle}` not in {}", &e[..e.len().min(300)]);
+        }
+        assert!(e.len() < 600, "a short message: {} bytes", e.len());
+    }
+    // Through the command: exit 2, the file and line named.
+    let tmp = tempfile::tempdir().unwrap();
+    let path = write_file(tmp.path(), "back.las", &data("0 1000 800\n10 1000 800\n5 1000 800\n"));
+    fails_with(
+        tmp.path(),
+        &["monitor", &repo(F4).display().to_string(), "--log", path.to_str().unwrap()],
+        &["back.las, line 13", "goes back"],
+    );
+}
+
+/// Item 7: a growing CSV or LAS log followed by its appended bytes (in random-sized appends
+/// that cut lines anywhere) gives the rows and the monitor result of reading the finished file
+/// at once; a file that shrank or was replaced is read again from the start, with a note.
+#[test]
+fn following_appended_bytes_gives_the_one_shot_result() {
+    use hotadvisor::measured::rig_log::RigLogFollower;
+    use hotadvisor::monitor::Monitor;
+    use std::io::Write;
+    let mut scenario = f4();
+    scenario.operation.string_in_hole_s = None;
+    let (log, _) = synthetic(&scenario);
+    let (csv, las) = csv_and_las_of(&log, 7);
+    let options = MonitorOptions {
+        window_s: WINDOW,
+        ..MonitorOptions::default()
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let stop = AtomicBool::new(false);
+    for (name, text) in [("grow.csv", csv), ("grow.las", las)] {
+        let path = tmp.path().join(name);
+        let bytes = text.as_bytes();
+        let mut at = bytes.len() / 5;
+        std::fs::write(&path, &bytes[..at]).unwrap();
+        let (mut follower, first) = RigLogFollower::open(&[path.clone()]).unwrap();
+        let mut m = Monitor::new(&scenario, options);
+        m.push(&first, 0..first.len());
+        m.advance(false, &stop);
+        let mut noise = Noise(11);
+        let mut file = std::fs::OpenOptions::new().append(true).open(&path).unwrap();
+        let mut polls = 0;
+        while at < bytes.len() {
+            let step = 1 + ((noise.next() + 1.0) * 900.0) as usize;
+            let to = (at + step).min(bytes.len());
+            file.write_all(&bytes[at..to]).unwrap();
+            file.flush().unwrap();
+            at = to;
+            if let Some(update) = follower.poll().unwrap() {
+                assert!(update.note.is_none(), "{:?}", update.note);
+                m.push(&update.rows, 0..update.rows.len());
+                m.advance(false, &stop);
+                polls += 1;
+            }
+        }
+        assert!(polls > 20, "{name}: {polls} polls");
+        assert!(follower.poll().unwrap().is_none(), "{name}: nothing new");
+        m.advance(true, &stop);
+        let whole = read_rig_log(&[path.clone()]).unwrap();
+        assert_eq!(m.log.time_s, whole.time_s, "{name}");
+        assert_eq!(m.log.row_origin, whole.row_origin, "{name}");
+        let once = monitor_log(&scenario, &whole, options, &stop, &|_, _| {});
+        assert_eq!(
+            hotadvisor::monitor::json::monitor_json(&m),
+            hotadvisor::monitor::json::monitor_json(&once),
+            "{name}"
+        );
+        // Cut to its first half: read again from the start, with a note.
+        std::fs::write(&path, &bytes[..bytes.len() / 2]).unwrap();
+        let update = follower.poll().unwrap().expect("an update");
+        assert!(update.note.as_deref().unwrap().contains("shrank"), "{:?}", update.note);
+        assert!(update.rows.len() < whole.len() && !update.rows.is_empty());
+        // Replaced by another file (a rename over it): read again from the start.
+        let other = tmp.path().join(format!("new-{name}"));
+        std::fs::write(&other, bytes).unwrap();
+        std::fs::rename(&other, &path).unwrap();
+        let update = follower.poll().unwrap().expect("an update");
+        assert!(update.note.as_deref().unwrap().contains("replaced"), "{:?}", update.note);
+        assert_eq!(update.rows.time_s, whole.time_s);
+    }
+}
+
 /// A free local port (bound, then released).
 fn free_port() -> u16 {
     std::net::TcpListener::bind("127.0.0.1:0")

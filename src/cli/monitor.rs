@@ -4,25 +4,27 @@
 //! (a restarted monitor re-derives the readings and writes only those not yet written, after
 //! checking the written ones match); `monitor.html` and `monitor.json` are written atomically
 //! at the end. `--replay SPEED` plays a finished log as if live; `--follow` polls the files
-//! (and the folder) for new rows and parts until Ctrl-C.
+//! (and the folder) for new rows and parts until Ctrl-C (one CSV or LAS file is read by its
+//! appended lines, [`RigLogFollower`]).
 
 use super::common::{self, Console, Exit};
 use super::monitor_serve::LiveServer;
 use anyhow::Result;
-use hotadvisor::measured::rig_log::{read_rig_log, RigLog};
+use hotadvisor::measured::rig_log::{read_rig_log, RigLog, RigLogFollower};
 use hotadvisor::monitor::json::{alarm_json, reading_json};
 use hotadvisor::monitor::{Monitor, MonitorOptions};
 use hotadvisor::report::jsonl::JsonlFile;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant, SystemTime};
+use std::time::{Duration, Instant};
 
 /// Flags of `monitor`.
 #[derive(Debug, clap::Args)]
 pub struct MonitorArgs {
     /// Scenario file (TOML).
     pub scenario: PathBuf,
-    /// The rig log: one CSV file, the WITSML parts of one time log (any order), or a folder.
+    /// The rig log: one CSV or LAS file, the WITSML parts of one time log (any order), or a
+    /// folder.
     #[arg(long, value_name = "FILES|DIR", num_args = 1.., required = true)]
     pub log: Vec<PathBuf>,
     /// Keep watching the files and folder for new rows and parts (until Ctrl-C).
@@ -166,7 +168,12 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     // so no output lands on an input, whatever the flags.
     let log_inputs: Vec<&std::path::Path> = args.log.iter().map(PathBuf::as_path).collect();
     let targets = args.output.targets(&scenario, &log_inputs)?;
-    let log = read_rig_log(&args.log).map_err(bad_input)?;
+    let (follower, log) = if args.follow {
+        let (follower, log) = RigLogFollower::open(&args.log).map_err(bad_input)?;
+        (Some(follower), log)
+    } else {
+        (None, read_rig_log(&args.log).map_err(bad_input)?)
+    };
     let mut live = match &args.serve {
         Some(address) => {
             let server = LiveServer::bind(address).map_err(|e| {
@@ -191,10 +198,10 @@ pub fn run(args: MonitorArgs) -> Result<()> {
         replay(&mut m, &log, speed, &mut journals, stop, &mut live)?;
     } else {
         m.push(&log, 0..log.len());
-        if args.follow {
+        if let Some(follower) = follower {
             follow(
                 &mut m,
-                &args.log,
+                follower,
                 args.poll,
                 &mut journals,
                 stop,
@@ -334,24 +341,10 @@ fn replay(
     write_checked(journals, m)
 }
 
-/// (length, modification time) of every file of `paths` (folders expanded).
-fn signature(paths: &[PathBuf]) -> Vec<(PathBuf, u64, Option<SystemTime>)> {
-    hotadvisor::measured::rig_log::expand(paths)
-        .unwrap_or_default()
-        .into_iter()
-        .map(|p| {
-            let meta = std::fs::metadata(&p).ok();
-            let len = meta.as_ref().map_or(0, |m| m.len());
-            let modified = meta.and_then(|m| m.modified().ok());
-            (p, len, modified)
-        })
-        .collect()
-}
-
-/// Polls the files every `poll` s for new rows and parts until `stop`.
+/// Polls the log every `poll` s for new rows and parts until `stop`.
 fn follow(
     m: &mut Monitor,
-    paths: &[PathBuf],
+    mut follower: RigLogFollower,
     poll: f64,
     journals: &mut Journals,
     stop: &AtomicBool,
@@ -360,7 +353,6 @@ fn follow(
 ) -> Result<()> {
     m.advance(false, stop);
     write_checked(journals, m)?;
-    let mut seen = signature(paths);
     console.line("following; Ctrl-C to stop");
     while !stop.load(Ordering::Relaxed) {
         // Sleep in short steps so Ctrl-C is honoured within 0.1 s.
@@ -373,15 +365,13 @@ fn follow(
                 Duration::from_millis(100).min(wake.saturating_duration_since(Instant::now())),
             );
         }
-        let now = signature(paths);
-        if now == seen {
+        let Some(update) = follower.poll().map_err(bad_input)? else {
             continue;
+        };
+        if let Some(note) = update.note {
+            console.warn(note);
         }
-        seen = now;
-        let log = read_rig_log(paths).map_err(bad_input)?;
-        let last = m.log.time_s.last().copied().unwrap_or(f64::NEG_INFINITY);
-        let from = log.time_s.partition_point(|&t| t <= last);
-        m.push(&log, from..log.len());
+        m.push(&update.rows, 0..update.rows.len());
         m.advance(false, stop);
         write_checked(journals, m)?;
     }

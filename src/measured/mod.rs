@@ -21,6 +21,7 @@ pub mod bins;
 mod csv;
 mod error;
 mod las;
+mod las_text;
 pub mod rig_log;
 pub mod trips;
 mod units;

@@ -55,44 +55,14 @@ pub struct Row {
 pub fn read(text: &str, source_name: &str, specs: &[ColumnSpec]) -> Result<Table, TableError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let delimiter = detect_delimiter(text);
-    let kept = KeptLines::new(text);
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .delimiter(delimiter)
-        .flexible(true)
-        .trim(csv::Trim::All)
-        .from_reader(kept.body.as_bytes());
     let mut table: Option<Table> = None;
-    for record in reader.records() {
-        let record = record.map_err(|e| {
-            let line = e.position().map_or(0, |p| kept.line_in_file(p.line()));
-            TableError::Malformed {
-                source_name: source_name.to_string(),
-                line,
-                message: e.to_string(),
-            }
-        })?;
-        let line = record.position().map_or(0, |p| kept.line_in_file(p.line()));
-        if record.iter().all(str::is_empty) {
-            continue;
-        }
+    for_each_record(text, 1, delimiter, source_name, |record, line| {
         match table.as_mut() {
             None => table = Some(header_of(&record, line, source_name, delimiter, specs)?),
-            Some(t) => {
-                RowWidth::check(record.len(), t.header.len(), t.header_line as u64).map_err(
-                    |width| TableError::RowWidth {
-                        source_name: source_name.to_string(),
-                        line,
-                        width,
-                    },
-                )?;
-                t.rows.push(Row {
-                    line,
-                    fields: record,
-                });
-            }
+            Some(t) => t.rows.push(t.row(record, line)?),
         }
-    }
+        Ok(())
+    })?;
     let Some(table) = table else {
         return Err(TableError::Empty {
             source_name: source_name.to_string(),
@@ -106,6 +76,39 @@ pub fn read(text: &str, source_name: &str, specs: &[ColumnSpec]) -> Result<Table
         });
     }
     Ok(table)
+}
+
+/// Calls `each(record, line in the file)` for every non-empty record of `text`, whose first
+/// line is the file's 1-based line `first_line`.
+fn for_each_record(
+    text: &str,
+    first_line: usize,
+    delimiter: u8,
+    source_name: &str,
+    mut each: impl FnMut(csv::StringRecord, usize) -> Result<(), TableError>,
+) -> Result<(), TableError> {
+    let kept = KeptLines::starting_at(text, first_line);
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .delimiter(delimiter)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(kept.body.as_bytes());
+    for record in reader.records() {
+        let record = record.map_err(|e| {
+            let line = e.position().map_or(0, |p| kept.line_in_file(p.line()));
+            TableError::Malformed {
+                source_name: source_name.to_string(),
+                line,
+                message: e.to_string(),
+            }
+        })?;
+        let line = record.position().map_or(0, |p| kept.line_in_file(p.line()));
+        if !record.iter().all(str::is_empty) {
+            each(record, line)?;
+        }
+    }
+    Ok(())
 }
 
 /// The canonical column names, comma separated, for messages.
@@ -151,6 +154,30 @@ fn header_of(
 }
 
 impl Table {
+    /// The data rows of `more`, text that follows this table's text in its file from 1-based
+    /// line `first_line` on (the lines appended to a growing file), read as [`read`] reads
+    /// rows; the table itself is left as it is.
+    pub fn more_rows(&self, more: &str, first_line: usize) -> Result<Vec<Row>, TableError> {
+        let mut rows = Vec::new();
+        for_each_record(more, first_line, self.delimiter, &self.source_name, |record, line| {
+            rows.push(self.row(record, line)?);
+            Ok(())
+        })?;
+        Ok(rows)
+    }
+
+    /// A data row, its width checked against the header's.
+    fn row(&self, fields: csv::StringRecord, line: usize) -> Result<Row, TableError> {
+        RowWidth::check(fields.len(), self.header.len(), self.header_line as u64).map_err(
+            |width| TableError::RowWidth {
+                source_name: self.source_name.clone(),
+                line,
+                width,
+            },
+        )?;
+        Ok(Row { line, fields })
+    }
+
     /// Column `index` of the specs, or the missing-column error naming `what` (the column and
     /// its accepted names).
     pub fn require(&self, index: usize, what: &str) -> Result<&Located, TableError> {

@@ -1,7 +1,7 @@
 //! The rig's surface time log as the well monitor reads it (MODEL.md Section 16): time, bit
 //! depth, hole depth, hook load, surface rotary speed, surface torque, flow in, standpipe
 //! pressure, and where logged the slips flag and the surface WOB, all SI, one value per row
-//! (NaN = missing), from a CSV file or from the parts of one WITSML time log.
+//! (NaN = missing), from a CSV or LAS file or from the parts of one WITSML time log.
 //!
 //! - CSV through the one table reader ([`crate::table`]): `time` (ISO 8601, or a number in
 //!   the header's time unit, default s), `bit_depth`, `hole_depth`, `hook_load`, `rpm`,
@@ -13,16 +13,29 @@
 //!   hole depth `MDEPTH`, `DMEA`; hook load `HKLD`, `HKLA`, `HKL`; rotary speed `SURF_RPM`,
 //!   `RPM`; torque `TORQUE`, `TQA`; flow `FLOWIN`, `TFLO`; standpipe pressure `PUMP`, `SPPA`;
 //!   slips `INSLIPS_STATUS`; WOB `WOB`, `SWOB`.
+//! - LAS 1.2/2.0 time logs (`las`): the index curve `TIME` (or `ETIM`, `ETIME`, `TIM`) in
+//!   seconds (or the `~C` unit: `S`, `MIN`, `H`), or as ISO 8601 date-times, and the curves
+//!   by the WITSML mnemonics above, each in its `~C` unit; a `NULL` value is a missing sample
+//!   of that curve alone.
+//!
+//! `follow` reads a growing CSV or LAS file by the lines appended since the last poll.
 //!
 //! Checks: a time going backwards inside one file or part is an error naming the file and
 //! line (a repeated stamp is dropped, as at part boundaries); a part whose `uidWell` differs
 //! from the others' is an error naming both wells.
 
+mod csv;
+pub mod follow;
+mod las;
+mod text;
+
+pub use follow::{FollowUpdate, RigLogFollower};
+
 use super::error::MeasuredError;
-use crate::table::{self, ColumnSpec};
 use crate::units::QuantityKind;
 use crate::witsml::{read_objects, IndexKind, WitsmlLog, WitsmlObject};
 use std::path::{Path, PathBuf};
+use text::TextLog;
 
 /// A curve of the rig log.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
@@ -77,6 +90,7 @@ impl RigCurve {
         }
     }
 
+    /// The kind of quantity (its units), `None` for the slips flag.
     fn kind(self) -> Option<QuantityKind> {
         match self {
             RigCurve::BitDepth | RigCurve::HoleDepth => Some(QuantityKind::Length),
@@ -89,7 +103,7 @@ impl RigCurve {
         }
     }
 
-    /// WITSML mnemonics, in order of preference.
+    /// WITSML and LAS mnemonics, in order of preference.
     fn mnemonics(self) -> &'static [&'static str] {
         match self {
             RigCurve::BitDepth => &crate::witsml::measured::BIT_DEPTH_CURVES,
@@ -217,19 +231,19 @@ impl RigLog {
     }
 }
 
-/// Reads a rig time log: one CSV file, WITSML files holding the parts of one time log, or a
-/// folder of WITSML files (see the module documentation).
+/// Reads a rig time log: one CSV or LAS file, WITSML files holding the parts of one time
+/// log, or a folder of WITSML files (see the module documentation).
 pub fn read_rig_log(paths: &[PathBuf]) -> Result<RigLog, MeasuredError> {
     let files = expand(paths)?;
     match files.as_slice() {
         [one] if !super::is_witsml(one) => {
             let text = read_text(one)?;
-            parse_rig_csv(&text, &one.display().to_string())
+            Ok(TextLog::read(&text, one)?.1)
         }
         _ if files.iter().all(|p| super::is_witsml(p)) => read_witsml_parts(&files),
         _ => Err(MeasuredError::NoData {
             source_name: joined(&files),
-            detail: "several files are read only as the parts of one WITSML time log; give one CSV file, or the WITSML parts or their folder".into(),
+            detail: "several files are read only as the parts of one WITSML time log; give one CSV or LAS file, or the WITSML parts or their folder".into(),
         }),
     }
 }
@@ -372,70 +386,18 @@ pub fn rig_log_of(log: &WitsmlLog) -> Result<RigLog, MeasuredError> {
     Ok(out)
 }
 
-/// The CSV columns: time, then every curve.
-fn csv_columns() -> Vec<ColumnSpec> {
-    let mut specs = vec![ColumnSpec {
-        name: "time",
-        aliases: &["time", "date_time", "datetime"],
-        kind: Some(QuantityKind::Time),
-        unit: None,
-        default_unit: Some("s"),
-    }];
-    specs.extend(RigCurve::ALL.iter().map(|&c| ColumnSpec {
-        name: c.name(),
-        aliases: c.aliases(),
-        kind: c.kind(),
-        unit: None,
-        default_unit: c.default_unit(),
-    }));
-    specs
-}
-
 /// Parses a CSV rig log (see the module documentation); `source_name` names it in messages.
 pub fn parse_rig_csv(text: &str, source_name: &str) -> Result<RigLog, MeasuredError> {
-    let specs = csv_columns();
-    let table = table::read(text, source_name, &specs)?;
-    let time_col = table.require(0, "time column `time` (ISO 8601, or seconds: `time_s`)")?;
-    let mut out = RigLog {
-        files: vec![source_name.to_string()],
-        ..RigLog::default()
-    };
-    for (k, curve) in RigCurve::ALL.iter().enumerate() {
-        if let Some(col) = &table.columns[k + 1] {
-            out.sources.push((*curve, col.name.clone()));
-            out.curves[k] = Some(Vec::with_capacity(table.rows.len()));
-        }
-    }
-    for row in &table.rows {
-        let raw = row.fields.get(time_col.position).unwrap_or_default();
-        let time = match raw.parse::<f64>() {
-            Ok(v) if v.is_finite() => v * time_col.factor,
-            _ => crate::witsml::parse_iso8601_s(raw)
-                .ok_or_else(|| table.invalid(row, time_col, "an ISO 8601 date-time or a number"))?,
-        };
-        if let Some(&last) = out.time_s.last() {
-            if time < last {
-                return Err(MeasuredError::Row {
-                    place: format!("{source_name}, line {}", row.line),
-                    message: format!(
-                        "time `{raw}` goes back from the previous row's; expected rows in increasing time"
-                    ),
-                });
-            }
-            if time == last {
-                out.repeated_rows_dropped += 1;
-                continue;
-            }
-        }
-        out.time_s.push(time);
-        out.row_origin.push((0, row.line as u32));
-        for (k, values) in out.curves.iter_mut().enumerate() {
-            if let (Some(values), Some(col)) = (values.as_mut(), &table.columns[k + 1]) {
-                values.push(table.number(row, col)?.unwrap_or(f64::NAN));
-            }
-        }
-    }
+    let (layout, rows) = csv::CsvLayout::read(text, source_name)?;
+    let mut out = layout.empty_log();
+    layout.push_rows(&rows, None, &mut out)?;
     Ok(out)
+}
+
+/// Parses a LAS 1.2/2.0 rig time log (see the module documentation); `source_name` names it
+/// in messages.
+pub fn parse_rig_las(text: &str, source_name: &str) -> Result<RigLog, MeasuredError> {
+    Ok(las::LasLayout::read(text, source_name)?.1)
 }
 
 #[cfg(test)]
