@@ -602,9 +602,100 @@ fn free_port() -> u16 {
         .port()
 }
 
-/// During a replay the served page's event stream pushes a changing live part, Chromium renders
-/// the page (screenshot); a second monitor on the same port is refused (exit 2); a client that
-/// goes away does not stop the monitor.
+/// A headless Chromium driven over the DevTools protocol on a pipe: with
+/// `--remote-debugging-pipe` it reads commands on its fd 3 and writes replies and events on its
+/// fd 4, each a JSON text ended by a NUL byte; a shell maps the two onto the child's stdin and
+/// stdout. A watchdog kills the browser (by its id) if the test hangs on it for 120 s.
+struct Devtools {
+    child: std::process::Child,
+    commands: std::process::ChildStdin,
+    replies: std::io::BufReader<std::process::ChildStdout>,
+    next_id: u64,
+    done: Option<std::sync::mpsc::Sender<()>>,
+    _profile: tempfile::TempDir,
+}
+
+impl Devtools {
+    fn launch(chromium: &str) -> Devtools {
+        let profile = tempfile::tempdir().unwrap();
+        let mut child = std::process::Command::new("sh")
+            .arg("-c")
+            .arg("exec \"$0\" \"$@\" 3<&0 4>&1 1>/dev/null 0</dev/null")
+            .arg(chromium)
+            .args([
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--no-first-run",
+                "--disable-background-networking",
+                "--remote-debugging-pipe",
+            ])
+            .arg(format!("--user-data-dir={}", profile.path().display()))
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let (done, watch) = std::sync::mpsc::channel::<()>();
+        let pid = child.id().to_string();
+        std::thread::spawn(move || {
+            if watch.recv_timeout(std::time::Duration::from_secs(120))
+                == Err(std::sync::mpsc::RecvTimeoutError::Timeout)
+            {
+                let _ = std::process::Command::new("kill").args(["-KILL", &pid]).status();
+            }
+        });
+        Devtools {
+            commands: child.stdin.take().unwrap(),
+            replies: std::io::BufReader::new(child.stdout.take().unwrap()),
+            child,
+            next_id: 1,
+            done: Some(done),
+            _profile: profile,
+        }
+    }
+
+    /// Calls `method` (in `session`, else on the browser) and returns its result; events and
+    /// other replies on the way are passed over.
+    fn call(&mut self, session: Option<&str>, method: &str, params: serde_json::Value) -> serde_json::Value {
+        use std::io::{BufRead, Write};
+        let id = self.next_id;
+        self.next_id += 1;
+        let mut command = serde_json::json!({"id": id, "method": method, "params": params});
+        if let Some(s) = session {
+            command["sessionId"] = s.into();
+        }
+        self.commands.write_all(format!("{command}\0").as_bytes()).unwrap();
+        self.commands.flush().unwrap();
+        loop {
+            let mut message = Vec::new();
+            let n = self.replies.read_until(0, &mut message).unwrap();
+            assert!(n > 0, "Chromium closed the DevTools pipe during {method}");
+            message.pop();
+            let reply: serde_json::Value = serde_json::from_slice(&message).unwrap();
+            if reply["id"] == id {
+                assert!(reply.get("error").is_none(), "{method}: {reply}");
+                return reply["result"].clone();
+            }
+        }
+    }
+}
+
+impl Drop for Devtools {
+    fn drop(&mut self) {
+        if let Some(done) = self.done.take() {
+            let _ = done.send(());
+        }
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// During a replay the served page's event stream pushes a changing live part; in Chromium the
+/// page's script swaps the pushed parts in (read twice over the DevTools protocol: more
+/// updates and a later row count than the page was loaded with), and a screenshot is taken;
+/// a second monitor on the same port is refused (exit 2); a client that goes away does not
+/// stop the monitor.
 #[test]
 #[cfg_attr(no_chromium, ignore = "chromium not installed")]
 fn served_page_pushes_updates_and_renders_in_chromium() {
@@ -618,7 +709,7 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
         .arg(repo(F4))
         .arg("--log")
         .arg(&log)
-        .args(["--replay", "20000", "--serve", &address, "--out"])
+        .args(["--replay", "10000", "--serve", &address, "--out"])
         .arg(tmp.path().join("out"))
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
@@ -669,6 +760,47 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
     );
     // Chromium loads the page, and its script swaps in the pushed updates.
     let chromium = "/usr/bin/chromium";
+    // In Chromium: the live part's update count and row count, read twice, against the row
+    // count the page was loaded with.
+    let mut browser = Devtools::launch(chromium);
+    let target = browser.call(None, "Target.createTarget", serde_json::json!({"url": format!("http://{address}/")}));
+    let attached = browser.call(None, "Target.attachToTarget", serde_json::json!({"targetId": target["targetId"], "flatten": true}));
+    let session = attached["sessionId"].as_str().unwrap().to_string();
+    let expression = "(() => { const l = document.getElementById('live'); \
+        if (!l || document.readyState !== 'complete') return null; \
+        const th = [...l.querySelectorAll('th')].find(t => t.textContent === 'rows'); \
+        const loaded = document.body.textContent.match(/\\((\\d+) rows\\)/); \
+        return JSON.stringify({updates: Number(l.dataset.updates || 0), \
+          live_rows: th ? Number(th.nextElementSibling.textContent) : null, \
+          loaded_rows: loaded ? Number(loaded[1]) : null, \
+          state: l.textContent.includes('Current state')}); })()";
+    let mut sample = || -> Option<serde_json::Value> {
+        let r = browser.call(Some(&session), "Runtime.evaluate", serde_json::json!({"expression": expression, "returnByValue": true}));
+        r["result"]["value"].as_str().map(|v| serde_json::from_str(v).unwrap())
+    };
+    let waited = std::time::Instant::now();
+    let first = loop {
+        match sample() {
+            Some(v) if v["updates"].as_u64() >= Some(1) => break v,
+            _ if waited.elapsed().as_secs() > 30 => panic!("the page did not load with a live part in 30 s"),
+            _ => std::thread::sleep(std::time::Duration::from_millis(200)),
+        }
+    };
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let later = sample().expect("the page is still there");
+    let number = |v: &serde_json::Value, k: &str| v[k].as_u64().unwrap_or_else(|| panic!("{k} in {v}"));
+    assert_eq!(later["state"], true, "{later}");
+    assert!(
+        number(&later, "updates") > number(&first, "updates"),
+        "Chromium swapped in no further update: {first} then {later}"
+    );
+    assert!(
+        number(&later, "live_rows") > number(&first, "live_rows")
+            && number(&later, "live_rows") > number(&later, "loaded_rows"),
+        "the live part in Chromium shows no later row count: {first} then {later}"
+    );
+    println!("Chromium: {first} then, 2 s later, {later}");
+    drop(browser);
     let browse = |extra: &[&str]| {
         let profile = tempfile::tempdir().unwrap();
         std::process::Command::new(chromium)
@@ -687,14 +819,6 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
             .output()
             .unwrap()
     };
-    // Chromium renders the served page (the pushed updates are checked on the raw stream
-    // above: headless Chromium's DOM dump is taken at the load event, before any event).
-    let dom = String::from_utf8_lossy(&browse(&["--dump-dom"]).stdout).into_owned();
-    assert!(
-        dom.contains("id=\"live\"") && dom.contains("Current state"),
-        "{}",
-        &dom[..dom.len().min(400)]
-    );
     let png = tmp.path().join("live.png");
     browse(&[
         "--window-size=1200,2600",
