@@ -434,6 +434,24 @@ fn csv_and_las_of(log: &RigLog, null_row: usize) -> (String, String) {
     (csv, las)
 }
 
+/// The F-4 scenario without its string's time window (the synthetic clock starts at 0 s) and
+/// its synthetic log as CSV and LAS text ([`csv_and_las_of`]).
+fn synthetic_texts(null_row: usize) -> (Scenario, String, String) {
+    let mut scenario = f4();
+    scenario.operation.string_in_hole_s = None;
+    let (log, _) = synthetic(&scenario);
+    let (csv, las) = csv_and_las_of(&log, null_row);
+    (scenario, csv, las)
+}
+
+/// The monitor options of the synthetic log (its state window).
+fn synthetic_options() -> MonitorOptions {
+    MonitorOptions {
+        window_s: WINDOW,
+        ..MonitorOptions::default()
+    }
+}
+
 /// The monitor's whole JSON without the source names (file and curve names).
 fn result_json(m: &hotadvisor::monitor::Monitor) -> serde_json::Value {
     let mut json = hotadvisor::monitor::json::monitor_json(m);
@@ -449,13 +467,11 @@ fn result_json(m: &hotadvisor::monitor::Monitor) -> serde_json::Value {
 #[test]
 fn las_rig_log_reads_as_the_csv_it_was_written_from() {
     use hotadvisor::measured::rig_log::{parse_rig_csv, parse_rig_las};
-    let mut scenario = f4();
-    scenario.operation.string_in_hole_s = None;
-    let (log, _) = synthetic(&scenario);
-    let (csv, las) = csv_and_las_of(&log, 5);
+    let (scenario, csv, las) = synthetic_texts(5);
     let from_csv = parse_rig_csv(&csv, "log.csv").unwrap();
     let from_las = parse_rig_las(&las, "log.las").unwrap();
-    assert_eq!(from_las.len(), log.len());
+    assert_eq!(from_las.len(), from_csv.len());
+    assert!(from_las.len() > 900, "{} rows", from_las.len());
     assert_eq!(from_las.time_s, from_csv.time_s);
     for curve in RigCurve::ALL {
         let bits = |l: &RigLog| l.curve(curve).map(|c| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
@@ -465,10 +481,7 @@ fn las_rig_log_reads_as_the_csv_it_was_written_from() {
     assert!(from_las.value(RigCurve::HookLoad, 5).is_finite(), "the other curves of the NULL row stay");
     // The first data row is on line 18 of the LAS text.
     assert_eq!(from_las.row_origin[0], (0, 18));
-    let options = MonitorOptions {
-        window_s: WINDOW,
-        ..MonitorOptions::default()
-    };
+    let options = synthetic_options();
     let run = |l: &RigLog| monitor_log(&scenario, l, options, &AtomicBool::new(false), &|_, _| {});
     let (a, b) = (run(&from_csv), run(&from_las));
     assert!(a.readings.len() >= 12, "{} readings", a.readings.len());
@@ -531,14 +544,8 @@ fn following_appended_bytes_gives_the_one_shot_result() {
     use hotadvisor::measured::rig_log::RigLogFollower;
     use hotadvisor::monitor::Monitor;
     use std::io::Write;
-    let mut scenario = f4();
-    scenario.operation.string_in_hole_s = None;
-    let (log, _) = synthetic(&scenario);
-    let (csv, las) = csv_and_las_of(&log, 7);
-    let options = MonitorOptions {
-        window_s: WINDOW,
-        ..MonitorOptions::default()
-    };
+    let (scenario, csv, las) = synthetic_texts(7);
+    let options = synthetic_options();
     let tmp = tempfile::tempdir().unwrap();
     let stop = AtomicBool::new(false);
     for (name, text) in [("grow.csv", csv), ("grow.las", las)] {
@@ -602,6 +609,15 @@ fn free_port() -> u16 {
         .port()
 }
 
+/// Chromium's flags for a headless run in a test.
+const HEADLESS: [&str; 5] = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--no-first-run",
+    "--disable-background-networking",
+];
+
 /// A headless Chromium driven over the DevTools protocol on a pipe: with
 /// `--remote-debugging-pipe` it reads commands on its fd 3 and writes replies and events on its
 /// fd 4, each a JSON text ended by a NUL byte; a shell maps the two onto the child's stdin and
@@ -622,14 +638,8 @@ impl Devtools {
             .arg("-c")
             .arg("exec \"$0\" \"$@\" 3<&0 4>&1 1>/dev/null 0</dev/null")
             .arg(chromium)
-            .args([
-                "--headless",
-                "--no-sandbox",
-                "--disable-gpu",
-                "--no-first-run",
-                "--disable-background-networking",
-                "--remote-debugging-pipe",
-            ])
+            .args(HEADLESS)
+            .arg("--remote-debugging-pipe")
             .arg(format!("--user-data-dir={}", profile.path().display()))
             .stdin(std::process::Stdio::piped())
             .stdout(std::process::Stdio::piped())
@@ -804,15 +814,8 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
     let browse = |extra: &[&str]| {
         let profile = tempfile::tempdir().unwrap();
         std::process::Command::new(chromium)
-            .args([
-                "--headless",
-                "--no-sandbox",
-                "--disable-gpu",
-                "--no-first-run",
-                "--disable-background-networking",
-                "--hide-scrollbars",
-                "--timeout=6000",
-            ])
+            .args(HEADLESS)
+            .args(["--hide-scrollbars", "--timeout=6000"])
             .arg(format!("--user-data-dir={}", profile.path().display()))
             .args(extra)
             .arg(format!("http://{address}/"))
