@@ -147,7 +147,7 @@ impl RigCurve {
 pub struct RigLog {
     /// The file(s) it came from.
     pub files: Vec<String>,
-    /// The WITSML well uid (empty for CSV).
+    /// The WITSML well uid (empty for CSV and LAS).
     pub well_uid: String,
     /// Time of each row (s; since the Unix epoch for ISO 8601 and WITSML times).
     pub time_s: Vec<f64>,
