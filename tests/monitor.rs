@@ -396,6 +396,210 @@ fn missing_curves_make_states_unknown_and_bad_rows_are_refused() {
     );
 }
 
+/// The synthetic log written as CSV and as LAS 2.0 text with the same numbers (kN, kN·m,
+/// L/min, rpm), row `null_row` without its torque (an empty CSV field, the LAS `NULL`).
+fn csv_and_las_of(log: &RigLog, null_row: usize) -> (String, String) {
+    let columns = [
+        (RigCurve::BitDepth, "bit_depth_m", "DBTM.M", 1.0),
+        (RigCurve::HoleDepth, "hole_depth_m", "DMEA.M", 1.0),
+        (RigCurve::HookLoad, "hook_load_kN", "HKLD.KN", 1e-3),
+        (RigCurve::Rpm, "rpm", "RPM.RPM", 60.0),
+        (RigCurve::Torque, "torque_kNm", "TQA.KN.M", 1e-3),
+        (RigCurve::Flow, "flow_L_min", "TFLO.L/MIN", 6e4),
+    ];
+    let mut csv = String::from("time_s");
+    let mut las = String::from(
+        "~VERSION INFORMATION\n VERS.   2.0 : CWLS LAS 2.0\n WRAP.   NO  : one line per time step\n\
+         ~WELL INFORMATION\n STRT.S  0 : start\n NULL.   -999.25 : null value\n\
+         ~CURVE INFORMATION\n TIME.S : elapsed time\n",
+    );
+    for (_, name, mnemonic, _) in &columns {
+        csv.push_str(&format!(",{name}"));
+        las.push_str(&format!(" {mnemonic} : rig curve\n"));
+    }
+    csv.push('\n');
+    las.push_str("~PARAMETER INFORMATION\n RIG . X : rig\n~A TIME DBTM DMEA HKLD RPM TQA TFLO\n");
+    for row in 0..log.len() {
+        csv.push_str(&format!("{}", log.time_s[row]));
+        las.push_str(&format!("{}", log.time_s[row]));
+        for (curve, _, _, factor) in &columns {
+            let v = format!("{}", log.value(*curve, row) * factor);
+            let missing = row == null_row && *curve == RigCurve::Torque;
+            csv.push_str(&format!(",{}", if missing { "" } else { &v }));
+            las.push_str(&format!(" {}", if missing { "-999.25" } else { &v }));
+        }
+        csv.push('\n');
+        las.push('\n');
+    }
+    (csv, las)
+}
+
+/// The F-4 scenario without its string's time window (the synthetic clock starts at 0 s) and
+/// its synthetic log as CSV and LAS text ([`csv_and_las_of`]).
+fn synthetic_texts(null_row: usize) -> (Scenario, String, String) {
+    let mut scenario = f4();
+    scenario.operation.string_in_hole_s = None;
+    let (log, _) = synthetic(&scenario);
+    let (csv, las) = csv_and_las_of(&log, null_row);
+    (scenario, csv, las)
+}
+
+/// The monitor options of the synthetic log (its state window).
+fn synthetic_options() -> MonitorOptions {
+    MonitorOptions {
+        window_s: WINDOW,
+        ..MonitorOptions::default()
+    }
+}
+
+/// The monitor's whole JSON without the source names (file and curve names).
+fn result_json(m: &hotadvisor::monitor::Monitor) -> serde_json::Value {
+    let mut json = hotadvisor::monitor::json::monitor_json(m);
+    let map = json.as_object_mut().unwrap();
+    map.remove("source");
+    map.remove("curves");
+    json
+}
+
+/// Item 3, LAS input: a LAS time log written with the numbers of a CSV one reads as the same
+/// rig log (a `NULL` is a missing sample of its curve alone) and gives the same monitor
+/// result; ISO 8601 times are read as in CSV.
+#[test]
+fn las_rig_log_reads_as_the_csv_it_was_written_from() {
+    use hotadvisor::measured::rig_log::{parse_rig_csv, parse_rig_las};
+    let (scenario, csv, las) = synthetic_texts(5);
+    let from_csv = parse_rig_csv(&csv, "log.csv").unwrap();
+    let from_las = parse_rig_las(&las, "log.las").unwrap();
+    assert_eq!(from_las.len(), from_csv.len());
+    assert!(from_las.len() > 900, "{} rows", from_las.len());
+    assert_eq!(from_las.time_s, from_csv.time_s);
+    for curve in RigCurve::ALL {
+        let bits = |l: &RigLog| l.curve(curve).map(|c| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+        assert_eq!(bits(&from_las), bits(&from_csv), "{curve:?}");
+    }
+    assert!(from_las.value(RigCurve::Torque, 5).is_nan());
+    assert!(from_las.value(RigCurve::HookLoad, 5).is_finite(), "the other curves of the NULL row stay");
+    // The first data row is on line 18 of the LAS text.
+    assert_eq!(from_las.row_origin[0], (0, 18));
+    let options = synthetic_options();
+    let run = |l: &RigLog| monitor_log(&scenario, l, options, &AtomicBool::new(false), &|_, _| {});
+    let (a, b) = (run(&from_csv), run(&from_las));
+    assert!(a.readings.len() >= 12, "{} readings", a.readings.len());
+    assert_eq!(result_json(&a), result_json(&b));
+
+    let iso_csv = "time,bit_depth_m,hook_load_kN\n2016-10-05T00:00:00Z,1000,800\n2016-10-05T00:00:10.5Z,1001,801\n";
+    let iso_las = "~V\n VERS. 2.0 :\n WRAP. NO :\n~W\n NULL. -999.25 :\n~C\n TIME. : date-time\n BITDEP.M :\n HKLA.KN :\n~A\n2016-10-05T00:00:00Z 1000 800\n2016-10-05T00:00:10.5Z 1001 801\n";
+    let (c, l) = (parse_rig_csv(iso_csv, "i.csv").unwrap(), parse_rig_las(iso_las, "i.las").unwrap());
+    assert_eq!(c.time_s, l.time_s);
+    assert_eq!(l.time_s[1] - l.time_s[0], 10.5);
+    assert_eq!(l.curve(RigCurve::HookLoad), c.curve(RigCurve::HookLoad));
+}
+
+/// Item 3 and 8, hostile LAS time logs: each a clear error naming the file, the line and
+/// what was expected; never a panic.
+#[test]
+fn hostile_las_rig_logs_are_refused_clearly() {
+    use hotadvisor::measured::rig_log::parse_rig_las;
+    let head = "~VERSION\n VERS. 2.0 :\n WRAP. NO :\n~WELL\n NULL. -999.25 :\n~CURVE\n TIME.S :\n BITDEP.M :\n HKLD.KN :\n";
+    let data = |rows: &str| format!("{head}~A\n{rows}");
+    let huge = format!("0 1000 {}\n", "9".repeat(2_000_000));
+    let many = format!("0 {}\n", "1 ".repeat(500_000));
+    let cases: Vec<(String, Vec<&str>)> = vec![
+        (head.to_string(), vec!["bad.las, line 9", "no ~A (data) section"]),
+        (data("0 1000 800\n1 1000\n"), vec!["bad.las, line 12", "expected 3 values per row", "TIME, BITDEP, HKLD", "found 2"]),
+        (data("0 1000 800\n1 1000 8x0\n"), vec!["bad.las, line 12", "`HKLD`", "finite number", "8x0"]),
+        (data("0 1000 800\n10 1000 800\n5 1000 800\n"), vec!["bad.las, line 13", "goes back"]),
+        (data("0 1000 800\n-999.25 1000 800\n"), vec!["bad.las, line 12", "`TIME`", "may not be NULL"]),
+        (data("0 1000 800\n00:15:00 1000 800\n"), vec!["bad.las, line 12", "`TIME`", "ISO 8601"]),
+        (data(&huge), vec!["bad.las, line 11", "`HKLD`", "…"]),
+        (data(&many), vec!["bad.las, line 11", "expected 3 values per row", "found 500001"]),
+        (head.replace("HKLD.KN", "HKLD.TON") + "~A\n0 1 1\n", vec!["bad.las, line 9", "`HKLD`", "unit `TON`", "kN"]),
+        (head.replace("TIME.S", "ETIM.FORTNIGHT") + "~A\n0 1 1\n", vec!["bad.las, line 7", "`ETIM`", "unit `FORTNIGHT`"]),
+        (head.replace("TIME.S", "DEPT.M") + "~A\n0 1 1\n", vec!["bad.las, line 6", "time curve `TIME`"]),
+        (data("0 1000 800\n~O other\n"), vec!["bad.las, line 12", "section after ~A"]),
+        (format!("~V\n {}\n", "X".repeat(100_000)), vec!["bad.las, line 2", "malformed ~V line", "…"]),
+    ];
+    for (text, needles) in cases {
+        let e = parse_rig_las(&text, "bad.las").unwrap_err().to_string();
+        for needle in needles {
+            assert!(e.contains(needle), "`{needle}` not in {}", &e[..e.len().min(300)]);
+        }
+        assert!(e.len() < 600, "a short message: {} bytes", e.len());
+    }
+    // Through the command: exit 2, the file and line named.
+    let tmp = tempfile::tempdir().unwrap();
+    let path = write_file(tmp.path(), "back.las", &data("0 1000 800\n10 1000 800\n5 1000 800\n"));
+    fails_with(
+        tmp.path(),
+        &["monitor", &repo(F4).display().to_string(), "--log", path.to_str().unwrap()],
+        &["back.las, line 13", "goes back"],
+    );
+}
+
+/// Item 7: a growing CSV or LAS log followed by its appended bytes (in random-sized appends
+/// that cut lines anywhere) gives the rows and the monitor result of reading the finished file
+/// at once; a file that shrank or was replaced is read again from the start, with a note.
+#[test]
+fn following_appended_bytes_gives_the_one_shot_result() {
+    use hotadvisor::measured::rig_log::RigLogFollower;
+    use hotadvisor::monitor::Monitor;
+    use std::io::Write;
+    let (scenario, csv, las) = synthetic_texts(7);
+    let options = synthetic_options();
+    let tmp = tempfile::tempdir().unwrap();
+    let stop = AtomicBool::new(false);
+    for (name, text) in [("grow.csv", csv), ("grow.las", las)] {
+        let path = tmp.path().join(name);
+        let bytes = text.as_bytes();
+        let mut at = bytes.len() / 5;
+        std::fs::write(&path, &bytes[..at]).unwrap();
+        let (mut follower, first) = RigLogFollower::open(&[path.clone()]).unwrap();
+        let mut m = Monitor::new(&scenario, options);
+        m.push(&first, 0..first.len());
+        m.advance(false, &stop);
+        let mut noise = Noise(11);
+        let mut file = std::fs::OpenOptions::new().append(true).open(&path).unwrap();
+        let mut polls = 0;
+        while at < bytes.len() {
+            let step = 1 + ((noise.next() + 1.0) * 900.0) as usize;
+            let to = (at + step).min(bytes.len());
+            file.write_all(&bytes[at..to]).unwrap();
+            file.flush().unwrap();
+            at = to;
+            if let Some(update) = follower.poll().unwrap() {
+                assert!(update.note.is_none(), "{:?}", update.note);
+                m.push(&update.rows, 0..update.rows.len());
+                m.advance(false, &stop);
+                polls += 1;
+            }
+        }
+        assert!(polls > 20, "{name}: {polls} polls");
+        assert!(follower.poll().unwrap().is_none(), "{name}: nothing new");
+        m.advance(true, &stop);
+        let whole = read_rig_log(&[path.clone()]).unwrap();
+        assert_eq!(m.log.time_s, whole.time_s, "{name}");
+        assert_eq!(m.log.row_origin, whole.row_origin, "{name}");
+        let once = monitor_log(&scenario, &whole, options, &stop, &|_, _| {});
+        assert_eq!(
+            hotadvisor::monitor::json::monitor_json(&m),
+            hotadvisor::monitor::json::monitor_json(&once),
+            "{name}"
+        );
+        // Cut to its first half: read again from the start, with a note.
+        std::fs::write(&path, &bytes[..bytes.len() / 2]).unwrap();
+        let update = follower.poll().unwrap().expect("an update");
+        assert!(update.note.as_deref().unwrap().contains("shrank"), "{:?}", update.note);
+        assert!(update.rows.len() < whole.len() && !update.rows.is_empty());
+        // Replaced by another file (a rename over it): read again from the start.
+        let other = tmp.path().join(format!("new-{name}"));
+        std::fs::write(&other, bytes).unwrap();
+        std::fs::rename(&other, &path).unwrap();
+        let update = follower.poll().unwrap().expect("an update");
+        assert!(update.note.as_deref().unwrap().contains("replaced"), "{:?}", update.note);
+        assert_eq!(update.rows.time_s, whole.time_s);
+    }
+}
+
 /// A free local port (bound, then released).
 fn free_port() -> u16 {
     std::net::TcpListener::bind("127.0.0.1:0")
@@ -405,9 +609,103 @@ fn free_port() -> u16 {
         .port()
 }
 
-/// During a replay the served page's event stream pushes a changing live part, Chromium renders
-/// the page (screenshot); a second monitor on the same port is refused (exit 2); a client that
-/// goes away does not stop the monitor.
+/// Chromium's flags for a headless run in a test.
+const HEADLESS: [&str; 5] = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--no-first-run",
+    "--disable-background-networking",
+];
+
+/// A headless Chromium driven over the DevTools protocol on a pipe: with
+/// `--remote-debugging-pipe` it reads commands on its fd 3 and writes replies and events on its
+/// fd 4, each a JSON text ended by a NUL byte; a shell maps the two onto the child's stdin and
+/// stdout. A watchdog kills the browser (by its id) if the test hangs on it for 120 s.
+struct Devtools {
+    child: std::process::Child,
+    commands: std::process::ChildStdin,
+    replies: std::io::BufReader<std::process::ChildStdout>,
+    next_id: u64,
+    done: Option<std::sync::mpsc::Sender<()>>,
+    _profile: tempfile::TempDir,
+}
+
+impl Devtools {
+    fn launch(chromium: &str) -> Devtools {
+        let profile = tempfile::tempdir().unwrap();
+        let mut child = std::process::Command::new("sh")
+            .arg("-c")
+            .arg("exec \"$0\" \"$@\" 3<&0 4>&1 1>/dev/null 0</dev/null")
+            .arg(chromium)
+            .args(HEADLESS)
+            .arg("--remote-debugging-pipe")
+            .arg(format!("--user-data-dir={}", profile.path().display()))
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        let (done, watch) = std::sync::mpsc::channel::<()>();
+        let pid = child.id().to_string();
+        std::thread::spawn(move || {
+            if watch.recv_timeout(std::time::Duration::from_secs(120))
+                == Err(std::sync::mpsc::RecvTimeoutError::Timeout)
+            {
+                let _ = std::process::Command::new("kill").args(["-KILL", &pid]).status();
+            }
+        });
+        Devtools {
+            commands: child.stdin.take().unwrap(),
+            replies: std::io::BufReader::new(child.stdout.take().unwrap()),
+            child,
+            next_id: 1,
+            done: Some(done),
+            _profile: profile,
+        }
+    }
+
+    /// Calls `method` (in `session`, else on the browser) and returns its result; events and
+    /// other replies on the way are passed over.
+    fn call(&mut self, session: Option<&str>, method: &str, params: serde_json::Value) -> serde_json::Value {
+        use std::io::{BufRead, Write};
+        let id = self.next_id;
+        self.next_id += 1;
+        let mut command = serde_json::json!({"id": id, "method": method, "params": params});
+        if let Some(s) = session {
+            command["sessionId"] = s.into();
+        }
+        self.commands.write_all(format!("{command}\0").as_bytes()).unwrap();
+        self.commands.flush().unwrap();
+        loop {
+            let mut message = Vec::new();
+            let n = self.replies.read_until(0, &mut message).unwrap();
+            assert!(n > 0, "Chromium closed the DevTools pipe during {method}");
+            message.pop();
+            let reply: serde_json::Value = serde_json::from_slice(&message).unwrap();
+            if reply["id"] == id {
+                assert!(reply.get("error").is_none(), "{method}: {reply}");
+                return reply["result"].clone();
+            }
+        }
+    }
+}
+
+impl Drop for Devtools {
+    fn drop(&mut self) {
+        if let Some(done) = self.done.take() {
+            let _ = done.send(());
+        }
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// During a replay the served page's event stream pushes a changing live part; in Chromium the
+/// page's script swaps the pushed parts in (read twice over the DevTools protocol: more
+/// updates and a later row count than the page was loaded with), and a screenshot is taken;
+/// a second monitor on the same port is refused (exit 2); a client that goes away does not
+/// stop the monitor.
 #[test]
 #[cfg_attr(no_chromium, ignore = "chromium not installed")]
 fn served_page_pushes_updates_and_renders_in_chromium() {
@@ -421,7 +719,7 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
         .arg(repo(F4))
         .arg("--log")
         .arg(&log)
-        .args(["--replay", "20000", "--serve", &address, "--out"])
+        .args(["--replay", "10000", "--serve", &address, "--out"])
         .arg(tmp.path().join("out"))
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
@@ -472,32 +770,58 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
     );
     // Chromium loads the page, and its script swaps in the pushed updates.
     let chromium = "/usr/bin/chromium";
+    // In Chromium: the live part's update count and row count, read twice, against the row
+    // count the page was loaded with.
+    let mut browser = Devtools::launch(chromium);
+    let target = browser.call(None, "Target.createTarget", serde_json::json!({"url": format!("http://{address}/")}));
+    let attached = browser.call(None, "Target.attachToTarget", serde_json::json!({"targetId": target["targetId"], "flatten": true}));
+    let session = attached["sessionId"].as_str().unwrap().to_string();
+    let expression = "(() => { const l = document.getElementById('live'); \
+        if (!l || document.readyState !== 'complete') return null; \
+        const th = [...l.querySelectorAll('th')].find(t => t.textContent === 'rows'); \
+        const loaded = document.body.textContent.match(/\\((\\d+) rows\\)/); \
+        return JSON.stringify({updates: Number(l.dataset.updates || 0), \
+          live_rows: th ? Number(th.nextElementSibling.textContent) : null, \
+          loaded_rows: loaded ? Number(loaded[1]) : null, \
+          state: l.textContent.includes('Current state')}); })()";
+    let mut sample = || -> Option<serde_json::Value> {
+        let r = browser.call(Some(&session), "Runtime.evaluate", serde_json::json!({"expression": expression, "returnByValue": true}));
+        r["result"]["value"].as_str().map(|v| serde_json::from_str(v).unwrap())
+    };
+    let waited = std::time::Instant::now();
+    let first = loop {
+        match sample() {
+            Some(v) if v["updates"].as_u64() >= Some(1) => break v,
+            _ if waited.elapsed().as_secs() > 30 => panic!("the page did not load with a live part in 30 s"),
+            _ => std::thread::sleep(std::time::Duration::from_millis(200)),
+        }
+    };
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let later = sample().expect("the page is still there");
+    let number = |v: &serde_json::Value, k: &str| v[k].as_u64().unwrap_or_else(|| panic!("{k} in {v}"));
+    assert_eq!(later["state"], true, "{later}");
+    assert!(
+        number(&later, "updates") > number(&first, "updates"),
+        "Chromium swapped in no further update: {first} then {later}"
+    );
+    assert!(
+        number(&later, "live_rows") > number(&first, "live_rows")
+            && number(&later, "live_rows") > number(&later, "loaded_rows"),
+        "the live part in Chromium shows no later row count: {first} then {later}"
+    );
+    println!("Chromium: {first} then, 2 s later, {later}");
+    drop(browser);
     let browse = |extra: &[&str]| {
         let profile = tempfile::tempdir().unwrap();
         std::process::Command::new(chromium)
-            .args([
-                "--headless",
-                "--no-sandbox",
-                "--disable-gpu",
-                "--no-first-run",
-                "--disable-background-networking",
-                "--hide-scrollbars",
-                "--timeout=6000",
-            ])
+            .args(HEADLESS)
+            .args(["--hide-scrollbars", "--timeout=6000"])
             .arg(format!("--user-data-dir={}", profile.path().display()))
             .args(extra)
             .arg(format!("http://{address}/"))
             .output()
             .unwrap()
     };
-    // Chromium renders the served page (the pushed updates are checked on the raw stream
-    // above: headless Chromium's DOM dump is taken at the load event, before any event).
-    let dom = String::from_utf8_lossy(&browse(&["--dump-dom"]).stdout).into_owned();
-    assert!(
-        dom.contains("id=\"live\"") && dom.contains("Current state"),
-        "{}",
-        &dom[..dom.len().min(400)]
-    );
     let png = tmp.path().join("live.png");
     browse(&[
         "--window-size=1200,2600",
