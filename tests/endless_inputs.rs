@@ -66,6 +66,7 @@ fn devices_and_fifos_are_refused_at_once_by_every_reader() {
         ],
         vec!["monitor", f4, "--log", "/dev/zero"],
         vec!["monitor", f4, "--log", &pipe],
+        vec!["monitor", f4, "--log", &pipe, "--follow"],
         vec!["validate", f4, "--measured", &pipe],
         vec![
             "sweep",

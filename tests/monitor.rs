@@ -474,11 +474,17 @@ fn las_rig_log_reads_as_the_csv_it_was_written_from() {
     assert!(from_las.len() > 900, "{} rows", from_las.len());
     assert_eq!(from_las.time_s, from_csv.time_s);
     for curve in RigCurve::ALL {
-        let bits = |l: &RigLog| l.curve(curve).map(|c| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+        let bits = |l: &RigLog| {
+            l.curve(curve)
+                .map(|c| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>())
+        };
         assert_eq!(bits(&from_las), bits(&from_csv), "{curve:?}");
     }
     assert!(from_las.value(RigCurve::Torque, 5).is_nan());
-    assert!(from_las.value(RigCurve::HookLoad, 5).is_finite(), "the other curves of the NULL row stay");
+    assert!(
+        from_las.value(RigCurve::HookLoad, 5).is_finite(),
+        "the other curves of the NULL row stay"
+    );
     // The first data row is on line 18 of the LAS text.
     assert_eq!(from_las.row_origin[0], (0, 18));
     let options = synthetic_options();
@@ -489,7 +495,10 @@ fn las_rig_log_reads_as_the_csv_it_was_written_from() {
 
     let iso_csv = "time,bit_depth_m,hook_load_kN\n2016-10-05T00:00:00Z,1000,800\n2016-10-05T00:00:10.5Z,1001,801\n";
     let iso_las = "~V\n VERS. 2.0 :\n WRAP. NO :\n~W\n NULL. -999.25 :\n~C\n TIME. : date-time\n BITDEP.M :\n HKLA.KN :\n~A\n2016-10-05T00:00:00Z 1000 800\n2016-10-05T00:00:10.5Z 1001 801\n";
-    let (c, l) = (parse_rig_csv(iso_csv, "i.csv").unwrap(), parse_rig_las(iso_las, "i.las").unwrap());
+    let (c, l) = (
+        parse_rig_csv(iso_csv, "i.csv").unwrap(),
+        parse_rig_las(iso_las, "i.las").unwrap(),
+    );
     assert_eq!(c.time_s, l.time_s);
     assert_eq!(l.time_s[1] - l.time_s[0], 10.5);
     assert_eq!(l.curve(RigCurve::HookLoad), c.curve(RigCurve::HookLoad));
@@ -505,33 +514,91 @@ fn hostile_las_rig_logs_are_refused_clearly() {
     let huge = format!("0 1000 {}\n", "9".repeat(2_000_000));
     let many = format!("0 {}\n", "1 ".repeat(500_000));
     let cases: Vec<(String, Vec<&str>)> = vec![
-        (head.to_string(), vec!["bad.las, line 9", "no ~A (data) section"]),
-        (data("0 1000 800\n1 1000\n"), vec!["bad.las, line 12", "expected 3 values per row", "TIME, BITDEP, HKLD", "found 2"]),
-        (data("0 1000 800\n1 1000 8x0\n"), vec!["bad.las, line 12", "`HKLD`", "finite number", "8x0"]),
-        (data("0 1000 800\n10 1000 800\n5 1000 800\n"), vec!["bad.las, line 13", "goes back"]),
-        (data("0 1000 800\n-999.25 1000 800\n"), vec!["bad.las, line 12", "`TIME`", "may not be NULL"]),
-        (data("0 1000 800\n00:15:00 1000 800\n"), vec!["bad.las, line 12", "`TIME`", "ISO 8601"]),
+        (
+            head.to_string(),
+            vec!["bad.las, line 9", "no ~A (data) section"],
+        ),
+        (
+            data("0 1000 800\n1 1000\n"),
+            vec![
+                "bad.las, line 12",
+                "expected 3 values per row",
+                "TIME, BITDEP, HKLD",
+                "found 2",
+            ],
+        ),
+        (
+            data("0 1000 800\n1 1000 8x0\n"),
+            vec!["bad.las, line 12", "`HKLD`", "finite number", "8x0"],
+        ),
+        (
+            data("0 1000 800\n10 1000 800\n5 1000 800\n"),
+            vec!["bad.las, line 13", "goes back"],
+        ),
+        (
+            data("0 1000 800\n-999.25 1000 800\n"),
+            vec!["bad.las, line 12", "`TIME`", "may not be NULL"],
+        ),
+        (
+            data("0 1000 800\n00:15:00 1000 800\n"),
+            vec!["bad.las, line 12", "`TIME`", "ISO 8601"],
+        ),
         (data(&huge), vec!["bad.las, line 11", "`HKLD`", "…"]),
-        (data(&many), vec!["bad.las, line 11", "expected 3 values per row", "found 500001"]),
-        (head.replace("HKLD.KN", "HKLD.TON") + "~A\n0 1 1\n", vec!["bad.las, line 9", "`HKLD`", "unit `TON`", "kN"]),
-        (head.replace("TIME.S", "ETIM.FORTNIGHT") + "~A\n0 1 1\n", vec!["bad.las, line 7", "`ETIM`", "unit `FORTNIGHT`"]),
-        (head.replace("TIME.S", "DEPT.M") + "~A\n0 1 1\n", vec!["bad.las, line 6", "time curve `TIME`"]),
-        (data("0 1000 800\n~O other\n"), vec!["bad.las, line 12", "section after ~A"]),
-        (format!("~V\n {}\n", "X".repeat(100_000)), vec!["bad.las, line 2", "malformed ~V line", "…"]),
+        (
+            data(&many),
+            vec![
+                "bad.las, line 11",
+                "expected 3 values per row",
+                "found 500001",
+            ],
+        ),
+        (
+            head.replace("HKLD.KN", "HKLD.TON") + "~A\n0 1 1\n",
+            vec!["bad.las, line 9", "`HKLD`", "unit `TON`", "kN"],
+        ),
+        (
+            head.replace("TIME.S", "ETIM.FORTNIGHT") + "~A\n0 1 1\n",
+            vec!["bad.las, line 7", "`ETIM`", "unit `FORTNIGHT`"],
+        ),
+        (
+            head.replace("TIME.S", "DEPT.M") + "~A\n0 1 1\n",
+            vec!["bad.las, line 6", "time curve `TIME`"],
+        ),
+        (
+            data("0 1000 800\n~O other\n"),
+            vec!["bad.las, line 12", "section after ~A"],
+        ),
+        (
+            format!("~V\n {}\n", "X".repeat(100_000)),
+            vec!["bad.las, line 2", "malformed ~V line", "…"],
+        ),
     ];
     for (text, needles) in cases {
         let e = parse_rig_las(&text, "bad.las").unwrap_err().to_string();
         for needle in needles {
-            assert!(e.contains(needle), "`{needle}` not in {}", &e[..e.len().min(300)]);
+            assert!(
+                e.contains(needle),
+                "`{needle}` not in {}",
+                &e[..e.len().min(300)]
+            );
         }
         assert!(e.len() < 600, "a short message: {} bytes", e.len());
     }
     // Through the command: exit 2, the file and line named.
     let tmp = tempfile::tempdir().unwrap();
-    let path = write_file(tmp.path(), "back.las", &data("0 1000 800\n10 1000 800\n5 1000 800\n"));
+    let path = write_file(
+        tmp.path(),
+        "back.las",
+        &data("0 1000 800\n10 1000 800\n5 1000 800\n"),
+    );
     fails_with(
         tmp.path(),
-        &["monitor", &repo(F4).display().to_string(), "--log", path.to_str().unwrap()],
+        &[
+            "monitor",
+            &repo(F4).display().to_string(),
+            "--log",
+            path.to_str().unwrap(),
+        ],
         &["back.las, line 13", "goes back"],
     );
 }
@@ -558,7 +625,10 @@ fn following_appended_bytes_gives_the_one_shot_result() {
         m.push(&first, 0..first.len());
         m.advance(false, &stop);
         let mut noise = Noise(11);
-        let mut file = std::fs::OpenOptions::new().append(true).open(&path).unwrap();
+        let mut file = std::fs::OpenOptions::new()
+            .append(true)
+            .open(&path)
+            .unwrap();
         let mut polls = 0;
         while at < bytes.len() {
             let step = 1 + ((noise.next() + 1.0) * 900.0) as usize;
@@ -588,14 +658,22 @@ fn following_appended_bytes_gives_the_one_shot_result() {
         // Cut to its first half: read again from the start, with a note.
         std::fs::write(&path, &bytes[..bytes.len() / 2]).unwrap();
         let update = follower.poll().unwrap().expect("an update");
-        assert!(update.note.as_deref().unwrap().contains("shrank"), "{:?}", update.note);
+        assert!(
+            update.note.as_deref().unwrap().contains("shrank"),
+            "{:?}",
+            update.note
+        );
         assert!(update.rows.len() < whole.len() && !update.rows.is_empty());
         // Replaced by another file (a rename over it): read again from the start.
         let other = tmp.path().join(format!("new-{name}"));
         std::fs::write(&other, bytes).unwrap();
         std::fs::rename(&other, &path).unwrap();
         let update = follower.poll().unwrap().expect("an update");
-        assert!(update.note.as_deref().unwrap().contains("replaced"), "{:?}", update.note);
+        assert!(
+            update.note.as_deref().unwrap().contains("replaced"),
+            "{:?}",
+            update.note
+        );
         assert_eq!(update.rows.time_s, whole.time_s);
     }
 }
@@ -652,7 +730,9 @@ impl Devtools {
             if watch.recv_timeout(std::time::Duration::from_secs(120))
                 == Err(std::sync::mpsc::RecvTimeoutError::Timeout)
             {
-                let _ = std::process::Command::new("kill").args(["-KILL", &pid]).status();
+                let _ = std::process::Command::new("kill")
+                    .args(["-KILL", &pid])
+                    .status();
             }
         });
         Devtools {
@@ -667,7 +747,12 @@ impl Devtools {
 
     /// Calls `method` (in `session`, else on the browser) and returns its result; events and
     /// other replies on the way are passed over.
-    fn call(&mut self, session: Option<&str>, method: &str, params: serde_json::Value) -> serde_json::Value {
+    fn call(
+        &mut self,
+        session: Option<&str>,
+        method: &str,
+        params: serde_json::Value,
+    ) -> serde_json::Value {
         use std::io::{BufRead, Write};
         let id = self.next_id;
         self.next_id += 1;
@@ -675,7 +760,9 @@ impl Devtools {
         if let Some(s) = session {
             command["sessionId"] = s.into();
         }
-        self.commands.write_all(format!("{command}\0").as_bytes()).unwrap();
+        self.commands
+            .write_all(format!("{command}\0").as_bytes())
+            .unwrap();
         self.commands.flush().unwrap();
         loop {
             let mut message = Vec::new();
@@ -773,8 +860,16 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
     // In Chromium: the live part's update count and row count, read twice, against the row
     // count the page was loaded with.
     let mut browser = Devtools::launch(chromium);
-    let target = browser.call(None, "Target.createTarget", serde_json::json!({"url": format!("http://{address}/")}));
-    let attached = browser.call(None, "Target.attachToTarget", serde_json::json!({"targetId": target["targetId"], "flatten": true}));
+    let target = browser.call(
+        None,
+        "Target.createTarget",
+        serde_json::json!({"url": format!("http://{address}/")}),
+    );
+    let attached = browser.call(
+        None,
+        "Target.attachToTarget",
+        serde_json::json!({"targetId": target["targetId"], "flatten": true}),
+    );
     let session = attached["sessionId"].as_str().unwrap().to_string();
     let expression = "(() => { const l = document.getElementById('live'); \
         if (!l || document.readyState !== 'complete') return null; \
@@ -785,20 +880,29 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
           loaded_rows: loaded ? Number(loaded[1]) : null, \
           state: l.textContent.includes('Current state')}); })()";
     let mut sample = || -> Option<serde_json::Value> {
-        let r = browser.call(Some(&session), "Runtime.evaluate", serde_json::json!({"expression": expression, "returnByValue": true}));
-        r["result"]["value"].as_str().map(|v| serde_json::from_str(v).unwrap())
+        let r = browser.call(
+            Some(&session),
+            "Runtime.evaluate",
+            serde_json::json!({"expression": expression, "returnByValue": true}),
+        );
+        r["result"]["value"]
+            .as_str()
+            .map(|v| serde_json::from_str(v).unwrap())
     };
     let waited = std::time::Instant::now();
     let first = loop {
         match sample() {
             Some(v) if v["updates"].as_u64() >= Some(1) => break v,
-            _ if waited.elapsed().as_secs() > 30 => panic!("the page did not load with a live part in 30 s"),
+            _ if waited.elapsed().as_secs() > 30 => {
+                panic!("the page did not load with a live part in 30 s")
+            }
             _ => std::thread::sleep(std::time::Duration::from_millis(200)),
         }
     };
     std::thread::sleep(std::time::Duration::from_secs(2));
     let later = sample().expect("the page is still there");
-    let number = |v: &serde_json::Value, k: &str| v[k].as_u64().unwrap_or_else(|| panic!("{k} in {v}"));
+    let number =
+        |v: &serde_json::Value, k: &str| v[k].as_u64().unwrap_or_else(|| panic!("{k} in {v}"));
     assert_eq!(later["state"], true, "{later}");
     assert!(
         number(&later, "updates") > number(&first, "updates"),

@@ -97,7 +97,10 @@ fn read_data(
         return Err(MeasuredError::NoData {
             source_name: source_name.to_string(),
             detail: if rows.is_empty() {
-                format!("the ~A section on line {} holds no values", header.data_line)
+                format!(
+                    "the ~A section on line {} holds no values",
+                    header.data_line
+                )
             } else {
                 format!("all {} rows have a NULL hook load or index", rows.len())
             },

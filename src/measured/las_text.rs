@@ -132,7 +132,12 @@ fn data_line_tokens<'a>(
 ) -> Result<(), MeasuredError> {
     let trimmed = raw.trim();
     if trimmed.starts_with('~') {
-        return Err(las_error(source_name, line, "a section after ~A: the ~A (data) section must be the last one in a LAS 2.0 file".to_string()));
+        return Err(las_error(
+            source_name,
+            line,
+            "a section after ~A: the ~A (data) section must be the last one in a LAS 2.0 file"
+                .to_string(),
+        ));
     }
     if !trimmed.starts_with('#') {
         tokens.extend(trimmed.split_whitespace().map(|t| (line, t)));

@@ -159,10 +159,16 @@ impl Table {
     /// rows; the table itself is left as it is.
     pub fn more_rows(&self, more: &str, first_line: usize) -> Result<Vec<Row>, TableError> {
         let mut rows = Vec::new();
-        for_each_record(more, first_line, self.delimiter, &self.source_name, |record, line| {
-            rows.push(self.row(record, line)?);
-            Ok(())
-        })?;
+        for_each_record(
+            more,
+            first_line,
+            self.delimiter,
+            &self.source_name,
+            |record, line| {
+                rows.push(self.row(record, line)?);
+                Ok(())
+            },
+        )?;
         Ok(rows)
     }
 

@@ -36,7 +36,10 @@ fn csv_columns() -> Vec<ColumnSpec> {
 
 impl CsvLayout {
     /// The layout of a CSV text and its data rows.
-    pub(super) fn read(text: &str, source_name: &str) -> Result<(CsvLayout, Vec<Row>), MeasuredError> {
+    pub(super) fn read(
+        text: &str,
+        source_name: &str,
+    ) -> Result<(CsvLayout, Vec<Row>), MeasuredError> {
         let mut table = table::read(text, source_name, &csv_columns())?;
         let time = table
             .require(0, "time column `time` (ISO 8601, or seconds: `time_s`)")?

@@ -125,10 +125,9 @@ impl Growing {
             path: path.to_path_buf(),
             source,
         };
-        let mut file = std::fs::File::open(path).map_err(io)?;
-        let identity = identity(&file.metadata().map_err(io)?);
-        let mut bytes = Vec::new();
-        file.read_to_end(&mut bytes).map_err(io)?;
+        // Identity first: a file replaced between the two is read again at the next poll.
+        let identity = identity(&std::fs::metadata(path).map_err(io)?);
+        let bytes = crate::input_file::read_input(path).map_err(io)?;
         let whole = whole_lines(&bytes);
         let text = text_of(whole, 0, path)?;
         let (layout, log) = TextLog::read(text, path)?;
@@ -150,6 +149,13 @@ impl Growing {
             path: self.path.clone(),
             source,
         };
+        if !std::fs::metadata(&self.path).map_err(io)?.is_file() {
+            // A FIFO or device put in the file's place would block the open.
+            return Err(io(std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                "is no longer a regular file",
+            )));
+        }
         let mut file = std::fs::File::open(&self.path).map_err(io)?;
         let meta = file.metadata().map_err(io)?;
         let name = self.path.display();

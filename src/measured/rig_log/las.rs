@@ -33,7 +33,10 @@ pub(super) struct LasLayout {
 
 impl LasLayout {
     /// The layout of a LAS text and its rows.
-    pub(super) fn read(text: &str, source_name: &str) -> Result<(LasLayout, RigLog), MeasuredError> {
+    pub(super) fn read(
+        text: &str,
+        source_name: &str,
+    ) -> Result<(LasLayout, RigLog), MeasuredError> {
         let las = parse_las_text(text, source_name)?;
         let header = las.header;
         let choose = |mnemonics: &[&str]| {
@@ -45,17 +48,16 @@ impl LasLayout {
                 line: c.line,
             })
         };
-        let mut time = choose(TIME_CURVES)
-            .ok_or_else(|| -> MeasuredError {
-                TableError::MissingColumn {
-                    source_name: source_name.to_string(),
-                    line: header.curve_section_line as usize,
-                    what: "time curve `TIME` (or `ETIM`, `ETIME`, `TIM`) in the ~CURVE section"
-                        .to_string(),
-                    found: header.names(),
-                }
-                .into()
-            })?;
+        let mut time = choose(TIME_CURVES).ok_or_else(|| -> MeasuredError {
+            TableError::MissingColumn {
+                source_name: source_name.to_string(),
+                line: header.curve_section_line as usize,
+                what: "time curve `TIME` (or `ETIM`, `ETIME`, `TIM`) in the ~CURVE section"
+                    .to_string(),
+                found: header.names(),
+            }
+            .into()
+        })?;
         time.factor = match time.unit.as_str() {
             "" => Some(1.0),
             unit => QuantityKind::Time.factor(unit),
@@ -72,14 +74,17 @@ impl LasLayout {
                         "" => curve.default_unit().unwrap_or(""),
                         unit => unit,
                     };
-                    Some(kind.factor(unit).ok_or_else(|| MeasuredError::UnknownUnit {
-                        source_name: source_name.to_string(),
-                        line: chosen.line,
-                        mnemonic: chosen.mnemonic.clone(),
-                        unit: chosen.unit.clone(),
-                        quantity: kind.name(),
-                        expected: kind.accepted(),
-                    })?)
+                    Some(
+                        kind.factor(unit)
+                            .ok_or_else(|| MeasuredError::UnknownUnit {
+                                source_name: source_name.to_string(),
+                                line: chosen.line,
+                                mnemonic: chosen.mnemonic.clone(),
+                                unit: chosen.unit.clone(),
+                                quantity: kind.name(),
+                                expected: kind.accepted(),
+                            })?,
+                    )
                 }
             };
             curves.push((curve, chosen));
@@ -173,11 +178,9 @@ impl LasLayout {
     fn time_of(&self, (line, text): (u64, &str)) -> Result<f64, MeasuredError> {
         let c = &self.time;
         match text.parse::<f64>() {
-            Ok(v) if v.is_finite() && self.header.is_null(v) => Err(self.invalid(
-                (line, text),
-                c,
-                "a time (the index curve may not be NULL)",
-            )),
+            Ok(v) if v.is_finite() && self.header.is_null(v) => {
+                Err(self.invalid((line, text), c, "a time (the index curve may not be NULL)"))
+            }
             Ok(v) if v.is_finite() => match c.factor {
                 Some(factor) => Ok(v * factor),
                 None => Err(MeasuredError::UnknownUnit {
@@ -189,9 +192,8 @@ impl LasLayout {
                     expected: QuantityKind::Time.accepted(),
                 }),
             },
-            _ => crate::witsml::parse_iso8601_s(text).ok_or_else(|| {
-                self.invalid((line, text), c, "an ISO 8601 date-time or a number")
-            }),
+            _ => crate::witsml::parse_iso8601_s(text)
+                .ok_or_else(|| self.invalid((line, text), c, "an ISO 8601 date-time or a number")),
         }
     }
 
