@@ -335,7 +335,14 @@ fn fast_kernels_match_the_clear_reference_to_round_off() {
     let scenario = well_xx1();
     let model = model_of(&scenario);
     for scheme in FrictionScheme::ALL {
-        let mut spec = short(RunSpec::full(&scenario), 3.0, 1.0).with_hot(25e3, 15.0);
+        // D-R sliding is unstable (MODEL.md 6: N·|dμ/dv|/m ≈ 40 s⁻¹) wherever a scheme uses it,
+        // so a round-off difference of the two steppers grows ×100–300 per simulated second
+        // (`dr`: va 5e-13 relative at 1 s, 7e-11 at 2 s, 2e-8 at 3 s, 8e-6 at 4 s; `dr+dahl`
+        // 2e-9 at 3 s): the steppers are compared over 1.5 s (22 HOT periods, the zone formed),
+        // where round-off is still round-off.
+        let (duration_s, averaging_s) = (1.5, 0.5);
+        let mut spec =
+            short(RunSpec::full(&scenario), duration_s, averaging_s).with_hot(25e3, 15.0);
         spec.friction.scheme = scheme;
         let fast = run(&model, &spec, Stepper::Fast).unwrap();
         let reference = run(&model, &spec, Stepper::Reference).unwrap();
