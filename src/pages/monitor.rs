@@ -6,7 +6,7 @@
 
 use super::Page;
 use crate::monitor::json::monitor_json;
-use crate::monitor::{ModelAt, Monitor, Operation, RigState, TREND_OPERATIONS};
+use crate::monitor::{ModelAt, Monitor, Operation, RigState, SlideDrag, TREND_OPERATIONS};
 use crate::report::{html_escape, job_page, provenance, LineChart, OutputSet, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::units::format_force;
@@ -268,6 +268,7 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
     page.svg("Friction-factor trend", &svg(trend_chart(m)));
     page.svg("Rig states against time", &state_band_svg(m));
     page.heading(2, "Latest readings");
+    page.note("A slide gives no friction factor (the bit's WOB is not known at surface); with the surface WOB it gives its drag against the model, with and without the HOT.");
     let rows: Vec<Vec<String>> = m
         .readings
         .iter()
@@ -285,7 +286,10 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
                 r.raw.samples.to_string(),
                 if r.raw.pumps_on { "on" } else { "off" }.into(),
                 opt_text(r.friction_factor, |f| format!("{f:.3}")),
-                r.reason.clone().unwrap_or_default(),
+                match &r.slide_drag {
+                    Some(d) => slide_drag_text(d),
+                    None => r.reason.clone().unwrap_or_default(),
+                },
             ]
         })
         .collect();
@@ -298,11 +302,34 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
             "samples",
             "pumps",
             "friction factor",
-            "reason",
+            "reason, or the slide drag",
         ],
         &rows,
     );
     page.blocks_html()
+}
+
+/// A slide reading's drag against the model (MODEL.md Section 16), for the readings table.
+fn slide_drag_text(d: &SlideDrag) -> String {
+    let model = match (d.model_with_hot_n, d.drag_reduction) {
+        (Some(with), Some(dr)) => format!(
+            "model {} without the HOT, {} with it (DR {:.0} %)",
+            format_force(d.model_without_hot_n),
+            format_force(with),
+            100.0 * dr
+        ),
+        _ => format!(
+            "model {}; {}",
+            format_force(d.model_without_hot_n),
+            d.note.as_deref().unwrap_or("no model with the HOT")
+        ),
+    };
+    format!(
+        "slide drag {} at the surface WOB; {model}; sliding factor {:.2} ({})",
+        format_force(d.measured_n),
+        d.sliding_factor,
+        d.sliding_factor_basis.replace('_', "-")
+    )
 }
 
 /// The page of the monitor so far; with `live_script`, it listens to `/events` and swaps its
