@@ -1,5 +1,5 @@
 //! The defaults and accepted ranges of the scenario's numeric keys, each defined once: the
-//! file check (`scenario/checks.rs`) reads them, `hotadvisor init` writes them into its starter
+//! file check (`scenario/checks/`) reads them, `hotadvisor init` writes them into its starter
 //! file (through [`expand_defaults`]), and the flags that override a key use the same
 //! [`ValueLimit`] for their check and `--help`. Limits shared with flags and sweep files that are
 //! not scenario keys live in [`crate::limits`].

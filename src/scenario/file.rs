@@ -1,6 +1,6 @@
 //! The scenario file as written (TOML, serde): every table rejects unknown keys, and every
 //! physical value is a [`Quantity`] (a bare number in the file's unit system, or a string with
-//! a unit). `scenario/checks.rs` turns this into a validated, SI [`super::Scenario`].
+//! a unit). `scenario/checks/` turns this into a validated, SI [`super::Scenario`].
 
 use serde::Deserialize;
 

@@ -1,0 +1,252 @@
+//! The validation context of a scenario file: its path, text (for line numbers) and unit
+//! system, and the checks of one value (SI conversion, sign, range), each error naming the
+//! file, line and key.
+
+use super::*;
+
+/// Validation context: the file, its text (for line numbers) and its unit system.
+pub(in crate::scenario) struct Ctx<'a> {
+    pub(super) file: &'a Path,
+    pub(super) text: &'a str,
+    pub(super) units: UnitSystem,
+}
+
+impl Ctx<'_> {
+    pub(in crate::scenario) fn err(&self, key: &str, message: impl Into<String>) -> ScenarioError {
+        ScenarioError::Invalid {
+            location: Location {
+                file: self.file.to_path_buf(),
+                line: line_of(self.text, key),
+                column: None,
+            },
+            key: key.to_string(),
+            message: message.into(),
+        }
+    }
+
+    /// A quantity in SI, finite.
+    pub(in crate::scenario) fn qty(&self, key: &str, q: &Quantity, dim: Dimension) -> Result<f64> {
+        let value = match q {
+            Quantity::Number(x) => units::number_to_si(*x, dim, self.units),
+            Quantity::Text(t) => units::parse_quantity(t, dim, self.units)
+                .map_err(|e| self.err(key, e.to_string()))?,
+        };
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(self.err(key, format!("expected a finite value, found {value}")))
+        }
+    }
+
+    pub(in crate::scenario) fn positive(
+        &self,
+        key: &str,
+        q: &Quantity,
+        dim: Dimension,
+        what: &str,
+    ) -> Result<f64> {
+        let v = self.qty(key, q, dim)?;
+        if v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.err(
+                key,
+                format!("{what} must be greater than zero, found {}", shown(q)),
+            ))
+        }
+    }
+
+    pub(in crate::scenario) fn non_negative(
+        &self,
+        key: &str,
+        q: &Quantity,
+        dim: Dimension,
+        what: &str,
+    ) -> Result<f64> {
+        let v = self.qty(key, q, dim)?;
+        if v >= 0.0 {
+            Ok(v)
+        } else {
+            Err(self.err(
+                key,
+                format!("{what} must not be negative, found {}", shown(q)),
+            ))
+        }
+    }
+
+    /// `v` (SI, already checked finite) within `range`, else an error quoting `q` and the range in `unit`.
+    pub(in crate::scenario) fn within(
+        &self,
+        key: &str,
+        v: f64,
+        q: &Quantity,
+        range: (f64, f64),
+        unit: &str,
+        what: &str,
+    ) -> Result<f64> {
+        if v >= range.0 && v <= range.1 {
+            Ok(v)
+        } else {
+            Err(self.err(
+                key,
+                format!(
+                    "{what} must be within {} to {} {unit}, found {}",
+                    number(range.0),
+                    number(range.1),
+                    shown(q)
+                ),
+            ))
+        }
+    }
+
+    pub(super) fn opt_positive(
+        &self,
+        key: &str,
+        q: &Option<Quantity>,
+        dim: Dimension,
+        what: &str,
+        default: f64,
+    ) -> Result<f64> {
+        q.as_ref()
+            .map_or(Ok(default), |q| self.positive(key, q, dim, what))
+    }
+
+    /// A bare number checked against `limit`, its default where the key is left out.
+    pub(in crate::scenario) fn limited(
+        &self,
+        key: &str,
+        value: Option<f64>,
+        limit: &ValueLimit,
+    ) -> Result<f64> {
+        let v = value.or(limit.default).unwrap_or(f64::NAN);
+        limit.check(v).map_err(|m| self.err(key, m))
+    }
+
+    /// A quantity (SI, with its unit) checked against `limit`, its default where the key is
+    /// left out; the error quotes the value as written.
+    pub(in crate::scenario) fn quantity_limited(
+        &self,
+        key: &str,
+        q: &Option<Quantity>,
+        dim: Dimension,
+        limit: &ValueLimit,
+    ) -> Result<f64> {
+        let v = self.optional_limited(key, q, dim, limit)?;
+        Ok(v.or(limit.default).unwrap_or(f64::NAN))
+    }
+
+    /// A quantity (SI) checked against `limit` where the key is given; `None` where it is not.
+    pub(in crate::scenario) fn optional_limited(
+        &self,
+        key: &str,
+        q: &Option<Quantity>,
+        dim: Dimension,
+        limit: &ValueLimit,
+    ) -> Result<Option<f64>> {
+        q.as_ref()
+            .map(|q| {
+                let v = self.qty(key, q, dim)?;
+                limit
+                    .check_shown(v, &shown(q))
+                    .map_err(|m| self.err(key, m))
+            })
+            .transpose()
+    }
+
+    /// One of a key's words (`"rock"`, `"force"`; case and surrounding blanks ignored), its
+    /// default where the key is left out, else an error listing the words.
+    pub(in crate::scenario) fn choice<T: Copy>(
+        &self,
+        key: &str,
+        text: Option<&str>,
+        words: &[(&str, T)],
+        default: T,
+    ) -> Result<T> {
+        let Some(text) = text else { return Ok(default) };
+        words
+            .iter()
+            .find(|(w, _)| text.trim().eq_ignore_ascii_case(w))
+            .map(|&(_, v)| v)
+            .ok_or_else(|| {
+                let listed: Vec<String> = words.iter().map(|(w, _)| format!("\"{w}\"")).collect();
+                self.err(
+                    key,
+                    format!("expected {}, found `{text}`", listed.join(" or ")),
+                )
+            })
+    }
+
+    /// A list of a key's words ([`Ctx::choice`] each), `default` where the key is left out.
+    pub(super) fn choices<T: Copy>(
+        &self,
+        key: &str,
+        list: &Option<Vec<String>>,
+        words: &[(&str, T)],
+        default: &[T],
+    ) -> Result<Vec<T>> {
+        match list {
+            None => Ok(default.to_vec()),
+            Some(list) => list
+                .iter()
+                .map(|s| self.choice(key, Some(s), words, words[0].1))
+                .collect(),
+        }
+    }
+
+    /// A bare number within `range`, `default` where the key is left out.
+    pub(in crate::scenario) fn number_in(
+        &self,
+        key: &str,
+        value: Option<f64>,
+        default: f64,
+        range: (f64, f64),
+        what: &str,
+    ) -> Result<f64> {
+        let v = value.unwrap_or(default);
+        if v.is_finite() && v >= range.0 && v <= range.1 {
+            Ok(v)
+        } else {
+            Err(self.err(
+                key,
+                format!(
+                    "{what} must be within {} to {}, found {v}",
+                    range.0, range.1
+                ),
+            ))
+        }
+    }
+
+    pub(super) fn range(
+        &self,
+        key: &str,
+        q: &Option<Vec<Quantity>>,
+        dim: Dimension,
+        default: (f64, f64),
+    ) -> Result<(f64, f64)> {
+        let Some(values) = q else { return Ok(default) };
+        let [lo, hi] = values.as_slice() else {
+            return Err(self.err(
+                key,
+                format!(
+                    "expected a two-element range [min, max], found {} values",
+                    values.len()
+                ),
+            ));
+        };
+        let (lo, hi) = (
+            self.non_negative(key, lo, dim, "range bound")?,
+            self.non_negative(key, hi, dim, "range bound")?,
+        );
+        if lo > hi {
+            return Err(self.err(key, format!("range minimum {lo} is above its maximum {hi}")));
+        }
+        Ok((lo, hi))
+    }
+}
+
+pub(super) fn shown(q: &Quantity) -> String {
+    match q {
+        Quantity::Number(x) => number(*x),
+        Quantity::Text(t) => format!("`{t}`"),
+    }
+}

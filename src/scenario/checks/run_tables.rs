@@ -1,0 +1,260 @@
+//! The run settings of a scenario file checked: `[dynamics]` (friction scheme, bit, time
+//! step, run lengths) and `[optimize]` (the search box, constraints, budget).
+
+use super::*;
+
+pub(super) fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
+    let time_step = match &t.dt {
+        None => TimeStep::Auto,
+        Some(Quantity::Text(s)) if s.trim().eq_ignore_ascii_case("auto") => TimeStep::Auto,
+        Some(q) => {
+            let v = ctx.positive("dynamics.dt", q, Dimension::Time, "the time step")?;
+            TimeStep::Fixed(
+                TIME_STEP_S
+                    .check_shown(v, &shown(q))
+                    .map_err(|m| ctx.err("dynamics.dt", format!("{m} (or \"auto\")")))?,
+            )
+        }
+    };
+    let duration_s = ctx.quantity_limited(
+        "dynamics.duration",
+        &t.duration,
+        Dimension::Time,
+        &DURATION_S,
+    )?;
+    let averaging_s = ctx.opt_positive(
+        "dynamics.averaging",
+        &t.averaging,
+        Dimension::Time,
+        "the averaging window",
+        20.0_f64.min(duration_s / 2.0),
+    )?;
+    let averaging_s = match &t.settle {
+        Some(q) => {
+            let settle =
+                ctx.non_negative("dynamics.settle", q, Dimension::Time, "the settle time")?;
+            if settle >= duration_s {
+                return Err(ctx.err(
+                    "dynamics.settle",
+                    format!(
+                        "settle time {settle} s must be shorter than the duration {duration_s} s"
+                    ),
+                ));
+            }
+            duration_s - settle
+        }
+        None => averaging_s,
+    };
+    if averaging_s > duration_s {
+        return Err(ctx.err(
+            "dynamics.averaging",
+            format!("averaging window {averaging_s} s is longer than the duration {duration_s} s"),
+        ));
+    }
+    let reduced = t.reduced.clone().unwrap_or_default();
+    Ok(DynamicsSettings {
+        element_length_m: ctx.quantity_limited(
+            "dynamics.element_length",
+            &t.element_length,
+            Dimension::Length,
+            &ELEMENT_LENGTH_M,
+        )?,
+        time_step,
+        courant: ctx.limited("dynamics.courant", t.courant, &COURANT)?,
+        duration_s,
+        averaging_s,
+        damping_alpha_per_s: ctx.limited(
+            "dynamics.damping_alpha",
+            t.damping_alpha,
+            &DAMPING_ALPHA_PER_S,
+        )?,
+        bit: ctx.choice(
+            "dynamics.bit",
+            t.bit.as_deref(),
+            &[("rock", BitMode::Rock), ("force", BitMode::Force)],
+            BitMode::Rock,
+        )?,
+        bit_stiffness_n_per_m: ctx.quantity_limited(
+            "dynamics.bit_stiffness",
+            &t.bit_stiffness,
+            Dimension::Stiffness,
+            &BIT_STIFFNESS_N_PER_M,
+        )?,
+        bit_damping_n_s_per_m: ctx.limited(
+            "dynamics.bit_damping",
+            t.bit_damping,
+            &BIT_DAMPING_N_S_PER_M,
+        )?,
+        reduced_settle_s: ctx.optional_limited(
+            "dynamics.reduced.settle",
+            &reduced.settle,
+            Dimension::Time,
+            &SETTLE_S,
+        )?,
+        reduced_averaging_s: ctx.optional_limited(
+            "dynamics.reduced.averaging",
+            &reduced.averaging,
+            Dimension::Time,
+            &AVERAGING_S,
+        )?,
+    })
+}
+
+pub(super) fn optimize_of(
+    ctx: &Ctx,
+    t: &file::OptimizeTable,
+    max_placement_m: f64,
+) -> Result<OptimizeSettings> {
+    let amplitude_n = ctx.range(
+        "optimize.amplitude",
+        &t.amplitude,
+        Dimension::Force,
+        AMPLITUDE_RANGE_N,
+    )?;
+    let frequency_hz = ctx.range(
+        "optimize.frequency",
+        &t.frequency,
+        Dimension::Frequency,
+        FREQUENCY_RANGE_HZ,
+    )?;
+    if frequency_hz.0 <= 0.0 {
+        return Err(ctx.err(
+            "optimize.frequency",
+            "the frequency range must start above 0 Hz",
+        ));
+    }
+    let placement_m = ctx.range(
+        "optimize.placement",
+        &t.placement,
+        Dimension::Length,
+        (
+            PLACEMENT_RANGE_M.0,
+            PLACEMENT_RANGE_M.1.min(max_placement_m),
+        ),
+    )?;
+    if placement_m.1 > max_placement_m {
+        return Err(ctx.err("optimize.placement", format!("the placement range reaches {:.1} m from the bit, beyond the string ({max_placement_m:.1} m without the tool)", placement_m.1)));
+    }
+    let u = t.uncertainty.clone().unwrap_or_default();
+    let presliding_distance_m = u
+        .delta0_mm
+        .clone()
+        .unwrap_or_else(|| UNCERTAINTY_DELTA0_MM.to_vec());
+    if presliding_distance_m.is_empty()
+        || presliding_distance_m
+            .iter()
+            .any(|d| !(d.is_finite() && *d > 0.0))
+    {
+        return Err(ctx.err(
+            "optimize.uncertainty.delta0_mm",
+            "expected a non-empty list of positive δ0 values in mm",
+        ));
+    }
+    let excitation = ctx.choices(
+        "optimize.uncertainty.excitation",
+        &u.excitation,
+        &EXCITATIONS,
+        &[ExcitationMode::External, ExcitationMode::Pair],
+    )?;
+    let empirical_reading = ctx.choices(
+        "optimize.uncertainty.empirical_reading",
+        &u.empirical_reading,
+        &READINGS,
+        &[EmpiricalReading::AsPrinted, EmpiricalReading::Scaled],
+    )?;
+    let mut tool_curve = Vec::new();
+    for (i, p) in t.tool_curve.iter().flatten().enumerate() {
+        let key = |k: &str| format!("optimize.tool_curve[{i}].{k}");
+        tool_curve.push(ToolCurvePoint {
+            flow_rate_m3_per_s: ctx.positive(
+                &key("flow_rate"),
+                &p.flow_rate,
+                Dimension::FlowRate,
+                "the flow rate",
+            )?,
+            frequency_hz: ctx.positive(
+                &key("frequency"),
+                &p.frequency,
+                Dimension::Frequency,
+                "the frequency",
+            )?,
+            amplitude_n: ctx.positive(
+                &key("amplitude"),
+                &p.amplitude,
+                Dimension::Force,
+                "the amplitude",
+            )?,
+        });
+    }
+    if tool_curve.len() == 1 {
+        return Err(ctx.err(
+            "optimize.tool_curve",
+            "a tool curve needs at least two points",
+        ));
+    }
+    if tool_curve
+        .windows(2)
+        .any(|w| w[1].flow_rate_m3_per_s <= w[0].flow_rate_m3_per_s)
+    {
+        return Err(ctx.err(
+            "optimize.tool_curve",
+            "tool-curve flow rates must be strictly increasing",
+        ));
+    }
+    let phase_objective = match t.phase.as_deref() {
+        None => PhaseObjective::Mean,
+        Some(word) => PhaseObjective::parse(word).ok_or_else(|| {
+            ctx.err(
+                "optimize.phase",
+                format!("expected \"mean\" or \"worst\" (the objective over the tools' relative phase, MODEL.md Section 15), found \"{word}\""),
+            )
+        })?,
+    };
+    Ok(OptimizeSettings {
+        phase_objective,
+        amplitude_n,
+        frequency_hz,
+        placement_m,
+        snap: ctx.choice(
+            "optimize.snap",
+            t.snap.as_deref(),
+            &[
+                ("element", PlacementSnap::Element),
+                ("joint", PlacementSnap::Joint),
+            ],
+            PlacementSnap::Element,
+        )?,
+        wob_fluctuation_limit: ctx.limited(
+            "optimize.wob_fluctuation_limit",
+            t.wob_fluctuation_limit,
+            &WOB_FLUCTUATION_LIMIT,
+        )?,
+        resonance_margin: ctx.limited(
+            "optimize.resonance_margin",
+            t.resonance_margin,
+            &RESONANCE_MARGIN,
+        )?,
+        resonance_coupling: t
+            .resonance_coupling
+            .map(|c| ctx.limited("optimize.resonance_coupling", Some(c), &RESONANCE_COUPLING))
+            .transpose()?,
+        seed: t.seed.unwrap_or(SEED),
+        budget: t
+            .budget
+            .map(|b| OPTIMIZER_BUDGET.check(b))
+            .transpose()
+            .map_err(|m| ctx.err("optimize.budget", m))?,
+        top: RECOMMENDATIONS
+            .check(t.top.unwrap_or(DEFAULT_RECOMMENDATIONS))
+            .map_err(|m| ctx.err("optimize.top", m))?,
+        uncertainty: Uncertainty {
+            presliding_distance_m: presliding_distance_m.iter().map(|d| d * 1e-3).collect(),
+            excitation,
+            empirical_reading,
+            recommendations: RECOMMENDATIONS
+                .check(u.recommendations.unwrap_or(DEFAULT_RECOMMENDATIONS))
+                .map_err(|m| ctx.err("optimize.uncertainty.recommendations", m))?,
+        },
+        tool_curve,
+    })
+}
