@@ -15,10 +15,6 @@ use std::path::Path;
 /// Upward imports that exist today: (importing module as the layer table names it, imported
 /// module). Each is a known defect of the layering, to be removed.
 const KNOWN_UPWARD: &[(&str, &str)] = &[
-    // Drilling-aware page scaffolding (the job page, provenance, the BHA strip) still lives in
-    // report/, the widgets.
-    ("report", "scenario"),
-    ("report", "string"),
     // The lab-table reader names which reading of the vibration table it was asked for with
     // the friction law's type.
     ("calibrate/lab_data", "friction"),

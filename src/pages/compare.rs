@@ -1,13 +1,13 @@
 //! The comparison report: `compare.html` (self-contained: table and bar charts inline) and
 //! `compare.json`, plus the table rows the terminal shows.
 
+use super::bha_strip_svg;
 use super::optimize::buckling_cell;
 use super::Page;
 use crate::compare::diff::differences;
 use crate::compare::{CompareMode, Comparison, ComparisonRow};
-use crate::report::{
-    bha_strip_svg, provenance, BarChart, HtmlReport, Marker, OutputSet, ReportError,
-};
+use crate::pages::provenance;
+use crate::report::{BarChart, HtmlReport, Marker, OutputSet, ReportError};
 use crate::scenario::Scenario;
 use crate::string::{place_hots, Section, SectionKind};
 use serde_json::{json, Value};

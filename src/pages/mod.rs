@@ -18,18 +18,27 @@
 //!   budget, constraints and the operating window).
 //! - [`modes`]: `modes.svg` and `modes.json` (axial modes and their coupling).
 //! - [`trend`]: the DR trend chart across sweeps and the history table.
+//! - the scaffolding every page shares: `job_page` (the HTML shell with the scenario's
+//!   header and provenance footer, chart pages), [`provenance`] (what produced a report),
+//!   `bha_strip` (the string drawn bit to surface with its tools).
 
+mod bha_strip;
 pub mod calibrate;
 pub mod compare;
 pub mod hydraulics;
+mod job_page;
 pub mod modes;
 pub mod monitor;
 pub mod optimize;
 pub mod plan;
+pub mod provenance;
 pub mod simulate;
 pub mod static_page;
 pub mod trend;
 pub mod validate;
+
+pub(crate) use bha_strip::bha_strip_svg;
+pub(crate) use job_page::{add_chart_page, job_page, PageChart};
 
 use crate::report::{HtmlReport, OutputSet};
 use serde_json::Value;

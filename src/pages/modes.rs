@@ -3,7 +3,8 @@
 
 use super::Page;
 use crate::modal::Mode;
-use crate::report::{provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::pages::provenance;
+use crate::report::{LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
 

@@ -7,7 +7,8 @@
 use super::Page;
 use crate::monitor::json::monitor_json;
 use crate::monitor::{ModelAt, Monitor, Operation, RigState, SlideDrag, TREND_OPERATIONS};
-use crate::report::{html_escape, job_page, provenance, LineChart, OutputSet, Series, SeriesStyle};
+use crate::pages::{job_page, provenance};
+use crate::report::{html_escape, LineChart, OutputSet, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::units::format_force;
 use crate::witsml::format_iso8601;

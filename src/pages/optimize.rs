@@ -5,9 +5,8 @@ use super::simulate::{amplitude_chart, friction_chart, time_chart};
 use super::Page;
 use crate::buckling::PlacementBuckling;
 use crate::optimize::{DrMap, OptimizeResult, Recommendation};
-use crate::report::{
-    provenance, HeatMap, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
-};
+use crate::pages::provenance;
+use crate::report::{HeatMap, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
 
@@ -301,7 +300,7 @@ fn several_tools_section(
                 "The string with the tools at {} from the bit",
                 placements_cell(&best.candidate.setting)
             ),
-            &crate::report::bha_strip_svg(
+            &crate::pages::bha_strip_svg(
                 "The string from the bit, each HOT where the best recommendation runs it",
                 &sections,
                 1.5 * top + 50.0,
@@ -486,7 +485,7 @@ pub fn optimize_page(
     coupling_threshold: f64,
 ) -> Result<Page, ReportError> {
     let mut files = OutputSet::new();
-    let mut page = crate::report::job_page(
+    let mut page = crate::pages::job_page(
         &format!("HOT placement report: {}", scenario.name),
         scenario,
     );

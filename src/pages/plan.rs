@@ -3,8 +3,9 @@
 //! HOT, the recommendation and per-depth tables) and `plan.json`.
 
 use super::Page;
+use crate::pages::provenance;
 use crate::plan::{PlanRecommendation, SectionPlan};
-use crate::report::{provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::report::{LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::statics::OperationLoads;
 use serde_json::{json, Value};
@@ -460,7 +461,7 @@ pub fn plan_page(
     measured: &[(f64, f64)],
 ) -> Result<Page, ReportError> {
     let mut files = OutputSet::new();
-    let mut page = crate::report::job_page(&format!("Section plan: {}", scenario.name), scenario);
+    let mut page = crate::pages::job_page(&format!("Section plan: {}", scenario.name), scenario);
     let best = plan.recommendations.first();
     page.key_values(&[
         (

@@ -2,12 +2,11 @@
 //! against time, the vibration-amplitude profile with the propagation extent, the friction
 //! profile with and without the HOT, and the JSON summary.
 
+use super::provenance;
 use super::{curve, Page};
 use crate::dynamics::SimulationResult;
-use crate::report::{add_chart_page, job_page, PageChart};
-use crate::report::{
-    csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
-};
+use crate::pages::{add_chart_page, job_page, PageChart};
+use crate::report::{csv_text, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::units::{format_force, format_length};
 use serde_json::{json, Value};

@@ -1,12 +1,11 @@
 //! The files of `hotadvisor static`: per-node CSV, well path, tension, normal force and the
 //! drag (broomstick) chart, and a JSON summary with provenance.
 
+use super::provenance;
 use super::{curve, Page};
 use crate::analysis::{StaticAnalysis, StaticSummary};
-use crate::report::{add_chart_page, job_page, PageChart};
-use crate::report::{
-    csv_text, provenance, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle,
-};
+use crate::pages::{add_chart_page, job_page, PageChart};
+use crate::report::{csv_text, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::units::{format_force, format_length, format_torque};
 

@@ -9,31 +9,27 @@
 
 mod atomic;
 mod bar;
-mod bha_strip;
 mod chart;
 mod csv_out;
 mod downsample;
 mod error;
 mod heatmap;
 mod html;
-mod job_page;
 mod json_out;
 pub mod jsonl;
 mod outputs;
-pub mod provenance;
 mod svg_util;
 mod table;
 
 pub use atomic::{write_all_atomic, write_atomic, OutputSet};
 pub use bar::BarChart;
-pub use bha_strip::bha_strip_svg;
 pub use chart::{LineChart, Marker, Series, SeriesStyle};
 pub use csv_out::{csv_field, csv_text};
 pub use downsample::{downsample_min_max, MAX_DRAWN_POINTS};
 pub use error::ReportError;
 pub use heatmap::HeatMap;
 pub use html::{html_escape, HtmlReport};
-pub use job_page::{add_chart_page, job_page, PageChart};
 pub use json_out::{json_text, write_json_to};
 pub use outputs::{OutputFile, OutputPlan};
+pub(crate) use svg_util::xml_escape;
 pub use table::text_table;

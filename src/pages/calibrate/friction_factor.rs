@@ -4,7 +4,8 @@
 
 use super::super::{json_line_bytes, Page};
 use crate::calibrate::FrictionFactorFit;
-use crate::report::{provenance, LineChart, OutputSet, ReportError, Series, SeriesStyle};
+use crate::pages::provenance;
+use crate::report::{LineChart, OutputSet, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::units::{format_force, format_length};
 use serde_json::{json, Value};

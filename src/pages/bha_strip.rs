@@ -4,7 +4,7 @@
 //! whose height is proportional to its OD, coloured by kind; the HOT is highlighted and
 //! labelled with its distance from the bit. Hand-written SVG (no plotters): boxes and labels.
 
-use super::svg_util::xml_escape;
+use crate::report::xml_escape;
 use crate::string::{Section, SectionKind};
 
 const WIDTH_PX: f64 = 1000.0;

@@ -2,7 +2,8 @@
 //! and, for the chart pages of `static` and `simulate`, the charts section that ends the page
 //! and the standalone SVG files of the same charts.
 
-use super::{provenance, HtmlReport, OutputSet};
+use super::provenance;
+use crate::report::{HtmlReport, OutputSet};
 use crate::scenario::Scenario;
 
 /// One chart of a page: its SVG file name, its caption on the page, and the SVG.
