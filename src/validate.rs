@@ -317,13 +317,7 @@ fn predict(scenario: &Scenario, scheme: FrictionScheme) -> Result<Prediction, St
             warnings: Vec::new(),
         });
     }
-    let setting = HotSetting {
-        amplitude_n: s.hot.amplitude_n,
-        frequency_hz: s.hot.frequency_hz,
-        placement_m: s.hot.placement_from_bit_m,
-        further_placements_m: Default::default(),
-    };
-    let result = evaluate(&s, setting, &RunSpec::reduced(&s))
+    let result = evaluate(&s, HotSetting::of_scenario(&s), &RunSpec::reduced(&s))
         .map_err(|e| format!("{scheme} at bit depth {:.1} m: {e}", s.operation.bit_md_m))?;
     let node0_offset = state.hook_load_n(0.0) - state.top_element_tension_n();
     Ok(Prediction {

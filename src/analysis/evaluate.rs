@@ -84,6 +84,13 @@ impl HotSetting {
         }
     }
 
+    /// The scenario's own setting: its `[hot]` tool 1 (the further tools follow in
+    /// [`evaluate`], [`HotSetting::with_scenario_tools`]).
+    pub fn of_scenario(scenario: &Scenario) -> HotSetting {
+        let hot = &scenario.hot;
+        HotSetting::single(hot.amplitude_n, hot.frequency_hz, hot.placement_from_bit_m)
+    }
+
     /// The setting with the scenario's further tools where it gives none (MODEL.md Section
     /// 15): they move with tool 1, keeping the scenario's spacing. One-tool scenarios and
     /// settings that place every tool are unchanged.
@@ -266,12 +273,7 @@ mod tests {
             averaging_s: 0.2,
             ..RunSpec::reduced(&scenario)
         };
-        let setting = HotSetting {
-            amplitude_n: scenario.hot.amplitude_n,
-            frequency_hz: scenario.hot.frequency_hz,
-            placement_m: scenario.hot.placement_from_bit_m,
-            further_placements_m: Default::default(),
-        };
+        let setting = HotSetting::of_scenario(&scenario);
         (scenario, spec, setting)
     }
 

@@ -198,18 +198,16 @@ pub fn evaluate(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) 
         buoyed_weight_n,
         slide_drag: None,
     };
-    if let Some((start, end)) = scenario.operation.string_in_hole_s {
-        if raw.time_s < start || raw.time_s > end {
-            return none(
-                format!(
-                    "made with another string: outside the scenario's string_in_hole window {} to {}",
-                    crate::witsml::format_iso8601(start),
-                    crate::witsml::format_iso8601(end)
-                ),
-                None,
-                None,
-            );
-        }
+    if let Some((start, end)) = scenario.operation.outside_string_window(raw.time_s) {
+        return none(
+            format!(
+                "made with another string: outside the scenario's string_in_hole window {} to {}",
+                crate::witsml::format_iso8601(start),
+                crate::witsml::format_iso8601(end)
+            ),
+            None,
+            None,
+        );
     }
     let Some(at) = at else {
         return none(

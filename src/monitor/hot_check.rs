@@ -27,6 +27,7 @@ use super::factor::{ModelAt, Reading};
 use super::options::MonitorOptions;
 use super::readings::Operation;
 use crate::analysis::{evaluate, HotSetting};
+use crate::dynamics::{RunSpec, SimulationResult};
 use crate::scenario::Scenario;
 use std::collections::BTreeMap;
 
@@ -73,21 +74,28 @@ impl DragReductions {
     }
 }
 
-/// A reduced dynamic run of the scenario's own HOT setting with the bit at `bit_md_m`.
-fn drag_reduction_at(scenario: &Scenario, bit_md_m: f64) -> Result<f64, String> {
+/// The scenario with its bit at `bit_md_m` and the reduced dynamic run of its own HOT
+/// setting there (the run the HOT check and the plan update both make).
+pub(super) fn own_setting_run_at(
+    scenario: &Scenario,
+    bit_md_m: f64,
+) -> Result<(Scenario, SimulationResult), String> {
     let at = scenario
         .at_bit_depth(bit_md_m)
         .ok_or_else(|| format!("the string cannot put the bit at {bit_md_m:.1} m MD"))?;
-    let hot = &at.hot;
-    let setting = HotSetting::single(hot.amplitude_n, hot.frequency_hz, hot.placement_from_bit_m);
-    let run = evaluate(&at, setting, &crate::dynamics::RunSpec::reduced(&at))
+    let run = evaluate(&at, HotSetting::of_scenario(&at), &RunSpec::reduced(&at))
         .map_err(|e| format!("the HOT run at {bit_md_m:.1} m MD failed: {e}"))?;
-    Ok(run.drag_reduction)
+    Ok((at, run))
+}
+
+fn drag_reduction_at(scenario: &Scenario, bit_md_m: f64) -> Result<f64, String> {
+    own_setting_run_at(scenario, bit_md_m).map(|(_, run)| run.drag_reduction)
 }
 
 /// The slide drag of `reading` (a slide with a surface WOB) against the model at the sliding
 /// factor: `measured_slack_off` (the smoothed trend) where there is one, else the planned
-/// factor. `None` for other readings, without a WOB, or where the string cannot be built.
+/// factor. `None` for other readings, without a WOB, outside the string's time window, or
+/// where the string cannot be built.
 pub fn slide_drag(
     scenario: &Scenario,
     reading: &Reading,
@@ -96,17 +104,15 @@ pub fn slide_drag(
     options: &MonitorOptions,
 ) -> Option<SlideDrag> {
     let raw = &reading.raw;
-    if raw.operation != Operation::Slide || reading.friction_factor.is_some() {
-        return None;
-    }
-    let wob_n = raw.wob_n.filter(|w| w.is_finite())?;
-    if reading
-        .reason
-        .as_deref()
-        .is_some_and(|r| r.starts_with("made with another string"))
+    if raw.operation != Operation::Slide
+        || scenario
+            .operation
+            .outside_string_window(raw.time_s)
+            .is_some()
     {
         return None;
     }
+    let wob_n = raw.wob_n.filter(|w| w.is_finite())?;
     let at = ModelAt::new(scenario, raw.bit_md_m)?;
     let (mu, basis) = match measured_slack_off {
         Some(mu) => (mu, "slack_off"),

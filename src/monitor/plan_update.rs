@@ -12,8 +12,8 @@
 //! takes less): where the tool no longer slides the section to TD it says to re-run
 //! `hotadvisor plan` with the measured factor.
 
-use crate::analysis::{evaluate, HotSetting, RunMetrics};
-use crate::dynamics::RunSpec;
+use super::hot_check::own_setting_run_at;
+use crate::analysis::RunMetrics;
 use crate::plan::{bit_depths, slide_limit_md, sliding_hook_load_with_hot_n, DepthRequest};
 use crate::scenario::Scenario;
 use crate::statics::{solve, TripMode};
@@ -172,24 +172,17 @@ pub fn plan_update(
 /// `static_sliding_n` (MODEL.md Section 13). The runs are independent: run in parallel, kept
 /// in depth order.
 fn sliding_with_hot(at: &Scenario, depths_m: &[f64], static_sliding_n: &[f64]) -> Vec<f64> {
-    let hot = &at.hot;
-    let setting = HotSetting::single(hot.amplitude_n, hot.frequency_hz, hot.placement_from_bit_m);
     depths_m
         .par_iter()
         .zip(static_sliding_n)
-        .map(|(&d, &static_n)| {
-            let Some(here) = at.at_bit_depth(d) else {
-                return f64::NAN;
-            };
-            match evaluate(&here, setting, &RunSpec::reduced(&here)) {
-                Ok(run) => sliding_hook_load_with_hot_n(
-                    static_n,
-                    &RunMetrics::of(&run),
-                    run.wob_gain_n,
-                    here.dynamics.bit,
-                ),
-                Err(_) => f64::NAN,
-            }
+        .map(|(&d, &static_n)| match own_setting_run_at(at, d) {
+            Ok((here, run)) => sliding_hook_load_with_hot_n(
+                static_n,
+                &RunMetrics::of(&run),
+                run.wob_gain_n,
+                here.dynamics.bit,
+            ),
+            Err(_) => f64::NAN,
         })
         .collect()
 }

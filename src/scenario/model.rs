@@ -37,6 +37,15 @@ pub struct Operation {
     pub string_in_hole_s: Option<(f64, f64)>,
 }
 
+impl Operation {
+    /// The string's time window (s since the Unix epoch) when `time_s` lies outside it: a
+    /// reading then was made with another string. `None` inside it or without a window.
+    pub fn outside_string_window(&self, time_s: f64) -> Option<(f64, f64)> {
+        self.string_in_hole_s
+            .filter(|&(start, end)| time_s < start || time_s > end)
+    }
+}
+
 /// HOT excitation (MODEL.md Section 5); the tool's length and mass are its `hot` section.
 /// With several tools (MODEL.md Section 15) the fields are tool 1's, the one nearest the bit,
 /// and `further` holds the tools above it, bit first.
