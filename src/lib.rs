@@ -32,6 +32,7 @@ pub mod measured;
 pub mod modal;
 pub mod monitor;
 pub mod optimize;
+pub mod output;
 pub mod pages;
 pub mod plan;
 pub mod report;

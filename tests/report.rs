@@ -5,6 +5,7 @@
 
 use std::path::Path;
 
+use hotadvisor::output::*;
 use hotadvisor::report::*;
 
 /// Keep a copy of a rendered file when `REPORT_SVG_DIR` is set.
@@ -526,7 +527,7 @@ fn output_set_failure_keeps_complete_files_and_names_the_failed_one() {
     set.add("a.csv/b.csv", b"cannot exist\n".to_vec());
     let err = set.commit(dir.path()).unwrap_err();
     let msg = err.to_string();
-    assert!(matches!(err, ReportError::PartialCommit { .. }), "{err:?}");
+    assert!(matches!(err, OutputError::PartialCommit { .. }), "{err:?}");
     assert!(
         msg.contains("a.csv/b.csv") && msg.contains("already written"),
         "{msg}"
@@ -542,7 +543,7 @@ fn output_set_failure_keeps_complete_files_and_names_the_failed_one() {
     set.add("../escape.csv", b"x".to_vec());
     assert!(matches!(
         set.commit(&dir.path().join("new")),
-        Err(ReportError::InvalidFileName { .. })
+        Err(OutputError::InvalidFileName { .. })
     ));
     assert!(!dir.path().join("new").exists());
 }

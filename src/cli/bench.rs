@@ -147,7 +147,7 @@ pub fn run(args: BenchArgs) -> Result<()> {
     match args.json.as_deref() {
         Some("-") => common::write_json("-", &serde_json::to_value(&report)?)?,
         Some(target) => {
-            let text = hotadvisor::report::json_text(target, &serde_json::to_value(&report)?)?;
+            let text = hotadvisor::output::json_text(target, &serde_json::to_value(&report)?)?;
             common::commit(&targets, &[("--json", target.into(), text.as_bytes())])?;
         }
         None => {}

@@ -2,7 +2,7 @@
 //! progress bars that stay quiet when piped, and turning errors into exit codes.
 
 use anyhow::{Context, Result};
-use hotadvisor::report::OutputPlan;
+use hotadvisor::output::OutputPlan;
 use hotadvisor::scenario::Scenario;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -70,9 +70,18 @@ pub fn finish(outcome: Result<()>) -> ExitCode {
 /// wrong in its own terms ("write the report elsewhere"), the command line knows its flags.
 fn flag_hint(e: &anyhow::Error) -> Option<&'static str> {
     use hotadvisor::calibrate::FrictionFactorError;
+    use hotadvisor::output::OutputError;
     use hotadvisor::report::ReportError;
     e.chain().find_map(|cause| {
-        if let Some(ReportError::Io { .. }) = cause.downcast_ref::<ReportError>() {
+        // An output error travels alone or inside a page's error.
+        let output =
+            cause
+                .downcast_ref::<OutputError>()
+                .or(match cause.downcast_ref::<ReportError>() {
+                    Some(ReportError::Output(e)) => Some(e),
+                    _ => None,
+                });
+        if let Some(OutputError::Io { .. }) = output {
             Some("--out DIR")
         } else if let Some(FrictionFactorError::NotIdentifiable { .. }) =
             cause.downcast_ref::<FrictionFactorError>()
@@ -166,7 +175,7 @@ impl ReportTargets {
     /// `report: <folder>/<shown>` (and the JSON when `--json -`).
     pub fn commit(
         &self,
-        files: &hotadvisor::report::OutputSet,
+        files: &hotadvisor::output::OutputSet,
         shown: &str,
         console: &Console,
         json: impl FnOnce() -> serde_json::Value,
@@ -174,7 +183,7 @@ impl ReportTargets {
         let mut writes = files.in_folder("--out DIR", &self.dir)?;
         let value = self.json.as_ref().map(|_| json());
         let text = match (&self.json, &value) {
-            (Some(target), Some(v)) => Some(hotadvisor::report::json_text(target, v)?),
+            (Some(target), Some(v)) => Some(hotadvisor::output::json_text(target, v)?),
             _ => None,
         };
         if let (Some(target), Some(text)) = (self.json.as_deref().filter(|t| *t != "-"), &text) {
@@ -219,14 +228,14 @@ pub fn file_targets(inputs: &[&Path], outputs: &[(&str, &Path)]) -> Result<Outpu
 
 /// Writes `files` all or none after checking them against `plan` (a refused path is a usage
 /// error, exit code 2).
-pub fn commit(plan: &OutputPlan, files: &[hotadvisor::report::OutputFile]) -> Result<()> {
+pub fn commit(plan: &OutputPlan, files: &[hotadvisor::output::OutputFile]) -> Result<()> {
     plan.commit(files).map_err(|e| match e {
-        hotadvisor::report::ReportError::Target { .. } => usage_error(e),
+        hotadvisor::output::OutputError::Target { .. } => usage_error(e),
         other => anyhow::Error::new(other).context("writing the outputs (nothing was written)"),
     })
 }
 
-fn usage_error(e: hotadvisor::report::ReportError) -> anyhow::Error {
+fn usage_error(e: hotadvisor::output::OutputError) -> anyhow::Error {
     Exit {
         code: 2,
         message: e.to_string(),
@@ -282,7 +291,7 @@ impl Console {
 
 /// Write a JSON value to `--json PATH` (`-` = stdout), atomically for files.
 pub fn write_json(target: &str, value: &serde_json::Value) -> Result<()> {
-    hotadvisor::report::write_json_to(target, value)
+    hotadvisor::output::write_json_to(target, value)
         .with_context(|| format!("writing --json {target}"))
 }
 
@@ -310,7 +319,7 @@ mod tests {
     #[test]
     fn report_write_failures_get_the_out_flag() {
         let io = std::io::Error::from(std::io::ErrorKind::PermissionDenied);
-        let e = anyhow::Error::from(hotadvisor::report::ReportError::io("write", "r/s.csv", io))
+        let e = anyhow::Error::from(hotadvisor::output::OutputError::io("write", "r/s.csv", io))
             .context("writing the static report");
         assert_eq!(flag_hint(&e), Some("--out DIR"));
         assert_eq!(flag_hint(&anyhow::anyhow!("other")), None);

@@ -4,7 +4,7 @@
 use super::common::Exit;
 use anyhow::{Context, Result};
 use clap::Args;
-use hotadvisor::report::write_atomic;
+use hotadvisor::output::write_atomic;
 use std::path::PathBuf;
 
 /// Write a commented starter scenario (a small horizontal well) to edit.

@@ -13,7 +13,7 @@ use anyhow::Result;
 use hotadvisor::measured::rig_log::{read_rig_log, RigLog, RigLogFollower};
 use hotadvisor::monitor::json::{alarm_json, reading_json};
 use hotadvisor::monitor::{Monitor, MonitorOptions};
-use hotadvisor::report::jsonl::JsonlFile;
+use hotadvisor::output::jsonl::JsonlFile;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};

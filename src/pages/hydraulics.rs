@@ -5,8 +5,9 @@
 use super::{json_bytes, Page};
 use crate::analysis::hydraulics::HydraulicsAnalysis;
 use crate::hydraulics::{Component, ComponentKind, Constraint, ToolModel};
+use crate::output::OutputSet;
 use crate::pages::{job_page, provenance};
-use crate::report::{LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::report::{LineChart, Marker, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::units::{format_flow_rate, format_pressure};
 use serde_json::{json, Value};

@@ -3,7 +3,8 @@
 //! and the standalone SVG files of the same charts.
 
 use super::provenance;
-use crate::report::{HtmlReport, OutputSet};
+use crate::output::OutputSet;
+use crate::report::HtmlReport;
 use crate::scenario::Scenario;
 
 /// One chart of a page: its SVG file name, its caption on the page, and the SVG.

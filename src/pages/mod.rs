@@ -40,7 +40,8 @@ pub mod validate;
 pub(crate) use bha_strip::bha_strip_svg;
 pub(crate) use job_page::{add_chart_page, job_page, PageChart};
 
-use crate::report::{HtmlReport, OutputSet};
+use crate::output::OutputSet;
+use crate::report::HtmlReport;
 use serde_json::Value;
 
 /// What a command writes: the files of its report folder and the JSON value it prints with

@@ -3,8 +3,9 @@
 
 use super::Page;
 use crate::modal::Mode;
+use crate::output::OutputSet;
 use crate::pages::provenance;
-use crate::report::{LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::report::{LineChart, Marker, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
 

@@ -7,11 +7,12 @@
 use super::Page;
 use crate::monitor::json::monitor_json;
 use crate::monitor::{ModelAt, Monitor, Operation, RigState, SlideDrag, TREND_OPERATIONS};
+use crate::output::OutputSet;
 use crate::pages::{job_page, provenance};
-use crate::report::{html_escape, LineChart, OutputSet, Series, SeriesStyle};
+use crate::report::{html_escape, LineChart, Series, SeriesStyle};
 use crate::scenario::Scenario;
+use crate::time::format_iso8601;
 use crate::units::format_force;
-use crate::witsml::format_iso8601;
 
 /// Colours of the state band, one per [`RigState::ALL`].
 const STATE_COLOURS: [&str; 11] = [

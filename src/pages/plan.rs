@@ -3,9 +3,10 @@
 //! HOT, the recommendation and per-depth tables) and `plan.json`.
 
 use super::Page;
+use crate::output::OutputSet;
 use crate::pages::provenance;
 use crate::plan::{PlanRecommendation, SectionPlan};
-use crate::report::{LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::report::{LineChart, Marker, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::statics::OperationLoads;
 use serde_json::{json, Value};

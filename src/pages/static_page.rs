@@ -4,8 +4,9 @@
 use super::provenance;
 use super::{curve, Page};
 use crate::analysis::{StaticAnalysis, StaticSummary};
+use crate::output::{csv_text, OutputSet};
 use crate::pages::{add_chart_page, job_page, PageChart};
-use crate::report::{csv_text, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::report::{LineChart, Marker, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::units::{format_force, format_length, format_torque};
 

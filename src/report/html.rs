@@ -4,7 +4,7 @@
 //! checked with an XML parser.
 
 use super::svg_util::xml_escape;
-use super::table::is_numeric;
+use super::text_table::is_numeric;
 
 /// Escape `&`, `<`, `>`, `"` and `'` for HTML text or attribute values (characters that XML
 /// forbids, such as most control characters, become spaces).

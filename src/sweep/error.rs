@@ -68,9 +68,9 @@ pub enum SweepError {
     /// Inputs that cannot go together (merging different sweeps, missing points).
     #[error("{0}")]
     Inconsistent(String),
-    /// Writing a report file or chart failed.
+    /// Writing an output file failed.
     #[error(transparent)]
-    Report(#[from] crate::report::ReportError),
+    Output(#[from] crate::output::OutputError),
 }
 
 impl SweepError {

@@ -4,7 +4,7 @@
 use super::SweepPoint;
 use crate::analysis::RunMetrics;
 use crate::dynamics::SimulationResult;
-use crate::report::csv_field;
+use crate::output::csv_field;
 use serde::{Deserialize, Serialize};
 
 /// One line of a sweep file after the header.

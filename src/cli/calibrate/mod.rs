@@ -73,7 +73,7 @@ fn lab_targets(output: &LabOutput, data: &Path) -> Result<common::ReportTargets>
 /// Write the report files and `--json` together, and print where they went.
 fn finish_outputs(
     targets: &common::ReportTargets,
-    files: &hotadvisor::report::OutputSet,
+    files: &hotadvisor::output::OutputSet,
     console: &common::Console,
     value: &serde_json::Value,
 ) -> Result<()> {

@@ -4,8 +4,9 @@
 
 use super::super::{json_line_bytes, Page};
 use crate::calibrate::FrictionFactorFit;
+use crate::output::OutputSet;
 use crate::pages::provenance;
-use crate::report::{LineChart, OutputSet, ReportError, Series, SeriesStyle};
+use crate::report::{LineChart, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::units::{format_force, format_length};
 use serde_json::{json, Value};

@@ -5,7 +5,8 @@
 use super::super::{json_line_bytes, Page};
 use crate::calibrate::{DahlFit, DrFit, EmpiricalFit};
 use crate::friction::{DieterichRuina, EmpiricalReading};
-use crate::report::{LineChart, OutputSet, ReportError, Series, SeriesStyle};
+use crate::output::OutputSet;
+use crate::report::{LineChart, ReportError, Series, SeriesStyle};
 use serde_json::{json, Value};
 use std::path::Path;
 

@@ -7,12 +7,13 @@ use super::super::{json_line_bytes, Page};
 use crate::calibrate::hook_load_fit::HookLoadFit;
 use crate::calibrate::trip_calibration::{BinFit, SegmentFit, TripCalibration};
 use crate::measured::trips::{TripDirection, TripSegment};
+use crate::measured::witsml::TripLog;
+use crate::output::OutputSet;
 use crate::pages::{job_page, provenance};
-use crate::report::{LineChart, OutputSet, ReportError, Series, SeriesStyle};
+use crate::report::{LineChart, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::time::format_iso8601;
 use crate::units::format_force;
-use crate::witsml::measured::TripLog;
 use serde_json::{json, Value};
 
 /// Columns of [`segment_list_rows`].

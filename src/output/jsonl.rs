@@ -3,7 +3,7 @@
 //! a process killed at any moment leaves whole lines and at most one torn last line. Opening
 //! a file finds its complete lines and cuts a torn last line off (it is written again).
 
-use super::ReportError;
+use super::OutputError;
 use std::fs::{File, OpenOptions};
 use std::io::{Read, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
@@ -27,8 +27,8 @@ pub struct Existing {
 impl JsonlFile {
     /// Opens (or creates) `path` for appending; returns its complete lines and cuts a torn
     /// last line (one without its newline) off.
-    pub fn open(path: &Path) -> Result<(JsonlFile, Existing), ReportError> {
-        let io = |action, e| ReportError::io(action, path, e);
+    pub fn open(path: &Path) -> Result<(JsonlFile, Existing), OutputError> {
+        let io = |action, e| OutputError::io(action, path, e);
         let mut file = OpenOptions::new()
             .read(true)
             .append(true)
@@ -55,14 +55,14 @@ impl JsonlFile {
     }
 
     /// Appends one line (`line` without a newline): one write of the whole line, then flush.
-    pub fn append(&mut self, line: &str) -> Result<(), ReportError> {
+    pub fn append(&mut self, line: &str) -> Result<(), OutputError> {
         let mut bytes = Vec::with_capacity(line.len() + 1);
         bytes.extend_from_slice(line.as_bytes());
         bytes.push(b'\n');
         self.file
             .write_all(&bytes)
             .and_then(|()| self.file.flush())
-            .map_err(|e| ReportError::io("append to", &self.path, e))?;
+            .map_err(|e| OutputError::io("append to", &self.path, e))?;
         self.lines += 1;
         Ok(())
     }

@@ -6,7 +6,7 @@ use std::io::Write;
 use std::path::{Component, Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use super::ReportError;
+use super::OutputError;
 
 /// Distinguishes temp files of concurrent writes from the same process.
 static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
@@ -16,7 +16,7 @@ static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
 /// Creates missing parent directories, writes a hidden temp file in the same directory
 /// (`.NAME.PID.N.tmp`), fsyncs it, then renames it over the target, so readers see either the
 /// old file or the complete new one. On any failure the temp file is removed.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     stage(path, bytes)?.commit()
 }
 
@@ -25,7 +25,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
 /// any temp file cannot be written, no target is touched and every temp file is removed.
 /// (A rename in the same directory failing after the first succeeded is the one case that
 /// leaves some targets new; the error names the file.)
-pub fn write_all_atomic(files: &[(&Path, &[u8])]) -> Result<(), ReportError> {
+pub fn write_all_atomic(files: &[(&Path, &[u8])]) -> Result<(), OutputError> {
     let mut staged = Vec::with_capacity(files.len());
     for (path, bytes) in files {
         match stage(path, bytes) {
@@ -55,10 +55,10 @@ struct Staged {
 
 /// Write `bytes` to a temp file next to `path` (creating the directory); on failure the temp
 /// file is removed.
-fn stage(path: &Path, bytes: &[u8]) -> Result<Staged, ReportError> {
+fn stage(path: &Path, bytes: &[u8]) -> Result<Staged, OutputError> {
     let file_name = path
         .file_name()
-        .ok_or_else(|| ReportError::InvalidFileName {
+        .ok_or_else(|| OutputError::InvalidFileName {
             name: path.display().to_string(),
             reason: "the path has no file name",
         })?
@@ -66,14 +66,14 @@ fn stage(path: &Path, bytes: &[u8]) -> Result<Staged, ReportError> {
         .into_owned();
     if path.is_dir() {
         let e = std::io::Error::from(std::io::ErrorKind::IsADirectory);
-        return Err(ReportError::io("write", path, e));
+        return Err(OutputError::io("write", path, e));
     }
     let parent = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
     };
     fs::create_dir_all(&parent)
-        .map_err(|e| ReportError::io("create the directory for", path, e))?;
+        .map_err(|e| OutputError::io("create the directory for", path, e))?;
     let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
     let tmp = parent.join(format!(".{file_name}.{}.{n}.tmp", std::process::id()));
     let result = (|| {
@@ -90,7 +90,7 @@ fn stage(path: &Path, bytes: &[u8]) -> Result<Staged, ReportError> {
         Ok(()) => Ok(staged),
         Err(e) => {
             staged.discard();
-            Err(ReportError::io("write", path, e))
+            Err(OutputError::io("write", path, e))
         }
     }
 }
@@ -98,11 +98,11 @@ fn stage(path: &Path, bytes: &[u8]) -> Result<Staged, ReportError> {
 impl Staged {
     /// Rename the temp file over the target and persist the rename; on failure the temp file
     /// is removed.
-    fn commit(self) -> Result<(), ReportError> {
+    fn commit(self) -> Result<(), OutputError> {
         if let Err(e) = fs::rename(&self.tmp, &self.path) {
             let path = self.path.clone();
             self.discard();
-            return Err(ReportError::io("write", &path, e));
+            return Err(OutputError::io("write", &path, e));
         }
         // Persist the rename itself; not every file system supports syncing a directory.
         if let Ok(d) = fs::File::open(&self.parent) {
@@ -151,7 +151,7 @@ impl OutputSet {
         &'a self,
         flag: &'a str,
         dir: &Path,
-    ) -> Result<Vec<super::OutputFile<'a>>, ReportError> {
+    ) -> Result<Vec<super::OutputFile<'a>>, OutputError> {
         self.files
             .iter()
             .map(|(name, bytes)| {
@@ -167,7 +167,7 @@ impl OutputSet {
     /// write fails, files already written by this commit stay as complete files, no temp files
     /// remain, and the error names the failed file (and lists the written ones).
     /// Returns the written paths.
-    pub fn commit(&self, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
+    pub fn commit(&self, dir: &Path) -> Result<Vec<PathBuf>, OutputError> {
         for (name, _) in &self.files {
             check_name(name)?;
         }
@@ -178,7 +178,7 @@ impl OutputSet {
                 if written.is_empty() {
                     return Err(e);
                 }
-                return Err(ReportError::PartialCommit {
+                return Err(OutputError::PartialCommit {
                     written,
                     failed: Box::new(e),
                 });
@@ -190,9 +190,9 @@ impl OutputSet {
 }
 
 /// Accept only plain relative names made of normal components.
-fn check_name(name: &str) -> Result<(), ReportError> {
+fn check_name(name: &str) -> Result<(), OutputError> {
     let bad = |reason| {
-        Err(ReportError::InvalidFileName {
+        Err(OutputError::InvalidFileName {
             name: name.to_string(),
             reason,
         })
@@ -237,7 +237,7 @@ mod tests {
 
     #[test]
     fn error_message_names_path_and_hint() {
-        let e = ReportError::io(
+        let e = OutputError::io(
             "write",
             "reports/well-xx1/static.csv",
             std::io::Error::from(std::io::ErrorKind::PermissionDenied),

@@ -9,7 +9,7 @@
 //! [`super::write_all_atomic`]), which checks each file again, including the names of the
 //! files it puts in a report folder.
 
-use super::{write_all_atomic, ReportError};
+use super::{write_all_atomic, OutputError};
 use std::path::{Component, Path, PathBuf};
 
 /// One file to write: the flag that named it (e.g. `--json`, `--out DIR`), its path and
@@ -72,7 +72,7 @@ impl OutputPlan {
 
     /// Checks every recorded output (see the module documentation); the error names the flag
     /// and the path.
-    pub fn check(&self) -> Result<(), ReportError> {
+    pub fn check(&self) -> Result<(), OutputError> {
         let mut files: Vec<(&str, PathBuf)> = Vec::new();
         for (flag, path, folder) in &self.targets {
             if *folder {
@@ -86,7 +86,7 @@ impl OutputPlan {
 
     /// Checks every file of `files` as [`OutputPlan::check`] does, then writes them all or
     /// none.
-    pub fn commit(&self, files: &[OutputFile]) -> Result<(), ReportError> {
+    pub fn commit(&self, files: &[OutputFile]) -> Result<(), OutputError> {
         let mut resolved = Vec::with_capacity(files.len());
         for (flag, path, _) in files {
             resolved.push((*flag, self.check_file(flag, path)?));
@@ -98,7 +98,7 @@ impl OutputPlan {
 
     /// The canonical path `path` would have, after checking it is writable as a file and is
     /// no input.
-    fn check_file(&self, flag: &str, path: &Path) -> Result<PathBuf, ReportError> {
+    fn check_file(&self, flag: &str, path: &Path) -> Result<PathBuf, OutputError> {
         let refuse = |reason: String| target_error(flag, path, reason);
         if path.as_os_str().is_empty() {
             return Err(refuse("the path is empty".into()));
@@ -128,7 +128,7 @@ impl OutputPlan {
 
 /// A folder output: an existing path must be a folder, and no file may stand where a folder
 /// of the path would be created.
-fn check_folder(flag: &str, dir: &Path) -> Result<(), ReportError> {
+fn check_folder(flag: &str, dir: &Path) -> Result<(), OutputError> {
     if dir.exists() && !dir.is_dir() {
         return Err(target_error(
             flag,
@@ -149,7 +149,7 @@ fn check_folder(flag: &str, dir: &Path) -> Result<(), ReportError> {
 }
 
 /// No two outputs are the same file.
-fn distinct(files: &[(&str, PathBuf)]) -> Result<(), ReportError> {
+fn distinct(files: &[(&str, PathBuf)]) -> Result<(), OutputError> {
     for (k, (flag, path)) in files.iter().enumerate() {
         if let Some((other, _)) = files[..k].iter().find(|(_, p)| p == path) {
             return Err(target_error(
@@ -162,8 +162,8 @@ fn distinct(files: &[(&str, PathBuf)]) -> Result<(), ReportError> {
     Ok(())
 }
 
-fn target_error(flag: &str, path: &Path, reason: String) -> ReportError {
-    ReportError::Target {
+fn target_error(flag: &str, path: &Path, reason: String) -> OutputError {
+    OutputError::Target {
         flag: flag.to_string(),
         path: path.to_path_buf(),
         reason,
