@@ -5,7 +5,8 @@
 //! labelled with its distance from the bit. Hand-written SVG (no plotters): boxes and labels.
 
 use crate::report::xml_escape;
-use crate::string::{Section, SectionKind};
+use crate::scenario::Scenario;
+use crate::string::{place_hots, Section, SectionKind};
 
 const WIDTH_PX: f64 = 1000.0;
 const HEIGHT_PX: f64 = 215.0;
@@ -242,6 +243,12 @@ pub fn bha_strip_svg(title: &str, sections: &[Section], detail_length_m: f64) ->
         xml_escape(title),
         detail.axis(DETAIL_Y_PX + DETAIL_BOX_PX / 2.0 + 34.0)
     )
+}
+
+/// The string a case runs with: its sections with each HOT at the case's placement, bit
+/// first (as listed if the placements do not fit).
+pub fn string_as_run(scenario: &Scenario, placements_m: &[f64]) -> Vec<Section> {
+    place_hots(&scenario.sections, placements_m).unwrap_or_else(|_| scenario.sections.clone())
 }
 
 #[cfg(test)]

@@ -1,15 +1,16 @@
 //! The comparison report: `compare.html` (self-contained: table and bar charts inline) and
 //! `compare.json`, plus the table rows the terminal shows.
 
-use super::bha_strip_svg;
+use super::bha_strip::{bha_strip_svg, string_as_run};
 use super::optimize::buckling_cell;
 use super::Page;
 use crate::compare::diff::differences;
 use crate::compare::{CompareMode, Comparison, ComparisonRow};
+use crate::output::OutputSet;
 use crate::pages::provenance;
-use crate::report::{BarChart, HtmlReport, Marker, OutputSet, ReportError};
+use crate::report::{BarChart, HtmlReport, Marker, ReportError};
 use crate::scenario::Scenario;
-use crate::string::{place_hots, Section, SectionKind};
+use crate::string::SectionKind;
 use serde_json::{json, Value};
 
 /// Column headers of [`table_rows`].
@@ -193,12 +194,6 @@ pub fn difference_rows(cases: &[(String, Scenario)]) -> Vec<Vec<String>> {
                 .collect()
         })
         .collect()
-}
-
-/// The string each case runs with: its sections with each HOT at the case's placement, bit
-/// first (as listed if the placements do not fit).
-pub fn string_as_run(scenario: &Scenario, placements_m: &[f64]) -> Vec<Section> {
-    place_hots(&scenario.sections, placements_m).unwrap_or_else(|_| scenario.sections.clone())
 }
 
 /// How far from the bit the strips' magnified rows reach (one scale for all cases): half as

@@ -5,8 +5,9 @@ use super::simulate::{amplitude_chart, friction_chart, time_chart};
 use super::Page;
 use crate::buckling::PlacementBuckling;
 use crate::optimize::{DrMap, OptimizeResult, Recommendation};
+use crate::output::OutputSet;
 use crate::pages::provenance;
-use crate::report::{HeatMap, LineChart, Marker, OutputSet, ReportError, Series, SeriesStyle};
+use crate::report::{HeatMap, LineChart, Marker, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
 
@@ -293,7 +294,7 @@ fn several_tools_section(
     }
     if let Some(best) = r.recommendations.first() {
         let placements = best.candidate.setting.placements_m();
-        let sections = super::compare::string_as_run(scenario, &placements);
+        let sections = super::bha_strip::string_as_run(scenario, &placements);
         let top = placements.iter().copied().fold(0.0, f64::max);
         page.svg(
             &format!(
