@@ -241,7 +241,7 @@ fn volve_f4_readings_agree_with_the_trip_calibration() {
     );
     let witsml = hotadvisor::witsml::read_log_files(&gwdtime()).unwrap();
     let trips =
-        hotadvisor::witsml::measured::trip_log(&witsml, TripOptions::with_block_weight(0.0))
+        hotadvisor::measured::witsml::trip_log(&witsml, TripOptions::with_block_weight(0.0))
             .unwrap();
     let same_string: Vec<_> = trips
         .segmentation
@@ -962,11 +962,11 @@ fn trips_made_with_another_string_are_skipped_by_default() {
         .string_in_hole_s
         .expect("the window is in the scenario");
     assert_eq!(
-        hotadvisor::witsml::format_iso8601(window.0),
+        hotadvisor::time::format_iso8601(window.0),
         "2016-10-05T00:15:00Z"
     );
     assert_eq!(
-        hotadvisor::witsml::format_iso8601(window.1),
+        hotadvisor::time::format_iso8601(window.1),
         "2016-10-06T01:07:00Z"
     );
     let parts: Vec<String> = gwdtime().iter().map(|p| p.display().to_string()).collect();

@@ -10,11 +10,11 @@ use hotadvisor::calibrate::hook_load_fit::{Efficiency, HookLoadFitOptions};
 use hotadvisor::calibrate::trip_calibration::calibrate_trips;
 use hotadvisor::calibrate::{fit_friction_factor, predict_hook_load_n, HookLoadOperation};
 use hotadvisor::measured::trips::{TripDirection, TripOptions};
+use hotadvisor::measured::witsml::trip_log;
 use hotadvisor::measured::{parse_measured, LogFormat};
 use hotadvisor::scenario::Scenario;
-use hotadvisor::witsml::{
-    measured::trip_log, parse_iso8601_s, read_log_files, read_objects, read_well_dir, WitsmlObject,
-};
+use hotadvisor::time::parse_iso8601_s;
+use hotadvisor::witsml::{read_log_files, read_objects, read_well_dir, WitsmlObject};
 use std::path::{Path, PathBuf};
 
 /// The Volve WITSML folder of a well, in the shared data folder.

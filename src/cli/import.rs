@@ -6,9 +6,10 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use hotadvisor::scenario::Scenario;
 use hotadvisor::survey::{Station, Survey, SurveyError};
+use hotadvisor::time::parse_iso8601_s;
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 use hotadvisor::witsml::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
-use hotadvisor::witsml::{parse_iso8601_s, read_well_dir};
+use hotadvisor::witsml::read_well_dir;
 use hotadvisor::witsml::{Trajectory, WitsmlError};
 use std::path::PathBuf;
 

@@ -151,7 +151,7 @@ fn run_trips(
 ) -> Result<()> {
     use super::calibrate::trips::choose_segments;
     use hotadvisor::pages::calibrate::trips::segment_row;
-    let trips = hotadvisor::witsml::measured::trip_log(
+    let trips = hotadvisor::measured::witsml::trip_log(
         log,
         hotadvisor::measured::trips::TripOptions::with_block_weight(0.0),
     )?;

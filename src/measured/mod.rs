@@ -25,6 +25,7 @@ mod las_text;
 pub mod rig_log;
 pub mod trips;
 mod units;
+pub mod witsml;
 
 pub use self::csv::parse_csv;
 pub use error::MeasuredError;
@@ -139,7 +140,7 @@ pub fn parse_measured(
         LogFormat::Las => parse_las(text, source_name),
         LogFormat::Witsml => {
             let log = crate::witsml::parse_log(source_name, text)?;
-            Ok(crate::witsml::measured::measured_log(&log)?)
+            Ok(witsml::measured_log(&log)?)
         }
     }
 }
@@ -151,7 +152,7 @@ pub fn read_measured_files(paths: &[std::path::PathBuf]) -> Result<MeasuredLog, 
         [one] if !is_witsml(one) => read_measured(one),
         _ if paths.iter().all(|p| is_witsml(p)) => {
             let log = crate::witsml::read_log_files(paths)?;
-            Ok(crate::witsml::measured::measured_log(&log)?)
+            Ok(witsml::measured_log(&log)?)
         }
         _ => Err(MeasuredError::NoData {
             source_name: paths

@@ -182,8 +182,8 @@ pub fn other_string_reason(span: &TripSpan, window: (f64, f64)) -> Option<String
     (!inside).then(|| {
         format!(
             "made with another string: outside the scenario's string_in_hole window {} to {}",
-            crate::witsml::format_iso8601(window.0),
-            crate::witsml::format_iso8601(window.1)
+            crate::time::format_iso8601(window.0),
+            crate::time::format_iso8601(window.1)
         )
     })
 }

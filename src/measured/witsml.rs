@@ -1,19 +1,17 @@
 //! A WITSML log as measured hook-load data: the curves hotadvisor uses (hook load, bit
 //! depth, flow in, surface rotary speed, in-slips status) in SI, and for a time log its trip
-//! segmentation ([`crate::measured::trips`]).
+//! segmentation ([`super::trips`]). The adapter sits with the measured logs, over the WITSML
+//! reader ([`crate::witsml`]), which knows nothing of them.
 //!
 //! Curves, first found wins: hook load `HKLD`, `HKLA`, `HKL`; bit depth `BITDEP`, `DBTM`,
 //! else `Depth` (on the Volve store `Depth` is the bit depth in TripTime and CementData, and
 //! the hole depth in GwdTime, which has `BITDEP`); flow `FLOWIN`, `TFLO`; rotary speed
 //! `SURF_RPM`, `RPM`; slips `INSLIPS_STATUS`. A depth-indexed log's index is the bit depth.
 
-use super::error::WitsmlError;
-use super::log::{IndexKind, WitsmlLog};
-use super::uom::UomQuantity;
-use crate::measured::trips::{
-    empty_hook_reading_n, segment_trips, Segmentation, TripChannels, TripOptions,
-};
-use crate::measured::{LogFormat, MeasuredLog, MeasuredPoint};
+use super::trips::{empty_hook_reading_n, segment_trips, Segmentation, TripChannels, TripOptions};
+use super::{LogFormat, MeasuredLog, MeasuredPoint};
+use crate::witsml::uom::UomQuantity;
+use crate::witsml::{IndexKind, WitsmlError, WitsmlLog};
 
 /// Hook-load curve names, in order of preference.
 pub const HOOK_LOAD_CURVES: [&str; 3] = ["HKLD", "HKLA", "HKL"];

@@ -8,7 +8,7 @@ use super::engine::Monitor;
 use super::factor::Reading;
 use super::states::StateInterval;
 use super::trend::TREND_OPERATIONS;
-use crate::witsml::format_iso8601;
+use crate::time::format_iso8601;
 use serde_json::{json, Value};
 
 /// A finite number, or null.

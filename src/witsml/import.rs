@@ -18,11 +18,11 @@
 
 use super::error::WitsmlError;
 use super::log::IndexKind;
-use super::measured::hook_load_curve;
 use super::uom::UomQuantity;
 use super::{Tubular, TubularComponent, WellObjects};
 use crate::measured::bins::median;
 use crate::measured::trips::empty_hook_reading_n;
+use crate::measured::witsml::hook_load_curve;
 use crate::time::format_iso8601;
 
 /// Steel density assumed for a linear mass from OD and ID (kg/m³).

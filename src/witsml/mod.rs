@@ -1,7 +1,7 @@
 //! WITSML 1.4.1.1 data objects (the industry's XML exchange standard for well data): a reader
 //! for `trajectory`, `wbGeometry`, `tubular`, `bhaRun` and `log` objects returning plain SI
-//! data, the joining of multi-part logs, trip segmentation of a time log, and the importer
-//! that writes an editable scenario.
+//! data, and the joining of multi-part logs. It knows nothing of what the data is used for: the
+//! measured-log adapter is [`crate::measured::witsml`], the importer a job of its own.
 //!
 //! The object type comes from the root element (file names carry no meaning); every value is
 //! converted from its `uom` ([`uom`]); missing values (`nullValue`, −999.25, 32767) are NaN.
@@ -14,7 +14,6 @@ mod error;
 mod geometry;
 pub mod import;
 mod log;
-pub mod measured;
 mod source;
 pub mod text;
 mod trajectory;
@@ -22,8 +21,6 @@ mod tubular;
 pub mod uom;
 mod xml;
 
-/// WITSML's date-times, read and written by the one time module.
-pub use crate::time::{format_iso8601, parse_iso8601_s};
 pub use bha_window::string_window;
 pub use error::WitsmlError;
 pub use geometry::{GeometrySection, WbGeometry};

@@ -8,11 +8,12 @@ use anyhow::{bail, Result};
 use hotadvisor::calibrate::hook_load_fit::{Efficiency, HookLoadFitOptions};
 use hotadvisor::calibrate::trip_calibration::calibrate_trips;
 use hotadvisor::measured::trips::{other_string_reason, TripOptions, TripSegment};
+use hotadvisor::measured::witsml::trip_log;
 use hotadvisor::pages::calibrate::trips as trips_page;
 use hotadvisor::report::text_table;
 use hotadvisor::scenario::Scenario;
 use hotadvisor::units::format_force;
-use hotadvisor::witsml::{measured::trip_log, read_log_files};
+use hotadvisor::witsml::read_log_files;
 use std::path::PathBuf;
 
 /// The WITSML-specific choices of `calibrate friction-factor`.

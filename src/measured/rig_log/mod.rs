@@ -28,6 +28,7 @@ mod csv;
 pub mod follow;
 mod las;
 mod text;
+mod time_order;
 
 pub use follow::{FollowUpdate, RigLogFollower};
 
@@ -106,9 +107,9 @@ impl RigCurve {
     /// WITSML and LAS mnemonics, in order of preference.
     fn mnemonics(self) -> &'static [&'static str] {
         match self {
-            RigCurve::BitDepth => &crate::witsml::measured::BIT_DEPTH_CURVES,
+            RigCurve::BitDepth => &crate::measured::witsml::BIT_DEPTH_CURVES,
             RigCurve::HoleDepth => &["MDEPTH", "DMEA"],
-            RigCurve::HookLoad => &crate::witsml::measured::HOOK_LOAD_CURVES,
+            RigCurve::HookLoad => &crate::measured::witsml::HOOK_LOAD_CURVES,
             RigCurve::Rpm => &["SURF_RPM", "RPM"],
             RigCurve::Torque => &["TORQUE", "TQA"],
             RigCurve::Flow => &["FLOWIN", "TFLO"],
@@ -350,8 +351,8 @@ fn check_part_order(log: &WitsmlLog) -> Result<(), MeasuredError> {
             },
             message: format!(
                 "time {} goes back from the previous row's {} inside one part of log `{}`; expected rows in increasing time",
-                crate::witsml::format_iso8601(log.index[i + 1]),
-                crate::witsml::format_iso8601(log.index[i]),
+                crate::time::format_iso8601(log.index[i + 1]),
+                crate::time::format_iso8601(log.index[i]),
                 log.name
             ),
         }),

@@ -252,7 +252,7 @@ pub(super) fn string_window(ctx: &Ctx, window: &[String]) -> Result<(f64, f64)> 
     let key = "operation.string_in_hole";
     let times: Vec<Option<f64>> = window
         .iter()
-        .map(|t| crate::witsml::parse_iso8601_s(t))
+        .map(|t| crate::time::parse_iso8601_s(t))
         .collect();
     match times.as_slice() {
         [Some(a), Some(b)] if a < b => Ok((*a, *b)),
