@@ -6,9 +6,8 @@
 //! in [0, 1] explains the reading. The expected band is the model at the planned factor ±
 //! `band_half_width`.
 
-use super::hot_check::SlideDrag;
 use super::options::MonitorOptions;
-use super::readings::{Operation, RawReading};
+use super::readings::{Operation, RawReading, SlideDrag};
 use crate::scenario::Scenario;
 use crate::statics::{solve, surface_torque_n_m, TripMode};
 use crate::string::Mesh;
@@ -202,8 +201,8 @@ pub fn evaluate(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) 
         return none(
             format!(
                 "made with another string: outside the scenario's string_in_hole window {} to {}",
-                crate::witsml::format_iso8601(start),
-                crate::witsml::format_iso8601(end)
+                crate::time::format_iso8601(start),
+                crate::time::format_iso8601(end)
             ),
             None,
             None,

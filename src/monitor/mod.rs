@@ -26,10 +26,10 @@ mod trend;
 pub use alarms::{Alarm, AlarmKind};
 pub use engine::Monitor;
 pub use factor::{bracketed_root, ModelAt, Reading};
-pub use hot_check::{DragReductions, SlideDrag};
+pub use hot_check::DragReductions;
 pub use options::MonitorOptions;
 pub use plan_update::{plan_update, PlanUpdate};
-pub use readings::{Operation, RawReading};
+pub use readings::{Operation, RawReading, SlideDrag};
 pub use states::{sample_state, window_of, RigState, SampleState, StateInterval};
 pub use trend::{Trend, TrendPoint, TREND_OPERATIONS};
 

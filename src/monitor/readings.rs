@@ -185,3 +185,23 @@ pub fn readings_of(
     }
     out
 }
+
+/// A slide reading's drag against the model (N), worked out by [`super::hot_check`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlideDrag {
+    /// Measured drag `Dm`: the frictionless hook load at the surface WOB less the reading (N).
+    pub measured_n: f64,
+    /// The model's drag without the HOT `D0` at the sliding factor (N).
+    pub model_without_hot_n: f64,
+    /// The model's drag with the HOT `D1 = (1 − DR)·D0` (N), where the string has a tool and
+    /// its run succeeded.
+    pub model_with_hot_n: Option<f64>,
+    /// The tool's drag reduction DR at this bit depth.
+    pub drag_reduction: Option<f64>,
+    /// The sliding factor μs the model drags use.
+    pub sliding_factor: f64,
+    /// Where μs came from: `slack_off` (the measured trend) or `planned`.
+    pub sliding_factor_basis: &'static str,
+    /// Why there is no model with the HOT (no tool in the string, or its run failed).
+    pub note: Option<String>,
+}

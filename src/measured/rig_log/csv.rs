@@ -1,7 +1,7 @@
 //! A CSV rig time log through the one table reader ([`crate::table`]): the header read once
 //! ([`CsvLayout`]), then rows, from the whole text or from lines appended to a growing file.
 
-use super::text::accept_time;
+use super::time_order::accept_time;
 use super::{RigCurve, RigLog};
 use crate::measured::error::MeasuredError;
 use crate::table::{self, ColumnSpec, Located, Row, Table};
@@ -89,7 +89,7 @@ impl CsvLayout {
             let raw = row.fields.get(self.time.position).unwrap_or_default();
             let time = match raw.parse::<f64>() {
                 Ok(v) if v.is_finite() => v * self.time.factor,
-                _ => crate::witsml::parse_iso8601_s(raw).ok_or_else(|| {
+                _ => crate::time::parse_iso8601_s(raw).ok_or_else(|| {
                     table.invalid(row, &self.time, "an ISO 8601 date-time or a number")
                 })?,
             };

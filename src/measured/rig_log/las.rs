@@ -5,7 +5,7 @@
 //! through the one unit table; a `NULL` value is a missing sample of that curve only (a
 //! `NULL` time is an error: the row cannot be placed).
 
-use super::text::accept_time;
+use super::time_order::accept_time;
 use super::{RigCurve, RigLog};
 use crate::measured::error::MeasuredError;
 use crate::measured::las_text::{data_tokens, parse_las_text, LasHeader, TIME_CURVES};
@@ -192,7 +192,7 @@ impl LasLayout {
                     expected: QuantityKind::Time.accepted(),
                 }),
             },
-            _ => crate::witsml::parse_iso8601_s(text)
+            _ => crate::time::parse_iso8601_s(text)
                 .ok_or_else(|| self.invalid((line, text), c, "an ISO 8601 date-time or a number")),
         }
     }

@@ -1,5 +1,5 @@
 //! One CSV or LAS rig-log file: its layout (the header, read once) and its rows, from the
-//! whole text or from the lines appended to a growing file; the time-order rule both share.
+//! whole text or from the lines appended to a growing file.
 
 use super::csv::CsvLayout;
 use super::las::LasLayout;
@@ -62,33 +62,4 @@ impl TextLog {
             TextLog::Las(layout) => !layout.wrapped(),
         }
     }
-}
-
-/// Whether a row at `time_s` (written `raw`, on 1-based `line`) is taken into `out`: a time
-/// going back from the previous row's (the last in `out`, else `before`) is an error naming
-/// the line; a repeated time is dropped and counted.
-pub(super) fn accept_time(
-    out: &mut RigLog,
-    before: Option<f64>,
-    time_s: f64,
-    raw: &str,
-    line: usize,
-) -> Result<bool, MeasuredError> {
-    let Some(last) = out.time_s.last().copied().or(before) else {
-        return Ok(true);
-    };
-    if time_s < last {
-        return Err(MeasuredError::Row {
-            place: format!("{}, line {line}", out.files[0]),
-            message: format!(
-                "time `{}` goes back from the previous row's; expected rows in increasing time",
-                crate::table::shorten(raw)
-            ),
-        });
-    }
-    if time_s == last {
-        out.repeated_rows_dropped += 1;
-        return Ok(false);
-    }
-    Ok(true)
 }
