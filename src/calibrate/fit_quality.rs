@@ -59,9 +59,30 @@ pub(crate) fn abscissae(lo: f64, hi: f64, n: usize, geometric: bool) -> Vec<f64>
     }
 }
 
+/// Mean relative error `mean |pᵢ − mᵢ| / mᵢ` (dimensionless) of predictions against positive
+/// measurements, the paper's hook-load MRE (MODEL.md Section 11). 0 for empty input.
+pub fn mean_relative_error(predicted: &[f64], measured: &[f64]) -> f64 {
+    let n = predicted.len().min(measured.len());
+    if n == 0 {
+        return 0.0;
+    }
+    predicted
+        .iter()
+        .zip(measured)
+        .map(|(p, m)| (p - m).abs() / m)
+        .sum::<f64>()
+        / n as f64
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn mean_relative_error_of_simple_cases() {
+        assert_eq!(mean_relative_error(&[110.0, 90.0], &[100.0, 100.0]), 0.1);
+        assert_eq!(mean_relative_error(&[], &[]), 0.0);
+    }
 
     #[test]
     fn rmse_and_r_squared_of_simple_cases() {

@@ -13,55 +13,24 @@
 //! converges to it.
 
 use super::error::CalibrationError;
-use super::fit_quality::rmse;
+use super::fit_quality::{mean_relative_error, rmse};
 use super::hook_load_fit::{
     bin_hook_load_n, fit_hook_loads, start_params, Efficiency, HookLoadFitOptions, HookLoadParams,
     SolveCounter,
 };
+use super::hook_load_fit::{cased_mask, fit_bins};
+use super::hook_load_operation::HookLoadOperation;
 use super::toml_fragment::toml_float;
-use super::trip_calibration::fit_bins;
 use crate::analysis::BitDepthOutOfRange;
 use crate::measured::{LogKind, MeasuredLog};
 use crate::scenario::Scenario;
-use crate::statics::{solve, TripMode};
+use crate::statics::solve;
 use crate::string::Mesh;
 use crate::units::format_force;
 
 /// Width of the depth bins of a CSV or LAS log (m): samples closer than this in bit depth
 /// share one model solve (their median is fitted, weighted by their count).
 pub const BIN_WIDTH_M: f64 = 1.0;
-
-/// What the string was doing while the hook loads were measured.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum HookLoadOperation {
-    /// Running in (slacking off) off bottom: friction acts uphole, no WOB.
-    SlackOff,
-    /// Pulling out (picking up) off bottom: friction acts downhole, no WOB.
-    PickUp,
-    /// Sliding on bottom with the scenario's WOB.
-    Sliding,
-}
-
-impl HookLoadOperation {
-    /// The name used on the command line and in files.
-    pub fn name(self) -> &'static str {
-        match self {
-            HookLoadOperation::SlackOff => "slackoff",
-            HookLoadOperation::PickUp => "pickup",
-            HookLoadOperation::Sliding => "sliding",
-        }
-    }
-
-    /// The statics trip mode (MODEL.md Section 4), with `wob_n` (N) for sliding.
-    pub fn trip_mode(self, wob_n: f64) -> TripMode {
-        match self {
-            HookLoadOperation::SlackOff => TripMode::SlackOff,
-            HookLoadOperation::PickUp => TripMode::PickUp,
-            HookLoadOperation::Sliding => TripMode::Sliding { wob_n },
-        }
-    }
-}
 
 /// One measured depth: measured against predicted hook load at the fitted factors.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -285,28 +254,6 @@ pub fn fit_friction_factor(
     })
 }
 
-/// Mean relative error `mean |pᵢ − mᵢ| / mᵢ` (dimensionless) of predictions against positive
-/// measurements, the paper's hook-load MRE (MODEL.md Section 11). 0 for empty input.
-pub fn mean_relative_error(predicted: &[f64], measured: &[f64]) -> f64 {
-    let n = predicted.len().min(measured.len());
-    if n == 0 {
-        return 0.0;
-    }
-    predicted
-        .iter()
-        .zip(measured)
-        .map(|(p, m)| (p - m).abs() / m)
-        .sum::<f64>()
-        / n as f64
-}
-
-/// Per element: inside casing (by its mid-depth)?
-pub(super) fn cased_mask(scenario: &Scenario, mesh: &Mesh) -> Vec<bool> {
-    (0..mesh.elements())
-        .map(|e| scenario.wellbore.is_cased_at(mesh.element_mid_md_m(e)))
-        .collect()
-}
-
 /// Both factors must act on some element at some depth.
 pub(super) fn identifiable(
     masks: &[Vec<bool>],
@@ -329,28 +276,4 @@ pub(super) fn identifiable(
         ));
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn mean_relative_error_of_simple_cases() {
-        assert_eq!(mean_relative_error(&[110.0, 90.0], &[100.0, 100.0]), 0.1);
-        assert_eq!(mean_relative_error(&[], &[]), 0.0);
-    }
-
-    #[test]
-    fn operation_names_and_modes() {
-        assert_eq!(HookLoadOperation::PickUp.name(), "pickup");
-        assert_eq!(
-            HookLoadOperation::Sliding.trip_mode(5.0),
-            TripMode::Sliding { wob_n: 5.0 }
-        );
-        assert_eq!(
-            HookLoadOperation::SlackOff.trip_mode(5.0),
-            TripMode::SlackOff
-        );
-    }
 }

@@ -17,7 +17,9 @@
 //! The parameter correlation comes from `(JᵀJ)⁻¹` at the optimum, scaled by the residual
 //! variance `SSR/(n − p)` for the standard errors.
 
-use super::friction_factor::HookLoadOperation;
+use super::hook_load_operation::HookLoadOperation;
+use crate::measured::bins::{bin_by_depth, DepthBin};
+use crate::scenario::Scenario;
 use crate::statics::solve;
 use crate::string::Mesh;
 use nalgebra::{DMatrix, DVector};
@@ -372,4 +374,51 @@ fn covariance(j: &DMatrix<f64>, cost: f64, bins: &[FitBin]) -> (Vec<f64>, Vec<Ve
         }
         None => (vec![f64::NAN; p], vec![vec![f64::NAN; p]; p]),
     }
+}
+
+/// Bins of one group of (md, hook load, line) samples with their meshes; depths the string
+/// cannot reach come back separately.
+pub fn fit_bins(
+    scenario: &Scenario,
+    group: usize,
+    operation: HookLoadOperation,
+    samples: &[(f64, f64, u64)],
+    bin_width_m: f64,
+) -> (Vec<FitBin>, Vec<(f64, u64)>) {
+    let bins = bin_by_depth(samples, bin_width_m);
+    let built: Vec<(DepthBin, Option<Mesh>)> = bins
+        .into_par_iter()
+        .map(|b| {
+            let mesh = scenario.mesh_at_bit_depth(b.md_m);
+            (b, mesh)
+        })
+        .collect();
+    let mut fit = Vec::new();
+    let mut unreachable = Vec::new();
+    for (b, mesh) in built {
+        match mesh {
+            Some(mesh) => {
+                let cased = cased_mask(scenario, &mesh);
+                fit.push(FitBin {
+                    group,
+                    operation,
+                    md_m: b.md_m,
+                    measured_n: b.hook_load_n,
+                    count: b.count,
+                    line: b.line,
+                    mesh,
+                    cased,
+                });
+            }
+            None => unreachable.push((b.md_m, b.line)),
+        }
+    }
+    (fit, unreachable)
+}
+
+/// Per element: inside casing (by its mid-depth)?
+pub(super) fn cased_mask(scenario: &Scenario, mesh: &Mesh) -> Vec<bool> {
+    (0..mesh.elements())
+        .map(|e| scenario.wellbore.is_cased_at(mesh.element_mid_md_m(e)))
+        .collect()
 }

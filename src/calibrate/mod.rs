@@ -19,6 +19,7 @@ mod error;
 mod fit_quality;
 mod friction_factor;
 pub mod hook_load_fit;
+mod hook_load_operation;
 mod lab_data;
 mod least_squares;
 mod serde_laws;
@@ -29,11 +30,12 @@ pub use dahl::{dahl_cycle_mean_coefficient, fit_dahl, DahlFit, DahlFitOptions, D
 pub use dr::{dieterich_ruina_rmse, fit_dieterich_ruina, DrFit, DrFitOptions};
 pub use empirical::{fit_empirical, EmpiricalFit};
 pub use error::CalibrationError;
-pub use fit_quality::{r_squared, rmse, sum_squared_error};
+pub use fit_quality::{mean_relative_error, r_squared, rmse, sum_squared_error};
 pub use friction_factor::{
-    fit_friction_factor, mean_relative_error, predict_hook_load_n, FrictionFactorError,
-    FrictionFactorFit, FrictionFactorPoint, HookLoadOperation,
+    fit_friction_factor, predict_hook_load_n, FrictionFactorError, FrictionFactorFit,
+    FrictionFactorPoint,
 };
+pub use hook_load_operation::HookLoadOperation;
 pub use lab_data::{
     parse_sliding_lab, parse_vibration_lab, read_sliding_lab, read_vibration_lab, SlidingPoint,
     VibrationPoint,

@@ -5,14 +5,13 @@
 //! fit to the others). Bins where the scenario's string cannot reach are left out and
 //! listed.
 
-use super::friction_factor::{
-    cased_mask, identifiable, mean_relative_error, FrictionFactorError, HookLoadOperation,
-};
+use super::fit_quality::mean_relative_error;
+use super::friction_factor::{identifiable, FrictionFactorError};
 use super::hook_load_fit::{
-    bin_hook_load_n, fit_hook_loads, start_params, Efficiency, FitBin, HookLoadFit,
+    bin_hook_load_n, fit_bins, fit_hook_loads, start_params, Efficiency, FitBin, HookLoadFit,
     HookLoadFitOptions, HookLoadParams, SolveCounter,
 };
-use crate::measured::bins::bin_by_depth;
+use super::hook_load_operation::HookLoadOperation;
 use crate::measured::trips::{TripDirection, TripSegment, TripSpan};
 use crate::scenario::Scenario;
 use rayon::prelude::*;
@@ -98,46 +97,6 @@ pub fn operation_of(direction: TripDirection) -> HookLoadOperation {
         TripDirection::TripOut => HookLoadOperation::PickUp,
         TripDirection::TripIn => HookLoadOperation::SlackOff,
     }
-}
-
-/// Bins of one group of (md, hook load, line) samples with their meshes; depths the string
-/// cannot reach come back separately.
-pub fn fit_bins(
-    scenario: &Scenario,
-    group: usize,
-    operation: HookLoadOperation,
-    samples: &[(f64, f64, u64)],
-    bin_width_m: f64,
-) -> (Vec<FitBin>, Vec<(f64, u64)>) {
-    let bins = bin_by_depth(samples, bin_width_m);
-    let built: Vec<(crate::measured::bins::DepthBin, Option<crate::string::Mesh>)> = bins
-        .into_par_iter()
-        .map(|b| {
-            let mesh = scenario.mesh_at_bit_depth(b.md_m);
-            (b, mesh)
-        })
-        .collect();
-    let mut fit = Vec::new();
-    let mut unreachable = Vec::new();
-    for (b, mesh) in built {
-        match mesh {
-            Some(mesh) => {
-                let cased = cased_mask(scenario, &mesh);
-                fit.push(FitBin {
-                    group,
-                    operation,
-                    md_m: b.md_m,
-                    measured_n: b.hook_load_n,
-                    count: b.count,
-                    line: b.line,
-                    mesh,
-                    cased,
-                });
-            }
-            None => unreachable.push((b.md_m, b.line)),
-        }
-    }
-    (fit, unreachable)
 }
 
 /// The bins of every segment, and the (segment, MD) of bins the string cannot reach.
