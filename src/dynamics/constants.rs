@@ -3,7 +3,7 @@
 //! the step scalars, the lock-in and excitation tables of one period, and the run's length
 //! in periods.
 
-use super::kernel::{NodeConsts, StepScalars};
+use super::layout::{NodeConsts, StepScalars};
 use super::lockin::LockIn;
 use super::{DynamicModel, DynamicsError, FrictionScheme, RunSpec, TimeStep};
 use crate::friction::DieterichRuina;

@@ -6,11 +6,13 @@
 //! does, [`simulate`] runs it and forms the [`SimulationResult`].
 //!
 //! One run, as diffsol separates problem, method and state:
+//! - `layout`: the struct-of-arrays data the kernels stream (node constants, node variables,
+//!   the empirical zone's coefficients, the scalars of one step);
 //! - `constants`: what does not change in a run (time step, node constants, step scalars,
 //!   lock-in and excitation tables);
 //! - `state`: what the step changes (node variables, the vibrating zone, the clock);
-//! - `kernel` (fused, per friction law, chosen once per run) and `reference` (clear, with the
-//!   energy ledger): the step methods;
+//! - `step_method`: one step's face, implemented by the fused kernels (`kernel`, per friction
+//!   law, chosen once per run) and by `reference` (clear, with the energy ledger);
 //! - `recorder`: observes the state after each step and period, produces the [`RawRun`];
 //! - `simulation`: [`run`], a short loop over periods, each returning its outcome;
 //! - `metrics`: the [`SimulationResult`] from the raw runs.
@@ -19,6 +21,7 @@ mod config;
 mod constants;
 mod fastmath;
 mod kernel;
+mod layout;
 mod lockin;
 mod metrics;
 mod model;
@@ -27,6 +30,7 @@ mod reference;
 mod simulation;
 mod spec;
 mod state;
+mod step_method;
 
 pub use config::{
     BitMode, DynamicsSettings, ExcitationMode, FrictionParams, FrictionScheme, TimeStep,

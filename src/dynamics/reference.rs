@@ -5,8 +5,8 @@
 use super::constants::RunConstants;
 use super::kernel::{clamp_symmetric, dahl_update, dr_mu};
 use super::recorder::{EnergyLedger, Recorder};
-use super::simulation::StepMethod;
 use super::state::RunState;
+use super::step_method::StepMethod;
 use super::FrictionScheme;
 
 /// The reference step method.

@@ -3,7 +3,8 @@
 //! and the clock. It changes every step; the recorder only reads it.
 
 use super::constants::RunConstants;
-use super::kernel::{dahl_materialise, EmpiricalZone, NodeVars};
+use super::kernel::dahl_materialise;
+use super::layout::{EmpiricalZone, NodeVars};
 use super::{BitMode, DynamicsError, ExcitationMode, FrictionScheme};
 use std::f64::consts::PI;
 
