@@ -14,22 +14,20 @@ mod checks;
 pub mod defaults;
 mod error;
 pub mod file;
-mod hot_table;
-mod hydraulics_table;
 mod locate;
 pub use locate::line_of;
+mod load;
 mod model;
 mod origin;
-mod plan_table;
+mod plan_settings;
 mod variant;
 
 pub use error::{Location, ScenarioError};
-pub use hydraulics_table::HydraulicsInputs;
 pub use locate::key_error;
 pub use model::{
-    BucklingMode, Fluid, FurtherTool, Hot, Operation, OptimizeSettings, PhaseObjective,
-    PlacementSnap, Scenario, ToolCurvePoint, Uncertainty,
+    BucklingMode, Fluid, FurtherTool, Hot, HydraulicsInputs, Operation, OptimizeSettings,
+    PhaseObjective, PlacementSnap, Scenario, ToolCurvePoint, Uncertainty,
 };
 pub use origin::Origin;
-pub use plan_table::{PlanObjective, PlanSettings};
+pub use plan_settings::{PlanObjective, PlanSettings, DEFAULT_FRICTION_FACTORS};
 pub use variant::is_valid_name;

@@ -2,6 +2,7 @@
 
 use crate::dynamics::{DynamicsSettings, ExcitationMode, FrictionParams};
 use crate::friction::EmpiricalReading;
+use crate::hydraulics::{Bit, FlowDatum, HotTool, HydraulicLimits, Motor, Rheology};
 use crate::string::Section;
 use crate::survey::Survey;
 use crate::units::UnitSystem;
@@ -273,38 +274,38 @@ pub struct Scenario {
     /// interval.
     pub rotating_friction_factor: Option<f64>,
     /// The section plan's settings (`[plan]`, MODEL.md Section 13).
-    pub plan: super::plan_table::PlanSettings,
+    pub plan: super::plan_settings::PlanSettings,
     /// The circulating system's inputs (MODEL.md Section 14), `None` without hydraulics
     /// tables. Left out of the serialized scenario (the provenance of every report), which
     /// the hydraulics outputs carry in their own terms.
     #[serde(skip)]
-    pub hydraulics: Option<super::HydraulicsInputs>,
+    pub hydraulics: Option<HydraulicsInputs>,
     /// The file's `[[variant]]` cases, each a full scenario named after its variant (empty
     /// for a variant itself).
     #[serde(skip)]
     pub variants: Vec<Scenario>,
 }
 
+/// The scenario's circulating-system inputs (SI), made of [`crate::hydraulics`] types.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HydraulicsInputs {
+    /// The mud's power laws.
+    pub rheology: Rheology,
+    /// The bit's nozzles.
+    pub bit: Bit,
+    /// The motor's sheet, if given.
+    pub motor: Option<Motor>,
+    /// The MWD datum, if given.
+    pub mwd: Option<FlowDatum>,
+    /// The surface equipment datum, if given.
+    pub surface: Option<FlowDatum>,
+    /// The HOT catalogue (empty: the HOT section is a plain pipe in the budget).
+    pub tools: Vec<HotTool>,
+    /// The constraints' limits.
+    pub limits: HydraulicLimits,
+}
+
 impl Scenario {
-    /// Load and check a scenario file.
-    pub fn from_path(path: &std::path::Path) -> Result<Scenario, super::ScenarioError> {
-        let text =
-            crate::input_file::read_input(path).map_err(|source| super::ScenarioError::Read {
-                file: path.to_path_buf(),
-                source,
-            })?;
-        let text = String::from_utf8(text).map_err(|e| super::ScenarioError::Syntax {
-            location: super::Location { file: path.to_path_buf(), line: None, column: None },
-            message: format!("the file is not UTF-8 text (invalid byte at offset {}): is this really a scenario TOML file?", e.utf8_error().valid_up_to()),
-        })?;
-        super::checks::from_text(&text, path)
-    }
-
-    /// Parse and check scenario text; `path` names it in messages and anchors relative paths.
-    pub fn from_text(text: &str, path: &std::path::Path) -> Result<Scenario, super::ScenarioError> {
-        super::checks::from_text(text, path)
-    }
-
     /// The `[[variant]]` cases as (name, scenario), in file order.
     pub fn variants(&self) -> Vec<(String, Scenario)> {
         self.variants

@@ -3,12 +3,12 @@
 //! placement; every tool's amplitude, stiffness and frequency) or one value per tool, bit
 //! first.
 
-use super::checks::{Ctx, Result, EXCITATIONS};
-use super::defaults::HOT_STIFFNESS_N_PER_M;
-use super::file::{HotTable, Quantity, QuantityList};
-use super::model::{FurtherTool, Hot};
+use super::{Ctx, Result, EXCITATIONS};
 use crate::dynamics::ExcitationMode;
 use crate::limits::FREQUENCY_HZ;
+use crate::scenario::defaults::HOT_STIFFNESS_N_PER_M;
+use crate::scenario::file::{HotTable, Quantity, QuantityList};
+use crate::scenario::model::{FurtherTool, Hot};
 use crate::string::{hot_indices, hot_placements_m, place_hots, Section};
 use crate::units::Dimension;
 

@@ -7,6 +7,9 @@
 //! - `run_tables`: dynamics, optimize.
 
 mod ctx;
+mod hot;
+mod hydraulics;
+mod plan;
 mod run_tables;
 mod string_tables;
 mod well_tables;
@@ -64,12 +67,9 @@ const READINGS: [(&str, EmpiricalReading); 2] = [
     ("scaled", EmpiricalReading::Scaled),
 ];
 
-/// Parse and validate scenario text.
-pub(super) fn from_text(text: &str, path: &Path) -> Result<Scenario> {
-    let raw: ScenarioFile = toml::from_str(text).map_err(|e| syntax_error(e, text, path))?;
-    let mut scenario = from_raw(&raw, text, path)?;
-    scenario.variants = super::variant::variants_of(&raw, &scenario.name, text, path)?;
-    Ok(scenario)
+/// Parse scenario text as the file format (unknown keys and TOML syntax refused).
+pub(super) fn parse(text: &str, path: &Path) -> Result<ScenarioFile> {
+    toml::from_str(text).map_err(|e| syntax_error(e, text, path))
 }
 
 /// Validate a parsed file (the base case, or a `[[variant]]` merged into it); its variants
@@ -113,7 +113,7 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         &survey,
         friction.scheme,
     )?;
-    let hot = super::hot_table::hot_of(&ctx, &raw.hot, &mut sections)?;
+    let hot = hot::hot_of(&ctx, &raw.hot, &mut sections)?;
     let dynamics = dynamics_of(&ctx, &raw.dynamics)?;
     let string_length: f64 = sections.iter().map(|s| s.length_m).sum();
     let hot_length: f64 = sections
@@ -182,8 +182,8 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         buckling,
         statics_model,
         rotating_friction_factor,
-        plan: super::plan_table::plan_of(&ctx, &raw.plan)?,
-        hydraulics: super::hydraulics_table::hydraulics_of(&ctx, raw, fluid.mud_density_kg_per_m3)?,
+        plan: plan::plan_of(&ctx, &raw.plan)?,
+        hydraulics: hydraulics::hydraulics_of(&ctx, raw, fluid.mud_density_kg_per_m3)?,
         variants: Vec::new(),
     })
 }

@@ -2,6 +2,13 @@
 //! physical value is a [`Quantity`] (a bare number in the file's unit system, or a string with
 //! a unit). `scenario/checks/` turns this into a validated, SI [`super::Scenario`].
 
+mod hydraulics;
+mod plan;
+
+pub use hydraulics::{
+    BitTable, DatumTable, HotToolTable, HydraulicLimitsTable, MotorTable, PumpTable,
+};
+pub use plan::PlanTable;
 use serde::Deserialize;
 
 /// A physical value as written: `80000`, `80e3` or `"80 kN"`.
@@ -52,7 +59,7 @@ pub struct ScenarioFile {
     pub optimize: OptimizeTable,
     /// The section plan (MODEL.md Section 13): `[plan]`.
     #[serde(default)]
-    pub plan: super::plan_table::PlanTable,
+    pub plan: PlanTable,
     /// Buckling: `"check"` (default: limits and warnings only) or `"contact"` (also add the
     /// helical-buckling wall contact force to the normal force).
     pub buckling: Option<String>,
@@ -63,20 +70,20 @@ pub struct ScenarioFile {
     #[serde(default)]
     pub variant: Vec<VariantTable>,
     /// The bit's nozzles (`[bit]`, MODEL.md Section 14).
-    pub bit: Option<super::hydraulics_table::BitTable>,
+    pub bit: Option<BitTable>,
     /// The motor's sheet (`[motor]`).
-    pub motor: Option<super::hydraulics_table::MotorTable>,
+    pub motor: Option<MotorTable>,
     /// The MWD's pressure-drop datum (`[mwd]`).
-    pub mwd: Option<super::hydraulics_table::DatumTable>,
+    pub mwd: Option<DatumTable>,
     /// The surface equipment's pressure-drop datum (`[surface]`).
-    pub surface: Option<super::hydraulics_table::DatumTable>,
+    pub surface: Option<DatumTable>,
     /// The HOT catalogue (`[[hot_tool]]`).
     #[serde(default)]
-    pub hot_tool: Vec<super::hydraulics_table::HotToolTable>,
+    pub hot_tool: Vec<HotToolTable>,
     /// Pump and line limits (`[pump]`).
-    pub pump: Option<super::hydraulics_table::PumpTable>,
+    pub pump: Option<PumpTable>,
     /// Hole cleaning and the ECD limit (`[hydraulic_limits]`).
-    pub hydraulic_limits: Option<super::hydraulics_table::HydraulicLimitsTable>,
+    pub hydraulic_limits: Option<HydraulicLimitsTable>,
 }
 
 /// `[statics]`: `model = "soft"` (default, MODEL.md Section 4) or `"stiff"` (Section 4.2).
