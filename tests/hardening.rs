@@ -110,7 +110,7 @@ fn every_table_reader_checks_the_row_width() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("points.csv line 3: the row has 3 fields but the header (line 1) has 2"),
+        e.contains("points.csv, line 3: the row has 3 fields but the header (line 1) has 2"),
         "{e}"
     );
     // Comment lines do not shift the line numbers.

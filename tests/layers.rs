@@ -209,7 +209,7 @@ fn no_module_imports_from_a_layer_above_its_own() {
 
 #[test]
 fn the_path_reader_finds_crate_paths_outside_comments_and_tests() {
-    let text = "use crate::units::table::Unit;\n// crate::pages in a comment\nlet x = crate::survey::parse::read(1);\n#[cfg(test)]\nuse crate::scenario::Scenario;\n";
+    let text = "use crate::units::catalog::Unit;\n// crate::pages in a comment\nlet x = crate::survey::parse::read(1);\n#[cfg(test)]\nuse crate::scenario::Scenario;\n";
     assert_eq!(
         crate_paths(text),
         [

@@ -698,7 +698,7 @@ proptest! {
     }
 }
 
-/// Any length unit of the one unit table reads as an MD column's unit (issue 11).
+/// Any length unit of the one unit catalogue reads as an MD column's unit (issue 11).
 #[test]
 fn md_columns_take_any_length_unit_of_the_unit_table() {
     for (header, metres_per_unit) in [("MD (km)", 1000.0), ("md_in", 0.0254), ("md_feet", 0.3048)] {

@@ -4,7 +4,7 @@
 
 use hotadvisor::measured::{parse_csv, parse_las};
 use hotadvisor::survey::LengthUnit;
-use hotadvisor::units::table::{QuantityKind, Unit};
+use hotadvisor::units::catalog::{QuantityKind, Unit};
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 
 /// Independent definitions of the factors, SI per unit, written out here.

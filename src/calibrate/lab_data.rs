@@ -5,7 +5,7 @@
 //! (case-insensitive, any order, extra columns ignored) with the unit in the suffix
 //! (`normal_load_N`, `normal_load_kN`, `velocity_mm_s`, `amplitude_mm`, `frequency_Hz`) and
 //! converted to the unit the fits use. Every data row has as many fields as the header
-//! ([`crate::row_width`]). Every value must be a finite positive number; errors name the
+//! ([`crate::table::row_width`]). Every value must be a finite positive number; errors name the
 //! source, the 1-based line and the column.
 
 use std::path::Path;

@@ -1,7 +1,7 @@
 //! Measured hook-load logs from CSV, read by the one table reader ([`crate::table`]): a
 //! depth column (`md_<unit>`, `MD (ft)`), a time column (`time_<unit>`) and a hook-load column
 //! (`hook_load_<unit>`), any order, any case, extra columns ignored, the unit from the header
-//! suffix or brackets (any length, time or force unit of [`crate::units::table`]: `md_ft`,
+//! suffix or brackets (any length, time or force unit of [`crate::units::catalog`]: `md_ft`,
 //! `time_min`, `hook_load_klbf`, `hook_load_kip`, `hook_load_daN`, `hook_load_tonne` …).
 //!
 //! A row whose hook-load field or index field (the depth, else the time) is empty is skipped and counted in

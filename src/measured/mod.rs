@@ -5,7 +5,7 @@
 //! - CSV (`csv`, read by [`crate::table`]): a header with a depth column (`md_m`, `md_ft`)
 //!   and/or a time column (`time_s`, `time_min`, `time_h`), and a hook-load column
 //!   (`hook_load_N`, `hook_load_kN`, `hook_load_klbf`, `hook_load_kip`, `hook_load_daN`, …:
-//!   any unit of [`crate::units::table`]); `#` comment lines and blank lines are skipped.
+//!   any unit of [`crate::units::catalog`]); `#` comment lines and blank lines are skipped.
 //! - LAS 2.0 (`las`): hook load from curve `HKLD` (or `HKLA`), depth from `DBTM` (bit
 //!   depth), `DMEA`, `DEPT`, `DEPTH` or `MD`, time from `TIME`, `ETIM` or `ETIME`, with the
 //!   units of the `~Curve` section; rows with the file's `NULL` value are skipped.

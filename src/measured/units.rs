@@ -1,5 +1,5 @@
 //! What a measured log's columns and curves hold (MODEL.md Section 1), each mapped onto its
-//! kind in the one unit table ([`crate::units::table`]): depth (m), time (s), hook load (N).
+//! kind in the one unit catalogue ([`crate::units::catalog`]): depth (m), time (s), hook load (N).
 
 use crate::units::QuantityKind;
 

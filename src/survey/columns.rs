@@ -1,5 +1,5 @@
 //! Survey CSV columns, given to the one table reader ([`crate::table`]) as data (MODEL.md
-//! Sections 1–2): aliases of MD, inclination and azimuth, their kinds in the unit table
+//! Sections 1–2): aliases of MD, inclination and azimuth, their kinds in the unit catalogue
 //! (MD a length, default the caller's unit; angles default degrees).
 
 use super::units::LengthUnit;

@@ -4,7 +4,7 @@
 //! per row. Lines that are blank or start with `#` are skipped anywhere. The delimiter is a comma, or a semicolon or tab when the header has no
 //! comma (with a semicolon delimiter a decimal comma, `12,5`, is accepted). Column aliases and
 //! units: see [`parse_csv`]. Extra columns are ignored; every data row has exactly as many
-//! fields as the header ([`crate::row_width`]), so a decimal comma in a comma-separated file
+//! fields as the header ([`crate::table::row_width`]), so a decimal comma in a comma-separated file
 //! is an error naming the line, not a shifted column.
 
 use super::columns::{specs, ACCEPTED};
@@ -53,7 +53,7 @@ pub fn parse_csv_bytes(
 /// MD `md`, `measured_depth`, `depth`, `dmea`; inclination `inc`, `incl`, `inclination`;
 /// azimuth `azi`, `az`, `azim`, `azimuth`. A unit comes from a suffix word (`md_ft`,
 /// `inc_deg`, `azi_rad`) or brackets (`MD (m)`, `Inclination (deg)`): MD in any length unit
-/// of [`crate::units::table`] (m, ft, …), angles in deg or rad (default degrees). Every row is checked as [`super::Survey::new`] checks
+/// of [`crate::units::catalog`] (m, ft, …), angles in deg or rad (default degrees). Every row is checked as [`super::Survey::new`] checks
 /// stations (finite, MD ≥ 0 and strictly increasing, inclination 0–180°), and errors name the
 /// file, the 1-based line and the column: `volve.csv, line 12, column `inc_deg`: expected a
 /// number (degrees), found `abc``. A header without rows is an error; fewer than two rows is

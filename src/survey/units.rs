@@ -21,7 +21,7 @@ impl LengthUnit {
         }
     }
 
-    /// The unit's symbol in the unit table: `m` or `ft`.
+    /// The unit's symbol in the unit catalogue: `m` or `ft`.
     pub fn symbol(self) -> &'static str {
         match self {
             LengthUnit::Metre => "m",

@@ -68,6 +68,9 @@ pub enum SweepError {
     /// Inputs that cannot go together (merging different sweeps, missing points).
     #[error("{0}")]
     Inconsistent(String),
+    /// A points file the table reader refuses (names the file, line and column).
+    #[error(transparent)]
+    Table(#[from] crate::table::TableError),
     /// Writing an output file failed.
     #[error(transparent)]
     Output(#[from] crate::output::OutputError),

@@ -1,21 +1,67 @@
-//! Listed sweeps: `--points FILE.csv` with a header naming any of the columns `amplitude_N`,
-//! `frequency_Hz`, `placement_m` and `scheme` (missing columns take the scenario's value;
-//! values may carry units). Points keep the file's order; every row has one field per header
-//! column ([`crate::row_width`]).
+//! Listed sweeps: `--points FILE.csv`, read by the one table reader ([`crate::table`]), with a
+//! header naming any of the columns `amplitude`, `frequency`, `placement` (each with its unit
+//! as a suffix or in brackets, default N, Hz and m: `amplitude_N`, `placement_ft`) and
+//! `scheme`; a missing column takes the scenario's value, a cell may carry its own unit
+//! (`20 kN`). Points keep the file's order; every row has one field per header column.
 
 use super::grid::{short_hash, Grid, SweepPoint};
 use super::SweepError;
 use crate::analysis::HotSetting;
 use crate::dynamics::FrictionScheme;
 use crate::limits::{FREQUENCY_HZ, SWEEP_POINTS};
-use crate::row_width::RowWidth;
 use crate::scenario::Scenario;
-use crate::table_lines::KeptLines;
-use crate::units::{parse_quantity, Dimension, UnitSystem};
+use crate::table::{ColumnSpec, Located, Row, Table};
+use crate::units::{parse_quantity, Dimension, QuantityKind, UnitSystem};
 use std::collections::HashMap;
 use std::path::Path;
 
-const COLUMNS: [&str; 4] = ["amplitude_N", "frequency_Hz", "placement_m", "scheme"];
+/// The columns of a points file, in the order of [`COLUMN_DIMENSIONS`].
+const COLUMNS: [ColumnSpec; 4] = [
+    number_column(
+        "amplitude_N",
+        &["amplitude", "fa"],
+        QuantityKind::Force,
+        "N",
+    ),
+    number_column(
+        "frequency_Hz",
+        &["frequency", "f"],
+        QuantityKind::Frequency,
+        "Hz",
+    ),
+    number_column(
+        "placement_m",
+        &["placement", "d"],
+        QuantityKind::Length,
+        "m",
+    ),
+    ColumnSpec {
+        name: "scheme",
+        aliases: &["scheme"],
+        kind: None,
+        unit: None,
+        default_unit: None,
+    },
+];
+
+/// How a cell written with its own unit is read, per number column.
+const COLUMN_DIMENSIONS: [Dimension; 3] =
+    [Dimension::Force, Dimension::Frequency, Dimension::Length];
+
+const fn number_column(
+    name: &'static str,
+    aliases: &'static [&'static str],
+    kind: QuantityKind,
+    default_unit: &'static str,
+) -> ColumnSpec {
+    ColumnSpec {
+        name,
+        aliases,
+        kind: Some(kind),
+        unit: None,
+        default_unit: Some(default_unit),
+    }
+}
 
 impl Grid {
     /// Read a listed sweep from a CSV file. Errors name the file, line and column.
@@ -31,89 +77,50 @@ impl Grid {
                 format!("not UTF-8 text (invalid byte at offset {offset})"),
             )
         })?;
-        let kept = KeptLines::new(text.strip_prefix('\u{feff}').unwrap_or(text));
-        let header_line = kept.line_in_file(1);
-        let mut reader = csv::ReaderBuilder::new()
-            .trim(csv::Trim::All)
-            .from_reader(kept.body.as_bytes());
-        let headers = reader
-            .headers()
-            .map_err(|e| at(header_line, format!("cannot read the header: {e}")))?
-            .clone();
-        let mut column = [None; 4];
-        for (i, h) in headers.iter().enumerate() {
-            let k = COLUMNS
+        let table = crate::table::read(text, &path.display().to_string(), &COLUMNS)?;
+        let names = || COLUMNS.map(|c| c.name).join(", ");
+        for (position, cell) in table.header.iter().enumerate() {
+            let known = table
+                .columns
                 .iter()
-                .position(|c| c.eq_ignore_ascii_case(h))
-                .ok_or_else(|| {
-                    at(
-                        header_line,
-                        format!("unknown column `{h}` (columns: {})", COLUMNS.join(", ")),
-                    )
-                })?;
-            if column[k].replace(i).is_some() {
-                return Err(at(header_line, format!("column `{h}` appears twice")));
+                .flatten()
+                .any(|c| c.position == position);
+            if !known {
+                return Err(at(
+                    table.header_line,
+                    format!("unknown column `{cell}` (columns: {})", names()),
+                ));
             }
         }
+        let scenario_values = [
+            scenario.hot.amplitude_n,
+            scenario.hot.frequency_hz,
+            scenario.hot.placement_from_bit_m,
+        ];
         let mut points = Vec::new();
         let mut seen: HashMap<String, usize> = HashMap::new();
-        for record in reader.records() {
-            let record = record.map_err(|e| {
-                let line = e.position().map_or(0, |p| kept.line_in_file(p.line()));
-                match e.kind() {
-                    csv::ErrorKind::UnequalLengths {
-                        expected_len, len, ..
-                    } => {
-                        let width = RowWidth::check(
-                            *len as usize,
-                            *expected_len as usize,
-                            header_line as u64,
-                        );
-                        at(line, width.err().map_or(e.to_string(), |w| w.to_string()))
+        for row in &table.rows {
+            let line = row.line;
+            let mut values = scenario_values;
+            for (k, value) in values.iter_mut().enumerate() {
+                if let Some(column) = &table.columns[k] {
+                    if let Some(v) = cell_value(&table, row, column, k).map_err(|m| at(line, m))? {
+                        *value = v;
                     }
-                    _ => at(line, format!("not valid CSV: {e}")),
                 }
-            })?;
-            let line = record.position().map_or(0, |p| kept.line_in_file(p.line()));
-            let cell = |k: usize| column[k].and_then(|i| record.get(i));
-            let number =
-                |k: usize, dimension: Dimension, default: f64| -> Result<f64, SweepError> {
-                    match cell(k) {
-                        None => Ok(default),
-                        Some(text) => {
-                            let v = parse_quantity(text, dimension, UnitSystem::Si)
-                                .map_err(|e| at(line, format!("column {}: {e}", COLUMNS[k])))?;
-                            let ok = if k == 1 {
-                                FREQUENCY_HZ.accepts(v)
-                            } else {
-                                v >= 0.0
-                            };
-                            if !ok {
-                                return Err(at(
-                                    line,
-                                    format!(
-                                        "column {}: the value must be {}, found `{text}`",
-                                        COLUMNS[k],
-                                        if k == 1 {
-                                            FREQUENCY_HZ.range_text()
-                                        } else {
-                                            "at least 0".to_string()
-                                        }
-                                    ),
-                                ));
-                            }
-                            Ok(v)
-                        }
-                    }
-                };
+            }
+            let [amplitude_n, frequency_hz, placement_m] = values;
             let setting = HotSetting {
-                amplitude_n: number(0, Dimension::Force, scenario.hot.amplitude_n)?,
-                frequency_hz: number(1, Dimension::Frequency, scenario.hot.frequency_hz)?,
-                placement_m: number(2, Dimension::Length, scenario.hot.placement_from_bit_m)?,
+                amplitude_n,
+                frequency_hz,
+                placement_m,
                 further_placements_m: Default::default(),
             };
-            let scheme = match cell(3) {
-                None => scenario.friction.scheme,
+            let scheme = match table.columns[3]
+                .as_ref()
+                .map(|c| row.fields.get(c.position).unwrap_or_default())
+            {
+                None | Some("") => scenario.friction.scheme,
                 Some(name) => FrictionScheme::parse(name).ok_or_else(|| {
                     at(
                         line,
@@ -140,13 +147,6 @@ impl Grid {
             }
             points.push(point);
         }
-        if points.is_empty() {
-            return Err(SweepError::file(
-                path,
-                None,
-                "no points: add one line per point under the header",
-            ));
-        }
         let description = format!(
             "listed: {} points, sha256 {}",
             points.len(),
@@ -154,6 +154,35 @@ impl Grid {
         );
         Ok(Grid::from_points(points, description))
     }
+}
+
+/// The SI value of number column `k` on `row` (`None` for an empty cell): a number in the
+/// header's unit, or a number with its own unit; a frequency must be in
+/// [`FREQUENCY_HZ`]'s range, an amplitude or a placement at least 0.
+fn cell_value(table: &Table, row: &Row, column: &Located, k: usize) -> Result<Option<f64>, String> {
+    let text = row.fields.get(column.position).unwrap_or_default();
+    let value = match table.number(row, column) {
+        Ok(v) => v,
+        Err(_) => Some(
+            parse_quantity(text, COLUMN_DIMENSIONS[k], UnitSystem::Si)
+                .map_err(|e| format!("column {}: {e}", COLUMNS[k].name))?,
+        ),
+    };
+    let Some(v) = value else {
+        return Ok(None);
+    };
+    let (ok, range) = if k == 1 {
+        (FREQUENCY_HZ.accepts(v), FREQUENCY_HZ.range_text())
+    } else {
+        (v >= 0.0, "at least 0".to_string())
+    };
+    if !ok {
+        return Err(format!(
+            "column {}: the value must be {range}, found `{text}`",
+            COLUMNS[k].name
+        ));
+    }
+    Ok(Some(v))
 }
 
 #[cfg(test)]
@@ -204,7 +233,7 @@ mod tests {
                 "frequency_Hz\n0\n",
                 "line 2: column frequency_Hz: the value must be above 0",
             ),
-            ("placement_m\n", "no points"),
+            ("placement_m\n", "no data rows after the header"),
         ] {
             std::fs::write(&path, text).unwrap();
             let e = Grid::listed(&path, &scenario()).unwrap_err().to_string();

@@ -1,7 +1,7 @@
 //! Errors of the table reader: every one names the source and, where it applies, the 1-based
 //! line (as an editor counts, comments and blank lines included) and the column.
 
-use crate::row_width::RowWidth;
+use super::row_width::RowWidth;
 
 /// Everything that can go wrong reading a delimited table (survey, lab or measured CSV).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -63,7 +63,7 @@ pub enum TableError {
         second: String,
     },
 
-    /// A column's unit (suffix or brackets) is not one of its kind in the unit table.
+    /// A column's unit (suffix or brackets) is not one of its kind in the unit catalogue.
     #[error("{source_name}, line {line}, column `{column}`: unit `{unit}` is not accepted for {quantity}; use one of {accepted}")]
     BadUnit {
         /// File path or name of the parsed text.

@@ -2,7 +2,7 @@
 //! unit. Names are compared case-insensitively with spaces, underscores, hyphens and dots
 //! removed. A unit comes from brackets (`MD (ft)`, `Inc [deg]`) or from the last one or two
 //! `_`/space-separated words (`md_ft`, `hook_load_klbf`, `velocity_mm_s` = mm/s), looked up
-//! in the one unit table ([`crate::units::table`]).
+//! in the one unit catalogue ([`crate::units::catalog`]).
 
 use super::error::TableError;
 use crate::units::{QuantityKind, Unit};

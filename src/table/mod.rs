@@ -1,9 +1,11 @@
 //! The one delimited-table reader (survey, lab and measured CSV): delimiter detection, header
 //! aliases given by each caller as data ([`ColumnSpec`]), units from header suffixes or
-//! brackets via the one unit table, the row-width rule ([`crate::row_width`]), and the file's
-//! own line numbers in every error ([`crate::table_lines`]).
+//! brackets via the one unit catalogue, the row-width rule ([`row_width`]), and the file's
+//! own line numbers in every error ([`kept_lines`]).
 //!
 //! - `header`: which header cell is which column, in which unit.
+//! - `row_width`: a data row has as many fields as its header.
+//! - `kept_lines`: the text without blank and `#` lines, and the way back to the file's lines.
 //! - `error`: [`TableError`], each naming the source, the line and the column.
 //! - this file: [`read`], giving a [`Table`] whose rows the caller turns into its own records.
 //!
@@ -13,12 +15,14 @@
 
 mod error;
 mod header;
+pub mod kept_lines;
+pub mod row_width;
 
 pub use error::TableError;
 pub use header::{ColumnSpec, Located};
 
-use crate::row_width::RowWidth;
-use crate::table_lines::KeptLines;
+use kept_lines::KeptLines;
+use row_width::RowWidth;
 
 /// Longest field text quoted in an error message, characters.
 const QUOTE_MAX_CHARS: usize = 40;

@@ -5,15 +5,15 @@
 //! file's default unit system, or a string with a unit, e.g. `"20 kN"`, `"4.5klbf"`,
 //! `"1300ft"`, `"12 m/h"`, `"10.2 ppg"`, `"26 L/s"`.
 //!
-//! - [`table`]: the one unit table — every unit once, by [`QuantityKind`], with its spellings
+//! - [`catalog`]: the one unit catalogue — every unit once, by [`QuantityKind`], with its spellings
 //!   and SI factor; every reader (scenario, survey, lab and measured columns, LAS, WITSML
 //!   `uom`) looks units up there.
 //! - this file: the scenario front — [`Dimension`] (a kind plus its oilfield default unit),
 //!   [`parse_quantity`] and the formatting helpers for people.
 
-pub mod table;
+pub mod catalog;
 
-pub use table::{
+pub use catalog::{
     QuantityKind, Unit, DEGREE_RAD, FOOT_M, INCH_M, KILOFOOT_POUND_FORCE_NM, KILOGRAM_FORCE_N,
     KILOPOUND_FORCE_N, POUND_FORCE_N, POUND_KG, US_GALLON_M3,
 };
@@ -95,7 +95,7 @@ pub enum UnitSystem {
 
 impl Dimension {
     /// The kind of quantity this dimension is, which decides the units of the one table
-    /// ([`table`]) it accepts.
+    /// ([`catalog`]) it accepts.
     pub fn kind(self) -> QuantityKind {
         use Dimension::*;
         match self {

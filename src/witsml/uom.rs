@@ -1,12 +1,12 @@
-//! WITSML unit-of-measure (`uom`) conversion to SI. Units come from the one unit table
-//! ([`crate::units::table`]); this file holds only the spellings of the Energistics unit
+//! WITSML unit-of-measure (`uom`) conversion to SI. Units come from the one unit catalogue
+//! ([`crate::units::catalog`]); this file holds only the spellings of the Energistics unit
 //! dictionary (WITSML 1.4.1.1) that differ from the table's (`dega`, `galUS/min`,
 //! `lbm/galUS`, `tonf[metric]`, `1000 lbf`), each mapped onto the table's symbol.
 
-/// What a WITSML value measures: a kind of the one unit table.
+/// What a WITSML value measures: a kind of the one unit catalogue.
 pub use crate::units::QuantityKind as UomQuantity;
 
-/// WITSML spellings that the unit table spells otherwise: `(WITSML uom, table symbol)`.
+/// WITSML spellings that the unit catalogue spells otherwise: `(WITSML uom, table symbol)`.
 const WITSML_SPELLINGS: &[(&str, &str)] = &[
     ("dega", "deg"),
     ("dega/m", "deg/m"),
@@ -20,7 +20,7 @@ const WITSML_SPELLINGS: &[(&str, &str)] = &[
     ("galUS/min", "gpm"),
 ];
 
-/// Factor from `uom` to SI for `quantity` (WITSML spelling first, then the unit table), or
+/// Factor from `uom` to SI for `quantity` (WITSML spelling first, then the unit catalogue), or
 /// `None` for a unit not accepted for this quantity.
 pub fn factor(quantity: UomQuantity, uom: &str) -> Option<f64> {
     let uom = uom.trim();

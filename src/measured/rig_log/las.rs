@@ -2,7 +2,7 @@
 //! [`crate::measured::las_text`] as the hook-load LAS reader reads it: the index curve `TIME`
 //! (or `ETIM`, `ETIME`, `TIM`), a number in its `~C` unit (none = seconds) or an ISO 8601
 //! date-time; the rig curves by the WITSML mnemonics ([`RigCurve`]), each in its `~C` unit
-//! through the one unit table; a `NULL` value is a missing sample of that curve only (a
+//! through the one unit catalogue; a `NULL` value is a missing sample of that curve only (a
 //! `NULL` time is an error: the row cannot be placed).
 
 use super::time_order::accept_time;

@@ -1,4 +1,4 @@
-//! The one unit table (MODEL.md Section 1: SI inside, oilfield units accepted at the edges):
+//! The one unit catalogue (MODEL.md Section 1: SI inside, oilfield units accepted at the edges):
 //! every unit hotadvisor reads, once, by the kind of quantity it measures, with its accepted
 //! spellings and its factor to SI. Scenario quantities, survey / lab / measured column
 //! suffixes, LAS curve units and WITSML `uom` attributes all look units up here.
