@@ -135,7 +135,7 @@ pub struct OptimizeTiming {
 /// Run the benchmark on one core (the caller decides the thread pool; this is serial).
 pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, BenchError> {
     let (mesh, model): (_, DynamicModel) =
-        crate::analysis::model_at(scenario, scenario.hot.placement_from_bit_m)?;
+        crate::analysis::model_at(scenario, scenario.hot.setting.placement_m)?;
     let base = RunSpec {
         duration_s: options.simulated_s,
         averaging_s: options.simulated_s.min(1.0),

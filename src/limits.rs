@@ -303,6 +303,30 @@ pub const FREQUENCY_HZ: ValueLimit = ValueLimit {
     why: "far above any hydraulic oscillator, 5–30 Hz",
 };
 
+/// HOT force amplitude Fa (N): `hot.amplitude`, the optimizer's box, sweep grids and points,
+/// `simulate --amplitude`.
+pub const HOT_AMPLITUDE_N: ValueLimit = ValueLimit {
+    what: "the HOT force amplitude",
+    unit: "N",
+    min: 0.0,
+    above_min: false,
+    max: 2e6,
+    default: None,
+    why: "far above any hydraulic oscillator, whose force is 10–200 kN",
+};
+
+/// Distance from the bit to a HOT's lower end D (m): `hot.placement`, the optimizer's box,
+/// sweep grids and points, `simulate --placement`.
+pub const HOT_PLACEMENT_M: ValueLimit = ValueLimit {
+    what: "the HOT placement from the bit",
+    unit: "m",
+    min: 0.0,
+    above_min: false,
+    max: 2e4,
+    default: None,
+    why: "no well is longer than 20 km",
+};
+
 /// Dahl pre-sliding distance δ0 (mm): `friction.dahl.delta0_mm` and `--delta0-mm`; 0.1 mm is
 /// MODEL.md Section 3's value.
 pub const DAHL_DELTA0_MM: ValueLimit = ValueLimit {

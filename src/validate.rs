@@ -30,7 +30,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::analysis::{evaluate, BitDepthOutOfRange, HotSetting};
+use crate::analysis::{evaluate, BitDepthOutOfRange};
 use crate::calibrate::{mean_relative_error, rmse};
 use crate::dynamics::{FrictionScheme, RunSpec};
 use crate::measured::{LogKind, MeasuredLog, MeasuredPoint};
@@ -317,7 +317,7 @@ fn predict(scenario: &Scenario, scheme: FrictionScheme) -> Result<Prediction, St
             warnings: Vec::new(),
         });
     }
-    let result = evaluate(&s, HotSetting::of_scenario(&s), &RunSpec::reduced(&s))
+    let result = evaluate(&s, s.hot.setting, &RunSpec::reduced(&s))
         .map_err(|e| format!("{scheme} at bit depth {:.1} m: {e}", s.operation.bit_md_m))?;
     let node0_offset = state.hook_load_n(0.0) - state.top_element_tension_n();
     Ok(Prediction {

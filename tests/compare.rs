@@ -79,19 +79,19 @@ fn the_example_variants_change_the_string_as_written() {
     }
     assert_eq!(length_of(hwdp, SectionKind::Hwdp, "HWDP"), [54.0, 216.0]);
     assert!((rest(b) - rest(hwdp) - 108.0).abs() < 1e-9);
-    assert!((hwdp.hot.placement_from_bit_m - 206.3).abs() < 1e-9);
+    assert!((hwdp.hot.setting.placement_m - 206.3).abs() < 1e-9);
     assert!(
-        (short.hot.placement_from_bit_m - 161.3).abs() < 1e-9,
+        (short.hot.setting.placement_m - 161.3).abs() < 1e-9,
         "the HOT follows the shorter DP below it"
     );
-    assert_eq!(short.hot.amplitude_n, 20e3);
+    assert_eq!(short.hot.setting.amplitude_n, 20e3);
     let tool = heavy
         .sections
         .iter()
         .find(|x| x.kind == SectionKind::Hot)
         .unwrap();
     assert_eq!((tool.length_m, tool.linear_mass_kg_per_m), (5.5, 95.0));
-    assert_eq!(heavy.hot.amplitude_n, 25e3);
+    assert_eq!(heavy.hot.setting.amplitude_n, 25e3);
     assert!((rest(b) - rest(heavy) - 1.5).abs() < 1e-9);
     assert_eq!(heavy.sha256, b.sha256, "every case records the file's hash");
     assert_eq!(
@@ -116,16 +116,19 @@ fn a_variant_can_give_a_whole_string_inline_or_as_tables_and_move_the_hot() {
     let s = with_variants(&format!("{inline}\n{tables}")).unwrap();
     let slim = &s.variants[0];
     assert_eq!(slim.name, "slim");
-    assert!((slim.hot.placement_from_bit_m - 300.0).abs() < 1e-9);
+    assert!((slim.hot.setting.placement_m - 300.0).abs() < 1e-9);
     assert_eq!(length_of(slim, SectionKind::Hwdp, "hwdp"), [200.0]);
     let t = &s.variants[1];
     assert_eq!(t.sections.len(), 3);
     assert!(
-        (t.hot.placement_from_bit_m - 0.3).abs() < 1e-9,
+        (t.hot.setting.placement_m - 0.3).abs() < 1e-9,
         "the HOT where the variant's string lists it"
     );
-    assert_eq!(t.hot.frequency_hz, 18.0);
-    assert_eq!(s.hot.frequency_hz, 16.0, "the base case is unchanged");
+    assert_eq!(t.hot.setting.frequency_hz, 18.0);
+    assert_eq!(
+        s.hot.setting.frequency_hz, 16.0,
+        "the base case is unchanged"
+    );
 }
 
 #[test]

@@ -118,7 +118,7 @@ fn a_slide_with_the_no_tool_drag_raises_the_hot_alarm_and_a_working_tool_does_no
 
     // Without a tool (amplitude 0) the drags are given and no check is made.
     let mut no_tool = scenario.clone();
-    no_tool.hot.amplitude_n = 0.0;
+    no_tool.hot.setting.amplitude_n = 0.0;
     let m = run(&no_tool, &log);
     let drags: Vec<_> = m
         .readings
@@ -191,7 +191,7 @@ fn the_plan_update_checks_the_hot_over_the_remaining_depths() {
     );
 
     let mut no_tool = scenario.clone();
-    no_tool.hot.amplitude_n = 0.0;
+    no_tool.hot.setting.amplitude_n = 0.0;
     let p = hotadvisor::monitor::plan_update(&no_tool, 0.0, 3000.0, 0.8, "slack_off");
     assert!(p.sliding_hook_load_with_hot_n.is_empty() && p.slide_limit_md_with_hot.is_none());
     assert!(p.hot_recommendation.contains("a HOT is needed beyond it"));

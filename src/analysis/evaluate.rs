@@ -4,120 +4,9 @@
 use crate::dynamics::{
     self, DynamicModel, DynamicsError, ExtraSources, RunSpec, SimulationResult, Source,
 };
-use crate::scenario::Scenario;
+use crate::scenario::{HotSetting, Scenario};
 use crate::statics::StaticState;
 use crate::string::{Mesh, MeshError, PlacementError};
-use serde::{Deserialize, Serialize};
-
-/// A HOT setting: amplitude, frequency and placement (SI). With several tools (MODEL.md
-/// Section 15) the amplitude is every tool's, `placement_m` is tool 1's and
-/// `further_placements_m` the others', bit first.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct HotSetting {
-    /// Force amplitude Fa (N).
-    pub amplitude_n: f64,
-    /// Frequency f (Hz).
-    pub frequency_hz: f64,
-    /// Distance from the bit to the tool's lower end D (m).
-    pub placement_m: f64,
-    /// Distance from the bit to the lower end of tools 2 and 3 (m); empty for one tool.
-    #[serde(default, skip_serializing_if = "FurtherPlacements::is_empty")]
-    pub further_placements_m: FurtherPlacements,
-}
-
-/// The placements of tools 2 and 3 (m from the bit), kept in a fixed array so a
-/// [`HotSetting`] stays `Copy`.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(try_from = "Vec<f64>", into = "Vec<f64>")]
-pub struct FurtherPlacements([Option<f64>; 2]);
-
-impl FurtherPlacements {
-    /// The placements given (at most two; `None` beyond that).
-    pub fn new(placements_m: &[f64]) -> Option<FurtherPlacements> {
-        let mut out = [None; 2];
-        if placements_m.len() > out.len() {
-            return None;
-        }
-        for (slot, &d) in out.iter_mut().zip(placements_m) {
-            *slot = Some(d);
-        }
-        Some(FurtherPlacements(out))
-    }
-
-    /// The placements, bit first.
-    pub fn to_vec(&self) -> Vec<f64> {
-        self.0.iter().flatten().copied().collect()
-    }
-
-    /// No further tool.
-    pub fn is_empty(&self) -> bool {
-        self.0[0].is_none()
-    }
-}
-
-impl TryFrom<Vec<f64>> for FurtherPlacements {
-    type Error = String;
-    fn try_from(v: Vec<f64>) -> Result<Self, String> {
-        FurtherPlacements::new(&v).ok_or_else(|| {
-            format!(
-                "{} further placements: a string carries at most three HOTs",
-                v.len()
-            )
-        })
-    }
-}
-
-impl From<FurtherPlacements> for Vec<f64> {
-    fn from(p: FurtherPlacements) -> Vec<f64> {
-        p.to_vec()
-    }
-}
-
-impl HotSetting {
-    /// One tool's setting.
-    pub fn single(amplitude_n: f64, frequency_hz: f64, placement_m: f64) -> HotSetting {
-        HotSetting {
-            amplitude_n,
-            frequency_hz,
-            placement_m,
-            further_placements_m: FurtherPlacements::default(),
-        }
-    }
-
-    /// The scenario's own setting: its `[hot]` tool 1 (the further tools follow in
-    /// [`evaluate`], [`HotSetting::with_scenario_tools`]).
-    pub fn of_scenario(scenario: &Scenario) -> HotSetting {
-        let hot = &scenario.hot;
-        HotSetting::single(hot.amplitude_n, hot.frequency_hz, hot.placement_from_bit_m)
-    }
-
-    /// The setting with the scenario's further tools where it gives none (MODEL.md Section
-    /// 15): they move with tool 1, keeping the scenario's spacing. One-tool scenarios and
-    /// settings that place every tool are unchanged.
-    pub fn with_scenario_tools(self, scenario: &Scenario) -> HotSetting {
-        let hot = &scenario.hot;
-        if !self.further_placements_m.is_empty() || hot.further.is_empty() {
-            return self;
-        }
-        let shift_m = self.placement_m - hot.placement_from_bit_m;
-        let further: Vec<f64> = hot
-            .further
-            .iter()
-            .map(|t| t.placement_from_bit_m + shift_m)
-            .collect();
-        HotSetting {
-            further_placements_m: FurtherPlacements::new(&further).unwrap_or_default(),
-            ..self
-        }
-    }
-
-    /// Every tool's placement (m from the bit), bit first.
-    pub fn placements_m(&self) -> Vec<f64> {
-        std::iter::once(self.placement_m)
-            .chain(self.further_placements_m.to_vec())
-            .collect()
-    }
-}
 
 /// Why an evaluation failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -273,7 +162,7 @@ mod tests {
             averaging_s: 0.2,
             ..RunSpec::reduced(&scenario)
         };
-        let setting = HotSetting::of_scenario(&scenario);
+        let setting = scenario.hot.setting;
         (scenario, spec, setting)
     }
 

@@ -27,13 +27,15 @@ pub mod run_metrics;
 pub mod run_spec;
 mod statics;
 
+/// The setting of the HOTs, defined with the scenario's `[hot]` that embeds it.
+pub use crate::scenario::{FurtherPlacements, HotSetting};
 pub use buckling::{
     check, limits, placement_buckling, slack_off_state, sliding_state_with_buckling,
     ScenarioBuckling,
 };
 pub use evaluate::{
     evaluate, extra_sources, further_amplitudes_n, model_at, model_with_tools_at, with_origin,
-    EvaluationError, FurtherPlacements, HotSetting,
+    EvaluationError,
 };
 pub use hydraulics::{HydraulicsAnalysis, HydraulicsError};
 pub use mesh::{BitDepthOutOfRange, FactorSource, FieldFactor};

@@ -11,8 +11,8 @@ impl RunSpec {
         let d = &scenario.dynamics;
         RunSpec {
             friction: scenario.friction,
-            amplitude_n: scenario.hot.amplitude_n,
-            frequency_hz: scenario.hot.frequency_hz,
+            amplitude_n: scenario.hot.setting.amplitude_n,
+            frequency_hz: scenario.hot.setting.frequency_hz,
             excitation: scenario.hot.excitation,
             bit: d.bit,
             bit_stiffness_n_per_m: d.bit_stiffness_n_per_m,

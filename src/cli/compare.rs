@@ -9,7 +9,6 @@ use hotadvisor::compare::{check, compare, AtSetting, CompareMode};
 use hotadvisor::pages::compare as page;
 use hotadvisor::report::text_table;
 use hotadvisor::scenario::{is_valid_name, Scenario};
-use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
 use std::path::{Path, PathBuf};
 
 /// Compare candidate BHAs: for each case, the optimizer's best HOT setting (or one given
@@ -92,26 +91,11 @@ pub fn parse_at(text: &str) -> Result<AtSetting> {
                 format!("`{key}` is given twice"),
             ));
         }
-        *slot = Some(match key {
-            "amplitude" => overrides::force("--at amplitude", value)?,
-            "frequency" => {
-                let f = parse_quantity(value, Dimension::Frequency, UnitSystem::Si)
-                    .map_err(|e| super::common::usage("--at frequency", e))?;
-                hotadvisor::limits::FREQUENCY_HZ
-                    .check_shown(f, value)
-                    .map_err(|e| super::common::usage("--at frequency", e))?
-            }
-            _ => {
-                let d = overrides::length("--at placement", value)?;
-                if d < 0.0 {
-                    return Err(super::common::usage(
-                        "--at placement",
-                        format!("the distance from the bit cannot be negative, found {value}"),
-                    ));
-                }
-                d
-            }
-        });
+        *slot = Some(overrides::setting_value(
+            &format!("--at {key}"),
+            key,
+            value,
+        )?);
     }
     Ok(at)
 }

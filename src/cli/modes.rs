@@ -60,7 +60,7 @@ pub fn run(args: ModesArgs) -> Result<()> {
     args.model.apply(&mut scenario)?;
     let placement = match &args.placement {
         Some(p) => overrides::length("--placement", p)?,
-        None => scenario.hot.placement_from_bit_m,
+        None => scenario.hot.setting.placement_m,
     };
     let targets = args.output.targets(&scenario, &[])?;
     let console = args.output.console();

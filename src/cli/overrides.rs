@@ -158,16 +158,16 @@ impl ModelOverrides {
     }
 }
 
-/// Parse a force like `20kN`, `4.5klbf` or `20000` (N).
-pub fn force(flag: &str, text: &str) -> Result<f64> {
-    let v = parse_quantity(text, Dimension::Force, UnitSystem::Si).map_err(|e| usage(flag, e))?;
-    if v < 0.0 {
-        return Err(usage(
-            flag,
-            format!("a force amplitude cannot be negative, found {text}"),
-        ));
-    }
-    Ok(v)
+/// Parse a value of a HOT setting (`amplitude`: `20kN`, `4.5klbf`, `20000` N; `frequency`:
+/// `16`, `16 Hz`; `placement`: `400`, `1300ft`), inside its limit
+/// ([`hotadvisor::scenario::SETTING_VALUES`]).
+pub fn setting_value(flag: &str, name: &str, text: &str) -> Result<f64> {
+    let (dimension, limit) = hotadvisor::scenario::setting_value(name)
+        .ok_or_else(|| usage(flag, format!("`{name}` is not a value of a HOT setting")))?;
+    let v = parse_quantity(text, dimension, UnitSystem::Si).map_err(|e| usage(flag, e))?;
+    limit
+        .check_shown(v, &format!("`{}`", text.trim()))
+        .map_err(|e| usage(flag, e))
 }
 
 /// Parse a length like `400`, `400m` or `1300ft` (m).

@@ -62,7 +62,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     // With several tools the others move with tool 1 (`--placement`), keeping the spacing.
     let setting = hotadvisor::compare::AtSetting {
         amplitude_n: match &args.amplitude {
-            Some(a) => Some(overrides::force("--amplitude", a)?),
+            Some(a) => Some(overrides::setting_value("--amplitude", "amplitude", a)?),
             None => None,
         },
         frequency_hz: match args.frequency {
@@ -74,7 +74,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
             None => None,
         },
         placement_m: match &args.placement {
-            Some(p) => Some(overrides::length("--placement", p)?),
+            Some(p) => Some(overrides::setting_value("--placement", "placement", p)?),
             None => None,
         },
     }

@@ -31,9 +31,9 @@ impl AtSetting {
         let hot = &scenario.hot;
         // With several tools the others move with tool 1, keeping the case's spacing.
         HotSetting::single(
-            self.amplitude_n.unwrap_or(hot.amplitude_n),
-            self.frequency_hz.unwrap_or(hot.frequency_hz),
-            self.placement_m.unwrap_or(hot.placement_from_bit_m),
+            self.amplitude_n.unwrap_or(hot.setting.amplitude_n),
+            self.frequency_hz.unwrap_or(hot.setting.frequency_hz),
+            self.placement_m.unwrap_or(hot.setting.placement_m),
         )
         .with_scenario_tools(scenario)
     }

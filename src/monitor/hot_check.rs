@@ -26,7 +26,7 @@
 use super::factor::{ModelAt, Reading};
 use super::options::MonitorOptions;
 use super::readings::{Operation, SlideDrag};
-use crate::analysis::{evaluate, HotSetting};
+use crate::analysis::evaluate;
 use crate::dynamics::{RunSpec, SimulationResult};
 use crate::scenario::Scenario;
 use std::collections::BTreeMap;
@@ -63,7 +63,7 @@ pub(super) fn own_setting_run_at(
     let at = scenario
         .at_bit_depth(bit_md_m)
         .ok_or_else(|| format!("the string cannot put the bit at {bit_md_m:.1} m MD"))?;
-    let run = evaluate(&at, HotSetting::of_scenario(&at), &RunSpec::reduced(&at))
+    let run = evaluate(&at, at.hot.setting, &RunSpec::reduced(&at))
         .map_err(|e| format!("the HOT run at {bit_md_m:.1} m MD failed: {e}"))?;
     Ok((at, run))
 }
@@ -100,7 +100,7 @@ pub fn slide_drag(
     };
     let measured_n = at.frictionless_hook_load_n(wob_n) - raw.value;
     let model_without_hot_n = at.slide_drag_n(mu, wob_n);
-    let (drag_reduction, note) = if scenario.hot.amplitude_n > 0.0 {
+    let (drag_reduction, note) = if scenario.hot.setting.amplitude_n > 0.0 {
         match reductions.at(scenario, raw.bit_md_m, options.stand_length_m) {
             Ok(dr) => (Some(dr), None),
             Err(why) => (None, Some(why)),

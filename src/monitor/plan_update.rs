@@ -123,7 +123,7 @@ pub fn plan_update(
         Some(md) => format!("the slide limit without a HOT is {md:.1} m MD"),
         None => "the section slides to TD without a HOT".to_string(),
     };
-    let with_hot = if scenario.hot.amplitude_n > 0.0 {
+    let with_hot = if scenario.hot.setting.amplitude_n > 0.0 {
         sliding_with_hot(&at, &depths_m, &sliding_hook_load_n)
     } else {
         Vec::new()
@@ -131,12 +131,12 @@ pub fn plan_update(
     let slide_margin_with_hot_n: Vec<f64> = with_hot.iter().map(|h| h - h_min_n).collect();
     let slide_limit_with_hot = slide_limit_md(&depths_m, &slide_margin_with_hot_n);
     let hot = &scenario.hot;
-    let hot_recommendation = if hot.amplitude_n > 0.0 {
+    let hot_recommendation = if hot.setting.amplitude_n > 0.0 {
         let setting = format!(
             "the HOT at {:.0} m from the bit ({:.1} kN, {:.1} Hz)",
-            hot.placement_from_bit_m,
-            hot.amplitude_n / 1e3,
-            hot.frequency_hz
+            hot.setting.placement_m,
+            hot.setting.amplitude_n / 1e3,
+            hot.setting.frequency_hz
         );
         match (slide_limit_with_hot, with_hot.iter().any(|h| !h.is_finite())) {
             (_, true) => format!("{limit_text}; a run of {setting} failed at a remaining depth: re-run `hotadvisor plan` with {which} = {mu:.3}"),

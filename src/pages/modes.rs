@@ -100,9 +100,10 @@ pub fn modes_chart(scenario: &Scenario, m: &ModesInBand) -> LineChart {
         m.coupling_threshold,
         "resonance coupling threshold",
     ));
-    chart
-        .vertical_markers
-        .push(Marker::new(scenario.hot.frequency_hz, "HOT frequency"));
+    chart.vertical_markers.push(Marker::new(
+        scenario.hot.setting.frequency_hz,
+        "HOT frequency",
+    ));
     chart
 }
 

@@ -16,6 +16,7 @@ mod error;
 pub mod file;
 mod locate;
 pub use locate::line_of;
+mod hot_setting;
 mod load;
 mod model;
 mod origin;
@@ -23,6 +24,7 @@ mod plan_settings;
 mod variant;
 
 pub use error::{Location, ScenarioError};
+pub use hot_setting::{setting_value, FurtherPlacements, HotSetting, SETTING_VALUES};
 pub use locate::key_error;
 pub use model::{
     BucklingMode, Fluid, FurtherTool, Hot, HydraulicsInputs, Operation, OptimizeSettings,

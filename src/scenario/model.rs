@@ -1,5 +1,6 @@
 //! The validated scenario (SI units throughout).
 
+use super::hot_setting::{FurtherPlacements, HotSetting};
 use crate::dynamics::{DynamicsSettings, ExcitationMode, FrictionParams};
 use crate::friction::EmpiricalReading;
 use crate::hydraulics::{Bit, FlowDatum, HotTool, HydraulicLimits, Motor, Rheology};
@@ -48,36 +49,74 @@ impl Operation {
 }
 
 /// HOT excitation (MODEL.md Section 5); the tool's length and mass are its `hot` section.
-/// With several tools (MODEL.md Section 15) the fields are tool 1's, the one nearest the bit,
-/// and `further` holds the tools above it, bit first.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// With several tools (MODEL.md Section 15) the setting's amplitude and the spring are tool
+/// 1's, the one nearest the bit, and `further` holds the tools above it, bit first.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Hot {
-    /// Force amplitude Fa of tool 1 (N).
-    pub amplitude_n: f64,
-    /// Frequency f, every tool's (Hz).
-    pub frequency_hz: f64,
-    /// Distance from the bit to tool 1's lower end D (m).
-    pub placement_from_bit_m: f64,
+    /// Tool 1's amplitude, every tool's frequency and every tool's placement.
+    pub setting: HotSetting,
     /// Equivalent spring stiffness κ of tool 1 (N/m).
     pub stiffness_n_per_m: f64,
     /// How the force enters the string.
     pub excitation: ExcitationMode,
-    /// Tools 2 and 3, bit first (empty for one tool).
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    /// Tools 2 and 3, bit first (empty for one tool); their placements are the setting's.
     pub further: Vec<FurtherTool>,
     /// Least distance between the lower ends of two tools (m), MODEL.md Section 15.
     pub min_spacing_m: f64,
 }
 
 /// A HOT above tool 1 (MODEL.md Section 15).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FurtherTool {
     /// Force amplitude Fa (N).
     pub amplitude_n: f64,
-    /// Distance from the bit to the tool's lower end (m).
-    pub placement_from_bit_m: f64,
     /// Equivalent spring stiffness κ (N/m).
     pub stiffness_n_per_m: f64,
+}
+
+/// The scenario's JSON keeps the keys it has had since several tools came (MODEL.md v4):
+/// tool 1's `amplitude_n`, `frequency_hz` and `placement_from_bit_m` beside its spring, and
+/// each further tool with its own placement, so a reader of the JSON sees no change.
+impl Serialize for Hot {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        #[derive(Serialize)]
+        struct Tool {
+            amplitude_n: f64,
+            placement_from_bit_m: f64,
+            stiffness_n_per_m: f64,
+        }
+        #[derive(Serialize)]
+        struct Written<'a> {
+            amplitude_n: f64,
+            frequency_hz: f64,
+            placement_from_bit_m: f64,
+            stiffness_n_per_m: f64,
+            excitation: &'a ExcitationMode,
+            #[serde(skip_serializing_if = "Vec::is_empty")]
+            further: Vec<Tool>,
+            min_spacing_m: f64,
+        }
+        let placements = self.setting.further_placements_m.to_vec();
+        Written {
+            amplitude_n: self.setting.amplitude_n,
+            frequency_hz: self.setting.frequency_hz,
+            placement_from_bit_m: self.setting.placement_m,
+            stiffness_n_per_m: self.stiffness_n_per_m,
+            excitation: &self.excitation,
+            further: self
+                .further
+                .iter()
+                .zip(placements)
+                .map(|(t, d)| Tool {
+                    amplitude_n: t.amplitude_n,
+                    placement_from_bit_m: d,
+                    stiffness_n_per_m: t.stiffness_n_per_m,
+                })
+                .collect(),
+            min_spacing_m: self.min_spacing_m,
+        }
+        .serialize(serializer)
+    }
 }
 
 impl Hot {
@@ -88,14 +127,12 @@ impl Hot {
 
     /// Each tool's distance from the bit to its lower end (m), bit first.
     pub fn placements_m(&self) -> Vec<f64> {
-        std::iter::once(self.placement_from_bit_m)
-            .chain(self.further.iter().map(|t| t.placement_from_bit_m))
-            .collect()
+        self.setting.placements_m()
     }
 
     /// Each tool's force amplitude (N), bit first.
     pub fn amplitudes_n(&self) -> Vec<f64> {
-        std::iter::once(self.amplitude_n)
+        std::iter::once(self.setting.amplitude_n)
             .chain(self.further.iter().map(|t| t.amplitude_n))
             .collect()
     }
@@ -371,6 +408,8 @@ impl Scenario {
                 top.length_m += removed;
             }
             at.hot.further.truncate(tools - 1);
+            at.hot.setting.further_placements_m =
+                FurtherPlacements::new(&at.hot.placements_m()[1..tools]).unwrap_or_default();
             return Ok(at);
         }
         let mut placements = hot_placements_m(&at.sections).map_err(|e| e.to_string())?;
@@ -379,8 +418,7 @@ impl Scenario {
             let d = placements[placements.len() - 1] + step;
             placements.push(d);
             at.hot.further.push(FurtherTool {
-                amplitude_n: self.hot.amplitude_n,
-                placement_from_bit_m: d,
+                amplitude_n: self.hot.setting.amplitude_n,
                 stiffness_n_per_m: self.hot.stiffness_n_per_m,
             });
             at.sections[top].length_m -= tool_1.length_m;
@@ -391,6 +429,8 @@ impl Scenario {
         }
         at.sections = place_hots(&at.sections, &placements)
             .map_err(|e| format!("{tools} tools do not fit in the string: {e}"))?;
+        at.hot.setting.further_placements_m =
+            FurtherPlacements::new(&placements[1..]).unwrap_or_default();
         Ok(at)
     }
 

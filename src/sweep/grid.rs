@@ -4,9 +4,9 @@
 use super::{SweepError, SweepInput, SweepRow};
 use crate::analysis::HotSetting;
 use crate::dynamics::FrictionScheme;
-use crate::limits::{FREQUENCY_HZ, GRID_RANGE_VALUES, SWEEP_POINTS};
-use crate::scenario::Scenario;
-use crate::units::{parse_quantity, Dimension, UnitSystem};
+use crate::limits::{GRID_RANGE_VALUES, SWEEP_POINTS};
+use crate::scenario::{setting_value, Scenario};
+use crate::units::{parse_quantity, UnitSystem};
 use sha2::{Digest, Sha256};
 
 /// One point of a sweep.
@@ -126,9 +126,9 @@ impl Grid {
         }
         let schemes = schemes.unwrap_or_else(|| vec![scenario.friction.scheme]);
         let [a, f, d] = values;
-        let a = a.unwrap_or_else(|| vec![scenario.hot.amplitude_n]);
-        let f = f.unwrap_or_else(|| vec![scenario.hot.frequency_hz]);
-        let d = d.unwrap_or_else(|| vec![scenario.hot.placement_from_bit_m]);
+        let a = a.unwrap_or_else(|| vec![scenario.hot.setting.amplitude_n]);
+        let f = f.unwrap_or_else(|| vec![scenario.hot.setting.frequency_hz]);
+        let d = d.unwrap_or_else(|| vec![scenario.hot.setting.placement_m]);
         Grid::full_factorial(&schemes, [&a, &f, &d]).map_err(bad)
     }
 
@@ -309,35 +309,16 @@ fn parse_schemes(body: &str) -> Result<Vec<FrictionScheme>, SweepError> {
     Ok(out)
 }
 
-/// The dimension, its lower bound, whether the bound itself is allowed, and the upper bound
-/// (inclusive).
-fn dimension_of(name: &str) -> (Dimension, f64, bool, f64) {
-    match name {
-        "amplitude" => (Dimension::Force, 0.0, true, f64::INFINITY),
-        "frequency" => (Dimension::Frequency, 0.0, false, FREQUENCY_HZ.max),
-        _ => (Dimension::Length, 0.0, true, f64::INFINITY),
-    }
-}
-
 fn parse_values(name: &str, body: &str) -> Result<Vec<f64>, SweepError> {
-    let (dimension, low, inclusive, high) = dimension_of(name);
+    let Some((dimension, limit)) = setting_value(name) else {
+        return Err(bad(format!("unknown grid key `{name}`")));
+    };
     let quantity = |text: &str| {
         let v = parse_quantity(text, dimension, UnitSystem::Si)
             .map_err(|e| bad(format!("{name}: {e}")))?;
-        if v < low || (!inclusive && v == low) {
-            let rule = if inclusive { "at least" } else { "above" };
-            return Err(bad(format!(
-                "{name}: each value must be {rule} {low}, found `{}`",
-                text.trim()
-            )));
-        }
-        if v > high {
-            return Err(bad(format!(
-                "{name}: each value must be at most {high}, found `{}`",
-                text.trim()
-            )));
-        }
-        Ok(v)
+        limit
+            .check_shown(v, &format!("`{}`", text.trim()))
+            .map_err(|e| bad(format!("{name}: {e}")))
     };
     let mut values = if body.contains(':') {
         let parts: Vec<&str> = body.split(':').collect();
@@ -445,7 +426,7 @@ mod tests {
         assert_eq!(v.len(), 3);
         assert_eq!(
             v[2],
-            parse_quantity("1300ft", Dimension::Length, UnitSystem::Si).unwrap()
+            parse_quantity("1300ft", crate::units::Dimension::Length, UnitSystem::Si).unwrap()
         );
         assert_eq!(
             parse_values("frequency", "10:25:4").unwrap(),

@@ -8,14 +8,15 @@ use super::grid::{short_hash, Grid, SweepPoint};
 use super::SweepError;
 use crate::analysis::HotSetting;
 use crate::dynamics::FrictionScheme;
-use crate::limits::{FREQUENCY_HZ, SWEEP_POINTS};
-use crate::scenario::Scenario;
+use crate::limits::SWEEP_POINTS;
+use crate::scenario::{Scenario, SETTING_VALUES};
 use crate::table::{ColumnSpec, Located, Row, Table};
-use crate::units::{parse_quantity, Dimension, QuantityKind, UnitSystem};
+use crate::units::{parse_quantity, QuantityKind, UnitSystem};
 use std::collections::HashMap;
 use std::path::Path;
 
-/// The columns of a points file, in the order of [`COLUMN_DIMENSIONS`].
+/// The columns of a points file: the setting's values in the order of [`SETTING_VALUES`], then
+/// the scheme.
 const COLUMNS: [ColumnSpec; 4] = [
     number_column(
         "amplitude_N",
@@ -43,10 +44,6 @@ const COLUMNS: [ColumnSpec; 4] = [
         default_unit: None,
     },
 ];
-
-/// How a cell written with its own unit is read, per number column.
-const COLUMN_DIMENSIONS: [Dimension; 3] =
-    [Dimension::Force, Dimension::Frequency, Dimension::Length];
 
 const fn number_column(
     name: &'static str,
@@ -93,9 +90,9 @@ impl Grid {
             }
         }
         let scenario_values = [
-            scenario.hot.amplitude_n,
-            scenario.hot.frequency_hz,
-            scenario.hot.placement_from_bit_m,
+            scenario.hot.setting.amplitude_n,
+            scenario.hot.setting.frequency_hz,
+            scenario.hot.setting.placement_m,
         ];
         let mut points = Vec::new();
         let mut seen: HashMap<String, usize> = HashMap::new();
@@ -157,32 +154,22 @@ impl Grid {
 }
 
 /// The SI value of number column `k` on `row` (`None` for an empty cell): a number in the
-/// header's unit, or a number with its own unit; a frequency must be in
-/// [`FREQUENCY_HZ`]'s range, an amplitude or a placement at least 0.
+/// header's unit, or a number with its own unit, inside the value's limit
+/// ([`SETTING_VALUES`]).
 fn cell_value(table: &Table, row: &Row, column: &Located, k: usize) -> Result<Option<f64>, String> {
     let text = row.fields.get(column.position).unwrap_or_default();
+    let (_, dimension, limit) = SETTING_VALUES[k];
     let value = match table.number(row, column) {
         Ok(v) => v,
         Err(_) => Some(
-            parse_quantity(text, COLUMN_DIMENSIONS[k], UnitSystem::Si)
+            parse_quantity(text, dimension, UnitSystem::Si)
                 .map_err(|e| format!("column {}: {e}", COLUMNS[k].name))?,
         ),
     };
-    let Some(v) = value else {
-        return Ok(None);
-    };
-    let (ok, range) = if k == 1 {
-        (FREQUENCY_HZ.accepts(v), FREQUENCY_HZ.range_text())
-    } else {
-        (v >= 0.0, "at least 0".to_string())
-    };
-    if !ok {
-        return Err(format!(
-            "column {}: the value must be {range}, found `{text}`",
-            COLUMNS[k].name
-        ));
-    }
-    Ok(Some(v))
+    value
+        .map(|v| limit.check_shown(v, &format!("`{text}`")))
+        .transpose()
+        .map_err(|e| format!("column {}: {e}", COLUMNS[k].name))
 }
 
 #[cfg(test)]
@@ -231,7 +218,7 @@ mod tests {
             ),
             (
                 "frequency_Hz\n0\n",
-                "line 2: column frequency_Hz: the value must be above 0",
+                "line 2: column frequency_Hz: the HOT frequency must be above 0",
             ),
             ("placement_m\n", "no data rows after the header"),
         ] {

@@ -221,6 +221,7 @@ impl Ctx<'_> {
         key: &str,
         q: &Option<Vec<Quantity>>,
         dim: Dimension,
+        limit: &ValueLimit,
         default: (f64, f64),
     ) -> Result<(f64, f64)> {
         let Some(values) = q else { return Ok(default) };
@@ -233,10 +234,13 @@ impl Ctx<'_> {
                 ),
             ));
         };
-        let (lo, hi) = (
-            self.non_negative(key, lo, dim, "range bound")?,
-            self.non_negative(key, hi, dim, "range bound")?,
-        );
+        let bound = |q: &Quantity| -> Result<f64> {
+            let v = self.qty(key, q, dim)?;
+            limit
+                .check_shown(v, &shown(q))
+                .map_err(|m| self.err(key, format!("a range bound: {m}")))
+        };
+        let (lo, hi) = (bound(lo)?, bound(hi)?);
         if lo > hi {
             return Err(self.err(key, format!("range minimum {lo} is above its maximum {hi}")));
         }

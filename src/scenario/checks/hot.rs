@@ -5,9 +5,10 @@
 
 use super::{Ctx, Result, EXCITATIONS};
 use crate::dynamics::ExcitationMode;
-use crate::limits::FREQUENCY_HZ;
+use crate::limits::{FREQUENCY_HZ, HOT_AMPLITUDE_N, HOT_PLACEMENT_M};
 use crate::scenario::defaults::HOT_STIFFNESS_N_PER_M;
 use crate::scenario::file::{HotTable, Quantity, QuantityList};
+use crate::scenario::hot_setting::{FurtherPlacements, HotSetting};
 use crate::scenario::model::{FurtherTool, Hot};
 use crate::string::{hot_indices, hot_placements_m, place_hots, Section};
 use crate::units::Dimension;
@@ -37,11 +38,11 @@ pub(super) fn hot_of(ctx: &Ctx, t: &HotTable, sections: &mut Vec<Section>) -> Re
     let placements = placements(ctx, t, sections, tools, min_spacing_m)?;
     let frequency_hz = frequency(ctx, &t.frequency, tools)?;
     let amplitudes = per_tool(ctx, "hot.amplitude", Some(&t.amplitude), tools, |q| {
-        ctx.non_negative(
+        ctx.quantity_limited(
             "hot.amplitude",
-            q,
+            &Some(q.clone()),
             Dimension::Force,
-            "the HOT force amplitude",
+            &HOT_AMPLITUDE_N,
         )
     })?;
     let mut stiffnesses = per_tool(ctx, "hot.stiffness", t.stiffness.as_ref(), tools, |q| {
@@ -57,9 +58,17 @@ pub(super) fn hot_of(ctx: &Ctx, t: &HotTable, sections: &mut Vec<Section>) -> Re
         stiffnesses = vec![default; tools];
     }
     Ok(Hot {
-        amplitude_n: amplitudes[0],
-        frequency_hz,
-        placement_from_bit_m: placements[0],
+        setting: HotSetting {
+            amplitude_n: amplitudes[0],
+            frequency_hz,
+            placement_m: placements[0],
+            further_placements_m: FurtherPlacements::new(&placements[1..]).ok_or_else(|| {
+                ctx.err(
+                    "string",
+                    format!("{tools} HOT sections: a string carries at most three"),
+                )
+            })?,
+        },
         stiffness_n_per_m: stiffnesses[0],
         excitation: ctx.choice(
             "hot.excitation",
@@ -70,7 +79,6 @@ pub(super) fn hot_of(ctx: &Ctx, t: &HotTable, sections: &mut Vec<Section>) -> Re
         further: (1..tools)
             .map(|i| FurtherTool {
                 amplitude_n: amplitudes[i],
-                placement_from_bit_m: placements[i],
                 stiffness_n_per_m: stiffnesses[i],
             })
             .collect(),
@@ -135,7 +143,9 @@ fn placements(
             ))
         }
         Some(list) => {
-            let d = per_tool(ctx, key, Some(list), tools, |q| ctx.qty(key, q, Dimension::Length))?;
+            let d = per_tool(ctx, key, Some(list), tools, |q| {
+                ctx.quantity_limited(key, &Some(q.clone()), Dimension::Length, &HOT_PLACEMENT_M)
+            })?;
             *sections = place_hots(sections, &d).map_err(|e| ctx.err(key, e.to_string()))?;
             d
         }

@@ -32,7 +32,8 @@ use crate::dynamics::{
 use crate::friction::{Dahl, DieterichRuina, Empirical, EmpiricalReading};
 use crate::limits::{
     ValueLimit, AVERAGING_S, BLOCK_WEIGHT_N, DAHL_DELTA0_MM, DURATION_S, ELEMENT_LENGTH_M,
-    OPTIMIZER_BUDGET, RECOMMENDATIONS, SETTLE_S, TIME_STEP_S,
+    FREQUENCY_HZ, HOT_AMPLITUDE_N, HOT_PLACEMENT_M, OPTIMIZER_BUDGET, RECOMMENDATIONS, SETTLE_S,
+    TIME_STEP_S,
 };
 use crate::statics::StaticsModel;
 use crate::string::{Section, SectionKind};

@@ -109,24 +109,21 @@ pub(super) fn optimize_of(
         "optimize.amplitude",
         &t.amplitude,
         Dimension::Force,
+        &HOT_AMPLITUDE_N,
         AMPLITUDE_RANGE_N,
     )?;
     let frequency_hz = ctx.range(
         "optimize.frequency",
         &t.frequency,
         Dimension::Frequency,
+        &FREQUENCY_HZ,
         FREQUENCY_RANGE_HZ,
     )?;
-    if frequency_hz.0 <= 0.0 {
-        return Err(ctx.err(
-            "optimize.frequency",
-            "the frequency range must start above 0 Hz",
-        ));
-    }
     let placement_m = ctx.range(
         "optimize.placement",
         &t.placement,
         Dimension::Length,
+        &HOT_PLACEMENT_M,
         (
             PLACEMENT_RANGE_M.0,
             PLACEMENT_RANGE_M.1.min(max_placement_m),
