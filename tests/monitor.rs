@@ -58,14 +58,8 @@ fn synthetic(scenario: &Scenario) -> (RigLog, Vec<(f64, f64, RigState, bool)>) {
         files: vec!["synthetic".into()],
         ..RigLog::default()
     };
-    for c in [
-        RigCurve::BitDepth,
-        RigCurve::HoleDepth,
-        RigCurve::HookLoad,
-        RigCurve::Rpm,
-        RigCurve::Torque,
-        RigCurve::Flow,
-    ] {
+    // The curves up to the flow; no slips flag, no surface WOB.
+    for c in RigCurve::ALL[..6].iter().copied() {
         log.curves[c as usize] = Some(Vec::new());
         log.sources.push((c, c.name().into()));
     }

@@ -346,22 +346,15 @@ pub fn common_windows(per_depth: &[Vec<ToolWindow>]) -> Vec<ToolWindow> {
         .filter_map(|w| {
             let mut common = w.clone();
             for depth in &per_depth[1..] {
-                let other = depth.iter().find(|o| o.tool_index == w.tool_index)?;
-                if other.window.q_min_m3_s > common.window.q_min_m3_s {
-                    common.window.q_min_m3_s = other.window.q_min_m3_s;
-                    common
-                        .window
-                        .binding
-                        .q_min
-                        .clone_from(&other.window.binding.q_min);
+                let theirs = &depth.iter().find(|o| o.tool_index == w.tool_index)?.window;
+                let mine = &mut common.window;
+                if theirs.q_min_m3_s > mine.q_min_m3_s {
+                    mine.q_min_m3_s = theirs.q_min_m3_s;
+                    mine.binding.q_min.clone_from(&theirs.binding.q_min);
                 }
-                if other.window.q_max_m3_s < common.window.q_max_m3_s {
-                    common.window.q_max_m3_s = other.window.q_max_m3_s;
-                    common
-                        .window
-                        .binding
-                        .q_max
-                        .clone_from(&other.window.binding.q_max);
+                if theirs.q_max_m3_s < mine.q_max_m3_s {
+                    mine.q_max_m3_s = theirs.q_max_m3_s;
+                    mine.binding.q_max.clone_from(&theirs.binding.q_max);
                 }
             }
             (common.window.q_min_m3_s <= common.window.q_max_m3_s).then_some(common)

@@ -391,15 +391,7 @@ mod tests {
         .unwrap();
         assert_eq!(g.len(), 16);
         assert_eq!(g.points[0].scheme, FrictionScheme::Coulomb);
-        assert_eq!(
-            g.points[0].setting,
-            HotSetting {
-                amplitude_n: 10e3,
-                frequency_hz: 16.0,
-                placement_m: 100.0,
-                further_placements_m: Default::default()
-            }
-        );
+        assert_eq!(g.points[0].setting, HotSetting::single(10e3, 16.0, 100.0));
         assert_eq!(g.points[1].setting.placement_m, 200.0);
         assert_eq!(g.points[4].setting.amplitude_n, 20e3);
         assert_eq!(g.points[8].scheme, FrictionScheme::DrDahl);

@@ -192,15 +192,7 @@ mod tests {
         .unwrap();
         let g = Grid::listed(&path, &scenario()).unwrap();
         assert_eq!(g.len(), 2);
-        assert_eq!(
-            g.points[0].setting,
-            HotSetting {
-                amplitude_n: 20e3,
-                frequency_hz: 16.0,
-                placement_m: 400.0,
-                further_placements_m: Default::default()
-            }
-        );
+        assert_eq!(g.points[0].setting, HotSetting::single(20e3, 16.0, 400.0));
         assert_eq!(g.points[1].scheme, FrictionScheme::DrDahl);
         assert_eq!(g.points[1].index, 1);
     }

@@ -45,15 +45,7 @@ impl Ctx<'_> {
         dim: Dimension,
         what: &str,
     ) -> Result<f64> {
-        let v = self.qty(key, q, dim)?;
-        if v > 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(
-                key,
-                format!("{what} must be greater than zero, found {}", shown(q)),
-            ))
-        }
+        self.signed(key, q, dim, what, false)
     }
 
     pub(in crate::scenario) fn non_negative(
@@ -63,15 +55,28 @@ impl Ctx<'_> {
         dim: Dimension,
         what: &str,
     ) -> Result<f64> {
+        self.signed(key, q, dim, what, true)
+    }
+
+    /// The value of `q` above 0 (or at 0 with `zero_allowed`), else an error quoting `q`.
+    fn signed(
+        &self,
+        key: &str,
+        q: &Quantity,
+        dim: Dimension,
+        what: &str,
+        zero_allowed: bool,
+    ) -> Result<f64> {
         let v = self.qty(key, q, dim)?;
-        if v >= 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(
-                key,
-                format!("{what} must not be negative, found {}", shown(q)),
-            ))
+        if v > 0.0 || (zero_allowed && v == 0.0) {
+            return Ok(v);
         }
+        let rule = if zero_allowed {
+            "must not be negative"
+        } else {
+            "must be greater than zero"
+        };
+        Err(self.err(key, format!("{what} {rule}, found {}", shown(q))))
     }
 
     /// `v` (SI, already checked finite) within `range`, else an error quoting `q` and the range in `unit`.
