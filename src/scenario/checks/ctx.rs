@@ -4,6 +4,15 @@
 
 use super::*;
 
+/// The sign a value must have ([`Ctx::signed`]).
+#[derive(Clone, Copy)]
+pub(in crate::scenario) enum Sign {
+    /// Above 0.
+    Positive,
+    /// 0 or above.
+    NonNegative,
+}
+
 /// Validation context: the file, its text (for line numbers) and its unit system.
 pub(in crate::scenario) struct Ctx<'a> {
     pub(super) file: &'a Path,
@@ -38,45 +47,25 @@ impl Ctx<'_> {
         }
     }
 
-    pub(in crate::scenario) fn positive(
+    /// The value of `q` in SI with the sign `sign` asks for, else an error quoting `q`.
+    pub(in crate::scenario) fn signed(
         &self,
+        sign: Sign,
         key: &str,
         q: &Quantity,
         dim: Dimension,
         what: &str,
-    ) -> Result<f64> {
-        self.signed(key, q, dim, what, false)
-    }
-
-    pub(in crate::scenario) fn non_negative(
-        &self,
-        key: &str,
-        q: &Quantity,
-        dim: Dimension,
-        what: &str,
-    ) -> Result<f64> {
-        self.signed(key, q, dim, what, true)
-    }
-
-    /// The value of `q` above 0 (or at 0 with `zero_allowed`), else an error quoting `q`.
-    fn signed(
-        &self,
-        key: &str,
-        q: &Quantity,
-        dim: Dimension,
-        what: &str,
-        zero_allowed: bool,
     ) -> Result<f64> {
         let v = self.qty(key, q, dim)?;
-        if v > 0.0 || (zero_allowed && v == 0.0) {
-            return Ok(v);
-        }
-        let rule = if zero_allowed {
-            "must not be negative"
-        } else {
-            "must be greater than zero"
+        let (ok, rule) = match sign {
+            Sign::Positive => (v > 0.0, "must be greater than zero"),
+            Sign::NonNegative => (v >= 0.0, "must not be negative"),
         };
-        Err(self.err(key, format!("{what} {rule}, found {}", shown(q))))
+        if ok {
+            Ok(v)
+        } else {
+            Err(self.err(key, format!("{what} {rule}, found {}", shown(q))))
+        }
     }
 
     /// `v` (SI, already checked finite) within `range`, else an error quoting `q` and the range in `unit`.
@@ -112,8 +101,9 @@ impl Ctx<'_> {
         what: &str,
         default: f64,
     ) -> Result<f64> {
-        q.as_ref()
-            .map_or(Ok(default), |q| self.positive(key, q, dim, what))
+        q.as_ref().map_or(Ok(default), |q| {
+            self.signed(Sign::Positive, key, q, dim, what)
+        })
     }
 
     /// A bare number checked against `limit`, its default where the key is left out.

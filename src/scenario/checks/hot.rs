@@ -3,7 +3,7 @@
 //! placement; every tool's amplitude, stiffness and frequency) or one value per tool, bit
 //! first.
 
-use super::{Ctx, Result, EXCITATIONS};
+use super::{Ctx, Result, Sign, EXCITATIONS};
 use crate::dynamics::ExcitationMode;
 use crate::limits::{FREQUENCY_HZ, HOT_AMPLITUDE_N, HOT_PLACEMENT_M};
 use crate::scenario::defaults::HOT_STIFFNESS_N_PER_M;
@@ -27,7 +27,8 @@ pub(super) fn hot_of(ctx: &Ctx, t: &HotTable, sections: &mut Vec<Section>) -> Re
         })?
         .len();
     let min_spacing_m = match &t.min_spacing {
-        Some(q) => ctx.positive(
+        Some(q) => ctx.signed(
+            Sign::Positive,
             "hot.min_spacing",
             q,
             Dimension::Length,
@@ -113,7 +114,13 @@ fn per_tool(
 fn frequency(ctx: &Ctx, list: &QuantityList, tools: usize) -> Result<f64> {
     let key = "hot.frequency";
     let values = per_tool(ctx, key, Some(list), tools, |q| {
-        let f = ctx.positive(key, q, Dimension::Frequency, "the HOT frequency")?;
+        let f = ctx.signed(
+            Sign::Positive,
+            key,
+            q,
+            Dimension::Frequency,
+            "the HOT frequency",
+        )?;
         FREQUENCY_HZ.check(f).map_err(|m| ctx.err(key, m))
     })?;
     let first = values[0];

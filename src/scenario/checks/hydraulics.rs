@@ -2,7 +2,7 @@
 //! `[bit]`, `[motor]`, `[mwd]`, `[surface]`, the `[[hot_tool]]` catalogue, `[pump]` and
 //! `[hydraulic_limits]`, into a [`crate::hydraulics`] input set.
 
-use super::{Ctx, Result};
+use super::{Ctx, Result, Sign};
 use crate::hydraulics::bit::DEFAULT_DISCHARGE_COEFFICIENT;
 use crate::hydraulics::constraints::{DEFAULT_PRESSURE_SAFETY_FACTOR, DEFAULT_PUMP_EFFICIENCY};
 use crate::hydraulics::datum::{ORIFICE_FLOW_EXPONENT, SURFACE_FLOW_EXPONENT};
@@ -50,12 +50,19 @@ pub(super) fn hydraulics_of(
     };
     let density = |key: &str, q: &Option<Quantity>| -> Result<f64> {
         q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
-            ctx.positive(key, q, Dimension::Density, "the datum's mud density")
+            ctx.signed(
+                Sign::Positive,
+                key,
+                q,
+                Dimension::Density,
+                "the datum's mud density",
+            )
         })
     };
     let datum = |table: &str, t: &DatumTable, flow_exponent: f64| -> Result<FlowDatum> {
         Ok(FlowDatum {
-            pressure_drop_pa: ctx.positive(
+            pressure_drop_pa: ctx.signed(
+                Sign::Positive,
                 &format!("{table}.pressure_drop"),
                 &t.pressure_drop,
                 Dimension::Pressure,
@@ -75,7 +82,8 @@ pub(super) fn hydraulics_of(
         None => None,
         Some(m) => Some(Motor {
             no_load: FlowDatum {
-                pressure_drop_pa: ctx.positive(
+                pressure_drop_pa: ctx.signed(
+                    Sign::Positive,
                     "motor.no_load_pressure_drop",
                     &m.no_load_pressure_drop,
                     Dimension::Pressure,
@@ -147,7 +155,13 @@ pub(super) fn hydraulics_of(
 /// A datum's flow rate, which a drop needs: an error naming `key` when it is left out.
 fn required_flow(ctx: &Ctx, key: &str, q: &Option<Quantity>, of: &str) -> Result<f64> {
     match q {
-        Some(q) => ctx.positive(key, q, Dimension::FlowRate, "the datum's flow rate"),
+        Some(q) => ctx.signed(
+            Sign::Positive,
+            key,
+            q,
+            Dimension::FlowRate,
+            "the datum's flow rate",
+        ),
         None => Err(ctx.err(
             key,
             format!(
@@ -259,7 +273,7 @@ fn bit_of(ctx: &Ctx, t: &BitTable) -> Result<Bit> {
         (Some(_), Some(_)) => return Err(ctx.err("bit.tfa", "give either bit.nozzles or bit.tfa, not both")),
         (None, None) => return Err(ctx.err("bit", "give the nozzles (nozzles = \"3x13, 2x12\", 32nds of an inch) or the total flow area (tfa = \"0.39 in2\")")),
         (Some(text), None) => parse_nozzles(text).map_err(|e| ctx.err("bit.nozzles", e.to_string()))?,
-        (None, Some(q)) => ctx.positive("bit.tfa", q, Dimension::Area, "the total flow area")?,
+        (None, Some(q)) => ctx.signed(Sign::Positive, "bit.tfa", q, Dimension::Area, "the total flow area")?,
     };
     let discharge_coefficient = ctx.number_in(
         "bit.discharge_coefficient",
@@ -284,7 +298,13 @@ fn tool_of(ctx: &Ctx, i: usize, t: &HotToolTable, mud_density_kg_m3: f64) -> Res
     ];
     let density = |k: &str, q: &Option<Quantity>| -> Result<f64> {
         q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
-            ctx.positive(&key(k), q, Dimension::Density, "the tool's mud density")
+            ctx.signed(
+                Sign::Positive,
+                &key(k),
+                q,
+                Dimension::Density,
+                "the tool's mud density",
+            )
         })
     };
     let (model, span) = match &t.curve {
@@ -305,7 +325,7 @@ fn tool_of(ctx: &Ctx, i: usize, t: &HotToolTable, mud_density_kg_m3: f64) -> Res
         None => {
             let need = |k: &str, q: &Option<Quantity>, dim: Dimension, what: &str| -> Result<f64> {
                 match q {
-                    Some(q) => ctx.positive(&key(k), q, dim, what),
+                    Some(q) => ctx.signed(Sign::Positive, &key(k), q, dim, what),
                     None => Err(ctx.err(
                         &key(k),
                         format!("the tool needs {what} (or a measured `curve`): add `{k}`"),
@@ -387,15 +407,34 @@ fn curve_of(ctx: &Ctx, key: &str, rows: &[Vec<Quantity>]) -> Result<Vec<ToolCurv
             return Err(ctx.err(key, format!("row {} has {} values: expected [flow rate, pressure drop, frequency, amplitude]", j + 1, row.len())));
         };
         let r = ToolCurveRow {
-            flow_rate_m3_s: ctx.positive(key, q, Dimension::FlowRate, "a curve flow rate")?,
-            pressure_drop_pa: ctx.positive(
+            flow_rate_m3_s: ctx.signed(
+                Sign::Positive,
+                key,
+                q,
+                Dimension::FlowRate,
+                "a curve flow rate",
+            )?,
+            pressure_drop_pa: ctx.signed(
+                Sign::Positive,
                 key,
                 dp,
                 Dimension::Pressure,
                 "a curve pressure drop",
             )?,
-            frequency_hz: ctx.positive(key, f, Dimension::Frequency, "a curve frequency")?,
-            amplitude_n: ctx.positive(key, fa, Dimension::Force, "a curve amplitude")?,
+            frequency_hz: ctx.signed(
+                Sign::Positive,
+                key,
+                f,
+                Dimension::Frequency,
+                "a curve frequency",
+            )?,
+            amplitude_n: ctx.signed(
+                Sign::Positive,
+                key,
+                fa,
+                Dimension::Force,
+                "a curve amplitude",
+            )?,
         };
         if out
             .last()
@@ -417,7 +456,7 @@ fn limits_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<HydraulicLimits> {
     let opt =
         |key: &str, q: &Option<Quantity>, dim: Dimension, what: &str| -> Result<Option<f64>> {
             q.as_ref()
-                .map(|q| ctx.positive(key, q, dim, what))
+                .map(|q| ctx.signed(Sign::Positive, key, q, dim, what))
                 .transpose()
         };
     Ok(HydraulicLimits {

@@ -15,7 +15,7 @@ mod string_tables;
 mod well_tables;
 
 use ctx::shown;
-pub(super) use ctx::Ctx;
+pub(super) use ctx::{Ctx, Sign};
 use run_tables::{dynamics_of, optimize_of};
 use string_tables::{operation_of, sections_of};
 use well_tables::{friction_of, survey_of, wellbore_of};
@@ -98,7 +98,8 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         None => None,
     };
     let fluid = Fluid {
-        mud_density_kg_per_m3: ctx.non_negative(
+        mud_density_kg_per_m3: ctx.signed(
+            Sign::NonNegative,
             "fluid.mud_density",
             &raw.fluid.mud_density,
             Dimension::Density,

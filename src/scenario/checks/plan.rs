@@ -1,6 +1,6 @@
 //! The `[plan]` table checked (MODEL.md Section 13).
 
-use super::{Ctx, Result};
+use super::{Ctx, Result, Sign};
 use crate::scenario::defaults::FRICTION_FACTOR;
 use crate::scenario::file::{PlanTable, Quantity};
 use crate::scenario::plan_settings::{PlanObjective, PlanSettings, DEFAULT_FRICTION_FACTORS};
@@ -9,7 +9,7 @@ use crate::units::Dimension;
 pub(super) fn plan_of(ctx: &Ctx, t: &PlanTable) -> Result<PlanSettings> {
     let md = |key: &str, q: &Option<Quantity>, what: &str| -> Result<Option<f64>> {
         q.as_ref()
-            .map(|q| ctx.positive(key, q, Dimension::Length, what))
+            .map(|q| ctx.signed(Sign::Positive, key, q, Dimension::Length, what))
             .transpose()
     };
     if t.depths.is_some() && t.step.is_some() {

@@ -8,7 +8,13 @@ pub(super) fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<Dynamics
         None => TimeStep::Auto,
         Some(Quantity::Text(s)) if s.trim().eq_ignore_ascii_case("auto") => TimeStep::Auto,
         Some(q) => {
-            let v = ctx.positive("dynamics.dt", q, Dimension::Time, "the time step")?;
+            let v = ctx.signed(
+                Sign::Positive,
+                "dynamics.dt",
+                q,
+                Dimension::Time,
+                "the time step",
+            )?;
             TimeStep::Fixed(
                 TIME_STEP_S
                     .check_shown(v, &shown(q))
@@ -31,8 +37,13 @@ pub(super) fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<Dynamics
     )?;
     let averaging_s = match &t.settle {
         Some(q) => {
-            let settle =
-                ctx.non_negative("dynamics.settle", q, Dimension::Time, "the settle time")?;
+            let settle = ctx.signed(
+                Sign::NonNegative,
+                "dynamics.settle",
+                q,
+                Dimension::Time,
+                "the settle time",
+            )?;
             if settle >= duration_s {
                 return Err(ctx.err(
                     "dynamics.settle",
@@ -163,19 +174,22 @@ pub(super) fn optimize_of(
     for (i, p) in t.tool_curve.iter().flatten().enumerate() {
         let key = |k: &str| format!("optimize.tool_curve[{i}].{k}");
         tool_curve.push(ToolCurvePoint {
-            flow_rate_m3_per_s: ctx.positive(
+            flow_rate_m3_per_s: ctx.signed(
+                Sign::Positive,
                 &key("flow_rate"),
                 &p.flow_rate,
                 Dimension::FlowRate,
                 "the flow rate",
             )?,
-            frequency_hz: ctx.positive(
+            frequency_hz: ctx.signed(
+                Sign::Positive,
                 &key("frequency"),
                 &p.frequency,
                 Dimension::Frequency,
                 "the frequency",
             )?,
-            amplitude_n: ctx.positive(
+            amplitude_n: ctx.signed(
+                Sign::Positive,
                 &key("amplitude"),
                 &p.amplitude,
                 Dimension::Force,

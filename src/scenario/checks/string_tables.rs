@@ -38,7 +38,13 @@ pub(super) fn sections_of(
                 0.0
             }
             q => {
-                let v = ctx.positive(&key("length"), q, Dimension::Length, "a section length")?;
+                let v = ctx.signed(
+                    Sign::Positive,
+                    &key("length"),
+                    q,
+                    Dimension::Length,
+                    "a section length",
+                )?;
                 ctx.within(
                     &key("length"),
                     v,
@@ -49,11 +55,21 @@ pub(super) fn sections_of(
                 )?
             }
         };
-        let od = ctx.positive(&key("od"), &r.od, Dimension::Diameter, "the outer diameter")?;
+        let od = ctx.signed(
+            Sign::Positive,
+            &key("od"),
+            &r.od,
+            Dimension::Diameter,
+            "the outer diameter",
+        )?;
         let id = match &r.id {
-            Some(q) => {
-                ctx.non_negative(&key("id"), q, Dimension::Diameter, "the inner diameter")?
-            }
+            Some(q) => ctx.signed(
+                Sign::NonNegative,
+                &key("id"),
+                q,
+                Dimension::Diameter,
+                "the inner diameter",
+            )?,
             None => 0.0,
         };
         if id >= od {
@@ -105,7 +121,8 @@ pub(super) fn sections_of(
             steel * area,
         )?;
         let joint = match &r.joint_length {
-            Some(q) => Some(ctx.positive(
+            Some(q) => Some(ctx.signed(
+                Sign::Positive,
                 &key("joint_length"),
                 q,
                 Dimension::Length,
@@ -116,7 +133,8 @@ pub(super) fn sections_of(
         };
         let tool_joint_od_m = match &r.tool_joint_od {
             Some(q) => {
-                let tj = ctx.positive(
+                let tj = ctx.signed(
+                    Sign::Positive,
                     &key("tool_joint_od"),
                     q,
                     Dimension::Diameter,
@@ -156,7 +174,13 @@ pub(super) fn operation_of(
     let listed: f64 = sections.iter().map(|s| s.length_m).sum();
     let bit_md_m = match (&t.bit_md, rest) {
         (Some(q), _) => {
-            let v = ctx.positive("operation.bit_md", q, Dimension::Length, "the bit depth")?;
+            let v = ctx.signed(
+                Sign::Positive,
+                "operation.bit_md",
+                q,
+                Dimension::Length,
+                "the bit depth",
+            )?;
             ctx.within(
                 "operation.bit_md",
                 v,
@@ -199,7 +223,7 @@ pub(super) fn operation_of(
     if bit_md_m > survey.final_md_m() + 1e-6 {
         return Err(ctx.err("operation.bit_md", format!("the string reaches {bit_md_m:.1} m MD but the survey ends at {:.1} m: extend the survey or shorten the string", survey.final_md_m())));
     }
-    let rop = ctx.positive(
+    let rop = ctx.signed(Sign::Positive,
         "operation.rop",
         &t.rop,
         Dimension::Speed,
@@ -219,10 +243,17 @@ pub(super) fn operation_of(
             &BIT_TORQUE_N_M,
         )?,
         bit_md_m,
-        wob_n: ctx.non_negative("operation.wob", &t.wob, Dimension::Force, "WOB")?,
+        wob_n: ctx.signed(
+            Sign::NonNegative,
+            "operation.wob",
+            &t.wob,
+            Dimension::Force,
+            "WOB",
+        )?,
         rop_m_per_s: rop,
         flow_rate_m3_per_s: match &t.flow_rate {
-            Some(q) => Some(ctx.non_negative(
+            Some(q) => Some(ctx.signed(
+                Sign::NonNegative,
                 "operation.flow_rate",
                 q,
                 Dimension::FlowRate,
@@ -233,7 +264,13 @@ pub(super) fn operation_of(
         block_weight_n: match &t.block_weight {
             Some(q) => {
                 let key = "operation.block_weight";
-                let v = ctx.non_negative(key, q, Dimension::Force, "the block weight")?;
+                let v = ctx.signed(
+                    Sign::NonNegative,
+                    key,
+                    q,
+                    Dimension::Force,
+                    "the block weight",
+                )?;
                 BLOCK_WEIGHT_N
                     .check_shown(v, &shown(q))
                     .map_err(|m| ctx.err(key, m))?

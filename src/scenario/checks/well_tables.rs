@@ -123,7 +123,8 @@ pub(super) fn friction_of(ctx: &Ctx, t: &file::FrictionTable) -> Result<Friction
 }
 
 pub(super) fn wellbore_of(ctx: &Ctx, t: &file::WellboreTable, coulomb_mu: f64) -> Result<Wellbore> {
-    let open_hole_diameter_m = ctx.positive(
+    let open_hole_diameter_m = ctx.signed(
+        Sign::Positive,
         "wellbore.open_hole_diameter",
         &t.open_hole_diameter,
         Dimension::Diameter,
@@ -133,10 +134,17 @@ pub(super) fn wellbore_of(ctx: &Ctx, t: &file::WellboreTable, coulomb_mu: f64) -
     for (i, c) in t.casing.iter().enumerate() {
         let key = |k: &str| format!("wellbore.casing[{i}].{k}");
         let top = match &c.top_md {
-            Some(q) => ctx.non_negative(&key("top_md"), q, Dimension::Length, "the casing top")?,
+            Some(q) => ctx.signed(
+                Sign::NonNegative,
+                &key("top_md"),
+                q,
+                Dimension::Length,
+                "the casing top",
+            )?,
             None => 0.0,
         };
-        let shoe = ctx.positive(
+        let shoe = ctx.signed(
+            Sign::Positive,
             &key("shoe_md"),
             &c.shoe_md,
             Dimension::Length,
@@ -148,7 +156,13 @@ pub(super) fn wellbore_of(ctx: &Ctx, t: &file::WellboreTable, coulomb_mu: f64) -
                 format!("the shoe ({shoe:.1} m) must be deeper than the casing top ({top:.1} m)"),
             ));
         }
-        let id = ctx.positive(&key("id"), &c.id, Dimension::Diameter, "the casing ID")?;
+        let id = ctx.signed(
+            Sign::Positive,
+            &key("id"),
+            &c.id,
+            Dimension::Diameter,
+            "the casing ID",
+        )?;
         casings.push(Casing {
             name: c
                 .name
