@@ -39,28 +39,6 @@ fn well(edits: &[(&str, &str, &str)]) -> tempfile::TempDir {
     dir
 }
 
-/// `import witsml DIR --out <tmp>/s.toml` with `extra`: the refusal's stderr (exit 1 or 2,
-/// no panic), nothing written.
-fn import_refused(dir: &Path, extra: &[&str]) -> String {
-    let work = tempfile::tempdir().unwrap();
-    let out = work.path().join("s.toml");
-    let mut args = vec![
-        "import",
-        "witsml",
-        dir.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    args.extend_from_slice(extra);
-    let stderr = common::failure(work.path(), &args);
-    assert!(!out.exists(), "{args:?} wrote {}", out.display());
-    assert!(
-        !stderr.contains(".toml:"),
-        "blames the unwritten scenario: {stderr}"
-    );
-    stderr
-}
-
 /// `import witsml DIR` with `extra`, expected to succeed: the scenario text.
 fn import_ok(dir: &Path, extra: &[&str]) -> String {
     let work = tempfile::tempdir().unwrap();
@@ -187,7 +165,7 @@ fn a_contradictory_well_is_refused_at_its_element() {
     ];
     for (edits, needles) in cases {
         let dir = well(&edits);
-        assert_all(&import_refused(dir.path(), &[]), &needles);
+        assert_all(&common::import_refused(dir.path(), &[]), &needles);
     }
     // Benign: a string that only meets a narrower one above it is kept, and the header says so.
     let dir = well(&[
@@ -244,7 +222,7 @@ fn imported_data_errors_name_the_witsml_file_element_uid_and_md() {
         ),
     ] {
         let dir = well(&[("trajectory.xml", incl, to)]);
-        let stderr = import_refused(dir.path(), &[]);
+        let stderr = common::import_refused(dir.path(), &[]);
         assert_all(&stderr, &needles);
         assert!(!stderr.contains("station 2:"), "0-based index: {stderr}");
     }
@@ -307,7 +285,7 @@ fn values_the_scenario_would_refuse_are_refused_at_their_witsml_element() {
         ),
     ] {
         let dir = well(&[(file, from, to)]);
-        let stderr = import_refused(dir.path(), &[]);
+        let stderr = common::import_refused(dir.path(), &[]);
         assert_all(&stderr, &needles);
         assert!(stderr.contains(file), "{stderr}");
     }
@@ -339,7 +317,7 @@ fn several_objects_in_one_file_are_read_and_picked_by_uid() {
     assert_all(&toml, &["tubular uid tub1"]);
     // Without a choice: both listed; the bhaRun still picks tub1 by its uidRef.
     assert_all(
-        &import_refused(dir.path(), &[]),
+        &common::import_refused(dir.path(), &[]),
         &["2 tubulars (tub1 `test string`, tub2 `second string`)"],
     );
     assert_all(
@@ -350,7 +328,7 @@ fn several_objects_in_one_file_are_read_and_picked_by_uid() {
     let twin = second.replace("uid=\"tub2\"", "uid=\"tub1\"");
     let dir = well(&[("tubular.xml", "</tubulars>", &twin)]);
     assert_all(
-        &import_refused(dir.path(), &["--tubular", "tub1"]),
+        &common::import_refused(dir.path(), &["--tubular", "tub1"]),
         &[
             "2 tubulars have uid or name `tub1`",
             "give each tubular its own uid",
@@ -364,7 +342,10 @@ fn several_objects_in_one_file_are_read_and_picked_by_uid() {
         "</trajectorys>",
         &format!("{}</trajectorys>", body.replace("uid=\"t1\"", "uid=\"t2\"")),
     )]);
-    assert_all(&import_refused(dir.path(), &[]), &["2 trajectory objects"]);
+    assert_all(
+        &common::import_refused(dir.path(), &[]),
+        &["2 trajectory objects"],
+    );
 }
 
 #[test]
@@ -426,7 +407,7 @@ fn utf16_files_read_as_utf8_and_broken_ones_are_refused_by_name() {
     odd.pop();
     std::fs::write(dir.path().join("trajectory.xml"), odd).unwrap();
     assert_all(
-        &import_refused(dir.path(), &[]),
+        &common::import_refused(dir.path(), &[]),
         &["trajectory.xml:1:1", "UTF-16", "convert it to UTF-8"],
     );
 }
@@ -780,19 +761,20 @@ fn nan_and_inf_readings_are_counted_printed_and_recorded_in_the_json() {
     let dir = tempfile::tempdir().unwrap();
     let path = write_file(dir.path(), "n.xml", &text);
     let out = dir.path().join("v");
-    let v = json_run(
-        dir.path(),
-        &[
+    let validate = |log: &Path| {
+        [
             "validate",
             WELL_XX1_TOML,
             "--measured",
-            path.to_str().unwrap(),
+            log.to_str().unwrap(),
             "--schemes",
             "coulomb",
             "--out",
             out.to_str().unwrap(),
-        ],
-    );
+        ]
+        .map(str::to_string)
+    };
+    let v = json_run(dir.path(), &validate(&path).each_ref().map(String::as_str));
     let warnings = v["log_warnings"]
         .as_array()
         .unwrap_or_else(|| panic!("no log_warnings: {v}"));
@@ -801,16 +783,7 @@ fn nan_and_inf_readings_are_counted_printed_and_recorded_in_the_json() {
         .as_str()
         .unwrap()
         .contains("2 NaN/INF value(s) of curve HKLD"));
-    let printed = common::succeed(hotadvisor(dir.path()).args([
-        "validate",
-        WELL_XX1_TOML,
-        "--measured",
-        path.to_str().unwrap(),
-        "--schemes",
-        "coulomb",
-        "--out",
-        out.to_str().unwrap(),
-    ]));
+    let printed = common::succeed(hotadvisor(dir.path()).args(validate(&path)));
     let stderr = String::from_utf8_lossy(&printed.stderr).into_owned();
     assert!(
         stderr.contains("n.xml: 2 NaN/INF value(s) of curve HKLD"),
@@ -822,19 +795,7 @@ fn nan_and_inf_readings_are_counted_printed_and_recorded_in_the_json() {
         "c.xml",
         &depth_log(&rows.replace("NaN", "750").replace("INF", "735")),
     );
-    let v = json_run(
-        dir.path(),
-        &[
-            "validate",
-            WELL_XX1_TOML,
-            "--measured",
-            clean.to_str().unwrap(),
-            "--schemes",
-            "coulomb",
-            "--out",
-            out.to_str().unwrap(),
-        ],
-    );
+    let v = json_run(dir.path(), &validate(&clean).each_ref().map(String::as_str));
     assert!(v.get("log_warnings").is_none(), "{v}");
 }
 

@@ -344,41 +344,41 @@ fn bad_several_tool_inputs_are_refused_with_their_key() {
         )
         .replace("placement = [206.3, 610.3]", "")
     };
-    case(
-        "four.toml",
-        four,
-        &[],
-        &["four.toml:", "string", "one to 3", "found 4"],
-    );
-    case(
-        "overlap.toml",
-        text.replace("[206.3, 610.3]", "[206.3, 208.3]"),
-        &[],
-        &["overlap.toml:", "hot.placement", "overlaps"],
-    );
-    case(
-        "close.toml",
-        text.replace("[206.3, 610.3]", "[206.3, 226.3]"),
-        &[],
-        &[
-            "close.toml:",
-            "hot.placement",
-            "20.0 m apart",
-            "least spacing of 30.0 m",
-        ],
-    );
-    case(
-        "freq.toml",
-        text.replace("\nfrequency = 16\n", "\nfrequency = [16, 17]\n"),
-        &[],
-        &["freq.toml:", "hot.frequency", "different frequencies"],
-    );
-    case(
-        "count.toml",
-        text.replace("[206.3, 610.3]", "[206.3, 610.3, 900]"),
-        &[],
-        &["count.toml:", "hot.placement", "3 values for 2 HOT"],
-    );
+    let refusals: [(&str, String, &[&str]); 5] = [
+        (
+            "four.toml",
+            four,
+            &["four.toml:", "string", "one to 3", "found 4"],
+        ),
+        (
+            "overlap.toml",
+            text.replace("[206.3, 610.3]", "[206.3, 208.3]"),
+            &["overlap.toml:", "hot.placement", "overlaps"],
+        ),
+        (
+            "close.toml",
+            text.replace("[206.3, 610.3]", "[206.3, 226.3]"),
+            &[
+                "close.toml:",
+                "hot.placement",
+                "20.0 m apart",
+                "least spacing of 30.0 m",
+            ],
+        ),
+        (
+            "freq.toml",
+            text.replace("\nfrequency = 16\n", "\nfrequency = [16, 17]\n"),
+            &["freq.toml:", "hot.frequency", "different frequencies"],
+        ),
+        (
+            "count.toml",
+            text.replace("[206.3, 610.3]", "[206.3, 610.3, 900]"),
+            &["count.toml:", "hot.placement", "3 values for 2 HOT"],
+        ),
+    ];
+    for (name, text, needles) in refusals {
+        case(name, text, &[], needles);
+    }
     let base = std::fs::read_to_string(repo("scenarios/well-xx1.toml")).unwrap();
     case(
         "tools4.toml",

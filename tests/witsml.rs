@@ -15,7 +15,7 @@ use hotadvisor::measured::{parse_measured, LogFormat};
 use hotadvisor::scenario::Scenario;
 use hotadvisor::time::parse_iso8601_s;
 use hotadvisor::witsml::{read_log_files, read_objects, read_well_dir, WitsmlObject};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// The Volve WITSML folder of a well, in the shared data folder.
 fn volve(well: &str) -> PathBuf {
@@ -334,22 +334,6 @@ fn folder(replace: &[(&str, &str)]) -> tempfile::TempDir {
     dir
 }
 
-fn import_error(dir: &Path, extra: &[&str]) -> String {
-    let work = tempfile::tempdir().unwrap();
-    let out = work.path().join("reports").join("s.toml");
-    let mut args = vec![
-        "import",
-        "witsml",
-        dir.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    args.extend_from_slice(extra);
-    let err = failure(work.path(), &args);
-    assert!(!out.exists());
-    err
-}
-
 #[test]
 fn the_hand_made_folder_imports() {
     let dir = folder(&[]);
@@ -421,10 +405,10 @@ fn bad_witsml_files_name_file_and_element() {
         ("tubular.xml", "tubular-empty.xml"),
     ] {
         let dir = swap(name, with);
-        let err = import_error(dir.path(), &[]);
+        let err = common::import_refused(dir.path(), &[]);
         assert!(err.contains(name), "{with}: {err}");
     }
-    let err = import_error(folder(&[]).path(), &["--at", "2015-01-01T00:00:00Z"]);
+    let err = common::import_refused(folder(&[]).path(), &["--at", "2015-01-01T00:00:00Z"]);
     assert!(err.contains("falls in no bhaRun"), "{err}");
 }
 

@@ -272,3 +272,25 @@ pub fn assert_numbers(v: &serde_json::Value, keys: &[&str], what: &str) {
         assert!(v[key].is_number(), "{what} lacks the number {key}: {v}");
     }
 }
+
+/// `import witsml DIR --out <tmp>/s.toml` with `extra`: the refusal's stderr (exit 1 or 2,
+/// no panic), nothing written.
+pub fn import_refused(dir: &Path, extra: &[&str]) -> String {
+    let work = tempfile::tempdir().unwrap();
+    let out = work.path().join("s.toml");
+    let mut args = vec![
+        "import",
+        "witsml",
+        dir.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    let stderr = failure(work.path(), &args);
+    assert!(!out.exists(), "{args:?} wrote {}", out.display());
+    assert!(
+        !stderr.contains(".toml:"),
+        "blames the unwritten scenario: {stderr}"
+    );
+    stderr
+}
