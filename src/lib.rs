@@ -26,6 +26,7 @@ pub mod compare;
 pub mod dynamics;
 pub mod friction;
 pub mod hydraulics;
+pub mod import;
 pub mod input_file;
 pub mod limits;
 pub mod measured;

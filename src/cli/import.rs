@@ -1,5 +1,5 @@
 //! `hotadvisor import witsml DIR --out SCENARIO.toml`: an editable scenario from a WITSML
-//! 1.4.1.1 well folder, over [`hotadvisor::witsml::import::import_scenario`].
+//! 1.4.1.1 well folder, over [`hotadvisor::import::import_scenario`].
 
 use super::common::Exit;
 use anyhow::{bail, Context, Result};
@@ -7,7 +7,7 @@ use clap::{Args, Subcommand};
 use hotadvisor::scenario::Scenario;
 use hotadvisor::survey::{Station, Survey, SurveyError};
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
-use hotadvisor::witsml::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
+use hotadvisor::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
 use hotadvisor::witsml::{parse_iso8601_s, read_well_dir};
 use hotadvisor::witsml::{Trajectory, WitsmlError};
 use std::path::PathBuf;

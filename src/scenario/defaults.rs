@@ -1,9 +1,11 @@
 //! The defaults and accepted ranges of the scenario's numeric keys, each defined once: the
 //! file check (`scenario/checks/`) reads them, `hotadvisor init` writes them into its starter
-//! file (through [`expand_defaults`]), and the flags that override a key use the same
-//! [`ValueLimit`] for their check and `--help`. Limits shared with flags and sweep files that are
-//! not scenario keys live in [`crate::limits`].
+//! file (through [`expand_defaults`] and the one writer, [`super::writer`]), the WITSML
+//! importer writes its assumed values from here, and the flags that override a key use the
+//! same [`ValueLimit`] for their check and `--help`. Limits shared with flags and sweep files
+//! that are not scenario keys live in [`crate::limits`].
 
+use super::writer::{ScenarioWriter, WriteError};
 use crate::limits::{ValueLimit, DAHL_DELTA0_MM, DURATION_S, ELEMENT_LENGTH_M, FREQUENCY_HZ};
 
 /// A dimensionless factor in `0..=max` with a default.
@@ -104,6 +106,57 @@ pub const DEFAULT_RECOMMENDATIONS: usize = 5;
 /// re-run with.
 pub const UNCERTAINTY_DELTA0_MM: [f64; 4] = [0.05, 0.1, 0.2, 0.5];
 
+/// `wellbore.friction_factor_cased` and `…_open_hole` of an imported scenario, before any
+/// calibration: [`COULOMB_MU`]'s default, so an imported well drags as a starter scenario's
+/// `coulomb` scheme does until `calibrate` fits its own factors.
+pub const IMPORTED_FRICTION_FACTOR: ValueLimit = ValueLimit {
+    default: COULOMB_MU.default,
+    ..FRICTION_FACTOR
+};
+
+/// `hot.frequency` of an imported scenario's placeholder HOT (Hz): its amplitude is 0
+/// ([`PLACEHOLDER_HOT_AMPLITUDE_N`]), so the value changes no result; 16 Hz is the starter
+/// file's, a mid-range hydraulic oscillator (5–30 Hz), so a user who gives the HOT an
+/// amplitude starts from a plausible tool.
+pub const PLACEHOLDER_HOT_FREQUENCY_HZ: ValueLimit = ValueLimit {
+    default: Some(16.0),
+    ..FREQUENCY_HZ
+};
+
+/// `hot.amplitude` of an imported scenario's placeholder HOT (N): none, as the imported
+/// string has no HOT (a static hook load is the same with or without it).
+pub const PLACEHOLDER_HOT_AMPLITUDE_N: f64 = 0.0;
+
+/// The length of an imported scenario's placeholder `hot` section (m): the scenario needs one
+/// `hot` section; a metre changes a hook load by the mass of a metre of the bottom component's
+/// size, which it is given.
+pub const PLACEHOLDER_HOT_LENGTH_M: f64 = 1.0;
+
+/// `operation.wob` of an imported scenario (N): none, the trips an import is calibrated on
+/// are made off bottom.
+pub const IMPORTED_WOB_N: f64 = 0.0;
+
+/// `operation.rop` of an imported scenario (m/h, written with its unit): a slow slide for the
+/// dynamic commands until the user gives the planned ROP; hook loads of trips do not use it.
+pub const IMPORTED_ROP_M_PER_H: f64 = 1.0;
+
+/// `operation.block_weight` of an imported scenario when neither the flag nor a time log gives
+/// one (N): none, as for a scenario without the key.
+pub const IMPORTED_BLOCK_WEIGHT_N: f64 = 0.0;
+
+/// The default of `limit`, for a `const` item (a limit without a default fails the build
+/// there): `const MU: f64 = default_of(COULOMB_MU);`.
+pub const fn default_of(limit: ValueLimit) -> f64 {
+    match limit.default {
+        Some(d) => d,
+        None => panic!("default_of: the limit has no default"),
+    }
+}
+
+/// `fluid.mud_density` of an imported scenario when neither the flag nor a log gives one
+/// (kg/m³): seawater, the lightest mud an offshore well is drilled with.
+pub const SEAWATER_DENSITY_KG_PER_M3: f64 = 1025.0;
+
 /// The keys whose [`ValueLimit`] `init` writes, by their scenario key.
 const KEYS: [(&str, ValueLimit); 13] = [
     ("friction.coulomb_mu", COULOMB_MU),
@@ -131,12 +184,41 @@ pub fn key_default(key: &str) -> Option<f64> {
     key_limit(key).and_then(|l| l.default)
 }
 
-/// `text` with every `{value KEY}` replaced by the key's default as a bare SI number,
-/// `{default KEY}` by the default with its unit and `{range KEY}` by the accepted values
-/// (`within 0.001 to 1`); the other search-box defaults as `{amplitude}`, `{frequency}`,
-/// `{placement}`, `{seed}`, `{top}`. An unknown token is left as written (a test checks that
-/// the starter file has none).
-pub fn expand_defaults(text: &str) -> String {
+/// The TOML text of a scenario key's default, for a template value
+/// [`super::writer::DEFAULT_MARKER`]: a [`key_limit`]'s default as a bare SI number, the
+/// search's seed and number of recommendations, and its box (`["10 kN", "40 kN"]`,
+/// `[10, 25]` Hz, `[100, 800]` m); `None` for a key without a default.
+pub fn key_default_text(key: &str) -> Option<String> {
+    use crate::units::compact_number as n;
+    let pair = |(lo, hi): (f64, f64)| format!("[{}, {}]", n(lo), n(hi));
+    match key {
+        "optimize.seed" => Some(SEED.to_string()),
+        "optimize.top" => Some(DEFAULT_RECOMMENDATIONS.to_string()),
+        "optimize.amplitude" => {
+            let (lo, hi) = AMPLITUDE_RANGE_N;
+            Some(format!("[\"{} kN\", \"{} kN\"]", n(lo / 1e3), n(hi / 1e3)))
+        }
+        "optimize.frequency" => Some(pair(FREQUENCY_RANGE_HZ)),
+        "optimize.placement" => Some(pair(PLACEMENT_RANGE_M)),
+        _ => key_default(key).map(n),
+    }
+}
+
+/// A scenario template (TOML) written through the one writer: every value
+/// [`super::writer::DEFAULT_MARKER`] becomes its key's default ([`key_default_text`]) and the
+/// tokens of every comment are filled in ([`expand_tokens`]); the rest of the file (its other
+/// values, comments, key order, blank lines) is kept byte for byte, so a scenario without
+/// markers or tokens comes back unchanged.
+pub fn expand_defaults(template: &str) -> Result<String, WriteError> {
+    Ok(ScenarioWriter::from_template(template)?.finish())
+}
+
+/// A comment's `text` with every `{value KEY}` replaced by the key's default as a bare SI
+/// number, `{default KEY}` by the default with its unit and `{range KEY}` by the accepted
+/// values (`within 0.001 to 1`); the other search-box defaults as `{amplitude}`,
+/// `{frequency}`, `{placement}`, `{seed}`, `{top}`. An unknown token is left as written (a
+/// test checks that the starter file has none).
+pub(crate) fn expand_tokens(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
     while let Some(open) = rest.find('{') {
@@ -191,15 +273,20 @@ mod tests {
     #[test]
     fn tokens_expand_and_other_braces_stay() {
         assert_eq!(
-            expand_defaults("courant = {value dynamics.courant} # {range dynamics.courant} [default {default dynamics.courant}]"),
+            expand_tokens("courant = {value dynamics.courant} # {range dynamics.courant} [default {default dynamics.courant}]"),
             "courant = 0.9 # within 0.001 to 1 [default 0.9]"
         );
-        assert_eq!(expand_defaults("{default dynamics.element_length}"), "5 m");
+        assert_eq!(expand_tokens("{default dynamics.element_length}"), "5 m");
         assert_eq!(
-            expand_defaults("a = {x = 1} {value nope}"),
+            expand_tokens("a = {x = 1} {value nope}"),
             "a = {x = 1} {value nope}"
         );
-        assert_eq!(expand_defaults("{amplitude} {top}"), "10–40 kN 5");
+        assert_eq!(expand_tokens("{amplitude} {top}"), "10–40 kN 5");
         assert_eq!(key_default("hot.stiffness"), Some(2e6));
+        assert_eq!(
+            expand_defaults("[optimize]\namplitude = \"{default}\"   # {amplitude}\nseed = \"{default}\"\n"),
+            Ok("[optimize]\namplitude = [\"10 kN\", \"40 kN\"]   # 10–40 kN\nseed = 1\n".to_string())
+        );
+        assert_eq!(key_default_text("optimize.placement").as_deref(), Some("[100, 800]"));
     }
 }

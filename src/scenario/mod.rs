@@ -14,6 +14,8 @@ mod checks;
 pub mod defaults;
 mod error;
 pub mod file;
+pub mod starter;
+pub mod writer;
 mod hot_table;
 mod hydraulics_table;
 mod locate;

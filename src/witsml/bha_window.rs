@@ -3,7 +3,6 @@
 //! next string went in), as the `[operation] string_in_hole` key of an imported scenario.
 
 use super::BhaRun;
-use crate::time::format_iso8601;
 
 /// (start, end) in s since the Unix epoch of the bhaRun running tubular `tubular_uid`;
 /// `None` without such a run with a start and an end.
@@ -20,16 +19,4 @@ pub fn string_window(runs: &[BhaRun], tubular_uid: &str) -> Option<(f64, f64)> {
             .min_by(f64::total_cmp)
     })?;
     Some((start, end))
-}
-
-/// The scenario line of [`string_window`] (with its newline), or nothing.
-pub fn string_window_line(runs: &[BhaRun], tubular_uid: &str) -> String {
-    match string_window(runs, tubular_uid) {
-        Some((a, b)) => format!(
-            "string_in_hole = [\"{}\", \"{}\"]   # the bhaRun's time window: trips outside it were made with another string\n",
-            format_iso8601(a),
-            format_iso8601(b)
-        ),
-        None => String::new(),
-    }
 }

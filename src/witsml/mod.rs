@@ -1,7 +1,7 @@
 //! WITSML 1.4.1.1 data objects (the industry's XML exchange standard for well data): a reader
 //! for `trajectory`, `wbGeometry`, `tubular`, `bhaRun` and `log` objects returning plain SI
-//! data, the joining of multi-part logs, trip segmentation of a time log, and the importer
-//! that writes an editable scenario.
+//! data, the joining of multi-part logs and trip segmentation of a time log (the importer that
+//! writes a scenario from them is a job of its own, [`crate::import`]).
 //!
 //! The object type comes from the root element (file names carry no meaning); every value is
 //! converted from its `uom` ([`uom`]); missing values (`nullValue`, −999.25, 32767) are NaN.
@@ -12,7 +12,6 @@ mod bha_window;
 mod consistency;
 mod error;
 mod geometry;
-pub mod import;
 mod log;
 pub mod measured;
 mod source;
@@ -25,6 +24,7 @@ mod xml;
 /// WITSML's date-times, read and written by the one time module.
 pub use crate::time::{format_iso8601, parse_iso8601_s};
 pub use bha_window::string_window;
+pub use consistency::check_well;
 pub use error::WitsmlError;
 pub use geometry::{GeometrySection, WbGeometry};
 pub use log::{join_logs, IndexKind, LogCurve, WitsmlLog, SENTINELS};

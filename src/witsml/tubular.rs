@@ -2,13 +2,17 @@
 //! objects (which tubular was in the hole from when), SI.
 
 use super::error::WitsmlError;
-use super::import::STEEL_DENSITY_KG_PER_M3;
 use super::source::{ItemPlace, ObjectSource};
 use super::uom::UomQuantity;
 use super::xml::{child, Ctx};
 use crate::time::parse_iso8601_s;
 use crate::units::compact_number;
 use roxmltree::Node;
+
+/// Steel density (kg/m³) of the reader's bound on `wtPerLen`: the string's default steel
+/// density (`string::Section::DEFAULT_STEEL_DENSITY_KG_PER_M3`), which a reader may not import
+/// (it sits in the physics layer above).
+const STEEL_DENSITY_KG_PER_M3: f64 = 7850.0;
 
 /// One `tubularComponent` (SI).
 #[derive(Debug, Clone, PartialEq)]
