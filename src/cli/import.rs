@@ -1,14 +1,14 @@
 //! `hotadvisor import witsml DIR --out SCENARIO.toml`: an editable scenario from a WITSML
-//! 1.4.1.1 well folder, over [`hotadvisor::witsml::import::import_scenario`].
+//! 1.4.1.1 well folder, over [`hotadvisor::import::import_scenario`].
 
 use super::common::Exit;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
+use hotadvisor::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
 use hotadvisor::scenario::Scenario;
 use hotadvisor::survey::{Station, Survey, SurveyError};
 use hotadvisor::time::parse_iso8601_s;
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
-use hotadvisor::witsml::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
 use hotadvisor::witsml::read_well_dir;
 use hotadvisor::witsml::{Trajectory, WitsmlError};
 use std::path::PathBuf;

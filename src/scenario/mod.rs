@@ -15,6 +15,8 @@ pub mod defaults;
 mod error;
 pub mod file;
 mod locate;
+pub mod starter;
+pub mod writer;
 pub use locate::line_of;
 mod hot_setting;
 mod load;

@@ -12,7 +12,6 @@ mod bha_window;
 mod consistency;
 mod error;
 mod geometry;
-pub mod import;
 mod log;
 mod source;
 pub mod text;
@@ -22,6 +21,7 @@ pub mod uom;
 mod xml;
 
 pub use bha_window::string_window;
+pub use consistency::check_well;
 pub use error::WitsmlError;
 pub use geometry::{GeometrySection, WbGeometry};
 pub use log::{join_logs, IndexKind, LogCurve, WitsmlLog, SENTINELS};
