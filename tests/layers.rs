@@ -213,7 +213,7 @@ fn the_path_reader_finds_crate_paths_outside_comments_and_tests() {
     assert_eq!(
         crate_paths(text),
         [
-            (1, "units/table".to_string()),
+            (1, "units/catalog".to_string()),
             (3, "survey/parse".to_string())
         ]
     );

@@ -10,10 +10,11 @@ mod common;
 use common::{hotadvisor, repo, shared_data_dir};
 use hotadvisor::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
 use hotadvisor::scenario::defaults::{
-    default_of, expand_defaults, key_default_text, COULOMB_MU, IMPORTED_FRICTION_FACTOR,
+    default_of, key_default_text, COULOMB_MU, IMPORTED_FRICTION_FACTOR,
     PLACEHOLDER_HOT_FREQUENCY_HZ,
 };
 use hotadvisor::scenario::starter::{starter_scenario, STARTER_TEMPLATE};
+use hotadvisor::scenario::writer::expand_defaults;
 use hotadvisor::scenario::writer::ScenarioWriter;
 use hotadvisor::scenario::Scenario;
 use hotadvisor::time::parse_iso8601_s;

@@ -5,7 +5,6 @@
 //! same [`ValueLimit`] for their check and `--help`. Limits shared with flags and sweep files
 //! that are not scenario keys live in [`crate::limits`].
 
-use super::writer::{ScenarioWriter, WriteError};
 use crate::limits::{ValueLimit, DAHL_DELTA0_MM, DURATION_S, ELEMENT_LENGTH_M, FREQUENCY_HZ};
 
 /// A dimensionless factor in `0..=max` with a default.
@@ -204,15 +203,6 @@ pub fn key_default_text(key: &str) -> Option<String> {
     }
 }
 
-/// A scenario template (TOML) written through the one writer: every value
-/// [`super::writer::DEFAULT_MARKER`] becomes its key's default ([`key_default_text`]) and the
-/// tokens of every comment are filled in ([`expand_tokens`]); the rest of the file (its other
-/// values, comments, key order, blank lines) is kept byte for byte, so a scenario without
-/// markers or tokens comes back unchanged.
-pub fn expand_defaults(template: &str) -> Result<String, WriteError> {
-    Ok(ScenarioWriter::from_template(template)?.finish())
-}
-
 /// A comment's `text` with every `{value KEY}` replaced by the key's default as a bare SI
 /// number, `{default KEY}` by the default with its unit and `{range KEY}` by the accepted
 /// values (`within 0.001 to 1`); the other search-box defaults as `{amplitude}`,
@@ -283,15 +273,6 @@ mod tests {
         );
         assert_eq!(expand_tokens("{amplitude} {top}"), "10–40 kN 5");
         assert_eq!(key_default("hot.stiffness"), Some(2e6));
-        assert_eq!(
-            expand_defaults(
-                "[optimize]\namplitude = \"{default}\"   # {amplitude}\nseed = \"{default}\"\n"
-            ),
-            Ok(
-                "[optimize]\namplitude = [\"10 kN\", \"40 kN\"]   # 10–40 kN\nseed = 1\n"
-                    .to_string()
-            )
-        );
         assert_eq!(
             key_default_text("optimize.placement").as_deref(),
             Some("[100, 800]")

@@ -264,7 +264,7 @@ top = "{default}"
 /// The starter scenario, as written by `hotadvisor init`, with every default and range taken
 /// from the one table the file checks read.
 pub fn starter_scenario() -> Result<String, WriteError> {
-    super::defaults::expand_defaults(STARTER_TEMPLATE)
+    super::writer::expand_defaults(STARTER_TEMPLATE)
 }
 
 #[cfg(test)]

@@ -1,5 +1,5 @@
 //! The one scenario writer: every scenario file the program writes (the WITSML importer's,
-//! `init`'s starter file, [`super::defaults::expand_defaults`] of a template) is built here as
+//! `init`'s starter file, [`expand_defaults`] of a template) is built here as
 //! a `toml_edit` document, so a value is always valid TOML (a name with a quote is escaped,
 //! never spliced into the text) and a file's comments, key order and formatting survive (the
 //! `toml` crate's serializer would drop them, and an engineer's annotated scenario needs them).
@@ -107,7 +107,7 @@ impl ScenarioWriter {
 
     /// A template (a TOML text) with its [`DEFAULT_MARKER`] values replaced by the defaults of
     /// their keys and the tokens of its comments filled in (see
-    /// [`super::defaults::expand_defaults`]); everything else is kept as written.
+    /// [`expand_defaults`]); everything else is kept as written.
     pub fn from_template(template: &str) -> Result<Self, WriteError> {
         let mut doc: DocumentMut = template
             .parse()
@@ -319,6 +319,15 @@ impl VisitMut for FillDefaults {
     }
 }
 
+/// A scenario template (TOML) written through the one writer: every value
+/// [`DEFAULT_MARKER`] becomes its key's default ([`key_default_text`]) and the
+/// tokens of every comment are filled in ([`expand_tokens`]); the rest of the file (its other
+/// values, comments, key order, blank lines) is kept byte for byte, so a scenario without
+/// markers or tokens comes back unchanged.
+pub fn expand_defaults(template: &str) -> Result<String, WriteError> {
+    Ok(ScenarioWriter::from_template(template)?.finish())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -388,5 +397,18 @@ mod tests {
             ScenarioWriter::from_template("a = "),
             Err(WriteError::Template(_))
         ));
+    }
+
+    #[test]
+    fn a_template_gets_its_defaults() {
+        assert_eq!(
+            expand_defaults(
+                "[optimize]\namplitude = \"{default}\"   # {amplitude}\nseed = \"{default}\"\n"
+            ),
+            Ok(
+                "[optimize]\namplitude = [\"10 kN\", \"40 kN\"]   # 10–40 kN\nseed = 1\n"
+                    .to_string()
+            )
+        );
     }
 }
