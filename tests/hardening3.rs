@@ -13,30 +13,19 @@ mod common;
 
 use common::{fails_with, hotadvisor, json_run, repo, write_file, WELL_XX1_TOML};
 use hotadvisor::witsml::{parse_log, read_well_dir};
-use std::path::{Path, PathBuf};
-
-fn fixture(name: &str) -> PathBuf {
-    repo("tests/data/witsml").join(name)
-}
+use std::path::Path;
 
 /// A well folder of the four hand-made object files, each `(file, from, to)` edit applied
 /// (the text `from` must be in the file).
 fn well(edits: &[(&str, &str, &str)]) -> tempfile::TempDir {
-    let dir = tempfile::tempdir().unwrap();
-    for f in [
-        "trajectory.xml",
-        "wbgeometry.xml",
-        "tubular.xml",
-        "bharun.xml",
-    ] {
-        let mut text = std::fs::read_to_string(fixture(f)).unwrap();
+    common::witsml_well(|f| {
+        let mut text = std::fs::read_to_string(common::witsml_fixture(f)).unwrap();
         for (_, from, to) in edits.iter().filter(|(file, _, _)| *file == f) {
             assert!(text.contains(from), "{f} lacks `{from}`");
             text = text.replace(from, to);
         }
-        std::fs::write(dir.path().join(f), text).unwrap();
-    }
-    dir
+        text
+    })
 }
 
 /// `import witsml DIR` with `extra`, expected to succeed: the scenario text.
@@ -335,7 +324,7 @@ fn several_objects_in_one_file_are_read_and_picked_by_uid() {
         ],
     );
     // Two trajectories in one file: counted as two, as in two files.
-    let traj = std::fs::read_to_string(fixture("trajectory.xml")).unwrap();
+    let traj = std::fs::read_to_string(common::witsml_fixture("trajectory.xml")).unwrap();
     let body = &traj[traj.find("<trajectory ").unwrap()..traj.find("</trajectorys>").unwrap()];
     let dir = well(&[(
         "trajectory.xml",
@@ -350,7 +339,7 @@ fn several_objects_in_one_file_are_read_and_picked_by_uid() {
 
 #[test]
 fn the_parts_of_a_log_in_one_file_are_joined() {
-    let text = std::fs::read_to_string(fixture("log-no-bitdepth.xml")).unwrap();
+    let text = std::fs::read_to_string(common::witsml_fixture("log-no-bitdepth.xml")).unwrap();
     let log = &text[text.find("<log ").unwrap()..text.find("</logs>").unwrap()];
     let later = log.replace("2016-10-05T01:00:", "2016-10-05T02:00:");
     let both = text.replace("</logs>", &format!("{later}</logs>"));

@@ -9,22 +9,14 @@ use common::{fails_with, hotadvisor, repo, shared_data_dir, write_file};
 use hotadvisor::calibrate::hook_load_fit::{Efficiency, HookLoadFitOptions};
 use hotadvisor::calibrate::trip_calibration::calibrate_trips;
 use hotadvisor::measured::rig_log::{read_rig_log, RigCurve, RigLog};
-use hotadvisor::measured::trips::TripOptions;
 use hotadvisor::monitor::{monitor_log, ModelAt, MonitorOptions, Operation, RigState};
 use hotadvisor::scenario::Scenario;
-use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 
 const F4: &str = "scenarios/volve-f4-tubing-on-dp.toml";
 
 fn f4() -> Scenario {
     Scenario::from_path(&repo(F4)).unwrap()
-}
-
-fn gwdtime() -> Vec<PathBuf> {
-    (1..=4)
-        .map(|k| shared_data_dir().join(format!("volve-witsml/f4/log-gwdtime-{k}.xml")))
-        .collect()
 }
 
 /// A deterministic noise in [-1, 1].
@@ -122,17 +114,7 @@ fn synthetic(scenario: &Scenario) -> (RigLog, Vec<(f64, f64, RigState, bool)>) {
                     torque,
                     seg.4 * 1e-3 / 60.0,
                 ];
-                for (c, v) in [
-                    RigCurve::BitDepth,
-                    RigCurve::HoleDepth,
-                    RigCurve::HookLoad,
-                    RigCurve::Rpm,
-                    RigCurve::Torque,
-                    RigCurve::Flow,
-                ]
-                .iter()
-                .zip(values)
-                {
+                for (c, v) in RigCurve::ALL[..6].iter().zip(values) {
                     log.curves[*c as usize].as_mut().unwrap().push(v);
                 }
                 t += DT;
@@ -225,7 +207,7 @@ fn synthetic_log_gives_back_its_factors_and_state_intervals() {
 #[test]
 fn volve_f4_readings_agree_with_the_trip_calibration() {
     let scenario = f4();
-    let log = read_rig_log(&gwdtime()).unwrap();
+    let log = read_rig_log(&common::f4_gwdtime_parts()).unwrap();
     let m = monitor_log(
         &scenario,
         &log,
@@ -233,17 +215,7 @@ fn volve_f4_readings_agree_with_the_trip_calibration() {
         &AtomicBool::new(false),
         &|_, _| {},
     );
-    let witsml = hotadvisor::witsml::read_log_files(&gwdtime()).unwrap();
-    let trips =
-        hotadvisor::measured::witsml::trip_log(&witsml, TripOptions::with_block_weight(0.0))
-            .unwrap();
-    let same_string: Vec<_> = trips
-        .segmentation
-        .segments
-        .iter()
-        .filter(|s| (2..=6).contains(&s.span.number))
-        .cloned()
-        .collect();
+    let same_string = common::f4_same_string_trips();
     let options = HookLoadFitOptions {
         separate: false,
         block_weight_n: scenario.operation.block_weight_n,
@@ -375,7 +347,7 @@ fn missing_curves_make_states_unknown_and_bad_rows_are_refused() {
 
     let dir = tmp.path().join("parts");
     std::fs::create_dir_all(&dir).unwrap();
-    for (k, part) in gwdtime().iter().take(2).enumerate() {
+    for (k, part) in common::f4_gwdtime_parts().iter().take(2).enumerate() {
         let mut text = std::fs::read_to_string(part).unwrap();
         if k == 1 {
             let at = text.find("uidWell=\"").unwrap() + "uidWell=\"".len();
@@ -963,7 +935,10 @@ fn trips_made_with_another_string_are_skipped_by_default() {
         hotadvisor::time::format_iso8601(window.1),
         "2016-10-06T01:07:00Z"
     );
-    let parts: Vec<String> = gwdtime().iter().map(|p| p.display().to_string()).collect();
+    let parts: Vec<String> = common::f4_gwdtime_parts()
+        .iter()
+        .map(|p| p.display().to_string())
+        .collect();
     let run = |command: &[&str], extra: &[&str], out: &str| {
         let mut cmd = hotadvisor(tmp.path());
         cmd.args(command)
@@ -994,7 +969,7 @@ fn trips_made_with_another_string_are_skipped_by_default() {
         "chosen",
     );
     assert!(!text.contains("skipped trip"), "{text}");
-    let log = read_rig_log(&gwdtime()).unwrap();
+    let log = read_rig_log(&common::f4_gwdtime_parts()).unwrap();
     let m = monitor_log(
         &scenario,
         &log,

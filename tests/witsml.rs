@@ -22,10 +22,6 @@ fn volve(well: &str) -> PathBuf {
     common::shared_data_dir().join("volve-witsml").join(well)
 }
 
-fn fixture(name: &str) -> PathBuf {
-    repo("tests/data/witsml").join(name)
-}
-
 fn gwdtime() -> Vec<PathBuf> {
     // Deliberately out of order: parts are joined on the index.
     [3, 1, 4, 2]
@@ -183,15 +179,7 @@ fn f4_trip_windows_are_found_with_their_directions() {
 
 #[test]
 fn f4_calibration_is_repeatable_and_the_directions_agree_only_with_the_block_weight_free() {
-    let log = read_log_files(&gwdtime()).unwrap();
-    let trips = trip_log(&log, TripOptions::with_block_weight(0.0)).unwrap();
-    let segments: Vec<_> = trips
-        .segmentation
-        .segments
-        .iter()
-        .filter(|s| (2..=6).contains(&s.span.number))
-        .cloned()
-        .collect();
+    let segments = common::f4_same_string_trips();
     let scenario = f4_scenario();
     let options = |fit_block_weight| HookLoadFitOptions {
         separate: false,
@@ -318,20 +306,13 @@ fn friction_factor_fit_bins_the_log() {
 
 /// A well folder made of the hand-made fixtures, with `replace` swapped in.
 fn folder(replace: &[(&str, &str)]) -> tempfile::TempDir {
-    let dir = tempfile::tempdir().unwrap();
-    for f in [
-        "trajectory.xml",
-        "wbgeometry.xml",
-        "tubular.xml",
-        "bharun.xml",
-    ] {
+    common::witsml_well(|f| {
         let source = replace
             .iter()
             .find(|(name, _)| *name == f)
             .map_or(f, |(_, with)| *with);
-        std::fs::copy(fixture(source), dir.path().join(f)).unwrap();
-    }
-    dir
+        std::fs::read_to_string(common::witsml_fixture(source)).unwrap()
+    })
 }
 
 #[test]
@@ -390,7 +371,9 @@ fn bad_witsml_files_name_file_and_element() {
         ("tubular-empty.xml", "no tubularComponent", &["<tubular>"]),
     ];
     for (file, what, places) in cases {
-        let err = read_objects(&fixture(file)).unwrap_err().to_string();
+        let err = read_objects(&common::witsml_fixture(file))
+            .unwrap_err()
+            .to_string();
         assert!(err.contains(file) && err.contains(what), "{file}: {err}");
         for p in places {
             assert!(err.contains(p), "{file}: `{p}` not in {err}");
@@ -425,7 +408,7 @@ fn bad_witsml_logs_fail_cleanly_in_calibrate() {
         ),
         ("not-xml.xml", &["not well-formed XML"]),
     ] {
-        let path = fixture(file);
+        let path = common::witsml_fixture(file);
         let err = failure(
             work.path(),
             &[

@@ -294,3 +294,44 @@ pub fn import_refused(dir: &Path, extra: &[&str]) -> String {
     );
     stderr
 }
+
+/// A hand-made WITSML fixture (tests/data/witsml).
+pub fn witsml_fixture(name: &str) -> PathBuf {
+    repo("tests/data/witsml").join(name)
+}
+
+/// A well folder of the four hand-made WITSML object files, each written with the text
+/// `text_of(file name)`.
+pub fn witsml_well(text_of: impl Fn(&str) -> String) -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    for f in [
+        "trajectory.xml",
+        "wbgeometry.xml",
+        "tubular.xml",
+        "bharun.xml",
+    ] {
+        std::fs::write(dir.path().join(f), text_of(f)).unwrap();
+    }
+    dir
+}
+
+/// The trips of Volve F-4's GwdTime log (read from the shared data) run with the tubing on
+/// drill pipe of `scenarios/volve-f4-tubing-on-dp.toml`: segments 2 to 6.
+pub fn f4_same_string_trips() -> Vec<hotadvisor::measured::trips::TripSegment> {
+    let log = hotadvisor::witsml::read_log_files(&f4_gwdtime_parts()).unwrap();
+    let options = hotadvisor::measured::trips::TripOptions::with_block_weight(0.0);
+    let trips = hotadvisor::measured::witsml::trip_log(&log, options).unwrap();
+    trips
+        .segmentation
+        .segments
+        .into_iter()
+        .filter(|s| (2..=6).contains(&s.span.number))
+        .collect()
+}
+
+/// The four parts of Volve F-4's GwdTime log (WITSML, shared data), in order.
+pub fn f4_gwdtime_parts() -> Vec<PathBuf> {
+    (1..=4)
+        .map(|k| shared_data_dir().join(format!("volve-witsml/f4/log-gwdtime-{k}.xml")))
+        .collect()
+}
