@@ -6,14 +6,11 @@ use super::{Ctx, Result, Sign};
 use crate::hydraulics::bit::DEFAULT_DISCHARGE_COEFFICIENT;
 use crate::hydraulics::constraints::{DEFAULT_PRESSURE_SAFETY_FACTOR, DEFAULT_PUMP_EFFICIENCY};
 use crate::hydraulics::datum::{ORIFICE_FLOW_EXPONENT, SURFACE_FLOW_EXPONENT};
-use crate::hydraulics::tool::DEFAULT_PULSE_RATIO;
 use crate::hydraulics::{
     parse_nozzles, Bit, FannReadings, FlowDatum, HotTool, HydraulicLimits, Motor, Rheology,
-    RheologyError, ToolCurveRow, ToolModel, ToolReference,
+    RheologyError,
 };
-use crate::scenario::file::{
-    BitTable, DatumTable, FluidTable, HotToolTable, Quantity, ScenarioFile,
-};
+use crate::scenario::file::{BitTable, DatumTable, FluidTable, Quantity, ScenarioFile};
 use crate::scenario::model::HydraulicsInputs;
 use crate::units::Dimension;
 
@@ -129,7 +126,7 @@ pub(super) fn hydraulics_of(
         .transpose()?;
     let mut tools = Vec::with_capacity(raw.hot_tool.len());
     for (i, t) in raw.hot_tool.iter().enumerate() {
-        let tool = tool_of(ctx, i, t, mud_density_kg_m3)?;
+        let tool = super::hot_tool::tool_of(ctx, i, t, mud_density_kg_m3)?;
         if tools.iter().any(|other: &HotTool| other.name == tool.name) {
             return Err(ctx.err(
                 &format!("hot_tool[{i}].name"),
@@ -173,7 +170,7 @@ fn required_flow(ctx: &Ctx, key: &str, q: &Option<Quantity>, of: &str) -> Result
 }
 
 /// A `[min, max]` flow range, 0 ≤ min < max.
-fn flow_range(ctx: &Ctx, key: &str, values: &[Quantity]) -> Result<(f64, f64)> {
+pub(super) fn flow_range(ctx: &Ctx, key: &str, values: &[Quantity]) -> Result<(f64, f64)> {
     let [lo, hi] = values else {
         return Err(ctx.err(
             key,
@@ -286,168 +283,6 @@ fn bit_of(ctx: &Ctx, t: &BitTable) -> Result<Bit> {
         total_flow_area_m2,
         discharge_coefficient,
     })
-}
-
-fn tool_of(ctx: &Ctx, i: usize, t: &HotToolTable, mud_density_kg_m3: f64) -> Result<HotTool> {
-    let key = |k: &str| format!("hot_tool[{i}].{k}");
-    let reference = [
-        &t.reference_flow_rate,
-        &t.reference_pressure_drop,
-        &t.reference_frequency,
-        &t.pump_open_area,
-    ];
-    let density = |k: &str, q: &Option<Quantity>| -> Result<f64> {
-        q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
-            ctx.signed(
-                Sign::Positive,
-                &key(k),
-                q,
-                Dimension::Density,
-                "the tool's mud density",
-            )
-        })
-    };
-    let (model, span) = match &t.curve {
-        Some(_) if reference.iter().any(|q| q.is_some()) => {
-            return Err(ctx.err(&key("curve"), "give either the reference point (reference_flow_rate, reference_pressure_drop, reference_frequency, pump_open_area) or a curve, not both"));
-        }
-        Some(rows) => {
-            let rows = curve_of(ctx, &key("curve"), rows)?;
-            let span = (rows[0].flow_rate_m3_s, rows[rows.len() - 1].flow_rate_m3_s);
-            (
-                ToolModel::Curve {
-                    density_kg_m3: density("curve_density", &t.curve_density)?,
-                    rows,
-                },
-                Some(span),
-            )
-        }
-        None => {
-            let need = |k: &str, q: &Option<Quantity>, dim: Dimension, what: &str| -> Result<f64> {
-                match q {
-                    Some(q) => ctx.signed(Sign::Positive, &key(k), q, dim, what),
-                    None => Err(ctx.err(
-                        &key(k),
-                        format!("the tool needs {what} (or a measured `curve`): add `{k}`"),
-                    )),
-                }
-            };
-            let reference_flow = match (&t.reference_pressure_drop, &t.reference_flow_rate) {
-                (Some(_), None) => return Err(ctx.err(&key("reference_flow_rate"), "the reference pressure drop is a datum and needs the flow rate it was measured at: add `reference_flow_rate`")),
-                _ => need("reference_flow_rate", &t.reference_flow_rate, Dimension::FlowRate, "its reference flow rate")?,
-            };
-            let r = ToolReference {
-                flow_rate_m3_s: reference_flow,
-                density_kg_m3: density("reference_density", &t.reference_density)?,
-                pressure_drop_pa: need(
-                    "reference_pressure_drop",
-                    &t.reference_pressure_drop,
-                    Dimension::Pressure,
-                    "its pressure drop at the reference flow",
-                )?,
-                frequency_hz: need(
-                    "reference_frequency",
-                    &t.reference_frequency,
-                    Dimension::Frequency,
-                    "its frequency at the reference flow",
-                )?,
-                pump_open_area_m2: need(
-                    "pump_open_area",
-                    &t.pump_open_area,
-                    Dimension::Area,
-                    "the shock tool's pump-open area",
-                )?,
-                pulse_ratio: ctx.number_in(
-                    &key("pulse_ratio"),
-                    t.pulse_ratio,
-                    DEFAULT_PULSE_RATIO,
-                    (0.01, 1.0),
-                    "ζ (the pulse's half-range over the mean drop)",
-                )?,
-            };
-            (ToolModel::Reference(r), None)
-        }
-    };
-    let flow_range_m3_s = match (&t.flow_range, span) {
-        (Some(values), _) => {
-            let range = flow_range(ctx, &key("flow_range"), values)?;
-            if let Some((lo, hi)) = span {
-                if range.0 < lo || range.1 > hi {
-                    return Err(ctx.err(&key("flow_range"), format!("the flow range [{}, {}] m³/s reaches beyond the curve's [{lo}, {hi}] m³/s: a tool curve is never extrapolated", range.0, range.1)));
-                }
-            }
-            range
-        }
-        (None, Some(span)) => span,
-        (None, None) => {
-            return Err(ctx.err(
-                &key("flow_range"),
-                "the tool needs its allowed flow range: add `flow_range = [min, max]`",
-            ))
-        }
-    };
-    Ok(HotTool {
-        name: t.name.clone(),
-        model,
-        flow_range_m3_s,
-    })
-}
-
-/// Curve rows `[Q, ΔP, f, Fa]`, at least two, flow rising, every value positive.
-fn curve_of(ctx: &Ctx, key: &str, rows: &[Vec<Quantity>]) -> Result<Vec<ToolCurveRow>> {
-    if rows.len() < 2 {
-        return Err(ctx.err(
-            key,
-            "a tool curve needs at least two rows [flow rate, pressure drop, frequency, amplitude]",
-        ));
-    }
-    let mut out: Vec<ToolCurveRow> = Vec::with_capacity(rows.len());
-    for (j, row) in rows.iter().enumerate() {
-        let [q, dp, f, fa] = row.as_slice() else {
-            return Err(ctx.err(key, format!("row {} has {} values: expected [flow rate, pressure drop, frequency, amplitude]", j + 1, row.len())));
-        };
-        let r = ToolCurveRow {
-            flow_rate_m3_s: ctx.signed(
-                Sign::Positive,
-                key,
-                q,
-                Dimension::FlowRate,
-                "a curve flow rate",
-            )?,
-            pressure_drop_pa: ctx.signed(
-                Sign::Positive,
-                key,
-                dp,
-                Dimension::Pressure,
-                "a curve pressure drop",
-            )?,
-            frequency_hz: ctx.signed(
-                Sign::Positive,
-                key,
-                f,
-                Dimension::Frequency,
-                "a curve frequency",
-            )?,
-            amplitude_n: ctx.signed(
-                Sign::Positive,
-                key,
-                fa,
-                Dimension::Force,
-                "a curve amplitude",
-            )?,
-        };
-        if out
-            .last()
-            .is_some_and(|prev| prev.flow_rate_m3_s >= r.flow_rate_m3_s)
-        {
-            return Err(ctx.err(
-                key,
-                format!("row {}: the flow rates must rise from row to row", j + 1),
-            ));
-        }
-        out.push(r);
-    }
-    Ok(out)
 }
 
 fn limits_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<HydraulicLimits> {

@@ -8,6 +8,7 @@
 
 mod ctx;
 mod hot;
+mod hot_tool;
 mod hydraulics;
 mod plan;
 mod run_tables;
