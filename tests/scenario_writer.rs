@@ -10,10 +10,11 @@ mod common;
 use common::{hotadvisor, repo, shared_data_dir};
 use hotadvisor::import::{import_scenario, ImportOptions, OptionNames, StringChoice};
 use hotadvisor::scenario::defaults::{
-    default_of, expand_defaults, fill_template, key_default_text, COULOMB_MU, IMPORTED_FRICTION_FACTOR,
+    default_of, expand_defaults, key_default_text, COULOMB_MU, IMPORTED_FRICTION_FACTOR,
     PLACEHOLDER_HOT_FREQUENCY_HZ,
 };
 use hotadvisor::scenario::starter::{starter_scenario, STARTER_TEMPLATE};
+use hotadvisor::scenario::writer::ScenarioWriter;
 use hotadvisor::scenario::Scenario;
 use hotadvisor::witsml::{parse_iso8601_s, read_well_dir};
 use std::collections::BTreeMap;
@@ -142,7 +143,7 @@ fn imported_volve_wells_read_back_key_by_key_and_load_as_before() {
 
 #[test]
 fn init_writes_its_template_with_the_defaults_table_values() {
-    let writer = fill_template(STARTER_TEMPLATE).unwrap();
+    let writer = ScenarioWriter::from_template(STARTER_TEMPLATE).unwrap();
     let text = starter_scenario().unwrap();
     assert_eq!(writer.finish(), text);
     // `hotadvisor init` writes exactly that file.
@@ -198,7 +199,7 @@ fn expand_defaults_gives_every_scenario_back_unchanged() {
     let text = std::fs::read_to_string(repo("scenarios/well-xx1.toml")).unwrap();
     let marked = text.replace("\ncourant = 0.9", "\ncourant = \"{default}\"");
     assert_ne!(marked, text);
-    let writer = fill_template(&marked).unwrap();
+    let writer = ScenarioWriter::from_template(&marked).unwrap();
     assert_eq!(writer.finish(), text);
     assert_eq!(
         writer.written_values(),

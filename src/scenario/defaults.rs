@@ -5,7 +5,7 @@
 //! same [`ValueLimit`] for their check and `--help`. Limits shared with flags and sweep files
 //! that are not scenario keys live in [`crate::limits`].
 
-use super::writer::{ScenarioWriter, TemplateFill, WriteError};
+use super::writer::{ScenarioWriter, WriteError};
 use crate::limits::{ValueLimit, DAHL_DELTA0_MM, DURATION_S, ELEMENT_LENGTH_M, FREQUENCY_HZ};
 
 /// A dimensionless factor in `0..=max` with a default.
@@ -210,19 +210,7 @@ pub fn key_default_text(key: &str) -> Option<String> {
 /// values, comments, key order, blank lines) is kept byte for byte, so a scenario without
 /// markers or tokens comes back unchanged.
 pub fn expand_defaults(template: &str) -> Result<String, WriteError> {
-    Ok(fill_template(template)?.finish())
-}
-
-/// The writer of [`expand_defaults`], with the list of the defaults it filled in
-/// ([`ScenarioWriter::written_values`]).
-pub fn fill_template(template: &str) -> Result<ScenarioWriter, WriteError> {
-    ScenarioWriter::from_template(
-        template,
-        TemplateFill {
-            default_text: key_default_text,
-            comment: expand_tokens,
-        },
-    )
+    Ok(ScenarioWriter::from_template(template)?.finish())
 }
 
 /// A comment's `text` with every `{value KEY}` replaced by the key's default as a bare SI
@@ -230,7 +218,7 @@ pub fn fill_template(template: &str) -> Result<ScenarioWriter, WriteError> {
 /// values (`within 0.001 to 1`); the other search-box defaults as `{amplitude}`,
 /// `{frequency}`, `{placement}`, `{seed}`, `{top}`. An unknown token is left as written (a
 /// test checks that the starter file has none).
-fn expand_tokens(text: &str) -> String {
+pub(crate) fn expand_tokens(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
     while let Some(open) = rest.find('{') {

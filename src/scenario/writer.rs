@@ -8,28 +8,19 @@
 //!   [`fixed`], [`quantity`], [`compact`], [`text`], [`rows`] and [`list`], comments above a
 //!   key or table and after a value.
 //! - Templates ([`ScenarioWriter::from_template`]): a TOML text whose values
-//!   [`DEFAULT_MARKER`] are replaced by the key's default and whose comments' tokens are filled
-//!   in, both by a [`TemplateFill`] ([`super::defaults::fill_template`] gives the defaults
-//!   table's, so the writer needs nothing of it); the rest is kept byte for byte.
+//!   [`DEFAULT_MARKER`] are replaced by the key's default from [`super::defaults`] and whose
+//!   comments' `{default KEY}`, `{range KEY}` … tokens are filled in; the rest is kept byte for
+//!   byte.
 //!
 //! Every value written is kept with its dotted path ([`ScenarioWriter::written`]), so a test
 //! can read the file back and compare it key by key with what was meant.
 
+use super::defaults::{expand_tokens, key_default_text};
 use toml_edit::visit_mut::{self, VisitMut};
 use toml_edit::{ArrayOfTables, Decor, DocumentMut, Item, KeyMut, Table, Value};
 
 /// The value of a template key that takes its default from [`super::defaults`].
 pub const DEFAULT_MARKER: &str = "{default}";
-
-/// How a template is filled in: the TOML text of a key's default (`None`: the key has none),
-/// and a comment with its tokens filled in.
-#[derive(Debug, Clone, Copy)]
-pub struct TemplateFill {
-    /// The TOML text of the default of a key by its dotted path (`dynamics.courant` → `0.9`).
-    pub default_text: fn(&str) -> Option<String>,
-    /// A comment (with its `#`) with its tokens filled in.
-    pub comment: fn(&str) -> String,
-}
 
 /// Why a scenario could not be written.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -115,20 +106,19 @@ impl ScenarioWriter {
     }
 
     /// A template (a TOML text) with its [`DEFAULT_MARKER`] values replaced by the defaults of
-    /// their keys and the tokens of its comments filled in, both by `fill`; everything else is
-    /// kept as written.
-    pub fn from_template(template: &str, fill: TemplateFill) -> Result<Self, WriteError> {
+    /// their keys and the tokens of its comments filled in (see
+    /// [`super::defaults::expand_defaults`]); everything else is kept as written.
+    pub fn from_template(template: &str) -> Result<Self, WriteError> {
         let mut doc: DocumentMut = template
             .parse()
             .map_err(|e: toml_edit::TomlError| WriteError::Template(e.to_string()))?;
         let mut fill = FillDefaults {
-            fill,
             path: Vec::new(),
             written: Vec::new(),
             error: None,
         };
         fill.visit_document_mut(&mut doc);
-        if let Some(expanded) = doc.trailing().as_str().map(fill.fill.comment) {
+        if let Some(expanded) = doc.trailing().as_str().map(expand_tokens) {
             doc.set_trailing(expanded);
         }
         match fill.error {
@@ -278,35 +268,34 @@ impl TableWriter<'_> {
 /// Fills a parsed template in: [`DEFAULT_MARKER`] values by their key's default, the tokens of
 /// every comment (a key's, a value's, a table header's).
 struct FillDefaults {
-    fill: TemplateFill,
     path: Vec<String>,
     written: Vec<(String, Value)>,
     error: Option<WriteError>,
 }
 
-/// `decor` with the tokens of its comments filled in by `comment`.
-fn fill_decor(decor: &mut Decor, comment: fn(&str) -> String) {
-    if let Some(p) = decor.prefix().and_then(|r| r.as_str()).map(comment) {
+/// `decor` with the tokens of its comments filled in.
+fn fill_decor(decor: &mut Decor) {
+    if let Some(p) = decor.prefix().and_then(|r| r.as_str()).map(expand_tokens) {
         decor.set_prefix(p);
     }
-    if let Some(s) = decor.suffix().and_then(|r| r.as_str()).map(comment) {
+    if let Some(s) = decor.suffix().and_then(|r| r.as_str()).map(expand_tokens) {
         decor.set_suffix(s);
     }
 }
 
 impl VisitMut for FillDefaults {
     fn visit_table_mut(&mut self, node: &mut Table) {
-        fill_decor(node.decor_mut(), self.fill.comment);
+        fill_decor(node.decor_mut());
         visit_mut::visit_table_mut(self, node);
     }
 
     fn visit_table_like_kv_mut(&mut self, mut key: KeyMut<'_>, node: &mut Item) {
-        fill_decor(key.leaf_decor_mut(), self.fill.comment);
+        fill_decor(key.leaf_decor_mut());
         self.path.push(key.get().to_string());
         if let Item::Value(value) = node {
             if value.as_str() == Some(DEFAULT_MARKER) {
                 let dotted = self.path.join(".");
-                match (self.fill.default_text)(&dotted).and_then(|t| t.parse::<Value>().ok()) {
+                match key_default_text(&dotted).and_then(|t| t.parse::<Value>().ok()) {
                     Some(default) => {
                         let decor = value.decor().clone();
                         self.written.push((dotted, default.clone()));
@@ -322,12 +311,12 @@ impl VisitMut for FillDefaults {
     }
 
     fn visit_value_mut(&mut self, node: &mut Value) {
-        fill_decor(node.decor_mut(), self.fill.comment);
+        fill_decor(node.decor_mut());
         visit_mut::visit_value_mut(self, node);
     }
 
     fn visit_array_mut(&mut self, node: &mut toml_edit::Array) {
-        if let Some(t) = node.trailing().as_str().map(self.fill.comment) {
+        if let Some(t) = node.trailing().as_str().map(expand_tokens) {
             node.set_trailing(t);
         }
         visit_mut::visit_array_mut(self, node);
@@ -374,26 +363,21 @@ mod tests {
 
     #[test]
     fn a_template_gets_its_defaults_and_keeps_the_rest() {
-        let fill = TemplateFill {
-            default_text: |key| (key == "dynamics.courant").then(|| "0.9".to_string()),
-            comment: |c| c.replace("{range}", "0.001 to 1"),
-        };
         let w = ScenarioWriter::from_template(
-            "# range {range}\n[dynamics]\ncourant = \"{default}\"   # {range}\ndt = \"auto\"  # {x = 1}\n# {range}\n",
-            fill,
+            "# range {range dynamics.courant}\n[dynamics]\ncourant = \"{default}\"   # [default {default dynamics.courant}]\ndt = \"auto\"  # {x = 1}\n",
         )
         .unwrap();
         assert_eq!(
             w.finish(),
-            "# range 0.001 to 1\n[dynamics]\ncourant = 0.9   # 0.001 to 1\ndt = \"auto\"  # {x = 1}\n# 0.001 to 1\n"
+            "# range within 0.001 to 1\n[dynamics]\ncourant = 0.9   # [default 0.9]\ndt = \"auto\"  # {x = 1}\n"
         );
         assert_eq!(w.written_values(), [("dynamics.courant".to_string(), toml::Value::Float(0.9))]);
         assert_eq!(
-            ScenarioWriter::from_template("[hot]\namplitude = \"{default}\"\n", fill).unwrap_err(),
+            ScenarioWriter::from_template("[hot]\namplitude = \"{default}\"\n").unwrap_err(),
             WriteError::NoDefault("hot.amplitude".into())
         );
         assert!(matches!(
-            ScenarioWriter::from_template("a = ", fill),
+            ScenarioWriter::from_template("a = "),
             Err(WriteError::Template(_))
         ));
     }
