@@ -5,6 +5,7 @@
 
 use crate::analysis::{with_origin, EvaluationError};
 use crate::dynamics::{run, DynamicModel, FrictionScheme, RunSpec, Stepper, TimeStep};
+use crate::job::JobContext;
 use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
 use crate::scenario::Scenario;
 use crate::statics::{solve, TripMode};
@@ -274,8 +275,8 @@ fn time_optimize(scenario: &Scenario, repeats: usize) -> Result<(usize, f64), Be
     let mut evaluations = 0;
     for _ in 0..repeats {
         let start = Instant::now();
-        let result = crate::optimize::optimize(scenario, options, &stop, &|_| {})
-            .map_err(BenchError::Plan)?;
+        let result = crate::optimize::optimize(scenario, options, &JobContext::quiet(&stop))
+            .map_err(|e| BenchError::Plan(e.to_string()))?;
         best = best.min(start.elapsed().as_secs_f64());
         evaluations = result.evaluations;
     }
@@ -300,10 +301,9 @@ fn time_plan(scenario: &Scenario, repeats: usize) -> Result<PlanTiming, BenchErr
             &scenario.plan.friction_factors,
             scenario.plan.h_min_n,
             options,
-            &stop,
-            &|_, _, _| {},
+            &JobContext::quiet(&stop),
         )
-        .map_err(failed)?;
+        .map_err(|e| failed(e.to_string()))?;
         wall_s_each.push(start.elapsed().as_secs_f64());
         runs = plan.runs;
     }

@@ -1,6 +1,6 @@
 //! The one pseudo-random generator of the crate (SplitMix64): small, fast, well mixed and
 //! deterministic, so the same seed gives the same numbers on any machine and thread count.
-//! Used for the optimizer's Latin hypercube and the modal solver's start vectors.
+//! Used for the Latin hypercube of [`crate::solve`] and the modal solver's start vectors.
 
 /// SplitMix64 (Steele, Lea and Flood 2014): a 64-bit state advanced by a Weyl sequence and
 /// mixed by two multiply–xorshift rounds.

@@ -33,6 +33,7 @@ use serde::Serialize;
 use crate::analysis::{evaluate, BitDepthOutOfRange, HotSetting};
 use crate::calibrate::{mean_relative_error, rmse};
 use crate::dynamics::{FrictionScheme, RunSpec};
+use crate::job::{JobContext, Termination};
 use crate::measured::{LogKind, MeasuredLog, MeasuredPoint};
 use crate::scenario::Scenario;
 use crate::statics::{solve, TripMode};
@@ -110,7 +111,14 @@ pub struct Validation {
     pub hook_load_definition: &'static str,
     /// Per scheme, in the order asked.
     pub schemes: Vec<SchemeValidation>,
+    /// Whether every run ran, or the stop flag ended the validation (a scheme with a run not
+    /// made has the error [`NOT_RUN`]).
+    #[serde(rename = "interrupted")]
+    pub termination: Termination,
 }
+
+/// The error of a scheme whose runs the stop flag cut short.
+pub const NOT_RUN: &str = "not run: interrupted";
 
 /// Why a validation could not start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -143,11 +151,14 @@ pub fn subset_indices(n: usize, max: usize) -> Vec<usize> {
 }
 
 /// Validates `scenario` against `log` for each scheme of `options` (see the module
-/// documentation for the rules).
+/// documentation for the rules). `ctx` is told after each run (stage "validating", runs of
+/// schemes × depths) and its stop flag is polled before each: once set, no new run starts
+/// and the validation is `Termination::Interrupted`.
 pub fn validate(
     scenario: &Scenario,
     log: &MeasuredLog,
     options: &ValidateOptions,
+    ctx: &JobContext,
 ) -> Result<Validation, ValidateError> {
     if options.max_points == 0 {
         return Err(ValidateError::BadOption(
@@ -184,9 +195,18 @@ pub fn validate(
         .iter()
         .flat_map(|&s| (0..scenarios.len()).map(move |i| (s, i)))
         .collect();
+    let done = std::sync::atomic::AtomicUsize::new(0);
     let outcomes: Vec<Result<Prediction, String>> = jobs
         .par_iter()
-        .map(|&(scheme, i)| predict(&scenarios[i], scheme))
+        .map(|&(scheme, i)| {
+            if ctx.stopped() {
+                return Err(NOT_RUN.to_string());
+            }
+            let outcome = predict(&scenarios[i], scheme);
+            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            ctx.report("validating", n, jobs.len());
+            outcome
+        })
         .collect();
     let measured: Vec<f64> = samples.iter().map(|p| p.hook_load_n).collect();
     let schemes = options
@@ -209,6 +229,7 @@ pub fn validate(
         measured_std_n: std,
         hook_load_definition: HOOK_LOAD_DEFINITION,
         schemes,
+        termination: ctx.termination(),
     })
 }
 

@@ -4,12 +4,12 @@
 use std::path::PathBuf;
 
 use hotadvisor::calibrate::{
-    dahl_cycle_mean_coefficient, fit_dahl, fit_dieterich_ruina, fit_empirical,
-    linear_least_squares, minimize, parse_sliding_lab, parse_vibration_lab, read_sliding_lab,
-    read_vibration_lab, CalibrationError, DahlFitOptions, DrFitOptions, MinimizeOptions,
-    SlidingPoint, VibrationPoint,
+    dahl_cycle_mean_coefficient, fit_dahl, fit_dieterich_ruina, fit_empirical, parse_sliding_lab,
+    parse_vibration_lab, read_sliding_lab, read_vibration_lab, CalibrationError, DahlFitOptions,
+    DrFitOptions, SlidingPoint, VibrationPoint,
 };
 use hotadvisor::friction::{DieterichRuina, Empirical, EmpiricalReading};
+use hotadvisor::solve::{linear_least_squares, minimize, MinimizeOptions};
 
 /// Shared lab data: `CARGO_MANIFEST_DIR/../shared/data/<file>` (the repo at /work/main), else
 /// `/work/shared/data/<file>` (a worktree).

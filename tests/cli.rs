@@ -4,7 +4,7 @@
 mod common;
 
 use common::{
-    assert_numbers, fails_with, file_names, hotadvisor, json_run, parse_html, sigterm, write_file,
+    assert_numbers, fails_with, file_names, hotadvisor, json_run, parse_html, write_file,
     WELL_XX1_TOML,
 };
 use std::path::Path;
@@ -210,14 +210,7 @@ fn an_interrupted_optimize_stops_cleanly_with_complete_files() {
         .spawn()
         .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1500));
-    sigterm(&child);
-    let output = child.wait_with_output().unwrap();
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(130), "{stderr}");
-    assert!(
-        stderr.contains("interrupted") && !stderr.contains("panicked"),
-        "{stderr}"
-    );
+    common::interrupted(child);
     let report = dir.path().join("reports/well-xx1");
     let json = common::read_json(&report.join("optimize.json"));
     assert_eq!(json["interrupted"], true);

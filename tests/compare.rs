@@ -7,6 +7,7 @@ mod common;
 use common::*;
 use hotadvisor::analysis::HotSetting;
 use hotadvisor::compare::{compare, AtSetting, CompareMode};
+use hotadvisor::job::JobContext;
 use hotadvisor::scenario::{Scenario, ScenarioError};
 use hotadvisor::string::SectionKind;
 use std::sync::atomic::AtomicBool;
@@ -186,9 +187,9 @@ fn the_library_compares_cases_in_order_at_a_given_setting() {
         setting: AtSetting::from(setting),
         full_run: false,
     };
-    let c = compare(&cases, mode, &AtomicBool::new(false), &|_| {});
+    let c = compare(&cases, mode, &JobContext::quiet(&AtomicBool::new(false)));
     assert_eq!(c.rows.len(), 2);
-    assert!(!c.interrupted);
+    assert!(!c.termination.is_interrupted());
     assert_eq!(c.rows[0].name, "well-xx1-bhas");
     for r in &c.rows {
         assert_eq!(r.setting, setting);

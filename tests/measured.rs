@@ -3,14 +3,16 @@
 //! validation of each friction scheme against a log.
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use hotadvisor::calibrate::{
     fit_friction_factor, predict_hook_load_n, FrictionFactorError, HookLoadOperation,
 };
 use hotadvisor::dynamics::FrictionScheme;
+use hotadvisor::job::{JobContext, Progress, Termination};
 use hotadvisor::measured::{parse_measured, read_measured, LogFormat, LogKind, MeasuredError};
 use hotadvisor::scenario::Scenario;
-use hotadvisor::validate::{validate, ValidateOptions};
+use hotadvisor::validate::{validate, ValidateOptions, NOT_RUN};
 
 const KLBF: f64 = 4_448.221_615_260_5;
 const FT: f64 = 0.3048;
@@ -262,8 +264,15 @@ fn friction_factor_refuses_what_it_cannot_fit() {
 
 // ---------------------------------------------------------------- validate
 
-#[test]
-fn validate_coulomb_reproduces_its_own_static_log() {
+/// A job context that is never stopped and reports to nobody.
+fn quiet() -> JobContext<'static> {
+    static NEVER: AtomicBool = AtomicBool::new(false);
+    JobContext::quiet(&NEVER)
+}
+
+/// The reference well, its own static sliding log at the open-hole factor (8 depths), and
+/// options comparing 3 of them with coulomb and dr+dahl.
+fn sliding_validation() -> (Scenario, hotadvisor::measured::MeasuredLog, ValidateOptions) {
     let scenario = well_xx1();
     let mu = scenario.wellbore.friction_factor_open_hole;
     let truth = synthetic(&scenario, HookLoadOperation::Sliding, mu, mu);
@@ -273,7 +282,47 @@ fn validate_coulomb_reproduces_its_own_static_log() {
         max_points: 3,
         schemes: vec![FrictionScheme::Coulomb, FrictionScheme::DrDahl],
     };
-    let v = validate(&scenario, &log, &options).unwrap();
+    (scenario, log, options)
+}
+
+#[test]
+fn a_stopped_validation_runs_nothing_more_and_says_it_was_interrupted() {
+    let (scenario, log, options) = sliding_validation();
+    // The observer sets the stop flag once the first run is reported (Ctrl-C mid-job).
+    let stop = AtomicBool::new(false);
+    let reported = std::sync::atomic::AtomicUsize::new(0);
+    let stop_after_one = |p: Progress<'_>| {
+        assert_eq!((p.stage, p.total), ("validating", 6));
+        reported.fetch_add(1, Ordering::SeqCst);
+        stop.store(true, Ordering::SeqCst);
+    };
+    let v = validate(
+        &scenario,
+        &log,
+        &options,
+        &JobContext::new(&stop, &stop_after_one),
+    )
+    .unwrap();
+    assert_eq!(v.termination, Termination::Interrupted);
+    // At most one run per worker was in flight when the flag was set; the rest never started.
+    let ran = reported.load(Ordering::SeqCst);
+    assert!((1..6).contains(&ran), "{ran} runs");
+    assert!(
+        v.schemes
+            .iter()
+            .any(|s| s.error.as_deref() == Some(NOT_RUN)),
+        "{:?}",
+        v.schemes
+    );
+    let whole = validate(&scenario, &log, &options, &quiet()).unwrap();
+    assert_eq!(whole.termination, Termination::Completed);
+    assert!(whole.schemes.iter().all(|s| s.error.is_none()));
+}
+
+#[test]
+fn validate_coulomb_reproduces_its_own_static_log() {
+    let (scenario, log, options) = sliding_validation();
+    let v = validate(&scenario, &log, &options, &quiet()).unwrap();
     assert_eq!(
         (v.kind, v.compared_points, v.measured_points),
         (LogKind::Depth, 3, 8)
@@ -300,7 +349,7 @@ fn validate_coulomb_reproduces_its_own_static_log() {
         mre > 0.0 && mre < 0.3 && rmse > 0.0,
         "dr+dahl: mre {mre}, rmse {rmse}"
     );
-    let again = validate(&scenario, &log, &options).unwrap();
+    let again = validate(&scenario, &log, &options, &quiet()).unwrap();
     assert_eq!(again, v, "deterministic");
 }
 
@@ -312,7 +361,7 @@ fn validate_time_series_compares_with_the_simulated_mean() {
         max_points: 1,
         schemes: vec![FrictionScheme::Coulomb, FrictionScheme::Dahl],
     };
-    let v = validate(&scenario, &log, &options).unwrap();
+    let v = validate(&scenario, &log, &options, &quiet()).unwrap();
     assert_eq!(
         (v.kind, v.compared_points),
         (LogKind::Time, 2),

@@ -8,6 +8,7 @@ mod common;
 use common::{fails_with, hotadvisor, repo, shared_data_dir, write_file};
 use hotadvisor::calibrate::hook_load_fit::{Efficiency, HookLoadFitOptions};
 use hotadvisor::calibrate::trip_calibration::calibrate_trips;
+use hotadvisor::job::JobContext;
 use hotadvisor::measured::rig_log::{read_rig_log, RigCurve, RigLog};
 use hotadvisor::measured::trips::TripOptions;
 use hotadvisor::monitor::{monitor_log, ModelAt, MonitorOptions, Operation, RigState};
@@ -259,7 +260,14 @@ fn volve_f4_readings_agree_with_the_trip_calibration() {
             trip_in: 1.0,
         },
     };
-    let cal = calibrate_trips(&scenario, &same_string, 20.0, &options).unwrap();
+    let cal = calibrate_trips(
+        &scenario,
+        &same_string,
+        20.0,
+        &options,
+        &JobContext::quiet(&AtomicBool::new(false)),
+    )
+    .unwrap();
     for (op, fit) in [
         (Operation::PickUp, cal.trip_out.unwrap()),
         (Operation::SlackOff, cal.trip_in.unwrap()),

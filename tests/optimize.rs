@@ -7,9 +7,9 @@ mod common;
 use common::*;
 use hotadvisor::analysis::HotSetting;
 use hotadvisor::dynamics::RunSpec;
-use hotadvisor::optimize::{
-    optimize, search, HotProblem, Objective, OptimizeOptions, SearchSettings,
-};
+use hotadvisor::job::JobContext;
+use hotadvisor::optimize::{optimize, HotProblem, OptimizeOptions};
+use hotadvisor::solve::{search, Objective, SearchSettings};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
@@ -67,7 +67,7 @@ fn the_search_is_reproducible_for_a_seed() {
     };
     let a = search(&Analytic, settings, &AtomicBool::new(false), &|_| {});
     let b = search(&Analytic, settings, &AtomicBool::new(false), &|_| {});
-    let xs = |l: &hotadvisor::optimize::SearchLog<f64>| {
+    let xs = |l: &hotadvisor::solve::SearchLog<f64>| {
         l.trials.iter().map(|t| t.x.clone()).collect::<Vec<_>>()
     };
     assert_eq!(xs(&a), xs(&b));
@@ -117,8 +117,7 @@ fn the_optimizer_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_e
             robust: false,
             report_extras: false,
         },
-        &AtomicBool::new(false),
-        &|_| {},
+        &JobContext::quiet(&AtomicBool::new(false)),
     )
     .unwrap();
     let wall = started.elapsed().as_secs_f64();

@@ -7,6 +7,7 @@ mod common;
 use common::*;
 use hotadvisor::analysis::evaluate;
 use hotadvisor::dynamics::RunSpec;
+use hotadvisor::job::JobContext;
 use hotadvisor::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
 use hotadvisor::scenario::PlanObjective;
 use hotadvisor::string::GRAVITY_M_PER_S2;
@@ -56,8 +57,7 @@ fn slide_margin_and_limit_follow_the_inclined_plane_closed_form() {
         &[0.3],
         scenario.plan.h_min_n,
         OPTIONS,
-        &AtomicBool::new(false),
-        &|_, _, _| {},
+        &JobContext::quiet(&AtomicBool::new(false)),
     )
     .unwrap();
     let w = 29.0 * GRAVITY_M_PER_S2 * (1.0 - 1200.0 / 7850.0);
@@ -103,8 +103,7 @@ fn every_recommendation_holds_its_constraints_at_every_depth_when_re_simulated()
         &scenario.plan.friction_factors,
         None,
         OPTIONS,
-        &AtomicBool::new(false),
-        &|_, _, _| {},
+        &JobContext::quiet(&AtomicBool::new(false)),
     )
     .unwrap();
     assert!(!plan.recommendations.is_empty());

@@ -7,6 +7,7 @@ mod common;
 
 use common::*;
 use hotadvisor::analysis::placement_buckling;
+use hotadvisor::job::JobContext;
 use hotadvisor::optimize::{optimize, DrMap, OptimizeOptions};
 use hotadvisor::pages::optimize::buckling_cell;
 use hotadvisor::scenario::Scenario;
@@ -34,8 +35,7 @@ fn the_best_point_sits_on_its_own_feasible_cell_of_both_dr_maps() {
             robust: false,
             report_extras: true,
         },
-        &AtomicBool::new(false),
-        &|_| {},
+        &JobContext::quiet(&AtomicBool::new(false)),
     )
     .unwrap();
     let best = &r.recommendations[0].candidate;

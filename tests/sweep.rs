@@ -4,6 +4,7 @@
 mod common;
 
 use assert_cmd::Command;
+use hotadvisor::job::{JobContext, Progress, Termination};
 use hotadvisor::sweep::{run_sweep, Grid, RunLength, Shard, SweepFile, SweepPlan};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -131,21 +132,32 @@ fn a_sweep_stopped_midway_and_resumed_gives_the_same_rows() {
     let plan = SweepPlan::new(scenario, grid, Some(Shard { k: 1, n: 2 }), run).unwrap();
     let reference = dir.path().join("reference.jsonl");
     let never = AtomicBool::new(false);
-    let done = run_sweep(&plan, &reference, false, &never, &mut |_| {}).unwrap();
-    assert_eq!((done.written, done.interrupted), (6, false));
+    let quiet = JobContext::quiet(&never);
+    let done = run_sweep(&plan, &reference, false, &quiet).unwrap();
+    assert_eq!(
+        (done.written, done.termination),
+        (6, Termination::Completed)
+    );
 
     // Stop after 2 rows (the Ctrl-C path), then cut the file mid-line (a hard kill).
     let path = dir.path().join("killed.jsonl");
     let stop = AtomicBool::new(false);
-    let mut seen = 0;
-    let first = run_sweep(&plan, &path, false, &stop, &mut |_| {
-        seen += 1;
-        if seen == 2 {
+    let stop_after_two = |p: Progress<'_>| {
+        if p.done == 2 {
             stop.store(true, Ordering::SeqCst);
         }
-    })
+    };
+    let first = run_sweep(
+        &plan,
+        &path,
+        false,
+        &JobContext::new(&stop, &stop_after_two),
+    )
     .unwrap();
-    assert!(first.interrupted && first.written == 2, "{first:?}");
+    assert!(
+        first.termination.is_interrupted() && first.written == 2,
+        "{first:?}"
+    );
     let text = read(&path);
     assert!(text.ends_with('\n'));
     let next_row = read(&reference)
@@ -155,13 +167,13 @@ fn a_sweep_stopped_midway_and_resumed_gives_the_same_rows() {
         .to_string();
     std::fs::write(&path, format!("{text}{}", &next_row[..next_row.len() / 2])).unwrap();
 
-    let resumed = run_sweep(&plan, &path, true, &never, &mut |_| {}).unwrap();
+    let resumed = run_sweep(&plan, &path, true, &quiet).unwrap();
     assert_eq!(resumed.already_present, first.written);
     assert_eq!(resumed.dropped_partial_line, Some(first.written + 2));
     assert_eq!(resumed.rows_in_file(), 6);
     assert_eq!(read(&path), read(&reference));
     // Resuming a complete sweep changes nothing.
-    let again = run_sweep(&plan, &path, true, &never, &mut |_| {}).unwrap();
+    let again = run_sweep(&plan, &path, true, &quiet).unwrap();
     assert_eq!((again.already_present, again.written), (6, 0));
     assert_eq!(read(&path), read(&reference));
 }
@@ -197,14 +209,9 @@ fn sigterm_stops_cleanly_with_whole_lines_and_resume_completes() {
     while read_lines(&out) < 3 && start.elapsed() < Duration::from_secs(20) {
         std::thread::sleep(Duration::from_millis(5));
     }
-    common::sigterm(&child);
-    let output = child.wait_with_output().unwrap();
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(130), "{stderr}");
+    let stderr = common::interrupted(child);
     assert!(
-        stderr.contains("interrupted:")
-            && stderr.contains("of 24 points written to")
-            && stderr.contains("--resume"),
+        stderr.contains("of 24 points written to") && stderr.contains("--resume"),
         "{stderr}"
     );
     let text = read(&out);

@@ -9,6 +9,7 @@ use common::{failure, hotadvisor, json_stdout, repo};
 use hotadvisor::calibrate::hook_load_fit::{Efficiency, HookLoadFitOptions};
 use hotadvisor::calibrate::trip_calibration::calibrate_trips;
 use hotadvisor::calibrate::{fit_friction_factor, predict_hook_load_n, HookLoadOperation};
+use hotadvisor::job::{JobContext, Progress, Termination};
 use hotadvisor::measured::trips::{TripDirection, TripOptions};
 use hotadvisor::measured::{parse_measured, LogFormat};
 use hotadvisor::scenario::Scenario;
@@ -16,6 +17,7 @@ use hotadvisor::witsml::{
     measured::trip_log, parse_iso8601_s, read_log_files, read_objects, read_well_dir, WitsmlObject,
 };
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The Volve WITSML folder of a well, in the shared data folder.
 fn volve(well: &str) -> PathBuf {
@@ -202,8 +204,10 @@ fn f4_calibration_is_repeatable_and_the_directions_agree_only_with_the_block_wei
             trip_in: 1.0,
         },
     };
-    let held = calibrate_trips(&scenario, &segments, 20.0, &options(false)).unwrap();
-    let again = calibrate_trips(&scenario, &segments, 20.0, &options(false)).unwrap();
+    let never = AtomicBool::new(false);
+    let quiet = JobContext::quiet(&never);
+    let held = calibrate_trips(&scenario, &segments, 20.0, &options(false), &quiet).unwrap();
+    let again = calibrate_trips(&scenario, &segments, 20.0, &options(false), &quiet).unwrap();
     assert_eq!(held, again, "same inputs, same result");
     let (out, inn) = (
         held.trip_out.as_ref().unwrap(),
@@ -215,7 +219,26 @@ fn f4_calibration_is_repeatable_and_the_directions_agree_only_with_the_block_wei
         out.params.mu_cased,
         inn.params.mu_cased
     );
-    let free = calibrate_trips(&scenario, &segments, 20.0, &options(true)).unwrap();
+    // Stopped once the joint fit is reported (Ctrl-C mid-job): the joint fit is the whole
+    // one's, the fits after it are not run, and it says it was interrupted.
+    let stop = AtomicBool::new(false);
+    let stop_after_joint = |p: Progress<'_>| {
+        assert_eq!((p.stage, p.total), ("fitting", 3 + segments.len()));
+        stop.store(true, Ordering::SeqCst);
+    };
+    let cut = calibrate_trips(
+        &scenario,
+        &segments,
+        20.0,
+        &options(false),
+        &JobContext::new(&stop, &stop_after_joint),
+    )
+    .unwrap();
+    assert_eq!(cut.termination, Termination::Interrupted);
+    assert_eq!(cut.joint, held.joint);
+    assert!(cut.trip_out.is_none() && cut.trip_in.is_none() && cut.leave_one_out.is_empty());
+    assert_eq!(held.termination, Termination::Completed);
+    let free = calibrate_trips(&scenario, &segments, 20.0, &options(true), &quiet).unwrap();
     let (out, inn) = (
         free.trip_out.as_ref().unwrap(),
         free.trip_in.as_ref().unwrap(),

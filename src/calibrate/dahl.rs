@@ -15,9 +15,9 @@ use super::empirical::validate_vibration_points;
 use super::error::CalibrationError;
 use super::fit_quality::{abscissae, r_squared, rmse, sum_squared_error};
 use super::lab_data::VibrationPoint;
-use super::least_squares::{minimize, MinimizeOptions};
 use super::toml_fragment::toml_float;
 use crate::friction::{Dahl, EmpiricalReading};
+use crate::solve::{minimize, MinimizeOptions};
 
 /// Search range of δ0 (mm): from far inside the Coulomb limit (δ0 much below the per-step
 /// slip) to far beyond the vibration amplitudes.

@@ -21,9 +21,9 @@
 use super::error::{check_positive_fields, CalibrationError};
 use super::fit_quality::{abscissae, r_squared, rmse, sum_squared_error};
 use super::lab_data::SlidingPoint;
-use super::least_squares::{linear_least_squares, minimize, MinimizeOptions};
 use super::toml_fragment::toml_float;
 use crate::friction::DieterichRuina;
+use crate::solve::{linear_least_squares, minimize, MinimizeOptions};
 
 /// Search range of c (dimensionless).
 const C_RANGE: (f64, f64) = (1e-4, 1e4);

@@ -12,9 +12,9 @@ use super::dr::{distinct_count, range};
 use super::error::{check_positive_fields, CalibrationError};
 use super::fit_quality::{abscissae, r_squared, rmse};
 use super::lab_data::VibrationPoint;
-use super::least_squares::linear_least_squares;
 use super::toml_fragment::toml_float;
 use crate::friction::{Empirical, EmpiricalReading};
+use crate::solve::linear_least_squares;
 
 /// The empirical law `μdf = k·ξ^c` fitted to the vibration lab table (MODEL.md Section 12).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]

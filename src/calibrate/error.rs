@@ -91,3 +91,13 @@ pub(crate) fn check_positive_fields(
         None => Ok(()),
     }
 }
+
+impl From<crate::solve::SolveError> for CalibrationError {
+    /// A minimiser failure is the fit's optimizer failing (the message names the method).
+    fn from(e: crate::solve::SolveError) -> Self {
+        CalibrationError::Optimizer {
+            law: crate::solve::SolveError::METHOD,
+            message: e.to_string(),
+        }
+    }
+}

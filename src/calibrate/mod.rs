@@ -20,7 +20,6 @@ mod fit_quality;
 mod friction_factor;
 pub mod hook_load_fit;
 mod lab_data;
-mod least_squares;
 mod serde_laws;
 mod toml_fragment;
 pub mod trip_calibration;
@@ -38,4 +37,3 @@ pub use lab_data::{
     parse_sliding_lab, parse_vibration_lab, read_sliding_lab, read_vibration_lab, SlidingPoint,
     VibrationPoint,
 };
-pub use least_squares::{linear_least_squares, minimize, MinimizeOptions, Minimum};

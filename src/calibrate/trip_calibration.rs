@@ -12,6 +12,7 @@ use super::hook_load_fit::{
     bin_hook_load_n, fit_hook_loads, start_params, Efficiency, FitBin, HookLoadFit,
     HookLoadFitOptions, HookLoadParams, SolveCounter,
 };
+use crate::job::{JobContext, Termination};
 use crate::measured::bins::bin_by_depth;
 use crate::measured::trips::{TripDirection, TripSegment, TripSpan};
 use crate::scenario::Scenario;
@@ -90,6 +91,10 @@ pub struct TripCalibration {
     pub bin_width_m: f64,
     /// Soft-string solves the whole calibration took.
     pub model_solves: usize,
+    /// Whether every fit ran, or the stop flag ended the calibration after the joint fit
+    /// (the per-direction and leave-one-out fits not run are missing).
+    #[serde(rename = "interrupted")]
+    pub termination: Termination,
 }
 
 /// The operation of a direction.
@@ -277,12 +282,16 @@ pub fn predict_trips(
     }
 }
 
-/// Calibrates on `segments` (see the module documentation).
+/// Calibrates on `segments` (see the module documentation). `ctx` is told after each fit
+/// (stage "fitting": the joint fit, the two directions, one per segment left out) and its stop
+/// flag is polled before each fit after the joint one: once set, the fits not run are left out
+/// and the calibration is `Termination::Interrupted`.
 pub fn calibrate_trips(
     scenario: &Scenario,
     segments: &[TripSegment],
     bin_width_m: f64,
     options: &HookLoadFitOptions,
+    ctx: &JobContext,
 ) -> Result<TripCalibration, FrictionFactorError> {
     let counter = SolveCounter::default();
     let wob = scenario.operation.wob_n;
@@ -298,10 +307,26 @@ pub fn calibrate_trips(
         let masks: Vec<Vec<bool>> = bins.iter().map(|b| b.cased.clone()).collect();
         identifiable(&masks, "the trip segments")?;
     }
+    let leave_one_out_fits = if segments.len() < 2 {
+        0
+    } else {
+        segments.len()
+    };
+    let fits = 3 + leave_one_out_fits;
+    let done = std::cell::Cell::new(0);
+    let fitted = || {
+        done.set(done.get() + 1);
+        ctx.report("fitting", done.get(), fits);
+    };
     let joint = fit_hook_loads(&bins, options, start_params(options), wob, &counter);
+    fitted();
     let per_direction = |op: HookLoadOperation| -> Option<HookLoadFit> {
+        if ctx.stopped() {
+            return None;
+        }
         let sub: Vec<FitBin> = bins.iter().filter(|b| b.operation == op).cloned().collect();
         if sub.is_empty() {
+            fitted();
             return None;
         }
         let held = HookLoadFitOptions {
@@ -313,7 +338,9 @@ pub fn calibrate_trips(
             block_weight_n: joint.params.block_weight_n,
             ..*options
         };
-        Some(fit_hook_loads(&sub, &held, joint.params, wob, &counter))
+        let fit = fit_hook_loads(&sub, &held, joint.params, wob, &counter);
+        fitted();
+        Some(fit)
     };
     let trip_out = per_direction(HookLoadOperation::PickUp);
     let trip_in = per_direction(HookLoadOperation::SlackOff);
@@ -322,12 +349,15 @@ pub fn calibrate_trips(
         .map(|b| bin_hook_load_n(b, &joint.params, wob, &counter))
         .collect();
     let (segment_fits, bin_fits) = segment_figures(&bins, segments, &predicted);
-    let leave_one_out = if segments.len() < 2 {
+    let leave_one_out = if leave_one_out_fits == 0 {
         Vec::new()
     } else {
         segments
             .iter()
             .filter_map(|s| {
+                if ctx.stopped() {
+                    return None;
+                }
                 let idx = of_segment(&bins, s.span.number);
                 let rest: Vec<FitBin> = bins
                     .iter()
@@ -338,6 +368,7 @@ pub fn calibrate_trips(
                     return None;
                 }
                 let fit = fit_hook_loads(&rest, options, joint.params, wob, &counter);
+                fitted();
                 let mut pred = vec![f64::NAN; bins.len()];
                 for &i in &idx {
                     pred[i] = bin_hook_load_n(&bins[i], &fit.params, wob, &counter);
@@ -367,5 +398,6 @@ pub fn calibrate_trips(
         unreachable_bins,
         bin_width_m,
         model_solves: counter.get(),
+        termination: ctx.termination(),
     })
 }

@@ -1,7 +1,9 @@
 //! What every subcommand shares: loading a scenario, where reports go, `--json` output,
-//! progress bars that stay quiet when piped, and turning errors into exit codes.
+//! the progress bar every job reports to (quiet when piped), and turning errors into exit
+//! codes.
 
 use anyhow::{Context, Result};
+use hotadvisor::job::{JobContext, Observer, Progress};
 use hotadvisor::report::OutputPlan;
 use hotadvisor::scenario::Scenario;
 use std::io::IsTerminal;
@@ -26,6 +28,15 @@ impl Exit {
             message: format!("interrupted: {message}"),
         }
         .into()
+    }
+
+    /// The exit after Ctrl-C of a job whose partial result is not written (a calibration, a
+    /// validation): code 130, saying nothing was written to `dir`.
+    pub fn interrupted_unwritten(job: &str, dir: &Path) -> anyhow::Error {
+        Exit::interrupted(format!(
+            "the {job} stopped before it was done; nothing was written to {}",
+            dir.display()
+        ))
     }
 }
 
@@ -286,19 +297,56 @@ pub fn write_json(target: &str, value: &serde_json::Value) -> Result<()> {
         .with_context(|| format!("writing --json {target}"))
 }
 
-/// A progress bar on a terminal; hidden when stderr is not a terminal (piped, CI).
-pub fn progress(total: u64, what: &str) -> indicatif::ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return indicatif::ProgressBar::hidden();
+/// The one observer of every command's job: a progress bar on a terminal whose message is the
+/// job's stage; hidden when stderr is not a terminal (piped, CI).
+pub struct ProgressBar(indicatif::ProgressBar);
+
+impl ProgressBar {
+    /// A bar of `total` units in stage `what` until the job reports.
+    pub fn new(total: usize, what: &str) -> Self {
+        if !std::io::stderr().is_terminal() {
+            return ProgressBar(indicatif::ProgressBar::hidden());
+        }
+        let bar = indicatif::ProgressBar::new(total as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{msg:12} [{bar:40}] {pos}/{len} ({eta} left)")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+                .progress_chars("=> "),
+        );
+        bar.set_message(what.to_string());
+        ProgressBar(bar)
     }
-    let bar = indicatif::ProgressBar::new(total);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{msg:12} [{bar:40}] {pos}/{len} ({eta} left)")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-            .progress_chars("=> "),
-    );
-    bar.set_message(what.to_string());
-    bar
+
+    /// The job context of a command: Ctrl-C's flag ([`crate::interrupt`]), this bar.
+    pub fn context(&self) -> JobContext<'_> {
+        JobContext::new(crate::interrupt::flag(), self)
+    }
+
+    /// Clear the bar once the job is done.
+    pub fn finish(&self) {
+        self.0.finish_and_clear();
+    }
+}
+
+/// Runs a command's `job` in its context: Ctrl-C's handler installed, a [`ProgressBar`] of
+/// `total` units in stage `what`, cleared when the job returns.
+pub fn run_job<T>(total: usize, what: &str, job: impl FnOnce(&JobContext) -> T) -> Result<T> {
+    crate::interrupt::install().map_err(|e| anyhow::anyhow!(e))?;
+    let bar = ProgressBar::new(total, what);
+    let out = job(&bar.context());
+    bar.finish();
+    Ok(out)
+}
+
+impl Observer for ProgressBar {
+    fn progress(&self, p: Progress<'_>) {
+        if self.0.is_hidden() {
+            return;
+        }
+        self.0.set_message(p.stage.to_string());
+        self.0.set_length(p.total as u64);
+        self.0.set_position(p.done as u64);
+    }
 }
 
 #[cfg(test)]

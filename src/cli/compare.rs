@@ -180,11 +180,9 @@ pub fn run(args: CompareArgs) -> Result<()> {
     let inputs: Vec<&Path> = cases.iter().flat_map(|(_, c)| c.input_files()).collect();
     let targets = common::ReportTargets::check(&inputs, dir, &args.json)?;
     let console = Console::new(&args.json, false);
-    crate::interrupt::install().map_err(|e| anyhow!(e))?;
-    let bar = common::progress(mode.work(cases.len()) as u64, "comparing");
-    let progress = |done: usize| bar.set_position(done as u64);
-    let result = compare(&cases, mode, crate::interrupt::flag(), &progress);
-    bar.finish_and_clear();
+    let result = common::run_job(mode.work(cases.len()), "comparing", |ctx| {
+        compare(&cases, mode, ctx)
+    })?;
     console.line(format!(
         "BHA comparison: {name} ({} cases, {:.1} s)",
         result.rows.len(),
@@ -199,7 +197,7 @@ pub fn run(args: CompareArgs) -> Result<()> {
     }
     let page = page::compare_page(&name, &cases, &result)?;
     targets.commit(&page.files, "compare.html", &console, || page.json)?;
-    if result.interrupted {
+    if result.termination.is_interrupted() {
         return Err(common::Exit::interrupted(format!(
             "the cases done so far are in {}",
             targets.dir().display()

@@ -61,21 +61,15 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     let budget = args.budget.or(scenario.optimize.budget).unwrap_or(120);
     let targets = args.output.targets(&scenario, &[])?;
     let console = args.output.console();
-    crate::interrupt::install().map_err(|e| anyhow!(e))?;
-    let bar = common::progress(budget as u64, "optimizing");
-    let progress = |done: usize| bar.set_position(done as u64);
-    let result = optimize(
-        &scenario,
-        OptimizeOptions {
-            budget,
-            robust: args.robust,
-            report_extras: !args.no_extras,
-        },
-        crate::interrupt::flag(),
-        &progress,
-    )
+    let options = OptimizeOptions {
+        budget,
+        robust: args.robust,
+        report_extras: !args.no_extras,
+    };
+    let result = common::run_job(budget, "optimizing", |ctx| {
+        optimize(&scenario, options, ctx)
+    })?
     .map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
-    bar.finish_and_clear();
     console.line(format!(
         "HOT recommendations: {} ({}, bit {:?}; {} search evaluations, {} in all, {:.1} s)",
         scenario.name,
@@ -155,7 +149,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     let page = optimize_page::optimize_page(&scenario, &result, threshold)?;
     targets.commit(&page.files, "index.html", &console, || page.json)?;
     let dir = targets.dir();
-    if result.interrupted {
+    if result.termination.is_interrupted() {
         return Err(common::Exit::interrupted(format!(
             "the best results so far are in {}",
             dir.display()

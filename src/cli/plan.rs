@@ -183,28 +183,17 @@ pub fn run(args: PlanArgs) -> Result<()> {
         inside
     };
     let console = args.output.console();
-    crate::interrupt::install().map_err(|e| anyhow!(e))?;
-    let bar = common::progress(budget as u64, "searching");
-    let progress = |stage: &str, done: usize, total: usize| {
-        bar.set_message(stage.to_string());
-        bar.set_length(total as u64);
-        bar.set_position(done as u64);
+    let options = PlanOptions {
+        budget,
+        uncertainty: !args.no_band,
+        ..PlanOptions::standard(objective)
     };
-    let plan = plan_section(
-        &scenario,
-        &depths,
-        &scenario.plan.friction_factors,
-        h_min_n.or(scenario.plan.h_min_n),
-        PlanOptions {
-            budget,
-            uncertainty: !args.no_band,
-            ..PlanOptions::standard(objective)
-        },
-        crate::interrupt::flag(),
-        &progress,
-    )
+    let h_min_n = h_min_n.or(scenario.plan.h_min_n);
+    let plan = common::run_job(budget, "searching", |ctx| {
+        let factors = &scenario.plan.friction_factors;
+        plan_section(&scenario, &depths, factors, h_min_n, options, ctx)
+    })?
     .map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
-    bar.finish_and_clear();
     let md = |m: Option<f64>| m.map_or("beyond TD".to_string(), |m| format!("{m:.0} m MD"));
     console.line(format!(
         "Section plan: {} from {from:.1} to {to:.1} m MD, {} depths ({}, bit {:?}; {} runs, {:.1} s)",
@@ -258,7 +247,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
     common::record_log_warnings(&console, &log_warnings, &mut page.json);
     targets.commit(&page.files, "plan.html", &console, || page.json)?;
     let dir = targets.dir();
-    if plan.interrupted {
+    if plan.termination.is_interrupted() {
         return Err(Exit::interrupted(format!(
             "the best placement so far is in {}",
             dir.display()

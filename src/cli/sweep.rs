@@ -145,11 +145,9 @@ pub fn run(args: SweepArgs) -> Result<()> {
         plan.run.describe(),
         output.display()
     ));
-    let bar = common::progress(todo as u64, "sweep");
-    let outcome = sweep::run_sweep(&plan, &output, args.resume, interrupt::flag(), &mut |_| {
-        bar.inc(1)
-    });
-    bar.finish_and_clear();
+    let bar = common::ProgressBar::new(todo, "sweep");
+    let outcome = sweep::run_sweep(&plan, &output, args.resume, &bar.context());
+    bar.finish();
     let outcome = outcome.map_err(cli_error)?;
     if let Some(line) = outcome.dropped_partial_line {
         console.warn(format!(
@@ -170,7 +168,7 @@ pub fn run(args: SweepArgs) -> Result<()> {
         let text = sweep::csv_text(&rows);
         common::commit(&targets, &[("--csv", csv.clone(), text.as_bytes())])?;
     }
-    if outcome.interrupted {
+    if outcome.termination.is_interrupted() {
         return Err(Exit::interrupted(format!(
             "{} of {} points written to {}; run again with --resume",
             outcome.rows_in_file(),

@@ -84,14 +84,19 @@ pub fn run(args: ValidateArgs) -> Result<()> {
             log.source, log.skipped_rows
         ));
     }
-    let v = validate(
-        &scenario,
-        &log,
-        &ValidateOptions {
-            max_points: args.max_points,
-            schemes,
-        },
-    )?;
+    let options = ValidateOptions {
+        max_points: args.max_points,
+        schemes,
+    };
+    let v = common::run_job(0, "validating", |ctx| {
+        validate(&scenario, &log, &options, ctx)
+    })??;
+    if v.termination.is_interrupted() {
+        return Err(common::Exit::interrupted_unwritten(
+            "validation",
+            targets.dir(),
+        ));
+    }
     let against = match v.kind {
         LogKind::Depth => format!(
             "{} of {} samples against bit depth",

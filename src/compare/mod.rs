@@ -7,11 +7,12 @@ pub mod diff;
 
 use crate::analysis::{HotSetting, RunMetrics};
 use crate::dynamics::RunSpec;
+use crate::job::{JobContext, Progress, Termination};
 use crate::optimize::{optimize, Candidate, HotProblem, OptimizeOptions};
 use crate::scenario::Scenario;
 use rayon::prelude::*;
 use serde::Serialize;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 /// A HOT setting for [`CompareMode::At`]; a value left out is each case's own `[hot]` value.
@@ -114,8 +115,9 @@ pub struct Comparison {
     pub mode: CompareMode,
     /// One row per case run.
     pub rows: Vec<ComparisonRow>,
-    /// Stopped by an interrupt: later cases are missing.
-    pub interrupted: bool,
+    /// Whether every case ran, or the stop flag ended it (later cases are missing).
+    #[serde(rename = "interrupted")]
+    pub termination: Termination,
     /// Wall time (s).
     pub wall_s: f64,
 }
@@ -138,26 +140,27 @@ pub fn check(cases: &[(String, Scenario)], mode: CompareMode) -> Result<(), Stri
 
 /// Run every case: optimizations one after the other (each is parallel inside), single
 /// settings in parallel. Deterministic: the result does not depend on the thread count.
-/// `progress` receives the work done so far (see [`CompareMode::work`]).
-pub fn compare(
-    cases: &[(String, Scenario)],
-    mode: CompareMode,
-    stop: &AtomicBool,
-    progress: &(dyn Fn(usize) + Sync),
-) -> Comparison {
+/// `ctx` receives the work done so far (stage "comparing", see [`CompareMode::work`]); its
+/// stop flag ends the comparison early.
+pub fn compare(cases: &[(String, Scenario)], mode: CompareMode, ctx: &JobContext) -> Comparison {
     let start = Instant::now();
-    let stopped = || stop.load(Ordering::Relaxed);
+    let total = mode.work(cases.len());
+    let progress = |done: usize| ctx.report("comparing", done, total);
     let rows: Vec<ComparisonRow> = match mode {
         CompareMode::Optimize { budget } => {
             let mut rows = Vec::with_capacity(cases.len());
             for (i, (name, scenario)) in cases.iter().enumerate() {
-                if stopped() {
+                if ctx.stopped() {
                     break;
                 }
                 let offset = i * budget;
-                rows.push(optimized_row(name, scenario, budget, stop, &|done| {
-                    progress(offset + done.min(budget))
-                }));
+                let within = |p: Progress<'_>| progress(offset + p.done.min(budget));
+                rows.push(optimized_row(
+                    name,
+                    scenario,
+                    budget,
+                    &ctx.observed_by(&within),
+                ));
                 progress(offset + budget);
             }
             rows
@@ -167,7 +170,7 @@ pub fn compare(
             let rows: Vec<Option<ComparisonRow>> = cases
                 .par_iter()
                 .map(|(name, scenario)| {
-                    if stopped() {
+                    if ctx.stopped() {
                         return None;
                     }
                     let row = evaluated_row(name, scenario, setting.resolve(scenario), full_run);
@@ -179,11 +182,11 @@ pub fn compare(
         }
     };
     let interrupted =
-        rows.len() < cases.len() || (matches!(mode, CompareMode::Optimize { .. }) && stopped());
+        rows.len() < cases.len() || (matches!(mode, CompareMode::Optimize { .. }) && ctx.stopped());
     Comparison {
         mode,
         rows,
-        interrupted,
+        termination: Termination::from_stopped(interrupted),
         wall_s: start.elapsed().as_secs_f64(),
     }
 }
@@ -193,8 +196,7 @@ fn optimized_row(
     name: &str,
     scenario: &Scenario,
     budget: usize,
-    stop: &AtomicBool,
-    progress: &(dyn Fn(usize) + Sync),
+    ctx: &JobContext,
 ) -> ComparisonRow {
     let mut quick = scenario.clone();
     quick.optimize.uncertainty.recommendations = 0;
@@ -205,8 +207,7 @@ fn optimized_row(
             robust: false,
             report_extras: false,
         },
-        stop,
-        progress,
+        ctx,
     ) {
         Ok(r) => r,
         Err(e) => {
@@ -218,7 +219,7 @@ fn optimized_row(
         }
     };
     let mut notes = Vec::new();
-    if result.interrupted {
+    if result.termination.is_interrupted() {
         notes.push("interrupted: best so far".to_string());
     }
     let row = match result.recommendations.first() {
@@ -268,7 +269,7 @@ fn evaluated_row(
             let candidate = problem.evaluate_setting(setting, &spec);
             row_of(name, scenario, &candidate, Vec::new())
         }
-        Err(e) => failed_row(name, scenario, e),
+        Err(e) => failed_row(name, scenario, e.to_string()),
     }
 }
 

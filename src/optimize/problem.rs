@@ -2,14 +2,15 @@
 //! frequency, placement) in the scenario's search box, each evaluation a reduced-time run,
 //! and the constraints of MODEL.md Sections 9–10.
 
+use super::error::OptimizeError;
 use super::phases::{self, PhaseObjective, PhaseOutcome};
-use super::search::Objective;
 use super::Rejection;
 use crate::analysis::hydraulics::ToolWindow;
 use crate::analysis::{axial_chain, model_with_tools_at, resonance_rule, HotSetting, RunMetrics};
 use crate::dynamics::{simulate, DynamicModel, RunSpec, SimulationResult};
 use crate::modal::{Mode, ResonanceRule};
 use crate::scenario::{PlacementSnap, Scenario};
+use crate::solve::Objective;
 use crate::string::SectionKind;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -115,9 +116,8 @@ impl<'a> HotProblem<'a> {
     /// tool delivers at the planned flow rate and only the placement is searched; with a
     /// `[[hot_tool]]` catalogue the flow rate (within each tool's window at the scenario's bit
     /// depth), the tool and the placement are.
-    pub fn new(scenario: &'a Scenario, spec: RunSpec) -> Result<HotProblem<'a>, String> {
-        let windows =
-            crate::analysis::hydraulics::tool_windows(scenario).map_err(|e| e.to_string())?;
+    pub fn new(scenario: &'a Scenario, spec: RunSpec) -> Result<HotProblem<'a>, OptimizeError> {
+        let windows = crate::analysis::hydraulics::tool_windows(scenario)?;
         Self::with_windows(scenario, spec, windows)
     }
 
@@ -127,19 +127,26 @@ impl<'a> HotProblem<'a> {
         scenario: &'a Scenario,
         spec: RunSpec,
         windows: Option<Vec<ToolWindow>>,
-    ) -> Result<HotProblem<'a>, String> {
+    ) -> Result<HotProblem<'a>, OptimizeError> {
         let o = &scenario.optimize;
         let rule = resonance_rule(scenario);
         let fixed_hot = match o.tool_curve.as_slice() {
             [] => None,
             curve => {
-                let q = scenario.operation.flow_rate_m3_per_s.ok_or("the scenario has a tool curve but no planned flow rate: set operation.flow_rate")?;
+                let q = scenario
+                    .operation
+                    .flow_rate_m3_per_s
+                    .ok_or(OptimizeError::NoPlannedFlowRate)?;
                 let (lo, hi) = (
                     curve[0].flow_rate_m3_per_s,
                     curve[curve.len() - 1].flow_rate_m3_per_s,
                 );
                 if q < lo || q > hi {
-                    return Err(format!("the planned flow rate {:.1} L/s is outside the tool curve ({:.1}–{:.1} L/s)", q * 1e3, lo * 1e3, hi * 1e3));
+                    return Err(OptimizeError::FlowRateOutsideToolCurve {
+                        flow_rate_m3_s: q,
+                        curve_low_m3_s: lo,
+                        curve_high_m3_s: hi,
+                    });
                 }
                 let i = curve
                     .windows(2)
@@ -153,24 +160,23 @@ impl<'a> HotProblem<'a> {
                 ))
             }
         };
-        let search_box =
-            match (fixed_hot, windows) {
-                (Some((a, f)), _) => SearchBox::ToolCurve(a, f),
-                (None, Some(w)) if !w.is_empty() => SearchBox::Flow(w),
-                (None, Some(_)) => return Err(
-                    "no catalogue tool has a flow rate at which every hydraulic constraint holds"
-                        .into(),
-                ),
-                (None, None) => SearchBox::Free,
-            };
+        let search_box = match (fixed_hot, windows) {
+            (Some((a, f)), _) => SearchBox::ToolCurve(a, f),
+            (None, Some(w)) if !w.is_empty() => SearchBox::Flow(w),
+            (None, Some(_)) => return Err(OptimizeError::NoFeasibleFlowRate),
+            (None, None) => SearchBox::Free,
+        };
         let tools = scenario.hot.tool_count();
         let (lo, hi) = o.placement_m;
         let spread_m = (tools - 1) as f64 * scenario.hot.min_spacing_m;
         if spread_m > hi - lo + 1e-9 {
-            return Err(format!(
-                "the placement box optimize.placement [{lo:.1}, {hi:.1}] m cannot hold {tools} tools {:.1} m apart (hot.min_spacing): widen optimize.placement to at least {spread_m:.1} m, lower hot.min_spacing or run fewer tools",
-                scenario.hot.min_spacing_m
-            ));
+            return Err(OptimizeError::PlacementBoxTooShort {
+                low_m: lo,
+                high_m: hi,
+                tools,
+                min_spacing_m: scenario.hot.min_spacing_m,
+                spread_m,
+            });
         }
         Ok(HotProblem {
             scenario,

@@ -3,16 +3,16 @@
 
 use super::dr_map::{even, DrMap, MapGrid};
 use super::problem::{Candidate, HotProblem};
-use super::search::{search, SearchSettings};
-use super::{Rejection, RejectionKind};
+use super::{OptimizeError, Rejection, RejectionKind};
 use crate::analysis::{model_with_tools_at, HotSetting};
 use crate::dynamics::{simulate, ExcitationMode, FrictionScheme, RunSpec, SimulationResult};
 use crate::friction::{Empirical, EmpiricalReading};
+use crate::job::{JobContext, Termination};
 use crate::modal::Mode;
 use crate::scenario::Scenario;
+use crate::solve::{search, SearchSettings};
 use rayon::prelude::*;
 use serde::Serialize;
-use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 /// Options of one optimization.
@@ -104,8 +104,9 @@ pub struct OptimizeResult {
     /// With several tools: the phase set, the objective, what is left out and the
     /// diagnostic (MODEL.md Section 15).
     pub several: Option<super::versus_single::SeveralTools>,
-    /// Stopped early by an interrupt.
-    pub interrupted: bool,
+    /// Whether it ran to the end or the stop flag ended it (the best so far).
+    #[serde(rename = "interrupted")]
+    pub termination: Termination,
     /// Wall time (s).
     pub wall_s: f64,
 }
@@ -193,13 +194,14 @@ fn versus_single(
     })
 }
 
-/// Run the optimization.
+/// Run the optimization. `ctx` reports the search evaluations (stage "optimizing", of the
+/// budget) and its stop flag ends the search early: the best so far is ranked and returned,
+/// `Termination::Interrupted`, without the later re-evaluations.
 pub fn optimize(
     scenario: &Scenario,
     options: OptimizeOptions,
-    stop: &AtomicBool,
-    progress: &(dyn Fn(usize) + Sync),
-) -> Result<OptimizeResult, String> {
+    ctx: &JobContext,
+) -> Result<OptimizeResult, OptimizeError> {
     let start = Instant::now();
     let spec = RunSpec::reduced(scenario);
     let problem = HotProblem::new(scenario, spec)?;
@@ -213,7 +215,9 @@ pub fn optimize(
         refinement_iterations: ((budget - initial) / refinements / 2).max(2) as u64,
         simplex_size: 0.12,
     };
-    let log = search(&problem, settings, stop, progress);
+    let log = search(&problem, settings, ctx.stop_flag(), &|done| {
+        ctx.report("optimizing", done, budget)
+    });
     let convergence = log.convergence();
     let candidates: Vec<Candidate> = log.trials.iter().map(|t| t.output.clone()).collect();
     let evaluations = candidates.len();
@@ -250,12 +254,11 @@ pub fn optimize(
         .uncertainty
         .recommendations
         .max(if options.robust { pool } else { 0 });
-    let stopped = || stop.load(std::sync::atomic::Ordering::Relaxed);
     let ranges: Vec<Option<UncertaintyRange>> = distinct
         .par_iter()
         .enumerate()
         .map(|(i, c)| {
-            if i >= re_count || stopped() {
+            if i >= re_count || ctx.stopped() {
                 return None;
             }
             let mut values: Vec<(String, f64)> = variants
@@ -310,7 +313,7 @@ pub fn optimize(
                 )
                 .ok()
             });
-            let versus_single = (problem.tools() > 1 && i < VERSUS_SINGLE_COUNT && !stopped())
+            let versus_single = (problem.tools() > 1 && i < VERSUS_SINGLE_COUNT && !ctx.stopped())
                 .then(|| versus_single(scenario, &spec, &candidate))
                 .flatten();
             Recommendation {
@@ -340,12 +343,12 @@ pub fn optimize(
         modes_at_best: Vec::new(),
         best_run: None,
         several: None,
-        interrupted: log.interrupted || stopped(),
+        termination: ctx.termination(),
         wall_s: 0.0,
     };
     if let (Some(best), true) = (
         result.recommendations.first().map(|r| r.candidate.setting),
-        options.report_extras && !stopped(),
+        options.report_extras && !ctx.stopped(),
     ) {
         extra += report_extras(scenario, &problem, &spec, best, &mut result);
     }
@@ -357,7 +360,7 @@ pub fn optimize(
         result.several = Some(super::versus_single::several_tools(scenario, &spec, best));
     }
     result.total_evaluations = evaluations + extra;
-    result.interrupted |= stopped();
+    result.termination = ctx.termination();
     result.wall_s = start.elapsed().as_secs_f64();
     Ok(result)
 }

@@ -136,7 +136,7 @@ pub fn compare_json(cases: &[(String, Scenario)], c: &Comparison) -> Value {
                 .map(|(n, s)| (n.clone(), differences(base, s)))
                 .collect::<std::collections::BTreeMap<_, _>>()
         }),
-        "interrupted": c.interrupted,
+        "interrupted": c.termination,
         "wall_s": c.wall_s,
     });
     if let (Value::Object(o), true) = (&mut out, several_tools(cases)) {
@@ -249,7 +249,7 @@ pub fn compare_page(
         ("each case runs".into(), run),
         ("wall time".into(), format!("{:.1} s", c.wall_s)),
     ]);
-    if c.interrupted {
+    if c.termination.is_interrupted() {
         page.note("The comparison was interrupted: cases not run are missing, and an interrupted optimization shows its best so far.");
     }
     if several_tools(cases) {

@@ -360,7 +360,7 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
         "evaluations": r.evaluations,
         "total_evaluations": r.total_evaluations,
         "wall_s": r.wall_s,
-        "interrupted": r.interrupted,
+        "interrupted": r.termination,
         "reduced_run": { "duration_s": r.spec.duration_s, "averaging_s": r.spec.averaging_s, "bit": r.spec.bit },
         "tool_curve_setting": r.tool_curve_setting.map(|(a, f)| json!({"amplitude_N": a, "frequency_Hz": f})),
         "sensitivity": r.sensitivity,
@@ -542,7 +542,7 @@ pub fn optimize_page(
             ),
         ),
     ]);
-    if r.interrupted {
+    if r.termination.is_interrupted() {
         page.note("The optimization was interrupted: these are the best results found so far.");
     }
     page.paragraph(&format!("Search: {}.", r.search_box));

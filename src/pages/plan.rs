@@ -365,7 +365,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         "run_averaging_s": plan.spec.averaging_s,
         "evaluations": plan.evaluations,
         "runs": plan.runs,
-        "interrupted": plan.interrupted,
+        "interrupted": plan.termination,
         "friction_factors": scenario.field_factors(),
         "provenance": provenance::provenance(scenario),
     });
@@ -523,7 +523,7 @@ pub fn plan_page(
             100.0 * (rock / force - 1.0)
         ));
     }
-    if plan.interrupted {
+    if plan.termination.is_interrupted() {
         page.note("The search was interrupted: the best placement so far is shown, without the uncertainty band.");
     }
     super::table_section(

@@ -4,12 +4,14 @@
 //! recommended placement's DR, propagation and constraints; the slide limit depths.
 
 mod depths;
+mod error;
 mod roadmap;
 mod section_search;
 mod several;
 mod slide_limit;
 
 pub use depths::{bit_depths, DepthRequest, PlanInput, PlanInputError};
+pub use error::PlanError;
 pub use roadmap::{roadmap_at, RoadmapRow};
 pub use section_search::{plan_section, DepthResult, PlanOptions, PlanRecommendation, SectionPlan};
 pub use slide_limit::{slide_limit_md, sliding_hook_load_with_hot_n};

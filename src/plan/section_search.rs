@@ -4,18 +4,19 @@
 //! distinct candidates verified at every depth, ranked by the worst-case (or mean) DR, the
 //! uncertainty band over the model's unknowns, and the slide margins and limits.
 
+use super::error::PlanError;
 use super::roadmap::{roadmap_at, RoadmapRow};
 use super::slide_limit::{slide_limit_md, sliding_hook_load_with_hot_n};
 use crate::analysis::hydraulics::{at_placement, common_windows, tool_windows, ToolWindow};
 use crate::analysis::{HotSetting, HydraulicsAnalysis};
 use crate::dynamics::{BitMode, RunSpec};
-use crate::optimize::{
-    search, Candidate, FlowChoice, HotProblem, Objective, Rejection, SearchSettings,
-};
+use crate::job::{JobContext, Termination};
+use crate::optimize::{Candidate, FlowChoice, HotProblem, Rejection};
 use crate::scenario::{PlanObjective, Scenario};
+use crate::solve::{search, Objective, SearchSettings};
 use rayon::prelude::*;
 use serde::Serialize;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 /// How the plan searches.
@@ -152,8 +153,9 @@ pub struct SectionPlan {
     pub evaluations: usize,
     /// Dynamic runs in all.
     pub runs: usize,
-    /// Whether the stop flag cut the search short.
-    pub interrupted: bool,
+    /// Whether it ran to the end or the stop flag cut the search short.
+    #[serde(rename = "interrupted")]
+    pub termination: Termination,
     /// With several tools: the phase set, the objective, what is left out and the
     /// diagnostic at TD (MODEL.md Section 15).
     pub several: Option<crate::optimize::versus_single::SeveralTools>,
@@ -207,32 +209,32 @@ fn spread(n: usize, count: usize) -> Vec<usize> {
 /// Plan the section of `scenario` at `depths_m` (from [`super::bit_depths`]): roadmap with
 /// `line_factors`, slide margins against `h_min_n` (`None` = block weight + 10 % of the
 /// string's buoyed weight at the last depth), the placement search and its verification.
-/// `progress(stage, done, total)` reports runs; `stop` ends the search early (the best so far is
-/// still verified and reported, without the uncertainty band).
+/// `ctx` reports runs by stage ("searching", "verifying", "uncertainty") and its stop flag ends
+/// the search early (the best so far is still verified and reported, without the uncertainty
+/// band, `Termination::Interrupted`).
 pub fn plan_section(
     scenario: &Scenario,
     depths_m: &[f64],
     line_factors: &[f64],
     h_min_n: Option<f64>,
     options: PlanOptions,
-    stop: &AtomicBool,
-    progress: &(dyn Fn(&str, usize, usize) + Sync),
-) -> Result<SectionPlan, String> {
+    ctx: &JobContext,
+) -> Result<SectionPlan, PlanError> {
     let start = Instant::now();
     let cases: Vec<Scenario> = depths_m
         .iter()
         .map(|&d| {
             scenario
                 .at_bit_depth(d)
-                .ok_or_else(|| format!("the string cannot be built with the bit at {d:.1} m MD"))
+                .ok_or(PlanError::StringNotBuilt { bit_md_m: d })
         })
         .collect::<Result<_, _>>()?;
     let roadmap: Vec<RoadmapRow> = cases
         .par_iter()
         .map(|at| roadmap_at(at, line_factors))
         .collect::<Option<Vec<_>>>()
-        .ok_or("the string cannot be built at one of the plan's depths")?;
-    let last = roadmap.last().ok_or("the plan has no depths")?;
+        .ok_or(PlanError::RoadmapNotFormed)?;
+    let last = roadmap.last().ok_or(PlanError::NoDepths)?;
     let block = scenario.operation.block_weight_n;
     let (h_min_n, h_min_basis) = match h_min_n {
         Some(h) => (h, "given".to_string()),
@@ -261,11 +263,9 @@ pub fn plan_section(
     let per_depth_windows: Vec<Option<Vec<ToolWindow>>> = cases
         .iter()
         .map(|case| {
-            tool_windows(case).map_err(|e| {
-                format!(
-                    "the hydraulics with the bit at {:.1} m MD: {e}",
-                    case.operation.bit_md_m
-                )
+            tool_windows(case).map_err(|source| PlanError::Hydraulics {
+                bit_md_m: case.operation.bit_md_m,
+                source,
             })
         })
         .collect::<Result<_, _>>()?;
@@ -277,7 +277,7 @@ pub fn plan_section(
         Some(per_depth) => {
             let common = common_windows(&per_depth);
             if common.is_empty() {
-                return Err("no catalogue tool has a flow rate at which every hydraulic constraint holds at every depth of the plan".into());
+                return Err(PlanError::NoCommonFlowRate);
             }
             Some(common)
         }
@@ -302,10 +302,10 @@ pub fn plan_section(
         refinement_iterations: ((budget - initial) / 2 / 2).max(2) as u64,
         simplex_size: 0.12,
     };
-    let log = search(&objective, settings, stop, &|done| {
-        progress("searching", done, budget)
+    let log = search(&objective, settings, ctx.stop_flag(), &|done| {
+        ctx.report("searching", done, budget)
     });
-    let interrupted = log.interrupted || stop.load(Ordering::Relaxed);
+    let termination = ctx.termination();
     let evaluations = log.trials.len();
 
     // The best distinct candidates feasible on the subset, by their subset score.
@@ -341,10 +341,9 @@ pub fn plan_section(
     let pairs: Vec<(usize, usize)> = (0..settings_to_verify.len())
         .flat_map(|r| (0..depths_m.len()).map(move |d| (r, d)))
         .collect();
-    let verified: Vec<Candidate> =
-        parallel_runs(&pairs, "verifying", progress, &runs, |&(r, d)| {
-            all[d].evaluate_setting(settings_to_verify[r], &spec)
-        });
+    let verified: Vec<Candidate> = parallel_runs(&pairs, "verifying", ctx, &runs, |&(r, d)| {
+        all[d].evaluate_setting(settings_to_verify[r], &spec)
+    });
     let n = depths_m.len();
     let rock = spec.bit == BitMode::Rock;
     let with_hot_hook = |row: &RoadmapRow, c: &Candidate| {
@@ -400,7 +399,7 @@ pub fn plan_section(
                 .iter()
                 .map(|case| at_placement(case, &setting.placements_m(), f.flow_rate_m3_s, &f.tool))
                 .collect::<Result<Vec<_>, _>>()
-                .map_err(|e| format!("the hydraulics of the recommended flow: {e}"))?,
+                .map_err(PlanError::RecommendedFlow)?,
             None => Vec::new(),
         };
         recommendations.push(PlanRecommendation {
@@ -431,13 +430,13 @@ pub fn plan_section(
     }
 
     // The uncertainty band: every recommendation at every depth over the model's unknowns.
-    if options.uncertainty && !interrupted && !recommendations.is_empty() {
+    if options.uncertainty && !termination.is_interrupted() && !recommendations.is_empty() {
         let variants = crate::optimize::unknowns(scenario, &spec);
         let m = variants.len();
         let jobs: Vec<(usize, usize, usize)> = (0..recommendations.len())
             .flat_map(|r| (0..n).flat_map(move |d| (0..m).map(move |v| (r, d, v))))
             .collect();
-        let band: Vec<f64> = parallel_runs(&jobs, "uncertainty", progress, &runs, |&(r, d, v)| {
+        let band: Vec<f64> = parallel_runs(&jobs, "uncertainty", ctx, &runs, |&(r, d, v)| {
             all[d]
                 .evaluate_setting(recommendations[r].setting, &variants[v].1)
                 .metrics
@@ -506,12 +505,12 @@ pub fn plan_section(
         force_bit_check_n,
         evaluations,
         runs: runs.load(Ordering::Relaxed),
-        interrupted,
+        termination,
         several,
         wall_s: start.elapsed().as_secs_f64(),
     };
-    if plan.several.is_some() && !plan.interrupted {
-        super::several::versus_single(scenario, depths_m, line_factors, options, stop, &mut plan)?;
+    if plan.several.is_some() && !plan.termination.is_interrupted() {
+        super::several::versus_single(scenario, depths_m, line_factors, options, ctx, &mut plan)?;
     }
     plan.wall_s = start.elapsed().as_secs_f64();
     Ok(plan)
@@ -522,7 +521,7 @@ pub fn plan_section(
 fn parallel_runs<J: Sync, T: Send>(
     jobs: &[J],
     stage: &str,
-    progress: &(dyn Fn(&str, usize, usize) + Sync),
+    ctx: &JobContext,
     runs: &AtomicUsize,
     job: impl Fn(&J) -> T + Sync,
 ) -> Vec<T> {
@@ -531,7 +530,7 @@ fn parallel_runs<J: Sync, T: Send>(
         .par_iter()
         .map(|j| {
             let result = job(j);
-            progress(stage, done.fetch_add(1, Ordering::Relaxed) + 1, jobs.len());
+            ctx.report(stage, done.fetch_add(1, Ordering::Relaxed) + 1, jobs.len());
             result
         })
         .collect();

@@ -3,9 +3,10 @@
 //! TD against the tools'.
 
 use super::section_search::{plan_section, PlanOptions, SectionPlan};
+use super::PlanError;
+use crate::job::JobContext;
 use crate::optimize::versus_single::{extra_pressure_drop_pa, VersusSingle};
 use crate::scenario::Scenario;
-use std::sync::atomic::AtomicBool;
 
 /// Fill the first recommendation's `versus_single` of a plan with several tools: the
 /// one-tool plan of `scenario`, its flow (or Fa and f) pinned to the recommendation's, only
@@ -15,13 +16,13 @@ pub(super) fn versus_single(
     depths_m: &[f64],
     line_factors: &[f64],
     options: PlanOptions,
-    stop: &AtomicBool,
+    ctx: &JobContext,
     plan: &mut SectionPlan,
-) -> Result<(), String> {
+) -> Result<(), PlanError> {
     let Some(best) = plan.recommendations.first() else {
         return Ok(());
     };
-    let mut single = scenario.with_tool_count(1)?;
+    let mut single = scenario.with_tool_count(1).map_err(PlanError::SingleTool)?;
     let s = best.setting;
     match (&best.flow, single.hydraulics.as_mut()) {
         (Some(flow), Some(h)) => {
@@ -44,8 +45,7 @@ pub(super) fn versus_single(
             recommendations: 1,
             ..options
         },
-        stop,
-        &|_, _, _| {},
+        &ctx.silenced(),
     )?;
     let Some(alone) = one.recommendations.first() else {
         return Ok(());

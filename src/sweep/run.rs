@@ -14,6 +14,7 @@ use super::{
 };
 use crate::analysis::evaluate;
 use crate::dynamics::{FrictionScheme, RunSpec};
+use crate::job::{JobContext, Termination};
 use crate::scenario::Scenario;
 use std::collections::{BTreeMap, HashSet};
 use std::fs::{File, OpenOptions};
@@ -46,8 +47,8 @@ pub struct SweepOutcome {
     pub already_present: usize,
     /// Rows written by this run.
     pub written: usize,
-    /// Whether the stop flag ended the run early.
-    pub interrupted: bool,
+    /// Whether every point of the shard is in the file, or the stop flag ended the run early.
+    pub termination: Termination,
     /// Line number of a partial last line dropped on resume.
     pub dropped_partial_line: Option<usize>,
 }
@@ -157,16 +158,16 @@ impl SweepPlan {
 ///
 /// Without `resume` the file must not exist. With `resume`, an existing file must have been
 /// written by the same sweep (scenario hash, grid, shard, run length, version) and its rows
-/// are kept; a partial last line is cut off first; a missing file starts afresh. `stop` is
-/// polled before each new point and after each row written: once it is set no further row is
-/// written, and points already running are dropped (a resume runs them again). `on_row` is
-/// called after each row is written.
+/// are kept; a partial last line is cut off first; a missing file starts afresh. `ctx`'s stop
+/// flag is polled before each new point and after each row written: once it is set no further
+/// row is written, and points already running are dropped (a resume runs them again). `ctx` is
+/// told after each row is written (stage "sweep", rows written of the points to run). The
+/// rows themselves are the file's: whoever wants them reads it ([`super::SweepFile`]).
 pub fn run_sweep(
     plan: &SweepPlan,
     path: &Path,
     resume: bool,
-    stop: &AtomicBool,
-    on_row: &mut dyn FnMut(&SweepRow),
+    ctx: &JobContext,
 ) -> Result<SweepOutcome, SweepError> {
     let (mut file, done, dropped_partial_line) = open_output(plan, path, resume)?;
     let todo: Vec<&SweepPoint> = plan
@@ -178,7 +179,7 @@ pub fn run_sweep(
         shard_points: plan.shard_points().len(),
         already_present: done.len(),
         written: 0,
-        interrupted: false,
+        termination: Termination::Completed,
         dropped_partial_line,
     };
     let next = AtomicUsize::new(0);
@@ -189,7 +190,7 @@ pub fn run_sweep(
         let (todo, next, abort) = (&todo, &next, &abort);
         scope.spawn(move || {
             rayon::broadcast(|_| loop {
-                if stop.load(Ordering::SeqCst) || abort.load(Ordering::SeqCst) {
+                if ctx.stopped() || abort.load(Ordering::SeqCst) {
                     break;
                 }
                 let i = next.fetch_add(1, Ordering::SeqCst);
@@ -221,14 +222,14 @@ pub fn run_sweep(
                     break;
                 }
                 outcome.written += 1;
-                on_row(&row);
-                if stop.load(Ordering::SeqCst) {
+                ctx.report("sweep", outcome.written, todo.len());
+                if ctx.stopped() {
                     break;
                 }
             }
             // A stop writes nothing more: rows finished out of order or still running are
             // dropped (resume runs them again), so a stop after n rows leaves exactly n.
-            if failure.is_some() || stop.load(Ordering::SeqCst) {
+            if failure.is_some() || ctx.stopped() {
                 break;
             }
         }
@@ -239,7 +240,7 @@ pub fn run_sweep(
     }
     file.sync_data()
         .map_err(|e| SweepError::io("sync", path, e))?;
-    outcome.interrupted = outcome.written < todo.len();
+    outcome.termination = Termination::from_stopped(outcome.written < todo.len());
     Ok(outcome)
 }
 

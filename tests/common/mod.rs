@@ -266,6 +266,20 @@ pub fn sigterm(child: &std::process::Child) {
     assert!(killed.success(), "kill -TERM {}", child.id());
 }
 
+/// Sends SIGTERM to `child` (stderr piped), waits and expects the clean stop of an
+/// interrupted job: exit code 130, `interrupted:` in the message, no panic. Returns stderr.
+pub fn interrupted(child: std::process::Child) -> String {
+    sigterm(&child);
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+    assert_eq!(output.status.code(), Some(130), "{stderr}");
+    assert!(
+        stderr.contains("interrupted:") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+    stderr
+}
+
 /// Every one of `keys` of `v` is a JSON number (`what` names `v` in the message).
 pub fn assert_numbers(v: &serde_json::Value, keys: &[&str], what: &str) {
     for key in keys {

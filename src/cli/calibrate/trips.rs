@@ -70,7 +70,13 @@ pub fn run(args: TripArgs) -> Result<()> {
             all.len()
         );
     }
-    let cal = calibrate_trips(args.scenario, &chosen, args.bin_width_m, &options)?;
+    let cal = common::run_job(0, "fitting", |ctx| {
+        calibrate_trips(args.scenario, &chosen, args.bin_width_m, &options, ctx)
+    })??;
+    if cal.termination.is_interrupted() {
+        let dir = args.targets.dir();
+        return Err(common::Exit::interrupted_unwritten("calibration", dir));
+    }
     if !cal.unreachable_bins.is_empty() {
         console.warn(format!(
             "{} bin(s) left out: the scenario's string cannot put the bit there (segment, MD m): {}",

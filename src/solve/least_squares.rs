@@ -1,11 +1,11 @@
-//! Least-squares helpers shared by the fits (MODEL.md Section 12): a Nelder–Mead minimiser
-//! (argmin) with deterministic restarts, and a dense linear least-squares solve (nalgebra).
+//! Least-squares tools of the fits (MODEL.md Section 12): a Nelder–Mead minimiser (argmin)
+//! with deterministic restarts, and a dense linear least-squares solve (nalgebra).
 
 use argmin::core::{CostFunction, Error as ArgminError, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use nalgebra::{DMatrix, DVector};
 
-use super::error::CalibrationError;
+use super::SolveError;
 
 /// Cost returned in place of a non-finite value, so the simplex moves away from it.
 const NON_FINITE_COST: f64 = 1e12;
@@ -64,19 +64,18 @@ impl CostFunction for ClosureCost<'_> {
 /// stops falling (at most `options.max_restarts` times). Deterministic.
 ///
 /// `step` gives one simplex edge per parameter (same length as each start). Errors
-/// ([`CalibrationError::Optimizer`]) when `starts` is empty, lengths disagree, or no finite
-/// cost is found.
+/// ([`SolveError`]) when `starts` is empty, lengths disagree, or no finite cost is found.
 pub fn minimize(
     f: &dyn Fn(&[f64]) -> f64,
     starts: &[Vec<f64>],
     step: &[f64],
     options: MinimizeOptions,
-) -> Result<Minimum, CalibrationError> {
+) -> Result<Minimum, SolveError> {
     if starts.is_empty() || step.is_empty() {
-        return Err(failure("no starting point or no parameter"));
+        return Err(SolveError::NoStart);
     }
     if starts.iter().any(|s| s.len() != step.len()) {
-        return Err(failure("starting point and simplex step lengths differ"));
+        return Err(SolveError::LengthMismatch);
     }
     let mut best: Option<Minimum> = None;
     for start in starts {
@@ -85,7 +84,7 @@ pub fn minimize(
             best = Some(found);
         }
     }
-    let mut best = best.ok_or_else(|| failure("no run finished"))?;
+    let mut best = best.ok_or(SolveError::NoStart)?;
     for _ in 0..options.max_restarts {
         let again = run_nelder_mead(f, &best.params, step, options)?;
         let improved = again.cost < best.cost;
@@ -98,16 +97,9 @@ pub fn minimize(
         }
     }
     if best.cost >= NON_FINITE_COST || !best.cost.is_finite() {
-        return Err(failure("no finite cost found"));
+        return Err(SolveError::NoFiniteCost);
     }
     Ok(best)
-}
-
-fn failure(message: &str) -> CalibrationError {
-    CalibrationError::Optimizer {
-        law: "Nelder-Mead",
-        message: message.to_string(),
-    }
 }
 
 fn run_nelder_mead(
@@ -115,7 +107,7 @@ fn run_nelder_mead(
     start: &[f64],
     step: &[f64],
     options: MinimizeOptions,
-) -> Result<Minimum, CalibrationError> {
+) -> Result<Minimum, SolveError> {
     let mut simplex = vec![start.to_vec()];
     for (i, s) in step.iter().enumerate() {
         let mut vertex = start.to_vec();
@@ -124,16 +116,16 @@ fn run_nelder_mead(
     }
     let solver = NelderMead::new(simplex)
         .with_sd_tolerance(options.sd_tolerance)
-        .map_err(|e| failure(&e.to_string()))?;
+        .map_err(|e| SolveError::NelderMead(e.to_string()))?;
     let result = Executor::new(ClosureCost { f }, solver)
         .configure(|state| state.max_iters(options.max_iters))
         .run()
-        .map_err(|e| failure(&e.to_string()))?;
+        .map_err(|e| SolveError::NelderMead(e.to_string()))?;
     let state = result.state();
     let params = state
         .get_best_param()
         .cloned()
-        .ok_or_else(|| failure("Nelder-Mead returned no parameter"))?;
+        .ok_or_else(|| SolveError::NelderMead("Nelder-Mead returned no parameter".into()))?;
     Ok(Minimum {
         cost: state.get_best_cost(),
         params,

@@ -1,8 +1,12 @@
-//! The search engine, independent of drilling (argmin style: the problem is an
+//! The search over the unit cube, independent of drilling (argmin style: the problem is an
 //! [`Objective`], the solver here, the executor argmin's): a Latin-hypercube start evaluated
 //! in parallel, then Nelder–Mead refinements (argmin) from the best distinct starts, run in
 //! parallel with each other. Every evaluation is recorded in a deterministic order, so the
 //! result does not depend on the thread count.
+//!
+//! A stop flag ends the search early with the trials so far; whether it was stopped is the
+//! caller's to tell from its flag (the jobs' `JobContext::termination`), so the log carries
+//! no flag of its own.
 
 use super::design::latin_hypercube;
 use argmin::core::{CostFunction, Error, Executor};
@@ -60,8 +64,6 @@ pub struct SearchSettings {
 pub struct SearchLog<T> {
     /// Trials: the start first, then each refinement's in turn.
     pub trials: Vec<Trial<T>>,
-    /// True when stopped early by the interrupt flag.
-    pub interrupted: bool,
 }
 
 impl<T: Clone> SearchLog<T> {
@@ -145,7 +147,8 @@ impl<O: Objective> CostFunction for Refinement<'_, O> {
     }
 }
 
-/// Run the search. `progress` is called with the number of evaluations done so far.
+/// Run the search. `progress` is called with the number of evaluations done so far; `stop`
+/// is polled before each evaluation (once set, no new point is evaluated).
 pub fn search<O: Objective>(
     objective: &O,
     settings: SearchSettings,
@@ -178,12 +181,8 @@ pub fn search<O: Objective>(
         })
         .collect();
     let mut trials: Vec<Trial<O::Output>> = first.into_iter().flatten().collect();
-    let interrupted = stop.load(Ordering::Relaxed);
-    if interrupted || settings.refinements == 0 {
-        return SearchLog {
-            trials,
-            interrupted,
-        };
+    if stop.load(Ordering::Relaxed) || settings.refinements == 0 {
+        return SearchLog { trials };
     }
     // Refinement starts: best scores first, at least a fifth of the cube apart.
     let mut order: Vec<usize> = (0..trials.len()).collect();
@@ -251,8 +250,5 @@ pub fn search<O: Objective>(
     for log in refined {
         trials.extend(log);
     }
-    SearchLog {
-        trials,
-        interrupted: stop.load(Ordering::Relaxed),
-    }
+    SearchLog { trials }
 }
