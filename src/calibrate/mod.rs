@@ -21,7 +21,6 @@ mod friction_factor;
 pub mod hook_load_fit;
 mod hook_load_operation;
 mod lab_data;
-mod least_squares;
 mod serde_laws;
 mod toml_fragment;
 pub mod trip_calibration;
@@ -40,4 +39,3 @@ pub use lab_data::{
     parse_sliding_lab, parse_vibration_lab, read_sliding_lab, read_vibration_lab, SlidingPoint,
     VibrationPoint,
 };
-pub use least_squares::{linear_least_squares, minimize, MinimizeOptions, Minimum};
