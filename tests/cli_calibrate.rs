@@ -215,8 +215,9 @@ fn validate_end_to_end() {
 /// advised setting's DR moves.
 #[test]
 fn calibrated_fragment_merged_into_the_scenario_moves_the_hot_advice() {
-    use hotadvisor::analysis::{evaluate, HotSetting};
+    use hotadvisor::analysis::evaluate;
     use hotadvisor::dynamics::RunSpec;
+    use hotadvisor::scenario::HotSetting;
     let dir = tempfile::tempdir().unwrap();
     let log = synthetic_log(dir.path(), 0.32);
     let args = [

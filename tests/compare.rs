@@ -5,9 +5,9 @@
 mod common;
 
 use common::*;
-use hotadvisor::analysis::HotSetting;
 use hotadvisor::compare::{compare, AtSetting, CompareMode};
 use hotadvisor::job::JobContext;
+use hotadvisor::scenario::HotSetting;
 use hotadvisor::scenario::{Scenario, ScenarioError};
 use hotadvisor::string::SectionKind;
 use std::sync::atomic::AtomicBool;

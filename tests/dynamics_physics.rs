@@ -384,7 +384,7 @@ fn zonal_schemes_gain_monotonically_with_amplitude_and_stay_inside_the_string() 
         for amplitude in [5e3, 10e3, 20e3, 30e3, 40e3] {
             let r = hotadvisor::analysis::evaluate(
                 &scenario,
-                hotadvisor::analysis::HotSetting {
+                hotadvisor::scenario::HotSetting {
                     amplitude_n: amplitude,
                     frequency_hz: 15.0,
                     placement_m: 400.0,

@@ -123,10 +123,11 @@ fn a_plan_searches_one_flow_that_holds_at_every_depth() {
 /// reference well (both on one thread).
 #[test]
 fn the_hydraulics_of_an_evaluation_cost_under_one_percent_of_a_reduced_run() {
+    use hotadvisor::analysis::evaluate;
     use hotadvisor::analysis::hydraulics::circulating_system;
-    use hotadvisor::analysis::{evaluate, HotSetting};
     use hotadvisor::dynamics::RunSpec;
     use hotadvisor::hydraulics::evaluate_constraints;
+    use hotadvisor::scenario::HotSetting;
     use std::time::Instant;
     let scenario = common::well_xx1();
     let inputs = scenario.hydraulics.as_ref().unwrap();

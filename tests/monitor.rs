@@ -141,8 +141,7 @@ fn synthetic_log_gives_back_its_factors_and_state_intervals() {
         &scenario,
         &log,
         options,
-        &AtomicBool::new(false),
-        &|_, _| {},
+        &JobContext::quiet(&AtomicBool::new(false)),
     );
     let mut intervals: Vec<_> = m.intervals.clone();
     intervals.extend(m.open_interval().cloned());
@@ -213,8 +212,7 @@ fn volve_f4_readings_agree_with_the_trip_calibration() {
         &scenario,
         &log,
         MonitorOptions::default(),
-        &AtomicBool::new(false),
-        &|_, _| {},
+        &JobContext::quiet(&AtomicBool::new(false)),
     );
     let same_string = common::f4_same_string_trips();
     let options = HookLoadFitOptions {
@@ -462,7 +460,14 @@ fn las_rig_log_reads_as_the_csv_it_was_written_from() {
     // The first data row is on line 18 of the LAS text.
     assert_eq!(from_las.row_origin[0], (0, 18));
     let options = synthetic_options();
-    let run = |l: &RigLog| monitor_log(&scenario, l, options, &AtomicBool::new(false), &|_, _| {});
+    let run = |l: &RigLog| {
+        monitor_log(
+            &scenario,
+            l,
+            options,
+            &JobContext::quiet(&AtomicBool::new(false)),
+        )
+    };
     let (a, b) = (run(&from_csv), run(&from_las));
     assert!(a.readings.len() >= 12, "{} readings", a.readings.len());
     assert_eq!(result_json(&a), result_json(&b));
@@ -623,7 +628,7 @@ fn following_appended_bytes_gives_the_one_shot_result() {
         let whole = read_rig_log(&[path.clone()]).unwrap();
         assert_eq!(m.log.time_s, whole.time_s, "{name}");
         assert_eq!(m.log.row_origin, whole.row_origin, "{name}");
-        let once = monitor_log(&scenario, &whole, options, &stop, &|_, _| {});
+        let once = monitor_log(&scenario, &whole, options, &JobContext::quiet(&stop));
         assert_eq!(
             hotadvisor::monitor::json::monitor_json(&m),
             hotadvisor::monitor::json::monitor_json(&once),
@@ -982,8 +987,7 @@ fn trips_made_with_another_string_are_skipped_by_default() {
         &scenario,
         &log,
         MonitorOptions::default(),
-        &AtomicBool::new(false),
-        &|_, _| {},
+        &JobContext::quiet(&AtomicBool::new(false)),
     );
     let outside: Vec<_> = m
         .readings

@@ -7,6 +7,8 @@
 
 mod common;
 
+use hotadvisor::job::JobContext;
+
 use hotadvisor::measured::rig_log::{parse_rig_csv, RigLog};
 use hotadvisor::monitor::{
     monitor_log, AlarmKind, DragReductions, ModelAt, Monitor, MonitorOptions, Operation,
@@ -141,8 +143,7 @@ fn run<'a>(scenario: &'a Scenario, log: &RigLog) -> Monitor<'a> {
         scenario,
         log,
         MonitorOptions::default(),
-        &AtomicBool::new(false),
-        &|_, _| {},
+        &JobContext::quiet(&AtomicBool::new(false)),
     )
 }
 

@@ -5,10 +5,10 @@
 mod common;
 
 use common::*;
-use hotadvisor::analysis::HotSetting;
 use hotadvisor::dynamics::RunSpec;
 use hotadvisor::job::JobContext;
 use hotadvisor::optimize::{optimize, HotProblem, OptimizeOptions};
+use hotadvisor::scenario::HotSetting;
 use hotadvisor::solve::{search, Objective, SearchSettings};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;

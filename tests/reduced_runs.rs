@@ -12,8 +12,9 @@
 mod common;
 
 use common::well_xx1;
-use hotadvisor::analysis::{evaluate, HotSetting};
+use hotadvisor::analysis::evaluate;
 use hotadvisor::dynamics::{BitMode, FrictionScheme, RunSpec};
+use hotadvisor::scenario::HotSetting;
 use rayon::prelude::*;
 
 /// The eight points, one column each: HOT force amplitude, frequency and placement.

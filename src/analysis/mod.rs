@@ -27,8 +27,6 @@ pub mod run_metrics;
 pub mod run_spec;
 mod statics;
 
-/// The setting of the HOTs, defined with the scenario's `[hot]` that embeds it.
-pub use crate::scenario::{FurtherPlacements, HotSetting};
 pub use buckling::{
     check, limits, placement_buckling, slack_off_state, sliding_state_with_buckling,
     ScenarioBuckling,

@@ -5,10 +5,12 @@
 
 pub mod diff;
 
-use crate::analysis::{HotSetting, RunMetrics};
+use crate::analysis::RunMetrics;
+
 use crate::dynamics::RunSpec;
 use crate::job::{JobContext, Progress, Termination};
 use crate::optimize::{optimize, Candidate, HotProblem, OptimizeOptions};
+use crate::scenario::HotSetting;
 use crate::scenario::Scenario;
 use rayon::prelude::*;
 use serde::Serialize;

@@ -33,29 +33,29 @@ pub use readings::{Operation, RawReading, SlideDrag};
 pub use states::{sample_state, window_of, RigState, SampleState, StateInterval};
 pub use trend::{Trend, TrendPoint, TREND_OPERATIONS};
 
+use crate::job::JobContext;
 use crate::measured::rig_log::RigLog;
 use crate::scenario::Scenario;
-use std::sync::atomic::AtomicBool;
 
-/// Monitors a finished log in one go: every row, then every interval closed. `progress(done,
-/// total)` reports rows in batches; `stop` ends it early (what was found so far is returned).
+/// Monitors a finished log in one go: every row, then every interval closed. The context's
+/// observer hears of the rows read in batches (stage "monitor"); its stop ends the job early
+/// (what was found so far is returned).
 pub fn monitor_log<'a>(
     scenario: &'a Scenario,
     log: &RigLog,
     options: MonitorOptions,
-    stop: &AtomicBool,
-    progress: &dyn Fn(usize, usize),
+    ctx: &JobContext,
 ) -> Monitor<'a> {
     let mut m = Monitor::new(scenario, options);
     const BATCH: usize = 4096;
     let mut from = 0;
-    while from < log.len() && !stop.load(std::sync::atomic::Ordering::Relaxed) {
+    while from < log.len() && !ctx.stopped() {
         let to = (from + BATCH).min(log.len());
         m.push(log, from..to);
-        m.advance(false, stop);
+        m.advance(false, ctx.stop_flag());
         from = to;
-        progress(from, log.len());
+        ctx.report("monitor", from, log.len());
     }
-    m.advance(true, stop);
+    m.advance(true, ctx.stop_flag());
     m
 }

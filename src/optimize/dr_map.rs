@@ -8,7 +8,7 @@
 //! the best that resolves the island.
 
 use super::problem::Candidate;
-use crate::analysis::HotSetting;
+use crate::scenario::HotSetting;
 
 /// DR map: placements (m), amplitudes (N), `DR[amplitude][placement]` (NaN where infeasible).
 pub type DrMap = (Vec<f64>, Vec<f64>, Vec<Vec<f64>>);

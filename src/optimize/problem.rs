@@ -6,9 +6,10 @@ use super::error::OptimizeError;
 use super::phases::{self, PhaseObjective, PhaseOutcome};
 use super::Rejection;
 use crate::analysis::hydraulics::ToolWindow;
-use crate::analysis::{axial_chain, model_with_tools_at, resonance_rule, HotSetting, RunMetrics};
+use crate::analysis::{axial_chain, model_with_tools_at, resonance_rule, RunMetrics};
 use crate::dynamics::{simulate, DynamicModel, RunSpec, SimulationResult};
 use crate::modal::{Mode, ResonanceRule};
+use crate::scenario::HotSetting;
 use crate::scenario::{PlacementSnap, Scenario};
 use crate::solve::Objective;
 use crate::string::SectionKind;
@@ -219,7 +220,7 @@ impl<'a> HotProblem<'a> {
 
     /// The further tools' placements of a point of the unit cube, tool 1 at `placement_m`:
     /// each in its box above the one below, snapped.
-    fn further_of(&self, x: &[f64], placement_m: f64) -> crate::analysis::FurtherPlacements {
+    fn further_of(&self, x: &[f64], placement_m: f64) -> crate::scenario::FurtherPlacements {
         let mut below = placement_m;
         let mut out = Vec::new();
         for i in 1..self.tools {
@@ -228,7 +229,7 @@ impl<'a> HotProblem<'a> {
             below = self.snap_in(lo + (hi - lo) * t.clamp(0.0, 1.0), (lo, hi));
             out.push(below);
         }
-        crate::analysis::FurtherPlacements::new(&out).unwrap_or_default()
+        crate::scenario::FurtherPlacements::new(&out).unwrap_or_default()
     }
 
     /// The resonance rule in force.

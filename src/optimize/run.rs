@@ -4,11 +4,12 @@
 use super::dr_map::{even, DrMap, MapGrid};
 use super::problem::{Candidate, HotProblem};
 use super::{OptimizeError, Rejection, RejectionKind};
-use crate::analysis::{model_with_tools_at, HotSetting};
+use crate::analysis::model_with_tools_at;
 use crate::dynamics::{simulate, ExcitationMode, FrictionScheme, RunSpec, SimulationResult};
 use crate::friction::{Empirical, EmpiricalReading};
 use crate::job::{JobContext, Termination};
 use crate::modal::Mode;
+use crate::scenario::HotSetting;
 use crate::scenario::Scenario;
 use crate::solve::{search, SearchSettings};
 use rayon::prelude::*;

@@ -4,8 +4,9 @@
 
 use super::phases::{self, PhaseObjective, PhaseOutcome, MUD_COUPLING_LEFT_OUT};
 use super::problem::{Candidate, FlowChoice, HotProblem};
-use crate::analysis::{model_with_tools_at, HotSetting};
+use crate::analysis::model_with_tools_at;
 use crate::dynamics::{simulate, RunSpec};
+use crate::scenario::HotSetting;
 use crate::scenario::Scenario;
 use rayon::prelude::*;
 use serde::Serialize;

@@ -93,7 +93,7 @@ pub fn recommendation_rows(recommendations: &[Recommendation]) -> Vec<Vec<String
 }
 
 /// Each tool's distance from the bit, `330 m (1083 ft)` or `110 + 560 m (361 + 1837 ft)`.
-pub fn placements_cell(setting: &crate::analysis::HotSetting) -> String {
+pub fn placements_cell(setting: &crate::scenario::HotSetting) -> String {
     let d = setting.placements_m();
     let join = |f: &dyn Fn(f64) -> String| d.iter().map(|&x| f(x)).collect::<Vec<_>>().join(" + ");
     format!(

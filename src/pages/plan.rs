@@ -377,7 +377,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
 }
 
 /// Each tool's distance from the bit: `420.0 m` or `130.0 + 560.0 m`.
-fn placements_text(setting: &crate::analysis::HotSetting) -> String {
+fn placements_text(setting: &crate::scenario::HotSetting) -> String {
     let d: Vec<String> = setting
         .placements_m()
         .iter()

@@ -8,10 +8,11 @@ use super::error::PlanError;
 use super::roadmap::{roadmap_at, RoadmapRow};
 use super::slide_limit::{slide_limit_md, sliding_hook_load_with_hot_n};
 use crate::analysis::hydraulics::{at_placement, common_windows, tool_windows, ToolWindow};
-use crate::analysis::{HotSetting, HydraulicsAnalysis};
+use crate::analysis::HydraulicsAnalysis;
 use crate::dynamics::{BitMode, RunSpec};
 use crate::job::{JobContext, Termination};
 use crate::optimize::{Candidate, FlowChoice, HotProblem, Rejection};
+use crate::scenario::HotSetting;
 use crate::scenario::{PlanObjective, Scenario};
 use crate::solve::{search, Objective, SearchSettings};
 use rayon::prelude::*;
@@ -206,13 +207,9 @@ fn spread(n: usize, count: usize) -> Vec<usize> {
     out
 }
 
-/// Plan the section of `scenario` at `depths_m` (from [`super::bit_depths`]): roadmap with
-/// `line_factors`, slide margins against `h_min_n` (`None` = block weight + 10 % of the
-/// string's buoyed weight at the last depth), the placement search and its verification.
-/// `ctx` reports runs by stage ("searching", "verifying", "uncertainty") and its stop flag ends
-/// the search early (the best so far is still verified and reported, without the uncertainty
-/// band, `Termination::Interrupted`).
-pub fn plan_section(
+/// The search of [`super::plan_section`] (see there) without the comparison of several tools
+/// with the best single one, which runs this search again for one tool.
+pub(super) fn search_section(
     scenario: &Scenario,
     depths_m: &[f64],
     line_factors: &[f64],
@@ -489,7 +486,7 @@ pub fn plan_section(
             .map(|b| (&b.setting, b.per_depth[n - 1].phases.as_slice()));
         crate::optimize::versus_single::several_tools(&cases[n - 1], &spec, best)
     });
-    let mut plan = SectionPlan {
+    Ok(SectionPlan {
         search_box: all[0].search_box().label(),
         depths_m: depths_m.to_vec(),
         roadmap,
@@ -508,12 +505,7 @@ pub fn plan_section(
         termination,
         several,
         wall_s: start.elapsed().as_secs_f64(),
-    };
-    if plan.several.is_some() && !plan.termination.is_interrupted() {
-        super::several::versus_single(scenario, depths_m, line_factors, options, ctx, &mut plan)?;
-    }
-    plan.wall_s = start.elapsed().as_secs_f64();
-    Ok(plan)
+    })
 }
 
 /// Run `job` on every item of `jobs` in parallel (results in the jobs' order), reporting

@@ -2,7 +2,7 @@
 //! best single tool at the recommended tools' flow and setting, its slide limit and margin at
 //! TD against the tools'.
 
-use super::section_search::{plan_section, PlanOptions, SectionPlan};
+use super::section_search::{search_section, PlanOptions, SectionPlan};
 use super::PlanError;
 use crate::job::JobContext;
 use crate::optimize::versus_single::{extra_pressure_drop_pa, VersusSingle};
@@ -35,7 +35,7 @@ pub(super) fn versus_single(
             single.optimize.frequency_hz = (s.frequency_hz, s.frequency_hz);
         }
     }
-    let one = plan_section(
+    let one = search_section(
         &single,
         depths_m,
         line_factors,

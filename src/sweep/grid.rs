@@ -2,9 +2,9 @@
 //! stable index and `point_id` per point.
 
 use super::{SweepError, SweepInput, SweepRow};
-use crate::analysis::HotSetting;
 use crate::dynamics::FrictionScheme;
 use crate::limits::{GRID_RANGE_VALUES, SWEEP_POINTS};
+use crate::scenario::HotSetting;
 use crate::scenario::{setting_value, Scenario};
 use crate::units::{parse_quantity, UnitSystem};
 use sha2::{Digest, Sha256};

@@ -6,9 +6,9 @@
 
 use super::grid::{short_hash, Grid, SweepPoint};
 use super::SweepError;
-use crate::analysis::HotSetting;
 use crate::dynamics::FrictionScheme;
 use crate::limits::SWEEP_POINTS;
+use crate::scenario::HotSetting;
 use crate::scenario::{Scenario, SETTING_VALUES};
 use crate::table::{ColumnSpec, Located, Row, Table};
 use crate::units::{parse_quantity, QuantityKind, UnitSystem};

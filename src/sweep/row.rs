@@ -162,8 +162,8 @@ pub fn csv_text(rows: &[SweepRow]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::HotSetting;
     use crate::dynamics::FrictionScheme;
+    use crate::scenario::HotSetting;
 
     fn failed() -> SweepRow {
         let p = SweepPoint::new(

@@ -220,15 +220,7 @@ impl Ctx<'_> {
         default: (f64, f64),
     ) -> Result<(f64, f64)> {
         let Some(values) = q else { return Ok(default) };
-        let [lo, hi] = values.as_slice() else {
-            return Err(self.err(
-                key,
-                format!(
-                    "expected a two-element range [min, max], found {} values",
-                    values.len()
-                ),
-            ));
-        };
+        let (lo, hi) = self.pair(key, values)?;
         let bound = |q: &Quantity| -> Result<f64> {
             let v = self.qty(key, q, dim)?;
             limit
@@ -240,6 +232,36 @@ impl Ctx<'_> {
             return Err(self.err(key, format!("range minimum {lo} is above its maximum {hi}")));
         }
         Ok((lo, hi))
+    }
+
+    /// A `[min, max]` flow range (m³/s), 0 ≤ min < max.
+    pub(super) fn flow_range(&self, key: &str, values: &[Quantity]) -> Result<(f64, f64)> {
+        let (lo, hi) = self.pair(key, values)?;
+        let (lo, hi) = (
+            self.qty(key, lo, Dimension::FlowRate)?,
+            self.qty(key, hi, Dimension::FlowRate)?,
+        );
+        if lo < 0.0 || hi <= lo {
+            return Err(self.err(
+                key,
+                format!("expected 0 ≤ min < max, found [{lo}, {hi}] m³/s"),
+            ));
+        }
+        Ok((lo, hi))
+    }
+
+    /// The two values of a `[min, max]` range as written.
+    fn pair<'q>(&self, key: &str, values: &'q [Quantity]) -> Result<(&'q Quantity, &'q Quantity)> {
+        match values {
+            [lo, hi] => Ok((lo, hi)),
+            _ => Err(self.err(
+                key,
+                format!(
+                    "expected a two-element range [min, max], found {} values",
+                    values.len()
+                ),
+            )),
+        }
     }
 }
 

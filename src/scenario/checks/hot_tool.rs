@@ -1,7 +1,6 @@
 //! The `[[hot_tool]]` catalogue checked (MODEL.md Section 14): each tool's reference point or
 //! flow curve, its flow range and its pressure drop, into a [`crate::hydraulics::HotTool`].
 
-use super::hydraulics::flow_range;
 use super::{Ctx, Result, Sign};
 use crate::hydraulics::tool::DEFAULT_PULSE_RATIO;
 use crate::hydraulics::{HotTool, ToolCurveRow, ToolModel, ToolReference};
@@ -95,7 +94,7 @@ pub(super) fn tool_of(
     };
     let flow_range_m3_s = match (&t.flow_range, span) {
         (Some(values), _) => {
-            let range = flow_range(ctx, &key("flow_range"), values)?;
+            let range = ctx.flow_range(&key("flow_range"), values)?;
             if let Some((lo, hi)) = span {
                 if range.0 < lo || range.1 > hi {
                     return Err(ctx.err(&key("flow_range"), format!("the flow range [{}, {}] m³/s reaches beyond the curve's [{lo}, {hi}] m³/s: a tool curve is never extrapolated", range.0, range.1)));

@@ -111,7 +111,7 @@ pub(super) fn hydraulics_of(
                         ))
                     }
                 })?,
-            flow_range_m3_s: flow_range(ctx, "motor.flow_range", &m.flow_range)?,
+            flow_range_m3_s: ctx.flow_range("motor.flow_range", &m.flow_range)?,
         }),
     };
     let mwd = raw
@@ -167,30 +167,6 @@ fn required_flow(ctx: &Ctx, key: &str, q: &Option<Quantity>, of: &str) -> Result
             ),
         )),
     }
-}
-
-/// A `[min, max]` flow range, 0 ≤ min < max.
-pub(super) fn flow_range(ctx: &Ctx, key: &str, values: &[Quantity]) -> Result<(f64, f64)> {
-    let [lo, hi] = values else {
-        return Err(ctx.err(
-            key,
-            format!(
-                "expected a two-element range [min, max], found {} values",
-                values.len()
-            ),
-        ));
-    };
-    let (lo, hi) = (
-        ctx.qty(key, lo, Dimension::FlowRate)?,
-        ctx.qty(key, hi, Dimension::FlowRate)?,
-    );
-    if lo < 0.0 || hi <= lo {
-        return Err(ctx.err(
-            key,
-            format!("expected 0 ≤ min < max, found [{lo}, {hi}] m³/s"),
-        ));
-    }
-    Ok((lo, hi))
 }
 
 /// The power laws from `[fluid]`: Fann readings, or PV and YP.
