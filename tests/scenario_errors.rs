@@ -106,10 +106,11 @@ fn string_longer_than_the_survey() {
 
 #[test]
 fn hot_outside_the_string() {
-    for bad in ["placement = -5", "placement = 5000"] {
-        let e = error_replacing("placement = 206.3", bad);
-        assert_mentions(&e, &["hot.placement", "outside the string"]);
-    }
+    let e = error_replacing("placement = 206.3", "placement = 5000");
+    assert_mentions(&e, &["hot.placement", "outside the string"]);
+    // A negative distance from the bit is out of the placement's limit before any string.
+    let e = error_replacing("placement = 206.3", "placement = -5");
+    assert_mentions(&e, &["hot.placement", "within 0 to 20000 m", "found -5"]);
 }
 
 #[test]

@@ -400,7 +400,7 @@ fn listed_points_sweep_keeps_the_file_order() {
     let points = common::write_file(
         dir.path(),
         "points.csv",
-        "scheme,amplitude_N,placement_m\ncoulomb,20kN,300\ndr+dahl,10000,100\ncoulomb,20kN,99999\n",
+        "scheme,amplitude_N,placement_m\ncoulomb,20kN,300\ndr+dahl,10000,100\ncoulomb,20kN,9999\n",
     );
     let out = sweep_of(
         common::WELL_XX1_TOML,
@@ -417,7 +417,7 @@ fn listed_points_sweep_keeps_the_file_order() {
         .collect();
     assert_eq!(
         rows,
-        vec![("coulomb", 300.0), ("dr+dahl", 100.0), ("coulomb", 99999.0)]
+        vec![("coulomb", 300.0), ("dr+dahl", 100.0), ("coulomb", 9999.0)]
     );
     assert!(
         f.rows[2].row.error.is_some(),
