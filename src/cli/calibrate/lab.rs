@@ -107,6 +107,24 @@ fn in_file(path: &Path) -> impl Fn(CalibrationError) -> anyhow::Error + '_ {
     }
 }
 
+/// Runs a lab fit as a job: Ctrl-C (or SIGTERM) is caught, the fit under way finishes (each
+/// is a unit of work: well under a second at the default settings), and an interrupted fit
+/// writes nothing and exits 130, as `calibrate friction-factor` does.
+fn fit_as_job<T>(
+    targets: &common::ReportTargets,
+    data: &Path,
+    fit: impl FnOnce() -> Result<T, CalibrationError>,
+) -> Result<T> {
+    let (fit, stopped) = common::run_job(0, "fitting", |ctx| (fit(), ctx.stopped()))?;
+    if stopped {
+        return Err(common::Exit::interrupted_unwritten(
+            "calibration",
+            targets.dir(),
+        ));
+    }
+    fit.map_err(in_file(data))
+}
+
 /// Run `calibrate dr`.
 pub fn run_dr(args: DrArgs) -> Result<()> {
     let targets = lab_targets(&args.output, &args.data)?;
@@ -118,7 +136,9 @@ pub fn run_dr(args: DrArgs) -> Result<()> {
         sign_constrained: !args.unconstrained,
         ..DrFitOptions::default()
     };
-    let fit = fit_dieterich_ruina(&points, options).map_err(in_file(&args.data))?;
+    let fit = fit_as_job(&targets, &args.data, || {
+        fit_dieterich_ruina(&points, options)
+    })?;
     console.line(format!(
         "Dieterich-Ruina law fitted to {} ({} points, velocities {}–{} mm/s)",
         args.data.display(),
@@ -139,10 +159,12 @@ pub fn run_empirical(args: EmpiricalArgs) -> Result<()> {
     let targets = lab_targets(&args.output, &args.data)?;
     let console = Console::new(&args.output.json, false);
     let points = read_vibration_lab(&args.data)?;
-    let fits = [EmpiricalReading::AsPrinted, EmpiricalReading::Scaled]
-        .map(|r| fit_empirical(&points, r).map_err(in_file(&args.data)));
-    let [printed, scaled] = fits;
-    let (printed, scaled) = (printed?, scaled?);
+    let (printed, scaled) = fit_as_job(&targets, &args.data, || {
+        Ok((
+            fit_empirical(&points, EmpiricalReading::AsPrinted)?,
+            fit_empirical(&points, EmpiricalReading::Scaled)?,
+        ))
+    })?;
     let primary = if EmpiricalReading::from(args.reading) == EmpiricalReading::Scaled {
         &scaled
     } else {
@@ -172,7 +194,7 @@ pub fn run_dahl(args: DahlArgs) -> Result<()> {
         steps_per_cycle: args.steps_per_cycle,
         ..DahlFitOptions::default()
     };
-    let fit = fit_dahl(&points, options).map_err(in_file(&args.data))?;
+    let fit = fit_as_job(&targets, &args.data, || fit_dahl(&points, options))?;
     console.line(format!(
         "Dahl law fitted to {} ({} tests, {} velocities)",
         args.data.display(),
