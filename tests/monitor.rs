@@ -20,6 +20,13 @@ fn f4() -> Scenario {
     Scenario::from_path(&repo(F4)).unwrap()
 }
 
+/// The monitor of F-4's GwdTime log, read whole, with the default options.
+fn monitored_f4(scenario: &Scenario) -> hotadvisor::monitor::Monitor<'_> {
+    let log = read_rig_log(&common::f4_gwdtime_parts()).unwrap();
+    let stop = AtomicBool::new(false);
+    monitor_log(scenario, &log, MonitorOptions::default(), &JobContext::quiet(&stop))
+}
+
 /// A deterministic noise in [-1, 1].
 struct Noise(u64);
 impl Noise {
@@ -207,13 +214,7 @@ fn synthetic_log_gives_back_its_factors_and_state_intervals() {
 #[test]
 fn volve_f4_readings_agree_with_the_trip_calibration() {
     let scenario = f4();
-    let log = read_rig_log(&common::f4_gwdtime_parts()).unwrap();
-    let m = monitor_log(
-        &scenario,
-        &log,
-        MonitorOptions::default(),
-        &JobContext::quiet(&AtomicBool::new(false)),
-    );
+    let m = monitored_f4(&scenario);
     let same_string = common::f4_same_string_trips();
     let options = HookLoadFitOptions {
         separate: false,
@@ -982,13 +983,7 @@ fn trips_made_with_another_string_are_skipped_by_default() {
         "chosen",
     );
     assert!(!text.contains("skipped trip"), "{text}");
-    let log = read_rig_log(&common::f4_gwdtime_parts()).unwrap();
-    let m = monitor_log(
-        &scenario,
-        &log,
-        MonitorOptions::default(),
-        &JobContext::quiet(&AtomicBool::new(false)),
-    );
+    let m = monitored_f4(&scenario);
     let outside: Vec<_> = m
         .readings
         .iter()
