@@ -129,19 +129,24 @@ fn synthetic_log(dir: &Path, mu: f64) -> String {
     write_file(dir, "slackoff.csv", &text).display().to_string()
 }
 
-#[test]
-fn calibrate_friction_factor_end_to_end() {
-    let dir = tempfile::tempdir().unwrap();
-    let log = synthetic_log(dir.path(), 0.23);
-    let args = [
+/// `calibrate friction-factor` of well-xx1 on the slack-off log `log`.
+fn slack_off_fit_args(log: &str) -> [&str; 7] {
+    [
         "calibrate",
         "friction-factor",
         WELL_XX1_TOML,
         "--measured",
-        &log,
+        log,
         "--operation",
         "slackoff",
-    ];
+    ]
+}
+
+#[test]
+fn calibrate_friction_factor_end_to_end() {
+    let dir = tempfile::tempdir().unwrap();
+    let log = synthetic_log(dir.path(), 0.23);
+    let args = slack_off_fit_args(&log);
     let v = json_run(dir.path(), &args);
     assert!((float(&v, "friction_factor") - 0.23).abs() < 1e-3, "{v}");
     assert!(float(&v, "rmse") < 1.0 && float(&v, "rmse_N") < 1.0, "{v}");
@@ -220,15 +225,7 @@ fn calibrated_fragment_merged_into_the_scenario_moves_the_hot_advice() {
     use hotadvisor::scenario::HotSetting;
     let dir = tempfile::tempdir().unwrap();
     let log = synthetic_log(dir.path(), 0.32);
-    let args = [
-        "calibrate",
-        "friction-factor",
-        WELL_XX1_TOML,
-        "--measured",
-        &log,
-        "--operation",
-        "slackoff",
-    ];
+    let args = slack_off_fit_args(&log);
     json_run(dir.path(), &args);
     let fragment_path = dir
         .path()
