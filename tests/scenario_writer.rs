@@ -192,7 +192,7 @@ fn init_writes_its_template_with_the_defaults_table_values() {
         file.keys().collect::<Vec<_>>()
     );
     let filled: BTreeMap<String, toml::Value> = writer.written_values().into_iter().collect();
-    assert_eq!(filled.len(), 16, "{:?}", filled.keys());
+    assert_eq!(filled.len(), 22, "{:?}", filled.keys());
     for (key, value) in &file {
         match filled.get(key) {
             Some(default) => {

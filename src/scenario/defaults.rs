@@ -199,8 +199,26 @@ pub fn key_default_text(key: &str) -> Option<String> {
         }
         "optimize.frequency" => Some(pair(FREQUENCY_RANGE_HZ)),
         "optimize.placement" => Some(pair(PLACEMENT_RANGE_M)),
-        _ => key_default(key).map(n),
+        _ => match key.strip_prefix("friction.dr.") {
+            Some(parameter) => dr_default(parameter).map(n),
+            None => key_default(key).map(n),
+        },
     }
+}
+
+/// A `[friction.dr]` parameter's default: the paper's lab fit
+/// ([`crate::friction::DieterichRuina::PAPER`], MODEL.md Section 6).
+fn dr_default(parameter: &str) -> Option<f64> {
+    let p = crate::friction::DieterichRuina::PAPER;
+    Some(match parameter {
+        "mu_star" => p.mu_star,
+        "v_star_mm_s" => p.v_star_mm_s,
+        "a" => p.a,
+        "b" => p.b,
+        "c" => p.c,
+        "eps_mm_s" => p.eps_mm_s,
+        _ => return None,
+    })
 }
 
 /// A comment's `text` with every `{value KEY}` replaced by the key's default as a bare SI

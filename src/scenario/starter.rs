@@ -189,12 +189,12 @@ coulomb_mu = "{default}"
 # Dieterich–Ruina rate-and-state law (dimensionless except the velocities, in mm/s)
 # [optional table; defaults: the paper's lab fit, shown here].
 [friction.dr]
-mu_star = 0.2988
-v_star_mm_s = 0.3
-a = 0.0821
-b = 0.1098
-c = 0.01
-eps_mm_s = 0.1
+mu_star = "{default}"
+v_star_mm_s = "{default}"
+a = "{default}"
+b = "{default}"
+c = "{default}"
+eps_mm_s = "{default}"
 
 # Dahl pre-sliding [optional table].
 [friction.dahl]
