@@ -24,7 +24,12 @@ fn f4() -> Scenario {
 fn monitored_f4(scenario: &Scenario) -> hotadvisor::monitor::Monitor<'_> {
     let log = read_rig_log(&common::f4_gwdtime_parts()).unwrap();
     let stop = AtomicBool::new(false);
-    monitor_log(scenario, &log, MonitorOptions::default(), &JobContext::quiet(&stop))
+    monitor_log(
+        scenario,
+        &log,
+        MonitorOptions::default(),
+        &JobContext::quiet(&stop),
+    )
 }
 
 /// A deterministic noise in [-1, 1].
