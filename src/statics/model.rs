@@ -3,7 +3,7 @@
 //! operation, the normal forces fed to the dynamics, buckling and the section plan go through
 //! [`solve`], so the choice made when the mesh is built reaches all of them.
 
-use super::soft_string::solve as soft_solve;
+use super::soft_string::solve_with_turns;
 use super::stiff_string::solve_stiff;
 use super::{ContactAddition, StaticState, TripMode};
 use crate::string::Mesh;
@@ -49,6 +49,8 @@ pub fn solve(
 ) -> StaticState {
     match &mesh.stiff_path {
         Some(path) => solve_stiff(mesh, path, element_mu, mode, contact).state,
-        None => soft_solve(mesh, element_mu, mode, contact),
+        None => solve_with_turns(mesh, element_mu, mode, contact, |e| {
+            crate::string::ElementTurn::of(mesh, e)
+        }),
     }
 }

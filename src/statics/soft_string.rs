@@ -197,21 +197,10 @@ pub(super) fn soft_element_step(
 }
 
 /// Solve the soft-string balance (MODEL.md Section 4) for `mode` with friction coefficient
-/// `element_mu[e]` on each element. With `contact` the extra normal force is added to `Fn`
-/// and used for friction; the balance is explicit from the bit up, so one pass is exact.
-pub fn solve(
-    mesh: &Mesh,
-    element_mu: &[f64],
-    mode: TripMode,
-    contact: Option<&dyn ContactAddition>,
-) -> StaticState {
-    solve_with_turns(mesh, element_mu, mode, contact, |e| {
-        ElementTurn::of(mesh, e)
-    })
-}
-
-/// [`solve`] with each element's turn from `turn(e)` (the stiff string's, kept in its
-/// [`crate::string::PathGeometry`]).
+/// `element_mu[e]` on each element and each element's turn from `turn(e)` (its own chord's,
+/// [`ElementTurn::of`], or the stiff string's, kept in its [`crate::string::PathGeometry`]).
+/// With `contact` the extra normal force is added to `Fn` and used for friction; the balance
+/// is explicit from the bit up, so one pass is exact.
 pub(super) fn solve_with_turns(
     mesh: &Mesh,
     element_mu: &[f64],
