@@ -127,11 +127,6 @@ impl Termination {
     pub fn is_interrupted(self) -> bool {
         self == Termination::Interrupted
     }
-
-    /// Interrupted when either is (a job and the sub-job it ran).
-    pub fn or(self, other: Termination) -> Termination {
-        Termination::from_stopped(self.is_interrupted() || other.is_interrupted())
-    }
 }
 
 impl Serialize for Termination {
@@ -164,9 +159,5 @@ mod tests {
         let json = |t: Termination| serde_json::to_string(&t).unwrap();
         assert_eq!(json(Termination::Interrupted), "true");
         assert_eq!(json(Termination::Completed), "false");
-        assert_eq!(
-            Termination::Completed.or(Termination::Interrupted),
-            Termination::Interrupted
-        );
     }
 }

@@ -121,17 +121,6 @@ impl HotSetting {
         }
     }
 
-    /// The first value outside its [`ValueLimit`] ([`HOT_AMPLITUDE_N`], [`FREQUENCY_HZ`],
-    /// [`HOT_PLACEMENT_M`] for every tool's placement), as its message.
-    pub fn check(&self) -> Result<(), String> {
-        HOT_AMPLITUDE_N.check(self.amplitude_n)?;
-        FREQUENCY_HZ.check(self.frequency_hz)?;
-        for d in self.placements_m() {
-            HOT_PLACEMENT_M.check(d)?;
-        }
-        Ok(())
-    }
-
     /// Every tool's placement (m from the bit), bit first.
     pub fn placements_m(&self) -> Vec<f64> {
         std::iter::once(self.placement_m)
