@@ -7,7 +7,9 @@ mod common;
 use common::*;
 use hotadvisor::dynamics::RunSpec;
 use hotadvisor::job::JobContext;
-use hotadvisor::optimize::{optimize, HotProblem, OptimizeOptions};
+use hotadvisor::optimize::{
+    optimize, HotProblem, OptimizeOptions, Unknown, UnknownAt, UnknownValue, Variant,
+};
 use hotadvisor::scenario::HotSetting;
 use hotadvisor::solve::{search, Objective, SearchSettings};
 use std::sync::atomic::AtomicBool;
@@ -44,7 +46,7 @@ fn the_search_finds_the_known_optimum_of_an_analytic_function() {
         refinement_iterations: 40,
         simplex_size: 0.12,
     };
-    let log = search(&Analytic, settings, &AtomicBool::new(false), &|_| {});
+    let log = search(&Analytic, settings, &[], &AtomicBool::new(false), &|_| {});
     let best = log.best_feasible().unwrap();
     assert!(
         (best.output - 1.0).abs() < 1e-3,
@@ -65,12 +67,65 @@ fn the_search_is_reproducible_for_a_seed() {
         refinement_iterations: 10,
         simplex_size: 0.1,
     };
-    let a = search(&Analytic, settings, &AtomicBool::new(false), &|_| {});
-    let b = search(&Analytic, settings, &AtomicBool::new(false), &|_| {});
+    let a = search(&Analytic, settings, &[], &AtomicBool::new(false), &|_| {});
+    let b = search(&Analytic, settings, &[], &AtomicBool::new(false), &|_| {});
     let xs = |l: &hotadvisor::solve::SearchLog<f64>| {
         l.trials.iter().map(|t| t.x.clone()).collect::<Vec<_>>()
     };
     assert_eq!(xs(&a), xs(&b));
+}
+
+#[test]
+fn a_warm_start_is_evaluated_first_and_once() {
+    // A start design too small to find the optimum: the warm point (the optimum) is the
+    // first trial, the best one, and is not evaluated twice.
+    let settings = SearchSettings {
+        seed: 5,
+        initial_points: 4,
+        refinements: 1,
+        refinement_iterations: 5,
+        simplex_size: 0.1,
+    };
+    let warm = vec![vec![0.7, 0.3, 0.55]];
+    let log = search(&Analytic, settings, &warm, &AtomicBool::new(false), &|_| {});
+    assert_eq!(log.trials[0].x, warm[0]);
+    let best = log.best_feasible().unwrap();
+    assert_eq!(best.x, warm[0]);
+    assert!((best.output - 1.0).abs() < 1e-12);
+    let at_warm = log.trials.iter().filter(|t| t.x == warm[0]).count();
+    assert_eq!(at_warm, 1);
+}
+
+#[test]
+fn a_varied_spring_gets_its_own_modes_in_the_resonance_check() {
+    // The band varies κ in the scenario: the varied candidate's resonance check must use the
+    // modes of the varied string (as a problem built on that scenario finds them), not the
+    // nominal modes cached at the same placement.
+    let scenario = well_xx1();
+    let spec = RunSpec::reduced(&scenario);
+    let problem = HotProblem::new(&scenario, spec).unwrap();
+    let setting = HotSetting::single(20e3, 15.0, problem.snap_placement(400.0));
+    let soft = UnknownAt {
+        unknown: Unknown::HotSpring,
+        value: UnknownValue::Number(0.05 * scenario.hot.stiffness_n_per_m),
+    };
+    let nominal = problem.evaluate_setting(setting, &spec);
+    let varied = problem.evaluate_variant(setting, &Variant { values: vec![soft] });
+    let mut soft_scenario = scenario.clone();
+    soft.apply_to_scenario(&mut soft_scenario);
+    let fresh = HotProblem::new(&soft_scenario, spec).unwrap();
+    let independent = fresh.evaluate_setting(setting, &spec);
+    assert_eq!(varied.resonance.margin, independent.resonance.margin);
+    assert_eq!(
+        varied.resonance.nearest_mode_hz,
+        independent.resonance.nearest_mode_hz
+    );
+    assert_eq!(
+        varied.metrics.drag_reduction,
+        independent.metrics.drag_reduction
+    );
+    // And the check is meaningful: the soft spring moves the modes.
+    assert_ne!(nominal.resonance.margin, varied.resonance.margin);
 }
 
 #[test]

@@ -208,7 +208,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
     console.line(format!(
         "H_min {:.1} kN ({}); slide limit without the HOT: {}",
         plan.h_min_n / 1e3,
-        plan.h_min_basis,
+        hotadvisor::pages::wording::h_min_basis(&plan.h_min_basis),
         md(plan.slide_limit_md_without_hot)
     ));
     match plan.recommendations.first() {

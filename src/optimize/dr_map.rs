@@ -7,7 +7,7 @@
 //! best marker is then the best itself, never a neighbour's grey cell), and a fine map around
 //! the best that resolves the island.
 
-use super::problem::Candidate;
+use super::candidate::Candidate;
 use crate::scenario::HotSetting;
 
 /// DR map: placements (m), amplitudes (N), `DR[amplitude][placement]` (NaN where infeasible).

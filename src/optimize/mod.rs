@@ -2,19 +2,29 @@
 //! frequency and placement under the WOB-fluctuation and resonance constraints, then
 //! re-evaluate the top recommendations over what the model does not know.
 
+mod band;
+mod candidate;
+mod constraint;
+mod distinct;
 mod dr_map;
 mod error;
+mod evaluation;
+mod extras;
 pub mod phases;
 mod problem;
 mod rejection;
 mod run;
+mod unknown;
 pub mod versus_single;
 
+pub use band::{Band, UncertaintyRange};
+pub use candidate::{Candidate, FlowChoice, ResonanceSummary};
+pub use constraint::{binding, Constraint, RESONANCE_SLOPE, VIOLATION_STEP, WOB_FLUCTUATION_SLOPE};
+pub use distinct::{best_distinct, distinct, DISTINCT_FREQUENCY_HZ, DISTINCT_PLACEMENT_ELEMENTS};
 pub use dr_map::{DrMap, MapGrid};
 pub use error::OptimizeError;
-pub use problem::{Candidate, FlowChoice, HotProblem, ResonanceSummary, SearchBox};
+pub use extras::{Sensitivity, SensitivityVariable};
+pub use problem::{HotProblem, SearchBox};
 pub use rejection::{Rejection, RejectionKind};
-pub(crate) use run::unknowns;
-pub use run::{
-    optimize, OptimizeOptions, OptimizeResult, Recommendation, Sensitivity, UncertaintyRange,
-};
+pub use run::{optimize, OptimizeOptions, OptimizeResult, Recommendation};
+pub use unknown::{Unknown, UnknownAt, UnknownValue, Variant};

@@ -2,46 +2,18 @@
 //! frequency, placement) in the scenario's search box, each evaluation a reduced-time run,
 //! and the constraints of MODEL.md Sections 9–10.
 
+use super::candidate::FlowChoice;
 use super::error::OptimizeError;
-use super::phases::{self, PhaseObjective, PhaseOutcome};
-use super::Rejection;
+use super::phases::PhaseObjective;
 use crate::analysis::hydraulics::ToolWindow;
-use crate::analysis::{axial_chain, model_with_tools_at, resonance_rule, RunMetrics};
-use crate::dynamics::{simulate, DynamicModel, RunSpec, SimulationResult};
+use crate::analysis::resonance_rule;
+use crate::dynamics::RunSpec;
 use crate::modal::{Mode, ResonanceRule};
 use crate::scenario::HotSetting;
 use crate::scenario::{PlacementSnap, Scenario};
-use crate::solve::Objective;
 use crate::string::SectionKind;
-use rayon::prelude::*;
-use serde::Serialize;
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex};
-
-/// The resonance check of one candidate (MODEL.md Section 9).
-#[derive(Debug, Clone, Serialize)]
-pub struct ResonanceSummary {
-    /// Relative distance to the nearest strongly coupled mode, `min |f − fn|/fn` (∞ if none).
-    pub margin: f64,
-    /// That mode's frequency (Hz).
-    pub nearest_mode_hz: Option<f64>,
-    /// Its coupling |φ(bit)|·|φ(HOT)|.
-    pub coupling: f64,
-    /// Whether the frequency is inside the resonance margin.
-    pub violates: bool,
-}
-
-/// The flow rate and catalogue tool of a candidate searched on the flow (MODEL.md Section 14):
-/// its amplitude and frequency are what the tool delivers at this flow.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FlowChoice {
-    /// Flow rate Q (m³/s), inside the tool's operating window.
-    pub flow_rate_m3_s: f64,
-    /// The tool's index in the `[[hot_tool]]` catalogue.
-    pub tool_index: usize,
-    /// The tool's name.
-    pub tool: String,
-}
 
 /// What the optimizer's decision variables are.
 #[derive(Debug, Clone, PartialEq)]
@@ -69,46 +41,17 @@ impl SearchBox {
 /// Flow rates searched are rounded to this (m³/s, 0.01 L/s).
 const FLOW_STEP_M3_S: f64 = 1e-5;
 
-/// One evaluated HOT setting.
-#[derive(Debug, Clone, Serialize)]
-pub struct Candidate {
-    /// The setting (placement snapped).
-    pub setting: HotSetting,
-    /// The run's metrics (NaN when the setting could not be run).
-    pub metrics: RunMetrics,
-    /// Mean WOB minus the set point (N).
-    pub wob_gain_n: f64,
-    /// Resonance check.
-    pub resonance: ResonanceSummary,
-    /// Whether every constraint holds.
-    pub feasible: bool,
-    /// Why it is infeasible (empty when feasible).
-    pub rejections: Vec<Rejection>,
-    /// The flow rate and tool, when the search is on the flow.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub flow: Option<FlowChoice>,
-    /// Every tool's placement (m from the bit), bit first, with several tools.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub placements_m: Vec<f64>,
-    /// Each relative phase's outcome, with several tools (MODEL.md Section 15).
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub phases: Vec<PhaseOutcome>,
-    /// What `metrics.drag_reduction` is over the phases (`mean` or `worst`), with several
-    /// tools.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub objective: Option<PhaseObjective>,
-}
-
 /// The optimization problem on one scenario.
 pub struct HotProblem<'a> {
-    scenario: &'a Scenario,
-    spec: RunSpec,
-    rule: ResonanceRule,
+    pub(super) scenario: &'a Scenario,
+    pub(super) spec: RunSpec,
+    pub(super) rule: ResonanceRule,
     fixed_hot: Option<(f64, f64)>,
-    search_box: SearchBox,
-    modes: Mutex<BTreeMap<Vec<u64>, Arc<Vec<Mode>>>>,
+    pub(super) search_box: SearchBox,
+    /// Axial modes by what they depend on (see `modes_at`).
+    pub(super) modes: Mutex<BTreeMap<Vec<u64>, Arc<Vec<Mode>>>>,
     tools: usize,
-    phase_objective: PhaseObjective,
+    pub(super) phase_objective: PhaseObjective,
 }
 
 impl<'a> HotProblem<'a> {
@@ -210,7 +153,7 @@ impl<'a> HotProblem<'a> {
     }
 
     /// Decision variables of the tool-1 search (flow or Fa, f, and tool 1's placement).
-    fn base_dims(&self) -> usize {
+    pub(super) fn base_dims(&self) -> usize {
         match &self.search_box {
             SearchBox::ToolCurve(..) => 1,
             SearchBox::Free => 3,
@@ -362,7 +305,8 @@ impl<'a> HotProblem<'a> {
         .clamp(lo.min(hi), hi.max(lo))
     }
 
-    fn unit(&self, setting: &HotSetting, flow: Option<&FlowChoice>) -> Vec<f64> {
+    /// A setting's point in the unit cube (the inverse of [`HotProblem::setting_of`]).
+    pub(super) fn unit(&self, setting: &HotSetting, flow: Option<&FlowChoice>) -> Vec<f64> {
         let mut unit = self.tool_1_unit(setting, flow);
         let mut below = setting.placement_m;
         for (i, d) in setting
@@ -410,165 +354,5 @@ impl<'a> HotProblem<'a> {
                 inv(tool_1, setting.placement_m),
             ],
         }
-    }
-
-    /// Axial modes of the string with the HOTs at `placements_m` (the model's), in the band
-    /// the box needs; shared by every phase of a candidate.
-    pub fn modes_at(&self, model: &DynamicModel, placements_m: &[f64]) -> Arc<Vec<Mode>> {
-        let key: Vec<u64> = placements_m.iter().map(|d| d.to_bits()).collect();
-        if let Some(m) = self.modes.lock().ok().and_then(|c| c.get(&key).cloned()) {
-            return m;
-        }
-        let chain = axial_chain(model, &self.spec);
-        let rho = self.scenario.fluid.mud_density_kg_per_m3;
-        let top = match &self.search_box {
-            SearchBox::Flow(windows) => windows
-                .iter()
-                .filter_map(|w| w.tool.at(rho, w.window.q_max_m3_s).ok())
-                .map(|p| p.frequency_hz)
-                .fold(0.0, f64::max),
-            _ => self
-                .fixed_hot
-                .map_or(self.scenario.optimize.frequency_hz.1, |(_, f)| f),
-        };
-        let modes = Arc::new(
-            chain
-                .modes_in_band(0.0, top * (1.0 + self.rule.relative_margin) + 1.0)
-                .unwrap_or_default(),
-        );
-        if let Ok(mut cache) = self.modes.lock() {
-            cache.insert(key, modes.clone());
-        }
-        modes
-    }
-
-    /// Evaluate one setting with a given run spec (the optimizer's, or another for the
-    /// uncertainty re-evaluation).
-    pub fn evaluate_setting(&self, setting: HotSetting, spec: &RunSpec) -> Candidate {
-        let limit = self.scenario.optimize.wob_fluctuation_limit;
-        let failed = |why: Rejection| Candidate {
-            setting,
-            metrics: RunMetrics::not_run(),
-            wob_gain_n: f64::NAN,
-            resonance: ResonanceSummary {
-                margin: f64::NAN,
-                nearest_mode_hz: None,
-                coupling: f64::NAN,
-                violates: true,
-            },
-            feasible: false,
-            rejections: vec![why],
-            flow: None,
-            placements_m: Vec::new(),
-            phases: Vec::new(),
-            objective: None,
-        };
-        let placements = setting.placements_m();
-        let (_, model) = match model_with_tools_at(self.scenario, &placements) {
-            Ok(m) => m,
-            Err(e) => return failed(Rejection::Placement(e)),
-        };
-        let run_spec = spec.with_hot(setting.amplitude_n, setting.frequency_hz);
-        // Every phase on the one model (MODEL.md Section 15); one tool: one run.
-        let phase_set = phases::phase_set(self.tools);
-        let runs: Result<Vec<SimulationResult>, _> = phase_set
-            .par_iter()
-            .map(|phase| {
-                let spec = RunSpec {
-                    extra_sources: phases::extra_sources(setting.amplitude_n, phase, 1.0),
-                    ..run_spec
-                };
-                simulate(&model, &spec, setting.placement_m, Vec::new())
-            })
-            .collect();
-        let runs = match runs {
-            Ok(r) => r,
-            Err(e) => {
-                return failed(Rejection::Run(crate::analysis::with_origin(
-                    self.scenario,
-                    e,
-                )));
-            }
-        };
-        let several = self.tools > 1;
-        let metrics = match several {
-            true => phases::metrics_over_phases(&runs, self.phase_objective),
-            false => RunMetrics::of(&runs[0]),
-        };
-        let wob_gain_n = runs.iter().map(|r| r.wob_gain_n).sum::<f64>() / runs.len() as f64;
-        let modes = self.modes_at(&model, &placements);
-        let check = self
-            .rule
-            .check(setting.frequency_hz, &modes, &model.hot_force_nodes());
-        let mut rejections = Vec::new();
-        if metrics.wob_fluctuation_ratio > limit {
-            rejections.push(Rejection::WobFluctuation {
-                ratio: metrics.wob_fluctuation_ratio,
-                limit,
-            });
-        }
-        if check.violates {
-            rejections.push(Rejection::Resonance {
-                frequency_hz: setting.frequency_hz,
-                relative_margin: self.rule.relative_margin,
-                mode_hz: check.nearest_strong_mode_hz,
-                coupling: check.nearest_strong_coupling,
-            });
-        }
-        Candidate {
-            setting,
-            metrics,
-            wob_gain_n,
-            resonance: ResonanceSummary {
-                margin: check.margin,
-                nearest_mode_hz: check.nearest_strong_mode_hz,
-                coupling: check.nearest_strong_coupling,
-                violates: check.violates,
-            },
-            feasible: rejections.is_empty(),
-            rejections,
-            flow: None,
-            placements_m: if several { placements } else { Vec::new() },
-            phases: match several {
-                true => phase_set
-                    .iter()
-                    .zip(&runs)
-                    .map(|(phase, run)| phases::outcome(phase, run))
-                    .collect(),
-                false => Vec::new(),
-            },
-            objective: several.then_some(self.phase_objective),
-        }
-    }
-}
-
-impl Objective for HotProblem<'_> {
-    type Output = Candidate;
-
-    fn dims(&self) -> usize {
-        self.base_dims() + self.tools - 1
-    }
-
-    fn snap(&self, x: &[f64]) -> Vec<f64> {
-        self.unit(&self.setting_of(x), self.flow_of(x).as_ref())
-    }
-
-    fn evaluate(&self, snapped: &[f64]) -> (Candidate, f64, bool) {
-        let mut candidate = self.evaluate_setting(self.setting_of(snapped), &self.spec);
-        candidate.flow = self.flow_of(snapped);
-        let limit = self.scenario.optimize.wob_fluctuation_limit;
-        let mut score = if candidate.metrics.drag_reduction.is_finite() {
-            candidate.metrics.drag_reduction
-        } else {
-            -1.0
-        };
-        if candidate.metrics.wob_fluctuation_ratio > limit {
-            score -= 0.2 + 2.0 * (candidate.metrics.wob_fluctuation_ratio - limit);
-        }
-        if candidate.resonance.violates && candidate.resonance.margin.is_finite() {
-            score -= 0.2 + (self.rule.relative_margin - candidate.resonance.margin);
-        }
-        let feasible = candidate.feasible;
-        (candidate, score, feasible)
     }
 }

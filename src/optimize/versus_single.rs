@@ -2,8 +2,9 @@
 //! setting, searched over the placement box, against the recommended tools; and the
 //! diagnostic run of the recommended tools with tool 2 running 2 % faster.
 
+use super::candidate::{Candidate, FlowChoice};
 use super::phases::{self, PhaseObjective, PhaseOutcome, MUD_COUPLING_LEFT_OUT};
-use super::problem::{Candidate, FlowChoice, HotProblem};
+use super::problem::HotProblem;
 use crate::analysis::model_with_tools_at;
 use crate::dynamics::{simulate, RunSpec};
 use crate::scenario::HotSetting;

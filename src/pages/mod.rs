@@ -36,6 +36,7 @@ pub mod simulate;
 pub mod static_page;
 pub mod trend;
 pub mod validate;
+pub mod wording;
 
 pub(crate) use bha_strip::bha_strip_svg;
 pub(crate) use job_page::{add_chart_page, job_page, PageChart};

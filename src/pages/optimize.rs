@@ -2,6 +2,7 @@
 //! inline) and `optimize.json`.
 
 use super::simulate::{amplitude_chart, friction_chart, time_chart};
+use super::wording;
 use super::Page;
 use crate::buckling::PlacementBuckling;
 use crate::optimize::{DrMap, OptimizeResult, Recommendation};
@@ -375,17 +376,6 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
     out
 }
 
-/// The sensitivity table's variable and step in a drilling engineer's words and units
-/// (the optimizer names them by their SI keys, e.g. `amplitude_N`, 4000).
-fn sensitivity_step(variable: &str, step: f64) -> (String, String) {
-    match variable {
-        "amplitude_N" => ("amplitude".into(), format!("{:.1} kN", step / 1e3)),
-        "frequency_Hz" => ("frequency".into(), format!("{step:.2} Hz")),
-        "placement_m" => ("HOT distance from bit".into(), format!("{step:.1} m")),
-        other => (other.to_string(), format!("{step}")),
-    }
-}
-
 /// A DR map as a heat map (DR in %, amplitude in kN), the best point marked.
 fn dr_map_chart(map: &DrMap, title: &str, best: &Recommendation) -> HeatMap {
     let (placements, amplitudes, values) = map;
@@ -624,7 +614,7 @@ pub fn optimize_page(
                 .sensitivity
                 .iter()
                 .map(|s| {
-                    let (variable, step) = sensitivity_step(&s.variable, s.step);
+                    let (variable, step) = wording::sensitivity_step(s.variable, s.step);
                     vec![
                         variable,
                         step,
@@ -649,7 +639,7 @@ pub fn optimize_page(
                 &["variant", "DR"],
                 &u.variants
                     .iter()
-                    .map(|(l, v)| vec![l.clone(), pct(*v)])
+                    .map(|(l, v)| vec![l.to_string(), pct(*v)])
                     .collect::<Vec<_>>(),
             );
         }

@@ -2,6 +2,7 @@
 //! downward, the torque chart, DR and slide margin against bit depth with and without the
 //! HOT, the recommendation and per-depth tables) and `plan.json`.
 
+use super::wording;
 use super::Page;
 use crate::output::OutputSet;
 use crate::pages::provenance;
@@ -49,7 +50,11 @@ pub fn recommendation_rows(recommendations: &[PlanRecommendation]) -> Vec<Vec<St
                 format!("{:.1} %", 100.0 * r.mean_drag_reduction),
                 md_or_beyond(r.slide_limit_md_with_hot),
                 format!("{:.1} kN", r.margin_gained_at_td_n * KN),
-                format!("{:.0} m, {}", r.binding_md_m, r.binding_short),
+                format!(
+                    "{:.0} m, {}",
+                    r.binding_md_m,
+                    wording::binding_short(r.binding.as_ref())
+                ),
             ]
         })
         .collect()
@@ -322,7 +327,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         }).collect::<Vec<_>>(),
         "friction_factor_lines": plan.friction_factor_lines,
         "h_min_N": plan.h_min_n,
-        "h_min_basis": plan.h_min_basis,
+        "h_min_basis": wording::h_min_basis(&plan.h_min_basis),
         "slide_limit_md_without_hot": plan.slide_limit_md_without_hot,
         "slide_limit_md_with_hot": best.and_then(|b| b.slide_limit_md_with_hot),
         "margin_gained_at_td_N": best.map(|b| b.margin_gained_at_td_n),
@@ -336,7 +341,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
             "mean_drag_reduction": r.mean_drag_reduction,
             "worst_drag_reduction_band": r.worst_drag_reduction_band,
             "binding_md_m": r.binding_md_m,
-            "binding_constraint": r.binding_constraint,
+            "binding_constraint": wording::binding_constraint(r.binding.as_ref()),
             "slide_limit_md_with_hot": r.slide_limit_md_with_hot,
             "margin_gained_at_td_N": r.margin_gained_at_td_n,
             "per_depth": r.per_depth,
@@ -355,7 +360,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         v }).collect::<Vec<_>>(),
         "search_box": plan.search_box,
         "search_depths_m": plan.search_depths_m,
-        "hook_load_basis": plan.hook_load_basis,
+        "hook_load_basis": wording::hook_load_basis(plan.hook_load_basis),
         "force_bit_check_at_td": plan.force_bit_check_n.map(|(rock, force)| json!({
             "rock_bit_equivalent_hook_load_N": rock,
             "force_bit_hook_load_N": force,
@@ -481,7 +486,11 @@ pub fn plan_page(
         ),
         (
             "H_min".into(),
-            format!("{:.1} kN: {}", plan.h_min_n * KN, plan.h_min_basis),
+            format!(
+                "{:.1} kN: {}",
+                plan.h_min_n * KN,
+                wording::h_min_basis(&plan.h_min_basis)
+            ),
         ),
         (
             "slide limit without the HOT".into(),
@@ -501,7 +510,7 @@ pub fn plan_page(
         ),
         (
             "hook load with the HOT".into(),
-            plan.hook_load_basis.clone(),
+            wording::hook_load_basis(plan.hook_load_basis).to_string(),
         ),
         (
             "runs".into(),

@@ -3,17 +3,25 @@
 //! operation and torque, Section 4.1), the slide margin without and with the HOT, and the
 //! recommended placement's DR, propagation and constraints; the slide limit depths.
 
+mod band;
 mod depths;
 mod error;
+mod force_bit;
+mod objective;
+mod prepare;
 mod roadmap;
+mod runs;
+mod section_plan;
 mod section_search;
 mod several;
 mod slide_limit;
+mod subset_search;
+mod verify;
 
 pub use depths::{bit_depths, DepthRequest, PlanInput, PlanInputError};
 pub use error::PlanError;
 pub use roadmap::{roadmap_at, RoadmapRow};
-pub use section_search::{DepthResult, PlanOptions, PlanRecommendation, SectionPlan};
+pub use section_plan::{DepthResult, HMinBasis, PlanOptions, PlanRecommendation, SectionPlan};
 pub use slide_limit::{slide_limit_md, sliding_hook_load_with_hot_n};
 
 use crate::job::JobContext;

@@ -2,7 +2,8 @@
 //! best single tool at the recommended tools' flow and setting, its slide limit and margin at
 //! TD against the tools'.
 
-use super::section_search::{search_section, PlanOptions, SectionPlan};
+use super::section_plan::{PlanOptions, SectionPlan};
+use super::section_search::search_section;
 use super::PlanError;
 use crate::job::JobContext;
 use crate::optimize::versus_single::{extra_pressure_drop_pa, VersusSingle};
@@ -50,10 +51,7 @@ pub(super) fn versus_single(
     let Some(alone) = one.recommendations.first() else {
         return Ok(());
     };
-    let objective = |r: &super::PlanRecommendation| match plan.objective {
-        crate::scenario::PlanObjective::Worst => r.worst_drag_reduction,
-        crate::scenario::PlanObjective::Mean => r.mean_drag_reduction,
-    };
+    let objective = |r: &super::PlanRecommendation| r.objective_value(plan.objective);
     let versus = VersusSingle {
         placement_m: alone.setting.placement_m,
         drag_reduction_single: objective(alone),

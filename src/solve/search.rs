@@ -147,18 +147,46 @@ impl<O: Objective> CostFunction for Refinement<'_, O> {
     }
 }
 
-/// Run the search. `progress` is called with the number of evaluations done so far; `stop`
-/// is polled before each evaluation (once set, no new point is evaluated).
+/// The refinement starts: the best scores first (equal scores in trial order), each at least
+/// a fifth of the cube's unit edge from every start chosen before.
+fn refinement_starts<T>(trials: &[Trial<T>], count: usize) -> Vec<Vec<f64>> {
+    let mut order: Vec<usize> = (0..trials.len()).collect();
+    order.sort_by(|&a, &b| trials[b].score.total_cmp(&trials[a].score).then(a.cmp(&b)));
+    let mut chosen: Vec<Vec<f64>> = Vec::new();
+    for i in order {
+        let x = &trials[i].x;
+        let apart = |c: &Vec<f64>| {
+            let d2: f64 = c.iter().zip(x).map(|(a, b)| (a - b).powi(2)).sum();
+            d2.sqrt() > 0.2
+        };
+        if chosen.iter().all(apart) {
+            chosen.push(x.clone());
+        }
+        if chosen.len() == count {
+            break;
+        }
+    }
+    chosen
+}
+
+/// Run the search. `warm` are points of the unit cube to evaluate first, beside the
+/// space-filling start (a warm start from an earlier search, e.g. the previous depth's best;
+/// none for a cold start); a point already in the design is evaluated once. `progress` is
+/// called with the number of evaluations done so far; `stop` is polled before each
+/// evaluation (once set, no new point is evaluated).
 pub fn search<O: Objective>(
     objective: &O,
     settings: SearchSettings,
+    warm: &[Vec<f64>],
     stop: &AtomicBool,
     progress: &(dyn Fn(usize) + Sync),
 ) -> SearchLog<O::Output> {
     let dims = objective.dims();
     let done = AtomicUsize::new(0);
-    let mut starts: Vec<Vec<f64>> = latin_hypercube(settings.initial_points, dims, settings.seed)
+    let design = latin_hypercube(settings.initial_points, dims, settings.seed);
+    let mut starts: Vec<Vec<f64>> = warm
         .iter()
+        .chain(&design)
         .map(|x| objective.snap(x))
         .collect();
     let mut seen = std::collections::HashSet::new();
@@ -184,26 +212,7 @@ pub fn search<O: Objective>(
     if stop.load(Ordering::Relaxed) || settings.refinements == 0 {
         return SearchLog { trials };
     }
-    // Refinement starts: best scores first, at least a fifth of the cube apart.
-    let mut order: Vec<usize> = (0..trials.len()).collect();
-    order.sort_by(|&a, &b| trials[b].score.total_cmp(&trials[a].score).then(a.cmp(&b)));
-    let mut chosen: Vec<Vec<f64>> = Vec::new();
-    for i in order {
-        let x = &trials[i].x;
-        if chosen.iter().all(|c| {
-            c.iter()
-                .zip(x)
-                .map(|(a, b)| (a - b).powi(2))
-                .sum::<f64>()
-                .sqrt()
-                > 0.2
-        }) {
-            chosen.push(x.clone());
-        }
-        if chosen.len() == settings.refinements {
-            break;
-        }
-    }
+    let chosen = refinement_starts(&trials, settings.refinements);
     let known: HashMap<Vec<u64>, (O::Output, f64, bool)> = trials
         .iter()
         .map(|t| (key(&t.x), (t.output.clone(), t.score, t.feasible)))

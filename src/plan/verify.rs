@@ -1,0 +1,178 @@
+//! The plan's verification (MODEL.md Section 13): the best distinct candidates of the search
+//! run at every depth, each kept when it is feasible at all of them, with its per-depth
+//! results, binding constraint, slide limit with the HOT and pressure budget; ranked by the
+//! plan's objective.
+
+use super::error::PlanError;
+use super::objective::over_depths;
+use super::roadmap::RoadmapRow;
+use super::runs::parallel_runs;
+use super::section_plan::{DepthResult, PlanOptions, PlanRecommendation};
+use super::slide_limit::{slide_limit_md, sliding_hook_load_with_hot_n};
+use crate::analysis::hydraulics::at_placement;
+use crate::dynamics::RunSpec;
+use crate::job::JobContext;
+use crate::optimize::{best_distinct, binding, Candidate, HotProblem};
+use crate::scenario::{PlanObjective, Scenario};
+use crate::solve::SearchLog;
+use std::sync::atomic::AtomicUsize;
+
+/// What every depth's verification needs: the depths, their scenarios and problems, the
+/// roadmap, `H_min` and the run.
+pub(super) struct Depths<'a> {
+    /// Bit depths (m MD).
+    pub depths_m: &'a [f64],
+    /// The scenario at each depth.
+    pub cases: &'a [Scenario],
+    /// The HOT problem at each depth.
+    pub problems: &'a [HotProblem<'a>],
+    /// The roadmap at each depth.
+    pub roadmap: &'a [RoadmapRow],
+    /// `H_min` (N).
+    pub h_min_n: f64,
+    /// The reduced run.
+    pub spec: RunSpec,
+}
+
+/// The best distinct candidates feasible on the search's subset, by their subset score:
+/// twice as many as the recommendations asked for (tool 1's depth-subset candidate each).
+pub(super) fn select(
+    log: &SearchLog<Vec<Candidate>>,
+    recommendations: usize,
+    element_length_m: f64,
+) -> Vec<Candidate> {
+    let pool = log
+        .trials
+        .iter()
+        .filter(|t| t.feasible)
+        .map(|t| (t.score, t.output[0].clone()))
+        .collect();
+    best_distinct(
+        pool,
+        |c| &c.setting,
+        2 * recommendations.max(1),
+        element_length_m,
+    )
+}
+
+/// Each selected candidate run at every depth (the subset's runs are recomputed: same
+/// inputs, same results); the feasible ones as recommendations, ranked by the objective,
+/// the first `options.recommendations` kept.
+pub(super) fn verify(
+    at: &Depths,
+    selected: &[Candidate],
+    options: PlanOptions,
+    ctx: &JobContext,
+    runs: &AtomicUsize,
+) -> Result<Vec<PlanRecommendation>, PlanError> {
+    let n = at.depths_m.len();
+    let pairs: Vec<(usize, usize)> = (0..selected.len())
+        .flat_map(|r| (0..n).map(move |d| (r, d)))
+        .collect();
+    let verified: Vec<Candidate> = parallel_runs(&pairs, "verifying", ctx, (runs, 1), |&(r, d)| {
+        at.problems[d].re_evaluate(&selected[r], &at.spec)
+    });
+    let mut recommendations: Vec<PlanRecommendation> = Vec::new();
+    for per_candidate in verified.chunks(n) {
+        let per_depth = depth_results(at, per_candidate);
+        if per_depth.iter().all(|p| p.feasible) {
+            recommendations.push(recommendation(at, &per_candidate[0], per_depth)?);
+        }
+    }
+    let objective = options.objective;
+    recommendations.sort_by(|a, b| {
+        b.objective_value(objective)
+            .total_cmp(&a.objective_value(objective))
+    });
+    recommendations.truncate(options.recommendations.max(1));
+    for (i, rec) in recommendations.iter_mut().enumerate() {
+        rec.rank = i + 1;
+    }
+    Ok(recommendations)
+}
+
+/// One candidate's result at every depth (`verified[d]` at depth `d`).
+fn depth_results(at: &Depths, verified: &[Candidate]) -> Vec<DepthResult> {
+    verified
+        .iter()
+        .zip(at.roadmap)
+        .zip(at.depths_m)
+        .map(|((c, row), &bit_md_m)| {
+            let hook = sliding_hook_load_with_hot_n(
+                row.loads.sliding_n,
+                &c.metrics,
+                c.wob_gain_n,
+                at.spec.bit,
+            );
+            DepthResult {
+                bit_md_m,
+                drag_reduction: c.metrics.drag_reduction,
+                drag_reduction_band: None,
+                propagation_m: c.metrics.propagation_m,
+                hook_load_with_hot_n: hook,
+                wob_fluctuation_ratio: c.metrics.wob_fluctuation_ratio,
+                resonance_margin: c.resonance.margin,
+                slide_margin_without_hot_n: row.loads.sliding_n - at.h_min_n,
+                slide_margin_with_hot_n: hook - at.h_min_n,
+                feasible: c.feasible,
+                phases: c.phases.clone(),
+                rejections: c.rejections.clone(),
+                constraints: c.constraints.clone(),
+            }
+        })
+        .collect()
+}
+
+/// The recommendation of a candidate feasible at every depth (`first` its run at the first
+/// depth, which carries its setting and flow).
+fn recommendation(
+    at: &Depths,
+    first: &Candidate,
+    per_depth: Vec<DepthResult>,
+) -> Result<PlanRecommendation, PlanError> {
+    let constraints = per_depth
+        .iter()
+        .flat_map(|p| p.constraints.iter().map(move |c| (p.bit_md_m, *c)));
+    let (binding_md_m, binding) = match binding(constraints) {
+        Some((md, c)) => (md, Some(c)),
+        None => (per_depth[0].bit_md_m, None),
+    };
+    let margin_with: Vec<f64> = per_depth
+        .iter()
+        .zip(at.roadmap)
+        .map(|(p, row)| row.limit_indicator_n(p.slide_margin_with_hot_n))
+        .collect();
+    let hydraulics = match &first.flow {
+        Some(f) => at
+            .cases
+            .iter()
+            .map(|case| {
+                at_placement(
+                    case,
+                    &first.setting.placements_m(),
+                    f.flow_rate_m3_s,
+                    &f.tool,
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(PlanError::RecommendedFlow)?,
+        None => Vec::new(),
+    };
+    let dr = || per_depth.iter().map(|p| p.drag_reduction);
+    let at_td = &per_depth[per_depth.len() - 1];
+    Ok(PlanRecommendation {
+        rank: 0,
+        setting: first.setting,
+        flow: first.flow.clone(),
+        hydraulics,
+        worst_drag_reduction: over_depths(PlanObjective::Worst, dr()),
+        mean_drag_reduction: over_depths(PlanObjective::Mean, dr()),
+        worst_drag_reduction_band: None,
+        binding_md_m,
+        binding,
+        slide_limit_md_with_hot: slide_limit_md(at.depths_m, &margin_with),
+        margin_gained_at_td_n: at_td.slide_margin_with_hot_n - at_td.slide_margin_without_hot_n,
+        versus_single: None,
+        per_depth,
+    })
+}
