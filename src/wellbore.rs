@@ -15,18 +15,19 @@ pub struct Casing {
     pub inner_diameter_m: f64,
 }
 
-/// Casing strings, the open hole below the deepest shoe, and Coulomb friction factors.
+/// Casing strings, the open hole below the deepest shoe, and the friction factors as given.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Wellbore {
     /// Casing strings in any order.
     pub casings: Vec<Casing>,
     /// Open-hole diameter below the deepest shoe (m).
     pub open_hole_diameter_m: f64,
-    /// Coulomb friction factor inside casing (dimensionless): the scenario's
-    /// `friction_factor_cased`, else `coulomb_mu`.
+    /// The scenario's `friction_factor_cased` as written, else `coulomb_mu` (what the
+    /// scenario's JSON echoes). The factor the model uses is resolved with the scheme by
+    /// `Scenario::field_factor` (MODEL.md Section 6 v5): read it there, never here.
     pub friction_factor_cased: f64,
-    /// Coulomb friction factor in open hole (dimensionless): the scenario's
-    /// `friction_factor_open_hole`, else `coulomb_mu`.
+    /// The scenario's `friction_factor_open_hole` as written, else `coulomb_mu`; the factor
+    /// the model uses is `Scenario::field_factor(false)`.
     pub friction_factor_open_hole: f64,
     /// Whether the scenario gives `friction_factor_cased` (a field factor every scheme uses,
     /// MODEL.md Section 6 v5) or it is the default.
@@ -55,15 +56,6 @@ impl Wellbore {
     pub fn hole_diameter_at(&self, md_m: f64) -> f64 {
         self.casing_at(md_m)
             .map_or(self.open_hole_diameter_m, |c| c.inner_diameter_m)
-    }
-
-    /// Coulomb friction factor at `md_m` (cased or open hole).
-    pub fn coulomb_mu_at(&self, md_m: f64) -> f64 {
-        if self.is_cased_at(md_m) {
-            self.friction_factor_cased
-        } else {
-            self.friction_factor_open_hole
-        }
     }
 
     /// Every casing shoe (m MD), where the mesh splits its elements (MODEL.md Section 6 v5).

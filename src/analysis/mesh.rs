@@ -98,6 +98,23 @@ impl Scenario {
         }
     }
 
+    /// The scenario with the field friction factor of the cased (`true`) or open-hole
+    /// interval set to `mu` as if the scenario's key gave it (the monitor's measured factor,
+    /// MODEL.md Section 16): every reader of the factor ([`Scenario::field_factor`], hence
+    /// the statics, the line factors and the dynamics) then uses it.
+    pub fn with_field_factor(&self, cased: bool, mu: f64) -> Scenario {
+        let mut at = self.clone();
+        let w = &mut at.wellbore;
+        if cased {
+            w.friction_factor_cased = mu;
+            w.friction_factor_cased_given = true;
+        } else {
+            w.friction_factor_open_hole = mu;
+            w.friction_factor_open_hole_given = true;
+        }
+        at
+    }
+
     /// The factors of both intervals, cased first (for reports).
     pub fn field_factors(&self) -> [FieldFactor; 2] {
         [self.field_factor(true), self.field_factor(false)]

@@ -74,14 +74,14 @@ impl<'a> ModelAt<'a> {
             .sum()
     }
 
-    /// The planned factor of the elements the reading's factor varies: the cased factor
-    /// while the bit is in casing, else the open-hole one.
+    /// The planned factor of the elements the reading's factor varies: the field factor
+    /// (`Scenario::field_factor`, resolved with the scheme) of the cased interval while the
+    /// bit is in casing, else of the open hole; the rotating factor for off-bottom torque
+    /// where the scenario gives one.
     pub fn planned_factor(&self, operation: Operation) -> f64 {
-        let w = &self.scenario.wellbore;
         match (operation, self.scenario.rotating_friction_factor) {
             (Operation::OffBottomTorque, Some(mu)) => mu,
-            _ if self.bit_in_casing => w.friction_factor_cased,
-            _ => w.friction_factor_open_hole,
+            _ => self.scenario.field_factor(self.bit_in_casing).mu,
         }
     }
 
@@ -89,7 +89,7 @@ impl<'a> ModelAt<'a> {
     fn mu(&self, operation: Operation, varied: f64) -> Vec<f64> {
         let held = match (operation, self.scenario.rotating_friction_factor) {
             (Operation::OffBottomTorque, Some(mu)) => mu,
-            _ => self.scenario.wellbore.friction_factor_cased,
+            _ => self.scenario.field_factor(true).mu,
         };
         self.cased
             .iter()

@@ -4,19 +4,24 @@
 //!
 //! **Decisions**: the measured sliding factor is the smoothed slack-off factor (the string
 //! moves downhole, as when sliding), else the pick-up one; it replaces the cased factor while
-//! the bit is in casing, else the open-hole one. Without the HOT the update is static
-//! (Section 4). With a HOT in the scenario the tool's setting is checked over the remaining
-//! depths: a reduced dynamic run at each (the measured factor in), the sliding hook load with
-//! the HOT as the section plan takes it (Section 13), and the slide limit with the tool. The
-//! update does not search a new placement (the section plan's search takes minutes, a stand
-//! takes less): where the tool no longer slides the section to TD it says to re-run
-//! `hotadvisor plan` with the measured factor.
+//! the bit is in casing, else the open-hole one, through `Scenario::with_field_factor` (so the
+//! statics and the dynamics both use it). The rows, H_min and the slide limit are the plan's
+//! (`plan::roadmap_at`, `scenario::defaults::h_min_default_n`, `plan::slide_limit_md` with
+//! helical lock-up ending the slide). Without the HOT the update is static (Section 4). With
+//! a HOT in the scenario the tool's setting is checked over the remaining depths: a reduced
+//! dynamic run at each (the measured factor in), the sliding hook load with the HOT as the
+//! section plan takes it (Section 13), and the slide limit with the tool. The update does not
+//! search a new placement (the section plan's search takes minutes, a stand takes less):
+//! where the tool no longer slides the section to TD it says to re-run `hotadvisor plan` with
+//! the measured factor.
 
 use super::hot_check::own_setting_run_at;
 use crate::analysis::RunMetrics;
-use crate::plan::{bit_depths, slide_limit_md, sliding_hook_load_with_hot_n, DepthRequest};
+use crate::plan::{
+    bit_depths, roadmap_at, slide_limit_md, sliding_hook_load_with_hot_n, DepthRequest, RoadmapRow,
+};
+use crate::scenario::defaults::h_min_default_n;
 use crate::scenario::Scenario;
-use crate::statics::{solve, TripMode};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -62,7 +67,10 @@ pub struct PlanUpdate {
 }
 
 /// The update after the reading at `time_s`, with the bit's deepest depth `bit_md_m` so far
-/// and the measured factor `mu` (from `basis`).
+/// and the measured factor `mu` (from `basis`). The remaining depths are the plan's
+/// ([`bit_depths`] from `bit_md_m`), each row the plan's ([`roadmap_at`]), and the slide
+/// limit the plan's ([`slide_limit_md`] of the margin, helical lock-up ending the slide as in
+/// [`RoadmapRow::limit_indicator_n`]), so `monitor` and `plan` give one limit at one factor.
 pub fn plan_update(
     scenario: &Scenario,
     time_s: f64,
@@ -70,83 +78,49 @@ pub fn plan_update(
     mu: f64,
     basis: &'static str,
 ) -> PlanUpdate {
-    let mut at = scenario.clone();
     let in_casing = scenario.wellbore.is_cased_at(bit_md_m);
-    let applies_to = if in_casing {
-        at.wellbore.friction_factor_cased = mu;
-        "cased"
+    let at = scenario.with_field_factor(in_casing, mu);
+    let (applies_to, which) = if in_casing {
+        ("cased", "friction_factor_cased")
     } else {
-        at.wellbore.friction_factor_open_hole = mu;
-        "open_hole"
+        ("open_hole", "friction_factor_open_hole")
     };
-    let which = if in_casing {
-        "friction_factor_cased"
-    } else {
-        "friction_factor_open_hole"
-    };
-    let request = DepthRequest {
-        from_md_m: Some(bit_md_m),
-        ..DepthRequest::default()
-    };
-    let (depths_m, note) = match bit_depths(&at, request) {
-        Ok(d) => (d, None),
-        Err(e) => (
-            Vec::new(),
-            Some(format!(
-                "no remaining section from {bit_md_m:.1} m: {}",
-                e.message
-            )),
-        ),
-    };
-    let wob = scenario.operation.wob_n;
-    let block = scenario.operation.block_weight_n;
-    let loads: Vec<(f64, f64)> = depths_m
-        .iter()
-        .map(|&d| match at.mesh_at_bit_depth(d) {
-            Some(mesh) => {
-                let mus = at.line_mu(&mesh, at.wellbore.friction_factor_open_hole);
-                let hook =
-                    solve(&mesh, &mus, TripMode::Sliding { wob_n: wob }, None).hook_load_n(block);
-                (hook, mesh.buoyed_weight_n())
-            }
-            None => (f64::NAN, f64::NAN),
-        })
+    let (depths_m, note) = remaining_depths(&at, bit_md_m);
+    let rows: Vec<Option<RoadmapRow>> = depths_m
+        .par_iter()
+        .map(|&d| at.at_bit_depth(d).and_then(|here| roadmap_at(&here, &[])))
         .collect();
-    let h_min_n = scenario
-        .plan
-        .h_min_n
-        .unwrap_or_else(|| block + 0.1 * loads.last().map_or(0.0, |l| l.1).max(0.0));
-    let sliding_hook_load_n: Vec<f64> = loads.iter().map(|l| l.0).collect();
+    let block = scenario.operation.block_weight_n;
+    let h_min_n = scenario.plan.h_min_n.unwrap_or_else(|| {
+        let deepest = rows.last().and_then(Option::as_ref);
+        h_min_default_n(block, deepest.map_or(0.0, |r| r.buoyed_weight_n.max(0.0)))
+    });
+    let sliding_hook_load_n: Vec<f64> = rows
+        .iter()
+        .map(|r| r.as_ref().map_or(f64::NAN, |r| r.loads.sliding_n))
+        .collect();
     let slide_margin_n: Vec<f64> = sliding_hook_load_n.iter().map(|h| h - h_min_n).collect();
-    let slide_limit = slide_limit_md(&depths_m, &slide_margin_n);
-    let limit_text = match slide_limit {
-        Some(md) => format!("the slide limit without a HOT is {md:.1} m MD"),
-        None => "the section slides to TD without a HOT".to_string(),
-    };
-    let with_hot = if scenario.hot.setting.amplitude_n > 0.0 {
+    let slide_limit = limit_of(&depths_m, &rows, &slide_margin_n);
+    let has_hot = scenario.hot.setting.amplitude_n > 0.0;
+    let with_hot = if has_hot {
         sliding_with_hot(&at, &depths_m, &sliding_hook_load_n)
     } else {
         Vec::new()
     };
     let slide_margin_with_hot_n: Vec<f64> = with_hot.iter().map(|h| h - h_min_n).collect();
-    let slide_limit_with_hot = slide_limit_md(&depths_m, &slide_margin_with_hot_n);
-    let hot = &scenario.hot;
-    let hot_recommendation = if hot.setting.amplitude_n > 0.0 {
-        let setting = format!(
-            "the HOT at {:.0} m from the bit ({:.1} kN, {:.1} Hz)",
-            hot.setting.placement_m,
-            hot.setting.amplitude_n / 1e3,
-            hot.setting.frequency_hz
-        );
-        match (slide_limit_with_hot, with_hot.iter().any(|h| !h.is_finite())) {
-            (_, true) => format!("{limit_text}; a run of {setting} failed at a remaining depth: re-run `hotadvisor plan` with {which} = {mu:.3}"),
-            (None, false) => format!("{limit_text}; with {setting} the section slides to TD at {which} = {mu:.3}: keep the tool's setting"),
-            (Some(md), false) => format!("{limit_text}; with {setting} the slide limit is {md:.1} m MD at {which} = {mu:.3}: re-run `hotadvisor plan` with it to re-place the tool"),
-        }
-    } else if slide_limit.is_some() {
-        format!("{limit_text}: a HOT is needed beyond it; run `hotadvisor plan` with {which} = {mu:.3} to place one")
+    let slide_limit_with_hot = if has_hot {
+        limit_of(&depths_m, &rows, &slide_margin_with_hot_n)
     } else {
-        format!("{limit_text}: no HOT needed at {which} = {mu:.3}")
+        None
+    };
+    let hot_recommendation = match &note {
+        Some(note) => note.clone(),
+        None => recommendation(
+            scenario,
+            (slide_limit, slide_limit_with_hot),
+            with_hot.iter().any(|h| !h.is_finite()),
+            &format!("{which} = {mu:.3}"),
+        ),
     };
     PlanUpdate {
         time_s,
@@ -164,6 +138,77 @@ pub fn plan_update(
         slide_limit_md_with_hot: slide_limit_with_hot,
         hot_recommendation,
         note,
+    }
+}
+
+/// The plan's remaining bit depths from `bit_md_m` to the section's TD, or none with the
+/// reason in words about the well.
+fn remaining_depths(at: &Scenario, bit_md_m: f64) -> (Vec<f64>, Option<String>) {
+    let td_m = at.plan.to_md_m.unwrap_or(at.operation.bit_md_m);
+    if bit_md_m >= td_m {
+        return (
+            Vec::new(),
+            Some(format!(
+                "the bit ({bit_md_m:.1} m MD) has reached the section's TD ({td_m:.1} m MD): no section is left to slide"
+            )),
+        );
+    }
+    let request = DepthRequest {
+        from_md_m: Some(bit_md_m),
+        ..DepthRequest::default()
+    };
+    match bit_depths(at, request) {
+        Ok(d) => (d, None),
+        Err(e) => (
+            Vec::new(),
+            Some(format!(
+                "the rest of the section from {bit_md_m:.1} m MD cannot be planned: {}",
+                e.message
+            )),
+        ),
+    }
+}
+
+/// The slide limit (m MD) of `margin_n` at `depths_m`, helical lock-up in `rows` ending the
+/// slide as in the plan.
+fn limit_of(depths_m: &[f64], rows: &[Option<RoadmapRow>], margin_n: &[f64]) -> Option<f64> {
+    let indicator: Vec<f64> = rows
+        .iter()
+        .zip(margin_n)
+        .map(|(r, &m)| r.as_ref().map_or(m, |r| r.limit_indicator_n(m)))
+        .collect();
+    slide_limit_md(depths_m, &indicator)
+}
+
+/// What to do about the HOT, given the slide limits `(without, with)` the tool, whether a run
+/// with it failed, and the measured factor as a scenario key (`factor`).
+fn recommendation(
+    scenario: &Scenario,
+    (without, with): (Option<f64>, Option<f64>),
+    run_failed: bool,
+    factor: &str,
+) -> String {
+    let limit_text = match without {
+        Some(md) => format!("the slide limit without a HOT is {md:.1} m MD"),
+        None => "the section slides to TD without a HOT".to_string(),
+    };
+    let hot = &scenario.hot;
+    if hot.setting.amplitude_n > 0.0 {
+        let setting = format!(
+            "the HOT at {:.0} m from the bit ({:.1} kN, {:.1} Hz)",
+            hot.setting.placement_m,
+            hot.setting.amplitude_n / 1e3,
+            hot.setting.frequency_hz
+        );
+        match (with, run_failed) {
+            (_, true) => format!("{limit_text}; a run of {setting} failed at a remaining depth: re-run `hotadvisor plan` with {factor}"),
+            (None, false) => format!("{limit_text}; with {setting} the section slides to TD at {factor}: keep the tool's setting"),
+            (Some(md), false) => format!("{limit_text}; with {setting} the slide limit is {md:.1} m MD at {factor}: re-run `hotadvisor plan` with it to re-place the tool"),
+        }
+    } else if without.is_some() {
+        format!("{limit_text}: a HOT is needed beyond it; run `hotadvisor plan` with {factor} to place one")
+    } else {
+        format!("{limit_text}: no HOT needed at {factor}")
     }
 }
 

@@ -236,7 +236,7 @@ pub(super) fn search_section(
     let (h_min_n, h_min_basis) = match h_min_n {
         Some(h) => (h, "given".to_string()),
         None => (
-            block + 0.1 * last.buoyed_weight_n,
+            crate::scenario::defaults::h_min_default_n(block, last.buoyed_weight_n),
             format!(
                 "block weight {:.1} kN + 10 % of the string's buoyed weight at {:.1} m ({:.1} kN)",
                 block / 1e3,

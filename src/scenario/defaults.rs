@@ -274,6 +274,14 @@ fn token(inside: &str) -> Option<String> {
     }
 }
 
+/// The default of `plan.h_min` (N), the lowest hook load a slide may reach (MODEL.md
+/// Section 13): the block weight `block_weight_n` plus 10 % of the string's buoyed weight
+/// `buoyed_weight_n` at the section's deepest bit depth (the plan, the monitor's plan update)
+/// or at the reading's depth (the monitor's slide alarm).
+pub fn h_min_default_n(block_weight_n: f64, buoyed_weight_n: f64) -> f64 {
+    block_weight_n + 0.1 * buoyed_weight_n
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
