@@ -856,13 +856,19 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
         serde_json::json!({"targetId": target["targetId"], "flatten": true}),
     );
     let session = attached["sessionId"].as_str().unwrap().to_string();
+    // The header's row count (`#log-rows`, updated by the page's script with each live
+    // part), the live part's row count, and the newest reading (the first row of the last
+    // table, "Latest readings").
     let expression = "(() => { const l = document.getElementById('live'); \
         if (!l || document.readyState !== 'complete') return null; \
         const th = [...l.querySelectorAll('th')].find(t => t.textContent === 'rows'); \
-        const loaded = document.body.textContent.match(/\\((\\d+) rows\\)/); \
+        const header = document.getElementById('log-rows'); \
+        const tables = l.querySelectorAll('table'); \
+        const newest = tables.length ? tables[tables.length - 1].querySelector('tbody tr') : null; \
         return JSON.stringify({updates: Number(l.dataset.updates || 0), \
           live_rows: th ? Number(th.nextElementSibling.textContent) : null, \
-          loaded_rows: loaded ? Number(loaded[1]) : null, \
+          header_rows: header ? Number(header.textContent) : null, \
+          newest: newest ? newest.textContent : null, \
           state: l.textContent.includes('Current state')}); })()";
     let mut sample = || -> Option<serde_json::Value> {
         let r = browser.call(
@@ -877,28 +883,42 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
     let waited = std::time::Instant::now();
     let first = loop {
         match sample() {
-            Some(v) if v["updates"].as_u64() >= Some(1) => break v,
+            Some(v) if v["updates"].as_u64() >= Some(1) && v["newest"].is_string() => break v,
             _ if waited.elapsed().as_secs() > 30 => {
-                panic!("the page did not load with a live part in 30 s")
+                panic!("the page did not show a live part with a reading in 30 s")
             }
             _ => std::thread::sleep(std::time::Duration::from_millis(200)),
         }
     };
-    std::thread::sleep(std::time::Duration::from_secs(2));
-    let later = sample().expect("the page is still there");
     let number =
         |v: &serde_json::Value, k: &str| v[k].as_u64().unwrap_or_else(|| panic!("{k} in {v}"));
+    // Read again (at least 2 s later) until the newest reading has moved, at most 30 s.
+    let later = loop {
+        std::thread::sleep(std::time::Duration::from_secs(2));
+        let v = sample().expect("the page is still there");
+        if v["newest"] != first["newest"] || waited.elapsed().as_secs() > 60 {
+            break v;
+        }
+    };
     assert_eq!(later["state"], true, "{later}");
     assert!(
         number(&later, "updates") > number(&first, "updates"),
         "Chromium swapped in no further update: {first} then {later}"
     );
     assert!(
-        number(&later, "live_rows") > number(&first, "live_rows")
-            && number(&later, "live_rows") > number(&later, "loaded_rows"),
+        number(&later, "live_rows") > number(&first, "live_rows"),
         "the live part in Chromium shows no later row count: {first} then {later}"
     );
-    println!("Chromium: {first} then, 2 s later, {later}");
+    assert!(
+        number(&later, "header_rows") > number(&first, "header_rows")
+            && number(&later, "header_rows") == number(&later, "live_rows"),
+        "the header's row count does not follow the table: {first} then {later}"
+    );
+    assert_ne!(
+        later["newest"], first["newest"],
+        "the newest reading did not move: {first} then {later}"
+    );
+    println!("Chromium: {first} then {later}");
     drop(browser);
     let browse = |extra: &[&str]| {
         let profile = tempfile::tempdir().unwrap();

@@ -37,6 +37,11 @@ pub struct MonitorArgs {
     /// finished log or a replay it keeps serving until Ctrl-C.
     #[arg(long, value_name = "ADDR")]
     pub serve: Option<String>,
+    /// With --replay: an idle stretch of the log (the bit within 0.5 m, no rotation, no flow)
+    /// longer than S log seconds is played as S seconds, so the page shows the first
+    /// readings within its first minute.
+    #[arg(long, value_name = "S", default_value_t = 600.0)]
+    pub replay_idle: f64,
     /// Seconds between polls with --follow.
     #[arg(long, value_name = "S", default_value_t = 1.0)]
     pub poll: f64,
@@ -128,6 +133,75 @@ fn check_existing(existing: &[String], produced: &[String], name: &str) -> Resul
     Ok(())
 }
 
+/// `--min-samples`, `--stand-length` and `--replay-idle` (`--window`, `--poll` and
+/// `--replay` are checked in [`run`]).
+fn check_flags(args: &MonitorArgs) -> Result<()> {
+    if args.min_samples == 0 {
+        return Err(common::usage(
+            "--min-samples",
+            "expected at least 1 sample per reading, found 0",
+        ));
+    }
+    if !(args.stand_length.is_finite() && args.stand_length > 0.0) {
+        return Err(common::usage(
+            "--stand-length",
+            format!("expected a stand length > 0 m, found {}", args.stand_length),
+        ));
+    }
+    if !(args.replay_idle.is_finite() && args.replay_idle > 0.0) {
+        return Err(common::usage(
+            "--replay-idle",
+            format!("expected a time > 0 s, found {}", args.replay_idle),
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses a log the monitor cannot use (before anything is written): no bit-depth curve
+/// (every reading is placed by it), or, read whole, no sample that passes the plausibility
+/// rules (MODEL.md 16.1).
+fn check_log(
+    log: &RigLog,
+    scenario: &hotadvisor::scenario::Scenario,
+    options: &MonitorOptions,
+    follow: bool,
+) -> Result<()> {
+    use hotadvisor::measured::rig_log::RigCurve;
+    if log.sources.is_empty() {
+        return Err(bad_input(format!(
+            "{}: no rig curve the monitor reads (only the time); expected at least bit depth (`bit_depth` or BITDEP, DBTM, Depth), hook load, rpm, flow and hole depth",
+            log.source()
+        )));
+    }
+    if log.curve(RigCurve::BitDepth).is_none() {
+        return Err(bad_input(format!(
+            "{}: no bit-depth curve (`bit_depth` in CSV, BITDEP, DBTM or Depth in LAS and WITSML); every state and reading is placed by the bit's depth",
+            log.source()
+        )));
+    }
+    let survey_end_m = scenario.survey.final_md_m();
+    let rules: Vec<_> = (0..log.len())
+        .filter(|&i| log.value(RigCurve::BitDepth, i).is_finite())
+        .map(|i| {
+            (
+                i,
+                hotadvisor::monitor::implausible(log, i, survey_end_m, options),
+            )
+        })
+        .collect();
+    if !follow && !rules.is_empty() && rules.iter().all(|(_, r)| r.is_some()) {
+        let (i, rule) = rules[0];
+        return Err(bad_input(format!(
+            "{}: no sample with a plausible bit depth: every one has {} or another implausible depth (the first: {:.1} m, hole depth {:.1} m, survey to {survey_end_m:.1} m MD); is the depth curve in another unit, or the log of another well?",
+            log.place(i),
+            rule.map_or("", |r| r.describe()),
+            log.value(RigCurve::BitDepth, i),
+            log.value(RigCurve::HoleDepth, i)
+        )));
+    }
+    Ok(())
+}
+
 /// Run the monitor.
 pub fn run(args: MonitorArgs) -> Result<()> {
     let console = args.output.console();
@@ -158,9 +232,10 @@ pub fn run(args: MonitorArgs) -> Result<()> {
             format!("expected 0.01 to 60 s, found {}", args.poll),
         ));
     }
+    check_flags(&args)?;
     let options = MonitorOptions {
         window_s: args.window,
-        min_samples: args.min_samples.max(1),
+        min_samples: args.min_samples,
         stand_length_m: args.stand_length,
         ..MonitorOptions::default()
     };
@@ -174,6 +249,7 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     } else {
         (None, read_rig_log(&args.log).map_err(bad_input)?)
     };
+    check_log(&log, &scenario, &options, args.follow)?;
     let mut live = match &args.serve {
         Some(address) => {
             let server = LiveServer::bind(address).map_err(|e| {
@@ -195,7 +271,17 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     let start = Instant::now();
     let mut m = Monitor::new(&scenario, options);
     if let Some(speed) = args.replay {
-        replay(&mut m, &log, speed, &mut journals, stop, &mut live)?;
+        let play = ReplayClock::new(&log, args.replay_idle);
+        if play.skipped_s > 0.0 {
+            console.line(format!(
+                "replay: {} idle stretch(es) longer than {} s (the bit within {IDLE_BIT_M} m, no rotation, no flow) each played as {} s: {:.1} h of log skipped",
+                play.stretches,
+                args.replay_idle,
+                args.replay_idle,
+                play.skipped_s / 3600.0
+            ));
+        }
+        replay(&mut m, &log, speed, &play, &mut journals, stop, &mut live)?;
     } else {
         m.push(&log, 0..log.len());
         if let Some(follower) = follower {
@@ -270,16 +356,8 @@ fn report_curves(console: &Console, log: &RigLog) {
         log.len(),
         found.join(", ")
     ));
-    let missing: Vec<&str> = hotadvisor::measured::rig_log::RigCurve::ALL
-        .iter()
-        .filter(|c| log.curve(**c).is_none())
-        .map(|c| c.name())
-        .collect();
-    if !missing.is_empty() {
-        console.warn(format!(
-            "missing curve(s): {}; states that need them are reported as unknown",
-            missing.join(", ")
-        ));
+    for note in hotadvisor::monitor::missing_curve_notes(log) {
+        console.warn(note);
     }
 }
 
@@ -305,25 +383,78 @@ fn summary(console: &Console, m: &Monitor, wall_s: f64) {
     if let Some(p) = m.plan_updates.last() {
         console.line(format!("  plan update: {}", p.hot_recommendation));
     }
+    for line in hotadvisor::monitor::describe_dropped(&m.dropped) {
+        console.warn(line);
+    }
 }
 
-/// Plays `log` at `speed` log seconds per wall second.
+/// The bit moving less than this (m) is idle for `--replay-idle`.
+const IDLE_BIT_M: f64 = 0.5;
+
+/// The replay's clock: each row's play time (log seconds from the first row) with every idle
+/// stretch longer than `idle_s` shortened to `idle_s`.
+struct ReplayClock {
+    play_s: Vec<f64>,
+    /// Idle stretches shortened.
+    stretches: usize,
+    /// Log seconds skipped.
+    skipped_s: f64,
+}
+
+impl ReplayClock {
+    fn new(log: &RigLog, idle_s: f64) -> ReplayClock {
+        use hotadvisor::measured::rig_log::RigCurve;
+        let defaults = MonitorOptions::default();
+        let busy = |i: usize| {
+            log.value(RigCurve::Rpm, i).abs() > defaults.rotating_rev_per_s
+                || log.value(RigCurve::Flow, i) > defaults.pumping_flow_m3_per_s
+        };
+        let bit = |i: usize| log.value(RigCurve::BitDepth, i);
+        let moved = |i: usize, from: usize| {
+            bit(i).is_finite() && !((bit(i) - bit(from)).abs() <= IDLE_BIT_M)
+        };
+        let t = &log.time_s;
+        let (mut play_s, mut stretches, mut skipped_s) = (Vec::with_capacity(log.len()), 0, 0.0);
+        // The idle stretch open at row i starts at row `start`.
+        let mut start = 0;
+        for i in 0..log.len() {
+            if i > 0 && (busy(i) || moved(i, start)) {
+                start = i;
+            }
+            let over = |j: usize| (t[j] - t[start] - idle_s).max(0.0);
+            let over_before = if start < i { over(i - 1) } else { 0.0 };
+            if over_before == 0.0 && over(i) > 0.0 {
+                stretches += 1;
+            }
+            skipped_s += over(i) - over_before;
+            play_s.push(t[i] - t[0] - skipped_s);
+        }
+        ReplayClock {
+            play_s,
+            stretches,
+            skipped_s,
+        }
+    }
+}
+
+/// Plays `log` at `speed` log seconds per wall second on the clock `play`.
 fn replay(
     m: &mut Monitor,
     log: &RigLog,
     speed: f64,
+    play: &ReplayClock,
     journals: &mut Journals,
     stop: &AtomicBool,
     live: &mut Option<LiveServer>,
 ) -> Result<()> {
-    let Some(&t0) = log.time_s.first() else {
+    if log.is_empty() {
         return Ok(());
-    };
+    }
     let start = Instant::now();
     let mut next = 0;
     while next < log.len() && !stop.load(Ordering::Relaxed) {
-        let due = t0 + start.elapsed().as_secs_f64() * speed;
-        let upto = next + log.time_s[next..].partition_point(|&t| t <= due);
+        let due = start.elapsed().as_secs_f64() * speed;
+        let upto = next + play.play_s[next..].partition_point(|&t| t <= due);
         if upto > next {
             m.push(log, next..upto);
             next = upto;

@@ -13,10 +13,12 @@ use super::factor::{evaluate, ModelAt, Reading};
 use super::hot_check::{slide_drag, DragReductions};
 use super::options::MonitorOptions;
 use super::plan_update::{plan_update, PlanUpdate};
+use super::plausibility::{count, implausible, DroppedSamples};
 use super::readings::{readings_of, Operation};
 use super::states::{sample_state, SampleState, StateInterval};
 use super::trend::Trend;
 use crate::measured::rig_log::{RigCurve, RigLog};
+use crate::scenario::defaults::h_min_default_n;
 use crate::scenario::Scenario;
 
 /// The monitor's state and everything it found so far.
@@ -38,6 +40,11 @@ pub struct Monitor<'a> {
     pub trend: Trend,
     /// Plan updates, in order (the last is current).
     pub plan_updates: Vec<PlanUpdate>,
+    /// Samples dropped by the plausibility rules (MODEL.md 16.1), per rule.
+    pub dropped: Vec<DroppedSamples>,
+    survey_end_m: f64,
+    /// Time of the last row received, kept or dropped (s).
+    last_row_time_s: f64,
     deepest_bit_md_m: f64,
     drag_reductions: DragReductions,
 }
@@ -56,15 +63,29 @@ impl<'a> Monitor<'a> {
             alarms: Vec::new(),
             trend: Trend::default(),
             plan_updates: Vec::new(),
+            dropped: Vec::new(),
+            survey_end_m: scenario.survey.final_md_m(),
+            last_row_time_s: f64::NEG_INFINITY,
             deepest_bit_md_m: f64::NEG_INFINITY,
             drag_reductions: DragReductions::default(),
         }
     }
 
-    /// Appends the rows `rows` of `source` (rows not later than the last received are
-    /// skipped).
+    /// Appends the rows `rows` of `source`: rows not later than the last received are
+    /// skipped, implausible ones dropped and counted ([`super::plausibility`]).
     pub fn push(&mut self, source: &RigLog, rows: std::ops::Range<usize>) {
-        self.log.append_rows(source, rows);
+        self.log.adopt(source);
+        for row in rows {
+            let t = source.time_s[row];
+            if t <= self.last_row_time_s {
+                continue;
+            }
+            self.last_row_time_s = t;
+            match implausible(source, row, self.survey_end_m, &self.options) {
+                Some(rule) => count(&mut self.dropped, rule, source, row),
+                None => self.log.append_row(source, row),
+            }
+        }
     }
 
     /// The state of the latest row with a final state, if any.
@@ -144,7 +165,7 @@ impl<'a> Monitor<'a> {
             let h_min = scenario.plan.h_min_n.or_else(|| {
                 reading
                     .buoyed_weight_n
-                    .map(|w| scenario.operation.block_weight_n + 0.1 * w)
+                    .map(|w| h_min_default_n(scenario.operation.block_weight_n, w))
             });
             self.alarms.extend(reading_alarms(
                 &reading,

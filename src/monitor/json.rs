@@ -94,7 +94,7 @@ pub fn monitor_json(m: &Monitor) -> Value {
     let trend: serde_json::Map<String, Value> = TREND_OPERATIONS
         .iter()
         .map(|&op| {
-            let points = m.trend.points(op);
+            let points = m.trend.line(op);
             (
                 op.name().to_string(),
                 json!({
@@ -105,6 +105,8 @@ pub fn monitor_json(m: &Monitor) -> Value {
                         "pumps_on": p.pumps_on,
                         "used": p.used,
                         "smoothed": p.smoothed,
+                        "smoothed_pumps_on": p.smoothed_pumps_on,
+                        "smoothed_readings": p.smoothed_readings,
                     })).collect::<Vec<_>>(),
                     "smoothed": opt(m.trend.smoothed(op)),
                 }),
@@ -115,6 +117,7 @@ pub fn monitor_json(m: &Monitor) -> Value {
         "source": m.log.source(),
         "rows": m.log.len(),
         "curves": m.log.sources.iter().map(|(c, name)| json!({"curve": c.name(), "from": name})).collect::<Vec<_>>(),
+        "dropped_samples": m.dropped,
         "missing_curves": crate::measured::rig_log::RigCurve::ALL.iter().filter(|c| m.log.curve(**c).is_none()).map(|c| c.name()).collect::<Vec<_>>(),
         "options": m.options,
         "current_state": m.current().map(state_json),

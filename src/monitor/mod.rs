@@ -8,6 +8,7 @@
 //! - `readings`: the readings of a closed interval.
 //! - `factor`: the friction factor of a reading (a bracketed root on the model), its band.
 //! - `hot_check`: a slide reading's drag against the model with and without the HOT.
+//! - `plausibility`: the samples dropped before anything is found from them (16.1).
 //! - `alarms`, `trend`, `plan_update`: what the readings raise and change.
 //! - `engine`: [`Monitor`], fed with rows as they arrive (follow, replay, resume).
 //! - `json`: the JSON of readings, alarms and the whole result.
@@ -19,6 +20,7 @@ mod hot_check;
 pub mod json;
 mod options;
 mod plan_update;
+mod plausibility;
 mod readings;
 mod states;
 mod trend;
@@ -29,8 +31,11 @@ pub use factor::{bracketed_root, ModelAt, Reading};
 pub use hot_check::DragReductions;
 pub use options::MonitorOptions;
 pub use plan_update::{plan_update, PlanUpdate};
+pub use plausibility::{describe as describe_dropped, implausible, DroppedSamples, Implausible};
 pub use readings::{Operation, RawReading, SlideDrag};
-pub use states::{sample_state, window_of, RigState, SampleState, StateInterval};
+pub use states::{
+    missing_curve_notes, sample_state, window_of, RigState, SampleState, StateInterval,
+};
 pub use trend::{Trend, TrendPoint, TREND_OPERATIONS};
 
 use crate::job::JobContext;

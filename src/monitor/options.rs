@@ -11,6 +11,9 @@ pub struct MonitorOptions {
     pub slips_margin_n: f64,
     /// Hole depth − bit depth below this is on bottom (m); default 0.2 m.
     pub on_bottom_m: f64,
+    /// A bit depth deeper than the hole depth by more than this is implausible and dropped
+    /// (m, MODEL.md 16.1); default 2 m (a hole-depth curve updated a little late).
+    pub hole_depth_tolerance_m: f64,
     /// A bit-depth rate beyond this is moving (m/s); default 0.01 m/s.
     pub moving_m_per_s: f64,
     /// A window-mean |RPM| above this is rotating (rev/s); default 10 rpm.
@@ -33,8 +36,12 @@ pub struct MonitorOptions {
     /// A free-rotating weight off the model by more than this raises an alarm (N); default
     /// 50 kN.
     pub free_rotating_tolerance_n: f64,
-    /// Readings the smoothed trend averages over; default 5.
+    /// Readings the smoothed trend averages over (the latest in the window); default 5.
     pub smoothing_readings: usize,
+    /// Half-width of the trend's depth window in stands of `stand_length_m` (MODEL.md 16.1):
+    /// the smoothed factor at a reading uses only the readings within this many stands of
+    /// its bit depth; default 3 (84 m).
+    pub trend_window_stands: f64,
     /// A smoothed factor rising more than this over `trend_readings` readings raises an
     /// alarm; default 0.05.
     pub trend_rise: f64,
@@ -55,6 +62,7 @@ impl Default for MonitorOptions {
             window_s: 30.0,
             slips_margin_n: 50e3,
             on_bottom_m: 0.2,
+            hole_depth_tolerance_m: 2.0,
             moving_m_per_s: 0.01,
             rotating_rev_per_s: 10.0 / 60.0,
             pumping_flow_m3_per_s: 50e-3 / 60.0,
@@ -66,6 +74,7 @@ impl Default for MonitorOptions {
             band_half_width: 0.1,
             free_rotating_tolerance_n: 50e3,
             smoothing_readings: 5,
+            trend_window_stands: 3.0,
             trend_rise: 0.05,
             trend_readings: 5,
             stand_length_m: 28.0,

@@ -234,6 +234,46 @@ pub fn sample_state(
     state(s, pumps_on, rotating)
 }
 
+/// What each curve the log lacks changes, as the states above use the curves (one line per
+/// missing curve): a curve with a stand-in (the slips flag beside the hook load, flow beside
+/// the standpipe pressure) changes no state; one without makes the states that need it
+/// `unknown`; the torque and WOB only take readings away.
+pub fn missing_curve_notes(log: &RigLog) -> Vec<String> {
+    let has = |c: RigCurve| log.curve(c).is_some();
+    RigCurve::ALL
+        .iter()
+        .filter(|&&c| !has(c))
+        .map(|&c| {
+            let effect = match c {
+                RigCurve::InSlips if has(RigCurve::HookLoad) => {
+                    "in slips is found from the hook load alone (below the block weight + the slips margin)"
+                }
+                RigCurve::HookLoad if has(RigCurve::InSlips) => {
+                    "in slips is found from the slips flag alone; no hook-load reading is taken"
+                }
+                RigCurve::InSlips | RigCurve::HookLoad => {
+                    "neither the hook load nor the slips flag is logged: every state is unknown"
+                }
+                RigCurve::BitDepth => "no state off the slips can be found: they are unknown",
+                RigCurve::HoleDepth => {
+                    "on bottom cannot be told: every state off the slips is unknown"
+                }
+                RigCurve::Rpm => "rotation cannot be told: every state off the slips is unknown",
+                RigCurve::Flow if has(RigCurve::Spp) => {
+                    "pumping is found from the standpipe pressure alone"
+                }
+                RigCurve::Spp if has(RigCurve::Flow) => "pumping is found from the flow alone",
+                RigCurve::Flow | RigCurve::Spp => {
+                    "neither flow nor standpipe pressure is logged: every state off the slips is unknown"
+                }
+                RigCurve::Torque => "no off-bottom torque reading is taken",
+                RigCurve::Wob => "slide readings have no surface WOB: no slide drag or HOT check",
+            };
+            format!("missing curve {}: {effect}", c.name())
+        })
+        .collect()
+}
+
 /// Consecutive samples of one state (and the same pumps and rotation flags).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StateInterval {

@@ -20,6 +20,12 @@ const STATE_COLOURS: [&str; 11] = [
     "#bbbbbb", "#444444", "#ff0000",
 ];
 
+/// The series colour of `op` on every chart of the page (its place in [`Operation::ALL`]):
+/// pick-up, slack-off, free-rotating, off-bottom torque and slide each keep one colour.
+fn colour(op: Operation) -> usize {
+    Operation::ALL.iter().position(|&o| o == op).unwrap_or(0)
+}
+
 /// The rig states against time as a band of coloured intervals with a legend (SVG).
 pub fn state_band_svg(m: &Monitor) -> String {
     let (w, h, band) = (900.0, 120.0, 40.0);
@@ -78,15 +84,18 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
         "Bit depth (m MD)",
         "Hook load (kN)",
     );
-    // Readings the model could be applied to (the string reaches them, with the scenario's
-    // string in the hole): the depth axis spans these, not the survey.
-    let modelled: Vec<_> = m.readings.iter().filter(|r| r.model.is_some()).collect();
-    let depths: Vec<f64> = modelled.iter().map(|r| r.raw.bit_md_m).collect();
-    let (lo, hi) = depths
+    // Every reading is drawn from the first one on (with a factor or not); the model's lines
+    // span the readings' depths, at least a stand around a single one, where the scenario's
+    // string reaches.
+    let modelled: Vec<_> = m.readings.iter().collect();
+    let (lo, hi) = modelled
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &d| {
+        .map(|r| r.raw.bit_md_m)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), d| {
             (a.min(d), b.max(d))
         });
+    let pad = (0.5 * (m.options.stand_length_m - (hi - lo))).max(0.0);
+    let (lo, hi) = ((lo - pad).max(0.0), hi + pad);
     if lo < hi {
         let grid: Vec<f64> = (0..=20).map(|k| lo + (hi - lo) * k as f64 / 20.0).collect();
         let models: Vec<Option<ModelAt>> =
@@ -95,7 +104,6 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
         for op in [Operation::PickUp, Operation::SlackOff] {
             // One legend entry per operation; the band's lines in its colour, each μ at its
             // end, as a drag chart reads.
-            let model_line = chart.series.len();
             for (offset, style) in [
                 (0.0, SeriesStyle::Line),
                 (-band, SeriesStyle::Dashed),
@@ -123,7 +131,7 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
                     points,
                     style,
                 )
-                .coloured_as(model_line)
+                .coloured_as(colour(op))
                 .labelled_at_end(&format!("{mu:.2}"));
                 chart.series.push(match style {
                     SeriesStyle::Line => line,
@@ -144,11 +152,14 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
             .map(|r| (r.raw.bit_md_m, r.raw.value / 1e3))
             .collect();
         if !points.is_empty() {
-            chart.series.push(Series::new(
-                &format!("{} readings", op.name().replace('_', "-")),
-                points,
-                SeriesStyle::Points,
-            ));
+            chart.series.push(
+                Series::new(
+                    &format!("{} readings", op.name().replace('_', "-")),
+                    points,
+                    SeriesStyle::Points,
+                )
+                .coloured_as(colour(op)),
+            );
         }
     }
     chart
@@ -162,23 +173,30 @@ pub fn trend_chart(m: &Monitor) -> LineChart {
         "Friction factor",
     );
     for op in TREND_OPERATIONS {
-        let points = m.trend.points(op);
+        // Drawn in depth order (MODEL.md 16.1), so a trip's line follows the hole.
+        let points = m.trend.line(op);
         if points.is_empty() {
             continue;
         }
         let name = op.name().replace('_', "-");
-        chart.series.push(Series::new(
-            &format!("{name} readings"),
-            points
-                .iter()
-                .map(|p| (p.bit_md_m, p.friction_factor))
-                .collect(),
-            SeriesStyle::Points,
-        ));
-        chart.series.push(Series::line(
-            &format!("{name} smoothed"),
-            points.iter().map(|p| (p.bit_md_m, p.smoothed)).collect(),
-        ));
+        chart.series.push(
+            Series::new(
+                &format!("{name} readings"),
+                points
+                    .iter()
+                    .map(|p| (p.bit_md_m, p.friction_factor))
+                    .collect(),
+                SeriesStyle::Points,
+            )
+            .coloured_as(colour(op)),
+        );
+        chart.series.push(
+            Series::line(
+                &format!("{name} smoothed"),
+                points.iter().map(|p| (p.bit_md_m, p.smoothed)).collect(),
+            )
+            .coloured_as(colour(op)),
+        );
     }
     chart
 }
@@ -207,6 +225,11 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
             ("rows".into(), m.log.len().to_string()),
         ]),
         None => page.note("no rows yet"),
+    }
+    for line in crate::monitor::describe_dropped(&m.dropped) {
+        page.note(&format!(
+            "{line} (MODEL.md 16.1: no reading is taken from such samples)."
+        ));
     }
     page.heading(2, "Plan update (rest of the section)");
     match m.plan_updates.last() {
@@ -308,7 +331,12 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
         ],
         &rows,
     );
-    page.blocks_html()
+    // The row count the page's header shows, carried with every live part.
+    format!(
+        "<span hidden=\"hidden\" data-rows=\"{}\"></span>{}",
+        m.log.len(),
+        page.blocks_html()
+    )
 }
 
 /// A slide reading's drag against the model (MODEL.md Section 16), for the readings table.
@@ -337,17 +365,24 @@ fn slide_drag_text(d: &SlideDrag) -> String {
 /// The page of the monitor so far; with `live_script`, it listens to `/events` and swaps its
 /// live part in on each message.
 pub fn monitor_html(scenario: &Scenario, m: &Monitor, live_script: bool) -> String {
-    let mut page = job_page("Monitor: the well against the roadmap", scenario);
-    page.paragraph(&format!("Log: {} ({} rows).", m.log.source(), m.log.len()));
+    let page = job_page("Monitor: the well against the roadmap", scenario);
     let mut html = page.to_html();
+    // The header's row count is a span the live script updates with each live part.
+    let header = format!(
+        "<p>Log: {} (<span id=\"log-rows\">{}</span> rows).</p>",
+        html_escape(&m.log.source()),
+        m.log.len()
+    );
     let live = format!("<div id=\"live\">{}</div>", live_html(scenario, m));
     let script = if live_script {
-        "<script>const es=new EventSource('/events');es.onmessage=e=>{const l=document.getElementById('live');l.innerHTML=JSON.parse(e.data);l.dataset.updates=String(Number(l.dataset.updates||0)+1);};</script>"
+        "<script>const es=new EventSource('/events');es.onmessage=e=>{const l=document.getElementById('live');l.innerHTML=JSON.parse(e.data);l.dataset.updates=String(Number(l.dataset.updates||0)+1);const r=l.querySelector('[data-rows]');if(r){document.getElementById('log-rows').textContent=r.dataset.rows;}};</script>"
     } else {
         ""
     };
+    // Timestamps (the first column of the alarm and reading tables) never wrap.
+    let style = "<style>#live td:first-child{white-space:nowrap}</style>";
     let tail = format!(
-        "{live}<p>{}</p>{script}",
+        "{style}{header}{live}<p>{}</p>{script}",
         html_escape(&provenance::provenance_line(scenario))
     );
     match html.rfind("</main>") {

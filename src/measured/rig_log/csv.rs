@@ -1,7 +1,7 @@
 //! A CSV rig time log through the one table reader ([`crate::table`]): the header read once
 //! ([`CsvLayout`]), then rows, from the whole text or from lines appended to a growing file.
 
-use super::time_order::accept_time;
+use super::time_order::accept_row;
 use super::{RigCurve, RigLog};
 use crate::measured::error::MeasuredError;
 use crate::table::{self, ColumnSpec, Located, Row, Table};
@@ -93,14 +93,20 @@ impl CsvLayout {
                     table.invalid(row, &self.time, "an ISO 8601 date-time or a number")
                 })?,
             };
-            if !accept_time(out, before, time, raw, row.line)? {
+            let mut values = Vec::new();
+            for k in 0..RigCurve::ALL.len() {
+                if let (Some(_), Some(col)) = (&out.curves[k], &table.columns[k + 1]) {
+                    values.push((k, table.number(row, col)?.unwrap_or(f64::NAN)));
+                }
+            }
+            if !accept_row(out, before, (time, raw), row.line, &values)? {
                 continue;
             }
             out.time_s.push(time);
             out.row_origin.push((0, row.line as u32));
-            for (k, values) in out.curves.iter_mut().enumerate() {
-                if let (Some(values), Some(col)) = (values.as_mut(), &table.columns[k + 1]) {
-                    values.push(table.number(row, col)?.unwrap_or(f64::NAN));
+            for (k, v) in values {
+                if let Some(c) = out.curves[k].as_mut() {
+                    c.push(v);
                 }
             }
         }

@@ -5,7 +5,7 @@
 //! through the one unit catalogue; a `NULL` value is a missing sample of that curve only (a
 //! `NULL` time is an error: the row cannot be placed).
 
-use super::time_order::accept_time;
+use super::time_order::accept_row;
 use super::{RigCurve, RigLog};
 use crate::measured::error::MeasuredError;
 use crate::measured::las_text::{data_tokens, parse_las_text, LasHeader, TIME_CURVES};
@@ -97,6 +97,13 @@ impl LasLayout {
         };
         let mut log = layout.empty_log();
         layout.push_rows(&las.tokens, None, &mut log)?;
+        if log.is_empty() {
+            return Err(TableError::NoRows {
+                source_name: source_name.to_string(),
+                header_line: layout.header.data_line as usize,
+            }
+            .into());
+        }
         Ok((layout, log))
     }
 
@@ -145,15 +152,18 @@ impl LasLayout {
             let line = row[0].0;
             let raw = row[self.time.position].1;
             let time = self.time_of(row[self.time.position])?;
-            if !accept_time(out, before, time, raw, line as usize)? {
+            let mut values = Vec::with_capacity(self.curves.len());
+            for (curve, chosen) in &self.curves {
+                values.push((*curve as usize, self.value(row[chosen.position], chosen)?));
+            }
+            if !accept_row(out, before, (time, raw), line as usize, &values)? {
                 continue;
             }
             out.time_s.push(time);
             out.row_origin.push((0, line as u32));
-            for (curve, chosen) in &self.curves {
-                let value = self.value(row[chosen.position], chosen)?;
-                if let Some(values) = out.curves[*curve as usize].as_mut() {
-                    values.push(value);
+            for (k, v) in values {
+                if let Some(c) = out.curves[k].as_mut() {
+                    c.push(v);
                 }
             }
         }

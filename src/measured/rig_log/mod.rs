@@ -104,6 +104,22 @@ impl RigCurve {
         }
     }
 
+    /// An SI value of this curve as text with its unit (`NaN` = missing).
+    pub fn si_text(self, value: f64) -> String {
+        if value.is_nan() {
+            return "no value".to_string();
+        }
+        match self {
+            RigCurve::BitDepth | RigCurve::HoleDepth => format!("{value:.2} m"),
+            RigCurve::HookLoad | RigCurve::Wob => format!("{:.1} kN", value / 1e3),
+            RigCurve::Rpm => format!("{:.1} rpm", value * 60.0),
+            RigCurve::Torque => format!("{:.2} kN·m", value / 1e3),
+            RigCurve::Flow => format!("{:.0} L/min", value * 6e4),
+            RigCurve::Spp => format!("{:.0} kPa", value / 1e3),
+            RigCurve::InSlips => format!("{value}"),
+        }
+    }
+
     /// WITSML and LAS mnemonics, in order of preference.
     fn mnemonics(self) -> &'static [&'static str] {
         match self {
@@ -197,6 +213,14 @@ impl RigLog {
     /// Appends the rows `rows` of `other` (same curves; used while following a growing log).
     /// Rows not later than this log's last row are skipped.
     pub fn append_rows(&mut self, other: &RigLog, rows: std::ops::Range<usize>) {
+        self.adopt(other);
+        for row in rows {
+            self.append_row(other, row);
+        }
+    }
+
+    /// Takes `other`'s curves and files when this log has none yet, and its files it lacks.
+    pub fn adopt(&mut self, other: &RigLog) {
         if self.files.is_empty() {
             self.files = other.files.clone();
             self.well_uid = other.well_uid.clone();
@@ -210,25 +234,28 @@ impl RigLog {
                 self.files.push(f.clone());
             }
         }
-        for row in rows {
-            let t = other.time_s[row];
-            if self.time_s.last().is_some_and(|&last| t <= last) {
-                continue;
-            }
-            self.time_s.push(t);
-            for (mine, theirs) in self.curves.iter_mut().zip(&other.curves) {
-                if let Some(mine) = mine.as_mut() {
-                    mine.push(theirs.as_ref().map_or(f64::NAN, |c| c[row]));
-                }
-            }
-            let (file, line) = other.row_origin[row];
-            let file = self
-                .files
-                .iter()
-                .position(|f| *f == other.files[file])
-                .unwrap_or(0);
-            self.row_origin.push((file, line));
+    }
+
+    /// Appends row `row` of `other` (same curves, its file already in `files`), unless it is
+    /// not later than this log's last row.
+    pub fn append_row(&mut self, other: &RigLog, row: usize) {
+        let t = other.time_s[row];
+        if self.time_s.last().is_some_and(|&last| t <= last) {
+            return;
         }
+        self.time_s.push(t);
+        for (mine, theirs) in self.curves.iter_mut().zip(&other.curves) {
+            if let Some(mine) = mine.as_mut() {
+                mine.push(theirs.as_ref().map_or(f64::NAN, |c| c[row]));
+            }
+        }
+        let (file, line) = other.row_origin[row];
+        let file = self
+            .files
+            .iter()
+            .position(|f| *f == other.files[file])
+            .unwrap_or(0);
+        self.row_origin.push((file, line));
     }
 }
 
