@@ -8,6 +8,7 @@
 //! appended lines, [`RigLogFollower`]).
 
 use super::common::{self, Console, Exit};
+use super::monitor_replay::{replay, ReplayClock, IDLE_BIT_M};
 use super::monitor_serve::LiveServer;
 use anyhow::Result;
 use hotadvisor::measured::rig_log::{read_rig_log, RigLog, RigLogFollower};
@@ -68,7 +69,7 @@ fn bad_input(e: impl std::fmt::Display) -> anyhow::Error {
 }
 
 /// The append-only outputs: lines already written are checked against this run's.
-struct Journals {
+pub(super) struct Journals {
     readings: JsonlFile,
     alarms: JsonlFile,
     existing_readings: Vec<String>,
@@ -328,7 +329,7 @@ pub fn run(args: MonitorArgs) -> Result<()> {
 }
 
 /// Checks what the files already hold against this run, then appends the rest.
-fn write_checked(journals: &mut Journals, m: &Monitor) -> Result<()> {
+pub(super) fn write_checked(journals: &mut Journals, m: &Monitor) -> Result<()> {
     let n = journals.existing_readings.len().min(m.readings.len());
     let produced: Vec<String> = m.readings[..n]
         .iter()
@@ -386,90 +387,6 @@ fn summary(console: &Console, m: &Monitor, wall_s: f64) {
     for line in hotadvisor::monitor::describe_dropped(&m.dropped) {
         console.warn(line);
     }
-}
-
-/// The bit moving less than this (m) is idle for `--replay-idle`.
-const IDLE_BIT_M: f64 = 0.5;
-
-/// The replay's clock: each row's play time (log seconds from the first row) with every idle
-/// stretch longer than `idle_s` shortened to `idle_s`.
-struct ReplayClock {
-    play_s: Vec<f64>,
-    /// Idle stretches shortened.
-    stretches: usize,
-    /// Log seconds skipped.
-    skipped_s: f64,
-}
-
-impl ReplayClock {
-    fn new(log: &RigLog, idle_s: f64) -> ReplayClock {
-        use hotadvisor::measured::rig_log::RigCurve;
-        let defaults = MonitorOptions::default();
-        let busy = |i: usize| {
-            log.value(RigCurve::Rpm, i).abs() > defaults.rotating_rev_per_s
-                || log.value(RigCurve::Flow, i) > defaults.pumping_flow_m3_per_s
-        };
-        let bit = |i: usize| log.value(RigCurve::BitDepth, i);
-        let moved = |i: usize, from: usize| {
-            bit(i).is_finite() && !((bit(i) - bit(from)).abs() <= IDLE_BIT_M)
-        };
-        let t = &log.time_s;
-        let (mut play_s, mut stretches, mut skipped_s) = (Vec::with_capacity(log.len()), 0, 0.0);
-        // The idle stretch open at row i starts at row `start`.
-        let mut start = 0;
-        for i in 0..log.len() {
-            if i > 0 && (busy(i) || moved(i, start)) {
-                start = i;
-            }
-            let over = |j: usize| (t[j] - t[start] - idle_s).max(0.0);
-            let over_before = if start < i { over(i - 1) } else { 0.0 };
-            if over_before == 0.0 && over(i) > 0.0 {
-                stretches += 1;
-            }
-            skipped_s += over(i) - over_before;
-            play_s.push(t[i] - t[0] - skipped_s);
-        }
-        ReplayClock {
-            play_s,
-            stretches,
-            skipped_s,
-        }
-    }
-}
-
-/// Plays `log` at `speed` log seconds per wall second on the clock `play`.
-fn replay(
-    m: &mut Monitor,
-    log: &RigLog,
-    speed: f64,
-    play: &ReplayClock,
-    journals: &mut Journals,
-    stop: &AtomicBool,
-    live: &mut Option<LiveServer>,
-) -> Result<()> {
-    if log.is_empty() {
-        return Ok(());
-    }
-    let start = Instant::now();
-    let mut next = 0;
-    while next < log.len() && !stop.load(Ordering::Relaxed) {
-        let due = start.elapsed().as_secs_f64() * speed;
-        let upto = next + play.play_s[next..].partition_point(|&t| t <= due);
-        if upto > next {
-            m.push(log, next..upto);
-            next = upto;
-            m.advance(false, stop);
-            write_checked(journals, m)?;
-        }
-        if let Some(server) = live.as_mut() {
-            server.tick(m, false);
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    if next == log.len() {
-        m.advance(true, stop);
-    }
-    write_checked(journals, m)
 }
 
 /// Polls the log every `poll` s for new rows and parts until `stop`.
