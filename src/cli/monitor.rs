@@ -8,6 +8,7 @@
 //! appended lines, [`RigLogFollower`]).
 
 use super::common::{self, Console, Exit};
+use super::monitor_replay::{replay, ReplayClock, IDLE_BIT_M};
 use super::monitor_serve::LiveServer;
 use anyhow::Result;
 use hotadvisor::measured::rig_log::{read_rig_log, RigLog, RigLogFollower};
@@ -37,6 +38,11 @@ pub struct MonitorArgs {
     /// finished log or a replay it keeps serving until Ctrl-C.
     #[arg(long, value_name = "ADDR")]
     pub serve: Option<String>,
+    /// With --replay: an idle stretch of the log (the bit within 0.5 m, no rotation, no flow)
+    /// longer than S log seconds is played as S seconds, so the page shows the first
+    /// readings within its first minute.
+    #[arg(long, value_name = "S", default_value_t = 600.0)]
+    pub replay_idle: f64,
     /// Seconds between polls with --follow.
     #[arg(long, value_name = "S", default_value_t = 1.0)]
     pub poll: f64,
@@ -63,7 +69,7 @@ fn bad_input(e: impl std::fmt::Display) -> anyhow::Error {
 }
 
 /// The append-only outputs: lines already written are checked against this run's.
-struct Journals {
+pub(super) struct Journals {
     readings: JsonlFile,
     alarms: JsonlFile,
     existing_readings: Vec<String>,
@@ -128,6 +134,75 @@ fn check_existing(existing: &[String], produced: &[String], name: &str) -> Resul
     Ok(())
 }
 
+/// `--min-samples`, `--stand-length` and `--replay-idle` (`--window`, `--poll` and
+/// `--replay` are checked in [`run`]).
+fn check_flags(args: &MonitorArgs) -> Result<()> {
+    if args.min_samples == 0 {
+        return Err(common::usage(
+            "--min-samples",
+            "expected at least 1 sample per reading, found 0",
+        ));
+    }
+    if !(args.stand_length.is_finite() && args.stand_length > 0.0) {
+        return Err(common::usage(
+            "--stand-length",
+            format!("expected a stand length > 0 m, found {}", args.stand_length),
+        ));
+    }
+    if !(args.replay_idle.is_finite() && args.replay_idle > 0.0) {
+        return Err(common::usage(
+            "--replay-idle",
+            format!("expected a time > 0 s, found {}", args.replay_idle),
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses a log the monitor cannot use (before anything is written): no bit-depth curve
+/// (every reading is placed by it), or, read whole, no sample that passes the plausibility
+/// rules (MODEL.md 16.1).
+fn check_log(
+    log: &RigLog,
+    scenario: &hotadvisor::scenario::Scenario,
+    options: &MonitorOptions,
+    follow: bool,
+) -> Result<()> {
+    use hotadvisor::measured::rig_log::RigCurve;
+    if log.sources.is_empty() {
+        return Err(bad_input(format!(
+            "{}: no rig curve the monitor reads (only the time); expected at least bit depth (`bit_depth` or BITDEP, DBTM, Depth), hook load, rpm, flow and hole depth",
+            log.source()
+        )));
+    }
+    if log.curve(RigCurve::BitDepth).is_none() {
+        return Err(bad_input(format!(
+            "{}: no bit-depth curve (`bit_depth` in CSV, BITDEP, DBTM or Depth in LAS and WITSML); every state and reading is placed by the bit's depth",
+            log.source()
+        )));
+    }
+    let survey_end_m = scenario.survey.final_md_m();
+    let rules: Vec<_> = (0..log.len())
+        .filter(|&i| log.value(RigCurve::BitDepth, i).is_finite())
+        .map(|i| {
+            (
+                i,
+                hotadvisor::monitor::implausible(log, i, survey_end_m, options),
+            )
+        })
+        .collect();
+    if !follow && !rules.is_empty() && rules.iter().all(|(_, r)| r.is_some()) {
+        let (i, rule) = rules[0];
+        return Err(bad_input(format!(
+            "{}: no sample with a plausible bit depth: every one has {} or another implausible depth (the first: {:.1} m, hole depth {:.1} m, survey to {survey_end_m:.1} m MD); is the depth curve in another unit, or the log of another well?",
+            log.place(i),
+            rule.map_or("", |r| r.describe()),
+            log.value(RigCurve::BitDepth, i),
+            log.value(RigCurve::HoleDepth, i)
+        )));
+    }
+    Ok(())
+}
+
 /// Run the monitor.
 pub fn run(args: MonitorArgs) -> Result<()> {
     let console = args.output.console();
@@ -158,9 +233,10 @@ pub fn run(args: MonitorArgs) -> Result<()> {
             format!("expected 0.01 to 60 s, found {}", args.poll),
         ));
     }
+    check_flags(&args)?;
     let options = MonitorOptions {
         window_s: args.window,
-        min_samples: args.min_samples.max(1),
+        min_samples: args.min_samples,
         stand_length_m: args.stand_length,
         ..MonitorOptions::default()
     };
@@ -174,6 +250,7 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     } else {
         (None, read_rig_log(&args.log).map_err(bad_input)?)
     };
+    check_log(&log, &scenario, &options, args.follow)?;
     let mut live = match &args.serve {
         Some(address) => {
             let server = LiveServer::bind(address).map_err(|e| {
@@ -195,7 +272,17 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     let start = Instant::now();
     let mut m = Monitor::new(&scenario, options);
     if let Some(speed) = args.replay {
-        replay(&mut m, &log, speed, &mut journals, stop, &mut live)?;
+        let play = ReplayClock::new(&log, args.replay_idle);
+        if play.skipped_s > 0.0 {
+            console.line(format!(
+                "replay: {} idle stretch(es) longer than {} s (the bit within {IDLE_BIT_M} m, no rotation, no flow) each played as {} s: {:.1} h of log skipped",
+                play.stretches,
+                args.replay_idle,
+                args.replay_idle,
+                play.skipped_s / 3600.0
+            ));
+        }
+        replay(&mut m, &log, speed, &play, &mut journals, stop, &mut live)?;
     } else {
         m.push(&log, 0..log.len());
         if let Some(follower) = follower {
@@ -242,7 +329,7 @@ pub fn run(args: MonitorArgs) -> Result<()> {
 }
 
 /// Checks what the files already hold against this run, then appends the rest.
-fn write_checked(journals: &mut Journals, m: &Monitor) -> Result<()> {
+pub(super) fn write_checked(journals: &mut Journals, m: &Monitor) -> Result<()> {
     let n = journals.existing_readings.len().min(m.readings.len());
     let produced: Vec<String> = m.readings[..n]
         .iter()
@@ -270,16 +357,8 @@ fn report_curves(console: &Console, log: &RigLog) {
         log.len(),
         found.join(", ")
     ));
-    let missing: Vec<&str> = hotadvisor::measured::rig_log::RigCurve::ALL
-        .iter()
-        .filter(|c| log.curve(**c).is_none())
-        .map(|c| c.name())
-        .collect();
-    if !missing.is_empty() {
-        console.warn(format!(
-            "missing curve(s): {}; states that need them are reported as unknown",
-            missing.join(", ")
-        ));
+    for note in hotadvisor::monitor::missing_curve_notes(log) {
+        console.warn(note);
     }
 }
 
@@ -305,40 +384,9 @@ fn summary(console: &Console, m: &Monitor, wall_s: f64) {
     if let Some(p) = m.plan_updates.last() {
         console.line(format!("  plan update: {}", p.hot_recommendation));
     }
-}
-
-/// Plays `log` at `speed` log seconds per wall second.
-fn replay(
-    m: &mut Monitor,
-    log: &RigLog,
-    speed: f64,
-    journals: &mut Journals,
-    stop: &AtomicBool,
-    live: &mut Option<LiveServer>,
-) -> Result<()> {
-    let Some(&t0) = log.time_s.first() else {
-        return Ok(());
-    };
-    let start = Instant::now();
-    let mut next = 0;
-    while next < log.len() && !stop.load(Ordering::Relaxed) {
-        let due = t0 + start.elapsed().as_secs_f64() * speed;
-        let upto = next + log.time_s[next..].partition_point(|&t| t <= due);
-        if upto > next {
-            m.push(log, next..upto);
-            next = upto;
-            m.advance(false, stop);
-            write_checked(journals, m)?;
-        }
-        if let Some(server) = live.as_mut() {
-            server.tick(m, false);
-        }
-        std::thread::sleep(Duration::from_millis(50));
+    for line in hotadvisor::monitor::describe_dropped(&m.dropped) {
+        console.warn(line);
     }
-    if next == log.len() {
-        m.advance(true, stop);
-    }
-    write_checked(journals, m)
 }
 
 /// Polls the log every `poll` s for new rows and parts until `stop`.

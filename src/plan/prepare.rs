@@ -40,7 +40,7 @@ pub(super) fn cases_at(scenario: &Scenario, depths_m: &[f64]) -> Result<Vec<Scen
 /// buoyed weight at the last depth (N), with its basis.
 fn default_h_min(block_weight_n: f64, last: &RoadmapRow) -> (f64, HMinBasis) {
     (
-        block_weight_n + 0.1 * last.buoyed_weight_n,
+        crate::scenario::defaults::h_min_default_n(block_weight_n, last.buoyed_weight_n),
         HMinBasis::BlockWeightAndBuoyedWeight {
             block_weight_n,
             bit_md_m: last.bit_md_m,
