@@ -12,7 +12,6 @@ use crate::statics::{solve, TripMode};
 use crate::string::Mesh;
 use serde::Serialize;
 use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
 use std::time::Instant;
 
 /// Why the benchmark could not run.
@@ -237,7 +236,7 @@ fn time_statics(scenario: &Scenario, mesh: &Mesh, repeats: usize) -> StaticsTimi
     let soft = mesh.clone().with_stiff_path(None);
     let stiff = soft
         .clone()
-        .with_stiff_path(Some(Arc::new(scenario.survey.clone())));
+        .with_stiff_path(Some(scenario.survey.clone()));
     let mu = scenario.element_mu(&soft);
     let mode = TripMode::Sliding {
         wob_n: scenario.operation.wob_n,

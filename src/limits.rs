@@ -366,6 +366,32 @@ pub const H_MIN_N: ValueLimit = ValueLimit {
     ..HOOK_LOAD_N
 };
 
+/// A tortuosity amplitude (deg), inclination or azimuth: `survey.tortuosity.amplitude_deg`,
+/// `…azimuth_amplitude_deg` and `--tortuosity` (MODEL.md 2.1). Commercial torque-and-drag
+/// tools add 0.5–3°; 10° would be a hole no one drills.
+pub const TORTUOSITY_AMPLITUDE_DEG: ValueLimit = ValueLimit {
+    what: "the tortuosity amplitude",
+    unit: "deg",
+    min: 0.0,
+    above_min: false,
+    max: 10.0,
+    default: None,
+    why: "a drilled hole's small doglegs are a few degrees",
+};
+
+/// The tortuosity period P (m): `survey.tortuosity.period` and `--tortuosity` (MODEL.md 2.1).
+/// It must also be at least the element length h (a wave shorter than an element is not
+/// modelled); above 1000 m it is no longer a small dogleg but the plan's own curve.
+pub const TORTUOSITY_PERIOD_M: ValueLimit = ValueLimit {
+    what: "the tortuosity period",
+    unit: "m",
+    min: 0.0,
+    above_min: true,
+    max: 1000.0,
+    default: Some(30.0),
+    why: "a longer wave is the plan's own curve",
+};
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -12,7 +12,6 @@ use crate::scenario::{BucklingMode, Scenario};
 use crate::statics::{self, StaticState, StaticsModel, TripMode};
 use crate::string::{place_hot, place_hots, Mesh, MeshError, Section};
 use serde::Serialize;
-use std::sync::Arc;
 
 /// Where an interval's field friction factor comes from (MODEL.md Section 6 v5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -242,7 +241,7 @@ impl Scenario {
         )?;
         Ok(match self.statics_model {
             StaticsModel::Soft => mesh,
-            StaticsModel::Stiff => mesh.with_stiff_path(Some(Arc::new(self.survey.clone()))),
+            StaticsModel::Stiff => mesh.with_stiff_path(Some(self.survey.clone())),
         })
     }
 

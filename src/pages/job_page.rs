@@ -11,11 +11,15 @@ use crate::scenario::Scenario;
 pub type PageChart = (&'static str, &'static str, String);
 
 /// A report page of a job on `scenario`: titled `title`, with the job header (scenario name
-/// and today's UTC date, on screen and on every printed page) and the scenario's description.
+/// and today's UTC date, on screen and on every printed page), the scenario's description and
+/// the tortuosity added to its survey, if any.
 pub fn job_page(title: &str, scenario: &Scenario) -> HtmlReport {
     let mut page = HtmlReport::for_job(title, &scenario.name, &crate::time::today_utc());
     if !scenario.description.is_empty() {
         page.paragraph(&scenario.description);
+    }
+    if let Some(line) = super::tortuosity::tortuosity_line(scenario) {
+        page.paragraph(&line);
     }
     page
 }

@@ -20,7 +20,8 @@
 //! - [`trend`]: the DR trend chart across sweeps and the history table.
 //! - the scaffolding every page shares: `job_page` (the HTML shell with the scenario's
 //!   header and provenance footer, chart pages), [`provenance`] (what produced a report),
-//!   `bha_strip` (the string drawn bit to surface with its tools).
+//!   `bha_strip` (the string drawn bit to surface with its tools), `tortuosity` (the line
+//!   stating it and the dogleg-severity chart, MODEL.md 2.1).
 
 mod bha_strip;
 pub mod calibrate;
@@ -34,6 +35,7 @@ pub mod plan;
 pub mod provenance;
 pub mod simulate;
 pub mod static_page;
+mod tortuosity;
 pub mod trend;
 pub mod validate;
 

@@ -1,5 +1,6 @@
 //! What every report records so a result can be reproduced: tool version, scenario file
-//! and hash, and every effective parameter.
+//! and hash, every effective parameter, and the tortuosity added to the survey (MODEL.md
+//! 2.1; null when off).
 
 use crate::scenario::Scenario;
 use serde_json::{json, Value};
@@ -13,7 +14,8 @@ pub fn provenance(scenario: &Scenario) -> Value {
         "scenario_file": scenario.file.as_ref().map(|p| p.display().to_string()),
         "scenario_sha256": scenario.sha256,
         "effective_parameters": serde_json::to_value(scenario).unwrap_or(Value::Null),
-        "survey_stations": scenario.survey.stations().len(),
+        "survey_stations": scenario.survey_as_given.stations().len(),
+        "tortuosity": scenario.tortuosity,
     })
 }
 

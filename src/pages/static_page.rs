@@ -191,9 +191,9 @@ pub fn summary_rows(analysis: &StaticAnalysis) -> Vec<Vec<String>> {
     rows
 }
 
-/// The well path in the vertical section (TVD down).
+/// The well path in the vertical section (TVD down), of the survey as given.
 pub fn well_path_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
-    let survey = &scenario.survey;
+    let survey = &scenario.survey_as_given;
     let last = survey.at(survey.final_md_m());
     let azimuth = scenario
         .vertical_section_azimuth_rad
@@ -392,7 +392,7 @@ pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Pag
         "bending_stress_Pa",
     ];
     files.add("static.csv", csv_text(&headers, &rows).into_bytes());
-    let charts: Vec<PageChart> = vec![
+    let mut charts: Vec<PageChart> = vec![
         (
             "well-path.svg",
             "Well path in the vertical section, TVD down",
@@ -419,6 +419,10 @@ pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Pag
             drag_chart(scenario, analysis).to_svg()?,
         ),
     ];
+    if let Some(chart) = super::tortuosity::dogleg_chart(scenario) {
+        let caption = "Dogleg severity against MD, with the tortuosity and as given";
+        charts.push(("dogleg-severity.svg", caption, chart.to_svg()?));
+    }
     let mut page = job_page(
         &format!("Static torque and drag: {}", scenario.name),
         scenario,

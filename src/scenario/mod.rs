@@ -23,6 +23,7 @@ mod load;
 mod model;
 mod origin;
 mod plan_settings;
+mod tortuosity;
 mod variant;
 
 pub use error::{Location, ScenarioError};
@@ -33,5 +34,6 @@ pub use model::{
     PhaseObjective, PlacementSnap, Scenario, ToolCurvePoint, Uncertainty,
 };
 pub use origin::Origin;
+pub use tortuosity::{kick_off_md_m, TortuosityFault, TortuosityRequest};
 pub use plan_settings::{PlanObjective, PlanSettings, DEFAULT_FRICTION_FACTORS};
 pub use variant::is_valid_name;

@@ -5,7 +5,8 @@ use crate::dynamics::{DynamicsSettings, ExcitationMode, FrictionParams};
 use crate::friction::EmpiricalReading;
 use crate::hydraulics::{Bit, FlowDatum, HotTool, HydraulicLimits, Motor, Rheology};
 use crate::string::Section;
-use crate::survey::Survey;
+use crate::survey::{Survey, Tortuosity};
+use std::sync::Arc;
 use crate::units::UnitSystem;
 use crate::wellbore::Wellbore;
 use serde::Serialize;
@@ -276,9 +277,19 @@ pub struct Scenario {
     pub sha256: String,
     /// Unit system the file used for bare numbers.
     pub units: UnitSystem,
-    /// Trajectory.
+    /// The trajectory every model sees (MODEL.md 2.1): the survey as given with the
+    /// tortuosity added where it is on, else the same shared survey. Shared, so the meshes
+    /// that carry it (the stiff string) do not copy it.
     #[serde(skip)]
-    pub survey: Survey,
+    pub survey: Arc<Survey>,
+    /// The survey as given (read from the file), for the well-path chart, the provenance and
+    /// to add another tortuosity to ([`Scenario::with_tortuosity`]).
+    #[serde(skip)]
+    pub survey_as_given: Arc<Survey>,
+    /// The tortuosity added to the survey (`[survey.tortuosity]` or `--tortuosity`, MODEL.md
+    /// 2.1), `None` when off. The reports state it beside the provenance.
+    #[serde(skip)]
+    pub tortuosity: Option<Tortuosity>,
     /// Azimuth of the vertical-section plane (rad), if given.
     pub vertical_section_azimuth_rad: Option<f64>,
     /// Casing and open hole.

@@ -7,7 +7,7 @@
 //! then ask it for points with [`Survey::at`].
 //!
 //! One file per job: station and point types, minimum-curvature geometry, the validation
-//! rules, CSV header recognition, the CSV reader, unit conversions, and the errors.
+//! rules, the tortuous path (MODEL.md 2.1), CSV header recognition, the CSV reader, unit conversions, and the errors.
 
 mod columns;
 mod error;
@@ -15,6 +15,7 @@ mod min_curvature;
 mod parse;
 mod station;
 mod station_checks;
+mod tortuosity;
 mod trajectory;
 mod units;
 
@@ -22,5 +23,6 @@ pub use error::{Location, SurveyError};
 pub use min_curvature::{dogleg_angle_rad, ratio_factor};
 pub use parse::{parse_csv, parse_csv_bytes, read_csv};
 pub use station::{Station, SurveyPoint};
+pub use tortuosity::{Tortuosity, STEPS_PER_PERIOD};
 pub use trajectory::Survey;
 pub use units::{deg_per_100ft, deg_per_30m, LengthUnit, FOOT_M};

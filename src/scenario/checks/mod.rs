@@ -13,6 +13,7 @@ mod hydraulics;
 mod plan;
 mod run_tables;
 mod string_tables;
+mod tortuosity;
 mod well_tables;
 
 use ctx::shown;
@@ -118,6 +119,13 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
     )?;
     let hot = hot::hot_of(&ctx, &raw.hot, &mut sections)?;
     let dynamics = dynamics_of(&ctx, &raw.dynamics)?;
+    let tortuosity = tortuosity::tortuosity_of(
+        &ctx,
+        raw.survey.tortuosity.as_ref(),
+        &survey,
+        raw.survey.csv.is_some(),
+        dynamics.element_length_m,
+    )?;
     let string_length: f64 = sections.iter().map(|s| s.length_m).sum();
     let hot_length: f64 = sections
         .iter()
@@ -150,7 +158,8 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         }
         None => None,
     };
-    Ok(Scenario {
+    let survey = std::sync::Arc::new(survey);
+    let scenario = Scenario {
         name,
         description: raw.description.clone().unwrap_or_default(),
         file: Some(path.to_path_buf()),
@@ -161,7 +170,9 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
             .map(|csv| path.parent().unwrap_or_else(|| Path::new(".")).join(csv)),
         sha256: format!("{:x}", Sha256::digest(text.as_bytes())),
         units: raw.units,
-        survey,
+        survey: survey.clone(),
+        survey_as_given: survey,
+        tortuosity: None,
         vertical_section_azimuth_rad,
         wellbore,
         sections,
@@ -188,7 +199,13 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         plan: plan::plan_of(&ctx, &raw.plan)?,
         hydraulics: hydraulics::hydraulics_of(&ctx, raw, fluid.mud_density_kg_per_m3)?,
         variants: Vec::new(),
-    })
+    };
+    match tortuosity {
+        None => Ok(scenario),
+        Some(t) => scenario
+            .with_tortuosity(Some(t))
+            .map_err(|m| ctx.err("survey.tortuosity", m)),
+    }
 }
 
 /// A TOML syntax, unknown-key or type error with its line and column.
