@@ -21,6 +21,7 @@ mod static_cmd;
 mod sweep;
 mod sweep_trend;
 mod tools;
+mod tortuosity_flag;
 mod validate;
 
 use clap::{Parser, Subcommand};

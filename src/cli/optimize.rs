@@ -42,6 +42,8 @@ pub struct OptimizeArgs {
     #[command(flatten)]
     pub model: ModelOverrides,
     #[command(flatten)]
+    pub tortuosity: super::tortuosity_flag::TortuosityFlag,
+    #[command(flatten)]
     pub tools: super::tools::ToolsFlags,
     #[command(flatten)]
     pub output: common::ReportOutput,
@@ -51,6 +53,7 @@ pub struct OptimizeArgs {
 pub fn run(args: OptimizeArgs) -> Result<()> {
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;
+    args.tortuosity.apply(&mut scenario)?;
     args.tools.apply(&mut scenario)?;
     if args.free_box {
         common::set_catalogue_aside(&mut scenario);

@@ -70,6 +70,8 @@ pub struct PlanArgs {
     #[command(flatten)]
     pub model: ModelOverrides,
     #[command(flatten)]
+    pub tortuosity: super::tortuosity_flag::TortuosityFlag,
+    #[command(flatten)]
     pub tools: super::tools::ToolsFlags,
     #[command(flatten)]
     pub output: common::ReportOutput,
@@ -122,6 +124,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
     }
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;
+    args.tortuosity.apply(&mut scenario)?;
     args.tools.apply(&mut scenario)?;
     if args.free_box {
         common::set_catalogue_aside(&mut scenario);

@@ -50,6 +50,8 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub model: ModelOverrides,
     #[command(flatten)]
+    pub tortuosity: super::tortuosity_flag::TortuosityFlag,
+    #[command(flatten)]
     pub output: common::ReportOutput,
 }
 
@@ -57,6 +59,7 @@ pub struct SimulateArgs {
 pub fn run(args: SimulateArgs) -> Result<()> {
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.model.apply(&mut scenario)?;
+    args.tortuosity.apply(&mut scenario)?;
     let targets = args.output.targets(&scenario, &[])?;
     let console = args.output.console();
     // With several tools the others move with tool 1 (`--placement`), keeping the spacing.

@@ -22,6 +22,8 @@ pub struct StaticArgs {
     #[command(flatten)]
     pub element_length: super::overrides::ElementLengthFlag,
     #[command(flatten)]
+    pub tortuosity: super::tortuosity_flag::TortuosityFlag,
+    #[command(flatten)]
     pub output: common::ReportOutput,
     /// Coulomb friction factors (dimensionless, 0 to 2) of the drag (broomstick) chart,
     /// comma-separated.
@@ -49,6 +51,7 @@ pub fn run(args: StaticArgs) -> Result<()> {
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.statics.apply(&mut scenario)?;
     args.element_length.apply(&mut scenario)?;
+    args.tortuosity.apply(&mut scenario)?;
     let targets = args.output.targets(&scenario, &[])?;
     let console = args.output.console();
     let analysis = StaticAnalysis::compute(&scenario, &args.friction_factors)?;
