@@ -10,7 +10,7 @@ use std::path::PathBuf;
 /// Measure the solver: ns per node-step per friction scheme, and the paper's full run.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "The schemes run on one thread; prints ns per node-step, node-steps and friction-zone nodes per scheme. --plan times the whole section plan on every worker thread (with --statics stiff, on the stiff string). Every run also times one static solve, soft and stiff string.\n\nExamples:\n  hotadvisor bench scenarios/well-xx1.toml --seconds 5 --paper-run\n  hotadvisor bench scenarios/well-xx1.toml --plan --repeats 3"
+    after_help = "The schemes run on one thread; prints ns per node-step, node-steps and friction-zone nodes per scheme. --plan times the whole section plan on every worker thread (with --statics stiff, on the stiff string). Every run also times one static solve, soft and stiff string.\n\nExamples:\n  hotadvisor bench scenarios/well-xx1.toml --seconds 5 --paper-run\n  hotadvisor bench scenarios/well-xx1.toml --plan --repeats 3\n  hotadvisor bench scenarios/well-xx1.toml --seconds 5 --tortuosity 0.5deg,100m"
 )]
 pub struct BenchArgs {
     /// Scenario file (TOML).
@@ -49,6 +49,8 @@ pub struct BenchArgs {
     pub tools: usize,
     #[command(flatten)]
     pub statics: super::overrides::StaticsFlag,
+    #[command(flatten)]
+    pub tortuosity: super::tortuosity_flag::TortuosityFlag,
     /// Write the figures as JSON to PATH (`-` = stdout) [default: no JSON].
     #[arg(long, value_name = "PATH")]
     pub json: Option<String>,
@@ -67,6 +69,7 @@ pub fn run(args: BenchArgs) -> Result<()> {
     }
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.statics.apply(&mut scenario)?;
+    args.tortuosity.apply(&mut scenario)?;
     let json_file: Vec<(&str, &std::path::Path)> = args
         .json
         .iter()

@@ -1,5 +1,5 @@
 //! `--tortuosity AMP[,PERIOD][,from=MD][,to=MD][,phase=DEG][,azimuth=DEG]` or
-//! `--tortuosity off` on `static`, `simulate`, `optimize` and `plan` (MODEL.md 2.1 v6): the
+//! `--tortuosity off` on `static`, `simulate`, `optimize`, `plan` and `bench` (MODEL.md 2.1 v6): the
 //! tortuosity added to the scenario's survey as given, replacing `[survey.tortuosity]`.
 
 use super::common::usage;

@@ -150,6 +150,17 @@ scenario('long-line', 'name = "' + 'a' * 200000 + '"\n', 'a 200 kB key value, no
 scenario('recommendations-zero', BASE + '\n[optimize.uncertainty]\nrecommendations = 0\n', 'zero recommendations to re-evaluate: was silently raised to 1 (issue 14)')
 scenario('dt-unstable', BASE + '\n[dynamics]\ndt = 0.01\n', 'a fixed time step far above the stability bound (issue 14)')
 
+# tortuosity (issue 29 item 6): the table follows the inline stations
+def tortuous(name, table, comment):
+    scenario(name, sub('    [2000.0, 90.0, 0.0],\n]\n', '    [2000.0, 90.0, 0.0],\n]\n\n[survey.tortuosity]\n' + table + '\n'), comment)
+tortuous('tortuosity-negative', 'amplitude_deg = -0.5', 'a negative tortuosity amplitude')
+tortuous('tortuosity-above-10', 'amplitude_deg = 12.0', 'a tortuosity amplitude above 10 degrees')
+tortuous('tortuosity-short-period', 'amplitude_deg = 1.0\nperiod = 1.0', 'a tortuosity period below the element length (5 m)')
+tortuous('tortuosity-long-period', 'amplitude_deg = 1.0\nperiod = "2 km"', 'a tortuosity period above 1000 m')
+tortuous('tortuosity-from-below-to', 'amplitude_deg = 1.0\nfrom = 1500.0\nto = 1500.0', 'a tortuosity interval with from = to')
+tortuous('tortuosity-outside', 'amplitude_deg = 1.0\nto = 2500.0', 'a tortuosity interval beyond the survey')
+tortuous('tortuosity-phase-nan', 'amplitude_deg = 1.0\nphase_deg = nan', 'a tortuosity phase that is not finite')
+
 # --- survey CSV ----------------------------------------------------------------------------
 def survey(name, csv, comment, csv_name=None):
     csv_name = csv_name or f'{name}.csv'
