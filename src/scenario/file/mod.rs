@@ -4,11 +4,13 @@
 
 mod hydraulics;
 mod plan;
+mod survey;
 
 pub use hydraulics::{
     BitTable, DatumTable, HotToolTable, HydraulicLimitsTable, MotorTable, PumpTable,
 };
 pub use plan::PlanTable;
+pub use survey::{SurveyTable, TortuosityTable};
 use serde::Deserialize;
 
 /// A physical value as written: `80000`, `80e3` or `"80 kN"`.
@@ -92,19 +94,6 @@ pub struct ScenarioFile {
 pub struct StaticsTable {
     /// `"soft"` or `"stiff"`.
     pub model: Option<String>,
-}
-
-/// `[survey]`: either inline stations or a CSV file.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SurveyTable {
-    /// Path of a survey CSV, relative to the scenario file.
-    pub csv: Option<String>,
-    /// Inline stations `[md, inclination_deg, azimuth_deg]`, MD in the file's length unit.
-    pub stations: Option<Vec<Vec<f64>>>,
-    /// Azimuth of the vertical section for the well-path chart (degrees); default: the
-    /// azimuth of the deepest point.
-    pub vertical_section_azimuth_deg: Option<f64>,
 }
 
 /// `[wellbore]`.
