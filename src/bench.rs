@@ -234,9 +234,7 @@ pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, 
 fn time_statics(scenario: &Scenario, mesh: &Mesh, repeats: usize) -> StaticsTiming {
     const BATCH: usize = 200;
     let soft = mesh.clone().with_stiff_path(None);
-    let stiff = soft
-        .clone()
-        .with_stiff_path(Some(scenario.survey.clone()));
+    let stiff = soft.clone().with_stiff_path(Some(scenario.survey.clone()));
     let mu = scenario.element_mu(&soft);
     let mode = TripMode::Sliding {
         wob_n: scenario.operation.wob_n,

@@ -67,7 +67,10 @@ fn corkscrew_matches_the_helix_closed_form() {
     let closed = (mu * std::f64::consts::TAU * a * l / p).exp();
     let ratio = pulled_up_ratio(wave(1.0, 1.0, 0.0, 660.0), mu);
     let error = ratio / closed - 1.0;
-    println!("corkscrew: T(top)/T0 {ratio:.5}, closed form {closed:.5}, error {:+.3} %", 100.0 * error);
+    println!(
+        "corkscrew: T(top)/T0 {ratio:.5}, closed form {closed:.5}, error {:+.3} %",
+        100.0 * error
+    );
     assert!(error.abs() < 5e-3, "{:+.3} %", 100.0 * error);
 }
 
@@ -77,7 +80,10 @@ fn inclination_only_matches_its_closed_form() {
     let closed = (mu * 4.0 * a * l / p).exp();
     let ratio = pulled_up_ratio(wave(1.0, 0.0, 0.0, 660.0), mu);
     let error = ratio / closed - 1.0;
-    println!("inclination only: T(top)/T0 {ratio:.5}, closed form {closed:.5}, error {:+.3} %", 100.0 * error);
+    println!(
+        "inclination only: T(top)/T0 {ratio:.5}, closed form {closed:.5}, error {:+.3} %",
+        100.0 * error
+    );
     assert!(error.abs() < 5e-3, "{:+.3} %", 100.0 * error);
 }
 
@@ -90,15 +96,24 @@ fn static_figures(scenario: &Scenario) -> serde_json::Value {
 #[test]
 fn zero_amplitude_gives_the_surveys_own_results_bit_for_bit() {
     let base = common::well_xx1();
-    let zero = base.with_tortuosity(Some(wave(0.0, 0.0, 322.0, 4550.0))).unwrap();
+    let zero = base
+        .with_tortuosity(Some(wave(0.0, 0.0, 322.0, 4550.0)))
+        .unwrap();
     assert_eq!(*zero.survey, *base.survey);
     assert_eq!(static_figures(&zero), static_figures(&base));
-    let on = base.with_tortuosity(Some(wave(0.5, 0.5, 322.0, 4550.0))).unwrap();
-    assert_ne!(static_figures(&on), static_figures(&base), "a real tortuosity must change the loads");
+    let on = base
+        .with_tortuosity(Some(wave(0.5, 0.5, 322.0, 4550.0)))
+        .unwrap();
+    assert_ne!(
+        static_figures(&on),
+        static_figures(&base),
+        "a real tortuosity must change the loads"
+    );
     // The same through the command line: only the provenance's `tortuosity` differs.
     let json = |extra: &[&str]| {
         let mut cmd = common::hotadvisor(&common::repo(""));
-        cmd.args(["static", common::WELL_XX1_TOML, "--json", "-"]).args(extra);
+        cmd.args(["static", common::WELL_XX1_TOML, "--json", "-"])
+            .args(extra);
         let mut v = common::json_stdout(&mut cmd);
         v["provenance"]["tortuosity"] = serde_json::Value::Null;
         v
@@ -132,7 +147,10 @@ fn the_resampled_path_passes_through_every_original_station() {
         .filter(|w| w[0].md_m >= t.from_md_m && w[1].md_m <= t.to_md_m)
         .map(|w| w[1].md_m - w[0].md_m)
         .fold(0.0, f64::max);
-    assert!(step <= 30.0 / 16.0 + 1e-9, "largest step {step} m inside the interval");
+    assert!(
+        step <= 30.0 / 16.0 + 1e-9,
+        "largest step {step} m inside the interval"
+    );
 }
 
 #[test]
@@ -155,10 +173,18 @@ fn halving_the_resampling_step_changes_hook_loads_by_under_0_05_percent() {
         ("pick-up", p16.trip_out_n, p32.trip_out_n, p64.trip_out_n),
         ("slack-off", p16.trip_in_n, p32.trip_in_n, p64.trip_in_n),
         ("sliding", p16.sliding_n, p32.sliding_n, p64.sliding_n),
-        ("rotating off", p16.rotating_off_n, p32.rotating_off_n, p64.rotating_off_n),
+        (
+            "rotating off",
+            p16.rotating_off_n,
+            p32.rotating_off_n,
+            p64.rotating_off_n,
+        ),
     ] {
         let change = (a / b - 1.0).abs();
-        println!("{name}: P/16 {a:.1} N, P/32 {b:.1} N (change {:.4} %), P/64 {c:.1} N", 100.0 * change);
+        println!(
+            "{name}: P/16 {a:.1} N, P/32 {b:.1} N (change {:.4} %), P/64 {c:.1} N",
+            100.0 * change
+        );
         assert!(change < 5e-4, "{name}: {:.4} %", 100.0 * change);
     }
 }
@@ -178,12 +204,20 @@ fn a_measured_survey_keeps_what_it_measured_unless_from_is_given() {
     let t = kept.tortuosity.expect("the table is read");
     assert_eq!(t.from_md_m, plain.survey.final_md_m());
     assert_eq!(t.to_md_m, plain.survey.final_md_m());
-    assert_eq!(*kept.survey, *plain.survey, "nothing added above the last station");
+    assert_eq!(
+        *kept.survey, *plain.survey,
+        "nothing added above the last station"
+    );
     let from = 1000.0;
     let added = volve_with("amplitude_deg = 1.0\nfrom = \"1000 m\"");
     assert_ne!(*added.survey, *plain.survey);
     for s in plain.survey.stations() {
-        let at = added.survey.stations().iter().find(|p| p.md_m == s.md_m).unwrap();
+        let at = added
+            .survey
+            .stations()
+            .iter()
+            .find(|p| p.md_m == s.md_m)
+            .unwrap();
         if s.md_m <= from {
             assert_eq!(at, s);
         }
@@ -193,7 +227,11 @@ fn a_measured_survey_keeps_what_it_measured_unless_from_is_given() {
 #[test]
 fn a_plan_gets_it_from_the_kick_off() {
     let text = std::fs::read_to_string(common::repo("scenarios/well-xx1.toml")).unwrap();
-    let text = text.replacen("[wellbore]", "[survey.tortuosity]\namplitude_deg = 0.5\nperiod = \"100 m\"\n\n[wellbore]", 1);
+    let text = text.replacen(
+        "[wellbore]",
+        "[survey.tortuosity]\namplitude_deg = 0.5\nperiod = \"100 m\"\n\n[wellbore]",
+        1,
+    );
     let s = Scenario::from_text(&text, &common::repo("scenarios/x.toml")).unwrap();
     let t = s.tortuosity.unwrap();
     assert_eq!((t.from_md_m, t.to_md_m, t.period_m), (322.0, 4550.0, 100.0));
@@ -203,8 +241,16 @@ fn a_plan_gets_it_from_the_kick_off() {
 /// The reference well with `table` as its `[survey.tortuosity]`, written to `dir`.
 fn bad_file(dir: &std::path::Path, name: &str, table: &str) -> (String, usize) {
     let text = std::fs::read_to_string(common::repo("scenarios/well-xx1.toml")).unwrap();
-    let text = text.replacen("[wellbore]", &format!("[survey.tortuosity]\n{table}\n\n[wellbore]"), 1);
-    let line = text.lines().position(|l| l.starts_with("[survey.tortuosity]")).unwrap() + 2;
+    let text = text.replacen(
+        "[wellbore]",
+        &format!("[survey.tortuosity]\n{table}\n\n[wellbore]"),
+        1,
+    );
+    let line = text
+        .lines()
+        .position(|l| l.starts_with("[survey.tortuosity]"))
+        .unwrap()
+        + 2;
     let path = dir.join(format!("{name}.toml"));
     std::fs::write(&path, text).unwrap();
     (path.display().to_string(), line)
@@ -214,21 +260,70 @@ fn bad_file(dir: &std::path::Path, name: &str, table: &str) -> (String, usize) {
 fn bad_tortuosity_in_the_file_names_file_line_and_key() {
     let dir = tempfile::tempdir().unwrap();
     let cases = [
-        ("negative", "amplitude_deg = -1.0", "amplitude_deg", "found -1 deg"),
-        ("above-10", "amplitude_deg = 11.0", "amplitude_deg", "within 0 to 10 deg"),
-        ("azimuth-above-10", "amplitude_deg = 1.0\nazimuth_amplitude_deg = 12.0", "azimuth_amplitude_deg", "within 0 to 10 deg"),
-        ("period-below-element", "amplitude_deg = 1.0\nperiod = 2.0", "period", "at least the element length 5 m"),
-        ("period-above-1000", "amplitude_deg = 1.0\nperiod = \"1200 m\"", "period", "at most 1000 m"),
-        ("from-below-to", "amplitude_deg = 1.0\nfrom = 3000.0\nto = 2000.0", "to", "from (3000 m) must be above to (2000 m)"),
-        ("to-beyond-survey", "amplitude_deg = 1.0\nto = 5000.0", "to", "inside the survey, 0 to 4550 m"),
-        ("phase-nan", "amplitude_deg = 1.0\nphase_deg = nan", "phase_deg", "finite"),
-        ("phase-inf", "amplitude_deg = 1.0\nphase_deg = inf", "phase_deg", "finite"),
+        (
+            "negative",
+            "amplitude_deg = -1.0",
+            "amplitude_deg",
+            "found -1 deg",
+        ),
+        (
+            "above-10",
+            "amplitude_deg = 11.0",
+            "amplitude_deg",
+            "within 0 to 10 deg",
+        ),
+        (
+            "azimuth-above-10",
+            "amplitude_deg = 1.0\nazimuth_amplitude_deg = 12.0",
+            "azimuth_amplitude_deg",
+            "within 0 to 10 deg",
+        ),
+        (
+            "period-below-element",
+            "amplitude_deg = 1.0\nperiod = 2.0",
+            "period",
+            "at least the element length 5 m",
+        ),
+        (
+            "period-above-1000",
+            "amplitude_deg = 1.0\nperiod = \"1200 m\"",
+            "period",
+            "at most 1000 m",
+        ),
+        (
+            "from-below-to",
+            "amplitude_deg = 1.0\nfrom = 3000.0\nto = 2000.0",
+            "to",
+            "from (3000 m) must be above to (2000 m)",
+        ),
+        (
+            "to-beyond-survey",
+            "amplitude_deg = 1.0\nto = 5000.0",
+            "to",
+            "inside the survey, 0 to 4550 m",
+        ),
+        (
+            "phase-nan",
+            "amplitude_deg = 1.0\nphase_deg = nan",
+            "phase_deg",
+            "finite",
+        ),
+        (
+            "phase-inf",
+            "amplitude_deg = 1.0\nphase_deg = inf",
+            "phase_deg",
+            "finite",
+        ),
     ];
     for (name, table, key, why) in cases {
         let (path, first) = bad_file(dir.path(), name, table);
         let line = first + table.lines().position(|l| l.starts_with(key)).unwrap();
         let stderr = common::refused(dir.path(), &["static", &path, "--out", "out"], 2);
-        for want in [format!("{name}.toml:{line}"), format!("key `survey.tortuosity.{key}`"), why.to_string()] {
+        for want in [
+            format!("{name}.toml:{line}"),
+            format!("key `survey.tortuosity.{key}`"),
+            why.to_string(),
+        ] {
             assert!(stderr.contains(&want), "{name}: `{want}` not in {stderr}");
         }
         assert!(!dir.path().join("out").exists(), "{name} wrote a report");
@@ -257,9 +352,15 @@ fn bad_tortuosity_flags_name_the_flag() {
                 continue;
             }
             let args = ["--tortuosity", value, "--out", "out"];
-            let all: Vec<&str> = [command, common::WELL_XX1_TOML].into_iter().chain(args).collect();
+            let all: Vec<&str> = [command, common::WELL_XX1_TOML]
+                .into_iter()
+                .chain(args)
+                .collect();
             let stderr = common::refused(dir.path(), &all, 2);
-            assert!(stderr.contains("--tortuosity") && stderr.contains(why), "{command} {value}: {stderr}");
+            assert!(
+                stderr.contains("--tortuosity") && stderr.contains(why),
+                "{command} {value}: {stderr}"
+            );
             assert!(!dir.path().join("out").exists());
         }
     }

@@ -77,9 +77,12 @@ fn degrees(text: &str) -> Result<f64> {
         .or_else(|| t.strip_suffix('°'))
         .unwrap_or(t)
         .trim();
-    number
-        .parse::<f64>()
-        .map_err(|_| usage(FLAG, format!("expected an angle in degrees such as 0.5deg, found `{t}`")))
+    number.parse::<f64>().map_err(|_| {
+        usage(
+            FLAG,
+            format!("expected an angle in degrees such as 0.5deg, found `{t}`"),
+        )
+    })
 }
 
 /// A length: `100`, `100m` or `330ft` (m).

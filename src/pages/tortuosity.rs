@@ -24,7 +24,10 @@ pub fn tortuosity_line(scenario: &Scenario) -> Option<String> {
 pub fn dogleg_chart(scenario: &Scenario) -> Option<LineChart> {
     scenario.tortuosity?;
     let mut chart = LineChart::new(
-        &format!("Dogleg severity with and without tortuosity: {}", scenario.name),
+        &format!(
+            "Dogleg severity with and without tortuosity: {}",
+            scenario.name
+        ),
         "MD (m)",
         "Dogleg severity (°/30 m)",
     );

@@ -34,6 +34,6 @@ pub use model::{
     PhaseObjective, PlacementSnap, Scenario, ToolCurvePoint, Uncertainty,
 };
 pub use origin::Origin;
-pub use tortuosity::{kick_off_md_m, TortuosityFault, TortuosityRequest};
 pub use plan_settings::{PlanObjective, PlanSettings, DEFAULT_FRICTION_FACTORS};
+pub use tortuosity::{kick_off_md_m, TortuosityFault, TortuosityRequest};
 pub use variant::is_valid_name;

@@ -6,11 +6,11 @@ use crate::friction::EmpiricalReading;
 use crate::hydraulics::{Bit, FlowDatum, HotTool, HydraulicLimits, Motor, Rheology};
 use crate::string::Section;
 use crate::survey::{Survey, Tortuosity};
-use std::sync::Arc;
 use crate::units::UnitSystem;
 use crate::wellbore::Wellbore;
 use serde::Serialize;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Drilling fluid.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

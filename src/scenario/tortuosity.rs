@@ -82,10 +82,17 @@ impl TortuosityRequest {
         }
         let phase_deg = self.phase_deg.unwrap_or(0.0);
         if !phase_deg.is_finite() {
-            return Err(fault("phase_deg", format!("the tortuosity phase must be a finite angle in degrees, found {phase_deg}")));
+            return Err(fault(
+                "phase_deg",
+                format!(
+                    "the tortuosity phase must be a finite angle in degrees, found {phase_deg}"
+                ),
+            ));
         }
         let end = survey.final_md_m();
-        let from_md_m = self.from_md_m.unwrap_or(if measured { end } else { kick_off_md_m(survey) });
+        let from_md_m =
+            self.from_md_m
+                .unwrap_or(if measured { end } else { kick_off_md_m(survey) });
         let to_md_m = self.to_md_m.unwrap_or(end);
         for (field, md) in [("from", from_md_m), ("to", to_md_m)] {
             if !(md.is_finite() && (0.0..=end).contains(&md)) {

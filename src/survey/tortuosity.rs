@@ -123,7 +123,11 @@ fn resampled_mds(survey: &Survey, t: &Tortuosity, steps: usize) -> Vec<f64> {
     let mut mds: Vec<f64> = originals.clone();
     for md in grid {
         let i = originals.partition_point(|&m| m < md);
-        let near = |j: usize| originals.get(j).is_some_and(|&m| (m - md).abs() < SAME_STATION_M);
+        let near = |j: usize| {
+            originals
+                .get(j)
+                .is_some_and(|&m| (m - md).abs() < SAME_STATION_M)
+        };
         if !(near(i) || (i > 0 && near(i - 1))) {
             mds.push(md);
         }

@@ -10,8 +10,8 @@ pub use hydraulics::{
     BitTable, DatumTable, HotToolTable, HydraulicLimitsTable, MotorTable, PumpTable,
 };
 pub use plan::PlanTable;
-pub use survey::{SurveyTable, TortuosityTable};
 use serde::Deserialize;
+pub use survey::{SurveyTable, TortuosityTable};
 
 /// A physical value as written: `80000`, `80e3` or `"80 kN"`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
