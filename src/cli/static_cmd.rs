@@ -12,7 +12,7 @@ use std::path::PathBuf;
 /// Static torque and drag: hook load while sliding, pick-up and slack-off, compression.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Writes reports/<scenario>/static.html (open it in a browser), static.csv, well-path.svg,\ntension.svg, normal-force.svg, bending-stress.svg, drag-chart.svg and static.json.\nWith --statics stiff (or statics.model = \"stiff\"), the stiff string of MODEL.md 4.2: each hook load and torque beside the soft string's and the difference, the curvature smoothing window used, and the JSON keys statics_model, element_length_m, smoothing_window_m, max_bending_stress_Pa, max_bending_stress_md_m, soft_string, stiff_minus_soft, largest_contact_change.\n\nExample:\n  hotadvisor static scenarios/well-xx1.toml --json -"
+    after_help = "Writes reports/<scenario>/static.html (open it in a browser), static.csv, well-path.svg,\ntension.svg, normal-force.svg, bending-stress.svg, drag-chart.svg and static.json; with a tortuosity\n([survey.tortuosity] or --tortuosity, MODEL.md 2.1) also dogleg-severity.svg, its dogleg severity against MD with and without.\nWith --statics stiff (or statics.model = \"stiff\"), the stiff string of MODEL.md 4.2: each hook load and torque beside the soft string's and the difference, the curvature smoothing window used, and the JSON keys statics_model, element_length_m, smoothing_window_m, max_bending_stress_Pa, max_bending_stress_md_m, soft_string, stiff_minus_soft, largest_contact_change.\n\nExample:\n  hotadvisor static scenarios/well-xx1.toml --json -"
 )]
 pub struct StaticArgs {
     /// Scenario file (TOML).
