@@ -110,8 +110,7 @@ mod tests {
 
     #[test]
     fn the_band_is_every_excitation_with_every_delta0_under_dr_dahl() {
-        let path =
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/well-xx1.toml");
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/well-xx1.toml");
         let scenario = Scenario::from_path(&path).expect("well-xx1 loads");
         let spec = RunSpec::reduced(&scenario);
         let u = &scenario.optimize.uncertainty;

@@ -1,8 +1,9 @@
 //! The inputs the model does not know (MODEL.md Section 10.1) as data: each [`Unknown`] at a
-//! value applies itself to a scenario (what the string and the wellbore are) and to a run
+//! value applies itself to a scenario (what the string and the wellbore are) or to a run
 //! spec (how the run is made), so the band, and later the sensitivity, vary them all the same
 //! way. A new unknown (the tortuosity phase of MODEL.md 2.1) is one new variant here: its
-//! [`Unknown::applies_to`] arm, its [`UnknownAt::apply`] arm and its label.
+//! [`Unknown::applies_to`] arm, its arm in [`UnknownAt::apply_to_scenario`] or
+//! [`UnknownAt::apply_to_spec`] and its label.
 
 use crate::dynamics::{ExcitationMode, FrictionScheme, RunSpec};
 use crate::friction::{Empirical, EmpiricalReading};
@@ -77,12 +78,6 @@ impl UnknownAt {
             self.unknown,
             Unknown::FrictionFactorOpenHole | Unknown::FrictionFactorCased | Unknown::HotSpring
         )
-    }
-
-    /// Set the unknown in `scenario` and `spec` (each takes what belongs to it).
-    pub fn apply(&self, scenario: &mut Scenario, spec: &mut RunSpec) {
-        self.apply_to_scenario(scenario);
-        self.apply_to_spec(spec);
     }
 
     /// Set the unknown in the scenario when it lives there (the field friction factors, κ);
@@ -216,8 +211,7 @@ mod tests {
     use super::*;
 
     fn scenario() -> Scenario {
-        let path =
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/well-xx1.toml");
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/well-xx1.toml");
         Scenario::from_path(&path).expect("well-xx1 loads")
     }
 
@@ -263,7 +257,10 @@ mod tests {
             assert_eq!(s == spec, value.changes_scenario(), "{value}");
         }
         // A value of the wrong kind changes nothing.
-        let wrong = at(Unknown::Damping, UnknownValue::Excitation(ExcitationMode::Pair));
+        let wrong = at(
+            Unknown::Damping,
+            UnknownValue::Excitation(ExcitationMode::Pair),
+        );
         let (varied, s) = Variant {
             values: vec![wrong],
         }
