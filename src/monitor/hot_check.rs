@@ -124,6 +124,7 @@ impl SlideDrag {
     /// applies: a model with the HOT whose drag reduction is at least `min_drag_reduction`.
     pub fn working_limit_n(&self, min_drag_reduction: f64) -> Option<f64> {
         let d1 = self.model_with_hot_n?;
-        (self.drag_reduction? >= min_drag_reduction).then(|| 0.5 * (self.model_without_hot_n + d1))
+        (self.drag_reduction? >= min_drag_reduction)
+            .then_some(0.5 * (self.model_without_hot_n + d1))
     }
 }

@@ -84,10 +84,14 @@ pub fn roadmap_chart(scenario: &Scenario, m: &Monitor) -> LineChart {
         "Bit depth (m MD)",
         "Hook load (kN)",
     );
-    // Every reading is drawn from the first one on (with a factor or not); the model's lines
-    // span the readings' depths, at least a stand around a single one, where the scenario's
-    // string reaches.
-    let modelled: Vec<_> = m.readings.iter().collect();
+    // Every reading the scenario's string reaches is drawn from the first one on, with a
+    // factor or not (one made with another string too); the model's lines span their depths,
+    // at least a stand around a single one.
+    let modelled: Vec<_> = m
+        .readings
+        .iter()
+        .filter(|r| r.buoyed_weight_n.is_some())
+        .collect();
     let (lo, hi) = modelled
         .iter()
         .map(|r| r.raw.bit_md_m)
@@ -233,6 +237,19 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
     }
     page.heading(2, "Plan update (rest of the section)");
     match m.plan_updates.last() {
+        Some(p) if p.depths_m.is_empty() => page.key_values(&[
+            (
+                "measured factor".into(),
+                format!(
+                    "{:.3} ({} trend, applied to the {} factor)",
+                    p.friction_factor, p.basis, p.applies_to
+                ),
+            ),
+            (
+                "rest of the section".into(),
+                p.note.clone().unwrap_or_else(|| "none".into()),
+            ),
+        ]),
         Some(p) => page.key_values(&[
             (
                 "measured factor".into(),
