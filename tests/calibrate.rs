@@ -368,19 +368,30 @@ fn scenario_fragments_are_toml_with_the_fitted_values() {
         fit_mu0: true,
         ..DahlFitOptions::default()
     };
-    let dahl = fit_dahl(&points, options).unwrap();
+    // The lab table's Dahl fit is not sound (δ0 at its search bound, R² < 0): its table is
+    // written commented out under the verdict, so a merge never takes it as a value.
+    let lab = fit_dahl(&points, options).unwrap();
+    assert!(!lab.soundness.sound && lab.soundness.reasons.len() == 2, "{:?}", lab.soundness);
+    let fragment = lab.scenario_fragment();
+    let doc: toml::Value = toml::from_str(&fragment).unwrap();
+    assert!(doc.get("friction").is_none(), "{fragment}");
+    assert!(fragment.contains("# NOT SOUND: δ0 ended at 1000.0 mm"), "{fragment}");
+    // A sound fit (synthetic tests written at δ0 0.8 mm, μ0 0.3) gives the table.
+    let dahl = fit_dahl(&synthetic_dahl(0.8, Some(0.3), 200), options).unwrap();
+    assert!(dahl.soundness.sound, "{:?}", dahl.soundness);
     let doc: toml::Value = toml::from_str(&dahl.scenario_fragment()).unwrap();
     let t = &doc["friction"]["dahl"];
     assert!((t["delta0_mm"].as_float().unwrap() / dahl.delta0_mm - 1.0).abs() < 1e-5);
     assert!((t["mu0"].as_float().unwrap() - dahl.mu0.unwrap()).abs() < 1e-6);
     let no_mu0 = fit_dahl(
-        &points,
+        &synthetic_dahl(0.8, None, 200),
         DahlFitOptions {
             fit_mu0: false,
             ..options
         },
     )
     .unwrap();
+    assert!(no_mu0.soundness.sound);
     assert!(!no_mu0.scenario_fragment().contains("mu0"));
 }
 

@@ -15,6 +15,7 @@ use super::empirical::validate_vibration_points;
 use super::error::CalibrationError;
 use super::fit_quality::{abscissae, r_squared, rmse, sum_squared_error};
 use super::lab_data::VibrationPoint;
+use super::soundness::Soundness;
 use super::toml_fragment::toml_float;
 use crate::friction::{Dahl, EmpiricalReading};
 use crate::solve::{minimize, MinimizeOptions};
@@ -102,6 +103,9 @@ pub struct DahlFit {
     /// Whether δ0 ended at the edge of its search range (1e-4 to 1e3 mm): the data would
     /// pull it further, i.e. Dahl cannot match the table.
     pub at_search_bound: bool,
+    /// Whether δ0 is a result (inside its search range, R² ≥ 0), and why not: an unsound fit
+    /// is never a value nor a range of δ0 (MODEL.md 10.1).
+    pub soundness: Soundness,
     /// Time steps per excitation period used.
     pub steps_per_cycle: usize,
     /// Per test, measured against simulated.
@@ -112,18 +116,27 @@ pub struct DahlFit {
 
 impl DahlFit {
     /// A TOML `[friction.dahl]` table (`delta0_mm`, and `mu0` when fitted) for a scenario.
+    /// **Decision**: the table of a fit that is not sound is written commented out under its
+    /// verdict, so a merge never takes it as a value.
     pub fn scenario_fragment(&self) -> String {
-        let mut s = format!(
-            "# Dahl law fitted to {} lab tests (reading: {}): RMSE {}\n[friction.dahl]\ndelta0_mm = {}\n",
+        let mut table = format!(
+            "[friction.dahl]\ndelta0_mm = {}\n",
+            toml_float(self.delta0_mm, 6)
+        );
+        if let Some(mu0) = self.mu0 {
+            table.push_str(&format!("mu0 = {}\n", toml_float(mu0, 6)));
+        }
+        let head = format!(
+            "# Dahl law fitted to {} lab tests (reading: {}): RMSE {}\n",
             self.n_points,
             reading_name(self.reading),
             toml_float(self.rmse, 4),
-            toml_float(self.delta0_mm, 6),
         );
-        if let Some(mu0) = self.mu0 {
-            s.push_str(&format!("mu0 = {}\n", toml_float(mu0, 6)));
+        if self.soundness.sound {
+            return head + &table;
         }
-        s
+        let commented: String = table.lines().map(|l| format!("# {l}\n")).collect();
+        format!("{head}# {}\n{commented}", self.soundness.verdict())
     }
 
     /// `n` points `(ξ, simulated μdf)` of the fitted law over the lab ξ range, for a
@@ -360,6 +373,15 @@ pub fn fit_dahl(
     let mu0_used = mu0s(&shape);
     let simulated: Vec<f64> = shape.iter().zip(&mu0_used).map(|(g, m)| g * m).collect();
     let mu0 = options.fit_mu0.then(|| mu0_used.first().copied()).flatten();
+    let r_squared = r_squared(&simulated, &measured);
+    let bound = at_search_bound.then(|| {
+        let (low, high) = DELTA0_RANGE_MM;
+        let end = if delta0_mm < (low * high).sqrt() { "bottom" } else { "top" };
+        format!(
+            "δ0 ended at {} mm, the {end} of its search range ({low:e} to {high:e} mm): the data pull it further, the Dahl law cannot match them",
+            toml_float(delta0_mm, 4)
+        )
+    });
     let tests = points
         .iter()
         .enumerate()
@@ -380,9 +402,10 @@ pub fn fit_dahl(
         mu0,
         reading,
         rmse: rmse(&simulated, &measured),
-        r_squared: r_squared(&simulated, &measured),
+        r_squared,
         n_points: points.len(),
         at_search_bound,
+        soundness: Soundness::of(bound, r_squared),
         steps_per_cycle: steps,
         tests,
         points: points.to_vec(),

@@ -8,6 +8,7 @@
 //!   table, by simulating each lab test.
 //! - [`fit_friction_factor`]: the Coulomb friction factor (one, or cased and open hole) from
 //!   measured hook loads against bit depth (MODEL.md Section 4).
+//! - [`Soundness`]: whether a fit is a result (not at a bound, R² ≥ 0), MODEL.md 10.1.
 //!
 //! Every fit result is `Serialize`, gives a TOML fragment for a scenario
 //! (`scenario_fragment`) and chart data (`curve`, `data_points`).
@@ -22,6 +23,7 @@ pub mod hook_load_fit;
 mod hook_load_operation;
 mod lab_data;
 mod serde_laws;
+mod soundness;
 mod toml_fragment;
 pub mod trip_calibration;
 
@@ -39,3 +41,4 @@ pub use lab_data::{
     parse_sliding_lab, parse_vibration_lab, read_sliding_lab, read_vibration_lab, SlidingPoint,
     VibrationPoint,
 };
+pub use soundness::Soundness;

@@ -74,7 +74,7 @@ pub struct EmpiricalArgs {
 /// Fit the Dahl pre-sliding distance δ0 (MODEL.md Section 6 law 3) by simulating each lab test.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Each test is one contact under imposed motion vs + 2*pi*f*Ua*cos(2*pi*f*t) with normal load FN; δ0 (and with --fit-mu0 one common μ0) is fitted so the simulated cycle-mean friction matches mu_df. Without --fit-mu0 each test's μ0 is its own sliding_friction_N / normal_load_N.\nWrites reports/<data file stem>/calibrate-dahl.svg, .json and .toml (a [friction.dahl] fragment).\nJSON keys: delta0_mm, mu0, rmse, r_squared, at_search_bound, tests[].\n\nExample:\n  hotadvisor calibrate dahl ../shared/data/lab-vibration-friction.csv --fit-mu0"
+    after_help = "Each test is one contact under imposed motion vs + 2*pi*f*Ua*cos(2*pi*f*t) with normal load FN; δ0 (and with --fit-mu0 one common μ0) is fitted so the simulated cycle-mean friction matches mu_df. Without --fit-mu0 each test's μ0 is its own sliding_friction_N / normal_load_N.\nWrites reports/<data file stem>/calibrate-dahl.svg, .json and .toml (a [friction.dahl] fragment).\nJSON keys: delta0_mm, mu0, rmse, r_squared, at_search_bound, sound, not_sound_because[], tests[]. A fit at a search bound or with R² < 0 is NOT SOUND: said on the console, on the chart and in the JSON, and its fragment is commented out.\n\nExample:\n  hotadvisor calibrate dahl ../shared/data/lab-vibration-friction.csv --fit-mu0"
 )]
 pub struct DahlArgs {
     /// Vibration lab table (CSV).
@@ -209,8 +209,11 @@ pub fn run_dahl(args: DahlArgs) -> Result<()> {
         &lab_page::DAHL_TEST_HEADERS,
         &lab_page::dahl_test_rows(&fit),
     ));
-    if fit.at_search_bound {
-        console.line("note: δ0 ended at the edge of its search range (1e-4 to 1e3 mm): the Dahl law cannot match this table (see the library documentation of DahlFit); keep the default δ0 = 0.1 mm or calibrate it from field data");
+    if !fit.soundness.sound {
+        console.line(format!(
+            "δ0 is {}. The lab table cannot fix δ0: keep its range (0.05–0.2 mm, MODEL.md 10.1) or learn it from the job's own slides (hotadvisor calibrate hot)",
+            fit.soundness.verdict()
+        ));
     }
     let page = lab_page::dahl_page(&fit, &args.data)?;
     write_fit(&targets, page, &fit.scenario_fragment(), &console)

@@ -164,12 +164,27 @@ pub fn dahl_rows(fit: &DahlFit) -> Vec<Vec<String>> {
         "per test (sliding_friction_N / normal_load_N)".to_string(),
         |m| format!("{m:.4}"),
     );
+    let delta0 = if fit.soundness.sound {
+        format!("{:.4}", fit.delta0_mm)
+    } else {
+        format!("{:.4} (not a result: see below)", fit.delta0_mm)
+    };
     vec![
-        vec!["delta0_mm".to_string(), format!("{:.4}", fit.delta0_mm)],
+        vec!["delta0_mm".to_string(), delta0],
         vec!["mu0".to_string(), mu0],
         vec!["RMSE".to_string(), format!("{:.4}", fit.rmse)],
         vec!["R²".to_string(), format!("{:.4}", fit.r_squared)],
+        vec!["fit".to_string(), soundness_word(fit).to_string()],
     ]
+}
+
+/// `sound` or `NOT SOUND`.
+fn soundness_word(fit: &DahlFit) -> &'static str {
+    if fit.soundness.sound {
+        "sound"
+    } else {
+        "NOT SOUND"
+    }
 }
 
 /// One row per lab test: ξ, measured and simulated μdf.
@@ -192,14 +207,23 @@ pub fn dahl_page(fit: &DahlFit, data: &Path) -> Result<Page, ReportError> {
     let json = json!({
         "source": data.display().to_string(), "reading": reading_name(fit.reading),
         "delta0_mm": fit.delta0_mm, "mu0": fit.mu0, "rmse": fit.rmse, "r_squared": fit.r_squared, "n_points": fit.n_points,
-        "at_search_bound": fit.at_search_bound, "steps_per_cycle": fit.steps_per_cycle, "tests": fit.tests,
+        "at_search_bound": fit.at_search_bound, "sound": fit.soundness.sound, "not_sound_because": fit.soundness.reasons,
+        "steps_per_cycle": fit.steps_per_cycle, "tests": fit.tests,
     });
-    let mut chart = lab_chart(
-        &format!(
+    let title = if fit.soundness.sound {
+        format!(
             "Dahl fit, δ0 = {:.3} mm: {}",
             fit.delta0_mm,
             file_name(data)
-        ),
+        )
+    } else {
+        format!(
+            "Dahl fit NOT SOUND (δ0 at its search bound or R² < 0: no δ0 from this table): {}",
+            file_name(data)
+        )
+    };
+    let mut chart = lab_chart(
+        &title,
         "Velocity ratio ξ = va/vs",
         "Mean vibrating friction coefficient μdf",
         fit.data_points(),
