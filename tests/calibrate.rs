@@ -371,11 +371,18 @@ fn scenario_fragments_are_toml_with_the_fitted_values() {
     // The lab table's Dahl fit is not sound (δ0 at its search bound, R² < 0): its table is
     // written commented out under the verdict, so a merge never takes it as a value.
     let lab = fit_dahl(&points, options).unwrap();
-    assert!(!lab.soundness.sound && lab.soundness.reasons.len() == 2, "{:?}", lab.soundness);
+    assert!(
+        !lab.soundness.sound && lab.soundness.reasons.len() == 2,
+        "{:?}",
+        lab.soundness
+    );
     let fragment = lab.scenario_fragment();
     let doc: toml::Value = toml::from_str(&fragment).unwrap();
     assert!(doc.get("friction").is_none(), "{fragment}");
-    assert!(fragment.contains("# NOT SOUND: δ0 ended at 1000.0 mm"), "{fragment}");
+    assert!(
+        fragment.contains("# NOT SOUND: δ0 ended at 1000.0 mm"),
+        "{fragment}"
+    );
     // A sound fit (synthetic tests written at δ0 0.8 mm, μ0 0.3) gives the table.
     let dahl = fit_dahl(&synthetic_dahl(0.8, Some(0.3), 200), options).unwrap();
     assert!(dahl.soundness.sound, "{:?}", dahl.soundness);

@@ -8,6 +8,8 @@
 //!   table, by simulating each lab test.
 //! - [`fit_friction_factor`]: the Coulomb friction factor (one, or cased and open hole) from
 //!   measured hook loads against bit depth (MODEL.md Section 4).
+//! - [`fit_hot`]: the tool's effect (δ0, or a factor on its force) learned from slide
+//!   readings with a WOB (MODEL.md 16.1), a job taking a `JobContext`.
 //! - [`Soundness`]: whether a fit is a result (not at a bound, R² ≥ 0), MODEL.md 10.1.
 //!
 //! Every fit result is `Serialize`, gives a TOML fragment for a scenario
@@ -21,6 +23,9 @@ mod fit_quality;
 mod friction_factor;
 pub mod hook_load_fit;
 mod hook_load_operation;
+mod hot_error;
+mod hot_fit;
+mod hot_slides;
 mod lab_data;
 mod serde_laws;
 mod soundness;
@@ -37,6 +42,9 @@ pub use friction_factor::{
     FrictionFactorPoint,
 };
 pub use hook_load_operation::HookLoadOperation;
+pub use hot_error::HotFitError;
+pub use hot_fit::{fit_hot, HotFit, HotFitOptions, SlideFit};
+pub use hot_slides::{slide_drags, tool_drag, HotUnknown, SlideDrags, SlideReading, ToolDrag};
 pub use lab_data::{
     parse_sliding_lab, parse_vibration_lab, read_sliding_lab, read_vibration_lab, SlidingPoint,
     VibrationPoint,

@@ -14,6 +14,8 @@
 //! - [`validate`]: `validate.svg` and `validate.json` (predicted against measured hook load).
 //! - [`calibrate`]: `calibrate-<law>.svg/.json/.toml` of the lab fits, and
 //!   `calibrate-friction-factor.svg/.json/.toml` (`.html` on trips).
+//! - [`calibrate_hot`]: `calibrate-hot.html/.json/.toml` and its charts (the tool's effect
+//!   learned from slides).
 //! - [`hydraulics`]: `hydraulics.html`, `spp-flow.svg` and `hydraulics.json` (the pressure
 //!   budget, constraints and the operating window).
 //! - [`modes`]: `modes.svg` and `modes.json` (axial modes and their coupling).
@@ -24,6 +26,7 @@
 
 mod bha_strip;
 pub mod calibrate;
+pub mod calibrate_hot;
 pub mod compare;
 pub mod hydraulics;
 mod job_page;

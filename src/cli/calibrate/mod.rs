@@ -1,8 +1,10 @@
 //! `hotadvisor calibrate`: fit friction parameters to lab tables (MODEL.md Section 12) or the
 //! Coulomb friction factor to measured hook loads (MODEL.md Section 4), print them, write a
-//! chart, a JSON summary and a scenario fragment to paste.
+//! chart, a JSON summary and a scenario fragment to paste; or the tool's effect from the slides
+//! of a rig log (MODEL.md 16.1).
 
 mod friction_factor;
+mod hot;
 mod lab;
 pub(super) mod trips;
 
@@ -14,7 +16,7 @@ use std::path::{Path, PathBuf};
 /// Calibrate friction: D-R, empirical or Dahl law from lab data; friction factor from hook loads.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Examples:\n  hotadvisor calibrate dr ../shared/data/lab-sliding-friction.csv\n  hotadvisor calibrate empirical ../shared/data/lab-vibration-friction.csv --json -\n  hotadvisor calibrate friction-factor scenarios/well-xx1.toml --measured slackoff.las --operation slackoff"
+    after_help = "Examples:\n  hotadvisor calibrate dr ../shared/data/lab-sliding-friction.csv\n  hotadvisor calibrate empirical ../shared/data/lab-vibration-friction.csv --json -\n  hotadvisor calibrate friction-factor scenarios/well-xx1.toml --measured slackoff.las --operation slackoff\n  hotadvisor calibrate hot scenarios/well-xx1.toml --measured slides.csv"
 )]
 pub struct CalibrateArgs {
     /// Which calibration to run.
@@ -33,6 +35,8 @@ pub enum CalibrateCommand {
     Dahl(lab::DahlArgs),
     /// Fit the Coulomb friction factor to measured hook loads against bit depth.
     FrictionFactor(friction_factor::FrictionFactorArgs),
+    /// Learn the tool's effect (δ0, or a factor on its force) from the slides of a rig log.
+    Hot(hot::HotArgs),
 }
 
 /// Options every lab calibration shares.
@@ -53,6 +57,7 @@ pub fn run(args: CalibrateArgs) -> Result<()> {
         CalibrateCommand::Empirical(a) => lab::run_empirical(a),
         CalibrateCommand::Dahl(a) => lab::run_dahl(a),
         CalibrateCommand::FrictionFactor(a) => friction_factor::run(a),
+        CalibrateCommand::Hot(a) => hot::run(a),
     }
 }
 

@@ -1,0 +1,270 @@
+//! `calibrate hot`: the tool's effect learned from slides (MODEL.md 16.1, issue 28 item 4).
+//!
+//! Slides are written from the model itself at a known value, each slide's hook load
+//! `H = Hfree(W) − D1(δ0)` with `D1` the mean friction of a reduced force-bit run at the
+//! slide's depth and WOB (the same quantity the fit matches), plus noise; the fit must give
+//! δ0 back within 20 %. Slides with the tool off (`H = Hfree(W) − D0`, the static sliding
+//! drag) must give the range's low end and the alarm. Too few slides, or one bit depth, give
+//! "not enough slides" and no number; a log without a WOB curve is refused with exit 2 and
+//! nothing written.
+
+mod common;
+
+use hotadvisor::calibrate::{
+    fit_hot, slide_drags, tool_drag, HotFitError, HotFitOptions, HotUnknown, SlideReading,
+};
+use hotadvisor::job::JobContext;
+use hotadvisor::scenario::Scenario;
+use std::sync::atomic::AtomicBool;
+
+/// Two bit depths, two WOBs each.
+const SLIDES: [(f64, f64); 4] = [
+    (3450.0, 50e3),
+    (3450.0, 70e3),
+    (3600.0, 50e3),
+    (3600.0, 70e3),
+];
+
+fn reading(bit_md_m: f64, wob_n: f64, hook_load_n: f64) -> SlideReading {
+    SlideReading {
+        time_s: 0.0,
+        bit_md_m,
+        hook_load_n,
+        wob_n,
+        place: format!("synthetic slide at {bit_md_m} m"),
+    }
+}
+
+/// The frictionless hook load at a slide, and its drag with the tool at `delta0_mm` (or the
+/// static drag without the tool for `None`).
+fn truth(scenario: &Scenario, bit_md_m: f64, wob_n: f64, delta0_mm: Option<f64>) -> (f64, f64) {
+    let probe = reading(bit_md_m, wob_n, 0.0);
+    let drags = slide_drags(scenario, &probe).unwrap();
+    let drag = match delta0_mm {
+        Some(d) => {
+            tool_drag(scenario, &probe, HotUnknown::Delta0, d)
+                .unwrap()
+                .drag_with_hot_n
+        }
+        None => drags.drag_without_hot_n,
+    };
+    (drags.frictionless_hook_load_n, drag)
+}
+
+fn fit(
+    scenario: &Scenario,
+    slides: &[SlideReading],
+) -> Result<hotadvisor::calibrate::HotFit, HotFitError> {
+    let stop = AtomicBool::new(false);
+    fit_hot(
+        scenario,
+        slides,
+        HotFitOptions::new(HotUnknown::Delta0),
+        &JobContext::quiet(&stop),
+    )
+}
+
+/// A rig-log CSV: in slips, then each slide (on bottom, pumping, not rotating) with its hook
+/// load and WOB and a ±`noise_n` pattern on every sample, then in slips.
+fn slide_log(scenario: &Scenario, slides: &[(f64, f64, f64)], noise_n: f64) -> String {
+    let block_kn = scenario.operation.block_weight_n / 1e3;
+    let mut text = String::from(
+        "time_s,bit_depth_m,hole_depth_m,hook_load_kN,rpm,torque_kNm,flow_L_min,spp_kPa,wob_kN\n",
+    );
+    let mut k = 0usize;
+    let mut row = |bit: f64, hook_n: f64, flow: f64, wob_n: f64, noise: f64| {
+        let pattern = (k * 7919 % 13) as f64 / 6.0 - 1.0;
+        text.push_str(&format!(
+            "{},{bit:.3},{:.3},{:.4},0,3.0,{flow},{},{:.4}\n",
+            2.0 * k as f64,
+            bit + 0.05,
+            (hook_n + noise * pattern) / 1e3,
+            if flow > 0.0 { 15000 } else { 0 },
+            wob_n / 1e3
+        ));
+        k += 1;
+    };
+    for &(bit, wob_n, hook_n) in slides {
+        for _ in 0..20 {
+            row(bit - 1.0, block_kn * 1e3, 0.0, 0.0, 0.0);
+        }
+        for _ in 0..60 {
+            row(bit, hook_n, 1800.0, wob_n, noise_n);
+        }
+    }
+    for _ in 0..20 {
+        row(slides[slides.len() - 1].0, block_kn * 1e3, 0.0, 0.0, 0.0);
+    }
+    text
+}
+
+/// Slides written at δ0 = 0.15 mm with noise on every sample (±3 kN) and on each slide's
+/// level (±1.5 kN), read from a rig log by the monitor's reading extraction: `calibrate hot`
+/// gives δ0 back within 20 %, with an interval narrower than the range, without the alarm, and writes the
+/// fragment `[optimize.unknowns]` takes.
+#[test]
+fn slides_written_at_a_known_delta0_give_it_back() {
+    let scenario = common::well_xx1();
+    let written = 0.15;
+    let level = [1.5e3, -1.5e3, -0.75e3, 0.75e3];
+    let slides: Vec<(f64, f64, f64)> = SLIDES
+        .iter()
+        .zip(level)
+        .map(|(&(md, wob), offset)| {
+            let (free, drag) = truth(&scenario, md, wob, Some(written));
+            (md, wob, free - drag + offset)
+        })
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("slides.csv");
+    std::fs::write(&log, slide_log(&scenario, &slides, 3e3)).unwrap();
+    let out = dir.path().join("report");
+    common::succeed(
+        common::hotadvisor(dir.path())
+            .args(["calibrate", "hot", common::WELL_XX1_TOML, "--measured"])
+            .arg(&log)
+            .arg("--out")
+            .arg(&out),
+    );
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("calibrate-hot.json")).unwrap()).unwrap();
+    let value = json["value"].as_f64().unwrap();
+    println!(
+        "written δ0 {written} mm: fitted {value} mm ({}–{} mm), DR {}, {} runs",
+        json["low"], json["high"], json["drag_reduction"], json["runs"]
+    );
+    assert!(
+        (value / written - 1.0).abs() < 0.2,
+        "δ0 {value} mm, written {written} mm"
+    );
+    let (low, high) = (
+        json["low"].as_f64().unwrap(),
+        json["high"].as_f64().unwrap(),
+    );
+    // The slides narrow the range (0.05–0.2 mm) around the value.
+    assert!(
+        low < value && value < high && high - low < 0.5 * 0.15,
+        "{low}–{high} mm"
+    );
+    assert_eq!(json["n_slides"], 4);
+    assert_eq!(json["n_depths"], 2);
+    assert!(json["alarm"].is_null());
+    let dr = json["drag_reduction"].as_f64().unwrap();
+    assert!(dr > 0.1 && dr < 0.6, "DR {dr}");
+    // Each slide's measured drag is the one written into the log (the median of its samples).
+    for (slide, &(md, wob, hook)) in json["slides"].as_array().unwrap().iter().zip(&slides) {
+        let (free, _) = truth(&scenario, md, wob, None);
+        let measured = slide["measured_drag_N"].as_f64().unwrap();
+        assert!(
+            (measured - (free - hook)).abs() < 3e3,
+            "{measured} vs {}",
+            free - hook
+        );
+    }
+    let fragment = std::fs::read_to_string(out.join("calibrate-hot.toml")).unwrap();
+    assert!(
+        fragment.contains("[optimize.unknowns]\ndelta0 = { base = "),
+        "{fragment}"
+    );
+    assert!(
+        fragment.contains("source = \"calibrate hot on "),
+        "{fragment}"
+    );
+    assert!(
+        fragment.contains("[friction.dahl]\ndelta0_mm = "),
+        "{fragment}"
+    );
+    for file in [
+        "calibrate-hot.html",
+        "calibrate-hot-drag.svg",
+        "calibrate-hot-cost.svg",
+    ] {
+        assert!(out.join(file).exists(), "{file}");
+    }
+}
+
+/// Slides with the tool off (the static sliding drag measured): δ0 at the range's low end
+/// and the alarm that the tool is not working as modelled.
+#[test]
+fn slides_with_the_tool_off_give_the_low_end_and_the_alarm() {
+    let scenario = common::well_xx1();
+    let slides: Vec<SlideReading> = SLIDES
+        .iter()
+        .map(|&(md, wob)| {
+            let (free, drag) = truth(&scenario, md, wob, None);
+            reading(md, wob, free - drag)
+        })
+        .collect();
+    let fit = fit(&scenario, &slides).unwrap();
+    assert_eq!(fit.value, 0.05, "{fit:?}");
+    assert!(fit.at_low_end && !fit.at_high_end);
+    let alarm = fit.alarm.as_deref().expect("the alarm");
+    assert!(alarm.contains("not working as modelled"), "{alarm}");
+    assert!(fit.scenario_fragment("log.csv").contains("# ALARM: "));
+    // Every slide's measured drag is above the model with the tool even at its weakest.
+    assert!(fit
+        .slides
+        .iter()
+        .all(|s| s.drags.measured_drag_n > s.with_hot.drag_with_hot_n));
+}
+
+/// Fewer than 3 slides, or 3 at one bit depth, give "not enough slides" and no number,
+/// before any run.
+#[test]
+fn too_few_slides_or_one_bit_depth_are_not_enough() {
+    let scenario = common::well_xx1();
+    let two = [reading(3450.0, 5e4, 9e5), reading(3600.0, 5e4, 9e5)];
+    let one_depth = [
+        reading(3450.0, 5e4, 9e5),
+        reading(3452.0, 6e4, 9e5),
+        reading(3455.0, 7e4, 9e5),
+    ];
+    for (slides, depths) in [(&two[..], 2), (&one_depth[..], 1)] {
+        let err = fit(&scenario, slides).unwrap_err();
+        assert!(
+            matches!(err, HotFitError::NotEnoughSlides { depths: d, .. } if d == depths),
+            "{err:?}"
+        );
+        assert!(err.to_string().starts_with("not enough slides"), "{err}");
+    }
+    let mut no_tool = scenario.clone();
+    no_tool.hot.setting.amplitude_n = 0.0;
+    assert_eq!(fit(&no_tool, &one_depth).unwrap_err(), HotFitError::NoTool);
+}
+
+/// Bad input on the command line: a log without a WOB curve (the key and the flag named),
+/// too few slides, a reversed range; each exit 2 with nothing written.
+#[test]
+fn bad_slide_logs_and_flags_exit_2_with_nothing_written() {
+    let scenario = common::well_xx1();
+    let dir = tempfile::tempdir().unwrap();
+    let with_wob = slide_log(&scenario, &[(3450.0, 5e4, 9e5), (3600.0, 5e4, 9e5)], 0.0);
+    let without: String = with_wob
+        .lines()
+        .map(|l| l.rsplit_once(',').unwrap().0.to_string() + "\n")
+        .collect();
+    std::fs::write(dir.path().join("no-wob.csv"), without).unwrap();
+    std::fs::write(dir.path().join("two.csv"), with_wob).unwrap();
+    let run = |log: &str, extra: &[&str]| {
+        let mut args = vec!["calibrate", "hot", common::WELL_XX1_TOML, "--measured", log];
+        args.extend_from_slice(extra);
+        common::refused(dir.path(), &args, 2)
+    };
+    let err = run("no-wob.csv", &[]);
+    assert!(
+        err.contains("no-wob.csv") && err.contains("`wob`") && err.contains("--measured"),
+        "{err}"
+    );
+    let err = run("two.csv", &[]);
+    assert!(
+        err.contains("not enough slides: 2 slide reading(s)"),
+        "{err}"
+    );
+    let err = run("two.csv", &["--range", "0.2,0.05"]);
+    assert!(
+        err.contains("--range") && err.contains("0 < LOW < HIGH"),
+        "{err}"
+    );
+    let err = run("two.csv", &["--range", "0.05"]);
+    assert!(err.contains("--range: expected LOW,HIGH"), "{err}");
+}
