@@ -114,6 +114,9 @@ pub struct HotFit {
     pub slides: Vec<SlideFit>,
 }
 
+/// The golden-section ratio (√5 − 1)/2.
+const GOLDEN: f64 = 0.618_033_988_749_895;
+
 /// The drags with the tool of every slide at one θ.
 type Trial = (f64, Vec<ToolDrag>);
 
@@ -138,7 +141,13 @@ pub fn fit_hot(
         .map(|r| slide_drags(scenario, r))
         .collect::<Result<_, _>>()?;
     let (low, high) = options.range;
-    let rounds_total = options.grid_points + 16;
+    // Rounds for the progress: the grid, then golden section from an interior bracket of two
+    // grid steps down to the tolerance (two starting trials, one per round after).
+    let bracket = 2.0 / (options.grid_points - 1) as f64;
+    let polish = ((options.tolerance / bracket).ln() / GOLDEN.ln())
+        .ceil()
+        .max(0.0) as usize;
+    let rounds_total = options.grid_points + 2 + polish;
     let mut trials: Vec<Trial> = Vec::new();
     let trial = |theta: f64, trials: &mut Vec<Trial>| -> Result<f64, HotFitError> {
         if ctx.stopped() {
@@ -168,7 +177,7 @@ pub fn fit_hot(
         grid[(best + 1).min(grid.len() - 1)],
     );
     // Golden section (the cost is evaluated at the ends through the grid already).
-    let ratio = 0.5 * (5f64.sqrt() - 1.0);
+    let ratio = GOLDEN;
     let width = options.tolerance * (high - low);
     let mut c = b - ratio * (b - a);
     let mut d = a + ratio * (b - a);
