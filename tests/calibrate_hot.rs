@@ -230,6 +230,10 @@ fn too_few_slides_or_one_bit_depth_are_not_enough() {
     let mut no_tool = scenario.clone();
     no_tool.hot.setting.amplitude_n = 0.0;
     assert_eq!(fit(&no_tool, &one_depth).unwrap_err(), HotFitError::NoTool);
+    let mut empirical = scenario.clone();
+    empirical.friction.scheme = hotadvisor::dynamics::FrictionScheme::DrEmpirical;
+    let err = fit(&empirical, &one_depth).unwrap_err();
+    assert!(err.to_string().contains("use --fit force"), "{err}");
 }
 
 /// Bad input on the command line: a log without a WOB curve (the key and the flag named),

@@ -246,9 +246,12 @@ fn result(
     let symbol = options.unknown.symbol();
     let alarm = at_low_end.then(|| {
         format!(
-            "{symbol} is at the low end of its range ({} {}): the slides show less drag reduction than the tool gives at its weakest; the tool is not working as modelled",
+            "{symbol} is at the low end of its range ({}{}): the slides show less drag reduction than the tool gives at its weakest; the tool is not working as modelled",
             toml_float(low, 3),
-            options.unknown.unit()
+            match options.unknown.unit() {
+                "" => String::new(),
+                unit => format!(" {unit}"),
+            }
         )
     });
     let drag_reduction = with.iter().map(|w| w.drag_reduction).sum::<f64>() / n as f64;
