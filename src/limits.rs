@@ -6,6 +6,8 @@
 
 use crate::units::compact_number;
 
+pub mod hydraulics;
+
 /// An inclusive range of a count a user gives, with what it counts (for messages).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct CountLimit {

@@ -217,7 +217,7 @@ fn bad_nozzles_and_a_zero_tfa_are_refused() {
         "tfa = 0",
         "tfa",
         "bit.tfa",
-        "greater than zero",
+        "the total flow area must be within 5e-7 to 0.05 m², found 0",
     );
 }
 

@@ -43,6 +43,39 @@ pub enum HydraulicsError {
     /// A tool curve does not reach the flow.
     #[error(transparent)]
     Tool(#[from] ToolError),
+    /// A value of the budget is not finite (never printed; the inputs' ranges keep it from
+    /// happening, this is the guard behind them).
+    #[error("the {what} is not finite ({value}) at {flow_m3_s:.5} m³/s: check the hydraulics inputs of [fluid], [bit], [motor], [mwd], [surface] and [[hot_tool]]")]
+    NotFinite {
+        /// Which value (`pressure drop of bit nozzles`, `SPP`).
+        what: String,
+        /// The value.
+        value: f64,
+        /// The flow (m³/s).
+        flow_m3_s: f64,
+    },
+}
+
+/// The budget if every drop, the SPP and the ECD are finite, else the first that is not.
+fn finite(budget: PressureBudget) -> Result<PressureBudget, HydraulicsError> {
+    let values = budget
+        .components
+        .iter()
+        .map(|c| (format!("pressure drop of {}", c.name), c.pressure_drop_pa))
+        .chain([
+            ("SPP".to_string(), budget.spp_pa),
+            ("ECD".to_string(), budget.ecd_kg_m3),
+        ]);
+    for (what, value) in values {
+        if !value.is_finite() {
+            return Err(HydraulicsError::NotFinite {
+                what,
+                value,
+                flow_m3_s: budget.flow_rate_m3_s,
+            });
+        }
+    }
+    Ok(budget)
 }
 
 /// The circuit of `scenario` (at its own bit depth) with `tool` in the HOT's place: each
@@ -260,14 +293,14 @@ impl HydraulicsAnalysis {
             }
         }
         let limits = inputs.limits;
+        let budget = finite(system.budget(flow_rate_m3_s)?)?;
         let window = operating_window(&system, &limits)?;
-        let budget = system.budget(flow_rate_m3_s)?;
         let constraints = evaluate_constraints(&system, &limits, &budget);
         let (lo, hi) = chart_span(&system, &window, flow_rate_m3_s);
         let spp_curve = (0..CURVE_POINTS)
             .map(|i| lo + (hi - lo) * i as f64 / (CURVE_POINTS - 1) as f64)
-            .map(|q| system.budget(q).map(|b| (q, b.spp_pa)))
-            .collect::<Result<_, _>>()?;
+            .map(|q| Ok((q, finite(system.budget(q)?)?.spp_pa)))
+            .collect::<Result<_, HydraulicsError>>()?;
         Ok(HydraulicsAnalysis {
             system,
             budget,
@@ -332,6 +365,42 @@ pub fn tool_windows(scenario: &Scenario) -> Result<Option<Vec<ToolWindow>>, Hydr
         (true, Some(e)) => Err(e.into()),
         _ => Ok(Some(out)),
     }
+}
+
+/// A note for each catalogue tool that `kept` (the windows a search uses) leaves out, naming
+/// the tool and why: the first of `cases` (the scenario, or a plan's one per bit depth) where
+/// its operating window is empty, else that its windows at the depths have no flow in common
+/// (issue 32 item 4: an input the run does not use is reported, never dropped without a word).
+pub fn left_out_notes(cases: &[Scenario], kept: &[ToolWindow]) -> Vec<String> {
+    let Some(inputs) = cases.first().and_then(|c| c.hydraulics.as_ref()) else {
+        return Vec::new();
+    };
+    let left_out = inputs
+        .tools
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !kept.iter().any(|w| w.tool_index == *i));
+    left_out
+        .map(|(i, tool)| {
+            let why = cases.iter().find_map(|case| {
+                let inputs = case.hydraulics.as_ref()?;
+                let system = circulating_system(case, inputs, Some(tool));
+                operating_window(&system, &inputs.limits)
+                    .err()
+                    .map(|e| format!("at bit depth {:.1} m MD {e}", case.operation.bit_md_m))
+            });
+            let why = why.unwrap_or_else(|| {
+                format!(
+                    "its operating windows at the {} bit depths have no flow rate in common",
+                    cases.len()
+                )
+            });
+            format!(
+                "catalogue tool `{}` (hot_tool[{i}]) is left out of the search: {why}",
+                tool.name
+            )
+        })
+        .collect()
 }
 
 /// The windows that hold at every one of `per_depth` (the same tools at each bit depth of a

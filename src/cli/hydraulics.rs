@@ -6,6 +6,7 @@ use super::common::{self, usage};
 use anyhow::Result;
 use clap::Args;
 use hotadvisor::analysis::{HydraulicsAnalysis, HydraulicsError};
+use hotadvisor::limits::hydraulics::FLOW_RATE_M3_S;
 use hotadvisor::pages::hydraulics as page;
 use hotadvisor::report::text_table;
 use hotadvisor::scenario::{key_error, Scenario};
@@ -40,14 +41,9 @@ pub fn run(args: HydraulicsArgs) -> Result<()> {
             parse_quantity(text, Dimension::FlowRate, UnitSystem::Si)
                 .map_err(|e| usage("--flow", e))
                 .and_then(|q| {
-                    if q > 0.0 {
-                        Ok(q)
-                    } else {
-                        Err(usage(
-                            "--flow",
-                            format!("the flow rate must be positive, found {text}"),
-                        ))
-                    }
+                    FLOW_RATE_M3_S
+                        .check_shown(q, &format!("`{text}`"))
+                        .map_err(|e| usage("--flow", e))
                 })?,
         ),
         None => None,
@@ -59,6 +55,14 @@ pub fn run(args: HydraulicsArgs) -> Result<()> {
         Some(text) => {
             let md = parse_quantity(text, Dimension::Length, UnitSystem::Si)
                 .map_err(|e| usage("--bit-depth", e))?;
+            // As operation.bit_md and plan --to: the bit stays within the survey (issue 32).
+            let survey_end_m = scenario.survey.final_md_m();
+            if md > survey_end_m + 1e-6 {
+                return Err(usage(
+                    "--bit-depth",
+                    format!("the bit depth {text} ({md:.1} m MD) is beyond the survey, which ends at {survey_end_m:.1} m MD: give a depth within the survey or extend it"),
+                ));
+            }
             scenario.at_bit_depth(md).ok_or_else(|| {
                 usage(
                     "--bit-depth",
@@ -121,7 +125,9 @@ fn fix_for(e: HydraulicsError, args: &HydraulicsArgs, flow_from_flag: bool) -> a
         HydraulicsError::FlowOutsideRange { .. } | HydraulicsError::Tool(_) => common::exit_2(
             key_error(&args.scenario, "operation.flow_rate", e.to_string()),
         ),
-        HydraulicsError::NoInputs | HydraulicsError::Window(_) => {
+        HydraulicsError::NoInputs
+        | HydraulicsError::Window(_)
+        | HydraulicsError::NotFinite { .. } => {
             common::exit_2(format!("{}: {e}", args.scenario.display()))
         }
     }

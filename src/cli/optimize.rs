@@ -81,6 +81,9 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
     ));
     console.line(scenario.field_factor_line());
     console.line(format!("search: {}", result.search_box));
+    for n in &result.notes {
+        console.warn(n);
+    }
     if let Some((a, f)) = result.tool_curve_setting {
         console.line(format!("tool curve at the planned flow rate: amplitude {:.1} kN, frequency {:.2} Hz (placement searched)", a / 1e3, f));
     }

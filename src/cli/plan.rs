@@ -205,6 +205,9 @@ pub fn run(args: PlanArgs) -> Result<()> {
         plan.wall_s
     ));
     console.line(scenario.field_factor_line());
+    for n in &plan.notes {
+        console.warn(n);
+    }
     console.line(format!(
         "H_min {:.1} kN ({}); slide limit without the HOT: {}",
         plan.h_min_n / 1e3,

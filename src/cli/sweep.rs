@@ -112,10 +112,10 @@ pub fn run(args: SweepArgs) -> Result<()> {
     let mut scenario = common::load_scenario(&args.scenario)?;
     args.statics.apply(&mut scenario)?;
     let grid = match &args.points {
-        Some(path) => Grid::listed(path, &scenario),
-        None => Grid::factorial(args.grid.as_deref().unwrap_or(""), &scenario),
-    }
-    .map_err(cli_error)?;
+        // A points file that cannot be read is bad input (exit code 2, issue 32).
+        Some(path) => Grid::listed(path, &scenario).map_err(common::exit_2),
+        None => Grid::factorial(args.grid.as_deref().unwrap_or(""), &scenario).map_err(cli_error),
+    }?;
     let plan = SweepPlan::new(scenario, grid, shard, run_length).map_err(cli_error)?;
     let output = args.output.clone().unwrap_or_else(|| {
         let name = shard.map_or("sweep.jsonl".to_string(), |s| {

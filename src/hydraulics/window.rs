@@ -10,8 +10,9 @@ use super::system::CirculatingSystem;
 use super::tool::ToolError;
 use serde::Serialize;
 
-/// The highest flow searched when no flow range closes the window above (m³/s, 3170 gpm).
-pub const FLOW_SEARCH_CAP_M3_S: f64 = 0.2;
+/// The highest flow searched when no flow range closes the window above (m³/s, 3170 gpm): the
+/// top of every flow rate a user may give ([`crate::limits::hydraulics::FLOW_RATE_M3_S`]).
+pub const FLOW_SEARCH_CAP_M3_S: f64 = crate::limits::hydraulics::FLOW_RATE_M3_S.max;
 
 /// The name of the lower end when no constraint bounds Q from below.
 pub const NO_LOWER_LIMIT: &str = "no lower limit (zero flow)";

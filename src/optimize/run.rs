@@ -108,6 +108,10 @@ pub struct OptimizeResult {
     /// Whether it ran to the end or the stop flag ended it (the best so far).
     #[serde(rename = "interrupted")]
     pub termination: Termination,
+    /// Inputs the search left out, each named with why (catalogue tools whose operating
+    /// window is empty; issue 32): printed, listed on the page and `notes[]` in the JSON.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
     /// Wall time (s).
     pub wall_s: f64,
 }
@@ -345,6 +349,12 @@ pub fn optimize(
         best_run: None,
         several: None,
         termination: ctx.termination(),
+        notes: match problem.search_box() {
+            super::SearchBox::Flow(kept) => {
+                crate::analysis::hydraulics::left_out_notes(std::slice::from_ref(scenario), kept)
+            }
+            _ => Vec::new(),
+        },
         wall_s: 0.0,
     };
     if let (Some(best), true) = (

@@ -78,6 +78,14 @@ fn table_section(
     !rows.is_empty()
 }
 
+/// The run's notes (inputs it left unused, named with why; issue 32) as `notes[]` of `json`,
+/// only when there are any (a run without notes keeps its JSON as before).
+fn add_notes_json(json: &mut Value, notes: &[String]) {
+    if let (Value::Object(o), false) = (json, notes.is_empty()) {
+        o.insert("notes".into(), serde_json::json!(notes));
+    }
+}
+
 /// `value` as pretty JSON bytes (the `.json` files of `static`, `simulate`, `plan`, `modes`).
 fn json_bytes(value: &Value) -> Vec<u8> {
     serde_json::to_vec_pretty(value).unwrap_or_default()

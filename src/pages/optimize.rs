@@ -372,6 +372,7 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
     if let (Value::Object(o), Some(several)) = (&mut out, &r.several) {
         o.insert("several_tools".into(), json!(several));
     }
+    super::add_notes_json(&mut out, &r.notes);
     out
 }
 
@@ -547,6 +548,9 @@ pub fn optimize_page(
         page.note("The optimization was interrupted: these are the best results found so far.");
     }
     page.paragraph(&format!("Search: {}.", r.search_box));
+    for n in &r.notes {
+        page.note(n);
+    }
     if super::table_section(
         &mut page,
         "Recommendations",

@@ -373,6 +373,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
     if let (Value::Object(o), Some(several)) = (&mut out, &plan.several) {
         o.insert("several_tools".into(), json!(several));
     }
+    super::add_notes_json(&mut out, &plan.notes);
     out
 }
 
@@ -526,6 +527,9 @@ pub fn plan_page(
     }
     if plan.termination.is_interrupted() {
         page.note("The search was interrupted: the best placement so far is shown, without the uncertainty band.");
+    }
+    for n in &plan.notes {
+        page.note(n);
     }
     super::table_section(
         &mut page,

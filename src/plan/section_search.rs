@@ -7,7 +7,9 @@
 use super::error::PlanError;
 use super::roadmap::{roadmap_at, RoadmapRow};
 use super::slide_limit::{slide_limit_md, sliding_hook_load_with_hot_n};
-use crate::analysis::hydraulics::{at_placement, common_windows, tool_windows, ToolWindow};
+use crate::analysis::hydraulics::{
+    at_placement, common_windows, left_out_notes, tool_windows, ToolWindow,
+};
 use crate::analysis::HydraulicsAnalysis;
 use crate::dynamics::{BitMode, RunSpec};
 use crate::job::{JobContext, Termination};
@@ -160,6 +162,10 @@ pub struct SectionPlan {
     /// With several tools: the phase set, the objective, what is left out and the
     /// diagnostic at TD (MODEL.md Section 15).
     pub several: Option<crate::optimize::versus_single::SeveralTools>,
+    /// Inputs the plan left out, each named with why (catalogue tools without a flow window
+    /// at every depth; issue 32): printed, listed on the page and `notes[]` in the JSON.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
     /// Wall time (s).
     pub wall_s: f64,
 }
@@ -504,6 +510,9 @@ pub(super) fn search_section(
         runs: runs.load(Ordering::Relaxed),
         termination,
         several,
+        notes: windows
+            .as_ref()
+            .map_or_else(Vec::new, |kept| left_out_notes(&cases, kept)),
         wall_s: start.elapsed().as_secs_f64(),
     })
 }

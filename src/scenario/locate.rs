@@ -1,7 +1,8 @@
 //! Find the line of a dotted key path (`operation.wob`, `string[3].od`) in TOML text, so
 //! validation errors can point at the line to change.
 
-/// 1-based line of `key_path` in `text`, or of its table header when the key is absent.
+/// 1-based line of `key_path` in `text` (a table's header when `key_path` names a table), or
+/// of its table header when the key is absent.
 pub fn line_of(text: &str, key_path: &str) -> Option<usize> {
     let (table, key) = match key_path.rfind('.') {
         Some(i) => (&key_path[..i], &key_path[i + 1..]),
@@ -19,6 +20,10 @@ pub fn line_of(text: &str, key_path: &str) -> Option<usize> {
             *index += 1;
         } else if let Some(name) = line.strip_prefix('[').and_then(|l| l.split(']').next()) {
             current = name.trim().to_string();
+            // A key that is a whole table (`motor`) is at its header.
+            if current == key_path {
+                return Some(number + 1);
+            }
         } else if current == table {
             let Some((lhs, _)) = line.split_once('=') else {
                 continue;

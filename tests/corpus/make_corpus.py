@@ -178,6 +178,16 @@ survey('decimal-comma', 'md,inc,azi\n' + ''.join('%d,0,%d,0,0,0\n' % (md, inc) f
         [(0, 0), (500, 0), (1000, 60), (1500, 90), (2000, 90)]), 'decimal commas in a comma-separated file (issue 14)')
 survey('extra-field', GOOD.replace('1000,60,0', '1000,60,0,7'), 'a row with one field more than the header (issue 14)')
 
+# --- hydraulics (issue 32): the base with a rheology and a bit, run by `hydraulics --flow` ---
+HYD = sub('mud_density = 1200', 'mud_density = 1200\nfann_600 = 48\nfann_300 = 30\nfann_100 = 20\nfann_3 = 4') + '\n[bit]\nnozzles = "3x12"\n'
+scenario('hyd-valid', HYD, 'control: a valid scenario with hydraulics (hydraulics must succeed)')
+scenario('hyd-mud-zero', sub('mud_density = 1200', 'mud_density = 0', HYD), 'a mud density of 0 with hydraulics (the budget was NaN)')
+scenario('hyd-pv-huge', sub('fann_600 = 48\nfann_300 = 30\nfann_100 = 20\nfann_3 = 4', 'plastic_viscosity = "1e300 cP"\nyield_point = "16 lbf/100ft2"', HYD), 'a plastic viscosity of 1e300 cP (the SPP was inf)')
+scenario('hyd-datum-flow-tiny', HYD + '\n[surface]\npressure_drop = "0.7 MPa"\nflow_rate = "1e-300 L/s"\n', 'a surface datum flow of 1e-300 L/s (the SPP was inf)')
+scenario('hyd-solid-pipe', sub('id = "4.276 in"', 'id = 0', HYD), 'the drill pipe solid (id = 0): it vanished from the budget')
+scenario('hyd-motor-without-section', HYD + '\n[motor]\nno_load_pressure_drop = "1 MPa"\nno_load_flow_rate = "20 L/s"\ndifferential_pressure = "3 MPa"\nflow_range = ["15 L/s", "30 L/s"]\n', 'a [motor] sheet with no motor section (it was ignored)')
+write('sweep/points-unknown-column.csv', 'amplitude_N,speed\n20000,3\n', 'a points file with an unknown column (was accepted)')
+
 # --- sweep JSON lines (merge) --------------------------------------------------------------
 def short_hash(text):
     """16 hex digits of SHA-256, as src/sweep/grid.rs computes point and grid ids."""

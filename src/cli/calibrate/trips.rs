@@ -8,7 +8,7 @@ use anyhow::{bail, Result};
 use hotadvisor::calibrate::hook_load_fit::{Efficiency, HookLoadFitOptions};
 use hotadvisor::calibrate::trip_calibration::calibrate_trips;
 use hotadvisor::measured::trips::{other_string_reason, TripOptions, TripSegment};
-use hotadvisor::measured::witsml::trip_log;
+use hotadvisor::measured::witsml::{trip_log, TripLog, BIT_DEPTH_CURVES};
 use hotadvisor::pages::calibrate::trips as trips_page;
 use hotadvisor::report::text_table;
 use hotadvisor::scenario::Scenario;
@@ -41,6 +41,7 @@ pub fn run(args: TripArgs) -> Result<()> {
     let console = Console::new(args.json, false);
     let log = read_log_files(args.measured)?;
     let trips = trip_log(&log, TripOptions::with_block_weight(0.0))?;
+    no_bit_depth_curve(&trips)?;
     let mut options = args.options;
     if args.block_weight_from_log {
         options.block_weight_n = trips.empty_hook_n;
@@ -98,6 +99,27 @@ pub fn run(args: TripArgs) -> Result<()> {
     let mut page = trips_page::calibration_page(&cal, args.scenario, &trips, chosen.len())?;
     common::record_log_warnings(&console, &trips.warnings, &mut page.json);
     finish_outputs(args.targets, &page.files, &console, &page.json)
+}
+
+/// A log without a trip whose bit depth came from the last fallback curve (`Depth`, the hole
+/// depth on a GwdTime log: it never moves like a trip) is refused naming the missing curve
+/// (issue 32 item 5), as bad input (exit code 2), rather than "no trip segment to fit".
+fn no_bit_depth_curve(trips: &TripLog) -> Result<()> {
+    let [preferred @ .., fallback] = BIT_DEPTH_CURVES;
+    let depth_from_fallback = trips
+        .curves
+        .iter()
+        .any(|(role, name)| *role == "bit depth" && name.eq_ignore_ascii_case(fallback));
+    if trips.segmentation.segments.is_empty() && depth_from_fallback {
+        return Err(common::exit_2(format!(
+            "--measured {}: log `{}` has no bit-depth curve ({}); its `{fallback}` curve, read in their place, gives no trip segment (on a GwdTime log `{fallback}` is the hole depth, which does not follow the bit): give a log with a {} curve",
+            trips.source,
+            trips.name,
+            preferred.join(" or "),
+            preferred.join(" or ")
+        )));
+    }
+    Ok(())
 }
 
 /// The segments numbered in `wanted`; when none are, those made with the scenario's string

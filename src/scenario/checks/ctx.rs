@@ -139,13 +139,22 @@ impl Ctx<'_> {
         limit: &ValueLimit,
     ) -> Result<Option<f64>> {
         q.as_ref()
-            .map(|q| {
-                let v = self.qty(key, q, dim)?;
-                limit
-                    .check_shown(v, &shown(q))
-                    .map_err(|m| self.err(key, m))
-            })
+            .map(|q| self.quantity_in(key, q, dim, limit))
             .transpose()
+    }
+
+    /// A quantity (SI) checked against `limit`; the error quotes the value as written.
+    pub(in crate::scenario) fn quantity_in(
+        &self,
+        key: &str,
+        q: &Quantity,
+        dim: Dimension,
+        limit: &ValueLimit,
+    ) -> Result<f64> {
+        let v = self.qty(key, q, dim)?;
+        limit
+            .check_shown(v, &shown(q))
+            .map_err(|m| self.err(key, m))
     }
 
     /// One of a key's words (`"rock"`, `"force"`; case and surrounding blanks ignored), its
@@ -234,14 +243,16 @@ impl Ctx<'_> {
         Ok((lo, hi))
     }
 
-    /// A `[min, max]` flow range (m³/s), 0 ≤ min < max.
+    /// A `[min, max]` flow range (m³/s): each bound within
+    /// [`crate::limits::hydraulics::FLOW_RANGE_BOUND_M3_S`], min < max.
     pub(super) fn flow_range(&self, key: &str, values: &[Quantity]) -> Result<(f64, f64)> {
+        let limit = &crate::limits::hydraulics::FLOW_RANGE_BOUND_M3_S;
         let (lo, hi) = self.pair(key, values)?;
         let (lo, hi) = (
-            self.qty(key, lo, Dimension::FlowRate)?,
-            self.qty(key, hi, Dimension::FlowRate)?,
+            self.quantity_in(key, lo, Dimension::FlowRate, limit)?,
+            self.quantity_in(key, hi, Dimension::FlowRate, limit)?,
         );
-        if lo < 0.0 || hi <= lo {
+        if hi <= lo {
             return Err(self.err(
                 key,
                 format!("expected 0 ≤ min < max, found [{lo}, {hi}] m³/s"),

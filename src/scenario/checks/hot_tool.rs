@@ -1,9 +1,13 @@
 //! The `[[hot_tool]]` catalogue checked (MODEL.md Section 14): each tool's reference point or
 //! flow curve, its flow range and its pressure drop, into a [`crate::hydraulics::HotTool`].
 
-use super::{Ctx, Result, Sign};
+use super::{Ctx, Result};
 use crate::hydraulics::tool::DEFAULT_PULSE_RATIO;
 use crate::hydraulics::{HotTool, ToolCurveRow, ToolModel, ToolReference};
+use crate::limits::hydraulics::{
+    CURVE_AMPLITUDE_N, FLOW_RATE_M3_S, MUD_DENSITY_KG_M3, PRESSURE_DROP_PA, PUMP_OPEN_AREA_M2,
+};
+use crate::limits::{ValueLimit, FREQUENCY_HZ};
 use crate::scenario::file::{HotToolTable, Quantity};
 use crate::units::Dimension;
 
@@ -22,13 +26,7 @@ pub(super) fn tool_of(
     ];
     let density = |k: &str, q: &Option<Quantity>| -> Result<f64> {
         q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
-            ctx.signed(
-                Sign::Positive,
-                &key(k),
-                q,
-                Dimension::Density,
-                "the tool's mud density",
-            )
+            ctx.quantity_in(&key(k), q, Dimension::Density, &MUD_DENSITY_KG_M3)
         })
     };
     let (model, span) = match &t.curve {
@@ -47,9 +45,14 @@ pub(super) fn tool_of(
             )
         }
         None => {
-            let need = |k: &str, q: &Option<Quantity>, dim: Dimension, what: &str| -> Result<f64> {
+            let need = |k: &str,
+                        q: &Option<Quantity>,
+                        dim: Dimension,
+                        what: &str,
+                        limit: &ValueLimit|
+             -> Result<f64> {
                 match q {
-                    Some(q) => ctx.signed(Sign::Positive, &key(k), q, dim, what),
+                    Some(q) => ctx.quantity_in(&key(k), q, dim, limit),
                     None => Err(ctx.err(
                         &key(k),
                         format!("the tool needs {what} (or a measured `curve`): add `{k}`"),
@@ -58,7 +61,7 @@ pub(super) fn tool_of(
             };
             let reference_flow = match (&t.reference_pressure_drop, &t.reference_flow_rate) {
                 (Some(_), None) => return Err(ctx.err(&key("reference_flow_rate"), "the reference pressure drop is a datum and needs the flow rate it was measured at: add `reference_flow_rate`")),
-                _ => need("reference_flow_rate", &t.reference_flow_rate, Dimension::FlowRate, "its reference flow rate")?,
+                _ => need("reference_flow_rate", &t.reference_flow_rate, Dimension::FlowRate, "its reference flow rate", &FLOW_RATE_M3_S)?,
             };
             let r = ToolReference {
                 flow_rate_m3_s: reference_flow,
@@ -68,18 +71,21 @@ pub(super) fn tool_of(
                     &t.reference_pressure_drop,
                     Dimension::Pressure,
                     "its pressure drop at the reference flow",
+                    &PRESSURE_DROP_PA,
                 )?,
                 frequency_hz: need(
                     "reference_frequency",
                     &t.reference_frequency,
                     Dimension::Frequency,
                     "its frequency at the reference flow",
+                    &FREQUENCY_HZ,
                 )?,
                 pump_open_area_m2: need(
                     "pump_open_area",
                     &t.pump_open_area,
                     Dimension::Area,
                     "the shock tool's pump-open area",
+                    &PUMP_OPEN_AREA_M2,
                 )?,
                 pulse_ratio: ctx.number_in(
                     &key("pulse_ratio"),
@@ -131,34 +137,10 @@ fn curve_of(ctx: &Ctx, key: &str, rows: &[Vec<Quantity>]) -> Result<Vec<ToolCurv
             return Err(ctx.err(key, format!("row {} has {} values: expected [flow rate, pressure drop, frequency, amplitude]", j + 1, row.len())));
         };
         let r = ToolCurveRow {
-            flow_rate_m3_s: ctx.signed(
-                Sign::Positive,
-                key,
-                q,
-                Dimension::FlowRate,
-                "a curve flow rate",
-            )?,
-            pressure_drop_pa: ctx.signed(
-                Sign::Positive,
-                key,
-                dp,
-                Dimension::Pressure,
-                "a curve pressure drop",
-            )?,
-            frequency_hz: ctx.signed(
-                Sign::Positive,
-                key,
-                f,
-                Dimension::Frequency,
-                "a curve frequency",
-            )?,
-            amplitude_n: ctx.signed(
-                Sign::Positive,
-                key,
-                fa,
-                Dimension::Force,
-                "a curve amplitude",
-            )?,
+            flow_rate_m3_s: ctx.quantity_in(key, q, Dimension::FlowRate, &FLOW_RATE_M3_S)?,
+            pressure_drop_pa: ctx.quantity_in(key, dp, Dimension::Pressure, &PRESSURE_DROP_PA)?,
+            frequency_hz: ctx.quantity_in(key, f, Dimension::Frequency, &FREQUENCY_HZ)?,
+            amplitude_n: ctx.quantity_in(key, fa, Dimension::Force, &CURVE_AMPLITUDE_N)?,
         };
         if out
             .last()

@@ -2,7 +2,7 @@
 //! `[bit]`, `[motor]`, `[mwd]`, `[surface]`, the `[[hot_tool]]` catalogue, `[pump]` and
 //! `[hydraulic_limits]`, into a [`crate::hydraulics`] input set.
 
-use super::{Ctx, Result, Sign};
+use super::{shown, Ctx, Result};
 use crate::hydraulics::bit::DEFAULT_DISCHARGE_COEFFICIENT;
 use crate::hydraulics::constraints::{DEFAULT_PRESSURE_SAFETY_FACTOR, DEFAULT_PUMP_EFFICIENCY};
 use crate::hydraulics::datum::{ORIFICE_FLOW_EXPONENT, SURFACE_FLOW_EXPONENT};
@@ -10,6 +10,12 @@ use crate::hydraulics::{
     parse_nozzles, Bit, FannReadings, FlowDatum, HotTool, HydraulicLimits, Motor, Rheology,
     RheologyError,
 };
+use crate::limits::hydraulics::{
+    ANNULAR_VELOCITY_M_S, DIFFERENTIAL_PRESSURE_PA, FANN_READING_DEG, FLOW_RATE_M3_S,
+    MAX_ECD_KG_M3, MUD_DENSITY_KG_M3, PLASTIC_VISCOSITY_PA_S, PRESSURE_DROP_PA, PRESSURE_RATING_PA,
+    PUMP_POWER_W, TOTAL_FLOW_AREA_M2, YIELD_POINT_PA,
+};
+use crate::limits::ValueLimit;
 use crate::scenario::file::{BitTable, DatumTable, FluidTable, Quantity, ScenarioFile};
 use crate::scenario::model::HydraulicsInputs;
 use crate::units::Dimension;
@@ -32,7 +38,8 @@ fn has_any(raw: &ScenarioFile) -> bool {
 }
 
 /// The checked hydraulics inputs, `None` when the file has none; once any is given, `[bit]`
-/// and the rheology are required.
+/// and the rheology are required, the mud density must be within [`MUD_DENSITY_KG_M3`] and
+/// the string must carry the mud to the bit ([`super::hydraulic_string`]).
 pub(super) fn hydraulics_of(
     ctx: &Ctx,
     raw: &ScenarioFile,
@@ -41,29 +48,31 @@ pub(super) fn hydraulics_of(
     if !has_any(raw) {
         return Ok(None);
     }
+    MUD_DENSITY_KG_M3
+        .check_shown(mud_density_kg_m3, &shown(&raw.fluid.mud_density))
+        .map_err(|m| {
+            ctx.err(
+                "fluid.mud_density",
+                format!("{m}; the hydraulics scale every drop with it"),
+            )
+        })?;
+    super::hydraulic_string::check(ctx, raw)?;
     let rheology = rheology_of(ctx, &raw.fluid)?;
     let Some(bit) = &raw.bit else {
         return Err(ctx.err("bit", "the hydraulics need the bit's nozzles: add [bit] with nozzles = \"3x13, 2x12\" (32nds of an inch) or tfa = \"0.39 in2\""));
     };
     let density = |key: &str, q: &Option<Quantity>| -> Result<f64> {
         q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
-            ctx.signed(
-                Sign::Positive,
-                key,
-                q,
-                Dimension::Density,
-                "the datum's mud density",
-            )
+            ctx.quantity_in(key, q, Dimension::Density, &MUD_DENSITY_KG_M3)
         })
     };
     let datum = |table: &str, t: &DatumTable, flow_exponent: f64| -> Result<FlowDatum> {
         Ok(FlowDatum {
-            pressure_drop_pa: ctx.signed(
-                Sign::Positive,
+            pressure_drop_pa: ctx.quantity_in(
                 &format!("{table}.pressure_drop"),
                 &t.pressure_drop,
                 Dimension::Pressure,
-                "the datum's pressure drop",
+                &PRESSURE_DROP_PA,
             )?,
             flow_rate_m3_s: required_flow(
                 ctx,
@@ -79,12 +88,11 @@ pub(super) fn hydraulics_of(
         None => None,
         Some(m) => Some(Motor {
             no_load: FlowDatum {
-                pressure_drop_pa: ctx.signed(
-                    Sign::Positive,
+                pressure_drop_pa: ctx.quantity_in(
                     "motor.no_load_pressure_drop",
                     &m.no_load_pressure_drop,
                     Dimension::Pressure,
-                    "the no-load pressure drop",
+                    &PRESSURE_DROP_PA,
                 )?,
                 flow_rate_m3_s: required_flow(
                     ctx,
@@ -95,22 +103,12 @@ pub(super) fn hydraulics_of(
                 density_kg_m3: density("motor.no_load_density", &m.no_load_density)?,
                 flow_exponent: ORIFICE_FLOW_EXPONENT,
             },
-            differential_pressure_pa: ctx
-                .qty(
-                    "motor.differential_pressure",
-                    &m.differential_pressure,
-                    Dimension::Pressure,
-                )
-                .and_then(|v| {
-                    if v >= 0.0 {
-                        Ok(v)
-                    } else {
-                        Err(ctx.err(
-                            "motor.differential_pressure",
-                            "the differential pressure must not be negative",
-                        ))
-                    }
-                })?,
+            differential_pressure_pa: ctx.quantity_in(
+                "motor.differential_pressure",
+                &m.differential_pressure,
+                Dimension::Pressure,
+                &DIFFERENTIAL_PRESSURE_PA,
+            )?,
             flow_range_m3_s: ctx.flow_range("motor.flow_range", &m.flow_range)?,
         }),
     };
@@ -149,16 +147,11 @@ pub(super) fn hydraulics_of(
     }))
 }
 
-/// A datum's flow rate, which a drop needs: an error naming `key` when it is left out.
+/// A datum's flow rate within [`FLOW_RATE_M3_S`], which a drop needs: an error naming `key`
+/// when it is left out.
 fn required_flow(ctx: &Ctx, key: &str, q: &Option<Quantity>, of: &str) -> Result<f64> {
     match q {
-        Some(q) => ctx.signed(
-            Sign::Positive,
-            key,
-            q,
-            Dimension::FlowRate,
-            "the datum's flow rate",
-        ),
+        Some(q) => ctx.quantity_in(key, q, Dimension::FlowRate, &FLOW_RATE_M3_S),
         None => Err(ctx.err(
             key,
             format!(
@@ -188,8 +181,18 @@ fn rheology_of(ctx: &Ctx, f: &FluidTable) -> Result<Rheology> {
             };
             return Err(ctx.err(missing, "a Bingham mud needs both plastic_viscosity (e.g. \"20 cP\") and yield_point (e.g. \"16 lbf/100ft2\")"));
         };
-        let pv = ctx.qty("fluid.plastic_viscosity", pv, Dimension::Viscosity)?;
-        let yp = ctx.qty("fluid.yield_point", yp, Dimension::YieldStress)?;
+        let pv = ctx.quantity_in(
+            "fluid.plastic_viscosity",
+            pv,
+            Dimension::Viscosity,
+            &PLASTIC_VISCOSITY_PA_S,
+        )?;
+        let yp = ctx.quantity_in(
+            "fluid.yield_point",
+            yp,
+            Dimension::YieldStress,
+            &YIELD_POINT_PA,
+        )?;
         return Rheology::from_bingham(pv, yp).map_err(|e| {
             let key = match e {
                 RheologyError::NotPositive {
@@ -215,6 +218,14 @@ fn rheology_of(ctx: &Ctx, f: &FluidTable) -> Result<Rheology> {
             .map_or("fluid.fann_600", |(n, _)| *n);
         return Err(ctx.err(missing, "the hydraulics need the mud's rheology: give the Fann dial readings fann_600, fann_300, fann_100 and fann_3, or plastic_viscosity and yield_point"));
     };
+    for (key, reading) in [
+        ("fluid.fann_600", theta600),
+        ("fluid.fann_300", theta300),
+        ("fluid.fann_100", theta100),
+        ("fluid.fann_3", theta3),
+    ] {
+        ctx.limited(key, Some(reading), &FANN_READING_DEG)?;
+    }
     Rheology::from_fann(&FannReadings {
         theta600,
         theta300,
@@ -246,7 +257,8 @@ fn bit_of(ctx: &Ctx, t: &BitTable) -> Result<Bit> {
         (Some(_), Some(_)) => return Err(ctx.err("bit.tfa", "give either bit.nozzles or bit.tfa, not both")),
         (None, None) => return Err(ctx.err("bit", "give the nozzles (nozzles = \"3x13, 2x12\", 32nds of an inch) or the total flow area (tfa = \"0.39 in2\")")),
         (Some(text), None) => parse_nozzles(text).map_err(|e| ctx.err("bit.nozzles", e.to_string()))?,
-        (None, Some(q)) => ctx.signed(Sign::Positive, "bit.tfa", q, Dimension::Area, "the total flow area")?,
+        // Every nozzle string parse_nozzles reads lies within TOTAL_FLOW_AREA_M2.
+        (None, Some(q)) => ctx.quantity_in("bit.tfa", q, Dimension::Area, &TOTAL_FLOW_AREA_M2)?,
     };
     let discharge_coefficient = ctx.number_in(
         "bit.discharge_coefficient",
@@ -264,18 +276,15 @@ fn bit_of(ctx: &Ctx, t: &BitTable) -> Result<Bit> {
 fn limits_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<HydraulicLimits> {
     let pump = raw.pump.clone().unwrap_or_default();
     let hole = raw.hydraulic_limits.clone().unwrap_or_default();
-    let opt =
-        |key: &str, q: &Option<Quantity>, dim: Dimension, what: &str| -> Result<Option<f64>> {
-            q.as_ref()
-                .map(|q| ctx.signed(Sign::Positive, key, q, dim, what))
-                .transpose()
-        };
+    let opt = |key: &str, q: &Option<Quantity>, dim: Dimension, limit: &ValueLimit| {
+        ctx.optional_limited(key, q, dim, limit)
+    };
     Ok(HydraulicLimits {
         max_pressure_pa: opt(
             "pump.max_pressure",
             &pump.max_pressure,
             Dimension::Pressure,
-            "the pressure rating",
+            &PRESSURE_RATING_PA,
         )?,
         pressure_safety_factor: ctx.number_in(
             "pump.safety_factor",
@@ -284,12 +293,7 @@ fn limits_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<HydraulicLimits> {
             (0.01, 1.0),
             "the safety factor on the pressure rating",
         )?,
-        pump_power_w: opt(
-            "pump.power",
-            &pump.power,
-            Dimension::Power,
-            "the pump power",
-        )?,
+        pump_power_w: opt("pump.power", &pump.power, Dimension::Power, &PUMP_POWER_W)?,
         pump_efficiency: ctx.number_in(
             "pump.efficiency",
             pump.efficiency,
@@ -301,19 +305,22 @@ fn limits_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<HydraulicLimits> {
             "hydraulic_limits.min_flow_rate",
             &hole.min_flow_rate,
             Dimension::FlowRate,
-            "the minimum flow rate",
+            &ValueLimit {
+                what: "the minimum flow rate",
+                ..FLOW_RATE_M3_S
+            },
         )?,
         min_annular_velocity_m_s: opt(
             "hydraulic_limits.min_annular_velocity",
             &hole.min_annular_velocity,
             Dimension::Speed,
-            "the minimum annular velocity",
+            &ANNULAR_VELOCITY_M_S,
         )?,
         max_ecd_kg_m3: opt(
             "hydraulic_limits.max_ecd",
             &hole.max_ecd,
             Dimension::Density,
-            "the ECD limit",
+            &MAX_ECD_KG_M3,
         )?,
     })
 }

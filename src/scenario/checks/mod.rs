@@ -9,6 +9,7 @@
 mod ctx;
 mod hot;
 mod hot_tool;
+mod hydraulic_string;
 mod hydraulics;
 mod plan;
 mod run_tables;

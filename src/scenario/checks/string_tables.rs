@@ -251,16 +251,12 @@ pub(super) fn operation_of(
             "WOB",
         )?,
         rop_m_per_s: rop,
-        flow_rate_m3_per_s: match &t.flow_rate {
-            Some(q) => Some(ctx.signed(
-                Sign::NonNegative,
-                "operation.flow_rate",
-                q,
-                Dimension::FlowRate,
-                "the flow rate",
-            )?),
-            None => None,
-        },
+        flow_rate_m3_per_s: ctx.optional_limited(
+            "operation.flow_rate",
+            &t.flow_rate,
+            Dimension::FlowRate,
+            &crate::limits::hydraulics::FLOW_RATE_M3_S,
+        )?,
         block_weight_n: match &t.block_weight {
             Some(q) => {
                 let key = "operation.block_weight";
