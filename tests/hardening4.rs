@@ -409,36 +409,39 @@ fn a_catalogue_tool_left_out_of_the_search_is_named_with_why() {
     assert!(left_out_notes(std::slice::from_ref(&well), &all).is_empty());
 }
 
-/// End to end: `optimize` prints the note, lists it on the page and in `notes[]` of the JSON.
+/// End to end: `optimize` and `plan` print the note, list it on the page and in `notes[]` of
+/// the JSON.
 #[test]
-fn optimize_reports_the_left_out_tool() {
+fn optimize_and_plan_report_the_left_out_tool() {
     let dir = tempfile::tempdir().unwrap();
     let path = write_file(dir.path(), "well.toml", &with_narrow_tool());
-    let out = common::succeed(common::hotadvisor(dir.path()).args([
-        "optimize",
-        path.to_str().unwrap(),
-        "--budget",
-        "8",
-        "--no-extras",
-        "--out",
-        "out",
-        "--json",
-        "-",
-    ]));
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let path = path.to_str().unwrap();
     let note = "catalogue tool `narrow` (hot_tool[1]) is left out of the search";
-    assert!(stderr.contains(note), "{stderr}");
-    let notes = v["notes"].as_array().expect("notes[]");
-    assert!(
-        notes.len() == 1 && notes[0].as_str().unwrap().contains(note),
-        "{notes:?}"
-    );
-    let html = std::fs::read_to_string(dir.path().join("out/index.html")).unwrap();
-    assert!(
-        html.contains("catalogue tool `narrow`"),
-        "the page lacks the note"
-    );
+    for (command, extra, page) in [
+        ("optimize", &["--no-extras"][..], "index.html"),
+        ("plan", &["--depths", "2", "--no-band"][..], "plan.html"),
+    ] {
+        let out_dir = format!("out-{command}");
+        let out = common::succeed(
+            common::hotadvisor(dir.path())
+                .args([command, path, "--budget", "8"])
+                .args(extra)
+                .args(["--out", &out_dir, "--json", "-"]),
+        );
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(note), "{command}: {stderr}");
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let notes = v["notes"].as_array().expect("notes[]");
+        assert!(
+            notes.len() == 1 && notes[0].as_str().unwrap().contains(note),
+            "{command}: {notes:?}"
+        );
+        let html = std::fs::read_to_string(dir.path().join(&out_dir).join(page)).unwrap();
+        assert!(
+            html.contains("catalogue tool `narrow`"),
+            "{command}: the page lacks the note"
+        );
+    }
 }
 
 // ------------------------------------------------------------------ class 5: two regressions

@@ -113,6 +113,14 @@ fn merge(
     if variant.string.is_some() || variant.replace.is_some() {
         merged.hot.placement = None;
     }
+    // **Decision** (issue 32): the base's `[motor]` sheet belongs to the base's motor section
+    // (the base is checked to have one); a variant whose string has none does not inherit it.
+    let is_motor = |s: &super::file::SectionTable| {
+        crate::string::SectionKind::parse(&s.kind) == Some(crate::string::SectionKind::Motor)
+    };
+    if !merged.string.iter().any(is_motor) {
+        merged.motor = None;
+    }
     if let Some(h) = &variant.hot {
         let hot = &mut merged.hot;
         if let Some(a) = &h.amplitude {
