@@ -173,6 +173,10 @@ pub struct SectionPlan {
     /// With several tools: the phase set, the objective, what is left out and the
     /// diagnostic at TD (MODEL.md Section 15).
     pub several: Option<crate::optimize::versus_single::SeveralTools>,
+    /// Inputs the plan left out, each named with why (catalogue tools without a flow window
+    /// at every depth; issue 32): printed, listed on the page and `notes[]` in the JSON.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
     /// Wall time (s).
     pub wall_s: f64,
 }

@@ -10,8 +10,10 @@ use super::prepare::{cases_at, problems, without_hot};
 use super::section_plan::{PlanOptions, SectionPlan};
 use super::subset_search::{search_subset, spread};
 use super::verify::{select, verify, Depths};
+use crate::analysis::hydraulics::left_out_notes;
 use crate::dynamics::RunSpec;
 use crate::job::JobContext;
+use crate::optimize::SearchBox;
 use crate::scenario::Scenario;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
@@ -79,6 +81,10 @@ pub(super) fn search_section(
         runs: runs.load(Ordering::Relaxed),
         termination,
         several,
+        notes: match all[0].search_box() {
+            SearchBox::Flow(kept) => left_out_notes(&cases, kept),
+            _ => Vec::new(),
+        },
         wall_s: start.elapsed().as_secs_f64(),
     })
 }
