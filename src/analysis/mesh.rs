@@ -103,7 +103,15 @@ impl Scenario {
     /// the statics, the line factors and the dynamics) then uses it.
     pub fn with_field_factor(&self, cased: bool, mu: f64) -> Scenario {
         let mut at = self.clone();
-        let w = &mut at.wellbore;
+        at.set_field_factor(cased, mu);
+        at
+    }
+
+    /// Set the field friction factor of the cased (`true`) or open-hole interval to `mu` in
+    /// place, value and `_given` flag together: the one place a factor is set (the monitor's
+    /// measured factor, the band's friction-factor unknowns).
+    pub fn set_field_factor(&mut self, cased: bool, mu: f64) {
+        let w = &mut self.wellbore;
         if cased {
             w.friction_factor_cased = mu;
             w.friction_factor_cased_given = true;
@@ -111,7 +119,6 @@ impl Scenario {
             w.friction_factor_open_hole = mu;
             w.friction_factor_open_hole_given = true;
         }
-        at
     }
 
     /// The factors of both intervals, cased first (for reports).

@@ -85,12 +85,10 @@ impl UnknownAt {
     pub fn apply_to_scenario(&self, scenario: &mut Scenario) {
         match (self.unknown, self.value) {
             (Unknown::FrictionFactorOpenHole, UnknownValue::Number(mu)) => {
-                scenario.wellbore.friction_factor_open_hole = mu;
-                scenario.wellbore.friction_factor_open_hole_given = true;
+                scenario.set_field_factor(false, mu);
             }
             (Unknown::FrictionFactorCased, UnknownValue::Number(mu)) => {
-                scenario.wellbore.friction_factor_cased = mu;
-                scenario.wellbore.friction_factor_cased_given = true;
+                scenario.set_field_factor(true, mu);
             }
             // Decision: one κ for every tool of the string (the tools of one plan are one
             // model; a tool sheet gives one spring).
