@@ -85,6 +85,20 @@ const PAGES: &[Page] = &[
         file: "plan.html",
     },
     Page {
+        name: "job-sheet",
+        args: &[
+            "plan",
+            "scenarios/well-xx1.toml",
+            "--depths",
+            "3",
+            "--budget",
+            "12",
+            "--units",
+            "oilfield",
+        ],
+        file: "job-sheet.html",
+    },
+    Page {
         name: "calibrate-friction-factor",
         args: &[
             "calibrate",
@@ -112,6 +126,24 @@ const PAGES: &[Page] = &[
         file: "simulate.html",
     },
 ];
+
+/// What the first screen of a page must name (MODEL.md Section 13 and issue 30 item 1): the
+/// tool, its flow, where it goes, what it gives, the DR, the SPP, what limits it, the margin
+/// gained and what to watch on the weight indicator.
+const PLAN_FIRST_SCREEN: &[&str] = &[
+    "tool",
+    "flow rate",
+    "placement from the bit",
+    "what that flow gives",
+    "drag reduction",
+    "standpipe pressure",
+    "what limits it",
+    "slide margin gained at TD",
+    "what to watch",
+];
+
+/// The pages whose first screen must hold [`PLAN_FIRST_SCREEN`].
+const FIRST_SCREEN_PAGES: &[&str] = &["plan", "plan-two-tools", "job-sheet"];
 
 /// The browser window width the pages must fit (px).
 const WINDOW_WIDTH_PX: f64 = 1280.0;
@@ -240,6 +272,47 @@ fn measurements(dom: &str) -> serde_json::Value {
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("bad measurement JSON ({e}): {text}"))
 }
 
+/// The words of `text` that read as code: a backtick, `NaN`, or a `snake_case` identifier
+/// (letters or digits on both sides of an underscore).
+fn code_in_text(text: &str) -> Vec<String> {
+    let mut found: Vec<String> = text
+        .split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '`'))
+        .filter(|w| {
+            w.contains('`')
+                || *w == "NaN"
+                || w.split('_').count() > 1 && w.split('_').all(|part| !part.is_empty())
+        })
+        .map(String::from)
+        .collect();
+    found.dedup();
+    found
+}
+
+/// What is wrong with the text a reader sees on `name` (every block closed): code words
+/// anywhere, and on a page with a first screen, a missing line of it.
+fn text_problems(name: &str, m: &serde_json::Value) -> Vec<String> {
+    let visible = m["visible_text"].as_str().unwrap_or_default();
+    let mut out: Vec<String> = code_in_text(visible)
+        .into_iter()
+        .map(|w| format!("visible text shows `{w}`"))
+        .collect();
+    if FIRST_SCREEN_PAGES.contains(&name) {
+        let first = m["first_screen_text"].as_str().unwrap_or_default();
+        for line in PLAN_FIRST_SCREEN {
+            if !first.contains(line) {
+                out.push(format!("the first screen has no `{line}` line: {first:?}"));
+            }
+        }
+    }
+    out
+}
+
+/// How many pages a PDF that Chromium printed has (its `/Type /Page` objects).
+fn pdf_pages(pdf: &[u8]) -> usize {
+    let text = String::from_utf8_lossy(pdf);
+    text.matches("/Type /Page").count() - text.matches("/Type /Pages").count()
+}
+
 /// What is wrong with one measured page (empty when nothing).
 fn problems(m: &serde_json::Value) -> Vec<String> {
     let num = |v: &serde_json::Value| v.as_f64().unwrap_or(f64::NAN);
@@ -328,6 +401,7 @@ fn check_html(chromium: &Path, name: &str, file: &Path, out: &Path) -> Vec<Strin
     );
     let m = measurements(&String::from_utf8_lossy(&measured.stdout));
     let mut found = problems(&m);
+    found.extend(text_problems(name, &m));
     let url = format!("file://{}", file.display());
     let height = m["page_height_px"]
         .as_f64()
@@ -364,8 +438,15 @@ fn check_html(chromium: &Path, name: &str, file: &Path, out: &Path) -> Vec<Strin
     {
         found.push(format!("no screenshot at {}", png.display()));
     }
-    if !std::fs::read(&pdf).unwrap_or_default().starts_with(b"%PDF") {
+    let printed = std::fs::read(&pdf).unwrap_or_default();
+    if !printed.starts_with(b"%PDF") {
         found.push(format!("no PDF at {}", pdf.display()));
+    } else if name == "job-sheet" && pdf_pages(&printed) != 1 {
+        found.push(format!(
+            "the job sheet prints on {} A4 pages, not one ({})",
+            pdf_pages(&printed),
+            pdf.display()
+        ));
     }
     found
 }
@@ -458,4 +539,14 @@ fn the_check_reports_an_empty_chart_a_wide_table_and_a_console_error() {
         assert!(found.contains(expected), "`{expected}` not in:\n{found}");
     }
     assert!(!found.contains("A drawn line"), "{found}");
+}
+
+/// The text check finds code in visible text and only there.
+#[test]
+fn code_words_are_found_in_text() {
+    assert_eq!(
+        code_in_text("the `agitator` at hole_cleaning_flow, DR NaN %, well-xx1 and H_min"),
+        vec!["`agitator`", "hole_cleaning_flow", "NaN", "H_min"]
+    );
+    assert!(code_in_text("trip out, 3.5 kN, μ 0.25, well-xx1.toml, _ alone").is_empty());
 }

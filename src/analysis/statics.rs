@@ -57,6 +57,10 @@ pub struct StaticAnalysis {
     pub drag_chart: DragChart,
     /// The friction factors of the drag chart.
     pub drag_chart_friction_factors: Vec<f64>,
+    /// Every operation with the scenario's own friction factors (MODEL.md Section 4.1) at
+    /// each bit depth of the drag chart: its torque chart and the drag chart's own-μ lines
+    /// (`None` where the string cannot be built).
+    pub loads_by_depth: Vec<Option<crate::statics::OperationLoads>>,
     /// Summary figures.
     pub summary: StaticSummary,
     /// Buckling limits and assessment (sliding and slack-off).
@@ -108,6 +112,14 @@ impl StaticAnalysis {
         let chart = drag_chart(&depths, friction_factors, block, &|d| {
             scenario.mesh_at_bit_depth(d)
         });
+        let loads_by_depth = depths
+            .iter()
+            .map(|&d| {
+                let at = scenario.at_bit_depth(d)?;
+                let mesh = at.mesh().ok()?;
+                Some(at.operation_loads(&mesh, &at.element_mu(&mesh), &at.rotating_mu(&mesh)))
+            })
+            .collect();
         let (max_compression_n, at) = sliding.max_compression();
         let loads = scenario.operation_loads(&mesh, &mu, &scenario.rotating_mu(&mesh));
         let summary = StaticSummary {
@@ -165,6 +177,7 @@ impl StaticAnalysis {
             slackoff,
             drag_chart: chart,
             drag_chart_friction_factors: friction_factors.to_vec(),
+            loads_by_depth,
             summary,
             buckling,
             buckling_onset,

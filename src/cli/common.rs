@@ -107,13 +107,32 @@ fn flag_hint(e: &anyhow::Error) -> Option<&'static str> {
 /// Load and validate a scenario file.
 pub fn load_scenario(path: &Path) -> Result<Scenario> {
     // A scenario the checks refuse is bad input: exit code 2, like a bad flag.
-    Scenario::from_path(path).map_err(|e| {
+    let mut scenario = Scenario::from_path(path).map_err(|e| -> anyhow::Error {
         Exit {
             code: 2,
             message: e.to_string(),
         }
         .into()
-    })
+    })?;
+    apply_display_units(&mut scenario);
+    Ok(scenario)
+}
+
+/// `--units`, once the command line is read: the unit system every page and console summary
+/// shows, over each scenario's own.
+static DISPLAY_UNITS: std::sync::OnceLock<hotadvisor::units::UnitSystem> =
+    std::sync::OnceLock::new();
+
+/// Set `--units` (first call wins; the command line is read once).
+pub fn set_display_units(units: hotadvisor::units::UnitSystem) {
+    let _ = DISPLAY_UNITS.set(units);
+}
+
+/// A loaded scenario's display units set to `--units` where given.
+pub fn apply_display_units(scenario: &mut Scenario) {
+    if let Some(&units) = DISPLAY_UNITS.get() {
+        scenario.display_units = units;
+    }
 }
 
 /// `--free-box`: the scenario's `[[hot_tool]]` catalogue set aside, so the search runs over

@@ -53,7 +53,8 @@ pub fn run(args: HydraulicsArgs) -> Result<()> {
         None => None,
     };
     // A bad hydraulics table is a usage error here (exit 2, issue 19 item 6).
-    let scenario = Scenario::from_path(&args.scenario).map_err(common::exit_2)?;
+    let mut scenario = Scenario::from_path(&args.scenario).map_err(common::exit_2)?;
+    common::apply_display_units(&mut scenario);
     let scenario = match &args.bit_depth {
         None => scenario,
         Some(text) => {

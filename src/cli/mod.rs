@@ -45,6 +45,10 @@ pub struct Cli {
         help = hotadvisor::limits::THREADS.help("Worker threads for parallel work (default: all cores). Results do not depend on it")
     )]
     threads: Option<usize>,
+    /// Units of the pages, charts and console summaries: si or oilfield [default: the
+    /// scenario's `units`]. Input files are read in their own units whatever this says.
+    #[arg(long, global = true, value_name = "si|oilfield", value_parser = ["si", "oilfield"])]
+    units: Option<String>,
     #[command(subcommand)]
     command: Command,
 }
@@ -103,6 +107,13 @@ pub fn main() -> ExitCode {
             eprintln!("error: cannot start {n} worker threads: {e}");
             return ExitCode::from(1);
         }
+    }
+    if let Some(units) = cli.units.as_deref() {
+        common::set_display_units(if units == "oilfield" {
+            hotadvisor::units::UnitSystem::Oilfield
+        } else {
+            hotadvisor::units::UnitSystem::Si
+        });
     }
     let outcome = match cli.command {
         Command::Optimize(args) => optimize::run(args),

@@ -18,7 +18,7 @@ use std::path::PathBuf;
 /// operation and torque), and the slide limit with and without the HOT.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Writes reports/<scenario>/plan.html (open it in a browser) and plan.json.\n\nExamples:\n  hotadvisor plan scenarios/well-xx1.toml\n  hotadvisor plan scenarios/well-xx1.toml --from 2900 --to 3778.1 --depths 10 --json -"
+    after_help = "Writes reports/<scenario>/plan.html (open it in a browser), job-sheet.html (one printed A4 page for the rig floor) and plan.json.\n\nExamples:\n  hotadvisor plan scenarios/well-xx1.toml\n  hotadvisor plan scenarios/well-xx1.toml --from 2900 --to 3778.1 --depths 10 --json -"
 )]
 pub struct PlanArgs {
     /// Scenario file (TOML); its [plan] table sets the defaults below.
@@ -195,6 +195,10 @@ pub fn run(args: PlanArgs) -> Result<()> {
     })?
     .map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
     let md = |m: Option<f64>| m.map_or("beyond TD".to_string(), |m| format!("{m:.0} m MD"));
+    for (name, value) in hotadvisor::pages::first_screen::plan_advice(&plan, scenario.display_units) {
+        console.line(format!("{name}: {value}"));
+    }
+    console.line(String::new());
     console.line(format!(
         "Section plan: {} from {from:.1} to {to:.1} m MD, {} depths ({}, bit {:?}; {} runs, {:.1} s)",
         scenario.name,

@@ -74,7 +74,7 @@ pub fn run(args: StaticArgs) -> Result<()> {
     let page = static_page::static_page(&scenario, &analysis)?;
     targets.commit(
         &page.files,
-        " (static.html, static.csv, well-path.svg, tension.svg, normal-force.svg, bending-stress.svg, drag-chart.svg, static.json)",
+        " (static.html, static.csv, well-path.svg, tension.svg, normal-force.svg, bending-stress.svg, drag-chart.svg, torque.svg, static.json)",
         &console,
         || page.json,
     )?;

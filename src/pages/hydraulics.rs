@@ -146,10 +146,11 @@ pub fn constraint_rows(constraints: &[Constraint]) -> Vec<Vec<String>> {
                 "W" => (1e-3, "kW", 0),
                 "m3/s" => (1e3, "L/s", 2),
                 "m/s" => (1.0, "m/s", 2),
+                "kg/m3" => (1.0, "kg/m³", 0),
                 other => (1.0, other, 1),
             };
             vec![
-                c.name.clone(),
+                constraint_in_words(&c.name),
                 format!("{:.*}", digits, c.value * scale),
                 format!("{side} {:.*}", digits, c.limit * scale),
                 format!("{:.*}", digits, c.margin * scale),
@@ -158,6 +159,32 @@ pub fn constraint_rows(constraints: &[Constraint]) -> Vec<Vec<String>> {
             ]
         })
         .collect()
+}
+
+/// A hydraulic constraint's name (its JSON identifier, MODEL.md Section 14) in words, e.g.
+/// `hole_cleaning_flow` → `least flow for hole cleaning`; a tool's window keeps its tool's
+/// name.
+pub fn constraint_in_words(name: &str) -> String {
+    let (id, tool) = match name.split_once(" (") {
+        Some((id, rest)) => (id, Some(rest.trim_end_matches(')'))),
+        None => (name, None),
+    };
+    let words = match id {
+        "spp" => "standpipe pressure under the pressure limit",
+        "hydraulic_power" => "pump hydraulic power",
+        "hole_cleaning_flow" => "least flow for hole cleaning",
+        "annular_velocity" => "least annular velocity",
+        "motor_flow_min" => "motor's least flow",
+        "motor_flow_max" => "motor's highest flow",
+        "tool_flow_min" => "tool's least flow",
+        "tool_flow_max" => "tool's highest flow",
+        "ecd" => "equivalent circulating density at the bit",
+        other => return other.replace('_', " "),
+    };
+    match tool {
+        Some(t) => format!("{words} ({t})"),
+        None => words.to_string(),
+    }
 }
 
 /// The headers of [`constraint_rows`].

@@ -5,8 +5,10 @@
 //!
 //! - [`optimize`]: `index.html` and `optimize.json` (recommendations, DR map, frequency
 //!   sweep, the best candidate's run, sensitivity).
-//! - [`plan`]: `plan.html` and `plan.json` (roadmap, torque, DR and slide margin against bit
-//!   depth, per-depth tables).
+//! - [`plan`]: `plan.html`, `job-sheet.html` and `plan.json` (the advice first, then the
+//!   roadmap, torque, DR and slide margin against bit depth, per-depth tables); its charts in
+//!   `plan_charts`, its first screen in [`first_screen`], the one-page job sheet in
+//!   `job_sheet`, quantities in the display units in [`quantity`].
 //! - [`simulate`]: the time-series and per-node CSVs, charts, `simulate.html`, `simulate.json`.
 //! - [`static_page`]: `static.csv`, the well path, tension, normal-force and drag charts,
 //!   `static.html`, `static.json`.
@@ -25,15 +27,20 @@
 mod bha_strip;
 pub mod calibrate;
 pub mod compare;
+pub mod first_screen;
 pub mod hydraulics;
 mod job_page;
+mod job_sheet;
 pub mod modes;
 pub mod monitor;
 pub mod optimize;
 pub mod plan;
+mod plan_charts;
+pub mod quantity;
 pub mod provenance;
 pub mod simulate;
 pub mod static_page;
+mod static_drag;
 pub mod trend;
 pub mod validate;
 

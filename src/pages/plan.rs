@@ -1,14 +1,14 @@
-//! The section plan's report (MODEL.md Section 13): `plan.html` (the roadmap with depth
-//! downward, the torque chart, DR and slide margin against bit depth with and without the
-//! HOT, the recommendation and per-depth tables) and `plan.json`.
+//! The section plan's report (MODEL.md Section 13): `plan.html` (the advice on its first
+//! screen, the roadmap and DR charts, then behind collapsed blocks how the plan was made,
+//! every recommendation, torque and slide margin, the roadmap table and each
+//! recommendation's depths and hydraulics), the job sheet and `plan.json`.
 
-use super::Page;
+use super::{plan_charts, Page};
 use crate::output::OutputSet;
 use crate::pages::provenance;
 use crate::plan::{PlanRecommendation, SectionPlan};
-use crate::report::{LineChart, Marker, ReportError, Series, SeriesStyle};
+use crate::report::{HtmlReport, ReportError};
 use crate::scenario::Scenario;
-use crate::statics::OperationLoads;
 use serde_json::{json, Value};
 
 const KN: f64 = 1e-3;
@@ -94,217 +94,6 @@ pub fn per_depth_rows(rec: &PlanRecommendation) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// `(f(i)·10⁻³, depth i)` for every depth of the plan: a kN or kN·m curve drawn with depth on
-/// the vertical axis.
-fn against_depth(plan: &SectionPlan, f: &dyn Fn(usize) -> f64) -> Vec<(f64, f64)> {
-    plan.depths_m
-        .iter()
-        .enumerate()
-        .map(|(i, &d)| (f(i) * KN, d))
-        .collect()
-}
-
-/// A load of one operation (N, or N·m for a torque), and its name on a chart.
-type Operation = (&'static str, fn(&OperationLoads) -> f64);
-
-/// Each of `operations` against bit depth (kN or kN·m across, depth down) as a line, then for
-/// each friction-factor line of the plan each of `lines`, dashed in its operation's colour and
-/// labelled with its μ at its deep end, as a drag chart reads; the legend has one entry per
-/// operation's family of lines, `<name>, open hole μ lines (μ at each end)`.
-fn add_operation_curves(
-    chart: &mut LineChart,
-    plan: &SectionPlan,
-    operations: &[Operation],
-    lines: &[Operation],
-) {
-    let r = &plan.roadmap;
-    let first = chart.series.len();
-    for (name, load) in operations {
-        let points = against_depth(plan, &|i| load(&r[i].loads));
-        chart.series.push(Series::line(name, points));
-    }
-    for (name, load) in lines {
-        let colour = operations
-            .iter()
-            .position(|(n, _)| n == name)
-            .map_or(chart.series.len(), |i| first + i);
-        for (k, mu) in plan.friction_factor_lines.iter().enumerate() {
-            let line = Series::new(
-                &format!("{name}, open hole μ lines (μ at each end)"),
-                against_depth(plan, &|i| load(&r[i].lines[k])),
-                SeriesStyle::Dashed,
-            )
-            .coloured_as(colour)
-            .labelled_at_end(&format!("{mu}"));
-            chart
-                .series
-                .push(if k == 0 { line } else { line.unlisted() });
-        }
-    }
-}
-
-/// The roadmap: hook load (x) against bit depth (y, downward), every operation, the
-/// friction-factor lines, the sliding hook load with the HOT and the measured log.
-pub fn roadmap_chart(
-    scenario: &Scenario,
-    plan: &SectionPlan,
-    measured: &[(f64, f64)],
-) -> LineChart {
-    let mut chart = LineChart::new(
-        &format!("Roadmap (hook load vs bit depth): {}", scenario.name),
-        "Hook load (kN)",
-        "Bit depth (m MD)",
-    );
-    chart.y_inverted = true;
-    chart.height = 640;
-    add_operation_curves(
-        &mut chart,
-        plan,
-        &[
-            ("trip out", |l| l.trip_out_n),
-            ("trip in", |l| l.trip_in_n),
-            ("sliding (planned WOB)", |l| l.sliding_n),
-            ("rotating off bottom", |l| l.rotating_off_n),
-            ("rotating on bottom", |l| l.rotating_on_n),
-        ],
-        &[("trip out", |l| l.trip_out_n), ("trip in", |l| l.trip_in_n)],
-    );
-    if let Some(best) = plan.recommendations.first() {
-        chart.series.push(Series::new(
-            "sliding with the HOT (recommendation 1)",
-            best.per_depth
-                .iter()
-                .map(|p| (p.hook_load_with_hot_n * KN, p.bit_md_m))
-                .collect(),
-            SeriesStyle::Points,
-        ));
-    }
-    if !measured.is_empty() {
-        chart.series.push(Series::new(
-            "measured",
-            measured.iter().map(|&(d, h)| (h * KN, d)).collect(),
-            SeriesStyle::Points,
-        ));
-    }
-    chart
-        .vertical_markers
-        .push(Marker::new(plan.h_min_n * KN, "H_min"));
-    chart
-}
-
-/// Surface torque (x) against bit depth (y, downward), rotating off and on bottom.
-pub fn torque_chart(scenario: &Scenario, plan: &SectionPlan) -> LineChart {
-    let mut chart = LineChart::new(
-        &format!("Surface torque vs bit depth: {}", scenario.name),
-        "Surface torque (kN·m)",
-        "Bit depth (m MD)",
-    );
-    chart.y_inverted = true;
-    add_operation_curves(
-        &mut chart,
-        plan,
-        &[
-            ("rotating off bottom", |l| l.torque_off_n_m),
-            ("rotating on bottom", |l| l.torque_on_n_m),
-        ],
-        &[("rotating on bottom", |l| l.torque_on_n_m)],
-    );
-    chart
-}
-
-/// DR against bit depth for each recommendation (with the band of the first).
-pub fn dr_chart(plan: &SectionPlan) -> LineChart {
-    let mut chart = LineChart::new("Drag reduction vs bit depth", "Bit depth (m MD)", "DR (%)");
-    for rec in &plan.recommendations {
-        chart.series.push(Series::line(
-            &format!(
-                "recommendation {} (D {:.0} m)",
-                rec.rank, rec.setting.placement_m
-            ),
-            rec.per_depth
-                .iter()
-                .map(|p| (p.bit_md_m, 100.0 * p.drag_reduction))
-                .collect(),
-        ));
-    }
-    if let Some(best) = plan.recommendations.first() {
-        for (name, pick) in [("lowest", 0usize), ("highest", 1)] {
-            chart.series.push(Series::new(
-                &format!("recommendation 1, {name} over the unknowns"),
-                best.per_depth
-                    .iter()
-                    .filter_map(|p| {
-                        p.drag_reduction_band
-                            .map(|b| (p.bit_md_m, 100.0 * if pick == 0 { b.0 } else { b.1 }))
-                    })
-                    .collect(),
-                SeriesStyle::Dashed,
-            ));
-        }
-    }
-    chart
-}
-
-/// Slide margin against bit depth without and with the HOT (recommendation 1).
-pub fn slide_margin_chart(plan: &SectionPlan) -> LineChart {
-    let mut chart = LineChart::new(
-        "Slide margin (sliding hook load − H_min) vs bit depth",
-        "Bit depth (m MD)",
-        "Slide margin (kN)",
-    );
-    chart.series.push(Series::line(
-        "without the HOT",
-        plan.roadmap
-            .iter()
-            .map(|r| (r.bit_md_m, (r.loads.sliding_n - plan.h_min_n) * KN))
-            .collect(),
-    ));
-    if let Some(best) = plan.recommendations.first() {
-        chart.series.push(Series::line(
-            "with the HOT (recommendation 1)",
-            best.per_depth
-                .iter()
-                .map(|p| (p.bit_md_m, p.slide_margin_with_hot_n * KN))
-                .collect(),
-        ));
-    }
-    chart
-        .horizontal_markers
-        .push(Marker::new(0.0, "slide limit"));
-    chart
-}
-
-/// SPP against bit depth at a recommendation's flow, with the pressure limit (MODEL.md
-/// Section 14: in a plan, SPP against depth).
-fn spp_depth_chart(plan: &SectionPlan, rec: &crate::plan::PlanRecommendation) -> LineChart {
-    let mut chart = LineChart::new(
-        &format!(
-            "Standpipe pressure against bit depth (recommendation {})",
-            rec.rank
-        ),
-        "Bit depth (m MD)",
-        "SPP (MPa)",
-    );
-    let points = plan
-        .depths_m
-        .iter()
-        .zip(&rec.hydraulics)
-        .map(|(&md, h)| (md, h.budget.spp_pa / 1e6))
-        .collect();
-    chart
-        .series
-        .push(Series::line("SPP at the recommended flow", points));
-    if let Some(limits) = rec.hydraulics.first().map(|h| h.limits) {
-        if let Some(p) = limits.max_pressure_pa {
-            chart.horizontal_markers.push(Marker::new(
-                p * limits.pressure_safety_factor / 1e6,
-                "pressure limit Pmax·safety",
-            ));
-        }
-    }
-    chart
-}
-
 /// `plan.json`.
 pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
     let best = plan.recommendations.first();
@@ -387,7 +176,7 @@ fn placements_text(setting: &crate::scenario::HotSetting) -> String {
 }
 
 /// The several-tools section of the plan page (MODEL.md Section 15).
-fn several_tools_section(page: &mut crate::report::HtmlReport, plan: &SectionPlan) {
+fn several_tools_section(page: &mut HtmlReport, plan: &SectionPlan) {
     let Some(several) = &plan.several else {
         return;
     };
@@ -455,14 +244,77 @@ fn several_tools_section(page: &mut crate::report::HtmlReport, plan: &SectionPla
     }
 }
 
-/// `plan.html` and `plan.json`; the JSON of `--json` adds the wall time (`wall_s`).
+/// `plan.html` (the advice on the first screen, the roadmap and DR charts, the rest behind
+/// collapsed blocks), `job-sheet.html` and `plan.json`; the JSON of `--json` adds the wall
+/// time (`wall_s`).
 pub fn plan_page(
     scenario: &Scenario,
     plan: &SectionPlan,
     measured: &[(f64, f64)],
 ) -> Result<Page, ReportError> {
     let mut files = OutputSet::new();
-    let mut page = crate::pages::job_page(&format!("Section plan: {}", scenario.name), scenario);
+    let units = scenario.display_units;
+    let title = format!("Section plan: {}", scenario.name);
+    let mut page = HtmlReport::for_job(&title, &scenario.name, &crate::time::today_utc());
+    page.first_screen(
+        "The advice for the section",
+        &super::first_screen::plan_advice(plan, units),
+    );
+    if plan.termination.is_interrupted() {
+        page.note("The search was interrupted: the best placement so far is shown, without the uncertainty band.");
+    }
+    page.svg("Hook load of every operation against bit depth (depth downward); dashed: the friction-factor lines (open hole, cased factor held), each factor its own dash.", &plan_charts::roadmap_chart(scenario, plan, measured).to_svg()?);
+    page.svg(
+        "Drag reduction against bit depth; shaded: the first recommendation's range over the model's unknowns.",
+        &plan_charts::dr_chart(plan, units).to_svg()?,
+    );
+    page.details("How the plan was made");
+    if !scenario.description.is_empty() {
+        page.paragraph(&format!("Scenario: {}", scenario.description));
+    }
+    method_lines(&mut page, plan);
+    page.end_details();
+    page.details("Every recommendation");
+    super::table_section(
+        &mut page,
+        "Recommended placements for the section",
+        &RECOMMENDATION_HEADERS,
+        &recommendation_rows(&plan.recommendations),
+        "No setting in the search box meets the resonance and WOB-fluctuation constraints at every depth: widen the search box of the scenario's optimize table, or relax the constraints.",
+    );
+    several_tools_section(&mut page, plan);
+    page.end_details();
+    page.details("Torque and slide margin against bit depth");
+    page.svg(
+        "Surface torque rotating off and on bottom.",
+        &plan_charts::torque_chart(scenario, plan).to_svg()?,
+    );
+    page.svg(
+        "Slide margin against bit depth: the slide limit is where it reaches 0.",
+        &plan_charts::slide_margin_chart(plan, units).to_svg()?,
+    );
+    page.end_details();
+    page.details("The roadmap at each depth");
+    page.table(&ROADMAP_HEADERS, &roadmap_rows(plan));
+    page.end_details();
+    for rec in &plan.recommendations {
+        recommendation_details(&mut page, plan, rec, units)?;
+    }
+    page.paragraph(&provenance::provenance_line(scenario));
+    files.add("plan.html", page.to_html().into_bytes());
+    files.add(
+        "job-sheet.html",
+        super::job_sheet::job_sheet(scenario, plan)?.into_bytes(),
+    );
+    let mut json = plan_json(scenario, plan);
+    files.add("plan.json", super::json_bytes(&json));
+    json["wall_s"] = json!(plan.wall_s);
+    Ok(Page { files, json })
+}
+
+/// How the plan was made: the depths, the lowest hook load to slide with, the slide limits,
+/// the basis of the hook load with the tool and the runs.
+fn method_lines(page: &mut HtmlReport, plan: &SectionPlan) {
     let best = plan.recommendations.first();
     page.key_values(&[
         (
@@ -480,69 +332,62 @@ pub fn plan_page(
             ),
         ),
         (
-            "H_min".into(),
+            "lowest hook load to slide with".into(),
             format!("{:.1} kN: {}", plan.h_min_n * KN, plan.h_min_basis),
         ),
         (
-            "slide limit without the HOT".into(),
+            "slide limit without the tool".into(),
             md_or_beyond(plan.slide_limit_md_without_hot),
         ),
         (
-            "slide limit with the HOT".into(),
+            "slide limit with the tool".into(),
             best.map_or("no feasible placement".into(), |b| {
                 md_or_beyond(b.slide_limit_md_with_hot)
             }),
         ),
         (
-            "margin gained at TD".into(),
-            best.map_or("-".into(), |b| {
-                format!("{:.1} kN", b.margin_gained_at_td_n * KN)
-            }),
-        ),
-        (
-            "hook load with the HOT".into(),
+            "hook load with the tool".into(),
             plan.hook_load_basis.clone(),
         ),
         (
             "runs".into(),
             format!(
-                "{} reduced runs ({} s + {} s, {}, bit {:?}), {} search evaluations",
+                "{} reduced runs ({} s + {} s, {} friction, {} bit), {} search evaluations",
                 plan.runs,
                 plan.spec.duration_s - plan.spec.averaging_s,
                 plan.spec.averaging_s,
                 plan.spec.friction.scheme,
-                plan.spec.bit,
+                format!("{:?}", plan.spec.bit).to_lowercase(),
                 plan.evaluations
             ),
         ),
     ]);
     if let Some((rock, force)) = plan.force_bit_check_n {
         page.paragraph(&format!(
-            "Hook load with the HOT at TD, recommendation 1: {:.1} kN from the rock-bit run (mean hook load + WOB gain), {:.1} kN from a force-bit run at the planned WOB ({:+.1} %).",
+            "Hook load with the tool at TD, recommendation 1: {:.1} kN from the rock-bit run (mean hook load + WOB gain), {:.1} kN from a force-bit run at the planned WOB ({:+.1} %).",
             rock * KN,
             force * KN,
             100.0 * (rock / force - 1.0)
         ));
     }
-    if plan.termination.is_interrupted() {
-        page.note("The search was interrupted: the best placement so far is shown, without the uncertainty band.");
-    }
-    super::table_section(
-        &mut page,
-        "Recommended placement for the section",
-        &RECOMMENDATION_HEADERS,
-        &recommendation_rows(&plan.recommendations),
-        "No setting in the search box meets the resonance and WOB-fluctuation constraints at every depth: widen [optimize] or relax the constraints.",
-    );
-    several_tools_section(&mut page, plan);
-    page.heading(2, "Roadmap");
-    page.svg("Hook load of every operation against bit depth (depth downward); dashed: friction-factor lines (open hole, cased factor held).", &roadmap_chart(scenario, plan, measured).to_svg()?);
-    page.svg(
-        "Surface torque rotating off and on bottom.",
-        &torque_chart(scenario, plan).to_svg()?,
-    );
-    let roadmap_rows: Vec<Vec<String>> = plan
-        .roadmap
+}
+
+/// Headers of the roadmap table.
+const ROADMAP_HEADERS: [&str; 9] = [
+    "bit MD",
+    "trip out kN",
+    "trip in kN",
+    "sliding kN",
+    "rot. off kN",
+    "rot. on kN",
+    "torque off kN·m",
+    "torque on kN·m",
+    "helical lock-up",
+];
+
+/// One row per depth of the roadmap.
+fn roadmap_rows(plan: &SectionPlan) -> Vec<Vec<String>> {
+    plan.roadmap
         .iter()
         .map(|r| {
             let l = &r.loads;
@@ -562,64 +407,45 @@ pub fn plan_page(
                 },
             ]
         })
-        .collect();
-    page.table(
-        &[
-            "bit MD",
-            "trip out kN",
-            "trip in kN",
-            "sliding kN",
-            "rot. off kN",
-            "rot. on kN",
-            "torque off kN·m",
-            "torque on kN·m",
-            "helical lock-up",
-        ],
-        &roadmap_rows,
-    );
-    page.heading(2, "With and without the HOT");
-    page.svg(
-        "Drag reduction against bit depth.",
-        &dr_chart(plan).to_svg()?,
-    );
-    page.svg(
-        "Slide margin against bit depth: the slide limit is where it reaches 0.",
-        &slide_margin_chart(plan).to_svg()?,
-    );
-    for rec in &plan.recommendations {
-        page.heading(
-            3,
-            &format!(
-                "Recommendation {}: D {:.1} m, {:.2} Hz, {:.1} kN",
-                rec.rank,
-                rec.setting.placement_m,
-                rec.setting.frequency_hz,
-                rec.setting.amplitude_n * KN
-            ),
+        .collect()
+}
+
+/// A recommendation's collapsed block: its per-depth table, and at its flow the pressure
+/// budget at TD (once), the hydraulic constraints and the SPP against bit depth.
+fn recommendation_details(
+    page: &mut HtmlReport,
+    plan: &SectionPlan,
+    rec: &PlanRecommendation,
+    units: crate::units::UnitSystem,
+) -> Result<(), ReportError> {
+    page.details(&format!(
+        "Recommendation {} at each depth: tool {} from the bit, {:.2} Hz, {:.1} kN",
+        rec.rank,
+        placements_text(&rec.setting),
+        rec.setting.frequency_hz,
+        rec.setting.amplitude_n * KN
+    ));
+    page.table(&PER_DEPTH_HEADERS, &per_depth_rows(rec));
+    if let (Some(flow), Some(at_td)) = (&rec.flow, rec.hydraulics.last()) {
+        page.paragraph(&format!(
+            "Tool {} at {}: the pressure budget at TD ({:.1} m MD); every hydraulic constraint holds at every depth.",
+            flow.tool,
+            super::quantity::flow_rate(flow.flow_rate_m3_s, units),
+            plan.depths_m[plan.depths_m.len() - 1]
+        ));
+        page.table(
+            &super::hydraulics::BUDGET_HEADERS,
+            &super::hydraulics::budget_rows(at_td),
         );
-        page.table(&PER_DEPTH_HEADERS, &per_depth_rows(rec));
-        if let (Some(flow), Some(at_td)) = (&rec.flow, rec.hydraulics.last()) {
-            page.paragraph(&format!(
-                "Tool `{}` at {}: the pressure budget at TD ({:.1} m MD); every hydraulic constraint holds at every depth.",
-                flow.tool,
-                crate::units::format_flow_rate(flow.flow_rate_m3_s),
-                plan.depths_m[plan.depths_m.len() - 1]
-            ));
-            page.table(
-                &super::hydraulics::BUDGET_HEADERS,
-                &super::hydraulics::budget_rows(at_td),
-            );
-            page.table(
-                &super::hydraulics::CONSTRAINT_HEADERS,
-                &super::hydraulics::constraint_rows(&at_td.constraints),
-            );
-            page.svg("Standpipe pressure against bit depth at the recommended flow, with the pressure limit.", &spp_depth_chart(plan, rec).to_svg()?);
-        }
+        page.table(
+            &super::hydraulics::CONSTRAINT_HEADERS,
+            &super::hydraulics::constraint_rows(&at_td.constraints),
+        );
+        page.svg(
+            "Standpipe pressure against bit depth at the recommended flow, with the pressure limit.",
+            &plan_charts::spp_depth_chart(plan, rec, units).to_svg()?,
+        );
     }
-    page.paragraph(&provenance::provenance_line(scenario));
-    files.add("plan.html", page.to_html().into_bytes());
-    let mut json = plan_json(scenario, plan);
-    files.add("plan.json", super::json_bytes(&json));
-    json["wall_s"] = json!(plan.wall_s);
-    Ok(Page { files, json })
+    page.end_details();
+    Ok(())
 }

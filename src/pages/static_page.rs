@@ -1,5 +1,6 @@
-//! The files of `hotadvisor static`: per-node CSV, well path, tension, normal force and the
-//! drag (broomstick) chart, and a JSON summary with provenance.
+//! The files of `hotadvisor static`: per-node CSV, well path, tension, normal force, the
+//! drag (broomstick) and torque charts (in `static_drag`), and a JSON summary with
+//! provenance.
 
 use super::provenance;
 use super::{curve, Page};
@@ -325,41 +326,6 @@ pub fn bending_stress_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> L
     chart
 }
 
-/// Hook load against bit depth over several friction factors (broomstick).
-pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
-    let chart_data = &analysis.drag_chart;
-    let mut chart = LineChart::new(
-        &format!("Drag chart (hook load vs bit depth): {}", scenario.name),
-        "Bit depth (m MD)",
-        "Hook load (kN)",
-    );
-    for drag in &chart_data.curves {
-        let points = curve(&chart_data.bit_md_m, &drag.hook_load_n, KN);
-        let style = if drag.label.starts_with("slack") {
-            SeriesStyle::Dashed
-        } else {
-            SeriesStyle::Line
-        };
-        chart.series.push(Series::new(&drag.label, points, style));
-    }
-    let onset = &analysis.buckling_onset;
-    let onset_curve = |h: &[f64]| curve(&onset.bit_md_m, h, KN);
-    chart.series.push(Series::new(
-        &format!("sinusoidal buckling onset (μ={:.3})", onset.friction_factor),
-        onset_curve(&onset.sinusoidal_hook_load_n),
-        SeriesStyle::Points,
-    ));
-    chart.series.push(Series::new(
-        &format!("helical buckling onset (μ={:.3})", onset.friction_factor),
-        onset_curve(&onset.helical_hook_load_n),
-        SeriesStyle::Points,
-    ));
-    chart
-        .vertical_markers
-        .push(Marker::new(scenario.operation.bit_md_m, "bit depth"));
-    chart
-}
-
 /// All files of the static report.
 pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Page, ReportError> {
     let mut files = OutputSet::new();
@@ -416,7 +382,12 @@ pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Pag
         (
             "drag-chart.svg",
             "Hook load against bit depth for several friction factors, with the buckling onset",
-            drag_chart(scenario, analysis).to_svg()?,
+            super::static_drag::drag_chart(scenario, analysis).to_svg()?,
+        ),
+        (
+            "torque.svg",
+            "Surface torque rotating off and on bottom against bit depth, with the scenario's friction",
+            super::static_drag::torque_chart(scenario, analysis).to_svg()?,
         ),
     ];
     let mut page = job_page(
@@ -430,6 +401,9 @@ pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Pag
     }
     for w in analysis.statics_warnings() {
         page.note(&w);
+    }
+    if let Some(note) = super::static_drag::bit_torque_note(scenario) {
+        page.note(&note);
     }
     add_chart_page(page, charts, scenario, "static.html", &mut files);
     let json = static_json(scenario, analysis);

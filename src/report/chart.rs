@@ -5,7 +5,10 @@ use plotters::prelude::*;
 use plotters::series::DashedLineSeries;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use super::axis::TickedAxis;
 use super::downsample::{downsample_min_max, MAX_DRAWN_POINTS};
+pub use super::series::{Band, Marker, Series, SeriesStyle};
+use super::series::DASHES;
 use super::svg_util::{
     chart_err, chart_frame, clamp_size, clean_text, corner, corner_ink, draw_boxed_label,
     format_tick, hex, insert_desc, label_axes, no_data_text, ok, text_width, tick_label_len,
@@ -17,111 +20,6 @@ const MARGIN: u32 = 14;
 const X_LABEL_AREA: u32 = 46;
 const CAPTION_HEIGHT: u32 = 34;
 const LABEL_FONT: f64 = 13.0;
-
-/// How a series is drawn.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum SeriesStyle {
-    /// A solid line through the points.
-    #[default]
-    Line,
-    /// A dashed line through the points.
-    Dashed,
-    /// A dot at each point, no line.
-    Points,
-    /// A staircase: each value holds until the next point's `x`.
-    Step,
-}
-
-impl SeriesStyle {
-    fn as_str(self) -> &'static str {
-        match self {
-            SeriesStyle::Line => "line",
-            SeriesStyle::Dashed => "dashed",
-            SeriesStyle::Points => "points",
-            SeriesStyle::Step => "step",
-        }
-    }
-}
-
-/// One named data series of a [`LineChart`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct Series {
-    /// Legend name (include units or context, e.g. `Tension, static (kN)`).
-    pub name: String,
-    /// `(x, y)` points in drawing order; points with a non-finite coordinate (or one beyond
-    /// ±1e100) are skipped.
-    pub points: Vec<(f64, f64)>,
-    /// How the series is drawn.
-    pub style: SeriesStyle,
-    /// Whether it has its own legend entry (a family of lines can share one).
-    pub in_legend: bool,
-    /// Draw it in the colour of the series at this index instead of its own.
-    pub colour_of: Option<usize>,
-    /// Text written at its last point (a drag chart's friction factor at each line's end).
-    pub end_label: Option<String>,
-}
-
-impl Series {
-    /// A series with the given style.
-    pub fn new(name: &str, points: Vec<(f64, f64)>, style: SeriesStyle) -> Self {
-        Series {
-            name: name.to_string(),
-            points,
-            style,
-            in_legend: true,
-            colour_of: None,
-            end_label: None,
-        }
-    }
-
-    /// The same series without a legend entry of its own.
-    pub fn unlisted(self) -> Self {
-        Series {
-            in_legend: false,
-            ..self
-        }
-    }
-
-    /// The same series in the colour of the series at `index`.
-    pub fn coloured_as(self, index: usize) -> Self {
-        Series {
-            colour_of: Some(index),
-            ..self
-        }
-    }
-
-    /// The same series with `text` written at its last point.
-    pub fn labelled_at_end(self, text: &str) -> Self {
-        Series {
-            end_label: Some(text.to_string()),
-            ..self
-        }
-    }
-
-    /// A solid-line series.
-    pub fn line(name: &str, points: Vec<(f64, f64)>) -> Self {
-        Self::new(name, points, SeriesStyle::Line)
-    }
-}
-
-/// A labelled reference line (vertical: at an `x`; horizontal: at a `y`), drawn dashed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Marker {
-    /// Position on the axis the line crosses.
-    pub at: f64,
-    /// Text drawn next to the line, e.g. `HOT at 2450 m`.
-    pub label: String,
-}
-
-impl Marker {
-    /// A marker at `at` with `label`.
-    pub fn new(at: f64, label: &str) -> Self {
-        Marker {
-            at,
-            label: label.to_string(),
-        }
-    }
-}
 
 /// An x–y line chart rendered to SVG with [`LineChart::to_svg`].
 ///
@@ -143,8 +41,14 @@ pub struct LineChart {
     pub horizontal_markers: Vec<Marker>,
     /// Shaded x intervals `(from, to, legend label)`, e.g. the HOT's propagation extent.
     pub shaded_x_ranges: Vec<(f64, f64, String)>,
+    /// Shaded areas between two curves (an uncertainty band).
+    pub bands: Vec<Band>,
     /// Draw the y axis increasing downwards (depth axes, TVD).
     pub y_inverted: bool,
+    /// The physical range the x axis stays within whatever the data and legend (DR 0–100 %).
+    pub x_bounds: Option<(f64, f64)>,
+    /// The physical range the y axis stays within (in data values, before any inversion).
+    pub y_bounds: Option<(f64, f64)>,
     /// Width in pixels (clamped to 320..=8000).
     pub width: u32,
     /// Height in pixels (clamped to 220..=8000).
@@ -158,6 +62,7 @@ struct Prepared {
     style: SeriesStyle,
     in_legend: bool,
     end_label: Option<String>,
+    dash: usize,
     input: usize,
     finite: usize,
     /// Drawn vertices, in chart coordinates (y negated when the axis is inverted).
@@ -175,13 +80,18 @@ impl LineChart {
             vertical_markers: Vec::new(),
             horizontal_markers: Vec::new(),
             shaded_x_ranges: Vec::new(),
+            bands: Vec::new(),
             y_inverted: false,
+            x_bounds: None,
+            y_bounds: None,
             width: 900,
             height: 500,
         }
     }
 
-    /// Render to a standalone SVG document.
+    /// Render to a standalone SVG document. Both ends of each axis carry a tick label; a
+    /// depth axis (inverted y) runs exactly from the shallowest to the deepest plotted depth
+    /// (a legend that finds no free corner widens the value axis instead).
     ///
     /// Never panics: empty or all-NaN data gives a framed chart saying "no data"; an error is
     /// returned only if the plotting library itself fails.
@@ -205,6 +115,17 @@ impl LineChart {
                 ye.add(y);
             }
         }
+        let bands: Vec<(usize, Vec<(f64, f64)>)> = self
+            .bands
+            .iter()
+            .map(|b| (b.colour_of, band_polygon(b, inv)))
+            .collect();
+        for (_, polygon) in &bands {
+            for &(x, y) in polygon {
+                xe.add(x);
+                ye.add(y);
+            }
+        }
         let has_data = !xe.is_empty();
         for m in &self.vertical_markers {
             xe.add(m.at);
@@ -223,8 +144,11 @@ impl LineChart {
             xe.add(*b);
         }
         // The independent axis is tight (depth along x, or depth down y); the other is padded.
-        let (x0, x1) = xe.range(if inv { 0.05 } else { 0.0 });
-        let (mut y0, mut y1) = ye.range(if inv { 0.0 } else { 0.05 });
+        let y_bounds = self
+            .y_bounds
+            .map(|(a, b)| if inv { (-b, -a) } else { (a, b) });
+        let (x0, mut x1) = within(xe.range(if inv { 0.05 } else { 0.0 }), self.x_bounds);
+        let (y0, mut y1) = within(ye.range(if inv { 0.0 } else { 0.05 }), y_bounds);
         let xspan = x1 - x0;
 
         let y_area0 =
@@ -240,6 +164,7 @@ impl LineChart {
             .map(legend_label)
             .collect();
         labels.extend(shaded.iter().map(|s| s.2.clone()));
+        labels.extend(self.bands.iter().map(|b| clean_text(&b.name)));
         let legend_w = labels
             .iter()
             .map(|l| text_width(l, LABEL_FONT))
@@ -248,6 +173,9 @@ impl LineChart {
         let legend_h = labels.len() as f64 * 20.0 + 24.0;
         let norm = |(x, y): (f64, f64)| ((x - x0) / xspan, (y - y0) / (y1 - y0));
         let mut ink: Vec<(f64, f64)> = Vec::new();
+        for (_, polygon) in &bands {
+            ink.extend(polygon.iter().map(|&p| norm(p)));
+        }
         for s in &series {
             ink.extend(s.points.iter().map(|&p| norm(p)));
             if s.style != SeriesStyle::Points && s.points.len() < 500 {
@@ -301,19 +229,22 @@ impl LineChart {
                 plot_h = h.saturating_sub(2 * MARGIN + caption + X_LABEL_AREA).max(1) as f64;
                 bh = legend_h / plot_h;
             }
-            // No free corner: extend the value axis so the legend sits in an empty band
-            // (at the top, or at the deep end of an inverted axis), on the side with fewer
-            // reference-line labels.
-            let frac = bh.min(0.45) + 0.03;
+            // No free corner: extend the value axis so the legend sits in an empty band (at
+            // the top, on the side with fewer reference-line labels; beside the data, at the
+            // high end of the value axis, when y is a depth axis, which stays exact), never
+            // past the axis's physical bounds.
             let label_counts = corner_ink(&label_ink, bw, bh);
             if inv {
-                y0 = y1 - (y1 - y0) / (1.0 - frac);
-                legend_pos = corner(2);
+                let frac = bw.min(0.45) + 0.03;
+                x1 = within((x0, x0 + (x1 - x0) / (1.0 - frac)), self.x_bounds).1;
+                legend_pos = corner(0);
             } else {
-                y1 = y0 + (y1 - y0) / (1.0 - frac);
+                let frac = bh.min(0.45) + 0.03;
+                y1 = within((y0, y0 + (y1 - y0) / (1.0 - frac)), y_bounds).1;
                 legend_pos = corner(usize::from(label_counts[1] < label_counts[0]));
             }
         }
+        let xspan = x1 - x0;
         let yspan = y1 - y0;
         let y_area = (text_width("0", LABEL_FONT) * tick_label_len(y0, y1, inv) as f64) as u32 + 46;
 
@@ -323,7 +254,7 @@ impl LineChart {
             let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
             root.fill(&WHITE).map_err(&err)?;
             let mut chart = chart_frame(&root, &title, MARGIN, X_LABEL_AREA, y_area)
-                .build_cartesian_2d(x0..x1, y0..y1)
+                .build_cartesian_2d(TickedAxis::new(x0, x1, 10), TickedAxis::new(y0, y1, 8))
                 .map_err(&err)?;
             let xf = move |v: &f64| format_tick(*v, xspan);
             let yf = move |v: &f64| format_tick(tf(*v), yspan);
@@ -348,12 +279,25 @@ impl LineChart {
                     .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 20, y + 6)], fill));
             }
 
+            for ((colour_of, polygon), band) in bands.iter().zip(&self.bands) {
+                let fill = PALETTE[colour_of % PALETTE.len()].mix(0.2).filled();
+                let drawn = chart
+                    .draw_series(std::iter::once(Polygon::new(polygon.clone(), fill)))
+                    .map_err(&err)?;
+                if !band.name.is_empty() {
+                    drawn
+                        .label(clean_text(&band.name))
+                        .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 20, y + 6)], fill));
+                }
+            }
+
             for s in &series {
                 let c = s.colour;
                 let stroke = c.stroke_width(2);
                 let label = legend_label(s);
                 let pts = s.points.iter().copied();
                 let listed = s.in_legend;
+                let dash = DASHES[s.dash % DASHES.len()];
                 match s.style {
                     SeriesStyle::Line | SeriesStyle::Step => {
                         let drawn = chart
@@ -367,11 +311,11 @@ impl LineChart {
                     }
                     SeriesStyle::Dashed => {
                         let drawn = chart
-                            .draw_series(DashedLineSeries::new(pts, 8, 5, stroke))
+                            .draw_series(DashedLineSeries::new(pts, dash.0, dash.1, stroke))
                             .map_err(&err)?;
                         if listed {
                             drawn.label(label).legend(move |(x, y)| {
-                                DashedPathElement::new(vec![(x, y), (x + 20, y)], 6, 4, stroke)
+                                DashedPathElement::new(vec![(x, y), (x + 20, y)], dash.0, dash.1, stroke)
                             });
                         }
                     }
@@ -471,27 +415,51 @@ impl LineChart {
             }
             root.present().map_err(&err)?;
         }
-        Ok(insert_desc(buf, &title, &self.describe(&series)))
+        let axes = ((x0, x1), if inv { (-y1, -y0) } else { (y0, y1) });
+        Ok(insert_desc(buf, &title, &self.describe(&series, axes)))
     }
 
-    /// The `<desc>` text: one line per series, marker and shaded range.
-    fn describe(&self, series: &[Prepared]) -> String {
+    /// The `<desc>` text: the axes' ranges (`axis x from=… to=…`, in data values), then one
+    /// line per series (with the extent of its drawn points, `x=lo..hi y=lo..hi`), band,
+    /// marker and shaded range.
+    fn describe(&self, series: &[Prepared], (x, y): ((f64, f64), (f64, f64))) -> String {
         let mut d = format!(
-            "hotadvisor line chart {:?}; x: {:?}; y: {:?}{}\n",
+            "hotadvisor line chart {:?}; x: {:?}; y: {:?}{}\naxis x from={} to={}\naxis y from={} to={}\n",
             clean_text(&self.title),
             clean_text(&self.x_label),
             clean_text(&self.y_label),
-            if self.y_inverted { " (downwards)" } else { "" }
+            if self.y_inverted { " (downwards)" } else { "" },
+            x.0,
+            x.1,
+            y.0,
+            y.1
         );
+        let sign = if self.y_inverted { -1.0 } else { 1.0 };
         for s in series {
+            let (mut xe, mut ye) = (Extent::default(), Extent::default());
+            for &(px, py) in &s.points {
+                xe.add(px);
+                ye.add(sign * py);
+            }
+            let extent = match (xe.bounds(), ye.bounds()) {
+                (Some((xa, xb)), Some((ya, yb))) => format!(" x={xa}..{xb} y={ya}..{yb}"),
+                _ => String::new(),
+            };
             d.push_str(&format!(
-                "series {:?} style={} colour={} points={} finite={} drawn={}\n",
+                "series {:?} style={} colour={} points={} finite={} drawn={}{extent}\n",
                 s.name,
                 s.style.as_str(),
                 hex(s.colour),
                 s.input,
                 s.finite,
                 s.points.len()
+            ));
+        }
+        for b in &self.bands {
+            d.push_str(&format!(
+                "band {:?} points={}\n",
+                clean_text(&b.name),
+                b.lower.len() + b.upper.len()
             ));
         }
         for m in &self.vertical_markers {
@@ -516,6 +484,27 @@ impl LineChart {
         }
         d
     }
+}
+
+/// `(lo, hi)` cut to `bounds` where given (an axis inside its physical range); a range
+/// wholly outside the bounds is kept as it is.
+fn within((lo, hi): (f64, f64), bounds: Option<(f64, f64)>) -> (f64, f64) {
+    match bounds {
+        Some((a, b)) if lo.max(a) < hi.min(b) => (lo.max(a), hi.min(b)),
+        _ => (lo, hi),
+    }
+}
+
+/// The closed outline of a band in chart coordinates (`lower`, then `upper` backwards;
+/// non-finite points dropped; y negated on an inverted axis).
+fn band_polygon(b: &Band, inv: bool) -> Vec<(f64, f64)> {
+    b.lower
+        .iter()
+        .chain(b.upper.iter().rev())
+        .copied()
+        .filter(|&(x, y)| ok(x) && ok(y))
+        .map(|(x, y)| (x, if inv { -y } else { y }))
+        .collect()
 }
 
 /// The legend text of a series.
@@ -556,6 +545,7 @@ fn prepare(i: usize, s: &Series, inv: bool) -> Prepared {
         style: s.style,
         in_legend: s.in_legend,
         end_label: s.end_label.as_deref().map(clean_text),
+        dash: s.dash,
         input: s.points.len(),
         finite: finite.len(),
         points,

@@ -8,17 +8,19 @@
 
 #![warn(missing_docs)]
 
+mod axis;
 mod bar;
 mod chart;
 mod downsample;
 mod error;
 mod heatmap;
 mod html;
+mod series;
 mod svg_util;
 mod text_table;
 
 pub use bar::BarChart;
-pub use chart::{LineChart, Marker, Series, SeriesStyle};
+pub use chart::{Band, LineChart, Marker, Series, SeriesStyle};
 pub use downsample::{downsample_min_max, MAX_DRAWN_POINTS};
 pub use error::ReportError;
 pub use heatmap::HeatMap;

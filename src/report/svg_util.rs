@@ -156,6 +156,11 @@ impl Extent {
         }
     }
 
+    /// The smallest and largest value added, if any.
+    pub(crate) fn bounds(&self) -> Option<(f64, f64)> {
+        self.0
+    }
+
     /// Whether any value was added.
     pub(crate) fn is_empty(&self) -> bool {
         self.0.is_none()
@@ -282,19 +287,23 @@ pub(crate) fn corner_ink(points: &[(f64, f64)], box_w: f64, box_h: f64) -> [usiz
 }
 
 /// The chart type all our x–y charts use.
-pub(crate) type Chart2d<'a, 'b> =
-    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+pub(crate) type Chart2d<'a, 'b, X = RangedCoordf64, Y = RangedCoordf64> =
+    ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>;
 
 /// Draw a label with a translucent white box behind it, offset `(dx, dy)` pixels from the
 /// data point `at`; `right` anchors the text's right end, `bottom` its bottom edge.
-pub(crate) fn draw_boxed_label(
-    chart: &mut Chart2d<'_, '_>,
+pub(crate) fn draw_boxed_label<X, Y>(
+    chart: &mut Chart2d<'_, '_, X, Y>,
     at: (f64, f64),
     text: String,
     (dx, dy): (i32, i32),
     (right, bottom): (bool, bool),
     colour: RGBColor,
-) -> Result<(), ReportError> {
+) -> Result<(), ReportError>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
     let size = 13.0;
     let tw = text_width(&text, size).round() as i32;
     let th = 15;

@@ -276,6 +276,10 @@ pub struct Scenario {
     pub sha256: String,
     /// Unit system the file used for bare numbers.
     pub units: UnitSystem,
+    /// Unit system its pages, charts and console summaries show: the file's `units`, or
+    /// the command line's `--units`.
+    #[serde(skip)]
+    pub display_units: UnitSystem,
     /// Trajectory.
     #[serde(skip)]
     pub survey: Survey,

@@ -84,6 +84,16 @@
 
   window.addEventListener("load", function () {
     var main = document.querySelector("main");
+    // What a reader sees before opening anything: the page's height and its rendered text
+    // with every <details> closed, and the first screen's text. Then every block is opened
+    // so the tables and charts behind them are measured too.
+    var closedHeight = document.documentElement.scrollHeight;
+    var visibleText = (main || document.body).innerText;
+    var first = document.querySelector("section.first-screen");
+    var firstText = first ? first.innerText : null;
+    Array.prototype.forEach.call(document.querySelectorAll("details"), function (d) {
+      d.open = true;
+    });
     var mainBox = main ? main.getBoundingClientRect() : document.body.getBoundingClientRect();
     var padRight = main ? parseFloat(getComputedStyle(main).paddingRight) : 0;
     var tables = Array.prototype.map.call(document.querySelectorAll("table"), function (t) {
@@ -99,7 +109,10 @@
       viewport_px: document.documentElement.clientWidth,
       content_right_px: mainBox.right - padRight,
       page_width_px: document.documentElement.scrollWidth,
-      page_height_px: document.documentElement.scrollHeight,
+      page_height_px: closedHeight,
+      page_height_open_px: document.documentElement.scrollHeight,
+      visible_text: visibleText,
+      first_screen_text: firstText,
       print_rules: Array.prototype.some.call(document.styleSheets, function (sheet) {
         return Array.prototype.some.call(sheet.cssRules, function (rule) {
           return rule.media && /print/.test(rule.media.mediaText);

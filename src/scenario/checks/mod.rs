@@ -161,6 +161,7 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
             .map(|csv| path.parent().unwrap_or_else(|| Path::new(".")).join(csv)),
         sha256: format!("{:x}", Sha256::digest(text.as_bytes())),
         units: raw.units,
+        display_units: raw.units,
         survey,
         vertical_section_azimuth_rad,
         wellbore,

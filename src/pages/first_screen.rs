@@ -1,0 +1,135 @@
+//! The first screen of a plan: the advice a driller reads in thirty seconds (which tool, at
+//! what flow, where in the string, what it gives, what limits it and what to watch on the
+//! weight indicator), as `(name, value)` lines in words and units. The same lines open
+//! `plan.html`, the job sheet and the console summary of `plan`.
+
+use super::quantity::{flow_rate, force, length, pressure};
+use crate::plan::{DepthResult, PlanRecommendation, SectionPlan};
+use crate::units::UnitSystem;
+
+/// A line of the first screen: what it is, and its value in words.
+pub type AdviceLine = (String, String);
+
+/// `lo–hi %` of a DR band.
+fn band_text(band: Option<(f64, f64)>) -> String {
+    band.map_or("no band computed".into(), |(lo, hi)| {
+        format!("band {:.1}–{:.1} %", 100.0 * lo, 100.0 * hi)
+    })
+}
+
+/// The depth of `rec` with the lowest DR.
+fn worst_depth(rec: &PlanRecommendation) -> Option<&DepthResult> {
+    rec.per_depth
+        .iter()
+        .min_by(|a, b| a.drag_reduction.total_cmp(&b.drag_reduction))
+}
+
+/// The highest standpipe pressure over the plan's depths at the recommended flow, and the
+/// limit it is held under (the rated pressure times the safety factor, MODEL.md Section 14).
+fn spp_line(rec: &PlanRecommendation, units: UnitSystem) -> Option<String> {
+    let highest = rec
+        .hydraulics
+        .iter()
+        .map(|h| h.budget.spp_pa)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let limits = rec.hydraulics.first()?.limits;
+    let limit = limits
+        .max_pressure_pa
+        .map_or("no pressure limit given".into(), |p| {
+            format!(
+                "the limit {} ({} rated × {:.2} safety factor)",
+                pressure(p * limits.pressure_safety_factor, units),
+                pressure(p, units),
+                limits.pressure_safety_factor
+            )
+        });
+    Some(format!("{} at most, against {limit}", pressure(highest, units)))
+}
+
+/// The first screen of a plan, from its first recommendation, in `units` first (SI beside
+/// or the other way round). Empty when no setting met the constraints.
+pub fn plan_advice(plan: &SectionPlan, units: UnitSystem) -> Vec<AdviceLine> {
+    let Some(best) = plan.recommendations.first() else {
+        return vec![(
+            "advice".into(),
+            "no setting meets the resonance and WOB-fluctuation constraints at every depth: widen the search box or relax the constraints".into(),
+        )];
+    };
+    let mut lines: Vec<AdviceLine> = Vec::new();
+    let mut add = |name: &str, value: String| lines.push((name.to_string(), value));
+    let s = &best.setting;
+    match &best.flow {
+        Some(flow) => {
+            add("tool", flow.tool.clone());
+            add("flow rate", flow_rate(flow.flow_rate_m3_s, units));
+        }
+        None => add(
+            "tool",
+            "a study tool of the free force and frequency box (no catalogue tool, no flow)".into(),
+        ),
+    }
+    let placements: Vec<String> = s.placements_m().iter().map(|&d| length(d, units)).collect();
+    add(
+        "placement from the bit",
+        placements.join(", and a second tool at "),
+    );
+    add(
+        "what that flow gives",
+        format!(
+            "{:.2} Hz and a force amplitude of {}",
+            s.frequency_hz,
+            force(s.amplitude_n, units)
+        ),
+    );
+    if let (Some(td), Some(worst)) = (best.per_depth.last(), worst_depth(best)) {
+        add(
+            "drag reduction",
+            format!(
+                "{:.1} % at TD {} ({}); worst {:.1} % at {} ({})",
+                100.0 * td.drag_reduction,
+                length(td.bit_md_m, units),
+                band_text(td.drag_reduction_band),
+                100.0 * worst.drag_reduction,
+                length(worst.bit_md_m, units),
+                band_text(worst.drag_reduction_band)
+            ),
+        );
+    }
+    if let Some(spp) = spp_line(best, units) {
+        add("standpipe pressure", spp);
+    }
+    add(
+        "what limits it",
+        format!(
+            "{} at {} bit depth",
+            best.binding_constraint,
+            length(best.binding_md_m, units)
+        ),
+    );
+    add(
+        "slide margin gained at TD",
+        format!(
+            "{}; slide limit {} without the tool, {} with it",
+            force(best.margin_gained_at_td_n, units),
+            limit_text(plan.slide_limit_md_without_hot, units),
+            limit_text(best.slide_limit_md_with_hot, units)
+        ),
+    );
+    if let (Some(row), Some(td)) = (plan.roadmap.last(), best.per_depth.last()) {
+        add(
+            "what to watch",
+            format!(
+                "sliding at TD the weight indicator should read about {} with the tool working, {} without it (lowest hook load to slide with: {})",
+                force(td.hook_load_with_hot_n, units),
+                force(row.loads.sliding_n, units),
+                force(plan.h_min_n, units)
+            ),
+        );
+    }
+    lines
+}
+
+/// A slide limit depth, or "beyond TD".
+fn limit_text(md_m: Option<f64>, units: UnitSystem) -> String {
+    md_m.map_or("beyond TD".into(), |m| format!("at {}", length(m, units)))
+}
