@@ -38,6 +38,7 @@ fn static_json_has_the_summary_keys_and_nothing_else_on_stdout() {
         "tension.svg",
         "normal-force.svg",
         "drag-chart.svg",
+        "torque.svg",
         "static.json",
     ] {
         assert!(

@@ -70,6 +70,14 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         optimize(&scenario, options, ctx)
     })?
     .map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
+    for (name, value) in hotadvisor::pages::first_screen::optimize_advice(
+        &scenario,
+        &result,
+        scenario.display_units,
+    ) {
+        console.line(format!("{name}: {value}"));
+    }
+    console.line(String::new());
     console.line(format!(
         "HOT recommendations: {} ({}, bit {:?}; {} search evaluations, {} in all, {:.1} s)",
         scenario.name,
@@ -96,7 +104,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
             &result.recommendations[0].candidate.flow,
         ) {
             console.line(format!(
-                "recommendation 1: tool `{}` at {}; its pressure budget:",
+                "recommendation 1: tool {} at {}; its pressure budget:",
                 flow.tool,
                 hotadvisor::units::format_flow_rate(flow.flow_rate_m3_s)
             ));

@@ -133,3 +133,128 @@ pub fn plan_advice(plan: &SectionPlan, units: UnitSystem) -> Vec<AdviceLine> {
 fn limit_text(md_m: Option<f64>, units: UnitSystem) -> String {
     md_m.map_or("beyond TD".into(), |m| format!("at {}", length(m, units)))
 }
+
+/// The first screen of `optimize` (one bit depth), from its best recommendation, in `units`
+/// first: tool, flow, placement(s), what the flow gives, DR with its band, SPP against its
+/// limit, what limits the setting, the hook load gained and what to watch, and the best
+/// run's WOB against the set point (said in words when it leaves the band the WOB
+/// fluctuation limit allows around the set point).
+pub fn optimize_advice(
+    scenario: &crate::scenario::Scenario,
+    r: &crate::optimize::OptimizeResult,
+    units: UnitSystem,
+) -> Vec<AdviceLine> {
+    let Some(best) = r.recommendations.first() else {
+        return vec![(
+            "advice".into(),
+            "no setting in the search box meets the resonance and WOB-fluctuation constraints: widen the search box or relax the constraints".into(),
+        )];
+    };
+    let c = &best.candidate;
+    let s = &c.setting;
+    let mut lines: Vec<AdviceLine> = Vec::new();
+    let mut add = |name: &str, value: String| lines.push((name.to_string(), value));
+    match &c.flow {
+        Some(flow) => {
+            add("tool", flow.tool.clone());
+            add("flow rate", flow_rate(flow.flow_rate_m3_s, units));
+        }
+        None => add("tool", "a study tool (no catalogue tool, no flow)".into()),
+    }
+    let placements: Vec<String> = s.placements_m().iter().map(|&d| length(d, units)).collect();
+    add("placement from the bit", placements.join(", and a second tool at "));
+    add(
+        "what that flow gives",
+        format!(
+            "{:.2} Hz and a force amplitude of {}",
+            s.frequency_hz,
+            force(s.amplitude_n, units)
+        ),
+    );
+    let bit_md = scenario.operation.bit_md_m;
+    add(
+        "drag reduction",
+        format!(
+            "{:.1} % with the bit at {} ({})",
+            100.0 * c.metrics.drag_reduction,
+            length(bit_md, units),
+            band_text(
+                best.uncertainty
+                    .as_ref()
+                    .map(|u| (u.drag_reduction_min, u.drag_reduction_max))
+            )
+        ),
+    );
+    if let Some(h) = &best.hydraulics {
+        let limits = h.limits;
+        add(
+            "standpipe pressure",
+            format!(
+                "{} against {}",
+                pressure(h.budget.spp_pa, units),
+                limits
+                    .max_pressure_pa
+                    .map_or("no pressure limit given".into(), |p| format!(
+                        "the limit {}",
+                        pressure(p * limits.pressure_safety_factor, units)
+                    ))
+            ),
+        );
+    }
+    let o = &scenario.optimize;
+    add(
+        "what limits it",
+        format!(
+            "WOB fluctuation {:.3} of the {} allowed; the nearest strongly coupled axial mode {}",
+            c.metrics.wob_fluctuation_ratio,
+            o.wob_fluctuation_limit,
+            if c.resonance.margin.is_finite() {
+                format!(
+                    "{:.1} % away in frequency ({:.0} % required)",
+                    100.0 * c.resonance.margin,
+                    100.0 * o.resonance_margin
+                )
+            } else {
+                "outside the searched band".into()
+            }
+        ),
+    );
+    let without = c.metrics.hook_load_static_n;
+    let with =
+        crate::plan::sliding_hook_load_with_hot_n(without, &c.metrics, c.wob_gain_n, r.spec.bit);
+    add("slide margin gained", force(with - without, units));
+    add(
+        "what to watch",
+        format!(
+            "sliding at {} the weight indicator should read about {} with the tool working, {} without it",
+            length(bit_md, units),
+            force(with, units),
+            force(without, units)
+        ),
+    );
+    add("WOB in the best run", wob_words(scenario, c.metrics.wob_mean_n, units));
+    lines
+}
+
+/// The best run's mean WOB against the set point, saying so when it leaves the band
+/// `set point × (1 ± WOB fluctuation limit)`.
+fn wob_words(scenario: &crate::scenario::Scenario, wob_mean_n: f64, units: UnitSystem) -> String {
+    let set = scenario.operation.wob_n;
+    let limit = scenario.optimize.wob_fluctuation_limit;
+    let off = (wob_mean_n - set) / set;
+    let text = format!(
+        "mean {} against the set point {}",
+        force(wob_mean_n, units),
+        force(set, units)
+    );
+    if off.abs() > limit {
+        format!(
+            "{text}: {:.0} % {}, outside the ±{:.0} % the WOB fluctuation limit allows (the drag the tool saves shows up as WOB; the driller picks up to bring it back)",
+            100.0 * off.abs(),
+            if off > 0.0 { "above" } else { "below" },
+            100.0 * limit
+        )
+    } else {
+        text
+    }
+}

@@ -213,14 +213,14 @@ pub fn summary_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
                 "{} to {} (bound by {} / {})",
                 format_flow_rate(w.q_min_m3_s),
                 format_flow_rate(w.q_max_m3_s),
-                w.binding.q_min,
-                w.binding.q_max
+                constraint_in_words(&w.binding.q_min),
+                constraint_in_words(&w.binding.q_max)
             ),
         ],
     ];
     for t in &b.tools {
         rows.push(vec![
-            format!("tool `{}`", t.name),
+            format!("tool {}", t.name),
             format!(
                 "{:.2} Hz, Fa {:.1} kN, ΔP {}",
                 t.frequency_hz,
@@ -275,7 +275,13 @@ pub fn spp_chart(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> LineChar
     if let Some(p) = limits.max_pressure_pa {
         chart.horizontal_markers.push(Marker::new(
             p * limits.pressure_safety_factor / 1e6,
-            "pressure limit Pmax·safety",
+            "pressure limit (rated pressure times the safety factor)",
+        ));
+    }
+    for c in analysis.constraints.iter().filter(|c| c.unit == "m3/s") {
+        chart.vertical_markers.push(Marker::new(
+            c.limit * 1e3,
+            &format!("{} {:.1} L/s", constraint_in_words(&c.name), c.limit * 1e3),
         ));
     }
     let w = &analysis.window;
@@ -283,8 +289,9 @@ pub fn spp_chart(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> LineChar
         w.q_min_m3_s * 1e3,
         w.q_max_m3_s * 1e3,
         format!(
-            "operating window ({} / {})",
-            w.binding.q_min, w.binding.q_max
+            "operating window (bound by the {} and the {})",
+            constraint_in_words(&w.binding.q_min),
+            constraint_in_words(&w.binding.q_max)
         ),
     ));
     chart.vertical_markers.push(Marker::new(
@@ -310,11 +317,15 @@ pub fn hydraulics_page(
     page.table(&CONSTRAINT_HEADERS, &constraint_rows(&analysis.constraints));
     page.heading(2, "SPP against flow rate");
     page.svg(
-        "Standpipe pressure against flow rate, the operating window shaded, the limits dashed.",
+        "Standpipe pressure against flow rate, the operating window shaded; dashed: the pressure limit, the pump power limit and every flow limit.",
         &svg,
     );
     page.heading(2, "Assumptions");
-    page.list(&assumptions(analysis));
+    let in_words: Vec<String> = assumptions(analysis)
+        .iter()
+        .map(|a| a.replace('`', ""))
+        .collect();
+    page.list(&in_words);
     page.paragraph(&provenance::provenance_line(scenario));
     files.add("hydraulics.html", page.to_html().into_bytes());
     files.add("spp-flow.svg", svg.into_bytes());

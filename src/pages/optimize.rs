@@ -479,6 +479,27 @@ fn convergence_chart(r: &OptimizeResult) -> LineChart {
     chart
 }
 
+/// The search box as searched: the free (Fa, f) box with the placement, or the placement
+/// alone where Fa and f follow from a flow or a tool curve.
+fn search_box_text(scenario: &Scenario, r: &OptimizeResult) -> String {
+    let o = &scenario.optimize;
+    let placement = format!(
+        "placement {:.0}–{:.0} m from the bit",
+        o.placement_m.0, o.placement_m.1
+    );
+    if r.search_box.starts_with("free") {
+        format!(
+            "force amplitude {:.0}–{:.0} kN, frequency {}–{} Hz, {placement}",
+            o.amplitude_n.0 / 1e3,
+            o.amplitude_n.1 / 1e3,
+            o.frequency_hz.0,
+            o.frequency_hz.1,
+        )
+    } else {
+        format!("{placement}; {}", r.search_box)
+    }
+}
+
 /// All files of the placement report (`index.html`, `optimize.json`).
 pub fn optimize_page(
     scenario: &Scenario,
@@ -486,10 +507,17 @@ pub fn optimize_page(
     coupling_threshold: f64,
 ) -> Result<Page, ReportError> {
     let mut files = OutputSet::new();
-    let mut page = crate::pages::job_page(
-        &format!("HOT placement report: {}", scenario.name),
-        scenario,
+    let title = format!("HOT placement report: {}", scenario.name);
+    let mut page =
+        crate::report::HtmlReport::for_job(&title, &scenario.name, &crate::time::today_utc());
+    page.first_screen(
+        "The advice",
+        &super::first_screen::optimize_advice(scenario, r, scenario.display_units),
     );
+    page.details("How the search was made");
+    if !scenario.description.is_empty() {
+        page.paragraph(&format!("Scenario: {}", scenario.description));
+    }
     page.key_values(&[
         (
             "friction scheme".into(),
@@ -511,18 +539,7 @@ pub fn optimize_page(
                 scenario.operation.rop_m_per_s * 3600.0
             ),
         ),
-        (
-            "search box".into(),
-            format!(
-                "Fa {:.0}–{:.0} kN, f {}–{} Hz, D {:.0}–{:.0} m",
-                scenario.optimize.amplitude_n.0 / 1e3,
-                scenario.optimize.amplitude_n.1 / 1e3,
-                scenario.optimize.frequency_hz.0,
-                scenario.optimize.frequency_hz.1,
-                scenario.optimize.placement_m.0,
-                scenario.optimize.placement_m.1
-            ),
-        ),
+        ("search box".into(), search_box_text(scenario, r)),
         (
             "constraints".into(),
             format!(
@@ -543,10 +560,11 @@ pub fn optimize_page(
             ),
         ),
     ]);
+    page.paragraph(&format!("Search: {}.", r.search_box));
+    page.end_details();
     if r.termination.is_interrupted() {
         page.note("The optimization was interrupted: these are the best results found so far.");
     }
-    page.paragraph(&format!("Search: {}.", r.search_box));
     if super::table_section(
         &mut page,
         "Recommendations",

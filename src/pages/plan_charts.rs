@@ -76,7 +76,7 @@ fn add_operation_curves(
         let colour = operation_colour(name);
         for (k, mu) in plan.friction_factor_lines.iter().enumerate() {
             let line = Series::new(
-                &format!("{name}, open hole friction factor lines (μ at the deep end)"),
+                &format!("{name}, open hole μ lines (μ at the deep end)"),
                 against_depth(plan, units, scale, &|i| load(&r[i].lines[k])),
                 SeriesStyle::Dashed,
             )
@@ -105,6 +105,7 @@ pub fn roadmap_chart(
         &format!("Hook load ({unit})"),
         units,
     );
+    chart.x_bounds = Some((0.0, f64::INFINITY));
     chart.height = 640;
     add_operation_curves(
         &mut chart,
@@ -146,6 +147,7 @@ pub fn torque_chart(scenario: &Scenario, plan: &SectionPlan) -> LineChart {
         &format!("Surface torque ({unit})"),
         units,
     );
+    chart.x_bounds = Some((0.0, f64::INFINITY));
     add_operation_curves(
         &mut chart,
         plan,

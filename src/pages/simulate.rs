@@ -151,7 +151,7 @@ pub fn time_chart(scenario: &Scenario, r: &SimulationResult) -> Option<LineChart
     let pts = |y: &[f64]| curve(&series.time_s, y, KN);
     let mut chart = LineChart::new(
         &format!(
-            "Hook load and WOB: {} ({}, Fa {:.1} kN, f {} Hz, D {:.0} m)",
+            "Hook load and WOB: {} ({}, Fa {:.1} kN, f {:.2} Hz, D {:.0} m)",
             scenario.name,
             r.scheme,
             r.spec.amplitude_n * KN,

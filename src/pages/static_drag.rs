@@ -53,6 +53,7 @@ pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
         &format!("Hook load ({unit})"),
         scenario,
     );
+    chart.x_bounds = Some((0.0, f64::INFINITY));
     let mu = scenario.field_factor(false).mu;
     for (name, value) in [
         ("trip out", (|l| l.trip_out_n) as fn(&OperationLoads) -> f64),
@@ -75,7 +76,7 @@ pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
         let factors = data.curves.iter().filter(|c| c.mode == mode);
         for (k, c) in factors.enumerate() {
             let s = Series::new(
-                &format!("{name}, friction factor lines (μ at the deep end)"),
+                &format!("{name}, μ lines (μ at the deep end)"),
                 line(&c.hook_load_n),
                 SeriesStyle::Dashed,
             )
@@ -120,6 +121,7 @@ pub fn torque_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart
         &format!("Surface torque ({unit})"),
         scenario,
     );
+    chart.x_bounds = Some((0.0, f64::INFINITY));
     for (name, value) in [
         ("rotating off bottom", (|l| l.torque_off_n_m) as fn(&OperationLoads) -> f64),
         ("rotating on bottom", |l| l.torque_on_n_m),

@@ -234,14 +234,23 @@ impl LineChart {
             // high end of the value axis, when y is a depth axis, which stays exact), never
             // past the axis's physical bounds.
             let label_counts = corner_ink(&label_ink, bw, bh);
+            // Where a bound stops the widening, the legend goes to the corner with the least
+            // ink.
+            let least = (0..4).min_by_key(|&k| counts[k]).unwrap_or(0);
             if inv {
                 let frac = bw.min(0.45) + 0.03;
-                x1 = within((x0, x0 + (x1 - x0) / (1.0 - frac)), self.x_bounds).1;
-                legend_pos = corner(0);
+                let wanted = x0 + (x1 - x0) / (1.0 - frac);
+                x1 = within((x0, wanted), self.x_bounds).1;
+                legend_pos = corner(if x1 < wanted { least } else { 0 });
             } else {
                 let frac = bh.min(0.45) + 0.03;
-                y1 = within((y0, y0 + (y1 - y0) / (1.0 - frac)), y_bounds).1;
-                legend_pos = corner(usize::from(label_counts[1] < label_counts[0]));
+                let wanted = y0 + (y1 - y0) / (1.0 - frac);
+                y1 = within((y0, wanted), y_bounds).1;
+                legend_pos = if y1 < wanted {
+                    corner(least)
+                } else {
+                    corner(usize::from(label_counts[1] < label_counts[0]))
+                };
             }
         }
         let xspan = x1 - x0;
