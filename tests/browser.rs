@@ -273,14 +273,22 @@ fn measurements(dom: &str) -> serde_json::Value {
 }
 
 /// The words of `text` that read as code: a backtick, `NaN`, or a `snake_case` identifier
-/// (letters or digits on both sides of an underscore).
+/// (letters or digits on both sides of an underscore). A key of the scenario file written as
+/// its dotted path (`dynamics.element_length`, the key a note asks the reader to change) is
+/// how the file names it, and is allowed.
 fn code_in_text(text: &str) -> Vec<String> {
+    let snake = |w: &str| w.split('_').count() > 1 && w.split('_').all(|part| !part.is_empty());
     let mut found: Vec<String> = text
-        .split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '`'))
+        .split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '`' || c == '.'))
+        .map(|w| w.trim_matches('.'))
         .filter(|w| {
-            w.contains('`')
-                || *w == "NaN"
-                || w.split('_').count() > 1 && w.split('_').all(|part| !part.is_empty())
+            let key_path = w.contains('.')
+                && w.split('.').all(|p| {
+                    !p.is_empty()
+                        && p.chars()
+                            .all(|c| c.is_ascii_lowercase() || c == '_' || c.is_ascii_digit())
+                });
+            w.contains('`') || *w == "NaN" || !key_path && w.split('.').any(snake)
         })
         .map(String::from)
         .collect();
@@ -548,5 +556,8 @@ fn code_words_are_found_in_text() {
         code_in_text("the `agitator` at hole_cleaning_flow, DR NaN %, well-xx1 and H_min"),
         vec!["`agitator`", "hole_cleaning_flow", "NaN", "H_min"]
     );
-    assert!(code_in_text("trip out, 3.5 kN, μ 0.25, well-xx1.toml, _ alone").is_empty());
+    assert!(code_in_text(
+        "trip out, 3.5 kN, μ 0.25, well-xx1.toml, _ alone, set dynamics.element_length."
+    )
+    .is_empty());
 }

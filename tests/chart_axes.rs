@@ -123,8 +123,16 @@ fn chart_problems(c: &Chart) -> Vec<String> {
         if !c.downward {
             out.push("bit depth upward".into());
         }
-        let lo = c.series.iter().map(|s| s.1 .0).fold(f64::INFINITY, f64::min);
-        let hi = c.series.iter().map(|s| s.1 .1).fold(f64::NEG_INFINITY, f64::max);
+        let lo = c
+            .series
+            .iter()
+            .map(|s| s.1 .0)
+            .fold(f64::INFINITY, f64::min);
+        let hi = c
+            .series
+            .iter()
+            .map(|s| s.1 .1)
+            .fold(f64::NEG_INFINITY, f64::max);
         let tol = 1e-6 * hi.abs().max(1.0);
         if (c.y_axis.0 - lo).abs() > tol || (c.y_axis.1 - hi).abs() > tol {
             out.push(format!(
@@ -186,10 +194,7 @@ fn plan_and_static_charts_keep_to_their_data_and_physical_range() {
     let stat = out.path().join("static");
     common::report_run(&["static", "scenarios/volve-f5.toml"], &stat);
     let mut found = Vec::new();
-    for (file, at_least) in [
-        (plan.join("plan.html"), 6),
-        (stat.join("static.html"), 4),
-    ] {
+    for (file, at_least) in [(plan.join("plan.html"), 6), (stat.join("static.html"), 4)] {
         let (n, p) = problems_in(&file);
         assert!(n >= at_least, "{}: {n} line charts", file.display());
         found.extend(p);

@@ -70,11 +70,9 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         optimize(&scenario, options, ctx)
     })?
     .map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
-    for (name, value) in hotadvisor::pages::first_screen::optimize_advice(
-        &scenario,
-        &result,
-        scenario.display_units,
-    ) {
+    for (name, value) in
+        hotadvisor::pages::first_screen::optimize_advice(&scenario, &result, scenario.display_units)
+    {
         console.line(format!("{name}: {value}"));
     }
     console.line(String::new());

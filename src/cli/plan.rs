@@ -195,7 +195,8 @@ pub fn run(args: PlanArgs) -> Result<()> {
     })?
     .map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
     let md = |m: Option<f64>| m.map_or("beyond TD".to_string(), |m| format!("{m:.0} m MD"));
-    for (name, value) in hotadvisor::pages::first_screen::plan_advice(&plan, scenario.display_units) {
+    for (name, value) in hotadvisor::pages::first_screen::plan_advice(&plan, scenario.display_units)
+    {
         console.line(format!("{name}: {value}"));
     }
     console.line(String::new());

@@ -190,7 +190,10 @@ pub fn difference_rows(cases: &[(String, Scenario)]) -> Vec<Vec<String>> {
             }
             diffs
                 .into_iter()
-                .map(|d| vec![name.clone(), d.place, d.field, d.base, d.candidate])
+                .map(|d| {
+                    let field = super::plain_text::key_in_words(&d.field);
+                    vec![name.clone(), d.place, field, d.base, d.candidate]
+                })
                 .collect()
         })
         .collect()
@@ -265,7 +268,7 @@ pub fn compare_page(
     if cases.len() > 1 {
         page.heading(2, "What each candidate changes from the base case");
         page.paragraph(&format!(
-            "The base case is `{}`. Every effective parameter that differs, from the resolved scenarios (sections are numbered from 0 at the bit, as in the scenario file; a `rest` top section absorbs length changes).",
+            "The base case is {}. Every effective parameter that differs, from the resolved scenarios (sections are numbered from 0 at the bit, as in the scenario file; a top section whose length is \"rest\" absorbs length changes).",
             cases[0].0
         ));
         page.table(

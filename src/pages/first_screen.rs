@@ -43,7 +43,10 @@ fn spp_line(rec: &PlanRecommendation, units: UnitSystem) -> Option<String> {
                 limits.pressure_safety_factor
             )
         });
-    Some(format!("{} at most, against {limit}", pressure(highest, units)))
+    Some(format!(
+        "{} at most, against {limit}",
+        pressure(highest, units)
+    ))
 }
 
 /// The first screen of a plan, from its first recommendation, in `units` first (SI beside
@@ -162,7 +165,10 @@ pub fn optimize_advice(
         None => add("tool", "a study tool (no catalogue tool, no flow)".into()),
     }
     let placements: Vec<String> = s.placements_m().iter().map(|&d| length(d, units)).collect();
-    add("placement from the bit", placements.join(", and a second tool at "));
+    add(
+        "placement from the bit",
+        placements.join(", and a second tool at "),
+    );
     add(
         "what that flow gives",
         format!(
@@ -232,7 +238,10 @@ pub fn optimize_advice(
             force(without, units)
         ),
     );
-    add("WOB in the best run", wob_words(scenario, c.metrics.wob_mean_n, units));
+    add(
+        "WOB in the best run",
+        wob_words(scenario, c.metrics.wob_mean_n, units),
+    );
     lines
 }
 

@@ -66,7 +66,11 @@ fn stand_rows(plan: &SectionPlan, rec: &PlanRecommendation, units: UnitSystem) -
     let stand_m = MonitorOptions::default().stand_length_m;
     let without: Vec<f64> = plan.roadmap.iter().map(|r| r.loads.sliding_n).collect();
     let md: Vec<f64> = rec.per_depth.iter().map(|p| p.bit_md_m).collect();
-    let with: Vec<f64> = rec.per_depth.iter().map(|p| p.hook_load_with_hot_n).collect();
+    let with: Vec<f64> = rec
+        .per_depth
+        .iter()
+        .map(|p| p.hook_load_with_hot_n)
+        .collect();
     let cells = |d: f64| {
         vec![
             length(d, units),
@@ -79,7 +83,11 @@ fn stand_rows(plan: &SectionPlan, rec: &PlanRecommendation, units: UnitSystem) -
     (0..half)
         .map(|i| {
             let mut row = cells(depths[i]);
-            row.extend(depths.get(i + half).map_or(vec![String::new(); 3], |&d| cells(d)));
+            row.extend(
+                depths
+                    .get(i + half)
+                    .map_or(vec![String::new(); 3], |&d| cells(d)),
+            );
             row
         })
         .collect()

@@ -34,13 +34,14 @@ mod job_sheet;
 pub mod modes;
 pub mod monitor;
 pub mod optimize;
+pub mod plain_text;
 pub mod plan;
 mod plan_charts;
-pub mod quantity;
 pub mod provenance;
+pub mod quantity;
 pub mod simulate;
-pub mod static_page;
 mod static_drag;
+pub mod static_page;
 pub mod trend;
 pub mod validate;
 

@@ -127,7 +127,10 @@ pub fn roadmap_chart(
     if !measured.is_empty() {
         chart.series.push(Series::new(
             "measured",
-            measured.iter().map(|&(d, h)| (h * scale, d * per_m)).collect(),
+            measured
+                .iter()
+                .map(|&(d, h)| (h * scale, d * per_m))
+                .collect(),
             SeriesStyle::Points,
         ));
     }
@@ -218,7 +221,12 @@ pub fn slide_margin_chart(plan: &SectionPlan, units: UnitSystem) -> LineChart {
         "without the tool",
         plan.roadmap
             .iter()
-            .map(|r| ((r.loads.sliding_n - plan.h_min_n) * scale, r.bit_md_m * per_m))
+            .map(|r| {
+                (
+                    (r.loads.sliding_n - plan.h_min_n) * scale,
+                    r.bit_md_m * per_m,
+                )
+            })
             .collect(),
     ));
     if let Some(best) = plan.recommendations.first() {
@@ -230,15 +238,17 @@ pub fn slide_margin_chart(plan: &SectionPlan, units: UnitSystem) -> LineChart {
                 .collect(),
         ));
     }
-    chart
-        .vertical_markers
-        .push(Marker::new(0.0, "slide limit"));
+    chart.vertical_markers.push(Marker::new(0.0, "slide limit"));
     chart
 }
 
 /// SPP (across) against bit depth (down) at a recommendation's flow, with the pressure
 /// limit (MODEL.md Section 14: in a plan, SPP against depth).
-pub fn spp_depth_chart(plan: &SectionPlan, rec: &PlanRecommendation, units: UnitSystem) -> LineChart {
+pub fn spp_depth_chart(
+    plan: &SectionPlan,
+    rec: &PlanRecommendation,
+    units: UnitSystem,
+) -> LineChart {
     let (unit, scale) = pressure_axis(units);
     let per_m = depth_axis(units).1;
     let mut chart = depth_chart(

@@ -95,6 +95,9 @@ mod tests {
         assert_eq!(flow_rate(0.026, UnitSystem::Oilfield), "412 gpm (26.0 L/s)");
         assert_eq!(length(270.0, UnitSystem::Si), "270 m (886 ft)");
         // 5000 psi = 34.47 MPa.
-        assert_eq!(pressure(5000.0 * PSI_PA, UnitSystem::Si), "34.47 MPa (5000 psi)");
+        assert_eq!(
+            pressure(5000.0 * PSI_PA, UnitSystem::Si),
+            "34.47 MPa (5000 psi)"
+        );
     }
 }

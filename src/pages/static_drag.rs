@@ -49,7 +49,10 @@ pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
     let (unit, scale) = force_axis(units);
     let per_m = depth_axis(units).1;
     let mut chart = depth_chart(
-        &format!("Drag chart (hook load against bit depth): {}", scenario.name),
+        &format!(
+            "Drag chart (hook load against bit depth): {}",
+            scenario.name
+        ),
         &format!("Hook load ({unit})"),
         scenario,
     );
@@ -70,9 +73,15 @@ pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
     let data = &analysis.drag_chart;
     let depth: Vec<f64> = data.bit_md_m.iter().map(|d| d * per_m).collect();
     let line = |h: &[f64]| -> Vec<(f64, f64)> {
-        h.iter().zip(&depth).map(|(&h, &d)| (h * scale, d)).collect()
+        h.iter()
+            .zip(&depth)
+            .map(|(&h, &d)| (h * scale, d))
+            .collect()
     };
-    for (mode, name) in [(TripMode::PickUp, "trip out"), (TripMode::SlackOff, "trip in")] {
+    for (mode, name) in [
+        (TripMode::PickUp, "trip out"),
+        (TripMode::SlackOff, "trip in"),
+    ] {
         let factors = data.curves.iter().filter(|c| c.mode == mode);
         for (k, c) in factors.enumerate() {
             let s = Series::new(
@@ -95,13 +104,23 @@ pub fn drag_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
     let onset = &analysis.buckling_onset;
     let onset_depth: Vec<f64> = onset.bit_md_m.iter().map(|d| d * per_m).collect();
     for (kind, h, colour) in [
-        ("sinusoidal", &onset.sinusoidal_hook_load_n, SINUSOIDAL_COLOUR),
+        (
+            "sinusoidal",
+            &onset.sinusoidal_hook_load_n,
+            SINUSOIDAL_COLOUR,
+        ),
         ("helical", &onset.helical_hook_load_n, HELICAL_COLOUR),
     ] {
         chart.series.push(
             Series::new(
-                &format!("{kind} buckling starts below this slack-off hook load (μ {:.3})", onset.friction_factor),
-                h.iter().zip(&onset_depth).map(|(&h, &d)| (h * scale, d)).collect(),
+                &format!(
+                    "{kind} buckling starts below this slack-off hook load (μ {:.3})",
+                    onset.friction_factor
+                ),
+                h.iter()
+                    .zip(&onset_depth)
+                    .map(|(&h, &d)| (h * scale, d))
+                    .collect(),
                 SeriesStyle::Points,
             )
             .coloured_as(colour),
@@ -123,7 +142,10 @@ pub fn torque_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart
     );
     chart.x_bounds = Some((0.0, f64::INFINITY));
     for (name, value) in [
-        ("rotating off bottom", (|l| l.torque_off_n_m) as fn(&OperationLoads) -> f64),
+        (
+            "rotating off bottom",
+            (|l| l.torque_off_n_m) as fn(&OperationLoads) -> f64,
+        ),
         ("rotating on bottom", |l| l.torque_on_n_m),
     ] {
         chart.series.push(

@@ -92,7 +92,10 @@ mod tests {
         assert!(t[1..t.len() - 1].iter().all(|v| (v / 100.0).fract() == 0.0));
         // An interior tick 40 % of a step from an end is dropped (no overlapping labels).
         let t = end_ticks(0.0, 95.0, 10);
-        assert_eq!(t, vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 95.0]);
+        assert_eq!(
+            t,
+            vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 95.0]
+        );
         assert_eq!(round_step(0.7), 1.0);
         assert_eq!(round_step(2.2), 2.5);
         assert_eq!(end_ticks(1.0, 1.0, 8), vec![1.0]);

@@ -7,8 +7,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::axis::TickedAxis;
 use super::downsample::{downsample_min_max, MAX_DRAWN_POINTS};
-pub use super::series::{Band, Marker, Series, SeriesStyle};
 use super::series::DASHES;
+pub use super::series::{Band, Marker, Series, SeriesStyle};
 use super::svg_util::{
     chart_err, chart_frame, clamp_size, clean_text, corner, corner_ink, draw_boxed_label,
     format_tick, hex, insert_desc, label_axes, no_data_text, ok, text_width, tick_label_len,
@@ -324,7 +324,12 @@ impl LineChart {
                             .map_err(&err)?;
                         if listed {
                             drawn.label(label).legend(move |(x, y)| {
-                                DashedPathElement::new(vec![(x, y), (x + 20, y)], dash.0, dash.1, stroke)
+                                DashedPathElement::new(
+                                    vec![(x, y), (x + 20, y)],
+                                    dash.0,
+                                    dash.1,
+                                    stroke,
+                                )
                             });
                         }
                     }

@@ -66,7 +66,8 @@ footer { max-width: 1180px; margin: 0 auto; padding: 0 1.5rem 2rem; color: #777;
 
 /// A report page built block by block, then rendered with [`HtmlReport::to_html`].
 ///
-/// All text is HTML-escaped. SVGs passed to [`HtmlReport::svg`] are inserted as they are
+/// All text is HTML-escaped; the backticks a console message marks code with are dropped
+/// from paragraphs, notes and lists (a page shows no markdown). SVGs passed to [`HtmlReport::svg`] are inserted as they are
 /// (they must be trusted, e.g. from this module's charts) after removing any XML prolog.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HtmlReport {
@@ -123,15 +124,14 @@ impl HtmlReport {
 
     /// A paragraph of text.
     pub fn paragraph(&mut self, text: &str) {
-        self.body
-            .push_str(&format!("<p>{}</p>\n", html_escape(text)));
+        self.body.push_str(&format!("<p>{}</p>\n", prose(text)));
     }
 
     /// A highlighted warning box.
     pub fn note(&mut self, text: &str) {
         self.body.push_str(&format!(
             "<div class=\"note\" role=\"note\"><p>{}</p></div>\n",
-            html_escape(text)
+            prose(text)
         ));
     }
 
@@ -224,7 +224,7 @@ impl HtmlReport {
     pub fn list(&mut self, items: &[String]) {
         let mut t = String::from("<ul class=\"details\">\n");
         for item in items {
-            t.push_str(&format!("<li>{}</li>\n", html_escape(item)));
+            t.push_str(&format!("<li>{}</li>\n", prose(item)));
         }
         t.push_str("</ul>\n");
         self.body.push_str(&t);
@@ -270,6 +270,12 @@ impl HtmlReport {
             self.body,
         )
     }
+}
+
+/// Running text for a page: escaped, without the backticks a console message marks code
+/// with.
+fn prose(text: &str) -> String {
+    html_escape(&text.replace('`', ""))
 }
 
 /// `text` with each space that follows a digit or `%` and precedes a unit or `%` made a

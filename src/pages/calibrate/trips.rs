@@ -47,7 +47,7 @@ pub fn segment_list_rows(all: &[TripSegment], chosen: &[TripSegment]) -> Vec<Vec
         .map(|s| {
             vec![
                 s.span.number.to_string(),
-                s.span.direction.name().into(),
+                crate::pages::plain_text::key_in_words(s.span.direction.name()),
                 format_iso8601(s.span.start_s),
                 format_iso8601(s.span.end_s),
                 format!("{:.1} → {:.1}", s.span.bit_md_from_m, s.span.bit_md_to_m),
@@ -107,7 +107,7 @@ pub fn segment_rows(cal: &TripCalibration) -> Vec<Vec<String>> {
 pub fn segment_row(s: &SegmentFit) -> Vec<String> {
     vec![
         s.span.number.to_string(),
-        s.span.direction.name().into(),
+        crate::pages::plain_text::key_in_words(s.span.direction.name()),
         s.points.to_string(),
         format_force(s.rms_n),
         format_force(s.mean_error_n),
@@ -122,6 +122,7 @@ pub fn correlation_text(fit: &HookLoadFit) -> String {
         .iter()
         .zip(&fit.free)
         .map(|(row, name)| {
+            let name = crate::pages::plain_text::key_in_words(name);
             format!(
                 "  {name:<28} {}",
                 row.iter()
@@ -132,7 +133,12 @@ pub fn correlation_text(fit: &HookLoadFit) -> String {
         })
         .collect::<Vec<_>>()
         .join("\n");
-    format!("correlation ({}):\n{lines}", fit.free.join(", "))
+    let names: Vec<String> = fit
+        .free
+        .iter()
+        .map(|n| crate::pages::plain_text::key_in_words(n))
+        .collect();
+    format!("correlation ({}):\n{lines}", names.join(", "))
 }
 
 /// Measured bins over the model, trip out and trip in (kN against bit depth).
