@@ -268,7 +268,7 @@ fn the_comparison_lists_what_each_candidate_changes_and_draws_each_string() {
     assert!(html.contains(&row(&[
         "hwdp-216",
         "section 8 (DP 114.3 to surface)",
-        "length_m",
+        "length",
         "1839.8 m (6036 ft)",
         "1731.8 m (5682 ft)",
     ])));

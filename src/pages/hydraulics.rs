@@ -288,11 +288,7 @@ pub fn spp_chart(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> LineChar
     chart.shaded_x_ranges.push((
         w.q_min_m3_s * 1e3,
         w.q_max_m3_s * 1e3,
-        format!(
-            "operating window (bound by the {} and the {})",
-            constraint_in_words(&w.binding.q_min),
-            constraint_in_words(&w.binding.q_max)
-        ),
+        "operating window".to_string(),
     ));
     chart.vertical_markers.push(Marker::new(
         analysis.budget.flow_rate_m3_s * 1e3,
@@ -317,7 +313,11 @@ pub fn hydraulics_page(
     page.table(&CONSTRAINT_HEADERS, &constraint_rows(&analysis.constraints));
     page.heading(2, "SPP against flow rate");
     page.svg(
-        "Standpipe pressure against flow rate, the operating window shaded; dashed: the pressure limit, the pump power limit and every flow limit.",
+        &format!(
+            "Standpipe pressure against flow rate; shaded: the operating window, bound by the {} and the {}; dashed: the pressure limit, the pump power limit and every flow limit.",
+            constraint_in_words(&analysis.window.binding.q_min),
+            constraint_in_words(&analysis.window.binding.q_max)
+        ),
         &svg,
     );
     page.heading(2, "Assumptions");

@@ -87,14 +87,15 @@ mod tests {
         let t = end_ticks(2900.0, 3778.1, 8);
         assert_eq!(t.first(), Some(&2900.0));
         assert_eq!(t.last(), Some(&3778.1));
-        // Step 100 m: 3000 … 3700 inside; 2900 is the end itself, not repeated.
-        assert_eq!(t.len(), 10, "{t:?}");
-        assert!(t[1..t.len() - 1].iter().all(|v| (v / 100.0).fract() == 0.0));
+        // 878 m over about 8 ticks: step 200 m, 3000 … 3600 inside (3000 is more than 40 %
+        // of a step from 2900, so both are labelled).
+        assert_eq!(t, vec![2900.0, 3000.0, 3200.0, 3400.0, 3600.0, 3778.1]);
         // An interior tick 40 % of a step from an end is dropped (no overlapping labels).
-        let t = end_ticks(0.0, 95.0, 10);
+        // 90 is 3 from 93, under 40 % of the step 10.
+        let t = end_ticks(0.0, 93.0, 10);
         assert_eq!(
             t,
-            vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 95.0]
+            vec![0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 93.0]
         );
         assert_eq!(round_step(0.7), 1.0);
         assert_eq!(round_step(2.2), 2.5);
