@@ -146,10 +146,11 @@ pub fn constraint_rows(constraints: &[Constraint]) -> Vec<Vec<String>> {
                 "W" => (1e-3, "kW", 0),
                 "m3/s" => (1e3, "L/s", 2),
                 "m/s" => (1.0, "m/s", 2),
+                "kg/m3" => (1.0, "kg/m³", 0),
                 other => (1.0, other, 1),
             };
             vec![
-                c.name.clone(),
+                constraint_in_words(&c.name),
                 format!("{:.*}", digits, c.value * scale),
                 format!("{side} {:.*}", digits, c.limit * scale),
                 format!("{:.*}", digits, c.margin * scale),
@@ -158,6 +159,32 @@ pub fn constraint_rows(constraints: &[Constraint]) -> Vec<Vec<String>> {
             ]
         })
         .collect()
+}
+
+/// A hydraulic constraint's name (its JSON identifier, MODEL.md Section 14) in words, e.g.
+/// `hole_cleaning_flow` → `least flow for hole cleaning`; a tool's window keeps its tool's
+/// name.
+pub fn constraint_in_words(name: &str) -> String {
+    let (id, tool) = match name.split_once(" (") {
+        Some((id, rest)) => (id, Some(rest.trim_end_matches(')'))),
+        None => (name, None),
+    };
+    let words = match id {
+        "spp" => "standpipe pressure under the pressure limit",
+        "hydraulic_power" => "pump hydraulic power",
+        "hole_cleaning_flow" => "least flow for hole cleaning",
+        "annular_velocity" => "least annular velocity",
+        "motor_flow_min" => "motor's least flow",
+        "motor_flow_max" => "motor's highest flow",
+        "tool_flow_min" => "tool's least flow",
+        "tool_flow_max" => "tool's highest flow",
+        "ecd" => "equivalent circulating density at the bit",
+        other => return other.replace('_', " "),
+    };
+    match tool {
+        Some(t) => format!("{words} ({t})"),
+        None => words.to_string(),
+    }
 }
 
 /// The headers of [`constraint_rows`].
@@ -186,14 +213,14 @@ pub fn summary_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
                 "{} to {} (bound by {} / {})",
                 format_flow_rate(w.q_min_m3_s),
                 format_flow_rate(w.q_max_m3_s),
-                w.binding.q_min,
-                w.binding.q_max
+                constraint_in_words(&w.binding.q_min),
+                constraint_in_words(&w.binding.q_max)
             ),
         ],
     ];
     for t in &b.tools {
         rows.push(vec![
-            format!("tool `{}`", t.name),
+            format!("tool {}", t.name),
             format!(
                 "{:.2} Hz, Fa {:.1} kN, ΔP {}",
                 t.frequency_hz,
@@ -248,17 +275,20 @@ pub fn spp_chart(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> LineChar
     if let Some(p) = limits.max_pressure_pa {
         chart.horizontal_markers.push(Marker::new(
             p * limits.pressure_safety_factor / 1e6,
-            "pressure limit Pmax·safety",
+            "pressure limit (rated pressure times the safety factor)",
+        ));
+    }
+    for c in analysis.constraints.iter().filter(|c| c.unit == "m3/s") {
+        chart.vertical_markers.push(Marker::new(
+            c.limit * 1e3,
+            &format!("{} {:.1} L/s", constraint_in_words(&c.name), c.limit * 1e3),
         ));
     }
     let w = &analysis.window;
     chart.shaded_x_ranges.push((
         w.q_min_m3_s * 1e3,
         w.q_max_m3_s * 1e3,
-        format!(
-            "operating window ({} / {})",
-            w.binding.q_min, w.binding.q_max
-        ),
+        "operating window".to_string(),
     ));
     chart.vertical_markers.push(Marker::new(
         analysis.budget.flow_rate_m3_s * 1e3,
@@ -283,11 +313,19 @@ pub fn hydraulics_page(
     page.table(&CONSTRAINT_HEADERS, &constraint_rows(&analysis.constraints));
     page.heading(2, "SPP against flow rate");
     page.svg(
-        "Standpipe pressure against flow rate, the operating window shaded, the limits dashed.",
+        &format!(
+            "Standpipe pressure against flow rate; shaded: the operating window, bound by the {} and the {}; dashed: the pressure limit, the pump power limit and every flow limit.",
+            constraint_in_words(&analysis.window.binding.q_min),
+            constraint_in_words(&analysis.window.binding.q_max)
+        ),
         &svg,
     );
     page.heading(2, "Assumptions");
-    page.list(&assumptions(analysis));
+    let in_words: Vec<String> = assumptions(analysis)
+        .iter()
+        .map(|a| a.replace('`', ""))
+        .collect();
+    page.list(&in_words);
     page.paragraph(&provenance::provenance_line(scenario));
     files.add("hydraulics.html", page.to_html().into_bytes());
     files.add("spp-flow.svg", svg.into_bytes());

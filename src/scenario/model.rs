@@ -277,6 +277,10 @@ pub struct Scenario {
     pub sha256: String,
     /// Unit system the file used for bare numbers.
     pub units: UnitSystem,
+    /// Unit system its pages, charts and console summaries show: the file's `units`, or
+    /// the command line's `--units`.
+    #[serde(skip)]
+    pub display_units: UnitSystem,
     /// The trajectory every model sees (MODEL.md 2.1): the survey as given with the
     /// tortuosity added where it is on, else the same shared survey. Shared, so the meshes
     /// that carry it (the stiff string) do not copy it.
