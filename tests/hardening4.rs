@@ -98,139 +98,31 @@ fn a_hydraulics_input_out_of_its_range_is_refused_naming_its_key() {
     );
     let surface = "[surface]                # standpipe, hose, swivel and top drive (assumed)\npressure_drop = \"0.7 MPa\"\nflow_rate = \"26 L/s\"";
     let mwd = "[mwd]                    # mud-pulse MWD (assumed)\npressure_drop = \"1.0 MPa\"\nflow_rate = \"26 L/s\"";
-    let cases: Vec<(Vec<(&str, String)>, (&str, &str), &str, &str)> = vec![
+    // (from, to, the line (after, start), key, needle); one row per case.
+    #[rustfmt::skip]
+    let cases: Vec<(&str, String, (&str, &str), &str, &str)> = vec![
         // The three: a budget of NaN, then two of inf.
-        (
-            vec![("mud_density = 1200", "mud_density = 0".into())],
-            ("[fluid]", "mud_density"),
-            "fluid.mud_density",
-            "within 500 to 3000 kg/m³, found 0",
-        ),
-        (
-            vec![(fann, pv_huge)],
-            ("[fluid]", "plastic_viscosity"),
-            "fluid.plastic_viscosity",
-            "found `1e300 cP`",
-        ),
-        (
-            vec![(surface, surface.replace("26 L/s", "1e-300 L/s"))],
-            ("[surface]", "flow_rate"),
-            "surface.flow_rate",
-            "found `1e-300 L/s`",
-        ),
+        ("mud_density = 1200", "mud_density = 0".into(), ("[fluid]", "mud_density"), "fluid.mud_density", "within 500 to 3000 kg/m³, found 0"),
+        (fann, pv_huge, ("[fluid]", "plastic_viscosity"), "fluid.plastic_viscosity", "found `1e300 cP`"),
+        (surface, surface.replace("26 L/s", "1e-300 L/s"), ("[surface]", "flow_rate"), "surface.flow_rate", "found `1e-300 L/s`"),
         // Their kin, one per table.
-        (
-            vec![(fann, yp_huge)],
-            ("[fluid]", "yield_point"),
-            "fluid.yield_point",
-            "found `1e300 Pa`",
-        ),
-        (
-            vec![("fann_600 = 48", "fann_600 = 1e300".into())],
-            ("", "fann_600"),
-            "fluid.fann_600",
-            "a Fann dial reading",
-        ),
-        (
-            vec![(
-                "no_load_flow_rate = \"26 L/s\"",
-                "no_load_flow_rate = \"1e-300 L/s\"".into(),
-            )],
-            ("", "no_load_flow_rate"),
-            "motor.no_load_flow_rate",
-            "found `1e-300 L/s`",
-        ),
-        (
-            vec![(
-                "differential_pressure = \"3.5 MPa\"",
-                "differential_pressure = \"1e300 MPa\"".into(),
-            )],
-            ("", "differential_pressure"),
-            "motor.differential_pressure",
-            "found `1e300 MPa`",
-        ),
-        (
-            vec![(
-                "flow_range = [\"19 L/s\", \"28.4 L/s\"]",
-                "flow_range = [\"19 L/s\", \"1e300 L/s\"]".into(),
-            )],
-            ("[motor]", "flow_range"),
-            "motor.flow_range",
-            "found `1e300 L/s`",
-        ),
-        (
-            vec![(mwd, mwd.replace("1.0 MPa", "1e300 MPa"))],
-            ("[mwd]", "pressure_drop"),
-            "mwd.pressure_drop",
-            "found `1e300 MPa`",
-        ),
-        (
-            vec![(mwd, format!("{mwd}\ndensity = 1e-300"))],
-            ("[mwd]", "density"),
-            "mwd.density",
-            "within 500 to 3000 kg/m³",
-        ),
-        (
-            vec![("nozzles = \"3x13, 2x12\"", "tfa = \"1e-300 in2\"".into())],
-            ("[bit]", "tfa"),
-            "bit.tfa",
-            "found `1e-300 in2`",
-        ),
-        (
-            vec![(
-                "reference_flow_rate = \"26 L/s\"",
-                "reference_flow_rate = \"1e-300 L/s\"".into(),
-            )],
-            ("[[hot_tool]]", "reference_flow_rate"),
-            "hot_tool[0].reference_flow_rate",
-            "found `1e-300 L/s`",
-        ),
-        (
-            vec![(
-                "reference_density = 1200",
-                "reference_density = 1e-300".into(),
-            )],
-            ("[[hot_tool]]", "reference_density"),
-            "hot_tool[0].reference_density",
-            "within 500 to 3000 kg/m³",
-        ),
-        (
-            vec![(
-                "pump_open_area = \"0.008 m2\"",
-                "pump_open_area = \"1e300 m2\"".into(),
-            )],
-            ("[[hot_tool]]", "pump_open_area"),
-            "hot_tool[0].pump_open_area",
-            "found `1e300 m2`",
-        ),
-        (
-            vec![("power = \"1600 hp\"", "power = \"1e300 hp\"".into())],
-            ("[pump]", "power"),
-            "pump.power",
-            "found `1e300 hp`",
-        ),
-        (
-            vec![(
-                "min_flow_rate = \"22 L/s\"",
-                "min_flow_rate = \"1e-300 L/s\"".into(),
-            )],
-            ("[hydraulic_limits]", "min_flow_rate"),
-            "hydraulic_limits.min_flow_rate",
-            "found `1e-300 L/s`",
-        ),
-        (
-            vec![(
-                "flow_rate = \"26 L/s\"",
-                "flow_rate = \"1e-300 L/s\"".into(),
-            )],
-            ("[operation]", "flow_rate"),
-            "operation.flow_rate",
-            "found `1e-300 L/s`",
-        ),
+        (fann, yp_huge, ("[fluid]", "yield_point"), "fluid.yield_point", "found `1e300 Pa`"),
+        ("fann_600 = 48", "fann_600 = 1e300".into(), ("", "fann_600"), "fluid.fann_600", "a Fann dial reading"),
+        ("no_load_flow_rate = \"26 L/s\"", "no_load_flow_rate = \"1e-300 L/s\"".into(), ("", "no_load_flow_rate"), "motor.no_load_flow_rate", "found `1e-300 L/s`"),
+        ("differential_pressure = \"3.5 MPa\"", "differential_pressure = \"1e300 MPa\"".into(), ("", "differential_pressure"), "motor.differential_pressure", "found `1e300 MPa`"),
+        ("flow_range = [\"19 L/s\", \"28.4 L/s\"]", "flow_range = [\"19 L/s\", \"1e300 L/s\"]".into(), ("[motor]", "flow_range"), "motor.flow_range", "found `1e300 L/s`"),
+        (mwd, mwd.replace("1.0 MPa", "1e300 MPa"), ("[mwd]", "pressure_drop"), "mwd.pressure_drop", "found `1e300 MPa`"),
+        (mwd, format!("{mwd}\ndensity = 1e-300"), ("[mwd]", "density"), "mwd.density", "within 500 to 3000 kg/m³"),
+        ("nozzles = \"3x13, 2x12\"", "tfa = \"1e-300 in2\"".into(), ("[bit]", "tfa"), "bit.tfa", "found `1e-300 in2`"),
+        ("reference_flow_rate = \"26 L/s\"", "reference_flow_rate = \"1e-300 L/s\"".into(), ("[[hot_tool]]", "reference_flow_rate"), "hot_tool[0].reference_flow_rate", "found `1e-300 L/s`"),
+        ("reference_density = 1200", "reference_density = 1e-300".into(), ("[[hot_tool]]", "reference_density"), "hot_tool[0].reference_density", "within 500 to 3000 kg/m³"),
+        ("pump_open_area = \"0.008 m2\"", "pump_open_area = \"1e300 m2\"".into(), ("[[hot_tool]]", "pump_open_area"), "hot_tool[0].pump_open_area", "found `1e300 m2`"),
+        ("power = \"1600 hp\"", "power = \"1e300 hp\"".into(), ("[pump]", "power"), "pump.power", "found `1e300 hp`"),
+        ("min_flow_rate = \"22 L/s\"", "min_flow_rate = \"1e-300 L/s\"".into(), ("[hydraulic_limits]", "min_flow_rate"), "hydraulic_limits.min_flow_rate", "found `1e-300 L/s`"),
+        ("flow_rate = \"26 L/s\"", "flow_rate = \"1e-300 L/s\"".into(), ("[operation]", "flow_rate"), "operation.flow_rate", "found `1e-300 L/s`"),
     ];
-    for (edits, at, key, needle) in cases {
-        let edits: Vec<(&str, &str)> = edits.iter().map(|(f, t)| (*f, t.as_str())).collect();
-        hydraulics_refused(&edits, at, key, needle);
+    for (from, to, at, key, needle) in &cases {
+        hydraulics_refused(&[(*from, to.as_str())], *at, key, needle);
     }
     // The flag as well: a flow the pumps cannot give.
     let dir = tempfile::tempdir().unwrap();
