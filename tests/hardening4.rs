@@ -329,8 +329,9 @@ fn optimize_and_plan_report_the_left_out_tool() {
             "{command}: {notes:?}"
         );
         let html = std::fs::read_to_string(dir.path().join(&out_dir).join(page)).unwrap();
+        // The page words the note without the console's backticks (report::html prose).
         assert!(
-            html.contains("catalogue tool `narrow`"),
+            html.contains(&note.replace('`', "")),
             "{command}: the page lacks the note"
         );
     }
