@@ -4,7 +4,9 @@
 //! `plan.html`, the job sheet and the console summary of `plan`.
 
 use super::quantity::{flow_rate, force, length, pressure};
+use crate::optimize::FlowChoice;
 use crate::plan::{DepthResult, PlanRecommendation, SectionPlan};
+use crate::scenario::HotSetting;
 use crate::units::UnitSystem;
 
 /// A line of the first screen: what it is, and its value in words.
@@ -49,19 +51,16 @@ fn spp_line(rec: &PlanRecommendation, units: UnitSystem) -> Option<String> {
     ))
 }
 
-/// The first screen of a plan, from its first recommendation, in `units` first (SI beside
-/// or the other way round). Empty when no setting met the constraints.
-pub fn plan_advice(plan: &SectionPlan, units: UnitSystem) -> Vec<AdviceLine> {
-    let Some(best) = plan.recommendations.first() else {
-        return vec![(
-            "advice".into(),
-            "no setting meets the resonance and WOB-fluctuation constraints at every depth: widen the search box or relax the constraints".into(),
-        )];
-    };
-    let mut lines: Vec<AdviceLine> = Vec::new();
-    let mut add = |name: &str, value: String| lines.push((name.to_string(), value));
-    let s = &best.setting;
-    match &best.flow {
+/// The lines every first screen opens with: the tool and its flow rate (or that the setting
+/// is a study of the free force and frequency box), the placement(s) from the bit, and the
+/// frequency and force that flow gives.
+fn setting_lines(
+    add: &mut impl FnMut(&str, String),
+    s: &HotSetting,
+    flow: Option<&FlowChoice>,
+    units: UnitSystem,
+) {
+    match flow {
         Some(flow) => {
             add("tool", flow.tool.clone());
             add("flow rate", flow_rate(flow.flow_rate_m3_s, units));
@@ -84,6 +83,20 @@ pub fn plan_advice(plan: &SectionPlan, units: UnitSystem) -> Vec<AdviceLine> {
             force(s.amplitude_n, units)
         ),
     );
+}
+
+/// The first screen of a plan, from its first recommendation, in `units` first (SI beside
+/// or the other way round). Empty when no setting met the constraints.
+pub fn plan_advice(plan: &SectionPlan, units: UnitSystem) -> Vec<AdviceLine> {
+    let Some(best) = plan.recommendations.first() else {
+        return vec![(
+            "advice".into(),
+            "no setting meets the resonance and WOB-fluctuation constraints at every depth: widen the search box or relax the constraints".into(),
+        )];
+    };
+    let mut lines: Vec<AdviceLine> = Vec::new();
+    let mut add = |name: &str, value: String| lines.push((name.to_string(), value));
+    setting_lines(&mut add, &best.setting, best.flow.as_ref(), units);
     if let (Some(td), Some(worst)) = (best.per_depth.last(), worst_depth(best)) {
         add(
             "drag reduction",
@@ -157,26 +170,7 @@ pub fn optimize_advice(
     let s = &c.setting;
     let mut lines: Vec<AdviceLine> = Vec::new();
     let mut add = |name: &str, value: String| lines.push((name.to_string(), value));
-    match &c.flow {
-        Some(flow) => {
-            add("tool", flow.tool.clone());
-            add("flow rate", flow_rate(flow.flow_rate_m3_s, units));
-        }
-        None => add("tool", "a study tool (no catalogue tool, no flow)".into()),
-    }
-    let placements: Vec<String> = s.placements_m().iter().map(|&d| length(d, units)).collect();
-    add(
-        "placement from the bit",
-        placements.join(", and a second tool at "),
-    );
-    add(
-        "what that flow gives",
-        format!(
-            "{:.2} Hz and a force amplitude of {}",
-            s.frequency_hz,
-            force(s.amplitude_n, units)
-        ),
-    );
+    setting_lines(&mut add, s, c.flow.as_ref(), units);
     let bit_md = scenario.operation.bit_md_m;
     add(
         "drag reduction",
