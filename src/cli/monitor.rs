@@ -384,9 +384,48 @@ fn summary(console: &Console, m: &Monitor, wall_s: f64) {
     if let Some(p) = m.plan_updates.last() {
         console.line(format!("  plan update: {}", p.hot_recommendation));
     }
+    if let Some(line) = pumps_on_line(m) {
+        console.line(line);
+    }
     for line in hotadvisor::monitor::describe_dropped(&m.dropped) {
         console.warn(line);
     }
+}
+
+/// The pumps-on hook loads and what the hydraulics did to them (MODEL.md 16.1): the range of
+/// the corrections added, or how many stayed uncorrected and why; `None` without any.
+fn pumps_on_line(m: &Monitor) -> Option<String> {
+    let corrections: Vec<f64> = m
+        .readings
+        .iter()
+        .filter_map(|r| r.pumps_on_correction.map(|c| c.total_n))
+        .collect();
+    let uncorrected: Vec<&str> = m
+        .readings
+        .iter()
+        .filter_map(|r| r.pumps_on_note.as_deref())
+        .collect();
+    let mut parts = Vec::new();
+    if !corrections.is_empty() {
+        let lo = corrections.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = corrections
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
+        parts.push(format!(
+            "{} pumps-on hook load(s) corrected by the hydraulics (jet impact, annular pressure and shear): +{:.1} to +{:.1} kN",
+            corrections.len(),
+            lo / 1e3,
+            hi / 1e3
+        ));
+    }
+    if let Some(first) = uncorrected.first() {
+        parts.push(format!(
+            "{} pumps-on hook load(s) {first}",
+            uncorrected.len()
+        ));
+    }
+    (!parts.is_empty()).then(|| format!("  {}", parts.join("; ")))
 }
 
 /// Polls the log every `poll` s for new rows and parts until `stop`.

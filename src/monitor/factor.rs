@@ -7,6 +7,7 @@
 //! `band_half_width`.
 
 use super::options::MonitorOptions;
+use super::pumps_on::{pumps_on_correction, PumpsOnCorrection};
 use super::readings::{Operation, RawReading, SlideDrag};
 use crate::scenario::Scenario;
 use crate::statics::{solve, surface_torque_n_m, TripMode};
@@ -33,6 +34,12 @@ pub struct Reading {
     /// A slide reading's drag against the model with and without the HOT (set by the
     /// engine, [`super::hot_check`]); `None` for the other operations.
     pub slide_drag: Option<SlideDrag>,
+    /// The hydraulic forces added to a pumps-on hook load before its factor is found
+    /// (MODEL.md 16.1, [`super::pumps_on`]); `None` pumps off, for torque and slides, or
+    /// where it cannot be made (then `pumps_on_note` says why).
+    pub pumps_on_correction: Option<PumpsOnCorrection>,
+    /// Why a pumps-on hook load was not corrected.
+    pub pumps_on_note: Option<String>,
 }
 
 /// The string at one bit depth with what the model needs.
@@ -183,10 +190,51 @@ fn quantity_text(operation: Operation, value: f64) -> String {
     }
 }
 
-/// The reading with its factor, model value and band (see the module documentation).
+/// The pumps-on correction of an off-bottom hook load (pick-up, slack-off, free-rotating)
+/// with the pumps on, or why there is none; `(None, None)` for the other readings.
+fn correction_of(
+    scenario: &Scenario,
+    raw: &RawReading,
+) -> (Option<PumpsOnCorrection>, Option<String>) {
+    let hook_load_off_bottom = matches!(
+        raw.operation,
+        Operation::PickUp | Operation::SlackOff | Operation::FreeRotating
+    );
+    if !(raw.pumps_on && hook_load_off_bottom) {
+        return (None, None);
+    }
+    match pumps_on_correction(scenario, raw.bit_md_m, raw.flow_m3_s) {
+        Ok(c) => (Some(c), None),
+        Err(why) => (None, Some(why)),
+    }
+}
+
+/// The reading with its factor, model value and band (see the module documentation). A
+/// pumps-on hook load is first corrected by the hydraulics (MODEL.md 16.1): its factor is
+/// the one whose model hook load equals the reading plus the correction, and its model and
+/// band are given pumps on (less the correction), as the reading they are compared with.
 pub fn evaluate(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) -> Reading {
+    let mut reading = evaluate_pumps_off(scenario, raw, options);
+    if let Some(c) = reading.pumps_on_correction {
+        for v in [
+            &mut reading.model,
+            &mut reading.expected_low,
+            &mut reading.expected_high,
+        ]
+        .into_iter()
+        .flatten()
+        {
+            *v -= c.total_n;
+        }
+    }
+    reading
+}
+
+fn evaluate_pumps_off(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) -> Reading {
     let at = ModelAt::new(scenario, raw.bit_md_m);
     let buoyed_weight_n = at.as_ref().map(ModelAt::buoyed_weight_n);
+    let (pumps_on_correction, pumps_on_note) = correction_of(scenario, &raw);
+    let pumps_off_value = raw.value + pumps_on_correction.map_or(0.0, |c| c.total_n);
     let none = |reason: String, model: Option<f64>, band: Option<(f64, f64)>| Reading {
         raw,
         friction_factor: None,
@@ -196,6 +244,8 @@ pub fn evaluate(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) 
         expected_high: band.map(|b| b.1),
         buoyed_weight_n,
         slide_drag: None,
+        pumps_on_correction,
+        pumps_on_note: pumps_on_note.clone(),
     };
     if let Some((start, end)) = scenario.operation.outside_string_window(raw.time_s) {
         return none(
@@ -243,7 +293,8 @@ pub fn evaluate(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) 
             let lo = at.value(op, (planned - options.band_half_width).max(0.0), wob_n);
             let hi = at.value(op, planned + options.band_half_width, wob_n);
             let band = Some((lo.min(hi), lo.max(hi)));
-            match bracketed_root(|mu| at.value(op, mu, wob_n) - raw.value, 0.0, 1.0, 1e-5) {
+            let target = pumps_off_value;
+            match bracketed_root(|mu| at.value(op, mu, wob_n) - target, 0.0, 1.0, 1e-5) {
                 Ok(mu) => Reading {
                     raw,
                     friction_factor: Some(mu),
@@ -253,13 +304,20 @@ pub fn evaluate(scenario: &Scenario, raw: RawReading, options: &MonitorOptions) 
                     expected_high: band.map(|b| b.1),
                     buoyed_weight_n,
                     slide_drag: None,
+                    pumps_on_correction,
+                    pumps_on_note,
                 },
                 Err((at0, at1)) => none(
                     format!(
-                        "the reading {} is outside what a factor in [0, 1] explains ({} at 0, {} at 1)",
+                        "the reading {}{} is outside what a factor in [0, 1] explains ({} at 0, {} at 1)",
                         quantity_text(op, raw.value),
-                        quantity_text(op, at0 + raw.value),
-                        quantity_text(op, at1 + raw.value)
+                        pumps_on_correction.map_or(String::new(), |c| format!(
+                            " ({} pumps off: the reading + the pumps-on correction {})",
+                            quantity_text(op, target),
+                            format_force(c.total_n)
+                        )),
+                        quantity_text(op, at0 + target),
+                        quantity_text(op, at1 + target)
                     ),
                     Some(model),
                     band,

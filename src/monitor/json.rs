@@ -51,6 +51,16 @@ pub fn reading_json(r: &Reading) -> Value {
             "sliding_factor_basis": d.sliding_factor_basis,
             "note": d.note,
         })),
+        "flow_m3_s": opt(raw.flow_m3_s),
+        "pumps_on_correction": r.pumps_on_correction.map(|c| json!({
+            "flow_m3_s": num(c.flow_m3_s),
+            "jet_impact_N": num(c.jet_impact_n),
+            "annulus_pressure_N": num(c.annulus_pressure_n),
+            "annulus_shear_N": num(c.annulus_shear_n),
+            "total_N": num(c.total_n),
+            "pumps_off_value": num(raw.value + c.total_n),
+        })),
+        "pumps_on_note": r.pumps_on_note,
     })
 }
 

@@ -8,6 +8,7 @@
 //! - `readings`: the readings of a closed interval.
 //! - `factor`: the friction factor of a reading (a bracketed root on the model), its band.
 //! - `hot_check`: a slide reading's drag against the model with and without the HOT.
+//! - `pumps_on`: the hydraulic forces a pumps-on hook load is corrected for (16.1).
 //! - `plausibility`: the samples dropped before anything is found from them (16.1).
 //! - `alarms`, `trend`, `plan_update`: what the readings raise and change.
 //! - `engine`: [`Monitor`], fed with rows as they arrive (follow, replay, resume).
@@ -21,6 +22,7 @@ pub mod json;
 mod options;
 mod plan_update;
 mod plausibility;
+mod pumps_on;
 mod readings;
 mod states;
 mod trend;
@@ -32,6 +34,7 @@ pub use hot_check::DragReductions;
 pub use options::MonitorOptions;
 pub use plan_update::{plan_update, PlanUpdate};
 pub use plausibility::{describe as describe_dropped, implausible, DroppedSamples, Implausible};
+pub use pumps_on::{pumps_on_correction, PumpsOnCorrection};
 pub use readings::{Operation, RawReading, SlideDrag};
 pub use states::{
     missing_curve_notes, sample_state, window_of, RigState, SampleState, StateInterval,

@@ -79,6 +79,9 @@ pub struct RawReading {
     pub pumps_on: bool,
     /// Median surface WOB (N) of a slide reading, where logged.
     pub wob_n: Option<f64>,
+    /// Median flow rate in (m³/s) of the samples used, where logged (the pumps-on
+    /// correction's flow, [`super::pumps_on`]).
+    pub flow_m3_s: Option<f64>,
 }
 
 /// The 10–90 % spread of `values` (sorted in place).
@@ -104,8 +107,17 @@ pub fn readings_of(
         .copied()
         .filter(|&i| hook(i).is_finite() && depth(i).is_finite())
         .collect();
+    let flow_m3_s = |used: &[usize]| {
+        let mut q: Vec<f64> = used
+            .iter()
+            .map(|&i| log.value(RigCurve::Flow, i))
+            .filter(|q| q.is_finite())
+            .collect();
+        (!q.is_empty()).then(|| median(&mut q))
+    };
     let reading = |operation, used: &[usize], value: f64, wob_n| RawReading {
         time_s: log.time_s[*used.last().expect("used rows")],
+        flow_m3_s: flow_m3_s(used),
         bit_md_m: median(&mut used.iter().map(|&i| depth(i)).collect::<Vec<_>>()),
         operation,
         value,

@@ -311,6 +311,7 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
     page.svg("Rig states against time", &state_band_svg(m));
     page.heading(2, "Latest readings");
     page.note("A slide gives no friction factor (the bit's WOB is not known at surface); with the surface WOB it gives its drag against the model, with and without the HOT.");
+    page.note(&pumps_on_note(m));
     let rows: Vec<Vec<String>> = m
         .readings
         .iter()
@@ -326,7 +327,7 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
                     _ => format_force(r.raw.value),
                 },
                 r.raw.samples.to_string(),
-                if r.raw.pumps_on { "on" } else { "off" }.into(),
+                pumps_text(r),
                 opt_text(r.friction_factor, |f| format!("{f:.3}")),
                 match &r.slide_drag {
                     Some(d) => slide_drag_text(d),
@@ -342,7 +343,7 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
             "operation",
             "value",
             "samples",
-            "pumps",
+            "pumps (correction added)",
             "friction factor",
             "reason, or the slide drag",
         ],
@@ -354,6 +355,33 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
         m.log.len(),
         page.blocks_html()
     )
+}
+
+/// What the page says of the pumps-on hook loads (MODEL.md 16.1): corrected by the
+/// scenario's circulating system, or, without one, flagged and uncorrected.
+fn pumps_on_note(m: &Monitor) -> String {
+    if m.scenario().hydraulics.is_some() {
+        "Pumps-on pick-up, slack-off and free-rotating weights are corrected by the circulating system (MODEL.md 16.1): the bit's jet impact, the annulus's frictional pressure on the string and the annular flow's wall shear lift the string; that force is added to the reading before its factor is found, and the model and band are shown pumps on.".into()
+    } else {
+        "Pumps-on readings are not corrected: the scenario has no circulating system (MODEL.md Section 14: [fluid] rheology, [bit] nozzles). They are flagged pumps on, and the trend prefers pumps-off readings in its window.".into()
+    }
+}
+
+/// The pumps column: off, on with the hydraulic correction added (MODEL.md 16.1), or on and
+/// uncorrected.
+fn pumps_text(r: &crate::monitor::Reading) -> String {
+    match (r.raw.pumps_on, r.pumps_on_correction) {
+        (false, _) => "off".into(),
+        (true, Some(c)) => format!(
+            "on, +{} (jet {}, annulus pressure {}, shear {})",
+            format_force(c.total_n),
+            format_force(c.jet_impact_n),
+            format_force(c.annulus_pressure_n),
+            format_force(c.annulus_shear_n)
+        ),
+        (true, None) if r.pumps_on_note.is_some() => "on, uncorrected".into(),
+        (true, None) => "on".into(),
+    }
 }
 
 /// A slide reading's drag against the model (MODEL.md Section 16), for the readings table.
