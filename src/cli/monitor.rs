@@ -384,6 +384,12 @@ fn summary(console: &Console, m: &Monitor, wall_s: f64) {
     if let Some(p) = m.plan_updates.last() {
         console.line(format!("  plan update: {}", p.hot_recommendation));
     }
+    if let Some(learning) = &m.hot_learning {
+        console.line(format!(
+            "  HOT learned from the slides: {}",
+            learning.describe()
+        ));
+    }
     if let Some(line) = pumps_on_line(m) {
         console.line(line);
     }

@@ -11,6 +11,7 @@
 use super::alarms::{reading_alarms, Alarm};
 use super::factor::{evaluate, ModelAt, Reading};
 use super::hot_check::{slide_drag, DragReductions};
+use super::hot_learning::HotLearning;
 use super::options::MonitorOptions;
 use super::plan_update::{plan_update, PlanUpdate};
 use super::plausibility::{count, implausible, DroppedSamples};
@@ -47,6 +48,9 @@ pub struct Monitor<'a> {
     last_row_time_s: f64,
     deepest_bit_md_m: f64,
     drag_reductions: DragReductions,
+    /// The tool's effect learned from the slides so far (MODEL.md 16.1), `None` without a
+    /// HOT in the string.
+    pub hot_learning: Option<HotLearning>,
 }
 
 impl<'a> Monitor<'a> {
@@ -68,6 +72,7 @@ impl<'a> Monitor<'a> {
             last_row_time_s: f64::NEG_INFINITY,
             deepest_bit_md_m: f64::NEG_INFINITY,
             drag_reductions: DragReductions::default(),
+            hot_learning: HotLearning::new(scenario),
         }
     }
 
@@ -172,6 +177,14 @@ impl<'a> Monitor<'a> {
                 h_min,
                 self.options.hot_check_min_drag_reduction,
             ));
+            if let Some(learning) = self.hot_learning.as_mut() {
+                let row = self
+                    .log
+                    .time_s
+                    .partition_point(|&t| t < raw.time_s)
+                    .min(self.log.len().saturating_sub(1));
+                learning.add(scenario, &reading, self.log.place(row));
+            }
             if let Some(alarm) = self.trend.add(&reading, &self.options) {
                 self.alarms.push(alarm);
             }

@@ -95,6 +95,48 @@ pub fn state_json(s: &StateInterval) -> Value {
     })
 }
 
+/// The tool's effect learned from the slides (MODEL.md 16.1): `status` `fitted` (with the
+/// value, its interval, the drag reduction it implies, the slides and the alarm),
+/// `needs_slides` (what it has and still needs) or `failed`; null without a HOT.
+fn hot_learning_json(m: &Monitor) -> Value {
+    use super::hot_learning::HotLearningState as S;
+    let Some(l) = &m.hot_learning else {
+        return Value::Null;
+    };
+    let mut v = match &l.state {
+        S::NeedsSlides {
+            slides,
+            depths,
+            more_slides,
+            more_depths,
+        } => json!({
+            "status": "needs_slides",
+            "n_slides": slides,
+            "n_depths": depths,
+            "more_slides": more_slides,
+            "more_depths": more_depths,
+        }),
+        S::Fitted(fit) => json!({
+            "status": "fitted",
+            "value": num(fit.value),
+            "low": num(fit.low),
+            "high": num(fit.high),
+            "standard_error": num(fit.standard_error),
+            "drag_reduction": num(fit.drag_reduction),
+            "rms_residual_N": num(fit.rms_residual_n),
+            "at_low_end": fit.at_low_end,
+            "alarm": fit.alarm,
+            "n_slides": fit.n_slides,
+            "n_depths": fit.n_depths,
+        }),
+        S::Failed(why) => json!({"status": "failed", "reason": why}),
+    };
+    v["unknown"] = json!(l.unknown.name());
+    v["unit"] = json!(l.unknown.unit());
+    v["summary"] = json!(l.describe());
+    v
+}
+
 /// The whole result so far.
 pub fn monitor_json(m: &Monitor) -> Value {
     let mut states: Vec<Value> = m.intervals.iter().map(state_json).collect();
@@ -128,6 +170,7 @@ pub fn monitor_json(m: &Monitor) -> Value {
         "rows": m.log.len(),
         "curves": m.log.sources.iter().map(|(c, name)| json!({"curve": c.name(), "from": name})).collect::<Vec<_>>(),
         "dropped_samples": m.dropped,
+        "hot_learning": hot_learning_json(m),
         "missing_curves": crate::measured::rig_log::RigCurve::ALL.iter().filter(|c| m.log.curve(**c).is_none()).map(|c| c.name()).collect::<Vec<_>>(),
         "options": m.options,
         "current_state": m.current().map(state_json),

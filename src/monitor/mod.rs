@@ -9,6 +9,7 @@
 //! - `factor`: the friction factor of a reading (a bracketed root on the model), its band.
 //! - `hot_check`: a slide reading's drag against the model with and without the HOT.
 //! - `pumps_on`: the hydraulic forces a pumps-on hook load is corrected for (16.1).
+//! - `hot_learning`: the tool's effect fitted to the slides as they come in (16.1).
 //! - `plausibility`: the samples dropped before anything is found from them (16.1).
 //! - `alarms`, `trend`, `plan_update`: what the readings raise and change.
 //! - `engine`: [`Monitor`], fed with rows as they arrive (follow, replay, resume).
@@ -18,6 +19,7 @@ mod alarms;
 mod engine;
 mod factor;
 mod hot_check;
+mod hot_learning;
 pub mod json;
 mod options;
 mod plan_update;
@@ -31,6 +33,7 @@ pub use alarms::{Alarm, AlarmKind};
 pub use engine::Monitor;
 pub use factor::{bracketed_root, ModelAt, Reading};
 pub use hot_check::DragReductions;
+pub use hot_learning::{HotLearning, HotLearningState};
 pub use options::MonitorOptions;
 pub use plan_update::{plan_update, PlanUpdate};
 pub use plausibility::{describe as describe_dropped, implausible, DroppedSamples, Implausible};

@@ -278,6 +278,10 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
         ]),
         None => page.note("no friction-factor reading yet"),
     }
+    if let Some(learning) = &m.hot_learning {
+        page.heading(2, "The tool's effect learned from the slides");
+        page.note(&learning.describe());
+    }
     page.heading(2, "Alarms");
     let rows: Vec<Vec<String>> = m
         .alarms
