@@ -151,6 +151,15 @@ fn a_pumps_on_log_gives_the_factor_of_the_same_log_pumps_off() {
         );
         // The correction shown is the force the log was written with.
         let c = r_on.pumps_on_correction.expect("a correction");
+        println!(
+            "{:?} at {:.1} m: pumps off {mu_off:.4}, pumps on corrected {mu_on:.4}; correction {:.1} kN (jet {:.2}, annulus pressure {:.1}, shear {:.1})",
+            r_on.raw.operation,
+            r_on.raw.bit_md_m,
+            c.total_n / 1e3,
+            c.jet_impact_n / 1e3,
+            c.annulus_pressure_n / 1e3,
+            c.annulus_shear_n / 1e3
+        );
         let written = flow_force_n(&scenario, r_on.raw.bit_md_m, FLOW_L_MIN / 6e4);
         assert!(
             (c.total_n - written).abs() < 0.01 * written,
@@ -175,6 +184,7 @@ fn a_pumps_on_log_gives_the_factor_of_the_same_log_pumps_off() {
         let note = r.pumps_on_note.as_deref().expect("a note");
         assert!(note.contains("no circulating system"), "{note}");
         let mu = r.friction_factor.expect("a factor");
+        println!("{:?} uncorrected: {mu:.4}", r.raw.operation);
         assert!((mu - MU).abs() > 0.01, "uncorrected {mu} should miss {MU}");
     }
 }
