@@ -133,6 +133,10 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
             ));
         }
     }
+    let unknowns = hotadvisor::pages::unknowns::optimize_sensitivities(&result);
+    for line in hotadvisor::pages::unknowns::console_blocks(&result.unknowns, &unknowns) {
+        console.line(line);
+    }
     if !result.rejections.is_empty() {
         let why: Vec<String> = result
             .rejections

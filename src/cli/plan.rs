@@ -249,6 +249,10 @@ pub fn run(args: PlanArgs) -> Result<()> {
             }
         }
     }
+    let unknowns = hotadvisor::pages::unknowns::plan_sensitivities(&plan);
+    for line in hotadvisor::pages::unknowns::console_blocks(&plan.unknowns, &unknowns) {
+        console.line(line);
+    }
     let mut page = plan_page::plan_page(&scenario, &plan, &measured)?;
     common::record_log_warnings(&console, &log_warnings, &mut page.json);
     targets.commit(&page.files, "plan.html", &console, || page.json)?;

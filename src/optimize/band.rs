@@ -1,132 +1,199 @@
-//! The uncertainty band (MODEL.md Section 10.1): one setting re-run over the variants of the
-//! model's unknowns. The one place that forms the variants and the range, used by `optimize`
-//! (each top recommendation at its depth) and by `plan` (each recommendation at every depth).
+//! The uncertainty band and the sensitivity (MODEL.md Section 10.1): one setting re-run with
+//! each unknown at each end of its range, the others at their base (the sensitivity, largest
+//! swing first), then at the corners of the two largest swings together; the band is the
+//! lowest and highest DR over those runs and the base. The one place that forms them, used by
+//! `optimize` (each top recommendation at its depth) and by `plan` (each recommendation at
+//! every depth).
 
 use super::problem::HotProblem;
-use super::unknown::{Unknown, UnknownAt, UnknownValue, Variant};
-use crate::dynamics::{ExcitationMode, RunSpec};
+use super::unknown::{UnknownAt, Variant};
+use super::unknown_range::{shown_value, UnknownRange};
+use crate::dynamics::RunSpec;
 use crate::scenario::{HotSetting, Scenario};
-use serde::Serialize;
+use serde::ser::SerializeStruct;
+use serde::{Serialize, Serializer};
 
-/// The spread of one setting's DR over the band's variants.
+/// One unknown's effect on a setting's DR: the ends of its range and the DR at each, the
+/// others at their base (for the tortuosity phase, the phases of the lowest and the highest
+/// DR).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnknownSwing {
+    /// The unknown at its range's low end (the phase of the lowest DR for the tortuosity
+    /// phase).
+    pub low: UnknownAt,
+    /// At its range's high end (the phase of the highest DR for the tortuosity phase).
+    pub high: UnknownAt,
+    /// DR with the unknown at `low` (fraction).
+    pub dr_low: f64,
+    /// DR with the unknown at `high` (fraction).
+    pub dr_high: f64,
+}
+
+impl UnknownSwing {
+    /// |DR(high) − DR(low)| (fraction); 0 where a run failed.
+    pub fn swing(&self) -> f64 {
+        let s = (self.dr_high - self.dr_low).abs();
+        if s.is_finite() {
+            s
+        } else {
+            0.0
+        }
+    }
+
+    /// The end of the lower DR and the end of the higher DR.
+    fn ends_by_dr(&self) -> [UnknownAt; 2] {
+        match self.dr_low <= self.dr_high {
+            true => [self.low, self.high],
+            false => [self.high, self.low],
+        }
+    }
+}
+
+/// `{name, low, high, unit, dr_low, dr_high}`, the ends in the unknown's shown unit (δ0 in mm).
+impl Serialize for UnknownSwing {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let u = self.low.unknown;
+        let dr = |v: f64| v.is_finite().then_some(v);
+        let mut s = serializer.serialize_struct("UnknownSwing", 6)?;
+        s.serialize_field("name", u.name())?;
+        s.serialize_field("low", &shown_value(u, self.low.value))?;
+        s.serialize_field("high", &shown_value(u, self.high.value))?;
+        s.serialize_field("unit", u.unit())?;
+        s.serialize_field("dr_low", &dr(self.dr_low))?;
+        s.serialize_field("dr_high", &dr(self.dr_high))?;
+        s.end()
+    }
+}
+
+/// The spread of one setting's DR over the unknowns.
 #[derive(Debug, Clone, Serialize)]
 pub struct UncertaintyRange {
-    /// Lowest DR over the variants and the nominal (fraction).
+    /// Lowest DR over the runs and the base (fraction).
     pub drag_reduction_min: f64,
-    /// Highest DR over the variants and the nominal (fraction).
+    /// Highest DR over the runs and the base (fraction).
     pub drag_reduction_max: f64,
-    /// Each variant and its DR (fraction), the nominal last.
+    /// Each run and its DR (fraction): the one-at-a-time ends, the corners, the base last.
     pub variants: Vec<(Variant, f64)>,
+    /// Each unknown's swing, the largest first (MODEL.md 10.1's tornado).
+    pub sensitivity: Vec<UnknownSwing>,
 }
 
-/// The variants a setting is re-run over.
+impl UncertaintyRange {
+    /// The tortuosity phase's swing, where tortuosity is on: how much the DR moves with it.
+    pub fn phase_swing(&self) -> Option<&UnknownSwing> {
+        use super::unknown::Unknown;
+        let phase = |s: &&UnknownSwing| s.low.unknown == Unknown::TortuosityPhase;
+        self.sensitivity.iter().find(phase)
+    }
+}
+
+/// The unknowns a setting is re-run over.
 #[derive(Debug, Clone)]
 pub struct Band {
-    variants: Vec<Variant>,
+    ranges: Vec<UnknownRange>,
 }
 
+/// Corners of the two largest swings (MODEL.md 10.1): 2 × 2.
+const CORNERS: usize = 4;
+
 impl Band {
-    /// The band of `scenario`'s `[optimize.uncertainty]` under `spec`'s scheme: every
-    /// excitation mode listed, each with every δ0 listed (Dahl-based schemes) or every
-    /// empirical reading (dr+empirical); the nominal run too when `external` is not listed.
+    /// The band of `scenario`'s unknowns under `spec`'s scheme ([`UnknownRange::of`]).
     pub fn of(scenario: &Scenario, spec: &RunSpec) -> Band {
-        let u = &scenario.optimize.uncertainty;
-        let scheme = spec.friction.scheme;
-        let law: Vec<Option<UnknownAt>> = if Unknown::PreslidingDistance.applies_to(scheme) {
-            let at = |&d: &f64| UnknownAt {
-                unknown: Unknown::PreslidingDistance,
-                value: UnknownValue::Number(d),
-            };
-            u.presliding_distance_m.iter().map(at).map(Some).collect()
-        } else if Unknown::EmpiricalReading.applies_to(scheme) {
-            let at = |&r: &_| UnknownAt {
-                unknown: Unknown::EmpiricalReading,
-                value: UnknownValue::Reading(r),
-            };
-            u.empirical_reading.iter().map(at).map(Some).collect()
-        } else {
-            vec![None]
-        };
-        let mut variants: Vec<Variant> = Vec::new();
-        for &mode in &u.excitation {
-            let excitation = UnknownAt {
-                unknown: Unknown::Excitation,
-                value: UnknownValue::Excitation(mode),
-            };
-            for l in &law {
-                variants.push(Variant {
-                    values: l.iter().copied().chain([excitation]).collect(),
-                });
-            }
+        Band {
+            ranges: UnknownRange::of(scenario, spec),
         }
-        if !u.excitation.contains(&ExcitationMode::External) {
-            variants.push(Variant::nominal());
-        }
-        Band { variants }
     }
 
-    /// How many runs one setting's band costs.
+    /// The unknowns and their ranges.
+    pub fn ranges(&self) -> &[UnknownRange] {
+        &self.ranges
+    }
+
+    /// How many runs one setting's band costs: each one-at-a-time value that is not the
+    /// base, and the corners.
     pub fn len(&self) -> usize {
-        self.variants.len()
+        let off_base = |r: &UnknownRange| r.points.iter().filter(|p| **p != r.base).count();
+        let corners = if self.ranges.len() >= 2 { CORNERS } else { 0 };
+        self.ranges.iter().map(off_base).sum::<usize>() + corners
     }
 
-    /// Whether the band has no variant.
+    /// Whether the band has no run.
     pub fn is_empty(&self) -> bool {
-        self.variants.is_empty()
+        self.len() == 0
     }
 
-    /// `setting` re-run on `problem` under every variant, then `nominal_dr` (its DR on the
-    /// problem as it stands) as the nominal; the range over the finite values.
+    /// `setting` re-run on `problem` with each unknown at each one-at-a-time value (a value
+    /// equal to the base takes `nominal_dr`, its DR on the problem as it stands), then at the
+    /// four corners of the two largest swings; the range over the finite values.
     pub fn range(
         &self,
         problem: &HotProblem,
         setting: HotSetting,
         nominal_dr: f64,
     ) -> UncertaintyRange {
-        let mut values: Vec<(Variant, f64)> = self
-            .variants
-            .iter()
-            .map(|v| {
-                let dr = problem.evaluate_variant(setting, v).metrics.drag_reduction;
-                (v.clone(), dr)
-            })
-            .collect();
-        values.push((Variant::nominal(), nominal_dr));
-        let finite = values.iter().map(|v| v.1).filter(|v| v.is_finite());
+        let dr_of = |values: Vec<UnknownAt>| {
+            let variant = Variant { values };
+            let dr = problem.evaluate_variant(setting, &variant).metrics.drag_reduction;
+            (variant, dr)
+        };
+        let mut runs: Vec<(Variant, f64)> = Vec::new();
+        let mut sensitivity = Vec::new();
+        for range in &self.ranges {
+            let drs: Vec<(UnknownAt, f64)> = range
+                .settings()
+                .map(|at| match at.value == range.base {
+                    true => (at, nominal_dr),
+                    false => {
+                        let run = dr_of(vec![at]);
+                        let dr = run.1;
+                        runs.push(run);
+                        (at, dr)
+                    }
+                })
+                .collect();
+            sensitivity.push(swing_of(&drs));
+        }
+        sensitivity.sort_by(|a, b| b.swing().total_cmp(&a.swing()));
+        if let [first, second, ..] = sensitivity.as_slice() {
+            for a in first.ends_by_dr() {
+                for b in second.ends_by_dr() {
+                    runs.push(dr_of(vec![a, b]));
+                }
+            }
+        }
+        runs.push((Variant::nominal(), nominal_dr));
+        let finite = runs.iter().map(|v| v.1).filter(|v| v.is_finite());
         let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
             (lo.min(v), hi.max(v))
         });
         UncertaintyRange {
             drag_reduction_min: lo,
             drag_reduction_max: hi,
-            variants: values,
+            variants: runs,
+            sensitivity,
         }
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_band_is_every_excitation_with_every_delta0_under_dr_dahl() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/well-xx1.toml");
-        let scenario = Scenario::from_path(&path).expect("well-xx1 loads");
-        let spec = RunSpec::reduced(&scenario);
-        let u = &scenario.optimize.uncertainty;
-        let band = Band::of(&scenario, &spec);
-        let mut expected = Vec::new();
-        for mode in &u.excitation {
-            for d in &u.presliding_distance_m {
-                expected.push(format!("δ0 {:.2} mm, {}", d * 1e3, mode.name()));
+/// The swing of one unknown from the DR at each of its values (never empty): the two ends
+/// of a range, or, over more values (the phases), those of the lowest and the highest finite
+/// DR (the first and the last value when no run gave one).
+fn swing_of(drs: &[(UnknownAt, f64)]) -> UnknownSwing {
+    let (mut low, mut high) = (drs[0], drs[drs.len() - 1]);
+    if drs.len() > 2 {
+        for &x in drs.iter().filter(|x| x.1.is_finite()) {
+            if !low.1.is_finite() || x.1 < low.1 {
+                low = x;
+            }
+            if !high.1.is_finite() || x.1 > high.1 {
+                high = x;
             }
         }
-        if !u.excitation.contains(&ExcitationMode::External) {
-            expected.push("nominal".to_string());
-        }
-        let labels: Vec<String> = band.variants.iter().map(Variant::to_string).collect();
-        assert_eq!(labels, expected);
-        assert_eq!(band.len(), expected.len());
-        assert!(!band.is_empty());
+    }
+    UnknownSwing {
+        low: low.0,
+        high: high.0,
+        dr_low: low.1,
+        dr_high: high.1,
     }
 }

@@ -15,9 +15,10 @@ mod problem;
 mod rejection;
 mod run;
 mod unknown;
+mod unknown_range;
 pub mod versus_single;
 
-pub use band::{Band, UncertaintyRange};
+pub use band::{Band, UncertaintyRange, UnknownSwing};
 pub use candidate::{Candidate, FlowChoice, ResonanceSummary};
 pub use constraint::{binding, Constraint, RESONANCE_SLOPE, VIOLATION_STEP, WOB_FLUCTUATION_SLOPE};
 pub use distinct::{best_distinct, distinct, DISTINCT_FREQUENCY_HZ, DISTINCT_PLACEMENT_ELEMENTS};
@@ -28,3 +29,4 @@ pub use problem::{HotProblem, SearchBox};
 pub use rejection::{Rejection, RejectionKind};
 pub use run::{optimize, OptimizeOptions, OptimizeResult, Recommendation};
 pub use unknown::{Unknown, UnknownAt, UnknownValue, Variant};
+pub use unknown_range::{UnknownRange, TORTUOSITY_PHASES_DEG};

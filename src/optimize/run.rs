@@ -63,6 +63,8 @@ pub struct OptimizeResult {
     pub convergence: Vec<f64>,
     /// The reduced run every evaluation used.
     pub spec: RunSpec,
+    /// The unknowns of MODEL.md 10.1 with their ranges and sources (the band's inputs).
+    pub unknowns: Vec<super::UnknownRange>,
     /// Amplitude and frequency fixed by the tool curve, if any.
     pub tool_curve_setting: Option<(f64, f64)>,
     /// What the search varied ([`super::SearchBox::label`]).
@@ -173,6 +175,7 @@ pub fn optimize(
         total_evaluations: evaluations,
         convergence,
         spec,
+        unknowns: super::UnknownRange::of(scenario, &spec),
         tool_curve_setting: problem.fixed_hot(),
         search_box: problem.search_box().label(),
         sensitivity: Vec::new(),

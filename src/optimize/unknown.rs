@@ -7,7 +7,7 @@
 
 use crate::dynamics::{ExcitationMode, FrictionScheme, RunSpec};
 use crate::friction::{Empirical, EmpiricalReading};
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, UNKNOWN_NAMES};
 use serde::{Serialize, Serializer};
 use std::fmt;
 
@@ -30,9 +30,42 @@ pub enum Unknown {
     /// Which reading of the lab vibration table the empirical law is fitted to (dr+empirical
     /// only; MODEL.md Section 12).
     EmpiricalReading,
+    /// The tortuosity's phase φ (deg), where tortuosity is on (MODEL.md 2.1).
+    TortuosityPhase,
 }
 
 impl Unknown {
+    /// Its name in `[optimize.unknowns]` and the JSON (`delta0`, `hot_spring`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            Unknown::FrictionFactorOpenHole => "friction_factor_open_hole",
+            Unknown::FrictionFactorCased => "friction_factor_cased",
+            Unknown::PreslidingDistance => "delta0",
+            Unknown::HotSpring => "hot_spring",
+            Unknown::Damping => "damping",
+            Unknown::Excitation => "excitation",
+            Unknown::EmpiricalReading => "empirical_reading",
+            Unknown::TortuosityPhase => "tortuosity_phase",
+        }
+    }
+
+    /// The unit its values are shown in (`mm` for δ0; [`UNKNOWN_NAMES`] for the table's
+    /// unknowns, `deg` for the phase, empty for a choice or a factor).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Unknown::TortuosityPhase => "deg",
+            u => UNKNOWN_NAMES.iter().find(|n| n.0 == u.name()).map_or("", |n| n.1),
+        }
+    }
+
+    /// The factor from its shown unit to SI (1e-3 for δ0 in mm; 1 otherwise).
+    pub fn to_si(self) -> f64 {
+        UNKNOWN_NAMES
+            .iter()
+            .find(|n| n.0 == self.name())
+            .map_or(1.0, |n| n.2)
+    }
+
     /// Whether the unknown exists under `scheme` (δ0 only with a Dahl law, the reading only
     /// with the empirical law; the others under every scheme).
     pub fn applies_to(self, scheme: FrictionScheme) -> bool {
@@ -45,7 +78,8 @@ impl Unknown {
             | Unknown::FrictionFactorCased
             | Unknown::HotSpring
             | Unknown::Damping
-            | Unknown::Excitation => true,
+            | Unknown::Excitation
+            | Unknown::TortuosityPhase => true,
         }
     }
 }
@@ -76,7 +110,10 @@ impl UnknownAt {
     pub fn changes_scenario(&self) -> bool {
         matches!(
             self.unknown,
-            Unknown::FrictionFactorOpenHole | Unknown::FrictionFactorCased | Unknown::HotSpring
+            Unknown::FrictionFactorOpenHole
+                | Unknown::FrictionFactorCased
+                | Unknown::HotSpring
+                | Unknown::TortuosityPhase
         )
     }
 
@@ -96,6 +133,14 @@ impl UnknownAt {
                 scenario.hot.stiffness_n_per_m = k;
                 for tool in &mut scenario.hot.further {
                     tool.stiffness_n_per_m = k;
+                }
+            }
+            // The phase only moves where the doglegs fall: the tortuosity that loaded is
+            // valid at any phase, so the rebuild does not fail (and a scenario without
+            // tortuosity stays as it is).
+            (Unknown::TortuosityPhase, UnknownValue::Number(phase_deg)) => {
+                if let Ok(s) = scenario.with_tortuosity_phase_deg(phase_deg) {
+                    *scenario = s;
                 }
             }
             _ => {}
@@ -136,6 +181,9 @@ impl fmt::Display for UnknownAt {
             }
             (Unknown::HotSpring, UnknownValue::Number(k)) => write!(f, "κ {k:.3e} N/m"),
             (Unknown::Damping, UnknownValue::Number(alpha)) => write!(f, "α {alpha:.2} 1/s"),
+            (Unknown::TortuosityPhase, UnknownValue::Number(phase)) => {
+                write!(f, "tortuosity phase {phase:.0}°")
+            }
             (_, UnknownValue::Excitation(mode)) => f.write_str(mode.name()),
             (_, UnknownValue::Reading(reading)) => f.write_str(match reading {
                 EmpiricalReading::AsPrinted => "empirical as printed",
@@ -249,7 +297,7 @@ mod tests {
                 Unknown::HotSpring => assert_eq!(v.hot.stiffness_n_per_m, 7e5),
                 Unknown::Damping => assert_eq!(s.damping_alpha_per_s, 0.6),
                 Unknown::Excitation => assert_eq!(s.excitation, ExcitationMode::Pair),
-                Unknown::EmpiricalReading => unreachable!(),
+                Unknown::EmpiricalReading | Unknown::TortuosityPhase => unreachable!(),
             }
             // The spec changes only for the spec's unknowns.
             assert_eq!(s == spec, value.changes_scenario(), "{value}");

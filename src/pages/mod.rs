@@ -38,8 +38,10 @@ pub mod plan;
 pub mod provenance;
 pub mod simulate;
 pub mod static_page;
+mod tornado;
 mod tortuosity;
 pub mod trend;
+pub mod unknowns;
 pub mod validate;
 pub mod wording;
 

@@ -332,6 +332,7 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
                 "drag_reduction_min": rec.uncertainty.as_ref().map(|u| u.drag_reduction_min),
                 "drag_reduction_max": rec.uncertainty.as_ref().map(|u| u.drag_reduction_max),
                 "uncertainty_variants": rec.uncertainty.as_ref().map(|u| &u.variants),
+                "unknowns_sensitivity": rec.uncertainty.as_ref().map(|u| &u.sensitivity),
                 "propagation_length_m": c.metrics.propagation_m,
                 "propagation_above_m": c.metrics.propagation_above_m,
                 "propagation_below_m": c.metrics.propagation_below_m,
@@ -366,6 +367,7 @@ pub fn optimize_json(scenario: &Scenario, r: &OptimizeResult) -> Value {
         "reduced_run": { "duration_s": r.spec.duration_s, "averaging_s": r.spec.averaging_s, "bit": r.spec.bit },
         "tool_curve_setting": r.tool_curve_setting.map(|(a, f)| json!({"amplitude_N": a, "frequency_Hz": f})),
         "sensitivity": r.sensitivity,
+        "unknowns": r.unknowns,
         "convergence": r.convergence.iter().map(|v| if v.is_finite() { json!(v) } else { Value::Null }).collect::<Vec<_>>(),
         "friction_factors": scenario.field_factors(),
         "provenance": provenance::provenance(scenario),
@@ -648,6 +650,7 @@ pub fn optimize_page(
             );
         }
     }
+    super::unknowns::optimize_section(&mut page, r)?;
     page.heading(2, "Optimizer convergence");
     page.svg(
         "Best feasible DR against evaluations",

@@ -340,6 +340,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
             "worst_drag_reduction": r.worst_drag_reduction,
             "mean_drag_reduction": r.mean_drag_reduction,
             "worst_drag_reduction_band": r.worst_drag_reduction_band,
+            "unknowns_sensitivity": r.sensitivity,
             "binding_md_m": r.binding_md_m,
             "binding_constraint": wording::binding_constraint(r.binding.as_ref()),
             "slide_limit_md_with_hot": r.slide_limit_md_with_hot,
@@ -373,6 +374,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         "runs": plan.runs,
         "interrupted": plan.termination,
         "friction_factors": scenario.field_factors(),
+        "unknowns": plan.unknowns,
         "provenance": provenance::provenance(scenario),
     });
     if let (Value::Object(o), Some(several)) = (&mut out, &plan.several) {
@@ -629,6 +631,7 @@ pub fn plan_page(
             page.svg("Standpipe pressure against bit depth at the recommended flow, with the pressure limit.", &spp_depth_chart(plan, rec).to_svg()?);
         }
     }
+    super::unknowns::plan_section(&mut page, plan)?;
     page.paragraph(&provenance::provenance_line(scenario));
     files.add("plan.html", page.to_html().into_bytes());
     let mut json = plan_json(scenario, plan);

@@ -97,6 +97,17 @@ pub struct DepthResult {
     pub constraints: Vec<Constraint>,
 }
 
+/// The sensitivity of a recommendation's DR to the unknowns at one depth.
+#[derive(Debug, Clone, Serialize)]
+pub struct DepthSensitivity {
+    /// Bit depth (m MD).
+    pub bit_md_m: f64,
+    /// Why this depth: `worst` (the lowest DR), `TD`, or `worst and TD` when they are one.
+    pub at: &'static str,
+    /// Each unknown's swing there, the largest first.
+    pub unknowns: Vec<crate::optimize::UnknownSwing>,
+}
+
 /// One recommended placement for the section.
 #[derive(Debug, Clone, Serialize)]
 pub struct PlanRecommendation {
@@ -116,6 +127,9 @@ pub struct PlanRecommendation {
     pub mean_drag_reduction: f64,
     /// Lowest and highest worst-case DR over the model's unknowns.
     pub worst_drag_reduction_band: Option<(f64, f64)>,
+    /// The sensitivity to the unknowns (MODEL.md 10.1) at the depth of the lowest DR and at
+    /// TD, the largest swing first (empty without the band).
+    pub sensitivity: Vec<DepthSensitivity>,
     /// Per depth.
     pub per_depth: Vec<DepthResult>,
     /// The depth where the tightest constraint binds (m MD; the first depth when none has
@@ -157,6 +171,8 @@ pub struct SectionPlan {
     pub objective: PlanObjective,
     /// The run used at every depth (reduced-time run).
     pub spec: RunSpec,
+    /// The unknowns of MODEL.md 10.1 with their ranges and sources (the band's inputs).
+    pub unknowns: Vec<crate::optimize::UnknownRange>,
     /// The bit mode the hook load with the HOT comes from (the rock bit: the run's mean hook
     /// load plus its WOB gain; the force bit: the run's mean hook load), checked against the
     /// force bit in `force_bit_check_n`.

@@ -75,6 +75,7 @@ pub(super) fn search_section(
         search_depths_m: subset.iter().map(|&i| depths_m[i]).collect(),
         objective: options.objective,
         spec,
+        unknowns: crate::optimize::UnknownRange::of(scenario, &spec),
         hook_load_basis: spec.bit,
         force_bit_check_n,
         evaluations: log.trials.len(),

@@ -168,6 +168,7 @@ fn recommendation(
         worst_drag_reduction: over_depths(PlanObjective::Worst, dr()),
         mean_drag_reduction: over_depths(PlanObjective::Mean, dr()),
         worst_drag_reduction_band: None,
+        sensitivity: Vec::new(),
         binding_md_m,
         binding,
         slide_limit_md_with_hot: slide_limit_md(at.depths_m, &margin_with),

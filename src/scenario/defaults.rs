@@ -101,9 +101,6 @@ pub const SEED: u64 = 1;
 /// `optimize.top` and `optimize.uncertainty.recommendations`: recommendations reported and
 /// re-evaluated.
 pub const DEFAULT_RECOMMENDATIONS: usize = 5;
-/// `optimize.uncertainty.delta0_mm`: the Dahl δ0 values (mm) the top recommendations are
-/// re-run with.
-pub const UNCERTAINTY_DELTA0_MM: [f64; 4] = [0.05, 0.1, 0.2, 0.5];
 
 /// `wellbore.friction_factor_cased` and `…_open_hole` of an imported scenario, before any
 /// calibration: [`COULOMB_MU`]'s default, so an imported well drags as a starter scenario's

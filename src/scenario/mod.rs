@@ -24,6 +24,7 @@ mod model;
 mod origin;
 mod plan_settings;
 mod tortuosity;
+mod unknown_entry;
 mod variant;
 
 pub use error::{Location, ScenarioError};
@@ -36,4 +37,5 @@ pub use model::{
 pub use origin::Origin;
 pub use plan_settings::{PlanObjective, PlanSettings, DEFAULT_FRICTION_FACTORS};
 pub use tortuosity::{kick_off_md_m, TortuosityFault, TortuosityRequest};
+pub use unknown_entry::{unknown_exists_for, UnknownEntry, UNKNOWN_NAMES};
 pub use variant::is_valid_name;

@@ -2,7 +2,6 @@
 
 use super::hot_setting::{FurtherPlacements, HotSetting};
 use crate::dynamics::{DynamicsSettings, ExcitationMode, FrictionParams};
-use crate::friction::EmpiricalReading;
 use crate::hydraulics::{Bit, FlowDatum, HotTool, HydraulicLimits, Motor, Rheology};
 use crate::string::Section;
 use crate::survey::{Survey, Tortuosity};
@@ -208,12 +207,6 @@ pub struct ToolCurvePoint {
 /// What the model does not know, re-evaluated for the top recommendations.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Uncertainty {
-    /// Dahl pre-sliding distances δ0 to try (m).
-    pub presliding_distance_m: Vec<f64>,
-    /// Excitation modes to try.
-    pub excitation: Vec<ExcitationMode>,
-    /// Empirical-law readings to try (dr+empirical only).
-    pub empirical_reading: Vec<EmpiricalReading>,
     /// How many top recommendations to re-evaluate.
     pub recommendations: usize,
 }
@@ -249,6 +242,9 @@ pub struct OptimizeSettings {
     pub uncertainty: Uncertainty,
     /// Tool curve, sorted by flow rate (empty = none).
     pub tool_curve: Vec<ToolCurvePoint>,
+    /// `[optimize.unknowns]`: the ranges stated for the unknowns of MODEL.md 10.1 (the others
+    /// take 10.1's defaults), in name order.
+    pub unknowns: Vec<super::unknown_entry::UnknownEntry>,
 }
 
 /// How buckling enters the model (issue: buckling).

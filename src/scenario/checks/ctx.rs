@@ -180,23 +180,6 @@ impl Ctx<'_> {
             })
     }
 
-    /// A list of a key's words ([`Ctx::choice`] each), `default` where the key is left out.
-    pub(super) fn choices<T: Copy>(
-        &self,
-        key: &str,
-        list: &Option<Vec<String>>,
-        words: &[(&str, T)],
-        default: &[T],
-    ) -> Result<Vec<T>> {
-        match list {
-            None => Ok(default.to_vec()),
-            Some(list) => list
-                .iter()
-                .map(|s| self.choice(key, Some(s), words, words[0].1))
-                .collect(),
-        }
-    }
-
     /// A bare number within `range`, `default` where the key is left out.
     pub(in crate::scenario) fn number_in(
         &self,

@@ -15,6 +15,7 @@ mod plan;
 mod run_tables;
 mod string_tables;
 mod tortuosity;
+mod unknowns;
 mod well_tables;
 
 use ctx::shown;
@@ -133,7 +134,12 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         .filter(|s| s.kind == SectionKind::Hot)
         .map(|s| s.length_m)
         .sum();
-    let optimize = optimize_of(&ctx, &raw.optimize, string_length - hot_length)?;
+    let optimize = optimize_of(
+        &ctx,
+        &raw.optimize,
+        string_length - hot_length,
+        friction.scheme,
+    )?;
     let buckling = ctx.choice(
         "buckling",
         raw.buckling.as_deref(),

@@ -115,6 +115,7 @@ pub(super) fn optimize_of(
     ctx: &Ctx,
     t: &file::OptimizeTable,
     max_placement_m: f64,
+    scheme: crate::dynamics::FrictionScheme,
 ) -> Result<OptimizeSettings> {
     let amplitude_n = ctx.range(
         "optimize.amplitude",
@@ -144,32 +145,6 @@ pub(super) fn optimize_of(
         return Err(ctx.err("optimize.placement", format!("the placement range reaches {:.1} m from the bit, beyond the string ({max_placement_m:.1} m without the tool)", placement_m.1)));
     }
     let u = t.uncertainty.clone().unwrap_or_default();
-    let presliding_distance_m = u
-        .delta0_mm
-        .clone()
-        .unwrap_or_else(|| UNCERTAINTY_DELTA0_MM.to_vec());
-    if presliding_distance_m.is_empty()
-        || presliding_distance_m
-            .iter()
-            .any(|d| !(d.is_finite() && *d > 0.0))
-    {
-        return Err(ctx.err(
-            "optimize.uncertainty.delta0_mm",
-            "expected a non-empty list of positive δ0 values in mm",
-        ));
-    }
-    let excitation = ctx.choices(
-        "optimize.uncertainty.excitation",
-        &u.excitation,
-        &EXCITATIONS,
-        &[ExcitationMode::External, ExcitationMode::Pair],
-    )?;
-    let empirical_reading = ctx.choices(
-        "optimize.uncertainty.empirical_reading",
-        &u.empirical_reading,
-        &READINGS,
-        &[EmpiricalReading::AsPrinted, EmpiricalReading::Scaled],
-    )?;
     let mut tool_curve = Vec::new();
     for (i, p) in t.tool_curve.iter().flatten().enumerate() {
         let key = |k: &str| format!("optimize.tool_curve[{i}].{k}");
@@ -259,13 +234,11 @@ pub(super) fn optimize_of(
             .check(t.top.unwrap_or(DEFAULT_RECOMMENDATIONS))
             .map_err(|m| ctx.err("optimize.top", m))?,
         uncertainty: Uncertainty {
-            presliding_distance_m: presliding_distance_m.iter().map(|d| d * 1e-3).collect(),
-            excitation,
-            empirical_reading,
             recommendations: RECOMMENDATIONS
                 .check(u.recommendations.unwrap_or(DEFAULT_RECOMMENDATIONS))
                 .map_err(|m| ctx.err("optimize.uncertainty.recommendations", m))?,
         },
         tool_curve,
+        unknowns: super::unknowns::unknowns_of(ctx, t.unknowns.as_ref(), scheme)?,
     })
 }

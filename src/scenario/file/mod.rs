@@ -357,6 +357,8 @@ pub struct OptimizeTable {
     pub top: Option<usize>,
     /// `[optimize.uncertainty]`.
     pub uncertainty: Option<UncertaintyTable>,
+    /// `[optimize.unknowns]`: an unknown's range by its name (MODEL.md 10.1).
+    pub unknowns: Option<std::collections::BTreeMap<String, UnknownTable>>,
     /// `[[optimize.tool_curve]]`: the HOT's frequency and amplitude against flow rate.
     pub tool_curve: Option<Vec<ToolCurvePointTable>>,
 }
@@ -365,14 +367,23 @@ pub struct OptimizeTable {
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct UncertaintyTable {
-    /// Dahl δ0 values to re-evaluate (mm); default [0.05, 0.1, 0.2, 0.5].
-    pub delta0_mm: Option<Vec<f64>>,
-    /// Excitation modes to re-evaluate; default ["external", "pair"].
-    pub excitation: Option<Vec<String>>,
-    /// Empirical readings to re-evaluate (dr+empirical only); default both.
-    pub empirical_reading: Option<Vec<String>>,
     /// How many top recommendations to re-evaluate; default 5.
     pub recommendations: Option<usize>,
+}
+
+/// One `[optimize.unknowns]` entry, `name = { base, low, high, source }` in the unknown's
+/// table unit (δ0 in mm, κ in N/m, α in 1/s, friction factors dimensionless).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnknownTable {
+    /// The value a calibration found (optional; within `[low, high]`).
+    pub base: Option<f64>,
+    /// The range's low end.
+    pub low: f64,
+    /// The range's high end.
+    pub high: f64,
+    /// Where the range came from (printed beside it).
+    pub source: Option<String>,
 }
 
 /// One `[[optimize.tool_curve]]` point.
