@@ -46,8 +46,10 @@ pub mod quantity;
 pub mod simulate;
 mod static_drag;
 pub mod static_page;
+mod tornado;
 mod tortuosity;
 pub mod trend;
+pub mod unknowns;
 pub mod validate;
 pub mod wording;
 

@@ -128,6 +128,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
             "worst_drag_reduction": r.worst_drag_reduction,
             "mean_drag_reduction": r.mean_drag_reduction,
             "worst_drag_reduction_band": r.worst_drag_reduction_band,
+            "unknowns_sensitivity": r.sensitivity,
             "binding_md_m": r.binding_md_m,
             "binding_constraint": wording::binding_constraint(r.binding.as_ref()),
             "slide_limit_md_with_hot": r.slide_limit_md_with_hot,
@@ -161,6 +162,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         "runs": plan.runs,
         "interrupted": plan.termination,
         "friction_factors": scenario.field_factors(),
+        "unknowns": plan.unknowns,
         "provenance": provenance::provenance(scenario),
     });
     if let (Value::Object(o), Some(several)) = (&mut out, &plan.several) {
@@ -276,6 +278,7 @@ pub fn plan_page(
         "Drag reduction against bit depth; shaded: the first recommendation's range over the model's unknowns.",
         &plan_charts::dr_chart(plan, units).to_svg()?,
     );
+    super::unknowns::plan_section(&mut page, plan)?;
     page.details("How the plan was made");
     if !scenario.description.is_empty() {
         page.paragraph(&format!("Scenario: {}", scenario.description));
