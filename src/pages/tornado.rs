@@ -9,7 +9,10 @@ use crate::report::{BarChart, Marker};
 pub fn tornado_chart(title: &str, swings: &[UnknownSwing], base_dr: f64) -> BarChart {
     let mut bar = BarChart::new(title, "DR (%)");
     bar.x_label = "unknown, largest swing first".into();
-    bar.categories = swings.iter().map(|s| s.low.unknown.name().to_string()).collect();
+    bar.categories = swings
+        .iter()
+        .map(|s| super::wording::unknown_words(s.low.unknown).to_string())
+        .collect();
     let pct = |f: fn(&UnknownSwing) -> f64| swings.iter().map(|s| 100.0 * f(s)).collect();
     bar.groups = vec![
         ("at its low end".to_string(), pct(|s| s.dr_low)),

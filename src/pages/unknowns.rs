@@ -2,12 +2,13 @@
 //! pages and consoles: the unknowns with their ranges and sources, each one's swing of DR,
 //! the unknown the advice rests on most and how to narrow it, and the tortuosity phase's move.
 
+use super::wording::{unknown_key, unknown_words};
 use super::tornado::tornado_chart;
 use crate::optimize::{Unknown, UnknownRange, UnknownSwing, UnknownValue};
 use crate::report::{text_table, HtmlReport, ReportError};
 
 /// Headers of [`unknown_rows`].
-pub const UNKNOWN_HEADERS: [&str; 5] = ["unknown", "base", "low", "high", "source"];
+pub const UNKNOWN_HEADERS: [&str; 6] = ["unknown", "base", "low", "high", "source", "set by"];
 
 /// Headers of [`swing_rows`].
 pub const SWING_HEADERS: [&str; 6] = ["unknown", "low", "high", "DR low", "DR high", "swing"];
@@ -41,11 +42,12 @@ pub fn unknown_rows(ranges: &[UnknownRange]) -> Vec<Vec<String>> {
             let u = r.unknown;
             let end = |v: Option<&UnknownValue>| v.map_or(String::new(), |&v| shown(u, v));
             vec![
-                u.name().to_string(),
+                unknown_words(u).to_string(),
                 shown(u, r.base),
                 end(r.points.first()),
                 end(r.points.last()),
                 r.source.clone(),
+                unknown_key(u),
             ]
         })
         .collect()
@@ -65,7 +67,7 @@ pub fn swing_rows(swings: &[UnknownSwing]) -> Vec<Vec<String>> {
         .map(|s| {
             let u = s.low.unknown;
             vec![
-                u.name().to_string(),
+                unknown_words(u).to_string(),
                 shown(u, s.low.value),
                 shown(u, s.high.value),
                 pct(s.dr_low),
@@ -98,7 +100,7 @@ pub fn rests_on_sentence(swings: &[UnknownSwing]) -> String {
     match swings.first() {
         Some(s) if s.swing() > 0.0 => format!(
             "The advice rests most on {}: its range moves DR from {} to {} ({:.1} pp); to narrow it, {}.",
-            s.low.unknown.name(),
+            unknown_words(s.low.unknown),
             pct(s.dr_low),
             pct(s.dr_high),
             100.0 * s.swing(),

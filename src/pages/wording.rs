@@ -3,7 +3,7 @@
 //! sensitivity's variables. The JSON carries these sentences under the keys it has always had.
 
 use crate::dynamics::BitMode;
-use crate::optimize::{Constraint, SensitivityVariable};
+use crate::optimize::{Constraint, SensitivityVariable, Unknown};
 use crate::plan::HMinBasis;
 
 /// The binding constraint in full, e.g. `resonance margin 7.3 % of the required 5 %`
@@ -66,6 +66,32 @@ pub fn sensitivity_step(variable: SensitivityVariable, step: f64) -> (String, St
         SensitivityVariable::Amplitude => ("amplitude".into(), format!("{:.1} kN", step / 1e3)),
         SensitivityVariable::Frequency => ("frequency".into(), format!("{step:.2} Hz")),
         SensitivityVariable::Placement => ("HOT distance from bit".into(), format!("{step:.1} m")),
+    }
+}
+
+/// An unknown of MODEL.md 10.1 in a drilling engineer's words (the pages and the console;
+/// the scenario key is [`Unknown::name`]).
+pub fn unknown_words(unknown: Unknown) -> &'static str {
+    match unknown {
+        Unknown::FrictionFactorOpenHole => "open-hole friction factor",
+        Unknown::FrictionFactorCased => "cased-hole friction factor",
+        Unknown::PreslidingDistance => "Dahl pre-sliding distance δ0",
+        Unknown::HotSpring => "tool spring stiffness κ",
+        Unknown::Damping => "damping α",
+        Unknown::Excitation => "how the tool's force enters the string",
+        Unknown::EmpiricalReading => "velocity reading of the lab table",
+        Unknown::TortuosityPhase => "where the doglegs fall (tortuosity phase)",
+    }
+}
+
+/// Where an unknown's range is set: its scenario key in `[optimize.unknowns]`, or that it is
+/// a choice the band always takes both ways of.
+pub fn unknown_key(unknown: Unknown) -> String {
+    match unknown {
+        Unknown::Excitation | Unknown::EmpiricalReading | Unknown::TortuosityPhase => {
+            "always varied".to_string()
+        }
+        u => format!("optimize.unknowns.{}", u.name()),
     }
 }
 
