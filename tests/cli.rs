@@ -12,7 +12,15 @@ use std::path::Path;
 /// A copy of the reference well with a short reduced run and a small optimizer budget.
 fn quick_scenario(dir: &Path) -> std::path::PathBuf {
     let text = std::fs::read_to_string(WELL_XX1_TOML).unwrap();
-    let text = text.replace("bit_stiffness = 5e7\n", "bit_stiffness = 5e7\n\n[dynamics.reduced]\nsettle = 1.0\naveraging = 0.5\n").replace("seed = 1\n", "seed = 1\nbudget = 12\ntop = 3\n\n[optimize.uncertainty]\nrecommendations = 2\n");
+    let text = text
+        .replace(
+            "bit_stiffness = 5e7\n",
+            "bit_stiffness = 5e7\n\n[dynamics.reduced]\nsettle = 1.0\naveraging = 0.5\n",
+        )
+        .replace(
+            "seed = 1\n",
+            "seed = 1\nbudget = 12\ntop = 3\n\n[optimize.uncertainty]\nrecommendations = 2\n",
+        );
     write_file(dir, "quick.toml", &text)
 }
 

@@ -55,7 +55,8 @@ fn the_defaults_are_model_10_1_s() {
     );
     // No tortuosity on XX-1: no phase; δ0 only under a Dahl law.
     assert!(ranges.iter().all(|r| r.unknown != Unknown::TortuosityPhase));
-    let coulomb = scenario_from(&xx1_text().replace("scheme = \"dr+dahl\"", "scheme = \"coulomb\""));
+    let coulomb =
+        scenario_from(&xx1_text().replace("scheme = \"dr+dahl\"", "scheme = \"coulomb\""));
     let spec = RunSpec::reduced(&coulomb);
     assert!(UnknownRange::of(&coulomb, &spec)
         .iter()
@@ -110,16 +111,23 @@ fn a_bad_unknowns_table_is_refused_with_file_line_and_key() {
     ];
     for (entry, needle) in cases {
         let text = with_unknowns(entry);
-        let err = Scenario::from_text(&text, &repo("inline.toml")).unwrap_err().to_string();
+        let err = Scenario::from_text(&text, &repo("inline.toml"))
+            .unwrap_err()
+            .to_string();
         let line = text.lines().count();
         assert!(err.contains(needle), "{entry}: {err}");
-        assert!(err.contains(&format!("inline.toml:{line}")), "{entry}: {err}");
+        assert!(
+            err.contains(&format!("inline.toml:{line}")),
+            "{entry}: {err}"
+        );
         assert!(err.contains("optimize.unknowns."), "{entry}: {err}");
     }
     // δ0 does not exist under the Coulomb scheme.
     let text = with_unknowns("delta0 = { low = 0.05, high = 0.2 }")
         .replace("scheme = \"dr+dahl\"", "scheme = \"coulomb\"");
-    let err = Scenario::from_text(&text, &repo("inline.toml")).unwrap_err().to_string();
+    let err = Scenario::from_text(&text, &repo("inline.toml"))
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("has no unknown \"delta0\""), "{err}");
     // On the command line: exit 2, nothing written.
     let dir = tempfile::tempdir().unwrap();
@@ -138,7 +146,10 @@ fn the_sensitivity_and_band_match_runs_made_on_a_scenario_changed_by_hand() {
     let spec = RunSpec::reduced(&s);
     let problem = HotProblem::new(&s, spec).expect("problem");
     let setting = s.hot.setting;
-    let nominal = problem.evaluate_setting(setting, &spec).metrics.drag_reduction;
+    let nominal = problem
+        .evaluate_setting(setting, &spec)
+        .metrics
+        .drag_reduction;
     let band = Band::of(&s, &spec);
     let range = band.range(&problem, setting, nominal);
     // Ordered by swing, one entry per unknown.
@@ -175,7 +186,10 @@ fn the_sensitivity_and_band_match_runs_made_on_a_scenario_changed_by_hand() {
         .collect();
     let lo = all.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = all.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    assert_eq!((range.drag_reduction_min, range.drag_reduction_max), (lo, hi));
+    assert_eq!(
+        (range.drag_reduction_min, range.drag_reduction_max),
+        (lo, hi)
+    );
     assert!(lo <= nominal && nominal <= hi);
     // The corners: the two largest swings together, four runs.
     let corners = range.variants.iter().filter(|v| v.0.values.len() == 2);

@@ -133,7 +133,10 @@ impl Band {
     ) -> UncertaintyRange {
         let dr_of = |values: Vec<UnknownAt>| {
             let variant = Variant { values };
-            let dr = problem.evaluate_variant(setting, &variant).metrics.drag_reduction;
+            let dr = problem
+                .evaluate_variant(setting, &variant)
+                .metrics
+                .drag_reduction;
             (variant, dr)
         };
         let mut runs: Vec<(Variant, f64)> = Vec::new();

@@ -54,7 +54,10 @@ impl Unknown {
     pub fn unit(self) -> &'static str {
         match self {
             Unknown::TortuosityPhase => "deg",
-            u => UNKNOWN_NAMES.iter().find(|n| n.0 == u.name()).map_or("", |n| n.1),
+            u => UNKNOWN_NAMES
+                .iter()
+                .find(|n| n.0 == u.name())
+                .map_or("", |n| n.1),
         }
     }
 

@@ -56,15 +56,28 @@ impl UnknownRange {
         }
         if Unknown::PreslidingDistance.applies_to(scheme) {
             let (lo, hi) = DELTA0_RANGE_M;
-            let default = (lo, hi, "MODEL.md 10.1 default 0.05–0.2 mm (no sound lab fit)");
+            let default = (
+                lo,
+                hi,
+                "MODEL.md 10.1 default 0.05–0.2 mm (no sound lab fit)",
+            );
             let base = spec.friction.dahl.presliding_distance_m;
             let unknown = Unknown::PreslidingDistance;
             ranges.push(numeric(unknown, base, stated(unknown.name()), default));
         }
         let (lo, hi) = HOT_SPRING_RANGE_N_PER_M;
-        let default = (lo, hi, "MODEL.md 10.1 default 0.5e6–5e6 N/m (no tool sheet)");
+        let default = (
+            lo,
+            hi,
+            "MODEL.md 10.1 default 0.5e6–5e6 N/m (no tool sheet)",
+        );
         let base = scenario.hot.stiffness_n_per_m;
-        ranges.push(numeric(Unknown::HotSpring, base, stated("hot_spring"), default));
+        ranges.push(numeric(
+            Unknown::HotSpring,
+            base,
+            stated("hot_spring"),
+            default,
+        ));
         let (lo, hi) = DAMPING_RANGE_PER_S;
         let default = (lo, hi, "MODEL.md 10.1 default 0.25–1 1/s");
         let base = spec.damping_alpha_per_s;

@@ -2,8 +2,8 @@
 //! pages and consoles: the unknowns with their ranges and sources, each one's swing of DR,
 //! the unknown the advice rests on most and how to narrow it, and the tortuosity phase's move.
 
-use super::wording::{unknown_key, unknown_words};
 use super::tornado::tornado_chart;
+use super::wording::{unknown_key, unknown_words};
 use crate::optimize::{Unknown, UnknownRange, UnknownSwing, UnknownValue};
 use crate::report::{text_table, HtmlReport, ReportError};
 
@@ -181,8 +181,15 @@ pub fn optimize_sensitivities(r: &crate::optimize::OptimizeResult) -> Vec<Sensit
     let best = r.recommendations.first();
     best.and_then(|b| b.uncertainty.as_ref().map(|u| (b, u)))
         .map(|(b, u)| {
-            let label = format!("recommendation 1 at {:.0} m", b.candidate.setting.placement_m);
-            (label, u.sensitivity.as_slice(), b.candidate.metrics.drag_reduction)
+            let label = format!(
+                "recommendation 1 at {:.0} m",
+                b.candidate.setting.placement_m
+            );
+            (
+                label,
+                u.sensitivity.as_slice(),
+                b.candidate.metrics.drag_reduction,
+            )
         })
         .into_iter()
         .collect()

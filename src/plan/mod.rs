@@ -21,7 +21,9 @@ mod verify;
 pub use depths::{bit_depths, DepthRequest, PlanInput, PlanInputError};
 pub use error::PlanError;
 pub use roadmap::{roadmap_at, RoadmapRow};
-pub use section_plan::{DepthResult, DepthSensitivity, HMinBasis, PlanOptions, PlanRecommendation, SectionPlan};
+pub use section_plan::{
+    DepthResult, DepthSensitivity, HMinBasis, PlanOptions, PlanRecommendation, SectionPlan,
+};
 pub use slide_limit::{slide_limit_md, sliding_hook_load_with_hot_n};
 
 use crate::job::JobContext;

@@ -19,7 +19,10 @@ pub(super) fn unknowns_of(
             let names: Vec<&str> = UNKNOWN_NAMES.iter().map(|n| n.0).collect();
             return Err(ctx.err(
                 &key,
-                format!("no unknown \"{name}\"; expected one of {}", names.join(", ")),
+                format!(
+                    "no unknown \"{name}\"; expected one of {}",
+                    names.join(", ")
+                ),
             ));
         };
         if !unknown_exists_for(name, scheme) {
@@ -28,7 +31,11 @@ pub(super) fn unknowns_of(
                 format!("the scheme {} has no unknown \"{name}\" (δ0 exists only with a Dahl law: dahl, dr+dahl)", scheme.name()),
             ));
         }
-        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        let unit = if unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {unit}")
+        };
         let values = [Some(t.low), Some(t.high), t.base];
         if values.iter().flatten().any(|v| !v.is_finite() || *v < 0.0) {
             return Err(ctx.err(&key, "expected finite values ≥ 0 for base, low and high"));
@@ -42,7 +49,10 @@ pub(super) fn unknowns_of(
         if let Some(base) = t.base.filter(|b| *b < t.low || *b > t.high) {
             return Err(ctx.err(
                 &key,
-                format!("base {base}{unit} is outside its range {}–{}{unit}", t.low, t.high),
+                format!(
+                    "base {base}{unit} is outside its range {}–{}{unit}",
+                    t.low, t.high
+                ),
             ));
         }
         entries.push(UnknownEntry {
@@ -50,7 +60,10 @@ pub(super) fn unknowns_of(
             base_si: t.base.map(|b| b * to_si),
             low_si: t.low * to_si,
             high_si: t.high * to_si,
-            source: t.source.clone().unwrap_or_else(|| "[optimize.unknowns]".to_string()),
+            source: t
+                .source
+                .clone()
+                .unwrap_or_else(|| "[optimize.unknowns]".to_string()),
         });
     }
     Ok(entries)
