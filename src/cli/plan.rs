@@ -8,7 +8,9 @@ use clap::Args;
 use hotadvisor::limits::H_MIN_N;
 use hotadvisor::measured::read_measured_files;
 use hotadvisor::pages::plan as plan_page;
-use hotadvisor::plan::{bit_depths, plan_section, DepthRequest, PlanInput, PlanOptions};
+use hotadvisor::plan::{
+    bit_depths, plan_section, DepthRequest, PlanInput, PlanInputError, PlanOptions,
+};
 use hotadvisor::report::text_table;
 use hotadvisor::scenario::PlanObjective;
 use hotadvisor::units::{parse_quantity, Dimension, UnitSystem};
@@ -140,51 +142,10 @@ pub fn run(args: PlanArgs) -> Result<()> {
     let measured_files: Vec<&std::path::Path> =
         args.measured.iter().map(PathBuf::as_path).collect();
     let targets = args.output.targets(&scenario, &measured_files)?;
-    let depths = bit_depths(&scenario, request).map_err(|e| {
-        // The flag where the flag gave the value (and for a clash of two flags), else the
-        // `[plan]` key of the scenario file.
-        let flag = match e.input {
-            PlanInput::From if args.from.is_some() => Some("--from"),
-            PlanInput::To if args.to.is_some() => Some("--to"),
-            PlanInput::Depths if args.depths.is_some() => Some("--depths"),
-            PlanInput::Step if args.step.is_some() => Some("--step"),
-            _ => None,
-        };
-        match flag {
-            Some(flag) => usage(format!("{flag}: {}", e.message)),
-            // The scenario's `[plan]` key, at its line where the file sets it.
-            None => {
-                let line = std::fs::read_to_string(&args.scenario)
-                    .ok()
-                    .and_then(|text| hotadvisor::scenario::line_of(&text, &e.input.to_string()));
-                match line {
-                    Some(line) => usage(format!("{}:{line}: {e}", args.scenario.display())),
-                    None => usage(format!("{}: {e}", args.scenario.display())),
-                }
-            }
-        }
-    })?;
+    let depths = bit_depths(&scenario, request).map_err(|e| depth_error(&args, e))?;
     let (from, to) = (depths[0], depths[depths.len() - 1]);
     let mut log_warnings = Vec::new();
-    let measured: Vec<(f64, f64)> = if args.measured.is_empty() {
-        Vec::new()
-    } else {
-        let log = read_measured_files(&args.measured).map_err(|e| anyhow!("{e}"))?;
-        log_warnings.clone_from(&log.warnings);
-        let inside: Vec<(f64, f64)> = log
-            .points
-            .iter()
-            .filter_map(|p| p.md_m.map(|md| (md, p.hook_load_n)))
-            .filter(|(md, _)| *md >= from && *md <= to)
-            .collect();
-        if inside.is_empty() {
-            anyhow::bail!(
-                "{}: no sample with a bit depth between {from:.1} and {to:.1} m MD (the plan's interval): give a log that overlaps it, or change --from/--to",
-                log.source
-            );
-        }
-        inside
-    };
+    let measured = measured_points(&args.measured, from, to, &mut log_warnings)?;
     let console = args.output.console();
     let options = PlanOptions {
         budget,
@@ -197,15 +158,91 @@ pub fn run(args: PlanArgs) -> Result<()> {
         plan_section(&scenario, &depths, factors, h_min_n, options, ctx)
     })?
     .map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
+    print_summary(&console, &scenario, &plan, &depths);
+    let mut page = plan_page::plan_page(&scenario, &plan, &measured)?;
+    common::record_log_warnings(&console, &log_warnings, &mut page.json);
+    targets.commit(&page.files, "plan.html", &console, || page.json)?;
+    let dir = targets.dir();
+    if plan.termination.is_interrupted() {
+        return Err(Exit::interrupted(format!(
+            "the best placement so far is in {}",
+            dir.display()
+        )));
+    }
+    Ok(())
+}
+
+/// The error of the plan's bit depths, on the flag where the flag gave the value (and for a
+/// clash of two flags), else on the `[plan]` key of the scenario file, at its line.
+fn depth_error(args: &PlanArgs, e: PlanInputError) -> anyhow::Error {
+    let flag = match e.input {
+        PlanInput::From if args.from.is_some() => Some("--from"),
+        PlanInput::To if args.to.is_some() => Some("--to"),
+        PlanInput::Depths if args.depths.is_some() => Some("--depths"),
+        PlanInput::Step if args.step.is_some() => Some("--step"),
+        _ => None,
+    };
+    match flag {
+        Some(flag) => usage(format!("{flag}: {}", e.message)),
+        None => {
+            let line = std::fs::read_to_string(&args.scenario)
+                .ok()
+                .and_then(|text| hotadvisor::scenario::line_of(&text, &e.input.to_string()));
+            match line {
+                Some(line) => usage(format!("{}:{line}: {e}", args.scenario.display())),
+                None => usage(format!("{}: {e}", args.scenario.display())),
+            }
+        }
+    }
+}
+
+/// The measured (bit depth, hook load) points of `files` inside the plan's interval
+/// `from`..`to` (m MD), the log's warnings added to `warnings`; none when no file is given.
+fn measured_points(
+    files: &[PathBuf],
+    from: f64,
+    to: f64,
+    warnings: &mut Vec<String>,
+) -> Result<Vec<(f64, f64)>> {
+    if files.is_empty() {
+        return Ok(Vec::new());
+    }
+    let log = read_measured_files(files).map_err(|e| anyhow!("{e}"))?;
+    warnings.clone_from(&log.warnings);
+    let inside: Vec<(f64, f64)> = log
+        .points
+        .iter()
+        .filter_map(|p| p.md_m.map(|md| (md, p.hook_load_n)))
+        .filter(|(md, _)| *md >= from && *md <= to)
+        .collect();
+    if inside.is_empty() {
+        anyhow::bail!(
+                "{}: no sample with a bit depth between {from:.1} and {to:.1} m MD (the plan's interval): give a log that overlaps it, or change --from/--to",
+                log.source
+            );
+    }
+    Ok(inside)
+}
+
+/// The plan's console summary: the first screen, the run line, the factors, notes, H_min and
+/// the slide limits, the recommendations and the TD table, and what the advice rests on.
+fn print_summary(
+    console: &common::Console,
+    scenario: &hotadvisor::scenario::Scenario,
+    plan: &hotadvisor::plan::SectionPlan,
+    depths: &[f64],
+) {
     let md = |m: Option<f64>| m.map_or("beyond TD".to_string(), |m| format!("{m:.0} m MD"));
-    for (name, value) in hotadvisor::pages::first_screen::plan_advice(&plan, scenario.display_units)
+    for (name, value) in hotadvisor::pages::first_screen::plan_advice(plan, scenario.display_units)
     {
         console.line(format!("{name}: {value}"));
     }
     console.line(String::new());
     console.line(format!(
-        "Section plan: {} from {from:.1} to {to:.1} m MD, {} depths ({}, bit {:?}; {} runs, {:.1} s)",
+        "Section plan: {} from {:.1} to {:.1} m MD, {} depths ({}, bit {:?}; {} runs, {:.1} s)",
         scenario.name,
+        depths[0],
+        depths[depths.len() - 1],
         depths.len(),
         plan.spec.friction.scheme,
         plan.spec.bit,
@@ -254,19 +291,8 @@ pub fn run(args: PlanArgs) -> Result<()> {
             }
         }
     }
-    let unknowns = hotadvisor::pages::unknowns::plan_sensitivities(&plan);
+    let unknowns = hotadvisor::pages::unknowns::plan_sensitivities(plan);
     for line in hotadvisor::pages::unknowns::console_blocks(&plan.unknowns, &unknowns) {
         console.line(line);
     }
-    let mut page = plan_page::plan_page(&scenario, &plan, &measured)?;
-    common::record_log_warnings(&console, &log_warnings, &mut page.json);
-    targets.commit(&page.files, "plan.html", &console, || page.json)?;
-    let dir = targets.dir();
-    if plan.termination.is_interrupted() {
-        return Err(Exit::interrupted(format!(
-            "the best placement so far is in {}",
-            dir.display()
-        )));
-    }
-    Ok(())
 }
