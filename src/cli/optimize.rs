@@ -73,8 +73,30 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         optimize(&scenario, options, ctx)
     })?
     .map_err(|e| anyhow!("{}: {e}", args.scenario.display()))?;
+    print_summary(&console, &scenario, &result);
+    let threshold = hotadvisor::analysis::resonance_rule(&scenario).coupling_threshold;
+    let page = optimize_page::optimize_page(&scenario, &result, threshold)?;
+    targets.commit(&page.files, "index.html", &console, || page.json)?;
+    let dir = targets.dir();
+    if result.termination.is_interrupted() {
+        return Err(common::Exit::interrupted(format!(
+            "the best results so far are in {}",
+            dir.display()
+        )));
+    }
+    Ok(())
+}
+
+/// The console summary of `optimize`: the first screen, the run line, the factors and the
+/// search, the recommendations and the best one's pressure budget, several tools, what the
+/// advice rests on, the rejections and the run warnings.
+fn print_summary(
+    console: &common::Console,
+    scenario: &hotadvisor::scenario::Scenario,
+    result: &hotadvisor::optimize::OptimizeResult,
+) {
     for (name, value) in
-        hotadvisor::pages::first_screen::optimize_advice(&scenario, &result, scenario.display_units)
+        hotadvisor::pages::first_screen::optimize_advice(scenario, result, scenario.display_units)
     {
         console.line(format!("{name}: {value}"));
     }
@@ -139,7 +161,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
             ));
         }
     }
-    let unknowns = hotadvisor::pages::unknowns::optimize_sensitivities(&result);
+    let unknowns = hotadvisor::pages::unknowns::optimize_sensitivities(result);
     for line in hotadvisor::pages::unknowns::console_blocks(&result.unknowns, &unknowns) {
         console.line(line);
     }
@@ -157,19 +179,8 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         }
     }
     if let Ok(mesh) = scenario.mesh() {
-        for w in hotadvisor::analysis::check(&scenario, &mesh).warnings() {
+        for w in hotadvisor::analysis::check(scenario, &mesh).warnings() {
             console.warn(format!("{w} (HOT at the scenario's placement)"));
         }
     }
-    let threshold = hotadvisor::analysis::resonance_rule(&scenario).coupling_threshold;
-    let page = optimize_page::optimize_page(&scenario, &result, threshold)?;
-    targets.commit(&page.files, "index.html", &console, || page.json)?;
-    let dir = targets.dir();
-    if result.termination.is_interrupted() {
-        return Err(common::Exit::interrupted(format!(
-            "the best results so far are in {}",
-            dir.display()
-        )));
-    }
-    Ok(())
 }
