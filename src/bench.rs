@@ -6,7 +6,7 @@
 use crate::analysis::{with_origin, EvaluationError};
 use crate::dynamics::{run, DynamicModel, FrictionScheme, RunSpec, Stepper, TimeStep};
 use crate::job::JobContext;
-use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
+use crate::plan::{bit_depths, plan_section, DepthRequest, PlanOptions, SearchMode, StageWalls};
 use crate::scenario::Scenario;
 use crate::statics::{solve, TripMode};
 use crate::string::Mesh;
@@ -58,8 +58,8 @@ pub struct BenchReport {
     pub paper_full_run_node_steps: Option<f64>,
     /// Whether the AVX2 code path was used.
     pub simd: &'static str,
-    /// The section plan's timing; `None` when skipped.
-    pub plan: Option<PlanTiming>,
+    /// The section plan's timing, both searches; `None` when skipped.
+    pub plan: Option<PlanBench>,
     /// The optimization's timing; `None` when skipped.
     pub optimize: Option<OptimizeTiming>,
     /// The static solve's timing, soft and stiff string.
@@ -81,9 +81,35 @@ pub struct StaticsTiming {
     pub stiff_over_soft: f64,
 }
 
+/// The section plan timed with both searches on the same machine (issue 33).
+#[derive(Debug, Clone, Serialize)]
+pub struct PlanBench {
+    /// `hotadvisor plan --search fast`.
+    pub fast: PlanTiming,
+    /// `hotadvisor plan --search full`.
+    pub full: PlanTiming,
+    /// The full search's best wall time over the fast one's.
+    pub full_over_fast: f64,
+}
+
+/// Each stage's wall time in the best repeat of a plan (s).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct PlanStages {
+    /// The placement search (s).
+    pub search_s: f64,
+    /// The verification at every depth (s).
+    pub verification_s: f64,
+    /// The uncertainty band and sensitivity (s).
+    pub band_s: f64,
+    /// Everything else: the roadmap, the modes, the force-bit check, the pages' data (s).
+    pub other_s: f64,
+}
+
 /// Wall time of the section plan (MODEL.md Section 13) as `hotadvisor plan` runs it.
 #[derive(Debug, Clone, Serialize)]
 pub struct PlanTiming {
+    /// The search it ran.
+    pub search: SearchMode,
     /// Bit depths planned.
     pub depths: usize,
     /// Reduced-time runs made (search, verification, band, force-bit check).
@@ -94,6 +120,8 @@ pub struct PlanTiming {
     pub wall_s: f64,
     /// Every repeat's wall time (s), in order.
     pub wall_s_each: Vec<f64>,
+    /// The best repeat's stages.
+    pub stages: PlanStages,
 }
 
 /// Benchmark options.
@@ -195,7 +223,13 @@ pub fn bench(scenario: &Scenario, options: BenchOptions) -> Result<BenchReport, 
         .with_tool_count(options.tools)
         .map_err(BenchError::Plan)?;
     let plan = if options.plan {
-        Some(time_plan(&with_tools, repeats)?)
+        let fast = time_plan(&with_tools, repeats, SearchMode::Fast)?;
+        let full = time_plan(&with_tools, repeats, SearchMode::Full)?;
+        Some(PlanBench {
+            full_over_fast: full.wall_s / fast.wall_s,
+            fast,
+            full,
+        })
     } else {
         None
     };
@@ -267,6 +301,7 @@ fn time_optimize(scenario: &Scenario, repeats: usize) -> Result<(usize, f64), Be
         budget: scenario.optimize.budget.unwrap_or(120),
         robust: false,
         report_extras: true,
+        search: crate::optimize::SearchMode::default(),
     };
     let mut best = f64::INFINITY;
     let mut evaluations = 0;
@@ -281,14 +316,20 @@ fn time_optimize(scenario: &Scenario, repeats: usize) -> Result<(usize, f64), Be
 }
 
 /// Times the section plan of `scenario` `repeats` times (its `[plan]` depths, the standard
-/// search of [`PlanOptions::standard`]); the plan's own errors come back as the message.
-fn time_plan(scenario: &Scenario, repeats: usize) -> Result<PlanTiming, BenchError> {
+/// plan of [`PlanOptions::of`] with `search`); the plan's own errors come back as the
+/// message.
+fn time_plan(
+    scenario: &Scenario,
+    repeats: usize,
+    search: SearchMode,
+) -> Result<PlanTiming, BenchError> {
     let failed = BenchError::Plan;
     let depths =
         bit_depths(scenario, DepthRequest::default()).map_err(|e| failed(e.to_string()))?;
-    let options = PlanOptions::standard(scenario.plan.objective);
+    let options = PlanOptions::of(scenario.plan.objective, search);
     let stop = AtomicBool::new(false);
     let mut wall_s_each = Vec::with_capacity(repeats);
+    let mut best: Option<(f64, StageWalls)> = None;
     let mut runs = 0;
     for _ in 0..repeats {
         let start = Instant::now();
@@ -301,14 +342,26 @@ fn time_plan(scenario: &Scenario, repeats: usize) -> Result<PlanTiming, BenchErr
             &JobContext::quiet(&stop),
         )
         .map_err(|e| failed(e.to_string()))?;
-        wall_s_each.push(start.elapsed().as_secs_f64());
+        let wall = start.elapsed().as_secs_f64();
+        wall_s_each.push(wall);
+        if best.is_none_or(|(w, _)| wall < w) {
+            best = Some((wall, plan.stage_wall_s));
+        }
         runs = plan.runs;
     }
+    let (wall_s, st) = best.unwrap_or_default();
     Ok(PlanTiming {
+        search,
         depths: depths.len(),
         runs,
         threads: rayon::current_num_threads(),
-        wall_s: wall_s_each.iter().copied().fold(f64::INFINITY, f64::min),
+        wall_s,
         wall_s_each,
+        stages: PlanStages {
+            search_s: st.search_s,
+            verification_s: st.verification_s,
+            band_s: st.band_s,
+            other_s: wall_s - st.search_s - st.verification_s - st.band_s,
+        },
     })
 }

@@ -522,8 +522,9 @@ fn reference_well_sliding_and_slack_off() {
         sc.operation.block_weight_n,
     );
     println!("onset {onset:?}");
-    let p = hot_placement_buckling(a, &mesh);
-    println!("{}", p.describe());
+    for p in hot_placement_buckling(a, &mesh) {
+        println!("{}", p.describe("HOT"));
+    }
 }
 
 #[test]
@@ -608,16 +609,42 @@ fn drag_chart_onset_curve_is_defined_on_the_reference_well() {
     }
 }
 
+/// Each tool of a recommendation is checked against the buckled intervals of its own
+/// string: one tool, then two (the second 400 m above the first), each where it was put.
 #[test]
 fn placement_check_for_recommendations() {
     let sc = reference();
+    let spec = hotadvisor::dynamics::RunSpec::reduced(&sc);
+    let checks = |sc: &Scenario, placements: &[f64]| {
+        let mut setting = hotadvisor::scenario::HotSetting::single(20e3, 15.0, placements[0]);
+        setting.further_placements_m =
+            hotadvisor::scenario::FurtherPlacements::new(&placements[1..]).unwrap();
+        hotadvisor::analysis::tool_checks(sc, &spec, &setting, None)
+    };
     for placement in [100.0, 206.3, 400.0, 800.0] {
-        let p = hotadvisor::analysis::placement_buckling(&sc, &[placement]).expect("placement");
-        println!("{}", p.describe());
+        let c = checks(&sc, &[placement]).expect("placement");
+        assert_eq!(c.tools.len(), 1);
+        let p = &c.tools[0].buckling;
+        println!("{}", p.describe("HOT"));
         assert!(close(p.placement_from_bit_m, placement, 5.0));
         assert_eq!(p.kind == BucklingKind::None, p.interval.is_none());
     }
-    assert!(hotadvisor::analysis::placement_buckling(&sc, &[1e6]).is_none());
+    assert!(checks(&sc, &[1e6]).is_none());
+    let two = sc.with_tool_count(2).expect("two tools");
+    let c = checks(&two, &[206.3, 606.3]).expect("two placements");
+    assert_eq!(c.tools.len(), 2);
+    for (t, placement) in c.tools.iter().zip([206.3, 606.3]) {
+        assert!(close(t.buckling.placement_from_bit_m, placement, 5.0));
+        // The tool's span lies where it was put: its lower end `placement` above the bit.
+        assert!(close(t.buckling.bottom_md_m, c.bit_md_m - placement, 5.0));
+        // In an interval exactly when one of the sliding string's intervals overlaps it.
+        let overlaps = c
+            .sinusoidal
+            .iter()
+            .chain(&c.helical)
+            .any(|i| i.overlaps(t.buckling.top_md_m, t.buckling.bottom_md_m));
+        assert_eq!(overlaps, t.buckling.interval.is_some());
+    }
 }
 
 /// Measurement (run with `--ignored --nocapture`): drag reduction with and without the

@@ -15,7 +15,11 @@ mod hot_slides;
 use hot_slides::{reading, slide_log, truth, SLIDES};
 
 use hotadvisor::calibrate::{fit_hot, HotFitError, HotFitOptions, HotUnknown, SlideReading};
+use hotadvisor::dynamics::RunSpec;
 use hotadvisor::job::JobContext;
+use hotadvisor::optimize::{
+    h_min_at_bit_n, Band, HotProblem, UncertaintyRange, Unknown, UnknownSwing, UnknownValue,
+};
 use hotadvisor::scenario::Scenario;
 use std::sync::atomic::AtomicBool;
 
@@ -34,10 +38,11 @@ fn fit(
 
 /// Slides written at δ0 = 0.15 mm with noise on every sample (±3 kN) and on each slide's
 /// level (±1.5 kN), read from a rig log by the monitor's reading extraction: `calibrate hot`
-/// gives δ0 back within 20 %, with an interval narrower than the range, without the alarm, and writes the
-/// fragment `[optimize.unknowns]` takes.
+/// gives δ0 back within 20 %, with an interval narrower than the range, without the alarm, and
+/// writes the fragment `[optimize.unknowns]` takes; merged into the scenario, it narrows the
+/// band of the scenario's own setting (the δ0 swing shrinks) and moves its DR (issue 28 item 4).
 #[test]
-fn slides_written_at_a_known_delta0_give_it_back() {
+fn slides_written_at_a_known_delta0_give_it_back_and_narrow_the_band() {
     let scenario = common::well_xx1();
     let written = 0.15;
     let level = [1.5e3, -1.5e3, -0.75e3, 0.75e3];
@@ -115,6 +120,92 @@ fn slides_written_at_a_known_delta0_give_it_back() {
     ] {
         assert!(out.join(file).exists(), "{file}");
     }
+    println!("fragment:\n{fragment}");
+    narrows_the_band(&merged(&fragment), (low, high));
+}
+
+/// The reference well with `fragment` merged: its `delta0_mm` in `[friction.dahl]` and its
+/// `[optimize.unknowns]` block appended.
+fn merged(fragment: &str) -> Scenario {
+    let text = std::fs::read_to_string(common::repo(common::WELL_XX1_TOML)).unwrap();
+    let value = fragment
+        .lines()
+        .find_map(|l| l.strip_prefix("delta0_mm = "))
+        .expect("delta0_mm in the fragment");
+    let old = text
+        .lines()
+        .find(|l| l.starts_with("delta0_mm = "))
+        .expect("delta0_mm in well-xx1");
+    let unknowns = &fragment[fragment.find("[optimize.unknowns]").unwrap()..];
+    let text = format!(
+        "{}\n{unknowns}",
+        text.replace(old, &format!("delta0_mm = {value}"))
+    );
+    common::scenario_from(&text)
+}
+
+/// The band of the scenario's own setting at its bit depth (MODEL.md 10.1), before (the
+/// reference well, δ0 0.05–0.2 mm by default) and after the merge (δ0 over the fit's
+/// interval `fitted_mm`, its base the fitted value): the δ0 swing shrinks, the band does
+/// not widen, and the base DR moves with δ0.
+fn narrows_the_band(after: &Scenario, fitted_mm: (f64, f64)) {
+    let before = common::well_xx1();
+    let band_of = |s: &Scenario| {
+        let spec = RunSpec::reduced(s);
+        let problem = HotProblem::new(s, spec).expect("problem");
+        let run = problem.evaluate_setting(s.hot.setting, &spec);
+        let band = Band::of(s, &spec, h_min_at_bit_n(s));
+        let range = band.range(&problem, s.hot.setting, band.at_base(&problem, &run));
+        let d0 = range
+            .sensitivity
+            .iter()
+            .find(|x| x.low.unknown == Unknown::PreslidingDistance)
+            .cloned()
+            .expect("δ0");
+        (run.metrics.drag_reduction, range, d0)
+    };
+    let (dr0, band0, d0_before) = band_of(&before);
+    let (dr1, band1, d0_after) = band_of(after);
+    let ends_mm = |s: &UnknownSwing| match (s.low.value, s.high.value) {
+        (UnknownValue::Number(a), UnknownValue::Number(b)) => (a * 1e3, b * 1e3),
+        other => panic!("{other:?}"),
+    };
+    for (when, dr, band, d0) in [
+        ("before", dr0, &band0, &d0_before),
+        ("after", dr1, &band1, &d0_after),
+    ] {
+        let (lo, hi) = ends_mm(d0);
+        println!(
+            "{when}: DR {:.1} %, band {:.1}–{:.1} %; δ0 {lo:.4}–{hi:.4} mm: DR {:.1}–{:.1} % ({:.1} pp), slide margin {:.1}–{:.1} kN",
+            100.0 * dr,
+            100.0 * band.drag_reduction_min,
+            100.0 * band.drag_reduction_max,
+            100.0 * d0.dr_low,
+            100.0 * d0.dr_high,
+            100.0 * d0.swing(),
+            d0.slide_margin_low_n / 1e3,
+            d0.slide_margin_high_n / 1e3
+        );
+    }
+    // δ0's range is the fit's interval, and its swing of DR shrinks with it.
+    let (lo, hi) = ends_mm(&d0_after);
+    assert!(
+        (lo - fitted_mm.0).abs() < 1e-3 && (hi - fitted_mm.1).abs() < 1e-3,
+        "{lo}–{hi}"
+    );
+    assert_eq!(ends_mm(&d0_before), (0.05, 0.2));
+    assert!(
+        d0_after.swing() < 0.5 * d0_before.swing(),
+        "{d0_after:?} vs {d0_before:?}"
+    );
+    // The band's width over the unknowns does not grow, and the base DR moves with δ0
+    // (0.1 mm → the fitted value; DR rises with δ0 on this well, MODEL.md 10.1).
+    let width = |r: &UncertaintyRange| r.drag_reduction_max - r.drag_reduction_min;
+    assert!(
+        width(&band1) <= width(&band0) + 1e-9,
+        "{band1:?} vs {band0:?}"
+    );
+    assert!(dr1 > dr0, "DR {dr0} → {dr1}");
 }
 
 /// Slides with the tool off (the static sliding drag measured): δ0 at the range's low end

@@ -1,8 +1,11 @@
 //! Charts that cannot mislead (issue 30 item 3), read from the SVG of each line chart on the
-//! plan, job sheet and static pages: every series inside its axes, a bit-depth axis downward
-//! and exactly from the shallowest to the deepest plotted depth, a DR axis within 0–100 %,
-//! and a tick label at both ends of each axis (the numbers drawn as text, checked against
-//! the axis range the chart states in its `<desc>`).
+//! plan, job sheet, static, optimize and hydraulics pages: every series inside its axes, each
+//! axis no more than its 5 % padding past what is drawn (series, bands, reference lines,
+//! shaded ranges: a legend never widens an axis), a bit-depth axis downward and exactly from
+//! the shallowest to the deepest plotted depth, a DR axis within 0–100 %, and a tick label at
+//! both ends of each axis (the numbers drawn as text, checked against the axis range the
+//! chart states in its `<desc>`). On an oilfield page the axes are in ft, klbf, psi and gpm,
+//! and the depth axis is the plan's depths (m in `plan.json`) over 0.3048 m/ft.
 
 mod common;
 
@@ -19,6 +22,9 @@ struct Chart {
     y_axis: (f64, f64),
     /// Each series' drawn extent, `((x_lo, x_hi), (y_lo, y_hi))`, y in data values.
     series: Vec<((f64, f64), (f64, f64))>,
+    /// Everything else the axes hold: each band's extent, the reference lines (`x` for a
+    /// vertical one, `y` for a horizontal one) and the shaded x ranges.
+    others: Vec<(Option<(f64, f64)>, Option<(f64, f64)>)>,
     /// Every `<text>` of the SVG that reads as a number.
     numbers: Vec<f64>,
 }
@@ -49,6 +55,28 @@ fn unescape(t: &str) -> String {
         .replace("&lt;", "<")
         .replace("&gt;", ">")
         .replace("&amp;", "&")
+}
+
+/// The extent a band, reference line or shaded range line of a `<desc>` adds to the axes.
+fn other_extent(line: &str) -> Option<(Option<(f64, f64)>, Option<(f64, f64)>)> {
+    let at = |l: &str| {
+        let v = number_of(l, " at");
+        (v, v)
+    };
+    if line.starts_with("band ") {
+        Some((range_of(line, "x"), range_of(line, "y")))
+    } else if line.starts_with("vertical marker ") {
+        Some((Some(at(line)), None))
+    } else if line.starts_with("horizontal marker ") {
+        Some((None, Some(at(line))))
+    } else if line.starts_with("shaded range ") {
+        Some((
+            Some((number_of(line, " from"), number_of(line, " to"))),
+            None,
+        ))
+    } else {
+        None
+    }
 }
 
 /// Every line chart of an HTML page or SVG file.
@@ -94,6 +122,7 @@ fn charts_of(html: &str) -> Vec<Chart> {
                 .filter(|l| l.starts_with("series "))
                 .filter_map(|l| Some((range_of(l, "x")?, range_of(l, "y")?)))
                 .collect(),
+            others: desc.lines().filter_map(other_extent).collect(),
             numbers,
         });
     }
@@ -112,6 +141,49 @@ fn chart_problems(c: &Chart) -> Vec<String> {
             out.push(format!(
                 "series {k} ({x:?}, {y:?}) outside the axes {:?} × {:?}",
                 c.x_axis, c.y_axis
+            ));
+        }
+    }
+    // Each axis at most its padding (5 % of what is drawn on the value axis, none on the
+    // independent one) past everything drawn, so no legend or label stretches it.
+    let drawn = |pick: &dyn Fn(&((f64, f64), (f64, f64))) -> (f64, f64), other: bool| {
+        let mut lo = f64::INFINITY;
+        let mut hi = f64::NEG_INFINITY;
+        let ranges = c
+            .series
+            .iter()
+            .map(pick)
+            .chain(
+                c.others
+                    .iter()
+                    .filter_map(|o| if other { o.1 } else { o.0 }),
+            );
+        for (a, b) in ranges {
+            lo = lo.min(a);
+            hi = hi.max(b);
+        }
+        (lo, hi)
+    };
+    for (name, axis, (lo, hi), pad) in [
+        (
+            "x",
+            c.x_axis,
+            drawn(&|s| s.0, false),
+            if c.downward { 0.05 } else { 0.0 },
+        ),
+        (
+            "y",
+            c.y_axis,
+            drawn(&|s| s.1, true),
+            if c.downward { 0.0 } else { 0.05 },
+        ),
+    ] {
+        let span = hi - lo;
+        let tol = (pad + 1e-6) * span;
+        if span > 0.0 && (axis.0 < lo - tol || axis.1 > hi + tol) {
+            out.push(format!(
+                "{name} axis {axis:?} reaches past what is drawn {lo}..{hi} by more than {:.0} %",
+                100.0 * pad
             ));
         }
     }
@@ -202,8 +274,87 @@ fn plan_and_static_charts_keep_to_their_data_and_physical_range() {
     assert!(found.is_empty(), "{}", found.join("\n"));
 }
 
+/// The line charts of an oilfield plan (`--units oilfield`): every check above, the depth
+/// axes in ft and the forces in klbf; the roadmap's depth axis is the plan's first and last
+/// depth of `plan.json` (m) over 0.3048 m/ft. The optimize page of the oilfield Volve F-5
+/// and an oilfield hydraulics page keep to their data too, in ft, klbf, psi and gpm.
+#[test]
+fn oilfield_charts_are_in_feet_and_klbf_and_keep_to_their_data() {
+    let out = tempfile::tempdir().unwrap();
+    let plan = out.path().join("plan");
+    common::report_run(
+        &[
+            "plan",
+            "scenarios/well-xx1.toml",
+            "--depths",
+            "3",
+            "--budget",
+            "12",
+            "--units",
+            "oilfield",
+        ],
+        &plan,
+    );
+    let html = std::fs::read_to_string(plan.join("plan.html")).unwrap();
+    let charts = charts_of(&html);
+    let roadmap = charts
+        .iter()
+        .find(|c| c.title.starts_with("Roadmap"))
+        .expect("a roadmap chart");
+    assert_eq!(roadmap.y_label, "Bit depth (ft MD)");
+    assert_eq!(roadmap.x_label, "Hook load (klbf)");
+    let json = common::read_json(&plan.join("plan.json"));
+    let depths: Vec<f64> = json["depths_m"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d.as_f64().unwrap())
+        .collect();
+    let (top_ft, td_ft) = (depths[0] / 0.3048, depths[depths.len() - 1] / 0.3048);
+    assert!(
+        (roadmap.y_axis.0 - top_ft).abs() < 1e-6 * td_ft
+            && (roadmap.y_axis.1 - td_ft).abs() < 1e-6 * td_ft,
+        "roadmap depth axis {:?} against {top_ft}..{td_ft} ft",
+        roadmap.y_axis
+    );
+    for c in charts.iter().filter(|c| c.downward) {
+        assert!(c.y_label.contains("(ft"), "{}: {}", c.title, c.y_label);
+    }
+    let hydraulics = out.path().join("hydraulics");
+    common::report_run(
+        &[
+            "hydraulics",
+            "scenarios/well-xx1.toml",
+            "--units",
+            "oilfield",
+        ],
+        &hydraulics,
+    );
+    let spp = charts_of(&std::fs::read_to_string(hydraulics.join("hydraulics.html")).unwrap());
+    assert_eq!(
+        (spp[0].x_label.as_str(), spp[0].y_label.as_str()),
+        ("Flow rate (gpm)", "SPP (psi)")
+    );
+    let optimize = out.path().join("optimize");
+    common::report_run(
+        &["optimize", "scenarios/volve-f5.toml", "--budget", "8"],
+        &optimize,
+    );
+    let mut found = Vec::new();
+    for (file, at_least) in [
+        (plan.join("plan.html"), 6),
+        (hydraulics.join("hydraulics.html"), 1),
+        (optimize.join("index.html"), 2),
+    ] {
+        let (n, p) = problems_in(&file);
+        assert!(n >= at_least, "{}: {n} line charts", file.display());
+        found.extend(p);
+    }
+    assert!(found.is_empty(), "{}", found.join("\n"));
+}
+
 /// The check finds what it is meant to: a DR axis past 100 %, a depth axis past TD and
-/// drawn upward, and an end without a label.
+/// drawn upward, an axis stretched past its data, and an end without a label.
 #[test]
 fn the_check_finds_a_misleading_chart() {
     use hotadvisor::report::{LineChart, Series};
@@ -217,6 +368,10 @@ fn the_check_finds_a_misleading_chart() {
     for expected in ["bit depth across", "outside 0–100 %"] {
         assert!(found.contains(expected), "`{expected}` not in {found}");
     }
+    let mut stretched = charts_of(&svg).remove(0);
+    stretched.y_axis.1 = 200.0;
+    let found = chart_problems(&stretched).join("\n");
+    assert!(found.contains("y axis"), "{found}");
     let mut good = LineChart::new("good", "DR (%)", "Bit depth (m MD)");
     good.y_inverted = true;
     good.x_bounds = Some((0.0, 100.0));

@@ -158,6 +158,25 @@ fn calibrate_friction_factor_end_to_end() {
         "friction_factor_open_hole",
     );
     assert!((open_hole - 0.23).abs() < 1e-3);
+    // Each factor's interval, in the JSON and as the fragment's `[optimize.unknowns]` entry
+    // (one factor: the cased and the open-hole entry alike).
+    let intervals = v["intervals"].as_array().expect("intervals");
+    assert_eq!(intervals.len(), 2, "{v}");
+    for i in intervals {
+        assert_eq!(i["soundness"]["sound"], true, "{i}");
+        let (low, high) = (float(i, "low"), float(i, "high"));
+        assert!(
+            low <= 0.23 + 1e-3 && 0.23 - 1e-3 <= high && high - low < 0.01,
+            "{i}"
+        );
+    }
+    let path = report.join("calibrate-friction-factor.toml");
+    let high = fragment_value(
+        &path,
+        &["optimize", "unknowns", "friction_factor_open_hole"],
+        "high",
+    );
+    assert!((high - float(&intervals[1], "high")).abs() < 1e-4, "{high}");
 }
 
 #[test]
@@ -247,6 +266,26 @@ fn calibrated_fragment_merged_into_the_scenario_moves_the_hot_advice() {
             .unwrap_or_else(|e| panic!("{e}"));
     let open = calibrated.field_factor(false);
     assert!((open.mu - 0.32).abs() < 1e-3, "{open:?}");
+    // The fragment's interval is the band's range of the open-hole factor, with its source.
+    let spec = RunSpec::reduced(&calibrated);
+    let ranges = hotadvisor::optimize::UnknownRange::of(&calibrated, &spec);
+    let range = ranges
+        .iter()
+        .find(|r| r.unknown == hotadvisor::optimize::Unknown::FrictionFactorOpenHole)
+        .unwrap();
+    assert!(
+        range
+            .source
+            .starts_with("calibrate friction-factor (slackoff hook loads of "),
+        "{}",
+        range.source
+    );
+    let json = serde_json::to_value(range).unwrap();
+    let (low, high) = (float(&json, "low"), float(&json, "high"));
+    assert!(
+        low <= 0.32 + 1e-3 && 0.32 - 1e-3 <= high && high - low < 0.01,
+        "{json}"
+    );
     assert_eq!(open.source, hotadvisor::analysis::FactorSource::ScenarioKey);
     let setting = HotSetting {
         amplitude_n: 20e3,

@@ -924,7 +924,9 @@ fn served_page_pushes_updates_and_renders_in_chromium() {
         let profile = tempfile::tempdir().unwrap();
         std::process::Command::new(chromium)
             .args(HEADLESS)
-            .args(["--hide-scrollbars", "--timeout=6000"])
+            // A served replay answers between its stands, so a request may wait for a stand's
+            // re-plan (several under load): give the page up to 30 s to arrive.
+            .args(["--hide-scrollbars", "--timeout=30000"])
             .arg(format!("--user-data-dir={}", profile.path().display()))
             .args(extra)
             .arg(format!("http://{address}/"))

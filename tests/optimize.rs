@@ -171,6 +171,7 @@ fn the_optimizer_comes_within_half_a_point_of_a_dense_grid_with_a_fifth_of_its_e
             budget: 120,
             robust: false,
             report_extras: false,
+            search: hotadvisor::optimize::SearchMode::Full,
         },
         &JobContext::quiet(&AtomicBool::new(false)),
     )

@@ -8,7 +8,7 @@ use common::*;
 use hotadvisor::analysis::evaluate;
 use hotadvisor::dynamics::RunSpec;
 use hotadvisor::job::JobContext;
-use hotadvisor::plan::{bit_depths, plan_section, DepthRequest, PlanOptions};
+use hotadvisor::plan::{bit_depths, plan_section, DepthRequest, PlanOptions, SearchMode};
 use hotadvisor::scenario::PlanObjective;
 use hotadvisor::string::GRAVITY_M_PER_S2;
 use std::sync::atomic::AtomicBool;
@@ -19,6 +19,7 @@ const OPTIONS: PlanOptions = PlanOptions {
     search_depths: 2,
     recommendations: 2,
     uncertainty: false,
+    search: SearchMode::Full,
 };
 
 /// A straight hole at 80° (μ 0.6 Coulomb), one 127 mm pipe; a heavy block and a small H_min
@@ -283,12 +284,22 @@ fn bench_plan_times_what_plan_runs() {
             "0.5",
         ],
     );
-    let plan = &bench["plan"];
-    // The reference well's [plan] table: 10 depths; the standard search, band included.
-    assert_eq!(plan["depths"], 10, "{bench}");
-    assert_eq!(plan["wall_s_each"].as_array().unwrap().len(), 1);
-    assert!(plan["wall_s"].as_f64().unwrap() > 0.0);
-    let runs = plan["runs"].as_u64().unwrap();
+    // Both searches, each the plan's standard one on the reference well's [plan] table: 10
+    // depths, band included; the fast one is what `plan` runs by default.
+    let (fast, full) = (&bench["plan"]["fast"], &bench["plan"]["full"]);
+    for plan in [fast, full] {
+        assert_eq!(plan["depths"], 10, "{bench}");
+        assert_eq!(plan["wall_s_each"].as_array().unwrap().len(), 1);
+        assert!(plan["wall_s"].as_f64().unwrap() > 0.0);
+    }
+    assert_eq!(
+        (fast["search"].as_str(), full["search"].as_str()),
+        (Some("fast"), Some("full"))
+    );
+    let ratio = full["wall_s"].as_f64().unwrap() / fast["wall_s"].as_f64().unwrap();
+    assert_eq!(bench["plan"]["full_over_fast"].as_f64(), Some(ratio));
+    assert!(full["runs"].as_u64() > fast["runs"].as_u64(), "{bench}");
+    let runs = fast["runs"].as_u64().unwrap();
     let planned = json_run(
         dir.path(),
         &[

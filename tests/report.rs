@@ -664,3 +664,152 @@ fn a_family_of_lines_has_one_legend_entry_and_end_labels() {
     let colour = desc_field(&desc, "trip out", "colour");
     assert!(!colour.is_empty());
 }
+
+/// The boxes `(left, top, right, bottom)` of a chart's reference-line labels: the
+/// translucent white rectangles drawn behind them.
+fn label_boxes(doc: &roxmltree::Document) -> Vec<(f64, f64, f64, f64)> {
+    doc.descendants()
+        .filter(|n| {
+            n.has_tag_name("rect")
+                && n.attribute("fill") == Some("#FFFFFF")
+                && n.attribute("opacity") == Some("0.8")
+        })
+        .map(|n| {
+            let g = |a: &str| n.attribute(a).unwrap().parse::<f64>().unwrap();
+            (g("x"), g("y"), g("x") + g("width"), g("y") + g("height"))
+        })
+        .collect()
+}
+
+/// Reference-line labels never overlap: six flow limits crowded at both ends of an SPP
+/// chart and a pressure limit near its top each get a place of their own (issue 30: the
+/// hydraulics page's limit labels overlapped at the top).
+#[test]
+fn reference_line_labels_never_overlap() {
+    let mut c = LineChart::new("SPP against flow", "Flow rate (L/s)", "SPP (MPa)");
+    c.series.push(Series::line(
+        "SPP",
+        (10..=32)
+            .map(|q| (q as f64, 0.02 * (q * q) as f64))
+            .collect(),
+    ));
+    for (at, label) in [
+        (15.0, "least flow for hole cleaning 15.0 L/s"),
+        (18.0, "tool's least flow 18.0 L/s"),
+        (20.0, "motor's least flow 20.0 L/s"),
+        (26.0, "flow 26.0 L/s"),
+        (28.4, "motor's highest flow 28.4 L/s"),
+        (30.0, "tool's highest flow 30.0 L/s"),
+    ] {
+        c.vertical_markers.push(Marker::new(at, label));
+    }
+    c.horizontal_markers.push(Marker::new(
+        20.0,
+        "pressure limit (rated pressure times the safety factor)",
+    ));
+    let svg = c.to_svg().unwrap();
+    keep("crowded-markers.svg", &svg);
+    let (doc, _) = parse_svg(&svg);
+    let boxes = label_boxes(&doc);
+    assert_eq!(boxes.len(), 7, "{boxes:?}");
+    for (i, a) in boxes.iter().enumerate() {
+        for b in &boxes[i + 1..] {
+            let apart = a.2 <= b.0 || b.2 <= a.0 || a.3 <= b.1 || b.3 <= a.1;
+            assert!(apart, "labels {a:?} and {b:?} overlap");
+        }
+    }
+}
+
+/// End labels of close lines are stacked, not drawn on each other: three μ lines ending
+/// 4 kN apart on a 300 kN axis each get their own row (issue 30: the roadmap's μ labels
+/// crowded).
+#[test]
+fn end_labels_of_close_lines_do_not_overlap() {
+    let mut c = LineChart::new("Roadmap", "Hook load (kN)", "Bit depth (m MD)");
+    c.y_inverted = true;
+    for (k, mu) in [0.1, 0.2, 0.3].into_iter().enumerate() {
+        c.series.push(
+            Series::new(
+                "trip out, open hole μ lines",
+                vec![
+                    (100.0 + 4.0 * k as f64, 2900.0),
+                    (400.0 + 4.0 * k as f64, 3800.0),
+                ],
+                SeriesStyle::Dashed,
+            )
+            .labelled_at_end(&format!("μ {mu}")),
+        );
+    }
+    let svg = c.to_svg().unwrap();
+    let (doc, _) = parse_svg(&svg);
+    let labels: Vec<(f64, f64, f64)> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text") && n.text().is_some_and(|t| t.trim().starts_with("μ ")))
+        .map(|n| {
+            let g = |a: &str| n.attribute(a).unwrap().parse::<f64>().unwrap();
+            (g("x"), g("y"), g("font-size"))
+        })
+        .collect();
+    assert_eq!(labels.len(), 3);
+    for (i, a) in labels.iter().enumerate() {
+        for b in &labels[i + 1..] {
+            // "μ 0.1" is about 5 characters of 0.6 em: closer than that across, they
+            // must be a line apart.
+            let width = 5.0 * 0.6 * a.2;
+            assert!(
+                (a.0 - b.0).abs() >= width || (a.1 - b.1).abs() >= a.2,
+                "end labels at {a:?} and {b:?} overlap"
+            );
+        }
+    }
+}
+
+/// A legend that finds no free corner goes below the plot and leaves the axes on the data:
+/// a roadmap's hook-load axis stays within 5 % of its lines (issue 30: the legend pushed it
+/// to about 1800 kN).
+#[test]
+fn a_legend_without_a_free_corner_does_not_widen_the_axis() {
+    let mut c = LineChart::new("Roadmap", "Hook load (kN)", "Bit depth (m MD)");
+    c.y_inverted = true;
+    c.x_bounds = Some((0.0, f64::INFINITY));
+    for k in 0..10 {
+        let shift = 40.0 * k as f64;
+        c.series.push(Series::line(
+            &format!("operation number {k} with a long legend name"),
+            vec![
+                (200.0 + shift, 2900.0),
+                (900.0 - shift, 3300.0),
+                (300.0 + shift, 3778.0),
+            ],
+        ));
+    }
+    let svg = c.to_svg().unwrap();
+    keep("legend-below.svg", &svg);
+    let (doc, desc) = parse_svg(&svg);
+    let axis_x: Vec<f64> = desc
+        .lines()
+        .find(|l| l.starts_with("axis x "))
+        .unwrap()
+        .split_whitespace()
+        .filter_map(|w| w.split_once('=').and_then(|(_, v)| v.parse().ok()))
+        .collect();
+    // The lines span 200..900 kN: the axis is that span padded by 5 % (165..935).
+    assert!(
+        (axis_x[0] - 165.0).abs() < 1e-9 && (axis_x[1] - 935.0).abs() < 1e-9,
+        "{axis_x:?}"
+    );
+    let text = all_text(&doc);
+    for k in 0..10 {
+        assert!(text.contains(&format!("operation number {k} with a long legend name")));
+    }
+    let height: f64 = doc
+        .root_element()
+        .attribute("height")
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        height > 500.0,
+        "the legend band makes the chart taller: {height}"
+    );
+}

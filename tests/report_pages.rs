@@ -6,10 +6,10 @@
 mod common;
 
 use common::*;
-use hotadvisor::analysis::placement_buckling;
+use hotadvisor::analysis::tool_checks;
 use hotadvisor::job::JobContext;
 use hotadvisor::optimize::{optimize, DrMap, OptimizeOptions};
-use hotadvisor::pages::optimize::buckling_cell;
+use hotadvisor::pages::tool_words::buckling_cell;
 use hotadvisor::scenario::Scenario;
 use std::sync::atomic::AtomicBool;
 
@@ -34,6 +34,7 @@ fn the_best_point_sits_on_its_own_feasible_cell_of_both_dr_maps() {
             budget: 40,
             robust: false,
             report_extras: true,
+            search: hotadvisor::optimize::SearchMode::Full,
         },
         &JobContext::quiet(&AtomicBool::new(false)),
     )
@@ -82,10 +83,15 @@ fn the_buckling_column_holds_no_or_the_interval_and_the_sentences_go_below() {
         .into_iter()
         .find(|(n, _)| n == "hwdp-216")
         .unwrap();
-    let buckled = placement_buckling(&hwdp, &[620.0]).unwrap();
-    let interval = buckled
+    let spec = hotadvisor::dynamics::RunSpec::reduced(&hwdp);
+    let at = |d: f64| {
+        let setting = hotadvisor::scenario::HotSetting::single(20e3, 15.0, d);
+        tool_checks(&hwdp, &spec, &setting, None).unwrap()
+    };
+    let buckled = at(620.0);
+    let interval = buckled.tools[0]
+        .buckling
         .interval
-        .as_ref()
         .expect("620 m is in a buckled interval");
     assert_eq!(
         buckling_cell(Some(&buckled)),
@@ -94,8 +100,8 @@ fn the_buckling_column_holds_no_or_the_interval_and_the_sentences_go_below() {
             interval.top_md_m, interval.bottom_md_m
         )
     );
-    let free = placement_buckling(&hwdp, &[100.0]).unwrap();
-    assert!(free.interval.is_none());
+    let free = at(100.0);
+    assert!(free.tools[0].buckling.interval.is_none());
     assert_eq!(buckling_cell(Some(&free)), "no");
 
     // On the optimize page: every cell of the column is `no` or an interval, one sentence

@@ -1,12 +1,16 @@
 //! The unknowns of MODEL.md 10.1: their ranges and sources (defaults, a calibration's
-//! fragment), the refusals of a bad `[optimize.unknowns]`, and the sensitivity and band of
-//! one setting checked against runs made independently on a scenario changed by hand.
+//! fragment), the refusals of a bad `[optimize.unknowns]`, and the sensitivity (DR and slide
+//! margin at each end) and band of one setting checked against runs made independently on a
+//! scenario changed by hand.
 
 mod common;
 
 use common::{refused, repo, scenario_from, write_file};
-use hotadvisor::dynamics::{ExcitationMode, RunSpec};
-use hotadvisor::optimize::{Band, HotProblem, Unknown, UnknownRange, UnknownValue};
+use hotadvisor::dynamics::{BitMode, ExcitationMode, RunSpec};
+use hotadvisor::optimize::{
+    h_min_at_bit_n, Band, Candidate, HotProblem, Unknown, UnknownRange, UnknownValue,
+};
+use hotadvisor::plan::roadmap_at;
 use hotadvisor::scenario::Scenario;
 
 fn xx1_text() -> String {
@@ -108,6 +112,15 @@ fn a_bad_unknowns_table_is_refused_with_file_line_and_key() {
             "is outside its range",
         ),
         ("kappa = { low = 1e6, high = 2e6 }", "no unknown \"kappa\""),
+        // The force factor of `calibrate hot --fit force`, checked as the others.
+        (
+            "hot_force_factor = { low = 0.9, high = 0.6 }",
+            "low 0.9 is above high 0.6",
+        ),
+        (
+            "hot_force_factor = { base = 1.2, low = 0.6, high = 0.9 }",
+            "base 1.2 is outside its range 0.6–0.9",
+        ),
     ];
     for (entry, needle) in cases {
         let text = with_unknowns(entry);
@@ -131,49 +144,156 @@ fn a_bad_unknowns_table_is_refused_with_file_line_and_key() {
     assert!(err.contains("has no unknown \"delta0\""), "{err}");
     // On the command line: exit 2, nothing written.
     let dir = tempfile::tempdir().unwrap();
-    let bad = with_unknowns("damping = { low = 2, high = 1 }");
-    let path = write_file(dir.path(), "bad.toml", &bad);
-    let path = path.display().to_string();
-    for command in ["optimize", "plan"] {
-        let stderr = refused(dir.path(), &[command, &path], 2);
-        assert!(stderr.contains("optimize.unknowns.damping"), "{stderr}");
+    for (entry, key) in [
+        (
+            "damping = { low = 2, high = 1 }",
+            "optimize.unknowns.damping",
+        ),
+        (
+            "hot_force_factor = { low = 0.9, high = 0.6 }",
+            "optimize.unknowns.hot_force_factor",
+        ),
+    ] {
+        let bad = with_unknowns(entry);
+        let path = write_file(dir.path(), "bad.toml", &bad);
+        let path = path.display().to_string();
+        for command in ["optimize", "plan"] {
+            let stderr = refused(dir.path(), &[command, &path], 2);
+            assert!(stderr.contains(key), "{stderr}");
+            assert!(
+                stderr.contains(&format!("bad.toml:{}", bad.lines().count())),
+                "{stderr}"
+            );
+        }
     }
+}
+
+/// The slide margin of a run made by hand (MODEL.md 13): the plan's roadmap statics of
+/// `scenario` (its own sliding hook load), plus the run's hook-load change and, with the rock
+/// bit, its WOB gain, less `H_min`.
+fn margin_by_hand(scenario: &Scenario, c: &Candidate, spec: &RunSpec, h_min_n: f64) -> f64 {
+    let row = roadmap_at(scenario, &[]).expect("roadmap");
+    let gain = match spec.bit {
+        BitMode::Rock => c.wob_gain_n,
+        _ => 0.0,
+    };
+    row.loads.sliding_n + c.metrics.hook_load_mean_n - c.metrics.hook_load_static_n + gain - h_min_n
 }
 
 #[test]
 fn the_sensitivity_and_band_match_runs_made_on_a_scenario_changed_by_hand() {
-    let s = common::well_xx1();
+    // The force factor of `calibrate hot --fit force` stated, so it is an unknown too.
+    let s = scenario_from(&with_unknowns(
+        "hot_force_factor = { base = 0.62, low = 0.5, high = 0.75, source = \"calibrate hot on slides.csv\" }",
+    ));
     let spec = RunSpec::reduced(&s);
     let problem = HotProblem::new(&s, spec).expect("problem");
     let setting = s.hot.setting;
-    let nominal = problem
-        .evaluate_setting(setting, &spec)
-        .metrics
-        .drag_reduction;
-    let band = Band::of(&s, &spec);
-    let range = band.range(&problem, setting, nominal);
+    let run = problem.evaluate_setting(setting, &spec);
+    let nominal = run.metrics.drag_reduction;
+    let h_min_n = h_min_at_bit_n(&s);
+    let band = Band::of(&s, &spec, h_min_n);
+    let base = band.at_base(&problem, &run);
+    assert!((base.slide_margin_n - margin_by_hand(&s, &run, &spec, h_min_n)).abs() < 1e-6);
+    let range = band.range(&problem, setting, base);
     // Ordered by swing, one entry per unknown.
     assert_eq!(range.sensitivity.len(), band.ranges().len());
     assert!(range
         .sensitivity
         .windows(2)
         .all(|w| w[0].swing() >= w[1].swing()));
-    // The open-hole factor's ends, run independently: the factor set by hand on a copy.
-    let swing = range
-        .sensitivity
-        .iter()
-        .find(|x| x.low.unknown == Unknown::FrictionFactorOpenHole)
-        .expect("open-hole factor");
+    let swing_of = |u: Unknown| {
+        range
+            .sensitivity
+            .iter()
+            .find(|x| x.low.unknown == u)
+            .unwrap_or_else(|| panic!("{u:?}"))
+    };
+    // The open-hole factor's ends, run independently: the factor set by hand on a copy, its
+    // slide margin from the roadmap's statics re-solved at that factor.
+    let swing = swing_of(Unknown::FrictionFactorOpenHole);
     let mu = s.field_factor(false).mu;
-    for (mu_end, dr) in [(mu - 0.05, swing.dr_low), (mu + 0.05, swing.dr_high)] {
+    let ends = [
+        (mu - 0.05, swing.dr_low, swing.slide_margin_low_n),
+        (mu + 0.05, swing.dr_high, swing.slide_margin_high_n),
+    ];
+    let mut static_n = Vec::new();
+    for (mu_end, dr, margin_n) in ends {
         let mut by_hand = s.clone();
         by_hand.set_field_factor(false, mu_end);
         let p = HotProblem::new(&by_hand, spec).expect("problem");
-        let direct = p.evaluate_setting(setting, &spec).metrics.drag_reduction;
-        assert!((direct - dr).abs() < 1e-12, "μ {mu_end}: {direct} vs {dr}");
+        let direct = p.evaluate_setting(setting, &spec);
+        let dr_direct = direct.metrics.drag_reduction;
+        assert!(
+            (dr_direct - dr).abs() < 1e-12,
+            "μ {mu_end}: {dr_direct} vs {dr}"
+        );
+        let m = margin_by_hand(&by_hand, &direct, &spec, h_min_n);
+        assert!(
+            (m - margin_n).abs() < 1e-6,
+            "μ {mu_end}: margin {m} vs {margin_n}"
+        );
+        static_n.push(roadmap_at(&by_hand, &[]).unwrap().loads.sliding_n);
     }
-    // More friction, less drag reduction (MODEL.md 10.1: about −7 pp per +0.1).
+    // More friction, less drag reduction (MODEL.md 10.1: about −7 pp per +0.1), and a lower
+    // sliding hook load: less margin, by more than the statics alone lose (the tool saves
+    // less of the larger drag).
     assert!(swing.dr_high < swing.dr_low, "{swing:?}");
+    assert!(static_n[1] < static_n[0], "{static_n:?}");
+    assert!(
+        swing.slide_margin_high_n < swing.slide_margin_low_n,
+        "{swing:?}"
+    );
+    // δ0 changes only the dynamics: the statics stay, the margin moves with the run's
+    // hook-load change alone, checked on runs with δ0 set by hand in the spec.
+    let d0 = swing_of(Unknown::PreslidingDistance);
+    for (delta0_m, dr, margin_n) in [
+        (0.05e-3, d0.dr_low, d0.slide_margin_low_n),
+        (0.2e-3, d0.dr_high, d0.slide_margin_high_n),
+    ] {
+        let mut by_hand = spec;
+        by_hand.friction.dahl.presliding_distance_m = delta0_m;
+        let direct = problem.evaluate_setting(setting, &by_hand);
+        assert!(
+            (direct.metrics.drag_reduction - dr).abs() < 1e-12,
+            "δ0 {delta0_m}"
+        );
+        let m = margin_by_hand(&s, &direct, &spec, h_min_n);
+        assert!(
+            (m - margin_n).abs() < 1e-6,
+            "δ0 {delta0_m}: {m} vs {margin_n}"
+        );
+    }
+    // The force factor: the tool's force scaled by hand; a weaker tool saves less drag.
+    let eta = swing_of(Unknown::HotForceFactor);
+    for (factor, dr, margin_n) in [
+        (0.5, eta.dr_low, eta.slide_margin_low_n),
+        (0.75, eta.dr_high, eta.slide_margin_high_n),
+    ] {
+        let mut weaker = setting;
+        weaker.amplitude_n *= factor;
+        let direct = problem.evaluate_setting(weaker, &spec);
+        assert!(
+            (direct.metrics.drag_reduction - dr).abs() < 1e-12,
+            "η {factor}"
+        );
+        let m = margin_by_hand(&s, &direct, &spec, h_min_n);
+        assert!((m - margin_n).abs() < 1e-6, "η {factor}: {m} vs {margin_n}");
+    }
+    assert!(eta.dr_low < eta.dr_high && eta.dr_high < nominal, "{eta:?}");
+    let json = serde_json::to_value(eta).unwrap();
+    assert_eq!(json["name"], "hot_force_factor");
+    assert_eq!(
+        (json["low"].as_f64(), json["high"].as_f64()),
+        (Some(0.5), Some(0.75))
+    );
+    assert_eq!(
+        json["slide_margin_low_N"].as_f64(),
+        Some(eta.slide_margin_low_n)
+    );
+    let eta_range = range_of(band.ranges(), Unknown::HotForceFactor);
+    assert_eq!(eta_range.source, "calibrate hot on slides.csv");
+    assert_eq!(eta_range.base, UnknownValue::Number(1.0));
     // The band: the lowest and highest DR over the one-at-a-time ends, the corners and the
     // base, the base inside it.
     let all: Vec<f64> = range

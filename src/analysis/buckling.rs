@@ -1,10 +1,9 @@
 //! Buckling for a whole scenario: the limits, the sliding and slack-off assessments, the
-//! contact solve when the scenario asks for it (`buckling = "contact"`), and the HOT-placement
-//! check for the optimizer's recommendations. Free functions on `&Scenario` and `&Mesh`.
+//! contact solve when the scenario asks for it (`buckling = "contact"`). Free functions on
+//! `&Scenario` and `&Mesh`; each tool of a recommendation is checked in `tool_checks`.
 
 use crate::buckling::{
-    assess, hot_placement_buckling, solve_with_buckling, Assessment, BucklingLimits,
-    ContactOptions, ContactSolution, PlacementBuckling,
+    assess, solve_with_buckling, Assessment, BucklingLimits, ContactOptions, ContactSolution,
 };
 use crate::scenario::{BucklingMode, Scenario};
 use crate::statics::{solve, StaticState, TripMode};
@@ -112,16 +111,4 @@ impl ScenarioBuckling {
         }
         out
     }
-}
-
-/// Check a HOT placement of a scenario (m from the bit to each tool's lower end, bit first):
-/// builds that mesh, assesses the model's sliding state there (contact if the scenario asks)
-/// and checks tool 1, the one nearest the bit. `None` when the placement is impossible.
-pub fn placement_buckling(
-    scenario: &Scenario,
-    placements_from_bit_m: &[f64],
-) -> Option<PlacementBuckling> {
-    let mesh = scenario.mesh_with_hots_at(placements_from_bit_m).ok()?;
-    let picture = check(scenario, &mesh);
-    Some(hot_placement_buckling(&picture.sliding, &mesh))
 }

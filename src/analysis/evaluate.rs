@@ -55,7 +55,7 @@ pub fn model_with_tools_at(
 }
 
 /// The dynamic model of `mesh` frozen on the static sliding `state` (MODEL.md Section 5).
-fn frozen_model(scenario: &Scenario, mesh: &Mesh, state: &StaticState) -> DynamicModel {
+pub(super) fn frozen_model(scenario: &Scenario, mesh: &Mesh, state: &StaticState) -> DynamicModel {
     let vs = scenario.sliding_velocity_m_per_s();
     DynamicModel::new(mesh, state, scenario.operation.wob_n, vs)
         .scaled_to_field_factors(state, scenario.friction.dieterich_ruina.mu(vs))

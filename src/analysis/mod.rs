@@ -9,7 +9,9 @@
 //! - [`RunMetrics`]: what the optimizer, plan, comparisons and sweeps keep of a run;
 //! - [`modes`]: the axial chain with the bit spring, and the scenario's resonance rule;
 //! - [`buckling`]: limits, assessments and the contact solve of a scenario (solved once per
-//!   evaluation), the HOT-placement check;
+//!   evaluation);
+//! - [`tool_checks()`]: every tool of a placement checked for buckling, resonance and its
+//!   pressure drop;
 //! - [`evaluate()`]: one HOT setting on a scenario (mesh, static state, dynamics, warnings);
 //! - [`guards`]: the run warnings (calibration range, Courant factor, wavelength, resonance);
 //! - [`StaticAnalysis`]: everything `hotadvisor static` computes.
@@ -26,11 +28,9 @@ pub mod modes;
 pub mod run_metrics;
 pub mod run_spec;
 mod statics;
+pub mod tool_checks;
 
-pub use buckling::{
-    check, limits, placement_buckling, slack_off_state, sliding_state_with_buckling,
-    ScenarioBuckling,
-};
+pub use buckling::{check, limits, slack_off_state, sliding_state_with_buckling, ScenarioBuckling};
 pub use evaluate::{
     evaluate, extra_sources, further_amplitudes_n, model_at, model_with_tools_at, with_origin,
     EvaluationError,
@@ -40,3 +40,4 @@ pub use mesh::{BitDepthOutOfRange, FactorSource, FieldFactor};
 pub use modes::{axial_chain, resonance_rule};
 pub use run_metrics::RunMetrics;
 pub use statics::{StaticAnalysis, StaticSummary};
+pub use tool_checks::{tool_checks, ToolCheck, ToolChecks};

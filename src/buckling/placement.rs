@@ -1,17 +1,19 @@
-//! Whether the HOT sits in a buckled interval: one check per recommendation, on the
-//! assessment of that recommendation's own mesh.
+//! Whether each HOT sits in a buckled interval: one check per tool of a recommendation, on
+//! the assessment of that recommendation's own mesh (issue 30: every tool, not tool 1 only).
 
 use super::assessment::{Assessment, BucklingInterval, BucklingKind};
 use crate::string::Mesh;
 
-/// Whether a HOT placement sits in a buckled interval (for each optimizer recommendation).
+/// Whether one HOT of a placement sits in a buckled interval.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PlacementBuckling {
-    /// Distance from the bit to the HOT's lower end (m).
+    /// Which tool: 1 is the one nearest the bit.
+    pub tool: usize,
+    /// Distance from the bit to the tool's lower end (m).
     pub placement_from_bit_m: f64,
-    /// HOT upper end (m MD).
+    /// The tool's upper end (m MD).
     pub top_md_m: f64,
-    /// HOT lower end (m MD).
+    /// The tool's lower end (m MD).
     pub bottom_md_m: f64,
     /// Worst buckling state over the tool.
     pub kind: BucklingKind,
@@ -20,11 +22,12 @@ pub struct PlacementBuckling {
 }
 
 impl PlacementBuckling {
-    /// One line for a recommendation, e.g. "HOT at 400 m from the bit (3374–3378 m MD) sits
-    /// in sinusoidal buckling 3100–3500 m MD" or "... is not in a buckled interval".
-    pub fn describe(&self) -> String {
+    /// One line for the tool called `name` (`HOT` alone, `tool 2` with several), e.g. "HOT at
+    /// 400 m from the bit (3374–3378 m MD) sits in sinusoidal buckling 3100–3500 m MD" or
+    /// "... is not in a buckled interval".
+    pub fn describe(&self, name: &str) -> String {
         let head = format!(
-            "HOT at {:.0} m from the bit ({:.0}–{:.0} m MD)",
+            "{name} at {:.0} m from the bit ({:.0}–{:.0} m MD)",
             self.placement_from_bit_m, self.top_md_m, self.bottom_md_m
         );
         match &self.interval {
@@ -39,25 +42,24 @@ impl PlacementBuckling {
     }
 }
 
-/// Check the HOT of `mesh` against `assessment` (which must be of the same mesh: the HOT's
-/// placement changes the string, so assess each recommendation's own mesh).
-pub fn hot_placement_buckling(assessment: &Assessment, mesh: &Mesh) -> PlacementBuckling {
-    let top_md_m = mesh
-        .node_md_m
-        .get(mesh.hot_upper_node())
-        .copied()
-        .unwrap_or(f64::NAN);
-    let bottom_md_m = mesh
-        .node_md_m
-        .get(mesh.hot_lower_node())
-        .copied()
-        .unwrap_or(f64::NAN);
-    let (kind, interval) = assessment.worst_in(top_md_m, bottom_md_m);
-    PlacementBuckling {
-        placement_from_bit_m: mesh.hot_placement_m(),
-        top_md_m,
-        bottom_md_m,
-        kind,
-        interval,
-    }
+/// Check every HOT of `mesh` against `assessment` (which must be of the same mesh: the HOTs'
+/// placement changes the string, so assess each recommendation's own mesh), bit first.
+pub fn hot_placement_buckling(assessment: &Assessment, mesh: &Mesh) -> Vec<PlacementBuckling> {
+    let md = |node: usize| mesh.node_md_m.get(node).copied().unwrap_or(f64::NAN);
+    mesh.hot_nodes()
+        .into_iter()
+        .enumerate()
+        .map(|(i, (upper, lower))| {
+            let (top_md_m, bottom_md_m) = (md(upper), md(lower));
+            let (kind, interval) = assessment.worst_in(top_md_m, bottom_md_m);
+            PlacementBuckling {
+                tool: i + 1,
+                placement_from_bit_m: mesh.bit_md_m() - bottom_md_m,
+                top_md_m,
+                bottom_md_m,
+                kind,
+                interval,
+            }
+        })
+        .collect()
 }

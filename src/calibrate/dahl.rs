@@ -1,15 +1,9 @@
 //! Dahl pre-sliding distance δ0 (and optionally μ0) fitted to the vibration lab table by
-//! simulating each lab test (MODEL.md Section 6 law 3, Section 12).
-//!
-//! Each test is one contact under the imposed motion `x(t) = vs·t + Ua·sin(2πft)`
-//! (`v = vs + 2πf·Ua·cos 2πft`) with normal load FN. The Dahl state advances with the exact
-//! update [`Dahl::update_state`] over each step's slip `x(t+dt) − x(t)`; friction is
-//! `−Kt·δ = −μ0·FN·δ/δ0`. The transient is passed exactly: the one-cycle map of the exact
-//! update is affine in δ, so the periodic state that the cycles converge to is its fixed
-//! point, found from two trial cycles; one settling cycle then one measured cycle follow
-//! from there. The simulated value is the measured cycle's mean friction coefficient
-//! `−mean(F)/FN` (trapezoidal in time).
+//! simulating each lab test (MODEL.md Section 6 law 3, Section 12): the options are checked,
+//! δ0 is searched (a grid of ln δ0, then a polish), and the result is assembled with its
+//! quality and soundness. One test's simulation is [`dahl_cycle_mean_coefficient`].
 
+use super::dahl_cycle::dahl_cycle_mean_coefficient;
 use super::dr::range;
 use super::empirical::validate_vibration_points;
 use super::error::CalibrationError;
@@ -184,82 +178,6 @@ impl DahlFit {
     }
 }
 
-/// Simulated cycle-mean friction coefficient (dimensionless) of one lab test under the Dahl
-/// law with pre-sliding distance `delta0_mm` (mm) and coefficient `mu0`, in the periodic
-/// state (MODEL.md Section 12; see the module documentation for the method).
-///
-/// Invalid inputs (non-positive or non-finite amplitude, frequency, velocity or δ0, or
-/// `steps_per_cycle` outside [`crate::limits::DAHL_STEPS_PER_CYCLE`]) give NaN rather than a
-/// panic or an unbounded allocation.
-pub fn dahl_cycle_mean_coefficient(
-    point: &VibrationPoint,
-    reading: EmpiricalReading,
-    delta0_mm: f64,
-    mu0: f64,
-    steps_per_cycle: usize,
-) -> f64 {
-    let vs = point.sliding_velocity_for(reading);
-    let inputs = [
-        vs,
-        point.amplitude_mm,
-        point.frequency_hz,
-        point.normal_load_n,
-        delta0_mm,
-    ];
-    if inputs.iter().any(|x| !(x.is_finite() && *x > 0.0))
-        || !mu0.is_finite()
-        || crate::limits::DAHL_STEPS_PER_CYCLE
-            .check(steps_per_cycle)
-            .is_err()
-    {
-        return f64::NAN;
-    }
-    let law = Dahl {
-        presliding_distance_m: delta0_mm * 1e-3,
-        mu0: Some(mu0),
-    };
-    let steps = steps_per_cycle;
-    let omega = 2.0 * std::f64::consts::PI * point.frequency_hz;
-    let dt = 1.0 / (point.frequency_hz * steps as f64);
-    // Imposed displacement (m) at step k of a cycle.
-    let position_m = |k: usize| {
-        let t = k as f64 * dt;
-        (vs * t + point.amplitude_mm * (omega * t).sin()) * 1e-3
-    };
-    let slips_m: Vec<f64> = (0..steps)
-        .map(|k| position_m(k + 1) - position_m(k))
-        .collect();
-    let stiffness = law.stiffness(mu0, point.normal_load_n);
-    let friction_n = |state_m: f64| -stiffness * state_m;
-
-    // One cycle from `state`: the end state and the cycle-mean friction force (N).
-    let cycle = |mut state: f64| {
-        let mut sum = 0.5 * friction_n(state);
-        for (k, &slip) in slips_m.iter().enumerate() {
-            state = law.update_state(state, slip);
-            sum += if k + 1 == steps {
-                0.5 * friction_n(state)
-            } else {
-                friction_n(state)
-            };
-        }
-        (state, sum / steps as f64)
-    };
-
-    // Periodic state: fixed point of the affine one-cycle map end = A·start + B.
-    let d0 = law.presliding_distance_m;
-    let b = cycle(0.0).0;
-    let a = (cycle(d0).0 - b) / d0;
-    let periodic = if 1.0 - a > 0.0 {
-        (b / (1.0 - a)).clamp(-d0, d0)
-    } else {
-        b
-    };
-    let (settled, _) = cycle(periodic);
-    let (_, mean_friction_n) = cycle(settled);
-    -mean_friction_n / point.normal_load_n
-}
-
 /// Fits the Dahl pre-sliding distance δ0 (mm), and with `options.fit_mu0` one common μ0, so
 /// that the simulated cycle-mean friction of each lab test matches its measured μdf in the
 /// least-squares sense (MODEL.md Section 12).
@@ -275,6 +193,19 @@ pub fn fit_dahl(
     options: DahlFitOptions,
 ) -> Result<DahlFit, CalibrationError> {
     validate_vibration_points(points)?;
+    validate_options(points.len(), options)?;
+    let lab = LabSimulation {
+        points,
+        options,
+        measured: points.iter().map(|p| p.mu_df).collect(),
+    };
+    let delta0_mm = search_delta0_mm(&lab)?;
+    Ok(lab.fit_at(delta0_mm))
+}
+
+/// Errors when the options of [`fit_dahl`] are invalid or the `n_points` lab tests are fewer
+/// than the free parameters.
+fn validate_options(n_points: usize, options: DahlFitOptions) -> Result<(), CalibrationError> {
     let start = options.start_delta0_mm;
     if !(start.is_finite() && start > 0.0) {
         return Err(CalibrationError::InvalidOption {
@@ -284,62 +215,133 @@ pub fn fit_dahl(
         });
     }
     let parameters = 1 + usize::from(options.fit_mu0);
-    if points.len() < parameters {
+    if n_points < parameters {
         return Err(CalibrationError::TooFewPoints {
             law: "the Dahl law",
             parameters,
             needed: parameters,
-            got: points.len(),
+            got: n_points,
             abscissa: "lab tests",
         });
     }
-    let reading = options.reading;
-    let limit = crate::limits::DAHL_STEPS_PER_CYCLE;
     let steps = options.steps_per_cycle;
-    if limit.check(steps).is_err() {
+    if crate::limits::DAHL_STEPS_PER_CYCLE.check(steps).is_err() {
         return Err(CalibrationError::InvalidOption {
             option: "steps_per_cycle",
             expected: "16 to 100000 time steps per cycle (limits::DAHL_STEPS_PER_CYCLE)",
             value: steps as f64,
         });
     }
-    let measured: Vec<f64> = points.iter().map(|p| p.mu_df).collect();
+    Ok(())
+}
 
-    // Per test, the simulated mean divided by μ0, and the μ0 that goes with it.
-    let shapes = |delta0_mm: f64| -> Vec<f64> {
-        points
+/// The lab tests simulated under the Dahl law at a trial δ0 (MODEL.md Section 12).
+struct LabSimulation<'a> {
+    /// The tests fitted.
+    points: &'a [VibrationPoint],
+    /// The fit's options (validated).
+    options: DahlFitOptions,
+    /// Measured μdf of each test (dimensionless).
+    measured: Vec<f64>,
+}
+
+impl LabSimulation<'_> {
+    /// Per test, the simulated cycle-mean coefficient divided by μ0 at `delta0_mm` (mm).
+    fn shapes(&self, delta0_mm: f64) -> Vec<f64> {
+        let (reading, steps) = (self.options.reading, self.options.steps_per_cycle);
+        self.points
             .iter()
             .map(|p| dahl_cycle_mean_coefficient(p, reading, delta0_mm, 1.0, steps))
             .collect()
-    };
-    let mu0s = |shape: &[f64]| -> Vec<f64> {
-        if options.fit_mu0 {
-            let num: f64 = shape.iter().zip(&measured).map(|(g, m)| g * m).sum();
+    }
+
+    /// The μ0 of each test for these shapes: the least-squares common μ0 when fitted, else
+    /// each test's own pure-sliding coefficient.
+    fn mu0s(&self, shape: &[f64]) -> Vec<f64> {
+        if self.options.fit_mu0 {
+            let num: f64 = shape.iter().zip(&self.measured).map(|(g, m)| g * m).sum();
             let den: f64 = shape.iter().map(|g| g * g).sum();
             vec![num / den; shape.len()]
         } else {
-            points.iter().map(VibrationPoint::sliding_mu).collect()
+            self.points.iter().map(VibrationPoint::sliding_mu).collect()
         }
-    };
-    let simulate = |delta0_mm: f64| -> Vec<f64> {
-        let shape = shapes(delta0_mm);
-        shape.iter().zip(mu0s(&shape)).map(|(g, m)| g * m).collect()
-    };
-    let delta_of = |theta: f64| {
-        theta
-            .clamp(DELTA0_RANGE_MM.0.ln(), DELTA0_RANGE_MM.1.ln())
-            .exp()
-    };
-    let cost = |theta: &[f64]| {
-        let delta0 = delta_of(theta.first().copied().unwrap_or(f64::NAN));
-        sum_squared_error(&simulate(delta0), &measured)
-    };
+    }
 
-    let mut grid: Vec<f64> = abscissae(DELTA0_RANGE_MM.0, DELTA0_RANGE_MM.1, 57, true);
-    grid.push(start.clamp(DELTA0_RANGE_MM.0, DELTA0_RANGE_MM.1));
+    /// Per test, the μ0 used and the simulated μdf at `delta0_mm` (mm).
+    fn simulate(&self, delta0_mm: f64) -> (Vec<f64>, Vec<f64>) {
+        let shape = self.shapes(delta0_mm);
+        let mu0s = self.mu0s(&shape);
+        let simulated = shape.iter().zip(&mu0s).map(|(g, m)| g * m).collect();
+        (mu0s, simulated)
+    }
+
+    /// Sum of squared errors of the simulated against the measured μdf at `delta0_mm` (mm).
+    fn cost(&self, delta0_mm: f64) -> f64 {
+        sum_squared_error(&self.simulate(delta0_mm).1, &self.measured)
+    }
+
+    /// The fit result with δ0 = `delta0_mm` (mm): the law, its quality, its soundness and
+    /// each test measured against simulated.
+    fn fit_at(&self, delta0_mm: f64) -> DahlFit {
+        let reading = self.options.reading;
+        let (mu0_used, simulated) = self.simulate(delta0_mm);
+        let mu0 = self
+            .options
+            .fit_mu0
+            .then(|| mu0_used.first().copied())
+            .flatten();
+        let r_squared = r_squared(&simulated, &self.measured);
+        let bound = search_bound_note(delta0_mm);
+        let tests = self
+            .points
+            .iter()
+            .enumerate()
+            .map(|(index, p)| DahlTestResult {
+                index,
+                velocity_ratio: p.velocity_ratio(reading),
+                mu0: mu0_used[index],
+                measured_mu_df: p.mu_df,
+                simulated_mu_df: simulated[index],
+            })
+            .collect();
+        DahlFit {
+            law: Dahl {
+                presliding_distance_m: delta0_mm * 1e-3,
+                mu0,
+            },
+            delta0_mm,
+            mu0,
+            reading,
+            rmse: rmse(&simulated, &self.measured),
+            r_squared,
+            n_points: self.points.len(),
+            at_search_bound: bound.is_some(),
+            soundness: Soundness::of(bound, r_squared),
+            steps_per_cycle: self.options.steps_per_cycle,
+            tests,
+            points: self.points.to_vec(),
+        }
+    }
+}
+
+/// δ0 (mm) of a trial `ln δ0` (δ0 in mm), clamped to its search range [`DELTA0_RANGE_MM`].
+fn delta0_of_ln_mm(theta: f64) -> f64 {
+    theta
+        .clamp(DELTA0_RANGE_MM.0.ln(), DELTA0_RANGE_MM.1.ln())
+        .exp()
+}
+
+/// The least-squares δ0 (mm): the cost on a grid of ln δ0 (8 values per decade plus the
+/// option's start), then a Nelder–Mead polish from every local minimum of the grid (the cost
+/// can have several). Errors when no grid value gives a finite cost.
+fn search_delta0_mm(lab: &LabSimulation) -> Result<f64, CalibrationError> {
+    let cost =
+        |theta: &[f64]| lab.cost(delta0_of_ln_mm(theta.first().copied().unwrap_or(f64::NAN)));
+    let (low, high) = DELTA0_RANGE_MM;
+    let mut grid: Vec<f64> = abscissae(low, high, 57, true);
+    grid.push(lab.options.start_delta0_mm.clamp(low, high));
     grid.sort_by(f64::total_cmp);
     let costs: Vec<f64> = grid.iter().map(|d| cost(&[d.ln()])).collect();
-    // Polish from every local minimum of the grid (the cost can have several).
     let starts: Vec<Vec<f64>> = (0..grid.len())
         .filter(|&i| {
             let left = i.checked_sub(1).map_or(f64::INFINITY, |j| costs[j]);
@@ -364,51 +366,21 @@ pub fn fit_dahl(
             ..MinimizeOptions::default()
         },
     )?;
-    let theta = polished.params[0];
-    let delta0_mm = delta_of(theta);
-    let at_search_bound = (delta0_mm.ln() - DELTA0_RANGE_MM.0.ln()).abs() < 1e-3
-        || (delta0_mm.ln() - DELTA0_RANGE_MM.1.ln()).abs() < 1e-3;
+    Ok(delta0_of_ln_mm(polished.params[0]))
+}
 
-    let shape = shapes(delta0_mm);
-    let mu0_used = mu0s(&shape);
-    let simulated: Vec<f64> = shape.iter().zip(&mu0_used).map(|(g, m)| g * m).collect();
-    let mu0 = options.fit_mu0.then(|| mu0_used.first().copied()).flatten();
-    let r_squared = r_squared(&simulated, &measured);
-    let bound = at_search_bound.then(|| {
-        let (low, high) = DELTA0_RANGE_MM;
+/// Why a δ0 (mm) at the edge of its search range (within 0.1 % in ln δ0) is not a result,
+/// `None` inside it.
+fn search_bound_note(delta0_mm: f64) -> Option<String> {
+    let (low, high) = DELTA0_RANGE_MM;
+    let at_bound =
+        (delta0_mm.ln() - low.ln()).abs() < 1e-3 || (delta0_mm.ln() - high.ln()).abs() < 1e-3;
+    at_bound.then(|| {
         let end = if delta0_mm < (low * high).sqrt() { "bottom" } else { "top" };
         format!(
             "δ0 ended at {} mm, the {end} of its search range ({low:e} to {high:e} mm): the data pull it further, the Dahl law cannot match them",
             toml_float(delta0_mm, 4)
         )
-    });
-    let tests = points
-        .iter()
-        .enumerate()
-        .map(|(index, p)| DahlTestResult {
-            index,
-            velocity_ratio: p.velocity_ratio(reading),
-            mu0: mu0_used[index],
-            measured_mu_df: p.mu_df,
-            simulated_mu_df: simulated[index],
-        })
-        .collect();
-    Ok(DahlFit {
-        law: Dahl {
-            presliding_distance_m: delta0_mm * 1e-3,
-            mu0,
-        },
-        delta0_mm,
-        mu0,
-        reading,
-        rmse: rmse(&simulated, &measured),
-        r_squared,
-        n_points: points.len(),
-        at_search_bound,
-        soundness: Soundness::of(bound, r_squared),
-        steps_per_cycle: steps,
-        tests,
-        points: points.to_vec(),
     })
 }
 
@@ -416,80 +388,5 @@ fn reading_name(reading: EmpiricalReading) -> &'static str {
     match reading {
         EmpiricalReading::AsPrinted => "as-printed",
         EmpiricalReading::Scaled => "scaled",
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn test_point() -> VibrationPoint {
-        VibrationPoint {
-            amplitude_mm: 3.0,
-            frequency_hz: 20.0,
-            sliding_velocity_mm_s: 90.0,
-            normal_load_n: 50.0,
-            sliding_friction_n: 13.75,
-            mu_df: 0.084,
-        }
-    }
-
-    /// Brute force: many cycles from δ = 0, mean of the last one.
-    fn brute_force(p: &VibrationPoint, delta0_mm: f64, mu0: f64, steps: usize) -> f64 {
-        let law = Dahl {
-            presliding_distance_m: delta0_mm * 1e-3,
-            mu0: Some(mu0),
-        };
-        let omega = 2.0 * std::f64::consts::PI * p.frequency_hz;
-        let dt = 1.0 / (p.frequency_hz * steps as f64);
-        let x = |k: usize| {
-            let t = k as f64 * dt;
-            (p.sliding_velocity_mm_s * t + p.amplitude_mm * (omega * t).sin()) * 1e-3
-        };
-        let mut state = 0.0;
-        let mut mean = 0.0;
-        for _ in 0..400 {
-            let mut sum = 0.5 * state;
-            for k in 0..steps {
-                state = law.update_state(state, x(k + 1) - x(k));
-                sum += if k + 1 == steps { 0.5 * state } else { state };
-            }
-            mean = sum / steps as f64;
-        }
-        mu0 * mean / law.presliding_distance_m
-    }
-
-    #[test]
-    fn periodic_state_matches_many_cycles() {
-        for delta0 in [0.01, 0.5, 3.0, 20.0] {
-            let fast = dahl_cycle_mean_coefficient(
-                &test_point(),
-                EmpiricalReading::AsPrinted,
-                delta0,
-                0.275,
-                500,
-            );
-            let slow = brute_force(&test_point(), delta0, 0.275, 500);
-            assert!((fast - slow).abs() < 1e-9, "δ0 {delta0}: {fast} vs {slow}");
-        }
-    }
-
-    #[test]
-    fn small_delta0_tends_to_coulomb_mean() {
-        // δ0 ≪ Ua: Dahl behaves like Coulomb, mean ratio (2/π)·asin(vs/va).
-        let p = test_point();
-        let mu = dahl_cycle_mean_coefficient(&p, EmpiricalReading::AsPrinted, 1e-4, 0.275, 20000);
-        let xi = p.velocity_ratio(EmpiricalReading::AsPrinted);
-        let coulomb = 0.275 * crate::friction::coulomb_mean_friction_ratio(1.0, xi);
-        assert!((mu - coulomb).abs() < 2e-4, "{mu} vs {coulomb}");
-    }
-
-    #[test]
-    fn invalid_inputs_give_nan() {
-        let p = VibrationPoint {
-            amplitude_mm: -1.0,
-            ..test_point()
-        };
-        assert!(dahl_cycle_mean_coefficient(&p, EmpiricalReading::Scaled, 0.1, 0.3, 100).is_nan());
     }
 }

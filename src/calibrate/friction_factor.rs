@@ -13,7 +13,8 @@
 //! converges to it.
 
 use super::error::CalibrationError;
-use super::fit_quality::{mean_relative_error, rmse};
+use super::factor_interval::{factor_intervals, unknowns_fragment, FactorInterval};
+use super::fit_quality::{mean_relative_error, r_squared, rmse};
 use super::hook_load_fit::{
     bin_hook_load_n, fit_hook_loads, start_params, Efficiency, HookLoadFitOptions, HookLoadParams,
     SolveCounter,
@@ -77,11 +78,14 @@ pub struct FrictionFactorFit {
     pub model_solves: usize,
     /// Per depth bin, in increasing depth.
     pub points: Vec<FrictionFactorPoint>,
+    /// Each factor's interval (the cased and the open-hole entry of `[optimize.unknowns]`).
+    pub intervals: Vec<FactorInterval>,
 }
 
 impl FrictionFactorFit {
     /// TOML to merge into a scenario: `[wellbore]` `friction_factor_cased` and
-    /// `friction_factor_open_hole`, and `[friction] coulomb_mu` (the one-factor fit).
+    /// `friction_factor_open_hole`, `[friction] coulomb_mu` (the one-factor fit), and the
+    /// factors' intervals in `[optimize.unknowns]` (a fit that is not sound commented out).
     pub fn scenario_fragment(&self) -> String {
         let mode = if self.separate {
             "cased and open hole separately"
@@ -93,7 +97,7 @@ impl FrictionFactorFit {
              # friction scheme uses it (MODEL.md Section 6 v5).\n\
              # RMSE {}, MRE {}. Merge into the scenario's [wellbore] and [friction] tables.\n\
              [wellbore]\nfriction_factor_cased = {}\nfriction_factor_open_hole = {}\n\n\
-             [friction]\ncoulomb_mu = {}\n",
+             [friction]\ncoulomb_mu = {}\n{}",
             self.points.len(),
             self.operation.name(),
             self.source,
@@ -102,6 +106,10 @@ impl FrictionFactorFit {
             toml_float(self.cased, 4),
             toml_float(self.open_hole, 4),
             toml_float(self.friction_factor, 4),
+            unknowns_fragment(
+                &self.intervals,
+                &format!("{} hook loads of {}", self.operation.name(), self.source)
+            ),
         )
     }
 }
@@ -226,6 +234,7 @@ pub fn fit_friction_factor(
     let predicted = predict(&both.params);
     let single_predicted = predict(&single.params);
     let measured: Vec<f64> = bins.iter().map(|b| b.measured_n).collect();
+    let intervals = factor_intervals(&both, r_squared(&predicted, &measured), &[]);
     let points = bins
         .iter()
         .zip(&predicted)
@@ -251,6 +260,7 @@ pub fn fit_friction_factor(
         samples: log.points.len(),
         model_solves: counter.get(),
         points,
+        intervals,
     })
 }
 

@@ -16,9 +16,11 @@
 //! (`scenario_fragment`) and chart data (`curve`, `data_points`).
 
 mod dahl;
+mod dahl_cycle;
 mod dr;
 mod empirical;
 mod error;
+mod factor_interval;
 mod fit_quality;
 mod friction_factor;
 pub mod hook_load_fit;
@@ -32,10 +34,12 @@ mod soundness;
 mod toml_fragment;
 pub mod trip_calibration;
 
-pub use dahl::{dahl_cycle_mean_coefficient, fit_dahl, DahlFit, DahlFitOptions, DahlTestResult};
+pub use dahl::{fit_dahl, DahlFit, DahlFitOptions, DahlTestResult};
+pub use dahl_cycle::dahl_cycle_mean_coefficient;
 pub use dr::{dieterich_ruina_rmse, fit_dieterich_ruina, DrFit, DrFitOptions};
 pub use empirical::{fit_empirical, EmpiricalFit};
 pub use error::CalibrationError;
+pub use factor_interval::{factor_intervals, unknowns_fragment, FactorInterval};
 pub use fit_quality::{mean_relative_error, r_squared, rmse, sum_squared_error};
 pub use friction_factor::{
     fit_friction_factor, predict_hook_load_n, FrictionFactorError, FrictionFactorFit,

@@ -5,7 +5,8 @@
 //! fit to the others). Bins where the scenario's string cannot reach are left out and
 //! listed.
 
-use super::fit_quality::mean_relative_error;
+use super::factor_interval::{factor_intervals, FactorInterval};
+use super::fit_quality::{mean_relative_error, r_squared};
 use super::friction_factor::{identifiable, FrictionFactorError};
 use super::hook_load_fit::{
     bin_hook_load_n, fit_bins, fit_hook_loads, start_params, Efficiency, FitBin, HookLoadFit,
@@ -88,6 +89,9 @@ pub struct TripCalibration {
     pub unreachable_bins: Vec<(usize, f64)>,
     /// Bin width used (m).
     pub bin_width_m: f64,
+    /// Each factor's interval at the joint fit, widened to the per-direction fits (the
+    /// `[optimize.unknowns]` entries of the fragment).
+    pub intervals: Vec<FactorInterval>,
     /// Soft-string solves the whole calibration took.
     pub model_solves: usize,
     /// Whether every fit ran, or the stop flag ended the calibration after the joint fit
@@ -308,6 +312,9 @@ pub fn calibrate_trips(
         .map(|b| bin_hook_load_n(b, &joint.params, wob, &counter))
         .collect();
     let (segment_fits, bin_fits) = segment_figures(&bins, segments, &predicted);
+    let measured: Vec<f64> = bins.iter().map(|b| b.measured_n).collect();
+    let directions: Vec<&HookLoadFit> = trip_out.iter().chain(&trip_in).collect();
+    let intervals = factor_intervals(&joint, r_squared(&predicted, &measured), &directions);
     let leave_one_out = if leave_one_out_fits == 0 {
         Vec::new()
     } else {
@@ -356,6 +363,7 @@ pub fn calibrate_trips(
         bins: bin_fits,
         unreachable_bins,
         bin_width_m,
+        intervals,
         model_solves: counter.get(),
         termination: ctx.termination(),
     })

@@ -37,7 +37,8 @@ pub struct BenchArgs {
     #[arg(long)]
     pub paper_run: bool,
     /// Also time the section plan as `hotadvisor plan SCENARIO` runs it (the [plan] depths,
-    /// the standard search, uncertainty band included), on all --threads, best of --repeats.
+    /// uncertainty band included), with the fast and the full search, on all --threads, best
+    /// of --repeats; prints their ratio and each stage's share.
     #[arg(long)]
     pub plan: bool,
     /// Also time the optimization as `hotadvisor optimize SCENARIO` runs it, on all
@@ -127,15 +128,12 @@ pub fn run(args: BenchArgs) -> Result<()> {
         st.solves_per_batch, st.soft_us, st.stiff_us, st.stiff_over_soft
     ));
     if let Some(p) = &report.plan {
-        let each: Vec<String> = p.wall_s_each.iter().map(|w| format!("{w:.2}")).collect();
+        for t in [&p.fast, &p.full] {
+            console.line(plan_line(t));
+        }
         console.line(format!(
-            "section plan ({} depths, {} reduced runs, {} threads): {:.2} s wall, best of {} ({} s)",
-            p.depths,
-            p.runs,
-            p.threads,
-            p.wall_s,
-            each.len(),
-            each.join(", ")
+            "section plan: the fast search is {:.1}x faster than the full one",
+            p.full_over_fast
         ));
     }
     if let Some(o) = &report.optimize {
@@ -156,4 +154,26 @@ pub fn run(args: BenchArgs) -> Result<()> {
         None => {}
     }
     Ok(())
+}
+
+/// One search's plan timing: runs, threads, the best wall time and each repeat's, and each
+/// stage's share of the best one.
+fn plan_line(t: &hotadvisor::bench::PlanTiming) -> String {
+    let each: Vec<String> = t.wall_s_each.iter().map(|w| format!("{w:.2}")).collect();
+    let st = &t.stages;
+    let share = |s: f64| 100.0 * s / t.wall_s;
+    format!(
+        "section plan, {} search ({} depths, {} reduced runs, {} threads): {:.2} s wall, best of {} ({} s); search {:.0} %, verification {:.0} %, band {:.0} %, other {:.0} %",
+        t.search.name(),
+        t.depths,
+        t.runs,
+        t.threads,
+        t.wall_s,
+        each.len(),
+        each.join(", "),
+        share(st.search_s),
+        share(st.verification_s),
+        share(st.band_s),
+        share(st.other_s),
+    )
 }

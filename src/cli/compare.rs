@@ -172,7 +172,11 @@ pub fn run(args: CompareArgs) -> Result<()> {
         result.rows.len(),
         result.wall_s
     ));
-    console.line(text_table(&page::HEADERS, &page::table_rows(&result)));
+    let units = cases.first().map(|b| b.1.display_units).unwrap_or_default();
+    console.line(text_table(
+        &page::HEADERS,
+        &page::table_rows(&result, units),
+    ));
     if page::several_tools(&cases) {
         console.line(format!(
             "several HOTs: DR is the mean over the tools' relative phase; left out: {}",

@@ -88,17 +88,19 @@ pub fn run(args: HydraulicsArgs) -> Result<()> {
         "Hydraulics: {} (bit at {:.1} m MD, {:.1} m TVD)",
         scenario.name, scenario.operation.bit_md_m, analysis.system.bit_tvd_m
     ));
+    let units = scenario.display_units;
     console.line(text_table(
         &["quantity", "value"],
-        &page::summary_rows(&analysis),
+        &page::summary_rows(&analysis, units),
     ));
+    let headers = page::budget_headers(units);
     console.line(text_table(
-        &page::BUDGET_HEADERS,
-        &page::budget_rows(&analysis),
+        &headers.iter().map(String::as_str).collect::<Vec<_>>(),
+        &page::budget_rows(&analysis, units),
     ));
     console.line(text_table(
         &page::CONSTRAINT_HEADERS,
-        &page::constraint_rows(&analysis.constraints),
+        &page::constraint_rows(&analysis.constraints, units),
     ));
     for c in analysis.constraints.iter().filter(|c| !c.ok) {
         console.warn(format!(

@@ -12,6 +12,7 @@ mod init;
 mod merge;
 mod modes;
 mod monitor;
+mod monitor_follow;
 mod monitor_replay;
 mod monitor_serve;
 mod optimize;

@@ -8,12 +8,13 @@
 //! appended lines, [`RigLogFollower`]).
 
 use super::common::{self, Console, Exit};
+use super::monitor_follow::{follow, print_updates};
 use super::monitor_replay::{replay, ReplayClock, IDLE_BIT_M};
 use super::monitor_serve::LiveServer;
 use anyhow::Result;
 use hotadvisor::measured::rig_log::{read_rig_log, RigLog, RigLogFollower};
 use hotadvisor::monitor::json::{alarm_json, reading_json};
-use hotadvisor::monitor::{Monitor, MonitorOptions};
+use hotadvisor::monitor::{with_worker, Advice, Monitor, MonitorOptions};
 use hotadvisor::output::jsonl::JsonlFile;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -55,12 +56,16 @@ pub struct MonitorArgs {
     /// Stand length (m): the plan is updated at most once per stand.
     #[arg(long, value_name = "M", default_value_t = MonitorOptions::default().stand_length_m)]
     pub stand_length: f64,
+    /// The pre-job plan: the `plan.json` of `hotadvisor plan`; each plan update says how far
+    /// its re-planned placement and flow moved from that plan's first recommendation.
+    #[arg(long, value_name = "PLAN_JSON")]
+    pub plan: Option<PathBuf>,
     /// Output flags.
     #[command(flatten)]
     pub output: common::ReportOutput,
 }
 
-fn bad_input(e: impl std::fmt::Display) -> anyhow::Error {
+pub(super) fn bad_input(e: impl std::fmt::Display) -> anyhow::Error {
     Exit {
         code: 2,
         message: e.to_string(),
@@ -134,9 +139,34 @@ fn check_existing(existing: &[String], produced: &[String], name: &str) -> Resul
     Ok(())
 }
 
-/// `--min-samples`, `--stand-length` and `--replay-idle` (`--window`, `--poll` and
-/// `--replay` are checked in [`run`]).
+/// `--replay`, `--window`, `--poll`, `--min-samples`, `--stand-length` and `--replay-idle`.
 fn check_flags(args: &MonitorArgs) -> Result<()> {
+    if let Some(speed) = args.replay {
+        if !(speed.is_finite() && speed > 0.0) {
+            return Err(common::usage(
+                "--replay",
+                format!("expected a speed > 0 (log seconds per second), found {speed}"),
+            ));
+        }
+        if args.follow {
+            return Err(common::usage(
+                "--replay",
+                "plays a finished log; it is not used with --follow",
+            ));
+        }
+    }
+    if !(args.window.is_finite() && args.window > 0.0) {
+        return Err(common::usage(
+            "--window",
+            format!("expected a window > 0 s, found {}", args.window),
+        ));
+    }
+    if !(args.poll.is_finite() && (0.01..=60.0).contains(&args.poll)) {
+        return Err(common::usage(
+            "--poll",
+            format!("expected 0.01 to 60 s, found {}", args.poll),
+        ));
+    }
     if args.min_samples == 0 {
         return Err(common::usage(
             "--min-samples",
@@ -203,47 +233,56 @@ fn check_log(
     Ok(())
 }
 
+/// The pre-job plan's advice from `--plan`, `None` without the flag.
+fn read_pre_job_plan(path: Option<&Path>) -> Result<Option<Advice>> {
+    let Some(path) = path else {
+        return Ok(None);
+    };
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| common::usage("--plan", format!("cannot read {}: {e}", path.display())))?;
+    let json: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
+        bad_input(format!(
+            "{}, line {}: not JSON ({e}); expected the plan.json of `hotadvisor plan`",
+            path.display(),
+            e.line()
+        ))
+    })?;
+    Advice::from_plan_json(&json)
+        .map(Some)
+        .map_err(|e| bad_input(format!("{}: {e}", path.display())))
+}
+
+/// The live page's server when `--serve` asks for one (a port in use is refused).
+fn bind_live(args: &MonitorArgs, console: &Console) -> Result<Option<LiveServer>> {
+    let Some(address) = &args.serve else {
+        return Ok(None);
+    };
+    let server = LiveServer::bind(address)
+        .map_err(|e| common::usage("--serve", format!("cannot listen on `{address}`: {e}")))?;
+    console.line(format!(
+        "serving the live page at http://{}/",
+        server.address
+    ));
+    Ok(Some(server))
+}
+
 /// Run the monitor.
 pub fn run(args: MonitorArgs) -> Result<()> {
     let console = args.output.console();
     let scenario = common::load_scenario(&args.scenario)?;
-    if let Some(speed) = args.replay {
-        if !(speed.is_finite() && speed > 0.0) {
-            return Err(common::usage(
-                "--replay",
-                format!("expected a speed > 0 (log seconds per second), found {speed}"),
-            ));
-        }
-        if args.follow {
-            return Err(common::usage(
-                "--replay",
-                "plays a finished log; it is not used with --follow",
-            ));
-        }
-    }
-    if !(args.window.is_finite() && args.window > 0.0) {
-        return Err(common::usage(
-            "--window",
-            format!("expected a window > 0 s, found {}", args.window),
-        ));
-    }
-    if !(args.poll.is_finite() && (0.01..=60.0).contains(&args.poll)) {
-        return Err(common::usage(
-            "--poll",
-            format!("expected 0.01 to 60 s, found {}", args.poll),
-        ));
-    }
     check_flags(&args)?;
+    let pre_job = read_pre_job_plan(args.plan.as_deref())?;
     let options = MonitorOptions {
         window_s: args.window,
         min_samples: args.min_samples,
         stand_length_m: args.stand_length,
         ..MonitorOptions::default()
     };
-    // Every output is checked against the inputs (the scenario, the logs) before any work,
-    // so no output lands on an input, whatever the flags.
-    let log_inputs: Vec<&std::path::Path> = args.log.iter().map(PathBuf::as_path).collect();
-    let targets = args.output.targets(&scenario, &log_inputs)?;
+    // Every output is checked against the inputs (the scenario, the logs, the pre-job plan)
+    // before any work, so no output lands on an input, whatever the flags.
+    let mut inputs: Vec<&Path> = args.log.iter().map(PathBuf::as_path).collect();
+    inputs.extend(args.plan.as_deref());
+    let targets = args.output.targets(&scenario, &inputs)?;
     let (follower, log) = if args.follow {
         let (follower, log) = RigLogFollower::open(&args.log).map_err(bad_input)?;
         (Some(follower), log)
@@ -251,19 +290,7 @@ pub fn run(args: MonitorArgs) -> Result<()> {
         (None, read_rig_log(&args.log).map_err(bad_input)?)
     };
     check_log(&log, &scenario, &options, args.follow)?;
-    let mut live = match &args.serve {
-        Some(address) => {
-            let server = LiveServer::bind(address).map_err(|e| {
-                common::usage("--serve", format!("cannot listen on `{address}`: {e}"))
-            })?;
-            console.line(format!(
-                "serving the live page at http://{}/",
-                server.address
-            ));
-            Some(server)
-        }
-        None => None,
-    };
+    let mut live = bind_live(&args, &console)?;
     report_curves(&console, &log);
     crate::interrupt::install().map_err(|e| anyhow::anyhow!(e))?;
     let stop = crate::interrupt::flag();
@@ -271,35 +298,14 @@ pub fn run(args: MonitorArgs) -> Result<()> {
     let mut journals = Journals::open(&dir, &console)?;
     let start = Instant::now();
     let mut m = Monitor::new(&scenario, options);
-    if let Some(speed) = args.replay {
-        let play = ReplayClock::new(&log, args.replay_idle);
-        if play.skipped_s > 0.0 {
-            console.line(format!(
-                "replay: {} idle stretch(es) longer than {} s (the bit within {IDLE_BIT_M} m, no rotation, no flow) each played as {} s: {:.1} h of log skipped",
-                play.stretches,
-                args.replay_idle,
-                args.replay_idle,
-                play.skipped_s / 3600.0
-            ));
-        }
-        replay(&mut m, &log, speed, &play, &mut journals, stop, &mut live)?;
-    } else {
-        m.push(&log, 0..log.len());
-        if let Some(follower) = follower {
-            follow(
-                &mut m,
-                follower,
-                args.poll,
-                &mut journals,
-                stop,
-                &console,
-                &mut live,
-            )?;
-        } else {
-            m.advance(true, stop);
-            write_checked(&mut journals, &m)?;
-        }
-    }
+    m.pre_job = pre_job;
+    let mut io = Io {
+        journals: &mut journals,
+        stop,
+        console: &console,
+        live: &mut live,
+    };
+    watch(&args, &mut m, &log, follower, &mut io)?;
     if let Some(server) = live
         .as_mut()
         .filter(|_| !args.follow && !stop.load(Ordering::Relaxed))
@@ -326,6 +332,52 @@ pub fn run(args: MonitorArgs) -> Result<()> {
         )));
     }
     Ok(())
+}
+
+/// What the watching loops write to and poll: the journals, Ctrl-C, the console, the page.
+pub(super) struct Io<'a> {
+    pub(super) journals: &'a mut Journals,
+    pub(super) stop: &'a AtomicBool,
+    pub(super) console: &'a Console,
+    pub(super) live: &'a mut Option<LiveServer>,
+}
+
+/// Watches the log as the flags say: replayed, followed (the slow steps on a worker beside
+/// the reader), or read whole.
+fn watch(
+    args: &MonitorArgs,
+    m: &mut Monitor,
+    log: &RigLog,
+    follower: Option<RigLogFollower>,
+    io: &mut Io,
+) -> Result<()> {
+    if let Some(speed) = args.replay {
+        let play = ReplayClock::new(log, args.replay_idle);
+        if play.skipped_s > 0.0 {
+            io.console.line(format!(
+                "replay: {} idle stretch(es) longer than {} s (the bit within {IDLE_BIT_M} m, no rotation, no flow) each played as {} s: {:.1} h of log skipped",
+                play.stretches,
+                args.replay_idle,
+                args.replay_idle,
+                play.skipped_s / 3600.0
+            ));
+        }
+        return replay(m, log, speed, &play, io);
+    }
+    m.push(log, 0..log.len());
+    match follower {
+        Some(follower) => {
+            m.defer_jobs();
+            let scenario = m.scenario();
+            with_worker(scenario, |worker| {
+                follow(m, follower, args.poll, io, worker)
+            })
+        }
+        None => {
+            m.advance(true, io.stop);
+            write_checked(io.journals, m)
+        }
+    }
 }
 
 /// Checks what the files already hold against this run, then appends the rest.
@@ -381,6 +433,7 @@ fn summary(console: &Console, m: &Monitor, wall_s: f64) {
             ));
         }
     }
+    print_updates(console, m, 0);
     if let Some(p) = m.plan_updates.last() {
         console.line(format!("  plan update: {}", p.hot_recommendation));
     }
@@ -432,41 +485,4 @@ fn pumps_on_line(m: &Monitor) -> Option<String> {
         ));
     }
     (!parts.is_empty()).then(|| format!("  {}", parts.join("; ")))
-}
-
-/// Polls the log every `poll` s for new rows and parts until `stop`.
-fn follow(
-    m: &mut Monitor,
-    mut follower: RigLogFollower,
-    poll: f64,
-    journals: &mut Journals,
-    stop: &AtomicBool,
-    console: &Console,
-    live: &mut Option<LiveServer>,
-) -> Result<()> {
-    m.advance(false, stop);
-    write_checked(journals, m)?;
-    console.line("following; Ctrl-C to stop");
-    while !stop.load(Ordering::Relaxed) {
-        // Sleep in short steps so Ctrl-C is honoured within 0.1 s.
-        let wake = Instant::now() + Duration::from_secs_f64(poll);
-        while Instant::now() < wake && !stop.load(Ordering::Relaxed) {
-            if let Some(server) = live.as_mut() {
-                server.tick(m, false);
-            }
-            std::thread::sleep(
-                Duration::from_millis(100).min(wake.saturating_duration_since(Instant::now())),
-            );
-        }
-        let Some(update) = follower.poll().map_err(bad_input)? else {
-            continue;
-        };
-        if let Some(note) = update.note {
-            console.warn(note);
-        }
-        m.push(&update.rows, 0..update.rows.len());
-        m.advance(false, stop);
-        write_checked(journals, m)?;
-    }
-    Ok(())
 }

@@ -3,12 +3,11 @@
 //! [`IDLE_BIT_M`], no rotation, no flow), so a live page shows the first readings within its
 //! first minute.
 
-use super::monitor::{write_checked, Journals};
-use super::monitor_serve::LiveServer;
+use super::monitor::{write_checked, Io};
 use anyhow::Result;
 use hotadvisor::measured::rig_log::{RigCurve, RigLog};
 use hotadvisor::monitor::{Monitor, MonitorOptions};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 /// The bit moving less than this (m) is idle for `--replay-idle`.
@@ -61,16 +60,22 @@ impl ReplayClock {
     }
 }
 
-/// Plays `log` at `speed` log seconds per wall second on the clock `play`.
+/// Plays `log` at `speed` log seconds per wall second on the clock `play`. The refits and
+/// plan updates are made in place, in order (each stand's search awaited before the next
+/// rows), so a replay gives the outputs of the log read whole whatever the timing.
 pub(super) fn replay(
     m: &mut Monitor,
     log: &RigLog,
     speed: f64,
     play: &ReplayClock,
-    journals: &mut Journals,
-    stop: &AtomicBool,
-    live: &mut Option<LiveServer>,
+    io: &mut Io,
 ) -> Result<()> {
+    let Io {
+        journals,
+        stop,
+        live,
+        ..
+    } = io;
     if log.is_empty() {
         return Ok(());
     }

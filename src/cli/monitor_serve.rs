@@ -17,7 +17,8 @@ const MIN_PUSH: f64 = 0.5;
 pub struct LiveServer {
     server: tiny_http::Server,
     clients: Vec<Box<dyn Write + Send>>,
-    pushed_rows: Option<usize>,
+    /// Rows and plan updates at the last push (a plan update from the worker is news too).
+    pushed_rows: Option<(usize, usize)>,
     last_push: Instant,
     /// The address served, for messages.
     pub address: String,
@@ -71,7 +72,8 @@ impl LiveServer {
                 }
             }
         }
-        let changed = self.pushed_rows != Some(m.log.len());
+        let now = (m.log.len(), m.plan_updates.len());
+        let changed = self.pushed_rows != Some(now);
         let due = self.last_push.elapsed() >= Duration::from_secs_f64(MIN_PUSH);
         if (changed || force) && due && !self.clients.is_empty() {
             let text = event(scenario, m);
@@ -80,7 +82,7 @@ impl LiveServer {
                     .and_then(|()| c.flush())
                     .is_ok()
             });
-            self.pushed_rows = Some(m.log.len());
+            self.pushed_rows = Some(now);
             self.last_push = Instant::now();
         }
     }

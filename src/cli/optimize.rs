@@ -39,6 +39,10 @@ pub struct OptimizeArgs {
     /// Skip the report's extra evaluations (DR map, frequency sweep, sensitivity, best run series).
     #[arg(long)]
     pub no_extras: bool,
+    /// The fast search (the uncertainty band on the first recommendation only, unless
+    /// --robust) or the full one, the reference [default: fast].
+    #[arg(long, value_name = "fast|full")]
+    pub search: Option<String>,
     #[command(flatten)]
     pub model: ModelOverrides,
     #[command(flatten)]
@@ -68,6 +72,7 @@ pub fn run(args: OptimizeArgs) -> Result<()> {
         budget,
         robust: args.robust,
         report_extras: !args.no_extras,
+        search: super::plan::search_mode(&args.search)?,
     };
     let result = common::run_job(budget, "optimizing", |ctx| {
         optimize(&scenario, options, ctx)
@@ -102,10 +107,11 @@ fn print_summary(
     }
     console.line(String::new());
     console.line(format!(
-        "HOT recommendations: {} ({}, bit {:?}; {} search evaluations, {} in all, {:.1} s)",
+        "HOT recommendations: {} ({}, bit {:?}; {} search, {} search evaluations, {} in all, {:.1} s)",
         scenario.name,
         result.spec.friction.scheme,
         result.spec.bit,
+        result.search.name(),
         result.evaluations,
         result.total_evaluations,
         result.wall_s
@@ -123,7 +129,7 @@ fn print_summary(
     } else {
         console.line(text_table(
             &optimize_page::RECOMMENDATION_HEADERS,
-            &optimize_page::recommendation_rows(&result.recommendations),
+            &optimize_page::recommendation_rows(&result.recommendations, scenario.display_units),
         ));
         if let (Some(h), Some(flow)) = (
             &result.recommendations[0].hydraulics,
@@ -136,7 +142,7 @@ fn print_summary(
             ));
             console.line(text_table(
                 &["quantity", "value"],
-                &hotadvisor::pages::hydraulics::summary_rows(h),
+                &hotadvisor::pages::hydraulics::summary_rows(h, scenario.display_units),
             ));
         }
     }
@@ -148,7 +154,8 @@ fn print_summary(
             several.phase_set_rad.len(),
             several.left_out
         ));
-        let rows = optimize_page::versus_single_rows(&result.recommendations);
+        let rows =
+            optimize_page::versus_single_rows(&result.recommendations, scenario.display_units);
         if !rows.is_empty() {
             console.line(text_table(&optimize_page::VERSUS_SINGLE_HEADERS, &rows));
         }
@@ -176,11 +183,6 @@ fn print_summary(
     if let Some(run) = &result.best_run {
         for w in &run.warnings {
             console.warn(w);
-        }
-    }
-    if let Ok(mesh) = scenario.mesh() {
-        for w in hotadvisor::analysis::check(scenario, &mesh).warnings() {
-            console.warn(format!("{w} (HOT at the scenario's placement)"));
         }
     }
 }

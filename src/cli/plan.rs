@@ -9,7 +9,7 @@ use hotadvisor::limits::H_MIN_N;
 use hotadvisor::measured::read_measured_files;
 use hotadvisor::pages::plan as plan_page;
 use hotadvisor::plan::{
-    bit_depths, plan_section, DepthRequest, PlanInput, PlanInputError, PlanOptions,
+    bit_depths, plan_section, DepthRequest, PlanInput, PlanInputError, PlanOptions, SearchMode,
 };
 use hotadvisor::report::text_table;
 use hotadvisor::scenario::PlanObjective;
@@ -69,6 +69,10 @@ pub struct PlanArgs {
     /// Skip the uncertainty band (re-evaluation over the model's unknowns).
     #[arg(long)]
     pub no_band: bool,
+    /// The fast search (fewer runs, the same advice; docs/performance.md) or the full one,
+    /// the reference [default: fast].
+    #[arg(long, value_name = "fast|full")]
+    pub search: Option<String>,
     #[command(flatten)]
     pub model: ModelOverrides,
     #[command(flatten)]
@@ -98,6 +102,15 @@ fn quantity(
         .transpose()
 }
 
+/// The `--search` flag's mode (fast when not given), or a usage error naming the flag.
+pub(super) fn search_mode(text: &Option<String>) -> Result<SearchMode> {
+    match text {
+        None => Ok(SearchMode::default()),
+        Some(t) => SearchMode::parse(t)
+            .ok_or_else(|| usage(format!("--search: expected `fast` or `full`, found `{t}`"))),
+    }
+}
+
 fn length(flag: &str, text: &Option<String>) -> Result<Option<f64>> {
     quantity(
         flag,
@@ -115,6 +128,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
         depths: args.depths,
         step_m: length("--step", &args.step)?,
     };
+    let search = search_mode(&args.search)?;
     let budget = args
         .budget
         .unwrap_or(PlanOptions::standard(PlanObjective::Worst).budget);
@@ -150,7 +164,7 @@ pub fn run(args: PlanArgs) -> Result<()> {
     let options = PlanOptions {
         budget,
         uncertainty: !args.no_band,
-        ..PlanOptions::standard(objective)
+        ..PlanOptions::of(objective, search)
     };
     let h_min_n = h_min_n.or(scenario.plan.h_min_n);
     let plan = common::run_job(budget, "searching", |ctx| {
@@ -239,13 +253,14 @@ fn print_summary(
     }
     console.line(String::new());
     console.line(format!(
-        "Section plan: {} from {:.1} to {:.1} m MD, {} depths ({}, bit {:?}; {} runs, {:.1} s)",
+        "Section plan: {} from {:.1} to {:.1} m MD, {} depths ({}, bit {:?}; {} search, {} runs, {:.1} s)",
         scenario.name,
         depths[0],
         depths[depths.len() - 1],
         depths.len(),
         plan.spec.friction.scheme,
         plan.spec.bit,
+        plan.search.name(),
         plan.runs,
         plan.wall_s
     ));
@@ -269,9 +284,9 @@ fn print_summary(
             ));
             console.line(text_table(
                 &plan_page::RECOMMENDATION_HEADERS,
-                &plan_page::recommendation_rows(&plan.recommendations),
+                &plan_page::recommendation_rows(&plan.recommendations, scenario.display_units),
             ));
-            console.line(text_table(&plan_page::PER_DEPTH_HEADERS, &plan_page::per_depth_rows(best)));
+            console.line(text_table(&plan_page::PER_DEPTH_HEADERS, &plan_page::per_depth_rows(best, scenario.display_units)));
             if let (Some(several), Some(v)) = (&plan.several, &best.versus_single) {
                 console.line(format!(
                     "{} tools, DR = {} over {} relative phases; against the best single tool at the same flow ({:.1} m): DR {:.1} % vs {:.1} %, slide margin at TD {} vs {}, extra pressure drop {}",

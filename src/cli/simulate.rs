@@ -146,7 +146,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         result.averaging_s
     ));
     console.line(scenario.field_factor_line());
-    let rows = simulate_page::summary_rows(&result);
+    let rows = simulate_page::summary_rows(&result, scenario.display_units);
     console.line(text_table(&["quantity", "value"], &rows));
     let page = simulate_page::simulate_page(&scenario, &result)?;
     targets.commit(&page.files, "simulate.html", &console, || page.json)?;

@@ -64,7 +64,7 @@ pub fn run(args: StaticArgs) -> Result<()> {
         scenario.friction.scheme,
     ));
     console.line(scenario.field_factor_line());
-    let rows = static_page::summary_rows(&analysis);
+    let rows = static_page::summary_rows(&analysis, scenario.display_units);
     console.line(text_table(&static_page::summary_headers(&analysis), &rows));
     for w in analysis
         .buckling

@@ -146,6 +146,7 @@ pub fn run(args: SweepArgs) -> Result<()> {
         output.display()
     ));
     let bar = common::ProgressBar::new(todo, "sweep");
+    let started = std::time::Instant::now();
     let outcome = sweep::run_sweep(&plan, &output, args.resume, &bar.context());
     bar.finish();
     let outcome = outcome.map_err(cli_error)?;
@@ -177,11 +178,27 @@ pub fn run(args: SweepArgs) -> Result<()> {
         )));
     }
     console.line(format!(
-        "{} points already present, {} computed",
-        outcome.already_present, outcome.written
+        "{} points already present, {} computed in {}",
+        outcome.already_present,
+        outcome.written,
+        throughput(outcome.written, started.elapsed().as_secs_f64())
     ));
     console.line(summary_table(&rows));
     Ok(())
+}
+
+/// The sweep's throughput (issue 33 item 5): `12.4 s, 3.9 runs per second on 2 threads` for
+/// `runs` runs computed in `wall_s` seconds of wall time.
+fn throughput(runs: usize, wall_s: f64) -> String {
+    let per_s = if wall_s > 0.0 {
+        runs as f64 / wall_s
+    } else {
+        0.0
+    };
+    format!(
+        "{wall_s:.1} s, {per_s:.2} runs per second on {} threads",
+        rayon::current_num_threads()
+    )
 }
 
 /// Best and mean DR per scheme, with failed points.
@@ -196,7 +213,7 @@ pub(super) fn summary_table(rows: &[SweepRow]) -> String {
                 format!("{:.2}", 100.0 * s.best_dr),
                 format!("{:.2}", 100.0 * s.mean_dr),
                 format!(
-                    "{:.1} kN, {} Hz, {} m",
+                    "{:.1} kN, {:.2} Hz, {:.0} m",
                     s.best_setting[0] / 1e3,
                     s.best_setting[1],
                     s.best_setting[2]

@@ -113,7 +113,7 @@ pub fn run(args: ValidateArgs) -> Result<()> {
     ));
     console.line(text_table(
         &validate_page::SCHEME_HEADERS,
-        &validate_page::scheme_rows(&v),
+        &validate_page::scheme_rows(&v, scenario.display_units),
     ));
     // Each distinct warning once, with the schemes it came from.
     let mut warnings: Vec<(&str, Vec<String>)> = Vec::new();

@@ -5,7 +5,7 @@
 
 pub mod diff;
 
-use crate::analysis::RunMetrics;
+use crate::analysis::{tool_checks, RunMetrics, ToolChecks};
 
 use crate::dynamics::RunSpec;
 use crate::job::{JobContext, Progress, Termination};
@@ -94,9 +94,10 @@ pub struct ComparisonRow {
     pub metrics: RunMetrics,
     /// Whether the setting meets the WOB-fluctuation and resonance constraints.
     pub feasible: bool,
-    /// Where the HOT sits against the buckled intervals of the sliding string (`None` when
-    /// the placement could not be assessed).
-    pub buckling: Option<crate::buckling::PlacementBuckling>,
+    /// Every tool checked: buckled interval, resonance, pressure drop (`None` when the
+    /// placement could not be assessed).
+    #[serde(skip)]
+    pub tool_checks: Option<crate::analysis::ToolChecks>,
     /// Why it is infeasible, failed or interrupted (empty if none).
     pub note: String,
     /// What the optimizer searched ([`crate::optimize::SearchBox::label`]); `None` for a
@@ -140,32 +141,37 @@ pub fn check(cases: &[(String, Scenario)], mode: CompareMode) -> Result<(), Stri
     Ok(())
 }
 
-/// Run every case: optimizations one after the other (each is parallel inside), single
-/// settings in parallel. Deterministic: the result does not depend on the thread count.
-/// `ctx` receives the work done so far (stage "comparing", see [`CompareMode::work`]); its
-/// stop flag ends the comparison early.
+/// Run every case, in parallel (an optimization is parallel inside too). Deterministic: the
+/// result does not depend on the thread count. `ctx` receives the work done so far (stage
+/// "comparing", see [`CompareMode::work`]); its stop flag ends the comparison early.
 pub fn compare(cases: &[(String, Scenario)], mode: CompareMode, ctx: &JobContext) -> Comparison {
     let start = Instant::now();
     let total = mode.work(cases.len());
     let progress = |done: usize| ctx.report("comparing", done, total);
     let rows: Vec<ComparisonRow> = match mode {
         CompareMode::Optimize { budget } => {
-            let mut rows = Vec::with_capacity(cases.len());
-            for (i, (name, scenario)) in cases.iter().enumerate() {
-                if ctx.stopped() {
-                    break;
-                }
-                let offset = i * budget;
-                let within = |p: Progress<'_>| progress(offset + p.done.min(budget));
-                rows.push(optimized_row(
-                    name,
-                    scenario,
-                    budget,
-                    &ctx.observed_by(&within),
-                ));
-                progress(offset + budget);
-            }
-            rows
+            // The cases side by side (issue 33 item 5): an optimization's own parallelism tails
+            // off in its last refinements, so the cases fill each other's idle threads.
+            let done: Vec<AtomicUsize> = cases.iter().map(|_| AtomicUsize::new(0)).collect();
+            let report = || progress(done.iter().map(|d| d.load(Ordering::Relaxed)).sum());
+            let rows: Vec<Option<ComparisonRow>> = cases
+                .par_iter()
+                .zip(&done)
+                .map(|((name, scenario), done)| {
+                    if ctx.stopped() {
+                        return None;
+                    }
+                    let within = |p: Progress<'_>| {
+                        done.store(p.done.min(budget), Ordering::Relaxed);
+                        report();
+                    };
+                    let row = optimized_row(name, scenario, budget, &ctx.observed_by(&within));
+                    done.store(budget, Ordering::Relaxed);
+                    report();
+                    Some(row)
+                })
+                .collect();
+            rows.into_iter().flatten().collect()
         }
         CompareMode::At { setting, full_run } => {
             let done = AtomicUsize::new(0);
@@ -208,6 +214,7 @@ fn optimized_row(
             budget,
             robust: false,
             report_extras: false,
+            search: crate::optimize::SearchMode::default(),
         },
         ctx,
     ) {
@@ -227,7 +234,13 @@ fn optimized_row(
     let row = match result.recommendations.first() {
         Some(best) => ComparisonRow {
             hydraulics: best.hydraulics.clone(),
-            ..row_of(name, scenario, &best.candidate, notes)
+            ..row_of(
+                name,
+                scenario,
+                &best.candidate,
+                notes,
+                best.tool_checks.clone(),
+            )
         },
         None => {
             notes.push(
@@ -243,7 +256,10 @@ fn optimized_row(
                         .total_cmp(&b.metrics.drag_reduction)
                 });
             match best {
-                Some(c) => row_of(name, scenario, c, notes),
+                Some(c) => {
+                    let checks = tool_checks(scenario, &result.spec, &c.setting, None);
+                    row_of(name, scenario, c, notes, checks)
+                }
                 None => failed_row(name, scenario, notes.join("; ")),
             }
         }
@@ -269,13 +285,21 @@ fn evaluated_row(
     match HotProblem::new(scenario, spec) {
         Ok(problem) => {
             let candidate = problem.evaluate_setting(setting, &spec);
-            row_of(name, scenario, &candidate, Vec::new())
+            let checks = tool_checks(scenario, &spec, &candidate.setting, None);
+            row_of(name, scenario, &candidate, Vec::new(), checks)
         }
         Err(e) => failed_row(name, scenario, e.to_string()),
     }
 }
 
-fn row_of(name: &str, scenario: &Scenario, c: &Candidate, mut notes: Vec<String>) -> ComparisonRow {
+/// The row of candidate `c` on one case, with its tools checked (`checks`).
+fn row_of(
+    name: &str,
+    scenario: &Scenario,
+    c: &Candidate,
+    mut notes: Vec<String>,
+    checks: Option<ToolChecks>,
+) -> ComparisonRow {
     let mut all: Vec<String> = c.rejections.iter().map(ToString::to_string).collect();
     all.append(&mut notes);
     ComparisonRow {
@@ -284,7 +308,7 @@ fn row_of(name: &str, scenario: &Scenario, c: &Candidate, mut notes: Vec<String>
         setting: c.setting,
         metrics: c.metrics.clone(),
         feasible: c.feasible,
-        buckling: crate::analysis::placement_buckling(scenario, &c.setting.placements_m()),
+        tool_checks: checks,
         note: all.join("; "),
         search_box: None,
         flow: c.flow.clone(),
@@ -299,7 +323,7 @@ fn failed_row(name: &str, scenario: &Scenario, note: String) -> ComparisonRow {
         setting: AtSetting::default().resolve(scenario),
         metrics: RunMetrics::not_run(),
         feasible: false,
-        buckling: None,
+        tool_checks: None,
         note,
         search_box: None,
         flow: None,

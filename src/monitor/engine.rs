@@ -7,17 +7,27 @@
 //! so the readings and alarms of a log fed in any batches, or replayed after a restart, are
 //! the same list in the same order: a prefix while the log grows, the whole list when it is
 //! finished. That is what lets a restarted monitor skip the lines it already wrote.
+//!
+//! The two slow steps, the refit of the tool's effect to the slides and the plan update with
+//! its re-plan, are made in place (a finished log, a replay: in order, so the same inputs give
+//! the same outputs whatever the timing) or, once [`Monitor::defer_jobs`] is set (`--follow`),
+//! handed out as [`MonitorJob`]s for a worker beside the reader ([`super::worker`]); their
+//! results come back through [`Monitor::record_update`] and [`Monitor::record_fit`]. Neither
+//! step changes a reading or an alarm, so the journals are the same either way.
 
+use super::advice::{Advice, AdviceMove};
 use super::alarms::{reading_alarms, Alarm};
 use super::factor::{evaluate, ModelAt, Reading};
 use super::hot_check::{slide_drag, DragReductions};
-use super::hot_learning::HotLearning;
+use super::hot_learning::{HotLearning, HotLearningState};
 use super::options::MonitorOptions;
-use super::plan_update::{plan_update, PlanUpdate};
+use super::plan_update::{plan_update, PlanRequest, PlanUpdate};
 use super::plausibility::{count, implausible, DroppedSamples};
 use super::readings::{readings_of, Operation};
 use super::states::{sample_state, SampleState, StateInterval};
 use super::trend::Trend;
+use crate::calibrate::{HotUnknown, SlideReading};
+use crate::job::JobContext;
 use crate::measured::rig_log::{RigCurve, RigLog};
 use crate::scenario::defaults::h_min_default_n;
 use crate::scenario::Scenario;
@@ -51,6 +61,24 @@ pub struct Monitor<'a> {
     /// The tool's effect learned from the slides so far (MODEL.md 16.1), `None` without a
     /// HOT in the string.
     pub hot_learning: Option<HotLearning>,
+    /// The pre-job plan's advice the updates are compared with, when given.
+    pub pre_job: Option<Advice>,
+    /// Bit depth of the latest plan update asked for (m MD).
+    last_request_md_m: Option<f64>,
+    /// Slides of the latest fit recorded.
+    fitted_slides: usize,
+    /// Whether the slow steps are handed out as jobs (`--follow`) instead of made in place.
+    deferred: bool,
+    jobs: Vec<MonitorJob>,
+}
+
+/// A slow step handed to the worker beside the reader ([`Monitor::defer_jobs`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum MonitorJob {
+    /// Fit `unknown` to the slides so far.
+    Fit(HotUnknown, Vec<SlideReading>),
+    /// The plan update of a stand.
+    Plan(PlanRequest),
 }
 
 impl<'a> Monitor<'a> {
@@ -73,6 +101,55 @@ impl<'a> Monitor<'a> {
             deepest_bit_md_m: f64::NEG_INFINITY,
             drag_reductions: DragReductions::default(),
             hot_learning: HotLearning::new(scenario),
+            pre_job: None,
+            last_request_md_m: None,
+            fitted_slides: 0,
+            deferred: false,
+            jobs: Vec::new(),
+        }
+    }
+
+    /// From now on the refit and the plan update are handed out by [`Monitor::take_jobs`]
+    /// instead of made in place.
+    pub fn defer_jobs(&mut self) {
+        self.deferred = true;
+    }
+
+    /// The jobs handed out since the last call, in order.
+    pub fn take_jobs(&mut self) -> Vec<MonitorJob> {
+        std::mem::take(&mut self.jobs)
+    }
+
+    /// Records a plan update, with how far its advice moved against the pre-job plan and the
+    /// previous update's advice.
+    pub fn record_update(&mut self, mut update: PlanUpdate) {
+        if let Some(now) = &update.advice {
+            if let Some(pre) = &self.pre_job {
+                update
+                    .moves
+                    .push(AdviceMove::between("pre_job_plan", pre, now));
+            }
+            let previous = self
+                .plan_updates
+                .iter()
+                .rev()
+                .find_map(|p| p.advice.as_ref());
+            if let Some(previous) = previous {
+                update
+                    .moves
+                    .push(AdviceMove::between("previous_stand", previous, now));
+            }
+        }
+        self.plan_updates.push(update);
+    }
+
+    /// Records the fit of the first `n_slides` slides, unless a fit of more was recorded.
+    pub fn record_fit(&mut self, n_slides: usize, state: HotLearningState) {
+        if let Some(learning) = self.hot_learning.as_mut() {
+            if n_slides > self.fitted_slides && n_slides <= learning.slides.len() {
+                learning.state = state;
+                self.fitted_slides = n_slides;
+            }
         }
     }
 
@@ -140,7 +217,12 @@ impl<'a> Monitor<'a> {
 
     fn final_row(&mut self, i: usize, s: SampleState) {
         let d = self.log.value(RigCurve::BitDepth, i);
-        if d.is_finite() {
+        let this_string = self
+            .scenario
+            .operation
+            .outside_string_window(self.log.time_s[i])
+            .is_none();
+        if d.is_finite() && this_string {
             self.deepest_bit_md_m = self.deepest_bit_md_m.max(d);
         }
         match self.open.as_mut() {
@@ -183,7 +265,14 @@ impl<'a> Monitor<'a> {
                     .time_s
                     .partition_point(|&t| t < raw.time_s)
                     .min(self.log.len().saturating_sub(1));
-                learning.add(scenario, &reading, self.log.place(row));
+                let place = self.log.place(row);
+                if !self.deferred {
+                    learning.add(scenario, &reading, place);
+                    self.fitted_slides = learning.slides.len();
+                } else if learning.push_slide(scenario, &reading, place) {
+                    let slides = learning.slides.clone();
+                    self.jobs.push(MonitorJob::Fit(learning.unknown, slides));
+                }
             }
             if let Some(alarm) = self.trend.add(&reading, &self.options) {
                 self.alarms.push(alarm);
@@ -197,13 +286,13 @@ impl<'a> Monitor<'a> {
         self.intervals.push(interval);
     }
 
-    /// A plan update when none was made yet or the bit went a stand deeper since the last.
+    /// A plan update when none was asked for yet or the string's bit went a stand deeper
+    /// since the last.
     fn maybe_update_plan(&mut self, time_s: f64) {
         let due = self
-            .plan_updates
-            .last()
-            .is_none_or(|p| self.deepest_bit_md_m >= p.bit_md_m + self.options.stand_length_m);
-        if !due {
+            .last_request_md_m
+            .is_none_or(|md| self.deepest_bit_md_m >= md + self.options.stand_length_m);
+        if !due || !self.deepest_bit_md_m.is_finite() {
             return;
         }
         let (mu, basis) = match (
@@ -214,12 +303,24 @@ impl<'a> Monitor<'a> {
             (None, Some(mu)) => (mu, "pick_up"),
             (None, None) => return,
         };
-        self.plan_updates.push(plan_update(
-            self.scenario,
+        let learned = match &self.hot_learning {
+            None => Err("no HOT in the string: nothing is learned".to_string()),
+            Some(l) => l.sound_fit().map(|fit| (l.unknown, fit.value)),
+        };
+        let request = PlanRequest {
             time_s,
-            self.deepest_bit_md_m,
+            bit_md_m: self.deepest_bit_md_m,
             mu,
             basis,
-        ));
+            learned,
+        };
+        self.last_request_md_m = Some(self.deepest_bit_md_m);
+        if self.deferred {
+            self.jobs.push(MonitorJob::Plan(request));
+        } else {
+            let never = std::sync::atomic::AtomicBool::new(false);
+            let update = plan_update(self.scenario, &request, &JobContext::quiet(&never));
+            self.record_update(update);
+        }
     }
 }

@@ -70,12 +70,12 @@ impl HotLearning {
         })
     }
 
-    /// Takes `reading` if it is a slide with a WOB made with the scenario's string, and
-    /// refits; other readings change nothing.
-    pub fn add(&mut self, scenario: &Scenario, reading: &Reading, place: String) {
+    /// Takes `reading` if it is a slide with a WOB made with the scenario's string (true),
+    /// without refitting; other readings change nothing (false).
+    pub fn push_slide(&mut self, scenario: &Scenario, reading: &Reading, place: String) -> bool {
         let raw = &reading.raw;
         let Some(wob_n) = raw.wob_n.filter(|w| w.is_finite()) else {
-            return;
+            return false;
         };
         if raw.operation != Operation::Slide
             || scenario
@@ -83,7 +83,7 @@ impl HotLearning {
                 .outside_string_window(raw.time_s)
                 .is_some()
         {
-            return;
+            return false;
         }
         self.slides.push(SlideReading {
             time_s: raw.time_s,
@@ -92,24 +92,40 @@ impl HotLearning {
             wob_n,
             place,
         });
-        let options = HotFitOptions::new(self.unknown);
-        let stop = AtomicBool::new(false);
-        self.state = match fit_hot(scenario, &self.slides, options, &JobContext::quiet(&stop)) {
-            Ok(fit) => HotLearningState::Fitted(Box::new(fit)),
-            Err(HotFitError::NotEnoughSlides {
-                slides,
-                depths,
-                min_slides,
-                min_depths,
-                ..
-            }) => HotLearningState::NeedsSlides {
-                slides,
-                depths,
-                more_slides: min_slides.saturating_sub(slides),
-                more_depths: min_depths.saturating_sub(depths),
-            },
-            Err(e) => HotLearningState::Failed(e.to_string()),
-        };
+        true
+    }
+
+    /// Takes `reading` as [`HotLearning::push_slide`] does and refits at once when it was a
+    /// slide (the fit blocks: the monitor of a finished log does this).
+    pub fn add(&mut self, scenario: &Scenario, reading: &Reading, place: String) {
+        if self.push_slide(scenario, reading, place) {
+            let stop = AtomicBool::new(false);
+            self.state = fit_state(
+                scenario,
+                self.unknown,
+                &self.slides,
+                &JobContext::quiet(&stop),
+            );
+        }
+    }
+
+    /// The fit when it is sound enough to use in the plan update (MODEL.md 10.1: a fit at a
+    /// bound is never used): fitted, inside its range at both ends, with a finite standard
+    /// error; else why not, in words.
+    pub fn sound_fit(&self) -> Result<&HotFit, String> {
+        let symbol = self.unknown.symbol();
+        match &self.state {
+            HotLearningState::Fitted(fit) if fit.at_low_end || fit.at_high_end => Err(format!(
+                "the fitted {symbol} is at the {} end of its range (not sound)",
+                if fit.at_low_end { "low" } else { "high" }
+            )),
+            HotLearningState::Fitted(fit) if !fit.standard_error.is_finite() => Err(format!(
+                "the slides cannot tell {symbol} apart (no standard error; not sound)"
+            )),
+            HotLearningState::Fitted(fit) => Ok(fit),
+            HotLearningState::NeedsSlides { .. } => Err(format!("{symbol} is not fitted yet")),
+            HotLearningState::Failed(why) => Err(format!("the fit of {symbol} failed: {why}")),
+        }
     }
 
     /// The state in words, for the page and the console.
@@ -143,5 +159,31 @@ impl HotLearning {
             ),
             HotLearningState::Failed(why) => format!("the tool's effect could not be fitted: {why}"),
         }
+    }
+}
+
+/// The learning state of a fit of `unknown` to `slides` (the `calibrate hot` fit; `ctx`'s
+/// stop ends it early, as when newer slides supersede it on the monitor's worker).
+pub fn fit_state(
+    scenario: &Scenario,
+    unknown: HotUnknown,
+    slides: &[SlideReading],
+    ctx: &JobContext,
+) -> HotLearningState {
+    match fit_hot(scenario, slides, HotFitOptions::new(unknown), ctx) {
+        Ok(fit) => HotLearningState::Fitted(Box::new(fit)),
+        Err(HotFitError::NotEnoughSlides {
+            slides,
+            depths,
+            min_slides,
+            min_depths,
+            ..
+        }) => HotLearningState::NeedsSlides {
+            slides,
+            depths,
+            more_slides: min_slides.saturating_sub(slides),
+            more_depths: min_depths.saturating_sub(depths),
+        },
+        Err(e) => HotLearningState::Failed(e.to_string()),
     }
 }

@@ -1,6 +1,6 @@
 //! The monitor's JSON: one object per reading and per alarm (the lines of `readings.jsonl`
 //! and `alarms.jsonl`), and the whole result (`--json`): `states[]`, `readings[]`,
-//! `alarms[]`, `trend` per operation and `plan_update`. Times are ISO 8601 UTC text (`time`,
+//! `alarms[]`, `trend` per operation, `plan_update` and `advice_by_stand[]`. Times are ISO 8601 UTC text (`time`,
 //! `start`, `end`) with the seconds beside them (`time_s`, …).
 
 use super::alarms::Alarm;
@@ -180,5 +180,14 @@ pub fn monitor_json(m: &Monitor) -> Value {
         "trend": trend,
         "plan_update": m.plan_updates.last(),
         "plan_updates": m.plan_updates.len(),
+        "advice_by_stand": m.plan_updates.iter().map(|p| json!({
+            "time": format_iso8601(p.time_s),
+            "bit_md_m": p.bit_md_m,
+            "friction_factor": p.friction_factor,
+            "hot_effect": p.hot_effect,
+            "advice": p.advice,
+            "advice_note": p.advice_note,
+            "moves": p.moves,
+        })).collect::<Vec<_>>(),
     })
 }

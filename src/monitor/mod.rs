@@ -12,9 +12,12 @@
 //! - `hot_learning`: the tool's effect fitted to the slides as they come in (16.1).
 //! - `plausibility`: the samples dropped before anything is found from them (16.1).
 //! - `alarms`, `trend`, `plan_update`: what the readings raise and change.
+//! - `advice`: the placement re-planned at a stand and how far it moved (issue 33 item 4).
 //! - `engine`: [`Monitor`], fed with rows as they arrive (follow, replay, resume).
+//! - `worker`: the refit and the plan update on a thread beside the reader (`--follow`).
 //! - `json`: the JSON of readings, alarms and the whole result.
 
+mod advice;
 mod alarms;
 mod engine;
 mod factor;
@@ -28,14 +31,16 @@ mod pumps_on;
 mod readings;
 mod states;
 mod trend;
+mod worker;
 
+pub use advice::{monitor_plan_options, replan, Advice, AdviceMove, Replanned};
 pub use alarms::{Alarm, AlarmKind};
-pub use engine::Monitor;
+pub use engine::{Monitor, MonitorJob};
 pub use factor::{bracketed_root, ModelAt, Reading};
 pub use hot_check::DragReductions;
-pub use hot_learning::{HotLearning, HotLearningState};
+pub use hot_learning::{fit_state, HotLearning, HotLearningState};
 pub use options::MonitorOptions;
-pub use plan_update::{plan_update, PlanUpdate};
+pub use plan_update::{plan_update, HotEffectUsed, PlanRequest, PlanUpdate};
 pub use plausibility::{describe as describe_dropped, implausible, DroppedSamples, Implausible};
 pub use pumps_on::{pumps_on_correction, PumpsOnCorrection};
 pub use readings::{Operation, RawReading, SlideDrag};
@@ -43,6 +48,7 @@ pub use states::{
     missing_curve_notes, sample_state, window_of, RigState, SampleState, StateInterval,
 };
 pub use trend::{Trend, TrendPoint, TREND_OPERATIONS};
+pub use worker::{with_worker, Done, WorkerHandle};
 
 use crate::job::JobContext;
 use crate::measured::rig_log::RigLog;

@@ -10,13 +10,21 @@
 //! helical lock-up ending the slide). Without the HOT the update is static (Section 4). With
 //! a HOT in the scenario the tool's setting is checked over the remaining depths: a reduced
 //! dynamic run at each (the measured factor in), the sliding hook load with the HOT as the
-//! section plan takes it (Section 13), and the slide limit with the tool. The update does not
-//! search a new placement (the section plan's search takes minutes, a stand takes less):
-//! where the tool no longer slides the section to TD it says to re-run `hotadvisor plan` with
-//! the measured factor.
+//! section plan takes it (Section 13), and the slide limit with the tool. Then the placement
+//! (and flow) is searched again for the rest of the section with the measured factor
+//! ([`super::advice::replan`], issue 33 item 4), with or without a HOT in the string.
+//!
+//! **The learned tool's effect** (issue 28 item 4): where the monitor's fit of the slides is
+//! sound ([`super::HotLearning::sound_fit`]: inside its range, finite standard error), its
+//! value replaces the scenario's in both the check and the search (δ0 in `[friction.dahl]`,
+//! or the force factor η on the scenario's own setting: the search's candidates carry their
+//! own force, so η reaches only the check); the update says which value it used.
 
+use super::advice::{replan, Advice, AdviceMove};
 use super::hot_check::own_setting_run_at;
 use crate::analysis::RunMetrics;
+use crate::calibrate::HotUnknown;
+use crate::job::JobContext;
 use crate::plan::{
     bit_depths, roadmap_at, slide_limit_md, sliding_hook_load_with_hot_n, DepthRequest, RoadmapRow,
 };
@@ -24,6 +32,62 @@ use crate::scenario::defaults::h_min_default_n;
 use crate::scenario::Scenario;
 use rayon::prelude::*;
 use serde::Serialize;
+
+/// What a plan update is asked to do: the engine makes one per stand of new depth.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanRequest {
+    /// Time of the reading that triggered it (s).
+    pub time_s: f64,
+    /// Deepest bit depth of the string in the hole so far (m MD).
+    pub bit_md_m: f64,
+    /// The measured sliding friction factor.
+    pub mu: f64,
+    /// Where it comes from (`slack_off` or `pick_up` trend).
+    pub basis: &'static str,
+    /// The tool's effect learned from the slides: the unknown and its value where the fit is
+    /// sound, else why the scenario's own value is used.
+    pub learned: Result<(HotUnknown, f64), String>,
+}
+
+/// The tool's effect a plan update used: the learned value or the scenario's own.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HotEffectUsed {
+    /// `learned` (the monitor's fit of the slides) or `scenario`.
+    pub source: &'static str,
+    /// `delta0` or `hot_force_factor`.
+    pub unknown: &'static str,
+    /// Its value (mm for δ0; the factor η).
+    pub value: f64,
+    /// `mm` or empty.
+    pub unit: &'static str,
+    /// Why the scenario's value was kept (`None` when the learned one is used).
+    pub why_not_learned: Option<String>,
+}
+
+impl HotEffectUsed {
+    /// In words for the page and the console: `δ0 = 0.150 mm (learned from the slides)`.
+    pub fn describe(&self) -> String {
+        let symbol = if self.unknown == "delta0" {
+            "δ0"
+        } else {
+            "η"
+        };
+        let value = format!("{symbol} = {:.3}{}", self.value, unit_suffix(self.unit));
+        match &self.why_not_learned {
+            None => format!("{value} (learned from the slides)"),
+            Some(why) => format!("{value} (the scenario's: {why})"),
+        }
+    }
+}
+
+/// ` mm` for a unit, nothing for a factor.
+fn unit_suffix(unit: &str) -> String {
+    if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    }
+}
 
 /// The remaining section with the measured factor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -64,22 +128,39 @@ pub struct PlanUpdate {
     pub hot_recommendation: String,
     /// Why the remaining section is empty, when it is.
     pub note: Option<String>,
+    /// The tool's effect the check and the search used.
+    pub hot_effect: HotEffectUsed,
+    /// The placement (and flow) searched again for the rest of the section, `None` when no
+    /// search was made or nothing was feasible (`advice_note` says why).
+    pub advice: Option<Advice>,
+    /// Why there is no advice.
+    pub advice_note: Option<String>,
+    /// Dynamic runs of the re-plan.
+    pub replan_runs: usize,
+    /// Wall time of the re-plan (s; console only: it varies run to run).
+    #[serde(skip)]
+    pub replan_wall_s: f64,
+    /// How far the advice moved against the pre-job plan and the previous stand's advice
+    /// (filled in as the update is recorded, [`super::Monitor`]).
+    pub moves: Vec<AdviceMove>,
 }
 
-/// The update after the reading at `time_s`, with the bit's deepest depth `bit_md_m` so far
-/// and the measured factor `mu` (from `basis`). The remaining depths are the plan's
-/// ([`bit_depths`] from `bit_md_m`), each row the plan's ([`roadmap_at`]), and the slide
-/// limit the plan's ([`slide_limit_md`] of the margin, helical lock-up ending the slide as in
-/// [`RoadmapRow::limit_indicator_n`]), so `monitor` and `plan` give one limit at one factor.
-pub fn plan_update(
-    scenario: &Scenario,
-    time_s: f64,
-    bit_md_m: f64,
-    mu: f64,
-    basis: &'static str,
-) -> PlanUpdate {
+/// The update `request` asks for. The remaining depths are the plan's ([`bit_depths`] from
+/// the bit's deepest depth), each row the plan's ([`roadmap_at`]), and the slide limit the
+/// plan's ([`slide_limit_md`] of the margin, helical lock-up ending the slide as in
+/// [`RoadmapRow::limit_indicator_n`]), so `monitor` and `plan` give one limit at one factor;
+/// then the re-plan ([`replan`]), whose stop is `ctx`'s.
+pub fn plan_update(scenario: &Scenario, request: &PlanRequest, ctx: &JobContext) -> PlanUpdate {
+    let PlanRequest {
+        time_s,
+        bit_md_m,
+        mu,
+        basis,
+        ..
+    } = *request;
     let in_casing = scenario.wellbore.is_cased_at(bit_md_m);
-    let at = scenario.with_field_factor(in_casing, mu);
+    let mut at = scenario.with_field_factor(in_casing, mu);
+    let hot_effect = apply_learned(&mut at, &request.learned);
     let (applies_to, which) = if in_casing {
         ("cased", "friction_factor_cased")
     } else {
@@ -113,13 +194,28 @@ pub fn plan_update(
     } else {
         None
     };
+    let replanned = match &note {
+        Some(note) => Err(note.clone()),
+        None => replan(&at, &depths_m, h_min_n, ctx),
+    };
     let hot_recommendation = match &note {
         Some(note) => note.clone(),
-        None => recommendation(
-            scenario,
-            (slide_limit, slide_limit_with_hot),
-            with_hot.iter().any(|h| !h.is_finite()),
-            &format!("{which} = {mu:.3}"),
+        None => format!(
+            "{}; {}",
+            recommendation(
+                scenario,
+                (slide_limit, slide_limit_with_hot),
+                with_hot.iter().any(|h| !h.is_finite()),
+                &format!("{which} = {mu:.3}"),
+            ),
+            match &replanned {
+                Ok(r) => format!(
+                    "re-planned for the rest of the section: {}, worst-case DR {:.1} %",
+                    r.advice.describe(),
+                    100.0 * r.advice.worst_drag_reduction
+                ),
+                Err(why) => format!("no re-plan: {why}"),
+            }
         ),
     };
     PlanUpdate {
@@ -138,6 +234,45 @@ pub fn plan_update(
         slide_limit_md_with_hot: slide_limit_with_hot,
         hot_recommendation,
         note,
+        hot_effect,
+        advice_note: replanned.as_ref().err().cloned(),
+        replan_runs: replanned.as_ref().map_or(0, |r| r.runs),
+        replan_wall_s: replanned.as_ref().map_or(0.0, |r| r.wall_s),
+        advice: replanned.ok().map(|r| r.advice),
+        moves: Vec::new(),
+    }
+}
+
+/// Puts the learned value into `at` where it is sound, and says which value the update uses.
+fn apply_learned(at: &mut Scenario, learned: &Result<(HotUnknown, f64), String>) -> HotEffectUsed {
+    let unknown = match learned {
+        Ok((u, _)) => *u,
+        Err(_) if HotUnknown::Delta0.check(at).is_ok() => HotUnknown::Delta0,
+        Err(_) => HotUnknown::Force,
+    };
+    let (value, why_not_learned) = match learned {
+        Ok((u, v)) => {
+            u.apply(at, *v);
+            (*v, None)
+        }
+        Err(why) => (
+            match unknown {
+                HotUnknown::Delta0 => at.friction.dahl.presliding_distance_m * 1e3,
+                HotUnknown::Force => 1.0,
+            },
+            Some(why.clone()),
+        ),
+    };
+    HotEffectUsed {
+        source: if why_not_learned.is_none() {
+            "learned"
+        } else {
+            "scenario"
+        },
+        unknown: unknown.name(),
+        value,
+        unit: unknown.unit(),
+        why_not_learned,
     }
 }
 
@@ -203,10 +338,10 @@ fn recommendation(
         match (with, run_failed) {
             (_, true) => format!("{limit_text}; a run of {setting} failed at a remaining depth: re-run `hotadvisor plan` with {factor}"),
             (None, false) => format!("{limit_text}; with {setting} the section slides to TD at {factor}: keep the tool's setting"),
-            (Some(md), false) => format!("{limit_text}; with {setting} the slide limit is {md:.1} m MD at {factor}: re-run `hotadvisor plan` with it to re-place the tool"),
+            (Some(md), false) => format!("{limit_text}; with {setting} the slide limit is {md:.1} m MD at {factor}: move the tool as re-planned"),
         }
     } else if without.is_some() {
-        format!("{limit_text}: a HOT is needed beyond it; run `hotadvisor plan` with {factor} to place one")
+        format!("{limit_text} at {factor}: a HOT is needed beyond it")
     } else {
         format!("{limit_text}: no HOT needed at {factor}")
     }

@@ -7,6 +7,7 @@ use super::distinct::best_distinct;
 use super::dr_map::DrMap;
 use super::extras::{report_extras, Sensitivity};
 use super::problem::HotProblem;
+use super::slide_margin::h_min_at_bit_n;
 use super::{OptimizeError, Rejection, RejectionKind};
 use crate::dynamics::{RunSpec, SimulationResult};
 use crate::job::{JobContext, Termination};
@@ -25,6 +26,9 @@ pub struct OptimizeOptions {
     pub robust: bool,
     /// Compute the report's DR map, DR-vs-frequency sweep and best-run series.
     pub report_extras: bool,
+    /// The fast search (the band on the first recommendation only, unless `robust`) or the
+    /// full one (the band on `optimize.uncertainty.recommendations` of them).
+    pub search: super::SearchMode,
 }
 
 /// One ranked recommendation.
@@ -38,9 +42,10 @@ pub struct Recommendation {
     pub uncertainty: Option<UncertaintyRange>,
     /// With several tools: against the best single tool at the same flow (MODEL.md 15).
     pub versus_single: Option<super::versus_single::VersusSingle>,
-    /// Whether the HOT placement sits in a buckled interval (and which); `None` when the
+    /// Every tool checked: buckled interval, resonance, pressure drop; `None` when the
     /// placement's string could not be meshed.
-    pub buckling: Option<crate::buckling::PlacementBuckling>,
+    #[serde(skip)]
+    pub tool_checks: Option<crate::analysis::ToolChecks>,
     /// The pressure budget at the recommended flow, tool and placement (flow search only).
     #[serde(skip)]
     pub hydraulics: Option<crate::analysis::HydraulicsAnalysis>,
@@ -92,6 +97,8 @@ pub struct OptimizeResult {
     /// window is empty; issue 32): printed, listed on the page and `notes[]` in the JSON.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub notes: Vec<String>,
+    /// The search it ran, `fast` or `full`.
+    pub search: super::SearchMode,
     /// Wall time (s).
     pub wall_s: f64,
 }
@@ -192,6 +199,7 @@ pub fn optimize(
             }
             _ => Vec::new(),
         },
+        search: options.search,
         wall_s: 0.0,
     };
     let mut extra = band_runs;
@@ -254,18 +262,19 @@ fn rank(
     options: OptimizeOptions,
     ctx: &JobContext,
 ) -> (Vec<(Candidate, Option<UncertaintyRange>)>, usize) {
-    let band = Band::of(scenario, &problem.spec);
-    let re_count = scenario
-        .optimize
-        .uncertainty
-        .recommendations
-        .max(if options.robust { distinct.len() } else { 0 });
+    let band = Band::of(scenario, &problem.spec, h_min_at_bit_n(scenario));
+    // The fast search bands only the advice, the first recommendation (issue 33).
+    let asked = match options.search {
+        super::SearchMode::Full => scenario.optimize.uncertainty.recommendations,
+        super::SearchMode::Fast => scenario.optimize.uncertainty.recommendations.min(1),
+    };
+    let re_count = asked.max(if options.robust { distinct.len() } else { 0 });
     let ranges: Vec<Option<UncertaintyRange>> = distinct
         .par_iter()
         .enumerate()
         .map(|(i, c)| {
             (i < re_count && !ctx.stopped())
-                .then(|| band.range(problem, c.setting, c.metrics.drag_reduction))
+                .then(|| band.range(problem, c.setting, band.at_base(problem, c)))
         })
         .collect();
     let runs = ranges.iter().flatten().count() * band.len();
@@ -282,7 +291,7 @@ fn rank(
     (ranked, runs)
 }
 
-/// The ranked candidates as recommendations: the buckling at the placement, the pressure
+/// The ranked candidates as recommendations: every tool checked at the placement, the pressure
 /// budget at the flow, and with several tools the best single tool beside the first ones.
 fn recommend(
     scenario: &Scenario,
@@ -296,11 +305,12 @@ fn recommend(
         .enumerate()
         .map(|(i, (candidate, uncertainty))| {
             let placements = candidate.setting.placements_m();
-            let buckling = crate::analysis::placement_buckling(scenario, &placements);
             let hydraulics = candidate.flow.as_ref().and_then(|f| {
                 let at = crate::analysis::hydraulics::at_placement;
                 at(scenario, &placements, f.flow_rate_m3_s, &f.tool).ok()
             });
+            let checks = crate::analysis::tool_checks;
+            let tool_checks = checks(scenario, &spec, &candidate.setting, hydraulics.as_ref());
             let versus_single = (problem.tools() > 1 && i < VERSUS_SINGLE_COUNT && !ctx.stopped())
                 .then(|| versus_single(scenario, &spec, &candidate))
                 .flatten();
@@ -309,7 +319,7 @@ fn recommend(
                 versus_single,
                 candidate,
                 uncertainty,
-                buckling,
+                tool_checks,
                 hydraulics,
             }
         })

@@ -1,13 +1,14 @@
 //! The inputs the model does not know (MODEL.md Section 10.1) as data: each [`Unknown`] at a
-//! value applies itself to a scenario (what the string and the wellbore are) or to a run
-//! spec (how the run is made), so the band, and later the sensitivity, vary them all the same
-//! way. A new unknown (the tortuosity phase of MODEL.md 2.1) is one new variant here: its
-//! [`Unknown::applies_to`] arm, its arm in [`UnknownAt::apply_to_scenario`] or
-//! [`UnknownAt::apply_to_spec`] and its label.
+//! value applies itself to a scenario (what the string and the wellbore are), to a run spec
+//! (how the run is made) or to the setting (the force the tools deliver), so the band and the
+//! sensitivity vary them all the same way. A new unknown (the tortuosity phase of MODEL.md
+//! 2.1) is one new variant here: its [`Unknown::applies_to`] arm, its arm in
+//! [`UnknownAt::apply_to_scenario`], [`UnknownAt::apply_to_spec`] or
+//! [`UnknownAt::apply_to_setting`] and its label.
 
 use crate::dynamics::{ExcitationMode, FrictionScheme, RunSpec};
 use crate::friction::{Empirical, EmpiricalReading};
-use crate::scenario::{Scenario, UNKNOWN_NAMES};
+use crate::scenario::{HotSetting, Scenario, UNKNOWN_NAMES};
 use serde::{Serialize, Serializer};
 use std::fmt;
 
@@ -32,6 +33,10 @@ pub enum Unknown {
     EmpiricalReading,
     /// The tortuosity's phase φ (deg), where tortuosity is on (MODEL.md 2.1).
     TortuosityPhase,
+    /// A factor η on the force every tool delivers (dimensionless; 1 = the force it is set
+    /// to), an unknown where `[optimize.unknowns]` states its range (`calibrate hot --fit
+    /// force`, MODEL.md 16.1).
+    HotForceFactor,
 }
 
 impl Unknown {
@@ -46,6 +51,7 @@ impl Unknown {
             Unknown::Excitation => "excitation",
             Unknown::EmpiricalReading => "empirical_reading",
             Unknown::TortuosityPhase => "tortuosity_phase",
+            Unknown::HotForceFactor => "hot_force_factor",
         }
     }
 
@@ -82,7 +88,8 @@ impl Unknown {
             | Unknown::HotSpring
             | Unknown::Damping
             | Unknown::Excitation
-            | Unknown::TortuosityPhase => true,
+            | Unknown::TortuosityPhase
+            | Unknown::HotForceFactor => true,
         }
     }
 }
@@ -150,6 +157,15 @@ impl UnknownAt {
         }
     }
 
+    /// Scale the setting's force when the unknown is the force factor η (every tool's
+    /// amplitude × η: the tools of one setting share one amplitude); otherwise, or for a
+    /// value of the wrong kind, nothing changes.
+    pub fn apply_to_setting(&self, setting: &mut HotSetting) {
+        if let (Unknown::HotForceFactor, UnknownValue::Number(eta)) = (self.unknown, self.value) {
+            setting.amplitude_n *= eta;
+        }
+    }
+
     /// Set the unknown in the run spec when it lives there (δ0, α, the excitation, the
     /// empirical reading); otherwise, or for a value of the wrong kind, nothing changes.
     pub fn apply_to_spec(&self, spec: &mut RunSpec) {
@@ -187,6 +203,9 @@ impl fmt::Display for UnknownAt {
             (Unknown::TortuosityPhase, UnknownValue::Number(phase)) => {
                 write!(f, "tortuosity phase {phase:.0}°")
             }
+            (Unknown::HotForceFactor, UnknownValue::Number(eta)) => {
+                write!(f, "tool force × {eta:.2}")
+            }
             (_, UnknownValue::Excitation(mode)) => f.write_str(mode.name()),
             (_, UnknownValue::Reading(reading)) => f.write_str(match reading {
                 EmpiricalReading::AsPrinted => "empirical as printed",
@@ -208,6 +227,15 @@ impl Variant {
     /// The base: nothing varied.
     pub fn nominal() -> Variant {
         Variant::default()
+    }
+
+    /// `setting` with the variant's force factor applied (the setting itself without one).
+    pub fn setting(&self, setting: HotSetting) -> HotSetting {
+        let mut s = setting;
+        for value in &self.values {
+            value.apply_to_setting(&mut s);
+        }
+        s
     }
 
     /// `scenario` and `spec` with the variant's unknowns set: the scenario only when one of
@@ -300,7 +328,9 @@ mod tests {
                 Unknown::HotSpring => assert_eq!(v.hot.stiffness_n_per_m, 7e5),
                 Unknown::Damping => assert_eq!(s.damping_alpha_per_s, 0.6),
                 Unknown::Excitation => assert_eq!(s.excitation, ExcitationMode::Pair),
-                Unknown::EmpiricalReading | Unknown::TortuosityPhase => unreachable!(),
+                Unknown::EmpiricalReading | Unknown::TortuosityPhase | Unknown::HotForceFactor => {
+                    unreachable!()
+                }
             }
             // The spec changes only for the spec's unknowns.
             assert_eq!(s == spec, value.changes_scenario(), "{value}");
@@ -315,6 +345,16 @@ mod tests {
         }
         .apply(&base, &spec);
         assert!(varied.is_none() && s == spec);
+        // The force factor scales the setting's force and changes neither.
+        let eta = Variant {
+            values: vec![at(Unknown::HotForceFactor, n(0.6))],
+        };
+        let (varied, s) = eta.apply(&base, &spec);
+        assert!(varied.is_none() && s == spec);
+        let setting = eta.setting(base.hot.setting);
+        assert_eq!(setting.amplitude_n, 0.6 * base.hot.setting.amplitude_n);
+        assert_eq!(setting.placement_m, base.hot.setting.placement_m);
+        assert_eq!(eta.to_string(), "tool force × 0.60");
     }
 
     #[test]

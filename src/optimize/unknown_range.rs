@@ -82,6 +82,21 @@ impl UnknownRange {
         let default = (lo, hi, "MODEL.md 10.1 default 0.25–1 1/s");
         let base = spec.damping_alpha_per_s;
         ranges.push(numeric(Unknown::Damping, base, stated("damping"), default));
+        // Decision (MODEL.md 10.1 is silent): the force factor is an unknown only where its
+        // range is stated (a `calibrate hot --fit force` fragment merged, or the engineer's),
+        // around the base 1, the force the setting asks for, as every base is the run's own
+        // value.
+        if let Some(e) = stated(Unknown::HotForceFactor.name()) {
+            ranges.push(UnknownRange {
+                unknown: Unknown::HotForceFactor,
+                base: UnknownValue::Number(1.0),
+                points: vec![
+                    UnknownValue::Number(e.low_si),
+                    UnknownValue::Number(e.high_si),
+                ],
+                source: e.source.clone(),
+            });
+        }
         let modes = [ExcitationMode::External, ExcitationMode::Pair];
         ranges.push(UnknownRange {
             unknown: Unknown::Excitation,

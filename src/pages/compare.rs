@@ -2,15 +2,17 @@
 //! `compare.json`, plus the table rows the terminal shows.
 
 use super::bha_strip::{bha_strip_svg, string_as_run};
-use super::optimize::buckling_cell;
+use super::tool_words;
 use super::Page;
 use crate::compare::diff::differences;
 use crate::compare::{CompareMode, Comparison, ComparisonRow};
 use crate::output::OutputSet;
 use crate::pages::provenance;
+use crate::pages::quantity::{self, Kind};
 use crate::report::{BarChart, HtmlReport, Marker, ReportError};
 use crate::scenario::Scenario;
 use crate::string::SectionKind;
+use crate::units::UnitSystem;
 use serde_json::{json, Value};
 
 /// Column headers of [`table_rows`].
@@ -37,26 +39,40 @@ fn fixed(x: f64, decimals: usize, unit: &str) -> String {
     }
 }
 
-/// One table row per case (shared by the terminal and the HTML page).
-pub fn table_rows(c: &Comparison) -> Vec<Vec<String>> {
+/// `si_value` shown by `show`, or `–` where the case could not be run (NaN).
+fn finite_or_dash(si_value: f64, show: impl Fn(f64) -> String) -> String {
+    if si_value.is_finite() {
+        show(si_value)
+    } else {
+        "–".into()
+    }
+}
+
+/// One table row per case (shared by the terminal and the HTML page), in `units` (the base
+/// case's `units`, or `--units`): the amplitude and placement with the other system beside,
+/// the hook loads and the propagation in `units` alone (the table stays inside the page).
+pub fn table_rows(c: &Comparison, units: UnitSystem) -> Vec<Vec<String>> {
+    let force = |n| finite_or_dash(n, |n| quantity::one(n, Kind::Force, units));
     c.rows
         .iter()
         .map(|r| {
             vec![
                 r.name.clone(),
-                fixed(r.setting.amplitude_n / 1e3, 1, " kN"),
+                finite_or_dash(r.setting.amplitude_n, |n| quantity::force(n, units)),
                 fixed(r.setting.frequency_hz, 2, " Hz"),
                 match r.setting.further_placements_m.is_empty() {
-                    true => fixed(r.setting.placement_m, 1, " m"),
+                    true => finite_or_dash(r.setting.placement_m, |m| quantity::length(m, units)),
                     false => super::optimize::placements_cell(&r.setting),
                 },
                 fixed(100.0 * r.metrics.drag_reduction, 1, " %"),
                 fixed(r.metrics.wob_fluctuation_ratio, 3, ""),
-                fixed(r.metrics.hook_load_static_n / 1e3, 1, " kN"),
-                fixed(r.metrics.hook_load_mean_n / 1e3, 1, " kN"),
-                fixed(r.metrics.propagation_m, 0, " m"),
+                force(r.metrics.hook_load_static_n),
+                force(r.metrics.hook_load_mean_n),
+                finite_or_dash(r.metrics.propagation_m, |m| {
+                    quantity::one(m, Kind::Depth, units)
+                }),
                 if r.feasible { "yes" } else { "no" }.into(),
-                buckling_cell(r.buckling.as_ref()),
+                tool_words::buckling_cell(r.tool_checks.as_ref()),
                 r.note.clone(),
             ]
         })
@@ -101,8 +117,6 @@ fn row_json(r: &ComparisonRow, scenario: Option<&Scenario>) -> Value {
         "hook_load_static_N": num(r.metrics.hook_load_static_n),
         "hook_load_mean_N": num(r.metrics.hook_load_mean_n),
         "feasible": r.feasible,
-        "buckling": r.buckling.as_ref().map(|b| b.describe()),
-        "buckled_interval_md_m": r.buckling.as_ref().and_then(|b| b.interval.as_ref()).map(|i| [i.top_md_m, i.bottom_md_m]),
         "note": r.note,
         "search_box": r.search_box,
         "flow_rate_m3_s": r.flow.as_ref().map(|f| f.flow_rate_m3_s),
@@ -111,8 +125,11 @@ fn row_json(r: &ComparisonRow, scenario: Option<&Scenario>) -> Value {
         "string": scenario.map(string_summary),
         "provenance": scenario.map(provenance::provenance),
     });
-    if let (Value::Object(o), false) = (&mut v, r.setting.further_placements_m.is_empty()) {
-        o.insert("placements_m".into(), json!(r.setting.placements_m()));
+    if let Value::Object(o) = &mut v {
+        o.extend(tool_words::json_keys(r.tool_checks.as_ref()));
+        if !r.setting.further_placements_m.is_empty() {
+            o.insert("placements_m".into(), json!(r.setting.placements_m()));
+        }
     }
     v
 }
@@ -226,7 +243,9 @@ fn chart(c: &Comparison, title: &str, y_label: &str, groups: &[Group]) -> BarCha
     bar
 }
 
-/// `compare.html` and `compare.json` for the comparison named `name`.
+/// `compare.html` and `compare.json` for the comparison named `name`: what was run, the
+/// cases side by side, what each changes, their pressure budgets and tools, their strings,
+/// the charts and the cases' files.
 pub fn compare_page(
     name: &str,
     cases: &[(String, Scenario)],
@@ -238,6 +257,23 @@ pub fn compare_page(
         name,
         &crate::time::today_utc(),
     );
+    how_it_ran(&mut page, cases, c);
+    let units = cases.first().map(|b| b.1.display_units).unwrap_or_default();
+    side_by_side(&mut page, c, units);
+    changes_from_base(&mut page, cases);
+    each_case_tools(&mut page, cases, c);
+    strings_section(&mut page, cases, c);
+    charts_section(&mut page, cases, c)?;
+    cases_section(&mut page, cases);
+    files.add("compare.html", page.to_html().into_bytes());
+    let json = compare_json(cases, c);
+    files.add("compare.json", super::json_bytes(&json));
+    Ok(Page { files, json })
+}
+
+/// What each case ran (the optimizer's best or one setting), the wall time, and the notes on
+/// an interrupted comparison and on several HOTs.
+fn how_it_ran(page: &mut HtmlReport, cases: &[(String, Scenario)], c: &Comparison) {
     let run = match c.mode {
         CompareMode::Optimize { budget } => format!("the optimizer's best setting for each case ({budget} reduced-time runs per case)"),
         CompareMode::At { full_run, .. } => format!("one HOT setting per case ({} run); values not given on the command line are each case's [hot]", if full_run { "full" } else { "reduced-time" }),
@@ -256,26 +292,46 @@ pub fn compare_page(
             crate::optimize::phases::MUD_COUPLING_LEFT_OUT
         ));
     }
+}
+
+/// The side-by-side table, one sentence per case on where its tools sit against the buckled
+/// intervals, and what the columns mean.
+fn side_by_side(page: &mut HtmlReport, c: &Comparison, units: UnitSystem) {
     page.heading(2, "Side by side");
-    page.table(&HEADERS, &table_rows(c));
+    page.table(&HEADERS, &table_rows(c, units));
     page.list(
         &c.rows
             .iter()
-            .filter_map(|r| Some(format!("{}: {}.", r.name, r.buckling.as_ref()?.describe())))
+            .filter_map(|r| {
+                let sentences = tool_words::tool_sentences(r.tool_checks.as_ref()?);
+                Some(format!("{}: {}.", r.name, sentences.join("; ")))
+            })
             .collect::<Vec<_>>(),
     );
     page.paragraph("DR is the drag reduction rate 1 − D1/D0. Feasible: WOB fluctuation within the scenario's limit and no strongly coupled axial mode within the resonance margin. Hook loads are the dynamic model's top-element tension (no block weight): static while sliding, and the mean with the HOT running.");
-    if cases.len() > 1 {
-        page.heading(2, "What each candidate changes from the base case");
-        page.paragraph(&format!(
-            "The base case is {}. Every effective parameter that differs, from the resolved scenarios (sections are numbered from 0 at the bit, as in the scenario file; a top section whose length is \"rest\" absorbs length changes).",
-            cases[0].0
-        ));
-        page.table(
-            &["case", "where", "field", "base", "candidate"],
-            &difference_rows(cases),
-        );
+}
+
+/// What each candidate changes from the base case (the first), when there are candidates.
+fn changes_from_base(page: &mut HtmlReport, cases: &[(String, Scenario)]) {
+    if cases.len() < 2 {
+        return;
     }
+    page.heading(2, "What each candidate changes from the base case");
+    page.paragraph(&format!(
+        "The base case is {}. Every effective parameter that differs, from the resolved scenarios (sections are numbered from 0 at the bit, as in the scenario file; a top section whose length is \"rest\" absorbs length changes).",
+        cases[0].0
+    ));
+    page.table(
+        &["case", "where", "field", "base", "candidate"],
+        &difference_rows(cases),
+    );
+}
+
+/// Each case's pressure budget at its flow (flow-searched cases) and every tool checked:
+/// buckling, resonance and each tool's pressure drop.
+fn each_case_tools(page: &mut HtmlReport, cases: &[(String, Scenario)], c: &Comparison) {
+    // The base case's display units (its `units`, or `--units`) for every case's tables.
+    let units = cases.first().map(|b| b.1.display_units).unwrap_or_default();
     for r in &c.rows {
         if let (Some(h), Some(flow)) = (&r.hydraulics, &r.flow) {
             page.heading(
@@ -284,16 +340,34 @@ pub fn compare_page(
                     "{}: pressure budget ({}, {})",
                     r.name,
                     flow.tool,
-                    crate::units::format_flow_rate(flow.flow_rate_m3_s)
+                    super::quantity::flow_rate(flow.flow_rate_m3_s, units)
                 ),
             );
-            page.table(&["quantity", "value"], &super::hydraulics::summary_rows(h));
+            page.table(
+                &["quantity", "value"],
+                &super::hydraulics::summary_rows(h, units),
+            );
             page.table(
                 &super::hydraulics::CONSTRAINT_HEADERS,
-                &super::hydraulics::constraint_rows(&h.constraints),
+                &super::hydraulics::constraint_rows(&h.constraints, units),
             );
         }
     }
+    if c.rows.iter().all(|r| r.tool_checks.is_none()) {
+        return;
+    }
+    page.heading(2, "Every tool of each case");
+    for r in &c.rows {
+        let units = cases
+            .iter()
+            .find(|(n, _)| *n == r.name)
+            .map_or(crate::units::UnitSystem::Si, |(_, s)| s.display_units);
+        tool_words::tool_section(page, &r.name, r.tool_checks.as_ref(), units);
+    }
+}
+
+/// Each case's string as it runs, its HOT(s) where the comparison puts them, one scale for all.
+fn strings_section(page: &mut HtmlReport, cases: &[(String, Scenario)], c: &Comparison) {
     page.heading(2, "The strings");
     page.paragraph("Each case's string as it runs in the comparison, the HOT where the comparison puts it: on top the whole string from the bit (left) to the surface, below it the lower string magnified (one scale for all cases). Box widths are to scale with length, heights with OD; hover a box for its details.");
     let shown_m = strip_length_m(cases, c);
@@ -314,6 +388,15 @@ pub fn compare_page(
             );
         }
     }
+}
+
+/// The bar charts per case: DR, placement, WOB fluctuation with its limit, hook loads and
+/// propagation.
+fn charts_section(
+    page: &mut HtmlReport,
+    cases: &[(String, Scenario)],
+    c: &Comparison,
+) -> Result<(), ReportError> {
     let limit = cases.first().map(|(_, s)| s.optimize.wob_fluctuation_limit);
     let dr = chart(
         c,
@@ -375,6 +458,11 @@ pub fn compare_page(
         "Propagation length of the vibration per case",
         &propagation.to_svg()?,
     );
+    Ok(())
+}
+
+/// The cases: file, description and string, and each one's provenance.
+fn cases_section(page: &mut HtmlReport, cases: &[(String, Scenario)]) {
     page.heading(2, "Cases");
     let rows: Vec<Vec<String>> = cases
         .iter()
@@ -396,8 +484,4 @@ pub fn compare_page(
     for (n, s) in cases {
         page.paragraph(&format!("{n}: {}", provenance::provenance_line(s)));
     }
-    files.add("compare.html", page.to_html().into_bytes());
-    let json = compare_json(cases, c);
-    files.add("compare.json", super::json_bytes(&json));
-    Ok(Page { files, json })
 }

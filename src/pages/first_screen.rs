@@ -53,7 +53,7 @@ fn spp_line(rec: &PlanRecommendation, units: UnitSystem) -> Option<String> {
 
 /// The lines every first screen opens with: the tool and its flow rate (or that the setting
 /// is a study of the free force and frequency box), the placement(s) from the bit, and the
-/// frequency and force that flow gives.
+/// frequency and force that flow gives (for a free-box study, the searched ones).
 fn setting_lines(
     add: &mut impl FnMut(&str, String),
     s: &HotSetting,
@@ -75,8 +75,13 @@ fn setting_lines(
         "placement from the bit",
         placements.join(", and a second tool at "),
     );
+    // A free-box study has no flow: its frequency and force are the searched knobs.
+    let gives = match flow {
+        Some(_) => "what that flow gives",
+        None => "frequency and force",
+    };
     add(
-        "what that flow gives",
+        gives,
         format!(
             "{:.2} Hz and a force amplitude of {}",
             s.frequency_hz,
@@ -122,6 +127,12 @@ pub fn plan_advice(plan: &SectionPlan, units: UnitSystem) -> Vec<AdviceLine> {
             length(best.binding_md_m, units)
         ),
     );
+    if let Some(checks) = &best.tool_checks_at_td {
+        add(
+            "buckling at TD",
+            super::tool_words::buckling_statement(checks, units),
+        );
+    }
     add(
         "slide margin gained at TD",
         format!(
@@ -152,7 +163,8 @@ fn limit_text(md_m: Option<f64>, units: UnitSystem) -> String {
 
 /// The first screen of `optimize` (one bit depth), from its best recommendation, in `units`
 /// first: tool, flow, placement(s), what the flow gives, DR with its band, SPP against its
-/// limit, what limits the setting, the hook load gained and what to watch, and the best
+/// limit, what limits the setting, where the string buckles and each tool sits against it,
+/// the hook load gained and what to watch, and the best
 /// run's WOB against the set point (said in words when it leaves the band the WOB
 /// fluctuation limit allows around the set point).
 pub fn optimize_advice(
@@ -219,6 +231,12 @@ pub fn optimize_advice(
             }
         ),
     );
+    if let Some(checks) = &best.tool_checks {
+        add(
+            "buckling",
+            super::tool_words::buckling_statement(checks, units),
+        );
+    }
     let without = c.metrics.hook_load_static_n;
     let with =
         crate::plan::sliding_hook_load_with_hot_n(without, &c.metrics, c.wob_gain_n, r.spec.bit);

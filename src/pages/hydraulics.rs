@@ -6,10 +6,11 @@ use super::{json_bytes, Page};
 use crate::analysis::hydraulics::HydraulicsAnalysis;
 use crate::hydraulics::{Component, ComponentKind, Constraint, ToolModel};
 use crate::output::OutputSet;
+use crate::pages::quantity::{self, Kind};
 use crate::pages::{job_page, provenance};
-use crate::report::{LineChart, Marker, ReportError, Series, SeriesStyle};
+use crate::report::{HtmlReport, LineChart, Marker, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
-use crate::units::{format_flow_rate, format_pressure};
+use crate::units::{format_flow_rate, format_pressure, UnitSystem};
 use serde_json::{json, Value};
 
 /// The hydraulics object (`hydraulics --json`, and each recommendation's `hydraulics` later):
@@ -76,13 +77,17 @@ pub fn assumptions(analysis: &HydraulicsAnalysis) -> Vec<String> {
     out
 }
 
-fn optional(x: Option<f64>, scale: f64, digits: usize) -> String {
-    x.map_or("-".into(), |v| format!("{:.*}", digits, v * scale))
+/// A value of a budget column in `units` alone (`-` where the component has none).
+fn optional(x: Option<f64>, kind: Option<Kind>, units: UnitSystem, digits: usize) -> String {
+    let per_si = kind.map_or(1.0, |k| quantity::shown(k, units).per_si);
+    x.map_or("-".into(), |v| format!("{:.*}", digits, v * per_si))
 }
 
-/// The pressure budget table: one row per component, then the SPP.
-pub fn budget_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
+/// The pressure budget table in `units` (pressure drops with the other system beside): one
+/// row per component, then the SPP.
+pub fn budget_rows(analysis: &HydraulicsAnalysis, units: UnitSystem) -> Vec<Vec<String>> {
     let b = &analysis.budget;
+    let depth = quantity::shown(Kind::Depth, units);
     let row = |c: &Component| {
         let kind = serde_json::to_value(c.kind)
             .ok()
@@ -91,17 +96,23 @@ pub fn budget_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
         let md = if c.kind == ComponentKind::Surface {
             "-".into()
         } else {
-            format!("{:.1}–{:.1}", c.md_from_m, c.md_to_m)
+            format!(
+                "{:.0}–{:.0}",
+                c.md_from_m * depth.per_si,
+                c.md_to_m * depth.per_si
+            )
         };
+        let diameter = quantity::shown(Kind::Diameter, units);
+        let velocity = quantity::shown(Kind::Velocity, units);
         vec![
             c.name.clone(),
             kind,
             md,
-            optional(c.diameter_m, 1e3, 1),
-            optional(c.velocity_m_s, 1.0, 2),
-            optional(c.reynolds, 1.0, 0),
-            optional(c.fanning, 1.0, 5),
-            format_pressure(c.pressure_drop_pa),
+            optional(c.diameter_m, Some(Kind::Diameter), units, diameter.digits),
+            optional(c.velocity_m_s, Some(Kind::Velocity), units, velocity.digits),
+            optional(c.reynolds, None, units, 0),
+            optional(c.fanning, None, units, 5),
+            quantity::pressure(c.pressure_drop_pa, units),
         ]
     };
     let mut rows: Vec<Vec<String>> = b.components.iter().map(row).collect();
@@ -114,25 +125,28 @@ pub fn budget_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
         blank(),
         blank(),
         blank(),
-        format_pressure(b.spp_pa),
+        quantity::pressure(b.spp_pa, units),
     ]);
     rows
 }
 
-/// The headers of [`budget_rows`].
-pub const BUDGET_HEADERS: [&str; 8] = [
-    "component",
-    "kind",
-    "MD m",
-    "D or Dh mm",
-    "V m/s",
-    "Re",
-    "Fanning f",
-    "pressure drop",
-];
+/// The headers of [`budget_rows`], the columns' units in `units`.
+pub fn budget_headers(units: UnitSystem) -> [String; 8] {
+    let unit = |k| quantity::shown(k, units).unit;
+    [
+        "component".into(),
+        "kind".into(),
+        format!("MD {}", unit(Kind::Depth)),
+        format!("D or Dh {}", unit(Kind::Diameter)),
+        format!("V {}", unit(Kind::Velocity)),
+        "Re".into(),
+        "Fanning f".into(),
+        "pressure drop".into(),
+    ]
+}
 
-/// The constraints table, each value in the unit a driller reads it in.
-pub fn constraint_rows(constraints: &[Constraint]) -> Vec<Vec<String>> {
+/// The constraints table, each value in `units` (the unit column names it).
+pub fn constraint_rows(constraints: &[Constraint], units: UnitSystem) -> Vec<Vec<String>> {
     constraints
         .iter()
         .map(|c| {
@@ -141,20 +155,21 @@ pub fn constraint_rows(constraints: &[Constraint]) -> Vec<Vec<String>> {
             } else {
                 "≥"
             };
-            let (scale, unit, digits) = match c.unit {
-                "Pa" => (1e-6, "MPa", 2),
-                "W" => (1e-3, "kW", 0),
-                "m3/s" => (1e3, "L/s", 2),
-                "m/s" => (1.0, "m/s", 2),
-                "kg/m3" => (1.0, "kg/m³", 0),
-                other => (1.0, other, 1),
-            };
+            let shown = quantity::kind_of_si_unit(c.unit).map_or(
+                quantity::Shown {
+                    unit: c.unit,
+                    per_si: 1.0,
+                    digits: 1,
+                },
+                |k| quantity::shown(k, units),
+            );
+            let digits = shown.digits;
             vec![
                 constraint_in_words(&c.name),
-                format!("{:.*}", digits, c.value * scale),
-                format!("{side} {:.*}", digits, c.limit * scale),
-                format!("{:.*}", digits, c.margin * scale),
-                unit.to_string(),
+                format!("{:.*}", digits, c.value * shown.per_si),
+                format!("{side} {:.*}", digits, c.limit * shown.per_si),
+                format!("{:.*}", digits, c.margin * shown.per_si),
+                shown.unit.to_string(),
                 if c.ok { "ok".into() } else { "VIOLATED".into() },
             ]
         })
@@ -187,66 +202,122 @@ pub fn constraint_in_words(name: &str) -> String {
     }
 }
 
+/// The pressure budget and the constraints of `analysis` as two tables of `page`, in `units`
+/// (the hydraulics page, and each recommendation of optimize and plan).
+pub fn budget_tables(page: &mut HtmlReport, analysis: &HydraulicsAnalysis, units: UnitSystem) {
+    let headers = budget_headers(units);
+    let headers: Vec<&str> = headers.iter().map(String::as_str).collect();
+    page.table(&headers, &budget_rows(analysis, units));
+    page.table(
+        &CONSTRAINT_HEADERS,
+        &constraint_rows(&analysis.constraints, units),
+    );
+}
+
 /// The headers of [`constraint_rows`].
 pub const CONSTRAINT_HEADERS: [&str; 6] =
     ["constraint", "value", "limit", "margin", "unit", "status"];
 
 /// The summary lines: flow, SPP, ECD, window, tools.
-pub fn summary_rows(analysis: &HydraulicsAnalysis) -> Vec<Vec<String>> {
+pub fn summary_rows(analysis: &HydraulicsAnalysis, units: UnitSystem) -> Vec<Vec<String>> {
     let b = &analysis.budget;
     let w = &analysis.window;
     let mut rows = vec![
-        vec!["flow rate".into(), format_flow_rate(b.flow_rate_m3_s)],
-        vec!["standpipe pressure (SPP)".into(), format_pressure(b.spp_pa)],
+        vec![
+            "flow rate".into(),
+            quantity::flow_rate(b.flow_rate_m3_s, units),
+        ],
+        vec![
+            "standpipe pressure (SPP)".into(),
+            quantity::pressure(b.spp_pa, units),
+        ],
         vec![
             "ECD at the bit".into(),
             format!(
-                "{:.1} kg/m³ ({:.2} ppg; mud {:.1} kg/m³)",
-                b.ecd_kg_m3,
-                b.ecd_kg_m3 / 119.826_427_316_897,
-                b.mud_density_kg_m3
+                "{}; mud {}",
+                quantity::both(b.ecd_kg_m3, Kind::Density, units),
+                quantity::one(b.mud_density_kg_m3, Kind::Density, units)
             ),
         ],
         vec![
             "operating window".into(),
             format!(
                 "{} to {} (bound by {} / {})",
-                format_flow_rate(w.q_min_m3_s),
-                format_flow_rate(w.q_max_m3_s),
+                quantity::flow_rate(w.q_min_m3_s, units),
+                quantity::flow_rate(w.q_max_m3_s, units),
                 constraint_in_words(&w.binding.q_min),
                 constraint_in_words(&w.binding.q_max)
             ),
         ],
     ];
-    for t in &b.tools {
-        rows.push(vec![
-            format!("tool {}", t.name),
-            format!(
-                "{:.2} Hz, Fa {:.1} kN, ΔP {}",
+    let mut tools: Vec<(usize, Vec<String>)> = b
+        .tools
+        .iter()
+        .zip(tool_labels(b))
+        .map(|(t, (number, label))| {
+            let value = format!(
+                "{:.2} Hz, Fa {}, ΔP {}",
                 t.frequency_hz,
-                t.amplitude_n / 1e3,
-                format_pressure(t.pressure_drop_pa)
-            ),
-        ]);
-    }
+                quantity::force(t.amplitude_n, units),
+                quantity::pressure(t.pressure_drop_pa, units)
+            );
+            (number, vec![label, value])
+        })
+        .collect();
+    tools.sort_by_key(|(number, _)| *number);
+    rows.extend(tools.into_iter().map(|(_, row)| row));
     rows
 }
 
-/// SPP against flow rate, with the window shaded, the pressure limit, the power limit's curve
-/// `η·Ppump/Q` and the flow of the report.
+/// Each tool's number (1 nearest the bit) and label in the budget summary, in the budget's
+/// order: `tool agitator 4.75 in` for one; with several, each with its number and MD span,
+/// e.g. `tool 2, agitator 4.75 in (3069–3073 m MD)`, since the same tool twice would read
+/// as one line repeated.
+fn tool_labels(b: &crate::hydraulics::PressureBudget) -> Vec<(usize, String)> {
+    use crate::hydraulics::ComponentKind;
+    let spans: Vec<(f64, f64)> = b
+        .components
+        .iter()
+        .filter(|c| c.kind == ComponentKind::Hot)
+        .map(|c| (c.md_from_m, c.md_to_m))
+        .collect();
+    if b.tools.len() < 2 || spans.len() != b.tools.len() {
+        let one = |(i, t): (usize, &crate::hydraulics::ToolOperatingPoint)| {
+            (i + 1, format!("tool {}", t.name))
+        };
+        return b.tools.iter().enumerate().map(one).collect();
+    }
+    b.tools
+        .iter()
+        .zip(&spans)
+        .map(|(t, &(top, bottom))| {
+            let number = 1 + spans.iter().filter(|s| s.1 > bottom).count();
+            let label = format!("tool {number}, {} ({top:.0}–{bottom:.0} m MD)", t.name);
+            (number, label)
+        })
+        .collect()
+}
+
+/// SPP against flow rate in the scenario's units, with the window shaded, the pressure
+/// limit, the power limit's curve `η·Ppump/Q`, every flow limit and the flow of the report
+/// (MODEL.md Section 14).
 pub fn spp_chart(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> LineChart {
+    let units = scenario.display_units;
+    let (flow_unit, per_flow) = quantity::flow_axis(units);
+    let (pressure_unit, per_pa) = quantity::pressure_axis(units);
     let mut chart = LineChart::new(
         &format!(
-            "Standpipe pressure against flow rate: {} (bit at {:.0} m MD)",
-            scenario.name, scenario.operation.bit_md_m
+            "Standpipe pressure against flow rate: {} (bit at {})",
+            scenario.name,
+            quantity::one(scenario.operation.bit_md_m, Kind::Depth, units)
         ),
-        "Flow rate (L/s)",
-        "SPP (MPa)",
+        &format!("Flow rate ({flow_unit})"),
+        &format!("SPP ({pressure_unit})"),
     );
     let points = analysis
         .spp_curve
         .iter()
-        .map(|&(q, p)| (q * 1e3, p / 1e6))
+        .map(|&(q, p)| (q * per_flow, p * per_pa))
         .collect();
     chart.series.push(Series::line("SPP", points));
     let limits = &analysis.limits;
@@ -264,7 +335,7 @@ pub fn spp_chart(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> LineChar
             .spp_curve
             .iter()
             .filter(|&&(q, _)| q > 0.0 && hydraulic / q <= top)
-            .map(|&(q, _)| (q * 1e3, hydraulic / q / 1e6))
+            .map(|&(q, _)| (q * per_flow, hydraulic / q * per_pa))
             .collect();
         chart.series.push(Series::new(
             "pump power limit η·P/Q",
@@ -274,25 +345,26 @@ pub fn spp_chart(scenario: &Scenario, analysis: &HydraulicsAnalysis) -> LineChar
     }
     if let Some(p) = limits.max_pressure_pa {
         chart.horizontal_markers.push(Marker::new(
-            p * limits.pressure_safety_factor / 1e6,
+            p * limits.pressure_safety_factor * per_pa,
             "pressure limit (rated pressure times the safety factor)",
         ));
     }
+    let flow_text = |q: f64| quantity::one(q, Kind::FlowRate, units);
     for c in analysis.constraints.iter().filter(|c| c.unit == "m3/s") {
         chart.vertical_markers.push(Marker::new(
-            c.limit * 1e3,
-            &format!("{} {:.1} L/s", constraint_in_words(&c.name), c.limit * 1e3),
+            c.limit * per_flow,
+            &format!("{} {}", constraint_in_words(&c.name), flow_text(c.limit)),
         ));
     }
     let w = &analysis.window;
     chart.shaded_x_ranges.push((
-        w.q_min_m3_s * 1e3,
-        w.q_max_m3_s * 1e3,
+        w.q_min_m3_s * per_flow,
+        w.q_max_m3_s * per_flow,
         "operating window".to_string(),
     ));
     chart.vertical_markers.push(Marker::new(
-        analysis.budget.flow_rate_m3_s * 1e3,
-        &format!("flow {:.1} L/s", analysis.budget.flow_rate_m3_s * 1e3),
+        analysis.budget.flow_rate_m3_s * per_flow,
+        &format!("flow {}", flow_text(analysis.budget.flow_rate_m3_s)),
     ));
     chart
 }
@@ -305,12 +377,11 @@ pub fn hydraulics_page(
     let mut files = OutputSet::new();
     let json = hydraulics_json(scenario, analysis);
     let svg = spp_chart(scenario, analysis).to_svg()?;
+    let units = scenario.display_units;
     let mut page = job_page("Hydraulics: the pressure budget", scenario);
-    page.table(&["quantity", "value"], &summary_rows(analysis));
-    page.heading(2, "Pressure budget");
-    page.table(&BUDGET_HEADERS, &budget_rows(analysis));
-    page.heading(2, "Constraints");
-    page.table(&CONSTRAINT_HEADERS, &constraint_rows(&analysis.constraints));
+    page.table(&["quantity", "value"], &summary_rows(analysis, units));
+    page.heading(2, "Pressure budget and constraints");
+    budget_tables(&mut page, analysis, units);
     page.heading(2, "SPP against flow rate");
     page.svg(
         &format!(

@@ -46,6 +46,7 @@ pub mod quantity;
 pub mod simulate;
 mod static_drag;
 pub mod static_page;
+pub mod tool_words;
 mod tornado;
 mod tortuosity;
 pub mod trend;

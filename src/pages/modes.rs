@@ -74,8 +74,9 @@ pub fn modes_json(scenario: &Scenario, m: &ModesInBand) -> Value {
 pub fn modes_chart(scenario: &Scenario, m: &ModesInBand) -> LineChart {
     let mut chart = LineChart::new(
         &format!(
-            "Axial modes: {} (HOT {:.0} m from bit)",
-            scenario.name, m.placement_m
+            "Axial modes: {} (HOT {} from bit)",
+            scenario.name,
+            super::quantity::length(m.placement_m, scenario.display_units)
         ),
         "Frequency (Hz)",
         "Participation (max |φ| = 1)",

@@ -212,6 +212,32 @@ fn opt_text(v: Option<f64>, f: impl Fn(f64) -> String) -> String {
 /// The page body that changes as the log grows (the live page swaps it in).
 pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
     let mut page = crate::report::HtmlReport::new("live");
+    current_state(&mut page, m);
+    plan_update_part(&mut page, m);
+    learning_part(&mut page, m);
+    alarms_part(&mut page, m);
+    page.heading(2, "Charts");
+    let svg = |c: LineChart| {
+        c.to_svg()
+            .unwrap_or_else(|e| format!("<p>{}</p>", html_escape(&e.to_string())))
+    };
+    page.svg(
+        "Roadmap with the readings coloured by operation",
+        &svg(roadmap_chart(scenario, m)),
+    );
+    page.svg("Friction-factor trend", &svg(trend_chart(m)));
+    page.svg("Rig states against time", &state_band_svg(m));
+    latest_readings(&mut page, m);
+    // The row count the page's header shows, carried with every live part.
+    format!(
+        "<span hidden=\"hidden\" data-rows=\"{}\"></span>{}",
+        m.log.len(),
+        page.blocks_html()
+    )
+}
+
+/// The current state and the samples dropped.
+fn current_state(page: &mut crate::report::HtmlReport, m: &Monitor) {
     page.heading(2, "Current state");
     match m.current() {
         Some(s) => page.key_values(&[
@@ -235,29 +261,37 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
             "{line} (MODEL.md 16.1: no reading is taken from such samples)."
         ));
     }
+}
+
+/// The tool's effect learned from the slides (MODEL.md 16.1), with a HOT in the string.
+fn learning_part(page: &mut crate::report::HtmlReport, m: &Monitor) {
+    if let Some(learning) = &m.hot_learning {
+        page.heading(2, "The tool's effect learned from the slides");
+        page.note(&learning.describe());
+    }
+}
+
+/// The latest plan update with its re-planned placement and whether it moved.
+fn plan_update_part(page: &mut crate::report::HtmlReport, m: &Monitor) {
     page.heading(2, "Plan update (rest of the section)");
-    match m.plan_updates.last() {
-        Some(p) if p.depths_m.is_empty() => page.key_values(&[
-            (
-                "measured factor".into(),
-                format!(
-                    "{:.3} ({} trend, applied to the {} factor)",
-                    p.friction_factor, p.basis, p.applies_to
-                ),
-            ),
-            (
-                "rest of the section".into(),
-                p.note.clone().unwrap_or_else(|| "none".into()),
-            ),
-        ]),
-        Some(p) => page.key_values(&[
-            (
-                "measured factor".into(),
-                format!(
-                    "{:.3} ({} trend, applied to the {} factor)",
-                    p.friction_factor, p.basis, p.applies_to
-                ),
-            ),
+    let Some(p) = m.plan_updates.last() else {
+        page.note("no friction-factor reading yet");
+        return;
+    };
+    let mut rows = vec![(
+        "measured factor".to_string(),
+        format!(
+            "{:.3} ({} trend, applied to the {} factor)",
+            p.friction_factor, p.basis, p.applies_to
+        ),
+    )];
+    if p.depths_m.is_empty() {
+        rows.push((
+            "rest of the section".into(),
+            p.note.clone().unwrap_or_else(|| "none".into()),
+        ));
+    } else {
+        rows.extend([
             (
                 "slide limit without HOT".into(),
                 opt_text(p.slide_limit_md_without_hot, |d| format!("{d:.1} m MD"))
@@ -273,15 +307,58 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
                 },
             ),
             ("H_min".into(), format_force(p.h_min_n)),
-            ("HOT recommendation".into(), p.hot_recommendation.clone()),
-            ("note".into(), p.note.clone().unwrap_or_else(|| "-".into())),
-        ]),
-        None => page.note("no friction-factor reading yet"),
+        ]);
     }
-    if let Some(learning) = &m.hot_learning {
-        page.heading(2, "The tool's effect learned from the slides");
-        page.note(&learning.describe());
+    rows.extend(advice_rows(m, p));
+    if !p.depths_m.is_empty() {
+        rows.push(("HOT recommendation".into(), p.hot_recommendation.clone()));
+        rows.push(("note".into(), p.note.clone().unwrap_or_else(|| "-".into())));
     }
+    page.key_values(&rows);
+}
+
+/// The re-plan of the latest update (issue 33 item 4): the tool's effect it used, its advice
+/// (or, when it made none, the latest earlier one, with where it was made) and whether it
+/// moved against the pre-job plan and the previous stand.
+fn advice_rows(m: &Monitor, p: &crate::monitor::PlanUpdate) -> Vec<(String, String)> {
+    let earlier = m
+        .plan_updates
+        .iter()
+        .rev()
+        .find_map(|u| u.advice.as_ref().map(|a| (u, a)));
+    let placement = match (&p.advice, earlier) {
+        (Some(a), _) => format!(
+            "{}, worst-case DR {:.1} % over the remaining depths",
+            a.describe(),
+            100.0 * a.worst_drag_reduction
+        ),
+        (None, Some((u, a))) => format!(
+            "{} (re-planned at {:.1} m MD; none now: {})",
+            a.describe(),
+            u.bit_md_m,
+            p.advice_note.as_deref().unwrap_or("-")
+        ),
+        (None, None) => p.advice_note.clone().unwrap_or_else(|| "-".into()),
+    };
+    let moves = earlier.map_or(&p.moves, |(u, _)| &u.moves);
+    let moved = if moves.is_empty() {
+        "the first advice (no pre-job plan given)".to_string()
+    } else {
+        moves
+            .iter()
+            .map(|mv| mv.text.clone())
+            .collect::<Vec<_>>()
+            .join("; ")
+    };
+    vec![
+        ("tool's effect used".into(), p.hot_effect.describe()),
+        ("re-planned placement".into(), placement),
+        ("moved?".into(), moved),
+    ]
+}
+
+/// The latest alarms, newest first.
+fn alarms_part(page: &mut crate::report::HtmlReport, m: &Monitor) {
     page.heading(2, "Alarms");
     let rows: Vec<Vec<String>> = m
         .alarms
@@ -302,17 +379,10 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
     } else {
         page.table(&["time (UTC)", "bit depth (m)", "kind", "reason"], &rows);
     }
-    page.heading(2, "Charts");
-    let svg = |c: LineChart| {
-        c.to_svg()
-            .unwrap_or_else(|e| format!("<p>{}</p>", html_escape(&e.to_string())))
-    };
-    page.svg(
-        "Roadmap with the readings coloured by operation",
-        &svg(roadmap_chart(scenario, m)),
-    );
-    page.svg("Friction-factor trend", &svg(trend_chart(m)));
-    page.svg("Rig states against time", &state_band_svg(m));
+}
+
+/// The latest readings, newest first.
+fn latest_readings(page: &mut crate::report::HtmlReport, m: &Monitor) {
     page.heading(2, "Latest readings");
     page.note("A slide gives no friction factor (the bit's WOB is not known at surface); with the surface WOB it gives its drag against the model, with and without the HOT.");
     page.note(&pumps_on_note(m));
@@ -353,12 +423,6 @@ pub fn live_html(scenario: &Scenario, m: &Monitor) -> String {
         ],
         &rows,
     );
-    // The row count the page's header shows, carried with every live part.
-    format!(
-        "<span hidden=\"hidden\" data-rows=\"{}\"></span>{}",
-        m.log.len(),
-        page.blocks_html()
-    )
 }
 
 /// What the page says of the pumps-on hook loads (MODEL.md 16.1): corrected by the

@@ -3,18 +3,25 @@
 //! every recommendation, torque and slide margin, the roadmap table and each
 //! recommendation's depths and hydraulics), the job sheet and `plan.json`.
 
+use super::quantity::{self, Kind};
 use super::{plan_charts, wording, Page};
 use crate::output::OutputSet;
 use crate::pages::provenance;
 use crate::plan::{PlanRecommendation, SectionPlan};
 use crate::report::{HtmlReport, ReportError};
 use crate::scenario::Scenario;
+use crate::units::UnitSystem;
 use serde_json::{json, Value};
 
-const KN: f64 = 1e-3;
+/// A depth in `units` with the other beside, or `beyond TD`.
+fn md_or_beyond(md: Option<f64>, units: UnitSystem) -> String {
+    md.map_or("beyond TD".to_string(), |m| quantity::length(m, units))
+}
 
-fn md_or_beyond(md: Option<f64>) -> String {
-    md.map_or("beyond TD".to_string(), |m| format!("{m:.0} m"))
+/// A force in `units` alone, e.g. `17.98 klbf` (a table of many force columns stays inside
+/// the page; the recommendation table and the first screen give the other system beside).
+fn force_one(newtons: f64, units: UnitSystem) -> String {
+    quantity::one(newtons, Kind::Force, units)
 }
 
 /// Headers of the recommendation table (terminal and page).
@@ -30,8 +37,11 @@ pub const RECOMMENDATION_HEADERS: [&str; 9] = [
     "binds at",
 ];
 
-/// One row per recommendation.
-pub fn recommendation_rows(recommendations: &[PlanRecommendation]) -> Vec<Vec<String>> {
+/// One row per recommendation, in `units`.
+pub fn recommendation_rows(
+    recommendations: &[PlanRecommendation],
+    units: UnitSystem,
+) -> Vec<Vec<String>> {
     recommendations
         .iter()
         .map(|r| {
@@ -42,16 +52,16 @@ pub fn recommendation_rows(recommendations: &[PlanRecommendation]) -> Vec<Vec<St
                 });
             vec![
                 r.rank.to_string(),
-                placements_text(&r.setting),
+                super::optimize::placements_in(&r.setting, units),
                 format!("{:.2} Hz", r.setting.frequency_hz),
-                format!("{:.1} kN", r.setting.amplitude_n * KN),
+                quantity::force(r.setting.amplitude_n, units),
                 format!("{:.1} %{band}", 100.0 * r.worst_drag_reduction),
                 format!("{:.1} %", 100.0 * r.mean_drag_reduction),
-                md_or_beyond(r.slide_limit_md_with_hot),
-                format!("{:.1} kN", r.margin_gained_at_td_n * KN),
+                md_or_beyond(r.slide_limit_md_with_hot, units),
+                quantity::force(r.margin_gained_at_td_n, units),
                 format!(
-                    "{:.0} m, {}",
-                    r.binding_md_m,
+                    "{}, {}",
+                    quantity::one(r.binding_md_m, Kind::Depth, units),
                     wording::binding_short(r.binding.as_ref())
                 ),
             ]
@@ -72,27 +82,27 @@ pub const PER_DEPTH_HEADERS: [&str; 9] = [
     "slide margin with",
 ];
 
-/// One row per depth of a recommendation.
-pub fn per_depth_rows(rec: &PlanRecommendation) -> Vec<Vec<String>> {
+/// One row per depth of a recommendation, in `units`.
+pub fn per_depth_rows(rec: &PlanRecommendation, units: UnitSystem) -> Vec<Vec<String>> {
     rec.per_depth
         .iter()
         .map(|p| {
             vec![
-                format!("{:.0} m", p.bit_md_m),
+                quantity::length(p.bit_md_m, units),
                 format!("{:.1} %", 100.0 * p.drag_reduction),
                 p.drag_reduction_band.map_or("-".into(), |(lo, hi)| {
                     format!("{:.1}–{:.1} %", 100.0 * lo, 100.0 * hi)
                 }),
-                format!("{:.0} m", p.propagation_m),
-                format!("{:.1} kN", p.hook_load_with_hot_n * KN),
+                quantity::one(p.propagation_m, Kind::Depth, units),
+                quantity::force(p.hook_load_with_hot_n, units),
                 format!("{:.3}", p.wob_fluctuation_ratio),
                 if p.resonance_margin.is_finite() {
                     format!("{:.1} %", 100.0 * p.resonance_margin)
                 } else {
                     "no coupled mode".into()
                 },
-                format!("{:.1} kN", p.slide_margin_without_hot_n * KN),
-                format!("{:.1} kN", p.slide_margin_with_hot_n * KN),
+                force_one(p.slide_margin_without_hot_n, units),
+                force_one(p.slide_margin_with_hot_n, units),
             ]
         })
         .collect()
@@ -137,6 +147,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
             "flow_rate_m3_s": r.flow.as_ref().map(|f| f.flow_rate_m3_s),
             "tool": r.flow.as_ref().map(|f| &f.tool),
             "hydraulics": r.hydraulics.last().map(super::hydraulics::hydraulics_object),
+            "tool_checks_at_td": r.tool_checks_at_td.as_ref().map(|c| Value::Object(super::tool_words::json_keys(Some(c)))),
             "spp_by_depth": r.hydraulics.iter().zip(&plan.depths_m).map(|(h, md)| json!({"bit_md_m": md, "spp_Pa": h.budget.spp_pa, "ecd_kg_m3": h.budget.ecd_kg_m3})).collect::<Vec<_>>(),
         });
         if let (Value::Object(o), true) = (&mut v, plan.several.is_some()) {
@@ -159,6 +170,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         "run_duration_s": plan.spec.duration_s,
         "run_averaging_s": plan.spec.averaging_s,
         "evaluations": plan.evaluations,
+        "search": plan.search,
         "runs": plan.runs,
         "interrupted": plan.termination,
         "friction_factors": scenario.field_factors(),
@@ -172,35 +184,28 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
     out
 }
 
-/// Each tool's distance from the bit: `420.0 m` or `130.0 + 560.0 m`.
-fn placements_text(setting: &crate::scenario::HotSetting) -> String {
-    let d: Vec<String> = setting
-        .placements_m()
-        .iter()
-        .map(|x| format!("{x:.1}"))
-        .collect();
-    format!("{} m", d.join(" + "))
-}
-
 /// The several-tools section of the plan page (MODEL.md Section 15).
-fn several_tools_section(page: &mut HtmlReport, plan: &SectionPlan) {
+fn several_tools_section(page: &mut HtmlReport, plan: &SectionPlan, units: UnitSystem) {
     let Some(several) = &plan.several else {
         return;
     };
     super::optimize::several_tools_intro(page, several, " at every depth");
     if let Some(best) = plan.recommendations.first() {
         if let Some(v) = &best.versus_single {
-            let limit =
-                |x: Option<f64>| x.map_or("beyond TD".to_string(), |m| format!("{m:.0} m MD"));
+            let limit = |x: Option<f64>| {
+                x.map_or("beyond TD".to_string(), |m| {
+                    format!("{} MD", quantity::length(m, units))
+                })
+            };
             let margin =
-                |x: Option<f64>| x.map_or("–".to_string(), |n| format!("{:.1} kN", n / 1e3));
+                |x: Option<f64>| x.map_or("–".to_string(), |n| quantity::force(n, units));
             page.table(
                 &["", "tools", "best single tool at the same flow"],
                 &[
                     vec![
                         "placement".into(),
-                        placements_text(&best.setting),
-                        format!("{:.1} m", v.placement_m),
+                        super::optimize::placements_in(&best.setting, units),
+                        quantity::length(v.placement_m, units),
                     ],
                     vec![
                         format!(
@@ -226,7 +231,7 @@ fn several_tools_section(page: &mut HtmlReport, plan: &SectionPlan) {
                     vec![
                         "extra pressure drop".into(),
                         v.extra_pressure_drop_pa
-                            .map_or("–".into(), |p| format!("{:.2} MPa", p / 1e6)),
+                            .map_or("–".into(), |p| quantity::pressure(p, units)),
                         "0".into(),
                     ],
                 ],
@@ -236,13 +241,13 @@ fn several_tools_section(page: &mut HtmlReport, plan: &SectionPlan) {
             page.heading(
                 3,
                 &format!(
-                    "The first recommendation at each relative phase, bit at {:.0} m MD",
-                    td.bit_md_m
+                    "The first recommendation at each relative phase, bit at {} MD",
+                    quantity::length(td.bit_md_m, units)
                 ),
             );
             page.table(
                 &super::optimize::PHASE_HEADERS,
-                &super::optimize::phase_rows(&td.phases),
+                &super::optimize::phase_rows(&td.phases, units),
             );
         }
     }
@@ -283,17 +288,17 @@ pub fn plan_page(
     if !scenario.description.is_empty() {
         page.paragraph(&format!("Scenario: {}", scenario.description));
     }
-    method_lines(&mut page, plan);
+    method_lines(&mut page, plan, units);
     page.end_details();
     page.details("Every recommendation");
     super::table_section(
         &mut page,
         "Recommended placements for the section",
         &RECOMMENDATION_HEADERS,
-        &recommendation_rows(&plan.recommendations),
+        &recommendation_rows(&plan.recommendations, units),
         "No setting in the search box meets the resonance and WOB-fluctuation constraints at every depth: widen the search box of the scenario's optimize table, or relax the constraints.",
     );
-    several_tools_section(&mut page, plan);
+    several_tools_section(&mut page, plan, units);
     page.end_details();
     page.details("Torque and slide margin against bit depth");
     page.svg(
@@ -306,7 +311,11 @@ pub fn plan_page(
     );
     page.end_details();
     page.details("The roadmap at each depth");
-    page.table(&ROADMAP_HEADERS, &roadmap_rows(plan));
+    let headers = roadmap_headers(units);
+    page.table(
+        &headers.iter().map(String::as_str).collect::<Vec<_>>(),
+        &roadmap_rows(plan, units),
+    );
     page.end_details();
     for rec in &plan.recommendations {
         recommendation_details(&mut page, plan, rec, units)?;
@@ -325,19 +334,21 @@ pub fn plan_page(
 
 /// How the plan was made: the depths, the lowest hook load to slide with, the slide limits,
 /// the basis of the hook load with the tool and the runs.
-fn method_lines(page: &mut HtmlReport, plan: &SectionPlan) {
+fn method_lines(page: &mut HtmlReport, plan: &SectionPlan, units: UnitSystem) {
+    let depth = quantity::shown(Kind::Depth, units);
     let best = plan.recommendations.first();
     page.key_values(&[
         (
             "bit depths".into(),
             format!(
-                "{:.0} to {:.0} m MD, {} depths (search at {})",
-                plan.depths_m[0],
-                plan.depths_m[plan.depths_m.len() - 1],
+                "{:.0} to {:.0} {} MD, {} depths (search at {})",
+                plan.depths_m[0] * depth.per_si,
+                plan.depths_m[plan.depths_m.len() - 1] * depth.per_si,
+                depth.unit,
                 plan.depths_m.len(),
                 plan.search_depths_m
                     .iter()
-                    .map(|d| format!("{d:.0}"))
+                    .map(|d| format!("{:.0}", d * depth.per_si))
                     .collect::<Vec<_>>()
                     .join(", ")
             ),
@@ -345,19 +356,19 @@ fn method_lines(page: &mut HtmlReport, plan: &SectionPlan) {
         (
             "lowest hook load to slide with".into(),
             format!(
-                "{:.1} kN: {}",
-                plan.h_min_n * KN,
+                "{}: {}",
+                quantity::force(plan.h_min_n, units),
                 wording::h_min_basis(&plan.h_min_basis)
             ),
         ),
         (
             "slide limit without the tool".into(),
-            md_or_beyond(plan.slide_limit_md_without_hot),
+            md_or_beyond(plan.slide_limit_md_without_hot, units),
         ),
         (
             "slide limit with the tool".into(),
             best.map_or("no feasible placement".into(), |b| {
-                md_or_beyond(b.slide_limit_md_with_hot)
+                md_or_beyond(b.slide_limit_md_with_hot, units)
             }),
         ),
         (
@@ -367,60 +378,65 @@ fn method_lines(page: &mut HtmlReport, plan: &SectionPlan) {
         (
             "runs".into(),
             format!(
-                "{} reduced runs ({} s + {} s, {} friction, {} bit), {} search evaluations",
+                "{} reduced runs ({} s + {} s, {} friction, {} bit), {} search evaluations, {} search",
                 plan.runs,
                 plan.spec.duration_s - plan.spec.averaging_s,
                 plan.spec.averaging_s,
                 plan.spec.friction.scheme,
                 format!("{:?}", plan.spec.bit).to_lowercase(),
-                plan.evaluations
+                plan.evaluations,
+                plan.search.name()
             ),
         ),
     ]);
     if let Some((rock, force)) = plan.force_bit_check_n {
         page.paragraph(&format!(
-            "Hook load with the tool at TD, recommendation 1: {:.1} kN from the rock-bit run (mean hook load + WOB gain), {:.1} kN from a force-bit run at the planned WOB ({:+.1} %).",
-            rock * KN,
-            force * KN,
+            "Hook load with the tool at TD, recommendation 1: {} from the rock-bit run (mean hook load + WOB gain), {} from a force-bit run at the planned WOB ({:+.1} %).",
+            quantity::force(rock, units),
+            quantity::force(force, units),
             100.0 * (rock / force - 1.0)
         ));
     }
 }
 
-/// Headers of the roadmap table.
-const ROADMAP_HEADERS: [&str; 9] = [
-    "bit MD",
-    "trip out kN",
-    "trip in kN",
-    "sliding kN",
-    "rot. off kN",
-    "rot. on kN",
-    "torque off kN·m",
-    "torque on kN·m",
-    "helical lock-up",
-];
+/// Headers of the roadmap table, the columns' units in `units`.
+fn roadmap_headers(units: UnitSystem) -> Vec<String> {
+    let force = quantity::shown(Kind::Force, units).unit;
+    let torque = quantity::shown(Kind::Torque, units).unit;
+    let mut out = vec!["bit MD".to_string()];
+    for name in ["trip out", "trip in", "sliding", "rot. off", "rot. on"] {
+        out.push(format!("{name} {force}"));
+    }
+    out.push(format!("torque off {torque}"));
+    out.push(format!("torque on {torque}"));
+    out.push("helical lock-up".into());
+    out
+}
 
-/// One row per depth of the roadmap.
-fn roadmap_rows(plan: &SectionPlan) -> Vec<Vec<String>> {
+/// One row per depth of the roadmap, in `units`.
+fn roadmap_rows(plan: &SectionPlan, units: UnitSystem) -> Vec<Vec<String>> {
+    let number = |si: f64, kind| {
+        let s = quantity::shown(kind, units);
+        format!("{:.*}", s.digits, si * s.per_si)
+    };
     plan.roadmap
         .iter()
         .map(|r| {
             let l = &r.loads;
-            vec![
-                format!("{:.0} m", r.bit_md_m),
-                format!("{:.1}", l.trip_out_n * KN),
-                format!("{:.1}", l.trip_in_n * KN),
-                format!("{:.1}", l.sliding_n * KN),
-                format!("{:.1}", l.rotating_off_n * KN),
-                format!("{:.1}", l.rotating_on_n * KN),
-                format!("{:.2}", l.torque_off_n_m * KN),
-                format!("{:.2}", l.torque_on_n_m * KN),
-                if r.lock_up {
-                    "lock-up".into()
-                } else {
-                    "no".into()
-                },
-            ]
+            let mut row = vec![quantity::length(r.bit_md_m, units)];
+            for n in [
+                l.trip_out_n,
+                l.trip_in_n,
+                l.sliding_n,
+                l.rotating_off_n,
+                l.rotating_on_n,
+            ] {
+                row.push(number(n, Kind::Force));
+            }
+            row.push(number(l.torque_off_n_m, Kind::Torque));
+            row.push(number(l.torque_on_n_m, Kind::Torque));
+            row.push(if r.lock_up { "lock-up" } else { "no" }.into());
+            row
         })
         .collect()
 }
@@ -434,28 +450,22 @@ fn recommendation_details(
     units: crate::units::UnitSystem,
 ) -> Result<(), ReportError> {
     page.details(&format!(
-        "Recommendation {} at each depth: tool {} from the bit, {:.2} Hz, {:.1} kN",
+        "Recommendation {} at each depth: tool {} from the bit, {:.2} Hz, {}",
         rec.rank,
-        placements_text(&rec.setting),
+        super::optimize::placements_in(&rec.setting, units),
         rec.setting.frequency_hz,
-        rec.setting.amplitude_n * KN
+        quantity::force(rec.setting.amplitude_n, units)
     ));
-    page.table(&PER_DEPTH_HEADERS, &per_depth_rows(rec));
+    page.table(&PER_DEPTH_HEADERS, &per_depth_rows(rec, units));
+    super::tool_words::tool_section(page, "At TD", rec.tool_checks_at_td.as_ref(), units);
     if let (Some(flow), Some(at_td)) = (&rec.flow, rec.hydraulics.last()) {
         page.paragraph(&format!(
-            "Tool {} at {}: the pressure budget at TD ({:.1} m MD); every hydraulic constraint holds at every depth.",
+            "Tool {} at {}: the pressure budget at TD ({} MD); every hydraulic constraint holds at every depth.",
             flow.tool,
-            super::quantity::flow_rate(flow.flow_rate_m3_s, units),
-            plan.depths_m[plan.depths_m.len() - 1]
+            quantity::flow_rate(flow.flow_rate_m3_s, units),
+            quantity::length(plan.depths_m[plan.depths_m.len() - 1], units)
         ));
-        page.table(
-            &super::hydraulics::BUDGET_HEADERS,
-            &super::hydraulics::budget_rows(at_td),
-        );
-        page.table(
-            &super::hydraulics::CONSTRAINT_HEADERS,
-            &super::hydraulics::constraint_rows(&at_td.constraints),
-        );
+        super::hydraulics::budget_tables(page, at_td, units);
         page.svg(
             "Standpipe pressure against bit depth at the recommended flow, with the pressure limit.",
             &plan_charts::spp_depth_chart(plan, rec, units).to_svg()?,

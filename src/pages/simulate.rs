@@ -6,13 +6,13 @@ use super::provenance;
 use super::{curve, Page};
 use crate::dynamics::SimulationResult;
 use crate::output::{csv_text, OutputSet};
+use crate::pages::quantity::{self, depth_axis, force_axis, Kind};
 use crate::pages::{add_chart_page, job_page, PageChart};
 use crate::report::{LineChart, Marker, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
-use crate::units::{format_force, format_length};
+use crate::units::UnitSystem;
 use serde_json::{json, Value};
 
-const KN: f64 = 1e-3;
 const MM_S: f64 = 1e3;
 
 /// The JSON summary of one simulation (keys named with units).
@@ -72,26 +72,34 @@ pub fn simulate_json(scenario: &Scenario, r: &SimulationResult) -> Value {
 /// What the terminal and `simulate.html` say when the run stick-slips without the HOT.
 pub const STICK_SLIP_NOTE: &str = "with the D-R law at the planned ROP, steady sliding is unstable: the string stick-slips axially without the HOT (a real prediction of this friction law); D0 is the mean drag of a no-HOT run";
 
-/// Two forces (N) in kN and klbf, separated by `between`, e.g. `12.0 kN (2.70 klbf) / …`.
-fn forces(a_n: f64, between: &str, b_n: f64) -> String {
-    format!("{} {between} {}", format_force(a_n), format_force(b_n))
+/// Two forces (N) in `units` with the other beside, separated by `between`, e.g.
+/// `12.0 kN (2.70 klbf) / …`.
+fn forces(a_n: f64, between: &str, b_n: f64, units: UnitSystem) -> String {
+    format!(
+        "{} {between} {}",
+        quantity::force(a_n, units),
+        quantity::force(b_n, units)
+    )
 }
 
 /// The summary table (quantity, value) shown in the terminal and on `simulate.html`.
-pub fn summary_rows(result: &SimulationResult) -> Vec<Vec<String>> {
+/// Quantities in `units`, the other system beside.
+pub fn summary_rows(result: &SimulationResult, units: UnitSystem) -> Vec<Vec<String>> {
+    let length = |m: f64| quantity::length(m, units);
+    let force = |n: f64| quantity::force(n, units);
     let p = &result.propagation;
     vec![
         vec![
             "HOT amplitude, frequency".into(),
             format!(
                 "{}, {} Hz",
-                format_force(result.spec.amplitude_n),
+                force(result.spec.amplitude_n),
                 result.spec.frequency_hz
             ),
         ],
         vec![
             "HOT placement (lower end from bit)".into(),
-            format_length(result.placement_m),
+            length(result.placement_m),
         ],
         vec![
             "drag reduction".into(),
@@ -99,38 +107,45 @@ pub fn summary_rows(result: &SimulationResult) -> Vec<Vec<String>> {
         ],
         vec![
             "drag without / with HOT".into(),
-            forces(result.drag_without_hot_n, "/", result.drag_with_hot_n),
+            forces(
+                result.drag_without_hot_n,
+                "/",
+                result.drag_with_hot_n,
+                units,
+            ),
         ],
         vec![
             "propagation length".into(),
             format!(
-                "{} ({:.0} m above, {:.0} m below)",
-                format_length(p.length_m),
-                p.above_m,
-                p.below_m
+                "{} ({} above, {} below)",
+                length(p.length_m),
+                quantity::one(p.above_m, Kind::Depth, units),
+                quantity::one(p.below_m, Kind::Depth, units)
             ),
         ],
         vec![
             "hook load static / mean".into(),
-            forces(result.hook_load_static_n, "/", result.hook_load.mean),
+            forces(result.hook_load_static_n, "/", result.hook_load.mean, units),
         ],
         vec![
             "hook load min .. max".into(),
-            forces(result.hook_load.min, "..", result.hook_load.max),
+            forces(result.hook_load.min, "..", result.hook_load.max, units),
         ],
         vec![
             "WOB mean (gain)".into(),
             format!(
-                "{} ({:+.1} kN)",
-                format_force(result.wob.mean),
-                result.wob_gain_n / 1e3
+                "{} ({:+.*} {})",
+                force(result.wob.mean),
+                quantity::shown(Kind::Force, units).digits,
+                result.wob_gain_n * force_axis(units).1,
+                force_axis(units).0
             ),
         ],
         vec![
             "WOB amplitude (fluctuation)".into(),
             format!(
                 "{} ({:.3})",
-                format_force(result.wob_amplitude_n),
+                force(result.wob_amplitude_n),
                 result.wob_fluctuation_ratio
             ),
         ],
@@ -145,33 +160,62 @@ pub fn summary_rows(result: &SimulationResult) -> Vec<Vec<String>> {
     ]
 }
 
-/// Hook load and WOB against time.
+/// Where a run's tools are, for a chart title, in `units`: `HOT at 555 m from the bit` for
+/// one tool, `tool 1 at 555 m and tool 2 at 705 m from the bit` for several.
+fn placements_text(r: &SimulationResult, units: UnitSystem) -> String {
+    let (unit, per_m) = depth_axis(units);
+    let d: Vec<String> = if r.tool_placements_m.is_empty() {
+        vec![format!("{:.0}", r.placement_m * per_m)]
+    } else {
+        r.tool_placements_m
+            .iter()
+            .map(|x| format!("{:.0}", x * per_m))
+            .collect()
+    };
+    match d.as_slice() {
+        [one] => format!("HOT at {one} {unit} from the bit"),
+        several => {
+            let each: Vec<String> = several
+                .iter()
+                .enumerate()
+                .map(|(i, d)| format!("tool {} at {d} {unit}", i + 1))
+                .collect();
+            format!("{} from the bit", each.join(" and "))
+        }
+    }
+}
+
+/// Hook load and WOB against time, forces in the scenario's units.
 pub fn time_chart(scenario: &Scenario, r: &SimulationResult) -> Option<LineChart> {
     let series = r.series.as_ref()?;
-    let pts = |y: &[f64]| curve(&series.time_s, y, KN);
+    let units = scenario.display_units;
+    let (force_unit, per_n) = force_axis(units);
+    let pts = |y: &[f64]| curve(&series.time_s, y, per_n);
     let mut chart = LineChart::new(
         &format!(
-            "Hook load and WOB: {} ({}, Fa {:.1} kN, f {:.2} Hz, D {:.0} m)",
+            "Hook load and WOB: {} ({}, Fa {}, f {:.2} Hz, {})",
             scenario.name,
             r.scheme,
-            r.spec.amplitude_n * KN,
+            quantity::one(r.spec.amplitude_n, Kind::Force, units),
             r.spec.frequency_hz,
-            r.placement_m
+            placements_text(r, units)
         ),
         "Time (s)",
-        "Force (kN)",
+        &format!("Force ({force_unit})"),
     );
     chart.series.push(Series::line(
         "hook load (top element)",
         pts(&series.hook_load_n),
     ));
     chart.series.push(Series::line("WOB", pts(&series.wob_n)));
-    chart
-        .horizontal_markers
-        .push(Marker::new(r.hook_load_static_n * KN, "static hook load"));
-    chart
-        .horizontal_markers
-        .push(Marker::new(scenario.operation.wob_n * KN, "WOB set point"));
+    chart.horizontal_markers.push(Marker::new(
+        r.hook_load_static_n * per_n,
+        "static hook load",
+    ));
+    chart.horizontal_markers.push(Marker::new(
+        scenario.operation.wob_n * per_n,
+        "WOB set point",
+    ));
     chart.shaded_x_ranges.push((
         r.duration_s - r.averaging_s,
         r.duration_s,
@@ -180,22 +224,25 @@ pub fn time_chart(scenario: &Scenario, r: &SimulationResult) -> Option<LineChart
     Some(chart)
 }
 
-/// Vibration velocity amplitude against distance from the bit, with vs and the extent.
+/// Vibration velocity amplitude (mm/s in either system: a small velocity) against distance
+/// from the bit in the scenario's units, with vs and the extent.
 pub fn amplitude_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
     let p = &r.profile;
+    let (depth_unit, per_m) = depth_axis(scenario.display_units);
+    let length = |m: f64| quantity::one(m, Kind::Depth, scenario.display_units);
     let points = p
         .distance_from_bit_m
         .iter()
         .zip(&p.va_m_per_s)
         .skip(1)
-        .map(|(&d, &va)| (d, va * MM_S))
+        .map(|(&d, &va)| (d * per_m, va * MM_S))
         .collect();
     let mut chart = LineChart::new(
         &format!(
             "Vibration velocity amplitude: {} ({})",
             scenario.name, r.scheme
         ),
-        "Distance from bit (m)",
+        &format!("Distance from bit ({depth_unit})"),
         "va (mm/s)",
     );
     chart.series.push(Series::line("va (lock-in at f)", points));
@@ -207,53 +254,59 @@ pub fn amplitude_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
     if r.tool_zones.is_empty() {
         if r.propagation.length_m > 0.0 {
             chart.shaded_x_ranges.push((
-                bit - r.propagation.bottom_md_m,
-                bit - r.propagation.top_md_m,
-                format!("propagation {:.0} m", r.propagation.length_m),
+                (bit - r.propagation.bottom_md_m) * per_m,
+                (bit - r.propagation.top_md_m) * per_m,
+                format!("propagation {}", length(r.propagation.length_m)),
             ));
         }
         chart
             .vertical_markers
-            .push(Marker::new(r.placement_m, "HOT"));
+            .push(Marker::new(r.placement_m * per_m, "HOT"));
         return chart;
     }
     // Several tools (MODEL.md Section 15): each tool and its zone.
     for (i, (zone, &d)) in r.tool_zones.iter().zip(&r.tool_placements_m).enumerate() {
-        let shaded = (bit - zone.bottom_md_m, bit - zone.top_md_m);
+        let shaded = (
+            (bit - zone.bottom_md_m) * per_m,
+            (bit - zone.top_md_m) * per_m,
+        );
         let sharing: Vec<String> = (0..r.tool_zones.len())
             .filter(|&k| {
                 let z = &r.tool_zones[k];
-                (bit - z.bottom_md_m, bit - z.top_md_m) == shaded
+                ((bit - z.bottom_md_m) * per_m, (bit - z.top_md_m) * per_m) == shaded
             })
             .map(|k| (k + 1).to_string())
             .collect();
         if zone.length_m > 0.0 && !chart.shaded_x_ranges.iter().any(|s| (s.0, s.1) == shaded) {
             let label = match sharing.len() {
-                1 => format!("zone of tool {} ({:.0} m)", i + 1, zone.length_m),
+                1 => format!("zone of tool {} ({})", i + 1, length(zone.length_m)),
                 _ => format!(
-                    "zone of tools {}, merged ({:.0} m)",
+                    "zone of tools {}, merged ({})",
                     sharing.join(" and "),
-                    zone.length_m
+                    length(zone.length_m)
                 ),
             };
             chart.shaded_x_ranges.push((shaded.0, shaded.1, label));
         }
         chart
             .vertical_markers
-            .push(Marker::new(d, &format!("HOT {}", i + 1)));
+            .push(Marker::new(d * per_m, &format!("HOT {}", i + 1)));
     }
     chart
 }
 
-/// Mean friction per node with and without the HOT.
+/// Mean friction per node with and without the HOT, in the scenario's units.
 pub fn friction_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
     let p = &r.profile;
+    let units = scenario.display_units;
+    let (depth_unit, per_m) = depth_axis(units);
+    let (force_unit, per_n) = force_axis(units);
     let curve = |f: &[f64]| {
         p.distance_from_bit_m
             .iter()
             .zip(f)
             .skip(1)
-            .map(|(&d, &f)| (d, f))
+            .map(|(&d, &f)| (d * per_m, f * per_n))
             .collect::<Vec<_>>()
     };
     let mut chart = LineChart::new(
@@ -263,8 +316,8 @@ pub fn friction_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
             r.scheme,
             100.0 * r.drag_reduction
         ),
-        "Distance from bit (m)",
-        "Mean friction (N per node, uphole +)",
+        &format!("Distance from bit ({depth_unit})"),
+        &format!("Mean friction ({force_unit} per node, uphole +)"),
     );
     chart.series.push(Series::new(
         "without HOT",
@@ -276,7 +329,7 @@ pub fn friction_chart(scenario: &Scenario, r: &SimulationResult) -> LineChart {
         .push(Series::line("with HOT", curve(&p.friction_with_hot_n)));
     chart
         .vertical_markers
-        .push(Marker::new(r.placement_m, "HOT"));
+        .push(Marker::new(r.placement_m * per_m, "HOT"));
     chart
 }
 
@@ -365,7 +418,10 @@ pub fn simulate_page(scenario: &Scenario, r: &SimulationResult) -> Result<Page, 
         ),
     ]);
     page.heading(2, "Result");
-    page.table(&["quantity", "value"], &summary_rows(r));
+    page.table(
+        &["quantity", "value"],
+        &summary_rows(r, scenario.display_units),
+    );
     if r.stick_slip {
         page.note(STICK_SLIP_NOTE);
     }

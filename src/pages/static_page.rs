@@ -3,15 +3,14 @@
 //! provenance.
 
 use super::provenance;
-use super::{curve, Page};
+use super::quantity::{self, depth_axis, force_axis, pressure_axis, Kind};
+use super::Page;
 use crate::analysis::{StaticAnalysis, StaticSummary};
 use crate::output::{csv_text, OutputSet};
 use crate::pages::{add_chart_page, job_page, PageChart};
 use crate::report::{LineChart, Marker, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
-use crate::units::{format_force, format_length, format_torque};
-
-const KN: f64 = 1e-3;
+use crate::units::UnitSystem;
 
 /// The JSON summary (`static --json` and `static.json`).
 pub fn static_json(scenario: &Scenario, analysis: &StaticAnalysis) -> serde_json::Value {
@@ -110,11 +109,12 @@ pub fn summary_headers(analysis: &StaticAnalysis) -> Vec<&'static str> {
 /// The summary table shown in the terminal and on `static.html` (columns:
 /// [`summary_headers`]); with the stiff string each hook load and torque has the soft
 /// string's value and the difference beside it, and the bending rows follow.
-pub fn summary_rows(analysis: &StaticAnalysis) -> Vec<Vec<String>> {
+/// Forces, torques and depths in `units`, the other system beside.
+pub fn summary_rows(analysis: &StaticAnalysis, units: UnitSystem) -> Vec<Vec<String>> {
     let s = &analysis.summary;
-    let compression_at = s
-        .max_compression_md_m
-        .map_or("-".to_string(), format_length);
+    let force = |n: f64| quantity::force(n, units);
+    let length = |m: f64| quantity::length(m, units);
+    let compression_at = s.max_compression_md_m.map_or("-".to_string(), length);
     let labels = [
         "hook load, sliding with WOB",
         "hook load, pick-up off bottom",
@@ -133,9 +133,9 @@ pub fn summary_rows(analysis: &StaticAnalysis) -> Vec<Vec<String>> {
         .map(|(i, (label, (_, value)))| {
             let text = |v: f64| {
                 if i < 6 {
-                    format_force(v)
+                    force(v)
                 } else {
-                    format_torque(v)
+                    quantity::torque(v, units)
                 }
             };
             let mut row = vec![label.to_string(), text(value)];
@@ -154,38 +154,47 @@ pub fn summary_rows(analysis: &StaticAnalysis) -> Vec<Vec<String>> {
     };
     rows.push(blank(vec![
         "max compression (sliding)".into(),
-        format!(
-            "{} at {}",
-            format_force(s.max_compression_n),
-            compression_at
-        ),
+        format!("{} at {}", force(s.max_compression_n), compression_at),
     ]));
-    rows.push(blank(vec![
-        "bit force (WOB)".into(),
-        format_force(s.bit_force_n),
-    ]));
+    rows.push(blank(vec!["bit force (WOB)".into(), force(s.bit_force_n)]));
     rows.push(blank(vec![
         "drag while sliding".into(),
-        format_force(s.sliding_drag_n),
+        force(s.sliding_drag_n),
     ]));
     rows.push(blank(vec!["nodes".into(), s.nodes.to_string()]));
     let (stress, stress_md) = analysis.max_bending_stress();
     rows.push(blank(vec![
         "max bending stress (sliding)".into(),
-        format!("{:.1} MPa at {}", stress * 1e-6, format_length(stress_md)),
+        format!(
+            "{} at {}",
+            quantity::pressure(stress, units),
+            length(stress_md)
+        ),
     ]));
     if analysis.soft.is_some() {
         let (low, high) = analysis.smoothing_window_range_m();
         rows.push(blank(vec![
             "curvature smoothing window Ls".into(),
-            format!("{low:.2} to {high:.2} m"),
+            format!(
+                "{:.2} to {:.2} {}",
+                low * depth_axis(units).1,
+                high * depth_axis(units).1,
+                depth_axis(units).0
+            ),
         ]));
         if let Some((md, soft_n, stiff_n)) = analysis.largest_contact_change() {
+            let per_length = |x: f64| quantity::one(x, Kind::ForcePerLength, units);
+            let shown = quantity::shown(Kind::ForcePerLength, units);
             rows.push(vec![
                 "largest contact-force change (sliding)".into(),
-                format!("{stiff_n:.0} N/m at {}", format_length(md)),
-                format!("{soft_n:.0} N/m"),
-                format!("{:+.0} N/m", stiff_n - soft_n),
+                format!("{} at {}", per_length(stiff_n), length(md)),
+                per_length(soft_n),
+                format!(
+                    "{:+.*} {}",
+                    shown.digits,
+                    (stiff_n - soft_n) * shown.per_si,
+                    shown.unit
+                ),
             ]);
         }
     }
@@ -194,6 +203,7 @@ pub fn summary_rows(analysis: &StaticAnalysis) -> Vec<Vec<String>> {
 
 /// The well path in the vertical section (TVD down), of the survey as given.
 pub fn well_path_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
+    let (unit, per_m) = depth_axis(scenario.display_units);
     let survey = &scenario.survey_as_given;
     let last = survey.at(survey.final_md_m());
     let azimuth = scenario
@@ -203,14 +213,22 @@ pub fn well_path_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineCh
     let path: Vec<(f64, f64)> = (0..=steps)
         .map(|i| {
             let md = survey.final_md_m() * i as f64 / steps as f64;
-            (survey.vertical_section_m(md, azimuth), survey.at(md).tvd_m)
+            (
+                survey.vertical_section_m(md, azimuth) * per_m,
+                survey.at(md).tvd_m * per_m,
+            )
         })
         .collect();
     let string: Vec<(f64, f64)> = analysis
         .mesh
         .node_md_m
         .iter()
-        .map(|&md| (survey.vertical_section_m(md, azimuth), survey.at(md).tvd_m))
+        .map(|&md| {
+            (
+                survey.vertical_section_m(md, azimuth) * per_m,
+                survey.at(md).tvd_m * per_m,
+            )
+        })
         .collect();
     let mut chart = LineChart::new(
         &format!(
@@ -218,8 +236,8 @@ pub fn well_path_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineCh
             scenario.name,
             azimuth.to_degrees().rem_euclid(360.0)
         ),
-        "Vertical section (m)",
-        "TVD (m)",
+        &format!("Vertical section ({unit})"),
+        &format!("TVD ({unit})"),
     );
     chart.y_inverted = true;
     chart
@@ -231,12 +249,21 @@ pub fn well_path_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineCh
 
 /// Axial force along MD for sliding, pick-up and slack-off.
 pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
+    let units = scenario.display_units;
+    let (depth_unit, per_m) = depth_axis(units);
+    let (force_unit, per_n) = force_axis(units);
+    let along = |md: &[f64], t: &[f64]| -> Vec<(f64, f64)> {
+        md.iter()
+            .zip(t)
+            .map(|(&x, &y)| (x * per_m, y * per_n))
+            .collect()
+    };
     let md = &analysis.mesh.node_md_m;
-    let tension = |t: &[f64]| curve(md, t, KN);
+    let tension = |t: &[f64]| along(md, t);
     let mut chart = LineChart::new(
         &format!("Axial force along the string: {}", scenario.name),
-        "MD (m)",
-        "Axial force (kN, tension +)",
+        &format!("MD ({depth_unit})"),
+        &format!("Axial force ({force_unit}, tension +)"),
     );
     chart.series.push(Series::line(
         "sliding with WOB",
@@ -253,7 +280,7 @@ pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChar
         SeriesStyle::Dashed,
     ));
     let limits = analysis.buckling.limits.tension_curves();
-    let limit = |t: &[f64]| curve(&limits.md_m, t, KN);
+    let limit = |t: &[f64]| along(&limits.md_m, t);
     chart.series.push(Series::new(
         "sinusoidal buckling limit",
         limit(&limits.sinusoidal_tension_n),
@@ -267,10 +294,10 @@ pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChar
     chart.horizontal_markers.push(Marker::new(0.0, "neutral"));
     if let Some(md) = analysis.summary.max_compression_md_m {
         chart.vertical_markers.push(Marker::new(
-            md,
+            md * per_m,
             &format!(
-                "max compression {:.0} kN",
-                analysis.summary.max_compression_n * KN
+                "max compression {}",
+                quantity::one(analysis.summary.max_compression_n, Kind::Force, units)
             ),
         ));
     }
@@ -280,14 +307,22 @@ pub fn tension_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChar
 /// Normal contact force per metre along MD while sliding; with the stiff string, the soft
 /// string's beside it.
 pub fn normal_force_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
+    let units = scenario.display_units;
+    let (depth_unit, per_m) = depth_axis(units);
+    let (force_unit, per_n_m) = quantity::axis(Kind::ForcePerLength, units);
     let along = |a: &StaticAnalysis| -> Vec<(f64, f64)> {
-        let per_m = a.normal_force_per_metre(&a.sliding);
-        a.mesh.node_md_m.iter().copied().zip(per_m).collect()
+        let per_metre = a.normal_force_per_metre(&a.sliding);
+        a.mesh
+            .node_md_m
+            .iter()
+            .zip(per_metre)
+            .map(|(&md, n)| (md * per_m, n * per_n_m))
+            .collect()
     };
     let mut chart = LineChart::new(
         &format!("Normal contact force while sliding: {}", scenario.name),
-        "MD (m)",
-        "Normal force (N/m)",
+        &format!("MD ({depth_unit})"),
+        &format!("Normal force ({force_unit})"),
     );
     match &analysis.soft {
         None => chart
@@ -310,18 +345,23 @@ pub fn normal_force_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> Lin
 
 /// Bending stress `σb = E·κ̄·OD/2` along the string while sliding (MPa), MODEL.md 4.2.
 pub fn bending_stress_chart(scenario: &Scenario, analysis: &StaticAnalysis) -> LineChart {
+    let units = scenario.display_units;
+    let (depth_unit, per_m) = depth_axis(units);
+    let (pressure_unit, per_pa) = pressure_axis(units);
     let mut chart = LineChart::new(
         &format!("Bending stress while sliding: {}", scenario.name),
-        "MD (m)",
-        "Bending stress (MPa)",
+        &format!("MD ({depth_unit})"),
+        &format!("Bending stress ({pressure_unit})"),
     );
     chart.series.push(Series::line(
         "σb = E·κ·OD/2, curvature smoothed over Ls",
-        curve(
-            &analysis.mesh.node_md_m,
-            &analysis.node_bending_stress_pa,
-            1e-6,
-        ),
+        analysis
+            .mesh
+            .node_md_m
+            .iter()
+            .zip(&analysis.node_bending_stress_pa)
+            .map(|(&md, &s)| (md * per_m, s * per_pa))
+            .collect(),
     ));
     chart
 }
@@ -399,7 +439,10 @@ pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Pag
         scenario,
     );
     page.heading(2, "Hook loads and compression");
-    page.table(&summary_headers(analysis), &summary_rows(analysis));
+    page.table(
+        &summary_headers(analysis),
+        &summary_rows(analysis, scenario.display_units),
+    );
     for w in analysis.buckling.warnings() {
         page.note(&w);
     }

@@ -1,8 +1,9 @@
 //! What the advice rests on (MODEL.md 10.1) in words and tables for the optimize and plan
-//! pages and consoles: the unknowns with their ranges and sources, each one's swing of DR,
-//! the unknown the advice rests on most and how to narrow it, and the tortuosity phase's move.
+//! pages and consoles: the unknowns with their ranges and sources, each one's swing of DR and
+//! the slide margin at each end, the unknown the advice rests on most and how to narrow it,
+//! and the tortuosity phase's move.
 
-use super::tornado::tornado_chart;
+use super::tornado::{slide_margin_tornado, tornado_chart};
 use super::wording::{unknown_key, unknown_words};
 use crate::optimize::{Unknown, UnknownRange, UnknownSwing, UnknownValue};
 use crate::report::{text_table, HtmlReport, ReportError};
@@ -11,7 +12,16 @@ use crate::report::{text_table, HtmlReport, ReportError};
 pub const UNKNOWN_HEADERS: [&str; 6] = ["unknown", "base", "low", "high", "source", "set by"];
 
 /// Headers of [`swing_rows`].
-pub const SWING_HEADERS: [&str; 6] = ["unknown", "low", "high", "DR low", "DR high", "swing"];
+pub const SWING_HEADERS: [&str; 8] = [
+    "unknown",
+    "low",
+    "high",
+    "DR low",
+    "DR high",
+    "swing",
+    "slide margin low",
+    "slide margin high",
+];
 
 /// A value with its unit (`0.10 mm`, `2.0e6 N/m`, `external`).
 fn shown(unknown: Unknown, value: UnknownValue) -> String {
@@ -53,6 +63,14 @@ pub fn unknown_rows(ranges: &[UnknownRange]) -> Vec<Vec<String>> {
         .collect()
 }
 
+/// A slide margin in kN (`failed` where the run failed).
+fn kn(x: f64) -> String {
+    match x.is_finite() {
+        true => format!("{:.1} kN", x / 1e3),
+        false => "failed".to_string(),
+    }
+}
+
 fn pct(x: f64) -> String {
     match x.is_finite() {
         true => format!("{:.1} %", 100.0 * x),
@@ -60,7 +78,7 @@ fn pct(x: f64) -> String {
     }
 }
 
-/// One row per unknown, largest swing first.
+/// One row per unknown, largest swing first: its ends, DR and the slide margin at each.
 pub fn swing_rows(swings: &[UnknownSwing]) -> Vec<Vec<String>> {
     swings
         .iter()
@@ -73,6 +91,8 @@ pub fn swing_rows(swings: &[UnknownSwing]) -> Vec<Vec<String>> {
                 pct(s.dr_low),
                 pct(s.dr_high),
                 format!("{:.1} pp", 100.0 * s.swing()),
+                kn(s.slide_margin_low_n),
+                kn(s.slide_margin_high_n),
             ]
         })
         .collect()
@@ -86,6 +106,9 @@ fn how_to_narrow(unknown: Unknown) -> &'static str {
         }
         Unknown::PreslidingDistance | Unknown::Damping => {
             "calibrate it on slides with the tool (`hotadvisor calibrate hot` on the slide log)"
+        }
+        Unknown::HotForceFactor => {
+            "calibrate it on more slides with the tool (`hotadvisor calibrate hot --fit force` on the slide log)"
         }
         Unknown::HotSpring | Unknown::Excitation => "take it from the tool sheet",
         Unknown::EmpiricalReading => "take the lab table's velocity column from its source",
@@ -128,8 +151,8 @@ pub fn phase_sentence(swings: &[UnknownSwing]) -> String {
     }
 }
 
-/// The section "What the advice rests on": the unknowns, then for each `(label, swings,
-/// base DR)` its tornado, its table and its sentences.
+/// The section "What the advice rests on": the unknowns, then for each sensitivity its
+/// tornados (DR, slide margin), its table and its sentences.
 pub fn unknowns_section(
     page: &mut HtmlReport,
     ranges: &[UnknownRange],
@@ -137,12 +160,15 @@ pub fn unknowns_section(
 ) -> Result<(), ReportError> {
     page.heading(2, "What the advice rests on (MODEL.md 10.1)");
     page.table(&UNKNOWN_HEADERS, &unknown_rows(ranges));
-    for (label, swings, base_dr) in sensitivities {
+    for (label, swings, base_dr, base_margin_n) in sensitivities {
         if swings.is_empty() {
             continue;
         }
         let title = format!("Sensitivity of DR to the unknowns, {label}");
         page.svg(&title, &tornado_chart(&title, swings, *base_dr).to_svg()?);
+        let title = format!("Sensitivity of the slide margin to the unknowns, {label}");
+        let chart = slide_margin_tornado(&title, swings, *base_margin_n);
+        page.svg(&title, &chart.to_svg()?);
         page.table(&SWING_HEADERS, &swing_rows(swings));
         page.paragraph(&rests_on_sentence(swings));
         let phase = phase_sentence(swings);
@@ -153,9 +179,9 @@ pub fn unknowns_section(
     Ok(())
 }
 
-/// One recommendation's sensitivity at one depth: a label, the swings (largest first) and
-/// the base DR (fraction).
-pub type SensitivityAt<'a> = (String, &'a [UnknownSwing], f64);
+/// One recommendation's sensitivity at one depth: a label, the swings (largest first), the
+/// base DR (fraction) and the base slide margin (N).
+pub type SensitivityAt<'a> = (String, &'a [UnknownSwing], f64, f64);
 
 /// The console's lines: the unknowns, then for each sensitivity its table and sentences.
 pub fn console_blocks(ranges: &[UnknownRange], sensitivities: &[SensitivityAt]) -> Vec<String> {
@@ -163,11 +189,15 @@ pub fn console_blocks(ranges: &[UnknownRange], sensitivities: &[SensitivityAt]) 
         "unknowns (MODEL.md 10.1):".to_string(),
         text_table(&UNKNOWN_HEADERS, &unknown_rows(ranges)),
     ];
-    for (label, swings, base_dr) in sensitivities {
+    for (label, swings, base_dr, base_margin_n) in sensitivities {
         if swings.is_empty() {
             continue;
         }
-        lines.push(format!("sensitivity, {label} (base DR {}):", pct(*base_dr)));
+        lines.push(format!(
+            "sensitivity, {label} (base DR {}, slide margin {}):",
+            pct(*base_dr),
+            kn(*base_margin_n)
+        ));
         lines.push(text_table(&SWING_HEADERS, &swing_rows(swings)));
         lines.push(rests_on_sentence(swings));
         lines.push(phase_sentence(swings));
@@ -189,6 +219,7 @@ pub fn optimize_sensitivities(r: &crate::optimize::OptimizeResult) -> Vec<Sensit
                 label,
                 u.sensitivity.as_slice(),
                 b.candidate.metrics.drag_reduction,
+                u.slide_margin_at_base_n,
             )
         })
         .into_iter()
@@ -204,9 +235,11 @@ pub fn plan_sensitivities(plan: &crate::plan::SectionPlan) -> Vec<SensitivityAt<
         .iter()
         .map(|s| {
             let d = plan.depths_m.iter().position(|&md| md == s.bit_md_m);
-            let dr = d.map_or(f64::NAN, |d| best.per_depth[d].drag_reduction);
+            let p = d.map(|d| &best.per_depth[d]);
+            let dr = p.map_or(f64::NAN, |p| p.drag_reduction);
+            let margin_n = p.map_or(f64::NAN, |p| p.slide_margin_with_hot_n);
             let label = format!("recommendation 1, bit at {:.0} m ({})", s.bit_md_m, s.at);
-            (label, s.unknowns.as_slice(), dr)
+            (label, s.unknowns.as_slice(), dr, margin_n)
         })
         .collect()
 }

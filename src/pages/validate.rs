@@ -9,24 +9,26 @@ use crate::calibrate::trip_calibration::TripPrediction;
 use crate::measured::{LogKind, MeasuredLog};
 use crate::output::OutputSet;
 use crate::pages::provenance;
+use crate::pages::quantity::{self, depth_axis, force_axis};
 use crate::report::{LineChart, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
-use crate::units::format_force;
+use crate::units::UnitSystem;
 use crate::validate::Validation;
 use serde_json::{json, Value};
 
 /// Column headers of [`scheme_rows`].
 pub const SCHEME_HEADERS: [&str; 4] = ["scheme", "MRE", "RMSE", "prediction"];
 
-/// One row per friction scheme: MRE, RMSE and how it was predicted (or why it failed).
-pub fn scheme_rows(v: &Validation) -> Vec<Vec<String>> {
+/// One row per friction scheme: MRE, RMSE (in `units`, the other beside) and how it was
+/// predicted (or why it failed).
+pub fn scheme_rows(v: &Validation, units: UnitSystem) -> Vec<Vec<String>> {
     v.schemes
         .iter()
         .map(|s| match (s.mre, s.rmse_n) {
             (Some(mre), Some(rmse)) => vec![
                 s.scheme.to_string(),
                 format!("{mre:.4}"),
-                format_force(rmse),
+                quantity::force(rmse, units),
                 s.method.to_string(),
             ],
             _ => vec![
@@ -66,26 +68,33 @@ pub fn validation_json(v: &Validation, scenario: &Scenario) -> Value {
     })
 }
 
-/// Every measured hook load and each scheme's prediction (kN), against depth or time.
-pub fn validation_chart(v: &Validation, log: &MeasuredLog, name: &str) -> LineChart {
+/// Every measured hook load and each scheme's prediction, against depth or time, in `units`.
+pub fn validation_chart(
+    v: &Validation,
+    log: &MeasuredLog,
+    name: &str,
+    units: UnitSystem,
+) -> LineChart {
+    let (depth_unit, per_m) = depth_axis(units);
+    let (force_unit, per_n) = force_axis(units);
     let x = |md: Option<f64>, t: Option<f64>| match v.kind {
-        LogKind::Depth => md.unwrap_or(f64::NAN),
+        LogKind::Depth => md.map_or(f64::NAN, |m| m * per_m),
         LogKind::Time => t.unwrap_or(f64::NAN),
     };
     let x_label = if v.kind == LogKind::Depth {
-        "Bit depth (m MD)"
+        format!("Bit depth ({depth_unit} MD)")
     } else {
-        "Time (s)"
+        "Time (s)".to_string()
     };
     let mut chart = LineChart::new(
         &format!("Hook load, measured and predicted: {name}"),
-        x_label,
-        "Hook load (kN)",
+        &x_label,
+        &format!("Hook load ({force_unit})"),
     );
     let measured: Vec<(f64, f64)> = log
         .points
         .iter()
-        .map(|p| (x(p.md_m, p.time_s), p.hook_load_n * 1e-3))
+        .map(|p| (x(p.md_m, p.time_s), p.hook_load_n * per_n))
         .collect();
     let label = format!(
         "measured ({} samples, {} compared)",
@@ -99,7 +108,7 @@ pub fn validation_chart(v: &Validation, log: &MeasuredLog, name: &str) -> LineCh
         let mut points: Vec<(f64, f64)> = s
             .points
             .iter()
-            .map(|p| (x(p.md_m, p.time_s), p.predicted_n * 1e-3))
+            .map(|p| (x(p.md_m, p.time_s), p.predicted_n * per_n))
             .collect();
         points.sort_by(|a, b| a.0.total_cmp(&b.0));
         if v.kind == LogKind::Time {
@@ -126,7 +135,10 @@ pub fn validation_page(
     scenario: &Scenario,
 ) -> Result<Page, ReportError> {
     let json = validation_json(v, scenario);
-    report(&validation_chart(v, log, &scenario.name), json)
+    report(
+        &validation_chart(v, log, &scenario.name, scenario.display_units),
+        json,
+    )
 }
 
 /// `validate.json` of the static trip model against the trips of the WITSML log `source`.

@@ -81,6 +81,7 @@ pub fn unknown_words(unknown: Unknown) -> &'static str {
         Unknown::Excitation => "how the tool's force enters the string",
         Unknown::EmpiricalReading => "velocity reading of the lab table",
         Unknown::TortuosityPhase => "where the doglegs fall (tortuosity phase)",
+        Unknown::HotForceFactor => "the force the tool delivers (η × its set force)",
     }
 }
 

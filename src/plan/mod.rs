@@ -18,11 +18,13 @@ mod slide_limit;
 mod subset_search;
 mod verify;
 
+pub use crate::optimize::SearchMode;
 pub use depths::{bit_depths, DepthRequest, PlanInput, PlanInputError};
 pub use error::PlanError;
 pub use roadmap::{roadmap_at, RoadmapRow};
 pub use section_plan::{
     DepthResult, DepthSensitivity, HMinBasis, PlanOptions, PlanRecommendation, SectionPlan,
+    StageWalls,
 };
 pub use slide_limit::{slide_limit_md, sliding_hook_load_with_hot_n};
 

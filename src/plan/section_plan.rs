@@ -5,6 +5,7 @@ use super::roadmap::RoadmapRow;
 use crate::analysis::HydraulicsAnalysis;
 use crate::dynamics::{BitMode, RunSpec};
 use crate::job::Termination;
+use crate::optimize::SearchMode;
 use crate::optimize::{Constraint, FlowChoice, Rejection};
 use crate::scenario::HotSetting;
 use crate::scenario::PlanObjective;
@@ -42,18 +43,54 @@ pub struct PlanOptions {
     pub recommendations: usize,
     /// Re-evaluate the recommendations over the model's unknowns (the uncertainty band).
     pub uncertainty: bool,
+    /// The fast search or the full one (issue 33; [`SearchMode`]).
+    pub search: SearchMode,
 }
 
 impl PlanOptions {
-    /// The search `hotadvisor plan` runs by default for `objective` (and `hotadvisor bench
-    /// --plan` times): 48 evaluations at 3 search depths, 3 recommendations, band included.
+    /// The search `hotadvisor plan` runs by default for `objective`: the fast search
+    /// ([`PlanOptions::of`] with [`SearchMode::Fast`]).
     pub fn standard(objective: PlanObjective) -> Self {
+        PlanOptions::of(objective, SearchMode::Fast)
+    }
+
+    /// The plan `hotadvisor plan --search MODE` runs for `objective` (and `hotadvisor bench
+    /// --plan` times, both modes): 48 evaluations at 3 search depths (the fast search: at 2,
+    /// both ends), 3 recommendations, band included.
+    pub fn of(objective: PlanObjective, search: SearchMode) -> Self {
         PlanOptions {
             objective,
             budget: 48,
-            search_depths: 3,
+            search_depths: match search {
+                SearchMode::Fast => 2,
+                SearchMode::Full => 3,
+            },
             recommendations: 3,
             uncertainty: true,
+            search,
+        }
+    }
+}
+
+/// The wall time of each stage of a plan (s; with several tools the one-tool plan's stages
+/// added in), for `bench --plan`'s shares; "other" is the plan's wall time less these.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StageWalls {
+    /// The placement search over the search depths (s).
+    pub search_s: f64,
+    /// The verification of the selected candidates at every depth (s).
+    pub verification_s: f64,
+    /// The uncertainty band and the sensitivity (s).
+    pub band_s: f64,
+}
+
+impl StageWalls {
+    /// Both plans' stages together (a plan with several tools and its one-tool plan).
+    pub fn plus(self, other: StageWalls) -> StageWalls {
+        StageWalls {
+            search_s: self.search_s + other.search_s,
+            verification_s: self.verification_s + other.verification_s,
+            band_s: self.band_s + other.band_s,
         }
     }
 }
@@ -144,6 +181,10 @@ pub struct PlanRecommendation {
     pub margin_gained_at_td_n: f64,
     /// With several tools: against the best single tool at the same flow (MODEL.md 15).
     pub versus_single: Option<crate::optimize::versus_single::VersusSingle>,
+    /// Every tool checked at TD (buckled interval, resonance, pressure drop): the same
+    /// checks as `optimize`'s at its bit depth; `None` when the tools cannot be placed.
+    #[serde(skip)]
+    pub tool_checks_at_td: Option<crate::analysis::ToolChecks>,
 }
 
 /// The plan of a section.
@@ -181,6 +222,11 @@ pub struct SectionPlan {
     pub force_bit_check_n: Option<(f64, f64)>,
     /// Search evaluations.
     pub evaluations: usize,
+    /// The search it ran, `fast` or `full`.
+    pub search: SearchMode,
+    /// Each stage's wall time (not in the JSON: timings are not results).
+    #[serde(skip)]
+    pub stage_wall_s: StageWalls,
     /// Dynamic runs in all.
     pub runs: usize,
     /// Whether it ran to the end or the stop flag cut the search short.

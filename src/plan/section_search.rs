@@ -7,13 +7,14 @@ use super::band::add_band;
 use super::error::PlanError;
 use super::force_bit::force_bit_check_n;
 use super::prepare::{cases_at, problems, without_hot};
-use super::section_plan::{PlanOptions, SectionPlan};
+use super::section_plan::{PlanOptions, SectionPlan, StageWalls};
 use super::subset_search::{search_subset, spread};
 use super::verify::{select, verify, Depths};
 use crate::analysis::hydraulics::left_out_notes;
 use crate::dynamics::RunSpec;
 use crate::job::JobContext;
 use crate::optimize::SearchBox;
+use crate::optimize::SearchMode;
 use crate::scenario::Scenario;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
@@ -43,17 +44,26 @@ pub(super) fn search_section(
         spec,
     };
     let subset = spread(depths_m.len(), options.search_depths);
+    let stage = Instant::now();
     let log = search_subset(&all, &subset, options, scenario.optimize.seed, ctx, &runs);
+    let search_s = stage.elapsed().as_secs_f64();
     let termination = ctx.termination();
     let selected = select(
         &log,
         options.recommendations,
         scenario.dynamics.element_length_m,
     );
-    let mut recommendations = verify(&at, &selected, options, ctx, &runs)?;
+    let stage = Instant::now();
+    // The fast search takes the search's own runs at its depths (issue 33).
+    let reuse = (options.search == SearchMode::Fast).then_some(subset.as_slice());
+    let mut recommendations = verify(&at, &selected, reuse, options, ctx, &runs)?;
+    let verification_s = stage.elapsed().as_secs_f64();
+    let stage = Instant::now();
     if options.uncertainty && !termination.is_interrupted() && !recommendations.is_empty() {
-        add_band(scenario, &at, &mut recommendations, ctx, &runs);
+        let search = options.search;
+        add_band(scenario, &at, &mut recommendations, search, ctx, &runs);
     }
+    let band_s = stage.elapsed().as_secs_f64();
     let force_bit_check_n = force_bit_check_n(&at, recommendations.first(), &runs)?;
     // The diagnostic at TD, beside the phases the verification ran there.
     let n = depths_m.len();
@@ -79,6 +89,12 @@ pub(super) fn search_section(
         hook_load_basis: spec.bit,
         force_bit_check_n,
         evaluations: log.trials.len(),
+        search: options.search,
+        stage_wall_s: StageWalls {
+            search_s,
+            verification_s,
+            band_s,
+        },
         runs: runs.load(Ordering::Relaxed),
         termination,
         several,

@@ -63,6 +63,7 @@ pub(super) fn versus_single(
         extra_pressure_drop_pa: extra_pressure_drop_pa(scenario, &s, best.flow.as_ref()),
     };
     plan.runs += one.runs;
+    plan.stage_wall_s = plan.stage_wall_s.plus(one.stage_wall_s);
     plan.recommendations[0].versus_single = Some(versus);
     Ok(())
 }

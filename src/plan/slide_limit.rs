@@ -1,27 +1,9 @@
 //! The slide limit depth (MODEL.md Section 13): the first bit depth where the slide margin
 //! reaches 0, interpolated linearly between the plan's depths; and the sliding hook load with
-//! the HOT that the margin with the tool is taken from.
+//! the HOT that the margin with the tool is taken from (the optimizer's, whose sensitivity
+//! takes the same margin).
 
-use crate::analysis::RunMetrics;
-use crate::dynamics::BitMode;
-
-/// The sliding hook load with the HOT (N), MODEL.md Section 13: the static sliding hook load
-/// `static_sliding_n` plus the run's mean hook-load change; with the rock bit the run's WOB
-/// gain `wob_gain_n` is added back, since it is drag saved that the force bit (WOB held at
-/// the set point) would show at the hook.
-pub fn sliding_hook_load_with_hot_n(
-    static_sliding_n: f64,
-    run: &RunMetrics,
-    wob_gain_n: f64,
-    bit: BitMode,
-) -> f64 {
-    let gain = if bit == BitMode::Rock {
-        wob_gain_n
-    } else {
-        0.0
-    };
-    static_sliding_n + run.hook_load_change_n() + gain
-}
+pub use crate::optimize::sliding_hook_load_with_hot_n;
 
 /// The MD (m) where `margin_n` (one value per depth of `depths_m`, increasing) first reaches
 /// 0, interpolated between the depths; `None` when it stays positive ("beyond TD"). A

@@ -14,7 +14,7 @@ use crate::dynamics::RunSpec;
 use crate::job::JobContext;
 use crate::optimize::{best_distinct, binding, Candidate, HotProblem};
 use crate::scenario::{PlanObjective, Scenario};
-use crate::solve::SearchLog;
+use crate::solve::{SearchLog, Trial};
 use std::sync::atomic::AtomicUsize;
 
 /// What every depth's verification needs: the depths, their scenarios and problems, the
@@ -34,33 +34,49 @@ pub(super) struct Depths<'a> {
     pub spec: RunSpec,
 }
 
-/// The best distinct candidates feasible on the search's subset, by their subset score:
-/// twice as many as the recommendations asked for (tool 1's depth-subset candidate each).
+/// The best distinct trials feasible on the search's subset, by their subset score: twice
+/// as many as the recommendations asked for (each trial's output holds its candidate at
+/// every depth of the subset, tool 1's first).
 pub(super) fn select(
     log: &SearchLog<Vec<Candidate>>,
     recommendations: usize,
     element_length_m: f64,
-) -> Vec<Candidate> {
+) -> Vec<&Trial<Vec<Candidate>>> {
     let pool = log
         .trials
         .iter()
         .filter(|t| t.feasible)
-        .map(|t| (t.score, t.output[0].clone()))
+        .map(|t| (t.score, t))
         .collect();
     best_distinct(
         pool,
-        |c| &c.setting,
+        |t| &t.output[0].setting,
         2 * recommendations.max(1),
         element_length_m,
     )
 }
 
-/// Each selected candidate run at every depth (the subset's runs are recomputed: same
-/// inputs, same results); the feasible ones as recommendations, ranked by the objective,
-/// the first `options.recommendations` kept.
+/// The search's own run of `trial` at depth `d`, when `reuse` holds the search's depths
+/// (the fast search) and the run there had the very setting and flow the verification
+/// would run (same inputs, same result: the run is not made again).
+fn search_run<'t>(
+    trial: &'t Trial<Vec<Candidate>>,
+    reuse: Option<&[usize]>,
+    d: usize,
+) -> Option<&'t Candidate> {
+    let k = reuse?.iter().position(|&s| s == d)?;
+    let (run, first) = (trial.output.get(k)?, &trial.output[0]);
+    (run.setting == first.setting && run.flow == first.flow).then_some(run)
+}
+
+/// Each selected trial's candidate run at every depth (the full search recomputes the
+/// subset's runs; with `reuse`, the search's depths, the fast one takes them from the
+/// search); the feasible ones as recommendations, ranked by the objective, the first
+/// `options.recommendations` kept.
 pub(super) fn verify(
     at: &Depths,
-    selected: &[Candidate],
+    selected: &[&Trial<Vec<Candidate>>],
+    reuse: Option<&[usize]>,
     options: PlanOptions,
     ctx: &JobContext,
     runs: &AtomicUsize,
@@ -69,9 +85,24 @@ pub(super) fn verify(
     let pairs: Vec<(usize, usize)> = (0..selected.len())
         .flat_map(|r| (0..n).map(move |d| (r, d)))
         .collect();
-    let verified: Vec<Candidate> = parallel_runs(&pairs, "verifying", ctx, (runs, 1), |&(r, d)| {
-        at.problems[d].re_evaluate(&selected[r], &at.spec)
+    let mut slots: Vec<Option<Candidate>> = pairs
+        .iter()
+        .map(|&(r, d)| search_run(selected[r], reuse, d).cloned())
+        .collect();
+    let missing: Vec<(usize, usize)> = pairs
+        .iter()
+        .zip(&slots)
+        .filter(|(_, slot)| slot.is_none())
+        .map(|(&pair, _)| pair)
+        .collect();
+    let fresh: Vec<Candidate> = parallel_runs(&missing, "verifying", ctx, (runs, 1), |&(r, d)| {
+        at.problems[d].re_evaluate(&selected[r].output[0], &at.spec)
     });
+    let empty = slots.iter_mut().filter(|slot| slot.is_none());
+    for (slot, run) in empty.zip(fresh) {
+        *slot = Some(run);
+    }
+    let verified: Vec<Candidate> = slots.into_iter().flatten().collect();
     let mut recommendations: Vec<PlanRecommendation> = Vec::new();
     for per_candidate in verified.chunks(n) {
         let per_depth = depth_results(at, per_candidate);
@@ -160,6 +191,9 @@ fn recommendation(
     };
     let dr = || per_depth.iter().map(|p| p.drag_reduction);
     let at_td = &per_depth[per_depth.len() - 1];
+    let tool_checks_at_td = at.cases.last().and_then(|td| {
+        crate::analysis::tool_checks(td, &at.spec, &first.setting, hydraulics.last())
+    });
     Ok(PlanRecommendation {
         rank: 0,
         setting: first.setting,
@@ -175,5 +209,6 @@ fn recommendation(
         margin_gained_at_td_n: at_td.slide_margin_with_hot_n - at_td.slide_margin_without_hot_n,
         versus_single: None,
         per_depth,
+        tool_checks_at_td,
     })
 }

@@ -74,6 +74,7 @@ pub fn fit_json(fit: &FrictionFactorFit, scenario: &Scenario) -> Value {
         "block_weight_N": fit.block_weight_n,
         "hook_load_definition": "axial force at node 0 (the surface) plus the block weight",
         "points": points,
+        "intervals": fit.intervals,
         "provenance": provenance::provenance(scenario),
     })
 }

@@ -6,6 +6,7 @@
 use super::super::{json_line_bytes, Page};
 use crate::calibrate::hook_load_fit::HookLoadFit;
 use crate::calibrate::trip_calibration::{BinFit, SegmentFit, TripCalibration};
+use crate::calibrate::unknowns_fragment;
 use crate::measured::trips::{TripDirection, TripSegment};
 use crate::measured::witsml::TripLog;
 use crate::output::OutputSet;
@@ -219,6 +220,7 @@ pub fn calibration_json(cal: &TripCalibration, scenario: &Scenario, trips: &Trip
         "leave_one_out": { "segments": cal.leave_one_out, "mean_error_N": loo_mean, "rms_N": loo_rms, "mre": loo_mre },
         "bins": cal.bins,
         "bin_width_m": cal.bin_width_m,
+        "intervals": cal.intervals,
         "unreachable_bins": cal.unreachable_bins,
         "segmentation": { "rows": seg.rows, "dropped": seg.dropped, "options": seg.options, "found": seg.segments.len() },
         "model_solves": cal.model_solves,
@@ -227,15 +229,24 @@ pub fn calibration_json(cal: &TripCalibration, scenario: &Scenario, trips: &Trip
     })
 }
 
-/// The `[wellbore]` and `[operation]` fragment of the joint fit, to paste into a scenario.
+/// The `[wellbore]` and `[operation]` fragment of the joint fit, to paste into a scenario,
+/// with the factors' intervals in `[optimize.unknowns]` (source `calibrate friction-factor
+/// (trips 2, 3 of <log>)`).
 pub fn fragment(cal: &TripCalibration, source: &str) -> String {
     let p = &cal.joint.params;
+    let trips: Vec<String> = cal
+        .segments
+        .iter()
+        .map(|s| s.span.number.to_string())
+        .collect();
+    let what = format!("trips {} of {source}", trips.join(", "));
     format!(
-        "# Friction factor fitted to the trips of {source} (both directions, RMS {}).\n[wellbore]\nfriction_factor_cased = {:.4}\nfriction_factor_open_hole = {:.4}\n\n[operation]\nblock_weight = \"{:.1} kN\"\n",
+        "# Friction factor fitted to the trips of {source} (both directions, RMS {}).\n[wellbore]\nfriction_factor_cased = {:.4}\nfriction_factor_open_hole = {:.4}\n\n[operation]\nblock_weight = \"{:.1} kN\"\n{}",
         format_force(cal.joint.rms_n),
         p.mu_cased,
         p.mu_open,
-        p.block_weight_n * 1e-3
+        p.block_weight_n * 1e-3,
+        unknowns_fragment(&cal.intervals, &what)
     )
 }
 

@@ -85,22 +85,11 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         text,
         units: raw.units,
     };
-    let name = match &raw.name {
-        Some(n) if !n.trim().is_empty() && n.chars().all(|c| c.is_alphanumeric() || "-_.".contains(c)) => n.clone(),
-        Some(n) => return Err(ctx.err("name", format!("the name names the report folder: use letters, digits, `-`, `_` or `.`, found `{n}`"))),
-        None => path.file_stem().map_or("scenario".into(), |s| s.to_string_lossy().into_owned()),
-    };
+    let name = name_of(&ctx, raw, path)?;
     let survey = survey_of(&ctx, &raw.survey)?;
     let friction = friction_of(&ctx, &raw.friction)?;
     let wellbore = wellbore_of(&ctx, &raw.wellbore, friction.coulomb_mu)?;
-    let rotating_friction_factor = match raw.friction.rotating_friction_factor {
-        Some(mu) => Some(ctx.limited(
-            "friction.rotating_friction_factor",
-            Some(mu),
-            &FRICTION_FACTOR,
-        )?),
-        None => None,
-    };
+    let rotating_friction_factor = rotating_friction_factor_of(&ctx, raw)?;
     let fluid = Fluid {
         mud_density_kg_per_m3: ctx.signed(
             Sign::NonNegative,
@@ -155,16 +144,7 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         &StaticsModel::CHOICES,
         StaticsModel::Soft,
     )?;
-    let vertical_section_azimuth_rad = match raw.survey.vertical_section_azimuth_deg {
-        Some(a) if a.is_finite() => Some(a.to_radians()),
-        Some(a) => {
-            return Err(ctx.err(
-                "survey.vertical_section_azimuth_deg",
-                format!("expected degrees, found {a}"),
-            ))
-        }
-        None => None,
-    };
+    let vertical_section_azimuth_rad = vertical_section_azimuth_of(&ctx, raw)?;
     let survey = std::sync::Arc::new(survey);
     let scenario = Scenario {
         name,
@@ -189,17 +169,7 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         hot,
         friction,
         dynamics,
-        time_step_origin: match dynamics.time_step {
-            TimeStep::Auto => Origin::Default,
-            TimeStep::Fixed(_) => Origin::File {
-                location: Location {
-                    file: path.to_path_buf(),
-                    line: line_of(text, "dynamics.dt"),
-                    column: None,
-                },
-                key: "dynamics.dt",
-            },
-        },
+        time_step_origin: time_step_origin(dynamics.time_step, text, path),
         optimize,
         buckling,
         statics_model,
@@ -213,6 +183,54 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         Some(t) => scenario
             .with_tortuosity(Some(t))
             .map_err(|m| ctx.err("survey.tortuosity", m)),
+    }
+}
+
+/// `name`: the scenario's name, which names its report folder (the file's stem unless given).
+fn name_of(ctx: &Ctx, raw: &ScenarioFile, path: &Path) -> Result<String> {
+    match &raw.name {
+        Some(n) if !n.trim().is_empty() && n.chars().all(|c| c.is_alphanumeric() || "-_.".contains(c)) => Ok(n.clone()),
+        Some(n) => Err(ctx.err("name", format!("the name names the report folder: use letters, digits, `-`, `_` or `.`, found `{n}`"))),
+        None => Ok(path.file_stem().map_or("scenario".into(), |s| s.to_string_lossy().into_owned())),
+    }
+}
+
+/// `friction.rotating_friction_factor`, where given.
+fn rotating_friction_factor_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<Option<f64>> {
+    match raw.friction.rotating_friction_factor {
+        Some(mu) => Ok(Some(ctx.limited(
+            "friction.rotating_friction_factor",
+            Some(mu),
+            &FRICTION_FACTOR,
+        )?)),
+        None => Ok(None),
+    }
+}
+
+/// `survey.vertical_section_azimuth_deg` (rad), where given.
+fn vertical_section_azimuth_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<Option<f64>> {
+    match raw.survey.vertical_section_azimuth_deg {
+        Some(a) if a.is_finite() => Ok(Some(a.to_radians())),
+        Some(a) => Err(ctx.err(
+            "survey.vertical_section_azimuth_deg",
+            format!("expected degrees, found {a}"),
+        )),
+        None => Ok(None),
+    }
+}
+
+/// Where the time step comes from: the default, or the file's `dynamics.dt` line.
+fn time_step_origin(time_step: TimeStep, text: &str, path: &Path) -> Origin {
+    match time_step {
+        TimeStep::Auto => Origin::Default,
+        TimeStep::Fixed(_) => Origin::File {
+            location: Location {
+                file: path.to_path_buf(),
+                line: line_of(text, "dynamics.dt"),
+                column: None,
+            },
+            key: "dynamics.dt",
+        },
     }
 }
 

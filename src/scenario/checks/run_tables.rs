@@ -145,57 +145,8 @@ pub(super) fn optimize_of(
         return Err(ctx.err("optimize.placement", format!("the placement range reaches {:.1} m from the bit, beyond the string ({max_placement_m:.1} m without the tool)", placement_m.1)));
     }
     let u = t.uncertainty.clone().unwrap_or_default();
-    let mut tool_curve = Vec::new();
-    for (i, p) in t.tool_curve.iter().flatten().enumerate() {
-        let key = |k: &str| format!("optimize.tool_curve[{i}].{k}");
-        tool_curve.push(ToolCurvePoint {
-            flow_rate_m3_per_s: ctx.signed(
-                Sign::Positive,
-                &key("flow_rate"),
-                &p.flow_rate,
-                Dimension::FlowRate,
-                "the flow rate",
-            )?,
-            frequency_hz: ctx.signed(
-                Sign::Positive,
-                &key("frequency"),
-                &p.frequency,
-                Dimension::Frequency,
-                "the frequency",
-            )?,
-            amplitude_n: ctx.signed(
-                Sign::Positive,
-                &key("amplitude"),
-                &p.amplitude,
-                Dimension::Force,
-                "the amplitude",
-            )?,
-        });
-    }
-    if tool_curve.len() == 1 {
-        return Err(ctx.err(
-            "optimize.tool_curve",
-            "a tool curve needs at least two points",
-        ));
-    }
-    if tool_curve
-        .windows(2)
-        .any(|w| w[1].flow_rate_m3_per_s <= w[0].flow_rate_m3_per_s)
-    {
-        return Err(ctx.err(
-            "optimize.tool_curve",
-            "tool-curve flow rates must be strictly increasing",
-        ));
-    }
-    let phase_objective = match t.phase.as_deref() {
-        None => PhaseObjective::Mean,
-        Some(word) => PhaseObjective::parse(word).ok_or_else(|| {
-            ctx.err(
-                "optimize.phase",
-                format!("expected \"mean\" or \"worst\" (the objective over the tools' relative phase, MODEL.md Section 15), found \"{word}\""),
-            )
-        })?,
-    };
+    let tool_curve = tool_curve_of(ctx, t)?;
+    let phase_objective = phase_objective_of(ctx, t)?;
     Ok(OptimizeSettings {
         phase_objective,
         amplitude_n,
@@ -241,4 +192,66 @@ pub(super) fn optimize_of(
         tool_curve,
         unknowns: super::unknowns::unknowns_of(ctx, t.unknowns.as_ref(), scheme)?,
     })
+}
+
+/// `[optimize] tool_curve`: the tool's frequency and force against flow rate, at least two
+/// points with strictly increasing flow rates (none: no curve).
+fn tool_curve_of(ctx: &Ctx, t: &file::OptimizeTable) -> Result<Vec<ToolCurvePoint>> {
+    let mut tool_curve = Vec::new();
+    for (i, p) in t.tool_curve.iter().flatten().enumerate() {
+        let key = |k: &str| format!("optimize.tool_curve[{i}].{k}");
+        tool_curve.push(ToolCurvePoint {
+            flow_rate_m3_per_s: ctx.signed(
+                Sign::Positive,
+                &key("flow_rate"),
+                &p.flow_rate,
+                Dimension::FlowRate,
+                "the flow rate",
+            )?,
+            frequency_hz: ctx.signed(
+                Sign::Positive,
+                &key("frequency"),
+                &p.frequency,
+                Dimension::Frequency,
+                "the frequency",
+            )?,
+            amplitude_n: ctx.signed(
+                Sign::Positive,
+                &key("amplitude"),
+                &p.amplitude,
+                Dimension::Force,
+                "the amplitude",
+            )?,
+        });
+    }
+    if tool_curve.len() == 1 {
+        return Err(ctx.err(
+            "optimize.tool_curve",
+            "a tool curve needs at least two points",
+        ));
+    }
+    if tool_curve
+        .windows(2)
+        .any(|w| w[1].flow_rate_m3_per_s <= w[0].flow_rate_m3_per_s)
+    {
+        return Err(ctx.err(
+            "optimize.tool_curve",
+            "tool-curve flow rates must be strictly increasing",
+        ));
+    }
+    Ok(tool_curve)
+}
+
+/// `[optimize] phase`: the objective over the tools' relative phase (MODEL.md Section 15),
+/// the mean unless given.
+fn phase_objective_of(ctx: &Ctx, t: &file::OptimizeTable) -> Result<PhaseObjective> {
+    match t.phase.as_deref() {
+        None => Ok(PhaseObjective::Mean),
+        Some(word) => PhaseObjective::parse(word).ok_or_else(|| {
+            ctx.err(
+                "optimize.phase",
+                format!("expected \"mean\" or \"worst\" (the objective over the tools' relative phase, MODEL.md Section 15), found \"{word}\""),
+            )
+        }),
+    }
 }
