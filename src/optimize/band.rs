@@ -12,6 +12,7 @@ use super::unknown::{UnknownAt, Variant};
 use super::unknown_range::{shown_value, UnknownRange};
 use crate::dynamics::RunSpec;
 use crate::scenario::{HotSetting, Scenario};
+use rayon::prelude::*;
 use serde::ser::SerializeStruct;
 use serde::{Serialize, Serializer};
 
@@ -196,17 +197,25 @@ impl Band {
             (variant, (c.metrics.drag_reduction, margin_n))
         };
         let at_base = (base.drag_reduction, base.slide_margin_n);
+        // Every one-at-a-time value, then the corners, each batch in parallel (issue 33: one
+        // setting's band is one depth's whole band in the fast plan); results in this order.
+        let singles: Vec<(usize, UnknownAt)> = (self.ranges.iter().enumerate())
+            .flat_map(|(i, range)| range.settings().map(move |at| (i, at)))
+            .collect();
+        let single_runs: Vec<Option<(Variant, Outcome)>> = singles
+            .par_iter()
+            .map(|&(i, at)| (at.value != self.ranges[i].base).then(|| run_of(vec![at])))
+            .collect();
         let mut runs: Vec<(Variant, f64)> = Vec::new();
         let mut sensitivity = Vec::new();
-        for range in &self.ranges {
-            let outcomes: Vec<(UnknownAt, Outcome)> = range
-                .settings()
-                .map(|at| match at.value == range.base {
-                    true => (at, at_base),
-                    false => {
-                        let (variant, outcome) = run_of(vec![at]);
-                        runs.push((variant, outcome.0));
-                        (at, outcome)
+        for (i, _) in self.ranges.iter().enumerate() {
+            let of_range = singles.iter().zip(&single_runs).filter(|(s, _)| s.0 == i);
+            let outcomes: Vec<(UnknownAt, Outcome)> = of_range
+                .map(|(&(_, at), run)| match run {
+                    None => (at, at_base),
+                    Some((variant, outcome)) => {
+                        runs.push((variant.clone(), outcome.0));
+                        (at, *outcome)
                     }
                 })
                 .collect();
@@ -214,12 +223,12 @@ impl Band {
         }
         sensitivity.sort_by(|a, b| b.swing().total_cmp(&a.swing()));
         if let [first, second, ..] = sensitivity.as_slice() {
-            for a in first.ends_by_dr() {
-                for b in second.ends_by_dr() {
-                    let (variant, outcome) = run_of(vec![a, b]);
-                    runs.push((variant, outcome.0));
-                }
-            }
+            let corners: Vec<Vec<UnknownAt>> = (first.ends_by_dr().into_iter())
+                .flat_map(|a| second.ends_by_dr().map(|b| vec![a, b]))
+                .collect();
+            let corner_runs: Vec<(Variant, Outcome)> =
+                corners.into_par_iter().map(run_of).collect();
+            runs.extend(corner_runs.into_iter().map(|(v, o)| (v, o.0)));
         }
         runs.push((Variant::nominal(), base.drag_reduction));
         let finite = runs.iter().map(|v| v.1).filter(|v| v.is_finite());

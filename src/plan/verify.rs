@@ -73,11 +73,70 @@ fn search_run<'t>(
 /// subset's runs; with `reuse`, the search's depths, the fast one takes them from the
 /// search); the feasible ones as recommendations, ranked by the objective, the first
 /// `options.recommendations` kept.
+///
+/// The fast search with the worst-case objective verifies the best `options.recommendations`
+/// trials first, then only those of the rest that can still rank: a trial whose lowest DR
+/// at the search's depths is not above the last kept recommendation's worst case cannot
+/// (its worst case over every depth is at most that DR, and the sort keeps the earlier of
+/// equal values), so it is not run. The recommendations are the same as verifying all.
 pub(super) fn verify(
     at: &Depths,
     selected: &[&Trial<Vec<Candidate>>],
     reuse: Option<&[usize]>,
     options: PlanOptions,
+    ctx: &JobContext,
+    runs: &AtomicUsize,
+) -> Result<Vec<PlanRecommendation>, PlanError> {
+    let keep = options.recommendations.max(1);
+    let objective = options.objective;
+    let bounded = reuse.is_some() && objective == PlanObjective::Worst;
+    let first = if bounded {
+        keep.min(selected.len())
+    } else {
+        selected.len()
+    };
+    let mut recommendations = verified(at, &selected[..first], reuse, ctx, runs)?;
+    if first < selected.len() {
+        let mut values: Vec<f64> = recommendations
+            .iter()
+            .map(|r| r.worst_drag_reduction)
+            .collect();
+        values.sort_by(|a, b| b.total_cmp(a));
+        let last_kept = values.get(keep - 1).copied();
+        let can_rank = |t: &&&Trial<Vec<Candidate>>| match (last_kept, reuse) {
+            (Some(value), Some(depths)) => search_bound(t, depths) > value,
+            _ => true,
+        };
+        let rest: Vec<&Trial<Vec<Candidate>>> =
+            selected[first..].iter().filter(can_rank).copied().collect();
+        recommendations.extend(verified(at, &rest, reuse, ctx, runs)?);
+    }
+    recommendations.sort_by(|a, b| {
+        b.objective_value(objective)
+            .total_cmp(&a.objective_value(objective))
+    });
+    recommendations.truncate(keep);
+    for (i, rec) in recommendations.iter_mut().enumerate() {
+        rec.rank = i + 1;
+    }
+    Ok(recommendations)
+}
+
+/// The lowest DR of `trial`'s own runs at the search's `depths` (those [`search_run`] takes):
+/// its worst case over every depth is at most this; +∞ when none is the trial's setting.
+fn search_bound(trial: &Trial<Vec<Candidate>>, depths: &[usize]) -> f64 {
+    (depths.iter())
+        .filter_map(|&d| search_run(trial, Some(depths), d))
+        .map(|run| run.metrics.drag_reduction)
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The feasible recommendations (unranked) among `selected`, each run at every depth (the
+/// search's runs taken where `reuse` allows), in `selected`'s order.
+fn verified(
+    at: &Depths,
+    selected: &[&Trial<Vec<Candidate>>],
+    reuse: Option<&[usize]>,
     ctx: &JobContext,
     runs: &AtomicUsize,
 ) -> Result<Vec<PlanRecommendation>, PlanError> {
@@ -103,21 +162,12 @@ pub(super) fn verify(
         *slot = Some(run);
     }
     let verified: Vec<Candidate> = slots.into_iter().flatten().collect();
-    let mut recommendations: Vec<PlanRecommendation> = Vec::new();
+    let mut recommendations = Vec::new();
     for per_candidate in verified.chunks(n) {
         let per_depth = depth_results(at, per_candidate);
         if per_depth.iter().all(|p| p.feasible) {
             recommendations.push(recommendation(at, &per_candidate[0], per_depth)?);
         }
-    }
-    let objective = options.objective;
-    recommendations.sort_by(|a, b| {
-        b.objective_value(objective)
-            .total_cmp(&a.objective_value(objective))
-    });
-    recommendations.truncate(options.recommendations.max(1));
-    for (i, rec) in recommendations.iter_mut().enumerate() {
-        rec.rank = i + 1;
     }
     Ok(recommendations)
 }
