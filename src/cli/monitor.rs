@@ -14,8 +14,10 @@ use super::monitor_serve::LiveServer;
 use anyhow::Result;
 use hotadvisor::measured::rig_log::{read_rig_log, RigLog, RigLogFollower};
 use hotadvisor::monitor::json::{alarm_json, reading_json};
+use hotadvisor::monitor::Quantities;
 use hotadvisor::monitor::{with_worker, Advice, Monitor, MonitorOptions};
 use hotadvisor::output::jsonl::JsonlFile;
+use hotadvisor::pages::monitor::{operation, Shown};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -414,7 +416,9 @@ fn report_curves(console: &Console, log: &RigLog) {
     }
 }
 
+/// The console summary, quantities in the display units (`--units` overrides the scenario's).
 fn summary(console: &Console, m: &Monitor, wall_s: f64) {
+    let q = Shown(m.scenario().display_units);
     console.line(format!(
         "{} rows, {} state intervals, {} readings ({} with a friction factor), {} alarms, {} plan update(s) in {wall_s:.2} s",
         m.log.len(),
@@ -428,14 +432,17 @@ fn summary(console: &Console, m: &Monitor, wall_s: f64) {
         if let Some(mu) = m.trend.smoothed(op) {
             console.line(format!(
                 "  {} friction factor (smoothed, latest): {mu:.3} from {} readings",
-                op.name(),
+                operation(op),
                 m.trend.points(op).len()
             ));
         }
     }
     print_updates(console, m, 0);
     if let Some(p) = m.plan_updates.last() {
-        console.line(format!("  plan update: {}", p.hot_recommendation));
+        console.line(format!(
+            "  plan update: {}",
+            p.hot_recommendation_in(m.scenario(), &q)
+        ));
     }
     if let Some(learning) = &m.hot_learning {
         console.line(format!(
@@ -443,17 +450,18 @@ fn summary(console: &Console, m: &Monitor, wall_s: f64) {
             learning.describe()
         ));
     }
-    if let Some(line) = pumps_on_line(m) {
+    if let Some(line) = pumps_on_line(m, &q) {
         console.line(line);
     }
-    for line in hotadvisor::monitor::describe_dropped(&m.dropped) {
+    for line in hotadvisor::monitor::describe_dropped(&m.dropped, &q) {
         console.warn(line);
     }
 }
 
 /// The pumps-on hook loads and what the hydraulics did to them (MODEL.md 16.1): the range of
-/// the corrections added, or how many stayed uncorrected and why; `None` without any.
-fn pumps_on_line(m: &Monitor) -> Option<String> {
+/// the corrections added (in the display units `q`), or how many stayed uncorrected and why;
+/// `None` without any.
+fn pumps_on_line(m: &Monitor, q: &Shown) -> Option<String> {
     let corrections: Vec<f64> = m
         .readings
         .iter()
@@ -472,10 +480,10 @@ fn pumps_on_line(m: &Monitor) -> Option<String> {
             .copied()
             .fold(f64::NEG_INFINITY, f64::max);
         parts.push(format!(
-            "{} pumps-on hook load(s) corrected by the hydraulics (jet impact, annular pressure and shear): +{:.1} to +{:.1} kN",
+            "{} pumps-on hook load(s) corrected by the hydraulics (jet impact, annular pressure and shear): +{} to +{}",
             corrections.len(),
-            lo / 1e3,
-            hi / 1e3
+            q.force(lo),
+            q.force(hi)
         ));
     }
     if let Some(first) = uncorrected.first() {

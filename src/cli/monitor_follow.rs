@@ -6,7 +6,9 @@ use super::common::Console;
 use super::monitor::{bad_input, write_checked, Io};
 use anyhow::Result;
 use hotadvisor::measured::rig_log::RigLogFollower;
-use hotadvisor::monitor::{Monitor, PlanUpdate, WorkerHandle};
+use hotadvisor::monitor::{Monitor, PlanUpdate, Quantities, WorkerHandle};
+use hotadvisor::pages::monitor::{factor_basis, Shown};
+use hotadvisor::scenario::Scenario;
 use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
@@ -55,36 +57,45 @@ pub(super) fn follow(
 
 /// Prints the plan updates from the `printed`-th on; returns how many are printed.
 pub(super) fn print_updates(console: &Console, m: &Monitor, printed: usize) -> usize {
+    let q = Shown(m.scenario().display_units);
     for p in m.plan_updates.iter().skip(printed) {
-        console.line(update_line(p));
+        console.line(update_line(m.scenario(), p, &q));
     }
     m.plan_updates.len()
 }
 
-/// One plan update on one line: where, the factor, the tool's effect used, the advice and
-/// whether it moved.
-fn update_line(p: &PlanUpdate) -> String {
+/// One plan update on one line, in the display units `q`: where, the factor, the tool's
+/// effect used, the advice and whether it moved.
+fn update_line(scenario: &Scenario, p: &PlanUpdate, q: &Shown) -> String {
     let mut line = format!(
-        "  plan update at {:.1} m MD ({}): factor {:.3} ({}), {}",
-        p.bit_md_m,
+        "  plan update at {} ({}): factor {:.3} ({}), {}",
+        q.depth(p.bit_md_m),
         hotadvisor::time::format_iso8601(p.time_s),
         p.friction_factor,
-        p.basis,
+        factor_basis(p.basis),
         p.hot_effect.describe()
     );
     match (&p.advice, &p.advice_note) {
         (Some(a), _) => line.push_str(&format!(
             "; re-planned: {}, worst-case DR {:.1} % ({} runs, {:.2} s)",
-            a.describe(),
+            a.describe_in(q),
             100.0 * a.worst_drag_reduction,
             p.replan_runs,
             p.replan_wall_s
         )),
-        (None, Some(why)) => line.push_str(&format!("; no re-plan: {why}")),
+        (None, Some(_)) => line.push_str(&format!(
+            "; no re-plan: {}",
+            p.advice_note_in(scenario, q).unwrap_or_default()
+        )),
         (None, None) => {}
     }
-    for mv in &p.moves {
-        line.push_str(&format!("; {}", mv.text));
+    // Only an update with advice has moves (`Monitor::record_update`).
+    for (mv, now) in p
+        .moves
+        .iter()
+        .zip(std::iter::repeat(p.advice.as_ref()).flatten())
+    {
+        line.push_str(&format!("; {}", mv.text_in(now, q)));
     }
     line
 }

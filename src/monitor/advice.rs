@@ -14,10 +14,10 @@
 //!   its flow more than [`SAME_FLOW_M3_S`] (0.5 L/s): issue 33's tolerance for "the same
 //!   advice" between two searches; below it the difference is the search's own scatter.
 
+use super::words::{signed_flow, signed_length, Quantities, Recorded};
 use crate::job::JobContext;
 use crate::plan::{plan_section, PlanOptions, SectionPlan};
 use crate::scenario::Scenario;
-use crate::units::{FOOT_M, US_GALLON_M3};
 use serde::Serialize;
 
 /// How many of the remaining depths the re-plan verifies at (both ends and evenly between).
@@ -106,31 +106,23 @@ impl Advice {
     }
 
     /// The advice in words, SI and oilfield: `240 m (787 ft) from the bit, 31.0 L/s (491
-    /// gpm)` or, on the free box, `..., 40.0 kN at 20.3 Hz`.
+    /// gpm)` or, on the free box, `..., 40.0 kN (8.99 klbf) at 20.3 Hz`.
     pub fn describe(&self) -> String {
-        let place = format!(
-            "{:.0} m ({:.0} ft) from the bit",
-            self.placement_from_bit_m,
-            self.placement_from_bit_m / FOOT_M
-        );
+        self.describe_in(&Recorded)
+    }
+
+    /// The advice in words with the quantities shown by `q`.
+    pub fn describe_in(&self, q: &dyn Quantities) -> String {
+        let place = format!("{} from the bit", q.length(self.placement_from_bit_m));
         match self.flow_m3_s {
-            Some(q) => format!("{place}, {}", flow_text(q)),
+            Some(flow) => format!("{place}, {}", q.flow(flow)),
             None => format!(
-                "{place}, {:.1} kN at {:.1} Hz",
-                self.amplitude_n / 1e3,
+                "{place}, {} at {:.1} Hz",
+                q.force(self.amplitude_n),
                 self.frequency_hz
             ),
         }
     }
-}
-
-/// A flow in L/s and gpm.
-fn flow_text(q_m3_s: f64) -> String {
-    format!(
-        "{:.1} L/s ({:.0} gpm)",
-        q_m3_s * 1e3,
-        q_m3_s * 60.0 / US_GALLON_M3
-    )
 }
 
 /// How far the advice moved against an earlier one.
@@ -159,45 +151,47 @@ impl AdviceMove {
             _ => None,
         };
         let moved = dp.abs() > SAME_PLACEMENT_M || dq.is_some_and(|d| d.abs() > SAME_FLOW_M3_S);
-        let whom = match against {
-            "pre_job_plan" => "pre-job plan",
-            _ => "previous stand's advice",
-        };
-        let text = if moved {
-            let mut t = format!(
-                "the advice moved against the {whom}: placement {:+.0} m ({:+.0} ft), {} → {}",
-                dp,
-                dp / FOOT_M,
-                earlier.describe(),
-                now.describe()
-            );
-            if let Some(d) = dq {
-                t.push_str(&format!(
-                    "; flow {:+.1} L/s ({:+.0} gpm)",
-                    d * 1e3,
-                    d * 60.0 / US_GALLON_M3
-                ));
-            }
-            t
-        } else {
-            format!(
-                "the advice did not move against the {whom}: {} (within {SAME_PLACEMENT_M:.0} m and {:.1} L/s of {})",
-                now.describe(),
-                SAME_FLOW_M3_S * 1e3,
-                earlier.describe()
-            )
-        };
-        AdviceMove {
+        let mut mv = AdviceMove {
             against,
             earlier: earlier.clone(),
             placement_moved_m: dp,
             flow_moved_m3_s: dq,
             moved,
-            text,
+            text: String::new(),
+        };
+        mv.text = mv.text_in(now, &Recorded);
+        mv
+    }
+
+    /// The statement of `now` against the earlier advice, with the quantities shown by `q`.
+    pub fn text_in(&self, now: &Advice, q: &dyn Quantities) -> String {
+        let whom = match self.against {
+            "pre_job_plan" => "pre-job plan",
+            _ => "previous stand's advice",
+        };
+        let earlier = &self.earlier;
+        if self.moved {
+            let mut t = format!(
+                "the advice moved against the {whom}: placement {}, {} → {}",
+                signed_length(q, self.placement_moved_m),
+                earlier.describe_in(q),
+                now.describe_in(q)
+            );
+            if let Some(d) = self.flow_moved_m3_s {
+                t.push_str(&format!("; flow {}", signed_flow(q, d)));
+            }
+            t
+        } else {
+            format!(
+                "the advice did not move against the {whom}: {} (within {} and {} of {})",
+                now.describe_in(q),
+                q.length(SAME_PLACEMENT_M),
+                q.flow(SAME_FLOW_M3_S),
+                earlier.describe_in(q)
+            )
         }
     }
 }
-
 /// A re-plan's advice and what it cost.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Replanned {

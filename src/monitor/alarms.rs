@@ -6,8 +6,8 @@
 //! without the tool than with it ([`super::hot_check`]).
 
 use super::factor::Reading;
-use super::readings::Operation;
-use crate::units::format_force;
+use super::readings::{Operation, SlideDrag};
+use super::words::{reading_value, Quantities, Recorded};
 use serde::Serialize;
 
 /// What an alarm is about.
@@ -56,14 +56,57 @@ pub struct Alarm {
     pub expected_low: f64,
     /// Expected band, high end.
     pub expected_high: f64,
-    /// Why.
+    /// The free-rotating weight's model (N), for a free-rotating alarm.
+    pub model_n: Option<f64>,
+    /// The slide's drag against the model, for a HOT alarm.
+    pub slide_drag: Option<SlideDrag>,
+    /// Why, as recorded ([`Recorded`]: SI first); [`Alarm::reason_in`] in other units.
     pub reason: String,
 }
 
-fn value_text(operation: Operation, v: f64) -> String {
-    match operation {
-        Operation::OffBottomTorque => format!("{:.2} kN.m", v / 1e3),
-        _ => format_force(v),
+impl Alarm {
+    /// Why, with the quantities shown by `q`.
+    pub fn reason_in(&self, q: &dyn Quantities) -> String {
+        let op = self.operation;
+        match (self.kind, &self.slide_drag, self.model_n) {
+            (AlarmKind::SlideBelowHMin, _, _) => format!(
+                "slide hook load {} below H_min {}: the slide cannot be continued with more set-down weight",
+                q.force(self.value),
+                q.force(self.expected_low)
+            ),
+            (AlarmKind::HotNotReducingDrag, Some(drag), _) => format!(
+                "slide drag {} is nearer the model without the HOT ({}) than with it ({}, drag reduction {:.0} %, sliding factor {:.2} {}): is the tool working (flow through it, tool failure)?",
+                q.force(drag.measured_n),
+                q.force(drag.model_without_hot_n),
+                drag.model_with_hot_n.map_or("no model".into(), |n| q.force(n)),
+                100.0 * drag.drag_reduction.unwrap_or(0.0),
+                drag.sliding_factor,
+                drag.sliding_factor_basis.replace('_', "-"),
+            ),
+            (AlarmKind::FreeRotatingOffModel, _, Some(model)) => format!(
+                "free-rotating weight {} is {} off the model {}: check the block weight, the mud density and the string",
+                q.force(self.value),
+                q.force((self.value - model).abs()),
+                q.force(model)
+            ),
+            (AlarmKind::OutsideBand, _, _) => format!(
+                "{} {} outside the band of the planned friction factor ({} to {})",
+                op.name().replace('_', "-"),
+                reading_value(q, op, self.value),
+                reading_value(q, op, self.expected_low),
+                reading_value(q, op, self.expected_high)
+            ),
+            // The rising trend's reason holds friction factors only.
+            _ => self.reason.clone(),
+        }
+    }
+
+    /// `self` with its recorded reason.
+    fn worded(self) -> Alarm {
+        Alarm {
+            reason: self.reason_in(&Recorded),
+            ..self
+        }
     }
 }
 
@@ -71,7 +114,7 @@ fn value_text(operation: Operation, v: f64) -> String {
 /// `min_drag_reduction` the least drag reduction the HOT check needs.
 pub fn reading_alarms(r: &Reading, h_min_n: Option<f64>, min_drag_reduction: f64) -> Vec<Alarm> {
     let op = r.raw.operation;
-    let alarm = |kind, low: f64, high: f64, reason: String| Alarm {
+    let alarm = |kind, low: f64, high: f64| Alarm {
         time_s: r.raw.time_s,
         bit_md_m: r.raw.bit_md_m,
         kind,
@@ -79,22 +122,15 @@ pub fn reading_alarms(r: &Reading, h_min_n: Option<f64>, min_drag_reduction: f64
         value: r.raw.value,
         expected_low: low,
         expected_high: high,
-        reason,
+        model_n: None,
+        slide_drag: None,
+        reason: String::new(),
     };
     let mut out = Vec::new();
     match (op, r.expected_low, r.expected_high) {
         (Operation::Slide, _, _) => {
             if let Some(h_min) = h_min_n.filter(|&h| r.raw.value < h) {
-                out.push(alarm(
-                    AlarmKind::SlideBelowHMin,
-                    h_min,
-                    f64::INFINITY,
-                    format!(
-                        "slide hook load {} below H_min {}: the slide cannot be continued with more set-down weight",
-                        format_force(r.raw.value),
-                        format_force(h_min)
-                    ),
-                ));
+                out.push(alarm(AlarmKind::SlideBelowHMin, h_min, f64::INFINITY));
             }
             if let Some(drag) = &r.slide_drag {
                 if let Some(limit) = drag
@@ -103,52 +139,22 @@ pub fn reading_alarms(r: &Reading, h_min_n: Option<f64>, min_drag_reduction: f64
                 {
                     out.push(Alarm {
                         value: drag.measured_n,
-                        ..alarm(
-                            AlarmKind::HotNotReducingDrag,
-                            0.0,
-                            limit,
-                            format!(
-                                "slide drag {} is nearer the model without the HOT ({}) than with it ({}, drag reduction {:.0} %, sliding factor {:.2} {}): is the tool working (flow through it, tool failure)?",
-                                format_force(drag.measured_n),
-                                format_force(drag.model_without_hot_n),
-                                format_force(drag.model_with_hot_n.unwrap_or(f64::NAN)),
-                                100.0 * drag.drag_reduction.unwrap_or(f64::NAN),
-                                drag.sliding_factor,
-                                drag.sliding_factor_basis.replace('_', "-"),
-                            ),
-                        )
+                        slide_drag: Some(drag.clone()),
+                        ..alarm(AlarmKind::HotNotReducingDrag, 0.0, limit)
                     });
                 }
             }
         }
         (Operation::FreeRotating, Some(lo), Some(hi)) if r.raw.value < lo || r.raw.value > hi => {
-            out.push(alarm(
-                AlarmKind::FreeRotatingOffModel,
-                lo,
-                hi,
-                format!(
-                    "free-rotating weight {} is {} off the model {}: check the block weight, the mud density and the string",
-                    format_force(r.raw.value),
-                    format_force((r.raw.value - r.model.unwrap_or(f64::NAN)).abs()),
-                    format_force(r.model.unwrap_or(f64::NAN))
-                ),
-            ));
+            out.push(Alarm {
+                model_n: Some(r.model.unwrap_or(0.5 * (lo + hi))),
+                ..alarm(AlarmKind::FreeRotatingOffModel, lo, hi)
+            });
         }
         (_, Some(lo), Some(hi)) if r.raw.value < lo || r.raw.value > hi => {
-            out.push(alarm(
-                AlarmKind::OutsideBand,
-                lo,
-                hi,
-                format!(
-                    "{} {} outside the band of the planned friction factor ({} to {})",
-                    op.name().replace('_', "-"),
-                    value_text(op, r.raw.value),
-                    value_text(op, lo),
-                    value_text(op, hi)
-                ),
-            ));
+            out.push(alarm(AlarmKind::OutsideBand, lo, hi));
         }
         _ => {}
     }
-    out
+    out.into_iter().map(Alarm::worded).collect()
 }

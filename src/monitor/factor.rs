@@ -6,13 +6,14 @@
 //! in [0, 1] explains the reading. The expected band is the model at the planned factor ±
 //! `band_half_width`.
 
+use super::no_factor::NoFactor;
 use super::options::MonitorOptions;
 use super::pumps_on::{pumps_on_correction, PumpsOnCorrection};
 use super::readings::{Operation, RawReading, SlideDrag};
+use super::words::Recorded;
 use crate::scenario::Scenario;
 use crate::statics::{solve, surface_torque_n_m, TripMode};
 use crate::string::Mesh;
-use crate::units::format_force;
 
 /// A reading with the model applied.
 #[derive(Debug, Clone, PartialEq)]
@@ -22,6 +23,8 @@ pub struct Reading {
     /// The friction factor that explains it, if one in [0, 1] does.
     pub friction_factor: Option<f64>,
     /// Why there is none.
+    pub no_factor: Option<NoFactor>,
+    /// Why there is none, as recorded (SI first: [`NoFactor::describe`] with [`Recorded`]).
     pub reason: Option<String>,
     /// The model at the planned factors (N or N·m), where the string can be built.
     pub model: Option<f64>,
@@ -183,13 +186,6 @@ pub fn bracketed_root(
     Ok(0.5 * (a + b))
 }
 
-fn quantity_text(operation: Operation, value: f64) -> String {
-    match operation {
-        Operation::OffBottomTorque => format!("{:.2} kN.m", value / 1e3),
-        _ => format_force(value),
-    }
-}
-
 /// The pumps-on correction of an off-bottom hook load (pick-up, slack-off, free-rotating)
 /// with the pumps on, or why there is none; `(None, None)` for the other readings.
 fn correction_of(
@@ -235,10 +231,11 @@ fn evaluate_pumps_off(scenario: &Scenario, raw: RawReading, options: &MonitorOpt
     let buoyed_weight_n = at.as_ref().map(ModelAt::buoyed_weight_n);
     let (pumps_on_correction, pumps_on_note) = correction_of(scenario, &raw);
     let pumps_off_value = raw.value + pumps_on_correction.map_or(0.0, |c| c.total_n);
-    let none = |reason: String, model: Option<f64>, band: Option<(f64, f64)>| Reading {
+    let none = |why: NoFactor, model: Option<f64>, band: Option<(f64, f64)>| Reading {
         raw,
         friction_factor: None,
-        reason: Some(reason),
+        no_factor: Some(why),
+        reason: Some(why.describe(&Recorded)),
         model,
         expected_low: band.map(|b| b.0),
         expected_high: band.map(|b| b.1),
@@ -249,21 +246,19 @@ fn evaluate_pumps_off(scenario: &Scenario, raw: RawReading, options: &MonitorOpt
     };
     if let Some((start, end)) = scenario.operation.outside_string_window(raw.time_s) {
         return none(
-            format!(
-                "made with another string: outside the scenario's string_in_hole window {} to {}",
-                crate::time::format_iso8601(start),
-                crate::time::format_iso8601(end)
-            ),
+            NoFactor::OtherString {
+                start_s: start,
+                end_s: end,
+            },
             None,
             None,
         );
     }
     let Some(at) = at else {
         return none(
-            format!(
-                "the scenario's string cannot put the bit at {:.1} m MD",
-                raw.bit_md_m
-            ),
+            NoFactor::CannotPlace {
+                bit_md_m: raw.bit_md_m,
+            },
             None,
             None,
         );
@@ -276,19 +271,12 @@ fn evaluate_pumps_off(scenario: &Scenario, raw: RawReading, options: &MonitorOpt
         Operation::FreeRotating => {
             let tol = options.free_rotating_tolerance_n;
             none(
-                format!(
-                    "a free-rotating weight has no friction in it: it checks the block weight and buoyancy (model {})",
-                    format_force(model)
-                ),
+                NoFactor::FreeRotating { model_n: model },
                 Some(model),
                 Some((model - tol, model + tol)),
             )
         }
-        Operation::Slide => none(
-            "a slide reading gives no factor without the bit's WOB (a downhole WOB or the motor's differential pressure); with the surface WOB it gives the slide drag against the model".into(),
-            Some(model),
-            None,
-        ),
+        Operation::Slide => none(NoFactor::Slide, Some(model), None),
         Operation::PickUp | Operation::SlackOff | Operation::OffBottomTorque => {
             let lo = at.value(op, (planned - options.band_half_width).max(0.0), wob_n);
             let hi = at.value(op, planned + options.band_half_width, wob_n);
@@ -298,6 +286,7 @@ fn evaluate_pumps_off(scenario: &Scenario, raw: RawReading, options: &MonitorOpt
                 Ok(mu) => Reading {
                     raw,
                     friction_factor: Some(mu),
+                    no_factor: None,
                     reason: None,
                     model: Some(model),
                     expected_low: band.map(|b| b.0),
@@ -308,17 +297,13 @@ fn evaluate_pumps_off(scenario: &Scenario, raw: RawReading, options: &MonitorOpt
                     pumps_on_note,
                 },
                 Err((at0, at1)) => none(
-                    format!(
-                        "the reading {}{} is outside what a factor in [0, 1] explains ({} at 0, {} at 1)",
-                        quantity_text(op, raw.value),
-                        pumps_on_correction.map_or(String::new(), |c| format!(
-                            " ({} pumps off: the reading + the pumps-on correction {})",
-                            quantity_text(op, target),
-                            format_force(c.total_n)
-                        )),
-                        quantity_text(op, at0 + target),
-                        quantity_text(op, at1 + target)
-                    ),
+                    NoFactor::Unexplained {
+                        operation: op,
+                        value: raw.value,
+                        pumps_off: pumps_on_correction.map(|c| (target, c.total_n)),
+                        at_zero: at0 + target,
+                        at_one: at1 + target,
+                    },
                     Some(model),
                     band,
                 ),

@@ -6,7 +6,8 @@
 //! - `options`: every threshold, with its default.
 //! - `states`: the rig state of a sample from windowed flags, and state intervals.
 //! - `readings`: the readings of a closed interval.
-//! - `factor`: the friction factor of a reading (a bracketed root on the model), its band.
+//! - `factor`: the friction factor of a reading (a bracketed root on the model), its band;
+//!   `no_factor`: why a reading has none.
 //! - `hot_check`: a slide reading's drag against the model with and without the HOT.
 //! - `pumps_on`: the hydraulic forces a pumps-on hook load is corrected for (16.1).
 //! - `hot_learning`: the tool's effect fitted to the slides as they come in (16.1).
@@ -16,6 +17,7 @@
 //! - `engine`: [`Monitor`], fed with rows as they arrive (follow, replay, resume).
 //! - `worker`: the refit and the plan update on a thread beside the reader (`--follow`).
 //! - `json`: the JSON of readings, alarms and the whole result.
+//! - `words`: how the sentences show their quantities (recorded SI, or the page's units).
 
 mod advice;
 mod alarms;
@@ -24,6 +26,7 @@ mod factor;
 mod hot_check;
 mod hot_learning;
 pub mod json;
+mod no_factor;
 mod options;
 mod plan_update;
 mod plausibility;
@@ -31,6 +34,7 @@ mod pumps_on;
 mod readings;
 mod states;
 mod trend;
+mod words;
 mod worker;
 
 pub use advice::{monitor_plan_options, replan, Advice, AdviceMove, Replanned};
@@ -39,6 +43,7 @@ pub use engine::{Monitor, MonitorJob};
 pub use factor::{bracketed_root, ModelAt, Reading};
 pub use hot_check::DragReductions;
 pub use hot_learning::{fit_state, HotLearning, HotLearningState};
+pub use no_factor::NoFactor;
 pub use options::MonitorOptions;
 pub use plan_update::{plan_update, HotEffectUsed, PlanRequest, PlanUpdate};
 pub use plausibility::{describe as describe_dropped, implausible, DroppedSamples, Implausible};
@@ -48,6 +53,7 @@ pub use states::{
     missing_curve_notes, sample_state, window_of, RigState, SampleState, StateInterval,
 };
 pub use trend::{Trend, TrendPoint, TREND_OPERATIONS};
+pub use words::{reading_value, signed_flow, signed_length, Quantities, Recorded};
 pub use worker::{with_worker, Done, WorkerHandle};
 
 use crate::job::JobContext;

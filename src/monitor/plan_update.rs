@@ -22,6 +22,7 @@
 
 use super::advice::{replan, Advice, AdviceMove};
 use super::hot_check::own_setting_run_at;
+use super::words::{Quantities, Recorded};
 use crate::analysis::RunMetrics;
 use crate::calibrate::HotUnknown;
 use crate::job::JobContext;
@@ -161,11 +162,7 @@ pub fn plan_update(scenario: &Scenario, request: &PlanRequest, ctx: &JobContext)
     let in_casing = scenario.wellbore.is_cased_at(bit_md_m);
     let mut at = scenario.with_field_factor(in_casing, mu);
     let hot_effect = apply_learned(&mut at, &request.learned);
-    let (applies_to, which) = if in_casing {
-        ("cased", "friction_factor_cased")
-    } else {
-        ("open_hole", "friction_factor_open_hole")
-    };
+    let applies_to = if in_casing { "cased" } else { "open_hole" };
     let (depths_m, note) = remaining_depths(&at, bit_md_m);
     let rows: Vec<Option<RoadmapRow>> = depths_m
         .par_iter()
@@ -198,27 +195,7 @@ pub fn plan_update(scenario: &Scenario, request: &PlanRequest, ctx: &JobContext)
         Some(note) => Err(note.clone()),
         None => replan(&at, &depths_m, h_min_n, ctx),
     };
-    let hot_recommendation = match &note {
-        Some(note) => note.clone(),
-        None => format!(
-            "{}; {}",
-            recommendation(
-                scenario,
-                (slide_limit, slide_limit_with_hot),
-                with_hot.iter().any(|h| !h.is_finite()),
-                &format!("{which} = {mu:.3}"),
-            ),
-            match &replanned {
-                Ok(r) => format!(
-                    "re-planned for the rest of the section: {}, worst-case DR {:.1} %",
-                    r.advice.describe(),
-                    100.0 * r.advice.worst_drag_reduction
-                ),
-                Err(why) => format!("no re-plan: {why}"),
-            }
-        ),
-    };
-    PlanUpdate {
+    let mut update = PlanUpdate {
         time_s,
         bit_md_m,
         friction_factor: mu,
@@ -232,7 +209,7 @@ pub fn plan_update(scenario: &Scenario, request: &PlanRequest, ctx: &JobContext)
         sliding_hook_load_with_hot_n: with_hot,
         slide_margin_with_hot_n,
         slide_limit_md_with_hot: slide_limit_with_hot,
-        hot_recommendation,
+        hot_recommendation: String::new(),
         note,
         hot_effect,
         advice_note: replanned.as_ref().err().cloned(),
@@ -240,6 +217,68 @@ pub fn plan_update(scenario: &Scenario, request: &PlanRequest, ctx: &JobContext)
         replan_wall_s: replanned.as_ref().map_or(0.0, |r| r.wall_s),
         advice: replanned.ok().map(|r| r.advice),
         moves: Vec::new(),
+    };
+    update.hot_recommendation = update.hot_recommendation_in(scenario, &Recorded);
+    update
+}
+
+impl PlanUpdate {
+    /// Why the remaining section is empty, with the quantities shown by `q` (the recorded
+    /// [`PlanUpdate::note`] when the plan's own error says why).
+    pub fn note_in(&self, scenario: &Scenario, q: &dyn Quantities) -> Option<String> {
+        let td_m = section_td_m(scenario);
+        self.note.as_ref().map(|note| {
+            if self.bit_md_m >= td_m {
+                td_note(self.bit_md_m, td_m, q)
+            } else {
+                note.clone()
+            }
+        })
+    }
+
+    /// Why there is no advice, with the quantities shown by `q`.
+    pub fn advice_note_in(&self, scenario: &Scenario, q: &dyn Quantities) -> Option<String> {
+        if self.advice_note.is_some() && self.advice_note == self.note {
+            self.note_in(scenario, q)
+        } else {
+            self.advice_note.clone()
+        }
+    }
+
+    /// What to do about the HOT, with the quantities shown by `q`: the slide limits, the
+    /// tool's setting and the re-planned advice ([`PlanUpdate::hot_recommendation`] is this
+    /// as recorded).
+    pub fn hot_recommendation_in(&self, scenario: &Scenario, q: &dyn Quantities) -> String {
+        if let Some(note) = self.note_in(scenario, q) {
+            return note;
+        }
+        let key = format!("friction_factor_{}", self.applies_to);
+        let replanned = match &self.advice {
+            Some(a) => format!(
+                "re-planned for the rest of the section: {}, worst-case DR {:.1} %",
+                a.describe_in(q),
+                100.0 * a.worst_drag_reduction
+            ),
+            None => format!(
+                "no re-plan: {}",
+                self.advice_note_in(scenario, q).unwrap_or_default()
+            ),
+        };
+        format!(
+            "{}; {replanned}",
+            recommendation(
+                scenario,
+                (
+                    self.slide_limit_md_without_hot,
+                    self.slide_limit_md_with_hot
+                ),
+                self.sliding_hook_load_with_hot_n
+                    .iter()
+                    .any(|h| !h.is_finite()),
+                &format!("{} = {:.3}", q.key(&key), self.friction_factor),
+                q,
+            )
+        )
     }
 }
 
@@ -279,14 +318,9 @@ fn apply_learned(at: &mut Scenario, learned: &Result<(HotUnknown, f64), String>)
 /// The plan's remaining bit depths from `bit_md_m` to the section's TD, or none with the
 /// reason in words about the well.
 fn remaining_depths(at: &Scenario, bit_md_m: f64) -> (Vec<f64>, Option<String>) {
-    let td_m = at.plan.to_md_m.unwrap_or(at.operation.bit_md_m);
+    let td_m = section_td_m(at);
     if bit_md_m >= td_m {
-        return (
-            Vec::new(),
-            Some(format!(
-                "the bit ({bit_md_m:.1} m MD) has reached the section's TD ({td_m:.1} m MD): no section is left to slide"
-            )),
-        );
+        return (Vec::new(), Some(td_note(bit_md_m, td_m, &Recorded)));
     }
     let request = DepthRequest {
         from_md_m: Some(bit_md_m),
@@ -302,6 +336,20 @@ fn remaining_depths(at: &Scenario, bit_md_m: f64) -> (Vec<f64>, Option<String>) 
             )),
         ),
     }
+}
+
+/// The section's TD (m MD): the plan's end, else the scenario's bit depth.
+fn section_td_m(scenario: &Scenario) -> f64 {
+    scenario.plan.to_md_m.unwrap_or(scenario.operation.bit_md_m)
+}
+
+/// The bit at or below the section's TD, in words.
+fn td_note(bit_md_m: f64, td_m: f64, q: &dyn Quantities) -> String {
+    format!(
+        "the bit ({}) has reached the section's TD ({}): no section is left to slide",
+        q.depth(bit_md_m),
+        q.depth(td_m)
+    )
 }
 
 /// The slide limit (m MD) of `margin_n` at `depths_m`, helical lock-up in `rows` ending the
@@ -322,23 +370,25 @@ fn recommendation(
     (without, with): (Option<f64>, Option<f64>),
     run_failed: bool,
     factor: &str,
+    q: &dyn Quantities,
 ) -> String {
     let limit_text = match without {
-        Some(md) => format!("the slide limit without a HOT is {md:.1} m MD"),
+        Some(md) => format!("the slide limit without a HOT is {}", q.depth(md)),
         None => "the section slides to TD without a HOT".to_string(),
     };
     let hot = &scenario.hot;
     if hot.setting.amplitude_n > 0.0 {
         let setting = format!(
-            "the HOT at {:.0} m from the bit ({:.1} kN, {:.1} Hz)",
-            hot.setting.placement_m,
-            hot.setting.amplitude_n / 1e3,
+            "the HOT at {} from the bit ({}, {:.1} Hz)",
+            q.length(hot.setting.placement_m),
+            q.force(hot.setting.amplitude_n),
             hot.setting.frequency_hz
         );
+        let plan = q.command("hotadvisor plan");
         match (with, run_failed) {
-            (_, true) => format!("{limit_text}; a run of {setting} failed at a remaining depth: re-run `hotadvisor plan` with {factor}"),
+            (_, true) => format!("{limit_text}; a run of {setting} failed at a remaining depth: re-run {plan} with {factor}"),
             (None, false) => format!("{limit_text}; with {setting} the section slides to TD at {factor}: keep the tool's setting"),
-            (Some(md), false) => format!("{limit_text}; with {setting} the slide limit is {md:.1} m MD at {factor}: move the tool as re-planned"),
+            (Some(md), false) => format!("{limit_text}; with {setting} the slide limit is {} at {factor}: move the tool as re-planned", q.depth(md)),
         }
     } else if without.is_some() {
         format!("{limit_text} at {factor}: a HOT is needed beyond it")

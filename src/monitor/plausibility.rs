@@ -5,6 +5,7 @@
 //! states name the missing curve.
 
 use super::options::MonitorOptions;
+use super::words::Quantities;
 use crate::measured::rig_log::{RigCurve, RigLog};
 use serde::Serialize;
 
@@ -88,18 +89,18 @@ pub fn count(dropped: &mut Vec<DroppedSamples>, rule: Implausible, log: &RigLog,
     }
 }
 
-/// One line per rule: "dropped 10 samples with a negative bit depth (...), the first at
-/// FILE, line N (bit depth -14.3 m)".
-pub fn describe(dropped: &[DroppedSamples]) -> Vec<String> {
+/// One line per rule, the depth shown by `q`: "dropped 10 samples with a negative bit depth
+/// (...), the first at FILE, line N (bit depth -14.3 m MD)".
+pub fn describe(dropped: &[DroppedSamples], q: &dyn Quantities) -> Vec<String> {
     dropped
         .iter()
         .map(|d| {
             format!(
-                "dropped {} sample(s) with {}, the first at {} (bit depth {:.1} m)",
+                "dropped {} sample(s) with {}, the first at {} (bit depth {})",
                 d.count,
                 d.rule.describe(),
                 d.first,
-                d.first_bit_md_m
+                q.depth(d.first_bit_md_m)
             )
         })
         .collect()

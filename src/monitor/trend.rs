@@ -139,6 +139,8 @@ impl Trend {
             value: smoothed,
             expected_low: f64::NEG_INFINITY,
             expected_high: before + options.trend_rise,
+            model_n: None,
+            slide_drag: None,
             reason: format!(
                 "the smoothed {} friction factor rose from {before:.3} to {smoothed:.3} over the last {back} readings (more than {}): hole cleaning?",
                 r.raw.operation.name().replace('_', "-"),
