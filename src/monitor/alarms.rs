@@ -70,8 +70,9 @@ impl Alarm {
         let op = self.operation;
         match (self.kind, &self.slide_drag, self.model_n) {
             (AlarmKind::SlideBelowHMin, _, _) => format!(
-                "slide hook load {} below H_min {}: the slide cannot be continued with more set-down weight",
+                "slide hook load {} below {} {}: the slide cannot be continued with more set-down weight",
                 q.force(self.value),
+                q.key("H_min"),
                 q.force(self.expected_low)
             ),
             (AlarmKind::HotNotReducingDrag, Some(drag), _) => format!(

@@ -55,7 +55,7 @@ pub fn plan_update_part(page: &mut HtmlReport, m: &Monitor, q: &Shown) {
                     limit_text(p.slide_limit_md_with_hot, q)
                 },
             ),
-            ("H_min".into(), q.force(p.h_min_n)),
+            (q.key("H_min"), q.force(p.h_min_n)),
         ]);
     }
     rows.extend(advice_rows(m, p, q));

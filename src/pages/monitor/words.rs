@@ -67,7 +67,8 @@ pub fn factor_applies_to(applies_to: &str) -> String {
 }
 
 /// The library's sentences with their quantities in `.0`, the display units (the other
-/// system beside), scenario keys in words and commands without backticks.
+/// system beside; a depth alone), scenario keys and `H_min` in words and commands without
+/// backticks.
 pub struct Shown(pub UnitSystem);
 
 impl Quantities for Shown {
@@ -89,7 +90,10 @@ impl Quantities for Shown {
         quantity::flow_rate(m3_per_s, self.0)
     }
     fn key(&self, key: &str) -> String {
-        key_in_words(key)
+        match key {
+            "H_min" => "the least hook load a slide needs".into(),
+            _ => key_in_words(key),
+        }
     }
     fn command(&self, command: &str) -> String {
         command.to_string()
