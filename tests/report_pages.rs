@@ -11,6 +11,7 @@ use hotadvisor::job::JobContext;
 use hotadvisor::optimize::{optimize, DrMap, OptimizeOptions};
 use hotadvisor::pages::tool_words::buckling_cell;
 use hotadvisor::scenario::Scenario;
+use hotadvisor::units::UnitSystem;
 use std::sync::atomic::AtomicBool;
 
 /// The value of the map cell that contains `(placement_m, amplitude_n)`: cell edges lie
@@ -94,15 +95,24 @@ fn the_buckling_column_holds_no_or_the_interval_and_the_sentences_go_below() {
         .interval
         .expect("620 m is in a buckled interval");
     assert_eq!(
-        buckling_cell(Some(&buckled)),
+        buckling_cell(Some(&buckled), UnitSystem::Si),
         format!(
             "sinusoidal {:.0}–{:.0} m MD",
             interval.top_md_m, interval.bottom_md_m
         )
     );
+    // The same interval on an oilfield page, by hand: 1 ft = 0.3048 m.
+    assert_eq!(
+        buckling_cell(Some(&buckled), UnitSystem::Oilfield),
+        format!(
+            "sinusoidal {:.0}–{:.0} ft MD",
+            interval.top_md_m / 0.3048,
+            interval.bottom_md_m / 0.3048
+        )
+    );
     let free = at(100.0);
     assert!(free.tools[0].buckling.interval.is_none());
-    assert_eq!(buckling_cell(Some(&free)), "no");
+    assert_eq!(buckling_cell(Some(&free), UnitSystem::Oilfield), "no");
 
     // On the optimize page: every cell of the column is `no` or an interval, one sentence
     // per recommendation below the table.

@@ -198,7 +198,11 @@ fn run_trips(
             p.unreachable_bins.len()
         ));
     }
-    let rows: Vec<Vec<String>> = p.segments.iter().map(segment_row).collect();
+    let rows: Vec<Vec<String>> = p
+        .segments
+        .iter()
+        .map(|s| segment_row(s, scenario.display_units))
+        .collect();
     console.line(text_table(
         &["segment", "direction", "points", "RMS", "mean error"],
         &rows,

@@ -2,13 +2,19 @@
 //! model with and without the tool, the fit (θ, its interval, the DR it implies, the slides it
 //! rests on, the alarm), `calibrate-hot.html` with its charts (`calibrate-hot-drag.svg`,
 //! `calibrate-hot-cost.svg`), `calibrate-hot.json` and `calibrate-hot.toml` (the fragment).
+//!
+//! Depths, WOB, drags and chart axes are in the scenario's display units (its `units`, or
+//! `--units`), tables with the other system beside (issue 30 item 2); the JSON stays SI.
+//! **Decision**: δ0 stays in mm on every page (a Dahl pre-sliding distance of 0.15 mm would
+//! read 0.0059 in; `--range` and the fragment's `[friction.dahl]` take mm too).
 
+use super::quantity::{self, depth_axis, force_axis};
 use super::{add_chart_page, job_page, json_line_bytes, provenance, Page};
 use crate::calibrate::{HotFit, HotUnknown};
 use crate::output::OutputSet;
 use crate::report::{LineChart, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
-use crate::units::{format_force, format_length};
+use crate::units::UnitSystem;
 use serde_json::{json, Value};
 
 /// Columns of [`slide_rows`].
@@ -31,8 +37,8 @@ fn with_unit(fit: &HotFit, x: f64) -> String {
 }
 
 /// One line: `δ0 = 0.1500 mm (0.1400–0.1600 mm, ±2 standard errors) from 4 slides at 2 bit
-/// depths; DR at the value 27.3 %`.
-pub fn result_line(fit: &HotFit) -> String {
+/// depths; DR at the value 27.3 %`, the RMS residual in `units` with the other beside.
+pub fn result_line(fit: &HotFit, units: UnitSystem) -> String {
     format!(
         "{} = {} ({} to {}, ±2 standard errors; searched {} to {}) from {} slides at {} bit depths; DR at the value {:.1} %, RMS residual {}",
         fit.unknown.symbol(),
@@ -44,7 +50,7 @@ pub fn result_line(fit: &HotFit) -> String {
         fit.n_slides,
         fit.n_depths,
         100.0 * fit.drag_reduction,
-        format_force(fit.rms_residual_n)
+        quantity::force(fit.rms_residual_n, units)
     )
 }
 
@@ -60,19 +66,20 @@ pub fn verdict(fit: &HotFit) -> String {
     }
 }
 
-/// One row per slide: depth, WOB, the three drags, the residual and where it was read.
-pub fn slide_rows(fit: &HotFit) -> Vec<Vec<String>> {
+/// One row per slide: depth, WOB, the three drags, the residual (in `units`, the other
+/// system beside) and where it was read.
+pub fn slide_rows(fit: &HotFit, units: UnitSystem) -> Vec<Vec<String>> {
     fit.slides
         .iter()
         .map(|s| {
             let d = &s.drags;
             vec![
-                format_length(d.reading.bit_md_m),
-                format_force(d.reading.wob_n),
-                format_force(d.measured_drag_n),
-                format_force(d.drag_without_hot_n),
-                format_force(s.with_hot.drag_with_hot_n),
-                format_force(s.residual_n),
+                quantity::length(d.reading.bit_md_m, units),
+                quantity::force(d.reading.wob_n, units),
+                quantity::force(d.measured_drag_n, units),
+                quantity::force(d.drag_without_hot_n, units),
+                quantity::force(s.with_hot.drag_with_hot_n, units),
+                quantity::force(s.residual_n, units),
                 d.reading.place.clone(),
             ]
         })
@@ -105,17 +112,18 @@ pub fn fit_json(fit: &HotFit, scenario: &Scenario, log: &str) -> Value {
     })
 }
 
-/// Measured drag, D0 and D1 against bit depth (kN), one point per slide.
-fn drag_chart(fit: &HotFit) -> LineChart {
+/// Measured drag, D0 and D1 against bit depth, one point per slide, both in `units`.
+fn drag_chart(fit: &HotFit, units: UnitSystem) -> LineChart {
+    let ((depth_unit, per_m), (force_unit, per_n)) = (depth_axis(units), force_axis(units));
     let mut chart = LineChart::new(
         "Slide drag: measured against the model with and without the tool",
-        "Bit depth (m MD)",
-        "Slide drag (kN)",
+        &format!("Bit depth ({depth_unit} MD)"),
+        &format!("Slide drag ({force_unit})"),
     );
     let points = |f: &dyn Fn(&crate::calibrate::SlideFit) -> f64| -> Vec<(f64, f64)> {
         fit.slides
             .iter()
-            .map(|s| (s.drags.reading.bit_md_m, 1e-3 * f(s)))
+            .map(|s| (s.drags.reading.bit_md_m * per_m, per_n * f(s)))
             .collect()
     };
     chart.series.push(Series::new(
@@ -136,8 +144,10 @@ fn drag_chart(fit: &HotFit) -> LineChart {
     chart
 }
 
-/// The least-squares cost against θ over every θ tried.
-fn cost_chart(fit: &HotFit) -> LineChart {
+/// The least-squares cost (in the square of `units`' force unit) against θ over every θ
+/// tried.
+fn cost_chart(fit: &HotFit, units: UnitSystem) -> LineChart {
+    let (force_unit, per_n) = force_axis(units);
     let x_label = match fit.unknown {
         HotUnknown::Delta0 => "δ0 (mm)",
         HotUnknown::Force => "η, factor on the tool's force",
@@ -145,11 +155,14 @@ fn cost_chart(fit: &HotFit) -> LineChart {
     let mut chart = LineChart::new(
         "The fit: sum of squared drag residuals",
         x_label,
-        "Σ (D1 − Dm)² (kN²)",
+        &format!("Σ (D1 − Dm)² ({force_unit}²)"),
     );
     chart.series.push(Series::new(
         "runs",
-        fit.cost_curve.iter().map(|&(t, c)| (t, 1e-6 * c)).collect(),
+        fit.cost_curve
+            .iter()
+            .map(|&(t, c)| (t, per_n * per_n * c))
+            .collect(),
         SeriesStyle::Points,
     ));
     chart
@@ -164,26 +177,27 @@ pub fn hot_page(fit: &HotFit, scenario: &Scenario, log: &str) -> Result<Page, Re
         scenario,
     );
     page.heading(2, "The fit");
-    page.paragraph(&result_line(fit));
+    let units = scenario.display_units;
+    page.paragraph(&result_line(fit, units));
     page.paragraph(&verdict(fit));
     page.paragraph(&format!(
         "Measured drag Dm = Hfree(W) − H (the frictionless hook load with the slide's WOB at the bit, less its hook load); D0 the static sliding drag at the scenario's friction factors; D1 the mean friction of a reduced force-bit run with the tool at the slide's depth and WOB (MODEL.md 16.1). {} runs.",
         fit.runs
     ));
     page.heading(2, "Slides");
-    page.table(&SLIDE_HEADERS, &slide_rows(fit));
+    page.table(&SLIDE_HEADERS, &slide_rows(fit, units));
     page.heading(2, "Scenario fragment (calibrate-hot.toml)");
     page.preformatted(&fragment);
     let charts = vec![
         (
             "calibrate-hot-drag.svg",
             "Slide drag per slide",
-            drag_chart(fit).to_svg()?,
+            drag_chart(fit, units).to_svg()?,
         ),
         (
             "calibrate-hot-cost.svg",
             "Least-squares cost against the unknown",
-            cost_chart(fit).to_svg()?,
+            cost_chart(fit, units).to_svg()?,
         ),
     ];
     let mut files = OutputSet::new();

@@ -1,5 +1,9 @@
 //! The comparison report: `compare.html` (self-contained: table and bar charts inline) and
 //! `compare.json`, plus the table rows the terminal shows.
+//!
+//! Every case is shown in the base case's display units (its `units`, or `--units`): the
+//! table, the buckling sentences, the per-tool tables and the chart axes (issue 30 item 2);
+//! the JSON stays SI.
 
 use super::bha_strip::{bha_strip_svg, string_as_run};
 use super::tool_words;
@@ -72,7 +76,7 @@ pub fn table_rows(c: &Comparison, units: UnitSystem) -> Vec<Vec<String>> {
                     quantity::one(m, Kind::Depth, units)
                 }),
                 if r.feasible { "yes" } else { "no" }.into(),
-                tool_words::buckling_cell(r.tool_checks.as_ref()),
+                tool_words::buckling_cell(r.tool_checks.as_ref(), units),
                 r.note.clone(),
             ]
         })
@@ -228,16 +232,17 @@ fn strip_length_m(cases: &[(String, Scenario)], c: &Comparison) -> f64 {
     1.5 * hot_tops.fold(0.0, f64::max)
 }
 
-/// A chart group: legend name and the value of each row.
-type Group<'a> = (&'a str, fn(&ComparisonRow) -> f64);
+/// A chart group: legend name and the value of each row (already in the chart's unit).
+type Group<'a> = (String, &'a dyn Fn(&ComparisonRow) -> f64);
 
+/// A bar chart of `groups` per case, `y_label` with its unit.
 fn chart(c: &Comparison, title: &str, y_label: &str, groups: &[Group]) -> BarChart {
     let mut bar = BarChart::new(title, y_label);
     bar.x_label = "case".into();
     bar.categories = c.rows.iter().map(|r| r.name.clone()).collect();
     bar.groups = groups
         .iter()
-        .map(|(name, value)| (name.to_string(), c.rows.iter().map(value).collect()))
+        .map(|(name, value)| (name.clone(), c.rows.iter().map(value).collect()))
         .collect();
     bar.height = 420;
     bar
@@ -261,9 +266,9 @@ pub fn compare_page(
     let units = cases.first().map(|b| b.1.display_units).unwrap_or_default();
     side_by_side(&mut page, c, units);
     changes_from_base(&mut page, cases);
-    each_case_tools(&mut page, cases, c);
+    each_case_tools(&mut page, c, units);
     strings_section(&mut page, cases, c);
-    charts_section(&mut page, cases, c)?;
+    charts_section(&mut page, cases, c, units)?;
     cases_section(&mut page, cases);
     files.add("compare.html", page.to_html().into_bytes());
     let json = compare_json(cases, c);
@@ -295,7 +300,7 @@ fn how_it_ran(page: &mut HtmlReport, cases: &[(String, Scenario)], c: &Compariso
 }
 
 /// The side-by-side table, one sentence per case on where its tools sit against the buckled
-/// intervals, and what the columns mean.
+/// intervals (in `units`), and what the columns mean.
 fn side_by_side(page: &mut HtmlReport, c: &Comparison, units: UnitSystem) {
     page.heading(2, "Side by side");
     page.table(&HEADERS, &table_rows(c, units));
@@ -303,7 +308,7 @@ fn side_by_side(page: &mut HtmlReport, c: &Comparison, units: UnitSystem) {
         &c.rows
             .iter()
             .filter_map(|r| {
-                let sentences = tool_words::tool_sentences(r.tool_checks.as_ref()?);
+                let sentences = tool_words::tool_sentences(r.tool_checks.as_ref()?, units);
                 Some(format!("{}: {}.", r.name, sentences.join("; ")))
             })
             .collect::<Vec<_>>(),
@@ -328,10 +333,8 @@ fn changes_from_base(page: &mut HtmlReport, cases: &[(String, Scenario)]) {
 }
 
 /// Each case's pressure budget at its flow (flow-searched cases) and every tool checked:
-/// buckling, resonance and each tool's pressure drop.
-fn each_case_tools(page: &mut HtmlReport, cases: &[(String, Scenario)], c: &Comparison) {
-    // The base case's display units (its `units`, or `--units`) for every case's tables.
-    let units = cases.first().map(|b| b.1.display_units).unwrap_or_default();
+/// buckling, resonance and each tool's pressure drop, all in `units` (the base case's).
+fn each_case_tools(page: &mut HtmlReport, c: &Comparison, units: UnitSystem) {
     for r in &c.rows {
         if let (Some(h), Some(flow)) = (&r.hydraulics, &r.flow) {
             page.heading(
@@ -358,10 +361,6 @@ fn each_case_tools(page: &mut HtmlReport, cases: &[(String, Scenario)], c: &Comp
     }
     page.heading(2, "Every tool of each case");
     for r in &c.rows {
-        let units = cases
-            .iter()
-            .find(|(n, _)| *n == r.name)
-            .map_or(crate::units::UnitSystem::Si, |(_, s)| s.display_units);
         tool_words::tool_section(page, &r.name, r.tool_checks.as_ref(), units);
     }
 }
@@ -391,18 +390,21 @@ fn strings_section(page: &mut HtmlReport, cases: &[(String, Scenario)], c: &Comp
 }
 
 /// The bar charts per case: DR, placement, WOB fluctuation with its limit, hook loads and
-/// propagation.
+/// propagation; lengths and forces in `units` (m and kN, or ft and klbf).
 fn charts_section(
     page: &mut HtmlReport,
     cases: &[(String, Scenario)],
     c: &Comparison,
+    units: UnitSystem,
 ) -> Result<(), ReportError> {
     let limit = cases.first().map(|(_, s)| s.optimize.wob_fluctuation_limit);
+    let ((length_unit, per_m), (force_unit, per_n)) =
+        (quantity::depth_axis(units), quantity::force_axis(units));
     let dr = chart(
         c,
         "Drag reduction",
         "DR (%)",
-        &[("DR (%)", |r| 100.0 * r.metrics.drag_reduction)],
+        &[("DR (%)".into(), &|r| 100.0 * r.metrics.drag_reduction)],
     );
     let placement_title = if matches!(c.mode, CompareMode::Optimize { .. }) {
         "Best HOT placement"
@@ -412,14 +414,18 @@ fn charts_section(
     let placement = chart(
         c,
         placement_title,
-        "distance from bit to HOT (m)",
-        &[("placement (m)", |r| r.setting.placement_m)],
+        &format!("distance from bit to HOT ({length_unit})"),
+        &[(format!("placement ({length_unit})"), &|r| {
+            r.setting.placement_m * per_m
+        })],
     );
     let mut wob = chart(
         c,
         "WOB fluctuation",
         "amplitude / set point",
-        &[("WOB fluctuation ratio", |r| r.metrics.wob_fluctuation_ratio)],
+        &[("WOB fluctuation ratio".into(), &|r| {
+            r.metrics.wob_fluctuation_ratio
+        })],
     );
     if let Some(l) = limit {
         wob.horizontal_markers
@@ -428,17 +434,23 @@ fn charts_section(
     let hook = chart(
         c,
         "Hook load",
-        "hook load (kN)",
+        &format!("hook load ({force_unit})"),
         &[
-            ("static (kN)", |r| r.metrics.hook_load_static_n / 1e3),
-            ("mean with HOT (kN)", |r| r.metrics.hook_load_mean_n / 1e3),
+            (format!("static ({force_unit})"), &|r| {
+                r.metrics.hook_load_static_n * per_n
+            }),
+            (format!("mean with HOT ({force_unit})"), &|r| {
+                r.metrics.hook_load_mean_n * per_n
+            }),
         ],
     );
     let propagation = chart(
         c,
         "Propagation of the vibration",
-        "length (m)",
-        &[("propagation (m)", |r| r.metrics.propagation_m)],
+        &format!("length ({length_unit})"),
+        &[(format!("propagation ({length_unit})"), &|r| {
+            r.metrics.propagation_m * per_m
+        })],
     );
     page.heading(2, "Charts");
     page.svg("Drag reduction per case", &dr.to_svg()?);

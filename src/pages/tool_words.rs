@@ -2,7 +2,7 @@
 //! optimize and plan first screens, their consoles and the JSON share, the short table cell,
 //! one sentence per tool, the per-tool table (buckling, resonance, pressure drop) and its JSON.
 
-use super::quantity::{force, pressure};
+use super::quantity::{force, one, pressure, Kind};
 use crate::analysis::{ToolCheck, ToolChecks};
 use crate::buckling::BucklingInterval;
 use crate::report::HtmlReport;
@@ -44,11 +44,20 @@ fn spans(intervals: &[BucklingInterval], units: UnitSystem) -> String {
     parts.join(" and ")
 }
 
-/// Where one tool sits, `tool 2 (3069–3073 m MD) sits in sinusoidal buckling 2883–3253 m MD`.
-fn tool_clause(t: &ToolCheck, tools: usize, units: UnitSystem) -> String {
+/// Where one tool sits, `tool 2 (3069–3073 m MD) sits in sinusoidal buckling 2883–3253 m MD`;
+/// with `from_bit` its distance from the bit too, `HOT at 400 m from the bit (3374–3378 m MD)
+/// sits in ...`.
+fn tool_clause(t: &ToolCheck, tools: usize, units: UnitSystem, from_bit: bool) -> String {
     let b = &t.buckling;
+    let at = match from_bit {
+        true => format!(
+            " at {} from the bit",
+            one(b.placement_from_bit_m, Kind::Depth, units)
+        ),
+        false => String::new(),
+    };
     let head = format!(
-        "{} ({})",
+        "{}{at} ({})",
         tool_name(b.tool, tools),
         md_span(b.top_md_m, b.bottom_md_m, units)
     );
@@ -82,7 +91,7 @@ pub fn buckling_statement(checks: &ToolChecks, units: UnitSystem) -> String {
     let tools: Vec<String> = checks
         .tools
         .iter()
-        .map(|t| tool_clause(t, n, units))
+        .map(|t| tool_clause(t, n, units, false))
         .collect();
     format!(
         "sliding with WOB {} at {}: {string}; {}",
@@ -95,8 +104,8 @@ pub fn buckling_statement(checks: &ToolChecks, units: UnitSystem) -> String {
 /// The short cell of a recommendation's "HOT in buckled interval" column: `no`, the interval
 /// (`sinusoidal 2880–3233 m MD`), with several tools each buckled tool and its kind (`tool 1
 /// sinusoidal, tool 2 sinusoidal`: the intervals are in the sentences and the per-tool
-/// table); `–` when the placement could not be assessed.
-pub fn buckling_cell(checks: Option<&ToolChecks>) -> String {
+/// table); depths in `units`; `–` when the placement could not be assessed.
+pub fn buckling_cell(checks: Option<&ToolChecks>, units: UnitSystem) -> String {
     let Some(checks) = checks else {
         return "–".into();
     };
@@ -108,10 +117,9 @@ pub fn buckling_cell(checks: Option<&ToolChecks>) -> String {
             let i = t.buckling.interval.as_ref()?;
             Some(match n {
                 1 => format!(
-                    "{} {:.0}–{:.0} m MD",
+                    "{} {}",
                     i.kind.name(),
-                    i.top_md_m,
-                    i.bottom_md_m
+                    md_span(i.top_md_m, i.bottom_md_m, units)
                 ),
                 _ => format!("tool {} {}", t.buckling.tool, i.kind.name()),
             })
@@ -123,14 +131,15 @@ pub fn buckling_cell(checks: Option<&ToolChecks>) -> String {
     }
 }
 
-/// One sentence per tool on where it sits against the buckled intervals, in metres (the
-/// sentences the JSON's `buckling` key has always held for one tool).
-pub fn tool_sentences(checks: &ToolChecks) -> Vec<String> {
+/// One sentence per tool on where it sits against the buckled intervals, depths in `units`,
+/// e.g. `HOT at 400 m from the bit (3374–3378 m MD) sits in sinusoidal buckling 3100–3500 m
+/// MD` (in SI the sentences the JSON's `buckling` key has always held for one tool).
+pub fn tool_sentences(checks: &ToolChecks, units: UnitSystem) -> Vec<String> {
     let n = checks.tools.len();
     checks
         .tools
         .iter()
-        .map(|t| t.buckling.describe(&tool_name(t.buckling.tool, n)))
+        .map(|t| tool_clause(t, n, units, true))
         .collect()
 }
 
@@ -236,7 +245,7 @@ pub fn json_keys(checks: Option<&ToolChecks>) -> serde_json::Map<String, Value> 
     let mut m = serde_json::Map::new();
     m.insert(
         "buckling".into(),
-        json!(checks.map(|c| tool_sentences(c).join("; "))),
+        json!(checks.map(|c| tool_sentences(c, UnitSystem::Si).join("; "))),
     );
     m.insert(
         "buckled_interval_md_m".into(),

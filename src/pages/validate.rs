@@ -171,6 +171,7 @@ pub fn trips_page(
             "Hook load on trips, measured and predicted: {}",
             scenario.name
         ),
+        scenario.display_units,
     );
     report(&chart, trips_json(p, scenario, source))
 }

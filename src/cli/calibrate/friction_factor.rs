@@ -159,11 +159,11 @@ pub fn run(args: FrictionFactorArgs) -> Result<()> {
     ));
     console.line(text_table(
         &["quantity", "value"],
-        &ff_page::result_rows(&fit),
+        &ff_page::result_rows(&fit, scenario.display_units),
     ));
     console.line(text_table(
         &ff_page::POINT_HEADERS,
-        &ff_page::point_rows(&fit),
+        &ff_page::point_rows(&fit, scenario.display_units),
     ));
     let page = ff_page::fit_page(&fit, &scenario)?;
     console.line(format!("scenario fragment:\n{}", fit.scenario_fragment()));

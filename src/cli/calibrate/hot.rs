@@ -156,9 +156,9 @@ pub fn run(args: HotArgs) -> Result<()> {
     ));
     console.line(text_table(
         &hot_page::SLIDE_HEADERS,
-        &hot_page::slide_rows(&fit),
+        &hot_page::slide_rows(&fit, scenario.display_units),
     ));
-    console.line(hot_page::result_line(&fit));
+    console.line(hot_page::result_line(&fit, scenario.display_units));
     console.line(hot_page::verdict(&fit));
     let page = hot_page::hot_page(&fit, &scenario, &source)?;
     console.line(format!(

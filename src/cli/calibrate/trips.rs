@@ -10,9 +10,9 @@ use hotadvisor::calibrate::trip_calibration::calibrate_trips;
 use hotadvisor::measured::trips::{other_string_reason, TripOptions, TripSegment};
 use hotadvisor::measured::witsml::{trip_log, TripLog, BIT_DEPTH_CURVES};
 use hotadvisor::pages::calibrate::trips as trips_page;
+use hotadvisor::pages::quantity;
 use hotadvisor::report::text_table;
 use hotadvisor::scenario::Scenario;
-use hotadvisor::units::format_force;
 use hotadvisor::witsml::read_log_files;
 use std::path::PathBuf;
 
@@ -59,11 +59,11 @@ pub fn run(args: TripArgs) -> Result<()> {
         trips.segmentation.rows,
         trips.repeated_rows_dropped,
         all.len(),
-        format_force(trips.empty_hook_n)
+        quantity::force(trips.empty_hook_n, args.scenario.display_units)
     ));
     console.line(text_table(
         &trips_page::SEGMENT_LIST_HEADERS,
-        &trips_page::segment_list_rows(all, &chosen),
+        &trips_page::segment_list_rows(all, &chosen, args.scenario.display_units),
     ));
     if chosen.is_empty() {
         bail!(
@@ -88,12 +88,12 @@ pub fn run(args: TripArgs) -> Result<()> {
     }
     console.line(text_table(
         &trips_page::FIT_HEADERS,
-        &trips_page::fit_rows(&cal),
+        &trips_page::fit_rows(&cal, args.scenario.display_units),
     ));
     console.line(trips_page::correlation_text(&cal.joint));
     console.line(text_table(
         &trips_page::SEGMENT_HEADERS,
-        &trips_page::segment_rows(&cal),
+        &trips_page::segment_rows(&cal, args.scenario.display_units),
     ));
     console.line(format!("{} soft-string solves", cal.model_solves));
     let mut page = trips_page::calibration_page(&cal, args.scenario, &trips, chosen.len())?;

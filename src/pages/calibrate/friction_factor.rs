@@ -1,21 +1,26 @@
 //! The report of `calibrate friction-factor` on a CSV or LAS log against bit depth (MODEL.md
 //! Section 4): the result and point tables, `calibrate-friction-factor.svg` (measured and
 //! predicted hook load), `.json` and `.toml` (the fragment to paste).
+//!
+//! Tables and chart axes are in the scenario's display units (its `units`, or `--units`),
+//! tables with the other system beside (issue 30 item 2); the JSON stays SI.
 
 use super::super::{json_line_bytes, Page};
 use crate::calibrate::FrictionFactorFit;
 use crate::output::OutputSet;
 use crate::pages::provenance;
+use crate::pages::quantity::{self, depth_axis, force_axis};
 use crate::report::{LineChart, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
-use crate::units::{format_force, format_length};
+use crate::units::UnitSystem;
 use serde_json::{json, Value};
 
 /// Column headers of [`point_rows`].
 pub const POINT_HEADERS: [&str; 3] = ["bit depth", "measured", "predicted"];
 
-/// The fitted factors, RMSE and MRE as (quantity, value) rows.
-pub fn result_rows(fit: &FrictionFactorFit) -> Vec<Vec<String>> {
+/// The fitted factors (dimensionless), RMSE (in `units`, the other system beside) and MRE as
+/// (quantity, value) rows.
+pub fn result_rows(fit: &FrictionFactorFit, units: UnitSystem) -> Vec<Vec<String>> {
     let mut rows = vec![vec![
         "friction factor (one for all)".to_string(),
         format!("{:.4}", fit.friction_factor),
@@ -31,23 +36,24 @@ pub fn result_rows(fit: &FrictionFactorFit) -> Vec<Vec<String>> {
         ]);
         rows.push(vec![
             "RMSE, one factor".to_string(),
-            format_force(fit.single_rmse_n),
+            quantity::force(fit.single_rmse_n, units),
         ]);
     }
-    rows.push(vec!["RMSE".to_string(), format_force(fit.rmse_n)]);
+    rows.push(vec!["RMSE".to_string(), quantity::force(fit.rmse_n, units)]);
     rows.push(vec!["MRE".to_string(), format!("{:.4}", fit.mre)]);
     rows
 }
 
-/// One row per compared bit depth: measured and predicted hook load.
-pub fn point_rows(fit: &FrictionFactorFit) -> Vec<Vec<String>> {
+/// One row per compared bit depth: measured and predicted hook load, in `units` with the
+/// other system beside.
+pub fn point_rows(fit: &FrictionFactorFit, units: UnitSystem) -> Vec<Vec<String>> {
     fit.points
         .iter()
         .map(|p| {
             vec![
-                format_length(p.md_m),
-                format_force(p.measured_n),
-                format_force(p.predicted_n),
+                quantity::length(p.md_m, units),
+                quantity::force(p.measured_n, units),
+                quantity::force(p.predicted_n, units),
             ]
         })
         .collect()
@@ -79,8 +85,10 @@ pub fn fit_json(fit: &FrictionFactorFit, scenario: &Scenario) -> Value {
     })
 }
 
-/// Measured and predicted hook load against bit depth (kN).
-pub fn fit_chart(fit: &FrictionFactorFit, name: &str) -> LineChart {
+/// Measured and predicted hook load against bit depth, both in `units` (kN and m, or klbf
+/// and ft).
+pub fn fit_chart(fit: &FrictionFactorFit, name: &str, units: UnitSystem) -> LineChart {
+    let ((depth_unit, per_m), (force_unit, per_n)) = (depth_axis(units), force_axis(units));
     let mut sorted = fit.points.clone();
     sorted.sort_by(|a, b| a.md_m.total_cmp(&b.md_m));
     let label = if fit.separate {
@@ -96,14 +104,14 @@ pub fn fit_chart(fit: &FrictionFactorFit, name: &str) -> LineChart {
             "Friction-factor calibration ({}): {name}",
             fit.operation.name()
         ),
-        "Bit depth (m MD)",
-        "Hook load (kN)",
+        &format!("Bit depth ({depth_unit} MD)"),
+        &format!("Hook load ({force_unit})"),
     );
     chart.series.push(Series::new(
         "measured",
         sorted
             .iter()
-            .map(|p| (p.md_m, p.measured_n * 1e-3))
+            .map(|p| (p.md_m * per_m, p.measured_n * per_n))
             .collect(),
         SeriesStyle::Points,
     ));
@@ -111,7 +119,7 @@ pub fn fit_chart(fit: &FrictionFactorFit, name: &str) -> LineChart {
         &label,
         sorted
             .iter()
-            .map(|p| (p.md_m, p.predicted_n * 1e-3))
+            .map(|p| (p.md_m * per_m, p.predicted_n * per_n))
             .collect(),
     ));
     chart
@@ -123,7 +131,9 @@ pub fn fit_page(fit: &FrictionFactorFit, scenario: &Scenario) -> Result<Page, Re
     let mut files = OutputSet::new();
     files.add(
         "calibrate-friction-factor.svg",
-        fit_chart(fit, &scenario.name).to_svg()?.into_bytes(),
+        fit_chart(fit, &scenario.name, scenario.display_units)
+            .to_svg()?
+            .into_bytes(),
     );
     files.add("calibrate-friction-factor.json", json_line_bytes(&json));
     files.add(

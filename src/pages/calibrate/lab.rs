@@ -1,6 +1,10 @@
 //! The reports of the lab fits of MODEL.md Section 12 (`calibrate dr`, `calibrate empirical`,
 //! `calibrate dahl`): the parameter tables, and per law `calibrate-<law>.svg` (lab data and
 //! fitted curve), `.json` and `.toml` (the fragment to paste).
+//!
+//! **Decision** (issue 30 item 2): these pages stay in the lab's SI units (mm/s, N, mm) on
+//! every run, `--units oilfield` too: the lab commands take a lab table and no scenario, so
+//! there is no scenario's unit system to follow, and a tribometer's data are SI.
 
 use super::super::{json_line_bytes, Page};
 use crate::calibrate::{DahlFit, DrFit, EmpiricalFit};

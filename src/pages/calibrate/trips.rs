@@ -2,6 +2,9 @@
 //! ([`crate::calibrate::trip_calibration`]): the segment, fit and per-segment tables,
 //! `calibrate-friction-factor.json`, the drag-chart overlay (`.svg`), the job page (`.html`)
 //! and the scenario fragment (`.toml`).
+//!
+//! Tables, sentences and chart axes are in the scenario's display units (its `units`, or
+//! `--units`), tables with the other system beside (issue 30 item 2); the JSON stays SI.
 
 use super::super::{json_line_bytes, Page};
 use crate::calibrate::hook_load_fit::HookLoadFit;
@@ -10,11 +13,12 @@ use crate::calibrate::unknowns_fragment;
 use crate::measured::trips::{TripDirection, TripSegment};
 use crate::measured::witsml::TripLog;
 use crate::output::OutputSet;
+use crate::pages::quantity::{self, depth_axis, force_axis, Kind};
 use crate::pages::{job_page, provenance};
 use crate::report::{LineChart, ReportError, Series, SeriesStyle};
 use crate::scenario::Scenario;
 use crate::time::format_iso8601;
-use crate::units::format_force;
+use crate::units::UnitSystem;
 use serde_json::{json, Value};
 
 /// Columns of [`segment_list_rows`].
@@ -23,7 +27,7 @@ pub const SEGMENT_LIST_HEADERS: [&str; 7] = [
     "direction",
     "start (UTC)",
     "end (UTC)",
-    "bit depth (m)",
+    "bit depth",
     "points",
     "used",
 ];
@@ -41,9 +45,13 @@ pub const SEGMENT_HEADERS: [&str; 8] = [
     "MRE left out",
 ];
 
-/// One row per trip segment found in the log: times, bit depths, samples, and whether it is
-/// among `chosen`.
-pub fn segment_list_rows(all: &[TripSegment], chosen: &[TripSegment]) -> Vec<Vec<String>> {
+/// One row per trip segment found in the log: times, bit depths (in `units`, the other
+/// system beside), samples, and whether it is among `chosen`.
+pub fn segment_list_rows(
+    all: &[TripSegment],
+    chosen: &[TripSegment],
+    units: UnitSystem,
+) -> Vec<Vec<String>> {
     all.iter()
         .map(|s| {
             vec![
@@ -51,7 +59,11 @@ pub fn segment_list_rows(all: &[TripSegment], chosen: &[TripSegment]) -> Vec<Vec
                 crate::pages::plain_text::key_in_words(s.span.direction.name()),
                 format_iso8601(s.span.start_s),
                 format_iso8601(s.span.end_s),
-                format!("{:.1} → {:.1}", s.span.bit_md_from_m, s.span.bit_md_to_m),
+                format!(
+                    "{} → {}",
+                    quantity::length(s.span.bit_md_from_m, units),
+                    quantity::length(s.span.bit_md_to_m, units)
+                ),
                 s.samples.len().to_string(),
                 if chosen.iter().any(|c| c.span.number == s.span.number) {
                     "yes"
@@ -64,16 +76,17 @@ pub fn segment_list_rows(all: &[TripSegment], chosen: &[TripSegment]) -> Vec<Vec
         .collect()
 }
 
-/// The joint fit and each direction's own fit: μ, block weight (N), efficiencies, RMS.
-pub fn fit_rows(cal: &TripCalibration) -> Vec<Vec<String>> {
+/// The joint fit and each direction's own fit: μ, block weight and RMS (in `units`, the
+/// other system beside), efficiencies.
+pub fn fit_rows(cal: &TripCalibration, units: UnitSystem) -> Vec<Vec<String>> {
     let row = |name: &str, f: &HookLoadFit| {
         vec![
             name.to_string(),
             format!("{:.4}", f.params.mu_cased),
-            format_force(f.params.block_weight_n),
+            quantity::force(f.params.block_weight_n, units),
             format!("{:.4}", f.params.efficiency_out),
             format!("{:.4}", f.params.efficiency_in),
-            format_force(f.rms_n),
+            quantity::force(f.rms_n, units),
             f.points.to_string(),
         ]
     };
@@ -87,16 +100,17 @@ pub fn fit_rows(cal: &TripCalibration) -> Vec<Vec<String>> {
     rows
 }
 
-/// One row per fitted segment with its leave-one-out result.
-pub fn segment_rows(cal: &TripCalibration) -> Vec<Vec<String>> {
+/// One row per fitted segment with its leave-one-out result, forces in `units` with the
+/// other system beside.
+pub fn segment_rows(cal: &TripCalibration, units: UnitSystem) -> Vec<Vec<String>> {
     cal.segments
         .iter()
         .map(|s| {
             let loo = cal.leave_one_out.iter().find(|l| l.number == s.span.number);
-            let mut row = segment_row(s);
+            let mut row = segment_row(s, units);
             row.extend([
                 loo.map_or("-".into(), |l| format!("{:.4}", l.friction_factor)),
-                loo.map_or("-".into(), |l| format_force(l.rms_n)),
+                loo.map_or("-".into(), |l| quantity::force(l.rms_n, units)),
                 loo.map_or("-".into(), |l| format!("{:.4}", l.mre)),
             ]);
             row
@@ -104,14 +118,15 @@ pub fn segment_rows(cal: &TripCalibration) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// Number, direction, points, RMS and mean error of a segment, as table cells.
-pub fn segment_row(s: &SegmentFit) -> Vec<String> {
+/// Number, direction, points, RMS and mean error of a segment, as table cells (forces in
+/// `units`, the other system beside).
+pub fn segment_row(s: &SegmentFit, units: UnitSystem) -> Vec<String> {
     vec![
         s.span.number.to_string(),
         crate::pages::plain_text::key_in_words(s.span.direction.name()),
         s.points.to_string(),
-        format_force(s.rms_n),
-        format_force(s.mean_error_n),
+        quantity::force(s.rms_n, units),
+        quantity::force(s.mean_error_n, units),
     ]
 }
 
@@ -142,10 +157,16 @@ pub fn correlation_text(fit: &HookLoadFit) -> String {
     format!("correlation ({}):\n{lines}", names.join(", "))
 }
 
-/// Measured bins over the model, trip out and trip in (kN against bit depth).
-pub fn overlay_chart(bins: &[BinFit], title: &str) -> LineChart {
+/// Measured bins over the model, trip out and trip in (hook load against bit depth, both in
+/// `units`).
+pub fn overlay_chart(bins: &[BinFit], title: &str, units: UnitSystem) -> LineChart {
+    let ((depth_unit, per_m), (force_unit, per_n)) = (depth_axis(units), force_axis(units));
     // Drawn as drag charts are: hook load across, bit depth downward.
-    let mut chart = LineChart::new(title, "Hook load (kN)", "Bit depth (m MD)");
+    let mut chart = LineChart::new(
+        title,
+        &format!("Hook load ({force_unit})"),
+        &format!("Bit depth ({depth_unit} MD)"),
+    );
     chart.y_inverted = true;
     chart.height = 640;
     for (direction, label) in [
@@ -159,13 +180,15 @@ pub fn overlay_chart(bins: &[BinFit], title: &str) -> LineChart {
         bins.sort_by(|a, b| a.md_m.total_cmp(&b.md_m));
         chart.series.push(Series::new(
             &format!("measured, {label} (bin medians)"),
-            bins.iter().map(|b| (b.measured_n * 1e-3, b.md_m)).collect(),
+            bins.iter()
+                .map(|b| (b.measured_n * per_n, b.md_m * per_m))
+                .collect(),
             SeriesStyle::Points,
         ));
         chart.series.push(Series::line(
             &format!("model, {label}"),
             bins.iter()
-                .map(|b| (b.predicted_n * 1e-3, b.md_m))
+                .map(|b| (b.predicted_n * per_n, b.md_m * per_m))
                 .collect(),
         ));
     }
@@ -231,8 +254,9 @@ pub fn calibration_json(cal: &TripCalibration, scenario: &Scenario, trips: &Trip
 
 /// The `[wellbore]` and `[operation]` fragment of the joint fit, to paste into a scenario,
 /// with the factors' intervals in `[optimize.unknowns]` (source `calibrate friction-factor
-/// (trips 2, 3 of <log>)`).
-pub fn fragment(cal: &TripCalibration, source: &str) -> String {
+/// (trips 2, 3 of <log>)`); the block weight and the RMS in `units` (kN, or klbf on an
+/// oilfield scenario: the scenario reads either).
+pub fn fragment(cal: &TripCalibration, source: &str, units: UnitSystem) -> String {
     let p = &cal.joint.params;
     let trips: Vec<String> = cal
         .segments
@@ -241,11 +265,11 @@ pub fn fragment(cal: &TripCalibration, source: &str) -> String {
         .collect();
     let what = format!("trips {} of {source}", trips.join(", "));
     format!(
-        "# Friction factor fitted to the trips of {source} (both directions, RMS {}).\n[wellbore]\nfriction_factor_cased = {:.4}\nfriction_factor_open_hole = {:.4}\n\n[operation]\nblock_weight = \"{:.1} kN\"\n{}",
-        format_force(cal.joint.rms_n),
+        "# Friction factor fitted to the trips of {source} (both directions, RMS {}).\n[wellbore]\nfriction_factor_cased = {:.4}\nfriction_factor_open_hole = {:.4}\n\n[operation]\nblock_weight = \"{}\"\n{}",
+        quantity::force(cal.joint.rms_n, units),
         p.mu_cased,
         p.mu_open,
-        p.block_weight_n * 1e-3,
+        quantity::one(p.block_weight_n, Kind::Force, units),
         unknowns_fragment(&cal.intervals, &what)
     )
 }
@@ -259,9 +283,11 @@ pub fn calibration_page(
     segments_used: usize,
 ) -> Result<Page, ReportError> {
     let json = calibration_json(cal, scenario, trips);
+    let units = scenario.display_units;
     let svg = overlay_chart(
         &cal.bins,
         &format!("Drag chart, measured and fitted: {}", scenario.name),
+        units,
     )
     .to_svg()?;
     let mut page = job_page(
@@ -271,9 +297,9 @@ pub fn calibration_page(
         ),
         scenario,
     );
-    page.paragraph(&format!("Measured hook loads from {} ({} segment(s) used), binned every {} m by bit depth (median), over the soft-string model at the fitted parameters.", trips.source, segments_used, cal.bin_width_m));
-    page.table(&FIT_HEADERS, &fit_rows(cal));
-    page.table(&SEGMENT_HEADERS, &segment_rows(cal));
+    page.paragraph(&format!("Measured hook loads from {} ({} segment(s) used), binned every {} by bit depth (median), over the soft-string model at the fitted parameters.", trips.source, segments_used, quantity::length(cal.bin_width_m, units)));
+    page.table(&FIT_HEADERS, &fit_rows(cal, units));
+    page.table(&SEGMENT_HEADERS, &segment_rows(cal, units));
     page.preformatted(&correlation_text(&cal.joint));
     page.svg(
         "Drag chart: measured bins and the model at the fitted parameters",
@@ -288,7 +314,7 @@ pub fn calibration_page(
     files.add("calibrate-friction-factor.json", json_line_bytes(&json));
     files.add(
         "calibrate-friction-factor.toml",
-        fragment(cal, &trips.source).into_bytes(),
+        fragment(cal, &trips.source, units).into_bytes(),
     );
     Ok(Page { files, json })
 }

@@ -204,7 +204,10 @@ fn recommendations_section(page: &mut HtmlReport, scenario: &Scenario, r: &Optim
         &recommendation_rows(&r.recommendations, scenario.display_units),
         "No feasible setting was found in the search box: widen the box or relax the constraints.",
     ) {
-        page.list(&buckling_details(&r.recommendations));
+        page.list(&buckling_details(
+            &r.recommendations,
+            scenario.display_units,
+        ));
         page.paragraph("DR is the drag reduction rate 1 − D1/D0 of a reduced-time run. The DR range re-evaluates each recommendation over what the model does not know: the Dahl pre-sliding distance δ0, the excitation mode (external force or pressure pair) and, for dr+empirical, the reading of the lab table.");
         crate::pages::tool_words::tool_section(
             page,

@@ -30,12 +30,13 @@ fn signed(si_value: f64, kind: Kind, units: UnitSystem) -> String {
     format!("{:+.*} {}", s.digits, si_value * s.per_si, s.unit)
 }
 
-/// One sentence per recommendation on where its tools sit against the buckled intervals.
-pub fn buckling_details(recommendations: &[Recommendation]) -> Vec<String> {
+/// One sentence per recommendation on where its tools sit against the buckled intervals,
+/// depths in `units`.
+pub fn buckling_details(recommendations: &[Recommendation], units: UnitSystem) -> Vec<String> {
     recommendations
         .iter()
         .map(|r| match &r.tool_checks {
-            Some(c) => format!("Rank {}: {}.", r.rank, tool_words::tool_sentences(c).join("; ")),
+            Some(c) => format!("Rank {}: {}.", r.rank, tool_words::tool_sentences(c, units).join("; ")),
             None => format!(
                 "Rank {}: the string with the HOT at this placement could not be assessed for buckling.",
                 r.rank
@@ -72,7 +73,7 @@ pub fn recommendation_rows(
                 format!("{:.3}", c.metrics.wob_fluctuation_ratio),
                 margin(c.resonance.margin),
                 signed(c.metrics.hook_load_change_n(), Kind::Force, units),
-                tool_words::buckling_cell(r.tool_checks.as_ref()),
+                tool_words::buckling_cell(r.tool_checks.as_ref(), units),
             ]
         })
         .collect()
