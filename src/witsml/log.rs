@@ -116,217 +116,40 @@ impl WitsmlLog {
 
 /// Reads the `log` object `node` of a document (`text`, for row line numbers).
 pub fn read_log(ctx: &Ctx, node: roxmltree::Node, text: &str) -> Result<WitsmlLog, WitsmlError> {
-    let index_type = ctx.text(node, "indexType").unwrap_or("");
-    let index_kind = match index_type {
-        "date time" => IndexKind::Time,
-        "measured depth" | "vertical depth" | "length" => IndexKind::Depth,
-        other => {
-            let at = child(node, "indexType").unwrap_or(node);
-            return Err(ctx.err(
-                at,
-                format!(
-                    "indexType `{other}` is not read; expected `date time` or `measured depth`"
-                ),
-            ));
-        }
-    };
+    let index_kind = read_index_kind(ctx, node)?;
     let index_mnemonic = ctx
         .text(node, "indexCurve")
         .ok_or_else(|| ctx.err(node, "missing <indexCurve>"))?
         .to_string();
-    let log_null = ctx
-        .text(node, "nullValue")
-        .and_then(|t| t.parse::<f64>().ok());
-    let curve_info: HashMap<&str, (Option<f64>, bool)> = children(node, "logCurveInfo")
-        .filter_map(|c| {
-            let mnemonic = ctx.text(c, "mnemonic")?;
-            let null = ctx.text(c, "nullValue").and_then(|t| t.parse::<f64>().ok());
-            let numeric = !matches!(
-                ctx.text(c, "typeLogData"),
-                Some("string") | Some("date time")
-            );
-            Some((mnemonic, (null, numeric)))
-        })
-        .collect();
     let data = ctx.required(node, "logData")?;
-    let list = |name: &str| -> Result<Vec<String>, WitsmlError> {
-        Ok(ctx
-            .text(data, name)
-            .ok_or_else(|| ctx.err(data, format!("missing <{name}>")))?
-            .split(',')
-            .map(|s| s.trim().to_string())
-            .collect())
-    };
-    let mnemonics = list("mnemonicList")?;
-    for (k, m) in mnemonics.iter().enumerate() {
-        if let Some(first) = mnemonics[..k].iter().position(|other| other == m) {
-            let at = child(data, "mnemonicList").unwrap_or(data);
-            return Err(ctx.err(
-                at,
-                format!(
-                    "mnemonic {m} is listed twice (columns {} and {}): which column is the curve is ambiguous; remove one",
-                    first + 1,
-                    k + 1
-                ),
-            ));
-        }
-    }
-    let units = list("unitList")?;
-    if units.len() != mnemonics.len() {
-        let at = child(data, "unitList").unwrap_or(data);
-        return Err(ctx.err(
-            at,
-            format!(
-                "{} units for {} mnemonics in mnemonicList",
-                units.len(),
-                mnemonics.len()
-            ),
-        ));
-    }
-    let index_col = mnemonics
-        .iter()
-        .position(|m| *m == index_mnemonic)
-        .ok_or_else(|| {
-            ctx.err(
-                data,
-                format!("the index curve `{index_mnemonic}` is not in mnemonicList"),
-            )
-        })?;
-    let index_factor = match index_kind {
-        IndexKind::Time => 1.0,
-        IndexKind::Depth => {
-            super::uom::factor(UomQuantity::Length, &units[index_col]).ok_or_else(|| {
-                ctx.err(
-                    data,
-                    format!(
-                        "index unit `{}` is not known for a depth; expected one of {}",
-                        units[index_col],
-                        UomQuantity::Length.accepted()
-                    ),
-                )
-            })?
-        }
-    };
-    let nulls: Vec<(Option<f64>, bool)> = mnemonics
-        .iter()
-        .map(|m| curve_info.get(m.as_str()).copied().unwrap_or((None, true)))
-        .collect();
-    let decreasing = ctx.text(node, "direction") == Some("decreasing");
-    let direction = if decreasing {
-        "decreasing"
-    } else {
-        "increasing"
-    };
-    let mut index: Vec<f64> = Vec::new();
-    let mut columns: Vec<Vec<f64>> = vec![Vec::new(); mnemonics.len()];
-    let mut non_finite: Vec<(usize, u32)> = vec![(0, 0); mnemonics.len()];
-    let mut row_origin: Vec<(usize, u32)> = Vec::new();
+    let columns = Columns::read(ctx, node, data, index_kind, index_mnemonic)?;
+    let mut rows = Rows::new(columns.mnemonics.len());
     let mut lines = LineCounter::new(text);
     for row in children(data, "data") {
         let line = lines.line_at(row.range().start);
-        // The rows must follow the declared direction: a row out of order is refused (it is
-        // never re-sorted silently).
-        if let (Some(&before), Some(&(_, before_line))) = (index.last(), row_origin.last()) {
-            let field = row
-                .text()
-                .unwrap_or("")
-                .split(',')
-                .nth(index_col)
-                .unwrap_or("")
-                .trim();
-            let value = match index_kind {
-                IndexKind::Time => parse_iso8601_s(field),
-                IndexKind::Depth => field.parse::<f64>().ok().map(|d| d * index_factor),
-            };
-            if value.is_some_and(|v| if decreasing { v > before } else { v < before }) {
-                return Err(ctx.err(
-                    row,
-                    format!(
-                        "rows out of order in a log whose direction is {direction}: this row's {index_mnemonic} `{field}` comes after line {before_line}'s {}; sort the rows or fix the direction",
-                        index_text(index_kind, before)
-                    ),
-                ));
-            }
-        }
-        let row_text = row.text().unwrap_or("");
-        let fields: Vec<&str> = row_text.split(',').collect();
-        if fields.len() != mnemonics.len() {
-            return Err(ctx.err(
-                row,
-                format!(
-                    "{} values on a row of a log with {} curves in mnemonicList",
-                    fields.len(),
-                    mnemonics.len()
-                ),
-            ));
-        }
-        for (col, field) in fields.iter().enumerate() {
-            let field = field.trim();
-            if col == index_col {
-                let value = match index_kind {
-                    IndexKind::Time => parse_iso8601_s(field),
-                    IndexKind::Depth => field.parse::<f64>().ok().map(|d| d * index_factor),
-                };
-                let value = value.filter(|v| v.is_finite()).ok_or_else(|| {
-                    ctx.err(
-                        row,
-                        format!(
-                            "index `{index_mnemonic}`: expected {}, found `{field}`",
-                            match index_kind {
-                                IndexKind::Time => "an ISO 8601 date-time",
-                                IndexKind::Depth => "a depth",
-                            }
-                        ),
-                    )
-                })?;
-                index.push(value);
-                columns[col].push(value);
-                continue;
-            }
-            let (curve_null, numeric) = nulls[col];
-            let value = if field.is_empty() {
-                f64::NAN
-            } else {
-                match field.parse::<f64>() {
-                    Ok(v) if !v.is_finite() => {
-                        let (count, first_line) = &mut non_finite[col];
-                        if *count == 0 {
-                            *first_line = line;
-                        }
-                        *count += 1;
-                        f64::NAN
-                    }
-                    Ok(v) if is_missing(v, log_null, curve_null) => f64::NAN,
-                    Ok(v) => v,
-                    Err(_) if !numeric => f64::NAN,
-                    Err(_) => {
-                        return Err(ctx.err(
-                            row,
-                            format!(
-                                "curve {}: expected a number, found `{field}`",
-                                mnemonics[col]
-                            ),
-                        ))
-                    }
-                }
-            };
-            columns[col].push(value);
-        }
-        row_origin.push((0, line));
+        rows.check_order(ctx, &columns, row)?;
+        rows.push(ctx, &columns, row, line)?;
     }
     let ObjectSource { file, uid } = ctx.source(node);
-    let warnings = non_finite
-        .iter()
-        .zip(&mnemonics)
-        .filter(|((count, _), _)| *count > 0)
-        .map(|((count, first_line), m)| {
-            format!("{file}: {count} NaN/INF value(s) of curve {m} (the first at line {first_line}) read as missing")
-        })
-        .collect();
+    let warnings = rows.non_finite_warnings(&file, &columns.mnemonics);
+    let Rows {
+        index,
+        columns: values,
+        row_origin,
+        ..
+    } = rows;
+    let Columns {
+        index_kind,
+        index_mnemonic,
+        index_col,
+        mnemonics,
+        units,
+        ..
+    } = columns;
     let curves = mnemonics
         .into_iter()
         .zip(units)
-        .zip(columns)
+        .zip(values)
         .enumerate()
         .filter(|(col, _)| *col != index_col)
         .map(|(_, ((mnemonic, unit), values))| LogCurve {
@@ -350,6 +173,359 @@ pub fn read_log(ctx: &Ctx, node: roxmltree::Node, text: &str) -> Result<WitsmlLo
     })
 }
 
+/// What the log `node` is indexed by, from its `indexType`; an error for a type not read.
+fn read_index_kind(ctx: &Ctx, node: roxmltree::Node) -> Result<IndexKind, WitsmlError> {
+    match ctx.text(node, "indexType").unwrap_or("") {
+        "date time" => Ok(IndexKind::Time),
+        "measured depth" | "vertical depth" | "length" => Ok(IndexKind::Depth),
+        other => {
+            let at = child(node, "indexType").unwrap_or(node);
+            Err(ctx.err(
+                at,
+                format!(
+                    "indexType `{other}` is not read; expected `date time` or `measured depth`"
+                ),
+            ))
+        }
+    }
+}
+
+/// The columns of a log's `<logData>` and how the fields of each are read (the log's header).
+struct Columns {
+    /// What the log is indexed by.
+    index_kind: IndexKind,
+    /// The index curve's mnemonic.
+    index_mnemonic: String,
+    /// The index curve's column.
+    index_col: usize,
+    /// m per unit of a depth index (1 for a time index, read in s since the Unix epoch).
+    index_factor: f64,
+    /// Whether the rows run in decreasing index (`direction`), else increasing.
+    decreasing: bool,
+    /// Every column's mnemonic, in `mnemonicList` order.
+    mnemonics: Vec<String>,
+    /// Every column's unit as written in `unitList`.
+    units: Vec<String>,
+    /// Per column: the curve's own `nullValue`, and whether its values are numbers (not
+    /// `string` or `date time`).
+    nulls: Vec<(Option<f64>, bool)>,
+    /// The log's `nullValue`.
+    log_null: Option<f64>,
+}
+
+impl Columns {
+    /// Reads the columns of `data` (the `<logData>` of the log `node`) whose index is
+    /// `index_mnemonic`, of kind `index_kind`: refuses a mnemonic listed twice, a unit count
+    /// that is not the mnemonic count, an index curve not listed, a depth index unit not known.
+    fn read(
+        ctx: &Ctx,
+        node: roxmltree::Node,
+        data: roxmltree::Node,
+        index_kind: IndexKind,
+        index_mnemonic: String,
+    ) -> Result<Self, WitsmlError> {
+        let mnemonics = column_list(ctx, data, "mnemonicList")?;
+        refuse_repeated_mnemonics(ctx, data, &mnemonics)?;
+        let units = column_list(ctx, data, "unitList")?;
+        if units.len() != mnemonics.len() {
+            let at = child(data, "unitList").unwrap_or(data);
+            return Err(ctx.err(
+                at,
+                format!(
+                    "{} units for {} mnemonics in mnemonicList",
+                    units.len(),
+                    mnemonics.len()
+                ),
+            ));
+        }
+        let index_col = mnemonics
+            .iter()
+            .position(|m| *m == index_mnemonic)
+            .ok_or_else(|| {
+                ctx.err(
+                    data,
+                    format!("the index curve `{index_mnemonic}` is not in mnemonicList"),
+                )
+            })?;
+        let index_factor = match index_kind {
+            IndexKind::Time => 1.0,
+            IndexKind::Depth => depth_index_factor(ctx, data, &units[index_col])?,
+        };
+        let info = curve_info(ctx, node);
+        let nulls = mnemonics
+            .iter()
+            .map(|m| info.get(m.as_str()).copied().unwrap_or((None, true)))
+            .collect();
+        Ok(Self {
+            index_kind,
+            index_mnemonic,
+            index_col,
+            index_factor,
+            decreasing: ctx.text(node, "direction") == Some("decreasing"),
+            mnemonics,
+            units,
+            nulls,
+            log_null: ctx
+                .text(node, "nullValue")
+                .and_then(|t| t.parse::<f64>().ok()),
+        })
+    }
+
+    /// The index value of the index field `field` (s since the Unix epoch, or m); `None` if it
+    /// does not read as the index kind.
+    fn index_value(&self, field: &str) -> Option<f64> {
+        match self.index_kind {
+            IndexKind::Time => parse_iso8601_s(field),
+            IndexKind::Depth => field.parse::<f64>().ok().map(|d| d * self.index_factor),
+        }
+    }
+
+    /// The index value of the index field `field` of `row`, or an error naming what was
+    /// expected when it is not a finite date-time or depth.
+    fn finite_index(
+        &self,
+        ctx: &Ctx,
+        row: roxmltree::Node,
+        field: &str,
+    ) -> Result<f64, WitsmlError> {
+        self.index_value(field)
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| {
+                ctx.err(
+                    row,
+                    format!(
+                        "index `{}`: expected {}, found `{field}`",
+                        self.index_mnemonic,
+                        match self.index_kind {
+                            IndexKind::Time => "an ISO 8601 date-time",
+                            IndexKind::Depth => "a depth",
+                        }
+                    ),
+                )
+            })
+    }
+}
+
+/// The comma-separated list `name` (`mnemonicList`, `unitList`) of `data`, each entry trimmed.
+fn column_list(ctx: &Ctx, data: roxmltree::Node, name: &str) -> Result<Vec<String>, WitsmlError> {
+    Ok(ctx
+        .text(data, name)
+        .ok_or_else(|| ctx.err(data, format!("missing <{name}>")))?
+        .split(',')
+        .map(|s| s.trim().to_string())
+        .collect())
+}
+
+/// Refuses a mnemonic listed twice in the `mnemonicList` of `data` (which column is the curve
+/// would be ambiguous).
+fn refuse_repeated_mnemonics(
+    ctx: &Ctx,
+    data: roxmltree::Node,
+    mnemonics: &[String],
+) -> Result<(), WitsmlError> {
+    for (k, m) in mnemonics.iter().enumerate() {
+        if let Some(first) = mnemonics[..k].iter().position(|other| other == m) {
+            let at = child(data, "mnemonicList").unwrap_or(data);
+            return Err(ctx.err(
+                at,
+                format!(
+                    "mnemonic {m} is listed twice (columns {} and {}): which column is the curve is ambiguous; remove one",
+                    first + 1,
+                    k + 1
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// m per `unit` of a depth index; an error at `data` for a unit not known for a length.
+fn depth_index_factor(ctx: &Ctx, data: roxmltree::Node, unit: &str) -> Result<f64, WitsmlError> {
+    super::uom::factor(UomQuantity::Length, unit).ok_or_else(|| {
+        ctx.err(
+            data,
+            format!(
+                "index unit `{unit}` is not known for a depth; expected one of {}",
+                UomQuantity::Length.accepted()
+            ),
+        )
+    })
+}
+
+/// Per mnemonic of the log `node`'s `logCurveInfo`: the curve's own `nullValue` and whether
+/// its values are numbers (`typeLogData` neither `string` nor `date time`).
+fn curve_info<'a>(
+    ctx: &Ctx<'a, '_>,
+    node: roxmltree::Node<'a, '_>,
+) -> HashMap<&'a str, (Option<f64>, bool)> {
+    children(node, "logCurveInfo")
+        .filter_map(|c| {
+            let mnemonic = ctx.text(c, "mnemonic")?;
+            let null = ctx.text(c, "nullValue").and_then(|t| t.parse::<f64>().ok());
+            let numeric = !matches!(
+                ctx.text(c, "typeLogData"),
+                Some("string") | Some("date time")
+            );
+            Some((mnemonic, (null, numeric)))
+        })
+        .collect()
+}
+
+/// The rows of a log read so far, column by column.
+struct Rows {
+    /// Index of each row: s since the Unix epoch (time) or m (depth).
+    index: Vec<f64>,
+    /// Every column's values (the index column too), NaN where missing.
+    columns: Vec<Vec<f64>>,
+    /// Per column: how many NaN/INF values were read as missing, and the line of the first.
+    non_finite: Vec<(usize, u32)>,
+    /// Per row: (0, the 1-based line of its `<data>` element).
+    row_origin: Vec<(usize, u32)>,
+}
+
+impl Rows {
+    /// No rows yet, of `width` columns.
+    fn new(width: usize) -> Self {
+        Self {
+            index: Vec::new(),
+            columns: vec![Vec::new(); width],
+            non_finite: vec![(0, 0); width],
+            row_origin: Vec::new(),
+        }
+    }
+
+    /// Refuses `row` when its index goes against the declared direction after the previous
+    /// row's: a row out of order is never re-sorted silently.
+    fn check_order(
+        &self,
+        ctx: &Ctx,
+        cols: &Columns,
+        row: roxmltree::Node,
+    ) -> Result<(), WitsmlError> {
+        let (Some(&before), Some(&(_, before_line))) = (self.index.last(), self.row_origin.last())
+        else {
+            return Ok(());
+        };
+        let field = row
+            .text()
+            .unwrap_or("")
+            .split(',')
+            .nth(cols.index_col)
+            .unwrap_or("")
+            .trim();
+        let out_of_order = cols.index_value(field).is_some_and(|v| {
+            if cols.decreasing {
+                v > before
+            } else {
+                v < before
+            }
+        });
+        if !out_of_order {
+            return Ok(());
+        }
+        let direction = if cols.decreasing {
+            "decreasing"
+        } else {
+            "increasing"
+        };
+        Err(ctx.err(
+            row,
+            format!(
+                "rows out of order in a log whose direction is {direction}: this row's {} `{field}` comes after line {before_line}'s {}; sort the rows or fix the direction",
+                cols.index_mnemonic,
+                index_text(cols.index_kind, before)
+            ),
+        ))
+    }
+
+    /// Reads the `<data>` element `row` (at 1-based `line`) into the columns; an error for a
+    /// field count that is not the column count, an index not read, a curve value not a number.
+    fn push(
+        &mut self,
+        ctx: &Ctx,
+        cols: &Columns,
+        row: roxmltree::Node,
+        line: u32,
+    ) -> Result<(), WitsmlError> {
+        let fields: Vec<&str> = row.text().unwrap_or("").split(',').collect();
+        if fields.len() != cols.mnemonics.len() {
+            return Err(ctx.err(
+                row,
+                format!(
+                    "{} values on a row of a log with {} curves in mnemonicList",
+                    fields.len(),
+                    cols.mnemonics.len()
+                ),
+            ));
+        }
+        for (col, field) in fields.iter().enumerate() {
+            let field = field.trim();
+            let value = if col == cols.index_col {
+                let value = cols.finite_index(ctx, row, field)?;
+                self.index.push(value);
+                value
+            } else {
+                self.curve_value(ctx, cols, row, col, field, line)?
+            };
+            self.columns[col].push(value);
+        }
+        self.row_origin.push((0, line));
+        Ok(())
+    }
+
+    /// The value of `field`, in curve column `col` of `row` (at `line`): NaN when empty,
+    /// missing (null or sentinel), NaN/INF (counted for the warning) or text in a curve that
+    /// is not numeric; an error for text in a numeric curve.
+    fn curve_value(
+        &mut self,
+        ctx: &Ctx,
+        cols: &Columns,
+        row: roxmltree::Node,
+        col: usize,
+        field: &str,
+        line: u32,
+    ) -> Result<f64, WitsmlError> {
+        if field.is_empty() {
+            return Ok(f64::NAN);
+        }
+        let (curve_null, numeric) = cols.nulls[col];
+        match field.parse::<f64>() {
+            Ok(v) if !v.is_finite() => {
+                let (count, first_line) = &mut self.non_finite[col];
+                if *count == 0 {
+                    *first_line = line;
+                }
+                *count += 1;
+                Ok(f64::NAN)
+            }
+            Ok(v) if is_missing(v, cols.log_null, curve_null) => Ok(f64::NAN),
+            Ok(v) => Ok(v),
+            Err(_) if !numeric => Ok(f64::NAN),
+            Err(_) => Err(ctx.err(
+                row,
+                format!(
+                    "curve {}: expected a number, found `{field}`",
+                    cols.mnemonics[col]
+                ),
+            )),
+        }
+    }
+
+    /// One warning per curve of `mnemonics` that had NaN/INF values read as missing, naming
+    /// `file`, the count and the first line.
+    fn non_finite_warnings(&self, file: &str, mnemonics: &[String]) -> Vec<String> {
+        self.non_finite
+            .iter()
+            .zip(mnemonics)
+            .filter(|((count, _), _)| *count > 0)
+            .map(|((count, first_line), m)| {
+                format!("{file}: {count} NaN/INF value(s) of curve {m} (the first at line {first_line}) read as missing")
+            })
+            .collect()
+    }
+}
+
+/// Whether `v` means "no reading": a sentinel, the log's `nullValue` or the curve's own.
 fn is_missing(v: f64, log_null: Option<f64>, curve_null: Option<f64>) -> bool {
     SENTINELS.contains(&v) || Some(v) == log_null || Some(v) == curve_null
 }
