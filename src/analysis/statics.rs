@@ -3,8 +3,8 @@
 
 use crate::scenario::Scenario;
 use crate::statics::{
-    drag_chart, element_bending_stiffness_n_m2, solve, CurvatureField, DragChart, StaticState,
-    StaticsModel, TripMode,
+    drag_chart, element_bending_stiffness_n_m2, solve, CurvatureField, DragChart, OperationLoads,
+    StaticState, StaticsModel, TripMode,
 };
 use crate::string::{Mesh, MeshError};
 use serde::Serialize;
@@ -60,7 +60,7 @@ pub struct StaticAnalysis {
     /// Every operation with the scenario's own friction factors (MODEL.md Section 4.1) at
     /// each bit depth of the drag chart: its torque chart and the drag chart's own-μ lines
     /// (`None` where the string cannot be built).
-    pub loads_by_depth: Vec<Option<crate::statics::OperationLoads>>,
+    pub loads_by_depth: Vec<Option<OperationLoads>>,
     /// Summary figures.
     pub summary: StaticSummary,
     /// Buckling limits and assessment (sliding and slack-off).
@@ -93,73 +93,16 @@ impl StaticAnalysis {
         let sliding = buckling.sliding_state().clone();
         let pickup = solve(&mesh, &mu, TripMode::PickUp, None);
         let slackoff = solve(&mesh, &mu, TripMode::SlackOff, None);
-        let free = solve(&mesh, &mu, TripMode::FreeHanging, None);
         let block = scenario.operation.block_weight_n;
-        let bit_md = scenario.operation.bit_md_m;
-        let shallowest = (bit_md * 0.1).max(
-            mesh.sections
-                .iter()
-                .rev()
-                .skip(1)
-                .map(|s| s.length_m)
-                .sum::<f64>()
-                + 10.0,
-        );
-        let count = 40;
-        let depths: Vec<f64> = (0..=count)
-            .map(|i| shallowest + (bit_md - shallowest) * i as f64 / count as f64)
-            .collect();
+        let depths = chart_depths_m(scenario, &mesh);
         let chart = drag_chart(&depths, friction_factors, block, &|d| {
             scenario.mesh_at_bit_depth(d)
         });
-        let loads_by_depth = depths
-            .iter()
-            .map(|&d| {
-                let at = scenario.at_bit_depth(d)?;
-                let mesh = at.mesh().ok()?;
-                Some(at.operation_loads(&mesh, &at.element_mu(&mesh), &at.rotating_mu(&mesh)))
-            })
-            .collect();
-        let (max_compression_n, at) = sliding.max_compression();
-        let loads = scenario.operation_loads(&mesh, &mu, &scenario.rotating_mu(&mesh));
-        let summary = StaticSummary {
-            hook_load_n: sliding.hook_load_n(block),
-            pickup_hook_load_n: pickup.hook_load_n(block),
-            slackoff_hook_load_n: slackoff.hook_load_n(block),
-            free_hanging_hook_load_n: free.hook_load_n(block),
-            max_compression_n,
-            max_compression_md_m: at.map(|j| mesh.node_md_m[j]),
-            bit_force_n: scenario.operation.wob_n,
-            sliding_drag_n: sliding.drag_n(),
-            nodes: mesh.node_md_m.len(),
-            buoyed_weight_n: mesh.buoyed_weight_n(),
-            rotating_off_hook_load_n: loads.rotating_off_n,
-            rotating_on_hook_load_n: loads.rotating_on_n,
-            torque_off_n_m: loads.torque_off_n_m,
-            torque_on_n_m: loads.torque_on_n_m,
-        };
-        let soft_mesh = mesh.clone().with_stiff_path(None);
-        let curvature = CurvatureField::smoothed(
-            &mesh,
-            &scenario.survey,
-            &element_bending_stiffness_n_m2(&mesh),
-            &solve(&soft_mesh, &mu, sliding.mode, None).node_tension_n,
-        );
+        let loads_by_depth = loads_by_depth(scenario, &depths);
+        let summary = summary_of(scenario, &mesh, &mu, [&sliding, &pickup, &slackoff]);
+        let curvature = sliding_curvature(scenario, &mesh, &mu, sliding.mode);
         let node_bending_stress_pa = curvature.node_bending_stress_pa(&mesh);
-        let soft = match scenario.statics_model {
-            StaticsModel::Soft => None,
-            StaticsModel::Stiff => {
-                let soft_scenario = Scenario {
-                    statics_model: StaticsModel::Soft,
-                    variants: Vec::new(),
-                    ..scenario.clone()
-                };
-                Some(Box::new(StaticAnalysis::compute(
-                    &soft_scenario,
-                    friction_factors,
-                )?))
-            }
-        };
+        let soft = soft_baseline(scenario, friction_factors)?;
         // The onset curves use one factor along the string: the open hole's (MODEL.md 6 v5).
         let sliding_mu = scenario.field_factor(false).mu;
         let buckling_onset = crate::buckling::drag_chart_onsets(
@@ -272,5 +215,107 @@ impl StaticAnalysis {
                 state.node_normal_force_n[j] / (0.5 * (above + below))
             })
             .collect()
+    }
+}
+
+/// The drag chart's 41 bit depths (m MD), evenly from the shallowest (a tenth of the bit
+/// depth, or 10 m below the string's bottom sections, whichever is deeper) to the bit depth.
+fn chart_depths_m(scenario: &Scenario, mesh: &Mesh) -> Vec<f64> {
+    let bit_md = scenario.operation.bit_md_m;
+    let shallowest = (bit_md * 0.1).max(
+        mesh.sections
+            .iter()
+            .rev()
+            .skip(1)
+            .map(|s| s.length_m)
+            .sum::<f64>()
+            + 10.0,
+    );
+    let count = 40;
+    (0..=count)
+        .map(|i| shallowest + (bit_md - shallowest) * i as f64 / count as f64)
+        .collect()
+}
+
+/// Every operation with the scenario's own friction factors at each of `depths` (MODEL.md
+/// Section 4.1); `None` where the string cannot be built.
+fn loads_by_depth(scenario: &Scenario, depths: &[f64]) -> Vec<Option<OperationLoads>> {
+    depths
+        .iter()
+        .map(|&d| {
+            let at = scenario.at_bit_depth(d)?;
+            let mesh = at.mesh().ok()?;
+            Some(at.operation_loads(&mesh, &at.element_mu(&mesh), &at.rotating_mu(&mesh)))
+        })
+        .collect()
+}
+
+/// The summary figures from the sliding, pick-up and slack-off `states` on `mesh` with the
+/// sliding factors `mu`; solves the free-hanging state and the rotating loads.
+fn summary_of(
+    scenario: &Scenario,
+    mesh: &Mesh,
+    mu: &[f64],
+    states: [&StaticState; 3],
+) -> StaticSummary {
+    let [sliding, pickup, slackoff] = states;
+    let block = scenario.operation.block_weight_n;
+    let free = solve(mesh, mu, TripMode::FreeHanging, None);
+    let (max_compression_n, at) = sliding.max_compression();
+    let loads = scenario.operation_loads(mesh, mu, &scenario.rotating_mu(mesh));
+    StaticSummary {
+        hook_load_n: sliding.hook_load_n(block),
+        pickup_hook_load_n: pickup.hook_load_n(block),
+        slackoff_hook_load_n: slackoff.hook_load_n(block),
+        free_hanging_hook_load_n: free.hook_load_n(block),
+        max_compression_n,
+        max_compression_md_m: at.map(|j| mesh.node_md_m[j]),
+        bit_force_n: scenario.operation.wob_n,
+        sliding_drag_n: sliding.drag_n(),
+        nodes: mesh.node_md_m.len(),
+        buoyed_weight_n: mesh.buoyed_weight_n(),
+        rotating_off_hook_load_n: loads.rotating_off_n,
+        rotating_on_hook_load_n: loads.rotating_on_n,
+        torque_off_n_m: loads.torque_off_n_m,
+        torque_on_n_m: loads.torque_on_n_m,
+    }
+}
+
+/// The path's curvature smoothed around each node (MODEL.md 4.2), with the soft string's
+/// tensions of the sliding `mode` on `mesh`.
+fn sliding_curvature(
+    scenario: &Scenario,
+    mesh: &Mesh,
+    mu: &[f64],
+    mode: TripMode,
+) -> CurvatureField {
+    let soft_mesh = mesh.clone().with_stiff_path(None);
+    CurvatureField::smoothed(
+        mesh,
+        &scenario.survey,
+        &element_bending_stiffness_n_m2(mesh),
+        &solve(&soft_mesh, mu, mode, None).node_tension_n,
+    )
+}
+
+/// With the stiff string, the soft-string analysis of the same scenario (the baseline);
+/// `None` with the soft string.
+fn soft_baseline(
+    scenario: &Scenario,
+    friction_factors: &[f64],
+) -> Result<Option<Box<StaticAnalysis>>, MeshError> {
+    match scenario.statics_model {
+        StaticsModel::Soft => Ok(None),
+        StaticsModel::Stiff => {
+            let soft_scenario = Scenario {
+                statics_model: StaticsModel::Soft,
+                variants: Vec::new(),
+                ..scenario.clone()
+            };
+            Ok(Some(Box::new(StaticAnalysis::compute(
+                &soft_scenario,
+                friction_factors,
+            )?)))
+        }
     }
 }

@@ -214,6 +214,38 @@ pub fn fit_hook_loads(
     wob_n: f64,
     counter: &SolveCounter,
 ) -> HookLoadFit {
+    let problem = Problem {
+        bins,
+        weights: bins.iter().map(|b| (b.count as f64).sqrt()).collect(),
+        free: free_params(bins, options),
+        separate: options.separate,
+        wob_n,
+        counter,
+    };
+    let mut p = start;
+    problem.sync(&mut p);
+    let (p, r, cost, iterations) = problem.minimise(p);
+    let j = problem.jacobian(&p, &r);
+    let (std_errors, correlation) = covariance(&j, cost, bins);
+    let points: usize = bins.iter().map(|b| b.count).sum();
+    HookLoadFit {
+        params: p,
+        free: problem
+            .free
+            .iter()
+            .map(|f| f.name(options.separate))
+            .collect(),
+        std_errors,
+        correlation,
+        rms_n: (cost / points.max(1) as f64).sqrt(),
+        points,
+        iterations,
+    }
+}
+
+/// The free parameters of `options`, in Jacobian column order: μ_cased, μ_open (with
+/// `separate`), W_block (with `fit_block_weight`), then each fitted e whose direction has bins.
+fn free_params(bins: &[FitBin], options: &HookLoadFitOptions) -> Vec<Param> {
     let has = |f: &dyn Fn(&FitBin) -> bool| bins.iter().any(f);
     let mut free = vec![Param::MuCased];
     if options.separate {
@@ -230,127 +262,170 @@ pub fn fit_hook_loads(
             free.push(Param::EffIn);
         }
     }
-    let mut p = start;
-    if !options.separate {
-        p.mu_open = p.mu_cased;
-    }
-    let weights: Vec<f64> = bins.iter().map(|b| (b.count as f64).sqrt()).collect();
-    let sync = |p: &mut HookLoadParams| {
-        if !options.separate {
+    free
+}
+
+/// Sum of squared residuals (N²).
+fn ssr(r: &[f64]) -> f64 {
+    r.iter().map(|x| x * x).sum::<f64>()
+}
+
+/// The least-squares problem of one fit: the bins, their weights `sqrt(n_i)` and the free
+/// parameters.
+struct Problem<'a> {
+    /// The bins fitted.
+    bins: &'a [FitBin],
+    /// Per bin: `sqrt(count)`.
+    weights: Vec<f64>,
+    /// The free parameters, in Jacobian column order.
+    free: Vec<Param>,
+    /// Separate cased and open-hole factors (else μ_open follows μ_cased).
+    separate: bool,
+    /// WOB of sliding bins (N).
+    wob_n: f64,
+    /// Counts the solves.
+    counter: &'a SolveCounter,
+}
+
+impl Problem<'_> {
+    /// Without `separate`, sets μ_open to μ_cased (one μ everywhere).
+    fn sync(&self, p: &mut HookLoadParams) {
+        if !self.separate {
             p.mu_open = p.mu_cased;
         }
-    };
-    let residuals = |p: &HookLoadParams| -> Vec<f64> {
-        bins.par_iter()
-            .zip(&weights)
-            .map(|(b, w)| w * (bin_hook_load_n(b, p, wob_n, counter) - b.measured_n))
+    }
+
+    /// Weighted residuals `sqrt(n_i)·(H_i − median_i)` at `p` (N); one solve per bin.
+    fn residuals(&self, p: &HookLoadParams) -> Vec<f64> {
+        self.bins
+            .par_iter()
+            .zip(&self.weights)
+            .map(|(b, w)| w * (bin_hook_load_n(b, p, self.wob_n, self.counter) - b.measured_n))
             .collect()
-    };
-    // Jacobian of the weighted residuals, columns in `free` order.
-    let jacobian = |p: &HookLoadParams, r: &[f64]| -> DMatrix<f64> {
-        let mut j = DMatrix::zeros(bins.len(), free.len());
-        for (c, &param) in free.iter().enumerate() {
-            let column: Vec<f64> = match param {
-                Param::MuCased | Param::MuOpen => {
-                    let h = 1e-4;
-                    let mut q = *p;
-                    param.set(&mut q, param.get(p) + h);
-                    sync(&mut q);
-                    let step = param.get(&q) - param.get(p);
-                    let (q, step) = if step.abs() < 0.5 * h {
-                        param.set(&mut q, param.get(p) - h);
-                        sync(&mut q);
-                        (q, param.get(&q) - param.get(p))
-                    } else {
-                        (q, step)
-                    };
-                    residuals(&q)
-                        .iter()
-                        .zip(r)
-                        .map(|(a, b)| (a - b) / step)
-                        .collect()
+    }
+
+    /// Levenberg–Marquardt from `p`: at most 60 damped Gauss–Newton steps, each trying up to
+    /// 12 dampings. Returns the optimum, its residuals, their SSR and the iterations taken.
+    fn minimise(&self, mut p: HookLoadParams) -> (HookLoadParams, Vec<f64>, f64, usize) {
+        let mut r = self.residuals(&p);
+        let mut cost = ssr(&r);
+        let mut lambda = 1e-3;
+        let mut iterations = 0;
+        let mut j = self.jacobian(&p, &r);
+        for _ in 0..60 {
+            iterations += 1;
+            let jtj = j.transpose() * &j;
+            let g = j.transpose() * DVector::from_column_slice(&r);
+            let mut improved = false;
+            for _ in 0..12 {
+                let Some(q) = self.damped_step(&p, &jtj, &g, lambda) else {
+                    lambda *= 10.0;
+                    continue;
+                };
+                let rq = self.residuals(&q);
+                let cq = ssr(&rq);
+                if cq < cost {
+                    let converged = cost - cq <= 1e-12 * cost.max(1e-30);
+                    p = q;
+                    r = rq;
+                    cost = cq;
+                    lambda = (lambda * 0.3).max(1e-9);
+                    improved = !converged;
+                    break;
                 }
-                Param::Block => bins
+                lambda *= 10.0;
+            }
+            if !improved {
+                break;
+            }
+            j = self.jacobian(&p, &r);
+        }
+        (p, r, cost, iterations)
+    }
+
+    /// The parameters one step from `p` with damping `lambda`: solves
+    /// `(JᵀJ + λ·diag(JᵀJ))·δ = −g` and clamps each parameter to its range; `None` when singular.
+    fn damped_step(
+        &self,
+        p: &HookLoadParams,
+        jtj: &DMatrix<f64>,
+        g: &DVector<f64>,
+        lambda: f64,
+    ) -> Option<HookLoadParams> {
+        let mut a = jtj.clone();
+        for k in 0..self.free.len() {
+            a[(k, k)] += lambda * jtj[(k, k)].max(1e-30);
+        }
+        let step = a.lu().solve(&(-g))?;
+        let mut q = *p;
+        for (k, &param) in self.free.iter().enumerate() {
+            param.set(&mut q, param.get(p) + step[k]);
+        }
+        self.sync(&mut q);
+        Some(q)
+    }
+
+    /// Jacobian of the weighted residuals `r` at `p`, columns in `free` order.
+    fn jacobian(&self, p: &HookLoadParams, r: &[f64]) -> DMatrix<f64> {
+        let mut j = DMatrix::zeros(self.bins.len(), self.free.len());
+        for (c, &param) in self.free.iter().enumerate() {
+            let column: Vec<f64> = match param {
+                Param::MuCased | Param::MuOpen => self.mu_column(param, p, r),
+                Param::Block => self
+                    .bins
                     .iter()
-                    .zip(&weights)
+                    .zip(&self.weights)
                     .map(|(b, w)| w * efficiency_of(p, b.operation))
                     .collect(),
-                Param::EffOut | Param::EffIn => bins
-                    .iter()
-                    .zip(&weights)
-                    .zip(r)
-                    .map(|((b, w), ri)| {
-                        let e = efficiency_of(p, b.operation);
-                        let matches =
-                            (b.operation == HookLoadOperation::PickUp) == (param == Param::EffOut);
-                        if matches {
-                            (ri / w + b.measured_n) / e * w
-                        } else {
-                            0.0
-                        }
-                    })
-                    .collect(),
+                Param::EffOut | Param::EffIn => self.efficiency_column(param, p, r),
             };
             for (i, v) in column.into_iter().enumerate() {
                 j[(i, c)] = v;
             }
         }
         j
-    };
-    let ssr = |r: &[f64]| r.iter().map(|x| x * x).sum::<f64>();
-    let mut r = residuals(&p);
-    let mut cost = ssr(&r);
-    let mut lambda = 1e-3;
-    let mut iterations = 0;
-    let mut j = jacobian(&p, &r);
-    for _ in 0..60 {
-        iterations += 1;
-        let jtj = j.transpose() * &j;
-        let g = j.transpose() * DVector::from_column_slice(&r);
-        let mut improved = false;
-        for _ in 0..12 {
-            let mut a = jtj.clone();
-            for k in 0..free.len() {
-                a[(k, k)] += lambda * jtj[(k, k)].max(1e-30);
-            }
-            let Some(step) = a.lu().solve(&(-&g)) else {
-                lambda *= 10.0;
-                continue;
-            };
-            let mut q = p;
-            for (k, &param) in free.iter().enumerate() {
-                param.set(&mut q, param.get(&p) + step[k]);
-            }
-            sync(&mut q);
-            let rq = residuals(&q);
-            let cq = ssr(&rq);
-            if cq < cost {
-                let converged = cost - cq <= 1e-12 * cost.max(1e-30);
-                p = q;
-                r = rq;
-                cost = cq;
-                lambda = (lambda * 0.3).max(1e-9);
-                improved = !converged;
-                break;
-            }
-            lambda *= 10.0;
-        }
-        if !improved {
-            break;
-        }
-        j = jacobian(&p, &r);
     }
-    let j = jacobian(&p, &r);
-    let (std_errors, correlation) = covariance(&j, cost, bins);
-    let points: usize = bins.iter().map(|b| b.count).sum();
-    HookLoadFit {
-        params: p,
-        free: free.iter().map(|f| f.name(options.separate)).collect(),
-        std_errors,
-        correlation,
-        rms_n: (cost / points.max(1) as f64).sqrt(),
-        points,
-        iterations,
+
+    /// Derivative of the residuals in a friction factor by a forward difference of 1e-4
+    /// (backward where the bound stops the forward step); one solve per bin.
+    fn mu_column(&self, param: Param, p: &HookLoadParams, r: &[f64]) -> Vec<f64> {
+        let h = 1e-4;
+        let mut q = *p;
+        param.set(&mut q, param.get(p) + h);
+        self.sync(&mut q);
+        let step = param.get(&q) - param.get(p);
+        let (q, step) = if step.abs() < 0.5 * h {
+            param.set(&mut q, param.get(p) - h);
+            self.sync(&mut q);
+            (q, param.get(&q) - param.get(p))
+        } else {
+            (q, step)
+        };
+        self.residuals(&q)
+            .iter()
+            .zip(r)
+            .map(|(a, b)| (a - b) / step)
+            .collect()
+    }
+
+    /// Exact derivative of the residuals in the hook-load factor `param` of one direction:
+    /// `H_i / e` (weighted) for bins of that direction, 0 for the others.
+    fn efficiency_column(&self, param: Param, p: &HookLoadParams, r: &[f64]) -> Vec<f64> {
+        self.bins
+            .iter()
+            .zip(&self.weights)
+            .zip(r)
+            .map(|((b, w), ri)| {
+                let e = efficiency_of(p, b.operation);
+                let matches =
+                    (b.operation == HookLoadOperation::PickUp) == (param == Param::EffOut);
+                if matches {
+                    (ri / w + b.measured_n) / e * w
+                } else {
+                    0.0
+                }
+            })
+            .collect()
     }
 }
 

@@ -256,60 +256,28 @@ pub fn calibrate_trips(
     options: &HookLoadFitOptions,
     ctx: &JobContext,
 ) -> Result<TripCalibration, FrictionFactorError> {
-    let counter = SolveCounter::default();
-    let wob = scenario.operation.wob_n;
     let (bins, unreachable_bins) = segment_bins(scenario, segments, bin_width_m);
-    if bins.len() < 1 + usize::from(options.separate) {
-        return Err(FrictionFactorError::TooFewPoints {
-            source_name: "the trip segments".into(),
-            factors: 1 + usize::from(options.separate),
-            got: bins.len(),
-        });
-    }
-    if options.separate {
-        let masks: Vec<Vec<bool>> = bins.iter().map(|b| b.cased.clone()).collect();
-        identifiable(&masks, "the trip segments")?;
-    }
+    check_fittable(&bins, options)?;
     let leave_one_out_fits = if segments.len() < 2 {
         0
     } else {
         segments.len()
     };
-    let fits = 3 + leave_one_out_fits;
-    let done = std::cell::Cell::new(0);
-    let fitted = || {
-        done.set(done.get() + 1);
-        ctx.report("fitting", done.get(), fits);
+    let fitter = Fitter {
+        bins: &bins,
+        options,
+        wob_n: scenario.operation.wob_n,
+        counter: SolveCounter::default(),
+        ctx,
+        done: std::cell::Cell::new(0),
+        fits: 3 + leave_one_out_fits,
     };
-    let joint = fit_hook_loads(&bins, options, start_params(options), wob, &counter);
-    fitted();
-    let per_direction = |op: HookLoadOperation| -> Option<HookLoadFit> {
-        if ctx.stopped() {
-            return None;
-        }
-        let sub: Vec<FitBin> = bins.iter().filter(|b| b.operation == op).cloned().collect();
-        if sub.is_empty() {
-            fitted();
-            return None;
-        }
-        let held = HookLoadFitOptions {
-            fit_block_weight: false,
-            efficiency: Efficiency::Fixed {
-                trip_out: joint.params.efficiency_out,
-                trip_in: joint.params.efficiency_in,
-            },
-            block_weight_n: joint.params.block_weight_n,
-            ..*options
-        };
-        let fit = fit_hook_loads(&sub, &held, joint.params, wob, &counter);
-        fitted();
-        Some(fit)
-    };
-    let trip_out = per_direction(HookLoadOperation::PickUp);
-    let trip_in = per_direction(HookLoadOperation::SlackOff);
+    let joint = fitter.fit(&bins, options, start_params(options));
+    let trip_out = fitter.per_direction(HookLoadOperation::PickUp, &joint);
+    let trip_in = fitter.per_direction(HookLoadOperation::SlackOff, &joint);
     let predicted: Vec<f64> = bins
         .iter()
-        .map(|b| bin_hook_load_n(b, &joint.params, wob, &counter))
+        .map(|b| bin_hook_load_n(b, &joint.params, fitter.wob_n, &fitter.counter))
         .collect();
     let (segment_fits, bin_fits) = segment_figures(&bins, segments, &predicted);
     let measured: Vec<f64> = bins.iter().map(|b| b.measured_n).collect();
@@ -320,38 +288,7 @@ pub fn calibrate_trips(
     } else {
         segments
             .iter()
-            .filter_map(|s| {
-                if ctx.stopped() {
-                    return None;
-                }
-                let idx = of_segment(&bins, s.span.number);
-                let rest: Vec<FitBin> = bins
-                    .iter()
-                    .filter(|b| b.group != s.span.number)
-                    .cloned()
-                    .collect();
-                if idx.is_empty() || rest.is_empty() {
-                    return None;
-                }
-                let fit = fit_hook_loads(&rest, options, joint.params, wob, &counter);
-                fitted();
-                let mut pred = vec![f64::NAN; bins.len()];
-                for &i in &idx {
-                    pred[i] = bin_hook_load_n(&bins[i], &fit.params, wob, &counter);
-                }
-                let (points, mean_error_n, rms_n) = error_stats(&bins, &idx, &pred);
-                let p: Vec<f64> = idx.iter().map(|&i| pred[i]).collect();
-                let m: Vec<f64> = idx.iter().map(|&i| bins[i].measured_n).collect();
-                Some(LeaveOneOut {
-                    number: s.span.number,
-                    direction: s.span.direction,
-                    points,
-                    friction_factor: fit.params.mu_cased,
-                    mean_error_n,
-                    rms_n,
-                    mre: mean_relative_error(&p, &m),
-                })
-            })
+            .filter_map(|s| fitter.leave_segment_out(s, &joint))
             .collect()
     };
     Ok(TripCalibration {
@@ -364,7 +301,128 @@ pub fn calibrate_trips(
         unreachable_bins,
         bin_width_m,
         intervals,
-        model_solves: counter.get(),
+        model_solves: fitter.counter.get(),
         termination: ctx.termination(),
     })
+}
+
+/// Refuses bins that cannot determine the factors: fewer bins than factors, or (with
+/// `separate`) no bin telling the cased and open-hole factors apart.
+fn check_fittable(
+    bins: &[FitBin],
+    options: &HookLoadFitOptions,
+) -> Result<(), FrictionFactorError> {
+    if bins.len() < 1 + usize::from(options.separate) {
+        return Err(FrictionFactorError::TooFewPoints {
+            source_name: "the trip segments".into(),
+            factors: 1 + usize::from(options.separate),
+            got: bins.len(),
+        });
+    }
+    if options.separate {
+        let masks: Vec<Vec<bool>> = bins.iter().map(|b| b.cased.clone()).collect();
+        identifiable(&masks, "the trip segments")?;
+    }
+    Ok(())
+}
+
+/// The fits of one calibration: the bins, the solve count and the progress told to `ctx`.
+struct Fitter<'a> {
+    /// Every segment's bins.
+    bins: &'a [FitBin],
+    /// What the joint fit fits.
+    options: &'a HookLoadFitOptions,
+    /// WOB of sliding bins (N).
+    wob_n: f64,
+    /// Soft-string solves so far.
+    counter: SolveCounter,
+    /// Told after each fit; its stop flag ends the calibration.
+    ctx: &'a JobContext<'a>,
+    /// Fits done (or skipped as empty) so far.
+    done: std::cell::Cell<usize>,
+    /// Fits in all: joint, two directions, the segments left out.
+    fits: usize,
+}
+
+impl Fitter<'_> {
+    /// Fits `bins` with `options` from `start` and reports one more fit done.
+    fn fit(
+        &self,
+        bins: &[FitBin],
+        options: &HookLoadFitOptions,
+        start: HookLoadParams,
+    ) -> HookLoadFit {
+        let fit = fit_hook_loads(bins, options, start, self.wob_n, &self.counter);
+        self.fitted();
+        fit
+    }
+
+    /// Reports one more fit done (stage "fitting").
+    fn fitted(&self) {
+        self.done.set(self.done.get() + 1);
+        self.ctx.report("fitting", self.done.get(), self.fits);
+    }
+
+    /// The friction factors fitted to the bins of `op` alone, block weight and hook-load
+    /// factors held at `joint`; `None` when stopped or without bins of `op`.
+    fn per_direction(&self, op: HookLoadOperation, joint: &HookLoadFit) -> Option<HookLoadFit> {
+        if self.ctx.stopped() {
+            return None;
+        }
+        let sub: Vec<FitBin> = self
+            .bins
+            .iter()
+            .filter(|b| b.operation == op)
+            .cloned()
+            .collect();
+        if sub.is_empty() {
+            self.fitted();
+            return None;
+        }
+        let held = HookLoadFitOptions {
+            fit_block_weight: false,
+            efficiency: Efficiency::Fixed {
+                trip_out: joint.params.efficiency_out,
+                trip_in: joint.params.efficiency_in,
+            },
+            block_weight_n: joint.params.block_weight_n,
+            ..*self.options
+        };
+        Some(self.fit(&sub, &held, joint.params))
+    }
+
+    /// Segment `s` predicted from a fit (started at `joint`) to the other segments; `None`
+    /// when stopped, or when `s` or the rest has no bins.
+    fn leave_segment_out(&self, s: &TripSegment, joint: &HookLoadFit) -> Option<LeaveOneOut> {
+        if self.ctx.stopped() {
+            return None;
+        }
+        let bins = self.bins;
+        let idx = of_segment(bins, s.span.number);
+        let rest: Vec<FitBin> = bins
+            .iter()
+            .filter(|b| b.group != s.span.number)
+            .cloned()
+            .collect();
+        if idx.is_empty() || rest.is_empty() {
+            return None;
+        }
+        let fit = self.fit(&rest, self.options, joint.params);
+        let mut pred = vec![f64::NAN; bins.len()];
+        for &i in &idx {
+            pred[i] = bin_hook_load_n(&bins[i], &fit.params, self.wob_n, &self.counter);
+        }
+        let (points, mean_error_n, rms_n) = error_stats(bins, &idx, &pred);
+        let p: Vec<f64> = idx.iter().map(|&i| pred[i]).collect();
+        let m: Vec<f64> = idx.iter().map(|&i| bins[i].measured_n).collect();
+        Some(LeaveOneOut {
+            number: s.span.number,
+            direction: s.span.direction,
+            points,
+            friction_factor: fit.params.mu_cased,
+            mean_error_n,
+            rms_n,
+            mre: mean_relative_error(&p, &m),
+        })
+    }
 }

@@ -99,103 +99,169 @@ pub fn readings_of(
     options: &MonitorOptions,
     compliance_m_per_n: &dyn Fn(f64) -> Option<f64>,
 ) -> Vec<RawReading> {
-    let rows: Vec<usize> = (interval.first_row..=interval.last_row).collect();
-    let hook = |i: usize| log.value(RigCurve::HookLoad, i);
-    let depth = |i: usize| log.value(RigCurve::BitDepth, i);
-    let with_hook: Vec<usize> = rows
-        .iter()
-        .copied()
-        .filter(|&i| hook(i).is_finite() && depth(i).is_finite())
-        .collect();
-    let flow_m3_s = |used: &[usize]| {
+    let samples = Samples::new(log, interval);
+    match interval.state {
+        RigState::TrippingOut | RigState::TrippingIn if !interval.rotating => {
+            trip_reading(&samples, options, compliance_m_per_n)
+                .into_iter()
+                .collect()
+        }
+        RigState::RotatingOffBottom => rotating_readings(&samples, options),
+        RigState::SlideDrilling if samples.with_hook.len() >= options.min_samples => {
+            vec![slide_reading(&samples)]
+        }
+        _ => Vec::new(),
+    }
+}
+
+/// The rows of one closed interval, and how a reading is taken from them.
+struct Samples<'a> {
+    /// The log.
+    log: &'a RigLog,
+    /// The interval.
+    interval: &'a StateInterval,
+    /// The interval's rows with a finite hook load and bit depth.
+    with_hook: Vec<usize>,
+}
+
+impl<'a> Samples<'a> {
+    /// The rows of `interval` in `log`, those with a hook load and bit depth picked out.
+    fn new(log: &'a RigLog, interval: &'a StateInterval) -> Samples<'a> {
+        let mut samples = Samples {
+            log,
+            interval,
+            with_hook: Vec::new(),
+        };
+        samples.with_hook = samples
+            .rows()
+            .filter(|&i| samples.hook(i).is_finite() && samples.depth(i).is_finite())
+            .collect();
+        samples
+    }
+
+    /// Every row of the interval.
+    fn rows(&self) -> std::ops::RangeInclusive<usize> {
+        self.interval.first_row..=self.interval.last_row
+    }
+
+    /// Hook load of row `i` (N).
+    fn hook(&self, i: usize) -> f64 {
+        self.log.value(RigCurve::HookLoad, i)
+    }
+
+    /// Bit depth of row `i` (m MD).
+    fn depth(&self, i: usize) -> f64 {
+        self.log.value(RigCurve::BitDepth, i)
+    }
+
+    /// Median hook load of rows `used` (N).
+    fn median_hook_n(&self, used: &[usize]) -> f64 {
+        median(&mut used.iter().map(|&i| self.hook(i)).collect::<Vec<_>>())
+    }
+
+    /// Median flow rate in of rows `used` (m³/s), where logged.
+    fn flow_m3_s(&self, used: &[usize]) -> Option<f64> {
         let mut q: Vec<f64> = used
             .iter()
-            .map(|&i| log.value(RigCurve::Flow, i))
+            .map(|&i| self.log.value(RigCurve::Flow, i))
             .filter(|q| q.is_finite())
             .collect();
         (!q.is_empty()).then(|| median(&mut q))
+    }
+
+    /// The reading of `operation` from rows `used` (not empty) with its `value`.
+    fn reading(
+        &self,
+        operation: Operation,
+        used: &[usize],
+        value: f64,
+        wob_n: Option<f64>,
+    ) -> RawReading {
+        RawReading {
+            time_s: self.log.time_s[*used.last().expect("used rows")],
+            flow_m3_s: self.flow_m3_s(used),
+            bit_md_m: median(&mut used.iter().map(|&i| self.depth(i)).collect::<Vec<_>>()),
+            operation,
+            value,
+            samples: used.len(),
+            pumps_on: self.interval.pumps_on,
+            wob_n,
+        }
+    }
+}
+
+/// The pick-up or slack-off weight of a trip not rotating: the median hook load once the bit
+/// has moved `max(min_breakover_m, ΔHL·ΣL/(EA))` (see the module documentation).
+fn trip_reading(
+    s: &Samples,
+    options: &MonitorOptions,
+    compliance_m_per_n: &dyn Fn(f64) -> Option<f64>,
+) -> Option<RawReading> {
+    let with_hook = &s.with_hook;
+    if with_hook.len() < 2 {
+        return None;
+    }
+    let operation = if s.interval.state == RigState::TrippingOut {
+        Operation::PickUp
+    } else {
+        Operation::SlackOff
     };
-    let reading = |operation, used: &[usize], value: f64, wob_n| RawReading {
-        time_s: log.time_s[*used.last().expect("used rows")],
-        flow_m3_s: flow_m3_s(used),
-        bit_md_m: median(&mut used.iter().map(|&i| depth(i)).collect::<Vec<_>>()),
-        operation,
-        value,
-        samples: used.len(),
-        pumps_on: interval.pumps_on,
-        wob_n,
-    };
+    let first = with_hook[0];
+    let second_half: Vec<f64> = with_hook[with_hook.len() / 2..]
+        .iter()
+        .map(|&i| s.hook(i))
+        .collect();
+    let steady = median(&mut second_half.clone());
+    let delta_hook_n = (steady - s.hook(first)).abs();
+    let mid_md = s.depth(with_hook[with_hook.len() / 2]);
+    let stretch_m = compliance_m_per_n(mid_md).map_or(0.0, |c| delta_hook_n * c);
+    let drop_m = options.min_breakover_m.max(stretch_m);
+    let used: Vec<usize> = with_hook
+        .iter()
+        .copied()
+        .filter(|&i| (s.depth(i) - s.depth(first)).abs() >= drop_m)
+        .collect();
+    (used.len() >= options.min_samples)
+        .then(|| s.reading(operation, &used, s.median_hook_n(&used), None))
+}
+
+/// The free-rotating weight and the off-bottom torque of an interval rotating off bottom,
+/// each where there are enough samples and they are steady.
+fn rotating_readings(s: &Samples, options: &MonitorOptions) -> Vec<RawReading> {
     let mut out = Vec::new();
-    match interval.state {
-        RigState::TrippingOut | RigState::TrippingIn if !interval.rotating => {
-            if with_hook.len() < 2 {
-                return out;
-            }
-            let operation = if interval.state == RigState::TrippingOut {
-                Operation::PickUp
-            } else {
-                Operation::SlackOff
-            };
-            let first = with_hook[0];
-            let second_half: Vec<f64> = with_hook[with_hook.len() / 2..]
-                .iter()
-                .map(|&i| hook(i))
-                .collect();
-            let steady = median(&mut second_half.clone());
-            let delta_hook_n = (steady - hook(first)).abs();
-            let mid_md = depth(with_hook[with_hook.len() / 2]);
-            let stretch_m = compliance_m_per_n(mid_md).map_or(0.0, |c| delta_hook_n * c);
-            let drop_m = options.min_breakover_m.max(stretch_m);
-            let used: Vec<usize> = with_hook
-                .iter()
-                .copied()
-                .filter(|&i| (depth(i) - depth(first)).abs() >= drop_m)
-                .collect();
-            if used.len() >= options.min_samples {
-                let value = median(&mut used.iter().map(|&i| hook(i)).collect::<Vec<_>>());
-                out.push(reading(operation, &used, value, None));
-            }
+    if s.with_hook.len() >= options.min_samples {
+        let mut h: Vec<f64> = s.with_hook.iter().map(|&i| s.hook(i)).collect();
+        if spread(&mut h) <= options.steady_hook_load_n {
+            let value = median(&mut h);
+            out.push(s.reading(Operation::FreeRotating, &s.with_hook, value, None));
         }
-        RigState::RotatingOffBottom => {
-            if with_hook.len() >= options.min_samples {
-                let mut h: Vec<f64> = with_hook.iter().map(|&i| hook(i)).collect();
-                if spread(&mut h) <= options.steady_hook_load_n {
-                    let value = median(&mut h);
-                    out.push(reading(Operation::FreeRotating, &with_hook, value, None));
-                }
-            }
-            let torque = |i: usize| log.value(RigCurve::Torque, i);
-            let with_torque: Vec<usize> = rows
-                .iter()
-                .copied()
-                .filter(|&i| torque(i).is_finite() && depth(i).is_finite())
-                .collect();
-            if with_torque.len() >= options.min_samples {
-                let mut m: Vec<f64> = with_torque.iter().map(|&i| torque(i)).collect();
-                let value = median(&mut m.clone());
-                if spread(&mut m) <= options.steady_torque_fraction * value.abs() {
-                    out.push(reading(
-                        Operation::OffBottomTorque,
-                        &with_torque,
-                        value,
-                        None,
-                    ));
-                }
-            }
+    }
+    let torque = |i: usize| s.log.value(RigCurve::Torque, i);
+    let with_torque: Vec<usize> = s
+        .rows()
+        .filter(|&i| torque(i).is_finite() && s.depth(i).is_finite())
+        .collect();
+    if with_torque.len() >= options.min_samples {
+        let mut m: Vec<f64> = with_torque.iter().map(|&i| torque(i)).collect();
+        let value = median(&mut m.clone());
+        if spread(&mut m) <= options.steady_torque_fraction * value.abs() {
+            out.push(s.reading(Operation::OffBottomTorque, &with_torque, value, None));
         }
-        RigState::SlideDrilling if with_hook.len() >= options.min_samples => {
-            let value = median(&mut with_hook.iter().map(|&i| hook(i)).collect::<Vec<_>>());
-            let mut wob: Vec<f64> = with_hook
-                .iter()
-                .map(|&i| log.value(RigCurve::Wob, i))
-                .filter(|w| w.is_finite())
-                .collect();
-            let wob_n = (!wob.is_empty()).then(|| median(&mut wob));
-            out.push(reading(Operation::Slide, &with_hook, value, wob_n));
-        }
-        _ => {}
     }
     out
+}
+
+/// The slide hook load (median) with the median surface WOB, where logged.
+fn slide_reading(s: &Samples) -> RawReading {
+    let value = s.median_hook_n(&s.with_hook);
+    let mut wob: Vec<f64> = s
+        .with_hook
+        .iter()
+        .map(|&i| s.log.value(RigCurve::Wob, i))
+        .filter(|w| w.is_finite())
+        .collect();
+    let wob_n = (!wob.is_empty()).then(|| median(&mut wob));
+    s.reading(Operation::Slide, &s.with_hook, value, wob_n)
 }
 
 /// A slide reading's drag against the model (N), worked out by [`super::hot_check`].

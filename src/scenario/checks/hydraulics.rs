@@ -16,7 +16,7 @@ use crate::limits::hydraulics::{
     PUMP_POWER_W, TOTAL_FLOW_AREA_M2, YIELD_POINT_PA,
 };
 use crate::limits::ValueLimit;
-use crate::scenario::file::{BitTable, DatumTable, FluidTable, Quantity, ScenarioFile};
+use crate::scenario::file::{BitTable, DatumTable, FluidTable, MotorTable, Quantity, ScenarioFile};
 use crate::scenario::model::HydraulicsInputs;
 use crate::units::Dimension;
 
@@ -61,67 +61,115 @@ pub(super) fn hydraulics_of(
     let Some(bit) = &raw.bit else {
         return Err(ctx.err("bit", "the hydraulics need the bit's nozzles: add [bit] with nozzles = \"3x13, 2x12\" (32nds of an inch) or tfa = \"0.39 in2\""));
     };
-    let density = |key: &str, q: &Option<Quantity>| -> Result<f64> {
-        q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
-            ctx.quantity_in(key, q, Dimension::Density, &MUD_DENSITY_KG_M3)
-        })
-    };
-    let datum = |table: &str, t: &DatumTable, flow_exponent: f64| -> Result<FlowDatum> {
-        Ok(FlowDatum {
+    let motor = raw
+        .motor
+        .as_ref()
+        .map(|m| motor_of(ctx, m, mud_density_kg_m3))
+        .transpose()?;
+    let mwd = raw
+        .mwd
+        .as_ref()
+        .map(|t| datum_of(ctx, "mwd", t, ORIFICE_FLOW_EXPONENT, mud_density_kg_m3))
+        .transpose()?;
+    let surface = raw
+        .surface
+        .as_ref()
+        .map(|t| datum_of(ctx, "surface", t, SURFACE_FLOW_EXPONENT, mud_density_kg_m3))
+        .transpose()?;
+    let tools = tools_of(ctx, raw, mud_density_kg_m3)?;
+    Ok(Some(HydraulicsInputs {
+        rheology,
+        bit: bit_of(ctx, bit)?,
+        motor,
+        mwd,
+        surface,
+        tools,
+        limits: limits_of(ctx, raw)?,
+    }))
+}
+
+/// A datum's mud density at `key` (kg/m³) within [`MUD_DENSITY_KG_M3`]: `q` where given, else
+/// the mud's `mud_density_kg_m3`.
+pub(super) fn density_of(
+    ctx: &Ctx,
+    key: &str,
+    q: &Option<Quantity>,
+    mud_density_kg_m3: f64,
+) -> Result<f64> {
+    q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
+        ctx.quantity_in(key, q, Dimension::Density, &MUD_DENSITY_KG_M3)
+    })
+}
+
+/// `[mwd]` or `[surface]` (named `table`): a pressure drop at a flow rate and density, scaled
+/// with `flow_exponent`.
+fn datum_of(
+    ctx: &Ctx,
+    table: &str,
+    t: &DatumTable,
+    flow_exponent: f64,
+    mud_density_kg_m3: f64,
+) -> Result<FlowDatum> {
+    Ok(FlowDatum {
+        pressure_drop_pa: ctx.quantity_in(
+            &format!("{table}.pressure_drop"),
+            &t.pressure_drop,
+            Dimension::Pressure,
+            &PRESSURE_DROP_PA,
+        )?,
+        flow_rate_m3_s: required_flow(
+            ctx,
+            &format!("{table}.flow_rate"),
+            &t.flow_rate,
+            "the pressure drop",
+        )?,
+        density_kg_m3: density_of(
+            ctx,
+            &format!("{table}.density"),
+            &t.density,
+            mud_density_kg_m3,
+        )?,
+        flow_exponent,
+    })
+}
+
+/// `[motor]`: the no-load drop (an orifice datum), the differential pressure and the flow
+/// range.
+fn motor_of(ctx: &Ctx, m: &MotorTable, mud_density_kg_m3: f64) -> Result<Motor> {
+    Ok(Motor {
+        no_load: FlowDatum {
             pressure_drop_pa: ctx.quantity_in(
-                &format!("{table}.pressure_drop"),
-                &t.pressure_drop,
+                "motor.no_load_pressure_drop",
+                &m.no_load_pressure_drop,
                 Dimension::Pressure,
                 &PRESSURE_DROP_PA,
             )?,
             flow_rate_m3_s: required_flow(
                 ctx,
-                &format!("{table}.flow_rate"),
-                &t.flow_rate,
-                "the pressure drop",
+                "motor.no_load_flow_rate",
+                &m.no_load_flow_rate,
+                "the no-load pressure drop",
             )?,
-            density_kg_m3: density(&format!("{table}.density"), &t.density)?,
-            flow_exponent,
-        })
-    };
-    let motor = match &raw.motor {
-        None => None,
-        Some(m) => Some(Motor {
-            no_load: FlowDatum {
-                pressure_drop_pa: ctx.quantity_in(
-                    "motor.no_load_pressure_drop",
-                    &m.no_load_pressure_drop,
-                    Dimension::Pressure,
-                    &PRESSURE_DROP_PA,
-                )?,
-                flow_rate_m3_s: required_flow(
-                    ctx,
-                    "motor.no_load_flow_rate",
-                    &m.no_load_flow_rate,
-                    "the no-load pressure drop",
-                )?,
-                density_kg_m3: density("motor.no_load_density", &m.no_load_density)?,
-                flow_exponent: ORIFICE_FLOW_EXPONENT,
-            },
-            differential_pressure_pa: ctx.quantity_in(
-                "motor.differential_pressure",
-                &m.differential_pressure,
-                Dimension::Pressure,
-                &DIFFERENTIAL_PRESSURE_PA,
+            density_kg_m3: density_of(
+                ctx,
+                "motor.no_load_density",
+                &m.no_load_density,
+                mud_density_kg_m3,
             )?,
-            flow_range_m3_s: ctx.flow_range("motor.flow_range", &m.flow_range)?,
-        }),
-    };
-    let mwd = raw
-        .mwd
-        .as_ref()
-        .map(|t| datum("mwd", t, ORIFICE_FLOW_EXPONENT))
-        .transpose()?;
-    let surface = raw
-        .surface
-        .as_ref()
-        .map(|t| datum("surface", t, SURFACE_FLOW_EXPONENT))
-        .transpose()?;
+            flow_exponent: ORIFICE_FLOW_EXPONENT,
+        },
+        differential_pressure_pa: ctx.quantity_in(
+            "motor.differential_pressure",
+            &m.differential_pressure,
+            Dimension::Pressure,
+            &DIFFERENTIAL_PRESSURE_PA,
+        )?,
+        flow_range_m3_s: ctx.flow_range("motor.flow_range", &m.flow_range)?,
+    })
+}
+
+/// The `[[hot_tool]]` catalogue, each name used once.
+fn tools_of(ctx: &Ctx, raw: &ScenarioFile, mud_density_kg_m3: f64) -> Result<Vec<HotTool>> {
     let mut tools = Vec::with_capacity(raw.hot_tool.len());
     for (i, t) in raw.hot_tool.iter().enumerate() {
         let tool = super::hot_tool::tool_of(ctx, i, t, mud_density_kg_m3)?;
@@ -136,15 +184,7 @@ pub(super) fn hydraulics_of(
         }
         tools.push(tool);
     }
-    Ok(Some(HydraulicsInputs {
-        rheology,
-        bit: bit_of(ctx, bit)?,
-        motor,
-        mwd,
-        surface,
-        tools,
-        limits: limits_of(ctx, raw)?,
-    }))
+    Ok(tools)
 }
 
 /// A datum's flow rate within [`FLOW_RATE_M3_S`], which a drop needs: an error naming `key`

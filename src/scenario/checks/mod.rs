@@ -90,15 +90,7 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
     let friction = friction_of(&ctx, &raw.friction)?;
     let wellbore = wellbore_of(&ctx, &raw.wellbore, friction.coulomb_mu)?;
     let rotating_friction_factor = rotating_friction_factor_of(&ctx, raw)?;
-    let fluid = Fluid {
-        mud_density_kg_per_m3: ctx.signed(
-            Sign::NonNegative,
-            "fluid.mud_density",
-            &raw.fluid.mud_density,
-            Dimension::Density,
-            "mud density",
-        )?,
-    };
+    let fluid = fluid_of(&ctx, raw)?;
     let (mut sections, rest_index) = sections_of(&ctx, &raw.string, fluid.mud_density_kg_per_m3)?;
     let operation = operation_of(
         &ctx,
@@ -117,44 +109,20 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
         raw.survey.csv.is_some(),
         dynamics.element_length_m,
     )?;
-    let string_length: f64 = sections.iter().map(|s| s.length_m).sum();
-    let hot_length: f64 = sections
-        .iter()
-        .filter(|s| s.kind == SectionKind::Hot)
-        .map(|s| s.length_m)
-        .sum();
     let optimize = optimize_of(
         &ctx,
         &raw.optimize,
-        string_length - hot_length,
+        length_without_tools_m(&sections),
         friction.scheme,
     )?;
-    let buckling = ctx.choice(
-        "buckling",
-        raw.buckling.as_deref(),
-        &[
-            ("check", BucklingMode::Check),
-            ("contact", BucklingMode::Contact),
-        ],
-        BucklingMode::Check,
-    )?;
-    let statics_model = ctx.choice(
-        "statics.model",
-        raw.statics.model.as_deref(),
-        &StaticsModel::CHOICES,
-        StaticsModel::Soft,
-    )?;
+    let (buckling, statics_model) = statics_choices_of(&ctx, raw)?;
     let vertical_section_azimuth_rad = vertical_section_azimuth_of(&ctx, raw)?;
     let survey = std::sync::Arc::new(survey);
     let scenario = Scenario {
         name,
         description: raw.description.clone().unwrap_or_default(),
         file: Some(path.to_path_buf()),
-        survey_file: raw
-            .survey
-            .csv
-            .as_ref()
-            .map(|csv| path.parent().unwrap_or_else(|| Path::new(".")).join(csv)),
+        survey_file: survey_file_of(raw, path),
         sha256: format!("{:x}", Sha256::digest(text.as_bytes())),
         units: raw.units,
         display_units: raw.units,
@@ -184,6 +152,58 @@ pub(super) fn from_raw(raw: &ScenarioFile, text: &str, path: &Path) -> Result<Sc
             .with_tortuosity(Some(t))
             .map_err(|m| ctx.err("survey.tortuosity", m)),
     }
+}
+
+/// `[fluid]`: the mud density (kg/m³), not negative.
+fn fluid_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<Fluid> {
+    Ok(Fluid {
+        mud_density_kg_per_m3: ctx.signed(
+            Sign::NonNegative,
+            "fluid.mud_density",
+            &raw.fluid.mud_density,
+            Dimension::Density,
+            "mud density",
+        )?,
+    })
+}
+
+/// The string's length without its HOT sections (m): the farthest a tool can sit from the bit.
+fn length_without_tools_m(sections: &[Section]) -> f64 {
+    let string_length: f64 = sections.iter().map(|s| s.length_m).sum();
+    let hot_length: f64 = sections
+        .iter()
+        .filter(|s| s.kind == SectionKind::Hot)
+        .map(|s| s.length_m)
+        .sum();
+    string_length - hot_length
+}
+
+/// `buckling` (default `check`) and `statics.model` (default soft string).
+fn statics_choices_of(ctx: &Ctx, raw: &ScenarioFile) -> Result<(BucklingMode, StaticsModel)> {
+    let buckling = ctx.choice(
+        "buckling",
+        raw.buckling.as_deref(),
+        &[
+            ("check", BucklingMode::Check),
+            ("contact", BucklingMode::Contact),
+        ],
+        BucklingMode::Check,
+    )?;
+    let statics_model = ctx.choice(
+        "statics.model",
+        raw.statics.model.as_deref(),
+        &StaticsModel::CHOICES,
+        StaticsModel::Soft,
+    )?;
+    Ok((buckling, statics_model))
+}
+
+/// `survey.csv` resolved against the scenario file's folder, where given.
+fn survey_file_of(raw: &ScenarioFile, path: &Path) -> Option<std::path::PathBuf> {
+    raw.survey
+        .csv
+        .as_ref()
+        .map(|csv| path.parent().unwrap_or_else(|| Path::new(".")).join(csv))
 }
 
 /// `name`: the scenario's name, which names its report folder (the file's stem unless given).

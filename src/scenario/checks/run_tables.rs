@@ -3,65 +3,16 @@
 
 use super::*;
 
+/// `[dynamics]`: time step, run lengths, damping, the bit and the reduced runs' lengths.
 pub(super) fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<DynamicsSettings> {
-    let time_step = match &t.dt {
-        None => TimeStep::Auto,
-        Some(Quantity::Text(s)) if s.trim().eq_ignore_ascii_case("auto") => TimeStep::Auto,
-        Some(q) => {
-            let v = ctx.signed(
-                Sign::Positive,
-                "dynamics.dt",
-                q,
-                Dimension::Time,
-                "the time step",
-            )?;
-            TimeStep::Fixed(
-                TIME_STEP_S
-                    .check_shown(v, &shown(q))
-                    .map_err(|m| ctx.err("dynamics.dt", format!("{m} (or \"auto\")")))?,
-            )
-        }
-    };
+    let time_step = time_step_of(ctx, t.dt.as_ref())?;
     let duration_s = ctx.quantity_limited(
         "dynamics.duration",
         &t.duration,
         Dimension::Time,
         &DURATION_S,
     )?;
-    let averaging_s = ctx.opt_positive(
-        "dynamics.averaging",
-        &t.averaging,
-        Dimension::Time,
-        "the averaging window",
-        20.0_f64.min(duration_s / 2.0),
-    )?;
-    let averaging_s = match &t.settle {
-        Some(q) => {
-            let settle = ctx.signed(
-                Sign::NonNegative,
-                "dynamics.settle",
-                q,
-                Dimension::Time,
-                "the settle time",
-            )?;
-            if settle >= duration_s {
-                return Err(ctx.err(
-                    "dynamics.settle",
-                    format!(
-                        "settle time {settle} s must be shorter than the duration {duration_s} s"
-                    ),
-                ));
-            }
-            duration_s - settle
-        }
-        None => averaging_s,
-    };
-    if averaging_s > duration_s {
-        return Err(ctx.err(
-            "dynamics.averaging",
-            format!("averaging window {averaging_s} s is longer than the duration {duration_s} s"),
-        ));
-    }
+    let averaging_s = averaging_of(ctx, t, duration_s)?;
     let reduced = t.reduced.clone().unwrap_or_default();
     Ok(DynamicsSettings {
         element_length_m: ctx.quantity_limited(
@@ -109,6 +60,69 @@ pub(super) fn dynamics_of(ctx: &Ctx, t: &file::DynamicsTable) -> Result<Dynamics
             &AVERAGING_S,
         )?,
     })
+}
+
+/// `dynamics.dt`: `"auto"` (also when absent) or a fixed step (s) within its limit.
+fn time_step_of(ctx: &Ctx, dt: Option<&Quantity>) -> Result<TimeStep> {
+    match dt {
+        None => Ok(TimeStep::Auto),
+        Some(Quantity::Text(s)) if s.trim().eq_ignore_ascii_case("auto") => Ok(TimeStep::Auto),
+        Some(q) => {
+            let v = ctx.signed(
+                Sign::Positive,
+                "dynamics.dt",
+                q,
+                Dimension::Time,
+                "the time step",
+            )?;
+            Ok(TimeStep::Fixed(
+                TIME_STEP_S
+                    .check_shown(v, &shown(q))
+                    .map_err(|m| ctx.err("dynamics.dt", format!("{m} (or \"auto\")")))?,
+            ))
+        }
+    }
+}
+
+/// The averaging window (s) of a run of `duration_s`: the duration less `dynamics.settle`
+/// where given (shorter than the duration), else `dynamics.averaging` (default the lesser of
+/// 20 s and half the duration), never longer than the duration.
+fn averaging_of(ctx: &Ctx, t: &file::DynamicsTable, duration_s: f64) -> Result<f64> {
+    let averaging_s = ctx.opt_positive(
+        "dynamics.averaging",
+        &t.averaging,
+        Dimension::Time,
+        "the averaging window",
+        20.0_f64.min(duration_s / 2.0),
+    )?;
+    let averaging_s = match &t.settle {
+        Some(q) => {
+            let settle = ctx.signed(
+                Sign::NonNegative,
+                "dynamics.settle",
+                q,
+                Dimension::Time,
+                "the settle time",
+            )?;
+            if settle >= duration_s {
+                return Err(ctx.err(
+                    "dynamics.settle",
+                    format!(
+                        "settle time {settle} s must be shorter than the duration {duration_s} s"
+                    ),
+                ));
+            }
+            duration_s - settle
+        }
+        None => averaging_s,
+    };
+    if averaging_s > duration_s {
+        return Err(ctx.err(
+            "dynamics.averaging",
+            format!("averaging window {averaging_s} s is longer than the duration {duration_s} s"),
+        ));
+    }
+    Ok(averaging_s)
 }
 
 pub(super) fn optimize_of(
