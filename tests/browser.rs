@@ -10,6 +10,7 @@
 
 mod common;
 
+use common::page_text::code_in_text;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
@@ -270,30 +271,6 @@ fn measurements(dom: &str) -> serde_json::Value {
         .replace("&nbsp;", "\u{a0}")
         .replace("&amp;", "&");
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("bad measurement JSON ({e}): {text}"))
-}
-
-/// The words of `text` that read as code: a backtick, `NaN`, or a `snake_case` identifier
-/// (letters or digits on both sides of an underscore). A key of the scenario file written as
-/// its dotted path (`dynamics.element_length`, the key a note asks the reader to change) is
-/// how the file names it, and is allowed.
-fn code_in_text(text: &str) -> Vec<String> {
-    let snake = |w: &str| w.split('_').count() > 1 && w.split('_').all(|part| !part.is_empty());
-    let mut found: Vec<String> = text
-        .split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '`' || c == '.'))
-        .map(|w| w.trim_matches('.'))
-        .filter(|w| {
-            let key_path = w.contains('.')
-                && w.split('.').all(|p| {
-                    !p.is_empty()
-                        && p.chars()
-                            .all(|c| c.is_ascii_lowercase() || c == '_' || c.is_ascii_digit())
-                });
-            w.contains('`') || *w == "NaN" || !key_path && w.split('.').any(snake)
-        })
-        .map(String::from)
-        .collect();
-    found.dedup();
-    found
 }
 
 /// What is wrong with the text a reader sees on `name` (every block closed): code words

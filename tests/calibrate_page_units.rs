@@ -8,6 +8,7 @@ mod common;
 #[path = "common/hot_slides.rs"]
 mod hot_slides;
 
+use common::page_text::{page_text, unit_pairs, Charts};
 use common::{hotadvisor, repo, succeed, write_file};
 use hotadvisor::calibrate::{predict_hook_load_n, HookLoadOperation};
 use hotadvisor::scenario::Scenario;
@@ -17,44 +18,6 @@ use std::path::Path;
 const KLBF_N: f64 = 4_448.221_615_260_5;
 /// Metres per foot, by definition.
 const FT_M: f64 = 0.3048;
-
-/// The page's text with its tags and inline charts removed (cells as a reader sees them).
-fn text_of(html: &str) -> String {
-    let mut out = String::new();
-    let mut in_tag = false;
-    for part in html.split("<svg") {
-        let visible = part.split_once("</svg>").map_or(part, |x| x.1);
-        for c in visible.chars() {
-            match c {
-                '<' => in_tag = true,
-                '>' => {
-                    in_tag = false;
-                    out.push(' ');
-                }
-                _ if !in_tag => out.push(c),
-                _ => {}
-            }
-        }
-    }
-    out.replace("&#160;", " ")
-        .replace("&nbsp;", " ")
-        .replace("&amp;", "&")
-}
-
-/// Every `<a> <unit_a> (<b> <unit_b>)` in `text`, as `(a, b)`.
-fn pairs(text: &str, unit_a: &str, unit_b: &str) -> Vec<(f64, f64)> {
-    let words: Vec<&str> = text.split_whitespace().collect();
-    words
-        .windows(4)
-        .filter_map(|w| {
-            let b = w[2].strip_prefix('(')?;
-            let closed = w[3].strip_prefix(unit_b)?.starts_with(')');
-            (w[1] == unit_a && closed)
-                .then(|| Some((w[0].parse().ok()?, b.parse().ok()?)))
-                .flatten()
-        })
-        .collect()
-}
 
 /// The texts of the `<text>` elements of an SVG that parse as numbers.
 fn numbers_drawn(svg: &str) -> Vec<f64> {
@@ -124,7 +87,7 @@ fn friction_factor_on_an_oilfield_scenario_is_in_klbf_and_ft_and_si_with_units_s
         .unwrap_or_else(|| panic!("no row at {depth} in\n{console}"));
     assert!(row.contains(&hook), "{hook} not in the row {row}");
     let rmse = console.lines().find(|l| l.contains("RMSE")).unwrap();
-    assert!(!pairs(rmse, "klbf", "kN").is_empty(), "{rmse}");
+    assert!(!unit_pairs(rmse, "klbf", "kN").is_empty(), "{rmse}");
     let svg = read(&oil.join("calibrate-friction-factor.svg"));
     assert!(svg.contains("Hook load (klbf)") && svg.contains("Bit depth (ft MD)"));
 
@@ -156,17 +119,20 @@ fn trip_calibration_follows_units_oilfield_and_si() {
     run(&[&args[..], &["--units", "oilfield"]].concat(), &oil);
     let json = common::read_json(&oil.join("calibrate-friction-factor.json"));
     let block_n = json["block_weight_N"].as_f64().unwrap();
-    let text = text_of(&read(&oil.join("calibrate-friction-factor.html")));
+    let text = page_text(
+        &read(&oil.join("calibrate-friction-factor.html")),
+        Charts::Removed,
+    );
     // The bins of the default --bin-width 20 m: 20 / 0.3048 = 65.6 ft.
     assert!(text.contains("binned every 66 ft (20 m)"), "{text}");
     let joint = &text[text.find("joint (both directions)").expect("the fit table")..];
-    let (klbf, kn) = pairs(joint, "klbf", "kN")[0];
+    let (klbf, kn) = unit_pairs(joint, "klbf", "kN")[0];
     assert!(
         (klbf - block_n / KLBF_N).abs() <= 0.005 && (kn - block_n / 1e3).abs() <= 0.05,
         "block weight {klbf} klbf ({kn} kN) for {block_n} N"
     );
     assert!(
-        pairs(&text, "kN", "klbf").is_empty(),
+        unit_pairs(&text, "kN", "klbf").is_empty(),
         "an oilfield page leads with klbf"
     );
     let svg = read(&oil.join("calibrate-friction-factor.svg"));
@@ -178,9 +144,14 @@ fn trip_calibration_follows_units_oilfield_and_si() {
     );
 
     run(&[&args[..], &["--units", "si"]].concat(), &si);
-    let text = text_of(&read(&si.join("calibrate-friction-factor.html")));
+    let text = page_text(
+        &read(&si.join("calibrate-friction-factor.html")),
+        Charts::Removed,
+    );
     assert!(text.contains("binned every 20 m (66 ft)"));
-    assert!(!pairs(&text, "kN", "klbf").is_empty() && pairs(&text, "klbf", "kN").is_empty());
+    assert!(
+        !unit_pairs(&text, "kN", "klbf").is_empty() && unit_pairs(&text, "klbf", "kN").is_empty()
+    );
     let svg = read(&si.join("calibrate-friction-factor.svg"));
     assert!(svg.contains("Hook load (kN)") && svg.contains("Bit depth (m MD)"));
 }
@@ -212,7 +183,7 @@ fn calibrate_hot_with_units_oilfield_shows_the_slides_in_klbf_and_ft() {
         ],
         &out,
     );
-    let text = text_of(&read(&out.join("calibrate-hot.html")));
+    let text = page_text(&read(&out.join("calibrate-hot.html")), Charts::Removed);
     // The first slide of the log by hand: 3450 m = 11319 ft, WOB 50 kN = 11.24 klbf.
     let (md, wob, _) = slides[0];
     assert!(
@@ -221,14 +192,14 @@ fn calibrate_hot_with_units_oilfield_shows_the_slides_in_klbf_and_ft() {
     );
     let wob_kn = wob / 1e3;
     assert!(
-        pairs(&text, "klbf", "kN")
+        unit_pairs(&text, "klbf", "kN")
             .iter()
             .any(|&(klbf, kn)| (kn - wob_kn).abs() < 0.05 && (klbf - wob / KLBF_N).abs() <= 0.005),
         "no WOB {:.2} klbf ({wob_kn:.1} kN) in {text}",
         wob / KLBF_N
     );
     assert!(
-        pairs(&text, "kN", "klbf").is_empty(),
+        unit_pairs(&text, "kN", "klbf").is_empty(),
         "an oilfield page leads with klbf"
     );
     let drag = read(&out.join("calibrate-hot-drag.svg"));
@@ -272,7 +243,7 @@ fn compare_charts_follow_units_oilfield() {
     assert!(chart_of(&html, "Propagation of the vibration").contains("length (ft)"));
     // The table and the sentence per case on where its tool sits (the buckling warnings
     // under each per-tool table are the library's own SI text, as in the JSON).
-    let text = text_of(&html);
+    let text = page_text(&html, Charts::Removed);
     let side_by_side =
         &text[text.find("Side by side").unwrap()..text.find("DR is the drag").unwrap()];
     assert!(

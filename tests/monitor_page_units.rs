@@ -7,6 +7,7 @@
 
 mod common;
 
+use common::page_text::{code_in_text, page_text, Charts};
 use common::{hotadvisor, repo, shared_data_dir, succeed};
 use std::path::Path;
 
@@ -34,48 +35,7 @@ fn monitor_f4(out: &Path, units: Option<&str>) -> (String, Vec<serde_json::Value
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    (visible_text(&html), alarms, console)
-}
-
-/// What a reader sees: tags, scripts and styles removed, the chart's text and the rig-state
-/// tooltips kept, entities decoded.
-fn visible_text(html: &str) -> String {
-    let mut rest = html.to_string();
-    for tag in ["script", "style"] {
-        while let Some(a) = rest.find(&format!("<{tag}")) {
-            let end = format!("</{tag}>");
-            let b = rest[a..].find(&end).map_or(rest.len(), |b| a + b + end.len());
-            rest.replace_range(a..b, " ");
-        }
-    }
-    let mut out = String::new();
-    let mut in_tag = false;
-    for c in rest.chars() {
-        match c {
-            '<' => in_tag = true,
-            '>' => {
-                in_tag = false;
-                out.push(' ');
-            }
-            _ if !in_tag => out.push(c),
-            _ => {}
-        }
-    }
-    out.replace("&#39;", "'")
-        .replace("&quot;", "\"")
-        .replace("&lt;", "<")
-        .replace("&gt;", ">")
-        .replace("&amp;", "&")
-}
-
-/// The words of `text` that read as code (the rule of tests/browser.rs): a backtick, `NaN`,
-/// or letters on both sides of an underscore.
-fn code_words(text: &str) -> Vec<String> {
-    let snake = |w: &str| w.split('_').count() > 1 && w.split('_').all(|p| !p.is_empty());
-    text.split(|c: char| !(c.is_alphanumeric() || c == '_' || c == '`'))
-        .filter(|w| w.contains('`') || *w == "NaN" || snake(w))
-        .map(String::from)
-        .collect()
+    (page_text(&html, Charts::Kept), alarms, console)
 }
 
 /// The first outside-band pick-up or slack-off alarm: its hook load (N) and bit depth (m).
@@ -84,7 +44,10 @@ fn band_alarm(alarms: &[serde_json::Value]) -> (f64, f64) {
         .iter()
         .find(|a| a["kind"] == "outside_band")
         .expect("F-4 raises outside-band alarms");
-    (a["value"].as_f64().unwrap(), a["bit_md_m"].as_f64().unwrap())
+    (
+        a["value"].as_f64().unwrap(),
+        a["bit_md_m"].as_f64().unwrap(),
+    )
 }
 
 #[test]
@@ -106,14 +69,17 @@ fn f4_with_units_oilfield_is_in_klbf_and_ft_with_si_beside_and_in_words() {
     assert!(text.contains("Bit depth (ft MD)") && text.contains("Hook load (klbf)"));
     assert!(text.contains("outside the expected band") && text.contains("in slips"));
     // The JSON keeps its names and SI.
-    assert!(alarms.iter().all(|a| a["kind"]
-        .as_str()
-        .is_some_and(|k| !k.contains(' '))));
+    assert!(alarms
+        .iter()
+        .all(|a| a["kind"].as_str().is_some_and(|k| !k.contains(' '))));
     assert!(alarms[0]["reason"].as_str().unwrap().contains(" kN ("));
-    let code = code_words(&text);
+    let code = code_in_text(&text);
     assert!(code.is_empty(), "code on the page: {code:?}");
     // The console's plan updates are in feet too.
-    assert!(console.contains("ft MD") && !console.contains("m MD"), "{console}");
+    assert!(
+        console.contains("ft MD") && !console.contains("m MD"),
+        "{console}"
+    );
 }
 
 #[test]
@@ -130,7 +96,10 @@ fn f4_in_its_own_si_units_is_in_kn_and_m_first() {
     let depth = format!("{:.0} m ({:.0} ft)", bit_md_m, bit_md_m / FOOT_M);
     assert!(text.contains(&depth), "no `{depth}` on the page");
     assert!(text.contains("Bit depth (m MD)") && text.contains("Hook load (kN)"));
-    assert!(!text.contains("klbf ("), "an oilfield number first on an SI page");
-    let code = code_words(&text);
+    assert!(
+        !text.contains("klbf ("),
+        "an oilfield number first on an SI page"
+    );
+    let code = code_in_text(&text);
     assert!(code.is_empty(), "code on the page: {code:?}");
 }

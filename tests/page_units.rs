@@ -6,47 +6,15 @@
 
 mod common;
 
+use common::page_text::{page_text, unit_pairs, Charts};
 use std::path::Path;
 
-/// The page's text with its tags removed (cells and values as a reader sees them).
-fn text_of(html: &str) -> String {
-    let mut out = String::new();
-    let mut in_tag = false;
-    for c in html
-        .split("<svg")
-        .map(|p| p.split_once("</svg>").map_or(p, |x| x.1))
-        .collect::<String>()
-        .chars()
-    {
-        match c {
-            '<' => in_tag = true,
-            '>' => {
-                in_tag = false;
-                out.push(' ');
-            }
-            _ if !in_tag => out.push(c),
-            _ => {}
-        }
-    }
-    out.replace("&nbsp;", " ")
-        .replace("&#160;", " ")
-        .replace("&amp;", "&")
-}
-
-/// The numbers `a` and `b` of the first `<a> <unit_a> (<b> <unit_b>)` in `text`.
-fn pair(text: &str, unit_a: &str, unit_b: &str) -> Option<(f64, f64)> {
-    let words: Vec<&str> = text.split_whitespace().collect();
-    words.windows(4).find_map(|w| {
-        let b = w[2].strip_prefix('(')?;
-        let unit = w[3].strip_suffix(')').or_else(|| w[3].strip_suffix("),"))?;
-        (w[1] == unit_a && unit == unit_b)
-            .then(|| Some((w[0].parse().ok()?, b.parse().ok()?)))
-            .flatten()
-    })
-}
-
+/// The visible text of `file` in `dir`, without the charts.
 fn page(dir: &Path, file: &str) -> String {
-    text_of(&std::fs::read_to_string(dir.join(file)).unwrap())
+    page_text(
+        &std::fs::read_to_string(dir.join(file)).unwrap(),
+        Charts::Removed,
+    )
 }
 
 #[test]
@@ -72,13 +40,19 @@ fn hydraulics_page_is_in_gpm_and_psi_on_an_oilfield_run_and_si_with_units_si() {
         json["spp_Pa"].as_f64().unwrap(),
     );
     let text = page(&oil, "hydraulics.html");
-    let (gpm, lps) = pair(&text, "gpm", "L/s").expect("a flow in gpm (L/s)");
+    let (gpm, lps) = unit_pairs(&text, "gpm", "L/s")
+        .first()
+        .copied()
+        .expect("a flow in gpm (L/s)");
     assert!(
         (gpm - q / 3.785411784e-3 * 60.0).abs() <= 0.5,
         "{gpm} gpm for {q} m³/s"
     );
     assert!((lps - q * 1e3).abs() <= 0.05);
-    let (psi, _) = pair(&text, "psi", "MPa").expect("a pressure in psi (MPa)");
+    let (psi, _) = unit_pairs(&text, "psi", "MPa")
+        .first()
+        .copied()
+        .expect("a pressure in psi (MPa)");
     assert!(
         (psi - spp / 6894.757).abs() <= 0.5,
         "{psi} psi for SPP {spp} Pa"
@@ -88,9 +62,12 @@ fn hydraulics_page_is_in_gpm_and_psi_on_an_oilfield_run_and_si_with_units_si() {
         "budget headers"
     );
     let text = page(&si, "hydraulics.html");
-    assert!(pair(&text, "L/s", "gpm").is_some() && pair(&text, "MPa", "psi").is_some());
     assert!(
-        pair(&text, "gpm", "L/s").is_none(),
+        unit_pairs(&text, "L/s", "gpm").first().copied().is_some()
+            && unit_pairs(&text, "MPa", "psi").first().copied().is_some()
+    );
+    assert!(
+        unit_pairs(&text, "gpm", "L/s").first().copied().is_none(),
         "an SI page leads with L/s"
     );
     assert!(text.contains("MD m") && text.contains("D or Dh mm"));
@@ -114,19 +91,28 @@ fn optimize_page_of_an_oilfield_scenario_is_in_klbf_and_ft_and_si_with_units_si(
         text[at..].to_string()
     };
     let text = recommendations(&page(&oil, "index.html"));
-    let (klbf, kn) = pair(&text, "klbf", "kN").expect("a force in klbf (kN)");
+    let (klbf, kn) = unit_pairs(&text, "klbf", "kN")
+        .first()
+        .copied()
+        .expect("a force in klbf (kN)");
     assert!(
         (klbf - amplitude_n / 4448.2216152605).abs() <= 0.005,
         "{klbf} klbf for {amplitude_n} N"
     );
     assert!((kn - amplitude_n / 1e3).abs() <= 0.05);
-    let (ft, m) = pair(&text, "ft", "m").expect("a placement in ft (m)");
+    let (ft, m) = unit_pairs(&text, "ft", "m")
+        .first()
+        .copied()
+        .expect("a placement in ft (m)");
     let placement_m = best["placement_m"].as_f64().unwrap();
     assert!((ft - placement_m / 0.3048).abs() <= 0.5 && (m - placement_m).abs() <= 0.5);
     let text = recommendations(&page(&si, "index.html"));
-    assert!(pair(&text, "kN", "klbf").is_some() && pair(&text, "m", "ft").is_some());
     assert!(
-        pair(&text, "klbf", "kN").is_none(),
+        unit_pairs(&text, "kN", "klbf").first().copied().is_some()
+            && unit_pairs(&text, "m", "ft").first().copied().is_some()
+    );
+    assert!(
+        unit_pairs(&text, "klbf", "kN").first().copied().is_none(),
         "an SI page leads with kN"
     );
 }

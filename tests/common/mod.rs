@@ -1,6 +1,8 @@
 //! Shared helpers for the integration tests.
 #![allow(dead_code)]
 
+pub mod page_text;
+
 use hotadvisor::dynamics::DynamicModel;
 use hotadvisor::scenario::Scenario;
 use std::path::{Path, PathBuf};

@@ -157,6 +157,24 @@ impl Ctx<'_> {
             .map_err(|m| self.err(key, m))
     }
 
+    /// A mud density at `key` (kg/m³) within [`MUD_DENSITY_KG_M3`](crate::limits::hydraulics::MUD_DENSITY_KG_M3): `q` where given, else
+    /// the mud's `mud_density_kg_m3`.
+    pub(in crate::scenario) fn density_or(
+        &self,
+        key: &str,
+        q: &Option<Quantity>,
+        mud_density_kg_m3: f64,
+    ) -> Result<f64> {
+        q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
+            self.quantity_in(
+                key,
+                q,
+                Dimension::Density,
+                &crate::limits::hydraulics::MUD_DENSITY_KG_M3,
+            )
+        })
+    }
+
     /// One of a key's words (`"rock"`, `"force"`; case and surrounding blanks ignored), its
     /// default where the key is left out, else an error listing the words.
     pub(in crate::scenario) fn choice<T: Copy>(

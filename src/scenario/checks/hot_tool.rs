@@ -1,7 +1,6 @@
 //! The `[[hot_tool]]` catalogue checked (MODEL.md Section 14): each tool's reference point or
 //! flow curve, its flow range and its pressure drop, into a [`crate::hydraulics::HotTool`].
 
-use super::hydraulics::density_of;
 use super::{Ctx, Result};
 use crate::hydraulics::tool::DEFAULT_PULSE_RATIO;
 use crate::hydraulics::{HotTool, ToolCurveRow, ToolModel, ToolReference};
@@ -34,12 +33,8 @@ pub(super) fn tool_of(
         Some(rows) => {
             let rows = curve_of(ctx, &key("curve"), rows)?;
             let span = (rows[0].flow_rate_m3_s, rows[rows.len() - 1].flow_rate_m3_s);
-            let density_kg_m3 = density_of(
-                ctx,
-                &key("curve_density"),
-                &t.curve_density,
-                mud_density_kg_m3,
-            )?;
+            let density_kg_m3 =
+                ctx.density_or(&key("curve_density"), &t.curve_density, mud_density_kg_m3)?;
             (
                 ToolModel::Curve {
                     density_kg_m3,
@@ -94,8 +89,7 @@ fn reference_of(
     };
     Ok(ToolReference {
         flow_rate_m3_s: reference_flow,
-        density_kg_m3: density_of(
-            ctx,
+        density_kg_m3: ctx.density_or(
             &key("reference_density"),
             &t.reference_density,
             mud_density_kg_m3,

@@ -88,19 +88,6 @@ pub(super) fn hydraulics_of(
     }))
 }
 
-/// A datum's mud density at `key` (kg/m³) within [`MUD_DENSITY_KG_M3`]: `q` where given, else
-/// the mud's `mud_density_kg_m3`.
-pub(super) fn density_of(
-    ctx: &Ctx,
-    key: &str,
-    q: &Option<Quantity>,
-    mud_density_kg_m3: f64,
-) -> Result<f64> {
-    q.as_ref().map_or(Ok(mud_density_kg_m3), |q| {
-        ctx.quantity_in(key, q, Dimension::Density, &MUD_DENSITY_KG_M3)
-    })
-}
-
 /// `[mwd]` or `[surface]` (named `table`): a pressure drop at a flow rate and density, scaled
 /// with `flow_exponent`.
 fn datum_of(
@@ -123,8 +110,7 @@ fn datum_of(
             &t.flow_rate,
             "the pressure drop",
         )?,
-        density_kg_m3: density_of(
-            ctx,
+        density_kg_m3: ctx.density_or(
             &format!("{table}.density"),
             &t.density,
             mud_density_kg_m3,
@@ -150,8 +136,7 @@ fn motor_of(ctx: &Ctx, m: &MotorTable, mud_density_kg_m3: f64) -> Result<Motor> 
                 &m.no_load_flow_rate,
                 "the no-load pressure drop",
             )?,
-            density_kg_m3: density_of(
-                ctx,
+            density_kg_m3: ctx.density_or(
                 "motor.no_load_density",
                 &m.no_load_density,
                 mud_density_kg_m3,
