@@ -78,6 +78,7 @@ fn update_at(scenario: &Scenario, bit_md_m: f64, mu: f64) -> hotadvisor::monitor
         mu,
         basis: "slack_off",
         learned: Err("none given".into()),
+        standing: None,
     };
     let stop = std::sync::atomic::AtomicBool::new(false);
     hotadvisor::monitor::plan_update(

@@ -20,7 +20,7 @@ use hotadvisor::job::JobContext;
 use hotadvisor::measured::rig_log::read_rig_log;
 use hotadvisor::monitor::{
     monitor_plan_options, plan_update, with_worker, Advice, Monitor, MonitorJob, MonitorOptions,
-    PlanRequest,
+    PlanRequest, HOLD_DRAG_REDUCTION,
 };
 use hotadvisor::plan::plan_section;
 use hotadvisor::scenario::Scenario;
@@ -42,6 +42,7 @@ fn pre_job() -> Advice {
         tool: None,
         worst_drag_reduction: f64::NAN,
         slide_limit_md_with_hot: None,
+        tool_index: None,
     }
 }
 
@@ -65,7 +66,7 @@ fn f4_replans_the_placement_at_every_stand_and_says_whether_it_moved() {
         );
     }
     let mut previous: Option<&Advice> = None;
-    let mut advised = 0;
+    let (mut advised, mut held) = (0, 0);
     for u in updates {
         println!(
             "{:.1} m: μ {:.3}: {:?} {:?} ({} runs, {:.2} s)",
@@ -83,17 +84,22 @@ fn f4_replans_the_placement_at_every_stand_and_says_whether_it_moved() {
         };
         advised += 1;
         assert!(u.replan_runs > 0);
-        // The moves, by the rule: more than 15 m of placement (no flow on the free box).
-        let mut expected = vec![("pre_job_plan", 400.0)];
+        // The moves, by the rule: more than 15 m of placement, 1 kN of Fa or 0.2 Hz (the
+        // free box: no flow).
+        let pre = pre_job();
+        let mut expected = vec![("pre_job_plan", &pre)];
         if let Some(p) = previous {
-            expected.push(("previous_stand", p.placement_from_bit_m));
+            expected.push(("previous_stand", p));
         }
         assert_eq!(u.moves.len(), expected.len());
-        for (mv, (against, from_m)) in u.moves.iter().zip(expected) {
+        for (mv, (against, from)) in u.moves.iter().zip(expected) {
             assert_eq!(mv.against, against);
-            let dp = a.placement_from_bit_m - from_m;
+            let dp = a.placement_from_bit_m - from.placement_from_bit_m;
             assert!((mv.placement_moved_m - dp).abs() < 1e-9);
-            assert_eq!(mv.moved, dp.abs() > 15.0, "{}", mv.text);
+            let moved = dp.abs() > 15.0
+                || (a.amplitude_n - from.amplitude_n).abs() > 1e3
+                || (a.frequency_hz - from.frequency_hz).abs() > 0.2;
+            assert_eq!(mv.moved, moved, "{}", mv.text);
             let says = if mv.moved {
                 "the advice moved"
             } else {
@@ -102,9 +108,24 @@ fn f4_replans_the_placement_at_every_stand_and_says_whether_it_moved() {
             assert!(mv.text.contains(says), "{}", mv.text);
             assert!(mv.text.contains(" ft"), "oilfield units too: {}", mv.text);
         }
+        // A hold keeps the standing advice against a best that gains at most 1 pp.
+        if let Some(h) = &u.held_against {
+            held += 1;
+            let p = previous.expect("only a standing advice can hold");
+            assert_eq!(a.placement_from_bit_m, p.placement_from_bit_m);
+            assert!((0.0..=HOLD_DRAG_REDUCTION).contains(&h.gain), "{h:?}");
+            let apart = (h.searched.placement_from_bit_m - a.placement_from_bit_m).abs() > 15.0
+                || (h.searched.amplitude_n - a.amplitude_n).abs() > 1e3
+                || (h.searched.frequency_hz - a.frequency_hz).abs() > 0.2;
+            assert!(apart, "the search's best is other advice: {h:?}");
+            let note = u.held_note_in(&hotadvisor::monitor::Recorded).unwrap();
+            assert!(note.contains("the advice holds"), "{note}");
+        }
         previous = Some(a);
     }
     assert!(advised >= 8, "{advised} re-planned updates");
+    // F-4's objective is flat near its best: the advice holds at least once.
+    assert!(held >= 1, "no update held its advice");
 
     // The first update's advice is the section plan's, run by hand with the measured factor
     // in place of the cased one (the string is in casing to TD on F-4).
@@ -114,7 +135,7 @@ fn f4_replans_the_placement_at_every_stand_and_says_whether_it_moved() {
     at.wellbore.friction_factor_cased = first.friction_factor;
     at.wellbore.friction_factor_cased_given = true;
     let ctx = JobContext::quiet(&stop);
-    let options = monitor_plan_options(&at);
+    let options = monitor_plan_options(&at, None);
     let by_hand = plan_section(
         &at,
         &first.depths_m,
@@ -139,6 +160,33 @@ fn f4_replans_the_placement_at_every_stand_and_says_whether_it_moved() {
     assert_ne!(
         own.recommendations[0].worst_drag_reduction,
         again.worst_drag_reduction
+    );
+
+    // A held update, by hand: the plan from the standing advice verifies the search's best
+    // first and the standing advice second, at most 1 pp below it.
+    let i = updates
+        .iter()
+        .position(|u| u.held_against.is_some())
+        .unwrap();
+    let (u, standing) = (
+        &updates[i],
+        updates[..i].iter().rev().find_map(|p| p.advice.as_ref()),
+    );
+    let mut at = scenario.clone();
+    at.wellbore.friction_factor_cased = u.friction_factor;
+    at.wellbore.friction_factor_cased_given = true;
+    let options = monitor_plan_options(&at, standing);
+    assert_eq!(options.recommendations, 2);
+    let by_hand = plan_section(&at, &u.depths_m, &[], Some(u.h_min_n), options, &ctx).unwrap();
+    let [best, kept] = &by_hand.recommendations[..] else {
+        panic!("two recommendations verified")
+    };
+    let held = u.held_against.as_ref().unwrap();
+    assert_eq!(held.searched, Advice::of_recommendation(best));
+    assert_eq!(u.advice.as_ref(), Some(&Advice::of_recommendation(kept)));
+    assert_eq!(
+        held.gain,
+        best.worst_drag_reduction - kept.worst_drag_reduction
     );
 
     // The JSON and the live page carry it.
@@ -252,6 +300,7 @@ fn a_sound_learned_delta0_is_what_the_plan_update_runs_with() {
         mu: 0.25,
         basis: "slack_off",
         learned,
+        standing: None,
     };
     let learned = plan_update(
         &scenario,

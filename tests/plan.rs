@@ -20,6 +20,7 @@ const OPTIONS: PlanOptions = PlanOptions {
     recommendations: 2,
     uncertainty: false,
     search: SearchMode::Full,
+    start_from: None,
 };
 
 /// A straight hole at 80° (μ 0.6 Coulomb), one 127 mm pipe; a heavy block and a small H_min

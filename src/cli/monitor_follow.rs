@@ -97,5 +97,8 @@ fn update_line(scenario: &Scenario, p: &PlanUpdate, q: &Shown) -> String {
     {
         line.push_str(&format!("; {}", mv.text_in(now, q)));
     }
+    if let Some(held) = p.held_note_in(q) {
+        line.push_str(&format!("; {held}"));
+    }
     line
 }

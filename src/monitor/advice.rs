@@ -13,11 +13,20 @@
 //! - The advice "moved" when its placement moved more than [`SAME_PLACEMENT_M`] (15 m) or
 //!   its flow more than [`SAME_FLOW_M3_S`] (0.5 L/s): issue 33's tolerance for "the same
 //!   advice" between two searches; below it the difference is the search's own scatter.
+//! - **The advice holds** unless the new search beats it by more than
+//!   [`HOLD_DRAG_REDUCTION`] (1 pp of the plan's objective, worst-case DR by default): the
+//!   search starts from the standing advice (a warm start) and verifies its best two
+//!   distinct settings; when the standing advice is one of them and the best gains no more
+//!   than 1 pp over it, it is kept and the update says what the search found instead. On a
+//!   flat objective the search's own best wanders with its start: on XX-1 the full search's
+//!   placement is 270, 495 or 525 m with its seed at 30.9, 30.3 and 29.0 % DR, and on F-4
+//!   the per-stand advice swung between 285 and 535 m at 0.1-1 pp apart before this rule.
 
 use super::words::{signed_flow, signed_length, Quantities, Recorded};
 use crate::job::JobContext;
-use crate::plan::{plan_section, PlanOptions, SectionPlan};
-use crate::scenario::Scenario;
+use crate::optimize::StartPoint;
+use crate::plan::{plan_section, PlanOptions, PlanRecommendation, SectionPlan};
+use crate::scenario::{HotSetting, Scenario};
 use serde::Serialize;
 
 /// How many of the remaining depths the re-plan verifies at (both ends and evenly between).
@@ -27,15 +36,25 @@ pub const REPLAN_DEPTHS: usize = 5;
 pub const SAME_PLACEMENT_M: f64 = 15.0;
 /// Flows within this of each other (m³/s, 0.5 L/s) are the same advice.
 pub const SAME_FLOW_M3_S: f64 = 0.5e-3;
+/// On the free (Fa, f) box, amplitudes within this of each other (N) are the same advice.
+pub const SAME_AMPLITUDE_N: f64 = 1e3;
+/// On the free (Fa, f) box, frequencies within this of each other (Hz) are the same advice.
+pub const SAME_FREQUENCY_HZ: f64 = 0.2;
+/// The gain in the plan's objective (DR as a fraction: 0.01 = 1 pp) a re-plan's best must
+/// make over the standing advice to replace it.
+pub const HOLD_DRAG_REDUCTION: f64 = 0.01;
 
 /// The search a plan update makes: small enough that one re-plan fits in a stand (see the
 /// module's decisions); the rest is `hotadvisor plan`'s default (its search mode included).
-pub fn monitor_plan_options(scenario: &Scenario) -> PlanOptions {
+/// With a `standing` advice the search starts from it and verifies two settings, so that
+/// the advice can hold ([`HOLD_DRAG_REDUCTION`]).
+pub fn monitor_plan_options(scenario: &Scenario, standing: Option<&Advice>) -> PlanOptions {
     PlanOptions {
         budget: 8,
         search_depths: 2,
-        recommendations: 1,
+        recommendations: 1 + usize::from(standing.is_some()),
         uncertainty: false,
+        start_from: standing.map(Advice::start_point),
         ..PlanOptions::standard(scenario.plan.objective)
     }
 }
@@ -59,12 +78,20 @@ pub struct Advice {
     pub worst_drag_reduction: f64,
     /// Slide limit with the tool there (m MD), `None` = beyond TD.
     pub slide_limit_md_with_hot: Option<f64>,
+    /// The catalogue tool's index, with the flow (`None` read from a plan.json).
+    #[serde(skip)]
+    pub tool_index: Option<usize>,
 }
 
 impl Advice {
     /// The first recommendation of `plan`, `None` when nothing was feasible.
     pub fn of_plan(plan: &SectionPlan) -> Option<Advice> {
-        plan.recommendations.first().map(|r| Advice {
+        plan.recommendations.first().map(Advice::of_recommendation)
+    }
+
+    /// The advice a recommendation gives.
+    pub fn of_recommendation(r: &PlanRecommendation) -> Advice {
+        Advice {
             placement_from_bit_m: r.setting.placement_m,
             amplitude_n: r.setting.amplitude_n,
             frequency_hz: r.setting.frequency_hz,
@@ -72,7 +99,42 @@ impl Advice {
             tool: r.flow.as_ref().map(|f| f.tool.clone()),
             worst_drag_reduction: r.worst_drag_reduction,
             slide_limit_md_with_hot: r.slide_limit_md_with_hot,
-        })
+            tool_index: r.flow.as_ref().map(|f| f.tool_index),
+        }
+    }
+
+    /// Where a search starting from this advice starts: its setting (tool 1's placement;
+    /// further tools at the lowest place above it) and flow.
+    pub fn start_point(&self) -> StartPoint {
+        StartPoint {
+            setting: HotSetting {
+                amplitude_n: self.amplitude_n,
+                frequency_hz: self.frequency_hz,
+                placement_m: self.placement_from_bit_m,
+                further_placements_m: Default::default(),
+            },
+            flow: self.flow_m3_s.map(|q| (self.tool_index.unwrap_or(0), q)),
+        }
+    }
+
+    /// Whether `other` is the same advice (issue 33's tolerance): placements within
+    /// [`SAME_PLACEMENT_M`], and flows within [`SAME_FLOW_M3_S`] or, on the free box,
+    /// amplitudes within [`SAME_AMPLITUDE_N`] and frequencies within [`SAME_FREQUENCY_HZ`].
+    pub fn same_as(&self, other: &Advice) -> bool {
+        let near = |a: f64, b: f64, tolerance: f64| (a - b).abs() <= tolerance;
+        let setting_near = match (self.flow_m3_s, other.flow_m3_s) {
+            (Some(a), Some(b)) => near(a, b, SAME_FLOW_M3_S),
+            (None, None) => {
+                near(self.amplitude_n, other.amplitude_n, SAME_AMPLITUDE_N)
+                    && near(self.frequency_hz, other.frequency_hz, SAME_FREQUENCY_HZ)
+            }
+            _ => true,
+        };
+        near(
+            self.placement_from_bit_m,
+            other.placement_from_bit_m,
+            SAME_PLACEMENT_M,
+        ) && setting_near
     }
 
     /// The first recommendation of a `plan.json` written by `hotadvisor plan` (the pre-job
@@ -102,6 +164,7 @@ impl Advice {
                 .map(str::to_string),
             worst_drag_reduction: optional("worst_drag_reduction").unwrap_or(f64::NAN),
             slide_limit_md_with_hot: optional("slide_limit_md_with_hot"),
+            tool_index: None,
         })
     }
 
@@ -136,7 +199,7 @@ pub struct AdviceMove {
     pub placement_moved_m: f64,
     /// Flow now less flow then (m³/s), where both have one.
     pub flow_moved_m3_s: Option<f64>,
-    /// Whether it moved beyond [`SAME_PLACEMENT_M`] or [`SAME_FLOW_M3_S`].
+    /// Whether it is not the same advice ([`Advice::same_as`]).
     pub moved: bool,
     /// The statement, SI and oilfield.
     pub text: String,
@@ -150,7 +213,7 @@ impl AdviceMove {
             (Some(a), Some(b)) => Some(a - b),
             _ => None,
         };
-        let moved = dp.abs() > SAME_PLACEMENT_M || dq.is_some_and(|d| d.abs() > SAME_FLOW_M3_S);
+        let moved = !now.same_as(earlier);
         let mut mv = AdviceMove {
             against,
             earlier: earlier.clone(),
@@ -182,21 +245,35 @@ impl AdviceMove {
             }
             t
         } else {
+            let setting = match now.flow_m3_s {
+                Some(_) => q.flow(SAME_FLOW_M3_S),
+                None => format!("{}, {SAME_FREQUENCY_HZ} Hz", q.force(SAME_AMPLITUDE_N)),
+            };
             format!(
-                "the advice did not move against the {whom}: {} (within {} and {} of {})",
+                "the advice did not move against the {whom}: {} (within {} and {setting} of {})",
                 now.describe_in(q),
                 q.length(SAME_PLACEMENT_M),
-                q.flow(SAME_FLOW_M3_S),
                 earlier.describe_in(q)
             )
         }
     }
 }
+/// The search's best, kept from replacing the standing advice because it gains too little.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HeldAgainst {
+    /// The search's best setting.
+    pub searched: Advice,
+    /// Its objective less the standing advice's, both verified now (DR as a fraction).
+    pub gain: f64,
+}
+
 /// A re-plan's advice and what it cost.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Replanned {
-    /// The first recommendation.
+    /// The advice: the search's best, or the standing advice where it holds.
     pub advice: Advice,
+    /// The search's best where the standing advice held against it.
+    pub held_against: Option<HeldAgainst>,
     /// Dynamic runs it made.
     pub runs: usize,
     /// Its wall time (s; console only, never in the JSON: it varies run to run).
@@ -204,13 +281,15 @@ pub struct Replanned {
 }
 
 /// The section plan of `at` (the measured factors and the learned tool's effect already in)
-/// over [`REPLAN_DEPTHS`] of `depths_m` against `h_min_n`, with the monitor's search; its first recommendation,
-/// or why there is none. `ctx`'s stop ends the search early (a newer stand supersedes it):
-/// then the result is `Err` and is not used.
+/// over [`REPLAN_DEPTHS`] of `depths_m` against `h_min_n`, with the monitor's search from the
+/// `standing` advice; its first recommendation, or the standing advice where it holds
+/// ([`HOLD_DRAG_REDUCTION`]), or why there is none. `ctx`'s stop ends the search early (a
+/// newer stand supersedes it): then the result is `Err` and is not used.
 pub fn replan(
     at: &Scenario,
     depths_m: &[f64],
     h_min_n: f64,
+    standing: Option<&Advice>,
     ctx: &JobContext,
 ) -> Result<Replanned, String> {
     if depths_m.len() < 2 {
@@ -227,22 +306,40 @@ pub fn replan(
         &picked,
         &[],
         Some(h_min_n),
-        monitor_plan_options(at),
+        monitor_plan_options(at, standing),
         ctx,
     )
     .map_err(|e| format!("the re-plan failed: {e}"))?;
     if plan.termination.is_interrupted() {
         return Err("superseded by a newer stand".to_string());
     }
-    match Advice::of_plan(&plan) {
-        Some(advice) => Ok(Replanned {
-            advice,
-            runs: plan.runs,
-            wall_s: plan.wall_s,
-        }),
-        None => Err(
+    let Some(best) = plan.recommendations.first() else {
+        return Err(
             "no placement is feasible at every remaining depth with the measured factors"
                 .to_string(),
+        );
+    };
+    let searched = Advice::of_recommendation(best);
+    let value = |r: &PlanRecommendation| r.objective_value(plan.objective);
+    let held = standing.filter(|s| !s.same_as(&searched)).and_then(|s| {
+        (plan.recommendations[1..].iter())
+            .find(|r| Advice::of_recommendation(r).same_as(s))
+            .filter(|r| value(best) - value(r) <= HOLD_DRAG_REDUCTION)
+    });
+    let (advice, held_against) = match held {
+        Some(kept) => (
+            Advice::of_recommendation(kept),
+            Some(HeldAgainst {
+                gain: value(best) - value(kept),
+                searched,
+            }),
         ),
-    }
+        None => (searched, None),
+    };
+    Ok(Replanned {
+        advice,
+        held_against,
+        runs: plan.runs,
+        wall_s: plan.wall_s,
+    })
 }

@@ -307,12 +307,18 @@ impl<'a> Monitor<'a> {
             None => Err("no HOT in the string: nothing is learned".to_string()),
             Some(l) => l.sound_fit().map(|fit| (l.unknown, fit.value)),
         };
+        let standing = self
+            .plan_updates
+            .iter()
+            .rev()
+            .find_map(|p| p.advice.clone());
         let request = PlanRequest {
             time_s,
             bit_md_m: self.deepest_bit_md_m,
             mu,
             basis,
             learned,
+            standing,
         };
         self.last_request_md_m = Some(self.deepest_bit_md_m);
         if self.deferred {

@@ -188,6 +188,7 @@ pub fn monitor_json(m: &Monitor) -> Value {
             "advice": p.advice,
             "advice_note": p.advice_note,
             "moves": p.moves,
+            "held_against": p.held_against,
         })).collect::<Vec<_>>(),
     })
 }

@@ -37,7 +37,9 @@ mod trend;
 mod words;
 mod worker;
 
-pub use advice::{monitor_plan_options, replan, Advice, AdviceMove, Replanned};
+pub use advice::{
+    monitor_plan_options, replan, Advice, AdviceMove, HeldAgainst, Replanned, HOLD_DRAG_REDUCTION,
+};
 pub use alarms::{Alarm, AlarmKind};
 pub use engine::{Monitor, MonitorJob};
 pub use factor::{bracketed_root, ModelAt, Reading};

@@ -20,7 +20,7 @@
 //! or the force factor η on the scenario's own setting: the search's candidates carry their
 //! own force, so η reaches only the check); the update says which value it used.
 
-use super::advice::{replan, Advice, AdviceMove};
+use super::advice::{replan, Advice, AdviceMove, HeldAgainst, HOLD_DRAG_REDUCTION};
 use super::hot_check::own_setting_run_at;
 use super::words::{Quantities, Recorded};
 use crate::analysis::RunMetrics;
@@ -48,6 +48,10 @@ pub struct PlanRequest {
     /// The tool's effect learned from the slides: the unknown and its value where the fit is
     /// sound, else why the scenario's own value is used.
     pub learned: Result<(HotUnknown, f64), String>,
+    /// The advice standing when the update was asked for (the latest update's), which the
+    /// re-plan starts from and keeps unless it is beaten by more than
+    /// [`super::advice::HOLD_DRAG_REDUCTION`].
+    pub standing: Option<Advice>,
 }
 
 /// The tool's effect a plan update used: the learned value or the scenario's own.
@@ -136,6 +140,8 @@ pub struct PlanUpdate {
     pub advice: Option<Advice>,
     /// Why there is no advice.
     pub advice_note: Option<String>,
+    /// The search's best where the standing advice held against it.
+    pub held_against: Option<HeldAgainst>,
     /// Dynamic runs of the re-plan.
     pub replan_runs: usize,
     /// Wall time of the re-plan (s; console only: it varies run to run).
@@ -193,7 +199,7 @@ pub fn plan_update(scenario: &Scenario, request: &PlanRequest, ctx: &JobContext)
     };
     let replanned = match &note {
         Some(note) => Err(note.clone()),
-        None => replan(&at, &depths_m, h_min_n, ctx),
+        None => replan(&at, &depths_m, h_min_n, request.standing.as_ref(), ctx),
     };
     let mut update = PlanUpdate {
         time_s,
@@ -213,6 +219,7 @@ pub fn plan_update(scenario: &Scenario, request: &PlanRequest, ctx: &JobContext)
         note,
         hot_effect,
         advice_note: replanned.as_ref().err().cloned(),
+        held_against: replanned.as_ref().ok().and_then(|r| r.held_against.clone()),
         replan_runs: replanned.as_ref().map_or(0, |r| r.runs),
         replan_wall_s: replanned.as_ref().map_or(0.0, |r| r.wall_s),
         advice: replanned.ok().map(|r| r.advice),
@@ -233,6 +240,18 @@ impl PlanUpdate {
             } else {
                 note.clone()
             }
+        })
+    }
+
+    /// Why the advice held against the search's best, with the quantities shown by `q`.
+    pub fn held_note_in(&self, q: &dyn Quantities) -> Option<String> {
+        self.held_against.as_ref().map(|h| {
+            format!(
+                "the advice holds: the search's best, {}, gains {:.1} pp over it (a move needs more than {:.0} pp)",
+                h.searched.describe_in(q),
+                100.0 * h.gain,
+                100.0 * HOLD_DRAG_REDUCTION
+            )
         })
     }
 

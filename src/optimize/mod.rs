@@ -27,7 +27,7 @@ pub use distinct::{best_distinct, distinct, DISTINCT_FREQUENCY_HZ, DISTINCT_PLAC
 pub use dr_map::{DrMap, MapGrid};
 pub use error::OptimizeError;
 pub use extras::{Sensitivity, SensitivityVariable};
-pub use problem::{HotProblem, SearchBox};
+pub use problem::{HotProblem, SearchBox, StartPoint};
 pub use rejection::{Rejection, RejectionKind};
 pub use run::{optimize, OptimizeOptions, OptimizeResult, Recommendation};
 pub use search_mode::SearchMode;

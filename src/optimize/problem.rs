@@ -305,6 +305,18 @@ impl<'a> HotProblem<'a> {
         .clamp(lo.min(hi), hi.max(lo))
     }
 
+    /// The point of the unit cube of `start` (a warm start for the search; the inverse of
+    /// [`HotProblem::setting_of`], clamped into the box).
+    pub fn point_of(&self, start: &StartPoint) -> Vec<f64> {
+        let flow = start.flow.map(|(tool_index, flow_rate_m3_s)| FlowChoice {
+            flow_rate_m3_s,
+            tool_index,
+            tool: String::new(),
+        });
+        let unit = self.unit(&start.setting, flow.as_ref());
+        unit.into_iter().map(|u| u.clamp(0.0, 1.0)).collect()
+    }
+
     /// A setting's point in the unit cube (the inverse of [`HotProblem::setting_of`]).
     pub(super) fn unit(&self, setting: &HotSetting, flow: Option<&FlowChoice>) -> Vec<f64> {
         let mut unit = self.tool_1_unit(setting, flow);
@@ -355,4 +367,14 @@ impl<'a> HotProblem<'a> {
             ],
         }
     }
+}
+
+/// A setting given by its values for the search to start from (a warm start): the advice
+/// standing before a re-plan.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StartPoint {
+    /// Amplitude, frequency and placements.
+    pub setting: HotSetting,
+    /// On a flow search, the catalogue tool's index and the flow rate (m³/s).
+    pub flow: Option<(usize, f64)>,
 }

@@ -6,7 +6,7 @@ use crate::analysis::HydraulicsAnalysis;
 use crate::dynamics::{BitMode, RunSpec};
 use crate::job::Termination;
 use crate::optimize::SearchMode;
-use crate::optimize::{Constraint, FlowChoice, Rejection};
+use crate::optimize::{Constraint, FlowChoice, Rejection, StartPoint};
 use crate::scenario::HotSetting;
 use crate::scenario::PlanObjective;
 use serde::Serialize;
@@ -45,6 +45,9 @@ pub struct PlanOptions {
     pub uncertainty: bool,
     /// The fast search or the full one (issue 33; [`SearchMode`]).
     pub search: SearchMode,
+    /// A setting the search evaluates first, beside its space-filling start (the advice
+    /// standing before a re-plan in `monitor`); `None` for a cold start.
+    pub start_from: Option<StartPoint>,
 }
 
 impl PlanOptions {
@@ -68,6 +71,7 @@ impl PlanOptions {
             recommendations: 3,
             uncertainty: true,
             search,
+            start_from: None,
         }
     }
 }

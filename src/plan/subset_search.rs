@@ -50,7 +50,8 @@ pub(super) fn spread(n: usize, count: usize) -> Vec<usize> {
 
 /// The search on the problems at `subset` (indices into `problems`): `options.budget`
 /// evaluations (at least 8), three tenths space-filling start and two refinements, seeded by
-/// `seed` (a cold start). Each evaluation's runs are added to `runs`.
+/// `seed`; `options.start_from` evaluated first where given (a warm start, else a cold one).
+/// Each evaluation's runs are added to `runs`.
 pub(super) fn search_subset(
     problems: &[HotProblem],
     subset: &[usize],
@@ -73,7 +74,10 @@ pub(super) fn search_subset(
         refinement_iterations: ((budget - initial) / 2 / 2).max(2) as u64,
         simplex_size: 0.12,
     };
-    search(&objective, settings, &[], ctx.stop_flag(), &|done| {
+    let warm: Vec<Vec<f64>> = (options.start_from.iter())
+        .map(|start| problems[subset[0]].point_of(start))
+        .collect();
+    search(&objective, settings, &warm, ctx.stop_flag(), &|done| {
         ctx.report("searching", done, budget)
     })
 }

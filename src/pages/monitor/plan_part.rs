@@ -97,10 +97,9 @@ fn advice_rows(m: &Monitor, p: &PlanUpdate, q: &Shown) -> Vec<(String, String)> 
         (None, None) => p.advice_note_in(scenario, q).unwrap_or_else(|| "-".into()),
     };
     let moved = match earlier {
-        Some((u, now)) if !u.moves.is_empty() => u
-            .moves
-            .iter()
+        Some((u, now)) if !u.moves.is_empty() => (u.moves.iter())
             .map(|mv| mv.text_in(now, q))
+            .chain(u.held_note_in(q))
             .collect::<Vec<_>>()
             .join("; "),
         _ => "the first advice (no pre-job plan given)".to_string(),
