@@ -4,7 +4,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::svg_util::{
-    chart_err, clamp_size, clean_text, format_tick, hex, insert_desc, label_axes, no_data_text, ok,
+    chart_err, clamp_size, clean_text, draw_no_data, format_tick, hex, insert_desc, label_axes, ok,
     text_width, tick_label_len, Extent, FONT,
 };
 use super::ReportError;
@@ -216,12 +216,7 @@ impl HeatMap {
             }
             chart.draw_series(rects).map_err(&err)?;
             if cells == 0 {
-                chart
-                    .draw_series(std::iter::once(no_data_text((
-                        (x0 + x1) / 2.0,
-                        (y0 + y1) / 2.0,
-                    ))))
-                    .map_err(&err)?;
+                draw_no_data(&mut chart, ((x0 + x1) / 2.0, (y0 + y1) / 2.0))?;
             }
             if let Some(p) = best {
                 let label = format!(

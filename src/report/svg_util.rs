@@ -1,13 +1,15 @@
-//! Helpers shared by the charts: colours, text cleaning, ranges, tick labels, `<desc>` embedding.
+//! Helpers shared by the charts: colours, text cleaning, ranges, tick labels, axes, the
+//! "no data" label, the corner legend, reference lines, `<desc>` lines and embedding.
 
 use plotters::chart::MeshStyle;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::series::DashedLineSeries;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::RGBColor;
 
-use super::ReportError;
+use super::{Marker, ReportError};
 
 /// Font family used for all chart text (no font files are needed: SVG viewers resolve it).
 pub(crate) const FONT: &str = "sans-serif";
@@ -35,9 +37,23 @@ pub(crate) fn chart_frame<'a, DB: DrawingBackend>(
     builder
 }
 
-/// The labelled axes of a chart with numeric ticks on both: the axis titles, the tick
-/// formatters `xf` and `yf`, 10 ticks across and 8 up, 13 px tick labels, 15 px titles and a
-/// dark axis line.
+/// The labelled y axis of a chart: its title, the tick formatter `yf`, 8 ticks, 13 px tick
+/// labels, a 15 px title and a dark axis line ([`label_axes`] adds a numeric x axis).
+pub(crate) fn label_y_axis<'m, 'a, 'b, X: Ranged, Y: Ranged, DB: DrawingBackend>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+    y_label: &str,
+    yf: &'b dyn Fn(&Y::ValueType) -> String,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB> {
+    mesh.y_desc(clean_text(y_label))
+        .y_label_formatter(yf)
+        .y_labels(8)
+        .label_style((FONT, 13))
+        .axis_desc_style((FONT, 15))
+        .axis_style(RGBColor(60, 60, 60))
+}
+
+/// The labelled axes of a chart with numeric ticks on both: the [`label_y_axis`], and the x
+/// axis title with the tick formatter `xf` and 10 ticks across.
 pub(crate) fn label_axes<'m, 'a, 'b, X: Ranged, Y: Ranged, DB: DrawingBackend>(
     mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
     x_label: &str,
@@ -45,24 +61,75 @@ pub(crate) fn label_axes<'m, 'a, 'b, X: Ranged, Y: Ranged, DB: DrawingBackend>(
     xf: &'b dyn Fn(&X::ValueType) -> String,
     yf: &'b dyn Fn(&Y::ValueType) -> String,
 ) -> &'m mut MeshStyle<'a, 'b, X, Y, DB> {
-    mesh.x_desc(clean_text(x_label))
-        .y_desc(clean_text(y_label))
+    label_y_axis(mesh, y_label, yf)
+        .x_desc(clean_text(x_label))
         .x_label_formatter(xf)
-        .y_label_formatter(yf)
         .x_labels(10)
-        .y_labels(8)
-        .label_style((FONT, 13))
-        .axis_desc_style((FONT, 15))
-        .axis_style(RGBColor(60, 60, 60))
 }
 
-/// The grey, centred "no data" label an empty chart shows at `at` (data coordinates).
-pub(crate) fn no_data_text(at: (f64, f64)) -> Text<'static, (f64, f64), &'static str> {
+/// Width in pixels of the area left of a plot for the y tick labels over `lo..hi` (13 px;
+/// negated when `negate`) and the axis title beside them.
+pub(crate) fn y_label_area_px(lo: f64, hi: f64, negate: bool) -> u32 {
+    (text_width("0", 13.0) * tick_label_len(lo, hi, negate) as f64) as u32 + 46
+}
+
+/// Draw the grey, centred "no data" label of an empty chart at `at` (data coordinates).
+pub(crate) fn draw_no_data<X, Y>(
+    chart: &mut Chart2d<'_, '_, X, Y>,
+    at: (f64, f64),
+) -> Result<(), ReportError>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
     let font = (FONT, 18)
         .into_font()
         .color(&RGBColor(120, 120, 120))
         .pos(Pos::new(HPos::Center, VPos::Center));
-    Text::new("no data", at, font)
+    chart
+        .draw_series(std::iter::once(Text::new("no data", at, font)))
+        .map_err(chart_err("no data"))?;
+    Ok(())
+}
+
+/// Draw the legend of the chart's labelled series inside the plot at `position`: a
+/// grey-bordered, nearly opaque white box with 13 px labels.
+pub(crate) fn draw_corner_legend<'a, 'b: 'a, X, Y>(
+    chart: &mut Chart2d<'a, 'b, X, Y>,
+    position: SeriesLabelPosition,
+) -> Result<(), ReportError>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    chart
+        .configure_series_labels()
+        .position(position)
+        .margin(10)
+        .legend_area_size(26)
+        .border_style(RGBColor(90, 90, 90))
+        .background_style(WHITE.mix(0.92))
+        .label_font((FONT, 13))
+        .draw()
+        .map_err(chart_err("legend"))
+}
+
+/// A reference line from `from` to `to` (data coordinates) in `colour`: dashed (7 px on,
+/// 5 px off), 1 px wide.
+pub(crate) fn reference_line(
+    from: (f64, f64),
+    to: (f64, f64),
+    colour: RGBColor,
+) -> DashedLineSeries<std::array::IntoIter<(f64, f64), 2>, i32> {
+    DashedLineSeries::new([from, to], 7, 5, colour.stroke_width(1))
+}
+
+/// The `<desc>` lines of reference lines, one a marker: `{kind} marker "label" at=…`.
+pub(crate) fn describe_markers(kind: &str, markers: &[Marker]) -> String {
+    markers
+        .iter()
+        .map(|m| format!("{kind} marker {:?} at={}\n", clean_text(&m.label), m.at))
+        .collect()
 }
 
 /// Series colours (Tableau 10), distinct on white and for most colour-blind readers.

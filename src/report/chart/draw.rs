@@ -13,8 +13,8 @@ use super::{legend_label, Marker, Prepared};
 use crate::report::axis::TickedAxis;
 use crate::report::series::{Band, SeriesStyle, DASHES};
 use crate::report::svg_util::{
-    chart_err, clean_text, draw_boxed_label, ok, Chart2d, FONT, MARKER_COLOURS, PALETTE,
-    SHADE_COLOURS,
+    chart_err, clean_text, draw_boxed_label, ok, reference_line, Chart2d, FONT, MARKER_COLOURS,
+    PALETTE, SHADE_COLOURS,
 };
 
 /// The chart every part is drawn on.
@@ -171,8 +171,9 @@ pub(super) fn markers<'a, 'b: 'a>(
             continue;
         }
         let c = MARKER_COLOURS[k % MARKER_COLOURS.len()];
-        let line = DashedLineSeries::new([(m.at, y0), (m.at, y1)], 7, 5, c.stroke_width(1));
-        chart.draw_series(line).map_err(&err)?;
+        chart
+            .draw_series(reference_line((m.at, y0), (m.at, y1), c))
+            .map_err(&err)?;
         let right = (m.at - x0) / (x1 - x0) > 0.75;
         let dx = if right { -5 } else { 5 };
         let dy = (4.0 + LABEL_ROW_PX * row as f64) as i32;
@@ -191,8 +192,9 @@ pub(super) fn markers<'a, 'b: 'a>(
         }
         let at = if inverted { -m.at } else { m.at };
         let c = MARKER_COLOURS[k % MARKER_COLOURS.len()];
-        let line = DashedLineSeries::new([(x0, at), (x1, at)], 7, 5, c.stroke_width(1));
-        chart.draw_series(line).map_err(&err)?;
+        chart
+            .draw_series(reference_line((x0, at), (x1, at), c))
+            .map_err(&err)?;
         draw_boxed_label(
             chart,
             (x0, at),

@@ -6,7 +6,7 @@
 use super::{LineChart, Prepared};
 use crate::report::series::SeriesStyle;
 use crate::report::svg_util::{
-    clamp_size, clean_text, corner_ink, ok, text_width, tick_label_len, Extent,
+    clamp_size, clean_text, corner_ink, ok, text_width, y_label_area_px, Extent,
 };
 
 pub(super) const MARGIN: u32 = 14;
@@ -146,8 +146,7 @@ pub(super) fn layout(
     let (w, h) = clamp_size(c.width, c.height);
     let (x0, x1) = a.x;
     let (y0, y1) = a.y;
-    let y_area =
-        (text_width("0", LABEL_FONT) * tick_label_len(y0, y1, c.y_inverted) as f64) as u32 + 46;
+    let y_area = y_label_area_px(y0, y1, c.y_inverted);
     let caption = if title.is_empty() { 0 } else { CAPTION_HEIGHT };
     let plot_w = w.saturating_sub(2 * MARGIN + y_area).max(1) as f64;
     let plot_h = h.saturating_sub(2 * MARGIN + caption + X_LABEL_AREA).max(1) as f64;

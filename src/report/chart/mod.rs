@@ -14,8 +14,8 @@ use super::axis::TickedAxis;
 use super::downsample::{downsample_min_max, MAX_DRAWN_POINTS};
 pub use super::series::{Band, Marker, Series, SeriesStyle};
 use super::svg_util::{
-    chart_err, chart_frame, clean_text, corner, format_tick, hex, insert_desc, label_axes,
-    no_data_text, ok, Extent, FONT, PALETTE,
+    chart_err, chart_frame, clean_text, corner, describe_markers, draw_corner_legend, draw_no_data,
+    format_tick, hex, insert_desc, label_axes, ok, Extent, PALETTE,
 };
 use super::ReportError;
 use layout::{MARGIN, X_LABEL_AREA};
@@ -169,22 +169,10 @@ impl LineChart {
         let markers = (&self.vertical_markers[..], &self.horizontal_markers[..]);
         draw::markers(&mut chart, markers, &place.marker_rows, a, inv)?;
         if !a.has_data {
-            let centre = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
-            chart
-                .draw_series(std::iter::once(no_data_text(centre)))
-                .map_err(&err)?;
+            draw_no_data(&mut chart, ((x0 + x1) / 2.0, (y0 + y1) / 2.0))?;
         }
         match place.legend {
-            layout::LegendPlace::Corner(k) => chart
-                .configure_series_labels()
-                .position(corner(k))
-                .margin(10)
-                .legend_area_size(26)
-                .border_style(RGBColor(90, 90, 90))
-                .background_style(WHITE.mix(0.92))
-                .label_font((FONT, layout::LABEL_FONT))
-                .draw()
-                .map_err(&err)?,
+            layout::LegendPlace::Corner(k) => draw_corner_legend(&mut chart, corner(k))?,
             layout::LegendPlace::Below { columns, .. } => {
                 draw::legend_below(&lower, &legend, place, columns)?
             }
@@ -248,20 +236,8 @@ impl LineChart {
                 b.lower.len() + b.upper.len()
             ));
         }
-        for m in &self.vertical_markers {
-            d.push_str(&format!(
-                "vertical marker {:?} at={}\n",
-                clean_text(&m.label),
-                m.at
-            ));
-        }
-        for m in &self.horizontal_markers {
-            d.push_str(&format!(
-                "horizontal marker {:?} at={}\n",
-                clean_text(&m.label),
-                m.at
-            ));
-        }
+        d.push_str(&describe_markers("vertical", &self.vertical_markers));
+        d.push_str(&describe_markers("horizontal", &self.horizontal_markers));
         for (a, b, l) in &self.shaded_x_ranges {
             d.push_str(&format!(
                 "shaded range {:?} from={a} to={b}\n",
