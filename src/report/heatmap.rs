@@ -1,11 +1,12 @@
 //! Heat maps: a value over a 2-D grid (e.g. drag reduction over HOT placement × amplitude).
 
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::svg_util::{
-    chart_err, clamp_size, clean_text, draw_no_data, format_tick, hex, insert_desc, label_axes, ok,
-    text_width, tick_label_len, Extent, FONT,
+    chart_err, clamp_size, clean_text, draw_no_data, format_tick, hex, insert_desc, label_axes,
+    label_y_axis, ok, text_width, y_label_area_px, Chart2d, Extent, FONT,
 };
 use super::ReportError;
 
@@ -139,12 +140,18 @@ impl HeatMap {
     /// Render to a standalone SVG document. Never panics; an empty grid gives a framed chart
     /// saying "no data".
     pub fn to_svg(&self) -> Result<String, ReportError> {
-        let title = clean_text(&self.title);
-        let (w, h) = clamp_size(self.width, self.height);
+        let grid = self.grid();
+        let mut buf = String::new();
+        self.draw(&mut buf, &grid)?;
+        Ok(insert_desc(buf, &grid.title, &self.describe(&grid)))
+    }
+
+    /// The grid: the sorted axes and their ranges, the colour scale over the cells' values,
+    /// the missing cells, and the highlight if it lies on the grid.
+    fn grid(&self) -> Grid {
         let ax = Axis::new(&self.x);
         let ay = Axis::new(&self.y);
-        let (x0, x1) = ax.range();
-        let (y0, y1) = ay.range();
+        let (x, y) = (ax.range(), ay.range());
         let mut ve = Extent::default();
         let mut missing = 0usize;
         for &iy in &ay.order {
@@ -157,148 +164,149 @@ impl HeatMap {
             }
         }
         let cells = ax.order.len() * ay.order.len();
-        let (v0, v1) = ve.range(0.0);
-        let vspan = v1 - v0;
-        let (xspan, yspan) = (x1 - x0, y1 - y0);
-        let best = self.highlight.filter(|&(x, y)| {
-            ok(x) && ok(y) && cells > 0 && (x0..=x1).contains(&x) && (y0..=y1).contains(&y)
+        let best = self.highlight.filter(|&(px, py)| {
+            ok(px) && ok(py) && cells > 0 && (x.0..=x.1).contains(&px) && (y.0..=y.1).contains(&py)
         });
-
-        let mut buf = String::new();
-        {
-            let err = chart_err(&title);
-            let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
-            root.fill(&WHITE).map_err(&err)?;
-            let area = if title.is_empty() {
-                root.clone()
-            } else {
-                root.margin(10, 0, 0, 0)
-                    .titled(&title, (FONT, 22).into_font().style(FontStyle::Bold))
-                    .map_err(&err)?
-            };
-            let (aw, _) = area.dim_in_pixel();
-            let (main, side) = area.split_horizontally(aw.saturating_sub(SIDE_WIDTH));
-            let y_area = (text_width("0", 13.0) * tick_label_len(y0, y1, false) as f64) as u32 + 46;
-            let mut chart = ChartBuilder::on(&main)
-                .margin(MARGIN)
-                .x_label_area_size(X_LABEL_AREA)
-                .y_label_area_size(y_area)
-                .build_cartesian_2d(x0..x1, y0..y1)
-                .map_err(&err)?;
-            let xf = move |v: &f64| format_tick(*v, xspan);
-            let yf = move |v: &f64| format_tick(*v, yspan);
-            label_axes(
-                chart.configure_mesh().disable_mesh(),
-                &self.x_label,
-                &self.y_label,
-                &xf,
-                &yf,
-            )
-            .draw()
-            .map_err(&err)?;
-            let mut rects = Vec::with_capacity(cells);
-            for (ky, &iy) in ay.order.iter().enumerate() {
-                for (kx, &ix) in ax.order.iter().enumerate() {
-                    let v = self.value(ix, iy);
-                    let colour = if v.is_nan() {
-                        MISSING
-                    } else {
-                        viridis((v - v0) / vspan)
-                    };
-                    rects.push(Rectangle::new(
-                        [
-                            (ax.edges[kx], ay.edges[ky]),
-                            (ax.edges[kx + 1], ay.edges[ky + 1]),
-                        ],
-                        colour.filled(),
-                    ));
-                }
-            }
-            chart.draw_series(rects).map_err(&err)?;
-            if cells == 0 {
-                draw_no_data(&mut chart, ((x0 + x1) / 2.0, (y0 + y1) / 2.0))?;
-            }
-            if let Some(p) = best {
-                let label = format!(
-                    "best: {}, {}",
-                    format_tick(p.0, xspan / 10.0),
-                    format_tick(p.1, yspan / 10.0)
-                );
-                let tw = text_width(&label, 13.0) as i32 + 10;
-                let left = (p.0 - x0) / xspan > 0.65;
-                let top = (p.1 - y0) / yspan > 0.8;
-                let bx = if left { -14 - tw } else { 14 };
-                let by = if top { 8 } else { -30 };
-                let font = (FONT, 13)
-                    .into_font()
-                    .color(&BLACK)
-                    .pos(Pos::new(HPos::Left, VPos::Top));
-                chart
-                    .draw_series(std::iter::once(
-                        EmptyElement::at(p)
-                            + Circle::new((0, 0), 9, WHITE.stroke_width(4))
-                            + Circle::new((0, 0), 9, BLACK.stroke_width(2))
-                            + Rectangle::new(
-                                [(bx, by), (bx + tw, by + 22)],
-                                WHITE.mix(0.9).filled(),
-                            )
-                            + Text::new(label, (bx + 5, by + 4), font),
-                    ))
-                    .map_err(&err)?;
-            }
-
-            // Colour bar on the right, aligned with the plot area.
-            let (_, sh) = side.dim_in_pixel();
-            let (bar_area, nan_area) = side.split_vertically(sh.saturating_sub(NAN_AREA));
-            let mut bar = ChartBuilder::on(&bar_area)
-                .margin_top(MARGIN)
-                .margin_bottom(0)
-                .margin_left(22)
-                .margin_right(4)
-                .right_y_label_area_size(80)
-                .build_cartesian_2d(0.0..1.0, v0..v1)
-                .map_err(&err)?;
-            let vf = move |v: &f64| format_tick(*v, vspan);
-            bar.configure_mesh()
-                .disable_mesh()
-                .x_labels(0)
-                .y_labels(8)
-                .y_label_formatter(&vf)
-                .y_desc(clean_text(&self.colour_label))
-                .label_style((FONT, 13))
-                .axis_desc_style((FONT, 15))
-                .axis_style(RGBColor(60, 60, 60))
-                .draw()
-                .map_err(&err)?;
-            bar.draw_series((0..COLOUR_STEPS).map(|k| {
-                let t0 = k as f64 / COLOUR_STEPS as f64;
-                let t1 = (k + 1) as f64 / COLOUR_STEPS as f64;
-                Rectangle::new(
-                    [(0.0, v0 + t0 * vspan), (1.0, v0 + t1 * vspan)],
-                    viridis((t0 + t1) / 2.0).filled(),
-                )
-            }))
-            .map_err(&err)?;
-            if missing > 0 {
-                let font = (FONT, 12)
-                    .into_font()
-                    .color(&BLACK)
-                    .pos(Pos::new(HPos::Left, VPos::Top));
-                nan_area
-                    .draw(
-                        &(EmptyElement::at((22, 14))
-                            + Rectangle::new([(0, 0), (16, 16)], MISSING.filled())
-                            + Rectangle::new([(0, 0), (16, 16)], RGBColor(90, 90, 90))
-                            + Text::new("infeasible / missing", (22, 2), font.clone())
-                            + Text::new(format!("({missing} of {cells} cells)"), (22, 20), font)),
-                    )
-                    .map_err(&err)?;
-            }
-            root.present().map_err(&err)?;
+        Grid {
+            title: clean_text(&self.title),
+            ax,
+            ay,
+            x,
+            y,
+            v: ve.range(0.0),
+            has_values: !ve.is_empty(),
+            cells,
+            missing,
+            best,
         }
+    }
+
+    /// Draw the chart into `buf`: the title, the plot (left) and the colour bar with the
+    /// key of missing cells (right).
+    fn draw(&self, buf: &mut String, grid: &Grid) -> Result<(), ReportError> {
+        let err = chart_err(&grid.title);
+        let (w, h) = clamp_size(self.width, self.height);
+        let root = SVGBackend::with_string(buf, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(&err)?;
+        let area = if grid.title.is_empty() {
+            root.clone()
+        } else {
+            root.margin(10, 0, 0, 0)
+                .titled(&grid.title, (FONT, 22).into_font().style(FontStyle::Bold))
+                .map_err(&err)?
+        };
+        let (aw, _) = area.dim_in_pixel();
+        let (main, side) = area.split_horizontally(aw.saturating_sub(SIDE_WIDTH));
+        self.draw_plot(&main, grid)?;
+        self.draw_colour_bar(&side, grid)?;
+        root.present().map_err(&err)?;
+        Ok(())
+    }
+
+    /// The plot on `area`: the labelled axes, the cells, "no data" when there are none, and
+    /// the highlighted point.
+    fn draw_plot(&self, area: &Area<'_>, grid: &Grid) -> Result<(), ReportError> {
+        let err = chart_err(&grid.title);
+        let ((x0, x1), (y0, y1)) = (grid.x, grid.y);
+        let mut chart = ChartBuilder::on(area)
+            .margin(MARGIN)
+            .x_label_area_size(X_LABEL_AREA)
+            .y_label_area_size(y_label_area_px(y0, y1, false))
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(&err)?;
+        let (xspan, yspan) = (x1 - x0, y1 - y0);
+        let xf = move |v: &f64| format_tick(*v, xspan);
+        let yf = move |v: &f64| format_tick(*v, yspan);
+        label_axes(
+            chart.configure_mesh().disable_mesh(),
+            &self.x_label,
+            &self.y_label,
+            &xf,
+            &yf,
+        )
+        .draw()
+        .map_err(&err)?;
+        chart.draw_series(self.cells(grid)).map_err(&err)?;
+        if grid.cells == 0 {
+            draw_no_data(&mut chart, ((x0 + x1) / 2.0, (y0 + y1) / 2.0))?;
+        }
+        if let Some(p) = grid.best {
+            draw_best(&mut chart, p, grid)?;
+        }
+        Ok(())
+    }
+
+    /// The cells between their edges, each in its value's viridis colour (grey when NaN).
+    fn cells(&self, grid: &Grid) -> Vec<Rectangle<(f64, f64)>> {
+        let (ax, ay) = (&grid.ax, &grid.ay);
+        let (v0, v1) = grid.v;
+        let mut rects = Vec::with_capacity(grid.cells);
+        for (ky, &iy) in ay.order.iter().enumerate() {
+            for (kx, &ix) in ax.order.iter().enumerate() {
+                let v = self.value(ix, iy);
+                let colour = if v.is_nan() {
+                    MISSING
+                } else {
+                    viridis((v - v0) / (v1 - v0))
+                };
+                rects.push(Rectangle::new(
+                    [
+                        (ax.edges[kx], ay.edges[ky]),
+                        (ax.edges[kx + 1], ay.edges[ky + 1]),
+                    ],
+                    colour.filled(),
+                ));
+            }
+        }
+        rects
+    }
+
+    /// The colour bar on the right (`side`), aligned with the plot area and labelled with
+    /// what the colour shows; under it, the key of missing cells when there are any.
+    fn draw_colour_bar(&self, side: &Area<'_>, grid: &Grid) -> Result<(), ReportError> {
+        let err = chart_err(&grid.title);
+        let (_, sh) = side.dim_in_pixel();
+        let (bar_area, nan_area) = side.split_vertically(sh.saturating_sub(NAN_AREA));
+        let (v0, v1) = grid.v;
+        let mut bar = ChartBuilder::on(&bar_area)
+            .margin_top(MARGIN)
+            .margin_bottom(0)
+            .margin_left(22)
+            .margin_right(4)
+            .right_y_label_area_size(80)
+            .build_cartesian_2d(0.0..1.0, v0..v1)
+            .map_err(&err)?;
+        let vspan = v1 - v0;
+        let vf = move |v: &f64| format_tick(*v, vspan);
+        label_y_axis(
+            bar.configure_mesh().disable_mesh().x_labels(0),
+            &self.colour_label,
+            &vf,
+        )
+        .draw()
+        .map_err(&err)?;
+        bar.draw_series((0..COLOUR_STEPS).map(|k| {
+            let t0 = k as f64 / COLOUR_STEPS as f64;
+            let t1 = (k + 1) as f64 / COLOUR_STEPS as f64;
+            Rectangle::new(
+                [(0.0, v0 + t0 * vspan), (1.0, v0 + t1 * vspan)],
+                viridis((t0 + t1) / 2.0).filled(),
+            )
+        }))
+        .map_err(&err)?;
+        if grid.missing > 0 {
+            draw_missing_key(&nan_area, grid)?;
+        }
+        Ok(())
+    }
+
+    /// The `<desc>` text: the title and labels, the series line (cells, finite and missing
+    /// ones, grid size, the colour scale's range when any value is plottable), the missing
+    /// colour and the highlighted point.
+    fn describe(&self, grid: &Grid) -> String {
         let mut d = format!(
             "hotadvisor heat map {:?}; x: {:?}; y: {:?}; colour: {:?}\n",
-            title,
+            grid.title,
             clean_text(&self.x_label),
             clean_text(&self.y_label),
             clean_text(&self.colour_label)
@@ -309,21 +317,100 @@ impl HeatMap {
             clean_text(&self.colour_label)
         };
         d.push_str(&format!(
-            "series {:?} points={cells} finite={} missing={missing} grid={}x{}",
+            "series {:?} points={} finite={} missing={} grid={}x{}",
             name,
-            cells - missing,
-            ax.order.len(),
-            ay.order.len()
+            grid.cells,
+            grid.cells - grid.missing,
+            grid.missing,
+            grid.ax.order.len(),
+            grid.ay.order.len()
         ));
-        if !ve.is_empty() {
-            d.push_str(&format!(" range={v0}..{v1}"));
+        if grid.has_values {
+            d.push_str(&format!(" range={}..{}", grid.v.0, grid.v.1));
         }
         d.push_str(&format!("\nmissing colour={}\n", hex(MISSING)));
-        if let Some((x, y)) = best {
+        if let Some((x, y)) = grid.best {
             d.push_str(&format!("best x={x} y={y}\n"));
         }
-        Ok(insert_desc(buf, &title, &d))
+        d
     }
+}
+
+/// A drawing area of the heat map's SVG.
+type Area<'b> = DrawingArea<SVGBackend<'b>, Shift>;
+
+/// A heat map's grid and what is drawn from it, worked out before anything is drawn.
+struct Grid {
+    /// The cleaned title (empty: no caption).
+    title: String,
+    /// The x axis: its cells in order and their edges.
+    ax: Axis,
+    /// The y axis: its cells in order and their edges.
+    ay: Axis,
+    /// The x axis's range (the outer cell edges; `0..1` without cells).
+    x: (f64, f64),
+    /// The y axis's range (the outer cell edges; `0..1` without cells).
+    y: (f64, f64),
+    /// The colour scale's range (`0..1` without plottable values).
+    v: (f64, f64),
+    /// Whether any cell has a plottable value.
+    has_values: bool,
+    /// How many cells the grid has.
+    cells: usize,
+    /// How many of them are NaN, infeasible or missing.
+    missing: usize,
+    /// The point to mark, when it lies on the grid.
+    best: Option<(f64, f64)>,
+}
+
+/// The highlighted point `p`: a ringed circle, with its coordinates in a white box beside
+/// it, on the side away from the plot's right and top edges.
+fn draw_best(chart: &mut Chart2d<'_, '_>, p: (f64, f64), grid: &Grid) -> Result<(), ReportError> {
+    let ((x0, x1), (y0, y1)) = (grid.x, grid.y);
+    let (xspan, yspan) = (x1 - x0, y1 - y0);
+    let label = format!(
+        "best: {}, {}",
+        format_tick(p.0, xspan / 10.0),
+        format_tick(p.1, yspan / 10.0)
+    );
+    let tw = text_width(&label, 13.0) as i32 + 10;
+    let left = (p.0 - x0) / xspan > 0.65;
+    let top = (p.1 - y0) / yspan > 0.8;
+    let bx = if left { -14 - tw } else { 14 };
+    let by = if top { 8 } else { -30 };
+    let font = (FONT, 13)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Top));
+    chart
+        .draw_series(std::iter::once(
+            EmptyElement::at(p)
+                + Circle::new((0, 0), 9, WHITE.stroke_width(4))
+                + Circle::new((0, 0), 9, BLACK.stroke_width(2))
+                + Rectangle::new([(bx, by), (bx + tw, by + 22)], WHITE.mix(0.9).filled())
+                + Text::new(label, (bx + 5, by + 4), font),
+        ))
+        .map_err(chart_err(&grid.title))?;
+    Ok(())
+}
+
+/// The key of missing cells on `area` (under the colour bar): a grey swatch, "infeasible /
+/// missing" and how many of the cells.
+fn draw_missing_key(area: &Area<'_>, grid: &Grid) -> Result<(), ReportError> {
+    let font = (FONT, 12)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Top));
+    let count = format!("({} of {} cells)", grid.missing, grid.cells);
+    area.draw(
+        &(EmptyElement::at((22, 14))
+            + Rectangle::new([(0, 0), (16, 16)], MISSING.filled())
+            + Rectangle::new([(0, 0), (16, 16)], RGBColor(90, 90, 90))
+            + Text::new("infeasible / missing", (22, 2), font.clone())
+            + Text::new(count, (22, 20), font)),
+    )
+    .map_err(chart_err(&grid.title))?;
+    Ok(())
 }
 
 #[cfg(test)]
