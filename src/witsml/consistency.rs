@@ -20,7 +20,20 @@ pub fn check_well(
     tubular: &Tubular,
 ) -> Result<Vec<String>, WitsmlError> {
     let td_m = trajectory.stations.last().map_or(0.0, |s| s.md_m);
-    let deepest = || match trajectory.stations.last() {
+    // Cased strings from the outermost (shallowest shoe) in: each runs through the one before.
+    let mut cased: Vec<&GeometrySection> =
+        geometry.sections.iter().filter(|s| s.is_cased()).collect();
+    cased.sort_by(|a, b| a.md_bottom_m.total_cmp(&b.md_bottom_m));
+    check_sections_within_td(trajectory, geometry, td_m)?;
+    let mut notes = check_casing_nesting(&cased)?;
+    notes.extend(check_open_hole(geometry, &cased)?);
+    check_string(trajectory, geometry, tubular, td_m)?;
+    Ok(notes)
+}
+
+/// "the trajectory's deepest station (file, place of uid)", for messages about TD.
+fn deepest_station(trajectory: &Trajectory) -> String {
+    match trajectory.stations.last() {
         Some(s) => format!(
             "the trajectory's deepest station ({}, {} of {})",
             s.place.file,
@@ -28,12 +41,16 @@ pub fn check_well(
             trajectory.source.uid
         ),
         None => "the trajectory".into(),
-    };
-    let mut notes = Vec::new();
-    // Cased strings from the outermost (shallowest shoe) in: each runs through the one before.
-    let mut cased: Vec<&GeometrySection> =
-        geometry.sections.iter().filter(|s| s.is_cased()).collect();
-    cased.sort_by(|a, b| a.md_bottom_m.total_cmp(&b.md_bottom_m));
+    }
+}
+
+/// Every section of `geometry` starts at or below the MD origin and above TD `td_m` (m MD),
+/// and no casing shoe lies below TD.
+fn check_sections_within_td(
+    trajectory: &Trajectory,
+    geometry: &WbGeometry,
+    td_m: f64,
+) -> Result<(), WitsmlError> {
     for s in &geometry.sections {
         if s.md_top_m < 0.0 {
             return Err(s.place.err(format!(
@@ -46,7 +63,7 @@ pub fn check_well(
                 "the {} starts at mdTop {:.2} m, at or below TD {td_m:.2} m, {}",
                 s.type_hole_casing,
                 s.md_top_m,
-                deepest()
+                deepest_station(trajectory)
             )));
         }
         if s.is_cased() && s.md_bottom_m > td_m + TOLERANCE_M {
@@ -54,10 +71,17 @@ pub fn check_well(
                 "the {} shoe (mdBottom {:.2} m) lies below TD {td_m:.2} m, {}: casing over the open hole",
                 s.type_hole_casing,
                 s.md_bottom_m,
-                deepest()
+                deepest_station(trajectory)
             )));
         }
     }
+    Ok(())
+}
+
+/// Each casing of `cased` (outermost first) passes the one above it: an OD not below the
+/// outer ID is an error where they overlap, a note where they only meet.
+fn check_casing_nesting(cased: &[&GeometrySection]) -> Result<Vec<String>, WitsmlError> {
+    let mut notes = Vec::new();
     for pair in cased.windows(2) {
         let (outer, inner) = (pair[0], pair[1]);
         let inner_od_m = inner.od_m.unwrap_or(inner.id_m);
@@ -84,6 +108,16 @@ pub fn check_well(
             inner.md_top_m
         ));
     }
+    Ok(notes)
+}
+
+/// The open hole of `geometry` ends below the deepest shoe of `cased` (an error otherwise);
+/// notes for an open hole wider than the casing above it and for several open-hole sections.
+fn check_open_hole(
+    geometry: &WbGeometry,
+    cased: &[&GeometrySection],
+) -> Result<Vec<String>, WitsmlError> {
+    let mut notes = Vec::new();
     let open: Vec<&GeometrySection> = geometry.sections.iter().filter(|s| !s.is_cased()).collect();
     if let (Some(o), Some(shoe)) = (open.first(), cased.last()) {
         if o.md_bottom_m <= shoe.md_bottom_m + TOLERANCE_M {
@@ -112,7 +146,6 @@ pub fn check_well(
             open[0].place.describe()
         ));
     }
-    check_string(trajectory, geometry, tubular, td_m)?;
     Ok(notes)
 }
 

@@ -7,6 +7,16 @@
 //! converted from its `uom` ([`uom`]); missing values (`nullValue`, −999.25, 32767) are NaN.
 //! XML is parsed with roxmltree (a read-only DOM that keeps node positions, so every error
 //! names the file, element, line and column).
+//!
+//! - `xml`, `text`, `error`, `source`: the document (WITSML 1.4.1.x, UTF-8 or UTF-16), its
+//!   errors at file, element, line and column, and which object and item a value came from;
+//! - [`uom`]: `uom` spellings to SI;
+//! - `trajectory`, `geometry`, `tubular`: the survey, the casing programme and hole sections,
+//!   the string and its bhaRuns;
+//! - `log`: time- and depth-indexed logs (`log/columns`: the header, `log/rows`: the rows and
+//!   missing values, `log/join`: the parts of a log joined on the index);
+//! - `consistency`: the imported well checked across its objects ([`check_well`]);
+//! - `bha_window`: the time window a string was in the hole ([`string_window`]).
 
 mod bha_window;
 mod consistency;
