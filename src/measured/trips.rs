@@ -190,8 +190,27 @@ pub fn other_string_reason(span: &TripSpan, window: (f64, f64)) -> Option<String
 
 /// Finds the trips of a time log (see the module documentation).
 pub fn segment_trips(ch: &TripChannels, opt: &TripOptions) -> Segmentation {
-    let n = ch.time_s.len();
     let mut dropped = DropCounts::default();
+    let kept = kept_rows(ch, opt, &mut dropped);
+    let runs = runs_of(&kept, ch.time_s, opt.max_gap_s);
+    let trips = trips_of(&runs, ch.time_s, opt, &mut dropped);
+    let segments = segments_of(trips, ch, opt.min_points, &mut dropped);
+    Segmentation {
+        rows: ch.time_s.len(),
+        segments,
+        dropped,
+        options: *opt,
+    }
+}
+
+/// The rows kept (valid, steady moving, no flow, no rotation, not in slips), each with the
+/// direction the string moves in; every other row counted in `dropped` under its first reason.
+fn kept_rows(
+    ch: &TripChannels,
+    opt: &TripOptions,
+    dropped: &mut DropCounts,
+) -> Vec<(usize, TripDirection)> {
+    let n = ch.time_s.len();
     let valid = |i: usize| {
         let d = ch.bit_md_m[i];
         d.is_finite() && d >= 0.0 && ch.hook_load_n[i].is_finite() && ch.time_s[i].is_finite()
@@ -213,12 +232,7 @@ pub fn segment_trips(ch: &TripChannels, opt: &TripOptions) -> Segmentation {
         }
         let v_b = (ch.bit_md_m[i] - ch.bit_md_m[i - 1]) / dt_b;
         let v_f = (ch.bit_md_m[i + 1] - ch.bit_md_m[i]) / dt_f;
-        let (slow, fast) = (v_b.abs().min(v_f.abs()), v_b.abs().max(v_f.abs()));
-        let steady = v_b * v_f > 0.0
-            && slow >= opt.min_speed_m_per_s
-            && fast <= opt.max_speed_m_per_s
-            && slow >= 0.5 * fast;
-        if !steady {
+        if !is_steady(v_b, v_f, opt) {
             dropped.not_steady += 1;
         } else if above(ch.flow_m3_per_s, i, opt.max_flow_m3_per_s) {
             dropped.flow += 1;
@@ -237,9 +251,30 @@ pub fn segment_trips(ch: &TripChannels, opt: &TripOptions) -> Segmentation {
             kept.push((i, direction));
         }
     }
-    let runs = runs_of(&kept, ch.time_s, opt.max_gap_s);
+    kept
+}
+
+/// Whether the backward and forward bit-depth rates `v_b`, `v_f` (m/s) are steady movement:
+/// the same sign, each between the slowest and fastest speed, the smaller at least half the
+/// larger.
+fn is_steady(v_b: f64, v_f: f64, opt: &TripOptions) -> bool {
+    let (slow, fast) = (v_b.abs().min(v_f.abs()), v_b.abs().max(v_f.abs()));
+    v_b * v_f > 0.0
+        && slow >= opt.min_speed_m_per_s
+        && fast <= opt.max_speed_m_per_s
+        && slow >= 0.5 * fast
+}
+
+/// The trips made of `runs`: a short run between two runs of the other direction (a blip)
+/// dropped (counted in `dropped`), adjacent runs of one direction within `max_gap_s` merged.
+fn trips_of(
+    runs: &[Vec<(usize, TripDirection)>],
+    time_s: &[f64],
+    opt: &TripOptions,
+    dropped: &mut DropCounts,
+) -> Vec<Vec<(usize, TripDirection)>> {
     let gap = |a: &[(usize, TripDirection)], b: &[(usize, TripDirection)]| {
-        ch.time_s[b[0].0] - ch.time_s[a[a.len() - 1].0]
+        time_s[b[0].0] - time_s[a[a.len() - 1].0]
     };
     // A short run whose neighbours (within the gap) both go the other way is a blip.
     let blip = |k: usize| {
@@ -271,44 +306,52 @@ pub fn segment_trips(ch: &TripChannels, opt: &TripOptions) -> Segmentation {
             _ => trips.push(run.clone()),
         }
     }
-    let segments: Vec<TripSegment> = trips
+    trips
+}
+
+/// The numbered segments of `trips` with at least `min_points` rows (the rows of shorter ones
+/// counted in `dropped`).
+fn segments_of(
+    trips: Vec<Vec<(usize, TripDirection)>>,
+    ch: &TripChannels,
+    min_points: usize,
+    dropped: &mut DropCounts,
+) -> Vec<TripSegment> {
+    trips
         .into_iter()
         .filter(|t| {
-            let keep = t.len() >= opt.min_points;
+            let keep = t.len() >= min_points;
             if !keep {
                 dropped.short += t.len();
             }
             keep
         })
         .enumerate()
-        .map(|(k, rows)| {
-            let samples: Vec<TripSample> = rows
-                .iter()
-                .map(|&(i, _)| TripSample {
-                    row: i,
-                    time_s: ch.time_s[i],
-                    bit_md_m: ch.bit_md_m[i],
-                    hook_load_n: ch.hook_load_n[i],
-                })
-                .collect();
-            TripSegment {
-                span: TripSpan {
-                    number: k + 1,
-                    direction: rows[0].1,
-                    start_s: samples[0].time_s,
-                    end_s: samples[samples.len() - 1].time_s,
-                    bit_md_from_m: samples[0].bit_md_m,
-                    bit_md_to_m: samples[samples.len() - 1].bit_md_m,
-                },
-                samples,
-            }
+        .map(|(k, rows)| segment(k + 1, &rows, ch))
+        .collect()
+}
+
+/// Trip `number` made of the kept `rows` of one direction.
+fn segment(number: usize, rows: &[(usize, TripDirection)], ch: &TripChannels) -> TripSegment {
+    let samples: Vec<TripSample> = rows
+        .iter()
+        .map(|&(i, _)| TripSample {
+            row: i,
+            time_s: ch.time_s[i],
+            bit_md_m: ch.bit_md_m[i],
+            hook_load_n: ch.hook_load_n[i],
         })
         .collect();
-    Segmentation {
-        rows: n,
-        segments,
-        dropped,
-        options: *opt,
+    TripSegment {
+        span: TripSpan {
+            number,
+            direction: rows[0].1,
+            start_s: samples[0].time_s,
+            end_s: samples[samples.len() - 1].time_s,
+            bit_md_from_m: samples[0].bit_md_m,
+            bit_md_to_m: samples[samples.len() - 1].bit_md_m,
+        },
+        samples,
     }
 }
 
