@@ -178,49 +178,89 @@ impl PressureBudget {
 }
 
 impl CirculatingSystem {
-    /// The pressure budget at `flow_rate_m3_s`; an error only for a tool curve that does not
-    /// reach this flow.
+    /// The pressure budget at `flow_rate_m3_s` (MODEL.md Section 14 "The circulating system":
+    /// SPP the sum of every drop, ECD at the bit `ρ + ΣΔPann/(g·TVDbit)`); an error only for a
+    /// tool curve that does not reach this flow.
     pub fn budget(&self, flow_rate_m3_s: f64) -> Result<PressureBudget, ToolError> {
         let (rho, q) = (self.density_kg_m3, flow_rate_m3_s);
         let mut components =
             Vec::with_capacity(self.pipe.len() + self.annulus.len() + 4 + self.tools.len());
-        if let Some(surface) = &self.surface {
-            let at_surface = MdSpan {
-                md_from_m: 0.0,
-                md_to_m: 0.0,
-            };
-            components.push(Component::lumped(
-                "surface equipment",
-                ComponentKind::Surface,
-                at_surface,
-                surface.pressure_drop_at(rho, q),
-            ));
-        }
-        let interval = |i: &Interval, kind: ComponentKind| {
-            let law = match kind {
-                ComponentKind::Annulus => &self.rheology.annulus,
-                _ => &self.rheology.pipe,
-            };
-            let flow = i.conduit.flow(law, rho, q);
-            Component {
-                diameter_m: Some(flow.diameter_m),
-                velocity_m_s: Some(flow.velocity_m_s),
-                n: Some(law.flow_behaviour_index),
-                k_pa_sn: Some(law.consistency_pa_sn),
-                reynolds: Some(flow.reynolds),
-                fanning: Some(flow.fanning),
-                ..Component::lumped(
-                    &i.name,
-                    kind,
-                    i.span,
-                    flow.pressure_gradient_pa_per_m * i.span.length_m(),
-                )
-            }
+        components.extend(self.surface_component(rho, q));
+        let (inside, tools) = self.inside_components(rho, q)?;
+        components.extend(inside);
+        components.push(self.bit_component(rho, q));
+        components.extend(
+            self.annulus
+                .iter()
+                .map(|i| self.interval_component(i, ComponentKind::Annulus, rho, q)),
+        );
+        let mut budget = PressureBudget {
+            flow_rate_m3_s: q,
+            mud_density_kg_m3: rho,
+            spp_pa: components.iter().map(|c| c.pressure_drop_pa).sum(),
+            components,
+            tools,
+            annulus_pressure_drop_pa: 0.0,
+            ecd_kg_m3: rho,
         };
+        budget.annulus_pressure_drop_pa = budget.drop_of(ComponentKind::Annulus);
+        budget.ecd_kg_m3 =
+            rho + budget.annulus_pressure_drop_pa / (GRAVITY_M_PER_S2 * self.bit_tvd_m);
+        Ok(budget)
+    }
+
+    /// The surface equipment's drop ΔPsurf at mud density `rho` (kg/m³) and flow `q` (m³/s),
+    /// if its datum is given.
+    fn surface_component(&self, rho: f64, q: f64) -> Option<Component> {
+        let surface = self.surface.as_ref()?;
+        let at_surface = MdSpan {
+            md_from_m: 0.0,
+            md_to_m: 0.0,
+        };
+        Some(Component::lumped(
+            "surface equipment",
+            ComponentKind::Surface,
+            at_surface,
+            surface.pressure_drop_at(rho, q),
+        ))
+    }
+
+    /// The drop along the pipe or annulus interval `i` (its power law by `kind`) at mud density
+    /// `rho` (kg/m³) and flow `q` (m³/s): the pressure gradient times the interval's length.
+    fn interval_component(&self, i: &Interval, kind: ComponentKind, rho: f64, q: f64) -> Component {
+        let law = match kind {
+            ComponentKind::Annulus => &self.rheology.annulus,
+            _ => &self.rheology.pipe,
+        };
+        let flow = i.conduit.flow(law, rho, q);
+        Component {
+            diameter_m: Some(flow.diameter_m),
+            velocity_m_s: Some(flow.velocity_m_s),
+            n: Some(law.flow_behaviour_index),
+            k_pa_sn: Some(law.consistency_pa_sn),
+            reynolds: Some(flow.reynolds),
+            fanning: Some(flow.fanning),
+            ..Component::lumped(
+                &i.name,
+                kind,
+                i.span,
+                flow.pressure_gradient_pa_per_m * i.span.length_m(),
+            )
+        }
+    }
+
+    /// The drops inside the string (pipe intervals, HOTs, MWD, motor) at mud density `rho`
+    /// (kg/m³) and flow `q` (m³/s), in the mud's path (down the string, top first), with each
+    /// HOT's operating point; an error for a tool curve that does not reach `q`.
+    fn inside_components(
+        &self,
+        rho: f64,
+        q: f64,
+    ) -> Result<(Vec<Component>, Vec<ToolOperatingPoint>), ToolError> {
         let mut inside: Vec<Component> = self
             .pipe
             .iter()
-            .map(|i| interval(i, ComponentKind::Pipe))
+            .map(|i| self.interval_component(i, ComponentKind::Pipe, rho, q))
             .collect();
         let mut tools = Vec::with_capacity(self.tools.len());
         for tool in &self.tools {
@@ -249,11 +289,15 @@ impl CirculatingSystem {
                 motor.item.pressure_drop_at(rho, q),
             ));
         }
-        // In the mud's path: down the string, top first.
         inside.sort_by(|a, b| a.md_from_m.total_cmp(&b.md_from_m));
-        components.extend(inside);
+        Ok((inside, tools))
+    }
+
+    /// The bit nozzles' drop ΔPbit at mud density `rho` (kg/m³) and flow `q` (m³/s), with the
+    /// nozzle velocity, total flow area and discharge coefficient.
+    fn bit_component(&self, rho: f64, q: f64) -> Component {
         let bit = &self.bit.item;
-        components.push(Component {
+        Component {
             velocity_m_s: Some(bit.nozzle_velocity_m_s(q)),
             tfa_m2: Some(bit.total_flow_area_m2),
             cd: Some(bit.discharge_coefficient),
@@ -263,25 +307,7 @@ impl CirculatingSystem {
                 self.bit.span,
                 bit.pressure_drop_pa(rho, q),
             )
-        });
-        components.extend(
-            self.annulus
-                .iter()
-                .map(|i| interval(i, ComponentKind::Annulus)),
-        );
-        let mut budget = PressureBudget {
-            flow_rate_m3_s: q,
-            mud_density_kg_m3: rho,
-            spp_pa: components.iter().map(|c| c.pressure_drop_pa).sum(),
-            components,
-            tools,
-            annulus_pressure_drop_pa: 0.0,
-            ecd_kg_m3: rho,
-        };
-        budget.annulus_pressure_drop_pa = budget.drop_of(ComponentKind::Annulus);
-        budget.ecd_kg_m3 =
-            rho + budget.annulus_pressure_drop_pa / (GRAVITY_M_PER_S2 * self.bit_tvd_m);
-        Ok(budget)
+        }
     }
 
     /// The largest annulus flow area (m²): where the annular velocity is lowest (hole cleaning).
