@@ -241,9 +241,10 @@ fn compare_charts_follow_units_oilfield() {
     );
     assert!(chart_of(&html, "Hook load").contains("hook load (klbf)"));
     assert!(chart_of(&html, "Propagation of the vibration").contains("length (ft)"));
-    // The table and the sentence per case on where its tool sits (the buckling warnings
-    // under each per-tool table are the library's own SI text, as in the JSON).
+    // The table and the sentence per case on where its tool sits, and the buckling
+    // warnings under each per-tool table.
     let text = page_text(&html, Charts::Removed);
+    let oil_compressions = compressions(&text, "klbf", "ft");
     let side_by_side =
         &text[text.find("Side by side").unwrap()..text.find("DR is the drag").unwrap()];
     assert!(
@@ -256,4 +257,31 @@ fn compare_charts_follow_units_oilfield() {
     let html = read(&si.join("compare.html"));
     assert!(chart_of(&html, "HOT placement").contains("distance from bit to HOT (m)"));
     assert!(chart_of(&html, "Hook load").contains("hook load (kN)"));
+    // The same warnings in SI: klbf = kN / 4.4482, ft = m / 0.3048, within the rounding of
+    // whole kN and m.
+    let si_compressions = compressions(&page_text(&html, Charts::Removed), "kN", "m");
+    assert!(!si_compressions.is_empty());
+    assert_eq!(oil_compressions.len(), si_compressions.len());
+    for ((klbf, ft), (kn, m)) in oil_compressions.iter().zip(&si_compressions) {
+        assert!(
+            (klbf - kn * 1e3 / KLBF_N).abs() <= 0.5e3 / KLBF_N + 0.05,
+            "{klbf} klbf against {kn} kN"
+        );
+        assert!(
+            (ft - m / FT_M).abs() <= 0.5 / FT_M + 0.5,
+            "{ft} ft against {m} m"
+        );
+    }
+}
+
+/// Every "compression up to <force> <force_unit> at <depth> <depth_unit>" of a buckling
+/// warning in `text`, as (force, depth).
+fn compressions(text: &str, force_unit: &str, depth_unit: &str) -> Vec<(f64, f64)> {
+    let words: Vec<&str> = text.split_whitespace().collect();
+    words
+        .windows(8)
+        .filter(|w| w[..3] == ["compression", "up", "to"] && w[5] == "at")
+        .filter(|w| w[4] == force_unit && w[7] == depth_unit)
+        .filter_map(|w| Some((w[3].parse().ok()?, w[6].parse().ok()?)))
+        .collect()
 }

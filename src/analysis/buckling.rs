@@ -8,6 +8,7 @@ use crate::buckling::{
 use crate::scenario::{BucklingMode, Scenario};
 use crate::statics::{solve, StaticState, TripMode};
 use crate::string::Mesh;
+use crate::units::UnitSystem;
 
 /// Limits for `mesh` in the scenario's wellbore and mud.
 pub fn limits(scenario: &Scenario, mesh: &Mesh) -> BucklingLimits {
@@ -93,12 +94,18 @@ impl ScenarioBuckling {
             .map_or(&self.plain_sliding_state, |c| &c.state)
     }
 
-    /// All warnings: sliding, then slack-off, then the contact solve's own notes.
+    /// All warnings: sliding, then slack-off, then the contact solve's own notes; in SI (the
+    /// JSON's), [`ScenarioBuckling::warnings_in`] for a page.
     pub fn warnings(&self) -> Vec<String> {
-        let mut out = self.sliding.warnings();
+        self.warnings_in(UnitSystem::Si)
+    }
+
+    /// [`ScenarioBuckling::warnings`] with forces and depths in `system`.
+    pub fn warnings_in(&self, system: UnitSystem) -> Vec<String> {
+        let mut out = self.sliding.warnings_in(system);
         // Clearance and stiffness notes are the same for both states: say them once.
         let repeated = self.slack_off.no_clearance.len() + self.slack_off.no_stiffness.len();
-        let slack = self.slack_off.warnings();
+        let slack = self.slack_off.warnings_in(system);
         let keep = slack.len().saturating_sub(repeated);
         out.extend(slack.into_iter().take(keep));
         if let Some(c) = &self.contact {

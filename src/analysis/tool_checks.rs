@@ -46,7 +46,7 @@ pub struct ToolChecks {
     /// Each tool, bit first.
     pub tools: Vec<ToolCheck>,
     /// The buckling warnings of this string (compression against the limits, lock-up risk),
-    /// as [`super::ScenarioBuckling::warnings`] gives them.
+    /// as [`super::ScenarioBuckling::warnings_in`] gives them in the scenario's display units.
     pub warnings: Vec<String>,
 }
 
@@ -95,7 +95,7 @@ pub fn tool_checks(
         sinusoidal: picture.sliding.sinusoidal.clone(),
         helical: picture.sliding.helical.clone(),
         tools,
-        warnings: picture.warnings(),
+        warnings: picture.warnings_in(scenario.display_units),
     })
 }
 

@@ -5,6 +5,7 @@ use super::critical::helical_contact_force_n_per_m;
 use super::limits::BucklingLimits;
 use crate::statics::{StaticState, TripMode};
 use crate::string::Mesh;
+use crate::units::{UnitSystem, FOOT_M, INCH_M, KILOPOUND_FORCE_N};
 
 /// Ratio of buckling drag to available set-down weight above which the lock-up risk is
 /// [`LockUpRisk::High`] (**Decision**, ours to tune).
@@ -383,13 +384,64 @@ fn no_stiffness(mesh: &Mesh, limits: &BucklingLimits) -> Vec<String> {
 
 /// "sliding with WOB 80 kN" and the like.
 pub fn mode_label(mode: TripMode) -> String {
+    mode_label_in(mode, &WarningUnits(UnitSystem::Si))
+}
+
+/// [`mode_label`] with the WOB in `units`.
+fn mode_label_in(mode: TripMode, units: &WarningUnits) -> String {
     match mode {
-        TripMode::Sliding { wob_n } => format!("sliding with WOB {:.0} kN", wob_n / 1e3),
+        TripMode::Sliding { wob_n } => format!("sliding with WOB {}", units.force(wob_n)),
         TripMode::SlackOff => "slack-off (off bottom)".to_string(),
         TripMode::PickUp => "pick-up (off bottom)".to_string(),
         TripMode::FreeHanging => "free hanging".to_string(),
         TripMode::RotatingOnBottom { wob_n } => {
-            format!("rotating on bottom with WOB {:.0} kN", wob_n / 1e3)
+            format!("rotating on bottom with WOB {}", units.force(wob_n))
+        }
+    }
+}
+
+/// How the warnings show their quantities: SI as kN and m, oilfield as klbf and ft (whole
+/// numbers for compression and depths, one more decimal for the lock-up drag).
+struct WarningUnits(UnitSystem);
+
+impl WarningUnits {
+    /// A force (N), whole kN or klbf to one decimal.
+    fn force(&self, newtons: f64) -> String {
+        match self.0 {
+            UnitSystem::Si => format!("{:.0} kN", newtons / 1e3),
+            UnitSystem::Oilfield => format!("{:.1} klbf", newtons / KILOPOUND_FORCE_N),
+        }
+    }
+
+    /// A force (N) one decimal finer than [`WarningUnits::force`].
+    fn force_fine(&self, newtons: f64) -> String {
+        match self.0 {
+            UnitSystem::Si => format!("{:.1} kN", newtons / 1e3),
+            UnitSystem::Oilfield => format!("{:.2} klbf", newtons / KILOPOUND_FORCE_N),
+        }
+    }
+
+    /// A depth (m) as a whole number in the unit of [`WarningUnits::depth_unit`].
+    fn depth(&self, metres: f64) -> String {
+        match self.0 {
+            UnitSystem::Si => format!("{metres:.0}"),
+            UnitSystem::Oilfield => format!("{:.0}", metres / FOOT_M),
+        }
+    }
+
+    /// `m` or `ft`.
+    fn depth_unit(&self) -> &'static str {
+        match self.0 {
+            UnitSystem::Si => "m",
+            UnitSystem::Oilfield => "ft",
+        }
+    }
+
+    /// A pipe diameter (m): mm to one decimal or in to three.
+    fn diameter(&self, metres: f64) -> String {
+        match self.0 {
+            UnitSystem::Si => format!("{:.1} mm", metres * 1e3),
+            UnitSystem::Oilfield => format!("{:.3} in", metres / INCH_M),
         }
     }
 }
@@ -423,52 +475,39 @@ impl Assessment {
 
     /// Plain-English warnings, one line each, empty when the string is not buckled and
     /// nothing needs saying. Example: "sliding with WOB 80 kN: sinusoidal buckling
-    /// 2405–2630 m MD, compression up to 157 kN vs limit 81 kN (+94 %)".
+    /// 2405–2630 m MD, compression up to 157 kN vs limit 81 kN (+94 %)". In SI (the JSON's);
+    /// [`Assessment::warnings_in`] for a page.
     pub fn warnings(&self) -> Vec<String> {
-        let label = mode_label(self.mode);
+        self.warnings_in(UnitSystem::Si)
+    }
+
+    /// [`Assessment::warnings`] with forces and depths in `system` (klbf and ft on an
+    /// oilfield page).
+    pub fn warnings_in(&self, system: UnitSystem) -> Vec<String> {
+        let u = WarningUnits(system);
+        let label = mode_label_in(self.mode, &u);
+        let md = u.depth_unit();
         let mut out = Vec::new();
         for interval in self.sinusoidal.iter().chain(&self.helical) {
             out.push(format!(
-                "{label}: {} buckling {:.0}–{:.0} m MD, compression up to {:.0} kN at {:.0} m vs limit {:.0} kN there ({})",
+                "{label}: {} buckling {}–{} {md} MD, compression up to {} at {} {md} vs limit {} there ({})",
                 interval.kind.name(),
-                interval.top_md_m,
-                interval.bottom_md_m,
-                interval.max_compression_n / 1e3,
-                interval.max_compression_md_m,
-                interval.limit_at_max_n / 1e3,
+                u.depth(interval.top_md_m),
+                u.depth(interval.bottom_md_m),
+                u.force(interval.max_compression_n),
+                u.depth(interval.max_compression_md_m),
+                u.force(interval.limit_at_max_n),
                 percent(interval.excess_ratio()),
             ));
         }
-        let l = &self.lock_up;
-        match l.risk {
-            LockUpRisk::None => {}
-            LockUpRisk::LockUp if !l.available_n.is_finite() || !l.helical_drag_n.is_finite() => {
-                out.push(format!("{label}: LOCK-UP: the soft-string balance with buckling contact does not stay finite (compression runs away in the helically buckled pipe)"));
-            }
-            LockUpRisk::LockUp if l.available_n <= 0.0 => out.push(format!(
-                "{label}: LOCK-UP: helical-buckling drag {:.1} kN and no weight left at the hook ({:.1} kN): the string cannot be slacked off to this state",
-                l.helical_drag_n / 1e3,
-                l.available_n / 1e3
-            )),
-            risk => out.push(format!(
-                "{label}: lock-up risk {}: helical-buckling drag {:.1} kN is {:.0} % of the {:.1} kN available at the hook",
-                match risk {
-                    LockUpRisk::Low => "low",
-                    LockUpRisk::High => "HIGH",
-                    _ => "LOCK-UP",
-                },
-                l.helical_drag_n / 1e3,
-                100.0 * l.ratio,
-                l.available_n / 1e3
-            )),
-        }
+        out.extend(self.lock_up_warning(&label, &u));
         for gap in &self.no_clearance {
             out.push(format!(
-                "{} ({:.1} mm OD) fills the hole at {:.0}–{:.0} m MD: no radial clearance, buckling not assessed there",
+                "{} ({} OD) fills the hole at {}–{} {md} MD: no radial clearance, buckling not assessed there",
                 gap.section,
-                gap.outer_diameter_m * 1e3,
-                gap.top_md_m,
-                gap.bottom_md_m
+                u.diameter(gap.outer_diameter_m),
+                u.depth(gap.top_md_m),
+                u.depth(gap.bottom_md_m)
             ));
         }
         for name in &self.no_stiffness {
@@ -477,6 +516,33 @@ impl Assessment {
             ));
         }
         out
+    }
+
+    /// The lock-up warning of [`Assessment::warnings_in`], none without a risk.
+    fn lock_up_warning(&self, label: &str, u: &WarningUnits) -> Option<String> {
+        let l = &self.lock_up;
+        match l.risk {
+            LockUpRisk::None => None,
+            LockUpRisk::LockUp if !l.available_n.is_finite() || !l.helical_drag_n.is_finite() => {
+                Some(format!("{label}: LOCK-UP: the soft-string balance with buckling contact does not stay finite (compression runs away in the helically buckled pipe)"))
+            }
+            LockUpRisk::LockUp if l.available_n <= 0.0 => Some(format!(
+                "{label}: LOCK-UP: helical-buckling drag {} and no weight left at the hook ({}): the string cannot be slacked off to this state",
+                u.force_fine(l.helical_drag_n),
+                u.force_fine(l.available_n)
+            )),
+            risk => Some(format!(
+                "{label}: lock-up risk {}: helical-buckling drag {} is {:.0} % of the {} available at the hook",
+                match risk {
+                    LockUpRisk::Low => "low",
+                    LockUpRisk::High => "HIGH",
+                    _ => "LOCK-UP",
+                },
+                u.force_fine(l.helical_drag_n),
+                100.0 * l.ratio,
+                u.force_fine(l.available_n)
+            )),
+        }
     }
 }
 

@@ -129,6 +129,12 @@ fn load_cases(args: &CompareArgs) -> Result<Vec<(String, Scenario)>> {
     if cases.len() < 2 {
         bail!("{}: nothing to compare: give two or more scenario files, or add [[variant]] tables (see `hotadvisor compare --help`)", args.scenarios[0].display());
     }
+    // One page, one unit system: the base case's (`--units` where given), every case's
+    // tool checks and warnings included.
+    let units = cases[0].1.display_units;
+    for (_, case) in &mut cases {
+        case.display_units = units;
+    }
     Ok(cases)
 }
 

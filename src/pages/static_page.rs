@@ -443,7 +443,7 @@ pub fn static_page(scenario: &Scenario, analysis: &StaticAnalysis) -> Result<Pag
         &summary_headers(analysis),
         &summary_rows(analysis, scenario.display_units),
     );
-    for w in analysis.buckling.warnings() {
+    for w in analysis.buckling.warnings_in(scenario.display_units) {
         page.note(&w);
     }
     for w in analysis.statics_warnings() {
