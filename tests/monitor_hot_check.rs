@@ -147,25 +147,6 @@ fn run<'a>(scenario: &'a Scenario, log: &RigLog) -> Monitor<'a> {
     )
 }
 
-/// The plan update at `bit_md_m` with the measured factor `mu` (slack-off), the scenario's
-/// own tool effect.
-fn update_at(scenario: &Scenario, bit_md_m: f64, mu: f64) -> hotadvisor::monitor::PlanUpdate {
-    let request = hotadvisor::monitor::PlanRequest {
-        time_s: 0.0,
-        bit_md_m,
-        mu,
-        basis: "slack_off",
-        learned: Err("none given".into()),
-        standing: None,
-    };
-    let stop = std::sync::atomic::AtomicBool::new(false);
-    hotadvisor::monitor::plan_update(
-        scenario,
-        &request,
-        &hotadvisor::job::JobContext::quiet(&stop),
-    )
-}
-
 /// The plan update with a HOT checks the tool's setting over the remaining depths: the tool
 /// adds sliding hook load at every depth (it frees drag), so its slide limit is deeper than
 /// the static one or beyond TD; the recommendation keeps the setting only where the tool
@@ -175,7 +156,7 @@ fn the_plan_update_checks_the_hot_over_the_remaining_depths() {
     let scenario = common::well_xx1();
     let mut limits_without = Vec::new();
     for mu in [0.25, 0.8] {
-        let p = update_at(&scenario, 3000.0, mu);
+        let p = common::plan_update_at(&scenario, 3000.0, mu);
         assert_eq!(p.sliding_hook_load_with_hot_n.len(), p.depths_m.len());
         for (with, without) in p
             .sliding_hook_load_with_hot_n
@@ -212,7 +193,7 @@ fn the_plan_update_checks_the_hot_over_the_remaining_depths() {
 
     let mut no_tool = scenario.clone();
     no_tool.hot.setting.amplitude_n = 0.0;
-    let p = update_at(&no_tool, 3000.0, 0.8);
+    let p = common::plan_update_at(&no_tool, 3000.0, 0.8);
     assert!(p.sliding_hook_load_with_hot_n.is_empty() && p.slide_limit_md_with_hot.is_none());
     assert!(p.hot_recommendation.contains("a HOT is needed beyond it"));
 }

@@ -69,25 +69,6 @@ fn sliding_hook_load_n(scenario: &Scenario, d: f64, mu_cased: f64, mu_open: f64)
     .hook_load_n(at.operation.block_weight_n)
 }
 
-/// The plan update at `bit_md_m` with the measured factor `mu` (slack-off), the scenario's
-/// own tool effect.
-fn update_at(scenario: &Scenario, bit_md_m: f64, mu: f64) -> hotadvisor::monitor::PlanUpdate {
-    let request = hotadvisor::monitor::PlanRequest {
-        time_s: 0.0,
-        bit_md_m,
-        mu,
-        basis: "slack_off",
-        learned: Err("none given".into()),
-        standing: None,
-    };
-    let stop = std::sync::atomic::AtomicBool::new(false);
-    hotadvisor::monitor::plan_update(
-        scenario,
-        &request,
-        &hotadvisor::job::JobContext::quiet(&stop),
-    )
-}
-
 #[test]
 fn a_measured_cased_factor_moves_the_plan_update() {
     let (shoe, bit, mu) = (3000.0, 2950.0, 0.40);
@@ -99,7 +80,7 @@ fn a_measured_cased_factor_moves_the_plan_update() {
         .friction
         .dieterich_ruina
         .mu(scenario.operation.rop_m_per_s);
-    let update = update_at(&scenario, bit, mu);
+    let update = common::plan_update_at(&scenario, bit, mu);
     assert_eq!(update.applies_to, "cased");
     assert!(!update.depths_m.is_empty(), "{:?}", update.note);
     for (&d, &h) in update.depths_m.iter().zip(&update.sliding_hook_load_n) {
@@ -123,7 +104,7 @@ fn the_plan_update_slide_limit_is_the_plan_one_with_helical_lock_up() {
     scenario.hot.setting.amplitude_n = 0.0;
     for mu in [0.25, 0.45, 0.7] {
         let bit = 3000.0;
-        let update = update_at(&scenario, bit, mu);
+        let update = common::plan_update_at(&scenario, bit, mu);
         // The plan's own pieces at the same factor: its depths, roadmap rows, H_min default
         // and limit indicator.
         let at = scenario.with_field_factor(false, mu);

@@ -46,6 +46,15 @@ fn pre_job() -> Advice {
     }
 }
 
+/// `scenario` with the measured factor `mu` in place of the cased one (F-4's string is in
+/// casing to TD), as the plan update runs it.
+fn with_cased_factor(scenario: &Scenario, mu: f64) -> Scenario {
+    let mut at = scenario.clone();
+    at.wellbore.friction_factor_cased = mu;
+    at.wellbore.friction_factor_cased_given = true;
+    at
+}
+
 #[test]
 fn f4_replans_the_placement_at_every_stand_and_says_whether_it_moved() {
     let scenario = f4();
@@ -131,9 +140,7 @@ fn f4_replans_the_placement_at_every_stand_and_says_whether_it_moved() {
     // in place of the cased one (the string is in casing to TD on F-4).
     let first = updates.iter().find(|u| u.advice.is_some()).unwrap();
     assert_eq!(first.applies_to, "cased");
-    let mut at = scenario.clone();
-    at.wellbore.friction_factor_cased = first.friction_factor;
-    at.wellbore.friction_factor_cased_given = true;
+    let at = with_cased_factor(&scenario, first.friction_factor);
     let ctx = JobContext::quiet(&stop);
     let options = monitor_plan_options(&at, None);
     let by_hand = plan_section(
@@ -172,9 +179,7 @@ fn f4_replans_the_placement_at_every_stand_and_says_whether_it_moved() {
         &updates[i],
         updates[..i].iter().rev().find_map(|p| p.advice.as_ref()),
     );
-    let mut at = scenario.clone();
-    at.wellbore.friction_factor_cased = u.friction_factor;
-    at.wellbore.friction_factor_cased_given = true;
+    let at = with_cased_factor(&scenario, u.friction_factor);
     let options = monitor_plan_options(&at, standing);
     assert_eq!(options.recommendations, 2);
     let by_hand = plan_section(&at, &u.depths_m, &[], Some(u.h_min_n), options, &ctx).unwrap();

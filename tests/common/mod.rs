@@ -351,3 +351,26 @@ pub fn f4_gwdtime_parts() -> Vec<PathBuf> {
         .map(|k| shared_data_dir().join(format!("volve-witsml/f4/log-gwdtime-{k}.xml")))
         .collect()
 }
+
+/// The plan update at `bit_md_m` with the measured factor `mu` (slack-off), the scenario's
+/// own tool effect, no standing advice.
+pub fn plan_update_at(
+    scenario: &Scenario,
+    bit_md_m: f64,
+    mu: f64,
+) -> hotadvisor::monitor::PlanUpdate {
+    let request = hotadvisor::monitor::PlanRequest {
+        time_s: 0.0,
+        bit_md_m,
+        mu,
+        basis: "slack_off",
+        learned: Err("none given".into()),
+        standing: None,
+    };
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    hotadvisor::monitor::plan_update(
+        scenario,
+        &request,
+        &hotadvisor::job::JobContext::quiet(&stop),
+    )
+}
