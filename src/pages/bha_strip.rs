@@ -4,9 +4,11 @@
 //! whose height is proportional to its OD, coloured by kind; the HOT is highlighted and
 //! labelled with its distance from the bit. Hand-written SVG (no plotters): boxes and labels.
 
+use super::quantity::{depth_axis, one, Kind};
 use crate::report::xml_escape;
 use crate::scenario::Scenario;
 use crate::string::{place_hots, Section, SectionKind};
+use crate::units::UnitSystem;
 
 const WIDTH_PX: f64 = 1000.0;
 const HEIGHT_PX: f64 = 215.0;
@@ -37,13 +39,13 @@ fn fill(kind: SectionKind) -> &'static str {
     }
 }
 
-/// A round tick step (m) giving at most about ten ticks over `length_m`.
-fn tick_step_m(length_m: f64) -> f64 {
+/// A round tick step giving at most about ten ticks over `length` (in the axis's unit).
+fn tick_step(length: f64) -> f64 {
     [
         10.0, 20.0, 50.0, 100.0, 200.0, 250.0, 500.0, 1000.0, 2000.0, 5000.0,
     ]
     .into_iter()
-    .find(|s| length_m / s <= 10.0)
+    .find(|s| length / s <= 10.0)
     .unwrap_or(10_000.0)
 }
 
@@ -55,6 +57,8 @@ struct Row {
     max_box_px: f64,
     /// Name and size labels under boxes wide enough, and the `<desc>` lines.
     detailed: bool,
+    /// The units of the labels, ticks and tooltips (the `<desc>` stays SI).
+    units: UnitSystem,
 }
 
 impl Row {
@@ -82,15 +86,15 @@ impl Row {
             let y = self.centre_y - h / 2.0;
             let is_hot = s.kind == SectionKind::Hot;
             let tip = format!(
-                "{}: {:?}, {:.1} m, OD {:.1} mm, ID {:.1} mm, {:.1} kg/m, {:.1}–{:.1} m from the bit",
+                "{}: {:?}, {}, OD {}, ID {}, {:.1} kg/m, {}–{} from the bit",
                 s.name,
                 s.kind,
-                s.length_m,
-                s.outer_diameter_m * 1e3,
-                s.inner_diameter_m * 1e3,
+                self.length(s.length_m),
+                one(s.outer_diameter_m, Kind::Diameter, self.units),
+                one(s.inner_diameter_m, Kind::Diameter, self.units),
                 s.linear_mass_kg_per_m,
-                from_m,
-                to_m
+                self.length(from_m),
+                self.length(to_m)
             )
             .to_lowercase();
             out.push_str(&format!(
@@ -120,10 +124,10 @@ impl Row {
                     _ => format!(" {}", tool + 1),
                 };
                 let text = format!(
-                    "HOT{number} {:.1} m from the bit ({:.1} m, OD {:.1} mm)",
-                    from_m,
-                    s.length_m,
-                    s.outer_diameter_m * 1e3
+                    "HOT{number} {} from the bit ({}, OD {})",
+                    one(from_m, Kind::Depth, self.units),
+                    self.length(s.length_m),
+                    one(s.outer_diameter_m, Kind::Diameter, self.units)
                 );
                 let half = CHAR_PX * text.chars().count() as f64 / 2.0;
                 let tx = cx.clamp(LEFT_PX + half, WIDTH_PX - RIGHT_PX - half);
@@ -141,9 +145,9 @@ impl Row {
             }
             let name = xml_escape(&s.name);
             let size = format!(
-                "{:.0} m · OD {:.1} mm",
-                s.length_m,
-                s.outer_diameter_m * 1e3
+                "{} · OD {}",
+                one(s.length_m, Kind::Depth, self.units),
+                one(s.outer_diameter_m, Kind::Diameter, self.units)
             );
             let half = CHAR_PX * s.name.chars().count().max(size.chars().count()) as f64 / 2.0;
             if 2.0 * half <= w && cx - half > labels_right_px + 8.0 {
@@ -160,20 +164,27 @@ impl Row {
         out
     }
 
+    /// A length along the string (m) to one decimal in the row's units.
+    fn length(&self, metres: f64) -> String {
+        let (unit, per_m) = depth_axis(self.units);
+        format!("{:.1} {unit}", metres * per_m)
+    }
+
     /// Ticks of distance from the bit under the row, from `top_px`.
     fn axis(&self, top_px: f64) -> String {
         let right = LEFT_PX + self.shown_m * self.scale;
         let mut out = format!(
             "<line x1=\"{LEFT_PX}\" y1=\"{top_px}\" x2=\"{right:.2}\" y2=\"{top_px}\" stroke=\"#333\" stroke-width=\"0.8\"/>\n"
         );
-        let step = tick_step_m(self.shown_m);
+        let (unit, per_m) = depth_axis(self.units);
+        let step = tick_step(self.shown_m * per_m);
         let mut d: f64 = 0.0;
-        while d <= self.shown_m + 1e-9 {
-            let x = LEFT_PX + d * self.scale;
+        while d <= self.shown_m * per_m + 1e-9 {
+            let x = LEFT_PX + d / per_m * self.scale;
             let label = if d == 0.0 {
                 "bit".to_string()
             } else {
-                format!("{d:.0} m")
+                format!("{d:.0} {unit}")
             };
             out.push_str(&format!(
                 "<line x1=\"{x:.2}\" y1=\"{top_px}\" x2=\"{x:.2}\" y2=\"{:.1}\" stroke=\"#333\" stroke-width=\"0.8\"/>\
@@ -190,8 +201,14 @@ impl Row {
 /// The strip of `sections` (listed from the bit upward, the HOT where it runs) as a
 /// standalone SVG: the whole string on top, and the lower string from the bit to
 /// `detail_length_m` magnified below it. Its `<desc>` lists each section of the magnified row
-/// as `section "NAME" kind=KIND from_bit_m=A to_bit_m=B od_m=OD x=PX width=PX`.
-pub fn bha_strip_svg(title: &str, sections: &[Section], detail_length_m: f64) -> String {
+/// `section "NAME" kind=KIND from_bit_m=A to_bit_m=B od_m=OD x=PX width=PX` (SI); its
+/// labels, ticks and tooltips are in `units`.
+pub fn bha_strip_svg(
+    title: &str,
+    sections: &[Section],
+    detail_length_m: f64,
+    units: UnitSystem,
+) -> String {
     let total_m: f64 = sections.iter().map(|s| s.length_m).sum::<f64>().max(1e-9);
     let detail_m = if detail_length_m.is_finite() && detail_length_m > 0.0 {
         detail_length_m.min(total_m)
@@ -210,6 +227,7 @@ pub fn bha_strip_svg(title: &str, sections: &[Section], detail_length_m: f64) ->
         centre_y: OVERVIEW_Y_PX,
         max_box_px: OVERVIEW_BOX_PX,
         detailed: false,
+        units,
     };
     let detail = Row {
         shown_m: detail_m,
@@ -217,6 +235,7 @@ pub fn bha_strip_svg(title: &str, sections: &[Section], detail_length_m: f64) ->
         centre_y: DETAIL_Y_PX,
         max_box_px: DETAIL_BOX_PX,
         detailed: true,
+        units,
     };
     let mut desc =
         format!("hotadvisor BHA strip \"{title}\"; string_m={total_m} detail_m={detail_m}\n");
@@ -225,7 +244,7 @@ pub fn bha_strip_svg(title: &str, sections: &[Section], detail_length_m: f64) ->
     let zoom_right = LEFT_PX + detail_m * overview.scale;
     let zoom = format!(
         "<path d=\"M {LEFT_PX} {:.1} L {LEFT_PX} {:.1} M {zoom_right:.2} {:.1} L {:.2} {:.1}\" stroke=\"#888\" stroke-width=\"0.8\" stroke-dasharray=\"4 3\" fill=\"none\"/>\n\
-         <text x=\"{:.2}\" y=\"{:.1}\" text-anchor=\"end\" font-size=\"10\" fill=\"#444\">whole string, {total_m:.0} m to surface</text>\n",
+         <text x=\"{:.2}\" y=\"{:.1}\" text-anchor=\"end\" font-size=\"10\" fill=\"#444\">whole string, {} to surface</text>\n",
         OVERVIEW_Y_PX + OVERVIEW_BOX_PX / 2.0 + 2.0,
         DETAIL_Y_PX - DETAIL_BOX_PX / 2.0 - 22.0,
         OVERVIEW_Y_PX + OVERVIEW_BOX_PX / 2.0 + 2.0,
@@ -233,6 +252,7 @@ pub fn bha_strip_svg(title: &str, sections: &[Section], detail_length_m: f64) ->
         DETAIL_Y_PX - DETAIL_BOX_PX / 2.0 - 22.0,
         WIDTH_PX - RIGHT_PX,
         OVERVIEW_Y_PX - OVERVIEW_BOX_PX / 2.0 - 4.0,
+        one(total_m, Kind::Depth, units),
     );
     format!(
         "<svg width=\"{WIDTH_PX}\" height=\"{HEIGHT_PX}\" viewBox=\"0 0 {WIDTH_PX} {HEIGHT_PX}\" xmlns=\"http://www.w3.org/2000/svg\" font-family=\"sans-serif\">\n\
@@ -291,7 +311,7 @@ mod tests {
             section("DP", SectionKind::Dp, 1680.0, 0.1),
         ];
         // Shown to 960 m: 1 px per metre over the 960 px between the margins.
-        let svg = bha_strip_svg("test", &string, 960.0);
+        let svg = bha_strip_svg("test", &string, 960.0, UnitSystem::Si);
         roxmltree::Document::parse(&svg).expect("well-formed");
         // The magnified row (boxes without the `overview` class): 1 px per metre.
         let detail = |attr| {
@@ -304,7 +324,10 @@ mod tests {
         let heights = detail("height");
         assert!((heights[0] - 2.0 * heights[1]).abs() < 1e-9, "{heights:?}");
         assert_eq!(rect_attr(&svg, "class=\"hot\"", "x"), vec![LEFT_PX + 310.0]);
-        assert!(svg.contains("HOT 310.0 m from the bit"));
+        assert!(
+            svg.contains("HOT 310 m from the bit (10.0 m, OD 120.0 mm)"),
+            "{svg}"
+        );
         // The whole-string row: 2000 m over 960 px, every section drawn once.
         let overview = rect_attr(&svg, "overview", "width");
         assert_eq!(overview.len(), string.len());
@@ -313,5 +336,16 @@ mod tests {
             "{overview:?}"
         );
         assert!(svg.contains("whole string, 2000 m to surface"));
+        // Oilfield labels, the same drawing: 310 m = 1017 ft, 10 m = 32.8 ft, 120 mm =
+        // 4.72 in, 2000 m = 6562 ft; the 960 m shown (3150 ft) ticked every 500 ft.
+        let oilfield = bha_strip_svg("test", &string, 960.0, UnitSystem::Oilfield);
+        assert!(oilfield.contains("HOT 1017 ft from the bit (32.8 ft, OD 4.72 in)"));
+        assert!(oilfield.contains("whole string, 6562 ft to surface"));
+        assert!(oilfield.contains(">500 ft<") && oilfield.contains(">3000 ft<"));
+        assert!(!oilfield.contains(" m<") && !oilfield.contains(">3500 ft<"));
+        assert_eq!(
+            rect_attr(&oilfield, "class=\"hot\"", "x"),
+            vec![LEFT_PX + 310.0]
+        );
     }
 }

@@ -383,6 +383,7 @@ fn strings_section(page: &mut HtmlReport, cases: &[(String, Scenario)], c: &Comp
                     &title,
                     &string_as_run(s, &r.setting.placements_m()),
                     shown_m,
+                    s.display_units,
                 ),
             );
         }

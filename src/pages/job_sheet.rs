@@ -195,6 +195,7 @@ pub fn job_sheet(scenario: &Scenario, plan: &SectionPlan) -> Result<String, Repo
             "The string with the tool",
             &string_as_run(scenario, &placements),
             detail_m,
+            units,
         ),
     );
     page.heading(2, "Flow and pressure");

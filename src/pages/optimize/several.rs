@@ -72,6 +72,7 @@ pub(super) fn several_tools_section(
                 "The string from the bit, each HOT where the best recommendation runs it",
                 &sections,
                 1.5 * top + 50.0,
+                units,
             ),
         );
         page.heading(3, "The best recommendation at each relative phase");
