@@ -116,3 +116,37 @@ fn optimize_page_of_an_oilfield_scenario_is_in_klbf_and_ft_and_si_with_units_si(
         "an SI page leads with kN"
     );
 }
+
+#[test]
+fn plan_console_of_an_oilfield_scenario_is_in_ft_and_klbf_and_si_with_units_si() {
+    let out = tempfile::tempdir().unwrap();
+    let console = |units: &str, dir: &Path| {
+        let mut cmd = common::hotadvisor(&common::repo(""));
+        cmd.args([
+            "plan",
+            "scenarios/volve-f5.toml",
+            "--no-band",
+            "--units",
+            units,
+        ]);
+        let stdout = common::succeed(cmd.arg("--out").arg(dir)).stdout;
+        String::from_utf8(stdout).unwrap()
+    };
+    let (oil, si) = (out.path().join("oil"), out.path().join("si"));
+    let text = console("oilfield", &oil);
+    let json = common::read_json(&oil.join("plan.json"));
+    let depths: Vec<f64> = (json["depths_m"].as_array().unwrap().iter())
+        .map(|d| d.as_f64().unwrap())
+        .collect();
+    let h_min_n = json["h_min_N"].as_f64().unwrap();
+    // By the units' definitions: 1 ft = 0.3048 m, 1 klbf = 4448.2216 N.
+    let (from_ft, to_ft) = (depths[0] / 0.3048, depths[depths.len() - 1] / 0.3048);
+    let section = format!("from {from_ft:.0} ft to {to_ft:.0} ft MD");
+    assert!(text.contains(&section), "no `{section}` in {text}");
+    let h_min = format!("H_min {:.2} klbf (", h_min_n / 4_448.221_615_260_5);
+    assert!(text.contains(&h_min), "no `{h_min}` in {text}");
+    assert!(!text.contains(" m MD") && !text.contains(" kN ("), "{text}");
+    let text = console("si", &si);
+    let h_min = format!("H_min {:.1} kN (", h_min_n / 1e3);
+    assert!(text.contains(&h_min) && text.contains(&format!("from {:.0} m to", depths[0])));
+}

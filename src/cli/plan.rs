@@ -246,17 +246,23 @@ fn print_summary(
     plan: &hotadvisor::plan::SectionPlan,
     depths: &[f64],
 ) {
-    let md = |m: Option<f64>| m.map_or("beyond TD".to_string(), |m| format!("{m:.0} m MD"));
-    for (name, value) in hotadvisor::pages::first_screen::plan_advice(plan, scenario.display_units)
-    {
+    use hotadvisor::pages::quantity::{one, Kind};
+    let units = scenario.display_units;
+    let shown = |si: f64, kind: Kind| one(si, kind, units);
+    let md = |m: Option<f64>| {
+        m.map_or("beyond TD".to_string(), |m| {
+            format!("{} MD", shown(m, Kind::Depth))
+        })
+    };
+    for (name, value) in hotadvisor::pages::first_screen::plan_advice(plan, units) {
         console.line(format!("{name}: {value}"));
     }
     console.line(String::new());
     console.line(format!(
-        "Section plan: {} from {:.1} to {:.1} m MD, {} depths ({}, bit {:?}; {} search, {} runs, {:.1} s)",
+        "Section plan: {} from {} to {} MD, {} depths ({}, bit {:?}; {} search, {} runs, {:.1} s)",
         scenario.name,
-        depths[0],
-        depths[depths.len() - 1],
+        shown(depths[0], Kind::Depth),
+        shown(depths[depths.len() - 1], Kind::Depth),
         depths.len(),
         plan.spec.friction.scheme,
         plan.spec.bit,
@@ -269,36 +275,36 @@ fn print_summary(
         console.warn(n);
     }
     console.line(format!(
-        "H_min {:.1} kN ({}); slide limit without the HOT: {}",
-        plan.h_min_n / 1e3,
-        hotadvisor::pages::wording::h_min_basis(&plan.h_min_basis),
+        "H_min {} ({}); slide limit without the HOT: {}",
+        shown(plan.h_min_n, Kind::Force),
+        hotadvisor::pages::wording::h_min_basis_in(&plan.h_min_basis, units),
         md(plan.slide_limit_md_without_hot)
     ));
     match plan.recommendations.first() {
         None => console.warn("no setting meets the constraints at every depth: widen [optimize] amplitude/frequency/placement or relax wob_fluctuation_limit / resonance_margin"),
         Some(best) => {
             console.line(format!(
-                "slide limit with the HOT: {}; margin gained at TD {:.1} kN",
+                "slide limit with the HOT: {}; margin gained at TD {}",
                 md(best.slide_limit_md_with_hot),
-                best.margin_gained_at_td_n / 1e3
+                shown(best.margin_gained_at_td_n, Kind::Force)
             ));
             console.line(text_table(
                 &plan_page::RECOMMENDATION_HEADERS,
-                &plan_page::recommendation_rows(&plan.recommendations, scenario.display_units),
+                &plan_page::recommendation_rows(&plan.recommendations, units),
             ));
-            console.line(text_table(&plan_page::PER_DEPTH_HEADERS, &plan_page::per_depth_rows(best, scenario.display_units)));
+            console.line(text_table(&plan_page::PER_DEPTH_HEADERS, &plan_page::per_depth_rows(best, units)));
             if let (Some(several), Some(v)) = (&plan.several, &best.versus_single) {
                 console.line(format!(
-                    "{} tools, DR = {} over {} relative phases; against the best single tool at the same flow ({:.1} m): DR {:.1} % vs {:.1} %, slide margin at TD {} vs {}, extra pressure drop {}",
+                    "{} tools, DR = {} over {} relative phases; against the best single tool at the same flow ({}): DR {:.1} % vs {:.1} %, slide margin at TD {} vs {}, extra pressure drop {}",
                     several.tools,
                     several.objective.name(),
                     several.phase_set_rad.len(),
-                    v.placement_m,
+                    shown(v.placement_m, Kind::Depth),
                     100.0 * v.drag_reduction,
                     100.0 * v.drag_reduction_single,
-                    v.slide_margin_at_td_n.map_or("–".into(), |n| format!("{:.1} kN", n / 1e3)),
-                    v.slide_margin_at_td_single_n.map_or("–".into(), |n| format!("{:.1} kN", n / 1e3)),
-                    v.extra_pressure_drop_pa.map_or("–".into(), |p| format!("{:.2} MPa", p / 1e6)),
+                    v.slide_margin_at_td_n.map_or("–".into(), |n| shown(n, Kind::Force)),
+                    v.slide_margin_at_td_single_n.map_or("–".into(), |n| shown(n, Kind::Force)),
+                    v.extra_pressure_drop_pa.map_or("–".into(), |p| shown(p, Kind::Pressure)),
                 ));
             }
             if let Some(several) = &plan.several {

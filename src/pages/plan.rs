@@ -358,7 +358,7 @@ fn method_lines(page: &mut HtmlReport, plan: &SectionPlan, units: UnitSystem) {
             format!(
                 "{}: {}",
                 quantity::force(plan.h_min_n, units),
-                wording::h_min_basis(&plan.h_min_basis)
+                wording::h_min_basis_in(&plan.h_min_basis, units)
             ),
         ),
         (

@@ -5,6 +5,7 @@
 use crate::dynamics::BitMode;
 use crate::optimize::{Constraint, SensitivityVariable, Unknown};
 use crate::plan::HMinBasis;
+use crate::units::UnitSystem;
 
 /// The binding constraint in full, e.g. `resonance margin 7.3 % of the required 5 %`
 /// (empty when there is none).
@@ -49,6 +50,33 @@ pub fn h_min_basis(basis: &HMinBasis) -> String {
             bit_md_m,
             buoyed_weight_n / 1e3
         ),
+    }
+}
+
+/// [`h_min_basis`] with its forces and depth in `units` alone (a page's or the console's
+/// sentence; the JSON keeps [`h_min_basis`]'s SI), a block weight of 0 said in words.
+pub fn h_min_basis_in(basis: &HMinBasis, units: UnitSystem) -> String {
+    use super::quantity::{one, Kind};
+    match basis {
+        HMinBasis::Given => "given".to_string(),
+        HMinBasis::BlockWeightAndBuoyedWeight {
+            block_weight_n,
+            bit_md_m,
+            buoyed_weight_n,
+        } => {
+            let buoyed = format!(
+                "10 % of the string's buoyed weight at {} MD ({})",
+                one(*bit_md_m, Kind::Depth, units),
+                one(*buoyed_weight_n, Kind::Force, units)
+            );
+            match *block_weight_n > 0.0 {
+                true => format!(
+                    "block weight {} + {buoyed}",
+                    one(*block_weight_n, Kind::Force, units)
+                ),
+                false => format!("{buoyed}; the scenario gives no block weight"),
+            }
+        }
     }
 }
 
