@@ -125,7 +125,7 @@ pub fn plan_json(scenario: &Scenario, plan: &SectionPlan) -> Value {
         }).collect::<Vec<_>>(),
         "friction_factor_lines": plan.friction_factor_lines,
         "h_min_N": plan.h_min_n,
-        "h_min_basis": wording::h_min_basis(&plan.h_min_basis),
+        "h_min_basis": wording::h_min_basis_in(&plan.h_min_basis, UnitSystem::Si),
         "slide_limit_md_without_hot": plan.slide_limit_md_without_hot,
         "slide_limit_md_with_hot": best.and_then(|b| b.slide_limit_md_with_hot),
         "margin_gained_at_td_N": best.map(|b| b.margin_gained_at_td_n),

@@ -36,25 +36,8 @@ pub fn binding_short(binding: Option<&Constraint>) -> String {
     }
 }
 
-/// How `H_min` was set.
-pub fn h_min_basis(basis: &HMinBasis) -> String {
-    match basis {
-        HMinBasis::Given => "given".to_string(),
-        HMinBasis::BlockWeightAndBuoyedWeight {
-            block_weight_n,
-            bit_md_m,
-            buoyed_weight_n,
-        } => format!(
-            "block weight {:.1} kN + 10 % of the string's buoyed weight at {:.1} m ({:.1} kN)",
-            block_weight_n / 1e3,
-            bit_md_m,
-            buoyed_weight_n / 1e3
-        ),
-    }
-}
-
-/// [`h_min_basis`] with its forces and depth in `units` alone (a page's or the console's
-/// sentence; the JSON keeps [`h_min_basis`]'s SI), a block weight of 0 said in words.
+/// How `H_min` was set, in words, with its forces and depth in `units` alone (the JSON's
+/// in SI), a block weight of 0 said in words.
 pub fn h_min_basis_in(basis: &HMinBasis, units: UnitSystem) -> String {
     use super::quantity::{one, Kind};
     match basis {
