@@ -61,13 +61,21 @@ fn tool_clause(t: &ToolCheck, tools: usize, units: UnitSystem, from_bit: bool) -
         tool_name(b.tool, tools),
         md_span(b.top_md_m, b.bottom_md_m, units)
     );
+    let verb = if b.interval.is_some() { "sits" } else { "is" };
+    format!("{head} {verb} {}", buckling_words(t, units))
+}
+
+/// A tool's buckling in words: `in sinusoidal buckling 2883–3253 m MD` or `not in a buckled
+/// interval`.
+fn buckling_words(t: &ToolCheck, units: UnitSystem) -> String {
+    let b = &t.buckling;
     match &b.interval {
         Some(i) => format!(
-            "{head} sits in {} buckling {}",
+            "in {} buckling {}",
             b.kind.name(),
             md_span(i.top_md_m, i.bottom_md_m, units)
         ),
-        None => format!("{head} is not in a buckled interval"),
+        None => "not in a buckled interval".into(),
     }
 }
 
@@ -177,14 +185,7 @@ pub fn tool_rows(checks: &ToolChecks, units: UnitSystem) -> Vec<Vec<String>> {
                     super::quantity::length(b.placement_from_bit_m, units),
                     md_span(b.top_md_m, b.bottom_md_m, units)
                 ),
-                match &b.interval {
-                    Some(i) => format!(
-                        "in {} buckling {}",
-                        b.kind.name(),
-                        md_span(i.top_md_m, i.bottom_md_m, units)
-                    ),
-                    None => "not in a buckled interval".into(),
-                },
+                buckling_words(t, units),
                 resonance_words(t, checks),
                 t.pressure_drop_pa
                     .map_or("no flow set".into(), |p| pressure(p, units)),
